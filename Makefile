@@ -1,0 +1,72 @@
+# hexapose entry points: make demo | make test | make bench
+# Needs only python3 (>= 3.11), cargo and GNU make; everything else comes from
+# PyPI (requirements-dev.txt) and crates.io (Cargo.lock).
+
+SHELL := bash
+.SHELLFLAGS := -euo pipefail -c
+.DEFAULT_GOAL := test
+.DELETE_ON_ERROR:
+
+PYTHON ?= python3
+VENV := $(CURDIR)/.venv
+VENV_BIN := $(VENV)/bin
+STAMP := $(VENV)/.requirements-stamp
+# CI must build exactly what Cargo.lock says; locally cargo may update it
+CARGO_LOCKED := $(if $(CI),--locked,)
+
+header = @printf '\n==> %s\n' "$(1)"
+
+.PHONY: venv build test test-rust test-nostd test-python demo bench clean distclean
+
+## venv: .venv with the pinned tools; reinstalls only when requirements change
+venv: $(STAMP)
+
+$(STAMP): requirements-dev.txt
+	$(call header,venv: $(VENV))
+	@test -x $(VENV_BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(VENV_BIN)/python -m pip install --disable-pip-version-check -q -r requirements-dev.txt
+	@touch $@
+
+## build: compile the extension (release) and install hexapose into .venv
+build: venv
+	$(call header,build: maturin develop --release)
+	VIRTUAL_ENV=$(VENV) $(VENV_BIN)/maturin develop --release $(CARGO_LOCKED)
+
+## test: every test, stopping at the first failing stage
+test: build test-rust test-nostd test-python
+
+test-rust:
+	$(call header,test: cargo test (core))
+	cargo test --workspace --exclude hexapose-py $(CARGO_LOCKED)
+
+test-nostd:
+	$(call header,test: cargo build -p hexapose --no-default-features (no_std))
+	cargo build -p hexapose --no-default-features $(CARGO_LOCKED)
+
+test-python: build
+	$(call header,test: pytest)
+	$(VENV_BIN)/python -m pytest
+
+## demo: the paper's scenario on the default robot
+demo: build
+	$(call header,demo: hexapose demo)
+	$(VENV_BIN)/hexapose demo
+
+## bench: Rust core benchmarks, then the Python-level ones
+bench: build
+	$(call header,bench: cargo bench -p hexapose)
+	cargo bench -p hexapose $(CARGO_LOCKED)
+	$(call header,bench: benches/bench_python.py)
+	$(VENV_BIN)/python benches/bench_python.py
+
+## clean: build outputs and caches (keeps .venv; see distclean)
+clean:
+	$(call header,clean)
+	cargo clean
+	rm -rf .pytest_cache .hypothesis build dist
+	rm -f python/hexapose/_core*.so python/hexapose/_core*.pyd
+	find . -name __pycache__ -type d -not -path './.venv/*' -prune -exec rm -rf {} +
+
+## distclean: clean, and remove .venv too
+distclean: clean
+	rm -rf $(VENV)

@@ -1,0 +1,287 @@
+//! The robot: a body with legs and one foot shape. Body pose -> foothold targets in each leg
+//! frame (paper eqs. 20-23) -> joint angles with a foot correction; forward kinematics back.
+//!
+//! `Robot` never changes during a run; the only mutable state, the rolling contacts, lives in
+//! `RollingState` and is passed explicitly. All outputs are written into caller slices: the
+//! per-step path does not allocate.
+
+use crate::error::{Error, Result};
+use crate::foot::{
+    rolling_start, rolling_step, solve_holonomic, solve_paper, solve_uncorrected, Convergence,
+    Correction, FootContact, FootShape, GroundPlane, LegPlacement,
+};
+use crate::leg::{JointAngles, Leg};
+use crate::pose::Pose;
+use crate::rotation::{Mat3, Vec3};
+
+/// The most legs a robot may have (fixed-size storage, no allocation).
+pub const MAX_LEGS: usize = 8;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Robot {
+    legs: [Leg; MAX_LEGS],
+    n_legs: usize,
+    foot: FootShape,
+}
+
+/// Forward kinematics of one leg at one body pose, all in W.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FootKinematics {
+    /// foot tip (s = L3), m
+    pub p_WT: Vec3,
+    /// foot centre (s = L3 - R), m
+    pub p_WC: Vec3,
+    /// contact point on the foot's ground plane if the foot touches it: C - R n, m
+    pub p_WA: Vec3,
+    /// tibia rotation: x along the tibia (knee to foot), y along the knee axis
+    pub R_WT: Mat3,
+}
+
+impl Robot {
+    /// A robot of 1 to `MAX_LEGS` legs, all with feet of `foot`'s shape.
+    pub fn new(legs: &[Leg], foot: FootShape) -> Result<Robot> {
+        if legs.is_empty() || legs.len() > MAX_LEGS {
+            return Err(Error::InvalidRobot { what: "a robot has 1 to 8 legs" });
+        }
+        let radius = foot.radius();
+        if !radius.is_finite() {
+            return Err(Error::NonFinite { what: "foot radius" });
+        }
+        if radius < 0.0 {
+            return Err(Error::InvalidRobot { what: "foot radius must not be negative" });
+        }
+        if legs.iter().any(|leg| radius >= leg.tibia_length) {
+            return Err(Error::InvalidRobot { what: "foot radius must be below the tibia length" });
+        }
+        let mut storage = [legs[0]; MAX_LEGS];
+        storage[..legs.len()].copy_from_slice(legs);
+        Ok(Robot { legs: storage, n_legs: legs.len(), foot })
+    }
+
+    #[inline]
+    pub fn legs(&self) -> &[Leg] {
+        &self.legs[..self.n_legs]
+    }
+
+    #[inline]
+    pub fn n_legs(&self) -> usize {
+        self.n_legs
+    }
+
+    #[inline]
+    pub fn foot(&self) -> FootShape {
+        self.foot
+    }
+
+    /// Foothold targets in each leg frame: p_LiF = R_BLi^T (R_WB^T (p_WF - p_WB) - p_BOi)
+    /// (paper eqs. 21-23 combined; docs/math.md section 3). `p_WF`, `p_LF_out`: (n_legs), m.
+    pub fn leg_targets(&self, X_WB: &Pose, p_WF: &[Vec3], p_LF_out: &mut [Vec3]) -> Result<()> {
+        self.check_inputs(X_WB, p_WF, p_LF_out.len())?;
+        for (i, leg) in self.legs().iter().enumerate() {
+            p_LF_out[i] = LegPlacement::new(leg, X_WB).to_leg(&p_WF[i]);
+        }
+        Ok(())
+    }
+
+    /// Joint angles that place every foot on its foothold at body pose `X_WB`, with a
+    /// stateless correction (`None`, `Paper`, `Holonomic`); `Rolling` depends on the path and
+    /// is solved by `RollingState` (or `solve_path`). Checks joint limits.
+    /// `p_WF`: footholds (n_legs), W, m; `planes`: one per leg; `q_out`: (n_legs), rad.
+    pub fn solve(
+        &self,
+        X_WB: &Pose,
+        p_WF: &[Vec3],
+        planes: &[GroundPlane],
+        correction: Correction,
+        q_out: &mut [JointAngles],
+    ) -> Result<()> {
+        self.check_inputs(X_WB, p_WF, q_out.len())?;
+        self.check_planes(planes)?;
+        let radius = self.foot.radius();
+        let convergence = Convergence::default();
+        for (i, leg) in self.legs().iter().enumerate() {
+            let placement = LegPlacement::new(leg, X_WB);
+            let p_LF = placement.to_leg(&p_WF[i]);
+            let q = match correction {
+                _ if radius == 0.0 => solve_uncorrected(leg, i, &p_LF)?,
+                Correction::None => solve_uncorrected(leg, i, &p_LF)?,
+                Correction::Paper => solve_paper(leg, i, radius, &p_LF)?,
+                Correction::Holonomic => solve_holonomic(
+                    leg,
+                    i,
+                    radius,
+                    &placement,
+                    &p_WF[i],
+                    &planes[i].normal,
+                    &convergence,
+                )?,
+                Correction::Rolling => return Err(Error::StatefulCorrection),
+            };
+            leg.check_limits(i, &q)?;
+            q_out[i] = q;
+        }
+        Ok(())
+    }
+
+    /// Solves a whole path of body poses with any correction; `q_out` holds n_legs angles per
+    /// pose, pose-major ((n_poses * n_legs), rad). With `Rolling` the feet touch the footholds
+    /// at the first pose and roll from there. Returns the number of poses solved.
+    pub fn solve_path<I: IntoIterator<Item = Pose>>(
+        &self,
+        poses: I,
+        p_WF: &[Vec3],
+        planes: &[GroundPlane],
+        correction: Correction,
+        q_out: &mut [JointAngles],
+    ) -> Result<usize> {
+        let n = self.n_legs;
+        let mut rolling: Option<RollingState> = None;
+        let mut count = 0;
+        let capacity = q_out.len();
+        for (k, X_WB) in poses.into_iter().enumerate() {
+            let out = q_out
+                .get_mut(k * n..(k + 1) * n)
+                .ok_or(Error::LengthMismatch { what: "joint output", expected: (k + 1) * n, got: capacity })?;
+            match (correction, rolling.as_mut()) {
+                (Correction::Rolling, None) => {
+                    let state = RollingState::new(self, &X_WB, p_WF, planes)?;
+                    state.joint_angles(out);
+                    rolling = Some(state);
+                }
+                (Correction::Rolling, Some(state)) => state.step(self, &X_WB, out)?,
+                _ => self.solve(&X_WB, p_WF, planes, correction, out)?,
+            }
+            count = k + 1;
+        }
+        Ok(count)
+    }
+
+    /// Forward kinematics: for joint angles `q` (n_legs, rad) at body pose `X_WB`, each foot's
+    /// tip, centre, contact point on its plane and tibia rotation, in W.
+    pub fn forward(
+        &self,
+        X_WB: &Pose,
+        q: &[JointAngles],
+        planes: &[GroundPlane],
+        out: &mut [FootKinematics],
+    ) -> Result<()> {
+        let n = self.n_legs;
+        if q.len() != n {
+            return Err(Error::LengthMismatch { what: "joint angles", expected: n, got: q.len() });
+        }
+        if out.len() != n {
+            return Err(Error::LengthMismatch { what: "forward output", expected: n, got: out.len() });
+        }
+        if !X_WB.is_finite() || !q.iter().flatten().all(|x| x.is_finite()) {
+            return Err(Error::NonFinite { what: "pose or joint angles" });
+        }
+        self.check_planes(planes)?;
+        let radius = self.foot.radius();
+        for (i, leg) in self.legs().iter().enumerate() {
+            let placement = LegPlacement::new(leg, X_WB);
+            let p_WC = placement.to_world(&leg.point_on_tibia(&q[i], leg.tibia_length - radius));
+            out[i] = FootKinematics {
+                p_WT: placement.to_world(&leg.point_on_tibia(&q[i], leg.tibia_length)),
+                p_WC,
+                p_WA: p_WC - planes[i].normal * radius,
+                R_WT: placement.R_WL * leg.tibia_rotation(&q[i]),
+            };
+        }
+        Ok(())
+    }
+
+    fn check_inputs(&self, X_WB: &Pose, p_WF: &[Vec3], out_len: usize) -> Result<()> {
+        let n = self.n_legs;
+        if p_WF.len() != n {
+            return Err(Error::LengthMismatch { what: "footholds", expected: n, got: p_WF.len() });
+        }
+        if out_len != n {
+            return Err(Error::LengthMismatch { what: "output", expected: n, got: out_len });
+        }
+        if !X_WB.is_finite() {
+            return Err(Error::NonFinite { what: "body pose" });
+        }
+        if !p_WF.iter().flatten().all(|x| x.is_finite()) {
+            return Err(Error::NonFinite { what: "footholds" });
+        }
+        Ok(())
+    }
+
+    fn check_planes(&self, planes: &[GroundPlane]) -> Result<()> {
+        if planes.len() != self.n_legs {
+            return Err(Error::LengthMismatch { what: "ground planes", expected: self.n_legs, got: planes.len() });
+        }
+        Ok(())
+    }
+}
+
+/// The contacts of all feet of a robot rolling along a path (the `rolling` correction).
+/// Start it where the feet touch their footholds, then `step` it once per control step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RollingState {
+    contacts: [FootContact; MAX_LEGS],
+    planes: [GroundPlane; MAX_LEGS],
+    n_legs: usize,
+    pub convergence: Convergence,
+}
+
+impl RollingState {
+    /// Feet touching the ground at `p_WF` (n_legs, W, m; on `planes`) at body pose `X_WB`.
+    pub fn new(robot: &Robot, X_WB: &Pose, p_WF: &[Vec3], planes: &[GroundPlane]) -> Result<RollingState> {
+        robot.check_inputs(X_WB, p_WF, robot.n_legs)?;
+        robot.check_planes(planes)?;
+        let radius = robot.foot.radius();
+        let mut contacts = [FootContact {
+            p_WC: Vec3::zeros(),
+            p_WA: Vec3::zeros(),
+            R_WT: Mat3::identity(),
+            q: [0.0; 3],
+        }; MAX_LEGS];
+        let mut plane_storage = [GroundPlane::FLAT; MAX_LEGS];
+        for (i, leg) in robot.legs().iter().enumerate() {
+            let placement = LegPlacement::new(leg, X_WB);
+            contacts[i] = rolling_start(leg, i, radius, &placement, &p_WF[i], &planes[i])?;
+            leg.check_limits(i, &contacts[i].q)?;
+            plane_storage[i] = planes[i];
+        }
+        Ok(RollingState { contacts, planes: plane_storage, n_legs: robot.n_legs, convergence: Convergence::default() })
+    }
+
+    /// Advances every foot to body pose `X_WB`; writes the joint angles (n_legs, rad).
+    /// On error the state is left as it was before the call.
+    pub fn step(&mut self, robot: &Robot, X_WB: &Pose, q_out: &mut [JointAngles]) -> Result<()> {
+        let n = self.n_legs;
+        if robot.n_legs != n {
+            return Err(Error::LengthMismatch { what: "robot legs", expected: n, got: robot.n_legs });
+        }
+        if q_out.len() != n {
+            return Err(Error::LengthMismatch { what: "joint output", expected: n, got: q_out.len() });
+        }
+        if !X_WB.is_finite() {
+            return Err(Error::NonFinite { what: "body pose" });
+        }
+        let shape = robot.foot;
+        let mut next = self.contacts;
+        for (i, leg) in robot.legs().iter().enumerate() {
+            let placement = LegPlacement::new(leg, X_WB);
+            next[i] = rolling_step(leg, i, &shape, &placement, &self.planes[i], &self.contacts[i], &self.convergence)?;
+            leg.check_limits(i, &next[i].q)?;
+        }
+        self.contacts = next;
+        self.joint_angles(q_out);
+        Ok(())
+    }
+
+    /// The current contact state of every foot (n_legs).
+    #[inline]
+    pub fn contacts(&self) -> &[FootContact] {
+        &self.contacts[..self.n_legs]
+    }
+
+    /// The joint angles of the last step (n_legs, rad) into `q_out`.
+    pub fn joint_angles(&self, q_out: &mut [JointAngles]) {
+        for (out, contact) in q_out.iter_mut().zip(self.contacts()) {
+            *out = contact.q;
+        }
+    }
+}

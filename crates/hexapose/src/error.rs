@@ -1,0 +1,97 @@
+//! The one error type of the core. Every variant carries the numbers a user needs to fix
+//! the input (which leg, how far, which limit), never a formatted string.
+
+use core::fmt;
+
+/// A leg joint, in the fixed joint order coxa, femur, tibia.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Joint {
+    Coxa = 0,
+    Femur = 1,
+    Tibia = 2,
+}
+
+impl Joint {
+    pub const ALL: [Joint; 3] = [Joint::Coxa, Joint::Femur, Joint::Tibia];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Joint::Coxa => "coxa",
+            Joint::Femur => "femur",
+            Joint::Tibia => "tibia",
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub enum Error {
+    /// The target point is out of the leg's reach: `excess_m` > 0 is how far beyond the
+    /// reachable shell (too far out, or too close to the femur joint) it lies.
+    Unreachable { leg: usize, excess_m: f64 },
+    /// A solved joint angle lies outside its limits.
+    JointLimit { leg: usize, joint: Joint, angle_rad: f64, min_rad: f64, max_rad: f64 },
+    /// An input value (named by `what`) is NaN or infinite.
+    NonFinite { what: &'static str },
+    /// The tibia does not point into the ground: the angle `phi_rad` between the tibia and
+    /// the inward ground normal is 90 deg or more, so a round foot has no defined contact.
+    InvalidContact { leg: usize, phi_rad: f64 },
+    /// The implicit contact equation of the `holonomic` or `rolling` correction did not
+    /// converge: `residual_rad` is the last joint update (max norm).
+    NotConverged { leg: usize, iterations: u32, residual_rad: f64 },
+    /// A foothold is not on its ground plane (only round-foot corrections need that).
+    FootholdOffGround { leg: usize, distance_m: f64 },
+    /// A robot description is not valid (`what` says which rule it breaks).
+    InvalidRobot { what: &'static str },
+    /// `Robot::solve` was asked for the `rolling` correction, which depends on the path:
+    /// use `RollingState` or `Robot::solve_path`.
+    StatefulCorrection,
+    /// An input slice has the wrong length (e.g. footholds for a different number of legs).
+    LengthMismatch { what: &'static str, expected: usize, got: usize },
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        const DEG: f64 = 180.0 / core::f64::consts::PI;
+        match *self {
+            Error::Unreachable { leg, excess_m } => {
+                write!(f, "leg {leg}: target out of reach by {:.4} mm", excess_m * 1e3)
+            }
+            Error::JointLimit { leg, joint, angle_rad, min_rad, max_rad } => write!(
+                f,
+                "leg {leg}: {} angle {:.3} deg outside its limits [{:.3}, {:.3}] deg",
+                joint.name(),
+                angle_rad * DEG,
+                min_rad * DEG,
+                max_rad * DEG
+            ),
+            Error::NonFinite { what } => write!(f, "non-finite input: {what}"),
+            Error::InvalidContact { leg, phi_rad } => write!(
+                f,
+                "leg {leg}: tibia at {:.2} deg from the ground normal; a round foot needs less than 90 deg",
+                phi_rad * DEG
+            ),
+            Error::NotConverged { leg, iterations, residual_rad } => write!(
+                f,
+                "leg {leg}: contact equation not converged after {iterations} iterations (last update {residual_rad:.3e} rad)"
+            ),
+            Error::FootholdOffGround { leg, distance_m } => write!(
+                f,
+                "leg {leg}: foothold {:.4} mm off its ground plane",
+                distance_m * 1e3
+            ),
+            Error::StatefulCorrection => {
+                write!(f, "the rolling correction depends on the path: step a rolling tracker along it")
+            }
+            Error::InvalidRobot { what } => write!(f, "invalid robot: {what}"),
+            Error::LengthMismatch { what, expected, got } => {
+                write!(f, "{what}: expected {expected} entries, got {got}")
+            }
+        }
+    }
+}
+
+#[cfg(feature = "std")]
+impl std::error::Error for Error {}
+
+pub type Result<T> = core::result::Result<T, Error>;

@@ -1,0 +1,31 @@
+//! hexapose core: position-posture kinematics of multilegged robots whose round feet roll on
+//! the ground.
+//!
+//! Body pose -> foothold targets in each leg frame (paper eqs. 20-23) -> joint angles by
+//! inverse kinematics with a foot correction (`none`, `paper`, `holonomic`, `rolling`; paper
+//! eqs. 1-19 and docs/math.md section 4). No I/O, no allocation in the per-step path, and
+//! `no_std` without the default `std` feature (float functions then come from libm).
+//!
+//! Units are SI (m, rad, s). Frames: W world (z up), B body (x forward, y left, z up, origin at
+//! the COG), L leg root frame, T tibia frame; names such as `p_WF` (point F in W) and `R_WB`
+//! (rotation of B in W) follow docs/conventions.md.
+#![cfg_attr(not(feature = "std"), no_std)]
+#![allow(non_snake_case)] // frame names: p_WF, R_WB, X_WB
+
+pub mod body;
+pub mod error;
+pub mod foot;
+pub mod leg;
+mod math;
+pub mod pose;
+pub mod rotation;
+pub mod trajectory;
+
+pub use body::{FootKinematics, Robot, RollingState, MAX_LEGS};
+pub use error::{Error, Joint, Result};
+pub use foot::{Convergence, Correction, FootContact, FootShape, GroundPlane, LegPlacement};
+pub use leg::{JointAngles, KneeBranch, Leg};
+pub use math::wrap_angle;
+pub use pose::Pose;
+pub use rotation::{EulerConvention, Mat3, Vec3};
+pub use trajectory::{PosePath, Profile, RotationInterp, SampleTimes};

@@ -1,0 +1,73 @@
+//! Shared test fixtures: the paper's hexapod (as in python/hexapose/robots/paper-hexapod.toml)
+//! and its scenario, built directly from the numbers in the paper and docs/math.md.
+#![allow(dead_code, non_snake_case)]
+
+use hexapose::rotation::from_euler;
+use hexapose::*;
+
+pub const DEG: f64 = core::f64::consts::PI / 180.0;
+
+/// Legs 1-3 right side rear to front, 4-6 left side rear to front.
+pub fn paper_legs() -> Vec<Leg> {
+    let xs = [-0.2635, -0.0135, 0.2635];
+    let mut legs = Vec::new();
+    for (y, yaw) in [(-0.100, -90.0 * DEG), (0.100, 90.0 * DEG)] {
+        for x in xs {
+            legs.push(
+                Leg::new(
+                    Vec3::new(x, y, 0.0),
+                    yaw,
+                    [0.04, 0.12, 0.28],
+                    KneeBranch::Up,
+                    [[-60.0 * DEG, 60.0 * DEG], [-90.0 * DEG, 90.0 * DEG], [-170.0 * DEG, 0.0]],
+                )
+                .unwrap(),
+            );
+        }
+    }
+    legs
+}
+
+pub fn paper_robot(foot: FootShape) -> Robot {
+    Robot::new(&paper_legs(), foot).unwrap()
+}
+
+pub fn sphere_robot() -> Robot {
+    paper_robot(FootShape::Sphere { radius: 0.010 })
+}
+
+/// Stance footholds: under each root joint's x, y = -/+0.1855, z = 0 (W, m).
+pub fn paper_footholds() -> Vec<Vec3> {
+    let xs = [-0.2635, -0.0135, 0.2635];
+    let mut p = Vec::new();
+    for y in [-0.1855, 0.1855] {
+        for x in xs {
+            p.push(Vec3::new(x, y, 0.0));
+        }
+    }
+    p
+}
+
+pub fn flat(n: usize) -> Vec<GroundPlane> {
+    vec![GroundPlane::FLAT; n]
+}
+
+pub fn stance_pose() -> Pose {
+    Pose::new(Mat3::identity(), Vec3::new(0.0, 0.0, 0.29))
+}
+
+/// The paper's goal: COG (0, 0, 0.22), heading 5, roll 8, pitch 5 deg (paper convention).
+pub fn goal_pose() -> Pose {
+    Pose::new(
+        from_euler(EulerConvention::Paper, [5.0 * DEG, 8.0 * DEG, 5.0 * DEG]),
+        Vec3::new(0.0, 0.0, 0.22),
+    )
+}
+
+pub fn paper_path() -> PosePath {
+    PosePath::new(stance_pose(), goal_pose(), 4.0, Profile::Linear, RotationInterp::PaperEuler).unwrap()
+}
+
+pub fn max_abs(a: &[JointAngles], b: &[JointAngles]) -> f64 {
+    a.iter().flatten().zip(b.iter().flatten()).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+}

@@ -1,0 +1,449 @@
+"""Load and validate robot files (TOML) into frozen, read-only specs.
+
+A robot file is the single source of a robot's geometry: the core, the MJCF for
+MuJoCo and the URDF export are all generated from the `RobotSpec` made here.
+The schema is described in the packaged `robots/paper-hexapod.toml`, whose
+comments are its reference; in short:
+
+    schema = 1, name, description?
+    [foot]     shape = "point" | "sphere" | "cylinder", radius (m)
+    [masses]   body, coxa, femur, tibia, foot (kg)
+    [stance]   body_position (m, W), body_attitude_deg, attitude_convention,
+               [stance.footholds] one (3,) point in W per leg name
+    [servo]?   kp, damping, armature, max_torque
+    [[legs]]   name, root_position, mount_yaw_deg, coxa/femur/tibia_length,
+               knee, coxa/femur/tibia_limits_deg
+
+Degrees exist only in the file (keys ending in `_deg`); every spec field is SI.
+Every problem is reported as a `RobotFileError` naming the file, the dotted key
+(e.g. `legs[2].femur_length`) and what is wrong, in one line, because a builder
+editing the file by hand needs to find the line to fix without reading code.
+"""
+
+from __future__ import annotations
+
+import math
+import pathlib
+import re
+import tomllib
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+__all__ = [
+    "RobotFileError",
+    "LegSpec",
+    "FootSpec",
+    "MassSpec",
+    "StanceSpec",
+    "ServoSpec",
+    "RobotSpec",
+    "FOOT_SHAPES",
+    "KNEE_BRANCHES",
+    "ATTITUDE_CONVENTIONS",
+    "MAX_LEGS",
+    "DEFAULT_SERVO",
+    "load_robot_file",
+    "parse_robot_toml",
+]
+
+SCHEMA_VERSION = 1
+MAX_LEGS = 8
+FOOT_SHAPES = ("point", "sphere", "cylinder")
+KNEE_BRANCHES = ("up", "down")
+ATTITUDE_CONVENTIONS = ("paper", "ypr")
+
+# leg names become parts of URDF/MJCF identifiers and file columns, so keep
+# them to characters every consumer accepts without escaping
+_LEG_NAME_RE = re.compile(r"^[A-Za-z0-9_-]{1,32}$")
+
+
+class RobotFileError(ValueError):
+    """A robot file cannot be read or breaks the schema.
+
+    The message is one line: `<file>: <dotted key>: <what is wrong>`.
+    """
+
+
+@dataclass(frozen=True, eq=False)
+class LegSpec:
+    """One leg's geometry and joint limits (MATH.md section 2).
+
+    Compared by identity (it holds numpy arrays); compare fields explicitly.
+    """
+
+    name: str
+    p_BO: np.ndarray
+    """(3,) m, body frame B: the coxa (root) joint O of this leg."""
+    mount_yaw: float
+    """rad, about body z: the leg frame L's x axis (leg zero direction)."""
+    coxa_length: float
+    """m, L1 >= 0."""
+    femur_length: float
+    """m, L2 > 0."""
+    tibia_length: float
+    """m, L3 > 0, knee to foot tip."""
+    knee: str
+    """"up" (theta3 < 0) or "down" (theta3 > 0)."""
+    limits: np.ndarray
+    """(3, 2) rad: rows coxa, femur, tibia; columns min, max."""
+
+
+@dataclass(frozen=True)
+class FootSpec:
+    """The foot's shape; a cylinder's axis lies along the knee axis."""
+
+    shape: str
+    """"point" | "sphere" | "cylinder"."""
+    radius: float
+    """m, 0.0 for a point foot."""
+
+
+@dataclass(frozen=True)
+class MassSpec:
+    """Link masses in kg (each leg has the same four), for simulation."""
+
+    body: float
+    coxa: float
+    femur: float
+    tibia: float
+    foot: float
+
+
+@dataclass(frozen=True, eq=False)
+class StanceSpec:
+    """The default standing pose. Compared by identity (holds numpy arrays)."""
+
+    body_position: np.ndarray
+    """(3,) m, world frame W: the body's COG, p_WB."""
+    body_attitude: np.ndarray
+    """(3,) rad, Euler angles in `attitude_convention` order:
+    paper = (heading, roll, pitch), ypr = (yaw, pitch, roll)."""
+    attitude_convention: str
+    """"paper" | "ypr" (MATH.md section 3)."""
+    footholds: np.ndarray
+    """(n_legs, 3) m, world frame W: p_WF per leg, in leg order."""
+
+
+@dataclass(frozen=True)
+class ServoSpec:
+    """Position-servo model for simulation (torque = kp (q_ref - q) - damping qdot)."""
+
+    kp: float
+    """N m / rad."""
+    damping: float
+    """N m s / rad."""
+    armature: float
+    """kg m^2, rotor inertia reflected to the joint."""
+    max_torque: float
+    """N m, symmetric saturation."""
+
+
+# Defaults of the optional [servo] table. damping 4.0 is critical damping,
+# c = 2 sqrt(kp J), for J = 0.02 kg m^2: the 0.005 armature plus an estimated
+# 0.015 kg m^2 of load on a stance femur joint (a sixth of the 2 kg body at
+# about 0.2 m, ~0.013, plus the tibia and foot, ~0.002). Joints that carry less
+# (a coxa, a swinging leg) are then overdamped, which a position servo tolerates.
+DEFAULT_SERVO = ServoSpec(kp=200.0, damping=4.0, armature=0.005, max_torque=5.0)
+
+
+@dataclass(frozen=True, eq=False)
+class RobotSpec:
+    """A validated robot file. Compared by identity (holds numpy arrays)."""
+
+    name: str
+    description: str
+    legs: tuple[LegSpec, ...]
+    """In file order, which is the joint order everywhere."""
+    foot: FootSpec
+    masses: MassSpec
+    stance: StanceSpec
+    servo: ServoSpec
+    source: pathlib.Path | None
+    """The file it was loaded from, None when parsed from a string."""
+    text: str
+    """The file's text, so a run folder can copy it verbatim."""
+
+    @property
+    def leg_names(self) -> tuple[str, ...]:
+        """Leg names in leg (joint) order."""
+        return tuple(leg.name for leg in self.legs)
+
+    @property
+    def n_legs(self) -> int:
+        return len(self.legs)
+
+
+def load_robot_file(path: str | pathlib.Path) -> RobotSpec:
+    """Read and validate a robot file; raises `RobotFileError` on any problem."""
+    file_path = pathlib.Path(path)
+    try:
+        raw = file_path.read_bytes()
+    except FileNotFoundError:
+        raise RobotFileError(f"{file_path}: file not found") from None
+    except IsADirectoryError:
+        raise RobotFileError(f"{file_path}: is a directory, not a robot file") from None
+    except OSError as exc:
+        raise RobotFileError(f"{file_path}: cannot read: {exc.strerror}") from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise RobotFileError(
+            f"{file_path}: not UTF-8 text (byte {exc.start}); TOML files must be UTF-8"
+        ) from None
+    return _parse(text, str(file_path), file_path.resolve())
+
+
+def parse_robot_toml(text: str, source: str = "<string>") -> RobotSpec:
+    """Validate a robot file given as text; `source` names it in error messages."""
+    return _parse(text, source, None)
+
+
+def _parse(text: str, label: str, source: pathlib.Path | None) -> RobotSpec:
+    try:
+        doc = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        # tomllib's message ends with "(at line N, column M)"
+        raise RobotFileError(f"{label}: TOML syntax error: {exc}") from None
+    v = _Validator(label)
+
+    v.keys(doc, "", required={"schema", "name", "foot", "masses", "stance", "legs"},
+           optional={"description", "servo"})
+    schema = v.integer(doc, "schema")
+    if schema != SCHEMA_VERSION:
+        v.fail("schema",
+               f"unsupported schema version {schema}; this hexapose reads {SCHEMA_VERSION}")
+    name = v.string(doc, "name")
+    description = v.string(doc, "description") if "description" in doc else ""
+
+    foot = _parse_foot(v, v.table(doc, "foot"))
+    masses = _parse_masses(v, v.table(doc, "masses"))
+    servo = _parse_servo(v, v.table(doc, "servo")) if "servo" in doc else DEFAULT_SERVO
+    legs = _parse_legs(v, doc, foot)
+    stance = _parse_stance(v, v.table(doc, "stance"), tuple(leg.name for leg in legs))
+
+    return RobotSpec(
+        name=name,
+        description=description,
+        legs=legs,
+        foot=foot,
+        masses=masses,
+        stance=stance,
+        servo=servo,
+        source=source,
+        text=text,
+    )
+
+
+def _parse_foot(v: _Validator, t: dict[str, Any]) -> FootSpec:
+    v.keys(t, "foot", required={"shape"}, optional={"radius"})
+    shape = v.choice(t, "foot.shape", FOOT_SHAPES)
+    if shape == "point":
+        radius = v.number(t, "foot.radius") if "radius" in t else 0.0
+        if radius != 0.0:
+            v.fail("foot.radius", f"must be absent or 0 for a point foot, got {radius!r}")
+    else:
+        if "radius" not in t:
+            v.fail("foot.radius", f"missing key (required for a {shape} foot, in m)")
+        radius = v.positive(t, "foot.radius")
+    return FootSpec(shape=shape, radius=float(radius))
+
+
+def _parse_masses(v: _Validator, t: dict[str, Any]) -> MassSpec:
+    fields = ("body", "coxa", "femur", "tibia", "foot")
+    v.keys(t, "masses", required=set(fields))
+    return MassSpec(**{f: v.positive(t, f"masses.{f}") for f in fields})
+
+
+def _parse_servo(v: _Validator, t: dict[str, Any]) -> ServoSpec:
+    v.keys(t, "servo", optional={"kp", "damping", "armature", "max_torque"})
+    d = DEFAULT_SERVO
+    return ServoSpec(
+        kp=v.positive(t, "servo.kp") if "kp" in t else d.kp,
+        damping=v.non_negative(t, "servo.damping") if "damping" in t else d.damping,
+        armature=v.non_negative(t, "servo.armature") if "armature" in t else d.armature,
+        max_torque=v.positive(t, "servo.max_torque") if "max_torque" in t else d.max_torque,
+    )
+
+
+_LEG_KEYS = {
+    "name", "root_position", "mount_yaw_deg", "coxa_length", "femur_length",
+    "tibia_length", "knee", "coxa_limits_deg", "femur_limits_deg", "tibia_limits_deg",
+}
+
+
+def _parse_legs(v: _Validator, doc: dict[str, Any], foot: FootSpec) -> tuple[LegSpec, ...]:
+    raw_legs = doc["legs"]
+    if not isinstance(raw_legs, list) or not all(isinstance(x, dict) for x in raw_legs):
+        v.fail("legs", f"must be an array of tables ([[legs]]), got {_type_name(raw_legs)}")
+    if len(raw_legs) == 0:
+        v.fail("legs", "at least 1 leg is required")
+    if len(raw_legs) > MAX_LEGS:
+        v.fail("legs", f"at most {MAX_LEGS} legs are supported, got {len(raw_legs)}")
+
+    legs: list[LegSpec] = []
+    seen: dict[str, int] = {}
+    for i, t in enumerate(raw_legs):
+        k = f"legs[{i}]"
+        v.keys(t, k, required=_LEG_KEYS)
+        name = v.string(t, f"{k}.name")
+        if not _LEG_NAME_RE.match(name):
+            v.fail(f"{k}.name", f"{name!r} must be 1 to 32 characters among A-Z a-z 0-9 _ -")
+        if name in seen:
+            v.fail(f"{k}.name", f"duplicate leg name {name!r} (also legs[{seen[name]}].name)")
+        seen[name] = i
+
+        p_BO = v.vector(t, f"{k}.root_position", 3)
+        mount_yaw = math.radians(v.number(t, f"{k}.mount_yaw_deg"))
+        coxa = v.non_negative(t, f"{k}.coxa_length")
+        femur = v.positive(t, f"{k}.femur_length")
+        tibia = v.positive(t, f"{k}.tibia_length")
+        # the foot centre sits at s = L3 - R on the tibia; it must lie past the knee
+        if foot.radius >= tibia:
+            v.fail(f"{k}.tibia_length",
+                   f"{tibia!r} m must exceed the foot radius {foot.radius!r} m")
+        knee = v.choice(t, f"{k}.knee", KNEE_BRANCHES)
+
+        limits_deg = np.empty((3, 2))
+        for row, joint in enumerate(("coxa", "femur", "tibia")):
+            jk = f"{k}.{joint}_limits_deg"
+            lo, hi = v.vector(t, jk, 2)
+            if not lo < hi:
+                v.fail(jk, f"[min, max] must have min < max, got [{lo!r}, {hi!r}]")
+            limits_deg[row] = (lo, hi)
+
+        legs.append(LegSpec(
+            name=name,
+            p_BO=_frozen(p_BO),
+            mount_yaw=mount_yaw,
+            coxa_length=coxa,
+            femur_length=femur,
+            tibia_length=tibia,
+            knee=knee,
+            limits=_frozen(np.radians(limits_deg)),
+        ))
+    return tuple(legs)
+
+
+def _parse_stance(v: _Validator, t: dict[str, Any], leg_names: tuple[str, ...]) -> StanceSpec:
+    v.keys(t, "stance",
+           required={"body_position", "body_attitude_deg", "attitude_convention", "footholds"})
+    p_WB = v.vector(t, "stance.body_position", 3)
+    attitude_deg = v.vector(t, "stance.body_attitude_deg", 3)
+    convention = v.choice(t, "stance.attitude_convention", ATTITUDE_CONVENTIONS)
+
+    ft = v.table(t, "stance.footholds")
+    unknown = [key for key in ft if key not in leg_names]
+    if unknown:
+        v.fail(f"stance.footholds.{unknown[0]}",
+               f"names no leg (legs are {', '.join(leg_names)})")
+    missing = [n for n in leg_names if n not in ft]
+    if missing:
+        v.fail(f"stance.footholds.{missing[0]}", "missing key (every leg needs a foothold)")
+    p_WF = np.array([v.vector(ft, f"stance.footholds.{n}", 3, key=n) for n in leg_names])
+
+    return StanceSpec(
+        body_position=_frozen(p_WB),
+        body_attitude=_frozen(np.radians(attitude_deg)),
+        attitude_convention=convention,
+        footholds=_frozen(p_WF),
+    )
+
+
+def _frozen(a: np.ndarray) -> np.ndarray:
+    out = np.array(a, dtype=np.float64)
+    out.setflags(write=False)
+    return out
+
+
+def _type_name(x: Any) -> str:
+    names = {bool: "a boolean", int: "an integer", float: "a float", str: "a string",
+             list: "an array", dict: "a table"}
+    return names.get(type(x), type(x).__name__)
+
+
+class _Validator:
+    """Typed getters that raise `RobotFileError` with file and dotted key."""
+
+    def __init__(self, label: str) -> None:
+        self.label = label
+
+    def fail(self, key: str, problem: str) -> None:
+        where = f"{self.label}: {key}" if key else self.label
+        raise RobotFileError(f"{where}: {problem}")
+
+    def keys(self, t: dict[str, Any], where: str, required: set[str] = frozenset(),
+             optional: set[str] = frozenset()) -> None:
+        prefix = f"{where}." if where else ""
+        for key in t:
+            if key not in required and key not in optional:
+                allowed = ", ".join(sorted(required | optional))
+                self.fail(f"{prefix}{key}", f"unknown key (allowed here: {allowed})")
+        for key in sorted(required):
+            if key not in t:
+                self.fail(f"{prefix}{key}", "missing key")
+
+    @staticmethod
+    def _leaf(dotted: str) -> str:
+        return dotted.rsplit(".", 1)[-1]
+
+    def table(self, t: dict[str, Any], dotted: str) -> dict[str, Any]:
+        x = t[self._leaf(dotted)]
+        if not isinstance(x, dict):
+            self.fail(dotted, f"must be a table, got {_type_name(x)}")
+        return x
+
+    def string(self, t: dict[str, Any], dotted: str) -> str:
+        x = t[self._leaf(dotted)]
+        if not isinstance(x, str):
+            self.fail(dotted, f"must be a string, got {_type_name(x)}")
+        if dotted == "name" and not x.strip():
+            self.fail(dotted, "must not be empty")
+        return x
+
+    def integer(self, t: dict[str, Any], dotted: str) -> int:
+        x = t[self._leaf(dotted)]
+        if isinstance(x, bool) or not isinstance(x, int):
+            self.fail(dotted, f"must be an integer, got {_type_name(x)}")
+        return x
+
+    def choice(self, t: dict[str, Any], dotted: str, allowed: tuple[str, ...]) -> str:
+        x = self.string(t, dotted)
+        if x not in allowed:
+            options = " | ".join(f'"{a}"' for a in allowed)
+            self.fail(dotted, f"unknown value {x!r}, expected {options}")
+        return x
+
+    def _as_float(self, x: Any, dotted: str) -> float:
+        # bool is an int in Python, but `true` is never a length
+        if isinstance(x, bool) or not isinstance(x, (int, float)):
+            self.fail(dotted, f"must be a number, got {_type_name(x)}")
+        f = float(x)
+        if not math.isfinite(f):
+            self.fail(dotted, f"must be finite, got {x!r}")
+        return f
+
+    def number(self, t: dict[str, Any], dotted: str) -> float:
+        return self._as_float(t[self._leaf(dotted)], dotted)
+
+    def positive(self, t: dict[str, Any], dotted: str) -> float:
+        f = self.number(t, dotted)
+        if not f > 0.0:
+            self.fail(dotted, f"must be > 0, got {f!r}")
+        return f
+
+    def non_negative(self, t: dict[str, Any], dotted: str) -> float:
+        f = self.number(t, dotted)
+        if not f >= 0.0:
+            self.fail(dotted, f"must be >= 0, got {f!r}")
+        return f
+
+    def vector(self, t: dict[str, Any], dotted: str, n: int, key: str | None = None) -> np.ndarray:
+        # `key` is given when the leaf itself contains dots or is a leg name
+        x = t[key if key is not None else self._leaf(dotted)]
+        if not isinstance(x, list):
+            self.fail(dotted, f"must be an array of {n} numbers, got {_type_name(x)}")
+        if len(x) != n:
+            self.fail(dotted, f"must be an array of {n} numbers, got {len(x)}")
+        return np.array([self._as_float(e, f"{dotted}[{j}]") for j, e in enumerate(x)])
