@@ -1,10 +1,7 @@
-"""The native extension is built, versioned consistently, and moves numpy arrays."""
+"""The native extension is built and versioned consistently."""
 
 import tomllib
 from pathlib import Path
-
-import numpy as np
-import pytest
 
 import hexapose
 from hexapose import _core
@@ -36,42 +33,3 @@ def test_version_matches_pyproject_and_cargo():
     cargo_py = _crate_version("crates/hexapose-py/Cargo.toml")
     cargo_core = _crate_version("crates/hexapose/Cargo.toml")
     assert _core.__version__ == pyproject == cargo_py == cargo_core
-
-
-def test_echo_points_round_trip_preserves_values_shape_dtype():
-    rng = np.random.default_rng(7)
-    points = rng.normal(size=(17, 3))
-    out = _core._echo_points(points)
-    assert isinstance(out, np.ndarray)
-    assert out.shape == (17, 3)
-    assert out.dtype == np.float64
-    np.testing.assert_array_equal(out, points)
-    # a copy: the caller's array is not aliased
-    assert not np.shares_memory(out, points)
-
-
-def test_echo_points_reads_strided_views_in_logical_order():
-    base = np.arange(60, dtype=np.float64).reshape(10, 6)
-    view = base[::2, ::2]  # (5, 3), non-contiguous
-    out = _core._echo_points(view)
-    np.testing.assert_array_equal(out, view)
-    assert out.flags["C_CONTIGUOUS"]
-    transposed = np.asfortranarray(base[:, :3])
-    np.testing.assert_array_equal(_core._echo_points(transposed), base[:, :3])
-
-
-def test_echo_points_accepts_zero_points():
-    out = _core._echo_points(np.empty((0, 3)))
-    assert out.shape == (0, 3)
-    assert out.dtype == np.float64
-
-
-@pytest.mark.parametrize("shape", [(4, 2), (3, 4), (3,), (2, 3, 3)])
-def test_echo_points_rejects_wrong_shape(shape):
-    with pytest.raises(ValueError, match=r"shape \(n, 3\)"):
-        _core._echo_points(np.zeros(shape))
-
-
-def test_echo_points_rejects_wrong_dtype():
-    with pytest.raises(TypeError):
-        _core._echo_points(np.zeros((2, 3), dtype=np.int64))

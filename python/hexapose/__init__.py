@@ -1,9 +1,59 @@
 """hexapose: position-posture control of multilegged walking robots.
 
-Inverse kinematics corrected for round rigid feet that roll on the ground.
-The kinematics live in the Rust core; this package is its Python face.
+Inverse kinematics corrected for round rigid feet that roll on the ground, so the body
+goes where it was told. The kinematics live in the Rust core (`hexapose._core`); this
+package is its Python face:
+
+    >>> import hexapose
+    >>> robot = hexapose.Robot.default()
+    >>> goal = hexapose.Pose.from_euler([0, 0, 0.22], [5, 8, 5], convention="paper", degrees=True)
+    >>> q = robot.solve(goal, correction="rolling")     # (6, 3) joint angles, rad
+    >>> traj = hexapose.plan(robot.stance_pose, goal, duration=4.0, rate=1000.0)
+    >>> robot.solve_trajectory(traj, correction="rolling").shape
+    (4001, 6, 3)
 """
 
 from ._core import __version__
+from .errors import (
+    FootholdOffGroundError,
+    HexaposeError,
+    InvalidContactError,
+    InvalidRobotError,
+    JointLimitError,
+    NonFiniteError,
+    NotConvergedError,
+    ShapeError,
+    UnreachableError,
+)
+from .pose import CONVENTIONS, Pose
+from .robot import CORRECTIONS, JOINTS, ForwardKinematics, GroundPlane, Robot, RollingTracker
+from .robot_file import RobotFileError, RobotSpec, load_robot_file
+from .trajectory import PROFILES, ROTATIONS, Trajectory, plan
 
-__all__ = ["__version__"]
+__all__ = [
+    "__version__",
+    "Robot",
+    "RobotSpec",
+    "RollingTracker",
+    "ForwardKinematics",
+    "GroundPlane",
+    "Pose",
+    "Trajectory",
+    "plan",
+    "load_robot_file",
+    "CORRECTIONS",
+    "CONVENTIONS",
+    "JOINTS",
+    "PROFILES",
+    "ROTATIONS",
+    "HexaposeError",
+    "ShapeError",
+    "UnreachableError",
+    "JointLimitError",
+    "NonFiniteError",
+    "InvalidContactError",
+    "NotConvergedError",
+    "FootholdOffGroundError",
+    "InvalidRobotError",
+    "RobotFileError",
+]

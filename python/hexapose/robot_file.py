@@ -31,6 +31,8 @@ from typing import Any
 
 import numpy as np
 
+from .errors import HexaposeError
+
 __all__ = [
     "RobotFileError",
     "LegSpec",
@@ -59,7 +61,7 @@ ATTITUDE_CONVENTIONS = ("paper", "ypr")
 _LEG_NAME_RE = re.compile(r"^[A-Za-z0-9_-]{1,32}$")
 
 
-class RobotFileError(ValueError):
+class RobotFileError(HexaposeError):
     """A robot file cannot be read or breaks the schema.
 
     The message is one line: `<file>: <dotted key>: <what is wrong>`.

@@ -1,0 +1,243 @@
+//! `Robot` and `RollingTracker`: the core's robot and rolling state behind numpy arrays.
+
+use hexapose::{Correction, FootKinematics, FootShape, KneeBranch, Leg, Mat3, Pose, RollingState, Vec3};
+use numpy::ndarray::{Array2, Array3};
+use numpy::{IntoPyArray, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2, PyReadonlyArray3};
+use pyo3::prelude::*;
+
+use crate::convert;
+use crate::errors::{to_py, value_error};
+
+pub fn correction(name: &str) -> PyResult<Correction> {
+    Correction::ALL
+        .into_iter()
+        .find(|c| c.name() == name)
+        .ok_or_else(|| value_error(format!("unknown correction {name:?}; expected one of none, paper, holonomic, rolling")))
+}
+
+/// (n, 3) array from rows of three.
+fn rows_to_array(rows: impl ExactSizeIterator<Item = [f64; 3]>) -> Array2<f64> {
+    let n = rows.len();
+    let mut out = Array2::<f64>::zeros((n, 3));
+    for (i, r) in rows.enumerate() {
+        out[[i, 0]] = r[0];
+        out[[i, 1]] = r[1];
+        out[[i, 2]] = r[2];
+    }
+    out
+}
+
+fn vec_row(v: &Vec3) -> [f64; 3] {
+    [v.x, v.y, v.z]
+}
+
+/// A robot: legs and one foot shape (see hexapose.Robot for the user-facing class).
+#[pyclass(frozen, module = "hexapose._core", name = "Robot")]
+pub struct PyRobot {
+    pub inner: hexapose::Robot,
+    pub leg_names: Vec<String>,
+}
+
+#[pymethods]
+impl PyRobot {
+    /// legs: list of (name, p_BO (3,) m, mount_yaw rad, (L1, L2, L3) m, knee "up"|"down",
+    /// limits ((min, max) x 3) rad); foot_shape "point"|"sphere"|"cylinder"; foot_radius m.
+    #[new]
+    #[allow(clippy::type_complexity)]
+    fn new(
+        legs: Vec<(String, [f64; 3], f64, [f64; 3], String, [[f64; 2]; 3])>,
+        foot_shape: &str,
+        foot_radius: f64,
+    ) -> PyResult<Self> {
+        let names: Vec<String> = legs.iter().map(|l| l.0.clone()).collect();
+        let mut core_legs = Vec::with_capacity(legs.len());
+        for (name, p_BO, yaw, lengths, knee, limits) in legs {
+            let knee = match knee.as_str() {
+                "up" => KneeBranch::Up,
+                "down" => KneeBranch::Down,
+                other => return Err(value_error(format!("leg {name}: knee must be \"up\" or \"down\", got {other:?}"))),
+            };
+            let leg = Leg::new(Vec3::from(p_BO), yaw, lengths, knee, limits).map_err(|e| to_py(e, &names))?;
+            core_legs.push(leg);
+        }
+        let foot = match foot_shape {
+            "point" => FootShape::Point,
+            "sphere" => FootShape::Sphere { radius: foot_radius },
+            "cylinder" => FootShape::Cylinder { radius: foot_radius },
+            other => return Err(value_error(format!("unknown foot shape {other:?}; expected point, sphere or cylinder"))),
+        };
+        let inner = hexapose::Robot::new(&core_legs, foot).map_err(|e| to_py(e, &names))?;
+        Ok(PyRobot { inner, leg_names: names })
+    }
+
+    #[getter]
+    fn n_legs(&self) -> usize {
+        self.inner.n_legs()
+    }
+
+    #[getter]
+    fn foot_radius(&self) -> f64 {
+        self.inner.foot().radius()
+    }
+
+    /// Foothold targets in each leg frame, (n_legs, 3) m (paper eqs. 20-23).
+    fn leg_targets<'py>(
+        &self,
+        py: Python<'py>,
+        position: PyReadonlyArray1<'py, f64>,
+        rotation: PyReadonlyArray2<'py, f64>,
+        footholds: PyReadonlyArray2<'py, f64>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let n = self.inner.n_legs();
+        let X_WB = convert::pose(&position, &rotation)?;
+        let p_WF = convert::points("footholds", &footholds, Some(n))?;
+        let mut out = vec![Vec3::zeros(); n];
+        self.inner.leg_targets(&X_WB, &p_WF, &mut out).map_err(|e| to_py(e, &self.leg_names))?;
+        Ok(rows_to_array(out.iter().map(vec_row)).into_pyarray(py))
+    }
+
+    /// Joint angles (n_legs, 3) rad at one pose, stateless corrections only.
+    #[allow(clippy::too_many_arguments)]
+    fn solve<'py>(
+        &self,
+        py: Python<'py>,
+        position: PyReadonlyArray1<'py, f64>,
+        rotation: PyReadonlyArray2<'py, f64>,
+        footholds: PyReadonlyArray2<'py, f64>,
+        plane_points: PyReadonlyArray2<'py, f64>,
+        plane_normals: PyReadonlyArray2<'py, f64>,
+        correction: &str,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let n = self.inner.n_legs();
+        let X_WB = convert::pose(&position, &rotation)?;
+        let p_WF = convert::points("footholds", &footholds, Some(n))?;
+        let planes = convert::planes(&plane_points, &plane_normals, n)?;
+        let mut q = [[0.0; 3]; hexapose::MAX_LEGS];
+        self.inner
+            .solve(&X_WB, &p_WF, &planes, self::correction(correction)?, &mut q[..n])
+            .map_err(|e| to_py(e, &self.leg_names))?;
+        Ok(rows_to_array(q[..n].iter().copied()).into_pyarray(py))
+    }
+
+    /// Joint angles (N, n_legs, 3) rad along poses (N, 3) + (N, 3, 3), any correction; the loop
+    /// runs in Rust without the GIL. With "rolling" the feet touch the footholds at pose 0.
+    #[allow(clippy::too_many_arguments)]
+    fn solve_path<'py>(
+        &self,
+        py: Python<'py>,
+        positions: PyReadonlyArray2<'py, f64>,
+        rotations: PyReadonlyArray3<'py, f64>,
+        footholds: PyReadonlyArray2<'py, f64>,
+        plane_points: PyReadonlyArray2<'py, f64>,
+        plane_normals: PyReadonlyArray2<'py, f64>,
+        correction: &str,
+    ) -> PyResult<Bound<'py, PyArray3<f64>>> {
+        let n = self.inner.n_legs();
+        let poses = convert::poses(positions.as_array(), rotations.as_array())?;
+        let p_WF = convert::points("footholds", &footholds, Some(n))?;
+        let planes = convert::planes(&plane_points, &plane_normals, n)?;
+        let correction = self::correction(correction)?;
+        let robot = &self.inner;
+        let mut q = vec![[0.0; 3]; poses.len() * n];
+        py.detach(|| robot.solve_path(poses.iter().copied(), &p_WF, &planes, correction, &mut q))
+            .map_err(|e| to_py(e, &self.leg_names))?;
+        let flat: Vec<f64> = q.iter().flatten().copied().collect();
+        let out = Array3::from_shape_vec((poses.len(), n, 3), flat).expect("shape matches the solve output");
+        Ok(out.into_pyarray(py))
+    }
+
+    /// Forward kinematics at a pose: (tips, centres, contacts) (n_legs, 3) m and tibia
+    /// rotations (n_legs, 3, 3), all in W.
+    #[allow(clippy::type_complexity)]
+    fn forward<'py>(
+        &self,
+        py: Python<'py>,
+        position: PyReadonlyArray1<'py, f64>,
+        rotation: PyReadonlyArray2<'py, f64>,
+        q: PyReadonlyArray2<'py, f64>,
+        plane_points: PyReadonlyArray2<'py, f64>,
+        plane_normals: PyReadonlyArray2<'py, f64>,
+    ) -> PyResult<(Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>, Bound<'py, PyArray2<f64>>, Bound<'py, PyArray3<f64>>)> {
+        let n = self.inner.n_legs();
+        let X_WB = convert::pose(&position, &rotation)?;
+        let q = convert::joint_angles("q", &q, n)?;
+        let planes = convert::planes(&plane_points, &plane_normals, n)?;
+        let blank = FootKinematics { p_WT: Vec3::zeros(), p_WC: Vec3::zeros(), p_WA: Vec3::zeros(), R_WT: Mat3::identity() };
+        let mut fk = vec![blank; n];
+        self.inner.forward(&X_WB, &q, &planes, &mut fk).map_err(|e| to_py(e, &self.leg_names))?;
+        let mut rotations = Array3::<f64>::zeros((n, 3, 3));
+        for (i, f) in fk.iter().enumerate() {
+            for r in 0..3 {
+                for c in 0..3 {
+                    rotations[[i, r, c]] = f.R_WT[(r, c)];
+                }
+            }
+        }
+        Ok((
+            rows_to_array(fk.iter().map(|f| vec_row(&f.p_WT))).into_pyarray(py),
+            rows_to_array(fk.iter().map(|f| vec_row(&f.p_WC))).into_pyarray(py),
+            rows_to_array(fk.iter().map(|f| vec_row(&f.p_WA))).into_pyarray(py),
+            rotations.into_pyarray(py),
+        ))
+    }
+}
+
+/// The rolling correction's state, stepped once per control step.
+#[pyclass(module = "hexapose._core", name = "RollingTracker")]
+pub struct PyRollingTracker {
+    robot: hexapose::Robot,
+    leg_names: Vec<String>,
+    state: RollingState,
+}
+
+#[pymethods]
+impl PyRollingTracker {
+    #[new]
+    fn new(
+        robot: &PyRobot,
+        position: PyReadonlyArray1<'_, f64>,
+        rotation: PyReadonlyArray2<'_, f64>,
+        footholds: PyReadonlyArray2<'_, f64>,
+        plane_points: PyReadonlyArray2<'_, f64>,
+        plane_normals: PyReadonlyArray2<'_, f64>,
+    ) -> PyResult<Self> {
+        let n = robot.inner.n_legs();
+        let X_WB = convert::pose(&position, &rotation)?;
+        let p_WF = convert::points("footholds", &footholds, Some(n))?;
+        let planes = convert::planes(&plane_points, &plane_normals, n)?;
+        let state = RollingState::new(&robot.inner, &X_WB, &p_WF, &planes).map_err(|e| to_py(e, &robot.leg_names))?;
+        Ok(PyRollingTracker { robot: robot.inner, leg_names: robot.leg_names.clone(), state })
+    }
+
+    /// Advance to the pose; joint angles (n_legs, 3) rad. On error the state is unchanged.
+    fn step<'py>(
+        &mut self,
+        py: Python<'py>,
+        position: PyReadonlyArray1<'py, f64>,
+        rotation: PyReadonlyArray2<'py, f64>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let X_WB: Pose = convert::pose(&position, &rotation)?;
+        let n = self.robot.n_legs();
+        let mut q = [[0.0; 3]; hexapose::MAX_LEGS];
+        self.state.step(&self.robot, &X_WB, &mut q[..n]).map_err(|e| to_py(e, &self.leg_names))?;
+        Ok(rows_to_array(q[..n].iter().copied()).into_pyarray(py))
+    }
+
+    /// Current contact points (n_legs, 3) m, W.
+    #[getter]
+    fn contacts<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        rows_to_array(self.state.contacts().iter().map(|c| vec_row(&c.p_WA))).into_pyarray(py)
+    }
+
+    /// Current foot centres (n_legs, 3) m, W.
+    #[getter]
+    fn centres<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        rows_to_array(self.state.contacts().iter().map(|c| vec_row(&c.p_WC))).into_pyarray(py)
+    }
+
+    /// Joint angles of the last step (n_legs, 3) rad.
+    #[getter]
+    fn joint_angles<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        rows_to_array(self.state.contacts().iter().map(|c| c.q)).into_pyarray(py)
+    }
+}

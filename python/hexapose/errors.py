@@ -1,0 +1,96 @@
+"""The exceptions of hexapose: one base class, `HexaposeError` (a `ValueError`), and one
+subclass per kind of problem, carrying the numbers that say what to fix.
+
+The Rust core raises these through the bindings (crates/hexapose-py/src/errors.rs) with
+the attributes below set; the robot-file and scenario loaders raise their own subclasses.
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "HexaposeError",
+    "ShapeError",
+    "UnreachableError",
+    "JointLimitError",
+    "NonFiniteError",
+    "InvalidContactError",
+    "NotConvergedError",
+    "FootholdOffGroundError",
+    "InvalidRobotError",
+]
+
+
+class HexaposeError(ValueError):
+    """Base of every hexapose error. Keyword arguments become attributes."""
+
+    def __init__(self, message: str, **fields: object) -> None:
+        super().__init__(message)
+        for key, value in fields.items():
+            setattr(self, key, value)
+
+
+class ShapeError(HexaposeError):
+    """An array has the wrong shape, or a list the wrong length."""
+
+
+class UnreachableError(HexaposeError):
+    """A foot target is out of the leg's reach.
+
+    Attributes: leg (index), leg_name, excess_m (how far beyond the reachable shell, m).
+    """
+
+    leg: int
+    leg_name: str
+    excess_m: float
+
+
+class JointLimitError(HexaposeError):
+    """A solved joint angle is outside its limits.
+
+    Attributes: leg, leg_name, joint ("coxa" | "femur" | "tibia"), angle_rad, min_rad, max_rad.
+    """
+
+    leg: int
+    leg_name: str
+    joint: str
+    angle_rad: float
+    min_rad: float
+    max_rad: float
+
+
+class NonFiniteError(HexaposeError):
+    """An input is NaN or infinite. Attribute: what."""
+
+    what: str
+
+
+class InvalidContactError(HexaposeError):
+    """The tibia does not point into the ground (phi >= 90 deg), so a round foot has no
+    contact. Attributes: leg, leg_name, phi_rad."""
+
+    leg: int
+    leg_name: str
+    phi_rad: float
+
+
+class NotConvergedError(HexaposeError):
+    """The implicit contact equation (holonomic or rolling) did not converge.
+    Attributes: leg, leg_name, iterations, residual_rad."""
+
+    leg: int
+    leg_name: str
+    iterations: int
+    residual_rad: float
+
+
+class FootholdOffGroundError(HexaposeError):
+    """A foothold is not on its ground plane (round-foot corrections need contact).
+    Attributes: leg, leg_name, distance_m."""
+
+    leg: int
+    leg_name: str
+    distance_m: float
+
+
+class InvalidRobotError(HexaposeError):
+    """A robot description breaks a rule of the core (lengths, limits, leg count, radius)."""

@@ -1,0 +1,286 @@
+"""`Robot`: a robot file's geometry behind the Rust core's kinematics.
+
+Every array is float64 in SI units; legs are in robot-file order and joints in the order
+coxa, femur, tibia, everywhere. Footholds default to the robot file's stance footholds and
+the ground to the flat plane z = 0 under every foot.
+"""
+
+from __future__ import annotations
+
+import math
+import pathlib
+from dataclasses import dataclass
+from typing import Literal, Sequence
+
+import numpy as np
+
+from . import _core
+from .errors import HexaposeError, ShapeError
+from .pose import Pose
+from .robot_file import RobotSpec, load_robot_file
+from .robots import DEFAULT_ROBOT, packaged_robot_names, packaged_robot_path
+from .trajectory import Trajectory, plan
+
+__all__ = ["Robot", "RollingTracker", "ForwardKinematics", "GroundPlane", "CORRECTIONS", "JOINTS"]
+
+Correction = Literal["none", "paper", "holonomic", "rolling"]
+CORRECTIONS: tuple[str, ...] = ("none", "paper", "holonomic", "rolling")
+JOINTS: tuple[str, ...] = ("coxa", "femur", "tibia")
+
+# single-pose `rolling`: the straight path from the start pose is cut into steps of at most
+# this rotation and translation; the result then agrees with a 1 kHz tracker on the paper
+# path to well under a micrometre (the scheme converges at second order in the step)
+_ROLLING_STEP_RAD = 5e-4
+_ROLLING_STEP_M = 1e-4
+
+
+@dataclass(frozen=True)
+class GroundPlane:
+    """A ground plane in the world: `point` (3,) m on it and unit `normal` (3,) out of it."""
+
+    point: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    normal: tuple[float, float, float] = (0.0, 0.0, 1.0)
+
+
+@dataclass(frozen=True, eq=False)
+class ForwardKinematics:
+    """Forward kinematics of every leg at one body pose, all in the world frame."""
+
+    tips: np.ndarray
+    """(n_legs, 3) m, the foot tips (s = L3 along the tibia)."""
+    centres: np.ndarray
+    """(n_legs, 3) m, the foot centres (s = L3 - R)."""
+    contacts: np.ndarray
+    """(n_legs, 3) m, where each foot touches its ground plane if it does: centre - R n."""
+    tibia_rotations: np.ndarray
+    """(n_legs, 3, 3), R_W_tibia: x along the tibia (knee to foot), y along the knee axis."""
+
+
+class RollingTracker:
+    """The `rolling` correction's state: feet rolling without slip from where they touched.
+
+    Made by `Robot.rolling_tracker`; call `step(pose)` once per control step, in order.
+    """
+
+    def __init__(self, native: _core.RollingTracker) -> None:
+        self._native = native
+
+    def step(self, pose: Pose) -> np.ndarray:
+        """Advance every foot to body pose `pose`; joint angles (n_legs, 3) rad.
+        On error (unreachable, limits, ...) the tracker's state is unchanged."""
+        return self._native.step(pose.position, pose.rotation)
+
+    @property
+    def contacts(self) -> np.ndarray:
+        """(n_legs, 3) m, W: the current contact points of the feet on the ground."""
+        return self._native.contacts
+
+    @property
+    def centres(self) -> np.ndarray:
+        """(n_legs, 3) m, W: the current foot centres."""
+        return self._native.centres
+
+    @property
+    def joint_angles(self) -> np.ndarray:
+        """(n_legs, 3) rad: the joint angles of the last step."""
+        return self._native.joint_angles
+
+
+class Robot:
+    """A robot from a robot file: legs, feet, masses, stance. Immutable."""
+
+    def __init__(self, spec: RobotSpec) -> None:
+        self.spec = spec
+        legs = [
+            (
+                leg.name,
+                [float(x) for x in leg.p_BO],
+                float(leg.mount_yaw),
+                [leg.coxa_length, leg.femur_length, leg.tibia_length],
+                leg.knee,
+                [[float(a), float(b)] for a, b in leg.limits],
+            )
+            for leg in spec.legs
+        ]
+        self._native = _core.Robot(legs, spec.foot.shape, float(spec.foot.radius))
+        stance = spec.stance
+        self._stance_pose = Pose.from_euler(stance.body_position, stance.body_attitude, stance.attitude_convention)
+        footholds = np.array(stance.footholds, dtype=np.float64)
+        footholds.setflags(write=False)
+        self._stance_footholds = footholds
+        self._flat = self._ground_arrays(None)
+
+    # construction -------------------------------------------------------------------------
+
+    @classmethod
+    def default(cls) -> "Robot":
+        """The paper's hexapod (`paper-hexapod`, packaged)."""
+        return cls.packaged(DEFAULT_ROBOT)
+
+    @classmethod
+    def packaged(cls, name: str) -> "Robot":
+        """A packaged robot by name (see `hexapose.robots.packaged_robot_names()`)."""
+        try:
+            path = packaged_robot_path(name)
+        except KeyError:
+            raise HexaposeError(
+                f"no packaged robot {name!r}; packaged robots: {', '.join(packaged_robot_names())}"
+            ) from None
+        return cls.load(path)
+
+    @classmethod
+    def load(cls, path: str | pathlib.Path) -> "Robot":
+        """A robot from a robot file (TOML); raises `RobotFileError` naming key and problem."""
+        return cls(load_robot_file(path))
+
+    # description --------------------------------------------------------------------------
+
+    @property
+    def name(self) -> str:
+        return self.spec.name
+
+    @property
+    def leg_names(self) -> tuple[str, ...]:
+        return self.spec.leg_names
+
+    @property
+    def n_legs(self) -> int:
+        return self.spec.n_legs
+
+    @property
+    def joint_names(self) -> tuple[str, ...]:
+        """`<leg>.<coxa|femur|tibia>` in joint order (n_legs * 3)."""
+        return tuple(f"{leg}.{joint}" for leg in self.leg_names for joint in JOINTS)
+
+    @property
+    def foot_shape(self) -> str:
+        return self.spec.foot.shape
+
+    @property
+    def foot_radius(self) -> float:
+        """m, 0 for point feet."""
+        return self.spec.foot.radius
+
+    @property
+    def stance_pose(self) -> Pose:
+        """The robot file's standing body pose."""
+        return self._stance_pose
+
+    @property
+    def stance_footholds(self) -> np.ndarray:
+        """(n_legs, 3) m, W: the robot file's stance footholds."""
+        return self._stance_footholds
+
+    def __repr__(self) -> str:
+        return f"Robot({self.name!r}, {self.n_legs} legs, {self.foot_shape} feet R={self.foot_radius * 1e3:g} mm)"
+
+    # kinematics ---------------------------------------------------------------------------
+
+    def leg_targets(self, pose: Pose, footholds: object = None) -> np.ndarray:
+        """The footholds in each leg's root frame at body pose `pose`, (n_legs, 3) m
+        (paper eqs. 20-23)."""
+        return self._native.leg_targets(pose.position, pose.rotation, self._footholds(footholds))
+
+    def solve(
+        self,
+        pose: Pose,
+        footholds: object = None,
+        correction: Correction = "none",
+        ground: GroundPlane | Sequence[GroundPlane] | None = None,
+        start_pose: Pose | None = None,
+    ) -> np.ndarray:
+        """Joint angles (n_legs, 3) rad that put every foot on its foothold at body `pose`.
+
+        correction: "none" (tip on the foothold), "paper" (the paper's one-pass correction),
+        "holonomic" (its model with the true normal, converged), "rolling" (exact rolling
+        without slip). `rolling` depends on the path the body took, so here it runs a rolling
+        tracker from `start_pose` (default: the stance pose), where the feet touch the
+        footholds, along the straight path to `pose`: position linear, rotation by slerp, in
+        steps of at most 0.5 mrad and 0.1 mm. For a real path use `solve_trajectory` or
+        `rolling_tracker`.
+        footholds: (n_legs, 3) m in the world, default the stance footholds.
+        ground: one plane for every foot or one per foot, default flat z = 0.
+        Raises UnreachableError, JointLimitError, InvalidContactError, ... (HexaposeError).
+        """
+        self._check_correction(correction)
+        p_WF = self._footholds(footholds)
+        points, normals = self._ground(ground)
+        if correction != "rolling":
+            return self._native.solve(pose.position, pose.rotation, p_WF, points, normals, correction)
+        start = self._stance_pose if start_pose is None else start_pose
+        angle = float(np.linalg.norm(Pose(start.position, start.rotation.T @ pose.rotation).rotvec()))
+        distance = float(np.linalg.norm(pose.position - start.position))
+        steps = max(1, math.ceil(max(angle / _ROLLING_STEP_RAD, distance / _ROLLING_STEP_M)))
+        path = plan(start, pose, 1.0, float(steps), profile="linear", rotation="slerp")
+        return self._native.solve_path(path.positions, path.rotations, p_WF, points, normals, "rolling")[-1]
+
+    def solve_trajectory(
+        self,
+        trajectory: Trajectory,
+        footholds: object = None,
+        correction: Correction = "none",
+        ground: GroundPlane | Sequence[GroundPlane] | None = None,
+    ) -> np.ndarray:
+        """Joint angles (N, n_legs, 3) rad along a trajectory; the loop runs in Rust.
+        With "rolling" the feet touch the footholds at the first pose and roll from there."""
+        self._check_correction(correction)
+        points, normals = self._ground(ground)
+        return self._native.solve_path(
+            trajectory.positions, trajectory.rotations, self._footholds(footholds), points, normals, correction
+        )
+
+    def rolling_tracker(
+        self,
+        footholds: object = None,
+        start_pose: Pose | None = None,
+        ground: GroundPlane | Sequence[GroundPlane] | None = None,
+    ) -> RollingTracker:
+        """A tracker of the `rolling` correction whose feet touch `footholds` (default: the
+        stance footholds) at `start_pose` (default: the stance pose)."""
+        start = self._stance_pose if start_pose is None else start_pose
+        points, normals = self._ground(ground)
+        native = _core.RollingTracker(
+            self._native, start.position, start.rotation, self._footholds(footholds), points, normals
+        )
+        return RollingTracker(native)
+
+    def forward(
+        self, pose: Pose, q: object, ground: GroundPlane | Sequence[GroundPlane] | None = None
+    ) -> ForwardKinematics:
+        """Forward kinematics of joint angles `q` (n_legs, 3) rad at body `pose`."""
+        q_array = np.asarray(q, dtype=np.float64)
+        points, normals = self._ground(ground)
+        tips, centres, contacts, rotations = self._native.forward(pose.position, pose.rotation, q_array, points, normals)
+        return ForwardKinematics(tips, centres, contacts, rotations)
+
+    # argument handling --------------------------------------------------------------------
+
+    def _check_correction(self, correction: str) -> None:
+        if correction not in CORRECTIONS:
+            raise HexaposeError(f"unknown correction {correction!r}; expected one of {', '.join(CORRECTIONS)}")
+
+    def _footholds(self, footholds: object) -> np.ndarray:
+        if footholds is None:
+            return self._stance_footholds
+        p = np.asarray(footholds, dtype=np.float64)
+        if p.shape != (self.n_legs, 3):
+            raise ShapeError(f"footholds must have shape ({self.n_legs}, 3), got {p.shape}")
+        return p
+
+    def _ground(self, ground: object) -> tuple[np.ndarray, np.ndarray]:
+        if ground is None:
+            return self._flat
+        return self._ground_arrays(ground)
+
+    def _ground_arrays(self, ground: object) -> tuple[np.ndarray, np.ndarray]:
+        if ground is None:
+            planes = [GroundPlane()] * self.n_legs
+        elif isinstance(ground, GroundPlane):
+            planes = [ground] * self.n_legs
+        else:
+            planes = list(ground)  # type: ignore[call-overload]
+            if len(planes) != self.n_legs or not all(isinstance(g, GroundPlane) for g in planes):
+                raise ShapeError(f"ground must be one GroundPlane or {self.n_legs} of them")
+        points = np.array([g.point for g in planes], dtype=np.float64)
+        normals = np.array([g.normal for g in planes], dtype=np.float64)
+        return points, normals

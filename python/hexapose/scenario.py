@@ -1,0 +1,280 @@
+"""Load and validate scenario files (TOML): what a simulated experiment does.
+
+A scenario says where the body starts and ends, how it moves between the two,
+which foot corrections to compare, and how the simulation and the attitude
+sensor are set up. The packaged `scenarios/paper.toml` is the reference of the
+format (its comments document every key); in short:
+
+    schema = 1, name, description?
+    [start]?   position (m, W), attitude_deg, convention    (default: the robot's stance)
+    [goal]     position (m, W), attitude_deg, convention
+    [motion]   duration (s), profile, rotation, control_rate (Hz), settle (s),
+               hold (s), corrections
+    [sim]?     overrides of `SimSettings` (timestep, integrator, solref, solimp,
+               friction, condim)
+    [sensor]?  noise_deg, bias_deg (deg, heading/roll/pitch), seed
+
+Degrees exist only in the file (`*_deg`); every `Scenario` field is SI.
+Every problem is a `ScenarioFileError` naming the file, the dotted key and what
+is wrong, in one line, like robot files.
+"""
+
+from __future__ import annotations
+
+import pathlib
+import tomllib
+from dataclasses import dataclass, fields
+from typing import Any
+
+import numpy as np
+
+from .robot_file import ATTITUDE_CONVENTIONS, RobotSpec, _frozen, _Validator
+from .sim.imu import ImuSettings
+from .sim.mjcf import CONDIMS, INTEGRATORS, SimSettings
+
+__all__ = [
+    "ScenarioFileError",
+    "PoseSpec",
+    "MotionSpec",
+    "Scenario",
+    "PROFILES",
+    "ROTATION_INTERPOLATIONS",
+    "CORRECTIONS",
+    "load_scenario_file",
+    "parse_scenario_toml",
+]
+
+SCHEMA_VERSION = 1
+PROFILES = ("linear", "min_jerk")
+"""Time scalings: "linear" (paper eqs. 24-25), "min_jerk" (10 t^3 - 15 t^4 + 6 t^5)."""
+ROTATION_INTERPOLATIONS = ("paper_euler", "slerp")
+"""Linear in the paper's Euler angles (as the paper does), or geodesic."""
+CORRECTIONS = ("none", "paper", "holonomic", "rolling")
+"""Foot corrections, MATH.md section 4."""
+
+# a control period must be a whole number of physics steps, to this relative error
+_STEP_RATIO_TOLERANCE = 1e-9
+
+
+class ScenarioFileError(ValueError):
+    """A scenario file cannot be read or breaks the schema.
+
+    The message is one line: `<file>: <dotted key>: <what is wrong>`.
+    """
+
+
+@dataclass(frozen=True, eq=False)
+class PoseSpec:
+    """A body pose as written in a scenario. Compared by identity (holds arrays)."""
+
+    position: np.ndarray
+    """(3,) m, world frame W: the COG, p_WB."""
+    attitude: np.ndarray
+    """(3,) rad, Euler angles in `convention` order: paper = (heading, roll, pitch),
+    ypr = (yaw, pitch, roll). Converted to a rotation by the core only."""
+    convention: str
+    """"paper" | "ypr" (MATH.md section 3)."""
+
+
+@dataclass(frozen=True)
+class MotionSpec:
+    """How the body moves from start to goal."""
+
+    duration: float
+    """s, > 0."""
+    profile: str
+    """One of `PROFILES`."""
+    rotation: str
+    """One of `ROTATION_INTERPOLATIONS`."""
+    control_rate: float
+    """Hz, > 0: joint commands per second."""
+    settle: float
+    """s, >= 0: servos hold the start pose before the motion."""
+    hold: float
+    """s, >= 0: servos hold the goal pose after the motion; final errors are read at its end."""
+    corrections: tuple[str, ...]
+    """Foot corrections to run, each one of `CORRECTIONS`, no repeats, in file order."""
+
+    @property
+    def control_period(self) -> float:
+        """s, 1 / control_rate."""
+        return 1.0 / self.control_rate
+
+    @property
+    def n_motion_steps(self) -> int:
+        """Control steps in the motion (duration * rate, rounded)."""
+        return int(round(self.duration * self.control_rate))
+
+
+@dataclass(frozen=True, eq=False)
+class Scenario:
+    """A validated scenario file. Compared by identity (holds numpy arrays)."""
+
+    name: str
+    description: str
+    start: PoseSpec | None
+    """None: start from the robot's stance (`start_pose`)."""
+    goal: PoseSpec
+    motion: MotionSpec
+    sim: SimSettings
+    sensor: ImuSettings
+    source: pathlib.Path | None
+    """The file it was loaded from, None when parsed from a string."""
+    text: str
+    """The file's text, so a run folder can copy it verbatim."""
+
+    def start_pose(self, robot: RobotSpec) -> PoseSpec:
+        """The start pose: the file's [start], else the robot's stance."""
+        if self.start is not None:
+            return self.start
+        stance = robot.stance
+        return PoseSpec(position=stance.body_position, attitude=stance.body_attitude,
+                        convention=stance.attitude_convention)
+
+    @property
+    def physics_steps_per_control(self) -> int:
+        """Physics steps per control period (validated to be a whole number >= 1)."""
+        return int(round(self.motion.control_period / self.sim.timestep))
+
+
+def load_scenario_file(path: str | pathlib.Path) -> Scenario:
+    """Read and validate a scenario file; raises `ScenarioFileError` on any problem."""
+    file_path = pathlib.Path(path)
+    try:
+        raw = file_path.read_bytes()
+    except FileNotFoundError:
+        raise ScenarioFileError(f"{file_path}: file not found") from None
+    except IsADirectoryError:
+        raise ScenarioFileError(f"{file_path}: is a directory, not a scenario file") from None
+    except OSError as exc:
+        raise ScenarioFileError(f"{file_path}: cannot read: {exc.strerror}") from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ScenarioFileError(
+            f"{file_path}: not UTF-8 text (byte {exc.start}); TOML files must be UTF-8"
+        ) from None
+    return _parse(text, str(file_path), file_path.resolve())
+
+
+def parse_scenario_toml(text: str, source: str = "<string>") -> Scenario:
+    """Validate a scenario given as text; `source` names it in error messages."""
+    return _parse(text, source, None)
+
+
+class _ScenarioValidator(_Validator):
+    """The robot-file getters, raising `ScenarioFileError`."""
+
+    def fail(self, key: str, problem: str) -> None:
+        where = f"{self.label}: {key}" if key else self.label
+        raise ScenarioFileError(f"{where}: {problem}")
+
+
+def _parse(text: str, label: str, source: pathlib.Path | None) -> Scenario:
+    try:
+        doc = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise ScenarioFileError(f"{label}: TOML syntax error: {exc}") from None
+    v = _ScenarioValidator(label)
+
+    v.keys(doc, "", required={"schema", "name", "goal", "motion"},
+           optional={"description", "start", "sim", "sensor"})
+    schema = v.integer(doc, "schema")
+    if schema != SCHEMA_VERSION:
+        v.fail("schema",
+               f"unsupported schema version {schema}; this hexapose reads {SCHEMA_VERSION}")
+    name = v.string(doc, "name")
+    description = v.string(doc, "description") if "description" in doc else ""
+
+    start = _parse_pose(v, v.table(doc, "start"), "start") if "start" in doc else None
+    goal = _parse_pose(v, v.table(doc, "goal"), "goal")
+    motion = _parse_motion(v, v.table(doc, "motion"))
+    sim = _parse_sim(v, v.table(doc, "sim")) if "sim" in doc else SimSettings()
+    sensor = _parse_sensor(v, v.table(doc, "sensor")) if "sensor" in doc else ImuSettings()
+
+    ratio = motion.control_period / sim.timestep
+    if round(ratio) < 1 or abs(ratio - round(ratio)) > _STEP_RATIO_TOLERANCE * ratio:
+        v.fail("motion.control_rate",
+               f"{motion.control_rate!r} Hz gives a control period of {ratio!r} physics steps "
+               f"of {sim.timestep!r} s; it must be a whole number >= 1")
+
+    return Scenario(name=name, description=description, start=start, goal=goal, motion=motion,
+                    sim=sim, sensor=sensor, source=source, text=text)
+
+
+def _parse_pose(v: _ScenarioValidator, t: dict[str, Any], where: str) -> PoseSpec:
+    v.keys(t, where, required={"position", "attitude_deg", "convention"})
+    position = v.vector(t, f"{where}.position", 3)
+    attitude_deg = v.vector(t, f"{where}.attitude_deg", 3)
+    convention = v.choice(t, f"{where}.convention", ATTITUDE_CONVENTIONS)
+    return PoseSpec(position=_frozen(position), attitude=_frozen(np.radians(attitude_deg)),
+                    convention=convention)
+
+
+def _parse_motion(v: _ScenarioValidator, t: dict[str, Any]) -> MotionSpec:
+    keys = {"duration", "profile", "rotation", "control_rate", "settle", "hold", "corrections"}
+    v.keys(t, "motion", required=keys)
+    corrections = t["corrections"]
+    if not isinstance(corrections, list) or not corrections:
+        v.fail("motion.corrections",
+               f"must be a non-empty array of names ({' | '.join(CORRECTIONS)})")
+    seen: list[str] = []
+    for j, c in enumerate(corrections):
+        key = f"motion.corrections[{j}]"
+        if not isinstance(c, str):
+            v.fail(key, f"must be a string, got {type(c).__name__}")
+        if c not in CORRECTIONS:
+            v.fail(key, f"unknown correction {c!r}, expected "
+                        f"{' | '.join(repr(x) for x in CORRECTIONS)}")
+        if c in seen:
+            v.fail(key, f"repeats {c!r}")
+        seen.append(c)
+    return MotionSpec(
+        duration=v.positive(t, "motion.duration"),
+        profile=v.choice(t, "motion.profile", PROFILES),
+        rotation=v.choice(t, "motion.rotation", ROTATION_INTERPOLATIONS),
+        control_rate=v.positive(t, "motion.control_rate"),
+        settle=v.non_negative(t, "motion.settle"),
+        hold=v.non_negative(t, "motion.hold"),
+        corrections=tuple(seen),
+    )
+
+
+def _parse_sim(v: _ScenarioValidator, t: dict[str, Any]) -> SimSettings:
+    allowed = {f.name for f in fields(SimSettings)}
+    v.keys(t, "sim", optional=allowed)
+    values: dict[str, Any] = {}
+    if "timestep" in t:
+        values["timestep"] = v.positive(t, "sim.timestep")
+    if "integrator" in t:
+        values["integrator"] = v.choice(t, "sim.integrator", INTEGRATORS)
+    if "condim" in t:
+        condim = v.integer(t, "sim.condim")
+        if condim not in CONDIMS:
+            v.fail("sim.condim", f"must be one of {', '.join(map(str, CONDIMS))}, got {condim}")
+        values["condim"] = condim
+    for key, n in (("solref", 2), ("solimp", 5), ("friction", 3)):
+        if key in t:
+            values[key] = tuple(float(x) for x in v.vector(t, f"sim.{key}", n))
+    try:
+        return SimSettings(**values)
+    except ValueError as exc:
+        # the range checks live in SimSettings, whose messages start
+        # "SimSettings.<field> "; report them under the file's key
+        field, _, problem = str(exc).partition(" ")
+        v.fail(field.replace("SimSettings.", "sim."), problem)
+        raise  # unreachable: fail raises
+
+
+def _parse_sensor(v: _ScenarioValidator, t: dict[str, Any]) -> ImuSettings:
+    v.keys(t, "sensor", optional={"noise_deg", "bias_deg", "seed"})
+    noise = v.vector(t, "sensor.noise_deg", 3) if "noise_deg" in t else np.zeros(3)
+    for j, x in enumerate(noise):
+        if x < 0.0:
+            v.fail(f"sensor.noise_deg[{j}]", f"must be >= 0 (a standard deviation), got {x!r}")
+    bias = v.vector(t, "sensor.bias_deg", 3) if "bias_deg" in t else np.zeros(3)
+    seed = v.integer(t, "sensor.seed") if "seed" in t else 0
+    if seed < 0:
+        v.fail("sensor.seed", f"must be >= 0, got {seed}")
+    return ImuSettings(noise_deg=tuple(float(x) for x in noise),
+                       bias_deg=tuple(float(x) for x in bias), seed=seed)
