@@ -1,0 +1,321 @@
+"""MJCF (MuJoCo XML) text of a robot spec, for simulating it.
+
+The model is generated from the `RobotSpec` only, so it cannot disagree with
+the robot file, the core or the URDF export (`export/urdf.py`, whose tree,
+names and mass model it repeats; `tests/test_mjcf.py` checks both against
+Pinocchio). This module writes text and does not import mujoco.
+
+Tree (lengths along each body frame's x axis, angles in rad; `<P>` is
+`urdf_leg_prefix(leg.name)`):
+
+    world: ground plane z = 0 (geom "ground"), light
+    base_link                 freejoint "base"; origin at the COG, x forward, y left,
+                              z up; site "imu" at the origin, aligned with B
+      <P>_coxa_link           at p_BO, yaw psi about z; hinge <P>_coxa, axis +z
+        <P>_femur_link        at (L1, 0, 0); hinge <P>_femur, axis -y (positive: knee up)
+          <P>_tibia_link      at (L2, 0, 0); hinge <P>_tibia, axis -y
+            <P>_foot_centre   at (L3 - R, 0, 0), no joint; geom <P>_foot;
+                              site <P>_foot_tip at (R, 0, 0), the tip s = L3
+
+Foot geoms (the only geoms that collide, and only with the ground):
+- sphere:   a sphere of radius R centred at the foot centre;
+- cylinder: a cylinder of radius R, width 2 R (as in the URDF), axis along the
+            tibia frame's y axis (the knee axis), centred at the foot centre;
+- point:    a sphere of `POINT_FOOT_RADIUS` (1 mm) whose centre is that far back
+            from the tip along the tibia, so its lowest point is the tip when the
+            tibia points straight down. MuJoCo needs a surface to make a contact.
+
+Collision filter: feet have contype 1 / conaffinity 2, the ground contype 2 /
+conaffinity 1, every other geom 0 / 0. MuJoCo makes a contact when
+(contype_a & conaffinity_b) or (contype_b & conaffinity_a) is non-zero, so a foot
+touches the ground and nothing else; links and the body touch nothing.
+
+Mass model: explicit `<inertial>` elements equal to the URDF's (solid box body,
+solid rods for coxa and femur, a rod to the foot centre for the tibia, a solid
+sphere or cylinder foot), with `inertiafromgeom="false"`, so geoms carry no mass
+and the two exports have the same dynamics.
+
+Servos, one MuJoCo `position` actuator per joint, in joint order (legs in file
+order x coxa, femur, tibia), named like its joint:
+
+    force = clamp(kp (ctrl - q) - kd qdot, +-max_torque),   kd = servo.damping
+
+With ctrl = q_d + (kd / kp) qd_d this is exactly kp (q_d - q) + kd (qd_d - qd),
+the position servo with velocity feed-forward, saturated as a whole as a real
+servo saturates. We chose this over a second set of `velocity` actuators, which
+would saturate the two terms separately and double the actuator count;
+`SimRobot.command` does the ctrl mapping. The servo's damping is therefore the
+actuator's kv, not a passive joint damping; the armature is the joint's.
+
+Contact (`SimSettings`): stiff soft-contact parameters, solref (0.002 s, 1) and
+a stiff solimp, friction 1 tangential with condim 3 (normal plus two tangential
+directions). No torsional or rolling friction: a rigid sphere on rigid ground
+rolls freely and spins about the normal freely, and the leg's joints are what
+constrain the tibia; condim 4 or 6 would add a resistance the real foot lacks.
+"""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+
+from ..export.urdf import urdf_joint_names, urdf_leg_prefix
+from ..robot_file import LegSpec, RobotSpec
+
+__all__ = [
+    "SimSettings",
+    "INTEGRATORS",
+    "CONDIMS",
+    "POINT_FOOT_RADIUS",
+    "GROUND_GEOM",
+    "BASE_BODY",
+    "IMU_SITE",
+    "robot_to_mjcf",
+    "foot_geom_names",
+    "foot_tip_site_names",
+]
+
+INTEGRATORS = ("implicitfast", "implicit", "Euler", "RK4")
+CONDIMS = (1, 3, 4, 6)
+POINT_FOOT_RADIUS = 0.001  # m, the collision sphere of a point foot
+GROUND_GEOM = "ground"
+BASE_BODY = "base_link"
+BASE_JOINT = "base"
+IMU_SITE = "imu"
+
+# the same sizes as export/urdf.py, so the mass models agree (tested)
+_LINK_RADIUS = 0.012  # m, coxa/femur/tibia rods
+_BODY_MARGIN = 0.03  # m, body box past the outermost root joints
+_BODY_HEIGHT = 0.05  # m
+_CYLINDER_WIDTH_PER_RADIUS = 2.0
+_POINT_FOOT_INERTIA_RADIUS = 0.005  # m, inertia of a point foot's mass only
+
+# contact filter bits, see the module doc
+_FOOT_CONTYPE, _FOOT_CONAFFINITY = 1, 2
+_GROUND_CONTYPE, _GROUND_CONAFFINITY = 2, 1
+
+_JOINTS = ("coxa", "femur", "tibia")
+_GRAVITY = -9.81  # m/s^2 along world z
+
+
+@dataclass(frozen=True)
+class SimSettings:
+    """Physics settings of the generated model; a scenario's [sim] overrides them."""
+
+    timestep: float = 0.0005
+    """s, physics step."""
+    integrator: str = "implicitfast"
+    """One of `INTEGRATORS`; implicitfast treats the servo damping implicitly."""
+    solref: tuple[float, float] = (0.002, 1.0)
+    """Contact (time constant s, damping ratio): stiff and critically damped. The
+    time constant must stay >= 2 timesteps or MuJoCo softens it silently."""
+    solimp: tuple[float, float, float, float, float] = (0.95, 0.99, 0.001, 0.5, 2.0)
+    """Contact impedance (dmin, dmax, width m, midpoint, power): near-rigid."""
+    friction: tuple[float, float, float] = (1.0, 0.0, 0.0)
+    """(tangential, torsional, rolling); the last two act only with condim 4 / 6."""
+    condim: int = 3
+    """Contact dimensionality of the feet: 1 frictionless, 3 tangential, 4 + torsional,
+    6 + rolling."""
+
+    def __post_init__(self) -> None:
+        if not (math.isfinite(self.timestep) and self.timestep > 0.0):
+            raise ValueError(f"SimSettings.timestep must be finite and > 0, got {self.timestep!r}")
+        if self.integrator not in INTEGRATORS:
+            raise ValueError(f"SimSettings.integrator {self.integrator!r} is not one of "
+                             f"{', '.join(INTEGRATORS)}")
+        if self.condim not in CONDIMS:
+            raise ValueError(f"SimSettings.condim {self.condim!r} is not one of {CONDIMS}")
+        for field, values, n in (("solref", self.solref, 2), ("solimp", self.solimp, 5),
+                                 ("friction", self.friction, 3)):
+            if len(values) != n or not all(math.isfinite(x) for x in values):
+                raise ValueError(f"SimSettings.{field} must be {n} finite numbers, got {values!r}")
+        if not self.solref[0] > 0.0 or not self.solref[1] > 0.0:
+            raise ValueError(f"SimSettings.solref must be (time constant > 0, damping ratio > 0), "
+                             f"got {self.solref!r}")
+        if not 0.0 < self.solimp[0] <= self.solimp[1] < 1.0 or not self.solimp[2] > 0.0:
+            raise ValueError("SimSettings.solimp must have 0 < dmin <= dmax < 1 and width > 0, "
+                             f"got {self.solimp!r}")
+        if min(self.friction) < 0.0 or not self.friction[0] > 0.0:
+            raise ValueError(f"SimSettings.friction must be >= 0 with tangential > 0, "
+                             f"got {self.friction!r}")
+
+
+def foot_geom_names(spec: RobotSpec) -> list[str]:
+    """The foot geoms' names in leg order."""
+    return [f"{urdf_leg_prefix(leg.name)}_foot" for leg in spec.legs]
+
+
+def foot_tip_site_names(spec: RobotSpec) -> list[str]:
+    """The foot-tip sites' names (s = L3 on each tibia) in leg order."""
+    return [f"{urdf_leg_prefix(leg.name)}_foot_tip" for leg in spec.legs]
+
+
+def robot_to_mjcf(spec: RobotSpec, sim: SimSettings | None = None) -> str:
+    """MJCF (XML text) of the robot on flat ground, generated from `spec` alone."""
+    sim = SimSettings() if sim is None else sim
+    names = urdf_joint_names(spec)
+    if len(set(names)) != len(names):
+        raise ValueError(f"robot {spec.name!r}: two legs give the same MJCF prefix; rename one")
+
+    root = ET.Element("mujoco", model=spec.name)
+    root.append(ET.Comment(
+        " generated by hexapose from a robot file; regenerate it instead of editing. "
+        "Units: m, kg, s, rad. "
+    ))
+    # MJCF defaults to degrees; every angle below is in radians
+    ET.SubElement(root, "compiler", angle="radian", inertiafromgeom="false", autolimits="false")
+    ET.SubElement(root, "option", timestep=_num(sim.timestep), integrator=sim.integrator,
+                  gravity=_vec((0.0, 0.0, _GRAVITY)))
+    _visual_assets(root)
+
+    world = ET.SubElement(root, "worldbody")
+    ET.SubElement(world, "light", name="sun", pos="0 0 3", dir="0 0 -1", directional="true")
+    ET.SubElement(world, "geom", name=GROUND_GEOM, type="plane", size="0 0 0.05",
+                  material="ground", contype=str(_GROUND_CONTYPE),
+                  conaffinity=str(_GROUND_CONAFFINITY), condim=str(sim.condim),
+                  **_contact_attributes(sim))
+
+    base = ET.SubElement(world, "body", name=BASE_BODY,
+                         pos=_vec(tuple(float(x) for x in spec.stance.body_position)))
+    ET.SubElement(base, "freejoint", name=BASE_JOINT)
+    size = _body_box_size(spec)
+    _inertial(base, spec.masses.body, (0.0, 0.0, 0.0), _box_inertia(spec.masses.body, size))
+    ET.SubElement(base, "geom", name="body", type="box", size=_vec(tuple(s / 2 for s in size)),
+                  material="body", **_no_collision())
+    ET.SubElement(base, "site", name=IMU_SITE, pos="0 0 0", size="0.01")
+
+    for leg in spec.legs:
+        _leg(base, spec, leg, sim)
+
+    actuators = ET.SubElement(root, "actuator")
+    for name in names:
+        ET.SubElement(actuators, "position", name=name, joint=name,
+                      kp=_num(spec.servo.kp), kv=_num(spec.servo.damping),
+                      forcelimited="true",
+                      forcerange=_vec((-spec.servo.max_torque, spec.servo.max_torque)))
+
+    sensors = ET.SubElement(root, "sensor")
+    # framequat is R_WB as a quaternion in MuJoCo's order (w, x, y, z);
+    # gyro is the angular velocity of B in B, rad/s
+    ET.SubElement(sensors, "framequat", name="imu_quat", objtype="site", objname=IMU_SITE)
+    ET.SubElement(sensors, "gyro", name="imu_gyro", site=IMU_SITE)
+
+    ET.indent(root, space="  ")
+    return ET.tostring(root, encoding="unicode") + "\n"
+
+
+def _leg(base: ET.Element, spec: RobotSpec, leg: LegSpec, sim: SimSettings) -> None:
+    p = urdf_leg_prefix(leg.name)
+    m = spec.masses
+    radius = spec.foot.radius
+    centre_s = leg.tibia_length - radius  # foot centre along the tibia, m
+
+    # coxa, femur, tibia: a body each, nested, with its hinge first (the XML reads
+    # in joint order); -y so that a positive femur/tibia angle turns x towards +z
+    origins = (tuple(float(x) for x in leg.p_BO), (leg.coxa_length, 0.0, 0.0),
+               (leg.femur_length, 0.0, 0.0))
+    yaws = (leg.mount_yaw, 0.0, 0.0)
+    axes = ((0.0, 0.0, 1.0), (0.0, -1.0, 0.0), (0.0, -1.0, 0.0))
+    rods = ((m.coxa, leg.coxa_length), (m.femur, leg.femur_length), (m.tibia, centre_s))
+    parent = base
+    for k, joint in enumerate(_JOINTS):
+        body = ET.SubElement(parent, "body", name=f"{p}_{joint}_link", pos=_vec(origins[k]),
+                             euler=_vec((0.0, 0.0, yaws[k])))
+        lo, hi = (float(x) for x in leg.limits[k])
+        ET.SubElement(body, "joint", name=f"{p}_{joint}", type="hinge", axis=_vec(axes[k]),
+                      limited="true", range=_vec((lo, hi)),
+                      armature=_num(spec.servo.armature), damping="0")
+        _rod(body, f"{p}_{joint}_rod", *rods[k])
+        parent = body
+    tibia = parent
+
+    foot = ET.SubElement(tibia, "body", name=f"{p}_foot_centre", pos=_vec((centre_s, 0.0, 0.0)))
+    shape = spec.foot.shape
+    contact = dict(contype=str(_FOOT_CONTYPE), conaffinity=str(_FOOT_CONAFFINITY),
+                   condim=str(sim.condim), material="foot", **_contact_attributes(sim))
+    if shape == "sphere":
+        inertia = (0.4 * m.foot * radius**2,) * 3
+        ET.SubElement(foot, "geom", name=f"{p}_foot", type="sphere", size=_num(radius),
+                      pos="0 0 0", **contact)
+    elif shape == "cylinder":
+        width = _CYLINDER_WIDTH_PER_RADIUS * radius
+        transverse = m.foot * (3 * radius**2 + width**2) / 12
+        inertia = (transverse, 0.5 * m.foot * radius**2, transverse)
+        # MuJoCo cylinders lie along their z; zaxis turns it onto the knee axis (y)
+        ET.SubElement(foot, "geom", name=f"{p}_foot", type="cylinder",
+                      size=_vec((radius, width / 2)), pos="0 0 0", zaxis="0 1 0", **contact)
+    else:
+        inertia = (0.4 * m.foot * _POINT_FOOT_INERTIA_RADIUS**2,) * 3
+        ET.SubElement(foot, "geom", name=f"{p}_foot", type="sphere",
+                      size=_num(POINT_FOOT_RADIUS), pos=_vec((-POINT_FOOT_RADIUS, 0.0, 0.0)),
+                      **contact)
+    _inertial(foot, m.foot, (0.0, 0.0, 0.0), inertia)
+    ET.SubElement(foot, "site", name=f"{p}_foot_tip", pos=_vec((radius, 0.0, 0.0)),
+                  size="0.002")
+
+
+def _rod(body: ET.Element, name: str, mass: float, length: float) -> None:
+    """Inertia of a solid rod along x from the body origin, and its visual capsule."""
+    r = _LINK_RADIUS
+    axial = 0.5 * mass * r**2
+    transverse = mass * (3 * r**2 + length**2) / 12
+    _inertial(body, mass, (length / 2, 0.0, 0.0), (axial, transverse, transverse))
+    if length > 0.0:
+        ET.SubElement(body, "geom", name=name, type="capsule", size=_num(r),
+                      fromto=_vec((0.0, 0.0, 0.0, length, 0.0, 0.0)), material="leg",
+                      **_no_collision())
+    else:
+        # a zero-length coxa (joint axes that meet): show the joint as a ball
+        ET.SubElement(body, "geom", name=name, type="sphere", size=_num(r), material="leg",
+                      **_no_collision())
+
+
+def _body_box_size(spec: RobotSpec) -> tuple[float, float, float]:
+    reach_x = max(abs(float(leg.p_BO[0])) for leg in spec.legs) + _BODY_MARGIN
+    reach_y = max(abs(float(leg.p_BO[1])) for leg in spec.legs) + _BODY_MARGIN
+    reach_z = max(abs(float(leg.p_BO[2])) for leg in spec.legs) + _BODY_HEIGHT / 2
+    return (2 * reach_x, 2 * reach_y, 2 * reach_z)
+
+
+def _box_inertia(mass: float, size: tuple[float, float, float]) -> tuple[float, float, float]:
+    a, b, c = size
+    return (mass * (b * b + c * c) / 12, mass * (a * a + c * c) / 12, mass * (a * a + b * b) / 12)
+
+
+def _inertial(body: ET.Element, mass: float, com: tuple[float, float, float],
+              principal: tuple[float, float, float]) -> None:
+    """Principal moments (kg m^2) along the body axes, about the COM; one per body."""
+    ET.SubElement(body, "inertial", pos=_vec(com), mass=_num(mass), diaginertia=_vec(principal))
+
+
+def _no_collision() -> dict[str, str]:
+    # group 1: visual only; contype = conaffinity = 0 never collides
+    return {"contype": "0", "conaffinity": "0", "group": "1"}
+
+
+def _contact_attributes(sim: SimSettings) -> dict[str, str]:
+    # set on both the feet and the ground, so MuJoCo's mixing of the two geoms'
+    # parameters returns exactly these
+    return {"solref": _vec(sim.solref), "solimp": _vec(sim.solimp),
+            "friction": _vec(sim.friction)}
+
+
+def _visual_assets(root: ET.Element) -> None:
+    asset = ET.SubElement(root, "asset")
+    ET.SubElement(asset, "texture", name="grid", type="2d", builtin="checker", width="256",
+                  height="256", rgb1="0.82 0.84 0.86", rgb2="0.70 0.72 0.75")
+    ET.SubElement(asset, "material", name="ground", texture="grid", texrepeat="8 8",
+                  texuniform="true")
+    ET.SubElement(asset, "material", name="body", rgba="0.55 0.57 0.60 1")
+    ET.SubElement(asset, "material", name="leg", rgba="0.20 0.22 0.25 1")
+    ET.SubElement(asset, "material", name="foot", rgba="0.85 0.35 0.10 1")
+
+
+def _num(x: float) -> str:
+    # repr is the shortest text that reads back to the same double: no rounding
+    return repr(float(x))
+
+
+def _vec(v: tuple[float, ...]) -> str:
+    return " ".join(_num(x) for x in v)

@@ -1,0 +1,292 @@
+"""The simulated robot: a MuJoCo model of a robot file, driven by joint angles.
+
+`SimRobot` knows no kinematics of its own: the joint angles it is given come
+from the core (`hexapose._core`), and everything it reports is read from MuJoCo.
+
+Timing of readouts. `step` calls `mj_step`, which evaluates forces at the state
+it starts from and then integrates. Hence:
+- state readouts (`body_position`, `body_rotation`, `body_quat_wxyz`,
+  `body_angular_velocity`, `joint_angles`, `joint_velocities`) are read from
+  qpos/qvel and are exact at `time`;
+- force readouts (`joint_torques`, `foot_contacts`) are the forces that acted
+  during the last step, evaluated at the state it started from (one timestep
+  earlier), which is what a force sensor sampling at the physics rate sees.
+The model's `framequat` and `gyro` sensors hold the same values as the state
+readouts once MuJoCo's forward pass is run on the current state (tested); the
+state readouts avoid paying for that pass after every step.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from ..export.urdf import urdf_joint_names
+from ..robot_file import RobotSpec
+from .mjcf import (BASE_BODY, BASE_JOINT, GROUND_GEOM, SimSettings, foot_geom_names,
+                   robot_to_mjcf)
+
+__all__ = ["SimRobot", "FootContacts", "SettleReport", "SimWarningError"]
+
+
+class SimWarningError(RuntimeError):
+    """MuJoCo raised a warning (bad qacc, contact buffer full, ...) while stepping."""
+
+
+@dataclass(frozen=True, eq=False)
+class FootContacts:
+    """Contact of each foot with the ground during the last physics step.
+
+    A foot may touch at several points (a cylinder lying on the ground touches
+    along a line, MuJoCo gives two points); they are summed, and the contact
+    point is their centre of pressure.
+    """
+
+    normal_force: np.ndarray
+    """(n_legs,) N, along the ground normal, >= 0; 0 when not in contact."""
+    tangential_force_W: np.ndarray
+    """(n_legs, 3) N, world frame W: friction force on the foot, orthogonal to the normal."""
+    p_WA: np.ndarray
+    """(n_legs, 3) m, world frame W: contact point A (centre of pressure); NaN when not in
+    contact."""
+    in_contact: np.ndarray
+    """(n_legs,) bool: the foot had at least one contact with the ground."""
+
+
+@dataclass(frozen=True)
+class SettleReport:
+    """What `SimRobot.settle` measured."""
+
+    duration: float
+    """s, simulated."""
+    still_after: float | None
+    """s from the start of settling after which the body stayed still until the end;
+    None if it was not still at the end."""
+    linear_speed: float
+    """m/s, residual |v| of the COG at the end."""
+    angular_speed: float
+    """rad/s, residual |omega| of the body at the end."""
+
+
+class SimRobot:
+    """A robot file in MuJoCo on flat ground, with position servos on every joint.
+
+    Joint arrays are (n_legs, 3) in robot-file leg order, columns coxa, femur,
+    tibia, in rad (rad/s, N m). Actuator i drives joint i.
+    """
+
+    def __init__(self, spec: RobotSpec, sim: SimSettings | None = None) -> None:
+        self.spec = spec
+        self.settings = SimSettings() if sim is None else sim
+        self.mjcf = robot_to_mjcf(spec, self.settings)
+        """The MJCF text the model was built from."""
+        self.model = mujoco.MjModel.from_xml_string(self.mjcf)
+        self.data = mujoco.MjData(self.model)
+        self.n_legs = spec.n_legs
+
+        m = self.model
+        names = urdf_joint_names(spec)
+        joint_ids = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, n) for n in names]
+        self._qpos_adr = np.array([m.jnt_qposadr[j] for j in joint_ids])
+        self._dof_adr = np.array([m.jnt_dofadr[j] for j in joint_ids])
+        actuator_ids = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, n) for n in names]
+        if actuator_ids != list(range(len(names))):
+            raise AssertionError(f"actuators {actuator_ids} are not in joint order")
+        base_joint = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, BASE_JOINT)
+        self._base_qpos = int(m.jnt_qposadr[base_joint])
+        self._base_dof = int(m.jnt_dofadr[base_joint])
+        self._base_body = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, BASE_BODY)
+        self.foot_geom_ids = np.array(
+            [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, n) for n in foot_geom_names(spec)])
+        """(n_legs,) int: the foot geoms, in leg order."""
+        self._leg_of_geom = {int(g): i for i, g in enumerate(self.foot_geom_ids)}
+        self.ground_geom_id = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, GROUND_GEOM)
+        # ctrl = q_d + (kd / kp) qd_d gives the velocity feed-forward (mjcf module doc)
+        self._feedforward_gain = spec.servo.damping / spec.servo.kp
+        self.total_mass = float(np.sum(m.body_mass))
+        """kg, the whole robot."""
+
+    # --- state -------------------------------------------------------------
+
+    def reset(self, q: np.ndarray, p_WB: np.ndarray, R_WB: np.ndarray) -> None:
+        """Put the body at pose (R_WB, p_WB) with joints at q, at rest, servos holding q.
+
+        q: (n_legs, 3) rad; p_WB: (3,) m, COG in W; R_WB: (3, 3) body rotation in W.
+        Time and warnings restart from zero.
+        """
+        q = self._joint_array(q, "q")
+        R_WB = np.asarray(R_WB, dtype=np.float64)
+        if R_WB.shape != (3, 3) or not np.allclose(R_WB @ R_WB.T, np.eye(3), atol=1e-9) \
+                or np.linalg.det(R_WB) <= 0:
+            raise ValueError(f"R_WB must be a (3, 3) rotation matrix, got {R_WB!r}")
+        p_WB = np.asarray(p_WB, dtype=np.float64).reshape(3)
+        mujoco.mj_resetData(self.model, self.data)
+        quat_wxyz = np.empty(4)
+        mujoco.mju_mat2Quat(quat_wxyz, R_WB.reshape(9))
+        self.data.qpos[self._base_qpos:self._base_qpos + 3] = p_WB
+        self.data.qpos[self._base_qpos + 3:self._base_qpos + 7] = quat_wxyz
+        self.data.qpos[self._qpos_adr] = q.reshape(-1)
+        self.command(q)
+        mujoco.mj_forward(self.model, self.data)
+
+    def command(self, q_des: np.ndarray, qd_des: np.ndarray | None = None) -> None:
+        """Servo targets: angles q_des (n_legs, 3) rad, velocities qd_des (n_legs, 3) rad/s
+        (zero when None). Held until the next command."""
+        q_des = self._joint_array(q_des, "q_des").reshape(-1)
+        if qd_des is None:
+            self.data.ctrl[:] = q_des
+        else:
+            qd = self._joint_array(qd_des, "qd_des").reshape(-1)
+            self.data.ctrl[:] = q_des + self._feedforward_gain * qd
+
+    def step(self, n: int = 1) -> None:
+        """Advance n physics steps of `settings.timestep`."""
+        m, d = self.model, self.data
+        for _ in range(n):
+            mujoco.mj_step(m, d)
+
+    def settle(self, seconds: float, speed_tol: float = 1e-3, angular_tol: float = 1e-2,
+               check_every: int = 10) -> SettleReport:
+        """Step `seconds` with the servos holding their commands; report when the body
+        became still (|v| < speed_tol m/s and |omega| < angular_tol rad/s from then on,
+        sampled every `check_every` steps) and the residual speeds."""
+        n_steps = int(round(seconds / self.model.opt.timestep))
+        t0 = self.time
+        still_since: float | None = None
+        done = 0
+        while done < n_steps:
+            k = min(check_every, n_steps - done)
+            self.step(k)
+            done += k
+            v, w = self._body_speeds()
+            if v < speed_tol and w < angular_tol:
+                if still_since is None:
+                    still_since = self.time - t0
+            else:
+                still_since = None
+        v, w = self._body_speeds()
+        return SettleReport(duration=self.time - t0, still_after=still_since,
+                            linear_speed=v, angular_speed=w)
+
+    # --- readouts ----------------------------------------------------------
+
+    @property
+    def time(self) -> float:
+        """s, simulated time."""
+        return float(self.data.time)
+
+    @property
+    def timestep(self) -> float:
+        """s, physics step."""
+        return float(self.model.opt.timestep)
+
+    def body_position(self) -> np.ndarray:
+        """(3,) m, world frame W: the COG, p_WB."""
+        return self.data.qpos[self._base_qpos:self._base_qpos + 3].copy()
+
+    def body_quat_wxyz(self) -> np.ndarray:
+        """(4,) R_WB as a unit quaternion in MuJoCo's order (w, x, y, z)."""
+        q = self.data.qpos[self._base_qpos + 3:self._base_qpos + 7]
+        return q / np.linalg.norm(q)
+
+    def body_rotation(self) -> np.ndarray:
+        """(3, 3) R_WB: columns are the body axes in W."""
+        R = np.empty(9)
+        mujoco.mju_quat2Mat(R, self.body_quat_wxyz())
+        return R.reshape(3, 3)
+
+    def body_velocity(self) -> np.ndarray:
+        """(3,) m/s, world frame W: velocity of the COG."""
+        return self.data.qvel[self._base_dof:self._base_dof + 3].copy()
+
+    def body_angular_velocity(self) -> np.ndarray:
+        """(3,) rad/s, body frame B: angular velocity of B (MuJoCo's free joint keeps it
+        in the body frame)."""
+        return self.data.qvel[self._base_dof + 3:self._base_dof + 6].copy()
+
+    def joint_angles(self) -> np.ndarray:
+        """(n_legs, 3) rad."""
+        return self.data.qpos[self._qpos_adr].reshape(self.n_legs, 3)
+
+    def joint_velocities(self) -> np.ndarray:
+        """(n_legs, 3) rad/s."""
+        return self.data.qvel[self._dof_adr].reshape(self.n_legs, 3)
+
+    def joint_torques(self) -> np.ndarray:
+        """(n_legs, 3) N m: servo torques of the last step (actuator i is joint i, gear 1)."""
+        return self.data.actuator_force.reshape(self.n_legs, 3).copy()
+
+    def foot_contacts(self) -> FootContacts:
+        """Per-foot ground contact forces and points of the last step."""
+        m, d = self.model, self.data
+        n = self.n_legs
+        force_W = np.zeros((n, 3))
+        normal = np.zeros(n)
+        moment_W = np.zeros((n, 3))  # sum of normal force x point, for the centre of pressure
+        touching = np.zeros(n, dtype=bool)
+        # read the contact arrays once (indexing d.contact[c] builds a Python
+        # object per contact and dominates the cost)
+        geom_pairs = d.contact.geom
+        frames = d.contact.frame.reshape(-1, 3, 3)
+        points = d.contact.pos
+        leg_of_geom = self._leg_of_geom
+        f_contact = np.zeros(6)
+        for c in range(d.ncon):
+            g1, g2 = int(geom_pairs[c, 0]), int(geom_pairs[c, 1])
+            if g2 == self.ground_geom_id and g1 in leg_of_geom:
+                leg, sign = leg_of_geom[g1], -1.0
+            elif g1 == self.ground_geom_id and g2 in leg_of_geom:
+                leg, sign = leg_of_geom[g2], 1.0
+            else:
+                continue
+            # contact frame rows: normal (from geom1 to geom2), then two tangents; the
+            # force is the one on geom2, so flip it when the foot is geom1
+            mujoco.mj_contactForce(m, d, c, f_contact)
+            frame = frames[c]
+            f_W = sign * (frame.T @ f_contact[:3])
+            f_n = float(f_W @ (sign * frame[0]))
+            force_W[leg] += f_W
+            normal[leg] += f_n
+            moment_W[leg] += f_n * points[c]
+            touching[leg] = True
+        # tangential part relative to the ground normal (+z for the flat ground)
+        n_ground = np.array([0.0, 0.0, 1.0])
+        tangential = force_W - np.outer(force_W @ n_ground, n_ground)
+        p_WA = np.full((n, 3), np.nan)
+        loaded = touching & (normal > 0.0)
+        p_WA[loaded] = moment_W[loaded] / normal[loaded, None]
+        return FootContacts(normal_force=normal, tangential_force_W=tangential, p_WA=p_WA,
+                            in_contact=touching)
+
+    def warnings(self) -> dict[str, int]:
+        """MuJoCo warnings raised since `reset`: {name: count}, only the non-zero ones."""
+        out = {}
+        for w in range(int(mujoco.mjtWarning.mjNWARNING)):
+            count = int(self.data.warning[w].number)
+            if count:
+                out[mujoco.mjtWarning(w).name] = count
+        return out
+
+    def raise_on_warnings(self) -> None:
+        """Raise `SimWarningError` naming every MuJoCo warning raised since `reset`."""
+        found = self.warnings()
+        if found:
+            listed = ", ".join(f"{k} x{v}" for k, v in found.items())
+            raise SimWarningError(f"robot {self.spec.name!r} at t = {self.time:.4f} s: "
+                                  f"MuJoCo warnings: {listed}")
+
+    # --- helpers -----------------------------------------------------------
+
+    def _body_speeds(self) -> tuple[float, float]:
+        return (float(np.linalg.norm(self.body_velocity())),
+                float(np.linalg.norm(self.body_angular_velocity())))
+
+    def _joint_array(self, a: np.ndarray, name: str) -> np.ndarray:
+        a = np.asarray(a, dtype=np.float64)
+        if a.shape != (self.n_legs, 3):
+            raise ValueError(f"{name} must have shape ({self.n_legs}, 3), got {a.shape}")
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"{name} must be finite, got {a!r}")
+        return a
