@@ -28,6 +28,7 @@ from typing import Any
 
 import numpy as np
 
+from .errors import HexaposeError
 from .robot_file import ATTITUDE_CONVENTIONS, RobotSpec, _frozen, _Validator
 from .sim.imu import ImuSettings
 from .sim.mjcf import CONDIMS, INTEGRATORS, SimSettings
@@ -56,7 +57,7 @@ CORRECTIONS = ("none", "paper", "holonomic", "rolling")
 _STEP_RATIO_TOLERANCE = 1e-9
 
 
-class ScenarioFileError(ValueError):
+class ScenarioFileError(HexaposeError):
     """A scenario file cannot be read or breaks the schema.
 
     The message is one line: `<file>: <dotted key>: <what is wrong>`.

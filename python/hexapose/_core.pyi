@@ -1,0 +1,59 @@
+"""Type stubs of the native module (crates/hexapose-py). Use the `hexapose` package instead:
+these functions take and return float64 numpy arrays in SI units, shapes as documented."""
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+MAX_LEGS: int
+
+_F64 = npt.NDArray[np.float64]
+
+class Robot:
+    def __init__(
+        self,
+        legs: list[tuple[str, list[float], float, list[float], str, list[list[float]]]],
+        foot_shape: str,
+        foot_radius: float,
+    ) -> None: ...
+    @property
+    def n_legs(self) -> int: ...
+    @property
+    def foot_radius(self) -> float: ...
+    def leg_targets(self, position: _F64, rotation: _F64, footholds: _F64) -> _F64: ...
+    def solve(
+        self, position: _F64, rotation: _F64, footholds: _F64, plane_points: _F64, plane_normals: _F64, correction: str
+    ) -> _F64: ...
+    def solve_path(
+        self, positions: _F64, rotations: _F64, footholds: _F64, plane_points: _F64, plane_normals: _F64, correction: str
+    ) -> _F64: ...
+    def forward(
+        self, position: _F64, rotation: _F64, q: _F64, plane_points: _F64, plane_normals: _F64
+    ) -> tuple[_F64, _F64, _F64, _F64]: ...
+
+class RollingTracker:
+    def __init__(
+        self, robot: Robot, position: _F64, rotation: _F64, footholds: _F64, plane_points: _F64, plane_normals: _F64
+    ) -> None: ...
+    def step(self, position: _F64, rotation: _F64) -> _F64: ...
+    @property
+    def contacts(self) -> _F64: ...
+    @property
+    def centres(self) -> _F64: ...
+    @property
+    def joint_angles(self) -> _F64: ...
+
+def euler_to_matrix(angles: _F64, convention: str) -> _F64: ...
+def matrices_to_euler(rotations: _F64, convention: str) -> _F64: ...
+def matrix_to_rotvec(rotation: _F64) -> _F64: ...
+def rotvec_to_matrix(rotvec: _F64) -> _F64: ...
+def plan(
+    start_position: _F64,
+    start_rotation: _F64,
+    goal_position: _F64,
+    goal_rotation: _F64,
+    duration: float,
+    rate: float,
+    profile: str,
+    rotation: str,
+) -> tuple[_F64, _F64, _F64]: ...
