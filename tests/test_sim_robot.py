@@ -171,7 +171,9 @@ def test_repeated_runs_are_bit_identical():
     assert np.ptp(first[:, 2]) > 1e-4  # it did move
 
 
-def test_warnings_are_reported_and_raised():
+def test_warnings_are_reported_and_raised(tmp_path, monkeypatch):
+    # MuJoCo appends every warning to MUJOCO_LOG.TXT in the working directory
+    monkeypatch.chdir(tmp_path)
     spec = _paper_spec()
     robot = SimRobot(spec)
     robot.reset(paper_stance_q(), spec.stance.body_position, np.eye(3))
