@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import pathlib
+
 import math
 import xml.etree.ElementTree as ET
 
@@ -17,67 +19,7 @@ from hexapose.robots import packaged_robot_names, packaged_robot_path
 # A robot unlike the packaged ones: names that are not in alphabetical order and
 # not digits, odd mount yaws, a raised and lowered root, a zero coxa, a knee-down
 # leg and asymmetric limits, so that a sign or axis slip cannot hide in symmetry.
-ODD_ROBOT = """\
-schema = 1
-name = "odd <&> robot"
-
-[foot]
-shape = "cylinder"
-radius = 0.015
-
-[masses]
-body = 1.5
-coxa = 0.02
-femur = 0.04
-tibia = 0.06
-foot = 0.008
-
-[stance]
-body_position = [0.0, 0.0, 0.2]
-body_attitude_deg = [0.0, 0.0, 0.0]
-attitude_convention = "ypr"
-
-[stance.footholds]
-rear = [-0.2, 0.0, 0.0]
-FL = [0.2, 0.2, 0.0]
-"9" = [0.2, -0.2, 0.0]
-
-[[legs]]
-name = "rear"
-root_position = [-0.15, 0.01, 0.03]
-mount_yaw_deg = 180.0
-coxa_length = 0.0
-femur_length = 0.09
-tibia_length = 0.17
-knee = "down"
-coxa_limits_deg = [-40.0, 70.0]
-femur_limits_deg = [-60.0, 80.0]
-tibia_limits_deg = [10.0, 150.0]
-
-[[legs]]
-name = "FL"
-root_position = [0.12, 0.07, -0.02]
-mount_yaw_deg = 37.0
-coxa_length = 0.035
-femur_length = 0.11
-tibia_length = 0.23
-knee = "up"
-coxa_limits_deg = [-80.0, 20.0]
-femur_limits_deg = [-90.0, 45.0]
-tibia_limits_deg = [-165.0, -5.0]
-
-[[legs]]
-name = "9"
-root_position = [0.12, -0.08, 0.0]
-mount_yaw_deg = -121.0
-coxa_length = 0.05
-femur_length = 0.13
-tibia_length = 0.26
-knee = "up"
-coxa_limits_deg = [-50.0, 50.0]
-femur_limits_deg = [-85.0, 85.0]
-tibia_limits_deg = [-170.0, 0.0]
-"""
+ODD_ROBOT = (pathlib.Path(__file__).parent / "data" / "odd-robot.toml").read_text()
 
 
 def _specs() -> list[RobotSpec]:

@@ -32,6 +32,7 @@ from typing import Any
 import numpy as np
 
 from .errors import HexaposeError
+from .files import read_text_file
 
 __all__ = [
     "RobotFileError",
@@ -179,22 +180,8 @@ class RobotSpec:
 
 def load_robot_file(path: str | pathlib.Path) -> RobotSpec:
     """Read and validate a robot file; raises `RobotFileError` on any problem."""
-    file_path = pathlib.Path(path)
-    try:
-        raw = file_path.read_bytes()
-    except FileNotFoundError:
-        raise RobotFileError(f"{file_path}: file not found") from None
-    except IsADirectoryError:
-        raise RobotFileError(f"{file_path}: is a directory, not a robot file") from None
-    except OSError as exc:
-        raise RobotFileError(f"{file_path}: cannot read: {exc.strerror}") from None
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        raise RobotFileError(
-            f"{file_path}: not UTF-8 text (byte {exc.start}); TOML files must be UTF-8"
-        ) from None
-    return _parse(text, str(file_path), file_path.resolve())
+    text, resolved = read_text_file(path, RobotFileError, "robot file")
+    return _parse(text, str(path), resolved)
 
 
 def parse_robot_toml(text: str, source: str = "<string>") -> RobotSpec:

@@ -29,6 +29,7 @@ from typing import Any
 import numpy as np
 
 from .errors import HexaposeError
+from .files import read_text_file
 from .robot_file import ATTITUDE_CONVENTIONS, RobotSpec, _frozen, _Validator
 from .sim.imu import ImuSettings
 from .sim.mjcf import CONDIMS, INTEGRATORS, SimSettings
@@ -140,22 +141,8 @@ class Scenario:
 
 def load_scenario_file(path: str | pathlib.Path) -> Scenario:
     """Read and validate a scenario file; raises `ScenarioFileError` on any problem."""
-    file_path = pathlib.Path(path)
-    try:
-        raw = file_path.read_bytes()
-    except FileNotFoundError:
-        raise ScenarioFileError(f"{file_path}: file not found") from None
-    except IsADirectoryError:
-        raise ScenarioFileError(f"{file_path}: is a directory, not a scenario file") from None
-    except OSError as exc:
-        raise ScenarioFileError(f"{file_path}: cannot read: {exc.strerror}") from None
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        raise ScenarioFileError(
-            f"{file_path}: not UTF-8 text (byte {exc.start}); TOML files must be UTF-8"
-        ) from None
-    return _parse(text, str(file_path), file_path.resolve())
+    text, resolved = read_text_file(path, ScenarioFileError, "scenario file")
+    return _parse(text, str(path), resolved)
 
 
 def parse_scenario_toml(text: str, source: str = "<string>") -> Scenario:

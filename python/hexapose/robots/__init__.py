@@ -7,33 +7,23 @@ Files are found through importlib.resources so this also works from a wheel.
 
 from __future__ import annotations
 
-import importlib.resources
 import pathlib
+
+from ..files import packaged_names, packaged_path
 
 __all__ = ["DEFAULT_ROBOT", "packaged_robot_names", "packaged_robot_path"]
 
 DEFAULT_ROBOT = "paper-hexapod"
-_SUFFIX = ".toml"
 
 
 def packaged_robot_names() -> list[str]:
     """Names of the packaged robots (file names without `.toml`), sorted."""
-    root = importlib.resources.files(__name__)
-    return sorted(
-        entry.name[: -len(_SUFFIX)]
-        for entry in root.iterdir()
-        if entry.is_file() and entry.name.endswith(_SUFFIX)
-    )
+    return packaged_names(__name__)
 
 
 def packaged_robot_path(name: str) -> pathlib.Path:
-    """Path of the packaged robot file `name` (with or without `.toml`).
+    """Path of the packaged robot `name` (with or without `.toml`).
 
     Raises KeyError naming the available robots when there is no such file.
     """
-    stem = name[: -len(_SUFFIX)] if name.endswith(_SUFFIX) else name
-    names = packaged_robot_names()
-    if stem not in names:
-        raise KeyError(f"no packaged robot {name!r}; packaged robots: {', '.join(names)}")
-    # package data is installed as plain files (never zipped), so a real path exists
-    return pathlib.Path(str(importlib.resources.files(__name__) / f"{stem}{_SUFFIX}"))
+    return packaged_path(__name__, name, "robots")

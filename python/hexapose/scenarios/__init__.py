@@ -8,23 +8,18 @@ minimum-jerk time scaling and geodesic (slerp) rotation.
 
 from __future__ import annotations
 
-import importlib.resources
 import pathlib
+
+from ..files import packaged_names, packaged_path
 
 __all__ = ["DEFAULT_SCENARIO", "packaged_scenario_names", "packaged_scenario_path"]
 
 DEFAULT_SCENARIO = "paper"
-_SUFFIX = ".toml"
 
 
 def packaged_scenario_names() -> list[str]:
     """Names of the packaged scenarios (file names without `.toml`), sorted."""
-    root = importlib.resources.files(__name__)
-    return sorted(
-        entry.name[: -len(_SUFFIX)]
-        for entry in root.iterdir()
-        if entry.is_file() and entry.name.endswith(_SUFFIX)
-    )
+    return packaged_names(__name__)
 
 
 def packaged_scenario_path(name: str) -> pathlib.Path:
@@ -32,9 +27,4 @@ def packaged_scenario_path(name: str) -> pathlib.Path:
 
     Raises KeyError naming the available scenarios when there is no such file.
     """
-    stem = name[: -len(_SUFFIX)] if name.endswith(_SUFFIX) else name
-    names = packaged_scenario_names()
-    if stem not in names:
-        raise KeyError(f"no packaged scenario {name!r}; packaged scenarios: {', '.join(names)}")
-    # package data is installed as plain files (never zipped), so a real path exists
-    return pathlib.Path(str(importlib.resources.files(__name__) / f"{stem}{_SUFFIX}"))
+    return packaged_path(__name__, name, "scenarios")
