@@ -1,0 +1,5 @@
+"""`python -m hexapose`: the `hexapose` command (see `hexapose.cli`)."""
+
+from .cli import main
+
+raise SystemExit(main())

@@ -1,0 +1,525 @@
+"""The `hexapose` command: robots, solve, plan, export, experiment, demo.
+
+Degrees exist only here, at the edge: attitudes on the command line and joint angles in
+tables are in degrees, named so; everything handed to the library is SI (m, rad, s).
+The kinematics are the library's (`Robot.solve`, `Robot.solve_trajectory`, `plan`); this
+module parses arguments, loads files and formats results.
+
+Bad input (an unknown robot or scenario, a missing or invalid file, an unreachable pose, a
+joint limit, a malformed number) ends with exit status 2 and one line on stderr that starts
+`hexapose: error: `, never a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import json
+import math
+import pathlib
+import re
+import shutil
+import sys
+from typing import Any, NoReturn, Sequence
+
+import numpy as np
+
+from . import __version__
+from .errors import HexaposeError
+from .pose import CONVENTIONS, Pose
+from .robot import CORRECTIONS, JOINTS, Robot
+from .robots import DEFAULT_ROBOT, packaged_robot_names
+from .scenario import Scenario, ScenarioFileError, load_scenario_file
+from .scenarios import DEFAULT_SCENARIO, packaged_scenario_names, packaged_scenario_path
+from .trajectory import Trajectory, plan
+
+__all__ = ["main", "build_parser"]
+
+PROG = "hexapose"
+EXIT_OK = 0
+EXIT_FAILURE = 1
+"""A run that started from valid input but could not finish (e.g. missing outputs)."""
+EXIT_BAD_INPUT = 2
+"""Bad input of any kind, as argparse uses for usage errors."""
+
+# the paper's goal pose (section 3), the default of `solve`: paper convention, deg
+DEFAULT_POSITION_M = (0.0, 0.0, 0.22)
+DEFAULT_ATTITUDE_DEG = (5.0, 8.0, 5.0)
+DEFAULT_CONVENTION = "paper"
+DEFAULT_PLAN_CORRECTION = "rolling"
+DEMO_OUT = pathlib.Path("runs") / "demo"
+DEMO_FIGURES = ("attitude.png", "snapshots.png")
+DOCS_IMAGES = pathlib.Path("docs") / "images"
+
+_ATTITUDE_NAMES = {"paper": "heading roll pitch", "ypr": "yaw pitch roll"}
+_SWEEP_KEY_RE = re.compile(r"^[A-Za-z_][A-Za-z0-9_.-]*$")
+
+
+class CliError(Exception):
+    """A problem to report in one line, with an exit status."""
+
+    def __init__(self, message: str, status: int = EXIT_BAD_INPUT) -> None:
+        super().__init__(message)
+        self.status = status
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with usage errors reported in one line, like every other error."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(EXIT_BAD_INPUT, f"{PROG}: error: {_one_line(message)} (see '{self.prog} --help')\n")
+
+
+# argument types -----------------------------------------------------------------------------
+
+
+def _finite_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"not a finite number: {text!r}")
+    return value
+
+
+def _positive_float(text: str) -> float:
+    value = _finite_float(text)
+    if value <= 0.0:
+        raise argparse.ArgumentTypeError(f"must be > 0, got {text!r}")
+    return value
+
+
+def _sweep(text: str) -> tuple[str, list[str]]:
+    """`KEY=V1,V2,...` -> (KEY, ["V1", "V2", ...]). The values stay text: what a value means
+    (a length, a name) depends on the key, which `hexapose.experiment` knows and checks."""
+    key, sep, values_text = text.partition("=")
+    key = key.strip()
+    if not sep:
+        raise argparse.ArgumentTypeError(f"expected KEY=V1,V2,..., got {text!r} (no '=')")
+    if not _SWEEP_KEY_RE.match(key):
+        raise argparse.ArgumentTypeError(
+            f"sweep key {key!r} must be a name such as foot_radius, in {text!r}")
+    parts = [v.strip() for v in values_text.split(",")]
+    if not values_text.strip() or any(not v for v in parts):
+        raise argparse.ArgumentTypeError(f"expected KEY=V1,V2,... with no empty value, got {text!r}")
+    if len(set(parts)) != len(parts):
+        raise argparse.ArgumentTypeError(f"sweep values repeat in {text!r}")
+    return key, parts
+
+
+def _corrections(text: str) -> list[str]:
+    """`none,rolling` -> ["none", "rolling"]; `all` -> every correction."""
+    names = [c.strip() for c in text.split(",")]
+    if names == ["all"]:
+        return list(CORRECTIONS)
+    for name in names:
+        if name not in CORRECTIONS:
+            raise argparse.ArgumentTypeError(
+                f"unknown correction {name!r}; expected a comma-separated list of "
+                f"{', '.join(CORRECTIONS)} (or all)")
+    if len(set(names)) != len(names):
+        raise argparse.ArgumentTypeError(f"corrections repeat in {text!r}")
+    return names
+
+
+# the parser ---------------------------------------------------------------------------------
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The `hexapose` argument parser."""
+    parser = _Parser(
+        prog=PROG,
+        description="Position-posture control of multilegged walking robots, with inverse "
+                    "kinematics corrected for round feet rolling on the ground.",
+    )
+    parser.add_argument("--version", action="version", version=f"{PROG} {__version__}")
+    commands = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+
+    robots = commands.add_parser("robots", help="list the packaged robots")
+    robots.set_defaults(handler=_cmd_robots)
+
+    robot_help = f"packaged robot name or robot file (TOML); default {DEFAULT_ROBOT}"
+    scenario_help = f"packaged scenario name or scenario file (TOML); default {DEFAULT_SCENARIO}"
+
+    solve = commands.add_parser(
+        "solve", help="joint angles of every leg at one body pose",
+        description="Joint angles of every leg at one body pose. The default pose is the "
+                    "paper's goal: position (0, 0, 0.22) m, heading 5, roll 8, pitch 5 deg.")
+    solve.add_argument("--robot", metavar="FILE|NAME", help=robot_help)
+    solve.add_argument("--position", nargs=3, type=_finite_float, metavar=("X", "Y", "Z"),
+                       default=list(DEFAULT_POSITION_M), help="body COG in the world, m (default 0 0 0.22)")
+    solve.add_argument("--attitude", nargs=3, type=_finite_float, metavar=("A", "B", "C"),
+                       default=list(DEFAULT_ATTITUDE_DEG),
+                       help="Euler angles in deg, in --convention order: paper = heading roll "
+                            "pitch, ypr = yaw pitch roll (default 5 8 5)")
+    solve.add_argument("--convention", choices=CONVENTIONS, default=DEFAULT_CONVENTION,
+                       help="Euler convention of --attitude (default %(default)s)")
+    solve.add_argument("--correction", choices=(*CORRECTIONS, "all"), default="all",
+                       help="foot correction (default %(default)s: every one)")
+    solve.add_argument("--json", action="store_true", help="JSON (rad and deg) instead of a table")
+    solve.set_defaults(handler=_cmd_solve)
+
+    plan_cmd = commands.add_parser(
+        "plan", help="a scenario's trajectory in joint angles, as CSV or JSON",
+        description="Plan the scenario's body motion and solve it with one foot correction: "
+                    "a CSV with t (s) and one column per joint (rad).")
+    plan_cmd.add_argument("--robot", metavar="FILE|NAME", help=robot_help)
+    plan_cmd.add_argument("--scenario", metavar="FILE|NAME", help=scenario_help)
+    plan_cmd.add_argument("--correction", choices=CORRECTIONS, default=DEFAULT_PLAN_CORRECTION,
+                          help="foot correction (default %(default)s)")
+    plan_cmd.add_argument("--rate", type=_positive_float, metavar="HZ",
+                          help="control rate, Hz (default: the scenario's motion.control_rate)")
+    plan_cmd.add_argument("--out", metavar="FILE", type=pathlib.Path,
+                          help="write here instead of stdout")
+    plan_cmd.add_argument("--json", action="store_true", help="JSON instead of CSV")
+    plan_cmd.set_defaults(handler=_cmd_plan)
+
+    export = commands.add_parser("export", help="URDF or MJCF generated from a robot file")
+    export.add_argument("format", choices=("urdf", "mjcf"))
+    export.add_argument("--robot", metavar="FILE|NAME", help=robot_help)
+    export.add_argument("--out", metavar="FILE", type=pathlib.Path,
+                        help="write here instead of stdout")
+    export.set_defaults(handler=_cmd_export)
+
+    experiment = commands.add_parser(
+        "experiment", help="simulate a scenario with every correction; metrics and figures",
+        description="Run the scenario in simulation with each foot correction and write the "
+                    "trajectories, logs, metrics and figures into one run folder.")
+    experiment.add_argument("--robot", metavar="FILE|NAME", help=robot_help)
+    experiment.add_argument("--scenario", metavar="FILE|NAME", help=scenario_help)
+    experiment.add_argument("--out", metavar="DIR", type=pathlib.Path, help="run folder")
+    experiment.add_argument("--sweep", type=_sweep, metavar="KEY=V1,V2,...",
+                            help="run once per value of one setting, e.g. foot_radius=0,0.005,0.01")
+    experiment.add_argument("--corrections", type=_corrections, metavar="LIST",
+                            help=f"comma-separated, of {', '.join(CORRECTIONS)} "
+                                 "(default: the scenario's motion.corrections)")
+    experiment.add_argument("--no-progress", dest="progress", action="store_false",
+                            help="no progress bar")
+    experiment.set_defaults(handler=_cmd_experiment)
+
+    demo = commands.add_parser(
+        "demo", help="the paper's experiment on the default robot",
+        description=f"Run the experiment on the default robot ({DEFAULT_ROBOT}) and scenario "
+                    f"({DEFAULT_SCENARIO}), copy its figures to docs/images/ when a docs/ "
+                    "folder exists here, and print the summary.")
+    demo.add_argument("--out", metavar="DIR", type=pathlib.Path, default=DEMO_OUT,
+                      help="run folder (default %(default)s)")
+    demo.set_defaults(handler=_cmd_demo)
+
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the `hexapose` command with `argv` (default: sys.argv[1:]); the exit status."""
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # --help, --version, usage errors
+        return exc.code if isinstance(exc.code, int) else EXIT_BAD_INPUT
+    try:
+        return args.handler(args)
+    except CliError as exc:
+        return _fail(str(exc), exc.status)
+    except (HexaposeError, ScenarioFileError) as exc:
+        return _fail(str(exc), EXIT_BAD_INPUT)
+    except BrokenPipeError:
+        # the reader of stdout went away (`hexapose plan | head`): not an error of ours
+        _silence_stdout()
+        return EXIT_FAILURE
+    except OSError as exc:
+        return _fail(_os_error_message(exc), EXIT_BAD_INPUT)
+    except KeyboardInterrupt:
+        return 130
+
+
+# subcommands --------------------------------------------------------------------------------
+
+
+def _cmd_robots(args: argparse.Namespace) -> int:
+    from rich.table import Table
+
+    table = Table(title="packaged robots", caption=f"default: {DEFAULT_ROBOT}")
+    table.add_column("name", no_wrap=True)
+    table.add_column("legs", justify="right")
+    table.add_column("foot")
+    table.add_column("radius (mm)", justify="right")
+    table.add_column("description")
+    for name in packaged_robot_names():
+        robot = Robot.packaged(name)
+        table.add_row(name, str(robot.n_legs), robot.foot_shape, f"{robot.foot_radius * 1e3:g}",
+                      robot.spec.description)
+    _console().print(table)
+    return EXIT_OK
+
+
+def _cmd_solve(args: argparse.Namespace) -> int:
+    robot, _ = _load_robot(args.robot)
+    attitude_deg = np.array(args.attitude, dtype=np.float64)
+    pose = Pose.from_euler(args.position, attitude_deg, args.convention, degrees=True)
+    corrections = list(CORRECTIONS) if args.correction == "all" else [args.correction]
+    q_rad = {c: robot.solve(pose, correction=c) for c in corrections}  # each (n_legs, 3) rad
+
+    if args.json:
+        document = {
+            "hexapose_version": __version__,
+            "robot": robot.name,
+            "pose": {
+                "position_m": [float(x) for x in pose.position],
+                "attitude_deg": attitude_deg.tolist(),
+                "attitude_rad": np.radians(attitude_deg).tolist(),
+                "convention": args.convention,
+                "attitude_order": _ATTITUDE_NAMES[args.convention].split(),
+                "R_WB": pose.rotation.tolist(),
+            },
+            "legs": list(robot.leg_names),
+            "joints": list(JOINTS),
+            "solutions": {
+                c: {"q_rad": q.tolist(), "q_deg": np.degrees(q).tolist()} for c, q in q_rad.items()
+            },
+        }
+        sys.stdout.write(json.dumps(document, indent=2) + "\n")
+        return EXIT_OK
+
+    from rich.table import Table
+
+    position = ", ".join(f"{x:g}" for x in args.position)
+    attitude = ", ".join(f"{x:g}" for x in attitude_deg)
+    table = Table(
+        title=f"{robot.name}: joint angles (deg)",
+        caption=f"body position ({position}) m, {_ATTITUDE_NAMES[args.convention]} "
+                f"({attitude}) deg, {args.convention} convention",
+    )
+    table.add_column("leg", no_wrap=True)
+    table.add_column("correction")
+    for joint in JOINTS:
+        table.add_column(f"{joint} (deg)", justify="right")
+    for i, leg in enumerate(robot.leg_names):
+        for j, c in enumerate(corrections):
+            q_deg = np.degrees(q_rad[c][i])
+            table.add_row(leg if j == 0 else "", c, *(f"{x:.4f}" for x in q_deg),
+                          end_section=(j == len(corrections) - 1 and len(corrections) > 1))
+    _console().print(table)
+    return EXIT_OK
+
+
+def _cmd_plan(args: argparse.Namespace) -> int:
+    robot, robot_label = _load_robot(args.robot)
+    scenario, scenario_label = _load_scenario(args.scenario)
+    rate = scenario.motion.control_rate if args.rate is None else args.rate
+    trajectory = _scenario_trajectory(robot, scenario, rate)
+    q = robot.solve_trajectory(trajectory, correction=args.correction)  # (N, n_legs, 3) rad
+    q_flat = q.reshape(len(trajectory), -1)  # (N, n_legs * 3), joint order
+
+    if args.json:
+        document = {
+            "hexapose_version": __version__,
+            "robot": robot.name,
+            "scenario": scenario.name,
+            "correction": args.correction,
+            "joint_names": list(robot.joint_names),
+            "t": trajectory.times.tolist(),
+            "q_rad": q_flat.tolist(),
+        }
+        text = json.dumps(document) + "\n"
+    else:
+        text = _plan_csv(robot, robot_label, scenario, scenario_label, args.correction,
+                         trajectory, q_flat)
+    _write(text, args.out)
+    if args.out is not None:
+        print(f"wrote {args.out}: {len(trajectory)} samples x {q_flat.shape[1]} joints, "
+              f"{args.correction} correction")
+    return EXIT_OK
+
+
+def _cmd_export(args: argparse.Namespace) -> int:
+    robot, _ = _load_robot(args.robot)
+    try:
+        if args.format == "urdf":
+            from .export.urdf import robot_to_urdf
+
+            text = robot_to_urdf(robot.spec)
+        else:
+            from .sim.mjcf import robot_to_mjcf
+
+            text = robot_to_mjcf(robot.spec)
+    except ValueError as exc:  # a robot the format cannot name (clashing leg prefixes)
+        raise CliError(str(exc)) from None
+    _write(text, args.out)
+    if args.out is not None:
+        print(f"wrote {args.out}: {args.format.upper()} of {robot.name}")
+    return EXIT_OK
+
+
+def _cmd_experiment(args: argparse.Namespace) -> int:
+    robot, _ = _load_robot(args.robot)
+    scenario, _ = _load_scenario(args.scenario)
+    result = _run_experiment(robot, scenario, args.out, args.sweep, args.corrections, args.progress)
+    _console().print(result.summary())
+    print(f"run folder: {result.out}")
+    return EXIT_OK
+
+
+def _cmd_demo(args: argparse.Namespace) -> int:
+    robot, _ = _load_robot(None)
+    scenario, _ = _load_scenario(None)
+    result = _run_experiment(robot, scenario, args.out, None, None, True)
+    copied = _copy_demo_figures(pathlib.Path(result.out))
+    _console().print(result.summary())
+    print(f"run folder: {result.out}")
+    for path in copied:
+        print(f"updated {path}")
+    return EXIT_OK
+
+
+# helpers ------------------------------------------------------------------------------------
+
+
+def _load_robot(arg: str | None) -> tuple[Robot, str]:
+    """The robot named by --robot: an existing file, else a packaged name; and its label."""
+    if arg is None:
+        return Robot.default(), DEFAULT_ROBOT
+    path = pathlib.Path(arg)
+    if path.is_file():
+        robot = Robot.load(path)
+        return robot, f"{robot.name} (file {arg})"
+    names = packaged_robot_names()
+    if arg in names or (arg.endswith(".toml") and arg[:-5] in names):
+        return Robot.packaged(arg), arg.removesuffix(".toml")
+    if _looks_like_path(arg):
+        return Robot.load(path), arg  # raises RobotFileError: not found, or a directory
+    raise CliError(f"unknown robot {arg!r}: not a robot file and not a packaged robot "
+                   f"({', '.join(names)})")
+
+
+def _load_scenario(arg: str | None) -> tuple[Scenario, str]:
+    """The scenario named by --scenario: an existing file, else a packaged name; and its label."""
+    if arg is None:
+        return load_scenario_file(packaged_scenario_path(DEFAULT_SCENARIO)), DEFAULT_SCENARIO
+    path = pathlib.Path(arg)
+    if path.is_file():
+        scenario = load_scenario_file(path)
+        return scenario, f"{scenario.name} (file {arg})"
+    names = packaged_scenario_names()
+    if arg in names or (arg.endswith(".toml") and arg[:-5] in names):
+        return load_scenario_file(packaged_scenario_path(arg)), arg.removesuffix(".toml")
+    if _looks_like_path(arg):
+        return load_scenario_file(path), arg  # raises ScenarioFileError
+    raise CliError(f"unknown scenario {arg!r}: not a scenario file and not a packaged scenario "
+                   f"({', '.join(names)})")
+
+
+def _looks_like_path(arg: str) -> bool:
+    return arg.endswith(".toml") or "/" in arg or "\\" in arg or pathlib.Path(arg).exists()
+
+
+def _scenario_trajectory(robot: Robot, scenario: Scenario, rate: float) -> Trajectory:
+    """The scenario's body motion from its start (default: the robot's stance) to its goal."""
+    start = scenario.start_pose(robot.spec)
+    goal = scenario.goal
+    return plan(
+        Pose.from_euler(start.position, start.attitude, start.convention),
+        Pose.from_euler(goal.position, goal.attitude, goal.convention),
+        scenario.motion.duration,
+        rate,
+        profile=scenario.motion.profile,
+        rotation=scenario.motion.rotation,
+    )
+
+
+def _plan_csv(robot: Robot, robot_label: str, scenario: Scenario, scenario_label: str,
+              correction: str, trajectory: Trajectory, q_flat: np.ndarray) -> str:
+    """CSV text: `#` header comments, then `t` and one column per joint; floats round-trip."""
+    motion = scenario.motion
+    lines = [
+        f"# hexapose {__version__}: planned joint trajectory",
+        f"# robot: {robot_label}",
+        f"# scenario: {scenario_label}",
+        f"# correction: {correction}",
+        f"# motion: duration {motion.duration:g} s, profile {trajectory.profile}, "
+        f"rotation {trajectory.rotation}, rate {trajectory.rate:g} Hz, {len(trajectory)} samples",
+        "# units: t in s, joint angles in rad; columns: legs in robot-file order, "
+        "joints coxa, femur, tibia",
+        ",".join(("t", *robot.joint_names)),
+    ]
+    for t, row in zip(trajectory.times.tolist(), q_flat.tolist()):
+        lines.append(",".join(map(repr, (t, *row))))
+    return "\n".join(lines) + "\n"
+
+
+def _run_experiment(robot: Robot, scenario: Scenario, out: pathlib.Path | None,
+                    sweep: tuple[str, list[Any]] | None, corrections: list[str] | None,
+                    progress: bool) -> Any:
+    try:
+        experiment = importlib.import_module("hexapose.experiment")
+    except ModuleNotFoundError as exc:
+        if exc.name != "hexapose.experiment":
+            raise
+        raise CliError("this hexapose has no experiment module (hexapose.experiment)",
+                       EXIT_FAILURE) from None
+    try:
+        return experiment.run(robot=robot, scenario=scenario, out=out, sweep=sweep,
+                              corrections=corrections, progress=progress)
+    except (HexaposeError, ScenarioFileError, OSError):
+        raise
+    except ValueError as exc:  # e.g. a sweep key or value the experiment does not accept
+        raise CliError(str(exc)) from None
+
+
+def _copy_demo_figures(run_folder: pathlib.Path) -> list[pathlib.Path]:
+    """Copy the demo's figures into ./docs/images/ when ./docs/ exists; the paths written."""
+    if not pathlib.Path("docs").is_dir():
+        return []
+    missing = [name for name in DEMO_FIGURES if not (run_folder / name).is_file()]
+    if missing:
+        raise CliError(f"{run_folder}: the run wrote no {', '.join(missing)}", EXIT_FAILURE)
+    DOCS_IMAGES.mkdir(exist_ok=True)
+    copied = []
+    for name in DEMO_FIGURES:
+        copied.append(pathlib.Path(shutil.copyfile(run_folder / name, DOCS_IMAGES / name)))
+    return copied
+
+
+def _write(text: str, out: pathlib.Path | None) -> None:
+    if out is None:
+        sys.stdout.write(text)
+        sys.stdout.flush()
+    else:
+        out.write_text(text, encoding="utf-8")
+
+
+def _console() -> Any:
+    from rich.console import Console
+
+    # made per call so that it writes to the sys.stdout of the moment
+    return Console(file=sys.stdout, highlight=False)
+
+
+def _fail(message: str, status: int) -> int:
+    print(f"{PROG}: error: {_one_line(message)}", file=sys.stderr)
+    return status
+
+
+def _one_line(message: str) -> str:
+    return " ".join(part.strip() for part in str(message).splitlines() if part.strip())
+
+
+def _os_error_message(exc: OSError) -> str:
+    if exc.filename is not None and exc.strerror:
+        return f"{exc.filename}: {exc.strerror}"
+    return str(exc) or type(exc).__name__
+
+
+def _silence_stdout() -> None:
+    # point stdout at devnull so the interpreter's final flush does not raise again
+    try:
+        import os
+
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError, AttributeError):
+        pass
+
+
+if __name__ == "__main__":  # pragma: no cover - `python -m hexapose` goes through __main__
+    raise SystemExit(main())
