@@ -1,0 +1,252 @@
+"""Figures of a run: the paper's Figure 6 (attitude), Figure 5 (snapshots), and a sweep.
+
+Degrees appear only here, on the axes. Snapshots are rendered off-screen by MuJoCo (EGL)
+in this process when its GL backend allows, else in a subprocess started with
+MUJOCO_GL=egl, else drawn as 3-D lines from the core's forward kinematics
+(`Robot.forward`) at the measured body pose and joint angles.
+"""
+
+from __future__ import annotations
+
+import os
+import pathlib
+import subprocess
+import sys
+import tempfile
+from typing import Any, Sequence
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from ..pose import Pose  # noqa: E402
+from ..robot import Robot  # noqa: E402
+from .metrics import AXES, attitude_errors  # noqa: E402
+from .runner import SNAPSHOT_PERIOD_S, CorrectionLog  # noqa: E402
+
+__all__ = ["attitude_figure", "snapshots_figure", "sweep_figure", "figure_correction",
+           "render_frames", "COLOURS"]
+
+COLOURS = {"none": "tab:red", "paper": "tab:orange", "holonomic": "tab:blue", "rolling": "tab:green"}
+_FRAME_W, _FRAME_H = 320, 240  # px per snapshot
+
+
+def figure_correction(corrections: Sequence[str]) -> str | None:
+    """The correction the error panels and snapshots show: `rolling` if run, else the last
+    corrected one, else None."""
+    if "rolling" in corrections:
+        return "rolling"
+    corrected = [c for c in corrections if c != "none"]
+    return corrected[-1] if corrected else None
+
+
+def attitude_figure(path: pathlib.Path, logs: dict[str, CorrectionLog],
+                    metrics: dict[str, Any]) -> dict[str, Any]:
+    """The paper's Figure 6: (a-c) heading, roll, pitch vs time, plan dashed and every
+    correction; (d-f) error2 = |none - plan|, error3 = |corrected - plan|, error1 = error2 -
+    error3 for one corrected run (`figure_correction`)."""
+    chosen = figure_correction(list(logs))
+    any_log = next(iter(logs.values()))
+    t = any_log.times
+    duration = t[any_log.n_motion - 1]
+    fig, axes = plt.subplots(2, 3, figsize=(15, 7.5), sharex=True)
+    fig.subplots_adjust(left=0.05, right=0.99, bottom=0.08, top=0.88, wspace=0.25, hspace=0.18)
+    letters = "abcdef"
+    for j, axis in enumerate(AXES):
+        ax = axes[0, j]
+        ax.plot(t, np.degrees(any_log.plan_euler[:, j]), "k--", lw=1.4, label="plan")
+        for c, log in logs.items():
+            ax.plot(log.times, np.degrees(log.euler[:, j]), color=COLOURS.get(c), lw=1.0, label=c)
+        ax.set_title(f"({letters[j]}) {axis}")
+        ax.set_ylabel(f"{axis} (deg)")
+        ax.axvline(duration, color="0.6", lw=0.8, ls=":")
+        ax.grid(alpha=0.3)
+        ax = axes[1, j]
+        if chosen is not None and "none" in logs:
+            e2 = np.degrees(np.abs(attitude_errors(logs["none"])[:, j]))
+            e3 = np.degrees(np.abs(attitude_errors(logs[chosen])[:, j]))
+            ax.plot(t, e2, color=COLOURS["none"], lw=1.0, label="error2 = |none - plan|")
+            ax.plot(logs[chosen].times, e3, color=COLOURS.get(chosen), lw=1.0,
+                    label=f"error3 = |{chosen} - plan|")
+            ax.plot(t, e2 - e3, color="k", lw=1.0, label="error1 = error2 - error3")
+            red = metrics["corrections"][chosen].get("reduction_vs_none", {}).get("mean_abs_percent", {})
+            if red.get(axis) is not None:
+                ax.text(0.02, 0.95, f"reduction (mean|e|) {red[axis]:.1f} %", transform=ax.transAxes,
+                        va="top", fontsize=9, bbox=dict(fc="white", ec="0.8", alpha=0.9))
+        else:
+            for c, log in logs.items():
+                ax.plot(log.times, np.degrees(np.abs(attitude_errors(log)[:, j])),
+                        color=COLOURS.get(c), lw=1.0, label=f"|{c} - plan|")
+        ax.axhline(0.0, color="0.5", lw=0.6)
+        ax.axvline(duration, color="0.6", lw=0.8, ls=":")
+        ax.set_title(f"({letters[3 + j]}) {axis} errors")
+        ax.set_ylabel(f"{axis} error (deg)")
+        ax.set_xlabel("time from the start of the motion (s); dotted: end of motion, hold after")
+        ax.grid(alpha=0.3)
+    axes[0, 0].legend(fontsize=8, loc="upper left")
+    axes[1, 0].legend(fontsize=8, loc="center left")
+    scen, rob = metrics["scenario"], metrics["robot"]
+    which = f"errors of '{chosen}' vs 'none'" if chosen and "none" in logs else "absolute errors"
+    fig.suptitle(f"Attitude during the position-posture adjustment (paper Fig. 6), paper convention; "
+                 f"{which}\nscenario {scen['name']}, robot {rob['name']} "
+                 f"({rob['foot_shape']} feet, R = {rob['foot_radius_m'] * 1e3:g} mm, "
+                 f"servo kp {rob['servo']['kp_Nm_per_rad']:g} N m/rad)", fontsize=11)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return {"file": path.name, "error_panels_correction": chosen}
+
+
+# --- snapshots (Figure 5) -----------------------------------------------------------------
+
+
+def render_frames(mjcf: str, qpos: np.ndarray, lookat: np.ndarray,
+                  width: int = _FRAME_W, height: int = _FRAME_H) -> np.ndarray:
+    """(S, height, width, 3) uint8: MuJoCo's off-screen images of the model at each qpos."""
+    import mujoco
+
+    model = mujoco.MjModel.from_xml_string(mjcf)
+    data = mujoco.MjData(model)
+    renderer = mujoco.Renderer(model, height, width)
+    try:
+        camera = mujoco.MjvCamera()
+        camera.type = mujoco.mjtCamera.mjCAMERA_FREE
+        camera.lookat[:] = lookat
+        camera.distance, camera.azimuth, camera.elevation = 1.05, 215.0, -20.0
+        frames = np.empty((len(qpos), height, width, 3), dtype=np.uint8)
+        for i, q in enumerate(qpos):
+            data.qpos[:] = q
+            mujoco.mj_forward(model, data)
+            renderer.update_scene(data, camera=camera)
+            frames[i] = renderer.render()
+    finally:
+        renderer.close()
+    return frames
+
+
+def _render_in_subprocess(mjcf: str, qpos: np.ndarray, lookat: np.ndarray) -> np.ndarray:
+    with tempfile.TemporaryDirectory() as tmp:
+        src, dst = pathlib.Path(tmp, "in.npz"), pathlib.Path(tmp, "out.npy")
+        np.savez(src, mjcf=np.array(mjcf), qpos=qpos, lookat=lookat)
+        env = dict(os.environ, MUJOCO_GL="egl")
+        subprocess.run([sys.executable, "-m", "hexapose.experiment._render", str(src), str(dst)],
+                       env=env, check=True, capture_output=True, timeout=120)
+        return np.load(dst)
+
+
+def _line_drawings(fig, n_rows: int, n_cols: int, robot: Robot, log: CorrectionLog,
+                   idx: np.ndarray) -> None:
+    """3-D line drawings from `Robot.forward` at the measured pose and joint angles."""
+    z_B = np.array([0.0, 0.0, 1.0])
+    for i, k in enumerate(idx):
+        ax = fig.add_subplot(n_rows, n_cols, i + 1, projection="3d")
+        pose = Pose(log.p_WB[k], log.R_WB[k])
+        fk = robot.forward(pose, log.q_meas[k])
+        R = pose.rotation
+        roots = pose.position + (R @ np.array([leg.p_BO for leg in robot.spec.legs]).T).T
+        for leg_i, leg in enumerate(robot.spec.legs):
+            # knee from the tip back along the tibia; the coxa link is horizontal in B,
+            # in the leg's plane, whose normal is the knee axis (tibia frame y)
+            knee = fk.tips[leg_i] - leg.tibia_length * fk.tibia_rotations[leg_i][:, 0]
+            d = np.cross(fk.tibia_rotations[leg_i][:, 1], R @ z_B)
+            d /= np.linalg.norm(d)
+            if d @ (knee - roots[leg_i]) < 0:
+                d = -d
+            hip = roots[leg_i] + leg.coxa_length * d
+            chain = np.array([roots[leg_i], hip, knee, fk.tips[leg_i]])
+            ax.plot(chain[:, 0], chain[:, 1], chain[:, 2], color="0.2", lw=1.5)
+            ax.scatter(*fk.centres[leg_i], color="tab:orange", s=12)
+        order = np.argsort(np.arctan2(roots[:, 1] - pose.position[1], roots[:, 0] - pose.position[0]))
+        ring = roots[np.r_[order, order[:1]]]
+        ax.plot(ring[:, 0], ring[:, 1], ring[:, 2], color="tab:blue", lw=2)
+        ax.plot(*np.array([pose.position, pose.position + 0.12 * R[:, 0]]).T, color="tab:red", lw=1.5)
+        g = np.linspace(-0.35, 0.35, 8)
+        for v in g:
+            ax.plot([v, v], [-0.35, 0.35], [0, 0], color="0.85", lw=0.5)
+            ax.plot([-0.35, 0.35], [v, v], [0, 0], color="0.85", lw=0.5)
+        ax.set_xlim(-0.35, 0.35), ax.set_ylim(-0.35, 0.35), ax.set_zlim(0, 0.4)
+        ax.set_box_aspect((0.7, 0.7, 0.4))
+        ax.view_init(elev=18, azim=-125)
+        ax.set_xticks([]), ax.set_yticks([]), ax.set_zticks([])
+        ax.set_title(f"t = {log.times[k]:.1f} s", fontsize=10)
+
+
+def snapshots_figure(path: pathlib.Path, robot: Robot, logs: dict[str, CorrectionLog],
+                     method: str = "auto") -> dict[str, Any]:
+    """The paper's Figure 5: the robot every 0.5 s of the motion of one run (`rolling` if
+    run), tiled with time labels. method: "auto" | "mujoco" | "subprocess" | "lines"."""
+    chosen = figure_correction(list(logs)) or next(iter(logs))
+    log = logs[chosen]
+    idx = log.snapshot_index
+    n_cols = min(len(idx), 5 if len(idx) > 9 else 3)
+    n_rows = int(np.ceil(len(idx) / n_cols))
+    lookat = np.array([0.0, 0.0, 0.12]) + np.r_[log.p_WB[0, :2], 0.0]
+
+    frames, used, problems = None, "lines", []
+    if method in ("auto", "mujoco"):
+        try:
+            frames, used = render_frames(log.mjcf, log.snapshot_qpos, lookat), "mujoco"
+        except Exception as exc:  # no GL in this process: try the next way
+            problems.append(f"in-process rendering: {type(exc).__name__}: {exc}")
+    if frames is None and method in ("auto", "subprocess"):
+        try:
+            frames, used = _render_in_subprocess(log.mjcf, log.snapshot_qpos, lookat), "mujoco-egl-subprocess"
+        except Exception as exc:
+            problems.append(f"subprocess rendering: {type(exc).__name__}: {str(exc)[:200]}")
+    if frames is None:
+        used = "lines"
+
+    if frames is not None:
+        # one image at the frames' own resolution: a grid with a label strip over each frame
+        gap, strip, top = 6, 22, 34
+        h, w = frames.shape[1:3]
+        mosaic = np.full((top + n_rows * (strip + h + gap), n_cols * (w + gap) + gap, 3), 255, np.uint8)
+        dpi = 100
+        fig = plt.figure(figsize=(mosaic.shape[1] / dpi, mosaic.shape[0] / dpi), dpi=dpi)
+        ax = fig.add_axes((0, 0, 1, 1))
+        for i, k in enumerate(idx):
+            r, c = divmod(i, n_cols)
+            y, x = top + r * (strip + h + gap) + strip, gap + c * (w + gap)
+            mosaic[y:y + h, x:x + w] = frames[i]
+            ax.text(x + w / 2, y - 4, f"t = {log.times[k]:.1f} s", ha="center", va="bottom", fontsize=10)
+        ax.imshow(mosaic, interpolation="none")
+        ax.set_axis_off()
+    else:
+        fig = plt.figure(figsize=(3.6 * n_cols, 2.85 * n_rows + 0.5))
+        fig.subplots_adjust(left=0.01, right=0.99, bottom=0.01, top=1 - 0.5 / (2.85 * n_rows + 0.5),
+                            wspace=0.03, hspace=0.12)
+        _line_drawings(fig, n_rows, n_cols, robot, log, idx)
+    how = "MuJoCo render" if frames is not None else "line drawing from Robot.forward"
+    fig.suptitle(f"The robot every {SNAPSHOT_PERIOD_S:g} s of the motion (paper Fig. 5): "
+                 f"'{chosen}' run, {robot.name}; {how}", fontsize=11, y=0.995, va="top")
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return {"file": path.name, "correction": chosen, "method": used, "problems": problems}
+
+
+# --- sweeps ---------------------------------------------------------------------------------
+
+
+def sweep_figure(path: pathlib.Path, key: str, labels: list[str], x: list[float] | None,
+                 x_label: str, rms: dict[str, np.ndarray]) -> None:
+    """RMS attitude error (deg) per axis vs the swept value, one line per correction.
+    rms: correction -> (n_values, 3) deg (NaN where a grid point failed); x None: categorical."""
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
+    fig.subplots_adjust(left=0.06, right=0.99, bottom=0.14, top=0.86, wspace=0.28)
+    xs = np.arange(len(labels)) if x is None else np.asarray(x, dtype=float)
+    for j, axis in enumerate(AXES):
+        ax = axes[j]
+        for c, values in rms.items():
+            ax.plot(xs, values[:, j], "o-", color=COLOURS.get(c), label=c)
+        ax.set_title(f"RMS {axis} error over the motion")
+        ax.set_xlabel(x_label)
+        ax.set_ylabel(f"RMS {axis} error (deg)")
+        if x is None:
+            ax.set_xticks(xs, labels)
+        ax.set_ylim(bottom=0.0)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=9)
+    fig.suptitle(f"Sweep of {key}", fontsize=11)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

@@ -1,0 +1,265 @@
+"""The run folder's files: report.md, metrics.json, timeseries.csv, log.npz, the robot file
+and scenario used; and the one-screen summary tables (rich)."""
+
+from __future__ import annotations
+
+import json
+import math
+import pathlib
+from typing import Any
+
+import numpy as np
+
+from ..robot import JOINTS, Robot
+from ..scenario import Scenario
+from .metrics import AXES, FINAL_WINDOW_S, PAPER_REDUCTION_PERCENT, UNLOADED_N
+from .runner import CorrectionLog
+
+__all__ = ["write_run_folder", "write_json", "timeseries_columns", "summary_table",
+           "sweep_summary_table", "RUN_FILES"]
+
+RUN_FILES = ("attitude.png", "snapshots.png", "report.md", "metrics.json", "timeseries.csv",
+             "log.npz", "robot.toml", "scenario.toml")
+"""Every file a run folder holds."""
+
+
+def _jsonable(x: Any) -> Any:
+    if isinstance(x, dict):
+        return {str(k): _jsonable(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_jsonable(v) for v in x]
+    if isinstance(x, (np.floating, float)):
+        return float(x) if math.isfinite(float(x)) else None
+    if isinstance(x, np.integer):
+        return int(x)
+    if isinstance(x, np.bool_):
+        return bool(x)
+    return x
+
+
+def write_json(path: pathlib.Path, data: dict[str, Any]) -> None:
+    path.write_text(json.dumps(_jsonable(data), indent=2, allow_nan=False) + "\n", encoding="utf-8")
+
+
+def timeseries_columns(robot: Robot, corrections: list[str]) -> list[str]:
+    """The columns of timeseries.csv, in order."""
+    cols = ["time_s"] + [f"plan.{a}_deg" for a in AXES] + [f"plan.{v}_m" for v in "xyz"]
+    for c in corrections:
+        cols += [f"{c}.{a}_deg" for a in AXES] + [f"{c}.{v}_m" for v in "xyz"]
+        cols += [f"{c}.{name}_rad" for name in robot.joint_names]
+    return cols
+
+
+def _write_timeseries(path: pathlib.Path, robot: Robot, logs: dict[str, CorrectionLog]) -> None:
+    first = next(iter(logs.values()))
+    for log in logs.values():
+        if not np.array_equal(log.times, first.times):
+            raise AssertionError("corrections were sampled at different times")
+    blocks = [first.times[:, None], np.degrees(first.plan_euler), first.plan_positions]
+    for log in logs.values():
+        blocks += [np.degrees(log.euler), log.p_WB, log.q_cmd.reshape(len(log.times), -1)]
+    table = np.hstack(blocks)
+    header = ",".join(timeseries_columns(robot, list(logs)))
+    np.savetxt(path, table, delimiter=",", header=header, comments="", fmt="%.10g")
+
+
+def _write_log(path: pathlib.Path, logs: dict[str, CorrectionLog]) -> None:
+    arrays: dict[str, np.ndarray] = {}
+    for c, log in logs.items():
+        for name in ("times", "plan_positions", "plan_euler", "p_WB", "euler", "euler_true",
+                     "q_meas", "torques", "contact_index",
+                     "normal_force", "tangential_force_W", "p_WA", "in_contact", "slip_velocity_W"):
+            arrays[f"{c}.{name}"] = getattr(log, name)
+    np.savez_compressed(path, **arrays)
+
+
+def _fmt(x: float | None, digits: int = 4) -> str:
+    if x is None:
+        return "-"
+    return f"{x:.{digits}f}"
+
+
+def _pct(x: float | None) -> str:
+    return "-" if x is None else f"{x:.1f}"
+
+
+def _report_md(metrics: dict[str, Any], wall_s: float) -> str:
+    sc, rb = metrics["scenario"], metrics["robot"]
+    corr = metrics["corrections"]
+    names = list(corr)
+    lines = [f"# Experiment: scenario `{sc['name']}` on robot `{rb['name']}`", ""]
+    lines += ["The paper's experiment (section 3) in MuJoCo: the body is moved from the start to the goal "
+              "pose with each foot correction, and the attitude measured by the (simulated) attitude "
+              "sensor is compared with the plan. Definitions: `docs/experiment.md`.", ""]
+    lines += ["## Settings", "",
+              "| setting | value |", "| --- | --- |",
+              f"| motion | {sc['duration_s']:g} s, profile `{sc['profile']}`, rotation `{sc['rotation']}` |",
+              f"| control | {sc['control_rate_Hz']:g} Hz, {sc['physics_steps_per_control']} physics steps of "
+              f"{sc['timestep_s']:g} s each, zero-order hold; feed-forward velocity by central differences |",
+              f"| settle / hold | {sc['settle_s']:g} s / {sc['hold_s']:g} s |",
+              f"| feet | {rb['foot_shape']}, R = {rb['foot_radius_m'] * 1e3:g} mm |",
+              f"| servos | kp {rb['servo']['kp_Nm_per_rad']:g} N m/rad, damping "
+              f"{rb['servo']['damping_Nms_per_rad']:g} N m s/rad, armature {rb['servo']['armature_kgm2']:g} "
+              f"kg m^2, max {rb['servo']['max_torque_Nm']:g} N m |",
+              f"| friction | {sc['friction'][0]:g} (tangential) |",
+              f"| IMU | noise {sc['imu_noise_deg']} deg, bias {sc['imu_bias_deg']} deg, seed {sc['imu_seed']} |",
+              f"| corrections | {', '.join(names)} |", ""]
+
+    if any("reduction_vs_none" in b for b in corr.values()):
+        lines += ["## Attitude error reduction against `none` (%)", "",
+                  "Reduction = 1 - E_c / E_none per axis (heading / roll / pitch), with E the mean |error| "
+                  "over the motion (the paper's definition), the RMS error over the motion, or |final error| "
+                  f"(mean over the last {FINAL_WINDOW_S:g} s of the hold). Positive: the correction helps.", "",
+                  "| correction | mean abs (paper def.) h / r / p | RMS h / r / p | final h / r / p |"
+                  " RMS, rel. to settled start h / r / p |",
+                  "| --- | --- | --- | --- | --- |"]
+        for c, b in corr.items():
+            if "reduction_vs_none" not in b:
+                continue
+            r, rr = b["reduction_vs_none"], b["reduction_vs_none_relative_to_settled_start"]
+            cells = [" / ".join(_pct(r[k][a]) for a in AXES) for k in ("mean_abs_percent", "rms_percent",
+                                                                        "final_percent")]
+            cells.append(" / ".join(_pct(rr["rms_percent"][a]) for a in AXES))
+            lines.append(f"| `{c}` | " + " | ".join(cells) + " |")
+        p = PAPER_REDUCTION_PERCENT
+        lines += [f"| the paper (hardware, its correction) | {p['heading']} / {p['roll']} / {p['pitch']} | - | - | - |",
+                  ""]
+
+    lines += ["## Attitude errors over the motion (deg)", "",
+              "error = measured - plan, paper convention. `final` is signed.", "",
+              "| correction | axis | mean abs | RMS | max abs | final | RMS rel. to settled start | settled start |",
+              "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for c, b in corr.items():
+        for a in AXES:
+            s, s_rel = b["attitude"]["motion"][a], b["attitude_relative_to_settled_start"]["motion"][a]
+            lines.append(f"| `{c}` | {a} | {_fmt(s['mean_abs_deg'])} | {_fmt(s['rms_deg'])} | "
+                         f"{_fmt(s['max_abs_deg'])} | {_fmt(b['attitude']['final_deg'][a])} | "
+                         f"{_fmt(s_rel['rms_deg'])} | {_fmt(b['settled_start_deg'][a])} |")
+    lines += ["", "During the hold (RMS, deg): " + "; ".join(
+        f"`{c}` " + " / ".join(_fmt(b["attitude"]["hold"][a]["rms_deg"]) for a in AXES)
+        for c, b in corr.items()), ""]
+
+    lines += ["## Body position error (m)", "",
+              "| correction | mean | RMS | max | final | final x / y / z | RMS rel. to settled start |",
+              "| --- | --- | --- | --- | --- | --- | --- |"]
+    for c, b in corr.items():
+        p = b["position"]
+        lines.append(f"| `{c}` | {_fmt(p['motion']['mean_m'], 5)} | {_fmt(p['motion']['rms_m'], 5)} | "
+                     f"{_fmt(p['motion']['max_m'], 5)} | {_fmt(p['final_m'], 5)} | "
+                     + " / ".join(_fmt(v, 5) for v in p["final_xyz_m"])
+                     + f" | {_fmt(b['position_relative_to_settled_start']['motion']['rms_m'], 5)} |")
+    lines.append("")
+
+    lines += ["## Feet (over the motion)", "",
+              f"Unloaded: normal force below {UNLOADED_N:g} N. Tangential: sum over feet of |friction force| "
+              "(mean), the magnitude of their vector sum (net, what moves the body), and the difference "
+              "(internal: legs fighting each other). Travel: path length of the contact point on the "
+              "ground; slip: integral of the foot's material-point speed at the contact (0 when rolling).", "",
+              "| correction | min load (N) | unloaded share (%) | tangential sum / net / internal (N) |"
+              " contact travel max (mm) | slip max (mm) | peak torque (N m) | saturated (%) |",
+              "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for c, b in corr.items():
+        ct, tq = b["contacts"], b["torques"]
+        travel = max(v for v in ct["contact_travel_m"].values())
+        slip = max(v for v in ct["slip_distance_m"].values())
+        lines.append(f"| `{c}` | {ct['min_normal_force_any_N']:.2f} | {100 * ct['unloaded_share_any']:.1f} | "
+                     f"{ct['tangential_sum_mean_N']:.2f} / {ct['tangential_net_mean_N']:.2f} / "
+                     f"{ct['tangential_internal_mean_N']:.2f} | {1e3 * travel:.2f} | {1e3 * slip:.2f} | "
+                     f"{max(tq['peak_abs_Nm'].values()):.2f} | {100 * tq['saturated_share']:.1f} |")
+    lines += ["", "Minimum load per foot (N):", "",
+              "| correction | " + " | ".join(next(iter(corr.values()))["contacts"]["min_normal_force_N"]) + " |",
+              "| --- |" + " --- |" * len(next(iter(corr.values()))["contacts"]["min_normal_force_N"])]
+    for c, b in corr.items():
+        lines.append(f"| `{c}` | " + " | ".join(f"{v:.2f}" for v in b["contacts"]["min_normal_force_N"].values())
+                     + " |")
+    lines.append("")
+
+    fig = metrics.get("figures", {})
+    lines += ["## Figures", "",
+              f"Attitude against the plan (paper Figure 6); panels (d-f) show error2 = |none - plan|, "
+              f"error3 = |{fig.get('attitude', {}).get('error_panels_correction')} - plan| and error1 = "
+              "error2 - error3.", "", "![attitude](attitude.png)", "",
+              f"The `{fig.get('snapshots', {}).get('correction')}` run every 0.5 s (paper Figure 5), "
+              f"drawn by: {fig.get('snapshots', {}).get('method')}.", "", "![snapshots](snapshots.png)", ""]
+
+    warnings = {c: b["mujoco_warnings"] for c, b in corr.items() if b["mujoco_warnings"]}
+    lines += ["## Notes", "",
+              f"- Settling: " + "; ".join(
+                  f"`{c}` still after {_fmt(b['settle']['still_after_s'], 3)} s" for c, b in corr.items()),
+              f"- MuJoCo warnings: {warnings if warnings else 'none'}.",
+              f"- Wall time of this run: {wall_s:.1f} s (not in metrics.json, which depends on the inputs only).",
+              "- Files: `metrics.json` (every number), `timeseries.csv` (plan and measured attitude and "
+              "position, joint commands), `log.npz` (every sampled array), `robot.toml` and "
+              "`scenario.toml` (the inputs, to repeat the run).", "",
+              "Repeat: `hexapose experiment --robot robot.toml --scenario scenario.toml`", ""]
+    return "\n".join(lines)
+
+
+def write_run_folder(out: pathlib.Path, robot: Robot, scenario: Scenario,
+                     logs: dict[str, CorrectionLog], metrics: dict[str, Any], wall_s: float) -> None:
+    """Write every file of `RUN_FILES` but the figures (already drawn) into `out`."""
+    write_json(out / "metrics.json", metrics)
+    _write_timeseries(out / "timeseries.csv", robot, logs)
+    _write_log(out / "log.npz", logs)
+    (out / "robot.toml").write_text(robot.spec.text, encoding="utf-8")
+    (out / "scenario.toml").write_text(scenario.text, encoding="utf-8")
+    (out / "report.md").write_text(_report_md(metrics, wall_s), encoding="utf-8")
+
+
+# --- summaries ----------------------------------------------------------------------------
+
+
+def summary_table(metrics: dict[str, Any], wall_s: float = 0.0):
+    """Per correction: RMS attitude errors (deg), reductions (mean |e|, the paper's, %),
+    minimum foot load and the share of time a foot was unloaded."""
+    from rich.table import Table
+
+    sc, rb = metrics["scenario"], metrics["robot"]
+    p = PAPER_REDUCTION_PERCENT
+    table = Table(title=f"{sc['name']} on {rb['name']} ({rb['foot_shape']} R = {rb['foot_radius_m'] * 1e3:g} mm, "
+                        f"kp {rb['servo']['kp_Nm_per_rad']:g})",
+                  caption=f"reduction = 1 - mean|e_c|/mean|e_none| over the motion; the paper: "
+                          f"{p['heading']} / {p['roll']} / {p['pitch']} %"
+                          + (f"; {wall_s:.1f} s wall" if wall_s else ""))
+    table.add_column("correction")
+    for a in AXES:
+        table.add_column(f"RMS {a}\n(deg)", justify="right")
+    for a in AXES:
+        table.add_column(f"red. {a}\n(%)", justify="right")
+    table.add_column("min load\n(N)", justify="right")
+    table.add_column(f"unloaded\n(% time)", justify="right")
+    for c, b in metrics["corrections"].items():
+        rms = [f"{b['attitude']['motion'][a]['rms_deg']:.4f}" for a in AXES]
+        red = b.get("reduction_vs_none", {}).get("mean_abs_percent", {})
+        reds = [_pct(red.get(a)) if red else "-" for a in AXES]
+        ct = b["contacts"]
+        table.add_row(c, *rms, *reds, f"{ct['min_normal_force_any_N']:.2f}",
+                      f"{100 * ct['unloaded_share_any']:.1f}")
+    return table
+
+
+def sweep_summary_table(metrics: dict[str, Any]):
+    """Per grid point and correction: RMS attitude errors (deg) and RMS-based reductions."""
+    from rich.table import Table
+
+    sw = metrics["sweep"]
+    table = Table(title=f"sweep of {sw['key']} ({sw['robot']}, {sw['scenario']})",
+                  caption="RMS errors over the motion; red. = 1 - mean|e_c|/mean|e_none| (the paper's)")
+    table.add_column(sw["key"])
+    table.add_column("correction")
+    for a in AXES:
+        table.add_column(f"RMS {a}\n(deg)", justify="right")
+    for a in AXES:
+        table.add_column(f"red. {a}\n(%)", justify="right")
+    table.add_column("min load\n(N)", justify="right")
+    for point in sw["points"]:
+        if point.get("error"):
+            table.add_row(str(point["value"]), "[red]failed[/red]", point["error"][:60])
+            continue
+        for c, row in point["corrections"].items():
+            table.add_row(str(point["value"]), c,
+                          *(f"{row['rms_deg'][a]:.4f}" for a in AXES),
+                          *(_pct(row["reduction_mean_abs_percent"].get(a)) if row["reduction_mean_abs_percent"]
+                            else "-" for a in AXES),
+                          f"{row['min_normal_force_any_N']:.2f}")
+    return table

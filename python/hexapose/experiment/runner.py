@@ -1,0 +1,368 @@
+"""Run the experiment: plan, solve, simulate and measure each foot correction.
+
+Per correction (docs/experiment.md, MATH.md section 6):
+1. q (N, n_legs, 3) rad = `robot.solve_trajectory(plan(start, goal, ...), correction=c)`;
+   feed-forward joint velocities qd = `np.gradient(q, t)`: second-order central
+   differences at the control instants, first-order one-sided at the two ends (so the
+   linear profile's start velocity is commanded at once, as the paper's servos see it).
+2. A fresh `SimRobot`: reset at the start pose with q[0], settle `motion.settle` s holding
+   q[0], play q at the control rate (each command held for the physics steps up to the
+   next control instant), then hold q[-1] (zero velocity) for `motion.hold` s.
+3. Sampled at every control instant t_k (s from the start of the motion), before the
+   command of t_k is applied: body position and rotation (MuJoCo state, exact at t_k), the
+   IMU reading (the scenario's noise model, seeded), measured joint angles, and the servo
+   torques of the step that ended at t_k. Every `CONTACT_PERIOD_S` the foot contacts
+   (costly) and each foot's slip velocity are read as well.
+"""
+
+from __future__ import annotations
+
+import datetime
+import math
+import pathlib
+import sys
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable, Sequence
+
+import mujoco
+import numpy as np
+
+from .. import _core
+from ..errors import HexaposeError
+from ..pose import Pose
+from ..robot import CORRECTIONS, Robot
+from ..scenario import Scenario, load_scenario_file
+from ..scenarios import DEFAULT_SCENARIO, packaged_scenario_path
+from ..sim import Imu, SettleReport, SimRobot
+from ..trajectory import Trajectory, plan
+
+__all__ = ["CorrectionLog", "ExperimentResult", "run", "simulate_correction", "plan_for",
+           "CONTACT_PERIOD_S", "SNAPSHOT_PERIOD_S", "default_scenario"]
+
+CONTACT_PERIOD_S = 0.01
+"""s, foot contacts are sampled this often (`SimRobot.foot_contacts` costs ~0.2 ms)."""
+SNAPSHOT_PERIOD_S = 0.5
+"""s, the paper's Figure 5 shows the robot this often."""
+_PROGRESS_CHUNK = 250  # samples between progress updates
+
+
+@dataclass(frozen=True, eq=False)
+class CorrectionLog:
+    """Everything measured in one correction's simulation. K samples at the control
+    instants (the motion's N, then the hold's), M contact samples, S snapshots."""
+
+    correction: str
+    times: np.ndarray
+    """(K,) s from the start of the motion (0 at the end of settling)."""
+    sim_times: np.ndarray
+    """(K,) s, MuJoCo's clock at each sample (settling included), to check the alignment."""
+    n_motion: int
+    """Samples 0 .. n_motion - 1 are the motion (the last at t = duration), the rest the hold."""
+    plan_positions: np.ndarray
+    """(K, 3) m, W: the planned COG (the goal during the hold)."""
+    plan_euler: np.ndarray
+    """(K, 3) rad, planned (heading, roll, pitch), paper convention."""
+    q_cmd: np.ndarray
+    """(K, n_legs, 3) rad, the joint command applied from t_k on."""
+    qd_cmd: np.ndarray
+    """(K, n_legs, 3) rad/s, the feed-forward velocity applied from t_k on."""
+    p_WB: np.ndarray
+    """(K, 3) m, W: the simulated COG."""
+    R_WB: np.ndarray
+    """(K, 3, 3): the simulated body rotation (truth)."""
+    R_WB_imu: np.ndarray
+    """(K, 3, 3): the IMU's reading of it (scenario noise model)."""
+    euler: np.ndarray
+    """(K, 3) rad, measured (IMU) (heading, roll, pitch), paper convention."""
+    euler_true: np.ndarray
+    """(K, 3) rad, true (heading, roll, pitch), paper convention."""
+    q_meas: np.ndarray
+    """(K, n_legs, 3) rad, measured joint angles."""
+    torques: np.ndarray
+    """(K, n_legs, 3) N m, servo torques of the physics step that ended at t_k."""
+    contact_index: np.ndarray
+    """(M,) int, the samples at which contacts were read."""
+    normal_force: np.ndarray
+    """(M, n_legs) N, >= 0."""
+    tangential_force_W: np.ndarray
+    """(M, n_legs, 3) N, W: friction force on each foot."""
+    p_WA: np.ndarray
+    """(M, n_legs, 3) m, W: contact points (centre of pressure), NaN off the ground."""
+    in_contact: np.ndarray
+    """(M, n_legs) bool."""
+    slip_velocity_W: np.ndarray
+    """(M, n_legs, 3) m/s, W: tangential velocity of the foot's material point at the
+    contact point (0 for pure rolling), NaN off the ground."""
+    settle: SettleReport
+    warnings: dict[str, int]
+    """MuJoCo warnings over the whole simulation."""
+    snapshot_index: np.ndarray
+    """(S,) int, samples every `SNAPSHOT_PERIOD_S` of the motion."""
+    snapshot_qpos: np.ndarray
+    """(S, nq) MuJoCo qpos at those samples, for rendering."""
+    mjcf: str
+    wall_time_s: float
+    """s of wall clock for the solve and the simulation (not part of the metrics)."""
+
+
+def default_scenario() -> Scenario:
+    """The packaged `paper` scenario."""
+    return load_scenario_file(packaged_scenario_path(DEFAULT_SCENARIO))
+
+
+def plan_for(robot: Robot, scenario: Scenario) -> tuple[Pose, Pose, Trajectory]:
+    """The scenario's start and goal poses on `robot`, and the planned trajectory."""
+    s, g = scenario.start_pose(robot.spec), scenario.goal
+    start = Pose.from_euler(s.position, s.attitude, s.convention)
+    goal = Pose.from_euler(g.position, g.attitude, g.convention)
+    m = scenario.motion
+    trajectory = plan(start, goal, m.duration, m.control_rate, m.profile, m.rotation)
+    return start, goal, trajectory
+
+
+def simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory,
+                        correction: str,
+                        on_progress: Callable[[int], None] | None = None) -> CorrectionLog:
+    """Solve `trajectory` with `correction` and play it on a fresh simulated robot."""
+    wall0 = time.perf_counter()
+    motion = scenario.motion
+    q = robot.solve_trajectory(trajectory, correction=correction)  # (N, n_legs, 3) rad
+    times_plan = trajectory.times
+    N = len(times_plan)
+    # feed-forward velocity, rad/s: central differences inside, one-sided at the ends
+    qd = np.gradient(q, times_plan, axis=0) if N > 1 else np.zeros_like(q)
+    qd[-1] = 0.0  # the motion stops at its last instant; the hold commands zero velocity
+
+    sim = SimRobot(robot.spec, scenario.sim)
+    imu = Imu(scenario.sensor)
+    start = trajectory.pose(0)
+    sim.reset(q[0], start.position, start.rotation)
+    settle = sim.settle(motion.settle)
+    t_motion0 = sim.time
+
+    dt = sim.timestep
+    period = motion.control_period
+    steps_per_control = scenario.physics_steps_per_control
+    # physics steps from each control instant to the next (the last interval may be short)
+    steps = np.rint(np.diff(times_plan) / dt).astype(int)
+    n_hold = int(round(motion.hold / period))
+    K = N + n_hold
+    times = np.concatenate([times_plan, times_plan[-1] + period * np.arange(1, n_hold + 1)])
+    contact_every = max(1, int(round(CONTACT_PERIOD_S / period)))
+    snapshot_every = max(1, int(round(SNAPSHOT_PERIOD_S / period)))
+
+    n = robot.n_legs
+    p_WB = np.empty((K, 3))
+    R_WB = np.empty((K, 3, 3))
+    R_imu = np.empty((K, 3, 3))
+    q_meas = np.empty((K, n, 3))
+    torques = np.empty((K, n, 3))
+    sim_times = np.empty(K)
+    q_cmd = np.concatenate([q, np.repeat(q[-1:], n_hold, axis=0)])
+    qd_cmd = np.concatenate([qd, np.zeros((n_hold, n, 3))])
+    contact_index = np.arange(0, K, contact_every)
+    M = len(contact_index)
+    normal = np.empty((M, n))
+    tangential = np.empty((M, n, 3))
+    p_WA = np.empty((M, n, 3))
+    in_contact = np.empty((M, n), dtype=bool)
+    slip = np.empty((M, n, 3))
+    snapshot_index = np.arange(0, N, snapshot_every)
+    snapshot_qpos = np.empty((len(snapshot_index), sim.model.nq))
+
+    j_contact = 0
+    j_snap = 0
+    velocity6 = np.empty(6)
+    done_since_report = 0
+    for k in range(K):
+        # sample the state at t_k, before the command of t_k acts
+        sim_times[k] = sim.time
+        p_WB[k] = sim.body_position()
+        R_WB[k] = sim.body_rotation()
+        R_imu[k] = imu.read(sim).R_WB
+        q_meas[k] = sim.joint_angles()
+        torques[k] = sim.joint_torques()
+        if j_contact < M and contact_index[j_contact] == k:
+            c = sim.foot_contacts()
+            normal[j_contact] = c.normal_force
+            tangential[j_contact] = c.tangential_force_W
+            p_WA[j_contact] = c.p_WA
+            in_contact[j_contact] = c.in_contact
+            slip[j_contact] = _slip_velocities(sim, c.p_WA, velocity6)
+            j_contact += 1
+        if j_snap < len(snapshot_index) and snapshot_index[j_snap] == k:
+            snapshot_qpos[j_snap] = sim.data.qpos
+            j_snap += 1
+        # command and advance to the next control instant
+        if k < N:
+            sim.command(q[k], qd[k])
+        if k < K - 1:
+            sim.step(int(steps[k]) if k < N - 1 else steps_per_control)
+        done_since_report += 1
+        if on_progress is not None and done_since_report >= _PROGRESS_CHUNK:
+            on_progress(done_since_report)
+            done_since_report = 0
+    if on_progress is not None and done_since_report:
+        on_progress(done_since_report)
+
+    plan_euler_motion = trajectory.euler("paper")
+    plan_euler = np.concatenate([plan_euler_motion, np.repeat(plan_euler_motion[-1:], n_hold, 0)])
+    plan_positions = np.concatenate([trajectory.positions,
+                                     np.repeat(trajectory.positions[-1:], n_hold, axis=0)])
+    return CorrectionLog(
+        correction=correction, times=times, sim_times=sim_times - t_motion0, n_motion=N,
+        plan_positions=plan_positions, plan_euler=plan_euler, q_cmd=q_cmd, qd_cmd=qd_cmd,
+        p_WB=p_WB, R_WB=R_WB, R_WB_imu=R_imu,
+        euler=_core.matrices_to_euler(R_imu, "paper"),
+        euler_true=_core.matrices_to_euler(R_WB, "paper"),
+        q_meas=q_meas, torques=torques, contact_index=contact_index, normal_force=normal,
+        tangential_force_W=tangential, p_WA=p_WA, in_contact=in_contact, slip_velocity_W=slip,
+        settle=settle, warnings=sim.warnings(), snapshot_index=snapshot_index,
+        snapshot_qpos=snapshot_qpos, mjcf=sim.mjcf, wall_time_s=time.perf_counter() - wall0)
+
+
+def _slip_velocities(sim: SimRobot, p_WA: np.ndarray, buffer: np.ndarray) -> np.ndarray:
+    """(n_legs, 3) m/s: tangential velocity of each foot's material point at its contact
+    point (flat ground, normal +z), from MuJoCo's velocities; NaN off the ground."""
+    out = np.full((sim.n_legs, 3), np.nan)
+    m, d = sim.model, sim.data
+    contacts = p_WA.tolist()
+    for leg, geom in enumerate(sim.foot_geom_ids.tolist()):
+        ax, ay, az = contacts[leg]
+        if not (math.isfinite(ax) and math.isfinite(ay) and math.isfinite(az)):
+            continue
+        # [angular, linear] velocity of the geom at its centre, world orientation
+        mujoco.mj_objectVelocity(m, d, _OBJ_GEOM, geom, buffer, 0)
+        wx, wy, wz, vx, vy, _ = buffer.tolist()
+        cx, cy, cz = d.geom_xpos[geom].tolist()
+        rx, ry, rz = ax - cx, ay - cy, az - cz
+        # v_A = v_C + w x (A - C), its part along the ground
+        out[leg] = (vx + wy * rz - wz * ry, vy + wz * rx - wx * rz, 0.0)
+    return out
+
+
+_OBJ_GEOM = int(mujoco.mjtObj.mjOBJ_GEOM)
+
+
+# --- the run -------------------------------------------------------------------------------
+
+
+@dataclass(eq=False)
+class ExperimentResult:
+    """What `run` returns: the run folder, the metrics (as in metrics.json), and for a sweep
+    the result of every grid point."""
+
+    out: pathlib.Path
+    metrics: dict[str, Any]
+    logs: dict[str, CorrectionLog] = field(default_factory=dict, repr=False)
+    """Per correction, the raw measurements (empty for a sweep)."""
+    points: list["ExperimentResult"] = field(default_factory=list, repr=False)
+    """A sweep's grid points, in order (empty for a single run)."""
+    wall_time_s: float = 0.0
+    """s of wall clock for the whole run, figures included (not in the metrics)."""
+    timing: dict[str, float] = field(default_factory=dict)
+    """s of wall clock per phase (simulation, figures, files); not in the metrics."""
+
+    def summary(self):
+        """A rich Table fitting one screen."""
+        from .report import summary_table, sweep_summary_table
+
+        if "sweep" in self.metrics:
+            return sweep_summary_table(self.metrics)
+        return summary_table(self.metrics, self.wall_time_s)
+
+
+def _check_corrections(corrections: Sequence[str] | None, scenario: Scenario) -> list[str]:
+    if corrections is None:
+        return list(scenario.motion.corrections)
+    if isinstance(corrections, str):
+        corrections = [corrections]
+    chosen = list(corrections)
+    if not chosen:
+        raise HexaposeError("corrections must name at least one of " + ", ".join(CORRECTIONS))
+    for c in chosen:
+        if c not in CORRECTIONS:
+            raise HexaposeError(f"unknown correction {c!r}; expected one of {', '.join(CORRECTIONS)}")
+    if len(set(chosen)) != len(chosen):
+        raise HexaposeError(f"corrections repeat: {', '.join(chosen)}")
+    return chosen
+
+
+def _default_out(scenario: Scenario, robot: Robot, suffix: str = "") -> pathlib.Path:
+    stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
+    base = pathlib.Path("runs") / f"{scenario.name}-{robot.name}{suffix}-{stamp}"
+    out, i = base, 1
+    while out.exists():
+        i += 1
+        out = base.with_name(f"{base.name}-{i}")
+    return out
+
+
+def _progress_bar(enabled: bool):
+    from rich.console import Console
+    from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
+                               TimeElapsedColumn)
+
+    console = Console(stderr=True)
+    return Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
+                    TimeElapsedColumn(), console=console,
+                    disable=not (enabled and console.is_terminal), transient=False)
+
+
+def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections: list[str],
+               progress=None, label: str = "") -> ExperimentResult:
+    """One run into `out` (created); `progress` is a rich Progress or None."""
+    from .figures import attitude_figure, snapshots_figure
+    from .metrics import compute_metrics
+    from .report import write_run_folder
+
+    wall0 = time.perf_counter()
+    out.mkdir(parents=True, exist_ok=True)
+    _, _, trajectory = plan_for(robot, scenario)
+    n_samples = len(trajectory) + int(round(scenario.motion.hold / scenario.motion.control_period))
+    logs: dict[str, CorrectionLog] = {}
+    for c in corrections:
+        task = None
+        if progress is not None:
+            task = progress.add_task(f"{label}{c:>9}", total=n_samples)
+        advance = (lambda k, task=task: progress.update(task, advance=k)) if task is not None else None
+        logs[c] = simulate_correction(robot, scenario, trajectory, c, advance)
+    t_sim = time.perf_counter()
+    metrics = compute_metrics(robot, scenario, logs)
+    figures = {"attitude": attitude_figure(out / "attitude.png", logs, metrics)}
+    t_fig = time.perf_counter()
+    figures["snapshots"] = snapshots_figure(out / "snapshots.png", robot, logs)
+    t_snap = time.perf_counter()
+    metrics["figures"] = figures
+    write_run_folder(out, robot, scenario, logs, metrics, t_snap - wall0)
+    t_end = time.perf_counter()
+    timing = {"simulation_s": t_sim - wall0, "attitude_figure_s": t_fig - t_sim,
+              "snapshots_s": t_snap - t_fig, "files_s": t_end - t_snap, "total_s": t_end - wall0}
+    return ExperimentResult(out=out, metrics=metrics, logs=logs, wall_time_s=t_end - wall0, timing=timing)
+
+
+def run(robot: Robot | None = None, scenario: Scenario | None = None,
+        out: pathlib.Path | str | None = None, sweep: tuple[str, list[Any]] | None = None,
+        corrections: list[str] | None = None, progress: bool = True) -> ExperimentResult:
+    """Run the experiment and write the run folder.
+
+    robot: default `Robot.default()`; scenario: default the packaged `paper`;
+    out: the run folder, default `runs/<scenario>-<robot>-<UTC timestamp>`;
+    sweep: (key, values), e.g. ("foot_radius", ["0", "0.005", "0.01"]), see `SWEEP_KEYS`;
+    corrections: default the scenario's; progress: a rich progress bar on a terminal.
+    Raises HexaposeError on bad arguments (unknown correction, sweep key or value).
+    """
+    from .sweep import parse_sweep, run_sweep
+
+    robot = Robot.default() if robot is None else robot
+    scenario = default_scenario() if scenario is None else scenario
+    chosen = _check_corrections(corrections, scenario)
+    parsed = parse_sweep(sweep) if sweep is not None else None  # fail before any work
+    if out is None:
+        out = _default_out(scenario, robot, f"-sweep-{parsed[0]}" if parsed else "")
+    out = pathlib.Path(out)
+    with _progress_bar(progress and sys.stderr is not None) as bar:
+        if parsed is not None:
+            return run_sweep(robot, scenario, out, parsed, chosen, bar)
+        return run_single(robot, scenario, out, chosen, bar)

@@ -1,0 +1,259 @@
+"""Sweeps: the experiment repeated over a grid of one setting.
+
+Keys (aliases in brackets):
+- `foot_radius` [foot.radius]: m, >= 0. The robot keeps its round shape (a point robot
+  becomes a sphere); 0 makes a point foot.
+- `servo_kp` [servo.kp]: N m/rad, > 0, the servos' proportional gain (damping unchanged).
+- `friction` [sim.friction]: > 0, the tangential friction coefficient of feet and ground.
+- `profile` [motion.profile]: "linear" | "min_jerk".
+Each variant is made with `dataclasses.replace` on the robot spec or the scenario, and its
+copied text (robot.toml / scenario.toml in the point's folder) is the original with the
+swept key rewritten and checked by parsing it back, so every point can be repeated.
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import math
+import pathlib
+import re
+from typing import Any, Callable
+
+import numpy as np
+
+from ..errors import HexaposeError
+from ..robot import Robot
+from ..robot_file import FootSpec, parse_robot_toml
+from ..scenario import PROFILES, Scenario, parse_scenario_toml
+from .metrics import AXES
+
+__all__ = ["SWEEP_KEYS", "parse_sweep", "apply_sweep_value", "run_sweep", "SWEEP_FILES"]
+
+SWEEP_KEYS: dict[str, str] = {
+    "foot_radius": "foot radius, m (0 = point foot)",
+    "servo_kp": "servo proportional gain, N m/rad",
+    "friction": "tangential friction coefficient",
+    "profile": "time scaling: " + " | ".join(PROFILES),
+}
+_ALIASES = {"foot.radius": "foot_radius", "servo.kp": "servo_kp", "sim.friction": "friction",
+            "motion.profile": "profile"}
+SWEEP_FILES = ("sweep.csv", "sweep.png", "sweep.md", "metrics.json")
+
+
+def _number(key: str, value: Any, minimum: float, strict: bool) -> float:
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        raise HexaposeError(f"sweep {key}: value {value!r} is not a number") from None
+    if not math.isfinite(x) or x < minimum or (strict and x == minimum):
+        raise HexaposeError(f"sweep {key}: value {value!r} must be {'>' if strict else '>='} {minimum:g}")
+    return x
+
+
+def parse_sweep(sweep: tuple[str, list[Any]]) -> tuple[str, list[Any], list[str]]:
+    """(key, values) -> (canonical key, parsed values, labels); HexaposeError when the key or
+    a value is not accepted."""
+    try:
+        key, values = sweep
+    except (TypeError, ValueError):
+        raise HexaposeError(f"sweep must be (key, [values]), got {sweep!r}") from None
+    canonical = _ALIASES.get(key, key)
+    if canonical not in SWEEP_KEYS:
+        raise HexaposeError(f"unknown sweep key {key!r}; sweepable: "
+                            + ", ".join(f"{k} ({v})" for k, v in SWEEP_KEYS.items()))
+    values = list(values) if not isinstance(values, str) else [values]
+    if not values:
+        raise HexaposeError(f"sweep {canonical}: no values")
+    if canonical == "profile":
+        parsed = [str(v) for v in values]
+        for v in parsed:
+            if v not in PROFILES:
+                raise HexaposeError(f"sweep profile: unknown value {v!r}; expected one of {', '.join(PROFILES)}")
+    elif canonical == "foot_radius":
+        parsed = [_number(canonical, v, 0.0, strict=False) for v in values]
+    else:
+        parsed = [_number(canonical, v, 0.0, strict=True) for v in values]
+    if len(set(parsed)) != len(parsed):
+        raise HexaposeError(f"sweep {canonical}: values repeat: {values!r}")
+    labels = [str(v) if not isinstance(v, float) else f"{v:g}" for v in parsed]
+    return canonical, parsed, labels
+
+
+def _patch_toml(text: str, table: str, key: str, value: str) -> str:
+    """`text` with `key = value` in `[table]` (replacing a one-line value, or added)."""
+    lines = text.splitlines()
+    header = re.compile(r"^\s*\[([^\[\]]+)\]\s*(#.*)?$")
+    start = end = None
+    for i, line in enumerate(lines):
+        m = header.match(line)
+        if m and start is None and m.group(1).strip() == table:
+            start = i
+        elif start is not None and (m or line.lstrip().startswith("[[")):
+            end = i
+            break
+    new = f"{key} = {value}   # set by the sweep"
+    if start is None:
+        return text.rstrip("\n") + f"\n\n[{table}]\n{new}\n"
+    end = len(lines) if end is None else end
+    assign = re.compile(rf"^\s*{re.escape(key)}\s*=")
+    for i in range(start + 1, end):
+        if assign.match(lines[i]):
+            lines[i] = new
+            return "\n".join(lines) + "\n"
+    lines.insert(start + 1, new)
+    return "\n".join(lines) + "\n"
+
+
+def _checked(text: str, parse: Callable[[str], Any], check: Callable[[Any], bool], original: str) -> str:
+    """The patched text if it parses back to the swept value, else the original text with a
+    comment saying what was overridden."""
+    try:
+        if check(parse(text)):
+            return text
+    except ValueError:
+        pass
+    return "# NOTE: this run overrode a setting of this file (see sweep.md)\n" + original
+
+
+def apply_sweep_value(robot: Robot, scenario: Scenario, key: str, value: Any) -> tuple[Robot, Scenario]:
+    """The robot and scenario of one grid point."""
+    spec = robot.spec
+    if key == "foot_radius":
+        if value == 0.0:
+            foot = FootSpec(shape="point", radius=0.0)
+        else:
+            foot = FootSpec(shape=spec.foot.shape if spec.foot.shape != "point" else "sphere", radius=value)
+            shortest = min(leg.tibia_length for leg in spec.legs)
+            if value >= shortest:
+                raise HexaposeError(f"sweep foot_radius: {value:g} m must be below the tibia length {shortest:g} m")
+        text = _patch_toml(_patch_toml(spec.text, "foot", "shape", f'"{foot.shape}"'), "foot", "radius",
+                           repr(float(foot.radius)))
+        text = _checked(text, parse_robot_toml, lambda s: s.foot == foot, spec.text)
+        return Robot(dataclasses.replace(spec, foot=foot, text=text)), scenario
+    if key == "servo_kp":
+        servo = dataclasses.replace(spec.servo, kp=value)
+        text = _checked(_patch_toml(spec.text, "servo", "kp", repr(float(value))), parse_robot_toml,
+                        lambda s: s.servo == servo, spec.text)
+        return Robot(dataclasses.replace(spec, servo=servo, text=text)), scenario
+    if key == "friction":
+        friction = (value,) + tuple(scenario.sim.friction[1:])
+        sim = dataclasses.replace(scenario.sim, friction=friction)
+        text = _checked(_patch_toml(scenario.text, "sim", "friction", "[" + ", ".join(map(repr, friction)) + "]"),
+                        parse_scenario_toml, lambda s: s.sim == sim, scenario.text)
+        return robot, dataclasses.replace(scenario, sim=sim, text=text)
+    if key == "profile":
+        motion = dataclasses.replace(scenario.motion, profile=value)
+        text = _checked(_patch_toml(scenario.text, "motion", "profile", f'"{value}"'), parse_scenario_toml,
+                        lambda s: s.motion == motion, scenario.text)
+        return robot, dataclasses.replace(scenario, motion=motion, text=text)
+    raise HexaposeError(f"unknown sweep key {key!r}")
+
+
+def _point_row(metrics: dict[str, Any]) -> dict[str, Any]:
+    rows = {}
+    for c, b in metrics["corrections"].items():
+        red = b.get("reduction_vs_none", {})
+        rows[c] = {
+            "rms_deg": {a: b["attitude"]["motion"][a]["rms_deg"] for a in AXES},
+            "mean_abs_deg": {a: b["attitude"]["motion"][a]["mean_abs_deg"] for a in AXES},
+            "final_deg": dict(b["attitude"]["final_deg"]),
+            "reduction_mean_abs_percent": dict(red.get("mean_abs_percent", {})),
+            "reduction_rms_percent": dict(red.get("rms_percent", {})),
+            "reduction_final_percent": dict(red.get("final_percent", {})),
+            "position_rms_m": b["position"]["motion"]["rms_m"],
+            "min_normal_force_any_N": b["contacts"]["min_normal_force_any_N"],
+            "unloaded_share_any": b["contacts"]["unloaded_share_any"],
+            "tangential_internal_mean_N": b["contacts"]["tangential_internal_mean_N"],
+        }
+    return rows
+
+
+def run_sweep(robot: Robot, scenario: Scenario, out: pathlib.Path,
+              parsed: tuple[str, list[Any], list[str]], corrections: list[str], progress):
+    """Run every grid point into `out/<key>=<value>/` and write the sweep's files."""
+    import time
+
+    from .figures import sweep_figure
+    from .report import write_json
+    from .runner import ExperimentResult, run_single
+
+    wall0 = time.perf_counter()
+    key, values, labels = parsed
+    out.mkdir(parents=True, exist_ok=True)
+    # build every variant first, so a bad value fails before any simulation
+    variants = [apply_sweep_value(robot, scenario, key, v) for v in values]
+    points, results = [], []
+    for value, label, (r, s) in zip(values, labels, variants):
+        folder = out / f"{key}={label}"
+        try:
+            result = run_single(r, s, folder, corrections, progress, label=f"{key}={label} ")
+        except HexaposeError as exc:
+            points.append({"value": value, "label": label, "folder": folder.name,
+                           "error": f"{type(exc).__name__}: {exc}"})
+            continue
+        results.append(result)
+        points.append({"value": value, "label": label, "folder": folder.name, "error": None,
+                       "corrections": _point_row(result.metrics)})
+    metrics = {"sweep": {"key": key, "description": SWEEP_KEYS[key], "values": values, "labels": labels,
+                         "robot": robot.name, "scenario": scenario.name, "corrections": corrections,
+                         "points": points}}
+    write_json(out / "metrics.json", metrics)
+    _write_csv(out / "sweep.csv", key, points, corrections)
+    numeric = key != "profile"
+    x = [v * 1e3 if key == "foot_radius" else v for v in values] if numeric else None
+    x_label = {"foot_radius": "foot radius (mm)", "servo_kp": "servo kp (N m/rad)",
+               "friction": "friction coefficient", "profile": "profile"}[key]
+    rms = {c: np.array([[p["corrections"][c]["rms_deg"][a] if not p["error"] else np.nan for a in AXES]
+                        for p in points]) for c in corrections}
+    sweep_figure(out / "sweep.png", key, labels, x, x_label, rms)
+    (out / "sweep.md").write_text(_sweep_md(metrics), encoding="utf-8")
+    return ExperimentResult(out=out, metrics=metrics, points=results, wall_time_s=time.perf_counter() - wall0)
+
+
+def _write_csv(path: pathlib.Path, key: str, points: list[dict[str, Any]], corrections: list[str]) -> None:
+    header = [key, "correction"] + [f"rms_{a}_deg" for a in AXES] + [f"mean_abs_{a}_deg" for a in AXES] \
+        + [f"final_{a}_deg" for a in AXES] + [f"reduction_mean_abs_{a}_percent" for a in AXES] \
+        + [f"reduction_rms_{a}_percent" for a in AXES] \
+        + ["position_rms_m", "min_normal_force_N", "unloaded_share", "tangential_internal_mean_N", "error"]
+    with path.open("w", newline="", encoding="utf-8") as f:
+        w = csv.writer(f)
+        w.writerow(header)
+        for p in points:
+            if p["error"]:
+                w.writerow([p["label"], ""] + [""] * (len(header) - 3) + [p["error"]])
+                continue
+            for c in corrections:
+                row = p["corrections"][c]
+                cells = [row["rms_deg"][a] for a in AXES] + [row["mean_abs_deg"][a] for a in AXES] \
+                    + [row["final_deg"][a] for a in AXES] \
+                    + [row["reduction_mean_abs_percent"].get(a, "") for a in AXES] \
+                    + [row["reduction_rms_percent"].get(a, "") for a in AXES] \
+                    + [row["position_rms_m"], row["min_normal_force_any_N"], row["unloaded_share_any"],
+                       row["tangential_internal_mean_N"], ""]
+                w.writerow([p["label"], c] + ["" if v is None else (repr(v) if isinstance(v, float) else v)
+                                              for v in cells])
+
+
+def _sweep_md(metrics: dict[str, Any]) -> str:
+    sw = metrics["sweep"]
+    pct = lambda x: "-" if x is None else f"{x:.1f}"  # noqa: E731
+    lines = [f"# Sweep of `{sw['key']}` ({sw['description']})", "",
+             f"Robot `{sw['robot']}`, scenario `{sw['scenario']}`. Each grid point is a full run in its "
+             "folder (report.md, figures, metrics.json). RMS attitude errors over the motion (deg) and the "
+             "reduction against `none`, 1 - mean|e_c|/mean|e_none| (the paper's definition, %).", "",
+             "![sweep](sweep.png)", "",
+             f"| {sw['key']} | correction | RMS heading / roll / pitch (deg) | reduction h / r / p (%) |"
+             " min load (N) | unloaded (%) |",
+             "| --- | --- | --- | --- | --- | --- |"]
+    for p in sw["points"]:
+        if p["error"]:
+            lines.append(f"| {p['label']} | failed | {p['error']} | | | |")
+            continue
+        for c, row in p["corrections"].items():
+            red = row["reduction_mean_abs_percent"]
+            lines.append(f"| [{p['label']}]({p['folder']}/report.md) | `{c}` | "
+                         + " / ".join(f"{row['rms_deg'][a]:.4f}" for a in AXES) + " | "
+                         + (" / ".join(pct(red.get(a)) for a in AXES) if red else "-") + " | "
+                         + f"{row['min_normal_force_any_N']:.2f} | {100 * row['unloaded_share_any']:.1f} |")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,163 @@
+"""The experiment (hexapose.experiment.run): point feet make every correction the same,
+`rolling` beats `none` on the paper's scenario, runs repeat exactly, the run folder holds
+what docs/experiment.md says, and sweeps reject what they cannot do."""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import json
+
+import numpy as np
+import pytest
+
+from hexapose import HexaposeError, Robot
+from hexapose.experiment import run
+from hexapose.experiment.metrics import AXES, PAPER_REDUCTION_PERCENT
+from hexapose.experiment.report import RUN_FILES, timeseries_columns
+from hexapose.experiment.runner import default_scenario
+from hexapose.experiment.sweep import SWEEP_FILES, apply_sweep_value
+from hexapose.robot_file import parse_robot_toml
+from hexapose.scenario import parse_scenario_toml
+
+
+def short_scenario(duration: float = 1.0, settle: float = 0.3, hold: float = 0.3):
+    """The paper's scenario, shortened (same start and goal, so a faster motion)."""
+    s = default_scenario()
+    return dataclasses.replace(s, motion=dataclasses.replace(s.motion, duration=duration, settle=settle,
+                                                             hold=hold))
+
+
+@pytest.fixture(scope="module")
+def short_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("run") / "short"
+    return run(scenario=short_scenario(), out=out, corrections=["none", "rolling"], progress=False)
+
+
+def test_point_feet_make_every_correction_give_the_same_attitude(tmp_path):
+    robot = Robot.packaged("paper-hexapod-point")
+    result = run(robot=robot, scenario=short_scenario(), out=tmp_path / "point", progress=False)
+    logs = result.logs
+    assert list(logs) == ["none", "paper", "holonomic", "rolling"]
+    base = logs["none"]
+    # the body really moved, so agreement is not trivial
+    assert np.degrees(np.ptp(base.euler[:, 0])) > 4.0
+    for c, log in logs.items():
+        np.testing.assert_allclose(log.q_cmd, base.q_cmd, rtol=0, atol=1e-12, err_msg=c)
+        np.testing.assert_allclose(log.euler, base.euler, rtol=0, atol=1e-9, err_msg=c)
+        np.testing.assert_allclose(log.p_WB, base.p_WB, rtol=0, atol=1e-9, err_msg=c)
+
+
+def test_rolling_lowers_the_rms_heading_error_of_the_papers_experiment(tmp_path):
+    result = run(out=tmp_path / "paper", corrections=["none", "rolling"], progress=False)
+    corr = result.metrics["corrections"]
+    none = corr["none"]["attitude"]["motion"]["heading"]["rms_deg"]
+    rolling = corr["rolling"]["attitude"]["motion"]["heading"]["rms_deg"]
+    # the uncorrected error is really there (round feet of 10 mm), and rolling cuts it by
+    # at least a fifth (measured: about two thirds)
+    assert none > 1e-3
+    assert rolling < 0.8 * none, (rolling, none)
+    assert corr["rolling"]["reduction_vs_none"]["rms_percent"]["heading"] > 20.0
+
+
+def test_a_repeated_run_gives_identical_metrics(short_run, tmp_path):
+    again = run(scenario=short_scenario(), out=tmp_path / "again", corrections=["none", "rolling"],
+                progress=False)
+    first = json.loads((short_run.out / "metrics.json").read_text())
+    second = json.loads((again.out / "metrics.json").read_text())
+    assert first == second
+    np.testing.assert_array_equal(short_run.logs["rolling"].euler, again.logs["rolling"].euler)
+
+
+def test_the_run_folder_has_every_file_and_documented_columns(short_run):
+    out = short_run.out
+    for name in RUN_FILES:
+        assert (out / name).is_file(), name
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert metrics["schema"] == 1
+    assert set(metrics["corrections"]) == {"none", "rolling"}
+    assert metrics["paper_reduction_percent"] == PAPER_REDUCTION_PERCENT
+    rolling = metrics["corrections"]["rolling"]
+    for axis in AXES:
+        stats = rolling["attitude"]["motion"][axis]
+        assert set(stats) == {"mean_abs_deg", "rms_deg", "max_abs_deg"}
+        assert 0.0 <= stats["mean_abs_deg"] <= stats["rms_deg"] <= stats["max_abs_deg"]
+        assert axis in rolling["reduction_vs_none"]["mean_abs_percent"]
+    robot = Robot.default()
+    with (out / "timeseries.csv").open() as f:
+        rows = list(csv.reader(f))
+    assert rows[0] == timeseries_columns(robot, ["none", "rolling"])
+    assert "rolling.1.coxa_rad" in rows[0] and "none.heading_deg" in rows[0]
+    log = short_run.logs["rolling"]
+    assert len(rows) - 1 == len(log.times)
+    table = np.array(rows[1:], dtype=float)
+    np.testing.assert_allclose(table[:, 0], log.times, atol=1e-9)
+    np.testing.assert_allclose(table[:, rows[0].index("rolling.pitch_deg")], np.degrees(log.euler[:, 2]),
+                               rtol=1e-8, atol=1e-9)
+    # the copies of the inputs are the inputs
+    assert parse_robot_toml((out / "robot.toml").read_text()).name == robot.name
+    assert parse_scenario_toml((out / "scenario.toml").read_text()).name == "paper"
+    report = (out / "report.md").read_text()
+    assert "55.46" in report and "attitude.png" in report and "snapshots.png" in report
+    # sampled at the control rate, aligned with MuJoCo's clock, motion then hold
+    assert rolling["sim_clock_misalignment_s"] < 1e-9
+    assert log.n_motion == 1001 and len(log.times) == 1001 + 300
+
+
+def test_unknown_sweep_key_or_value_is_a_clear_error_before_any_work(tmp_path):
+    with pytest.raises(HexaposeError, match="unknown sweep key 'foot_size'.*foot_radius"):
+        run(out=tmp_path / "a", sweep=("foot_size", ["0.01"]), progress=False)
+    with pytest.raises(HexaposeError, match="profile"):
+        run(out=tmp_path / "b", sweep=("profile", ["cubic"]), progress=False)
+    with pytest.raises(HexaposeError, match="must be >= 0"):
+        run(out=tmp_path / "c", sweep=("foot_radius", ["-0.01"]), progress=False)
+    with pytest.raises(HexaposeError, match="unknown correction"):
+        run(out=tmp_path / "d", corrections=["rolling", "magic"], progress=False)
+    assert not any(tmp_path.iterdir())
+
+
+def test_sweep_variants_change_only_the_swept_setting_and_their_files_say_so():
+    robot, scenario = Robot.default(), default_scenario()
+    point, _ = apply_sweep_value(robot, scenario, "foot_radius", 0.0)
+    assert (point.foot_shape, point.foot_radius) == ("point", 0.0)
+    small, _ = apply_sweep_value(robot, scenario, "foot_radius", 0.005)
+    assert (small.foot_shape, small.foot_radius) == ("sphere", 0.005)
+    assert parse_robot_toml(small.spec.text).foot.radius == 0.005
+    stiff, _ = apply_sweep_value(robot, scenario, "servo_kp", 1000.0)
+    assert stiff.spec.servo.kp == 1000.0 and parse_robot_toml(stiff.spec.text).servo.kp == 1000.0
+    assert stiff.spec.servo.damping == robot.spec.servo.damping
+    _, slippery = apply_sweep_value(robot, scenario, "friction", 0.5)
+    assert parse_scenario_toml(slippery.text).sim.friction == (0.5, 0.0, 0.0)
+    _, smooth = apply_sweep_value(robot, scenario, "profile", "min_jerk")
+    assert parse_scenario_toml(smooth.text).motion.profile == "min_jerk"
+    assert smooth.motion.duration == scenario.motion.duration
+
+
+def test_a_foot_radius_sweep_writes_its_grid(tmp_path):
+    result = run(scenario=short_scenario(0.5, 0.2, 0.1), out=tmp_path / "sweep",
+                 sweep=("foot.radius", [0, 0.01]), corrections=["none", "rolling"], progress=False)
+    for name in SWEEP_FILES:
+        assert (result.out / name).is_file(), name
+    points = result.metrics["sweep"]["points"]
+    assert [p["label"] for p in points] == ["0", "0.01"]
+    for p in points:
+        assert (result.out / p["folder"] / "metrics.json").is_file()
+    at_zero = points[0]["corrections"]
+    # a point foot: the two corrections are one
+    for axis in AXES:
+        assert at_zero["rolling"]["rms_deg"][axis] == pytest.approx(at_zero["none"]["rms_deg"][axis], abs=1e-9)
+    with (result.out / "sweep.csv").open() as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == 4 and {r["foot_radius"] for r in rows} == {"0", "0.01"}
+    assert parse_robot_toml((result.out / "foot_radius=0.01" / "robot.toml").read_text()).foot.radius == 0.01
+
+
+def test_snapshots_fall_back_to_a_line_drawing_from_the_kinematics(short_run, tmp_path):
+    from hexapose.experiment.figures import snapshots_figure
+
+    info = snapshots_figure(tmp_path / "lines.png", Robot.default(), short_run.logs, method="lines")
+    assert info["method"] == "lines" and info["correction"] == "rolling"
+    assert (tmp_path / "lines.png").stat().st_size > 10_000
+    # one frame per 0.5 s of the 1 s motion: t = 0, 0.5, 1.0
+    np.testing.assert_allclose(short_run.logs["rolling"].times[short_run.logs["rolling"].snapshot_index],
+                               [0.0, 0.5, 1.0], atol=1e-9)
