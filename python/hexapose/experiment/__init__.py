@@ -16,18 +16,9 @@ See docs/experiment.md.
 
 from __future__ import annotations
 
-import os
-import sys
-
-# off-screen rendering for the snapshots: MuJoCo picks its GL backend when it is first
-# imported, so ask for EGL before anything below imports it (a user's choice is kept);
-# figures.py falls back to a subprocess with EGL, then to a line drawing
-if sys.platform.startswith("linux") and "mujoco" not in sys.modules:
-    os.environ.setdefault("MUJOCO_GL", "egl")
-
-from .metrics import PAPER_REDUCTION_PERCENT, compute_metrics  # noqa: E402
-from .runner import CorrectionLog, ExperimentResult, run, simulate_correction  # noqa: E402
-from .sweep import SWEEP_KEYS  # noqa: E402
+from .metrics import PAPER_REDUCTION_PERCENT, compute_metrics
+from .runner import CorrectionLog, ExperimentResult, run, simulate_correction
+from .sweep import SWEEP_KEYS
 
 __all__ = [
     "run",
