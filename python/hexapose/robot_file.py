@@ -11,6 +11,8 @@ comments are its reference; in short:
     [stance]   body_position (m, W), body_attitude_deg, attitude_convention,
                [stance.footholds] one (3,) point in W per leg name
     [servo]?   kp, damping, armature, max_torque
+    [calibration]?  protocol, units_per_turn, centre, device_limits, max_speed_deg_s?,
+               [calibration.legs] per leg: ids, direction?, zero_offset_deg?, centre?
     [[legs]]   name, root_position, mount_yaw_deg, coxa/femur/tibia_length,
                knee, coxa/femur/tibia_limits_deg
 
@@ -41,10 +43,13 @@ __all__ = [
     "MassSpec",
     "StanceSpec",
     "ServoSpec",
+    "CalibrationSpec",
+    "LegCalibrationSpec",
     "RobotSpec",
     "FOOT_SHAPES",
     "KNEE_BRANCHES",
     "ATTITUDE_CONVENTIONS",
+    "SERVO_PROTOCOLS",
     "MAX_LEGS",
     "DEFAULT_SERVO",
     "load_robot_file",
@@ -56,6 +61,14 @@ MAX_LEGS = 8
 FOOT_SHAPES = ("point", "sphere", "cylinder")
 KNEE_BRANCHES = ("up", "down")
 ATTITUDE_CONVENTIONS = ("paper", "ypr")
+# servo protocols of the optional [calibration] table: (id or channel range, device range)
+# dynamixel2 ticks (extended position range), ssc32 us, maestro quarter-us, lx16a units
+SERVO_PROTOCOLS = {
+    "dynamixel2": ((0, 252), (-1_048_575, 1_048_575)),
+    "ssc32": ((0, 31), (500, 2500)),
+    "maestro": ((0, 23), (256, 16320)),
+    "lx16a": ((0, 253), (0, 1000)),
+}
 
 # leg names become parts of URDF/MJCF identifiers and file columns, so keep
 # them to characters every consumer accepts without escaping
@@ -143,6 +156,36 @@ class ServoSpec:
     """N m, symmetric saturation."""
 
 
+@dataclass(frozen=True)
+class LegCalibrationSpec:
+    """One leg's servos, joints coxa, femur, tibia (hexapose.hardware.calibration)."""
+
+    ids: tuple[int, int, int]
+    """Bus id or controller channel per joint."""
+    direction: tuple[int, int, int]
+    """+1 or -1: the sign of device units per joint angle."""
+    zero_offset: tuple[float, float, float]
+    """rad: the joint angle at which the servo sits at `centre`."""
+    centre: tuple[int, int, int]
+    """Device units at the zero offset."""
+
+
+@dataclass(frozen=True)
+class CalibrationSpec:
+    """The optional [calibration] table: how joint angles map to servo commands."""
+
+    protocol: str
+    """"dynamixel2" | "ssc32" | "maestro" | "lx16a"."""
+    units_per_turn: float
+    """Device units per revolution of the servo (> 0)."""
+    device_limits: tuple[int, int]
+    """[min, max] device units every command must stay within."""
+    max_speed: float | None
+    """rad/s, the fastest joint motion allowed, None when not given."""
+    legs: tuple[LegCalibrationSpec, ...]
+    """In leg order."""
+
+
 # Defaults of the optional [servo] table. damping 4.0 is critical damping,
 # c = 2 sqrt(kp J), for J = 0.02 kg m^2: the 0.005 armature plus an estimated
 # 0.015 kg m^2 of load on a stance femur joint (a sixth of the 2 kg body at
@@ -167,6 +210,8 @@ class RobotSpec:
     """The file it was loaded from, None when parsed from a string."""
     text: str
     """The file's text, so a run folder can copy it verbatim."""
+    calibration: CalibrationSpec | None = None
+    """The optional [calibration] table, None when absent."""
 
     @property
     def leg_names(self) -> tuple[str, ...]:
@@ -198,7 +243,7 @@ def _parse(text: str, label: str, source: pathlib.Path | None) -> RobotSpec:
     v = _Validator(label)
 
     v.keys(doc, "", required={"schema", "name", "foot", "masses", "stance", "legs"},
-           optional={"description", "servo"})
+           optional={"description", "servo", "calibration"})
     schema = v.integer(doc, "schema")
     if schema != SCHEMA_VERSION:
         v.fail("schema",
@@ -211,6 +256,9 @@ def _parse(text: str, label: str, source: pathlib.Path | None) -> RobotSpec:
     servo = _parse_servo(v, v.table(doc, "servo")) if "servo" in doc else DEFAULT_SERVO
     legs = _parse_legs(v, doc, foot)
     stance = _parse_stance(v, v.table(doc, "stance"), tuple(leg.name for leg in legs))
+    calibration = (_parse_calibration(v, v.table(doc, "calibration"),
+                                      tuple(leg.name for leg in legs))
+                   if "calibration" in doc else None)
 
     return RobotSpec(
         name=name,
@@ -222,6 +270,7 @@ def _parse(text: str, label: str, source: pathlib.Path | None) -> RobotSpec:
         servo=servo,
         source=source,
         text=text,
+        calibration=calibration,
     )
 
 
@@ -254,6 +303,64 @@ def _parse_servo(v: _Validator, t: dict[str, Any]) -> ServoSpec:
         armature=v.non_negative(t, "servo.armature") if "armature" in t else d.armature,
         max_torque=v.positive(t, "servo.max_torque") if "max_torque" in t else d.max_torque,
     )
+
+
+def _parse_calibration(v: _Validator, t: dict[str, Any],
+                       leg_names: tuple[str, ...]) -> CalibrationSpec:
+    v.keys(t, "calibration",
+           required={"protocol", "units_per_turn", "centre", "device_limits", "legs"},
+           optional={"max_speed_deg_s"})
+    protocol = v.choice(t, "calibration.protocol", tuple(SERVO_PROTOCOLS))
+    (id_lo, id_hi), (dev_lo, dev_hi) = SERVO_PROTOCOLS[protocol]
+    units_per_turn = v.positive(t, "calibration.units_per_turn")
+    lo, hi = v.int_vector(t, "calibration.device_limits", 2)
+    if not dev_lo <= lo < hi <= dev_hi:
+        v.fail("calibration.device_limits",
+               f"[min, max] must have {dev_lo} <= min < max <= {dev_hi} for {protocol}, "
+               f"got [{lo}, {hi}]")
+    centre = v.integer(t, "calibration.centre")
+    if not lo <= centre <= hi:
+        v.fail("calibration.centre", f"{centre} is outside device_limits [{lo}, {hi}]")
+    max_speed = (math.radians(v.positive(t, "calibration.max_speed_deg_s"))
+                 if "max_speed_deg_s" in t else None)
+
+    lt = v.table(t, "calibration.legs")
+    unknown = [key for key in lt if key not in leg_names]
+    if unknown:
+        v.fail(f"calibration.legs.{unknown[0]}",
+               f"names no leg (legs are {', '.join(leg_names)})")
+    missing = [n for n in leg_names if n not in lt]
+    if missing:
+        v.fail(f"calibration.legs.{missing[0]}", "missing key (every leg needs its servos)")
+    legs = []
+    seen: dict[int, str] = {}
+    for name in leg_names:
+        k = f"calibration.legs.{name}"
+        x = lt[name]
+        if not isinstance(x, dict):
+            v.fail(k, f"must be a table, got {_type_name(x)}")
+        v.keys(x, k, required={"ids"}, optional={"direction", "zero_offset_deg", "centre"})
+        ids = v.int_vector(x, f"{k}.ids", 3)
+        for j, i in enumerate(ids):
+            if not id_lo <= i <= id_hi:
+                v.fail(f"{k}.ids[{j}]", f"{i} is outside {id_lo}-{id_hi} for {protocol}")
+            if i in seen:
+                v.fail(f"{k}.ids[{j}]", f"id {i} is used twice (also {seen[i]})")
+            seen[i] = f"{k}.ids[{j}]"
+        direction = v.int_vector(x, f"{k}.direction", 3) if "direction" in x else (1, 1, 1)
+        for j, d in enumerate(direction):
+            if d not in (1, -1):
+                v.fail(f"{k}.direction[{j}]", f"must be 1 or -1, got {d}")
+        offset = (tuple(math.radians(a) for a in v.vector(x, f"{k}.zero_offset_deg", 3))
+                  if "zero_offset_deg" in x else (0.0, 0.0, 0.0))
+        centres = v.int_vector(x, f"{k}.centre", 3) if "centre" in x else (centre,) * 3
+        for j, c in enumerate(centres):
+            if not lo <= c <= hi:
+                v.fail(f"{k}.centre[{j}]", f"{c} is outside device_limits [{lo}, {hi}]")
+        legs.append(LegCalibrationSpec(ids=ids, direction=direction,  # type: ignore[arg-type]
+                                       zero_offset=offset, centre=centres))  # type: ignore[arg-type]
+    return CalibrationSpec(protocol=protocol, units_per_turn=units_per_turn,
+                           device_limits=(lo, hi), max_speed=max_speed, legs=tuple(legs))
 
 
 _LEG_KEYS = {
@@ -427,6 +534,17 @@ class _Validator:
         if not f >= 0.0:
             self.fail(dotted, f"must be >= 0, got {f!r}")
         return f
+
+    def int_vector(self, t: dict[str, Any], dotted: str, n: int) -> tuple[int, ...]:
+        x = t[self._leaf(dotted)]
+        if not isinstance(x, list):
+            self.fail(dotted, f"must be an array of {n} integers, got {_type_name(x)}")
+        if len(x) != n:
+            self.fail(dotted, f"must be an array of {n} integers, got {len(x)}")
+        for j, e in enumerate(x):
+            if isinstance(e, bool) or not isinstance(e, int):
+                self.fail(f"{dotted}[{j}]", f"must be an integer, got {_type_name(e)}")
+        return tuple(x)
 
     def vector(self, t: dict[str, Any], dotted: str, n: int, key: str | None = None) -> np.ndarray:
         # `key` is given when the leaf itself contains dots or is a leg name

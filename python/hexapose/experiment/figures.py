@@ -101,6 +101,16 @@ def attitude_figure(path: pathlib.Path, logs: dict[str, CorrectionLog],
 # --- snapshots (Figure 5) -----------------------------------------------------------------
 
 
+def _in_process_rendering_possible() -> bool:
+    """Whether this process can render off-screen: MuJoCo fixed its GL backend at import;
+    EGL and OSMesa need no display, GLFW does. Trying GLFW without a display fails, and a
+    second failing try can abort the whole process, so do not try it."""
+    import mujoco
+
+    backend = getattr(getattr(mujoco, "GLContext", None), "__module__", "")
+    return backend in ("mujoco.egl", "mujoco.osmesa") or bool(os.environ.get("DISPLAY"))
+
+
 def render_frames(mjcf: str, qpos: np.ndarray, lookat: np.ndarray,
                   width: int = _FRAME_W, height: int = _FRAME_H) -> np.ndarray:
     """(S, height, width, 3) uint8: MuJoCo's off-screen images of the model at each qpos."""
@@ -184,7 +194,7 @@ def snapshots_figure(path: pathlib.Path, robot: Robot, logs: dict[str, Correctio
     lookat = np.array([0.0, 0.0, 0.12]) + np.r_[log.p_WB[0, :2], 0.0]
 
     frames, used, problems = None, "lines", []
-    if method in ("auto", "mujoco"):
+    if method == "mujoco" or (method == "auto" and _in_process_rendering_possible()):
         try:
             frames, used = render_frames(log.mjcf, log.snapshot_qpos, lookat), "mujoco"
         except Exception as exc:  # no GL in this process: try the next way
