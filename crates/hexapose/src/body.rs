@@ -7,10 +7,10 @@
 
 use crate::error::{Error, Result};
 use crate::foot::{
-    rolling_start, rolling_step, solve_holonomic, solve_paper, solve_uncorrected, Convergence,
+    rolling_start, rolling_step_from, solve_holonomic, solve_paper, solve_uncorrected, Convergence,
     Correction, FootContact, FootShape, GroundPlane, LegPlacement,
 };
-use crate::leg::{JointAngles, Leg};
+use crate::leg::{JointAngles, JointTrig, Leg};
 use crate::pose::Pose;
 use crate::rotation::{Mat3, Vec3};
 
@@ -100,8 +100,10 @@ impl Robot {
         let radius = self.foot.radius();
         let convergence = Convergence::default();
         for (i, leg) in self.legs().iter().enumerate() {
-            let placement = LegPlacement::new(leg, X_WB);
-            let p_LF = placement.to_leg(&p_WF[i]);
+            // the foothold through the body frame, p_LF = R_BL^T (R_WB^T (p_WF - p_WB) - p_BO):
+            // two matrix-vector products, cheaper than forming R_WL = R_WB R_BL per leg; only
+            // `holonomic`, which goes back and forth between W and L, needs the placement
+            let p_LF = leg.R_BL.tr_mul(&(X_WB.inverse_transform_point(&p_WF[i]) - leg.p_BO));
             let q = match correction {
                 _ if radius == 0.0 => solve_uncorrected(leg, i, &p_LF)?,
                 Correction::None => solve_uncorrected(leg, i, &p_LF)?,
@@ -110,7 +112,7 @@ impl Robot {
                     leg,
                     i,
                     radius,
-                    &placement,
+                    &LegPlacement::new(leg, X_WB),
                     &p_WF[i],
                     &planes[i].normal,
                     &convergence,
@@ -179,12 +181,14 @@ impl Robot {
         let radius = self.foot.radius();
         for (i, leg) in self.legs().iter().enumerate() {
             let placement = LegPlacement::new(leg, X_WB);
-            let p_WC = placement.to_world(&leg.point_on_tibia(&q[i], leg.tibia_length - radius));
+            // one set of sin/cos for the tip, the centre and the tibia rotation
+            let trig = JointTrig::from_angles(&q[i]);
+            let p_WC = placement.to_world(&trig.point_on_tibia(leg, leg.tibia_length - radius));
             out[i] = FootKinematics {
-                p_WT: placement.to_world(&leg.point_on_tibia(&q[i], leg.tibia_length)),
+                p_WT: placement.to_world(&trig.point_on_tibia(leg, leg.tibia_length)),
                 p_WC,
                 p_WA: p_WC - planes[i].normal * radius,
-                R_WT: placement.R_WL * leg.tibia_rotation(&q[i]),
+                R_WT: placement.R_WL * trig.tibia_rotation(),
             };
         }
         Ok(())
@@ -221,6 +225,9 @@ impl Robot {
 pub struct RollingState {
     contacts: [FootContact; MAX_LEGS],
     planes: [GroundPlane; MAX_LEGS],
+    /// how far each foot's centre moved in the last step (W, m): the next step's first guess
+    /// moves it as far again
+    centre_steps: [Vec3; MAX_LEGS],
     n_legs: usize,
     pub convergence: Convergence,
 }
@@ -244,7 +251,13 @@ impl RollingState {
             leg.check_limits(i, &contacts[i].q)?;
             plane_storage[i] = planes[i];
         }
-        Ok(RollingState { contacts, planes: plane_storage, n_legs: robot.n_legs, convergence: Convergence::default() })
+        Ok(RollingState {
+            contacts,
+            planes: plane_storage,
+            centre_steps: [Vec3::zeros(); MAX_LEGS],
+            n_legs: robot.n_legs,
+            convergence: Convergence::default(),
+        })
     }
 
     /// Advances every foot to body pose `X_WB`; writes the joint angles (n_legs, rad).
@@ -264,8 +277,14 @@ impl RollingState {
         let mut next = self.contacts;
         for (i, leg) in robot.legs().iter().enumerate() {
             let placement = LegPlacement::new(leg, X_WB);
-            next[i] = rolling_step(leg, i, &shape, &placement, &self.planes[i], &self.contacts[i], &self.convergence)?;
+            let previous = &self.contacts[i];
+            let guess = previous.p_WC + self.centre_steps[i];
+            next[i] =
+                rolling_step_from(leg, i, &shape, &placement, &self.planes[i], previous, &guess, &self.convergence)?;
             leg.check_limits(i, &next[i].q)?;
+        }
+        for i in 0..n {
+            self.centre_steps[i] = next[i].p_WC - self.contacts[i].p_WC;
         }
         self.contacts = next;
         self.joint_angles(q_out);

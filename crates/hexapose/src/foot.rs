@@ -6,8 +6,8 @@
 //! tibia), A the contact point, phi the angle between u and -n, t the unit tangential part of u.
 
 use crate::error::{Error, Result};
-use crate::leg::{JointAngles, Leg};
-use crate::math::atan2;
+use crate::leg::{JointAngles, JointTrig, Leg};
+use crate::math::{atan2_fast, wrap_angle};
 use crate::pose::Pose;
 use crate::rotation::{log_so3, Mat3, Vec3};
 
@@ -147,7 +147,7 @@ pub fn roll_offset(leg: usize, u: &Vec3, n: &Vec3, radius: f64) -> Result<Vec3> 
     let cos_phi = -u.dot(n);
     let u_t = u + n * cos_phi; // tangential part of u: u - (u . n) n
     let sin_phi = u_t.norm();
-    let phi = atan2(sin_phi, cos_phi);
+    let phi = atan2_fast(sin_phi, cos_phi);
     if !(cos_phi > 0.0) {
         return Err(Error::InvalidContact { leg, phi_rad: phi });
     }
@@ -166,9 +166,10 @@ pub fn solve_uncorrected(leg: &Leg, i: usize, p_LF: &Vec3) -> Result<JointAngles
 /// The correction `paper`: one pass, normal = leg frame z, phi and t from the uncorrected
 /// solution (paper eq. 19); centre target C = F - Lambda + R n, solved with s = L3 - R.
 pub fn solve_paper(leg: &Leg, i: usize, radius: f64, p_LF: &Vec3) -> Result<JointAngles> {
-    let q_bar = solve_uncorrected(leg, i, p_LF)?;
+    // the uncorrected solution is needed only for its tibia direction: no angles taken
+    let q_bar = leg.solve_point(i, p_LF, leg.tibia_length)?.trig();
     let n_L = Vec3::z();
-    let lambda_L = roll_offset(i, &leg.tibia_direction(&q_bar), &n_L, radius)?;
+    let lambda_L = roll_offset(i, &q_bar.tibia_direction(), &n_L, radius)?;
     let p_LC = p_LF - lambda_L + n_L * radius;
     leg.inverse(i, &p_LC, leg.tibia_length - radius)
 }
@@ -184,21 +185,62 @@ pub fn solve_holonomic(
     n_W: &Vec3,
     convergence: &Convergence,
 ) -> Result<JointAngles> {
-    let mut q = solve_uncorrected(leg, i, &placement.to_leg(p_WF))?;
+    // in the leg frame throughout: phi and t do not depend on the frame, and the world enters
+    // only through the normal. The iterate is kept as sines and cosines (`JointTrig`): a pass
+    // needs only the tibia direction, and the angles are taken once, from the converged solution.
+    let p_LF = placement.to_leg(p_WF);
+    let n_L = placement.R_WL.tr_mul(n_W);
     let s_centre = leg.tibia_length - radius;
-    let mut residual = f64::INFINITY;
+    // the centre target of a tibia direction: C = F - R phi t + R n
+    let centre = |q: &JointTrig| -> Result<Vec3> {
+        Ok(p_LF - roll_offset(i, &q.tibia_direction(), &n_L, radius)? + n_L * radius)
+    };
+    let mut q = leg.solve_point(i, &p_LF, leg.tibia_length)?.trig();
+    let mut p_LC = centre(&q)?;
+    let mut previous = q;
+    let mut accelerator = Anderson::default();
     for _ in 0..convergence.max_iterations {
-        let u_W = placement.R_WL * leg.tibia_direction(&q);
-        let lambda_W = roll_offset(i, &u_W, n_W, radius)?;
-        let p_WC = p_WF - lambda_W + n_W * radius;
-        let q_next = leg.inverse(i, &placement.to_leg(&p_WC), s_centre)?;
-        residual = max_abs_difference(&q_next, &q);
-        q = q_next;
-        if residual < convergence.tolerance_rad {
-            return Ok(q);
+        let solution = leg.solve_point(i, &p_LC, s_centre)?;
+        previous = q;
+        q = solution.trig();
+        if q.max_change(&previous) < convergence.tolerance_rad {
+            return Ok(solution.angles());
         }
+        p_LC = accelerator.next(&p_LC, &centre(&q)?);
     }
-    Err(Error::NotConverged { leg: i, iterations: convergence.max_iterations, residual_rad: residual })
+    Err(not_converged(i, convergence, &q, &previous))
+}
+
+/// Anderson acceleration of depth 1 for a fixed point x = G(x) in R^3: the next iterate is
+/// the combination (1 - gamma) G(x_k) + gamma G(x_(k-1)) that makes the linearised residual
+/// G(x) - x smallest. The contact equations contract by about R / leg length per plain pass;
+/// with this the digits per pass about double. Falls back to the plain step x = G(x) on the
+/// first pass and whenever the two residuals are too alike to extrapolate from.
+#[derive(Default)]
+struct Anderson {
+    /// (x, G(x)) of the previous pass
+    last: Option<(Vec3, Vec3)>,
+}
+
+impl Anderson {
+    #[inline]
+    fn next(&mut self, x: &Vec3, g: &Vec3) -> Vec3 {
+        let residual = g - x;
+        let mut next = *g;
+        if let Some((x0, g0)) = self.last {
+            let d_residual = residual - (g0 - x0);
+            let dd = d_residual.norm_squared();
+            if dd > 0.0 {
+                let gamma = residual.dot(&d_residual) / dd;
+                // a contraction gives |gamma| well below 1; anything else is not extrapolated
+                if gamma.abs() < 0.5 {
+                    next = g - (g - g0) * gamma;
+                }
+            }
+        }
+        self.last = Some((*x, *g));
+        next
+    }
 }
 
 /// The state of one rolling foot between control steps.
@@ -254,50 +296,86 @@ pub fn rolling_step(
     previous: &FootContact,
     convergence: &Convergence,
 ) -> Result<FootContact> {
+    rolling_step_from(leg, i, shape, placement, plane, previous, &previous.p_WC, convergence)
+}
+
+/// `rolling_step` whose iteration starts from the centre `p_WC_guess` (W, m) instead of the
+/// previous centre. `RollingState` passes the previous centre moved as in the step before:
+/// along a smooth path that guess is off by the change of the rolling speed only, which saves
+/// about two passes per step at 1 kHz.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn rolling_step_from(
+    leg: &Leg,
+    i: usize,
+    shape: &FootShape,
+    placement: &LegPlacement,
+    plane: &GroundPlane,
+    previous: &FootContact,
+    p_WC_guess: &Vec3,
+    convergence: &Convergence,
+) -> Result<FootContact> {
     let radius = shape.radius();
     let n_W = plane.normal;
     let s_centre = leg.tibia_length - radius;
-    // first guess: the centre stays where it was
-    let mut q = leg.inverse(i, &placement.to_leg(&previous.p_WC), s_centre)?;
-    let mut residual = f64::INFINITY;
+    // The passes run in the leg frame L: with R_WT = R_WL R_LT, the step's rotation is
+    // R_WT R_WT,prev^T = R_WL (R_LT R_LT,prev^T) R_WL^T, so its rotation vector is R_WL times
+    // that of R_LT R_LT,prev^T, and the rolled centre can be formed in L without going through
+    // W on every pass; the state is stored in W.
+    let R_LT_prev = placement.R_WL.tr_mul(&previous.R_WT);
+    let p_LC_prev = placement.to_leg(&previous.p_WC);
+    let n_L = placement.R_WL.tr_mul(&n_W);
+    // the plane in L: height(p_L) = p_L . n_L + (p_WO - plane point) . n_W
+    let height0 = (placement.p_WO - plane.point).dot(&n_W);
+    // C_{k-1} + R (w x n) for the tibia rotating from R_LT,prev to R_LT, kept on the plane's
+    // offset surface (C . n = height + R) against round-off
+    let rolled_centre_L = |R_LT: &Mat3| -> Vec3 {
+        let mut w_L = log_so3(&(R_LT * R_LT_prev.transpose()));
+        match *shape {
+            FootShape::Point => return p_LC_prev,
+            FootShape::Sphere { .. } => {}
+            FootShape::Cylinder { .. } => {
+                // the knee axis halfway through the step, as in `rolled_centre`
+                let a = (R_LT.column(1) + R_LT_prev.column(1)).normalize();
+                w_L = a * w_L.dot(&a);
+            }
+        }
+        let p_LC = p_LC_prev + w_L.cross(&n_L) * radius;
+        p_LC - n_L * (p_LC.dot(&n_L) + height0 - radius)
+    };
+    // the iterate is kept as sines and cosines (`JointTrig`), so a pass costs square roots
+    // and products, no angle functions
+    let mut p_LC = placement.to_leg(p_WC_guess);
+    let mut solution = leg.solve_point(i, &p_LC, s_centre)?;
+    let mut q = solution.trig();
+    let mut last = q;
+    let mut accelerator = Anderson::default();
     for _ in 0..convergence.max_iterations {
-        let R_WT = placement.R_WL * leg.tibia_rotation(&q);
-        let p_WC = rolled_centre(shape, previous, &R_WT, plane);
-        let q_next = leg.inverse(i, &placement.to_leg(&p_WC), s_centre)?;
-        residual = max_abs_difference(&q_next, &q);
-        q = q_next;
-        if residual < convergence.tolerance_rad {
+        p_LC = accelerator.next(&p_LC, &rolled_centre_L(&q.tibia_rotation()));
+        last = q;
+        solution = leg.solve_point(i, &p_LC, s_centre)?;
+        q = solution.trig();
+        if q.max_change(&last) < convergence.tolerance_rad {
             // commit the state consistent with the final angles
-            let R_WT = placement.R_WL * leg.tibia_rotation(&q);
-            roll_offset(i, &R_WT.column(0).into_owned(), &n_W, radius)?;
-            let p_WC = rolled_centre(shape, previous, &R_WT, plane);
-            return Ok(FootContact { p_WC, p_WA: p_WC - n_W * radius, R_WT, q });
+            let R_LT = q.tibia_rotation();
+            roll_offset(i, &R_LT.column(0).into_owned(), &n_L, radius)?;
+            let p_WC = placement.to_world(&rolled_centre_L(&R_LT));
+            return Ok(FootContact { p_WC, p_WA: p_WC - n_W * radius, R_WT: placement.R_WL * R_LT, q: solution.angles() });
         }
     }
-    Err(Error::NotConverged { leg: i, iterations: convergence.max_iterations, residual_rad: residual })
+    Err(not_converged(i, convergence, &q, &last))
 }
 
-/// C_{k-1} + R (w x n) for the tibia rotating from `previous.R_WT` to `R_WT`, kept on the
-/// plane's offset surface (C . n = height + R) against round-off.
-#[inline]
-fn rolled_centre(shape: &FootShape, previous: &FootContact, R_WT: &Mat3, plane: &GroundPlane) -> Vec3 {
-    let n_W = plane.normal;
-    let mut w = log_so3(&(R_WT * previous.R_WT.transpose()));
-    let radius = match *shape {
-        FootShape::Point => return previous.p_WC,
-        FootShape::Sphere { radius } => radius,
-        FootShape::Cylinder { radius } => {
-            // the axis halfway through the step: exact to second order in the step
-            let a = (R_WT.column(1) + previous.R_WT.column(1)).normalize();
-            w = a * w.dot(&a);
-            radius
-        }
+/// The error of an iteration that ran out of passes; the residual is the last update of the
+/// angles themselves (taken here, off the hot path), rad.
+#[cold]
+fn not_converged(i: usize, convergence: &Convergence, q: &JointTrig, previous: &JointTrig) -> Error {
+    let (a, b) = (q.angles(), previous.angles());
+    // no pass at all (max_iterations = 0): no update to report
+    let residual_rad = if convergence.max_iterations == 0 {
+        f64::INFINITY
+    } else {
+        (0..3).map(|j| wrap_angle(a[j] - b[j]).abs()).fold(0.0, f64::max)
     };
-    let p_WC = previous.p_WC + w.cross(&n_W) * radius;
-    p_WC - n_W * (plane.height(&p_WC) - radius)
+    Error::NotConverged { leg: i, iterations: convergence.max_iterations, residual_rad }
 }
 
-#[inline]
-fn max_abs_difference(a: &JointAngles, b: &JointAngles) -> f64 {
-    (a[0] - b[0]).abs().max((a[1] - b[1]).abs()).max((a[2] - b[2]).abs())
-}

@@ -6,8 +6,8 @@
 //! theta3): coxa yaw, femur pitch (0 horizontal, + knee up), tibia pitch relative to the femur.
 
 use crate::error::{Error, Joint, Result};
-use crate::math::{acos, atan2, cos, hypot, sin, wrap_angle};
-use crate::rotation::{rot_y, rot_z, Mat3, Vec3};
+use crate::math::{acos, atan2, atan2_fast, sin_cos, sqrt};
+use crate::rotation::{rot_z, Mat3, Vec3};
 
 /// Joint angles (theta1, theta2, theta3), rad.
 pub type JointAngles = [f64; 3];
@@ -73,21 +73,13 @@ impl Leg {
     /// s = L3 is the foot tip; s = L3 - R the centre of a round foot of radius R.
     #[inline]
     pub fn point_on_tibia(&self, q: &JointAngles, s: f64) -> Vec3 {
-        let (s1, c1) = (sin(q[0]), cos(q[0]));
-        let (s2, c2) = (sin(q[1]), cos(q[1]));
-        let t23 = q[1] + q[2];
-        let (s23, c23) = (sin(t23), cos(t23));
-        let rho = self.coxa_length + self.femur_length * c2 + s * c23;
-        Vec3::new(rho * c1, rho * s1, self.femur_length * s2 + s * s23)
+        JointTrig::from_angles(q).point_on_tibia(self, s)
     }
 
     /// Unit direction of the tibia, knee towards foot, in L.
     #[inline]
     pub fn tibia_direction(&self, q: &JointAngles) -> Vec3 {
-        let (s1, c1) = (sin(q[0]), cos(q[0]));
-        let t23 = q[1] + q[2];
-        let (s23, c23) = (sin(t23), cos(t23));
-        Vec3::new(c1 * c23, s1 * c23, s23)
+        JointTrig::from_angles(q).tibia_direction()
     }
 
     /// Rotation of the tibia frame in L: Rz(theta1) Ry(-(theta2 + theta3)). Its x axis is the
@@ -95,32 +87,48 @@ impl Leg {
     /// positive angles raise the knee.
     #[inline]
     pub fn tibia_rotation(&self, q: &JointAngles) -> Mat3 {
-        rot_z(q[0]) * rot_y(-(q[1] + q[2]))
+        JointTrig::from_angles(q).tibia_rotation()
     }
 
     /// Inverse kinematics: the joint angles that put the point at distance `s` along the tibia
     /// on `p_L` (leg root frame, m), on this leg's knee branch. `leg` only labels errors.
     /// Limits are not checked here (see `check_limits`).
+    #[inline]
     pub fn inverse(&self, leg: usize, p_L: &Vec3, s: f64) -> Result<JointAngles> {
+        Ok(self.solve_point(leg, p_L, s)?.angles())
+    }
+
+    /// `inverse` stopped before the angle functions (docs/math.md section 2, written out
+    /// below): square roots and products only. `inverse` takes the angles from it; the
+    /// fixed-point iterations of the corrections take its sines and cosines (`trig`) and the
+    /// angles only once, at the end.
+    #[inline]
+    pub(crate) fn solve_point(&self, leg: usize, p_L: &Vec3, s: f64) -> Result<LegSolution> {
         let l2 = self.femur_length;
-        let theta1 = atan2(p_L.y, p_L.x);
+        // coxa: theta1 = atan2(y, x)
+        let rho = sqrt(p_L.x * p_L.x + p_L.y * p_L.y);
         // in the leg's vertical plane: r horizontal from the femur joint, z vertical
-        let r = hypot(p_L.x, p_L.y) - self.coxa_length;
+        let r = rho - self.coxa_length;
         let z = p_L.z;
         let d2 = r * r + z * z;
         let cos_knee = (d2 - l2 * l2 - s * s) / (2.0 * l2 * s);
         if !(cos_knee.abs() <= 1.0 + 1e-12) {
-            let dist = hypot(r, z);
+            let dist = sqrt(d2);
             let excess_m = if dist > l2 + s { dist - (l2 + s) } else { (l2 - s).abs() - dist };
             return Err(Error::Unreachable { leg, excess_m });
         }
+        // knee: cos(theta3) = D, sin(theta3) = k sqrt(1 - D^2), k = -1 on the knee-up branch;
+        // (1 - D)(1 + D) keeps 1 - D^2 accurate near full extension
         let k = match self.knee {
             KneeBranch::Up => -1.0,
             KneeBranch::Down => 1.0,
         };
-        let theta3 = k * acos(cos_knee.clamp(-1.0, 1.0));
-        let theta2 = wrap_angle(atan2(z, r) - atan2(s * sin(theta3), l2 + s * cos(theta3)));
-        Ok([theta1, theta2, theta3])
+        let c3 = cos_knee.clamp(-1.0, 1.0);
+        let s3 = k * sqrt(((1.0 - c3) * (1.0 + c3)).max(0.0));
+        // femur: theta2 = atan2(z, r) - atan2(b, a) with a = L2 + s cos(theta3), b = s sin(theta3);
+        // by the angle-difference identity that is the angle of (r a + z b, z a - r b)
+        let (a, b) = (l2 + s * c3, s * s3);
+        Ok(LegSolution { x1: p_L.x, y1: p_L.y, rho, x2: r * a + z * b, y2: z * a - r * b, c3, s3 })
     }
 
     /// Ok when every angle is within its limits, else the first joint that is not.
@@ -133,5 +141,129 @@ impl Leg {
             }
         }
         Ok(())
+    }
+}
+
+/// One inverse-kinematics solution before any angle is taken: theta1 is the angle of
+/// (x1, y1), whose length is rho, theta2 the angle of (x2, y2) (not normalised), and theta3
+/// has cosine c3 and sine s3.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct LegSolution {
+    x1: f64,
+    y1: f64,
+    rho: f64,
+    x2: f64,
+    y2: f64,
+    c3: f64,
+    s3: f64,
+}
+
+impl LegSolution {
+    /// The joint angles, rad: theta1, theta2 in (-pi, pi] (atan2(0, 0) = 0 on the coxa axis),
+    /// theta3 = k acos(cos(theta3)) with the sign k of its branch (the sign of sin(theta3),
+    /// kept even when that is 0).
+    #[inline]
+    pub(crate) fn angles(&self) -> JointAngles {
+        [atan2_fast(self.y1, self.x1), atan2_fast(self.y2, self.x2), acos(self.c3).copysign(self.s3)]
+    }
+
+    /// The sines and cosines of the angles: (x1, y1) and (x2, y2) normalised. On the coxa axis
+    /// (rho = 0) theta1 = 0, as atan2(0, 0).
+    #[inline]
+    pub(crate) fn trig(&self) -> JointTrig {
+        // one division per pair, then products
+        let (c1, s1) = if self.rho > 0.0 {
+            let inv = 1.0 / self.rho;
+            (self.x1 * inv, self.y1 * inv)
+        } else {
+            (1.0, 0.0)
+        };
+        let n2 = sqrt(self.x2 * self.x2 + self.y2 * self.y2);
+        let (c2, s2) = if n2 > 0.0 {
+            let inv = 1.0 / n2;
+            (self.x2 * inv, self.y2 * inv)
+        } else {
+            (1.0, 0.0)
+        };
+        JointTrig::new([(s1, c1), (s2, c2), (self.s3, self.c3)])
+    }
+}
+
+/// The sines and cosines of a leg's joint angles, and of the tibia's elevation
+/// theta23 = theta2 + theta3: the form in which forward kinematics uses the angles. Built once
+/// per configuration, so that the tibia's point, direction and rotation share one set of
+/// sin/cos calls, or from an inverse-kinematics solution without any (`LegSolution::trig`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct JointTrig {
+    /// (sin, cos) of theta1, theta2, theta3, theta23
+    s1: f64,
+    c1: f64,
+    s2: f64,
+    c2: f64,
+    s3: f64,
+    c3: f64,
+    s23: f64,
+    c23: f64,
+}
+
+impl JointTrig {
+    /// From (sin, cos) of theta1, theta2, theta3; theta23's by the angle-sum identities.
+    #[inline]
+    fn new(sc: [(f64, f64); 3]) -> JointTrig {
+        let [(s1, c1), (s2, c2), (s3, c3)] = sc;
+        JointTrig { s1, c1, s2, c2, s3, c3, s23: s2 * c3 + c2 * s3, c23: c2 * c3 - s2 * s3 }
+    }
+
+    #[inline]
+    pub(crate) fn from_angles(q: &JointAngles) -> JointTrig {
+        let (s1, c1) = sin_cos(q[0]);
+        let (s2, c2) = sin_cos(q[1]);
+        let (s3, c3) = sin_cos(q[2]);
+        let (s23, c23) = sin_cos(q[1] + q[2]);
+        JointTrig { s1, c1, s2, c2, s3, c3, s23, c23 }
+    }
+
+    /// The joint angles, rad, in (-pi, pi] (the iterations report their last update with it)
+    pub(crate) fn angles(&self) -> JointAngles {
+        [atan2(self.s1, self.c1), atan2(self.s2, self.c2), atan2(self.s3, self.c3)]
+    }
+
+    /// The largest change of a joint angle from `other` to `self`, rad, from the sines and
+    /// cosines: |sin(a - b)| = |sin a cos b - cos a sin b| equals |a - b| to round-off for the
+    /// small updates near convergence. Past 90 deg it is 2 - |sin(a - b)|, so that a large
+    /// update can never look like a small one.
+    #[inline]
+    pub(crate) fn max_change(&self, other: &JointTrig) -> f64 {
+        let change = |sa: f64, ca: f64, sb: f64, cb: f64| {
+            let sin_d = (sa * cb - ca * sb).abs();
+            if ca * cb + sa * sb >= 0.0 {
+                sin_d
+            } else {
+                2.0 - sin_d
+            }
+        };
+        change(self.s1, self.c1, other.s1, other.c1)
+            .max(change(self.s2, self.c2, other.s2, other.c2))
+            .max(change(self.s3, self.c3, other.s3, other.c3))
+    }
+
+    /// paper eq. 1 with a coxa link: the point at distance `s` along the tibia, in L, m
+    #[inline]
+    pub(crate) fn point_on_tibia(&self, leg: &Leg, s: f64) -> Vec3 {
+        let rho = leg.coxa_length + leg.femur_length * self.c2 + s * self.c23;
+        Vec3::new(rho * self.c1, rho * self.s1, leg.femur_length * self.s2 + s * self.s23)
+    }
+
+    /// unit tibia direction, knee towards foot, in L
+    #[inline]
+    pub(crate) fn tibia_direction(&self) -> Vec3 {
+        Vec3::new(self.c1 * self.c23, self.s1 * self.c23, self.s23)
+    }
+
+    /// Rz(theta1) Ry(-theta23), written out: columns tibia direction, knee axis, their cross
+    #[inline]
+    pub(crate) fn tibia_rotation(&self) -> Mat3 {
+        let (s1, c1, s23, c23) = (self.s1, self.c1, self.s23, self.c23);
+        Mat3::new(c1 * c23, -s1, -c1 * s23, s1 * c23, c1, -s1 * s23, s23, 0.0, c23)
     }
 }

@@ -14,7 +14,7 @@ macro_rules! unary {
         }
     )*};
 }
-unary!(sin, cos, acos, sqrt);
+unary!(sin, cos, acos, atan, sqrt);
 
 #[inline(always)]
 pub fn atan2(y: f64, x: f64) -> f64 {
@@ -25,6 +25,26 @@ pub fn atan2(y: f64, x: f64) -> f64 {
     #[cfg(not(feature = "std"))]
     {
         libm::atan2(y, x)
+    }
+}
+
+/// (sin x, cos x) from one argument reduction. Always libm's: std's `f64::sin_cos` calls
+/// sin and cos one after the other, and libm's `sincos` measured about 30 % faster than that
+/// (docs/performance.md).
+#[inline(always)]
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    libm::sincos(x)
+}
+
+/// atan2(y, x), taken as atan(y / x) in the right half-plane (x > 0), where the two are equal
+/// and the platform's atan costs about half its atan2 (docs/performance.md); elsewhere atan2.
+/// Joint angles are nearly always in the right half-plane.
+#[inline(always)]
+pub fn atan2_fast(y: f64, x: f64) -> f64 {
+    if x > 0.0 {
+        atan(y / x)
+    } else {
+        atan2(y, x)
     }
 }
 

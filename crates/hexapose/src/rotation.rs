@@ -7,7 +7,7 @@
 //! - `Paper`: (heading, roll, pitch), R = Rz(alpha) Rx(beta) Ry(-gamma), paper eq. 20 with its
 //!   typos fixed and its axes (x right, y forward) converted to ours (x forward, y left).
 
-use crate::math::{acos, atan2, cos, hypot, sin, sqrt};
+use crate::math::{acos, atan2, cos, hypot, sin, sin_cos, sqrt};
 use nalgebra::{Matrix3, Vector3};
 
 /// A vector in R^3; its frame and unit are in the name of each variable.
@@ -18,21 +18,21 @@ pub type Mat3 = Matrix3<f64>;
 /// Rotation about x by `a` rad.
 #[inline]
 pub fn rot_x(a: f64) -> Mat3 {
-    let (s, c) = (sin(a), cos(a));
+    let (s, c) = sin_cos(a);
     Mat3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c)
 }
 
 /// Rotation about y by `a` rad.
 #[inline]
 pub fn rot_y(a: f64) -> Mat3 {
-    let (s, c) = (sin(a), cos(a));
+    let (s, c) = sin_cos(a);
     Mat3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
 }
 
 /// Rotation about z by `a` rad.
 #[inline]
 pub fn rot_z(a: f64) -> Mat3 {
-    let (s, c) = (sin(a), cos(a));
+    let (s, c) = sin_cos(a);
     Mat3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
 }
 
@@ -110,13 +110,18 @@ pub fn exp_so3(v: &Vec3) -> Mat3 {
 pub fn log_so3(r: &Mat3) -> Vec3 {
     // w = 2 sin(theta) a
     let w = Vec3::new(r[(2, 1)] - r[(1, 2)], r[(0, 2)] - r[(2, 0)], r[(1, 0)] - r[(0, 1)]);
-    let sin2 = w.norm();
+    let sin2_sq = w.norm_squared(); // 4 sin^2(theta)
     let cos2 = r.trace() - 1.0; // 2 cos(theta)
-    let theta = atan2(sin2, cos2);
-    if theta < 1e-6 {
-        // theta / (2 sin theta) = 1/2 (1 + theta^2 / 6) + O(theta^4)
-        return w * (0.5 * (1.0 + theta * theta / 6.0));
+    if cos2 > 0.0 && sin2_sq < 4e-6 {
+        // a small rotation (below 1e-3 rad; a control step's rotation is one): v = w theta /
+        // (2 sin theta), and with x = sin(theta), theta / x = asin(x) / x
+        // = 1 + x^2/6 + 3 x^4/40 + 5 x^6/112 + O(x^8), exact to round-off here (x^8 < 1e-24);
+        // no angle function needed
+        let x2 = 0.25 * sin2_sq;
+        return w * (0.5 * (1.0 + x2 * (1.0 / 6.0 + x2 * (3.0 / 40.0 + x2 * (5.0 / 112.0)))));
     }
+    let sin2 = sqrt(sin2_sq);
+    let theta = atan2(sin2, cos2);
     if cos2 >= 0.0 {
         return w * (theta / sin2);
     }

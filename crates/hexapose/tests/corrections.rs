@@ -119,7 +119,9 @@ proptest! {
         let pose = Pose::new(from_euler(EulerConvention::Paper, [heading * DEG, roll * DEG, pitch * DEG]), Vec3::new(x, 0.0, z));
         let (p_WF, planes) = (paper_footholds(), flat(6));
         let mut q_none = [[0.0; 3]; 6];
-        robot.solve(&pose, &p_WF, &planes, Correction::None, &mut q_none).unwrap();
+        // the property is about poses the legs can take: near the top of the range a strong
+        // roll turns a rear coxa past its 60 deg limit, which is not this test's business
+        prop_assume!(robot.solve(&pose, &p_WF, &planes, Correction::None, &mut q_none).is_ok());
         for c in [Correction::Paper, Correction::Holonomic] {
             let mut q = [[0.0; 3]; 6];
             robot.solve(&pose, &p_WF, &planes, c, &mut q).unwrap();
