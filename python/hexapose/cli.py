@@ -1,4 +1,4 @@
-"""The `hexapose` command: robots, solve, plan, export, experiment, demo.
+"""The `hexapose` command: robots, solve, plan, export, experiment, demo, run, virtual-robot.
 
 Degrees exist only here, at the edge: attitudes on the command line and joint angles in
 tables are in degrees, named so; everything handed to the library is SI (m, rad, s).
@@ -207,7 +207,113 @@ def build_parser() -> argparse.ArgumentParser:
                       help="run folder (default %(default)s)")
     demo.set_defaults(handler=_cmd_demo)
 
+    run_cmd = commands.add_parser(
+        "run", help="play a scenario on a robot over serial ports, with a watchdog",
+        description="Plan the scenario, solve and check the whole joint trajectory (refusing "
+                    "before any port is opened), then stream it to the servos at the control "
+                    "rate, read the attitude sensor, log everything as it goes, and write the "
+                    "run folder: run.json (why it ended), report.md, attitude.png. "
+                    "See docs/hardware.md.")
+    run_cmd.add_argument("--robot", metavar="FILE|NAME", help=robot_help + "; needs [calibration]")
+    run_cmd.add_argument("--scenario", metavar="FILE|NAME", help=scenario_help)
+    run_cmd.add_argument("--servo-port", required=True, metavar="PORT",
+                         help="servo controller port: /dev/ttyUSB0, COM3, a virtual-robot pty")
+    run_cmd.add_argument("--servo", required=True, choices=_SERVO_PROTOCOLS,
+                         help="servo protocol (must match the robot file's calibration.protocol)")
+    run_cmd.add_argument("--imu-port", metavar="PORT", help="attitude sensor port (optional)")
+    run_cmd.add_argument("--imu", choices=("witmotion",), default="witmotion",
+                         help="attitude sensor (default %(default)s)")
+    run_cmd.add_argument("--baud", type=_positive_int, metavar="N",
+                         help="servo baud rate (default: the protocol's factory rate: dynamixel2 "
+                              "57600, ssc32 9600, maestro 9600, lx16a 115200)")
+    run_cmd.add_argument("--imu-baud", type=_positive_int, metavar="N", default=9600,
+                         help="sensor baud rate (default %(default)s, the WT901's)")
+    run_cmd.add_argument("--correction", choices=CORRECTIONS, default=DEFAULT_PLAN_CORRECTION,
+                         help="foot correction (default %(default)s)")
+    run_cmd.add_argument("--rate", type=_positive_float, metavar="HZ",
+                         help="control rate, Hz (default: the scenario's motion.control_rate)")
+    run_cmd.add_argument("--watchdog-ms", type=_positive_float, metavar="MS", default=200.0,
+                         help="stop when the servo link or the sensor is silent this long "
+                              "(default %(default)g)")
+    run_cmd.add_argument("--on-stop", choices=("hold", "torque-off"), default="hold",
+                         help="on a fault or Ctrl-C: hold the last pose, or switch torque off "
+                              "(dynamixel2, lx16a) (default %(default)s)")
+    run_cmd.add_argument("--start-tolerance-deg", type=_positive_float, metavar="DEG", default=5.0,
+                         help="dynamixel2: refuse to start when a joint is further than this "
+                              "from the plan's first pose (default %(default)g)")
+    run_cmd.add_argument("--no-tare", dest="tare", action="store_false",
+                         help="keep the sensor's own heading zero (default: its first heading "
+                              "is taken as the plan's start heading)")
+    run_cmd.add_argument("--default-calibration", action="store_true",
+                         help="for a robot file without [calibration]: the documented XL430 "
+                              "default mapping (meant for the virtual robot)")
+    run_cmd.add_argument("--out", metavar="DIR", type=pathlib.Path, help="run folder")
+    run_cmd.add_argument("--live", action="store_true",
+                         help="a window of attitude vs plan while running (needs a display)")
+    run_cmd.set_defaults(handler=_cmd_run)
+
+    virtual = commands.add_parser(
+        "virtual-robot", help="a simulated robot behind pseudo-terminals, to try `run` on",
+        description="Open two pseudo-terminals and behave as the robot's servo bus and "
+                    "attitude sensor, driven by the MuJoCo simulation in real time. Prints "
+                    "'servo-port: PATH' and 'imu-port: PATH', then runs until Ctrl-C.")
+    virtual.add_argument("--servo", choices=("dynamixel2",), default="dynamixel2",
+                         help="servo bus to emulate (default %(default)s)")
+    virtual.add_argument("--imu", choices=("witmotion",), default="witmotion",
+                         help="attitude sensor to emulate (default %(default)s)")
+    virtual.add_argument("--robot", metavar="FILE|NAME", help=robot_help)
+    virtual.add_argument("--imu-rate", type=_positive_float, metavar="HZ", default=100.0,
+                         help="sensor frames per second (default %(default)g)")
+    virtual.add_argument("--noise-deg", type=_non_negative_float, metavar="X", default=0.0,
+                         help="sensor noise, standard deviation per axis, deg (default 0)")
+    virtual.add_argument("--drop-bytes", type=_probability, metavar="P", default=0.0,
+                         help="probability of losing each sensor byte (default 0)")
+    virtual.add_argument("--corrupt-frames", type=_probability, metavar="P", default=0.0,
+                         help="probability of corrupting each sensor frame (default 0)")
+    virtual.add_argument("--seed", type=_non_negative_int, metavar="N", default=0,
+                         help="seed of the noise and faults (default 0)")
+    virtual.add_argument("--duration", type=_positive_float, metavar="S",
+                         help="stop after this many seconds (default: run until Ctrl-C)")
+    virtual.set_defaults(handler=_cmd_virtual_robot)
+
     return parser
+
+
+_SERVO_PROTOCOLS = ("dynamixel2", "ssc32", "maestro", "lx16a")
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"must be > 0, got {text!r}")
+    return value
+
+
+def _non_negative_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be >= 0, got {text!r}")
+    return value
+
+
+def _non_negative_float(text: str) -> float:
+    value = _finite_float(text)
+    if value < 0.0:
+        raise argparse.ArgumentTypeError(f"must be >= 0, got {text!r}")
+    return value
+
+
+def _probability(text: str) -> float:
+    value = _finite_float(text)
+    if not 0.0 <= value <= 1.0:
+        raise argparse.ArgumentTypeError(f"must be a probability in [0, 1], got {text!r}")
+    return value
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -369,6 +475,77 @@ def _cmd_demo(args: argparse.Namespace) -> int:
     print(f"run folder: {result.out}")
     for path in copied:
         print(f"updated {path}")
+    return EXIT_OK
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    from .hardware.run import RunSettings, prepare, stream
+    from .experiment.runner import _default_out
+
+    robot, _ = _load_robot(args.robot)
+    scenario, _ = _load_scenario(args.scenario)
+    if args.rate is not None:
+        from dataclasses import replace
+
+        scenario = replace(scenario, motion=replace(scenario.motion, control_rate=args.rate))
+    settings = RunSettings(servo=args.servo, servo_port=args.servo_port, imu_port=args.imu_port,
+                           imu=args.imu, baud=args.baud, imu_baud=args.imu_baud,
+                           correction=args.correction, watchdog_s=args.watchdog_ms / 1e3,
+                           on_stop=args.on_stop, start_tolerance_deg=args.start_tolerance_deg,
+                           tare=args.tare, default_calibration=args.default_calibration,
+                           live=args.live)
+    prepared = prepare(robot, scenario, settings)  # refuses (exit 2) before any port opens
+    out = args.out if args.out is not None else _default_out(scenario, robot, "-run")
+    if prepared.calibration_is_default:
+        print("calibration: the documented default (XL430, ids 1-18), not the robot file's")
+    result = stream(prepared, settings, out, echo=print)
+    jitter = result.summary["jitter"]
+    if jitter.get("samples"):
+        print(f"send-time error: median {jitter['median_ms']:.3f} ms, p99 {jitter['p99_ms']:.3f} "
+              f"ms, max {jitter['max_ms']:.3f} ms")
+    print(f"run folder: {result.out}")
+    if result.code == "completed":
+        return EXIT_OK
+    print(f"{PROG}: run stopped: {result.reason}", file=sys.stderr)
+    return 130 if result.code == "interrupted" else EXIT_FAILURE
+
+
+def _cmd_virtual_robot(args: argparse.Namespace) -> int:
+    import signal
+    import threading
+
+    from .hardware.virtual import VirtualRobot, VirtualSettings
+
+    robot, _ = _load_robot(args.robot)
+    try:
+        settings = VirtualSettings(imu_rate_hz=args.imu_rate, noise_deg=args.noise_deg,
+                                   drop_bytes=args.drop_bytes, corrupt_frames=args.corrupt_frames,
+                                   seed=args.seed)
+        virtual = VirtualRobot(robot.spec, settings)
+    except ValueError as exc:
+        raise CliError(str(exc)) from None
+    done = threading.Event()
+    previous = signal.signal(signal.SIGTERM, lambda *_: done.set())
+    virtual.start()
+    try:
+        print(f"servo-port: {virtual.servo_port}")
+        print(f"imu-port: {virtual.imu_port}")
+        if virtual.calibration_is_default:
+            print(f"calibration: default (robot {robot.name!r} has no [calibration]: XL430, "
+                  "4096 ticks/turn, centre 2048, ids 1-18 in leg order, left femur and tibia "
+                  "mirrored); use --default-calibration with `hexapose run`")
+        print("ready (Ctrl-C to stop)", flush=True)
+        try:
+            done.wait(args.duration)
+        except KeyboardInterrupt:
+            pass
+    finally:
+        virtual.stop()
+        signal.signal(signal.SIGTERM, previous)
+    if virtual.error is not None:
+        raise CliError(f"virtual robot failed: {virtual.error}", EXIT_FAILURE)
+    print(f"stopped; {virtual.counters['sync_writes']} sync writes, "
+          f"{virtual.counters['imu_frames']} sensor frames")
     return EXIT_OK
 
 

@@ -1,0 +1,821 @@
+"""The streaming run: a scenario played on a real (or virtual) robot over serial ports.
+
+1. `prepare`: plan the scenario, solve the whole joint trajectory with one correction and
+   check all of it (`JointMapping.check_commands`: finite, within every servo's limits, no
+   joint faster than the calibration's max speed; the solver itself refuses unreachable
+   poses, joint limits and invalid contacts), and check that the servo link's baud rate can
+   carry the commands at the control rate. Nothing is opened before this passes.
+2. `stream`: open the ports; on a DYNAMIXEL bus, ping every servo, read its present
+   position (refusing to start when the robot is more than `start_tolerance_deg` from the
+   plan's first pose) and enable torque. Then tick at the control rate on absolute
+   deadlines t0 + k / rate (the k-th planned time; sleep errors never accumulate): `settle`
+   s of ticks with no command (the sensor reference is taken), the N commands of the plan
+   (one `CheckedCommands.encode(k)` each, the only path from angles to bytes), then `hold`
+   s of ticks. A reader thread parses the attitude sensor continuously. Every command, every
+   sample, every status reply and every event is logged as it happens (`log.RunLog`).
+3. Safety, checked on every tick: the servo link is silent when no status reply came for
+   `watchdog_s` (DYNAMIXEL: a Sync Read of Present Position asks every servo for a status
+   every `heartbeat_s`, so a servo's error byte is seen within that), or when a write does
+   not complete within `watchdog_s`; the sensor is silent
+   when no valid angle frame came for `watchdog_s`. A servo status with an error stops the run
+   naming it (for a hardware alert, the servo's Hardware Error Status is read and named);
+   Ctrl-C (KeyboardInterrupt) stops it too. On a stop, no further target is sent: the servos
+   hold the last one, or with `on_stop="torque-off"` torque is switched off (DYNAMIXEL,
+   LX-16A). Corrupted and unexpected frames are counted and dropped.
+4. The end: `run.json` (why it ended, counters, send-time jitter), the attitude measured
+   against the plan with the experiment's metrics (`experiment.metrics`) and its Figure 6
+   (`experiment.figures.attitude_figure`), and `report.md`.
+
+Measured attitude at the control instants: the last sample received at or before each
+instant (zero-order hold on the receive times; no latency compensation).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import pathlib
+import sys
+import threading
+import time
+from dataclasses import asdict, dataclass, field
+from typing import Any, Callable
+
+import numpy as np
+
+from ..errors import HexaposeError
+from ..pose import Pose
+from ..robot import Robot
+from ..scenario import Scenario
+from ..trajectory import Trajectory
+from . import CommandCheckError, dynamixel2, lx16a, witmotion
+from .calibration import CheckedCommands, JointMapping
+from .link import LinkError, LinkTimeoutError, SerialLink
+from .log import RunLog
+from .virtual import ADDR_HARDWARE_ERROR_STATUS, HARDWARE_ERROR_BITS, mapping_for
+
+__all__ = ["RunSettings", "Prepared", "RunResult", "prepare", "stream", "run",
+           "DEFAULT_BAUD", "ON_STOP", "TORQUE_OFF_PROTOCOLS", "STOP_CODES"]
+
+DEFAULT_BAUD = {"dynamixel2": 57600, "ssc32": 9600, "maestro": 9600, "lx16a": 115200}
+"""Factory baud rates: XL430 57600, SSC-32U 9600, Maestro (serial mode; USB ignores it) 9600,
+LX-16A 115200."""
+DEFAULT_IMU_BAUD = 9600
+"""The WT901's factory baud rate."""
+ON_STOP = ("hold", "torque-off")
+TORQUE_OFF_PROTOCOLS = ("dynamixel2", "lx16a")
+STOP_CODES = ("completed", "servo_silent", "sensor_silent", "servo_error", "interrupted",
+              "servo_link_error", "sensor_link_error", "not_at_start")
+RUN_FILES = ("run.json", "report.md", "attitude.png", "commands.csv", "imu.csv", "servo.csv",
+             "events.jsonl", "plan.csv", "robot.toml", "scenario.toml")
+
+
+@dataclass(frozen=True)
+class RunSettings:
+    """How to run; times in s."""
+
+    servo: str
+    """Servo protocol: dynamixel2 | ssc32 | maestro | lx16a (must match the calibration)."""
+    servo_port: str
+    imu_port: str | None = None
+    imu: str = "witmotion"
+    baud: int | None = None
+    """Servo link baud rate; None: `DEFAULT_BAUD` of the protocol."""
+    imu_baud: int = DEFAULT_IMU_BAUD
+    correction: str = "rolling"
+    watchdog_s: float = 0.2
+    heartbeat_s: float | None = None
+    """DYNAMIXEL status request period; None: min(0.05, watchdog_s / 4)."""
+    on_stop: str = "hold"
+    start_tolerance_deg: float = 5.0
+    tare: bool = True
+    """Make the sensor's first heading the plan's start heading (its yaw zero is its own)."""
+    default_calibration: bool = False
+    """Use `virtual.default_calibration` when the robot file has no [calibration]."""
+    live: bool = False
+
+    def __post_init__(self) -> None:
+        if self.servo not in DEFAULT_BAUD:
+            raise HexaposeError(f"unknown servo protocol {self.servo!r}; expected one of "
+                                f"{', '.join(DEFAULT_BAUD)}")
+        if self.imu != "witmotion":
+            raise HexaposeError(f"unknown attitude sensor {self.imu!r}; expected witmotion")
+        if self.on_stop not in ON_STOP:
+            raise HexaposeError(f"unknown --on-stop {self.on_stop!r}; expected hold or torque-off")
+        if self.on_stop == "torque-off" and self.servo not in TORQUE_OFF_PROTOCOLS:
+            raise HexaposeError(f"--on-stop torque-off: {self.servo} has no torque-off command; "
+                                f"use hold (or a bus of {', '.join(TORQUE_OFF_PROTOCOLS)})")
+        if not (math.isfinite(self.watchdog_s) and self.watchdog_s > 0):
+            raise HexaposeError(f"watchdog must be > 0 s, got {self.watchdog_s!r}")
+
+    @property
+    def heartbeat_period(self) -> float:
+        return self.heartbeat_s if self.heartbeat_s is not None else min(0.05, self.watchdog_s / 4)
+
+
+@dataclass(frozen=True, eq=False)
+class Prepared:
+    """A checked plan, ready to stream."""
+
+    robot: Robot
+    scenario: Scenario
+    trajectory: Trajectory
+    q: np.ndarray
+    """(N, n_legs, 3) rad."""
+    commands: CheckedCommands
+    mapping: JointMapping
+    calibration_is_default: bool
+
+
+@dataclass(eq=False)
+class RunResult:
+    out: pathlib.Path
+    code: str
+    """One of `STOP_CODES`."""
+    reason: str
+    """One line: why the run ended."""
+    summary: dict[str, Any] = field(default_factory=dict)
+    """The contents of run.json."""
+
+
+class _Stop(Exception):
+    def __init__(self, code: str, reason: str) -> None:
+        super().__init__(reason)
+        self.code = code
+        self.reason = reason
+
+
+# --- 1. plan, solve, check -------------------------------------------------------------------
+
+
+def prepare(robot: Robot, scenario: Scenario, settings: RunSettings) -> Prepared:
+    """Plan, solve and check the whole run; raises `HexaposeError` (one line) on any problem.
+    Opens nothing."""
+    from ..experiment.runner import plan_for
+
+    try:
+        mapping, is_default = mapping_for(robot.spec, settings.default_calibration)
+    except CommandCheckError:
+        raise HexaposeError(
+            f"robot {robot.name!r} has no [calibration] table: add one (docs/hardware.md), or "
+            "pass --default-calibration to use the documented XL430 default (virtual robot)"
+        ) from None
+    if mapping.protocol != settings.servo:
+        raise HexaposeError(f"--servo {settings.servo} but robot {robot.name!r} is calibrated for "
+                            f"{mapping.protocol}")
+    _, _, trajectory = plan_for(robot, scenario)
+    q = robot.solve_trajectory(trajectory, correction=settings.correction)
+    rate = scenario.motion.control_rate
+    commands = mapping.check_commands(q, rate)
+    # check_commands takes every interval as 1 / rate; the plan's last one may be shorter
+    if len(trajectory) > 1:
+        last_dt = float(trajectory.times[-1] - trajectory.times[-2])
+        if last_dt < 1.0 / rate - 1e-12 and mapping.max_speed is not None:
+            speed = np.abs(q[-1] - q[-2]) / last_dt
+            if np.any(speed > mapping.max_speed * (1 + 1e-12)):
+                leg, j = (int(x) for x in np.argwhere(speed > mapping.max_speed)[0])
+                raise CommandCheckError(
+                    f"leg {robot.leg_names[leg]} {('coxa', 'femur', 'tibia')[j]} at "
+                    f"t={trajectory.times[-1]:.4f} s (sample {len(trajectory) - 1}): "
+                    f"joint speed {math.degrees(speed[leg, j]):.1f} deg/s exceeds the maximum "
+                    f"{math.degrees(mapping.max_speed):.1f} deg/s", reason="speed")
+    _check_bus_capacity(commands, settings, rate)
+    return Prepared(robot=robot, scenario=scenario, trajectory=trajectory, q=q,
+                    commands=commands, mapping=mapping, calibration_is_default=is_default)
+
+
+BUS_LOAD_LIMIT = 0.8
+"""The share of the servo link's bit rate a run may plan to use (commands and heartbeats)."""
+
+
+def _check_bus_capacity(commands: CheckedCommands, settings: RunSettings, rate: float) -> None:
+    """Refuse a rate the link cannot carry: 10 bits per byte (8N1)."""
+    baud = settings.baud or DEFAULT_BAUD[settings.servo]
+    per_second = len(commands.encode(0)) * rate
+    if settings.servo == "dynamixel2":
+        n = commands.device.shape[1] * 3
+        # Sync Read instruction (14 + n bytes) and n replies of 15 bytes per heartbeat
+        per_second += (14 + n + 15 * n) / settings.heartbeat_period
+    load = per_second * 10 / baud
+    if load > BUS_LOAD_LIMIT:
+        raise HexaposeError(
+            f"the servo link cannot carry this run: {per_second:.0f} bytes/s at {rate:g} Hz is "
+            f"{100 * load:.0f} % of {baud} baud (limit {100 * BUS_LOAD_LIMIT:.0f} %); raise --baud "
+            "(and the servos' baud rate, e.g. 1000000) or lower motion.control_rate")
+
+
+# --- servo buses -----------------------------------------------------------------------------
+
+
+class _Bus:
+    """A servo protocol's side of the run: what it can ask and what its replies mean."""
+
+    has_replies = False
+
+    def __init__(self, link: SerialLink, mapping: JointMapping, log: RunLog, t0: float) -> None:
+        self.link = link
+        self.mapping = mapping
+        self.log = log
+        self.t0 = t0
+        self.ids = [int(i) for i in mapping.addresses.reshape(-1)]
+        self.counters: dict[str, int] = {"heartbeats_sent": 0, "status_replies": 0}
+        self.last_reply = time.perf_counter()
+
+    def startup(self, q0: np.ndarray, tolerance: float, timeout: float) -> None:
+        """Before streaming."""
+
+    def heartbeat(self) -> None:
+        """Ask for a reply (protocols that give one)."""
+
+    def poll(self) -> None:
+        """Read what arrived; raise `_Stop` on a servo error."""
+        self.link.read_available()
+
+    def torque_off(self) -> None:
+        raise HexaposeError("no torque-off command")
+
+    def parser_counters(self) -> dict[str, int]:
+        return {}
+
+
+class _Dynamixel(_Bus):
+    has_replies = True
+
+    def __init__(self, *args: Any) -> None:
+        super().__init__(*args)
+        self.parser = dynamixel2.StatusParser()
+
+    def _now(self) -> float:
+        return time.perf_counter() - self.t0
+
+    def _statuses(self) -> list[dynamixel2.StatusPacket]:
+        out = self.parser.feed(self.link.read_available())
+        for s in out:
+            self.counters["status_replies"] += 1
+            self.last_reply = time.perf_counter()
+            position = s.u32() if len(s.params) >= 4 else ""
+            self.log.servo.row([self._now(), s.servo_id, s.error, position])
+        return out
+
+    def _request(self, packet: bytes, servo_id: int, timeout: float) -> dynamixel2.StatusPacket:
+        self.link.write(packet)
+        end = time.perf_counter() + timeout
+        while True:
+            for s in self._statuses():
+                if s.servo_id == servo_id:
+                    return s
+            if time.perf_counter() > end:
+                raise _Stop("servo_silent", f"watchdog: servo link silent (no reply from "
+                                            f"dynamixel id {servo_id} within {timeout * 1e3:.0f} ms)")
+            time.sleep(0.0005)
+
+    def _raise_error(self, s: dynamixel2.StatusPacket) -> None:
+        parts = []
+        if s.error_number:
+            parts.append(s.error_name)
+        if s.alert:
+            hw = None
+            try:
+                reply = self._request(dynamixel2.read(s.servo_id, ADDR_HARDWARE_ERROR_STATUS, 1),
+                                      s.servo_id, 0.05)
+                hw = reply.params[0] if reply.params else None
+            except (_Stop, LinkError):
+                pass
+            names = ([n for bit, n in HARDWARE_ERROR_BITS.items() if hw & bit] if hw else [])
+            parts.append("hardware alert" + (f": {', '.join(names)}" if names else "")
+                         + (f" (hardware error status 0x{hw:02X})" if hw is not None else ""))
+        raise _Stop("servo_error", f"servo error: dynamixel id {s.servo_id}: {'; '.join(parts)} "
+                                   f"(error byte 0x{s.error:02X})")
+
+    def startup(self, q0: np.ndarray, tolerance: float, timeout: float) -> None:
+        for i in self.ids:
+            s = self._request(dynamixel2.ping(i), i, timeout)
+            if s.error:
+                self._raise_error(s)
+        ticks = np.zeros(self.mapping.addresses.shape, dtype=np.int64)
+        for (leg, j), i in np.ndenumerate(self.mapping.addresses):
+            s = self._request(dynamixel2.read(int(i), dynamixel2.ADDR_PRESENT_POSITION, 4),
+                              int(i), timeout)
+            if s.error:
+                self._raise_error(s)
+            ticks[leg, j] = s.u32()
+        q_now = self.mapping.from_device(ticks)
+        self.log.events.write({"event": "present_position", "t_s": self._now(),
+                               "q_deg": np.degrees(q_now).round(3).tolist()})
+        off = np.abs(q_now - q0)
+        if np.max(off) > tolerance:
+            leg, j = (int(x) for x in np.unravel_index(np.argmax(off), off.shape))
+            raise _Stop("not_at_start",
+                        f"refused: the robot is not at the plan's start pose: leg "
+                        f"{self.mapping.leg_names[leg]} {('coxa', 'femur', 'tibia')[j]} is at "
+                        f"{math.degrees(q_now[leg, j]):.1f} deg, the plan starts at "
+                        f"{math.degrees(q0[leg, j]):.1f} deg (tolerance "
+                        f"{math.degrees(tolerance):.1f} deg); move it there first")
+        for i in self.ids:
+            s = self._request(dynamixel2.torque_enable(i, True), i, timeout)
+            if s.error:
+                self._raise_error(s)
+        self.last_reply = time.perf_counter()
+
+    def heartbeat_packet(self) -> bytes:
+        """Sync Read (0x82) of Present Position from every servo: one reply per servo, in
+        the order of the ids, each carrying that servo's error byte."""
+        params = (dynamixel2.ADDR_PRESENT_POSITION.to_bytes(2, "little")
+                  + (4).to_bytes(2, "little") + bytes(self.ids))
+        return dynamixel2.instruction_packet(dynamixel2.BROADCAST_ID, dynamixel2.SYNC_READ, params)
+
+    def heartbeat(self) -> None:
+        self.link.write(self.heartbeat_packet())
+        self.counters["heartbeats_sent"] += 1
+
+    def poll(self) -> None:
+        for s in self._statuses():
+            if s.error:
+                self._raise_error(s)
+
+    def torque_off(self) -> None:
+        self.link.write(dynamixel2.sync_torque_enable(self.ids, False))
+
+    def parser_counters(self) -> dict[str, int]:
+        p = self.parser
+        return {"packets": p.packets, "crc_errors": p.crc_errors, "frame_errors": p.frame_errors,
+                "discarded_bytes": p.discarded_bytes, "skipped_instruction_packets": p.skipped}
+
+
+class _Lx16a(_Bus):
+    def torque_off(self) -> None:
+        self.link.write(b"".join(lx16a.load_or_unload(i, False) for i in self.ids))
+
+
+def _bus(protocol: str, *args: Any) -> _Bus:
+    if protocol == "dynamixel2":
+        return _Dynamixel(*args)
+    if protocol == "lx16a":
+        return _Lx16a(*args)
+    return _Bus(*args)
+
+
+# --- the attitude sensor ---------------------------------------------------------------------
+
+
+class _SensorReader:
+    """Reads and parses the sensor in a thread; logs every sample as it arrives."""
+
+    def __init__(self, link: SerialLink, log: RunLog, t0: float, heading0: float,
+                 tare: bool, live_queue: Any = None) -> None:
+        self.link = link
+        self.log = log
+        self.t0 = t0
+        self.heading0 = heading0
+        self.tare = tare
+        self.parser = witmotion.FrameParser()
+        self.converter = witmotion.AttitudeConverter()
+        self.times: list[float] = []
+        self.euler: list[np.ndarray] = []
+        self.last_sample = time.perf_counter()
+        self.error: str | None = None
+        self._tared = not tare
+        self._offset = Pose.from_euler(np.zeros(3), [heading0, 0.0, 0.0], "ypr").rotation
+        self._live = live_queue
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._loop, name="sensor-reader", daemon=True)
+
+    def start(self) -> None:
+        self.last_sample = time.perf_counter()
+        self._thread.start()
+
+    def stop(self) -> None:
+        self._stop.set()
+        if self._thread.is_alive():
+            self._thread.join(2.0)
+
+    def _loop(self) -> None:
+        while not self._stop.is_set():
+            try:
+                data = self.link.read(0.01)
+            except LinkError as exc:
+                self.error = str(exc)
+                return
+            if not data:
+                continue
+            now = time.perf_counter()
+            for sample in self.parser.feed(data):
+                if not self._tared:
+                    self.converter.tare(sample)
+                    self._tared = True
+                R_WB = self._offset @ self.converter.R_WB(sample)
+                euler = Pose(np.zeros(3), R_WB).euler("paper")
+                t = now - self.t0
+                self.times.append(t)
+                self.euler.append(euler)
+                self.last_sample = now
+                d = np.degrees(euler)
+                self.log.imu.row([t, float(d[0]), float(d[1]), float(d[2]),
+                                  math.degrees(sample.roll), math.degrees(sample.pitch),
+                                  math.degrees(sample.yaw)])
+                if self._live is not None:
+                    try:
+                        self._live.put_nowait((t, d.tolist()))
+                    except Exception:  # noqa: BLE001 - a full queue drops a plot point
+                        pass
+
+    def counters(self) -> dict[str, Any]:
+        p = self.parser
+        return {"frames": p.frames, "angle_samples": len(self.times),
+                "checksum_errors": p.checksum_errors, "discarded_bytes": p.discarded_bytes,
+                "other_frames": {f"0x{k:02X}": v for k, v in sorted(p.other_frames.items())}}
+
+
+# --- the live plot ---------------------------------------------------------------------------
+
+
+def _display_available() -> bool:
+    if sys.platform.startswith("linux") or "bsd" in sys.platform:
+        return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+    return True
+
+
+def _live_main(queue: Any, t_plan: list[float], plan_deg: list[list[float]]) -> None:
+    """The live window (a child process, so drawing never delays a command)."""
+    import matplotlib.pyplot as plt
+
+    plt.ion()
+    fig, axes = plt.subplots(3, 1, sharex=True, figsize=(8, 7))
+    plan = np.asarray(plan_deg)
+    lines = []
+    for j, name in enumerate(("heading", "roll", "pitch")):
+        axes[j].plot(t_plan, plan[:, j], "k--", label="plan")
+        (line,) = axes[j].plot([], [], color="tab:green", label="measured")
+        lines.append(line)
+        axes[j].set_ylabel(f"{name} (deg)")
+        axes[j].grid(alpha=0.3)
+    axes[0].legend(loc="upper left")
+    axes[-1].set_xlabel("time from the start of the motion (s)")
+    fig.suptitle("hexapose run: attitude vs plan (live)")
+    ts: list[float] = []
+    vs: list[list[float]] = []
+    done = False
+    while not done and plt.fignum_exists(fig.number):
+        while True:
+            try:
+                item = queue.get_nowait()
+            except Exception:  # noqa: BLE001 - empty
+                break
+            if item is None:
+                done = True
+                break
+            ts.append(item[0])
+            vs.append(item[1])
+        if vs:
+            v = np.asarray(vs)
+            for j, line in enumerate(lines):
+                line.set_data(ts, v[:, j])
+                axes[j].relim()
+                axes[j].autoscale_view()
+        plt.pause(0.1)
+    if plt.fignum_exists(fig.number):
+        plt.ioff()
+        plt.show()
+
+
+class _LivePlot:
+    def __init__(self, trajectory: Trajectory) -> None:
+        import multiprocessing
+
+        ctx = multiprocessing.get_context("spawn")
+        self.queue = ctx.Queue(maxsize=10000)
+        self.process = ctx.Process(target=_live_main, daemon=True, args=(
+            self.queue, trajectory.times.tolist(), trajectory.euler("paper", degrees=True).tolist()))
+        self.process.start()
+
+    def close(self) -> None:
+        try:
+            self.queue.put_nowait(None)
+        except Exception:  # noqa: BLE001
+            pass
+
+
+# --- 2. stream -------------------------------------------------------------------------------
+
+
+def _jitter(errors_s: np.ndarray, period: float) -> dict[str, Any]:
+    if errors_s.size == 0:
+        return {"samples": 0}
+    e = errors_s * 1e3
+    return {"samples": int(e.size), "median_ms": float(np.median(e)),
+            "p99_ms": float(np.percentile(e, 99)), "max_ms": float(np.max(e)),
+            "late_over_half_period": int(np.sum(errors_s > period / 2)),
+            "definition": "send time - deadline t0 + t_k, ms, over the motion's commands"}
+
+
+def _sleep_until(deadline: float) -> None:
+    while True:
+        left = deadline - time.perf_counter()
+        if left <= 0:
+            return
+        time.sleep(left)
+
+
+def stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
+           on_step: Callable[[int], None] | None = None,
+           echo: Callable[[str], None] | None = None) -> RunResult:
+    """Open the ports and play `prepared`; writes the run folder `out`. `on_step(k)` is
+    called after command k is sent (tests use it to interrupt). `echo` prints progress
+    lines (the CLI passes print)."""
+    say = echo if echo is not None else (lambda _msg: None)
+    robot, scenario, traj = prepared.robot, prepared.scenario, prepared.trajectory
+    motion = scenario.motion
+    rate = motion.control_rate
+    period = 1.0 / rate
+    N = len(traj)
+    n_settle = int(round(motion.settle * rate))
+    n_hold = int(round(motion.hold * rate))
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "robot.toml").write_text(robot.spec.text, encoding="utf-8")
+    (out / "scenario.toml").write_text(scenario.text, encoding="utf-8")
+    plan_euler = traj.euler("paper")
+    _write_plan(out / "plan.csv", robot, traj, plan_euler, prepared.q)
+    log = RunLog(out, robot.joint_names)
+    log.events.write({"event": "start", "settings": asdict(settings),
+                      "calibration_is_default": prepared.calibration_is_default,
+                      "commands_planned": N, "rate_Hz": rate})
+
+    t0 = time.perf_counter() + motion.settle + 0.05  # provisional; fixed before the ticks
+    sent_error = np.full(N, np.nan)
+    k_sent = 0
+    stop = _Stop("completed", "completed")
+    action = "none"
+    servo_link: SerialLink | None = None
+    imu_link: SerialLink | None = None
+    reader: _SensorReader | None = None
+    bus: _Bus | None = None
+    live: _LivePlot | None = None
+    wd = settings.watchdog_s
+    try:
+        try:
+            servo_link = SerialLink(settings.servo_port, settings.baud or DEFAULT_BAUD[settings.servo],
+                                    write_timeout=wd, name="servo")
+            if settings.imu_port is not None:
+                imu_link = SerialLink(settings.imu_port, settings.imu_baud, write_timeout=wd,
+                                      name="sensor")
+        except LinkError as exc:
+            raise _Stop("servo_link_error" if servo_link is None else "sensor_link_error",
+                        str(exc)) from None
+        if settings.live:
+            if _display_available():
+                live = _LivePlot(traj)
+                say("live plot: opened")
+            else:
+                say("live plot skipped: no display (DISPLAY is not set)")
+                log.events.write({"event": "live_plot_skipped", "why": "no display"})
+        bus = _bus(settings.servo, servo_link, prepared.mapping, log, t0)
+        if imu_link is not None:
+            imu_link.reset_input()
+            reader = _SensorReader(imu_link, log, t0, float(plan_euler[0, 0]), settings.tare,
+                                   live.queue if live is not None else None)
+        try:
+            bus.startup(prepared.q[0], math.radians(settings.start_tolerance_deg),
+                        max(wd, 0.05))
+        except LinkTimeoutError as exc:
+            raise _Stop("servo_silent", f"watchdog: servo link silent ({exc})") from None
+        except LinkError as exc:
+            raise _Stop("servo_link_error", f"servo link error: {exc}") from None
+
+        # the clock of the run: tick j at t0 + j / rate, j < 0 settling, the motion's
+        # command k at t0 + t_k, then the hold
+        t_provisional = t0
+        t0 = time.perf_counter() + motion.settle + period
+        bus.t0 = t0
+        log.events.write({"event": "clock", "t0_shift_s": t0 - t_provisional,
+                          "note": "times logged before this event are from a provisional "
+                                  "origin; subtract t0_shift_s to put them on the run's clock"})
+        if reader is not None:
+            reader.t0 = t0
+            reader.start()
+        log.events.write({"event": "streaming", "t_s": time.perf_counter() - t0})
+        say(f"streaming {N} commands at {rate:g} Hz")
+        next_beat = time.perf_counter()
+        ticks = list(range(-n_settle, 0)) + list(range(N)) + [N - 1 + h for h in range(1, n_hold + 1)]
+        for j in ticks:
+            deadline = t0 + (traj.times[j] if 0 <= j < N else
+                             j * period if j < 0 else traj.times[-1] + (j - N + 1) * period)
+            _sleep_until(deadline)
+            if 0 <= j < N:
+                sent_at = time.perf_counter()
+                try:
+                    servo_link.write(prepared.commands.encode(j))
+                except LinkTimeoutError as exc:
+                    raise _Stop("servo_silent", f"watchdog: servo link silent ({exc})") from None
+                except LinkError as exc:
+                    raise _Stop("servo_link_error", f"servo link error: {exc}") from None
+                k_sent = j + 1
+                sent_error[j] = sent_at - deadline
+                log.commands.row([j, float(traj.times[j]), sent_at - t0, sent_at - deadline,
+                                  *prepared.commands.device[j].reshape(-1).tolist()])
+                if on_step is not None:
+                    on_step(j)
+            now = time.perf_counter()
+            try:
+                if bus.has_replies and now >= next_beat:
+                    bus.heartbeat()
+                    next_beat = now + settings.heartbeat_period
+                bus.poll()
+            except LinkTimeoutError as exc:
+                raise _Stop("servo_silent", f"watchdog: servo link silent ({exc})") from None
+            except LinkError as exc:
+                raise _Stop("servo_link_error", f"servo link error: {exc}") from None
+            now = time.perf_counter()
+            if bus.has_replies and now - bus.last_reply > wd:
+                raise _Stop("servo_silent", f"watchdog: servo link silent (no status reply for "
+                                            f"{(now - bus.last_reply) * 1e3:.0f} ms > {wd * 1e3:.0f} ms)")
+            if reader is not None:
+                if reader.error is not None:
+                    raise _Stop("sensor_link_error", f"sensor link error: {reader.error}")
+                if now - reader.last_sample > wd:
+                    raise _Stop("sensor_silent", f"watchdog: sensor silent (no attitude sample for "
+                                                 f"{(now - reader.last_sample) * 1e3:.0f} ms > "
+                                                 f"{wd * 1e3:.0f} ms)")
+    except _Stop as s:
+        stop = s
+    except KeyboardInterrupt:
+        stop = _Stop("interrupted", "interrupted (Ctrl-C)")
+    finally:
+        t_stop = time.perf_counter() - t0
+        if stop.code != "completed" and bus is not None:
+            action = "hold (no further targets sent)"
+            if settings.on_stop == "torque-off":
+                try:
+                    bus.torque_off()
+                    action = "torque off"
+                except (LinkError, HexaposeError) as exc:
+                    action = f"torque off failed ({exc}); no further targets sent"
+        log.events.write({"event": "stop", "code": stop.code, "reason": stop.reason,
+                          "t_s": t_stop, "commands_sent": k_sent, "on_stop": action})
+        if reader is not None:
+            reader.stop()
+        if live is not None:
+            live.close()
+        for link in (servo_link, imu_link):
+            if link is not None:
+                link.close()
+        log.close()
+    say(f"stopped: {stop.reason}")
+    return _finish(prepared, settings, out, log, stop, action, t_stop, k_sent, sent_error,
+                   reader, bus, n_hold)
+
+
+def _write_plan(path: pathlib.Path, robot: Robot, traj: Trajectory, plan_euler: np.ndarray,
+                q: np.ndarray) -> None:
+    cols = ["t_s", "plan.heading_deg", "plan.roll_deg", "plan.pitch_deg", "plan.x_m", "plan.y_m",
+            "plan.z_m", *(f"{n}_rad" for n in robot.joint_names)]
+    table = np.hstack([traj.times[:, None], np.degrees(plan_euler), traj.positions,
+                       q.reshape(len(traj), -1)])
+    np.savetxt(path, table, delimiter=",", header=",".join(cols), comments="", fmt="%.10g")
+
+
+# --- 3. the end: metrics, figure, run.json ----------------------------------------------------
+
+
+@dataclass(frozen=True, eq=False)
+class _MeasuredLog:
+    """What `experiment.metrics.attitude_errors` and `figures.attitude_figure` read of a
+    `CorrectionLog`: the control instants with a sample, plan and measured attitude."""
+
+    correction: str
+    times: np.ndarray
+    n_motion: int
+    plan_euler: np.ndarray
+    euler: np.ndarray
+
+
+def measured_at_instants(times_s: np.ndarray, sample_t: np.ndarray,
+                         sample_euler: np.ndarray) -> np.ndarray:
+    """(K, 3): for each instant, the last sample received at or before it (NaN before the
+    first sample)."""
+    out = np.full((len(times_s), 3), np.nan)
+    if len(sample_t) == 0:
+        return out
+    idx = np.searchsorted(sample_t, times_s, side="right") - 1
+    ok = idx >= 0
+    out[ok] = sample_euler[idx[ok]]
+    return out
+
+
+def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: RunLog,
+            stop: _Stop, action: str, t_stop: float, k_sent: int, sent_error: np.ndarray,
+            reader: _SensorReader | None, bus: _Bus | None, n_hold: int) -> RunResult:
+    from ..experiment.metrics import _attitude_block
+    from ..experiment.report import write_json
+
+    robot, scenario, traj = prepared.robot, prepared.scenario, prepared.trajectory
+    period = 1.0 / scenario.motion.control_rate
+    N = len(traj)
+    plan_euler = traj.euler("paper")
+    times = np.concatenate([traj.times, traj.times[-1] + period * np.arange(1, n_hold + 1)])
+    plan_all = np.concatenate([plan_euler, np.repeat(plan_euler[-1:], n_hold, axis=0)])
+    attitude: dict[str, Any] | None = None
+    figure: dict[str, Any] | None = None
+    if reader is not None and reader.times:
+        t_s = np.asarray(reader.times)
+        e_s = np.asarray(reader.euler)
+        measured = measured_at_instants(times, t_s, e_s)
+        keep = np.isfinite(measured).all(axis=1) & (times <= t_stop)
+        if keep.sum() >= 2:
+            mlog = _MeasuredLog(correction=settings.correction, times=times[keep],
+                                n_motion=int(np.sum(keep[:N])), plan_euler=plan_all[keep],
+                                euler=measured[keep])
+            attitude = _attitude_block(mlog, relative=False)
+            attitude["relative_to_settled_start"] = _attitude_block(mlog, relative=True)
+            attitude["instants"] = int(keep.sum())
+            attitude["final_measured_deg"] = np.degrees(mlog.euler[-1]).tolist()
+            attitude["goal_deg"] = np.degrees(plan_euler[-1]).tolist()
+            from ..experiment.figures import attitude_figure
+
+            fig_metrics = {"scenario": {"name": scenario.name},
+                           "robot": {"name": robot.name, "foot_shape": robot.foot_shape,
+                                     "foot_radius_m": robot.foot_radius,
+                                     "servo": {"kp_Nm_per_rad": robot.spec.servo.kp}},
+                           "corrections": {settings.correction: {}}}
+            figure = attitude_figure(out / "attitude.png", {settings.correction: mlog}, fig_metrics)
+
+    errors = sent_error[np.isfinite(sent_error)]
+    summary: dict[str, Any] = {
+        "code": stop.code,
+        "reason": stop.reason,
+        "t_stop_s": t_stop,
+        "on_stop": action,
+        "commands_planned": N,
+        "commands_sent": k_sent,
+        "samples_received": len(reader.times) if reader is not None else 0,
+        "robot": robot.name,
+        "scenario": scenario.name,
+        "correction": settings.correction,
+        "servo": {"protocol": settings.servo, "port": settings.servo_port,
+                  "baud": settings.baud or DEFAULT_BAUD[settings.servo],
+                  "calibration_is_default": prepared.calibration_is_default},
+        "sensor": ({"type": settings.imu, "port": settings.imu_port, "baud": settings.imu_baud,
+                    "tare": settings.tare} if settings.imu_port else None),
+        "control_rate_Hz": scenario.motion.control_rate,
+        "watchdog_s": settings.watchdog_s,
+        "heartbeat_s": settings.heartbeat_period if bus is not None and bus.has_replies else None,
+        "jitter": _jitter(errors, period),
+        "counters": {
+            "servo": ({**bus.counters, **bus.parser_counters(),
+                       "bytes_written": bus.link.bytes_written} if bus is not None else {}),
+            "sensor": reader.counters() if reader is not None else {},
+        },
+        "attitude": attitude,
+        "figure": figure,
+        "files": [f for f in RUN_FILES if (out / f).exists() or f in ("run.json", "report.md")],
+    }
+    write_json(out / "run.json", summary)
+    (out / "report.md").write_text(_report_md(summary), encoding="utf-8")
+    return RunResult(out=out, code=stop.code, reason=stop.reason, summary=summary)
+
+
+def _f(x: Any, digits: int = 3) -> str:
+    return "-" if x is None or (isinstance(x, float) and not math.isfinite(x)) else f"{x:.{digits}f}"
+
+
+def _report_md(s: dict[str, Any]) -> str:
+    j = s["jitter"]
+    lines = [f"# Run: scenario `{s['scenario']}` on robot `{s['robot']}` ({s['servo']['protocol']})", "",
+             f"**Ended: {s['reason']}** (code `{s['code']}`, at t = {s['t_stop_s']:.3f} s; on stop: "
+             f"{s['on_stop']}).", "",
+             "| | |", "| --- | --- |",
+             f"| commands sent | {s['commands_sent']} of {s['commands_planned']} at "
+             f"{s['control_rate_Hz']:g} Hz, correction `{s['correction']}` |",
+             f"| attitude samples received | {s['samples_received']} |",
+             f"| send-time error (ms) | median {_f(j.get('median_ms'))}, p99 {_f(j.get('p99_ms'))}, "
+             f"max {_f(j.get('max_ms'))} |",
+             f"| watchdog | {s['watchdog_s'] * 1e3:g} ms |",
+             f"| calibration | {'the documented default (virtual robot)' if s['servo']['calibration_is_default'] else 'the robot file'} |",
+             ""]
+    a = s["attitude"]
+    if a is not None:
+        lines += ["## Attitude against the plan (deg, paper convention)", "",
+                  "error = measured - plan, with the experiment's definitions (docs/experiment.md); "
+                  "measured = the last sample received at or before each control instant.", "",
+                  "| axis | mean abs | RMS | max abs | final | RMS rel. to settled start |",
+                  "| --- | --- | --- | --- | --- | --- |"]
+        for axis in ("heading", "roll", "pitch"):
+            m = a["motion"][axis]
+            lines.append(f"| {axis} | {_f(m['mean_abs_deg'], 4)} | {_f(m['rms_deg'], 4)} | "
+                         f"{_f(m['max_abs_deg'], 4)} | {_f(a['final_deg'][axis], 4)} | "
+                         f"{_f(a['relative_to_settled_start']['motion'][axis]['rms_deg'], 4)} |")
+        lines += ["", "![attitude](attitude.png)", ""]
+    else:
+        lines += ["No attitude measured (no sensor, or no sample before the stop).", ""]
+    c = s["counters"]
+    lines += ["## Counters", "", f"- servo: {c['servo']}", f"- sensor: {c['sensor']}", "",
+              "Files: `commands.csv` (every command sent), `imu.csv` (every sample), `servo.csv` "
+              "(every status reply), `events.jsonl`, `plan.csv`, `run.json`, `robot.toml`, "
+              "`scenario.toml`.", ""]
+    return "\n".join(lines)
+
+
+def run(robot: Robot, scenario: Scenario, settings: RunSettings, out: pathlib.Path,
+        on_step: Callable[[int], None] | None = None,
+        echo: Callable[[str], None] | None = None) -> RunResult:
+    """`prepare` then `stream`."""
+    return stream(prepare(robot, scenario, settings), settings, out, on_step, echo)

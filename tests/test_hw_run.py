@@ -1,0 +1,243 @@
+"""`hexapose run` end to end: plan, check, stream to the virtual robot over ptys, log, report.
+
+Every run here is short (0.5 s of motion at 100 Hz) and bounded: the virtual robot's ports
+are closed and its thread joined in a fixture finaliser, subprocesses are killed on failure.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import os
+import queue
+import select
+import subprocess
+import sys
+import threading
+
+import numpy as np
+import pytest
+
+from hexapose import Robot
+from hexapose.cli import main
+from hexapose.experiment.metrics import _attitude_block
+from hexapose.experiment.runner import plan_for, simulate_correction
+from hexapose.hardware.run import RunSettings, prepare, run
+from hexapose.hardware.virtual import VirtualRobot, VirtualSettings
+from hexapose.scenario import parse_scenario_toml
+
+SHORT = """
+schema = 1
+name = "short"
+[goal]
+position = [0.0, 0.0, 0.28]
+attitude_deg = [2.0, 3.0, 2.0]
+convention = "paper"
+[motion]
+duration = 0.5
+profile = "min_jerk"
+rotation = "paper_euler"
+control_rate = 100.0
+settle = 0.2
+hold = 0.3
+corrections = ["rolling"]
+"""
+
+
+@pytest.fixture(scope="module")
+def robot():
+    return Robot.default()
+
+
+@pytest.fixture(scope="module")
+def scenario():
+    return parse_scenario_toml(SHORT, "short.toml")
+
+
+@pytest.fixture
+def virtual(robot):
+    v = VirtualRobot(robot.spec, VirtualSettings(imu_rate_hz=100.0)).start()
+    try:
+        yield v
+    finally:
+        v.stop()
+    assert v.error is None, v.error
+
+
+def settings_for(v, **kw):
+    return RunSettings(servo="dynamixel2", servo_port=v.servo_port, imu_port=v.imu_port,
+                       baud=1_000_000, default_calibration=True, **kw)
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    return rows[0], rows[1:]
+
+
+def test_run_on_virtual_robot_follows_the_plan_and_logs_every_command(robot, scenario, virtual,
+                                                                      tmp_path):
+    settings = settings_for(virtual)
+    prepared = prepare(robot, scenario, settings)
+    result = run(robot, scenario, settings, tmp_path)
+    assert result.code == "completed", result.reason
+    s = json.loads((tmp_path / "run.json").read_text())
+    assert s["code"] == "completed" and s["reason"] == "completed"
+
+    # every command of the plan was sent once, in order, with the checked device values
+    header, rows = read_csv(tmp_path / "commands.csv")
+    N = len(prepared.trajectory)
+    assert s["commands_sent"] == s["commands_planned"] == N == len(rows)
+    assert [int(r[0]) for r in rows] == list(range(N))
+    device = np.array([[int(x) for x in r[4:]] for r in rows])
+    np.testing.assert_array_equal(device, prepared.commands.device.reshape(N, -1))
+    # and the servos received them: the bus holds the last one as its goal
+    assert virtual.counters["sync_writes"] == N
+    np.testing.assert_allclose(virtual.goal_angles(), prepared.q[-1], atol=2 * math.pi / 4096)
+
+    # the sensor was read all along: about 100 Hz over settle + motion + hold (1.0 s)
+    _, imu_rows = read_csv(tmp_path / "imu.csv")
+    assert len(imu_rows) == s["samples_received"]
+    assert 50 <= len(imu_rows) <= 200
+    assert s["counters"]["sensor"]["checksum_errors"] == 0
+    assert s["counters"]["sensor"]["other_frames"].get("0x51", 0) > 0  # counted, not an error
+
+    # the measured attitude reaches the goal, as the simulation does
+    a = s["attitude"]
+    np.testing.assert_allclose(a["final_measured_deg"], [2.0, 3.0, 2.0], atol=0.1)
+    for axis in ("heading", "roll", "pitch"):
+        assert abs(a["final_deg"][axis]) < 0.1
+
+    # errors over the motion of the same order as the experiment's on the same plan
+    _, _, trajectory = plan_for(robot, scenario)
+    sim = _attitude_block(simulate_correction(robot, scenario, trajectory, "rolling"), False)
+    for axis in ("heading", "roll", "pitch"):
+        hw, ref = a["motion"][axis]["rms_deg"], sim["motion"][axis]["rms_deg"]
+        # the bus carries positions only (no velocity feed-forward) and the link adds latency
+        assert hw <= ref + 0.5, (axis, hw, ref)
+        assert hw > 0.0
+
+    # timing is reported (not asserted beyond a sanity bound)
+    j = s["jitter"]
+    assert j["samples"] == N and j["median_ms"] <= j["p99_ms"] <= j["max_ms"]
+    assert 0 <= j["median_ms"] < 50.0
+    for name in ("report.md", "attitude.png", "plan.csv", "servo.csv", "events.jsonl",
+                 "robot.toml", "scenario.toml"):
+        assert (tmp_path / name).stat().st_size > 0, name
+    assert "Ended: completed" in (tmp_path / "report.md").read_text()
+    last = json.loads((tmp_path / "events.jsonl").read_text().splitlines()[-1])
+    assert last["event"] == "stop" and last["code"] == "completed"
+
+
+def test_heartbeat_replies_are_logged_with_present_positions(robot, scenario, virtual, tmp_path):
+    result = run(robot, scenario, settings_for(virtual), tmp_path)
+    assert result.code == "completed"
+    _, rows = read_csv(tmp_path / "servo.csv")
+    positions = [int(r[3]) for r in rows if r[3]]
+    assert len(positions) >= 18 + 5  # the startup reads and the streaming heartbeats
+    assert all(0 <= p <= 4095 for p in positions)
+    assert result.summary["counters"]["servo"]["heartbeats_sent"] >= 5
+
+
+def calibrated_toml(robot, limits="[0, 4095]"):
+    """The default robot file with an explicit [calibration] table."""
+    lines = ["[calibration]", 'protocol = "dynamixel2"', "units_per_turn = 4096.0",
+             "centre = 2048", f"device_limits = {limits}", "max_speed_deg_s = 300.0"]
+    for i, leg in enumerate(robot.spec.legs):
+        direction = "[1, -1, -1]" if leg.p_BO[1] > 0 else "[1, 1, 1]"
+        lines += [f'[calibration.legs."{leg.name}"]', f"ids = [{3 * i + 1}, {3 * i + 2}, {3 * i + 3}]",
+                  f"direction = {direction}"]
+    text = robot.spec.text
+    cut = text.index("\n[[legs]]\n") + 1
+    return text[:cut] + "\n".join(lines) + "\n\n" + text[cut:]
+
+
+def test_trajectory_breaking_a_servo_limit_is_refused_before_any_byte(robot, scenario, tmp_path,
+                                                                     capsys):
+    # device limits that hold the start of the plan but not all of it
+    device = prepare(robot, scenario, RunSettings(servo="dynamixel2", servo_port="unused",
+                                                  baud=1_000_000,
+                                                  default_calibration=True)).commands.device
+    start_min, plan_min = int(device[0].min()), int(device.min())
+    assert plan_min < start_min - 2
+    robot_file = tmp_path / "limited.toml"
+    robot_file.write_text(calibrated_toml(robot, f"[{start_min - 1}, 4095]"))
+    scenario_file = tmp_path / "short.toml"
+    scenario_file.write_text(SHORT)
+    master, slave = os.openpty()
+    try:
+        status = main(["run", "--robot", str(robot_file), "--scenario", str(scenario_file),
+                       "--servo", "dynamixel2", "--servo-port", os.ttyname(slave),
+                       "--baud", "1000000", "--out", str(tmp_path / "out")])
+        err = capsys.readouterr().err
+        assert status == 2
+        assert err.startswith("hexapose: error: ") and err.count("\n") == 1
+        assert "outside the servo's limits" in err
+        readable, _, _ = select.select([master], [], [], 0.2)
+        assert readable == []  # the port was never written to
+        assert not (tmp_path / "out").exists()
+    finally:
+        os.close(master)
+        os.close(slave)
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--servo", "ssc32"], "calibrated for dynamixel2"),
+    (["--servo", "ssc32", "--on-stop", "torque-off"], "no torque-off command"),
+    (["--servo", "dynamixel2", "--no-default"], "no [calibration] table"),
+    # 18 servos at 100 Hz do not fit in the XL430's factory 57600 baud
+    (["--servo", "dynamixel2"], "cannot carry this run"),
+])
+def test_bad_run_settings_are_refused_in_one_line(args, message, tmp_path, capsys):
+    scenario_file = tmp_path / "short.toml"
+    scenario_file.write_text(SHORT)
+    master, slave = os.openpty()
+    try:
+        extra = [] if "--no-default" in args else ["--default-calibration"]
+        status = main(["run", "--scenario", str(scenario_file), "--servo-port",
+                       os.ttyname(slave), *[a for a in args if a != "--no-default"], *extra])
+        err = capsys.readouterr().err
+        assert status == 2 and err.count("\n") == 1 and message in err, err
+        assert select.select([master], [], [], 0.1)[0] == []
+    finally:
+        os.close(master)
+        os.close(slave)
+
+
+def test_cli_run_drives_the_cli_virtual_robot_in_another_process(tmp_path, capsys, monkeypatch):
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    scenario_file = tmp_path / "short.toml"
+    scenario_file.write_text(SHORT)
+    proc = subprocess.Popen([sys.executable, "-m", "hexapose", "virtual-robot", "--servo",
+                             "dynamixel2", "--imu", "witmotion", "--duration", "60"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        # read its lines in a thread: a buffered pipe and select() do not mix
+        lines: queue.Queue = queue.Queue()
+        threading.Thread(target=lambda: [lines.put(ln) for ln in proc.stdout], daemon=True).start()
+        ports = {}
+        while "imu-port" not in ports:
+            line = lines.get(timeout=60)
+            key, _, value = line.strip().partition(": ")
+            ports[key] = value
+        assert ports["servo-port"].startswith("/dev/") and ports["imu-port"].startswith("/dev/")
+        status = main(["run", "--scenario", str(scenario_file), "--servo", "dynamixel2",
+                       "--servo-port", ports["servo-port"], "--imu-port", ports["imu-port"],
+                       "--baud", "1000000", "--default-calibration", "--live",
+                       "--out", str(tmp_path / "out")])
+        out = capsys.readouterr().out
+        assert status == 0, out
+        assert "stopped: completed" in out and "send-time error: median" in out
+        assert "live plot skipped: no display" in out
+        s = json.loads((tmp_path / "out" / "run.json").read_text())
+        assert s["commands_sent"] == s["commands_planned"] and s["samples_received"] > 0
+    finally:
+        proc.terminate()
+        try:
+            proc.communicate(timeout=10)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.communicate()
+    assert proc.returncode == 0
