@@ -97,32 +97,46 @@ impl Robot {
     ) -> Result<()> {
         self.check_inputs(X_WB, p_WF, q_out.len())?;
         self.check_planes(planes)?;
-        let radius = self.foot.radius();
-        let convergence = Convergence::default();
-        for (i, leg) in self.legs().iter().enumerate() {
-            // the foothold through the body frame, p_LF = R_BL^T (R_WB^T (p_WF - p_WB) - p_BO):
-            // two matrix-vector products, cheaper than forming R_WL = R_WB R_BL per leg; only
-            // `holonomic`, which goes back and forth between W and L, needs the placement
-            let p_LF = leg.R_BL.tr_mul(&(X_WB.inverse_transform_point(&p_WF[i]) - leg.p_BO));
-            let q = match correction {
-                _ if radius == 0.0 => solve_uncorrected(leg, i, &p_LF)?,
-                Correction::None => solve_uncorrected(leg, i, &p_LF)?,
-                Correction::Paper => solve_paper(leg, i, radius, &p_LF)?,
-                Correction::Holonomic => solve_holonomic(
-                    leg,
-                    i,
-                    radius,
-                    &LegPlacement::new(leg, X_WB),
-                    &p_WF[i],
-                    &planes[i].normal,
-                    &convergence,
-                )?,
-                Correction::Rolling => return Err(Error::StatefulCorrection),
-            };
-            leg.check_limits(i, &q)?;
-            q_out[i] = q;
+        for i in 0..self.n_legs {
+            q_out[i] = self.solve_leg(i, X_WB, &p_WF[i], &planes[i], correction)?;
         }
         Ok(())
+    }
+
+    /// One leg of `solve`: the joint angles (rad) that put leg `i`'s foot on `p_WF` (W, m) at
+    /// body pose `X_WB`, with a stateless correction; checks the leg's limits. The caller has
+    /// checked that the inputs are finite and `i` is a leg.
+    pub fn solve_leg(
+        &self,
+        i: usize,
+        X_WB: &Pose,
+        p_WF: &Vec3,
+        plane: &GroundPlane,
+        correction: Correction,
+    ) -> Result<JointAngles> {
+        let leg = &self.legs[i];
+        let radius = self.foot.radius();
+        // the foothold through the body frame, p_LF = R_BL^T (R_WB^T (p_WF - p_WB) - p_BO):
+        // two matrix-vector products, cheaper than forming R_WL = R_WB R_BL per leg; only
+        // `holonomic`, which goes back and forth between W and L, needs the placement
+        let p_LF = leg.R_BL.tr_mul(&(X_WB.inverse_transform_point(p_WF) - leg.p_BO));
+        let q = match correction {
+            _ if radius == 0.0 => solve_uncorrected(leg, i, &p_LF)?,
+            Correction::None => solve_uncorrected(leg, i, &p_LF)?,
+            Correction::Paper => solve_paper(leg, i, radius, &p_LF)?,
+            Correction::Holonomic => solve_holonomic(
+                leg,
+                i,
+                radius,
+                &LegPlacement::new(leg, X_WB),
+                p_WF,
+                &plane.normal,
+                &Convergence::default(),
+            )?,
+            Correction::Rolling => return Err(Error::StatefulCorrection),
+        };
+        leg.check_limits(i, &q)?;
+        Ok(q)
     }
 
     /// Solves a whole path of body poses with any correction; `q_out` holds n_legs angles per

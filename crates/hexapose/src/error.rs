@@ -41,6 +41,13 @@ pub enum Error {
     NotConverged { leg: usize, iterations: u32, residual_rad: f64 },
     /// A foothold is not on its ground plane (only round-foot corrections need that).
     FootholdOffGround { leg: usize, distance_m: f64 },
+    /// A gait is not valid (`what` says which rule it breaks).
+    InvalidGait { what: &'static str },
+    /// A walk is not statically stable: at `time_s` the COG's ground projection is only
+    /// `margin_m` inside the support polygon (negative: outside), below the margin asked for.
+    Unstable { time_s: f64, margin_m: f64, required_m: f64 },
+    /// A walk is not valid (`what` says which rule it breaks).
+    InvalidWalk { what: &'static str },
     /// A robot description is not valid (`what` says which rule it breaks).
     InvalidRobot { what: &'static str },
     /// `Robot::solve` was asked for the `rolling` correction, which depends on the path:
@@ -83,6 +90,14 @@ impl fmt::Display for Error {
             Error::StatefulCorrection => {
                 write!(f, "the rolling correction depends on the path: step a rolling tracker along it")
             }
+            Error::InvalidGait { what } => write!(f, "invalid gait: {what}"),
+            Error::Unstable { time_s, margin_m, required_m } => write!(
+                f,
+                "not statically stable at t = {time_s:.3} s: the COG is {:.1} mm inside the support polygon, {:.1} mm required",
+                margin_m * 1e3,
+                required_m * 1e3
+            ),
+            Error::InvalidWalk { what } => write!(f, "invalid walk: {what}"),
             Error::InvalidRobot { what } => write!(f, "invalid robot: {what}"),
             Error::LengthMismatch { what, expected, got } => {
                 write!(f, "{what}: expected {expected} entries, got {got}")

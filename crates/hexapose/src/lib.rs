@@ -15,17 +15,21 @@
 pub mod body;
 pub mod error;
 pub mod foot;
+pub mod gait;
 pub mod leg;
 mod math;
 pub mod pose;
 pub mod rotation;
 pub mod trajectory;
+pub mod walk;
 
 pub use body::{FootKinematics, Robot, RollingState, MAX_LEGS};
 pub use error::{Error, Joint, Result};
+pub use gait::{GaitKind, GaitPattern};
 pub use foot::{Convergence, Correction, FootContact, FootShape, GroundPlane, LegPlacement};
 pub use leg::{JointAngles, KneeBranch, Leg};
 pub use math::wrap_angle;
 pub use pose::Pose;
 pub use rotation::{EulerConvention, Mat3, Vec3};
 pub use trajectory::{PosePath, Profile, RotationInterp, SampleTimes};
+pub use walk::{Posture, StancePhase, Twist, VelocityChange, WalkPlanOut, WalkSolver, WalkSpec};

@@ -1,0 +1,585 @@
+//! Walking with posture control: a statically stable walk planned offline, and its joint
+//! angles with a foot correction on the stance legs (docs/math.md section 6).
+//!
+//! Frames: W world, H the heading frame (on the ground under the body, z up, x along the
+//! body's heading), B body. The body's planar motion X_WH(t) integrates a velocity command
+//! (forward, sideways, turn rate in H); its height and attitude X_HB(t) follow a posture path,
+//! so X_WB = X_WH X_HB. Each leg lifts off at its group's phase (`GaitPattern`) and lands so
+//! that its foot is at its nominal place under the body in the middle of the next stance:
+//! F = X_WH(t_touchdown + duty T / 2) p_HF_nominal. After the commanded walk a stop cycle
+//! brings every foot back to its nominal place (legs already there stay down).
+//!
+//! Storage is the caller's: `WalkSpec::sample_count` and `WalkSpec::phase_capacity` size the
+//! slices `plan` fills, and `WalkSolver` steps through them without allocating.
+
+use crate::body::{Robot, MAX_LEGS};
+use crate::error::{Error, Result};
+use crate::foot::{rolling_start, rolling_step, Convergence, Correction, FootContact, GroundPlane, LegPlacement};
+use crate::gait::GaitPattern;
+use crate::leg::JointAngles;
+use crate::math::{atan2, cos, hypot, sin};
+use crate::pose::Pose;
+use crate::rotation::{rot_z, Vec3};
+use crate::trajectory::{PosePath, Profile, SampleTimes};
+
+/// A planar body velocity in the heading frame H: m/s, m/s, rad/s.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Twist {
+    pub forward: f64,
+    pub sideways: f64,
+    pub turn: f64,
+}
+
+impl Twist {
+    fn scaled(self, s: f64) -> Twist {
+        Twist { forward: self.forward * s, sideways: self.sideways * s, turn: self.turn * s }
+    }
+
+    fn plus(self, o: Twist) -> Twist {
+        Twist { forward: self.forward + o.forward, sideways: self.sideways + o.sideways, turn: self.turn + o.turn }
+    }
+
+    fn minus(self, o: Twist) -> Twist {
+        self.plus(o.scaled(-1.0))
+    }
+
+    fn is_finite(&self) -> bool {
+        self.forward.is_finite() && self.sideways.is_finite() && self.turn.is_finite()
+    }
+}
+
+/// From `time` s on, the commanded velocity is `twist` (reached over the spec's ramp time).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VelocityChange {
+    pub time: f64,
+    pub twist: Twist,
+}
+
+/// A posture change during the walk: X_HB goes from its start value to `goal` along a path of
+/// `duration` s beginning at `start_time` s.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Posture {
+    /// the body in the heading frame at the end of the change
+    pub goal: Pose,
+    pub start_time: f64,
+    pub duration: f64,
+    pub profile: Profile,
+    pub rotation: crate::trajectory::RotationInterp,
+}
+
+/// Everything a walk is planned from.
+#[derive(Debug, Clone, Copy)]
+pub struct WalkSpec<'a> {
+    pub gait: GaitPattern,
+    /// s, one gait cycle
+    pub cycle_time: f64,
+    /// m, how high a swinging foot's contact point rises above the ground
+    pub step_height: f64,
+    /// Hz, the control rate
+    pub rate: f64,
+    /// s, the commanded walk; a stop cycle follows
+    pub duration: f64,
+    /// velocity changes, in time order, all at or before `duration - ramp`
+    pub commands: &'a [VelocityChange],
+    /// s, every velocity change (and the stop at the end) is blended over this time
+    pub ramp: f64,
+    /// the body at t = 0, standing
+    pub start: Pose,
+    /// footholds at t = 0 (n_legs, W, m), on the flat ground z = 0
+    pub footholds: &'a [Vec3],
+    pub posture: Option<Posture>,
+    /// m, the least distance of the COG's ground projection inside the support polygon
+    pub min_margin: f64,
+}
+
+/// One stance phase of one leg: on the ground at `p_WF` from `touchdown` to `lift_off` (s).
+/// The first phase of each leg starts at 0 (already down), its last ends at infinity.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StancePhase {
+    pub leg: usize,
+    pub touchdown: f64,
+    pub lift_off: f64,
+    pub p_WF: Vec3,
+}
+
+/// The slices `plan` fills, all sized by the spec.
+pub struct WalkPlanOut<'o> {
+    /// (N) body poses X_WB
+    pub poses: &'o mut [Pose],
+    /// (N) the heading frame: x, y (m), heading (rad)
+    pub heading_frames: &'o mut [[f64; 3]],
+    /// (N * n_legs), step-major: leg on the ground
+    pub stance: &'o mut [bool],
+    /// (phase_capacity): stance phases, grouped by leg, each leg's in time order
+    pub phases: &'o mut [StancePhase],
+    /// (N) m: stability margin
+    pub margins: &'o mut [f64],
+}
+
+impl<'a> WalkSpec<'a> {
+    /// s: the walk, then a stop cycle in which every group steps once more, the last
+    /// swing ending (1 - duty) cycles after it
+    pub fn total_time(&self) -> f64 {
+        self.duration + self.cycle_time * (1.0 + self.gait.swing_share())
+    }
+
+    pub fn times(&self) -> Result<SampleTimes> {
+        SampleTimes::new(self.total_time(), self.rate)
+    }
+
+    /// N, the number of control instants of the plan.
+    pub fn sample_count(&self) -> Result<usize> {
+        Ok(self.times()?.len())
+    }
+
+    /// Enough room for every stance phase of every leg.
+    pub fn phase_capacity(&self, n_legs: usize) -> usize {
+        let windows = libm::ceil((self.duration + self.cycle_time) / self.cycle_time) as usize + 1;
+        n_legs * (windows + 1)
+    }
+
+    fn check(&self, robot: &Robot) -> Result<()> {
+        let n = robot.n_legs();
+        if self.footholds.len() != n {
+            return Err(Error::LengthMismatch { what: "footholds", expected: n, got: self.footholds.len() });
+        }
+        if self.gait.groups().len() != n {
+            return Err(Error::LengthMismatch { what: "gait legs", expected: n, got: self.gait.groups().len() });
+        }
+        let numbers = [self.cycle_time, self.step_height, self.rate, self.duration, self.ramp, self.min_margin];
+        if !numbers.iter().all(|x| x.is_finite())
+            || !self.start.is_finite()
+            || !self.footholds.iter().flatten().all(|x| x.is_finite())
+            || !self.commands.iter().all(|c| c.time.is_finite() && c.twist.is_finite())
+        {
+            return Err(Error::NonFinite { what: "walk" });
+        }
+        if self.cycle_time <= 0.0 || self.rate <= 0.0 || self.duration < 0.0 || self.step_height < 0.0 || self.ramp <= 0.0 {
+            return Err(Error::InvalidWalk {
+                what: "cycle time, rate and ramp must be positive, duration and step height not negative",
+            });
+        }
+        if self.gait.swing_share() * self.cycle_time * self.rate < 2.0 {
+            return Err(Error::InvalidWalk { what: "a swing must last at least two control periods" });
+        }
+        if self.commands.windows(2).any(|w| w[1].time < w[0].time)
+            || self.commands.iter().any(|c| c.time < 0.0 || c.time > self.duration - self.ramp + 1e-9)
+        {
+            return Err(Error::InvalidWalk { what: "velocity changes must be in time order, from 0 to duration - ramp" });
+        }
+        if self.footholds.iter().any(|f| f.z.abs() > 1e-6) {
+            return Err(Error::InvalidWalk { what: "walking plans footholds on the flat ground z = 0" });
+        }
+        if let Some(p) = &self.posture {
+            if !p.goal.is_finite() || !p.start_time.is_finite() || !(p.duration > 0.0) || p.start_time < 0.0 {
+                return Err(Error::InvalidWalk { what: "a posture change needs a finite goal, a start >= 0 and a duration > 0" });
+            }
+        }
+        Ok(())
+    }
+
+    /// The commanded velocity at `t`: every change blended in by a minimum-jerk step over
+    /// `ramp`, and blended out to rest over the last `ramp` before `duration`.
+    pub fn twist_at(&self, t: f64) -> Twist {
+        let step = |t0: f64| Profile::MinJerk.s((t - t0) / self.ramp);
+        let mut v = Twist::default();
+        let mut previous = Twist::default();
+        for c in self.commands {
+            v = v.plus(c.twist.minus(previous).scaled(step(c.time)));
+            previous = c.twist;
+        }
+        v.minus(previous.scaled(step(self.duration - self.ramp)))
+    }
+}
+
+/// The heading frame of a pose: (x, y) of its origin and the heading (yaw) of its x axis.
+fn heading_frame(X: &Pose) -> [f64; 3] {
+    [X.position.x, X.position.y, atan2(X.rotation[(1, 0)], X.rotation[(0, 0)])]
+}
+
+fn heading_pose(h: &[f64; 3]) -> Pose {
+    Pose::new(rot_z(h[2]), Vec3::new(h[0], h[1], 0.0))
+}
+
+/// Plans the walk into `out`; returns the number of stance phases written.
+/// Refuses a plan whose stability margin falls below `spec.min_margin` (`Error::Unstable`).
+pub fn plan(robot: &Robot, spec: &WalkSpec<'_>, out: WalkPlanOut<'_>) -> Result<usize> {
+    spec.check(robot)?;
+    let n = robot.n_legs();
+    let times = spec.times()?;
+    let n_steps = times.len();
+    if out.poses.len() != n_steps || out.heading_frames.len() != n_steps || out.margins.len() != n_steps {
+        return Err(Error::LengthMismatch { what: "walk samples", expected: n_steps, got: out.poses.len() });
+    }
+    if out.stance.len() != n_steps * n {
+        return Err(Error::LengthMismatch { what: "stance mask", expected: n_steps * n, got: out.stance.len() });
+    }
+    if out.phases.len() < spec.phase_capacity(n) {
+        return Err(Error::LengthMismatch { what: "stance phases", expected: spec.phase_capacity(n), got: out.phases.len() });
+    }
+
+    // the heading frame: the twist integrated by the midpoint rule (second order)
+    let h0 = heading_frame(&spec.start);
+    let X_WH0 = heading_pose(&h0);
+    let X_HB0 = Pose::new(X_WH0.rotation.tr_mul(&spec.start.rotation), X_WH0.inverse_transform_point(&spec.start.position));
+    let posture = match &spec.posture {
+        Some(p) => Some((PosePath::new(X_HB0, p.goal, p.duration, p.profile, p.rotation)?, p.start_time)),
+        None => None,
+    };
+    let mut h = h0;
+    for k in 0..n_steps {
+        let t = times.get(k);
+        if k > 0 {
+            let t_prev = times.get(k - 1);
+            let dt = t - t_prev;
+            let v = spec.twist_at(0.5 * (t + t_prev));
+            let heading_mid = h[2] + 0.5 * v.turn * dt;
+            let (s, c) = (sin(heading_mid), cos(heading_mid));
+            h = [
+                h[0] + (c * v.forward - s * v.sideways) * dt,
+                h[1] + (s * v.forward + c * v.sideways) * dt,
+                h[2] + v.turn * dt,
+            ];
+        }
+        out.heading_frames[k] = h;
+        let X_HB = match &posture {
+            Some((path, t0)) => path.at(t - t0),
+            None => X_HB0,
+        };
+        let X_WH = heading_pose(&h);
+        out.poses[k] = Pose::new(X_WH.rotation * X_HB.rotation, X_WH.transform_point(&X_HB.position));
+    }
+
+    // footholds: each swing lands the foot at its nominal place under the body at mid-stance
+    let period = spec.cycle_time;
+    let swing = spec.gait.swing_share() * period;
+    let index_at = |t: f64| (libm::ceil(t * spec.rate - 1e-9).max(0.0) as usize).min(n_steps - 1);
+    let mut n_phases = 0;
+    for i in 0..n {
+        let p_HF = X_WH0.inverse_transform_point(&spec.footholds[i]);
+        let mut foothold = spec.footholds[i];
+        let mut touchdown = 0.0;
+        let mut cycle = 0.0;
+        loop {
+            let lift_off = (cycle + spec.gait.swing_start(i)) * period;
+            cycle += 1.0;
+            if lift_off >= spec.duration + period {
+                break;
+            }
+            let next_touchdown = lift_off + swing;
+            let k_mid = index_at(next_touchdown + 0.5 * spec.gait.duty() * period);
+            let mut next = heading_pose(&out.heading_frames[k_mid]).transform_point(&p_HF);
+            next.z = 0.0;
+            // in the stop cycle a foot already at its place stays down
+            if lift_off >= spec.duration && (next - foothold).norm() < 1e-3 {
+                continue;
+            }
+            out.phases[n_phases] = StancePhase { leg: i, touchdown, lift_off, p_WF: foothold };
+            n_phases += 1;
+            foothold = next;
+            touchdown = next_touchdown;
+        }
+        out.phases[n_phases] = StancePhase { leg: i, touchdown, lift_off: f64::INFINITY, p_WF: foothold };
+        n_phases += 1;
+    }
+    let phases = &out.phases[..n_phases];
+
+    // stance mask and stability margin at every instant
+    let mut current = [0usize; MAX_LEGS]; // each leg's phase index, advanced with time
+    for i in 0..n {
+        current[i] = phases.iter().position(|p| p.leg == i).unwrap_or(0);
+    }
+    for k in 0..n_steps {
+        let t = times.get(k);
+        let mut support = [[0.0f64; 2]; MAX_LEGS];
+        let mut n_support = 0;
+        for i in 0..n {
+            while phases[current[i]].lift_off <= t && current[i] + 1 < n_phases && phases[current[i] + 1].leg == i {
+                current[i] += 1;
+            }
+            let p = &phases[current[i]];
+            let down = t >= p.touchdown && t < p.lift_off;
+            out.stance[k * n + i] = down;
+            if down {
+                support[n_support] = [p.p_WF.x, p.p_WF.y];
+                n_support += 1;
+            }
+        }
+        let cog = out.poses[k].position;
+        out.margins[k] = support_margin(&support[..n_support], [cog.x, cog.y]);
+        if out.margins[k] < spec.min_margin {
+            return Err(Error::Unstable { time_s: t, margin_m: out.margins[k], required_m: spec.min_margin });
+        }
+    }
+    Ok(n_phases)
+}
+
+/// Signed distance (m) of `p` inside the convex hull of `points` (negative outside; -inf
+/// without points).
+pub fn support_margin(points: &[[f64; 2]], p: [f64; 2]) -> f64 {
+    let mut hull = [[0.0f64; 2]; 2 * MAX_LEGS];
+    let m = convex_hull(points, &mut hull);
+    let hull = &hull[..m];
+    match m {
+        0 => f64::NEG_INFINITY,
+        1 => -hypot(p[0] - hull[0][0], p[1] - hull[0][1]),
+        2 => -segment_distance(p, hull[0], hull[1]),
+        _ => {
+            let mut inside = f64::INFINITY;
+            let mut outside = f64::INFINITY;
+            for e in 0..m {
+                let (a, b) = (hull[e], hull[(e + 1) % m]);
+                let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
+                // counter-clockwise hull: the interior is on the left of every edge
+                let left = (ex * (p[1] - a[1]) - ey * (p[0] - a[0])) / hypot(ex, ey);
+                inside = inside.min(left);
+                outside = outside.min(segment_distance(p, a, b));
+            }
+            if inside >= 0.0 {
+                inside
+            } else {
+                -outside
+            }
+        }
+    }
+}
+
+fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
+    let len2 = ex * ex + ey * ey;
+    let s = if len2 > 0.0 { (((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / len2).clamp(0.0, 1.0) } else { 0.0 };
+    hypot(p[0] - a[0] - s * ex, p[1] - a[1] - s * ey)
+}
+
+/// Andrew's monotone chain: the convex hull of `points`, counter-clockwise, into `hull`;
+/// returns its number of vertices (collinear points dropped).
+fn convex_hull(points: &[[f64; 2]], hull: &mut [[f64; 2]]) -> usize {
+    let mut sorted = [[0.0f64; 2]; MAX_LEGS];
+    let n = points.len().min(MAX_LEGS);
+    sorted[..n].copy_from_slice(&points[..n]);
+    let sorted = &mut sorted[..n];
+    sorted.sort_unstable_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+    if n < 3 {
+        // two equal points are one
+        let m = if n == 2 && sorted[0] == sorted[1] { 1 } else { n };
+        hull[..m].copy_from_slice(&sorted[..m]);
+        return m;
+    }
+    let cross = |o: [f64; 2], a: [f64; 2], b: [f64; 2]| (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+    let mut m = 0;
+    for pass in 0..2 {
+        let start = m;
+        for j in 0..n {
+            let p = if pass == 0 { sorted[j] } else { sorted[n - 1 - j] };
+            while m >= start + 2 && cross(hull[m - 2], hull[m - 1], p) <= 0.0 {
+                m -= 1;
+            }
+            hull[m] = p;
+            m += 1;
+        }
+        m -= 1; // the last point of a chain is the first of the other
+    }
+    m
+}
+
+/// The swing path of a foot's reference point (its contact point, or its tip without a
+/// correction) from `from` to `to`: minimum jerk along the ground, lifted by
+/// `height` 64 tau^3 (1 - tau)^3 (peak `height` at mid-swing); zero velocity at both ends.
+pub fn swing_point(from: &Vec3, to: &Vec3, height: f64, tau: f64) -> Vec3 {
+    let tau = tau.clamp(0.0, 1.0);
+    let lift = 64.0 * (tau * (1.0 - tau)) * (tau * (1.0 - tau)) * (tau * (1.0 - tau));
+    from + (to - from) * Profile::MinJerk.s(tau) + Vec3::z() * (height * lift)
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum LegMode {
+    /// on the ground, in `phases[phase]`; the rolling contact if the correction rolls
+    Stance { phase: usize, contact: Option<FootContact> },
+    /// in the air towards `phases[phase]`, the reference point going `from` -> `to`
+    Swing { phase: usize, from: Vec3, to: Vec3, lift_off: f64 },
+}
+
+/// Steps through a planned walk, one control instant at a time, with one correction.
+pub struct WalkSolver<'a> {
+    robot: &'a Robot,
+    correction: Correction,
+    poses: &'a [Pose],
+    times: SampleTimes,
+    rate: f64,
+    phases: &'a [StancePhase],
+    step_height: f64,
+    modes: [LegMode; MAX_LEGS],
+    /// the joint angles and pose index of each leg's last step
+    last_q: [JointAngles; MAX_LEGS],
+    next_step: usize,
+    convergence: Convergence,
+}
+
+impl<'a> WalkSolver<'a> {
+    /// `poses` and `phases` as `plan` wrote them for `spec`.
+    pub fn new(
+        robot: &'a Robot,
+        spec: &WalkSpec<'_>,
+        poses: &'a [Pose],
+        phases: &'a [StancePhase],
+        correction: Correction,
+    ) -> Result<WalkSolver<'a>> {
+        let times = spec.times()?;
+        if poses.len() != times.len() {
+            return Err(Error::LengthMismatch { what: "walk poses", expected: times.len(), got: poses.len() });
+        }
+        let mut modes = [LegMode::Stance { phase: 0, contact: None }; MAX_LEGS];
+        for (i, mode) in modes.iter_mut().enumerate().take(robot.n_legs()) {
+            let phase = phases
+                .iter()
+                .position(|p| p.leg == i)
+                .ok_or(Error::InvalidWalk { what: "a leg has no stance phase" })?;
+            *mode = LegMode::Stance { phase, contact: None };
+        }
+        Ok(WalkSolver {
+            robot,
+            correction,
+            poses,
+            times,
+            rate: spec.rate,
+            phases,
+            step_height: spec.step_height,
+            modes,
+            last_q: [[0.0; 3]; MAX_LEGS],
+            next_step: 0,
+            convergence: Convergence::default(),
+        })
+    }
+
+    /// The correction actually applied: a point foot makes every correction `none`.
+    fn rolls(&self) -> bool {
+        self.correction == Correction::Rolling && self.robot.foot().radius() > 0.0
+    }
+
+    fn corrected(&self) -> bool {
+        self.correction != Correction::None && self.robot.foot().radius() > 0.0
+    }
+
+    /// The joint angles at the next control instant (n_legs, rad). Steps must come in order.
+    pub fn step(&mut self, q_out: &mut [JointAngles]) -> Result<()> {
+        let n = self.robot.n_legs();
+        if q_out.len() != n {
+            return Err(Error::LengthMismatch { what: "joint output", expected: n, got: q_out.len() });
+        }
+        let k = self.next_step;
+        if k >= self.poses.len() {
+            return Err(Error::InvalidWalk { what: "stepped past the end of the walk" });
+        }
+        let t = self.times.get(k);
+        let X_WB = self.poses[k];
+        for i in 0..n {
+            q_out[i] = self.step_leg(i, k, t, &X_WB)?;
+            self.last_q[i] = q_out[i];
+        }
+        self.next_step += 1;
+        Ok(())
+    }
+
+    fn step_leg(&mut self, i: usize, k: usize, t: f64, X_WB: &Pose) -> Result<JointAngles> {
+        let leg = &self.robot.legs()[i];
+        let radius = self.robot.foot().radius();
+        let plane = GroundPlane::FLAT;
+        // a leg whose group lifts off at t = 0 has no step of its own yet: where it stands then
+        if k == 0 {
+            self.last_q[i] = self.stance_angles(i, X_WB)?;
+        }
+        // phase changes due at this instant
+        loop {
+            match self.modes[i] {
+                LegMode::Stance { phase, .. } if t >= self.phases[phase].lift_off => {
+                    let from = self.reference_point(i, k.saturating_sub(1));
+                    let to = self.touchdown_point(i, phase + 1)?;
+                    let lift_off = self.phases[phase].lift_off;
+                    self.modes[i] = LegMode::Swing { phase: phase + 1, from, to, lift_off };
+                }
+                LegMode::Swing { phase, .. } if t >= self.phases[phase].touchdown => {
+                    self.modes[i] = LegMode::Stance { phase, contact: None };
+                }
+                _ => break,
+            }
+        }
+        let placement = LegPlacement::new(leg, X_WB);
+        let q = match self.modes[i] {
+            LegMode::Stance { phase, contact } => {
+                let p_WF = self.phases[phase].p_WF;
+                if self.rolls() {
+                    // a new contact at touchdown (A0 = F), rolled from there until lift-off
+                    let next = match contact {
+                        None => rolling_start(leg, i, radius, &placement, &p_WF, &plane)?,
+                        Some(previous) => {
+                            rolling_step(leg, i, &self.robot.foot(), &placement, &plane, &previous, &self.convergence)?
+                        }
+                    };
+                    self.modes[i] = LegMode::Stance { phase, contact: Some(next) };
+                    next.q
+                } else {
+                    return self.robot.solve_leg(i, X_WB, &p_WF, &plane, self.correction);
+                }
+            }
+            LegMode::Swing { phase, from, to, lift_off } => {
+                let tau = (t - lift_off) / (self.phases[phase].touchdown - lift_off);
+                let p_W = swing_point(&from, &to, self.step_height, tau);
+                // corrected: the sphere's lowest point on the path; else the tip
+                let (target, s) = if self.corrected() {
+                    (p_W + plane.normal * radius, leg.tibia_length - radius)
+                } else {
+                    (p_W, leg.tibia_length)
+                };
+                leg.inverse(i, &placement.to_leg(&target), s)?
+            }
+        };
+        leg.check_limits(i, &q)?;
+        Ok(q)
+    }
+
+    /// The stance joint angles of leg `i` at the start (for a leg that lifts off at once).
+    fn stance_angles(&self, i: usize, X_WB: &Pose) -> Result<JointAngles> {
+        let LegMode::Stance { phase, .. } = self.modes[i] else {
+            return Err(Error::InvalidWalk { what: "a leg starts in the air" });
+        };
+        let p_WF = self.phases[phase].p_WF;
+        if self.rolls() {
+            let leg = &self.robot.legs()[i];
+            let placement = LegPlacement::new(leg, X_WB);
+            Ok(rolling_start(leg, i, self.robot.foot().radius(), &placement, &p_WF, &GroundPlane::FLAT)?.q)
+        } else {
+            self.robot.solve_leg(i, X_WB, &p_WF, &GroundPlane::FLAT, self.correction)
+        }
+    }
+
+    /// Where the foot's reference point is after step `k`: its contact point (round-foot
+    /// corrections) or its tip.
+    fn reference_point(&self, i: usize, k: usize) -> Vec3 {
+        let leg = &self.robot.legs()[i];
+        let radius = self.robot.foot().radius();
+        let placement = LegPlacement::new(leg, &self.poses[k]);
+        if self.corrected() {
+            placement.to_world(&leg.point_on_tibia(&self.last_q[i], leg.tibia_length - radius)) - Vec3::z() * radius
+        } else {
+            placement.to_world(&leg.point_on_tibia(&self.last_q[i], leg.tibia_length))
+        }
+    }
+
+    /// Where the reference point must be at the touchdown of `phases[phase]` for the stance
+    /// that follows to start without a jump: the foothold (tip, or a rolling contact's
+    /// start), or the contact point the stateless correction computes there.
+    fn touchdown_point(&self, i: usize, phase: usize) -> Result<Vec3> {
+        let p = self.phases.get(phase).filter(|p| p.leg == i).ok_or(Error::InvalidWalk { what: "a swing has no touchdown" })?;
+        if !self.corrected() || self.rolls() {
+            return Ok(p.p_WF);
+        }
+        let k = (libm::ceil(p.touchdown * self.rate - 1e-9).max(0.0) as usize).min(self.poses.len() - 1);
+        let X_WB = &self.poses[k];
+        let q = self.robot.solve_leg(i, X_WB, &p.p_WF, &GroundPlane::FLAT, self.correction)?;
+        let leg = &self.robot.legs()[i];
+        let radius = self.robot.foot().radius();
+        let centre = LegPlacement::new(leg, X_WB).to_world(&leg.point_on_tibia(&q, leg.tibia_length - radius));
+        Ok(centre - Vec3::z() * radius)
+    }
+
+}

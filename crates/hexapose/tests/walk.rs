@@ -1,0 +1,276 @@
+//! Walking: gait phase tables, the planned walk (footholds, stability), and its joint angles
+//! with each correction (continuity, swing clearance, rolling stance legs).
+#![allow(non_snake_case)]
+
+mod common;
+use approx::assert_relative_eq;
+use common::*;
+use hexapose::walk::{plan, support_margin, swing_point};
+use hexapose::*;
+
+struct Walk {
+    poses: Vec<Pose>,
+    heading: Vec<[f64; 3]>,
+    stance: Vec<bool>,
+    phases: Vec<StancePhase>,
+    margins: Vec<f64>,
+}
+
+fn spec<'a>(robot: &Robot, kind: GaitKind, commands: &'a [VelocityChange], footholds: &'a [Vec3], duration: f64) -> WalkSpec<'a> {
+    WalkSpec {
+        gait: GaitPattern::standard(robot, kind, None).unwrap(),
+        cycle_time: 1.0,
+        step_height: 0.03,
+        rate: 500.0,
+        duration,
+        commands,
+        ramp: 0.5,
+        start: stance_pose(),
+        footholds,
+        posture: None,
+        min_margin: 0.02,
+    }
+}
+
+fn run_plan(robot: &Robot, s: &WalkSpec<'_>) -> Result<Walk> {
+    let n_steps = s.sample_count()?;
+    let n = robot.n_legs();
+    let mut w = Walk {
+        poses: vec![Pose::identity(); n_steps],
+        heading: vec![[0.0; 3]; n_steps],
+        stance: vec![false; n_steps * n],
+        phases: vec![StancePhase { leg: 0, touchdown: 0.0, lift_off: 0.0, p_WF: Vec3::zeros() }; s.phase_capacity(n)],
+        margins: vec![0.0; n_steps],
+    };
+    let used = plan(
+        robot,
+        s,
+        WalkPlanOut {
+            poses: &mut w.poses,
+            heading_frames: &mut w.heading,
+            stance: &mut w.stance,
+            phases: &mut w.phases,
+            margins: &mut w.margins,
+        },
+    )?;
+    w.phases.truncate(used);
+    Ok(w)
+}
+
+fn solve(robot: &Robot, s: &WalkSpec<'_>, w: &Walk, correction: Correction) -> Vec<[JointAngles; 6]> {
+    let mut solver = WalkSolver::new(robot, s, &w.poses, &w.phases, correction).unwrap();
+    (0..w.poses.len())
+        .map(|_| {
+            let mut q = [[0.0; 3]; 6];
+            solver.step(&mut q).unwrap();
+            q
+        })
+        .collect()
+}
+
+fn forward_walk() -> [VelocityChange; 1] {
+    [VelocityChange { time: 0.0, twist: Twist { forward: 0.05, sideways: 0.0, turn: 0.0 } }]
+}
+
+#[test]
+fn phase_tables_give_the_duty_factor_and_the_feet_down_each_gait_promises() {
+    let robot = sphere_robot();
+    // (gait, groups, smallest number of feet down)
+    for (kind, groups, feet_down) in [(GaitKind::Tripod, 2, 3), (GaitKind::Ripple, 3, 4), (GaitKind::Wave, 6, 5)] {
+        let gait = GaitPattern::standard(&robot, kind, None).unwrap();
+        assert_eq!(gait.n_groups(), groups);
+        assert_relative_eq!(gait.duty(), 1.0 - 1.0 / groups as f64, epsilon = 1e-15);
+        let samples = 6000;
+        let mut down_share = [0usize; 6];
+        for k in 0..samples {
+            let phase = k as f64 / samples as f64;
+            let down: Vec<bool> = (0..6).map(|i| gait.in_stance(i, phase)).collect();
+            assert!(down.iter().filter(|d| **d).count() >= feet_down, "{}: {down:?} at {phase}", kind.name());
+            for i in 0..6 {
+                down_share[i] += down[i] as usize;
+            }
+        }
+        for share in down_share {
+            assert_relative_eq!(share as f64 / samples as f64, gait.duty(), epsilon = 2e-3);
+        }
+    }
+    // tripod: legs 1, 3, 5 (right rear, right front, left middle) swing together
+    let tripod = GaitPattern::standard(&robot, GaitKind::Tripod, None).unwrap();
+    assert_eq!(tripod.groups(), &[0, 1, 0, 1, 0, 1]);
+    // wave: one leg at a time, right side rear to front, then the left
+    assert_eq!(GaitPattern::standard(&robot, GaitKind::Wave, None).unwrap().groups(), &[0, 1, 2, 3, 4, 5]);
+}
+
+#[test]
+fn invalid_gaits_are_refused() {
+    assert!(matches!(GaitPattern::from_groups(&[0, 1, 0, 1], 0.4), Err(Error::InvalidGait { .. })));
+    assert!(matches!(GaitPattern::from_groups(&[0, 2], 0.7), Err(Error::InvalidGait { .. })));
+    assert!(matches!(GaitPattern::from_groups(&[0, 0], 0.7), Err(Error::InvalidGait { .. })));
+    assert!(GaitPattern::from_groups(&[0, 1, 1, 0], 0.75).is_ok());
+}
+
+#[test]
+fn support_margin_is_the_signed_distance_to_the_polygon() {
+    let square = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.5, 0.5]];
+    assert_relative_eq!(support_margin(&square, [0.5, 0.5]), 0.5, epsilon = 1e-15);
+    assert_relative_eq!(support_margin(&square, [0.9, 0.5]), 0.1, epsilon = 1e-15);
+    assert_relative_eq!(support_margin(&square, [1.3, 0.5]), -0.3, epsilon = 1e-15);
+    assert_relative_eq!(support_margin(&square, [2.0, 2.0]), -(2f64).sqrt(), epsilon = 1e-15);
+    assert_relative_eq!(support_margin(&[[0.0, 0.0], [2.0, 0.0]], [1.0, 1.0]), -1.0, epsilon = 1e-15);
+    assert_eq!(support_margin(&[], [0.0, 0.0]), f64::NEG_INFINITY);
+}
+
+#[test]
+fn the_body_walks_the_commanded_distance_and_every_foot_returns_to_its_place() {
+    let robot = sphere_robot();
+    let feet = paper_footholds();
+    let cmd = forward_walk();
+    let s = spec(&robot, GaitKind::Tripod, &cmd, &feet, 4.0);
+    let w = run_plan(&robot, &s).unwrap();
+    // the ramps in and out are minimum-jerk steps of 0.5 s: each loses half of it
+    let end = w.poses.last().unwrap().position;
+    assert_relative_eq!(end.x, 0.05 * (4.0 - 0.5), epsilon = 1e-6);
+    assert_relative_eq!(end.y, 0.0, epsilon = 1e-12);
+    assert_relative_eq!(end.z, 0.29, epsilon = 1e-12);
+    // after the stop cycle every foot is at its stance place under the final body
+    for i in 0..6 {
+        let last = w.phases.iter().filter(|p| p.leg == i).last().unwrap();
+        assert!(last.lift_off.is_infinite());
+        assert_relative_eq!(last.p_WF, feet[i] + Vec3::new(end.x, 0.0, 0.0), epsilon = 1e-3);
+    }
+    assert!(w.margins.iter().all(|m| *m >= 0.02));
+}
+
+#[test]
+fn turning_while_walking_turns_the_heading_by_the_integral_of_the_turn_rate() {
+    let robot = sphere_robot();
+    let feet = paper_footholds();
+    let turn = 10f64.to_radians();
+    let cmd = [VelocityChange { time: 0.0, twist: Twist { forward: 0.03, sideways: 0.01, turn } }];
+    let s = spec(&robot, GaitKind::Ripple, &cmd, &feet, 4.0);
+    let w = run_plan(&robot, &s).unwrap();
+    assert_relative_eq!(w.heading.last().unwrap()[2], turn * 3.5, epsilon = 1e-9);
+    let R_end = w.poses.last().unwrap().rotation;
+    assert_relative_eq!(R_end[(1, 0)].atan2(R_end[(0, 0)]), turn * 3.5, epsilon = 1e-9);
+}
+
+#[test]
+fn an_unstable_plan_is_refused_with_the_time_and_the_margin() {
+    let robot = sphere_robot();
+    let feet = paper_footholds();
+    let cmd = forward_walk();
+    let mut s = spec(&robot, GaitKind::Tripod, &cmd, &feet, 2.0);
+    // a tripod's triangle holds the COG ~0.09 m inside; asking for 0.2 m must fail
+    s.min_margin = 0.2;
+    match run_plan(&robot, &s) {
+        Err(Error::Unstable { time_s, margin_m, required_m }) => {
+            assert!(time_s >= 0.0 && margin_m < 0.2 && required_m == 0.2);
+        }
+        other => panic!("expected Unstable, got {:?}", other.map(|_| ())),
+    }
+}
+
+#[test]
+fn joint_trajectories_are_continuous_across_phase_changes_for_every_correction() {
+    let robot = sphere_robot();
+    let feet = paper_footholds();
+    let cmd = forward_walk();
+    for kind in GaitKind::ALL {
+        // a fine step makes a jump stand out: it grows as 1/dt^2 in the second difference
+        let mut s = spec(&robot, kind, &cmd, &feet, 3.0);
+        s.rate = 2000.0;
+        let w = run_plan(&robot, &s).unwrap();
+        for correction in Correction::ALL {
+            let q = solve(&robot, &s, &w, correction);
+            let dt = 1.0 / s.rate;
+            let (mut fastest, mut sharpest) = (0.0f64, 0.0f64);
+            for k in 1..q.len() - 1 {
+                for i in 0..6 {
+                    for j in 0..3 {
+                        fastest = fastest.max((q[k][i][j] - q[k - 1][i][j]).abs() / dt);
+                        sharpest = sharpest.max((q[k + 1][i][j] - 2.0 * q[k][i][j] + q[k - 1][i][j]).abs() / (dt * dt));
+                    }
+                }
+            }
+            // a jump of a millimetre at the foot in one 0.5 ms step would show as ~13,000
+            // rad/s^2; the smooth swings peak near 40 (tripod) to 250 rad/s^2 (wave, 1/6 cycle)
+            assert!(sharpest < 1000.0, "{} / {}: sharpest joint {sharpest} rad/s^2", kind.name(), correction.name());
+            // and no joint outruns a servo (the wave's 1/6-cycle swings are the fastest)
+            assert!(fastest < 10.0, "{} / {}: fastest joint {fastest} rad/s", kind.name(), correction.name());
+        }
+    }
+}
+
+#[test]
+fn swinging_feet_clear_the_ground_by_the_step_height_and_land_on_their_footholds() {
+    let robot = sphere_robot();
+    let feet = paper_footholds();
+    let cmd = forward_walk();
+    let s = spec(&robot, GaitKind::Tripod, &cmd, &feet, 3.0);
+    let w = run_plan(&robot, &s).unwrap();
+    let planes = flat(6);
+    for correction in [Correction::None, Correction::Rolling, Correction::Holonomic] {
+        let q = solve(&robot, &s, &w, correction);
+        let mut highest = [0.0f64; 6];
+        for (k, qk) in q.iter().enumerate() {
+            let mut fk = [FootKinematics { p_WT: Vec3::zeros(), p_WC: Vec3::zeros(), p_WA: Vec3::zeros(), R_WT: Mat3::identity() }; 6];
+            robot.forward(&w.poses[k], qk, &planes, &mut fk).unwrap();
+            for i in 0..6 {
+                // the lowest point of the sphere (its centre minus R), whatever the tibia's tilt
+                let lowest = fk[i].p_WC.z - 0.010;
+                assert!(lowest > -1e-9 || correction == Correction::None, "{}: leg {i} below ground", correction.name());
+                highest[i] = highest[i].max(if correction == Correction::None { fk[i].p_WT.z } else { lowest });
+                if w.stance[k * 6 + i] && correction != Correction::None {
+                    assert!(lowest.abs() < 1e-9, "{}: stance foot {i} off the ground by {lowest}", correction.name());
+                }
+            }
+        }
+        for h in highest {
+            assert!(h > 0.03 - 1e-3, "{}: clearance {h}", correction.name());
+        }
+    }
+    // the swing path itself: zero velocity at both ends, peak height mid-way
+    let (a, b) = (Vec3::new(0.0, 0.0, 0.0), Vec3::new(0.1, 0.02, 0.0));
+    assert_relative_eq!(swing_point(&a, &b, 0.03, 0.5).z, 0.03, epsilon = 1e-15);
+    let h = 1e-6;
+    assert!((swing_point(&a, &b, 0.03, h) - a).norm() / h < 1e-9);
+    assert!((swing_point(&a, &b, 0.03, 1.0 - h) - b).norm() / h < 1e-9);
+}
+
+#[test]
+fn rolling_stance_legs_start_each_contact_at_their_foothold() {
+    let robot = sphere_robot();
+    let feet = paper_footholds();
+    let cmd = forward_walk();
+    let s = spec(&robot, GaitKind::Tripod, &cmd, &feet, 3.0);
+    let w = run_plan(&robot, &s).unwrap();
+    let q = solve(&robot, &s, &w, Correction::Rolling);
+    let planes = flat(6);
+    let times = s.times().unwrap();
+    let mut checked = 0;
+    for p in w.phases.iter().filter(|p| p.touchdown > 0.0) {
+        // the first instant of the stance phase: the contact is the foothold
+        let k = (p.touchdown * s.rate - 1e-9).ceil() as usize;
+        if k >= q.len() || times.get(k) >= p.lift_off {
+            continue;
+        }
+        let mut fk = [FootKinematics { p_WT: Vec3::zeros(), p_WC: Vec3::zeros(), p_WA: Vec3::zeros(), R_WT: Mat3::identity() }; 6];
+        robot.forward(&w.poses[k], &q[k], &planes, &mut fk).unwrap();
+        assert_relative_eq!(fk[p.leg].p_WA, p.p_WF, epsilon = 1e-9);
+        checked += 1;
+    }
+    assert!(checked >= 6);
+}
+
+#[test]
+fn point_feet_walk_identically_with_every_correction() {
+    let robot = paper_robot(FootShape::Point);
+    let feet = paper_footholds();
+    let cmd = forward_walk();
+    let s = spec(&robot, GaitKind::Ripple, &cmd, &feet, 2.0);
+    let w = run_plan(&robot, &s).unwrap();
+    let q_none = solve(&robot, &s, &w, Correction::None);
+    for correction in [Correction::Paper, Correction::Holonomic, Correction::Rolling] {
+        assert_eq!(solve(&robot, &s, &w, correction), q_none, "{}", correction.name());
+    }
+}
