@@ -19,16 +19,19 @@ from .errors import (
     HexaposeError,
     InvalidContactError,
     InvalidRobotError,
+    InvalidWalkError,
     JointLimitError,
     NonFiniteError,
     NotConvergedError,
     ShapeError,
     UnreachableError,
+    UnstableWalkError,
 )
 from .pose import CONVENTIONS, Pose
 from .robot import CORRECTIONS, JOINTS, ForwardKinematics, GroundPlane, Robot, RollingTracker
 from .robot_file import RobotFileError, RobotSpec, load_robot_file
 from .trajectory import PROFILES, ROTATIONS, Trajectory, plan
+from .walk import GAITS, Posture, VelocityCommand, WalkPlan, plan_walk
 
 __all__ = [
     "__version__",
@@ -40,6 +43,11 @@ __all__ = [
     "Pose",
     "Trajectory",
     "plan",
+    "plan_walk",
+    "Posture",
+    "VelocityCommand",
+    "WalkPlan",
+    "GAITS",
     "load_robot_file",
     "CORRECTIONS",
     "CONVENTIONS",
@@ -55,5 +63,7 @@ __all__ = [
     "NotConvergedError",
     "FootholdOffGroundError",
     "InvalidRobotError",
+    "InvalidWalkError",
+    "UnstableWalkError",
     "RobotFileError",
 ]

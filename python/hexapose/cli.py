@@ -1,4 +1,4 @@
-"""The `hexapose` command: robots, solve, plan, export, experiment, demo, run, virtual-robot.
+"""The `hexapose` command: robots, solve, plan, export, experiment, demo, walk, run, virtual-robot.
 
 Degrees exist only here, at the edge: attitudes on the command line and joint angles in
 tables are in degrees, named so; everything handed to the library is SI (m, rad, s).
@@ -276,6 +276,10 @@ def build_parser() -> argparse.ArgumentParser:
                          help="stop after this many seconds (default: run until Ctrl-C)")
     virtual.set_defaults(handler=_cmd_virtual_robot)
 
+    # walking keeps its command next to its code (hexapose/walking/cli.py)
+    from .walking.cli import register as register_walk
+
+    register_walk(commands)
     return parser
 
 
@@ -668,8 +672,11 @@ def _write(text: str, out: pathlib.Path | None) -> None:
 def _console() -> Any:
     from rich.console import Console
 
-    # made per call so that it writes to the sys.stdout of the moment
-    return Console(file=sys.stdout, highlight=False)
+    # made per call so that it writes to the sys.stdout of the moment; written to a file or a
+    # pipe (a CI log), rich would cut the tables to 80 columns: give them room, a terminal
+    # keeps its own width
+    width = None if sys.stdout.isatty() else 120
+    return Console(file=sys.stdout, highlight=False, width=width)
 
 
 def _fail(message: str, status: int) -> int:

@@ -17,6 +17,8 @@ __all__ = [
     "NotConvergedError",
     "FootholdOffGroundError",
     "InvalidRobotError",
+    "InvalidWalkError",
+    "UnstableWalkError",
 ]
 
 
@@ -94,3 +96,16 @@ class FootholdOffGroundError(HexaposeError):
 
 class InvalidRobotError(HexaposeError):
     """A robot description breaks a rule of the core (lengths, limits, leg count, radius)."""
+
+
+class InvalidWalkError(HexaposeError):
+    """A gait or walk breaks a rule (duty factor, swing groups, timing, flat ground)."""
+
+
+class UnstableWalkError(HexaposeError):
+    """A planned walk is not statically stable: at `time_s` the COG's ground projection is
+    `margin_m` inside the support polygon (negative: outside), below `required_m`."""
+
+    time_s: float
+    margin_m: float
+    required_m: float

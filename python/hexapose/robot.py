@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 import pathlib
 from dataclasses import dataclass
-from typing import Literal, Sequence
+from typing import TYPE_CHECKING, Literal, Sequence
 
 import numpy as np
 
@@ -20,6 +20,9 @@ from .pose import Pose
 from .robot_file import RobotSpec, load_robot_file
 from .robots import DEFAULT_ROBOT, packaged_robot_names, packaged_robot_path
 from .trajectory import Trajectory, plan
+
+if TYPE_CHECKING:
+    from .walk import WalkPlan
 
 __all__ = ["Robot", "RollingTracker", "ForwardKinematics", "GroundPlane", "CORRECTIONS", "JOINTS"]
 
@@ -252,6 +255,13 @@ class Robot:
         points, normals = self._ground(ground)
         tips, centres, contacts, rotations = self._native.forward(pose.position, pose.rotation, q_array, points, normals)
         return ForwardKinematics(tips, centres, contacts, rotations)
+
+    def solve_walk(self, plan: "WalkPlan", correction: Correction = "none") -> np.ndarray:
+        """Joint angles (N, n_legs, 3) rad of a walk from `hexapose.plan_walk` (see there)."""
+        from .walk import solve_walk
+
+        self._check_correction(correction)
+        return solve_walk(self, plan, correction)
 
     # argument handling --------------------------------------------------------------------
 

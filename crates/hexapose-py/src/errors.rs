@@ -69,6 +69,13 @@ fn build(py: Python<'_>, err: Error, leg_names: &[String]) -> PyResult<PyErr> {
             kwargs.set_item("distance_m", distance_m)?;
             "FootholdOffGroundError"
         }
+        Error::Unstable { time_s, margin_m, required_m } => {
+            kwargs.set_item("time_s", time_s)?;
+            kwargs.set_item("margin_m", margin_m)?;
+            kwargs.set_item("required_m", required_m)?;
+            "UnstableWalkError"
+        }
+        Error::InvalidGait { .. } | Error::InvalidWalk { .. } => "InvalidWalkError",
         Error::InvalidRobot { .. } => "InvalidRobotError",
         Error::LengthMismatch { .. } => "ShapeError",
         _ => "HexaposeError",

@@ -8,6 +8,7 @@
 mod convert;
 mod errors;
 mod robot;
+mod walk;
 
 use hexapose::rotation::{exp_so3, from_euler, log_so3, to_euler};
 use hexapose::{EulerConvention, PosePath, Profile, RotationInterp};
@@ -121,5 +122,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(matrix_to_rotvec, m)?)?;
     m.add_function(wrap_pyfunction!(rotvec_to_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(plan, m)?)?;
+    m.add_class::<walk::PyWalkPlan>()?;
+    m.add_function(wrap_pyfunction!(walk::plan_walk, m)?)?;
     Ok(())
 }

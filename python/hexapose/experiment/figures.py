@@ -43,10 +43,11 @@ def figure_correction(corrections: Sequence[str]) -> str | None:
 
 
 def attitude_figure(path: pathlib.Path, logs: dict[str, CorrectionLog],
-                    metrics: dict[str, Any]) -> dict[str, Any]:
+                    metrics: dict[str, Any], title: str | None = None) -> dict[str, Any]:
     """The paper's Figure 6: (a-c) heading, roll, pitch vs time, plan dashed and every
     correction; (d-f) error2 = |none - plan|, error3 = |corrected - plan|, error1 = error2 -
-    error3 for one corrected run (`figure_correction`)."""
+    error3 for one corrected run (`figure_correction`). `title` replaces the experiment's
+    title (which reads metrics["scenario"] and metrics["robot"])."""
     chosen = figure_correction(list(logs))
     any_log = next(iter(logs.values()))
     t = any_log.times
@@ -87,8 +88,13 @@ def attitude_figure(path: pathlib.Path, logs: dict[str, CorrectionLog],
         ax.grid(alpha=0.3)
     axes[0, 0].legend(fontsize=8, loc="upper left")
     axes[1, 0].legend(fontsize=8, loc="center left")
-    scen, rob = metrics["scenario"], metrics["robot"]
     which = f"errors of '{chosen}' vs 'none'" if chosen and "none" in logs else "absolute errors"
+    if title is not None:
+        fig.suptitle(f"{title}; {which}", fontsize=11)
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        return {"file": path.name, "error_panels_correction": chosen}
+    scen, rob = metrics["scenario"], metrics["robot"]
     fig.suptitle(f"Attitude during the position-posture adjustment (paper Fig. 6), paper convention; "
                  f"{which}\nscenario {scen['name']}, robot {rob['name']} "
                  f"({rob['foot_shape']} feet, R = {rob['foot_radius_m'] * 1e3:g} mm, "

@@ -1,0 +1,367 @@
+"""Simulate a planned walk in MuJoCo, once per foot correction (docs/walking.md).
+
+Per correction c:
+1. q (N, n_legs, 3) rad = `solve_walk(robot, plan, c)`; feed-forward joint velocities
+   qd = `np.gradient(q, plan.times)` (central differences inside, one-sided at the ends,
+   zero from the last instant on), as the experiment does (docs/experiment.md).
+2. A fresh `SimRobot`: reset at the plan's first body pose with q[0], settle `settle` s
+   holding q[0], play q at the plan's rate (each command held for the physics steps up to
+   the next control instant), then hold q[-1] (zero velocity) for `hold` s.
+3. Sampled at every control instant t_k (t = 0 at the end of settling), before the command
+   of t_k acts: body position and rotation (MuJoCo state), the IMU reading, the measured
+   joint angles. Every `CONTACT_PERIOD_S` the foot contacts (normal force, contact point)
+   and each foot's slip velocity as well.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import datetime
+import pathlib
+import sys
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable, Sequence
+
+import numpy as np
+
+from .. import _core
+from ..errors import HexaposeError
+from ..robot import CORRECTIONS, Robot
+from ..sim import Imu, ImuSettings, SettleReport, SimRobot, SimSettings
+from ..experiment.runner import CONTACT_PERIOD_S, _progress_bar, _slip_velocities
+from ..walk import WalkPlan
+
+__all__ = ["WalkLog", "WalkResult", "run_walk", "simulate_walk", "make_plan",
+           "DEFAULT_PLAN", "DEFAULT_SETTLE_S", "DEFAULT_HOLD_S", "CONTACT_PERIOD_S"]
+
+DEFAULT_PLAN: dict[str, Any] = {"gait": "tripod", "velocity": (0.05, 0.0, 0.0), "duration": 4.0}
+"""plan_walk's arguments when `run_walk` is given neither a plan nor any of them."""
+DEFAULT_SETTLE_S = 0.5
+"""s, servos hold q[0] before the walk."""
+DEFAULT_HOLD_S = 0.5
+"""s, servos hold q[-1] after it; the drift is read at the end of the hold."""
+_PROGRESS_CHUNK = 250  # samples between progress updates
+
+
+@dataclass(frozen=True, eq=False)
+class WalkLog:
+    """Everything measured in one correction's walk. K samples at the control instants (the
+    plan's N, then the hold's), M contact samples. The attribute names the experiment's
+    `attitude_errors` and `attitude_figure` read (times, n_motion, euler, plan_euler) are the
+    same as its `CorrectionLog`'s."""
+
+    correction: str
+    times: np.ndarray
+    """(K,) s from the start of the walk (0 at the end of settling)."""
+    sim_times: np.ndarray
+    """(K,) s, MuJoCo's clock at each sample minus its value at the end of settling."""
+    n_motion: int
+    """Samples 0 .. n_motion - 1 are the walk, the rest the hold."""
+    plan_positions: np.ndarray
+    """(K, 3) m, W: the planned COG (the last one during the hold)."""
+    plan_euler: np.ndarray
+    """(K, 3) rad, planned (heading, roll, pitch), paper convention."""
+    plan_stance: np.ndarray
+    """(K, n_legs) bool: the plan has the leg on the ground (all of the last row in the hold)."""
+    q_cmd: np.ndarray
+    """(K, n_legs, 3) rad, the joint command applied from t_k on."""
+    p_WB: np.ndarray
+    """(K, 3) m, W: the simulated COG."""
+    R_WB: np.ndarray
+    """(K, 3, 3): the simulated body rotation (truth)."""
+    euler: np.ndarray
+    """(K, 3) rad, measured (IMU) (heading, roll, pitch), paper convention."""
+    euler_true: np.ndarray
+    """(K, 3) rad, true (heading, roll, pitch), paper convention."""
+    q_meas: np.ndarray
+    """(K, n_legs, 3) rad, measured joint angles."""
+    contact_index: np.ndarray
+    """(M,) int, the samples at which contacts were read."""
+    normal_force: np.ndarray
+    """(M, n_legs) N, >= 0."""
+    p_WA: np.ndarray
+    """(M, n_legs, 3) m, W: contact points (centre of pressure), NaN off the ground."""
+    in_contact: np.ndarray
+    """(M, n_legs) bool."""
+    slip_velocity_W: np.ndarray
+    """(M, n_legs, 3) m/s, W: ground velocity of the foot's material point at the contact
+    point (0 for pure rolling), NaN off the ground."""
+    settle: SettleReport
+    warnings: dict[str, int]
+    """MuJoCo warnings over the whole simulation."""
+    wall_time_s: float
+    """s of wall clock for the solve and the simulation (not part of the metrics)."""
+
+
+def make_plan(robot: Robot, **plan_kwargs: Any) -> tuple[WalkPlan, dict[str, Any]]:
+    """`plan_walk(robot, **kwargs)` with `DEFAULT_PLAN` under the given keys; the plan and
+    the arguments it was made with."""
+    from .. import walk
+
+    kwargs = dict(DEFAULT_PLAN)
+    if "distance" in plan_kwargs:  # plan_walk takes one of duration and distance
+        kwargs.pop("duration")
+    kwargs.update(plan_kwargs)
+    return walk.plan_walk(robot, **kwargs), kwargs
+
+
+def _check_plan(robot: Robot, plan: WalkPlan) -> None:
+    n = len(plan.times)
+    if n < 2:
+        raise HexaposeError(f"the walk plan has {n} sample(s); it needs at least 2")
+    shapes = {"positions": (n, 3), "rotations": (n, 3, 3), "stance": (n, robot.n_legs),
+              "stability_margin": (n,), "groups": (robot.n_legs,)}
+    for name, shape in shapes.items():
+        got = np.shape(getattr(plan, name))
+        if got != shape:
+            raise HexaposeError(f"the walk plan's {name} has shape {got}, expected {shape} "
+                                f"for robot {robot.name!r} ({robot.n_legs} legs)")
+    if np.shape(plan.touchdowns)[1:] != (5,):
+        raise HexaposeError(f"the walk plan's touchdowns have shape {np.shape(plan.touchdowns)}, "
+                            "expected (M, 5)")
+    if not np.all(np.diff(plan.times) > 0):
+        raise HexaposeError("the walk plan's times do not increase")
+
+
+def _steps_per_period(plan: WalkPlan, sim: SimSettings) -> int:
+    ratio = 1.0 / (plan.rate * sim.timestep)
+    steps = int(round(ratio))
+    if steps < 1 or abs(ratio - steps) > 1e-9 * ratio:
+        raise HexaposeError(f"the walk plan's rate {plan.rate:g} Hz gives a control period of "
+                            f"{ratio:g} physics steps of {sim.timestep:g} s; it must be a whole "
+                            "number >= 1")
+    return steps
+
+
+def simulate_walk(robot: Robot, plan: WalkPlan, correction: str, sim: SimSettings | None = None,
+                  imu: ImuSettings | None = None, settle: float = DEFAULT_SETTLE_S,
+                  hold: float = DEFAULT_HOLD_S, q: np.ndarray | None = None,
+                  on_progress: Callable[[int], None] | None = None) -> WalkLog:
+    """Solve `plan` with `correction` (unless its joint angles `q` (N, n_legs, 3) rad are
+    given) and play it on a fresh simulated robot."""
+    from .. import walk
+
+    wall0 = time.perf_counter()
+    settings = SimSettings() if sim is None else sim
+    _check_plan(robot, plan)
+    steps_per_control = _steps_per_period(plan, settings)
+    if q is None:
+        q = walk.solve_walk(robot, plan, correction)
+    q = np.asarray(q, dtype=np.float64)
+    times_plan = np.asarray(plan.times, dtype=np.float64)
+    N, n = len(times_plan), robot.n_legs
+    if q.shape != (N, n, 3):
+        raise HexaposeError(f"joint angles of shape {q.shape} for a plan of {N} samples and "
+                            f"{n} legs; expected ({N}, {n}, 3)")
+    # feed-forward velocity, rad/s: central differences inside, one-sided at the ends
+    qd = np.gradient(q, times_plan, axis=0)
+    qd[-1] = 0.0  # the walk stops at its last instant; the hold commands zero velocity
+
+    robot_sim = SimRobot(robot.spec, settings)
+    sensor = Imu(ImuSettings() if imu is None else imu)
+    robot_sim.reset(q[0], plan.positions[0], plan.rotations[0])
+    settle_report = robot_sim.settle(settle)
+    t0 = robot_sim.time
+
+    dt = robot_sim.timestep
+    period = 1.0 / plan.rate
+    steps = np.rint(np.diff(times_plan) / dt).astype(int)
+    n_hold = int(round(hold * plan.rate))
+    K = N + n_hold
+    times = np.concatenate([times_plan - times_plan[0],
+                            times_plan[-1] - times_plan[0] + period * np.arange(1, n_hold + 1)])
+    contact_every = max(1, int(round(CONTACT_PERIOD_S * plan.rate)))
+
+    p_WB = np.empty((K, 3))
+    R_WB = np.empty((K, 3, 3))
+    R_imu = np.empty((K, 3, 3))
+    q_meas = np.empty((K, n, 3))
+    sim_times = np.empty(K)
+    contact_index = np.arange(0, K, contact_every)
+    M = len(contact_index)
+    normal = np.empty((M, n))
+    p_WA = np.empty((M, n, 3))
+    in_contact = np.empty((M, n), dtype=bool)
+    slip = np.empty((M, n, 3))
+
+    j_contact = 0
+    velocity6 = np.empty(6)
+    done = 0
+    for k in range(K):
+        # sample the state at t_k, before the command of t_k acts
+        sim_times[k] = robot_sim.time
+        p_WB[k] = robot_sim.body_position()
+        R_WB[k] = robot_sim.body_rotation()
+        R_imu[k] = sensor.read(robot_sim).R_WB
+        q_meas[k] = robot_sim.joint_angles()
+        if j_contact < M and contact_index[j_contact] == k:
+            c = robot_sim.foot_contacts()
+            normal[j_contact] = c.normal_force
+            p_WA[j_contact] = c.p_WA
+            in_contact[j_contact] = c.in_contact
+            slip[j_contact] = _slip_velocities(robot_sim, c.p_WA, velocity6)
+            j_contact += 1
+        # command and advance to the next control instant
+        if k < N:
+            robot_sim.command(q[k], qd[k])
+        if k < K - 1:
+            robot_sim.step(int(steps[k]) if k < N - 1 else steps_per_control)
+        done += 1
+        if on_progress is not None and done >= _PROGRESS_CHUNK:
+            on_progress(done)
+            done = 0
+    if on_progress is not None and done:
+        on_progress(done)
+
+    plan_euler = _core.matrices_to_euler(np.ascontiguousarray(plan.rotations, dtype=np.float64), "paper")
+    last = lambda a: np.concatenate([a, np.repeat(a[-1:], n_hold, axis=0)])  # noqa: E731
+    return WalkLog(
+        correction=correction, times=times, sim_times=sim_times - t0, n_motion=N,
+        plan_positions=last(np.asarray(plan.positions, dtype=np.float64)),
+        plan_euler=last(plan_euler), plan_stance=last(np.asarray(plan.stance, dtype=bool)),
+        q_cmd=last(q), p_WB=p_WB, R_WB=R_WB,
+        euler=_core.matrices_to_euler(R_imu, "paper"),
+        euler_true=_core.matrices_to_euler(R_WB, "paper"),
+        q_meas=q_meas, contact_index=contact_index, normal_force=normal, p_WA=p_WA,
+        in_contact=in_contact, slip_velocity_W=slip, settle=settle_report,
+        warnings=robot_sim.warnings(), wall_time_s=time.perf_counter() - wall0)
+
+
+# --- the run -------------------------------------------------------------------------------
+
+
+@dataclass(eq=False)
+class WalkResult:
+    """What `run_walk` returns: the run folder, the metrics (as in metrics.json), the plan
+    and the raw measurements per correction."""
+
+    out: pathlib.Path
+    metrics: dict[str, Any]
+    plan: WalkPlan | None = field(default=None, repr=False)
+    logs: dict[str, WalkLog] = field(default_factory=dict, repr=False)
+    wall_time_s: float = 0.0
+    """s of wall clock for the whole run, figures included (not in the metrics)."""
+
+    def summary(self):
+        """A rich Table fitting one screen."""
+        from .report import summary_table
+
+        return summary_table(self.metrics, self.wall_time_s)
+
+
+def check_corrections(corrections: Sequence[str] | str | None) -> list[str]:
+    """The corrections to run (default: all four), checked."""
+    if corrections is None:
+        return list(CORRECTIONS)
+    if isinstance(corrections, str):
+        corrections = [corrections]
+    chosen = list(corrections)
+    if not chosen:
+        raise HexaposeError("corrections must name at least one of " + ", ".join(CORRECTIONS))
+    for c in chosen:
+        if c not in CORRECTIONS:
+            raise HexaposeError(f"unknown correction {c!r}; expected one of {', '.join(CORRECTIONS)}")
+    if len(set(chosen)) != len(chosen):
+        raise HexaposeError(f"corrections repeat: {', '.join(chosen)}")
+    return chosen
+
+
+def _default_out(robot: Robot, gait: str) -> pathlib.Path:
+    stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
+    base = pathlib.Path("runs") / f"walk-{gait}-{robot.name}-{stamp}"
+    out, i = base, 1
+    while out.exists():
+        i += 1
+        out = base.with_name(f"{base.name}-{i}")
+    return out
+
+
+def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
+             corrections: Sequence[str] | None = None, out: pathlib.Path | str | None = None,
+             progress: bool = True, sim: SimSettings | None = None, *,
+             imu: ImuSettings | None = None, settle: float = DEFAULT_SETTLE_S,
+             hold: float = DEFAULT_HOLD_S, **plan_kwargs: Any) -> WalkResult:
+    """Simulate a walk with each foot correction and write the run folder.
+
+    robot: default `Robot.default()`; plan: a `WalkPlan`, else `plan_walk(robot,
+    **plan_kwargs)` with `DEFAULT_PLAN` for the keys not given (a tripod walk at 0.05 m/s
+    for 4 s); corrections: default all four; out: the run folder, default
+    `runs/walk-<gait>-<robot>-<UTC timestamp>`; progress: a rich progress bar on a
+    terminal; sim: MuJoCo settings (default `SimSettings()`); imu: the attitude sensor's
+    error model (default exact); settle, hold: s before and after the walk.
+    Raises HexaposeError on bad arguments.
+    """
+    from .figures import attitude_walk_figure, gait_figure, margin_figure, path_figure
+    from .metrics import compute_walk_metrics
+    from .report import write_run_folder
+
+    wall0 = time.perf_counter()
+    robot = Robot.default() if robot is None else robot
+    chosen = check_corrections(corrections)
+    for name, value in (("settle", settle), ("hold", hold)):
+        if not (np.isfinite(value) and value >= 0.0):
+            raise HexaposeError(f"{name} must be a number of seconds >= 0, got {value!r}")
+    settings = SimSettings() if sim is None else sim
+    if plan is None:
+        plan, used_kwargs = make_plan(robot, **plan_kwargs)
+    else:
+        if plan_kwargs:
+            raise HexaposeError("give either a plan or plan_walk's arguments ("
+                                + ", ".join(sorted(plan_kwargs)) + "), not both")
+        used_kwargs = None
+    _check_plan(robot, plan)
+    _steps_per_period(plan, settings)  # fail before any work
+    out = _default_out(robot, plan.gait) if out is None else pathlib.Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+
+    n_samples = len(plan.times) + int(round(hold * plan.rate))
+    logs: dict[str, WalkLog] = {}
+    with _progress_bar(progress and sys.stderr is not None) as bar:
+        for c in chosen:
+            task = bar.add_task(f"walk {plan.gait} {c:>9}", total=n_samples)
+            logs[c] = simulate_walk(robot, plan, c, settings, imu, settle, hold,
+                                    on_progress=lambda k, task=task: bar.update(task, advance=k))
+    metrics = compute_walk_metrics(robot, plan, logs, settings, imu or ImuSettings(), settle, hold)
+    metrics["figures"] = {
+        "path": path_figure(out / "path.png", robot, plan, logs, metrics),
+        "attitude": attitude_walk_figure(out / "attitude.png", robot, plan, logs, metrics),
+        "gait": gait_figure(out / "gait.png", robot, plan),
+        "margin": margin_figure(out / "margin.png", plan),
+    }
+    wall = time.perf_counter() - wall0
+    write_run_folder(out, robot, plan, used_kwargs, logs, metrics, wall)
+    return WalkResult(out=out, metrics=metrics, plan=plan, logs=logs,
+                      wall_time_s=time.perf_counter() - wall0)
+
+
+def plan_parameters(plan: WalkPlan, plan_kwargs: dict[str, Any] | None) -> dict[str, Any]:
+    """plan.json: the plan's parameters, its phase table and footholds, and the arguments
+    plan_walk was called with (None for a plan given ready-made)."""
+    def plain(x: Any) -> Any:
+        if dataclasses.is_dataclass(x) and not isinstance(x, type):
+            return {"type": type(x).__name__,
+                    **{f.name: plain(getattr(x, f.name)) for f in dataclasses.fields(x)}}
+        if isinstance(x, dict):
+            return {str(k): plain(v) for k, v in x.items()}
+        if isinstance(x, (list, tuple, np.ndarray)):
+            return [plain(v) for v in x]
+        if isinstance(x, (np.floating, np.integer, np.bool_)):
+            return x.item()
+        if hasattr(x, "position") and hasattr(x, "rotation"):  # a Pose
+            return {"position_m": plain(x.position),
+                    "heading_roll_pitch_deg": plain(np.degrees(x.euler("paper")))}
+        return x
+
+    td = np.asarray(plan.touchdowns, dtype=np.float64)
+    return {
+        "gait": plan.gait, "duty": plan.duty, "cycle_time_s": plan.cycle_time,
+        "step_height_m": plan.step_height, "rate_Hz": plan.rate, "samples": len(plan.times),
+        "duration_s": float(plan.times[-1] - plan.times[0]), "distance_m": plan.distance,
+        "min_margin_m": plan.min_margin,
+        "lowest_stability_margin_m": float(np.min(plan.stability_margin)),
+        "groups": [int(g) for g in plan.groups],
+        "touchdowns": [{"leg": int(r[0]), "touchdown_s": float(r[1]), "liftoff_s": float(r[2]),
+                        "foothold_xy_m": [float(r[3]), float(r[4])]} for r in td],
+        "plan_walk_arguments": None if plan_kwargs is None else plain(plan_kwargs),
+    }
