@@ -57,3 +57,41 @@ def plan(
     profile: str,
     rotation: str,
 ) -> tuple[_F64, _F64, _F64]: ...
+
+class WalkPlan:
+    @property
+    def duty(self) -> float: ...
+    @property
+    def groups(self) -> npt.NDArray[np.int64]: ...
+    @property
+    def times(self) -> _F64: ...
+    @property
+    def positions(self) -> _F64: ...
+    @property
+    def rotations(self) -> _F64: ...
+    @property
+    def heading_frames(self) -> _F64: ...
+    @property
+    def stance(self) -> npt.NDArray[np.bool_]: ...
+    @property
+    def phases(self) -> _F64: ...
+    @property
+    def margins(self) -> _F64: ...
+    def solve(self, correction: str) -> _F64: ...
+
+def plan_walk(
+    robot: Robot,
+    gait: str,
+    duty: float | None,
+    cycle_time: float,
+    step_height: float,
+    rate: float,
+    duration: float,
+    commands: _F64,
+    ramp: float,
+    start_position: _F64,
+    start_rotation: _F64,
+    footholds: _F64,
+    posture: tuple[_F64, _F64, float, float, str, str] | None,
+    min_margin: float,
+) -> WalkPlan: ...
