@@ -241,3 +241,27 @@ def test_cli_run_drives_the_cli_virtual_robot_in_another_process(tmp_path, capsy
             proc.kill()
             proc.communicate()
     assert proc.returncode == 0
+
+
+def test_a_planned_walk_streams_to_the_virtual_robot_and_every_command_arrives(robot, scenario, virtual,
+                                                                             tmp_path):
+    from hexapose import plan_walk
+
+    walk = plan_walk(robot, gait="tripod", velocity=(0.04, 0.0, 0.0), duration=1.0, rate=100.0)
+    settings = settings_for(virtual)
+    prepared = prepare(robot, scenario, settings, walk=walk)
+    # the walk replaces the scenario's motion: its poses and its solved joint angles
+    assert len(prepared.trajectory) == len(walk)
+    np.testing.assert_array_equal(prepared.q, robot.solve_walk(walk, settings.correction))
+    result = run(robot, scenario, settings, tmp_path, walk=walk)
+    assert result.code == "completed", result.reason
+    s = json.loads((tmp_path / "run.json").read_text())
+    assert s["commands_sent"] == s["commands_planned"] == len(walk)
+    assert virtual.counters["sync_writes"] == len(walk)
+    np.testing.assert_allclose(virtual.goal_angles(), prepared.q[-1], atol=2 * math.pi / 4096)
+
+
+def test_cli_run_refuses_a_walk_length_without_a_gait(capsys):
+    status = main(["run", "--servo-port", "/nonexistent", "--servo", "dynamixel2", "--duration", "2"])
+    assert status == 2
+    assert "--walk" in capsys.readouterr().err

@@ -32,6 +32,7 @@ from .robots import DEFAULT_ROBOT, packaged_robot_names
 from .scenario import Scenario, ScenarioFileError, load_scenario_file
 from .scenarios import DEFAULT_SCENARIO, packaged_scenario_names, packaged_scenario_path
 from .trajectory import Trajectory, plan
+from .walk import GAITS
 
 __all__ = ["main", "build_parser"]
 
@@ -250,6 +251,19 @@ def build_parser() -> argparse.ArgumentParser:
     run_cmd.add_argument("--out", metavar="DIR", type=pathlib.Path, help="run folder")
     run_cmd.add_argument("--live", action="store_true",
                          help="a window of attitude vs plan while running (needs a display)")
+    walking = run_cmd.add_argument_group(
+        "walking", "play a planned walk instead of the scenario's motion (the scenario then "
+                   "gives the control rate, settle and hold times only)")
+    walking.add_argument("--walk", dest="gait", choices=GAITS, metavar="GAIT",
+                         help=f"walk with this gait: {', '.join(GAITS)}")
+    walk_length = walking.add_mutually_exclusive_group()
+    walk_length.add_argument("--distance", type=_positive_float, metavar="M", help="walk this far (m)")
+    walk_length.add_argument("--duration", type=_positive_float, metavar="S",
+                             help="walk for this long (s; default 4)")
+    walking.add_argument("--speed", type=_finite_float, metavar="M/S", default=0.05,
+                         help="forward speed, m/s (default %(default)s)")
+    walking.add_argument("--turn", type=_finite_float, metavar="DEG/S", default=0.0,
+                         help="turn rate, deg/s (default 0)")
     run_cmd.set_defaults(handler=_cmd_run)
 
     virtual = commands.add_parser(
@@ -498,7 +512,16 @@ def _cmd_run(args: argparse.Namespace) -> int:
                            on_stop=args.on_stop, start_tolerance_deg=args.start_tolerance_deg,
                            tare=args.tare, default_calibration=args.default_calibration,
                            live=args.live)
-    prepared = prepare(robot, scenario, settings)  # refuses (exit 2) before any port opens
+    walk = None
+    if args.gait is not None:
+        from .walk import plan_walk
+        from .walking.cli import walk_arguments
+
+        kwargs = walk_arguments(args, robot, None)
+        walk = plan_walk(robot, rate=scenario.motion.control_rate, **kwargs)
+    elif args.distance is not None or args.duration is not None:
+        raise CliError("--distance and --duration go with --walk GAIT")
+    prepared = prepare(robot, scenario, settings, walk=walk)  # refuses (exit 2) before any port opens
     out = args.out if args.out is not None else _default_out(scenario, robot, "-run")
     if prepared.calibration_is_default:
         print("calibration: the documented default (XL430, ids 1-18), not the robot file's")

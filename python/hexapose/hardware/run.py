@@ -39,7 +39,7 @@ import sys
 import threading
 import time
 from dataclasses import asdict, dataclass, field
-from typing import Any, Callable
+from typing import TYPE_CHECKING, Any, Callable
 
 import numpy as np
 
@@ -53,6 +53,9 @@ from .calibration import CheckedCommands, JointMapping
 from .link import LinkError, LinkTimeoutError, SerialLink
 from .log import RunLog
 from .virtual import ADDR_HARDWARE_ERROR_STATUS, HARDWARE_ERROR_BITS, mapping_for
+
+if TYPE_CHECKING:
+    from ..walk import WalkPlan
 
 __all__ = ["RunSettings", "Prepared", "RunResult", "prepare", "stream", "run",
            "DEFAULT_BAUD", "ON_STOP", "TORQUE_OFF_PROTOCOLS", "STOP_CODES"]
@@ -148,9 +151,12 @@ class _Stop(Exception):
 # --- 1. plan, solve, check -------------------------------------------------------------------
 
 
-def prepare(robot: Robot, scenario: Scenario, settings: RunSettings) -> Prepared:
+def prepare(robot: Robot, scenario: Scenario, settings: RunSettings, walk: "WalkPlan | None" = None) -> Prepared:
     """Plan, solve and check the whole run; raises `HexaposeError` (one line) on any problem.
-    Opens nothing."""
+    Opens nothing. With `walk` (from `hexapose.plan_walk`, at the scenario's control rate) the
+    walk is played instead of the scenario's motion; the scenario gives settle and hold."""
+    from dataclasses import replace
+
     from ..experiment.runner import plan_for
 
     try:
@@ -163,8 +169,17 @@ def prepare(robot: Robot, scenario: Scenario, settings: RunSettings) -> Prepared
     if mapping.protocol != settings.servo:
         raise HexaposeError(f"--servo {settings.servo} but robot {robot.name!r} is calibrated for "
                             f"{mapping.protocol}")
-    _, _, trajectory = plan_for(robot, scenario)
-    q = robot.solve_trajectory(trajectory, correction=settings.correction)
+    if walk is None:
+        _, _, trajectory = plan_for(robot, scenario)
+        q = robot.solve_trajectory(trajectory, correction=settings.correction)
+    else:
+        if abs(walk.rate - scenario.motion.control_rate) > 1e-9:
+            raise HexaposeError(f"the walk is planned at {walk.rate:g} Hz but the scenario runs at "
+                                f"{scenario.motion.control_rate:g} Hz")
+        trajectory = Trajectory(walk.times, walk.positions, walk.rotations, "walk", walk.gait, walk.rate)
+        q = robot.solve_walk(walk, settings.correction)
+        # the run's report covers the whole walk
+        scenario = replace(scenario, motion=replace(scenario.motion, duration=float(walk.times[-1])))
     rate = scenario.motion.control_rate
     commands = mapping.check_commands(q, rate)
     # check_commands takes every interval as 1 / rate; the plan's last one may be shorter
@@ -816,6 +831,6 @@ def _report_md(s: dict[str, Any]) -> str:
 
 def run(robot: Robot, scenario: Scenario, settings: RunSettings, out: pathlib.Path,
         on_step: Callable[[int], None] | None = None,
-        echo: Callable[[str], None] | None = None) -> RunResult:
+        echo: Callable[[str], None] | None = None, walk: "WalkPlan | None" = None) -> RunResult:
     """`prepare` then `stream`."""
-    return stream(prepare(robot, scenario, settings), settings, out, on_step, echo)
+    return stream(prepare(robot, scenario, settings, walk=walk), settings, out, on_step, echo)
