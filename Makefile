@@ -52,12 +52,22 @@ demo: build
 	$(call header,demo: hexapose demo)
 	$(VENV_BIN)/hexapose demo
 
-## bench: Rust core benchmarks, then the Python-level ones
+## bench: Rust core benchmarks, instruction counts (if valgrind is installed), the Python-level
+## ones and the default experiment's wall time; writes the figures into docs/performance.md
 bench: build
 	$(call header,bench: cargo bench -p hexapose)
 	cargo bench -p hexapose $(CARGO_LOCKED)
-	$(call header,bench: benches/bench_python.py)
-	$(VENV_BIN)/python benches/bench_python.py
+	@tmp=$$(mktemp -d) && trap 'rm -rf "$$tmp"' EXIT && \
+	if command -v valgrind >/dev/null; then \
+		printf '\n==> %s\n' "bench: benches/callgrind.sh" && \
+		benches/callgrind.sh --markdown | tee "$$tmp/callgrind.md"; \
+	fi && \
+	printf '\n==> %s\n' "bench: benches/bench_python.py" && \
+	$(VENV_BIN)/python benches/bench_python.py --markdown | tee "$$tmp/python.md" && \
+	printf '\n==> %s\n' "bench: the default experiment (3 runs), docs/performance.md" && \
+	$(VENV_BIN)/python benches/write_performance.py --python-md "$$tmp/python.md" \
+		$$(test -s "$$tmp/callgrind.md" && echo --callgrind-md "$$tmp/callgrind.md") \
+		--hexapose $(VENV_BIN)/hexapose --experiment-runs 3
 
 ## clean: build outputs and caches (keeps .venv; see distclean)
 clean:

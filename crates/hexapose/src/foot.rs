@@ -7,7 +7,7 @@
 
 use crate::error::{Error, Result};
 use crate::leg::{JointAngles, JointTrig, Leg};
-use crate::math::{atan2_fast, wrap_angle};
+use crate::math::{asin_small, atan, atan2_fast, sqrt, wrap_angle};
 use crate::pose::Pose;
 use crate::rotation::{log_so3, Mat3, Vec3};
 
@@ -99,15 +99,18 @@ impl Correction {
 /// Iteration settings of the implicit contact equations (`holonomic`, `rolling`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Convergence {
-    /// stop when the joint update (max norm) is below this, rad
+    /// stop when the joint angles' remaining error (max norm) is estimated below this, rad:
+    /// when the last update d is below it, or, from the second update on, when c d / (1 - c)
+    /// is, c = d / (the update before) the contraction ratio the iteration has shown (the
+    /// error left after an update d of a contraction of ratio c is at most c d / (1 - c))
     pub tolerance_rad: f64,
     pub max_iterations: u32,
 }
 
 impl Default for Convergence {
     fn default() -> Self {
-        // the fixed point contracts by about R / leg length (~0.03 for the paper's robot),
-        // so 1e-12 rad is reached in a handful of iterations
+        // the iterations are Newton steps on a map that contracts by about R / leg length
+        // (~0.03 for the paper's robot) by itself: 1e-12 rad takes two or three passes
         Convergence { tolerance_rad: 1e-12, max_iterations: 50 }
     }
 }
@@ -157,6 +160,130 @@ pub fn roll_offset(leg: usize, u: &Vec3, n: &Vec3, radius: f64) -> Result<Vec3> 
     Ok(u_t * (radius * phi / sin_phi))
 }
 
+/// Errors unless the tibia along `u` points into ground of normal `n` (phi < 90 deg); phi is
+/// taken only for the error.
+#[inline]
+fn check_contact(leg: usize, u: &Vec3, n: &Vec3) -> Result<()> {
+    if -u.dot(n) > 0.0 {
+        Ok(())
+    } else {
+        Err(contact_error(leg, u, n))
+    }
+}
+
+#[cold]
+fn contact_error(leg: usize, u: &Vec3, n: &Vec3) -> Error {
+    let cos_phi = -u.dot(n);
+    Error::InvalidContact { leg, phi_rad: atan2_fast((u + n * cos_phi).norm(), cos_phi) }
+}
+
+/// The roll offset of `roll_offset` and its derivative with respect to u, for the Newton
+/// steps of `holonomic`: Lambda = R f(phi) u_t with f = phi / sin(phi) and u_t = u - (u . n) n,
+/// so dLambda = R (f du_t + g u_t (n . du)), g = f'(phi) / sin(phi), as
+/// d phi = n . du / sin(phi). Returns (Lambda, R f, R g, u_t), and keeps (phi, sin, cos) in
+/// `last`: when the next call's phi differs from it by under 1e-3 rad (every pass after the
+/// first), phi is the last one plus asin(sin(phi - phi_last)), the sine from the angle-difference
+/// identity and asin from its series, exact to round-off, instead of an atan.
+#[inline]
+fn roll_offset_and_slope(
+    leg: usize,
+    u: &Vec3,
+    n: &Vec3,
+    radius: f64,
+    last: &mut Option<(f64, f64, f64)>,
+) -> Result<(Vec3, f64, f64, Vec3)> {
+    let cos_phi = -u.dot(n);
+    let u_t = u + n * cos_phi;
+    if !(cos_phi > 0.0) {
+        return Err(contact_error(leg, u, n));
+    }
+    let sin_phi = u_t.norm();
+    if sin_phi < 1e-15 {
+        // f = 1, g = 1/3 at phi = 0 (the limits of the series)
+        *last = None;
+        return Ok((Vec3::zeros(), radius, radius / 3.0, u_t));
+    }
+    let phi = match *last {
+        Some((phi0, s0, c0)) if c0 * cos_phi + s0 * sin_phi > 0.0 && (sin_phi * c0 - cos_phi * s0).abs() <= 1e-3 => {
+            phi0 + asin_small(sin_phi * c0 - cos_phi * s0)
+        }
+        // cos_phi > 0: atan2 of the right half-plane
+        _ => atan(sin_phi / cos_phi),
+    };
+    *last = Some((phi, sin_phi, cos_phi));
+    let f = phi / sin_phi;
+    // g = (sin phi - phi cos phi) / sin^3 phi, which cancels for small phi; it only shapes
+    // the Newton step, not the solution, so its limit 1/3 serves below 1e-3
+    let g = if sin_phi < 1e-3 { 1.0 / 3.0 } else { (sin_phi - phi * cos_phi) / (sin_phi * sin_phi * sin_phi) };
+    Ok((u_t * (radius * f), radius * f, radius * g, u_t))
+}
+
+/// The stopping rule of `Convergence` over the updates of one iteration.
+struct Stopping {
+    tolerance: f64,
+    /// the update before the last one, rad (infinite before the second update)
+    previous: f64,
+}
+
+impl Stopping {
+    #[inline]
+    fn new(convergence: &Convergence) -> Stopping {
+        Stopping { tolerance: convergence.tolerance_rad, previous: f64::INFINITY }
+    }
+
+    /// true when an update of `d` rad leaves an error below the tolerance: d itself below it,
+    /// or the error c d / (1 - c) left by a contraction of the ratio c = d / (previous update)
+    /// the iteration has shown (only a clear contraction, c <= 1/2, is trusted)
+    #[inline]
+    fn done(&mut self, d: f64) -> bool {
+        let c = d / self.previous;
+        let first = self.previous == f64::INFINITY;
+        self.previous = d;
+        d < self.tolerance || (!first && c <= 0.5 && c * d < self.tolerance * (1.0 - c))
+    }
+}
+
+/// One Newton step on a fixed point C = G(C) in R^3 whose Jacobian dG/dC is
+/// a1 b1^T + a2 b2^T (rank 2, as the contact equations': the foot's centre moves G through the
+/// joints theta1 and theta23 only): C + (I - J)^-1 (G(C) - C). The plain step C = G(C)
+/// contracts by about R / leg length; with the Jacobian of the first pass the error is squared
+/// instead, roughly. `None` (no usable Jacobian) gives the plain step.
+///
+/// With J = U V^T, U = [a1 a2], V = [b1 b2], the inverse is the Woodbury identity
+/// (I - U V^T)^-1 = I + U S^-1 V^T with the 2x2 S = I - V^T U: a few dot products per step
+/// instead of a 3x3 inverse.
+struct NewtonStep {
+    /// a1, a2, and the rows of S^-1 V^T as (b1', b2'): the step is r + a1 (b1' . r) + a2 (b2' . r)
+    terms: Option<[(Vec3, Vec3); 2]>,
+}
+
+impl NewtonStep {
+    #[inline]
+    fn new(jacobian: Option<[(Vec3, Vec3); 2]>) -> NewtonStep {
+        let terms = jacobian.and_then(|[(a1, b1), (a2, b2)]| {
+            let (s11, s12, s21, s22) = (1.0 - b1.dot(&a1), -b1.dot(&a2), -b2.dot(&a1), 1.0 - b2.dot(&a2));
+            let det = s11 * s22 - s12 * s21;
+            // |J| ~ R / leg length keeps S near I; anything else is no Jacobian to trust
+            if !(det > 0.25) {
+                return None;
+            }
+            let inv = 1.0 / det;
+            // S^-1 = [s22 -s12; -s21 s11] / det applied to the rows b1^T, b2^T
+            Some([(a1, (b1 * s22 - b2 * s12) * inv), (a2, (b2 * s11 - b1 * s21) * inv)])
+        });
+        NewtonStep { terms }
+    }
+
+    #[inline]
+    fn next(&self, c: &Vec3, g: &Vec3) -> Vec3 {
+        let r = g - c;
+        match &self.terms {
+            Some([(a1, b1), (a2, b2)]) => g + a1 * b1.dot(&r) + a2 * b2.dot(&r),
+            None => *g,
+        }
+    }
+}
+
 /// The correction `none`: the tip on the foothold p_LF (leg frame).
 #[inline]
 pub fn solve_uncorrected(leg: &Leg, i: usize, p_LF: &Vec3) -> Result<JointAngles> {
@@ -166,7 +293,30 @@ pub fn solve_uncorrected(leg: &Leg, i: usize, p_LF: &Vec3) -> Result<JointAngles
 /// The correction `paper`: one pass, normal = leg frame z, phi and t from the uncorrected
 /// solution (paper eq. 19); centre target C = F - Lambda + R n, solved with s = L3 - R.
 pub fn solve_paper(leg: &Leg, i: usize, radius: f64, p_LF: &Vec3) -> Result<JointAngles> {
-    // the uncorrected solution is needed only for its tibia direction: no angles taken
+    // With n = z_L the tangential part of u = (c1 c23, s1 c23, s23) is c23 e_r, e_r the leg's
+    // horizontal direction: Lambda = R phi t is radial, so the centre C = F - Lambda + R z has
+    // F's theta1, and both solves are in the same vertical plane. There sin(phi) = |c23|,
+    // cos(phi) = -s23 and Lambda . e_r = R phi sign(c23) = R atan(c23 / -s23): one angle
+    // function, no normalisation (the ratio is that of the unnormalised tibia direction).
+    let rho = sqrt(p_LF.x * p_LF.x + p_LF.y * p_LF.y);
+    if rho > 0.0 {
+        let bar = leg.solve_planar(i, rho - leg.coxa_length, p_LF.z, leg.tibia_length)?;
+        let (x23, y23) = bar.tibia_in_plane();
+        // (x23, y23) = (0, 0) only for a point on the femur joint: left to the general case
+        if x23 != 0.0 || y23 != 0.0 {
+            if !(-y23 > 0.0) {
+                return Err(contact_error(i, &Vec3::new(x23, 0.0, y23), &Vec3::z()));
+            }
+            let rho_c = rho - radius * atan(x23 / -y23);
+            // a centre across the coxa axis turns theta1 by pi: the general case
+            if rho_c > 0.0 {
+                let planar = leg.solve_planar(i, rho_c - leg.coxa_length, p_LF.z + radius, leg.tibia_length - radius)?;
+                let [theta2, theta3] = planar.angles();
+                return Ok([atan2_fast(p_LF.y, p_LF.x), theta2, theta3]);
+            }
+        }
+    }
+    // the general construction (as written in the paper)
     let q_bar = leg.solve_point(i, p_LF, leg.tibia_length)?.trig();
     let n_L = Vec3::z();
     let lambda_L = roll_offset(i, &q_bar.tibia_direction(), &n_L, radius)?;
@@ -191,56 +341,39 @@ pub fn solve_holonomic(
     let p_LF = placement.to_leg(p_WF);
     let n_L = placement.R_WL.tr_mul(n_W);
     let s_centre = leg.tibia_length - radius;
-    // the centre target of a tibia direction: C = F - R phi t + R n
-    let centre = |q: &JointTrig| -> Result<Vec3> {
-        Ok(p_LF - roll_offset(i, &q.tibia_direction(), &n_L, radius)? + n_L * radius)
-    };
-    let mut q = leg.solve_point(i, &p_LF, leg.tibia_length)?.trig();
-    let mut p_LC = centre(&q)?;
+    let p_LF_up = p_LF + n_L * radius;
+    // the first centre target from the uncorrected tibia direction (a `paper` pass on the true
+    // normal), then Newton steps on C = G(C) = F + R n - Lambda(u(C)), with the Jacobian of the
+    // first pass: dG/dC = -dLambda/du du/dC, and du = c23 e_phi (g1 . dC) + w (g23 . dC) with
+    // w = du/dtheta23 (leg.rs `point_gradients`)
+    let q_bar = leg.solve_point(i, &p_LF, leg.tibia_length)?.trig();
+    let mut p_LC = p_LF_up - roll_offset(i, &q_bar.tibia_direction(), &n_L, radius)?;
+    let mut solution = leg.solve_point(i, &p_LC, s_centre)?;
+    let mut q = solution.trig();
     let mut previous = q;
-    let mut accelerator = Anderson::default();
+    let mut newton: Option<NewtonStep> = None;
+    let mut stopping = Stopping::new(convergence);
+    let mut last_phi = None;
     for _ in 0..convergence.max_iterations {
-        let solution = leg.solve_point(i, &p_LC, s_centre)?;
+        let u = q.tibia_direction();
+        let (lambda, rf, rg, u_t) = roll_offset_and_slope(i, &u, &n_L, radius, &mut last_phi)?;
+        let step = newton.get_or_insert_with(|| {
+            // dLambda = R f (du - n (n . du)) + R g u_t (n . du) for each rank-one part of du
+            let d_lambda = |du: Vec3| du * rf + n_L * (-rf * n_L.dot(&du)) + u_t * (rg * n_L.dot(&du));
+            NewtonStep::new(q.point_gradients(leg, s_centre).map(|(g1, g23)| {
+                let (e_phi, w) = q.tibia_axes();
+                [(-d_lambda(e_phi * q.c23()), g1), (-d_lambda(w), g23)]
+            }))
+        });
+        p_LC = step.next(&p_LC, &(p_LF_up - lambda));
         previous = q;
+        solution = leg.solve_point(i, &p_LC, s_centre)?;
         q = solution.trig();
-        if q.max_change(&previous) < convergence.tolerance_rad {
+        if stopping.done(q.max_change(&previous)) {
             return Ok(solution.angles());
         }
-        p_LC = accelerator.next(&p_LC, &centre(&q)?);
     }
     Err(not_converged(i, convergence, &q, &previous))
-}
-
-/// Anderson acceleration of depth 1 for a fixed point x = G(x) in R^3: the next iterate is
-/// the combination (1 - gamma) G(x_k) + gamma G(x_(k-1)) that makes the linearised residual
-/// G(x) - x smallest. The contact equations contract by about R / leg length per plain pass;
-/// with this the digits per pass about double. Falls back to the plain step x = G(x) on the
-/// first pass and whenever the two residuals are too alike to extrapolate from.
-#[derive(Default)]
-struct Anderson {
-    /// (x, G(x)) of the previous pass
-    last: Option<(Vec3, Vec3)>,
-}
-
-impl Anderson {
-    #[inline]
-    fn next(&mut self, x: &Vec3, g: &Vec3) -> Vec3 {
-        let residual = g - x;
-        let mut next = *g;
-        if let Some((x0, g0)) = self.last {
-            let d_residual = residual - (g0 - x0);
-            let dd = d_residual.norm_squared();
-            if dd > 0.0 {
-                let gamma = residual.dot(&d_residual) / dd;
-                // a contraction gives |gamma| well below 1; anything else is not extrapolated
-                if gamma.abs() < 0.5 {
-                    next = g - (g - g0) * gamma;
-                }
-            }
-        }
-        self.last = Some((*x, *g));
-        next
-    }
 }
 
 /// The state of one rolling foot between control steps.
@@ -348,17 +481,35 @@ pub(crate) fn rolling_step_from(
     let mut solution = leg.solve_point(i, &p_LC, s_centre)?;
     let mut q = solution.trig();
     let mut last = q;
-    let mut accelerator = Anderson::default();
+    // Newton steps with the Jacobian of the first pass: the step's rotation changes by
+    // dw = e_z dtheta1 - e_phi dtheta23 (R_LT = Rz(theta1) Ry(-theta23)), so the rolled
+    // centre by R (dw x n), of which a cylinder keeps only the part about its axis e_phi
+    let jacobian = q.point_gradients(leg, s_centre).map(|(g1, g23)| {
+        let (e_phi, _) = q.tibia_axes();
+        let spin = match *shape {
+            FootShape::Sphere { .. } => Vec3::z().cross(&n_L) * radius,
+            FootShape::Point | FootShape::Cylinder { .. } => Vec3::zeros(),
+        };
+        let tilt = match *shape {
+            FootShape::Point => Vec3::zeros(),
+            FootShape::Sphere { .. } | FootShape::Cylinder { .. } => e_phi.cross(&n_L) * -radius,
+        };
+        [(spin, g1), (tilt, g23)]
+    });
+    let newton = NewtonStep::new(jacobian);
+    let mut stopping = Stopping::new(convergence);
     for _ in 0..convergence.max_iterations {
-        p_LC = accelerator.next(&p_LC, &rolled_centre_L(&q.tibia_rotation()));
+        p_LC = newton.next(&p_LC, &rolled_centre_L(&q.tibia_rotation()));
         last = q;
         solution = leg.solve_point(i, &p_LC, s_centre)?;
         q = solution.trig();
-        if q.max_change(&last) < convergence.tolerance_rad {
-            // commit the state consistent with the final angles
+        if stopping.done(q.max_change(&last)) {
+            // commit the state consistent with the final angles: they put the centre on p_LC
+            // (to round-off), which is on the plane's offset surface and, to the tolerance,
+            // the rolled centre of their tibia rotation
             let R_LT = q.tibia_rotation();
-            roll_offset(i, &R_LT.column(0).into_owned(), &n_L, radius)?;
-            let p_WC = placement.to_world(&rolled_centre_L(&R_LT));
+            check_contact(i, &R_LT.column(0).into_owned(), &n_L)?;
+            let p_WC = placement.to_world(&p_LC);
             return Ok(FootContact { p_WC, p_WA: p_WC - n_W * radius, R_WT: placement.R_WL * R_LT, q: solution.angles() });
         }
     }

@@ -102,14 +102,22 @@ impl Leg {
     /// below): square roots and products only. `inverse` takes the angles from it; the
     /// fixed-point iterations of the corrections take its sines and cosines (`trig`) and the
     /// angles only once, at the end.
-    #[inline]
+    // always inlined: every correction's pass is mostly this, and LTO otherwise splits it
+    #[inline(always)]
     pub(crate) fn solve_point(&self, leg: usize, p_L: &Vec3, s: f64) -> Result<LegSolution> {
-        let l2 = self.femur_length;
         // coxa: theta1 = atan2(y, x)
         let rho = sqrt(p_L.x * p_L.x + p_L.y * p_L.y);
         // in the leg's vertical plane: r horizontal from the femur joint, z vertical
-        let r = rho - self.coxa_length;
-        let z = p_L.z;
+        let planar = self.solve_planar(leg, rho - self.coxa_length, p_L.z, s)?;
+        Ok(LegSolution { x1: p_L.x, y1: p_L.y, rho, planar })
+    }
+
+    /// The femur-tibia part of `solve_point`: the point at distance `s` along the tibia at
+    /// (r, z) in the leg's vertical plane (r horizontal from the femur joint). `solve_paper`
+    /// calls it directly, as its correction moves the foot within that plane only.
+    #[inline(always)]
+    pub(crate) fn solve_planar(&self, leg: usize, r: f64, z: f64, s: f64) -> Result<PlanarSolution> {
+        let l2 = self.femur_length;
         let d2 = r * r + z * z;
         let cos_knee = (d2 - l2 * l2 - s * s) / (2.0 * l2 * s);
         if !(cos_knee.abs() <= 1.0 + 1e-12) {
@@ -128,7 +136,7 @@ impl Leg {
         // femur: theta2 = atan2(z, r) - atan2(b, a) with a = L2 + s cos(theta3), b = s sin(theta3);
         // by the angle-difference identity that is the angle of (r a + z b, z a - r b)
         let (a, b) = (l2 + s * c3, s * s3);
-        Ok(LegSolution { x1: p_L.x, y1: p_L.y, rho, x2: r * a + z * b, y2: z * a - r * b, c3, s3 })
+        Ok(PlanarSolution { x2: r * a + z * b, y2: z * a - r * b, c3, s3 })
     }
 
     /// Ok when every angle is within its limits, else the first joint that is not.
@@ -145,17 +153,39 @@ impl Leg {
 }
 
 /// One inverse-kinematics solution before any angle is taken: theta1 is the angle of
-/// (x1, y1), whose length is rho, theta2 the angle of (x2, y2) (not normalised), and theta3
-/// has cosine c3 and sine s3.
+/// (x1, y1), whose length is rho; theta2 and theta3 are in `planar`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct LegSolution {
     x1: f64,
     y1: f64,
     rho: f64,
+    planar: PlanarSolution,
+}
+
+/// The femur and knee of an inverse-kinematics solution: theta2 is the angle of (x2, y2)
+/// (not normalised), theta3 has cosine c3 and sine s3.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct PlanarSolution {
     x2: f64,
     y2: f64,
     c3: f64,
     s3: f64,
+}
+
+impl PlanarSolution {
+    /// theta2, theta3, rad: as in `LegSolution::angles`
+    #[inline]
+    pub(crate) fn angles(&self) -> [f64; 2] {
+        [atan2_fast(self.y2, self.x2), acos(self.c3).copysign(self.s3)]
+    }
+
+    /// The tibia's direction in the vertical plane, (cos, sin) of theta23 = theta2 + theta3
+    /// times |(x2, y2)| > 0: the angle-sum identities on (x2, y2) unnormalised. Enough for
+    /// anything that needs only the direction (`solve_paper`), without a square root.
+    #[inline]
+    pub(crate) fn tibia_in_plane(&self) -> (f64, f64) {
+        (self.x2 * self.c3 - self.y2 * self.s3, self.y2 * self.c3 + self.x2 * self.s3)
+    }
 }
 
 impl LegSolution {
@@ -164,7 +194,8 @@ impl LegSolution {
     /// kept even when that is 0).
     #[inline]
     pub(crate) fn angles(&self) -> JointAngles {
-        [atan2_fast(self.y1, self.x1), atan2_fast(self.y2, self.x2), acos(self.c3).copysign(self.s3)]
+        let [theta2, theta3] = self.planar.angles();
+        [atan2_fast(self.y1, self.x1), theta2, theta3]
     }
 
     /// The sines and cosines of the angles: (x1, y1) and (x2, y2) normalised. On the coxa axis
@@ -178,14 +209,15 @@ impl LegSolution {
         } else {
             (1.0, 0.0)
         };
-        let n2 = sqrt(self.x2 * self.x2 + self.y2 * self.y2);
+        let PlanarSolution { x2, y2, c3, s3 } = self.planar;
+        let n2 = sqrt(x2 * x2 + y2 * y2);
         let (c2, s2) = if n2 > 0.0 {
             let inv = 1.0 / n2;
-            (self.x2 * inv, self.y2 * inv)
+            (x2 * inv, y2 * inv)
         } else {
             (1.0, 0.0)
         };
-        JointTrig::new([(s1, c1), (s2, c2), (self.s3, self.c3)])
+        JointTrig::new([(s1, c1), (s2, c2), (s3, c3)])
     }
 }
 
@@ -252,6 +284,40 @@ impl JointTrig {
     pub(crate) fn point_on_tibia(&self, leg: &Leg, s: f64) -> Vec3 {
         let rho = leg.coxa_length + leg.femur_length * self.c2 + s * self.c23;
         Vec3::new(rho * self.c1, rho * self.s1, leg.femur_length * self.s2 + s * self.s23)
+    }
+
+    /// The gradients, in L (1/m), of theta1 and of the tibia's elevation theta23 with respect
+    /// to the point at distance `s` along the tibia, through the inverse kinematics: for a
+    /// small move dp of that point, d theta1 = g1 . dp and d theta23 = g23 . dp. From the
+    /// forward kinematics p = rho e_r + z e_z: theta1 turns p about the coxa axis at radius
+    /// rho, and crossing dp = L2 a dtheta2 + s b dtheta23 (a, b the derivatives of the femur
+    /// and tibia directions) with a gives s sin(theta3) dtheta23 = -(c2 dr + s2 dz).
+    /// The Newton steps of the corrections use them; None where they do not exist (the
+    /// point on the coxa axis, or the knee straight).
+    #[inline]
+    pub(crate) fn point_gradients(&self, leg: &Leg, s: f64) -> Option<(Vec3, Vec3)> {
+        let rho = leg.coxa_length + leg.femur_length * self.c2 + s * self.c23;
+        let knee = s * self.s3;
+        if !(rho.abs() > 1e-9 && knee.abs() > 1e-9) {
+            return None;
+        }
+        let g1 = Vec3::new(-self.s1, self.c1, 0.0) / rho;
+        let k = -1.0 / knee;
+        let g23 = Vec3::new(k * self.c2 * self.c1, k * self.c2 * self.s1, k * self.s2);
+        Some((g1, g23))
+    }
+
+    /// cos(theta23)
+    #[inline]
+    pub(crate) fn c23(&self) -> f64 {
+        self.c23
+    }
+
+    /// The knee axis e_phi = (-s1, c1, 0) and w = du/dtheta23, the tibia rotation's second and
+    /// third columns, in L
+    #[inline]
+    pub(crate) fn tibia_axes(&self) -> (Vec3, Vec3) {
+        (Vec3::new(-self.s1, self.c1, 0.0), Vec3::new(-self.c1 * self.s23, -self.s1 * self.s23, self.c23))
     }
 
     /// unit tibia direction, knee towards foot, in L
