@@ -42,6 +42,8 @@ BENCHES = [
     ("rolling_step_6legs", "`RollingState::step`, 6 legs, 1 kHz", 3.0),
     ("pose_path_at", "`PosePath::at`", None),
     ("leg_inverse", "`Leg::inverse`", None),
+    ("walk_60s_1khz/none", "plan + solve a 60 s tripod walk at 1 kHz, `none`", 100_000.0),
+    ("walk_60s_1khz/rolling", "plan + solve a 60 s tripod walk at 1 kHz, `rolling`", 100_000.0),
 ]
 EXPERIMENT_TARGET_S = 10.0
 
@@ -79,6 +81,13 @@ def experiment_seconds(hexapose: str, runs: int) -> list[float]:
     return times
 
 
+def _duration(us: float) -> str:
+    """A time given in us, in the unit that reads best."""
+    if us >= 1000.0:
+        return f"{us / 1000:.1f} ms"
+    return f"{us:.3f} us" if us >= 0.1 else f"{us * 1000:.1f} ns"
+
+
 def section(args: argparse.Namespace) -> str:
     lines = [
         BEGIN,
@@ -96,11 +105,10 @@ def section(args: argparse.Namespace) -> str:
     for bench_id, what, target in BENCHES:
         median = criterion_median_us(criterion_dir, bench_id)
         if median is None:
-            lines.append(f"| {what} | {'-' if target is None else f'<= {target:g} us'} | not run | - |")
+            lines.append(f"| {what} | {'-' if target is None else '<= ' + _duration(target)} | not run | - |")
             continue
-        shown = f"{median:.3f} us" if median >= 0.1 else f"{median * 1000:.1f} ns"
         meets = "-" if target is None else ("yes" if median <= target else "no")
-        lines.append(f"| {what} | {'-' if target is None else f'<= {target:g} us'} | {shown} | {meets} |")
+        lines.append(f"| {what} | {'-' if target is None else '<= ' + _duration(target)} | {_duration(median)} | {meets} |")
     if args.callgrind_md and Path(args.callgrind_md).is_file():
         lines += ["", "Instructions per call (benches/callgrind.sh, stable):", ""]
         lines += Path(args.callgrind_md).read_text().strip().splitlines()

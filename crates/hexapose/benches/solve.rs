@@ -5,62 +5,23 @@
 //! - `rolling_step_6legs`: one `RollingState::step` along the paper path at 1 kHz, in steady
 //!   state: consecutive poses 1 ms apart, forwards then backwards so the cycle never jumps;
 //! - `pose_path_at`: one `PosePath::at` (paper Euler interpolation);
-//! - `leg_inverse`: one `Leg::inverse` of a foot target alone.
+//! - `leg_inverse`: one `Leg::inverse` of a foot target alone;
+//! - `walk_60s_1khz/{none,rolling}`: planning and solving a 60 s tripod walk at 1 kHz.
 //!
 //! Run with `cargo bench -p hexapose`; docs/performance.md has the figures and targets.
 #![allow(non_snake_case)]
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use hexapose::rotation::from_euler;
 use hexapose::*;
 use std::hint::black_box;
 
-const DEG: f64 = core::f64::consts::PI / 180.0;
-
-/// Legs 1-3 right side rear to front, 4-6 left side rear to front (as tests/common/mod.rs).
-fn paper_legs() -> Vec<Leg> {
-    let xs = [-0.2635, -0.0135, 0.2635];
-    let mut legs = Vec::new();
-    for (y, yaw) in [(-0.100, -90.0 * DEG), (0.100, 90.0 * DEG)] {
-        for x in xs {
-            legs.push(
-                Leg::new(
-                    Vec3::new(x, y, 0.0),
-                    yaw,
-                    [0.04, 0.12, 0.28],
-                    KneeBranch::Up,
-                    [[-60.0 * DEG, 60.0 * DEG], [-90.0 * DEG, 90.0 * DEG], [-170.0 * DEG, 0.0]],
-                )
-                .unwrap(),
-            );
-        }
-    }
-    legs
-}
-
-/// Stance footholds under each root joint's x, y = -/+0.1855, z = 0 (W, m).
-fn paper_footholds() -> Vec<Vec3> {
-    let mut p = Vec::new();
-    for y in [-0.1855, 0.1855] {
-        for x in [-0.2635, -0.0135, 0.2635] {
-            p.push(Vec3::new(x, y, 0.0));
-        }
-    }
-    p
-}
-
-/// The paper's move: COG 0.29 -> 0.22 m, heading 5, roll 8, pitch 5 deg, linear, 4 s.
-fn paper_path() -> PosePath {
-    let start = Pose::new(Mat3::identity(), Vec3::new(0.0, 0.0, 0.29));
-    let goal = Pose::new(
-        from_euler(EulerConvention::Paper, [5.0 * DEG, 8.0 * DEG, 5.0 * DEG]),
-        Vec3::new(0.0, 0.0, 0.22),
-    );
-    PosePath::new(start, goal, 4.0, Profile::Linear, RotationInterp::PaperEuler).unwrap()
-}
+// the same robot, footholds and path as the tests
+#[path = "../tests/common/mod.rs"]
+mod common;
+use common::{paper_footholds, paper_path, sphere_robot};
 
 fn benches(c: &mut Criterion) {
-    let robot = Robot::new(&paper_legs(), FootShape::Sphere { radius: 0.010 }).unwrap();
+    let robot = sphere_robot();
     let p_WF = paper_footholds();
     let planes = [GroundPlane::FLAT; 6];
     let path = paper_path();
@@ -113,10 +74,65 @@ fn benches(c: &mut Criterion) {
     });
 }
 
+/// Planning and solving a 60 s tripod walk at 1 kHz (61,501 instants), the walking target:
+/// under 100 ms.
+fn walk_benches(c: &mut Criterion) {
+    let robot = sphere_robot();
+    let p_WF = paper_footholds();
+    let commands = [VelocityChange { time: 0.0, twist: Twist { forward: 0.05, sideways: 0.0, turn: 0.0 } }];
+    let spec = WalkSpec {
+        gait: GaitPattern::standard(&robot, GaitKind::Tripod, None).unwrap(),
+        cycle_time: 1.0,
+        step_height: 0.03,
+        rate: 1000.0,
+        duration: 60.0,
+        commands: &commands,
+        ramp: 1.0,
+        start: common::stance_pose(),
+        footholds: &p_WF,
+        posture: None,
+        min_margin: 0.02,
+    };
+    let n_steps = spec.sample_count().unwrap();
+    let mut poses = vec![Pose::identity(); n_steps];
+    let mut heading = vec![[0.0; 3]; n_steps];
+    let mut stance = vec![false; n_steps * 6];
+    let blank = StancePhase { leg: 0, touchdown: 0.0, lift_off: 0.0, p_WF: Vec3::zeros() };
+    let mut phases = vec![blank; spec.phase_capacity(6)];
+    let mut margins = vec![0.0; n_steps];
+    let mut q = vec![[0.0; 3]; 6];
+    let mut group = c.benchmark_group("walk_60s_1khz");
+    group.sample_size(10);
+    for correction in [Correction::None, Correction::Rolling] {
+        group.bench_function(correction.name(), |b| {
+            b.iter(|| {
+                let used = walk::plan(
+                    &robot,
+                    black_box(&spec),
+                    WalkPlanOut {
+                        poses: &mut poses,
+                        heading_frames: &mut heading,
+                        stance: &mut stance,
+                        phases: &mut phases,
+                        margins: &mut margins,
+                    },
+                )
+                .unwrap();
+                let mut solver = WalkSolver::new(&robot, &spec, &poses, &phases[..used], correction).unwrap();
+                for _ in 0..n_steps {
+                    solver.step(&mut q).unwrap();
+                }
+                black_box(&q);
+            })
+        });
+    }
+    group.finish();
+}
+
 criterion_group! {
     name = solve;
     // 3 s per bench keeps the whole run short on a shared machine; medians are stable at that
     config = Criterion::default().measurement_time(std::time::Duration::from_secs(3));
-    targets = benches
+    targets = benches, walk_benches
 }
 criterion_main!(solve);

@@ -14,7 +14,7 @@
 
 use crate::body::{Robot, MAX_LEGS};
 use crate::error::{Error, Result};
-use crate::foot::{rolling_start, rolling_step, Convergence, Correction, FootContact, GroundPlane, LegPlacement};
+use crate::foot::{rolling_start, rolling_step_from, Convergence, Correction, FootContact, GroundPlane, LegPlacement};
 use crate::gait::GaitPattern;
 use crate::leg::JointAngles;
 use crate::math::{atan2, cos, hypot, sin};
@@ -289,10 +289,12 @@ pub fn plan(robot: &Robot, spec: &WalkSpec<'_>, out: WalkPlanOut<'_>) -> Result<
     for i in 0..n {
         current[i] = phases.iter().position(|p| p.leg == i).unwrap_or(0);
     }
+    // the support polygon changes only when a foot lifts off or lands: its hull is kept
+    let mut polygon = SupportPolygon::new(&[]);
+    let mut support_key = (u32::MAX, [usize::MAX; MAX_LEGS]);
     for k in 0..n_steps {
         let t = times.get(k);
-        let mut support = [[0.0f64; 2]; MAX_LEGS];
-        let mut n_support = 0;
+        let mut down_mask = 0u32;
         for i in 0..n {
             while phases[current[i]].lift_off <= t && current[i] + 1 < n_phases && phases[current[i] + 1].leg == i {
                 current[i] += 1;
@@ -300,13 +302,21 @@ pub fn plan(robot: &Robot, spec: &WalkSpec<'_>, out: WalkPlanOut<'_>) -> Result<
             let p = &phases[current[i]];
             let down = t >= p.touchdown && t < p.lift_off;
             out.stance[k * n + i] = down;
-            if down {
-                support[n_support] = [p.p_WF.x, p.p_WF.y];
+            down_mask |= (down as u32) << i;
+        }
+        if (down_mask, current) != support_key {
+            let mut support = [[0.0f64; 2]; MAX_LEGS];
+            let mut n_support = 0;
+            for i in (0..n).filter(|i| down_mask & (1 << i) != 0) {
+                let f = phases[current[i]].p_WF;
+                support[n_support] = [f.x, f.y];
                 n_support += 1;
             }
+            polygon = SupportPolygon::new(&support[..n_support]);
+            support_key = (down_mask, current);
         }
         let cog = out.poses[k].position;
-        out.margins[k] = support_margin(&support[..n_support], [cog.x, cog.y]);
+        out.margins[k] = polygon.margin([cog.x, cog.y]);
         if out.margins[k] < spec.min_margin {
             return Err(Error::Unstable { time_s: t, margin_m: out.margins[k], required_m: spec.min_margin });
         }
@@ -317,28 +327,49 @@ pub fn plan(robot: &Robot, spec: &WalkSpec<'_>, out: WalkPlanOut<'_>) -> Result<
 /// Signed distance (m) of `p` inside the convex hull of `points` (negative outside; -inf
 /// without points).
 pub fn support_margin(points: &[[f64; 2]], p: [f64; 2]) -> f64 {
-    let mut hull = [[0.0f64; 2]; 2 * MAX_LEGS];
-    let m = convex_hull(points, &mut hull);
-    let hull = &hull[..m];
-    match m {
-        0 => f64::NEG_INFINITY,
-        1 => -hypot(p[0] - hull[0][0], p[1] - hull[0][1]),
-        2 => -segment_distance(p, hull[0], hull[1]),
-        _ => {
-            let mut inside = f64::INFINITY;
-            let mut outside = f64::INFINITY;
-            for e in 0..m {
-                let (a, b) = (hull[e], hull[(e + 1) % m]);
-                let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
-                // counter-clockwise hull: the interior is on the left of every edge
-                let left = (ex * (p[1] - a[1]) - ey * (p[0] - a[0])) / hypot(ex, ey);
-                inside = inside.min(left);
-                outside = outside.min(segment_distance(p, a, b));
+    SupportPolygon::new(points).margin(p)
+}
+
+/// The convex hull of the feet on the ground (counter-clockwise), made once per set of feet,
+/// with its edges' inward unit normals, so that a margin costs one dot product per edge.
+struct SupportPolygon {
+    hull: [[f64; 2]; 2 * MAX_LEGS],
+    inward: [[f64; 2]; 2 * MAX_LEGS],
+    len: usize,
+}
+
+impl SupportPolygon {
+    fn new(points: &[[f64; 2]]) -> SupportPolygon {
+        let mut hull = [[0.0f64; 2]; 2 * MAX_LEGS];
+        let len = convex_hull(points, &mut hull);
+        let mut inward = [[0.0f64; 2]; 2 * MAX_LEGS];
+        if len >= 3 {
+            for e in 0..len {
+                let (a, b) = (hull[e], hull[(e + 1) % len]);
+                let length = hypot(b[0] - a[0], b[1] - a[1]);
+                // counter-clockwise: the interior is on the left of every edge
+                inward[e] = [-(b[1] - a[1]) / length, (b[0] - a[0]) / length];
             }
-            if inside >= 0.0 {
-                inside
-            } else {
-                -outside
+        }
+        SupportPolygon { hull, inward, len }
+    }
+
+    /// signed distance of `p` inside the polygon, m
+    fn margin(&self, p: [f64; 2]) -> f64 {
+        let hull = &self.hull[..self.len];
+        match self.len {
+            0 => f64::NEG_INFINITY,
+            1 => -hypot(p[0] - hull[0][0], p[1] - hull[0][1]),
+            2 => -segment_distance(p, hull[0], hull[1]),
+            m => {
+                let inside = (0..m)
+                    .map(|e| self.inward[e][0] * (p[0] - hull[e][0]) + self.inward[e][1] * (p[1] - hull[e][1]))
+                    .fold(f64::INFINITY, f64::min);
+                if inside >= 0.0 {
+                    return inside;
+                }
+                // outside: the distance to the nearest edge
+                -(0..m).map(|e| segment_distance(p, hull[e], hull[(e + 1) % m])).fold(f64::INFINITY, f64::min)
             }
         }
     }
@@ -393,8 +424,9 @@ pub fn swing_point(from: &Vec3, to: &Vec3, height: f64, tau: f64) -> Vec3 {
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum LegMode {
-    /// on the ground, in `phases[phase]`; the rolling contact if the correction rolls
-    Stance { phase: usize, contact: Option<FootContact> },
+    /// on the ground, in `phases[phase]`; the rolling contact if the correction rolls, and how
+    /// far its centre moved in the last step (the next step's first guess moves it as far)
+    Stance { phase: usize, contact: Option<FootContact>, centre_step: Vec3 },
     /// in the air towards `phases[phase]`, the reference point going `from` -> `to`
     Swing { phase: usize, from: Vec3, to: Vec3, lift_off: f64 },
 }
@@ -428,13 +460,13 @@ impl<'a> WalkSolver<'a> {
         if poses.len() != times.len() {
             return Err(Error::LengthMismatch { what: "walk poses", expected: times.len(), got: poses.len() });
         }
-        let mut modes = [LegMode::Stance { phase: 0, contact: None }; MAX_LEGS];
+        let mut modes = [LegMode::Stance { phase: 0, contact: None, centre_step: Vec3::zeros() }; MAX_LEGS];
         for (i, mode) in modes.iter_mut().enumerate().take(robot.n_legs()) {
             let phase = phases
                 .iter()
                 .position(|p| p.leg == i)
                 .ok_or(Error::InvalidWalk { what: "a leg has no stance phase" })?;
-            *mode = LegMode::Stance { phase, contact: None };
+            *mode = LegMode::Stance { phase, contact: None, centre_step: Vec3::zeros() };
         }
         Ok(WalkSolver {
             robot,
@@ -498,24 +530,32 @@ impl<'a> WalkSolver<'a> {
                     self.modes[i] = LegMode::Swing { phase: phase + 1, from, to, lift_off };
                 }
                 LegMode::Swing { phase, .. } if t >= self.phases[phase].touchdown => {
-                    self.modes[i] = LegMode::Stance { phase, contact: None };
+                    self.modes[i] = LegMode::Stance { phase, contact: None, centre_step: Vec3::zeros() };
                 }
                 _ => break,
             }
         }
         let placement = LegPlacement::new(leg, X_WB);
         let q = match self.modes[i] {
-            LegMode::Stance { phase, contact } => {
+            LegMode::Stance { phase, contact, centre_step } => {
                 let p_WF = self.phases[phase].p_WF;
                 if self.rolls() {
                     // a new contact at touchdown (A0 = F), rolled from there until lift-off
                     let next = match contact {
                         None => rolling_start(leg, i, radius, &placement, &p_WF, &plane)?,
-                        Some(previous) => {
-                            rolling_step(leg, i, &self.robot.foot(), &placement, &plane, &previous, &self.convergence)?
-                        }
+                        Some(previous) => rolling_step_from(
+                            leg,
+                            i,
+                            &self.robot.foot(),
+                            &placement,
+                            &plane,
+                            &previous,
+                            &(previous.p_WC + centre_step),
+                            &self.convergence,
+                        )?,
                     };
-                    self.modes[i] = LegMode::Stance { phase, contact: Some(next) };
+                    let centre_step = contact.map_or(Vec3::zeros(), |previous| next.p_WC - previous.p_WC);
+                    self.modes[i] = LegMode::Stance { phase, contact: Some(next), centre_step };
                     next.q
                 } else {
                     return self.robot.solve_leg(i, X_WB, &p_WF, &plane, self.correction);

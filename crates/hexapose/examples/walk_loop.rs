@@ -1,0 +1,49 @@
+//! A 60 s tripod walk at 1 kHz planned and solved with one correction (default rolling):
+//! the workload of the `walk_60s_1khz` bench, for profilers (valgrind --tool=callgrind).
+#![allow(non_snake_case)]
+
+#[path = "../tests/common/mod.rs"]
+mod common;
+use hexapose::*;
+
+fn main() {
+    let correction = match std::env::args().nth(1).as_deref() {
+        Some("none") => Correction::None,
+        Some("paper") => Correction::Paper,
+        Some("holonomic") => Correction::Holonomic,
+        _ => Correction::Rolling,
+    };
+    let robot = common::sphere_robot();
+    let p_WF = common::paper_footholds();
+    let commands = [VelocityChange { time: 0.0, twist: Twist { forward: 0.05, sideways: 0.0, turn: 0.0 } }];
+    let spec = WalkSpec {
+        gait: GaitPattern::standard(&robot, GaitKind::Tripod, None).unwrap(),
+        cycle_time: 1.0,
+        step_height: 0.03,
+        rate: 1000.0,
+        duration: 60.0,
+        commands: &commands,
+        ramp: 1.0,
+        start: common::stance_pose(),
+        footholds: &p_WF,
+        posture: None,
+        min_margin: 0.02,
+    };
+    let n_steps = spec.sample_count().unwrap();
+    let mut poses = vec![Pose::identity(); n_steps];
+    let mut heading = vec![[0.0; 3]; n_steps];
+    let mut stance = vec![false; n_steps * 6];
+    let blank = StancePhase { leg: 0, touchdown: 0.0, lift_off: 0.0, p_WF: Vec3::zeros() };
+    let mut phases = vec![blank; spec.phase_capacity(6)];
+    let mut margins = vec![0.0; n_steps];
+    let out = WalkPlanOut { poses: &mut poses, heading_frames: &mut heading, stance: &mut stance, phases: &mut phases, margins: &mut margins };
+    let used = walk::plan(&robot, &spec, out).unwrap();
+    let mut solver = WalkSolver::new(&robot, &spec, &poses, &phases[..used], correction).unwrap();
+    let mut q = [[0.0; 3]; 6];
+    let mut checksum = 0.0;
+    for _ in 0..n_steps {
+        solver.step(&mut q).unwrap();
+        checksum += q[0][1];
+    }
+    println!("{n_steps} steps, checksum {checksum:.6}");
+}
