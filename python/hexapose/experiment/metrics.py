@@ -23,7 +23,8 @@ import numpy as np
 
 from ..robot import JOINTS, Robot
 from ..scenario import Scenario
-from .runner import CONTACT_PERIOD_S, CorrectionLog
+from ..sim.playback import CONTACT_PERIOD_S
+from .runner import CorrectionLog
 
 __all__ = ["compute_metrics", "attitude_errors", "AXES", "PAPER_REDUCTION_PERCENT",
            "FINAL_WINDOW_S", "UNLOADED_N", "METRICS_SCHEMA"]

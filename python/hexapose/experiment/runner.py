@@ -18,14 +18,12 @@ Per correction (docs/experiment.md, MATH.md section 6):
 from __future__ import annotations
 
 import datetime
-import math
 import pathlib
 import sys
 import time
 from dataclasses import dataclass, field
 from typing import Any, Callable, Sequence
 
-import mujoco
 import numpy as np
 
 from .. import _core
@@ -35,16 +33,14 @@ from ..robot import CORRECTIONS, Robot
 from ..scenario import Scenario, load_scenario_file
 from ..scenarios import DEFAULT_SCENARIO, packaged_scenario_path
 from ..sim import Imu, SettleReport, SimRobot
+from ..sim.playback import CONTACT_PERIOD_S, feedforward_velocity, play
 from ..trajectory import Trajectory, plan
 
 __all__ = ["CorrectionLog", "ExperimentResult", "run", "simulate_correction", "plan_for",
            "CONTACT_PERIOD_S", "SNAPSHOT_PERIOD_S", "default_scenario"]
 
-CONTACT_PERIOD_S = 0.01
-"""s, foot contacts are sampled this often (`SimRobot.foot_contacts` costs ~0.2 ms)."""
 SNAPSHOT_PERIOD_S = 0.5
 """s, the paper's Figure 5 shows the robot this often."""
-_PROGRESS_CHUNK = 250  # samples between progress updates
 
 
 @dataclass(frozen=True, eq=False)
@@ -130,9 +126,7 @@ def simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory
     q = robot.solve_trajectory(trajectory, correction=correction)  # (N, n_legs, 3) rad
     times_plan = trajectory.times
     N = len(times_plan)
-    # feed-forward velocity, rad/s: central differences inside, one-sided at the ends
-    qd = np.gradient(q, times_plan, axis=0) if N > 1 else np.zeros_like(q)
-    qd[-1] = 0.0  # the motion stops at its last instant; the hold commands zero velocity
+    qd = feedforward_velocity(q, times_plan)
 
     sim = SimRobot(robot.spec, scenario.sim)
     imu = Imu(scenario.sensor)
@@ -141,108 +135,31 @@ def simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory
     settle = sim.settle(motion.settle)
     t_motion0 = sim.time
 
-    dt = sim.timestep
     period = motion.control_period
-    steps_per_control = scenario.physics_steps_per_control
-    # physics steps from each control instant to the next (the last interval may be short)
-    steps = np.rint(np.diff(times_plan) / dt).astype(int)
     n_hold = int(round(motion.hold / period))
-    K = N + n_hold
-    times = np.concatenate([times_plan, times_plan[-1] + period * np.arange(1, n_hold + 1)])
-    contact_every = max(1, int(round(CONTACT_PERIOD_S / period)))
-    snapshot_every = max(1, int(round(SNAPSHOT_PERIOD_S / period)))
-
     n = robot.n_legs
-    p_WB = np.empty((K, 3))
-    R_WB = np.empty((K, 3, 3))
-    R_imu = np.empty((K, 3, 3))
-    q_meas = np.empty((K, n, 3))
-    torques = np.empty((K, n, 3))
-    sim_times = np.empty(K)
+    times = np.concatenate([times_plan, times_plan[-1] + period * np.arange(1, n_hold + 1)])
     q_cmd = np.concatenate([q, np.repeat(q[-1:], n_hold, axis=0)])
     qd_cmd = np.concatenate([qd, np.zeros((n_hold, n, 3))])
-    contact_index = np.arange(0, K, contact_every)
-    M = len(contact_index)
-    normal = np.empty((M, n))
-    tangential = np.empty((M, n, 3))
-    p_WA = np.empty((M, n, 3))
-    in_contact = np.empty((M, n), dtype=bool)
-    slip = np.empty((M, n, 3))
-    snapshot_index = np.arange(0, N, snapshot_every)
-    snapshot_qpos = np.empty((len(snapshot_index), sim.model.nq))
-
-    j_contact = 0
-    j_snap = 0
-    velocity6 = np.empty(6)
-    done_since_report = 0
-    for k in range(K):
-        # sample the state at t_k, before the command of t_k acts
-        sim_times[k] = sim.time
-        p_WB[k] = sim.body_position()
-        R_WB[k] = sim.body_rotation()
-        R_imu[k] = imu.read(sim).R_WB
-        q_meas[k] = sim.joint_angles()
-        torques[k] = sim.joint_torques()
-        if j_contact < M and contact_index[j_contact] == k:
-            c = sim.foot_contacts()
-            normal[j_contact] = c.normal_force
-            tangential[j_contact] = c.tangential_force_W
-            p_WA[j_contact] = c.p_WA
-            in_contact[j_contact] = c.in_contact
-            slip[j_contact] = _slip_velocities(sim, c.p_WA, velocity6)
-            j_contact += 1
-        if j_snap < len(snapshot_index) and snapshot_index[j_snap] == k:
-            snapshot_qpos[j_snap] = sim.data.qpos
-            j_snap += 1
-        # command and advance to the next control instant
-        if k < N:
-            sim.command(q[k], qd[k])
-        if k < K - 1:
-            sim.step(int(steps[k]) if k < N - 1 else steps_per_control)
-        done_since_report += 1
-        if on_progress is not None and done_since_report >= _PROGRESS_CHUNK:
-            on_progress(done_since_report)
-            done_since_report = 0
-    if on_progress is not None and done_since_report:
-        on_progress(done_since_report)
+    rec = play(sim, imu, q, qd, times_plan, n_hold, scenario.physics_steps_per_control,
+               contact_every=max(1, int(round(CONTACT_PERIOD_S / period))),
+               snapshot_every=max(1, int(round(SNAPSHOT_PERIOD_S / period))), on_progress=on_progress)
 
     plan_euler_motion = trajectory.euler("paper")
     plan_euler = np.concatenate([plan_euler_motion, np.repeat(plan_euler_motion[-1:], n_hold, 0)])
     plan_positions = np.concatenate([trajectory.positions,
                                      np.repeat(trajectory.positions[-1:], n_hold, axis=0)])
     return CorrectionLog(
-        correction=correction, times=times, sim_times=sim_times - t_motion0, n_motion=N,
+        correction=correction, times=times, sim_times=rec.sim_times - t_motion0, n_motion=N,
         plan_positions=plan_positions, plan_euler=plan_euler, q_cmd=q_cmd, qd_cmd=qd_cmd,
-        p_WB=p_WB, R_WB=R_WB, R_WB_imu=R_imu,
-        euler=_core.matrices_to_euler(R_imu, "paper"),
-        euler_true=_core.matrices_to_euler(R_WB, "paper"),
-        q_meas=q_meas, torques=torques, contact_index=contact_index, normal_force=normal,
-        tangential_force_W=tangential, p_WA=p_WA, in_contact=in_contact, slip_velocity_W=slip,
-        settle=settle, warnings=sim.warnings(), snapshot_index=snapshot_index,
-        snapshot_qpos=snapshot_qpos, mjcf=sim.mjcf, wall_time_s=time.perf_counter() - wall0)
-
-
-def _slip_velocities(sim: SimRobot, p_WA: np.ndarray, buffer: np.ndarray) -> np.ndarray:
-    """(n_legs, 3) m/s: tangential velocity of each foot's material point at its contact
-    point (flat ground, normal +z), from MuJoCo's velocities; NaN off the ground."""
-    out = np.full((sim.n_legs, 3), np.nan)
-    m, d = sim.model, sim.data
-    contacts = p_WA.tolist()
-    for leg, geom in enumerate(sim.foot_geom_ids.tolist()):
-        ax, ay, az = contacts[leg]
-        if not (math.isfinite(ax) and math.isfinite(ay) and math.isfinite(az)):
-            continue
-        # [angular, linear] velocity of the geom at its centre, world orientation
-        mujoco.mj_objectVelocity(m, d, _OBJ_GEOM, geom, buffer, 0)
-        wx, wy, wz, vx, vy, _ = buffer.tolist()
-        cx, cy, cz = d.geom_xpos[geom].tolist()
-        rx, ry, rz = ax - cx, ay - cy, az - cz
-        # v_A = v_C + w x (A - C), its part along the ground
-        out[leg] = (vx + wy * rz - wz * ry, vy + wz * rx - wx * rz, 0.0)
-    return out
-
-
-_OBJ_GEOM = int(mujoco.mjtObj.mjOBJ_GEOM)
+        p_WB=rec.p_WB, R_WB=rec.R_WB, R_WB_imu=rec.R_WB_imu,
+        euler=_core.matrices_to_euler(rec.R_WB_imu, "paper"),
+        euler_true=_core.matrices_to_euler(rec.R_WB, "paper"),
+        q_meas=rec.q_meas, torques=rec.torques, contact_index=rec.contact_index,
+        normal_force=rec.normal_force, tangential_force_W=rec.tangential_force_W, p_WA=rec.p_WA,
+        in_contact=rec.in_contact, slip_velocity_W=rec.slip_velocity_W, settle=settle,
+        warnings=sim.warnings(), snapshot_index=rec.snapshot_index,
+        snapshot_qpos=rec.snapshot_qpos, mjcf=sim.mjcf, wall_time_s=time.perf_counter() - wall0)
 
 
 # --- the run -------------------------------------------------------------------------------

@@ -29,7 +29,8 @@ from .. import _core
 from ..errors import HexaposeError
 from ..robot import CORRECTIONS, Robot
 from ..sim import Imu, ImuSettings, SettleReport, SimRobot, SimSettings
-from ..experiment.runner import CONTACT_PERIOD_S, _progress_bar, _slip_velocities
+from ..experiment.runner import _progress_bar
+from ..sim.playback import CONTACT_PERIOD_S, feedforward_velocity, play
 from ..walk import WalkPlan
 
 __all__ = ["WalkLog", "WalkResult", "run_walk", "simulate_walk", "make_plan",
@@ -41,7 +42,6 @@ DEFAULT_SETTLE_S = 0.5
 """s, servos hold q[0] before the walk."""
 DEFAULT_HOLD_S = 0.5
 """s, servos hold q[-1] after it; the drift is read at the end of the hold."""
-_PROGRESS_CHUNK = 250  # samples between progress updates
 
 
 @dataclass(frozen=True, eq=False)
@@ -154,9 +154,7 @@ def simulate_walk(robot: Robot, plan: WalkPlan, correction: str, sim: SimSetting
     if q.shape != (N, n, 3):
         raise HexaposeError(f"joint angles of shape {q.shape} for a plan of {N} samples and "
                             f"{n} legs; expected ({N}, {n}, 3)")
-    # feed-forward velocity, rad/s: central differences inside, one-sided at the ends
-    qd = np.gradient(q, times_plan, axis=0)
-    qd[-1] = 0.0  # the walk stops at its last instant; the hold commands zero velocity
+    qd = feedforward_velocity(q, times_plan)
 
     robot_sim = SimRobot(robot.spec, settings)
     sensor = Imu(ImuSettings() if imu is None else imu)
@@ -164,67 +162,25 @@ def simulate_walk(robot: Robot, plan: WalkPlan, correction: str, sim: SimSetting
     settle_report = robot_sim.settle(settle)
     t0 = robot_sim.time
 
-    dt = robot_sim.timestep
     period = 1.0 / plan.rate
-    steps = np.rint(np.diff(times_plan) / dt).astype(int)
     n_hold = int(round(hold * plan.rate))
-    K = N + n_hold
     times = np.concatenate([times_plan - times_plan[0],
                             times_plan[-1] - times_plan[0] + period * np.arange(1, n_hold + 1)])
-    contact_every = max(1, int(round(CONTACT_PERIOD_S * plan.rate)))
-
-    p_WB = np.empty((K, 3))
-    R_WB = np.empty((K, 3, 3))
-    R_imu = np.empty((K, 3, 3))
-    q_meas = np.empty((K, n, 3))
-    sim_times = np.empty(K)
-    contact_index = np.arange(0, K, contact_every)
-    M = len(contact_index)
-    normal = np.empty((M, n))
-    p_WA = np.empty((M, n, 3))
-    in_contact = np.empty((M, n), dtype=bool)
-    slip = np.empty((M, n, 3))
-
-    j_contact = 0
-    velocity6 = np.empty(6)
-    done = 0
-    for k in range(K):
-        # sample the state at t_k, before the command of t_k acts
-        sim_times[k] = robot_sim.time
-        p_WB[k] = robot_sim.body_position()
-        R_WB[k] = robot_sim.body_rotation()
-        R_imu[k] = sensor.read(robot_sim).R_WB
-        q_meas[k] = robot_sim.joint_angles()
-        if j_contact < M and contact_index[j_contact] == k:
-            c = robot_sim.foot_contacts()
-            normal[j_contact] = c.normal_force
-            p_WA[j_contact] = c.p_WA
-            in_contact[j_contact] = c.in_contact
-            slip[j_contact] = _slip_velocities(robot_sim, c.p_WA, velocity6)
-            j_contact += 1
-        # command and advance to the next control instant
-        if k < N:
-            robot_sim.command(q[k], qd[k])
-        if k < K - 1:
-            robot_sim.step(int(steps[k]) if k < N - 1 else steps_per_control)
-        done += 1
-        if on_progress is not None and done >= _PROGRESS_CHUNK:
-            on_progress(done)
-            done = 0
-    if on_progress is not None and done:
-        on_progress(done)
+    rec = play(robot_sim, sensor, q, qd, times_plan, n_hold, steps_per_control,
+               contact_every=max(1, int(round(CONTACT_PERIOD_S * plan.rate))), on_progress=on_progress)
 
     plan_euler = _core.matrices_to_euler(np.ascontiguousarray(plan.rotations, dtype=np.float64), "paper")
     last = lambda a: np.concatenate([a, np.repeat(a[-1:], n_hold, axis=0)])  # noqa: E731
     return WalkLog(
-        correction=correction, times=times, sim_times=sim_times - t0, n_motion=N,
+        correction=correction, times=times, sim_times=rec.sim_times - t0, n_motion=N,
         plan_positions=last(np.asarray(plan.positions, dtype=np.float64)),
         plan_euler=last(plan_euler), plan_stance=last(np.asarray(plan.stance, dtype=bool)),
-        q_cmd=last(q), p_WB=p_WB, R_WB=R_WB,
-        euler=_core.matrices_to_euler(R_imu, "paper"),
-        euler_true=_core.matrices_to_euler(R_WB, "paper"),
-        q_meas=q_meas, contact_index=contact_index, normal_force=normal, p_WA=p_WA,
-        in_contact=in_contact, slip_velocity_W=slip, settle=settle_report,
+        q_cmd=last(q), p_WB=rec.p_WB, R_WB=rec.R_WB,
+        euler=_core.matrices_to_euler(rec.R_WB_imu, "paper"),
+        euler_true=_core.matrices_to_euler(rec.R_WB, "paper"),
+        q_meas=rec.q_meas, contact_index=rec.contact_index, normal_force=rec.normal_force,
+        p_WA=rec.p_WA, in_contact=rec.in_contact, slip_velocity_W=rec.slip_velocity_W,
+        settle=settle_report,
         warnings=robot_sim.warnings(), wall_time_s=time.perf_counter() - wall0)
 
 

@@ -1,0 +1,145 @@
+"""Playing a joint trajectory on the simulated robot, recorded at the control instants.
+
+Shared by the experiment (a body move) and walking: command k (angles and feed-forward
+velocities) is held from control instant k to k + 1 (zero-order hold), then the last one for
+the hold. At every instant, before its command acts: body pose, the IMU's reading, measured
+joint angles and the servo torques of the step that ended there; every `contact_every`
+instants the foot contacts (costly: about 0.2 ms a readout) and each foot's slip velocity.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable
+
+import mujoco
+import numpy as np
+
+from .imu import Imu
+from .robot import SimRobot
+
+__all__ = ["CONTACT_PERIOD_S", "Recording", "feedforward_velocity", "play", "slip_velocities"]
+
+CONTACT_PERIOD_S = 0.01
+"""s between foot-contact readouts."""
+_PROGRESS_CHUNK = 250  # samples between progress callbacks
+_OBJ_GEOM = int(mujoco.mjtObj.mjOBJ_GEOM)
+
+
+@dataclass(eq=False)
+class Recording:
+    """What `play` measured; K = motion samples + hold samples, M contact readouts."""
+
+    sim_times: np.ndarray
+    """(K,) s, MuJoCo's clock at each sample."""
+    p_WB: np.ndarray
+    """(K, 3) m, body position (exact state)."""
+    R_WB: np.ndarray
+    """(K, 3, 3), body rotation (exact state)."""
+    R_WB_imu: np.ndarray
+    """(K, 3, 3), the IMU's reading."""
+    q_meas: np.ndarray
+    """(K, n_legs, 3) rad."""
+    torques: np.ndarray
+    """(K, n_legs, 3) N m."""
+    contact_index: np.ndarray
+    """(M,) int, the samples with a contact readout."""
+    normal_force: np.ndarray
+    """(M, n_legs) N."""
+    tangential_force_W: np.ndarray
+    """(M, n_legs, 3) N."""
+    p_WA: np.ndarray
+    """(M, n_legs, 3) m, contact points (NaN off the ground)."""
+    in_contact: np.ndarray
+    """(M, n_legs) bool."""
+    slip_velocity_W: np.ndarray
+    """(M, n_legs, 3) m/s, see `slip_velocities`."""
+    snapshot_index: np.ndarray
+    """(S,) int, samples whose qpos was kept."""
+    snapshot_qpos: np.ndarray
+    """(S, nq) MuJoCo qpos at those samples, for rendering."""
+
+
+def feedforward_velocity(q: np.ndarray, times: np.ndarray) -> np.ndarray:
+    """(N, n_legs, 3) rad/s: central differences of `q` inside, one-sided at the ends, and zero
+    at the last instant (the motion stops there; the hold commands zero velocity)."""
+    qd = np.gradient(q, times, axis=0) if len(times) > 1 else np.zeros_like(q)
+    qd[-1] = 0.0
+    return qd
+
+
+def play(sim: SimRobot, imu: Imu, q: np.ndarray, qd: np.ndarray, times: np.ndarray, n_hold: int,
+         steps_per_control: int, contact_every: int, snapshot_every: int | None = None,
+         on_progress: Callable[[int], None] | None = None) -> Recording:
+    """Play q, qd (N, n_legs, 3) at the control instants `times` (N,) s on `sim` (already
+    reset and settled), then hold q[-1] for `n_hold` control periods."""
+    N, n = len(times), sim.n_legs
+    K = N + n_hold
+    # physics steps from each control instant to the next (the last interval may be short)
+    steps = np.rint(np.diff(times) / sim.timestep).astype(int)
+    contact_index = np.arange(0, K, contact_every)
+    snapshot_index = np.arange(0, N, snapshot_every) if snapshot_every else np.zeros(0, dtype=int)
+    M = len(contact_index)
+    rec = Recording(
+        sim_times=np.empty(K), p_WB=np.empty((K, 3)), R_WB=np.empty((K, 3, 3)),
+        R_WB_imu=np.empty((K, 3, 3)), q_meas=np.empty((K, n, 3)), torques=np.empty((K, n, 3)),
+        contact_index=contact_index, normal_force=np.empty((M, n)),
+        tangential_force_W=np.empty((M, n, 3)), p_WA=np.empty((M, n, 3)),
+        in_contact=np.empty((M, n), dtype=bool), slip_velocity_W=np.empty((M, n, 3)),
+        snapshot_index=snapshot_index, snapshot_qpos=np.empty((len(snapshot_index), sim.model.nq)),
+    )
+    j_contact = j_snap = done = 0
+    velocity6 = np.empty(6)
+    for k in range(K):
+        # sample the state at t_k, before the command of t_k acts
+        rec.sim_times[k] = sim.time
+        rec.p_WB[k] = sim.body_position()
+        rec.R_WB[k] = sim.body_rotation()
+        rec.R_WB_imu[k] = imu.read(sim).R_WB
+        rec.q_meas[k] = sim.joint_angles()
+        rec.torques[k] = sim.joint_torques()
+        if j_contact < M and contact_index[j_contact] == k:
+            c = sim.foot_contacts()
+            rec.normal_force[j_contact] = c.normal_force
+            rec.tangential_force_W[j_contact] = c.tangential_force_W
+            rec.p_WA[j_contact] = c.p_WA
+            rec.in_contact[j_contact] = c.in_contact
+            rec.slip_velocity_W[j_contact] = slip_velocities(sim, c.p_WA, velocity6)
+            j_contact += 1
+        if j_snap < len(snapshot_index) and snapshot_index[j_snap] == k:
+            rec.snapshot_qpos[j_snap] = sim.data.qpos
+            j_snap += 1
+        # command and advance to the next control instant
+        if k < N:
+            sim.command(q[k], qd[k])
+        if k < K - 1:
+            sim.step(int(steps[k]) if k < N - 1 else steps_per_control)
+        done += 1
+        if on_progress is not None and done >= _PROGRESS_CHUNK:
+            on_progress(done)
+            done = 0
+    if on_progress is not None and done:
+        on_progress(done)
+    return rec
+
+
+def slip_velocities(sim: SimRobot, p_WA: np.ndarray, buffer: np.ndarray) -> np.ndarray:
+    """(n_legs, 3) m/s: tangential velocity of each foot's material point at its contact
+    point (flat ground, normal +z), from MuJoCo's velocities; NaN off the ground. `buffer`:
+    (6,) scratch."""
+    out = np.full((sim.n_legs, 3), np.nan)
+    m, d = sim.model, sim.data
+    contacts = p_WA.tolist()
+    for leg, geom in enumerate(sim.foot_geom_ids.tolist()):
+        ax, ay, az = contacts[leg]
+        if not (math.isfinite(ax) and math.isfinite(ay) and math.isfinite(az)):
+            continue
+        # [angular, linear] velocity of the geom at its centre, world orientation
+        mujoco.mj_objectVelocity(m, d, _OBJ_GEOM, geom, buffer, 0)
+        wx, wy, wz, vx, vy, _ = buffer.tolist()
+        cx, cy, cz = d.geom_xpos[geom].tolist()
+        rx, ry, rz = ax - cx, ay - cy, az - cz
+        # v_A = v_C + w x (A - C), its part along the ground
+        out[leg] = (vx + wy * rz - wz * ry, vy + wz * rx - wx * rz, 0.0)
+    return out
