@@ -79,20 +79,8 @@ fn benches(c: &mut Criterion) {
 fn walk_benches(c: &mut Criterion) {
     let robot = sphere_robot();
     let p_WF = paper_footholds();
-    let commands = [VelocityChange { time: 0.0, twist: Twist { forward: 0.05, sideways: 0.0, turn: 0.0 } }];
-    let spec = WalkSpec {
-        gait: GaitPattern::standard(&robot, GaitKind::Tripod, None).unwrap(),
-        cycle_time: 1.0,
-        step_height: 0.03,
-        rate: 1000.0,
-        duration: 60.0,
-        commands: &commands,
-        ramp: 1.0,
-        start: common::stance_pose(),
-        footholds: &p_WF,
-        posture: None,
-        min_margin: 0.02,
-    };
+    let commands = common::forward_walk();
+    let spec = common::walk_spec(&robot, GaitKind::Tripod, &commands, &p_WF, 60.0, 1000.0, 1.0);
     let n_steps = spec.sample_count().unwrap();
     let mut poses = vec![Pose::identity(); n_steps];
     let mut heading = vec![[0.0; 3]; n_steps];

@@ -17,19 +17,7 @@ struct Walk {
 }
 
 fn spec<'a>(robot: &Robot, kind: GaitKind, commands: &'a [VelocityChange], footholds: &'a [Vec3], duration: f64) -> WalkSpec<'a> {
-    WalkSpec {
-        gait: GaitPattern::standard(robot, kind, None).unwrap(),
-        cycle_time: 1.0,
-        step_height: 0.03,
-        rate: 500.0,
-        duration,
-        commands,
-        ramp: 0.5,
-        start: stance_pose(),
-        footholds,
-        posture: None,
-        min_margin: 0.02,
-    }
+    walk_spec(robot, kind, commands, footholds, duration, 500.0, 0.5)
 }
 
 fn run_plan(robot: &Robot, s: &WalkSpec<'_>) -> Result<Walk> {
@@ -66,10 +54,6 @@ fn solve(robot: &Robot, s: &WalkSpec<'_>, w: &Walk, correction: Correction) -> V
             q
         })
         .collect()
-}
-
-fn forward_walk() -> [VelocityChange; 1] {
-    [VelocityChange { time: 0.0, twist: Twist { forward: 0.05, sideways: 0.0, turn: 0.0 } }]
 }
 
 #[test]

@@ -71,3 +71,33 @@ pub fn paper_path() -> PosePath {
 pub fn max_abs(a: &[JointAngles], b: &[JointAngles]) -> f64 {
     a.iter().flatten().zip(b.iter().flatten()).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
 }
+
+/// 0.05 m/s straight ahead from t = 0.
+pub fn forward_walk() -> [VelocityChange; 1] {
+    [VelocityChange { time: 0.0, twist: Twist { forward: 0.05, sideways: 0.0, turn: 0.0 } }]
+}
+
+/// A walk of `robot` from the paper's stance: cycle 1 s, step height 0.03 m, margin 0.02 m.
+pub fn walk_spec<'a>(
+    robot: &Robot,
+    kind: GaitKind,
+    commands: &'a [VelocityChange],
+    footholds: &'a [Vec3],
+    duration: f64,
+    rate: f64,
+    ramp: f64,
+) -> WalkSpec<'a> {
+    WalkSpec {
+        gait: GaitPattern::standard(robot, kind, None).unwrap(),
+        cycle_time: 1.0,
+        step_height: 0.03,
+        rate,
+        duration,
+        commands,
+        ramp,
+        start: stance_pose(),
+        footholds,
+        posture: None,
+        min_margin: 0.02,
+    }
+}
