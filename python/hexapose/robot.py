@@ -37,6 +37,22 @@ _ROLLING_STEP_RAD = 5e-4
 _ROLLING_STEP_M = 1e-4
 
 
+def check_corrections(corrections: Sequence[str] | str | None, default: Sequence[str] = CORRECTIONS) -> list[str]:
+    """The corrections to run (`default` when None; one name or several), each known, none
+    repeated; else a HexaposeError naming the problem."""
+    if corrections is None:
+        return list(default)
+    chosen = [corrections] if isinstance(corrections, str) else list(corrections)
+    if not chosen:
+        raise HexaposeError("corrections must name at least one of " + ", ".join(CORRECTIONS))
+    for c in chosen:
+        if c not in CORRECTIONS:
+            raise HexaposeError(f"unknown correction {c!r}; expected one of {', '.join(CORRECTIONS)}")
+    if len(set(chosen)) != len(chosen):
+        raise HexaposeError(f"corrections repeat: {', '.join(chosen)}")
+    return chosen
+
+
 @dataclass(frozen=True)
 class GroundPlane:
     """A ground plane in the world: `point` (3,) m on it and unit `normal` (3,) out of it."""

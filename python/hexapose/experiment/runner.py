@@ -29,7 +29,7 @@ import numpy as np
 from .. import _core
 from ..errors import HexaposeError
 from ..pose import Pose
-from ..robot import CORRECTIONS, Robot
+from ..robot import Robot, check_corrections
 from ..scenario import Scenario, load_scenario_file
 from ..scenarios import DEFAULT_SCENARIO, packaged_scenario_path
 from ..sim import Imu, SettleReport, SimRobot
@@ -190,22 +190,6 @@ class ExperimentResult:
         return summary_table(self.metrics, self.wall_time_s)
 
 
-def _check_corrections(corrections: Sequence[str] | None, scenario: Scenario) -> list[str]:
-    if corrections is None:
-        return list(scenario.motion.corrections)
-    if isinstance(corrections, str):
-        corrections = [corrections]
-    chosen = list(corrections)
-    if not chosen:
-        raise HexaposeError("corrections must name at least one of " + ", ".join(CORRECTIONS))
-    for c in chosen:
-        if c not in CORRECTIONS:
-            raise HexaposeError(f"unknown correction {c!r}; expected one of {', '.join(CORRECTIONS)}")
-    if len(set(chosen)) != len(chosen):
-        raise HexaposeError(f"corrections repeat: {', '.join(chosen)}")
-    return chosen
-
-
 def _default_out(scenario: Scenario, robot: Robot, suffix: str = "") -> pathlib.Path:
     stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
     base = pathlib.Path("runs") / f"{scenario.name}-{robot.name}{suffix}-{stamp}"
@@ -274,7 +258,7 @@ def run(robot: Robot | None = None, scenario: Scenario | None = None,
 
     robot = Robot.default() if robot is None else robot
     scenario = default_scenario() if scenario is None else scenario
-    chosen = _check_corrections(corrections, scenario)
+    chosen = check_corrections(corrections, default=scenario.motion.corrections)
     parsed = parse_sweep(sweep) if sweep is not None else None  # fail before any work
     if out is None:
         out = _default_out(scenario, robot, f"-sweep-{parsed[0]}" if parsed else "")

@@ -27,7 +27,7 @@ import numpy as np
 
 from .. import _core
 from ..errors import HexaposeError
-from ..robot import CORRECTIONS, Robot
+from ..robot import Robot, check_corrections
 from ..sim import Imu, ImuSettings, SettleReport, SimRobot, SimSettings
 from ..experiment.runner import _progress_bar
 from ..sim.playback import CONTACT_PERIOD_S, feedforward_velocity, play
@@ -204,23 +204,6 @@ class WalkResult:
         from .report import summary_table
 
         return summary_table(self.metrics, self.wall_time_s)
-
-
-def check_corrections(corrections: Sequence[str] | str | None) -> list[str]:
-    """The corrections to run (default: all four), checked."""
-    if corrections is None:
-        return list(CORRECTIONS)
-    if isinstance(corrections, str):
-        corrections = [corrections]
-    chosen = list(corrections)
-    if not chosen:
-        raise HexaposeError("corrections must name at least one of " + ", ".join(CORRECTIONS))
-    for c in chosen:
-        if c not in CORRECTIONS:
-            raise HexaposeError(f"unknown correction {c!r}; expected one of {', '.join(CORRECTIONS)}")
-    if len(set(chosen)) != len(chosen):
-        raise HexaposeError(f"corrections repeat: {', '.join(chosen)}")
-    return chosen
 
 
 def _default_out(robot: Robot, gait: str) -> pathlib.Path:
