@@ -6,6 +6,7 @@ at a known command; every run is bounded by its watchdog (0.2 s) and a 0.5 s mot
 
 from __future__ import annotations
 
+import pathlib
 import csv
 import json
 import math
@@ -20,22 +21,7 @@ from hexapose.hardware.run import RunSettings, prepare, stream
 from hexapose.hardware.virtual import VirtualRobot, VirtualSettings
 from hexapose.scenario import parse_scenario_toml
 
-SHORT = """
-schema = 1
-name = "short"
-[goal]
-position = [0.0, 0.0, 0.28]
-attitude_deg = [2.0, 3.0, 2.0]
-convention = "paper"
-[motion]
-duration = 0.5
-profile = "min_jerk"
-rotation = "paper_euler"
-control_rate = 100.0
-settle = 0.2
-hold = 0.3
-corrections = ["rolling"]
-"""
+SHORT = (pathlib.Path(__file__).parent / "data" / "short-scenario.toml").read_text()
 FAULT_AT = 20
 
 
@@ -48,23 +34,6 @@ def robot():
 def scenario():
     return parse_scenario_toml(SHORT, "short.toml")
 
-
-@pytest.fixture
-def make_virtual(robot):
-    started = []
-
-    def make(**kw):
-        v = VirtualRobot(robot.spec, VirtualSettings(**kw)).start()
-        started.append(v)
-        return v
-
-    try:
-        yield make
-    finally:
-        for v in started:
-            v.stop()
-    for v in started:
-        assert v.error is None, v.error
 
 
 def go(robot, scenario, v, out, fault=None, **kw):

@@ -6,6 +6,7 @@ are closed and its thread joined in a fixture finaliser, subprocesses are killed
 
 from __future__ import annotations
 
+import pathlib
 import csv
 import json
 import math
@@ -27,22 +28,7 @@ from hexapose.hardware.run import RunSettings, prepare, run
 from hexapose.hardware.virtual import VirtualRobot, VirtualSettings
 from hexapose.scenario import parse_scenario_toml
 
-SHORT = """
-schema = 1
-name = "short"
-[goal]
-position = [0.0, 0.0, 0.28]
-attitude_deg = [2.0, 3.0, 2.0]
-convention = "paper"
-[motion]
-duration = 0.5
-profile = "min_jerk"
-rotation = "paper_euler"
-control_rate = 100.0
-settle = 0.2
-hold = 0.3
-corrections = ["rolling"]
-"""
+SHORT = (pathlib.Path(__file__).parent / "data" / "short-scenario.toml").read_text()
 
 
 @pytest.fixture(scope="module")

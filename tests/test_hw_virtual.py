@@ -23,23 +23,6 @@ def robot():
     return Robot.default()
 
 
-@pytest.fixture
-def make_virtual(robot):
-    started = []
-
-    def make(**kw):
-        v = VirtualRobot(robot.spec, VirtualSettings(**kw)).start()
-        started.append(v)
-        return v
-
-    try:
-        yield make
-    finally:
-        for v in started:
-            v.stop()
-    for v in started:
-        assert v.error is None, v.error
-
 
 @pytest.fixture
 def links():
