@@ -18,7 +18,6 @@ import pytest
 
 from hexapose import Robot
 from hexapose.hardware.run import RunSettings, prepare, stream
-from hexapose.hardware.virtual import VirtualRobot, VirtualSettings
 from hexapose.scenario import parse_scenario_toml
 
 SHORT = (pathlib.Path(__file__).parent / "data" / "short-scenario.toml").read_text()

@@ -13,7 +13,7 @@ from hexapose.hardware import dynamixel2, witmotion
 from hexapose.hardware.calibration import JointMapping
 from hexapose.hardware.link import LinkTimeoutError, SerialLink
 from hexapose.hardware.log import CsvLog
-from hexapose.hardware.virtual import (XL430_MODEL_NUMBER, VirtualRobot, VirtualSettings,
+from hexapose.hardware.virtual import (XL430_MODEL_NUMBER, VirtualRobot,
                                        default_calibration)
 from hexapose.pose import Pose
 
