@@ -23,6 +23,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
 from . import CommandCheckError, CrcError, FrameError, ServoStatusError, _int_in_range
+from .framing import FrameSplitter
 
 __all__ = [
     "HEADER",
@@ -343,7 +344,7 @@ def decode_status(frame: bytes) -> StatusPacket:
     return _to_status(decode_packet(frame))
 
 
-class PacketParser:
+class PacketParser(FrameSplitter):
     """Streaming decoder: `feed(chunk)` takes any bytes and returns the complete, valid
     packets found so far.
 
@@ -353,68 +354,35 @@ class PacketParser:
     once (counted in `frame_errors`), which bounds the buffer to about `max_length` bytes.
     """
 
+    header = HEADER
+    min_bytes = 7  # header, id, length
+
     def __init__(self, max_length: int = 1024) -> None:
         if max_length < 3:
             raise ValueError("max_length must be at least 3")
+        super().__init__()
         self.max_length = max_length
-        self._buf = bytearray()
-        self.packets = 0
-        self.crc_errors = 0
-        self.frame_errors = 0
-        self.discarded_bytes = 0
+
+    @property
+    def packets(self) -> int:
+        return self.frames
+
+    @property
+    def crc_errors(self) -> int:
+        return self.checksum_errors
+
+    def frame_length(self, buf: bytearray) -> int:
+        length = int.from_bytes(buf[5:7], "little")
+        # an id of 0xFD or 0xFF is a stuffed or repeated header, not a packet
+        if length < 3 or length > self.max_length or buf[4] in (0xFD, 0xFF):
+            return 0
+        return 7 + length
+
+    def decode(self, frame: bytes) -> Packet:
+        return decode_packet(frame)
 
     def feed(self, chunk: bytes) -> list[Packet]:
-        buf = self._buf
-        buf += chunk
-        out: list[Packet] = []
-        while True:
-            start = buf.find(HEADER)
-            if start < 0:
-                # keep a possible partial header at the end
-                keep = 0
-                for k in (3, 2, 1):
-                    if len(buf) >= k and buf[-k:] == HEADER[:k]:
-                        keep = k
-                        break
-                self.discarded_bytes += len(buf) - keep
-                del buf[:len(buf) - keep]
-                break
-            if start:
-                self.discarded_bytes += start
-                del buf[:start]
-            if len(buf) < 7:
-                break
-            length = int.from_bytes(buf[5:7], "little")
-            if length < 3 or length > self.max_length or buf[4] in (0xFD, 0xFF):
-                self._reject(buf)
-                continue
-            total = 7 + length
-            if len(buf) < total:
-                break
-            frame = bytes(buf[:total])
-            try:
-                packet = decode_packet(frame)
-            except CrcError:
-                self.crc_errors += 1
-                self._reject(buf, frame_error=False)
-                continue
-            except FrameError:
-                self._reject(buf)
-                continue
-            del buf[:total]
-            self.packets += 1
-            self._accept(packet, out)
-        return out
-
-    def _reject(self, buf: bytearray, frame_error: bool = True) -> None:
-        # drop the first header byte and search again from the next
-        if frame_error:
-            self.frame_errors += 1
-        self.discarded_bytes += 1
-        del buf[0]
-
-    def _accept(self, packet: Packet, out: list) -> None:
-        out.append(packet)
+        return self.split(chunk)
 
 
 class StatusParser(PacketParser):
@@ -428,7 +396,7 @@ class StatusParser(PacketParser):
     def feed(self, chunk: bytes) -> list[StatusPacket]:  # type: ignore[override]
         return super().feed(chunk)  # type: ignore[return-value]
 
-    def _accept(self, packet: Packet, out: list) -> None:
+    def accept(self, packet: Packet, out: list) -> None:
         try:
             out.append(_to_status(packet))
         except FrameError:

@@ -16,6 +16,7 @@ import math
 from dataclasses import dataclass
 
 from . import CrcError, FrameError, _int_in_range
+from .framing import FrameSplitter
 
 __all__ = [
     "HEADER",
@@ -128,51 +129,20 @@ def decode_position(f: Frame) -> int:
     return int.from_bytes(f.params, "little", signed=True)
 
 
-class FrameParser:
+class FrameParser(FrameSplitter):
     """Streaming decoder: `feed(chunk)` returns complete, valid frames. Resynchronises on
     55 55 after garbage; a bad checksum (counted in `checksum_errors`) or an impossible
     length (`frame_errors`) drops one byte and searches again."""
 
-    def __init__(self) -> None:
-        self._buf = bytearray()
-        self.frames = 0
-        self.checksum_errors = 0
-        self.frame_errors = 0
-        self.discarded_bytes = 0
+    header = HEADER
+    min_bytes = 4  # header, id, length
+
+    def frame_length(self, buf: bytearray) -> int:
+        length = buf[3]
+        return length + 3 if 3 <= length <= MAX_PARAMS + 3 else 0
+
+    def decode(self, frame: bytes) -> Frame:
+        return decode_frame(frame)
 
     def feed(self, chunk: bytes) -> list[Frame]:
-        buf = self._buf
-        buf += chunk
-        out: list[Frame] = []
-        while True:
-            start = buf.find(HEADER)
-            if start < 0:
-                keep = 1 if buf[-1:] == b"\x55" else 0
-                self.discarded_bytes += len(buf) - keep
-                del buf[:len(buf) - keep]
-                break
-            if start:
-                self.discarded_bytes += start
-                del buf[:start]
-            if len(buf) < 4:
-                break
-            length = buf[3]
-            if not 3 <= length <= MAX_PARAMS + 3:
-                self.frame_errors += 1
-                self.discarded_bytes += 1
-                del buf[0]
-                continue
-            total = length + 3
-            if len(buf) < total:
-                break
-            try:
-                f = decode_frame(bytes(buf[:total]))
-            except CrcError:
-                self.checksum_errors += 1
-                self.discarded_bytes += 1
-                del buf[0]
-                continue
-            del buf[:total]
-            self.frames += 1
-            out.append(f)
-        return out
+        return self.split(chunk)

@@ -32,6 +32,7 @@ import numpy as np
 
 from ..pose import Pose
 from . import CrcError, FrameError
+from .framing import FrameSplitter
 
 __all__ = [
     "FRAME_LENGTH",
@@ -143,53 +144,30 @@ def decode_angle(f: RawFrame) -> AngleSample:
                        yaw=y * ANGLE_SCALE_RAD, version=v)
 
 
-class FrameParser:
+class FrameParser(FrameSplitter):
     """Streaming decoder: `feed(chunk)` returns the angle samples completed so far
     (`feed_frames` returns every checked frame).
 
-    Byte-by-byte resynchronisation: a frame must start 55 <known type>; otherwise, or when
-    its checksum fails (counted in `checksum_errors`), one byte is dropped and the search
-    goes on. Frames of other types are counted in `other_frames` (a Counter by type)."""
+    Byte-by-byte resynchronisation: a frame must start 55 <known type>; otherwise (counted in
+    `frame_errors`), or when its checksum fails (counted in `checksum_errors`), one byte is
+    dropped and the search goes on. Frames of other types are counted in `other_frames` (a
+    Counter by type)."""
+
+    header = bytes([HEADER])
+    min_bytes = 2  # header, type
 
     def __init__(self) -> None:
-        self._buf = bytearray()
-        self.checksum_errors = 0
-        self.discarded_bytes = 0
-        self.frames = 0
+        super().__init__()
         self.other_frames: Counter[int] = Counter()
 
+    def frame_length(self, buf: bytearray) -> int:
+        return FRAME_LENGTH if buf[1] in KNOWN_TYPES else 0
+
+    def decode(self, frame: bytes) -> RawFrame:
+        return decode_frame(frame)
+
     def feed_frames(self, chunk: bytes) -> list[RawFrame]:
-        buf = self._buf
-        buf += chunk
-        out: list[RawFrame] = []
-        while True:
-            start = buf.find(HEADER)
-            if start < 0:
-                self.discarded_bytes += len(buf)
-                buf.clear()
-                break
-            if start:
-                self.discarded_bytes += start
-                del buf[:start]
-            if len(buf) < 2:
-                break
-            if buf[1] not in KNOWN_TYPES:
-                self.discarded_bytes += 1
-                del buf[0]
-                continue
-            if len(buf) < FRAME_LENGTH:
-                break
-            try:
-                f = decode_frame(bytes(buf[:FRAME_LENGTH]))
-            except CrcError:
-                self.checksum_errors += 1
-                self.discarded_bytes += 1
-                del buf[0]
-                continue
-            del buf[:FRAME_LENGTH]
-            self.frames += 1
-            out.append(f)
-        return out
+        return self.split(chunk)
 
     def feed(self, chunk: bytes) -> list[AngleSample]:
         samples = []
