@@ -24,63 +24,62 @@ def _cell(x: Any) -> str:
     return str(x)
 
 
-class CsvLog:
+class _FlushedFile:
+    """A text file written line by line from any thread, each line flushed; `close` fsyncs.
+    Lines written after `close` are dropped (a late sensor sample after the stop)."""
+
+    def __init__(self, path: pathlib.Path, newline: str | None = None) -> None:
+        self.path = path
+        self.lines = 0
+        self._lock = threading.Lock()
+        self._file = open(path, "w", encoding="utf-8", newline=newline, buffering=1)
+
+    def _write_line(self, line: str) -> None:
+        with self._lock:
+            if self._file.closed:
+                return
+            self._file.write(line)
+            self._file.flush()
+            self.lines += 1
+
+    def close(self) -> None:
+        with self._lock:
+            if self._file.closed:
+                return
+            self._file.flush()
+            os.fsync(self._file.fileno())
+            self._file.close()
+
+
+class CsvLog(_FlushedFile):
     """One CSV file with a header row; `row(values)` writes and flushes one row."""
 
     def __init__(self, path: pathlib.Path, columns: Sequence[str]) -> None:
-        self.path = path
+        super().__init__(path, newline="")
         self.columns = tuple(columns)
-        self.rows = 0
-        self._lock = threading.Lock()
-        self._file = open(path, "w", encoding="utf-8", newline="", buffering=1)
         self._file.write(",".join(self.columns) + "\n")
+
+    @property
+    def rows(self) -> int:
+        """data rows written (the header not counted)"""
+        return self.lines
 
     def row(self, values: Sequence[Any]) -> None:
         if len(values) != len(self.columns):
             raise ValueError(f"{self.path.name}: {len(values)} values for "
                              f"{len(self.columns)} columns")
-        line = ",".join(_cell(v) for v in values) + "\n"
-        with self._lock:
-            if self._file.closed:
-                return
-            self._file.write(line)
-            self._file.flush()
-            self.rows += 1
-
-    def close(self) -> None:
-        with self._lock:
-            if self._file.closed:
-                return
-            self._file.flush()
-            os.fsync(self._file.fileno())
-            self._file.close()
+        self._write_line(",".join(_cell(v) for v in values) + "\n")
 
 
-class EventLog:
+class EventLog(_FlushedFile):
     """A JSON-lines file: one object per line, flushed per line."""
 
-    def __init__(self, path: pathlib.Path) -> None:
-        self.path = path
-        self.events = 0
-        self._lock = threading.Lock()
-        self._file = open(path, "w", encoding="utf-8", buffering=1)
+    @property
+    def events(self) -> int:
+        return self.lines
 
     def write(self, event: dict[str, Any]) -> None:
-        line = json.dumps(event, default=str) + "\n"
-        with self._lock:
-            if self._file.closed:
-                return
-            self._file.write(line)
-            self._file.flush()
-            self.events += 1
-
-    def close(self) -> None:
-        with self._lock:
-            if self._file.closed:
-                return
-            self._file.flush()
-            os.fsync(self._file.fileno())
-            self._file.close()
+        self._write_line(json.dumps(event, default=str) + "\n")
 
 
 class RunLog:
