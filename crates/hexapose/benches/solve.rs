@@ -81,32 +81,16 @@ fn walk_benches(c: &mut Criterion) {
     let p_WF = paper_footholds();
     let commands = common::forward_walk();
     let spec = common::walk_spec(&robot, GaitKind::Tripod, &commands, &p_WF, 60.0, 1000.0, 1.0);
-    let n_steps = spec.sample_count().unwrap();
-    let mut poses = vec![Pose::identity(); n_steps];
-    let mut heading = vec![[0.0; 3]; n_steps];
-    let mut stance = vec![false; n_steps * 6];
-    let blank = StancePhase { leg: 0, touchdown: 0.0, lift_off: 0.0, p_WF: Vec3::zeros() };
-    let mut phases = vec![blank; spec.phase_capacity(6)];
-    let mut margins = vec![0.0; n_steps];
+    let mut w = common::PlannedWalk::storage(&robot, &spec).unwrap();
+    let n_steps = w.poses.len();
     let mut q = vec![[0.0; 3]; 6];
     let mut group = c.benchmark_group("walk_60s_1khz");
     group.sample_size(10);
     for correction in [Correction::None, Correction::Rolling] {
         group.bench_function(correction.name(), |b| {
             b.iter(|| {
-                let used = walk::plan(
-                    &robot,
-                    black_box(&spec),
-                    WalkPlanOut {
-                        poses: &mut poses,
-                        heading_frames: &mut heading,
-                        stance: &mut stance,
-                        phases: &mut phases,
-                        margins: &mut margins,
-                    },
-                )
-                .unwrap();
-                let mut solver = WalkSolver::new(&robot, &spec, &poses, &phases[..used], correction).unwrap();
+                w.plan(&robot, black_box(&spec)).unwrap();
+                let mut solver = WalkSolver::new(&robot, &spec, &w.poses, w.phases(), correction).unwrap();
                 for _ in 0..n_steps {
                     solver.step(&mut q).unwrap();
                 }

@@ -5,48 +5,19 @@
 mod common;
 use approx::assert_relative_eq;
 use common::*;
-use hexapose::walk::{plan, support_margin, swing_point};
+use hexapose::walk::{support_margin, swing_point};
 use hexapose::*;
-
-struct Walk {
-    poses: Vec<Pose>,
-    heading: Vec<[f64; 3]>,
-    stance: Vec<bool>,
-    phases: Vec<StancePhase>,
-    margins: Vec<f64>,
-}
 
 fn spec<'a>(robot: &Robot, kind: GaitKind, commands: &'a [VelocityChange], footholds: &'a [Vec3], duration: f64) -> WalkSpec<'a> {
     walk_spec(robot, kind, commands, footholds, duration, 500.0, 0.5)
 }
 
-fn run_plan(robot: &Robot, s: &WalkSpec<'_>) -> Result<Walk> {
-    let n_steps = s.sample_count()?;
-    let n = robot.n_legs();
-    let mut w = Walk {
-        poses: vec![Pose::identity(); n_steps],
-        heading: vec![[0.0; 3]; n_steps],
-        stance: vec![false; n_steps * n],
-        phases: vec![StancePhase { leg: 0, touchdown: 0.0, lift_off: 0.0, p_WF: Vec3::zeros() }; s.phase_capacity(n)],
-        margins: vec![0.0; n_steps],
-    };
-    let used = plan(
-        robot,
-        s,
-        WalkPlanOut {
-            poses: &mut w.poses,
-            heading_frames: &mut w.heading,
-            stance: &mut w.stance,
-            phases: &mut w.phases,
-            margins: &mut w.margins,
-        },
-    )?;
-    w.phases.truncate(used);
-    Ok(w)
+fn run_plan(robot: &Robot, s: &WalkSpec<'_>) -> Result<PlannedWalk> {
+    PlannedWalk::new(robot, s)
 }
 
-fn solve(robot: &Robot, s: &WalkSpec<'_>, w: &Walk, correction: Correction) -> Vec<[JointAngles; 6]> {
-    let mut solver = WalkSolver::new(robot, s, &w.poses, &w.phases, correction).unwrap();
+fn solve(robot: &Robot, s: &WalkSpec<'_>, w: &PlannedWalk, correction: Correction) -> Vec<[JointAngles; 6]> {
+    let mut solver = WalkSolver::new(robot, s, &w.poses, &w.phases(), correction).unwrap();
     (0..w.poses.len())
         .map(|_| {
             let mut q = [[0.0; 3]; 6];
@@ -118,7 +89,7 @@ fn the_body_walks_the_commanded_distance_and_every_foot_returns_to_its_place() {
     assert_relative_eq!(end.z, 0.29, epsilon = 1e-12);
     // after the stop cycle every foot is at its stance place under the final body
     for i in 0..6 {
-        let last = w.phases.iter().filter(|p| p.leg == i).last().unwrap();
+        let last = w.phases().iter().filter(|p| p.leg == i).last().unwrap();
         assert!(last.lift_off.is_infinite());
         assert_relative_eq!(last.p_WF, feet[i] + Vec3::new(end.x, 0.0, 0.0), epsilon = 1e-3);
     }
@@ -232,7 +203,7 @@ fn rolling_stance_legs_start_each_contact_at_their_foothold() {
     let planes = flat(6);
     let times = s.times().unwrap();
     let mut checked = 0;
-    for p in w.phases.iter().filter(|p| p.touchdown > 0.0) {
+    for p in w.phases().iter().filter(|p| p.touchdown > 0.0) {
         // the first instant of the stance phase: the contact is the foothold
         let k = (p.touchdown * s.rate - 1e-9).ceil() as usize;
         if k >= q.len() || times.get(k) >= p.lift_off {
@@ -286,7 +257,7 @@ fn four_and_eight_legs_use_the_same_machinery() {
     let w = run_plan(&octopod, &s).unwrap();
     let n = w.poses.len();
     assert!((0..n).all(|k| (0..8).filter(|i| w.stance[k * 8 + i]).count() >= 6));
-    let mut solver = WalkSolver::new(&octopod, &s, &w.poses, &w.phases, Correction::Rolling).unwrap();
+    let mut solver = WalkSolver::new(&octopod, &s, &w.poses, &w.phases(), Correction::Rolling).unwrap();
     let mut q = [[0.0; 3]; 8];
     for _ in 0..n {
         solver.step(&mut q).unwrap();

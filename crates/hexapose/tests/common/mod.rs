@@ -101,3 +101,57 @@ pub fn walk_spec<'a>(
         min_margin: 0.02,
     }
 }
+
+/// A walk plan with its own storage (the core's `walk::plan` fills caller slices).
+pub struct PlannedWalk {
+    pub poses: Vec<Pose>,
+    pub heading: Vec<[f64; 3]>,
+    pub stance: Vec<bool>,
+    pub margins: Vec<f64>,
+    phase_storage: Vec<StancePhase>,
+    n_phases: usize,
+}
+
+impl PlannedWalk {
+    /// Storage sized for `spec`, not yet planned.
+    pub fn storage(robot: &Robot, spec: &WalkSpec<'_>) -> Result<PlannedWalk> {
+        let (n_steps, n) = (spec.sample_count()?, robot.n_legs());
+        let blank = StancePhase { leg: 0, touchdown: 0.0, lift_off: 0.0, p_WF: Vec3::zeros() };
+        Ok(PlannedWalk {
+            poses: vec![Pose::identity(); n_steps],
+            heading: vec![[0.0; 3]; n_steps],
+            stance: vec![false; n_steps * n],
+            margins: vec![0.0; n_steps],
+            phase_storage: vec![blank; spec.phase_capacity(n)],
+            n_phases: 0,
+        })
+    }
+
+    /// `walk::plan` into this storage.
+    pub fn plan(&mut self, robot: &Robot, spec: &WalkSpec<'_>) -> Result<()> {
+        self.n_phases = walk::plan(
+            robot,
+            spec,
+            WalkPlanOut {
+                poses: &mut self.poses,
+                heading_frames: &mut self.heading,
+                stance: &mut self.stance,
+                phases: &mut self.phase_storage,
+                margins: &mut self.margins,
+            },
+        )?;
+        Ok(())
+    }
+
+    /// The plan of `spec`.
+    pub fn new(robot: &Robot, spec: &WalkSpec<'_>) -> Result<PlannedWalk> {
+        let mut w = PlannedWalk::storage(robot, spec)?;
+        w.plan(robot, spec)?;
+        Ok(w)
+    }
+
+    /// The stance phases written by the last `plan`.
+    pub fn phases(&self) -> &[StancePhase] {
+        &self.phase_storage[..self.n_phases]
+    }
+}
