@@ -10,7 +10,7 @@ use crate::foot::{
     rolling_start, rolling_step_from, solve_holonomic, solve_paper, solve_uncorrected, Convergence,
     Correction, FootContact, FootShape, GroundPlane, LegPlacement,
 };
-use crate::leg::{JointAngles, JointTrig, Leg};
+use crate::leg::{JointAngles, JointTrig, Leg, LegSolution};
 use crate::pose::Pose;
 use crate::rotation::{Mat3, Vec3};
 
@@ -97,18 +97,48 @@ impl Robot {
     ) -> Result<()> {
         self.check_inputs(X_WB, p_WF, q_out.len())?;
         self.check_planes(planes)?;
-        // the uncorrected solve is the hot path of most users: a loop of its own, without the
-        // corrections' branches (measured: about 8 % of a 6-leg solve)
-        let uncorrected = correction == Correction::None || self.foot.radius() == 0.0;
+        // `none` solves the legs together (faster, the same angles) and stops at the first error
+        // of any leg; that error is looked for again leg by leg, so that the one reported is
+        // always that of the first leg in order, out of reach before out of limits, whatever
+        // the correction
+        if correction == Correction::None || self.foot.radius() == 0.0 {
+            return self
+                .solve_uncorrected(X_WB, p_WF, q_out)
+                .or_else(|_| self.solve_leg_by_leg(X_WB, p_WF, planes, correction, q_out));
+        }
+        self.solve_leg_by_leg(X_WB, p_WF, planes, correction, q_out)
+    }
+
+    /// `solve` one leg after the other, each to the end (`solve_leg`).
+    fn solve_leg_by_leg(
+        &self,
+        X_WB: &Pose,
+        p_WF: &[Vec3],
+        planes: &[GroundPlane],
+        correction: Correction,
+        q_out: &mut [JointAngles],
+    ) -> Result<()> {
         for i in 0..self.n_legs {
-            q_out[i] = if uncorrected {
-                let leg = &self.legs[i];
-                let q = solve_uncorrected(leg, i, &self.leg_target(i, X_WB, &p_WF[i]))?;
-                leg.check_limits(i, &q)?;
-                q
-            } else {
-                self.solve_leg(i, X_WB, &p_WF[i], &planes[i], correction)?
-            };
+            q_out[i] = self.solve_leg(i, X_WB, &p_WF[i], &planes[i], correction)?;
+        }
+        Ok(())
+    }
+
+    /// `solve` with the correction `none`, the hot path of most users, in two passes: first
+    /// every leg's inverse kinematics up to the angle functions (square roots, divisions and
+    /// products, which the processor overlaps across the legs), then the angle functions and
+    /// the limits. Leg by leg measured 0.50 us against 0.38 us for the paper's hexapod: the
+    /// library calls of the angles (atan, acos) sit between one leg's long chain of square
+    /// roots and divisions and the next, and the legs no longer overlap.
+    fn solve_uncorrected(&self, X_WB: &Pose, p_WF: &[Vec3], q_out: &mut [JointAngles]) -> Result<()> {
+        let mut solutions = [LegSolution::default(); MAX_LEGS];
+        for (i, leg) in self.legs().iter().enumerate() {
+            solutions[i] = leg.solve_point(i, &self.leg_target(i, X_WB, &p_WF[i]), leg.tibia_length)?;
+        }
+        for (i, leg) in self.legs().iter().enumerate() {
+            let q = solutions[i].angles();
+            leg.check_limits(i, &q)?;
+            q_out[i] = q;
         }
         Ok(())
     }

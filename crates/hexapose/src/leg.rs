@@ -154,7 +154,7 @@ impl Leg {
 
 /// One inverse-kinematics solution before any angle is taken: theta1 is the angle of
 /// (x1, y1), whose length is rho; theta2 and theta3 are in `planar`.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub(crate) struct LegSolution {
     x1: f64,
     y1: f64,
@@ -164,7 +164,7 @@ pub(crate) struct LegSolution {
 
 /// The femur and knee of an inverse-kinematics solution: theta2 is the angle of (x2, y2)
 /// (not normalised), theta3 has cosine c3 and sine s3.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub(crate) struct PlanarSolution {
     x2: f64,
     y2: f64,

@@ -76,6 +76,38 @@ fn the_whole_paper_path_is_reachable_within_limits_with_margin_for_every_correct
 }
 
 #[test]
+fn solving_all_legs_together_gives_the_leg_by_leg_angles_bit_for_bit_and_the_first_legs_error() {
+    let robot = sphere_robot();
+    let (mut p_WF, planes) = (paper_footholds(), flat(6));
+    let mut q = [[0.0; 3]; 6];
+    for correction in [Correction::None, Correction::Paper, Correction::Holonomic] {
+        for k in 0..20 {
+            let a = k as f64 / 20.0;
+            let pose = Pose::new(
+                from_euler(EulerConvention::Ypr, [(a - 0.5) * 0.2, (0.4 - a) * 0.1, (a * 5.0).sin() * 0.1]),
+                Vec3::new(0.02 * (a * 3.0).cos(), 0.01 * a, 0.22 + 0.07 * a),
+            );
+            robot.solve(&pose, &p_WF, &planes, correction, &mut q).unwrap();
+            for i in 0..6 {
+                let alone = robot.solve_leg(i, &pose, &p_WF[i], &planes[i], correction).unwrap();
+                assert_eq!(q[i], alone, "{} leg {i}", correction.name());
+            }
+        }
+    }
+    // leg 4's foothold 0.5 m out and leg 1 turned past its coxa limit: leg 1's error, the first
+    // in leg order, although leg 4's reach fails before any angle is taken
+    p_WF[4].y += 0.5;
+    p_WF[1].x += 0.3;
+    let stance = stance_pose();
+    let alone = robot.solve_leg(1, &stance, &p_WF[1], &planes[1], Correction::None).unwrap_err();
+    assert!(matches!(alone, Error::JointLimit { leg: 1, joint: Joint::Coxa, .. }), "{alone:?}");
+    assert!(matches!(robot.solve_leg(4, &stance, &p_WF[4], &planes[4], Correction::None), Err(Error::Unreachable { .. })));
+    for correction in [Correction::None, Correction::Paper, Correction::Holonomic] {
+        assert_eq!(robot.solve(&stance, &p_WF, &planes, correction, &mut q).unwrap_err(), alone, "{}", correction.name());
+    }
+}
+
+#[test]
 fn solve_refuses_rolling_and_bad_inputs_with_typed_errors() {
     let robot = sphere_robot();
     let (p_WF, planes) = (paper_footholds(), flat(6));
