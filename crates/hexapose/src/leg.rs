@@ -119,7 +119,9 @@ impl Leg {
     pub(crate) fn solve_planar(&self, leg: usize, r: f64, z: f64, s: f64) -> Result<PlanarSolution> {
         let l2 = self.femur_length;
         let d2 = r * r + z * z;
-        let cos_knee = (d2 - l2 * l2 - s * s) / (2.0 * l2 * s);
+        // the division by 2 L2 s waits only for the lengths, not for d2: taken as a product
+        // with its reciprocal, it leaves the chain of dependent square roots and divisions
+        let cos_knee = (d2 - l2 * l2 - s * s) * (0.5 / (l2 * s));
         if !(cos_knee.abs() <= 1.0 + 1e-12) {
             let dist = sqrt(d2);
             let excess_m = if dist > l2 + s { dist - (l2 + s) } else { (l2 - s).abs() - dist };
@@ -136,7 +138,7 @@ impl Leg {
         // femur: theta2 = atan2(z, r) - atan2(b, a) with a = L2 + s cos(theta3), b = s sin(theta3);
         // by the angle-difference identity that is the angle of (r a + z b, z a - r b)
         let (a, b) = (l2 + s * c3, s * s3);
-        Ok(PlanarSolution { x2: r * a + z * b, y2: z * a - r * b, c3, s3 })
+        Ok(PlanarSolution { x2: r * a + z * b, y2: z * a - r * b, c3, s3, d2 })
     }
 
     /// Ok when every angle is within its limits, else the first joint that is not.
@@ -170,6 +172,11 @@ pub(crate) struct PlanarSolution {
     y2: f64,
     c3: f64,
     s3: f64,
+    /// r^2 + z^2, the squared distance of the target from the femur joint, m^2; also the
+    /// length of (x2, y2): |(x2, y2)|^2 = (r^2 + z^2)(a^2 + b^2), and a^2 + b^2 =
+    /// L2^2 + 2 L2 s cos(theta3) + s^2 is r^2 + z^2 again (the law of cosines that gave
+    /// cos(theta3))
+    d2: f64,
 }
 
 impl PlanarSolution {
@@ -209,10 +216,11 @@ impl LegSolution {
         } else {
             (1.0, 0.0)
         };
-        let PlanarSolution { x2, y2, c3, s3 } = self.planar;
-        let n2 = sqrt(x2 * x2 + y2 * y2);
-        let (c2, s2) = if n2 > 0.0 {
-            let inv = 1.0 / n2;
+        // (x2, y2) has length d2 (`PlanarSolution`), known before (x2, y2) itself: no square
+        // root, and the division runs beside the knee's
+        let PlanarSolution { x2, y2, c3, s3, d2 } = self.planar;
+        let (c2, s2) = if d2 > 0.0 {
+            let inv = 1.0 / d2;
             (x2 * inv, y2 * inv)
         } else {
             (1.0, 0.0)
