@@ -7,7 +7,7 @@
 
 use crate::error::{Error, Result};
 use crate::leg::{JointAngles, JointTrig, Leg};
-use crate::math::{asin_small, atan, atan2_fast, sqrt, wrap_angle};
+use crate::math::{asin_small, atan, atan2_fast, sqrt, wrap_angle, ASIN_SMALL_MAX};
 use crate::pose::Pose;
 use crate::rotation::{log_so3, Mat3, Vec3};
 
@@ -181,9 +181,9 @@ fn contact_error(leg: usize, u: &Vec3, n: &Vec3) -> Error {
 /// steps of `holonomic`: Lambda = R f(phi) u_t with f = phi / sin(phi) and u_t = u - (u . n) n,
 /// so dLambda = R (f du_t + g u_t (n . du)), g = f'(phi) / sin(phi), as
 /// d phi = n . du / sin(phi). Returns (Lambda, R f, R g, u_t), and keeps (phi, sin, cos) in
-/// `last`: when the next call's phi differs from it by under 1e-3 rad (every pass after the
-/// first), phi is the last one plus asin(sin(phi - phi_last)), the sine from the angle-difference
-/// identity and asin from its series, exact to round-off, instead of an atan.
+/// `last`: when the next call's phi differs from it by under `ASIN_SMALL_MAX` (0.01 rad; every
+/// pass after the first), phi is the last one plus asin(sin(phi - phi_last)), the sine from the
+/// angle-difference identity and asin from its series, exact to round-off, instead of an atan.
 #[inline]
 fn roll_offset_and_slope(
     leg: usize,
@@ -204,17 +204,19 @@ fn roll_offset_and_slope(
         return Ok((Vec3::zeros(), radius, radius / 3.0, u_t));
     }
     let phi = match *last {
-        Some((phi0, s0, c0)) if c0 * cos_phi + s0 * sin_phi > 0.0 && (sin_phi * c0 - cos_phi * s0).abs() <= 1e-3 => {
+        Some((phi0, s0, c0)) if c0 * cos_phi + s0 * sin_phi > 0.0 && (sin_phi * c0 - cos_phi * s0).abs() <= ASIN_SMALL_MAX => {
             phi0 + asin_small(sin_phi * c0 - cos_phi * s0)
         }
         // cos_phi > 0: atan2 of the right half-plane
         _ => atan(sin_phi / cos_phi),
     };
     *last = Some((phi, sin_phi, cos_phi));
-    let f = phi / sin_phi;
+    // one division, which runs beside the angle's computation rather than after it
+    let inv_sin = 1.0 / sin_phi;
+    let f = phi * inv_sin;
     // g = (sin phi - phi cos phi) / sin^3 phi, which cancels for small phi; it only shapes
     // the Newton step, not the solution, so its limit 1/3 serves below 1e-3
-    let g = if sin_phi < 1e-3 { 1.0 / 3.0 } else { (sin_phi - phi * cos_phi) / (sin_phi * sin_phi * sin_phi) };
+    let g = if sin_phi < 1e-3 { 1.0 / 3.0 } else { (sin_phi - phi * cos_phi) * (inv_sin * inv_sin * inv_sin) };
     Ok((u_t * (radius * f), radius * f, radius * g, u_t))
 }
 
@@ -342,14 +344,15 @@ pub fn solve_holonomic(
     let n_L = placement.R_WL.tr_mul(n_W);
     let s_centre = leg.tibia_length - radius;
     let p_LF_up = p_LF + n_L * radius;
-    // the first centre target from the uncorrected tibia direction (a `paper` pass on the true
-    // normal), then Newton steps on C = G(C) = F + R n - Lambda(u(C)), with the Jacobian of the
-    // first pass: dG/dC = -dLambda/du du/dC, and du = c23 e_phi (g1 . dC) + w (g23 . dC) with
-    // w = du/dtheta23 (leg.rs `point_gradients`)
-    let q_bar = leg.solve_point(i, &p_LF, leg.tibia_length)?.trig();
-    let mut p_LC = p_LF_up - roll_offset(i, &q_bar.tibia_direction(), &n_L, radius)?;
-    let mut solution = leg.solve_point(i, &p_LC, s_centre)?;
+    // Newton steps on C = G(C) = F + R n - Lambda(u(C)), from the uncorrected solution: that
+    // puts the tip on F, so its centre F - R u is where the iteration starts, with its tibia
+    // direction u known. The Jacobian is that of the first pass: dG/dC = -dLambda/du du/dC,
+    // and du = c23 e_phi (g1 . dC) + w (g23 . dC) with w = du/dtheta23 (leg.rs
+    // `point_gradients`). A step from there lands within about 1e-11 rad for the paper's robot,
+    // and the next one shows it.
+    let mut solution = leg.solve_point(i, &p_LF, leg.tibia_length)?;
     let mut q = solution.trig();
+    let mut p_LC = p_LF - q.tibia_direction() * radius;
     let mut previous = q;
     let mut newton: Option<NewtonStep> = None;
     let mut stopping = Stopping::new(convergence);

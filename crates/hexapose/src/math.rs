@@ -48,13 +48,16 @@ pub fn atan2_fast(y: f64, x: f64) -> f64 {
     }
 }
 
-/// asin(x) for |x| <= 1e-3 by its series x (1 + x^2/6 + 3 x^4/40 + 5 x^6/112): the next term,
-/// 35 x^9/1152, is below 1e-25 |x| there, so this is exact to round-off without an angle
-/// function. Used for the small angle differences of the iterations (`log_so3`, the roll
-/// angle of `holonomic`).
+/// The largest |x| for `asin_small`.
+pub const ASIN_SMALL_MAX: f64 = 1e-2;
+
+/// asin(x) for |x| <= `ASIN_SMALL_MAX` by its series x (1 + x^2/6 + 3 x^4/40 + 5 x^6/112): the
+/// next term, 35 x^9/1152, is below 3.1e-18 |x| there, a thirtieth of the last bit, so this is
+/// exact to round-off without an angle function. Used for the small angle differences of the
+/// roll angle of `holonomic`.
 #[inline(always)]
 pub fn asin_small(x: f64) -> f64 {
-    debug_assert!(x.abs() <= 1e-3);
+    debug_assert!(x.abs() <= ASIN_SMALL_MAX);
     let x2 = x * x;
     x * (1.0 + x2 * (1.0 / 6.0 + x2 * (3.0 / 40.0 + x2 * (5.0 / 112.0))))
 }
