@@ -7,8 +7,8 @@
 
 use crate::error::{Error, Result};
 use crate::foot::{
-    rolling_start, rolling_step_from, solve_holonomic, solve_paper, solve_uncorrected, Convergence,
-    Correction, FootContact, FootShape, GroundPlane, LegPlacement,
+    holonomic_solutions, rolling_start, rolling_step_from, solve_holonomic, solve_paper, solve_uncorrected,
+    Convergence, Correction, FootContact, FootShape, GroundPlane, HolonomicTarget, LegPlacement,
 };
 use crate::leg::{JointAngles, JointTrig, Leg, LegSolution};
 use crate::pose::Pose;
@@ -101,12 +101,15 @@ impl Robot {
         // of any leg; that error is looked for again leg by leg, so that the one reported is
         // always that of the first leg in order, out of reach before out of limits, whatever
         // the correction
-        if correction == Correction::None || self.foot.radius() == 0.0 {
-            return self
-                .solve_uncorrected(X_WB, p_WF, q_out)
-                .or_else(|_| self.solve_leg_by_leg(X_WB, p_WF, planes, correction, q_out));
-        }
-        self.solve_leg_by_leg(X_WB, p_WF, planes, correction, q_out)
+        let all_legs = match correction {
+            _ if self.foot.radius() == 0.0 => self.solve_uncorrected(X_WB, p_WF, q_out),
+            Correction::None => self.solve_uncorrected(X_WB, p_WF, q_out),
+            Correction::Holonomic => self.solve_holonomic(X_WB, p_WF, planes, q_out),
+            Correction::Paper | Correction::Rolling => {
+                return self.solve_leg_by_leg(X_WB, p_WF, planes, correction, q_out);
+            }
+        };
+        all_legs.or_else(|_| self.solve_leg_by_leg(X_WB, p_WF, planes, correction, q_out))
     }
 
     /// `solve` one leg after the other, each to the end (`solve_leg`).
@@ -135,12 +138,39 @@ impl Robot {
         for (i, leg) in self.legs().iter().enumerate() {
             solutions[i] = leg.solve_point(i, &self.leg_target(i, X_WB, &p_WF[i]), leg.tibia_length)?;
         }
+        self.angles_within_limits(&solutions, q_out)
+    }
+
+    /// The second pass of `solve_uncorrected` and `solve_holonomic`: every leg's angles from
+    /// its solution, and its limits, in leg order, into `q_out` (n_legs, rad).
+    fn angles_within_limits(&self, solutions: &[LegSolution; MAX_LEGS], q_out: &mut [JointAngles]) -> Result<()> {
         for (i, leg) in self.legs().iter().enumerate() {
             let q = solutions[i].angles();
             leg.check_limits(i, &q)?;
             q_out[i] = q;
         }
         Ok(())
+    }
+
+    /// `solve` with the correction `holonomic`: all legs side by side
+    /// (`holonomic_solutions`), then the angle functions and limits as in `solve_uncorrected`.
+    /// Leg by leg measured 2.3 us against 1.9 us for the paper's hexapod.
+    fn solve_holonomic(
+        &self,
+        X_WB: &Pose,
+        p_WF: &[Vec3],
+        planes: &[GroundPlane],
+        q_out: &mut [JointAngles],
+    ) -> Result<()> {
+        // unused entries stay leg 0 with a placeholder foothold; only the first n_legs are solved
+        let mut targets = [HolonomicTarget { leg: &self.legs[0], i: 0, p_LF: Vec3::zeros(), n_L: Vec3::z() }; MAX_LEGS];
+        for (i, leg) in self.legs().iter().enumerate() {
+            targets[i] = HolonomicTarget::new(leg, i, &LegPlacement::new(leg, X_WB), &p_WF[i], &planes[i].normal);
+        }
+        let n = self.n_legs;
+        let mut solutions = [LegSolution::default(); MAX_LEGS];
+        holonomic_solutions(&targets[..n], self.foot.radius(), &Convergence::default(), &mut solutions[..n])?;
+        self.angles_within_limits(&solutions, q_out)
     }
 
     /// The foothold `p_WF` (W, m) in leg `i`'s root frame at body pose `X_WB`, m:

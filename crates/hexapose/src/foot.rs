@@ -5,8 +5,9 @@
 //! direction (knee to foot), R the foot radius, C the foot's centre (at s = L3 - R along the
 //! tibia), A the contact point, phi the angle between u and -n, t the unit tangential part of u.
 
+use crate::body::MAX_LEGS;
 use crate::error::{Error, Result};
-use crate::leg::{JointAngles, JointTrig, Leg};
+use crate::leg::{JointAngles, JointTrig, Leg, LegSolution};
 use crate::math::{asin_small, atan, atan2_fast, sqrt, wrap_angle, ASIN_SMALL_MAX};
 use crate::pose::Pose;
 use crate::rotation::{log_so3, Mat3, Vec3};
@@ -221,6 +222,7 @@ fn roll_offset_and_slope(
 }
 
 /// The stopping rule of `Convergence` over the updates of one iteration.
+#[derive(Debug, Clone, Copy)]
 struct Stopping {
     tolerance: f64,
     /// the update before the last one, rad (infinite before the second update)
@@ -254,6 +256,7 @@ impl Stopping {
 /// With J = U V^T, U = [a1 a2], V = [b1 b2], the inverse is the Woodbury identity
 /// (I - U V^T)^-1 = I + U S^-1 V^T with the 2x2 S = I - V^T U: a few dot products per step
 /// instead of a 3x3 inverse.
+#[derive(Debug, Clone, Copy)]
 struct NewtonStep {
     /// a1, a2, and the rows of S^-1 V^T as (b1', b2'): the step is r + a1 (b1' . r) + a2 (b2' . r)
     terms: Option<[(Vec3, Vec3); 2]>,
@@ -337,46 +340,106 @@ pub fn solve_holonomic(
     n_W: &Vec3,
     convergence: &Convergence,
 ) -> Result<JointAngles> {
+    let target = HolonomicTarget::new(leg, i, placement, p_WF, n_W);
+    let mut solution = [LegSolution::default()];
+    holonomic_solutions(&[target], radius, convergence, &mut solution)?;
+    Ok(solution[0].angles())
+}
+
+/// One leg's foothold for `holonomic_solutions`, in its leg frame L.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct HolonomicTarget<'a> {
+    pub leg: &'a Leg,
+    /// the leg's index, for errors
+    pub i: usize,
+    /// foothold F, L, m
+    pub p_LF: Vec3,
+    /// ground normal n, L
+    pub n_L: Vec3,
+}
+
+impl<'a> HolonomicTarget<'a> {
+    #[inline]
+    pub(crate) fn new(leg: &'a Leg, i: usize, placement: &LegPlacement, p_WF: &Vec3, n_W: &Vec3) -> HolonomicTarget<'a> {
+        HolonomicTarget { leg, i, p_LF: placement.to_leg(p_WF), n_L: placement.R_WL.tr_mul(n_W) }
+    }
+}
+
+/// `solve_holonomic` for several legs at once (up to `MAX_LEGS`), stopped before the angle
+/// functions: one solution per target into `out`. The legs' iterations go step by step side
+/// by side, so that the processor overlaps their chains of dependent square roots and
+/// divisions (one leg's pass alone leaves it mostly waiting on them); each leg's solution is
+/// the one it has alone, to the bit. The first error of any leg is returned.
+pub(crate) fn holonomic_solutions(
+    targets: &[HolonomicTarget<'_>],
+    radius: f64,
+    convergence: &Convergence,
+    out: &mut [LegSolution],
+) -> Result<()> {
     // in the leg frame throughout: phi and t do not depend on the frame, and the world enters
     // only through the normal. The iterate is kept as sines and cosines (`JointTrig`): a pass
     // needs only the tibia direction, and the angles are taken once, from the converged solution.
-    let p_LF = placement.to_leg(p_WF);
-    let n_L = placement.R_WL.tr_mul(n_W);
-    let s_centre = leg.tibia_length - radius;
-    let p_LF_up = p_LF + n_L * radius;
+    //
     // Newton steps on C = G(C) = F + R n - Lambda(u(C)), from the uncorrected solution: that
     // puts the tip on F, so its centre F - R u is where the iteration starts, with its tibia
     // direction u known. The Jacobian is that of the first pass: dG/dC = -dLambda/du du/dC,
     // and du = c23 e_phi (g1 . dC) + w (g23 . dC) with w = du/dtheta23 (leg.rs
-    // `point_gradients`). A step from there lands within about 1e-11 rad for the paper's robot,
-    // and the next one shows it.
-    let mut solution = leg.solve_point(i, &p_LF, leg.tibia_length)?;
-    let mut q = solution.trig();
-    let mut p_LC = p_LF - q.tibia_direction() * radius;
+    // `point_gradients`). A step from there lands within about 1e-7 rad for the paper's robot,
+    // and the next one or two show it.
+    let n = targets.len();
+    debug_assert!(n <= MAX_LEGS && out.len() == n);
+    let solution = &mut out[..n];
+    let mut q = [JointTrig::default(); MAX_LEGS];
+    let mut p_LC = [Vec3::zeros(); MAX_LEGS];
+    for (l, t) in targets.iter().enumerate() {
+        solution[l] = t.leg.solve_point(t.i, &t.p_LF, t.leg.tibia_length)?;
+        q[l] = solution[l].trig();
+        p_LC[l] = t.p_LF - q[l].tibia_direction() * radius;
+    }
     let mut previous = q;
-    let mut newton: Option<NewtonStep> = None;
-    let mut stopping = Stopping::new(convergence);
-    let mut last_phi = None;
+    let mut newton: [Option<NewtonStep>; MAX_LEGS] = [None; MAX_LEGS];
+    let mut stopping = [Stopping::new(convergence); MAX_LEGS];
+    let mut last_phi = [None; MAX_LEGS];
+    let mut converged = [false; MAX_LEGS];
     for _ in 0..convergence.max_iterations {
-        let u = q.tibia_direction();
-        let (lambda, rf, rg, u_t) = roll_offset_and_slope(i, &u, &n_L, radius, &mut last_phi)?;
-        let step = newton.get_or_insert_with(|| {
-            // dLambda = R f (du - n (n . du)) + R g u_t (n . du) for each rank-one part of du
-            let d_lambda = |du: Vec3| du * rf + n_L * (-rf * n_L.dot(&du)) + u_t * (rg * n_L.dot(&du));
-            NewtonStep::new(q.point_gradients(leg, s_centre).map(|(g1, g23)| {
-                let (e_phi, w) = q.tibia_axes();
-                [(-d_lambda(e_phi * q.c23()), g1), (-d_lambda(w), g23)]
-            }))
-        });
-        p_LC = step.next(&p_LC, &(p_LF_up - lambda));
-        previous = q;
-        solution = leg.solve_point(i, &p_LC, s_centre)?;
-        q = solution.trig();
-        if stopping.done(q.max_change(&previous)) {
-            return Ok(solution.angles());
+        // each step of a pass for every leg in turn, small enough for the processor to hold
+        // two or more legs' of it at once
+        for (l, t) in targets.iter().enumerate() {
+            if converged[l] {
+                continue;
+            }
+            let (n_L, q_l) = (t.n_L, q[l]);
+            let s_centre = t.leg.tibia_length - radius;
+            let (lambda, rf, rg, u_t) = roll_offset_and_slope(t.i, &q_l.tibia_direction(), &n_L, radius, &mut last_phi[l])?;
+            let step = newton[l].get_or_insert_with(|| {
+                // dLambda = R f (du - n (n . du)) + R g u_t (n . du) for each rank-one part of du
+                let d_lambda = |du: Vec3| du * rf + n_L * (-rf * n_L.dot(&du)) + u_t * (rg * n_L.dot(&du));
+                NewtonStep::new(q_l.point_gradients(t.leg, s_centre).map(|(g1, g23)| {
+                    let (e_phi, w) = q_l.tibia_axes();
+                    [(-d_lambda(e_phi * q_l.c23()), g1), (-d_lambda(w), g23)]
+                }))
+            });
+            p_LC[l] = step.next(&p_LC[l], &(t.p_LF + n_L * radius - lambda));
+        }
+        for (l, t) in targets.iter().enumerate() {
+            if converged[l] {
+                continue;
+            }
+            previous[l] = q[l];
+            solution[l] = t.leg.solve_point(t.i, &p_LC[l], t.leg.tibia_length - radius)?;
+            q[l] = solution[l].trig();
+        }
+        let mut all = true;
+        for l in 0..n {
+            converged[l] = converged[l] || stopping[l].done(q[l].max_change(&previous[l]));
+            all &= converged[l];
+        }
+        if all {
+            return Ok(());
         }
     }
-    Err(not_converged(i, convergence, &q, &previous))
+    let l = converged[..n].iter().position(|c| !c).unwrap_or(0);
+    Err(not_converged(targets[l].i, convergence, &q[l], &previous[l]))
 }
 
 /// The state of one rolling foot between control steps.

@@ -233,7 +233,7 @@ impl LegSolution {
 /// theta23 = theta2 + theta3: the form in which forward kinematics uses the angles. Built once
 /// per configuration, so that the tibia's point, direction and rotation share one set of
 /// sin/cos calls, or from an inverse-kinematics solution without any (`LegSolution::trig`).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub(crate) struct JointTrig {
     /// (sin, cos) of theta1, theta2, theta3, theta23
     s1: f64,
