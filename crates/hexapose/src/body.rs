@@ -169,7 +169,7 @@ impl Robot {
         }
         let n = self.n_legs;
         let mut solutions = [LegSolution::default(); MAX_LEGS];
-        holonomic_solutions(&targets[..n], self.foot.radius(), &Convergence::default(), &mut solutions[..n])?;
+        holonomic_solutions::<MAX_LEGS>(&targets[..n], self.foot.radius(), &Convergence::default(), &mut solutions[..n])?;
         self.angles_within_limits(&solutions, q_out)
     }
 

@@ -5,7 +5,6 @@
 //! direction (knee to foot), R the foot radius, C the foot's centre (at s = L3 - R along the
 //! tibia), A the contact point, phi the angle between u and -n, t the unit tangential part of u.
 
-use crate::body::MAX_LEGS;
 use crate::error::{Error, Result};
 use crate::leg::{JointAngles, JointTrig, Leg, LegSolution};
 use crate::math::{asin_small, atan, atan2_fast, sqrt, wrap_angle, ASIN_SMALL_MAX};
@@ -185,7 +184,8 @@ fn contact_error(leg: usize, u: &Vec3, n: &Vec3) -> Error {
 /// `last`: when the next call's phi differs from it by under `ASIN_SMALL_MAX` (0.01 rad; every
 /// pass after the first), phi is the last one plus asin(sin(phi - phi_last)), the sine from the
 /// angle-difference identity and asin from its series, exact to round-off, instead of an atan.
-#[inline]
+// always inlined: it is most of a pass of `holonomic_solutions`, which LLVM otherwise calls
+#[inline(always)]
 fn roll_offset_and_slope(
     leg: usize,
     u: &Vec3,
@@ -342,7 +342,7 @@ pub fn solve_holonomic(
 ) -> Result<JointAngles> {
     let target = HolonomicTarget::new(leg, i, placement, p_WF, n_W);
     let mut solution = [LegSolution::default()];
-    holonomic_solutions(&[target], radius, convergence, &mut solution)?;
+    holonomic_solutions::<1>(&[target], radius, convergence, &mut solution)?;
     Ok(solution[0].angles())
 }
 
@@ -365,12 +365,12 @@ impl<'a> HolonomicTarget<'a> {
     }
 }
 
-/// `solve_holonomic` for several legs at once (up to `MAX_LEGS`), stopped before the angle
-/// functions: one solution per target into `out`. The legs' iterations go step by step side
+/// `solve_holonomic` for several legs at once (up to N, the size of its storage), stopped
+/// before the angle functions: one solution per target into `out`. The legs' iterations go step by step side
 /// by side, so that the processor overlaps their chains of dependent square roots and
 /// divisions (one leg's pass alone leaves it mostly waiting on them); each leg's solution is
 /// the one it has alone, to the bit. The first error of any leg is returned.
-pub(crate) fn holonomic_solutions(
+pub(crate) fn holonomic_solutions<const N: usize>(
     targets: &[HolonomicTarget<'_>],
     radius: f64,
     convergence: &Convergence,
@@ -387,20 +387,20 @@ pub(crate) fn holonomic_solutions(
     // `point_gradients`). A step from there lands within about 1e-7 rad for the paper's robot,
     // and the next one or two show it.
     let n = targets.len();
-    debug_assert!(n <= MAX_LEGS && out.len() == n);
+    debug_assert!(n <= N && out.len() == n);
     let solution = &mut out[..n];
-    let mut q = [JointTrig::default(); MAX_LEGS];
-    let mut p_LC = [Vec3::zeros(); MAX_LEGS];
+    let mut q = [JointTrig::default(); N];
+    let mut p_LC = [Vec3::zeros(); N];
     for (l, t) in targets.iter().enumerate() {
         solution[l] = t.leg.solve_point(t.i, &t.p_LF, t.leg.tibia_length)?;
         q[l] = solution[l].trig();
         p_LC[l] = t.p_LF - q[l].tibia_direction() * radius;
     }
     let mut previous = q;
-    let mut newton: [Option<NewtonStep>; MAX_LEGS] = [None; MAX_LEGS];
-    let mut stopping = [Stopping::new(convergence); MAX_LEGS];
-    let mut last_phi = [None; MAX_LEGS];
-    let mut converged = [false; MAX_LEGS];
+    let mut newton: [Option<NewtonStep>; N] = [None; N];
+    let mut stopping = [Stopping::new(convergence); N];
+    let mut last_phi = [None; N];
+    let mut converged = [false; N];
     for _ in 0..convergence.max_iterations {
         // each step of a pass for every leg in turn, small enough for the processor to hold
         // two or more legs' of it at once
