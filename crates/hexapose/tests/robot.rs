@@ -108,6 +108,43 @@ fn solving_all_legs_together_gives_the_leg_by_leg_angles_bit_for_bit_and_the_fir
 }
 
 #[test]
+fn all_legs_together_match_leg_by_leg_for_4_6_and_8_legs_on_their_own_sloped_planes() {
+    // 2, 3 or 4 legs per side, spread over the paper's body length, each foot on a plane of
+    // its own tilt: the side-by-side iterations must not mix the legs' data
+    for per_side in [2usize, 3, 4] {
+        let xs: Vec<f64> = (0..per_side).map(|k| -0.2635 + 0.527 * k as f64 / (per_side - 1) as f64).collect();
+        let mut legs = Vec::new();
+        let mut p_WF = Vec::new();
+        for (y, yaw) in [(-0.100, -90.0 * DEG), (0.100, 90.0 * DEG)] {
+            for &x in &xs {
+                let limits = [[-60.0 * DEG, 60.0 * DEG], [-90.0 * DEG, 90.0 * DEG], [-170.0 * DEG, 0.0]];
+                legs.push(Leg::new(Vec3::new(x, y, 0.0), yaw, [0.04, 0.12, 0.28], KneeBranch::Up, limits).unwrap());
+                p_WF.push(Vec3::new(x, 1.855 * y, 0.0));
+            }
+        }
+        let robot = Robot::new(&legs, FootShape::Sphere { radius: 0.010 }).unwrap();
+        let planes: Vec<GroundPlane> = (0..legs.len())
+            .map(|i| GroundPlane::new(p_WF[i], Vec3::new(0.04 * i as f64 - 0.1, 0.03 * (i % 3) as f64 - 0.03, 1.0)).unwrap())
+            .collect();
+        let mut q = vec![[0.0; 3]; legs.len()];
+        for k in 0..10 {
+            let a = k as f64 / 10.0;
+            let pose = Pose::new(
+                from_euler(EulerConvention::Ypr, [(a - 0.5) * 0.1, (0.4 - a) * 0.1, a * 0.05]),
+                Vec3::new(0.01 * a, -0.01 * a, 0.24 + 0.04 * a),
+            );
+            for correction in [Correction::None, Correction::Holonomic] {
+                robot.solve(&pose, &p_WF, &planes, correction, &mut q).unwrap();
+                for i in 0..legs.len() {
+                    let alone = robot.solve_leg(i, &pose, &p_WF[i], &planes[i], correction).unwrap();
+                    assert_eq!(q[i], alone, "{} legs, {} leg {i}", legs.len(), correction.name());
+                }
+            }
+        }
+    }
+}
+
+#[test]
 fn solve_refuses_rolling_and_bad_inputs_with_typed_errors() {
     let robot = sphere_robot();
     let (p_WF, planes) = (paper_footholds(), flat(6));
