@@ -97,10 +97,10 @@ impl Robot {
     ) -> Result<()> {
         self.check_inputs(X_WB, p_WF, q_out.len())?;
         self.check_planes(planes)?;
-        // `none` solves the legs together (faster, the same angles) and stops at the first error
-        // of any leg; that error is looked for again leg by leg, so that the one reported is
-        // always that of the first leg in order, out of reach before out of limits, whatever
-        // the correction
+        // `none` and `holonomic` solve all legs before any angle is taken (faster, the same
+        // angles) and stop at the first error of any leg; that error is looked for again leg by
+        // leg, so that the one reported is always that of the first leg in order, out of reach
+        // (or not converged) before out of limits, whatever the correction
         let all_legs = match correction {
             _ if self.foot.radius() == 0.0 => self.solve_uncorrected(X_WB, p_WF, q_out),
             Correction::None => self.solve_uncorrected(X_WB, p_WF, q_out),
