@@ -366,10 +366,10 @@ impl<'a> HolonomicTarget<'a> {
 }
 
 /// `solve_holonomic` for several legs at once (up to N, the size of its storage), stopped
-/// before the angle functions: one solution per target into `out`. The legs' iterations go step by step side
-/// by side, so that the processor overlaps their chains of dependent square roots and
-/// divisions (one leg's pass alone leaves it mostly waiting on them); each leg's solution is
-/// the one it has alone, to the bit. The first error of any leg is returned.
+/// before the angle functions: one solution per target into `out`. The legs' iterations go
+/// step by step side by side, so that the processor overlaps their chains of dependent square
+/// roots and divisions (one leg's pass alone leaves it mostly waiting on them); each leg's
+/// solution is the one it has alone, to the bit. The first error of any leg is returned.
 pub(crate) fn holonomic_solutions<const N: usize>(
     targets: &[HolonomicTarget<'_>],
     radius: f64,
@@ -402,8 +402,8 @@ pub(crate) fn holonomic_solutions<const N: usize>(
     let mut last_phi = [None; N];
     let mut converged = [false; N];
     for _ in 0..convergence.max_iterations {
-        // each step of a pass for every leg in turn, small enough for the processor to hold
-        // two or more legs' of it at once
+        // each step of a pass for every leg in turn: a step is short enough that the
+        // processor holds it for two or more legs at once
         for (l, t) in targets.iter().enumerate() {
             if converged[l] {
                 continue;
