@@ -29,7 +29,7 @@ import pathlib
 import re
 import tomllib
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NoReturn
 
 import numpy as np
 
@@ -235,19 +235,10 @@ def parse_robot_toml(text: str, source: str = "<string>") -> RobotSpec:
 
 
 def _parse(text: str, label: str, source: pathlib.Path | None) -> RobotSpec:
-    try:
-        doc = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        # tomllib's message ends with "(at line N, column M)"
-        raise RobotFileError(f"{label}: TOML syntax error: {exc}") from None
     v = _Validator(label)
-
-    v.keys(doc, "", required={"schema", "name", "foot", "masses", "stance", "legs"},
-           optional={"description", "servo", "calibration"})
-    schema = v.integer(doc, "schema")
-    if schema != SCHEMA_VERSION:
-        v.fail("schema",
-               f"unsupported schema version {schema}; this hexapose reads {SCHEMA_VERSION}")
+    doc = v.document(text, SCHEMA_VERSION,
+                     required={"schema", "name", "foot", "masses", "stance", "legs"},
+                     optional={"description", "servo", "calibration"})
     name = v.string(doc, "name")
     description = v.string(doc, "description") if "description" in doc else ""
 
@@ -324,14 +315,7 @@ def _parse_calibration(v: _Validator, t: dict[str, Any],
     max_speed = (math.radians(v.positive(t, "calibration.max_speed_deg_s"))
                  if "max_speed_deg_s" in t else None)
 
-    lt = v.table(t, "calibration.legs")
-    unknown = [key for key in lt if key not in leg_names]
-    if unknown:
-        v.fail(f"calibration.legs.{unknown[0]}",
-               f"names no leg (legs are {', '.join(leg_names)})")
-    missing = [n for n in leg_names if n not in lt]
-    if missing:
-        v.fail(f"calibration.legs.{missing[0]}", "missing key (every leg needs its servos)")
+    lt = v.per_leg_table(t, "calibration.legs", leg_names, "its servos")
     legs = []
     seen: dict[int, str] = {}
     for name in leg_names:
@@ -429,14 +413,7 @@ def _parse_stance(v: _Validator, t: dict[str, Any], leg_names: tuple[str, ...]) 
     attitude_deg = v.vector(t, "stance.body_attitude_deg", 3)
     convention = v.choice(t, "stance.attitude_convention", ATTITUDE_CONVENTIONS)
 
-    ft = v.table(t, "stance.footholds")
-    unknown = [key for key in ft if key not in leg_names]
-    if unknown:
-        v.fail(f"stance.footholds.{unknown[0]}",
-               f"names no leg (legs are {', '.join(leg_names)})")
-    missing = [n for n in leg_names if n not in ft]
-    if missing:
-        v.fail(f"stance.footholds.{missing[0]}", "missing key (every leg needs a foothold)")
+    ft = v.per_leg_table(t, "stance.footholds", leg_names, "a foothold")
     p_WF = np.array([v.vector(ft, f"stance.footholds.{n}", 3, key=n) for n in leg_names])
 
     return StanceSpec(
@@ -465,9 +442,41 @@ class _Validator:
     def __init__(self, label: str) -> None:
         self.label = label
 
-    def fail(self, key: str, problem: str) -> None:
+    def fail(self, key: str, problem: str) -> NoReturn:
         where = f"{self.label}: {key}" if key else self.label
         raise RobotFileError(f"{where}: {problem}")
+
+    def document(self, text: str, schema_version: int, required: set[str],
+                 optional: set[str]) -> dict[str, Any]:
+        """The TOML document `text`, its top-level keys checked and its `schema` equal to
+        `schema_version`."""
+        try:
+            doc = tomllib.loads(text)
+        except tomllib.TOMLDecodeError as exc:
+            # tomllib's message ends with "(at line N, column M)"; failed outside this
+            # handler, so that the error carries no chained TOML traceback
+            syntax_error = f"TOML syntax error: {exc}"
+        else:
+            self.keys(doc, "", required=required, optional=optional)
+            schema = self.integer(doc, "schema")
+            if schema != schema_version:
+                self.fail("schema", f"unsupported schema version {schema}; "
+                                    f"this hexapose reads {schema_version}")
+            return doc
+        self.fail("", syntax_error)
+
+    def per_leg_table(self, t: dict[str, Any], dotted: str, leg_names: tuple[str, ...],
+                      need: str) -> dict[str, Any]:
+        """The table at `dotted` with one key per leg name, no other and none missing
+        (`need`: what every leg needs there, for the message)."""
+        x = self.table(t, dotted)
+        unknown = [key for key in x if key not in leg_names]
+        if unknown:
+            self.fail(f"{dotted}.{unknown[0]}", f"names no leg (legs are {', '.join(leg_names)})")
+        missing = [n for n in leg_names if n not in x]
+        if missing:
+            self.fail(f"{dotted}.{missing[0]}", f"missing key (every leg needs {need})")
+        return x
 
     def keys(self, t: dict[str, Any], where: str, required: set[str] = frozenset(),
              optional: set[str] = frozenset()) -> None:

@@ -22,9 +22,8 @@ is wrong, in one line, like robot files.
 from __future__ import annotations
 
 import pathlib
-import tomllib
 from dataclasses import dataclass, fields
-from typing import Any
+from typing import Any, NoReturn
 
 import numpy as np
 
@@ -153,24 +152,15 @@ def parse_scenario_toml(text: str, source: str = "<string>") -> Scenario:
 class _ScenarioValidator(_Validator):
     """The robot-file getters, raising `ScenarioFileError`."""
 
-    def fail(self, key: str, problem: str) -> None:
+    def fail(self, key: str, problem: str) -> NoReturn:
         where = f"{self.label}: {key}" if key else self.label
         raise ScenarioFileError(f"{where}: {problem}")
 
 
 def _parse(text: str, label: str, source: pathlib.Path | None) -> Scenario:
-    try:
-        doc = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as exc:
-        raise ScenarioFileError(f"{label}: TOML syntax error: {exc}") from None
     v = _ScenarioValidator(label)
-
-    v.keys(doc, "", required={"schema", "name", "goal", "motion"},
-           optional={"description", "start", "sim", "sensor"})
-    schema = v.integer(doc, "schema")
-    if schema != SCHEMA_VERSION:
-        v.fail("schema",
-               f"unsupported schema version {schema}; this hexapose reads {SCHEMA_VERSION}")
+    doc = v.document(text, SCHEMA_VERSION, required={"schema", "name", "goal", "motion"},
+                     optional={"description", "start", "sim", "sensor"})
     name = v.string(doc, "name")
     description = v.string(doc, "description") if "description" in doc else ""
 
