@@ -14,19 +14,8 @@ package is its Python face:
 """
 
 from ._core import __version__
-from .errors import (
-    FootholdOffGroundError,
-    HexaposeError,
-    InvalidContactError,
-    InvalidRobotError,
-    InvalidWalkError,
-    JointLimitError,
-    NonFiniteError,
-    NotConvergedError,
-    ShapeError,
-    UnreachableError,
-    UnstableWalkError,
-)
+from . import errors
+from .errors import *  # noqa: F403 (the exception classes: errors.__all__)
 from .pose import CONVENTIONS, Pose
 from .robot import CORRECTIONS, JOINTS, ForwardKinematics, GroundPlane, Robot, RollingTracker
 from .robot_file import RobotFileError, RobotSpec, load_robot_file
@@ -54,16 +43,6 @@ __all__ = [
     "JOINTS",
     "PROFILES",
     "ROTATIONS",
-    "HexaposeError",
-    "ShapeError",
-    "UnreachableError",
-    "JointLimitError",
-    "NonFiniteError",
-    "InvalidContactError",
-    "NotConvergedError",
-    "FootholdOffGroundError",
-    "InvalidRobotError",
-    "InvalidWalkError",
-    "UnstableWalkError",
     "RobotFileError",
 ]
+__all__ += errors.__all__
