@@ -15,8 +15,8 @@ from ..scenario import Scenario
 from .metrics import AXES, FINAL_WINDOW_S, PAPER_REDUCTION_PERCENT, UNLOADED_N
 from .runner import CorrectionLog
 
-__all__ = ["write_run_folder", "write_json", "timeseries_columns", "summary_table",
-           "sweep_summary_table", "RUN_FILES"]
+__all__ = ["write_run_folder", "write_json", "timeseries_columns", "write_timeseries",
+           "summary_table", "sweep_summary_table", "RUN_FILES"]
 
 RUN_FILES = ("attitude.png", "snapshots.png", "report.md", "metrics.json", "timeseries.csv",
              "log.npz", "robot.toml", "scenario.toml")
@@ -41,26 +41,35 @@ def write_json(path: pathlib.Path, data: dict[str, Any]) -> None:
     path.write_text(json.dumps(_jsonable(data), indent=2, allow_nan=False) + "\n", encoding="utf-8")
 
 
-def timeseries_columns(robot: Robot, corrections: list[str]) -> list[str]:
-    """The columns of timeseries.csv, in order."""
+def timeseries_columns(robot: Robot, corrections: list[str],
+                       plan_extra: tuple[str, ...] = ()) -> list[str]:
+    """The columns of timeseries.csv, in order; `plan_extra` names more plan columns
+    (`plan.<name>`) after the planned pose (walking adds each leg's stance)."""
     cols = ["time_s"] + [f"plan.{a}_deg" for a in AXES] + [f"plan.{v}_m" for v in "xyz"]
+    cols += [f"plan.{name}" for name in plan_extra]
     for c in corrections:
         cols += [f"{c}.{a}_deg" for a in AXES] + [f"{c}.{v}_m" for v in "xyz"]
         cols += [f"{c}.{name}_rad" for name in robot.joint_names]
     return cols
 
 
-def _write_timeseries(path: pathlib.Path, robot: Robot, logs: dict[str, CorrectionLog]) -> None:
+def write_timeseries(path: pathlib.Path, robot: Robot, logs: dict[str, Any],
+                     plan_extra: dict[str, np.ndarray] | None = None) -> None:
+    """timeseries.csv: the plan, then each correction's measured attitude, COG and joint
+    command, one row per sample. `logs` hold `times`, `plan_euler`, `plan_positions`,
+    `euler`, `p_WB` and `q_cmd` (a `CorrectionLog` or a walk's `WalkLog`); `plan_extra`
+    maps more plan column names to (K,) values."""
+    plan_extra = plan_extra or {}
     first = next(iter(logs.values()))
     for log in logs.values():
         if not np.array_equal(log.times, first.times):
             raise AssertionError("corrections were sampled at different times")
     blocks = [first.times[:, None], np.degrees(first.plan_euler), first.plan_positions]
+    blocks += [np.asarray(values, dtype=float)[:, None] for values in plan_extra.values()]
     for log in logs.values():
         blocks += [np.degrees(log.euler), log.p_WB, log.q_cmd.reshape(len(log.times), -1)]
-    table = np.hstack(blocks)
-    header = ",".join(timeseries_columns(robot, list(logs)))
-    np.savetxt(path, table, delimiter=",", header=header, comments="", fmt="%.10g")
+    header = ",".join(timeseries_columns(robot, list(logs), tuple(plan_extra)))
+    np.savetxt(path, np.hstack(blocks), delimiter=",", header=header, comments="", fmt="%.10g")
 
 
 def _write_log(path: pathlib.Path, logs: dict[str, CorrectionLog]) -> None:
@@ -199,7 +208,7 @@ def write_run_folder(out: pathlib.Path, robot: Robot, scenario: Scenario,
                      logs: dict[str, CorrectionLog], metrics: dict[str, Any], wall_s: float) -> None:
     """Write every file of `RUN_FILES` but the figures (already drawn) into `out`."""
     write_json(out / "metrics.json", metrics)
-    _write_timeseries(out / "timeseries.csv", robot, logs)
+    write_timeseries(out / "timeseries.csv", robot, logs)
     _write_log(out / "log.npz", logs)
     (out / "robot.toml").write_text(robot.spec.text, encoding="utf-8")
     (out / "scenario.toml").write_text(scenario.text, encoding="utf-8")

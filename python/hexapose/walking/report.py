@@ -9,7 +9,8 @@ from typing import Any
 import numpy as np
 
 from ..experiment.metrics import AXES, UNLOADED_N
-from ..experiment.report import write_json
+from ..experiment.report import timeseries_columns as experiment_timeseries_columns
+from ..experiment.report import write_json, write_timeseries
 from ..robot import Robot
 from ..walk import WalkPlan
 from .runner import WalkLog, plan_parameters
@@ -21,27 +22,19 @@ RUN_FILES = ("path.png", "attitude.png", "gait.png", "margin.png", "report.md", 
 """Every file a walk run folder holds."""
 
 
+def _stance_columns(robot: Robot) -> tuple[str, ...]:
+    return tuple(f"{leg}.stance" for leg in robot.leg_names)
+
+
 def timeseries_columns(robot: Robot, corrections: list[str]) -> list[str]:
-    """The columns of timeseries.csv, in order."""
-    cols = ["time_s"] + [f"plan.{a}_deg" for a in AXES] + [f"plan.{v}_m" for v in "xyz"]
-    cols += [f"plan.{leg}.stance" for leg in robot.leg_names]
-    for c in corrections:
-        cols += [f"{c}.{a}_deg" for a in AXES] + [f"{c}.{v}_m" for v in "xyz"]
-        cols += [f"{c}.{name}_rad" for name in robot.joint_names]
-    return cols
+    """The columns of timeseries.csv, in order: the experiment's, with each leg's planned
+    stance (1 on the ground, 0 in the air) after the planned pose."""
+    return experiment_timeseries_columns(robot, corrections, _stance_columns(robot))
 
 
 def _write_timeseries(path: pathlib.Path, robot: Robot, logs: dict[str, WalkLog]) -> None:
-    first = next(iter(logs.values()))
-    for log in logs.values():
-        if not np.array_equal(log.times, first.times):
-            raise AssertionError("corrections were sampled at different times")
-    blocks = [first.times[:, None], np.degrees(first.plan_euler), first.plan_positions,
-              first.plan_stance.astype(float)]
-    for log in logs.values():
-        blocks += [np.degrees(log.euler), log.p_WB, log.q_cmd.reshape(len(log.times), -1)]
-    header = ",".join(timeseries_columns(robot, list(logs)))
-    np.savetxt(path, np.hstack(blocks), delimiter=",", header=header, comments="", fmt="%.10g")
+    stance = next(iter(logs.values())).plan_stance
+    write_timeseries(path, robot, logs, dict(zip(_stance_columns(robot), stance.T)))
 
 
 def _f(x: float | None, digits: int = 4, scale: float = 1.0, sign: bool = False) -> str:
