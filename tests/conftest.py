@@ -12,9 +12,17 @@ if sys.platform.startswith("linux") and not os.environ.get("DISPLAY"):
     os.environ.setdefault("MUJOCO_GL", "egl")
 
 
+@pytest.fixture(scope="module")
+def robot():
+    """The default robot (the paper's hexapod), once per test module."""
+    from hexapose import Robot
+
+    return Robot.default()
+
+
 @pytest.fixture
 def make_virtual(robot):
-    """Start virtual robots of `robot` (the test module's fixture) with VirtualSettings(**kw);
+    """Start virtual robots of `robot` (the fixture above, or a module's own) with VirtualSettings(**kw);
     all are stopped at the end, and none may have failed."""
     from hexapose.hardware.virtual import VirtualRobot, VirtualSettings
 

@@ -15,11 +15,6 @@ from hexapose.export.urdf import robot_to_urdf, urdf_leg_prefix
 GOAL = hexapose.Pose.from_euler([0, 0, 0.22], [5, 8, 5], convention="paper", degrees=True)
 
 
-@pytest.fixture(scope="module")
-def robot() -> hexapose.Robot:
-    return hexapose.Robot.default()
-
-
 def random_q(robot: hexapose.Robot, rng: np.random.Generator) -> np.ndarray:
     limits = np.array([leg.limits for leg in robot.spec.legs])  # (n, 3, 2)
     return rng.uniform(limits[..., 0], limits[..., 1])

@@ -48,11 +48,6 @@ corrections = ["none", "rolling"]
 """
 
 
-@pytest.fixture(scope="module")
-def robot() -> Robot:
-    return Robot.default()
-
-
 def run(capsys, *argv: str) -> tuple[int, str, str]:
     """`main(argv)` in-process: (exit status, stdout, stderr)."""
     status = main(list(argv))

@@ -16,17 +16,11 @@ import time
 import numpy as np
 import pytest
 
-from hexapose import Robot
 from hexapose.hardware.run import RunSettings, prepare, stream
 from hexapose.scenario import parse_scenario_toml
 
 SHORT = (pathlib.Path(__file__).parent / "data" / "short-scenario.toml").read_text()
 FAULT_AT = 20
-
-
-@pytest.fixture(scope="module")
-def robot():
-    return Robot.default()
 
 
 @pytest.fixture(scope="module")

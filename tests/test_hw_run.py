@@ -20,7 +20,6 @@ import threading
 import numpy as np
 import pytest
 
-from hexapose import Robot
 from hexapose.cli import main
 from hexapose.experiment.metrics import _attitude_block
 from hexapose.experiment.runner import plan_for, simulate_correction
@@ -29,11 +28,6 @@ from hexapose.hardware.virtual import VirtualRobot, VirtualSettings
 from hexapose.scenario import parse_scenario_toml
 
 SHORT = (pathlib.Path(__file__).parent / "data" / "short-scenario.toml").read_text()
-
-
-@pytest.fixture(scope="module")
-def robot():
-    return Robot.default()
 
 
 @pytest.fixture(scope="module")

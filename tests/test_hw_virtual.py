@@ -8,7 +8,6 @@ import time
 import numpy as np
 import pytest
 
-from hexapose import Robot
 from hexapose.hardware import dynamixel2, witmotion
 from hexapose.hardware.calibration import JointMapping
 from hexapose.hardware.link import LinkTimeoutError, SerialLink
@@ -16,11 +15,6 @@ from hexapose.hardware.log import CsvLog
 from hexapose.hardware.virtual import (XL430_MODEL_NUMBER, VirtualRobot,
                                        default_calibration)
 from hexapose.pose import Pose
-
-
-@pytest.fixture(scope="module")
-def robot():
-    return Robot.default()
 
 
 

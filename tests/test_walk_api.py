@@ -9,11 +9,6 @@ import pytest
 import hexapose
 
 
-@pytest.fixture(scope="module")
-def robot() -> hexapose.Robot:
-    return hexapose.Robot.default()
-
-
 def test_plan_has_the_documented_shapes_and_stays_stable(robot):
     plan = hexapose.plan_walk(robot, gait="tripod", velocity=(0.05, 0.0, 0.0), duration=3.0, rate=500.0)
     n = len(plan)
