@@ -102,9 +102,9 @@ impl Robot {
         // leg, so that the one reported is always that of the first leg in order, out of reach
         // (or not converged) before out of limits, whatever the correction
         let all_legs = match correction {
-            _ if self.foot.radius() == 0.0 => self.solve_uncorrected(X_WB, p_WF, q_out),
-            Correction::None => self.solve_uncorrected(X_WB, p_WF, q_out),
-            Correction::Holonomic => self.solve_holonomic(X_WB, p_WF, planes, q_out),
+            _ if self.foot.radius() == 0.0 => self.uncorrected_together(X_WB, p_WF, q_out),
+            Correction::None => self.uncorrected_together(X_WB, p_WF, q_out),
+            Correction::Holonomic => self.holonomic_together(X_WB, p_WF, planes, q_out),
             Correction::Paper | Correction::Rolling => {
                 return self.solve_leg_by_leg(X_WB, p_WF, planes, correction, q_out);
             }
@@ -133,7 +133,7 @@ impl Robot {
     /// the limits. Leg by leg measured 0.50 us against 0.38 us for the paper's hexapod: the
     /// library calls of the angles (atan, acos) sit between one leg's long chain of square
     /// roots and divisions and the next, and the legs no longer overlap.
-    fn solve_uncorrected(&self, X_WB: &Pose, p_WF: &[Vec3], q_out: &mut [JointAngles]) -> Result<()> {
+    fn uncorrected_together(&self, X_WB: &Pose, p_WF: &[Vec3], q_out: &mut [JointAngles]) -> Result<()> {
         let mut solutions = [LegSolution::default(); MAX_LEGS];
         for (i, leg) in self.legs().iter().enumerate() {
             solutions[i] = leg.solve_point(i, &self.leg_target(i, X_WB, &p_WF[i]), leg.tibia_length)?;
@@ -141,7 +141,7 @@ impl Robot {
         self.angles_within_limits(&solutions, q_out)
     }
 
-    /// The second pass of `solve_uncorrected` and `solve_holonomic`: every leg's angles from
+    /// The second pass of `uncorrected_together` and `holonomic_together`: every leg's angles from
     /// its solution, and its limits, in leg order, into `q_out` (n_legs, rad).
     fn angles_within_limits(&self, solutions: &[LegSolution; MAX_LEGS], q_out: &mut [JointAngles]) -> Result<()> {
         for (i, leg) in self.legs().iter().enumerate() {
@@ -153,9 +153,9 @@ impl Robot {
     }
 
     /// `solve` with the correction `holonomic`: all legs side by side
-    /// (`holonomic_solutions`), then the angle functions and limits as in `solve_uncorrected`.
+    /// (`holonomic_solutions`), then the angle functions and limits as in `uncorrected_together`.
     /// Leg by leg measured 2.3 us against 1.9 us for the paper's hexapod.
-    fn solve_holonomic(
+    fn holonomic_together(
         &self,
         X_WB: &Pose,
         p_WF: &[Vec3],
