@@ -141,8 +141,8 @@ impl Robot {
         self.angles_within_limits(&solutions, q_out)
     }
 
-    /// The second pass of `uncorrected_together` and `holonomic_together`: every leg's angles from
-    /// its solution, and its limits, in leg order, into `q_out` (n_legs, rad).
+    /// The second pass of `uncorrected_together` and `holonomic_together`: every leg's
+    /// angles from its solution, and its limits, in leg order, into `q_out` (n_legs, rad).
     fn angles_within_limits(&self, solutions: &[LegSolution; MAX_LEGS], q_out: &mut [JointAngles]) -> Result<()> {
         for (i, leg) in self.legs().iter().enumerate() {
             let q = solutions[i].angles();
@@ -153,8 +153,9 @@ impl Robot {
     }
 
     /// `solve` with the correction `holonomic`: all legs side by side
-    /// (`holonomic_solutions`), then the angle functions and limits as in `uncorrected_together`.
-    /// Leg by leg measured 2.3 us against 1.9 us for the paper's hexapod.
+    /// (`holonomic_solutions`), then the angle functions and limits as in
+    /// `uncorrected_together`. Leg by leg measured 2.3 us against 1.9 us for the paper's
+    /// hexapod.
     fn holonomic_together(
         &self,
         X_WB: &Pose,
