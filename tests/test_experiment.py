@@ -99,6 +99,7 @@ def test_the_run_folder_has_every_file_and_documented_columns(short_run):
     assert parse_scenario_toml((out / "scenario.toml").read_text()).name == "paper"
     report = (out / "report.md").read_text()
     assert "55.46" in report and "attitude.png" in report and "snapshots.png" in report
+    assert "joints.png" in report and "feet.png" in report
     # sampled at the control rate, aligned with MuJoCo's clock, motion then hold
     assert rolling["sim_clock_misalignment_s"] < 1e-9
     assert log.n_motion == 1001 and len(log.times) == 1001 + 300
@@ -161,3 +162,24 @@ def test_snapshots_fall_back_to_a_line_drawing_from_the_kinematics(short_run, tm
     # one frame per 0.5 s of the 1 s motion: t = 0, 0.5, 1.0
     np.testing.assert_allclose(short_run.logs["rolling"].times[short_run.logs["rolling"].snapshot_index],
                                [0.0, 0.5, 1.0], atol=1e-9)
+
+
+def test_snapshot_frames_show_no_sky_and_the_start_pose_as_a_ghost(short_run):
+    from hexapose.experiment.figures import render_frames
+
+    pytest.importorskip("mujoco")
+    log = short_run.logs["rolling"]
+    lookat = np.array([0.0, 0.0, 0.12])
+    last = log.snapshot_qpos[-1:]
+    try:
+        plain = render_frames(log.mjcf, last, lookat)
+    except Exception as exc:  # no off-screen GL in this process
+        pytest.skip(f"MuJoCo cannot render here: {exc}")
+    ghosted = render_frames(log.mjcf, last, lookat, ghost_qpos=log.snapshot_qpos[0])
+    # the camera looks down past half its field of view: the top rows are floor, not black sky
+    assert plain[0, :8].mean() > 60
+    # the body was lowered since t = 0: drawing the start pose changes pixels above it
+    changed = np.abs(ghosted.astype(int) - plain.astype(int)).max(axis=-1) > 8
+    assert changed.mean() > 0.005
+    # and nothing else: the ghost is translucent, the frame keeps the current pose
+    assert changed.mean() < 0.3

@@ -2,7 +2,8 @@
 
 Used by figures.py when the calling process imported MuJoCo with a GL backend that cannot
 render off-screen; the caller sets MUJOCO_GL=egl in this process's environment.
-IN: .npz with `mjcf` (text), `qpos` (S, nq), `lookat` (3,); OUT: .npy (S, H, W, 3) uint8.
+IN: .npz with `mjcf` (text), `qpos` (S, nq), `lookat` (3,), `ghost_qpos` (nq,);
+OUT: .npy (S, H, W, 3) uint8.
 """
 
 from __future__ import annotations
@@ -15,10 +16,10 @@ import numpy as np
 def main(argv: list[str]) -> int:
     src, dst = argv
     with np.load(src) as data:
-        mjcf, qpos, lookat = str(data["mjcf"]), data["qpos"], data["lookat"]
+        mjcf, qpos, lookat, ghost_qpos = str(data["mjcf"]), data["qpos"], data["lookat"], data["ghost_qpos"]
     from .figures import render_frames
 
-    np.save(dst, render_frames(mjcf, qpos, lookat))
+    np.save(dst, render_frames(mjcf, qpos, lookat, ghost_qpos))
     return 0
 
 

@@ -19,6 +19,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ..pose import Pose  # noqa: E402
@@ -26,8 +27,8 @@ from ..robot import Robot  # noqa: E402
 from .metrics import AXES, attitude_errors  # noqa: E402
 from .runner import SNAPSHOT_PERIOD_S, CorrectionLog  # noqa: E402
 
-__all__ = ["attitude_figure", "snapshots_figure", "sweep_figure", "figure_correction",
-           "render_frames", "COLOURS"]
+__all__ = ["attitude_figure", "snapshots_figure", "joints_figure", "feet_figure", "sweep_figure",
+           "figure_correction", "render_frames", "COLOURS"]
 
 COLOURS = {"none": "tab:red", "paper": "tab:orange", "holonomic": "tab:blue", "rolling": "tab:green"}
 _FRAME_W, _FRAME_H = 320, 240  # px per snapshot
@@ -53,7 +54,7 @@ def attitude_figure(path: pathlib.Path, logs: dict[str, CorrectionLog],
     t = any_log.times
     duration = t[any_log.n_motion - 1]
     fig, axes = plt.subplots(2, 3, figsize=(15, 7.5), sharex=True)
-    fig.subplots_adjust(left=0.05, right=0.99, bottom=0.08, top=0.88, wspace=0.25, hspace=0.18)
+    fig.subplots_adjust(left=0.05, right=0.985, bottom=0.1, top=0.88, wspace=0.25, hspace=0.2)
     letters = "abcdef"
     for j, axis in enumerate(AXES):
         ax = axes[0, j]
@@ -64,6 +65,7 @@ def attitude_figure(path: pathlib.Path, logs: dict[str, CorrectionLog],
         ax.set_ylabel(f"{axis} (deg)")
         ax.axvline(duration, color="0.6", lw=0.8, ls=":")
         ax.grid(alpha=0.3)
+        _end_of_motion_inset(ax, j, any_log, logs, duration)
         ax = axes[1, j]
         if chosen is not None and "none" in logs:
             e2 = np.degrees(np.abs(attitude_errors(logs["none"])[:, j]))
@@ -84,11 +86,14 @@ def attitude_figure(path: pathlib.Path, logs: dict[str, CorrectionLog],
         ax.axvline(duration, color="0.6", lw=0.8, ls=":")
         ax.set_title(f"({letters[3 + j]}) {axis} errors")
         ax.set_ylabel(f"{axis} error (deg)")
-        ax.set_xlabel("time from the start of the motion (s); dotted: end of motion, hold after")
+        ax.set_xlabel("time from the start of the motion (s)")
         ax.grid(alpha=0.3)
     axes[0, 0].legend(fontsize=8, loc="upper left")
     axes[1, 0].legend(fontsize=8, loc="center left")
     which = f"errors of '{chosen}' vs 'none'" if chosen and "none" in logs else "absolute errors"
+    fig.text(0.5, 0.005, "dotted line: end of the motion, the goal is held after it; insets: the "
+             "last 10 % of the motion and the hold, magnified", ha="center", va="bottom", fontsize=9,
+             color="0.3")
     if title is not None:
         fig.suptitle(f"{title}; {which}", fontsize=11)
         fig.savefig(path, dpi=110)
@@ -104,6 +109,36 @@ def attitude_figure(path: pathlib.Path, logs: dict[str, CorrectionLog],
     return {"file": path.name, "error_panels_correction": chosen}
 
 
+def _end_of_motion_inset(ax, j: int, plan_log: CorrectionLog, logs: dict[str, CorrectionLog],
+                         duration: float) -> None:
+    """An inset magnifying the end of the motion and the hold, where the corrections' curves,
+    hundredths of a degree apart, separate from the plan and from each other."""
+    t = plan_log.times
+    t0 = 0.9 * duration
+    window = t >= t0
+    if window.sum() < 2:
+        return
+    inset = ax.inset_axes((0.56, 0.08, 0.42, 0.42))
+    series = [np.degrees(plan_log.plan_euler[window, j])]
+    inset.plot(t[window], series[0], "k--", lw=1.2)
+    for c, log in logs.items():
+        w = log.times >= t0
+        y = np.degrees(log.euler[w, j])
+        series.append(y)
+        inset.plot(log.times[w], y, color=COLOURS.get(c), lw=1.0)
+    inset.axvline(duration, color="0.6", lw=0.8, ls=":")
+    # the hold's values set the scale: around the goal, a few hundredths of a degree
+    hold = np.concatenate([y[-max(2, len(y) // 3):] for y in series])
+    lo, hi = float(np.min(hold)), float(np.max(hold))
+    pad = max(0.25 * (hi - lo), 2e-3)
+    inset.set_ylim(lo - pad, hi + pad)
+    inset.set_xlim(t0, t[-1])
+    inset.tick_params(labelsize=7)
+    inset.yaxis.set_major_formatter(matplotlib.ticker.FormatStrFormatter("%.3f"))
+    inset.grid(alpha=0.3)
+    ax.indicate_inset_zoom(inset, edgecolor="0.5")
+
+
 # --- snapshots (Figure 5) -----------------------------------------------------------------
 
 
@@ -117,34 +152,58 @@ def _in_process_rendering_possible() -> bool:
     return backend in ("mujoco.egl", "mujoco.osmesa") or bool(os.environ.get("DISPLAY"))
 
 
-def render_frames(mjcf: str, qpos: np.ndarray, lookat: np.ndarray,
+GHOST_ALPHA = 0.28
+"""Opacity of the start pose drawn into every snapshot, so that the motion (a 7 cm drop on the
+paper's robot) shows against it."""
+
+
+def render_frames(mjcf: str, qpos: np.ndarray, lookat: np.ndarray, ghost_qpos: np.ndarray | None = None,
                   width: int = _FRAME_W, height: int = _FRAME_H) -> np.ndarray:
-    """(S, height, width, 3) uint8: MuJoCo's off-screen images of the model at each qpos."""
+    """(S, height, width, 3) uint8: MuJoCo's off-screen images of the model at each qpos, with
+    the robot at `ghost_qpos` (nq,) drawn translucent into each, if given.
+
+    The camera looks down steeply enough (26 deg, more than half the 45 deg field of view)
+    that the horizon, and the model's black sky above it, stay out of the frame; shadows are
+    off, since the shadow map's resolution speckles the body's top."""
     import mujoco
 
     model = mujoco.MjModel.from_xml_string(mjcf)
     data = mujoco.MjData(model)
+    ghost = None
+    if ghost_qpos is not None:
+        ghost = mujoco.MjData(model)
+        ghost.qpos[:] = ghost_qpos
+        mujoco.mj_forward(model, ghost)
     renderer = mujoco.Renderer(model, height, width)
     try:
         camera = mujoco.MjvCamera()
         camera.type = mujoco.mjtCamera.mjCAMERA_FREE
         camera.lookat[:] = lookat
-        camera.distance, camera.azimuth, camera.elevation = 1.05, 215.0, -20.0
+        camera.distance, camera.azimuth, camera.elevation = 1.15, 215.0, -26.0
+        option, perturb = mujoco.MjvOption(), mujoco.MjvPerturb()
         frames = np.empty((len(qpos), height, width, 3), dtype=np.uint8)
         for i, q in enumerate(qpos):
             data.qpos[:] = q
             mujoco.mj_forward(model, data)
-            renderer.update_scene(data, camera=camera)
+            renderer.update_scene(data, camera=camera, scene_option=option)
+            scene = renderer.scene
+            scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = False
+            if ghost is not None:
+                first = scene.ngeom
+                mujoco.mjv_addGeoms(model, ghost, option, perturb, mujoco.mjtCatBit.mjCAT_DYNAMIC, scene)
+                for g in range(first, scene.ngeom):
+                    scene.geoms[g].rgba[3] *= GHOST_ALPHA
             frames[i] = renderer.render()
     finally:
         renderer.close()
     return frames
 
 
-def _render_in_subprocess(mjcf: str, qpos: np.ndarray, lookat: np.ndarray) -> np.ndarray:
+def _render_in_subprocess(mjcf: str, qpos: np.ndarray, lookat: np.ndarray,
+                         ghost_qpos: np.ndarray) -> np.ndarray:
     with tempfile.TemporaryDirectory() as tmp:
         src, dst = pathlib.Path(tmp, "in.npz"), pathlib.Path(tmp, "out.npy")
-        np.savez(src, mjcf=np.array(mjcf), qpos=qpos, lookat=lookat)
+        np.savez(src, mjcf=np.array(mjcf), qpos=qpos, lookat=lookat, ghost_qpos=ghost_qpos)
         env = dict(os.environ, MUJOCO_GL="egl")
         subprocess.run([sys.executable, "-m", "hexapose.experiment._render", str(src), str(dst)],
                        env=env, check=True, capture_output=True, timeout=120)
@@ -198,16 +257,18 @@ def snapshots_figure(path: pathlib.Path, robot: Robot, logs: dict[str, Correctio
     n_cols = min(len(idx), 5 if len(idx) > 9 else 3)
     n_rows = int(np.ceil(len(idx) / n_cols))
     lookat = np.array([0.0, 0.0, 0.12]) + np.r_[log.p_WB[0, :2], 0.0]
+    ghost = log.snapshot_qpos[0]  # the start pose, translucent in every frame
 
     frames, used, problems = None, "lines", []
     if method == "mujoco" or (method == "auto" and _in_process_rendering_possible()):
         try:
-            frames, used = render_frames(log.mjcf, log.snapshot_qpos, lookat), "mujoco"
+            frames, used = render_frames(log.mjcf, log.snapshot_qpos, lookat, ghost), "mujoco"
         except Exception as exc:  # no GL in this process: try the next way
             problems.append(f"in-process rendering: {type(exc).__name__}: {exc}")
     if frames is None and method in ("auto", "subprocess"):
         try:
-            frames, used = _render_in_subprocess(log.mjcf, log.snapshot_qpos, lookat), "mujoco-egl-subprocess"
+            frames, used = (_render_in_subprocess(log.mjcf, log.snapshot_qpos, lookat, ghost),
+                            "mujoco-egl-subprocess")
         except Exception as exc:
             problems.append(f"subprocess rendering: {type(exc).__name__}: {str(exc)[:200]}")
     if frames is None:
@@ -233,12 +294,104 @@ def snapshots_figure(path: pathlib.Path, robot: Robot, logs: dict[str, Correctio
         fig.subplots_adjust(left=0.01, right=0.99, bottom=0.01, top=1 - 0.5 / (2.85 * n_rows + 0.5),
                             wspace=0.03, hspace=0.12)
         _line_drawings(fig, n_rows, n_cols, robot, log, idx)
-    how = "MuJoCo render" if frames is not None else "line drawing from Robot.forward"
+    how = ("MuJoCo render, the start pose translucent" if frames is not None
+           else "line drawing from Robot.forward")
     fig.suptitle(f"The robot every {SNAPSHOT_PERIOD_S:g} s of the motion (paper Fig. 5): "
                  f"'{chosen}' run, {robot.name}; {how}", fontsize=11, y=0.995, va="top")
     fig.savefig(path, dpi=100)
     plt.close(fig)
     return {"file": path.name, "correction": chosen, "method": used, "problems": problems}
+
+
+# --- joints and feet ------------------------------------------------------------------------
+
+_JOINT_NAMES = ("coxa", "femur", "tibia")
+
+
+def _leg_colours(n_legs: int) -> list:
+    return [plt.get_cmap("tab10")(i % 10) for i in range(n_legs)]
+
+
+def joints_figure(path: pathlib.Path, robot: Robot, logs: dict[str, CorrectionLog]) -> dict[str, Any]:
+    """Joint tracking and torques: for `none` and the figure's corrected run, the servo's
+    tracking error (measured - commanded, deg) and its torque (N m, the torque limit dashed),
+    per joint, one line per leg."""
+    shown = [c for c in ("none", figure_correction(list(logs))) if c in logs] or [next(iter(logs))]
+    shown = list(dict.fromkeys(shown))
+    n = robot.n_legs
+    colours = _leg_colours(n)
+    max_torque = robot.spec.servo.max_torque
+    fig, axes = plt.subplots(2 * len(shown), 3, figsize=(15, 3.1 * 2 * len(shown)), sharex=True, squeeze=False)
+    fig.subplots_adjust(left=0.06, right=0.985, bottom=0.06, top=0.93, wspace=0.22, hspace=0.32)
+    for r, c in enumerate(shown):
+        log = logs[c]
+        duration = log.times[log.n_motion - 1]
+        error_deg = np.degrees(log.q_meas - log.q_cmd)  # (K, n_legs, 3)
+        for j, joint in enumerate(_JOINT_NAMES):
+            ax_e, ax_t = axes[2 * r, j], axes[2 * r + 1, j]
+            for i, leg in enumerate(robot.spec.legs):
+                ax_e.plot(log.times, error_deg[:, i, j], color=colours[i], lw=0.9, label=leg.name)
+                ax_t.plot(log.times, log.torques[:, i, j], color=colours[i], lw=0.9)
+            ax_e.set_title(f"'{c}': {joint} tracking error", fontsize=10)
+            ax_e.set_ylabel("measured - commanded (deg)", fontsize=9)
+            ax_t.set_title(f"'{c}': {joint} torque", fontsize=10)
+            ax_t.set_ylabel("N m", fontsize=9)
+            for lim in (-max_torque, max_torque):
+                ax_t.axhline(lim, color="0.4", lw=0.8, ls="--")
+            top = float(np.max(np.abs(log.torques[:, :, j]))) if log.torques.size else 0.0
+            ax_t.set_ylim(-max(1.15 * top, 0.05 * max_torque), max(1.15 * top, 0.05 * max_torque))
+            for ax in (ax_e, ax_t):
+                ax.axvline(duration, color="0.6", lw=0.8, ls=":")
+                ax.grid(alpha=0.3)
+    for j in range(3):
+        axes[-1, j].set_xlabel("time from the start of the motion (s)")
+    axes[0, 0].legend(fontsize=7, ncol=2, loc="best")
+    fig.suptitle(f"Joint tracking and servo torque, {robot.name} (servo kp {robot.spec.servo.kp:g} N m/rad, "
+                 f"torque limit +-{max_torque:g} N m, dashed where in range; dotted: end of motion)", fontsize=11)
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return {"file": path.name, "corrections": shown}
+
+
+def feet_figure(path: pathlib.Path, robot: Robot, logs: dict[str, CorrectionLog],
+                friction: float | None = None) -> dict[str, Any]:
+    """Foot forces: per correction, each foot's normal force (N) and its friction use
+    |f_t| / f_n (the friction coefficient dashed, if given), one line per leg."""
+    n = robot.n_legs
+    colours = _leg_colours(n)
+    corrections = list(logs)
+    fig, axes = plt.subplots(2, len(corrections), figsize=(3.9 * len(corrections) + 1, 6.4),
+                             sharex=True, sharey="row", squeeze=False)
+    fig.subplots_adjust(left=0.06, right=0.99, bottom=0.09, top=0.88, wspace=0.08, hspace=0.25)
+    for col, c in enumerate(corrections):
+        log = logs[c]
+        t = log.times[log.contact_index]
+        duration = log.times[log.n_motion - 1]
+        f_n = log.normal_force  # (M, n_legs) N
+        f_t = np.linalg.norm(log.tangential_force_W, axis=2)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = np.where(f_n > 1e-6, f_t / f_n, np.nan)
+        for i, leg in enumerate(robot.spec.legs):
+            axes[0, col].plot(t, f_n[:, i], color=colours[i], lw=0.9, label=leg.name)
+            axes[1, col].plot(t, ratio[:, i], color=colours[i], lw=0.9)
+        axes[0, col].set_title(f"'{c}'", fontsize=10)
+        if friction is not None:
+            axes[1, col].axhline(friction, color="0.4", lw=0.8, ls="--")
+        for ax in axes[:, col]:
+            ax.axvline(duration, color="0.6", lw=0.8, ls=":")
+            ax.grid(alpha=0.3)
+        axes[1, col].set_xlabel("time (s)")
+    axes[0, 0].set_ylabel("normal force (N)")
+    axes[1, 0].set_ylabel("|tangential| / normal")
+    axes[0, 0].set_ylim(bottom=0.0)
+    axes[1, 0].set_ylim(0.0, None)
+    axes[0, -1].legend(fontsize=7, ncol=2, loc="lower right")
+    note = f"; friction coefficient {friction:g} dashed" if friction is not None else ""
+    fig.suptitle(f"Foot forces, {robot.name}: load on each foot and the share of friction it uses"
+                 f"{note} (dotted: end of motion)", fontsize=11)
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return {"file": path.name}
 
 
 # --- sweeps ---------------------------------------------------------------------------------

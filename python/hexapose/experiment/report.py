@@ -18,8 +18,8 @@ from .runner import CorrectionLog
 __all__ = ["write_run_folder", "write_json", "timeseries_columns", "write_timeseries",
            "summary_table", "sweep_summary_table", "RUN_FILES"]
 
-RUN_FILES = ("attitude.png", "snapshots.png", "report.md", "metrics.json", "timeseries.csv",
-             "log.npz", "robot.toml", "scenario.toml")
+RUN_FILES = ("attitude.png", "snapshots.png", "joints.png", "feet.png", "report.md", "metrics.json",
+             "timeseries.csv", "log.npz", "robot.toml", "scenario.toml")
 """Every file a run folder holds."""
 
 
@@ -189,7 +189,12 @@ def _report_md(metrics: dict[str, Any], wall_s: float) -> str:
               f"error3 = |{fig.get('attitude', {}).get('error_panels_correction')} - plan| and error1 = "
               "error2 - error3.", "", "![attitude](attitude.png)", "",
               f"The `{fig.get('snapshots', {}).get('correction')}` run every 0.5 s (paper Figure 5), "
-              f"drawn by: {fig.get('snapshots', {}).get('method')}.", "", "![snapshots](snapshots.png)", ""]
+              f"drawn by: {fig.get('snapshots', {}).get('method')}.", "", "![snapshots](snapshots.png)", "",
+              "Joint tracking error (measured - commanded) and servo torque, per joint and leg, for "
+              + " and ".join(f"`{c}`" for c in fig.get("joints", {}).get("corrections", [])) + ".", "",
+              "![joints](joints.png)", "",
+              "Foot forces: the load on each foot and the share of friction it uses, per correction.", "",
+              "![feet](feet.png)", ""]
 
     warnings = {c: b["mujoco_warnings"] for c, b in corr.items() if b["mujoco_warnings"]}
     lines += ["## Notes", "",

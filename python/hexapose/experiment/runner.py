@@ -214,7 +214,7 @@ def _progress_bar(enabled: bool):
 def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections: list[str],
                progress=None, label: str = "") -> ExperimentResult:
     """One run into `out` (created); `progress` is a rich Progress or None."""
-    from .figures import attitude_figure, snapshots_figure
+    from .figures import attitude_figure, feet_figure, joints_figure, snapshots_figure
     from .metrics import compute_metrics
     from .report import write_run_folder
 
@@ -231,7 +231,9 @@ def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections:
         logs[c] = simulate_correction(robot, scenario, trajectory, c, advance)
     t_sim = time.perf_counter()
     metrics = compute_metrics(robot, scenario, logs)
-    figures = {"attitude": attitude_figure(out / "attitude.png", logs, metrics)}
+    figures = {"attitude": attitude_figure(out / "attitude.png", logs, metrics),
+               "joints": joints_figure(out / "joints.png", robot, logs),
+               "feet": feet_figure(out / "feet.png", robot, logs, scenario.sim.friction[0])}
     t_fig = time.perf_counter()
     figures["snapshots"] = snapshots_figure(out / "snapshots.png", robot, logs)
     t_snap = time.perf_counter()
