@@ -17,40 +17,73 @@ from ..robot import Robot  # noqa: E402
 from ..walk import WalkPlan  # noqa: E402
 from .runner import WalkLog  # noqa: E402
 
-__all__ = ["path_figure", "attitude_walk_figure", "gait_figure", "margin_figure", "stance_intervals"]
+__all__ = ["path_figure", "path_deviation", "attitude_walk_figure", "gait_figure", "margin_figure", "stance_intervals"]
 
 
 def _robot_label(robot: Robot) -> str:
     return f"{robot.name} ({robot.foot_shape} feet, R = {robot.foot_radius * 1e3:g} mm)"
 
 
+def path_deviation(log: WalkLog) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """How the simulated COG's displacement since the start differs from the plan's, at each
+    sample: (planned distance along the path m, along-track m, cross-track m, positive to the
+    left), in the plan's heading frame at that sample. Displacements, not positions: where
+    the robot settled before the walk is not an error of the walk."""
+    h = log.plan_euler[:, 0]  # paper convention: heading first
+    d = (log.p_WB[:, :2] - log.p_WB[0, :2]) - (log.plan_positions[:, :2] - log.plan_positions[0, :2])
+    along = np.cos(h) * d[:, 0] + np.sin(h) * d[:, 1]
+    lateral = -np.sin(h) * d[:, 0] + np.cos(h) * d[:, 1]
+    s = np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(log.plan_positions[:, :2], axis=0), axis=1))]
+    return s, along, lateral
+
+
 def path_figure(path: pathlib.Path, robot: Robot, plan: WalkPlan, logs: dict[str, WalkLog],
                 metrics: dict[str, Any]) -> dict[str, Any]:
-    """Top view: the planned COG path (dashed), each correction's simulated one, the plan's
-    footholds (dots) and the start and end; equal axis scales."""
-    fig, ax = plt.subplots(figsize=(12, 6.5))
+    """Left, the top view: the planned COG path (dashed), each correction's simulated one, the
+    plan's footholds (dots), start and ends, equal axis scales. Right, what the top view cannot
+    show at its scale: each run's along-track and cross-track deviation from the plan (mm)
+    against the planned distance."""
+    fig = plt.figure(figsize=(13, 6.2))
+    grid = fig.add_gridspec(2, 2, width_ratios=(1.0, 1.05), left=0.06, right=0.985, bottom=0.22,
+                            top=0.9, wspace=0.2, hspace=0.3)
+    ax = fig.add_subplot(grid[:, 0])
     td = np.asarray(plan.touchdowns, dtype=np.float64)
     if td.size:
-        ax.scatter(td[:, 3], td[:, 4], s=14, color="0.55", zorder=1, label="planned footholds")
+        ax.scatter(td[:, 3], td[:, 4], s=12, color="0.6", zorder=1, label="planned footholds")
     xy = np.asarray(plan.positions)[:, :2]
     ax.plot(xy[:, 0], xy[:, 1], "k--", lw=1.4, zorder=3, label="plan")
     ax.plot(*xy[0], "ko", ms=5, zorder=4)
+    ax_along, ax_lateral = fig.add_subplot(grid[0, 1]), fig.add_subplot(grid[1, 1])
+    handles = []
     for c, log in logs.items():
         m = metrics["corrections"][c]
         per_m = m["heading_drift_deg_per_m"]
         label = c if per_m is None else (f"{c}: heading {per_m:+.2f} deg/m, "
                                          f"lateral {m['lateral_drift_m_per_m'] * 1e3:+.1f} mm/m, "
                                          f"along {m['along_track_error_m_per_m'] * 1e3:+.1f} mm/m")
-        ax.plot(log.p_WB[:, 0], log.p_WB[:, 1], color=COLOURS.get(c), lw=1.1, zorder=2, label=label)
-        ax.plot(*log.p_WB[-1, :2], "o", color=COLOURS.get(c), ms=4, zorder=4)
+        colour = COLOURS.get(c)
+        line, = ax.plot(log.p_WB[:, 0], log.p_WB[:, 1], color=colour, lw=1.1, zorder=2)
+        ax.plot(*log.p_WB[-1, :2], "o", color=colour, ms=4, zorder=4)
+        s, along, lateral = path_deviation(log)
+        ax_along.plot(s, along * 1e3, color=colour, lw=1.0)
+        ax_lateral.plot(s, lateral * 1e3, color=colour, lw=1.0)
+        line.set_label(label)
+        handles.append(line)
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("x (m, world)")
     ax.set_ylabel("y (m, world)")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-    ax.set_title(f"Body (COG) path from above: {plan.gait} gait, {plan.distance:.3f} m planned\n"
-                 f"{_robot_label(robot)}; dots: start, ends", fontsize=10)
-    fig.tight_layout()
+    ax.set_title(f"COG path from above: {plan.gait} gait, {plan.distance:.3f} m planned", fontsize=10)
+    for a, what in ((ax_along, "along-track (ahead +)"), (ax_lateral, "cross-track (left +)")):
+        a.axhline(0.0, color="k", lw=1.0, ls="--")
+        a.set_ylabel(f"{what}, mm", fontsize=9)
+        a.grid(alpha=0.3)
+    ax_along.set_title("displacement error against the plan", fontsize=10)
+    ax_lateral.set_xlabel("planned distance along the path (m)")
+    fig.legend(handles=ax.get_legend_handles_labels()[0], fontsize=8, loc="lower center", ncol=2,
+               frameon=False, bbox_to_anchor=(0.5, 0.0))
+    fig.suptitle(f"{_robot_label(robot)}; dots: start, ends; drift per metre of planned path",
+                 fontsize=10)
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return {"file": path.name}
