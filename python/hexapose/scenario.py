@@ -10,8 +10,8 @@ format (its comments document every key); in short:
     [goal]     position (m, W), attitude_deg, convention
     [motion]   duration (s), profile, rotation, control_rate (Hz), settle (s),
                hold (s), corrections
-    [sim]?     overrides of `SimSettings` (timestep, integrator, solref, solimp,
-               friction, condim)
+    [sim]?     overrides of `SimSettings` (timestep, integrator, servo_setpoint, contact,
+               noslip_iterations, noslip_tolerance, solref, solimp, friction, condim)
     [sensor]?  noise_deg, bias_deg (deg, heading/roll/pitch), seed
 
 Degrees exist only in the file (`*_deg`); every `Scenario` field is SI.
@@ -31,7 +31,7 @@ from .errors import HexaposeError
 from .files import read_text_file
 from .robot_file import ATTITUDE_CONVENTIONS, RobotSpec, _frozen, _Validator
 from .sim.imu import ImuSettings
-from .sim.mjcf import CONDIMS, INTEGRATORS, SimSettings
+from .sim.mjcf import CONDIMS, CONTACT_MODELS, INTEGRATORS, SERVO_SETPOINTS, SimSettings
 
 __all__ = [
     "ScenarioFileError",
@@ -226,6 +226,14 @@ def _parse_sim(v: _ScenarioValidator, t: dict[str, Any]) -> SimSettings:
         values["timestep"] = v.positive(t, "sim.timestep")
     if "integrator" in t:
         values["integrator"] = v.choice(t, "sim.integrator", INTEGRATORS)
+    if "servo_setpoint" in t:
+        values["servo_setpoint"] = v.choice(t, "sim.servo_setpoint", SERVO_SETPOINTS)
+    if "contact" in t:
+        values["contact"] = v.choice(t, "sim.contact", CONTACT_MODELS)
+    if "noslip_iterations" in t:
+        values["noslip_iterations"] = v.integer(t, "sim.noslip_iterations")
+    if "noslip_tolerance" in t:
+        values["noslip_tolerance"] = v.positive(t, "sim.noslip_tolerance")
     if "condim" in t:
         condim = v.integer(t, "sim.condim")
         if condim not in CONDIMS:

@@ -21,9 +21,11 @@ Foot geoms (the only geoms that collide, and only with the ground):
 - sphere:   a sphere of radius R centred at the foot centre;
 - cylinder: a cylinder of radius R, width 2 R (as in the URDF), axis along the
             tibia frame's y axis (the knee axis), centred at the foot centre;
-- point:    a sphere of `POINT_FOOT_RADIUS` (1 mm) whose centre is that far back
-            from the tip along the tibia, so its lowest point is the tip when the
-            tibia points straight down. MuJoCo needs a surface to make a contact.
+- point:    a sphere of `POINT_FOOT_RADIUS` (0.01 mm) whose centre is that far back
+            from the tip along the tibia. MuJoCo needs a surface to make a contact;
+            at that size the contact is within 0.01 mm of the tip at any tibia
+            angle, so it is a point foot to the simulation's accuracy (a 1 mm
+            sphere, as this was before, rolls like the R = 1 mm foot it is).
 
 Collision filter: feet have contype 1 / conaffinity 2, the ground contype 2 /
 conaffinity 1, every other geom 0 / 0. MuJoCo makes a contact when
@@ -52,6 +54,16 @@ a stiff solimp, friction 1 tangential with condim 3 (normal plus two tangential
 directions). No torsional or rolling friction: a rigid sphere on rigid ground
 rolls freely and spins about the normal freely, and the leg's joints are what
 constrain the tibia; condim 4 or 6 would add a resistance the real foot lacks.
+`contact = "noslip"` (the default) adds MuJoCo's no-slip solver (`noslip_iterations`,
+`noslip_tolerance`), which removes the creep of MuJoCo's soft friction: without it
+a loaded foot slides sideways under a tangential load far inside the friction cone
+(|f_t| / f_n near 0.05 against a coefficient of 1), where a rigid foot sticks;
+`contact = "soft"` is MuJoCo's plain soft contact (docs/experiment.md compares the two).
+
+Integration: RK4 by default. The semi-implicit integrators (`implicitfast`,
+`implicit`, `Euler`) give the servos a tracking lag proportional to the step,
+which moved the headline reductions by about 4 points per halving of dt; RK4 gives the same numbers to 0.1 point from
+1 ms to 0.25 ms (docs/experiment.md, convergence).
 """
 
 from __future__ import annotations
@@ -67,6 +79,8 @@ __all__ = [
     "SimSettings",
     "INTEGRATORS",
     "CONDIMS",
+    "SERVO_SETPOINTS",
+    "CONTACT_MODELS",
     "POINT_FOOT_RADIUS",
     "GROUND_GEOM",
     "BASE_BODY",
@@ -76,9 +90,13 @@ __all__ = [
     "foot_tip_site_names",
 ]
 
-INTEGRATORS = ("implicitfast", "implicit", "Euler", "RK4")
+INTEGRATORS = ("RK4", "implicitfast", "implicit", "Euler")
 CONDIMS = (1, 3, 4, 6)
-POINT_FOOT_RADIUS = 0.001  # m, the collision sphere of a point foot
+SERVO_SETPOINTS = ("interpolated", "hold")
+"""How a servo's setpoint moves between two control instants (`sim/playback.py`)."""
+CONTACT_MODELS = ("noslip", "soft")
+"""MuJoCo's soft contacts with its no-slip solver, or without it."""
+POINT_FOOT_RADIUS = 1e-5  # m, the collision sphere of a point foot
 GROUND_GEOM = "ground"
 BASE_BODY = "base_link"
 BASE_JOINT = "base"
@@ -105,8 +123,9 @@ class SimSettings:
 
     timestep: float = 0.0005
     """s, physics step."""
-    integrator: str = "implicitfast"
-    """One of `INTEGRATORS`; implicitfast treats the servo damping implicitly."""
+    integrator: str = "RK4"
+    """One of `INTEGRATORS`; RK4 converges in dt where the semi-implicit ones lag by O(dt)
+    (module doc)."""
     solref: tuple[float, float] = (0.002, 1.0)
     """Contact (time constant s, damping ratio): stiff and critically damped. The
     time constant must stay >= 2 timesteps or MuJoCo softens it silently."""
@@ -117,6 +136,20 @@ class SimSettings:
     condim: int = 3
     """Contact dimensionality of the feet: 1 frictionless, 3 tangential, 4 + torsional,
     6 + rolling."""
+    servo_setpoint: str = "interpolated"
+    """One of `SERVO_SETPOINTS`. "interpolated": the setpoint (angle and feed-forward
+    velocity) moves linearly from each control command to the next, taken at the middle
+    of every physics step, so the servo follows the planned motion without a hold lag;
+    "hold": each command is held until the next (zero-order hold at the control rate, a
+    servo that latches its commands: lags the plan by half a control period). Both are
+    independent of `timestep` (with RK4)."""
+    contact: str = "noslip"
+    """One of `CONTACT_MODELS` (module doc): "noslip" (rigid feet stick inside the friction
+    cone) or "soft" (MuJoCo's default, loaded feet creep)."""
+    noslip_iterations: int = 50
+    """Iterations of MuJoCo's no-slip solver (with contact = "noslip"), >= 1."""
+    noslip_tolerance: float = 1e-8
+    """Its convergence tolerance, > 0 (MuJoCo's default is 1e-6)."""
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.timestep) and self.timestep > 0.0):
@@ -124,6 +157,19 @@ class SimSettings:
         if self.integrator not in INTEGRATORS:
             raise ValueError(f"SimSettings.integrator {self.integrator!r} is not one of "
                              f"{', '.join(INTEGRATORS)}")
+        if self.servo_setpoint not in SERVO_SETPOINTS:
+            raise ValueError(f"SimSettings.servo_setpoint {self.servo_setpoint!r} is not one of "
+                             f"{', '.join(SERVO_SETPOINTS)}")
+        if self.contact not in CONTACT_MODELS:
+            raise ValueError(f"SimSettings.contact {self.contact!r} is not one of "
+                             f"{', '.join(CONTACT_MODELS)}")
+        if isinstance(self.noslip_iterations, bool) or not isinstance(self.noslip_iterations, int) \
+                or self.noslip_iterations < 1:
+            raise ValueError(f"SimSettings.noslip_iterations must be an integer >= 1, got "
+                             f"{self.noslip_iterations!r} (50 is converged on the default robot)")
+        if not (math.isfinite(self.noslip_tolerance) and self.noslip_tolerance > 0.0):
+            raise ValueError(f"SimSettings.noslip_tolerance must be finite and > 0, got "
+                             f"{self.noslip_tolerance!r}")
         if self.condim not in CONDIMS:
             raise ValueError(f"SimSettings.condim {self.condim!r} is not one of {CONDIMS}")
         for field, values, n in (("solref", self.solref, 2), ("solimp", self.solimp, 5),
@@ -165,8 +211,12 @@ def robot_to_mjcf(spec: RobotSpec, sim: SimSettings | None = None) -> str:
     ))
     # MJCF defaults to degrees; every angle below is in radians
     ET.SubElement(root, "compiler", angle="radian", inertiafromgeom="false", autolimits="false")
-    ET.SubElement(root, "option", timestep=_num(sim.timestep), integrator=sim.integrator,
+    option = dict(timestep=_num(sim.timestep), integrator=sim.integrator,
                   gravity=_vec((0.0, 0.0, _GRAVITY)))
+    if sim.contact == "noslip":
+        option.update(noslip_iterations=str(sim.noslip_iterations),
+                      noslip_tolerance=_num(sim.noslip_tolerance))
+    ET.SubElement(root, "option", **option)
     _visual_assets(root)
 
     world = ET.SubElement(root, "worldbody")

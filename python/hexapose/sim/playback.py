@@ -1,8 +1,12 @@
 """Playing a joint trajectory on the simulated robot, recorded at the control instants.
 
-Shared by the experiment (a body move) and walking: command k (angles and feed-forward
-velocities) is held from control instant k to k + 1 (zero-order hold), then the last one for
-the hold. At every instant, before its command acts: body pose, the IMU's reading, measured
+Shared by the experiment (a body move) and walking. The servo setpoint between control
+instants k and k + 1 follows `SimSettings.servo_setpoint`:
+- "interpolated" (default): angles and feed-forward velocities move linearly from command k to
+  command k + 1, and every physics step gets the value at its middle (the mean of the linear
+  setpoint over the step), so the setpoint is the same function of time for any timestep;
+- "hold": command k is held from instant k to k + 1 (zero-order hold at the control rate).
+After the motion the last command (zero velocity) is held for the hold. At every instant, before its command acts: body pose, the IMU's reading, measured
 joint angles and the servo torques of the step that ended there; every `contact_every`
 instants the foot contacts (costly: about 0.2 ms a readout) and each foot's slip velocity.
 """
@@ -90,6 +94,7 @@ def play(sim: SimRobot, imu: Imu, q: np.ndarray, qd: np.ndarray, times: np.ndarr
         snapshot_index=snapshot_index, snapshot_qpos=np.empty((len(snapshot_index), sim.model.nq)),
     )
     j_contact = j_snap = done = 0
+    interpolate = sim.settings.servo_setpoint == "interpolated"
     velocity6 = np.empty(6)
     for k in range(K):
         # sample the state at t_k, before the command of t_k acts
@@ -111,9 +116,11 @@ def play(sim: SimRobot, imu: Imu, q: np.ndarray, qd: np.ndarray, times: np.ndarr
             rec.snapshot_qpos[j_snap] = sim.data.qpos
             j_snap += 1
         # command and advance to the next control instant
-        if k < N:
-            sim.command(q[k], qd[k])
-        if k < K - 1:
+        if k < N - 1 and interpolate:
+            _step_interpolated(sim, q[k], qd[k], q[k + 1], qd[k + 1], int(steps[k]))
+        elif k < K - 1:
+            if k < N:
+                sim.command(q[k], qd[k])
             sim.step(int(steps[k]) if k < N - 1 else steps_per_control)
         done += 1
         if on_progress is not None and done >= _PROGRESS_CHUNK:
@@ -122,6 +129,17 @@ def play(sim: SimRobot, imu: Imu, q: np.ndarray, qd: np.ndarray, times: np.ndarr
     if on_progress is not None and done:
         on_progress(done)
     return rec
+
+
+def _step_interpolated(sim: SimRobot, q0: np.ndarray, qd0: np.ndarray, q1: np.ndarray,
+                       qd1: np.ndarray, n_steps: int) -> None:
+    """Advance `n_steps` physics steps from control instant k to k + 1, the servo setpoint
+    (angles and feed-forward velocities) interpolated linearly between the two commands and
+    taken at the middle of each physics step (the step's mean setpoint)."""
+    for j in range(n_steps):
+        f = (j + 0.5) / n_steps
+        sim.command(q0 + f * (q1 - q0), qd0 + f * (qd1 - qd0))
+        sim.step(1)
 
 
 def slip_velocities(sim: SimRobot, p_WA: np.ndarray, buffer: np.ndarray) -> np.ndarray:
