@@ -12,6 +12,13 @@ Reduction against `none`, per axis (MATH.md section 6):
     rms:      1 - rms(e_c)  / rms(e_none)   over the motion
     final:    1 - |final_c| / |final_none|
 in percent, next to the paper's 55.46 / 5.68 / 1.8 % (heading / roll / pitch).
+Floor-referenced reduction, per axis, from the error time series over the motion:
+    floor_referenced: 1 - rms(e_c - e_point) / rms(e_none - e_point)
+with e_point the error of the point-foot reference run (the same plan on the same robot with
+point feet, `runner.point_foot_reference`): the share of the round feet's own error that the
+correction removes. It is not fooled by errors that cancel: a correction that leaves the
+robot exactly where a point foot would be scores 100 %, even where `none`'s error happens to
+fall below the point foot's.
 """
 
 from __future__ import annotations
@@ -26,7 +33,7 @@ from ..scenario import Scenario
 from ..sim.playback import CONTACT_PERIOD_S
 from .runner import CorrectionLog
 
-__all__ = ["compute_metrics", "attitude_errors", "AXES", "PAPER_REDUCTION_PERCENT",
+__all__ = ["compute_metrics", "attitude_errors", "floor_referenced_reduction", "AXES", "PAPER_REDUCTION_PERCENT",
            "FINAL_WINDOW_S", "UNLOADED_N", "METRICS_SCHEMA"]
 
 METRICS_SCHEMA = 1
@@ -156,6 +163,34 @@ def _torque_block(log: CorrectionLog, robot: Robot) -> dict[str, Any]:
     }
 
 
+def floor_referenced_reduction(e_c: np.ndarray, e_none: np.ndarray,
+                               e_point: np.ndarray) -> float | None:
+    """Percent, 1 - rms(e_c - e_point) / rms(e_none - e_point), for error series (K,) sampled
+    at the same instants (any unit); None when `none` is exactly the point foot's."""
+    e_c, e_none, e_point = (np.asarray(x, dtype=np.float64) for x in (e_c, e_none, e_point))
+    if not e_c.shape == e_none.shape == e_point.shape or e_c.ndim != 1:
+        raise ValueError(f"error series must be (K,) of one length, got {e_c.shape}, "
+                         f"{e_none.shape}, {e_point.shape}")
+    excess_none = math.sqrt(float(np.mean((e_none - e_point) ** 2)))
+    if excess_none == 0.0:
+        return None
+    return 100.0 * (1.0 - math.sqrt(float(np.mean((e_c - e_point) ** 2))) / excess_none)
+
+
+def _excess_over_point_deg(log: CorrectionLog, reference: CorrectionLog) -> dict[str, float]:
+    """Per axis, deg: rms(e_c - e_point) over the motion."""
+    d = np.degrees(_wrap(attitude_errors(log) - attitude_errors(reference)))[:log.n_motion]
+    return {axis: float(np.sqrt(np.mean(d[:, j] ** 2))) for j, axis in enumerate(AXES)}
+
+
+def _floor_reduction(log: CorrectionLog, none: CorrectionLog,
+                     reference: CorrectionLog) -> dict[str, float | None]:
+    n = log.n_motion
+    e_c, e_none, e_point = (attitude_errors(x)[:n] for x in (log, none, reference))
+    return {axis: floor_referenced_reduction(e_c[:, j], e_none[:, j], e_point[:, j])
+            for j, axis in enumerate(AXES)}
+
+
 def _reduction(ours: dict[str, Any], none: dict[str, Any]) -> dict[str, Any]:
     def ratio(a: float | None, b: float | None) -> float | None:
         if a is None or b is None or b == 0.0:
@@ -172,8 +207,11 @@ def _reduction(ours: dict[str, Any], none: dict[str, Any]) -> dict[str, Any]:
     }
 
 
-def compute_metrics(robot: Robot, scenario: Scenario, logs: dict[str, CorrectionLog]) -> dict[str, Any]:
-    """All the numbers of a run, JSON-ready, keys named with their units."""
+def compute_metrics(robot: Robot, scenario: Scenario, logs: dict[str, CorrectionLog],
+                    reference: CorrectionLog | None = None) -> dict[str, Any]:
+    """All the numbers of a run, JSON-ready, keys named with their units. `reference`: the
+    point-foot reference run (None for a robot with point feet, whose `none` is its own
+    floor), for the floor-referenced reductions."""
     m = scenario.motion
     out: dict[str, Any] = {
         "schema": METRICS_SCHEMA,
@@ -181,6 +219,11 @@ def compute_metrics(robot: Robot, scenario: Scenario, logs: dict[str, Correction
                      "rotation": m.rotation, "control_rate_Hz": m.control_rate,
                      "settle_s": m.settle, "hold_s": m.hold, "timestep_s": scenario.sim.timestep,
                      "physics_steps_per_control": scenario.physics_steps_per_control,
+                     "integrator": scenario.sim.integrator,
+                     "servo_setpoint": scenario.sim.servo_setpoint,
+                     "contact": scenario.sim.contact,
+                     "noslip_iterations": scenario.sim.noslip_iterations,
+                     "noslip_tolerance": scenario.sim.noslip_tolerance,
                      "friction": list(scenario.sim.friction),
                      "imu_noise_deg": list(scenario.sensor.noise_deg),
                      "imu_bias_deg": list(scenario.sensor.bias_deg), "imu_seed": scenario.sensor.seed},
@@ -199,6 +242,10 @@ def compute_metrics(robot: Robot, scenario: Scenario, logs: dict[str, Correction
             "reduction_mean_abs": "1 - mean|e_c|/mean|e_none| over the motion (the paper's)",
             "reduction_rms": "1 - rms(e_c)/rms(e_none) over the motion",
             "reduction_final": "1 - |final_c|/|final_none|",
+            "reduction_floor_referenced": "1 - rms(e_c - e_point)/rms(e_none - e_point) over the "
+                                          "motion, e_point the point-foot reference run's error",
+            "point_foot_reference": "the same plan on the robot with point feet (correction "
+                                    "`none`, which every correction equals for point feet)",
             "feed_forward": "qd = np.gradient(q, t): central differences, one-sided at the ends; "
                             "0 from the last motion instant on",
             "contacts": "over the motion, sampled every contact sample_period_s",
@@ -223,6 +270,17 @@ def compute_metrics(robot: Robot, scenario: Scenario, logs: dict[str, Correction
             "sim_clock_misalignment_s": float(np.max(np.abs(log.sim_times - log.times))),
             "mujoco_warnings": dict(log.warnings),
         }
+    if reference is not None:
+        if not np.array_equal(reference.times, next(iter(logs.values())).times):
+            raise AssertionError("the point-foot reference was sampled at other times")
+        out["point_foot_reference"] = {
+            "attitude": _attitude_block(reference, relative=False),
+            "position": _position_block(reference, relative=False),
+            "mujoco_warnings": dict(reference.warnings),
+        }
+        for c, log in logs.items():
+            out["corrections"][c]["attitude_excess_over_point_foot_rms_deg"] = \
+                _excess_over_point_deg(log, reference)
     if "none" in logs:
         base = out["corrections"]["none"]
         for c, block in out["corrections"].items():
@@ -231,4 +289,7 @@ def compute_metrics(robot: Robot, scenario: Scenario, logs: dict[str, Correction
             block["reduction_vs_none"] = _reduction(block["attitude"], base["attitude"])
             block["reduction_vs_none_relative_to_settled_start"] = _reduction(
                 block["attitude_relative_to_settled_start"], base["attitude_relative_to_settled_start"])
+            if reference is not None:
+                block["reduction_floor_referenced_percent"] = _floor_reduction(
+                    logs[c], logs["none"], reference)
     return out

@@ -15,6 +15,9 @@ from ..scenario import Scenario
 from .metrics import AXES, FINAL_WINDOW_S, PAPER_REDUCTION_PERCENT, UNLOADED_N
 from .runner import CorrectionLog
 
+REFERENCE_PREFIX = "point_foot_reference"
+"""log.npz names the point-foot reference run's arrays `<this>.<name>`."""
+
 __all__ = ["write_run_folder", "write_json", "timeseries_columns", "write_timeseries",
            "summary_table", "sweep_summary_table", "RUN_FILES"]
 
@@ -72,9 +75,13 @@ def write_timeseries(path: pathlib.Path, robot: Robot, logs: dict[str, Any],
     np.savetxt(path, np.hstack(blocks), delimiter=",", header=header, comments="", fmt="%.10g")
 
 
-def _write_log(path: pathlib.Path, logs: dict[str, CorrectionLog]) -> None:
+def _write_log(path: pathlib.Path, logs: dict[str, CorrectionLog],
+               reference: CorrectionLog | None = None) -> None:
     arrays: dict[str, np.ndarray] = {}
-    for c, log in logs.items():
+    runs = dict(logs)
+    if reference is not None:
+        runs[REFERENCE_PREFIX] = reference
+    for c, log in runs.items():
         for name in ("times", "plan_positions", "plan_euler", "p_WB", "euler", "euler_true",
                      "q_meas", "torques", "contact_index",
                      "normal_force", "tangential_force_W", "p_WA", "in_contact", "slip_velocity_W"):
@@ -104,7 +111,11 @@ def _report_md(metrics: dict[str, Any], wall_s: float) -> str:
               "| setting | value |", "| --- | --- |",
               f"| motion | {sc['duration_s']:g} s, profile `{sc['profile']}`, rotation `{sc['rotation']}` |",
               f"| control | {sc['control_rate_Hz']:g} Hz, {sc['physics_steps_per_control']} physics steps of "
-              f"{sc['timestep_s']:g} s each, zero-order hold; feed-forward velocity by central differences |",
+              f"{sc['timestep_s']:g} s each ({sc['integrator']}), servo setpoint `{sc['servo_setpoint']}`; "
+              "feed-forward velocity by central differences |",
+              f"| contact | `{sc['contact']}`"
+              + (f" ({sc['noslip_iterations']} no-slip iterations, tolerance {sc['noslip_tolerance']:g})"
+                 if sc['contact'] == 'noslip' else "") + " |",
               f"| settle / hold | {sc['settle_s']:g} s / {sc['hold_s']:g} s |",
               f"| feet | {rb['foot_shape']}, R = {rb['foot_radius_m'] * 1e3:g} mm |",
               f"| servos | kp {rb['servo']['kp_Nm_per_rad']:g} N m/rad, damping "
@@ -115,23 +126,29 @@ def _report_md(metrics: dict[str, Any], wall_s: float) -> str:
               f"| corrections | {', '.join(names)} |", ""]
 
     if any("reduction_vs_none" in b for b in corr.values()):
+        floor = "point_foot_reference" in metrics
         lines += ["## Attitude error reduction against `none` (%)", "",
                   "Reduction = 1 - E_c / E_none per axis (heading / roll / pitch), with E the mean |error| "
                   "over the motion (the paper's definition), the RMS error over the motion, or |final error| "
-                  f"(mean over the last {FINAL_WINDOW_S:g} s of the hold). Positive: the correction helps.", "",
-                  "| correction | mean abs (paper def.) h / r / p | RMS h / r / p | final h / r / p |"
-                  " RMS, rel. to settled start h / r / p |",
-                  "| --- | --- | --- | --- | --- |"]
+                  f"(mean over the last {FINAL_WINDOW_S:g} s of the hold). Positive: the correction helps. "
+                  "Floor-referenced = 1 - rms(e_c - e_point) / rms(e_none - e_point) over the motion, e_point "
+                  "the error of the same plan on the robot with point feet: the share of the round feet's "
+                  "own error the correction removes (100 %: the body moves as on point feet).", "",
+                  "| correction | mean abs (paper def.) h / r / p | floor-referenced h / r / p | RMS h / r / p |"
+                  " final h / r / p | RMS, rel. to settled start h / r / p |",
+                  "| --- | --- | --- | --- | --- | --- |"]
         for c, b in corr.items():
             if "reduction_vs_none" not in b:
                 continue
             r, rr = b["reduction_vs_none"], b["reduction_vs_none_relative_to_settled_start"]
-            cells = [" / ".join(_pct(r[k][a]) for a in AXES) for k in ("mean_abs_percent", "rms_percent",
-                                                                        "final_percent")]
+            fr = b.get("reduction_floor_referenced_percent", {})
+            cells = [" / ".join(_pct(r["mean_abs_percent"][a]) for a in AXES),
+                     " / ".join(_pct(fr.get(a)) for a in AXES) if floor else "- (point feet)"]
+            cells += [" / ".join(_pct(r[k][a]) for a in AXES) for k in ("rms_percent", "final_percent")]
             cells.append(" / ".join(_pct(rr["rms_percent"][a]) for a in AXES))
             lines.append(f"| `{c}` | " + " | ".join(cells) + " |")
         p = PAPER_REDUCTION_PERCENT
-        lines += [f"| the paper (hardware, its correction) | {p['heading']} / {p['roll']} / {p['pitch']} | - | - | - |",
+        lines += [f"| the paper (hardware, its correction) | {p['heading']} / {p['roll']} / {p['pitch']} | - | - | - | - |",
                   ""]
 
     lines += ["## Attitude errors over the motion (deg)", "",
@@ -144,6 +161,15 @@ def _report_md(metrics: dict[str, Any], wall_s: float) -> str:
             lines.append(f"| `{c}` | {a} | {_fmt(s['mean_abs_deg'])} | {_fmt(s['rms_deg'])} | "
                          f"{_fmt(s['max_abs_deg'])} | {_fmt(b['attitude']['final_deg'][a])} | "
                          f"{_fmt(s_rel['rms_deg'])} | {_fmt(b['settled_start_deg'][a])} |")
+    if "point_foot_reference" in metrics:
+        ref = metrics["point_foot_reference"]["attitude"]
+        for a in AXES:
+            st = ref["motion"][a]
+            lines.append(f"| point-foot reference | {a} | {_fmt(st['mean_abs_deg'])} | {_fmt(st['rms_deg'])} | "
+                         f"{_fmt(st['max_abs_deg'])} | {_fmt(ref['final_deg'][a])} | - | - |")
+        lines += ["", "RMS of e_c - e_point over the motion (deg, heading / roll / pitch): " + "; ".join(
+            f"`{c}` " + " / ".join(_fmt(b["attitude_excess_over_point_foot_rms_deg"][a]) for a in AXES)
+            for c, b in corr.items())]
     lines += ["", "During the hold (RMS, deg): " + "; ".join(
         f"`{c}` " + " / ".join(_fmt(b["attitude"]["hold"][a]["rms_deg"]) for a in AXES)
         for c, b in corr.items()), ""]
@@ -205,11 +231,13 @@ def _report_md(metrics: dict[str, Any], wall_s: float) -> str:
 
 
 def write_run_folder(out: pathlib.Path, robot: Robot, scenario: Scenario,
-                     logs: dict[str, CorrectionLog], metrics: dict[str, Any], wall_s: float) -> None:
-    """Write every file of `RUN_FILES` but the figures (already drawn) into `out`."""
+                     logs: dict[str, CorrectionLog], metrics: dict[str, Any], wall_s: float,
+                     reference: CorrectionLog | None = None) -> None:
+    """Write every file of `RUN_FILES` but the figures (already drawn) into `out`;
+    `reference`, the point-foot reference run, goes into log.npz."""
     write_json(out / "metrics.json", metrics)
     write_timeseries(out / "timeseries.csv", robot, logs)
-    _write_log(out / "log.npz", logs)
+    _write_log(out / "log.npz", logs, reference)
     (out / "robot.toml").write_text(robot.spec.text, encoding="utf-8")
     (out / "scenario.toml").write_text(scenario.text, encoding="utf-8")
     (out / "report.md").write_text(_report_md(metrics, wall_s), encoding="utf-8")
@@ -227,7 +255,8 @@ def summary_table(metrics: dict[str, Any], wall_s: float = 0.0):
     p = PAPER_REDUCTION_PERCENT
     table = Table(title=f"{sc['name']} on {rb['name']} ({rb['foot_shape']} R = {rb['foot_radius_m'] * 1e3:g} mm, "
                         f"kp {rb['servo']['kp_Nm_per_rad']:g})",
-                  caption=f"reduction = 1 - mean|e_c|/mean|e_none| over the motion; the paper: "
+                  caption=f"red. = 1 - mean|e_c|/mean|e_none| over the motion (the paper's) / floor-referenced, "
+                          f"1 - rms(e_c - e_point)/rms(e_none - e_point); the paper: "
                           f"{p['heading']} / {p['roll']} / {p['pitch']} %"
                           + (f"; {wall_s:.1f} s wall" if wall_s else ""))
     table.add_column("correction")
@@ -240,7 +269,9 @@ def summary_table(metrics: dict[str, Any], wall_s: float = 0.0):
     for c, b in metrics["corrections"].items():
         rms = [f"{b['attitude']['motion'][a]['rms_deg']:.4f}" for a in AXES]
         red = b.get("reduction_vs_none", {}).get("mean_abs_percent", {})
-        reds = [_pct(red.get(a)) if red else "-" for a in AXES]
+        floor = b.get("reduction_floor_referenced_percent", {})
+        reds = [(_pct(red.get(a)) + (f" / {_pct(floor.get(a))}" if floor else "")) if red else "-"
+                for a in AXES]
         ct = b["contacts"]
         table.add_row(c, *rms, *reds, f"{ct['min_normal_force_any_N']:.2f}",
                       f"{100 * ct['unloaded_share_any']:.1f}")

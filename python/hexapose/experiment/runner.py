@@ -6,17 +6,22 @@ Per correction (docs/experiment.md, MATH.md section 6):
    differences at the control instants, first-order one-sided at the two ends (so the
    linear profile's start velocity is commanded at once, as the paper's servos see it).
 2. A fresh `SimRobot`: reset at the start pose with q[0], settle `motion.settle` s holding
-   q[0], play q at the control rate (each command held for the physics steps up to the
-   next control instant), then hold q[-1] (zero velocity) for `motion.hold` s.
+   q[0], play q at the control rate (the servo setpoint between two commands as
+   `[sim] servo_setpoint` says, `sim/playback.py`), then hold q[-1] (zero velocity) for
+   `motion.hold` s.
 3. Sampled at every control instant t_k (s from the start of the motion), before the
    command of t_k is applied: body position and rotation (MuJoCo state, exact at t_k), the
    IMU reading (the scenario's noise model, seeded), measured joint angles, and the servo
    torques of the step that ended at t_k. Every `CONTACT_PERIOD_S` the foot contacts
    (costly) and each foot's slip velocity are read as well.
+4. The point-foot reference: unless the robot already has point feet, the same plan is
+   solved and played in the same way on the robot with point feet (`point_foot_robot`),
+   the floor the floor-referenced reductions are measured from (metrics.py).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import datetime
 import pathlib
 import sys
@@ -30,6 +35,7 @@ from .. import _core
 from ..errors import HexaposeError
 from ..pose import Pose
 from ..robot import Robot, check_corrections
+from ..robot_file import FootSpec
 from ..scenario import Scenario, load_scenario_file
 from ..scenarios import DEFAULT_SCENARIO, packaged_scenario_path
 from ..sim import Imu, SettleReport, SimRobot
@@ -37,10 +43,14 @@ from ..sim.playback import CONTACT_PERIOD_S, feedforward_velocity, play
 from ..trajectory import Trajectory, plan
 
 __all__ = ["CorrectionLog", "ExperimentResult", "run", "simulate_correction", "plan_for",
+           "point_foot_robot", "REFERENCE_CORRECTION",
            "CONTACT_PERIOD_S", "SNAPSHOT_PERIOD_S", "default_scenario"]
 
 SNAPSHOT_PERIOD_S = 0.5
 """s, the paper's Figure 5 shows the robot this often."""
+REFERENCE_CORRECTION = "none"
+"""The point-foot reference is solved with this; with point feet every correction gives the
+same joint angles (tested), so the choice does not matter."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -117,6 +127,17 @@ def plan_for(robot: Robot, scenario: Scenario) -> tuple[Pose, Pose, Trajectory]:
     return start, goal, trajectory
 
 
+def point_foot_robot(robot: Robot) -> Robot | None:
+    """`robot` with point feet, everything else the same (the reference of the
+    floor-referenced reductions); None when its feet are points already."""
+    spec = robot.spec
+    if spec.foot.shape == "point":
+        return None
+    note = "# the point-foot reference of this robot: [foot] replaced by a point foot\n"
+    return Robot(dataclasses.replace(spec, foot=FootSpec(shape="point", radius=0.0),
+                                     text=note + spec.text))
+
+
 def simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory,
                         correction: str,
                         on_progress: Callable[[int], None] | None = None) -> CorrectionLog:
@@ -174,6 +195,8 @@ class ExperimentResult:
     metrics: dict[str, Any]
     logs: dict[str, CorrectionLog] = field(default_factory=dict, repr=False)
     """Per correction, the raw measurements (empty for a sweep)."""
+    reference: CorrectionLog | None = field(default=None, repr=False)
+    """The point-foot reference run (None for a sweep or a point-foot robot)."""
     points: list["ExperimentResult"] = field(default_factory=list, repr=False)
     """A sweep's grid points, in order (empty for a single run)."""
     wall_time_s: float = 0.0
@@ -229,18 +252,27 @@ def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections:
             task = progress.add_task(f"{label}{c:>9}", total=n_samples)
         advance = (lambda k, task=task: progress.update(task, advance=k)) if task is not None else None
         logs[c] = simulate_correction(robot, scenario, trajectory, c, advance)
+    reference = None
+    point_robot = point_foot_robot(robot)
+    if point_robot is not None:
+        task = None
+        if progress is not None:
+            task = progress.add_task(f"{label}{'point ref':>9}", total=n_samples)
+        advance = (lambda k, task=task: progress.update(task, advance=k)) if task is not None else None
+        reference = simulate_correction(point_robot, scenario, trajectory, REFERENCE_CORRECTION, advance)
     t_sim = time.perf_counter()
-    metrics = compute_metrics(robot, scenario, logs)
+    metrics = compute_metrics(robot, scenario, logs, reference)
     figures = {"attitude": attitude_figure(out / "attitude.png", logs, metrics)}
     t_fig = time.perf_counter()
     figures["snapshots"] = snapshots_figure(out / "snapshots.png", robot, logs)
     t_snap = time.perf_counter()
     metrics["figures"] = figures
-    write_run_folder(out, robot, scenario, logs, metrics, t_snap - wall0)
+    write_run_folder(out, robot, scenario, logs, metrics, t_snap - wall0, reference)
     t_end = time.perf_counter()
     timing = {"simulation_s": t_sim - wall0, "attitude_figure_s": t_fig - t_sim,
               "snapshots_s": t_snap - t_fig, "files_s": t_end - t_snap, "total_s": t_end - wall0}
-    return ExperimentResult(out=out, metrics=metrics, logs=logs, wall_time_s=t_end - wall0, timing=timing)
+    return ExperimentResult(out=out, metrics=metrics, logs=logs, reference=reference,
+                            wall_time_s=t_end - wall0, timing=timing)
 
 
 def run(robot: Robot | None = None, scenario: Scenario | None = None,

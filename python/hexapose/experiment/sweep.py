@@ -3,7 +3,10 @@
 Keys (aliases in brackets):
 - `foot_radius` [foot.radius]: m, >= 0. The robot keeps its round shape (a point robot
   becomes a sphere); 0 makes a point foot.
-- `servo_kp` [servo.kp]: N m/rad, > 0, the servos' proportional gain (damping unchanged).
+- `servo_kp` [servo.kp]: N m/rad, > 0, the servos' proportional gain, at the robot file's
+  damping ratio: damping = damping_file * sqrt(kp / kp_file), which keeps
+  zeta = damping / (2 sqrt(kp J)) constant for any joint inertia J (zeta = 1, critical, for
+  the default robot's J = 0.02 kg m^2 at kp 200, damping 4).
 - `friction` [sim.friction]: > 0, the tangential friction coefficient of feet and ground.
 - `profile` [motion.profile]: "linear" | "min_jerk".
 Each variant is made with `dataclasses.replace` on the robot spec or the scenario, and its
@@ -28,11 +31,12 @@ from ..robot_file import FootSpec, parse_robot_toml
 from ..scenario import PROFILES, Scenario, parse_scenario_toml
 from .metrics import AXES
 
-__all__ = ["SWEEP_KEYS", "parse_sweep", "apply_sweep_value", "run_sweep", "SWEEP_FILES"]
+__all__ = ["SWEEP_KEYS", "parse_sweep", "apply_sweep_value", "damping_at_same_ratio", "run_sweep",
+           "SWEEP_FILES"]
 
 SWEEP_KEYS: dict[str, str] = {
     "foot_radius": "foot radius, m (0 = point foot)",
-    "servo_kp": "servo proportional gain, N m/rad",
+    "servo_kp": "servo proportional gain, N m/rad, at the robot file's damping ratio",
     "friction": "tangential friction coefficient",
     "profile": "time scaling: " + " | ".join(PROFILES),
 }
@@ -116,6 +120,12 @@ def _checked(text: str, parse: Callable[[str], Any], check: Callable[[Any], bool
     return "# NOTE: this run overrode a setting of this file (see sweep.md)\n" + original
 
 
+def damping_at_same_ratio(servo: Any, kp: float) -> float:
+    """N m s/rad: the damping that gives a servo of gain `kp` the damping ratio `servo` has
+    (zeta = d / (2 sqrt(kp J)) at a fixed J scales d with sqrt(kp))."""
+    return float(servo.damping * math.sqrt(kp / servo.kp))
+
+
 def apply_sweep_value(robot: Robot, scenario: Scenario, key: str, value: Any) -> tuple[Robot, Scenario]:
     """The robot and scenario of one grid point."""
     spec = robot.spec
@@ -132,9 +142,10 @@ def apply_sweep_value(robot: Robot, scenario: Scenario, key: str, value: Any) ->
         text = _checked(text, parse_robot_toml, lambda s: s.foot == foot, spec.text)
         return Robot(dataclasses.replace(spec, foot=foot, text=text)), scenario
     if key == "servo_kp":
-        servo = dataclasses.replace(spec.servo, kp=value)
-        text = _checked(_patch_toml(spec.text, "servo", "kp", repr(float(value))), parse_robot_toml,
-                        lambda s: s.servo == servo, spec.text)
+        servo = dataclasses.replace(spec.servo, kp=value, damping=damping_at_same_ratio(spec.servo, value))
+        text = _patch_toml(_patch_toml(spec.text, "servo", "kp", repr(float(value))), "servo", "damping",
+                           repr(servo.damping))
+        text = _checked(text, parse_robot_toml, lambda s: s.servo == servo, spec.text)
         return Robot(dataclasses.replace(spec, servo=servo, text=text)), scenario
     if key == "friction":
         friction = (value,) + tuple(scenario.sim.friction[1:])
@@ -161,6 +172,8 @@ def _point_row(metrics: dict[str, Any]) -> dict[str, Any]:
             "reduction_mean_abs_percent": dict(red.get("mean_abs_percent", {})),
             "reduction_rms_percent": dict(red.get("rms_percent", {})),
             "reduction_final_percent": dict(red.get("final_percent", {})),
+            "reduction_floor_referenced_percent": dict(b.get("reduction_floor_referenced_percent", {})),
+            "excess_over_point_foot_rms_deg": dict(b.get("attitude_excess_over_point_foot_rms_deg", {})),
             "position_rms_m": b["position"]["motion"]["rms_m"],
             "min_normal_force_any_N": b["contacts"]["min_normal_force_any_N"],
             "unloaded_share_any": b["contacts"]["unloaded_share_any"],
@@ -215,6 +228,7 @@ def _write_csv(path: pathlib.Path, key: str, points: list[dict[str, Any]], corre
     header = [key, "correction"] + [f"rms_{a}_deg" for a in AXES] + [f"mean_abs_{a}_deg" for a in AXES] \
         + [f"final_{a}_deg" for a in AXES] + [f"reduction_mean_abs_{a}_percent" for a in AXES] \
         + [f"reduction_rms_{a}_percent" for a in AXES] \
+        + [f"reduction_floor_referenced_{a}_percent" for a in AXES] \
         + ["position_rms_m", "min_normal_force_N", "unloaded_share", "tangential_internal_mean_N", "error"]
     with path.open("w", newline="", encoding="utf-8") as f:
         w = csv.writer(f)
@@ -229,6 +243,7 @@ def _write_csv(path: pathlib.Path, key: str, points: list[dict[str, Any]], corre
                     + [row["final_deg"][a] for a in AXES] \
                     + [row["reduction_mean_abs_percent"].get(a, "") for a in AXES] \
                     + [row["reduction_rms_percent"].get(a, "") for a in AXES] \
+                    + [row["reduction_floor_referenced_percent"].get(a, "") for a in AXES] \
                     + [row["position_rms_m"], row["min_normal_force_any_N"], row["unloaded_share_any"],
                        row["tangential_internal_mean_N"], ""]
                 w.writerow([p["label"], c] + ["" if v is None else (repr(v) if isinstance(v, float) else v)
@@ -241,19 +256,23 @@ def _sweep_md(metrics: dict[str, Any]) -> str:
     lines = [f"# Sweep of `{sw['key']}` ({sw['description']})", "",
              f"Robot `{sw['robot']}`, scenario `{sw['scenario']}`. Each grid point is a full run in its "
              "folder (report.md, figures, metrics.json). RMS attitude errors over the motion (deg) and the "
-             "reduction against `none`, 1 - mean|e_c|/mean|e_none| (the paper's definition, %).", "",
+             "reduction against `none`, 1 - mean|e_c|/mean|e_none| (the paper's definition, %), and the "
+             "floor-referenced one, 1 - rms(e_c - e_point)/rms(e_none - e_point) with e_point the same plan "
+             "on point feet (%).", "",
              "![sweep](sweep.png)", "",
              f"| {sw['key']} | correction | RMS heading / roll / pitch (deg) | reduction h / r / p (%) |"
-             " min load (N) | unloaded (%) |",
-             "| --- | --- | --- | --- | --- | --- |"]
+             " floor-referenced h / r / p (%) | min load (N) | unloaded (%) |",
+             "| --- | --- | --- | --- | --- | --- | --- |"]
     for p in sw["points"]:
         if p["error"]:
-            lines.append(f"| {p['label']} | failed | {p['error']} | | | |")
+            lines.append(f"| {p['label']} | failed | {p['error']} | | | | |")
             continue
         for c, row in p["corrections"].items():
             red = row["reduction_mean_abs_percent"]
+            floor = row["reduction_floor_referenced_percent"]
             lines.append(f"| [{p['label']}]({p['folder']}/report.md) | `{c}` | "
                          + " / ".join(f"{row['rms_deg'][a]:.4f}" for a in AXES) + " | "
                          + (" / ".join(pct(red.get(a)) for a in AXES) if red else "-") + " | "
+                         + (" / ".join(pct(floor.get(a)) for a in AXES) if floor else "-") + " | "
                          + f"{row['min_normal_force_any_N']:.2f} | {100 * row['unloaded_share_any']:.1f} |")
     return "\n".join(lines) + "\n"
