@@ -9,6 +9,12 @@ Keys (aliases in brackets):
   the default robot's J = 0.02 kg m^2 at kp 200, damping 4).
 - `friction` [sim.friction]: > 0, the tangential friction coefficient of feet and ground.
 - `profile` [motion.profile]: "linear" | "min_jerk".
+- the simulator's numerical settings, for convergence checks (docs/experiment.md):
+  `timestep` [sim.timestep] (s, > 0, a whole number of steps per control period),
+  `noslip_iterations` [sim.noslip_iterations] (integer >= 1), `noslip_tolerance`
+  [sim.noslip_tolerance] (> 0), `contact` [sim.contact] ("noslip" | "soft"),
+  `servo_setpoint` [sim.servo_setpoint] ("interpolated" | "hold"), `integrator`
+  [sim.integrator].
 Each variant is made with `dataclasses.replace` on the robot spec or the scenario, and its
 copied text (robot.toml / scenario.toml in the point's folder) is the original with the
 swept key rewritten and checked by parsing it back, so every point can be repeated.
@@ -28,7 +34,8 @@ import numpy as np
 from ..errors import HexaposeError
 from ..robot import Robot
 from ..robot_file import FootSpec, parse_robot_toml
-from ..scenario import PROFILES, Scenario, parse_scenario_toml
+from ..scenario import PROFILES, Scenario, ScenarioFileError, parse_scenario_toml
+from ..sim.mjcf import CONTACT_MODELS, INTEGRATORS, SERVO_SETPOINTS
 from .metrics import AXES
 
 __all__ = ["SWEEP_KEYS", "parse_sweep", "apply_sweep_value", "damping_at_same_ratio", "run_sweep",
@@ -39,9 +46,24 @@ SWEEP_KEYS: dict[str, str] = {
     "servo_kp": "servo proportional gain, N m/rad, at the robot file's damping ratio",
     "friction": "tangential friction coefficient",
     "profile": "time scaling: " + " | ".join(PROFILES),
+    "timestep": "physics step, s",
+    "noslip_iterations": "no-slip solver iterations",
+    "noslip_tolerance": "no-slip solver tolerance",
+    "contact": "contact model: " + " | ".join(CONTACT_MODELS),
+    "servo_setpoint": "servo setpoint between commands: " + " | ".join(SERVO_SETPOINTS),
+    "integrator": "MuJoCo integrator: " + " | ".join(INTEGRATORS),
 }
 _ALIASES = {"foot.radius": "foot_radius", "servo.kp": "servo_kp", "sim.friction": "friction",
-            "motion.profile": "profile"}
+            "motion.profile": "profile", "sim.timestep": "timestep",
+            "sim.noslip_iterations": "noslip_iterations", "sim.noslip_tolerance": "noslip_tolerance",
+            "sim.contact": "contact", "sim.servo_setpoint": "servo_setpoint",
+            "sim.integrator": "integrator"}
+_CHOICES = {"profile": PROFILES, "contact": CONTACT_MODELS, "servo_setpoint": SERVO_SETPOINTS,
+            "integrator": INTEGRATORS}
+"""Sweep keys whose values are names."""
+_SIM_KEYS = ("timestep", "noslip_iterations", "noslip_tolerance", "contact", "servo_setpoint",
+             "integrator")
+"""Sweep keys that are `[sim]` settings of the scenario."""
 SWEEP_FILES = ("sweep.csv", "sweep.png", "sweep.md", "metrics.json")
 
 
@@ -69,11 +91,16 @@ def parse_sweep(sweep: tuple[str, list[Any]]) -> tuple[str, list[Any], list[str]
     values = list(values) if not isinstance(values, str) else [values]
     if not values:
         raise HexaposeError(f"sweep {canonical}: no values")
-    if canonical == "profile":
+    if canonical in _CHOICES:
         parsed = [str(v) for v in values]
         for v in parsed:
-            if v not in PROFILES:
-                raise HexaposeError(f"sweep profile: unknown value {v!r}; expected one of {', '.join(PROFILES)}")
+            if v not in _CHOICES[canonical]:
+                raise HexaposeError(f"sweep {canonical}: unknown value {v!r}; expected one of "
+                                    f"{', '.join(_CHOICES[canonical])}")
+    elif canonical == "noslip_iterations":
+        parsed = [int(_number(canonical, v, 1.0, strict=False)) for v in values]
+        if any(p != float(v) for p, v in zip(parsed, values)):
+            raise HexaposeError(f"sweep noslip_iterations: values must be integers, got {values!r}")
     elif canonical == "foot_radius":
         parsed = [_number(canonical, v, 0.0, strict=False) for v in values]
     else:
@@ -153,6 +180,16 @@ def apply_sweep_value(robot: Robot, scenario: Scenario, key: str, value: Any) ->
         text = _checked(_patch_toml(scenario.text, "sim", "friction", "[" + ", ".join(map(repr, friction)) + "]"),
                         parse_scenario_toml, lambda s: s.sim == sim, scenario.text)
         return robot, dataclasses.replace(scenario, sim=sim, text=text)
+    if key in _SIM_KEYS:
+        sim = dataclasses.replace(scenario.sim, **{key: value})
+        literal = f'"{value}"' if isinstance(value, str) else repr(value)
+        text = _patch_toml(scenario.text, "sim", key, literal)
+        try:
+            checked = parse_scenario_toml(text)  # e.g. a timestep that does not divide the period
+        except ScenarioFileError as exc:
+            raise HexaposeError(f"sweep {key}: value {value!r}: {exc}") from None
+        text = _checked(text, parse_scenario_toml, lambda s: s.sim == sim, scenario.text)
+        return robot, dataclasses.replace(scenario, sim=checked.sim, text=text)
     if key == "profile":
         motion = dataclasses.replace(scenario.motion, profile=value)
         text = _checked(_patch_toml(scenario.text, "motion", "profile", f'"{value}"'), parse_scenario_toml,
@@ -213,10 +250,12 @@ def run_sweep(robot: Robot, scenario: Scenario, out: pathlib.Path,
                          "points": points}}
     write_json(out / "metrics.json", metrics)
     _write_csv(out / "sweep.csv", key, points, corrections)
-    numeric = key != "profile"
+    numeric = key not in _CHOICES
     x = [v * 1e3 if key == "foot_radius" else v for v in values] if numeric else None
     x_label = {"foot_radius": "foot radius (mm)", "servo_kp": "servo kp (N m/rad)",
-               "friction": "friction coefficient", "profile": "profile"}[key]
+               "friction": "friction coefficient", "timestep": "timestep (s)",
+               "noslip_iterations": "no-slip iterations", "noslip_tolerance": "no-slip tolerance"
+               }.get(key, key)
     rms = {c: np.array([[p["corrections"][c]["rms_deg"][a] if not p["error"] else np.nan for a in AXES]
                         for p in points]) for c in corrections}
     sweep_figure(out / "sweep.png", key, labels, x, x_label, rms)
