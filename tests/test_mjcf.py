@@ -150,7 +150,7 @@ def test_mujoco_foot_positions_equal_pinocchio_urdf_at_random_joint_angles(spec)
             np.testing.assert_allclose(data.site_xpos[sites[i]], p_W_tip, rtol=0, atol=1e-9,
                                        err_msg=msg)
             if spec.foot.shape == "point":
-                # a 1 mm sphere whose far point along the tibia is the tip
+                # a POINT_FOOT_RADIUS sphere whose far point along the tibia is the tip
                 u_W = R_W_tibia[:, 0]
                 expected = p_W_tip - POINT_FOOT_RADIUS * u_W
             else:
@@ -240,7 +240,7 @@ def test_mjcf_states_radians_and_the_physics_options():
     assert root.find("compiler").get("angle") == "radian"
     model, _ = _mj(spec)
     assert model.opt.timestep == 0.0005
-    assert model.opt.integrator == mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    assert model.opt.integrator == mujoco.mjtIntegrator.mjINT_RK4
     np.testing.assert_array_equal(model.opt.gravity, [0.0, 0.0, -9.81])
 
 

@@ -8,9 +8,11 @@ it starts from and then integrates. Hence:
 - state readouts (`body_position`, `body_rotation`, `body_quat_wxyz`,
   `body_angular_velocity`, `joint_angles`, `joint_velocities`) are read from
   qpos/qvel and are exact at `time`;
-- force readouts (`joint_torques`, `foot_contacts`) are the forces that acted
-  during the last step, evaluated at the state it started from (one timestep
-  earlier), which is what a force sensor sampling at the physics rate sees.
+- force readouts (`joint_torques`, `foot_contacts`) are forces of the last step:
+  with the semi-implicit integrators, evaluated at the state it started from (one
+  timestep earlier); with RK4 (the default), at its last stage, a state close to
+  the step's end. Either way within one step of `time`, what a force sensor
+  sampling at the physics rate sees.
 The model's `framequat` and `gyro` sensors hold the same values as the state
 readouts once MuJoCo's forward pass is run on the current state (tested); the
 state readouts avoid paying for that pass after every step.
