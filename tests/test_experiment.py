@@ -125,7 +125,9 @@ def test_sweep_variants_change_only_the_swept_setting_and_their_files_say_so():
     assert parse_robot_toml(small.spec.text).foot.radius == 0.005
     stiff, _ = apply_sweep_value(robot, scenario, "servo_kp", 1000.0)
     assert stiff.spec.servo.kp == 1000.0 and parse_robot_toml(stiff.spec.text).servo.kp == 1000.0
-    assert stiff.spec.servo.damping == robot.spec.servo.damping
+    # the damping follows at the same ratio (test_sim_fidelity.py), armature and limit do not
+    assert (stiff.spec.servo.armature, stiff.spec.servo.max_torque) == \
+        (robot.spec.servo.armature, robot.spec.servo.max_torque)
     _, slippery = apply_sweep_value(robot, scenario, "friction", 0.5)
     assert parse_scenario_toml(slippery.text).sim.friction == (0.5, 0.0, 0.0)
     _, smooth = apply_sweep_value(robot, scenario, "profile", "min_jerk")
