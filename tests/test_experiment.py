@@ -163,3 +163,19 @@ def test_snapshots_fall_back_to_a_line_drawing_from_the_kinematics(short_run, tm
     # one frame per 0.5 s of the 1 s motion: t = 0, 0.5, 1.0
     np.testing.assert_allclose(short_run.logs["rolling"].times[short_run.logs["rolling"].snapshot_index],
                                [0.0, 0.5, 1.0], atol=1e-9)
+
+
+def test_every_run_simulates_the_point_foot_reference_and_reports_both_reductions(short_run):
+    m = json.loads((short_run.out / "metrics.json").read_text())
+    ref = short_run.reference
+    assert ref is not None and np.array_equal(ref.times, short_run.logs["rolling"].times)
+    assert "point_foot_reference" in m
+    floor = m["corrections"]["rolling"]["reduction_floor_referenced_percent"]
+    paper_def = m["corrections"]["rolling"]["reduction_vs_none"]["mean_abs_percent"]
+    assert set(floor) == set(paper_def) == set(AXES)
+    # rolling moves the body as point feet would: nearly all of the feet's own error is gone
+    assert all(floor[a] > 90.0 for a in AXES), floor
+    with np.load(short_run.out / "log.npz") as log:
+        np.testing.assert_array_equal(log["point_foot_reference.euler"], ref.euler)
+    report = (short_run.out / "report.md").read_text()
+    assert "floor-referenced" in report and "point-foot reference" in report
