@@ -70,9 +70,10 @@ class CorrectionLog:
     plan_euler: np.ndarray
     """(K, 3) rad, planned (heading, roll, pitch), paper convention."""
     q_cmd: np.ndarray
-    """(K, n_legs, 3) rad, the joint command applied from t_k on."""
+    """(K, n_legs, 3) rad, the joint command of instant t_k (the servo setpoint there; between
+    instants as `[sim] servo_setpoint` says)."""
     qd_cmd: np.ndarray
-    """(K, n_legs, 3) rad/s, the feed-forward velocity applied from t_k on."""
+    """(K, n_legs, 3) rad/s, the feed-forward velocity of instant t_k (likewise)."""
     p_WB: np.ndarray
     """(K, 3) m, W: the simulated COG."""
     R_WB: np.ndarray
