@@ -7,8 +7,9 @@ instants k and k + 1 follows `SimSettings.servo_setpoint`:
   setpoint over the step), so the setpoint is the same function of time for any timestep;
 - "hold": command k is held from instant k to k + 1 (zero-order hold at the control rate).
 After the motion the last command (zero velocity) is held for the hold. At every instant,
-before its command acts: body pose, the IMU's reading, measured joint angles and the servo torques of the step that ended there; every `contact_every`
-instants the foot contacts (costly: about 0.2 ms a readout) and each foot's slip velocity.
+before its command acts: body pose, the IMU's reading, measured joint angles and the servo
+torques of the step that ended there; every `contact_every` instants the foot contacts
+(costly: about 0.2 ms a readout) and each foot's slip velocity.
 """
 
 from __future__ import annotations
