@@ -62,8 +62,8 @@ a loaded foot slides sideways under a tangential load far inside the friction co
 
 Integration: RK4 by default. The semi-implicit integrators (`implicitfast`,
 `implicit`, `Euler`) give the servos a tracking lag proportional to the step,
-which moved the headline reductions by about 4 points per halving of dt; RK4 gives the same numbers to 0.1 point from
-1 ms to 0.25 ms (docs/experiment.md, convergence).
+which moved the headline reductions by 2 to 4 points per halving of dt; RK4 gives
+the same numbers to 0.5 point from 1 ms to 0.125 ms (docs/experiment.md, convergence).
 """
 
 from __future__ import annotations
