@@ -126,7 +126,9 @@ def test_sweep_variants_change_only_the_swept_setting_and_their_files_say_so():
     assert parse_robot_toml(small.spec.text).foot.radius == 0.005
     stiff, _ = apply_sweep_value(robot, scenario, "servo_kp", 1000.0)
     assert stiff.spec.servo.kp == 1000.0 and parse_robot_toml(stiff.spec.text).servo.kp == 1000.0
-    assert stiff.spec.servo.damping == robot.spec.servo.damping
+    # the damping follows at the same ratio (test_sim_fidelity.py), armature and limit do not
+    assert (stiff.spec.servo.armature, stiff.spec.servo.max_torque) == \
+        (robot.spec.servo.armature, robot.spec.servo.max_torque)
     _, slippery = apply_sweep_value(robot, scenario, "friction", 0.5)
     assert parse_scenario_toml(slippery.text).sim.friction == (0.5, 0.0, 0.0)
     _, smooth = apply_sweep_value(robot, scenario, "profile", "min_jerk")
@@ -183,3 +185,19 @@ def test_snapshot_frames_show_no_sky_and_the_start_pose_as_a_ghost(short_run):
     assert changed.mean() > 0.005
     # and nothing else: the ghost is translucent, the frame keeps the current pose
     assert changed.mean() < 0.3
+
+
+def test_every_run_simulates_the_point_foot_reference_and_reports_both_reductions(short_run):
+    m = json.loads((short_run.out / "metrics.json").read_text())
+    ref = short_run.reference
+    assert ref is not None and np.array_equal(ref.times, short_run.logs["rolling"].times)
+    assert "point_foot_reference" in m
+    floor = m["corrections"]["rolling"]["reduction_floor_referenced_percent"]
+    paper_def = m["corrections"]["rolling"]["reduction_vs_none"]["mean_abs_percent"]
+    assert set(floor) == set(paper_def) == set(AXES)
+    # rolling moves the body as point feet would: nearly all of the feet's own error is gone
+    assert all(floor[a] > 90.0 for a in AXES), floor
+    with np.load(short_run.out / "log.npz") as log:
+        np.testing.assert_array_equal(log["point_foot_reference.euler"], ref.euler)
+    report = (short_run.out / "report.md").read_text()
+    assert "floor-referenced" in report and "point-foot reference" in report
