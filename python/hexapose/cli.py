@@ -225,14 +225,16 @@ def build_parser() -> argparse.ArgumentParser:
     run_cmd.add_argument("--imu", choices=("witmotion",), default="witmotion",
                          help="attitude sensor (default %(default)s)")
     run_cmd.add_argument("--baud", type=_positive_int, metavar="N",
-                         help="servo baud rate (default: the protocol's factory rate: dynamixel2 "
-                              "57600, ssc32 9600, maestro 9600, lx16a 115200)")
+                         help="servo baud rate (default: dynamixel2 1000000, the rate a bus of "
+                              "many servos is set to, not the XL430's factory 57600; ssc32 9600, "
+                              "maestro 9600, lx16a 115200)")
     run_cmd.add_argument("--imu-baud", type=_positive_int, metavar="N", default=9600,
                          help="sensor baud rate (default %(default)s, the WT901's)")
     run_cmd.add_argument("--correction", choices=CORRECTIONS, default=DEFAULT_PLAN_CORRECTION,
                          help="foot correction (default %(default)s)")
     run_cmd.add_argument("--rate", type=_positive_float, metavar="HZ",
-                         help="control rate, Hz (default: the scenario's motion.control_rate)")
+                         help="control rate, Hz (default: the scenario's motion.control_rate, "
+                              "or the fastest the servo link carries when that is too fast)")
     run_cmd.add_argument("--watchdog-ms", type=_positive_float, metavar="MS", default=200.0,
                          help="stop when the servo link or the sensor is silent this long "
                               "(default %(default)g)")
@@ -497,21 +499,23 @@ def _cmd_demo(args: argparse.Namespace) -> int:
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    from .hardware.run import RunSettings, prepare, stream
+    from dataclasses import replace
+
+    from .hardware.run import RunSettings, choose_rate, prepare, stream
     from .experiment.runner import _default_out
 
     robot, _ = _load_robot(args.robot)
     scenario, _ = _load_scenario(args.scenario)
-    if args.rate is not None:
-        from dataclasses import replace
-
-        scenario = replace(scenario, motion=replace(scenario.motion, control_rate=args.rate))
     settings = RunSettings(servo=args.servo, servo_port=args.servo_port, imu_port=args.imu_port,
                            imu=args.imu, baud=args.baud, imu_baud=args.imu_baud,
                            correction=args.correction, watchdog_s=args.watchdog_ms / 1e3,
                            on_stop=args.on_stop, start_tolerance_deg=args.start_tolerance_deg,
                            tare=args.tare, default_calibration=args.default_calibration,
                            live=args.live)
+    rate, rate_note = (args.rate, None) if args.rate is not None else choose_rate(robot, scenario, settings)
+    scenario = replace(scenario, motion=replace(scenario.motion, control_rate=rate))
+    if rate_note is not None:
+        print(rate_note)
     walk = None
     if args.gait is not None:
         from .walk import plan_walk
@@ -525,6 +529,10 @@ def _cmd_run(args: argparse.Namespace) -> int:
     out = args.out if args.out is not None else _default_out(scenario, robot, "-run")
     if prepared.calibration_is_default:
         print("calibration: the documented default (XL430, ids 1-18), not the robot file's")
+    elif prepared.calibration_is_example:
+        print(f"calibration: robot {robot.name}: its [calibration] is the documented example bus (XL430, ids "
+              "1-18, no zero offsets), right for the virtual robot: measure yours before "
+              "driving a real robot (docs/hardware.md)")
     result = stream(prepared, settings, out, echo=print)
     jitter = result.summary["jitter"]
     if jitter.get("samples"):
@@ -538,6 +546,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
 
 
 def _cmd_virtual_robot(args: argparse.Namespace) -> int:
+    import shlex
     import signal
     import threading
 
@@ -561,6 +570,13 @@ def _cmd_virtual_robot(args: argparse.Namespace) -> int:
             print(f"calibration: default (robot {robot.name!r} has no [calibration]: XL430, "
                   "4096 ticks/turn, centre 2048, ids 1-18 in leg order, left femur and tibia "
                   "mirrored); use --default-calibration with `hexapose run`")
+        run_line = ["hexapose", "run", "--servo", "dynamixel2", "--servo-port", virtual.servo_port,
+                    "--imu-port", virtual.imu_port]
+        if args.robot is not None:
+            run_line[2:2] = ["--robot", args.robot]
+        if virtual.calibration_is_default:
+            run_line.append("--default-calibration")
+        print(f"in another terminal: {shlex.join(run_line)}")
         print("ready (Ctrl-C to stop)", flush=True)
         try:
             done.wait(args.duration)

@@ -6,10 +6,19 @@ a pyserial URL (`loop://` in tests) all work. Reads never block longer than aske
 (`read_available` returns at once with what has arrived; `read` waits at most `timeout`
 s); a write that cannot complete within `write_timeout` s raises `LinkTimeoutError`, which
 the run treats as a silent servo link (a USB adapter that is unplugged, or a bus that stopped
-taking bytes). Any other failure of the port raises `LinkError`. Both are `HexaposeError`s.
+taking bytes). Any other failure of the port raises `LinkError`, whatever the layer it came
+from (pyserial's `SerialException`, an `OSError`, or a `termios.error` from `tcdrain` when a
+USB adapter disappears mid-write, which is neither). Both are `HexaposeError`s, and their
+messages are one line that says what to check (no such device, permission, busy, not a
+serial port).
+
+A device path is opened exclusively (an advisory lock), so a second `hexapose run` on the
+same port is refused instead of interleaving its packets with the first one's.
 """
 
 from __future__ import annotations
+
+import errno
 
 import serial
 
@@ -26,6 +35,57 @@ class LinkTimeoutError(LinkError):
     """A write did not complete within the link's write timeout."""
 
 
+try:  # POSIX: termios errors (tcdrain, tcgetattr on a vanished device) are not OSErrors
+    import termios
+
+    _PORT_ERRORS: tuple[type[BaseException], ...] = (serial.SerialException, OSError,
+                                                     termios.error)
+except ImportError:  # pragma: no cover - Windows
+    _PORT_ERRORS = (serial.SerialException, OSError)
+# TypeError / ValueError: pyserial using a port closed under it (another thread, or the
+# device gone between two calls)
+_PORT_ERRORS = _PORT_ERRORS + (TypeError, ValueError)
+
+_OPEN_HINTS = {
+    errno.ENOENT: "no such device (is the adapter plugged in? list the ports with "
+                  "`ls /dev/ttyUSB* /dev/ttyACM*`)",
+    errno.ENXIO: "no such device (is the adapter plugged in?)",
+    errno.ENODEV: "no such device (is the adapter plugged in?)",
+    errno.EACCES: "permission denied (on Linux add yourself to the group that owns it, "
+                  "usually dialout, and log in again)",
+    errno.EPERM: "permission denied",
+    errno.EBUSY: "busy: another program has it open",
+    errno.EAGAIN: "busy: another program has it open (close it, or the other hexapose run)",
+    errno.ENOTTY: "not a serial port",
+    errno.EISDIR: "is a directory, not a serial port",
+}
+
+
+def _errno_of(exc: BaseException) -> int | None:
+    """The errno in an exception from pyserial, the OS or termios, if it carries one."""
+    if isinstance(exc, OSError) and exc.errno is not None:
+        return exc.errno
+    for arg in exc.args:
+        if isinstance(arg, int):
+            return arg
+        if isinstance(arg, tuple) and arg and isinstance(arg[0], int):
+            return arg[0]  # "Could not configure port: (25, 'Inappropriate ioctl ...')"
+    text = str(exc)
+    for code, name in ((errno.ENOTTY, "Inappropriate ioctl"), (errno.EAGAIN, "exclusively lock")):
+        if name in text:
+            return code
+    return None
+
+
+def _describe(exc: BaseException) -> str:
+    """One line for an exception of the port layers."""
+    code = _errno_of(exc)
+    if code in _OPEN_HINTS:
+        return _OPEN_HINTS[code]
+    text = " ".join(str(exc).split()) or type(exc).__name__
+    return text
+
+
 class SerialLink:
     """One serial port, 8N1, no flow control. `port`: a path or a pyserial URL."""
 
@@ -38,14 +98,17 @@ class SerialLink:
         self.baudrate = int(baudrate)
         self.bytes_written = 0
         self.bytes_read = 0
+        options: dict[str, object] = {}
+        if "://" not in port and serial.Serial.__module__.endswith("serialposix"):
+            options["exclusive"] = True
         try:
             self._serial = serial.serial_for_url(port, baudrate=self.baudrate, timeout=0,
                                                  write_timeout=write_timeout,
                                                  bytesize=serial.EIGHTBITS,
                                                  parity=serial.PARITY_NONE,
-                                                 stopbits=serial.STOPBITS_ONE)
-        except (serial.SerialException, OSError, ValueError) as exc:
-            raise LinkError(f"{name} port {port}: cannot open: {exc}") from None
+                                                 stopbits=serial.STOPBITS_ONE, **options)
+        except _PORT_ERRORS as exc:
+            raise LinkError(f"{name} port {port}: cannot open: {_describe(exc)}") from None
 
     @property
     def is_open(self) -> bool:
@@ -58,8 +121,9 @@ class SerialLink:
             self._serial.flush()
         except serial.SerialTimeoutException:
             raise LinkTimeoutError(f"{self.name} port {self.port}: write timed out") from None
-        except (serial.SerialException, OSError) as exc:
-            raise LinkError(f"{self.name} port {self.port}: write failed: {exc}") from None
+        except _PORT_ERRORS as exc:
+            raise LinkError(f"{self.name} port {self.port}: write failed: {_describe(exc)} "
+                            "(adapter unplugged?)") from None
         if n is not None and n != len(data):
             raise LinkTimeoutError(f"{self.name} port {self.port}: wrote {n} of "
                                    f"{len(data)} bytes")
@@ -69,8 +133,9 @@ class SerialLink:
         """The bytes that have arrived, at once (b"" when none)."""
         try:
             data = self._serial.read(max(1, self._serial.in_waiting))
-        except (serial.SerialException, OSError) as exc:
-            raise LinkError(f"{self.name} port {self.port}: read failed: {exc}") from None
+        except _PORT_ERRORS as exc:
+            raise LinkError(f"{self.name} port {self.port}: read failed: {_describe(exc)} "
+                            "(adapter unplugged?)") from None
         self.bytes_read += len(data)
         return data
 
@@ -84,13 +149,13 @@ class SerialLink:
                 waiting = self._serial.in_waiting
                 if waiting:
                     data += self._serial.read(min(size - 1, waiting))
-        except (serial.SerialException, OSError, TypeError) as exc:
-            # TypeError: pyserial reading a port closed under it by another thread
-            raise LinkError(f"{self.name} port {self.port}: read failed: {exc}") from None
+        except _PORT_ERRORS as exc:
+            raise LinkError(f"{self.name} port {self.port}: read failed: {_describe(exc)} "
+                            "(adapter unplugged?)") from None
         finally:
             try:
                 self._serial.timeout = 0
-            except (serial.SerialException, OSError, ValueError):
+            except _PORT_ERRORS:
                 pass
         self.bytes_read += len(data)
         return data
@@ -99,13 +164,13 @@ class SerialLink:
         """Drop whatever has arrived and not been read."""
         try:
             self._serial.reset_input_buffer()
-        except (serial.SerialException, OSError) as exc:
-            raise LinkError(f"{self.name} port {self.port}: {exc}") from None
+        except _PORT_ERRORS as exc:
+            raise LinkError(f"{self.name} port {self.port}: {_describe(exc)}") from None
 
     def close(self) -> None:
         try:
             self._serial.close()
-        except (serial.SerialException, OSError):
+        except _PORT_ERRORS:
             pass
 
     def __enter__(self) -> "SerialLink":

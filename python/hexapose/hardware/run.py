@@ -3,28 +3,38 @@
 1. `prepare`: plan the scenario, solve the whole joint trajectory with one correction and
    check all of it (`JointMapping.check_commands`: finite, within every servo's limits, no
    joint faster than the calibration's max speed; the solver itself refuses unreachable
-   poses, joint limits and invalid contacts), and check that the servo link's baud rate can
-   carry the commands at the control rate. Nothing is opened before this passes.
-2. `stream`: open the ports; on a DYNAMIXEL bus, ping every servo, read its present
+   poses, joint limits and invalid contacts), and check that the servo link can carry each
+   tick (`budget`: the command and the status traffic within 80 % of the tick). Nothing is
+   opened before this passes. `choose_rate` is the default control rate: the scenario's, or
+   when the link cannot carry that, the fastest of `budget.RATES` that it can.
+2. `stream`: open the ports; on a DYNAMIXEL bus, ping every servo (naming any id that does
+   not answer, and saying when what came back was not DYNAMIXEL 2.0), read its present
    position (refusing to start when the robot is more than `start_tolerance_deg` from the
    plan's first pose) and enable torque. Then tick at the control rate on absolute
    deadlines t0 + k / rate (the k-th planned time; sleep errors never accumulate): `settle`
    s of ticks with no command (the sensor reference is taken), the N commands of the plan
    (one `CheckedCommands.encode(k)` each, the only path from angles to bytes), then `hold`
-   s of ticks. A reader thread parses the attitude sensor continuously. Every command, every
-   sample, every status reply and every event is logged as it happens (`log.RunLog`).
-3. Safety, checked on every tick: the servo link is silent when no status reply came for
-   `watchdog_s` (DYNAMIXEL: a Sync Read of Present Position asks every servo for a status
-   every `heartbeat_s`, so a servo's error byte is seen within that), or when a write does
-   not complete within `watchdog_s`; the sensor is silent
-   when no valid angle frame came for `watchdog_s`. A servo status with an error stops the run
-   naming it (for a hardware alert, the servo's Hardware Error Status is read and named);
-   Ctrl-C (KeyboardInterrupt) stops it too. On a stop, no further target is sent: the servos
-   hold the last one, or with `on_stop="torque-off"` torque is switched off (DYNAMIXEL,
-   LX-16A). Corrupted and unexpected frames are counted and dropped.
-4. The end: `run.json` (why it ended, counters, send-time jitter), the attitude measured
-   against the plan with the experiment's metrics (`experiment.metrics`) and its Figure 6
-   (`experiment.figures.attitude_figure`), and `report.md`.
+   s of ticks. A reader thread parses the attitude sensor continuously. Every command (logged
+   before it is handed to the port, so the log holds every command that may have reached
+   the bus), every sample, every status reply and every event is logged as it happens
+   (`log.RunLog`).
+3. Safety, checked on every tick: a servo is silent when it gave no status reply for
+   `watchdog_s` (DYNAMIXEL: after each tick's command, a Sync Read of Present Position asks
+   the next `budget.heartbeat_share` servos in turn, so each is asked at least every
+   `heartbeat_period` s and its error byte is seen within that; every servo is watched, not
+   the bus as a whole), or when a write does not complete within `watchdog_s`; the sensor is
+   silent when no valid angle frame came for `watchdog_s`. A servo status with an error stops
+   the run naming it (for a hardware alert, the servo's Hardware Error Status is read and
+   named). Ctrl-C (SIGINT) and SIGTERM stop it at the next tick: the handler only sets a
+   flag, so no write or log row is cut in half. A port that fails (an adapter unplugged) is a
+   `LinkError` and stops the run like the others; an unexpected exception stops it with code
+   `failed` and its traceback in events.jsonl. On a stop, no further target is sent: the
+   servos hold the last one, or with `on_stop="torque-off"` torque is switched off
+   (DYNAMIXEL, LX-16A). Corrupted and unexpected frames are counted and dropped.
+4. The end, whatever the way the run ended: `run.json` (why it ended, counters, send-time
+   jitter), the attitude measured against the plan with the experiment's metrics
+   (`experiment.metrics`) and its Figure 6 (`experiment.figures.attitude_figure`), and
+   `report.md`; events.jsonl ends with the stop event.
 
 Measured attitude at the control instants: the last sample received at or before each
 instant (zero-order hold on the receive times; no latency compensation).
@@ -35,9 +45,11 @@ from __future__ import annotations
 import math
 import os
 import pathlib
+import signal
 import sys
 import threading
 import time
+import traceback
 from dataclasses import asdict, dataclass, field
 from typing import TYPE_CHECKING, Any, Callable
 
@@ -48,27 +60,30 @@ from ..pose import Pose
 from ..robot import Robot
 from ..scenario import Scenario
 from ..trajectory import Trajectory
-from . import CommandCheckError, dynamixel2, lx16a, witmotion
+from . import CommandCheckError, budget, dynamixel2, lx16a, witmotion
 from .calibration import CheckedCommands, JointMapping
 from .link import LinkError, LinkTimeoutError, SerialLink
 from .log import RunLog
-from .virtual import ADDR_HARDWARE_ERROR_STATUS, HARDWARE_ERROR_BITS, mapping_for
+from .virtual import ADDR_HARDWARE_ERROR_STATUS, HARDWARE_ERROR_BITS, default_calibration, mapping_for
 
 if TYPE_CHECKING:
     from ..walk import WalkPlan
 
-__all__ = ["RunSettings", "Prepared", "RunResult", "prepare", "stream", "run",
-           "DEFAULT_BAUD", "ON_STOP", "TORQUE_OFF_PROTOCOLS", "STOP_CODES"]
+__all__ = ["RunSettings", "Prepared", "RunResult", "prepare", "stream", "run", "choose_rate",
+           "DEFAULT_BAUD", "FACTORY_BAUD", "ON_STOP", "TORQUE_OFF_PROTOCOLS", "STOP_CODES"]
 
-DEFAULT_BAUD = {"dynamixel2": 57600, "ssc32": 9600, "maestro": 9600, "lx16a": 115200}
-"""Factory baud rates: XL430 57600, SSC-32U 9600, Maestro (serial mode; USB ignores it) 9600,
-LX-16A 115200."""
+DEFAULT_BAUD = {"dynamixel2": 1000000, "ssc32": 9600, "maestro": 9600, "lx16a": 115200}
+"""The baud rate a run assumes without --baud. DYNAMIXEL: 1 Mbaud, the rate a bus of many
+servos is set to (and the virtual robot's), because the XL430's factory 57600 baud carries
+18 servos' commands and status replies at 10 Hz at most; the others: their factory rates
+(SSC-32U 9600, Maestro serial mode 9600 (its USB Command Port ignores it), LX-16A 115200)."""
+FACTORY_BAUD = {"dynamixel2": 57600, "ssc32": 9600, "maestro": 9600, "lx16a": 115200}
 DEFAULT_IMU_BAUD = 9600
 """The WT901's factory baud rate."""
 ON_STOP = ("hold", "torque-off")
 TORQUE_OFF_PROTOCOLS = ("dynamixel2", "lx16a")
 STOP_CODES = ("completed", "servo_silent", "sensor_silent", "servo_error", "interrupted",
-              "servo_link_error", "sensor_link_error", "not_at_start")
+              "servo_link_error", "sensor_link_error", "servo_missing", "not_at_start", "failed")
 RUN_FILES = ("run.json", "report.md", "attitude.png", "commands.csv", "imu.csv", "servo.csv",
              "events.jsonl", "plan.csv", "robot.toml", "scenario.toml")
 
@@ -88,7 +103,8 @@ class RunSettings:
     correction: str = "rolling"
     watchdog_s: float = 0.2
     heartbeat_s: float | None = None
-    """DYNAMIXEL status request period; None: min(0.05, watchdog_s / 4)."""
+    """DYNAMIXEL: each servo is asked for a status at least this often (s); None:
+    min(0.05, watchdog_s / 4)."""
     on_stop: str = "hold"
     start_tolerance_deg: float = 5.0
     tare: bool = True
@@ -110,6 +126,20 @@ class RunSettings:
                                 f"use hold (or a bus of {', '.join(TORQUE_OFF_PROTOCOLS)})")
         if not (math.isfinite(self.watchdog_s) and self.watchdog_s > 0):
             raise HexaposeError(f"watchdog must be > 0 s, got {self.watchdog_s!r}")
+        if self.heartbeat_s is not None and not (
+                math.isfinite(self.heartbeat_s) and 0 < self.heartbeat_s <= self.watchdog_s / 2):
+            raise HexaposeError(f"heartbeat must be in (0, watchdog / 2 = {self.watchdog_s / 2:g}] s, "
+                                f"got {self.heartbeat_s!r}")
+
+    @property
+    def baud_rate(self) -> int:
+        return self.baud if self.baud is not None else DEFAULT_BAUD[self.servo]
+
+    @property
+    def min_rate_hz(self) -> float:
+        """A bus that answers is checked once a tick: ticks at most watchdog / 2 apart, so a
+        reply to one tick's request is seen well before the watchdog runs out."""
+        return 2.0 / self.watchdog_s if self.servo == "dynamixel2" else 0.0
 
     @property
     def heartbeat_period(self) -> float:
@@ -128,6 +158,9 @@ class Prepared:
     commands: CheckedCommands
     mapping: JointMapping
     calibration_is_default: bool
+    calibration_is_example: bool = False
+    """The robot file's [calibration] is the documented example bus (`default_calibration`):
+    right for the virtual robot, not a measurement of a real one."""
 
 
 @dataclass(eq=False)
@@ -159,16 +192,7 @@ def prepare(robot: Robot, scenario: Scenario, settings: RunSettings, walk: "Walk
 
     from ..experiment.runner import plan_for
 
-    try:
-        mapping, is_default = mapping_for(robot.spec, settings.default_calibration)
-    except CommandCheckError:
-        raise HexaposeError(
-            f"robot {robot.name!r} has no [calibration] table: add one (docs/hardware.md), or "
-            "pass --default-calibration to use the documented XL430 default (virtual robot)"
-        ) from None
-    if mapping.protocol != settings.servo:
-        raise HexaposeError(f"--servo {settings.servo} but robot {robot.name!r} is calibrated for "
-                            f"{mapping.protocol}")
+    mapping, is_default = _mapping(robot, settings)
     if walk is None:
         _, _, trajectory = plan_for(robot, scenario)
         q = robot.solve_trajectory(trajectory, correction=settings.correction)
@@ -194,29 +218,79 @@ def prepare(robot: Robot, scenario: Scenario, settings: RunSettings, walk: "Walk
                     f"t={trajectory.times[-1]:.4f} s (sample {len(trajectory) - 1}): "
                     f"joint speed {math.degrees(speed[leg, j]):.1f} deg/s exceeds the maximum "
                     f"{math.degrees(mapping.max_speed):.1f} deg/s", reason="speed")
-    _check_bus_capacity(commands, settings, rate)
+    _check_rate(settings, rate, mapping)
+    tick = _tick_budget(settings, rate, mapping,
+                        max(len(commands.encode(k)) for k in (0, len(commands) - 1)))
+    if not tick.fits:
+        raise HexaposeError(budget.refusal(tick, settings.servo, mapping.addresses.size,
+                                           settings.heartbeat_period, settings.min_rate_hz))
+    is_example = (not is_default and robot.spec.calibration is not None
+                  and robot.spec.calibration == default_calibration(robot.spec))
     return Prepared(robot=robot, scenario=scenario, trajectory=trajectory, q=q,
-                    commands=commands, mapping=mapping, calibration_is_default=is_default)
+                    commands=commands, mapping=mapping, calibration_is_default=is_default,
+                    calibration_is_example=is_example)
 
 
-BUS_LOAD_LIMIT = 0.8
-"""The share of the servo link's bit rate a run may plan to use (commands and heartbeats)."""
-
-
-def _check_bus_capacity(commands: CheckedCommands, settings: RunSettings, rate: float) -> None:
-    """Refuse a rate the link cannot carry: 10 bits per byte (8N1)."""
-    baud = settings.baud or DEFAULT_BAUD[settings.servo]
-    per_second = len(commands.encode(0)) * rate
-    if settings.servo == "dynamixel2":
-        n = commands.device.shape[1] * 3
-        # Sync Read instruction (14 + n bytes) and n replies of 15 bytes per heartbeat
-        per_second += (14 + n + 15 * n) / settings.heartbeat_period
-    load = per_second * 10 / baud
-    if load > BUS_LOAD_LIMIT:
+def _mapping(robot: Robot, settings: RunSettings) -> tuple[JointMapping, bool]:
+    try:
+        mapping, is_default = mapping_for(robot.spec, settings.default_calibration)
+    except CommandCheckError:
         raise HexaposeError(
-            f"the servo link cannot carry this run: {per_second:.0f} bytes/s at {rate:g} Hz is "
-            f"{100 * load:.0f} % of {baud} baud (limit {100 * BUS_LOAD_LIMIT:.0f} %); raise --baud "
-            "(and the servos' baud rate, e.g. 1000000) or lower motion.control_rate")
+            f"robot {robot.name!r} has no [calibration] table: add one (docs/hardware.md), or "
+            "pass --default-calibration to use the documented XL430 default (virtual robot)"
+        ) from None
+    if mapping.protocol != settings.servo:
+        raise HexaposeError(f"--servo {settings.servo} but robot {robot.name!r} is calibrated for "
+                            f"{mapping.protocol}; use --servo {mapping.protocol}")
+    return mapping, is_default
+
+
+def _command_bytes(mapping: JointMapping) -> int:
+    """The longest command of the protocol for this robot: every servo at its upper limit
+    (the ASCII protocols' commands grow with the digits)."""
+    hi = np.full((1, *mapping.addresses.shape), mapping.device_limits_overall[1], dtype=np.int64)
+    return len(CheckedCommands(mapping=mapping, device=hi, rate_hz=1.0).encode(0))
+
+
+def _tick_budget(settings: RunSettings, rate: float, mapping: JointMapping,
+                 command_bytes: int | None = None) -> budget.TickBudget:
+    return budget.tick_budget(settings.servo, mapping.addresses.size,
+                              _command_bytes(mapping) if command_bytes is None else command_bytes,
+                              rate, settings.baud_rate, settings.heartbeat_period)
+
+
+def _check_rate(settings: RunSettings, rate: float, mapping: JointMapping) -> None:
+    if rate < settings.min_rate_hz - 1e-9:
+        fit = budget.fitting_rate(settings.servo, mapping.addresses.size, _command_bytes(mapping),
+                                  settings.baud_rate, settings.heartbeat_period, math.inf,
+                                  settings.min_rate_hz)
+        raise HexaposeError(
+            f"control rate {rate:g} Hz is too slow for the {settings.watchdog_s * 1e3:g} ms "
+            f"watchdog: servo replies are checked once a tick, so ticks must be at most "
+            f"watchdog / 2 apart (>= {settings.min_rate_hz:g} Hz); use "
+            + (f"--rate {fit:g}, or " if fit is not None else "")
+            + f"--watchdog-ms {math.ceil(2e3 / rate):g}")
+
+
+def choose_rate(robot: Robot, scenario: Scenario, settings: RunSettings) -> tuple[float, str | None]:
+    """The control rate of a run without --rate: the scenario's, or when the servo link
+    cannot carry that (`budget`), the fastest of `budget.RATES` below it that it can, with a
+    one-line note saying so. Raises `HexaposeError` naming the calibration problem, or when
+    no rate fits (the message names a --baud that does)."""
+    mapping, _ = _mapping(robot, settings)
+    rate = scenario.motion.control_rate
+    tick = _tick_budget(settings, rate, mapping)
+    if tick.fits:
+        return rate, None
+    fit = budget.fitting_rate(settings.servo, mapping.addresses.size, tick.command_bytes,
+                              settings.baud_rate, settings.heartbeat_period, rate,
+                              settings.min_rate_hz)
+    if fit is None:
+        raise HexaposeError(budget.refusal(tick, settings.servo, mapping.addresses.size,
+                                           settings.heartbeat_period, settings.min_rate_hz))
+    return fit, (f"control rate {fit:g} Hz: the scenario's {rate:g} Hz is more than "
+                 f"{settings.servo} at {settings.baud_rate} baud carries for "
+                 f"{mapping.addresses.size} servos (--rate to choose, docs/hardware.md)")
 
 
 # --- servo buses -----------------------------------------------------------------------------
@@ -234,17 +308,30 @@ class _Bus:
         self.t0 = t0
         self.ids = [int(i) for i in mapping.addresses.reshape(-1)]
         self.counters: dict[str, int] = {"heartbeats_sent": 0, "status_replies": 0}
-        self.last_reply = time.perf_counter()
+        self.last_reply = {i: time.perf_counter() for i in self.ids}
+        """servo id -> perf_counter time of its last status reply"""
 
     def startup(self, q0: np.ndarray, tolerance: float, timeout: float) -> None:
         """Before streaming."""
 
-    def heartbeat(self) -> None:
-        """Ask for a reply (protocols that give one)."""
+    def heartbeat(self, k: int) -> None:
+        """Ask the next `k` servos for a status (protocols that give one)."""
 
     def poll(self) -> None:
         """Read what arrived; raise `_Stop` on a servo error."""
         self.link.read_available()
+
+    def restart_watch(self) -> None:
+        now = time.perf_counter()
+        for i in self.last_reply:
+            self.last_reply[i] = now
+
+    def silent(self, now: float, watchdog_s: float) -> list[int]:
+        """The servos that gave no status for longer than `watchdog_s` (empty on a bus
+        without replies)."""
+        if not self.has_replies:
+            return []
+        return [i for i, t in self.last_reply.items() if now - t > watchdog_s]
 
     def torque_off(self) -> None:
         raise HexaposeError("no torque-off command")
@@ -259,18 +346,35 @@ class _Dynamixel(_Bus):
     def __init__(self, *args: Any) -> None:
         super().__init__(*args)
         self.parser = dynamixel2.StatusParser()
+        self._cursor = 0
 
     def _now(self) -> float:
         return time.perf_counter() - self.t0
 
     def _statuses(self) -> list[dynamixel2.StatusPacket]:
         out = self.parser.feed(self.link.read_available())
+        now = time.perf_counter()
         for s in out:
             self.counters["status_replies"] += 1
-            self.last_reply = time.perf_counter()
+            if s.servo_id in self.last_reply:
+                self.last_reply[s.servo_id] = now
+            else:  # a servo on the bus that the calibration does not list
+                self.counters["unexpected_ids"] = self.counters.get("unexpected_ids", 0) + 1
             position = s.u32() if len(s.params) >= 4 else ""
-            self.log.servo.row([self._now(), s.servo_id, s.error, position])
+            self.log.servo.row([now - self.t0, s.servo_id, s.error, position])
         return out
+
+    def _what_came_back(self) -> str:
+        """What the bus answered so far, for a message about a servo that did not."""
+        p = self.parser
+        if self.link.bytes_read == 0:
+            return ("nothing came back at all: check the servos' power and wiring, the port, "
+                    "and --baud (the servos' own baud rate)")
+        if p.packets == 0 or p.packets == p.skipped:
+            return (f"{self.link.bytes_read} bytes came back but no DYNAMIXEL 2.0 status packet "
+                    f"({p.crc_errors} CRC errors, {p.discarded_bytes} bytes discarded): is it "
+                    "a DYNAMIXEL Protocol 2.0 bus (--servo), at --baud?")
+        return ""
 
     def _request(self, packet: bytes, servo_id: int, timeout: float) -> dynamixel2.StatusPacket:
         self.link.write(packet)
@@ -280,9 +384,44 @@ class _Dynamixel(_Bus):
                 if s.servo_id == servo_id:
                     return s
             if time.perf_counter() > end:
+                hint = self._what_came_back()
                 raise _Stop("servo_silent", f"watchdog: servo link silent (no reply from "
-                                            f"dynamixel id {servo_id} within {timeout * 1e3:.0f} ms)")
+                                            f"dynamixel id {servo_id} within {timeout * 1e3:.0f} ms"
+                                            + (f"; {hint}" if hint else "") + ")")
             time.sleep(0.0005)
+
+    def _find_servos(self, timeout: float) -> None:
+        """Broadcast Ping: every listed servo must answer; name the ones that do not."""
+        self.link.write(dynamixel2.ping(dynamixel2.BROADCAST_ID))
+        answered: set[int] = set()
+        want = set(self.ids)
+        # servos answer a broadcast ping one after another, each after its return delay
+        end = time.perf_counter() + timeout + len(self.ids) * budget.STATUS_DELAY_S
+        while not want <= answered and time.perf_counter() < end:
+            for s in self._statuses():
+                answered.add(s.servo_id)
+                if s.error and s.servo_id in want:
+                    self._raise_error(s)
+            time.sleep(0.0005)
+        missing = sorted(want - answered)
+        self.log.events.write({"event": "ping", "t_s": self._now(), "answered": sorted(answered),
+                               "missing": missing})
+        if not missing:
+            return
+        hint = self._what_came_back()
+        if hint:
+            raise _Stop("servo_silent", f"no servo answered a ping within {timeout * 1e3:.0f} ms: "
+                                        f"{hint}")
+        where = {int(i): (self.mapping.leg_names[leg], ("coxa", "femur", "tibia")[j])
+                 for (leg, j), i in np.ndenumerate(self.mapping.addresses)}
+        named = ", ".join(f"{i} (leg {where[i][0]} {where[i][1]})" for i in missing[:6])
+        more = f" and {len(missing) - 6} more" if len(missing) > 6 else ""
+        others = sorted(answered - want)
+        raise _Stop("servo_missing",
+                    f"dynamixel id{'s' if len(missing) > 1 else ''} {named}{more} did not answer "
+                    f"a ping ({len(answered & want)} of {len(want)} listed servos did"
+                    + (f"; ids not in the calibration answered: {others}" if others else "")
+                    + "): check the id set on each servo and calibration.legs.<leg>.ids")
 
     def _raise_error(self, s: dynamixel2.StatusPacket) -> None:
         parts = []
@@ -303,10 +442,7 @@ class _Dynamixel(_Bus):
                                    f"(error byte 0x{s.error:02X})")
 
     def startup(self, q0: np.ndarray, tolerance: float, timeout: float) -> None:
-        for i in self.ids:
-            s = self._request(dynamixel2.ping(i), i, timeout)
-            if s.error:
-                self._raise_error(s)
+        self._find_servos(timeout)
         ticks = np.zeros(self.mapping.addresses.shape, dtype=np.int64)
         for (leg, j), i in np.ndenumerate(self.mapping.addresses):
             s = self._request(dynamixel2.read(int(i), dynamixel2.ADDR_PRESENT_POSITION, 4),
@@ -330,17 +466,21 @@ class _Dynamixel(_Bus):
             s = self._request(dynamixel2.torque_enable(i, True), i, timeout)
             if s.error:
                 self._raise_error(s)
-        self.last_reply = time.perf_counter()
+        self.restart_watch()
 
-    def heartbeat_packet(self) -> bytes:
-        """Sync Read (0x82) of Present Position from every servo: one reply per servo, in
-        the order of the ids, each carrying that servo's error byte."""
+    def heartbeat_packet(self, ids: list[int]) -> bytes:
+        """Sync Read (0x82) of Present Position from `ids`: one reply per servo, in the
+        order of the ids, each carrying that servo's error byte."""
         params = (dynamixel2.ADDR_PRESENT_POSITION.to_bytes(2, "little")
-                  + (4).to_bytes(2, "little") + bytes(self.ids))
+                  + (4).to_bytes(2, "little") + bytes(ids))
         return dynamixel2.instruction_packet(dynamixel2.BROADCAST_ID, dynamixel2.SYNC_READ, params)
 
-    def heartbeat(self) -> None:
-        self.link.write(self.heartbeat_packet())
+    def heartbeat(self, k: int) -> None:
+        """Ask the next `k` servos in turn (the run's `budget.heartbeat_share`)."""
+        start = self._cursor
+        ids = [self.ids[(start + m) % len(self.ids)] for m in range(k)]
+        self._cursor = (start + k) % len(self.ids)
+        self.link.write(self.heartbeat_packet(ids))
         self.counters["heartbeats_sent"] += 1
 
     def poll(self) -> None:
@@ -405,6 +545,12 @@ class _SensorReader:
             self._thread.join(2.0)
 
     def _loop(self) -> None:
+        try:
+            self._read_loop()
+        except Exception as exc:  # noqa: BLE001 - reported through `error`, the run stops on it
+            self.error = f"software error in the sensor reader: {type(exc).__name__}: {exc}"
+
+    def _read_loop(self) -> None:
         while not self._stop.is_set():
             try:
                 data = self.link.read(0.01)
@@ -531,12 +677,56 @@ def _sleep_until(deadline: float) -> None:
         time.sleep(left)
 
 
+class _StopSignals:
+    """Ctrl-C (SIGINT) and SIGTERM during a run only set a flag, which the loop reads once a
+    tick: a KeyboardInterrupt raised anywhere would cut a write or a log row in half. A
+    second Ctrl-C raises KeyboardInterrupt as usual (a run stuck writing its report can still
+    be left). Installed only in the main thread (Python delivers signals there)."""
+
+    def __init__(self) -> None:
+        self.received: str | None = None
+        self._previous: dict[int, Any] = {}
+
+    def _handler(self, signum: int, _frame: Any) -> None:
+        if self.received is not None and signum == signal.SIGINT:
+            raise KeyboardInterrupt
+        self.received = "interrupted (Ctrl-C)" if signum == signal.SIGINT else \
+            f"interrupted ({signal.Signals(signum).name})"
+
+    def __enter__(self) -> "_StopSignals":
+        if threading.current_thread() is threading.main_thread():
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                self._previous[sig] = signal.signal(sig, self._handler)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        for sig, handler in self._previous.items():
+            signal.signal(sig, handler)
+
+    def check(self) -> None:
+        if self.received is not None:
+            raise _Stop("interrupted", self.received)
+
+
+def _link_stop(exc: LinkError) -> _Stop:
+    if isinstance(exc, LinkTimeoutError):
+        return _Stop("servo_silent", f"watchdog: servo link silent ({exc})")
+    return _Stop("servo_link_error", f"servo link error: {exc}")
+
+
 def stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
            on_step: Callable[[int], None] | None = None,
            echo: Callable[[str], None] | None = None) -> RunResult:
     """Open the ports and play `prepared`; writes the run folder `out`. `on_step(k)` is
     called after command k is sent (tests use it to interrupt). `echo` prints progress
     lines (the CLI passes print)."""
+    with _StopSignals() as signals:
+        return _stream(prepared, settings, out, on_step, echo, signals)
+
+
+def _stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
+            on_step: Callable[[int], None] | None, echo: Callable[[str], None] | None,
+            signals: _StopSignals) -> RunResult:
     say = echo if echo is not None else (lambda _msg: None)
     robot, scenario, traj = prepared.robot, prepared.scenario, prepared.trajectory
     motion = scenario.motion
@@ -551,14 +741,18 @@ def stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
     plan_euler = traj.euler("paper")
     _write_plan(out / "plan.csv", robot, traj, plan_euler, prepared.q)
     log = RunLog(out, robot.joint_names)
+    tick = _tick_budget(settings, rate, prepared.mapping)
+    k_status = tick.status_per_tick
     log.events.write({"event": "start", "settings": asdict(settings),
                       "calibration_is_default": prepared.calibration_is_default,
-                      "commands_planned": N, "rate_Hz": rate})
+                      "calibration_is_example": prepared.calibration_is_example,
+                      "commands_planned": N, "rate_Hz": rate,
+                      "link_load": tick.load, "status_requests_per_tick": k_status})
 
     t0 = time.perf_counter() + motion.settle + 0.05  # provisional; fixed before the ticks
     sent_error = np.full(N, np.nan)
     k_sent = 0
-    stop = _Stop("completed", "completed")
+    stop: _Stop | None = None
     action = "none"
     servo_link: SerialLink | None = None
     imu_link: SerialLink | None = None
@@ -585,16 +779,19 @@ def stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
                 log.events.write({"event": "live_plot_skipped", "why": "no display"})
         bus = _bus(settings.servo, servo_link, prepared.mapping, log, t0)
         if imu_link is not None:
-            imu_link.reset_input()
+            try:
+                imu_link.reset_input()
+            except LinkError as exc:
+                raise _Stop("sensor_link_error", f"sensor link error: {exc}") from None
             reader = _SensorReader(imu_link, log, t0, float(plan_euler[0, 0]), settings.tare,
                                    live.queue if live is not None else None)
         try:
+            servo_link.reset_input()
             bus.startup(prepared.q[0], math.radians(settings.start_tolerance_deg),
                         max(wd, 0.05))
-        except LinkTimeoutError as exc:
-            raise _Stop("servo_silent", f"watchdog: servo link silent ({exc})") from None
         except LinkError as exc:
-            raise _Stop("servo_link_error", f"servo link error: {exc}") from None
+            raise _link_stop(exc) from None
+        signals.check()
 
         # the clock of the run: tick j at t0 + j / rate, j < 0 settling, the motion's
         # command k at t0 + t_k, then the hold
@@ -609,40 +806,48 @@ def stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
             reader.start()
         log.events.write({"event": "streaming", "t_s": time.perf_counter() - t0})
         say(f"streaming {N} commands at {rate:g} Hz")
-        next_beat = time.perf_counter()
+        bus.restart_watch()
         ticks = list(range(-n_settle, 0)) + list(range(N)) + [N - 1 + h for h in range(1, n_hold + 1)]
         for j in ticks:
             deadline = t0 + (traj.times[j] if 0 <= j < N else
                              j * period if j < 0 else traj.times[-1] + (j - N + 1) * period)
             _sleep_until(deadline)
+            signals.check()
             if 0 <= j < N:
                 sent_at = time.perf_counter()
-                try:
-                    servo_link.write(prepared.commands.encode(j))
-                except LinkTimeoutError as exc:
-                    raise _Stop("servo_silent", f"watchdog: servo link silent ({exc})") from None
-                except LinkError as exc:
-                    raise _Stop("servo_link_error", f"servo link error: {exc}") from None
-                k_sent = j + 1
-                sent_error[j] = sent_at - deadline
+                # logged before the write: a command that may have reached the bus (a write
+                # cut by an unplugged adapter) is always in the log
                 log.commands.row([j, float(traj.times[j]), sent_at - t0, sent_at - deadline,
                                   *prepared.commands.device[j].reshape(-1).tolist()])
+                k_sent = j + 1
+                sent_error[j] = sent_at - deadline
+                try:
+                    servo_link.write(prepared.commands.encode(j))
+                except LinkError as exc:
+                    log.events.write({"event": "write_failed", "step": j,
+                                      "t_s": time.perf_counter() - t0, "error": str(exc),
+                                      "note": "this command may have reached the bus in part "
+                                              "or whole"})
+                    raise _link_stop(exc) from None
                 if on_step is not None:
                     on_step(j)
-            now = time.perf_counter()
             try:
-                if bus.has_replies and now >= next_beat:
-                    bus.heartbeat()
-                    next_beat = now + settings.heartbeat_period
+                # the replies to the previous tick's requests first, then this tick's requests
                 bus.poll()
-            except LinkTimeoutError as exc:
-                raise _Stop("servo_silent", f"watchdog: servo link silent ({exc})") from None
+                if k_status:
+                    bus.heartbeat(k_status)
             except LinkError as exc:
-                raise _Stop("servo_link_error", f"servo link error: {exc}") from None
+                raise _link_stop(exc) from None
             now = time.perf_counter()
-            if bus.has_replies and now - bus.last_reply > wd:
-                raise _Stop("servo_silent", f"watchdog: servo link silent (no status reply for "
-                                            f"{(now - bus.last_reply) * 1e3:.0f} ms > {wd * 1e3:.0f} ms)")
+            silent = bus.silent(now, wd)
+            if silent:
+                worst = max(now - bus.last_reply[i] for i in silent)
+                hint = bus._what_came_back() if isinstance(bus, _Dynamixel) else ""
+                raise _Stop("servo_silent",
+                            f"watchdog: {len(silent)} of {len(bus.ids)} servos silent: dynamixel "
+                            f"id{'s' if len(silent) > 1 else ''} {_id_list(silent)} gave no status "
+                            f"for up to {worst * 1e3:.0f} ms > {wd * 1e3:.0f} ms"
+                            + (f" ({hint})" if hint else ""))
             if reader is not None:
                 if reader.error is not None:
                     raise _Stop("sensor_link_error", f"sensor link error: {reader.error}")
@@ -650,12 +855,18 @@ def stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
                     raise _Stop("sensor_silent", f"watchdog: sensor silent (no attitude sample for "
                                                  f"{(now - reader.last_sample) * 1e3:.0f} ms > "
                                                  f"{wd * 1e3:.0f} ms)")
+        stop = _Stop("completed", "completed")
     except _Stop as s:
         stop = s
-    except KeyboardInterrupt:
+    except KeyboardInterrupt:  # outside the loop's flag (e.g. a caller's own handler)
         stop = _Stop("interrupted", "interrupted (Ctrl-C)")
+    except Exception as exc:  # noqa: BLE001 - a bug must still stop the robot and keep the log
+        stop = _Stop("failed", f"software error: {type(exc).__name__}: {exc}")
+        log.events.write({"event": "traceback", "text": traceback.format_exc()})
     finally:
         t_stop = time.perf_counter() - t0
+        if stop is None:  # an exception no handler above takes (SystemExit, a second Ctrl-C)
+            stop = _Stop("failed", "stopped by an exception the run could not handle")
         if stop.code != "completed" and bus is not None:
             action = "hold (no further targets sent)"
             if settings.on_stop == "torque-off":
@@ -677,6 +888,18 @@ def stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
     say(f"stopped: {stop.reason}")
     return _finish(prepared, settings, out, log, stop, action, t_stop, k_sent, sent_error,
                    reader, bus, n_hold)
+
+
+def _id_list(ids: list[int]) -> str:
+    """1, 2, 3, 5, 7, 8, 9 -> "1-3, 5, 7-9"."""
+    ids = sorted(ids)
+    parts, start = [], 0
+    for k in range(1, len(ids) + 1):
+        if k == len(ids) or ids[k] != ids[k - 1] + 1:
+            a, b = ids[start], ids[k - 1]
+            parts.append(f"{a}" if a == b else f"{a}-{b}")
+            start = k
+    return ", ".join(parts)
 
 
 def _write_plan(path: pathlib.Path, robot: Robot, traj: Trajectory, plan_euler: np.ndarray,
@@ -719,6 +942,8 @@ def measured_at_instants(times_s: np.ndarray, sample_t: np.ndarray,
 def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: RunLog,
             stop: _Stop, action: str, t_stop: float, k_sent: int, sent_error: np.ndarray,
             reader: _SensorReader | None, bus: _Bus | None, n_hold: int) -> RunResult:
+    tick = _tick_budget(settings, prepared.scenario.motion.control_rate, prepared.mapping)
+    k_status, link_load = tick.status_per_tick, tick.load
     from ..experiment.metrics import _attitude_block
     from ..experiment.report import write_json
 
@@ -751,7 +976,11 @@ def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: R
                                      "foot_radius_m": robot.foot_radius,
                                      "servo": {"kp_Nm_per_rad": robot.spec.servo.kp}},
                            "corrections": {settings.correction: {}}}
-            figure = attitude_figure(out / "attitude.png", {settings.correction: mlog}, fig_metrics)
+            try:
+                figure = attitude_figure(out / "attitude.png", {settings.correction: mlog},
+                                         fig_metrics)
+            except Exception as exc:  # noqa: BLE001 - the report is written without it
+                figure = {"error": f"{type(exc).__name__}: {exc}"}
 
     errors = sent_error[np.isfinite(sent_error)]
     summary: dict[str, Any] = {
@@ -766,13 +995,16 @@ def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: R
         "scenario": scenario.name,
         "correction": settings.correction,
         "servo": {"protocol": settings.servo, "port": settings.servo_port,
-                  "baud": settings.baud or DEFAULT_BAUD[settings.servo],
-                  "calibration_is_default": prepared.calibration_is_default},
+                  "baud": settings.baud_rate,
+                  "calibration_is_default": prepared.calibration_is_default,
+                  "calibration_is_example": prepared.calibration_is_example},
         "sensor": ({"type": settings.imu, "port": settings.imu_port, "baud": settings.imu_baud,
                     "tare": settings.tare} if settings.imu_port else None),
         "control_rate_Hz": scenario.motion.control_rate,
         "watchdog_s": settings.watchdog_s,
         "heartbeat_s": settings.heartbeat_period if bus is not None and bus.has_replies else None,
+        "status_requests_per_tick": k_status,
+        "link_load": link_load,
         "jitter": _jitter(errors, period),
         "counters": {
             "servo": ({**bus.counters, **bus.parser_counters(),
@@ -792,6 +1024,14 @@ def _f(x: Any, digits: int = 3) -> str:
     return "-" if x is None or (isinstance(x, float) and not math.isfinite(x)) else f"{x:.{digits}f}"
 
 
+def _calibration_words(servo: dict[str, Any]) -> str:
+    if servo["calibration_is_default"]:
+        return "the documented default (--default-calibration)"
+    if servo.get("calibration_is_example"):
+        return "the robot file's, which is the documented example bus (virtual robot), not a measured one"
+    return "the robot file's"
+
+
 def _report_md(s: dict[str, Any]) -> str:
     j = s["jitter"]
     lines = [f"# Run: scenario `{s['scenario']}` on robot `{s['robot']}` ({s['servo']['protocol']})", "",
@@ -804,7 +1044,7 @@ def _report_md(s: dict[str, Any]) -> str:
              f"| send-time error (ms) | median {_f(j.get('median_ms'))}, p99 {_f(j.get('p99_ms'))}, "
              f"max {_f(j.get('max_ms'))} |",
              f"| watchdog | {s['watchdog_s'] * 1e3:g} ms |",
-             f"| calibration | {'the documented default (virtual robot)' if s['servo']['calibration_is_default'] else 'the robot file'} |",
+             f"| calibration | {_calibration_words(s['servo'])} |",
              ""]
     a = s["attitude"]
     if a is not None:
