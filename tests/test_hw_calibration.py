@@ -19,27 +19,20 @@ from hexapose.robot_file import RobotFileError, parse_robot_toml
 PAPER_TOML = resources.files("hexapose").joinpath("robots/paper-hexapod.toml").read_text()
 
 
-def with_calibration(text: str = PAPER_TOML) -> str:
-    """The packaged file with its commented [calibration] example switched on."""
-    lines = text.splitlines()
-    start = next(i for i, ln in enumerate(lines) if ln.strip() == "# [calibration]")
-    out = lines[:start]
-    i = start
-    while i < len(lines) and lines[i].startswith("#"):
-        ln = lines[i][2:] if lines[i].startswith("# ") else lines[i][1:]
-        # keep the documented-only lines ("# centre = ..." inside the block) commented
-        out.append(ln)
-        i += 1
-    return "\n".join(out + lines[i:]) + "\n"
+CAL_TOML = PAPER_TOML  # the packaged robot carries the documented example table
 
 
-CAL_TOML = with_calibration()
+def without_calibration(text: str = PAPER_TOML) -> str:
+    """The packaged file with its [calibration] tables taken out (up to the next [[legs]])."""
+    start = text.index("\n[calibration]\n") + 1
+    end = text.index("\n[[legs]]", start) + 1
+    return text[:start] + text[end:]
 
 
-def test_packaged_example_parses_and_default_file_has_none():
-    assert hexapose.load_robot_file(
-        resources.files("hexapose").joinpath("robots/paper-hexapod.toml")).calibration is None
-    spec = parse_robot_toml(CAL_TOML)
+def test_packaged_robot_carries_the_documented_example_calibration():
+    from hexapose.hardware.virtual import default_calibration
+
+    spec = hexapose.load_robot_file(resources.files("hexapose").joinpath("robots/paper-hexapod.toml"))
     cal = spec.calibration
     assert cal is not None and cal.protocol == "dynamixel2"
     assert cal.units_per_turn == 4096.0 and cal.device_limits == (0, 4095)
@@ -47,6 +40,12 @@ def test_packaged_example_parses_and_default_file_has_none():
     assert [leg.ids for leg in cal.legs] == [(3 * k + 1, 3 * k + 2, 3 * k + 3) for k in range(6)]
     assert cal.legs[0].direction == (1, 1, 1) and cal.legs[3].direction == (1, -1, -1)
     assert all(leg.centre == (2048, 2048, 2048) for leg in cal.legs)
+    # it is exactly the virtual robot's bus, which is what `run` recognises as the example
+    assert cal == default_calibration(spec)
+    # and it says in the file that it is an example, not a measurement
+    assert "AN EXAMPLE, NOT A MEASUREMENT" in PAPER_TOML
+    # the table is optional: the file without it loads, with no calibration
+    assert parse_robot_toml(without_calibration()).calibration is None
 
 
 @pytest.mark.parametrize("old, new, key, problem", [

@@ -120,15 +120,23 @@ def test_heartbeat_replies_are_logged_with_present_positions(robot, scenario, vi
     assert result.summary["counters"]["servo"]["heartbeats_sent"] >= 5
 
 
+def without_calibration(text):
+    """A robot file's text with its [calibration] tables taken out (up to the next [[legs]])."""
+    if "\n[calibration]\n" not in text:
+        return text
+    start = text.index("\n[calibration]\n") + 1
+    return text[:start] + text[text.index("\n[[legs]]", start) + 1:]
+
+
 def calibrated_toml(robot, limits="[0, 4095]"):
-    """The default robot file with an explicit [calibration] table."""
+    """The default robot file with its [calibration] table replaced by one with `limits`."""
     lines = ["[calibration]", 'protocol = "dynamixel2"', "units_per_turn = 4096.0",
              "centre = 2048", f"device_limits = {limits}", "max_speed_deg_s = 300.0"]
     for i, leg in enumerate(robot.spec.legs):
         direction = "[1, -1, -1]" if leg.p_BO[1] > 0 else "[1, 1, 1]"
         lines += [f'[calibration.legs."{leg.name}"]', f"ids = [{3 * i + 1}, {3 * i + 2}, {3 * i + 3}]",
                   f"direction = {direction}"]
-    text = robot.spec.text
+    text = without_calibration(robot.spec.text)
     cut = text.index("\n[[legs]]\n") + 1
     return text[:cut] + "\n".join(lines) + "\n\n" + text[cut:]
 
@@ -163,20 +171,25 @@ def test_trajectory_breaking_a_servo_limit_is_refused_before_any_byte(robot, sce
 
 
 @pytest.mark.parametrize("args, message", [
-    (["--servo", "ssc32"], "calibrated for dynamixel2"),
+    (["--servo", "ssc32"], "calibrated for dynamixel2; use --servo dynamixel2"),
     (["--servo", "ssc32", "--on-stop", "torque-off"], "no torque-off command"),
-    (["--servo", "dynamixel2", "--no-default"], "no [calibration] table"),
+    # the point-foot variant has no [calibration] table
+    (["--servo", "dynamixel2", "--robot", "paper-hexapod-point"], "no [calibration] table"),
     # 18 servos at 100 Hz do not fit in the XL430's factory 57600 baud
-    (["--servo", "dynamixel2"], "cannot carry this run"),
+    (["--servo", "dynamixel2", "--baud", "57600", "--rate", "100"],
+     "cannot carry this run: at 100 Hz"),
+    # nor 1 kHz in 1 Mbaud
+    (["--servo", "dynamixel2", "--rate", "1000"], "; use --rate 400"),
+    # a rate so slow that the replies come too late for the watchdog
+    (["--servo", "dynamixel2", "--rate", "5"], "use --rate 400, or --watchdog-ms 400"),
 ])
 def test_bad_run_settings_are_refused_in_one_line(args, message, tmp_path, capsys):
     scenario_file = tmp_path / "short.toml"
     scenario_file.write_text(SHORT)
     master, slave = os.openpty()
     try:
-        extra = [] if "--no-default" in args else ["--default-calibration"]
         status = main(["run", "--scenario", str(scenario_file), "--servo-port",
-                       os.ttyname(slave), *[a for a in args if a != "--no-default"], *extra])
+                       os.ttyname(slave), *args])
         err = capsys.readouterr().err
         assert status == 2 and err.count("\n") == 1 and message in err, err
         assert select.select([master], [], [], 0.1)[0] == []

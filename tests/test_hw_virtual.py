@@ -60,7 +60,7 @@ def test_default_calibration_is_the_documented_xl430_example(robot):
 
 def test_ping_read_write_answer_and_sync_write_does_not(make_virtual, links):
     v = make_virtual()
-    assert v.calibration_is_default
+    assert not v.calibration_is_default  # the packaged robot's own (example) table
     link = links(v.servo_port)
     link.write(dynamixel2.ping(7))
     (s,) = statuses(link, 1)
@@ -191,4 +191,8 @@ def test_virtual_robot_uses_the_robot_files_calibration_when_it_has_one(robot):
     spec = replace(robot.spec, calibration=replace(cal, legs=legs))
     v = VirtualRobot(spec)
     assert not v.calibration_is_default and int(v.mapping.addresses.min()) == 101
+    # and a robot file without one gets the documented default, and says so
+    bare = VirtualRobot(replace(robot.spec, calibration=None))
+    assert bare.calibration_is_default
+    assert bare.mapping.protocol == "dynamixel2" and int(bare.mapping.addresses.max()) == 18
     assert Pose(np.zeros(3)).position.shape == (3,)

@@ -842,12 +842,17 @@ def _stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
             silent = bus.silent(now, wd)
             if silent:
                 worst = max(now - bus.last_reply[i] for i in silent)
-                hint = bus._what_came_back() if isinstance(bus, _Dynamixel) else ""
+                newest = min(now - t for t in bus.last_reply.values())
+                if newest > wd / 2:  # every servo is asked within a heartbeat << watchdog / 2
+                    raise _Stop("servo_silent",
+                                f"watchdog: servo link silent (no status from any servo for "
+                                f"{newest * 1e3:.0f} ms; dynamixel ids {_id_list(silent)} for "
+                                f"more than {wd * 1e3:.0f} ms)")
                 raise _Stop("servo_silent",
                             f"watchdog: {len(silent)} of {len(bus.ids)} servos silent: dynamixel "
                             f"id{'s' if len(silent) > 1 else ''} {_id_list(silent)} gave no status "
-                            f"for up to {worst * 1e3:.0f} ms > {wd * 1e3:.0f} ms"
-                            + (f" ({hint})" if hint else ""))
+                            f"for up to {worst * 1e3:.0f} ms > {wd * 1e3:.0f} ms while the others "
+                            "answer")
             if reader is not None:
                 if reader.error is not None:
                     raise _Stop("sensor_link_error", f"sensor link error: {reader.error}")

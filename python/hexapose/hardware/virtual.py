@@ -28,8 +28,10 @@ Calibration: the robot file's [calibration] table; a robot without one gets
 the left legs), and `VirtualRobot.calibration_is_default` says so.
 
 Faults for tests: `silence_imu()`, `silence_servos()` (stop answering and reading),
+`silence_servo_ids(ids)` (those servos stop answering, the others go on),
 `inject_servo_error(id, error, hardware_error)` (every later status of that servo carries
-the error byte; Hardware Error Status reads `hardware_error`).
+the error byte; Hardware Error Status reads `hardware_error`), `send_servo_bytes(data)`
+(bytes on the bus from nowhere: noise, another device).
 """
 
 from __future__ import annotations
@@ -183,6 +185,7 @@ class VirtualRobot:
         self._goal = np.zeros(ids.shape, dtype=np.int64)
         self._torque = np.ones(ids.shape, dtype=bool)
         self._errors: dict[int, tuple[int, int]] = {}  # id -> (error byte, hardware error)
+        self._silent_ids: set[int] = set()
         m = self.sim.model
         self._gain = m.actuator_gainprm[:, 0].copy()
         self._bias = m.actuator_biasprm[:, :3].copy()
@@ -247,6 +250,17 @@ class VirtualRobot:
     def silence_servos(self) -> None:
         """The bus stops answering and taking bytes (servo power lost, adapter unplugged)."""
         self._servo_silent = True
+
+    def silence_servo_ids(self, ids: "list[int] | set[int]") -> None:
+        """Those servos stop answering (their power or cable lost), the others go on."""
+        with self._lock:
+            self._silent_ids |= {int(i) for i in ids}
+
+    def send_servo_bytes(self, data: bytes) -> None:
+        """Put `data` on the servo line now, as noise or a foreign device would."""
+        with self._lock:
+            assert self._servo is not None
+            self._servo.write(bytes(data))
 
     def inject_servo_error(self, servo_id: int, error: int = dynamixel2.ALERT_BIT,
                            hardware_error: int = 0x20) -> None:
@@ -324,6 +338,8 @@ class VirtualRobot:
     # --- servo bus -----------------------------------------------------------------------
 
     def _reply(self, servo_id: int, params: bytes = b"", error: int | None = None) -> None:
+        if servo_id in self._silent_ids:
+            return
         err = self._errors.get(servo_id, (0, 0))[0] if error is None else error
         assert self._servo is not None
         self._servo.write(dynamixel2.status_packet(servo_id, err, params))
