@@ -19,18 +19,20 @@ Per tick:
 10 bits per byte: 8N1. Byte stuffing (DYNAMIXEL) can add a byte now and then: the 20 %
 margin covers it.
 
-`refusal` explains a plan that does not fit and names settings that do; `fitting_rate` is
-the run's default control rate when the scenario's is too fast for the link.
+A `Link` also passes only when its ticks are at most watchdog / 2 apart (replies are
+checked once a tick). `Link.problem` explains a link that does not pass and names settings
+(--rate, --baud, --watchdog-ms, as few as will do) that do; `fitting_rate` is the run's
+default control rate when the scenario's is too fast for the link.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 __all__ = ["LOAD_LIMIT", "STATUS_DELAY_S", "STATUS_BYTES", "STANDARD_BAUDS", "RATES",
-           "TickBudget", "tick_budget", "heartbeat_share", "fitting_rate", "fitting_baud",
-           "refusal"]
+           "TickBudget", "Link", "tick_budget", "heartbeat_share", "heartbeat_for",
+           "min_rate_for", "fitting_rate"]
 
 LOAD_LIMIT = 0.8
 """The share of each tick the run may plan to keep the link busy."""
@@ -78,8 +80,11 @@ class TickBudget:
 
 def heartbeat_share(n_servos: int, rate_hz: float, heartbeat_s: float) -> int:
     """k: how many servos each tick asks, so that each is asked at least every heartbeat_s
-    (every tick when ticks are further apart than that)."""
-    return min(n_servos, max(1, math.ceil(n_servos / (rate_hz * heartbeat_s) - 1e-9)))
+    (every tick when ticks are further apart than that). Asking k of n in turn, a servo
+    waits ceil(n / k) ticks between two requests at most: k = ceil(n / m) for the m whole
+    ticks of a heartbeat keeps that within m."""
+    ticks = max(1, math.floor(rate_hz * heartbeat_s + 1e-9))
+    return min(n_servos, math.ceil(n_servos / ticks))
 
 
 def tick_budget(protocol: str, n_servos: int, command_bytes: int, rate_hz: float, baud: int,
@@ -91,54 +96,124 @@ def tick_budget(protocol: str, n_servos: int, command_bytes: int, rate_hz: float
                       status_per_tick=k, busy_s=busy)
 
 
-def fitting_rate(protocol: str, n_servos: int, command_bytes: int, baud: int,
-                 heartbeat_s: float, below: float, min_rate_hz: float = 0.0) -> float | None:
-    """The fastest of `RATES` at or below `below` Hz (and at least `min_rate_hz`) that fits."""
+def min_rate_for(protocol: str, watchdog_s: float) -> float:
+    """A bus that answers is checked once a tick: ticks at most watchdog / 2 apart, so a
+    reply to one tick's request is seen well before the watchdog runs out."""
+    return 2.0 / watchdog_s if protocol == "dynamixel2" else 0.0
+
+
+WATCHDOGS_MS = (100.0, 200.0, 500.0, 1000.0)
+"""Watchdogs offered when the one asked for leaves no room."""
+
+
+def heartbeat_for(watchdog_s: float) -> float:
+    """The run's default heartbeat: min(50 ms, watchdog / 4)."""
+    return min(0.05, watchdog_s / 4)
+
+
+@dataclass(frozen=True)
+class Link:
+    """What the budget needs of a run: the bus, and the settings a suggestion may change."""
+
+    protocol: str
+    n_servos: int
+    command_bytes: int
+    rate_hz: float
+    baud: int
+    watchdog_s: float
+    heartbeat_s: float | None = None
+    """An explicit heartbeat; None: `heartbeat_for(watchdog_s)` (then a longer watchdog is
+    also a way out)."""
+
+    @property
+    def heartbeat(self) -> float:
+        return self.heartbeat_s if self.heartbeat_s is not None else heartbeat_for(self.watchdog_s)
+
+    def budget(self) -> TickBudget:
+        return tick_budget(self.protocol, self.n_servos, self.command_bytes, self.rate_hz,
+                           self.baud, self.heartbeat)
+
+    @property
+    def passes(self) -> bool:
+        return (self.rate_hz >= min_rate_for(self.protocol, self.watchdog_s) - 1e-9
+                and self.budget().fits)
+
+    def problem(self) -> str | None:
+        """One line saying why this link does not pass, and the settings that would; None
+        when it passes."""
+        if self.passes:
+            return None
+        lo = min_rate_for(self.protocol, self.watchdog_s)
+        if self.rate_hz < lo - 1e-9:
+            head = (f"control rate {self.rate_hz:g} Hz is too slow for the "
+                    f"{self.watchdog_s * 1e3:g} ms watchdog: servo replies are checked once a "
+                    f"tick, so ticks must be at most watchdog / 2 apart (>= {lo:g} Hz)")
+        else:
+            b = self.budget()
+            what = f"{self.n_servos} servos' commands"
+            if b.status_per_tick:
+                what += (f" and {b.status_per_tick} status "
+                         f"repl{'y' if b.status_per_tick == 1 else 'ies'}")
+            head = (f"the servo link cannot carry this run: at {b.rate_hz:g} Hz, {what} keep "
+                    f"{self.protocol} at {b.baud} baud busy {b.busy_s * 1e3:.2f} ms of each "
+                    f"{1e3 / b.rate_hz:.2f} ms tick ({100 * b.load:.0f} %, limit "
+                    f"{100 * LOAD_LIMIT:.0f} %)")
+        options = [_words(self, o) for o in self.ways_out()]
+        if not options:
+            return head + "; no standard baud rate, control rate and watchdog carry it: use " \
+                          "fewer servos per bus"
+        return head + "; use " + ", or ".join(options)
+
+    def ways_out(self) -> list["Link"]:
+        """Settings that pass, changing as few as possible: the fastest rate; the slowest
+        faster baud; the shortest longer watchdog; then two of them; at most three."""
+        rates = sorted(set(RATES) | {self.rate_hz}, reverse=True)
+        bauds = [b for b in STANDARD_BAUDS[self.protocol] if b > self.baud]
+        watchdogs = []
+        if self.heartbeat_s is None and self.protocol == "dynamixel2":
+            lo_ms = math.ceil(2e3 / self.rate_hz)
+            watchdogs = sorted({w / 1e3 for w in (*WATCHDOGS_MS, lo_ms)
+                                if w / 1e3 > self.watchdog_s})
+
+        singles = [
+            next((replace(self, rate_hz=r) for r in rates if r != self.rate_hz
+                  and replace(self, rate_hz=r).passes), None),
+            next((replace(self, baud=b) for b in bauds if replace(self, baud=b).passes), None),
+            next((replace(self, watchdog_s=w) for w in watchdogs
+                  if replace(self, watchdog_s=w).passes), None),
+        ]
+        found = [o for o in singles if o is not None]
+        if found:
+            return found
+        pairs = (
+            [replace(self, baud=b, rate_hz=r) for b in bauds for r in rates],
+            [replace(self, watchdog_s=w, rate_hz=r) for w in watchdogs for r in rates],
+            [replace(self, baud=b, watchdog_s=w) for b in bauds for w in watchdogs],
+            [replace(self, baud=b, watchdog_s=w, rate_hz=r)
+             for b in bauds for w in watchdogs for r in rates],
+        )
+        for group in pairs:
+            o = next((x for x in group if x.passes), None)
+            if o is not None:
+                return [o]
+        return []
+
+
+def _words(link: Link, option: Link) -> str:
+    parts = []
+    if option.rate_hz != link.rate_hz:
+        parts.append(f"--rate {option.rate_hz:g}")
+    if option.baud != link.baud:
+        parts.append(f"--baud {option.baud} (and set the servos to it)")
+    if option.watchdog_s != link.watchdog_s:
+        parts.append(f"--watchdog-ms {option.watchdog_s * 1e3:g}")
+    return " with ".join(parts)
+
+
+def fitting_rate(link: Link) -> float | None:
+    """The fastest of `RATES` at or below the link's rate that passes (the default rate)."""
+
     for r in RATES:
-        if min_rate_hz <= r <= below + 1e-9 and tick_budget(
-                protocol, n_servos, command_bytes, r, baud, heartbeat_s).fits:
+        if r <= link.rate_hz + 1e-9 and replace(link, rate_hz=r).passes:
             return r
     return None
-
-
-def fitting_baud(protocol: str, n_servos: int, command_bytes: int, rate_hz: float,
-                 heartbeat_s: float, above: int) -> int | None:
-    """The slowest of the protocol's `STANDARD_BAUDS` above `above` that carries `rate_hz`."""
-    for b in STANDARD_BAUDS[protocol]:
-        if b > above and tick_budget(protocol, n_servos, command_bytes, rate_hz, b,
-                                     heartbeat_s).fits:
-            return b
-    return None
-
-
-def refusal(budget: TickBudget, protocol: str, n_servos: int, heartbeat_s: float,
-            min_rate_hz: float = 0.0) -> str:
-    """One line: why `budget` does not fit and which --rate / --baud would."""
-    b = budget
-    what = f"{n_servos} servos' commands"
-    if b.status_per_tick:
-        what += f" and {b.status_per_tick} status repl{'y' if b.status_per_tick == 1 else 'ies'}"
-    head = (f"the servo link cannot carry this run: at {b.rate_hz:g} Hz, {what} keep "
-            f"{protocol} at {b.baud} baud busy {b.busy_s * 1e3:.2f} ms of each "
-            f"{1e3 / b.rate_hz:.2f} ms tick ({100 * b.load:.0f} %, limit "
-            f"{100 * LOAD_LIMIT:.0f} %)")
-    options = []
-    rate = fitting_rate(protocol, n_servos, b.command_bytes, b.baud, heartbeat_s, b.rate_hz,
-                        min_rate_hz)
-    if rate is not None:
-        options.append(f"--rate {rate:g}")
-    baud = fitting_baud(protocol, n_servos, b.command_bytes, b.rate_hz, heartbeat_s, b.baud)
-    if baud is not None:
-        options.append(f"--baud {baud} (and set the servos to it)")
-    if not options:
-        for faster in STANDARD_BAUDS[protocol]:
-            if faster <= b.baud:
-                continue
-            r = fitting_rate(protocol, n_servos, b.command_bytes, faster, heartbeat_s,
-                             b.rate_hz, min_rate_hz)
-            if r is not None:
-                options.append(f"--baud {faster} (and set the servos to it) with --rate {r:g}")
-                break
-    if not options:
-        return head + "; no standard baud rate and control rate carry it: use fewer servos per bus"
-    return head + "; use " + ", or ".join(options)

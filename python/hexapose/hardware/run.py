@@ -135,15 +135,10 @@ class RunSettings:
     def baud_rate(self) -> int:
         return self.baud if self.baud is not None else DEFAULT_BAUD[self.servo]
 
-    @property
-    def min_rate_hz(self) -> float:
-        """A bus that answers is checked once a tick: ticks at most watchdog / 2 apart, so a
-        reply to one tick's request is seen well before the watchdog runs out."""
-        return 2.0 / self.watchdog_s if self.servo == "dynamixel2" else 0.0
 
     @property
     def heartbeat_period(self) -> float:
-        return self.heartbeat_s if self.heartbeat_s is not None else min(0.05, self.watchdog_s / 4)
+        return self.heartbeat_s if self.heartbeat_s is not None else budget.heartbeat_for(self.watchdog_s)
 
 
 @dataclass(frozen=True, eq=False)
@@ -218,12 +213,9 @@ def prepare(robot: Robot, scenario: Scenario, settings: RunSettings, walk: "Walk
                     f"t={trajectory.times[-1]:.4f} s (sample {len(trajectory) - 1}): "
                     f"joint speed {math.degrees(speed[leg, j]):.1f} deg/s exceeds the maximum "
                     f"{math.degrees(mapping.max_speed):.1f} deg/s", reason="speed")
-    _check_rate(settings, rate, mapping)
-    tick = _tick_budget(settings, rate, mapping,
-                        max(len(commands.encode(k)) for k in (0, len(commands) - 1)))
-    if not tick.fits:
-        raise HexaposeError(budget.refusal(tick, settings.servo, mapping.addresses.size,
-                                           settings.heartbeat_period, settings.min_rate_hz))
+    problem = _link(settings, rate, mapping).problem()
+    if problem is not None:
+        raise HexaposeError(problem)
     is_example = (not is_default and robot.spec.calibration is not None
                   and robot.spec.calibration == default_calibration(robot.spec))
     return Prepared(robot=robot, scenario=scenario, trajectory=trajectory, q=q,
@@ -252,24 +244,11 @@ def _command_bytes(mapping: JointMapping) -> int:
     return len(CheckedCommands(mapping=mapping, device=hi, rate_hz=1.0).encode(0))
 
 
-def _tick_budget(settings: RunSettings, rate: float, mapping: JointMapping,
-                 command_bytes: int | None = None) -> budget.TickBudget:
-    return budget.tick_budget(settings.servo, mapping.addresses.size,
-                              _command_bytes(mapping) if command_bytes is None else command_bytes,
-                              rate, settings.baud_rate, settings.heartbeat_period)
-
-
-def _check_rate(settings: RunSettings, rate: float, mapping: JointMapping) -> None:
-    if rate < settings.min_rate_hz - 1e-9:
-        fit = budget.fitting_rate(settings.servo, mapping.addresses.size, _command_bytes(mapping),
-                                  settings.baud_rate, settings.heartbeat_period, math.inf,
-                                  settings.min_rate_hz)
-        raise HexaposeError(
-            f"control rate {rate:g} Hz is too slow for the {settings.watchdog_s * 1e3:g} ms "
-            f"watchdog: servo replies are checked once a tick, so ticks must be at most "
-            f"watchdog / 2 apart (>= {settings.min_rate_hz:g} Hz); use "
-            + (f"--rate {fit:g}, or " if fit is not None else "")
-            + f"--watchdog-ms {math.ceil(2e3 / rate):g}")
+def _link(settings: RunSettings, rate: float, mapping: JointMapping) -> budget.Link:
+    return budget.Link(protocol=settings.servo, n_servos=mapping.addresses.size,
+                       command_bytes=_command_bytes(mapping), rate_hz=rate,
+                       baud=settings.baud_rate, watchdog_s=settings.watchdog_s,
+                       heartbeat_s=settings.heartbeat_s)
 
 
 def choose_rate(robot: Robot, scenario: Scenario, settings: RunSettings) -> tuple[float, str | None]:
@@ -279,15 +258,12 @@ def choose_rate(robot: Robot, scenario: Scenario, settings: RunSettings) -> tupl
     no rate fits (the message names a --baud that does)."""
     mapping, _ = _mapping(robot, settings)
     rate = scenario.motion.control_rate
-    tick = _tick_budget(settings, rate, mapping)
-    if tick.fits:
+    link = _link(settings, rate, mapping)
+    if link.passes:
         return rate, None
-    fit = budget.fitting_rate(settings.servo, mapping.addresses.size, tick.command_bytes,
-                              settings.baud_rate, settings.heartbeat_period, rate,
-                              settings.min_rate_hz)
+    fit = budget.fitting_rate(link)
     if fit is None:
-        raise HexaposeError(budget.refusal(tick, settings.servo, mapping.addresses.size,
-                                           settings.heartbeat_period, settings.min_rate_hz))
+        raise HexaposeError(link.problem())
     return fit, (f"control rate {fit:g} Hz: the scenario's {rate:g} Hz is more than "
                  f"{settings.servo} at {settings.baud_rate} baud carries for "
                  f"{mapping.addresses.size} servos (--rate to choose, docs/hardware.md)")
@@ -741,7 +717,7 @@ def _stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
     plan_euler = traj.euler("paper")
     _write_plan(out / "plan.csv", robot, traj, plan_euler, prepared.q)
     log = RunLog(out, robot.joint_names)
-    tick = _tick_budget(settings, rate, prepared.mapping)
+    tick = _link(settings, rate, prepared.mapping).budget()
     k_status = tick.status_per_tick
     log.events.write({"event": "start", "settings": asdict(settings),
                       "calibration_is_default": prepared.calibration_is_default,
@@ -947,7 +923,7 @@ def measured_at_instants(times_s: np.ndarray, sample_t: np.ndarray,
 def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: RunLog,
             stop: _Stop, action: str, t_stop: float, k_sent: int, sent_error: np.ndarray,
             reader: _SensorReader | None, bus: _Bus | None, n_hold: int) -> RunResult:
-    tick = _tick_budget(settings, prepared.scenario.motion.control_rate, prepared.mapping)
+    tick = _link(settings, prepared.scenario.motion.control_rate, prepared.mapping).budget()
     k_status, link_load = tick.status_per_tick, tick.load
     from ..experiment.metrics import _attitude_block
     from ..experiment.report import write_json
