@@ -52,7 +52,7 @@ STANDARD_BAUDS = {
 }
 """Baud rates each controller can be set to (XL430: address 8; SSC-32U: its baud button;
 Maestro: its serial settings, ignored on the USB Command Port; LX-16A: fixed)."""
-RATES = (1000.0, 500.0, 400.0, 250.0, 200.0, 125.0, 100.0, 50.0, 40.0, 25.0, 20.0, 10.0)
+RATES = (1000.0, 500.0, 400.0, 250.0, 200.0, 125.0, 100.0, 50.0, 40.0, 25.0, 20.0, 10.0, 5.0)
 """Control rates offered in suggestions and as the default when the scenario's is too fast
 (whole numbers of milliseconds or half-milliseconds per tick)."""
 
@@ -204,7 +204,8 @@ def _words(link: Link, option: Link) -> str:
     if option.rate_hz != link.rate_hz:
         parts.append(f"--rate {option.rate_hz:g}")
     if option.baud != link.baud:
-        parts.append(f"--baud {option.baud} (and set the servos to it)")
+        device = "servos" if link.protocol in ("dynamixel2", "lx16a") else "controller"
+        parts.append(f"--baud {option.baud} (and set the {device} to it)")
     if option.watchdog_s != link.watchdog_s:
         parts.append(f"--watchdog-ms {option.watchdog_s * 1e3:g}")
     return " with ".join(parts)

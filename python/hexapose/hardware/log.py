@@ -85,7 +85,9 @@ class EventLog(_FlushedFile):
 class RunLog:
     """The streaming run's files in its folder (docs/hardware.md, "The run folder"):
 
-    commands.csv  every command sent: step, planned time, send time, send-time error,
+    commands.csv  every command handed to the port (logged just before the write, so it
+                  holds every command that may have reached the bus): step, planned time,
+                  send time, send-time error,
                   then the device value of every joint (`<leg>.<joint>`)
     imu.csv       every attitude sample received: receive time, the body's heading, roll,
                   pitch (deg, paper convention) and the sensor's own roll, pitch, yaw (deg)
