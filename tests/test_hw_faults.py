@@ -366,3 +366,47 @@ def test_a_port_in_use_by_another_run_is_refused(robot, scenario, make_virtual, 
         result = stream(prepare(robot, scenario, settings), settings, tmp_path)
     assert result.code == "servo_link_error" and "busy" in result.reason
     assert v.counters["pings"] == 0
+
+
+def test_swapped_ports_are_named_before_any_command(robot, scenario, make_virtual, tmp_path):
+    v = make_virtual()
+    settings = RunSettings(servo="dynamixel2", servo_port=v.imu_port, imu_port=v.servo_port)
+    result = stream(prepare(robot, scenario, settings), settings, tmp_path)
+    assert result.code == "servo_silent"
+    assert "no DYNAMIXEL 2.0 status packet" in result.reason
+    assert v.counters["sync_writes"] == 0
+    assert_log_complete_up_to_the_stop(tmp_path, json.loads((tmp_path / "run.json").read_text()))
+
+
+def test_a_sensor_port_that_sends_something_else_is_named(robot, scenario, make_virtual, tmp_path):
+    import os
+    import threading
+
+    from hexapose.hardware import dynamixel2
+
+    v = make_virtual()
+    master, slave = os.openpty()
+    stop = threading.Event()
+
+    def servo_like():  # a DYNAMIXEL status packet every 5 ms, never a WitMotion frame
+        packet = dynamixel2.status_packet(1, 0, bytes(4))
+        while not stop.wait(0.005):
+            try:
+                os.write(master, packet)
+            except OSError:
+                return
+
+    t = threading.Thread(target=servo_like, daemon=True)
+    t.start()
+    try:
+        settings = RunSettings(servo="dynamixel2", servo_port=v.servo_port,
+                               imu_port=os.ttyname(slave))
+        result = stream(prepare(robot, scenario, settings), settings, tmp_path)
+    finally:
+        stop.set()
+        t.join(2)
+        os.close(slave)
+        os.close(master)
+    assert result.code == "sensor_silent"
+    assert "no WitMotion angle frame" in result.reason and "--imu-port" in result.reason
+    assert_log_complete_up_to_the_stop(tmp_path, json.loads((tmp_path / "run.json").read_text()))

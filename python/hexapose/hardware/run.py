@@ -556,6 +556,20 @@ class _SensorReader:
                     except Exception:  # noqa: BLE001 - a full queue drops a plot point
                         pass
 
+    def what_came(self) -> str:
+        """When no sample ever came: what the port gave instead, for the silent message."""
+        if self.times:
+            return ""
+        p = self.parser
+        if self.link.bytes_read == 0:
+            return ("nothing came from the sensor at all: check --imu-port, its power, and "
+                    "--imu-baud (the sensor's own baud rate)")
+        if p.frames == 0 or p.frames == sum(p.other_frames.values()):
+            return (f"{self.link.bytes_read} bytes came but no WitMotion angle frame "
+                    f"({p.checksum_errors} checksum errors, {p.discarded_bytes} bytes discarded): "
+                    "is --imu-port the sensor (not the servo bus), at --imu-baud?")
+        return ""
+
     def counters(self) -> dict[str, Any]:
         p = self.parser
         return {"frames": p.frames, "angle_samples": len(self.times),
@@ -833,9 +847,11 @@ def _stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
                 if reader.error is not None:
                     raise _Stop("sensor_link_error", f"sensor link error: {reader.error}")
                 if now - reader.last_sample > wd:
+                    hint = reader.what_came()
                     raise _Stop("sensor_silent", f"watchdog: sensor silent (no attitude sample for "
                                                  f"{(now - reader.last_sample) * 1e3:.0f} ms > "
-                                                 f"{wd * 1e3:.0f} ms)")
+                                                 f"{wd * 1e3:.0f} ms" + (f"; {hint}" if hint else "")
+                                                 + ")")
         stop = _Stop("completed", "completed")
     except _Stop as s:
         stop = s
