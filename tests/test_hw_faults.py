@@ -410,3 +410,21 @@ def test_a_sensor_port_that_sends_something_else_is_named(robot, scenario, make_
     assert result.code == "sensor_silent"
     assert "no WitMotion angle frame" in result.reason and "--imu-port" in result.reason
     assert_log_complete_up_to_the_stop(tmp_path, json.loads((tmp_path / "run.json").read_text()))
+
+
+def test_the_virtual_robot_closing_its_ports_mid_run_stops_safely(robot, scenario, make_virtual,
+                                                                  tmp_path):
+    """The real thing behind an unplugged adapter: the other end of the pty goes away."""
+    v = make_virtual()
+    prepared, result, s = go(robot, scenario, v, tmp_path, fault=v.stop)
+    assert result.code in ("servo_link_error", "servo_silent", "sensor_link_error",
+                           "sensor_silent"), result.reason
+    assert FAULT_AT < s["commands_sent"] < len(prepared.trajectory)
+    assert_log_complete_up_to_the_stop(tmp_path, s)
+
+
+def test_the_same_port_for_servos_and_sensor_is_refused():
+    from hexapose.errors import HexaposeError
+
+    with pytest.raises(HexaposeError, match="are the same port"):
+        RunSettings(servo="dynamixel2", servo_port="/dev/ttyUSB0", imu_port="/dev/ttyUSB0")

@@ -126,6 +126,10 @@ class RunSettings:
                                 f"use hold (or a bus of {', '.join(TORQUE_OFF_PROTOCOLS)})")
         if not (math.isfinite(self.watchdog_s) and self.watchdog_s > 0):
             raise HexaposeError(f"watchdog must be > 0 s, got {self.watchdog_s!r}")
+        if self.imu_port is not None and os.path.realpath(self.imu_port) == os.path.realpath(
+                self.servo_port):
+            raise HexaposeError(f"--servo-port and --imu-port are the same port "
+                                f"({self.servo_port}): the servo bus and the sensor need one each")
         if self.heartbeat_s is not None and not (
                 math.isfinite(self.heartbeat_s) and 0 < self.heartbeat_s <= self.watchdog_s / 2):
             raise HexaposeError(f"heartbeat must be in (0, watchdog / 2 = {self.watchdog_s / 2:g}] s, "
