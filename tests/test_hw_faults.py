@@ -428,3 +428,24 @@ def test_the_same_port_for_servos_and_sensor_is_refused():
 
     with pytest.raises(HexaposeError, match="are the same port"):
         RunSettings(servo="dynamixel2", servo_port="/dev/ttyUSB0", imu_port="/dev/ttyUSB0")
+
+
+def test_an_exit_from_inside_the_loop_still_writes_the_folder_then_exits(
+        robot, scenario, make_virtual, tmp_path):
+    v = make_virtual()
+    settings = RunSettings(servo="dynamixel2", servo_port=v.servo_port, imu_port=v.imu_port)
+
+    def leave(k):
+        if k == FAULT_AT:
+            raise SystemExit(3)
+
+    with pytest.raises(SystemExit):
+        stream(prepare(robot, scenario, settings), settings, tmp_path, on_step=leave)
+    s = json.loads((tmp_path / "run.json").read_text())
+    assert s["code"] == "failed" and "SystemExit" in s["reason"]
+    assert s["commands_sent"] == FAULT_AT + 1
+    assert_log_complete_up_to_the_stop(tmp_path, s)
+    # and a completed run's report shows its figure
+    result = stream(prepare(robot, scenario, settings), settings, tmp_path / "again")
+    assert result.code == "completed"
+    assert "![attitude](attitude.png)" in (tmp_path / "again" / "report.md").read_text()

@@ -747,6 +747,7 @@ def _stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
     sent_error = np.full(N, np.nan)
     k_sent = 0
     stop: _Stop | None = None
+    pending: BaseException | None = None
     action = "none"
     servo_link: SerialLink | None = None
     imu_link: SerialLink | None = None
@@ -864,9 +865,12 @@ def _stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
     except Exception as exc:  # noqa: BLE001 - a bug must still stop the robot and keep the log
         stop = _Stop("failed", f"software error: {type(exc).__name__}: {exc}")
         log.events.write({"event": "traceback", "text": traceback.format_exc()})
+    except BaseException as exc:  # SystemExit and the like: the folder first, then re-raised
+        stop = _Stop("failed", f"stopped by {type(exc).__name__}")
+        pending = exc
     finally:
         t_stop = time.perf_counter() - t0
-        if stop is None:  # an exception no handler above takes (SystemExit, a second Ctrl-C)
+        if stop is None:  # pragma: no cover - every exception is taken above
             stop = _Stop("failed", "stopped by an exception the run could not handle")
         if stop.code != "completed" and bus is not None:
             action = "hold (no further targets sent)"
@@ -874,7 +878,7 @@ def _stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
                 try:
                     bus.torque_off()
                     action = "torque off"
-                except (LinkError, HexaposeError) as exc:
+                except Exception as exc:  # noqa: BLE001 - LinkError, or anything: say it
                     action = f"torque off failed ({exc}); no further targets sent"
         log.events.write({"event": "stop", "code": stop.code, "reason": stop.reason,
                           "t_s": t_stop, "commands_sent": k_sent, "on_stop": action})
@@ -887,8 +891,11 @@ def _stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
                 link.close()
         log.close()
     say(f"stopped: {stop.reason}")
-    return _finish(prepared, settings, out, log, stop, action, t_stop, k_sent, sent_error,
-                   reader, bus, n_hold)
+    result = _finish(prepared, settings, out, log, stop, action, t_stop, k_sent, sent_error,
+                     reader, bus, n_hold)
+    if pending is not None:
+        raise pending
+    return result
 
 
 def _id_list(ids: list[int]) -> str:
@@ -956,6 +963,7 @@ def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: R
     plan_all = np.concatenate([plan_euler, np.repeat(plan_euler[-1:], n_hold, axis=0)])
     attitude: dict[str, Any] | None = None
     figure: dict[str, Any] | None = None
+    mlog: _MeasuredLog | None = None
     if reader is not None and reader.times:
         t_s = np.asarray(reader.times)
         e_s = np.asarray(reader.euler)
@@ -970,18 +978,6 @@ def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: R
             attitude["instants"] = int(keep.sum())
             attitude["final_measured_deg"] = np.degrees(mlog.euler[-1]).tolist()
             attitude["goal_deg"] = np.degrees(plan_euler[-1]).tolist()
-            from ..experiment.figures import attitude_figure
-
-            fig_metrics = {"scenario": {"name": scenario.name},
-                           "robot": {"name": robot.name, "foot_shape": robot.foot_shape,
-                                     "foot_radius_m": robot.foot_radius,
-                                     "servo": {"kp_Nm_per_rad": robot.spec.servo.kp}},
-                           "corrections": {settings.correction: {}}}
-            try:
-                figure = attitude_figure(out / "attitude.png", {settings.correction: mlog},
-                                         fig_metrics)
-            except Exception as exc:  # noqa: BLE001 - the report is written without it
-                figure = {"error": f"{type(exc).__name__}: {exc}"}
 
     errors = sent_error[np.isfinite(sent_error)]
     summary: dict[str, Any] = {
@@ -1016,8 +1012,28 @@ def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: R
         "figure": figure,
         "files": [f for f in RUN_FILES if (out / f).exists() or f in ("run.json", "report.md")],
     }
+    # run.json and report.md first, the figure (the slow part) after: a second Ctrl-C while
+    # it renders still leaves both
     write_json(out / "run.json", summary)
     (out / "report.md").write_text(_report_md(summary), encoding="utf-8")
+    if mlog is not None:
+        from ..experiment.figures import attitude_figure
+
+        fig_metrics = {"scenario": {"name": scenario.name},
+                       "robot": {"name": robot.name, "foot_shape": robot.foot_shape,
+                                 "foot_radius_m": robot.foot_radius,
+                                 "servo": {"kp_Nm_per_rad": robot.spec.servo.kp}},
+                       "corrections": {settings.correction: {}}}
+        try:
+            figure = attitude_figure(out / "attitude.png", {settings.correction: mlog},
+                                     fig_metrics)
+        except Exception as exc:  # noqa: BLE001 - the report stands without it
+            figure = {"error": f"{type(exc).__name__}: {exc}"}
+        summary["figure"] = figure
+        summary["files"] = [f for f in RUN_FILES
+                            if (out / f).exists() or f in ("run.json", "report.md")]
+        write_json(out / "run.json", summary)
+        (out / "report.md").write_text(_report_md(summary), encoding="utf-8")
     return RunResult(out=out, code=stop.code, reason=stop.reason, summary=summary)
 
 
@@ -1059,7 +1075,11 @@ def _report_md(s: dict[str, Any]) -> str:
             lines.append(f"| {axis} | {_f(m['mean_abs_deg'], 4)} | {_f(m['rms_deg'], 4)} | "
                          f"{_f(m['max_abs_deg'], 4)} | {_f(a['final_deg'][axis], 4)} | "
                          f"{_f(a['relative_to_settled_start']['motion'][axis]['rms_deg'], 4)} |")
-        lines += ["", "![attitude](attitude.png)", ""]
+        figure = s.get("figure")
+        if figure and "error" not in figure:
+            lines += ["", "![attitude](attitude.png)", ""]
+        else:
+            lines += ["", "(No figure" + (f": {figure['error']}" if figure else " yet") + ".)", ""]
     else:
         lines += ["No attitude measured (no sensor, or no sample before the stop).", ""]
     c = s["counters"]
