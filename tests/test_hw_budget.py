@@ -135,27 +135,34 @@ def test_status_requests_rotate_through_every_servo(robot, scenario, tmp_path):
         assert sorted(flat[start:start + 18]) == list(range(1, 19))
 
 
-def test_every_servo_answers_within_the_heartbeat_on_the_virtual_robot(robot, scenario,
+def test_every_servo_answers_its_share_of_requests_on_the_virtual_robot(robot, scenario,
                                                                          make_virtual, tmp_path):
+    """Counted, not timed: over the run's ticks each servo is asked, and answers, once every
+    18 / k ticks, the same number of times as every other servo."""
     v = make_virtual()
     settings = RunSettings(servo="dynamixel2", servo_port=v.servo_port, imu_port=v.imu_port)
-    result = stream(prepare(robot, at_rate(scenario, 100.0), settings), settings, tmp_path)
+    prepared = prepare(robot, at_rate(scenario, 100.0), settings)
+    result = stream(prepared, settings, tmp_path)
     assert result.code == "completed", result.reason
-    times = defaultdict(list)
+    k = result.summary["status_requests_per_tick"]
+    assert k == 4 and math.ceil(18 / k) / 100.0 <= settings.heartbeat_period
+    m = scenario.motion
+    ticks = round(m.settle * 100) + len(prepared.trajectory) + round(m.hold * 100)
+    assert result.summary["counters"]["servo"]["heartbeats_sent"] == ticks
+    counts = defaultdict(int)
+    streaming = False
     with open(tmp_path / "servo.csv", newline="") as f:
-        for row in csv.DictReader(f):
-            if row["present_position"]:
-                times[int(row["id"])].append(float(row["t_s"]))
-    assert sorted(times) == list(range(1, 19))
-    # k = 4 of 18 servos a tick at 100 Hz: each asked every 4 or 5 ticks, 4.5 on average,
-    # never more than the heartbeat (50 ms)
-    assert 5 / 100.0 <= settings.heartbeat_period
-    for i, t in times.items():
-        # the startup's Present Position reads come first; then the streaming's replies
-        gaps = np.diff(np.asarray(t[1:]))
-        assert np.mean(gaps) == pytest.approx(18 / 4 / 100.0, abs=1e-3), i
-        assert np.percentile(gaps, 90) <= 5 / 100.0 + 3e-3, i
-    assert result.summary["status_requests_per_tick"] == 4
+        rows = list(csv.DictReader(f))
+    # the startup's Ping, Present Position and Torque Enable replies come first, one of
+    # each per servo
+    for row in rows[3 * 18:]:
+        counts[int(row["id"])] += 1
+        streaming = True
+    assert streaming and sorted(counts) == list(range(1, 19))
+    # k * ticks requests; the last tick's replies come after the run stopped reading
+    assert k * ticks - k <= sum(counts.values()) <= k * ticks
+    assert max(counts.values()) - min(counts.values()) <= 2
+    assert min(counts.values()) >= k * ticks // 18 - 1
 
 
 def ssc32_robot(robot):

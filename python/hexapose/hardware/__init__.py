@@ -10,6 +10,11 @@ take and return device units (ticks, microseconds, quarter-microseconds) as inte
     maestro       Pololu Maestro compact (and Pololu) protocol
     lx16a         Hiwonder / LewanSoul LX-16A bus servos
     witmotion     WitMotion WT901 / JY901 serial frames, attitude in the paper's convention
+    budget        what one control tick puts on the servo link, and the rate / baud rate /
+                  watchdog that carry it (the run's check and its suggestions)
+
+The run itself (I/O): `link` (a serial port), `log` (the run folder's files), `virtual`
+(the simulated robot behind pseudo-terminals), `run` (`hexapose run`).
 
 Errors: `ProtocolError` (a `HexaposeError`) and its subclasses below. A parser fed arbitrary
 bytes never raises anything else, and never loops without consuming input.
