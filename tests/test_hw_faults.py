@@ -231,13 +231,18 @@ def test_some_servos_going_silent_stops_the_run_naming_them(robot, scenario, mak
     prepared, result, s = go(robot, scenario, v, tmp_path, fault=lambda: v.silence_servo_ids(lost))
     assert result.code == "servo_silent"
     assert "servos silent" in result.reason and "while the others answer" in result.reason
-    # the first to run out of time are named; every one named is one of the lost
-    named = result.reason.split("dynamixel ids ")[1].split(" gave")[0]
-    ids = set()
-    for part in named.split(", "):
-        a, _, b = part.partition("-")
-        ids |= set(range(int(a), int(b or a) + 1))
-    assert ids and ids <= set(lost)
+    # the first to run out of time are named, and the others that left a request unanswered
+    def id_set(text):
+        ids = set()
+        for part in text.split(", "):
+            a, _, b = part.partition("-")
+            ids |= set(range(int(a), int(b or a) + 1))
+        return ids
+
+    first = id_set(result.reason.split("dynamixel ids ")[1].split(" gave")[0])
+    late = id_set(result.reason.split("; ids ")[1].split(" did not")[0])
+    assert first and first <= set(lost) and not first & late
+    assert first | late == set(lost)
     # stopped within about the watchdog (0.2 s = 20 commands) after the fault
     assert FAULT_AT < s["commands_sent"] <= FAULT_AT + 20 + 5
     assert_log_complete_up_to_the_stop(tmp_path, s)

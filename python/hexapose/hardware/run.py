@@ -327,6 +327,8 @@ class _Dynamixel(_Bus):
         super().__init__(*args)
         self.parser = dynamixel2.StatusParser()
         self._cursor = 0
+        self.pending_since: dict[int, float] = {}
+        """servo id -> perf_counter time of its oldest status request not answered yet"""
 
     def _now(self) -> float:
         return time.perf_counter() - self.t0
@@ -338,6 +340,7 @@ class _Dynamixel(_Bus):
             self.counters["status_replies"] += 1
             if s.servo_id in self.last_reply:
                 self.last_reply[s.servo_id] = now
+                self.pending_since.pop(s.servo_id, None)
             else:  # a servo on the bus that the calibration does not list
                 self.counters["unexpected_ids"] = self.counters.get("unexpected_ids", 0) + 1
             position = s.u32() if len(s.params) >= 4 else ""
@@ -461,7 +464,14 @@ class _Dynamixel(_Bus):
         ids = [self.ids[(start + m) % len(self.ids)] for m in range(k)]
         self._cursor = (start + k) % len(self.ids)
         self.link.write(self.heartbeat_packet(ids))
+        now = time.perf_counter()
+        for i in ids:
+            self.pending_since.setdefault(i, now)
         self.counters["heartbeats_sent"] += 1
+
+    def unanswered(self, now: float, grace_s: float) -> list[int]:
+        """Servos with a status request older than `grace_s` still unanswered."""
+        return [i for i, t in self.pending_since.items() if now - t > grace_s]
 
     def poll(self) -> None:
         for s in self._statuses():
@@ -843,11 +853,14 @@ def _stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
                                 f"watchdog: servo link silent (no status from any servo for "
                                 f"{newest * 1e3:.0f} ms; dynamixel ids {_id_list(silent)} for "
                                 f"more than {wd * 1e3:.0f} ms)")
+                late = (sorted(set(bus.unanswered(now, 2 * period)) - set(silent))
+                        if isinstance(bus, _Dynamixel) else [])
                 raise _Stop("servo_silent",
                             f"watchdog: {len(silent)} of {len(bus.ids)} servos silent: dynamixel "
                             f"id{'s' if len(silent) > 1 else ''} {_id_list(silent)} gave no status "
                             f"for up to {worst * 1e3:.0f} ms > {wd * 1e3:.0f} ms while the others "
-                            "answer")
+                            "answer" + (f"; id{'s' if len(late) > 1 else ''} {_id_list(late)} "
+                                        "did not answer their last request either" if late else ""))
             if reader is not None:
                 if reader.error is not None:
                     raise _Stop("sensor_link_error", f"sensor link error: {reader.error}")
