@@ -188,3 +188,15 @@ def test_ascii_controller_refusals_name_settings_that_pass(robot, scenario, baud
     for option in suggestions(str(info.value)):
         prepare(ssc, at_rate(scenario, float(option.get("rate", rate))),
                 replace(settings, baud=int(option.get("baud", baud))))
+
+
+def test_a_joint_speed_refusal_names_a_duration_that_passes(robot, scenario):
+    fast = replace(scenario, motion=replace(scenario.motion, duration=0.05))
+    settings = RunSettings(servo="dynamixel2", servo_port="unused")
+    with pytest.raises(HexaposeError, match="joint speed") as info:
+        prepare(robot, fast, settings)
+    message = str(info.value)
+    assert "\n" not in message and info.value.reason == "speed"
+    need = float(re.search(r"make motion.duration ([\d.]+) s or more", message).group(1))
+    assert 0.05 < need < scenario.motion.duration
+    prepare(robot, replace(fast, motion=replace(fast.motion, duration=need)), settings)

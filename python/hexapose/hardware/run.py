@@ -204,19 +204,35 @@ def prepare(robot: Robot, scenario: Scenario, settings: RunSettings, walk: "Walk
         # the run's report covers the whole walk
         scenario = replace(scenario, motion=replace(scenario.motion, duration=float(walk.times[-1])))
     rate = scenario.motion.control_rate
-    commands = mapping.check_commands(q, rate)
-    # check_commands takes every interval as 1 / rate; the plan's last one may be shorter
-    if len(trajectory) > 1:
-        last_dt = float(trajectory.times[-1] - trajectory.times[-2])
-        if last_dt < 1.0 / rate - 1e-12 and mapping.max_speed is not None:
-            speed = np.abs(q[-1] - q[-2]) / last_dt
-            if np.any(speed > mapping.max_speed * (1 + 1e-12)):
-                leg, j = (int(x) for x in np.argwhere(speed > mapping.max_speed)[0])
-                raise CommandCheckError(
-                    f"leg {robot.leg_names[leg]} {('coxa', 'femur', 'tibia')[j]} at "
-                    f"t={trajectory.times[-1]:.4f} s (sample {len(trajectory) - 1}): "
-                    f"joint speed {math.degrees(speed[leg, j]):.1f} deg/s exceeds the maximum "
-                    f"{math.degrees(mapping.max_speed):.1f} deg/s", reason="speed")
+    try:
+        commands = mapping.check_commands(q, rate)
+        # check_commands takes every interval as 1 / rate; the plan's last one may be shorter
+        if len(trajectory) > 1:
+            last_dt = float(trajectory.times[-1] - trajectory.times[-2])
+            if last_dt < 1.0 / rate - 1e-12 and mapping.max_speed is not None:
+                speed = np.abs(q[-1] - q[-2]) / last_dt
+                if np.any(speed > mapping.max_speed * (1 + 1e-12)):
+                    leg, j = (int(x) for x in np.argwhere(speed > mapping.max_speed)[0])
+                    raise CommandCheckError(
+                        f"leg {robot.leg_names[leg]} {('coxa', 'femur', 'tibia')[j]} at "
+                        f"t={trajectory.times[-1]:.4f} s (sample {len(trajectory) - 1}): "
+                        f"joint speed {math.degrees(speed[leg, j]):.1f} deg/s exceeds the maximum "
+                        f"{math.degrees(mapping.max_speed):.1f} deg/s", reason="speed")
+    except CommandCheckError as exc:
+        if getattr(exc, "reason", None) != "speed" or mapping.max_speed is None:
+            raise
+        # joint speeds scale as 1 / duration (the motion is a path in normalised time):
+        # name the duration, or the slowdown of a walk, that brings the fastest one under
+        ratio = float(np.max(np.abs(np.diff(q, axis=0)) / np.diff(trajectory.times)[:, None, None])
+                      / mapping.max_speed)
+        if walk is None:
+            need = math.ceil(scenario.motion.duration * ratio * 1.05 * 10) / 10
+            hint = (f"; the fastest joint is {ratio:.2f} x the maximum over the whole motion: "
+                    f"make motion.duration {need:g} s or more")
+        else:
+            hint = (f"; the fastest joint is {ratio:.2f} x the maximum over the whole walk: walk "
+                    f"at least {ratio * 1.05:.2f} x slower (--speed, --turn)")
+        raise CommandCheckError(str(exc) + hint, **vars(exc)) from None
     problem = _link(settings, rate, mapping).problem()
     if problem is not None:
         raise HexaposeError(problem)
