@@ -454,3 +454,15 @@ def test_an_exit_from_inside_the_loop_still_writes_the_folder_then_exits(
     result = stream(prepare(robot, scenario, settings), settings, tmp_path / "again")
     assert result.code == "completed"
     assert "![attitude](attitude.png)" in (tmp_path / "again" / "report.md").read_text()
+
+
+def test_a_servo_with_another_control_table_is_refused_before_any_command(
+        robot, scenario, make_virtual, tmp_path):
+    v = make_virtual()
+    v.model_numbers[7] = 350  # an XL-320 on the bus: its Goal Position is not at 116
+    settings = RunSettings(servo="dynamixel2", servo_port=v.servo_port, imu_port=v.imu_port)
+    result = stream(prepare(robot, scenario, settings), settings, tmp_path)
+    assert result.code == "servo_error"
+    assert "dynamixel id 7: model 350 (XL-320)" in result.reason
+    assert v.counters["sync_writes"] == 0 and v.counters["writes"] == 0
+    assert_log_complete_up_to_the_stop(tmp_path, json.loads((tmp_path / "run.json").read_text()))

@@ -292,6 +292,11 @@ def choose_rate(robot: Robot, scenario: Scenario, settings: RunSettings) -> tupl
 # --- servo buses -----------------------------------------------------------------------------
 
 
+OTHER_CONTROL_TABLES = {350: "XL-320"}
+"""DYNAMIXEL models that speak Protocol 2.0 with a control table other than the X series'
+(the run's addresses would write other registers): refused at the startup ping."""
+
+
 class _Bus:
     """A servo protocol's side of the run: what it can ask and what its replies mean."""
 
@@ -393,18 +398,29 @@ class _Dynamixel(_Bus):
         """Broadcast Ping: every listed servo must answer; name the ones that do not."""
         self.link.write(dynamixel2.ping(dynamixel2.BROADCAST_ID))
         answered: set[int] = set()
+        models: dict[int, int] = {}
         want = set(self.ids)
         # servos answer a broadcast ping one after another, each after its return delay
         end = time.perf_counter() + timeout + len(self.ids) * budget.STATUS_DELAY_S
         while not want <= answered and time.perf_counter() < end:
             for s in self._statuses():
                 answered.add(s.servo_id)
+                if len(s.params) >= 2:
+                    models[s.servo_id] = int.from_bytes(s.params[:2], "little")
                 if s.error and s.servo_id in want:
                     self._raise_error(s)
             time.sleep(0.0005)
         missing = sorted(want - answered)
         self.log.events.write({"event": "ping", "t_s": self._now(), "answered": sorted(answered),
-                               "missing": missing})
+                               "missing": missing, "model_numbers": models})
+        other_table = sorted(i for i in want & answered if models.get(i) in OTHER_CONTROL_TABLES)
+        if other_table:
+            i = other_table[0]
+            raise _Stop("servo_error",
+                        f"dynamixel id{'s' if len(other_table) > 1 else ''} {_id_list(other_table)}: "
+                        f"model {models[i]} ({OTHER_CONTROL_TABLES[models[i]]}) has another "
+                        "control table than the X series hexapose drives (Goal Position 116, "
+                        "Present Position 132); use X-series servos (XL430, XM430, XC430, ...)")
         if not missing:
             return
         hint = self._what_came_back()

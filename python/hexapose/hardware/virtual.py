@@ -198,6 +198,9 @@ class VirtualRobot:
         self._servo_silent = False
         self.error: BaseException | None = None
         """An exception that ended the simulation thread, if any."""
+        self.model_numbers: dict[int, int] = {}
+        """id -> the model number a servo reports to Ping (default the XL430's): tests set
+        another to play a foreign servo."""
         self.counters = {"sync_writes": 0, "goal_updates": 0, "status_sent": 0,
                          "pings": 0, "reads": 0, "writes": 0, "bad_packets": 0,
                          "imu_frames": 0, "imu_frames_corrupted": 0, "imu_bytes_dropped": 0,
@@ -387,13 +390,13 @@ class VirtualRobot:
             if inst == dynamixel2.PING:
                 self.counters["pings"] += 1
                 for i in sorted(self._where):
-                    self._reply(i, self._ping_params())
+                    self._reply(i, self._ping_params(i))
             return  # broadcast writes are executed by nobody here, and never answered
         if sid not in self._where:
             return  # no such servo on the bus: silence, as on a real bus
         if inst == dynamixel2.PING:
             self.counters["pings"] += 1
-            self._reply(sid, self._ping_params())
+            self._reply(sid, self._ping_params(sid))
         elif inst == dynamixel2.READ and len(params) == 4:
             self.counters["reads"] += 1
             address = int.from_bytes(params[:2], "little")
@@ -413,8 +416,9 @@ class VirtualRobot:
         else:
             self._reply(sid, error=0x02)  # instruction error
 
-    def _ping_params(self) -> bytes:
-        return XL430_MODEL_NUMBER.to_bytes(2, "little") + bytes([FIRMWARE_VERSION])
+    def _ping_params(self, servo_id: int) -> bytes:
+        model = self.model_numbers.get(servo_id, XL430_MODEL_NUMBER)
+        return model.to_bytes(2, "little") + bytes([FIRMWARE_VERSION])
 
     def _read(self, sid: int, address: int, length: int) -> bytes:
         data = bytearray(length)
