@@ -82,8 +82,9 @@ def _describe(exc: BaseException) -> str:
     code = _errno_of(exc)
     if code in _OPEN_HINTS:
         return _OPEN_HINTS[code]
-    text = " ".join(str(exc).split()) or type(exc).__name__
-    return text
+    if (len(exc.args) == 2 and isinstance(exc.args[0], int) and isinstance(exc.args[1], str)):
+        return f"[Errno {exc.args[0]}] {exc.args[1]}"  # termios.error(5, "Input/output error")
+    return " ".join(str(exc).split()) or type(exc).__name__
 
 
 class SerialLink:
