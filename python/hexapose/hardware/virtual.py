@@ -28,8 +28,10 @@ Calibration: the robot file's [calibration] table; a robot without one gets
 the left legs), and `VirtualRobot.calibration_is_default` says so.
 
 Faults for tests: `silence_imu()`, `silence_servos()` (stop answering and reading),
+`silence_servo_ids(ids)` (those servos stop answering, the others go on),
 `inject_servo_error(id, error, hardware_error)` (every later status of that servo carries
-the error byte; Hardware Error Status reads `hardware_error`).
+the error byte; Hardware Error Status reads `hardware_error`), `send_servo_bytes(data)`
+(bytes on the bus from nowhere: noise, another device).
 """
 
 from __future__ import annotations
@@ -183,6 +185,7 @@ class VirtualRobot:
         self._goal = np.zeros(ids.shape, dtype=np.int64)
         self._torque = np.ones(ids.shape, dtype=bool)
         self._errors: dict[int, tuple[int, int]] = {}  # id -> (error byte, hardware error)
+        self._silent_ids: set[int] = set()
         m = self.sim.model
         self._gain = m.actuator_gainprm[:, 0].copy()
         self._bias = m.actuator_biasprm[:, :3].copy()
@@ -195,6 +198,9 @@ class VirtualRobot:
         self._servo_silent = False
         self.error: BaseException | None = None
         """An exception that ended the simulation thread, if any."""
+        self.model_numbers: dict[int, int] = {}
+        """id -> the model number a servo reports to Ping (default the XL430's): tests set
+        another to play a foreign servo."""
         self.counters = {"sync_writes": 0, "goal_updates": 0, "status_sent": 0,
                          "pings": 0, "reads": 0, "writes": 0, "bad_packets": 0,
                          "imu_frames": 0, "imu_frames_corrupted": 0, "imu_bytes_dropped": 0,
@@ -247,6 +253,17 @@ class VirtualRobot:
     def silence_servos(self) -> None:
         """The bus stops answering and taking bytes (servo power lost, adapter unplugged)."""
         self._servo_silent = True
+
+    def silence_servo_ids(self, ids: "list[int] | set[int]") -> None:
+        """Those servos stop answering (their power or cable lost), the others go on."""
+        with self._lock:
+            self._silent_ids |= {int(i) for i in ids}
+
+    def send_servo_bytes(self, data: bytes) -> None:
+        """Put `data` on the servo line now, as noise or a foreign device would."""
+        with self._lock:
+            assert self._servo is not None
+            self._servo.write(bytes(data))
 
     def inject_servo_error(self, servo_id: int, error: int = dynamixel2.ALERT_BIT,
                            hardware_error: int = 0x20) -> None:
@@ -324,6 +341,8 @@ class VirtualRobot:
     # --- servo bus -----------------------------------------------------------------------
 
     def _reply(self, servo_id: int, params: bytes = b"", error: int | None = None) -> None:
+        if servo_id in self._silent_ids:
+            return
         err = self._errors.get(servo_id, (0, 0))[0] if error is None else error
         assert self._servo is not None
         self._servo.write(dynamixel2.status_packet(servo_id, err, params))
@@ -371,13 +390,13 @@ class VirtualRobot:
             if inst == dynamixel2.PING:
                 self.counters["pings"] += 1
                 for i in sorted(self._where):
-                    self._reply(i, self._ping_params())
+                    self._reply(i, self._ping_params(i))
             return  # broadcast writes are executed by nobody here, and never answered
         if sid not in self._where:
             return  # no such servo on the bus: silence, as on a real bus
         if inst == dynamixel2.PING:
             self.counters["pings"] += 1
-            self._reply(sid, self._ping_params())
+            self._reply(sid, self._ping_params(sid))
         elif inst == dynamixel2.READ and len(params) == 4:
             self.counters["reads"] += 1
             address = int.from_bytes(params[:2], "little")
@@ -397,8 +416,9 @@ class VirtualRobot:
         else:
             self._reply(sid, error=0x02)  # instruction error
 
-    def _ping_params(self) -> bytes:
-        return XL430_MODEL_NUMBER.to_bytes(2, "little") + bytes([FIRMWARE_VERSION])
+    def _ping_params(self, servo_id: int) -> bytes:
+        model = self.model_numbers.get(servo_id, XL430_MODEL_NUMBER)
+        return model.to_bytes(2, "little") + bytes([FIRMWARE_VERSION])
 
     def _read(self, sid: int, address: int, length: int) -> bytes:
         data = bytearray(length)
