@@ -6,6 +6,8 @@ import numpy.typing as npt
 
 __version__: str
 MAX_LEGS: int
+MAX_ROLLING_STEP_M: float
+MAX_ROLLING_STEP_RAD: float
 
 _F64 = npt.NDArray[np.float64]
 
@@ -25,7 +27,8 @@ class Robot:
         self, position: _F64, rotation: _F64, footholds: _F64, plane_points: _F64, plane_normals: _F64, correction: str
     ) -> _F64: ...
     def solve_path(
-        self, positions: _F64, rotations: _F64, footholds: _F64, plane_points: _F64, plane_normals: _F64, correction: str
+        self, positions: _F64, rotations: _F64, footholds: _F64, plane_points: _F64, plane_normals: _F64, correction: str,
+        times: _F64 | None = None,
     ) -> _F64: ...
     def forward(
         self, position: _F64, rotation: _F64, q: _F64, plane_points: _F64, plane_normals: _F64
@@ -77,6 +80,8 @@ class WalkPlan:
     def phases(self) -> _F64: ...
     @property
     def margins(self) -> _F64: ...
+    @property
+    def max_joint_speed(self) -> float: ...
     def solve(self, correction: str) -> _F64: ...
 
 def plan_walk(
@@ -94,4 +99,6 @@ def plan_walk(
     footholds: _F64,
     posture: tuple[_F64, _F64, float, float, str, str] | None,
     min_margin: float,
+    max_joint_speed: float = ...,
+    check: list[str] = ...,
 ) -> WalkPlan: ...

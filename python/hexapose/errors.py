@@ -3,6 +3,10 @@ subclass per kind of problem, carrying the numbers that say what to fix.
 
 The Rust core raises these through the bindings (crates/hexapose-py/src/errors.rs) with
 the attributes below set; the robot-file and scenario loaders raise their own subclasses.
+An error at one pose of a trajectory or a walk (`Robot.solve_trajectory`, `plan_walk`,
+`Robot.solve_walk`) starts "at t = 2.345 s (pose x y z m, heading/roll/pitch a b c deg): "
+and has the attributes step (the pose's index), time_s (its time, from the trajectory's
+sample times; None when there are none), position_m and attitude_deg (paper convention).
 """
 
 from __future__ import annotations
@@ -19,6 +23,8 @@ __all__ = [
     "InvalidRobotError",
     "InvalidWalkError",
     "UnstableWalkError",
+    "JointSpeedError",
+    "StepTooLargeError",
 ]
 
 
@@ -109,3 +115,25 @@ class UnstableWalkError(HexaposeError):
     time_s: float
     margin_m: float
     required_m: float
+
+
+class JointSpeedError(HexaposeError):
+    """A planned walk moves a joint faster than the robot's limit between two control
+    instants. Attributes: leg, leg_name, joint, speed_rad_s, max_rad_s (and step, time_s)."""
+
+    leg: int
+    leg_name: str
+    joint: str
+    speed_rad_s: float
+    max_rad_s: float
+
+
+class StepTooLargeError(HexaposeError):
+    """One step of the rolling correction moved the body further than the correction's
+    small-step bound (it rolls each contact along one rotation per step, exact only for small
+    steps). Attributes: translation_m, rotation_rad, max_translation_m, max_rotation_rad."""
+
+    translation_m: float
+    rotation_rad: float
+    max_translation_m: float
+    max_rotation_rad: float

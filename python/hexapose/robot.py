@@ -36,6 +36,11 @@ JOINTS: tuple[str, ...] = ("coxa", "femur", "tibia")
 _ROLLING_STEP_RAD = 5e-4
 _ROLLING_STEP_M = 1e-4
 
+DEFAULT_MAX_JOINT_SPEED_RAD_S = 2.0 * math.pi
+"""rad/s (360 deg/s, 60 rpm): the joint speed limit of a robot file without
+`calibration.max_speed_deg_s`, about the no-load speed of common hobby and smart servos
+(a DYNAMIXEL XL430 at 12 V: 61 rpm; 0.16 s per 60 deg: 6.5 rad/s)."""
+
 
 def check_corrections(corrections: Sequence[str] | str | None, default: Sequence[str] = CORRECTIONS) -> list[str]:
     """The corrections to run (`default` when None; one name or several), each known, none
@@ -79,14 +84,26 @@ class RollingTracker:
     """The `rolling` correction's state: feet rolling without slip from where they touched.
 
     Made by `Robot.rolling_tracker`; call `step(pose)` once per control step, in order.
+    A step may move the body at most `MAX_STEP_M` and `MAX_STEP_RAD` from the last one
+    (StepTooLargeError beyond): the correction rolls each contact along the step as one
+    rotation, which is exact only for small steps; cut a longer move into steps (or use
+    `Robot.solve`, which does).
     """
+
+    MAX_STEP_M: float = _core.MAX_ROLLING_STEP_M
+    """m, the largest body translation of one step."""
+    MAX_STEP_RAD: float = _core.MAX_ROLLING_STEP_RAD
+    """rad, the largest body rotation of one step."""
 
     def __init__(self, native: _core.RollingTracker) -> None:
         self._native = native
 
     def step(self, pose: Pose) -> np.ndarray:
         """Advance every foot to body pose `pose`; joint angles (n_legs, 3) rad.
-        On error (unreachable, limits, ...) the tracker's state is unchanged."""
+        On error (unreachable, limits, a jump: StepTooLargeError, ...) the tracker's state is
+        unchanged."""
+        if not isinstance(pose, Pose):
+            raise HexaposeError(f"RollingTracker.step takes a hexapose.Pose, got {type(pose).__name__}")
         return self._native.step(pose.position, pose.rotation)
 
     @property
@@ -181,6 +198,15 @@ class Robot:
         return self.spec.foot.radius
 
     @property
+    def max_joint_speed(self) -> float:
+        """rad/s, the fastest a joint may move: the robot file's `calibration.max_speed_deg_s`,
+        else `DEFAULT_MAX_JOINT_SPEED_RAD_S`. Walks are planned within it (`plan_walk`)."""
+        calibration = self.spec.calibration
+        if calibration is not None and calibration.max_speed is not None:
+            return float(calibration.max_speed)
+        return DEFAULT_MAX_JOINT_SPEED_RAD_S
+
+    @property
     def stance_pose(self) -> Pose:
         """The robot file's standing body pose."""
         return self._stance_pose
@@ -241,11 +267,17 @@ class Robot:
         ground: GroundPlane | Sequence[GroundPlane] | None = None,
     ) -> np.ndarray:
         """Joint angles (N, n_legs, 3) rad along a trajectory; the loop runs in Rust.
-        With "rolling" the feet touch the footholds at the first pose and roll from there."""
+        With "rolling" the feet touch the footholds at the first pose and roll from there.
+        An error names the time and the body pose where it happened: "at t = 2.345 s (pose
+        ... m, heading/roll/pitch ... deg): leg ...", with `time_s` and `step` set."""
         self._check_correction(correction)
+        if not isinstance(trajectory, Trajectory):
+            raise HexaposeError(f"solve_trajectory takes a hexapose.Trajectory (from plan), "
+                                f"got {type(trajectory).__name__}")
         points, normals = self._ground(ground)
         return self._native.solve_path(
-            trajectory.positions, trajectory.rotations, self._footholds(footholds), points, normals, correction
+            trajectory.positions, trajectory.rotations, self._footholds(footholds), points, normals, correction,
+            trajectory.times,
         )
 
     def rolling_tracker(

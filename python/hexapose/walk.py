@@ -23,13 +23,13 @@ from typing import TYPE_CHECKING, Literal, Sequence
 import numpy as np
 
 from . import _core
-from .errors import HexaposeError
+from .errors import HexaposeError, InvalidWalkError, JointSpeedError
 from .pose import Pose
 
 if TYPE_CHECKING:
     from .robot import Robot
 
-__all__ = ["GAITS", "Posture", "VelocityCommand", "WalkPlan", "plan_walk", "solve_walk"]
+__all__ = ["GAITS", "Posture", "VelocityCommand", "WalkPlan", "plan_walk", "solve_walk", "gait_groups"]
 
 Gait = Literal["tripod", "ripple", "wave"]
 GAITS: tuple[str, ...] = ("tripod", "ripple", "wave")
@@ -78,9 +78,26 @@ class WalkPlan:
     stance feet's footholds (negative outside)."""
     min_margin: float
     """m, the margin the plan was checked against."""
+    ramp: float = 0.0
+    """s, the time over which each velocity change is blended (the start and the stop too)."""
+    walk_duration: float | None = None
+    """s, the commanded walk, ramps included (the stop cycle follows); None if unknown."""
+    max_joint_speed: float = float("inf")
+    """rad/s, the joint speed limit the plan was checked against."""
 
     def __len__(self) -> int:
         return len(self.times)
+
+    def describe(self) -> str:
+        """One line saying what is planned: distance, ramps, the stop cycle."""
+        total = float(self.times[-1] - self.times[0])
+        if self.walk_duration is None:
+            return f"{self.gait} walk: {self.distance:.3f} m in {total:.2f} s"
+        walk = self.walk_duration
+        cruise = max(0.0, walk - 2.0 * self.ramp)
+        return (f"{self.gait} walk: {self.distance:.3f} m planned in {total:.2f} s: {walk:.2f} s of walking "
+                f"({self.ramp:.2f} s ramp up from rest, {cruise:.2f} s at the commanded velocity, "
+                f"{self.ramp:.2f} s ramp down, all inside the duration), then a {total - walk:.2f} s stop cycle")
 
     @property
     def distance(self) -> float:
@@ -117,66 +134,188 @@ def plan_walk(
     start_pose: Pose | None = None,
     footholds: object = None,
     min_margin: float = 0.02,
+    max_joint_speed: float | None = None,
+    check: Sequence[str] | str | None = None,
 ) -> WalkPlan:
     """Plan a statically stable walk from the stance (default) and back to it.
 
     velocity: (forward m/s, sideways m/s, turn rad/s) in the body's heading frame, or a list
     of `VelocityCommand` changing it along the way. Give `duration` (s) of the commanded walk,
     or `distance` (m) at the first command's speed. Every change is blended over `ramp` s
-    (default one cycle), the start from and the stop to rest too; a stop cycle then brings
-    every foot back under the body. duty: the gait's duty factor (default the smallest its
-    phase table allows). Refuses (UnstableWalkError) a plan whose COG comes closer than
-    `min_margin` m to the edge of the support polygon, naming the time."""
-    from .robot import Robot
+    (default one cycle), the start from and the stop to rest too, both inside `duration`: the
+    body covers speed * (duration - ramp), and a walk no longer than one ramp does not move
+    (refused). A stop cycle then brings every foot back under the body. duty: the gait's duty
+    factor (default the smallest its phase table allows).
+
+    The plan is checked before it is returned: UnstableWalkError when the COG comes closer
+    than `min_margin` m to the edge of the support polygon; and for each correction of
+    `check` (default all four; [] for none) the walk is solved as `solve_walk` solves it and
+    refused when a foot is out of reach (UnreachableError), a joint out of its limits
+    (JointLimitError) or faster than `max_joint_speed` rad/s (JointSpeedError; default
+    `robot.max_joint_speed`). Each error names the time and the body pose, and where a lower
+    speed or a shorter cycle would pass, says so."""
+    from .robot import Robot, check_corrections
 
     if not isinstance(robot, Robot):
         raise HexaposeError("plan_walk(robot, ...) takes a hexapose.Robot")
     if gait not in GAITS:
         raise HexaposeError(f"unknown gait {gait!r}; expected one of {', '.join(GAITS)}")
-    ramp = float(cycle_time if ramp is None else ramp)
+    checked = check_corrections(check) if not (isinstance(check, (list, tuple)) and len(check) == 0) else []
+    cycle_time = _number("cycle_time", cycle_time, "s", low=0.0)
+    step_height = _number("step_height", step_height, "m", low=0.0, low_ok=True)
+    rate = _number("rate", rate, "Hz", low=0.0)
+    min_margin = _number("min_margin", min_margin, "m")
+    ramp = _number("ramp", cycle_time if ramp is None else ramp, "s", low=0.0)
+    speed_limit = robot.max_joint_speed if max_joint_speed is None else _number(
+        "max_joint_speed", max_joint_speed, "rad/s", low=0.0)
+    if duty is not None:
+        duty = _number("duty", duty, "")
+        lowest = 1.0 - 1.0 / gait_groups(robot, gait)
+        if not lowest - 1e-12 <= duty < 1.0:
+            raise InvalidWalkError(f"duty = {duty:g}: a {gait} gait on {robot.name} needs a duty factor in "
+                                   f"[{lowest:.4g}, 1) (below {lowest:.4g} two swing groups are in the air at once)")
     if isinstance(velocity, tuple) and len(velocity) == 3 and not isinstance(velocity[0], VelocityCommand):
-        commands = [VelocityCommand(0.0, *map(float, velocity))]
+        commands = [VelocityCommand(0.0, *(_number(name, v, unit) for name, v, unit in
+                                           zip(("forward", "sideways", "turn"), velocity, ("m/s", "m/s", "rad/s"))))]
     else:
         commands = list(velocity)  # type: ignore[arg-type]
         if not commands or not all(isinstance(c, VelocityCommand) for c in commands):
             raise HexaposeError("velocity is (forward, sideways, turn) or a list of VelocityCommand")
     if (duration is None) == (distance is None):
         raise HexaposeError("give exactly one of duration (s) and distance (m)")
+    speed = float(np.hypot(commands[0].forward, commands[0].sideways))
     if distance is not None:
-        speed = float(np.hypot(commands[0].forward, commands[0].sideways))
+        distance = _number("distance", distance, "m", low=0.0)
         if len(commands) > 1 or speed <= 0:
             raise HexaposeError("distance needs one velocity command with a non-zero speed")
         # the ramps in and out each lose half a ramp of travel
-        duration = float(distance) / speed + ramp
+        duration = distance / speed + ramp
+    duration = _number("duration", duration, "s", low=0.0, low_ok=True)
+    moving = any(c.forward or c.sideways or c.turn for c in commands)
+    if moving and duration <= ramp:
+        raise InvalidWalkError(
+            f"a walk of duration {duration:g} s does not move: the speed ramps up from rest over {ramp:g} s "
+            f"and back down over {ramp:g} s, both inside the duration, so the body covers speed * "
+            f"(duration - {ramp:g} s); give a duration above {ramp:g} s, e.g. {ramp + 2.0:g} s "
+            f"({speed * 2.0:.3g} m at {speed:g} m/s)")
+    for c in commands:
+        if not (np.isfinite(c.time) and 0.0 <= c.time <= duration - ramp + 1e-9):
+            raise InvalidWalkError(
+                f"a velocity change at t = {c.time:g} s: changes must come at 0 .. duration - ramp "
+                f"= {duration - ramp:g} s, so that the {ramp:g} s ramp to rest ends at the duration")
+    if [c.time for c in commands] != sorted(c.time for c in commands):
+        raise InvalidWalkError("velocity changes must be in time order")
+    arguments = dict(gait=gait, duty=duty, cycle_time=cycle_time, step_height=step_height, rate=rate,
+                     duration=duration, commands=commands, ramp=ramp,
+                     start=robot.stance_pose if start_pose is None else start_pose,
+                     footholds=robot._footholds(footholds), posture=posture, min_margin=min_margin,
+                     max_joint_speed=speed_limit)
+    try:
+        native = _native_plan(robot, checked, **arguments)
+    except HexaposeError as exc:
+        if getattr(exc, "step", None) is not None:
+            hint = _suggestion(robot, exc, checked, arguments, distance)
+            if hint:
+                exc.args = (f"{exc.args[0]}; {hint}",)
+        raise
+    arrays = {name: getattr(native, name) for name in ("times", "positions", "rotations", "stance", "groups", "phases", "margins")}
+    for a in arrays.values():
+        a.setflags(write=False)
+    plan = WalkPlan(
+        gait=gait, duty=native.duty, cycle_time=cycle_time, step_height=step_height, rate=rate,
+        times=arrays["times"], positions=arrays["positions"], rotations=arrays["rotations"], stance=arrays["stance"],
+        groups=arrays["groups"], touchdowns=arrays["phases"], stability_margin=arrays["margins"],
+        min_margin=min_margin, ramp=ramp, walk_duration=duration, max_joint_speed=speed_limit,
+    )
+    object.__setattr__(plan, "_native", native)
+    return plan
+
+
+def gait_groups(robot: "Robot", gait: str) -> int:
+    """The number of swing groups of a standard gait on `robot` (gait.rs): tripod 2, ripple
+    the legs per side, wave every leg."""
+    return {"tripod": 2, "ripple": robot.n_legs // 2, "wave": robot.n_legs}[gait]
+
+
+def _number(name: str, value: object, unit: str, low: float | None = None, low_ok: bool = False) -> float:
+    """`value` as a finite float, > `low` (>= with `low_ok`), else a HexaposeError naming it."""
+    try:
+        x = float(value)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise HexaposeError(f"{name} must be a number, got {value!r}") from None
+    unit_text = f" {unit}" if unit else ""
+    if not np.isfinite(x):
+        raise HexaposeError(f"{name} must be finite, got {x!r}")
+    if low is not None and (x < low or (x == low and not low_ok)):
+        raise HexaposeError(f"{name} must be {'>=' if low_ok else '>'} {low:g}{unit_text}, got {x:g}{unit_text}")
+    return x
+
+
+def _native_plan(robot: "Robot", check: Sequence[str], *, gait: str, duty: float | None, cycle_time: float,
+                 step_height: float, rate: float, duration: float, commands: Sequence[VelocityCommand],
+                 ramp: float, start: Pose, footholds: np.ndarray, posture: Posture | None, min_margin: float,
+                 max_joint_speed: float) -> "_core.WalkPlan":
     table = np.array([[c.time, c.forward, c.sideways, c.turn] for c in commands], dtype=np.float64)
-    start = robot.stance_pose if start_pose is None else start_pose
     posture_args = None
     if posture is not None:
         posture_args = (
             posture.goal.position, posture.goal.rotation, float(posture.start_time), float(posture.duration),
             posture.profile, posture.rotation,
         )
-    native = _core.plan_walk(
-        robot._native, gait, duty, float(cycle_time), float(step_height), float(rate), float(duration), table, ramp,
-        start.position, start.rotation, robot._footholds(footholds), posture_args, float(min_margin),
+    return _core.plan_walk(
+        robot._native, gait, duty, cycle_time, step_height, rate, duration, table, ramp,
+        start.position, start.rotation, footholds, posture_args, min_margin, max_joint_speed, list(check),
     )
-    arrays = {name: getattr(native, name) for name in ("times", "positions", "rotations", "stance", "groups", "phases", "margins")}
-    for a in arrays.values():
-        a.setflags(write=False)
-    plan = WalkPlan(
-        gait=gait, duty=native.duty, cycle_time=float(cycle_time), step_height=float(step_height), rate=float(rate),
-        times=arrays["times"], positions=arrays["positions"], rotations=arrays["rotations"], stance=arrays["stance"],
-        groups=arrays["groups"], touchdowns=arrays["phases"], stability_margin=arrays["margins"],
-        min_margin=float(min_margin),
-    )
-    object.__setattr__(plan, "_native", native)
-    return plan
+
+
+# scales of the velocity and of the cycle time tried for a suggestion, largest first
+_SPEED_SCALES = (0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1)
+_CYCLE_SCALES = (0.8, 0.6, 0.5, 0.4)
+
+
+def _suggestion(robot: "Robot", exc: HexaposeError, check: Sequence[str], arguments: dict,
+                distance: float | None) -> str:
+    """A change that makes a refused walk pass, tried by planning it: a lower velocity for a
+    joint too fast (a swing's joint speed grows with the speed over the swing's share of the
+    cycle, not with the cycle time), a shorter cycle (shorter steps) for reach and limits,
+    else a lower velocity. '' when none of those passes."""
+    def passes(**changes: object) -> bool:
+        args = dict(arguments, **changes)
+        if distance is not None:  # keep the distance: the duration follows the new speed
+            c = args["commands"][0]
+            args["duration"] = distance / float(np.hypot(c.forward, c.sideways)) + args["ramp"]
+        try:
+            _native_plan(robot, check, **args)
+        except HexaposeError:
+            return False
+        return True
+
+    def slower(scale: float) -> list[VelocityCommand]:
+        return [VelocityCommand(c.time, c.forward * scale, c.sideways * scale, c.turn * scale)
+                for c in arguments["commands"]]
+
+    tries: list[tuple[str, dict]] = []
+    cycle, ramp = arguments["cycle_time"], arguments["ramp"]
+    if not isinstance(exc, JointSpeedError):
+        for scale in _CYCLE_SCALES:
+            # a ramp of one cycle (the default) shortens with it
+            changes = {"cycle_time": cycle * scale, "ramp": ramp * scale if ramp == cycle else ramp}
+            tries.append((f"a shorter cycle (shorter steps) passes: cycle_time = {cycle * scale:.3g} s", changes))
+    for scale in _SPEED_SCALES:
+        c = slower(scale)[0]
+        what = f"forward {c.forward:.3g} m/s, sideways {c.sideways:.3g} m/s, turn {np.degrees(c.turn):.3g} deg/s"
+        tries.append((f"a lower speed passes: {scale:.0%} of the velocity ({what})", {"commands": slower(scale)}))
+    for text, changes in tries:
+        if passes(**changes):
+            return text
+    return ""
 
 
 def solve_walk(robot: "Robot", plan: WalkPlan, correction: str = "none") -> np.ndarray:
     """Joint angles (N, n_legs, 3) rad of a planned walk with `correction` on the stance legs
     (and, for the round-foot corrections, swings that land the contact point on the foothold).
-    Errors name the time: e.g. a JointLimitError "at t = 2.340 s: leg 3: ..."."""
+    Errors name the time and the pose: e.g. a JointLimitError "at t = 2.340 s (pose ...): leg
+    3: ...". A plan checked with `correction` (plan_walk's `check`) solves."""
     native = getattr(plan, "_native", None)
     if native is None:
         raise HexaposeError("solve_walk takes a plan made by plan_walk")

@@ -63,13 +63,29 @@ pub fn poses(positions: ArrayView2<'_, f64>, rotations: ArrayView3<'_, f64>) -> 
         .collect())
 }
 
-/// One ground plane per leg from (n, 3) points and (n, 3) normals.
-pub fn planes(points_a: &PyReadonlyArray2<'_, f64>, normals_a: &PyReadonlyArray2<'_, f64>, n: usize) -> PyResult<Vec<GroundPlane>> {
+/// One ground plane per leg from (n, 3) points and (n, 3) normals; a bad plane is named by
+/// its leg (`leg_names`, in leg order).
+pub fn planes(
+    points_a: &PyReadonlyArray2<'_, f64>,
+    normals_a: &PyReadonlyArray2<'_, f64>,
+    n: usize,
+    leg_names: &[String],
+) -> PyResult<Vec<GroundPlane>> {
     let p = points("plane_points", points_a, Some(n))?;
     let q = points("plane_normals", normals_a, Some(n))?;
     p.iter()
         .zip(&q)
-        .map(|(point, normal)| GroundPlane::new(*point, *normal).map_err(|e| crate::errors::to_py(e, &[])))
+        .enumerate()
+        .map(|(i, (point, normal))| {
+            GroundPlane::new(*point, *normal).map_err(|e| {
+                let leg = leg_names.get(i).cloned().unwrap_or_else(|| i.to_string());
+                crate::errors::value_error(format!(
+                    "leg {leg}: ground plane (point {:?}, normal {:?}): {e}; the normal points out of the ground, e.g. (0, 0, 1)",
+                    [point.x, point.y, point.z],
+                    [normal.x, normal.y, normal.z]
+                ))
+            })
+        })
         .collect()
 }
 

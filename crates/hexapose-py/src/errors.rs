@@ -2,7 +2,8 @@
 //! users can import, subclass and document them there; here each core variant becomes an
 //! instance with the variant's numbers as attributes and the leg named as in the robot file.
 
-use hexapose::Error;
+use hexapose::rotation::{to_euler, EulerConvention};
+use hexapose::{Error, Pose};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -12,6 +13,37 @@ pub fn to_py(err: Error, leg_names: &[String]) -> PyErr {
     Python::attach(|py| match build(py, err, leg_names) {
         Ok(e) => e,
         Err(e) => e,
+    })
+}
+
+/// The Python exception for a core error at one step of a path or a walk: the message starts
+/// with the step's time (from the core's sample times, when the caller has them) and the body
+/// pose there, "at t = 2.345 s (pose 0.0000 0.0000 0.2200 m, heading/roll/pitch 5.000 8.000
+/// 5.000 deg): leg ...", and the exception gets `step`, `time_s` (None without times),
+/// `position_m` and `attitude_deg` (paper convention: heading, roll, pitch).
+pub fn to_py_at(err: Error, leg_names: &[String], step: usize, time_s: Option<f64>, X_WB: &Pose) -> PyErr {
+    let e = to_py(err, leg_names);
+    Python::attach(|py| {
+        let angles = to_euler(EulerConvention::Paper, &X_WB.rotation).map(f64::to_degrees);
+        let p = X_WB.position;
+        let when = time_s.map_or(format!("at step {step}"), |t| format!("at t = {t:.3} s"));
+        let value = e.value(py);
+        let message = format!(
+            "{when} (pose {:.4} {:.4} {:.4} m, heading/roll/pitch {:.3} {:.3} {:.3} deg): {value}",
+            p.x, p.y, p.z, angles[0], angles[1], angles[2]
+        );
+        let annotate = || -> PyResult<()> {
+            value.setattr("step", step)?;
+            value.setattr("time_s", time_s)?;
+            value.setattr("position_m", (p.x, p.y, p.z))?;
+            value.setattr("attitude_deg", (angles[0], angles[1], angles[2]))?;
+            value.setattr("args", (message,))?;
+            Ok(())
+        };
+        match annotate() {
+            Ok(()) => e,
+            Err(other) => other,
+        }
     })
 }
 
@@ -74,6 +106,20 @@ fn build(py: Python<'_>, err: Error, leg_names: &[String]) -> PyResult<PyErr> {
             kwargs.set_item("margin_m", margin_m)?;
             kwargs.set_item("required_m", required_m)?;
             "UnstableWalkError"
+        }
+        Error::JointSpeed { leg, joint, speed_rad_s, max_rad_s } => {
+            kwargs.set_item("leg", leg)?;
+            kwargs.set_item("joint", joint.name())?;
+            kwargs.set_item("speed_rad_s", speed_rad_s)?;
+            kwargs.set_item("max_rad_s", max_rad_s)?;
+            "JointSpeedError"
+        }
+        Error::StepTooLarge { translation_m, rotation_rad, max_translation_m, max_rotation_rad } => {
+            kwargs.set_item("translation_m", translation_m)?;
+            kwargs.set_item("rotation_rad", rotation_rad)?;
+            kwargs.set_item("max_translation_m", max_translation_m)?;
+            kwargs.set_item("max_rotation_rad", max_rotation_rad)?;
+            "StepTooLargeError"
         }
         Error::InvalidGait { .. } | Error::InvalidWalk { .. } => "InvalidWalkError",
         Error::InvalidRobot { .. } => "InvalidRobotError",

@@ -115,6 +115,8 @@ fn plan<'py>(
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("MAX_LEGS", hexapose::MAX_LEGS)?;
+    m.add("MAX_ROLLING_STEP_M", hexapose::MAX_ROLLING_STEP_M)?;
+    m.add("MAX_ROLLING_STEP_RAD", hexapose::MAX_ROLLING_STEP_RAD)?;
     m.add_class::<robot::PyRobot>()?;
     m.add_class::<robot::PyRollingTracker>()?;
     m.add_function(wrap_pyfunction!(euler_to_matrix, m)?)?;

@@ -6,7 +6,7 @@ use numpy::{IntoPyArray, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2,
 use pyo3::prelude::*;
 
 use crate::convert;
-use crate::errors::{to_py, value_error};
+use crate::errors::{to_py, to_py_at, value_error};
 
 pub fn correction(name: &str) -> PyResult<Correction> {
     Correction::ALL
@@ -111,7 +111,7 @@ impl PyRobot {
         let n = self.inner.n_legs();
         let X_WB = convert::pose(&position, &rotation)?;
         let p_WF = convert::points("footholds", &footholds, Some(n))?;
-        let planes = convert::planes(&plane_points, &plane_normals, n)?;
+        let planes = convert::planes(&plane_points, &plane_normals, n, &self.leg_names)?;
         let mut q = [[0.0; 3]; hexapose::MAX_LEGS];
         self.inner
             .solve(&X_WB, &p_WF, &planes, self::correction(correction)?, &mut q[..n])
@@ -121,7 +121,10 @@ impl PyRobot {
 
     /// Joint angles (N, n_legs, 3) rad along poses (N, 3) + (N, 3, 3), any correction; the loop
     /// runs in Rust without the GIL. With "rolling" the feet touch the footholds at pose 0.
+    /// times: (N,) s of the poses, or None; an error names the pose it happened at, and its
+    /// time when given.
     #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (positions, rotations, footholds, plane_points, plane_normals, correction, times=None))]
     fn solve_path<'py>(
         &self,
         py: Python<'py>,
@@ -131,16 +134,32 @@ impl PyRobot {
         plane_points: PyReadonlyArray2<'py, f64>,
         plane_normals: PyReadonlyArray2<'py, f64>,
         correction: &str,
+        times: Option<PyReadonlyArray1<'py, f64>>,
     ) -> PyResult<Bound<'py, PyArray3<f64>>> {
         let n = self.inner.n_legs();
         let poses = convert::poses(positions.as_array(), rotations.as_array())?;
+        let times: Option<Vec<f64>> = times.map(|t| t.as_array().to_vec());
+        if let Some(t) = &times {
+            if t.len() != poses.len() {
+                return Err(crate::errors::shape_error(format!(
+                    "times must have shape ({},), one per pose, got ({},)",
+                    poses.len(),
+                    t.len()
+                )));
+            }
+        }
         let p_WF = convert::points("footholds", &footholds, Some(n))?;
-        let planes = convert::planes(&plane_points, &plane_normals, n)?;
+        let planes = convert::planes(&plane_points, &plane_normals, n, &self.leg_names)?;
         let correction = self::correction(correction)?;
         let robot = &self.inner;
         let mut q = vec![[0.0; 3]; poses.len() * n];
-        py.detach(|| robot.solve_path(poses.iter().copied(), &p_WF, &planes, correction, &mut q))
-            .map_err(|e| to_py(e, &self.leg_names))?;
+        py.detach(|| robot.solve_path_steps(poses.iter().copied(), &p_WF, &planes, correction, &mut q)).map_err(|e| {
+            let k = e.step.min(poses.len().saturating_sub(1));
+            match poses.get(k) {
+                Some(pose) => to_py_at(e.error, &self.leg_names, e.step, times.as_ref().map(|t| t[k]), pose),
+                None => to_py(e.error, &self.leg_names),
+            }
+        })?;
         let flat: Vec<f64> = q.iter().flatten().copied().collect();
         let out = Array3::from_shape_vec((poses.len(), n, 3), flat).expect("shape matches the solve output");
         Ok(out.into_pyarray(py))
@@ -161,7 +180,7 @@ impl PyRobot {
         let n = self.inner.n_legs();
         let X_WB = convert::pose(&position, &rotation)?;
         let q = convert::joint_angles("q", &q, n)?;
-        let planes = convert::planes(&plane_points, &plane_normals, n)?;
+        let planes = convert::planes(&plane_points, &plane_normals, n, &self.leg_names)?;
         let blank = FootKinematics { p_WT: Vec3::zeros(), p_WC: Vec3::zeros(), p_WA: Vec3::zeros(), R_WT: Mat3::identity() };
         let mut fk = vec![blank; n];
         self.inner.forward(&X_WB, &q, &planes, &mut fk).map_err(|e| to_py(e, &self.leg_names))?;
@@ -204,7 +223,7 @@ impl PyRollingTracker {
         let n = robot.inner.n_legs();
         let X_WB = convert::pose(&position, &rotation)?;
         let p_WF = convert::points("footholds", &footholds, Some(n))?;
-        let planes = convert::planes(&plane_points, &plane_normals, n)?;
+        let planes = convert::planes(&plane_points, &plane_normals, n, &robot.leg_names)?;
         let state = RollingState::new(&robot.inner, &X_WB, &p_WF, &planes).map_err(|e| to_py(e, &robot.leg_names))?;
         Ok(PyRollingTracker { robot: robot.inner, leg_names: robot.leg_names.clone(), state })
     }

@@ -1,14 +1,14 @@
 //! `WalkPlan`: a walk planned by the core (`hexapose::walk`), its arrays for numpy, and its
 //! joint angles with a correction.
 
-use hexapose::walk::{plan, Posture, StancePhase, Twist, VelocityChange, WalkPlanOut, WalkSolver, WalkSpec};
+use hexapose::walk::{plan, solve_checked, Posture, StancePhase, Twist, VelocityChange, WalkPlanOut, WalkSpec};
 use hexapose::{GaitKind, GaitPattern, Pose, Profile, RotationInterp, Vec3};
 use numpy::ndarray::{Array1, Array2, Array3};
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 
 use crate::convert;
-use crate::errors::{to_py, value_error};
+use crate::errors::{to_py, to_py_at, value_error};
 use crate::robot::{correction, PyRobot};
 
 /// A planned walk (see hexapose.walk.plan_walk).
@@ -27,6 +27,7 @@ pub struct PyWalkPlan {
     commands: Vec<VelocityChange>,
     posture: Option<Posture>,
     min_margin: f64,
+    max_joint_speed: f64,
     poses: Vec<Pose>,
     heading: Vec<[f64; 3]>,
     stance: Vec<bool>,
@@ -50,6 +51,17 @@ impl PyWalkPlan {
             min_margin: self.min_margin,
         }
     }
+
+    /// `solve_checked` with `correction` into `q_out` (or only checked); an error names its
+    /// time, from the plan's sample times, and the body pose there.
+    fn solve_into(&self, correction: hexapose::Correction, q_out: Option<&mut [[f64; 3]]>) -> PyResult<()> {
+        let spec = self.spec();
+        solve_checked(&self.robot, &spec, &self.poses, &self.phases, correction, self.max_joint_speed, q_out).map_err(|e| {
+            let k = e.step.min(self.poses.len().saturating_sub(1));
+            let time = spec.times().ok().map(|t| t.get(k));
+            to_py_at(e.error, &self.leg_names, e.step, time, &self.poses[k])
+        })
+    }
 }
 
 fn gait_kind(name: &str) -> PyResult<GaitKind> {
@@ -63,10 +75,12 @@ type PostureArgs<'py> = (PyReadonlyArray1<'py, f64>, PyReadonlyArray2<'py, f64>,
 
 /// Plans a walk. commands: (K, 4) rows (time s, forward m/s, sideways m/s, turn rad/s);
 /// posture: None or (goal position (3,), goal rotation (3, 3) in the heading frame, start
-/// time s, duration s, profile, rotation interpolation).
+/// time s, duration s, profile, rotation interpolation). Then solves it with each correction
+/// of `check` (reach, joint limits, and joint speed against `max_joint_speed` rad/s, the
+/// check `solve` repeats) and refuses it, naming the time, if one fails.
 #[pyfunction]
 #[allow(clippy::too_many_arguments)]
-#[pyo3(signature = (robot, gait, duty, cycle_time, step_height, rate, duration, commands, ramp, start_position, start_rotation, footholds, posture, min_margin))]
+#[pyo3(signature = (robot, gait, duty, cycle_time, step_height, rate, duration, commands, ramp, start_position, start_rotation, footholds, posture, min_margin, max_joint_speed=f64::INFINITY, check=Vec::new()))]
 pub fn plan_walk(
     robot: &PyRobot,
     gait: &str,
@@ -82,7 +96,10 @@ pub fn plan_walk(
     footholds: PyReadonlyArray2<'_, f64>,
     posture: Option<PostureArgs<'_>>,
     min_margin: f64,
+    max_joint_speed: f64,
+    check: Vec<String>,
 ) -> PyResult<PyWalkPlan> {
+    let check: Vec<hexapose::Correction> = check.iter().map(|c| correction(c)).collect::<PyResult<_>>()?;
     let core = &robot.inner;
     let names = &robot.leg_names;
     let n = core.n_legs();
@@ -128,6 +145,7 @@ pub fn plan_walk(
         commands,
         posture,
         min_margin,
+        max_joint_speed,
         poses: Vec::new(),
         heading: Vec::new(),
         stance: Vec::new(),
@@ -160,6 +178,9 @@ pub fn plan_walk(
     plan_data.stance = stance;
     plan_data.phases = phases;
     plan_data.margins = margins;
+    for c in check {
+        plan_data.solve_into(c, None)?;
+    }
     Ok(plan_data)
 }
 
@@ -224,31 +245,20 @@ impl PyWalkPlan {
         Array1::from(self.margins.clone()).into_pyarray(py)
     }
 
-    /// Joint angles (N, n_legs, 3) rad with `correction`; the loop runs in Rust.
+    /// rad/s, the joint speed limit the plan is checked against (inf: none)
+    #[getter]
+    fn max_joint_speed(&self) -> f64 {
+        self.max_joint_speed
+    }
+
+    /// Joint angles (N, n_legs, 3) rad with `correction`; the loop runs in Rust. Refuses, as
+    /// the plan's check does, a step out of reach or limits or faster than the speed limit.
     fn solve<'py>(&self, py: Python<'py>, correction: &str) -> PyResult<Bound<'py, PyArray3<f64>>> {
         let correction = self::correction(correction)?;
         let n = self.robot.n_legs();
-        let spec = self.spec();
         let n_steps = self.poses.len();
         let mut q = vec![[0.0; 3]; n_steps * n];
-        let result: Result<(), (usize, hexapose::Error)> = py.detach(|| {
-            let mut solver =
-                WalkSolver::new(&self.robot, &spec, &self.poses, &self.phases, correction).map_err(|e| (0, e))?;
-            for (k, out) in q.chunks_mut(n).enumerate() {
-                solver.step(out).map_err(|e| (k, e))?;
-            }
-            Ok(())
-        });
-        if let Err((k, e)) = result {
-            let err = to_py(e, &self.leg_names);
-            let t = k as f64 / self.rate;
-            let message = format!("at t = {t:.3} s: {}", err.value(py));
-            // keep the class and attributes, prefix the time
-            let value = err.value(py);
-            value.setattr("time_s", t)?;
-            value.setattr("args", (message,))?;
-            return Err(err);
-        }
+        py.detach(|| self.solve_into(correction, Some(&mut q)))?;
         let flat: Vec<f64> = q.iter().flatten().copied().collect();
         Ok(Array3::from_shape_vec((n_steps, n, 3), flat).expect("shape matches the walk").into_pyarray(py))
     }

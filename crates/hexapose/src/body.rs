@@ -5,17 +5,27 @@
 //! `RollingState` and is passed explicitly. All outputs are written into caller slices: the
 //! per-step path does not allocate.
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, StepError};
 use crate::foot::{
     holonomic_solutions, rolling_start, rolling_step_from, solve_holonomic, solve_paper, solve_uncorrected,
     Convergence, Correction, FootContact, FootShape, GroundPlane, HolonomicTarget, LegPlacement,
 };
 use crate::leg::{JointAngles, JointTrig, Leg, LegSolution};
 use crate::pose::Pose;
-use crate::rotation::{Mat3, Vec3};
+use crate::rotation::{log_so3, Mat3, Vec3};
 
 /// The most legs a robot may have (fixed-size storage, no allocation).
 pub const MAX_LEGS: usize = 8;
+
+/// The largest body translation (m) and rotation (rad) of one `RollingState::step`.
+/// A step rolls each contact along one rotation of the tibia (docs/math.md section 4), which
+/// is exact when the rolling axis stays put during the step and otherwise errs at about the
+/// third order of the step. Measured on the packaged sphere and cylinder robots, one step of
+/// 10 mm and 5 deg puts the contact 10 um (and the joints 0.16 mrad) from the same move in
+/// 0.1 mm steps, 1 um at half of it. A body moves 10 to 100 times less per control step at
+/// 1 kHz (the paper's motion: 0.02 mm and 0.002 deg), so only a jump is refused, not a path.
+pub const MAX_ROLLING_STEP_M: f64 = 0.010;
+pub const MAX_ROLLING_STEP_RAD: f64 = 5.0 * core::f64::consts::PI / 180.0;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Robot {
@@ -229,22 +239,36 @@ impl Robot {
         correction: Correction,
         q_out: &mut [JointAngles],
     ) -> Result<usize> {
+        self.solve_path_steps(poses, p_WF, planes, correction, q_out).map_err(Error::from)
+    }
+
+    /// `solve_path`, whose error also says at which pose (`StepError::step`) it happened, so
+    /// that a caller can name that pose's time.
+    pub fn solve_path_steps<I: IntoIterator<Item = Pose>>(
+        &self,
+        poses: I,
+        p_WF: &[Vec3],
+        planes: &[GroundPlane],
+        correction: Correction,
+        q_out: &mut [JointAngles],
+    ) -> core::result::Result<usize, StepError> {
         let n = self.n_legs;
         let mut rolling: Option<RollingState> = None;
         let mut count = 0;
         let capacity = q_out.len();
         for (k, X_WB) in poses.into_iter().enumerate() {
+            let at = |error: Error| StepError { step: k, error };
             let out = q_out
                 .get_mut(k * n..(k + 1) * n)
-                .ok_or(Error::LengthMismatch { what: "joint output", expected: (k + 1) * n, got: capacity })?;
+                .ok_or(at(Error::LengthMismatch { what: "joint output", expected: (k + 1) * n, got: capacity }))?;
             match (correction, rolling.as_mut()) {
                 (Correction::Rolling, None) => {
-                    let state = RollingState::new(self, &X_WB, p_WF, planes)?;
+                    let state = RollingState::new(self, &X_WB, p_WF, planes).map_err(at)?;
                     state.joint_angles(out);
                     rolling = Some(state);
                 }
-                (Correction::Rolling, Some(state)) => state.step(self, &X_WB, out)?,
-                _ => self.solve(&X_WB, p_WF, planes, correction, out)?,
+                (Correction::Rolling, Some(state)) => state.step(self, &X_WB, out).map_err(at)?,
+                _ => self.solve(&X_WB, p_WF, planes, correction, out).map_err(at)?,
             }
             count = k + 1;
         }
@@ -321,6 +345,8 @@ pub struct RollingState {
     /// how far each foot's centre moved in the last step (W, m): the next step's first guess
     /// moves it as far again
     centre_steps: [Vec3; MAX_LEGS],
+    /// the body pose of the last step, to refuse a jump (`MAX_ROLLING_STEP_M`, `_RAD`)
+    last_pose: Pose,
     n_legs: usize,
     pub convergence: Convergence,
 }
@@ -348,6 +374,7 @@ impl RollingState {
             contacts,
             planes: plane_storage,
             centre_steps: [Vec3::zeros(); MAX_LEGS],
+            last_pose: *X_WB,
             n_legs: robot.n_legs,
             convergence: Convergence::default(),
         })
@@ -366,6 +393,16 @@ impl RollingState {
         if !X_WB.is_finite() {
             return Err(Error::NonFinite { what: "body pose" });
         }
+        let translation_m = (X_WB.position - self.last_pose.position).norm();
+        let rotation_rad = log_so3(&self.last_pose.rotation.tr_mul(&X_WB.rotation)).norm();
+        if translation_m > MAX_ROLLING_STEP_M || rotation_rad > MAX_ROLLING_STEP_RAD {
+            return Err(Error::StepTooLarge {
+                translation_m,
+                rotation_rad,
+                max_translation_m: MAX_ROLLING_STEP_M,
+                max_rotation_rad: MAX_ROLLING_STEP_RAD,
+            });
+        }
         let shape = robot.foot;
         let mut next = self.contacts;
         for (i, leg) in robot.legs().iter().enumerate() {
@@ -380,6 +417,7 @@ impl RollingState {
             self.centre_steps[i] = next[i].p_WC - self.contacts[i].p_WC;
         }
         self.contacts = next;
+        self.last_pose = *X_WB;
         self.joint_angles(q_out);
         Ok(())
     }

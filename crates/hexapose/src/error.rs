@@ -55,6 +55,34 @@ pub enum Error {
     StatefulCorrection,
     /// An input slice has the wrong length (e.g. footholds for a different number of legs).
     LengthMismatch { what: &'static str, expected: usize, got: usize },
+    /// A joint moves faster than `max_rad_s` between two control instants of a walk.
+    JointSpeed { leg: usize, joint: Joint, speed_rad_s: f64, max_rad_s: f64 },
+    /// A step of the rolling correction whose body pose moved further than the correction's
+    /// small-step bound (`body::MAX_ROLLING_STEP_M`, `body::MAX_ROLLING_STEP_RAD`): the
+    /// contact is rolled along the step as one rotation, which is exact only for small steps.
+    StepTooLarge { translation_m: f64, rotation_rad: f64, max_translation_m: f64, max_rotation_rad: f64 },
+    /// An argument that is neither a robot nor a walk breaks a rule (`what` says which).
+    InvalidArgument { what: &'static str },
+}
+
+/// An error at one step of a path or a walk: `step` is the index of the pose (control
+/// instant) at which `error` happened, so a caller can name its time and pose.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepError {
+    pub step: usize,
+    pub error: Error,
+}
+
+impl From<StepError> for Error {
+    fn from(e: StepError) -> Error {
+        e.error
+    }
+}
+
+impl fmt::Display for StepError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "at step {}: {}", self.step, self.error)
+    }
 }
 
 impl fmt::Display for Error {
@@ -91,9 +119,20 @@ impl fmt::Display for Error {
                 write!(f, "the rolling correction depends on the path: step a rolling tracker along it")
             }
             Error::InvalidGait { what } => write!(f, "invalid gait: {what}"),
+            Error::Unstable { time_s, margin_m, .. } if margin_m == f64::NEG_INFINITY => {
+                write!(f, "not statically stable at t = {time_s:.3} s: no foot is on the ground")
+            }
+            Error::Unstable { time_s, margin_m, required_m } if margin_m < 0.0 => write!(
+                f,
+                "not statically stable at t = {time_s:.3} s: the COG is {:.1} mm outside the support polygon, \
+                 {:.1} mm inside required",
+                -margin_m * 1e3,
+                required_m * 1e3
+            ),
             Error::Unstable { time_s, margin_m, required_m } => write!(
                 f,
-                "not statically stable at t = {time_s:.3} s: the COG is {:.1} mm inside the support polygon, {:.1} mm required",
+                "not statically stable at t = {time_s:.3} s: the COG is only {:.1} mm inside the support polygon, \
+                 {:.1} mm required",
                 margin_m * 1e3,
                 required_m * 1e3
             ),
@@ -102,6 +141,25 @@ impl fmt::Display for Error {
             Error::LengthMismatch { what, expected, got } => {
                 write!(f, "{what}: expected {expected} entries, got {got}")
             }
+            Error::JointSpeed { leg, joint, speed_rad_s, max_rad_s } => write!(
+                f,
+                "leg {leg}: {} joint speed {:.1} deg/s ({:.2} rad/s) above the limit {:.1} deg/s ({:.2} rad/s)",
+                joint.name(),
+                speed_rad_s * DEG,
+                speed_rad_s,
+                max_rad_s * DEG,
+                max_rad_s
+            ),
+            Error::StepTooLarge { translation_m, rotation_rad, max_translation_m, max_rotation_rad } => write!(
+                f,
+                "the body moved {:.2} mm and {:.2} deg in one rolling step, more than the {:.0} mm or {:.0} deg \
+                 the rolling correction assumes: step it along the path in smaller steps",
+                translation_m * 1e3,
+                rotation_rad * DEG,
+                max_translation_m * 1e3,
+                max_rotation_rad * DEG
+            ),
+            Error::InvalidArgument { what } => write!(f, "{what}"),
         }
     }
 }

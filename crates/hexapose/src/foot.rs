@@ -57,7 +57,7 @@ impl GroundPlane {
         }
         let norm = normal.norm();
         if norm < 1e-9 {
-            return Err(Error::InvalidRobot { what: "ground plane normal has zero length" });
+            return Err(Error::InvalidArgument { what: "ground plane normal has zero length" });
         }
         Ok(GroundPlane { point, normal: normal / norm })
     }

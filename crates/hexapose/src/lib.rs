@@ -23,8 +23,8 @@ pub mod rotation;
 pub mod trajectory;
 pub mod walk;
 
-pub use body::{FootKinematics, Robot, RollingState, MAX_LEGS};
-pub use error::{Error, Joint, Result};
+pub use body::{FootKinematics, Robot, RollingState, MAX_LEGS, MAX_ROLLING_STEP_M, MAX_ROLLING_STEP_RAD};
+pub use error::{Error, Joint, Result, StepError};
 pub use gait::{GaitKind, GaitPattern};
 pub use foot::{Convergence, Correction, FootContact, FootShape, GroundPlane, LegPlacement};
 pub use leg::{JointAngles, KneeBranch, Leg};

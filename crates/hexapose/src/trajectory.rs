@@ -55,7 +55,7 @@ impl PosePath {
             return Err(Error::NonFinite { what: "trajectory" });
         }
         if duration <= 0.0 {
-            return Err(Error::InvalidRobot { what: "trajectory duration must be positive" });
+            return Err(Error::InvalidArgument { what: "trajectory duration must be positive" });
         }
         Ok(PosePath {
             start,
@@ -112,7 +112,7 @@ impl SampleTimes {
             return Err(Error::NonFinite { what: "duration or rate" });
         }
         if !(duration >= 0.0) || !(rate > 0.0) {
-            return Err(Error::InvalidRobot { what: "duration must be >= 0 and rate > 0" });
+            return Err(Error::InvalidArgument { what: "duration must be >= 0 and rate > 0" });
         }
         // the tolerance keeps 4 s at 1 kHz at 4001 samples despite round-off in duration * rate
         let steps = libm::ceil(duration * rate - 1e-9).max(0.0) as usize;

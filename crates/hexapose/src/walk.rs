@@ -13,7 +13,7 @@
 //! slices `plan` fills, and `WalkSolver` steps through them without allocating.
 
 use crate::body::{Robot, MAX_LEGS};
-use crate::error::{Error, Result};
+use crate::error::{Error, Joint, Result, StepError};
 use crate::foot::{rolling_start, rolling_step_from, Convergence, Correction, FootContact, GroundPlane, LegPlacement};
 use crate::gait::GaitPattern;
 use crate::leg::JointAngles;
@@ -192,6 +192,68 @@ impl<'a> WalkSpec<'a> {
     }
 }
 
+/// Solves a planned walk (`poses`, `phases` as `plan` wrote them for `spec`) with
+/// `correction`, control instant by control instant, and checks it: every step as
+/// `WalkSolver::step` (reach, contact, joint limits) and every joint's speed between two
+/// instants, |q_k - q_(k-1)| / (t_k - t_(k-1)), against `max_joint_speed` rad/s (infinity:
+/// no speed check). Writes the angles into `q_out` ((N * n_legs), step-major) when given.
+/// `plan_walk` runs this for each correction it is asked to check, so that a plan it accepts
+/// solves; the error names the step, whose time is `spec.times()?.get(step)`.
+pub fn solve_checked(
+    robot: &Robot,
+    spec: &WalkSpec<'_>,
+    poses: &[Pose],
+    phases: &[StancePhase],
+    correction: Correction,
+    max_joint_speed: f64,
+    mut q_out: Option<&mut [JointAngles]>,
+) -> core::result::Result<(), StepError> {
+    let at0 = |error: Error| StepError { step: 0, error };
+    if max_joint_speed.is_nan() || !(max_joint_speed > 0.0) {
+        return Err(at0(Error::InvalidWalk { what: "the joint speed limit must be > 0" }));
+    }
+    let n = robot.n_legs();
+    if let Some(q) = q_out.as_deref() {
+        if q.len() != poses.len() * n {
+            return Err(at0(Error::LengthMismatch { what: "walk joint output", expected: poses.len() * n, got: q.len() }));
+        }
+    }
+    let times = spec.times().map_err(at0)?;
+    let mut solver = WalkSolver::new(robot, spec, poses, phases, correction).map_err(at0)?;
+    let mut q = [[0.0; 3]; MAX_LEGS];
+    let mut q_prev = [[0.0; 3]; MAX_LEGS];
+    for k in 0..poses.len() {
+        let at = |error: Error| StepError { step: k, error };
+        solver.step(&mut q[..n]).map_err(at)?;
+        if k > 0 {
+            let dt = times.get(k) - times.get(k - 1);
+            for i in 0..n {
+                for (j, joint) in Joint::ALL.into_iter().enumerate() {
+                    let speed_rad_s = (q[i][j] - q_prev[i][j]).abs() / dt;
+                    if speed_rad_s > max_joint_speed {
+                        return Err(at(Error::JointSpeed { leg: i, joint, speed_rad_s, max_rad_s: max_joint_speed }));
+                    }
+                }
+            }
+        }
+        if let Some(out) = q_out.as_deref_mut() {
+            out[k * n..(k + 1) * n].copy_from_slice(&q[..n]);
+        }
+        q_prev = q;
+    }
+    Ok(())
+}
+
+/// s: phase times are sums of cycle fractions, so a touchdown and the next group's lift-off
+/// that fall on the same instant may differ by round-off; times closer than this are equal
+const PHASE_TIME_TOLERANCE_S: f64 = 1e-9;
+
+/// Whether a phase change at `event` s has happened by the control instant `t` s.
+#[inline]
+fn reached(t: f64, event: f64) -> bool {
+    t >= event - PHASE_TIME_TOLERANCE_S
+}
+
 /// The heading frame of a pose: (x, y) of its origin and the heading (yaw) of its x axis.
 fn heading_frame(X: &Pose) -> [f64; 3] {
     [X.position.x, X.position.y, atan2(X.rotation[(1, 0)], X.rotation[(0, 0)])]
@@ -296,11 +358,11 @@ pub fn plan(robot: &Robot, spec: &WalkSpec<'_>, out: WalkPlanOut<'_>) -> Result<
         let t = times.get(k);
         let mut down_mask = 0u32;
         for i in 0..n {
-            while phases[current[i]].lift_off <= t && current[i] + 1 < n_phases && phases[current[i] + 1].leg == i {
+            while reached(t, phases[current[i]].lift_off) && current[i] + 1 < n_phases && phases[current[i] + 1].leg == i {
                 current[i] += 1;
             }
             let p = &phases[current[i]];
-            let down = t >= p.touchdown && t < p.lift_off;
+            let down = reached(t, p.touchdown) && !reached(t, p.lift_off);
             out.stance[k * n + i] = down;
             down_mask |= (down as u32) << i;
         }
@@ -523,13 +585,13 @@ impl<'a> WalkSolver<'a> {
         // phase changes due at this instant
         loop {
             match self.modes[i] {
-                LegMode::Stance { phase, .. } if t >= self.phases[phase].lift_off => {
+                LegMode::Stance { phase, .. } if reached(t, self.phases[phase].lift_off) => {
                     let from = self.reference_point(i, k.saturating_sub(1));
                     let to = self.touchdown_point(i, phase + 1)?;
                     let lift_off = self.phases[phase].lift_off;
                     self.modes[i] = LegMode::Swing { phase: phase + 1, from, to, lift_off };
                 }
-                LegMode::Swing { phase, .. } if t >= self.phases[phase].touchdown => {
+                LegMode::Swing { phase, .. } if reached(t, self.phases[phase].touchdown) => {
                     self.modes[i] = LegMode::Stance { phase, contact: None, centre_step: Vec3::zeros() };
                 }
                 _ => break,

@@ -178,7 +178,7 @@ fn robots_are_validated() {
     assert!(matches!(Robot::new(&legs, FootShape::Sphere { radius: 0.3 }), Err(Error::InvalidRobot { .. })));
     assert!(matches!(Robot::new(&legs, FootShape::Sphere { radius: -0.01 }), Err(Error::InvalidRobot { .. })));
     assert!(matches!(Robot::new(&legs, FootShape::Cylinder { radius: f64::NAN }), Err(Error::NonFinite { .. })));
-    assert!(matches!(GroundPlane::new(Vec3::zeros(), Vec3::zeros()), Err(Error::InvalidRobot { .. })));
+    assert!(matches!(GroundPlane::new(Vec3::zeros(), Vec3::zeros()), Err(Error::InvalidArgument { .. })));
     let tilted = GroundPlane::new(Vec3::zeros(), Vec3::new(0.0, 0.0, 2.0)).unwrap();
     assert_relative_eq!(tilted.normal.norm(), 1.0);
 }

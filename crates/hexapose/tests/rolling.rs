@@ -215,11 +215,22 @@ fn rolling_errors_are_typed_and_leave_the_state_unchanged() {
     let err = state.step(&robot, &paper_path().at(0.5), &mut q).unwrap_err();
     assert!(matches!(err, Error::NotConverged { leg: 0, iterations: 1, .. }), "{err:?}");
     assert_eq!(state.contacts(), before.contacts());
-    // out of reach: the body lifted far above the feet
+    // a jump: the body lifted far above the feet in one step
     state.convergence = Convergence::default();
     let high = Pose::new(Mat3::identity(), Vec3::new(0.0, 0.0, 0.6));
-    assert!(matches!(state.step(&robot, &high, &mut q), Err(Error::Unreachable { leg: 0, .. })));
+    assert!(matches!(state.step(&robot, &high, &mut q), Err(Error::StepTooLarge { .. })));
     assert_eq!(state.contacts(), before.contacts());
+    // out of reach: the body lifted in 5 mm steps until the legs cannot follow
+    let mut lifted = state;
+    let err = (1..100)
+        .map(|k| Pose::new(Mat3::identity(), Vec3::new(0.0, 0.0, 0.29 + 0.005 * k as f64)))
+        .find_map(|pose| {
+            let last = lifted;
+            lifted.step(&robot, &pose, &mut q).err().map(|e| (e, last))
+        })
+        .unwrap();
+    assert!(matches!(err.0, Error::Unreachable { leg: 0, .. }), "{:?}", err.0);
+    assert_eq!(lifted, err.1, "the failed step leaves the state as it was");
     // a non-finite pose
     let nan = Pose::new(Mat3::identity(), Vec3::new(f64::NAN, 0.0, 0.29));
     assert_eq!(state.step(&robot, &nan, &mut q), Err(Error::NonFinite { what: "body pose" }));
@@ -242,4 +253,59 @@ fn invalid_contact_when_the_tibia_points_away_from_the_ground() {
         RollingState::new(&robot, &pose, &p_WF, &[GroundPlane::FLAT]),
         Err(Error::InvalidContact { .. })
     ));
+}
+
+#[test]
+fn a_rolling_step_that_jumps_beyond_the_small_step_bound_is_refused_and_leaves_the_state() {
+    let robot = sphere_robot();
+    let feet = paper_footholds();
+    let start = stance_pose();
+    let planes = [GroundPlane::FLAT; 6];
+    let mut state = RollingState::new(&robot, &start, &feet, &planes).unwrap();
+    let before = state;
+    let mut q = [[0.0; 3]; 6];
+    let mut jump = start;
+    jump.position.x += MAX_ROLLING_STEP_M * 1.5;
+    match state.step(&robot, &jump, &mut q) {
+        Err(Error::StepTooLarge { translation_m, max_translation_m, .. }) => {
+            assert_relative_eq!(translation_m, MAX_ROLLING_STEP_M * 1.5, epsilon = 1e-12);
+            assert_eq!(max_translation_m, MAX_ROLLING_STEP_M);
+        }
+        other => panic!("expected StepTooLarge, got {other:?}"),
+    }
+    assert_eq!(state, before);
+    let mut turn = start;
+    turn.rotation = rot_z(MAX_ROLLING_STEP_RAD * 1.2) * start.rotation;
+    assert!(matches!(state.step(&robot, &turn, &mut q), Err(Error::StepTooLarge { .. })));
+    // the same move cut into steps within the bound goes through
+    for k in 1..=3 {
+        let mut p = start;
+        p.position.x += MAX_ROLLING_STEP_M * 1.5 * k as f64 / 3.0;
+        state.step(&robot, &p, &mut q).unwrap();
+    }
+}
+
+#[test]
+fn solve_path_steps_names_the_first_pose_that_fails() {
+    let robot = sphere_robot();
+    let feet = paper_footholds();
+    let planes = [GroundPlane::FLAT; 6];
+    let start = stance_pose();
+    // straight up, 5 mm per pose: the legs run out of reach at some pose
+    let poses: Vec<Pose> = (0..200)
+        .map(|k| {
+            let mut p = start;
+            p.position.z += 0.005 * k as f64;
+            p
+        })
+        .collect();
+    for correction in Correction::ALL {
+        let mut q = vec![[0.0; 3]; poses.len() * 6];
+        let err = robot.solve_path_steps(poses.iter().copied(), &feet, &planes, correction, &mut q).unwrap_err();
+        assert!(err.step > 0 && err.step < poses.len(), "{correction:?} {err:?}");
+        // the poses before it solve, the pose itself does not
+        let mut q_ok = vec![[0.0; 3]; err.step * 6];
+        robot.solve_path(poses[..err.step].iter().copied(), &feet, &planes, correction, &mut q_ok).unwrap();
+        assert_eq!(robot.solve_path(poses[..=err.step].iter().copied(), &feet, &planes, correction, &mut q).unwrap_err(), err.error);
+    }
 }

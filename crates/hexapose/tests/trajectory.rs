@@ -77,7 +77,7 @@ fn sample_times_cover_the_move_at_the_rate_and_end_on_the_duration() {
     assert_eq!(t.get(10), 0.010);
     assert_eq!(t.get(11), 0.0105);
     assert!(t.iter().zip(t.iter().skip(1)).all(|(a, b)| b > a));
-    assert!(matches!(SampleTimes::new(1.0, 0.0), Err(Error::InvalidRobot { .. })));
+    assert!(matches!(SampleTimes::new(1.0, 0.0), Err(Error::InvalidArgument { .. })));
     assert!(matches!(SampleTimes::new(f64::NAN, 10.0), Err(Error::NonFinite { .. })));
 }
 
@@ -85,5 +85,5 @@ fn sample_times_cover_the_move_at_the_rate_and_end_on_the_duration() {
 fn invalid_paths_are_refused() {
     let bad = Pose::new(from_euler(EulerConvention::Ypr, [0.0, f64::INFINITY, 0.0]), Vec3::zeros());
     assert!(matches!(PosePath::new(bad, goal_pose(), 1.0, Profile::Linear, RotationInterp::Slerp), Err(Error::NonFinite { .. })));
-    assert!(matches!(PosePath::new(stance_pose(), goal_pose(), 0.0, Profile::Linear, RotationInterp::Slerp), Err(Error::InvalidRobot { .. })));
+    assert!(matches!(PosePath::new(stance_pose(), goal_pose(), 0.0, Profile::Linear, RotationInterp::Slerp), Err(Error::InvalidArgument { .. })));
 }

@@ -275,3 +275,86 @@ fn four_and_eight_legs_use_the_same_machinery() {
     let worst = w.margins.iter().cloned().fold(f64::INFINITY, f64::min);
     assert!(worst.abs() < 0.02, "crawl margin {worst}");
 }
+
+#[test]
+fn a_touchdown_and_the_next_lift_off_on_the_same_instant_never_leave_the_body_without_feet() {
+    // duty 1/2 tripod, cycle 0.8 s at 1 kHz: at t = 5.2 s one group lands as the other lifts;
+    // the two times, sums of cycle fractions, differ by round-off (this plan was refused as
+    // "no foot on the ground" before phase times were compared with a tolerance)
+    let robot = sphere_robot();
+    let feet = paper_footholds();
+    let cmd = forward_walk();
+    let mut s = walk_spec(&robot, GaitKind::Tripod, &cmd, &feet, 8.0, 1000.0, 0.8);
+    s.cycle_time = 0.8;
+    let w = run_plan(&robot, &s).unwrap();
+    for k in 0..w.poses.len() {
+        let down = w.stance[k * 6..(k + 1) * 6].iter().filter(|d| **d).count();
+        assert!(down >= 3, "step {k}: {down} feet down");
+    }
+    assert!(w.margins.iter().all(|m| *m >= s.min_margin));
+    solve(&robot, &s, &w, Correction::Rolling);
+}
+
+#[test]
+fn solve_checked_refuses_a_joint_faster_than_the_limit_and_names_the_step() {
+    let robot = sphere_robot();
+    let feet = paper_footholds();
+    let cmd = forward_walk();
+    let s = spec(&robot, GaitKind::Tripod, &cmd, &feet, 3.0);
+    let w = run_plan(&robot, &s).unwrap();
+    let q = solve(&robot, &s, &w, Correction::Holonomic);
+    let times = s.times().unwrap();
+    // the fastest joint of the walk, by the same finite difference
+    let mut fastest = (0.0, 0);
+    for k in 1..q.len() {
+        let dt = times.get(k) - times.get(k - 1);
+        for i in 0..6 {
+            for j in 0..3 {
+                let v = (q[k][i][j] - q[k - 1][i][j]).abs() / dt;
+                if v > fastest.0 {
+                    fastest = (v, k);
+                }
+            }
+        }
+    }
+    let mut out = vec![[0.0; 3]; q.len() * 6];
+    walk::solve_checked(&robot, &s, &w.poses, w.phases(), Correction::Holonomic, fastest.0 * 1.001, Some(&mut out)).unwrap();
+    assert_eq!(out[6 * 100], q[100][0], "the checked solve writes the solver's angles");
+    match walk::solve_checked(&robot, &s, &w.poses, w.phases(), Correction::Holonomic, fastest.0 * 0.999, None) {
+        Err(StepError { step, error: Error::JointSpeed { speed_rad_s, max_rad_s, .. } }) => {
+            assert!(step <= fastest.1 && speed_rad_s > max_rad_s, "{step} {speed_rad_s} {max_rad_s}");
+        }
+        other => panic!("expected JointSpeed, got {other:?}"),
+    }
+    assert!(walk::solve_checked(&robot, &s, &w.poses, w.phases(), Correction::None, 0.0, None).is_err());
+}
+
+#[test]
+fn a_walk_out_of_reach_is_refused_at_the_step_where_it_leaves_the_reach() {
+    let robot = sphere_robot();
+    let feet = paper_footholds();
+    // 0.6 m/s: steps of 0.6 m, beyond any leg's reach
+    let cmd = [VelocityChange { time: 0.0, twist: Twist { forward: 0.6, sideways: 0.0, turn: 0.0 } }];
+    let mut s = spec(&robot, GaitKind::Tripod, &cmd, &feet, 3.0);
+    s.min_margin = -1.0;
+    let w = run_plan(&robot, &s).unwrap();
+    let err = walk::solve_checked(&robot, &s, &w.poses, w.phases(), Correction::None, f64::INFINITY, None).unwrap_err();
+    assert!(matches!(err.error, Error::Unreachable { .. } | Error::JointLimit { .. }), "{err:?}");
+    // every step before it solves
+    let mut solver = WalkSolver::new(&robot, &s, &w.poses, w.phases(), Correction::None).unwrap();
+    let mut q = [[0.0; 3]; 6];
+    for _ in 0..err.step {
+        solver.step(&mut q).unwrap();
+    }
+    assert!(solver.step(&mut q).is_err());
+}
+
+#[test]
+fn the_margin_message_says_outside_for_a_negative_margin() {
+    let outside = Error::Unstable { time_s: 1.0, margin_m: -0.0335, required_m: 0.02 }.to_string();
+    assert!(outside.contains("33.5 mm outside") && !outside.contains("-33.5"), "{outside}");
+    let inside = Error::Unstable { time_s: 1.0, margin_m: 0.0101, required_m: 0.02 }.to_string();
+    assert!(inside.contains("only 10.1 mm inside"), "{inside}");
+    let none = Error::Unstable { time_s: 1.0, margin_m: f64::NEG_INFINITY, required_m: 0.02 }.to_string();
+    assert!(none.contains("no foot"), "{none}");
+}
