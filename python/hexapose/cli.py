@@ -13,6 +13,7 @@ joint limit, a malformed number) ends with exit status 2 and one line on stderr 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
 import json
 import math
@@ -20,7 +21,7 @@ import pathlib
 import re
 import shutil
 import sys
-from typing import Any, NoReturn, Sequence
+from typing import Any, Iterator, NoReturn, Sequence
 
 import numpy as np
 
@@ -43,9 +44,7 @@ EXIT_FAILURE = 1
 EXIT_BAD_INPUT = 2
 """Bad input of any kind, as argparse uses for usage errors."""
 
-# the paper's goal pose (section 3), the default of `solve`: paper convention, deg
-DEFAULT_POSITION_M = (0.0, 0.0, 0.22)
-DEFAULT_ATTITUDE_DEG = (5.0, 8.0, 5.0)
+# `solve` without --position or --attitude takes them from the robot's stance
 DEFAULT_CONVENTION = "paper"
 DEFAULT_PLAN_CORRECTION = "rolling"
 DEMO_OUT = pathlib.Path("runs") / "demo"
@@ -145,15 +144,15 @@ def build_parser() -> argparse.ArgumentParser:
 
     solve = commands.add_parser(
         "solve", help="joint angles of every leg at one body pose",
-        description="Joint angles of every leg at one body pose. The default pose is the "
-                    "paper's goal: position (0, 0, 0.22) m, heading 5, roll 8, pitch 5 deg.")
+        description="Joint angles of every leg at one body pose. Without --position and "
+                    "--attitude the pose is the robot's stance (its robot file's [stance]); "
+                    "the paper's goal is --position 0 0 0.22 --attitude 5 8 5.")
     solve.add_argument("--robot", metavar="FILE|NAME", help=robot_help)
     solve.add_argument("--position", nargs=3, type=_finite_float, metavar=("X", "Y", "Z"),
-                       default=list(DEFAULT_POSITION_M), help="body COG in the world, m (default 0 0 0.22)")
+                       help="body COG in the world, m (default: the robot's stance)")
     solve.add_argument("--attitude", nargs=3, type=_finite_float, metavar=("A", "B", "C"),
-                       default=list(DEFAULT_ATTITUDE_DEG),
                        help="Euler angles in deg, in --convention order: paper = heading roll "
-                            "pitch, ypr = yaw pitch roll (default 5 8 5)")
+                            "pitch, ypr = yaw pitch roll (default: the robot's stance)")
     solve.add_argument("--convention", choices=CONVENTIONS, default=DEFAULT_CONVENTION,
                        help="Euler convention of --attitude (default %(default)s)")
     solve.add_argument("--correction", choices=(*CORRECTIONS, "all"), default="all",
@@ -379,10 +378,24 @@ def _cmd_robots(args: argparse.Namespace) -> int:
 
 def _cmd_solve(args: argparse.Namespace) -> int:
     robot, _ = _load_robot(args.robot)
-    attitude_deg = np.array(args.attitude, dtype=np.float64)
-    pose = Pose.from_euler(args.position, attitude_deg, args.convention, degrees=True)
+    stance = robot.stance_pose
+    position = stance.position if args.position is None else np.array(args.position, dtype=np.float64)
+    rotation = (stance.rotation if args.attitude is None
+                else Pose.from_euler(np.zeros(3), args.attitude, args.convention, degrees=True).rotation)
+    pose = Pose(position, rotation)
+    attitude_deg = (np.array(args.attitude, dtype=np.float64) if args.attitude is not None
+                    else pose.euler(args.convention, degrees=True))
     corrections = list(CORRECTIONS) if args.correction == "all" else [args.correction]
-    q_rad = {c: robot.solve(pose, correction=c) for c in corrections}  # each (n_legs, 3) rad
+    q_rad = {}  # each (n_legs, 3) rad
+    for c in corrections:
+        try:
+            q_rad[c] = robot.solve(pose, correction=c)
+        except HexaposeError as exc:
+            where = " ".join(f"{x:.4f}" for x in _tidy(pose.position))
+            angles = " ".join(f"{x:.3f}" for x in _tidy(pose.euler("paper", degrees=True)))
+            raise CliError(f"{c} correction at pose {where} m, heading/roll/pitch {angles} deg "
+                           f"({'the stance of ' + robot.name if args.position is None and args.attitude is None else 'as given'}): "
+                           f"{exc}") from None
 
     if args.json:
         document = {
@@ -407,11 +420,11 @@ def _cmd_solve(args: argparse.Namespace) -> int:
 
     from rich.table import Table
 
-    position = ", ".join(f"{x:g}" for x in args.position)
-    attitude = ", ".join(f"{x:g}" for x in attitude_deg)
+    position_text = ", ".join(f"{x:g}" for x in pose.position)
+    attitude = ", ".join(f"{x:g}" for x in _tidy(attitude_deg, 1e-6))
     table = Table(
         title=f"{robot.name}: joint angles (deg)",
-        caption=f"body position ({position}) m, {_ATTITUDE_NAMES[args.convention]} "
+        caption=f"body position ({position_text}) m, {_ATTITUDE_NAMES[args.convention]} "
                 f"({attitude}) deg, {args.convention} convention",
     )
     table.add_column("leg", no_wrap=True)
@@ -432,7 +445,8 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     scenario, scenario_label = _load_scenario(args.scenario)
     rate = scenario.motion.control_rate if args.rate is None else args.rate
     trajectory = _scenario_trajectory(robot, scenario, rate)
-    q = robot.solve_trajectory(trajectory, correction=args.correction)  # (N, n_legs, 3) rad
+    with scenario_hint(robot, scenario):
+        q = robot.solve_trajectory(trajectory, correction=args.correction)  # (N, n_legs, 3) rad
     q_flat = q.reshape(len(trajectory), -1)  # (N, n_legs * 3), joint order
 
     if args.json:
@@ -478,7 +492,8 @@ def _cmd_export(args: argparse.Namespace) -> int:
 def _cmd_experiment(args: argparse.Namespace) -> int:
     robot, _ = _load_robot(args.robot)
     scenario, _ = _load_scenario(args.scenario)
-    result = _run_experiment(robot, scenario, args.out, args.sweep, args.corrections, args.progress)
+    with scenario_hint(robot, scenario):
+        result = _run_experiment(robot, scenario, args.out, args.sweep, args.corrections, args.progress)
     _console().print(result.summary())
     print(f"run folder: {result.out}")
     return EXIT_OK
@@ -613,6 +628,30 @@ def _load_scenario(arg: str | None) -> tuple[Scenario, str]:
                    f"({', '.join(names)})")
 
 
+RELATIVE_SCENARIO = "lower-and-tilt"
+"""The packaged scenario whose poses are relative to the robot's stance."""
+
+
+@contextlib.contextmanager
+def scenario_hint(robot: Robot, scenario: Scenario) -> Iterator[None]:
+    """Adds to an error at one pose of a scenario's motion (it has `step`), when the scenario
+    gives absolute poses made for another robot's stance, that the relative packaged
+    scenario is the same motion for this robot."""
+    try:
+        yield
+    except HexaposeError as exc:
+        if getattr(exc, "step", None) is None or scenario.is_relative or not exc.args:
+            raise
+        start, goal = scenario.start_pose(robot.spec), scenario.goal_pose(robot.spec)
+        stance_z = float(robot.stance_pose.position[2])
+        if abs(float(start.position[2]) - stance_z) > 1e-6 or scenario.start is None:
+            exc.args = (f"{exc.args[0]}; scenario {scenario.name!r} gives absolute poses (COG "
+                        f"{float(start.position[2]):g} m -> {float(goal.position[2]):g} m), "
+                        f"{robot.name} stands at {stance_z:g} m: --scenario {RELATIVE_SCENARIO} "
+                        "is the same motion relative to the robot's stance",)
+        raise
+
+
 def _looks_like_path(arg: str) -> bool:
     return arg.endswith(".toml") or "/" in arg or "\\" in arg or pathlib.Path(arg).exists()
 
@@ -620,7 +659,7 @@ def _looks_like_path(arg: str) -> bool:
 def _scenario_trajectory(robot: Robot, scenario: Scenario, rate: float) -> Trajectory:
     """The scenario's body motion from its start (default: the robot's stance) to its goal."""
     start = scenario.start_pose(robot.spec)
-    goal = scenario.goal
+    goal = scenario.goal_pose(robot.spec)
     return plan(
         Pose.from_euler(start.position, start.attitude, start.convention),
         Pose.from_euler(goal.position, goal.attitude, goal.convention),
@@ -629,6 +668,12 @@ def _scenario_trajectory(robot: Robot, scenario: Scenario, rate: float) -> Traje
         profile=scenario.motion.profile,
         rotation=scenario.motion.rotation,
     )
+
+
+def _tidy(values: Any, below: float = 5e-5) -> np.ndarray:
+    """Values with round-off below `below` set to 0, so that they print as 0, not -0.000."""
+    a = np.asarray(values, dtype=np.float64)
+    return np.where(np.abs(a) < below, 0.0, a)
 
 
 def _plan_csv(robot: Robot, robot_label: str, scenario: Scenario, scenario_label: str,

@@ -8,6 +8,8 @@ format (its comments document every key); in short:
     schema = 1, name, description?
     [start]?   position (m, W), attitude_deg, convention    (default: the robot's stance)
     [goal]     position (m, W), attitude_deg, convention
+               or, relative to the robot's stance: relative_to = "stance", height_ratio?,
+               position_offset? (m, W), attitude_deg? + convention (from the stance attitude)
     [motion]   duration (s), profile, rotation, control_rate (Hz), settle (s),
                hold (s), corrections
     [sim]?     overrides of `SimSettings` (timestep, integrator, solref, solimp,
@@ -36,6 +38,7 @@ from .sim.mjcf import CONDIMS, INTEGRATORS, SimSettings
 __all__ = [
     "ScenarioFileError",
     "PoseSpec",
+    "RELATIVE_TO",
     "MotionSpec",
     "Scenario",
     "PROFILES",
@@ -52,6 +55,8 @@ ROTATION_INTERPOLATIONS = ("paper_euler", "slerp")
 """Linear in the paper's Euler angles (as the paper does), or geodesic."""
 CORRECTIONS = ("none", "paper", "holonomic", "rolling")
 """Foot corrections, MATH.md section 4."""
+RELATIVE_TO = ("stance",)
+"""What a relative pose may be relative to: the robot file's [stance] body pose."""
 
 # a control period must be a whole number of physics steps, to this relative error
 _STEP_RATIO_TOLERANCE = 1e-9
@@ -66,15 +71,51 @@ class ScenarioFileError(HexaposeError):
 
 @dataclass(frozen=True, eq=False)
 class PoseSpec:
-    """A body pose as written in a scenario. Compared by identity (holds arrays)."""
+    """A body pose as written in a scenario. Compared by identity (holds arrays).
+
+    Absolute (`relative_to` None): `position` is the COG in W and `attitude` the body's.
+    Relative to the robot's stance (`relative_to` "stance"): the COG is the stance's with its
+    height times `height_ratio`, plus `position` (an offset in W), and the attitude is the
+    stance's turned by `attitude` about the body's own axes: R_WB = R_W,stance R(attitude).
+    `resolve` gives the absolute pose on a robot."""
 
     position: np.ndarray
-    """(3,) m, world frame W: the COG, p_WB."""
+    """(3,) m, world frame W: the COG, p_WB (relative: the offset added to the stance's)."""
     attitude: np.ndarray
     """(3,) rad, Euler angles in `convention` order: paper = (heading, roll, pitch),
     ypr = (yaw, pitch, roll). Converted to a rotation by the core only."""
     convention: str
     """"paper" | "ypr" (MATH.md section 3)."""
+    relative_to: str | None = None
+    """None (absolute) or "stance"."""
+    height_ratio: float = 1.0
+    """Relative only: the COG height as a share of the stance's, > 0."""
+
+    def resolve(self, robot: RobotSpec) -> "PoseSpec":
+        """The absolute pose on `robot` (this one if it is absolute already)."""
+        if self.relative_to is None:
+            return self
+        from .pose import Pose  # the core's rotations; pose imports no scenario code
+
+        stance = robot.stance
+        R_W_stance = Pose.from_euler(stance.body_position, stance.body_attitude,
+                                     stance.attitude_convention).rotation
+        R_WB = R_W_stance @ Pose.from_euler(np.zeros(3), self.attitude, self.convention).rotation
+        position = np.array(stance.body_position, dtype=np.float64)
+        position[2] *= self.height_ratio
+        position += self.position
+        attitude = Pose(position, R_WB).euler(self.convention)
+        return PoseSpec(position=_frozen(position), attitude=_frozen(attitude), convention=self.convention)
+
+    def describe(self) -> str:
+        """The pose as written, in the file's units (m, deg), for messages."""
+        angles = " ".join(f"{x:g}" for x in np.degrees(self.attitude))
+        if self.relative_to is None:
+            where = " ".join(f"{x:g}" for x in self.position)
+            return f"position {where} m, {self.convention} attitude {angles} deg"
+        offset = " ".join(f"{x:g}" for x in self.position)
+        return (f"relative to the stance: height x {self.height_ratio:g}, offset {offset} m, "
+                f"{self.convention} attitude {angles} deg")
 
 
 @dataclass(frozen=True)
@@ -125,12 +166,23 @@ class Scenario:
     """The file's text, so a run folder can copy it verbatim."""
 
     def start_pose(self, robot: RobotSpec) -> PoseSpec:
-        """The start pose: the file's [start], else the robot's stance."""
+        """The start pose on `robot`, absolute: the file's [start] (resolved against the
+        robot's stance if it is relative), else the robot's stance."""
         if self.start is not None:
-            return self.start
+            return self.start.resolve(robot)
         stance = robot.stance
         return PoseSpec(position=stance.body_position, attitude=stance.body_attitude,
                         convention=stance.attitude_convention)
+
+    def goal_pose(self, robot: RobotSpec) -> PoseSpec:
+        """The goal pose on `robot`, absolute (resolved against its stance if relative).
+        Read the goal through this, not `goal`, which is the pose as written."""
+        return self.goal.resolve(robot)
+
+    @property
+    def is_relative(self) -> bool:
+        """Whether the motion is written relative to the robot's stance (fits any robot)."""
+        return (self.start is None or self.start.relative_to is not None) and self.goal.relative_to is not None
 
     @property
     def physics_steps_per_control(self) -> int:
@@ -180,13 +232,50 @@ def _parse(text: str, label: str, source: pathlib.Path | None) -> Scenario:
                     sim=sim, sensor=sensor, source=source, text=text)
 
 
+# an Euler angle beyond this is a typo or radians taken for degrees, not a pose
+_MAX_ATTITUDE_DEG = 360.0
+
+
 def _parse_pose(v: _ScenarioValidator, t: dict[str, Any], where: str) -> PoseSpec:
+    if "relative_to" in t:
+        return _parse_relative_pose(v, t, where)
+    if "position_offset" in t or "height_ratio" in t:
+        key = "position_offset" if "position_offset" in t else "height_ratio"
+        v.fail(f"{where}.{key}", 'goes with relative_to = "stance" (an absolute pose gives position)')
     v.keys(t, where, required={"position", "attitude_deg", "convention"})
     position = v.vector(t, f"{where}.position", 3)
-    attitude_deg = v.vector(t, f"{where}.attitude_deg", 3)
+    if position[2] <= 0.0:
+        v.fail(f"{where}.position[2]", f"the COG must be above the ground z = 0, got {float(position[2])!r} m")
+    attitude_deg = _attitude(v, t, where)
     convention = v.choice(t, f"{where}.convention", ATTITUDE_CONVENTIONS)
     return PoseSpec(position=_frozen(position), attitude=_frozen(np.radians(attitude_deg)),
                     convention=convention)
+
+
+def _parse_relative_pose(v: _ScenarioValidator, t: dict[str, Any], where: str) -> PoseSpec:
+    v.keys(t, where, required={"relative_to"},
+           optional={"height_ratio", "position_offset", "attitude_deg", "convention"})
+    relative_to = v.choice(t, f"{where}.relative_to", RELATIVE_TO)
+    ratio = v.positive(t, f"{where}.height_ratio") if "height_ratio" in t else 1.0
+    offset = v.vector(t, f"{where}.position_offset", 3) if "position_offset" in t else np.zeros(3)
+    if "attitude_deg" in t:
+        if "convention" not in t:
+            v.fail(f"{where}.convention", "missing key (attitude_deg needs its convention)")
+        attitude_deg = _attitude(v, t, where)
+    else:
+        attitude_deg = np.zeros(3)
+    convention = v.choice(t, f"{where}.convention", ATTITUDE_CONVENTIONS) if "convention" in t else "paper"
+    return PoseSpec(position=_frozen(offset), attitude=_frozen(np.radians(attitude_deg)),
+                    convention=convention, relative_to=relative_to, height_ratio=ratio)
+
+
+def _attitude(v: _ScenarioValidator, t: dict[str, Any], where: str) -> np.ndarray:
+    attitude_deg = v.vector(t, f"{where}.attitude_deg", 3)
+    for j, a in enumerate(attitude_deg):
+        if abs(a) > _MAX_ATTITUDE_DEG:
+            v.fail(f"{where}.attitude_deg[{j}]",
+                   f"{float(a)!r} deg is beyond +-{_MAX_ATTITUDE_DEG:g} deg (angles are in degrees)")
+    return attitude_deg
 
 
 def _parse_motion(v: _ScenarioValidator, t: dict[str, Any]) -> MotionSpec:
@@ -249,7 +338,7 @@ def _parse_sensor(v: _ScenarioValidator, t: dict[str, Any]) -> ImuSettings:
     noise = v.vector(t, "sensor.noise_deg", 3) if "noise_deg" in t else np.zeros(3)
     for j, x in enumerate(noise):
         if x < 0.0:
-            v.fail(f"sensor.noise_deg[{j}]", f"must be >= 0 (a standard deviation), got {x!r}")
+            v.fail(f"sensor.noise_deg[{j}]", f"must be >= 0 (a standard deviation), got {float(x)!r}")
     bias = v.vector(t, "sensor.bias_deg", 3) if "bias_deg" in t else np.zeros(3)
     seed = v.integer(t, "sensor.seed") if "seed" in t else 0
     if seed < 0:

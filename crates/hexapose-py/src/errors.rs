@@ -24,8 +24,10 @@ pub fn to_py(err: Error, leg_names: &[String]) -> PyErr {
 pub fn to_py_at(err: Error, leg_names: &[String], step: usize, time_s: Option<f64>, X_WB: &Pose) -> PyErr {
     let e = to_py(err, leg_names);
     Python::attach(|py| {
-        let angles = to_euler(EulerConvention::Paper, &X_WB.rotation).map(f64::to_degrees);
-        let p = X_WB.position;
+        // printed to 3 and 4 decimals: no "-0.000" for a round-off below that
+        let tidy = |x: f64| if x.abs() < 5e-5 { 0.0 } else { x };
+        let angles = to_euler(EulerConvention::Paper, &X_WB.rotation).map(|a| tidy(a.to_degrees()));
+        let p = X_WB.position.map(tidy);
         let when = time_s.map_or(format!("at step {step}"), |t| format!("at t = {t:.3} s"));
         let value = e.value(py);
         let message = format!(

@@ -109,7 +109,7 @@ def default_scenario() -> Scenario:
 
 def plan_for(robot: Robot, scenario: Scenario) -> tuple[Pose, Pose, Trajectory]:
     """The scenario's start and goal poses on `robot`, and the planned trajectory."""
-    s, g = scenario.start_pose(robot.spec), scenario.goal
+    s, g = scenario.start_pose(robot.spec), scenario.goal_pose(robot.spec)
     start = Pose.from_euler(s.position, s.attitude, s.convention)
     goal = Pose.from_euler(g.position, g.attitude, g.convention)
     m = scenario.motion

@@ -3,7 +3,9 @@
 `paper` is the default: the paper's experiment (section 3), the body lowered
 from 0.29 m to 0.22 m and turned to heading 5, roll 8, pitch 5 deg in 4 s,
 linearly as the paper does. `paper-min-jerk` is the same motion with a
-minimum-jerk time scaling and geodesic (slerp) rotation.
+minimum-jerk time scaling and geodesic (slerp) rotation. Both give absolute poses, the
+paper robot's. `lower-and-tilt` is the paper's motion relative to the robot's own stance
+(to 76 % of its standing height, heading 5, roll 8, pitch 5 deg), for any robot.
 """
 
 from __future__ import annotations

@@ -63,7 +63,7 @@ def posture_from_scenario(robot: Robot, scenario: Scenario) -> Posture:
     scenario's goal relative to its start applied to the stance (for the paper's scenario,
     which starts at the stance: its goal), over `motion.duration` s from t = 0 with the
     scenario's profile and rotation interpolation."""
-    s, g = scenario.start_pose(robot.spec), scenario.goal
+    s, g = scenario.start_pose(robot.spec), scenario.goal_pose(robot.spec)
     start = Pose.from_euler(s.position, s.attitude, s.convention)
     goal = Pose.from_euler(g.position, g.attitude, g.convention)
     stance = robot.stance_pose
