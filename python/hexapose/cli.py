@@ -533,7 +533,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
         from .walking.cli import walk_arguments
 
         kwargs = walk_arguments(args, robot, None)
-        walk = plan_walk(robot, rate=scenario.motion.control_rate, **kwargs)
+        walk = plan_walk(robot, rate=scenario.motion.control_rate, check=[args.correction], **kwargs)
     elif args.distance is not None or args.duration is not None:
         raise CliError("--distance and --duration go with --walk GAIT")
     prepared = prepare(robot, scenario, settings, walk=walk)  # refuses (exit 2) before any port opens

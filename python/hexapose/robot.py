@@ -36,10 +36,11 @@ JOINTS: tuple[str, ...] = ("coxa", "femur", "tibia")
 _ROLLING_STEP_RAD = 5e-4
 _ROLLING_STEP_M = 1e-4
 
-DEFAULT_MAX_JOINT_SPEED_RAD_S = 2.0 * math.pi
-"""rad/s (360 deg/s, 60 rpm): the joint speed limit of a robot file without
-`calibration.max_speed_deg_s`, about the no-load speed of common hobby and smart servos
-(a DYNAMIXEL XL430 at 12 V: 61 rpm; 0.16 s per 60 deg: 6.5 rad/s)."""
+DEFAULT_MAX_JOINT_SPEED_RAD_S = 8.0
+"""rad/s (458 deg/s): the joint speed limit of a robot file without
+`calibration.max_speed_deg_s`: about the no-load speed of a fast hobby servo (0.13 s per
+60 deg); a DYNAMIXEL XL430 at 12 V does 61 rpm, 6.4 rad/s. Give your servos' own speed in
+the robot file: walks are planned within it."""
 
 
 def check_corrections(corrections: Sequence[str] | str | None, default: Sequence[str] = CORRECTIONS) -> list[str]:

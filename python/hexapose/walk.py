@@ -23,7 +23,7 @@ from typing import TYPE_CHECKING, Literal, Sequence
 import numpy as np
 
 from . import _core
-from .errors import HexaposeError, InvalidWalkError, JointSpeedError
+from .errors import HexaposeError, InvalidWalkError, JointSpeedError, UnstableWalkError
 from .pose import Pose
 
 if TYPE_CHECKING:
@@ -210,10 +210,17 @@ def plan_walk(
                      start=robot.stance_pose if start_pose is None else start_pose,
                      footholds=robot._footholds(footholds), posture=posture, min_margin=min_margin,
                      max_joint_speed=speed_limit)
+    groups = gait_groups(robot, gait)
+    swing = (1.0 - (1.0 - 1.0 / groups if duty is None else duty)) * cycle_time
+    if swing * rate < 2.0:
+        raise InvalidWalkError(
+            f"cycle_time = {cycle_time:g} s: a swing lasts (1 - duty) * cycle_time = {swing:.4g} s, less than "
+            f"two control periods ({2.0 / rate:.4g} s at {rate:g} Hz); give cycle_time >= "
+            f"{cycle_time * 2.0 / (swing * rate):.4g} s or a higher rate")
     try:
         native = _native_plan(robot, checked, **arguments)
     except HexaposeError as exc:
-        if getattr(exc, "step", None) is not None:
+        if getattr(exc, "step", None) is not None or isinstance(exc, UnstableWalkError):
             hint = _suggestion(robot, exc, checked, arguments, distance)
             if hint:
                 exc.args = (f"{exc.args[0]}; {hint}",)
@@ -294,17 +301,25 @@ def _suggestion(robot: "Robot", exc: HexaposeError, check: Sequence[str], argume
         return [VelocityCommand(c.time, c.forward * scale, c.sideways * scale, c.turn * scale)
                 for c in arguments["commands"]]
 
-    tries: list[tuple[str, dict]] = []
-    cycle, ramp = arguments["cycle_time"], arguments["ramp"]
-    if not isinstance(exc, JointSpeedError):
-        for scale in _CYCLE_SCALES:
-            # a ramp of one cycle (the default) shortens with it
-            changes = {"cycle_time": cycle * scale, "ramp": ramp * scale if ramp == cycle else ramp}
-            tries.append((f"a shorter cycle (shorter steps) passes: cycle_time = {cycle * scale:.3g} s", changes))
+    cycle, ramp, height = arguments["cycle_time"], arguments["ramp"], arguments["step_height"]
+    shorter_cycles = []
+    for scale in _CYCLE_SCALES:
+        # a ramp of one cycle (the default) shortens with it
+        changes = {"cycle_time": cycle * scale, "ramp": ramp * scale if ramp == cycle else ramp}
+        shorter_cycles.append((f"a shorter cycle (shorter steps) passes: cycle_time = {cycle * scale:.3g} s", changes))
+    lower_speeds = []
     for scale in _SPEED_SCALES:
         c = slower(scale)[0]
         what = f"forward {c.forward:.3g} m/s, sideways {c.sideways:.3g} m/s, turn {np.degrees(c.turn):.3g} deg/s"
-        tries.append((f"a lower speed passes: {scale:.0%} of the velocity ({what})", {"commands": slower(scale)}))
+        lower_speeds.append((f"a lower speed passes: {scale:.0%} of the velocity ({what})", {"commands": slower(scale)}))
+    lower_steps = [(f"a lower step passes: step_height = {height * scale:.3g} m", {"step_height": height * scale})
+                   for scale in (0.5, 0.25) if height > 0]
+    if isinstance(exc, JointSpeedError):
+        tries = lower_speeds + lower_steps
+    elif isinstance(exc, UnstableWalkError):
+        tries = lower_speeds + shorter_cycles
+    else:
+        tries = shorter_cycles + lower_speeds + lower_steps
     for text, changes in tries:
         if passes(**changes):
             return text

@@ -18,10 +18,23 @@ from ..scenario import Scenario
 from ..walk import GAITS, Posture
 
 __all__ = ["register", "handle", "walk_arguments", "posture_from_scenario",
-           "DEFAULT_SPEED_M_PER_S", "DEFAULT_DURATION_S"]
+           "DEFAULT_SPEED_M_PER_S", "DEFAULT_DURATION_S", "DEFAULT_CYCLE_TIME_S",
+           "DEFAULT_STEP_HEIGHT_M"]
 
 DEFAULT_SPEED_M_PER_S = 0.05
 DEFAULT_DURATION_S = 4.0
+DEFAULT_CYCLE_TIME_S = 1.0
+DEFAULT_STEP_HEIGHT_M = 0.03
+
+
+def _duty(text: str) -> float:
+    """A duty factor: a number in (0, 1); plan_walk checks the gait's own lower bound."""
+    from .. import cli as main_cli
+
+    value = main_cli._finite_float(text)
+    if not 0.0 < value < 1.0:
+        raise argparse.ArgumentTypeError(f"must be in (0, 1) (the share of a cycle a foot is down), got {text!r}")
+    return value
 
 
 def register(subparsers: Any) -> argparse.ArgumentParser:
@@ -42,13 +55,26 @@ def register(subparsers: Any) -> argparse.ArgumentParser:
     walk.add_argument("--gait", choices=GAITS, default="tripod", help="default %(default)s")
     length = walk.add_mutually_exclusive_group()
     length.add_argument("--distance", type=main_cli._positive_float, metavar="M",
-                        help="walk this far (m) at --speed")
+                        help="walk this far (m) at --speed (the ramps are added to the time)")
     length.add_argument("--duration", type=main_cli._positive_float, metavar="S",
-                        help=f"walk for this long (s); default {DEFAULT_DURATION_S:g}")
+                        help=f"walk for this long (s; default {DEFAULT_DURATION_S:g}), the ramp from "
+                             "rest up to --speed and back down (one cycle each) included: the body "
+                             "covers speed * (duration - cycle time); a stop cycle follows")
     walk.add_argument("--speed", type=main_cli._finite_float, metavar="M/S",
                       default=DEFAULT_SPEED_M_PER_S, help="forward speed, m/s (default %(default)s)")
+    walk.add_argument("--sideways", type=main_cli._finite_float, metavar="M/S", default=0.0,
+                      help="sideways speed, m/s, positive to the left (default 0)")
     walk.add_argument("--turn", type=main_cli._finite_float, metavar="DEG/S", default=0.0,
                       help="turn rate, deg/s, positive to the left (default 0)")
+    walk.add_argument("--cycle-time", type=main_cli._positive_float, metavar="S",
+                      default=DEFAULT_CYCLE_TIME_S,
+                      help="one gait cycle, s; also the ramp time (default %(default)g)")
+    walk.add_argument("--step-height", type=main_cli._non_negative_float, metavar="M",
+                      default=DEFAULT_STEP_HEIGHT_M,
+                      help="how high a swinging foot rises, m (default %(default)g)")
+    walk.add_argument("--duty", type=_duty, metavar="D",
+                      help="duty factor, the share of a cycle each foot is down: from 1 - 1/groups "
+                           "(tripod 0.5, ripple 2/3, wave 5/6 on six legs; the default) to below 1")
     walk.add_argument("--corrections", type=main_cli._corrections, metavar="LIST",
                       help=f"comma-separated, of {', '.join(CORRECTIONS)} (default: all)")
     walk.add_argument("--out", metavar="DIR", type=pathlib.Path, help="run folder")
@@ -76,9 +102,19 @@ def posture_from_scenario(robot: Robot, scenario: Scenario) -> Posture:
 
 
 def walk_arguments(args: argparse.Namespace, robot: Robot, scenario: Scenario | None) -> dict[str, Any]:
-    """plan_walk's keyword arguments from the command line."""
+    """plan_walk's keyword arguments from the command line (`walk`, or `run --walk`, which
+    has no gait settings: their defaults)."""
+    sideways = float(getattr(args, "sideways", 0.0))
+    if args.speed == 0.0 and sideways == 0.0 and args.turn == 0.0:
+        from ..errors import HexaposeError
+
+        raise HexaposeError("nothing to walk: --speed, --sideways and --turn are all 0")
     kwargs: dict[str, Any] = {"gait": args.gait,
-                              "velocity": (float(args.speed), 0.0, math.radians(float(args.turn)))}
+                              "velocity": (float(args.speed), sideways, math.radians(float(args.turn))),
+                              "cycle_time": float(getattr(args, "cycle_time", DEFAULT_CYCLE_TIME_S)),
+                              "step_height": float(getattr(args, "step_height", DEFAULT_STEP_HEIGHT_M))}
+    if getattr(args, "duty", None) is not None:
+        kwargs["duty"] = float(args.duty)
     if args.distance is not None:
         kwargs["distance"] = float(args.distance)  # plan_walk checks the speed
     else:
@@ -93,14 +129,25 @@ def handle(args: argparse.Namespace) -> int:
     from .. import cli as main_cli
     from .runner import run_walk
 
+    from ..robot import check_corrections
+    from ..walk import plan_walk
+
     robot, _ = main_cli._load_robot(args.robot)
     scenario = main_cli._load_scenario(args.scenario)[0] if args.scenario is not None else None
     kwargs = walk_arguments(args, robot, scenario)
     extra: dict[str, Any] = {}
     if scenario is not None:
         extra = {"sim": scenario.sim, "imu": scenario.sensor}
-    result = run_walk(robot=robot, corrections=args.corrections, out=args.out,
-                      progress=args.progress, **extra, **kwargs)
+    corrections = check_corrections(args.corrections)
+    # planned (and checked with the corrections to be simulated) before any simulation
+    if scenario is not None:
+        with main_cli.scenario_hint(robot, scenario):
+            plan = plan_walk(robot, check=corrections, **kwargs)
+    else:
+        plan = plan_walk(robot, check=corrections, **kwargs)
+    print(f"plan: {plan.describe()}")
+    result = run_walk(robot=robot, plan=plan, corrections=corrections, out=args.out,
+                      progress=args.progress, plan_arguments=kwargs, **extra)
     main_cli._console().print(result.summary())
     print(f"run folder: {result.out}")
     return main_cli.EXIT_OK

@@ -220,7 +220,8 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
              corrections: Sequence[str] | None = None, out: pathlib.Path | str | None = None,
              progress: bool = True, sim: SimSettings | None = None, *,
              imu: ImuSettings | None = None, settle: float = DEFAULT_SETTLE_S,
-             hold: float = DEFAULT_HOLD_S, **plan_kwargs: Any) -> WalkResult:
+             hold: float = DEFAULT_HOLD_S, plan_arguments: dict[str, Any] | None = None,
+             **plan_kwargs: Any) -> WalkResult:
     """Simulate a walk with each foot correction and write the run folder.
 
     robot: default `Robot.default()`; plan: a `WalkPlan`, else `plan_walk(robot,
@@ -228,7 +229,8 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
     for 4 s); corrections: default all four; out: the run folder, default
     `runs/walk-<gait>-<robot>-<UTC timestamp>`; progress: a rich progress bar on a
     terminal; sim: MuJoCo settings (default `SimSettings()`); imu: the attitude sensor's
-    error model (default exact); settle, hold: s before and after the walk.
+    error model (default exact); settle, hold: s before and after the walk; plan_arguments:
+    for a given plan, the plan_walk arguments it was made with (for plan.json).
     Raises HexaposeError on bad arguments.
     """
     from .figures import attitude_walk_figure, gait_figure, margin_figure, path_figure
@@ -248,7 +250,7 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
         if plan_kwargs:
             raise HexaposeError("give either a plan or plan_walk's arguments ("
                                 + ", ".join(sorted(plan_kwargs)) + "), not both")
-        used_kwargs = None
+        used_kwargs = plan_arguments
     _check_plan(robot, plan)
     _steps_per_period(plan, settings)  # fail before any work
     out = _default_out(robot, plan.gait) if out is None else pathlib.Path(out)
@@ -297,6 +299,8 @@ def plan_parameters(plan: WalkPlan, plan_kwargs: dict[str, Any] | None) -> dict[
         "gait": plan.gait, "duty": plan.duty, "cycle_time_s": plan.cycle_time,
         "step_height_m": plan.step_height, "rate_Hz": plan.rate, "samples": len(plan.times),
         "duration_s": float(plan.times[-1] - plan.times[0]), "distance_m": plan.distance,
+        "walk_duration_s": plan.walk_duration, "ramp_s": plan.ramp,
+        "max_joint_speed_rad_s": plan.max_joint_speed if np.isfinite(plan.max_joint_speed) else None,
         "min_margin_m": plan.min_margin,
         "lowest_stability_margin_m": float(np.min(plan.stability_margin)),
         "groups": [int(g) for g in plan.groups],
