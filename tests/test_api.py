@@ -170,9 +170,74 @@ def test_tracker_state_survives_an_error(robot):
     tracker = robot.rolling_tracker()
     tracker.step(hexapose.Pose([0, 0, 0.285]))
     before = tracker.contacts.copy()
+    # lifted 5 mm a step until the legs cannot follow
     with pytest.raises(hexapose.UnreachableError):
-        tracker.step(hexapose.Pose([0, 0, 0.6]))
+        for z in np.arange(0.29, 0.6, 0.005):
+            before = tracker.contacts.copy()
+            tracker.step(hexapose.Pose([0, 0, z]))
     np.testing.assert_array_equal(tracker.contacts, before)
+
+
+def test_a_tracker_step_that_jumps_beyond_the_stated_bound_is_refused_and_changes_nothing(robot):
+    tracker = robot.rolling_tracker()
+    assert tracker.MAX_STEP_M == 0.010 and tracker.MAX_STEP_RAD == pytest.approx(np.radians(5.0))
+    before = tracker.contacts.copy()
+    with pytest.raises(hexapose.StepTooLargeError) as info:
+        tracker.step(hexapose.Pose([0.0, 0.015, 0.29]))  # 15 mm in one step
+    assert info.value.translation_m == pytest.approx(0.015) and info.value.max_translation_m == 0.010
+    assert "15.00 mm" in str(info.value) and "smaller steps" in str(info.value)
+    with pytest.raises(hexapose.StepTooLargeError):
+        tracker.step(hexapose.Pose.from_euler([0, 0, 0.29], [6.0, 0, 0], "paper", degrees=True))
+    np.testing.assert_array_equal(tracker.contacts, before)
+    # the same moves in steps within the bound go through
+    for y in (0.005, 0.010, 0.015):
+        tracker.step(hexapose.Pose([0.0, y, 0.29]))
+    # and a trajectory at a control rate too low for its motion is refused naming the time
+    fast = hexapose.plan(robot.stance_pose, hexapose.Pose([0.0, 0.0, 0.24]), 1.0, 2.0)
+    with pytest.raises(hexapose.StepTooLargeError) as info:
+        robot.solve_trajectory(fast, correction="rolling")
+    assert info.value.time_s == 0.5 and str(info.value).startswith("at t = 0.500 s (pose 0.0000 0.0000 0.2650 m")
+
+
+def test_a_tracker_step_given_no_pose_says_what_it_takes(robot):
+    tracker = robot.rolling_tracker()
+    for bad in (None, [0.0, 0.0, 0.29], np.eye(3)):
+        with pytest.raises(hexapose.HexaposeError, match="takes a hexapose.Pose"):
+            tracker.step(bad)
+
+
+def test_a_trajectory_error_names_the_time_from_the_trajectory_and_the_pose_there(robot):
+    # 0.29 -> 0.45 m in 1.05 s at 10 Hz: the last interval is 0.05 s; the legs run out of
+    # reach on the way, at the first sample the core refuses
+    goal = hexapose.Pose.from_euler([0.0, 0.0, 0.45], [0.0, 4.0, 0.0], "paper", degrees=True)
+    trajectory = hexapose.plan(robot.stance_pose, goal, 1.05, 10.0)
+    for correction in hexapose.CORRECTIONS:
+        if correction == "rolling":
+            trajectory = hexapose.plan(robot.stance_pose, goal, 1.05, 1000.0)
+        with pytest.raises(hexapose.UnreachableError) as info:
+            robot.solve_trajectory(trajectory, correction=correction)
+        e = info.value
+        k = e.step
+        assert e.time_s == trajectory.times[k]
+        if correction != "rolling":  # the pose before solves, the one named does not
+            robot.solve(trajectory.pose(k - 1), correction=correction)
+        np.testing.assert_allclose(e.position_m, trajectory.positions[k], atol=1e-15)
+        np.testing.assert_allclose(e.attitude_deg, trajectory.pose(k).euler("paper", degrees=True), atol=1e-12)
+        z = trajectory.positions[k, 2]
+        roll = trajectory.pose(k).euler("paper", degrees=True)[1]
+        assert str(e).startswith(f"at t = {trajectory.times[k]:.3f} s (pose 0.0000 0.0000 {z:.4f} m, "
+                                 f"heading/roll/pitch 0.000 {roll:.3f} 0.000 deg): leg "), str(e)
+        assert e.leg_name in str(e) and "out of reach by" in str(e)
+
+
+def test_a_zero_ground_normal_is_refused_naming_the_leg_and_a_normal_that_works(robot):
+    planes = [hexapose.GroundPlane()] * robot.n_legs
+    planes[3] = hexapose.GroundPlane(normal=(0.0, 0.0, 0.0))
+    with pytest.raises(hexapose.HexaposeError) as info:
+        robot.solve(GOAL, ground=planes)
+    message = str(info.value)
+    assert message.startswith("leg 4: ground plane") and "zero length" in message and "(0, 0, 1)" in message
+    assert "invalid robot" not in message
 
 
 def test_robot_describes_itself(robot):

@@ -18,8 +18,8 @@ from hexapose.sim import ImuSettings, SimSettings
 PAPER = packaged_scenario_path("paper").read_text(encoding="utf-8")
 
 
-def test_packaged_scenarios_are_the_paper_and_its_min_jerk_variant():
-    assert packaged_scenario_names() == ["paper", "paper-min-jerk"]
+def test_packaged_scenarios_are_the_paper_its_min_jerk_variant_and_the_relative_one():
+    assert packaged_scenario_names() == ["lower-and-tilt", "paper", "paper-min-jerk"]
     assert DEFAULT_SCENARIO == "paper"
 
 
@@ -172,7 +172,25 @@ BAD = {
                            "sensor.drift_deg", "unknown key"),
     "sensor-noise-negative": (_replace("noise_deg = [0.0, 0.0, 0.0]",
                                        "noise_deg = [0.0, -0.1, 0.0]"),
-                              "sensor.noise_deg[1]", "must be >= 0"),
+                              "sensor.noise_deg[1]", "must be >= 0 (a standard deviation), got -0.1"),
+    "goal-under-the-ground": (_replace("position = [0.0, 0.0, 0.22]", "position = [0.0, 0.0, -0.22]"),
+                              "goal.position[2]", "above the ground"),
+    "attitude-in-radians-by-mistake": (_replace("attitude_deg = [5.0, 8.0, 5.0]", "attitude_deg = [5.0, 800.0, 5.0]"),
+                                       "goal.attitude_deg[1]", "800.0 deg is beyond"),
+    "offset-without-relative-to": (_replace("position = [0.0, 0.0, 0.22]", "position_offset = [0.0, 0.0, -0.07]"),
+                                   "goal.position_offset", 'goes with relative_to = "stance"'),
+    "relative-to-unknown": (_replace("position = [0.0, 0.0, 0.22]", 'relative_to = "start"'),
+                            "goal.relative_to", "unknown value 'start'"),
+    "relative-with-absolute-position": (_replace("position = [0.0, 0.0, 0.22]", 'relative_to = "stance"\nposition = [0.0, 0.0, 0.22]'),
+                                        "goal.position", "unknown key"),
+    "relative-ratio-zero": (_replace("position = [0.0, 0.0, 0.22]", 'relative_to = "stance"\nheight_ratio = 0.0'),
+                            "goal.height_ratio", "must be > 0"),
+    "relative-offset-nan": (_replace("position = [0.0, 0.0, 0.22]", 'relative_to = "stance"\nposition_offset = [0.0, nan, 0.0]'),
+                            "goal.position_offset[1]", "must be finite"),
+    "relative-attitude-without-convention": (
+        _replace('position = [0.0, 0.0, 0.22]\nattitude_deg = [5.0, 8.0, 5.0]\nconvention = "paper"',
+                 'relative_to = "stance"\nattitude_deg = [5.0, 8.0, 5.0]'),
+        "goal.convention", "attitude_deg needs its convention"),
     "sensor-seed-float": (_replace("seed = 0", "seed = 1.5"), "sensor.seed",
                           "must be an integer"),
     "sensor-seed-negative": (_replace("seed = 0", "seed = -3"), "sensor.seed", "must be >= 0"),
@@ -212,3 +230,103 @@ def test_loaded_file_keeps_its_source_path():
     s = load_scenario_file(path)
     assert s.source == path.resolve()
     assert math.isclose(s.motion.control_period, 0.001)
+
+
+# --- poses relative to the robot's stance ------------------------------------------------------
+
+
+def _scaled_robot(k: float, name: str | None = None):
+    """The default robot with every length scaled by `k` (root joints, links, foot, stance),
+    angles and limits as they are: the same robot at another size."""
+    import dataclasses
+
+    from hexapose import Robot
+
+    spec = Robot.default().spec
+    legs = tuple(dataclasses.replace(leg, p_BO=leg.p_BO * k, coxa_length=leg.coxa_length * k,
+                                     femur_length=leg.femur_length * k, tibia_length=leg.tibia_length * k)
+                 for leg in spec.legs)
+    stance = dataclasses.replace(spec.stance, body_position=spec.stance.body_position * k,
+                                 footholds=spec.stance.footholds * k)
+    foot = dataclasses.replace(spec.foot, radius=spec.foot.radius * k)
+    return Robot(dataclasses.replace(spec, name=name or f"paper-hexapod-x{k:g}", legs=legs, stance=stance, foot=foot))
+
+
+def test_a_relative_goal_is_the_stance_scaled_offset_and_turned_in_the_body_frame():
+    from hexapose import Pose, Robot
+
+    text = _replace('position = [0.0, 0.0, 0.22]\nattitude_deg = [5.0, 8.0, 5.0]\nconvention = "paper"',
+                    'relative_to = "stance"\nheight_ratio = 0.5\nposition_offset = [0.01, -0.02, 0.03]\n'
+                    'attitude_deg = [0.0, 10.0, 0.0]\nconvention = "paper"')(PAPER)
+    s = parse_scenario_toml(text)
+    assert s.goal.relative_to == "stance" and not s.is_relative  # the start is absolute
+    robot = Robot.default()
+    # a stance turned to heading 30 deg: the roll is about the turned body's own x axis
+    import dataclasses
+
+    stance = dataclasses.replace(robot.spec.stance, body_attitude=np.radians([30.0, 0.0, 0.0]),
+                                 attitude_convention="paper")
+    spec = dataclasses.replace(robot.spec, stance=stance)
+    goal = s.goal_pose(spec)
+    np.testing.assert_allclose(goal.position, [0.01, -0.02, 0.29 * 0.5 + 0.03], atol=1e-15)
+    R = Pose.from_euler(goal.position, goal.attitude, goal.convention).rotation
+    expected = (Pose.from_euler([0, 0, 0], [30.0, 0.0, 0.0], "paper", degrees=True).rotation
+                @ Pose.from_euler([0, 0, 0], [0.0, 10.0, 0.0], "paper", degrees=True).rotation)
+    np.testing.assert_allclose(R, expected, atol=1e-12)
+    np.testing.assert_allclose(np.degrees(goal.attitude), [30.0, 10.0, 0.0], atol=1e-9)
+
+
+def test_lower_and_tilt_is_the_papers_motion_on_the_papers_robot():
+    from hexapose import Robot
+
+    relative = load_scenario_file(packaged_scenario_path("lower-and-tilt"))
+    paper = load_scenario_file(packaged_scenario_path("paper"))
+    assert relative.is_relative and not paper.is_relative
+    robot = Robot.default()
+    for pick in ("start_pose", "goal_pose"):
+        a, b = getattr(relative, pick)(robot.spec), getattr(paper, pick)(robot.spec)
+        np.testing.assert_allclose(a.position, b.position, atol=0.0005)  # 0.76 * 0.29 = 0.2204 m
+        np.testing.assert_allclose(a.attitude, b.attitude, atol=1e-12)
+    assert relative.motion.duration == paper.motion.duration
+
+
+@pytest.mark.parametrize("robot_name", ["paper-hexapod", "paper-hexapod-cylinder", "paper-hexapod-point",
+                                        "scaled-0.6", "scaled-1.5"])
+def test_lower_and_tilt_solves_with_every_correction_on_every_packaged_and_a_scaled_robot(robot_name):
+    from hexapose import CORRECTIONS, Robot
+    from hexapose.experiment.runner import plan_for
+
+    robot = (_scaled_robot(float(robot_name.split("-")[1]), robot_name) if robot_name.startswith("scaled")
+             else Robot.packaged(robot_name))
+    scenario = load_scenario_file(packaged_scenario_path("lower-and-tilt"))
+    start, goal, trajectory = plan_for(robot, scenario)
+    np.testing.assert_allclose(start.position, robot.stance_pose.position, atol=1e-15)
+    assert goal.position[2] == pytest.approx(0.76 * robot.stance_pose.position[2], rel=1e-12)
+    for correction in CORRECTIONS:
+        q = robot.solve_trajectory(trajectory, correction=correction)
+        assert q.shape == (len(trajectory), robot.n_legs, 3) and np.isfinite(q).all()
+
+
+def test_a_scaled_robot_gives_the_same_joint_angles_on_lower_and_tilt():
+    from hexapose import Robot
+    from hexapose.experiment.runner import plan_for
+
+    scenario = load_scenario_file(packaged_scenario_path("lower-and-tilt"))
+    default, scaled = Robot.default(), _scaled_robot(0.6)
+    for correction in ("none", "holonomic", "rolling"):
+        q = [r.solve_trajectory(plan_for(r, scenario)[2], correction=correction) for r in (default, scaled)]
+        np.testing.assert_allclose(q[1], q[0], atol=1e-9, err_msg=correction)
+
+
+def test_the_papers_absolute_scenario_fails_on_a_smaller_robot_naming_time_and_pose():
+    from hexapose import UnreachableError
+    from hexapose.experiment.runner import plan_for
+
+    robot = _scaled_robot(0.6)
+    scenario = load_scenario_file(packaged_scenario_path("paper"))
+    _, _, trajectory = plan_for(robot, scenario)
+    with pytest.raises(UnreachableError) as info:
+        robot.solve_trajectory(trajectory, correction="none")
+    e = info.value
+    assert e.step == 0 and e.time_s == trajectory.times[0]
+    assert str(e).startswith("at t = 0.000 s (pose 0.0000 0.0000 0.2900 m, heading/roll/pitch 0.000 0.000 0.000 deg): leg 1: target out of reach by")

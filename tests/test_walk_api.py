@@ -58,12 +58,138 @@ def test_refusals_name_what_is_wrong(robot):
         hexapose.plan_walk(robot, gait="gallop", duration=2.0)
     with pytest.raises(hexapose.HexaposeError, match="exactly one"):
         hexapose.plan_walk(robot, duration=2.0, distance=0.1)
-    # a walk that bends a joint past its limit: refused by the solver, with the time
+    # a walk that bends a joint past its limit: refused when planned, with the time and pose;
+    # planned unchecked, the solver refuses it the same way
     deep = hexapose.Posture(hexapose.Pose([0, 0, 0.18]), start_time=0.0, duration=2.0)
-    plan = hexapose.plan_walk(robot, velocity=(0.06, 0, 0), duration=4.0, rate=250.0, posture=deep)
-    with pytest.raises(hexapose.JointLimitError, match=r"^at t = \d+\.\d{3} s: leg") as info:
+    with pytest.raises(hexapose.JointLimitError, match=r"^at t = \d+\.\d{3} s \(pose .* m, heading/roll/pitch .* deg\): leg") as info:
+        hexapose.plan_walk(robot, velocity=(0.06, 0, 0), duration=4.0, rate=250.0, posture=deep, check="rolling")
+    planned_error = info.value
+    plan = hexapose.plan_walk(robot, velocity=(0.06, 0, 0), duration=4.0, rate=250.0, posture=deep, check=[])
+    with pytest.raises(hexapose.JointLimitError) as info:
         robot.solve_walk(plan, "rolling")
-    assert info.value.time_s > 0
+    assert info.value.time_s == planned_error.time_s == plan.times[info.value.step] > 0
+    assert str(planned_error).startswith(str(info.value))
+
+
+# walks the planner must refuse because the solver would: (arguments, error class)
+REFUSED = {
+    "wave at 0.2 m/s: joints too fast": (dict(gait="wave", velocity=(0.2, 0, 0), duration=4.0), hexapose.JointSpeedError),
+    "steps longer than the legs reach": (dict(velocity=(0.4, 0, 0), cycle_time=2.0, duration=6.0, min_margin=-1.0),
+                                         (hexapose.UnreachableError, hexapose.JointLimitError)),
+    "the paper's posture while walking a curve": (
+        dict(velocity=(0.05, 0, np.radians(4)), distance=0.6,
+             posture=hexapose.Posture(hexapose.Pose.from_euler([0, 0, 0.22], [5, 8, 5], "paper", degrees=True),
+                                      duration=4.0, profile="linear", rotation="paper_euler")),
+        (hexapose.JointSpeedError, hexapose.JointLimitError)),
+}
+
+
+@pytest.mark.parametrize("case", sorted(REFUSED))
+def test_plan_walk_refuses_what_solve_walk_refuses_naming_time_leg_joint_and_a_change_that_passes(robot, case):
+    kwargs, error = REFUSED[case]
+    with pytest.raises(error) as info:
+        hexapose.plan_walk(robot, **kwargs)
+    e = info.value
+    assert e.time_s is not None and e.leg_name in str(e) and str(e).startswith(f"at t = {e.time_s:.3f} s (pose ")
+    # the same walk planned without the check: the solver refuses it at the same instant
+    plan = hexapose.plan_walk(robot, check=[], **kwargs)
+    assert plan.times[e.step] == e.time_s
+    failing = [c for c in hexapose.CORRECTIONS if _solve_fails(robot, plan, c)]
+    assert failing, "the plan_walk check refused a walk every correction solves"
+    if isinstance(e, hexapose.JointSpeedError):
+        assert e.speed_rad_s > e.max_rad_s == robot.max_joint_speed
+    # the change suggested is one that passes
+    assert "passes:" in str(e), str(e)
+
+
+def _solve_fails(robot, plan, correction) -> bool:
+    try:
+        robot.solve_walk(plan, correction)
+    except hexapose.HexaposeError:
+        return True
+    return False
+
+
+def test_a_suggested_lower_speed_is_one_that_plans_and_solves(robot):
+    with pytest.raises(hexapose.JointSpeedError) as info:
+        hexapose.plan_walk(robot, gait="wave", velocity=(0.2, 0, 0), duration=4.0)
+    share = float(str(info.value).split("passes: ")[1].split("%")[0]) / 100
+    plan = hexapose.plan_walk(robot, gait="wave", velocity=(0.2 * share, 0, 0), duration=4.0)
+    for c in hexapose.CORRECTIONS:
+        q = robot.solve_walk(plan, c)
+        speed = np.abs(np.diff(q, axis=0)) / np.diff(plan.times)[:, None, None]
+        assert speed.max() <= robot.max_joint_speed
+
+
+def test_every_accepted_walk_solves_with_every_correction_within_the_speed_limit(robot):
+    for gait in hexapose.GAITS:
+        for velocity in ((0.05, 0, 0), (0.03, 0.02, 0.0), (0.04, 0.0, np.radians(6))):
+            try:
+                plan = hexapose.plan_walk(robot, gait=gait, velocity=velocity, duration=3.0, rate=500.0)
+            except hexapose.HexaposeError:
+                continue
+            for c in hexapose.CORRECTIONS:
+                q = robot.solve_walk(plan, c)
+                speed = np.abs(np.diff(q, axis=0)) / np.diff(plan.times)[:, None, None]
+                assert speed.max() <= plan.max_joint_speed, (gait, velocity, c)
+
+
+def test_the_joint_speed_limit_is_the_robot_files_when_it_gives_one(robot):
+    import dataclasses
+
+    from hexapose.robot import DEFAULT_MAX_JOINT_SPEED_RAD_S
+    from hexapose.robot_file import CalibrationSpec
+
+    assert robot.max_joint_speed == DEFAULT_MAX_JOINT_SPEED_RAD_S
+    slow_cal = CalibrationSpec(protocol="dynamixel2", units_per_turn=4096.0, device_limits=(0, 4095),
+                               max_speed=np.radians(100.0), legs=())
+    slow = hexapose.Robot(dataclasses.replace(robot.spec, calibration=slow_cal))
+    assert slow.max_joint_speed == pytest.approx(np.radians(100.0))
+    hexapose.plan_walk(robot, velocity=(0.05, 0, 0), duration=3.0, rate=500.0)
+    with pytest.raises(hexapose.JointSpeedError, match="above the limit 100.0 deg/s"):
+        hexapose.plan_walk(slow, velocity=(0.05, 0, 0), duration=3.0, rate=500.0)
+    plan = hexapose.plan_walk(slow, velocity=(0.05, 0, 0), duration=3.0, rate=500.0, max_joint_speed=10.0)
+    assert plan.max_joint_speed == 10.0
+
+
+def test_a_walk_no_longer_than_its_ramps_is_refused_with_a_duration_that_moves(robot):
+    for duration in (0.5, 1.0):
+        with pytest.raises(hexapose.InvalidWalkError, match=r"does not move.*duration above 1 s, e\.g\. 3 s") as info:
+            hexapose.plan_walk(robot, velocity=(0.05, 0, 0), duration=duration)
+        assert "velocity changes" not in str(info.value)
+    plan = hexapose.plan_walk(robot, velocity=(0.05, 0, 0), duration=3.0, rate=250.0)
+    assert plan.distance == pytest.approx(0.05 * (3.0 - 1.0), rel=1e-6)
+
+
+def test_the_plan_says_what_it_plans_ramps_inside_the_duration(robot):
+    plan = hexapose.plan_walk(robot, velocity=(0.04, 0, 0), duration=6.0, rate=250.0)
+    text = plan.describe()
+    assert plan.distance == pytest.approx(0.20, rel=1e-6)
+    assert "0.200 m planned" in text and "1.00 s ramp up" in text and "4.00 s at the commanded velocity" in text
+    assert "all inside the duration" in text and "1.50 s stop cycle" in text
+    assert (plan.walk_duration, plan.ramp) == (6.0, 1.0)
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    (dict(cycle_time=0.0), "cycle_time must be > 0 s, got 0 s"),
+    (dict(cycle_time=float("nan")), "cycle_time must be finite"),
+    (dict(step_height=-0.01), "step_height must be >= 0 m"),
+    (dict(rate=-100.0), "rate must be > 0 Hz"),
+    (dict(duty=0.3), r"duty factor in \[0\.5, 1\)"),
+    (dict(gait="wave", duty=0.7), r"duty factor in \[0\.8333, 1\)"),
+    (dict(duty=1.0), r"duty factor in \[0\.5, 1\)"),
+    (dict(cycle_time=0.002), r"a swing lasts .* less than two control periods .* give cycle_time >= 0\.004 s"),
+    (dict(velocity=(float("nan"), 0, 0)), "forward must be finite"),
+    (dict(velocity=(0.05, 0, 0), ramp=-1.0), "ramp must be > 0 s"),
+    (dict(max_joint_speed=0.0), "max_joint_speed must be > 0 rad/s"),
+    (dict(check=["fast"]), "unknown correction 'fast'"),
+    (dict(velocity=[hexapose.VelocityCommand(2.5, forward=0.05)]), r"velocity change at t = 2\.5 s.*0 \.\. duration - ramp = 2 s"),
+])
+def test_bad_walk_arguments_are_refused_naming_the_value(robot, kwargs, match):
+    args = dict(velocity=(0.05, 0, 0), duration=3.0)
+    args.update(kwargs)
+    with pytest.raises(hexapose.HexaposeError, match=match):
+        hexapose.plan_walk(robot, **args)
 
 
 def test_solve_walk_gives_each_correction_and_point_feet_walk_identically():

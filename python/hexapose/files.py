@@ -1,4 +1,5 @@
-"""Reading the project's TOML files (robots, scenarios) and finding the packaged ones.
+"""Reading the project's TOML files (robots, scenarios), finding the packaged ones, and
+naming the run folders made from their names.
 
 Shared by `robot_file`, `scenario` and the `robots` / `scenarios` packages, so that every
 kind of file fails the same way: one line naming the file and what is wrong.
@@ -8,8 +9,9 @@ from __future__ import annotations
 
 import importlib.resources
 import pathlib
+import re
 
-__all__ = ["read_text_file", "packaged_names", "packaged_path"]
+__all__ = ["read_text_file", "packaged_names", "packaged_path", "folder_name_part"]
 
 _SUFFIX = ".toml"
 
@@ -52,3 +54,14 @@ def packaged_path(package: str, name: str, kind: str) -> pathlib.Path:
         raise KeyError(f"no packaged {kind[:-1]} {name!r}; packaged {kind}: {', '.join(names)}")
     # package data is installed as plain files (never zipped), so a real path exists
     return pathlib.Path(str(importlib.resources.files(package) / f"{stem}{_SUFFIX}"))
+
+
+_UNSAFE_IN_FOLDER_NAME = re.compile(r"[^A-Za-z0-9._-]+")
+
+
+def folder_name_part(name: str) -> str:
+    """`name` (a robot's or scenario's, free text) as one part of a run folder's name: every
+    run of characters other than letters, digits, `.`, `_` and `-` becomes one `_`, so that
+    "a/b" is not a folder inside another and ".." is not the parent; never empty."""
+    part = _UNSAFE_IN_FOLDER_NAME.sub("_", name).strip(".")
+    return part or "_"

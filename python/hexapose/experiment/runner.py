@@ -28,6 +28,7 @@ import numpy as np
 
 from .. import _core
 from ..errors import HexaposeError
+from ..files import folder_name_part
 from ..pose import Pose
 from ..robot import Robot, check_corrections
 from ..scenario import Scenario, load_scenario_file
@@ -192,7 +193,7 @@ class ExperimentResult:
 
 def _default_out(scenario: Scenario, robot: Robot, suffix: str = "") -> pathlib.Path:
     stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
-    base = pathlib.Path("runs") / f"{scenario.name}-{robot.name}{suffix}-{stamp}"
+    base = pathlib.Path("runs") / f"{folder_name_part(scenario.name)}-{folder_name_part(robot.name)}{suffix}-{stamp}"
     out, i = base, 1
     while out.exists():
         i += 1

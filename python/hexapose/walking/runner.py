@@ -27,6 +27,7 @@ import numpy as np
 
 from .. import _core
 from ..errors import HexaposeError
+from ..files import folder_name_part
 from ..robot import Robot, check_corrections
 from ..sim import Imu, ImuSettings, SettleReport, SimRobot, SimSettings
 from ..experiment.runner import _progress_bar
@@ -208,7 +209,7 @@ class WalkResult:
 
 def _default_out(robot: Robot, gait: str) -> pathlib.Path:
     stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
-    base = pathlib.Path("runs") / f"walk-{gait}-{robot.name}-{stamp}"
+    base = pathlib.Path("runs") / f"walk-{gait}-{folder_name_part(robot.name)}-{stamp}"
     out, i = base, 1
     while out.exists():
         i += 1
