@@ -93,16 +93,40 @@ def read_plan_csv(text: str) -> tuple[list[str], list[str], np.ndarray]:
 
 
 @pytest.mark.parametrize("correction", hexapose.CORRECTIONS)
-def test_solve_json_default_pose_is_the_papers_goal_and_equals_robot_solve(capsys, robot, correction):
+def test_solve_json_default_pose_is_the_robots_stance_and_equals_robot_solve(capsys, robot, correction):
     doc = run_json(capsys, "solve", "--json", "--correction", correction)
-    expected_rad = robot.solve(PAPER_GOAL, correction=correction)
+    expected_rad = robot.solve(robot.stance_pose, correction=correction)
     solution = doc["solutions"][correction]
     np.testing.assert_array_equal(solution["q_rad"], expected_rad)
     np.testing.assert_allclose(solution["q_deg"], np.degrees(expected_rad), rtol=0, atol=1e-12)
     assert list(doc["solutions"]) == [correction]
     assert doc["robot"] == DEFAULT_ROBOT
     assert doc["legs"] == list(robot.leg_names) and doc["joints"] == ["coxa", "femur", "tibia"]
-    np.testing.assert_allclose(doc["pose"]["R_WB"], PAPER_GOAL.rotation, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(doc["pose"]["R_WB"], robot.stance_pose.rotation, rtol=0, atol=1e-15)
+    np.testing.assert_array_equal(doc["pose"]["position_m"], robot.stance_pose.position)
+
+
+def test_solve_default_pose_is_each_robots_own_stance_and_the_papers_goal_is_given(capsys, tmp_path):
+    text = (DEFAULT_ROBOT_TEXT := hexapose.Robot.default().spec.text).replace(
+        "body_position = [0.0, 0.0, 0.29]", "body_position = [0.0, 0.0, 0.25]")
+    assert text != DEFAULT_ROBOT_TEXT
+    path = tmp_path / "lower.toml"
+    path.write_text(text, encoding="utf-8")
+    lower = hexapose.Robot.load(path)
+    doc = run_json(capsys, "solve", "--json", "--robot", str(path), "--correction", "none")
+    assert doc["pose"]["position_m"] == [0.0, 0.0, 0.25]
+    np.testing.assert_array_equal(doc["solutions"]["none"]["q_rad"], lower.solve(lower.stance_pose))
+    paper = run_json(capsys, "solve", "--json", "--correction", "none", "--position", "0", "0", "0.22",
+                     "--attitude", "5", "8", "5")
+    np.testing.assert_array_equal(paper["solutions"]["none"]["q_rad"],
+                                  hexapose.Robot.default().solve(PAPER_GOAL))
+
+
+def test_solve_error_names_the_pose_and_the_correction(capsys):
+    status, out, err = run(capsys, "solve", "--position", "0", "0", "0.5", "--correction", "holonomic")
+    assert status == 2 and out == ""
+    assert err.startswith("hexapose: error: holonomic correction at pose 0.0000 0.0000 0.5000 m, "
+                          "heading/roll/pitch 0.000 0.000 0.000 deg (as given): leg 1: target out of reach by"), err
 
 
 def test_solve_json_given_pose_in_degrees_equals_robot_solve_of_that_pose(capsys, robot):
@@ -127,13 +151,13 @@ def test_solve_convention_ypr_reads_the_same_numbers_as_yaw_pitch_roll(capsys, r
     q_ypr = np.array(ypr["solutions"]["none"]["q_rad"])
     # the two Euler sequences give different rotations, hence clearly different joints
     assert np.abs(q_paper - q_ypr).max() > np.radians(1.0)
-    expected = robot.solve(Pose.from_euler([0, 0, 0.22], [5, 8, 5], convention="ypr", degrees=True))
+    expected = robot.solve(Pose.from_euler([0, 0, 0.29], [5, 8, 5], convention="ypr", degrees=True))
     np.testing.assert_array_equal(q_ypr, expected)
     assert ypr["pose"]["convention"] == "ypr"
 
 
 def test_solve_table_lists_every_leg_with_each_correction_in_degrees(capsys, robot):
-    status, out, err = run(capsys, "solve")
+    status, out, err = run(capsys, "solve", "--position", "0", "0", "0.22", "--attitude", "5", "8", "5")
     assert status == 0, err
     rows = [[cell.strip() for cell in line.split("│")[1:-1]] for line in out.splitlines()
             if line.startswith("│")]
@@ -147,6 +171,8 @@ def test_solve_table_lists_every_leg_with_each_correction_in_degrees(capsys, rob
         q_deg = np.degrees(robot.solve(PAPER_GOAL, correction=correction)[leg])
         np.testing.assert_allclose([float(x) for x in row[2:5]], q_deg, rtol=0, atol=5.1e-5)
     assert "coxa (deg)" in out and "femur (deg)" in out and "tibia (deg)" in out
+    status, out, err = run(capsys, "solve", "--correction", "none")  # the stance: coxae at 0
+    assert status == 0 and "-0.0000" not in out and " 0.0000 " in out
 
 
 def test_solve_robot_accepts_a_packaged_name_and_a_file_path(capsys, tmp_path):
@@ -513,7 +539,8 @@ def _console_script() -> pathlib.Path:
 
 
 def test_installed_console_script_solves_like_the_library(robot):
-    result = subprocess.run([str(_console_script()), "solve", "--json", "--correction", "paper"],
+    result = subprocess.run([str(_console_script()), "solve", "--json", "--correction", "paper",
+                             "--position", "0", "0", "0.22", "--attitude", "5", "8", "5"],
                             capture_output=True, text=True, timeout=120, check=False)
     assert result.returncode == 0, result.stderr
     doc = json.load(io.StringIO(result.stdout))

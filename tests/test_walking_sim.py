@@ -9,6 +9,7 @@ import argparse
 import dataclasses
 import json
 import math
+import pathlib
 
 import numpy as np
 import pytest
@@ -241,6 +242,56 @@ def test_walk_arguments_from_the_command_line():
     assert walk_arguments(_parse(["walk"]), robot, None)["duration"] == 4.0
     with pytest.raises(SystemExit):
         _parse(["walk", "--distance", "1", "--duration", "2"])
+
+
+def test_the_gait_settings_of_the_command_line_reach_plan_walk():
+    robot = Robot.default()
+    args = _parse(["walk", "--gait", "wave", "--speed", "0.02", "--sideways", "-0.01", "--cycle-time", "1.5",
+                   "--step-height", "0.02", "--duty", "0.9", "--duration", "5"])
+    kwargs = walk_arguments(args, robot, None)
+    assert kwargs["velocity"] == pytest.approx((0.02, -0.01, 0.0))
+    assert (kwargs["cycle_time"], kwargs["step_height"], kwargs["duty"]) == (1.5, 0.02, 0.9)
+    plan_ = walk_module.plan_walk(robot, rate=250.0, **kwargs)
+    assert (plan_.cycle_time, plan_.step_height, plan_.duty) == (1.5, 0.02, 0.9)
+    defaults = walk_arguments(_parse(["walk"]), robot, None)
+    assert (defaults["cycle_time"], defaults["step_height"]) == (1.0, 0.03) and "duty" not in defaults
+    for bad in (["--duty", "1"], ["--duty", "0"], ["--cycle-time", "0"], ["--step-height", "-0.01"],
+                ["--sideways", "nan"]):
+        with pytest.raises(SystemExit):
+            _parse(["walk", *bad])
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["--duration", "1"], ["does not move", "duration above 1 s", "e.g. 3 s"]),
+    (["--duration", "0.5"], ["does not move"]),
+    (["--speed", "0"], ["nothing to walk"]),
+    (["--duty", "0.3"], ["duty factor in [0.5, 1)"]),
+    (["--gait", "wave", "--speed", "0.2"], ["joint speed", "above the limit", "a lower speed passes"]),
+    (["--sideways", "0.5"], ["mm inside the support polygon", "a lower speed passes"]),
+    (["--cycle-time", "0.001"], ["less than two control periods", "give cycle_time >= 0.004 s"]),
+])
+def test_walks_that_cannot_be_done_exit_2_before_any_simulation(capsys, tmp_path, argv, words):
+    from hexapose.cli import main
+
+    status = main(["walk", "--no-progress", "--out", str(tmp_path / "run"), *argv])
+    out, err = capsys.readouterr()
+    assert status == 2 and out == "" and err.startswith("hexapose: error: ") and err.count("\n") == 1, err
+    for word in words:
+        assert word in err, (word, err)
+    assert not (tmp_path / "run").exists()
+
+
+def test_run_folders_of_a_robot_named_with_a_slash_stay_one_folder(tmp_path, monkeypatch):
+    from hexapose.experiment.runner import _default_out as experiment_out
+    from hexapose.files import folder_name_part
+    from hexapose.walking.runner import _default_out as walk_out
+
+    assert folder_name_part("a/b") == "a_b" and folder_name_part("..") == "_"
+    assert folder_name_part("my robot (v2)") == "my_robot_v2_"
+    robot = Robot(dataclasses.replace(Robot.default().spec, name="a/../b"))
+    monkeypatch.chdir(tmp_path)
+    for out in (walk_out(robot, "tripod"), experiment_out(default_scenario(), robot)):
+        assert out.parent == pathlib.Path("runs") and "/" not in out.name, out
 
 
 # --- with the planner ----------------------------------------------------------------------

@@ -433,7 +433,7 @@ def _cmd_solve(args: argparse.Namespace) -> int:
         table.add_column(f"{joint} (deg)", justify="right")
     for i, leg in enumerate(robot.leg_names):
         for j, c in enumerate(corrections):
-            q_deg = np.degrees(q_rad[c][i])
+            q_deg = _tidy(np.degrees(q_rad[c][i]))
             table.add_row(leg if j == 0 else "", c, *(f"{x:.4f}" for x in q_deg),
                           end_section=(j == len(corrections) - 1 and len(corrections) > 1))
     _console().print(table)
