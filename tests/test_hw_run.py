@@ -227,7 +227,7 @@ def test_a_planned_walk_streams_to_the_virtual_robot_and_every_command_arrives(r
                                                                              tmp_path):
     from hexapose import plan_walk
 
-    walk = plan_walk(robot, gait="tripod", velocity=(0.04, 0.0, 0.0), duration=1.0, rate=100.0)
+    walk = plan_walk(robot, gait="tripod", velocity=(0.04, 0.0, 0.0), duration=1.0, ramp=0.5, rate=100.0)
     settings = settings_for(virtual)
     prepared = prepare(robot, scenario, settings, walk=walk)
     # the walk replaces the scenario's motion: its poses and its solved joint angles
