@@ -197,13 +197,20 @@ def test_a_tracker_step_that_jumps_beyond_the_stated_bound_is_refused_and_change
     with pytest.raises(hexapose.StepTooLargeError) as info:
         robot.solve_trajectory(fast, correction="rolling")
     assert info.value.time_s == 0.5 and str(info.value).startswith("at t = 0.500 s (pose 0.0000 0.0000 0.2650 m")
+    assert str(info.value).endswith("plan this trajectory at 6 Hz or more (it is at 2 Hz)")
+    robot.solve_trajectory(hexapose.plan(robot.stance_pose, hexapose.Pose([0.0, 0.0, 0.24]), 1.0, 6.0),
+                           correction="rolling")
 
 
-def test_a_tracker_step_given_no_pose_says_what_it_takes(robot):
+def test_a_tracker_step_or_a_solve_given_no_pose_says_what_it_takes(robot):
     tracker = robot.rolling_tracker()
     for bad in (None, [0.0, 0.0, 0.29], np.eye(3)):
         with pytest.raises(hexapose.HexaposeError, match="takes a hexapose.Pose"):
             tracker.step(bad)
+        with pytest.raises(hexapose.HexaposeError, match="takes a hexapose.Pose"):
+            robot.solve(bad)
+    with pytest.raises(hexapose.HexaposeError, match="takes a hexapose.Trajectory"):
+        robot.solve_trajectory([GOAL])
 
 
 def test_a_trajectory_error_names_the_time_from_the_trajectory_and_the_pose_there(robot):

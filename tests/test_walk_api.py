@@ -184,6 +184,13 @@ def test_the_plan_says_what_it_plans_ramps_inside_the_duration(robot):
     (dict(max_joint_speed=0.0), "max_joint_speed must be > 0 rad/s"),
     (dict(check=["fast"]), "unknown correction 'fast'"),
     (dict(velocity=[hexapose.VelocityCommand(2.5, forward=0.05)]), r"velocity change at t = 2\.5 s.*0 \.\. duration - ramp = 2 s"),
+    (dict(velocity=[hexapose.VelocityCommand(0.0, forward=float("nan"))]), "VelocityCommand.forward must be finite"),
+    (dict(velocity=[hexapose.VelocityCommand(1.0), hexapose.VelocityCommand(0.0)]), "in time order"),
+    (dict(distance=-0.5, duration=None), "distance must be > 0 m"),
+    (dict(posture=hexapose.Posture(goal=[0.0, 0.0, 0.2])), "posture must be a hexapose.Posture whose goal is a hexapose.Pose"),
+    (dict(posture=hexapose.Posture(goal=hexapose.Pose([0, 0, 0.27]), duration=0.0)), "posture.duration must be > 0 s"),
+    (dict(posture=hexapose.Posture(goal=hexapose.Pose([0, 0, 0.27]), start_time=float("inf"))), "posture.start_time must be finite"),
+    (dict(start_pose=[0.0, 0.0, 0.29]), "start_pose must be a hexapose.Pose, got list"),
 ])
 def test_bad_walk_arguments_are_refused_naming_the_value(robot, kwargs, match):
     args = dict(velocity=(0.05, 0, 0), duration=3.0)

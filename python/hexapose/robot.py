@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Literal, Sequence
 import numpy as np
 
 from . import _core
-from .errors import HexaposeError, ShapeError
+from .errors import HexaposeError, ShapeError, StepTooLargeError
 from .pose import Pose
 from .robot_file import RobotSpec, load_robot_file
 from .robots import DEFAULT_ROBOT, packaged_robot_names, packaged_robot_path
@@ -249,6 +249,8 @@ class Robot:
         Raises UnreachableError, JointLimitError, InvalidContactError, ... (HexaposeError).
         """
         self._check_correction(correction)
+        if not isinstance(pose, Pose):
+            raise HexaposeError(f"solve takes a hexapose.Pose, got {type(pose).__name__}")
         p_WF = self._footholds(footholds)
         points, normals = self._ground(ground)
         if correction != "rolling":
@@ -276,10 +278,18 @@ class Robot:
             raise HexaposeError(f"solve_trajectory takes a hexapose.Trajectory (from plan), "
                                 f"got {type(trajectory).__name__}")
         points, normals = self._ground(ground)
-        return self._native.solve_path(
-            trajectory.positions, trajectory.rotations, self._footholds(footholds), points, normals, correction,
-            trajectory.times,
-        )
+        try:
+            return self._native.solve_path(
+                trajectory.positions, trajectory.rotations, self._footholds(footholds), points, normals, correction,
+                trajectory.times,
+            )
+        except StepTooLargeError as exc:
+            # the rolling steps are the trajectory's samples: a higher rate makes them small enough
+            # (0.1 % above the bound, so that round-off cannot land a step on it)
+            share = max(exc.translation_m / exc.max_translation_m, exc.rotation_rad / exc.max_rotation_rad)
+            exc.args = (f"{exc.args[0]}; plan this trajectory at {math.ceil(trajectory.rate * share * 1.001):g} Hz "
+                        f"or more (it is at {trajectory.rate:g} Hz)",)
+            raise
 
     def rolling_tracker(
         self,

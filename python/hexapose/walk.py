@@ -181,6 +181,16 @@ def plan_walk(
         commands = list(velocity)  # type: ignore[arg-type]
         if not commands or not all(isinstance(c, VelocityCommand) for c in commands):
             raise HexaposeError("velocity is (forward, sideways, turn) or a list of VelocityCommand")
+    for c in commands:
+        for name in ("time", "forward", "sideways", "turn"):
+            _number(f"VelocityCommand.{name}", getattr(c, name), "")
+    if posture is not None and not (isinstance(posture, Posture) and isinstance(posture.goal, Pose)):
+        raise HexaposeError("posture must be a hexapose.Posture whose goal is a hexapose.Pose")
+    if posture is not None:
+        _number("posture.start_time", posture.start_time, "s", low=0.0, low_ok=True)
+        _number("posture.duration", posture.duration, "s", low=0.0)
+    if start_pose is not None and not isinstance(start_pose, Pose):
+        raise HexaposeError(f"start_pose must be a hexapose.Pose, got {type(start_pose).__name__}")
     if (duration is None) == (distance is None):
         raise HexaposeError("give exactly one of duration (s) and distance (m)")
     speed = float(np.hypot(commands[0].forward, commands[0].sideways))
