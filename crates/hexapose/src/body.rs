@@ -336,6 +336,22 @@ impl Robot {
     }
 }
 
+/// `Error::StepTooLarge` when the body moves from `from` to `to` further than one rolling
+/// step may (`MAX_ROLLING_STEP_M`, `MAX_ROLLING_STEP_RAD`).
+pub(crate) fn check_rolling_step(from: &Pose, to: &Pose) -> Result<()> {
+    let translation_m = (to.position - from.position).norm();
+    let rotation_rad = log_so3(&from.rotation.tr_mul(&to.rotation)).norm();
+    if translation_m > MAX_ROLLING_STEP_M || rotation_rad > MAX_ROLLING_STEP_RAD {
+        return Err(Error::StepTooLarge {
+            translation_m,
+            rotation_rad,
+            max_translation_m: MAX_ROLLING_STEP_M,
+            max_rotation_rad: MAX_ROLLING_STEP_RAD,
+        });
+    }
+    Ok(())
+}
+
 /// The contacts of all feet of a robot rolling along a path (the `rolling` correction).
 /// Start it where the feet touch their footholds, then `step` it once per control step.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -393,16 +409,7 @@ impl RollingState {
         if !X_WB.is_finite() {
             return Err(Error::NonFinite { what: "body pose" });
         }
-        let translation_m = (X_WB.position - self.last_pose.position).norm();
-        let rotation_rad = log_so3(&self.last_pose.rotation.tr_mul(&X_WB.rotation)).norm();
-        if translation_m > MAX_ROLLING_STEP_M || rotation_rad > MAX_ROLLING_STEP_RAD {
-            return Err(Error::StepTooLarge {
-                translation_m,
-                rotation_rad,
-                max_translation_m: MAX_ROLLING_STEP_M,
-                max_rotation_rad: MAX_ROLLING_STEP_RAD,
-            });
-        }
+        check_rolling_step(&self.last_pose, X_WB)?;
         let shape = robot.foot;
         let mut next = self.contacts;
         for (i, leg) in robot.legs().iter().enumerate() {

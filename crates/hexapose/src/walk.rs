@@ -12,7 +12,7 @@
 //! Storage is the caller's: `WalkSpec::sample_count` and `WalkSpec::phase_capacity` size the
 //! slices `plan` fills, and `WalkSolver` steps through them without allocating.
 
-use crate::body::{Robot, MAX_LEGS};
+use crate::body::{check_rolling_step, Robot, MAX_LEGS};
 use crate::error::{Error, Joint, Result, StepError};
 use crate::foot::{rolling_start, rolling_step_from, Convergence, Correction, FootContact, GroundPlane, LegPlacement};
 use crate::gait::GaitPattern;
@@ -566,6 +566,11 @@ impl<'a> WalkSolver<'a> {
         }
         let t = self.times.get(k);
         let X_WB = self.poses[k];
+        if self.rolls() && k > 0 {
+            // the stance legs roll from the last instant's contacts: the same small-step bound
+            // as `RollingState::step`
+            check_rolling_step(&self.poses[k - 1], &X_WB)?;
+        }
         for i in 0..n {
             q_out[i] = self.step_leg(i, k, t, &X_WB)?;
             self.last_q[i] = q_out[i];

@@ -358,3 +358,25 @@ fn the_margin_message_says_outside_for_a_negative_margin() {
     let none = Error::Unstable { time_s: 1.0, margin_m: f64::NEG_INFINITY, required_m: 0.02 }.to_string();
     assert!(none.contains("no foot"), "{none}");
 }
+
+#[test]
+fn a_rolling_walk_sampled_too_coarsely_for_the_rolling_step_is_refused_at_its_first_long_step() {
+    let robot = sphere_robot();
+    let feet = paper_footholds();
+    // 0.3 m/s at 20 Hz: 15 mm per control step at full speed
+    let cmd = [VelocityChange { time: 0.0, twist: Twist { forward: 0.3, sideways: 0.0, turn: 0.0 } }];
+    let mut s = walk_spec(&robot, GaitKind::Tripod, &cmd, &feet, 4.0, 20.0, 1.0);
+    s.min_margin = -1.0;
+    let w = run_plan(&robot, &s).unwrap();
+    let err = walk::solve_checked(&robot, &s, &w.poses, w.phases(), Correction::Rolling, f64::INFINITY, None).unwrap_err();
+    match err.error {
+        Error::StepTooLarge { translation_m, max_translation_m, .. } => {
+            assert!(translation_m > max_translation_m);
+            let moved = (w.poses[err.step].position - w.poses[err.step - 1].position).norm();
+            assert_relative_eq!(moved, translation_m, epsilon = 1e-15);
+            let before = (w.poses[err.step - 1].position - w.poses[err.step - 2].position).norm();
+            assert!(before <= max_translation_m, "the step before is within the bound");
+        }
+        other => panic!("expected StepTooLarge, got {other:?}"),
+    }
+}
