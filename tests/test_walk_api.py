@@ -191,6 +191,8 @@ def test_the_plan_says_what_it_plans_ramps_inside_the_duration(robot):
     (dict(posture=hexapose.Posture(goal=hexapose.Pose([0, 0, 0.27]), duration=0.0)), "posture.duration must be > 0 s"),
     (dict(posture=hexapose.Posture(goal=hexapose.Pose([0, 0, 0.27]), start_time=float("inf"))), "posture.start_time must be finite"),
     (dict(start_pose=[0.0, 0.0, 0.29]), "start_pose must be a hexapose.Pose, got list"),
+    (dict(posture=hexapose.Posture(goal=hexapose.Pose([0, 0, 0.27]), profile="cubic")), "posture.profile: unknown 'cubic'"),
+    (dict(posture=hexapose.Posture(goal=hexapose.Pose([0, 0, 0.27]), rotation="squad")), "posture.rotation: unknown 'squad'"),
 ])
 def test_bad_walk_arguments_are_refused_naming_the_value(robot, kwargs, match):
     args = dict(velocity=(0.05, 0, 0), duration=3.0)

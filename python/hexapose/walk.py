@@ -187,8 +187,13 @@ def plan_walk(
     if posture is not None and not (isinstance(posture, Posture) and isinstance(posture.goal, Pose)):
         raise HexaposeError("posture must be a hexapose.Posture whose goal is a hexapose.Pose")
     if posture is not None:
+        from .trajectory import PROFILES, ROTATIONS
+
         _number("posture.start_time", posture.start_time, "s", low=0.0, low_ok=True)
         _number("posture.duration", posture.duration, "s", low=0.0)
+        for name, value, allowed in (("profile", posture.profile, PROFILES), ("rotation", posture.rotation, ROTATIONS)):
+            if value not in allowed:
+                raise HexaposeError(f"posture.{name}: unknown {value!r}; expected one of {', '.join(allowed)}")
     if start_pose is not None and not isinstance(start_pose, Pose):
         raise HexaposeError(f"start_pose must be a hexapose.Pose, got {type(start_pose).__name__}")
     if (duration is None) == (distance is None):
