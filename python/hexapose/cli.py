@@ -263,6 +263,9 @@ def build_parser() -> argparse.ArgumentParser:
                          help="forward speed, m/s (default %(default)s)")
     walking.add_argument("--turn", type=_finite_float, metavar="DEG/S", default=0.0,
                          help="turn rate, deg/s (default 0)")
+    from .walking.cli import add_gait_settings
+
+    add_gait_settings(walking)
     run_cmd.set_defaults(handler=_cmd_run)
 
     virtual = commands.add_parser(

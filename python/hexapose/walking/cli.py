@@ -17,7 +17,7 @@ from ..robot import CORRECTIONS, Robot
 from ..scenario import Scenario
 from ..walk import GAITS, Posture
 
-__all__ = ["register", "handle", "walk_arguments", "posture_from_scenario",
+__all__ = ["register", "handle", "walk_arguments", "posture_from_scenario", "add_gait_settings",
            "DEFAULT_SPEED_M_PER_S", "DEFAULT_DURATION_S", "DEFAULT_CYCLE_TIME_S",
            "DEFAULT_STEP_HEIGHT_M"]
 
@@ -62,25 +62,33 @@ def register(subparsers: Any) -> argparse.ArgumentParser:
                              "covers speed * (duration - cycle time); a stop cycle follows")
     walk.add_argument("--speed", type=main_cli._finite_float, metavar="M/S",
                       default=DEFAULT_SPEED_M_PER_S, help="forward speed, m/s (default %(default)s)")
-    walk.add_argument("--sideways", type=main_cli._finite_float, metavar="M/S", default=0.0,
-                      help="sideways speed, m/s, positive to the left (default 0)")
     walk.add_argument("--turn", type=main_cli._finite_float, metavar="DEG/S", default=0.0,
                       help="turn rate, deg/s, positive to the left (default 0)")
-    walk.add_argument("--cycle-time", type=main_cli._positive_float, metavar="S",
-                      default=DEFAULT_CYCLE_TIME_S,
-                      help="one gait cycle, s; also the ramp time (default %(default)g)")
-    walk.add_argument("--step-height", type=main_cli._non_negative_float, metavar="M",
-                      default=DEFAULT_STEP_HEIGHT_M,
-                      help="how high a swinging foot rises, m (default %(default)g)")
-    walk.add_argument("--duty", type=_duty, metavar="D",
-                      help="duty factor, the share of a cycle each foot is down: from 1 - 1/groups "
-                           "(tripod 0.5, ripple 2/3, wave 5/6 on six legs; the default) to below 1")
+    add_gait_settings(walk)
     walk.add_argument("--corrections", type=main_cli._corrections, metavar="LIST",
                       help=f"comma-separated, of {', '.join(CORRECTIONS)} (default: all)")
     walk.add_argument("--out", metavar="DIR", type=pathlib.Path, help="run folder")
     walk.add_argument("--no-progress", dest="progress", action="store_false", help="no progress bar")
     walk.set_defaults(handler=handle)
     return walk
+
+
+def add_gait_settings(parser: Any) -> None:
+    """--sideways, --cycle-time, --step-height and --duty (plan_walk's gait settings) on a
+    parser or argument group: `walk`'s, and `run`'s walking group."""
+    from .. import cli as main_cli
+
+    parser.add_argument("--sideways", type=main_cli._finite_float, metavar="M/S", default=0.0,
+                        help="sideways speed, m/s, positive to the left (default 0)")
+    parser.add_argument("--cycle-time", type=main_cli._positive_float, metavar="S",
+                        default=DEFAULT_CYCLE_TIME_S,
+                        help="one gait cycle, s; also the ramp time (default %(default)g)")
+    parser.add_argument("--step-height", type=main_cli._non_negative_float, metavar="M",
+                        default=DEFAULT_STEP_HEIGHT_M,
+                        help="how high a swinging foot rises, m (default %(default)g)")
+    parser.add_argument("--duty", type=_duty, metavar="D",
+                        help="duty factor, the share of a cycle each foot is down: from 1 - 1/groups "
+                             "(tripod 0.5, ripple 2/3, wave 5/6 on six legs; the default) to below 1")
 
 
 def posture_from_scenario(robot: Robot, scenario: Scenario) -> Posture:
