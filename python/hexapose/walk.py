@@ -152,8 +152,9 @@ def plan_walk(
     `check` (default all four; [] for none) the walk is solved as `solve_walk` solves it and
     refused when a foot is out of reach (UnreachableError), a joint out of its limits
     (JointLimitError) or faster than `max_joint_speed` rad/s (JointSpeedError; default
-    `robot.max_joint_speed`). Each error names the time and the body pose, and where a lower
-    speed or a shorter cycle would pass, says so."""
+    `robot.max_joint_speed`; `solve_walk` applies the same limit, give `float("inf")` for
+    none). Each error names the time and the body pose, and where a lower speed, a shorter
+    cycle or a lower step would pass (tried by planning it), says so."""
     from .robot import Robot, check_corrections
 
     if not isinstance(robot, Robot):
