@@ -33,6 +33,7 @@ import numpy as np
 
 from .. import _core
 from ..errors import HexaposeError
+from ..files import folder_name_part
 from ..pose import Pose
 from ..robot import Robot, check_corrections
 from ..robot_file import FootSpec
@@ -120,7 +121,7 @@ def default_scenario() -> Scenario:
 
 def plan_for(robot: Robot, scenario: Scenario) -> tuple[Pose, Pose, Trajectory]:
     """The scenario's start and goal poses on `robot`, and the planned trajectory."""
-    s, g = scenario.start_pose(robot.spec), scenario.goal
+    s, g = scenario.start_pose(robot.spec), scenario.goal_pose(robot.spec)
     start = Pose.from_euler(s.position, s.attitude, s.convention)
     goal = Pose.from_euler(g.position, g.attitude, g.convention)
     m = scenario.motion
@@ -216,7 +217,7 @@ class ExperimentResult:
 
 def _default_out(scenario: Scenario, robot: Robot, suffix: str = "") -> pathlib.Path:
     stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
-    base = pathlib.Path("runs") / f"{scenario.name}-{robot.name}{suffix}-{stamp}"
+    base = pathlib.Path("runs") / f"{folder_name_part(scenario.name)}-{folder_name_part(robot.name)}{suffix}-{stamp}"
     out, i = base, 1
     while out.exists():
         i += 1

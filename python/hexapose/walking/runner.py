@@ -27,6 +27,7 @@ import numpy as np
 
 from .. import _core
 from ..errors import HexaposeError
+from ..files import folder_name_part
 from ..robot import Robot, check_corrections
 from ..sim import Imu, ImuSettings, SettleReport, SimRobot, SimSettings
 from ..experiment.runner import _progress_bar
@@ -208,7 +209,7 @@ class WalkResult:
 
 def _default_out(robot: Robot, gait: str) -> pathlib.Path:
     stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
-    base = pathlib.Path("runs") / f"walk-{gait}-{robot.name}-{stamp}"
+    base = pathlib.Path("runs") / f"walk-{gait}-{folder_name_part(robot.name)}-{stamp}"
     out, i = base, 1
     while out.exists():
         i += 1
@@ -220,7 +221,8 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
              corrections: Sequence[str] | None = None, out: pathlib.Path | str | None = None,
              progress: bool = True, sim: SimSettings | None = None, *,
              imu: ImuSettings | None = None, settle: float = DEFAULT_SETTLE_S,
-             hold: float = DEFAULT_HOLD_S, **plan_kwargs: Any) -> WalkResult:
+             hold: float = DEFAULT_HOLD_S, plan_arguments: dict[str, Any] | None = None,
+             **plan_kwargs: Any) -> WalkResult:
     """Simulate a walk with each foot correction and write the run folder.
 
     robot: default `Robot.default()`; plan: a `WalkPlan`, else `plan_walk(robot,
@@ -228,7 +230,8 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
     for 4 s); corrections: default all four; out: the run folder, default
     `runs/walk-<gait>-<robot>-<UTC timestamp>`; progress: a rich progress bar on a
     terminal; sim: MuJoCo settings (default `SimSettings()`); imu: the attitude sensor's
-    error model (default exact); settle, hold: s before and after the walk.
+    error model (default exact); settle, hold: s before and after the walk; plan_arguments:
+    for a given plan, the plan_walk arguments it was made with (for plan.json).
     Raises HexaposeError on bad arguments.
     """
     from .figures import attitude_walk_figure, gait_figure, margin_figure, path_figure
@@ -248,7 +251,7 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
         if plan_kwargs:
             raise HexaposeError("give either a plan or plan_walk's arguments ("
                                 + ", ".join(sorted(plan_kwargs)) + "), not both")
-        used_kwargs = None
+        used_kwargs = plan_arguments
     _check_plan(robot, plan)
     _steps_per_period(plan, settings)  # fail before any work
     out = _default_out(robot, plan.gait) if out is None else pathlib.Path(out)
@@ -297,6 +300,8 @@ def plan_parameters(plan: WalkPlan, plan_kwargs: dict[str, Any] | None) -> dict[
         "gait": plan.gait, "duty": plan.duty, "cycle_time_s": plan.cycle_time,
         "step_height_m": plan.step_height, "rate_Hz": plan.rate, "samples": len(plan.times),
         "duration_s": float(plan.times[-1] - plan.times[0]), "distance_m": plan.distance,
+        "walk_duration_s": plan.walk_duration, "ramp_s": plan.ramp,
+        "max_joint_speed_rad_s": plan.max_joint_speed if np.isfinite(plan.max_joint_speed) else None,
         "min_margin_m": plan.min_margin,
         "lowest_stability_margin_m": float(np.min(plan.stability_margin)),
         "groups": [int(g) for g in plan.groups],
