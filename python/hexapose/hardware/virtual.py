@@ -161,6 +161,15 @@ class _Pty:
                 pass
 
 
+REALTIME_SIM = SimSettings(integrator="implicitfast", contact="soft")
+"""The virtual robot's physics unless told otherwise: it must keep up with the wall clock while
+it answers the bus, on a small machine that also runs `hexapose run`. The experiment's defaults
+(RK4 with MuJoCo's no-slip solver, about 210 us a physics step for the paper's hexapod) take
+40 % of a core at 0.5 ms steps and fall behind under load; these take about 40 us. The virtual
+robot tests the link, the timing and the safe stops; measurements of the feet belong to
+`hexapose experiment` (docs/experiment.md)."""
+
+
 class VirtualRobot:
     """The simulated robot behind virtual serial devices; `start()`, then give
     `servo_port` and `imu_port` to `hexapose run`; `stop()` (or use it as a context
@@ -176,7 +185,7 @@ class VirtualRobot:
                              f"calibrated for {self.mapping.protocol}")
         self.robot = Robot(spec)
         self.start_pose = self.robot.stance_pose if start_pose is None else start_pose
-        self.sim = SimRobot(spec, sim)
+        self.sim = SimRobot(spec, REALTIME_SIM if sim is None else sim)
         self._imu_model = Imu(ImuSettings(noise_deg=(self.settings.noise_deg,) * 3,
                                           seed=self.settings.seed))
         self._rng = np.random.default_rng(self.settings.seed + 1)
