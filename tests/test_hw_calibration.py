@@ -36,7 +36,7 @@ def test_packaged_robot_carries_the_documented_example_calibration():
     cal = spec.calibration
     assert cal is not None and cal.protocol == "dynamixel2"
     assert cal.units_per_turn == 4096.0 and cal.device_limits == (0, 4095)
-    assert cal.max_speed == pytest.approx(math.radians(300.0))
+    assert cal.max_speed == pytest.approx(math.radians(366.0))
     assert [leg.ids for leg in cal.legs] == [(3 * k + 1, 3 * k + 2, 3 * k + 3) for k in range(6)]
     assert cal.legs[0].direction == (1, 1, 1) and cal.legs[3].direction == (1, -1, -1)
     assert all(leg.centre == (2048, 2048, 2048) for leg in cal.legs)
@@ -60,7 +60,7 @@ def test_packaged_robot_carries_the_documented_example_calibration():
     ("centre = 2048", "centre = 5000", "calibration.centre", "outside device_limits"),
     ("units_per_turn = 4096.0", "units_per_turn = -1.0", "calibration.units_per_turn",
      "must be > 0"),
-    ("max_speed_deg_s = 300.0", "max_speed_deg_s = 300.0\ncolour = 1", "calibration.colour",
+    ("max_speed_deg_s = 366.0", "max_speed_deg_s = 366.0\ncolour = 1", "calibration.colour",
      "unknown key"),
     ("[calibration.legs.6]", "[calibration.legs.7]", "calibration.legs.7", "names no leg"),
     ("zero_offset_deg = [0.0, 0.0, 0.0]", "zero_offset_deg = [0.0, 0.0]",

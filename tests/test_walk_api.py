@@ -3,6 +3,8 @@ and solver themselves are tested in crates/hexapose/tests/walk.rs)."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -60,13 +62,15 @@ def test_refusals_name_what_is_wrong(robot):
         hexapose.plan_walk(robot, duration=2.0, distance=0.1)
     # a walk that bends a joint past its limit: refused when planned, with the time and pose;
     # planned unchecked, the solver refuses it the same way
+    # (at the default 8 rad/s: the packaged robot's XL430 speed refuses this swing first)
+    fast = hexapose.Robot(dataclasses.replace(robot.spec, calibration=None))
     deep = hexapose.Posture(hexapose.Pose([0, 0, 0.18]), start_time=0.0, duration=2.0)
     with pytest.raises(hexapose.JointLimitError, match=r"^at t = \d+\.\d{3} s \(pose .* m, heading/roll/pitch .* deg\): leg") as info:
-        hexapose.plan_walk(robot, velocity=(0.06, 0, 0), duration=4.0, rate=250.0, posture=deep, check="rolling")
+        hexapose.plan_walk(fast, velocity=(0.06, 0, 0), duration=4.0, rate=250.0, posture=deep, check="rolling")
     planned_error = info.value
-    plan = hexapose.plan_walk(robot, velocity=(0.06, 0, 0), duration=4.0, rate=250.0, posture=deep, check=[])
+    plan = hexapose.plan_walk(fast, velocity=(0.06, 0, 0), duration=4.0, rate=250.0, posture=deep, check=[])
     with pytest.raises(hexapose.JointLimitError) as info:
-        robot.solve_walk(plan, "rolling")
+        fast.solve_walk(plan, "rolling")
     assert info.value.time_s == planned_error.time_s == plan.times[info.value.step] > 0
     assert str(planned_error).startswith(str(info.value))
 
@@ -140,7 +144,10 @@ def test_the_joint_speed_limit_is_the_robot_files_when_it_gives_one(robot):
     from hexapose.robot import DEFAULT_MAX_JOINT_SPEED_RAD_S
     from hexapose.robot_file import CalibrationSpec
 
-    assert robot.max_joint_speed == DEFAULT_MAX_JOINT_SPEED_RAD_S
+    uncalibrated = hexapose.Robot(dataclasses.replace(robot.spec, calibration=None))
+    assert uncalibrated.max_joint_speed == DEFAULT_MAX_JOINT_SPEED_RAD_S
+    # the packaged robot's example calibration gives its servos' speed
+    assert robot.max_joint_speed == pytest.approx(np.radians(366.0))
     slow_cal = CalibrationSpec(protocol="dynamixel2", units_per_turn=4096.0, device_limits=(0, 4095),
                                max_speed=np.radians(100.0), legs=())
     slow = hexapose.Robot(dataclasses.replace(robot.spec, calibration=slow_cal))

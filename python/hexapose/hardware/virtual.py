@@ -75,7 +75,8 @@ _ACC_FULL_SCALE = 16.0 * _GRAVITY  # m/s^2 at 32768 counts
 
 def default_calibration(spec: RobotSpec) -> CalibrationSpec:
     """The documented default mapping: DYNAMIXEL XL430 in position mode (4096 ticks per
-    turn, centre 2048 at joint angle 0, limits 0-4095, at most 300 deg/s), ids 3 i + 1,
+    turn, centre 2048 at joint angle 0, limits 0-4095, at most 366 deg/s, the XL430-W250's
+    no-load speed at 12 V), ids 3 i + 1,
     3 i + 2, 3 i + 3 for leg i (file order), femur and tibia mirrored on left legs
     (root y > 0), as in paper-hexapod.toml's commented example."""
     legs = []
@@ -85,7 +86,7 @@ def default_calibration(spec: RobotSpec) -> CalibrationSpec:
                                        direction=(1, -1, -1) if left else (1, 1, 1),
                                        zero_offset=(0.0, 0.0, 0.0), centre=(2048, 2048, 2048)))
     return CalibrationSpec(protocol="dynamixel2", units_per_turn=4096.0, device_limits=(0, 4095),
-                           max_speed=math.radians(300.0), legs=tuple(legs))
+                           max_speed=math.radians(366.0), legs=tuple(legs))
 
 
 def mapping_for(spec: RobotSpec, allow_default: bool) -> tuple[JointMapping, bool]:
