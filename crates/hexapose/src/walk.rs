@@ -332,14 +332,14 @@ pub fn support_margin(points: &[[f64; 2]], p: [f64; 2]) -> f64 {
 
 /// The convex hull of the feet on the ground (counter-clockwise), made once per set of feet,
 /// with its edges' inward unit normals, so that a margin costs one dot product per edge.
-struct SupportPolygon {
-    hull: [[f64; 2]; 2 * MAX_LEGS],
-    inward: [[f64; 2]; 2 * MAX_LEGS],
-    len: usize,
+pub(crate) struct SupportPolygon {
+    pub(crate) hull: [[f64; 2]; 2 * MAX_LEGS],
+    pub(crate) inward: [[f64; 2]; 2 * MAX_LEGS],
+    pub(crate) len: usize,
 }
 
 impl SupportPolygon {
-    fn new(points: &[[f64; 2]]) -> SupportPolygon {
+    pub(crate) fn new(points: &[[f64; 2]]) -> SupportPolygon {
         let mut hull = [[0.0f64; 2]; 2 * MAX_LEGS];
         let len = convex_hull(points, &mut hull);
         let mut inward = [[0.0f64; 2]; 2 * MAX_LEGS];
@@ -355,7 +355,7 @@ impl SupportPolygon {
     }
 
     /// signed distance of `p` inside the polygon, m
-    fn margin(&self, p: [f64; 2]) -> f64 {
+    pub(crate) fn margin(&self, p: [f64; 2]) -> f64 {
         let hull = &self.hull[..self.len];
         match self.len {
             0 => f64::NEG_INFINITY,
