@@ -50,6 +50,8 @@ pub enum Error {
     InvalidWalk { what: &'static str },
     /// A robot description is not valid (`what` says which rule it breaks).
     InvalidRobot { what: &'static str },
+    /// An online controller's configuration is not valid (`what` says which rule it breaks).
+    InvalidController { what: &'static str },
     /// `Robot::solve` was asked for the `rolling` correction, which depends on the path:
     /// use `RollingState` or `Robot::solve_path`.
     StatefulCorrection,
@@ -99,6 +101,7 @@ impl fmt::Display for Error {
             ),
             Error::InvalidWalk { what } => write!(f, "invalid walk: {what}"),
             Error::InvalidRobot { what } => write!(f, "invalid robot: {what}"),
+            Error::InvalidController { what } => write!(f, "invalid controller configuration: {what}"),
             Error::LengthMismatch { what, expected, got } => {
                 write!(f, "{what}: expected {expected} entries, got {got}")
             }

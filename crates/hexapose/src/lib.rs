@@ -13,6 +13,7 @@
 #![allow(non_snake_case)] // frame names: p_WF, R_WB, X_WB
 
 pub mod body;
+pub mod controller;
 pub mod error;
 pub mod foot;
 pub mod gait;
@@ -24,6 +25,7 @@ pub mod trajectory;
 pub mod walk;
 
 pub use body::{FootKinematics, Robot, RollingState, MAX_LEGS};
+pub use controller::{BodyPosture, Clamps, Command, Controller, ControllerConfig, Limits, State};
 pub use error::{Error, Joint, Result};
 pub use gait::{GaitKind, GaitPattern};
 pub use foot::{Convergence, Correction, FootContact, FootShape, GroundPlane, LegPlacement};

@@ -155,3 +155,27 @@ impl PlannedWalk {
         &self.phase_storage[..self.n_phases]
     }
 }
+
+/// A robot with `per_side` legs a side, roots spread along x over the paper's body, legs and
+/// 10 mm spherical feet as the paper's; its feet under the roots, as far out as the paper's.
+pub fn legged_robot(per_side: usize) -> (Robot, Vec<Vec3>) {
+    let mut legs = Vec::new();
+    let mut feet = Vec::new();
+    for (y, yaw) in [(-0.100, -90.0 * DEG), (0.100, 90.0 * DEG)] {
+        for k in 0..per_side {
+            let x = -0.2635 + 0.527 * k as f64 / (per_side - 1) as f64;
+            legs.push(
+                Leg::new(
+                    Vec3::new(x, y, 0.0),
+                    yaw,
+                    [0.04, 0.12, 0.28],
+                    KneeBranch::Up,
+                    [[-60.0 * DEG, 60.0 * DEG], [-90.0 * DEG, 90.0 * DEG], [-170.0 * DEG, 0.0]],
+                )
+                .unwrap(),
+            );
+            feet.push(Vec3::new(x, y * 1.855, 0.0));
+        }
+    }
+    (Robot::new(&legs, FootShape::Sphere { radius: 0.010 }).unwrap(), feet)
+}

@@ -1,0 +1,1251 @@
+//! The online controller: walking and posture control stepped at the control rate
+//! (docs/controller.md).
+//!
+//! Frames as in `walk.rs`: W world, H the heading frame (on the ground under the body, z up,
+//! x along the heading), B body; X_WB = X_WH X_HB. Each step takes a `Command` (body velocity
+//! in H, posture of B in H, gait, step height, cycle time) and optionally the measured
+//! attitude, and returns the joint angles and the `State`. The command is shaped by jerk- and
+//! acceleration-limited filters; a phase clock lifts the legs at their gait group's phase and
+//! lands them where the walk planner would (the predicted heading frame at mid-next-stance
+//! times the nominal foothold); stance legs keep the chosen correction; the body sways so that
+//! the COG is inside the next support polygon before a leg lifts.
+//!
+//! At run time `step` never fails: a candidate step that is out of reach, beyond a joint limit
+//! or joint speed, or below the stability margin is backed off towards the last feasible state
+//! (bisection of the step's progress) and the clamp is reported in `State::clamps`. A bad
+//! configuration is refused by `Controller::new`.
+//!
+//! Storage is fixed-size (`[_; MAX_LEGS]`): `step` does not allocate.
+
+use crate::body::{Robot, MAX_LEGS};
+use crate::error::{Error, Result};
+use crate::foot::{rolling_start, rolling_step_from, Convergence, Correction, FootContact, GroundPlane, LegPlacement};
+use crate::gait::GaitPattern;
+use crate::leg::JointAngles;
+use crate::math::{sin_cos, sqrt};
+use crate::pose::Pose;
+use crate::rotation::{from_euler, EulerConvention, Mat3, Vec3};
+use crate::walk::{swing_point, SupportPolygon, Twist};
+
+/// The posture of the body in the heading frame H.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct BodyPosture {
+    /// COG height above the ground, m
+    pub height: f64,
+    /// attitude of B in H, rad: R_HB = Rz(yaw) Ry(pitch) Rx(roll)
+    pub roll: f64,
+    pub pitch: f64,
+    pub yaw: f64,
+    /// COG offset along H's x and y, m
+    pub x: f64,
+    pub y: f64,
+}
+
+impl BodyPosture {
+    /// the filter axes' order: x, y, height, roll, pitch, yaw
+    fn to_axes(self) -> [f64; 6] {
+        [self.x, self.y, self.height, self.roll, self.pitch, self.yaw]
+    }
+
+    fn from_axes(a: [f64; 6]) -> BodyPosture {
+        BodyPosture { x: a[0], y: a[1], height: a[2], roll: a[3], pitch: a[4], yaw: a[5] }
+    }
+}
+
+/// What the controller is asked to do at one step. Any field may change at any step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Command {
+    /// body velocity in H: m/s, m/s, rad/s
+    pub twist: Twist,
+    /// the posture to hold (before sway)
+    pub posture: BodyPosture,
+    /// takes effect at the next cycle start (all feet down)
+    pub gait: GaitPattern,
+    /// m, how high a swinging foot's reference point rises; taken at each lift-off
+    pub step_height: f64,
+    /// s, one gait cycle; takes effect with the gait, at the next cycle start
+    pub cycle_time: f64,
+}
+
+/// What was clamped at a step: a small bitset (`Clamps::NAMES` in bit order).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Clamps(pub u16);
+
+impl Clamps {
+    /// the commanded velocity was beyond a speed limit or the stride the legs allow
+    pub const SPEED: Clamps = Clamps(1 << 0);
+    /// the commanded posture was beyond its bounds
+    pub const POSTURE: Clamps = Clamps(1 << 1);
+    /// a gait, cycle time or step height was refused or brought into range
+    pub const GAIT: Clamps = Clamps(1 << 2);
+    /// a leg's target was out of reach (or its contact undefined, or not converged)
+    pub const REACH: Clamps = Clamps(1 << 3);
+    /// a joint would have left its limits
+    pub const JOINT_LIMIT: Clamps = Clamps(1 << 4);
+    /// a joint would have moved faster than `Limits::max_joint_speed`
+    pub const JOINT_SPEED: Clamps = Clamps(1 << 5);
+    /// the stability margin would have fallen below `Limits::min_margin`
+    pub const MARGIN: Clamps = Clamps(1 << 6);
+    /// a command field was not finite: the previous value was kept
+    pub const COMMAND: Clamps = Clamps(1 << 7);
+    /// no step at all was feasible: the last joint angles were held
+    pub const HOLD: Clamps = Clamps(1 << 8);
+
+    pub const NAMES: [&'static str; 9] =
+        ["speed", "posture", "gait", "reach", "joint_limit", "joint_speed", "margin", "command", "hold"];
+
+    #[inline]
+    pub fn contains(self, other: Clamps) -> bool {
+        self.0 & other.0 == other.0
+    }
+
+    #[inline]
+    pub fn is_empty(self) -> bool {
+        self.0 == 0
+    }
+
+    #[inline]
+    fn insert(&mut self, other: Clamps) {
+        self.0 |= other.0;
+    }
+
+    /// the names of the flags set, in bit order
+    pub fn names(self) -> impl Iterator<Item = &'static str> {
+        (0..Self::NAMES.len()).filter(move |b| self.0 & (1 << b) != 0).map(|b| Self::NAMES[b])
+    }
+}
+
+/// The controller's limits. `ControllerConfig::new` derives defaults from the robot's geometry
+/// (docs/controller.md says how); every field may be changed before `Controller::new`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Limits {
+    /// m/s, m/s, rad/s: the largest commanded velocity in H
+    pub max_forward: f64,
+    pub max_sideways: f64,
+    pub max_turn: f64,
+    /// m: the farthest a stance foot may be from its nominal place (in H) at either end of its
+    /// stance; the command is scaled down so that the stride of no leg exceeds it
+    pub max_stride: f64,
+    /// body acceleration (m/s^2, rad/s^2) and jerk (m/s^3, rad/s^3)
+    pub max_linear_accel: f64,
+    pub max_angular_accel: f64,
+    pub max_linear_jerk: f64,
+    pub max_angular_jerk: f64,
+    /// posture rates (m/s, m/s, rad/s) and accelerations (m/s^2, m/s^2, rad/s^2)
+    pub max_height_rate: f64,
+    pub max_offset_rate: f64,
+    pub max_attitude_rate: f64,
+    pub max_height_accel: f64,
+    pub max_offset_accel: f64,
+    pub max_attitude_accel: f64,
+    /// posture bounds: [min, max] COG height (m), |roll|, |pitch|, |yaw| (rad), |x|, |y| (m)
+    pub height_range: [f64; 2],
+    pub max_tilt: f64,
+    pub max_offset: f64,
+    /// m, the largest sway of the COG in H
+    pub max_sway: f64,
+    /// m, how far inside the minimum margin the sway aims
+    pub sway_buffer: f64,
+    /// m, the highest step
+    pub max_step_height: f64,
+    /// rad/s, every joint
+    pub max_joint_speed: f64,
+    /// m, the least distance of the COG's ground projection inside the support polygon
+    pub min_margin: f64,
+}
+
+/// Everything constant during a run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ControllerConfig {
+    pub robot: Robot,
+    pub correction: Correction,
+    /// the gait at the start
+    pub gait: GaitPattern,
+    /// Hz
+    pub rate: f64,
+    /// s, at the start
+    pub cycle_time: f64,
+    /// m, at the start
+    pub step_height: f64,
+    /// m, the COG height standing
+    pub stance_height: f64,
+    /// each foot's nominal place in H (n_legs, m, on the ground z = 0)
+    pub footholds: [Vec3; MAX_LEGS],
+    pub limits: Limits,
+}
+
+impl ControllerConfig {
+    /// A configuration with the limits derived from the robot's geometry (docs/controller.md).
+    /// `footholds`: the nominal feet in H (n_legs, m, z = 0).
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        robot: Robot,
+        correction: Correction,
+        gait: GaitPattern,
+        rate: f64,
+        cycle_time: f64,
+        step_height: f64,
+        stance_height: f64,
+        footholds: &[Vec3],
+    ) -> Result<ControllerConfig> {
+        let n = robot.n_legs();
+        if footholds.len() != n {
+            return Err(Error::LengthMismatch { what: "nominal footholds", expected: n, got: footholds.len() });
+        }
+        let numbers = [rate, cycle_time, step_height, stance_height];
+        if !numbers.iter().all(|x| x.is_finite()) || !footholds.iter().flatten().all(|x| x.is_finite()) {
+            return Err(Error::NonFinite { what: "controller configuration" });
+        }
+        if !(rate > 0.0 && cycle_time > 0.0 && stance_height > 0.0) {
+            return Err(Error::InvalidController { what: "rate, cycle time and stance height must be positive" });
+        }
+        let mut storage = [Vec3::zeros(); MAX_LEGS];
+        storage[..n].copy_from_slice(footholds);
+        let stride = reach_radius(&robot, stance_height, &storage[..n]);
+        let max_stride = 0.8 * stride;
+        // a foot at mid-stance is at its nominal place: at either end it is v duty T / 2 away
+        let half_stance = 0.5 * gait.duty() * cycle_time;
+        let max_speed = max_stride / half_stance;
+        let radius = storage[..n].iter().map(|p| p.xy().norm()).fold(0.0, f64::max).max(1e-3);
+        let max_turn = max_speed / radius;
+        let limits = Limits {
+            max_forward: max_speed,
+            max_sideways: max_speed,
+            max_turn,
+            max_stride,
+            // full speed in half a cycle, full acceleration in a quarter cycle
+            max_linear_accel: max_speed / (0.5 * cycle_time),
+            max_angular_accel: max_turn / (0.5 * cycle_time),
+            max_linear_jerk: max_speed / (0.125 * cycle_time * cycle_time),
+            max_angular_jerk: max_turn / (0.125 * cycle_time * cycle_time),
+            max_height_rate: 0.1,
+            max_offset_rate: 0.2,
+            max_attitude_rate: 1.0,
+            max_height_accel: 1.0,
+            max_offset_accel: 2.0,
+            max_attitude_accel: 5.0,
+            height_range: [0.5 * stance_height, 1.5 * stance_height],
+            max_tilt: 0.5,
+            max_offset: max_stride.max(1e-3),
+            max_sway: max_stride.max(1e-3),
+            sway_buffer: 0.005,
+            max_step_height: 0.5 * stance_height,
+            max_joint_speed: 6.0,
+            min_margin: 0.02,
+        };
+        Ok(ControllerConfig {
+            robot,
+            correction,
+            gait,
+            rate,
+            cycle_time,
+            step_height,
+            stance_height,
+            footholds: storage,
+            limits,
+        })
+    }
+
+    fn footholds(&self) -> &[Vec3] {
+        &self.footholds[..self.robot.n_legs()]
+    }
+
+    /// The command that holds the starting gait and posture, standing still.
+    pub fn standing_command(&self) -> Command {
+        Command {
+            twist: Twist::default(),
+            posture: BodyPosture { height: self.stance_height, ..BodyPosture::default() },
+            gait: self.gait,
+            step_height: self.step_height,
+            cycle_time: self.cycle_time,
+        }
+    }
+
+    /// the shortest cycle of `gait` whose swing lasts two control periods
+    fn min_cycle_time(&self, gait: &GaitPattern) -> f64 {
+        2.0 / (self.rate * gait.swing_share())
+    }
+
+    /// Errors unless every swing group of `gait` leaves at least three feet down whose nominal
+    /// places hold their centroid `min_margin` inside their polygon.
+    fn check_gait(&self, gait: &GaitPattern) -> Result<()> {
+        let n = self.robot.n_legs();
+        if gait.groups().len() != n {
+            return Err(Error::LengthMismatch { what: "gait legs", expected: n, got: gait.groups().len() });
+        }
+        for g in 0..gait.n_groups() {
+            let mut points = [[0.0f64; 2]; MAX_LEGS];
+            let mut m = 0;
+            for i in (0..n).filter(|i| gait.groups()[*i] != g) {
+                points[m] = [self.footholds[i].x, self.footholds[i].y];
+                m += 1;
+            }
+            let polygon = SupportPolygon::new(&points[..m]);
+            let (cx, cy) = polygon.hull[..polygon.len].iter().fold((0.0, 0.0), |(x, y), p| (x + p[0], y + p[1]));
+            let k = polygon.len.max(1) as f64;
+            if polygon.len < 3 || polygon.margin([cx / k, cy / k]) < self.limits.min_margin {
+                return Err(Error::InvalidGait {
+                    what: "a swing group leaves no support polygon that holds the minimum margin: no statically stable walk",
+                });
+            }
+        }
+        Ok(())
+    }
+
+    fn check(&self) -> Result<()> {
+        let l = &self.limits;
+        let all = [
+            l.max_forward, l.max_sideways, l.max_turn, l.max_stride, l.max_linear_accel, l.max_angular_accel,
+            l.max_linear_jerk, l.max_angular_jerk, l.max_height_rate, l.max_offset_rate, l.max_attitude_rate,
+            l.max_height_accel, l.max_offset_accel, l.max_attitude_accel, l.height_range[0], l.height_range[1],
+            l.max_tilt, l.max_offset, l.max_sway, l.sway_buffer, l.max_step_height, l.max_joint_speed, l.min_margin,
+        ];
+        if !all.iter().all(|x| x.is_finite()) {
+            return Err(Error::NonFinite { what: "controller limits" });
+        }
+        // everything but the bounds of the posture, the sway, the buffer and the margin is a rate
+        // or a range that must let something move
+        if all[..14].iter().any(|x| !(*x > 0.0)) || !(l.max_joint_speed > 0.0) {
+            return Err(Error::InvalidController { what: "speed, stride, acceleration, jerk and rate limits must be positive" });
+        }
+        if !(l.height_range[0] > 0.0 && l.height_range[0] <= self.stance_height && self.stance_height <= l.height_range[1]) {
+            return Err(Error::InvalidController { what: "the height range must be positive and hold the stance height" });
+        }
+        if l.max_tilt < 0.0 || l.max_offset < 0.0 || l.max_sway < 0.0 || l.sway_buffer < 0.0 || l.max_step_height < 0.0 {
+            return Err(Error::InvalidController { what: "posture, sway and step-height bounds must not be negative" });
+        }
+        if !(self.step_height >= 0.0 && self.step_height <= l.max_step_height) {
+            return Err(Error::InvalidController { what: "the step height must be in [0, max_step_height]" });
+        }
+        if self.footholds().iter().any(|f| f.z.abs() > 1e-6) {
+            return Err(Error::InvalidController { what: "nominal footholds must be on the ground z = 0" });
+        }
+        if self.cycle_time < self.min_cycle_time(&self.gait) - 1e-12 {
+            return Err(Error::InvalidController { what: "a swing must last at least two control periods" });
+        }
+        self.check_gait(&self.gait)
+    }
+}
+
+/// The radius (m) of the largest circle about each nominal foothold that every leg reaches,
+/// within its joint limits, with the body standing at `height`: bisection on 8 directions.
+fn reach_radius(robot: &Robot, height: f64, footholds: &[Vec3]) -> f64 {
+    let X_WB = Pose::new(Mat3::identity(), Vec3::new(0.0, 0.0, height));
+    let reaches = |r: f64| {
+        (0..robot.n_legs()).all(|i| {
+            (0..8).all(|k| {
+                let (s, c) = sin_cos(k as f64 * core::f64::consts::FRAC_PI_4);
+                let p = footholds[i] + Vec3::new(c * r, s * r, 0.0);
+                robot.solve_leg(i, &X_WB, &p, &GroundPlane::FLAT, Correction::None).is_ok()
+            })
+        })
+    };
+    if !reaches(0.0) {
+        return 0.0;
+    }
+    let (mut lo, mut hi) = (0.0, 0.5);
+    for _ in 0..30 {
+        let mid = 0.5 * (lo + hi);
+        if reaches(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    lo
+}
+
+/// A value that follows a target with its rate and the rate's change limited: time-optimal
+/// in discrete time (it brakes on the discrete braking curve and lands on the target exactly).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct Follower {
+    value: f64,
+    rate: f64,
+}
+
+impl Follower {
+    fn follow(self, target: f64, rate_max: f64, accel_max: f64, dt: f64) -> Follower {
+        let e = target - self.value;
+        let step = accel_max * dt;
+        // the largest rate from which braking at accel_max, one step at a time, stops within |e|:
+        // (n + 1) n / 2 steps of accel_max dt^2 cover it with rate n accel_max dt
+        let brake = 0.5 * (sqrt(step * step + 8.0 * accel_max * e.abs()) - step);
+        let wanted = (brake.min(e.abs() / dt).min(rate_max)).copysign(e);
+        let change = (wanted - self.rate).clamp(-step, step);
+        let rate = self.rate + change;
+        if rate == wanted && wanted == e / dt {
+            return Follower { value: target, rate };
+        }
+        Follower { value: self.value + rate * dt, rate }
+    }
+
+    /// The follower after only `s` of the step from `self` to `next` was done.
+    fn partial(self, next: Follower, s: f64, rate_max: f64, dt: f64) -> Follower {
+        let value = self.value + s * (next.value - self.value);
+        Follower { value, rate: ((value - self.value) / dt).clamp(-rate_max, rate_max) }
+    }
+}
+
+/// (sin a, cos a) by their series for the small angle a heading turns in one step (|a| < 0.01:
+/// the next terms are below 3e-22 relative), else from the library.
+#[inline]
+fn sin_cos_small(a: f64) -> (f64, f64) {
+    if a.abs() < 1e-2 {
+        let a2 = a * a;
+        (a * (1.0 - a2 / 6.0 * (1.0 - a2 / 20.0 * (1.0 - a2 / 42.0))), 1.0 - a2 / 2.0 * (1.0 - a2 / 12.0 * (1.0 - a2 / 30.0 * (1.0 - a2 / 56.0))))
+    } else {
+        sin_cos(a)
+    }
+}
+
+/// The heading frame H in W: origin (x, y), heading angle and its (cos, sin).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Heading {
+    x: f64,
+    y: f64,
+    angle: f64,
+    cos: f64,
+    sin: f64,
+}
+
+impl Heading {
+    /// after moving with the planar velocity `v` (in H) for `dt`: midpoint rule
+    fn moved(&self, v: &Twist, dt: f64) -> Heading {
+        let turn = v.turn * dt;
+        let (sh, ch) = sin_cos_small(0.5 * turn);
+        let (cm, sm) = (self.cos * ch - self.sin * sh, self.sin * ch + self.cos * sh);
+        let (c, s) = (cm * ch - sm * sh, sm * ch + cm * sh);
+        // one Newton step back onto the unit circle against round-off
+        let k = 1.5 - 0.5 * (c * c + s * s);
+        Heading {
+            x: self.x + (cm * v.forward - sm * v.sideways) * dt,
+            y: self.y + (sm * v.forward + cm * v.sideways) * dt,
+            angle: self.angle + turn,
+            cos: c * k,
+            sin: s * k,
+        }
+    }
+
+    #[inline]
+    fn to_world(&self, p_H: &Vec3) -> Vec3 {
+        Vec3::new(self.x + self.cos * p_H.x - self.sin * p_H.y, self.y + self.sin * p_H.x + self.cos * p_H.y, p_H.z)
+    }
+
+    #[inline]
+    fn rotation(&self) -> Mat3 {
+        Mat3::new(self.cos, -self.sin, 0.0, self.sin, self.cos, 0.0, 0.0, 0.0, 1.0)
+    }
+
+    /// the frame after `dt` more of the constant velocity `v`, on the exact arc
+    fn predicted(&self, v: &Twist, dt: f64) -> Heading {
+        let turn = v.turn * dt;
+        let (dx, dy) = if turn.abs() < 1e-9 {
+            (v.forward * dt, v.sideways * dt)
+        } else {
+            let (s, c) = sin_cos(turn);
+            ((s * v.forward - (1.0 - c) * v.sideways) / v.turn, ((1.0 - c) * v.forward + s * v.sideways) / v.turn)
+        };
+        let (s, c) = sin_cos(self.angle + turn);
+        let p = self.to_world(&Vec3::new(dx, dy, 0.0));
+        Heading { x: p.x, y: p.y, angle: self.angle + turn, cos: c, sin: s }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum LegMode {
+    /// on the ground at the foothold `p_WF`; the rolling contact if the correction rolls, and
+    /// how far its centre moved in the last step (the next step's first guess moves it as far)
+    Stance { p_WF: Vec3, contact: Option<FootContact>, centre_step: Vec3 },
+    /// in the air from `from` (the reference point at lift-off) to the foothold `p_WF`; lifted
+    /// at phase `lift` (cycles) for `share` of a cycle, `height` m high
+    Swing { from: Vec3, p_WF: Vec3, lift: f64, share: f64, height: f64 },
+}
+
+/// The controller's output at one step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct State {
+    /// s since the start
+    pub time: f64,
+    /// the body in W
+    pub X_WB: Pose,
+    /// the heading frame in W: x, y (m), heading (rad)
+    pub heading: [f64; 3],
+    /// the body velocity in H after the filter and the clamps
+    pub twist: Twist,
+    /// the body in H, sway included
+    pub posture: BodyPosture,
+    /// m, the sway in H (part of `posture.x`, `posture.y`)
+    pub sway: [f64; 2],
+    /// the gait cycle fraction in [0, 1)
+    pub phase: f64,
+    /// the phase clock runs (false: standing, every foot down)
+    pub walking: bool,
+    /// the gait in use, and whether a commanded change waits for the next cycle start
+    pub gait: GaitPattern,
+    pub gait_pending: bool,
+    /// s, the cycle in use
+    pub cycle_time: f64,
+    /// (n_legs) leg on the ground
+    pub stance: [bool; MAX_LEGS],
+    /// (n_legs, W, m) each foot's reference point: the contact point on the ground (the
+    /// rolling contact, the round foot's lowest point, or the tip with `none`); in the air the
+    /// point the swing path carries
+    pub contacts: [Vec3; MAX_LEGS],
+    /// (n_support, W, m) the support polygon, counter-clockwise
+    pub support: [[f64; 2]; 2 * MAX_LEGS],
+    pub n_support: usize,
+    /// m, the COG's ground projection inside the support polygon (negative: outside)
+    pub margin: f64,
+    /// what was clamped at this step
+    pub clamps: Clamps,
+    /// the share of the step done: body motion, phase, posture (1 unless clamped)
+    pub progress: [f64; 3],
+    /// (n_legs, rad) the joint angles
+    pub q: [JointAngles; MAX_LEGS],
+    /// the attitude measured, as given to this step (the levelling input; not used yet)
+    pub measured_attitude: Option<Mat3>,
+    /// the ground-plane estimate (flat z = 0 until levelling and uneven ground are added)
+    pub ground: GroundPlane,
+    n_legs: usize,
+}
+
+impl State {
+    /// the joint angles (n_legs, rad)
+    pub fn joints(&self) -> &[JointAngles] {
+        &self.q[..self.n_legs]
+    }
+
+    pub fn n_legs(&self) -> usize {
+        self.n_legs
+    }
+
+    /// the support polygon's vertices (n_support)
+    pub fn support_polygon(&self) -> &[[f64; 2]] {
+        &self.support[..self.n_support]
+    }
+}
+
+/// A candidate next step, all of it; committed only if feasible.
+#[derive(Clone, Copy)]
+struct Candidate {
+    heading: Heading,
+    twist: [Follower; 3],
+    posture: [Follower; 6],
+    R_HB: Mat3,
+    X_WB: Pose,
+    phase: f64,
+    gait: GaitPattern,
+    cycle_time: f64,
+    switched: bool,
+    legs: [LegMode; MAX_LEGS],
+    q: [JointAngles; MAX_LEGS],
+    contacts: [Vec3; MAX_LEGS],
+    polygon: SupportPolygonCopy,
+    margin: f64,
+}
+
+/// `SupportPolygon`'s vertices, kept for the state.
+#[derive(Clone, Copy)]
+struct SupportPolygonCopy {
+    hull: [[f64; 2]; 2 * MAX_LEGS],
+    len: usize,
+}
+
+/// The filtered targets of one step, before any back-off.
+struct StepTargets {
+    twist: [Follower; 3],
+    posture: [Follower; 6],
+    /// the twist the footholds are predicted with (stride-clamped)
+    walking: bool,
+    step_height: f64,
+}
+
+/// The bisections of a step's back-off.
+const BISECTIONS: u32 = 5;
+/// m: a foot this close to its place is home (and does not step when stopping)
+const HOME: f64 = 1e-3;
+
+/// The online controller: a constant configuration and a small state, stepped by `step`.
+#[derive(Debug, Clone)]
+pub struct Controller {
+    config: ControllerConfig,
+    dt: f64,
+    rolls: bool,
+    corrected: bool,
+    twist: [Follower; 3],
+    posture: [Follower; 6],
+    R_HB: Mat3,
+    heading: Heading,
+    /// cycles since the start (the cycle fraction is its fractional part)
+    phase: f64,
+    gait: GaitPattern,
+    cycle_time: f64,
+    /// a gait and cycle time waiting for the next cycle start
+    pending: Option<(GaitPattern, f64)>,
+    /// the last gait refused (not checked again while commanded)
+    refused: Option<GaitPattern>,
+    /// the last command as clamped (non-finite fields of the next keep these)
+    last_command: Command,
+    legs: [LegMode; MAX_LEGS],
+    steps: u64,
+    convergence: Convergence,
+    state: State,
+}
+
+impl Controller {
+    /// A controller standing at the configuration's stance (H = W at the start, every foot on
+    /// its nominal place). Refuses a bad configuration.
+    pub fn new(config: &ControllerConfig) -> Result<Controller> {
+        config.check()?;
+        let robot = &config.robot;
+        let n = robot.n_legs();
+        let radius = robot.foot().radius();
+        let rolls = config.correction == Correction::Rolling && radius > 0.0;
+        let corrected = config.correction != Correction::None && radius > 0.0;
+        let X_WB = Pose::new(Mat3::identity(), Vec3::new(0.0, 0.0, config.stance_height));
+        let mut legs = [LegMode::Stance { p_WF: Vec3::zeros(), contact: None, centre_step: Vec3::zeros() }; MAX_LEGS];
+        let mut q = [[0.0; 3]; MAX_LEGS];
+        let mut contacts = [Vec3::zeros(); MAX_LEGS];
+        let mut points = [[0.0f64; 2]; MAX_LEGS];
+        for i in 0..n {
+            let leg = &robot.legs()[i];
+            let p_WF = config.footholds[i];
+            let contact = if rolls {
+                let c = rolling_start(leg, i, radius, &LegPlacement::new(leg, &X_WB), &p_WF, &GroundPlane::FLAT)?;
+                leg.check_limits(i, &c.q)?;
+                q[i] = c.q;
+                Some(c)
+            } else {
+                let correction = if corrected { config.correction } else { Correction::None };
+                q[i] = robot.solve_leg(i, &X_WB, &p_WF, &GroundPlane::FLAT, correction)?;
+                None
+            };
+            legs[i] = LegMode::Stance { p_WF, contact, centre_step: Vec3::zeros() };
+            contacts[i] = if corrected && !rolls { contact_point(robot, i, &X_WB, &q[i]) } else { p_WF };
+            points[i] = [contacts[i].x, contacts[i].y];
+        }
+        let polygon = SupportPolygon::new(&points[..n]);
+        let margin = polygon.margin([0.0, 0.0]);
+        if margin < config.limits.min_margin {
+            return Err(Error::Unstable { time_s: 0.0, margin_m: margin, required_m: config.limits.min_margin });
+        }
+        let command = config.standing_command();
+        let mut posture = [Follower::default(); 6];
+        for (f, v) in posture.iter_mut().zip(command.posture.to_axes()) {
+            f.value = v;
+        }
+        let state = State {
+            time: 0.0,
+            X_WB,
+            heading: [0.0; 3],
+            twist: Twist::default(),
+            posture: command.posture,
+            sway: [0.0; 2],
+            phase: 0.0,
+            walking: false,
+            gait: config.gait,
+            gait_pending: false,
+            cycle_time: config.cycle_time,
+            stance: [true; MAX_LEGS],
+            contacts,
+            support: copy_hull(&polygon).hull,
+            n_support: polygon.len,
+            margin,
+            clamps: Clamps::default(),
+            progress: [1.0; 3],
+            q,
+            measured_attitude: None,
+            ground: GroundPlane::FLAT,
+            n_legs: n,
+        };
+        Ok(Controller {
+            config: *config,
+            dt: 1.0 / config.rate,
+            rolls,
+            corrected,
+            twist: [Follower::default(); 3],
+            posture,
+            R_HB: Mat3::identity(),
+            heading: Heading { x: 0.0, y: 0.0, angle: 0.0, cos: 1.0, sin: 0.0 },
+            phase: 0.0,
+            gait: config.gait,
+            cycle_time: config.cycle_time,
+            pending: None,
+            refused: None,
+            last_command: command,
+            legs,
+            steps: 0,
+            convergence: Convergence::default(),
+            state,
+        })
+    }
+
+    pub fn config(&self) -> &ControllerConfig {
+        &self.config
+    }
+
+    /// The state after the last step (or at the start).
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+
+    /// One control step: the command (and, optionally, the measured attitude R_WB) in, the
+    /// joint angles and the state out (`State::joints`). Never fails.
+    pub fn step(&mut self, command: &Command, measured_attitude: Option<&Mat3>) -> &State {
+        let mut clamps = Clamps::default();
+        let command = self.clamp_command(command, &mut clamps);
+        let dt = self.dt;
+        let l = self.config.limits;
+
+        // the commanded twist through the jerk-limited filter
+        let goal = [command.twist.forward, command.twist.sideways, command.twist.turn];
+        let mut twist = self.twist;
+        for (j, f) in twist.iter_mut().enumerate() {
+            let (a, jerk) = if j < 2 { (l.max_linear_accel, l.max_linear_jerk) } else { (l.max_angular_accel, l.max_angular_jerk) };
+            *f = f.follow(goal[j], a, jerk, dt);
+        }
+
+        // walking while the body moves, a foot is in the air or not yet home
+        let moving = twist.iter().any(|f| f.value != 0.0) || self.twist.iter().any(|f| f.value != 0.0);
+        let walking = moving || !self.all_home();
+        if !walking {
+            if let Some((gait, cycle_time)) = self.pending.take() {
+                // standing, every foot down: the new gait starts at a cycle start
+                self.gait = gait;
+                self.cycle_time = cycle_time;
+                self.phase = libm::ceil(self.phase);
+            }
+        }
+
+        // the posture (with the sway) through the acceleration-limited filter
+        let sway = self.sway(&command.posture, walking);
+        let mut goal = command.posture.to_axes();
+        goal[0] += sway[0];
+        goal[1] += sway[1];
+        let mut posture = self.posture;
+        for (j, f) in posture.iter_mut().enumerate() {
+            let (rate, accel) = match j {
+                0 | 1 => (l.max_offset_rate, l.max_offset_accel),
+                2 => (l.max_height_rate, l.max_height_accel),
+                _ => (l.max_attitude_rate, l.max_attitude_accel),
+            };
+            *f = f.follow(goal[j], rate, accel, dt);
+        }
+
+        let targets = StepTargets { twist, posture, walking, step_height: command.step_height };
+        let chosen = self.back_off(&targets, &mut clamps);
+        match chosen {
+            Some((progress, candidate)) => self.commit(&candidate, progress, sway),
+            None => {
+                clamps.insert(Clamps::HOLD);
+                self.twist = [Follower::default(); 3];
+                for f in self.posture.iter_mut() {
+                    f.rate = 0.0;
+                }
+                self.state.progress = [0.0; 3];
+            }
+        }
+        self.steps += 1;
+        self.state.time = self.steps as f64 * dt;
+        self.state.clamps = clamps;
+        self.state.measured_attitude = measured_attitude.copied();
+        self.state.walking = walking;
+        self.state.gait_pending = self.pending.is_some();
+        &self.state
+    }
+
+    /// The command brought into the limits; what was changed is added to `clamps`.
+    fn clamp_command(&mut self, command: &Command, clamps: &mut Clamps) -> Command {
+        let l = self.config.limits;
+        let last = self.last_command;
+        let mut c = *command;
+        // non-finite fields keep their last value
+        let mut keep = |x: &mut f64, previous: f64| {
+            if !x.is_finite() {
+                *x = previous;
+                clamps.insert(Clamps::COMMAND);
+            }
+        };
+        keep(&mut c.twist.forward, last.twist.forward);
+        keep(&mut c.twist.sideways, last.twist.sideways);
+        keep(&mut c.twist.turn, last.twist.turn);
+        let (mut axes, last_axes) = (c.posture.to_axes(), last.posture.to_axes());
+        for j in 0..6 {
+            keep(&mut axes[j], last_axes[j]);
+        }
+        keep(&mut c.step_height, last.step_height);
+        keep(&mut c.cycle_time, last.cycle_time);
+
+        // speeds: each axis, then the stride of every leg at the gait in use
+        let clamp = |x: f64, lo: f64, hi: f64, flag: Clamps, clamps: &mut Clamps| {
+            let y = x.clamp(lo, hi);
+            if y != x {
+                clamps.insert(flag);
+            }
+            y
+        };
+        let v = &mut c.twist;
+        v.forward = clamp(v.forward, -l.max_forward, l.max_forward, Clamps::SPEED, clamps);
+        v.sideways = clamp(v.sideways, -l.max_sideways, l.max_sideways, Clamps::SPEED, clamps);
+        v.turn = clamp(v.turn, -l.max_turn, l.max_turn, Clamps::SPEED, clamps);
+        let half_stance = 0.5 * self.gait.duty() * self.cycle_time;
+        let stride = self.config.footholds().iter().fold(0.0f64, |m, p| {
+            let (vx, vy) = (v.forward - v.turn * p.y, v.sideways + v.turn * p.x);
+            m.max(sqrt(vx * vx + vy * vy) * half_stance)
+        });
+        if stride > l.max_stride {
+            let s = l.max_stride / stride;
+            *v = Twist { forward: v.forward * s, sideways: v.sideways * s, turn: v.turn * s };
+            clamps.insert(Clamps::SPEED);
+        }
+
+        // posture bounds
+        axes[0] = clamp(axes[0], -l.max_offset, l.max_offset, Clamps::POSTURE, clamps);
+        axes[1] = clamp(axes[1], -l.max_offset, l.max_offset, Clamps::POSTURE, clamps);
+        axes[2] = clamp(axes[2], l.height_range[0], l.height_range[1], Clamps::POSTURE, clamps);
+        for a in &mut axes[3..] {
+            *a = clamp(*a, -l.max_tilt, l.max_tilt, Clamps::POSTURE, clamps);
+        }
+        c.posture = BodyPosture::from_axes(axes);
+        c.step_height = clamp(c.step_height, 0.0, l.max_step_height, Clamps::GAIT, clamps);
+
+        // a gait change: checked once, then waits for the next cycle start
+        let (active, _) = self.pending.unwrap_or((self.gait, self.cycle_time));
+        if c.gait != active {
+            if self.refused == Some(c.gait) {
+                clamps.insert(Clamps::GAIT);
+                c.gait = active;
+            } else if self.config.check_gait(&c.gait).is_err() {
+                self.refused = Some(c.gait);
+                clamps.insert(Clamps::GAIT);
+                c.gait = active;
+            }
+        }
+        c.cycle_time = clamp(c.cycle_time, self.config.min_cycle_time(&c.gait), f64::MAX, Clamps::GAIT, clamps);
+        if c.gait != self.gait || c.cycle_time != self.cycle_time {
+            self.pending = Some((c.gait, c.cycle_time));
+        } else {
+            self.pending = None;
+        }
+        self.last_command = c;
+        c
+    }
+
+    /// true when no foot is in the air and every foot is within `HOME` of its nominal place
+    fn all_home(&self) -> bool {
+        self.legs[..self.config.robot.n_legs()].iter().zip(self.config.footholds()).all(|(mode, p_HF)| match mode {
+            LegMode::Stance { p_WF, .. } => (self.heading.to_world(p_HF) - p_WF).xy().norm() < HOME,
+            LegMode::Swing { .. } => false,
+        })
+    }
+
+    /// The sway (in H, m) that puts the nominal COG `min_margin + sway_buffer` inside the
+    /// support of the legs that will be down at the next lift-off, and inside the present
+    /// support while a foot is in the air: the nearest such point, or none needed.
+    fn sway(&self, posture: &BodyPosture, walking: bool) -> [f64; 2] {
+        let n = self.config.robot.n_legs();
+        let l = &self.config.limits;
+        let mut lifting = [false; MAX_LEGS];
+        let mut swinging = false;
+        if walking {
+            // the group of the next lift-off among the legs on the ground
+            let mut next = f64::INFINITY;
+            for i in 0..n {
+                match self.legs[i] {
+                    LegMode::Stance { .. } => {
+                        let start = self.gait.swing_start(i);
+                        next = next.min(start + libm::ceil(self.phase - start));
+                    }
+                    LegMode::Swing { .. } => swinging = true,
+                }
+            }
+            for i in 0..n {
+                if let LegMode::Stance { .. } = self.legs[i] {
+                    let start = self.gait.swing_start(i);
+                    lifting[i] = start + libm::ceil(self.phase - start) == next;
+                }
+            }
+        }
+        // the half-planes n . p >= c of both polygons, shrunk by the margin aimed at
+        let shrink = l.min_margin + l.sway_buffer;
+        let mut lines = [([0.0f64; 2], 0.0f64); 4 * MAX_LEGS];
+        let mut n_lines = 0;
+        let add = |points: &[[f64; 2]], lines: &mut [([f64; 2], f64)], n_lines: &mut usize| {
+            let polygon = SupportPolygon::new(points);
+            if polygon.len < 3 {
+                return;
+            }
+            for e in 0..polygon.len {
+                let (nrm, a) = (polygon.inward[e], polygon.hull[e]);
+                lines[*n_lines] = (nrm, nrm[0] * a[0] + nrm[1] * a[1] + shrink);
+                *n_lines += 1;
+            }
+        };
+        let mut next_points = [[0.0f64; 2]; MAX_LEGS];
+        let mut now_points = [[0.0f64; 2]; MAX_LEGS];
+        let (mut n_next, mut n_now) = (0, 0);
+        for i in 0..n {
+            let (p, down) = match self.legs[i] {
+                LegMode::Stance { p_WF, .. } => (p_WF, true),
+                LegMode::Swing { p_WF, .. } => (p_WF, false),
+            };
+            if !lifting[i] {
+                next_points[n_next] = [p.x, p.y];
+                n_next += 1;
+            }
+            if down {
+                now_points[n_now] = [p.x, p.y];
+                n_now += 1;
+            }
+        }
+        add(&next_points[..n_next], &mut lines, &mut n_lines);
+        let n_next_lines = n_lines;
+        if swinging {
+            add(&now_points[..n_now], &mut lines, &mut n_lines);
+        }
+        let p_W = self.heading.to_world(&Vec3::new(posture.x, posture.y, 0.0));
+        let p0 = [p_W.x, p_W.y];
+        // both, else the present support alone while a foot is in the air, else the next one
+        let target = nearest_feasible(&lines[..n_lines], p0)
+            .or_else(|| if swinging { nearest_feasible(&lines[n_next_lines..n_lines], p0) } else { None })
+            .or_else(|| nearest_feasible(&lines[..n_next_lines], p0));
+        let Some(t) = target else { return [0.0; 2] };
+        // into H, bounded
+        let (dx, dy) = (t[0] - p0[0], t[1] - p0[1]);
+        let (c, s) = (self.heading.cos, self.heading.sin);
+        let (sx, sy) = (c * dx + s * dy, -s * dx + c * dy);
+        let norm = sqrt(sx * sx + sy * sy);
+        let k = if norm > l.max_sway { l.max_sway / norm } else { 1.0 };
+        [sx * k, sy * k]
+    }
+
+    /// The most of the step that is feasible: all of it; else the body slowed (the phase and
+    /// posture in full); else the phase slowed (the body still, the posture in full); else the
+    /// posture slowed (body and phase still). Each by bisection. The first failure's cause is
+    /// reported. None: not even holding still is feasible.
+    fn back_off(&self, targets: &StepTargets, clamps: &mut Clamps) -> Option<([f64; 3], Candidate)> {
+        let first = match self.candidate(targets, [1.0; 3]) {
+            Ok(c) => return Some(([1.0; 3], c)),
+            Err(cause) => cause,
+        };
+        clamps.insert(first);
+        let schedules: [fn(f64) -> [f64; 3]; 3] = [|s| [s, 1.0, 1.0], |s| [0.0, s, 1.0], |s| [0.0, 0.0, s]];
+        for schedule in schedules {
+            let Ok(mut best) = self.candidate(targets, schedule(0.0)) else { continue };
+            let (mut lo, mut hi) = (0.0, 1.0);
+            for _ in 0..BISECTIONS {
+                let mid = 0.5 * (lo + hi);
+                match self.candidate(targets, schedule(mid)) {
+                    Ok(c) => {
+                        lo = mid;
+                        best = c;
+                    }
+                    Err(_) => hi = mid,
+                }
+            }
+            return Some((schedule(lo), best));
+        }
+        None
+    }
+
+    /// The step with `progress` = (body, phase, posture) shares done; Err: why it is not
+    /// feasible.
+    fn candidate(&self, targets: &StepTargets, progress: [f64; 3]) -> core::result::Result<Candidate, Clamps> {
+        let [b, p, s] = progress;
+        let dt = self.dt;
+        let robot = &self.config.robot;
+        let n = robot.n_legs();
+        let l = &self.config.limits;
+
+        // the body: planar motion with b of the filtered velocity, the posture s of its change
+        let mut twist = targets.twist;
+        if b < 1.0 {
+            for j in 0..3 {
+                let rate_max = if j < 2 { l.max_linear_accel } else { l.max_angular_accel };
+                twist[j] = Follower { value: twist[j].value * b, ..twist[j] }.partial_rate(self.twist[j], rate_max, dt);
+            }
+        }
+        let mid = Twist {
+            forward: 0.5 * (self.twist[0].value + twist[0].value),
+            sideways: 0.5 * (self.twist[1].value + twist[1].value),
+            turn: 0.5 * (self.twist[2].value + twist[2].value),
+        };
+        let heading = self.heading.moved(&mid, dt);
+        let mut posture = targets.posture;
+        if s < 1.0 {
+            for j in 0..6 {
+                let rate_max = match j {
+                    0 | 1 => l.max_offset_rate,
+                    2 => l.max_height_rate,
+                    _ => l.max_attitude_rate,
+                };
+                posture[j] = self.posture[j].partial(targets.posture[j], s, rate_max, dt);
+            }
+        }
+        let attitude_changed = (3..6).any(|j| posture[j].value != self.posture[j].value);
+        let R_HB = if attitude_changed {
+            from_euler(EulerConvention::Ypr, [posture[5].value, posture[4].value, posture[3].value])
+        } else {
+            self.R_HB
+        };
+        let p_WB = heading.to_world(&Vec3::new(posture[0].value, posture[1].value, posture[2].value));
+        let X_WB = Pose::new(heading.rotation() * R_HB, p_WB);
+
+        // the phase clock, a gait change at a cycle start, lift-offs and touchdowns
+        let phase0 = self.phase;
+        let phase1 = if targets.walking { phase0 + p * dt / self.cycle_time } else { phase0 };
+        let mut gait = self.gait;
+        let mut cycle_time = self.cycle_time;
+        let mut switched = false;
+        let mut legs = self.legs;
+        // touchdowns first: a foot lands when its swing's share of the cycle is done
+        for mode in legs[..n].iter_mut() {
+            if let LegMode::Swing { p_WF, lift, share, .. } = *mode {
+                if phase1 >= lift + share {
+                    *mode = LegMode::Stance { p_WF, contact: None, centre_step: Vec3::zeros() };
+                }
+            }
+        }
+        let cycle_start = libm::ceil(phase0);
+        let (old_end, new_from) = match self.pending {
+            Some((new_gait, new_cycle)) if cycle_start < phase1 => {
+                gait = new_gait;
+                cycle_time = new_cycle;
+                switched = true;
+                (cycle_start, cycle_start)
+            }
+            _ => (phase1, phase1),
+        };
+        let stopping = targets.twist.iter().all(|f| f.value == 0.0);
+        for i in 0..n {
+            let LegMode::Stance { p_WF: here, .. } = legs[i] else { continue };
+            // the lift-off of this leg in [phase0, phase1): by the old gait before a switch,
+            // by the new one from it
+            let boundary = |g: &GaitPattern, from: f64, to: f64| {
+                let start = g.swing_start(i);
+                let b = start + libm::ceil(from - start);
+                if b < to {
+                    Some(b)
+                } else {
+                    None
+                }
+            };
+            let lift = boundary(&self.gait, phase0, old_end).or_else(|| {
+                if switched {
+                    boundary(&gait, new_from, phase1)
+                } else {
+                    None
+                }
+            });
+            let Some(lift) = lift else { continue };
+            let share = gait.swing_share();
+            // where the walk planner puts it: its nominal place under the heading frame
+            // predicted for the middle of its next stance
+            let ahead = (share + 0.5 * gait.duty()) * cycle_time;
+            let v = Twist { forward: targets.twist[0].value, sideways: targets.twist[1].value, turn: targets.twist[2].value };
+            let mut p_WF = heading.predicted(&v, ahead).to_world(&self.config.footholds[i]);
+            p_WF.z = 0.0;
+            // stopping: a foot already at its place stays down
+            if stopping && (p_WF - here).xy().norm() < HOME {
+                continue;
+            }
+            legs[i] = LegMode::Swing { from: self.state.contacts[i], p_WF, lift, share, height: targets.step_height };
+        }
+
+        // every leg's joint angles
+        let radius = robot.foot().radius();
+        let mut q = [[0.0; 3]; MAX_LEGS];
+        let mut contacts = [Vec3::zeros(); MAX_LEGS];
+        let mut points = [[0.0f64; 2]; MAX_LEGS];
+        let mut n_points = 0;
+        let max_change = l.max_joint_speed * dt * (1.0 + 1e-9);
+        for i in 0..n {
+            let leg = &robot.legs()[i];
+            let placement = LegPlacement::new(leg, &X_WB);
+            let (qi, contact) = match legs[i] {
+                LegMode::Stance { p_WF, contact, centre_step } => {
+                    if self.rolls {
+                        let next = match contact {
+                            None => rolling_start(leg, i, radius, &placement, &p_WF, &GroundPlane::FLAT),
+                            Some(previous) => rolling_step_from(
+                                leg,
+                                i,
+                                &robot.foot(),
+                                &placement,
+                                &GroundPlane::FLAT,
+                                &previous,
+                                &(previous.p_WC + centre_step),
+                                &self.convergence,
+                            ),
+                        }
+                        .map_err(cause)?;
+                        let centre_step = contact.map_or(Vec3::zeros(), |previous| next.p_WC - previous.p_WC);
+                        legs[i] = LegMode::Stance { p_WF, contact: Some(next), centre_step };
+                        (next.q, next.p_WA)
+                    } else if self.corrected {
+                        let qi = robot.solve_leg(i, &X_WB, &p_WF, &GroundPlane::FLAT, self.config.correction).map_err(cause)?;
+                        (qi, contact_point(robot, i, &X_WB, &qi))
+                    } else {
+                        (leg.inverse(i, &placement.to_leg(&p_WF), leg.tibia_length).map_err(cause)?, p_WF)
+                    }
+                }
+                LegMode::Swing { from, p_WF, lift, share, height } => {
+                    let tau = ((phase1 - lift) / share).clamp(0.0, 1.0);
+                    // the swing ends where the stance begins: the foothold, or the contact
+                    // point of the stateless correction at this pose
+                    let to = if self.corrected && !self.rolls {
+                        let qi = robot.solve_leg(i, &X_WB, &p_WF, &GroundPlane::FLAT, self.config.correction).map_err(cause)?;
+                        contact_point(robot, i, &X_WB, &qi)
+                    } else {
+                        p_WF
+                    };
+                    let point = swing_point(&from, &to, height, tau);
+                    let (target, along) = if self.corrected {
+                        (point + Vec3::z() * radius, leg.tibia_length - radius)
+                    } else {
+                        (point, leg.tibia_length)
+                    };
+                    (leg.inverse(i, &placement.to_leg(&target), along).map_err(cause)?, point)
+                }
+            };
+            leg.check_limits(i, &qi).map_err(cause)?;
+            let last = &self.state.q[i];
+            if (0..3).any(|j| (qi[j] - last[j]).abs() > max_change) {
+                return Err(Clamps::JOINT_SPEED);
+            }
+            q[i] = qi;
+            contacts[i] = contact;
+            if let LegMode::Stance { .. } = legs[i] {
+                points[n_points] = [contact.x, contact.y];
+                n_points += 1;
+            }
+        }
+
+        // static stability: at or above the minimum, or no worse than it was
+        let polygon = SupportPolygon::new(&points[..n_points]);
+        let margin = polygon.margin([p_WB.x, p_WB.y]);
+        if margin < l.min_margin && margin < self.state.margin {
+            return Err(Clamps::MARGIN);
+        }
+        Ok(Candidate {
+            heading,
+            twist,
+            posture,
+            R_HB,
+            X_WB,
+            phase: phase1,
+            gait,
+            cycle_time,
+            switched,
+            legs,
+            q,
+            contacts,
+            polygon: copy_hull(&polygon),
+            margin,
+        })
+    }
+
+    fn commit(&mut self, c: &Candidate, progress: [f64; 3], sway: [f64; 2]) {
+        let n = self.config.robot.n_legs();
+        self.heading = c.heading;
+        self.twist = c.twist;
+        self.posture = c.posture;
+        self.R_HB = c.R_HB;
+        self.phase = c.phase;
+        if c.switched {
+            self.gait = c.gait;
+            self.cycle_time = c.cycle_time;
+            self.pending = None;
+        }
+        self.legs = c.legs;
+        let st = &mut self.state;
+        st.X_WB = c.X_WB;
+        st.heading = [c.heading.x, c.heading.y, c.heading.angle];
+        st.twist = Twist { forward: c.twist[0].value, sideways: c.twist[1].value, turn: c.twist[2].value };
+        st.posture = BodyPosture::from_axes([
+            c.posture[0].value,
+            c.posture[1].value,
+            c.posture[2].value,
+            c.posture[3].value,
+            c.posture[4].value,
+            c.posture[5].value,
+        ]);
+        st.sway = sway;
+        st.phase = c.phase - libm::floor(c.phase);
+        st.gait = self.gait;
+        st.cycle_time = self.cycle_time;
+        for i in 0..n {
+            st.stance[i] = matches!(c.legs[i], LegMode::Stance { .. });
+        }
+        st.contacts = c.contacts;
+        st.support = c.polygon.hull;
+        st.n_support = c.polygon.len;
+        st.margin = c.margin;
+        st.progress = progress;
+        st.q = c.q;
+    }
+}
+
+impl Follower {
+    /// `self` with its rate made that of the move from `previous` (bounded by `rate_max`)
+    fn partial_rate(self, previous: Follower, rate_max: f64, dt: f64) -> Follower {
+        Follower { value: self.value, rate: ((self.value - previous.value) / dt).clamp(-rate_max, rate_max) }
+    }
+}
+
+/// The clamp flag for a leg's error.
+#[cold]
+fn cause(error: Error) -> Clamps {
+    match error {
+        Error::JointLimit { .. } => Clamps::JOINT_LIMIT,
+        _ => Clamps::REACH,
+    }
+}
+
+/// The contact point of a round foot on flat ground at joint angles `q`: its lowest point.
+fn contact_point(robot: &Robot, i: usize, X_WB: &Pose, q: &JointAngles) -> Vec3 {
+    let leg = &robot.legs()[i];
+    let radius = robot.foot().radius();
+    LegPlacement::new(leg, X_WB).to_world(&leg.point_on_tibia(q, leg.tibia_length - radius)) - Vec3::z() * radius
+}
+
+fn copy_hull(polygon: &SupportPolygon) -> SupportPolygonCopy {
+    SupportPolygonCopy { hull: polygon.hull, len: polygon.len }
+}
+
+/// The point nearest `p0` that satisfies every n . p >= c of `lines` (a convex region in the
+/// plane), None if there is none or no line: `p0` itself, its projection on one line, or a
+/// vertex of two.
+fn nearest_feasible(lines: &[([f64; 2], f64)], p0: [f64; 2]) -> Option<[f64; 2]> {
+    if lines.is_empty() {
+        return None;
+    }
+    let feasible = |p: [f64; 2]| lines.iter().all(|(nrm, c)| nrm[0] * p[0] + nrm[1] * p[1] >= c - 1e-12);
+    if feasible(p0) {
+        return Some(p0);
+    }
+    let mut best: Option<([f64; 2], f64)> = None;
+    let mut consider = |p: [f64; 2]| {
+        if feasible(p) {
+            let d = (p[0] - p0[0]) * (p[0] - p0[0]) + (p[1] - p0[1]) * (p[1] - p0[1]);
+            if best.map_or(true, |(_, bd)| d < bd) {
+                best = Some((p, d));
+            }
+        }
+    };
+    for (nrm, c) in lines {
+        let gap = c - (nrm[0] * p0[0] + nrm[1] * p0[1]);
+        if gap > 0.0 {
+            consider([p0[0] + gap * nrm[0], p0[1] + gap * nrm[1]]);
+        }
+    }
+    for (j, (a, ca)) in lines.iter().enumerate() {
+        for (b, cb) in &lines[j + 1..] {
+            let det = a[0] * b[1] - a[1] * b[0];
+            if det.abs() > 1e-12 {
+                consider([(ca * b[1] - cb * a[1]) / det, (a[0] * cb - b[0] * ca) / det]);
+            }
+        }
+    }
+    best.map(|(p, _)| p)
+}
