@@ -373,10 +373,13 @@ impl Follower {
         let wanted = (brake.min(e.abs() / dt).min(rate_max)).copysign(e);
         let change = (wanted - self.rate).clamp(-step, step);
         let rate = self.rate + change;
-        if rate == wanted && wanted == e / dt {
-            return Follower { value: target, rate };
+        let value = self.value + rate * dt;
+        // on the target to round-off, and able to stop there in one step: exactly there, at
+        // rest (so that a zero command gives a body velocity of exactly zero)
+        if (target - value).abs() <= 1e-12 && rate.abs() <= step {
+            return Follower { value: target, rate: 0.0 };
         }
-        Follower { value: self.value + rate * dt, rate }
+        Follower { value, rate }
     }
 
     /// The follower after only `s` of the step from `self` to `next` was done.
@@ -434,20 +437,6 @@ impl Heading {
     #[inline]
     fn rotation(&self) -> Mat3 {
         Mat3::new(self.cos, -self.sin, 0.0, self.sin, self.cos, 0.0, 0.0, 0.0, 1.0)
-    }
-
-    /// the frame after `dt` more of the constant velocity `v`, on the exact arc
-    fn predicted(&self, v: &Twist, dt: f64) -> Heading {
-        let turn = v.turn * dt;
-        let (dx, dy) = if turn.abs() < 1e-9 {
-            (v.forward * dt, v.sideways * dt)
-        } else {
-            let (s, c) = sin_cos(turn);
-            ((s * v.forward - (1.0 - c) * v.sideways) / v.turn, ((1.0 - c) * v.forward + s * v.sideways) / v.turn)
-        };
-        let (s, c) = sin_cos(self.angle + turn);
-        let p = self.to_world(&Vec3::new(dx, dy, 0.0));
-        Heading { x: p.x, y: p.y, angle: self.angle + turn, cos: c, sin: s }
     }
 }
 
@@ -542,6 +531,9 @@ struct Candidate {
     contacts: [Vec3; MAX_LEGS],
     polygon: SupportPolygonCopy,
     margin: f64,
+    /// the phase at which each leg's lift-off came due, while it waits (infinite: not due)
+    due: [f64; MAX_LEGS],
+    deferred: bool,
 }
 
 /// `SupportPolygon`'s vertices, kept for the state.
@@ -555,13 +547,17 @@ struct SupportPolygonCopy {
 struct StepTargets {
     twist: [Follower; 3],
     posture: [Follower; 6],
-    /// the twist the footholds are predicted with (stride-clamped)
+    /// the commanded twist (clamped) the filter goes to: forward, sideways, turn
+    goal: [f64; 3],
     walking: bool,
     step_height: f64,
 }
 
 /// The bisections of a step's back-off.
 const BISECTIONS: u32 = 5;
+/// a swinging foot's foothold moves towards the latest prediction at up to this many times
+/// `Limits::max_forward`
+const RETARGET_SPEED: f64 = 2.0;
 /// m: a foot this close to its place is home (and does not step when stopping)
 const HOME: f64 = 1e-3;
 
@@ -587,6 +583,11 @@ pub struct Controller {
     /// the last command as clamped (non-finite fields of the next keep these)
     last_command: Command,
     legs: [LegMode; MAX_LEGS],
+    /// the phase at which each leg's lift-off came due, while it waits for the margin
+    /// (infinite: not due)
+    due: [f64; MAX_LEGS],
+    /// a lift-off waited at the last step: the body slows to a stop meanwhile
+    waiting: bool,
     steps: u64,
     convergence: Convergence,
     state: State,
@@ -674,6 +675,8 @@ impl Controller {
             refused: None,
             last_command: command,
             legs,
+            due: [f64::INFINITY; MAX_LEGS],
+            waiting: false,
             steps: 0,
             convergence: Convergence::default(),
             state,
@@ -697,8 +700,13 @@ impl Controller {
         let dt = self.dt;
         let l = self.config.limits;
 
-        // the commanded twist through the jerk-limited filter
-        let goal = [command.twist.forward, command.twist.sideways, command.twist.turn];
+        // the commanded twist through the jerk-limited filter; while a lift-off waits for the
+        // sway, towards rest
+        let goal = if self.waiting {
+            [0.0; 3]
+        } else {
+            [command.twist.forward, command.twist.sideways, command.twist.turn]
+        };
         let mut twist = self.twist;
         for (j, f) in twist.iter_mut().enumerate() {
             let (a, jerk) = if j < 2 { (l.max_linear_accel, l.max_linear_jerk) } else { (l.max_angular_accel, l.max_angular_jerk) };
@@ -732,10 +740,16 @@ impl Controller {
             *f = f.follow(goal[j], rate, accel, dt);
         }
 
-        let targets = StepTargets { twist, posture, walking, step_height: command.step_height };
+        let goal = [command.twist.forward, command.twist.sideways, command.twist.turn];
+        let targets = StepTargets { twist, posture, goal, walking, step_height: command.step_height };
         let chosen = self.back_off(&targets, &mut clamps);
         match chosen {
-            Some((progress, candidate)) => self.commit(&candidate, progress, sway),
+            Some((progress, candidate)) => {
+                if candidate.deferred {
+                    clamps.insert(Clamps::MARGIN);
+                }
+                self.commit(&candidate, progress, sway)
+            }
             None => {
                 clamps.insert(Clamps::HOLD);
                 self.twist = [Follower::default(); 3];
@@ -862,7 +876,12 @@ impl Controller {
             for i in 0..n {
                 if let LegMode::Stance { .. } = self.legs[i] {
                     let start = self.gait.swing_start(i);
-                    lifting[i] = start + libm::ceil(self.phase - start) == next;
+                    let first = self.due[..n].iter().cloned().fold(f64::INFINITY, f64::min);
+                    lifting[i] = if first.is_finite() {
+                        self.due[i] == first
+                    } else {
+                        start + libm::ceil(self.phase - start) == next
+                    };
                 }
             }
         }
@@ -919,23 +938,32 @@ impl Controller {
         [sx * k, sy * k]
     }
 
-    /// The most of the step that is feasible: all of it; else the body slowed (the phase and
-    /// posture in full); else the phase slowed (the body still, the posture in full); else the
-    /// posture slowed (body and phase still). Each by bisection. The first failure's cause is
+    /// The most of the step that is feasible, progress = (body motion, phase, posture): all of
+    /// it; else the first of these schedules whose start is feasible, bisected: the posture
+    /// slowed (so that an unreachable posture does not stop the walk), the body slowed (the
+    /// posture in full, then held), the phase slowed (the body still; posture in full, then
+    /// held), the posture slowed alone; last, everything still. The first failure's cause is
     /// reported. None: not even holding still is feasible.
     fn back_off(&self, targets: &StepTargets, clamps: &mut Clamps) -> Option<([f64; 3], Candidate)> {
-        let first = match self.candidate(targets, [1.0; 3]) {
+        let first = match self.candidate(targets, [1.0; 3], true) {
             Ok(c) => return Some(([1.0; 3], c)),
             Err(cause) => cause,
         };
         clamps.insert(first);
-        let schedules: [fn(f64) -> [f64; 3]; 3] = [|s| [s, 1.0, 1.0], |s| [0.0, s, 1.0], |s| [0.0, 0.0, s]];
+        let schedules: [fn(f64) -> [f64; 3]; 6] = [
+            |s| [1.0, 1.0, s],
+            |s| [s, 1.0, 1.0],
+            |s| [s, 1.0, 0.0],
+            |s| [0.0, s, 1.0],
+            |s| [0.0, s, 0.0],
+            |s| [0.0, 0.0, s],
+        ];
         for schedule in schedules {
-            let Ok(mut best) = self.candidate(targets, schedule(0.0)) else { continue };
+            let Ok(mut best) = self.candidate(targets, schedule(0.0), true) else { continue };
             let (mut lo, mut hi) = (0.0, 1.0);
             for _ in 0..BISECTIONS {
                 let mid = 0.5 * (lo + hi);
-                match self.candidate(targets, schedule(mid)) {
+                match self.candidate(targets, schedule(mid), true) {
                     Ok(c) => {
                         lo = mid;
                         best = c;
@@ -945,12 +973,14 @@ impl Controller {
             }
             return Some((schedule(lo), best));
         }
-        None
+        // the swinging feet's footholds move even when nothing else does: without that, the
+        // state as it was
+        self.candidate(targets, [0.0; 3], false).ok().map(|c| ([0.0; 3], c))
     }
 
     /// The step with `progress` = (body, phase, posture) shares done; Err: why it is not
     /// feasible.
-    fn candidate(&self, targets: &StepTargets, progress: [f64; 3]) -> core::result::Result<Candidate, Clamps> {
+    fn candidate(&self, targets: &StepTargets, progress: [f64; 3], retarget: bool) -> core::result::Result<Candidate, Clamps> {
         let [b, p, s] = progress;
         let dt = self.dt;
         let robot = &self.config.robot;
@@ -965,10 +995,11 @@ impl Controller {
                 twist[j] = Follower { value: twist[j].value * b, ..twist[j] }.partial_rate(self.twist[j], rate_max, dt);
             }
         }
+        // b of the step's midpoint velocity: b = 0 holds the body where it is
         let mid = Twist {
-            forward: 0.5 * (self.twist[0].value + twist[0].value),
-            sideways: 0.5 * (self.twist[1].value + twist[1].value),
-            turn: 0.5 * (self.twist[2].value + twist[2].value),
+            forward: 0.5 * b * (self.twist[0].value + targets.twist[0].value),
+            sideways: 0.5 * b * (self.twist[1].value + targets.twist[1].value),
+            turn: 0.5 * b * (self.twist[2].value + targets.twist[2].value),
         };
         let heading = self.heading.moved(&mid, dt);
         let mut posture = targets.posture;
@@ -993,7 +1024,9 @@ impl Controller {
 
         // the phase clock, a gait change at a cycle start, lift-offs and touchdowns
         let phase0 = self.phase;
-        let phase1 = if targets.walking { phase0 + p * dt / self.cycle_time } else { phase0 };
+        // the clock stops while a lift-off waits for the sway (the feet in the air have landed:
+        // they land before the next group's phase), so that no later lift-off comes due
+        let phase1 = if targets.walking && !self.waiting { phase0 + p * dt / self.cycle_time } else { phase0 };
         let mut gait = self.gait;
         let mut cycle_time = self.cycle_time;
         let mut switched = false;
@@ -1017,10 +1050,12 @@ impl Controller {
             _ => (phase1, phase1),
         };
         let stopping = targets.twist.iter().all(|f| f.value == 0.0);
+        // legs whose lift-off is due: their phase came in [phase0, phase1) (by the old gait
+        // before a switch, by the new one from it), or came earlier and was deferred; `due`
+        // holds the phase at which it came (infinite: not due)
+        let mut due = self.due;
         for i in 0..n {
             let LegMode::Stance { p_WF: here, .. } = legs[i] else { continue };
-            // the lift-off of this leg in [phase0, phase1): by the old gait before a switch,
-            // by the new one from it
             let boundary = |g: &GaitPattern, from: f64, to: f64| {
                 let start = g.swing_start(i);
                 let b = start + libm::ceil(from - start);
@@ -1037,19 +1072,49 @@ impl Controller {
                     None
                 }
             });
-            let Some(lift) = lift else { continue };
-            let share = gait.swing_share();
-            // where the walk planner puts it: its nominal place under the heading frame
-            // predicted for the middle of its next stance
-            let ahead = (share + 0.5 * gait.duty()) * cycle_time;
-            let v = Twist { forward: targets.twist[0].value, sideways: targets.twist[1].value, turn: targets.twist[2].value };
-            let mut p_WF = heading.predicted(&v, ahead).to_world(&self.config.footholds[i]);
-            p_WF.z = 0.0;
-            // stopping: a foot already at its place stays down
-            if stopping && (p_WF - here).xy().norm() < HOME {
-                continue;
+            if let Some(b) = lift {
+                due[i] = due[i].min(b);
             }
-            legs[i] = LegMode::Swing { from: self.state.contacts[i], p_WF, lift, share, height: targets.step_height };
+            // stopping: a foot already at its place stays down
+            if due[i].is_finite() && stopping && (self.heading.to_world(&self.config.footholds[i]) - here).xy().norm() < HOME {
+                due[i] = f64::INFINITY;
+            }
+        }
+        // the legs due first lift together once the feet that stay down hold the COG with the
+        // minimum margin (the sway brings it there); until then they wait on the ground, the
+        // phase clock stopped and the body slowing
+        let first = due[..n].iter().cloned().fold(f64::INFINITY, f64::min);
+        let mut deferred = false;
+        if first.is_finite() {
+            let mut points = [[0.0f64; 2]; MAX_LEGS];
+            let mut m = 0;
+            for i in (0..n).filter(|i| due[*i] != first) {
+                if let LegMode::Stance { p_WF, .. } = legs[i] {
+                    points[m] = [p_WF.x, p_WF.y];
+                    m += 1;
+                }
+            }
+            // half the sway's buffer above the minimum: the final check below, on the contact
+            // points themselves (a rolling contact is a little off its foothold), then passes
+            if SupportPolygon::new(&points[..m]).margin([p_WB.x, p_WB.y]) < l.min_margin + 0.5 * l.sway_buffer {
+                deferred = true;
+            } else {
+                let share = gait.swing_share();
+                for i in 0..n {
+                    if due[i] != first {
+                        continue;
+                    }
+                    // where the walk planner puts it: its nominal place under the heading
+                    // frame predicted for the middle of its next stance
+                    let ahead = (share + 0.5 * gait.duty()) * cycle_time;
+                    let p_WF = self.foothold(i, &heading, &targets.twist, &targets.goal, ahead);
+                    // on time: the swing from its phase; late: from now, landing on time (the
+                    // clock stopped while it waited: it is late by one step at most)
+                    let (lift, share) = if first >= phase0 { (first, share) } else { (phase1, first + share - phase1) };
+                    legs[i] = LegMode::Swing { from: self.state.contacts[i], p_WF, lift, share, height: targets.step_height };
+                    due[i] = f64::INFINITY;
+                }
+            }
         }
 
         // every leg's joint angles
@@ -1089,8 +1154,17 @@ impl Controller {
                         (leg.inverse(i, &placement.to_leg(&p_WF), leg.tibia_length).map_err(cause)?, p_WF)
                     }
                 }
-                LegMode::Swing { from, p_WF, lift, share, height } => {
+                LegMode::Swing { from, p_WF: planned, lift, share, height } => {
                     let tau = ((phase1 - lift) / share).clamp(0.0, 1.0);
+                    // the foothold follows the prediction as the command changes, at a bounded
+                    // speed that vanishes at touchdown (the swing point moves by no more)
+                    let ahead = ((lift + share - phase1).max(0.0) + 0.5 * gait.duty()) * cycle_time;
+                    let wanted = self.foothold(i, &heading, &targets.twist, &targets.goal, ahead);
+                    let step = wanted - planned;
+                    let most = if retarget { RETARGET_SPEED * l.max_forward * (1.0 - tau) * dt } else { 0.0 };
+                    let norm = step.norm();
+                    let p_WF = if norm > most { planned + step * (most / norm) } else { wanted };
+                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height };
                     // the swing ends where the stance begins: the foothold, or the contact
                     // point of the stateless correction at this pose
                     let to = if self.corrected && !self.rolls {
@@ -1142,7 +1216,38 @@ impl Controller {
             contacts,
             polygon: copy_hull(&polygon),
             margin,
+            due,
+            deferred,
         })
+    }
+
+    /// Where leg `i`'s foot goes: its nominal place under the heading frame predicted `ahead`
+    /// s after `heading`, with each axis of the body velocity going from `twist` to `goal` at
+    /// its acceleration limit (jerk neglected: a foothold needs no more), the planar motion
+    /// turned by half the heading change (the midpoint rule over the whole interval).
+    fn foothold(&self, i: usize, heading: &Heading, twist: &[Follower; 3], goal: &[f64; 3], ahead: f64) -> Vec3 {
+        let l = &self.config.limits;
+        let mut moved = [0.0; 3];
+        for j in 0..3 {
+            let a = if j < 2 { l.max_linear_accel } else { l.max_angular_accel };
+            let (v0, g) = (twist[j].value, goal[j]);
+            let ramp = (g - v0).abs() / a;
+            moved[j] = if ahead >= ramp {
+                0.5 * (v0 + g) * ramp + g * (ahead - ramp)
+            } else {
+                v0 * ahead + 0.5 * a * ahead * ahead * (g - v0).signum()
+            };
+        }
+        let (sh, ch) = sin_cos(0.5 * moved[2]);
+        let (s, c) = (2.0 * sh * ch, ch * ch - sh * sh);
+        let p_HF = &self.config.footholds[i];
+        // in H now: the heading frame moved by R(turn / 2) (forward, sideways), turned by turn
+        let p = Vec3::new(
+            ch * moved[0] - sh * moved[1] + c * p_HF.x - s * p_HF.y,
+            sh * moved[0] + ch * moved[1] + s * p_HF.x + c * p_HF.y,
+            0.0,
+        );
+        heading.to_world(&p)
     }
 
     fn commit(&mut self, c: &Candidate, progress: [f64; 3], sway: [f64; 2]) {
@@ -1158,6 +1263,8 @@ impl Controller {
             self.pending = None;
         }
         self.legs = c.legs;
+        self.due = c.due;
+        self.waiting = c.deferred;
         let st = &mut self.state;
         st.X_WB = c.X_WB;
         st.heading = [c.heading.x, c.heading.y, c.heading.angle];
