@@ -204,13 +204,15 @@ impl ControllerConfig {
         let stride = reach_radius(&robot, stance_height, &storage[..n]);
         let max_stride = 0.8 * stride;
         // a foot at mid-stance is at its nominal place: at either end it is v duty T / 2 away
-        let half_stance = 0.5 * gait.duty() * cycle_time;
-        let max_speed = max_stride / half_stance;
-        let radius = storage[..n].iter().map(|p| p.xy().norm()).fold(0.0, f64::max).max(1e-3);
-        let max_turn = max_speed / radius;
+        let max_joint_speed = 6.0;
+        // the most of each axis alone that the stride and the swing's coxa speed allow
+        let excess = |v: Twist| twist_excess(&robot, &storage[..n], max_stride, max_joint_speed, &v, &gait, cycle_time);
+        let max_speed = 1.0 / excess(Twist { forward: 1.0, sideways: 0.0, turn: 0.0 });
+        let max_sideways = 1.0 / excess(Twist { forward: 0.0, sideways: 1.0, turn: 0.0 });
+        let max_turn = 1.0 / excess(Twist { forward: 0.0, sideways: 0.0, turn: 1.0 });
         let limits = Limits {
             max_forward: max_speed,
-            max_sideways: max_speed,
+            max_sideways,
             max_turn,
             max_stride,
             // full speed in half a cycle, full acceleration in a quarter cycle
@@ -230,7 +232,7 @@ impl ControllerConfig {
             max_sway: max_stride.max(1e-3),
             sway_buffer: 0.005,
             max_step_height: 0.5 * stance_height,
-            max_joint_speed: 6.0,
+            max_joint_speed,
             min_margin: 0.02,
         };
         Ok(ControllerConfig {
@@ -325,6 +327,30 @@ impl ControllerConfig {
         }
         self.check_gait(&self.gait)
     }
+}
+
+/// The share (> 1: too fast) of what the legs allow that the body velocity `v` (in H) asks
+/// for, at `gait` and `cycle_time`: the larger of two, over the legs. The stride: a foot at
+/// mid-stance is at its nominal place, so at either end of its stance it is |v_i| duty T / 2
+/// from it, v_i the ground's velocity under the foot, which must stay within `max_stride`. The
+/// coxa in swing: the foot covers |v_i| T in (1 - duty) T on a minimum-jerk path, peak speed
+/// 1.875 |v_i| / (1 - duty), and the coxa turns at its part across the coxa's radius r_i
+/// divided by r_i, which must stay within 80 % of `max_joint_speed` (the rest for the lift
+/// and the posture).
+fn twist_excess(robot: &Robot, footholds: &[Vec3], max_stride: f64, max_joint_speed: f64, v: &Twist, gait: &GaitPattern, cycle_time: f64) -> f64 {
+    let half_stance = 0.5 * gait.duty() * cycle_time;
+    let mut excess = 0.0f64;
+    for (leg, p) in robot.legs().iter().zip(footholds) {
+        let (vx, vy) = (v.forward - v.turn * p.y, v.sideways + v.turn * p.x);
+        let stride = sqrt(vx * vx + vy * vy) * half_stance;
+        // the foot's horizontal offset from the coxa axis at the stance, and the speed across it
+        let (rx, ry) = (p.x - leg.p_BO.x, p.y - leg.p_BO.y);
+        let r = sqrt(rx * rx + ry * ry).max(1e-3);
+        let across = (vy * rx - vx * ry).abs() / r;
+        let coxa = 1.875 * across / (gait.swing_share() * r);
+        excess = excess.max(stride / max_stride).max(coxa / (0.8 * max_joint_speed));
+    }
+    excess
 }
 
 /// The radius (m) of the largest circle about each nominal foothold that every leg reaches,
@@ -802,14 +828,10 @@ impl Controller {
         v.forward = clamp(v.forward, -l.max_forward, l.max_forward, Clamps::SPEED, clamps);
         v.sideways = clamp(v.sideways, -l.max_sideways, l.max_sideways, Clamps::SPEED, clamps);
         v.turn = clamp(v.turn, -l.max_turn, l.max_turn, Clamps::SPEED, clamps);
-        let half_stance = 0.5 * self.gait.duty() * self.cycle_time;
-        let stride = self.config.footholds().iter().fold(0.0f64, |m, p| {
-            let (vx, vy) = (v.forward - v.turn * p.y, v.sideways + v.turn * p.x);
-            m.max(sqrt(vx * vx + vy * vy) * half_stance)
-        });
-        if stride > l.max_stride {
-            let s = l.max_stride / stride;
-            *v = Twist { forward: v.forward * s, sideways: v.sideways * s, turn: v.turn * s };
+        let n = self.config.robot.n_legs();
+        let excess = twist_excess(&self.config.robot, &self.config.footholds[..n], l.max_stride, l.max_joint_speed, v, &self.gait, self.cycle_time);
+        if excess > 1.0 + 1e-12 {
+            *v = Twist { forward: v.forward / excess, sideways: v.sideways / excess, turn: v.turn / excess };
             clamps.insert(Clamps::SPEED);
         }
 
