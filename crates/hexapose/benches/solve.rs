@@ -6,7 +6,8 @@
 //!   state: consecutive poses 1 ms apart, forwards then backwards so the cycle never jumps;
 //! - `pose_path_at`: one `PosePath::at` (paper Euler interpolation);
 //! - `leg_inverse`: one `Leg::inverse` of a foot target alone;
-//! - `walk_60s_1khz/{none,rolling}`: planning and solving a 60 s tripod walk at 1 kHz.
+//! - `walk_60s_1khz/{none,rolling}`: planning and solving a 60 s tripod walk at 1 kHz;
+//! - `controller_step_6legs_rolling`: one online `Controller::step`, walking, with `rolling`.
 //!
 //! Run with `cargo bench -p hexapose`; docs/performance.md has the figures and targets.
 #![allow(non_snake_case)]
@@ -101,10 +102,31 @@ fn walk_benches(c: &mut Criterion) {
     group.finish();
 }
 
+/// One `Controller::step` of the paper's hexapod with `rolling`, walking a tripod at
+/// 0.05 m/s forward and 5 deg/s turning, 1 kHz, in steady state (filters settled, legs
+/// stepping): the live-control target is 3 us.
+fn controller_benches(c: &mut Criterion) {
+    let robot = sphere_robot();
+    let gait = GaitPattern::standard(&robot, GaitKind::Tripod, None).unwrap();
+    let config = ControllerConfig::new(robot, Correction::Rolling, gait, 1000.0, 1.0, 0.03, 0.29, &paper_footholds()).unwrap();
+    let mut controller = Controller::new(&config).unwrap();
+    let mut command = config.standing_command();
+    command.twist = Twist { forward: 0.05, sideways: 0.0, turn: 5f64.to_radians() };
+    for _ in 0..3000 {
+        controller.step(&command, None);
+    }
+    c.bench_function("controller_step_6legs_rolling", |b| {
+        b.iter(|| {
+            let state = controller.step(black_box(&command), None);
+            black_box(state.joints());
+        })
+    });
+}
+
 criterion_group! {
     name = solve;
     // 3 s per bench keeps the whole run short on a shared machine; medians are stable at that
     config = Criterion::default().measurement_time(std::time::Duration::from_secs(3));
-    targets = benches, walk_benches
+    targets = benches, walk_benches, controller_benches
 }
 criterion_main!(solve);

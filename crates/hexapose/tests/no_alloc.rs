@@ -143,6 +143,32 @@ fn the_per_step_path_does_not_allocate() {
         assert_eq!(n, 0, "WalkSolver({}) allocated {n} times", correction.name());
     }
 
+    // the online controller: building it, and every step of a walk whose command changes,
+    // with each correction (clamped steps included: an absurd speed, an unreachable height)
+    for correction in Correction::ALL {
+        let gait = GaitPattern::standard(&robot, GaitKind::Tripod, None).unwrap();
+        let config = ControllerConfig::new(robot, correction, gait, 1000.0, 1.0, 0.03, 0.29, &p_WF).unwrap();
+        let mut walk = config.standing_command();
+        walk.twist = Twist { forward: 0.05, sideways: 0.01, turn: 0.1 };
+        let mut absurd = walk;
+        absurd.twist.forward = 100.0;
+        absurd.posture.height = 0.43;
+        absurd.gait = GaitPattern::standard(&robot, GaitKind::Wave, None).unwrap();
+        let stand = config.standing_command();
+        let n = allocations_in(|| {
+            let mut controller = Controller::new(&config).unwrap();
+            for k in 0..4000 {
+                let command = match k {
+                    0..=1499 => &walk,
+                    1500..=2499 => &absurd,
+                    _ => &stand,
+                };
+                black_box(controller.step(command, None).joints());
+            }
+        });
+        assert_eq!(n, 0, "Controller({}) allocated {n} times", correction.name());
+    }
+
     // and the error paths: a typed error is a value, not a boxed message
     let high = Pose::new(Mat3::identity(), Vec3::new(0.0, 0.0, 0.6));
     let n = allocations_in(|| black_box(robot.solve(&high, &p_WF, &planes, Correction::Holonomic, &mut q)).is_err());
