@@ -172,6 +172,9 @@ pub struct ControllerConfig {
     /// each foot's nominal place in H (n_legs, m, on the ground z = 0)
     pub footholds: [Vec3; MAX_LEGS],
     pub limits: Limits,
+    /// each leg's joint rates per foot velocity along x, y and z at the stance, rad/m
+    /// (central differences of the inverse kinematics), for the speed limits
+    joint_rates: [[[f64; 3]; 3]; MAX_LEGS],
 }
 
 impl ControllerConfig {
@@ -203,13 +206,26 @@ impl ControllerConfig {
         storage[..n].copy_from_slice(footholds);
         let stride = reach_radius(&robot, stance_height, &storage[..n]);
         let max_stride = 0.8 * stride;
-        // a foot at mid-stance is at its nominal place: at either end it is v duty T / 2 away
         let max_joint_speed = 6.0;
-        // the most of each axis alone that the stride and the swing's coxa speed allow
-        let excess = |v: Twist| twist_excess(&robot, &storage[..n], max_stride, max_joint_speed, &v, &gait, cycle_time);
-        let max_speed = 1.0 / excess(Twist { forward: 1.0, sideways: 0.0, turn: 0.0 });
-        let max_sideways = 1.0 / excess(Twist { forward: 0.0, sideways: 1.0, turn: 0.0 });
-        let max_turn = 1.0 / excess(Twist { forward: 0.0, sideways: 0.0, turn: 1.0 });
+        let joint_rates = joint_rates(&robot, stance_height, &storage[..n]);
+        // the most of each axis alone that the stride and the joints in swing allow
+        let axis = |v: Twist| {
+            let share = |v: &Twist| {
+                speed_share(&robot, &storage[..n], &joint_rates, max_stride, max_joint_speed, v, &gait, cycle_time)
+            };
+            // the coxa's radius along the stride depends on the speed: a few fixed-point passes
+            let mut s = share(&v);
+            for _ in 0..4 {
+                if !(s > 0.0 && s.is_finite()) {
+                    break;
+                }
+                s *= share(&Twist { forward: v.forward * s, sideways: v.sideways * s, turn: v.turn * s });
+            }
+            s
+        };
+        let max_speed = axis(Twist { forward: 1.0, sideways: 0.0, turn: 0.0 });
+        let max_sideways = axis(Twist { forward: 0.0, sideways: 1.0, turn: 0.0 });
+        let max_turn = axis(Twist { forward: 0.0, sideways: 0.0, turn: 1.0 });
         let limits = Limits {
             max_forward: max_speed,
             max_sideways,
@@ -245,6 +261,7 @@ impl ControllerConfig {
             stance_height,
             footholds: storage,
             limits,
+            joint_rates,
         })
     }
 
@@ -329,28 +346,84 @@ impl ControllerConfig {
     }
 }
 
-/// The share (> 1: too fast) of what the legs allow that the body velocity `v` (in H) asks
-/// for, at `gait` and `cycle_time`: the larger of two, over the legs. The stride: a foot at
-/// mid-stance is at its nominal place, so at either end of its stance it is |v_i| duty T / 2
-/// from it, v_i the ground's velocity under the foot, which must stay within `max_stride`. The
-/// coxa in swing: the foot covers |v_i| T in (1 - duty) T on a minimum-jerk path, peak speed
-/// 1.875 |v_i| / (1 - duty), and the coxa turns at its part across the coxa's radius r_i
-/// divided by r_i, which must stay within 80 % of `max_joint_speed` (the rest for the lift
-/// and the posture).
-fn twist_excess(robot: &Robot, footholds: &[Vec3], max_stride: f64, max_joint_speed: f64, v: &Twist, gait: &GaitPattern, cycle_time: f64) -> f64 {
+/// the share of `max_joint_speed` the swing's stride may use (the rest for the lift, the
+/// posture and the sway)
+const JOINT_BUDGET: f64 = 0.8;
+
+/// The largest s (infinite for v = 0) for which s v, the body velocity in H, is within what
+/// the legs allow at `gait` and `cycle_time`, over the legs, v_i = v + w x p_i
+/// the ground's velocity under foot i relative to the body:
+/// - the stride: a foot at mid-stance is at its nominal place, so at either end of its stance
+///   it is |v_i| duty T / 2 from it, which must stay within `max_stride`;
+/// - the joints in swing: the foot covers |v_i| T in (1 - duty) T on a minimum-jerk path, peak
+///   speed 1.875 |v_i| / (1 - duty) in the world, less v_i relative to the body. Femur and
+///   tibia: their rates per horizontal foot velocity at the stance (`joint_rates`) times it;
+///   the coxa: the relative speed across the radius over the radius, where the foot's stride
+///   passes nearest the coxa axis (there it turns fastest). Each within `JOINT_BUDGET` of
+///   `max_joint_speed`. The lift is left out: short swings spend most of the joints' speed on
+///   it (a wave at T = 1 s with 3 cm steps, 85 %), and the step's back-off slows them.
+#[allow(clippy::too_many_arguments)]
+fn speed_share(
+    robot: &Robot,
+    footholds: &[Vec3],
+    joint_rates: &[[[f64; 3]; 3]; MAX_LEGS],
+    max_stride: f64,
+    max_joint_speed: f64,
+    v: &Twist,
+    gait: &GaitPattern,
+    cycle_time: f64,
+) -> f64 {
     let half_stance = 0.5 * gait.duty() * cycle_time;
-    let mut excess = 0.0f64;
-    for (leg, p) in robot.legs().iter().zip(footholds) {
+    let swing_peak = 1.875 / gait.swing_share() - 1.0;
+    let budget = JOINT_BUDGET * max_joint_speed;
+    let mut share = f64::INFINITY;
+    let mut limit = |a: f64, b: f64| {
+        // a s + b <= budget
+        if a > 0.0 {
+            share = share.min(((budget - b) / a).max(0.0));
+        }
+    };
+    for (i, (leg, p)) in robot.legs().iter().zip(footholds).enumerate() {
         let (vx, vy) = (v.forward - v.turn * p.y, v.sideways + v.turn * p.x);
-        let stride = sqrt(vx * vx + vy * vy) * half_stance;
-        // the foot's horizontal offset from the coxa axis at the stance, and the speed across it
-        let (rx, ry) = (p.x - leg.p_BO.x, p.y - leg.p_BO.y);
-        let r = sqrt(rx * rx + ry * ry).max(1e-3);
-        let across = (vy * rx - vx * ry).abs() / r;
-        let coxa = 1.875 * across / (gait.swing_share() * r);
-        excess = excess.max(stride / max_stride).max(coxa / (0.8 * max_joint_speed));
+        let speed = sqrt(vx * vx + vy * vy);
+        limit(speed * half_stance * budget / max_stride, 0.0);
+        // the stride relative to the body: p -+ v_i duty T / 2; its least distance from the
+        // coxa axis
+        let (ex, ey) = (vx * half_stance, vy * half_stance);
+        let (cx, cy) = (p.x - leg.p_BO.x, p.y - leg.p_BO.y);
+        let len2 = ex * ex + ey * ey;
+        let t = if len2 > 0.0 { (-(cx * ex + cy * ey) / len2).clamp(-1.0, 1.0) } else { 0.0 };
+        let (rx, ry) = (cx + t * ex, cy + t * ey);
+        let r2 = (rx * rx + ry * ry).max(1e-6);
+        // there the coxa turns at the speed across the radius over the radius
+        limit(swing_peak * (vx * ry - vy * rx).abs() / r2, 0.0);
+        for rate in &joint_rates[i][1..] {
+            limit(swing_peak * (rate[0] * vx + rate[1] * vy).abs(), 0.0);
+        }
     }
-    excess
+    share
+}
+
+/// Each leg's joint rates (rad/m) per foot velocity along x, y (and z) at its nominal foothold,
+/// the body standing at `height`: central differences of 1 mm of the inverse kinematics (tip
+/// on the foothold, limits not checked); a leg that cannot be solved there gets none (the
+/// configuration check refuses such a stance).
+fn joint_rates(robot: &Robot, height: f64, footholds: &[Vec3]) -> [[[f64; 3]; 3]; MAX_LEGS] {
+    let X_WB = Pose::new(Mat3::identity(), Vec3::new(0.0, 0.0, height));
+    let h = 1e-3;
+    let mut rates = [[[0.0; 3]; 3]; MAX_LEGS];
+    let steps = [Vec3::new(h, 0.0, 0.0), Vec3::new(0.0, h, 0.0), Vec3::new(0.0, 0.0, h)];
+    for i in 0..robot.n_legs() {
+        for (axis, d) in steps.iter().enumerate() {
+            let solve = |p: Vec3| robot.legs()[i].inverse(i, &robot.legs()[i].R_BL.tr_mul(&(X_WB.inverse_transform_point(&p) - robot.legs()[i].p_BO)), robot.legs()[i].tibia_length);
+            if let (Ok(a), Ok(b)) = (solve(footholds[i] + d), solve(footholds[i] - d)) {
+                for j in 0..3 {
+                    rates[i][j][axis] = (a[j] - b[j]) / (2.0 * h);
+                }
+            }
+        }
+    }
+    rates
 }
 
 /// The radius (m) of the largest circle about each nominal foothold that every leg reaches,
@@ -456,7 +529,7 @@ impl Heading {
     }
 
     #[inline]
-    fn to_world(&self, p_H: &Vec3) -> Vec3 {
+    fn point_in_world(&self, p_H: &Vec3) -> Vec3 {
         Vec3::new(self.x + self.cos * p_H.x - self.sin * p_H.y, self.y + self.sin * p_H.x + self.cos * p_H.y, p_H.z)
     }
 
@@ -540,6 +613,60 @@ impl State {
     }
 }
 
+/// The half-planes n . p >= c (W) that the sway aims into: the edges of the next support
+/// polygon (`lines[..n_next_lines]`), then of the present one while a foot is in the air, each
+/// moved in by the margin aimed at.
+#[derive(Debug, Clone, Copy)]
+struct SwayRegion {
+    /// (legs lifting next, legs down) bitmasks it was made for
+    key: Option<(u32, u32)>,
+    lines: [([f64; 2], f64); 4 * MAX_LEGS],
+    n_lines: usize,
+    n_next_lines: usize,
+}
+
+impl SwayRegion {
+    const EMPTY: SwayRegion = SwayRegion { key: None, lines: [([0.0; 2], 0.0); 4 * MAX_LEGS], n_lines: 0, n_next_lines: 0 };
+
+    fn new(legs: &[LegMode], lifting: &[bool; MAX_LEGS], swinging: bool, shrink: f64) -> SwayRegion {
+        let mut region = SwayRegion::EMPTY;
+        let add = |points: &[[f64; 2]], region: &mut SwayRegion| {
+            let polygon = SupportPolygon::new(points);
+            if polygon.len < 3 {
+                return;
+            }
+            for e in 0..polygon.len {
+                let (nrm, a) = (polygon.inward[e], polygon.hull[e]);
+                region.lines[region.n_lines] = (nrm, nrm[0] * a[0] + nrm[1] * a[1] + shrink);
+                region.n_lines += 1;
+            }
+        };
+        let mut next_points = [[0.0f64; 2]; MAX_LEGS];
+        let mut now_points = [[0.0f64; 2]; MAX_LEGS];
+        let (mut n_next, mut n_now) = (0, 0);
+        for (i, mode) in legs.iter().enumerate() {
+            let (p, down) = match *mode {
+                LegMode::Stance { p_WF, .. } => (p_WF, true),
+                LegMode::Swing { p_WF, .. } => (p_WF, false),
+            };
+            if !lifting[i] {
+                next_points[n_next] = [p.x, p.y];
+                n_next += 1;
+            }
+            if down {
+                now_points[n_now] = [p.x, p.y];
+                n_now += 1;
+            }
+        }
+        add(&next_points[..n_next], &mut region);
+        region.n_next_lines = region.n_lines;
+        if swinging {
+            add(&now_points[..n_now], &mut region);
+        }
+        region
+    }
+}
+
 /// A candidate next step, all of it; committed only if feasible.
 #[derive(Clone, Copy)]
 struct Candidate {
@@ -609,6 +736,8 @@ pub struct Controller {
     /// the last command as clamped (non-finite fields of the next keep these)
     last_command: Command,
     legs: [LegMode; MAX_LEGS],
+    /// the sway's target region, kept while no leg lifts, lands or comes next
+    sway_region: SwayRegion,
     /// the phase at which each leg's lift-off came due, while it waits for the margin
     /// (infinite: not due)
     due: [f64; MAX_LEGS],
@@ -701,6 +830,7 @@ impl Controller {
             refused: None,
             last_command: command,
             legs,
+            sway_region: SwayRegion::EMPTY,
             due: [f64::INFINITY; MAX_LEGS],
             waiting: false,
             steps: 0,
@@ -828,10 +958,18 @@ impl Controller {
         v.forward = clamp(v.forward, -l.max_forward, l.max_forward, Clamps::SPEED, clamps);
         v.sideways = clamp(v.sideways, -l.max_sideways, l.max_sideways, Clamps::SPEED, clamps);
         v.turn = clamp(v.turn, -l.max_turn, l.max_turn, Clamps::SPEED, clamps);
-        let n = self.config.robot.n_legs();
-        let excess = twist_excess(&self.config.robot, &self.config.footholds[..n], l.max_stride, l.max_joint_speed, v, &self.gait, self.cycle_time);
-        if excess > 1.0 + 1e-12 {
-            *v = Twist { forward: v.forward / excess, sideways: v.sideways / excess, turn: v.turn / excess };
+        let share = speed_share(
+            &self.config.robot,
+            self.config.footholds(),
+            &self.config.joint_rates,
+            l.max_stride,
+            l.max_joint_speed,
+            v,
+            &self.gait,
+            self.cycle_time,
+        );
+        if share < 1.0 - 1e-12 {
+            *v = Twist { forward: v.forward * share, sideways: v.sideways * share, turn: v.turn * share };
             clamps.insert(Clamps::SPEED);
         }
 
@@ -843,7 +981,6 @@ impl Controller {
             *a = clamp(*a, -l.max_tilt, l.max_tilt, Clamps::POSTURE, clamps);
         }
         c.posture = BodyPosture::from_axes(axes);
-        c.step_height = clamp(c.step_height, 0.0, l.max_step_height, Clamps::GAIT, clamps);
 
         // a gait change: checked once, then waits for the next cycle start
         let (active, _) = self.pending.unwrap_or((self.gait, self.cycle_time));
@@ -857,6 +994,7 @@ impl Controller {
                 c.gait = active;
             }
         }
+        c.step_height = clamp(c.step_height, 0.0, l.max_step_height, Clamps::GAIT, clamps);
         c.cycle_time = clamp(c.cycle_time, self.config.min_cycle_time(&c.gait), f64::MAX, Clamps::GAIT, clamps);
         if c.gait != self.gait || c.cycle_time != self.cycle_time {
             self.pending = Some((c.gait, c.cycle_time));
@@ -870,7 +1008,7 @@ impl Controller {
     /// true when no foot is in the air and every foot is within `HOME` of its nominal place
     fn all_home(&self) -> bool {
         self.legs[..self.config.robot.n_legs()].iter().zip(self.config.footholds()).all(|(mode, p_HF)| match mode {
-            LegMode::Stance { p_WF, .. } => (self.heading.to_world(p_HF) - p_WF).xy().norm() < HOME,
+            LegMode::Stance { p_WF, .. } => (self.heading.point_in_world(p_HF) - p_WF).xy().norm() < HOME,
             LegMode::Swing { .. } => false,
         })
     }
@@ -878,13 +1016,14 @@ impl Controller {
     /// The sway (in H, m) that puts the nominal COG `min_margin + sway_buffer` inside the
     /// support of the legs that will be down at the next lift-off, and inside the present
     /// support while a foot is in the air: the nearest such point, or none needed.
-    fn sway(&self, posture: &BodyPosture, walking: bool) -> [f64; 2] {
+    fn sway(&mut self, posture: &BodyPosture, walking: bool) -> [f64; 2] {
         let n = self.config.robot.n_legs();
-        let l = &self.config.limits;
+        let l = self.config.limits;
         let mut lifting = [false; MAX_LEGS];
         let mut swinging = false;
         if walking {
-            // the group of the next lift-off among the legs on the ground
+            // the legs due first, else the group of the next lift-off among the legs down
+            let first = self.due[..n].iter().cloned().fold(f64::INFINITY, f64::min);
             let mut next = f64::INFINITY;
             for i in 0..n {
                 match self.legs[i] {
@@ -898,7 +1037,6 @@ impl Controller {
             for i in 0..n {
                 if let LegMode::Stance { .. } = self.legs[i] {
                     let start = self.gait.swing_start(i);
-                    let first = self.due[..n].iter().cloned().fold(f64::INFINITY, f64::min);
                     lifting[i] = if first.is_finite() {
                         self.due[i] == first
                     } else {
@@ -907,44 +1045,20 @@ impl Controller {
                 }
             }
         }
-        // the half-planes n . p >= c of both polygons, shrunk by the margin aimed at
-        let shrink = l.min_margin + l.sway_buffer;
-        let mut lines = [([0.0f64; 2], 0.0f64); 4 * MAX_LEGS];
-        let mut n_lines = 0;
-        let add = |points: &[[f64; 2]], lines: &mut [([f64; 2], f64)], n_lines: &mut usize| {
-            let polygon = SupportPolygon::new(points);
-            if polygon.len < 3 {
-                return;
-            }
-            for e in 0..polygon.len {
-                let (nrm, a) = (polygon.inward[e], polygon.hull[e]);
-                lines[*n_lines] = (nrm, nrm[0] * a[0] + nrm[1] * a[1] + shrink);
-                *n_lines += 1;
-            }
-        };
-        let mut next_points = [[0.0f64; 2]; MAX_LEGS];
-        let mut now_points = [[0.0f64; 2]; MAX_LEGS];
-        let (mut n_next, mut n_now) = (0, 0);
+        // the region changes only when a leg lifts, lands or comes next: kept until then (the
+        // footholds of the feet in the air as they were planned when it was made)
+        let mut key = (0u32, 0u32);
         for i in 0..n {
-            let (p, down) = match self.legs[i] {
-                LegMode::Stance { p_WF, .. } => (p_WF, true),
-                LegMode::Swing { p_WF, .. } => (p_WF, false),
-            };
-            if !lifting[i] {
-                next_points[n_next] = [p.x, p.y];
-                n_next += 1;
-            }
-            if down {
-                now_points[n_now] = [p.x, p.y];
-                n_now += 1;
-            }
+            key.0 |= (lifting[i] as u32) << i;
+            key.1 |= (matches!(self.legs[i], LegMode::Stance { .. }) as u32) << i;
         }
-        add(&next_points[..n_next], &mut lines, &mut n_lines);
-        let n_next_lines = n_lines;
-        if swinging {
-            add(&now_points[..n_now], &mut lines, &mut n_lines);
+        if self.sway_region.key != Some(key) {
+            self.sway_region = SwayRegion::new(&self.legs[..n], &lifting, swinging, l.min_margin + l.sway_buffer);
+            self.sway_region.key = Some(key);
         }
-        let p_W = self.heading.to_world(&Vec3::new(posture.x, posture.y, 0.0));
+        let region = &self.sway_region;
+        let (lines, n_lines, n_next_lines) = (&region.lines, region.n_lines, region.n_next_lines);
+        let p_W = self.heading.point_in_world(&Vec3::new(posture.x, posture.y, 0.0));
         let p0 = [p_W.x, p_W.y];
         // both, else the present support alone while a foot is in the air, else the next one
         let target = nearest_feasible(&lines[..n_lines], p0)
@@ -1041,7 +1155,7 @@ impl Controller {
         } else {
             self.R_HB
         };
-        let p_WB = heading.to_world(&Vec3::new(posture[0].value, posture[1].value, posture[2].value));
+        let p_WB = heading.point_in_world(&Vec3::new(posture[0].value, posture[1].value, posture[2].value));
         let X_WB = Pose::new(heading.rotation() * R_HB, p_WB);
 
         // the phase clock, a gait change at a cycle start, lift-offs and touchdowns
@@ -1098,7 +1212,7 @@ impl Controller {
                 due[i] = due[i].min(b);
             }
             // stopping: a foot already at its place stays down
-            if due[i].is_finite() && stopping && (self.heading.to_world(&self.config.footholds[i]) - here).xy().norm() < HOME {
+            if due[i].is_finite() && stopping && (self.heading.point_in_world(&self.config.footholds[i]) - here).xy().norm() < HOME {
                 due[i] = f64::INFINITY;
             }
         }
@@ -1140,6 +1254,11 @@ impl Controller {
         }
 
         // every leg's joint angles
+        let still = X_WB == self.state.X_WB;
+        let mut was_down = [false; MAX_LEGS];
+        for i in 0..n {
+            was_down[i] = matches!(self.legs[i], LegMode::Stance { .. });
+        }
         let radius = robot.foot().radius();
         let mut q = [[0.0; 3]; MAX_LEGS];
         let mut contacts = [Vec3::zeros(); MAX_LEGS];
@@ -1150,6 +1269,10 @@ impl Controller {
             let leg = &robot.legs()[i];
             let placement = LegPlacement::new(leg, &X_WB);
             let (qi, contact) = match legs[i] {
+                // a foot that stays down under a body that stays put stays as it is (the
+                // iterations would move it by round-off)
+                LegMode::Stance { contact: Some(c), .. } if still && was_down[i] => (c.q, c.p_WA),
+                LegMode::Stance { .. } if still && was_down[i] => (self.state.q[i], self.state.contacts[i]),
                 LegMode::Stance { p_WF, contact, centre_step } => {
                     if self.rolls {
                         let next = match contact {
@@ -1269,7 +1392,7 @@ impl Controller {
             sh * moved[0] + ch * moved[1] + s * p_HF.x + c * p_HF.y,
             0.0,
         );
-        heading.to_world(&p)
+        heading.point_in_world(&p)
     }
 
     fn commit(&mut self, c: &Candidate, progress: [f64; 3], sway: [f64; 2]) {

@@ -440,3 +440,23 @@ fn bad_configurations_are_refused_with_typed_errors() {
     assert!(l.max_stride > 0.03 && l.max_stride < 0.3, "stride {}", l.max_stride);
     assert!(l.max_forward > 0.1 && l.max_forward < 1.0, "speed {}", l.max_forward);
 }
+
+#[test]
+fn walking_forward_or_turning_at_the_derived_speed_limits_is_never_clamped() {
+    // the defaults come from the stride and the swing's coxa speed (docs/controller.md): at
+    // them, nothing else may stop the walk
+    for kind in GaitKind::ALL {
+        let config = hexapod(Correction::Rolling, kind);
+        let l = config.limits;
+        for (forward, turn) in [(l.max_forward, 0.0), (0.0, l.max_turn)] {
+            let mut controller = Controller::new(&config).unwrap();
+            let go = walking(&config, forward, 0.0, turn);
+            for _ in 0..6000 {
+                let s = controller.step(&go, None);
+                assert!(s.clamps.is_empty(), "{} at ({forward}, {turn}): {:?}", kind.name(), s.clamps.names().collect::<Vec<_>>());
+            }
+            let s = controller.state();
+            assert_eq!((s.twist.forward, s.twist.turn), (forward, turn));
+        }
+    }
+}
