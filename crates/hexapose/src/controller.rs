@@ -738,6 +738,8 @@ pub struct Controller {
     legs: [LegMode; MAX_LEGS],
     /// the sway's target region, kept while no leg lifts, lands or comes next
     sway_region: SwayRegion,
+    /// the last `speed_share` and the (velocity, duty, cycle time) it was for
+    speed_share: Option<((Twist, f64, f64), f64)>,
     /// the phase at which each leg's lift-off came due, while it waits for the margin
     /// (infinite: not due)
     due: [f64; MAX_LEGS],
@@ -831,6 +833,7 @@ impl Controller {
             last_command: command,
             legs,
             sway_region: SwayRegion::EMPTY,
+            speed_share: None,
             due: [f64::INFINITY; MAX_LEGS],
             waiting: false,
             steps: 0,
@@ -898,22 +901,13 @@ impl Controller {
 
         let goal = [command.twist.forward, command.twist.sideways, command.twist.turn];
         let targets = StepTargets { twist, posture, goal, walking, step_height: command.step_height };
-        let chosen = self.back_off(&targets, &mut clamps);
-        match chosen {
-            Some((progress, candidate)) => {
-                if candidate.deferred {
-                    clamps.insert(Clamps::MARGIN);
-                }
-                self.commit(&candidate, progress, sway)
+        if !self.back_off(&targets, &mut clamps, sway) {
+            clamps.insert(Clamps::HOLD);
+            self.twist = [Follower::default(); 3];
+            for f in self.posture.iter_mut() {
+                f.rate = 0.0;
             }
-            None => {
-                clamps.insert(Clamps::HOLD);
-                self.twist = [Follower::default(); 3];
-                for f in self.posture.iter_mut() {
-                    f.rate = 0.0;
-                }
-                self.state.progress = [0.0; 3];
-            }
+            self.state.progress = [0.0; 3];
         }
         self.steps += 1;
         self.state.time = self.steps as f64 * dt;
@@ -958,16 +952,26 @@ impl Controller {
         v.forward = clamp(v.forward, -l.max_forward, l.max_forward, Clamps::SPEED, clamps);
         v.sideways = clamp(v.sideways, -l.max_sideways, l.max_sideways, Clamps::SPEED, clamps);
         v.turn = clamp(v.turn, -l.max_turn, l.max_turn, Clamps::SPEED, clamps);
-        let share = speed_share(
-            &self.config.robot,
-            self.config.footholds(),
-            &self.config.joint_rates,
-            l.max_stride,
-            l.max_joint_speed,
-            v,
-            &self.gait,
-            self.cycle_time,
-        );
+        // the share depends on the velocity, the gait's duty and the cycle only: kept while
+        // they stay
+        let key = (*v, self.gait.duty(), self.cycle_time);
+        let share = match self.speed_share {
+            Some((k, share)) if k == key => share,
+            _ => {
+                let share = speed_share(
+                    &self.config.robot,
+                    self.config.footholds(),
+                    &self.config.joint_rates,
+                    l.max_stride,
+                    l.max_joint_speed,
+                    v,
+                    &self.gait,
+                    self.cycle_time,
+                );
+                self.speed_share = Some((key, share));
+                share
+            }
+        };
         if share < 1.0 - 1e-12 {
             *v = Twist { forward: v.forward * share, sideways: v.sideways * share, turn: v.turn * share };
             clamps.insert(Clamps::SPEED);
@@ -1079,10 +1083,14 @@ impl Controller {
     /// slowed (so that an unreachable posture does not stop the walk), the body slowed (the
     /// posture in full, then held), the phase slowed (the body still; posture in full, then
     /// held), the posture slowed alone; last, everything still. The first failure's cause is
-    /// reported. None: not even holding still is feasible.
-    fn back_off(&self, targets: &StepTargets, clamps: &mut Clamps) -> Option<([f64; 3], Candidate)> {
+    /// reported. The step chosen is committed; false: not even holding still is feasible.
+    fn back_off(&mut self, targets: &StepTargets, clamps: &mut Clamps, sway: [f64; 2]) -> bool {
+        // each candidate is committed where it is made: it is large (every leg's state)
         let first = match self.candidate(targets, [1.0; 3], true) {
-            Ok(c) => return Some(([1.0; 3], c)),
+            Ok(c) => {
+                self.commit(&c, [1.0; 3], sway, clamps);
+                return true;
+            }
             Err(cause) => cause,
         };
         clamps.insert(first);
@@ -1107,11 +1115,18 @@ impl Controller {
                     Err(_) => hi = mid,
                 }
             }
-            return Some((schedule(lo), best));
+            self.commit(&best, schedule(lo), sway, clamps);
+            return true;
         }
         // the swinging feet's footholds move even when nothing else does: without that, the
         // state as it was
-        self.candidate(targets, [0.0; 3], false).ok().map(|c| ([0.0; 3], c))
+        match self.candidate(targets, [0.0; 3], false) {
+            Ok(c) => {
+                self.commit(&c, [0.0; 3], sway, clamps);
+                true
+            }
+            Err(_) => false,
+        }
     }
 
     /// The step with `progress` = (body, phase, posture) shares done; Err: why it is not
@@ -1395,7 +1410,10 @@ impl Controller {
         heading.point_in_world(&p)
     }
 
-    fn commit(&mut self, c: &Candidate, progress: [f64; 3], sway: [f64; 2]) {
+    fn commit(&mut self, c: &Candidate, progress: [f64; 3], sway: [f64; 2], clamps: &mut Clamps) {
+        if c.deferred {
+            clamps.insert(Clamps::MARGIN);
+        }
         let n = self.config.robot.n_legs();
         self.heading = c.heading;
         self.twist = c.twist;
