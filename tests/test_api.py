@@ -155,7 +155,9 @@ def test_errors_are_typed_with_numbers_and_named_legs(robot):
 def test_invalid_contact_is_raised_when_the_tibia_points_up():
     # a knee-down leg reaching a foothold above its femur joint: the tibia points upward
     text = hexapose.Robot.default().spec.text.replace('knee = "up"', 'knee = "down"')
-    spec = hexapose.robot_file.parse_robot_toml(text.replace("tibia_limits_deg = [-170.0, 0.0]", "tibia_limits_deg = [0.0, 170.0]"))
+    text = text.replace("tibia_limits_deg = [-170.0, 0.0]", "tibia_limits_deg = [0.0, 170.0]")
+    # the knee-down stance bends the femur down past the knee-up limits
+    spec = hexapose.robot_file.parse_robot_toml(text.replace("femur_limits_deg = [-90.0, 90.0]", "femur_limits_deg = [-170.0, 90.0]"))
     robot = hexapose.Robot(spec)
     # feet 0.3 m out from the femur joints and 0.05 m above them: the knee-down tibia
     # then rises about 33 deg above the horizontal

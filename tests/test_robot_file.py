@@ -39,12 +39,12 @@ foot = 0.01
 
 [stance]
 body_position = [0.0, 0.0, 0.2]
-body_attitude_deg = [10.0, -20.0, 30.0]
+body_attitude_deg = [4.0, -2.0, 3.0]
 attitude_convention = "ypr"
 
 [stance.footholds]
 A = [0.1, -0.2, 0.0]
-B = [0.1, 0.2, 0.0]
+B = [0.1, 0.24, 0.0]
 
 [servo]
 kp = 100.0
@@ -71,7 +71,7 @@ femur_length = 0.11
 tibia_length = 0.20
 knee = "down"
 coxa_limits_deg = [-30.0, 30.0]
-femur_limits_deg = [-70.0, 75.0]
+femur_limits_deg = [-100.0, 75.0]
 tibia_limits_deg = [0.0, 150.0]
 """
 
@@ -94,13 +94,13 @@ def nine_legs(text: str) -> str:
     leg_b = text[text.index("[[legs]]", _LEG_B - 20):]
     extra = "".join("\n" + leg_b.replace('"B"', f'"X{i}"') for i in range(7))
     footholds = "".join(f"X{i} = [0.0, 0.3, 0.0]\n" for i in range(7))
-    text = text.replace("B = [0.1, 0.2, 0.0]\n", "B = [0.1, 0.2, 0.0]\n" + footholds)
+    text = text.replace("B = [0.1, 0.24, 0.0]\n", "B = [0.1, 0.24, 0.0]\n" + footholds)
     return text + extra
 
 
 def no_legs(text: str) -> str:
     head = text[: text.index("[[legs]]")]
-    head = head.replace("A = [0.1, -0.2, 0.0]\nB = [0.1, 0.2, 0.0]\n", "")
+    head = head.replace("A = [0.1, -0.2, 0.0]\nB = [0.1, 0.24, 0.0]\n", "")
     return head.replace("schema = 1\n", "schema = 1\nlegs = []\n")
 
 
@@ -163,19 +163,19 @@ BAD_FILES = [
     ("leg name with a space", replace_once('name = "A"', 'name = "A leg"'),
      "legs[0].name", "must be 1 to 32 characters"),
     ("zero femur", replace_once("femur_length = 0.10", "femur_length = 0.0"),
-     "legs[0].femur_length", "must be > 0"),
+     "legs[0].femur_length", "outside the plausible range"),
     ("negative tibia", replace_once("tibia_length = 0.20", "tibia_length = -0.2", _LEG_B),
-     "legs[1].tibia_length", "must be > 0"),
+     "legs[1].tibia_length", "outside the plausible range"),
     ("negative coxa", replace_once("coxa_length = 0.03", "coxa_length = -0.01"),
-     "legs[0].coxa_length", "must be >= 0"),
-    ("zero body mass", replace_once("body = 1.0", "body = 0"), "masses.body", "must be > 0"),
-    ("negative servo gain", replace_once("kp = 100.0", "kp = -1.0"), "servo.kp", "must be > 0"),
+     "legs[0].coxa_length", "outside the plausible range"),
+    ("zero body mass", replace_once("body = 1.0", "body = 0"), "masses.body", "outside the plausible range"),
+    ("negative servo gain", replace_once("kp = 100.0", "kp = -1.0"), "servo.kp", "outside the plausible range"),
     ("foot radius equal to the tibia", replace_once("radius = 0.01", "radius = 0.2"),
      "legs[0].tibia_length", "must exceed the foot radius"),
     ("foot radius beyond the tibia", replace_once("radius = 0.01", "radius = 0.5"),
      "legs[0].tibia_length", "must exceed the foot radius"),
-    ("inverted limits", replace_once("femur_limits_deg = [-70.0, 75.0]",
-                                     "femur_limits_deg = [75.0, -70.0]", _LEG_B),
+    ("inverted limits", replace_once("femur_limits_deg = [-100.0, 75.0]",
+                                     "femur_limits_deg = [75.0, -100.0]", _LEG_B),
      "legs[1].femur_limits_deg", "min < max"),
     ("equal limits", replace_once("coxa_limits_deg = [-45.0, 45.0]", "coxa_limits_deg = [10, 10]"),
      "legs[0].coxa_limits_deg", "min < max"),
@@ -191,10 +191,10 @@ BAD_FILES = [
      "legs[0].mount_yaw_deg", "must be finite"),
     ("duplicate leg names", replace_once('name = "B"', 'name = "A"', _LEG_B - 10),
      "legs[1].name", "duplicate leg name 'A'"),
-    ("foothold missing for a leg", replace_once("B = [0.1, 0.2, 0.0]\n", ""),
+    ("foothold missing for a leg", replace_once("B = [0.1, 0.24, 0.0]\n", ""),
      "stance.footholds.B", "missing key"),
-    ("foothold for an unknown leg", replace_once("B = [0.1, 0.2, 0.0]",
-                                                 "B = [0.1, 0.2, 0.0]\nC = [0.0, 0.0, 0.0]"),
+    ("foothold for an unknown leg", replace_once("B = [0.1, 0.24, 0.0]",
+                                                 "B = [0.1, 0.24, 0.0]\nC = [0.0, 0.0, 0.0]"),
      "stance.footholds.C", "names no leg"),
     ("unknown foot shape", replace_once('shape = "sphere"', 'shape = "cube"'),
      "foot.shape", "unknown value 'cube'"),
@@ -256,7 +256,7 @@ def test_missing_file_is_reported_with_its_path(tmp_path):
 
 
 def test_parse_from_string_names_the_given_source_in_errors():
-    with pytest.raises(RobotFileError, match=r"^my-robot: legs\[0\]\.femur_length: must be > 0"):
+    with pytest.raises(RobotFileError, match=r"^my-robot: legs\[0\]\.femur_length: 0.0 m is outside"):
         parse_robot_toml(GOOD.replace("femur_length = 0.10", "femur_length = 0.0", 1),
                          source="my-robot")
 
@@ -269,8 +269,8 @@ def test_degrees_in_file_become_radians_in_spec():
     np.testing.assert_allclose(
         a.limits, np.radians([[-45.0, 45.0], [-80.0, 85.0], [-160.0, 0.0]]), rtol=0, atol=1e-15)
     np.testing.assert_allclose(
-        b.limits, np.radians([[-30.0, 30.0], [-70.0, 75.0], [0.0, 150.0]]), rtol=0, atol=1e-15)
-    np.testing.assert_allclose(spec.stance.body_attitude, np.radians([10.0, -20.0, 30.0]),
+        b.limits, np.radians([[-30.0, 30.0], [-100.0, 75.0], [0.0, 150.0]]), rtol=0, atol=1e-15)
+    np.testing.assert_allclose(spec.stance.body_attitude, np.radians([4.0, -2.0, 3.0]),
                                rtol=0, atol=1e-15)
     # lengths and positions are already SI and pass through unchanged
     np.testing.assert_array_equal(a.p_BO, [0.1, -0.05, 0.01])
@@ -279,11 +279,11 @@ def test_degrees_in_file_become_radians_in_spec():
 
 
 def test_footholds_follow_leg_order_not_table_order():
-    swapped = GOOD.replace("A = [0.1, -0.2, 0.0]\nB = [0.1, 0.2, 0.0]\n",
-                           "B = [0.1, 0.2, 0.0]\nA = [0.1, -0.2, 0.0]\n")
+    swapped = GOOD.replace("A = [0.1, -0.2, 0.0]\nB = [0.1, 0.24, 0.0]\n",
+                           "B = [0.1, 0.24, 0.0]\nA = [0.1, -0.2, 0.0]\n")
     assert swapped != GOOD
     spec = parse_robot_toml(swapped)
-    np.testing.assert_array_equal(spec.stance.footholds, [[0.1, -0.2, 0.0], [0.1, 0.2, 0.0]])
+    np.testing.assert_array_equal(spec.stance.footholds, [[0.1, -0.2, 0.0], [0.1, 0.24, 0.0]])
     assert spec.stance.footholds.shape == (2, 3)
 
 

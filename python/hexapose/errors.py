@@ -19,6 +19,7 @@ __all__ = [
     "InvalidRobotError",
     "InvalidWalkError",
     "UnstableWalkError",
+    "LimitError",
 ]
 
 
@@ -109,3 +110,17 @@ class UnstableWalkError(HexaposeError):
     time_s: float
     margin_m: float
     required_m: float
+
+
+class LimitError(HexaposeError):
+    """An input asks for more than one of hexapose's limits allows (hexapose.limits): too
+    many trajectory samples, too many simulation steps. The message says which limit, the
+    value asked, the limit, why it exists and what would pass.
+
+    Attributes: limit (the limit's name, e.g. "MAX_SAMPLES"), value (what was asked),
+    maximum (the limit); samples limits also duration_s and rate_hz.
+    """
+
+    limit: str
+    value: float
+    maximum: float

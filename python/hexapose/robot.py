@@ -16,8 +16,9 @@ import numpy as np
 
 from . import _core
 from .errors import HexaposeError, ShapeError
+from .limits import MAX_SAMPLES, check_samples
 from .pose import Pose
-from .robot_file import RobotSpec, load_robot_file
+from .robot_file import RobotSpec, load_robot_file, native_robot
 from .robots import DEFAULT_ROBOT, packaged_robot_names, packaged_robot_path
 from .trajectory import Trajectory, plan
 
@@ -110,18 +111,7 @@ class Robot:
 
     def __init__(self, spec: RobotSpec) -> None:
         self.spec = spec
-        legs = [
-            (
-                leg.name,
-                [float(x) for x in leg.p_BO],
-                float(leg.mount_yaw),
-                [leg.coxa_length, leg.femur_length, leg.tibia_length],
-                leg.knee,
-                [[float(a), float(b)] for a, b in leg.limits],
-            )
-            for leg in spec.legs
-        ]
-        self._native = _core.Robot(legs, spec.foot.shape, float(spec.foot.radius))
+        self._native = native_robot(spec)
         stance = spec.stance
         self._stance_pose = Pose.from_euler(stance.body_position, stance.body_attitude, stance.attitude_convention)
         footholds = np.array(stance.footholds, dtype=np.float64)
@@ -228,9 +218,17 @@ class Robot:
             return self._native.solve(pose.position, pose.rotation, p_WF, points, normals, correction)
         start = self._stance_pose if start_pose is None else start_pose
         angle = float(np.linalg.norm(Pose(start.position, start.rotation.T @ pose.rotation).rotvec()))
-        distance = float(np.linalg.norm(pose.position - start.position))
-        steps = max(1, math.ceil(max(angle / _ROLLING_STEP_RAD, distance / _ROLLING_STEP_M)))
-        path = plan(start, pose, 1.0, float(steps), profile="linear", rotation="slerp")
+        distance = math.dist(pose.position, start.position)  # inf, not an overflow warning
+        steps = max(angle / _ROLLING_STEP_RAD, distance / _ROLLING_STEP_M)  # inf, NaN possible
+        if not steps < MAX_SAMPLES - 1:
+            # 10^6 steps of 0.1 mm is 100 m: no leg of a plausible robot reaches that far, and
+            # the core's inverse kinematics says by how much; the limit only if it does reach
+            self._native.solve(pose.position, pose.rotation, p_WF, points, normals, "none")
+            check_samples(f"the rolling path from the start pose to this pose ({distance:.4g} m, "
+                          f"{math.degrees(angle):.4g} deg, in steps of at most {_ROLLING_STEP_M * 1e3:g} mm "
+                          f"and {_ROLLING_STEP_RAD * 1e3:g} mrad)", steps + 1,
+                          "give a pose nearer the start pose, or a start_pose nearer this one")
+        path = plan(start, pose, 1.0, float(max(1, math.ceil(steps))), profile="linear", rotation="slerp")
         return self._native.solve_path(path.positions, path.rotations, p_WF, points, normals, "rolling")[-1]
 
     def solve_trajectory(

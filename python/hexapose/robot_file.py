@@ -17,6 +17,9 @@ comments are its reference; in short:
                knee, coxa/femur/tibia_limits_deg
 
 Degrees exist only in the file (keys ending in `_deg`); every spec field is SI.
+Numbers must lie in plausible ranges (hexapose.limits: lengths 1 mm to 10 m, masses 1 g to
+1000 kg, ...), and the stance must stand: at load the core's own inverse kinematics solves
+it, and a leg that cannot reach its foothold or would break a joint limit is refused.
 Every problem is reported as a `RobotFileError` naming the file, the dotted key
 (e.g. `legs[2].femur_length`) and what is wrong, in one line, because a builder
 editing the file by hand needs to find the line to fix without reading code.
@@ -24,6 +27,7 @@ editing the file by hand needs to find the line to fix without reading code.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import pathlib
 import re
@@ -33,8 +37,12 @@ from typing import Any, NoReturn
 
 import numpy as np
 
-from .errors import HexaposeError
+from . import _core
+from .errors import (HexaposeError, InvalidContactError, JointLimitError, NotConvergedError,
+                     UnreachableError)
 from .files import read_text_file
+from .limits import (ANGLE_MAX_DEG, LENGTH_RANGE_M, MASS_RANGE_KG, POSITION_MAX_M, SERVO_RANGES,
+                     TOTAL_MASS_MAX_KG, WORLD_MAX_M)
 
 __all__ = [
     "RobotFileError",
@@ -54,6 +62,7 @@ __all__ = [
     "DEFAULT_SERVO",
     "load_robot_file",
     "parse_robot_toml",
+    "native_robot",
 ]
 
 SCHEMA_VERSION = 1
@@ -69,6 +78,9 @@ SERVO_PROTOCOLS = {
     "maestro": ((0, 23), (256, 16320)),
     "lx16a": ((0, 253), (0, 1000)),
 }
+
+# m: a stance foothold this far off the ground z = 0 is not on it
+_ON_GROUND_TOLERANCE_M = 1e-6
 
 # leg names become parts of URDF/MJCF identifiers and file columns, so keep
 # them to characters every consumer accepts without escaping
@@ -250,8 +262,12 @@ def _parse(text: str, label: str, source: pathlib.Path | None) -> RobotSpec:
     calibration = (_parse_calibration(v, v.table(doc, "calibration"),
                                       tuple(leg.name for leg in legs))
                    if "calibration" in doc else None)
+    total = masses.body + len(legs) * (masses.coxa + masses.femur + masses.tibia + masses.foot)
+    if total > TOTAL_MASS_MAX_KG:
+        v.fail("masses", f"the robot weighs {total:g} kg in all (body and {len(legs)} legs), above the "
+                         f"{TOTAL_MASS_MAX_KG:g} kg hexapose simulates")
 
-    return RobotSpec(
+    spec = RobotSpec(
         name=name,
         description=description,
         legs=legs,
@@ -263,6 +279,60 @@ def _parse(text: str, label: str, source: pathlib.Path | None) -> RobotSpec:
         text=text,
         calibration=calibration,
     )
+    _check_stance(v, spec)
+    return spec
+
+
+def native_robot(spec: RobotSpec) -> "_core.Robot":
+    """The core's robot of `spec` (legs, limits, foot): its kinematics, for `Robot` and for the
+    stance check at load."""
+    legs = [
+        (
+            leg.name,
+            [float(x) for x in leg.p_BO],
+            float(leg.mount_yaw),
+            [leg.coxa_length, leg.femur_length, leg.tibia_length],
+            leg.knee,
+            [[float(a), float(b)] for a, b in leg.limits],
+        )
+        for leg in spec.legs
+    ]
+    return _core.Robot(legs, spec.foot.shape, float(spec.foot.radius))
+
+
+def _check_stance(v: _Validator, spec: RobotSpec) -> None:
+    """The stance stands: every foot reaches its foothold on the flat ground z = 0 within its
+    joint limits, by the core's inverse kinematics, with the tip on the foothold (`none`) and,
+    for round feet, with the contact there (`holonomic`, where every correction starts)."""
+    stance = spec.stance
+    R_WB = _core.euler_to_matrix(np.asarray(stance.body_attitude), stance.attitude_convention)
+    n = spec.n_legs
+    points, normals = np.zeros((n, 3)), np.tile([0.0, 0.0, 1.0], (n, 1))
+    where = "from stance.body_position and stance.body_attitude_deg"
+    for correction in ("none",) if spec.foot.shape == "point" else ("none", "holonomic"):
+        how = "its tip" if correction == "none" else "its contact point"
+        try:
+            native_robot(spec).solve(np.asarray(stance.body_position), R_WB,
+                                     np.asarray(stance.footholds), points, normals, correction)
+            continue
+        except HexaposeError as exc:
+            e = exc  # reported below, outside the handler: one error, no chained traceback
+        if isinstance(e, UnreachableError):
+            v.fail(f"stance.footholds.{e.leg_name}",
+                   f"leg {e.leg_name} cannot put {how} on its foothold {where}: out of its reach "
+                   f"(too far from, or too near, its femur joint) by {e.excess_m * 1e3:.2f} mm; move "
+                   "the foothold or the body, or change the leg's lengths")
+        if isinstance(e, JointLimitError):
+            lo, hi = math.degrees(e.min_rad), math.degrees(e.max_rad)
+            angle = math.degrees(e.angle_rad)
+            by = lo - angle if angle < lo else angle - hi
+            v.fail(f"legs[{e.leg}].{e.joint}_limits_deg",
+                   f"leg {e.leg_name} stands (stance.footholds.{e.leg_name}, {how} on it) with its "
+                   f"{e.joint} at {angle:.2f} deg, outside its limits [{lo:g}, {hi:g}] deg by "
+                   f"{by:.2f} deg; widen the limits or move the foothold")
+        if isinstance(e, (InvalidContactError, NotConvergedError)):
+            v.fail(f"stance.footholds.{e.leg_name}", f"the stance has no foot contact: {e}")
+        v.fail("stance", f"the stance cannot be solved: {e}")
 
 
 def _parse_foot(v: _Validator, t: dict[str, Any]) -> FootSpec:
@@ -275,25 +345,22 @@ def _parse_foot(v: _Validator, t: dict[str, Any]) -> FootSpec:
     else:
         if "radius" not in t:
             v.fail("foot.radius", f"missing key (required for a {shape} foot, in m)")
-        radius = v.positive(t, "foot.radius")
+        radius = v.in_range(t, "foot.radius", *LENGTH_RANGE_M, "m")
     return FootSpec(shape=shape, radius=float(radius))
 
 
 def _parse_masses(v: _Validator, t: dict[str, Any]) -> MassSpec:
     fields = ("body", "coxa", "femur", "tibia", "foot")
     v.keys(t, "masses", required=set(fields))
-    return MassSpec(**{f: v.positive(t, f"masses.{f}") for f in fields})
+    return MassSpec(**{f: v.in_range(t, f"masses.{f}", *MASS_RANGE_KG, "kg") for f in fields})
 
 
 def _parse_servo(v: _Validator, t: dict[str, Any]) -> ServoSpec:
     v.keys(t, "servo", optional={"kp", "damping", "armature", "max_torque"})
-    d = DEFAULT_SERVO
-    return ServoSpec(
-        kp=v.positive(t, "servo.kp") if "kp" in t else d.kp,
-        damping=v.non_negative(t, "servo.damping") if "damping" in t else d.damping,
-        armature=v.non_negative(t, "servo.armature") if "armature" in t else d.armature,
-        max_torque=v.positive(t, "servo.max_torque") if "max_torque" in t else d.max_torque,
-    )
+    units = {"kp": "N m/rad", "damping": "N m s/rad", "armature": "kg m^2", "max_torque": "N m"}
+    values = {key: v.in_range(t, f"servo.{key}", *SERVO_RANGES[key], units[key])
+              for key in units if key in t}
+    return dataclasses.replace(DEFAULT_SERVO, **values)
 
 
 def _parse_calibration(v: _Validator, t: dict[str, Any],
@@ -303,7 +370,7 @@ def _parse_calibration(v: _Validator, t: dict[str, Any],
            optional={"max_speed_deg_s"})
     protocol = v.choice(t, "calibration.protocol", tuple(SERVO_PROTOCOLS))
     (id_lo, id_hi), (dev_lo, dev_hi) = SERVO_PROTOCOLS[protocol]
-    units_per_turn = v.positive(t, "calibration.units_per_turn")
+    units_per_turn = v.in_range(t, "calibration.units_per_turn", 1.0, 1e7, "units")
     lo, hi = v.int_vector(t, "calibration.device_limits", 2)
     if not dev_lo <= lo < hi <= dev_hi:
         v.fail("calibration.device_limits",
@@ -312,7 +379,7 @@ def _parse_calibration(v: _Validator, t: dict[str, Any],
     centre = v.integer(t, "calibration.centre")
     if not lo <= centre <= hi:
         v.fail("calibration.centre", f"{centre} is outside device_limits [{lo}, {hi}]")
-    max_speed = (math.radians(v.positive(t, "calibration.max_speed_deg_s"))
+    max_speed = (math.radians(v.in_range(t, "calibration.max_speed_deg_s", 1e-3, 1e5, "deg/s"))
                  if "max_speed_deg_s" in t else None)
 
     lt = v.per_leg_table(t, "calibration.legs", leg_names, "its servos")
@@ -335,7 +402,7 @@ def _parse_calibration(v: _Validator, t: dict[str, Any],
         for j, d in enumerate(direction):
             if d not in (1, -1):
                 v.fail(f"{k}.direction[{j}]", f"must be 1 or -1, got {d}")
-        offset = (tuple(math.radians(a) for a in v.vector(x, f"{k}.zero_offset_deg", 3))
+        offset = (tuple(math.radians(a) for a in v.angles(x, f"{k}.zero_offset_deg", 3))
                   if "zero_offset_deg" in x else (0.0, 0.0, 0.0))
         centres = v.int_vector(x, f"{k}.centre", 3) if "centre" in x else (centre,) * 3
         for j, c in enumerate(centres):
@@ -374,11 +441,14 @@ def _parse_legs(v: _Validator, doc: dict[str, Any], foot: FootSpec) -> tuple[Leg
             v.fail(f"{k}.name", f"duplicate leg name {name!r} (also legs[{seen[name]}].name)")
         seen[name] = i
 
-        p_BO = v.vector(t, f"{k}.root_position", 3)
-        mount_yaw = math.radians(v.number(t, f"{k}.mount_yaw_deg"))
-        coxa = v.non_negative(t, f"{k}.coxa_length")
-        femur = v.positive(t, f"{k}.femur_length")
-        tibia = v.positive(t, f"{k}.tibia_length")
+        p_BO = v.vector(t, f"{k}.root_position", 3, bound=POSITION_MAX_M)
+        mount_yaw = math.radians(v.in_range(t, f"{k}.mount_yaw_deg", -ANGLE_MAX_DEG, ANGLE_MAX_DEG, "deg"))
+        # a coxa of 0 is allowed: the coxa and femur axes then meet
+        coxa = v.number(t, f"{k}.coxa_length")
+        if coxa != 0.0:
+            coxa = v.in_range(t, f"{k}.coxa_length", *LENGTH_RANGE_M, "m", also="or 0")
+        femur = v.in_range(t, f"{k}.femur_length", *LENGTH_RANGE_M, "m")
+        tibia = v.in_range(t, f"{k}.tibia_length", *LENGTH_RANGE_M, "m")
         # the foot centre sits at s = L3 - R on the tibia; it must lie past the knee
         if foot.radius >= tibia:
             v.fail(f"{k}.tibia_length",
@@ -388,7 +458,7 @@ def _parse_legs(v: _Validator, doc: dict[str, Any], foot: FootSpec) -> tuple[Leg
         limits_deg = np.empty((3, 2))
         for row, joint in enumerate(("coxa", "femur", "tibia")):
             jk = f"{k}.{joint}_limits_deg"
-            lo, hi = v.vector(t, jk, 2)
+            lo, hi = v.angles(t, jk, 2)
             if not lo < hi:
                 v.fail(jk, f"[min, max] must have min < max, got [{lo!r}, {hi!r}]")
             limits_deg[row] = (lo, hi)
@@ -409,12 +479,19 @@ def _parse_legs(v: _Validator, doc: dict[str, Any], foot: FootSpec) -> tuple[Leg
 def _parse_stance(v: _Validator, t: dict[str, Any], leg_names: tuple[str, ...]) -> StanceSpec:
     v.keys(t, "stance",
            required={"body_position", "body_attitude_deg", "attitude_convention", "footholds"})
-    p_WB = v.vector(t, "stance.body_position", 3)
-    attitude_deg = v.vector(t, "stance.body_attitude_deg", 3)
+    p_WB = v.vector(t, "stance.body_position", 3, bound=WORLD_MAX_M)
+    if not p_WB[2] > 0.0:
+        v.fail("stance.body_position[2]", f"the body must stand above the ground z = 0, got {p_WB[2]!r} m")
+    attitude_deg = v.angles(t, "stance.body_attitude_deg", 3)
     convention = v.choice(t, "stance.attitude_convention", ATTITUDE_CONVENTIONS)
 
     ft = v.per_leg_table(t, "stance.footholds", leg_names, "a foothold")
-    p_WF = np.array([v.vector(ft, f"stance.footholds.{n}", 3, key=n) for n in leg_names])
+    p_WF = np.array([v.vector(ft, f"stance.footholds.{n}", 3, key=n, bound=WORLD_MAX_M)
+                     for n in leg_names])
+    for n, p in zip(leg_names, p_WF):
+        if abs(p[2]) > _ON_GROUND_TOLERANCE_M:
+            v.fail(f"stance.footholds.{n}[2]",
+                   f"a stance foothold is on the ground z = 0 (the simulation's and walking's), got {p[2]!r} m")
 
     return StanceSpec(
         body_position=_frozen(p_WB),
@@ -538,6 +615,20 @@ class _Validator:
             self.fail(dotted, f"must be > 0, got {f!r}")
         return f
 
+    def in_range(self, t: dict[str, Any], dotted: str, lo: float, hi: float, unit: str,
+                 also: str = "") -> float:
+        """A number in [lo, hi] (`also`: what else is allowed, for the message)."""
+        f = self.number(t, dotted)
+        if not lo <= f <= hi:
+            extra = f" {also}" if also else ""
+            self.fail(dotted, f"{f!r} {unit} is outside the plausible range {lo:g} to {hi:g} {unit}{extra} "
+                              "(hexapose.limits)")
+        return f
+
+    def angles(self, t: dict[str, Any], dotted: str, n: int) -> np.ndarray:
+        """`n` angles in degrees, each within +-ANGLE_MAX_DEG."""
+        return self.vector(t, dotted, n, bound=ANGLE_MAX_DEG, unit="deg")
+
     def non_negative(self, t: dict[str, Any], dotted: str) -> float:
         f = self.number(t, dotted)
         if not f >= 0.0:
@@ -555,11 +646,19 @@ class _Validator:
                 self.fail(f"{dotted}[{j}]", f"must be an integer, got {_type_name(e)}")
         return tuple(x)
 
-    def vector(self, t: dict[str, Any], dotted: str, n: int, key: str | None = None) -> np.ndarray:
-        # `key` is given when the leaf itself contains dots or is a leg name
+    def vector(self, t: dict[str, Any], dotted: str, n: int, key: str | None = None,
+               bound: float | None = None, unit: str = "m") -> np.ndarray:
+        # `key` is given when the leaf itself contains dots or is a leg name; `bound`: the
+        # largest |element| allowed (hexapose.limits)
         x = t[key if key is not None else self._leaf(dotted)]
         if not isinstance(x, list):
             self.fail(dotted, f"must be an array of {n} numbers, got {_type_name(x)}")
         if len(x) != n:
             self.fail(dotted, f"must be an array of {n} numbers, got {len(x)}")
-        return np.array([self._as_float(e, f"{dotted}[{j}]") for j, e in enumerate(x)])
+        out = np.array([self._as_float(e, f"{dotted}[{j}]") for j, e in enumerate(x)])
+        if bound is not None:
+            for j, e in enumerate(out):
+                if not abs(e) <= bound:
+                    self.fail(f"{dotted}[{j}]", f"{float(e)!r} {unit} is outside the plausible range -{bound:g} to "
+                                                f"{bound:g} {unit} (hexapose.limits)")
+        return out

@@ -75,6 +75,14 @@ fn build(py: Python<'_>, err: Error, leg_names: &[String]) -> PyResult<PyErr> {
             kwargs.set_item("required_m", required_m)?;
             "UnstableWalkError"
         }
+        Error::TooManySamples { duration_s, rate_hz, samples, limit } => {
+            kwargs.set_item("limit", "MAX_SAMPLES")?;
+            kwargs.set_item("value", samples)?;
+            kwargs.set_item("maximum", limit)?;
+            kwargs.set_item("duration_s", duration_s)?;
+            kwargs.set_item("rate_hz", rate_hz)?;
+            "LimitError"
+        }
         Error::InvalidGait { .. } | Error::InvalidWalk { .. } => "InvalidWalkError",
         Error::InvalidRobot { .. } => "InvalidRobotError",
         Error::LengthMismatch { .. } => "ShapeError",

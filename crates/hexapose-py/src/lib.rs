@@ -115,6 +115,7 @@ fn plan<'py>(
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("MAX_LEGS", hexapose::MAX_LEGS)?;
+    m.add("MAX_SAMPLES", hexapose::MAX_SAMPLES)?;
     m.add_class::<robot::PyRobot>()?;
     m.add_class::<robot::PyRollingTracker>()?;
     m.add_function(wrap_pyfunction!(euler_to_matrix, m)?)?;

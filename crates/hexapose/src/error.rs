@@ -55,6 +55,9 @@ pub enum Error {
     StatefulCorrection,
     /// An input slice has the wrong length (e.g. footholds for a different number of legs).
     LengthMismatch { what: &'static str, expected: usize, got: usize },
+    /// A trajectory of `duration_s` s sampled at `rate_hz` would have `samples` samples, more
+    /// than `limit` (`trajectory::MAX_SAMPLES`, which bounds the memory a trajectory takes).
+    TooManySamples { duration_s: f64, rate_hz: f64, samples: f64, limit: usize },
 }
 
 impl fmt::Display for Error {
@@ -101,6 +104,22 @@ impl fmt::Display for Error {
             Error::InvalidRobot { what } => write!(f, "invalid robot: {what}"),
             Error::LengthMismatch { what, expected, got } => {
                 write!(f, "{what}: expected {expected} entries, got {got}")
+            }
+            Error::TooManySamples { duration_s, rate_hz, samples, limit } => {
+                write!(
+                    f,
+                    "{duration_s} s at {rate_hz} Hz is {samples:.4e} samples, above the limit of {limit} \
+                     (MAX_SAMPLES, which bounds the memory a trajectory takes, about 2 kB a sample); "
+                )?;
+                // the largest rate and duration that stay within the limit (limit - 1 intervals);
+                // a rate below 1 Hz is no control rate, so then only the duration is suggested
+                let intervals = (limit - 1) as f64;
+                let rate = intervals / duration_s;
+                if rate >= 1.0 {
+                    write!(f, "lower the rate to at most {rate:.3} Hz or the duration to at most {:.3} s", intervals / rate_hz)
+                } else {
+                    write!(f, "shorten it to at most {:.3} s at this rate", intervals / rate_hz)
+                }
             }
         }
     }

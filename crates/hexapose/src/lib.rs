@@ -31,5 +31,5 @@ pub use leg::{JointAngles, KneeBranch, Leg};
 pub use math::wrap_angle;
 pub use pose::Pose;
 pub use rotation::{EulerConvention, Mat3, Vec3};
-pub use trajectory::{PosePath, Profile, RotationInterp, SampleTimes};
+pub use trajectory::{PosePath, Profile, RotationInterp, SampleTimes, MAX_SAMPLES};
 pub use walk::{Posture, StancePhase, Twist, VelocityChange, WalkPlanOut, WalkSolver, WalkSpec};

@@ -98,6 +98,15 @@ impl PosePath {
     }
 }
 
+/// The most samples a trajectory (a move, a walk, a rolling path) may have: 1000 s at 1 kHz.
+///
+/// Why: every sample is stored, and a sample costs about 0.7 kB in the core and numpy
+/// (pose, joint angles, the copies handed to Python) and about 1.5 kB more while the
+/// `hexapose plan` CSV or JSON text is built: 10^6 samples of the 6-legged robot measured 1.5
+/// GB of peak memory (CSV) and 1.9 GB (JSON). Checked before anything is allocated
+/// (`SampleTimes::new`), so an input such as a 10^9 Hz rate is an error, never an abort.
+pub const MAX_SAMPLES: usize = 1_000_000;
+
 /// t_k = min(k / rate, duration), k = 0 .. len-1: the control instants of a move.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SampleTimes {
@@ -114,9 +123,13 @@ impl SampleTimes {
         if !(duration >= 0.0) || !(rate > 0.0) {
             return Err(Error::InvalidRobot { what: "duration must be >= 0 and rate > 0" });
         }
-        // the tolerance keeps 4 s at 1 kHz at 4001 samples despite round-off in duration * rate
-        let steps = libm::ceil(duration * rate - 1e-9).max(0.0) as usize;
-        Ok(SampleTimes { duration, rate, len: steps + 1 })
+        // the tolerance keeps 4 s at 1 kHz at 4001 samples despite round-off in duration * rate;
+        // counted in floating point, so that no product overflows before the limit is checked
+        let steps = libm::ceil(duration * rate - 1e-9).max(0.0);
+        if !(steps < MAX_SAMPLES as f64) {
+            return Err(Error::TooManySamples { duration_s: duration, rate_hz: rate, samples: steps + 1.0, limit: MAX_SAMPLES });
+        }
+        Ok(SampleTimes { duration, rate, len: steps as usize + 1 })
     }
 
     pub fn len(&self) -> usize {

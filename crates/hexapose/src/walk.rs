@@ -134,8 +134,14 @@ impl<'a> WalkSpec<'a> {
 
     /// Enough room for every stance phase of every leg.
     pub fn phase_capacity(&self, n_legs: usize) -> usize {
-        let windows = libm::ceil((self.duration + self.cycle_time) / self.cycle_time) as usize + 1;
-        n_legs * (windows + 1)
+        // a valid walk (see `check`) swings for at least two control periods a cycle, so it
+        // has fewer gait windows than samples: bounding them by the sample count changes
+        // nothing for a valid walk and keeps the storage of an invalid one (a cycle time of
+        // 1e-300 s, NaN) within `MAX_SAMPLES` until `plan` refuses it
+        let most = self.sample_count().unwrap_or(0) as f64;
+        let windows = libm::ceil((self.duration + self.cycle_time) / self.cycle_time);
+        let windows = if windows >= 0.0 { windows.min(most) as usize } else { 0 };
+        n_legs * (windows + 2)
     }
 
     fn check(&self, robot: &Robot) -> Result<()> {

@@ -1,0 +1,72 @@
+//! Size limits: a trajectory or walk too long for memory is an error before anything is
+//! allocated, never an abort, whatever the numbers (huge, overflowing, at the edge).
+#![allow(non_snake_case)]
+
+mod common;
+use common::*;
+use hexapose::*;
+
+#[test]
+fn sample_times_at_the_limit_are_accepted_and_one_more_is_refused_with_the_numbers() {
+    let rate = 1000.0;
+    let at_limit = SampleTimes::new((MAX_SAMPLES - 1) as f64 / rate, rate).unwrap();
+    assert_eq!(at_limit.len(), MAX_SAMPLES);
+    match SampleTimes::new(MAX_SAMPLES as f64 / rate, rate) {
+        Err(Error::TooManySamples { duration_s, rate_hz, samples, limit }) => {
+            assert_eq!((duration_s, rate_hz, limit), (MAX_SAMPLES as f64 / rate, rate, MAX_SAMPLES));
+            assert_eq!(samples, (MAX_SAMPLES + 1) as f64);
+        }
+        other => panic!("{other:?}"),
+    }
+}
+
+#[test]
+fn huge_rates_and_durations_are_refused_without_overflow() {
+    // 1e9 Hz for the paper's 4 s (the `hexapose plan --rate 1e9` abort), and products that
+    // overflow a double or a usize
+    for (duration, rate) in [(4.0, 1e9), (1e9, 1000.0), (1e300, 1e300), (f64::MAX, 2.0)] {
+        let err = SampleTimes::new(duration, rate).unwrap_err();
+        assert!(matches!(err, Error::TooManySamples { limit: MAX_SAMPLES, .. }), "{duration} {rate}: {err:?}");
+        let message = err.to_string();
+        assert!(message.contains("MAX_SAMPLES") && message.contains("at most"), "{message}");
+    }
+    let path = paper_path();
+    assert!(matches!(path.times(1e9), Err(Error::TooManySamples { .. })));
+}
+
+#[test]
+fn the_limit_error_suggests_a_rate_and_a_duration_that_pass() {
+    let err = SampleTimes::new(4.0, 1e9).unwrap_err();
+    let message = err.to_string();
+    // "lower the rate to at most 249999.750 Hz or the duration to at most 0.001 s"
+    assert!(message.contains("249999.750 Hz") && message.contains("0.001 s"), "{message}");
+    assert_eq!(SampleTimes::new(4.0, 249999.75).unwrap().len(), MAX_SAMPLES);
+}
+
+#[test]
+fn a_walk_too_long_for_memory_is_refused_before_its_storage_is_sized() {
+    let robot = sphere_robot();
+    let footholds = paper_footholds();
+    let commands = forward_walk();
+    let long = walk_spec(&robot, GaitKind::Tripod, &commands, &footholds, 1e9, 1000.0, 0.5);
+    assert!(matches!(long.sample_count(), Err(Error::TooManySamples { .. })));
+    assert!(matches!(PlannedWalk::new(&robot, &long), Err(Error::TooManySamples { .. })));
+}
+
+#[test]
+fn phase_storage_of_an_invalid_walk_stays_bounded_and_the_plan_refuses_it() {
+    let robot = sphere_robot();
+    let footholds = paper_footholds();
+    let commands = forward_walk();
+    let mut s = walk_spec(&robot, GaitKind::Tripod, &commands, &footholds, 4.0, 500.0, 0.5);
+    let valid = s.phase_capacity(6);
+    // a cycle time of 1e-300 s would need ~1e300 gait windows; NaN none
+    for cycle_time in [1e-300, f64::NAN, -1.0] {
+        s.cycle_time = cycle_time;
+        let capacity = s.phase_capacity(6);
+        assert!(capacity <= 6 * (s.sample_count().unwrap_or(0) + 2), "{cycle_time}: {capacity}");
+        assert!(PlannedWalk::new(&robot, &s).is_err(), "{cycle_time}");
+    }
+    s.cycle_time = 1.0;
+    assert_eq!(s.phase_capacity(6), valid);
+}

@@ -1,0 +1,101 @@
+"""Every limit hexapose puts on its inputs, each once, with why it exists.
+
+Two kinds:
+- sizes, bounded before anything is allocated or run: a trajectory's samples (memory), a
+  simulation's physics steps (run time). Going over one raises `LimitError`, whose message
+  names the limit, the value asked, the limit, why it exists and what would pass;
+- plausible ranges of a robot file's numbers (lengths, masses, servo constants, angles): a
+  number outside is a unit mistake or a typo (a length in mm written as m, a mass of 1e308 kg)
+  that would otherwise come out as overflowing exports, a model MuJoCo refuses or a
+  simulation whose every number is NaN. The robot file refuses it at load, naming the key
+  and the range (robot_file.py; the ranges are also in the packaged robot file's comments).
+"""
+
+from __future__ import annotations
+
+from . import _core
+from .errors import LimitError
+
+__all__ = [
+    "MAX_SAMPLES",
+    "MAX_SIM_STEPS",
+    "LENGTH_RANGE_M",
+    "POSITION_MAX_M",
+    "WORLD_MAX_M",
+    "MASS_RANGE_KG",
+    "TOTAL_MASS_MAX_KG",
+    "ANGLE_MAX_DEG",
+    "SERVO_RANGES",
+    "check_samples",
+    "check_sim_steps",
+]
+
+MAX_SAMPLES: int = _core.MAX_SAMPLES
+"""The most samples a trajectory (a move, a walk, a rolling path, a simulation's recording)
+may have: 10^6, 1000 s at 1 kHz. Memory: 10^6 samples of the 6-legged robot measured 1.5 GB
+of peak memory for `hexapose plan` as CSV, 1.9 GB as JSON. Defined and checked in the core
+(crates/hexapose/src/trajectory.rs), so every caller, the Python API too, gets the check."""
+
+MAX_SIM_STEPS = 4_000_000
+"""The most MuJoCo physics steps of one simulation (settle, motion and hold of one
+correction, or one walk): 2000 s of simulated time at the default 0.5 ms step. Run time: the
+experiment's playback measured about 24 000 steps/s (the bare physics 55 000 steps/s) for the
+6-legged robot, so one simulation at the limit takes 1 to 3 minutes, an experiment of four
+corrections 5 to 12. Checked before the first step."""
+
+LENGTH_RANGE_M = (0.001, 10.0)
+"""m: link lengths (coxa may also be 0) and the foot radius. Below 1 mm is no walking robot's
+link (and the usual sign of a length written in mm as m, the other way round above 10 m);
+the IK, the MJCF and the URDF stay well inside floating point in this range."""
+
+POSITION_MAX_M = 10.0
+"""m: the largest |coordinate| of a root joint in the body frame, the robot's size scale."""
+
+WORLD_MAX_M = 1000.0
+"""m: the largest |coordinate| of the stance's body position and footholds in the world. The
+stance stands near the world's origin; within 1 km a double still resolves 1e-13 m."""
+
+MASS_RANGE_KG = (0.001, 1000.0)
+"""kg, each part (body, coxa, femur, tibia, foot): 1 g to 1 t. MuJoCo refuses bodies lighter
+than its minimum mass and a 1e308 kg link gives NaN in every number of the simulation."""
+
+TOTAL_MASS_MAX_KG = 1000.0
+"""kg, the body plus every leg's parts."""
+
+ANGLE_MAX_DEG = 360.0
+"""deg: the largest |angle| of a mount yaw, a joint limit or a stance attitude; more than a
+turn is a typo (or radians where degrees are asked for the other way round)."""
+
+SERVO_RANGES = {
+    "kp": (1e-3, 1e6),
+    "damping": (0.0, 1e4),
+    "armature": (0.0, 100.0),
+    "max_torque": (1e-3, 1e5),
+}
+"""[servo] keys: (min, max), N m/rad, N m s/rad, kg m^2, N m. From a micro servo's 0.1 N m to
+an industrial joint's 10^4-10^5 N m; beyond them MuJoCo's implicit integrator works with
+numbers (kp dt, damping dt / armature) that lose every digit."""
+
+
+def check_samples(what: str, samples: float, suggestion: str) -> None:
+    """Raise `LimitError` when `samples` (the count a trajectory of `what` would have) is
+    above `MAX_SAMPLES`; `suggestion` says what would pass."""
+    if not samples <= MAX_SAMPLES:
+        raise LimitError(
+            f"{what} would have {samples:.4g} samples, above the limit of {MAX_SAMPLES} (MAX_SAMPLES, "
+            f"which bounds the memory a trajectory takes, about 2 kB a sample); {suggestion}",
+            limit="MAX_SAMPLES", value=float(samples), maximum=MAX_SAMPLES)
+
+
+def check_sim_steps(what: str, seconds: float, timestep: float) -> int:
+    """The physics steps of `seconds` of simulation at `timestep`; raise `LimitError` naming
+    `what` when they are above `MAX_SIM_STEPS`."""
+    steps = seconds / timestep
+    if not steps <= MAX_SIM_STEPS:
+        raise LimitError(
+            f"{what}: {seconds:g} s of simulation at a timestep of {timestep:g} s is {steps:.4g} physics "
+            f"steps, above the limit of {MAX_SIM_STEPS} (MAX_SIM_STEPS, which bounds the run time of one "
+            f"simulation to a few minutes); simulate at most {MAX_SIM_STEPS * timestep:g} s at this "
+            f"timestep, or use a timestep of at least {seconds / MAX_SIM_STEPS:.3g} s",
+            limit="MAX_SIM_STEPS", value=float(steps), maximum=MAX_SIM_STEPS)
+    return int(round(steps))
