@@ -480,6 +480,7 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
     scenario, _ = _load_scenario(args.scenario)
     result = _run_experiment(robot, scenario, args.out, args.sweep, args.corrections, args.progress)
     _console().print(result.summary())
+    _print_warnings(result)
     print(f"run folder: {result.out}")
     return EXIT_OK
 
@@ -490,6 +491,7 @@ def _cmd_demo(args: argparse.Namespace) -> int:
     result = _run_experiment(robot, scenario, args.out, None, None, True)
     copied = _copy_demo_figures(pathlib.Path(result.out))
     _console().print(result.summary())
+    _print_warnings(result)
     print(f"run folder: {result.out}")
     for path in copied:
         print(f"updated {path}")
@@ -668,6 +670,12 @@ def _run_experiment(robot: Robot, scenario: Scenario, out: pathlib.Path | None,
         raise
     except ValueError as exc:  # e.g. a sweep key or value the experiment does not accept
         raise CliError(str(exc)) from None
+
+
+def _print_warnings(result: Any) -> None:
+    """The run's warnings (report.md has them at its top), one `hexapose: warning:` line each."""
+    for warning in result.metrics.get("warnings", []):
+        print(f"{PROG}: warning: {_one_line(warning)}", file=sys.stderr)
 
 
 def _copy_demo_figures(run_folder: pathlib.Path) -> list[pathlib.Path]:

@@ -77,6 +77,10 @@ an industrial joint's 10^4-10^5 N m; beyond them MuJoCo's implicit integrator wo
 numbers (kp dt, damping dt / armature) that lose every digit."""
 
 
+# s: a timestep worth suggesting (the default contact needs at most 1 ms, see SimSettings)
+_LARGEST_SUGGESTED_TIMESTEP_S = 0.001
+
+
 def check_samples(what: str, samples: float, suggestion: str) -> None:
     """Raise `LimitError` when `samples` (the count a trajectory of `what` would have) is
     above `MAX_SAMPLES`; `suggestion` says what would pass."""
@@ -96,6 +100,7 @@ def check_sim_steps(what: str, seconds: float, timestep: float) -> int:
             f"{what}: {seconds:g} s of simulation at a timestep of {timestep:g} s is {steps:.4g} physics "
             f"steps, above the limit of {MAX_SIM_STEPS} (MAX_SIM_STEPS, which bounds the run time of one "
             f"simulation to a few minutes); simulate at most {MAX_SIM_STEPS * timestep:g} s at this "
-            f"timestep, or use a timestep of at least {seconds / MAX_SIM_STEPS:.3g} s",
+            f"timestep" + (f", or use a timestep of at least {seconds / MAX_SIM_STEPS:.3g} s"
+                           if seconds / MAX_SIM_STEPS <= _LARGEST_SUGGESTED_TIMESTEP_S else ""),
             limit="MAX_SIM_STEPS", value=float(steps), maximum=MAX_SIM_STEPS)
     return int(round(steps))

@@ -16,11 +16,50 @@ from .metrics import AXES, FINAL_WINDOW_S, PAPER_REDUCTION_PERCENT, UNLOADED_N
 from .runner import CorrectionLog
 
 __all__ = ["write_run_folder", "write_json", "timeseries_columns", "write_timeseries",
-           "summary_table", "sweep_summary_table", "RUN_FILES"]
+           "summary_table", "sweep_summary_table", "run_warnings", "RUN_FILES",
+           "SATURATION_WARNING_SHARE", "SLIP_WARNING_M"]
 
 RUN_FILES = ("attitude.png", "snapshots.png", "report.md", "metrics.json", "timeseries.csv",
              "log.npz", "robot.toml", "scenario.toml")
 """Every file a run folder holds."""
+
+SATURATION_WARNING_SHARE = 0.01
+"""A run whose servos sit at their torque limit for more than this share of the samples is
+flagged at the top of report.md: a saturated servo does not hold its command, so the attitude
+errors then measure the servos, not the correction (the default robot: 0 %)."""
+SLIP_WARNING_M = 0.003
+"""m: a foot that slips more than this over the motion is flagged at the top of report.md:
+the corrections assume feet that roll without slipping (the default robot: at most 0.6 mm)."""
+
+
+def run_warnings(metrics: dict[str, Any], robot: Robot) -> list[str]:
+    """One line per problem that makes the run's numbers doubtful (saturated servos, slipping
+    feet), with what to change; empty for a sound run."""
+    corr = metrics["corrections"]
+    out = []
+    saturated = {c: b["torques"]["saturated_share"] for c, b in corr.items()
+                 if b["torques"]["saturated_share"] > SATURATION_WARNING_SHARE}
+    if saturated:
+        m, n = robot.spec.masses, robot.n_legs
+        total = m.body + n * (m.coxa + m.femur + m.tibia + m.foot)
+        listed = ", ".join(f"`{c}` {100 * share:.0f} %" for c, share in saturated.items())
+        out.append(f"servos saturate at max_torque {robot.spec.servo.max_torque:g} N m for more than "
+                   f"{100 * SATURATION_WARNING_SHARE:g} % of the run ({listed}): the servos do not hold "
+                   f"their commands, so the errors below are not the corrections'; the robot weighs "
+                   f"{total:g} kg: raise servo.max_torque or lighten the robot")
+    slips = {}
+    for c, b in corr.items():
+        per_foot = {leg: v for leg, v in b["contacts"]["slip_distance_m"].items() if v is not None}
+        if per_foot:
+            leg = max(per_foot, key=per_foot.get)
+            if per_foot[leg] > SLIP_WARNING_M:
+                slips[c] = (leg, per_foot[leg])
+    if slips:
+        listed = ", ".join(f"`{c}` {1e3 * v:.1f} mm (foot {leg})" for c, (leg, v) in slips.items())
+        out.append(f"feet slip more than {1e3 * SLIP_WARNING_M:g} mm over the motion ({listed}): the "
+                   "corrections assume feet that roll without slipping; check the friction, the servos' "
+                   "torque and the masses")
+    return out
 
 
 def _jsonable(x: Any) -> Any:
@@ -97,6 +136,10 @@ def _report_md(metrics: dict[str, Any], wall_s: float) -> str:
     corr = metrics["corrections"]
     names = list(corr)
     lines = [f"# Experiment: scenario `{sc['name']}` on robot `{rb['name']}`", ""]
+    if metrics.get("warnings"):
+        lines += ["> **Warning: this run's numbers are doubtful.**", ">"]
+        lines += [f"> - {w}" for w in metrics["warnings"]]
+        lines.append("")
     lines += ["The paper's experiment (section 3) in MuJoCo: the body is moved from the start to the goal "
               "pose with each foot correction, and the attitude measured by the (simulated) attitude "
               "sensor is compared with the plan. Definitions: `docs/experiment.md`.", ""]

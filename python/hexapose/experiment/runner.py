@@ -28,11 +28,12 @@ import numpy as np
 
 from .. import _core
 from ..errors import HexaposeError
+from ..limits import check_samples, check_sim_steps
 from ..pose import Pose
 from ..robot import Robot, check_corrections
 from ..scenario import Scenario, load_scenario_file
 from ..scenarios import DEFAULT_SCENARIO, packaged_scenario_path
-from ..sim import Imu, SettleReport, SimRobot
+from ..sim import Imu, SettleReport, SimRobot, UnstableSimulationError
 from ..sim.playback import CONTACT_PERIOD_S, feedforward_velocity, play
 from ..trajectory import Trajectory, plan
 
@@ -117,10 +118,34 @@ def plan_for(robot: Robot, scenario: Scenario) -> tuple[Pose, Pose, Trajectory]:
     return start, goal, trajectory
 
 
+def check_run_size(scenario: Scenario) -> None:
+    """Refuse (`LimitError`) a scenario whose simulation would take more than
+    `MAX_SIM_STEPS` physics steps or record more than `MAX_SAMPLES` samples per correction,
+    before anything is planned or simulated."""
+    m = scenario.motion
+    check_sim_steps(f"scenario {scenario.name!r}: motion.settle + motion.duration + motion.hold per correction",
+                    m.settle + m.duration + m.hold, scenario.sim.timestep)
+    check_samples(f"scenario {scenario.name!r}: the recording of motion.duration + motion.hold at "
+                  f"motion.control_rate {m.control_rate:g} Hz", (m.duration + m.hold) * m.control_rate + 1,
+                  "shorten the motion or the hold, or lower motion.control_rate")
+
+
 def simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory,
                         correction: str,
                         on_progress: Callable[[int], None] | None = None) -> CorrectionLog:
-    """Solve `trajectory` with `correction` and play it on a fresh simulated robot."""
+    """Solve `trajectory` with `correction` and play it on a fresh simulated robot.
+    Raises `UnstableSimulationError` naming the correction if the simulation goes unstable."""
+    check_run_size(scenario)
+    try:
+        return _simulate_correction(robot, scenario, trajectory, correction, on_progress)
+    except UnstableSimulationError as exc:
+        settle = scenario.motion.settle
+        raise UnstableSimulationError(f"correction {correction!r}: {exc} (the motion starts at t = {settle:g} s, "
+                                      "after settling)", time_s=exc.time_s) from None
+
+
+def _simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory, correction: str,
+                         on_progress: Callable[[int], None] | None) -> CorrectionLog:
     wall0 = time.perf_counter()
     motion = scenario.motion
     q = robot.solve_trajectory(trajectory, correction=correction)  # (N, n_legs, 3) rad
@@ -216,9 +241,10 @@ def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections:
     """One run into `out` (created); `progress` is a rich Progress or None."""
     from .figures import attitude_figure, snapshots_figure
     from .metrics import compute_metrics
-    from .report import write_run_folder
+    from .report import run_warnings, write_run_folder
 
     wall0 = time.perf_counter()
+    check_run_size(scenario)  # before the run folder exists
     out.mkdir(parents=True, exist_ok=True)
     _, _, trajectory = plan_for(robot, scenario)
     n_samples = len(trajectory) + int(round(scenario.motion.hold / scenario.motion.control_period))
@@ -236,6 +262,7 @@ def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections:
     figures["snapshots"] = snapshots_figure(out / "snapshots.png", robot, logs)
     t_snap = time.perf_counter()
     metrics["figures"] = figures
+    metrics["warnings"] = run_warnings(metrics, robot)  # also at the top of report.md
     write_run_folder(out, robot, scenario, logs, metrics, t_snap - wall0)
     t_end = time.perf_counter()
     timing = {"simulation_s": t_sim - wall0, "attitude_figure_s": t_fig - t_sim,
@@ -259,6 +286,7 @@ def run(robot: Robot | None = None, scenario: Scenario | None = None,
     robot = Robot.default() if robot is None else robot
     scenario = default_scenario() if scenario is None else scenario
     chosen = check_corrections(corrections, default=scenario.motion.corrections)
+    check_run_size(scenario)  # a simulation too long fails before any folder or work
     parsed = parse_sweep(sweep) if sweep is not None else None  # fail before any work
     if out is None:
         out = _default_out(scenario, robot, f"-sweep-{parsed[0]}" if parsed else "")

@@ -16,7 +16,7 @@ if sys.platform.startswith("linux") and "mujoco" not in sys.modules and not os.e
 
 from .imu import Imu, ImuReading, ImuSettings  # noqa: E402 (after the GL choice)
 from .mjcf import SimSettings, foot_geom_names, foot_tip_site_names, robot_to_mjcf
-from .robot import FootContacts, SettleReport, SimRobot, SimWarningError
+from .robot import FootContacts, SettleReport, SimRobot, SimWarningError, UnstableSimulationError
 
 __all__ = [
     "FootContacts",
@@ -27,6 +27,7 @@ __all__ = [
     "SimRobot",
     "SimSettings",
     "SimWarningError",
+    "UnstableSimulationError",
     "foot_geom_names",
     "foot_tip_site_names",
     "robot_to_mjcf",

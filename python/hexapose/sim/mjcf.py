@@ -97,6 +97,7 @@ _GROUND_CONTYPE, _GROUND_CONAFFINITY = 2, 1
 
 _JOINTS = ("coxa", "femur", "tibia")
 _GRAVITY = -9.81  # m/s^2 along world z
+_MAX_FRICTION = 10.0  # the largest friction coefficient a scenario may ask for
 
 
 @dataclass(frozen=True)
@@ -139,6 +140,18 @@ class SimSettings:
         if min(self.friction) < 0.0 or not self.friction[0] > 0.0:
             raise ValueError(f"SimSettings.friction must be >= 0 with tangential > 0, "
                              f"got {self.friction!r}")
+        # plausible ranges: beyond them MuJoCo clamps or softens the value without a word, so
+        # the simulation would not be the one the scenario asks for
+        if not self.solref[0] >= 2.0 * self.timestep:
+            raise ValueError(f"SimSettings.solref time constant {self.solref[0]!r} s is below 2 timesteps "
+                             f"({2.0 * self.timestep!r} s), where MuJoCo silently softens the contact; "
+                             f"raise it or use a timestep of at most {self.solref[0] / 2:g} s")
+        if not 0.0 < self.solimp[3] < 1.0 or not self.solimp[4] >= 1.0:
+            raise ValueError("SimSettings.solimp must have 0 < midpoint < 1 and power >= 1 (MuJoCo clamps "
+                             f"others), got {self.solimp!r}")
+        if not self.friction[0] <= _MAX_FRICTION or not max(self.friction[1:]) <= _MAX_FRICTION:
+            raise ValueError(f"SimSettings.friction must be at most {_MAX_FRICTION:g} each (rubber on "
+                             f"concrete is about 1), got {self.friction!r}")
 
 
 def foot_geom_names(spec: RobotSpec) -> list[str]:

@@ -5,6 +5,10 @@ velocities) is held from control instant k to k + 1 (zero-order hold), then the 
 the hold. At every instant, before its command acts: body pose, the IMU's reading, measured
 joint angles and the servo torques of the step that ended there; every `contact_every`
 instants the foot contacts (costly: about 0.2 ms a readout) and each foot's slip velocity.
+
+Bounded before the first step: at most `limits.MAX_SAMPLES` samples and `limits.MAX_SIM_STEPS`
+physics steps. Checked at every control instant: a state gone bad (`SimRobot.check_stable`)
+stops the playback with `UnstableSimulationError` instead of recording MuJoCo's reset state.
 """
 
 from __future__ import annotations
@@ -16,6 +20,7 @@ from typing import Callable
 import mujoco
 import numpy as np
 
+from ..limits import check_samples, check_sim_steps
 from .imu import Imu
 from .robot import SimRobot
 
@@ -76,8 +81,13 @@ def play(sim: SimRobot, imu: Imu, q: np.ndarray, qd: np.ndarray, times: np.ndarr
     reset and settled), then hold q[-1] for `n_hold` control periods."""
     N, n = len(times), sim.n_legs
     K = N + n_hold
+    check_samples("the recording of the motion and the hold", K,
+                  "shorten the motion or the hold, or lower the control rate")
     # physics steps from each control instant to the next (the last interval may be short)
-    steps = np.rint(np.diff(times) / sim.timestep).astype(int)
+    intervals = np.diff(times) / sim.timestep
+    check_sim_steps("the motion and the hold", (float(intervals.sum()) + n_hold * steps_per_control) * sim.timestep,
+                    sim.timestep)
+    steps = np.rint(intervals).astype(int)
     contact_index = np.arange(0, K, contact_every)
     snapshot_index = np.arange(0, N, snapshot_every) if snapshot_every else np.zeros(0, dtype=int)
     M = len(contact_index)
@@ -91,8 +101,10 @@ def play(sim: SimRobot, imu: Imu, q: np.ndarray, qd: np.ndarray, times: np.ndarr
     )
     j_contact = j_snap = done = 0
     velocity6 = np.empty(6)
+    t_now = sim.time  # kept apart from MuJoCo's clock, which restarts if it resets a bad state
     for k in range(K):
         # sample the state at t_k, before the command of t_k acts
+        sim.check_stable("during the motion" if k < N else "during the hold", t_now)
         rec.sim_times[k] = sim.time
         rec.p_WB[k] = sim.body_position()
         rec.R_WB[k] = sim.body_rotation()
@@ -114,7 +126,9 @@ def play(sim: SimRobot, imu: Imu, q: np.ndarray, qd: np.ndarray, times: np.ndarr
         if k < N:
             sim.command(q[k], qd[k])
         if k < K - 1:
-            sim.step(int(steps[k]) if k < N - 1 else steps_per_control)
+            n_steps = int(steps[k]) if k < N - 1 else steps_per_control
+            sim.step(n_steps)
+            t_now += n_steps * sim.timestep
         done += 1
         if on_progress is not None and done >= _PROGRESS_CHUNK:
             on_progress(done)

@@ -23,16 +23,45 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from ..errors import HexaposeError
 from ..export.urdf import urdf_joint_names
+from ..limits import check_sim_steps
 from ..robot_file import RobotSpec
 from .mjcf import (BASE_BODY, BASE_JOINT, GROUND_GEOM, SimSettings, foot_geom_names,
                    robot_to_mjcf)
 
-__all__ = ["SimRobot", "FootContacts", "SettleReport", "SimWarningError"]
+__all__ = ["SimRobot", "FootContacts", "SettleReport", "SimWarningError", "UnstableSimulationError"]
 
 
 class SimWarningError(RuntimeError):
     """MuJoCo raised a warning (bad qacc, contact buffer full, ...) while stepping."""
+
+
+class UnstableSimulationError(HexaposeError):
+    """The simulated state went non-finite or out of MuJoCo's bounds (MuJoCo then resets it
+    silently, so every later number would be garbage). The message names the time and a
+    likely cause. Attribute: time_s (simulated time)."""
+
+    time_s: float
+
+
+# MuJoCo's warnings that mean the state itself is bad: it resets qpos/qvel/qacc to the model's
+# defaults when it raises them, so nothing measured afterwards is the robot's motion
+_UNSTABLE_WARNINGS = tuple(int(w) for w in (mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL,
+                                             mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADCTRL))
+_last_mujoco_warning = [""]
+
+
+def _keep_mujoco_warning(message: str) -> None:
+    _last_mujoco_warning[0] = message
+
+
+# MuJoCo's own handler prints each warning and appends it to MUJOCO_LOG.TXT in the working
+# directory; hexapose counts them (`SimRobot.warnings`), reports them (report.md, and
+# `check_stable`'s one-line error quotes the last), so keep the text here instead. A handler
+# the user installed stays.
+if mujoco.get_mju_user_warning() is None:
+    mujoco.set_mju_user_warning(_keep_mujoco_warning)
 
 
 @dataclass(frozen=True, eq=False)
@@ -152,7 +181,7 @@ class SimRobot:
         """Step `seconds` with the servos holding their commands; report when the body
         became still (|v| < speed_tol m/s and |omega| < angular_tol rad/s from then on,
         sampled every `check_every` steps) and the residual speeds."""
-        n_steps = int(round(seconds / self.model.opt.timestep))
+        n_steps = check_sim_steps("settling", seconds, self.timestep)
         t0 = self.time
         still_since: float | None = None
         done = 0
@@ -160,6 +189,7 @@ class SimRobot:
             k = min(check_every, n_steps - done)
             self.step(k)
             done += k
+            self.check_stable("while settling", t0 + done * self.timestep)
             v, w = self._body_speeds()
             if v < speed_tol and w < angular_tol:
                 if still_since is None:
@@ -276,6 +306,45 @@ class SimRobot:
             listed = ", ".join(f"{k} x{v}" for k, v in found.items())
             raise SimWarningError(f"robot {self.spec.name!r} at t = {self.time:.4f} s: "
                                   f"MuJoCo warnings: {listed}")
+
+    def check_stable(self, when: str = "", time: float | None = None) -> None:
+        """Raise `UnstableSimulationError` if the state went bad since `reset`: a MuJoCo
+        warning of a bad qpos, qvel, qacc or ctrl, or a non-finite qpos or qvel. `when` says
+        what was being simulated and `time` (s) when, for the message: MuJoCo restarts its
+        clock when it resets a bad state, so `time` defaults to a clock that may have
+        restarted. Costs about a microsecond."""
+        warning = self.data.warning
+        bad = [mujoco.mjtWarning(w).name.removeprefix("mjWARN_") for w in _UNSTABLE_WARNINGS
+               if warning[w].number]
+        if not bad and np.isfinite(self.data.qpos).all() and np.isfinite(self.data.qvel).all():
+            return
+        t = self.time if time is None else time
+        what = f"MuJoCo: {_last_mujoco_warning[0].strip() or ', '.join(bad)}" if bad else "the state is not finite"
+        raise UnstableSimulationError(
+            f"robot {self.spec.name!r}: the simulation went unstable {when + ' ' if when else ''}by "
+            f"t = {t:.4f} s ({what}); likely cause: {self._likely_instability_cause()}", time_s=t)
+
+    def _likely_instability_cause(self) -> str:
+        servo, dt = self.spec.servo, self.timestep
+        # a position servo on a joint of inertia J (at least the armature) oscillates with
+        # period 2 pi sqrt(J / kp); an explicit stiffness needs several steps per period
+        if servo.armature > 0.0:
+            period = 2.0 * np.pi * np.sqrt(servo.armature / servo.kp)
+            if period < 10.0 * dt:
+                return (f"servo.kp {servo.kp:g} N m/rad on joints of {servo.armature:g} kg m^2 (the armature) "
+                        f"oscillates with a period of {period * 1e3:.3g} ms, too short for the "
+                        f"{dt * 1e3:g} ms timestep; lower servo.kp, raise servo.armature or shorten [sim] "
+                        f"timestep below {period / 10:.2g} s")
+        else:
+            return (f"servo.armature 0 leaves the light links alone against servo.kp {servo.kp:g} N m/rad; "
+                    "give the joints an armature (e.g. 0.005 kg m^2) or shorten [sim] timestep")
+        masses = self.model.body_mass[1:]
+        ratio = float(masses.max() / masses.min())
+        if ratio > 1e4:
+            return (f"the masses span {masses.min():g} to {masses.max():g} kg (a ratio of {ratio:.3g}), "
+                    "which makes the model stiff; bring them closer or shorten [sim] timestep")
+        return (f"the model is too stiff for the {dt:g} s timestep (servos kp {servo.kp:g} N m/rad, damping "
+                f"{servo.damping:g} N m s/rad); shorten [sim] timestep or soften the servos")
 
     # --- helpers -----------------------------------------------------------
 
