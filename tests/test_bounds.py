@@ -1,0 +1,253 @@
+"""Bounds (hexapose.limits): inputs that once crashed, aborted, hung or gave silent garbage
+are now one line `hexapose: error: ...` (exit 2) or a correct result; every size is checked
+before anything is allocated or simulated, and the limit's message says which limit, the
+value asked, the limit, why, and what would pass."""
+
+from __future__ import annotations
+
+import dataclasses
+import pathlib
+import re
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import hexapose
+from hexapose import LimitError, Pose, Robot, UnreachableError
+from hexapose.experiment import run
+from hexapose.experiment.report import SATURATION_WARNING_SHARE, SLIP_WARNING_M, run_warnings
+from hexapose.experiment.runner import default_scenario, plan_for, simulate_correction
+from hexapose.limits import MAX_SAMPLES, MAX_SIM_STEPS
+from hexapose.robots import packaged_robot_path
+from hexapose.scenario import ScenarioFileError, parse_scenario_toml
+from hexapose.scenarios import packaged_scenario_path
+from hexapose.sim import SimRobot, SimSettings, UnstableSimulationError
+
+ROBOT_TEXT = packaged_robot_path("paper-hexapod").read_text()
+SCENARIO_TEXT = packaged_scenario_path("paper").read_text()
+
+
+def _patched(text: str, old: str, new: str) -> str:
+    assert text.count(old) == 1, old
+    return text.replace(old, new)
+
+
+def _cli(tmp_path: pathlib.Path, *argv: str) -> tuple[int, str, str]:
+    # a subprocess: a regression to a Rust abort must fail this test, not kill the test run
+    done = subprocess.run([sys.executable, "-m", "hexapose", *argv], cwd=tmp_path, capture_output=True,
+                          text=True, timeout=120)
+    return done.returncode, done.stdout, done.stderr
+
+
+def _one_error_line(status: int, err: str) -> str:
+    assert status == 2, err
+    lines = err.splitlines()
+    assert len(lines) == 1 and lines[0].startswith("hexapose: error: "), err
+    assert "Traceback" not in err
+    return lines[0]
+
+
+# --- the issue's crashes and aborts, from the command line ---------------------------------
+
+def test_a_rate_of_a_gigahertz_is_refused_with_the_limit_and_a_rate_that_passes(tmp_path):
+    line = _one_error_line(*_cli(tmp_path, "plan", "--rate", "1e9", "--out", "q.csv")[::2])
+    assert f"above the limit of {MAX_SAMPLES} (MAX_SAMPLES" in line and "memory" in line, line
+    rate = float(re.search(r"lower the rate to at most ([0-9.]+) Hz", line).group(1))
+    status, out, err = _cli(tmp_path, "plan", "--rate", f"{rate:.3f}", "--json", "--out", "q.json")
+    assert status == 0, err
+    assert not (tmp_path / "q.csv").exists()
+
+
+def test_a_scenario_of_1e9_seconds_is_refused_before_planning(tmp_path):
+    (tmp_path / "long.toml").write_text(_patched(SCENARIO_TEXT, "duration = 4.0 ", "duration = 1e9 "))
+    line = _one_error_line(*_cli(tmp_path, "plan", "--scenario", "long.toml", "--out", "q.csv")[::2])
+    assert "1.0000e12 samples" in line and "MAX_SAMPLES" in line and "at most 999.999 s" in line, line
+
+
+def test_a_walk_of_a_million_kilometres_is_refused(tmp_path):
+    line = _one_error_line(*_cli(tmp_path, "walk", "--distance", "1e9", "--out", "w")[::2])
+    assert "MAX_SAMPLES" in line, line
+    assert not (tmp_path / "w").exists()
+
+
+@pytest.mark.parametrize("position", [("1e5", "0", "0.29"), ("0", "0", "1e308")])
+def test_a_rolling_solve_far_beyond_reach_says_it_is_out_of_reach(tmp_path, position):
+    line = _one_error_line(*_cli(tmp_path, "solve", "--position", *position, "--correction", "rolling")[::2])
+    assert "out of reach" in line, line
+
+
+def test_a_tibia_of_1e308_m_is_refused_before_the_urdf_is_written(tmp_path):
+    (tmp_path / "r.toml").write_text(ROBOT_TEXT.replace("tibia_length = 0.28", "tibia_length = 1e308", 1))
+    line = _one_error_line(*_cli(tmp_path, "export", "urdf", "--robot", "r.toml")[::2])
+    assert "legs[0].tibia_length" in line and "plausible range 0.001 to 10 m" in line, line
+
+
+def test_a_stance_1e20_m_away_is_refused_at_load(tmp_path):
+    (tmp_path / "r.toml").write_text(_patched(ROBOT_TEXT, "body_position = [0.0, 0.0, 0.29]",
+                                              "body_position = [1e20, 0, 0.29]"))
+    line = _one_error_line(*_cli(tmp_path, "solve", "--robot", "r.toml", "--correction", "rolling")[::2])
+    assert "stance.body_position[0]" in line, line
+
+
+@pytest.mark.parametrize(("old", "new"), [("settle = 1.0 ", "settle = 1e9 "),
+                                          ("timestep = 0.0005 ", "timestep = 1e-9 ")])
+def test_an_experiment_that_would_run_for_ever_is_refused_before_it_starts(tmp_path, old, new):
+    (tmp_path / "s.toml").write_text(_patched(SCENARIO_TEXT, old, new))
+    line = _one_error_line(*_cli(tmp_path, "experiment", "--scenario", "s.toml", "--out", "run",
+                                 "--no-progress")[::2])
+    assert f"above the limit of {MAX_SIM_STEPS} (MAX_SIM_STEPS" in line and "run time" in line, line
+    assert not (tmp_path / "run").exists()
+
+
+# --- the same limits from the Python API -----------------------------------------------------
+
+def test_plan_raises_a_limit_error_carrying_the_numbers(robot):
+    with pytest.raises(LimitError) as info:
+        hexapose.plan(robot.stance_pose, Pose([0, 0, 0.22]), duration=4.0, rate=1e9)
+    e = info.value
+    assert (e.limit, e.maximum, e.duration_s, e.rate_hz) == ("MAX_SAMPLES", MAX_SAMPLES, 4.0, 1e9)
+    assert e.value == pytest.approx(4e9 + 1)
+    # at the limit itself the trajectory is made
+    assert len(hexapose.plan(robot.stance_pose, Pose([0, 0, 0.22]), 4.0, (MAX_SAMPLES - 1) / 4.0)) == MAX_SAMPLES
+
+
+def test_plan_walk_raises_a_limit_error_for_a_walk_too_long(robot):
+    with pytest.raises(LimitError, match="MAX_SAMPLES"):
+        hexapose.plan_walk(robot, duration=1e9)
+
+
+def test_rolling_solve_far_away_is_unreachable_not_a_crash(robot):
+    for position in ([1e5, 0, 0.29], [0, 0, 1e308], [1e300, -1e300, 0.2]):
+        with pytest.raises(UnreachableError):
+            robot.solve(Pose(position), correction="rolling")
+    # and near the stance it still solves
+    assert robot.solve(Pose([0.0, 0.0, 0.285]), correction="rolling").shape == (6, 3)
+
+
+# --- simulation ---------------------------------------------------------------------------
+
+def _scenario(**motion):
+    s = default_scenario()
+    return dataclasses.replace(s, motion=dataclasses.replace(s.motion, **motion))
+
+
+def test_a_simulation_too_long_is_refused_before_the_first_step(robot):
+    sim = SimRobot(robot.spec)
+    sim.reset(robot.solve(robot.stance_pose), robot.stance_pose.position, robot.stance_pose.rotation)
+    with pytest.raises(LimitError, match="MAX_SIM_STEPS") as info:
+        sim.settle(1e9)
+    assert info.value.value == pytest.approx(1e9 / sim.timestep) and sim.time == 0.0
+    scenario = _scenario(hold=1e7)
+    _, _, trajectory = plan_for(robot, _scenario())
+    with pytest.raises(LimitError, match="MAX_SIM_STEPS"):
+        simulate_correction(robot, scenario, trajectory, "none")
+
+
+def test_a_recording_too_long_for_memory_is_refused(robot, tmp_path):
+    # 1000 s of hold at 1 kHz fits the step limit (2 M steps) but is 10^6 more samples
+    with pytest.raises(LimitError, match="MAX_SAMPLES"):
+        run(robot=robot, scenario=_scenario(hold=1000.0, settle=0.0), out=tmp_path / "r", progress=False)
+    assert not (tmp_path / "r").exists()
+
+
+def _unstable_robot() -> Robot:
+    # servos of 10^4 N m/rad without armature or damping on 1 g links: at a 1 ms step the
+    # joints' natural period is far below the step and MuJoCo's state blows up
+    text = ROBOT_TEXT
+    for old, new in (("kp = 200.0 ", "kp = 1e4 "), ("armature = 0.005 ", "armature = 0.0 "),
+                     ("damping = 4.0 ", "damping = 0.0 "), ("coxa = 0.03", "coxa = 0.001"),
+                     ("femur = 0.05", "femur = 0.001"), ("tibia = 0.05", "tibia = 0.001"),
+                     ("foot = 0.01", "foot = 0.001")):
+        text = _patched(text, old, new)
+    return Robot(hexapose.robot_file.parse_robot_toml(text))
+
+
+def test_a_simulation_that_goes_unstable_fails_naming_correction_time_and_cause():
+    robot = _unstable_robot()
+    s = default_scenario()
+    scenario = dataclasses.replace(s, sim=SimSettings(timestep=0.001),
+                                   motion=dataclasses.replace(s.motion, settle=0.0))
+    _, _, trajectory = plan_for(robot, scenario)
+    with pytest.raises(UnstableSimulationError) as info:
+        simulate_correction(robot, scenario, trajectory, "rolling")
+    message = str(info.value)
+    assert "\n" not in message
+    assert message.startswith("correction 'rolling': ") and "during the motion" in message, message
+    assert "likely cause: servo.armature 0" in message, message
+    # the time is the simulated time of the blow-up, not MuJoCo's clock restarted by its reset
+    assert 0.0 < info.value.time_s < scenario.motion.duration
+    assert f"by t = {info.value.time_s:.4f} s" in message
+
+
+def test_settling_that_goes_unstable_fails_too():
+    robot = _unstable_robot()
+    sim = SimRobot(robot.spec, SimSettings(timestep=0.001))
+    sim.reset(robot.solve(robot.stance_pose), robot.stance_pose.position, robot.stance_pose.rotation)
+    with pytest.raises(UnstableSimulationError, match="while settling by t = "):
+        sim.settle(2.0)
+
+
+def test_a_stable_simulation_passes_the_check(robot):
+    sim = SimRobot(robot.spec)
+    sim.reset(robot.solve(robot.stance_pose), robot.stance_pose.position, robot.stance_pose.rotation)
+    sim.settle(0.2)
+    sim.check_stable()
+
+
+@pytest.mark.parametrize(("settings", "problem"), [
+    (dict(timestep=0.002), "below 2 timesteps"),  # the default solref is 2 ms
+    (dict(solimp=(0.9, 0.95, 0.001, 5.0, 2.0)), "0 < midpoint < 1"),
+    (dict(solimp=(0.9, 0.95, 0.001, 0.5, 0.5)), "power >= 1"),
+    (dict(friction=(1e6, 0.0, 0.0)), "at most 10"),
+])
+def test_sim_settings_mujoco_would_silently_change_are_refused(settings, problem):
+    with pytest.raises(ValueError, match=re.escape(problem)):
+        SimSettings(**settings)
+
+
+@pytest.mark.parametrize(("line", "key"), [
+    ("timestep = 0.0005 ", "sim.solref"),
+    ("timestep = 0.0005 ", "sim.friction"),
+])
+def test_scenario_sim_keys_out_of_range_are_named(line, key):
+    extra = {"sim.solref": "solref = [0.0005, 1.0]", "sim.friction": "friction = [100.0, 0.0, 0.0]"}[key]
+    with pytest.raises(ScenarioFileError, match=re.escape(f"<string>: {key}")):
+        parse_scenario_toml(_patched(SCENARIO_TEXT, line, f"{line}\n{extra}\n#"))
+
+
+# --- the report says so at the top --------------------------------------------------------
+
+def test_a_heavy_body_run_warns_at_the_top_of_its_report_and_on_the_console(tmp_path):
+    (tmp_path / "heavy.toml").write_text(_patched(ROBOT_TEXT, "body = 2.0", "body = 200.0"))
+    (tmp_path / "short.toml").write_text(
+        _patched(_patched(_patched(SCENARIO_TEXT, "duration = 4.0 ", "duration = 1.0 "),
+                          "settle = 1.0 ", "settle = 0.3 "), "hold = 0.5 ", "hold = 0.2 "))
+    status, out, err = _cli(tmp_path, "experiment", "--robot", "heavy.toml", "--scenario", "short.toml",
+                            "--corrections", "rolling", "--out", "run", "--no-progress")
+    assert status == 0, err
+    warnings = err.splitlines()
+    assert len(warnings) == 2 and all(w.startswith("hexapose: warning: ") for w in warnings), err
+    assert "servos saturate" in warnings[0] and "feet slip" in warnings[1], err
+    report = (tmp_path / "run" / "report.md").read_text().splitlines()
+    assert report[2] == "> **Warning: this run's numbers are doubtful.**"
+    assert "servos saturate" in report[4] and "feet slip" in report[5]
+
+
+def test_a_sound_run_has_no_warning(robot, tmp_path):
+    result = run(robot=robot, scenario=_scenario(duration=1.0, settle=0.3, hold=0.2), out=tmp_path / "ok",
+                 corrections=["none", "rolling"], progress=False)
+    assert result.metrics["warnings"] == []
+    assert "Warning" not in (tmp_path / "ok" / "report.md").read_text()
+
+
+def test_warnings_come_from_the_thresholds(robot):
+    def metrics(saturated: float, slip: float) -> dict:
+        return {"corrections": {"none": {"torques": {"saturated_share": saturated},
+                                         "contacts": {"slip_distance_m": {"1": slip, "2": None}}}}}
+
+    assert run_warnings(metrics(SATURATION_WARNING_SHARE, SLIP_WARNING_M), robot) == []
+    sat, slip = run_warnings(metrics(0.5, 0.01), robot)
+    assert "`none` 50 %" in sat and "2.84 kg" in sat
+    assert "`none` 10.0 mm (foot 1)" in slip
