@@ -113,6 +113,19 @@ def test_plan_raises_a_limit_error_carrying_the_numbers(robot):
     assert len(hexapose.plan(robot.stance_pose, Pose([0, 0, 0.22]), 4.0, (MAX_SAMPLES - 1) / 4.0)) == MAX_SAMPLES
 
 
+def test_a_rate_too_low_for_one_interval_still_plans_the_start_and_the_goal(robot):
+    goal = Pose([0, 0, 0.22])
+    trajectory = hexapose.plan(robot.stance_pose, goal, duration=4.0, rate=1e-300)
+    np.testing.assert_array_equal(trajectory.times, [0.0, 4.0])
+    np.testing.assert_array_equal(trajectory.positions, [robot.stance_pose.position, goal.position])
+
+
+def test_a_motion_shorter_than_a_control_period_is_refused_before_simulating(robot, tmp_path):
+    with pytest.raises(hexapose.HexaposeError, match="shorter than one control period"):
+        run(robot=robot, scenario=_scenario(duration=1e-6), out=tmp_path / "r", progress=False)
+    assert not (tmp_path / "r").exists()
+
+
 def test_plan_walk_raises_a_limit_error_for_a_walk_too_long(robot):
     with pytest.raises(LimitError, match="MAX_SAMPLES"):
         hexapose.plan_walk(robot, duration=1e9)

@@ -109,6 +109,22 @@ def legs_as_table(text: str) -> str:
     return before + "[legs]" + leg_a
 
 
+# a [calibration] table for GOOD's legs, its numbers to fill in
+CALIBRATION = """
+[calibration]
+protocol = "dynamixel2"
+units_per_turn = {units}
+centre = 2048
+device_limits = [0, 4095]
+max_speed_deg_s = {speed}
+[calibration.legs.A]
+ids = [1, 2, 3]
+zero_offset_deg = [{offset}, 0.0, 0.0]
+[calibration.legs.B]
+ids = [4, 5, 6]
+
+"""
+
 # (id, mutation of GOOD, dotted key the message must name, problem it must say)
 BAD_FILES = [
     ("unknown top-level key", replace_once('name = "two-leg"', 'name = "two-leg"\ncolour = "red"'),
@@ -263,6 +279,15 @@ BAD_FILES = [
      "legs[0].tibia_limits_deg", "its contact point on it) with its tibia at -75.87 deg"),
     ("a leg table that is empty", replace_once("[[legs]]\nname = \"A\"", "[[legs]]\n[[legs]]\nname = \"A\""),
      "legs[0].coxa_length", "missing key"),
+    ("calibration units per turn of 1e300", replace_once("[[legs]]\nname = \"A\"", CALIBRATION.format(
+        units="1e300", speed="300.0", offset="0.0") + "[[legs]]\nname = \"A\""),
+     "calibration.units_per_turn", "outside the plausible range 1 to 1e+07 units"),
+    ("calibration speed of 1e300 deg/s", replace_once("[[legs]]\nname = \"A\"", CALIBRATION.format(
+        units="4096.0", speed="1e300", offset="0.0") + "[[legs]]\nname = \"A\""),
+     "calibration.max_speed_deg_s", "outside the plausible range"),
+    ("calibration zero offset beyond a turn", replace_once("[[legs]]\nname = \"A\"", CALIBRATION.format(
+        units="4096.0", speed="300.0", offset="1e9") + "[[legs]]\nname = \"A\""),
+     "calibration.legs.A.zero_offset_deg[0]", "outside the plausible range -360 to 360 deg"),
     ("a thousand legs", lambda text: text + "".join("\n[[legs]]\nname = \"X\"\n" for _ in range(998)),
      "legs", "at most 8 legs are supported, got 1000"),
 ]

@@ -124,8 +124,9 @@ impl SampleTimes {
             return Err(Error::InvalidRobot { what: "duration must be >= 0 and rate > 0" });
         }
         // the tolerance keeps 4 s at 1 kHz at 4001 samples despite round-off in duration * rate;
-        // counted in floating point, so that no product overflows before the limit is checked
-        let steps = libm::ceil(duration * rate - 1e-9).max(0.0);
+        // counted in floating point, so that no product overflows before the limit is checked.
+        // A move has at least its start and its end, whatever the rate (1e-300 Hz: 2 samples)
+        let steps = libm::ceil(duration * rate - 1e-9).max(if duration > 0.0 { 1.0 } else { 0.0 });
         if !(steps < MAX_SAMPLES as f64) {
             return Err(Error::TooManySamples { duration_s: duration, rate_hz: rate, samples: steps + 1.0, limit: MAX_SAMPLES });
         }

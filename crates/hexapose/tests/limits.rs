@@ -70,3 +70,14 @@ fn phase_storage_of_an_invalid_walk_stays_bounded_and_the_plan_refuses_it() {
     s.cycle_time = 1.0;
     assert_eq!(s.phase_capacity(6), valid);
 }
+
+#[test]
+fn a_rate_below_one_sample_per_move_still_samples_its_start_and_its_end() {
+    for rate in [1e-300, 0.1, 1.0 / 4.0 - 1e-12] {
+        let t = SampleTimes::new(4.0, rate).unwrap();
+        assert_eq!(t.len(), 2, "{rate}");
+        assert_eq!((t.get(0), t.get(1)), (0.0, 4.0));
+    }
+    // a duration of 0 is one instant
+    assert_eq!(SampleTimes::new(0.0, 1000.0).unwrap().len(), 1);
+}

@@ -121,8 +121,13 @@ def plan_for(robot: Robot, scenario: Scenario) -> tuple[Pose, Pose, Trajectory]:
 def check_run_size(scenario: Scenario) -> None:
     """Refuse (`LimitError`) a scenario whose simulation would take more than
     `MAX_SIM_STEPS` physics steps or record more than `MAX_SAMPLES` samples per correction,
-    before anything is planned or simulated."""
+    and (`HexaposeError`) one whose motion is shorter than a control period, before anything
+    is planned or simulated."""
     m = scenario.motion
+    if m.duration < m.control_period:
+        raise HexaposeError(f"scenario {scenario.name!r}: motion.duration {m.duration:g} s is shorter than one "
+                            f"control period ({m.control_period:g} s at motion.control_rate {m.control_rate:g} "
+                            "Hz): the servos would be sent the goal at once; make it at least one period")
     check_sim_steps(f"scenario {scenario.name!r}: motion.settle + motion.duration + motion.hold per correction",
                     m.settle + m.duration + m.hold, scenario.sim.timestep)
     check_samples(f"scenario {scenario.name!r}: the recording of motion.duration + motion.hold at "

@@ -151,6 +151,8 @@ class SimRobot:
                 or np.linalg.det(R_WB) <= 0:
             raise ValueError(f"R_WB must be a (3, 3) rotation matrix, got {R_WB!r}")
         p_WB = np.asarray(p_WB, dtype=np.float64).reshape(3)
+        if not np.all(np.isfinite(p_WB)):
+            raise ValueError(f"p_WB must be finite, got {p_WB!r}")
         mujoco.mj_resetData(self.model, self.data)
         quat_wxyz = np.empty(4)
         mujoco.mju_mat2Quat(quat_wxyz, R_WB.reshape(9))
