@@ -674,7 +674,7 @@ def _run_experiment(robot: Robot, scenario: Scenario, out: pathlib.Path | None,
 
 def _print_warnings(result: Any) -> None:
     """The run's warnings (report.md has them at its top), one `hexapose: warning:` line each."""
-    for warning in result.metrics.get("warnings", []):
+    for warning in getattr(result, "metrics", {}).get("warnings", []):
         print(f"{PROG}: warning: {_one_line(warning)}", file=sys.stderr)
 
 
