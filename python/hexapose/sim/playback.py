@@ -22,7 +22,7 @@ import numpy as np
 
 from ..limits import check_samples, check_sim_steps
 from .imu import Imu
-from .robot import SimRobot
+from .robot import SimRobot, UnstableSimulationError
 
 __all__ = ["CONTACT_PERIOD_S", "Recording", "feedforward_velocity", "play", "slip_velocities"]
 
@@ -135,6 +135,10 @@ def play(sim: SimRobot, imu: Imu, q: np.ndarray, qd: np.ndarray, times: np.ndarr
             done = 0
     if on_progress is not None and done:
         on_progress(done)
+    # MuJoCo checks a state at the start of the next step: the last one is checked here
+    if not (np.isfinite(rec.p_WB).all() and np.isfinite(rec.R_WB).all() and np.isfinite(rec.q_meas).all()):
+        raise UnstableSimulationError(f"robot {sim.spec.name!r}: the simulation's state is not finite by "
+                                      f"t = {t_now:.4f} s", time_s=t_now)
     return rec
 
 

@@ -45,10 +45,14 @@ class UnstableSimulationError(HexaposeError):
     time_s: float
 
 
-# MuJoCo's warnings that mean the state itself is bad: it resets qpos/qvel/qacc to the model's
-# defaults when it raises them, so nothing measured afterwards is the robot's motion
-_UNSTABLE_WARNINGS = tuple(int(w) for w in (mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL,
-                                             mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADCTRL))
+# MuJoCo's warnings that mean the state itself is bad. Every mj_step checks qpos, qvel and qacc
+# (NaN, inf or beyond 1e10) and ctrl, and on a bad one resets the state to the model's defaults
+# and counts the warning: so the counters are the whole test, and nothing measured after one
+# is the robot's motion. The four are adjacent in mjtWarning: one slice of the counters.
+_UNSTABLE_WARNINGS = sorted(int(w) for w in (mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL,
+                                              mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADCTRL))
+assert _UNSTABLE_WARNINGS == list(range(_UNSTABLE_WARNINGS[0], _UNSTABLE_WARNINGS[-1] + 1))
+_UNSTABLE_SLICE = slice(_UNSTABLE_WARNINGS[0], _UNSTABLE_WARNINGS[-1] + 1)
 _last_mujoco_warning = [""]
 
 
@@ -134,6 +138,8 @@ class SimRobot:
         self.ground_geom_id = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, GROUND_GEOM)
         # ctrl = q_d + (kd / kp) qd_d gives the velocity feed-forward (mjcf module doc)
         self._feedforward_gain = spec.servo.damping / spec.servo.kp
+        # a view of MjData's warning counters (it stays valid: MjData is reset in place)
+        self._warning_counts = self.data.warning.number
         self.total_mass = float(np.sum(m.body_mass))
         """kg, the whole robot."""
 
@@ -310,18 +316,17 @@ class SimRobot:
                                   f"MuJoCo warnings: {listed}")
 
     def check_stable(self, when: str = "", time: float | None = None) -> None:
-        """Raise `UnstableSimulationError` if the state went bad since `reset`: a MuJoCo
-        warning of a bad qpos, qvel, qacc or ctrl, or a non-finite qpos or qvel. `when` says
+        """Raise `UnstableSimulationError` if the state went bad since `reset`: MuJoCo found a
+        bad (non-finite or huge) qpos, qvel, qacc or ctrl, and reset the state. `when` says
         what was being simulated and `time` (s) when, for the message: MuJoCo restarts its
         clock when it resets a bad state, so `time` defaults to a clock that may have
-        restarted. Costs about a microsecond."""
-        warning = self.data.warning
-        bad = [mujoco.mjtWarning(w).name.removeprefix("mjWARN_") for w in _UNSTABLE_WARNINGS
-               if warning[w].number]
-        if not bad and np.isfinite(self.data.qpos).all() and np.isfinite(self.data.qvel).all():
+        restarted. Costs about 2 us (one look at MuJoCo's warning counters)."""
+        if not self._warning_counts[_UNSTABLE_SLICE].any():
             return
+        bad = [mujoco.mjtWarning(w).name.removeprefix("mjWARN_") for w in _UNSTABLE_WARNINGS
+               if self._warning_counts[w]]
         t = self.time if time is None else time
-        what = f"MuJoCo: {_last_mujoco_warning[0].strip() or ', '.join(bad)}" if bad else "the state is not finite"
+        what = f"MuJoCo: {_last_mujoco_warning[0].strip() or ', '.join(bad)}"
         raise UnstableSimulationError(
             f"robot {self.spec.name!r}: the simulation went unstable {when + ' ' if when else ''}by "
             f"t = {t:.4f} s ({what}); likely cause: {self._likely_instability_cause()}", time_s=t)
