@@ -219,7 +219,7 @@ class Robot:
         start = self._stance_pose if start_pose is None else start_pose
         angle = float(np.linalg.norm(Pose(start.position, start.rotation.T @ pose.rotation).rotvec()))
         distance = math.dist(pose.position, start.position)  # inf, not an overflow warning
-        steps = max(angle / _ROLLING_STEP_RAD, distance / _ROLLING_STEP_M)  # inf, NaN possible
+        steps = max(angle / _ROLLING_STEP_RAD, distance / _ROLLING_STEP_M)  # inf for poses ~1e308 apart
         if not steps < MAX_SAMPLES - 1:
             # 10^6 steps of 0.1 mm is 100 m: no leg of a plausible robot reaches that far, and
             # the core's inverse kinematics says by how much; the limit only if it does reach

@@ -309,11 +309,12 @@ def _check_stance(v: _Validator, spec: RobotSpec) -> None:
     n = spec.n_legs
     points, normals = np.zeros((n, 3)), np.tile([0.0, 0.0, 1.0], (n, 1))
     where = "from stance.body_position and stance.body_attitude_deg"
+    native = native_robot(spec)
     for correction in ("none",) if spec.foot.shape == "point" else ("none", "holonomic"):
         how = "its tip" if correction == "none" else "its contact point"
         try:
-            native_robot(spec).solve(np.asarray(stance.body_position), R_WB,
-                                     np.asarray(stance.footholds), points, normals, correction)
+            native.solve(np.asarray(stance.body_position), R_WB, np.asarray(stance.footholds), points,
+                         normals, correction)
             continue
         except HexaposeError as exc:
             e = exc  # reported below, outside the handler: one error, no chained traceback
@@ -370,6 +371,7 @@ def _parse_calibration(v: _Validator, t: dict[str, Any],
            optional={"max_speed_deg_s"})
     protocol = v.choice(t, "calibration.protocol", tuple(SERVO_PROTOCOLS))
     (id_lo, id_hi), (dev_lo, dev_hi) = SERVO_PROTOCOLS[protocol]
+    v.positive(t, "calibration.units_per_turn")
     units_per_turn = v.in_range(t, "calibration.units_per_turn", 1.0, 1e7, "units")
     lo, hi = v.int_vector(t, "calibration.device_limits", 2)
     if not dev_lo <= lo < hi <= dev_hi:
