@@ -131,6 +131,17 @@ def test_plan_walk_raises_a_limit_error_for_a_walk_too_long(robot):
         hexapose.plan_walk(robot, duration=1e9)
 
 
+@pytest.mark.parametrize("kwargs", [dict(rate=1e9), dict(cycle_time=1e-300), dict(speed=1e-300)])
+def test_walks_of_absurd_timing_are_refused_before_their_storage_is_made(robot, kwargs):
+    if "speed" in kwargs:
+        # 1 m at 1e-300 m/s: the duration overflows to inf before the core sees it
+        with pytest.raises(hexapose.HexaposeError):
+            hexapose.plan_walk(robot, velocity=(kwargs["speed"], 0.0, 0.0), distance=1.0)
+        return
+    with pytest.raises((LimitError, hexapose.InvalidWalkError)):
+        hexapose.plan_walk(robot, duration=4.0, **kwargs)
+
+
 def test_rolling_solve_far_away_is_unreachable_not_a_crash(robot):
     for position in ([1e5, 0, 0.29], [0, 0, 1e308], [1e300, -1e300, 0.2]):
         with pytest.raises(UnreachableError):
@@ -214,6 +225,10 @@ def test_a_stable_simulation_passes_the_check(robot):
     (dict(solimp=(0.9, 0.95, 0.001, 5.0, 2.0)), "0 < midpoint < 1"),
     (dict(solimp=(0.9, 0.95, 0.001, 0.5, 0.5)), "power >= 1"),
     (dict(friction=(1e6, 0.0, 0.0)), "at most 10"),
+    (dict(friction=(1.0, 1e300, 0.0)), "at most 10"),
+    (dict(solref=(1e300, 1.0)), "time constant of at most 0.1 s"),
+    (dict(solref=(0.002, 1e300)), "damping ratio of at most 10"),
+    (dict(solimp=(0.9, 0.95, 1e300, 0.5, 2.0)), "width must be at most 0.1 m"),
 ])
 def test_sim_settings_mujoco_would_silently_change_are_refused(settings, problem):
     with pytest.raises(ValueError, match=re.escape(problem)):

@@ -108,8 +108,10 @@ impl fmt::Display for Error {
             Error::TooManySamples { duration_s, rate_hz, samples, limit } => {
                 write!(
                     f,
-                    "{duration_s} s at {rate_hz} Hz is {samples:.4e} samples, above the limit of {limit} \
-                     (MAX_SAMPLES, which bounds the memory a trajectory takes, about 2 kB a sample); "
+                    "{} s at {} Hz is {samples:.4e} samples, above the limit of {limit} \
+                     (MAX_SAMPLES, which bounds the memory a trajectory takes, about 2 kB a sample); ",
+                    Short(duration_s),
+                    Short(rate_hz)
                 )?;
                 // the largest rate and duration that stay within the limit (limit - 1 intervals);
                 // a rate below 1 Hz is no control rate, so then only the duration is suggested
@@ -121,6 +123,21 @@ impl fmt::Display for Error {
                     write!(f, "shorten it to at most {:.3} s at this rate", intervals / rate_hz)
                 }
             }
+        }
+    }
+}
+
+/// A number as written (`4`, `0.0005`), or in scientific notation when huge or tiny, so that
+/// 1e300 does not print as 301 digits.
+struct Short(f64);
+
+impl fmt::Display for Short {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let x = self.0;
+        if x == 0.0 || (1e-4..1e7).contains(&x.abs()) {
+            write!(f, "{x}")
+        } else {
+            write!(f, "{x:.4e}")
         }
     }
 }

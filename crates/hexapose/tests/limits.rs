@@ -81,3 +81,10 @@ fn a_rate_below_one_sample_per_move_still_samples_its_start_and_its_end() {
     // a duration of 0 is one instant
     assert_eq!(SampleTimes::new(0.0, 1000.0).unwrap().len(), 1);
 }
+
+#[test]
+fn huge_numbers_in_the_limit_error_are_short() {
+    let message = SampleTimes::new(1e303, 1000.0).unwrap_err().to_string();
+    assert!(message.starts_with("1.0000e303 s at 1000 Hz is 1.0000e306 samples"), "{message}");
+    assert!(message.len() < 300, "{message}");
+}

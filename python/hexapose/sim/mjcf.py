@@ -97,7 +97,12 @@ _GROUND_CONTYPE, _GROUND_CONAFFINITY = 2, 1
 
 _JOINTS = ("coxa", "femur", "tibia")
 _GRAVITY = -9.81  # m/s^2 along world z
-_MAX_FRICTION = 10.0  # the largest friction coefficient a scenario may ask for
+# the largest contact settings a scenario may ask for: beyond them the feet are not the rigid
+# feet the corrections model (the defaults: 0.002 s, 1, 0.001 m, 1)
+_MAX_FRICTION = 10.0
+_MAX_CONTACT_TIME_S = 0.1
+_MAX_CONTACT_DAMPING_RATIO = 10.0
+_MAX_CONTACT_WIDTH_M = 0.1
 
 
 @dataclass(frozen=True)
@@ -146,6 +151,13 @@ class SimSettings:
             raise ValueError(f"SimSettings.solref time constant {self.solref[0]!r} s is below 2 timesteps "
                              f"({2.0 * self.timestep!r} s), where MuJoCo silently softens the contact; "
                              f"raise it or use a timestep of at most {self.solref[0] / 2:g} s")
+        if not self.solref[0] <= _MAX_CONTACT_TIME_S or not self.solref[1] <= _MAX_CONTACT_DAMPING_RATIO:
+            raise ValueError(f"SimSettings.solref must have a time constant of at most {_MAX_CONTACT_TIME_S:g} s "
+                             f"and a damping ratio of at most {_MAX_CONTACT_DAMPING_RATIO:g} (softer, the feet "
+                             f"sink into the ground), got {self.solref!r}")
+        if not self.solimp[2] <= _MAX_CONTACT_WIDTH_M:
+            raise ValueError(f"SimSettings.solimp width must be at most {_MAX_CONTACT_WIDTH_M:g} m, got "
+                             f"{self.solimp!r}")
         if not 0.0 < self.solimp[3] < 1.0 or not self.solimp[4] >= 1.0:
             raise ValueError("SimSettings.solimp must have 0 < midpoint < 1 and power >= 1 (MuJoCo clamps "
                              f"others), got {self.solimp!r}")
