@@ -245,6 +245,13 @@ def test_scenario_sim_keys_out_of_range_are_named(line, key):
         parse_scenario_toml(_patched(SCENARIO_TEXT, line, f"{line}\n{extra}\n#"))
 
 
+@pytest.mark.parametrize("key", ["noise_deg", "bias_deg"])
+def test_scenario_sensor_errors_beyond_a_turn_are_refused(key):
+    text = _patched(SCENARIO_TEXT, f"{key} = [0.0, 0.0, 0.0]", f"{key} = [0.0, 1e300, 0.0]")
+    with pytest.raises(ScenarioFileError, match=re.escape(f"sensor.{key}[1]: 1e+300 deg is outside the plausible")):
+        parse_scenario_toml(text)
+
+
 # --- the report says so at the top --------------------------------------------------------
 
 def test_a_heavy_body_run_warns_at_the_top_of_its_report_and_on_the_console(tmp_path):

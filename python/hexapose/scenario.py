@@ -246,11 +246,12 @@ def _parse_sim(v: _ScenarioValidator, t: dict[str, Any]) -> SimSettings:
 
 def _parse_sensor(v: _ScenarioValidator, t: dict[str, Any]) -> ImuSettings:
     v.keys(t, "sensor", optional={"noise_deg", "bias_deg", "seed"})
-    noise = v.vector(t, "sensor.noise_deg", 3) if "noise_deg" in t else np.zeros(3)
+    # within a turn (hexapose.limits.ANGLE_MAX_DEG): 1e300 deg of noise is a typo, not a sensor
+    noise = v.angles(t, "sensor.noise_deg", 3) if "noise_deg" in t else np.zeros(3)
     for j, x in enumerate(noise):
         if x < 0.0:
             v.fail(f"sensor.noise_deg[{j}]", f"must be >= 0 (a standard deviation), got {x!r}")
-    bias = v.vector(t, "sensor.bias_deg", 3) if "bias_deg" in t else np.zeros(3)
+    bias = v.angles(t, "sensor.bias_deg", 3) if "bias_deg" in t else np.zeros(3)
     seed = v.integer(t, "sensor.seed") if "seed" in t else 0
     if seed < 0:
         v.fail("sensor.seed", f"must be >= 0, got {seed}")
