@@ -188,7 +188,8 @@ def _unstable_robot() -> Robot:
     return Robot(hexapose.robot_file.parse_robot_toml(text))
 
 
-def test_a_simulation_that_goes_unstable_fails_naming_correction_time_and_cause():
+def test_a_simulation_that_goes_unstable_fails_naming_correction_time_and_cause(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
     robot = _unstable_robot()
     s = default_scenario()
     scenario = dataclasses.replace(s, sim=SimSettings(timestep=0.001),
@@ -203,6 +204,9 @@ def test_a_simulation_that_goes_unstable_fails_naming_correction_time_and_cause(
     # the time is the simulated time of the blow-up, not MuJoCo's clock restarted by its reset
     assert 0.0 < info.value.time_s < scenario.motion.duration
     assert f"by t = {info.value.time_s:.4f} s" in message
+    # MuJoCo's own warning text is in the message, not printed nor logged to the working folder
+    assert "MuJoCo: Nan, Inf or huge value" in message
+    assert not (tmp_path / "MUJOCO_LOG.TXT").exists()
 
 
 def test_settling_that_goes_unstable_fails_too():
