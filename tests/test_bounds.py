@@ -18,7 +18,8 @@ import hexapose
 from hexapose import LimitError, Pose, Robot, UnreachableError
 from hexapose.experiment import run
 from hexapose.experiment.report import SATURATION_WARNING_SHARE, SLIP_WARNING_M, run_warnings
-from hexapose.experiment.runner import default_scenario, plan_for, simulate_correction
+from hexapose.experiment.runner import (MAX_SNAPSHOTS, _snapshot_every, default_scenario, plan_for,
+                                        simulate_correction)
 from hexapose.limits import MAX_SAMPLES, MAX_SIM_STEPS
 from hexapose.robots import packaged_robot_path
 from hexapose.scenario import ScenarioFileError, parse_scenario_toml
@@ -290,3 +291,11 @@ def test_warnings_come_from_the_thresholds(robot):
     sat, slip = run_warnings(metrics(0.5, 0.01), robot)
     assert "`none` 50 %" in sat and "2.84 kg" in sat
     assert "`none` 10.0 mm (foot 1)" in slip
+
+
+def test_snapshots_stay_every_half_second_on_the_paper_motion_and_are_bounded_on_a_long_one():
+    # the paper's 4 s at 1 kHz: every 0.5 s, 9 frames
+    assert _snapshot_every(4001, 0.001) == 500
+    # 1000 s at 1 kHz would be 2001 frames (a 20 GB figure): spread to at most MAX_SNAPSHOTS
+    every = _snapshot_every(1_000_001, 0.001)
+    assert len(range(0, 1_000_001, every)) <= MAX_SNAPSHOTS

@@ -234,7 +234,9 @@ def snapshots_figure(path: pathlib.Path, robot: Robot, logs: dict[str, Correctio
                             wspace=0.03, hspace=0.12)
         _line_drawings(fig, n_rows, n_cols, robot, log, idx)
     how = "MuJoCo render" if frames is not None else "line drawing from Robot.forward"
-    fig.suptitle(f"The robot every {SNAPSHOT_PERIOD_S:g} s of the motion (paper Fig. 5): "
+    # every SNAPSHOT_PERIOD_S, or sparser over a long motion (runner.MAX_SNAPSHOTS)
+    every_s = float(log.times[idx[1]] - log.times[idx[0]]) if len(idx) > 1 else SNAPSHOT_PERIOD_S
+    fig.suptitle(f"The robot every {every_s:g} s of the motion (paper Fig. 5): "
                  f"'{chosen}' run, {robot.name}; {how}", fontsize=11, y=0.995, va="top")
     fig.savefig(path, dpi=100)
     plt.close(fig)

@@ -18,6 +18,7 @@ Per correction (docs/experiment.md, MATH.md section 6):
 from __future__ import annotations
 
 import datetime
+import math
 import pathlib
 import sys
 import time
@@ -38,10 +39,14 @@ from ..sim.playback import CONTACT_PERIOD_S, feedforward_velocity, play
 from ..trajectory import Trajectory, plan
 
 __all__ = ["CorrectionLog", "ExperimentResult", "run", "simulate_correction", "plan_for",
-           "CONTACT_PERIOD_S", "SNAPSHOT_PERIOD_S", "default_scenario"]
+           "CONTACT_PERIOD_S", "SNAPSHOT_PERIOD_S", "MAX_SNAPSHOTS", "default_scenario"]
 
 SNAPSHOT_PERIOD_S = 0.5
 """s, the paper's Figure 5 shows the robot this often."""
+MAX_SNAPSHOTS = 15
+"""The most snapshots a run keeps for snapshots.png; a longer motion spreads them evenly over
+it. Why: the figure is one mosaic of 320 x 240 px frames, and a 1000 s motion at 0.5 s would be
+2000 of them, an image 100 000 px tall whose drawing took 20 GB of memory (measured)."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -95,7 +100,8 @@ class CorrectionLog:
     warnings: dict[str, int]
     """MuJoCo warnings over the whole simulation."""
     snapshot_index: np.ndarray
-    """(S,) int, samples every `SNAPSHOT_PERIOD_S` of the motion."""
+    """(S,) int, samples every `SNAPSHOT_PERIOD_S` of the motion (at most `MAX_SNAPSHOTS`,
+    spread evenly over a longer motion)."""
     snapshot_qpos: np.ndarray
     """(S, nq) MuJoCo qpos at those samples, for rendering."""
     mjcf: str
@@ -116,6 +122,13 @@ def plan_for(robot: Robot, scenario: Scenario) -> tuple[Pose, Pose, Trajectory]:
     m = scenario.motion
     trajectory = plan(start, goal, m.duration, m.control_rate, m.profile, m.rotation)
     return start, goal, trajectory
+
+
+def _snapshot_every(n_motion: int, period: float) -> int:
+    """Samples between snapshots: every `SNAPSHOT_PERIOD_S`, fewer if that makes more than
+    `MAX_SNAPSHOTS` over the motion's `n_motion` samples."""
+    every = max(1, int(round(SNAPSHOT_PERIOD_S / period)))
+    return max(every, math.ceil(n_motion / MAX_SNAPSHOTS))
 
 
 def check_run_size(scenario: Scenario) -> None:
@@ -173,7 +186,7 @@ def _simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajector
     qd_cmd = np.concatenate([qd, np.zeros((n_hold, n, 3))])
     rec = play(sim, imu, q, qd, times_plan, n_hold, scenario.physics_steps_per_control,
                contact_every=max(1, int(round(CONTACT_PERIOD_S / period))),
-               snapshot_every=max(1, int(round(SNAPSHOT_PERIOD_S / period))), on_progress=on_progress)
+               snapshot_every=_snapshot_every(N, period), on_progress=on_progress)
 
     plan_euler_motion = trajectory.euler("paper")
     plan_euler = np.concatenate([plan_euler_motion, np.repeat(plan_euler_motion[-1:], n_hold, 0)])
