@@ -39,9 +39,10 @@ of peak memory for `hexapose plan` as CSV, 1.9 GB as JSON. Defined and checked i
 MAX_SIM_STEPS = 4_000_000
 """The most MuJoCo physics steps of one simulation (settle, motion and hold of one
 correction, or one walk): 2000 s of simulated time at the default 0.5 ms step. Run time: the
-experiment's playback measured about 24 000 steps/s (the bare physics 55 000 steps/s) for the
-6-legged robot, so one simulation at the limit takes 1 to 3 minutes, an experiment of four
-corrections 5 to 12. Checked before the first step."""
+experiment's playback measured about 24 000 steps/s on an idle machine (the bare physics
+55 000 steps/s) for the 6-legged robot, so one simulation at the limit takes about 3 minutes
+(5 on a loaded 2-core machine), an experiment of four corrections 12. Checked before the first
+step. (At the default 1 kHz control rate `MAX_SAMPLES` stops a recording at 1000 s first.)"""
 
 LENGTH_RANGE_M = (0.001, 10.0)
 """m: link lengths (coxa may also be 0) and the foot radius. Below 1 mm is no walking robot's
