@@ -177,6 +177,18 @@ def test_a_recording_too_long_for_memory_is_refused(robot, tmp_path):
     assert not (tmp_path / "r").exists()
 
 
+def test_the_recordings_of_every_correction_together_are_bounded(robot, tmp_path):
+    # 300 s at 1 kHz is 0.3 M samples a correction: one fits, four (1.2 M, all kept until the
+    # run folder is written) do not
+    scenario = _scenario(duration=300.0, settle=0.0, hold=0.0)
+    with pytest.raises(LimitError, match=r"the 4 corrections' recordings .* run fewer corrections"):
+        run(robot=robot, scenario=scenario, out=tmp_path / "r", progress=False)
+    from hexapose.experiment.runner import check_run_size
+
+    check_run_size(scenario, 1)
+    assert not (tmp_path / "r").exists()
+
+
 def _unstable_robot() -> Robot:
     # servos of 10^4 N m/rad without armature or damping on 1 g links: at a 1 ms step the
     # joints' natural period is far below the step and MuJoCo's state blows up

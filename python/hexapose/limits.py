@@ -31,9 +31,11 @@ __all__ = [
 ]
 
 MAX_SAMPLES: int = _core.MAX_SAMPLES
-"""The most samples a trajectory (a move, a walk, a rolling path, a simulation's recording)
-may have: 10^6, 1000 s at 1 kHz. Memory: 10^6 samples of the 6-legged robot measured 1.5 GB
-of peak memory for `hexapose plan` as CSV, 1.9 GB as JSON. Defined and checked in the core
+"""The most samples a trajectory (a move, a walk, a rolling path, a simulation's recording,
+an experiment's recordings of all its corrections together) may have: 10^6, 1000 s at 1 kHz.
+Memory: 10^6 samples of the 6-legged robot measured 1.5 GB of peak memory for `hexapose plan`
+as CSV, 1.9 GB as JSON; an experiment's recording about 2 kB a sample (250 s at 1 kHz of one
+correction: 0.72 GB peak). Defined and checked in the core
 (crates/hexapose/src/trajectory.rs), so every caller, the Python API too, gets the check."""
 
 MAX_SIM_STEPS = 4_000_000

@@ -131,11 +131,12 @@ def _snapshot_every(n_motion: int, period: float) -> int:
     return max(every, math.ceil(n_motion / MAX_SNAPSHOTS))
 
 
-def check_run_size(scenario: Scenario) -> None:
+def check_run_size(scenario: Scenario, n_corrections: int = 1) -> None:
     """Refuse (`LimitError`) a scenario whose simulation would take more than
-    `MAX_SIM_STEPS` physics steps or record more than `MAX_SAMPLES` samples per correction,
-    and (`HexaposeError`) one whose motion is shorter than a control period, before anything
-    is planned or simulated."""
+    `MAX_SIM_STEPS` physics steps per correction, or whose `n_corrections` recordings, all
+    kept until the run folder is written (about 2 kB a sample each, measured), would hold more
+    than `MAX_SAMPLES` samples; and (`HexaposeError`) one whose motion is shorter than a
+    control period; before anything is planned or simulated."""
     m = scenario.motion
     if m.duration < m.control_period:
         raise HexaposeError(f"scenario {scenario.name!r}: motion.duration {m.duration:g} s is shorter than one "
@@ -143,9 +144,11 @@ def check_run_size(scenario: Scenario) -> None:
                             "Hz): the servos would be sent the goal at once; make it at least one period")
     check_sim_steps(f"scenario {scenario.name!r}: motion.settle + motion.duration + motion.hold per correction",
                     m.settle + m.duration + m.hold, scenario.sim.timestep)
-    check_samples(f"scenario {scenario.name!r}: the recording of motion.duration + motion.hold at "
-                  f"motion.control_rate {m.control_rate:g} Hz", (m.duration + m.hold) * m.control_rate + 1,
-                  "shorten the motion or the hold, or lower motion.control_rate")
+    recordings = "the recording" if n_corrections == 1 else f"the {n_corrections} corrections' recordings"
+    check_samples(f"scenario {scenario.name!r}: {recordings} of motion.duration + motion.hold at "
+                  f"motion.control_rate {m.control_rate:g} Hz",
+                  n_corrections * ((m.duration + m.hold) * m.control_rate + 1),
+                  "shorten the motion or the hold, lower motion.control_rate, or run fewer corrections")
 
 
 def simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory,
@@ -262,7 +265,7 @@ def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections:
     from .report import run_warnings, write_run_folder
 
     wall0 = time.perf_counter()
-    check_run_size(scenario)  # before the run folder exists
+    check_run_size(scenario, len(corrections))  # before the run folder exists
     out.mkdir(parents=True, exist_ok=True)
     _, _, trajectory = plan_for(robot, scenario)
     n_samples = len(trajectory) + int(round(scenario.motion.hold / scenario.motion.control_period))
@@ -304,7 +307,7 @@ def run(robot: Robot | None = None, scenario: Scenario | None = None,
     robot = Robot.default() if robot is None else robot
     scenario = default_scenario() if scenario is None else scenario
     chosen = check_corrections(corrections, default=scenario.motion.corrections)
-    check_run_size(scenario)  # a simulation too long fails before any folder or work
+    check_run_size(scenario, len(chosen))  # a simulation too long fails before any folder or work
     parsed = parse_sweep(sweep) if sweep is not None else None  # fail before any work
     if out is None:
         out = _default_out(scenario, robot, f"-sweep-{parsed[0]}" if parsed else "")
