@@ -39,12 +39,12 @@ foot = 0.01
 
 [stance]
 body_position = [0.0, 0.0, 0.2]
-body_attitude_deg = [10.0, -20.0, 30.0]
+body_attitude_deg = [4.0, -2.0, 3.0]
 attitude_convention = "ypr"
 
 [stance.footholds]
 A = [0.1, -0.2, 0.0]
-B = [0.1, 0.2, 0.0]
+B = [0.1, 0.24, 0.0]
 
 [servo]
 kp = 100.0
@@ -71,7 +71,7 @@ femur_length = 0.11
 tibia_length = 0.20
 knee = "down"
 coxa_limits_deg = [-30.0, 30.0]
-femur_limits_deg = [-70.0, 75.0]
+femur_limits_deg = [-100.0, 75.0]
 tibia_limits_deg = [0.0, 150.0]
 """
 
@@ -94,13 +94,13 @@ def nine_legs(text: str) -> str:
     leg_b = text[text.index("[[legs]]", _LEG_B - 20):]
     extra = "".join("\n" + leg_b.replace('"B"', f'"X{i}"') for i in range(7))
     footholds = "".join(f"X{i} = [0.0, 0.3, 0.0]\n" for i in range(7))
-    text = text.replace("B = [0.1, 0.2, 0.0]\n", "B = [0.1, 0.2, 0.0]\n" + footholds)
+    text = text.replace("B = [0.1, 0.24, 0.0]\n", "B = [0.1, 0.24, 0.0]\n" + footholds)
     return text + extra
 
 
 def no_legs(text: str) -> str:
     head = text[: text.index("[[legs]]")]
-    head = head.replace("A = [0.1, -0.2, 0.0]\nB = [0.1, 0.2, 0.0]\n", "")
+    head = head.replace("A = [0.1, -0.2, 0.0]\nB = [0.1, 0.24, 0.0]\n", "")
     return head.replace("schema = 1\n", "schema = 1\nlegs = []\n")
 
 
@@ -108,6 +108,22 @@ def legs_as_table(text: str) -> str:
     before, leg_a, _leg_b = text.split("[[legs]]")
     return before + "[legs]" + leg_a
 
+
+# a [calibration] table for GOOD's legs, its numbers to fill in
+CALIBRATION = """
+[calibration]
+protocol = "dynamixel2"
+units_per_turn = {units}
+centre = 2048
+device_limits = [0, 4095]
+max_speed_deg_s = {speed}
+[calibration.legs.A]
+ids = [1, 2, 3]
+zero_offset_deg = [{offset}, 0.0, 0.0]
+[calibration.legs.B]
+ids = [4, 5, 6]
+
+"""
 
 # (id, mutation of GOOD, dotted key the message must name, problem it must say)
 BAD_FILES = [
@@ -163,19 +179,19 @@ BAD_FILES = [
     ("leg name with a space", replace_once('name = "A"', 'name = "A leg"'),
      "legs[0].name", "must be 1 to 32 characters"),
     ("zero femur", replace_once("femur_length = 0.10", "femur_length = 0.0"),
-     "legs[0].femur_length", "must be > 0"),
+     "legs[0].femur_length", "outside the plausible range"),
     ("negative tibia", replace_once("tibia_length = 0.20", "tibia_length = -0.2", _LEG_B),
-     "legs[1].tibia_length", "must be > 0"),
+     "legs[1].tibia_length", "outside the plausible range"),
     ("negative coxa", replace_once("coxa_length = 0.03", "coxa_length = -0.01"),
-     "legs[0].coxa_length", "must be >= 0"),
-    ("zero body mass", replace_once("body = 1.0", "body = 0"), "masses.body", "must be > 0"),
-    ("negative servo gain", replace_once("kp = 100.0", "kp = -1.0"), "servo.kp", "must be > 0"),
+     "legs[0].coxa_length", "outside the plausible range"),
+    ("zero body mass", replace_once("body = 1.0", "body = 0"), "masses.body", "outside the plausible range"),
+    ("negative servo gain", replace_once("kp = 100.0", "kp = -1.0"), "servo.kp", "outside the plausible range"),
     ("foot radius equal to the tibia", replace_once("radius = 0.01", "radius = 0.2"),
      "legs[0].tibia_length", "must exceed the foot radius"),
     ("foot radius beyond the tibia", replace_once("radius = 0.01", "radius = 0.5"),
      "legs[0].tibia_length", "must exceed the foot radius"),
-    ("inverted limits", replace_once("femur_limits_deg = [-70.0, 75.0]",
-                                     "femur_limits_deg = [75.0, -70.0]", _LEG_B),
+    ("inverted limits", replace_once("femur_limits_deg = [-100.0, 75.0]",
+                                     "femur_limits_deg = [75.0, -100.0]", _LEG_B),
      "legs[1].femur_limits_deg", "min < max"),
     ("equal limits", replace_once("coxa_limits_deg = [-45.0, 45.0]", "coxa_limits_deg = [10, 10]"),
      "legs[0].coxa_limits_deg", "min < max"),
@@ -191,10 +207,10 @@ BAD_FILES = [
      "legs[0].mount_yaw_deg", "must be finite"),
     ("duplicate leg names", replace_once('name = "B"', 'name = "A"', _LEG_B - 10),
      "legs[1].name", "duplicate leg name 'A'"),
-    ("foothold missing for a leg", replace_once("B = [0.1, 0.2, 0.0]\n", ""),
+    ("foothold missing for a leg", replace_once("B = [0.1, 0.24, 0.0]\n", ""),
      "stance.footholds.B", "missing key"),
-    ("foothold for an unknown leg", replace_once("B = [0.1, 0.2, 0.0]",
-                                                 "B = [0.1, 0.2, 0.0]\nC = [0.0, 0.0, 0.0]"),
+    ("foothold for an unknown leg", replace_once("B = [0.1, 0.24, 0.0]",
+                                                 "B = [0.1, 0.24, 0.0]\nC = [0.0, 0.0, 0.0]"),
      "stance.footholds.C", "names no leg"),
     ("unknown foot shape", replace_once('shape = "sphere"', 'shape = "cube"'),
      "foot.shape", "unknown value 'cube'"),
@@ -207,6 +223,73 @@ BAD_FILES = [
     ("more than 8 legs", nine_legs, "legs", "at most 8 legs"),
     ("no legs", no_legs, "legs", "at least 1 leg"),
     ("legs as a table", legs_as_table, "legs", "must be an array of tables"),
+    # plausible ranges (hexapose.limits): unit mistakes and typos, refused at load
+    ("a length that overflows the exports", replace_once("tibia_length = 0.20", "tibia_length = 1e308", _LEG_B),
+     "legs[1].tibia_length", "1e+308 m is outside the plausible range 0.001 to 10 m"),
+    ("a femur of a micrometre", replace_once("femur_length = 0.10", "femur_length = 1e-6"),
+     "legs[0].femur_length", "outside the plausible range 0.001 to 10 m"),
+    ("a coxa of a micrometre (only 0 is allowed below 1 mm)",
+     replace_once("coxa_length = 0.03", "coxa_length = 1e-6"),
+     "legs[0].coxa_length", "0.001 to 10 m or 0"),
+    ("a foot radius of a micrometre", replace_once("radius = 0.01", "radius = 1e-6"),
+     "foot.radius", "outside the plausible range 0.001 to 10 m"),
+    ("a root joint a kilometre away", replace_once("root_position = [0.1, -0.05, 0.01]",
+                                                   "root_position = [1000.0, -0.05, 0.01]"),
+     "legs[0].root_position[0]", "outside the plausible range -10 to 10 m"),
+    ("a tibia of 1e308 kg", replace_once("tibia = 0.04", "tibia = 1e308"),
+     "masses.tibia", "outside the plausible range 0.001 to 1000 kg"),
+    ("a body of 1e-300 kg", replace_once("body = 1.0", "body = 1e-300"),
+     "masses.body", "outside the plausible range 0.001 to 1000 kg"),
+    ("a negative foot mass", replace_once("foot = 0.01", "foot = -0.01"),
+     "masses.foot", "outside the plausible range"),
+    ("parts within range but over a tonne in all", replace_once("body = 1.0", "body = 999.95"),
+     "masses", "weighs 1000.17 kg in all"),
+    ("a servo gain of 1e300", replace_once("kp = 100.0", "kp = 1e300"),
+     "servo.kp", "outside the plausible range 0.001 to 1e+06 N m/rad"),
+    ("a negative damping", replace_once("kp = 100.0", "kp = 100.0\ndamping = -1.0"),
+     "servo.damping", "outside the plausible range 0 to 10000"),
+    ("a zero torque limit", replace_once("max_torque = 2.5", "max_torque = 0.0"),
+     "servo.max_torque", "outside the plausible range"),
+    ("a huge armature", replace_once("kp = 100.0", "kp = 100.0\narmature = 1e9"),
+     "servo.armature", "outside the plausible range 0 to 100 kg m^2"),
+    ("a mount yaw beyond a turn", replace_once("mount_yaw_deg = -90.0", "mount_yaw_deg = -9000.0"),
+     "legs[0].mount_yaw_deg", "outside the plausible range -360 to 360 deg"),
+    ("joint limits beyond a turn", replace_once("coxa_limits_deg = [-45.0, 45.0]", "coxa_limits_deg = [-45.0, 1e9]"),
+     "legs[0].coxa_limits_deg[1]", "outside the plausible range -360 to 360 deg"),
+    ("a stance attitude beyond a turn", replace_once("body_attitude_deg = [4.0, -2.0, 3.0]",
+                                                     "body_attitude_deg = [4.0, -2.0, 1e20]"),
+     "stance.body_attitude_deg[2]", "outside the plausible range -360 to 360 deg"),
+    ("a stance 1e20 m away", replace_once("body_position = [0.0, 0.0, 0.2]", "body_position = [1e20, 0.0, 0.2]"),
+     "stance.body_position[0]", "1e+20 m is outside the plausible range -1000 to 1000 m"),
+    # the stance must stand, by the core's inverse kinematics
+    ("a body under the ground", replace_once("body_position = [0.0, 0.0, 0.2]", "body_position = [0.0, 0.0, -0.2]"),
+     "stance.body_position[2]", "must stand above the ground"),
+    ("a foothold in the air", replace_once("A = [0.1, -0.2, 0.0]", "A = [0.1, -0.2, 0.05]"),
+     "stance.footholds.A[2]", "on the ground z = 0"),
+    ("a stance too high for the legs", replace_once("body_position = [0.0, 0.0, 0.2]",
+                                                    "body_position = [0.0, 0.0, 0.5]"),
+     "stance.footholds.A", "leg A cannot put its tip on its foothold"),
+    ("a foothold out of reach", replace_once("A = [0.1, -0.2, 0.0]", "A = [0.1, -0.6, 0.0]"),
+     "stance.footholds.A", "out of its reach (too far from, or too near, its femur joint) by"),
+    ("a stance that breaks a joint limit", replace_once("coxa_limits_deg = [-45.0, 45.0]",
+                                                        "coxa_limits_deg = [0.0, 45.0]"),
+     "legs[0].coxa_limits_deg", "leg A stands (stance.footholds.A, its tip on it) with its coxa at -7."),
+    ("a stance whose round-foot contact breaks a limit",
+     replace_once("tibia_limits_deg = [-160.0, 0.0]", "tibia_limits_deg = [-75.85, 0.0]"),
+     "legs[0].tibia_limits_deg", "its contact point on it) with its tibia at -75.87 deg"),
+    ("a leg table that is empty", replace_once("[[legs]]\nname = \"A\"", "[[legs]]\n[[legs]]\nname = \"A\""),
+     "legs[0].coxa_length", "missing key"),
+    ("calibration units per turn of 1e300", replace_once("[[legs]]\nname = \"A\"", CALIBRATION.format(
+        units="1e300", speed="300.0", offset="0.0") + "[[legs]]\nname = \"A\""),
+     "calibration.units_per_turn", "outside the plausible range 1 to 1e+07 units"),
+    ("calibration speed of 1e300 deg/s", replace_once("[[legs]]\nname = \"A\"", CALIBRATION.format(
+        units="4096.0", speed="1e300", offset="0.0") + "[[legs]]\nname = \"A\""),
+     "calibration.max_speed_deg_s", "outside the plausible range"),
+    ("calibration zero offset beyond a turn", replace_once("[[legs]]\nname = \"A\"", CALIBRATION.format(
+        units="4096.0", speed="300.0", offset="1e9") + "[[legs]]\nname = \"A\""),
+     "calibration.legs.A.zero_offset_deg[0]", "outside the plausible range -360 to 360 deg"),
+    ("a thousand legs", lambda text: text + "".join("\n[[legs]]\nname = \"X\"\n" for _ in range(998)),
+     "legs", "at most 8 legs are supported, got 1000"),
 ]
 
 
@@ -256,7 +339,7 @@ def test_missing_file_is_reported_with_its_path(tmp_path):
 
 
 def test_parse_from_string_names_the_given_source_in_errors():
-    with pytest.raises(RobotFileError, match=r"^my-robot: legs\[0\]\.femur_length: must be > 0"):
+    with pytest.raises(RobotFileError, match=r"^my-robot: legs\[0\]\.femur_length: 0.0 m is outside"):
         parse_robot_toml(GOOD.replace("femur_length = 0.10", "femur_length = 0.0", 1),
                          source="my-robot")
 
@@ -269,8 +352,8 @@ def test_degrees_in_file_become_radians_in_spec():
     np.testing.assert_allclose(
         a.limits, np.radians([[-45.0, 45.0], [-80.0, 85.0], [-160.0, 0.0]]), rtol=0, atol=1e-15)
     np.testing.assert_allclose(
-        b.limits, np.radians([[-30.0, 30.0], [-70.0, 75.0], [0.0, 150.0]]), rtol=0, atol=1e-15)
-    np.testing.assert_allclose(spec.stance.body_attitude, np.radians([10.0, -20.0, 30.0]),
+        b.limits, np.radians([[-30.0, 30.0], [-100.0, 75.0], [0.0, 150.0]]), rtol=0, atol=1e-15)
+    np.testing.assert_allclose(spec.stance.body_attitude, np.radians([4.0, -2.0, 3.0]),
                                rtol=0, atol=1e-15)
     # lengths and positions are already SI and pass through unchanged
     np.testing.assert_array_equal(a.p_BO, [0.1, -0.05, 0.01])
@@ -279,11 +362,11 @@ def test_degrees_in_file_become_radians_in_spec():
 
 
 def test_footholds_follow_leg_order_not_table_order():
-    swapped = GOOD.replace("A = [0.1, -0.2, 0.0]\nB = [0.1, 0.2, 0.0]\n",
-                           "B = [0.1, 0.2, 0.0]\nA = [0.1, -0.2, 0.0]\n")
+    swapped = GOOD.replace("A = [0.1, -0.2, 0.0]\nB = [0.1, 0.24, 0.0]\n",
+                           "B = [0.1, 0.24, 0.0]\nA = [0.1, -0.2, 0.0]\n")
     assert swapped != GOOD
     spec = parse_robot_toml(swapped)
-    np.testing.assert_array_equal(spec.stance.footholds, [[0.1, -0.2, 0.0], [0.1, 0.2, 0.0]])
+    np.testing.assert_array_equal(spec.stance.footholds, [[0.1, -0.2, 0.0], [0.1, 0.24, 0.0]])
     assert spec.stance.footholds.shape == (2, 3)
 
 

@@ -25,6 +25,7 @@ __all__ = [
     "UnstableWalkError",
     "JointSpeedError",
     "StepTooLargeError",
+    "LimitError",
 ]
 
 
@@ -137,3 +138,17 @@ class StepTooLargeError(HexaposeError):
     rotation_rad: float
     max_translation_m: float
     max_rotation_rad: float
+
+
+class LimitError(HexaposeError):
+    """An input asks for more than one of hexapose's limits allows (hexapose.limits): too
+    many trajectory samples, too many simulation steps. The message says which limit, the
+    value asked, the limit, why it exists and what would pass.
+
+    Attributes: limit (the limit's name, e.g. "MAX_SAMPLES"), value (what was asked),
+    maximum (the limit); samples limits also duration_s and rate_hz.
+    """
+
+    limit: str
+    value: float
+    maximum: float

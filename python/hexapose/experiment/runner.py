@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import dataclasses
 import datetime
+import math
 import pathlib
 import sys
 import time
@@ -34,21 +35,26 @@ import numpy as np
 from .. import _core
 from ..errors import HexaposeError
 from ..files import folder_name_part
+from ..limits import check_samples, check_sim_steps
 from ..pose import Pose
 from ..robot import Robot, check_corrections
 from ..robot_file import FootSpec
 from ..scenario import Scenario, load_scenario_file
 from ..scenarios import DEFAULT_SCENARIO, packaged_scenario_path
-from ..sim import Imu, SettleReport, SimRobot
+from ..sim import Imu, SettleReport, SimRobot, UnstableSimulationError
 from ..sim.playback import CONTACT_PERIOD_S, feedforward_velocity, play
 from ..trajectory import Trajectory, plan
 
 __all__ = ["CorrectionLog", "ExperimentResult", "run", "simulate_correction", "plan_for",
-           "point_foot_robot", "REFERENCE_CORRECTION",
+           "point_foot_robot", "REFERENCE_CORRECTION", "MAX_SNAPSHOTS",
            "CONTACT_PERIOD_S", "SNAPSHOT_PERIOD_S", "default_scenario"]
 
 SNAPSHOT_PERIOD_S = 0.5
 """s, the paper's Figure 5 shows the robot this often."""
+MAX_SNAPSHOTS = 15
+"""The most snapshots a run keeps for snapshots.png; a longer motion spreads them evenly over
+it. Why: the figure is one mosaic of 320 x 240 px frames, and a 1000 s motion at 0.5 s would be
+2000 of them, an image 100 000 px tall whose drawing took 20 GB of memory (measured)."""
 REFERENCE_CORRECTION = "none"
 """The point-foot reference is solved with this; with point feet every correction gives the
 same joint angles (tested), so the choice does not matter."""
@@ -106,7 +112,8 @@ class CorrectionLog:
     warnings: dict[str, int]
     """MuJoCo warnings over the whole simulation."""
     snapshot_index: np.ndarray
-    """(S,) int, samples every `SNAPSHOT_PERIOD_S` of the motion."""
+    """(S,) int, samples every `SNAPSHOT_PERIOD_S` of the motion (at most `MAX_SNAPSHOTS`,
+    spread evenly over a longer motion)."""
     snapshot_qpos: np.ndarray
     """(S, nq) MuJoCo qpos at those samples, for rendering."""
     mjcf: str
@@ -140,10 +147,49 @@ def point_foot_robot(robot: Robot) -> Robot | None:
                                      text=note + spec.text))
 
 
+def _snapshot_every(n_motion: int, period: float) -> int:
+    """Samples between snapshots: every `SNAPSHOT_PERIOD_S`, fewer if that makes more than
+    `MAX_SNAPSHOTS` over the motion's `n_motion` samples."""
+    every = max(1, int(round(SNAPSHOT_PERIOD_S / period)))
+    return max(every, math.ceil(n_motion / MAX_SNAPSHOTS))
+
+
+def check_run_size(scenario: Scenario, n_corrections: int = 1) -> None:
+    """Refuse (`LimitError`) a scenario whose simulation would take more than
+    `MAX_SIM_STEPS` physics steps per correction, or whose `n_corrections` recordings, all
+    kept until the run folder is written (about 2 kB a sample each, measured), would hold more
+    than `MAX_SAMPLES` samples; and (`HexaposeError`) one whose motion is shorter than a
+    control period; before anything is planned or simulated."""
+    m = scenario.motion
+    if m.duration < m.control_period:
+        raise HexaposeError(f"scenario {scenario.name!r}: motion.duration {m.duration:g} s is shorter than one "
+                            f"control period ({m.control_period:g} s at motion.control_rate {m.control_rate:g} "
+                            "Hz): the servos would be sent the goal at once; make it at least one period")
+    check_sim_steps(f"scenario {scenario.name!r}: motion.settle + motion.duration + motion.hold per correction",
+                    m.settle + m.duration + m.hold, scenario.sim.timestep)
+    recordings = "the recording" if n_corrections == 1 else f"the {n_corrections} corrections' recordings"
+    check_samples(f"scenario {scenario.name!r}: {recordings} of motion.duration + motion.hold at "
+                  f"motion.control_rate {m.control_rate:g} Hz",
+                  n_corrections * ((m.duration + m.hold) * m.control_rate + 1),
+                  "shorten the motion or the hold, lower motion.control_rate, or run fewer corrections")
+
+
 def simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory,
                         correction: str,
                         on_progress: Callable[[int], None] | None = None) -> CorrectionLog:
-    """Solve `trajectory` with `correction` and play it on a fresh simulated robot."""
+    """Solve `trajectory` with `correction` and play it on a fresh simulated robot.
+    Raises `UnstableSimulationError` naming the correction if the simulation goes unstable."""
+    check_run_size(scenario)
+    try:
+        return _simulate_correction(robot, scenario, trajectory, correction, on_progress)
+    except UnstableSimulationError as exc:
+        settle = scenario.motion.settle
+        raise UnstableSimulationError(f"correction {correction!r}: {exc} (the motion starts at t = {settle:g} s, "
+                                      "after settling)", time_s=exc.time_s) from None
+
+
+def _simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory, correction: str,
+                         on_progress: Callable[[int], None] | None) -> CorrectionLog:
     wall0 = time.perf_counter()
     motion = scenario.motion
     q = robot.solve_trajectory(trajectory, correction=correction)  # (N, n_legs, 3) rad
@@ -166,7 +212,7 @@ def simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory
     qd_cmd = np.concatenate([qd, np.zeros((n_hold, n, 3))])
     rec = play(sim, imu, q, qd, times_plan, n_hold, scenario.physics_steps_per_control,
                contact_every=max(1, int(round(CONTACT_PERIOD_S / period))),
-               snapshot_every=max(1, int(round(SNAPSHOT_PERIOD_S / period))), on_progress=on_progress)
+               snapshot_every=_snapshot_every(N, period), on_progress=on_progress)
 
     plan_euler_motion = trajectory.euler("paper")
     plan_euler = np.concatenate([plan_euler_motion, np.repeat(plan_euler_motion[-1:], n_hold, 0)])
@@ -241,9 +287,11 @@ def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections:
     """One run into `out` (created); `progress` is a rich Progress or None."""
     from .figures import attitude_figure, feet_figure, joints_figure, snapshots_figure
     from .metrics import compute_metrics
-    from .report import write_run_folder
+    from .report import run_warnings, write_run_folder
 
     wall0 = time.perf_counter()
+    # before the run folder exists; the point-foot reference is one more recording
+    check_run_size(scenario, len(corrections) + 1)
     out.mkdir(parents=True, exist_ok=True)
     _, _, trajectory = plan_for(robot, scenario)
     n_samples = len(trajectory) + int(round(scenario.motion.hold / scenario.motion.control_period))
@@ -271,6 +319,7 @@ def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections:
     figures["snapshots"] = snapshots_figure(out / "snapshots.png", robot, logs)
     t_snap = time.perf_counter()
     metrics["figures"] = figures
+    metrics["warnings"] = run_warnings(metrics, robot)  # also at the top of report.md
     write_run_folder(out, robot, scenario, logs, metrics, t_snap - wall0, reference)
     t_end = time.perf_counter()
     timing = {"simulation_s": t_sim - wall0, "attitude_figure_s": t_fig - t_sim,
@@ -295,6 +344,7 @@ def run(robot: Robot | None = None, scenario: Scenario | None = None,
     robot = Robot.default() if robot is None else robot
     scenario = default_scenario() if scenario is None else scenario
     chosen = check_corrections(corrections, default=scenario.motion.corrections)
+    check_run_size(scenario, len(chosen))  # a simulation too long fails before any folder or work
     parsed = parse_sweep(sweep) if sweep is not None else None  # fail before any work
     if out is None:
         out = _default_out(scenario, robot, f"-sweep-{parsed[0]}" if parsed else "")

@@ -25,16 +25,49 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from ..errors import HexaposeError
 from ..export.urdf import urdf_joint_names
+from ..limits import check_sim_steps
 from ..robot_file import RobotSpec
 from .mjcf import (BASE_BODY, BASE_JOINT, GROUND_GEOM, SimSettings, foot_geom_names,
                    robot_to_mjcf)
 
-__all__ = ["SimRobot", "FootContacts", "SettleReport", "SimWarningError"]
+__all__ = ["SimRobot", "FootContacts", "SettleReport", "SimWarningError", "UnstableSimulationError"]
 
 
 class SimWarningError(RuntimeError):
     """MuJoCo raised a warning (bad qacc, contact buffer full, ...) while stepping."""
+
+
+class UnstableSimulationError(HexaposeError):
+    """The simulated state went non-finite or out of MuJoCo's bounds (MuJoCo then resets it
+    silently, so every later number would be garbage). The message names the time and a
+    likely cause. Attribute: time_s (simulated time)."""
+
+    time_s: float
+
+
+# MuJoCo's warnings that mean the state itself is bad. Every mj_step checks qpos, qvel and qacc
+# (NaN, inf or beyond 1e10) and ctrl, and on a bad one resets the state to the model's defaults
+# and counts the warning: so the counters are the whole test, and nothing measured after one
+# is the robot's motion. The four are adjacent in mjtWarning: one slice of the counters.
+_UNSTABLE_WARNINGS = sorted(int(w) for w in (mujoco.mjtWarning.mjWARN_BADQPOS, mujoco.mjtWarning.mjWARN_BADQVEL,
+                                              mujoco.mjtWarning.mjWARN_BADQACC, mujoco.mjtWarning.mjWARN_BADCTRL))
+assert _UNSTABLE_WARNINGS == list(range(_UNSTABLE_WARNINGS[0], _UNSTABLE_WARNINGS[-1] + 1))
+_UNSTABLE_SLICE = slice(_UNSTABLE_WARNINGS[0], _UNSTABLE_WARNINGS[-1] + 1)
+_last_mujoco_warning = [""]
+
+
+def _keep_mujoco_warning(message: str) -> None:
+    _last_mujoco_warning[0] = message
+
+
+# MuJoCo's own handler prints each warning and appends it to MUJOCO_LOG.TXT in the working
+# directory; hexapose counts them (`SimRobot.warnings`), reports them (report.md, and
+# `check_stable`'s one-line error quotes the last), so keep the text here instead. A handler
+# the user installed stays.
+if mujoco.get_mju_user_warning() is None:
+    mujoco.set_mju_user_warning(_keep_mujoco_warning)
 
 
 @dataclass(frozen=True, eq=False)
@@ -107,6 +140,8 @@ class SimRobot:
         self.ground_geom_id = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, GROUND_GEOM)
         # ctrl = q_d + (kd / kp) qd_d gives the velocity feed-forward (mjcf module doc)
         self._feedforward_gain = spec.servo.damping / spec.servo.kp
+        # a view of MjData's warning counters (it stays valid: MjData is reset in place)
+        self._warning_counts = self.data.warning.number
         self.total_mass = float(np.sum(m.body_mass))
         """kg, the whole robot."""
 
@@ -124,6 +159,8 @@ class SimRobot:
                 or np.linalg.det(R_WB) <= 0:
             raise ValueError(f"R_WB must be a (3, 3) rotation matrix, got {R_WB!r}")
         p_WB = np.asarray(p_WB, dtype=np.float64).reshape(3)
+        if not np.all(np.isfinite(p_WB)):
+            raise ValueError(f"p_WB must be finite, got {p_WB!r}")
         mujoco.mj_resetData(self.model, self.data)
         quat_wxyz = np.empty(4)
         mujoco.mju_mat2Quat(quat_wxyz, R_WB.reshape(9))
@@ -154,7 +191,7 @@ class SimRobot:
         """Step `seconds` with the servos holding their commands; report when the body
         became still (|v| < speed_tol m/s and |omega| < angular_tol rad/s from then on,
         sampled every `check_every` steps) and the residual speeds."""
-        n_steps = int(round(seconds / self.model.opt.timestep))
+        n_steps = check_sim_steps("settling", seconds, self.timestep)
         t0 = self.time
         still_since: float | None = None
         done = 0
@@ -162,6 +199,7 @@ class SimRobot:
             k = min(check_every, n_steps - done)
             self.step(k)
             done += k
+            self.check_stable("while settling", t0 + done * self.timestep)
             v, w = self._body_speeds()
             if v < speed_tol and w < angular_tol:
                 if still_since is None:
@@ -278,6 +316,44 @@ class SimRobot:
             listed = ", ".join(f"{k} x{v}" for k, v in found.items())
             raise SimWarningError(f"robot {self.spec.name!r} at t = {self.time:.4f} s: "
                                   f"MuJoCo warnings: {listed}")
+
+    def check_stable(self, when: str = "", time: float | None = None) -> None:
+        """Raise `UnstableSimulationError` if the state went bad since `reset`: MuJoCo found a
+        bad (non-finite or huge) qpos, qvel, qacc or ctrl, and reset the state. `when` says
+        what was being simulated and `time` (s) when, for the message: MuJoCo restarts its
+        clock when it resets a bad state, so `time` defaults to a clock that may have
+        restarted. Costs about 2 us (one look at MuJoCo's warning counters)."""
+        if not self._warning_counts[_UNSTABLE_SLICE].any():
+            return
+        bad = [mujoco.mjtWarning(w).name.removeprefix("mjWARN_") for w in _UNSTABLE_WARNINGS
+               if self._warning_counts[w]]
+        t = self.time if time is None else time
+        what = f"MuJoCo: {_last_mujoco_warning[0].strip() or ', '.join(bad)}"
+        raise UnstableSimulationError(
+            f"robot {self.spec.name!r}: the simulation went unstable {when + ' ' if when else ''}by "
+            f"t = {t:.4f} s ({what}); likely cause: {self._likely_instability_cause()}", time_s=t)
+
+    def _likely_instability_cause(self) -> str:
+        servo, dt = self.spec.servo, self.timestep
+        # a position servo on a joint of inertia J (at least the armature) oscillates with
+        # period 2 pi sqrt(J / kp); an explicit stiffness needs several steps per period
+        if servo.armature > 0.0:
+            period = 2.0 * np.pi * np.sqrt(servo.armature / servo.kp)
+            if period < 10.0 * dt:
+                return (f"servo.kp {servo.kp:g} N m/rad on joints of {servo.armature:g} kg m^2 (the armature) "
+                        f"oscillates with a period of {period * 1e3:.3g} ms, too short for the "
+                        f"{dt * 1e3:g} ms timestep; lower servo.kp, raise servo.armature or shorten [sim] "
+                        f"timestep below {period / 10:.2g} s")
+        else:
+            return (f"servo.armature 0 leaves the light links alone against servo.kp {servo.kp:g} N m/rad; "
+                    "give the joints an armature (e.g. 0.005 kg m^2) or shorten [sim] timestep")
+        masses = self.model.body_mass[1:]
+        ratio = float(masses.max() / masses.min())
+        if ratio > 1e4:
+            return (f"the masses span {masses.min():g} to {masses.max():g} kg (a ratio of {ratio:.3g}), "
+                    "which makes the model stiff; bring them closer or shorten [sim] timestep")
+        return (f"the model is too stiff for the {dt:g} s timestep (servos kp {servo.kp:g} N m/rad, damping "
+                f"{servo.damping:g} N m s/rad); shorten [sim] timestep or soften the servos")
 
     # --- helpers -----------------------------------------------------------
 
