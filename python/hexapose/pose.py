@@ -5,6 +5,12 @@ Conventions (docs/conventions.md, MATH.md section 3), angles in the order their 
 - "paper": (heading, roll, pitch), R = Rz(heading) Rx(roll) Ry(-pitch), the paper's eq. 20 in
   our axes (x forward, y left, z up). Any attitude shown next to the paper's numbers uses it.
 The conversions are the Rust core's; this module only checks and carries arrays.
+
+A pose's numbers live in a `_core.Pose` (crates/hexapose-py/src/pose.rs), which the bindings'
+solves read directly, so making a pose and solving it from Python costs about as much as the
+solve (issue 11). Its constructors check the inputs callers pass most often (lists, tuples,
+float64 arrays) in Rust and give None for anything else; this module then converts with numpy
+and names the problem, so every input is checked and every error message is the one below.
 """
 
 from __future__ import annotations
@@ -36,32 +42,54 @@ def _check_convention(convention: str) -> None:
         raise HexaposeError(f"unknown Euler convention {convention!r}; expected one of {', '.join(CONVENTIONS)}")
 
 
+def _refuse(position: object, rotation: object) -> tuple[np.ndarray, np.ndarray]:
+    """`position` and `rotation` as float64 arrays, or the error that says what is wrong with
+    them (shape, finite); whether the rotation is one is `_core.Pose.checked`'s test."""
+    p = _vector3("position", position)
+    r = np.eye(3) if rotation is None else np.array(rotation, dtype=np.float64)
+    if r.shape != (3, 3):
+        raise ShapeError(f"rotation must have shape (3, 3), got {r.shape}")
+    if not np.all(np.isfinite(r)):
+        raise HexaposeError("rotation must be finite")
+    return p, r
+
+
 class Pose:
     """A rigid body pose X_WB: `position` (3,) m, the body origin (COG) in the world, and
     `rotation` (3, 3), R_WB, whose columns are the body axes in the world. Both read-only."""
 
-    __slots__ = ("position", "rotation")
+    __slots__ = ("_native",)
 
-    position: np.ndarray
-    rotation: np.ndarray
+    _native: _core.Pose
 
     def __init__(self, position: object, rotation: object = None) -> None:
-        p = _vector3("position", position)
-        r = np.eye(3) if rotation is None else np.array(rotation, dtype=np.float64)
-        if r.shape != (3, 3):
-            raise ShapeError(f"rotation must have shape (3, 3), got {r.shape}")
-        if not np.all(np.isfinite(r)):
-            raise HexaposeError("rotation must be finite")
-        # a rotation matrix, not Euler angles or a scaled matrix: R^T R = I, det R = +1
-        if np.abs(r.T @ r - np.eye(3)).max() > 1e-6 or np.linalg.det(r) < 0:
-            raise HexaposeError("rotation is not a rotation matrix (R^T R != I or det R < 0)")
-        p.setflags(write=False)
-        r.setflags(write=False)
-        object.__setattr__(self, "position", p)
-        object.__setattr__(self, "rotation", r)
+        native = _core.Pose.checked(position, rotation)
+        if native is None:  # not a plain list/tuple/float64 array, or a check failed: say which
+            native = _core.Pose.checked(*_refuse(position, rotation))
+            if native is None:
+                # a rotation matrix, not Euler angles or a scaled matrix: R^T R = I, det R = +1
+                raise HexaposeError("rotation is not a rotation matrix (R^T R != I or det R < 0)")
+        _set_native(self, native)
+
+    @property
+    def position(self) -> np.ndarray:
+        """(3,) m, W: the body origin (COG); read-only."""
+        return self._native.position
+
+    @property
+    def rotation(self) -> np.ndarray:
+        """(3, 3), R_WB: the body axes in the world as columns; read-only."""
+        return self._native.rotation
 
     def __setattr__(self, name: str, value: object) -> None:
         raise AttributeError("Pose is immutable; make a new one")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError("Pose is immutable; make a new one")
+
+    def __reduce__(self) -> tuple[type["Pose"], tuple[np.ndarray, np.ndarray]]:
+        # pickle and copy make a new pose from the arrays (the native pose is not picklable)
+        return type(self), (self.position, self.rotation)
 
     @classmethod
     def from_euler(
@@ -73,6 +101,10 @@ class Pose:
     ) -> "Pose":
         """A pose from a position (3,) m and Euler angles (3,) in `convention` order,
         rad (or deg with `degrees=True`)."""
+        # the core's matrix is a rotation by construction: no orthogonality test for it
+        native = _core.Pose.from_euler(position, angles, convention, degrees)
+        if native is not None:
+            return _wrap(cls, native)
         _check_convention(convention)
         a = _vector3("angles", angles)
         if degrees:
@@ -82,6 +114,9 @@ class Pose:
     @classmethod
     def from_rotvec(cls, position: object, rotvec: object) -> "Pose":
         """A pose from a position (3,) m and a rotation vector (3,): axis times angle, rad."""
+        native = _core.Pose.from_rotvec(position, rotvec)
+        if native is not None:
+            return _wrap(cls, native)
         return cls(position, _core.rotvec_to_matrix(_vector3("rotvec", rotvec)))
 
     def euler(self, convention: Convention = "ypr", degrees: bool = False) -> np.ndarray:
@@ -98,3 +133,14 @@ class Pose:
         p = ", ".join(f"{x:.4f}" for x in self.position)
         a = ", ".join(f"{x:.3f}" for x in self.euler("paper", degrees=True))
         return f"Pose(position=[{p}] m, paper heading/roll/pitch=[{a}] deg)"
+
+
+# the slot's own setter, past Pose.__setattr__ (which refuses every assignment)
+_set_native = Pose._native.__set__  # type: ignore[attr-defined]
+
+
+def _wrap(cls: type[Pose], native: _core.Pose) -> Pose:
+    """A `cls` around a native pose that is already checked."""
+    pose = object.__new__(cls)
+    _set_native(pose, native)
+    return pose

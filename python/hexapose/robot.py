@@ -105,7 +105,7 @@ class RollingTracker:
         unchanged."""
         if not isinstance(pose, Pose):
             raise HexaposeError(f"RollingTracker.step takes a hexapose.Pose, got {type(pose).__name__}")
-        return self._native.step(pose.position, pose.rotation)
+        return self._native.step_pose(pose._native)
 
     @property
     def contacts(self) -> np.ndarray:
@@ -139,12 +139,13 @@ class Robot:
             )
             for leg in spec.legs
         ]
-        self._native = _core.Robot(legs, spec.foot.shape, float(spec.foot.radius))
         stance = spec.stance
         self._stance_pose = Pose.from_euler(stance.body_position, stance.body_attitude, stance.attitude_convention)
         footholds = np.array(stance.footholds, dtype=np.float64)
         footholds.setflags(write=False)
         self._stance_footholds = footholds
+        # the native robot keeps the stance footholds: `solve`'s defaults need no conversion per call
+        self._native = _core.Robot(legs, spec.foot.shape, float(spec.foot.radius), footholds)
         self._flat = self._ground_arrays(None)
 
     # construction -------------------------------------------------------------------------
@@ -251,6 +252,9 @@ class Robot:
         self._check_correction(correction)
         if not isinstance(pose, Pose):
             raise HexaposeError(f"solve takes a hexapose.Pose, got {type(pose).__name__}")
+        if footholds is None and ground is None and correction != "rolling":
+            # the per-control-step call: stance footholds, flat ground, all held by the native robot
+            return self._native.solve_pose(pose._native, correction)
         p_WF = self._footholds(footholds)
         points, normals = self._ground(ground)
         if correction != "rolling":

@@ -7,6 +7,7 @@
 
 mod convert;
 mod errors;
+mod pose;
 mod robot;
 mod walk;
 
@@ -117,6 +118,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("MAX_LEGS", hexapose::MAX_LEGS)?;
     m.add("MAX_ROLLING_STEP_M", hexapose::MAX_ROLLING_STEP_M)?;
     m.add("MAX_ROLLING_STEP_RAD", hexapose::MAX_ROLLING_STEP_RAD)?;
+    m.add_class::<pose::PyPose>()?;
     m.add_class::<robot::PyRobot>()?;
     m.add_class::<robot::PyRollingTracker>()?;
     m.add_function(wrap_pyfunction!(euler_to_matrix, m)?)?;

@@ -1,12 +1,13 @@
 //! `Robot` and `RollingTracker`: the core's robot and rolling state behind numpy arrays.
 
-use hexapose::{Correction, FootKinematics, FootShape, KneeBranch, Leg, Mat3, Pose, RollingState, Vec3};
+use hexapose::{Correction, FootKinematics, FootShape, GroundPlane, KneeBranch, Leg, Mat3, Pose, RollingState, Vec3};
 use numpy::ndarray::{Array2, Array3};
 use numpy::{IntoPyArray, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2, PyReadonlyArray3};
 use pyo3::prelude::*;
 
 use crate::convert;
 use crate::errors::{to_py, to_py_at, value_error};
+use crate::pose::{angles_array, PyPose};
 
 pub fn correction(name: &str) -> PyResult<Correction> {
     Correction::ALL
@@ -36,18 +37,23 @@ fn vec_row(v: &Vec3) -> [f64; 3] {
 pub struct PyRobot {
     pub inner: hexapose::Robot,
     pub leg_names: Vec<String>,
+    /// what `solve_pose` solves for: the stance footholds (W), when given
+    stance_footholds: Option<Vec<Vec3>>,
 }
 
 #[pymethods]
 impl PyRobot {
     /// legs: list of (name, p_BO (3,) m, mount_yaw rad, (L1, L2, L3) m, knee "up"|"down",
-    /// limits ((min, max) x 3) rad); foot_shape "point"|"sphere"|"cylinder"; foot_radius m.
+    /// limits ((min, max) x 3) rad); foot_shape "point"|"sphere"|"cylinder"; foot_radius m;
+    /// stance_footholds (n_legs, 3) m, W, the footholds of `solve_pose`.
     #[new]
+    #[pyo3(signature = (legs, foot_shape, foot_radius, stance_footholds=None))]
     #[allow(clippy::type_complexity)]
     fn new(
         legs: Vec<(String, [f64; 3], f64, [f64; 3], String, [[f64; 2]; 3])>,
         foot_shape: &str,
         foot_radius: f64,
+        stance_footholds: Option<PyReadonlyArray2<'_, f64>>,
     ) -> PyResult<Self> {
         let names: Vec<String> = legs.iter().map(|l| l.0.clone()).collect();
         let mut core_legs = Vec::with_capacity(legs.len());
@@ -67,7 +73,9 @@ impl PyRobot {
             other => return Err(value_error(format!("unknown foot shape {other:?}; expected point, sphere or cylinder"))),
         };
         let inner = hexapose::Robot::new(&core_legs, foot).map_err(|e| to_py(e, &names))?;
-        Ok(PyRobot { inner, leg_names: names })
+        let stance_footholds =
+            stance_footholds.map(|p| convert::points("stance_footholds", &p, Some(inner.n_legs()))).transpose()?;
+        Ok(PyRobot { inner, leg_names: names, stance_footholds })
     }
 
     #[getter]
@@ -117,6 +125,23 @@ impl PyRobot {
             .solve(&X_WB, &p_WF, &planes, self::correction(correction)?, &mut q[..n])
             .map_err(|e| to_py(e, &self.leg_names))?;
         Ok(rows_to_array(q[..n].iter().copied()).into_pyarray(py))
+    }
+
+    /// Joint angles (n_legs, 3) rad at one `Pose`, on the stance footholds and flat ground
+    /// z = 0 under every foot, stateless corrections only: `solve` without the conversions
+    /// of its arguments, for a call per control step.
+    fn solve_pose<'py>(&self, py: Python<'py>, pose: &PyPose, correction: &str) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let n = self.inner.n_legs();
+        let p_WF = self
+            .stance_footholds
+            .as_deref()
+            .ok_or_else(|| value_error("solve_pose needs the robot's stance_footholds".to_string()))?;
+        let planes = [GroundPlane::FLAT; hexapose::MAX_LEGS];
+        let mut q = [[0.0; 3]; hexapose::MAX_LEGS];
+        self.inner
+            .solve(&pose.pose, p_WF, &planes[..n], self::correction(correction)?, &mut q[..n])
+            .map_err(|e| to_py(e, &self.leg_names))?;
+        Ok(angles_array(py, &q[..n]))
     }
 
     /// Joint angles (N, n_legs, 3) rad along poses (N, 3) + (N, 3, 3), any correction; the loop
@@ -240,6 +265,14 @@ impl PyRollingTracker {
         let mut q = [[0.0; 3]; hexapose::MAX_LEGS];
         self.state.step(&self.robot, &X_WB, &mut q[..n]).map_err(|e| to_py(e, &self.leg_names))?;
         Ok(rows_to_array(q[..n].iter().copied()).into_pyarray(py))
+    }
+
+    /// `step` at a `Pose`, without converting arrays.
+    fn step_pose<'py>(&mut self, py: Python<'py>, pose: &PyPose) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let n = self.robot.n_legs();
+        let mut q = [[0.0; 3]; hexapose::MAX_LEGS];
+        self.state.step(&self.robot, &pose.pose, &mut q[..n]).map_err(|e| to_py(e, &self.leg_names))?;
+        Ok(angles_array(py, &q[..n]))
     }
 
     /// Current contact points (n_legs, 3) m, W.
