@@ -63,7 +63,7 @@ class Pose:
     _native: _core.Pose
 
     def __init__(self, position: object, rotation: object = None) -> None:
-        native = _core.Pose.checked(position, rotation)
+        native = _native_checked(position, rotation)
         if native is None:  # not a plain list/tuple/float64 array, or a check failed: say which
             native = _core.Pose.checked(*_refuse(position, rotation))
             if native is None:
@@ -102,9 +102,11 @@ class Pose:
         """A pose from a position (3,) m and Euler angles (3,) in `convention` order,
         rad (or deg with `degrees=True`)."""
         # the core's matrix is a rotation by construction: no orthogonality test for it
-        native = _core.Pose.from_euler(position, angles, convention, degrees)
+        native = _native_from_euler(position, angles, convention, degrees)
         if native is not None:
-            return _wrap(cls, native)
+            pose = _new(cls)
+            _set_native(pose, native)
+            return pose
         _check_convention(convention)
         a = _vector3("angles", angles)
         if degrees:
@@ -116,7 +118,9 @@ class Pose:
         """A pose from a position (3,) m and a rotation vector (3,): axis times angle, rad."""
         native = _core.Pose.from_rotvec(position, rotvec)
         if native is not None:
-            return _wrap(cls, native)
+            pose = _new(cls)
+            _set_native(pose, native)
+            return pose
         return cls(position, _core.rotvec_to_matrix(_vector3("rotvec", rotvec)))
 
     def euler(self, convention: Convention = "ypr", degrees: bool = False) -> np.ndarray:
@@ -135,12 +139,9 @@ class Pose:
         return f"Pose(position=[{p}] m, paper heading/roll/pitch=[{a}] deg)"
 
 
+# bound once: a pose per control step should not pay for the lookups
+_native_checked = _core.Pose.checked
+_native_from_euler = _core.Pose.from_euler
+_new = object.__new__
 # the slot's own setter, past Pose.__setattr__ (which refuses every assignment)
 _set_native = Pose._native.__set__  # type: ignore[attr-defined]
-
-
-def _wrap(cls: type[Pose], native: _core.Pose) -> Pose:
-    """A `cls` around a native pose that is already checked."""
-    pose = object.__new__(cls)
-    _set_native(pose, native)
-    return pose

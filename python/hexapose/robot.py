@@ -28,6 +28,7 @@ __all__ = ["Robot", "RollingTracker", "ForwardKinematics", "GroundPlane", "CORRE
 
 Correction = Literal["none", "paper", "holonomic", "rolling"]
 CORRECTIONS: tuple[str, ...] = ("none", "paper", "holonomic", "rolling")
+_STATELESS = ("none", "paper", "holonomic")  # solved at one pose, without a path
 JOINTS: tuple[str, ...] = ("coxa", "femur", "tibia")
 
 # single-pose `rolling`: the straight path from the start pose is cut into steps of at most
@@ -249,12 +250,12 @@ class Robot:
         ground: one plane for every foot or one per foot, default flat z = 0.
         Raises UnreachableError, JointLimitError, InvalidContactError, ... (HexaposeError).
         """
+        if correction in _STATELESS and footholds is None and ground is None and isinstance(pose, Pose):
+            # the per-control-step call: stance footholds and flat ground, held by the native robot
+            return self._native.solve_pose(pose._native, correction)
         self._check_correction(correction)
         if not isinstance(pose, Pose):
             raise HexaposeError(f"solve takes a hexapose.Pose, got {type(pose).__name__}")
-        if footholds is None and ground is None and correction != "rolling":
-            # the per-control-step call: stance footholds, flat ground, all held by the native robot
-            return self._native.solve_pose(pose._native, correction)
         p_WF = self._footholds(footholds)
         points, normals = self._ground(ground)
         if correction != "rolling":
