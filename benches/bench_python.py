@@ -4,7 +4,11 @@
   correction, as leg solves per second (N * 6 / seconds; target >= 1,000,000 for ``none``);
 - ``Robot.solve`` of one pose, the per-call overhead of the bindings (target <= 5 us, for
   ``none``; ``paper`` and ``holonomic`` beside it; ``rolling`` runs a tracker along a path
-  from the stance pose and is not a per-call figure, so it is left out).
+  from the stance pose and is not a per-call figure, so it is left out);
+- a control step from Python (issue 11): ``Pose.from_euler(..., convention="paper",
+  degrees=True)`` then ``Robot.solve(pose, correction="holonomic")`` (target <= 2 us), and
+  its parts: ``Pose.from_euler``, ``Pose(position, rotation)`` from a user's matrix (lists);
+  ``RollingTracker.step`` of a pose made by ``Pose.from_euler``, at 1 kHz steps.
 
 Times come from ``time.perf_counter``; each figure is the median over many repetitions.
 
@@ -21,6 +25,7 @@ import time
 
 TARGET_LEG_SOLVES_PER_S = 1_000_000  # `none`, solve_trajectory
 TARGET_SOLVE_US = 5.0  # one `Robot.solve` call
+TARGET_STEP_US = 2.0  # `Pose.from_euler` + `Robot.solve` with `holonomic` (issue 11)
 
 
 def median_seconds(call, repeats: int, inner: int = 1) -> float:
@@ -72,6 +77,35 @@ def main() -> int:
         target = correction == "none"
         rows.append(("solve (one pose)", correction, f"{us:.2f}", "us/call", target and f"<= {TARGET_SOLVE_US}",
                      us <= TARGET_SOLVE_US if target else None))
+
+    # a control step from Python: the pose made from the command, then solved
+    P, A = [0.0, 0.0, 0.22], [5.0, 8.0, 5.0]
+    from_euler = hexapose.Pose.from_euler
+
+    def control_step():
+        return robot.solve(from_euler(P, A, convention="paper", degrees=True), correction="holonomic")
+
+    rotation = pose.rotation.tolist()
+    tracker = robot.rolling_tracker()
+    z0 = float(robot.stance_pose.position[2])
+    state = [0]
+
+    def tracker_step():
+        # 1 kHz steps down and up by 0.05 mm and 0.0025 deg of roll each: a cycle that never jumps
+        k = state[0] = (state[0] + 1) % 40
+        s = k if k <= 20 else 40 - k
+        return tracker.step(from_euler([0.0, 0.0, z0 - 5e-5 * s], [0.0, 0.0025 * s, 0.0], convention="paper",
+                                       degrees=True))
+
+    for what, correction, call, target in (
+        ("Pose.from_euler + solve", "holonomic", control_step, TARGET_STEP_US),
+        ("Pose.from_euler", "-", lambda: from_euler(P, A, convention="paper", degrees=True), None),
+        ("Pose(position, rotation)", "-", lambda: hexapose.Pose(P, rotation), None),
+        ("Pose.from_euler + RollingTracker.step", "rolling", tracker_step, None),
+    ):
+        us = median_seconds(call, repeats=201, inner=100) * 1e6
+        rows.append((what, correction, f"{us:.2f}", "us/call", target and f"<= {target}",
+                     None if target is None else us <= target))
 
     header = ("call", "correction", "median", "unit", "target", "meets")
     cells = [(a, b, c, d, e or "-", "-" if m is None else ("yes" if m else "NO")) for a, b, c, d, e, m in rows]

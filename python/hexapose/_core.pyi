@@ -11,12 +11,28 @@ MAX_ROLLING_STEP_RAD: float
 
 _F64 = npt.NDArray[np.float64]
 
+class Pose:
+    """A checked body pose held in Rust (hexapose.Pose wraps one). The constructors return
+    None for an input they do not accept: hexapose.Pose then converts it with numpy and
+    raises the error that names the problem."""
+    @staticmethod
+    def checked(position: object, rotation: object = None) -> Pose | None: ...
+    @staticmethod
+    def from_euler(position: object, angles: object, convention: object, degrees: object) -> Pose | None: ...
+    @staticmethod
+    def from_rotvec(position: object, rotvec: object) -> Pose | None: ...
+    @property
+    def position(self) -> _F64: ...
+    @property
+    def rotation(self) -> _F64: ...
+
 class Robot:
     def __init__(
         self,
         legs: list[tuple[str, list[float], float, list[float], str, list[list[float]]]],
         foot_shape: str,
         foot_radius: float,
+        stance_footholds: _F64 | None = None,
     ) -> None: ...
     @property
     def n_legs(self) -> int: ...
@@ -26,6 +42,7 @@ class Robot:
     def solve(
         self, position: _F64, rotation: _F64, footholds: _F64, plane_points: _F64, plane_normals: _F64, correction: str
     ) -> _F64: ...
+    def solve_pose(self, pose: Pose, correction: str) -> _F64: ...
     def solve_path(
         self, positions: _F64, rotations: _F64, footholds: _F64, plane_points: _F64, plane_normals: _F64, correction: str,
         times: _F64 | None = None,
@@ -39,6 +56,7 @@ class RollingTracker:
         self, robot: Robot, position: _F64, rotation: _F64, footholds: _F64, plane_points: _F64, plane_normals: _F64
     ) -> None: ...
     def step(self, position: _F64, rotation: _F64) -> _F64: ...
+    def step_pose(self, pose: Pose) -> _F64: ...
     @property
     def contacts(self) -> _F64: ...
     @property

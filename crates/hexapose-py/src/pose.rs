@@ -17,7 +17,7 @@ use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyFloat, PyInt, PyList, PyTuple};
 
-/// A rotation matrix, not Euler angles or a scaled matrix: max |R^T R - I| <= this, det R > 0
+/// A rotation matrix, not Euler angles or a scaled matrix: max |R^T R - I| <= this, det R >= 0
 /// (the tolerance hexapose.Pose has always used).
 const ROTATION_TOLERANCE: f64 = 1e-6;
 
@@ -151,7 +151,7 @@ fn number(item: &Bound<'_, PyAny>) -> Option<f64> {
 }
 
 /// Three numbers from a list or tuple of length 3 or a float64 numpy array of shape (3,).
-pub fn floats3<'py>(obj: &Bound<'py, PyAny>) -> Option<[f64; 3]> {
+fn floats3<'py>(obj: &Bound<'py, PyAny>) -> Option<[f64; 3]> {
     if let Ok(a) = obj.cast::<PyArray1<f64>>() {
         if a.len() != 3 {
             return None;
