@@ -181,3 +181,11 @@ def test_pose_pickles_and_copies() -> None:
     for other in (pickle.loads(pickle.dumps(pose)), copy.copy(pose), copy.deepcopy(pose)):
         assert type(other) is hexapose.Pose
         assert np.array_equal(other.position, pose.position) and np.array_equal(other.rotation, pose.rotation)
+
+
+def test_a_pose_does_not_follow_later_changes_of_its_inputs() -> None:
+    p, r = np.array([0.1, 0.2, 0.3]), np.eye(3)
+    listed = [0.1, 0.2, 0.3]
+    pose, from_list = hexapose.Pose(p, r), hexapose.Pose(listed)
+    p[0], r[0, 0], listed[0] = 5.0, -1.0, 5.0
+    assert pose.position[0] == 0.1 and pose.rotation[0, 0] == 1.0 and from_list.position[0] == 0.1
