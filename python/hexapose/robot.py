@@ -141,12 +141,12 @@ class Robot:
             for leg in spec.legs
         ]
         stance = spec.stance
-        self._stance_pose = Pose.from_euler(stance.body_position, stance.body_attitude, stance.attitude_convention)
         footholds = np.array(stance.footholds, dtype=np.float64)
         footholds.setflags(write=False)
-        self._stance_footholds = footholds
         # the native robot keeps the stance footholds: `solve`'s defaults need no conversion per call
         self._native = _core.Robot(legs, spec.foot.shape, float(spec.foot.radius), footholds)
+        self._stance_pose = Pose.from_euler(stance.body_position, stance.body_attitude, stance.attitude_convention)
+        self._stance_footholds = footholds
         self._flat = self._ground_arrays(None)
 
     # construction -------------------------------------------------------------------------
