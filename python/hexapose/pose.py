@@ -10,7 +10,7 @@ A pose's numbers live in a `_core.Pose` (crates/hexapose-py/src/pose.rs), which 
 solves read directly, so making a pose and solving it from Python costs about as much as the
 solve (issue 11). Its constructors check the inputs callers pass most often (lists, tuples,
 float64 arrays) in Rust and give None for anything else; this module then converts with numpy
-and names the problem, so every input is checked and every error message is the one below.
+and names the problem, so every input is checked and every error message is this module's.
 """
 
 from __future__ import annotations
