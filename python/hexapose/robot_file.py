@@ -283,9 +283,10 @@ def _parse(text: str, label: str, source: pathlib.Path | None) -> RobotSpec:
     return spec
 
 
-def native_robot(spec: RobotSpec) -> "_core.Robot":
+def native_robot(spec: RobotSpec, stance_footholds: np.ndarray | None = None) -> "_core.Robot":
     """The core's robot of `spec` (legs, limits, foot): its kinematics, for `Robot` and for the
-    stance check at load."""
+    stance check at load; with `stance_footholds` (n_legs, 3) m, W, the footholds its
+    `solve_pose` uses."""
     legs = [
         (
             leg.name,
@@ -297,7 +298,7 @@ def native_robot(spec: RobotSpec) -> "_core.Robot":
         )
         for leg in spec.legs
     ]
-    return _core.Robot(legs, spec.foot.shape, float(spec.foot.radius))
+    return _core.Robot(legs, spec.foot.shape, float(spec.foot.radius), stance_footholds)
 
 
 def _check_stance(v: _Validator, spec: RobotSpec) -> None:
