@@ -18,12 +18,12 @@ from hexapose.sim import ImuSettings, SimSettings
 PAPER = packaged_scenario_path("paper").read_text(encoding="utf-8")
 
 
-def test_packaged_scenarios_are_the_paper_its_min_jerk_variant_and_the_relative_one():
-    assert packaged_scenario_names() == ["lower-and-tilt", "paper", "paper-min-jerk"]
+def test_packaged_scenarios_are_the_paper_its_variants_and_the_relative_one():
+    assert packaged_scenario_names() == ["lower-and-tilt", "paper", "paper-hardware", "paper-min-jerk"]
     assert DEFAULT_SCENARIO == "paper"
 
 
-@pytest.mark.parametrize("name", ["paper", "paper-min-jerk"])
+@pytest.mark.parametrize("name", ["paper", "paper-min-jerk", "paper-hardware"])
 def test_packaged_scenario_holds_the_papers_experiment(name):
     s = load_scenario_file(packaged_scenario_path(name))
     assert s.name == name
@@ -38,11 +38,15 @@ def test_packaged_scenario_holds_the_papers_experiment(name):
     assert (s.motion.settle, s.motion.hold) == (1.0, 0.5)
     assert s.motion.corrections == ("none", "paper", "holonomic", "rolling")
     assert s.motion.n_motion_steps == 4000
-    assert s.sim == SimSettings(timestep=0.0005)
+    if name == "paper-hardware":  # its servo and sensor: tests/test_hardware_preset.py
+        assert s.sim.hardware_servo and not s.sensor.is_live
+    else:
+        assert s.sim == SimSettings(timestep=0.0005)
+        assert s.sensor == ImuSettings()
     assert s.physics_steps_per_control == 2
-    assert s.sensor == ImuSettings()
     assert s.text == packaged_scenario_path(name).read_text(encoding="utf-8")
-    expected = {"paper": ("linear", "paper_euler"), "paper-min-jerk": ("min_jerk", "slerp")}
+    expected = {"paper": ("linear", "paper_euler"), "paper-min-jerk": ("min_jerk", "slerp"),
+                "paper-hardware": ("linear", "paper_euler")}
     assert (s.motion.profile, s.motion.rotation) == expected[name]
 
 

@@ -90,6 +90,16 @@ def _positive_float(text: str) -> float:
     return value
 
 
+def _seed_count(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a whole number: {text!r}") from None
+    if n < 2:
+        raise argparse.ArgumentTypeError(f"must be >= 2 (an interval needs two seeds), got {text!r}")
+    return n
+
+
 def _sweep(text: str) -> tuple[str, list[str]]:
     """`KEY=V1,V2,...` -> (KEY, ["V1", "V2", ...]). The values stay text: what a value means
     (a length, a name) depends on the key, which `hexapose.experiment` knows and checks."""
@@ -189,8 +199,12 @@ def build_parser() -> argparse.ArgumentParser:
     experiment.add_argument("--robot", metavar="FILE|NAME", help=robot_help)
     experiment.add_argument("--scenario", metavar="FILE|NAME", help=scenario_help)
     experiment.add_argument("--out", metavar="DIR", type=pathlib.Path, help="run folder")
-    experiment.add_argument("--sweep", type=_sweep, metavar="KEY=V1,V2,...",
-                            help="run once per value of one setting, e.g. foot_radius=0,0.005,0.01")
+    experiment.add_argument("--sweep", type=_sweep, metavar="KEY=V1,V2,...", action="append",
+                            help="run once per value of one setting, e.g. foot_radius=0,0.005,0.01; "
+                                 "with --seeds it may be given again: every combination is run")
+    experiment.add_argument("--seeds", type=_seed_count, metavar="N",
+                            help="repeat over N sensor seeds (20 is a good start) and give every "
+                                 "reduction a 95 %% confidence interval")
     experiment.add_argument("--corrections", type=_corrections, metavar="LIST",
                             help=f"comma-separated, of {', '.join(CORRECTIONS)} "
                                  "(default: the scenario's motion.corrections)")
@@ -498,7 +512,15 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
     robot, _ = _load_robot(args.robot)
     scenario, _ = _load_scenario(args.scenario)
     with scenario_hint(robot, scenario):
-        result = _run_experiment(robot, scenario, args.out, args.sweep, args.corrections, args.progress)
+        sweeps = args.sweep or []
+        if len(sweeps) > 1 and args.seeds is None:
+            raise CliError("--sweep given more than once needs --seeds (one key at a time otherwise)")
+        if args.seeds is not None:
+            result = _run_experiment(robot, scenario, args.out, None, args.corrections, args.progress,
+                                     seeds=args.seeds, grid=sweeps)
+        else:
+            result = _run_experiment(robot, scenario, args.out, sweeps[0] if sweeps else None,
+                                     args.corrections, args.progress)
     _console().print(result.summary())
     print(f"run folder: {result.out}")
     return EXIT_OK
@@ -717,7 +739,8 @@ def _plan_csv(robot: Robot, robot_label: str, scenario: Scenario, scenario_label
 
 def _run_experiment(robot: Robot, scenario: Scenario, out: pathlib.Path | None,
                     sweep: tuple[str, list[Any]] | None, corrections: list[str] | None,
-                    progress: bool) -> Any:
+                    progress: bool, seeds: int | None = None,
+                    grid: list[tuple[str, list[Any]]] | None = None) -> Any:
     try:
         experiment = importlib.import_module("hexapose.experiment")
     except ModuleNotFoundError as exc:
@@ -726,8 +749,9 @@ def _run_experiment(robot: Robot, scenario: Scenario, out: pathlib.Path | None,
         raise CliError("this hexapose has no experiment module (hexapose.experiment)",
                        EXIT_FAILURE) from None
     try:
+        extra = {} if seeds is None else {"seeds": seeds, "grid": grid}
         return experiment.run(robot=robot, scenario=scenario, out=out, sweep=sweep,
-                              corrections=corrections, progress=progress)
+                              corrections=corrections, progress=progress, **extra)
     except (HexaposeError, ScenarioFileError, OSError):
         raise
     except ValueError as exc:  # e.g. a sweep key or value the experiment does not accept

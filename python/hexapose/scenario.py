@@ -13,8 +13,11 @@ format (its comments document every key); in short:
     [motion]   duration (s), profile, rotation, control_rate (Hz), settle (s),
                hold (s), corrections
     [sim]?     overrides of `SimSettings` (timestep, integrator, servo_setpoint, contact,
-               noslip_iterations, noslip_tolerance, solref, solimp, friction, condim)
-    [sensor]?  noise_deg, bias_deg (deg, heading/roll/pitch), seed
+               noslip_iterations, noslip_tolerance, solref, solimp, friction, condim), and
+               the hardware-like servo: servo_ticks_per_turn, servo_deadband_deg,
+               servo_backlash_deg, servo_stall_torque (N m), servo_no_load_speed_rpm
+    [sensor]?  noise_deg, bias_deg, bias_sigma_deg (deg, heading/roll/pitch), seed,
+               resolution_deg, rate (Hz), latency (s), bias_per_run
 
 Degrees exist only in the file (`*_deg`); every `Scenario` field is SI.
 Every problem is a `ScenarioFileError` naming the file, the dotted key and what
@@ -307,10 +310,22 @@ def _parse_motion(v: _ScenarioValidator, t: dict[str, Any]) -> MotionSpec:
     )
 
 
+# the hardware-like servo's [sim] keys in the file's units, and their SimSettings fields (SI)
+_SERVO_KEYS = {"servo_ticks_per_turn": ("servo_ticks_per_turn", 1.0),
+               "servo_deadband_deg": ("servo_deadband", np.pi / 180.0),
+               "servo_backlash_deg": ("servo_backlash", np.pi / 180.0),
+               "servo_stall_torque": ("servo_stall_torque", 1.0),
+               "servo_no_load_speed_rpm": ("servo_no_load_speed", 2.0 * np.pi / 60.0)}
+
+
 def _parse_sim(v: _ScenarioValidator, t: dict[str, Any]) -> SimSettings:
-    allowed = {f.name for f in fields(SimSettings)}
+    fields_si = {field for field, _ in _SERVO_KEYS.values()}
+    allowed = {f.name for f in fields(SimSettings)} - fields_si | set(_SERVO_KEYS)
     v.keys(t, "sim", optional=allowed)
     values: dict[str, Any] = {}
+    for key, (field, scale) in _SERVO_KEYS.items():
+        if key in t:
+            values[field] = float(v.non_negative(t, f"sim.{key}")) * scale
     if "timestep" in t:
         values["timestep"] = v.positive(t, "sim.timestep")
     if "integrator" in t:
@@ -342,14 +357,24 @@ def _parse_sim(v: _ScenarioValidator, t: dict[str, Any]) -> SimSettings:
 
 
 def _parse_sensor(v: _ScenarioValidator, t: dict[str, Any]) -> ImuSettings:
-    v.keys(t, "sensor", optional={"noise_deg", "bias_deg", "seed"})
-    noise = v.vector(t, "sensor.noise_deg", 3) if "noise_deg" in t else np.zeros(3)
-    for j, x in enumerate(noise):
-        if x < 0.0:
-            v.fail(f"sensor.noise_deg[{j}]", f"must be >= 0 (a standard deviation), got {float(x)!r}")
+    v.keys(t, "sensor", optional={"noise_deg", "bias_deg", "seed", "bias_sigma_deg",
+                                  "resolution_deg", "rate", "latency", "bias_per_run"})
+    per_run = t.get("bias_per_run", False)
+    if not isinstance(per_run, bool):
+        v.fail("sensor.bias_per_run", f"must be true or false, got {per_run!r}")
+    sigmas = {}
+    for key in ("noise_deg", "bias_sigma_deg"):
+        sigmas[key] = v.vector(t, f"sensor.{key}", 3) if key in t else np.zeros(3)
+        for j, x in enumerate(sigmas[key]):
+            if x < 0.0:
+                v.fail(f"sensor.{key}[{j}]", f"must be >= 0 (a standard deviation), got {float(x)!r}")
     bias = v.vector(t, "sensor.bias_deg", 3) if "bias_deg" in t else np.zeros(3)
     seed = v.integer(t, "sensor.seed") if "seed" in t else 0
     if seed < 0:
         v.fail("sensor.seed", f"must be >= 0, got {seed}")
-    return ImuSettings(noise_deg=tuple(float(x) for x in noise),
-                       bias_deg=tuple(float(x) for x in bias), seed=seed)
+    extra = {key: float(v.non_negative(t, f"sensor.{key}"))
+             for key in ("resolution_deg", "rate", "latency") if key in t}
+    return ImuSettings(noise_deg=tuple(float(x) for x in sigmas["noise_deg"]),
+                       bias_deg=tuple(float(x) for x in bias), seed=seed,
+                       bias_sigma_deg=tuple(float(x) for x in sigmas["bias_sigma_deg"]),
+                       bias_per_run=per_run, **extra)

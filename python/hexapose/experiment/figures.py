@@ -419,3 +419,46 @@ def sweep_figure(path: pathlib.Path, key: str, labels: list[str], x: list[float]
     fig.suptitle(f"Sweep of {key}", fontsize=11)
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def seeds_figure(path: pathlib.Path, points: list[dict], corrections: list[str]) -> None:
+    """Each correction's reductions over the seeds, per axis and grid point: the mean (dot),
+    the 95 % confidence interval of the mean (thick bar) and the 95 % prediction interval of
+    one run (thin bar); one panel per definition (the paper's, floor-referenced)."""
+    definitions = ("paper", "floor_referenced")
+    shown = [c for c in corrections if c != "none"]
+    fig, axes = plt.subplots(len(definitions), 1, figsize=(max(8.0, 1.6 * len(points) * 3), 7.5),
+                             squeeze=False)
+    fig.subplots_adjust(left=0.07, right=0.99, bottom=0.16, top=0.93, hspace=0.45)
+    width = 0.8 / max(1, len(shown))
+    for r, d in enumerate(definitions):
+        ax = axes[r, 0]
+        ticks, labels = [], []
+        for i, p in enumerate(points):
+            for j, axis in enumerate(AXES):
+                x0 = (i * 3 + j) * 1.0
+                ticks.append(x0)
+                labels.append(f"{axis}\n{p['label']}" if p["label"] else axis)
+                for k, c in enumerate(shown):
+                    st = p["stats"].get(c, {}).get(d, {}).get(axis)
+                    if not st or st["mean"] is None or st["ci95"] is None:
+                        continue
+                    x = x0 - 0.4 + width * (k + 0.5)
+                    ax.plot([x, x], st["pi95"], "-", color=COLOURS.get(c), lw=1)
+                    ax.plot([x, x], st["ci95"], "-", color=COLOURS.get(c), lw=5, alpha=0.6)
+                    ax.plot([x], [st["mean"]], "o", color=COLOURS.get(c), ms=4,
+                            label=c if (i == 0 and j == 0) else None)
+        ax.axhline(0.0, color="k", lw=0.8)
+        ax.set_xticks(ticks, labels, fontsize=7)
+        ax.set_ylabel("reduction (%)")
+        ax.set_title({"paper": "reduction vs none, the paper's definition (1 - mean|e_c|/mean|e_none|)",
+                      "floor_referenced": "floor-referenced reduction (1 - rms(e_c - e_pt)/rms(e_none - e_pt))"}[d],
+                     fontsize=10)
+        ax.grid(alpha=0.3, axis="y")
+        bottom, top = ax.get_ylim()
+        ax.set_ylim(max(bottom, -300.0), min(top, 110.0))
+    axes[0, 0].legend(fontsize=8, loc="lower left")
+    fig.suptitle("Reductions over sensor seeds: mean, 95 % CI of the mean (thick), 95 % prediction "
+                 "interval of one run (thin)", fontsize=11)
+    fig.savefig(path, dpi=100)
+    plt.close(fig)

@@ -152,7 +152,6 @@ def simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory
     qd = feedforward_velocity(q, times_plan)
 
     sim = SimRobot(robot.spec, scenario.sim)
-    imu = Imu(scenario.sensor)
     start = trajectory.pose(0)
     sim.reset(q[0], start.position, start.rotation)
     settle = sim.settle(motion.settle)
@@ -164,10 +163,13 @@ def simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory
     times = np.concatenate([times_plan, times_plan[-1] + period * np.arange(1, n_hold + 1)])
     q_cmd = np.concatenate([q, np.repeat(q[-1:], n_hold, axis=0)])
     qd_cmd = np.concatenate([qd, np.zeros((n_hold, n, 3))])
-    rec = play(sim, imu, q, qd, times_plan, n_hold, scenario.physics_steps_per_control,
+    # the sensor reads the recorded motion afterwards (it cannot act on the motion, and its
+    # rate and latency need the motion's history): the exact Imu() during the play
+    rec = play(sim, Imu(), q, qd, times_plan, n_hold, scenario.physics_steps_per_control,
                contact_every=max(1, int(round(CONTACT_PERIOD_S / period))),
                snapshot_every=max(1, int(round(SNAPSHOT_PERIOD_S / period))), on_progress=on_progress)
 
+    R_WB_imu = Imu(scenario.sensor).measure_series(rec.sim_times, rec.R_WB)
     plan_euler_motion = trajectory.euler("paper")
     plan_euler = np.concatenate([plan_euler_motion, np.repeat(plan_euler_motion[-1:], n_hold, 0)])
     plan_positions = np.concatenate([trajectory.positions,
@@ -175,8 +177,8 @@ def simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory
     return CorrectionLog(
         correction=correction, times=times, sim_times=rec.sim_times - t_motion0, n_motion=N,
         plan_positions=plan_positions, plan_euler=plan_euler, q_cmd=q_cmd, qd_cmd=qd_cmd,
-        p_WB=rec.p_WB, R_WB=rec.R_WB, R_WB_imu=rec.R_WB_imu,
-        euler=_core.matrices_to_euler(rec.R_WB_imu, "paper"),
+        p_WB=rec.p_WB, R_WB=rec.R_WB, R_WB_imu=R_WB_imu,
+        euler=_core.matrices_to_euler(R_WB_imu, "paper"),
         euler_true=_core.matrices_to_euler(rec.R_WB, "paper"),
         q_meas=rec.q_meas, torques=rec.torques, contact_index=rec.contact_index,
         normal_force=rec.normal_force, tangential_force_W=rec.tangential_force_W, p_WA=rec.p_WA,
@@ -212,6 +214,10 @@ class ExperimentResult:
 
         if "sweep" in self.metrics:
             return sweep_summary_table(self.metrics)
+        if "seeds" in self.metrics:
+            from .seeds import seeds_summary_table
+
+            return seeds_summary_table(self.metrics)
         return summary_table(self.metrics, self.wall_time_s)
 
 
@@ -281,13 +287,16 @@ def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections:
 
 def run(robot: Robot | None = None, scenario: Scenario | None = None,
         out: pathlib.Path | str | None = None, sweep: tuple[str, list[Any]] | None = None,
-        corrections: list[str] | None = None, progress: bool = True) -> ExperimentResult:
+        corrections: list[str] | None = None, progress: bool = True, seeds: int | None = None,
+        grid: list[tuple[str, list[Any]]] | None = None) -> ExperimentResult:
     """Run the experiment and write the run folder.
 
     robot: default `Robot.default()`; scenario: default the packaged `paper`;
     out: the run folder, default `runs/<scenario>-<robot>-<UTC timestamp>`;
     sweep: (key, values), e.g. ("foot_radius", ["0", "0.005", "0.01"]), see `SWEEP_KEYS`;
-    corrections: default the scenario's; progress: a rich progress bar on a terminal.
+    corrections: default the scenario's; progress: a rich progress bar on a terminal;
+    seeds: repeat over this many sensor seeds, every reduction with a confidence interval
+    (`seeds.py`), over the grid of every combination of `grid`'s (key, values) (or `sweep`).
     Raises HexaposeError on bad arguments (unknown correction, sweep key or value).
     """
     from .sweep import parse_sweep, run_sweep
@@ -296,6 +305,16 @@ def run(robot: Robot | None = None, scenario: Scenario | None = None,
     scenario = default_scenario() if scenario is None else scenario
     chosen = check_corrections(corrections, default=scenario.motion.corrections)
     parsed = parse_sweep(sweep) if sweep is not None else None  # fail before any work
+    if seeds is not None:
+        from .seeds import run_seeds
+
+        parsed_grid = [parse_sweep(g) for g in (grid or [])] + ([parsed] if parsed else [])
+        if out is None:
+            out = _default_out(scenario, robot, f"-seeds{seeds}")
+        with _progress_bar(progress and sys.stderr is not None) as bar:
+            return run_seeds(robot, scenario, pathlib.Path(out), seeds, chosen, parsed_grid, bar)
+    if grid:
+        raise HexaposeError("grid needs seeds (one sweep key at a time otherwise: sweep=)")
     if out is None:
         out = _default_out(scenario, robot, f"-sweep-{parsed[0]}" if parsed else "")
     out = pathlib.Path(out)

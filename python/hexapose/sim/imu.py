@@ -16,6 +16,19 @@ MuJoCo's axis-angle to quaternion conversion. The gyro (angular velocity) is
 passed through without error; the scenarios have no setting for it.
 Noise comes from a numpy Generator seeded from the settings, so a run is
 repeatable bit for bit.
+
+A sensor like a real one (`measure_series`, over a recorded motion) adds:
+- a random bias: bias + bias_sigma * b, b ~ N(0, I_3) drawn once per seed (the same for
+  every run with that seed: one sensor, one session), from its own stream; with
+  `bias_per_run`, anew for every run;
+- an output rate: readings are made at t_j = j / rate (MuJoCo's clock) and held until the
+  next one (sample and hold), each with its own noise draw;
+- a latency: the reading made at t_j shows the body at t_j - latency (the latest recorded
+  state at or before it; before the first, the first);
+- a resolution: each reading's (heading, roll, pitch) rounded to a multiple of it (the core
+  converts; the sensor rounds its own Euler angles, whose order differs slightly from the
+  paper's, which at these small angles changes the rounding by far less than a step).
+`read` (one live reading) has the noise and fixed bias only, and refuses the rest.
 """
 
 from __future__ import annotations
@@ -46,14 +59,37 @@ class ImuSettings:
     """deg, constant offset, (heading, roll, pitch)."""
     seed: int = 0
     """Seed of the noise generator."""
+    bias_sigma_deg: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    """deg, >= 0: standard deviation of a random bias drawn once per seed, added to
+    `bias_deg`."""
+    resolution_deg: float = 0.0
+    """deg, >= 0: readings are rounded to multiples of it (0: not rounded)."""
+    rate: float = 0.0
+    """Hz, >= 0: readings per second, each held until the next (0: one at every sample)."""
+    latency: float = 0.0
+    """s, >= 0: a reading shows the body this long before it is made."""
+    bias_per_run: bool = False
+    """Draw the random bias anew for every run of a seed (the sensor re-mounted or the robot
+    re-placed between runs) instead of once per seed."""
+
+    @property
+    def is_live(self) -> bool:
+        """Whether `Imu.read` can produce it (noise and a fixed bias only)."""
+        return not (any(self.bias_sigma_deg) or self.resolution_deg or self.rate or self.latency)
 
     def __post_init__(self) -> None:
-        for name in ("noise_deg", "bias_deg"):
+        for name in ("noise_deg", "bias_deg", "bias_sigma_deg"):
             v = getattr(self, name)
             if len(v) != 3 or not all(math.isfinite(x) for x in v):
                 raise ValueError(f"ImuSettings.{name} must be 3 finite numbers, got {v!r}")
         if min(self.noise_deg) < 0.0:
             raise ValueError(f"ImuSettings.noise_deg must be >= 0, got {self.noise_deg!r}")
+        if min(self.bias_sigma_deg) < 0.0:
+            raise ValueError(f"ImuSettings.bias_sigma_deg must be >= 0, got {self.bias_sigma_deg!r}")
+        for name in ("resolution_deg", "rate", "latency"):
+            x = getattr(self, name)
+            if not (math.isfinite(x) and x >= 0.0):
+                raise ValueError(f"ImuSettings.{name} must be finite and >= 0, got {x!r}")
 
 
 @dataclass(frozen=True, eq=False)
@@ -88,6 +124,9 @@ class Imu:
 
     def read(self, robot) -> ImuReading:
         """Sample the IMU on `robot` (a `SimRobot`) now."""
+        if not self.settings.is_live:
+            raise ValueError("ImuSettings with a random bias, rate, latency or resolution need "
+                             "the recorded motion: use Imu.measure_series")
         quat_true = robot.body_quat_wxyz()
         omega_B = robot.body_angular_velocity()
         if self._exact:
@@ -95,15 +134,78 @@ class Imu:
         else:
             # a draw every reading, even on noiseless axes, keeps the sequence of
             # one axis independent of the other axes' settings
-            error_paper = self._bias + self._sigma * self._rng.standard_normal(3)
-            e_B = _PAPER_AXES_IN_B @ error_paper
-            angle = float(np.linalg.norm(e_B))
-            quat_error = np.array([1.0, 0.0, 0.0, 0.0])
-            if angle > 0.0:
-                mujoco.mju_axisAngle2Quat(quat_error, e_B / angle, angle)
-            quat = np.empty(4)
-            mujoco.mju_mulQuat(quat, quat_true, quat_error)
+            quat = _with_error(quat_true, self._bias + self._sigma * self._rng.standard_normal(3))
         R = np.empty(9)
         mujoco.mju_quat2Mat(R, quat)
         return ImuReading(time=robot.time, R_WB=R.reshape(3, 3), quat_wxyz=quat,
                           angular_velocity_B=omega_B)
+
+    def bias(self, run: int = 0) -> np.ndarray:
+        """(3,) rad, (heading, roll, pitch): the bias of run `run` of this seed, the fixed bias
+        plus the random one (the seed's, or the run's with `bias_per_run`)."""
+        s = self.settings
+        key = [s.seed, _BIAS_STREAM, run] if s.bias_per_run else [s.seed, _BIAS_STREAM]
+        random = np.radians(np.asarray(s.bias_sigma_deg)) * np.random.default_rng(key).standard_normal(3)
+        return self._bias + random
+
+    def measure_series(self, times: np.ndarray, R_WB: np.ndarray, run: int = 0) -> np.ndarray:
+        """(K, 3, 3): the sensor's readings at the K sample `times` (s, increasing, MuJoCo's
+        clock) of a motion whose true body rotations are `R_WB` (K, 3, 3), with the whole
+        error model of the module doc. `run` numbers the runs made with one seed: each gets
+        its own noise (run 0 the sequence `read` gives), all the seed's bias."""
+        s = self.settings
+        times = np.asarray(times, dtype=np.float64)
+        R_WB = np.asarray(R_WB, dtype=np.float64)
+        K = len(times)
+        if R_WB.shape != (K, 3, 3):
+            raise ValueError(f"R_WB must be ({K}, 3, 3) for {K} times, got {R_WB.shape}")
+        if s.rate > 0.0:
+            # the sensor's own output instants; the reading at a sample is the latest one
+            j = np.floor(times * s.rate + 1e-9).astype(np.int64)
+            outputs, reading_of_sample = np.unique(j, return_inverse=True)
+            made_at = outputs / s.rate
+        else:
+            made_at, reading_of_sample = times, np.arange(K)
+        # the state each reading shows: the latest sample at or before made_at - latency
+        shown = np.clip(np.searchsorted(times, made_at - s.latency + 1e-9, side="right") - 1, 0, K - 1)
+        noise_rng = np.random.default_rng(s.seed if run == 0 else [s.seed, _NOISE_STREAM, run])
+        errors = self.bias(run) + self._sigma * noise_rng.standard_normal((len(made_at), 3))
+        R_out = np.empty((len(made_at), 3, 3))
+        quat_true = np.empty(4)
+        R = np.empty(9)
+        for i, k in enumerate(shown.tolist()):
+            if not np.any(errors[i]):
+                R_out[i] = R_WB[k]  # exact: the truth itself, bit for bit
+                continue
+            mujoco.mju_mat2Quat(quat_true, R_WB[k].reshape(9))
+            mujoco.mju_quat2Mat(R, _with_error(quat_true, errors[i]))
+            R_out[i] = R.reshape(3, 3)
+        if s.resolution_deg > 0.0:
+            R_out = _rounded(R_out, math.radians(s.resolution_deg))
+        return R_out[reading_of_sample]
+
+
+_BIAS_STREAM = 1
+_NOISE_STREAM = 2
+"""Seed-sequence keys of the random bias and of the noise of runs after the first."""
+
+
+def _with_error(quat_true: np.ndarray, error_paper: np.ndarray) -> np.ndarray:
+    """The quaternion of R_WB Exp(A error), error (heading, roll, pitch) rad."""
+    e_B = _PAPER_AXES_IN_B @ error_paper
+    angle = float(np.linalg.norm(e_B))
+    quat_error = np.array([1.0, 0.0, 0.0, 0.0])
+    if angle > 0.0:
+        mujoco.mju_axisAngle2Quat(quat_error, e_B / angle, angle)
+    quat = np.empty(4)
+    mujoco.mju_mulQuat(quat, quat_true, quat_error)
+    return quat
+
+
+def _rounded(R: np.ndarray, step: float) -> np.ndarray:
+    """(M, 3, 3): each rotation with its paper Euler angles rounded to multiples of `step` rad
+    (the conversions are the core's)."""
+    from .. import _core
+
+    angles = np.round(_core.matrices_to_euler(R, "paper") / step) * step
+    return np.stack([_core.euler_to_matrix(a, "paper") for a in angles])

@@ -150,6 +150,30 @@ class SimSettings:
     """Iterations of MuJoCo's no-slip solver (with contact = "noslip"), >= 1."""
     noslip_tolerance: float = 1e-8
     """Its convergence tolerance, > 0 (MuJoCo's default is 1e-6)."""
+    # The hardware-like servo (`sim/servo.py`); the defaults (all 0) are the ideal servo
+    # above, and any non-zero one switches the model on. A scenario's [sim] gives the two
+    # angles in degrees (servo_deadband_deg, servo_backlash_deg) and the speed in rev/min
+    # (servo_no_load_speed_rpm), as datasheets do.
+    servo_ticks_per_turn: float = 0.0
+    """Position resolution of the servo, counts per revolution, >= 0 (0: continuous). The
+    setpoint is rounded to a whole count."""
+    servo_deadband: float = 0.0
+    """rad, >= 0: the servo ignores a new setpoint closer than this to the one it holds."""
+    servo_backlash: float = 0.0
+    """rad, >= 0: total play between the motor and the joint; the joint moves freely within
+    +-backlash/2 of the motor side."""
+    servo_stall_torque: float = 0.0
+    """N m, >= 0: torque at zero speed (0: the robot file's `max_torque`)."""
+    servo_no_load_speed: float = 0.0
+    """rad/s, >= 0: speed at which the motor gives no torque; the torque it can give while
+    moving falls linearly to 0 at it (0: no speed limit on the torque)."""
+
+    @property
+    def hardware_servo(self) -> bool:
+        """Whether any setting of the hardware-like servo model is on."""
+        return any(x != 0.0 for x in (self.servo_ticks_per_turn, self.servo_deadband,
+                                      self.servo_backlash, self.servo_stall_torque,
+                                      self.servo_no_load_speed))
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.timestep) and self.timestep > 0.0):
@@ -170,6 +194,12 @@ class SimSettings:
         if not (math.isfinite(self.noslip_tolerance) and self.noslip_tolerance > 0.0):
             raise ValueError(f"SimSettings.noslip_tolerance must be finite and > 0, got "
                              f"{self.noslip_tolerance!r}")
+        for field in ("servo_ticks_per_turn", "servo_deadband", "servo_backlash",
+                      "servo_stall_torque", "servo_no_load_speed"):
+            x = getattr(self, field)
+            if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x) \
+                    or x < 0.0:
+                raise ValueError(f"SimSettings.{field} must be a finite number >= 0, got {x!r}")
         if self.condim not in CONDIMS:
             raise ValueError(f"SimSettings.condim {self.condim!r} is not one of {CONDIMS}")
         for field, values, n in (("solref", self.solref, 2), ("solimp", self.solimp, 5),
@@ -239,11 +269,13 @@ def robot_to_mjcf(spec: RobotSpec, sim: SimSettings | None = None) -> str:
         _leg(base, spec, leg, sim)
 
     actuators = ET.SubElement(root, "actuator")
+    # the hardware-like servo's stall torque, when set, replaces the robot file's limit
+    max_torque = sim.servo_stall_torque if sim is not None and sim.servo_stall_torque > 0.0 \
+        else spec.servo.max_torque
     for name in names:
         ET.SubElement(actuators, "position", name=name, joint=name,
                       kp=_num(spec.servo.kp), kv=_num(spec.servo.damping),
-                      forcelimited="true",
-                      forcerange=_vec((-spec.servo.max_torque, spec.servo.max_torque)))
+                      forcelimited="true", forcerange=_vec((-max_torque, max_torque)))
 
     sensors = ET.SubElement(root, "sensor")
     # framequat is R_WB as a quaternion in MuJoCo's order (w, x, y, z);

@@ -29,6 +29,7 @@ from ..export.urdf import urdf_joint_names
 from ..robot_file import RobotSpec
 from .mjcf import (BASE_BODY, BASE_JOINT, GROUND_GEOM, SimSettings, foot_geom_names,
                    robot_to_mjcf)
+from .servo import HardwareServo
 
 __all__ = ["SimRobot", "FootContacts", "SettleReport", "SimWarningError"]
 
@@ -107,6 +108,10 @@ class SimRobot:
         self.ground_geom_id = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, GROUND_GEOM)
         # ctrl = q_d + (kd / kp) qd_d gives the velocity feed-forward (mjcf module doc)
         self._feedforward_gain = spec.servo.damping / spec.servo.kp
+        # the hardware-like servo (sim/servo.py) when the settings ask for it: it sets ctrl
+        # from the state at every physics step
+        self._servo = HardwareServo(self.settings, spec.servo, 3 * self.n_legs) \
+            if self.settings.hardware_servo else None
         self.total_mass = float(np.sum(m.body_mass))
         """kg, the whole robot."""
 
@@ -130,6 +135,8 @@ class SimRobot:
         self.data.qpos[self._base_qpos:self._base_qpos + 3] = p_WB
         self.data.qpos[self._base_qpos + 3:self._base_qpos + 7] = quat_wxyz
         self.data.qpos[self._qpos_adr] = q.reshape(-1)
+        if self._servo is not None:
+            self._servo.reset(q.reshape(-1))
         self.command(q)
         mujoco.mj_forward(self.model, self.data)
 
@@ -137,6 +144,10 @@ class SimRobot:
         """Servo targets: angles q_des (n_legs, 3) rad, velocities qd_des (n_legs, 3) rad/s
         (zero when None). Held until the next command."""
         q_des = self._joint_array(q_des, "q_des").reshape(-1)
+        if self._servo is not None:
+            qd = np.zeros_like(q_des) if qd_des is None else self._joint_array(qd_des, "qd_des").reshape(-1)
+            self._servo.set_setpoint(q_des, qd)
+            return
         if qd_des is None:
             self.data.ctrl[:] = q_des
         else:
@@ -146,7 +157,10 @@ class SimRobot:
     def step(self, n: int = 1) -> None:
         """Advance n physics steps of `settings.timestep`."""
         m, d = self.model, self.data
+        servo = self._servo
         for _ in range(n):
+            if servo is not None:
+                d.ctrl[:] = servo.ctrl(d.qpos[self._qpos_adr], d.qvel[self._dof_adr])
             mujoco.mj_step(m, d)
 
     def settle(self, seconds: float, speed_tol: float = 1e-3, angular_tol: float = 1e-2,
