@@ -424,12 +424,13 @@ def sweep_figure(path: pathlib.Path, key: str, labels: list[str], x: list[float]
 def seeds_figure(path: pathlib.Path, points: list[dict], corrections: list[str]) -> None:
     """Each correction's reductions over the seeds, per axis and grid point: the mean (dot),
     the 95 % confidence interval of the mean (thick bar) and the 95 % prediction interval of
-    one run (thin bar); one panel per definition (the paper's, floor-referenced)."""
-    definitions = ("paper", "floor_referenced")
+    one run (thin bar); one panel per definition (the paper's, the paper's from the settled
+    start, floor-referenced)."""
+    definitions = ("paper", "paper_from_start", "floor_referenced")
     shown = [c for c in corrections if c != "none"]
-    fig, axes = plt.subplots(len(definitions), 1, figsize=(max(8.0, 1.6 * len(points) * 3), 7.5),
+    fig, axes = plt.subplots(len(definitions), 1, figsize=(max(8.0, 1.6 * len(points) * 3), 10.5),
                              squeeze=False)
-    fig.subplots_adjust(left=0.07, right=0.99, bottom=0.16, top=0.93, hspace=0.45)
+    fig.subplots_adjust(left=0.07, right=0.99, bottom=0.06, top=0.9, hspace=0.45)
     width = 0.8 / max(1, len(shown))
     for r, d in enumerate(definitions):
         ax = axes[r, 0]
@@ -452,13 +453,14 @@ def seeds_figure(path: pathlib.Path, points: list[dict], corrections: list[str])
         ax.set_xticks(ticks, labels, fontsize=7)
         ax.set_ylabel("reduction (%)")
         ax.set_title({"paper": "reduction vs none, the paper's definition (1 - mean|e_c|/mean|e_none|)",
+                      "paper_from_start": "the paper's definition, errors relative to each run's settled start",
                       "floor_referenced": "floor-referenced reduction (1 - rms(e_c - e_pt)/rms(e_none - e_pt))"}[d],
                      fontsize=10)
         ax.grid(alpha=0.3, axis="y")
         bottom, top = ax.get_ylim()
         ax.set_ylim(max(bottom, -300.0), min(top, 110.0))
     axes[0, 0].legend(fontsize=8, loc="lower left")
-    fig.suptitle("Reductions over sensor seeds: mean, 95 % CI of the mean (thick), 95 % prediction "
-                 "interval of one run (thin)", fontsize=11)
+    fig.suptitle("Reductions over sensor seeds: mean (dot), 95 % CI of the mean (thick),\n"
+                 "95 % prediction interval of one run (thin)", fontsize=10)
     fig.savefig(path, dpi=100)
     plt.close(fig)

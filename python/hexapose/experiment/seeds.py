@@ -48,6 +48,8 @@ __all__ = ["DEFAULT_SEEDS", "DEFINITIONS", "t_quantile_975", "interval_stats", "
 
 DEFAULT_SEEDS = 20
 DEFINITIONS = {"paper": "1 - mean|e_c|/mean|e_none| over the motion (the paper's)",
+               "paper_from_start": "the same with each run's errors relative to its settled start "
+                                   "(the sensor zeroed at t = 0: removes a constant bias)",
                "floor_referenced": "1 - rms(e_c - e_point)/rms(e_none - e_point) over the motion"}
 """The two reductions, percent, by their keys in this module's output."""
 _Z975 = 1.959963984540054
@@ -149,8 +151,10 @@ def _seed_row(metrics: dict[str, Any]) -> dict[str, Any]:
     row = {}
     for c, block in metrics["corrections"].items():
         red = block.get("reduction_vs_none", {}).get("mean_abs_percent", {})
+        start = block.get("reduction_vs_none_relative_to_settled_start", {}).get("mean_abs_percent", {})
         floor = block.get("reduction_floor_referenced_percent", {})
         row[c] = {"paper": {a: red.get(a) for a in AXES} if red else None,
+                  "paper_from_start": {a: start.get(a) for a in AXES} if start else None,
                   "floor_referenced": {a: floor.get(a) for a in AXES} if floor else None,
                   "rms_deg": {a: block["attitude"]["motion"][a]["rms_deg"] for a in AXES}}
     return row
@@ -310,7 +314,8 @@ def seeds_report(metrics: dict[str, Any]) -> str:
              "Every reduction, percent, as mean [95 % confidence interval of the mean] (95 % "
              "prediction interval of one run), over the seeds; Student t intervals. **D**: "
              "detectable in one experiment (the prediction interval excludes 0). Paper's "
-             f"reduction: {DEFINITIONS['paper']}; floor-referenced: {DEFINITIONS['floor_referenced']}. "
+             f"reduction: {DEFINITIONS['paper']}; paper-from-start: {DEFINITIONS['paper_from_start']}; "
+             f"floor-referenced: {DEFINITIONS['floor_referenced']}. "
              "The physics is simulated once per point and correction (it does not depend on the "
              "seed); each seed draws the sensor's bias (shared by the runs of the seed) and "
              "each run's noise over it.", "",
