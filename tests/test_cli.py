@@ -373,6 +373,9 @@ def _bad_cases(tmp: pathlib.Path, write_files: bool = True) -> dict[str, list[st
         "unknown correction in list": ["experiment", "--corrections", "none,magic"],
         "repeated correction in list": ["experiment", "--corrections", "none,none"],
         "experiment unknown robot": ["experiment", "--robot", "no-such-robot"],
+        "one seed": ["experiment", "--seeds", "1"],
+        "seeds not a number": ["experiment", "--seeds", "many"],
+        "two sweeps without seeds": ["experiment", "--sweep", "foot_radius=0,0.01", "--sweep", "servo_kp=200,1000"],
         "no command": [],
         "unknown command": ["fly"],
     }
@@ -401,6 +404,8 @@ def test_error_lines_say_what_is_wrong(capsys, tmp_path):
         "joint limit": ["limit"],
         "malformed number": ["--position", "abc"],
         "sweep without =": ["--sweep", "KEY=V1,V2"],
+        "one seed": ["--seeds", ">= 2"],
+        "two sweeps without seeds": ["--seeds"],
     }
     for case, words in expectations.items():
         status, _, err = run(capsys, *cases[case])
@@ -425,9 +430,9 @@ class FakeExperiment:
         module.run = self.run  # type: ignore[attr-defined]
         return module
 
-    def run(self, *, robot, scenario, out, sweep, corrections, progress):
+    def run(self, *, robot, scenario, out, sweep, corrections, progress, **seeds):
         self.calls.append(dict(robot=robot, scenario=scenario, out=out, sweep=sweep,
-                               corrections=corrections, progress=progress))
+                               corrections=corrections, progress=progress, **seeds))
         folder = pathlib.Path(out) if out is not None else self.tmp / "runs" / "auto"
         folder.mkdir(parents=True, exist_ok=True)
         for name in self.figures:
@@ -454,6 +459,17 @@ def test_experiment_passes_parsed_arguments_to_experiment_run(capsys, tmp_path, 
     assert call["corrections"] == ["none", "rolling"]
     assert call["progress"] is False
     assert "FAKE SUMMARY" in out and str(tmp_path / "run1") in out
+
+
+def test_experiment_seeds_pass_the_count_and_every_sweep_as_the_grid(capsys, tmp_path, monkeypatch):
+    fake = FakeExperiment(tmp_path)
+    monkeypatch.setitem(sys.modules, "hexapose.experiment", fake.module())
+    status, _, err = run(capsys, "experiment", "--scenario", "paper-hardware", "--seeds", "20",
+                         "--sweep", "foot_radius=0.005,0.01", "--sweep", "servo_kp=200,1000")
+    assert status == 0, err
+    (call,) = fake.calls
+    assert call["scenario"].name == "paper-hardware" and call["seeds"] == 20 and call["sweep"] is None
+    assert call["grid"] == [("foot_radius", ["0.005", "0.01"]), ("servo_kp", ["200", "1000"])]
 
 
 def test_experiment_defaults_are_the_default_robot_and_paper_scenario(capsys, tmp_path, monkeypatch):
