@@ -142,8 +142,10 @@ def point_foot_robot(robot: Robot) -> Robot | None:
 
 def simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory,
                         correction: str,
-                        on_progress: Callable[[int], None] | None = None) -> CorrectionLog:
-    """Solve `trajectory` with `correction` and play it on a fresh simulated robot."""
+                        on_progress: Callable[[int], None] | None = None,
+                        sensor_run: int = 0) -> CorrectionLog:
+    """Solve `trajectory` with `correction` and play it on a fresh simulated robot;
+    `sensor_run` numbers the run for the sensor's noise (`Imu.measure_series`)."""
     wall0 = time.perf_counter()
     motion = scenario.motion
     q = robot.solve_trajectory(trajectory, correction=correction)  # (N, n_legs, 3) rad
@@ -169,7 +171,7 @@ def simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory
                contact_every=max(1, int(round(CONTACT_PERIOD_S / period))),
                snapshot_every=max(1, int(round(SNAPSHOT_PERIOD_S / period))), on_progress=on_progress)
 
-    R_WB_imu = Imu(scenario.sensor).measure_series(rec.sim_times, rec.R_WB)
+    R_WB_imu = Imu(scenario.sensor).measure_series(rec.sim_times, rec.R_WB, run=sensor_run)
     plan_euler_motion = trajectory.euler("paper")
     plan_euler = np.concatenate([plan_euler_motion, np.repeat(plan_euler_motion[-1:], n_hold, 0)])
     plan_positions = np.concatenate([trajectory.positions,
@@ -254,12 +256,12 @@ def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections:
     _, _, trajectory = plan_for(robot, scenario)
     n_samples = len(trajectory) + int(round(scenario.motion.hold / scenario.motion.control_period))
     logs: dict[str, CorrectionLog] = {}
-    for c in corrections:
+    for j, c in enumerate(corrections):
         task = None
         if progress is not None:
             task = progress.add_task(f"{label}{c:>9}", total=n_samples)
         advance = (lambda k, task=task: progress.update(task, advance=k)) if task is not None else None
-        logs[c] = simulate_correction(robot, scenario, trajectory, c, advance)
+        logs[c] = simulate_correction(robot, scenario, trajectory, c, advance, sensor_run=j)
     reference = None
     point_robot = point_foot_robot(robot)
     if point_robot is not None:
@@ -267,7 +269,8 @@ def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections:
         if progress is not None:
             task = progress.add_task(f"{label}{'point ref':>9}", total=n_samples)
         advance = (lambda k, task=task: progress.update(task, advance=k)) if task is not None else None
-        reference = simulate_correction(point_robot, scenario, trajectory, REFERENCE_CORRECTION, advance)
+        reference = simulate_correction(point_robot, scenario, trajectory, REFERENCE_CORRECTION, advance,
+                                        sensor_run=len(corrections))
     t_sim = time.perf_counter()
     metrics = compute_metrics(robot, scenario, logs, reference)
     figures = {"attitude": attitude_figure(out / "attitude.png", logs, metrics),
