@@ -10,8 +10,9 @@ core, played on a fresh MuJoCo robot and measured; `metrics` compares the measur
 (paper convention: heading, roll, pitch) and position with the plan, and the feet's
 contact forces between corrections. The run folder holds the figures (the paper's Figures
 5 and 6), `report.md`, `metrics.json`, `timeseries.csv`, `log.npz` and copies of the robot
-file and scenario. `sweep=(key, values)` repeats the run over a grid (`sweep.SWEEP_KEYS`).
-See docs/experiment.md.
+file and scenario. `sweep=(key, values)` repeats the run over a grid (`sweep.SWEEP_KEYS`);
+`seeds=N` repeats it over N sensor seeds and gives every reduction a confidence interval
+(`seeds.py`, with the hardware-like `paper-hardware` scenario). See docs/experiment.md.
 """
 
 from __future__ import annotations
