@@ -189,9 +189,13 @@ def test_the_recordings_of_every_correction_together_are_bounded(robot, tmp_path
     assert not (tmp_path / "r").exists()
 
 
+UNSTABLE_SIM = SimSettings(timestep=0.001, integrator="implicitfast", contact="soft")
+
+
 def _unstable_robot() -> Robot:
     # servos of 10^4 N m/rad without armature or damping on 1 g links: at a 1 ms step the
-    # joints' natural period is far below the step and MuJoCo's state blows up
+    # joints' natural period is far below the step and MuJoCo's state blows up (with the
+    # semi-implicit integrator: RK4, the experiment's default, is stable for longer)
     text = ROBOT_TEXT
     for old, new in (("kp = 200.0 ", "kp = 1e4 "), ("armature = 0.005 ", "armature = 0.0 "),
                      ("damping = 4.0 ", "damping = 0.0 "), ("coxa = 0.03", "coxa = 0.001"),
@@ -205,7 +209,7 @@ def test_a_simulation_that_goes_unstable_fails_naming_correction_time_and_cause(
     monkeypatch.chdir(tmp_path)
     robot = _unstable_robot()
     s = default_scenario()
-    scenario = dataclasses.replace(s, sim=SimSettings(timestep=0.001),
+    scenario = dataclasses.replace(s, sim=UNSTABLE_SIM,
                                    motion=dataclasses.replace(s.motion, settle=0.0))
     _, _, trajectory = plan_for(robot, scenario)
     with pytest.raises(UnstableSimulationError) as info:
@@ -224,7 +228,7 @@ def test_a_simulation_that_goes_unstable_fails_naming_correction_time_and_cause(
 
 def test_settling_that_goes_unstable_fails_too():
     robot = _unstable_robot()
-    sim = SimRobot(robot.spec, SimSettings(timestep=0.001))
+    sim = SimRobot(robot.spec, UNSTABLE_SIM)
     sim.reset(robot.solve(robot.stance_pose), robot.stance_pose.position, robot.stance_pose.rotation)
     with pytest.raises(UnstableSimulationError, match="while settling by t = "):
         sim.settle(2.0)
