@@ -70,6 +70,10 @@ SERVO_PROTOCOLS = {
     "lx16a": ((0, 253), (0, 1000)),
 }
 
+# a robot's name is the URDF's and the MJCF's robot name, an XML attribute: no control
+# characters (XML 1.0 cannot carry most of them in any form) and no U+FFFE, U+FFFF
+_NOT_XML = frozenset(chr(c) for c in (*range(0x20), *range(0x7F, 0xA0), 0xFFFE, 0xFFFF))
+
 # leg names become parts of URDF/MJCF identifiers and file columns, so keep
 # them to characters every consumer accepts without escaping
 _LEG_NAME_RE = re.compile(r"^[A-Za-z0-9_-]{1,32}$")
@@ -505,6 +509,9 @@ class _Validator:
             self.fail(dotted, f"must be a string, got {_type_name(x)}")
         if dotted == "name" and not x.strip():
             self.fail(dotted, "must not be empty")
+        if dotted == "name" and any(c in _NOT_XML for c in x):
+            self.fail(dotted, f"{x!r} has a control character (or U+FFFE, U+FFFF), which a "
+                              "URDF or MJCF robot name cannot carry")
         return x
 
     def integer(self, t: dict[str, Any], dotted: str) -> int:

@@ -255,18 +255,23 @@ def _leg(base: ET.Element, spec: RobotSpec, leg: LegSpec, sim: SimSettings) -> N
                   size="0.002")
 
 
+_MIN_CAPSULE_LENGTH = 1e-6  # m
+
+
 def _rod(body: ET.Element, name: str, mass: float, length: float) -> None:
     """Inertia of a solid rod along x from the body origin, and its visual capsule."""
     r = _LINK_RADIUS
     axial = 0.5 * mass * r**2
     transverse = mass * (3 * r**2 + length**2) / 12
     _inertial(body, mass, (length / 2, 0.0, 0.0), (axial, transverse, transverse))
-    if length > 0.0:
+    # MuJoCo refuses a capsule whose ends are closer than about 1e-7 m ("fromto points too
+    # close"); a link shorter than _MIN_CAPSULE_LENGTH is drawn as a ball, like a zero one
+    if length >= _MIN_CAPSULE_LENGTH:
         ET.SubElement(body, "geom", name=name, type="capsule", size=_num(r),
                       fromto=_vec((0.0, 0.0, 0.0, length, 0.0, 0.0)), material="leg",
                       **_no_collision())
     else:
-        # a zero-length coxa (joint axes that meet): show the joint as a ball
+        # a zero-length coxa (joint axes that meet), or one too short to draw: a ball
         ET.SubElement(body, "geom", name=name, type="sphere", size=_num(r), material="leg",
                       **_no_collision())
 
