@@ -17,6 +17,7 @@ import io
 import math
 import os
 import pathlib
+import re
 import resource
 import signal
 import subprocess
@@ -38,8 +39,8 @@ _PACKAGE = pathlib.Path(hexapose.__file__).resolve().parent
 sys.path.insert(0, str(ROOT / "fuzz"))
 from mutate_toml import dumps  # noqa: E402
 
-__all__ = ["ROOT", "Violation", "PROPERTY", "dumps", "violation_of", "run_cli", "cli_violation",
-           "run_cli_subprocess", "finite_or_violation", "clean_refusal_violation"]
+__all__ = ["ROOT", "Violation", "PROPERTY", "dumps", "attempt", "violation_of", "run_cli",
+           "cli_violation", "run_cli_subprocess", "finite_or_violation", "clean_refusal_violation"]
 
 
 def PROPERTY(max_examples: int) -> Any:  # noqa: N802 - reads as a decorator constant
@@ -138,7 +139,9 @@ def cli_violation(argv: Sequence[str], status: int | None, out: str, err: str,
     if exc is not None:
         return violation_of(action, exc)
     if "Traceback (most recent call last)" in err or "panicked at" in err:
-        return Violation(action, "exception", text=err[-1500:])
+        # a child process's traceback: its last line names the exception
+        names = re.findall(r"^([A-Za-z_][\w.]*)(?::|$)", err, flags=re.MULTILINE)
+        return Violation(action, "exception", names[-1].rsplit(".", 1)[-1] if names else "", text=err[-1500:])
     if status == 0:
         return None
     if status == 2 and err.startswith("hexapose: error: ") and err.count("\n") == 1 \
@@ -170,10 +173,3 @@ def run_cli_subprocess(argv: Sequence[str], timeout_s: float = 60.0, memory_mb: 
     except subprocess.TimeoutExpired:
         return Violation("cli " + " ".join(argv[:1]), "timeout", text=f"no end within {timeout_s:g} s")
     return cli_violation(argv, result.returncode, result.stdout, result.stderr)
-
-
-def is_finite_number_text(text: str) -> bool:
-    try:
-        return math.isfinite(float(text))
-    except ValueError:
-        return False
