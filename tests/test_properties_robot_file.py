@@ -51,8 +51,6 @@ KNOWN_OPEN: dict[str, str] = {
     # found by these tests and the fuzzer, not in the list, not fixed here
     "positions-huge": "root_position/footholds of 1e308 m load: the URDF then holds inf "
                       "(OverflowError or inf in the export, non-finite simulation)",
-    "lengths-huge-inertia": "lengths or root positions of 1e7 m and more load; MuJoCo then refuses "
-                            "the model: 'inertia must satisfy A + B >= C'",
 }
 
 
@@ -66,7 +64,6 @@ def known_open(v: Violation) -> str | None:
         "masses-tiny": lambda v: v.action == "mjcf" and "mjMINVAL" in v.text,
         "positions-huge": lambda v: (v.action == "urdf" and v.kind == "non-finite")
         or (v.exc_type == "OverflowError" and v.where.startswith(("export/", "sim/"))),
-        "lengths-huge-inertia": lambda v: v.action == "mjcf" and "A + B >= C" in v.text,
     }
     for key, rule in rules.items():
         if key in KNOWN_OPEN and rule(v):
@@ -256,11 +253,13 @@ LISTED = {
     "masses-huge": _edited("paper-hexapod", _set(("masses", "foot"), 1e308)),
     "masses-tiny": _edited("paper-hexapod", _set(("masses", "coxa"), 1e-300)),
     "positions-huge": _edited("paper-hexapod-point", _set(("legs", 5, "root_position"), [0.0, 0.1, 1.7976931348623157e308])),
-    "lengths-huge-inertia": _edited("paper-hexapod", _set(("legs", 0, "root_position"), [-2.635e8, -1e8, 0.0])),
     # found by the fuzzer and fixed on this branch
     "name-control-character": _edited("paper-hexapod", _set(("name",), "robot\u0000")),
     "femur-a-nanometre": _edited("paper-hexapod-point", _set(("legs", 2, "femur_length"), 1e-9)),
     "coxa-a-nanometre": _edited("paper-hexapod", _set(("legs", 2, "coxa_length"), 1e-9)),
+    "root-position-1e8-m": _edited("paper-hexapod", _set(("legs", 0, "root_position"), [-2.635e8, -1e8, 0.0])),
+    "tibia-a-picometre": _edited("paper-hexapod-point", _set(("legs", 2, "tibia_length"), 1e-12)),
+    "femur-a-picometre": _edited("paper-hexapod", _set(("legs", 0, "femur_length"), 1.2e-10)),
 }
 
 
