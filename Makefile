@@ -1,4 +1,4 @@
-# hexapose entry points: make demo | make test | make bench
+# hexapose entry points: make demo | make test | make bench | make fuzz
 # Needs only python3 (>= 3.11), cargo and GNU make; everything else comes from
 # PyPI (requirements-dev.txt) and crates.io (Cargo.lock).
 
@@ -16,7 +16,7 @@ CARGO_LOCKED := $(if $(CI),--locked,)
 
 header = @printf '\n==> %s\n' "$(1)"
 
-.PHONY: venv build test test-rust test-nostd test-python demo bench clean distclean
+.PHONY: venv build test test-rust test-nostd test-python demo bench fuzz clean distclean
 
 ## venv: .venv with the pinned tools; reinstalls only when requirements change
 venv: $(STAMP)
@@ -69,11 +69,21 @@ bench: build
 		$$(test -s "$$tmp/callgrind.md" && echo --callgrind-md "$$tmp/callgrind.md") \
 		--hexapose $(VENV_BIN)/hexapose --experiment-runs 3
 
+## fuzz: FUZZ_N (default 100000) robot-file mutants through load, solve, export, MuJoCo, plan
+## and walk; crashes and reproducers into fuzz-out/, the figures into docs/robustness.md.
+## Not part of `make test` (about 10 to 20 minutes on 2 cores)
+FUZZ_N ?= 100000
+FUZZ_SEED ?= 9
+fuzz: build
+	$(call header,fuzz: fuzz/fuzz_robot_file.py -n $(FUZZ_N) --seed $(FUZZ_SEED))
+	$(VENV_BIN)/python fuzz/fuzz_robot_file.py -n $(FUZZ_N) --seed $(FUZZ_SEED) --out fuzz-out \
+		--docs docs/robustness.md
+
 ## clean: build outputs and caches (keeps .venv; see distclean)
 clean:
 	$(call header,clean)
 	cargo clean
-	rm -rf .pytest_cache .hypothesis build dist
+	rm -rf .pytest_cache .hypothesis build dist fuzz-out
 	rm -f python/hexapose/_core*.so python/hexapose/_core*.pyd
 	find . -name __pycache__ -type d -not -path './.venv/*' -prune -exec rm -rf {} +
 

@@ -526,6 +526,20 @@ def summary_markdown(t: Tally, seconds: float, seed: int, jobs: int) -> str:
     return "\n".join(lines) + "\n"
 
 
+DOCS_BEGIN = "<!-- fuzz figures: begin (make fuzz writes this part) -->"
+DOCS_END = "<!-- fuzz figures: end -->"
+
+
+def write_docs(path: pathlib.Path, summary: str) -> None:
+    """Replace the text between the markers of `path` with `summary`."""
+    text = path.read_text(encoding="utf-8")
+    head, begin, rest = text.partition(DOCS_BEGIN)
+    _, end, tail = rest.partition(DOCS_END)
+    if not begin or not end:
+        raise SystemExit(f"{path}: no {DOCS_BEGIN!r} ... {DOCS_END!r} markers")
+    path.write_text(f"{head}{DOCS_BEGIN}\n{summary}{DOCS_END}{tail}", encoding="utf-8")
+
+
 # one mutant by hand --------------------------------------------------------------------------
 
 def replay(path: pathlib.Path) -> int:
@@ -564,6 +578,8 @@ def main() -> int:
     parser.add_argument("--case", type=int, help="write mutant CASE of --seed to --out and replay it")
     parser.add_argument("--replay", type=pathlib.Path, metavar="FILE", help="run one robot file")
     parser.add_argument("--quiet", action="store_true", help="no progress lines")
+    parser.add_argument("--docs", type=pathlib.Path, metavar="FILE",
+                        help="also write the summary into FILE, between its fuzz-figures markers")
     args = parser.parse_args()
 
     try:
@@ -594,6 +610,9 @@ def main() -> int:
     }, indent=2) + "\n", encoding="utf-8")
     print(text)
     print(f"crash list and reproducers: {args.out}/crashes.jsonl, {args.out}/crashes/")
+    if args.docs is not None:
+        write_docs(args.docs, text)
+        print(f"updated {args.docs}")
     return 0
 
 
