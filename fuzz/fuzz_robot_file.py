@@ -326,7 +326,11 @@ def _worker(conn: Any, stage_slot: Any, done: Any, seed: int, tmp: str, stderr_p
         i = conn.recv()
         if i is None:
             return
-        data, _ = make_mutant(bases, seed, i)
+        try:
+            data, _ = make_mutant(bases, seed, i)
+        except Exception:  # a bug of the fuzzer, not of hexapose: stop the run, loudly
+            conn.send((i, traceback.format_exc()))
+            return
         path.write_bytes(data)
         conn.send((i, run_mutant(path, stage_slot, done)))
 
@@ -468,6 +472,8 @@ def fuzz(n: int, seed: int, jobs: int, timeout: float, memory_mb: int, out: path
                     workers[k] = w = _Worker(ctx, seed, tmp, k, memory_mb)
                 if outcome is None:
                     continue
+                if isinstance(outcome, str):
+                    raise RuntimeError(f"the fuzzer failed making mutant {i}:\n{outcome}")
                 record(i, outcome)
                 w.case = None
                 if next_case < n:

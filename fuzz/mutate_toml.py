@@ -166,6 +166,12 @@ def _legs(doc: dict[str, Any]) -> list[dict[str, Any]] | None:
     return None
 
 
+def _name(leg: dict[str, Any]) -> str | None:
+    """A leg's name, None when a mutation made it something other than a string."""
+    name = leg.get("name")
+    return name if isinstance(name, str) else None
+
+
 def _footholds(doc: dict[str, Any]) -> dict[str, Any] | None:
     stance = doc.get("stance")
     if isinstance(stance, dict) and isinstance(stance.get("footholds"), dict):
@@ -289,14 +295,14 @@ def mut_add_leg(doc: dict, rng: random.Random) -> str | None:
     if legs is None:
         return None
     new = copy.deepcopy(rng.choice(legs))
-    old_name = new.get("name")
+    old_name = _name(new)
     name = rng.choice(("7", "8", "9", "L1", "1", "x" * 33, "leg-7", "\u00e9", "", "a b",
                        f"{old_name}x", "leg1", "01"))
     new["name"] = name
     at = rng.randrange(len(legs) + 1)
     legs.insert(at, new)
     for table in (_footholds(doc), _calibration_legs(doc)):
-        if table is not None and old_name in table:
+        if table is not None and old_name is not None and old_name in table:
             table[name] = copy.deepcopy(table[old_name])
     return f"leg {name!r} (a copy of {old_name!r}) added as legs[{at}]"
 
@@ -309,8 +315,8 @@ def mut_remove_leg(doc: dict, rng: random.Random) -> str | None:
     at = rng.randrange(len(legs))
     leg = legs.pop(at)
     for table in (_footholds(doc), _calibration_legs(doc)):
-        if table is not None:
-            table.pop(leg.get("name"), None)
+        if table is not None and _name(leg) is not None:
+            table.pop(_name(leg), None)
     return f"legs[{at}] ({leg.get('name')!r}) removed"
 
 
@@ -332,7 +338,7 @@ def mut_swap_legs(doc: dict, rng: random.Random) -> str | None:
         legs[i][k], legs[j][k] = legs[j][k], legs[i][k]
         return f"legs[{i}].{k} and legs[{j}].{k} swapped"
     ft = _footholds(doc)
-    a, b = legs[i].get("name"), legs[j].get("name")
+    a, b = _name(legs[i]), _name(legs[j])
     if ft is None or a not in ft or b not in ft:
         return None
     ft[a], ft[b] = ft[b], ft[a]
