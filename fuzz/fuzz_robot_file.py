@@ -49,7 +49,6 @@ import os
 import pathlib
 import random
 import re
-import resource
 import shutil
 import signal
 import sys
@@ -312,7 +311,9 @@ def _worker(conn: Any, stage_slot: Any, done: Any, seed: int, tmp: str, stderr_p
     """Run mutants sent as indices until None; answer (index, Outcome) for each."""
     fd = os.open(stderr_path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
     os.dup2(fd, 2)  # a Rust abort writes its reason here, where the parent finds it
-    if memory_mb > 0:
+    if memory_mb > 0 and os.name == "posix":
+        import resource
+
         limit = memory_mb * 1024 * 1024
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
     os.environ.setdefault("MUJOCO_GL", "egl")

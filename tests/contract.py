@@ -17,7 +17,6 @@ import io
 import os
 import pathlib
 import re
-import resource
 import signal
 import subprocess
 import sys
@@ -151,8 +150,13 @@ def cli_violation(argv: Sequence[str], status: int | None, out: str, err: str,
     return Violation(action, "bad exit", str(status), text=err[-1500:])
 
 
-def _limit_memory(mb: int) -> Callable[[], None]:
+def _limit_memory(mb: int) -> Callable[[], None] | None:
+    if os.name != "posix":
+        return None  # no address-space limit there: the timeout still ends a runaway child
+
     def apply() -> None:
+        import resource
+
         limit = mb * 1024 * 1024
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
     return apply
