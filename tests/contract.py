@@ -41,11 +41,17 @@ __all__ = ["ROOT", "Violation", "PROPERTY", "dumps", "attempt", "violation_of", 
            "cli_violation", "run_cli_subprocess", "finite_or_violation", "clean_refusal_violation"]
 
 
+# HEXAPOSE_PROPERTY_SCALE=20 pytest tests/test_properties_*.py: 20 times the examples, drawn
+# afresh on each run (not derandomized), for a deeper search by hand; make test leaves it unset
+_SCALE = float(os.environ.get("HEXAPOSE_PROPERTY_SCALE", "1"))
+
+
 def PROPERTY(max_examples: int) -> Any:  # noqa: N802 - reads as a decorator constant
     """Hypothesis settings for `make test`: the same examples on every run and machine
     (derandomize, no example database), bounded, no per-example deadline (a shared CI
     machine is slow at times; speed is never asserted)."""
-    return settings(max_examples=max_examples, derandomize=True, database=None, deadline=None,
+    return settings(max_examples=max(1, round(max_examples * _SCALE)), derandomize=_SCALE == 1.0,
+                    database=None, deadline=None,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much,
                                            HealthCheck.data_too_large],
                     print_blob=False)

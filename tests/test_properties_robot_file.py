@@ -125,7 +125,8 @@ def robot_documents(draw: st.DrawFn) -> dict[str, Any]:
 def _edit_legs(draw: st.DrawFn, doc: dict[str, Any]) -> None:
     """Remove a leg with its foothold, or add a copy of one under a drawn name."""
     legs = doc["legs"]
-    footholds = doc.get("stance", {}).get("footholds", {})
+    stance = doc.get("stance")
+    footholds = stance.get("footholds") if isinstance(stance, dict) else None
     i = draw(st.integers(0, len(legs) - 1))
     if draw(st.booleans()):
         gone = legs.pop(i)

@@ -42,6 +42,9 @@ KNOWN_OPEN: dict[str, str] = {
     "duration-huge": "Rust out-of-memory abort for scenario duration=1e9",
     "settle-huge": "hang with scenario settle=1e9",
     "timestep-tiny": "hang with [sim] timestep=1e-9",
+    # found by these tests, not in the list, not fixed here (scenario.py is being
+    # changed for the cases above): 1 / control_rate / timestep overflows to inf, then round()
+    "control-rate-tiny": "control_rate = 5e-324: OverflowError in scenario.py at load (a traceback)",
 }
 
 
@@ -49,6 +52,8 @@ def known_open(v: Violation) -> str | None:
     rules: dict[str, Callable[[Violation], bool]] = {
         # a plan of 10^12 samples: the sample count overflows or the allocation fails
         "duration-huge": lambda v: v.action == "plan" and v.exc_type in ("OverflowError", "MemoryError"),
+        "control-rate-tiny": lambda v: v.action == "load" and v.exc_type == "OverflowError"
+        and v.where.startswith("scenario.py"),
     }
     for key, rule in rules.items():
         if key in KNOWN_OPEN and rule(v):
@@ -173,6 +178,7 @@ LISTED: dict[str, tuple[str, list[str]]] = {
     "duration-huge": (_edited(_set(("motion", "duration"), 1e9)), ["plan", "--scenario", "{scenario}"]),
     "settle-huge": (_edited(_set(("motion", "settle"), 1e9)), EXPERIMENT),
     "timestep-tiny": (_edited(_set(("sim", "timestep"), 1e-9)), EXPERIMENT),
+    "control-rate-tiny": (_edited(_set(("motion", "control_rate"), 5e-324)), ["plan", "--scenario", "{scenario}"]),
 }
 # each listed case must be refused before any simulation starts (about a second); the open
 # hangs would run for years
