@@ -35,15 +35,7 @@ from hexapose.sim.mjcf import SimSettings
 MAX_SAMPLES = 20_000
 SHORT_SCENARIO_S = 0.2
 
-KNOWN_OPEN: dict[str, str] = {
-    "solve-rolling-overflow": "`solve --position 0 0 1e308 --correction rolling` OverflowError",
-    "solve-rolling-oom": "Rust out-of-memory abort for `solve --position 1e5 0 0.29 --correction rolling`",
-    "plan-rate-oom": "Rust out-of-memory abort for `plan --rate 1e9`",
-    "walk-distance-oom": "Rust out-of-memory abort for `walk --distance 1e9`",
-    # found by these tests, not in the list, not fixed here (the plan's sample count
-    # again: at 1e308 Hz it overflows and the plan comes back empty)
-    "plan-rate-overflow": "`plan --rate 1e308`: ValueError: cannot reshape array of size 0 (a traceback)",
-}
+KNOWN_OPEN: dict[str, str] = {}
 
 
 def known_open(argv: list[str], v: Violation) -> str | None:

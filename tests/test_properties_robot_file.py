@@ -42,16 +42,7 @@ SIM_STEPS = 20
 
 # crashes of issue 9 open on this branch: id -> the issue's words. Empty it once the fixes
 # are merged (then the property tests hold these inputs to the contract too).
-KNOWN_OPEN: dict[str, str] = {
-    "urdf-overflow": "tibia_length=1e308 -> OverflowError in the URDF export",
-    "rolling-far-stance": "stance body_position=[1e20,0,0.29] -> IndexError in robot.py with rolling",
-    "masses-huge": "masses unchecked: 1e308 kg gives NaN metrics",
-    "masses-tiny": "masses unchecked: 1e-300 kg refused by MuJoCo",
-    "stance-off-ground": "a stance that can't reach the ground loads",
-    # found by these tests and the fuzzer, not in the issue's list, not fixed here
-    "positions-huge": "root_position/footholds of 1e308 m load: the URDF then holds inf "
-                      "(OverflowError or inf in the export, non-finite simulation)",
-}
+KNOWN_OPEN: dict[str, str] = {}
 
 
 def known_open(v: Violation) -> str | None:

@@ -38,14 +38,7 @@ MAX_SAMPLES = 20_000
 SIM_STEPS = 20
 ROBOT = Robot.default()
 
-KNOWN_OPEN: dict[str, str] = {
-    "duration-huge": "Rust out-of-memory abort for scenario duration=1e9",
-    "settle-huge": "hang with scenario settle=1e9",
-    "timestep-tiny": "hang with [sim] timestep=1e-9",
-    # found by these tests, not in the list, not fixed here (scenario.py is being
-    # changed for the cases above): 1 / control_rate / timestep overflows to inf, then round()
-    "control-rate-tiny": "control_rate = 5e-324: OverflowError in scenario.py at load (a traceback)",
-}
+KNOWN_OPEN: dict[str, str] = {}
 
 
 def known_open(v: Violation) -> str | None:
