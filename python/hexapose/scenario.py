@@ -26,6 +26,8 @@ is wrong, in one line, like robot files.
 
 from __future__ import annotations
 
+import math
+
 import pathlib
 from dataclasses import dataclass, fields
 from typing import Any, NoReturn
@@ -226,7 +228,8 @@ def _parse(text: str, label: str, source: pathlib.Path | None) -> Scenario:
     sensor = _parse_sensor(v, v.table(doc, "sensor")) if "sensor" in doc else ImuSettings()
 
     ratio = motion.control_period / sim.timestep
-    if round(ratio) < 1 or abs(ratio - round(ratio)) > _STEP_RATIO_TOLERANCE * ratio:
+    # a rate so low that its period overflows (5e-324 Hz) is no control rate either
+    if not math.isfinite(ratio) or round(ratio) < 1 or abs(ratio - round(ratio)) > _STEP_RATIO_TOLERANCE * ratio:
         v.fail("motion.control_rate",
                f"{motion.control_rate!r} Hz gives a control period of {ratio!r} physics steps "
                f"of {sim.timestep!r} s; it must be a whole number >= 1")
