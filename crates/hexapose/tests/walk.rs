@@ -5,7 +5,7 @@
 mod common;
 use approx::assert_relative_eq;
 use common::*;
-use hexapose::walk::{support_margin, swing_point};
+use hexapose::walk::{support_margin, swing_point, swing_profile};
 use hexapose::*;
 
 fn spec<'a>(robot: &Robot, kind: GaitKind, commands: &'a [VelocityChange], footholds: &'a [Vec3], duration: f64) -> WalkSpec<'a> {
@@ -138,18 +138,28 @@ fn joint_trajectories_are_continuous_across_phase_changes_for_every_correction()
         for correction in Correction::ALL {
             let q = solve(&robot, &s, &w, correction);
             let dt = 1.0 / s.rate;
-            let (mut fastest, mut sharpest) = (0.0f64, 0.0f64);
+            let (mut fastest, mut sharpest, mut lift_off_kick) = (0.0f64, 0.0f64, 0.0f64);
             for k in 1..q.len() - 1 {
                 for i in 0..6 {
+                    // the swing leaves the ground with a finite vertical speed: at a lift-off
+                    // the joint velocity steps, once, by less than a position jump would make it
+                    let lifting = (k - 1..=k + 1).any(|m| m > 0 && w.stance[(m - 1) * 6 + i] && !w.stance[m * 6 + i]);
                     for j in 0..3 {
                         fastest = fastest.max((q[k][i][j] - q[k - 1][i][j]).abs() / dt);
-                        sharpest = sharpest.max((q[k + 1][i][j] - 2.0 * q[k][i][j] + q[k - 1][i][j]).abs() / (dt * dt));
+                        let second = (q[k + 1][i][j] - 2.0 * q[k][i][j] + q[k - 1][i][j]).abs() / (dt * dt);
+                        if lifting {
+                            lift_off_kick = lift_off_kick.max(second * dt);
+                        } else {
+                            sharpest = sharpest.max(second);
+                        }
                     }
                 }
             }
             // a jump of a millimetre at the foot in one 0.5 ms step would show as ~13,000
-            // rad/s^2; the smooth swings peak near 40 (tripod) to 250 rad/s^2 (wave, 1/6 cycle)
+            // rad/s^2 (and a velocity spike of ~16 rad/s); the smooth swings peak near 40
+            // (tripod) to 350 rad/s^2 (wave, 1/6 cycle), the lift-off steps near 0.9 to 3 rad/s
             assert!(sharpest < 1000.0, "{} / {}: sharpest joint {sharpest} rad/s^2", kind.name(), correction.name());
+            assert!(lift_off_kick < 5.0, "{} / {}: lift-off velocity step {lift_off_kick} rad/s", kind.name(), correction.name());
             // and no joint outruns a servo (the wave's 1/6-cycle swings are the fastest)
             assert!(fastest < 10.0, "{} / {}: fastest joint {fastest} rad/s", kind.name(), correction.name());
         }
@@ -184,12 +194,89 @@ fn swinging_feet_clear_the_ground_by_the_step_height_and_land_on_their_footholds
             assert!(h > 0.03 - 1e-3, "{}: clearance {h}", correction.name());
         }
     }
-    // the swing path itself: zero velocity at both ends, peak height mid-way
-    let (a, b) = (Vec3::new(0.0, 0.0, 0.0), Vec3::new(0.1, 0.02, 0.0));
-    assert_relative_eq!(swing_point(&a, &b, 0.03, 0.5).z, 0.03, epsilon = 1e-15);
+}
+
+fn swing_ab() -> (Vec3, Vec3) {
+    (Vec3::new(0.01, -0.02, 0.0), Vec3::new(0.11, 0.0, 0.0))
+}
+
+#[test]
+fn swing_path_ends_on_its_endpoints_and_peaks_at_the_step_height() {
+    let (a, b) = swing_ab();
+    assert_relative_eq!(swing_point(&a, &b, 0.03, 0.0), a, epsilon = 1e-15);
+    assert_relative_eq!(swing_point(&a, &b, 0.03, 1.0), b, epsilon = 1e-15);
+    assert_relative_eq!(swing_point(&a, &b, 0.03, swing_profile::PEAK).z, 0.03, epsilon = 1e-15);
+    let highest = (0..=10_000).map(|k| swing_point(&a, &b, 0.03, k as f64 / 1e4).z).fold(0.0, f64::max);
+    assert_relative_eq!(highest, 0.03, epsilon = 1e-12);
+}
+
+#[test]
+fn swing_path_lifts_off_vertically_with_a_finite_speed_and_lands_vertically_at_rest() {
+    let (a, b) = swing_ab();
+    let h = 1e-7;
+    let v0 = (swing_point(&a, &b, 0.03, h) - a) / h;
+    let v1 = (b - swing_point(&a, &b, 0.03, 1.0 - h)) / h;
+    // no horizontal speed at either end
+    assert!(v0.xy().norm() < 1e-9 && v1.xy().norm() < 1e-9, "{v0} {v1}");
+    // up at height / PEAK per unit of swing at lift-off (a sagging foot unloads at once), at rest at touchdown
+    assert_relative_eq!(v0.z, 0.03 / swing_profile::PEAK, max_relative = 1e-5);
+    assert!(v1.z.abs() < 1e-5, "{v1}");
+}
+
+#[test]
+fn swing_foot_lifts_and_lands_without_moving_along_the_ground() {
+    // a foot that is lower than planned by the servos' sag (2 % of the step height: 0.3 mm of
+    // 15 mm) touches the ground wherever the path is below that: there it has moved less than
+    // 0.1 % of its step from lift-off, or has less than that left to go, and it is there for
+    // less than 1 % of the swing after lift-off and 5 % before touchdown
+    let (a, b) = swing_ab();
+    let step = (b - a).norm();
+    let sag = 0.02 * 0.03;
+    let (mut last_low_rising, mut first_low_falling) = (0.0f64, 1.0f64);
+    for k in 0..=100_000 {
+        let tau = k as f64 / 1e5;
+        let p = swing_point(&a, &b, 0.03, tau);
+        if p.z < sag {
+            let along = (p.xy() - a.xy()).norm().min((p.xy() - b.xy()).norm());
+            assert!(along < 1e-3 * step, "tau {tau}: {along} m along the ground at height {}", p.z);
+            if tau < swing_profile::PEAK {
+                last_low_rising = last_low_rising.max(tau);
+            } else {
+                first_low_falling = first_low_falling.min(tau);
+            }
+        }
+    }
+    assert!(last_low_rising < 0.01, "still within the sag at tau {last_low_rising}");
+    assert!(first_low_falling > 0.95, "within the sag from tau {first_low_falling}");
+}
+
+#[test]
+fn swing_height_rises_then_falls_monotonically() {
+    let (a, b) = swing_ab();
+    let z = |tau: f64| swing_point(&a, &b, 0.03, tau).z;
+    for k in 0..10_000 {
+        let (t0, t1) = (k as f64 / 1e4, (k + 1) as f64 / 1e4);
+        if t1 <= swing_profile::PEAK {
+            assert!(z(t1) > z(t0), "not rising at {t0}");
+        } else if t0 >= swing_profile::PEAK {
+            assert!(z(t1) < z(t0), "not falling at {t0}");
+        }
+    }
+}
+
+#[test]
+fn swing_path_is_continuous_in_position_and_velocity() {
+    let (a, b) = swing_ab();
+    let p = |tau: f64| swing_point(&a, &b, 0.03, tau);
     let h = 1e-6;
-    assert!((swing_point(&a, &b, 0.03, h) - a).norm() / h < 1e-9);
-    assert!((swing_point(&a, &b, 0.03, 1.0 - h) - b).norm() / h < 1e-9);
+    // at the joins of its pieces and everywhere on a grid: one-sided velocities agree
+    let joins = [swing_profile::PEAK];
+    for tau in joins.into_iter().chain((1..1000).map(|k| k as f64 / 1000.0)) {
+        assert!((p(tau + h) - p(tau - h)).norm() < 2.0 * h, "position jumps at {tau}");
+        let left = (p(tau) - p(tau - h)) / h;
+        let right = (p(tau + h) - p(tau)) / h;
+        assert!((left - right).norm() < 1e-3, "velocity jumps at {tau}: {left} {right}");
+    }
 }
 
 #[test]
