@@ -28,8 +28,8 @@ from ..sim import ImuSettings, SimSettings
 from ..walk import WalkPlan
 from .runner import CONTACT_PERIOD_S, WalkLog
 
-__all__ = ["compute_walk_metrics", "drift", "travel_direction", "stance_contact_travel",
-           "METRICS_SCHEMA", "MIN_DISTANCE_M", "TANGENT_CHORD_M", "UNLOADED_N"]
+__all__ = ["compute_walk_metrics", "drift", "travel_direction", "stance_contact_travel", "stance_ends",
+           "METRICS_SCHEMA", "MIN_DISTANCE_M", "TANGENT_CHORD_M", "STANCE_END_S", "UNLOADED_N"]
 
 METRICS_SCHEMA = 1
 MIN_DISTANCE_M = 0.01
@@ -37,6 +37,9 @@ MIN_DISTANCE_M = 0.01
 TANGENT_CHORD_M = 0.01
 """m, the planned direction of travel at the end is the chord from the last planned point
 this far from the end point to the end point."""
+STANCE_END_S = 0.03
+"""s: the slip within this time after a planned touchdown or before a planned lift-off is
+counted apart (`slip_at_stance_ends_m`): where the real and the planned contact differ in time."""
 
 
 def _wrap(a: float) -> float:
@@ -107,6 +110,21 @@ def stance_contact_travel(p_WA: np.ndarray, planned_stance: np.ndarray) -> np.nd
     return np.where(both, step, 0.0).sum(axis=0)
 
 
+def stance_ends(times: np.ndarray, phases: np.ndarray, n_legs: int, t_end: float) -> np.ndarray:
+    """(M, n_legs) bool: the instants `times` (s) within `STANCE_END_S` after a planned
+    touchdown (not the first stance, already down at t = 0) or before a planned lift-off (not
+    the last stance, down at the end). phases: the plan's touchdowns, (P, 5) rows (leg,
+    touchdown s, lift-off s, x, y)."""
+    out = np.zeros((len(times), n_legs), dtype=bool)
+    for leg, touchdown, lift_off, *_ in np.asarray(phases, dtype=np.float64):
+        i = int(leg)
+        if touchdown > 0.0:
+            out[:, i] |= (times >= touchdown) & (times < touchdown + STANCE_END_S)
+        if lift_off < t_end:
+            out[:, i] |= (times <= lift_off) & (times > lift_off - STANCE_END_S)
+    return out
+
+
 def _per_leg(names: tuple[str, ...], values: np.ndarray) -> dict[str, float]:
     return {name: float(v) for name, v in zip(names, values)}
 
@@ -129,7 +147,10 @@ def _correction_block(robot: Robot, plan: WalkPlan, log: WalkLog, distance: floa
     fn = log.normal_force
     travel = stance_contact_travel(log.p_WA, stance)
     slip_speed = np.linalg.norm(log.slip_velocity_W, axis=2)       # NaN off the ground
-    slip_distance = np.where(stance & np.isfinite(slip_speed), slip_speed, 0.0).sum(axis=0) * CONTACT_PERIOD_S
+    slip_step = np.where(stance & np.isfinite(slip_speed), slip_speed, 0.0) * CONTACT_PERIOD_S  # (M, n) m
+    slip_distance = slip_step.sum(axis=0)
+    ends = stance_ends(log.times[log.contact_index], plan.touchdowns, robot.n_legs,
+                       float(plan.times[-1] - plan.times[0]))
     stance_samples = stance.sum(axis=0)
     swing_samples = (~stance).sum(axis=0)
     lost = ((fn < UNLOADED_N) & stance).sum(axis=0)
@@ -157,7 +178,11 @@ def _correction_block(robot: Robot, plan: WalkPlan, log: WalkLog, distance: floa
         "foot_slip": {"contact_travel_m": _per_leg(names, travel),
                       "contact_travel_total_m": float(travel.sum()),
                       "slip_distance_m": _per_leg(names, slip_distance),
-                      "slip_distance_total_m": float(slip_distance.sum())},
+                      "slip_distance_total_m": float(slip_distance.sum()),
+                      "slip_at_stance_ends_m": float(slip_step[ends].sum()),
+                      "slip_mid_stance_m": float(slip_step[~ends].sum()),
+                      "slip_hold_m_per_s": float(np.nanmean(np.where(stance, slip_speed, np.nan)[log.contact_index >= n]))
+                      if np.any(log.contact_index >= n) else None},
         "load_lost_share_per_foot": dict(zip(names, share(lost, stance_samples))),
         "load_lost_share_any_stance": float(np.mean(((fn < UNLOADED_N) & stance).any(axis=1))),
         "swing_loaded_share_per_foot": dict(zip(names, share(scuff, swing_samples))),
@@ -207,8 +232,14 @@ def compute_walk_metrics(robot: Robot, plan: WalkPlan, logs: dict[str, WalkLog],
             "contact_travel": "path length of a foot's contact point between consecutive contact samples "
                               "at both of which the plan has it in stance and it touches the ground; "
                               "over the whole run",
-            "slip_distance": "integral of the foot's material-point speed at the contact during planned "
-                             "stance (0 for pure rolling), sampled every contact period",
+            "slip_distance": "integral over planned stance of the ground speed of the foot's material point "
+                             "at its contact point (MuJoCo's), the sum of the samples taken every contact "
+                             "period times that period: the foot sliding, which rolling without slip does not "
+                             "do; it is what the contact lets slide, not what a correction commands: a stuck "
+                             "foot (no-slip contact) makes a wrong command a leg fight, not a slip",
+            "slip_at_stance_ends": f"the part of slip_distance within {STANCE_END_S} s after a planned "
+                                   f"touchdown or before a planned lift-off; slip_mid_stance the rest",
+            "slip_hold": "mean slip speed over the hold (the robot standing still): the contact's floor",
             "load_lost_share": f"share of the contact samples with the foot in planned stance in which it "
                                f"carries < {UNLOADED_N} N",
             "swing_loaded_share": f"share of the samples with the foot in planned swing in which it carries "

@@ -1,0 +1,177 @@
+"""Regenerates the table of simulated walks in docs/walking.md: every gait, straight and on a
+curve, at two speeds, and the tilted-body walk, each simulated with the chosen corrections.
+
+Regenerates only the part of the file between the marker comments
+
+    <!-- walk-table:begin -->
+    <!-- walk-table:end -->
+
+(appended at the end, markers and all, when the file has none). Each walk is 0.6 m on the
+default robot at the defaults of `hexapose walk` (1 s cycle, 30 mm step, 1 kHz, the
+simulator's defaults) but for the speeds and turn rates below; the wave gait walks slower,
+because at 0.03 m/s and faster its 1/6-cycle swings are refused by the robot's 300 deg/s joint
+speed limit. The tilted walk is the paper's posture change (to 0.22 m, heading / roll /
+pitch 5 / 8 / 5 deg in 4 s from t = 0) while walking straight, tripod, 0.05 m/s, 15 mm step.
+The spread is the range (least .. most) over the walks of a group: the four walks of a gait
+(two speeds, straight and curve), and all of them.
+
+    python benches/walk_table.py [--corrections none,rolling] [--jobs 2] [--json out.json]
+        [--doc docs/walking.md] [--only tripod-0.05-4]
+
+One simulation of a 0.6 m walk at 0.05 m/s takes about 15-25 s on a 2-core machine.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import multiprocessing
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parent.parent
+BEGIN, END = "<!-- walk-table:begin -->", "<!-- walk-table:end -->"
+DISTANCE_M = 0.6
+SPEEDS_M_S = {"tripod": (0.03, 0.05), "ripple": (0.03, 0.05), "wave": (0.02, 0.025)}
+TURNS_DEG_S = (0.0, 4.0)
+TILTED = "tilted"
+
+
+def walks() -> list[dict[str, Any]]:
+    """Every walk of the table: name, gait, forward speed m/s, turn deg/s, tilted or not."""
+    out = [{"name": f"{g}-{v:g}-{w:g}", "gait": g, "speed": v, "turn": w, "tilted": False}
+           for g, speeds in SPEEDS_M_S.items() for v in speeds for w in TURNS_DEG_S]
+    out.append({"name": TILTED, "gait": "tripod", "speed": 0.05, "turn": 0.0, "tilted": True})
+    return out
+
+
+def simulate(job: tuple[dict[str, Any], str]) -> dict[str, Any]:
+    """One walk with one correction: its metrics block (walking/metrics.py) and wall time."""
+    import hexapose
+    from hexapose.cli import _load_scenario
+    from hexapose.sim import ImuSettings, SimSettings
+    from hexapose.walking.cli import posture_from_scenario
+    from hexapose.walking.metrics import compute_walk_metrics
+    from hexapose.walking.runner import DEFAULT_HOLD_S, DEFAULT_SETTLE_S, make_plan, simulate_walk
+
+    walk, correction = job
+    wall0 = time.perf_counter()
+    robot = hexapose.Robot.default()
+    kwargs: dict[str, Any] = dict(gait=walk["gait"], distance=DISTANCE_M,
+                                  velocity=(walk["speed"], 0.0, math.radians(walk["turn"])),
+                                  check=[correction])
+    if walk["tilted"]:
+        kwargs.update(step_height=0.015, posture=posture_from_scenario(robot, _load_scenario("paper")[0]))
+    plan, _ = make_plan(robot, **kwargs)
+    log = simulate_walk(robot, plan, correction)
+    m = compute_walk_metrics(robot, plan, {correction: log}, SimSettings(), ImuSettings(),
+                             DEFAULT_SETTLE_S, DEFAULT_HOLD_S)
+    return {"walk": walk["name"], "correction": correction, "metrics": m["corrections"][correction],
+            "plan_distance_m": m["plan"]["distance_m"], "wall_s": time.perf_counter() - wall0}
+
+
+def _row_values(block: dict[str, Any]) -> dict[str, float]:
+    slip = block["foot_slip"]
+    total = slip["slip_distance_total_m"]
+    worst_unloaded = max(v for v in block["load_lost_share_per_foot"].values() if v is not None)
+    swing = [v for v in block["swing_loaded_share_per_foot"].values() if v is not None]
+    return {"heading": block["heading_drift_deg_per_m"],
+            "lateral": 1e3 * block["lateral_drift_m_per_m"],
+            "along": 1e3 * block["along_track_error_m_per_m"],
+            "slip": 1e3 * total,
+            "slip_ends": 100.0 * slip["slip_at_stance_ends_m"] / total if total > 0 else 0.0,
+            "swing_loaded": 100.0 * sum(swing) / len(swing),
+            "unloaded": 100.0 * worst_unloaded}
+
+
+COLUMNS = [("heading", "heading drift (deg/m)", "{:+.3f}"),
+           ("lateral", "lateral (mm/m)", "{:+.2f}"),
+           ("along", "along-track (mm/m)", "{:+.1f}"),
+           ("slip", "slip, all feet (mm)", "{:.2f}"),
+           ("slip_ends", "of it at stance ends (%)", "{:.0f}"),
+           ("swing_loaded", "swing samples loaded (%)", "{:.1f}"),
+           ("unloaded", "worst foot unloaded (% of stance)", "{:.1f}")]
+
+
+def _describe(walk: dict[str, Any]) -> str:
+    if walk["tilted"]:
+        return "tripod, tilted 5/8/5 deg at 0.22 m, 0.05 m/s straight, 15 mm step"
+    path = "straight" if walk["turn"] == 0 else f"curve {walk['turn']:g} deg/s"
+    return f"{walk['gait']}, {walk['speed']:g} m/s, {path}"
+
+
+def _range(values: list[float], fmt: str) -> str:
+    return f"{fmt.format(min(values))} .. {fmt.format(max(values))}"
+
+
+def markdown(results: list[dict[str, Any]], corrections: list[str]) -> str:
+    by = {(r["walk"], r["correction"]): _row_values(r["metrics"]) for r in results}
+    table = walks()
+    head = "| walk | correction | " + " | ".join(c[1] for c in COLUMNS) + " |"
+    lines = ["Generated by `python benches/walk_table.py` (" + ", ".join(f"`{c}`" for c in corrections)
+             + "); each walk 0.6 m on the default robot, simulator defaults, one run each.", "",
+             head, "|" + " --- |" * (len(COLUMNS) + 2)]
+    for w in table:
+        for c in corrections:
+            v = by.get((w["name"], c))
+            if v is not None:
+                lines.append(f"| {_describe(w)} | `{c}` | " + " | ".join(f.format(v[k]) for k, _, f in COLUMNS) + " |")
+    lines += ["", "Spread: the range (least .. most) over the walks of each group.", "",
+              "| walks | correction | " + " | ".join(c[1] for c in COLUMNS) + " |",
+              "|" + " --- |" * (len(COLUMNS) + 2)]
+    groups = [(g, [w["name"] for w in table if w["gait"] == g and not w["tilted"]]) for g in SPEEDS_M_S]
+    groups.append(("all twelve untilted", [w["name"] for w in table if not w["tilted"]]))
+    for label, names in groups:
+        for c in corrections:
+            rows = [by[(n, c)] for n in names if (n, c) in by]
+            if rows:
+                lines.append(f"| {label} | `{c}` | "
+                             + " | ".join(_range([r[k] for r in rows], f) for k, _, f in COLUMNS) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def write_doc(doc: Path, text: str) -> None:
+    old = doc.read_text() if doc.exists() else ""
+    block = f"{BEGIN}\n{text}{END}"
+    if BEGIN in old and END in old:
+        new = old[:old.index(BEGIN)] + block + old[old.index(END) + len(END):]
+    else:
+        new = old.rstrip("\n") + "\n\n" + block + "\n"
+    doc.write_text(new)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--corrections", default="none,rolling")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--json", type=Path, help="also write every walk's metrics here")
+    ap.add_argument("--doc", type=Path, default=ROOT / "docs" / "walking.md")
+    ap.add_argument("--only", help="comma-separated walk names (e.g. tripod-0.05-4, tilted); the doc is not written")
+    args = ap.parse_args(argv)
+    corrections = [c.strip() for c in args.corrections.split(",") if c.strip()]
+    chosen = walks()
+    if args.only:
+        names = set(args.only.split(","))
+        chosen = [w for w in chosen if w["name"] in names]
+    jobs = [(w, c) for w in chosen for c in corrections]
+    results = []
+    with multiprocessing.Pool(max(1, args.jobs)) as pool:
+        for r in pool.imap_unordered(simulate, jobs):
+            v = _row_values(r["metrics"])
+            print(f"{r['walk']:>16} {r['correction']:>9}: heading {v['heading']:+.3f} deg/m, slip {v['slip']:.2f} mm, "
+                  f"swing loaded {v['swing_loaded']:.1f} % ({r['wall_s']:.0f} s)", file=sys.stderr, flush=True)
+            results.append(r)
+    if args.json:
+        args.json.write_text(json.dumps(results, indent=1))
+    text = markdown(results, corrections)
+    print(text)
+    if not args.only:
+        write_doc(args.doc, text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
