@@ -12,11 +12,11 @@ simulator's defaults) but for the speeds and turn rates below; the wave gait wal
 because at 0.03 m/s and faster its 1/6-cycle swings are refused by the robot's 300 deg/s joint
 speed limit. The tilted walk is the paper's posture change (to 0.22 m, heading / roll /
 pitch 5 / 8 / 5 deg in 4 s from t = 0) while walking straight, tripod, 0.05 m/s, 15 mm step.
-The spread is the range (least .. most) over the walks of a group: the four walks of a gait
-(two speeds, straight and curve), and all of them.
+The spread is the range (least .. most) over the walks of a group: a gait's two speeds, straight
+or on the curve, and every gait's.
 
     python benches/walk_table.py [--corrections none,rolling] [--jobs 2] [--json out.json]
-        [--doc docs/walking.md] [--only tripod-0.05-4]
+        [--doc docs/walking.md] [--only tripod-0.05-4] [--from-json out.json]
 
 One simulation of a 0.6 m walk at 0.05 m/s takes about 15-25 s on a 2-core machine.
 """
@@ -119,11 +119,15 @@ def markdown(results: list[dict[str, Any]], corrections: list[str]) -> str:
             v = by.get((w["name"], c))
             if v is not None:
                 lines.append(f"| {_describe(w)} | `{c}` | " + " | ".join(f.format(v[k]) for k, _, f in COLUMNS) + " |")
-    lines += ["", "Spread: the range (least .. most) over the walks of each group.", "",
+    lines += ["", "Spread: the range (least .. most) over the walks of each group (the walks above).", "",
               "| walks | correction | " + " | ".join(c[1] for c in COLUMNS) + " |",
               "|" + " --- |" * (len(COLUMNS) + 2)]
-    groups = [(g, [w["name"] for w in table if w["gait"] == g and not w["tilted"]]) for g in SPEEDS_M_S]
-    groups.append(("all twelve untilted", [w["name"] for w in table if not w["tilted"]]))
+    groups = []
+    for turn in TURNS_DEG_S:
+        path = "straight" if turn == 0 else f"curve {turn:g} deg/s"
+        groups += [(f"{g}, {path}, both speeds", [w["name"] for w in table if w["gait"] == g and w["turn"] == turn
+                                                   and not w["tilted"]]) for g in SPEEDS_M_S]
+        groups.append((f"every gait, {path}", [w["name"] for w in table if w["turn"] == turn and not w["tilted"]]))
     for label, names in groups:
         for c in corrections:
             rows = [by[(n, c)] for n in names if (n, c) in by]
@@ -149,6 +153,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--json", type=Path, help="also write every walk's metrics here")
     ap.add_argument("--doc", type=Path, default=ROOT / "docs" / "walking.md")
+    ap.add_argument("--from-json", type=Path, help="write the table from a former --json, simulating nothing")
     ap.add_argument("--only", help="comma-separated walk names (e.g. tripod-0.05-4, tilted); the doc is not written")
     args = ap.parse_args(argv)
     corrections = [c.strip() for c in args.corrections.split(",") if c.strip()]
@@ -158,7 +163,10 @@ def main(argv: list[str] | None = None) -> int:
         chosen = [w for w in chosen if w["name"] in names]
     jobs = [(w, c) for w in chosen for c in corrections]
     results = []
-    with multiprocessing.Pool(max(1, args.jobs)) as pool:
+    if args.from_json:
+        results = [r for r in json.loads(args.from_json.read_text()) if r["correction"] in corrections]
+        jobs = []
+    with multiprocessing.Pool(max(1, min(args.jobs, len(jobs) or 1))) as pool:
         for r in pool.imap_unordered(simulate, jobs):
             v = _row_values(r["metrics"])
             print(f"{r['walk']:>16} {r['correction']:>9}: heading {v['heading']:+.3f} deg/m, slip {v['slip']:.2f} mm, "

@@ -20,7 +20,7 @@ from hexapose.walk import WalkPlan
 from hexapose.walking import drift, run_walk
 from hexapose.walking.cli import posture_from_scenario, register, walk_arguments
 from hexapose.walking.figures import stance_intervals
-from hexapose.walking.metrics import stance_contact_travel
+from hexapose.walking.metrics import stance_contact_travel, stance_ends
 from hexapose.walking.report import RUN_FILES, timeseries_columns
 from hexapose.experiment.runner import default_scenario
 
@@ -188,6 +188,17 @@ def test_contact_travel_counts_planned_stance_on_the_ground_only():
     np.testing.assert_allclose(stance_contact_travel(p, stance), [0.004], atol=1e-15)
 
 
+def test_stance_ends_are_the_first_and_last_30_ms_of_each_planned_stance_between_swings():
+    t = np.round(np.arange(0, 2.0, 0.01), 9)
+    # leg 0: down from the start to 0.5 s, swing, down 1.0 .. 1.5 s; leg 1: down all along
+    phases = np.array([[0, 0.0, 0.5, 0, 0], [0, 1.0, 1.5, 0, 0], [1, 0.0, np.inf, 0, 0]])
+    ends = stance_ends(t, phases, 2, t_end=1.99)
+    expected = ((t > 0.47) & (t <= 0.5)) | ((t >= 1.0) & (t < 1.03)) | ((t > 1.47) & (t <= 1.5))
+    np.testing.assert_array_equal(ends[:, 0], expected)
+    # the start (already down) and a stance lasting past the end have no ends
+    assert not ends[:, 1].any()
+
+
 def test_stance_intervals_are_the_runs_of_the_stance_table():
     t = np.arange(6) * 0.5
     stance = np.array([[1, 0], [1, 0], [0, 1], [1, 1], [1, 1], [1, 0]], dtype=bool)
@@ -307,6 +318,11 @@ def test_a_short_tripod_walk_moves_forward_about_the_planned_distance(tmp_path):
         moved = log.p_WB[-1, 0] - log.p_WB[0, 0]
         assert 0.7 * planned < moved < 1.3 * planned, (c, moved, planned)
         assert result.metrics["corrections"][c]["min_body_height_m"] > 0.2, c
+        # the swing lifts the feet off at once and lands them in its last 5 %: a swinging
+        # foot carries load in few samples (the former swing profile: about 11 %)
+        swing_loaded = [v for v in result.metrics["corrections"][c]["swing_loaded_share_per_foot"].values()
+                        if v is not None]
+        assert np.mean(swing_loaded) < 0.06, (c, swing_loaded)
 
 
 @needs_planner

@@ -4,8 +4,9 @@
 in the Rust core; `Robot.solve_walk` (see `solve_walk` here) turns it into joint angles with
 a foot correction: stance legs use the correction (with `rolling` each stance phase starts a
 new contact at touchdown and rolls until lift-off); swing legs follow a smooth path between
-the foot's contact point at lift-off and at the next touchdown, zero velocity at both ends,
-lifted by the step height, so the contact point, not the tip, lands on the planned foothold
+the foot's contact point at lift-off and at the next touchdown (`swing_point` in the core:
+leaving the ground upwards at a finite speed, landing at rest, no speed along the ground at
+either end), lifted by the step height, so the contact point, not the tip, lands on the planned foothold
 when a round-foot correction is on.
 
 Gaits are phase tables: the legs form groups that swing one after another, each for

@@ -13,6 +13,7 @@ from ..experiment.report import timeseries_columns as experiment_timeseries_colu
 from ..experiment.report import write_json, write_timeseries
 from ..robot import Robot
 from ..walk import WalkPlan
+from .metrics import STANCE_END_S
 from .runner import WalkLog, plan_parameters
 
 __all__ = ["write_run_folder", "timeseries_columns", "summary_table", "RUN_FILES"]
@@ -91,13 +92,22 @@ def _report_md(metrics: dict[str, Any], wall_s: float) -> str:
                      f"{_f(b['position']['rms_relative_to_settled_start_m'], 2, 1e3)} |")
     lines += ["", "## Feet", "",
               f"Contact travel: path length of the contact point on the ground during planned stance; slip: "
-              f"the foot's material-point speed at the contact integrated over planned stance (0 when rolling). "
-              f"Load lost: share of planned-stance time with less than {UNLOADED_N:g} N on the foot.", "",
-              "| correction | contact travel total (mm) | slip total (mm) | min body height (m) | max tilt (deg) |",
-              "| --- | --- | --- | --- | --- |"]
+              f"the ground speed of the foot's material point at its contact, integrated over planned stance: "
+              f"how far the feet slid, which a rolling foot does not (a foot held by friction does not slide "
+              f"whatever the correction: a wrong command makes its leg push instead); at stance ends: the part "
+              f"within {STANCE_END_S * 1e3:g} ms after a planned touchdown or before a planned lift-off. "
+              f"Load lost: share of planned-stance time with less than {UNLOADED_N:g} N on the foot; swing "
+              f"loaded: share of planned-swing time with {UNLOADED_N:g} N or more (a late lift-off, an early "
+              f"touchdown), mean over the feet.", "",
+              "| correction | contact travel total (mm) | slip total (mm) | slip at stance ends (mm) | "
+              "swing loaded (%) | min body height (m) | max tilt (deg) |",
+              "| --- | --- | --- | --- | --- | --- | --- |"]
     for c, b in corr.items():
         s = b["foot_slip"]
+        swing = [v for v in b["swing_loaded_share_per_foot"].values() if v is not None]
+        swing_text = f"{100.0 * sum(swing) / len(swing):.1f}" if swing else "-"
         lines.append(f"| `{c}` | {s['contact_travel_total_m'] * 1e3:.2f} | {s['slip_distance_total_m'] * 1e3:.2f} | "
+                     f"{s['slip_at_stance_ends_m'] * 1e3:.2f} | {swing_text} | "
                      f"{b['min_body_height_m']:.4f} | {b['max_tilt_deg']:.2f} |")
     for title, key, scale, unit in (("Contact travel per foot (mm)", "contact_travel_m", 1e3, ""),
                                     ("Load lost per foot (% of planned stance)", None, 100.0, "")):
