@@ -75,7 +75,8 @@ _ACC_FULL_SCALE = 16.0 * _GRAVITY  # m/s^2 at 32768 counts
 
 def default_calibration(spec: RobotSpec) -> CalibrationSpec:
     """The documented default mapping: DYNAMIXEL XL430 in position mode (4096 ticks per
-    turn, centre 2048 at joint angle 0, limits 0-4095, at most 300 deg/s), ids 3 i + 1,
+    turn, centre 2048 at joint angle 0, limits 0-4095, at most 366 deg/s, the XL430-W250's
+    no-load speed at 12 V), ids 3 i + 1,
     3 i + 2, 3 i + 3 for leg i (file order), femur and tibia mirrored on left legs
     (root y > 0), as in paper-hexapod.toml's commented example."""
     legs = []
@@ -85,7 +86,7 @@ def default_calibration(spec: RobotSpec) -> CalibrationSpec:
                                        direction=(1, -1, -1) if left else (1, 1, 1),
                                        zero_offset=(0.0, 0.0, 0.0), centre=(2048, 2048, 2048)))
     return CalibrationSpec(protocol="dynamixel2", units_per_turn=4096.0, device_limits=(0, 4095),
-                           max_speed=math.radians(300.0), legs=tuple(legs))
+                           max_speed=math.radians(366.0), legs=tuple(legs))
 
 
 def mapping_for(spec: RobotSpec, allow_default: bool) -> tuple[JointMapping, bool]:
@@ -161,6 +162,15 @@ class _Pty:
                 pass
 
 
+REALTIME_SIM = SimSettings(integrator="implicitfast", contact="soft")
+"""The virtual robot's physics unless told otherwise: it must keep up with the wall clock while
+it answers the bus, on a small machine that also runs `hexapose run`. The experiment's defaults
+(RK4 with MuJoCo's no-slip solver, about 210 us a physics step for the paper's hexapod) take
+40 % of a core at 0.5 ms steps and fall behind under load; these take about 40 us. The virtual
+robot tests the link, the timing and the safe stops; measurements of the feet belong to
+`hexapose experiment` (docs/experiment.md)."""
+
+
 class VirtualRobot:
     """The simulated robot behind virtual serial devices; `start()`, then give
     `servo_port` and `imu_port` to `hexapose run`; `stop()` (or use it as a context
@@ -176,7 +186,7 @@ class VirtualRobot:
                              f"calibrated for {self.mapping.protocol}")
         self.robot = Robot(spec)
         self.start_pose = self.robot.stance_pose if start_pose is None else start_pose
-        self.sim = SimRobot(spec, sim)
+        self.sim = SimRobot(spec, REALTIME_SIM if sim is None else sim)
         self._imu_model = Imu(ImuSettings(noise_deg=(self.settings.noise_deg,) * 3,
                                           seed=self.settings.seed))
         self._rng = np.random.default_rng(self.settings.seed + 1)
