@@ -149,11 +149,12 @@ def test_the_joint_speed_limit_is_the_robot_files_when_it_gives_one(robot):
     # the packaged robot's example calibration gives its servos' speed
     assert robot.max_joint_speed == pytest.approx(np.radians(366.0))
     slow_cal = CalibrationSpec(protocol="dynamixel2", units_per_turn=4096.0, device_limits=(0, 4095),
-                               max_speed=np.radians(100.0), legs=())
+                               max_speed=np.radians(80.0), legs=())
     slow = hexapose.Robot(dataclasses.replace(robot.spec, calibration=slow_cal))
-    assert slow.max_joint_speed == pytest.approx(np.radians(100.0))
+    assert slow.max_joint_speed == pytest.approx(np.radians(80.0))
     hexapose.plan_walk(robot, velocity=(0.05, 0, 0), duration=3.0, rate=500.0)
-    with pytest.raises(hexapose.JointSpeedError, match="above the limit 100.0 deg/s"):
+    # this walk's joints peak near 91 deg/s
+    with pytest.raises(hexapose.JointSpeedError, match="above the limit 80.0 deg/s"):
         hexapose.plan_walk(slow, velocity=(0.05, 0, 0), duration=3.0, rate=500.0)
     plan = hexapose.plan_walk(slow, velocity=(0.05, 0, 0), duration=3.0, rate=500.0, max_joint_speed=10.0)
     assert plan.max_joint_speed == 10.0
