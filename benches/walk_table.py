@@ -15,7 +15,7 @@ pitch 5 / 8 / 5 deg in 4 s from t = 0) while walking straight, tripod, 0.05 m/s,
 The spread is the range (least .. most) over the walks of a group: a gait's two speeds, straight
 or on the curve, and every gait's.
 
-    python benches/walk_table.py [--corrections none,rolling] [--jobs 2] [--json out.json]
+    python benches/walk_table.py [--corrections none,paper,holonomic,rolling] [--jobs 2] [--json out.json]
         [--doc docs/walking.md] [--only tripod-0.05-4] [--from-json out.json]
 
 One simulation of a 0.6 m walk at 0.05 m/s takes about 15-25 s on a 2-core machine.
@@ -149,7 +149,7 @@ def write_doc(doc: Path, text: str) -> None:
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--corrections", default="none,rolling")
+    ap.add_argument("--corrections", default="none,paper,holonomic,rolling")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--json", type=Path, help="also write every walk's metrics here")
     ap.add_argument("--doc", type=Path, default=ROOT / "docs" / "walking.md")
