@@ -9,8 +9,8 @@ Regenerates only the part of the file between the marker comments
 (appended at the end, markers and all, when the file has none). Each walk is 0.6 m on the
 default robot at the defaults of `hexapose walk` (1 s cycle, 30 mm step, 1 kHz, the
 simulator's defaults) but for the speeds and turn rates below; the wave gait walks slower,
-because at 0.03 m/s and faster its 1/6-cycle swings are refused by the robot's 300 deg/s joint
-speed limit. The tilted walk is the paper's posture change (to 0.22 m, heading / roll /
+because on the curve at 0.04 m/s its 1/6-cycle swings are refused by the robot's 366 deg/s
+joint speed limit. The tilted walk is the paper's posture change (to 0.22 m, heading / roll /
 pitch 5 / 8 / 5 deg in 4 s from t = 0) while walking straight, tripod, 0.05 m/s, 15 mm step.
 The spread is the range (least .. most) over the walks of a group: a gait's two speeds, straight
 or on the curve, and every gait's.
@@ -35,7 +35,7 @@ from typing import Any
 ROOT = Path(__file__).resolve().parent.parent
 BEGIN, END = "<!-- walk-table:begin -->", "<!-- walk-table:end -->"
 DISTANCE_M = 0.6
-SPEEDS_M_S = {"tripod": (0.03, 0.05), "ripple": (0.03, 0.05), "wave": (0.02, 0.025)}
+SPEEDS_M_S = {"tripod": (0.03, 0.05), "ripple": (0.03, 0.05), "wave": (0.02, 0.03)}
 TURNS_DEG_S = (0.0, 4.0)
 TILTED = "tilted"
 
