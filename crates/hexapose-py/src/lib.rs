@@ -117,6 +117,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("MAX_LEGS", hexapose::MAX_LEGS)?;
     m.add("MAX_ROLLING_STEP_M", hexapose::MAX_ROLLING_STEP_M)?;
     m.add("MAX_ROLLING_STEP_RAD", hexapose::MAX_ROLLING_STEP_RAD)?;
+    m.add("MAX_SAMPLES", hexapose::MAX_SAMPLES)?;
     m.add_class::<robot::PyRobot>()?;
     m.add_class::<robot::PyRollingTracker>()?;
     m.add_function(wrap_pyfunction!(euler_to_matrix, m)?)?;

@@ -50,11 +50,16 @@ pub enum Error {
     InvalidWalk { what: &'static str },
     /// A robot description is not valid (`what` says which rule it breaks).
     InvalidRobot { what: &'static str },
+    /// An online controller's configuration is not valid (`what` says which rule it breaks).
+    InvalidController { what: &'static str },
     /// `Robot::solve` was asked for the `rolling` correction, which depends on the path:
     /// use `RollingState` or `Robot::solve_path`.
     StatefulCorrection,
     /// An input slice has the wrong length (e.g. footholds for a different number of legs).
     LengthMismatch { what: &'static str, expected: usize, got: usize },
+    /// A trajectory of `duration_s` s sampled at `rate_hz` would have `samples` samples, more
+    /// than `limit` (`trajectory::MAX_SAMPLES`, which bounds the memory a trajectory takes).
+    TooManySamples { duration_s: f64, rate_hz: f64, samples: f64, limit: usize },
     /// A joint moves faster than `max_rad_s` between two control instants of a walk.
     JointSpeed { leg: usize, joint: Joint, speed_rad_s: f64, max_rad_s: f64 },
     /// A step of the rolling correction whose body pose moved further than the correction's
@@ -138,6 +143,7 @@ impl fmt::Display for Error {
             ),
             Error::InvalidWalk { what } => write!(f, "invalid walk: {what}"),
             Error::InvalidRobot { what } => write!(f, "invalid robot: {what}"),
+            Error::InvalidController { what } => write!(f, "invalid controller configuration: {what}"),
             Error::LengthMismatch { what, expected, got } => {
                 write!(f, "{what}: expected {expected} entries, got {got}")
             }
@@ -160,6 +166,39 @@ impl fmt::Display for Error {
                 max_rotation_rad * DEG
             ),
             Error::InvalidArgument { what } => write!(f, "{what}"),
+            Error::TooManySamples { duration_s, rate_hz, samples, limit } => {
+                write!(
+                    f,
+                    "{} s at {} Hz is {samples:.4e} samples, above the limit of {limit} \
+                     (MAX_SAMPLES, which bounds the memory a trajectory takes, about 2 kB a sample); ",
+                    Short(duration_s),
+                    Short(rate_hz)
+                )?;
+                // the largest rate and duration that stay within the limit (limit - 1 intervals);
+                // a rate below 1 Hz is no control rate, so then only the duration is suggested
+                let intervals = (limit - 1) as f64;
+                let rate = intervals / duration_s;
+                if rate >= 1.0 {
+                    write!(f, "lower the rate to at most {rate:.3} Hz or the duration to at most {:.3} s", intervals / rate_hz)
+                } else {
+                    write!(f, "shorten it to at most {:.3} s at this rate", intervals / rate_hz)
+                }
+            }
+        }
+    }
+}
+
+/// A number as written (`4`, `0.0005`), or in scientific notation when huge or tiny, so that
+/// 1e300 does not print as 301 digits.
+struct Short(f64);
+
+impl fmt::Display for Short {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let x = self.0;
+        if x == 0.0 || (1e-4..1e7).contains(&x.abs()) {
+            write!(f, "{x}")
+        } else {
+            write!(f, "{x:.4e}")
         }
     }
 }

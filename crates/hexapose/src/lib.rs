@@ -13,6 +13,7 @@
 #![allow(non_snake_case)] // frame names: p_WF, R_WB, X_WB
 
 pub mod body;
+pub mod controller;
 pub mod error;
 pub mod foot;
 pub mod gait;
@@ -24,6 +25,7 @@ pub mod trajectory;
 pub mod walk;
 
 pub use body::{FootKinematics, Robot, RollingState, MAX_LEGS, MAX_ROLLING_STEP_M, MAX_ROLLING_STEP_RAD};
+pub use controller::{BodyPosture, Clamps, Command, Controller, ControllerConfig, Limits, State};
 pub use error::{Error, Joint, Result, StepError};
 pub use gait::{GaitKind, GaitPattern};
 pub use foot::{Convergence, Correction, FootContact, FootShape, GroundPlane, LegPlacement};
@@ -31,5 +33,5 @@ pub use leg::{JointAngles, KneeBranch, Leg};
 pub use math::wrap_angle;
 pub use pose::Pose;
 pub use rotation::{EulerConvention, Mat3, Vec3};
-pub use trajectory::{PosePath, Profile, RotationInterp, SampleTimes};
+pub use trajectory::{PosePath, Profile, RotationInterp, SampleTimes, MAX_SAMPLES};
 pub use walk::{Posture, StancePhase, Twist, VelocityChange, WalkPlanOut, WalkSolver, WalkSpec};

@@ -134,8 +134,14 @@ impl<'a> WalkSpec<'a> {
 
     /// Enough room for every stance phase of every leg.
     pub fn phase_capacity(&self, n_legs: usize) -> usize {
-        let windows = libm::ceil((self.duration + self.cycle_time) / self.cycle_time) as usize + 1;
-        n_legs * (windows + 1)
+        // a valid walk (see `check`) swings for at least two control periods a cycle, so it
+        // has fewer gait windows than samples: bounding them by the sample count changes
+        // nothing for a valid walk and keeps the storage of an invalid one (a cycle time of
+        // 1e-300 s, NaN) within `MAX_SAMPLES` until `plan` refuses it
+        let most = self.sample_count().unwrap_or(0) as f64;
+        let windows = libm::ceil((self.duration + self.cycle_time) / self.cycle_time);
+        let windows = if windows >= 0.0 { windows.min(most) as usize } else { 0 };
+        n_legs * (windows + 2)
     }
 
     fn check(&self, robot: &Robot) -> Result<()> {
@@ -394,14 +400,14 @@ pub fn support_margin(points: &[[f64; 2]], p: [f64; 2]) -> f64 {
 
 /// The convex hull of the feet on the ground (counter-clockwise), made once per set of feet,
 /// with its edges' inward unit normals, so that a margin costs one dot product per edge.
-struct SupportPolygon {
-    hull: [[f64; 2]; 2 * MAX_LEGS],
-    inward: [[f64; 2]; 2 * MAX_LEGS],
-    len: usize,
+pub(crate) struct SupportPolygon {
+    pub(crate) hull: [[f64; 2]; 2 * MAX_LEGS],
+    pub(crate) inward: [[f64; 2]; 2 * MAX_LEGS],
+    pub(crate) len: usize,
 }
 
 impl SupportPolygon {
-    fn new(points: &[[f64; 2]]) -> SupportPolygon {
+    pub(crate) fn new(points: &[[f64; 2]]) -> SupportPolygon {
         let mut hull = [[0.0f64; 2]; 2 * MAX_LEGS];
         let len = convex_hull(points, &mut hull);
         let mut inward = [[0.0f64; 2]; 2 * MAX_LEGS];
@@ -417,7 +423,7 @@ impl SupportPolygon {
     }
 
     /// signed distance of `p` inside the polygon, m
-    fn margin(&self, p: [f64; 2]) -> f64 {
+    pub(crate) fn margin(&self, p: [f64; 2]) -> f64 {
         let hull = &self.hull[..self.len];
         match self.len {
             0 => f64::NEG_INFINITY,
