@@ -29,6 +29,7 @@ __all__ = ["Robot", "RollingTracker", "ForwardKinematics", "GroundPlane", "CORRE
 
 Correction = Literal["none", "paper", "holonomic", "rolling"]
 CORRECTIONS: tuple[str, ...] = ("none", "paper", "holonomic", "rolling")
+_STATELESS = ("none", "paper", "holonomic")  # solved at one pose, without a path
 JOINTS: tuple[str, ...] = ("coxa", "femur", "tibia")
 
 # single-pose `rolling`: the straight path from the start pose is cut into steps of at most
@@ -106,7 +107,7 @@ class RollingTracker:
         unchanged."""
         if not isinstance(pose, Pose):
             raise HexaposeError(f"RollingTracker.step takes a hexapose.Pose, got {type(pose).__name__}")
-        return self._native.step(pose.position, pose.rotation)
+        return self._native.step_pose(pose._native)
 
     @property
     def contacts(self) -> np.ndarray:
@@ -129,11 +130,12 @@ class Robot:
 
     def __init__(self, spec: RobotSpec) -> None:
         self.spec = spec
-        self._native = native_robot(spec)
         stance = spec.stance
-        self._stance_pose = Pose.from_euler(stance.body_position, stance.body_attitude, stance.attitude_convention)
         footholds = np.array(stance.footholds, dtype=np.float64)
         footholds.setflags(write=False)
+        # the native robot keeps the stance footholds: `solve`'s defaults need no conversion per call
+        self._native = native_robot(spec, footholds)
+        self._stance_pose = Pose.from_euler(stance.body_position, stance.body_attitude, stance.attitude_convention)
         self._stance_footholds = footholds
         self._flat = self._ground_arrays(None)
 
@@ -238,6 +240,9 @@ class Robot:
         ground: one plane for every foot or one per foot, default flat z = 0.
         Raises UnreachableError, JointLimitError, InvalidContactError, ... (HexaposeError).
         """
+        if correction in _STATELESS and footholds is None and ground is None and isinstance(pose, Pose):
+            # the per-control-step call: stance footholds and flat ground, held by the native robot
+            return self._native.solve_pose(pose._native, correction)
         self._check_correction(correction)
         if not isinstance(pose, Pose):
             raise HexaposeError(f"solve takes a hexapose.Pose, got {type(pose).__name__}")
