@@ -220,9 +220,13 @@ def run_mutant(path: pathlib.Path, stage_slot: Any = None, done: Any = None) -> 
             if type(exc) is ValueError:
                 raise HexaposeError(str(exc)) from None
             raise
-        ET.fromstring(text)
-        if re.search(r"\b(nan|inf)\b", text, re.IGNORECASE):
-            raise _NonFinite("urdf: a non-finite number in the URDF")
+        root = ET.fromstring(text)
+        # the numbers are in attributes (xyz, rpy, value, ixx, ...); names are free text, and a
+        # robot may well be called "inf"
+        for element in root.iter():
+            for key, value in element.attrib.items():
+                if key not in ("name", "link", "type", "filename") and re.search(r"\b(nan|inf)\b", value, re.IGNORECASE):
+                    raise _NonFinite("urdf: a non-finite number in the URDF")
 
     def mjcf() -> None:
         from hexapose.sim.mjcf import robot_to_mjcf
