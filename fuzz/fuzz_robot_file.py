@@ -285,7 +285,10 @@ def run_mutant(path: pathlib.Path, stage_slot: Any = None, done: Any = None) -> 
 
     def walk() -> None:
         robot = state["robot"]
-        walk_plan = plan_walk(robot, gait="tripod", duration=1.0, rate=100.0)
+        # the shortest walk that moves: 0.5 s ramps around 0.5 s at speed (a walk no longer than
+        # its ramps is refused); checked, then solved, with the two corrections that differ most
+        walk_plan = plan_walk(robot, gait="tripod", duration=1.5, ramp=0.5, rate=100.0,
+                              check=["none", "rolling"])
         for c in ("none", "rolling"):
             finite(f"walk {c}", robot.solve_walk(walk_plan, c))
 
