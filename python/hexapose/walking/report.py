@@ -18,8 +18,8 @@ from .runner import WalkLog, plan_parameters
 
 __all__ = ["write_run_folder", "timeseries_columns", "summary_table", "RUN_FILES"]
 
-RUN_FILES = ("path.png", "attitude.png", "gait.png", "margin.png", "report.md", "metrics.json",
-             "timeseries.csv", "robot.toml", "plan.json")
+RUN_FILES = ("path.png", "attitude.png", "gait.png", "margin.png", "joints.png", "feet.png", "report.md",
+             "metrics.json", "timeseries.csv", "robot.toml", "plan.json")
 """Every file a walk run folder holds."""
 
 
@@ -120,7 +120,11 @@ def _report_md(metrics: dict[str, Any], wall_s: float) -> str:
               "Body path from above, planned (dashed) and simulated, with the planned footholds:", "",
               "![path](path.png)", "", "Attitude against the plan (IMU, paper convention) and its errors:", "",
               "![attitude](attitude.png)", "", "Gait diagram (from the plan):", "", "![gait](gait.png)", "",
-              "Static stability margin of the plan:", "", "![margin](margin.png)", ""]
+              "Static stability margin of the plan:", "", "![margin](margin.png)", "",
+              "Joint tracking error (measured - commanded) and servo torque, per joint and leg:", "",
+              "![joints](joints.png)", "",
+              "Foot forces: the load on each foot and the share of friction it uses (swing feet carry none):",
+              "", "![feet](feet.png)", ""]
     warnings = {c: b["mujoco_warnings"] for c, b in corr.items() if b["mujoco_warnings"]}
     lines += ["## Notes", "",
               "- Settling: " + "; ".join(f"`{c}` still after {_f(b['settle']['still_after_s'], 3)} s"

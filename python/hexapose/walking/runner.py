@@ -77,6 +77,8 @@ class WalkLog:
     """(K, 3) rad, true (heading, roll, pitch), paper convention."""
     q_meas: np.ndarray
     """(K, n_legs, 3) rad, measured joint angles."""
+    torques: np.ndarray
+    """(K, n_legs, 3) N m, servo torques of the physics step that ended at t_k."""
     contact_index: np.ndarray
     """(M,) int, the samples at which contacts were read."""
     normal_force: np.ndarray
@@ -85,6 +87,8 @@ class WalkLog:
     """(M, n_legs, 3) m, W: contact points (centre of pressure), NaN off the ground."""
     in_contact: np.ndarray
     """(M, n_legs) bool."""
+    tangential_force_W: np.ndarray
+    """(M, n_legs, 3) N, W: friction force on each foot."""
     slip_velocity_W: np.ndarray
     """(M, n_legs, 3) m/s, W: ground velocity of the foot's material point at the contact
     point (0 for pure rolling), NaN off the ground."""
@@ -179,8 +183,9 @@ def simulate_walk(robot: Robot, plan: WalkPlan, correction: str, sim: SimSetting
         q_cmd=last(q), p_WB=rec.p_WB, R_WB=rec.R_WB,
         euler=_core.matrices_to_euler(rec.R_WB_imu, "paper"),
         euler_true=_core.matrices_to_euler(rec.R_WB, "paper"),
-        q_meas=rec.q_meas, contact_index=rec.contact_index, normal_force=rec.normal_force,
-        p_WA=rec.p_WA, in_contact=rec.in_contact, slip_velocity_W=rec.slip_velocity_W,
+        q_meas=rec.q_meas, torques=rec.torques, contact_index=rec.contact_index,
+        normal_force=rec.normal_force, p_WA=rec.p_WA, in_contact=rec.in_contact,
+        tangential_force_W=rec.tangential_force_W, slip_velocity_W=rec.slip_velocity_W,
         settle=settle_report,
         warnings=robot_sim.warnings(), wall_time_s=time.perf_counter() - wall0)
 
@@ -234,6 +239,7 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
     for a given plan, the plan_walk arguments it was made with (for plan.json).
     Raises HexaposeError on bad arguments.
     """
+    from ..experiment.figures import feet_figure, joints_figure
     from .figures import attitude_walk_figure, gait_figure, margin_figure, path_figure
     from .metrics import compute_walk_metrics
     from .report import write_run_folder
@@ -270,6 +276,8 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
         "attitude": attitude_walk_figure(out / "attitude.png", robot, plan, logs, metrics),
         "gait": gait_figure(out / "gait.png", robot, plan),
         "margin": margin_figure(out / "margin.png", plan),
+        "joints": joints_figure(out / "joints.png", robot, logs),  # type: ignore[arg-type]
+        "feet": feet_figure(out / "feet.png", robot, logs, settings.friction[0]),  # type: ignore[arg-type]
     }
     wall = time.perf_counter() - wall0
     write_run_folder(out, robot, plan, used_kwargs, logs, metrics, wall)
