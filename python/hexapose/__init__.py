@@ -16,6 +16,7 @@ package is its Python face:
 from ._core import __version__
 from . import errors
 from .errors import *  # noqa: F403 (the exception classes: errors.__all__)
+from .controller import CLAMP_NAMES, Command, Controller, ControllerState
 from .pose import CONVENTIONS, Pose
 from .robot import CORRECTIONS, JOINTS, ForwardKinematics, GroundPlane, Robot, RollingTracker
 from .robot_file import RobotFileError, RobotSpec, load_robot_file
@@ -25,6 +26,10 @@ from .walk import GAITS, Posture, VelocityCommand, WalkPlan, plan_walk
 __all__ = [
     "__version__",
     "Robot",
+    "Controller",
+    "ControllerState",
+    "Command",
+    "CLAMP_NAMES",
     "RobotSpec",
     "RollingTracker",
     "ForwardKinematics",

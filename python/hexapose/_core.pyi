@@ -120,3 +120,79 @@ def plan_walk(
     max_joint_speed: float = ...,
     check: list[str] = ...,
 ) -> WalkPlan: ...
+
+CLAMP_NAMES: list[str]
+
+class Command:
+    """One command of the online controller (hexapose.Command). None fields keep the last."""
+    def __init__(
+        self,
+        velocity: object = None,
+        pose: object = None,
+        gait: str | None = None,
+        step_height: float | None = None,
+        cycle_time: float | None = None,
+    ) -> None: ...
+    @property
+    def velocity(self) -> tuple[float, float, float]: ...
+    @property
+    def posture(self) -> tuple[float, float, float, float, float, float] | None: ...
+    @property
+    def gait(self) -> str | None: ...
+    @property
+    def step_height(self) -> float | None: ...
+    @property
+    def cycle_time(self) -> float | None: ...
+
+class ControllerState:
+    time: float
+    margin: float
+    clamp_bits: int
+    phase: float
+    walking: bool
+    cycle_time: float
+    @property
+    def pose(self) -> Pose: ...
+    @property
+    def in_stance(self) -> npt.NDArray[np.bool_]: ...
+    @property
+    def contacts(self) -> _F64: ...
+    @property
+    def clamped(self) -> list[str]: ...
+    @property
+    def joints(self) -> _F64: ...
+    @property
+    def velocity(self) -> tuple[float, float, float]: ...
+    @property
+    def posture(self) -> tuple[float, float, float, float, float, float]: ...
+    @property
+    def heading(self) -> tuple[float, float, float]: ...
+    @property
+    def progress(self) -> tuple[float, float, float]: ...
+    @property
+    def support(self) -> _F64: ...
+    @property
+    def measured_attitude(self) -> _F64 | None: ...
+
+class Controller:
+    def __init__(
+        self,
+        robot: Robot,
+        correction: str,
+        gait: str,
+        duty: float | None,
+        rate: float,
+        cycle_time: float,
+        step_height: float,
+        stance_height: float,
+        footholds: _F64,
+        limits: dict[str, object] | None = None,
+    ) -> None: ...
+    def step(self, command: Command, attitude: object = None) -> _F64: ...
+    @property
+    def state(self) -> ControllerState: ...
+    @property
+    def limits(self) -> dict[str, float | tuple[float, float]]: ...
+    rate: float
+    n_legs: int
+    leg_names: list[str]

@@ -5,6 +5,7 @@
 //! never this module directly.
 #![allow(non_snake_case)] // frame names: X_WB, p_WF
 
+mod controller;
 mod convert;
 mod errors;
 mod pose;
@@ -128,6 +129,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(rotvec_to_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(plan, m)?)?;
     m.add_class::<walk::PyWalkPlan>()?;
+    controller::register(m)?;
     m.add_function(wrap_pyfunction!(walk::plan_walk, m)?)?;
     Ok(())
 }

@@ -151,7 +151,7 @@ fn number(item: &Bound<'_, PyAny>) -> Option<f64> {
 }
 
 /// Three numbers from a list or tuple of length 3 or a float64 numpy array of shape (3,).
-fn floats3<'py>(obj: &Bound<'py, PyAny>) -> Option<[f64; 3]> {
+pub(crate) fn floats3<'py>(obj: &Bound<'py, PyAny>) -> Option<[f64; 3]> {
     if let Ok(a) = obj.cast::<PyArray1<f64>>() {
         if a.len() != 3 {
             return None;
@@ -174,7 +174,7 @@ fn floats3<'py>(obj: &Bound<'py, PyAny>) -> Option<[f64; 3]> {
 
 /// Rows of a 3 x 3 matrix from a float64 numpy array of shape (3, 3) or a list or tuple of
 /// three rows of three numbers.
-fn floats3x3(obj: &Bound<'_, PyAny>) -> Option<[[f64; 3]; 3]> {
+pub(crate) fn floats3x3(obj: &Bound<'_, PyAny>) -> Option<[[f64; 3]; 3]> {
     if let Ok(a) = obj.cast::<PyArray2<f64>>() {
         if a.shape() != [3, 3] {
             return None;

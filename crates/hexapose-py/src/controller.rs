@@ -1,0 +1,480 @@
+//! `Controller`, `Command` and `ControllerState`: the core's online controller
+//! (`hexapose::Controller`, docs/controller.md) behind `hexapose.Controller`.
+//!
+//! Thin and per-step cheap: a `Command` holds the core's numbers (made once from Python
+//! numbers, no numpy), `step` passes it and the measured attitude to the core and returns the
+//! joint angles as one new (n_legs, 3) array, and `state` copies the core's fixed-size state
+//! into a small object whose arrays are built only when Python reads them.
+//!
+//! A command's optional fields (pose, gait, step height, cycle time) left as None keep what
+//! was last commanded (at the start: the configuration's), so a teleop loop sends velocities
+//! only; the core clamps everything infeasible and says so in `state.clamped`.
+
+use hexapose::rotation::{to_euler, EulerConvention};
+use hexapose::{BodyPosture, Clamps, Command, Controller, ControllerConfig, GaitKind, GaitPattern, Limits, Mat3, State, Twist};
+use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+
+use crate::convert;
+use crate::errors::{shape_error, to_py, value_error};
+use crate::pose::{angles_array, floats3, floats3x3, PyPose};
+use crate::robot::{correction, PyRobot};
+
+fn gait_kind(name: &str) -> PyResult<GaitKind> {
+    GaitKind::ALL
+        .into_iter()
+        .find(|g| g.name() == name)
+        .ok_or_else(|| value_error(format!("unknown gait {name:?}; expected tripod, ripple or wave")))
+}
+
+/// The native pose behind `obj`: a `_core.Pose`, or a `hexapose.Pose` (its `_native`).
+fn native_pose<'py>(obj: &Bound<'py, PyAny>) -> Option<Bound<'py, PyPose>> {
+    if let Ok(p) = obj.cast::<PyPose>() {
+        return Some(p.clone());
+    }
+    obj.getattr("_native").ok()?.cast_into::<PyPose>().ok()
+}
+
+/// One command of the controller (see hexapose.Command).
+#[pyclass(frozen, module = "hexapose._core", name = "Command")]
+pub struct PyCommand {
+    twist: Twist,
+    posture: Option<BodyPosture>,
+    gait: Option<GaitKind>,
+    step_height: Option<f64>,
+    cycle_time: Option<f64>,
+}
+
+#[pymethods]
+impl PyCommand {
+    /// velocity: (forward m/s, sideways m/s, turn rad/s) in the heading frame H; pose: the
+    /// body in H (position: x and y offset and COG height, m; rotation: R_HB), None: keep the
+    /// last; gait "tripod" | "ripple" | "wave", None: keep; step_height m, cycle_time s, None:
+    /// keep. Non-finite numbers are accepted: the controller keeps the field's last value and
+    /// reports the clamp "command".
+    #[new]
+    #[pyo3(signature = (velocity=None, pose=None, gait=None, step_height=None, cycle_time=None))]
+    fn new(
+        velocity: Option<&Bound<'_, PyAny>>,
+        pose: Option<&Bound<'_, PyAny>>,
+        gait: Option<&str>,
+        step_height: Option<f64>,
+        cycle_time: Option<f64>,
+    ) -> PyResult<Self> {
+        let v = match velocity {
+            None => [0.0; 3],
+            Some(v) => match floats3(v) {
+                Some(v) => v,
+                None => {
+                    let v: Vec<f64> = v.extract().map_err(|_| {
+                        shape_error("velocity must be three numbers (forward m/s, sideways m/s, turn rad/s)".to_string())
+                    })?;
+                    <[f64; 3]>::try_from(v.as_slice()).map_err(|_| {
+                        shape_error(format!(
+                            "velocity must be three numbers (forward m/s, sideways m/s, turn rad/s), got {}",
+                            v.len()
+                        ))
+                    })?
+                }
+            },
+        };
+        let posture = match pose {
+            None => None,
+            Some(obj) => {
+                let p = native_pose(obj)
+                    .ok_or_else(|| value_error("pose must be a hexapose.Pose (the body in the heading frame) or None".to_string()))?;
+                let pose = p.get().pose;
+                let [yaw, pitch, roll] = to_euler(EulerConvention::Ypr, &pose.rotation);
+                let q = pose.position;
+                Some(BodyPosture { height: q.z, roll, pitch, yaw, x: q.x, y: q.y })
+            }
+        };
+        let gait = gait.map(gait_kind).transpose()?;
+        Ok(PyCommand { twist: Twist { forward: v[0], sideways: v[1], turn: v[2] }, posture, gait, step_height, cycle_time })
+    }
+
+    /// (forward m/s, sideways m/s, turn rad/s)
+    #[getter]
+    fn velocity(&self) -> (f64, f64, f64) {
+        (self.twist.forward, self.twist.sideways, self.twist.turn)
+    }
+
+    /// the commanded posture in H as (x m, y m, height m, roll, pitch, yaw rad), or None
+    #[getter]
+    fn posture(&self) -> Option<(f64, f64, f64, f64, f64, f64)> {
+        self.posture.map(|p| (p.x, p.y, p.height, p.roll, p.pitch, p.yaw))
+    }
+
+    #[getter]
+    fn gait(&self) -> Option<&'static str> {
+        self.gait.map(|g| g.name())
+    }
+
+    #[getter]
+    fn step_height(&self) -> Option<f64> {
+        self.step_height
+    }
+
+    #[getter]
+    fn cycle_time(&self) -> Option<f64> {
+        self.cycle_time
+    }
+
+    fn __repr__(&self) -> String {
+        let t = self.twist;
+        let mut s = format!("Command(velocity=({}, {}, {})", t.forward, t.sideways, t.turn);
+        if let Some(p) = self.posture {
+            s += &format!(", posture=(x {} m, y {} m, height {} m, roll {} pitch {} yaw {} rad)", p.x, p.y, p.height, p.roll, p.pitch, p.yaw);
+        }
+        if let Some(g) = self.gait {
+            s += &format!(", gait={:?}", g.name());
+        }
+        if let Some(h) = self.step_height {
+            s += &format!(", step_height={h}");
+        }
+        if let Some(c) = self.cycle_time {
+            s += &format!(", cycle_time={c}");
+        }
+        s + ")"
+    }
+}
+
+/// The limit fields of `Limits` by name (height_range is a pair, taken apart).
+const LIMIT_NAMES: [&str; 23] = [
+    "max_forward", "max_sideways", "max_turn", "max_stride", "max_linear_accel", "max_angular_accel",
+    "max_linear_jerk", "max_angular_jerk", "max_height_rate", "max_offset_rate", "max_attitude_rate",
+    "max_height_accel", "max_offset_accel", "max_attitude_accel", "height_range", "max_tilt", "max_offset",
+    "max_sway", "sway_buffer", "max_step_height", "max_joint_speed", "min_margin", "",
+];
+
+fn limit_mut<'a>(l: &'a mut Limits, name: &str) -> Option<&'a mut f64> {
+    Some(match name {
+        "max_forward" => &mut l.max_forward,
+        "max_sideways" => &mut l.max_sideways,
+        "max_turn" => &mut l.max_turn,
+        "max_stride" => &mut l.max_stride,
+        "max_linear_accel" => &mut l.max_linear_accel,
+        "max_angular_accel" => &mut l.max_angular_accel,
+        "max_linear_jerk" => &mut l.max_linear_jerk,
+        "max_angular_jerk" => &mut l.max_angular_jerk,
+        "max_height_rate" => &mut l.max_height_rate,
+        "max_offset_rate" => &mut l.max_offset_rate,
+        "max_attitude_rate" => &mut l.max_attitude_rate,
+        "max_height_accel" => &mut l.max_height_accel,
+        "max_offset_accel" => &mut l.max_offset_accel,
+        "max_attitude_accel" => &mut l.max_attitude_accel,
+        "max_tilt" => &mut l.max_tilt,
+        "max_offset" => &mut l.max_offset,
+        "max_sway" => &mut l.max_sway,
+        "sway_buffer" => &mut l.sway_buffer,
+        "max_step_height" => &mut l.max_step_height,
+        "max_joint_speed" => &mut l.max_joint_speed,
+        "min_margin" => &mut l.min_margin,
+        _ => return None,
+    })
+}
+
+fn limits_dict<'py>(py: Python<'py>, l: &Limits) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    let mut copy = *l;
+    for name in LIMIT_NAMES.iter().filter(|n| !n.is_empty()) {
+        if *name == "height_range" {
+            d.set_item(name, (l.height_range[0], l.height_range[1]))?;
+        } else if let Some(v) = limit_mut(&mut copy, name) {
+            d.set_item(name, *v)?;
+        }
+    }
+    Ok(d)
+}
+
+/// The online controller (see hexapose.Controller).
+#[pyclass(module = "hexapose._core", name = "Controller")]
+pub struct PyController {
+    inner: Controller,
+    leg_names: Vec<String>,
+    /// each standard gait of the robot (None: it does not fit the robot), by `GaitKind::ALL`
+    gaits: [Option<GaitPattern>; 3],
+    /// the last command as given, whose fields a command's None fields keep
+    last: Command,
+}
+
+#[pymethods]
+impl PyController {
+    /// robot; correction none | paper | holonomic | rolling; gait tripod | ripple | wave
+    /// (duty None: the gait's default); rate Hz; cycle_time s; step_height m; stance_height m
+    /// (the COG standing); footholds (n_legs, 3) m, the nominal feet in H on z = 0; limits: a
+    /// dict of `Limits` fields to override (names as `limits` gives them).
+    #[new]
+    #[allow(clippy::too_many_arguments)]
+    #[pyo3(signature = (robot, correction, gait, duty, rate, cycle_time, step_height, stance_height, footholds, limits=None))]
+    fn new(
+        robot: &PyRobot,
+        correction: &str,
+        gait: &str,
+        duty: Option<f64>,
+        rate: f64,
+        cycle_time: f64,
+        step_height: f64,
+        stance_height: f64,
+        footholds: PyReadonlyArray2<'_, f64>,
+        limits: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
+        let names = &robot.leg_names;
+        let core = robot.inner;
+        let correction = self::correction(correction)?;
+        let kind = gait_kind(gait)?;
+        let pattern = GaitPattern::standard(&core, kind, duty).map_err(|e| to_py(e, names))?;
+        let feet = convert::points("footholds", &footholds, Some(core.n_legs()))?;
+        let mut config = ControllerConfig::new(core, correction, pattern, rate, cycle_time, step_height, stance_height, &feet)
+            .map_err(|e| to_py(e, names))?;
+        if let Some(d) = limits {
+            for (key, value) in d.iter() {
+                let key: String = key.extract().map_err(|_| value_error("limits keys must be strings".to_string()))?;
+                let bad = |why: &str| {
+                    let known: Vec<&str> = LIMIT_NAMES.iter().copied().filter(|n| !n.is_empty()).collect();
+                    value_error(format!("limits.{key}: {why}; the limits are {}", known.join(", ")))
+                };
+                if key == "height_range" {
+                    let r: (f64, f64) = value.extract().map_err(|_| bad("must be (min, max) m"))?;
+                    config.limits.height_range = [r.0, r.1];
+                    continue;
+                }
+                let v: f64 = value.extract().map_err(|_| bad("must be a number"))?;
+                let slot = limit_mut(&mut config.limits, &key).ok_or_else(|| bad("unknown limit"))?;
+                if !(v.is_finite() && v >= 0.0) {
+                    return Err(value_error(format!(
+                        "limits.{key} must be a finite number >= 0, got {v}; the default is {}",
+                        *slot
+                    )));
+                }
+                *slot = v;
+            }
+        }
+        let inner = Controller::new(&config).map_err(|e| to_py(e, names))?;
+        let mut gaits = [None; 3];
+        for (slot, k) in gaits.iter_mut().zip(GaitKind::ALL) {
+            *slot = if k == kind { Some(pattern) } else { GaitPattern::standard(&core, k, None).ok() };
+        }
+        Ok(PyController { inner, leg_names: names.clone(), gaits, last: config.standing_command() })
+    }
+
+    /// One control step: `command`, and optionally the measured attitude R_WB (a Pose, whose
+    /// rotation is taken, or a (3, 3) array); the joint angles (n_legs, 3) rad. Never raises
+    /// for an infeasible command: it is clamped (`state.clamped`).
+    #[pyo3(signature = (command, attitude=None))]
+    fn step<'py>(&mut self, py: Python<'py>, command: &PyCommand, attitude: Option<&Bound<'py, PyAny>>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let measured = match attitude {
+            None => None,
+            Some(a) => Some(attitude_matrix(a)?),
+        };
+        let mut c = self.last;
+        c.twist = command.twist;
+        if let Some(p) = command.posture {
+            c.posture = p;
+        }
+        if let Some(k) = command.gait {
+            let i = GaitKind::ALL.iter().position(|g| *g == k).expect("a gait kind");
+            match self.gaits[i] {
+                Some(g) => c.gait = g,
+                None => {
+                    return Err(value_error(format!(
+                        "gait {:?} does not fit this robot (no standard phase table for its legs)",
+                        k.name()
+                    )))
+                }
+            }
+        }
+        if let Some(h) = command.step_height {
+            c.step_height = h;
+        }
+        if let Some(t) = command.cycle_time {
+            c.cycle_time = t;
+        }
+        self.last = c;
+        let state = self.inner.step(&c, measured.as_ref());
+        Ok(angles_array(py, state.joints()))
+    }
+
+    /// The state after the last step (a copy; its arrays are made when read).
+    #[getter]
+    fn state(&self) -> PyControllerState {
+        PyControllerState { state: *self.inner.state() }
+    }
+
+    /// the limits in force, by name
+    #[getter]
+    fn limits<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        limits_dict(py, &self.inner.config().limits)
+    }
+
+    #[getter]
+    fn rate(&self) -> f64 {
+        self.inner.config().rate
+    }
+
+    #[getter]
+    fn n_legs(&self) -> usize {
+        self.inner.config().robot.n_legs()
+    }
+
+    #[getter]
+    fn leg_names(&self) -> Vec<String> {
+        self.leg_names.clone()
+    }
+}
+
+fn attitude_matrix(a: &Bound<'_, PyAny>) -> PyResult<Mat3> {
+    if let Some(p) = native_pose(a) {
+        return Ok(p.get().pose.rotation);
+    }
+    if let Some(rows) = floats3x3(a) {
+        return Ok(Mat3::from_fn(|i, j| rows[i][j]));
+    }
+    let m: PyReadonlyArray2<'_, f64> = a
+        .extract()
+        .map_err(|_| shape_error("attitude must be a Pose or a (3, 3) rotation matrix R_WB".to_string()))?;
+    convert::mat3("attitude", &m)
+}
+
+/// The controller's state at one step (see hexapose.ControllerState).
+#[pyclass(frozen, module = "hexapose._core", name = "ControllerState")]
+pub struct PyControllerState {
+    state: State,
+}
+
+fn rows<'py>(py: Python<'py>, r: impl ExactSizeIterator<Item = [f64; 3]>) -> Bound<'py, PyArray2<f64>> {
+    let v: Vec<[f64; 3]> = r.collect();
+    angles_array(py, &v)
+}
+
+#[pymethods]
+impl PyControllerState {
+    /// s since the start
+    #[getter]
+    fn time(&self) -> f64 {
+        self.state.time
+    }
+
+    /// the body in W
+    #[getter]
+    fn pose(&self) -> PyPose {
+        PyPose::new(self.state.X_WB)
+    }
+
+    /// (n_legs,) bool: the leg is on the ground
+    #[getter]
+    fn in_stance<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<bool>> {
+        PyArray1::from_slice(py, &self.state.stance[..self.state.n_legs()])
+    }
+
+    /// (n_legs, 3) m, W: each foot's reference point (the contact on the ground; in the air
+    /// the swing path's point)
+    #[getter]
+    fn contacts<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        rows(py, self.state.contacts[..self.state.n_legs()].iter().map(|c| [c.x, c.y, c.z]))
+    }
+
+    /// m: the COG's ground projection inside the support polygon (negative: outside)
+    #[getter]
+    fn margin(&self) -> f64 {
+        self.state.margin
+    }
+
+    /// what was clamped at the step, by name (empty when the command was feasible)
+    #[getter]
+    fn clamped<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        PyList::new(py, self.state.clamps.names())
+    }
+
+    /// the clamp flags as a bit set (bit order: `CLAMP_NAMES`)
+    #[getter]
+    fn clamp_bits(&self) -> u16 {
+        self.state.clamps.0
+    }
+
+    /// (n_legs, 3) rad: the joint angles of the step
+    #[getter]
+    fn joints<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        angles_array(py, self.state.joints())
+    }
+
+    /// the body velocity in H after the filter and the clamps: (forward m/s, sideways m/s, turn rad/s)
+    #[getter]
+    fn velocity(&self) -> (f64, f64, f64) {
+        let t = self.state.twist;
+        (t.forward, t.sideways, t.turn)
+    }
+
+    /// the body in H, sway included: (x m, y m, height m, roll, pitch, yaw rad)
+    #[getter]
+    fn posture(&self) -> (f64, f64, f64, f64, f64, f64) {
+        let p = self.state.posture;
+        (p.x, p.y, p.height, p.roll, p.pitch, p.yaw)
+    }
+
+    /// the heading frame in W: (x m, y m, heading rad)
+    #[getter]
+    fn heading(&self) -> (f64, f64, f64) {
+        let h = self.state.heading;
+        (h[0], h[1], h[2])
+    }
+
+    /// the gait cycle fraction in [0, 1)
+    #[getter]
+    fn phase(&self) -> f64 {
+        self.state.phase
+    }
+
+    /// the phase clock runs (false: standing, every foot down)
+    #[getter]
+    fn walking(&self) -> bool {
+        self.state.walking
+    }
+
+    /// s, the cycle in use
+    #[getter]
+    fn cycle_time(&self) -> f64 {
+        self.state.cycle_time
+    }
+
+    /// the share of the step done: (body motion, phase, posture), 1 unless clamped
+    #[getter]
+    fn progress(&self) -> (f64, f64, f64) {
+        let p = self.state.progress;
+        (p[0], p[1], p[2])
+    }
+
+    /// (n_support, 2) m, W: the support polygon, counter-clockwise
+    #[getter]
+    fn support<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let s = self.state.support_polygon();
+        let a = PyArray2::<f64>::zeros(py, [s.len(), 2], false);
+        {
+            let mut w = a.readwrite();
+            let mut v = w.as_array_mut();
+            for (k, p) in s.iter().enumerate() {
+                v[[k, 0]] = p[0];
+                v[[k, 1]] = p[1];
+            }
+        }
+        a
+    }
+
+    /// the measured attitude given to the step (3, 3) R_WB, or None
+    #[getter]
+    fn measured_attitude<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray2<f64>>> {
+        self.state.measured_attitude.map(|m| {
+            let rows: Vec<[f64; 3]> = (0..3).map(|i| [m[(i, 0)], m[(i, 1)], m[(i, 2)]]).collect();
+            angles_array(py, &rows)
+        })
+    }
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<PyCommand>()?;
+    m.add_class::<PyController>()?;
+    m.add_class::<PyControllerState>()?;
+    m.add("CLAMP_NAMES", Clamps::NAMES.to_vec())?;
+    Ok(())
+}

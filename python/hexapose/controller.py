@@ -1,0 +1,151 @@
+"""The online controller: walking and posture control stepped once per control period.
+
+`Controller(robot, ...)` wraps the Rust core's controller (crates/hexapose/src/controller.rs,
+docs/controller.md): each `step(command, attitude=None)` takes a `Command` (body velocity in the
+heading frame, optionally the standing pose, gait, step height and cycle time) and returns the
+joint angles (n_legs, 3) rad. It never raises for an infeasible command: the command is clamped
+to the nearest feasible one and `controller.state.clamped` names what was clamped. A bad
+configuration raises a typed `HexaposeError` at construction.
+
+    >>> import hexapose
+    >>> robot = hexapose.Robot.default()
+    >>> controller = hexapose.Controller(robot, correction="rolling", gait="tripod", rate=1000.0)
+    >>> walk = hexapose.Command(velocity=(0.05, 0.0, 0.0))
+    >>> for _ in range(2000):
+    ...     q = controller.step(walk)                    # (6, 3) joint angles, rad
+    >>> round(float(controller.state.pose.position[0]), 2)
+    0.09
+
+Frames: W world, H the heading frame (on the ground under the body, x along its heading, z up),
+B body. `Command.pose` is the body in H: its position is the COG offset (x, y) and height (z),
+its rotation R_HB (yaw, pitch, roll about H); `state.pose` is the body in W.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Mapping
+
+import numpy as np
+
+from . import _core
+from .errors import HexaposeError
+from .pose import Pose
+
+if TYPE_CHECKING:
+    from .robot import Robot
+
+__all__ = ["Controller", "ControllerState", "Command", "CLAMP_NAMES"]
+
+Command = _core.Command
+"""`Command(velocity=(vx, vy, wz), pose=None, gait=None, step_height=None, cycle_time=None)`:
+velocity (m/s, m/s, rad/s) in H; pose the body in H (COG offset and height, attitude R_HB);
+gait "tripod" | "ripple" | "wave"; step height m; cycle time s. A field left None keeps what was
+last commanded (at the start: the controller's configuration). SI units throughout."""
+
+CLAMP_NAMES: tuple[str, ...] = tuple(_core.CLAMP_NAMES)
+"""Every name `ControllerState.clamped` can hold (docs/controller.md, step 1 and 6)."""
+
+_new = object.__new__
+
+
+class ControllerState:
+    """The controller's state after a step (a copy; arrays are built when read).
+
+    - `pose`: the body in W (a `Pose`); `in_stance` (n_legs,) bool; `contacts` (n_legs, 3) m, W
+      (each foot's contact point on the ground, in the air the swing path's point);
+    - `margin` m (the COG's ground projection inside the support polygon); `clamped`: what was
+      clamped at the step, by name (`CLAMP_NAMES`), empty when the command was feasible;
+    - `time` s, `joints` (n_legs, 3) rad, `velocity` (forward, sideways, turn) after the filter
+      and clamps, `posture` (x, y, height, roll, pitch, yaw) of B in H, `heading` (x, y, heading)
+      of H in W, `phase`, `walking`, `cycle_time`, `progress`, `support` (k, 2), and
+      `measured_attitude` (3, 3) or None (the attitude given to the step).
+    """
+
+    __slots__ = ("_native",)
+
+    def __init__(self, native: _core.ControllerState) -> None:
+        self._native = native
+
+    @property
+    def pose(self) -> Pose:
+        pose = _new(Pose)
+        Pose._native.__set__(pose, self._native.pose)  # type: ignore[attr-defined]
+        return pose
+
+    def __getattr__(self, name: str) -> object:
+        # everything but the pose is the native state's own (numbers, tuples, arrays)
+        return getattr(self._native, name)
+
+    def __repr__(self) -> str:
+        p = self._native.pose.position
+        return (f"ControllerState(t={self._native.time:.3f} s, body at ({p[0]:.4f}, {p[1]:.4f}, "
+                f"{p[2]:.4f}) m, margin {self._native.margin * 1e3:.1f} mm, "
+                f"clamped={self._native.clamped})")
+
+
+class Controller:
+    """The online controller for `robot` (docs/controller.md).
+
+    correction: "none" | "paper" | "holonomic" | "rolling"; gait: "tripod" | "ripple" | "wave"
+    (duty None: the gait's default); rate Hz (one `step` per period); cycle_time s;
+    step_height m; stance_height m (None: the robot file's stance pose height); limits: the
+    core's limits to change, by name (`Controller(...).limits` lists them and their defaults,
+    derived from the robot's geometry); level: close the loop on the measured attitude.
+
+    The controller starts standing at the robot file's stance, the heading frame H on the
+    world frame, every foot on its stance foothold.
+    """
+
+    def __init__(self, robot: "Robot", correction: str = "rolling", gait: str = "tripod",
+                 rate: float = 1000.0, level: bool = False, *, duty: float | None = None,
+                 cycle_time: float = 1.0, step_height: float = 0.03,
+                 stance_height: float | None = None,
+                 limits: Mapping[str, float | tuple[float, float]] | None = None) -> None:
+        if level:
+            # the core takes the measured attitude (`step(..., attitude=)`) but has no
+            # levelling law yet (docs/controller.md, "Not yet")
+            raise HexaposeError("level=True: levelling on the measured attitude is not in the core "
+                                "yet; use level=False (the attitude given to step is recorded)")
+        stance = robot.stance_pose
+        if stance_height is None:
+            stance_height = float(stance.position[2])
+        # the nominal feet in H: H starts under the stance COG
+        feet_H = np.array(robot.stance_footholds, dtype=np.float64)
+        feet_H[:, :2] -= stance.position[:2]
+        self.robot = robot
+        self.correction = correction
+        self.level = level
+        self._native = _core.Controller(robot._native, correction, gait, duty, float(rate),
+                                        float(cycle_time), float(step_height),
+                                        float(stance_height), feet_H,
+                                        None if limits is None else dict(limits))
+        # bound once: the per-step call goes straight to the core
+        self.step = self._native.step
+
+    def step(self, command: Command, attitude: object = None) -> np.ndarray:  # type: ignore[no-redef]
+        """One control step: `command`, and optionally the measured attitude R_WB (a `Pose`,
+        whose rotation is taken, or a (3, 3) array); the joint angles (n_legs, 3) rad.
+        Never raises for an infeasible command: it is clamped (`state.clamped`)."""
+        return self._native.step(command, attitude)
+
+    @property
+    def state(self) -> ControllerState:
+        """The state after the last step (at the start: standing)."""
+        return ControllerState(self._native.state)
+
+    @property
+    def limits(self) -> dict[str, float | tuple[float, float]]:
+        """The limits in force, by name (SI units)."""
+        return dict(self._native.limits)
+
+    @property
+    def rate(self) -> float:
+        return self._native.rate
+
+    @property
+    def n_legs(self) -> int:
+        return self._native.n_legs
+
+    def __repr__(self) -> str:
+        return (f"Controller({self.robot.name!r}, correction={self.correction!r}, "
+                f"rate={self.rate:g} Hz)")
