@@ -284,6 +284,60 @@ def build_parser() -> argparse.ArgumentParser:
     add_gait_settings(walking)
     run_cmd.set_defaults(handler=_cmd_run)
 
+    drive_cmd = commands.add_parser(
+        "drive", help="walk and pose the robot live: the online controller in real time",
+        description="Run the online controller (hexapose.Controller) in real time against the "
+                    "simulated robot (MuJoCo in this process, stepped to the wall clock; the "
+                    "default) or, with --servo-port, a real robot over its servo and sensor "
+                    "links with the checks, watchdogs and safe stops of `run`. Commands come "
+                    "from the keyboard (w/s forward/back, a/d sideways, q/e turn, r/f height, "
+                    "arrows or i/k/j/l pitch and roll, u/o yaw, c centre, space stop, x quit) "
+                    "or from --commands FILE for runs that repeat exactly. Writes a run folder "
+                    "(commands, joint targets, state, measured attitude, events, run.json).")
+    drive_cmd.add_argument("--robot", metavar="FILE|NAME", help=robot_help)
+    drive_cmd.add_argument("--commands", metavar="FILE", type=pathlib.Path,
+                           help="a TOML file of [[command]] tables (t, velocity, height, "
+                                "attitude_deg, offset, gait, step_height, cycle_time); "
+                                "default: the keyboard")
+    drive_cmd.add_argument("--duration", type=_positive_float, metavar="S",
+                           help="stop after this long (default: x or Ctrl-C; with --commands, "
+                                "1 s after the last command)")
+    drive_cmd.add_argument("--correction", choices=CORRECTIONS, default="rolling",
+                           help="foot correction (default %(default)s)")
+    drive_cmd.add_argument("--gait", choices=GAITS, default="tripod",
+                           help="gait at the start (default %(default)s)")
+    drive_cmd.add_argument("--rate", type=_positive_float, metavar="HZ", default=200.0,
+                           help="control rate, Hz (default %(default)g)")
+    drive_cmd.add_argument("--cycle-time", type=_positive_float, metavar="S", default=1.0,
+                           help="gait cycle, s (default %(default)g)")
+    drive_cmd.add_argument("--step-height", type=_non_negative_float, metavar="M", default=0.03,
+                           help="swing height, m (default %(default)g)")
+    drive_cmd.add_argument("--max-speed", type=_positive_float, metavar="M/S",
+                           help="forward and sideways speed limit, m/s (default: the most the "
+                                "robot's legs allow at the gait and cycle)")
+    drive_cmd.add_argument("--max-turn", type=_positive_float, metavar="DEG/S",
+                           help="turn rate limit, deg/s (default: the most the legs allow)")
+    drive_cmd.add_argument("--watchdog-ms", type=_positive_float, metavar="MS", default=200.0,
+                           help="stop when a tick is this late, or the servo link or the sensor "
+                                "is silent this long (default %(default)g)")
+    drive_cmd.add_argument("--out", metavar="DIR", type=pathlib.Path, help="run folder")
+    drive_cmd.add_argument("--no-status", dest="status", action="store_false",
+                           help="no live status line")
+    hw = drive_cmd.add_argument_group("real robot", "drive a real robot instead of the simulation")
+    hw.add_argument("--servo-port", metavar="PORT", help="servo controller port")
+    hw.add_argument("--servo", choices=_SERVO_PROTOCOLS, help="servo protocol")
+    hw.add_argument("--imu-port", metavar="PORT", help="attitude sensor port (optional)")
+    hw.add_argument("--baud", type=_positive_int, metavar="N", help="servo baud rate")
+    hw.add_argument("--imu-baud", type=_positive_int, metavar="N", default=9600,
+                    help="sensor baud rate (default %(default)s)")
+    hw.add_argument("--on-stop", choices=("hold", "torque-off"), default="hold",
+                    help="on a fault or Ctrl-C (default %(default)s)")
+    hw.add_argument("--start-tolerance-deg", type=_positive_float, metavar="DEG", default=5.0,
+                    help="refuse to start when a joint is further than this from the stance")
+    hw.add_argument("--default-calibration", action="store_true",
+                    help="the documented XL430 default mapping (virtual robot)")
+    drive_cmd.set_defaults(handler=_cmd_drive)
+
     virtual = commands.add_parser(
         "virtual-robot", help="a simulated robot behind pseudo-terminals, to try `run` on",
         description="Open two pseudo-terminals and behave as the robot's servo bus and "
@@ -584,6 +638,89 @@ def _cmd_run(args: argparse.Namespace) -> int:
     if result.code == "completed":
         return EXIT_OK
     print(f"{PROG}: run stopped: {result.reason}", file=sys.stderr)
+    return 130 if result.code == "interrupted" else EXIT_FAILURE
+
+
+def _cmd_drive(args: argparse.Namespace) -> int:
+    import datetime
+    import math
+    import os
+
+    from .controller import Controller
+    from .drive import DriveSettings, KeySource, Teleop, drive, load_script
+    from .drive.keyboard import TeleopSettings
+
+    robot, _ = _load_robot(args.robot)
+    script = load_script(args.commands) if args.commands is not None else None
+    limits: dict[str, float] = {}
+    if args.max_speed is not None:
+        limits["max_forward"] = limits["max_sideways"] = args.max_speed
+    if args.max_turn is not None:
+        limits["max_turn"] = math.radians(args.max_turn)
+    controller = Controller(robot, correction=args.correction, gait=args.gait, rate=args.rate,
+                            cycle_time=args.cycle_time, step_height=args.step_height,
+                            limits=limits or None)
+    settings = DriveSettings(duration=args.duration, watchdog_s=args.watchdog_ms / 1e3)
+    if args.out is not None:
+        out = args.out
+    else:
+        stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
+        out = pathlib.Path("runs") / f"drive-{robot.name}-{stamp}"
+    if args.servo_port is not None:
+        from .drive import HardwareBody
+        from .hardware.run import RunSettings
+
+        if args.servo is None:
+            raise CliError("--servo-port needs --servo (the protocol)")
+        run_settings = RunSettings(servo=args.servo, servo_port=args.servo_port, imu_port=args.imu_port,
+                                   baud=args.baud, imu_baud=args.imu_baud, correction=args.correction,
+                                   watchdog_s=args.watchdog_ms / 1e3, on_stop=args.on_stop,
+                                   start_tolerance_deg=args.start_tolerance_deg,
+                                   default_calibration=args.default_calibration)
+        body = HardwareBody(robot, run_settings, args.rate, out)
+    else:
+        if args.imu_port is not None or args.servo is not None:
+            raise CliError("--servo, --imu-port and the other real-robot options go with --servo-port")
+        from .drive import SimBody
+
+        body = SimBody(robot)
+    status_out = sys.stderr
+    status = None
+    if args.status and status_out.isatty():
+        def status(line: str) -> None:
+            status_out.write("\r\x1b[K" + line)
+            status_out.flush()
+    restore = None
+    if script is not None:
+        source = script
+    else:
+        fd = sys.stdin.fileno()
+        if os.isatty(fd):
+            import termios
+            import tty
+
+            saved = termios.tcgetattr(fd)
+            tty.setcbreak(fd)  # keys one by one, no echo; Ctrl-C still signals
+            restore = lambda: termios.tcsetattr(fd, termios.TCSADRAIN, saved)  # noqa: E731
+        lim = controller.limits
+        source = (Teleop(TeleopSettings(speed=(float(lim["max_forward"]), float(lim["max_sideways"]),
+                                               float(lim["max_turn"]))),
+                         height=float(robot.stance_pose.position[2])), KeySource(fd))
+    try:
+        result = drive(controller, body, source, settings, out, status=status, echo=print)
+    finally:
+        if restore is not None:
+            restore()
+        if status is not None:
+            status_out.write("\n")
+    s = result.summary
+    print(f"{s['ticks']} ticks in {s['wall_time_s']:.2f} s ({s['step_rate_Hz'] or 0:.1f} Hz of "
+          f"{s['control_rate_Hz']:g}), {s['late_ticks']} late; body moved "
+          + (" ".join(f"{x:+.3f}" for x in s['body_summary'].get('moved_m', [])) or "-") + " m")
+    print(f"run folder: {result.out}")
+    if result.code in ("completed", "quit"):
+        return EXIT_OK
+    print(f"{PROG}: drive stopped: {result.reason}", file=sys.stderr)
     return 130 if result.code == "interrupted" else EXIT_FAILURE
 
 

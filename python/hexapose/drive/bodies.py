@@ -1,0 +1,232 @@
+"""What the drive loop drives: one small interface, two bodies.
+
+A `Body` is started at the controller's first joint angles, then once per control tick is sent
+the joint targets (`send`), catches up with the wall clock and checks itself (`advance`: it
+raises `run._Stop` on a fault its watchdog sees), and gives the last measured attitude R_WB
+(`attitude`, or None). On any stop the loop calls `stop(code)`: no further target is sent, and
+a body that can switches torque off when asked to.
+
+- `SimBody`: MuJoCo in this process (`sim.SimRobot`, the virtual robot's real-time physics),
+  stepped to the wall clock at each tick; the attitude is the simulated body's own.
+- `HardwareBody`: the servo bus and the attitude sensor over the serial links, with
+  `hardware.run`'s pieces: the calibration and its per-command checks (device limits, joint
+  speed), the link budget, the startup (ping, present position against the first targets,
+  torque on), the heartbeat, the watchdogs and the torque-off on stop.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from typing import Any, Protocol
+
+import numpy as np
+
+from ..errors import HexaposeError
+from ..pose import Pose
+from ..robot import Robot
+from ..hardware import CommandCheckError
+from ..hardware import run as _run
+from ..hardware.link import LinkError, SerialLink
+from ..hardware.log import CsvLog, EventLog
+
+__all__ = ["Body", "SimBody", "HardwareBody"]
+
+
+class Body(Protocol):
+    name: str
+
+    def start(self, q0: np.ndarray, events: EventLog, t0: float) -> None: ...
+    def send(self, q: np.ndarray, k: int) -> None: ...
+    def advance(self, now: float) -> None: ...
+    def attitude(self) -> np.ndarray | None: ...
+    def stop(self, code: str) -> str: ...
+    def close(self) -> None: ...
+    def summary(self) -> dict[str, Any]: ...
+
+
+class SimBody:
+    """The simulated robot in real time, in process (module doc)."""
+
+    name = "sim"
+
+    def __init__(self, robot: Robot, settle_s: float = 0.3) -> None:
+        from ..hardware.virtual import REALTIME_SIM
+        from ..sim.robot import SimRobot
+
+        self.robot = robot
+        self.sim = SimRobot(robot.spec, REALTIME_SIM)
+        self.settle_s = settle_s
+        self._wall0 = 0.0
+        self._sim0 = 0.0
+        self.steps = 0
+        self.max_catchup = 0
+
+    def start(self, q0: np.ndarray, events: EventLog, t0: float) -> None:
+        stance = self.robot.stance_pose
+        self.sim.reset(q0, stance.position, stance.rotation)
+        self.sim.settle(self.settle_s)  # the feet take the weight before the clock starts
+        self.start_position = self.sim.body_position().copy()
+        self._wall0 = t0
+        self._sim0 = self.sim.time
+        events.write({"event": "sim_start", "position_m": self.start_position.tolist(),
+                      "timestep_s": self.sim.timestep, "settled_s": self.settle_s})
+
+    def send(self, q: np.ndarray, k: int) -> None:
+        self.sim.command(q)
+
+    def advance(self, now: float) -> None:
+        dt = self.sim.timestep
+        due = int((now - self._wall0) / dt) - int(round((self.sim.time - self._sim0) / dt))
+        if due > 0:
+            self.sim.step(due)
+            self.steps += due
+            self.max_catchup = max(self.max_catchup, due)
+            self.sim.check_stable("while driving")
+
+    def attitude(self) -> np.ndarray | None:
+        return self.sim.body_rotation()
+
+    def position(self) -> np.ndarray:
+        return self.sim.body_position()
+
+    def stop(self, code: str) -> str:
+        return "hold (the simulated servos keep the last target)"
+
+    def close(self) -> None:
+        pass
+
+    def summary(self) -> dict[str, Any]:
+        p = self.sim.body_position()
+        return {"body": "sim", "sim_time_s": self.sim.time - self._sim0, "physics_steps": self.steps,
+                "max_catchup_steps": self.max_catchup, "start_position_m": self.start_position.tolist(),
+                "final_position_m": p.tolist(),
+                "moved_m": (p - self.start_position).tolist()}
+
+
+class _Logs:
+    """The servo and sensor logs `hardware.run`'s bus and reader write into."""
+
+    def __init__(self, out: Any, events: EventLog) -> None:
+        self.servo = CsvLog(out / "servo.csv", ["t_s", "id", "error", "present_position"])
+        self.imu = CsvLog(out / "imu.csv", ["t_s", "heading_deg", "roll_deg", "pitch_deg",
+                                            "sensor_roll_deg", "sensor_pitch_deg", "sensor_yaw_deg"])
+        self.events = events
+
+    def close(self) -> None:
+        self.servo.close()
+        self.imu.close()
+
+
+class HardwareBody:
+    """The real robot over its servo and sensor links (module doc). `settings` as for `run`."""
+
+    name = "hardware"
+
+    def __init__(self, robot: Robot, settings: "_run.RunSettings", rate: float, out: Any) -> None:
+        self.robot = robot
+        self.settings = settings
+        self.rate = rate
+        self.out = out
+        self.mapping, self.calibration_is_default = _run._mapping(robot, settings)
+        problem = _run._link(settings, rate, self.mapping).problem()
+        if problem is not None:
+            raise HexaposeError(problem)
+        self.k_status = _run._link(settings, rate, self.mapping).budget().status_per_tick
+        self.servo_link: SerialLink | None = None
+        self.imu_link: SerialLink | None = None
+        self.bus: Any = None
+        self.reader: Any = None
+        self.logs: _Logs | None = None
+        self._q_last: np.ndarray | None = None
+
+    def start(self, q0: np.ndarray, events: EventLog, t0: float) -> None:
+        s = self.settings
+        self.logs = _Logs(self.out, events)
+        try:
+            self.servo_link = SerialLink(s.servo_port, s.baud_rate, write_timeout=s.watchdog_s, name="servo")
+            if s.imu_port is not None:
+                self.imu_link = SerialLink(s.imu_port, s.imu_baud, write_timeout=s.watchdog_s, name="sensor")
+        except LinkError as exc:
+            raise _run._Stop("servo_link_error" if self.servo_link is None else "sensor_link_error",
+                             str(exc)) from None
+        self.bus = _run._bus(s.servo, self.servo_link, self.mapping, self.logs, t0)
+        try:
+            self.servo_link.reset_input()
+            self.bus.startup(q0, math.radians(s.start_tolerance_deg), max(s.watchdog_s, 0.05))
+        except LinkError as exc:
+            raise _run._link_stop(exc) from None
+        if self.imu_link is not None:
+            self.reader = _run._SensorReader(self.imu_link, self.logs, t0, 0.0, s.tare)
+            self.reader.start()
+        self.bus.restart_watch()
+        self._q_last = np.asarray(q0, dtype=np.float64)
+
+    def send(self, q: np.ndarray, k: int) -> None:
+        # the run's checks, per command: finite, within the servos' limits, no joint faster
+        # than the calibration's maximum from the last target
+        try:
+            checked = self.mapping.check_commands(q[None], self.rate, q_start=self._q_last)
+        except CommandCheckError as exc:
+            raise _run._Stop("failed", f"command {k} refused: {exc}") from None
+        try:
+            self.servo_link.write(checked.encode(0))  # type: ignore[union-attr]
+        except LinkError as exc:
+            raise _run._link_stop(exc) from None
+        self._q_last = q
+
+    def advance(self, now: float) -> None:
+        wd = self.settings.watchdog_s
+        try:
+            self.bus.poll()
+            if self.k_status:
+                self.bus.heartbeat(self.k_status)
+        except LinkError as exc:
+            raise _run._link_stop(exc) from None
+        t = time.perf_counter()
+        silent = self.bus.silent(t, wd)
+        if silent:
+            raise _run._Stop("servo_silent", f"watchdog: dynamixel id{'s' if len(silent) > 1 else ''} "
+                                             f"{_run._id_list(silent)} gave no status for more than "
+                                             f"{wd * 1e3:.0f} ms")
+        r = self.reader
+        if r is not None:
+            if r.error is not None:
+                raise _run._Stop("sensor_link_error", f"sensor link error: {r.error}")
+            if t - r.last_sample > wd:
+                raise _run._Stop("sensor_silent", f"watchdog: sensor silent (no attitude sample for "
+                                                  f"{(t - r.last_sample) * 1e3:.0f} ms > {wd * 1e3:.0f} ms)")
+
+    def attitude(self) -> np.ndarray | None:
+        r = self.reader
+        if r is None or not r.euler:
+            return None
+        return Pose.from_euler(np.zeros(3), r.euler[-1], "paper").rotation
+
+    def stop(self, code: str) -> str:
+        if code == "completed" or self.bus is None:
+            return "none"
+        if self.settings.on_stop == "torque-off":
+            try:
+                self.bus.torque_off()
+                return "torque off"
+            except Exception as exc:  # noqa: BLE001 - say it, hold
+                return f"torque off failed ({exc}); no further targets sent"
+        return "hold (no further targets sent)"
+
+    def close(self) -> None:
+        if self.reader is not None:
+            self.reader.stop()
+        for link in (self.servo_link, self.imu_link):
+            if link is not None:
+                link.close()
+        if self.logs is not None:
+            self.logs.close()
+
+    def summary(self) -> dict[str, Any]:
+        s = self.settings
+        return {"body": "hardware", "servo": {"protocol": s.servo, "port": s.servo_port, "baud": s.baud_rate,
+                                              "calibration_is_default": self.calibration_is_default},
+                "sensor": {"port": s.imu_port, "baud": s.imu_baud} if s.imu_port else None,
+                "counters": {"servo": dict(self.bus.counters) if self.bus is not None else {},
+                             "sensor": self.reader.counters() if self.reader is not None else {}}}

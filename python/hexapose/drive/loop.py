@@ -1,0 +1,260 @@
+"""The drive loop: the controller stepped in real time, one tick per control period.
+
+Tick k is due at t0 + k / rate (absolute deadlines: a late tick never shifts the later ones, and
+the controller's clock is k / rate whatever the wall clock did, so a script repeats exactly). At
+each tick: the command in force at k / rate (the script's, or the keys read since the last
+tick), one `Controller.step` (with the measured attitude when the controller levels), the joint
+targets sent to the body, the body brought up to the wall clock and checked (its watchdogs),
+the tick logged, the status line drawn. A tick later than `watchdog_s` stops the drive
+(`overrun`): the targets would no longer be the controller's. Ctrl-C and SIGTERM stop it at
+the next tick (`hardware.run`'s stop signals: the handler only sets a flag). Whatever the way
+it ends, the body is stopped (`Body.stop`: hold, or torque off), and the run folder is written:
+
+  commands.csv   the command of every tick: k, t_s (controller time), forward, sideways (m/s),
+                 turn (rad/s), and the commanded posture when the tick changed it
+  joints.csv     the joint targets of every tick: k, t_s, <leg>.<joint>_rad (the same to the
+                 bit for two drives of one script)
+  state.csv      k, t_s, wall-clock send time and lateness (s), the body in W (x, y, z m,
+                 heading rad), velocity after the clamps, margin (m), clamps (names joined by +)
+  attitude.csv   k, t_s, the measured attitude (heading, roll, pitch deg, paper convention);
+                 with the simulated robot also its true position (x, y, z m)
+  events.jsonl   start, stop and everything between; run.json: why it ended, the step rate
+                 achieved, late ticks, send-time jitter, clamps counted by name, the body's
+                 summary; robot.toml: the robot file
+
+This loop is written to be `hardware.run`'s too: it uses run's deadline sleep, stop signals and
+jitter summary, and a `Body` is what run's bus and sensor reader become (`bodies.HardwareBody`
+already is them); moving run's streaming of a planned trajectory onto it is a later step.
+"""
+
+from __future__ import annotations
+
+import math
+import pathlib
+import time
+import traceback
+from dataclasses import asdict, dataclass, field
+from typing import Any, Callable
+
+import numpy as np
+
+from ..controller import CLAMP_NAMES, Controller
+from ..errors import HexaposeError
+from ..hardware import run as _run
+from ..hardware.log import CsvLog, EventLog
+from ..pose import Pose
+from .bodies import Body
+from .keyboard import KeySource, Teleop
+from .script import CommandScript
+
+__all__ = ["DriveSettings", "DriveResult", "drive", "STOP_CODES", "DRIVE_FILES"]
+
+STOP_CODES = ("completed", "quit", "interrupted", "overrun", "servo_silent", "sensor_silent",
+              "servo_error", "servo_link_error", "sensor_link_error", "servo_missing",
+              "not_at_start", "failed")
+DRIVE_FILES = ("run.json", "commands.csv", "joints.csv", "state.csv", "attitude.csv",
+               "events.jsonl", "robot.toml", "servo.csv", "imu.csv")
+
+
+@dataclass(frozen=True)
+class DriveSettings:
+    duration: float | None = None
+    """s of controller time; None: until quit (x), Ctrl-C, or 1 s after a script's last command."""
+    watchdog_s: float = 0.2
+    """a tick later than this stops the drive (`overrun`)"""
+    status_every_s: float = 0.1
+
+    def __post_init__(self) -> None:
+        if self.duration is not None and not (math.isfinite(self.duration) and self.duration > 0):
+            raise HexaposeError(f"duration must be > 0 s, got {self.duration!r}")
+        if not (math.isfinite(self.watchdog_s) and self.watchdog_s > 0):
+            raise HexaposeError(f"watchdog must be > 0 s, got {self.watchdog_s!r}")
+
+
+@dataclass(eq=False)
+class DriveResult:
+    out: pathlib.Path
+    code: str
+    reason: str
+    summary: dict[str, Any] = field(default_factory=dict)
+
+
+def _status_line(t: float, state: Any, clamped: list[str]) -> str:
+    v = state.velocity
+    p = state.pose.position
+    h = state.heading[2]
+    return (f"t {t:6.2f} s | v {v[0]:+.3f} {v[1]:+.3f} m/s {math.degrees(v[2]):+5.1f} deg/s | "
+            f"body {p[0]:+.3f} {p[1]:+.3f} {p[2]:.3f} m {math.degrees(h):+6.1f} deg | "
+            f"margin {state.margin * 1e3:5.1f} mm | {'+'.join(clamped) if clamped else 'ok'}")
+
+
+def drive(controller: Controller, body: Body, source: "CommandScript | tuple[Teleop, KeySource]",
+          settings: DriveSettings, out: pathlib.Path,
+          status: Callable[[str], None] | None = None,
+          echo: Callable[[str], None] | None = None) -> DriveResult:
+    """Drive `body` with `controller` from `source` (a script, or keyboard teleop) in real time;
+    writes the run folder `out` (module doc). `status(line)` draws the live status line."""
+    with _run._StopSignals() as signals:
+        return _drive(controller, body, source, settings, out, status, echo, signals)
+
+
+def _drive(controller: Controller, body: Body, source: Any, settings: DriveSettings,
+           out: pathlib.Path, status: Callable[[str], None] | None,
+           echo: Callable[[str], None] | None, signals: Any) -> DriveResult:
+    say = echo if echo is not None else (lambda _m: None)
+    robot = controller.robot
+    rate = controller.rate
+    period = 1.0 / rate
+    script = source if isinstance(source, CommandScript) else None
+    teleop, keys = (None, None) if script is not None else source
+    duration = settings.duration
+    if duration is None and script is not None:
+        duration = script.end + 1.0
+    n_ticks = None if duration is None else int(math.floor(duration * rate + 1e-9))
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "robot.toml").write_text(robot.spec.text, encoding="utf-8")
+    joints = [f"{n}_rad" for n in robot.joint_names]
+    events = EventLog(out / "events.jsonl")
+    commands_log = CsvLog(out / "commands.csv", ["k", "t_s", "forward_m_s", "sideways_m_s", "turn_rad_s",
+                                                 "x_m", "y_m", "height_m", "roll_rad", "pitch_rad",
+                                                 "yaw_rad", "gait"])
+    joints_log = CsvLog(out / "joints.csv", ["k", "t_s", *joints])
+    state_log = CsvLog(out / "state.csv", ["k", "t_s", "t_sent_s", "late_s", "x_m", "y_m", "z_m",
+                                           "heading_rad", "forward_m_s", "sideways_m_s", "turn_rad_s",
+                                           "margin_m", "clamped"])
+    has_position = hasattr(body, "position")
+    attitude_log = CsvLog(out / "attitude.csv", ["k", "t_s", "heading_deg", "roll_deg", "pitch_deg",
+                                                 *(("x_m", "y_m", "z_m") if has_position else ())])
+    events.write({"event": "start", "body": body.name, "rate_Hz": rate, "duration_s": duration,
+                  "correction": controller.correction, "source": "script" if script else "keyboard",
+                  "settings": asdict(settings), "limits": controller.limits})
+    late = np.zeros(0)
+    lateness: list[float] = []
+    clamp_counts = {name: 0 for name in CLAMP_NAMES}
+    k = 0
+    t0 = time.perf_counter()
+    stop: _run._Stop | None = None
+    pending: BaseException | None = None
+    action = "none"
+    last_command = None
+    try:
+        body.start(controller.state.joints, events, time.perf_counter())
+        signals.check()
+        t0 = time.perf_counter() + period
+        events.write({"event": "driving", "wall_time": time.time()})
+        say(f"driving the {body.name} robot at {rate:g} Hz"
+            + (f" for {duration:g} s" if duration is not None else "")
+            + ("" if script else ": w/s a/d q/e move, r/f height, arrows or i/k/j/l tilt, u/o yaw, "
+               "space stops, x quits"))
+        next_status = 0.0
+        while True:
+            if n_ticks is not None and k >= n_ticks:
+                stop = _run._Stop("completed", "completed")
+                break
+            deadline = t0 + k * period
+            _run._sleep_until(deadline)
+            signals.check()
+            t = k * period
+            if script is not None:
+                command = script.at(t)
+            else:
+                for key in keys.keys():
+                    teleop.press(key, t)
+                if teleop.quit:
+                    stop = _run._Stop("quit", "quit (x)")
+                    break
+                command = teleop.command(t, period)
+            attitude = body.attitude()
+            q = controller.step(command, attitude if controller.level else None)
+            sent = time.perf_counter()
+            body.send(q, k)
+            lateness.append(sent - deadline)
+            state = controller.state
+            clamped = state.clamped
+            for name in clamped:
+                clamp_counts[name] += 1
+            if command is not last_command:
+                v = command.velocity
+                posture = command.posture
+                commands_log.row([k, t, *v, *(posture if posture is not None else ("",) * 6),
+                                  command.gait or ""])
+                last_command = command
+            joints_log.row([k, t, *q.reshape(-1).tolist()])
+            p = state.pose.position
+            vel = state.velocity
+            state_log.row([k, t, sent - t0, sent - deadline, float(p[0]), float(p[1]), float(p[2]),
+                           state.heading[2], *vel, state.margin, "+".join(clamped)])
+            if attitude is not None:
+                e = np.degrees(Pose(np.zeros(3), attitude).euler("paper"))
+                extra = body.position().tolist() if has_position else []  # type: ignore[attr-defined]
+                attitude_log.row([k, t, float(e[0]), float(e[1]), float(e[2]), *extra])
+            body.advance(time.perf_counter())
+            if sent - deadline > settings.watchdog_s:
+                raise _run._Stop("overrun", f"tick {k} at t = {t:.3f} s was {(sent - deadline) * 1e3:.0f} ms "
+                                            f"late (> watchdog {settings.watchdog_s * 1e3:.0f} ms): the "
+                                            f"machine cannot keep {rate:g} Hz; try a lower --rate")
+            if status is not None and t >= next_status:
+                status(_status_line(t, state, clamped))
+                next_status = t + settings.status_every_s
+            k += 1
+    except _run._Stop as s:
+        stop = s
+    except KeyboardInterrupt:
+        stop = _run._Stop("interrupted", "interrupted (Ctrl-C)")
+    except Exception as exc:  # noqa: BLE001 - a bug must still stop the robot and keep the log
+        stop = _run._Stop("failed", f"software error: {type(exc).__name__}: {exc}")
+        events.write({"event": "traceback", "text": traceback.format_exc()})
+    except BaseException as exc:  # SystemExit and the like: the folder first, then re-raised
+        stop = _run._Stop("failed", f"stopped by {type(exc).__name__}")
+        pending = exc
+    finally:
+        t_stop = time.perf_counter() - t0
+        if stop is None:  # pragma: no cover
+            stop = _run._Stop("failed", "stopped by an exception the drive could not handle")
+        try:
+            action = body.stop(stop.code)
+        except Exception as exc:  # noqa: BLE001
+            action = f"stop failed: {exc}"
+        events.write({"event": "stop", "code": stop.code, "reason": stop.reason, "t_s": t_stop,
+                      "ticks": k, "on_stop": action})
+        body_summary: dict[str, Any] = {}
+        try:
+            body_summary = body.summary()
+        except Exception as exc:  # noqa: BLE001 - the folder stands without it
+            body_summary = {"error": str(exc)}
+        body.close()
+        for f in (commands_log, joints_log, state_log, attitude_log, events):
+            f.close()
+    late = np.asarray(lateness)
+    state = controller.state
+    p = state.pose.position
+    summary: dict[str, Any] = {
+        "code": stop.code,
+        "reason": stop.reason,
+        "on_stop": action,
+        "robot": robot.name,
+        "body": body.name,
+        "correction": controller.correction,
+        "source": "script" if script is not None else "keyboard",
+        "control_rate_Hz": rate,
+        "ticks": k,
+        "controller_time_s": k * period,
+        "wall_time_s": t_stop,
+        "step_rate_Hz": k / t_stop if t_stop > 0 else None,
+        "late_ticks": int(np.sum(late > period / 2)),
+        "late_ticks_definition": "ticks sent more than half a period after their deadline",
+        "jitter": _run._jitter(late, period),
+        "clamps": {n: c for n, c in clamp_counts.items() if c},
+        "final": {"position_m": p.tolist(), "heading_rad": state.heading[2], "margin_m": state.margin},
+        "body_summary": body_summary,
+        "keys": ({"seen": teleop.keys_seen, "unknown": teleop.unknown_keys} if teleop is not None else None),
+        "files": [f for f in DRIVE_FILES if (out / f).exists() or f == "run.json"],
+    }
+    from ..experiment.report import write_json
+
+    write_json(out / "run.json", summary)
+    say(f"stopped: {stop.reason}")
+    result = DriveResult(out=out, code=stop.code, reason=stop.reason, summary=summary)
+    if pending is not None:
+        raise pending
+    return result
