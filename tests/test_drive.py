@@ -1,0 +1,171 @@
+"""`hexapose drive`: the online controller in real time against the simulated robot."""
+
+from __future__ import annotations
+
+import json
+import os
+import pathlib
+import pty
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from hexapose.cli import main
+from hexapose.drive import KeySource, Teleop
+from hexapose.drive.keyboard import TeleopSettings
+from hexapose.drive.script import load_script
+
+
+def _hexapose() -> list[str]:
+    return [sys.executable, "-m", "hexapose"]
+
+
+FORWARD = """
+[[command]]
+t = 0.0
+velocity = [0.1, 0.0, 0.0]
+"""
+
+
+def test_a_scripted_drive_walks_the_simulated_robot_forward_and_writes_its_folder(tmp_path, capsys):
+    script = tmp_path / "fwd.toml"
+    script.write_text(FORWARD)
+    out = tmp_path / "run"
+    assert main(["drive", "--commands", str(script), "--duration", "3", "--out", str(out)]) == 0
+    s = json.loads((out / "run.json").read_text())
+    assert s["code"] == "completed" and s["ticks"] == 600 and s["body"] == "sim"
+    for f in ("commands.csv", "joints.csv", "state.csv", "attitude.csv", "events.jsonl", "robot.toml"):
+        assert (out / f).exists(), f
+    moved = np.array(s["body_summary"]["moved_m"])
+    # 0.1 m/s for 3 s, less the start (full speed in half a cycle): the controller's body
+    # covers about 0.27 m, and the simulated body follows it
+    planned = s["final"]["position_m"][0]
+    assert 0.2 < planned < 0.3
+    assert moved[0] == pytest.approx(planned, rel=0.15)
+    assert abs(moved[1]) < 0.02
+    joints = np.loadtxt(out / "joints.csv", delimiter=",", skiprows=1)
+    assert joints.shape == (600, 2 + 18)
+    events = [json.loads(line) for line in (out / "events.jsonl").read_text().splitlines()]
+    assert events[0]["event"] == "start" and events[-1]["event"] == "stop"
+
+
+def test_a_scripted_drive_repeats_to_the_bit(tmp_path, capsys):
+    script = tmp_path / "turns.toml"
+    script.write_text(FORWARD + """
+[[command]]
+t = 0.5
+velocity = [0.05, 0.02, 10.0]
+height = 0.27
+attitude_deg = [2.0, -3.0, 1.0]
+[[command]]
+t = 1.0
+velocity = [0.0, 0.0, 0.0]
+""")
+    texts = []
+    for run in ("a", "b"):
+        out = tmp_path / run
+        assert main(["drive", "--commands", str(script), "--duration", "1.5", "--out", str(out)]) == 0
+        texts.append((out / "joints.csv").read_bytes())
+        assert json.loads((out / "run.json").read_text())["code"] == "completed"
+    assert texts[0] == texts[1]
+    assert len(texts[0].splitlines()) == 1 + 300
+
+
+@pytest.mark.parametrize("text, words", [
+    ("[[command]]\nt = 0.0\nspeed = 0.1\n", "command 1: unknown key 'speed'"),
+    ("[[command]]\nt = 1.0\n[[command]]\nt = 0.5\n", "command 2: t = 0.5 s must come after"),
+    ("[[command]]\nt = 0.0\nvelocity = [0.1, 0.0]\n", "velocity must be a list of 3 numbers"),
+    ("[[command]]\nt = 0.0\ngait = 'trot'\n", "unknown gait 'trot'"),
+    ("[[command]]\nt = 0.0\nattitude_deg = [0, 1, 0]\n", "before any height"),
+    ("[[commands]]\nt = 0.0\n", "unknown top-level key 'commands'"),
+])
+def test_a_bad_commands_file_is_one_line_and_exit_2(tmp_path, capsys, text, words):
+    f = tmp_path / "bad.toml"
+    f.write_text(text)
+    assert main(["drive", "--commands", str(f), "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("hexapose: error: commands file") and words in err
+    assert len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "o").exists()  # refused before anything runs
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["--max-speed", "-0.1"], "--max-speed"),
+    (["--rate", "0"], "--rate"),
+    (["--duration", "-1"], "--duration"),
+    (["--imu-port", "/dev/null"], "go with --servo-port"),
+])
+def test_bad_drive_options_are_one_line_and_exit_2(tmp_path, capsys, argv, words):
+    assert main(["drive", "--out", str(tmp_path / "o"), *argv]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("hexapose: error:") and words in err
+    assert len(err.strip().splitlines()) == 1
+
+
+def test_keyboard_teleop_through_a_pty_walks_forward_and_x_quits(tmp_path):
+    out = tmp_path / "keys"
+    master, slave = pty.openpty()
+    proc = subprocess.Popen([*_hexapose(), "drive", "--duration", "20", "--out", str(out)],
+                            stdin=slave, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    os.close(slave)
+    try:
+        time.sleep(2.0)  # start-up and the simulation's settling
+        end = time.monotonic() + 2.5
+        while time.monotonic() < end:  # a held key: the terminal's autorepeat
+            os.write(master, b"w")
+            time.sleep(0.03)
+        os.write(master, b" ")
+        time.sleep(0.5)
+        os.write(master, b"x")
+        stdout, stderr = proc.communicate(timeout=30)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        os.close(master)
+    assert proc.returncode == 0, stderr.decode()
+    s = json.loads((out / "run.json").read_text())
+    assert s["code"] == "quit" and s["source"] == "keyboard"
+    assert s["keys"]["seen"] > 20 and s["keys"]["unknown"] == 0
+    assert s["ticks"] < 20 * 200  # x ended it, not the duration
+    assert s["final"]["position_m"][0] > 0.05  # walked forward at the key's full speed
+    assert s["body_summary"]["moved_m"][0] > 0.03
+
+
+def test_the_key_source_reads_characters_and_arrow_sequences_from_a_descriptor():
+    r, w = os.pipe()
+    try:
+        src = KeySource(r)
+        os.write(w, b"wA\x1b[A\x1b[D \x1b[")
+        assert src.keys() == ["w", "a", "up", "left", " "]
+        os.write(w, b"B")  # the escape sequence completed in the next read
+        assert src.keys() == ["down"]
+    finally:
+        os.close(w)
+        os.close(r)
+
+
+def test_a_held_key_walks_and_letting_go_decays_to_rest():
+    t = Teleop(TeleopSettings(speed=(0.1, 0.1, 0.3), hold_s=0.6, decay_s=0.15), height=0.29)
+    dt = 0.005
+    t.press("w", 0.0)
+    assert t.command(0.0, dt).velocity == (0.1, 0.0, 0.0)
+    assert t.command(0.5, dt).velocity[0] == 0.1  # within the hold: the autorepeat delay
+    v = [t.command(0.6 + k * dt, dt).velocity[0] for k in range(1, 400)]
+    assert v[0] < 0.1 and all(b <= a for a, b in zip(v, v[1:])) and v[-1] == 0.0
+    t.press("r", 3.0)
+    c = t.command(3.0, dt)
+    assert c.posture is not None and c.posture[2] == pytest.approx(0.295)
+    t.press("x", 3.1)
+    assert t.quit
+
+
+def test_a_script_is_looked_up_on_the_controllers_clock(tmp_path):
+    f = tmp_path / "s.toml"
+    f.write_text(FORWARD + "[[command]]\nt = 1.0\nvelocity = [0.0, 0.0, 90.0]\n")
+    s = load_script(f)
+    assert s.at(0.999).velocity == (0.1, 0.0, 0.0)
+    assert s.at(1.0).velocity == pytest.approx((0.0, 0.0, np.pi / 2))
+    assert s.at(0.2).velocity == (0.1, 0.0, 0.0)  # back in time: searched again
