@@ -8,7 +8,11 @@
 - a control step from Python (issue 11): ``Pose.from_euler(..., convention="paper",
   degrees=True)`` then ``Robot.solve(pose, correction="holonomic")`` (target <= 2 us), and
   its parts: ``Pose.from_euler``, ``Pose(position, rotation)`` from a user's matrix (lists);
-  ``RollingTracker.step`` of a pose made by ``Pose.from_euler``, at 1 kHz steps.
+  ``RollingTracker.step`` of a pose made by ``Pose.from_euler``, at 1 kHz steps;
+- one step of the online controller from Python (issue 11): ``Controller.step(Command(velocity=
+  ...))``, the Command made at every step, six legs with ``rolling``, walking a tripod at
+  0.05 m/s and 5 deg/s at 1 kHz in steady state (target <= 10 us); and its parts: the step with
+  a Command made once, and reading ``state.margin`` and ``state.clamped``.
 
 Times come from ``time.perf_counter``; each figure is the median over many repetitions.
 
@@ -26,6 +30,7 @@ import time
 TARGET_LEG_SOLVES_PER_S = 1_000_000  # `none`, solve_trajectory
 TARGET_SOLVE_US = 5.0  # one `Robot.solve` call
 TARGET_STEP_US = 2.0  # `Pose.from_euler` + `Robot.solve` with `holonomic` (issue 11)
+TARGET_CONTROLLER_STEP_US = 10.0  # `Controller.step(Command(...))`, six legs, rolling (issue 11)
 
 
 def median_seconds(call, repeats: int, inner: int = 1) -> float:
@@ -97,7 +102,26 @@ def main() -> int:
         return tracker.step(from_euler([0.0, 0.0, z0 - 5e-5 * s], [0.0, 0.0025 * s, 0.0], convention="paper",
                                        degrees=True))
 
+    # the online controller, walking in steady state (three legs rolling, three swinging)
+    controller = hexapose.Controller(robot, correction="rolling", gait="tripod", rate=1000.0)
+    Command = hexapose.Command
+    walk_velocity = (0.05, 0.0, 0.0872664626)  # 0.05 m/s, 5 deg/s
+    walk = Command(velocity=walk_velocity)
+    for _ in range(3000):
+        controller.step(walk)
+    step = controller.step
+
+    def controller_step():
+        return step(Command(velocity=walk_velocity))
+
+    def state_read():
+        s = controller.state
+        return s.margin, s.clamped
+
     for what, correction, call, target in (
+        ("Controller.step(Command(...))", "rolling", controller_step, TARGET_CONTROLLER_STEP_US),
+        ("Controller.step, Command made once", "rolling", lambda: step(walk), None),
+        ("Controller.state .margin .clamped", "-", state_read, None),
         ("Pose.from_euler + solve", "holonomic", control_step, TARGET_STEP_US),
         ("Pose.from_euler", "-", lambda: from_euler(P, A, convention="paper", degrees=True), None),
         ("Pose(position, rotation)", "-", lambda: hexapose.Pose(P, rotation), None),

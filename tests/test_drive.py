@@ -169,3 +169,67 @@ def test_a_script_is_looked_up_on_the_controllers_clock(tmp_path):
     assert s.at(0.999).velocity == (0.1, 0.0, 0.0)
     assert s.at(1.0).velocity == pytest.approx((0.0, 0.0, np.pi / 2))
     assert s.at(0.2).velocity == (0.1, 0.0, 0.0)  # back in time: searched again
+
+
+# --- the real-robot body, against the virtual robot behind its ptys ---------------------------
+
+
+@pytest.fixture
+def virtual():
+    from hexapose import Robot
+    from hexapose.hardware.virtual import VirtualRobot, VirtualSettings
+
+    v = VirtualRobot(Robot.default().spec, VirtualSettings(imu_rate_hz=100.0)).start()
+    try:
+        yield v
+    finally:
+        v.stop()
+    assert v.error is None, v.error
+
+
+def _hardware_argv(v, out, *extra):
+    return ["drive", "--servo-port", v.servo_port, "--servo", "dynamixel2", "--imu-port", v.imu_port,
+            "--default-calibration", "--rate", "100", "--out", str(out), *extra]
+
+
+def test_drive_over_the_serial_links_sends_every_target_and_walks_the_virtual_robot(tmp_path, virtual, capsys):
+    script = tmp_path / "fwd.toml"
+    script.write_text(FORWARD)
+    out = tmp_path / "hw"
+    start = virtual.sim.body_position().copy()
+    assert main(_hardware_argv(virtual, out, "--commands", str(script), "--duration", "2")) == 0
+    s = json.loads((out / "run.json").read_text())
+    assert s["code"] == "completed" and s["body"] == "hardware" and s["ticks"] == 200
+    # one Sync Write a tick, the last one the bus's goal
+    assert virtual.counters["sync_writes"] == 200
+    last = np.loadtxt(out / "joints.csv", delimiter=",", skiprows=1)[-1, 2:].reshape(6, 3)
+    np.testing.assert_allclose(virtual.goal_angles(), last, atol=2 * np.pi / 4096)
+    assert virtual.sim.body_position()[0] - start[0] > 0.1  # it walked
+    # the sensor was read and logged, the servos answered the heartbeats
+    assert len((out / "imu.csv").read_text().splitlines()) > 50
+    assert s["body_summary"]["counters"]["servo"]["status_replies"] > 0
+    attitude = np.loadtxt(out / "attitude.csv", delimiter=",", skiprows=1)
+    assert attitude.shape[0] > 150 and np.all(np.abs(attitude[:, 2:5]) < 5.0)
+
+
+def test_a_silent_sensor_stops_the_drive_with_its_watchdog(tmp_path, virtual, capsys):
+    import threading
+
+    out = tmp_path / "silent"
+    script = tmp_path / "fwd.toml"
+    script.write_text(FORWARD)
+    timer = threading.Timer(1.5, virtual.silence_imu)
+    timer.start()
+    try:
+        code = main(_hardware_argv(virtual, out, "--commands", str(script), "--duration", "10"))
+    finally:
+        timer.cancel()
+    assert code == 1
+    s = json.loads((out / "run.json").read_text())
+    assert s["code"] == "sensor_silent" and "watchdog" in s["reason"]
+    assert s["ticks"] < 1000  # stopped long before the duration
+    assert "drive stopped: watchdog: sensor silent" in capsys.readouterr().err
+    stop = json.loads((out / "events.jsonl").read_text().splitlines()[-1])
+    assert stop["event"] == "stop" and stop["code"] == "sensor_silent"
+    # no target after the stop: the bus received exactly the ticks sent
+    assert virtual.counters["sync_writes"] == s["ticks"]

@@ -132,6 +132,7 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
     lateness: list[float] = []
     clamp_counts = {name: 0 for name in CLAMP_NAMES}
     k = 0
+    n_sent = 0  # ticks whose targets were handed to the body
     t0 = time.perf_counter()
     stop: _run._Stop | None = None
     pending: BaseException | None = None
@@ -168,6 +169,7 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
             q = controller.step(command, attitude if controller.level else None)
             sent = time.perf_counter()
             body.send(q, k)
+            n_sent = k + 1
             lateness.append(sent - deadline)
             state = controller.state
             clamped = state.clamped
@@ -216,7 +218,7 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
         except Exception as exc:  # noqa: BLE001
             action = f"stop failed: {exc}"
         events.write({"event": "stop", "code": stop.code, "reason": stop.reason, "t_s": t_stop,
-                      "ticks": k, "on_stop": action})
+                      "ticks": n_sent, "on_stop": action})
         body_summary: dict[str, Any] = {}
         try:
             body_summary = body.summary()
@@ -237,10 +239,11 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
         "correction": controller.correction,
         "source": "script" if script is not None else "keyboard",
         "control_rate_Hz": rate,
-        "ticks": k,
-        "controller_time_s": k * period,
+        "ticks": n_sent,
+        "ticks_definition": "control steps whose joint targets were handed to the body",
+        "controller_time_s": n_sent * period,
         "wall_time_s": t_stop,
-        "step_rate_Hz": k / t_stop if t_stop > 0 else None,
+        "step_rate_Hz": n_sent / t_stop if t_stop > 0 else None,
         "late_ticks": int(np.sum(late > period / 2)),
         "late_ticks_definition": "ticks sent more than half a period after their deadline",
         "jitter": _run._jitter(late, period),
