@@ -106,11 +106,28 @@ def test_bad_drive_options_are_one_line_and_exit_2(tmp_path, capsys, argv, words
 
 
 def test_keyboard_teleop_through_a_pty_walks_forward_and_x_quits(tmp_path):
+    # the whole terminal path: stdin, stdout and stderr on a pty (cbreak mode, the status line)
+    import threading
+
     out = tmp_path / "keys"
     master, slave = pty.openpty()
     proc = subprocess.Popen([*_hexapose(), "drive", "--duration", "20", "--out", str(out)],
-                            stdin=slave, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+                            stdin=slave, stdout=slave, stderr=slave)
     os.close(slave)
+    screen = bytearray()
+
+    def drain():  # the terminal's side: read everything, or the child blocks on a full pty
+        while True:
+            try:
+                data = os.read(master, 4096)
+            except OSError:
+                return
+            if not data:
+                return
+            screen.extend(data)
+
+    reader = threading.Thread(target=drain, daemon=True)
+    reader.start()
     try:
         time.sleep(2.0)  # start-up and the simulation's settling
         end = time.monotonic() + 2.5
@@ -120,18 +137,24 @@ def test_keyboard_teleop_through_a_pty_walks_forward_and_x_quits(tmp_path):
         os.write(master, b" ")
         time.sleep(0.5)
         os.write(master, b"x")
-        stdout, stderr = proc.communicate(timeout=30)
+        proc.wait(timeout=30)
     finally:
         if proc.poll() is None:
             proc.kill()
+        reader.join(2.0)
         os.close(master)
-    assert proc.returncode == 0, stderr.decode()
+    text = screen.decode(errors="replace")
+    assert proc.returncode == 0, text
     s = json.loads((out / "run.json").read_text())
     assert s["code"] == "quit" and s["source"] == "keyboard"
     assert s["keys"]["seen"] > 20 and s["keys"]["unknown"] == 0
     assert s["ticks"] < 20 * 200  # x ended it, not the duration
     assert s["final"]["position_m"][0] > 0.05  # walked forward at the key's full speed
     assert s["body_summary"]["moved_m"][0] > 0.03
+    # the live status line was drawn (speed, body, margin), and no key was echoed
+    assert "m/s" in text and "margin" in text and "+0.1" in text
+    assert "www" not in text
+    assert "run folder:" in text
 
 
 def test_the_key_source_reads_characters_and_arrow_sequences_from_a_descriptor():
