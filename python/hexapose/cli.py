@@ -665,7 +665,9 @@ def _cmd_drive(args: argparse.Namespace) -> int:
         out = args.out
     else:
         stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
-        out = pathlib.Path("runs") / f"drive-{robot.name}-{stamp}"
+        from .files import folder_name_part
+
+        out = pathlib.Path("runs") / f"drive-{folder_name_part(robot.name)}-{stamp}"
     if args.servo_port is not None:
         from .drive import HardwareBody
         from .hardware.run import RunSettings
