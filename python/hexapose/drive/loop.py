@@ -5,7 +5,7 @@ the controller's clock is k / rate whatever the wall clock did, so a script repe
 each tick: the command in force at k / rate (the script's, or the keys read since the last
 tick), one `Controller.step` (with the measured attitude when the controller levels), the joint
 targets sent to the body, the body brought up to the wall clock and checked (its watchdogs),
-the tick logged, the status line drawn. A tick later than `watchdog_s` stops the drive
+the tick logged, the status line drawn. A tick later than `watchdog_s` stops the drive before its send
 (`overrun`): the targets would no longer be the controller's. Ctrl-C and SIGTERM stop it at
 the next tick (`hardware.run`'s stop signals: the handler only sets a flag). Whatever the way
 it ends, the body is stopped (`Body.stop`: hold, or torque off), and the run folder is written:
@@ -168,6 +168,11 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
             attitude = body.attitude()
             q = controller.step(command, attitude if controller.level else None)
             sent = time.perf_counter()
+            if sent - deadline > settings.watchdog_s:
+                # checked before the send: a target this late is not the controller's any more
+                raise _run._Stop("overrun", f"tick {k} at t = {t:.3f} s was {(sent - deadline) * 1e3:.0f} ms "
+                                            f"late (> watchdog {settings.watchdog_s * 1e3:.0f} ms): the "
+                                            f"machine cannot keep {rate:g} Hz; try a lower --rate")
             body.send(q, k)
             n_sent = k + 1
             lateness.append(sent - deadline)
@@ -191,10 +196,6 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
                 extra = body.position().tolist() if has_position else []  # type: ignore[attr-defined]
                 attitude_log.row([k, t, float(e[0]), float(e[1]), float(e[2]), *extra])
             body.advance(time.perf_counter())
-            if sent - deadline > settings.watchdog_s:
-                raise _run._Stop("overrun", f"tick {k} at t = {t:.3f} s was {(sent - deadline) * 1e3:.0f} ms "
-                                            f"late (> watchdog {settings.watchdog_s * 1e3:.0f} ms): the "
-                                            f"machine cannot keep {rate:g} Hz; try a lower --rate")
             if status is not None and t >= next_status:
                 status(_status_line(t, state, clamped))
                 next_status = t + settings.status_every_s
