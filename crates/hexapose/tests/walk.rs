@@ -317,26 +317,11 @@ fn point_feet_walk_identically_with_every_correction() {
     }
 }
 
-/// A robot with `per_side` legs a side, roots spread along x, feet under them like the paper's.
-fn many_legged(per_side: usize) -> (Robot, Vec<Vec3>) {
-    let mut legs = Vec::new();
-    let mut feet = Vec::new();
-    for (y, yaw) in [(-0.100, -90.0 * DEG), (0.100, 90.0 * DEG)] {
-        for k in 0..per_side {
-            let x = -0.2635 + 0.527 * k as f64 / (per_side - 1) as f64;
-            legs.push(Leg::new(Vec3::new(x, y, 0.0), yaw, [0.04, 0.12, 0.28], KneeBranch::Up,
-                [[-60.0 * DEG, 60.0 * DEG], [-90.0 * DEG, 90.0 * DEG], [-170.0 * DEG, 0.0]]).unwrap());
-            feet.push(Vec3::new(x, y * 1.855, 0.0));
-        }
-    }
-    (Robot::new(&legs, FootShape::Sphere { radius: 0.010 }).unwrap(), feet)
-}
-
 #[test]
 fn four_and_eight_legs_use_the_same_machinery() {
     let cmd = forward_walk();
     // eight legs: the tripod's alternating groups hold four feet down, well inside
-    let (octopod, feet8) = many_legged(4);
+    let (octopod, feet8) = legged_robot(4);
     let tripod8 = GaitPattern::standard(&octopod, GaitKind::Tripod, None).unwrap();
     assert_eq!(tripod8.groups(), &[0, 1, 0, 1, 1, 0, 1, 0]);
     let s = spec(&octopod, GaitKind::Ripple, &cmd, &feet8, 2.0);
@@ -351,7 +336,7 @@ fn four_and_eight_legs_use_the_same_machinery() {
     }
     // four legs: trot and crawl phase tables; a crawl without body sway keeps the COG on the
     // diagonal of the support triangle (margin ~ 0), which the planner refuses, truthfully
-    let (quadruped, feet4) = many_legged(2);
+    let (quadruped, feet4) = legged_robot(2);
     assert_eq!(GaitPattern::standard(&quadruped, GaitKind::Tripod, None).unwrap().groups(), &[0, 1, 1, 0]);
     let crawl = spec(&quadruped, GaitKind::Wave, &cmd, &feet4, 2.0);
     assert_eq!(crawl.gait.duty(), 0.75);
