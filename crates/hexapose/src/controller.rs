@@ -22,6 +22,7 @@ use crate::error::{Error, Result};
 use crate::foot::{rolling_start, rolling_step_from, Convergence, Correction, FootContact, GroundPlane, LegPlacement};
 use crate::gait::GaitPattern;
 use crate::leg::JointAngles;
+use crate::levelling::{attitude_error, level_frame, pi_step, up_from_correction, Levelling, LevellingState};
 use crate::math::{sin_cos, sqrt};
 use crate::pose::Pose;
 use crate::rotation::{from_euler, EulerConvention, Mat3, Vec3};
@@ -172,6 +173,8 @@ pub struct ControllerConfig {
     /// each foot's nominal place in H (n_legs, m, on the ground z = 0)
     pub footholds: [Vec3; MAX_LEGS],
     pub limits: Limits,
+    /// levelling on the measured attitude (`Levelling::default()`: off, the open loop)
+    pub levelling: Levelling,
     /// each leg's joint rates per foot velocity along x, y and z at the stance, rad/m
     /// (central differences of the inverse kinematics), for the speed limits
     joint_rates: [[[f64; 3]; 3]; MAX_LEGS],
@@ -261,6 +264,7 @@ impl ControllerConfig {
             stance_height,
             footholds: storage,
             limits,
+            levelling: Levelling::default(),
             joint_rates,
         })
     }
@@ -342,6 +346,7 @@ impl ControllerConfig {
         if self.cycle_time < self.min_cycle_time(&self.gait) - 1e-12 {
             return Err(Error::InvalidController { what: "a swing must last at least two control periods" });
         }
+        self.levelling.check()?;
         self.check_gait(&self.gait)
     }
 }
@@ -592,8 +597,12 @@ pub struct State {
     pub q: [JointAngles; MAX_LEGS],
     /// the attitude measured, as given to this step (the levelling input; not used yet)
     pub measured_attitude: Option<Mat3>,
-    /// the ground-plane estimate (flat z = 0 until levelling and uneven ground are added)
+    /// the ground-plane estimate in the level frame G (z up against gravity, x the horizontal
+    /// direction of W's x, origin W's): the least-squares plane through the stance contacts
+    /// mapped into G by the estimated up; flat z = 0 with levelling off
     pub ground: GroundPlane,
+    /// the levelling law: error, integrator, correction, limits hit, estimated up in W
+    pub levelling: LevellingState,
     n_legs: usize,
 }
 
@@ -687,6 +696,9 @@ struct Candidate {
     /// the phase at which each leg's lift-off came due, while it waits (infinite: not due)
     due: [f64; MAX_LEGS],
     deferred: bool,
+    /// the estimated up in W and in H the body was placed by
+    up: Vec3,
+    up_H: Vec3,
 }
 
 /// `SupportPolygon`'s vertices, kept for the state.
@@ -747,6 +759,15 @@ pub struct Controller {
     waiting: bool,
     steps: u64,
     convergence: Convergence,
+    /// the levelling law's integrator and correction (`State::levelling`)
+    levelling: LevellingState,
+    /// the estimated up in H from this step's correction, and as the last step placed the
+    /// body by (the back-off moves it between the two by the posture's share)
+    up_H: Vec3,
+    up_H_done: Vec3,
+    /// per attitude axis: the posture did not follow the last correction (a posture bound or
+    /// the back-off): the integrator stands still at the next step
+    level_blocked: [bool; 3],
     state: State,
 }
 
@@ -814,6 +835,7 @@ impl Controller {
             q,
             measured_attitude: None,
             ground: GroundPlane::FLAT,
+            levelling: LevellingState { enabled: config.levelling.enabled, ..LevellingState::START },
             n_legs: n,
         };
         Ok(Controller {
@@ -838,6 +860,10 @@ impl Controller {
             waiting: false,
             steps: 0,
             convergence: Convergence::default(),
+            levelling: LevellingState { enabled: config.levelling.enabled, ..LevellingState::START },
+            up_H: Vec3::z(),
+            up_H_done: Vec3::z(),
+            level_blocked: [false; 3],
             state,
         })
     }
@@ -889,6 +915,19 @@ impl Controller {
         let mut goal = command.posture.to_axes();
         goal[0] += sway[0];
         goal[1] += sway[1];
+        // levelling: the correction added to the commanded attitude, within the tilt bound
+        let mut tilt_clamped = [false; 3];
+        if self.config.levelling.enabled {
+            let correction = self.level(&command, measured_attitude);
+            for j in 0..3 {
+                let wanted = goal[3 + j] + correction[j];
+                goal[3 + j] = wanted.clamp(-l.max_tilt, l.max_tilt);
+                if goal[3 + j] != wanted {
+                    tilt_clamped[j] = true;
+                    clamps.insert(Clamps::POSTURE);
+                }
+            }
+        }
         let mut posture = self.posture;
         for (j, f) in posture.iter_mut().enumerate() {
             let (rate, accel) = match j {
@@ -913,6 +952,15 @@ impl Controller {
         self.state.time = self.steps as f64 * dt;
         self.state.clamps = clamps;
         self.state.measured_attitude = measured_attitude.copied();
+        if self.config.levelling.enabled {
+            // the integrator stands still next step on an axis the posture did not follow
+            let followed = self.state.progress[2] == 1.0 && !self.state.clamps.contains(Clamps::HOLD);
+            for j in 0..3 {
+                self.level_blocked[j] = tilt_clamped[j] || !followed;
+            }
+            self.state.levelling = self.levelling;
+            self.state.ground = self.ground_estimate();
+        }
         self.state.walking = walking;
         self.state.gait_pending = self.pending.is_some();
         &self.state
@@ -1007,6 +1055,40 @@ impl Controller {
         }
         self.last_command = c;
         c
+    }
+
+    /// The levelling law's step (docs/controller.md, "Levelling"): with a measured attitude
+    /// R_WB (W level: z up against gravity), the PI law on the commanded attitude less the
+    /// measured one; without, the last correction held. Updates the estimated up; returns the
+    /// correction (rad, roll pitch yaw) to add to the commanded attitude.
+    fn level(&mut self, command: &Command, measured_attitude: Option<&Mat3>) -> [f64; 3] {
+        let settings = self.config.levelling;
+        let commanded = [command.posture.roll, command.posture.pitch, command.posture.yaw];
+        self.levelling.measured = false;
+        if let Some(R_GB) = measured_attitude {
+            if R_GB.iter().all(|x| x.is_finite()) {
+                let error = attitude_error(commanded, self.heading.angle + command.posture.yaw, R_GB);
+                pi_step(&settings, &mut self.levelling, error, self.level_blocked, self.dt);
+                self.levelling.measured = true;
+            }
+        }
+        self.up_H = up_from_correction(commanded, self.levelling.correction);
+        self.levelling.correction
+    }
+
+    /// The ground-plane estimate in the level frame G: the least-squares plane through the
+    /// stance contacts (three or more), else the plane z = 0 of W seen from G.
+    fn ground_estimate(&self) -> GroundPlane {
+        let R_GW = level_frame(&self.levelling.up);
+        let mut points = [Vec3::zeros(); MAX_LEGS];
+        let mut m = 0;
+        for i in 0..self.config.robot.n_legs() {
+            if self.state.stance[i] {
+                points[m] = R_GW * self.state.contacts[i];
+                m += 1;
+            }
+        }
+        GroundPlane::fit(&points[..m]).unwrap_or(GroundPlane { point: Vec3::zeros(), normal: R_GW * Vec3::z() })
     }
 
     /// true when no foot is in the air and every foot is within `HOME` of its nominal place
@@ -1170,7 +1252,24 @@ impl Controller {
         } else {
             self.R_HB
         };
-        let p_WB = heading.point_in_world(&Vec3::new(posture[0].value, posture[1].value, posture[2].value));
+        // with levelling, the height is measured along the estimated up (so that the COG's
+        // projection along gravity is at the posture's offset in H), and the COG is projected
+        // onto the ground along it for the margin; without, both along W's z
+        let (p_WB, p_cog, up, up_H) = if self.config.levelling.enabled {
+            let u = if s >= 1.0 {
+                self.up_H
+            } else if s <= 0.0 {
+                self.up_H_done
+            } else {
+                (self.up_H_done + (self.up_H - self.up_H_done) * s).normalize()
+            };
+            let up = Vec3::new(heading.cos * u.x - heading.sin * u.y, heading.sin * u.x + heading.cos * u.y, u.z);
+            let p_WB = heading.point_in_world(&Vec3::new(posture[0].value, posture[1].value, 0.0)) + up * posture[2].value;
+            (p_WB, p_WB - up * (p_WB.z / up.z), up, u)
+        } else {
+            let p_WB = heading.point_in_world(&Vec3::new(posture[0].value, posture[1].value, posture[2].value));
+            (p_WB, p_WB, Vec3::z(), Vec3::z())
+        };
         let X_WB = Pose::new(heading.rotation() * R_HB, p_WB);
 
         // the phase clock, a gait change at a cycle start, lift-offs and touchdowns
@@ -1247,7 +1346,7 @@ impl Controller {
             }
             // half the sway's buffer above the minimum: the final check below, on the contact
             // points themselves (a rolling contact is a little off its foothold), then passes
-            if SupportPolygon::new(&points[..m]).margin([p_WB.x, p_WB.y]) < l.min_margin + 0.5 * l.sway_buffer {
+            if SupportPolygon::new(&points[..m]).margin([p_cog.x, p_cog.y]) < l.min_margin + 0.5 * l.sway_buffer {
                 deferred = true;
             } else {
                 let share = gait.swing_share();
@@ -1357,7 +1456,7 @@ impl Controller {
 
         // static stability: at or above the minimum, or no worse than it was
         let polygon = SupportPolygon::new(&points[..n_points]);
-        let margin = polygon.margin([p_WB.x, p_WB.y]);
+        let margin = polygon.margin([p_cog.x, p_cog.y]);
         if margin < l.min_margin && margin < self.state.margin {
             return Err(Clamps::MARGIN);
         }
@@ -1378,6 +1477,8 @@ impl Controller {
             margin,
             due,
             deferred,
+            up,
+            up_H,
         })
     }
 
@@ -1428,6 +1529,8 @@ impl Controller {
         self.legs = c.legs;
         self.due = c.due;
         self.waiting = c.deferred;
+        self.levelling.up = c.up;
+        self.up_H_done = c.up_H;
         let st = &mut self.state;
         st.X_WB = c.X_WB;
         st.heading = [c.heading.x, c.heading.y, c.heading.angle];

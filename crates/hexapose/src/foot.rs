@@ -62,6 +62,34 @@ impl GroundPlane {
         Ok(GroundPlane { point, normal: normal / norm })
     }
 
+    /// The least-squares plane z = a x + b y + c through `points` (3 or more, not all on one
+    /// vertical plane): through their centroid, normal (-a, -b, 1) normalised (pointing up).
+    /// The residuals are taken along z, so the plane must not be vertical; the ground never is.
+    pub fn fit(points: &[Vec3]) -> Result<GroundPlane> {
+        if points.len() < 3 {
+            return Err(Error::InvalidArgument { what: "a ground plane fit needs at least three points" });
+        }
+        let k = points.len() as f64;
+        let centroid = points.iter().fold(Vec3::zeros(), |s, p| s + p) / k;
+        // the normal equations of the centred problem: [sxx sxy; sxy syy] (a, b) = (sxz, syz)
+        let (mut sxx, mut sxy, mut syy, mut sxz, mut syz) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        for p in points {
+            let d = p - centroid;
+            sxx += d.x * d.x;
+            sxy += d.x * d.y;
+            syy += d.y * d.y;
+            sxz += d.x * d.z;
+            syz += d.y * d.z;
+        }
+        let det = sxx * syy - sxy * sxy;
+        if !(det > 1e-12 * (sxx + syy) * (sxx + syy)) {
+            return Err(Error::InvalidArgument { what: "a ground plane fit needs points not all on one line" });
+        }
+        let a = (sxz * syy - syz * sxy) / det;
+        let b = (syz * sxx - sxz * sxy) / det;
+        GroundPlane::new(centroid, Vec3::new(-a, -b, 1.0))
+    }
+
     /// signed height of `p_W` above the plane, m
     #[inline]
     pub fn height(&self, p_W: &Vec3) -> f64 {

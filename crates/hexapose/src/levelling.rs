@@ -1,0 +1,183 @@
+//! Levelling on the attitude sensor (docs/controller.md, "Levelling"): a PI law, per axis,
+//! that turns the error between the commanded attitude with respect to gravity and the
+//! measured one into a correction of the body's attitude relative to its footholds, limited
+//! in size and rate, with clamping anti-windup; and the ground's slope estimated from it.
+//!
+//! Frames: W the controller's world, attached to the ground under the stance feet (z along
+//! the ground's normal: on flat level ground it is also up); G the level frame, same origin,
+//! z up against gravity, x the horizontal direction of W's x. The law needs no allocation and
+//! no library beyond `libm`.
+
+use crate::error::{Error, Result};
+use crate::math::{sqrt, wrap_angle};
+use crate::rotation::{from_euler, to_euler, EulerConvention, Mat3, Vec3};
+
+/// The levelling law's settings. `Levelling::default()` is off (the paper's open-loop
+/// experiment); `Levelling::on()` the same gains switched on, for driving.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Levelling {
+    /// the law runs (false: the measured attitude is recorded and nothing else)
+    pub enabled: bool,
+    /// the heading is levelled too (the measured yaw must then be in the controller's W:
+    /// zero along W's x at the start)
+    pub heading: bool,
+    /// proportional gains, roll, pitch, yaw (rad of correction per rad of error)
+    pub kp: [f64; 3],
+    /// integral gains, roll, pitch, yaw, 1/s
+    pub ki: [f64; 3],
+    /// rad, the integrator's bound, each axis
+    pub max_integral: f64,
+    /// rad, the correction's bound, each axis
+    pub max_correction: f64,
+    /// rad/s, the correction's rate bound, each axis
+    pub max_rate: f64,
+}
+
+impl Default for Levelling {
+    fn default() -> Self {
+        // kp < 1 keeps the loop gain below 1 at high frequency, so a sensor delay cannot make
+        // it oscillate; the integral closes the error with a time constant (1 + kp) / ki =
+        // 0.375 s (roll, pitch): 10 deg to 0.5 deg in about 1.5 s, the rate limit included
+        Levelling {
+            enabled: false,
+            heading: false,
+            kp: [0.5, 0.5, 0.5],
+            ki: [4.0, 4.0, 2.0],
+            max_integral: 0.3,
+            max_correction: 0.3,
+            max_rate: 0.3,
+        }
+    }
+}
+
+impl Levelling {
+    /// the default settings, switched on (roll and pitch; the heading stays off)
+    pub fn on() -> Levelling {
+        Levelling { enabled: true, ..Levelling::default() }
+    }
+
+    pub(crate) fn check(&self) -> Result<()> {
+        let limits = [self.max_integral, self.max_correction, self.max_rate];
+        if !self.kp.iter().chain(&self.ki).chain(&limits).all(|x| x.is_finite()) {
+            return Err(Error::NonFinite { what: "levelling settings" });
+        }
+        if self.kp.iter().chain(&self.ki).any(|k| *k < 0.0) {
+            return Err(Error::InvalidController { what: "levelling gains kp and ki must not be negative" });
+        }
+        if !(self.max_integral >= 0.0 && self.max_correction > 0.0 && self.max_rate > 0.0) {
+            return Err(Error::InvalidController {
+                what: "levelling limits: max_correction and max_rate must be positive, max_integral not negative",
+            });
+        }
+        Ok(())
+    }
+}
+
+/// What the levelling law did at a step (`State::levelling`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LevellingState {
+    /// the law runs (`Levelling::enabled`)
+    pub enabled: bool,
+    /// a measured attitude came with this step; false: the last correction is held
+    pub measured: bool,
+    /// rad, roll, pitch, yaw: the commanded attitude with respect to gravity less the measured
+    /// one, at the last measurement (yaw 0 unless the heading is levelled)
+    pub error: [f64; 3],
+    /// rad, the integrator, roll, pitch, yaw
+    pub integral: [f64; 3],
+    /// rad, roll, pitch, yaw added to the commanded attitude (relative to the footholds)
+    /// before the posture filter
+    pub correction: [f64; 3],
+    /// the correction was held at its size or rate bound, or the posture did not follow it
+    /// (a posture bound or the step's back-off): the integrator stood still (anti-windup)
+    pub limited: [bool; 3],
+    /// the estimated up (against gravity) in W, unit: +z on level ground
+    pub up: Vec3,
+}
+
+impl LevellingState {
+    pub const START: LevellingState = LevellingState {
+        enabled: false,
+        measured: false,
+        error: [0.0; 3],
+        integral: [0.0; 3],
+        correction: [0.0; 3],
+        limited: [false; 3],
+        up: Vec3::new(0.0, 0.0, 1.0),
+    };
+}
+
+/// Roll, pitch and yaw (rad) of `R` = Rz(yaw) Ry(pitch) Rx(roll).
+#[inline]
+pub(crate) fn roll_pitch_yaw(r: &Mat3) -> [f64; 3] {
+    let [yaw, pitch, roll] = to_euler(EulerConvention::Ypr, r);
+    [roll, pitch, yaw]
+}
+
+/// One step of the PI law on `error` (rad, roll pitch yaw), the state's integrator and last
+/// correction updated in place; the integrator bounded by `max_integral`. Anti-windup:
+/// - the correction asked for, kp e + I, is held within the size and rate bounds; when a bound
+///   holds it, the integrator is set back to what the bounded correction leaves after the
+///   proportional part, I = c - kp e (back-calculation, tracking in one step): it never holds
+///   more than the correction applied, so it leaves a bound without overshoot;
+/// - when the posture did not follow the last correction (`blocked`: a posture bound or the
+///   step's back-off), the integrator stands still (clamping), as what was realised is not
+///   known here.
+pub(crate) fn pi_step(settings: &Levelling, state: &mut LevellingState, error: [f64; 3], blocked: [bool; 3], dt: f64) {
+    let axes = if settings.heading { 3 } else { 2 };
+    let step = settings.max_rate * dt;
+    let bound = settings.max_integral;
+    for j in 0..3 {
+        if j >= axes {
+            state.error[j] = 0.0;
+            state.limited[j] = false;
+            continue;
+        }
+        let (e, kp) = (error[j], settings.kp[j]);
+        let last = state.correction[j];
+        let integral = if blocked[j] { state.integral[j] } else { (state.integral[j] + settings.ki[j] * e * dt).clamp(-bound, bound) };
+        let wanted = kp * e + integral;
+        let c = wanted.clamp(-settings.max_correction, settings.max_correction).clamp(last - step, last + step);
+        let held = c != wanted;
+        state.integral[j] = if held && !blocked[j] { (c - kp * e).clamp(-bound, bound) } else { integral };
+        state.correction[j] = c;
+        state.error[j] = e;
+        state.limited[j] = held || blocked[j];
+    }
+}
+
+/// The commanded attitude (roll, pitch; yaw `commanded_yaw` in W) less the measured one
+/// `R_GB`, rad, the yaw wrapped to (-pi, pi].
+#[inline]
+pub(crate) fn attitude_error(commanded: [f64; 3], commanded_yaw: f64, R_GB: &Mat3) -> [f64; 3] {
+    let m = roll_pitch_yaw(R_GB);
+    [commanded[0] - m[0], commanded[1] - m[1], wrap_angle(commanded_yaw - m[2])]
+}
+
+/// The up direction in H estimated from the correction: were the body at the commanded
+/// attitude with respect to gravity, Ry(pitch) Rx(roll) (yaw does not move up), its attitude
+/// in H being R_HB = R(commanded + correction), up in H would be
+/// R_HB (Ry(pitch) Rx(roll))^T e_z. Exactly +z while the correction is zero.
+pub(crate) fn up_from_correction(commanded: [f64; 3], correction: [f64; 3]) -> Vec3 {
+    if correction == [0.0; 3] {
+        return Vec3::z();
+    }
+    let R_HB = from_euler(
+        EulerConvention::Ypr,
+        [commanded[2] + correction[2], commanded[1] + correction[1], commanded[0] + correction[0]],
+    );
+    let R_GB = from_euler(EulerConvention::Ypr, [0.0, commanded[1], commanded[0]]);
+    let up = R_HB * R_GB.tr_mul(&Vec3::z());
+    up / up.norm()
+}
+
+/// The rotation R_GW of the level frame G (z = `up`, x the horizontal direction of W's x;
+/// W's y when W's x is vertical) in W.
+pub(crate) fn level_frame(up: &Vec3) -> Mat3 {
+    let axis = if up.x.abs() < 0.9 { Vec3::x() } else { Vec3::y() };
+    let x = axis - up * up.dot(&axis);
+    let x = x / sqrt(x.dot(&x));
+    let y = up.cross(&x);
+    // rows: G's axes in W
+    Mat3::new(x.x, x.y, x.z, y.x, y.y, y.z, up.x, up.y, up.z)
+}
