@@ -293,3 +293,26 @@ fn bad_levelling_settings_are_refused_with_typed_errors() {
     assert!(Controller::new(&config(Correction::Rolling, good)).is_ok());
 }
 
+
+#[test]
+fn a_slope_beyond_the_reach_is_levelled_as_far_as_the_legs_reach_and_reported() {
+    // 25 deg: the legs cannot tilt the body that far at the stance height; the posture's
+    // back-off holds the body at the reach (REACH reported, never HOLD), the integrator stands
+    // still meanwhile, and the body is levelled as far as it can be
+    let config = config(Correction::Rolling, Levelling::on());
+    let (tilts, states) = closed_loop(&config, &config.standing_command(), 4000, |_| tilt(25.0 * DEG, -1.0));
+    let reach = states.iter().filter(|s| s.clamps.contains(Clamps::REACH)).count();
+    assert!(reach > 100, "only {reach} steps at the reach");
+    assert!(states.iter().all(|s| !s.clamps.contains(Clamps::HOLD)));
+    let last = states.last().unwrap();
+    assert!(last.levelling.limited[0] || last.levelling.limited[1]);
+    let wound = states.iter().map(|s| s.levelling.integral[0].abs().max(s.levelling.integral[1].abs())).fold(0.0, f64::max);
+    assert!(wound <= config.levelling.max_integral);
+    let end = *tilts.last().unwrap();
+    println!("25 deg slope: {reach} steps at the reach, body tilted {:.2} deg at the end", end / DEG);
+    assert!(end < 15.0 * DEG, "levelled only to {} deg", end / DEG);
+    // every stance foot still on the ground of W
+    for i in 0..6 {
+        assert!(!last.stance[i] || last.contacts[i].z.abs() < 1e-9);
+    }
+}

@@ -147,7 +147,10 @@ fn the_per_step_path_does_not_allocate() {
     // with each correction (clamped steps included: an absurd speed, an unreachable height)
     for correction in Correction::ALL {
         let gait = GaitPattern::standard(&robot, GaitKind::Tripod, None).unwrap();
-        let config = ControllerConfig::new(robot, correction, gait, 1000.0, 1.0, 0.03, 0.29, &p_WF).unwrap();
+        let mut config = ControllerConfig::new(robot, correction, gait, 1000.0, 1.0, 0.03, 0.29, &p_WF).unwrap();
+        // levelling on, fed a tilted ground's attitude (the least-squares ground fit included)
+        config.levelling = Levelling::on();
+        let tilt = hexapose::rotation::exp_so3(&Vec3::new(0.1, 0.15, 0.0));
         let mut walk = config.standing_command();
         walk.twist = Twist { forward: 0.05, sideways: 0.01, turn: 0.1 };
         let mut absurd = walk;
@@ -163,7 +166,8 @@ fn the_per_step_path_does_not_allocate() {
                     1500..=2499 => &absurd,
                     _ => &stand,
                 };
-                black_box(controller.step(command, None).joints());
+                let measured = tilt * controller.state().X_WB.rotation;
+                black_box(controller.step(command, if k % 2 == 0 { Some(&measured) } else { None }).joints());
             }
         });
         assert_eq!(n, 0, "Controller({}) allocated {n} times", correction.name());
