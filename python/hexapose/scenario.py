@@ -16,6 +16,9 @@ format (its comments document every key); in short:
                noslip_iterations, noslip_tolerance, solref, solimp, friction, condim), and
                the hardware-like servo: servo_ticks_per_turn, servo_deadband_deg,
                servo_backlash_deg, servo_stall_torque (N m), servo_no_load_speed_rpm
+    [ground]?  slope_deg (0 to 30, rising along +x), ramp_start (m), step_height (m, 0 to 0.2),
+               step_start (m): flat ground z = 0 that rises at x = ramp_start / step_start
+               (`sim/ground.py`; it goes into `Scenario.sim.ground`)
     [sensor]?  noise_deg, bias_deg, bias_sigma_deg (deg, heading/roll/pitch), seed,
                resolution_deg, rate (Hz), latency (s), bias_per_run
 
@@ -27,6 +30,7 @@ is wrong, in one line, like robot files.
 from __future__ import annotations
 
 import pathlib
+import dataclasses
 from dataclasses import dataclass, fields
 from typing import Any, NoReturn
 
@@ -36,6 +40,7 @@ from .errors import HexaposeError
 from .files import read_text_file
 from .robot_file import ATTITUDE_CONVENTIONS, RobotSpec, _frozen, _Validator
 from .sim.imu import ImuSettings
+from .sim.ground import GroundSettings
 from .sim.mjcf import CONDIMS, CONTACT_MODELS, INTEGRATORS, SERVO_SETPOINTS, SimSettings
 
 __all__ = [
@@ -215,7 +220,7 @@ class _ScenarioValidator(_Validator):
 def _parse(text: str, label: str, source: pathlib.Path | None) -> Scenario:
     v = _ScenarioValidator(label)
     doc = v.document(text, SCHEMA_VERSION, required={"schema", "name", "goal", "motion"},
-                     optional={"description", "start", "sim", "sensor"})
+                     optional={"description", "start", "sim", "ground", "sensor"})
     name = v.string(doc, "name")
     description = v.string(doc, "description") if "description" in doc else ""
 
@@ -223,6 +228,8 @@ def _parse(text: str, label: str, source: pathlib.Path | None) -> Scenario:
     goal = _parse_pose(v, v.table(doc, "goal"), "goal")
     motion = _parse_motion(v, v.table(doc, "motion"))
     sim = _parse_sim(v, v.table(doc, "sim")) if "sim" in doc else SimSettings()
+    if "ground" in doc:
+        sim = dataclasses.replace(sim, ground=_parse_ground(v, v.table(doc, "ground")))
     sensor = _parse_sensor(v, v.table(doc, "sensor")) if "sensor" in doc else ImuSettings()
 
     ratio = motion.control_period / sim.timestep
@@ -320,7 +327,8 @@ _SERVO_KEYS = {"servo_ticks_per_turn": ("servo_ticks_per_turn", 1.0),
 
 def _parse_sim(v: _ScenarioValidator, t: dict[str, Any]) -> SimSettings:
     fields_si = {field for field, _ in _SERVO_KEYS.values()}
-    allowed = {f.name for f in fields(SimSettings)} - fields_si | set(_SERVO_KEYS)
+    # the ground has its own table, [ground]
+    allowed = {f.name for f in fields(SimSettings)} - fields_si - {"ground"} | set(_SERVO_KEYS)
     v.keys(t, "sim", optional=allowed)
     values: dict[str, Any] = {}
     for key, (field, scale) in _SERVO_KEYS.items():
@@ -353,6 +361,28 @@ def _parse_sim(v: _ScenarioValidator, t: dict[str, Any]) -> SimSettings:
         # "SimSettings.<field> "; report them under the file's key
         field, _, problem = str(exc).partition(" ")
         v.fail(field.replace("SimSettings.", "sim."), problem)
+        raise  # unreachable: fail raises
+
+
+def _parse_ground(v: _ScenarioValidator, t: dict[str, Any]) -> GroundSettings:
+    v.keys(t, "ground", optional={"slope_deg", "ramp_start", "step_height", "step_start"})
+    values: dict[str, float] = {}
+    if "slope_deg" in t:
+        values["slope"] = float(np.radians(v.non_negative(t, "ground.slope_deg")))
+    for key in ("ramp_start", "step_start"):
+        if key in t:
+            values[key] = float(v.number(t, f"ground.{key}"))
+    if "step_height" in t:
+        values["step_height"] = float(v.non_negative(t, "ground.step_height"))
+    try:
+        return GroundSettings(**values)
+    except ValueError as exc:
+        field, _, problem = str(exc).partition(" ")
+        key = field.replace("GroundSettings.", "ground.")
+        if key == "ground.slope":
+            v.fail("ground.slope_deg", f"must be in [0, 30] deg (a ramp rising along +x), got "
+                                       f"{float(t['slope_deg'])!r}")
+        v.fail(key, problem)
         raise  # unreachable: fail raises
 
 

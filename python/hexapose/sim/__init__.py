@@ -14,12 +14,14 @@ import sys
 if sys.platform.startswith("linux") and "mujoco" not in sys.modules and not os.environ.get("DISPLAY"):
     os.environ.setdefault("MUJOCO_GL", "egl")
 
+from .ground import GroundSettings  # noqa: E402
 from .imu import Imu, ImuReading, ImuSettings  # noqa: E402 (after the GL choice)
 from .mjcf import SimSettings, foot_geom_names, foot_tip_site_names, robot_to_mjcf
 from .robot import FootContacts, SettleReport, SimRobot, SimWarningError, UnstableSimulationError
 
 __all__ = [
     "FootContacts",
+    "GroundSettings",
     "Imu",
     "ImuReading",
     "ImuSettings",

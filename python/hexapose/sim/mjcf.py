@@ -8,7 +8,8 @@ Pinocchio). This module writes text and does not import mujoco.
 Tree (lengths along each body frame's x axis, angles in rad; `<P>` is
 `urdf_leg_prefix(leg.name)`):
 
-    world: ground plane z = 0 (geom "ground"), light
+    world: ground plane z = 0 (geom "ground"), light; with `SimSettings.ground` a ramp
+           plane and a step box too (`sim/ground.py`: geoms "ground_ramp", "ground_step")
     base_link                 freejoint "base"; origin at the COG, x forward, y left,
                               z up; site "imu" at the origin, aligned with B
       <P>_coxa_link           at p_BO, yaw psi about z; hinge <P>_coxa, axis +z
@@ -73,6 +74,7 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 
 from ..export.urdf import urdf_joint_names, urdf_leg_prefix
+from .ground import GroundSettings
 from ..robot_file import LegSpec, RobotSpec
 
 __all__ = [
@@ -173,6 +175,8 @@ class SimSettings:
     servo_no_load_speed: float = 0.0
     """rad/s, >= 0: speed at which the motor gives no torque; the torque it can give while
     moving falls linearly to 0 at it (0: no speed limit on the torque)."""
+    ground: GroundSettings = GroundSettings()
+    """The ground (`sim/ground.py`): flat z = 0 by default; a scenario's [ground] sets it."""
 
     @property
     def hardware_servo(self) -> bool:
@@ -206,6 +210,8 @@ class SimSettings:
             if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x) \
                     or x < 0.0:
                 raise ValueError(f"SimSettings.{field} must be a finite number >= 0, got {x!r}")
+        if not isinstance(self.ground, GroundSettings):
+            raise ValueError(f"SimSettings.ground must be a GroundSettings, got {type(self.ground).__name__}")
         if self.condim not in CONDIMS:
             raise ValueError(f"SimSettings.condim {self.condim!r} is not one of {CONDIMS}")
         for field, values, n in (("solref", self.solref, 2), ("solimp", self.solimp, 5),
@@ -253,7 +259,8 @@ def foot_tip_site_names(spec: RobotSpec) -> list[str]:
 
 
 def robot_to_mjcf(spec: RobotSpec, sim: SimSettings | None = None) -> str:
-    """MJCF (XML text) of the robot on flat ground, generated from `spec` alone."""
+    """MJCF (XML text) of the robot on the ground of `sim.ground` (flat by default),
+    generated from `spec` and `sim` alone."""
     sim = SimSettings() if sim is None else sim
     names = urdf_joint_names(spec)
     if len(set(names)) != len(names):
@@ -280,6 +287,11 @@ def robot_to_mjcf(spec: RobotSpec, sim: SimSettings | None = None) -> str:
                   material="ground", contype=str(_GROUND_CONTYPE),
                   conaffinity=str(_GROUND_CONAFFINITY), condim=str(sim.condim),
                   **_contact_attributes(sim))
+    # the ramp and the step: more ground, with the same contact settings
+    for attributes in sim.ground.geoms():
+        ET.SubElement(world, "geom", material="ground", contype=str(_GROUND_CONTYPE),
+                      conaffinity=str(_GROUND_CONAFFINITY), condim=str(sim.condim),
+                      **attributes, **_contact_attributes(sim))
 
     base = ET.SubElement(world, "body", name=BASE_BODY,
                          pos=_vec(tuple(float(x) for x in spec.stance.body_position)))

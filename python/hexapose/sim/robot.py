@@ -107,7 +107,8 @@ class SettleReport:
 
 
 class SimRobot:
-    """A robot file in MuJoCo on flat ground, with position servos on every joint.
+    """A robot file in MuJoCo on the ground of `sim.ground` (flat by default), with position
+    servos on every joint.
 
     Joint arrays are (n_legs, 3) in robot-file leg order, columns coxa, femur,
     tibia, in rad (rad/s, N m). Actuator i drives joint i.
@@ -139,6 +140,10 @@ class SimRobot:
         """(n_legs,) int: the foot geoms, in leg order."""
         self._leg_of_geom = {int(g): i for i, g in enumerate(self.foot_geom_ids)}
         self.ground_geom_id = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, GROUND_GEOM)
+        """The flat ground's geom; `ground_geom_ids` holds it and the ramp's and step's."""
+        self.ground_geom_ids = frozenset(
+            [self.ground_geom_id] + [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, g["name"])
+                                     for g in self.settings.ground.geoms()])
         # ctrl = q_d + (kd / kp) qd_d gives the velocity feed-forward (mjcf module doc)
         self._feedforward_gain = spec.servo.damping / spec.servo.kp
         # a view of MjData's warning counters (it stays valid: MjData is reset in place)
@@ -276,7 +281,9 @@ class SimRobot:
         """Per-foot ground contact forces and points of the last step."""
         m, d = self.model, self.data
         n = self.n_legs
-        force_W = np.zeros((n, 3))
+        # friction: each contact's force less its part along its own normal (+z on flat
+        # ground, the ramp's on the ramp)
+        tangential = np.zeros((n, 3))
         normal = np.zeros(n)
         moment_W = np.zeros((n, 3))  # sum of normal force x point, for the centre of pressure
         touching = np.zeros(n, dtype=bool)
@@ -286,12 +293,13 @@ class SimRobot:
         frames = d.contact.frame.reshape(-1, 3, 3)
         points = d.contact.pos
         leg_of_geom = self._leg_of_geom
+        ground = self.ground_geom_ids
         f_contact = np.zeros(6)
         for c in range(d.ncon):
             g1, g2 = int(geom_pairs[c, 0]), int(geom_pairs[c, 1])
-            if g2 == self.ground_geom_id and g1 in leg_of_geom:
+            if g2 in ground and g1 in leg_of_geom:
                 leg, sign = leg_of_geom[g1], -1.0
-            elif g1 == self.ground_geom_id and g2 in leg_of_geom:
+            elif g1 in ground and g2 in leg_of_geom:
                 leg, sign = leg_of_geom[g2], 1.0
             else:
                 continue
@@ -300,14 +308,12 @@ class SimRobot:
             mujoco.mj_contactForce(m, d, c, f_contact)
             frame = frames[c]
             f_W = sign * (frame.T @ f_contact[:3])
-            f_n = float(f_W @ (sign * frame[0]))
-            force_W[leg] += f_W
+            n_W = sign * frame[0]  # the contact's normal, out of the ground
+            f_n = float(f_W @ n_W)
+            tangential[leg] += f_W - f_n * n_W
             normal[leg] += f_n
             moment_W[leg] += f_n * points[c]
             touching[leg] = True
-        # tangential part relative to the ground normal (+z for the flat ground)
-        n_ground = np.array([0.0, 0.0, 1.0])
-        tangential = force_W - np.outer(force_W @ n_ground, n_ground)
         p_WA = np.full((n, 3), np.nan)
         loaded = touching & (normal > 0.0)
         p_WA[loaded] = moment_W[loaded] / normal[loaded, None]
