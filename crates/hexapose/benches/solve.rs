@@ -8,6 +8,7 @@
 //! - `leg_inverse`: one `Leg::inverse` of a foot target alone;
 //! - `walk_60s_1khz/{none,rolling}`: planning and solving a 60 s tripod walk at 1 kHz;
 //! - `controller_step_6legs_rolling`: one online `Controller::step`, walking, with `rolling`.
+//! - `controller_step_6legs_rolling_levelling`: the same with levelling on a 5 deg slope.
 //!
 //! Run with `cargo bench -p hexapose`; docs/performance.md has the figures and targets.
 #![allow(non_snake_case)]
@@ -118,6 +119,23 @@ fn controller_benches(c: &mut Criterion) {
     c.bench_function("controller_step_6legs_rolling", |b| {
         b.iter(|| {
             let state = controller.step(black_box(&command), None);
+            black_box(state.joints());
+        })
+    });
+    // the same with levelling on, on a 5 deg slope, a measurement at every step (the
+    // correction settled, so nonzero: the up estimate and the ground fit are computed)
+    let mut config = config;
+    config.levelling = Levelling::on();
+    let mut controller = Controller::new(&config).unwrap();
+    let tilt = hexapose::rotation::exp_so3(&Vec3::new(0.06, 0.06, 0.0));
+    for _ in 0..3000 {
+        let measured = tilt * controller.state().X_WB.rotation;
+        controller.step(&command, Some(&measured));
+    }
+    c.bench_function("controller_step_6legs_rolling_levelling", |b| {
+        b.iter(|| {
+            let measured = tilt * controller.state().X_WB.rotation;
+            let state = controller.step(black_box(&command), Some(&measured));
             black_box(state.joints());
         })
     });

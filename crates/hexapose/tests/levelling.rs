@@ -316,3 +316,25 @@ fn a_slope_beyond_the_reach_is_levelled_as_far_as_the_legs_reach_and_reported() 
         assert!(!last.stance[i] || last.contacts[i].z.abs() < 1e-9);
     }
 }
+
+#[test]
+fn with_the_heading_levelled_a_heading_offset_is_taken_out_by_turning_the_body() {
+    // the plant's heading is 3 deg off the controller's (feet that slipped): with `heading`
+    // on the yaw correction takes it out; off, it stays
+    for heading in [true, false] {
+        let config = config(Correction::Rolling, Levelling { heading, ..Levelling::on() });
+        let offset = hexapose::rotation::rot_z(3.0 * DEG);
+        let R_GW = offset * tilt(5.0 * DEG, 0.0);
+        let (_, states) = closed_loop(&config, &config.standing_command(), 5000, |_| R_GW);
+        let s = states.last().unwrap();
+        let yaw = (R_GW * s.X_WB.rotation)[(1, 0)].atan2((R_GW * s.X_WB.rotation)[(0, 0)]);
+        println!("heading {heading}: yaw correction {:.3} deg, body yaw w.r.t. gravity {:.3} deg", s.levelling.correction[2] / DEG, yaw / DEG);
+        if heading {
+            assert!(yaw.abs() < 0.05 * DEG, "yaw {} deg", yaw / DEG);
+            assert!((s.levelling.correction[2] + 3.0 * DEG).abs() < 0.1 * DEG);
+        } else {
+            assert!((yaw - 3.0 * DEG).abs() < 0.1 * DEG, "yaw {} deg", yaw / DEG);
+            assert_eq!(s.levelling.correction[2], 0.0);
+        }
+    }
+}
