@@ -768,6 +768,8 @@ pub struct Controller {
     /// per attitude axis: the posture did not follow the last correction (a posture bound or
     /// the back-off): the integrator stands still at the next step
     level_blocked: [bool; 3],
+    /// the heading (rad) the correction's roll and pitch were last expressed at
+    level_heading: f64,
     state: State,
 }
 
@@ -864,6 +866,7 @@ impl Controller {
             up_H: Vec3::z(),
             up_H_done: Vec3::z(),
             level_blocked: [false; 3],
+            level_heading: 0.0,
             state,
         })
     }
@@ -1064,6 +1067,22 @@ impl Controller {
     fn level(&mut self, command: &Command, measured_attitude: Option<&Mat3>) -> [f64; 3] {
         let settings = self.config.levelling;
         let commanded = [command.posture.roll, command.posture.pitch, command.posture.yaw];
+        // the correction's roll and pitch are a tilt fixed to the ground: as the heading frame
+        // turns by d, seen from it they turn by -d (the integrator with them), so that turning
+        // on a slope needs no error to follow the slope round (0.8 deg without, at max_turn)
+        let turn = self.heading.angle - self.level_heading;
+        self.level_heading = self.heading.angle;
+        let lv = &mut self.levelling;
+        if turn != 0.0 && (lv.correction[..2] != [0.0; 2] || lv.integral[..2] != [0.0; 2]) {
+            let (s, c) = sin_cos_small(turn);
+            let rotate = |v: &mut [f64; 3]| {
+                let (x, y) = (v[0], v[1]);
+                v[0] = c * x + s * y;
+                v[1] = -s * x + c * y;
+            };
+            rotate(&mut lv.correction);
+            rotate(&mut lv.integral);
+        }
         self.levelling.measured = false;
         if let Some(R_GB) = measured_attitude {
             if R_GB.iter().all(|x| x.is_finite()) {

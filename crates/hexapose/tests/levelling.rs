@@ -338,3 +338,17 @@ fn with_the_heading_levelled_a_heading_offset_is_taken_out_by_turning_the_body()
         }
     }
 }
+
+#[test]
+fn turning_on_a_10_deg_slope_the_body_stays_level() {
+    // the slope's direction turns in H as the robot turns: the correction must follow it
+    let config = config(Correction::Rolling, Levelling::on());
+    let mut command = config.standing_command();
+    command.twist = Twist { forward: 0.03, sideways: 0.0, turn: config.limits.max_turn };
+    let (tilts, states) = closed_loop(&config, &command, 12_000, |_| tilt(10.0 * DEG, 0.0));
+    let worst = tilts[3000..].iter().cloned().fold(0.0, f64::max);
+    let turned = states.last().unwrap().heading[2];
+    println!("turning at {:.3} rad/s on 10 deg: turned {:.2} rad, largest tilt after 3 s {:.3} deg", config.limits.max_turn, turned, worst / DEG);
+    assert!(turned > 2.0);
+    assert!(worst < 0.5 * DEG, "tilt {} deg", worst / DEG);
+}
