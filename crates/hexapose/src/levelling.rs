@@ -69,9 +69,17 @@ impl Levelling {
                 what: "levelling limits: max_correction and max_rate must be positive, max_integral not negative",
             });
         }
+        // beyond 1 rad (57 deg) no leg reaches, and up (two such axes: 73 deg from W's z) must
+        // stay above W's plane for the height along it
+        if self.max_correction > MAX_CORRECTION {
+            return Err(Error::InvalidController { what: "levelling max_correction must be at most 1 rad (0.3 is the default)" });
+        }
         Ok(())
     }
 }
+
+/// rad, the largest `Levelling::max_correction` accepted
+pub const MAX_CORRECTION: f64 = 1.0;
 
 /// What the levelling law did at a step (`State::levelling`).
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -281,6 +281,7 @@ fn bad_levelling_settings_are_refused_with_typed_errors() {
         (Levelling { ki: [4.0, f64::NAN, 2.0], ..good }, "nonfinite"),
         (Levelling { max_rate: 0.0, ..good }, "invalid"),
         (Levelling { max_correction: -0.1, ..good }, "invalid"),
+        (Levelling { max_correction: 1.5, ..good }, "invalid"),
         (Levelling { max_integral: f64::INFINITY, ..good }, "nonfinite"),
     ];
     for (levelling, kind) in bad {
