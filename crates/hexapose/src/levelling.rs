@@ -1,7 +1,8 @@
 //! Levelling on the attitude sensor (docs/controller.md, "Levelling"): a PI law, per axis,
 //! that turns the error between the commanded attitude with respect to gravity and the
 //! measured one into a correction of the body's attitude relative to its footholds, limited
-//! in size and rate, with anti-windup (back-calculation at the bounds, clamping while the posture does not follow); and the ground's slope estimated from it.
+//! in size and rate, with anti-windup (back-calculation at the bounds, clamping while the
+//! posture does not follow); and the ground's slope estimated from it.
 //!
 //! Frames: W the controller's world, attached to the ground under the stance feet (z along
 //! the ground's normal: on flat level ground it is also up); G the level frame, same origin,
