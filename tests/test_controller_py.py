@@ -126,7 +126,6 @@ def test_the_state_has_what_issue_11_lists(robot):
     ({"limits": {"max_forward": -0.1}}, "limits.max_forward must be a finite number >= 0"),
     ({"limits": {"max_forwrd": 0.1}}, "limits.max_forwrd: unknown limit"),
     ({"limits": {"min_margin": 0.5}}, "margin"),
-    ({"level": True}, "levelling"),
 ])
 def test_a_bad_configuration_raises_a_typed_error_at_construction(robot, kwargs, words):
     with pytest.raises(HexaposeError, match=words):
@@ -141,3 +140,28 @@ def test_command_fields_and_bad_velocity():
         Command(velocity=(0.1, 0.2))
     with pytest.raises(HexaposeError, match="unknown gait"):
         Command(gait="trot")
+
+
+def _roll_pitch_deg(R: np.ndarray) -> tuple[float, float]:
+    """(roll, pitch) deg of R, ypr convention (R = Rz Ry Rx)."""
+    return math.degrees(math.atan2(R[2, 1], R[2, 2])), math.degrees(-math.asin(R[2, 0]))
+
+
+@pytest.mark.parametrize("level", [False, True])
+def test_levelling_brings_the_body_level_on_a_5_deg_slope_through_the_python_api(robot, level):
+    # a plant: the controller's W lies on the ground, which is rolled 5 deg against gravity,
+    # so the sensor reads R_tilt R_WB; closed through Controller.step's attitude
+    R_tilt = Pose.from_euler([0, 0, 0], [0.0, 0.0, 5.0], "ypr", degrees=True).rotation
+    controller = Controller(robot, correction="rolling", rate=500.0, level=level)
+    stand = Command(velocity=(0.0, 0.0, 0.0))
+    measured = R_tilt @ controller.state.pose.rotation
+    for _ in range(1500):  # 3 s
+        controller.step(stand, measured)
+        measured = R_tilt @ controller.state.pose.rotation
+    roll, pitch = _roll_pitch_deg(measured)
+    if level:
+        assert abs(roll) < 0.5 and abs(pitch) < 0.5, (roll, pitch)
+        assert controller.state.clamped == []
+    else:  # open loop: the body stays as the ground tilts it
+        assert roll == pytest.approx(5.0, abs=1e-6) and abs(pitch) < 1e-6
+    assert all(controller.state.in_stance)

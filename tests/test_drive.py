@@ -52,7 +52,7 @@ def test_a_scripted_drive_walks_the_simulated_robot_forward_and_writes_its_folde
     assert events[0]["event"] == "start" and events[-1]["event"] == "stop"
 
 
-def test_a_scripted_drive_repeats_to_the_bit(tmp_path, capsys):
+def test_a_scripted_open_loop_drive_repeats_to_the_bit(tmp_path, capsys):
     script = tmp_path / "turns.toml"
     script.write_text(FORWARD + """
 [[command]]
@@ -65,9 +65,12 @@ t = 1.0
 velocity = [0.0, 0.0, 0.0]
 """)
     texts = []
+    # open loop: with levelling (the default) the joints follow the measured attitude, which
+    # depends on how the real-time simulation met the wall clock
     for run in ("a", "b"):
         out = tmp_path / run
-        assert main(["drive", "--commands", str(script), "--duration", "1.5", "--out", str(out)]) == 0
+        assert main(["drive", "--no-level", "--commands", str(script), "--duration", "1.5",
+                     "--out", str(out)]) == 0
         texts.append((out / "joints.csv").read_bytes())
         assert json.loads((out / "run.json").read_text())["code"] == "completed"
     assert texts[0] == texts[1]

@@ -187,6 +187,7 @@ class Controller:
         stance_height: float,
         footholds: _F64,
         limits: dict[str, object] | None = None,
+        level: bool = False,
     ) -> None: ...
     def step(self, command: Command, attitude: object = None) -> _F64: ...
     @property

@@ -317,6 +317,9 @@ def build_parser() -> argparse.ArgumentParser:
                                 "robot's legs allow at the gait and cycle)")
     drive_cmd.add_argument("--max-turn", type=_positive_float, metavar="DEG/S",
                            help="turn rate limit, deg/s (default: the most the legs allow)")
+    drive_cmd.add_argument("--no-level", dest="level", action="store_false",
+                           help="open loop: do not level the body on the measured attitude "
+                                "(levelling is on by default when driving)")
     drive_cmd.add_argument("--watchdog-ms", type=_positive_float, metavar="MS", default=200.0,
                            help="stop when a tick is this late, or the servo link or the sensor "
                                 "is silent this long (default %(default)g)")
@@ -658,8 +661,8 @@ def _cmd_drive(args: argparse.Namespace) -> int:
     if args.max_turn is not None:
         limits["max_turn"] = math.radians(args.max_turn)
     controller = Controller(robot, correction=args.correction, gait=args.gait, rate=args.rate,
-                            cycle_time=args.cycle_time, step_height=args.step_height,
-                            limits=limits or None)
+                            level=args.level, cycle_time=args.cycle_time,
+                            step_height=args.step_height, limits=limits or None)
     settings = DriveSettings(duration=args.duration, watchdog_s=args.watchdog_ms / 1e3)
     if args.out is not None:
         out = args.out

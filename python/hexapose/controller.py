@@ -28,7 +28,6 @@ from typing import TYPE_CHECKING, Mapping
 import numpy as np
 
 from . import _core
-from .errors import HexaposeError
 from .pose import Pose
 
 if TYPE_CHECKING:
@@ -101,11 +100,6 @@ class Controller:
                  cycle_time: float = 1.0, step_height: float = 0.03,
                  stance_height: float | None = None,
                  limits: Mapping[str, float | tuple[float, float]] | None = None) -> None:
-        if level:
-            # the core takes the measured attitude (`step(..., attitude=)`) but has no
-            # levelling law yet (docs/controller.md, "Not yet")
-            raise HexaposeError("level=True: levelling on the measured attitude is not in the core "
-                                "yet; use level=False (the attitude given to step is recorded)")
         stance = robot.stance_pose
         if stance_height is None:
             stance_height = float(stance.position[2])
@@ -118,7 +112,7 @@ class Controller:
         self._native = _core.Controller(robot._native, correction, gait, duty, float(rate),
                                         float(cycle_time), float(step_height),
                                         float(stance_height), feet_H,
-                                        None if limits is None else dict(limits))
+                                        None if limits is None else dict(limits), bool(level))
         # bound once: the per-step call goes straight to the core
         self.step = self._native.step
 

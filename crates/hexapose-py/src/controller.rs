@@ -11,7 +11,7 @@
 //! only; the core clamps everything infeasible and says so in `state.clamped`.
 
 use hexapose::rotation::{to_euler, EulerConvention};
-use hexapose::{BodyPosture, Clamps, Command, Controller, ControllerConfig, GaitKind, GaitPattern, Limits, Mat3, State, Twist};
+use hexapose::{BodyPosture, Clamps, Command, Controller, ControllerConfig, GaitKind, GaitPattern, Levelling, Limits, Mat3, State, Twist};
 use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -204,10 +204,11 @@ impl PyController {
     /// robot; correction none | paper | holonomic | rolling; gait tripod | ripple | wave
     /// (duty None: the gait's default); rate Hz; cycle_time s; step_height m; stance_height m
     /// (the COG standing); footholds (n_legs, 3) m, the nominal feet in H on z = 0; limits: a
-    /// dict of `Limits` fields to override (names as `limits` gives them).
+    /// dict of `Limits` fields to override (names as `limits` gives them); level: the core's
+    /// levelling law on the measured attitude (`Levelling::on()`, its default gains).
     #[new]
     #[allow(clippy::too_many_arguments)]
-    #[pyo3(signature = (robot, correction, gait, duty, rate, cycle_time, step_height, stance_height, footholds, limits=None))]
+    #[pyo3(signature = (robot, correction, gait, duty, rate, cycle_time, step_height, stance_height, footholds, limits=None, level=false))]
     fn new(
         robot: &PyRobot,
         correction: &str,
@@ -219,6 +220,7 @@ impl PyController {
         stance_height: f64,
         footholds: PyReadonlyArray2<'_, f64>,
         limits: Option<&Bound<'_, PyDict>>,
+        level: bool,
     ) -> PyResult<Self> {
         let names = &robot.leg_names;
         let core = robot.inner;
@@ -250,6 +252,9 @@ impl PyController {
                 }
                 *slot = v;
             }
+        }
+        if level {
+            config.levelling = Levelling::on();
         }
         let inner = Controller::new(&config).map_err(|e| to_py(e, names))?;
         let mut gaits = [None; 3];
