@@ -90,12 +90,17 @@ def violation_of(action: str, exc: BaseException) -> Violation:
                      "".join(traceback.format_exception(exc))[-1500:])
 
 
+# a number printed with numpy's repr, `np.float64(-1.0)`, reads as code, not as a value
+_NUMPY_REPR = re.compile(r"\bnp\.(float|int|uint|bool)\w*\(")
+
+
 def clean_refusal_violation(action: str, exc: hexapose.HexaposeError,
                             label: str | None = None) -> Violation | None:
     """None if `exc` is a clean refusal: a non-empty message on one line, starting with
-    `label: ` (the file's name) when given."""
+    `label: ` (the file's name) when given, its numbers printed as numbers (no `np.float64(`)."""
     message = str(exc)
-    ok = bool(message.strip()) and "\n" not in message and (label is None or message.startswith(f"{label}: "))
+    ok = bool(message.strip()) and "\n" not in message and (label is None or message.startswith(f"{label}: ")) \
+        and not _NUMPY_REPR.search(message)
     return None if ok else Violation(action, "unclean refusal", type(exc).__name__,
                                      _innermost_hexapose_frame(exc), repr(message))
 
@@ -149,7 +154,7 @@ def cli_violation(argv: Sequence[str], status: int | None, out: str, err: str,
     if status == 0:
         return None
     if status == 2 and err.startswith("hexapose: error: ") and err.count("\n") == 1 \
-            and err.endswith("\n") and len(err) > len("hexapose: error: ") + 5:
+            and err.endswith("\n") and len(err) > len("hexapose: error: ") + 5 and not _NUMPY_REPR.search(err):
         return None
     if status is not None and status < 0:
         return Violation(action, "signal", signal.Signals(-status).name, text=err[-1500:])

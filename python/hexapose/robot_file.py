@@ -467,7 +467,7 @@ def _parse_legs(v: _Validator, doc: dict[str, Any], foot: FootSpec) -> tuple[Leg
             jk = f"{k}.{joint}_limits_deg"
             lo, hi = v.angles(t, jk, 2)
             if not lo < hi:
-                v.fail(jk, f"[min, max] must have min < max, got [{lo!r}, {hi!r}]")
+                v.fail(jk, f"[min, max] must have min < max, got [{float(lo)!r}, {float(hi)!r}]")
             limits_deg[row] = (lo, hi)
 
         legs.append(LegSpec(
@@ -488,7 +488,7 @@ def _parse_stance(v: _Validator, t: dict[str, Any], leg_names: tuple[str, ...]) 
            required={"body_position", "body_attitude_deg", "attitude_convention", "footholds"})
     p_WB = v.vector(t, "stance.body_position", 3, bound=WORLD_MAX_M)
     if not p_WB[2] > 0.0:
-        v.fail("stance.body_position[2]", f"the body must stand above the ground z = 0, got {p_WB[2]!r} m")
+        v.fail("stance.body_position[2]", f"the body must stand above the ground z = 0, got {float(p_WB[2])!r} m")
     attitude_deg = v.angles(t, "stance.body_attitude_deg", 3)
     convention = v.choice(t, "stance.attitude_convention", ATTITUDE_CONVENTIONS)
 
@@ -498,7 +498,7 @@ def _parse_stance(v: _Validator, t: dict[str, Any], leg_names: tuple[str, ...]) 
     for n, p in zip(leg_names, p_WF):
         if abs(p[2]) > _ON_GROUND_TOLERANCE_M:
             v.fail(f"stance.footholds.{n}[2]",
-                   f"a stance foothold is on the ground z = 0 (the simulation's and walking's), got {p[2]!r} m")
+                   f"a stance foothold is on the ground z = 0 (the simulation's and walking's), got {float(p[2])!r} m")
 
     return StanceSpec(
         body_position=_frozen(p_WB),
