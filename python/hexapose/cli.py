@@ -323,6 +323,18 @@ def build_parser() -> argparse.ArgumentParser:
     drive_cmd.add_argument("--watchdog-ms", type=_positive_float, metavar="MS", default=200.0,
                            help="stop when a tick is this late, or the servo link or the sensor "
                                 "is silent this long (default %(default)g)")
+    drive_cmd.add_argument("--sim-time", action="store_true",
+                           help="the simulated robot on the controller's clock, not the wall clock: "
+                                "one control period of physics a tick, as fast as the machine goes, "
+                                "a closed-loop run repeats to the bit (needs --commands or --duration)")
+    drive_cmd.add_argument("--slope-deg", type=_non_negative_float, metavar="DEG", default=0.0,
+                           help="simulated ground: a ramp rising along +x at this slope (default flat)")
+    drive_cmd.add_argument("--ramp-start", type=_finite_float, metavar="M", default=0.0,
+                           help="x where the ramp leaves the flat ground, m (default %(default)g)")
+    drive_cmd.add_argument("--ledge-height", type=_non_negative_float, metavar="M", default=0.0,
+                           help="simulated ground: a step up of this height (default none)")
+    drive_cmd.add_argument("--ledge-start", type=_finite_float, metavar="M", default=0.0,
+                           help="x of the step's edge, m (default %(default)g)")
     drive_cmd.add_argument("--out", metavar="DIR", type=pathlib.Path, help="run folder")
     drive_cmd.add_argument("--no-status", dest="status", action="store_false",
                            help="no live status line")
@@ -663,7 +675,10 @@ def _cmd_drive(args: argparse.Namespace) -> int:
     controller = Controller(robot, correction=args.correction, gait=args.gait, rate=args.rate,
                             level=args.level, cycle_time=args.cycle_time,
                             step_height=args.step_height, limits=limits or None)
-    settings = DriveSettings(duration=args.duration, watchdog_s=args.watchdog_ms / 1e3)
+    if args.sim_time and script is None:
+        raise CliError("--sim-time needs --commands FILE (the keyboard runs on the wall clock)")
+    settings = DriveSettings(duration=args.duration, watchdog_s=args.watchdog_ms / 1e3,
+                             sim_time=args.sim_time)
     if args.out is not None:
         out = args.out
     else:
@@ -682,13 +697,22 @@ def _cmd_drive(args: argparse.Namespace) -> int:
                                    watchdog_s=args.watchdog_ms / 1e3, on_stop=args.on_stop,
                                    start_tolerance_deg=args.start_tolerance_deg,
                                    default_calibration=args.default_calibration)
+        if args.sim_time or args.slope_deg or args.ledge_height:
+            raise CliError("--sim-time, --slope-deg and --ledge-height are for the simulated robot, "
+                           "not with --servo-port")
         body = HardwareBody(robot, run_settings, args.rate, out)
     else:
         if args.imu_port is not None or args.servo is not None:
             raise CliError("--servo, --imu-port and the other real-robot options go with --servo-port")
         from .drive import SimBody
+        from .sim.ground import GroundSettings
 
-        body = SimBody(robot)
+        try:
+            ground = GroundSettings(slope=math.radians(args.slope_deg), ramp_start=args.ramp_start,
+                                    step_height=args.ledge_height, step_start=args.ledge_start)
+        except ValueError as exc:
+            raise CliError(f"--slope-deg/--ledge-height: {exc}") from None
+        body = SimBody(robot, ground=ground)
     status_out = sys.stderr
     status = None
     if args.status and status_out.isatty():
@@ -711,9 +735,25 @@ def _cmd_drive(args: argparse.Namespace) -> int:
         source = (Teleop(TeleopSettings(speed=(float(lim["max_forward"]), float(lim["max_sideways"]),
                                                float(lim["max_turn"]))),
                          height=float(robot.stance_pose.position[2])), KeySource(fd))
+    bar = None
+    progress = None
+    if args.sim_time:
+        from .experiment.runner import _progress_bar
+
+        status = None  # the bar instead: simulated time runs faster than a status line is read
+        bar = _progress_bar(args.status)
+        task = bar.add_task("simulating", total=None)
+
+        def progress(k: int, n: int) -> None:
+            bar.update(task, completed=k + 1, total=n)
     try:
-        result = drive(controller, body, source, settings, out, status=status, echo=print)
+        if bar is not None:
+            bar.start()
+        result = drive(controller, body, source, settings, out, status=status, echo=print,
+                       progress=progress)
     finally:
+        if bar is not None:
+            bar.stop()
         if restore is not None:
             restore()
         if status is not None:

@@ -6,8 +6,10 @@ raises `run._Stop` on a fault its watchdog sees), and gives the last measured at
 (`attitude`, or None). On any stop the loop calls `stop(code)`: no further target is sent, and
 a body that can switches torque off when asked to.
 
-- `SimBody`: MuJoCo in this process (`sim.SimRobot`, the virtual robot's real-time physics),
-  stepped to the wall clock at each tick; the attitude is the simulated body's own.
+- `SimBody`: MuJoCo in this process (`sim.SimRobot`, the virtual robot's real-time physics, on
+  the flat ground or the `sim.ground` given), stepped to the clock the loop gives at each tick
+  (the wall clock, or with `DriveSettings.sim_time` the controller's own: one control period a
+  tick); the attitude is the simulated body's own, and `feet()` reads each foot's load.
 - `HardwareBody`: the servo bus and the attitude sensor over the serial links, with
   `hardware.run`'s pieces: the calibration and its per-command checks (device limits, joint
   speed), the link budget, the startup (ping, present position against the first targets,
@@ -18,7 +20,7 @@ from __future__ import annotations
 
 import math
 import time
-from typing import Any, Protocol
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
@@ -29,6 +31,9 @@ from ..hardware import CommandCheckError
 from ..hardware import run as _run
 from ..hardware.link import LinkError, SerialLink
 from ..hardware.log import CsvLog, EventLog
+
+if TYPE_CHECKING:  # the simulation (mujoco) is imported only when a SimBody is made
+    from ..sim.ground import GroundSettings
 
 __all__ = ["Body", "SimBody", "HardwareBody"]
 
@@ -50,21 +55,56 @@ class SimBody:
 
     name = "sim"
 
-    def __init__(self, robot: Robot, settle_s: float = 0.3) -> None:
+    def __init__(self, robot: Robot, settle_s: float = 0.3, ground: "GroundSettings | None" = None) -> None:
+        import dataclasses
+
         from ..hardware.virtual import REALTIME_SIM
         from ..sim.robot import SimRobot
 
         self.robot = robot
-        self.sim = SimRobot(robot.spec, REALTIME_SIM)
+        sim = REALTIME_SIM if ground is None else dataclasses.replace(REALTIME_SIM, ground=ground)
+        self.sim = SimRobot(robot.spec, sim)
         self.settle_s = settle_s
         self._wall0 = 0.0
         self._sim0 = 0.0
         self.steps = 0
         self.max_catchup = 0
+        self.start_pose()  # a start the ground cannot hold is refused here, before anything runs
+
+    def start_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """The body's start (p_WB, R_WB) in the simulation's world: the stance, on the ground
+        under its feet. On a ramp whose bend is behind every foot the stance is turned rigidly
+        about the bend (nose up), on a step ahead of every foot's edge it is raised; a stance
+        whose feet are on different pieces of the ground (across the bend or the edge) is
+        refused, as the controller's ground is one plane under its feet."""
+        stance = self.robot.stance_pose
+        p_WB, R_WB = stance.position.copy(), stance.rotation.copy()
+        g = self.sim.settings.ground
+        x_feet = self.robot.stance_footholds[:, 0]
+        lo, hi = float(x_feet.min()), float(x_feet.max())
+        if g.slope > 0.0 and hi > g.ramp_start:
+            if lo <= g.ramp_start:
+                raise HexaposeError(f"the stance's feet (x {lo:+.3f} to {hi:+.3f} m) are across the ramp's "
+                                    f"bend at x = {g.ramp_start:g} m: start the ramp ahead of them "
+                                    f"(ramp_start > {hi:.3f}) or behind them (< {lo:.3f})")
+            c, s = math.cos(g.slope), math.sin(g.slope)
+            R_y = np.array([[c, 0.0, -s], [0.0, 1.0, 0.0], [s, 0.0, c]])  # nose up by the slope
+            bend = np.array([g.ramp_start, 0.0, 0.0])
+            p_WB, R_WB = bend + R_y @ (p_WB - bend), R_y @ R_WB
+            x_feet = bend[0] + c * (x_feet - bend[0])
+            lo, hi = float(x_feet.min()), float(x_feet.max())
+        if g.step_height > 0.0 and hi >= g.step_start:
+            if lo < g.step_start or g.slope > 0.0:
+                raise HexaposeError(f"the stance's feet (x {lo:+.3f} to {hi:+.3f} m) are not all on one "
+                                    f"piece of the ground (the step's edge at x = {g.step_start:g} m"
+                                    f"{', a ramp' if g.slope > 0.0 else ''}): put the edge ahead of them "
+                                    f"(step_start > {hi:.3f})")
+            p_WB = p_WB + np.array([0.0, 0.0, g.step_height])
+        return p_WB, R_WB
 
     def start(self, q0: np.ndarray, events: EventLog, t0: float) -> None:
-        stance = self.robot.stance_pose
-        self.sim.reset(q0, stance.position, stance.rotation)
+        p_WB, R_WB = self.start_pose()
+        self.sim.reset(q0, p_WB, R_WB)
         self.sim.settle(self.settle_s)  # the feet take the weight before the clock starts
         self.start_position = self.sim.body_position().copy()
         self._wall0 = t0
@@ -77,7 +117,9 @@ class SimBody:
 
     def advance(self, now: float) -> None:
         dt = self.sim.timestep
-        due = int((now - self._wall0) / dt) - int(round((self.sim.time - self._sim0) / dt))
+        # (+1e-9: a clock that is a whole number of physics steps, the simulated one, is not
+        # floored one step short by round-off)
+        due = int((now - self._wall0) / dt + 1e-9) - int(round((self.sim.time - self._sim0) / dt))
         if due > 0:
             self.sim.step(due)
             self.steps += due
@@ -89,6 +131,12 @@ class SimBody:
 
     def position(self) -> np.ndarray:
         return self.sim.body_position()
+
+    def feet(self) -> tuple[np.ndarray, np.ndarray]:
+        """Each foot's load along the ground's normal (n_legs,) N, and its contact point's x
+        in the simulation's world (n_legs,) m, NaN off the ground; of the last physics step."""
+        c = self.sim.foot_contacts()
+        return c.normal_force.copy(), c.p_WA[:, 0].copy()
 
     def stop(self, code: str) -> str:
         return "hold (the simulated servos keep the last target)"

@@ -22,6 +22,14 @@ it ends, the body is stopped (`Body.stop`: hold, or torque off), and the run fol
                  achieved, late ticks, send-time jitter, clamps counted by name, the body's
                  summary; robot.toml: the robot file
 
+With `DriveSettings.sim_time` (`hexapose drive --sim-time`, the simulated robot only) the
+clock is the controller's own instead of the wall clock: no tick waits or is late, and after
+each tick's send the body is advanced by exactly one control period, so a closed-loop run
+(levelling on the simulated attitude) repeats to the bit and runs as fast as the machine can.
+With a simulated body the loop also writes feet.csv: k, t_s, each foot's load along the ground's
+normal (N) and its contact point's x (m, empty off the ground) after the tick's physics, and
+whether the controller has it in stance.
+
 This loop is written to be `hardware.run`'s too: it uses run's deadline sleep, stop signals and
 jitter summary, and a `Body` is what run's bus and sensor reader become (`bodies.HardwareBody`
 already is them); moving run's streaming of a planned trajectory onto it is a later step.
@@ -52,7 +60,7 @@ __all__ = ["DriveSettings", "DriveResult", "drive", "STOP_CODES", "DRIVE_FILES"]
 STOP_CODES = ("completed", "quit", "interrupted", "overrun", "servo_silent", "sensor_silent",
               "servo_error", "servo_link_error", "sensor_link_error", "servo_missing",
               "not_at_start", "failed")
-DRIVE_FILES = ("run.json", "commands.csv", "joints.csv", "state.csv", "attitude.csv",
+DRIVE_FILES = ("run.json", "commands.csv", "joints.csv", "state.csv", "attitude.csv", "feet.csv",
                "events.jsonl", "robot.toml", "servo.csv", "imu.csv")
 
 
@@ -63,6 +71,9 @@ class DriveSettings:
     watchdog_s: float = 0.2
     """a tick later than this stops the drive (`overrun`)"""
     status_every_s: float = 0.1
+    sim_time: bool = False
+    """the controller's clock instead of the wall clock (module doc); needs a body that can be
+    stepped (the simulated one) and a duration or a script"""
 
     def __post_init__(self) -> None:
         if self.duration is not None and not (math.isfinite(self.duration) and self.duration > 0):
@@ -91,20 +102,35 @@ def _status_line(t: float, state: Any, clamped: list[str]) -> str:
 def drive(controller: Controller, body: Body, source: "CommandScript | tuple[Teleop, KeySource]",
           settings: DriveSettings, out: pathlib.Path,
           status: Callable[[str], None] | None = None,
-          echo: Callable[[str], None] | None = None) -> DriveResult:
-    """Drive `body` with `controller` from `source` (a script, or keyboard teleop) in real time;
-    writes the run folder `out` (module doc). `status(line)` draws the live status line."""
+          echo: Callable[[str], None] | None = None,
+          progress: Callable[[int, int], None] | None = None) -> DriveResult:
+    """Drive `body` with `controller` from `source` (a script, or keyboard teleop) in real time
+    or simulated time (`settings.sim_time`); writes the run folder `out` (module doc).
+    `status(line)` draws the live status line; `progress(k, n_ticks)` is told how far a run of
+    known length is, at the status line's rate."""
+    if settings.sim_time:
+        if not hasattr(body, "feet"):
+            raise HexaposeError("simulated time needs the simulated robot (not a real one)")
+        if settings.duration is None and not isinstance(source, CommandScript):
+            raise HexaposeError("simulated time needs --commands or --duration (the keyboard runs "
+                                "on the wall clock)")
     with _run._StopSignals() as signals:
-        return _drive(controller, body, source, settings, out, status, echo, signals)
+        return _drive(controller, body, source, settings, out, status, echo, signals, progress)
 
 
 def _drive(controller: Controller, body: Body, source: Any, settings: DriveSettings,
            out: pathlib.Path, status: Callable[[str], None] | None,
-           echo: Callable[[str], None] | None, signals: Any) -> DriveResult:
+           echo: Callable[[str], None] | None, signals: Any,
+           progress: Callable[[int, int], None] | None = None) -> DriveResult:
     say = echo if echo is not None else (lambda _m: None)
     robot = controller.robot
     rate = controller.rate
     period = 1.0 / rate
+    sim_time = settings.sim_time
+    wall = time.perf_counter
+    # the loop's clock: the wall clock, or (sim_time) the controller's, which the loop sets
+    virtual = [0.0]
+    clock: Callable[[], float] = (lambda: virtual[0]) if sim_time else wall
     script = source if isinstance(source, CommandScript) else None
     teleop, keys = (None, None) if script is not None else source
     duration = settings.duration
@@ -123,6 +149,11 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
                                            "heading_rad", "forward_m_s", "sideways_m_s", "turn_rad_s",
                                            "margin_m", "clamped"])
     has_position = hasattr(body, "position")
+    has_feet = hasattr(body, "feet")
+    legs = robot.leg_names
+    feet_log = CsvLog(out / "feet.csv", ["k", "t_s", *(f"{n}.load_N" for n in legs),
+                                         *(f"{n}.contact_x_m" for n in legs),
+                                         *(f"{n}.stance" for n in legs)]) if has_feet else None
     attitude_log = CsvLog(out / "attitude.csv", ["k", "t_s", "heading_deg", "roll_deg", "pitch_deg",
                                                  *(("x_m", "y_m", "z_m") if has_position else ())])
     events.write({"event": "start", "body": body.name, "rate_Hz": rate, "duration_s": duration,
@@ -133,18 +164,21 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
     clamp_counts = {name: 0 for name in CLAMP_NAMES}
     k = 0
     n_sent = 0  # ticks whose targets were handed to the body
-    t0 = time.perf_counter()
+    t0 = clock()
+    wall0 = wall()
     stop: _run._Stop | None = None
     pending: BaseException | None = None
     action = "none"
     last_command = None
     try:
-        body.start(controller.state.joints, events, time.perf_counter())
+        body.start(controller.state.joints, events, clock())
         signals.check()
-        t0 = time.perf_counter() + period
+        t0 = clock() + (0.0 if sim_time else period)
+        wall0 = wall()
         events.write({"event": "driving", "wall_time": time.time()})
         say(f"driving the {body.name} robot at {rate:g} Hz"
             + (f" for {duration:g} s" if duration is not None else "")
+            + (" in simulated time" if sim_time else "")
             + ("" if script else ": w/s a/d q/e move, r/f height, arrows or i/k/j/l tilt, u/o yaw, "
                "space stops, x quits"))
         next_status = 0.0
@@ -153,7 +187,10 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
                 stop = _run._Stop("completed", "completed")
                 break
             deadline = t0 + k * period
-            _run._sleep_until(deadline)
+            if sim_time:
+                virtual[0] = deadline
+            else:
+                _run._sleep_until(deadline)
             signals.check()
             t = k * period
             if script is not None:
@@ -167,7 +204,7 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
                 command = teleop.command(t, period)
             attitude = body.attitude()
             q = controller.step(command, attitude if controller.level else None)
-            sent = time.perf_counter()
+            sent = clock()
             if sent - deadline > settings.watchdog_s:
                 # checked before the send: a target this late is not the controller's any more
                 raise _run._Stop("overrun", f"tick {k} at t = {t:.3f} s was {(sent - deadline) * 1e3:.0f} ms "
@@ -195,9 +232,18 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
                 e = np.degrees(Pose(np.zeros(3), attitude).euler("paper"))
                 extra = body.position().tolist() if has_position else []  # type: ignore[attr-defined]
                 attitude_log.row([k, t, float(e[0]), float(e[1]), float(e[2]), *extra])
-            body.advance(time.perf_counter())
-            if status is not None and t >= next_status:
-                status(_status_line(t, state, clamped))
+            if sim_time:
+                virtual[0] = deadline + period  # the body runs one control period on this target
+            body.advance(clock())
+            if feet_log is not None:
+                load, contact_x = body.feet()  # type: ignore[attr-defined]
+                feet_log.row([k, t, *load.tolist(), *("" if math.isnan(x) else x for x in contact_x),
+                              *(int(b) for b in state.in_stance)])
+            if t >= next_status:
+                if status is not None:
+                    status(_status_line(t, state, clamped))
+                if progress is not None and n_ticks is not None:
+                    progress(k, n_ticks)
                 next_status = t + settings.status_every_s
             k += 1
     except _run._Stop as s:
@@ -211,7 +257,7 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
         stop = _run._Stop("failed", f"stopped by {type(exc).__name__}")
         pending = exc
     finally:
-        t_stop = time.perf_counter() - t0
+        t_stop = wall() - wall0
         if stop is None:  # pragma: no cover
             stop = _run._Stop("failed", "stopped by an exception the drive could not handle")
         try:
@@ -226,8 +272,9 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
         except Exception as exc:  # noqa: BLE001 - the folder stands without it
             body_summary = {"error": str(exc)}
         body.close()
-        for f in (commands_log, joints_log, state_log, attitude_log, events):
-            f.close()
+        for f in (commands_log, joints_log, state_log, attitude_log, feet_log, events):
+            if f is not None:
+                f.close()
     late = np.asarray(lateness)
     state = controller.state
     p = state.pose.position
@@ -242,6 +289,7 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
         "control_rate_Hz": rate,
         "ticks": n_sent,
         "ticks_definition": "control steps whose joint targets were handed to the body",
+        "clock": "simulated" if sim_time else "wall",
         "controller_time_s": n_sent * period,
         "wall_time_s": t_stop,
         "step_rate_Hz": n_sent / t_stop if t_stop > 0 else None,
