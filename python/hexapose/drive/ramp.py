@@ -1,0 +1,287 @@
+"""The walk from flat ground onto a ramp, closed loop in simulated time (issue 11, item 6).
+
+The controller walks forward from flat ground onto the simulated ramp (`sim/ground.py`) with
+`hexapose drive`'s loop on the controller's clock (`DriveSettings.sim_time`): the simulated
+body's true attitude is fed back to the levelling law each tick. The controller plans every
+foothold on its own W plane, which on flat ground is the ground; it knows the ground only as
+the tilt the levelling finds. What each run measures, from its run folder:
+
+- roll and pitch of the body against gravity (the simulation's truth, attitude.csv) against
+  time from the moment the first foot loads the ramp (feet.csv: a stance foot with load whose
+  contact point is past the bend); the time after which both stay within `LEVEL_TOL_DEG` to
+  the end of the walk, and the largest tilt from 2 s after that moment on;
+- the feet's loads in stance (the controller's stance flags): the least load away from the
+  ends of a stance (`EDGE_S` either side: lift-off and touchdown pass through zero), and the
+  longest stretch of stance with less than `UNLOADED_N`, which leg and when;
+- the feet in the air with load (early touchdowns on ground higher than W's plane, or a foot
+  dragged), per leg, in s;
+- heading drift per metre: the true heading's change over the walk over the distance walked
+  (deg/m), and the sideways drift per metre walked (mm/m);
+- the clamps the controller reported (run.json).
+
+`python -m hexapose.drive.ramp --out DIR [--figure PNG]` runs the four runs of the report
+(`none` and `rolling`, levelling on and off) and prints the table docs/controller.md holds.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+import pathlib
+from dataclasses import asdict, dataclass
+from typing import Any
+
+import numpy as np
+
+from ..controller import Controller
+from ..robot import Robot
+from .loop import DriveSettings, drive
+from .script import CommandScript, ScriptEntry
+
+__all__ = ["RampWalk", "RampMetrics", "ramp_script", "run_ramp", "analyse", "main",
+           "LEVEL_TOL_DEG", "UNLOADED_N", "EDGE_S"]
+
+LEVEL_TOL_DEG = 0.5
+UNLOADED_N = 1.0
+"""N: a stance foot with less than this has lost its load (the paper hexapod's feet carry
+about 4.6 N each standing)."""
+EDGE_S = 0.05
+"""s: the ends of a stance left out of its least load (the load passes through zero there)."""
+
+
+@dataclass(frozen=True)
+class RampWalk:
+    """One walk: the ground, the command and the controller's settings."""
+
+    correction: str = "rolling"
+    level: bool = True
+    slope_deg: float = 10.0
+    ramp_start: float = 0.35
+    """m: 8 cm ahead of the front feet of the paper's hexapod at the stance"""
+    speed: float = 0.05
+    start_s: float = 0.5
+    """s standing before the walk"""
+    walk_s: float = 20.0
+    """s of walking: 1 m at 0.05 m/s, the whole robot onto the ramp"""
+    stand_s: float = 3.0
+    """s standing after the walk"""
+    rate: float = 200.0
+
+    @property
+    def duration(self) -> float:
+        return self.start_s + self.walk_s + self.stand_s
+
+
+@dataclass(frozen=True)
+class RampMetrics:
+    completed: bool
+    t_on_ramp_s: float | None
+    """s (drive time): the first foot loaded past the bend"""
+    first_leg: str | None
+    time_to_level_s: float | None
+    """s after t_on_ramp_s after which roll and pitch stay within LEVEL_TOL_DEG to the walk's end
+    (None: never)"""
+    max_tilt_after_2s_deg: float | None
+    """largest of |roll|, |pitch| from t_on_ramp_s + 2 s to the walk's end"""
+    tilt_end_deg: tuple[float, float]
+    """(roll, pitch) at the end of the walk"""
+    min_stance_load_N: float
+    min_stance_load_leg: str
+    min_stance_load_t_s: float
+    longest_unloaded_s: float
+    longest_unloaded_leg: str
+    longest_unloaded_t_s: float
+    """s: when that stretch began"""
+    swing_loaded_s: dict[str, float]
+    """per leg, s of swing with load above UNLOADED_N"""
+    walked_m: float
+    heading_drift_deg_per_m: float
+    sideways_drift_mm_per_m: float
+    climbed_m: float
+    clamps: dict[str, int]
+
+
+def ramp_script(walk: RampWalk) -> CommandScript:
+    still = ScriptEntry(0.0, (0.0, 0.0, 0.0), None, None, None, None, None, None)
+    go = ScriptEntry(walk.start_s, (walk.speed, 0.0, 0.0), None, None, None, None, None, None)
+    stop = ScriptEntry(walk.start_s + walk.walk_s, (0.0, 0.0, 0.0), None, None, None, None, None, None)
+    return CommandScript([still, go, stop], source="ramp walk")
+
+
+def run_ramp(robot: Robot, walk: RampWalk, out: pathlib.Path) -> RampMetrics:
+    """Run `walk` into the run folder `out` and measure it (module doc)."""
+    from ..sim.ground import GroundSettings
+    from .bodies import SimBody
+
+    ground = GroundSettings(slope=math.radians(walk.slope_deg), ramp_start=walk.ramp_start)
+    controller = Controller(robot, correction=walk.correction, rate=walk.rate, level=walk.level)
+    body = SimBody(robot, ground=ground)
+    result = drive(controller, body, ramp_script(walk),
+                   DriveSettings(duration=walk.duration, sim_time=True), out)
+    metrics = analyse(out, walk, completed=result.code == "completed")
+    (out / "ramp.json").write_text(json.dumps({"walk": asdict(walk), "metrics": asdict(metrics)},
+                                              indent=2) + "\n", encoding="utf-8")
+    return metrics
+
+
+def _columns(path: pathlib.Path) -> dict[str, np.ndarray]:
+    with path.open(newline="") as f:
+        rows = list(csv.reader(f))
+    head, body = rows[0], rows[1:]
+    return {name: np.array([float(r[i]) if r[i] != "" else math.nan for r in body])
+            for i, name in enumerate(head)}
+
+
+def _runs(mask: np.ndarray) -> list[tuple[int, int]]:
+    """(start, end) index ranges (end exclusive) where mask is true."""
+    m = np.concatenate([[False], mask, [False]]).astype(np.int8)
+    d = np.diff(m)
+    return list(zip(np.flatnonzero(d == 1), np.flatnonzero(d == -1)))
+
+
+def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True) -> RampMetrics:
+    """The measures of the module doc, from the run folder `out`."""
+    att = _columns(out / "attitude.csv")
+    feet = _columns(out / "feet.csv")
+    run = json.loads((out / "run.json").read_text())
+    legs = [n[:-len(".load_N")] for n in feet if n.endswith(".load_N")]
+    t = feet["t_s"]
+    dt = 1.0 / walk.rate
+    load = np.stack([feet[f"{n}.load_N"] for n in legs], axis=1)
+    x = np.stack([feet[f"{n}.contact_x_m"] for n in legs], axis=1)
+    stance = np.stack([feet[f"{n}.stance"] for n in legs], axis=1) > 0.5
+    # attitude.csv is the attitude measured before each tick's step: the same ticks
+    roll, pitch = att["roll_deg"], att["pitch_deg"]
+    walk_end = walk.start_s + walk.walk_s
+    on_ramp = stance & (load > UNLOADED_N) & (x > walk.ramp_start + 1e-3)
+    hits = np.flatnonzero(on_ramp.any(axis=1))
+    t_ramp = first_leg = time_to_level = max_after = None
+    if hits.size:
+        k0 = int(hits[0])
+        t_ramp = float(t[k0])
+        first_leg = legs[int(np.flatnonzero(on_ramp[k0])[0])]
+        during = (t >= t_ramp) & (t <= walk_end)
+        off = during & ((np.abs(roll) > LEVEL_TOL_DEG) | (np.abs(pitch) > LEVEL_TOL_DEG))
+        if not off[during].any():
+            time_to_level = 0.0
+        elif not off[np.flatnonzero(during)[-1]]:
+            time_to_level = float(t[np.flatnonzero(off)[-1]] + dt - t_ramp)
+        late = (t >= t_ramp + 2.0) & (t <= walk_end)
+        if late.any():
+            max_after = float(max(np.abs(roll[late]).max(), np.abs(pitch[late]).max()))
+    k_end = int(np.searchsorted(t, walk_end))
+    k_end = min(k_end, len(t) - 1)
+    # least load away from the ends of each stance; longest unloaded stretch in stance
+    edge = int(round(EDGE_S / dt))
+    best = (math.inf, legs[0], 0.0)
+    longest = (0.0, legs[0], 0.0)
+    swing_loaded: dict[str, float] = {}
+    for j, n in enumerate(legs):
+        for a, b in _runs(stance[:, j]):
+            if b - a > 2 * edge:
+                i = a + edge + int(np.argmin(load[a + edge:b - edge, j]))
+                if load[i, j] < best[0]:
+                    best = (float(load[i, j]), n, float(t[i]))
+            for c, d in _runs(load[a:b, j] < UNLOADED_N):
+                if (d - c) * dt > longest[0]:
+                    longest = ((d - c) * dt, n, float(t[a + c]))
+        swing_loaded[n] = float(np.sum(~stance[:, j] & (load[:, j] > UNLOADED_N)) * dt)
+    # drift over the walk (from its start to its end), from the truth
+    k_go = int(np.searchsorted(t, walk.start_s))
+    p = np.stack([att["x_m"], att["y_m"], att["z_m"]], axis=1)
+    walked = float(np.sum(np.linalg.norm(np.diff(p[k_go:k_end + 1, :2], axis=0), axis=1)))
+    heading = np.unwrap(np.radians(att["heading_deg"]))
+    drift = math.degrees(heading[k_end] - heading[k_go]) / walked if walked > 0 else math.nan
+    sideways = 1e3 * (p[k_end, 1] - p[k_go, 1]) / walked if walked > 0 else math.nan
+    return RampMetrics(
+        completed=completed, t_on_ramp_s=t_ramp, first_leg=first_leg, time_to_level_s=time_to_level,
+        max_tilt_after_2s_deg=max_after, tilt_end_deg=(float(roll[k_end]), float(pitch[k_end])),
+        min_stance_load_N=best[0], min_stance_load_leg=best[1], min_stance_load_t_s=best[2],
+        longest_unloaded_s=longest[0], longest_unloaded_leg=longest[1], longest_unloaded_t_s=longest[2],
+        swing_loaded_s=swing_loaded, walked_m=walked, heading_drift_deg_per_m=drift,
+        sideways_drift_mm_per_m=sideways, climbed_m=float(p[k_end, 2] - p[k_go, 2]),
+        clamps=dict(run.get("clamps", {})))
+
+
+def _fmt(x: float | None, spec: str) -> str:
+    return "never" if x is None else format(x, spec)
+
+
+def table(results: list[tuple[RampWalk, RampMetrics]]) -> str:
+    lines = ["| correction | levelling | first on ramp | time to 0.5 deg | max tilt from +2 s | "
+             "tilt at end (roll, pitch) | least stance load | longest unloaded stance | "
+             "swing with load | heading drift | sideways drift | climbed | clamps |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for w, m in results:
+        swing = max(m.swing_loaded_s.items(), key=lambda kv: kv[1])
+        clamps = ", ".join(f"{k} {v}" for k, v in sorted(m.clamps.items())) or "none"
+        lines.append(
+            f"| `{w.correction}` | {'on' if w.level else 'off'} | "
+            f"leg {m.first_leg} at {_fmt(m.t_on_ramp_s, '.2f')} s | {_fmt(m.time_to_level_s, '.2f')}"
+            f"{' s' if m.time_to_level_s is not None else ''} | {_fmt(m.max_tilt_after_2s_deg, '.2f')} deg | "
+            f"{m.tilt_end_deg[0]:+.2f}, {m.tilt_end_deg[1]:+.2f} deg | "
+            f"{m.min_stance_load_N:.2f} N (leg {m.min_stance_load_leg}, {m.min_stance_load_t_s:.2f} s) | "
+            f"{m.longest_unloaded_s * 1e3:.0f} ms (leg {m.longest_unloaded_leg}, {m.longest_unloaded_t_s:.2f} s) | "
+            f"{swing[1]:.2f} s (leg {swing[0]}) | {m.heading_drift_deg_per_m:+.3f} deg/m | "
+            f"{m.sideways_drift_mm_per_m:+.1f} mm/m | {m.climbed_m * 1e3:.0f} mm | {clamps} |")
+    return "\n".join(lines)
+
+
+def figure(path: pathlib.Path, results: list[tuple[RampWalk, pathlib.Path, RampMetrics]]) -> None:
+    """Roll and pitch against gravity vs time from the first foot on the ramp, every run."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    for w, out, m in results:
+        att = _columns(out / "attitude.csv")
+        t0 = m.t_on_ramp_s if m.t_on_ramp_s is not None else 0.0
+        style = "-" if w.level else "--"
+        label = f"{w.correction}, levelling {'on' if w.level else 'off'}"
+        for ax, key in zip(axes, ("roll_deg", "pitch_deg")):
+            ax.plot(att["t_s"] - t0, att[key], style, lw=1.0, label=label)
+    for ax, name in zip(axes, ("roll", "pitch (nose up +)")):
+        ax.axhspan(-LEVEL_TOL_DEG, LEVEL_TOL_DEG, color="0.9", zorder=0)
+        ax.axvline(2.0, color="0.5", lw=0.8, ls=":")
+        ax.set_ylabel(f"{name}, deg")
+        ax.grid(True, lw=0.3)
+    axes[0].legend(fontsize=8, loc="upper left")
+    w0 = results[0][0]
+    axes[1].set_xlabel("s from the first foot loaded on the ramp")
+    fig.suptitle(f"Walking at {w0.speed:g} m/s from flat ground onto a {w0.slope_deg:g} deg ramp "
+                 f"(simulated, closed loop); grey: +-{LEVEL_TOL_DEG:g} deg")
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m hexapose.drive.ramp", description=__doc__.splitlines()[0])
+    ap.add_argument("--out", type=pathlib.Path, required=True, help="folder for the four run folders")
+    ap.add_argument("--figure", type=pathlib.Path, help="write the roll/pitch figure here (PNG)")
+    ap.add_argument("--slope-deg", type=float, default=10.0)
+    ap.add_argument("--ramp-start", type=float, default=0.35)
+    args = ap.parse_args(argv)
+    robot = Robot.default()
+    done = []
+    for correction in ("none", "rolling"):
+        for level in (True, False):
+            walk = RampWalk(correction=correction, level=level, slope_deg=args.slope_deg,
+                            ramp_start=args.ramp_start)
+            out = args.out / f"{correction}-level-{'on' if level else 'off'}"
+            m = run_ramp(robot, walk, out)
+            done.append((walk, out, m))
+            print(f"{correction} level {'on' if level else 'off'}: {json.dumps(asdict(m))}", flush=True)
+    print(table([(w, m) for w, _, m in done]))
+    if args.figure is not None:
+        figure(args.figure, done)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
