@@ -85,6 +85,12 @@ class RampMetrics:
     (None: never)"""
     max_tilt_after_2s_deg: float | None
     """largest of |roll|, |pitch| from t_on_ramp_s + 2 s to the walk's end"""
+    max_roll_after_2s_deg: float | None
+    max_pitch_after_2s_deg: float | None
+    t_all_on_ramp_s: float | None
+    """s (drive time): from then on every stance foot with load is past the bend"""
+    max_tilt_all_on_ramp_deg: float | None
+    """largest of |roll|, |pitch| from t_all_on_ramp_s + 2 s to the walk's end"""
     tilt_end_deg: tuple[float, float]
     """(roll, pitch) at the end of the walk"""
     min_stance_load_N: float
@@ -96,6 +102,9 @@ class RampMetrics:
     """s: when that stretch began"""
     swing_loaded_s: dict[str, float]
     """per leg, s of swing with load above UNLOADED_N"""
+    early_touchdowns: dict[str, tuple[int, float]]
+    """per leg: how many swings loaded the foot before their planned touchdown, and the
+    longest lead (s from the first loaded tick to the touchdown)"""
     walked_m: float
     heading_drift_deg_per_m: float
     sideways_drift_mm_per_m: float
@@ -157,7 +166,8 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True) -> RampMe
     walk_end = walk.start_s + walk.walk_s
     on_ramp = stance & (load > UNLOADED_N) & (x > walk.ramp_start + 1e-3)
     hits = np.flatnonzero(on_ramp.any(axis=1))
-    t_ramp = first_leg = time_to_level = max_after = None
+    t_ramp = first_leg = time_to_level = max_after = max_roll = max_pitch = None
+    t_all = max_all = None
     if hits.size:
         k0 = int(hits[0])
         t_ramp = float(t[k0])
@@ -170,7 +180,16 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True) -> RampMe
             time_to_level = float(t[np.flatnonzero(off)[-1]] + dt - t_ramp)
         late = (t >= t_ramp + 2.0) & (t <= walk_end)
         if late.any():
-            max_after = float(max(np.abs(roll[late]).max(), np.abs(pitch[late]).max()))
+            max_roll = float(np.abs(roll[late]).max())
+            max_pitch = float(np.abs(pitch[late]).max())
+            max_after = max(max_roll, max_pitch)
+        on_flat = stance & (load > UNLOADED_N) & ~(x > walk.ramp_start + 1e-3)
+        flat_ticks = np.flatnonzero(on_flat.any(axis=1) & (t <= walk_end))
+        if flat_ticks.size and flat_ticks[-1] + 1 < len(t):
+            t_all = float(t[flat_ticks[-1] + 1])
+            settled = (t >= t_all + 2.0) & (t <= walk_end)
+            if settled.any():
+                max_all = float(max(np.abs(roll[settled]).max(), np.abs(pitch[settled]).max()))
     k_end = int(np.searchsorted(t, walk_end))
     k_end = min(k_end, len(t) - 1)
     # least load away from the ends of each stance; longest unloaded stretch in stance
@@ -178,6 +197,7 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True) -> RampMe
     best = (math.inf, legs[0], 0.0)
     longest = (0.0, legs[0], 0.0)
     swing_loaded: dict[str, float] = {}
+    early: dict[str, tuple[int, float]] = {}
     for j, n in enumerate(legs):
         for a, b in _runs(stance[:, j]):
             if b - a > 2 * edge:
@@ -188,6 +208,16 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True) -> RampMe
                 if (d - c) * dt > longest[0]:
                     longest = ((d - c) * dt, n, float(t[a + c]))
         swing_loaded[n] = float(np.sum(~stance[:, j] & (load[:, j] > UNLOADED_N)) * dt)
+        count, lead = 0, 0.0
+        for a, b in _runs(~stance[:, j]):
+            if b >= len(t):
+                continue  # a swing the run cut off
+            # the swing's loaded ticks after its first half (the lift-off's own are not early)
+            loaded = np.flatnonzero(load[(a + b) // 2:b, j] > UNLOADED_N)
+            if loaded.size:
+                count += 1
+                lead = max(lead, (b - ((a + b) // 2 + int(loaded[0]))) * dt)
+        early[n] = (count, lead)
     # drift over the walk (from its start to its end), from the truth
     k_go = int(np.searchsorted(t, walk.start_s))
     p = np.stack([att["x_m"], att["y_m"], att["z_m"]], axis=1)
@@ -197,10 +227,11 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True) -> RampMe
     sideways = 1e3 * (p[k_end, 1] - p[k_go, 1]) / walked if walked > 0 else math.nan
     return RampMetrics(
         completed=completed, t_on_ramp_s=t_ramp, first_leg=first_leg, time_to_level_s=time_to_level,
-        max_tilt_after_2s_deg=max_after, tilt_end_deg=(float(roll[k_end]), float(pitch[k_end])),
+        max_tilt_after_2s_deg=max_after, max_roll_after_2s_deg=max_roll, max_pitch_after_2s_deg=max_pitch,
+        t_all_on_ramp_s=t_all, max_tilt_all_on_ramp_deg=max_all, tilt_end_deg=(float(roll[k_end]), float(pitch[k_end])),
         min_stance_load_N=best[0], min_stance_load_leg=best[1], min_stance_load_t_s=best[2],
         longest_unloaded_s=longest[0], longest_unloaded_leg=longest[1], longest_unloaded_t_s=longest[2],
-        swing_loaded_s=swing_loaded, walked_m=walked, heading_drift_deg_per_m=drift,
+        swing_loaded_s=swing_loaded, early_touchdowns=early, walked_m=walked, heading_drift_deg_per_m=drift,
         sideways_drift_mm_per_m=sideways, climbed_m=float(p[k_end, 2] - p[k_go, 2]),
         clamps=dict(run.get("clamps", {})))
 
@@ -210,21 +241,23 @@ def _fmt(x: float | None, spec: str) -> str:
 
 
 def table(results: list[tuple[RampWalk, RampMetrics]]) -> str:
-    lines = ["| correction | levelling | first on ramp | time to 0.5 deg | max tilt from +2 s | "
-             "tilt at end (roll, pitch) | least stance load | longest unloaded stance | "
-             "swing with load | heading drift | sideways drift | climbed | clamps |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    lines = ["| correction | levelling | first foot on the ramp | time to within 0.5 deg | "
+             "max roll, pitch from +2 s | all feet on the ramp | max tilt from then +2 s | "
+             "least stance load | longest unloaded stance | early touchdowns | heading drift | "
+             "sideways drift | climbed | clamps |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for w, m in results:
-        swing = max(m.swing_loaded_s.items(), key=lambda kv: kv[1])
+        early = ", ".join(f"{n}: {c} ({lead * 1e3:.0f} ms)" for n, (c, lead) in m.early_touchdowns.items() if c)
         clamps = ", ".join(f"{k} {v}" for k, v in sorted(m.clamps.items())) or "none"
         lines.append(
             f"| `{w.correction}` | {'on' if w.level else 'off'} | "
             f"leg {m.first_leg} at {_fmt(m.t_on_ramp_s, '.2f')} s | {_fmt(m.time_to_level_s, '.2f')}"
-            f"{' s' if m.time_to_level_s is not None else ''} | {_fmt(m.max_tilt_after_2s_deg, '.2f')} deg | "
-            f"{m.tilt_end_deg[0]:+.2f}, {m.tilt_end_deg[1]:+.2f} deg | "
+            f"{' s' if m.time_to_level_s is not None else ''} | {_fmt(m.max_roll_after_2s_deg, '.2f')}, "
+            f"{_fmt(m.max_pitch_after_2s_deg, '.2f')} deg | {_fmt(m.t_all_on_ramp_s, '.2f')} s | "
+            f"{_fmt(m.max_tilt_all_on_ramp_deg, '.2f')} deg | "
             f"{m.min_stance_load_N:.2f} N (leg {m.min_stance_load_leg}, {m.min_stance_load_t_s:.2f} s) | "
             f"{m.longest_unloaded_s * 1e3:.0f} ms (leg {m.longest_unloaded_leg}, {m.longest_unloaded_t_s:.2f} s) | "
-            f"{swing[1]:.2f} s (leg {swing[0]}) | {m.heading_drift_deg_per_m:+.3f} deg/m | "
+            f"{early or 'none'} | {m.heading_drift_deg_per_m:+.3f} deg/m | "
             f"{m.sideways_drift_mm_per_m:+.1f} mm/m | {m.climbed_m * 1e3:.0f} mm | {clamps} |")
     return "\n".join(lines)
 

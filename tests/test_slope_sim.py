@@ -1,0 +1,124 @@
+"""Levelling closed through the simulated robot on ground that is not flat, in simulated time
+(`hexapose drive --sim-time`, drive/ramp.py; issue 11, items 6 and 8)."""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+
+import numpy as np
+import pytest
+
+from hexapose import Robot
+from hexapose.cli import main
+from hexapose.controller import Controller
+from hexapose.drive import SimBody
+from hexapose.drive.loop import DriveSettings, drive
+from hexapose.drive.ramp import LEVEL_TOL_DEG, UNLOADED_N, RampWalk, run_ramp
+from hexapose.drive.script import CommandScript, ScriptEntry
+from hexapose.sim.ground import GroundSettings
+
+SLOPE = math.radians(10.0)
+ON_THE_RAMP = GroundSettings(slope=SLOPE, ramp_start=-20.0)  # every foot on the ramp
+
+
+@pytest.fixture(scope="module")
+def robot():
+    return Robot.default()
+
+
+def _stand() -> CommandScript:
+    return CommandScript([ScriptEntry(0.0, (0.0, 0.0, 0.0), None, None, None, None, None, None)])
+
+
+def _rows(path):
+    with path.open(newline="") as f:
+        rows = list(csv.DictReader(f))
+    return {k: np.array([float(r[k]) if r[k] != "" else math.nan for r in rows]) for k in rows[0]}
+
+
+def _stand_on_the_slope(robot, tmp_path, level: bool, seconds: float = 3.0):
+    controller = Controller(robot, correction="rolling", rate=200.0, level=level)
+    out = tmp_path / f"level-{level}"
+    result = drive(controller, SimBody(robot, ground=ON_THE_RAMP), _stand(),
+                   DriveSettings(duration=seconds, sim_time=True), out)
+    assert result.code == "completed", result.reason
+    return out, controller
+
+
+@pytest.mark.parametrize("level", [True, False])
+def test_standing_on_a_10_deg_slope_levelling_brings_the_simulated_body_level_within_2_s(robot, tmp_path, level):
+    out, controller = _stand_on_the_slope(robot, tmp_path, level)
+    att = _rows(out / "attitude.csv")  # the simulated body's true attitude against gravity
+    t, roll, pitch = att["t_s"], att["roll_deg"], att["pitch_deg"]
+    # it starts on the slope, nose up by it
+    assert pitch[0] == pytest.approx(10.0, abs=0.3) and abs(roll[0]) < 0.2
+    late = t >= 2.0
+    if level:
+        assert np.abs(pitch[late]).max() < LEVEL_TOL_DEG and np.abs(roll[late]).max() < LEVEL_TOL_DEG
+        # the controller's W is the ramp: the body it holds there is nose down by the slope
+        R_WB = controller.state.pose.rotation
+        assert math.degrees(math.asin(R_WB[2, 0])) == pytest.approx(-10.0, abs=0.5)
+    else:  # open loop: the body stays as the slope tilts it
+        assert np.abs(pitch[late] - 10.0).max() < 0.3
+    feet = _rows(out / "feet.csv")
+    legs = robot.leg_names
+    for n in legs:  # every foot carries load and stays put on the ramp (no slide)
+        assert np.all(feet[f"{n}.load_N"][t >= 0.5] > UNLOADED_N), n
+        x = feet[f"{n}.contact_x_m"]
+        assert np.ptp(x[t >= 2.0]) < 5e-3, n
+    assert json.loads((out / "run.json").read_text())["clamps"] == {}
+
+
+def test_a_levelled_drive_in_simulated_time_repeats_to_the_bit(robot, tmp_path):
+    a, _ = _stand_on_the_slope(robot, tmp_path / "a", True, seconds=1.0)
+    b, _ = _stand_on_the_slope(robot, tmp_path / "b", True, seconds=1.0)
+    assert (a / "joints.csv").read_bytes() == (b / "joints.csv").read_bytes()
+    assert (a / "attitude.csv").read_bytes() == (b / "attitude.csv").read_bytes()
+    run = json.loads((a / "run.json").read_text())
+    assert run["clock"] == "simulated" and run["late_ticks"] == 0 and run["ticks"] == 200
+    # one control period of physics a tick
+    assert run["body_summary"]["sim_time_s"] == pytest.approx(1.0, abs=1e-9)
+
+
+def test_walking_onto_a_10_deg_ramp_the_pitch_is_levelled_and_the_body_is_level_once_on_it(robot, tmp_path):
+    # flat ground, then a 10 deg ramp 8 cm ahead of the front feet; 0.05 m/s for 20 s
+    m = run_ramp(robot, RampWalk(correction="rolling", level=True), tmp_path / "ramp")
+    assert m.completed and m.clamps == {}
+    assert m.first_leg in ("3", "6") and m.t_on_ramp_s is not None  # a front foot first
+    # the pitch is levelled within 2 s of the first foot on the ramp and stays so
+    assert m.max_pitch_after_2s_deg < LEVEL_TOL_DEG
+    # once every foot is on the ramp, roll and pitch are level too
+    assert m.t_all_on_ramp_s is not None and m.max_tilt_all_on_ramp_deg < LEVEL_TOL_DEG
+    assert m.climbed_m > 0.05
+    # what does not hold (docs/controller.md): while the feet are across the bend, the swinging
+    # front foot lands early on the ramp, above the controller's plane, and the body rolls
+    # about the diagonal it then stands on; measured here so that a change shows
+    assert m.max_roll_after_2s_deg > 1.0
+    assert m.early_touchdowns["3"][0] > 5 and m.early_touchdowns["6"][0] > 5
+
+
+def test_drive_sim_time_on_a_slope_from_the_command_line(tmp_path, capsys):
+    script = tmp_path / "stand.toml"
+    script.write_text("[[command]]\nt = 0.0\nvelocity = [0.0, 0.0, 0.0]\n")
+    out = tmp_path / "run"
+    assert main(["drive", "--sim-time", "--commands", str(script), "--duration", "2.5",
+                 "--slope-deg", "10", "--ramp-start", "-20", "--no-status", "--out", str(out)]) == 0
+    att = _rows(out / "attitude.csv")
+    assert abs(att["pitch_deg"][-1]) < LEVEL_TOL_DEG and att["pitch_deg"][0] > 9.5
+    assert json.loads((out / "run.json").read_text())["clock"] == "simulated"
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["--sim-time"], "--sim-time needs --commands"),
+    (["--slope-deg", "40"], "slope"),
+    (["--slope-deg", "10", "--ramp-start", "0.0"], "across the ramp's bend at x = 0 m"),
+    (["--ledge-height", "0.05", "--ledge-start", "0.1"], "step's edge at x = 0.1 m"),
+])
+def test_bad_simulated_ground_or_sim_time_options_are_one_line_and_exit_2(tmp_path, capsys, argv, words):
+    assert main(["drive", "--out", str(tmp_path / "o"), *argv]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("hexapose: error:") and words in err, err
+    assert len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "o").exists()
