@@ -15,8 +15,8 @@ the tilt the levelling finds. What each run measures, from its run folder:
   longest stretch of stance with less than `UNLOADED_N`, which leg and when;
 - the feet in the air with load (early touchdowns on ground higher than W's plane, or a foot
   dragged), per leg, in s;
-- heading drift per metre: the true heading's change over the walk over the distance walked
-  (deg/m), and the sideways drift per metre walked (mm/m);
+- heading drift per metre: the true heading's change over the walk over the horizontal
+  distance made good (deg/m), and the sideways drift per metre (mm/m);
 - the clamps the controller reported (run.json).
 
 `python -m hexapose.drive.ramp --out DIR [--figure PNG]` runs the four runs of the report
@@ -221,7 +221,8 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True) -> RampMe
     # drift over the walk (from its start to its end), from the truth
     k_go = int(np.searchsorted(t, walk.start_s))
     p = np.stack([att["x_m"], att["y_m"], att["z_m"]], axis=1)
-    walked = float(np.sum(np.linalg.norm(np.diff(p[k_go:k_end + 1, :2], axis=0), axis=1)))
+    # the distance made good (start to end, horizontal): a path length would count the rocking
+    walked = float(np.linalg.norm(p[k_end, :2] - p[k_go, :2]))
     heading = np.unwrap(np.radians(att["heading_deg"]))
     drift = math.degrees(heading[k_end] - heading[k_go]) / walked if walked > 0 else math.nan
     sideways = 1e3 * (p[k_end, 1] - p[k_go, 1]) / walked if walked > 0 else math.nan
