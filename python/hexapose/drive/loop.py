@@ -258,6 +258,8 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
         pending = exc
     finally:
         t_stop = wall() - wall0
+        if progress is not None and n_ticks is not None:
+            progress(n_sent - 1, n_ticks)  # where it ended
         if stop is None:  # pragma: no cover
             stop = _run._Stop("failed", "stopped by an exception the drive could not handle")
         try:
