@@ -286,8 +286,8 @@ def figure(path: pathlib.Path, results: list[tuple[RampWalk, pathlib.Path, RampM
     axes[0].legend(fontsize=8, loc="upper left")
     w0 = results[0][0]
     axes[1].set_xlabel("s from the first foot loaded on the ramp")
-    fig.suptitle(f"Walking at {w0.speed:g} m/s from flat ground onto a {w0.slope_deg:g} deg ramp "
-                 f"(simulated, closed loop); grey: +-{LEVEL_TOL_DEG:g} deg")
+    fig.suptitle(f"Walking at {w0.speed:g} m/s from flat ground onto a {w0.slope_deg:g} deg ramp\n"
+                 f"(simulated, closed loop); grey: +-{LEVEL_TOL_DEG:g} deg", fontsize=11)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
