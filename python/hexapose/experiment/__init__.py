@@ -18,13 +18,13 @@ file and scenario. `sweep=(key, values)` repeats the run over a grid (`sweep.SWE
 from __future__ import annotations
 
 from .metrics import PAPER_REDUCTION_PERCENT, compute_metrics
-from .runner import CorrectionLog, ExperimentResult, run, simulate_correction
+from .runner import ExperimentResult, Recording, run, simulate_correction
 from .sweep import SWEEP_KEYS
 
 __all__ = [
     "run",
     "ExperimentResult",
-    "CorrectionLog",
+    "Recording",
     "simulate_correction",
     "compute_metrics",
     "PAPER_REDUCTION_PERCENT",

@@ -25,7 +25,8 @@ import numpy as np  # noqa: E402
 from ..pose import Pose  # noqa: E402
 from ..robot import Robot  # noqa: E402
 from .metrics import AXES, attitude_errors  # noqa: E402
-from .runner import SNAPSHOT_PERIOD_S, CorrectionLog  # noqa: E402
+from ..recording import Recording  # noqa: E402
+from .runner import SNAPSHOT_PERIOD_S  # noqa: E402
 
 __all__ = ["attitude_figure", "snapshots_figure", "joints_figure", "feet_figure", "sweep_figure",
            "figure_correction", "render_frames", "COLOURS"]
@@ -43,7 +44,7 @@ def figure_correction(corrections: Sequence[str]) -> str | None:
     return corrected[-1] if corrected else None
 
 
-def attitude_figure(path: pathlib.Path, logs: dict[str, CorrectionLog],
+def attitude_figure(path: pathlib.Path, logs: dict[str, Recording],
                     metrics: dict[str, Any], title: str | None = None) -> dict[str, Any]:
     """The paper's Figure 6: (a-c) heading, roll, pitch vs time, plan dashed and every
     correction; (d-f) error2 = |none - plan|, error3 = |corrected - plan|, error1 = error2 -
@@ -109,7 +110,7 @@ def attitude_figure(path: pathlib.Path, logs: dict[str, CorrectionLog],
     return {"file": path.name, "error_panels_correction": chosen}
 
 
-def _end_of_motion_inset(ax, j: int, plan_log: CorrectionLog, logs: dict[str, CorrectionLog],
+def _end_of_motion_inset(ax, j: int, plan_log: Recording, logs: dict[str, Recording],
                          duration: float) -> None:
     """An inset magnifying the end of the motion and the hold, where the corrections' curves,
     hundredths of a degree apart, separate from the plan and from each other."""
@@ -210,7 +211,7 @@ def _render_in_subprocess(mjcf: str, qpos: np.ndarray, lookat: np.ndarray,
         return np.load(dst)
 
 
-def _line_drawings(fig, n_rows: int, n_cols: int, robot: Robot, log: CorrectionLog,
+def _line_drawings(fig, n_rows: int, n_cols: int, robot: Robot, log: Recording,
                    idx: np.ndarray) -> None:
     """3-D line drawings from `Robot.forward` at the measured pose and joint angles."""
     z_B = np.array([0.0, 0.0, 1.0])
@@ -247,7 +248,7 @@ def _line_drawings(fig, n_rows: int, n_cols: int, robot: Robot, log: CorrectionL
         ax.set_title(f"t = {log.times[k]:.1f} s", fontsize=10)
 
 
-def snapshots_figure(path: pathlib.Path, robot: Robot, logs: dict[str, CorrectionLog],
+def snapshots_figure(path: pathlib.Path, robot: Robot, logs: dict[str, Recording],
                      method: str = "auto") -> dict[str, Any]:
     """The paper's Figure 5: the robot every 0.5 s of the motion of one run (`rolling` if
     run), tiled with time labels. method: "auto" | "mujoco" | "subprocess" | "lines"."""
@@ -314,7 +315,7 @@ def _leg_colours(n_legs: int) -> list:
     return [plt.get_cmap("tab10")(i % 10) for i in range(n_legs)]
 
 
-def joints_figure(path: pathlib.Path, robot: Robot, logs: dict[str, CorrectionLog]) -> dict[str, Any]:
+def joints_figure(path: pathlib.Path, robot: Robot, logs: dict[str, Recording]) -> dict[str, Any]:
     """Joint tracking and torques: for `none` and the figure's corrected run, the servo's
     tracking error (measured - commanded, deg) and its torque (N m, the torque limit dashed),
     per joint, one line per leg."""
@@ -355,7 +356,7 @@ def joints_figure(path: pathlib.Path, robot: Robot, logs: dict[str, CorrectionLo
     return {"file": path.name, "corrections": shown}
 
 
-def feet_figure(path: pathlib.Path, robot: Robot, logs: dict[str, CorrectionLog],
+def feet_figure(path: pathlib.Path, robot: Robot, logs: dict[str, Recording],
                 friction: float | None = None) -> dict[str, Any]:
     """Foot forces: per correction, each foot's normal force (N) and its friction use
     |f_t| / f_n (the friction coefficient dashed, if given), one line per leg."""

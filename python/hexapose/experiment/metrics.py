@@ -31,7 +31,7 @@ import numpy as np
 from ..robot import JOINTS, Robot
 from ..scenario import Scenario
 from ..sim.playback import CONTACT_PERIOD_S
-from .runner import CorrectionLog
+from ..recording import Recording
 
 __all__ = ["compute_metrics", "attitude_errors", "floor_referenced_reduction", "AXES", "PAPER_REDUCTION_PERCENT",
            "FINAL_WINDOW_S", "UNLOADED_N", "METRICS_SCHEMA"]
@@ -50,7 +50,7 @@ def _wrap(a: np.ndarray) -> np.ndarray:
     return (a + math.pi) % (2 * math.pi) - math.pi
 
 
-def attitude_errors(log: CorrectionLog, relative: bool = False) -> np.ndarray:
+def attitude_errors(log: Recording, relative: bool = False) -> np.ndarray:
     """(K, 3) rad, measured - plan (heading, roll, pitch); `relative` subtracts each one's
     value at t = 0 (the end of settling) first."""
     if relative:
@@ -58,7 +58,7 @@ def attitude_errors(log: CorrectionLog, relative: bool = False) -> np.ndarray:
     return _wrap(log.euler - log.plan_euler)
 
 
-def _final_mask(log: CorrectionLog) -> np.ndarray:
+def _final_mask(log: Recording) -> np.ndarray:
     return log.times >= log.times[-1] - FINAL_WINDOW_S + 1e-9
 
 
@@ -70,7 +70,7 @@ def _stats_deg(e: np.ndarray) -> dict[str, float]:
             "max_abs_deg": float(np.max(np.abs(d)))}
 
 
-def _attitude_block(log: CorrectionLog, relative: bool) -> dict[str, Any]:
+def _attitude_block(log: Recording, relative: bool) -> dict[str, Any]:
     e = attitude_errors(log, relative)
     motion, hold = e[:log.n_motion], e[log.n_motion:]
     final = np.degrees(e[_final_mask(log)].mean(axis=0))
@@ -81,7 +81,7 @@ def _attitude_block(log: CorrectionLog, relative: bool) -> dict[str, Any]:
     }
 
 
-def _position_block(log: CorrectionLog, relative: bool) -> dict[str, Any]:
+def _position_block(log: Recording, relative: bool) -> dict[str, Any]:
     if relative:
         e = (log.p_WB - log.p_WB[0]) - (log.plan_positions - log.plan_positions[0])
     else:
@@ -101,7 +101,7 @@ def _position_block(log: CorrectionLog, relative: bool) -> dict[str, Any]:
             "final_m": float(np.linalg.norm(final)), "final_xyz_m": [float(v) for v in final]}
 
 
-def _contact_block(log: CorrectionLog, leg_names: tuple[str, ...]) -> dict[str, Any]:
+def _contact_block(log: Recording, leg_names: tuple[str, ...]) -> dict[str, Any]:
     # every contact metric is over the motion (0 <= t <= duration)
     sel = log.contact_index < log.n_motion
     fn = log.normal_force[sel]
@@ -149,7 +149,7 @@ def _contact_block(log: CorrectionLog, leg_names: tuple[str, ...]) -> dict[str, 
     }
 
 
-def _torque_block(log: CorrectionLog, robot: Robot) -> dict[str, Any]:
+def _torque_block(log: Recording, robot: Robot) -> dict[str, Any]:
     tau = np.abs(log.torques)
     limit = robot.spec.servo.max_torque
     peak_joint = tau.max(axis=0)  # (n, 3)
@@ -177,14 +177,14 @@ def floor_referenced_reduction(e_c: np.ndarray, e_none: np.ndarray,
     return 100.0 * (1.0 - math.sqrt(float(np.mean((e_c - e_point) ** 2))) / excess_none)
 
 
-def _excess_over_point_deg(log: CorrectionLog, reference: CorrectionLog) -> dict[str, float]:
+def _excess_over_point_deg(log: Recording, reference: Recording) -> dict[str, float]:
     """Per axis, deg: rms(e_c - e_point) over the motion."""
     d = np.degrees(_wrap(attitude_errors(log) - attitude_errors(reference)))[:log.n_motion]
     return {axis: float(np.sqrt(np.mean(d[:, j] ** 2))) for j, axis in enumerate(AXES)}
 
 
-def _floor_reduction(log: CorrectionLog, none: CorrectionLog,
-                     reference: CorrectionLog) -> dict[str, float | None]:
+def _floor_reduction(log: Recording, none: Recording,
+                     reference: Recording) -> dict[str, float | None]:
     n = log.n_motion
     e_c, e_none, e_point = (attitude_errors(x)[:n] for x in (log, none, reference))
     return {axis: floor_referenced_reduction(e_c[:, j], e_none[:, j], e_point[:, j])
@@ -207,8 +207,8 @@ def _reduction(ours: dict[str, Any], none: dict[str, Any]) -> dict[str, Any]:
     }
 
 
-def compute_metrics(robot: Robot, scenario: Scenario, logs: dict[str, CorrectionLog],
-                    reference: CorrectionLog | None = None) -> dict[str, Any]:
+def compute_metrics(robot: Robot, scenario: Scenario, logs: dict[str, Recording],
+                    reference: Recording | None = None) -> dict[str, Any]:
     """All the numbers of a run, JSON-ready, keys named with their units. `reference`: the
     point-foot reference run (None for a robot with point feet, whose `none` is its own
     floor), for the floor-referenced reductions."""

@@ -13,7 +13,7 @@ import numpy as np
 from ..robot import JOINTS, Robot
 from ..scenario import Scenario
 from .metrics import AXES, FINAL_WINDOW_S, PAPER_REDUCTION_PERCENT, UNLOADED_N
-from .runner import CorrectionLog
+from ..recording import Recording
 
 REFERENCE_PREFIX = "point_foot_reference"
 """log.npz names the point-foot reference run's arrays `<this>.<name>`."""
@@ -99,7 +99,7 @@ def write_timeseries(path: pathlib.Path, robot: Robot, logs: dict[str, Any],
                      plan_extra: dict[str, np.ndarray] | None = None) -> None:
     """timeseries.csv: the plan, then each correction's measured attitude, COG and joint
     command, one row per sample. `logs` hold `times`, `plan_euler`, `plan_positions`,
-    `euler`, `p_WB` and `q_cmd` (a `CorrectionLog` or a walk's `WalkLog`); `plan_extra`
+    `euler`, `p_WB` and `q_cmd` (a `Recording` or a walk's `WalkLog`); `plan_extra`
     maps more plan column names to (K,) values."""
     plan_extra = plan_extra or {}
     first = next(iter(logs.values()))
@@ -114,8 +114,8 @@ def write_timeseries(path: pathlib.Path, robot: Robot, logs: dict[str, Any],
     np.savetxt(path, np.hstack(blocks), delimiter=",", header=header, comments="", fmt="%.10g")
 
 
-def _write_log(path: pathlib.Path, logs: dict[str, CorrectionLog],
-               reference: CorrectionLog | None = None) -> None:
+def _write_log(path: pathlib.Path, logs: dict[str, Recording],
+               reference: Recording | None = None) -> None:
     arrays: dict[str, np.ndarray] = {}
     runs = dict(logs)
     if reference is not None:
@@ -279,8 +279,8 @@ def _report_md(metrics: dict[str, Any], wall_s: float) -> str:
 
 
 def write_run_folder(out: pathlib.Path, robot: Robot, scenario: Scenario,
-                     logs: dict[str, CorrectionLog], metrics: dict[str, Any], wall_s: float,
-                     reference: CorrectionLog | None = None) -> None:
+                     logs: dict[str, Recording], metrics: dict[str, Any], wall_s: float,
+                     reference: Recording | None = None) -> None:
     """Write every file of `RUN_FILES` but the figures (already drawn) into `out`;
     `reference`, the point-foot reference run, goes into log.npz."""
     write_json(out / "metrics.json", metrics)

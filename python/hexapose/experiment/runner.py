@@ -32,7 +32,6 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from .. import _core
 from ..errors import HexaposeError
 from ..files import folder_name_part
 from ..limits import check_samples, check_sim_steps
@@ -42,10 +41,11 @@ from ..robot_file import FootSpec
 from ..scenario import Scenario, load_scenario_file
 from ..scenarios import DEFAULT_SCENARIO, packaged_scenario_path
 from ..sim import Imu, SettleReport, SimRobot, UnstableSimulationError
-from ..sim.playback import CONTACT_PERIOD_S, feedforward_velocity, play
+from ..recording import Recording
+from ..sim.playback import CONTACT_PERIOD_S, feedforward_velocity, play, recording_of
 from ..trajectory import Trajectory, plan
 
-__all__ = ["CorrectionLog", "ExperimentResult", "run", "simulate_correction", "plan_for",
+__all__ = ["Recording", "ExperimentResult", "run", "simulate_correction", "plan_for",
            "point_foot_robot", "REFERENCE_CORRECTION", "MAX_SNAPSHOTS",
            "CONTACT_PERIOD_S", "SNAPSHOT_PERIOD_S", "default_scenario"]
 
@@ -58,67 +58,6 @@ it. Why: the figure is one mosaic of 320 x 240 px frames, and a 1000 s motion at
 REFERENCE_CORRECTION = "none"
 """The point-foot reference is solved with this; with point feet every correction gives the
 same joint angles (tested), so the choice does not matter."""
-
-
-@dataclass(frozen=True, eq=False)
-class CorrectionLog:
-    """Everything measured in one correction's simulation. K samples at the control
-    instants (the motion's N, then the hold's), M contact samples, S snapshots."""
-
-    correction: str
-    times: np.ndarray
-    """(K,) s from the start of the motion (0 at the end of settling)."""
-    sim_times: np.ndarray
-    """(K,) s, MuJoCo's clock at each sample (settling included), to check the alignment."""
-    n_motion: int
-    """Samples 0 .. n_motion - 1 are the motion (the last at t = duration), the rest the hold."""
-    plan_positions: np.ndarray
-    """(K, 3) m, W: the planned COG (the goal during the hold)."""
-    plan_euler: np.ndarray
-    """(K, 3) rad, planned (heading, roll, pitch), paper convention."""
-    q_cmd: np.ndarray
-    """(K, n_legs, 3) rad, the joint command of instant t_k (the servo setpoint there; between
-    instants as `[sim] servo_setpoint` says)."""
-    qd_cmd: np.ndarray
-    """(K, n_legs, 3) rad/s, the feed-forward velocity of instant t_k (likewise)."""
-    p_WB: np.ndarray
-    """(K, 3) m, W: the simulated COG."""
-    R_WB: np.ndarray
-    """(K, 3, 3): the simulated body rotation (truth)."""
-    R_WB_imu: np.ndarray
-    """(K, 3, 3): the IMU's reading of it (scenario noise model)."""
-    euler: np.ndarray
-    """(K, 3) rad, measured (IMU) (heading, roll, pitch), paper convention."""
-    euler_true: np.ndarray
-    """(K, 3) rad, true (heading, roll, pitch), paper convention."""
-    q_meas: np.ndarray
-    """(K, n_legs, 3) rad, measured joint angles."""
-    torques: np.ndarray
-    """(K, n_legs, 3) N m, servo torques of the physics step that ended at t_k."""
-    contact_index: np.ndarray
-    """(M,) int, the samples at which contacts were read."""
-    normal_force: np.ndarray
-    """(M, n_legs) N, >= 0."""
-    tangential_force_W: np.ndarray
-    """(M, n_legs, 3) N, W: friction force on each foot."""
-    p_WA: np.ndarray
-    """(M, n_legs, 3) m, W: contact points (centre of pressure), NaN off the ground."""
-    in_contact: np.ndarray
-    """(M, n_legs) bool."""
-    slip_velocity_W: np.ndarray
-    """(M, n_legs, 3) m/s, W: tangential velocity of the foot's material point at the
-    contact point (0 for pure rolling), NaN off the ground."""
-    settle: SettleReport
-    warnings: dict[str, int]
-    """MuJoCo warnings over the whole simulation."""
-    snapshot_index: np.ndarray
-    """(S,) int, samples every `SNAPSHOT_PERIOD_S` of the motion (at most `MAX_SNAPSHOTS`,
-    spread evenly over a longer motion)."""
-    snapshot_qpos: np.ndarray
-    """(S, nq) MuJoCo qpos at those samples, for rendering."""
-    mjcf: str
-    wall_time_s: float
-    """s of wall clock for the solve and the simulation (not part of the metrics)."""
 
 
 def default_scenario() -> Scenario:
@@ -177,7 +116,7 @@ def check_run_size(scenario: Scenario, n_corrections: int = 1) -> None:
 def simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory,
                         correction: str,
                         on_progress: Callable[[int], None] | None = None,
-                        sensor_run: int = 0) -> CorrectionLog:
+                        sensor_run: int = 0) -> Recording:
     """Solve `trajectory` with `correction` and play it on a fresh simulated robot;
     `sensor_run` numbers the run for the sensor's noise (`Imu.measure_series`).
     Raises `UnstableSimulationError` naming the correction if the simulation goes unstable."""
@@ -191,7 +130,7 @@ def simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory
 
 
 def _simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory, correction: str,
-                         on_progress: Callable[[int], None] | None, sensor_run: int) -> CorrectionLog:
+                         on_progress: Callable[[int], None] | None, sensor_run: int) -> Recording:
     wall0 = time.perf_counter()
     motion = scenario.motion
     q = robot.solve_trajectory(trajectory, correction=correction)  # (N, n_legs, 3) rad
@@ -207,32 +146,17 @@ def _simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajector
 
     period = motion.control_period
     n_hold = int(round(motion.hold / period))
-    n = robot.n_legs
     times = np.concatenate([times_plan, times_plan[-1] + period * np.arange(1, n_hold + 1)])
-    q_cmd = np.concatenate([q, np.repeat(q[-1:], n_hold, axis=0)])
-    qd_cmd = np.concatenate([qd, np.zeros((n_hold, n, 3))])
     # the sensor reads the recorded motion afterwards (it cannot act on the motion, and its
     # rate and latency need the motion's history): the exact Imu() during the play
-    rec = play(sim, Imu(), q, qd, times_plan, n_hold, scenario.physics_steps_per_control,
-               contact_every=max(1, int(round(CONTACT_PERIOD_S / period))),
-               snapshot_every=_snapshot_every(N, period), on_progress=on_progress)
+    played = play(sim, Imu(), q, qd, times_plan, n_hold, scenario.physics_steps_per_control,
+                  contact_every=max(1, int(round(CONTACT_PERIOD_S / period))),
+                  snapshot_every=_snapshot_every(N, period), on_progress=on_progress)
 
-    R_WB_imu = Imu(scenario.sensor).measure_series(rec.sim_times, rec.R_WB, run=sensor_run)
-    plan_euler_motion = trajectory.euler("paper")
-    plan_euler = np.concatenate([plan_euler_motion, np.repeat(plan_euler_motion[-1:], n_hold, 0)])
-    plan_positions = np.concatenate([trajectory.positions,
-                                     np.repeat(trajectory.positions[-1:], n_hold, axis=0)])
-    return CorrectionLog(
-        correction=correction, times=times, sim_times=rec.sim_times - t_motion0, n_motion=N,
-        plan_positions=plan_positions, plan_euler=plan_euler, q_cmd=q_cmd, qd_cmd=qd_cmd,
-        p_WB=rec.p_WB, R_WB=rec.R_WB, R_WB_imu=R_WB_imu,
-        euler=_core.matrices_to_euler(R_WB_imu, "paper"),
-        euler_true=_core.matrices_to_euler(rec.R_WB, "paper"),
-        q_meas=rec.q_meas, torques=rec.torques, contact_index=rec.contact_index,
-        normal_force=rec.normal_force, tangential_force_W=rec.tangential_force_W, p_WA=rec.p_WA,
-        in_contact=rec.in_contact, slip_velocity_W=rec.slip_velocity_W, settle=settle,
-        warnings=sim.warnings(), snapshot_index=rec.snapshot_index,
-        snapshot_qpos=rec.snapshot_qpos, mjcf=sim.mjcf, wall_time_s=time.perf_counter() - wall0)
+    R_WB_imu = Imu(scenario.sensor).measure_series(played.sim_times, played.R_WB, run=sensor_run)
+    return recording_of("experiment", correction, played, times, trajectory.positions,
+                        trajectory.euler("paper"), q, qd, t_motion0, settle, sim.warnings(),
+                        R_WB_imu=R_WB_imu, mjcf=sim.mjcf, wall_time_s=time.perf_counter() - wall0)
 
 
 # --- the run -------------------------------------------------------------------------------
@@ -245,9 +169,9 @@ class ExperimentResult:
 
     out: pathlib.Path
     metrics: dict[str, Any]
-    logs: dict[str, CorrectionLog] = field(default_factory=dict, repr=False)
+    logs: dict[str, Recording] = field(default_factory=dict, repr=False)
     """Per correction, the raw measurements (empty for a sweep)."""
-    reference: CorrectionLog | None = field(default=None, repr=False)
+    reference: Recording | None = field(default=None, repr=False)
     """The point-foot reference run (None for a sweep or a point-foot robot)."""
     points: list["ExperimentResult"] = field(default_factory=list, repr=False)
     """A sweep's grid points, in order (empty for a single run)."""
@@ -303,7 +227,7 @@ def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections:
     out.mkdir(parents=True, exist_ok=True)
     _, _, trajectory = plan_for(robot, scenario)
     n_samples = len(trajectory) + int(round(scenario.motion.hold / scenario.motion.control_period))
-    logs: dict[str, CorrectionLog] = {}
+    logs: dict[str, Recording] = {}
     for j, c in enumerate(corrections):
         task = None
         if progress is not None:

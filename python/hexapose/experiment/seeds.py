@@ -95,7 +95,7 @@ def interval_stats(values: list[float | None]) -> dict[str, Any]:
 
 
 def _simulate(job: tuple[int, str, Any, Scenario, str]) -> tuple[int, str, Any]:
-    """One (grid point, run) in a worker: (point index, run name, CorrectionLog)."""
+    """One (grid point, run) in a worker: (point index, run name, Recording)."""
     from .runner import plan_for, simulate_correction
 
     index, name, spec, scenario, correction = job

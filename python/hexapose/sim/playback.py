@@ -20,16 +20,18 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Callable
+from typing import Any, Callable
 
 import mujoco
 import numpy as np
 
+from .. import _core
 from ..limits import check_samples, check_sim_steps
+from ..recording import Recording
 from .imu import Imu
 from .robot import SimRobot, UnstableSimulationError
 
-__all__ = ["CONTACT_PERIOD_S", "Recording", "feedforward_velocity", "play", "slip_velocities"]
+__all__ = ["CONTACT_PERIOD_S", "Playback", "feedforward_velocity", "play", "recording_of", "slip_velocities"]
 
 CONTACT_PERIOD_S = 0.01
 """s between foot-contact readouts."""
@@ -38,8 +40,9 @@ _OBJ_GEOM = int(mujoco.mjtObj.mjOBJ_GEOM)
 
 
 @dataclass(eq=False)
-class Recording:
-    """What `play` measured; K = motion samples + hold samples, M contact readouts."""
+class Playback:
+    """What `play` measured, raw; K = motion samples + hold samples, M contact readouts.
+    `recording_of` makes the run's `Recording` of it."""
 
     sim_times: np.ndarray
     """(K,) s, MuJoCo's clock at each sample."""
@@ -81,7 +84,7 @@ def feedforward_velocity(q: np.ndarray, times: np.ndarray) -> np.ndarray:
 
 def play(sim: SimRobot, imu: Imu, q: np.ndarray, qd: np.ndarray, times: np.ndarray, n_hold: int,
          steps_per_control: int, contact_every: int, snapshot_every: int | None = None,
-         on_progress: Callable[[int], None] | None = None) -> Recording:
+         on_progress: Callable[[int], None] | None = None) -> Playback:
     """Play q, qd (N, n_legs, 3) at the control instants `times` (N,) s on `sim` (already
     reset and settled), then hold q[-1] for `n_hold` control periods."""
     N, n = len(times), sim.n_legs
@@ -96,7 +99,7 @@ def play(sim: SimRobot, imu: Imu, q: np.ndarray, qd: np.ndarray, times: np.ndarr
     contact_index = np.arange(0, K, contact_every)
     snapshot_index = np.arange(0, N, snapshot_every) if snapshot_every else np.zeros(0, dtype=int)
     M = len(contact_index)
-    rec = Recording(
+    rec = Playback(
         sim_times=np.empty(K), p_WB=np.empty((K, 3)), R_WB=np.empty((K, 3, 3)),
         R_WB_imu=np.empty((K, 3, 3)), q_meas=np.empty((K, n, 3)), torques=np.empty((K, n, 3)),
         contact_index=contact_index, normal_force=np.empty((M, n)),
@@ -149,6 +152,35 @@ def play(sim: SimRobot, imu: Imu, q: np.ndarray, qd: np.ndarray, times: np.ndarr
         raise UnstableSimulationError(f"robot {sim.spec.name!r}: the simulation's state is not finite by "
                                       f"t = {t_now:.4f} s", time_s=t_now)
     return rec
+
+
+def recording_of(kind: str, correction: str, played: Playback, times: np.ndarray,
+                 plan_positions: np.ndarray, plan_euler: np.ndarray, q: np.ndarray, qd: np.ndarray,
+                 t0: float, settle: Any, warnings: dict[str, int], wall_time_s: float,
+                 R_WB_imu: np.ndarray | None = None, plan_stance: np.ndarray | None = None,
+                 mjcf: str | None = None) -> Recording:
+    """The run's `Recording` of `played`: `times` (K,) s from the start of the motion; the plan
+    (plan_positions (N, 3) m, plan_euler (N, 3) rad, plan_stance (N, n_legs) bool) and the
+    commands q (N, n_legs, 3) rad, qd rad/s of the N motion instants, held at their last row
+    over the hold (zero velocity); `t0` s, the simulator's clock at the end of settling;
+    `R_WB_imu` (K, 3, 3) the sensor's reading when it was measured after the play (default the
+    one `play` read)."""
+    N = len(q)
+    n_hold = len(times) - N
+    last = lambda a: np.concatenate([a, np.repeat(a[-1:], n_hold, axis=0)])  # noqa: E731
+    R_imu = played.R_WB_imu if R_WB_imu is None else R_WB_imu
+    return Recording(
+        kind=kind, correction=correction, times=times, n_motion=N, plan_euler=last(plan_euler),
+        euler=_core.matrices_to_euler(R_imu, "paper"), plan_positions=last(plan_positions),
+        plan_stance=None if plan_stance is None else last(plan_stance),
+        q_cmd=last(q), qd_cmd=np.concatenate([qd, np.zeros((n_hold, *qd.shape[1:]))]),
+        sim_times=played.sim_times - t0, p_WB=played.p_WB, R_WB=played.R_WB, R_WB_imu=R_imu,
+        euler_true=_core.matrices_to_euler(played.R_WB, "paper"), q_meas=played.q_meas,
+        torques=played.torques, contact_index=played.contact_index,
+        normal_force=played.normal_force, tangential_force_W=played.tangential_force_W,
+        p_WA=played.p_WA, in_contact=played.in_contact, slip_velocity_W=played.slip_velocity_W,
+        snapshot_index=played.snapshot_index, snapshot_qpos=played.snapshot_qpos, settle=settle,
+        warnings=warnings, mjcf=mjcf, wall_time_s=wall_time_s)
 
 
 def _step_interpolated(sim: SimRobot, q0: np.ndarray, qd0: np.ndarray, q1: np.ndarray,

@@ -1,0 +1,90 @@
+"""One recording of one run: what every kind of run (the experiment's body move, the walk, the
+hardware run) fills, and what every metric, report, figure and export reads.
+
+A run samples at its control instants t_k: K samples, the motion's `n_motion` first, then the
+hold's. The contacts are read at their own, sparser, instants (`contact_index`, M of them), and a
+few samples keep the simulator's whole state (`snapshot_index`, S of them). The plan and the
+measured attitude are always there; everything else is optional (None) because a kind of run may
+not have it: a hardware run has no body truth, no contact forces, no snapshots.
+
+W is the world frame (z up), B the body; attitudes are (heading, roll, pitch) in the paper's
+convention. A new kind of run fills a `Recording`; the shared metrics (`hexapose.metrics`) and
+figures then work on it unchanged.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+__all__ = ["Recording"]
+
+
+@dataclass(frozen=True, eq=False)
+class Recording:
+    """Everything measured in one run with one foot correction (module doc)."""
+
+    kind: str
+    """"experiment", "walk" or "hardware": which runner filled it."""
+    correction: str
+    """The foot correction the joint angles were solved with."""
+    times: np.ndarray
+    """(K,) s from the start of the motion (0 at the end of settling)."""
+    n_motion: int
+    """Samples 0 .. n_motion - 1 are the motion (the last at its end), the rest the hold."""
+    plan_euler: np.ndarray
+    """(K, 3) rad, planned (heading, roll, pitch), paper convention (the goal during the hold)."""
+    euler: np.ndarray
+    """(K, 3) rad, measured (IMU) (heading, roll, pitch), paper convention."""
+    plan_positions: np.ndarray | None = None
+    """(K, 3) m, W: the planned COG (the last one during the hold)."""
+    plan_stance: np.ndarray | None = None
+    """(K, n_legs) bool: the plan has the leg on the ground (a walk; all of the last row in the
+    hold)."""
+    q_cmd: np.ndarray | None = None
+    """(K, n_legs, 3) rad, the joint command of instant t_k (the servo setpoint there; between
+    instants as `[sim] servo_setpoint` says)."""
+    qd_cmd: np.ndarray | None = None
+    """(K, n_legs, 3) rad/s, the feed-forward velocity of instant t_k (likewise)."""
+    sim_times: np.ndarray | None = None
+    """(K,) s, the simulator's clock at each sample minus its value at the end of settling, to
+    check the alignment with `times`."""
+    p_WB: np.ndarray | None = None
+    """(K, 3) m, W: the body's COG (simulation truth)."""
+    R_WB: np.ndarray | None = None
+    """(K, 3, 3): the body's rotation (simulation truth)."""
+    R_WB_imu: np.ndarray | None = None
+    """(K, 3, 3): the IMU's reading of it (`euler` is this in the paper's convention)."""
+    euler_true: np.ndarray | None = None
+    """(K, 3) rad, true (heading, roll, pitch), paper convention (`R_WB`)."""
+    q_meas: np.ndarray | None = None
+    """(K, n_legs, 3) rad, measured joint angles."""
+    torques: np.ndarray | None = None
+    """(K, n_legs, 3) N m, servo torques of the physics step that ended at t_k."""
+    contact_index: np.ndarray | None = None
+    """(M,) int, the samples at which the contacts were read."""
+    normal_force: np.ndarray | None = None
+    """(M, n_legs) N, >= 0."""
+    tangential_force_W: np.ndarray | None = None
+    """(M, n_legs, 3) N, W: friction force on each foot."""
+    p_WA: np.ndarray | None = None
+    """(M, n_legs, 3) m, W: contact points (centre of pressure), NaN off the ground."""
+    in_contact: np.ndarray | None = None
+    """(M, n_legs) bool."""
+    slip_velocity_W: np.ndarray | None = None
+    """(M, n_legs, 3) m/s, W: ground velocity of the foot's material point at the contact point
+    (0 for pure rolling), NaN off the ground."""
+    snapshot_index: np.ndarray | None = None
+    """(S,) int, the samples whose simulator state was kept."""
+    snapshot_qpos: np.ndarray | None = None
+    """(S, nq) MuJoCo qpos at those samples, for rendering."""
+    settle: Any = None
+    """The simulator's `SettleReport` of the settling before the motion."""
+    warnings: dict[str, int] | None = None
+    """The simulator's warnings over the whole run."""
+    mjcf: str | None = None
+    """The MJCF model the simulation ran, for rendering the snapshots."""
+    wall_time_s: float = 0.0
+    """s of wall clock for the solve and the run (not part of the metrics)."""
