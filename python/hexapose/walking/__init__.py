@@ -15,6 +15,6 @@ report.md, metrics.json, timeseries.csv, plan.json and the robot file. See docs/
 from __future__ import annotations
 
 from .metrics import compute_walk_metrics, drift
-from .runner import WalkLog, WalkResult, run_walk, simulate_walk
+from .runner import Recording, WalkResult, run_walk, simulate_walk
 
-__all__ = ["run_walk", "WalkResult", "WalkLog", "simulate_walk", "compute_walk_metrics", "drift"]
+__all__ = ["run_walk", "WalkResult", "Recording", "simulate_walk", "compute_walk_metrics", "drift"]

@@ -13,9 +13,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ..experiment.figures import COLOURS, attitude_figure  # noqa: E402
+from ..recording import Recording  # noqa: E402
 from ..robot import Robot  # noqa: E402
 from ..walk import WalkPlan  # noqa: E402
-from .runner import WalkLog  # noqa: E402
 
 __all__ = ["path_figure", "path_deviation", "attitude_walk_figure", "gait_figure", "margin_figure", "stance_intervals"]
 
@@ -24,7 +24,7 @@ def _robot_label(robot: Robot) -> str:
     return f"{robot.name} ({robot.foot_shape} feet, R = {robot.foot_radius * 1e3:g} mm)"
 
 
-def path_deviation(log: WalkLog) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def path_deviation(log: Recording) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """How the simulated COG's displacement since the start differs from the plan's, at each
     sample: (planned distance along the path m, along-track m, cross-track m, positive to the
     left), in the plan's heading frame at that sample. Displacements, not positions: where
@@ -37,7 +37,7 @@ def path_deviation(log: WalkLog) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return s, along, lateral
 
 
-def path_figure(path: pathlib.Path, robot: Robot, plan: WalkPlan, logs: dict[str, WalkLog],
+def path_figure(path: pathlib.Path, robot: Robot, plan: WalkPlan, logs: dict[str, Recording],
                 metrics: dict[str, Any]) -> dict[str, Any]:
     """Left, the top view: the planned COG path (dashed), each correction's simulated one, the
     plan's footholds (dots), start and ends, equal axis scales. Right, what the top view cannot
@@ -89,7 +89,7 @@ def path_figure(path: pathlib.Path, robot: Robot, plan: WalkPlan, logs: dict[str
     return {"file": path.name}
 
 
-def attitude_walk_figure(path: pathlib.Path, robot: Robot, plan: WalkPlan, logs: dict[str, WalkLog],
+def attitude_walk_figure(path: pathlib.Path, robot: Robot, plan: WalkPlan, logs: dict[str, Recording],
                          metrics: dict[str, Any]) -> dict[str, Any]:
     """The experiment's attitude figure (heading, roll, pitch vs plan; errors below)."""
     return attitude_figure(path, logs, metrics,  # type: ignore[arg-type]

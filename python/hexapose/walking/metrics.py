@@ -26,7 +26,8 @@ from ..experiment.metrics import AXES, UNLOADED_N, _stats_deg, attitude_errors
 from ..robot import Robot
 from ..sim import ImuSettings, SimSettings
 from ..walk import WalkPlan
-from .runner import CONTACT_PERIOD_S, WalkLog
+from ..recording import Recording
+from .runner import CONTACT_PERIOD_S
 
 __all__ = ["compute_walk_metrics", "drift", "travel_direction", "stance_contact_travel", "stance_ends",
            "METRICS_SCHEMA", "MIN_DISTANCE_M", "TANGENT_CHORD_M", "STANCE_END_S", "UNLOADED_N"]
@@ -129,7 +130,7 @@ def _per_leg(names: tuple[str, ...], values: np.ndarray) -> dict[str, float]:
     return {name: float(v) for name, v in zip(names, values)}
 
 
-def _correction_block(robot: Robot, plan: WalkPlan, log: WalkLog, distance: float) -> dict[str, Any]:
+def _correction_block(robot: Robot, plan: WalkPlan, log: Recording, distance: float) -> dict[str, Any]:
     names = robot.leg_names
     heading_true = log.euler_true[:, 0]
     d = drift(log.plan_positions[:, :2], log.plan_euler[:, 0], log.p_WB[:, :2], heading_true, distance)
@@ -196,7 +197,7 @@ def _correction_block(robot: Robot, plan: WalkPlan, log: WalkLog, distance: floa
     }
 
 
-def compute_walk_metrics(robot: Robot, plan: WalkPlan, logs: dict[str, WalkLog], sim: SimSettings,
+def compute_walk_metrics(robot: Robot, plan: WalkPlan, logs: dict[str, Recording], sim: SimSettings,
                          imu: ImuSettings, settle: float, hold: float) -> dict[str, Any]:
     """All the numbers of a walk run, JSON-ready, keys named with their units."""
     distance = plan.distance

@@ -14,7 +14,8 @@ from ..experiment.report import write_json, write_timeseries
 from ..robot import Robot
 from ..walk import WalkPlan
 from .metrics import STANCE_END_S
-from .runner import WalkLog, plan_parameters
+from ..recording import Recording
+from .runner import plan_parameters
 
 __all__ = ["write_run_folder", "timeseries_columns", "summary_table", "RUN_FILES"]
 
@@ -33,7 +34,7 @@ def timeseries_columns(robot: Robot, corrections: list[str]) -> list[str]:
     return experiment_timeseries_columns(robot, corrections, _stance_columns(robot))
 
 
-def _write_timeseries(path: pathlib.Path, robot: Robot, logs: dict[str, WalkLog]) -> None:
+def _write_timeseries(path: pathlib.Path, robot: Robot, logs: dict[str, Recording]) -> None:
     stance = next(iter(logs.values())).plan_stance
     write_timeseries(path, robot, logs, dict(zip(_stance_columns(robot), stance.T)))
 
@@ -138,7 +139,7 @@ def _report_md(metrics: dict[str, Any], wall_s: float) -> str:
 
 
 def write_run_folder(out: pathlib.Path, robot: Robot, plan: WalkPlan, plan_kwargs: dict[str, Any] | None,
-                     logs: dict[str, WalkLog], metrics: dict[str, Any], wall_s: float) -> None:
+                     logs: dict[str, Recording], metrics: dict[str, Any], wall_s: float) -> None:
     """Write every file of `RUN_FILES` but the figures (already drawn) into `out`."""
     write_json(out / "metrics.json", metrics)
     write_json(out / "plan.json", plan_parameters(plan, plan_kwargs))

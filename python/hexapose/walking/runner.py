@@ -31,10 +31,11 @@ from ..files import folder_name_part
 from ..robot import Robot, check_corrections
 from ..sim import Imu, ImuSettings, SettleReport, SimRobot, SimSettings
 from ..experiment.runner import _progress_bar
-from ..sim.playback import CONTACT_PERIOD_S, feedforward_velocity, play
+from ..recording import Recording
+from ..sim.playback import CONTACT_PERIOD_S, feedforward_velocity, play, recording_of
 from ..walk import WalkPlan
 
-__all__ = ["WalkLog", "WalkResult", "run_walk", "simulate_walk", "make_plan",
+__all__ = ["Recording", "WalkResult", "run_walk", "simulate_walk", "make_plan",
            "DEFAULT_PLAN", "DEFAULT_SETTLE_S", "DEFAULT_HOLD_S", "CONTACT_PERIOD_S"]
 
 DEFAULT_PLAN: dict[str, Any] = {"gait": "tripod", "velocity": (0.05, 0.0, 0.0), "duration": 4.0}
@@ -43,60 +44,6 @@ DEFAULT_SETTLE_S = 0.5
 """s, servos hold q[0] before the walk."""
 DEFAULT_HOLD_S = 0.5
 """s, servos hold q[-1] after it; the drift is read at the end of the hold."""
-
-
-@dataclass(frozen=True, eq=False)
-class WalkLog:
-    """Everything measured in one correction's walk. K samples at the control instants (the
-    plan's N, then the hold's), M contact samples. The attribute names the experiment's
-    `attitude_errors` and `attitude_figure` read (times, n_motion, euler, plan_euler) are the
-    same as its `CorrectionLog`'s."""
-
-    correction: str
-    times: np.ndarray
-    """(K,) s from the start of the walk (0 at the end of settling)."""
-    sim_times: np.ndarray
-    """(K,) s, MuJoCo's clock at each sample minus its value at the end of settling."""
-    n_motion: int
-    """Samples 0 .. n_motion - 1 are the walk, the rest the hold."""
-    plan_positions: np.ndarray
-    """(K, 3) m, W: the planned COG (the last one during the hold)."""
-    plan_euler: np.ndarray
-    """(K, 3) rad, planned (heading, roll, pitch), paper convention."""
-    plan_stance: np.ndarray
-    """(K, n_legs) bool: the plan has the leg on the ground (all of the last row in the hold)."""
-    q_cmd: np.ndarray
-    """(K, n_legs, 3) rad, the joint command applied from t_k on."""
-    p_WB: np.ndarray
-    """(K, 3) m, W: the simulated COG."""
-    R_WB: np.ndarray
-    """(K, 3, 3): the simulated body rotation (truth)."""
-    euler: np.ndarray
-    """(K, 3) rad, measured (IMU) (heading, roll, pitch), paper convention."""
-    euler_true: np.ndarray
-    """(K, 3) rad, true (heading, roll, pitch), paper convention."""
-    q_meas: np.ndarray
-    """(K, n_legs, 3) rad, measured joint angles."""
-    torques: np.ndarray
-    """(K, n_legs, 3) N m, servo torques of the physics step that ended at t_k."""
-    contact_index: np.ndarray
-    """(M,) int, the samples at which contacts were read."""
-    normal_force: np.ndarray
-    """(M, n_legs) N, >= 0."""
-    p_WA: np.ndarray
-    """(M, n_legs, 3) m, W: contact points (centre of pressure), NaN off the ground."""
-    in_contact: np.ndarray
-    """(M, n_legs) bool."""
-    tangential_force_W: np.ndarray
-    """(M, n_legs, 3) N, W: friction force on each foot."""
-    slip_velocity_W: np.ndarray
-    """(M, n_legs, 3) m/s, W: ground velocity of the foot's material point at the contact
-    point (0 for pure rolling), NaN off the ground."""
-    settle: SettleReport
-    warnings: dict[str, int]
-    """MuJoCo warnings over the whole simulation."""
-    wall_time_s: float
-    """s of wall clock for the solve and the simulation (not part of the metrics)."""
 
 
 def make_plan(robot: Robot, **plan_kwargs: Any) -> tuple[WalkPlan, dict[str, Any]]:
@@ -142,7 +89,7 @@ def _steps_per_period(plan: WalkPlan, sim: SimSettings) -> int:
 def simulate_walk(robot: Robot, plan: WalkPlan, correction: str, sim: SimSettings | None = None,
                   imu: ImuSettings | None = None, settle: float = DEFAULT_SETTLE_S,
                   hold: float = DEFAULT_HOLD_S, q: np.ndarray | None = None,
-                  on_progress: Callable[[int], None] | None = None) -> WalkLog:
+                  on_progress: Callable[[int], None] | None = None) -> Recording:
     """Solve `plan` with `correction` (unless its joint angles `q` (N, n_legs, 3) rad are
     given) and play it on a fresh simulated robot."""
     from .. import walk
@@ -171,23 +118,13 @@ def simulate_walk(robot: Robot, plan: WalkPlan, correction: str, sim: SimSetting
     n_hold = int(round(hold * plan.rate))
     times = np.concatenate([times_plan - times_plan[0],
                             times_plan[-1] - times_plan[0] + period * np.arange(1, n_hold + 1)])
-    rec = play(robot_sim, sensor, q, qd, times_plan, n_hold, steps_per_control,
-               contact_every=max(1, int(round(CONTACT_PERIOD_S * plan.rate))), on_progress=on_progress)
+    played = play(robot_sim, sensor, q, qd, times_plan, n_hold, steps_per_control,
+                  contact_every=max(1, int(round(CONTACT_PERIOD_S * plan.rate))), on_progress=on_progress)
 
     plan_euler = _core.matrices_to_euler(np.ascontiguousarray(plan.rotations, dtype=np.float64), "paper")
-    last = lambda a: np.concatenate([a, np.repeat(a[-1:], n_hold, axis=0)])  # noqa: E731
-    return WalkLog(
-        correction=correction, times=times, sim_times=rec.sim_times - t0, n_motion=N,
-        plan_positions=last(np.asarray(plan.positions, dtype=np.float64)),
-        plan_euler=last(plan_euler), plan_stance=last(np.asarray(plan.stance, dtype=bool)),
-        q_cmd=last(q), p_WB=rec.p_WB, R_WB=rec.R_WB,
-        euler=_core.matrices_to_euler(rec.R_WB_imu, "paper"),
-        euler_true=_core.matrices_to_euler(rec.R_WB, "paper"),
-        q_meas=rec.q_meas, torques=rec.torques, contact_index=rec.contact_index,
-        normal_force=rec.normal_force, p_WA=rec.p_WA, in_contact=rec.in_contact,
-        tangential_force_W=rec.tangential_force_W, slip_velocity_W=rec.slip_velocity_W,
-        settle=settle_report,
-        warnings=robot_sim.warnings(), wall_time_s=time.perf_counter() - wall0)
+    return recording_of("walk", correction, played, times, np.asarray(plan.positions, dtype=np.float64),
+                        plan_euler, q, qd, t0, settle_report, robot_sim.warnings(),
+                        time.perf_counter() - wall0, plan_stance=np.asarray(plan.stance, dtype=bool))
 
 
 # --- the run -------------------------------------------------------------------------------
@@ -201,7 +138,7 @@ class WalkResult:
     out: pathlib.Path
     metrics: dict[str, Any]
     plan: WalkPlan | None = field(default=None, repr=False)
-    logs: dict[str, WalkLog] = field(default_factory=dict, repr=False)
+    logs: dict[str, Recording] = field(default_factory=dict, repr=False)
     wall_time_s: float = 0.0
     """s of wall clock for the whole run, figures included (not in the metrics)."""
 
@@ -264,7 +201,7 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
     out.mkdir(parents=True, exist_ok=True)
 
     n_samples = len(plan.times) + int(round(hold * plan.rate))
-    logs: dict[str, WalkLog] = {}
+    logs: dict[str, Recording] = {}
     with _progress_bar(progress and sys.stderr is not None) as bar:
         for c in chosen:
             task = bar.add_task(f"walk {plan.gait} {c:>9}", total=n_samples)
@@ -276,8 +213,8 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
         "attitude": attitude_walk_figure(out / "attitude.png", robot, plan, logs, metrics),
         "gait": gait_figure(out / "gait.png", robot, plan),
         "margin": margin_figure(out / "margin.png", plan),
-        "joints": joints_figure(out / "joints.png", robot, logs),  # type: ignore[arg-type]
-        "feet": feet_figure(out / "feet.png", robot, logs, settings.friction[0]),  # type: ignore[arg-type]
+        "joints": joints_figure(out / "joints.png", robot, logs),
+        "feet": feet_figure(out / "feet.png", robot, logs, settings.friction[0]),
     }
     wall = time.perf_counter() - wall0
     write_run_folder(out, robot, plan, used_kwargs, logs, metrics, wall)
