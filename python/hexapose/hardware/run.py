@@ -32,9 +32,9 @@
    servos hold the last one, or with `on_stop="torque-off"` torque is switched off
    (DYNAMIXEL, LX-16A). Corrupted and unexpected frames are counted and dropped.
 4. The end, whatever the way the run ended: `run.json` (why it ended, counters, send-time
-   jitter), the attitude measured against the plan with the experiment's metrics
-   (`experiment.metrics`) and its Figure 6 (`experiment.figures.attitude_figure`), and
-   `report.md`; events.jsonl ends with the stop event.
+   jitter), the attitude measured against the plan (a `Recording` of what the run has, read
+   by the experiment's metrics, `experiment.metrics`) and its Figure 6
+   (`experiment.figures.attitude_figure`), and `report.md`; events.jsonl ends with the stop event.
 
 Measured attitude at the control instants: the last sample received at or before each
 instant (zero-order hold on the receive times; no latency compensation).
@@ -57,6 +57,7 @@ import numpy as np
 
 from ..errors import HexaposeError
 from ..pose import Pose
+from ..recording import Recording
 from ..robot import Robot
 from ..scenario import Scenario
 from ..trajectory import Trajectory
@@ -967,18 +968,6 @@ def _write_plan(path: pathlib.Path, robot: Robot, traj: Trajectory, plan_euler: 
 # --- 3. the end: metrics, figure, run.json ----------------------------------------------------
 
 
-@dataclass(frozen=True, eq=False)
-class _MeasuredLog:
-    """What `experiment.metrics.attitude_errors` and `figures.attitude_figure` read of a
-    `CorrectionLog`: the control instants with a sample, plan and measured attitude."""
-
-    correction: str
-    times: np.ndarray
-    n_motion: int
-    plan_euler: np.ndarray
-    euler: np.ndarray
-
-
 def measured_at_instants(times_s: np.ndarray, sample_t: np.ndarray,
                          sample_euler: np.ndarray) -> np.ndarray:
     """(K, 3): for each instant, the last sample received at or before it (NaN before the
@@ -1008,16 +997,18 @@ def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: R
     plan_all = np.concatenate([plan_euler, np.repeat(plan_euler[-1:], n_hold, axis=0)])
     attitude: dict[str, Any] | None = None
     figure: dict[str, Any] | None = None
-    mlog: _MeasuredLog | None = None
+    mlog: Recording | None = None
     if reader is not None and reader.times:
         t_s = np.asarray(reader.times)
         e_s = np.asarray(reader.euler)
         measured = measured_at_instants(times, t_s, e_s)
         keep = np.isfinite(measured).all(axis=1) & (times <= t_stop)
         if keep.sum() >= 2:
-            mlog = _MeasuredLog(correction=settings.correction, times=times[keep],
-                                n_motion=int(np.sum(keep[:N])), plan_euler=plan_all[keep],
-                                euler=measured[keep])
+            # the one recording every run fills, with what a hardware run has: the instants
+            # with a sensor sample, the plan and the measured attitude
+            mlog = Recording(kind="hardware", correction=settings.correction, times=times[keep],
+                             n_motion=int(np.sum(keep[:N])), plan_euler=plan_all[keep],
+                             euler=measured[keep])
             attitude = _attitude_block(mlog, relative=False)
             attitude["relative_to_settled_start"] = _attitude_block(mlog, relative=True)
             attitude["instants"] = int(keep.sum())
