@@ -21,7 +21,7 @@ import numpy as np
 import pytest
 
 from hexapose.cli import main
-from hexapose.experiment.metrics import _attitude_block
+from hexapose.metrics import attitude_block
 from hexapose.experiment.runner import plan_for, simulate_correction
 from hexapose.hardware.run import RunSettings, prepare, run
 from hexapose.hardware.virtual import VirtualRobot, VirtualSettings
@@ -91,7 +91,7 @@ def test_run_on_virtual_robot_follows_the_plan_and_logs_every_command(robot, sce
 
     # errors over the motion of the same order as the experiment's on the same plan
     _, _, trajectory = plan_for(robot, scenario)
-    sim = _attitude_block(simulate_correction(robot, scenario, trajectory, "rolling"), False)
+    sim = attitude_block(simulate_correction(robot, scenario, trajectory, "rolling"), False)
     for axis in ("heading", "roll", "pitch"):
         hw, ref = a["motion"][axis]["rms_deg"], sim["motion"][axis]["rms_deg"]
         # the bus carries positions only (no velocity feed-forward) and the link adds latency

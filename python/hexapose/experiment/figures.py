@@ -22,10 +22,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 
+from ..metrics import AXES, attitude_errors  # noqa: E402
 from ..pose import Pose  # noqa: E402
-from ..robot import Robot  # noqa: E402
-from .metrics import AXES, attitude_errors  # noqa: E402
 from ..recording import Recording  # noqa: E402
+from ..robot import Robot  # noqa: E402
 from .runner import SNAPSHOT_PERIOD_S  # noqa: E402
 
 __all__ = ["attitude_figure", "snapshots_figure", "joints_figure", "feet_figure", "sweep_figure",

@@ -1,17 +1,8 @@
-"""Metrics of a run: attitude and position errors against the plan, reductions against the
-uncorrected run, and the feet's contact forces (docs/experiment.md defines every number).
-
-Attitude is in the paper's convention, (heading, roll, pitch), from the IMU reading.
-error(t) = measured(t) - plan(t), wrapped to (-180, 180] deg, over the motion (0 <= t <=
-duration) and over the hold separately. "relative to the settled start" subtracts each
-run's own start: (measured(t) - measured(0)) - (plan(t) - plan(0)), t = 0 being the end of
-settling, because each correction settles into a slightly different start.
-The final error is the signed mean over the last `FINAL_WINDOW_S` of the run (the hold).
-Reduction against `none`, per axis (MATH.md section 6):
-    mean_abs: 1 - mean|e_c| / mean|e_none|  over the motion   (the paper's definition)
-    rms:      1 - rms(e_c)  / rms(e_none)   over the motion
-    final:    1 - |final_c| / |final_none|
-in percent, next to the paper's 55.46 / 5.68 / 1.8 % (heading / roll / pitch).
+"""Metrics of an experiment run (docs/experiment.md defines every number): the shared ones
+(`hexapose.metrics`: attitude and position errors against the plan, reductions against the
+uncorrected run `none`, the feet's contact forces, the torques) of each correction's
+`Recording`, next to the paper's 55.46 / 5.68 / 1.8 % (heading / roll / pitch), and the
+experiment's own floor reference.
 Floor-referenced reduction, per axis, from the error time series over the motion:
     floor_referenced: 1 - rms(e_c - e_point) / rms(e_none - e_point)
 with e_point the error of the point-foot reference run (the same plan on the same robot with
@@ -28,139 +19,18 @@ from typing import Any
 
 import numpy as np
 
-from ..robot import JOINTS, Robot
-from ..scenario import Scenario
-from ..sim.playback import CONTACT_PERIOD_S
+from ..metrics import (AXES, FINAL_WINDOW_S, UNLOADED_N, attitude_block, attitude_errors,
+                       contact_block, position_block, reduction, settle_block, torque_block, wrap)
 from ..recording import Recording
+from ..robot import Robot
+from ..scenario import Scenario
 
 __all__ = ["compute_metrics", "attitude_errors", "floor_referenced_reduction", "AXES", "PAPER_REDUCTION_PERCENT",
            "FINAL_WINDOW_S", "UNLOADED_N", "METRICS_SCHEMA"]
 
 METRICS_SCHEMA = 1
-AXES = ("heading", "roll", "pitch")
 PAPER_REDUCTION_PERCENT = {"heading": 55.46, "roll": 5.68, "pitch": 1.8}
 """The paper's headline (section 3): heading, roll and pitch error reduced by these."""
-FINAL_WINDOW_S = 0.2
-"""s, final errors are averaged over the last this-much of the run."""
-UNLOADED_N = 1.0
-"""N, a foot carrying less than this counts as unloaded."""
-
-
-def _wrap(a: np.ndarray) -> np.ndarray:
-    return (a + math.pi) % (2 * math.pi) - math.pi
-
-
-def attitude_errors(log: Recording, relative: bool = False) -> np.ndarray:
-    """(K, 3) rad, measured - plan (heading, roll, pitch); `relative` subtracts each one's
-    value at t = 0 (the end of settling) first."""
-    if relative:
-        return _wrap((log.euler - log.euler[0]) - (log.plan_euler - log.plan_euler[0]))
-    return _wrap(log.euler - log.plan_euler)
-
-
-def _final_mask(log: Recording) -> np.ndarray:
-    return log.times >= log.times[-1] - FINAL_WINDOW_S + 1e-9
-
-
-def _stats_deg(e: np.ndarray) -> dict[str, float]:
-    if e.size == 0:
-        return {"mean_abs_deg": None, "rms_deg": None, "max_abs_deg": None}
-    d = np.degrees(e)
-    return {"mean_abs_deg": float(np.mean(np.abs(d))), "rms_deg": float(np.sqrt(np.mean(d * d))),
-            "max_abs_deg": float(np.max(np.abs(d)))}
-
-
-def _attitude_block(log: Recording, relative: bool) -> dict[str, Any]:
-    e = attitude_errors(log, relative)
-    motion, hold = e[:log.n_motion], e[log.n_motion:]
-    final = np.degrees(e[_final_mask(log)].mean(axis=0))
-    return {
-        "motion": {axis: _stats_deg(motion[:, j]) for j, axis in enumerate(AXES)},
-        "hold": {axis: _stats_deg(hold[:, j]) for j, axis in enumerate(AXES)},
-        "final_deg": {axis: float(final[j]) for j, axis in enumerate(AXES)},
-    }
-
-
-def _position_block(log: Recording, relative: bool) -> dict[str, Any]:
-    if relative:
-        e = (log.p_WB - log.p_WB[0]) - (log.plan_positions - log.plan_positions[0])
-    else:
-        e = log.p_WB - log.plan_positions
-    norm = np.linalg.norm(e, axis=1)
-    motion, hold = norm[:log.n_motion], norm[log.n_motion:]
-
-    def stats(x: np.ndarray) -> dict[str, float | None]:
-        if x.size == 0:
-            return {"mean_m": None, "rms_m": None, "max_m": None}
-        return {"mean_m": float(x.mean()), "rms_m": float(np.sqrt(np.mean(x * x))),
-                "max_m": float(x.max())}
-
-    final = e[_final_mask(log)].mean(axis=0)
-    return {"motion": stats(motion), "hold": stats(hold),
-            "motion_rms_xyz_m": [float(v) for v in np.sqrt(np.mean(e[:log.n_motion] ** 2, axis=0))],
-            "final_m": float(np.linalg.norm(final)), "final_xyz_m": [float(v) for v in final]}
-
-
-def _contact_block(log: Recording, leg_names: tuple[str, ...]) -> dict[str, Any]:
-    # every contact metric is over the motion (0 <= t <= duration)
-    sel = log.contact_index < log.n_motion
-    fn = log.normal_force[sel]
-    ft = log.tangential_force_W[sel]
-    p = log.p_WA[sel]
-    slip = log.slip_velocity_W[sel]
-    t = log.times[log.contact_index[sel]]
-    unloaded = fn < UNLOADED_N
-    ft_abs = np.linalg.norm(ft, axis=2)                 # (M, n) N
-    ft_sum = ft_abs.sum(axis=1)                          # (M,) sum over feet of |f_t|
-    ft_net = np.linalg.norm(ft.sum(axis=1), axis=1)      # (M,) |sum over feet of f_t|
-    steps = np.linalg.norm(np.diff(p[:, :, :2], axis=0), axis=2)  # (M-1, n) m, on the ground
-    travel = np.nansum(steps, axis=0)
-    dt = np.diff(t, append=t[-1] + CONTACT_PERIOD_S) if t.size else t
-    slip_speed = np.linalg.norm(slip, axis=2)            # NaN off the ground
-    slip_distance = np.nansum(slip_speed * dt[:, None], axis=0)
-    displacement = []
-    for leg in range(len(leg_names)):
-        ok = np.all(np.isfinite(p[:, leg]), axis=1)
-        if ok.sum() >= 2:
-            first, last = p[ok, leg][0], p[ok, leg][-1]
-            displacement.append(float(np.linalg.norm((last - first)[:2])))
-        else:
-            displacement.append(None)
-    per_leg = lambda values: {name: (None if v is None else float(v))  # noqa: E731
-                              for name, v in zip(leg_names, values)}
-    return {
-        "samples": int(sel.sum()),
-        "sample_period_s": CONTACT_PERIOD_S,
-        "min_normal_force_N": per_leg(fn.min(axis=0)),
-        "min_normal_force_any_N": float(fn.min()),
-        "mean_normal_force_N": per_leg(fn.mean(axis=0)),
-        "unloaded_threshold_N": UNLOADED_N,
-        "unloaded_share_any": float(np.mean(unloaded.any(axis=1))),
-        "unloaded_share_per_foot": per_leg(unloaded.mean(axis=0)),
-        "tangential_sum_mean_N": float(ft_sum.mean()),
-        "tangential_sum_max_N": float(ft_sum.max()),
-        "tangential_net_mean_N": float(ft_net.mean()),
-        "tangential_internal_mean_N": float(np.mean(ft_sum - ft_net)),
-        "tangential_mean_per_foot_N": per_leg(ft_abs.mean(axis=0)),
-        "contact_travel_m": per_leg(travel),
-        "contact_displacement_m": per_leg(displacement),
-        "slip_distance_m": per_leg(slip_distance),
-        "slip_speed_max_m_per_s": float(np.nanmax(slip_speed)) if np.isfinite(slip_speed).any() else None,
-    }
-
-
-def _torque_block(log: Recording, robot: Robot) -> dict[str, Any]:
-    tau = np.abs(log.torques)
-    limit = robot.spec.servo.max_torque
-    peak_joint = tau.max(axis=0)  # (n, 3)
-    return {
-        "peak_abs_Nm": {name: float(peak_joint[i].max()) for i, name in enumerate(robot.leg_names)},
-        "peak_abs_per_joint_Nm": {f"{name}.{joint}": float(peak_joint[i, j])
-                                  for i, name in enumerate(robot.leg_names)
-                                  for j, joint in enumerate(JOINTS)},
-        "max_torque_Nm": limit,
-        "saturated_share": float(np.mean((tau >= 0.999 * limit).any(axis=(1, 2)))),
-    }
 
 
 def floor_referenced_reduction(e_c: np.ndarray, e_none: np.ndarray,
@@ -179,7 +49,7 @@ def floor_referenced_reduction(e_c: np.ndarray, e_none: np.ndarray,
 
 def _excess_over_point_deg(log: Recording, reference: Recording) -> dict[str, float]:
     """Per axis, deg: rms(e_c - e_point) over the motion."""
-    d = np.degrees(_wrap(attitude_errors(log) - attitude_errors(reference)))[:log.n_motion]
+    d = np.degrees(wrap(attitude_errors(log) - attitude_errors(reference)))[:log.n_motion]
     return {axis: float(np.sqrt(np.mean(d[:, j] ** 2))) for j, axis in enumerate(AXES)}
 
 
@@ -189,22 +59,6 @@ def _floor_reduction(log: Recording, none: Recording,
     e_c, e_none, e_point = (attitude_errors(x)[:n] for x in (log, none, reference))
     return {axis: floor_referenced_reduction(e_c[:, j], e_none[:, j], e_point[:, j])
             for j, axis in enumerate(AXES)}
-
-
-def _reduction(ours: dict[str, Any], none: dict[str, Any]) -> dict[str, Any]:
-    def ratio(a: float | None, b: float | None) -> float | None:
-        if a is None or b is None or b == 0.0:
-            return None
-        return 100.0 * (1.0 - a / b)
-
-    return {
-        "mean_abs_percent": {ax: ratio(ours["motion"][ax]["mean_abs_deg"], none["motion"][ax]["mean_abs_deg"])
-                             for ax in AXES},
-        "rms_percent": {ax: ratio(ours["motion"][ax]["rms_deg"], none["motion"][ax]["rms_deg"])
-                        for ax in AXES},
-        "final_percent": {ax: ratio(abs(ours["final_deg"][ax]), abs(none["final_deg"][ax]))
-                          for ax in AXES},
-    }
 
 
 def compute_metrics(robot: Robot, scenario: Scenario, logs: dict[str, Recording],
@@ -266,26 +120,22 @@ def compute_metrics(robot: Robot, scenario: Scenario, logs: dict[str, Recording]
     }
     for c, log in logs.items():
         out["corrections"][c] = {
-            "attitude": _attitude_block(log, relative=False),
-            "attitude_relative_to_settled_start": _attitude_block(log, relative=True),
+            "attitude": attitude_block(log, relative=False),
+            "attitude_relative_to_settled_start": attitude_block(log, relative=True),
             "settled_start_deg": {ax: float(np.degrees(log.euler[0, j])) for j, ax in enumerate(AXES)},
-            "position": _position_block(log, relative=False),
-            "position_relative_to_settled_start": _position_block(log, relative=True),
+            "position": position_block(log, relative=False),
+            "position_relative_to_settled_start": position_block(log, relative=True),
             "settled_start_position_m": [float(v) for v in log.p_WB[0]],
-            "contacts": _contact_block(log, robot.leg_names),
-            "torques": _torque_block(log, robot),
-            "settle": {"duration_s": log.settle.duration, "still_after_s": log.settle.still_after,
-                       "linear_speed_m_per_s": log.settle.linear_speed,
-                       "angular_speed_rad_per_s": log.settle.angular_speed},
-            "sim_clock_misalignment_s": float(np.max(np.abs(log.sim_times - log.times))),
-            "mujoco_warnings": dict(log.warnings),
+            "contacts": contact_block(log, robot.leg_names),
+            "torques": torque_block(log, robot),
+            **settle_block(log),
         }
     if reference is not None:
         if not np.array_equal(reference.times, next(iter(logs.values())).times):
             raise AssertionError("the point-foot reference was sampled at other times")
         out["point_foot_reference"] = {
-            "attitude": _attitude_block(reference, relative=False),
-            "position": _position_block(reference, relative=False),
+            "attitude": attitude_block(reference, relative=False),
+            "position": position_block(reference, relative=False),
             "mujoco_warnings": dict(reference.warnings),
         }
         for c, log in logs.items():
@@ -296,8 +146,8 @@ def compute_metrics(robot: Robot, scenario: Scenario, logs: dict[str, Recording]
         for c, block in out["corrections"].items():
             if c == "none":
                 continue
-            block["reduction_vs_none"] = _reduction(block["attitude"], base["attitude"])
-            block["reduction_vs_none_relative_to_settled_start"] = _reduction(
+            block["reduction_vs_none"] = reduction(block["attitude"], base["attitude"])
+            block["reduction_vs_none_relative_to_settled_start"] = reduction(
                 block["attitude_relative_to_settled_start"], base["attitude_relative_to_settled_start"])
             if reference is not None:
                 block["reduction_floor_referenced_percent"] = _floor_reduction(

@@ -10,10 +10,11 @@ from typing import Any
 
 import numpy as np
 
+from ..metrics import AXES, FINAL_WINDOW_S, UNLOADED_N
+from ..recording import Recording
 from ..robot import JOINTS, Robot
 from ..scenario import Scenario
-from .metrics import AXES, FINAL_WINDOW_S, PAPER_REDUCTION_PERCENT, UNLOADED_N
-from ..recording import Recording
+from .metrics import PAPER_REDUCTION_PERCENT
 
 REFERENCE_PREFIX = "point_foot_reference"
 """log.npz names the point-foot reference run's arrays `<this>.<name>`."""
@@ -99,7 +100,7 @@ def write_timeseries(path: pathlib.Path, robot: Robot, logs: dict[str, Any],
                      plan_extra: dict[str, np.ndarray] | None = None) -> None:
     """timeseries.csv: the plan, then each correction's measured attitude, COG and joint
     command, one row per sample. `logs` hold `times`, `plan_euler`, `plan_positions`,
-    `euler`, `p_WB` and `q_cmd` (a `Recording` or a walk's `WalkLog`); `plan_extra`
+    `euler`, `p_WB` and `q_cmd` (an experiment's or a walk's `Recording`); `plan_extra`
     maps more plan column names to (K,) values."""
     plan_extra = plan_extra or {}
     first = next(iter(logs.values()))

@@ -32,9 +32,9 @@
    servos hold the last one, or with `on_stop="torque-off"` torque is switched off
    (DYNAMIXEL, LX-16A). Corrupted and unexpected frames are counted and dropped.
 4. The end, whatever the way the run ended: `run.json` (why it ended, counters, send-time
-   jitter), the attitude measured against the plan (a `Recording` of what the run has, read
-   by the experiment's metrics, `experiment.metrics`) and its Figure 6
-   (`experiment.figures.attitude_figure`), and `report.md`; events.jsonl ends with the stop event.
+   jitter), the attitude measured against the plan (a `Recording` of what the run has, read by
+   the shared metrics, `hexapose.metrics`) and the experiment's Figure 6 (`experiment.figures.attitude_figure`), and
+   `report.md`; events.jsonl ends with the stop event.
 
 Measured attitude at the control instants: the last sample received at or before each
 instant (zero-order hold on the receive times; no latency compensation).
@@ -986,7 +986,7 @@ def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: R
             reader: _SensorReader | None, bus: _Bus | None, n_hold: int) -> RunResult:
     tick = _link(settings, prepared.scenario.motion.control_rate, prepared.mapping).budget()
     k_status, link_load = tick.status_per_tick, tick.load
-    from ..experiment.metrics import _attitude_block
+    from ..metrics import attitude_block
     from ..experiment.report import write_json
 
     robot, scenario, traj = prepared.robot, prepared.scenario, prepared.trajectory
@@ -1009,8 +1009,8 @@ def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: R
             mlog = Recording(kind="hardware", correction=settings.correction, times=times[keep],
                              n_motion=int(np.sum(keep[:N])), plan_euler=plan_all[keep],
                              euler=measured[keep])
-            attitude = _attitude_block(mlog, relative=False)
-            attitude["relative_to_settled_start"] = _attitude_block(mlog, relative=True)
+            attitude = attitude_block(mlog, relative=False)
+            attitude["relative_to_settled_start"] = attitude_block(mlog, relative=True)
             attitude["instants"] = int(keep.sum())
             attitude["final_measured_deg"] = np.degrees(mlog.euler[-1]).tolist()
             attitude["goal_deg"] = np.degrees(plan_euler[-1]).tolist()

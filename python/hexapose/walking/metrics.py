@@ -22,11 +22,11 @@ from typing import Any
 
 import numpy as np
 
-from ..experiment.metrics import AXES, UNLOADED_N, _stats_deg, attitude_errors
+from ..metrics import UNLOADED_N, attitude_block, position_block, settle_block, torque_block
+from ..recording import Recording
 from ..robot import Robot
 from ..sim import ImuSettings, SimSettings
 from ..walk import WalkPlan
-from ..recording import Recording
 from .runner import CONTACT_PERIOD_S
 
 __all__ = ["compute_walk_metrics", "drift", "travel_direction", "stance_contact_travel", "stance_ends",
@@ -137,11 +137,8 @@ def _correction_block(robot: Robot, plan: WalkPlan, log: Recording, distance: fl
     n = log.n_motion
 
     # attitude (IMU, paper convention) and position against the plan, over the walk
-    e_att = attitude_errors(log)[:n]
-    e_att_rel = attitude_errors(log, relative=True)[:n]
-    e_pos = np.linalg.norm(log.p_WB[:n] - log.plan_positions[:n], axis=1)
-    e_pos_rel = np.linalg.norm((log.p_WB[:n] - log.p_WB[0]) - (log.plan_positions[:n] - log.plan_positions[0]),
-                               axis=1)
+    position = position_block(log, relative=False)["motion"]
+    position_rel = position_block(log, relative=True)["motion"]
 
     # feet: every contact sample of the run (walk and hold)
     stance = log.plan_stance[log.contact_index]                    # (M, n) planned
@@ -171,11 +168,11 @@ def _correction_block(robot: Robot, plan: WalkPlan, log: Recording, distance: fl
         "along_track_error_m": d["along_track_error_m"],
         "along_track_error_m_per_m": d["along_track_error_m_per_m"],
         "end_offset_m": d["end_offset_m"],
-        "attitude": {ax: _stats_deg(e_att[:, j]) for j, ax in enumerate(AXES)},
-        "attitude_relative_to_settled_start": {ax: _stats_deg(e_att_rel[:, j]) for j, ax in enumerate(AXES)},
-        "position": {"rms_m": float(np.sqrt(np.mean(e_pos ** 2))), "max_m": float(e_pos.max()),
-                     "rms_relative_to_settled_start_m": float(np.sqrt(np.mean(e_pos_rel ** 2))),
-                     "max_relative_to_settled_start_m": float(e_pos_rel.max())},
+        "attitude": attitude_block(log, relative=False)["motion"],
+        "attitude_relative_to_settled_start": attitude_block(log, relative=True)["motion"],
+        "position": {"rms_m": position["rms_m"], "max_m": position["max_m"],
+                     "rms_relative_to_settled_start_m": position_rel["rms_m"],
+                     "max_relative_to_settled_start_m": position_rel["max_m"]},
         "foot_slip": {"contact_travel_m": _per_leg(names, travel),
                       "contact_travel_total_m": float(travel.sum()),
                       "slip_distance_m": _per_leg(names, slip_distance),
@@ -189,11 +186,8 @@ def _correction_block(robot: Robot, plan: WalkPlan, log: Recording, distance: fl
         "swing_loaded_share_per_foot": dict(zip(names, share(scuff, swing_samples))),
         "min_body_height_m": float(log.p_WB[:, 2].min()),
         "max_tilt_deg": float(tilt.max()),
-        "settle": {"duration_s": log.settle.duration, "still_after_s": log.settle.still_after,
-                   "linear_speed_m_per_s": log.settle.linear_speed,
-                   "angular_speed_rad_per_s": log.settle.angular_speed},
-        "sim_clock_misalignment_s": float(np.max(np.abs(log.sim_times - log.times))),
-        "mujoco_warnings": dict(log.warnings),
+        "torques": torque_block(log, robot),
+        **settle_block(log),
     }
 
 
@@ -246,6 +240,8 @@ def compute_walk_metrics(robot: Robot, plan: WalkPlan, logs: dict[str, Recording
             "swing_loaded_share": f"share of the samples with the foot in planned swing in which it carries "
                                   f">= {UNLOADED_N} N",
             "contacts": f"sampled every {CONTACT_PERIOD_S} s over the walk and the hold",
+            "torques": "peak |servo torque| per leg and per joint, and the share of samples with any "
+                       "joint at its limit, over the walk and the hold (as the experiment's)",
         },
         "corrections": {c: _correction_block(robot, plan, log, distance) for c, log in logs.items()},
     }

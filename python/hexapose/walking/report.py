@@ -8,13 +8,13 @@ from typing import Any
 
 import numpy as np
 
-from ..experiment.metrics import AXES, UNLOADED_N
 from ..experiment.report import timeseries_columns as experiment_timeseries_columns
 from ..experiment.report import write_json, write_timeseries
+from ..metrics import AXES, UNLOADED_N
+from ..recording import Recording
 from ..robot import Robot
 from ..walk import WalkPlan
 from .metrics import STANCE_END_S
-from ..recording import Recording
 from .runner import plan_parameters
 
 __all__ = ["write_run_folder", "timeseries_columns", "summary_table", "RUN_FILES"]
