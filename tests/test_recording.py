@@ -12,7 +12,7 @@ import pytest
 from hexapose import Robot
 from hexapose.experiment.runner import default_scenario, plan_for, simulate_correction
 from hexapose.metrics import attitude_block, position_block, torque_block
-from hexapose.recording import Recording
+from hexapose.recording import NPZ_FIELDS, Recording, save_npz
 from hexapose.sim import ImuSettings, SimSettings
 from hexapose.walking import simulate_walk
 from hexapose.walking.metrics import compute_walk_metrics
@@ -102,3 +102,17 @@ def test_a_recording_with_only_the_attitude_gets_the_attitude_metrics():
     assert block["final_deg"]["pitch"] == pytest.approx(-2.0)
     relative = attitude_block(rec, relative=True)              # the start's 1 deg roll is removed
     assert relative["motion"]["roll"]["max_abs_deg"] == pytest.approx(0.0, abs=1e-9)
+
+
+def test_log_npz_keeps_every_array_a_recording_has_under_the_same_names(tmp_path, experiment_recording,
+                                                                      walk_run):
+    _, walk = walk_run
+    save_npz(tmp_path / "log.npz", {"rolling": experiment_recording, "walk": walk})
+    with np.load(tmp_path / "log.npz") as log:
+        names = set(log.files)
+        for field in NPZ_FIELDS:
+            assert (f"walk.{field}" in names) is (getattr(walk, field) is not None), field
+            assert (f"rolling.{field}" in names) is (getattr(experiment_recording, field) is not None), field
+        np.testing.assert_array_equal(log["walk.plan_stance"], walk.plan_stance)
+        np.testing.assert_array_equal(log["rolling.slip_velocity_W"], experiment_recording.slip_velocity_W)
+    assert "rolling.plan_stance" not in names and "rolling.euler" in names

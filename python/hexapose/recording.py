@@ -19,7 +19,12 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["Recording"]
+__all__ = ["Recording", "NPZ_FIELDS", "save_npz"]
+
+NPZ_FIELDS = ("times", "plan_positions", "plan_euler", "plan_stance", "p_WB", "euler", "euler_true",
+              "q_meas", "torques", "contact_index", "normal_force", "tangential_force_W", "p_WA",
+              "in_contact", "slip_velocity_W")
+"""The arrays a run folder's log.npz keeps of each recording (those it has)."""
 
 
 @dataclass(frozen=True, eq=False)
@@ -88,3 +93,15 @@ class Recording:
     """The MJCF model the simulation ran, for rendering the snapshots."""
     wall_time_s: float = 0.0
     """s of wall clock for the solve and the run (not part of the metrics)."""
+
+
+def save_npz(path, recordings: dict[str, Recording]) -> None:
+    """log.npz: of each recording (keyed by its name: the correction, or a reference run), the
+    `NPZ_FIELDS` arrays it has, as `<name>.<field>`; compressed."""
+    arrays: dict[str, np.ndarray] = {}
+    for name, rec in recordings.items():
+        for field in NPZ_FIELDS:
+            value = getattr(rec, field)
+            if value is not None:
+                arrays[f"{name}.{field}"] = value
+    np.savez_compressed(path, **arrays)

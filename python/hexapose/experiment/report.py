@@ -11,7 +11,7 @@ from typing import Any
 import numpy as np
 
 from ..metrics import AXES, FINAL_WINDOW_S, UNLOADED_N
-from ..recording import Recording
+from ..recording import Recording, save_npz
 from ..robot import JOINTS, Robot
 from ..scenario import Scenario
 from .metrics import PAPER_REDUCTION_PERCENT
@@ -117,16 +117,7 @@ def write_timeseries(path: pathlib.Path, robot: Robot, logs: dict[str, Any],
 
 def _write_log(path: pathlib.Path, logs: dict[str, Recording],
                reference: Recording | None = None) -> None:
-    arrays: dict[str, np.ndarray] = {}
-    runs = dict(logs)
-    if reference is not None:
-        runs[REFERENCE_PREFIX] = reference
-    for c, log in runs.items():
-        for name in ("times", "plan_positions", "plan_euler", "p_WB", "euler", "euler_true",
-                     "q_meas", "torques", "contact_index",
-                     "normal_force", "tangential_force_W", "p_WA", "in_contact", "slip_velocity_W"):
-            arrays[f"{c}.{name}"] = getattr(log, name)
-    np.savez_compressed(path, **arrays)
+    save_npz(path, {**logs, **({REFERENCE_PREFIX: reference} if reference is not None else {})})
 
 
 def _fmt(x: float | None, digits: int = 4) -> str:

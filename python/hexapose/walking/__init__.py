@@ -9,7 +9,7 @@ For each foot correction the plan (`hexapose.walk.plan_walk`) is solved into joi
 the core (`solve_walk`), played on a fresh simulated robot and measured: drift of the body
 path and heading against the plan, attitude and position errors, foot slip and feet that
 lost their load. The run folder holds path.png, attitude.png, gait.png, margin.png,
-report.md, metrics.json, timeseries.csv, plan.json and the robot file. See docs/walking.md.
+report.md, metrics.json, timeseries.csv, log.npz, plan.json and the robot file. See docs/walking.md.
 """
 
 from __future__ import annotations

@@ -46,7 +46,7 @@ def register(subparsers: Any) -> argparse.ArgumentParser:
         description="Plan a statically stable walk (optionally with the posture change of a "
                     "scenario during it), play it in MuJoCo once per foot correction, and write "
                     "the path, attitude, gait and stability-margin figures, report.md, "
-                    "metrics.json and timeseries.csv into one run folder.")
+                    "metrics.json, timeseries.csv and log.npz into one run folder.")
     walk.add_argument("--robot", metavar="FILE|NAME",
                       help="packaged robot name or robot file (TOML); default the paper's hexapod")
     walk.add_argument("--scenario", metavar="FILE|NAME",

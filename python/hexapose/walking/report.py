@@ -1,4 +1,4 @@
-"""The walk run folder's files: report.md, metrics.json, timeseries.csv, robot.toml,
+"""The walk run folder's files: report.md, metrics.json, timeseries.csv, log.npz, robot.toml,
 plan.json; and the one-screen summary table (rich)."""
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import numpy as np
 from ..experiment.report import timeseries_columns as experiment_timeseries_columns
 from ..experiment.report import write_json, write_timeseries
 from ..metrics import AXES, UNLOADED_N
-from ..recording import Recording
+from ..recording import Recording, save_npz
 from ..robot import Robot
 from ..walk import WalkPlan
 from .metrics import STANCE_END_S
@@ -20,7 +20,7 @@ from .runner import plan_parameters
 __all__ = ["write_run_folder", "timeseries_columns", "summary_table", "RUN_FILES"]
 
 RUN_FILES = ("path.png", "attitude.png", "gait.png", "margin.png", "joints.png", "feet.png", "report.md",
-             "metrics.json", "timeseries.csv", "robot.toml", "plan.json")
+             "metrics.json", "timeseries.csv", "log.npz", "robot.toml", "plan.json")
 """Every file a walk run folder holds."""
 
 
@@ -133,7 +133,7 @@ def _report_md(metrics: dict[str, Any], wall_s: float) -> str:
               f"- MuJoCo warnings: {warnings if warnings else 'none'}.",
               f"- Wall time of this run: {wall_s:.1f} s (not in metrics.json, which depends on the inputs only).",
               "- Files: `metrics.json` (every number), `timeseries.csv` (plan and measured attitude and position, "
-              "planned stance, joint commands), `plan.json` (the plan's parameters, phase table, footholds and "
+              "planned stance, joint commands), `log.npz` (every sampled array), `plan.json` (the plan's parameters, phase table, footholds and "
               "the arguments it was planned with), `robot.toml` (the robot file).", ""]
     return "\n".join(lines)
 
@@ -144,6 +144,7 @@ def write_run_folder(out: pathlib.Path, robot: Robot, plan: WalkPlan, plan_kwarg
     write_json(out / "metrics.json", metrics)
     write_json(out / "plan.json", plan_parameters(plan, plan_kwargs))
     _write_timeseries(out / "timeseries.csv", robot, logs)
+    save_npz(out / "log.npz", logs)
     (out / "robot.toml").write_text(robot.spec.text, encoding="utf-8")
     (out / "report.md").write_text(_report_md(metrics, wall_s), encoding="utf-8")
 
