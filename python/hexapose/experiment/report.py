@@ -10,10 +10,11 @@ from typing import Any
 
 import numpy as np
 
+from ..metrics import AXES, FINAL_WINDOW_S, UNLOADED_N
+from ..recording import Recording, save_npz
 from ..robot import JOINTS, Robot
 from ..scenario import Scenario
-from .metrics import AXES, FINAL_WINDOW_S, PAPER_REDUCTION_PERCENT, UNLOADED_N
-from .runner import CorrectionLog
+from .metrics import PAPER_REDUCTION_PERCENT
 
 REFERENCE_PREFIX = "point_foot_reference"
 """log.npz names the point-foot reference run's arrays `<this>.<name>`."""
@@ -99,7 +100,7 @@ def write_timeseries(path: pathlib.Path, robot: Robot, logs: dict[str, Any],
                      plan_extra: dict[str, np.ndarray] | None = None) -> None:
     """timeseries.csv: the plan, then each correction's measured attitude, COG and joint
     command, one row per sample. `logs` hold `times`, `plan_euler`, `plan_positions`,
-    `euler`, `p_WB` and `q_cmd` (a `CorrectionLog` or a walk's `WalkLog`); `plan_extra`
+    `euler`, `p_WB` and `q_cmd` (an experiment's or a walk's `Recording`); `plan_extra`
     maps more plan column names to (K,) values."""
     plan_extra = plan_extra or {}
     first = next(iter(logs.values()))
@@ -114,18 +115,9 @@ def write_timeseries(path: pathlib.Path, robot: Robot, logs: dict[str, Any],
     np.savetxt(path, np.hstack(blocks), delimiter=",", header=header, comments="", fmt="%.10g")
 
 
-def _write_log(path: pathlib.Path, logs: dict[str, CorrectionLog],
-               reference: CorrectionLog | None = None) -> None:
-    arrays: dict[str, np.ndarray] = {}
-    runs = dict(logs)
-    if reference is not None:
-        runs[REFERENCE_PREFIX] = reference
-    for c, log in runs.items():
-        for name in ("times", "plan_positions", "plan_euler", "p_WB", "euler", "euler_true",
-                     "q_meas", "torques", "contact_index",
-                     "normal_force", "tangential_force_W", "p_WA", "in_contact", "slip_velocity_W"):
-            arrays[f"{c}.{name}"] = getattr(log, name)
-    np.savez_compressed(path, **arrays)
+def _write_log(path: pathlib.Path, logs: dict[str, Recording],
+               reference: Recording | None = None) -> None:
+    save_npz(path, {**logs, **({REFERENCE_PREFIX: reference} if reference is not None else {})})
 
 
 def _fmt(x: float | None, digits: int = 4) -> str:
@@ -279,8 +271,8 @@ def _report_md(metrics: dict[str, Any], wall_s: float) -> str:
 
 
 def write_run_folder(out: pathlib.Path, robot: Robot, scenario: Scenario,
-                     logs: dict[str, CorrectionLog], metrics: dict[str, Any], wall_s: float,
-                     reference: CorrectionLog | None = None) -> None:
+                     logs: dict[str, Recording], metrics: dict[str, Any], wall_s: float,
+                     reference: Recording | None = None) -> None:
     """Write every file of `RUN_FILES` but the figures (already drawn) into `out`;
     `reference`, the point-foot reference run, goes into log.npz."""
     write_json(out / "metrics.json", metrics)
