@@ -452,7 +452,7 @@ def test_an_exit_from_inside_the_loop_still_writes_the_folder_then_exits(
     assert_log_complete_up_to_the_stop(tmp_path, s)
     # and a completed run's report shows its figure
     result = stream(prepare(robot, scenario, settings), settings, tmp_path / "again")
-    assert result.code == "completed"
+    assert result.code == "completed", result.reason
     assert "![attitude](attitude.png)" in (tmp_path / "again" / "report.md").read_text()
 
 

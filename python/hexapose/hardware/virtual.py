@@ -162,6 +162,10 @@ class _Pty:
                 pass
 
 
+MAX_CATCHUP_S = 0.005
+"""s of simulated time the virtual robot steps at once when it is behind the wall clock, between
+two looks at the bus."""
+
 REALTIME_SIM = SimSettings(integrator="implicitfast", contact="soft")
 """The virtual robot's physics unless told otherwise: it must keep up with the wall clock while
 it answers the bus, on a small machine that also runs `hexapose run`. The experiment's defaults
@@ -317,9 +321,15 @@ class VirtualRobot:
         sim0 = self.sim.time
         next_imu = t0
         servo_fd = self._servo.master
+        # the simulation catches up with the wall clock in chunks of at most this many steps,
+        # the bus answered between them: after the thread was starved (another thread held the
+        # GIL for a second, say, drawing a report) one catch-up of thousands of steps would keep
+        # every reply back for longer than a run's watchdog
+        chunk = max(1, int(round(MAX_CATCHUP_S / dt)))
+        behind = False
         while not self._stop.is_set():
             now = time.perf_counter()
-            wait = max(0.0, min(next_imu - now, 0.002))
+            wait = 0.0 if behind else max(0.0, min(next_imu - now, 0.002))
             readable = []
             if not self._servo_silent:
                 readable, _, _ = select.select([servo_fd], [], [], wait)
@@ -334,10 +344,12 @@ class VirtualRobot:
                         self.counters["bad_packets"] = parser.crc_errors + parser.frame_errors
             # the simulation catches up with the wall clock
             due = int((time.perf_counter() - t0) / dt) - int(round((self.sim.time - sim0) / dt))
+            behind = due > chunk
             if due > 0:
+                n = min(due, chunk)
                 with self._lock:
-                    self.sim.step(due)
-                self.counters["sim_steps"] += due
+                    self.sim.step(n)
+                self.counters["sim_steps"] += n
                 self.counters["sim_catchup_max_steps"] = max(
                     self.counters["sim_catchup_max_steps"], due)
             now = time.perf_counter()
