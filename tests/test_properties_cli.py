@@ -11,8 +11,6 @@ where a Rust abort or a runaway allocation shows as a signal instead of ending t
 `hexapose walk` simulates each correction in MuJoCo, seconds per run: here its simulation is
 replaced by what run_walk does before simulating (make the plan, check it, solve it with
 each correction), the part the numbers reach.
-
-KNOWN_OPEN: as in test_properties_robot_file.py; empty it once issue 9's fixes are merged.
 """
 
 from __future__ import annotations
@@ -22,7 +20,7 @@ import pathlib
 import tempfile
 import types
 import unittest.mock
-from typing import Any, Callable
+from typing import Any
 
 import pytest
 from hypothesis import Phase, event, given, settings
@@ -35,34 +33,11 @@ from hexapose.sim.mjcf import SimSettings
 MAX_SAMPLES = 20_000
 SHORT_SCENARIO_S = 0.2
 
-KNOWN_OPEN: dict[str, str] = {}
-
-
-def known_open(argv: list[str], v: Violation) -> str | None:
-    # a sample count past memory: a Rust abort, "capacity overflow" panic, MemoryError, ...
-    oom = v.kind in ("signal", "bad exit", "timeout") or v.exc_type in ("MemoryError", "OverflowError") \
-        or "capacity overflow" in v.text or "memory allocation of" in v.text
-    rules: dict[str, Callable[[], bool]] = {
-        "solve-rolling-overflow": lambda: argv[0] == "solve" and v.exc_type == "OverflowError",
-        "solve-rolling-oom": lambda: argv[0] == "solve" and oom,
-        "plan-rate-oom": lambda: argv[0] == "plan" and oom,
-        "plan-rate-overflow": lambda: argv[0] == "plan" and "cannot reshape" in v.text,
-        "walk-distance-oom": lambda: argv[0] == "walk" and oom,
-    }
-    for key, rule in rules.items():
-        if key in KNOWN_OPEN and rule():
-            return key
-    return None
 
 
 def check(argv: list[str], v: Violation | None) -> None:
-    if v is None:
-        return
-    key = known_open(argv, v)
-    if key is not None:
-        event(f"known open: {key}")
-        return
-    raise AssertionError(f"hexapose {' '.join(argv)}\n{v}")
+    if v is not None:
+        raise AssertionError(f"hexapose {' '.join(argv)}\n{v}")
 
 
 # numbers as typed ------------------------------------------------------------------------------
@@ -205,9 +180,7 @@ LISTED: dict[str, tuple[list[str], bool]] = {  # argv, in a child process
 }
 
 
-@pytest.mark.parametrize("case", [
-    pytest.param(k, marks=pytest.mark.xfail(strict=True, reason=f"issue 9, open here: {KNOWN_OPEN[k]}"))
-    if k in KNOWN_OPEN else k for k in LISTED])
+@pytest.mark.parametrize("case", list(LISTED))
 def test_listed_case_keeps_the_contract(case, tmp_path):
     argv, child = LISTED[case]
     v = (run_cli_subprocess(argv, timeout_s=30.0, cwd=tmp_path) if child

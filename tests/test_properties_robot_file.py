@@ -8,9 +8,8 @@ replaced by an extreme (0, -0, 1e308, 1e-300, NaN, inf, ...) or any float or int
 of another type, a key or table deleted, a leg removed or added. fuzz/fuzz_robot_file.py
 does the same at scale (`make fuzz`).
 
-KNOWN_OPEN lists the crashes of issue 9 still open on this branch (fixed on others): the
-property tests let exactly those through, and `test_listed_case_keeps_the_contract` expects
-each listed reproducer to fail (strict xfail). Once the fixes are merged, empty KNOWN_OPEN.
+LISTED keeps the reproducers of the crashes issue 9 listed and those these tests and the fuzzer
+found (all fixed): each is held to the contract on its own.
 """
 
 from __future__ import annotations
@@ -23,7 +22,7 @@ from typing import Any, Callable
 
 import numpy as np
 import pytest
-from hypothesis import event, given
+from hypothesis import given
 from hypothesis import strategies as st
 
 from contract import PROPERTY, Violation, attempt, dumps, finite_or_violation, run_cli_subprocess
@@ -40,26 +39,7 @@ BASES = {name: tomllib.loads(packaged_robot_path(name).read_text(encoding="utf-8
 GOAL = Pose.from_euler([0.0, 0.0, 0.22], [5.0, 8.0, 5.0], "paper", degrees=True)
 SIM_STEPS = 20
 
-# crashes of issue 9 open on this branch: id -> the issue's words. Empty it once the fixes
-# are merged (then the property tests hold these inputs to the contract too).
-KNOWN_OPEN: dict[str, str] = {}
 
-
-def known_open(v: Violation) -> str | None:
-    """The KNOWN_OPEN entry a violation belongs to, if any."""
-    rules: dict[str, Callable[[Violation], bool]] = {
-        "urdf-overflow": lambda v: v.exc_type == "OverflowError" and v.where.startswith("export/"),
-        "rolling-far-stance": lambda v: v.action.startswith("solve")
-        and v.exc_type in ("IndexError", "OverflowError", "MemoryError") and v.where.startswith("robot.py"),
-        "masses-huge": lambda v: v.action == "sim" and v.kind == "non-finite",
-        "masses-tiny": lambda v: v.action == "mjcf" and "mjMINVAL" in v.text,
-        "positions-huge": lambda v: (v.action == "urdf" and v.kind == "non-finite")
-        or (v.exc_type == "OverflowError" and v.where.startswith(("export/", "sim/"))),
-    }
-    for key, rule in rules.items():
-        if key in KNOWN_OPEN and rule(v):
-            return key
-    return None
 
 
 # strategies -------------------------------------------------------------------------------------
@@ -188,13 +168,8 @@ def first_violation(text: str) -> Violation | None:
 
 def assert_keeps_the_contract(text: str) -> None:
     v = first_violation(text)
-    if v is None:
-        return
-    key = known_open(v)
-    if key is not None:
-        event(f"known open: {key}")
-        return
-    raise AssertionError(f"{v}\n--- robot file ---\n{text}")
+    if v is not None:
+        raise AssertionError(f"{v}\n--- robot file ---\n{text}")
 
 
 @PROPERTY(max_examples=150)
@@ -262,9 +237,7 @@ LISTED_CLI = {
 }
 
 
-@pytest.mark.parametrize("case", [
-    pytest.param(k, marks=pytest.mark.xfail(strict=True, reason=f"issue 9, open here: {KNOWN_OPEN[k]}"))
-    if k in KNOWN_OPEN else k for k in LISTED])
+@pytest.mark.parametrize("case", list(LISTED))
 def test_listed_case_keeps_the_contract(case, tmp_path):
     if case in LISTED_CLI:
         path = tmp_path / "robot.toml"
@@ -275,8 +248,6 @@ def test_listed_case_keeps_the_contract(case, tmp_path):
     assert v is None, str(v)
 
 
-@pytest.mark.xfail("stance-off-ground" in KNOWN_OPEN, strict=True,
-                   reason=f"issue 9, open here: {KNOWN_OPEN.get('stance-off-ground')}")
 def test_a_stance_whose_feet_cannot_reach_the_ground_is_refused_at_load():
     """Issue 9: a stance the legs cannot stand in (the body 1 m up, legs of 0.44 m) loaded,
     and only the first solve failed. A robot file's stance must be one the robot can take."""

@@ -8,8 +8,6 @@ The scenarios are the packaged ones with one to three edits drawn by hypothesis 
 extremes or any float, values of another type, keys or tables deleted). Plans are kept to
 MAX_SAMPLES poses in pytest's process; longer ones, and the simulation's run time, are the
 listed cases' business (in a child process, with a timeout).
-
-KNOWN_OPEN: as in test_properties_robot_file.py; empty it once issue 9's fixes are merged.
 """
 
 from __future__ import annotations
@@ -38,20 +36,6 @@ MAX_SAMPLES = 20_000
 SIM_STEPS = 20
 ROBOT = Robot.default()
 
-KNOWN_OPEN: dict[str, str] = {}
-
-
-def known_open(v: Violation) -> str | None:
-    rules: dict[str, Callable[[Violation], bool]] = {
-        # a plan of 10^12 samples: the sample count overflows or the allocation fails
-        "duration-huge": lambda v: v.action == "plan" and v.exc_type in ("OverflowError", "MemoryError"),
-        "control-rate-tiny": lambda v: v.action == "load" and v.exc_type == "OverflowError"
-        and v.where.startswith("scenario.py"),
-    }
-    for key, rule in rules.items():
-        if key in KNOWN_OPEN and rule(v):
-            return key
-    return None
 
 
 EXTREMES = (0, 0.0, -0.0, 1, -1, 1e308, -1e308, 1e-300, 5e-324, math.nan, math.inf, -math.inf,
@@ -142,13 +126,8 @@ def first_violation(text: str) -> Violation | None:
 def test_an_edited_scenario_plans_and_builds_its_simulation_or_is_refused_in_one_line(doc):
     text = dumps(doc)
     v = first_violation(text)
-    if v is None:
-        return
-    key = known_open(v)
-    if key is not None:
-        event(f"known open: {key}")
-        return
-    raise AssertionError(f"{v}\n--- scenario ---\n{text}")
+    if v is not None:
+        raise AssertionError(f"{v}\n--- scenario ---\n{text}")
 
 
 # listed cases: each a scenario and the command it broke, run in a child process ----------------
@@ -173,14 +152,12 @@ LISTED: dict[str, tuple[str, list[str]]] = {
     "timestep-tiny": (_edited(_set(("sim", "timestep"), 1e-9)), EXPERIMENT),
     "control-rate-tiny": (_edited(_set(("motion", "control_rate"), 5e-324)), ["plan", "--scenario", "{scenario}"]),
 }
-# each listed case must be refused before any simulation starts (about a second); the open
-# hangs would run for years
+# each listed case must be refused before any simulation starts (about a second); before the
+# fixes the hangs would have run for years
 LISTED_TIMEOUT_S = 8.0
 
 
-@pytest.mark.parametrize("case", [
-    pytest.param(k, marks=pytest.mark.xfail(strict=True, reason=f"issue 9, open here: {KNOWN_OPEN[k]}"))
-    if k in KNOWN_OPEN else k for k in LISTED])
+@pytest.mark.parametrize("case", list(LISTED))
 def test_listed_case_keeps_the_contract(case, tmp_path):
     text, argv = LISTED[case]
     path = tmp_path / "scenario.toml"
