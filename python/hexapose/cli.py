@@ -90,11 +90,15 @@ def _positive_float(text: str) -> float:
     return value
 
 
-def _seed_count(text: str) -> int:
+def _integer(text: str) -> int:
     try:
-        n = int(text)
+        return int(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"not a whole number: {text!r}") from None
+        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+
+
+def _seed_count(text: str) -> int:
+    n = _integer(text)
     if n < 2:
         raise argparse.ArgumentTypeError(f"must be >= 2 (an interval needs two seeds), got {text!r}")
     return n
@@ -388,20 +392,14 @@ _SERVO_PROTOCOLS = ("dynamixel2", "ssc32", "maestro", "lx16a")
 
 
 def _positive_int(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+    value = _integer(text)
     if value <= 0:
         raise argparse.ArgumentTypeError(f"must be > 0, got {text!r}")
     return value
 
 
 def _non_negative_int(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+    value = _integer(text)
     if value < 0:
         raise argparse.ArgumentTypeError(f"must be >= 0, got {text!r}")
     return value
