@@ -219,3 +219,13 @@ def test_solve_walk_gives_each_correction_and_point_feet_walk_identically():
     sphere = hexapose.Robot.default()
     plan = hexapose.plan_walk(sphere, gait="wave", velocity=(0.03, 0, 0), duration=2.0, rate=250.0)
     assert np.abs(sphere.solve_walk(plan, "rolling") - sphere.solve_walk(plan, "none")).max() > 1e-4
+
+
+def test_a_step_height_beyond_the_legs_length_is_refused_in_words(robot):
+    with pytest.raises(hexapose.HexaposeError, match=r"step_height 1e\+308 m is more than the legs are long "
+                                                     r"\(femur \+ tibia 0\.4 m\)"):
+        hexapose.plan_walk(robot, velocity=(0.05, 0, 0), duration=3.0, step_height=1e308)
+    # at the legs' length the check passes on to the planner's own (reach, limits)
+    with pytest.raises(hexapose.HexaposeError) as info:
+        hexapose.plan_walk(robot, velocity=(0.05, 0, 0), duration=3.0, step_height=0.4)
+    assert "more than the legs are long" not in str(info.value)

@@ -165,6 +165,12 @@ def plan_walk(
     checked = check_corrections(check) if not (isinstance(check, (list, tuple)) and len(check) == 0) else []
     cycle_time = _number("cycle_time", cycle_time, "s", low=0.0)
     step_height = _number("step_height", step_height, "m", low=0.0, low_ok=True)
+    # no foot lifts further than its femur and tibia are long: above that, say so plainly
+    # rather than "out of reach by inf mm" at the first swing
+    reach = max(leg.femur_length + leg.tibia_length for leg in robot.spec.legs)
+    if step_height > reach:
+        raise HexaposeError(f"step_height {step_height:g} m is more than the legs are long "
+                            f"(femur + tibia {reach:g} m): no foot can lift that high")
     rate = _number("rate", rate, "Hz", low=0.0)
     min_margin = _number("min_margin", min_margin, "m")
     ramp = _number("ramp", cycle_time if ramp is None else ramp, "s", low=0.0)
