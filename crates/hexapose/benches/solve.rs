@@ -76,27 +76,21 @@ fn benches(c: &mut Criterion) {
     });
 }
 
-/// Planning and solving a 60 s tripod walk at 1 kHz (61,501 instants), the walking target:
-/// under 100 ms.
+/// A 60 s tripod walk at 1 kHz through the controller (the offline walk: its script stepped,
+/// every state collected), with `none` (the plan) and `rolling`.
 fn walk_benches(c: &mut Criterion) {
     let robot = sphere_robot();
     let p_WF = paper_footholds();
     let commands = common::forward_walk();
     let spec = common::walk_spec(&robot, GaitKind::Tripod, &commands, &p_WF, 60.0, 1000.0, 1.0);
     let mut w = common::PlannedWalk::storage(&robot, &spec).unwrap();
-    let n_steps = w.poses.len();
-    let mut q = vec![[0.0; 3]; 6];
     let mut group = c.benchmark_group("walk_60s_1khz");
     group.sample_size(10);
     for correction in [Correction::None, Correction::Rolling] {
         group.bench_function(correction.name(), |b| {
             b.iter(|| {
-                w.plan(&robot, black_box(&spec)).unwrap();
-                let mut solver = WalkSolver::new(&robot, &spec, &w.poses, w.phases(), correction).unwrap();
-                for _ in 0..n_steps {
-                    solver.step(&mut q).unwrap();
-                }
-                black_box(&q);
+                w.run(&robot, black_box(&spec), correction).unwrap();
+                black_box(&w.joints);
             })
         });
     }

@@ -1,7 +1,7 @@
 //! The online controller: walking and posture control stepped at the control rate
 //! (docs/controller.md).
 //!
-//! Frames as in `walk.rs`: W world, H the heading frame (on the ground under the body, z up,
+//! Frames as in docs/controller.md: W world, H the heading frame (on the ground under the body, z up,
 //! x along the heading), B body; X_WB = X_WH X_HB. Each step takes a `Command` (body velocity
 //! in H, posture of B in H, gait, step height, cycle time) and optionally the measured
 //! attitude, and returns the joint angles and the `State`. The command is shaped by jerk- and
@@ -18,7 +18,8 @@
 //! Storage is fixed-size (`[_; MAX_LEGS]`): `step` does not allocate.
 
 use crate::body::{Robot, MAX_LEGS};
-use crate::error::{Error, Result};
+use crate::error::{Error, Joint, Result};
+use core::cell::Cell;
 use crate::foot::{rolling_start, rolling_step_from, Convergence, Correction, FootContact, GroundPlane, LegPlacement};
 use crate::gait::GaitPattern;
 use crate::leg::JointAngles;
@@ -26,7 +27,8 @@ use crate::levelling::{attitude_error, level_frame, pi_step, up_from_correction,
 use crate::math::{sin_cos, sqrt};
 use crate::pose::Pose;
 use crate::rotation::{from_euler, EulerConvention, Mat3, Vec3};
-use crate::walk::{swing_point, SupportPolygon, Twist};
+use crate::support::SupportPolygon;
+use crate::swing::swing_point;
 
 /// The posture of the body in the heading frame H.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -50,6 +52,20 @@ impl BodyPosture {
 
     fn from_axes(a: [f64; 6]) -> BodyPosture {
         BodyPosture { x: a[0], y: a[1], height: a[2], roll: a[3], pitch: a[4], yaw: a[5] }
+    }
+}
+
+/// A planar body velocity in the heading frame H: m/s, m/s, rad/s.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Twist {
+    pub forward: f64,
+    pub sideways: f64,
+    pub turn: f64,
+}
+
+impl Twist {
+    pub(crate) fn is_finite(&self) -> bool {
+        self.forward.is_finite() && self.sideways.is_finite() && self.turn.is_finite()
     }
 }
 
@@ -282,6 +298,16 @@ impl ControllerConfig {
             step_height: self.step_height,
             cycle_time: self.cycle_time,
         }
+    }
+
+    /// The largest share of `twist` (1: all of it) that the legs allow at the starting gait
+    /// and cycle time: the stride and the swinging joints' speed, as the `SPEED` clamp takes
+    /// it at run time (docs/controller.md); the per-axis limits are not part of it.
+    pub fn speed_share(&self, twist: &Twist) -> f64 {
+        let l = &self.limits;
+        let n = self.robot.n_legs();
+        speed_share(&self.robot, &self.footholds[..n], &self.joint_rates, l.max_stride, l.max_joint_speed, twist, &self.gait, self.cycle_time)
+            .min(1.0)
     }
 
     /// the shortest cycle of `gait` whose swing lasts two control periods
@@ -770,6 +796,11 @@ pub struct Controller {
     level_blocked: [bool; 3],
     /// the heading (rad) the correction's roll and pitch were last expressed at
     level_heading: f64,
+    /// why the candidate being made is infeasible, set where a candidate fails (a leg's error,
+    /// the joint speed, the margin) or a lift-off waits; read by `back_off` for `refusal`
+    why: Cell<Option<Error>>,
+    /// why the last step's first candidate was infeasible (None: done in full)
+    refusal: Option<Error>,
     state: State,
 }
 
@@ -867,6 +898,8 @@ impl Controller {
             up_H_done: Vec3::z(),
             level_blocked: [false; 3],
             level_heading: 0.0,
+            why: Cell::new(None),
+            refusal: None,
             state,
         })
     }
@@ -878,6 +911,16 @@ impl Controller {
     /// The state after the last step (or at the start).
     pub fn state(&self) -> &State {
         &self.state
+    }
+
+    /// Why the last step was not done in full, as the core error of what failed first: a leg's
+    /// reach, contact or joint limit (`Unreachable`, `JointLimit`, ...), a joint's speed
+    /// (`JointSpeed`), the margin (`Unstable`, also when a lift-off waited for it). None when
+    /// the step was done as commanded, or was clamped for its command alone (`SPEED`,
+    /// `POSTURE`, `GAIT`, `COMMAND`: `State::clamps` says which). For callers that must do
+    /// exactly what was asked (the offline walk refuses such a step, in these words).
+    pub fn refusal(&self) -> Option<Error> {
+        self.refusal
     }
 
     /// One control step: the command (and, optionally, the measured attitude R_WB) in, the
@@ -1187,13 +1230,17 @@ impl Controller {
     /// reported. The step chosen is committed; false: not even holding still is feasible.
     fn back_off(&mut self, targets: &StepTargets, clamps: &mut Clamps, sway: [f64; 2]) -> bool {
         // each candidate is committed where it is made: it is large (every leg's state)
+        self.why.set(None);
         let first = match self.candidate(targets, [1.0; 3], true) {
             Ok(c) => {
+                // None, or the margin a lift-off waits for
+                self.refusal = self.why.take();
                 self.commit(&c, [1.0; 3], sway, clamps);
                 return true;
             }
             Err(cause) => cause,
         };
+        self.refusal = self.why.take();
         clamps.insert(first);
         let schedules: [fn(f64) -> [f64; 3]; 6] = [
             |s| [1.0, 1.0, s],
@@ -1238,6 +1285,12 @@ impl Controller {
         let robot = &self.config.robot;
         let n = robot.n_legs();
         let l = &self.config.limits;
+        // a leg's error becomes its clamp flag, and is kept for `refusal`
+        let cause = |error: Error| {
+            self.why.set(Some(error));
+            cause(error)
+        };
+        let time_s = (self.steps + 1) as f64 * dt;
 
         // the body: planar motion with b of the filtered velocity, the posture s of its change
         let mut twist = targets.twist;
@@ -1365,8 +1418,10 @@ impl Controller {
             }
             // half the sway's buffer above the minimum: the final check below, on the contact
             // points themselves (a rolling contact is a little off its foothold), then passes
-            if SupportPolygon::new(&points[..m]).margin([p_cog.x, p_cog.y]) < l.min_margin + 0.5 * l.sway_buffer {
+            let staying = SupportPolygon::new(&points[..m]).margin([p_cog.x, p_cog.y]);
+            if staying < l.min_margin + 0.5 * l.sway_buffer {
                 deferred = true;
+                self.why.set(Some(Error::Unstable { time_s, margin_m: staying, required_m: l.min_margin }));
             } else {
                 let share = gait.swing_share();
                 for i in 0..n {
@@ -1462,7 +1517,9 @@ impl Controller {
             };
             leg.check_limits(i, &qi).map_err(cause)?;
             let last = &self.state.q[i];
-            if (0..3).any(|j| (qi[j] - last[j]).abs() > max_change) {
+            if let Some(j) = (0..3).find(|j| (qi[*j] - last[*j]).abs() > max_change) {
+                let (speed_rad_s, max_rad_s) = ((qi[j] - last[j]).abs() / dt, l.max_joint_speed);
+                self.why.set(Some(Error::JointSpeed { leg: i, joint: Joint::ALL[j], speed_rad_s, max_rad_s }));
                 return Err(Clamps::JOINT_SPEED);
             }
             q[i] = qi;
@@ -1477,6 +1534,7 @@ impl Controller {
         let polygon = SupportPolygon::new(&points[..n_points]);
         let margin = polygon.margin([p_cog.x, p_cog.y]);
         if margin < l.min_margin && margin < self.state.margin {
+            self.why.set(Some(Error::Unstable { time_s, margin_m: margin, required_m: l.min_margin }));
             return Err(Clamps::MARGIN);
         }
         Ok(Candidate {

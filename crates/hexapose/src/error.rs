@@ -68,6 +68,10 @@ pub enum Error {
     StepTooLarge { translation_m: f64, rotation_rad: f64, max_translation_m: f64, max_rotation_rad: f64 },
     /// An argument that is neither a robot nor a walk breaks a rule (`what` says which).
     InvalidArgument { what: &'static str },
+    /// A walk's commanded velocity is more than the legs allow at its gait and cycle time (the
+    /// controller's `SPEED` limit: every stance foot within the stride, the swinging joints
+    /// within their share of the joint speed limit): at most `share` (< 1) of it passes.
+    SpeedLimit { share: f64 },
 }
 
 /// An error at one step of a path or a walk: `step` is the index of the pose (control
@@ -166,6 +170,12 @@ impl fmt::Display for Error {
                 max_rotation_rad * DEG
             ),
             Error::InvalidArgument { what } => write!(f, "{what}"),
+            Error::SpeedLimit { share } => write!(
+                f,
+                "the commanded velocity is more than the legs allow at this gait and cycle time (every stance foot \
+                 within its stride, the swinging joints within 80 % of the joint speed limit): at most {:.1} % of it",
+                libm::floor(share * 1e3) / 10.0
+            ),
             Error::TooManySamples { duration_s, rate_hz, samples, limit } => {
                 write!(
                     f,

@@ -1,52 +1,48 @@
-//! Walking with posture control: a statically stable walk planned offline, and its joint
-//! angles with a foot correction on the stance legs (docs/math.md section 6).
+//! The offline walk: the online controller (`controller.rs`) fed a scripted command sequence,
+//! stepped at the control rate, its states collected into the walk's arrays (docs/walking.md).
+//!
+//! There is one implementation of walking, the controller's: its phase clock, foothold rule,
+//! swing path, stance corrections, sway and stability margin. What this module adds is the
+//! script and the checks:
+//! - `WalkSpec` says what is asked: start standing at `start`; from each `VelocityChange` on,
+//!   the body velocity it gives (in H); from `duration - ramp` on, rest; a `Posture` change
+//!   sampled from its path at every instant; the gait (with its duty), the cycle time and the
+//!   step height. `WalkSpec::controller_config` configures the controller to do exactly that:
+//!   its acceleration and jerk limits make a change of velocity take `ramp` s (an S-curve, the
+//!   acceleration rising and falling linearly: a = 2 dv / ramp, jerk = 4 dv / ramp^2 for the
+//!   largest change dv), its height and attitude followers pass the sampled posture through
+//!   (the offsets keep the controller's rate and acceleration limits: the sway moves the body
+//!   along them, and a jump there would be a jump of every foot in its leg), and its
+//!   joint-speed limit and margin are the walk's.
+//! - `run` steps the controller from the start until the walk is over and the robot stands,
+//!   and refuses the walk at the first instant at which the controller would have clamped
+//!   anything (an offline plan must be what was asked): with the error of what failed there
+//!   (`Controller::refusal`: a foot out of reach, a joint beyond its limits or its speed, the
+//!   margin), or `SpeedLimit` when the velocity is more than the legs allow, as a `StepError`
+//!   naming the instant.
 //!
 //! Frames: W world, H the heading frame (on the ground under the body, z up, x along the
-//! body's heading), B body. The body's planar motion X_WH(t) integrates a velocity command
-//! (forward, sideways, turn rate in H); its height and attitude X_HB(t) follow a posture path,
-//! so X_WB = X_WH X_HB. Each leg lifts off at its group's phase (`GaitPattern`) and lands so
-//! that its foot is at its nominal place under the body in the middle of the next stance:
-//! F = X_WH(t_touchdown + duty T / 2) p_HF_nominal. After the commanded walk a stop cycle
-//! brings every foot back to its nominal place (legs already there stay down).
+//! body's heading), B body, X_WB = X_WH X_HB. The controller walks in its own world C, whose
+//! origin and x axis are the start's heading frame; the walk's arrays are in W.
 //!
-//! Storage is the caller's: `WalkSpec::sample_count` and `WalkSpec::phase_capacity` size the
-//! slices `plan` fills, and `WalkSolver` steps through them without allocating.
+//! The body path, the stance table and the footholds do not depend on the correction (a step
+//! done in full moves the body by the command alone), so one run with `none` is the plan, and a
+//! run with each other correction gives its joint angles on the same path (tested).
+//!
+//! Storage is the caller's: `WalkSpec::sample_capacity` sizes the slices of `WalkOut`, and
+//! `run` returns how many samples it wrote. Nothing allocates.
 
 use crate::body::{check_rolling_step, Robot, MAX_LEGS};
-use crate::error::{Error, Joint, Result, StepError};
-use crate::foot::{rolling_start, rolling_step_from, Convergence, Correction, FootContact, GroundPlane, LegPlacement};
+use crate::controller::{BodyPosture, Clamps, Command, Controller, ControllerConfig, Twist};
+use crate::error::{Error, Result, StepError};
+use crate::foot::Correction;
 use crate::gait::GaitPattern;
 use crate::leg::JointAngles;
-use crate::math::{atan2, cos, hypot, sin};
+use crate::math::atan2;
 use crate::pose::Pose;
-use crate::rotation::{rot_z, Vec3};
+use crate::rotation::{rot_z, to_euler, EulerConvention, Vec3};
+use crate::support::support_margin;
 use crate::trajectory::{PosePath, Profile, SampleTimes};
-
-/// A planar body velocity in the heading frame H: m/s, m/s, rad/s.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Twist {
-    pub forward: f64,
-    pub sideways: f64,
-    pub turn: f64,
-}
-
-impl Twist {
-    fn scaled(self, s: f64) -> Twist {
-        Twist { forward: self.forward * s, sideways: self.sideways * s, turn: self.turn * s }
-    }
-
-    fn plus(self, o: Twist) -> Twist {
-        Twist { forward: self.forward + o.forward, sideways: self.sideways + o.sideways, turn: self.turn + o.turn }
-    }
-
-    fn minus(self, o: Twist) -> Twist {
-        self.plus(o.scaled(-1.0))
-    }
-
-    fn is_finite(&self) -> bool {
-        self.forward.is_finite() && self.sideways.is_finite() && self.turn.is_finite()
-    }
-}
 
 /// From `time` s on, the commanded velocity is `twist` (reached over the spec's ramp time).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -67,29 +63,32 @@ pub struct Posture {
     pub rotation: crate::trajectory::RotationInterp,
 }
 
-/// Everything a walk is planned from.
+/// Everything a walk is scripted from.
 #[derive(Debug, Clone, Copy)]
 pub struct WalkSpec<'a> {
+    /// the gait and its duty factor
     pub gait: GaitPattern,
     /// s, one gait cycle
     pub cycle_time: f64,
-    /// m, how high a swinging foot's contact point rises above the ground
+    /// m, how high a swinging foot's reference point rises above the ground
     pub step_height: f64,
     /// Hz, the control rate
     pub rate: f64,
-    /// s, the commanded walk; a stop cycle follows
+    /// s, the commanded walk, ramps included; the robot then steps until it stands
     pub duration: f64,
     /// velocity changes, in time order, all at or before `duration - ramp`
     pub commands: &'a [VelocityChange],
-    /// s, every velocity change (and the stop at the end) is blended over this time
+    /// s, each velocity change (and the stop at the end) takes this long
     pub ramp: f64,
-    /// the body at t = 0, standing
+    /// the body at t = 0, standing level
     pub start: Pose,
     /// footholds at t = 0 (n_legs, W, m), on the flat ground z = 0
     pub footholds: &'a [Vec3],
     pub posture: Option<Posture>,
     /// m, the least distance of the COG's ground projection inside the support polygon
     pub min_margin: f64,
+    /// rad/s, the fastest any joint may turn (infinite: no limit)
+    pub max_joint_speed: f64,
 }
 
 /// One stance phase of one leg: on the ground at `p_WF` from `touchdown` to `lift_off` (s).
@@ -102,49 +101,51 @@ pub struct StancePhase {
     pub p_WF: Vec3,
 }
 
-/// The slices `plan` fills, all sized by the spec.
-pub struct WalkPlanOut<'o> {
+/// The slices `run` fills, each sized by `WalkSpec::sample_capacity` (times n_legs where
+/// per leg); `run` returns the number of samples N written.
+pub struct WalkOut<'o> {
     /// (N) body poses X_WB
     pub poses: &'o mut [Pose],
     /// (N) the heading frame: x, y (m), heading (rad)
     pub heading_frames: &'o mut [[f64; 3]],
     /// (N * n_legs), step-major: leg on the ground
     pub stance: &'o mut [bool],
-    /// (phase_capacity): stance phases, grouped by leg, each leg's in time order
-    pub phases: &'o mut [StancePhase],
+    /// (N * n_legs), step-major: each foot's reference point in W (`State::contacts`)
+    pub contacts: &'o mut [Vec3],
     /// (N) m: stability margin
     pub margins: &'o mut [f64],
+    /// (N * n_legs), step-major, rad: the joint angles, when wanted
+    pub joints: Option<&'o mut [JointAngles]>,
 }
 
+/// the walk ends at most this many cycles after its commanded duration (or its posture change)
+/// with the robot standing; the controller's stop takes one cycle and a swing
+const STOP_CYCLES: f64 = 3.0;
+
+/// rad/s standing in for "no joint-speed limit" (the controller's limits are finite)
+const UNLIMITED_JOINT_SPEED: f64 = 1e9;
+
+/// a posture follower this fast passes any sampled path through (rates per s, accelerations
+/// per s^2): the posture is the path's at every instant
+const PASS_THROUGH_RATE: f64 = 1e6;
+const PASS_THROUGH_ACCEL: f64 = 1e12;
+
 impl<'a> WalkSpec<'a> {
-    /// s: the walk, then a stop cycle in which every group steps once more, the last
-    /// swing ending (1 - duty) cycles after it
-    pub fn total_time(&self) -> f64 {
-        self.duration + self.cycle_time * (1.0 + self.gait.swing_share())
+    /// s: when the last thing commanded ends (the walk, or the posture change if later)
+    fn commanded_end(&self) -> f64 {
+        match &self.posture {
+            Some(p) => self.duration.max(p.start_time + p.duration),
+            None => self.duration,
+        }
     }
 
-    pub fn times(&self) -> Result<SampleTimes> {
-        SampleTimes::new(self.total_time(), self.rate)
+    /// The most samples a walk can take: its commanded end and `STOP_CYCLES` cycles.
+    pub fn sample_capacity(&self) -> Result<usize> {
+        Ok(SampleTimes::new(self.commanded_end() + STOP_CYCLES * self.cycle_time, self.rate)?.len())
     }
 
-    /// N, the number of control instants of the plan.
-    pub fn sample_count(&self) -> Result<usize> {
-        Ok(self.times()?.len())
-    }
-
-    /// Enough room for every stance phase of every leg.
-    pub fn phase_capacity(&self, n_legs: usize) -> usize {
-        // a valid walk (see `check`) swings for at least two control periods a cycle, so it
-        // has fewer gait windows than samples: bounding them by the sample count changes
-        // nothing for a valid walk and keeps the storage of an invalid one (a cycle time of
-        // 1e-300 s, NaN) within `MAX_SAMPLES` until `plan` refuses it
-        let most = self.sample_count().unwrap_or(0) as f64;
-        let windows = libm::ceil((self.duration + self.cycle_time) / self.cycle_time);
-        let windows = if windows >= 0.0 { windows.min(most) as usize } else { 0 };
-        n_legs * (windows + 2)
-    }
-
-    fn check(&self, robot: &Robot) -> Result<()> {
+    /// The refusals of a walk that cannot even be scripted.
+    pub fn check(&self, robot: &Robot) -> Result<()> {
         let n = robot.n_legs();
         if self.footholds.len() != n {
             return Err(Error::LengthMismatch { what: "footholds", expected: n, got: self.footholds.len() });
@@ -154,6 +155,7 @@ impl<'a> WalkSpec<'a> {
         }
         let numbers = [self.cycle_time, self.step_height, self.rate, self.duration, self.ramp, self.min_margin];
         if !numbers.iter().all(|x| x.is_finite())
+            || self.max_joint_speed.is_nan()
             || !self.start.is_finite()
             || !self.footholds.iter().flatten().all(|x| x.is_finite())
             || !self.commands.iter().all(|c| c.time.is_finite() && c.twist.is_finite())
@@ -164,6 +166,9 @@ impl<'a> WalkSpec<'a> {
             return Err(Error::InvalidWalk {
                 what: "cycle time, rate and ramp must be positive, duration and step height not negative",
             });
+        }
+        if !(self.max_joint_speed > 0.0) {
+            return Err(Error::InvalidWalk { what: "the joint speed limit must be > 0" });
         }
         if self.gait.swing_share() * self.cycle_time * self.rate < 2.0 {
             return Err(Error::InvalidWalk { what: "a swing must last at least two control periods" });
@@ -176,6 +181,12 @@ impl<'a> WalkSpec<'a> {
         if self.footholds.iter().any(|f| f.z.abs() > 1e-6) {
             return Err(Error::InvalidWalk { what: "walking plans footholds on the flat ground z = 0" });
         }
+        let R = &self.start.rotation;
+        if (R[(2, 2)] - 1.0).abs() > 1e-9 || !(self.start.position.z > 0.0) {
+            return Err(Error::InvalidWalk {
+                what: "a walk starts standing level above the ground (a posture change tilts the body)",
+            });
+        }
         if let Some(p) = &self.posture {
             if !p.goal.is_finite() || !p.start_time.is_finite() || !(p.duration > 0.0) || p.start_time < 0.0 {
                 return Err(Error::InvalidWalk { what: "a posture change needs a finite goal, a start >= 0 and a duration > 0" });
@@ -184,543 +195,264 @@ impl<'a> WalkSpec<'a> {
         Ok(())
     }
 
-    /// The commanded velocity at `t`: every change blended in by a minimum-jerk step over
-    /// `ramp`, and blended out to rest over the last `ramp` before `duration`.
-    pub fn twist_at(&self, t: f64) -> Twist {
-        let step = |t0: f64| Profile::MinJerk.s((t - t0) / self.ramp);
-        let mut v = Twist::default();
+    /// X_WC: the controller's world in W, the start's heading frame.
+    fn controller_world(&self) -> Pose {
+        let R = &self.start.rotation;
+        let heading = atan2(R[(1, 0)], R[(0, 0)]);
+        Pose::new(rot_z(heading), Vec3::new(self.start.position.x, self.start.position.y, 0.0))
+    }
+
+    /// The largest change of the linear velocity (either axis) and of the turn rate from one
+    /// command to the next, from rest at the start and to rest at the end.
+    fn largest_changes(&self) -> (f64, f64) {
+        let (mut linear, mut angular) = (0.0f64, 0.0f64);
         let mut previous = Twist::default();
+        for next in self.commands.iter().map(|c| c.twist).chain(core::iter::once(Twist::default())) {
+            linear = linear.max((next.forward - previous.forward).abs()).max((next.sideways - previous.sideways).abs());
+            angular = angular.max((next.turn - previous.turn).abs());
+            previous = next;
+        }
+        (linear, angular)
+    }
+
+    /// The controller that walks this spec with `correction` (module doc): the robot standing
+    /// at the start's height on the footholds, the spec's gait, cycle, step height and rate;
+    /// velocity changes over `ramp` s; the posture passed through; the spec's joint speed and
+    /// margin; the speed limits per axis above the commanded velocity (the legs' own limit,
+    /// `SPEED`, still holds).
+    pub fn controller_config(&self, robot: &Robot, correction: Correction) -> Result<ControllerConfig> {
+        self.check(robot)?;
+        let n = robot.n_legs();
+        let X_WC = self.controller_world();
+        let mut feet = [Vec3::zeros(); MAX_LEGS];
+        for (f, p_WF) in feet.iter_mut().zip(self.footholds) {
+            *f = X_WC.inverse_transform_point(p_WF);
+            f.z = 0.0;
+        }
+        let height = self.start.position.z;
+        let mut config = ControllerConfig::new(
+            *robot,
+            correction,
+            self.gait,
+            self.rate,
+            self.cycle_time,
+            self.step_height,
+            height,
+            &feet[..n],
+        )?;
+        let l = &mut config.limits;
+        let (mut forward, mut sideways, mut turn) = (0.0f64, 0.0f64, 0.0f64);
         for c in self.commands {
-            v = v.plus(c.twist.minus(previous).scaled(step(c.time)));
-            previous = c.twist;
+            forward = forward.max(c.twist.forward.abs());
+            sideways = sideways.max(c.twist.sideways.abs());
+            turn = turn.max(c.twist.turn.abs());
         }
-        v.minus(previous.scaled(step(self.duration - self.ramp)))
+        l.max_forward = l.max_forward.max(forward);
+        l.max_sideways = l.max_sideways.max(sideways);
+        l.max_turn = l.max_turn.max(turn);
+        let (linear, angular) = self.largest_changes();
+        let r = self.ramp;
+        if linear > 0.0 {
+            l.max_linear_accel = 2.0 * linear / r;
+            l.max_linear_jerk = 4.0 * linear / (r * r);
+        }
+        if angular > 0.0 {
+            l.max_angular_accel = 2.0 * angular / r;
+            l.max_angular_jerk = 4.0 * angular / (r * r);
+        }
+        // height and attitude pass through; the offsets keep the controller's rates, as the
+        // sway moves the body along them
+        l.max_height_rate = PASS_THROUGH_RATE;
+        l.max_attitude_rate = PASS_THROUGH_RATE;
+        l.max_height_accel = PASS_THROUGH_ACCEL;
+        l.max_attitude_accel = PASS_THROUGH_ACCEL;
+        l.max_step_height = l.max_step_height.max(self.step_height);
+        l.max_joint_speed = if self.max_joint_speed.is_finite() { self.max_joint_speed } else { UNLIMITED_JOINT_SPEED };
+        l.min_margin = self.min_margin;
+        Ok(config)
+    }
+
+    /// The commanded velocity in force at `t`: the last change at or before it, rest from
+    /// `duration - ramp` on (so that the ramp to rest ends at `duration`).
+    pub fn velocity_at(&self, t: f64) -> Twist {
+        if t >= self.duration - self.ramp - 1e-9 {
+            return Twist::default();
+        }
+        self.commands.iter().take_while(|c| c.time <= t + 1e-9).last().map_or(Twist::default(), |c| c.twist)
     }
 }
 
-/// Solves a planned walk (`poses`, `phases` as `plan` wrote them for `spec`) with
-/// `correction`, control instant by control instant, and checks it: every step as
-/// `WalkSolver::step` (reach, contact, joint limits) and every joint's speed between two
-/// instants, |q_k - q_(k-1)| / (t_k - t_(k-1)), against `max_joint_speed` rad/s (infinity:
-/// no speed check). Writes the angles into `q_out` ((N * n_legs), step-major) when given.
-/// `plan_walk` runs this for each correction it is asked to check, so that a plan it accepts
-/// solves; the error names the step, whose time is `spec.times()?.get(step)`.
-pub fn solve_checked(
-    robot: &Robot,
-    spec: &WalkSpec<'_>,
-    poses: &[Pose],
-    phases: &[StancePhase],
-    correction: Correction,
-    max_joint_speed: f64,
-    mut q_out: Option<&mut [JointAngles]>,
-) -> core::result::Result<(), StepError> {
+/// The commanded posture at `t` from the posture path (or the standing posture without one).
+fn posture_at(path: &Option<(PosePath, f64)>, standing: &BodyPosture, t: f64) -> BodyPosture {
+    let Some((path, start)) = path else { return *standing };
+    let X_HB = path.at((t - start).max(0.0));
+    let [yaw, pitch, roll] = to_euler(EulerConvention::Ypr, &X_HB.rotation);
+    BodyPosture { height: X_HB.position.z, x: X_HB.position.x, y: X_HB.position.y, roll, pitch, yaw }
+}
+
+/// Runs the walk with `correction` into `out`; returns the number of samples N, the first at
+/// t = 0 (standing), the k-th at k / rate, the last the first instant at which the walk and its
+/// posture change are over and the robot stands. Refuses it (module doc) at the first instant
+/// the controller would have clamped, or at which a rolling step is longer than the rolling
+/// correction's small-step bound.
+pub fn run(robot: &Robot, spec: &WalkSpec<'_>, correction: Correction, mut out: WalkOut<'_>) -> core::result::Result<usize, StepError> {
     let at0 = |error: Error| StepError { step: 0, error };
-    if max_joint_speed.is_nan() || !(max_joint_speed > 0.0) {
-        return Err(at0(Error::InvalidWalk { what: "the joint speed limit must be > 0" }));
-    }
+    let config = spec.controller_config(robot, correction).map_err(at0)?;
     let n = robot.n_legs();
-    if let Some(q) = q_out.as_deref() {
-        if q.len() != poses.len() * n {
-            return Err(at0(Error::LengthMismatch { what: "walk joint output", expected: poses.len() * n, got: q.len() }));
-        }
+    let capacity = spec.sample_capacity().map_err(at0)?;
+    let per_step = [out.poses.len(), out.heading_frames.len(), out.margins.len()];
+    let per_leg = [out.stance.len(), out.contacts.len(), out.joints.as_deref().map_or(capacity * n, |q| q.len())];
+    if per_step.iter().any(|len| *len < capacity) || per_leg.iter().any(|len| *len < capacity * n) {
+        return Err(at0(Error::LengthMismatch { what: "walk samples", expected: capacity, got: out.poses.len() }));
     }
-    let times = spec.times().map_err(at0)?;
-    let mut solver = WalkSolver::new(robot, spec, poses, phases, correction).map_err(at0)?;
-    let mut q = [[0.0; 3]; MAX_LEGS];
-    let mut q_prev = [[0.0; 3]; MAX_LEGS];
-    for k in 0..poses.len() {
-        let at = |error: Error| StepError { step: k, error };
-        solver.step(&mut q[..n]).map_err(at)?;
-        if k > 0 {
-            let dt = times.get(k) - times.get(k - 1);
-            for i in 0..n {
-                for (j, joint) in Joint::ALL.into_iter().enumerate() {
-                    let speed_rad_s = (q[i][j] - q_prev[i][j]).abs() / dt;
-                    if speed_rad_s > max_joint_speed {
-                        return Err(at(Error::JointSpeed { leg: i, joint, speed_rad_s, max_rad_s: max_joint_speed }));
-                    }
-                }
-            }
-        }
-        if let Some(out) = q_out.as_deref_mut() {
-            out[k * n..(k + 1) * n].copy_from_slice(&q[..n]);
-        }
-        q_prev = q;
-    }
-    Ok(())
-}
-
-/// s: phase times are sums of cycle fractions, so a touchdown and the next group's lift-off
-/// that fall on the same instant may differ by round-off; times closer than this are equal
-const PHASE_TIME_TOLERANCE_S: f64 = 1e-9;
-
-/// Whether a phase change at `event` s has happened by the control instant `t` s.
-#[inline]
-fn reached(t: f64, event: f64) -> bool {
-    t >= event - PHASE_TIME_TOLERANCE_S
-}
-
-/// The heading frame of a pose: (x, y) of its origin and the heading (yaw) of its x axis.
-fn heading_frame(X: &Pose) -> [f64; 3] {
-    [X.position.x, X.position.y, atan2(X.rotation[(1, 0)], X.rotation[(0, 0)])]
-}
-
-fn heading_pose(h: &[f64; 3]) -> Pose {
-    Pose::new(rot_z(h[2]), Vec3::new(h[0], h[1], 0.0))
-}
-
-/// Plans the walk into `out`; returns the number of stance phases written.
-/// Refuses a plan whose stability margin falls below `spec.min_margin` (`Error::Unstable`).
-pub fn plan(robot: &Robot, spec: &WalkSpec<'_>, out: WalkPlanOut<'_>) -> Result<usize> {
-    spec.check(robot)?;
-    let n = robot.n_legs();
-    let times = spec.times()?;
-    let n_steps = times.len();
-    if out.poses.len() != n_steps || out.heading_frames.len() != n_steps || out.margins.len() != n_steps {
-        return Err(Error::LengthMismatch { what: "walk samples", expected: n_steps, got: out.poses.len() });
-    }
-    if out.stance.len() != n_steps * n {
-        return Err(Error::LengthMismatch { what: "stance mask", expected: n_steps * n, got: out.stance.len() });
-    }
-    if out.phases.len() < spec.phase_capacity(n) {
-        return Err(Error::LengthMismatch { what: "stance phases", expected: spec.phase_capacity(n), got: out.phases.len() });
-    }
-
-    // the heading frame: the twist integrated by the midpoint rule (second order)
-    let h0 = heading_frame(&spec.start);
-    let X_WH0 = heading_pose(&h0);
-    let X_HB0 = Pose::new(X_WH0.rotation.tr_mul(&spec.start.rotation), X_WH0.inverse_transform_point(&spec.start.position));
-    let posture = match &spec.posture {
-        Some(p) => Some((PosePath::new(X_HB0, p.goal, p.duration, p.profile, p.rotation)?, p.start_time)),
+    let mut controller = Controller::new(&config).map_err(|error| unstable(&config, error))?;
+    let X_HB0 = Pose::new(crate::rotation::Mat3::identity(), Vec3::new(0.0, 0.0, spec.start.position.z));
+    let path = match &spec.posture {
+        Some(p) => Some((PosePath::new(X_HB0, p.goal, p.duration, p.profile, p.rotation).map_err(at0)?, p.start_time)),
         None => None,
     };
-    let mut h = h0;
-    for k in 0..n_steps {
-        let t = times.get(k);
-        if k > 0 {
-            let t_prev = times.get(k - 1);
-            let dt = t - t_prev;
-            let v = spec.twist_at(0.5 * (t + t_prev));
-            let heading_mid = h[2] + 0.5 * v.turn * dt;
-            let (s, c) = (sin(heading_mid), cos(heading_mid));
-            h = [
-                h[0] + (c * v.forward - s * v.sideways) * dt,
-                h[1] + (s * v.forward + c * v.sideways) * dt,
-                h[2] + v.turn * dt,
-            ];
-        }
-        out.heading_frames[k] = h;
-        let X_HB = match &posture {
-            Some((path, t0)) => path.at(t - t0),
-            None => X_HB0,
+    let X_WC = spec.controller_world();
+    let heading0 = atan2(X_WC.rotation[(1, 0)], X_WC.rotation[(0, 0)]);
+    let rolls = correction == Correction::Rolling && robot.foot().radius() > 0.0;
+    let end = spec.commanded_end();
+    let mut command = config.standing_command();
+    let mut k = 0;
+    loop {
+        let t = k as f64 / spec.rate;
+        let state = if k == 0 {
+            *controller.state()
+        } else {
+            // the step from t_(k-1) to t_k: the velocity in force at its start, the posture
+            // the path has at its end
+            command.twist = spec.velocity_at((k - 1) as f64 / spec.rate);
+            command.posture = posture_at(&path, &config.standing_command().posture, t);
+            let state = *controller.step(&command, None);
+            if !state.clamps.is_empty() {
+                return Err(StepError { step: k, error: refusal(&controller, &config, &command, state.clamps, state.margin, t) });
+            }
+            state
         };
-        let X_WH = heading_pose(&h);
-        out.poses[k] = Pose::new(X_WH.rotation * X_HB.rotation, X_WH.transform_point(&X_HB.position));
-    }
-
-    // footholds: each swing lands the foot at its nominal place under the body at mid-stance
-    let period = spec.cycle_time;
-    let swing = spec.gait.swing_share() * period;
-    let index_at = |t: f64| (libm::ceil(t * spec.rate - 1e-9).max(0.0) as usize).min(n_steps - 1);
-    let mut n_phases = 0;
-    for i in 0..n {
-        let p_HF = X_WH0.inverse_transform_point(&spec.footholds[i]);
-        let mut foothold = spec.footholds[i];
-        let mut touchdown = 0.0;
-        let mut cycle = 0.0;
-        loop {
-            let lift_off = (cycle + spec.gait.swing_start(i)) * period;
-            cycle += 1.0;
-            if lift_off >= spec.duration + period {
-                break;
-            }
-            let next_touchdown = lift_off + swing;
-            let k_mid = index_at(next_touchdown + 0.5 * spec.gait.duty() * period);
-            let mut next = heading_pose(&out.heading_frames[k_mid]).transform_point(&p_HF);
-            next.z = 0.0;
-            // in the stop cycle a foot already at its place stays down
-            if lift_off >= spec.duration && (next - foothold).norm() < 1e-3 {
-                continue;
-            }
-            out.phases[n_phases] = StancePhase { leg: i, touchdown, lift_off, p_WF: foothold };
-            n_phases += 1;
-            foothold = next;
-            touchdown = next_touchdown;
+        let X_WB = Pose::new(X_WC.rotation * state.X_WB.rotation, X_WC.transform_point(&state.X_WB.position));
+        if rolls && k > 0 {
+            check_rolling_step(&out.poses[k - 1], &X_WB).map_err(|error| StepError { step: k, error })?;
         }
-        out.phases[n_phases] = StancePhase { leg: i, touchdown, lift_off: f64::INFINITY, p_WF: foothold };
-        n_phases += 1;
-    }
-    let phases = &out.phases[..n_phases];
-
-    // stance mask and stability margin at every instant
-    let mut current = [0usize; MAX_LEGS]; // each leg's phase index, advanced with time
-    for i in 0..n {
-        current[i] = phases.iter().position(|p| p.leg == i).unwrap_or(0);
-    }
-    // the support polygon changes only when a foot lifts off or lands: its hull is kept
-    let mut polygon = SupportPolygon::new(&[]);
-    let mut support_key = (u32::MAX, [usize::MAX; MAX_LEGS]);
-    for k in 0..n_steps {
-        let t = times.get(k);
-        let mut down_mask = 0u32;
+        out.poses[k] = X_WB;
+        let h = X_WC.transform_point(&Vec3::new(state.heading[0], state.heading[1], 0.0));
+        out.heading_frames[k] = [h.x, h.y, heading0 + state.heading[2]];
+        out.margins[k] = state.margin;
         for i in 0..n {
-            while reached(t, phases[current[i]].lift_off) && current[i] + 1 < n_phases && phases[current[i] + 1].leg == i {
-                current[i] += 1;
-            }
-            let p = &phases[current[i]];
-            let down = reached(t, p.touchdown) && !reached(t, p.lift_off);
-            out.stance[k * n + i] = down;
-            down_mask |= (down as u32) << i;
+            out.stance[k * n + i] = state.stance[i];
+            out.contacts[k * n + i] = X_WC.transform_point(&state.contacts[i]);
         }
-        if (down_mask, current) != support_key {
-            let mut support = [[0.0f64; 2]; MAX_LEGS];
-            let mut n_support = 0;
-            for i in (0..n).filter(|i| down_mask & (1 << i) != 0) {
-                let f = phases[current[i]].p_WF;
-                support[n_support] = [f.x, f.y];
-                n_support += 1;
-            }
-            polygon = SupportPolygon::new(&support[..n_support]);
-            support_key = (down_mask, current);
+        if let Some(q) = out.joints.as_deref_mut() {
+            q[k * n..(k + 1) * n].copy_from_slice(state.joints());
         }
-        let cog = out.poses[k].position;
-        out.margins[k] = polygon.margin([cog.x, cog.y]);
-        if out.margins[k] < spec.min_margin {
-            return Err(Error::Unstable { time_s: t, margin_m: out.margins[k], required_m: spec.min_margin });
+        k += 1;
+        if t >= end - 1e-9 && !state.walking {
+            return Ok(k);
         }
-    }
-    Ok(n_phases)
-}
-
-/// Signed distance (m) of `p` inside the convex hull of `points` (negative outside; -inf
-/// without points).
-pub fn support_margin(points: &[[f64; 2]], p: [f64; 2]) -> f64 {
-    SupportPolygon::new(points).margin(p)
-}
-
-/// The convex hull of the feet on the ground (counter-clockwise), made once per set of feet,
-/// with its edges' inward unit normals, so that a margin costs one dot product per edge.
-pub(crate) struct SupportPolygon {
-    pub(crate) hull: [[f64; 2]; 2 * MAX_LEGS],
-    pub(crate) inward: [[f64; 2]; 2 * MAX_LEGS],
-    pub(crate) len: usize,
-}
-
-impl SupportPolygon {
-    pub(crate) fn new(points: &[[f64; 2]]) -> SupportPolygon {
-        let mut hull = [[0.0f64; 2]; 2 * MAX_LEGS];
-        let len = convex_hull(points, &mut hull);
-        let mut inward = [[0.0f64; 2]; 2 * MAX_LEGS];
-        if len >= 3 {
-            for e in 0..len {
-                let (a, b) = (hull[e], hull[(e + 1) % len]);
-                let length = hypot(b[0] - a[0], b[1] - a[1]);
-                // counter-clockwise: the interior is on the left of every edge
-                inward[e] = [-(b[1] - a[1]) / length, (b[0] - a[0]) / length];
-            }
-        }
-        SupportPolygon { hull, inward, len }
-    }
-
-    /// signed distance of `p` inside the polygon, m
-    pub(crate) fn margin(&self, p: [f64; 2]) -> f64 {
-        let hull = &self.hull[..self.len];
-        match self.len {
-            0 => f64::NEG_INFINITY,
-            1 => -hypot(p[0] - hull[0][0], p[1] - hull[0][1]),
-            2 => -segment_distance(p, hull[0], hull[1]),
-            m => {
-                let inside = (0..m)
-                    .map(|e| self.inward[e][0] * (p[0] - hull[e][0]) + self.inward[e][1] * (p[1] - hull[e][1]))
-                    .fold(f64::INFINITY, f64::min);
-                if inside >= 0.0 {
-                    return inside;
-                }
-                // outside: the distance to the nearest edge
-                -(0..m).map(|e| segment_distance(p, hull[e], hull[(e + 1) % m])).fold(f64::INFINITY, f64::min)
-            }
+        if k >= capacity {
+            return Err(StepError {
+                step: k - 1,
+                error: Error::InvalidWalk { what: "the robot did not come to a stand within three cycles of the walk's end" },
+            });
         }
     }
 }
 
-fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
-    let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
-    let len2 = ex * ex + ey * ey;
-    let s = if len2 > 0.0 { (((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / len2).clamp(0.0, 1.0) } else { 0.0 };
-    hypot(p[0] - a[0] - s * ex, p[1] - a[1] - s * ey)
-}
-
-/// Andrew's monotone chain: the convex hull of `points`, counter-clockwise, into `hull`;
-/// returns its number of vertices (collinear points dropped).
-fn convex_hull(points: &[[f64; 2]], hull: &mut [[f64; 2]]) -> usize {
-    let mut sorted = [[0.0f64; 2]; MAX_LEGS];
-    let n = points.len().min(MAX_LEGS);
-    sorted[..n].copy_from_slice(&points[..n]);
-    let sorted = &mut sorted[..n];
-    sorted.sort_unstable_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
-    if n < 3 {
-        // two equal points are one
-        let m = if n == 2 && sorted[0] == sorted[1] { 1 } else { n };
-        hull[..m].copy_from_slice(&sorted[..m]);
-        return m;
-    }
-    let cross = |o: [f64; 2], a: [f64; 2], b: [f64; 2]| (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
-    let mut m = 0;
-    for pass in 0..2 {
-        let start = m;
-        for j in 0..n {
-            let p = if pass == 0 { sorted[j] } else { sorted[n - 1 - j] };
-            while m >= start + 2 && cross(hull[m - 2], hull[m - 1], p) <= 0.0 {
-                m -= 1;
-            }
-            hull[m] = p;
+/// A controller refused for its gait's margin (`InvalidGait`), as the walk's `Unstable` at the
+/// instant the margin fails: standing (step 0), else at the first lift-off of the first swing
+/// group whose remaining feet hold the COG less than the minimum margin inside. Other errors
+/// at step 0 as they are.
+fn unstable(config: &ControllerConfig, error: Error) -> StepError {
+    let n = config.robot.n_legs();
+    let required_m = config.limits.min_margin;
+    let feet = &config.footholds[..n];
+    let margin_without = |group: Option<usize>| {
+        let mut points = [[0.0f64; 2]; MAX_LEGS];
+        let mut m = 0;
+        for (_, f) in feet.iter().enumerate().filter(|(i, _)| Some(config.gait.groups()[*i]) != group) {
+            points[m] = [f.x, f.y];
             m += 1;
         }
-        m -= 1; // the last point of a chain is the first of the other
-    }
-    m
-}
-
-/// The shape of the swing path `swing_point`, in shares of the swing (tau in [0, 1]).
-pub mod swing_profile {
-    /// where the foot is highest: it rises over the first half and descends over the second
-    pub const PEAK: f64 = 0.5;
-}
-
-/// The swing path of a foot's reference point (its contact point, or its tip without a
-/// correction) from `from` to `to` at swing share `tau` in [0, 1], lifted by `height` (its
-/// peak, at tau = `swing_profile::PEAK`).
-///
-/// Height: the foot leaves the ground with a finite vertical speed (height / PEAK per unit of
-/// tau), rises to the peak (a cubic with that start slope and zero slope at the top), and
-/// descends to the ground at rest (a cubic Hermite, zero speed at both ends, landing with a
-/// finite deceleration). Along the ground: minimum jerk, at rest at both ends. The servos'
-/// sag holds a stance foot pressed into the ground and a swinging foot lower than planned
-/// (about 0.3 mm on the default robot at kp 200): the former profile, 64 tau^3 (1 - tau)^3,
-/// rose and landed so slowly that a foot stayed loaded 20-40 ms after the planned lift-off
-/// and touched 30-40 ms early, moving along the ground meanwhile; this one clears a 0.3 mm
-/// sag of a 15 mm step within 1 % of the swing and meets it in the last 5 %, when the
-/// foot has less than 0.1 % of its step left to go. Position and velocity are continuous
-/// over the swing (the vertical speed steps up at lift-off, from a stance at rest); its
-/// horizontal velocity is zero at both ends, its vertical velocity zero at touchdown; its
-/// fastest vertical speed, 3 height per swing time, is below the former profile's 3.44.
-pub fn swing_point(from: &Vec3, to: &Vec3, height: f64, tau: f64) -> Vec3 {
-    use swing_profile::PEAK;
-    let tau = tau.clamp(0.0, 1.0);
-    let lift = if tau <= PEAK {
-        // z(0) = 0, z'(0) = 1, z(1) = 1, z'(1) = 0 in u: 3u^2 - 2u^3 + u (1 - u)^2
-        let u = tau / PEAK;
-        u + u * u - u * u * u
-    } else {
-        let u = (tau - PEAK) / (1.0 - PEAK);
-        1.0 - 3.0 * u * u + 2.0 * u * u * u
+        support_margin(&points[..m], [0.0, 0.0])
     };
-    from + (to - from) * Profile::MinJerk.s(tau) + Vec3::z() * (height * lift)
-}
-
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum LegMode {
-    /// on the ground, in `phases[phase]`; the rolling contact if the correction rolls, and how
-    /// far its centre moved in the last step (the next step's first guess moves it as far)
-    Stance { phase: usize, contact: Option<FootContact>, centre_step: Vec3 },
-    /// in the air towards `phases[phase]`, the reference point going `from` -> `to`
-    Swing { phase: usize, from: Vec3, to: Vec3, lift_off: f64 },
-}
-
-/// Steps through a planned walk, one control instant at a time, with one correction.
-pub struct WalkSolver<'a> {
-    robot: &'a Robot,
-    correction: Correction,
-    poses: &'a [Pose],
-    times: SampleTimes,
-    rate: f64,
-    phases: &'a [StancePhase],
-    step_height: f64,
-    modes: [LegMode; MAX_LEGS],
-    /// the joint angles and pose index of each leg's last step
-    last_q: [JointAngles; MAX_LEGS],
-    next_step: usize,
-    convergence: Convergence,
-}
-
-impl<'a> WalkSolver<'a> {
-    /// `poses` and `phases` as `plan` wrote them for `spec`.
-    pub fn new(
-        robot: &'a Robot,
-        spec: &WalkSpec<'_>,
-        poses: &'a [Pose],
-        phases: &'a [StancePhase],
-        correction: Correction,
-    ) -> Result<WalkSolver<'a>> {
-        let times = spec.times()?;
-        if poses.len() != times.len() {
-            return Err(Error::LengthMismatch { what: "walk poses", expected: times.len(), got: poses.len() });
+    let standing = margin_without(None);
+    if matches!(error, Error::InvalidGait { .. } | Error::Unstable { .. }) {
+        if standing < required_m {
+            return StepError { step: 0, error: Error::Unstable { time_s: 0.0, margin_m: standing, required_m } };
         }
-        let mut modes = [LegMode::Stance { phase: 0, contact: None, centre_step: Vec3::zeros() }; MAX_LEGS];
-        for (i, mode) in modes.iter_mut().enumerate().take(robot.n_legs()) {
-            let phase = phases
-                .iter()
-                .position(|p| p.leg == i)
-                .ok_or(Error::InvalidWalk { what: "a leg has no stance phase" })?;
-            *mode = LegMode::Stance { phase, contact: None, centre_step: Vec3::zeros() };
-        }
-        Ok(WalkSolver {
-            robot,
-            correction,
-            poses,
-            times,
-            rate: spec.rate,
-            phases,
-            step_height: spec.step_height,
-            modes,
-            last_q: [[0.0; 3]; MAX_LEGS],
-            next_step: 0,
-            convergence: Convergence::default(),
-        })
-    }
-
-    /// The correction actually applied: a point foot makes every correction `none`.
-    fn rolls(&self) -> bool {
-        self.correction == Correction::Rolling && self.robot.foot().radius() > 0.0
-    }
-
-    fn corrected(&self) -> bool {
-        self.correction != Correction::None && self.robot.foot().radius() > 0.0
-    }
-
-    /// The joint angles at the next control instant (n_legs, rad). Steps must come in order.
-    pub fn step(&mut self, q_out: &mut [JointAngles]) -> Result<()> {
-        let n = self.robot.n_legs();
-        if q_out.len() != n {
-            return Err(Error::LengthMismatch { what: "joint output", expected: n, got: q_out.len() });
-        }
-        let k = self.next_step;
-        if k >= self.poses.len() {
-            return Err(Error::InvalidWalk { what: "stepped past the end of the walk" });
-        }
-        let t = self.times.get(k);
-        let X_WB = self.poses[k];
-        if self.rolls() && k > 0 {
-            // the stance legs roll from the last instant's contacts: the same small-step bound
-            // as `RollingState::step`
-            check_rolling_step(&self.poses[k - 1], &X_WB)?;
-        }
-        for i in 0..n {
-            q_out[i] = self.step_leg(i, k, t, &X_WB)?;
-            self.last_q[i] = q_out[i];
-        }
-        self.next_step += 1;
-        Ok(())
-    }
-
-    fn step_leg(&mut self, i: usize, k: usize, t: f64, X_WB: &Pose) -> Result<JointAngles> {
-        let leg = &self.robot.legs()[i];
-        let radius = self.robot.foot().radius();
-        let plane = GroundPlane::FLAT;
-        // a leg whose group lifts off at t = 0 has no step of its own yet: where it stands then
-        if k == 0 {
-            self.last_q[i] = self.stance_angles(i, X_WB)?;
-        }
-        // phase changes due at this instant
-        loop {
-            match self.modes[i] {
-                LegMode::Stance { phase, .. } if reached(t, self.phases[phase].lift_off) => {
-                    let from = self.reference_point(i, k.saturating_sub(1));
-                    let to = self.touchdown_point(i, phase + 1)?;
-                    let lift_off = self.phases[phase].lift_off;
-                    self.modes[i] = LegMode::Swing { phase: phase + 1, from, to, lift_off };
-                }
-                LegMode::Swing { phase, .. } if reached(t, self.phases[phase].touchdown) => {
-                    self.modes[i] = LegMode::Stance { phase, contact: None, centre_step: Vec3::zeros() };
-                }
-                _ => break,
+        for g in 0..config.gait.n_groups() {
+            let margin_m = margin_without(Some(g));
+            if margin_m < required_m {
+                let step = libm::round(g as f64 / config.gait.n_groups() as f64 * config.cycle_time * config.rate).max(1.0);
+                let time_s = step / config.rate;
+                return StepError { step: step as usize, error: Error::Unstable { time_s, margin_m, required_m } };
             }
         }
-        let placement = LegPlacement::new(leg, X_WB);
-        let q = match self.modes[i] {
-            LegMode::Stance { phase, contact, centre_step } => {
-                let p_WF = self.phases[phase].p_WF;
-                if self.rolls() {
-                    // a new contact at touchdown (A0 = F), rolled from there until lift-off
-                    let next = match contact {
-                        None => rolling_start(leg, i, radius, &placement, &p_WF, &plane)?,
-                        Some(previous) => rolling_step_from(
-                            leg,
-                            i,
-                            &self.robot.foot(),
-                            &placement,
-                            &plane,
-                            &previous,
-                            &(previous.p_WC + centre_step),
-                            &self.convergence,
-                        )?,
-                    };
-                    let centre_step = contact.map_or(Vec3::zeros(), |previous| next.p_WC - previous.p_WC);
-                    self.modes[i] = LegMode::Stance { phase, contact: Some(next), centre_step };
-                    next.q
-                } else {
-                    return self.robot.solve_leg(i, X_WB, &p_WF, &plane, self.correction);
-                }
-            }
-            LegMode::Swing { phase, from, to, lift_off } => {
-                let tau = (t - lift_off) / (self.phases[phase].touchdown - lift_off);
-                let p_W = swing_point(&from, &to, self.step_height, tau);
-                // corrected: the sphere's lowest point on the path; else the tip
-                let (target, s) = if self.corrected() {
-                    (p_W + plane.normal * radius, leg.tibia_length - radius)
-                } else {
-                    (p_W, leg.tibia_length)
-                };
-                leg.inverse(i, &placement.to_leg(&target), s)?
-            }
+    }
+    StepError { step: 0, error }
+}
+
+/// Why the controller clamped a step, as the error the walk is refused with.
+fn refusal(controller: &Controller, config: &ControllerConfig, command: &Command, clamps: Clamps, margin: f64, t: f64) -> Error {
+    if let Some(error) = controller.refusal() {
+        return error;
+    }
+    if clamps.contains(Clamps::SPEED) {
+        return Error::SpeedLimit { share: config.speed_share(&command.twist) };
+    }
+    if clamps.contains(Clamps::MARGIN) {
+        return Error::Unstable { time_s: t, margin_m: margin, required_m: config.limits.min_margin };
+    }
+    if clamps.contains(Clamps::POSTURE) {
+        return Error::InvalidWalk {
+            what: "the posture leaves the controller's bounds (height 0.5 to 1.5 times the stance height, \
+                   roll, pitch and yaw within 0.5 rad, offsets within the stride)",
         };
-        leg.check_limits(i, &q)?;
-        Ok(q)
     }
+    if clamps.contains(Clamps::COMMAND) {
+        return Error::NonFinite { what: "walk command" };
+    }
+    Error::InvalidWalk { what: "the controller could not take the walk's gait, cycle time or step height" }
+}
 
-    /// The stance joint angles of leg `i` at the start (for a leg that lifts off at once).
-    fn stance_angles(&self, i: usize, X_WB: &Pose) -> Result<JointAngles> {
-        let LegMode::Stance { phase, .. } = self.modes[i] else {
-            return Err(Error::InvalidWalk { what: "a leg starts in the air" });
-        };
-        let p_WF = self.phases[phase].p_WF;
-        if self.rolls() {
-            let leg = &self.robot.legs()[i];
-            let placement = LegPlacement::new(leg, X_WB);
-            Ok(rolling_start(leg, i, self.robot.foot().radius(), &placement, &p_WF, &GroundPlane::FLAT)?.q)
-        } else {
-            self.robot.solve_leg(i, X_WB, &p_WF, &GroundPlane::FLAT, self.correction)
+/// The number of stance phases in a stance table of `n_legs` legs (N * n_legs, step-major,
+/// every leg down at the start): one per leg and one per touchdown.
+pub fn count_stance_phases(n_legs: usize, stance: &[bool]) -> usize {
+    let n_steps = stance.len() / n_legs.max(1);
+    n_legs + (1..n_steps).map(|k| (0..n_legs).filter(|i| stance[k * n_legs + i] && !stance[(k - 1) * n_legs + i]).count()).sum::<usize>()
+}
+
+/// The stance phases of a run (`stance`, `contacts` as `run` wrote them for N samples at
+/// `rate`), grouped by leg, each leg's in time order, into `out` (`count_stance_phases` long at
+/// least); returns how many. A touchdown is the first instant of a stance, a lift-off the first
+/// instant of the swing after it; the foothold is the foot's reference point at its touchdown
+/// (the foothold itself with `none` or `rolling`).
+pub fn stance_phases(n_legs: usize, rate: f64, stance: &[bool], contacts: &[Vec3], out: &mut [StancePhase]) -> Result<usize> {
+    let n_steps = stance.len() / n_legs.max(1);
+    let needed = count_stance_phases(n_legs, stance);
+    if out.len() < needed || contacts.len() < stance.len() {
+        return Err(Error::LengthMismatch { what: "stance phases", expected: needed, got: out.len() });
+    }
+    let mut m = 0;
+    for i in 0..n_legs {
+        let mut open = StancePhase { leg: i, touchdown: 0.0, lift_off: f64::INFINITY, p_WF: contacts[i] };
+        for k in 1..n_steps {
+            let (was, is) = (stance[(k - 1) * n_legs + i], stance[k * n_legs + i]);
+            let t = k as f64 / rate;
+            if was && !is {
+                open.lift_off = t;
+                out[m] = open;
+                m += 1;
+            } else if !was && is {
+                open = StancePhase { leg: i, touchdown: t, lift_off: f64::INFINITY, p_WF: contacts[k * n_legs + i] };
+            }
+        }
+        if stance[(n_steps - 1) * n_legs + i] {
+            out[m] = open;
+            m += 1;
         }
     }
-
-    /// Where the foot's reference point is after step `k`: its contact point (round-foot
-    /// corrections) or its tip.
-    fn reference_point(&self, i: usize, k: usize) -> Vec3 {
-        let leg = &self.robot.legs()[i];
-        let radius = self.robot.foot().radius();
-        let placement = LegPlacement::new(leg, &self.poses[k]);
-        if self.corrected() {
-            placement.to_world(&leg.point_on_tibia(&self.last_q[i], leg.tibia_length - radius)) - Vec3::z() * radius
-        } else {
-            placement.to_world(&leg.point_on_tibia(&self.last_q[i], leg.tibia_length))
-        }
-    }
-
-    /// Where the reference point must be at the touchdown of `phases[phase]` for the stance
-    /// that follows to start without a jump: the foothold (tip, or a rolling contact's
-    /// start), or the contact point the stateless correction computes there.
-    fn touchdown_point(&self, i: usize, phase: usize) -> Result<Vec3> {
-        let p = self.phases.get(phase).filter(|p| p.leg == i).ok_or(Error::InvalidWalk { what: "a swing has no touchdown" })?;
-        if !self.corrected() || self.rolls() {
-            return Ok(p.p_WF);
-        }
-        let k = (libm::ceil(p.touchdown * self.rate - 1e-9).max(0.0) as usize).min(self.poses.len() - 1);
-        let X_WB = &self.poses[k];
-        let q = self.robot.solve_leg(i, X_WB, &p.p_WF, &GroundPlane::FLAT, self.correction)?;
-        let leg = &self.robot.legs()[i];
-        let radius = self.robot.foot().radius();
-        let centre = LegPlacement::new(leg, X_WB).to_world(&leg.point_on_tibia(&q, leg.tibia_length - radius));
-        Ok(centre - Vec3::z() * radius)
-    }
-
+    Ok(m)
 }

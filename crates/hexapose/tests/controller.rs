@@ -370,7 +370,7 @@ fn a_posture_change_while_standing_keeps_every_foot_down() {
 }
 
 #[test]
-fn a_four_legged_robot_walks_with_body_sway_where_the_planner_refuses_it() {
+fn a_four_legged_robot_walks_with_body_sway() {
     let (robot, feet) = legged_robot(2);
     // the two-group gaits hold a quadruped on two feet: refused when the controller is built
     for kind in [GaitKind::Tripod, GaitKind::Ripple] {
@@ -378,10 +378,8 @@ fn a_four_legged_robot_walks_with_body_sway_where_the_planner_refuses_it() {
         let config = config_for(robot, &feet, Correction::Rolling, gait);
         assert!(matches!(Controller::new(&config), Err(Error::InvalidGait { .. })), "{}", kind.name());
     }
-    // the wave (crawl) walks, swaying: the planner refuses the same walk without sway
-    let commands = forward_walk();
-    let planned = walk_spec(&robot, GaitKind::Wave, &commands, &feet, 4.0, 500.0, 0.5);
-    assert!(matches!(PlannedWalk::new(&robot, &planned), Err(Error::Unstable { .. })));
+    // the wave (crawl) walks, swaying (the offline walk, now this controller, walks it too:
+    // tests/walk.rs)
     for duty in [0.75, 0.85] {
         let gait = GaitPattern::standard(&robot, GaitKind::Wave, Some(duty)).unwrap();
         let config = config_for(robot, &feet, Correction::Rolling, gait);

@@ -49,26 +49,22 @@ fn a_walk_too_long_for_memory_is_refused_before_its_storage_is_sized() {
     let footholds = paper_footholds();
     let commands = forward_walk();
     let long = walk_spec(&robot, GaitKind::Tripod, &commands, &footholds, 1e9, 1000.0, 0.5);
-    assert!(matches!(long.sample_count(), Err(Error::TooManySamples { .. })));
-    assert!(matches!(PlannedWalk::new(&robot, &long), Err(Error::TooManySamples { .. })));
+    assert!(matches!(long.sample_capacity(), Err(Error::TooManySamples { .. })));
+    assert!(matches!(PlannedWalk::new(&robot, &long), Err(StepError { error: Error::TooManySamples { .. }, .. })));
 }
 
 #[test]
-fn phase_storage_of_an_invalid_walk_stays_bounded_and_the_plan_refuses_it() {
+fn an_invalid_cycle_time_is_refused_before_any_storage_is_sized() {
     let robot = sphere_robot();
     let footholds = paper_footholds();
     let commands = forward_walk();
     let mut s = walk_spec(&robot, GaitKind::Tripod, &commands, &footholds, 4.0, 500.0, 0.5);
-    let valid = s.phase_capacity(6);
-    // a cycle time of 1e-300 s would need ~1e300 gait windows; NaN none
+    // a cycle time of 1e-300 s would swing for less than a control period; NaN is no time
     for cycle_time in [1e-300, f64::NAN, -1.0] {
         s.cycle_time = cycle_time;
-        let capacity = s.phase_capacity(6);
-        assert!(capacity <= 6 * (s.sample_count().unwrap_or(0) + 2), "{cycle_time}: {capacity}");
+        assert!(s.check(&robot).is_err(), "{cycle_time}");
         assert!(PlannedWalk::new(&robot, &s).is_err(), "{cycle_time}");
     }
-    s.cycle_time = 1.0;
-    assert_eq!(s.phase_capacity(6), valid);
 }
 
 #[test]

@@ -126,21 +126,14 @@ fn the_per_step_path_does_not_allocate() {
         assert_eq!(n, 0, "Robot::solve_path({}) allocated {n} times", correction.name());
     }
 
-    // walking: planning into the storage and every solver step, each correction
+    // walking: the offline walk (the controller fed its script) into the storage, and its
+    // stance phases, each correction
     let commands = forward_walk();
     let spec = walk_spec(&robot, GaitKind::Tripod, &commands, &p_WF, 3.0, 500.0, 0.5);
     let mut walk = PlannedWalk::storage(&robot, &spec).unwrap();
-    let n = allocations_in(|| walk.plan(&robot, &spec).unwrap());
-    assert_eq!(n, 0, "walk::plan allocated {n} times");
     for correction in Correction::ALL {
-        let n = allocations_in(|| {
-            let mut solver = WalkSolver::new(&robot, &spec, &walk.poses, walk.phases(), correction).unwrap();
-            for _ in 0..walk.poses.len() {
-                solver.step(&mut q).unwrap();
-                black_box(&q);
-            }
-        });
-        assert_eq!(n, 0, "WalkSolver({}) allocated {n} times", correction.name());
+        let n = allocations_in(|| walk.run(&robot, &spec, correction).unwrap());
+        assert_eq!(n, 0, "walk::run({}) allocated {n} times", correction.name());
     }
 
     // the online controller: building it, and every step of a walk whose command changes,

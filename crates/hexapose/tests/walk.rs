@@ -1,30 +1,26 @@
-//! Walking: gait phase tables, the planned walk (footholds, stability), and its joint angles
-//! with each correction (continuity, swing clearance, rolling stance legs).
+//! Walking: gait phase tables, the support margin, the swing path, and the offline walk (the
+//! controller fed a scripted command sequence): what it walks, that it is the controller, that
+//! it does exactly what was asked or is refused at the instant it cannot, and its joint angles
+//! with each correction (continuity, swing clearance, stance feet exact).
 #![allow(non_snake_case)]
 
 mod common;
 use approx::assert_relative_eq;
 use common::*;
-use hexapose::walk::{support_margin, swing_point, swing_profile};
+use hexapose::support::support_margin;
+use hexapose::swing::{swing_point, swing_profile};
 use hexapose::*;
 
 fn spec<'a>(robot: &Robot, kind: GaitKind, commands: &'a [VelocityChange], footholds: &'a [Vec3], duration: f64) -> WalkSpec<'a> {
     walk_spec(robot, kind, commands, footholds, duration, 500.0, 0.5)
 }
 
-fn run_plan(robot: &Robot, s: &WalkSpec<'_>) -> Result<PlannedWalk> {
-    PlannedWalk::new(robot, s)
+fn run_plan(robot: &Robot, s: &WalkSpec<'_>) -> PlannedWalk {
+    PlannedWalk::new(robot, s).unwrap()
 }
 
-fn solve(robot: &Robot, s: &WalkSpec<'_>, w: &PlannedWalk, correction: Correction) -> Vec<[JointAngles; 6]> {
-    let mut solver = WalkSolver::new(robot, s, &w.poses, &w.phases(), correction).unwrap();
-    (0..w.poses.len())
-        .map(|_| {
-            let mut q = [[0.0; 3]; 6];
-            solver.step(&mut q).unwrap();
-            q
-        })
-        .collect()
+fn solve(robot: &Robot, s: &WalkSpec<'_>, correction: Correction) -> PlannedWalk {
+    PlannedWalk::with(robot, s, correction).unwrap()
 }
 
 #[test]
@@ -73,131 +69,6 @@ fn support_margin_is_the_signed_distance_to_the_polygon() {
     assert_relative_eq!(support_margin(&square, [2.0, 2.0]), -(2f64).sqrt(), epsilon = 1e-15);
     assert_relative_eq!(support_margin(&[[0.0, 0.0], [2.0, 0.0]], [1.0, 1.0]), -1.0, epsilon = 1e-15);
     assert_eq!(support_margin(&[], [0.0, 0.0]), f64::NEG_INFINITY);
-}
-
-#[test]
-fn the_body_walks_the_commanded_distance_and_every_foot_returns_to_its_place() {
-    let robot = sphere_robot();
-    let feet = paper_footholds();
-    let cmd = forward_walk();
-    let s = spec(&robot, GaitKind::Tripod, &cmd, &feet, 4.0);
-    let w = run_plan(&robot, &s).unwrap();
-    // the ramps in and out are minimum-jerk steps of 0.5 s: each loses half of it
-    let end = w.poses.last().unwrap().position;
-    assert_relative_eq!(end.x, 0.05 * (4.0 - 0.5), epsilon = 1e-6);
-    assert_relative_eq!(end.y, 0.0, epsilon = 1e-12);
-    assert_relative_eq!(end.z, 0.29, epsilon = 1e-12);
-    // after the stop cycle every foot is at its stance place under the final body
-    for i in 0..6 {
-        let last = w.phases().iter().filter(|p| p.leg == i).last().unwrap();
-        assert!(last.lift_off.is_infinite());
-        assert_relative_eq!(last.p_WF, feet[i] + Vec3::new(end.x, 0.0, 0.0), epsilon = 1e-3);
-    }
-    assert!(w.margins.iter().all(|m| *m >= 0.02));
-}
-
-#[test]
-fn turning_while_walking_turns_the_heading_by_the_integral_of_the_turn_rate() {
-    let robot = sphere_robot();
-    let feet = paper_footholds();
-    let turn = 10f64.to_radians();
-    let cmd = [VelocityChange { time: 0.0, twist: Twist { forward: 0.03, sideways: 0.01, turn } }];
-    let s = spec(&robot, GaitKind::Ripple, &cmd, &feet, 4.0);
-    let w = run_plan(&robot, &s).unwrap();
-    assert_relative_eq!(w.heading.last().unwrap()[2], turn * 3.5, epsilon = 1e-9);
-    let R_end = w.poses.last().unwrap().rotation;
-    assert_relative_eq!(R_end[(1, 0)].atan2(R_end[(0, 0)]), turn * 3.5, epsilon = 1e-9);
-}
-
-#[test]
-fn an_unstable_plan_is_refused_with_the_time_and_the_margin() {
-    let robot = sphere_robot();
-    let feet = paper_footholds();
-    let cmd = forward_walk();
-    let mut s = spec(&robot, GaitKind::Tripod, &cmd, &feet, 2.0);
-    // a tripod's triangle holds the COG ~0.09 m inside; asking for 0.2 m must fail
-    s.min_margin = 0.2;
-    match run_plan(&robot, &s) {
-        Err(Error::Unstable { time_s, margin_m, required_m }) => {
-            assert!(time_s >= 0.0 && margin_m < 0.2 && required_m == 0.2);
-        }
-        other => panic!("expected Unstable, got {:?}", other.map(|_| ())),
-    }
-}
-
-#[test]
-fn joint_trajectories_are_continuous_across_phase_changes_for_every_correction() {
-    let robot = sphere_robot();
-    let feet = paper_footholds();
-    let cmd = forward_walk();
-    for kind in GaitKind::ALL {
-        // a fine step makes a jump stand out: it grows as 1/dt^2 in the second difference
-        let mut s = spec(&robot, kind, &cmd, &feet, 3.0);
-        s.rate = 2000.0;
-        let w = run_plan(&robot, &s).unwrap();
-        for correction in Correction::ALL {
-            let q = solve(&robot, &s, &w, correction);
-            let dt = 1.0 / s.rate;
-            let (mut fastest, mut sharpest, mut lift_off_kick) = (0.0f64, 0.0f64, 0.0f64);
-            for k in 1..q.len() - 1 {
-                for i in 0..6 {
-                    // the swing leaves the ground with a finite vertical speed: at a lift-off
-                    // the joint velocity steps, once, by less than a position jump would make it
-                    let lifting = (k - 1..=k + 1).any(|m| m > 0 && w.stance[(m - 1) * 6 + i] && !w.stance[m * 6 + i]);
-                    for j in 0..3 {
-                        fastest = fastest.max((q[k][i][j] - q[k - 1][i][j]).abs() / dt);
-                        let second = (q[k + 1][i][j] - 2.0 * q[k][i][j] + q[k - 1][i][j]).abs() / (dt * dt);
-                        if lifting {
-                            lift_off_kick = lift_off_kick.max(second * dt);
-                        } else {
-                            sharpest = sharpest.max(second);
-                        }
-                    }
-                }
-            }
-            // a jump of a millimetre at the foot in one 0.5 ms step would show as ~13,000
-            // rad/s^2 (and a velocity spike of ~16 rad/s); the smooth swings peak near 40
-            // (tripod) to 350 rad/s^2 (wave, 1/6 cycle), the lift-off steps near 0.9 to 3 rad/s
-            assert!(sharpest < 1000.0, "{} / {}: sharpest joint {sharpest} rad/s^2", kind.name(), correction.name());
-            assert!(lift_off_kick < 5.0, "{} / {}: lift-off velocity step {lift_off_kick} rad/s", kind.name(), correction.name());
-            // and no joint outruns a servo (the wave's 1/6-cycle swings are the fastest)
-            assert!(fastest < 10.0, "{} / {}: fastest joint {fastest} rad/s", kind.name(), correction.name());
-        }
-    }
-}
-
-#[test]
-fn swinging_feet_clear_the_ground_by_the_step_height_and_land_on_their_footholds() {
-    let robot = sphere_robot();
-    let feet = paper_footholds();
-    let cmd = forward_walk();
-    let s = spec(&robot, GaitKind::Tripod, &cmd, &feet, 3.0);
-    let w = run_plan(&robot, &s).unwrap();
-    let planes = flat(6);
-    for correction in [Correction::None, Correction::Rolling, Correction::Holonomic] {
-        let q = solve(&robot, &s, &w, correction);
-        let mut highest = [0.0f64; 6];
-        for (k, qk) in q.iter().enumerate() {
-            let mut fk = [FootKinematics { p_WT: Vec3::zeros(), p_WC: Vec3::zeros(), p_WA: Vec3::zeros(), R_WT: Mat3::identity() }; 6];
-            robot.forward(&w.poses[k], qk, &planes, &mut fk).unwrap();
-            for i in 0..6 {
-                // the lowest point of the sphere (its centre minus R), whatever the tibia's tilt
-                let lowest = fk[i].p_WC.z - 0.010;
-                assert!(lowest > -1e-9 || correction == Correction::None, "{}: leg {i} below ground", correction.name());
-                highest[i] = highest[i].max(if correction == Correction::None { fk[i].p_WT.z } else { lowest });
-                if w.stance[k * 6 + i] && correction != Correction::None {
-                    assert!(lowest.abs() < 1e-9, "{}: stance foot {i} off the ground by {lowest}", correction.name());
-                }
-            }
-        }
-        for h in highest {
-            assert!(h > 0.03 - 1e-3, "{}: clearance {h}", correction.name());
-        }
-    }
-}
-
-fn swing_ab() -> (Vec3, Vec3) {
-    (Vec3::new(0.01, -0.02, 0.0), Vec3::new(0.11, 0.0, 0.0))
 }
 
 #[test]
@@ -280,24 +151,227 @@ fn swing_path_is_continuous_in_position_and_velocity() {
 }
 
 #[test]
+fn the_margin_message_says_outside_for_a_negative_margin() {
+    let outside = Error::Unstable { time_s: 1.0, margin_m: -0.0335, required_m: 0.02 }.to_string();
+    assert!(outside.contains("33.5 mm outside") && !outside.contains("-33.5"), "{outside}");
+    let inside = Error::Unstable { time_s: 1.0, margin_m: 0.0101, required_m: 0.02 }.to_string();
+    assert!(inside.contains("only 10.1 mm inside"), "{inside}");
+    let none = Error::Unstable { time_s: 1.0, margin_m: f64::NEG_INFINITY, required_m: 0.02 }.to_string();
+    assert!(none.contains("no foot"), "{none}");
+}
+
+
+fn swing_ab() -> (Vec3, Vec3) {
+    (Vec3::new(0.01, -0.02, 0.0), Vec3::new(0.11, 0.0, 0.0))
+}
+
+#[test]
+fn the_offline_walk_is_the_controller_stepped_with_the_scripted_commands() {
+    // one implementation of walking: a controller built from the spec's configuration and
+    // stepped by hand with the script's commands gives the walk's joints and poses to the bit
+    let robot = sphere_robot();
+    let feet = paper_footholds();
+    let cmd = [
+        VelocityChange { time: 0.0, twist: Twist { forward: 0.04, sideways: 0.0, turn: 0.0 } },
+        VelocityChange { time: 1.5, twist: Twist { forward: 0.02, sideways: 0.01, turn: 0.1 } },
+    ];
+    let s = spec(&robot, GaitKind::Ripple, &cmd, &feet, 3.5);
+    let w = solve(&robot, &s, Correction::Rolling);
+    let config = s.controller_config(&robot, Correction::Rolling).unwrap();
+    let mut controller = Controller::new(&config).unwrap();
+    let mut command = config.standing_command();
+    assert_eq!(controller.state().joints(), w.q(0));
+    for k in 1..w.len() {
+        command.twist = s.velocity_at((k - 1) as f64 / s.rate);
+        let state = controller.step(&command, None);
+        assert!(state.clamps.is_empty());
+        assert_eq!(state.joints(), w.q(k), "step {k}");
+        assert_eq!(state.X_WB, w.poses[k], "step {k}");
+    }
+    assert!(!controller.state().walking, "the walk ends standing");
+}
+
+#[test]
+fn the_body_path_stance_and_footholds_are_the_same_with_every_correction() {
+    let robot = sphere_robot();
+    let feet = paper_footholds();
+    let cmd = [VelocityChange { time: 0.0, twist: Twist { forward: 0.04, sideways: 0.0, turn: 0.08 } }];
+    let s = spec(&robot, GaitKind::Tripod, &cmd, &feet, 3.0);
+    let plan = run_plan(&robot, &s);
+    for correction in Correction::ALL {
+        let w = solve(&robot, &s, correction);
+        assert_eq!(w.poses, plan.poses, "{}", correction.name());
+        assert_eq!(w.stance, plan.stance, "{}", correction.name());
+        let p_WF = |w: &PlannedWalk| w.phases().iter().map(|p| (p.leg, p.touchdown, p.lift_off)).collect::<Vec<_>>();
+        assert_eq!(p_WF(&w), p_WF(&plan), "{}", correction.name());
+    }
+}
+
+#[test]
+fn the_body_walks_the_commanded_distance_and_every_foot_returns_to_its_place() {
+    let robot = sphere_robot();
+    let feet = paper_footholds();
+    let cmd = forward_walk();
+    let s = spec(&robot, GaitKind::Tripod, &cmd, &feet, 4.0);
+    let w = run_plan(&robot, &s);
+    // the ramps in and out are S-curves of 0.5 s, symmetric: each loses half of it
+    let end = w.poses.last().unwrap().position;
+    assert_relative_eq!(end.x, 0.05 * (4.0 - 0.5), max_relative = 1e-3);
+    assert_relative_eq!(end.y, 0.0, epsilon = 1e-12);
+    assert_relative_eq!(end.z, 0.29, epsilon = 1e-12);
+    // the velocity reaches the command within the ramp and is at rest by the duration
+    let speed = |k: usize| (w.poses[k].position.x - w.poses[k - 1].position.x) * s.rate;
+    assert_relative_eq!(speed((0.5 * s.rate) as usize + 2), 0.05, max_relative = 1e-3);
+    assert!(speed((4.0 * s.rate) as usize + 2).abs() < 1e-6);
+    // the robot stands at the end with every foot at its stance place under the final body
+    for i in 0..6 {
+        let last = w.phases().iter().filter(|p| p.leg == i).last().unwrap();
+        assert!(last.lift_off.is_infinite());
+        assert_relative_eq!(last.p_WF, feet[i] + Vec3::new(end.x, 0.0, 0.0), epsilon = 1e-3);
+    }
+    assert!((0..6).all(|i| w.stance[(w.len() - 1) * 6 + i]));
+    assert!(w.margins.iter().all(|m| *m >= 0.02));
+}
+
+#[test]
+fn turning_while_walking_turns_the_heading_by_the_integral_of_the_turn_rate() {
+    let robot = sphere_robot();
+    let feet = paper_footholds();
+    let turn = 10f64.to_radians();
+    let cmd = [VelocityChange { time: 0.0, twist: Twist { forward: 0.03, sideways: 0.01, turn } }];
+    let s = spec(&robot, GaitKind::Ripple, &cmd, &feet, 4.0);
+    let w = run_plan(&robot, &s);
+    assert_relative_eq!(w.heading.last().unwrap()[2], turn * 3.5, max_relative = 1e-3);
+    let R_end = w.poses.last().unwrap().rotation;
+    assert_relative_eq!(R_end[(1, 0)].atan2(R_end[(0, 0)]), w.heading.last().unwrap()[2], epsilon = 1e-12);
+}
+
+#[test]
+fn an_unstable_plan_is_refused_with_the_time_and_the_margin() {
+    let robot = sphere_robot();
+    let feet = paper_footholds();
+    let cmd = forward_walk();
+    let mut s = spec(&robot, GaitKind::Tripod, &cmd, &feet, 2.0);
+    // a tripod's triangle holds the COG ~0.09 m inside; asking for 0.12 m must fail when the
+    // first tripod would lift (six feet hold it 0.13 m inside)
+    s.min_margin = 0.12;
+    match PlannedWalk::new(&robot, &s) {
+        Err(StepError { step, error: Error::Unstable { time_s, margin_m, required_m } }) => {
+            assert!(step >= 1 && margin_m < 0.12 && required_m == 0.12, "{step} {margin_m}");
+            assert_relative_eq!(time_s, step as f64 / s.rate, epsilon = 1e-12);
+        }
+        other => panic!("expected Unstable, got {:?}", other.err()),
+    }
+    // more than six feet hold: refused before the first step
+    s.min_margin = 0.5;
+    let err = PlannedWalk::new(&robot, &s).err();
+    assert!(matches!(err, Some(StepError { step: 0, error: Error::Unstable { .. } })), "{err:?}");
+}
+
+#[test]
+fn joint_trajectories_are_continuous_across_phase_changes_for_every_correction() {
+    let robot = sphere_robot();
+    let feet = paper_footholds();
+    let cmd = forward_walk();
+    for kind in GaitKind::ALL {
+        // a fine step makes a jump stand out: it grows as 1/dt^2 in the second difference
+        let mut s = spec(&robot, kind, &cmd, &feet, 3.0);
+        s.rate = 2000.0;
+        let plan = run_plan(&robot, &s);
+        for correction in Correction::ALL {
+            let w = solve(&robot, &s, correction);
+            let q = |k: usize| w.q(k);
+            let dt = 1.0 / s.rate;
+            let (mut fastest, mut sharpest, mut lift_off_kick) = (0.0f64, 0.0f64, 0.0f64);
+            for k in 1..w.len() - 1 {
+                for i in 0..6 {
+                    // the swing leaves the ground with a finite vertical speed: at a lift-off
+                    // the joint velocity steps, once, by less than a position jump would make it
+                    let lifting = (k - 1..=k + 1).any(|m| m > 0 && plan.stance[(m - 1) * 6 + i] && !plan.stance[m * 6 + i]);
+                    for j in 0..3 {
+                        fastest = fastest.max((q(k)[i][j] - q(k - 1)[i][j]).abs() / dt);
+                        let second = (q(k + 1)[i][j] - 2.0 * q(k)[i][j] + q(k - 1)[i][j]).abs() / (dt * dt);
+                        if lifting {
+                            lift_off_kick = lift_off_kick.max(second * dt);
+                        } else {
+                            sharpest = sharpest.max(second);
+                        }
+                    }
+                }
+            }
+            // a jump of a millimetre at the foot in one 0.5 ms step would show as ~13,000
+            // rad/s^2 (and a velocity spike of ~16 rad/s); the smooth swings peak near 40
+            // (tripod) to 1100 rad/s^2 (ripple: a foothold following the prediction while the
+            // velocity ramps)
+            assert!(sharpest < 2500.0, "{} / {}: sharpest joint {sharpest} rad/s^2", kind.name(), correction.name());
+            assert!(lift_off_kick < 5.0, "{} / {}: lift-off velocity step {lift_off_kick} rad/s", kind.name(), correction.name());
+            assert!(fastest < 10.0, "{} / {}: fastest joint {fastest} rad/s", kind.name(), correction.name());
+        }
+    }
+}
+
+#[test]
+fn swinging_feet_clear_the_ground_by_the_step_height_and_stance_feet_are_exact() {
+    let robot = sphere_robot();
+    let feet = paper_footholds();
+    let cmd = [VelocityChange { time: 0.0, twist: Twist { forward: 0.05, sideways: 0.0, turn: 0.07 } }];
+    let s = spec(&robot, GaitKind::Tripod, &cmd, &feet, 3.0);
+    let planes = flat(6);
+    for correction in [Correction::None, Correction::Rolling, Correction::Holonomic] {
+        let w = solve(&robot, &s, correction);
+        let mut highest = [0.0f64; 6];
+        let mut previous: Option<[FootKinematics; 6]> = None;
+        for k in 0..w.len() {
+            let mut fk = [FootKinematics { p_WT: Vec3::zeros(), p_WC: Vec3::zeros(), p_WA: Vec3::zeros(), R_WT: Mat3::identity() }; 6];
+            robot.forward(&w.poses[k], w.q(k), &planes, &mut fk).unwrap();
+            for i in 0..6 {
+                // the lowest point of the sphere (its centre minus R), whatever the tibia's tilt
+                let lowest = fk[i].p_WC.z - 0.010;
+                assert!(lowest > -1e-9 || correction == Correction::None, "{}: leg {i} below ground", correction.name());
+                highest[i] = highest[i].max(if correction == Correction::None { fk[i].p_WT.z } else { lowest });
+                let stays = k > 0 && w.stance[k * 6 + i] && w.stance[(k - 1) * 6 + i];
+                if w.stance[k * 6 + i] && correction != Correction::None {
+                    assert!(lowest.abs() < 1e-9, "{}: stance foot {i} off the ground by {lowest}", correction.name());
+                }
+                if let (true, Some(p)) = (stays, &previous) {
+                    match correction {
+                        // the tip stays where it is
+                        Correction::None => assert!((fk[i].p_WT - p[i].p_WT).norm() < 1e-9, "leg {i} tip moved at {k}"),
+                        // rolling without slip: the sphere's centre moves by R times its turn,
+                        // the contact moving with it (MATH.md): the centre's step equals the
+                        // step of the contact point
+                        Correction::Rolling => {
+                            let centre = fk[i].p_WC - p[i].p_WC;
+                            let contact = fk[i].p_WA - p[i].p_WA;
+                            assert!((centre - contact).norm() < 1e-9, "leg {i} slips at {k}: {}", (centre - contact).norm());
+                        }
+                        _ => {}
+                    }
+                }
+            }
+            previous = Some(fk);
+        }
+        for h in highest {
+            assert!(h > 0.03 - 1e-3, "{}: clearance {h}", correction.name());
+        }
+    }
+}
+
+#[test]
 fn rolling_stance_legs_start_each_contact_at_their_foothold() {
     let robot = sphere_robot();
     let feet = paper_footholds();
     let cmd = forward_walk();
     let s = spec(&robot, GaitKind::Tripod, &cmd, &feet, 3.0);
-    let w = run_plan(&robot, &s).unwrap();
-    let q = solve(&robot, &s, &w, Correction::Rolling);
+    let plan = run_plan(&robot, &s);
+    let w = solve(&robot, &s, Correction::Rolling);
     let planes = flat(6);
-    let times = s.times().unwrap();
     let mut checked = 0;
-    for p in w.phases().iter().filter(|p| p.touchdown > 0.0) {
-        // the first instant of the stance phase: the contact is the foothold
-        let k = (p.touchdown * s.rate - 1e-9).ceil() as usize;
-        if k >= q.len() || times.get(k) >= p.lift_off {
-            continue;
-        }
+    for p in plan.phases().iter().filter(|p| p.touchdown > 0.0) {
+        // the first instant of the stance phase: the contact is the foothold (the tip of `none`)
+        let k = (p.touchdown * s.rate).round() as usize;
         let mut fk = [FootKinematics { p_WT: Vec3::zeros(), p_WC: Vec3::zeros(), p_WA: Vec3::zeros(), R_WT: Mat3::identity() }; 6];
-        robot.forward(&w.poses[k], &q[k], &planes, &mut fk).unwrap();
+        robot.forward(&w.poses[k], w.q(k), &planes, &mut fk).unwrap();
         assert_relative_eq!(fk[p.leg].p_WA, p.p_WF, epsilon = 1e-9);
         checked += 1;
     }
@@ -310,10 +384,9 @@ fn point_feet_walk_identically_with_every_correction() {
     let feet = paper_footholds();
     let cmd = forward_walk();
     let s = spec(&robot, GaitKind::Ripple, &cmd, &feet, 2.0);
-    let w = run_plan(&robot, &s).unwrap();
-    let q_none = solve(&robot, &s, &w, Correction::None);
+    let q_none = solve(&robot, &s, Correction::None).joints;
     for correction in [Correction::Paper, Correction::Holonomic, Correction::Rolling] {
-        assert_eq!(solve(&robot, &s, &w, correction), q_none, "{}", correction.name());
+        assert_eq!(solve(&robot, &s, correction).joints, q_none, "{}", correction.name());
     }
 }
 
@@ -326,127 +399,160 @@ fn four_and_eight_legs_use_the_same_machinery() {
     assert_eq!(tripod8.groups(), &[0, 1, 0, 1, 1, 0, 1, 0]);
     let s = spec(&octopod, GaitKind::Ripple, &cmd, &feet8, 2.0);
     assert_eq!(s.gait.n_groups(), 4);
-    let w = run_plan(&octopod, &s).unwrap();
-    let n = w.poses.len();
-    assert!((0..n).all(|k| (0..8).filter(|i| w.stance[k * 8 + i]).count() >= 6));
-    let mut solver = WalkSolver::new(&octopod, &s, &w.poses, &w.phases(), Correction::Rolling).unwrap();
-    let mut q = [[0.0; 3]; 8];
-    for _ in 0..n {
-        solver.step(&mut q).unwrap();
-    }
-    // four legs: trot and crawl phase tables; a crawl without body sway keeps the COG on the
-    // diagonal of the support triangle (margin ~ 0), which the planner refuses, truthfully
+    let w = solve(&octopod, &s, Correction::Rolling);
+    assert!((0..w.len()).all(|k| (0..8).filter(|i| w.stance[k * 8 + i]).count() >= 6));
+    // four legs: trot and crawl phase tables; the trot leaves two feet down, refused at its
+    // first lift-off; the
+    // crawl's lift-offs wait for the sway to bring the COG over (the online controller walks
+    // it so, slowing: tests/controller.rs), which is not the walk asked for: refused, naming
+    // the margin the feet that stay down would leave
     let (quadruped, feet4) = legged_robot(2);
     assert_eq!(GaitPattern::standard(&quadruped, GaitKind::Tripod, None).unwrap().groups(), &[0, 1, 1, 0]);
-    let crawl = spec(&quadruped, GaitKind::Wave, &cmd, &feet4, 2.0);
+    let trot = spec(&quadruped, GaitKind::Tripod, &cmd, &feet4, 2.0);
+    assert!(matches!(PlannedWalk::new(&quadruped, &trot), Err(StepError { step: 1, error: Error::Unstable { .. } })));
+    let crawl = spec(&quadruped, GaitKind::Wave, &cmd, &feet4, 4.0);
     assert_eq!(crawl.gait.duty(), 0.75);
-    assert!(matches!(run_plan(&quadruped, &crawl), Err(Error::Unstable { .. })));
-    let mut relaxed = crawl;
-    relaxed.min_margin = -0.05;
-    let w = run_plan(&quadruped, &relaxed).unwrap();
-    let worst = w.margins.iter().cloned().fold(f64::INFINITY, f64::min);
-    assert!(worst.abs() < 0.02, "crawl margin {worst}");
+    match PlannedWalk::new(&quadruped, &crawl) {
+        Err(StepError { step: 1, error: Error::Unstable { margin_m, required_m, .. } }) => {
+            assert!(margin_m < required_m && margin_m.abs() < 0.02, "{margin_m}");
+        }
+        other => panic!("expected Unstable at the first lift-off, got {:?}", other.err()),
+    }
 }
 
 #[test]
 fn a_touchdown_and_the_next_lift_off_on_the_same_instant_never_leave_the_body_without_feet() {
-    // duty 1/2 tripod, cycle 0.8 s at 1 kHz: at t = 5.2 s one group lands as the other lifts;
-    // the two times, sums of cycle fractions, differ by round-off (this plan was refused as
-    // "no foot on the ground" before phase times were compared with a tolerance)
+    // duty 1/2 tripod, cycle 0.8 s at 1 kHz: one group lands as the other lifts
     let robot = sphere_robot();
     let feet = paper_footholds();
     let cmd = forward_walk();
     let mut s = walk_spec(&robot, GaitKind::Tripod, &cmd, &feet, 8.0, 1000.0, 0.8);
     s.cycle_time = 0.8;
-    let w = run_plan(&robot, &s).unwrap();
-    for k in 0..w.poses.len() {
+    let w = solve(&robot, &s, Correction::Rolling);
+    for k in 0..w.len() {
         let down = w.stance[k * 6..(k + 1) * 6].iter().filter(|d| **d).count();
         assert!(down >= 3, "step {k}: {down} feet down");
     }
     assert!(w.margins.iter().all(|m| *m >= s.min_margin));
-    solve(&robot, &s, &w, Correction::Rolling);
 }
 
 #[test]
-fn solve_checked_refuses_a_joint_faster_than_the_limit_and_names_the_step() {
+fn a_joint_faster_than_the_limit_is_refused_at_its_step() {
     let robot = sphere_robot();
     let feet = paper_footholds();
-    let cmd = forward_walk();
-    let s = spec(&robot, GaitKind::Tripod, &cmd, &feet, 3.0);
-    let w = run_plan(&robot, &s).unwrap();
-    let q = solve(&robot, &s, &w, Correction::Holonomic);
-    let times = s.times().unwrap();
-    // the fastest joint of the walk, by the same finite difference
+    // a wave's 1/6-cycle swings are its fastest joints; the limit above them passes
+    let cmd = [VelocityChange { time: 0.0, twist: Twist { forward: 0.02, sideways: 0.0, turn: 0.0 } }];
+    let mut s = spec(&robot, GaitKind::Wave, &cmd, &feet, 3.0);
+    let w = solve(&robot, &s, Correction::Holonomic);
     let mut fastest = (0.0, 0);
-    for k in 1..q.len() {
-        let dt = times.get(k) - times.get(k - 1);
+    for k in 1..w.len() {
         for i in 0..6 {
             for j in 0..3 {
-                let v = (q[k][i][j] - q[k - 1][i][j]).abs() / dt;
+                let v = (w.q(k)[i][j] - w.q(k - 1)[i][j]).abs() * s.rate;
                 if v > fastest.0 {
                     fastest = (v, k);
                 }
             }
         }
     }
-    let mut out = vec![[0.0; 3]; q.len() * 6];
-    walk::solve_checked(&robot, &s, &w.poses, w.phases(), Correction::Holonomic, fastest.0 * 1.001, Some(&mut out)).unwrap();
-    assert_eq!(out[6 * 100], q[100][0], "the checked solve writes the solver's angles");
-    match walk::solve_checked(&robot, &s, &w.poses, w.phases(), Correction::Holonomic, fastest.0 * 0.999, None) {
+    // the lift, not the stride, makes the fastest joint: below it the legs' speed limit (which
+    // leaves the lift out) still lets the velocity through, and the step itself is refused
+    s.max_joint_speed = fastest.0 * 0.98;
+    match PlannedWalk::with(&robot, &s, Correction::Holonomic) {
         Err(StepError { step, error: Error::JointSpeed { speed_rad_s, max_rad_s, .. } }) => {
             assert!(step <= fastest.1 && speed_rad_s > max_rad_s, "{step} {speed_rad_s} {max_rad_s}");
         }
-        other => panic!("expected JointSpeed, got {other:?}"),
+        other => panic!("expected JointSpeed, got {:?}", other.err()),
     }
-    assert!(walk::solve_checked(&robot, &s, &w.poses, w.phases(), Correction::None, 0.0, None).is_err());
+    s.max_joint_speed = fastest.0 * 1.001;
+    assert!(PlannedWalk::with(&robot, &s, Correction::Holonomic).is_ok());
+    s.max_joint_speed = 0.0;
+    assert!(PlannedWalk::with(&robot, &s, Correction::Holonomic).is_err());
+}
+
+#[test]
+fn a_velocity_beyond_what_the_legs_allow_is_refused_with_the_share_that_passes() {
+    let robot = sphere_robot();
+    let feet = paper_footholds();
+    let cmd = [VelocityChange { time: 0.0, twist: Twist { forward: 0.2, sideways: 0.0, turn: 0.0 } }];
+    let mut s = spec(&robot, GaitKind::Wave, &cmd, &feet, 3.0);
+    s.max_joint_speed = 6.0;
+    let share = match PlannedWalk::new(&robot, &s) {
+        Err(StepError { step: 1, error: Error::SpeedLimit { share } }) => share,
+        other => panic!("expected SpeedLimit at the first step, got {:?}", other.err()),
+    };
+    // the controller's derived wave limit at 6 rad/s: 0.040 m/s (docs/controller.md)
+    assert_relative_eq!(share * 0.2, 0.040, epsilon = 1e-3);
+    let slower = [VelocityChange { time: 0.0, twist: Twist { forward: 0.2 * share * 0.999, sideways: 0.0, turn: 0.0 } }];
+    let s = WalkSpec { commands: &slower, ..s };
+    assert!(PlannedWalk::new(&robot, &s).is_ok());
 }
 
 #[test]
 fn a_walk_out_of_reach_is_refused_at_the_step_where_it_leaves_the_reach() {
     let robot = sphere_robot();
     let feet = paper_footholds();
-    // 0.6 m/s: steps of 0.6 m, beyond any leg's reach
-    let cmd = [VelocityChange { time: 0.0, twist: Twist { forward: 0.6, sideways: 0.0, turn: 0.0 } }];
+    let cmd = forward_walk();
     let mut s = spec(&robot, GaitKind::Tripod, &cmd, &feet, 3.0);
-    s.min_margin = -1.0;
-    let w = run_plan(&robot, &s).unwrap();
-    let err = walk::solve_checked(&robot, &s, &w.poses, w.phases(), Correction::None, f64::INFINITY, None).unwrap_err();
+    // the body raised to 0.42 m: beyond the legs' reach (0.40 m of femur and tibia)
+    s.posture = Some(walk::Posture {
+        goal: Pose::new(Mat3::identity(), Vec3::new(0.0, 0.0, 0.42)),
+        start_time: 0.0,
+        duration: 2.0,
+        profile: Profile::MinJerk,
+        rotation: RotationInterp::Slerp,
+    });
+    let err = PlannedWalk::new(&robot, &s).err().unwrap();
     assert!(matches!(err.error, Error::Unreachable { .. } | Error::JointLimit { .. }), "{err:?}");
-    // every step before it solves
-    let mut solver = WalkSolver::new(&robot, &s, &w.poses, w.phases(), Correction::None).unwrap();
-    let mut q = [[0.0; 3]; 6];
-    for _ in 0..err.step {
-        solver.step(&mut q).unwrap();
-    }
-    assert!(solver.step(&mut q).is_err());
+    assert!(err.step > 1);
+    // the same walk with the posture change ending just below where it failed walks
+    let reached = 0.29 + (0.42 - 0.29) * 0.9 * Profile::MinJerk.s(err.step as f64 / s.rate / 2.0);
+    s.posture.as_mut().unwrap().goal = Pose::new(Mat3::identity(), Vec3::new(0.0, 0.0, reached));
+    assert!(PlannedWalk::new(&robot, &s).is_ok(), "{reached}");
 }
 
 #[test]
-fn the_margin_message_says_outside_for_a_negative_margin() {
-    let outside = Error::Unstable { time_s: 1.0, margin_m: -0.0335, required_m: 0.02 }.to_string();
-    assert!(outside.contains("33.5 mm outside") && !outside.contains("-33.5"), "{outside}");
-    let inside = Error::Unstable { time_s: 1.0, margin_m: 0.0101, required_m: 0.02 }.to_string();
-    assert!(inside.contains("only 10.1 mm inside"), "{inside}");
-    let none = Error::Unstable { time_s: 1.0, margin_m: f64::NEG_INFINITY, required_m: 0.02 }.to_string();
-    assert!(none.contains("no foot"), "{none}");
+fn a_posture_change_is_followed_exactly_while_walking() {
+    let robot = sphere_robot();
+    let feet = paper_footholds();
+    let cmd = forward_walk();
+    let mut s = spec(&robot, GaitKind::Tripod, &cmd, &feet, 5.0);
+    let path = PosePath::new(
+        Pose::new(Mat3::identity(), Vec3::new(0.0, 0.0, 0.29)),
+        goal_pose(),
+        4.0,
+        Profile::Linear,
+        RotationInterp::PaperEuler,
+    )
+    .unwrap();
+    s.posture = Some(walk::Posture { goal: goal_pose(), start_time: 0.5, duration: 4.0, profile: Profile::Linear, rotation: RotationInterp::PaperEuler });
+    s.step_height = 0.015;
+    let w = solve(&robot, &s, Correction::Rolling);
+    for k in (0..w.len()).step_by(97) {
+        let t = k as f64 / s.rate;
+        let h = w.heading[k];
+        let X_HB = path.at((t - 0.5).max(0.0));
+        let R_WH = rotation::rot_z(h[2]);
+        assert_relative_eq!(w.poses[k].rotation, R_WH * X_HB.rotation, epsilon = 1e-12);
+        assert_relative_eq!(w.poses[k].position, Vec3::new(h[0], h[1], 0.0) + R_WH * X_HB.position, epsilon = 1e-12);
+    }
 }
 
 #[test]
 fn a_rolling_walk_sampled_too_coarsely_for_the_rolling_step_is_refused_at_its_first_long_step() {
     let robot = sphere_robot();
     let feet = paper_footholds();
-    // 0.3 m/s at 20 Hz: 15 mm per control step at full speed
-    let cmd = [VelocityChange { time: 0.0, twist: Twist { forward: 0.3, sideways: 0.0, turn: 0.0 } }];
-    let mut s = walk_spec(&robot, GaitKind::Tripod, &cmd, &feet, 4.0, 20.0, 1.0);
-    s.min_margin = -1.0;
-    let w = run_plan(&robot, &s).unwrap();
-    let err = walk::solve_checked(&robot, &s, &w.poses, w.phases(), Correction::Rolling, f64::INFINITY, None).unwrap_err();
+    // 0.1 m/s at 8 Hz: 12.5 mm per control step at full speed
+    let cmd = [VelocityChange { time: 0.0, twist: Twist { forward: 0.1, sideways: 0.0, turn: 0.0 } }];
+    let s = walk_spec(&robot, GaitKind::Tripod, &cmd, &feet, 4.0, 8.0, 1.0);
+    let err = PlannedWalk::with(&robot, &s, Correction::Rolling).err().unwrap();
     match err.error {
         Error::StepTooLarge { translation_m, max_translation_m, .. } => {
             assert!(translation_m > max_translation_m);
-            let moved = (w.poses[err.step].position - w.poses[err.step - 1].position).norm();
+            let plan = run_plan(&robot, &s);
+            let moved = (plan.poses[err.step].position - plan.poses[err.step - 1].position).norm();
             assert_relative_eq!(moved, translation_m, epsilon = 1e-15);
-            let before = (w.poses[err.step - 1].position - w.poses[err.step - 2].position).norm();
+            let before = (plan.poses[err.step - 1].position - plan.poses[err.step - 2].position).norm();
             assert!(before <= max_translation_m, "the step before is within the bound");
         }
         other => panic!("expected StepTooLarge, got {other:?}"),

@@ -77,7 +77,8 @@ pub fn forward_walk() -> [VelocityChange; 1] {
     [VelocityChange { time: 0.0, twist: Twist { forward: 0.05, sideways: 0.0, turn: 0.0 } }]
 }
 
-/// A walk of `robot` from the paper's stance: cycle 1 s, step height 0.03 m, margin 0.02 m.
+/// A walk of `robot` from the paper's stance: cycle 1 s, step height 0.03 m, margin 0.02 m,
+/// no joint-speed limit.
 pub fn walk_spec<'a>(
     robot: &Robot,
     kind: GaitKind,
@@ -99,60 +100,98 @@ pub fn walk_spec<'a>(
         footholds,
         posture: None,
         min_margin: 0.02,
+        max_joint_speed: f64::INFINITY,
     }
 }
 
-/// A walk plan with its own storage (the core's `walk::plan` fills caller slices).
+/// A walk run through the controller with its own storage (the core's `walk::run` fills
+/// caller slices), truncated to the samples written.
 pub struct PlannedWalk {
     pub poses: Vec<Pose>,
     pub heading: Vec<[f64; 3]>,
     pub stance: Vec<bool>,
+    pub contacts: Vec<Vec3>,
     pub margins: Vec<f64>,
+    pub joints: Vec<JointAngles>,
     phase_storage: Vec<StancePhase>,
+    n_samples: usize,
     n_phases: usize,
+    n_legs: usize,
 }
 
 impl PlannedWalk {
-    /// Storage sized for `spec`, not yet planned.
+    /// Storage sized for `spec`, not yet run.
     pub fn storage(robot: &Robot, spec: &WalkSpec<'_>) -> Result<PlannedWalk> {
-        let (n_steps, n) = (spec.sample_count()?, robot.n_legs());
+        let (n_steps, n) = (spec.sample_capacity()?, robot.n_legs());
         let blank = StancePhase { leg: 0, touchdown: 0.0, lift_off: 0.0, p_WF: Vec3::zeros() };
         Ok(PlannedWalk {
             poses: vec![Pose::identity(); n_steps],
             heading: vec![[0.0; 3]; n_steps],
             stance: vec![false; n_steps * n],
+            contacts: vec![Vec3::zeros(); n_steps * n],
             margins: vec![0.0; n_steps],
-            phase_storage: vec![blank; spec.phase_capacity(n)],
+            joints: vec![[0.0; 3]; n_steps * n],
+            phase_storage: vec![blank; n_steps * n],
+            n_samples: 0,
             n_phases: 0,
+            n_legs: n,
         })
     }
 
-    /// `walk::plan` into this storage.
-    pub fn plan(&mut self, robot: &Robot, spec: &WalkSpec<'_>) -> Result<()> {
-        self.n_phases = walk::plan(
+    /// `walk::run` with `correction` into this storage (not truncated), and its stance phases.
+    pub fn run(&mut self, robot: &Robot, spec: &WalkSpec<'_>, correction: Correction) -> core::result::Result<(), StepError> {
+        let n = robot.n_legs();
+        self.n_samples = walk::run(
             robot,
             spec,
-            WalkPlanOut {
+            correction,
+            WalkOut {
                 poses: &mut self.poses,
                 heading_frames: &mut self.heading,
                 stance: &mut self.stance,
-                phases: &mut self.phase_storage,
+                contacts: &mut self.contacts,
                 margins: &mut self.margins,
+                joints: Some(&mut self.joints),
             },
         )?;
+        let used = self.n_samples * n;
+        self.n_phases = walk::stance_phases(n, spec.rate, &self.stance[..used], &self.contacts[..used], &mut self.phase_storage)
+            .map_err(|error| StepError { step: 0, error })?;
         Ok(())
     }
 
-    /// The plan of `spec`.
-    pub fn new(robot: &Robot, spec: &WalkSpec<'_>) -> Result<PlannedWalk> {
-        let mut w = PlannedWalk::storage(robot, spec)?;
-        w.plan(robot, spec)?;
+    /// The walk of `spec` with `correction`, truncated to its samples.
+    pub fn with(robot: &Robot, spec: &WalkSpec<'_>, correction: Correction) -> core::result::Result<PlannedWalk, StepError> {
+        let mut w = PlannedWalk::storage(robot, spec).map_err(|error| StepError { step: 0, error })?;
+        w.run(robot, spec, correction)?;
+        let (k, n) = (w.n_samples, w.n_legs);
+        w.poses.truncate(k);
+        w.heading.truncate(k);
+        w.margins.truncate(k);
+        w.stance.truncate(k * n);
+        w.contacts.truncate(k * n);
+        w.joints.truncate(k * n);
         Ok(w)
     }
 
-    /// The stance phases written by the last `plan`.
+    /// The plan of `spec`: its run with `none`.
+    pub fn new(robot: &Robot, spec: &WalkSpec<'_>) -> core::result::Result<PlannedWalk, StepError> {
+        PlannedWalk::with(robot, spec, Correction::None)
+    }
+
+    /// The samples written by the last run.
+    pub fn len(&self) -> usize {
+        self.n_samples
+    }
+
+    /// The stance phases of the last run.
     pub fn phases(&self) -> &[StancePhase] {
         &self.phase_storage[..self.n_phases]
+    }
+
+    /// The joint angles of sample k.
+    pub fn q(&self, k: usize) -> &[JointAngles] {
+        &self.joints[k * self.n_legs..(k + 1) * self.n_legs]
     }
 }
 
