@@ -14,8 +14,9 @@ import hexapose
 def test_plan_has_the_documented_shapes_and_stays_stable(robot):
     plan = hexapose.plan_walk(robot, gait="tripod", velocity=(0.05, 0.0, 0.0), duration=3.0, rate=500.0)
     n = len(plan)
-    # the walk, a stop cycle, and the last swing: 3 + 1 + 0.5 s at 500 Hz
-    assert n == 4.5 * 500 + 1 and plan.times[-1] == pytest.approx(4.5)
+    # the walk, then the steps home: it ends standing, within a cycle and a swing of the walk
+    assert plan.times[0] == 0.0 and np.all(np.diff(plan.times) == pytest.approx(1 / 500.0))
+    assert 3.0 <= plan.times[-1] <= 4.5
     assert plan.positions.shape == (n, 3) and plan.rotations.shape == (n, 3, 3)
     assert plan.stance.shape == (n, 6) and plan.stance.dtype == bool
     assert plan.groups.tolist() == [0, 1, 0, 1, 0, 1] and plan.duty == 0.5
@@ -30,8 +31,12 @@ def test_plan_has_the_documented_shapes_and_stays_stable(robot):
 
 
 def test_distance_sets_the_duration_so_the_body_walks_that_far(robot):
+    # straight ahead the S-curve ramps are symmetric: each loses half a ramp
+    plan = hexapose.plan_walk(robot, velocity=(0.04, 0.0, 0.0), distance=0.2, rate=250.0)
+    np.testing.assert_allclose(plan.distance, 0.2, rtol=1e-3)
+    # obliquely each axis ramps on its own, the smaller change sooner: a little further
     plan = hexapose.plan_walk(robot, velocity=(0.04, 0.02, 0.0), distance=0.2, rate=250.0)
-    np.testing.assert_allclose(plan.distance, 0.2, rtol=1e-6)
+    np.testing.assert_allclose(plan.distance, 0.2, rtol=1e-2)
 
 
 def test_velocity_changes_along_the_way_and_a_posture_change_while_walking(robot):
@@ -61,25 +66,28 @@ def test_refusals_name_what_is_wrong(robot):
     with pytest.raises(hexapose.HexaposeError, match="exactly one"):
         hexapose.plan_walk(robot, duration=2.0, distance=0.1)
     # a walk that bends a joint past its limit: refused when planned, with the time and pose;
-    # planned unchecked, the solver refuses it the same way
+    # the plan is the walk's run with `none`, so planned unchecked it is refused the same way
     # (at the default 8 rad/s: the packaged robot's XL430 speed refuses this swing first)
     fast = hexapose.Robot(dataclasses.replace(robot.spec, calibration=None))
     deep = hexapose.Posture(hexapose.Pose([0, 0, 0.18]), start_time=0.0, duration=2.0)
     with pytest.raises(hexapose.JointLimitError, match=r"^at t = \d+\.\d{3} s \(pose .* m, heading/roll/pitch .* deg\): leg") as info:
         hexapose.plan_walk(fast, velocity=(0.06, 0, 0), duration=4.0, rate=250.0, posture=deep, check="rolling")
     planned_error = info.value
-    plan = hexapose.plan_walk(fast, velocity=(0.06, 0, 0), duration=4.0, rate=250.0, posture=deep, check=[])
     with pytest.raises(hexapose.JointLimitError) as info:
-        fast.solve_walk(plan, "rolling")
-    assert info.value.time_s == planned_error.time_s == plan.times[info.value.step] > 0
-    assert str(planned_error).startswith(str(info.value))
+        hexapose.plan_walk(fast, velocity=(0.06, 0, 0), duration=4.0, rate=250.0, posture=deep, check=[])
+    assert info.value.time_s == planned_error.time_s == info.value.step / 250.0 > 0
+    assert str(planned_error).split(";")[0] == str(info.value).split(";")[0]
 
 
-# walks the planner must refuse because the solver would: (arguments, error class)
+# walks the planner must refuse because the controller cannot do them: (arguments, error class)
 REFUSED = {
-    "wave at 0.2 m/s: joints too fast": (dict(gait="wave", velocity=(0.2, 0, 0), duration=4.0), hexapose.JointSpeedError),
+    "wave at 0.2 m/s: joints too fast": (dict(gait="wave", velocity=(0.2, 0, 0), duration=4.0), hexapose.SpeedLimitError),
     "steps longer than the legs reach": (dict(velocity=(0.4, 0, 0), cycle_time=2.0, duration=6.0, min_margin=-1.0),
-                                         (hexapose.UnreachableError, hexapose.JointLimitError)),
+                                         hexapose.SpeedLimitError),
+    # no lower speed, shorter cycle or lower step passes this one: no suggestion
+    "a body raised beyond the legs' reach": (
+        dict(velocity=(0.05, 0, 0), duration=3.0, posture=hexapose.Posture(hexapose.Pose([0, 0, 0.42]), duration=2.0)),
+        (hexapose.UnreachableError, hexapose.JointLimitError, hexapose.JointSpeedError)),
     "the paper's posture while walking a curve": (
         dict(velocity=(0.05, 0, np.radians(4)), distance=0.6,
              posture=hexapose.Posture(hexapose.Pose.from_euler([0, 0, 0.22], [5, 8, 5], "paper", degrees=True),
@@ -94,16 +102,25 @@ def test_plan_walk_refuses_what_solve_walk_refuses_naming_time_leg_joint_and_a_c
     with pytest.raises(error) as info:
         hexapose.plan_walk(robot, **kwargs)
     e = info.value
-    assert e.time_s is not None and e.leg_name in str(e) and str(e).startswith(f"at t = {e.time_s:.3f} s (pose ")
-    # the same walk planned without the check: the solver refuses it at the same instant
-    plan = hexapose.plan_walk(robot, check=[], **kwargs)
-    assert plan.times[e.step] == e.time_s
-    failing = [c for c in hexapose.CORRECTIONS if _solve_fails(robot, plan, c)]
-    assert failing, "the plan_walk check refused a walk every correction solves"
+    assert e.time_s is not None and str(e).startswith(f"at t = {e.time_s:.3f} s (pose ")
+    assert e.time_s == pytest.approx(e.step / 1000.0)
+    if isinstance(e, hexapose.SpeedLimitError):
+        assert 0 < e.share < 1
+    else:
+        assert e.leg_name in str(e)
     if isinstance(e, hexapose.JointSpeedError):
         assert e.speed_rad_s > e.max_rad_s == robot.max_joint_speed
+    # each correction checked alone: refused at the same instant, or planned and then solved
+    # (solve_walk runs the same controller)
+    for c in hexapose.CORRECTIONS:
+        try:
+            plan = hexapose.plan_walk(robot, check=[c], **kwargs)
+        except hexapose.HexaposeError as alone:
+            assert alone.step >= e.step
+            continue
+        assert not _solve_fails(robot, plan, c)
     # the change suggested is one that passes
-    assert "passes:" in str(e), str(e)
+    assert ("passes:" in str(e)) == ("raised" not in case), str(e)
 
 
 def _solve_fails(robot, plan, correction) -> bool:
@@ -115,9 +132,10 @@ def _solve_fails(robot, plan, correction) -> bool:
 
 
 def test_a_suggested_lower_speed_is_one_that_plans_and_solves(robot):
-    with pytest.raises(hexapose.JointSpeedError) as info:
+    with pytest.raises(hexapose.SpeedLimitError) as info:
         hexapose.plan_walk(robot, gait="wave", velocity=(0.2, 0, 0), duration=4.0)
     share = float(str(info.value).split("passes: ")[1].split("%")[0]) / 100
+    assert share <= info.value.share
     plan = hexapose.plan_walk(robot, gait="wave", velocity=(0.2 * share, 0, 0), duration=4.0)
     for c in hexapose.CORRECTIONS:
         q = robot.solve_walk(plan, c)
@@ -152,9 +170,11 @@ def test_the_joint_speed_limit_is_the_robot_files_when_it_gives_one(robot):
                                max_speed=np.radians(80.0), legs=())
     slow = hexapose.Robot(dataclasses.replace(robot.spec, calibration=slow_cal))
     assert slow.max_joint_speed == pytest.approx(np.radians(80.0))
-    hexapose.plan_walk(robot, velocity=(0.05, 0, 0), duration=3.0, rate=500.0)
-    # this walk's joints peak near 91 deg/s
-    with pytest.raises(hexapose.JointSpeedError, match="above the limit 80.0 deg/s"):
+    plan = hexapose.plan_walk(robot, velocity=(0.05, 0, 0), duration=3.0, rate=500.0)
+    assert plan.max_joint_speed == robot.max_joint_speed
+    # this walk's joints peak near 91 deg/s: at 80 deg/s its swings are more than the legs
+    # allow (the controller's speed limit, 80 % of the joint speed for the stride)
+    with pytest.raises(hexapose.SpeedLimitError, match="more than the legs allow"):
         hexapose.plan_walk(slow, velocity=(0.05, 0, 0), duration=3.0, rate=500.0)
     plan = hexapose.plan_walk(slow, velocity=(0.05, 0, 0), duration=3.0, rate=500.0, max_joint_speed=10.0)
     assert plan.max_joint_speed == 10.0
@@ -172,9 +192,9 @@ def test_a_walk_no_longer_than_its_ramps_is_refused_with_a_duration_that_moves(r
 def test_the_plan_says_what_it_plans_ramps_inside_the_duration(robot):
     plan = hexapose.plan_walk(robot, velocity=(0.04, 0, 0), duration=6.0, rate=250.0)
     text = plan.describe()
-    assert plan.distance == pytest.approx(0.20, rel=1e-6)
+    assert plan.distance == pytest.approx(0.20, rel=1e-3)
     assert "0.200 m planned" in text and "1.00 s ramp up" in text and "4.00 s at the commanded velocity" in text
-    assert "all inside the duration" in text and "1.50 s stop cycle" in text
+    assert "all inside the duration" in text and "s of steps home to a stand" in text
     assert (plan.walk_duration, plan.ramp) == (6.0, 1.0)
 
 

@@ -24,6 +24,7 @@ __all__ = [
     "InvalidWalkError",
     "UnstableWalkError",
     "JointSpeedError",
+    "SpeedLimitError",
     "StepTooLargeError",
     "LimitError",
 ]
@@ -127,6 +128,15 @@ class JointSpeedError(HexaposeError):
     joint: str
     speed_rad_s: float
     max_rad_s: float
+
+
+class SpeedLimitError(InvalidWalkError):
+    """A walk's commanded velocity is more than the legs allow at its gait and cycle time
+    (the controller's speed limit: every stance foot within its stride, the swinging joints
+    within 80 % of the joint speed limit). `share` (< 1) is the most of the velocity that
+    passes."""
+
+    share: float
 
 
 class StepTooLargeError(HexaposeError):

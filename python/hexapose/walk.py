@@ -1,13 +1,19 @@
 """Walking with posture control: gaits whose stance legs keep the foot correction.
 
-`plan_walk` plans a statically stable walk (body trajectory, gait, footholds, swing paths)
-in the Rust core; `Robot.solve_walk` (see `solve_walk` here) turns it into joint angles with
-a foot correction: stance legs use the correction (with `rolling` each stance phase starts a
-new contact at touchdown and rolls until lift-off); swing legs follow a smooth path between
-the foot's contact point at lift-off and at the next touchdown (`swing_point` in the core:
-leaving the ground upwards at a finite speed, landing at rest, no speed along the ground at
-either end), lifted by the step height, so the contact point, not the tip, lands on the planned foothold
-when a round-foot correction is on.
+There is one implementation of walking, the online controller's (`hexapose.Controller`,
+docs/controller.md). An offline walk is that controller fed a scripted command sequence
+(the core's `walk` module): start standing, the velocity of each `VelocityCommand` from its
+time on, rest from `duration - ramp` on, the posture change sampled from its path at every
+instant, the gait, duty, cycle time and step height; stepped at the control rate, its states
+collected. `plan_walk` runs it with `none` (the body path, stance table, footholds and margin,
+the same for every correction) and with each correction it checks; `Robot.solve_walk` (see
+`solve_walk` here) runs it with a correction and returns the joint angles: stance legs use the
+correction (with `rolling` each stance starts a new contact at touchdown and rolls until
+lift-off); swing legs follow the controller's swing path between the foot's contact point at
+lift-off and its foothold (leaving the ground upwards at a finite speed, landing at rest, no
+speed along the ground at either end), lifted by the step height. An offline plan must be what
+was asked: where the controller would clamp (too fast, out of reach, beyond a joint limit or
+speed, below the margin) the walk is refused, naming the instant.
 
 Gaits are phase tables: the legs form groups that swing one after another, each for
 (1 - duty) of the cycle; `tripod` (2 groups), `ripple` (as many groups as legs per side),
@@ -24,7 +30,7 @@ from typing import TYPE_CHECKING, Literal, Sequence
 import numpy as np
 
 from . import _core
-from .errors import HexaposeError, InvalidWalkError, JointSpeedError, UnstableWalkError
+from .errors import HexaposeError, InvalidWalkError, JointSpeedError, SpeedLimitError, UnstableWalkError
 from .pose import Pose
 
 if TYPE_CHECKING:
@@ -49,7 +55,8 @@ class VelocityCommand:
 
 @dataclass(frozen=True, eq=False)
 class WalkPlan:
-    """A planned walk, sampled at the control rate (from `plan_walk`). Arrays are read-only.
+    """A planned walk, sampled at the control rate (from `plan_walk`: the controller's run of
+    the walk's script with `none`). Arrays are read-only.
 
     All positions are in the world frame W, m; the ground is the plane z = 0."""
 
@@ -72,17 +79,18 @@ class WalkPlan:
     groups: np.ndarray
     """(n_legs,) int: each leg's swing group (the phase table)."""
     touchdowns: np.ndarray
-    """(M, 5): one row per stance phase: leg index, touchdown time s, lift-off time s (the end
-    of the walk for the last one), foothold x, y (m, W; z = 0)."""
+    """(M, 5): one row per stance phase: leg index, touchdown time s (the first instant of the
+    stance), lift-off time s (the first instant of the swing after it; inf for the last),
+    foothold x, y (m, W; z = 0)."""
     stability_margin: np.ndarray
     """(N,) m: distance of the COG's ground projection inside the support polygon of the
     stance feet's footholds (negative outside)."""
     min_margin: float
     """m, the margin the plan was checked against."""
     ramp: float = 0.0
-    """s, the time over which each velocity change is blended (the start and the stop too)."""
+    """s, the time each velocity change takes (the start and the stop too)."""
     walk_duration: float | None = None
-    """s, the commanded walk, ramps included (the stop cycle follows); None if unknown."""
+    """s, the commanded walk, ramps included (the stop follows); None if unknown."""
     max_joint_speed: float = float("inf")
     """rad/s, the joint speed limit the plan was checked against."""
 
@@ -90,7 +98,7 @@ class WalkPlan:
         return len(self.times)
 
     def describe(self) -> str:
-        """One line saying what is planned: distance, ramps, the stop cycle."""
+        """One line saying what is planned: distance, ramps, the steps home to a stand."""
         total = float(self.times[-1] - self.times[0])
         if self.walk_duration is None:
             return f"{self.gait} walk: {self.distance:.3f} m in {total:.2f} s"
@@ -98,7 +106,8 @@ class WalkPlan:
         cruise = max(0.0, walk - 2.0 * self.ramp)
         return (f"{self.gait} walk: {self.distance:.3f} m planned in {total:.2f} s: {walk:.2f} s of walking "
                 f"({self.ramp:.2f} s ramp up from rest, {cruise:.2f} s at the commanded velocity, "
-                f"{self.ramp:.2f} s ramp down, all inside the duration), then a {total - walk:.2f} s stop cycle")
+                f"{self.ramp:.2f} s ramp down, all inside the duration), then {total - walk:.2f} s of steps home "
+                f"to a stand")
 
     @property
     def distance(self) -> float:
@@ -142,20 +151,23 @@ def plan_walk(
 
     velocity: (forward m/s, sideways m/s, turn rad/s) in the body's heading frame, or a list
     of `VelocityCommand` changing it along the way. Give `duration` (s) of the commanded walk,
-    or `distance` (m) at the first command's speed. Every change is blended over `ramp` s
-    (default one cycle), the start from and the stop to rest too, both inside `duration`: the
-    body covers speed * (duration - ramp), and a walk no longer than one ramp does not move
-    (refused). A stop cycle then brings every foot back under the body. duty: the gait's duty
+    or `distance` (m) at the first command's speed. Each change takes `ramp` s (default one
+    cycle; the controller's acceleration and jerk limits set from it: an S-curve), the start
+    from and the stop to rest too, both inside `duration`: the body covers about speed *
+    (duration - ramp), and a walk no longer than one ramp does not move (refused). The robot
+    then steps until every foot is back under the body and it stands. duty: the gait's duty
     factor (default the smallest its phase table allows).
 
-    The plan is checked before it is returned: UnstableWalkError when the COG comes closer
-    than `min_margin` m to the edge of the support polygon; and for each correction of
-    `check` (default all four; [] for none) the walk is solved as `solve_walk` solves it and
-    refused when a foot is out of reach (UnreachableError), a joint out of its limits
-    (JointLimitError) or faster than `max_joint_speed` rad/s (JointSpeedError; default
-    `robot.max_joint_speed`; `solve_walk` applies the same limit, give `float("inf")` for
-    none). Each error names the time and the body pose, and where a lower speed, a shorter
-    cycle or a lower step would pass (tried by planning it), says so."""
+    The plan is checked before it is returned: the walk is run with `none` and with each
+    correction of `check` (default all four; [] for `none` alone) as `solve_walk` runs it, and
+    refused at the first instant the controller cannot do what was asked: the COG closer than
+    `min_margin` m to the edge of the support polygon (UnstableWalkError), a velocity beyond
+    what the legs allow at this gait and cycle (SpeedLimitError), a foot out of reach
+    (UnreachableError), a joint out of its limits (JointLimitError) or faster than
+    `max_joint_speed` rad/s (JointSpeedError; default `robot.max_joint_speed`; `solve_walk`
+    applies the same limit, give `float("inf")` for none). Each error names the time and the
+    body pose, and where a lower speed, a shorter cycle or a lower step would pass (tried by
+    planning it), says so."""
     from .robot import Robot, check_corrections
 
     if not isinstance(robot, Robot):
@@ -337,7 +349,9 @@ def _suggestion(robot: "Robot", exc: HexaposeError, check: Sequence[str], argume
         lower_speeds.append((f"a lower speed passes: {scale:.0%} of the velocity ({what})", {"commands": slower(scale)}))
     lower_steps = [(f"a lower step passes: step_height = {height * scale:.3g} m", {"step_height": height * scale})
                    for scale in (0.5, 0.25) if height > 0]
-    if isinstance(exc, JointSpeedError):
+    if isinstance(exc, SpeedLimitError):
+        tries = lower_speeds
+    elif isinstance(exc, JointSpeedError):
         tries = lower_speeds + lower_steps
     elif isinstance(exc, UnstableWalkError):
         tries = lower_speeds + shorter_cycles

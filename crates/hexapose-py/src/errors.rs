@@ -131,6 +131,10 @@ fn build(py: Python<'_>, err: Error, leg_names: &[String]) -> PyResult<PyErr> {
             kwargs.set_item("rate_hz", rate_hz)?;
             "LimitError"
         }
+        Error::SpeedLimit { share } => {
+            kwargs.set_item("share", share)?;
+            "SpeedLimitError"
+        }
         Error::InvalidGait { .. } | Error::InvalidWalk { .. } => "InvalidWalkError",
         Error::InvalidRobot { .. } => "InvalidRobotError",
         Error::LengthMismatch { .. } => "ShapeError",

@@ -1,8 +1,8 @@
-//! `WalkPlan`: a walk planned by the core (`hexapose::walk`), its arrays for numpy, and its
-//! joint angles with a correction.
+//! `WalkPlan`: a walk run by the core (`hexapose::walk`: the controller fed the walk's
+//! script), its arrays for numpy, and its joint angles with a correction.
 
-use hexapose::walk::{plan, solve_checked, Posture, StancePhase, Twist, VelocityChange, WalkPlanOut, WalkSpec};
-use hexapose::{GaitKind, GaitPattern, Pose, Profile, RotationInterp, Vec3};
+use hexapose::walk::{self, Posture, StancePhase, VelocityChange, WalkOut, WalkSpec};
+use hexapose::{Correction, GaitKind, GaitPattern, JointAngles, Pose, Profile, RotationInterp, StepError, Twist, Vec3};
 use numpy::ndarray::{Array1, Array2, Array3};
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
@@ -11,7 +11,7 @@ use crate::convert;
 use crate::errors::{to_py, to_py_at, value_error};
 use crate::robot::{correction, PyRobot};
 
-/// A planned walk (see hexapose.walk.plan_walk).
+/// A planned walk (see hexapose.walk.plan_walk): its spec and its run with `none`.
 #[pyclass(frozen, module = "hexapose._core", name = "WalkPlan")]
 pub struct PyWalkPlan {
     robot: hexapose::Robot,
@@ -28,11 +28,19 @@ pub struct PyWalkPlan {
     posture: Option<Posture>,
     min_margin: f64,
     max_joint_speed: f64,
+    plan: Run,
+    phases: Vec<StancePhase>,
+}
+
+/// One run of the walk, truncated to its samples.
+#[derive(Default)]
+struct Run {
     poses: Vec<Pose>,
     heading: Vec<[f64; 3]>,
     stance: Vec<bool>,
-    phases: Vec<StancePhase>,
+    contacts: Vec<Vec3>,
     margins: Vec<f64>,
+    joints: Vec<JointAngles>,
 }
 
 impl PyWalkPlan {
@@ -49,18 +57,53 @@ impl PyWalkPlan {
             footholds: &self.footholds,
             posture: self.posture,
             min_margin: self.min_margin,
+            max_joint_speed: self.max_joint_speed,
         }
     }
 
-    /// `solve_checked` with `correction` into `q_out` (or only checked); an error names its
-    /// time, from the plan's sample times, and the body pose there.
-    fn solve_into(&self, correction: hexapose::Correction, q_out: Option<&mut [[f64; 3]]>) -> PyResult<()> {
+    /// The walk run with `correction`; an error names its time (k / rate) and the body pose
+    /// there: the plan's, or (for the plan's own run) the last one reached.
+    fn run(&self, correction: Correction) -> PyResult<Run> {
         let spec = self.spec();
-        solve_checked(&self.robot, &spec, &self.poses, &self.phases, correction, self.max_joint_speed, q_out).map_err(|e| {
-            let k = e.step.min(self.poses.len().saturating_sub(1));
-            let time = spec.times().ok().map(|t| t.get(k));
-            to_py_at(e.error, &self.leg_names, e.step, time, &self.poses[k])
-        })
+        let n = self.robot.n_legs();
+        let capacity = spec.sample_capacity().map_err(|e| to_py(e, &self.leg_names))?;
+        let mut r = Run {
+            poses: vec![Pose::identity(); capacity],
+            heading: vec![[0.0; 3]; capacity],
+            stance: vec![false; capacity * n],
+            contacts: vec![Vec3::zeros(); capacity * n],
+            margins: vec![0.0; capacity],
+            joints: vec![[0.0; 3]; capacity * n],
+        };
+        let result = walk::run(
+            &self.robot,
+            &spec,
+            correction,
+            WalkOut {
+                poses: &mut r.poses,
+                heading_frames: &mut r.heading,
+                stance: &mut r.stance,
+                contacts: &mut r.contacts,
+                margins: &mut r.margins,
+                joints: Some(&mut r.joints),
+            },
+        );
+        match result {
+            Ok(k) => {
+                r.poses.truncate(k);
+                r.heading.truncate(k);
+                r.margins.truncate(k);
+                r.stance.truncate(k * n);
+                r.contacts.truncate(k * n);
+                r.joints.truncate(k * n);
+                Ok(r)
+            }
+            Err(StepError { step, error }) => {
+                let pose = self.plan.poses.get(step).or_else(|| r.poses.get(step.saturating_sub(1))).copied();
+                let pose = pose.unwrap_or(self.start);
+                Err(to_py_at(error, &self.leg_names, step, Some(step as f64 / self.rate), &pose))
+            }
+        }
     }
 }
 
@@ -73,15 +116,17 @@ fn gait_kind(name: &str) -> PyResult<GaitKind> {
 
 type PostureArgs<'py> = (PyReadonlyArray1<'py, f64>, PyReadonlyArray2<'py, f64>, f64, f64, String, String);
 
-/// Plans a walk. commands: (K, 4) rows (time s, forward m/s, sideways m/s, turn rad/s);
-/// posture: None or (goal position (3,), goal rotation (3, 3) in the heading frame, start
-/// time s, duration s, profile, rotation interpolation). Then solves it with each correction
-/// of `check` (reach, joint limits, and joint speed against `max_joint_speed` rad/s, the
-/// check `solve` repeats) and refuses it, naming the time, if one fails.
+/// Plans a walk: runs the controller on its script with `none` (the plan), then with each
+/// correction of `check`, and refuses it, naming the time, at the first instant one of them
+/// cannot do what was asked. commands: (K, 4) rows (time s, forward m/s, sideways m/s, turn
+/// rad/s); posture: None or (goal position (3,), goal rotation (3, 3) in the heading frame,
+/// start time s, duration s, profile, rotation interpolation); `max_joint_speed` rad/s (inf:
+/// none).
 #[pyfunction]
 #[allow(clippy::too_many_arguments)]
 #[pyo3(signature = (robot, gait, duty, cycle_time, step_height, rate, duration, commands, ramp, start_position, start_rotation, footholds, posture, min_margin, max_joint_speed=f64::INFINITY, check=Vec::new()))]
 pub fn plan_walk(
+    py: Python<'_>,
     robot: &PyRobot,
     gait: &str,
     duty: Option<f64>,
@@ -146,40 +191,17 @@ pub fn plan_walk(
         posture,
         min_margin,
         max_joint_speed,
-        poses: Vec::new(),
-        heading: Vec::new(),
-        stance: Vec::new(),
+        plan: Run::default(),
         phases: Vec::new(),
-        margins: Vec::new(),
     };
-    let spec = plan_data.spec();
-    let n_steps = spec.sample_count().map_err(|e| to_py(e, names))?;
-    let mut poses = vec![Pose::identity(); n_steps];
-    let mut heading = vec![[0.0; 3]; n_steps];
-    let mut stance = vec![false; n_steps * n];
-    let blank = StancePhase { leg: 0, touchdown: 0.0, lift_off: 0.0, p_WF: Vec3::zeros() };
-    let mut phases = vec![blank; spec.phase_capacity(n)];
-    let mut margins = vec![0.0; n_steps];
-    let used = plan(
-        core,
-        &spec,
-        WalkPlanOut {
-            poses: &mut poses,
-            heading_frames: &mut heading,
-            stance: &mut stance,
-            phases: &mut phases,
-            margins: &mut margins,
-        },
-    )
-    .map_err(|e| to_py(e, names))?;
+    // the plan: the run with `none` (the body path, stance and footholds of every correction)
+    plan_data.plan = py.detach(|| plan_data.run(Correction::None))?;
+    let mut phases = vec![StancePhase { leg: 0, touchdown: 0.0, lift_off: 0.0, p_WF: Vec3::zeros() }; walk::count_stance_phases(n, &plan_data.plan.stance)];
+    let used = walk::stance_phases(n, rate, &plan_data.plan.stance, &plan_data.plan.contacts, &mut phases).map_err(|e| to_py(e, names))?;
     phases.truncate(used);
-    plan_data.poses = poses;
-    plan_data.heading = heading;
-    plan_data.stance = stance;
     plan_data.phases = phases;
-    plan_data.margins = margins;
-    for c in check {
-        plan_data.solve_into(c, None)?;
+    for c in check.into_iter().filter(|c| *c != Correction::None) {
+        py.detach(|| plan_data.run(c))?;
     }
     Ok(plan_data)
 }
@@ -197,36 +219,35 @@ impl PyWalkPlan {
         Array1::from(self.gait.groups().iter().map(|g| *g as i64).collect::<Vec<_>>()).into_pyarray(py)
     }
 
-    /// (N,) s
+    /// (N,) s: k / rate
     #[getter]
-    fn times<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let times = self.spec().times().map_err(|e| to_py(e, &self.leg_names))?;
-        Ok(Array1::from(times.iter().collect::<Vec<_>>()).into_pyarray(py))
+    fn times<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        Array1::from((0..self.plan.poses.len()).map(|k| k as f64 / self.rate).collect::<Vec<_>>()).into_pyarray(py)
     }
 
     /// (N, 3) m, body origin in W
     #[getter]
     fn positions<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        Array2::from_shape_fn((self.poses.len(), 3), |(k, j)| self.poses[k].position[j]).into_pyarray(py)
+        Array2::from_shape_fn((self.plan.poses.len(), 3), |(k, j)| self.plan.poses[k].position[j]).into_pyarray(py)
     }
 
     /// (N, 3, 3) R_WB
     #[getter]
     fn rotations<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray3<f64>> {
-        Array3::from_shape_fn((self.poses.len(), 3, 3), |(k, r, c)| self.poses[k].rotation[(r, c)]).into_pyarray(py)
+        Array3::from_shape_fn((self.plan.poses.len(), 3, 3), |(k, r, c)| self.plan.poses[k].rotation[(r, c)]).into_pyarray(py)
     }
 
     /// (N, 3): the heading frame's x, y (m) and heading (rad)
     #[getter]
     fn heading_frames<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        Array2::from_shape_fn((self.heading.len(), 3), |(k, j)| self.heading[k][j]).into_pyarray(py)
+        Array2::from_shape_fn((self.plan.heading.len(), 3), |(k, j)| self.plan.heading[k][j]).into_pyarray(py)
     }
 
     /// (N, n_legs) bool
     #[getter]
     fn stance<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<bool>> {
         let n = self.robot.n_legs();
-        Array2::from_shape_fn((self.stance.len() / n, n), |(k, i)| self.stance[k * n + i]).into_pyarray(py)
+        Array2::from_shape_fn((self.plan.stance.len() / n, n), |(k, i)| self.plan.stance[k * n + i]).into_pyarray(py)
     }
 
     /// (M, 5): leg, touchdown s, lift-off s (inf for the last), foothold x, y m
@@ -242,7 +263,7 @@ impl PyWalkPlan {
     /// (N,) m
     #[getter]
     fn margins<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        Array1::from(self.margins.clone()).into_pyarray(py)
+        Array1::from(self.plan.margins.clone()).into_pyarray(py)
     }
 
     /// rad/s, the joint speed limit the plan is checked against (inf: none)
@@ -251,15 +272,18 @@ impl PyWalkPlan {
         self.max_joint_speed
     }
 
-    /// Joint angles (N, n_legs, 3) rad with `correction`; the loop runs in Rust. Refuses, as
-    /// the plan's check does, a step out of reach or limits or faster than the speed limit.
+    /// Joint angles (N, n_legs, 3) rad with `correction`: the walk run through the controller
+    /// with it. Refuses, as the plan's check does, an instant the controller cannot do as asked.
     fn solve<'py>(&self, py: Python<'py>, correction: &str) -> PyResult<Bound<'py, PyArray3<f64>>> {
         let correction = self::correction(correction)?;
         let n = self.robot.n_legs();
-        let n_steps = self.poses.len();
-        let mut q = vec![[0.0; 3]; n_steps * n];
-        py.detach(|| self.solve_into(correction, Some(&mut q)))?;
-        let flat: Vec<f64> = q.iter().flatten().copied().collect();
+        let r = py.detach(|| self.run(correction))?;
+        if r.poses != self.plan.poses {
+            // a run done in full moves the body by the command alone, whatever the correction
+            return Err(value_error(format!("the walk with {} left its plan's body path", correction.name())));
+        }
+        let n_steps = r.poses.len();
+        let flat: Vec<f64> = r.joints.iter().flatten().copied().collect();
         Ok(Array3::from_shape_vec((n_steps, n, 3), flat).expect("shape matches the walk").into_pyarray(py))
     }
 }

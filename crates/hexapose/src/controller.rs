@@ -19,7 +19,6 @@
 
 use crate::body::{Robot, MAX_LEGS};
 use crate::error::{Error, Joint, Result};
-use core::cell::Cell;
 use crate::foot::{rolling_start, rolling_step_from, Convergence, Correction, FootContact, GroundPlane, LegPlacement};
 use crate::gait::GaitPattern;
 use crate::leg::JointAngles;
@@ -722,6 +721,8 @@ struct Candidate {
     /// the phase at which each leg's lift-off came due, while it waits (infinite: not due)
     due: [f64; MAX_LEGS],
     deferred: bool,
+    /// the margin the deferred lift-off waits for (`Controller::refusal`)
+    waits_for: Option<Error>,
     /// the estimated up in W and in H the body was placed by
     up: Vec3,
     up_H: Vec3,
@@ -796,10 +797,8 @@ pub struct Controller {
     level_blocked: [bool; 3],
     /// the heading (rad) the correction's roll and pitch were last expressed at
     level_heading: f64,
-    /// why the candidate being made is infeasible, set where a candidate fails (a leg's error,
-    /// the joint speed, the margin) or a lift-off waits; read by `back_off` for `refusal`
-    why: Cell<Option<Error>>,
-    /// why the last step's first candidate was infeasible (None: done in full)
+    /// why the last step's first candidate was infeasible, or the margin a lift-off waited
+    /// for (None: done in full)
     refusal: Option<Error>,
     state: State,
 }
@@ -898,7 +897,6 @@ impl Controller {
             up_H_done: Vec3::z(),
             level_blocked: [false; 3],
             level_heading: 0.0,
-            why: Cell::new(None),
             refusal: None,
             state,
         })
@@ -1230,17 +1228,18 @@ impl Controller {
     /// reported. The step chosen is committed; false: not even holding still is feasible.
     fn back_off(&mut self, targets: &StepTargets, clamps: &mut Clamps, sway: [f64; 2]) -> bool {
         // each candidate is committed where it is made: it is large (every leg's state)
-        self.why.set(None);
         let first = match self.candidate(targets, [1.0; 3], true) {
             Ok(c) => {
                 // None, or the margin a lift-off waits for
-                self.refusal = self.why.take();
+                self.refusal = c.waits_for;
                 self.commit(&c, [1.0; 3], sway, clamps);
                 return true;
             }
-            Err(cause) => cause,
+            Err(Infeasible { clamp, error }) => {
+                self.refusal = Some(error);
+                clamp
+            }
         };
-        self.refusal = self.why.take();
         clamps.insert(first);
         let schedules: [fn(f64) -> [f64; 3]; 6] = [
             |s| [1.0, 1.0, s],
@@ -1279,17 +1278,12 @@ impl Controller {
 
     /// The step with `progress` = (body, phase, posture) shares done; Err: why it is not
     /// feasible.
-    fn candidate(&self, targets: &StepTargets, progress: [f64; 3], retarget: bool) -> core::result::Result<Candidate, Clamps> {
+    fn candidate(&self, targets: &StepTargets, progress: [f64; 3], retarget: bool) -> core::result::Result<Candidate, Infeasible> {
         let [b, p, s] = progress;
         let dt = self.dt;
         let robot = &self.config.robot;
         let n = robot.n_legs();
         let l = &self.config.limits;
-        // a leg's error becomes its clamp flag, and is kept for `refusal`
-        let cause = |error: Error| {
-            self.why.set(Some(error));
-            cause(error)
-        };
         let time_s = (self.steps + 1) as f64 * dt;
 
         // the body: planar motion with b of the filtered velocity, the posture s of its change
@@ -1407,6 +1401,7 @@ impl Controller {
         // phase clock stopped and the body slowing
         let first = due[..n].iter().cloned().fold(f64::INFINITY, f64::min);
         let mut deferred = false;
+        let mut waits_for = None;
         if first.is_finite() {
             let mut points = [[0.0f64; 2]; MAX_LEGS];
             let mut m = 0;
@@ -1421,7 +1416,7 @@ impl Controller {
             let staying = SupportPolygon::new(&points[..m]).margin([p_cog.x, p_cog.y]);
             if staying < l.min_margin + 0.5 * l.sway_buffer {
                 deferred = true;
-                self.why.set(Some(Error::Unstable { time_s, margin_m: staying, required_m: l.min_margin }));
+                waits_for = Some(Error::Unstable { time_s, margin_m: staying, required_m: l.min_margin });
             } else {
                 let share = gait.swing_share();
                 for i in 0..n {
@@ -1519,8 +1514,8 @@ impl Controller {
             let last = &self.state.q[i];
             if let Some(j) = (0..3).find(|j| (qi[*j] - last[*j]).abs() > max_change) {
                 let (speed_rad_s, max_rad_s) = ((qi[j] - last[j]).abs() / dt, l.max_joint_speed);
-                self.why.set(Some(Error::JointSpeed { leg: i, joint: Joint::ALL[j], speed_rad_s, max_rad_s }));
-                return Err(Clamps::JOINT_SPEED);
+                let error = Error::JointSpeed { leg: i, joint: Joint::ALL[j], speed_rad_s, max_rad_s };
+                return Err(Infeasible { clamp: Clamps::JOINT_SPEED, error });
             }
             q[i] = qi;
             contacts[i] = contact;
@@ -1534,8 +1529,8 @@ impl Controller {
         let polygon = SupportPolygon::new(&points[..n_points]);
         let margin = polygon.margin([p_cog.x, p_cog.y]);
         if margin < l.min_margin && margin < self.state.margin {
-            self.why.set(Some(Error::Unstable { time_s, margin_m: margin, required_m: l.min_margin }));
-            return Err(Clamps::MARGIN);
+            let error = Error::Unstable { time_s, margin_m: margin, required_m: l.min_margin };
+            return Err(Infeasible { clamp: Clamps::MARGIN, error });
         }
         Ok(Candidate {
             heading,
@@ -1554,6 +1549,7 @@ impl Controller {
             margin,
             due,
             deferred,
+            waits_for,
             up,
             up_H,
         })
@@ -1643,13 +1639,21 @@ impl Follower {
     }
 }
 
-/// The clamp flag for a leg's error.
+/// Why a candidate step is infeasible: its clamp flag and the core error behind it.
+#[derive(Debug, Clone, Copy)]
+struct Infeasible {
+    clamp: Clamps,
+    error: Error,
+}
+
+/// The clamp flag for a leg's error, with the error.
 #[cold]
-fn cause(error: Error) -> Clamps {
-    match error {
+fn cause(error: Error) -> Infeasible {
+    let clamp = match error {
         Error::JointLimit { .. } => Clamps::JOINT_LIMIT,
         _ => Clamps::REACH,
-    }
+    };
+    Infeasible { clamp, error }
 }
 
 /// The contact point of a round foot on flat ground at joint angles `q`: its lowest point.

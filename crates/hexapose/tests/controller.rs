@@ -244,6 +244,13 @@ fn an_absurd_speed_is_clamped_and_reported_never_an_error() {
         assert!(!s.clamps.contains(Clamps::HOLD));
     }
     assert!(fastest <= config.limits.max_forward);
+    // the clamp comes from the command alone: no step failed, so no refusal; the speed share
+    // of the per-axis limits is what the legs allow (1 at the derived forward limit)
+    assert_eq!(controller.refusal(), None);
+    let at_limit = Twist { forward: config.limits.max_forward, sideways: 0.0, turn: 0.0 };
+    assert!((config.speed_share(&at_limit) - 1.0).abs() < 1e-9);
+    let twice = Twist { forward: 2.0 * config.limits.max_forward, sideways: 0.0, turn: 0.0 };
+    assert!((config.speed_share(&twice) - 0.5).abs() < 0.05, "{}", config.speed_share(&twice));
     assert!(controller.state().X_WB.position.xy().norm() > 0.1);
     // and a command of NaNs keeps the last one
     let mut nan = absurd;
@@ -269,8 +276,19 @@ fn an_unreachable_posture_is_clamped_at_the_edge_of_the_reach() {
     high.posture.height = 0.6;
     let mut reach_clamps = 0;
     for _ in 0..6000 {
-        let s = controller.step(&high, None);
-        reach_clamps += s.clamps.contains(Clamps::REACH) as usize;
+        let clamps = controller.step(&high, None).clamps;
+        let clamped = clamps.contains(Clamps::REACH);
+        reach_clamps += clamped as usize;
+        // a clamped step says why in the core's words, a step done in full says nothing
+        match controller.refusal() {
+            Some(Error::Unreachable { excess_m, .. }) => assert!(clamped && excess_m > 0.0),
+            // near the edge the straightening knee turns fastest
+            Some(Error::JointSpeed { speed_rad_s, max_rad_s, .. }) => {
+                assert!(clamps.contains(Clamps::JOINT_SPEED) && speed_rad_s > max_rad_s)
+            }
+            Some(other) => panic!("unexpected refusal {other:?}"),
+            None => assert!(clamps.is_empty()),
+        }
     }
     let s = controller.state();
     assert!(reach_clamps > 100, "{reach_clamps} reach clamps");
