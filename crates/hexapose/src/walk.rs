@@ -400,7 +400,23 @@ fn refusal(controller: &Controller, config: &ControllerConfig, command: &Command
         return error;
     }
     if clamps.contains(Clamps::SPEED) {
-        return Error::SpeedLimit { share: config.speed_share(&command.twist) };
+        // the largest share of the velocity that passes: the legs' share of v is a bound from
+        // below (a slower stride passes nearer the coxa axis), so bisect above it
+        let v = command.twist;
+        let passes = |s: f64| config.speed_share(&Twist { forward: v.forward * s, sideways: v.sideways * s, turn: v.turn * s }) >= 1.0 - 1e-12;
+        let (mut lo, mut hi) = (config.speed_share(&v), 1.0);
+        if !passes(lo) {
+            lo = 0.0;
+        }
+        for _ in 0..30 {
+            let mid = 0.5 * (lo + hi);
+            if passes(mid) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        return Error::SpeedLimit { share: lo };
     }
     if clamps.contains(Clamps::MARGIN) {
         return Error::Unstable { time_s: t, margin_m: margin, required_m: config.limits.min_margin };
