@@ -194,7 +194,7 @@ def test_the_plan_says_what_it_plans_ramps_inside_the_duration(robot):
     text = plan.describe()
     assert plan.distance == pytest.approx(0.20, rel=1e-3)
     assert "0.200 m planned" in text and "1.00 s ramp up" in text and "4.00 s at the commanded velocity" in text
-    assert "all inside the duration" in text and "s of steps home to a stand" in text
+    assert "all inside the duration" in text and ("s of steps home to a stand" in text or "standing" in text)
     assert (plan.walk_duration, plan.ramp) == (6.0, 1.0)
 
 

@@ -277,7 +277,7 @@ def test_the_gait_settings_of_the_command_line_reach_plan_walk():
     (["--duration", "0.5"], ["does not move"]),
     (["--speed", "0"], ["nothing to walk"]),
     (["--duty", "0.3"], ["duty factor in [0.5, 1)"]),
-    (["--gait", "wave", "--speed", "0.2"], ["more than the legs allow", "a lower speed passes: 20%"]),
+    (["--gait", "wave", "--speed", "0.2"], ["more than the legs allow", "a lower speed passes: 21%"]),
     (["--sideways", "0.5"], ["more than the legs allow", "a lower speed passes"]),
     (["--cycle-time", "0.001"], ["less than two control periods", "give cycle_time >= 0.004 s"]),
 ])

@@ -106,8 +106,9 @@ class WalkPlan:
         cruise = max(0.0, walk - 2.0 * self.ramp)
         return (f"{self.gait} walk: {self.distance:.3f} m planned in {total:.2f} s: {walk:.2f} s of walking "
                 f"({self.ramp:.2f} s ramp up from rest, {cruise:.2f} s at the commanded velocity, "
-                f"{self.ramp:.2f} s ramp down, all inside the duration), then {total - walk:.2f} s of steps home "
-                f"to a stand")
+                f"{self.ramp:.2f} s ramp down, all inside the duration), "
+                + (f"then {total - walk:.2f} s of steps home to a stand" if total - walk >= 0.005
+                   else "every foot home by its end, standing"))
 
     @property
     def distance(self) -> float:
@@ -343,7 +344,12 @@ def _suggestion(robot: "Robot", exc: HexaposeError, check: Sequence[str], argume
         changes = {"cycle_time": cycle * scale, "ramp": ramp * scale if ramp == cycle else ramp}
         shorter_cycles.append((f"a shorter cycle (shorter steps) passes: cycle_time = {cycle * scale:.3g} s", changes))
     lower_speeds = []
-    for scale in _SPEED_SCALES:
+    scales = list(_SPEED_SCALES)
+    if isinstance(exc, SpeedLimitError):
+        # the largest share the legs allow, to a percent below: the first to try
+        best = np.floor(float(exc.share) * 100.0) / 100.0
+        scales = [best] + [scale for scale in scales if scale < best] if best > 0 else scales
+    for scale in scales:
         c = slower(scale)[0]
         what = f"forward {c.forward:.3g} m/s, sideways {c.sideways:.3g} m/s, turn {np.degrees(c.turn):.3g} deg/s"
         lower_speeds.append((f"a lower speed passes: {scale:.0%} of the velocity ({what})", {"commands": slower(scale)}))

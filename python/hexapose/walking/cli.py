@@ -59,7 +59,7 @@ def register(subparsers: Any) -> argparse.ArgumentParser:
     length.add_argument("--duration", type=main_cli._positive_float, metavar="S",
                         help=f"walk for this long (s; default {DEFAULT_DURATION_S:g}), the ramp from "
                              "rest up to --speed and back down (one cycle each) included: the body "
-                             "covers speed * (duration - cycle time); a stop cycle follows")
+                             "covers speed * (duration - cycle time); the robot then steps home and stands")
     walk.add_argument("--speed", type=main_cli._finite_float, metavar="M/S",
                       default=DEFAULT_SPEED_M_PER_S, help="forward speed, m/s (default %(default)s)")
     walk.add_argument("--turn", type=main_cli._finite_float, metavar="DEG/S", default=0.0,
