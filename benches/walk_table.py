@@ -9,8 +9,8 @@ Regenerates only the part of the file between the marker comments
 (appended at the end, markers and all, when the file has none). Each walk is 0.6 m on the
 default robot at the defaults of `hexapose walk` (1 s cycle, 30 mm step, 1 kHz, the
 simulator's defaults) but for the speeds and turn rates below; the wave gait walks slower,
-because on the curve at 0.04 m/s its 1/6-cycle swings are refused by the robot's 366 deg/s
-joint speed limit. The tilted walk is the paper's posture change (to 0.22 m, heading / roll /
+because its 1/6-cycle swings move its joints fastest (on the curve at 0.03 m/s the
+controller's speed limit refuses it: its row says so). The tilted walk is the paper's posture change (to 0.22 m, heading / roll /
 pitch 5 / 8 / 5 deg in 4 s from t = 0) while walking straight, tripod, 0.05 m/s, 15 mm step.
 The spread is the range (least .. most) over the walks of a group: a gait's two speeds, straight
 or on the curve, and every gait's.
@@ -70,6 +70,8 @@ def simulate(job: tuple[dict[str, Any], str]) -> dict[str, Any]:
     except hexapose.HexaposeError as exc:
         # the walk cannot be done as asked: its row says why (the message after the instant)
         why = str(exc).split("): ", 1)[-1].split(";")[0]
+        if isinstance(exc, hexapose.SpeedLimitError):
+            why = f"above the controller's speed limit, {100 * exc.share:.1f} % of the velocity passes"
         return {"walk": walk["name"], "correction": correction, "refused": why, "wall_s": time.perf_counter() - wall0}
     log = simulate_walk(robot, plan, correction)
     m = compute_walk_metrics(robot, plan, {correction: log}, SimSettings(), ImuSettings(),
