@@ -42,8 +42,8 @@ BENCHES = [
     ("rolling_step_6legs", "`RollingState::step`, 6 legs, 1 kHz", 3.0),
     ("pose_path_at", "`PosePath::at`", None),
     ("leg_inverse", "`Leg::inverse`", None),
-    ("walk_60s_1khz/none", "plan + solve a 60 s tripod walk at 1 kHz, `none`", 100_000.0),
-    ("walk_60s_1khz/rolling", "plan + solve a 60 s tripod walk at 1 kHz, `rolling`", 100_000.0),
+    ("walk_60s_1khz/none", "a 60 s tripod walk at 1 kHz through the controller, `none` (the plan)", 100_000.0),
+    ("walk_60s_1khz/rolling", "a 60 s tripod walk at 1 kHz through the controller, `rolling`", 100_000.0),
 ]
 EXPERIMENT_TARGET_S = 10.0
 
