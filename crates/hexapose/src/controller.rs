@@ -1,8 +1,8 @@
 //! The online controller: walking and posture control stepped at the control rate
 //! (docs/controller.md).
 //!
-//! Frames as in docs/controller.md: W world, H the heading frame (on the ground under the body, z up,
-//! x along the heading), B body; X_WB = X_WH X_HB. Each step takes a `Command` (body velocity
+//! Frames (docs/controller.md): W world, H the heading frame (on the ground under the body, z
+//! up, x along the heading), B body; X_WB = X_WH X_HB. Each step takes a `Command` (body velocity
 //! in H, posture of B in H, gait, step height, cycle time) and optionally the measured
 //! attitude, and returns the joint angles and the `State`. The command is shaped by jerk- and
 //! acceleration-limited filters; a phase clock lifts the legs at their gait group's phase and
@@ -305,8 +305,8 @@ impl ControllerConfig {
     pub fn speed_share(&self, twist: &Twist) -> f64 {
         let l = &self.limits;
         let n = self.robot.n_legs();
-        speed_share(&self.robot, &self.footholds[..n], &self.joint_rates, l.max_stride, l.max_joint_speed, twist, &self.gait, self.cycle_time)
-            .min(1.0)
+        let (feet, rates) = (&self.footholds[..n], &self.joint_rates);
+        speed_share(&self.robot, feet, rates, l.max_stride, l.max_joint_speed, twist, &self.gait, self.cycle_time).min(1.0)
     }
 
     /// the shortest cycle of `gait` whose swing lasts two control periods
