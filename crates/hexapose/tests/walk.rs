@@ -321,6 +321,7 @@ fn swinging_feet_clear_the_ground_by_the_step_height_and_stance_feet_are_exact()
         let w = solve(&robot, &s, correction);
         let mut highest = [0.0f64; 6];
         let mut previous: Option<[FootKinematics; 6]> = None;
+        let mut most_slip = 0.0f64;
         for k in 0..w.len() {
             let mut fk = [FootKinematics { p_WT: Vec3::zeros(), p_WC: Vec3::zeros(), p_WA: Vec3::zeros(), R_WT: Mat3::identity() }; 6];
             robot.forward(&w.poses[k], w.q(k), &planes, &mut fk).unwrap();
@@ -334,17 +335,18 @@ fn swinging_feet_clear_the_ground_by_the_step_height_and_stance_feet_are_exact()
                     assert!(lowest.abs() < 1e-9, "{}: stance foot {i} off the ground by {lowest}", correction.name());
                 }
                 if let (true, Some(p)) = (stays, &previous) {
+                    // the sphere's material point that touched the ground at k - 1, carried
+                    // with the tibia to k: rolling without slip leaves it where it was, to the
+                    // second order of the step (a cycloid: R theta^2 / 2, below 1e-9 m here)
+                    let carried = fk[i].p_WC + fk[i].R_WT * p[i].R_WT.transpose() * (p[i].p_WA - p[i].p_WC);
+                    let slip = (carried - p[i].p_WA).norm();
                     match correction {
-                        // the tip stays where it is
-                        Correction::None => assert!((fk[i].p_WT - p[i].p_WT).norm() < 1e-9, "leg {i} tip moved at {k}"),
-                        // rolling without slip: the sphere's centre moves by R times its turn,
-                        // the contact moving with it (MATH.md): the centre's step equals the
-                        // step of the contact point
-                        Correction::Rolling => {
-                            let centre = fk[i].p_WC - p[i].p_WC;
-                            let contact = fk[i].p_WA - p[i].p_WA;
-                            assert!((centre - contact).norm() < 1e-9, "leg {i} slips at {k}: {}", (centre - contact).norm());
+                        // the tip stays where it is, and the round foot turns on it: it slips
+                        Correction::None => {
+                            assert!((fk[i].p_WT - p[i].p_WT).norm() < 1e-9, "leg {i} tip moved at {k}");
+                            most_slip = most_slip.max(slip);
                         }
+                        Correction::Rolling => assert!(slip < 1e-8, "leg {i} slips {slip} m at {k}"),
                         _ => {}
                     }
                 }
@@ -353,6 +355,10 @@ fn swinging_feet_clear_the_ground_by_the_step_height_and_stance_feet_are_exact()
         }
         for h in highest {
             assert!(h > 0.03 - 1e-3, "{}: clearance {h}", correction.name());
+        }
+        if correction == Correction::None {
+            // the check above sees slip where there is some: a fixed tip rolls the sphere
+            assert!(most_slip > 1e-7, "none: {most_slip}");
         }
     }
 }
