@@ -319,19 +319,18 @@ pub fn run(robot: &Robot, spec: &WalkSpec<'_>, correction: Correction, mut out: 
     let mut k = 0;
     loop {
         let t = k as f64 / spec.rate;
-        let state = if k == 0 {
-            *controller.state()
-        } else {
+        if k > 0 {
             // the step from t_(k-1) to t_k: the velocity in force at its start, the posture
             // the path has at its end
             command.twist = spec.velocity_at((k - 1) as f64 / spec.rate);
             command.posture = posture_at(&path, &config.standing_command().posture, t);
-            let state = *controller.step(&command, None);
-            if !state.clamps.is_empty() {
-                return Err(StepError { step: k, error: refusal(&controller, &config, &command, state.clamps, state.margin, t) });
+            let clamps = controller.step(&command, None).clamps;
+            if !clamps.is_empty() {
+                let margin = controller.state().margin;
+                return Err(StepError { step: k, error: refusal(&controller, &config, &command, clamps, margin, t) });
             }
-            state
-        };
+        }
+        let state = controller.state();
         let X_WB = Pose::new(X_WC.rotation * state.X_WB.rotation, X_WC.transform_point(&state.X_WB.position));
         if rolls && k > 0 {
             check_rolling_step(&out.poses[k - 1], &X_WB).map_err(|error| StepError { step: k, error })?;
