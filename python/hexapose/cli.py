@@ -324,6 +324,12 @@ def build_parser() -> argparse.ArgumentParser:
     drive_cmd.add_argument("--no-level", dest="level", action="store_false",
                            help="open loop: do not level the body on the measured attitude "
                                 "(levelling is on by default when driving)")
+    drive_cmd.add_argument("--contacts", dest="contacts", action="store_true", default=None,
+                           help="feed the simulated feet's contact signal to the controller "
+                                "(touchdowns from the feet's load, per-foot ground heights; on by "
+                                "default on the simulated robot when levelling)")
+    drive_cmd.add_argument("--no-contacts", dest="contacts", action="store_false",
+                           help="plan every foothold on the controller's plane, landing on time")
     drive_cmd.add_argument("--watchdog-ms", type=_positive_float, metavar="MS", default=200.0,
                            help="stop when a tick is this late, or the servo link or the sensor "
                                 "is silent this long (default %(default)g)")
@@ -676,7 +682,7 @@ def _cmd_drive(args: argparse.Namespace) -> int:
     if args.sim_time and script is None:
         raise CliError("--sim-time needs --commands FILE (the keyboard runs on the wall clock)")
     settings = DriveSettings(duration=args.duration, watchdog_s=args.watchdog_ms / 1e3,
-                             sim_time=args.sim_time)
+                             sim_time=args.sim_time, contacts=args.contacts)
     if args.out is not None:
         out = args.out
     else:

@@ -56,8 +56,11 @@ class ControllerState:
       clamped at the step, by name (`CLAMP_NAMES`), empty when the command was feasible;
     - `time` s, `joints` (n_legs, 3) rad, `velocity` (forward, sideways, turn) after the filter
       and clamps, `posture` (x, y, height, roll, pitch, yaw) of B in H, `heading` (x, y, heading)
-      of H in W, `phase`, `walking`, `cycle_time`, `progress`, `support` (k, 2), and
-      `measured_attitude` (3, 3) or None (the attitude given to the step).
+      of H in W, `phase`, `walking`, `cycle_time`, `progress`, `support` (k, 2),
+      `measured_attitude` (3, 3) or None (the attitude given to the step);
+    - with the contact signal: `sensing` (it has been given), `searching` (n_legs,) bool (a
+      foot past its planned touchdown, unloaded, searching down), `ground_height` m (W's z of
+      the ground under the body).
     """
 
     __slots__ = ("_native",)
@@ -116,11 +119,16 @@ class Controller:
         # bound once: the per-step call goes straight to the core
         self.step = self._native.step
 
-    def step(self, command: Command, attitude: object = None) -> np.ndarray:  # type: ignore[no-redef]
+    def step(self, command: Command, attitude: object = None,  # type: ignore[no-redef]
+             contacts: object = None) -> np.ndarray:
         """One control step: `command`, and optionally the measured attitude R_WB (a `Pose`,
-        whose rotation is taken, or a (3, 3) array); the joint angles (n_legs, 3) rad.
-        Never raises for an infeasible command: it is clamped (`state.clamped`)."""
-        return self._native.step(command, attitude)
+        whose rotation is taken, or a (3, 3) array) and the feet's contact signal `contacts`
+        ((n_legs,) bools, array-like: the foot is loaded). From the first step given contacts
+        the touchdowns are found from them and every foot keeps its own ground height
+        (docs/controller.md, "Touchdown sensing"); without, the footholds are on W's plane.
+        Returns the joint angles (n_legs, 3) rad. Never raises for an infeasible command: it
+        is clamped (`state.clamped`)."""
+        return self._native.step(command, attitude, contacts)
 
     @property
     def state(self) -> ControllerState:

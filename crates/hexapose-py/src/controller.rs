@@ -141,11 +141,12 @@ impl PyCommand {
 }
 
 /// The limit fields of `Limits` by name (height_range is a pair, taken apart).
-const LIMIT_NAMES: [&str; 23] = [
+const LIMIT_NAMES: [&str; 24] = [
     "max_forward", "max_sideways", "max_turn", "max_stride", "max_linear_accel", "max_angular_accel",
     "max_linear_jerk", "max_angular_jerk", "max_height_rate", "max_offset_rate", "max_attitude_rate",
     "max_height_accel", "max_offset_accel", "max_attitude_accel", "height_range", "max_tilt", "max_offset",
-    "max_sway", "sway_buffer", "max_step_height", "max_joint_speed", "min_margin", "",
+    "max_sway", "sway_buffer", "max_step_height", "max_joint_speed", "min_margin", "search_speed",
+    "max_search_depth",
 ];
 
 fn limit_mut<'a>(l: &'a mut Limits, name: &str) -> Option<&'a mut f64> {
@@ -171,6 +172,8 @@ fn limit_mut<'a>(l: &'a mut Limits, name: &str) -> Option<&'a mut f64> {
         "max_step_height" => &mut l.max_step_height,
         "max_joint_speed" => &mut l.max_joint_speed,
         "min_margin" => &mut l.min_margin,
+        "search_speed" => &mut l.search_speed,
+        "max_search_depth" => &mut l.max_search_depth,
         _ => return None,
     })
 }
@@ -265,13 +268,29 @@ impl PyController {
     }
 
     /// One control step: `command`, and optionally the measured attitude R_WB (a Pose, whose
-    /// rotation is taken, or a (3, 3) array); the joint angles (n_legs, 3) rad. Never raises
-    /// for an infeasible command: it is clamped (`state.clamped`).
-    #[pyo3(signature = (command, attitude=None))]
-    fn step<'py>(&mut self, py: Python<'py>, command: &PyCommand, attitude: Option<&Bound<'py, PyAny>>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    /// rotation is taken, or a (3, 3) array) and each foot's contact signal (n_legs bools:
+    /// the foot is loaded; the core's `step_sensed`); the joint angles (n_legs, 3) rad. Never
+    /// raises for an infeasible command: it is clamped (`state.clamped`).
+    #[pyo3(signature = (command, attitude=None, contacts=None))]
+    fn step<'py>(
+        &mut self,
+        py: Python<'py>,
+        command: &PyCommand,
+        attitude: Option<&Bound<'py, PyAny>>,
+        contacts: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let measured = match attitude {
             None => None,
             Some(a) => Some(attitude_matrix(a)?),
+        };
+        let n = self.leg_names.len();
+        let mut flags = [false; hexapose::MAX_LEGS];
+        let sensed = match contacts {
+            None => false,
+            Some(c) => {
+                contact_flags(c, &mut flags[..n])?;
+                true
+            }
         };
         let mut c = self.last;
         c.twist = command.twist;
@@ -297,7 +316,7 @@ impl PyController {
             c.cycle_time = t;
         }
         self.last = c;
-        let state = self.inner.step(&c, measured.as_ref());
+        let state = self.inner.step_sensed(&c, measured.as_ref(), if sensed { Some(&flags[..n]) } else { None });
         Ok(angles_array(py, state.joints()))
     }
 
@@ -327,6 +346,28 @@ impl PyController {
     fn leg_names(&self) -> Vec<String> {
         self.leg_names.clone()
     }
+}
+
+/// `contacts` as n_legs flags into `out`: a numpy bool array or any sequence of truth values
+/// of that length.
+fn contact_flags(c: &Bound<'_, PyAny>, out: &mut [bool]) -> PyResult<()> {
+    let wrong = |got: String| shape_error(format!("contacts must be {} bools (one per leg: the foot is loaded), got {got}", out.len()));
+    if let Ok(a) = c.extract::<numpy::PyReadonlyArray1<'_, bool>>() {
+        let v = a.as_slice().map_err(|_| wrong("a non-contiguous array".to_string()))?;
+        if v.len() != out.len() {
+            return Err(wrong(format!("{}", v.len())));
+        }
+        out.copy_from_slice(v);
+        return Ok(());
+    }
+    let v: Vec<Bound<'_, PyAny>> = c.extract().map_err(|_| wrong("a non-sequence".to_string()))?;
+    if v.len() != out.len() {
+        return Err(wrong(format!("{}", v.len())));
+    }
+    for (o, x) in out.iter_mut().zip(&v) {
+        *o = x.is_truthy()?;
+    }
+    Ok(())
 }
 
 fn attitude_matrix(a: &Bound<'_, PyAny>) -> PyResult<Mat3> {
@@ -464,6 +505,25 @@ impl PyControllerState {
             }
         }
         a
+    }
+
+    /// the controller has been given the feet's contact signal (touchdowns found from it,
+    /// per-foot ground heights)
+    #[getter]
+    fn sensing(&self) -> bool {
+        self.state.sensing
+    }
+
+    /// (n_legs,) bool: a foot past its planned touchdown searching down for the ground
+    #[getter]
+    fn searching<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<bool>> {
+        PyArray1::from_slice(py, &self.state.searching[..self.state.n_legs()])
+    }
+
+    /// m, W's z of the ground under the body (0 without the contact signal)
+    #[getter]
+    fn ground_height(&self) -> f64 {
+        self.state.ground_height
     }
 
     /// the measured attitude given to the step (3, 3) R_WB, or None

@@ -26,7 +26,7 @@ use crate::levelling::{attitude_error, level_frame, pi_step, up_from_correction,
 use crate::math::{sin_cos, sqrt};
 use crate::pose::Pose;
 use crate::rotation::{from_euler, EulerConvention, Mat3, Vec3};
-use crate::walk::{swing_point, SupportPolygon, Twist};
+use crate::walk::{swing_point, swing_profile, SupportPolygon, Twist};
 
 /// The posture of the body in the heading frame H.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -91,9 +91,12 @@ impl Clamps {
     pub const COMMAND: Clamps = Clamps(1 << 7);
     /// no step at all was feasible: the last joint angles were held
     pub const HOLD: Clamps = Clamps(1 << 8);
+    /// a foot searching for the ground below its planned touchdown reached
+    /// `Limits::max_search_depth` without contact: it was taken as down there
+    pub const GROUND: Clamps = Clamps(1 << 9);
 
-    pub const NAMES: [&'static str; 9] =
-        ["speed", "posture", "gait", "reach", "joint_limit", "joint_speed", "margin", "command", "hold"];
+    pub const NAMES: [&'static str; 10] =
+        ["speed", "posture", "gait", "reach", "joint_limit", "joint_speed", "margin", "command", "hold", "ground"];
 
     #[inline]
     pub fn contains(self, other: Clamps) -> bool {
@@ -153,6 +156,12 @@ pub struct Limits {
     pub max_joint_speed: f64,
     /// m, the least distance of the COG's ground projection inside the support polygon
     pub min_margin: f64,
+    /// m/s: with the contact signal, a foot that reaches its planned touchdown unloaded keeps
+    /// descending at this speed, searching for the ground
+    pub search_speed: f64,
+    /// m: how far below its planned foothold a foot searches before it is taken as down
+    /// there (reported as `Clamps::GROUND`)
+    pub max_search_depth: f64,
 }
 
 /// Everything constant during a run.
@@ -253,6 +262,10 @@ impl ControllerConfig {
             max_step_height: 0.5 * stance_height,
             max_joint_speed,
             min_margin: 0.02,
+            // a tenth of the steepest lift a swing makes (3 step heights per swing time) at the
+            // starting gait, at least 2 cm/s; as deep as the foot was lifted, at least 5 mm
+            search_speed: (0.3 * step_height / (gait.swing_share() * cycle_time)).max(0.02),
+            max_search_depth: step_height.max(0.005),
         };
         Ok(ControllerConfig {
             robot,
@@ -322,6 +335,7 @@ impl ControllerConfig {
             l.max_linear_jerk, l.max_angular_jerk, l.max_height_rate, l.max_offset_rate, l.max_attitude_rate,
             l.max_height_accel, l.max_offset_accel, l.max_attitude_accel, l.height_range[0], l.height_range[1],
             l.max_tilt, l.max_offset, l.max_sway, l.sway_buffer, l.max_step_height, l.max_joint_speed, l.min_margin,
+            l.search_speed, l.max_search_depth,
         ];
         if !all.iter().all(|x| x.is_finite()) {
             return Err(Error::NonFinite { what: "controller limits" });
@@ -330,6 +344,9 @@ impl ControllerConfig {
         // or a range that must let something move
         if all[..14].iter().any(|x| !(*x > 0.0)) || !(l.max_joint_speed > 0.0) {
             return Err(Error::InvalidController { what: "speed, stride, acceleration, jerk and rate limits must be positive" });
+        }
+        if !(l.search_speed > 0.0 && l.max_search_depth > 0.0) {
+            return Err(Error::InvalidController { what: "the ground search's speed and depth must be positive" });
         }
         if !(l.height_range[0] > 0.0 && l.height_range[0] <= self.stance_height && self.stance_height <= l.height_range[1]) {
             return Err(Error::InvalidController { what: "the height range must be positive and hold the stance height" });
@@ -550,8 +567,10 @@ enum LegMode {
     /// how far its centre moved in the last step (the next step's first guess moves it as far)
     Stance { p_WF: Vec3, contact: Option<FootContact>, centre_step: Vec3 },
     /// in the air from `from` (the reference point at lift-off) to the foothold `p_WF`; lifted
-    /// at phase `lift` (cycles) for `share` of a cycle, `height` m high
-    Swing { from: Vec3, p_WF: Vec3, lift: f64, share: f64, height: f64 },
+    /// at phase `lift` (cycles) for `share` of a cycle, `height` m high. With the contact
+    /// signal: `aired`, the foot was seen unloaded since lift-off; `depth` (m), how far below
+    /// the foothold it has searched for the ground since its planned touchdown
+    Swing { from: Vec3, p_WF: Vec3, lift: f64, share: f64, height: f64, aired: bool, depth: f64 },
 }
 
 /// The controller's output at one step.
@@ -603,6 +622,16 @@ pub struct State {
     pub ground: GroundPlane,
     /// the levelling law: error, integrator, correction, limits hit, estimated up in W
     pub levelling: LevellingState,
+    /// the controller has been given the feet's contact signal (`Controller::step_sensed`):
+    /// touchdowns are found from it and every foot keeps its own ground height
+    pub sensing: bool,
+    /// (n_legs) a foot past its planned touchdown, still unloaded, searching down for the
+    /// ground (the next lift-off waits for it)
+    pub searching: [bool; MAX_LEGS],
+    /// m, W's z of the ground under the body the body's height is held above (0 without the
+    /// contact signal): the plane fitted to every foot's last contact, at the COG's
+    /// projection, through the height filter
+    pub ground_height: f64,
     n_legs: usize,
 }
 
@@ -699,6 +728,12 @@ struct Candidate {
     /// the estimated up in W and in H the body was placed by
     up: Vec3,
     up_H: Vec3,
+    /// the ground height under the body (the contact signal's per-foot heights)
+    ground: Follower,
+    /// a lift-off due waits for a foot searching for the ground
+    waits_for_ground: bool,
+    /// a search reached its depth bound (`Clamps::GROUND`)
+    ground_bound: bool,
 }
 
 /// `SupportPolygon`'s vertices, kept for the state.
@@ -716,6 +751,10 @@ struct StepTargets {
     goal: [f64; 3],
     walking: bool,
     step_height: f64,
+    /// the ground height under the body through its filter (with the contact signal)
+    ground: Follower,
+    /// this step's contact signal (n_legs: foot loaded), None: none given
+    contacts: Option<[bool; MAX_LEGS]>,
 }
 
 /// The bisections of a step's back-off.
@@ -770,6 +809,13 @@ pub struct Controller {
     level_blocked: [bool; 3],
     /// the heading (rad) the correction's roll and pitch were last expressed at
     level_heading: f64,
+    /// a contact signal has been given: touchdowns from it, per-foot ground heights (false:
+    /// the controller is the one of a flat W plane, to the bit)
+    sensing: bool,
+    /// the ground height under the body, filtered as the posture's height
+    ground: Follower,
+    /// the slope (dz/dx, dz/dy in W) of the plane fitted to every foot's last contact
+    ground_slope: [f64; 2],
     state: State,
 }
 
@@ -838,6 +884,9 @@ impl Controller {
             measured_attitude: None,
             ground: GroundPlane::FLAT,
             levelling: LevellingState { enabled: config.levelling.enabled, ..LevellingState::START },
+            sensing: false,
+            searching: [false; MAX_LEGS],
+            ground_height: 0.0,
             n_legs: n,
         };
         Ok(Controller {
@@ -867,6 +916,9 @@ impl Controller {
             up_H_done: Vec3::z(),
             level_blocked: [false; 3],
             level_heading: 0.0,
+            sensing: false,
+            ground: Follower::default(),
+            ground_slope: [0.0; 2],
             state,
         })
     }
@@ -881,8 +933,30 @@ impl Controller {
     }
 
     /// One control step: the command (and, optionally, the measured attitude R_WB) in, the
-    /// joint angles and the state out (`State::joints`). Never fails.
+    /// joint angles and the state out (`State::joints`). Never fails. Without a contact
+    /// signal: `step_sensed(command, measured_attitude, None)`.
     pub fn step(&mut self, command: &Command, measured_attitude: Option<&Mat3>) -> &State {
+        self.step_sensed(command, measured_attitude, None)
+    }
+
+    /// One control step with, optionally, each foot's contact signal (`contacts[i]`: foot i
+    /// is loaded, as measured after the last step's targets; n_legs entries, else taken as
+    /// none given). From the first step given one, touchdowns are found from it: a swinging
+    /// foot that is loaded in the descending half of its swing lands there (the stance begins
+    /// at its present point), one that reaches its planned touchdown unloaded keeps
+    /// descending (`Limits::search_speed`, to `Limits::max_search_depth`: `Clamps::GROUND`)
+    /// until it is loaded, and the next lift-off waits for it; every foot keeps the height it
+    /// landed at, a swing's foothold takes its height from the plane fitted to every foot's
+    /// last contact, and the body's height is held above that plane. With `None` at every
+    /// step the controller is `step`'s, to the bit.
+    pub fn step_sensed(&mut self, command: &Command, measured_attitude: Option<&Mat3>, contacts: Option<&[bool]>) -> &State {
+        let n = self.config.robot.n_legs();
+        let contacts = contacts.filter(|c| c.len() == n).map(|c| {
+            let mut flags = [false; MAX_LEGS];
+            flags[..n].copy_from_slice(c);
+            flags
+        });
+        self.sensing |= contacts.is_some();
         let mut clamps = Clamps::default();
         let command = self.clamp_command(command, &mut clamps);
         let dt = self.dt;
@@ -941,8 +1015,18 @@ impl Controller {
             *f = f.follow(goal[j], rate, accel, dt);
         }
 
+        // the ground under the body: the plane fitted to every foot's last contact, at the
+        // COG's ground projection, through the height's filter
+        let mut ground = self.ground;
+        if self.sensing {
+            if let Some((slope, z)) = self.ground_fit(&posture) {
+                self.ground_slope = slope;
+                ground = ground.follow(z, l.max_height_rate, l.max_height_accel, dt);
+            }
+        }
+
         let goal = [command.twist.forward, command.twist.sideways, command.twist.turn];
-        let targets = StepTargets { twist, posture, goal, walking, step_height: command.step_height };
+        let targets = StepTargets { twist, posture, goal, walking, step_height: command.step_height, ground, contacts };
         if !self.back_off(&targets, &mut clamps, sway) {
             clamps.insert(Clamps::HOLD);
             self.twist = [Follower::default(); 3];
@@ -966,7 +1050,50 @@ impl Controller {
         }
         self.state.walking = walking;
         self.state.gait_pending = self.pending.is_some();
+        self.state.sensing = self.sensing;
         &self.state
+    }
+
+    /// The slope (dz/dx, dz/dy) of the least-squares plane through every foot's last contact
+    /// (a stance foot's contact point, a swinging foot's point at lift-off), and its height
+    /// under the COG's ground projection at `posture` (the posture's x, y in H). None when the
+    /// points do not make a plane.
+    fn ground_fit(&self, posture: &[Follower; 6]) -> Option<([f64; 2], f64)> {
+        let n = self.config.robot.n_legs();
+        let mut points = [Vec3::zeros(); MAX_LEGS];
+        for i in 0..n {
+            points[i] = match self.legs[i] {
+                LegMode::Stance { .. } => self.state.contacts[i],
+                LegMode::Swing { from, .. } => from,
+            };
+        }
+        let plane = GroundPlane::fit(&points[..n]).ok()?;
+        let nz = plane.normal.z;
+        if !(nz > 1e-6) {
+            return None;
+        }
+        let slope = [-plane.normal.x / nz, -plane.normal.y / nz];
+        let p = self.heading.point_in_world(&Vec3::new(posture[0].value, posture[1].value, 0.0));
+        let z = plane.point.z + slope[0] * (p.x - plane.point.x) + slope[1] * (p.y - plane.point.y);
+        Some((slope, z))
+    }
+
+    /// The height of a foothold at `p` (W) for a foot whose last contact was `from`: `from`'s
+    /// height carried along the fitted ground's slope.
+    #[inline]
+    fn foothold_height(&self, from: &Vec3, p: &Vec3) -> f64 {
+        from.z + self.ground_slope[0] * (p.x - from.x) + self.ground_slope[1] * (p.y - from.y)
+    }
+
+    /// The ground plane under a foot at height `z`: horizontal in W (flat z = 0 without the
+    /// contact signal).
+    #[inline]
+    fn foot_plane(&self, z: f64) -> GroundPlane {
+        if self.sensing {
+            GroundPlane { point: Vec3::new(0.0, 0.0, z), normal: Vec3::z() }
+        } else {
+            GroundPlane::FLAT
+        }
     }
 
     /// The command brought into the limits; what was changed is added to `clamps`.
@@ -1271,10 +1398,33 @@ impl Controller {
         } else {
             self.R_HB
         };
+        // the ground under the body (with the contact signal; else W's z = 0), moved with the
+        // posture's share
+        let ground = if !self.sensing {
+            Follower::default()
+        } else if s >= 1.0 {
+            targets.ground
+        } else {
+            self.ground.partial(targets.ground, s, l.max_height_rate, dt)
+        };
         // with levelling, the height is measured along the estimated up (so that the COG's
         // projection along gravity is at the posture's offset in H), and the COG is projected
         // onto the ground along it for the margin; without, both along W's z
-        let (p_WB, p_cog, up, up_H) = if self.config.levelling.enabled {
+        let (p_WB, p_cog, up, up_H) = if self.sensing {
+            // the same, above the ground under the body
+            let u = if !self.config.levelling.enabled {
+                Vec3::z()
+            } else if s >= 1.0 {
+                self.up_H
+            } else if s <= 0.0 {
+                self.up_H_done
+            } else {
+                (self.up_H_done + (self.up_H - self.up_H_done) * s).normalize()
+            };
+            let up = Vec3::new(heading.cos * u.x - heading.sin * u.y, heading.sin * u.x + heading.cos * u.y, u.z);
+            let p_WB = heading.point_in_world(&Vec3::new(posture[0].value, posture[1].value, ground.value)) + up * posture[2].value;
+            (p_WB, p_WB - up * ((p_WB.z - ground.value) / up.z), up, u)
+        } else if self.config.levelling.enabled {
             let u = if s >= 1.0 {
                 self.up_H
             } else if s <= 0.0 {
@@ -1300,13 +1450,18 @@ impl Controller {
         let mut cycle_time = self.cycle_time;
         let mut switched = false;
         let mut legs = self.legs;
-        // touchdowns first: a foot lands when its swing's share of the cycle is done
-        for mode in legs[..n].iter_mut() {
-            if let LegMode::Swing { p_WF, lift, share, .. } = *mode {
-                if phase1 >= lift + share {
-                    *mode = LegMode::Stance { p_WF, contact: None, centre_step: Vec3::zeros() };
+        let mut ground_bound = false;
+        if !self.sensing {
+            // touchdowns first: a foot lands when its swing's share of the cycle is done
+            for mode in legs[..n].iter_mut() {
+                if let LegMode::Swing { p_WF, lift, share, .. } = *mode {
+                    if phase1 >= lift + share {
+                        *mode = LegMode::Stance { p_WF, contact: None, centre_step: Vec3::zeros() };
+                    }
                 }
             }
+        } else {
+            ground_bound = self.touchdowns(&mut legs, &X_WB, phase0, phase1, p, targets.contacts.as_ref())?;
         }
         let cycle_start = libm::ceil(phase0);
         let (old_end, new_from) = match self.pending {
@@ -1354,7 +1509,10 @@ impl Controller {
         // phase clock stopped and the body slowing
         let first = due[..n].iter().cloned().fold(f64::INFINITY, f64::min);
         let mut deferred = false;
-        if first.is_finite() {
+        // and while a foot searches for the ground below its planned touchdown
+        let waits_for_ground = first.is_finite()
+            && legs[..n].iter().any(|m| matches!(*m, LegMode::Swing { lift, share, .. } if phase1 >= lift + share));
+        if first.is_finite() && !waits_for_ground {
             let mut points = [[0.0f64; 2]; MAX_LEGS];
             let mut m = 0;
             for i in (0..n).filter(|i| due[*i] != first) {
@@ -1376,11 +1534,15 @@ impl Controller {
                     // where the walk planner puts it: its nominal place under the heading
                     // frame predicted for the middle of its next stance
                     let ahead = (share + 0.5 * gait.duty()) * cycle_time;
-                    let p_WF = self.foothold(i, &heading, &targets.twist, &targets.goal, ahead);
+                    let mut p_WF = self.foothold(i, &heading, &targets.twist, &targets.goal, ahead);
+                    let from = self.state.contacts[i];
+                    if self.sensing {
+                        p_WF.z = self.foothold_height(&from, &p_WF);
+                    }
                     // on time: the swing from its phase; late: from now, landing on time (the
                     // clock stopped while it waited: it is late by one step at most)
                     let (lift, share) = if first >= phase0 { (first, share) } else { (phase1, first + share - phase1) };
-                    legs[i] = LegMode::Swing { from: self.state.contacts[i], p_WF, lift, share, height: targets.step_height };
+                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height: targets.step_height, aired: false, depth: 0.0 };
                     due[i] = f64::INFINITY;
                 }
             }
@@ -1408,14 +1570,15 @@ impl Controller {
                 LegMode::Stance { .. } if still && was_down[i] => (self.state.q[i], self.state.contacts[i]),
                 LegMode::Stance { p_WF, contact, centre_step } => {
                     if self.rolls {
+                        let plane = self.foot_plane(p_WF.z);
                         let next = match contact {
-                            None => rolling_start(leg, i, radius, &placement, &p_WF, &GroundPlane::FLAT),
+                            None => rolling_start(leg, i, radius, &placement, &p_WF, &plane),
                             Some(previous) => rolling_step_from(
                                 leg,
                                 i,
                                 &robot.foot(),
                                 &placement,
-                                &GroundPlane::FLAT,
+                                &plane,
                                 &previous,
                                 &(previous.p_WC + centre_step),
                                 &self.convergence,
@@ -1426,32 +1589,36 @@ impl Controller {
                         legs[i] = LegMode::Stance { p_WF, contact: Some(next), centre_step };
                         (next.q, next.p_WA)
                     } else if self.corrected {
-                        let qi = robot.solve_leg(i, &X_WB, &p_WF, &GroundPlane::FLAT, self.config.correction).map_err(cause)?;
+                        let qi = robot.solve_leg(i, &X_WB, &p_WF, &self.foot_plane(p_WF.z), self.config.correction).map_err(cause)?;
                         (qi, contact_point(robot, i, &X_WB, &qi))
                     } else {
                         (leg.inverse(i, &placement.to_leg(&p_WF), leg.tibia_length).map_err(cause)?, p_WF)
                     }
                 }
-                LegMode::Swing { from, p_WF: planned, lift, share, height } => {
+                LegMode::Swing { from, p_WF: planned, lift, share, height, aired, depth } => {
                     let tau = ((phase1 - lift) / share).clamp(0.0, 1.0);
                     // the foothold follows the prediction as the command changes, at a bounded
                     // speed that vanishes at touchdown (the swing point moves by no more)
                     let ahead = ((lift + share - phase1).max(0.0) + 0.5 * gait.duty()) * cycle_time;
-                    let wanted = self.foothold(i, &heading, &targets.twist, &targets.goal, ahead);
+                    let mut wanted = self.foothold(i, &heading, &targets.twist, &targets.goal, ahead);
+                    if self.sensing {
+                        wanted.z = self.foothold_height(&from, &wanted);
+                    }
                     let step = wanted - planned;
                     let most = if retarget { RETARGET_SPEED * l.max_forward * (1.0 - tau) * dt } else { 0.0 };
                     let norm = step.norm();
                     let p_WF = if norm > most { planned + step * (most / norm) } else { wanted };
-                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height };
+                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth };
                     // the swing ends where the stance begins: the foothold, or the contact
                     // point of the stateless correction at this pose
                     let to = if self.corrected && !self.rolls {
-                        let qi = robot.solve_leg(i, &X_WB, &p_WF, &GroundPlane::FLAT, self.config.correction).map_err(cause)?;
+                        let qi = robot.solve_leg(i, &X_WB, &p_WF, &self.foot_plane(p_WF.z), self.config.correction).map_err(cause)?;
                         contact_point(robot, i, &X_WB, &qi)
                     } else {
                         p_WF
                     };
-                    let point = swing_point(&from, &to, height, tau);
+                    // past its touchdown, searching: straight down from there
+                    let point = if depth > 0.0 { to - Vec3::z() * depth } else { swing_point(&from, &to, height, tau) };
                     let (target, along) = if self.corrected {
                         (point + Vec3::z() * radius, leg.tibia_length - radius)
                     } else {
@@ -1498,7 +1665,68 @@ impl Controller {
             deferred,
             up,
             up_H,
+            ground,
+            waits_for_ground,
+            ground_bound,
         })
+    }
+
+    /// The touchdowns of a step with the contact signal (`step_sensed`), in `legs` (the
+    /// candidate's, phase `phase0` to `phase1`, the body at `X_WB`, `p` the phase's share of
+    /// the step). `contacts` were measured after the last step: a swinging foot loaded past
+    /// its swing's peak (and seen unloaded since lift-off, or past its planned touchdown)
+    /// lands where the last step put it; one past its planned touchdown and unloaded searches
+    /// on down, and at `max_search_depth` is taken as down there (true returned: reported).
+    /// Without a signal at this step, a foot lands at its planned touchdown (or where its
+    /// search has brought it).
+    fn touchdowns(
+        &self,
+        legs: &mut [LegMode; MAX_LEGS],
+        X_WB: &Pose,
+        phase0: f64,
+        phase1: f64,
+        p: f64,
+        contacts: Option<&[bool; MAX_LEGS]>,
+    ) -> core::result::Result<bool, Clamps> {
+        let robot = &self.config.robot;
+        let l = &self.config.limits;
+        let mut bound = false;
+        for i in 0..robot.n_legs() {
+            let LegMode::Swing { from, p_WF, lift, share, height, aired, depth } = legs[i] else { continue };
+            let Some(loaded) = contacts.map(|c| c[i]) else {
+                if phase1 >= lift + share {
+                    legs[i] = LegMode::Stance { p_WF: p_WF - Vec3::z() * depth, contact: None, centre_step: Vec3::zeros() };
+                }
+                continue;
+            };
+            let tau0 = (phase0 - lift) / share;
+            let past = phase0 >= lift + share;
+            if loaded && (past || (aired && tau0 >= swing_profile::PEAK)) {
+                // the stance begins at the measured contact: where the last step put the foot
+                let here = self.state.contacts[i];
+                let p_WF = if self.corrected && !self.rolls {
+                    // the foothold whose stateless contact is there: the planned one moved by
+                    // the contact's offset from it
+                    let plane = self.foot_plane(p_WF.z);
+                    let qi = robot.solve_leg(i, X_WB, &p_WF, &plane, self.config.correction).map_err(cause)?;
+                    here + (p_WF - contact_point(robot, i, X_WB, &qi))
+                } else {
+                    here
+                };
+                legs[i] = LegMode::Stance { p_WF, contact: None, centre_step: Vec3::zeros() };
+                continue;
+            }
+            let aired = aired || !loaded;
+            // past its planned touchdown and unloaded: down, at the search speed
+            let depth = if past { (depth + l.search_speed * self.dt * p).min(l.max_search_depth) } else { depth };
+            if depth >= l.max_search_depth {
+                bound = true;
+                legs[i] = LegMode::Stance { p_WF: p_WF - Vec3::z() * depth, contact: None, centre_step: Vec3::zeros() };
+            } else {
+                legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth };
+            }
+        }
+        Ok(bound)
     }
 
     /// Where leg `i`'s foot goes: its nominal place under the heading frame predicted `ahead`
@@ -1534,6 +1762,9 @@ impl Controller {
         if c.deferred {
             clamps.insert(Clamps::MARGIN);
         }
+        if c.ground_bound {
+            clamps.insert(Clamps::GROUND);
+        }
         let n = self.config.robot.n_legs();
         self.heading = c.heading;
         self.twist = c.twist;
@@ -1547,7 +1778,8 @@ impl Controller {
         }
         self.legs = c.legs;
         self.due = c.due;
-        self.waiting = c.deferred;
+        self.waiting = c.deferred || c.waits_for_ground;
+        self.ground = c.ground;
         self.levelling.up = c.up;
         self.up_H_done = c.up_H;
         let st = &mut self.state;
@@ -1568,7 +1800,9 @@ impl Controller {
         st.cycle_time = self.cycle_time;
         for i in 0..n {
             st.stance[i] = matches!(c.legs[i], LegMode::Stance { .. });
+            st.searching[i] = matches!(c.legs[i], LegMode::Swing { lift, share, .. } if c.phase >= lift + share);
         }
+        st.ground_height = c.ground.value;
         st.contacts = c.contacts;
         st.support = c.polygon.hull;
         st.n_support = c.polygon.len;

@@ -55,7 +55,10 @@ from .bodies import Body
 from .keyboard import KeySource, Teleop
 from .script import CommandScript
 
-__all__ = ["DriveSettings", "DriveResult", "drive", "STOP_CODES", "DRIVE_FILES"]
+__all__ = ["DriveSettings", "DriveResult", "drive", "STOP_CODES", "DRIVE_FILES", "CONTACT_N"]
+
+CONTACT_N = 1.0
+"""N: a simulated foot whose normal force is above this is loaded (the contact signal)"""
 
 STOP_CODES = ("completed", "quit", "interrupted", "overrun", "servo_silent", "sensor_silent",
               "servo_error", "servo_link_error", "sensor_link_error", "servo_missing",
@@ -74,6 +77,9 @@ class DriveSettings:
     sim_time: bool = False
     """the controller's clock instead of the wall clock (module doc); needs a body that can be
     stepped (the simulated one) and a duration or a script"""
+    contacts: bool | None = None
+    """feed the feet's contact signal (a foot's load above `CONTACT_N`) to the controller's
+    step; None: on with the simulated body when the controller levels"""
 
     def __post_init__(self) -> None:
         if self.duration is not None and not (math.isfinite(self.duration) and self.duration > 0):
@@ -108,6 +114,8 @@ def drive(controller: Controller, body: Body, source: "CommandScript | tuple[Tel
     or simulated time (`settings.sim_time`); writes the run folder `out` (module doc).
     `status(line)` draws the live status line; `progress(k, n_ticks)` is told how far a run of
     known length is, at the status line's rate."""
+    if settings.contacts and not hasattr(body, "feet"):
+        raise HexaposeError("the contact signal (--contacts) needs the simulated robot (its feet's loads)")
     if settings.sim_time:
         if not hasattr(body, "feet"):
             raise HexaposeError("simulated time needs the simulated robot (not a real one)")
@@ -150,6 +158,7 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
                                            "margin_m", "clamped"])
     has_position = hasattr(body, "position")
     has_feet = hasattr(body, "feet")
+    feed_contacts = settings.contacts if settings.contacts is not None else (has_feet and controller.level)
     legs = robot.leg_names
     feet_log = CsvLog(out / "feet.csv", ["k", "t_s", *(f"{n}.load_N" for n in legs),
                                          *(f"{n}.contact_x_m" for n in legs),
@@ -203,7 +212,8 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
                     break
                 command = teleop.command(t, period)
             attitude = body.attitude()
-            q = controller.step(command, attitude if controller.level else None)
+            contacts = body.feet()[0] > CONTACT_N if feed_contacts else None  # type: ignore[attr-defined]
+            q = controller.step(command, attitude if controller.level else None, contacts)
             sent = clock()
             if sent - deadline > settings.watchdog_s:
                 # checked before the send: a target this late is not the controller's any more

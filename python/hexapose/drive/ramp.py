@@ -68,6 +68,20 @@ class RampWalk:
     stand_s: float = 3.0
     """s standing after the walk"""
     rate: float = 200.0
+    contacts: bool = True
+    """feed the feet's contact signal to the controller (touchdowns from the feet's load,
+    per-foot ground heights); False: every foothold on the controller's W plane, on time"""
+    ledge_height: float = 0.0
+    """m: a step up instead of (or beside) the ramp (0: none)"""
+    ledge_start: float = 0.35
+    """m: x of the step's edge"""
+
+    @property
+    def rise_x(self) -> float:
+        """m: x where the ground first rises (the bend, or the step's edge)"""
+        if self.slope_deg > 0 and self.ledge_height > 0:
+            return min(self.ramp_start, self.ledge_start)
+        return self.ramp_start if self.slope_deg > 0 else self.ledge_start
 
     @property
     def duration(self) -> float:
@@ -124,11 +138,12 @@ def run_ramp(robot: Robot, walk: RampWalk, out: pathlib.Path) -> RampMetrics:
     from ..sim.ground import GroundSettings
     from .bodies import SimBody
 
-    ground = GroundSettings(slope=math.radians(walk.slope_deg), ramp_start=walk.ramp_start)
+    ground = GroundSettings(slope=math.radians(walk.slope_deg), ramp_start=walk.ramp_start,
+                            step_height=walk.ledge_height, step_start=walk.ledge_start)
     controller = Controller(robot, correction=walk.correction, rate=walk.rate, level=walk.level)
     body = SimBody(robot, ground=ground)
     result = drive(controller, body, ramp_script(walk),
-                   DriveSettings(duration=walk.duration, sim_time=True), out)
+                   DriveSettings(duration=walk.duration, sim_time=True, contacts=walk.contacts), out)
     metrics = analyse(out, walk, completed=result.code == "completed")
     (out / "ramp.json").write_text(json.dumps({"walk": asdict(walk), "metrics": asdict(metrics)},
                                               indent=2) + "\n", encoding="utf-8")
@@ -164,7 +179,7 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True) -> RampMe
     # attitude.csv is the attitude measured before each tick's step: the same ticks
     roll, pitch = att["roll_deg"], att["pitch_deg"]
     walk_end = walk.start_s + walk.walk_s
-    on_ramp = stance & (load > UNLOADED_N) & (x > walk.ramp_start + 1e-3)
+    on_ramp = stance & (load > UNLOADED_N) & (x > walk.rise_x + 1e-3)
     hits = np.flatnonzero(on_ramp.any(axis=1))
     t_ramp = first_leg = time_to_level = max_after = max_roll = max_pitch = None
     t_all = max_all = None
@@ -183,7 +198,7 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True) -> RampMe
             max_roll = float(np.abs(roll[late]).max())
             max_pitch = float(np.abs(pitch[late]).max())
             max_after = max(max_roll, max_pitch)
-        on_flat = stance & (load > UNLOADED_N) & ~(x > walk.ramp_start + 1e-3)
+        on_flat = stance & (load > UNLOADED_N) & ~(x > walk.rise_x + 1e-3)
         flat_ticks = np.flatnonzero(on_flat.any(axis=1) & (t <= walk_end))
         if flat_ticks.size and flat_ticks[-1] + 1 < len(t):
             t_all = float(t[flat_ticks[-1] + 1])
@@ -300,13 +315,19 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--figure", type=pathlib.Path, help="write the roll/pitch figure here (PNG)")
     ap.add_argument("--slope-deg", type=float, default=10.0)
     ap.add_argument("--ramp-start", type=float, default=0.35)
+    ap.add_argument("--ledge-height", type=float, default=0.0,
+                    help="m: a step up at --ledge-start (give --slope-deg 0 for the step alone)")
+    ap.add_argument("--ledge-start", type=float, default=0.35)
+    ap.add_argument("--no-contacts", dest="contacts", action="store_false",
+                    help="without the contact signal: every foothold on the controller's plane")
     args = ap.parse_args(argv)
     robot = Robot.default()
     done = []
     for correction in ("none", "rolling"):
         for level in (True, False):
             walk = RampWalk(correction=correction, level=level, slope_deg=args.slope_deg,
-                            ramp_start=args.ramp_start)
+                            ramp_start=args.ramp_start, contacts=args.contacts,
+                            ledge_height=args.ledge_height, ledge_start=args.ledge_start)
             out = args.out / f"{correction}-level-{'on' if level else 'off'}"
             m = run_ramp(robot, walk, out)
             done.append((walk, out, m))
