@@ -141,12 +141,12 @@ impl PyCommand {
 }
 
 /// The limit fields of `Limits` by name (height_range is a pair, taken apart).
-const LIMIT_NAMES: [&str; 24] = [
+const LIMIT_NAMES: [&str; 26] = [
     "max_forward", "max_sideways", "max_turn", "max_stride", "max_linear_accel", "max_angular_accel",
     "max_linear_jerk", "max_angular_jerk", "max_height_rate", "max_offset_rate", "max_attitude_rate",
     "max_height_accel", "max_offset_accel", "max_attitude_accel", "height_range", "max_tilt", "max_offset",
     "max_sway", "sway_buffer", "max_step_height", "max_joint_speed", "min_margin", "search_speed",
-    "max_search_depth",
+    "max_search_depth", "touchdown_lag", "press_speed",
 ];
 
 fn limit_mut<'a>(l: &'a mut Limits, name: &str) -> Option<&'a mut f64> {
@@ -174,6 +174,8 @@ fn limit_mut<'a>(l: &'a mut Limits, name: &str) -> Option<&'a mut f64> {
         "min_margin" => &mut l.min_margin,
         "search_speed" => &mut l.search_speed,
         "max_search_depth" => &mut l.max_search_depth,
+        "touchdown_lag" => &mut l.touchdown_lag,
+        "press_speed" => &mut l.press_speed,
         _ => return None,
     })
 }

@@ -162,6 +162,13 @@ pub struct Limits {
     /// m: how far below its planned foothold a foot searches before it is taken as down
     /// there (reported as `Clamps::GROUND`)
     pub max_search_depth: f64,
+    /// s: how long a foot lags its targets (the servos' response): a contact seen is taken as
+    /// begun where the foot's target was this long before the last step's
+    pub touchdown_lag: f64,
+    /// m/s: with the contact signal, a stance foot that is unloaded is pressed down at this
+    /// speed (to `max_search_depth`) until it is loaded, and one that landed late rises back
+    /// to where its contact began at it (0: neither)
+    pub press_speed: f64,
 }
 
 /// Everything constant during a run.
@@ -262,10 +269,13 @@ impl ControllerConfig {
             max_step_height: 0.5 * stance_height,
             max_joint_speed,
             min_margin: 0.02,
-            // a tenth of the steepest lift a swing makes (3 step heights per swing time) at the
-            // starting gait, at least 2 cm/s; as deep as the foot was lifted, at least 5 mm
-            search_speed: (0.3 * step_height / (gait.swing_share() * cycle_time)).max(0.02),
+            // 0.2 mm a step at 200 Hz: a contact seen a step late is at most that far off; as
+            // deep as the foot was lifted, at least 5 mm
+            search_speed: 0.04,
             max_search_depth: step_height.max(0.005),
+            // the simulated servos' (kp 200 position servos behind a 0.5 ms physics step)
+            touchdown_lag: 0.0,
+            press_speed: 0.02,
         };
         Ok(ControllerConfig {
             robot,
@@ -335,7 +345,7 @@ impl ControllerConfig {
             l.max_linear_jerk, l.max_angular_jerk, l.max_height_rate, l.max_offset_rate, l.max_attitude_rate,
             l.max_height_accel, l.max_offset_accel, l.max_attitude_accel, l.height_range[0], l.height_range[1],
             l.max_tilt, l.max_offset, l.max_sway, l.sway_buffer, l.max_step_height, l.max_joint_speed, l.min_margin,
-            l.search_speed, l.max_search_depth,
+            l.search_speed, l.max_search_depth, l.touchdown_lag, l.press_speed,
         ];
         if !all.iter().all(|x| x.is_finite()) {
             return Err(Error::NonFinite { what: "controller limits" });
@@ -344,6 +354,9 @@ impl ControllerConfig {
         // or a range that must let something move
         if all[..14].iter().any(|x| !(*x > 0.0)) || !(l.max_joint_speed > 0.0) {
             return Err(Error::InvalidController { what: "speed, stride, acceleration, jerk and rate limits must be positive" });
+        }
+        if !(l.touchdown_lag >= 0.0 && l.press_speed >= 0.0) {
+            return Err(Error::InvalidController { what: "the touchdown lag and the press speed must not be negative" });
         }
         if !(l.search_speed > 0.0 && l.max_search_depth > 0.0) {
             return Err(Error::InvalidController { what: "the ground search's speed and depth must be positive" });
@@ -564,13 +577,16 @@ impl Heading {
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum LegMode {
     /// on the ground at the foothold `p_WF`; the rolling contact if the correction rolls, and
-    /// how far its centre moved in the last step (the next step's first guess moves it as far)
-    Stance { p_WF: Vec3, contact: Option<FootContact>, centre_step: Vec3 },
+    /// how far its centre moved in the last step (the next step's first guess moves it as far);
+    /// with the contact signal, how far (m) the foot was pressed down since it landed because
+    /// it was unloaded, and how far it is still to rise back to where its contact began
+    Stance { p_WF: Vec3, contact: Option<FootContact>, centre_step: Vec3, pressed: f64, rise: f64 },
     /// in the air from `from` (the reference point at lift-off) to the foothold `p_WF`; lifted
     /// at phase `lift` (cycles) for `share` of a cycle, `height` m high. With the contact
     /// signal: `aired`, the foot was seen unloaded since lift-off; `depth` (m), how far below
-    /// the foothold it has searched for the ground since its planned touchdown
-    Swing { from: Vec3, p_WF: Vec3, lift: f64, share: f64, height: f64, aired: bool, depth: f64 },
+    /// the foothold it has searched for the ground since its planned touchdown; `grade`, the ground's
+    /// gradient (dz/dx, dz/dy) its foothold's height is carried along from `from`
+    Swing { from: Vec3, p_WF: Vec3, lift: f64, share: f64, height: f64, aired: bool, depth: f64, grade: [f64; 2] },
 }
 
 /// The controller's output at one step.
@@ -816,6 +832,8 @@ pub struct Controller {
     ground: Follower,
     /// the slope (dz/dx, dz/dy in W) of the plane fitted to every foot's last contact
     ground_slope: [f64; 2],
+    /// each leg's last lift-off point (with the contact signal), for its ground's gradient
+    lifted_from: [Option<Vec3>; MAX_LEGS],
     state: State,
 }
 
@@ -830,7 +848,7 @@ impl Controller {
         let rolls = config.correction == Correction::Rolling && radius > 0.0;
         let corrected = config.correction != Correction::None && radius > 0.0;
         let X_WB = Pose::new(Mat3::identity(), Vec3::new(0.0, 0.0, config.stance_height));
-        let mut legs = [LegMode::Stance { p_WF: Vec3::zeros(), contact: None, centre_step: Vec3::zeros() }; MAX_LEGS];
+        let mut legs = [LegMode::Stance { p_WF: Vec3::zeros(), contact: None, centre_step: Vec3::zeros(), pressed: 0.0, rise: 0.0 }; MAX_LEGS];
         let mut q = [[0.0; 3]; MAX_LEGS];
         let mut contacts = [Vec3::zeros(); MAX_LEGS];
         let mut points = [[0.0f64; 2]; MAX_LEGS];
@@ -847,7 +865,7 @@ impl Controller {
                 q[i] = robot.solve_leg(i, &X_WB, &p_WF, &GroundPlane::FLAT, correction)?;
                 None
             };
-            legs[i] = LegMode::Stance { p_WF, contact, centre_step: Vec3::zeros() };
+            legs[i] = LegMode::Stance { p_WF, contact, centre_step: Vec3::zeros(), pressed: 0.0, rise: 0.0 };
             contacts[i] = if corrected && !rolls { contact_point(robot, i, &X_WB, &q[i]) } else { p_WF };
             points[i] = [contacts[i].x, contacts[i].y];
         }
@@ -919,6 +937,7 @@ impl Controller {
             sensing: false,
             ground: Follower::default(),
             ground_slope: [0.0; 2],
+            lifted_from: [None; MAX_LEGS],
             state,
         })
     }
@@ -1078,11 +1097,25 @@ impl Controller {
         Some((slope, z))
     }
 
-    /// The height of a foothold at `p` (W) for a foot whose last contact was `from`: `from`'s
-    /// height carried along the fitted ground's slope.
-    #[inline]
-    fn foothold_height(&self, from: &Vec3, p: &Vec3) -> f64 {
-        from.z + self.ground_slope[0] * (p.x - from.x) + self.ground_slope[1] * (p.y - from.y)
+    /// The ground's gradient (dz/dx, dz/dy, W) a foot lifting off at `from` carries its
+    /// height along to its next foothold: the leg's own, along the line from where it last
+    /// lifted off to `from` (the ground it walks on: on a ramp its slope, on flat ground
+    /// zero, whatever the other feet stand on; across the line, none); before its second
+    /// lift-off, the slope of the plane fitted to every foot's last contact.
+    fn grade(&self, i: usize, from: &Vec3) -> [f64; 2] {
+        match self.lifted_from[i] {
+            Some(before) => {
+                let (dx, dy) = (from.x - before.x, from.y - before.y);
+                let d2 = dx * dx + dy * dy;
+                // a step shorter than 1 cm says little about the slope
+                if d2 < 1e-4 {
+                    return [0.0; 2];
+                }
+                let k = (from.z - before.z) / d2;
+                [k * dx, k * dy]
+            }
+            None => self.ground_slope,
+        }
     }
 
     /// The ground plane under a foot at height `z`: horizontal in W (flat z = 0 without the
@@ -1451,17 +1484,18 @@ impl Controller {
         let mut switched = false;
         let mut legs = self.legs;
         let mut ground_bound = false;
+        let mut pressed = [false; MAX_LEGS];
         if !self.sensing {
             // touchdowns first: a foot lands when its swing's share of the cycle is done
             for mode in legs[..n].iter_mut() {
                 if let LegMode::Swing { p_WF, lift, share, .. } = *mode {
                     if phase1 >= lift + share {
-                        *mode = LegMode::Stance { p_WF, contact: None, centre_step: Vec3::zeros() };
+                        *mode = LegMode::Stance { p_WF, contact: None, centre_step: Vec3::zeros(), pressed: 0.0, rise: 0.0 };
                     }
                 }
             }
         } else {
-            ground_bound = self.touchdowns(&mut legs, &X_WB, phase0, phase1, p, targets.contacts.as_ref())?;
+            (ground_bound, pressed) = self.touchdowns(&mut legs, &X_WB, phase0, phase1, p, targets.contacts.as_ref())?;
         }
         let cycle_start = libm::ceil(phase0);
         let (old_end, new_from) = match self.pending {
@@ -1536,13 +1570,14 @@ impl Controller {
                     let ahead = (share + 0.5 * gait.duty()) * cycle_time;
                     let mut p_WF = self.foothold(i, &heading, &targets.twist, &targets.goal, ahead);
                     let from = self.state.contacts[i];
+                    let grade = self.grade(i, &from);
                     if self.sensing {
-                        p_WF.z = self.foothold_height(&from, &p_WF);
+                        p_WF.z = foothold_height(&from, &grade, &p_WF);
                     }
                     // on time: the swing from its phase; late: from now, landing on time (the
                     // clock stopped while it waited: it is late by one step at most)
                     let (lift, share) = if first >= phase0 { (first, share) } else { (phase1, first + share - phase1) };
-                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height: targets.step_height, aired: false, depth: 0.0 };
+                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height: targets.step_height, aired: false, depth: 0.0, grade };
                     due[i] = f64::INFINITY;
                 }
             }
@@ -1552,7 +1587,8 @@ impl Controller {
         let still = X_WB == self.state.X_WB;
         let mut was_down = [false; MAX_LEGS];
         for i in 0..n {
-            was_down[i] = matches!(self.legs[i], LegMode::Stance { .. });
+            // (a foot pressed down this step is solved again)
+            was_down[i] = matches!(self.legs[i], LegMode::Stance { .. }) && !pressed[i];
         }
         let radius = robot.foot().radius();
         let mut q = [[0.0; 3]; MAX_LEGS];
@@ -1568,7 +1604,7 @@ impl Controller {
                 // iterations would move it by round-off)
                 LegMode::Stance { contact: Some(c), .. } if still && was_down[i] => (c.q, c.p_WA),
                 LegMode::Stance { .. } if still && was_down[i] => (self.state.q[i], self.state.contacts[i]),
-                LegMode::Stance { p_WF, contact, centre_step } => {
+                LegMode::Stance { p_WF, contact, centre_step, pressed, rise } => {
                     if self.rolls {
                         let plane = self.foot_plane(p_WF.z);
                         let next = match contact {
@@ -1586,7 +1622,7 @@ impl Controller {
                         }
                         .map_err(cause)?;
                         let centre_step = contact.map_or(Vec3::zeros(), |previous| next.p_WC - previous.p_WC);
-                        legs[i] = LegMode::Stance { p_WF, contact: Some(next), centre_step };
+                        legs[i] = LegMode::Stance { p_WF, contact: Some(next), centre_step, pressed, rise };
                         (next.q, next.p_WA)
                     } else if self.corrected {
                         let qi = robot.solve_leg(i, &X_WB, &p_WF, &self.foot_plane(p_WF.z), self.config.correction).map_err(cause)?;
@@ -1595,20 +1631,20 @@ impl Controller {
                         (leg.inverse(i, &placement.to_leg(&p_WF), leg.tibia_length).map_err(cause)?, p_WF)
                     }
                 }
-                LegMode::Swing { from, p_WF: planned, lift, share, height, aired, depth } => {
+                LegMode::Swing { from, p_WF: planned, lift, share, height, aired, depth, grade } => {
                     let tau = ((phase1 - lift) / share).clamp(0.0, 1.0);
                     // the foothold follows the prediction as the command changes, at a bounded
                     // speed that vanishes at touchdown (the swing point moves by no more)
                     let ahead = ((lift + share - phase1).max(0.0) + 0.5 * gait.duty()) * cycle_time;
                     let mut wanted = self.foothold(i, &heading, &targets.twist, &targets.goal, ahead);
                     if self.sensing {
-                        wanted.z = self.foothold_height(&from, &wanted);
+                        wanted.z = foothold_height(&from, &grade, &wanted);
                     }
                     let step = wanted - planned;
                     let most = if retarget { RETARGET_SPEED * l.max_forward * (1.0 - tau) * dt } else { 0.0 };
                     let norm = step.norm();
                     let p_WF = if norm > most { planned + step * (most / norm) } else { wanted };
-                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth };
+                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade };
                     // the swing ends where the stance begins: the foothold, or the contact
                     // point of the stateless correction at this pose
                     let to = if self.corrected && !self.rolls {
@@ -1673,12 +1709,18 @@ impl Controller {
 
     /// The touchdowns of a step with the contact signal (`step_sensed`), in `legs` (the
     /// candidate's, phase `phase0` to `phase1`, the body at `X_WB`, `p` the phase's share of
-    /// the step). `contacts` were measured after the last step: a swinging foot loaded past
-    /// its swing's peak (and seen unloaded since lift-off, or past its planned touchdown)
-    /// lands where the last step put it; one past its planned touchdown and unloaded searches
-    /// on down, and at `max_search_depth` is taken as down there (true returned: reported).
-    /// Without a signal at this step, a foot lands at its planned touchdown (or where its
-    /// search has brought it).
+    /// the step). `contacts` were measured after the last step's targets, so a contact seen
+    /// now began while the foot went from its point of the step before the last to the last's
+    /// (the servo lagging behind): the stance begins at the former, its onset at the latest.
+    /// A swinging foot lands so when it is loaded past its swing's peak (and was seen unloaded
+    /// since lift-off) or past its planned touchdown; past its planned touchdown and unloaded
+    /// it searches on down, and at `max_search_depth` is taken as down there (the first value
+    /// returned: reported). A stance foot that is unloaded is pressed down at the search speed
+    /// (to `max_search_depth` below where it landed) until it is loaded again: a foot that
+    /// landed short of the ground its neighbours found, or that they lifted off it, takes its
+    /// load back. Without a signal at this step a foot lands at its planned touchdown (or
+    /// where its search has brought it). The second value: the legs whose stance foothold
+    /// moved (pressed), which must be solved again even under a body that stays put.
     fn touchdowns(
         &self,
         legs: &mut [LegMode; MAX_LEGS],
@@ -1687,46 +1729,94 @@ impl Controller {
         phase1: f64,
         p: f64,
         contacts: Option<&[bool; MAX_LEGS]>,
-    ) -> core::result::Result<bool, Clamps> {
+    ) -> core::result::Result<(bool, [bool; MAX_LEGS]), Clamps> {
         let robot = &self.config.robot;
         let l = &self.config.limits;
         let mut bound = false;
+        let mut moved = [false; MAX_LEGS];
+        let search_step = l.search_speed * self.dt * p;
         for i in 0..robot.n_legs() {
-            let LegMode::Swing { from, p_WF, lift, share, height, aired, depth } = legs[i] else { continue };
-            let Some(loaded) = contacts.map(|c| c[i]) else {
+            let loaded = contacts.map(|c| c[i]);
+            let (from, p_WF, lift, share, height, aired, depth, grade) = match legs[i] {
+                LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade } => {
+                    (from, p_WF, lift, share, height, aired, depth, grade)
+                }
+                LegMode::Stance { p_WF, contact, pressed, rise, .. } => {
+                    let here = contact.map_or(p_WF, |c| if self.rolls { c.p_WA } else { p_WF });
+                    let press_step = l.press_speed * self.dt * p;
+                    if loaded == Some(false) && pressed < l.max_search_depth && press_step > 0.0 {
+                        // unloaded in stance: pressed down (it has lost load it had, or has yet
+                        // to take it from its neighbours)
+                        let dz = press_step.min(l.max_search_depth - pressed);
+                        legs[i] = LegMode::Stance {
+                            p_WF: here - Vec3::z() * dz,
+                            contact: None,
+                            centre_step: Vec3::zeros(),
+                            pressed: pressed + dz,
+                            rise: 0.0,
+                        };
+                        moved[i] = true;
+                    } else if loaded == Some(true) && rise > 0.0 && press_step > 0.0 {
+                        // landed: back up to where its contact began
+                        let dz = press_step.min(rise);
+                        legs[i] = LegMode::Stance {
+                            p_WF: here + Vec3::z() * dz,
+                            contact: None,
+                            centre_step: Vec3::zeros(),
+                            pressed,
+                            rise: rise - dz,
+                        };
+                        moved[i] = true;
+                    }
+                    continue;
+                }
+            };
+            let Some(loaded) = loaded else {
                 if phase1 >= lift + share {
-                    legs[i] = LegMode::Stance { p_WF: p_WF - Vec3::z() * depth, contact: None, centre_step: Vec3::zeros() };
+                    legs[i] = LegMode::Stance { p_WF: p_WF - Vec3::z() * depth, contact: None, centre_step: Vec3::zeros(), pressed: 0.0, rise: 0.0 };
                 }
                 continue;
             };
             let tau0 = (phase0 - lift) / share;
             let past = phase0 >= lift + share;
             if loaded && (past || (aired && tau0 >= swing_profile::PEAK)) {
-                // the stance begins at the measured contact: where the last step put the foot
-                let here = self.state.contacts[i];
-                let p_WF = if self.corrected && !self.rolls {
-                    // the foothold whose stateless contact is there: the planned one moved by
-                    // the contact's offset from it
+                // the stance begins where the contact began: the foot lags its targets by
+                // `touchdown_lag`, so where the target was that long before the last step's
+                let swing_s = share * self.cycle_time;
+                let searched_s = if past { depth / l.search_speed } else { 0.0 };
+                let back = l.touchdown_lag;
+                let to = if self.corrected && !self.rolls {
                     let plane = self.foot_plane(p_WF.z);
                     let qi = robot.solve_leg(i, X_WB, &p_WF, &plane, self.config.correction).map_err(cause)?;
-                    here + (p_WF - contact_point(robot, i, X_WB, &qi))
+                    contact_point(robot, i, X_WB, &qi)
                 } else {
-                    here
+                    p_WF
                 };
-                legs[i] = LegMode::Stance { p_WF, contact: None, centre_step: Vec3::zeros() };
+                let here = if back <= searched_s {
+                    to - Vec3::z() * (depth - back * l.search_speed)
+                } else {
+                    let tau = if past { 1.0 } else { tau0 } - (back - searched_s) / swing_s;
+                    swing_point(&from, &to, height, tau.max(swing_profile::PEAK))
+                };
+                // the stance begins where the last step put the foot, which then rises there
+                // (the foothold whose contact is there: the stateless corrections' offset)
+                let last = self.state.contacts[i];
+                let rise = (here.z - last.z).max(0.0);
+                let p_WF = last + (p_WF - to);
+                legs[i] = LegMode::Stance { p_WF, contact: None, centre_step: Vec3::zeros(), pressed: 0.0, rise };
                 continue;
             }
             let aired = aired || !loaded;
             // past its planned touchdown and unloaded: down, at the search speed
-            let depth = if past { (depth + l.search_speed * self.dt * p).min(l.max_search_depth) } else { depth };
+            let depth = if past { (depth + search_step).min(l.max_search_depth) } else { depth };
             if depth >= l.max_search_depth {
                 bound = true;
-                legs[i] = LegMode::Stance { p_WF: p_WF - Vec3::z() * depth, contact: None, centre_step: Vec3::zeros() };
+                legs[i] = LegMode::Stance { p_WF: p_WF - Vec3::z() * depth, contact: None, centre_step: Vec3::zeros(), pressed: 0.0, rise: 0.0 };
             } else {
-                legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth };
+                legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade };
             }
         }
-        Ok(bound)
+        Ok((bound, moved))
     }
 
     /// Where leg `i`'s foot goes: its nominal place under the heading frame predicted `ahead`
@@ -1776,6 +1866,13 @@ impl Controller {
             self.cycle_time = c.cycle_time;
             self.pending = None;
         }
+        if self.sensing {
+            for i in 0..n {
+                if let (LegMode::Stance { .. }, LegMode::Swing { from, .. }) = (self.legs[i], c.legs[i]) {
+                    self.lifted_from[i] = Some(from);
+                }
+            }
+        }
         self.legs = c.legs;
         self.due = c.due;
         self.waiting = c.deferred || c.waits_for_ground;
@@ -1817,6 +1914,13 @@ impl Follower {
     fn partial_rate(self, previous: Follower, rate_max: f64, dt: f64) -> Follower {
         Follower { value: self.value, rate: ((self.value - previous.value) / dt).clamp(-rate_max, rate_max) }
     }
+}
+
+/// The height of a foothold at `p` (W) for a foot whose last contact was `from`: `from`'s
+/// height carried along the gradient `grade`.
+#[inline]
+fn foothold_height(from: &Vec3, grade: &[f64; 2], p: &Vec3) -> f64 {
+    from.z + grade[0] * (p.x - from.x) + grade[1] * (p.y - from.y)
 }
 
 /// The clamp flag for a leg's error.

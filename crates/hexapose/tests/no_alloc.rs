@@ -171,6 +171,22 @@ fn the_per_step_path_does_not_allocate() {
             }
         });
         assert_eq!(n, 0, "Controller({}) allocated {n} times", correction.name());
+        // with the contact signal: a step down ahead (searches, early touchdowns, presses)
+        let n = allocations_in(|| {
+            let mut controller = Controller::new(&config).unwrap();
+            let mut loaded = [false; 6];
+            for k in 0..4000 {
+                let command = if k < 3000 { &walk } else { &stand };
+                let s = controller.state();
+                for (i, flag) in loaded.iter_mut().enumerate() {
+                    let p = s.contacts[i];
+                    *flag = p.z <= if p.x > 0.3 { -0.006 } else { 0.0 };
+                }
+                let measured = tilt * s.X_WB.rotation;
+                black_box(controller.step_sensed(command, Some(&measured), Some(&loaded)).joints());
+            }
+        });
+        assert_eq!(n, 0, "Controller({}) with contacts allocated {n} times", correction.name());
     }
 
     // and the error paths: a typed error is a value, not a boxed message

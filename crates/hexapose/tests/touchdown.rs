@@ -140,6 +140,46 @@ fn a_search_that_reaches_its_depth_bound_takes_the_foot_as_down_and_reports_it()
     assert!(!s.clamps.contains(Clamps::HOLD));
 }
 
+#[test]
+fn with_a_touchdown_lag_a_landed_foot_rises_back_to_where_its_contact_began() {
+    // the ledge of the first test, the feet lagging their targets by 5 ms: the contact signal
+    // of a foot is that of its target 5 steps before, so a contact is seen when the target is
+    // already 5 steps deeper; the controller told so takes the stance back up to the ledge
+    let ledge = |x: f64, _y: f64| if x > 0.28 { 0.012 } else { 0.0 };
+    let lag = 5;
+    let mut cfg = config(Correction::None);
+    cfg.limits.touchdown_lag = lag as f64 / RATE;
+    let rise_step = cfg.limits.press_speed / RATE;
+    let mut controller = Controller::new(&cfg).unwrap();
+    let go = walking(&cfg, 0.05);
+    let mut states = vec![*controller.state(); lag];
+    for _ in 0..3000 {
+        let c = signal(&states[states.len() - lag], &ledge);
+        states.push(*controller.step_sensed(&go, None, Some(&c)));
+    }
+    let mut rises = 0;
+    for k in lag + 1..states.len() - 200 {
+        for i in 0..6 {
+            if !states[k - 1].stance[i] && states[k].stance[i] && states[k - 1].contacts[i].x > 0.282 {
+                // the stance begins where the last step put the foot (no jump), below the ledge
+                let z0 = states[k].contacts[i].z;
+                assert!((z0 - states[k - 1].contacts[i].z).abs() < 1e-9, "leg {i}: jumped at touchdown");
+                assert!(z0 < 0.012 - 1e-4, "leg {i}: landed at {z0}, not below the ledge");
+                // then rises at the press speed to where its lagging foot met the ledge
+                let mut j = k + 1;
+                while states[j].contacts[i].z > states[j - 1].contacts[i].z {
+                    assert!(states[j].contacts[i].z - states[j - 1].contacts[i].z <= rise_step * (1.0 + 1e-9));
+                    j += 1;
+                }
+                let z = states[j].contacts[i].z;
+                assert!(z > 0.012 - 2e-4 && z < 0.012 + 2e-4, "leg {i}: rose to {z}, not to the ledge");
+                rises += 1;
+            }
+        }
+    }
+    assert!(rises >= 2, "only {rises} landings on the ledge");
+}
+
 /// A 64-bit FNV-1a digest of the bits of every step's joints and body position.
 fn digest(controller: &mut Controller, script: &[Command], sensed: bool) -> u64 {
     let mut h: u64 = 0xcbf29ce484222325;
