@@ -108,6 +108,30 @@ def test_the_measured_attitude_is_passed_to_the_core(robot):
     np.testing.assert_array_equal(c.state.measured_attitude, R.rotation)
 
 
+def test_a_foot_never_loaded_searches_down_the_walk_waits_and_the_bound_is_reported(robot):
+    # the contact signal from Python: the feet in stance are loaded, a swinging one never is
+    c = Controller(robot, rate=200.0)
+    go = Command(velocity=(0.05, 0.0, 0.0))
+    assert not c.state.sensing
+    phases, clamps = [], set()
+    for _ in range(600):
+        s = c.state
+        c.step(go, contacts=np.asarray(s.in_stance))  # an (n_legs,) bool array
+        s = c.state
+        assert s.sensing
+        if s.searching.any():
+            phases.append(s.phase)
+        clamps.update(s.clamped)
+    # the feet in the air at their touchdown search down; the clock waits for them
+    assert len(phases) > 10 and len(set(phases[1:10])) == 1
+    # at the search's depth bound they are taken as down, and it is said
+    assert "ground" in clamps and "hold" not in clamps
+    assert isinstance(c.state.ground_height, float)
+    c.step(go, contacts=[True] * 6)  # any sequence of truth values
+    with pytest.raises(HexaposeError, match="contacts must be 6 bools"):
+        c.step(go, contacts=[True] * 5)
+
+
 def test_the_state_has_what_issue_11_lists(robot):
     c = Controller(robot, rate=1000.0)
     c.step(Command(velocity=(0.05, 0, 0)))

@@ -82,21 +82,26 @@ def test_a_levelled_drive_in_simulated_time_repeats_to_the_bit(robot, tmp_path):
     assert run["body_summary"]["sim_time_s"] == pytest.approx(1.0, abs=1e-9)
 
 
-def test_walking_onto_a_10_deg_ramp_the_pitch_is_levelled_and_the_body_is_level_once_on_it(robot, tmp_path):
-    # flat ground, then a 10 deg ramp 8 cm ahead of the front feet; 0.05 m/s for 20 s
+def test_walking_onto_a_10_deg_ramp_with_touchdown_sensing_roll_and_pitch_stay_within_half_a_degree(robot, tmp_path):
+    # flat ground, then a 10 deg ramp 8 cm ahead of the front feet; 0.05 m/s for 20 s, the
+    # feet's contact signal fed to the controller (touchdowns found from it, per-foot heights)
     m = run_ramp(robot, RampWalk(correction="rolling", level=True), tmp_path / "ramp")
     assert m.completed and m.clamps == {}
     assert m.first_leg in ("3", "6") and m.t_on_ramp_s is not None  # a front foot first
-    # the pitch is levelled within 2 s of the first foot on the ramp and stays so
-    assert m.max_pitch_after_2s_deg < LEVEL_TOL_DEG
-    # once every foot is on the ramp, roll and pitch are level too
+    # issue 11 item 6: roll and pitch within 0.5 deg of level 2 s after the slope starts (and
+    # here from the first foot on it: no roll across the bend any more), to the walk's end
+    assert m.time_to_level_s is not None and m.time_to_level_s <= 2.0
+    assert m.max_roll_after_2s_deg < LEVEL_TOL_DEG and m.max_pitch_after_2s_deg < LEVEL_TOL_DEG
     assert m.t_all_on_ramp_s is not None and m.max_tilt_all_on_ramp_deg < LEVEL_TOL_DEG
-    assert m.climbed_m > 0.05
-    # what does not hold (docs/controller.md): while the feet are across the bend, the swinging
-    # front foot lands early on the ramp, above the controller's plane, and the body rolls
-    # about the diagonal it then stands on; measured here so that a change shows
-    assert m.max_roll_after_2s_deg > 1.0
-    assert m.early_touchdowns["3"][0] > 5 and m.early_touchdowns["6"][0] > 5
+    assert m.climbed_m > 0.09 and m.walked_m > 0.85  # the whole robot up the ramp
+    # a swinging foot's stance begins at its measured contact: loaded in the air for the one
+    # control period the signal takes, never for the 120-165 ms of feet landing on the ramp
+    # ahead of the controller's plane
+    assert max(lead for _, lead in m.early_touchdowns.values()) <= 1.5 / RampWalk().rate
+    # what does not hold yet (docs/controller.md): a foot that lands early on the ramp, fast,
+    # unloads the stance feet beside it for longer than the tripod's hand-over (25 ms); pinned
+    # below the 190 ms of the controller without the signal so that a change shows
+    assert 0.025 < m.longest_unloaded_s < 0.15
 
 
 def test_drive_sim_time_on_a_slope_from_the_command_line(tmp_path, capsys):

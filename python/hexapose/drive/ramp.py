@@ -2,9 +2,10 @@
 
 The controller walks forward from flat ground onto the simulated ramp (`sim/ground.py`) with
 `hexapose drive`'s loop on the controller's clock (`DriveSettings.sim_time`): the simulated
-body's true attitude is fed back to the levelling law each tick. The controller plans every
-foothold on its own W plane, which on flat ground is the ground; it knows the ground only as
-the tilt the levelling finds. What each run measures, from its run folder:
+body's true attitude is fed back to the levelling law each tick, and (`RampWalk.contacts`, on
+by default) the feet's contact signal: the controller finds its touchdowns from the feet's
+load and keeps each foot's height (docs/controller.md, "Touchdown sensing"); without it every
+foothold is on the controller's W plane. What each run measures, from its run folder:
 
 - roll and pitch of the body against gravity (the simulation's truth, attitude.csv) against
   time from the moment the first foot loads the ramp (feet.csv: a stance foot with load whose
@@ -20,7 +21,8 @@ the tilt the levelling finds. What each run measures, from its run folder:
 - the clamps the controller reported (run.json).
 
 `python -m hexapose.drive.ramp --out DIR [--figure PNG]` runs the four runs of the report
-(`none` and `rolling`, levelling on and off) and prints the table docs/controller.md holds.
+(`none` and `rolling`, levelling on and off) and prints the table docs/controller.md holds;
+`--no-contacts` without the contact signal, `--ledge-height H --slope-deg 0` onto a step.
 """
 
 from __future__ import annotations
