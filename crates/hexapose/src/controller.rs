@@ -166,8 +166,8 @@ pub struct Limits {
     /// begun where the foot's target was this long before the last step's
     pub touchdown_lag: f64,
     /// m/s: with the contact signal, a stance foot that is unloaded is pressed down at this
-    /// speed (to `max_search_depth`) until it is loaded, and one that landed late rises back
-    /// to where its contact began at it (0: neither)
+    /// speed (to `max_search_depth`) until it is loaded, and with a `touchdown_lag` one that
+    /// landed rises back at it to where its contact began (0: neither)
     pub press_speed: f64,
 }
 
@@ -273,8 +273,10 @@ impl ControllerConfig {
             // deep as the foot was lifted, at least 5 mm
             search_speed: 0.04,
             max_search_depth: step_height.max(0.005),
-            // the simulated servos' (kp 200 position servos behind a 0.5 ms physics step)
+            // none: the stance begins where the last step put the foot (0.02 s, about the
+            // simulated servos' lag, unloaded the feet beside a landing one longer on the ramp)
             touchdown_lag: 0.0,
+            // 0.1 mm a step at 200 Hz (0.08 m/s made the feet juggle the load on flat ground)
             press_speed: 0.02,
         };
         Ok(ControllerConfig {
@@ -964,10 +966,12 @@ impl Controller {
     /// foot that is loaded in the descending half of its swing lands there (the stance begins
     /// at its present point), one that reaches its planned touchdown unloaded keeps
     /// descending (`Limits::search_speed`, to `Limits::max_search_depth`: `Clamps::GROUND`)
-    /// until it is loaded, and the next lift-off waits for it; every foot keeps the height it
-    /// landed at, a swing's foothold takes its height from the plane fitted to every foot's
-    /// last contact, and the body's height is held above that plane. With `None` at every
-    /// step the controller is `step`'s, to the bit.
+    /// until it is loaded, and the next lift-off waits for it; an unloaded stance foot is
+    /// pressed down (`Limits::press_speed`) until it is loaded; every foot keeps the height it
+    /// landed at, a swing's foothold takes its height from the foot's last contact along the
+    /// leg's own ground gradient, and the body's height is held above the plane fitted to
+    /// every foot's last contact. With `None` at every step the controller is `step`'s, to
+    /// the bit.
     pub fn step_sensed(&mut self, command: &Command, measured_attitude: Option<&Mat3>, contacts: Option<&[bool]>) -> &State {
         let n = self.config.robot.n_legs();
         let contacts = contacts.filter(|c| c.len() == n).map(|c| {
@@ -1709,18 +1713,18 @@ impl Controller {
 
     /// The touchdowns of a step with the contact signal (`step_sensed`), in `legs` (the
     /// candidate's, phase `phase0` to `phase1`, the body at `X_WB`, `p` the phase's share of
-    /// the step). `contacts` were measured after the last step's targets, so a contact seen
-    /// now began while the foot went from its point of the step before the last to the last's
-    /// (the servo lagging behind): the stance begins at the former, its onset at the latest.
-    /// A swinging foot lands so when it is loaded past its swing's peak (and was seen unloaded
+    /// the step). `contacts` were measured after the last step's targets: a foot seen loaded
+    /// now met the ground on its way to the last step's point, and its stance begins there;
+    /// with a `touchdown_lag` it then rises back (at `press_speed`) to where its target was
+    /// that long before, where the lagging foot met the ground. A swinging foot lands so when it is loaded past its swing's peak (and was seen unloaded
     /// since lift-off) or past its planned touchdown; past its planned touchdown and unloaded
     /// it searches on down, and at `max_search_depth` is taken as down there (the first value
-    /// returned: reported). A stance foot that is unloaded is pressed down at the search speed
+    /// returned: reported). A stance foot that is unloaded is pressed down at `press_speed`
     /// (to `max_search_depth` below where it landed) until it is loaded again: a foot that
     /// landed short of the ground its neighbours found, or that they lifted off it, takes its
     /// load back. Without a signal at this step a foot lands at its planned touchdown (or
     /// where its search has brought it). The second value: the legs whose stance foothold
-    /// moved (pressed), which must be solved again even under a body that stays put.
+    /// moved (pressed or risen), which must be solved again even under a body that stays put.
     fn touchdowns(
         &self,
         legs: &mut [LegMode; MAX_LEGS],
