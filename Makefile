@@ -1,6 +1,7 @@
 # hexapose entry points: make demo | make test | make bench | make fuzz
-# Needs only python3 (>= 3.11), cargo and GNU make; everything else comes from
-# PyPI (requirements-dev.txt) and crates.io (Cargo.lock).
+# Needs python3 (>= 3.11), cargo, node with npm, and GNU make; everything else comes from
+# PyPI (requirements-dev.txt), crates.io (Cargo.lock) and npm (web/package-lock.json); the
+# browser tests' chromium from Debian's packages (installed by `make test` when missing).
 
 SHELL := bash
 .SHELLFLAGS := -euo pipefail -c
@@ -11,12 +12,15 @@ PYTHON ?= python3
 VENV := $(CURDIR)/.venv
 VENV_BIN := $(VENV)/bin
 STAMP := $(VENV)/.requirements-stamp
+WEB_STAMP := web/node_modules/.lock-stamp
+PAGE := python/hexapose/serve/static/page.js
+CHROMIUM ?= /usr/bin/chromium
 # CI must build exactly what Cargo.lock says; locally cargo may update it
 CARGO_LOCKED := $(if $(CI),--locked,)
 
 header = @printf '\n==> %s\n' "$(1)"
 
-.PHONY: venv build test test-rust test-nostd test-python demo bench fuzz clean distclean
+.PHONY: venv page browser build test test-rust test-nostd test-python demo bench fuzz clean distclean
 
 ## venv: .venv with the pinned tools; reinstalls only when requirements change
 venv: $(STAMP)
@@ -27,8 +31,27 @@ $(STAMP): requirements-dev.txt
 	$(VENV_BIN)/python -m pip install --disable-pip-version-check -q -r requirements-dev.txt
 	@touch $@
 
-## build: compile the extension (release) and install hexapose into .venv
-build: venv
+## page: the page of `hexapose serve`, bundled from web/ (npm ci only when the lock changed)
+page: $(PAGE)
+
+$(WEB_STAMP): web/package-lock.json web/package.json
+	$(call header,page: npm ci in web/)
+	@command -v npm >/dev/null || { echo "make: npm (node) is needed to bundle the page of hexapose serve"; exit 1; }
+	cd web && npm ci --no-audit --no-fund
+	@touch $@
+
+$(PAGE): $(WEB_STAMP) $(wildcard web/src/*.js)
+	$(call header,page: esbuild web/src -> $(PAGE))
+	cd web && npm run --silent build
+
+## browser: Debian's chromium for the browser tests (apt-get, only when it is missing)
+browser:
+	@test -x $(CHROMIUM) || { printf '\n==> %s\n' "browser: apt-get install chromium" && \
+		apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium; }
+	@test -x $(CHROMIUM) || { echo "make: $(CHROMIUM) is still missing (the browser tests need it)"; exit 1; }
+
+## build: compile the extension (release), install hexapose into .venv, bundle the page
+build: venv page
 	$(call header,build: maturin develop --release)
 	VIRTUAL_ENV=$(VENV) $(VENV_BIN)/maturin develop --release $(CARGO_LOCKED)
 
@@ -43,7 +66,7 @@ test-nostd:
 	$(call header,test: cargo build -p hexapose --no-default-features (no_std))
 	cargo build -p hexapose --no-default-features $(CARGO_LOCKED)
 
-test-python: build
+test-python: build browser
 	$(call header,test: pytest)
 	$(VENV_BIN)/python -m pytest
 

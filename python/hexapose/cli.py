@@ -357,6 +357,10 @@ def build_parser() -> argparse.ArgumentParser:
                     help="the documented XL430 default mapping (virtual robot)")
     drive_cmd.set_defaults(handler=_cmd_drive)
 
+    from .serve.cli import add_serve_command
+
+    add_serve_command(commands, robot_help)
+
     virtual = commands.add_parser(
         "virtual-robot", help="a simulated robot behind pseudo-terminals, to try `run` on",
         description="Open two pseudo-terminals and behave as the robot's servo bus and "

@@ -30,6 +30,12 @@ With a simulated body the loop also writes feet.csv: k, t_s, each foot's load al
 normal (N) and its contact point's x (m, empty off the ground) after the tick's physics, and
 whether the controller has it in stance.
 
+A live `CommandSource` (the page of `hexapose serve`) is the third kind of source: asked for
+the command at each tick, told each tick's outcome (`tick`), and it may end the drive
+(`quit_reason`). With `DriveSettings.log_ticks` False the per-tick files (commands, joints,
+state, attitude, feet) are not written (a server that runs for hours records on demand instead);
+events.jsonl, run.json and robot.toml still are.
+
 This loop is written to be `hardware.run`'s too: it uses run's deadline sleep, stop signals and
 jitter summary, and a `Body` is what run's bus and sensor reader become (`bodies.HardwareBody`
 already is them); moving run's streaming of a planned trajectory onto it is a later step.
@@ -42,11 +48,11 @@ import pathlib
 import time
 import traceback
 from dataclasses import asdict, dataclass, field
-from typing import Any, Callable
+from typing import Any, Callable, Protocol
 
 import numpy as np
 
-from ..controller import CLAMP_NAMES, Controller
+from ..controller import CLAMP_NAMES, Command, Controller
 from ..errors import HexaposeError
 from ..hardware import run as _run
 from ..hardware.log import CsvLog, EventLog
@@ -55,7 +61,7 @@ from .bodies import Body
 from .keyboard import KeySource, Teleop
 from .script import CommandScript
 
-__all__ = ["DriveSettings", "DriveResult", "drive", "STOP_CODES", "DRIVE_FILES"]
+__all__ = ["DriveSettings", "DriveResult", "drive", "CommandSource", "STOP_CODES", "DRIVE_FILES"]
 
 STOP_CODES = ("completed", "quit", "interrupted", "overrun", "servo_silent", "sensor_silent",
               "servo_error", "servo_link_error", "sensor_link_error", "servo_missing",
@@ -74,12 +80,37 @@ class DriveSettings:
     sim_time: bool = False
     """the controller's clock instead of the wall clock (module doc); needs a body that can be
     stepped (the simulated one) and a duration or a script"""
+    log_ticks: bool = True
+    """write the per-tick files (module doc); False: events, run.json and robot.toml only"""
 
     def __post_init__(self) -> None:
         if self.duration is not None and not (math.isfinite(self.duration) and self.duration > 0):
             raise HexaposeError(f"duration must be > 0 s, got {self.duration!r}")
         if not (math.isfinite(self.watchdog_s) and self.watchdog_s > 0):
             raise HexaposeError(f"watchdog must be > 0 s, got {self.watchdog_s!r}")
+
+
+class CommandSource(Protocol):
+    """A live source of commands (module doc). `command` and `tick` run in the loop's thread,
+    once a tick each: they must be quick."""
+
+    quit_reason: str | None
+    """set (from any thread) to end the drive at the next tick, code "quit", this reason"""
+
+    def command(self, t: float, period: float) -> Command: ...
+
+    def tick(self, k: int, t: float, q: np.ndarray, state: Any, attitude: np.ndarray | None,
+             body: Body) -> None: ...
+
+
+class _NoLog:
+    """Stands in for a per-tick CsvLog when `log_ticks` is off."""
+
+    def row(self, _values: Any) -> None:
+        pass
+
+    def close(self) -> None:
+        pass
 
 
 @dataclass(eq=False)
@@ -99,12 +130,14 @@ def _status_line(t: float, state: Any, clamped: list[str]) -> str:
             f"margin {state.margin * 1e3:5.1f} mm | {'+'.join(clamped) if clamped else 'ok'}")
 
 
-def drive(controller: Controller, body: Body, source: "CommandScript | tuple[Teleop, KeySource]",
+def drive(controller: Controller, body: Body,
+          source: "CommandScript | tuple[Teleop, KeySource] | CommandSource",
           settings: DriveSettings, out: pathlib.Path,
           status: Callable[[str], None] | None = None,
           echo: Callable[[str], None] | None = None,
           progress: Callable[[int, int], None] | None = None) -> DriveResult:
-    """Drive `body` with `controller` from `source` (a script, or keyboard teleop) in real time
+    """Drive `body` with `controller` from `source` (a script, keyboard teleop, or a live
+    `CommandSource`) in real time
     or simulated time (`settings.sim_time`); writes the run folder `out` (module doc).
     `status(line)` draws the live status line; `progress(k, n_ticks)` is told how far a run of
     known length is, at the status line's rate."""
@@ -132,7 +165,9 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
     virtual = [0.0]
     clock: Callable[[], float] = (lambda: virtual[0]) if sim_time else wall
     script = source if isinstance(source, CommandScript) else None
-    teleop, keys = (None, None) if script is not None else source
+    live = source if script is None and not isinstance(source, tuple) else None
+    teleop, keys = (None, None) if script is not None or live is not None else source
+    source_name = "script" if script is not None else "live" if live is not None else "keyboard"
     duration = settings.duration
     if duration is None and script is not None:
         duration = script.end + 1.0
@@ -141,23 +176,25 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
     (out / "robot.toml").write_text(robot.spec.text, encoding="utf-8")
     joints = [f"{n}_rad" for n in robot.joint_names]
     events = EventLog(out / "events.jsonl")
-    commands_log = CsvLog(out / "commands.csv", ["k", "t_s", "forward_m_s", "sideways_m_s", "turn_rad_s",
+    csv_log: Any = CsvLog if settings.log_ticks else (lambda *_a: _NoLog())
+    commands_log = csv_log(out / "commands.csv", ["k", "t_s", "forward_m_s", "sideways_m_s", "turn_rad_s",
                                                  "x_m", "y_m", "height_m", "roll_rad", "pitch_rad",
                                                  "yaw_rad", "gait"])
-    joints_log = CsvLog(out / "joints.csv", ["k", "t_s", *joints])
-    state_log = CsvLog(out / "state.csv", ["k", "t_s", "t_sent_s", "late_s", "x_m", "y_m", "z_m",
+    joints_log = csv_log(out / "joints.csv", ["k", "t_s", *joints])
+    state_log = csv_log(out / "state.csv", ["k", "t_s", "t_sent_s", "late_s", "x_m", "y_m", "z_m",
                                            "heading_rad", "forward_m_s", "sideways_m_s", "turn_rad_s",
                                            "margin_m", "clamped"])
     has_position = hasattr(body, "position")
     has_feet = hasattr(body, "feet")
     legs = robot.leg_names
-    feet_log = CsvLog(out / "feet.csv", ["k", "t_s", *(f"{n}.load_N" for n in legs),
+    feet_log = csv_log(out / "feet.csv", ["k", "t_s", *(f"{n}.load_N" for n in legs),
                                          *(f"{n}.contact_x_m" for n in legs),
-                                         *(f"{n}.stance" for n in legs)]) if has_feet else None
-    attitude_log = CsvLog(out / "attitude.csv", ["k", "t_s", "heading_deg", "roll_deg", "pitch_deg",
+                                         *(f"{n}.stance" for n in legs)]) if has_feet and settings.log_ticks \
+        else None
+    attitude_log = csv_log(out / "attitude.csv", ["k", "t_s", "heading_deg", "roll_deg", "pitch_deg",
                                                  *(("x_m", "y_m", "z_m") if has_position else ())])
     events.write({"event": "start", "body": body.name, "rate_Hz": rate, "duration_s": duration,
-                  "correction": controller.correction, "source": "script" if script else "keyboard",
+                  "correction": controller.correction, "source": source_name,
                   "settings": asdict(settings), "limits": controller.limits})
     late = np.zeros(0)
     lateness: list[float] = []
@@ -179,7 +216,7 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
         say(f"driving the {body.name} robot at {rate:g} Hz"
             + (f" for {duration:g} s" if duration is not None else "")
             + (" in simulated time" if sim_time else "")
-            + ("" if script else ": w/s a/d q/e move, r/f height, arrows or i/k/j/l tilt, u/o yaw, "
+            + ("" if script or live else ": w/s a/d q/e move, r/f height, arrows or i/k/j/l tilt, u/o yaw, "
                "space stops, x quits"))
         next_status = 0.0
         while True:
@@ -195,6 +232,11 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
             t = k * period
             if script is not None:
                 command = script.at(t)
+            elif live is not None:
+                if live.quit_reason is not None:
+                    stop = _run._Stop("quit", live.quit_reason)
+                    break
+                command = live.command(t, period)
             else:
                 for key in keys.keys():
                     teleop.press(key, t)
@@ -239,6 +281,8 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
                 load, contact_x = body.feet()  # type: ignore[attr-defined]
                 feet_log.row([k, t, *load.tolist(), *("" if math.isnan(x) else x for x in contact_x),
                               *(int(b) for b in state.in_stance)])
+            if live is not None:
+                live.tick(k, t, q, state, attitude, body)
             if t >= next_status:
                 if status is not None:
                     status(_status_line(t, state, clamped))
@@ -287,7 +331,7 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
         "robot": robot.name,
         "body": body.name,
         "correction": controller.correction,
-        "source": "script" if script is not None else "keyboard",
+        "source": source_name,
         "control_rate_Hz": rate,
         "ticks": n_sent,
         "ticks_definition": "control steps whose joint targets were handed to the body",

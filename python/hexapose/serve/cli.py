@@ -1,0 +1,124 @@
+"""`hexapose serve`: its options and its handler (registered from `hexapose.cli`)."""
+
+from __future__ import annotations
+
+import argparse
+import pathlib
+import sys
+from typing import Any
+
+__all__ = ["add_serve_command"]
+
+
+def add_serve_command(commands: Any, robot_help: str) -> None:
+    from .. import cli
+    from ..robot import CORRECTIONS
+    from ..walk import GAITS
+
+    p = commands.add_parser(
+        "serve", help="a 3D page to pose, drive and watch the robot live, in a browser",
+        description="Serve a page (loopback by default) that shows the robot in 3D from its robot "
+                    "file and drives it live: the online controller against the simulated robot in "
+                    "real time (the default) or, with --servo-port, a real robot. Pose sliders, "
+                    "correction, gait, step height, levelling; WASD/QE held keys, an on-screen "
+                    "joystick or a gamepad; live plots, the joint table, clamps in words; a "
+                    "kinematics-only mode; a record button that writes a run folder. Ctrl-C stops.")
+    p.add_argument("--robot", metavar="FILE|NAME", help=robot_help)
+    p.add_argument("--host", default="127.0.0.1",
+                   help="address to listen on (default %(default)s: this machine only)")
+    p.add_argument("--port", type=cli._non_negative_int, default=8765,
+                   help="port (default %(default)s; 0: any free port)")
+    p.add_argument("--no-browser", dest="browser", action="store_false",
+                   help="do not open a browser (print the URL only)")
+    p.add_argument("--kinematics", action="store_true",
+                   help="kinematics only: no simulation and no controller")
+    p.add_argument("--correction", choices=CORRECTIONS, default="rolling",
+                   help="foot correction at the start (default %(default)s; the page changes it)")
+    p.add_argument("--gait", choices=GAITS, default="tripod", help="gait at the start")
+    p.add_argument("--rate", type=cli._positive_float, metavar="HZ", default=200.0,
+                   help="control rate, Hz (default %(default)g)")
+    p.add_argument("--step-height", type=cli._non_negative_float, metavar="M", default=0.03,
+                   help="swing height at the start, m (default %(default)g)")
+    p.add_argument("--no-level", dest="level", action="store_false",
+                   help="start with levelling off (the page switches it)")
+    p.add_argument("--watchdog-ms", type=cli._positive_float, metavar="MS",
+                   help="stop the loop when a tick is this late (default 1000 with the simulation, "
+                        "which then starts again; 200 with a real robot, as drive)")
+    p.add_argument("--out", metavar="DIR", type=pathlib.Path,
+                   help="folder of the session's loop logs and recordings (default runs/serve-ROBOT-TIME)")
+    hw = p.add_argument_group("real robot", "serve a real robot instead of the simulation")
+    hw.add_argument("--servo-port", metavar="PORT", help="servo controller port")
+    hw.add_argument("--servo", choices=cli._SERVO_PROTOCOLS, help="servo protocol")
+    hw.add_argument("--imu-port", metavar="PORT", help="attitude sensor port (optional)")
+    hw.add_argument("--baud", type=cli._positive_int, metavar="N", help="servo baud rate")
+    hw.add_argument("--imu-baud", type=cli._positive_int, metavar="N", default=9600,
+                    help="sensor baud rate (default %(default)s)")
+    hw.add_argument("--on-stop", choices=("hold", "torque-off"), default="hold",
+                    help="on a fault or Ctrl-C (default %(default)s)")
+    hw.add_argument("--start-tolerance-deg", type=cli._positive_float, metavar="DEG", default=5.0,
+                    help="refuse to start when a joint is further than this from the stance")
+    hw.add_argument("--default-calibration", action="store_true",
+                    help="the documented XL430 default mapping (virtual robot)")
+    p.set_defaults(handler=_cmd_serve)
+
+
+def _cmd_serve(args: argparse.Namespace) -> int:
+    import datetime
+    import webbrowser
+
+    from .. import cli
+    from ..files import folder_name_part
+    from .server import ControllerChoice, Server, ServeSettings
+
+    robot, _ = cli._load_robot(args.robot)
+    watchdog_s = (args.watchdog_ms if args.watchdog_ms is not None
+                  else 200.0 if args.servo_port is not None else 1000.0) / 1e3
+    if args.out is not None:
+        out = args.out
+    else:
+        stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
+        out = pathlib.Path("runs") / f"serve-{folder_name_part(robot.name)}-{stamp}"
+    settings = ServeSettings(host=args.host, port=args.port, rate=args.rate,
+                             kinematics_only=args.kinematics, watchdog_s=watchdog_s,
+                             step_height=args.step_height)
+    make_body: Any = None
+    if args.servo_port is not None:
+        if args.kinematics:
+            raise cli.CliError("--kinematics runs no robot: not with --servo-port")
+        if args.servo is None:
+            raise cli.CliError("--servo-port needs --servo (the protocol)")
+        from ..drive import HardwareBody
+        from ..hardware.run import RunSettings
+
+        run_settings = RunSettings(servo=args.servo, servo_port=args.servo_port, imu_port=args.imu_port,
+                                   baud=args.baud, imu_baud=args.imu_baud, correction=args.correction,
+                                   watchdog_s=watchdog_s, on_stop=args.on_stop,
+                                   start_tolerance_deg=args.start_tolerance_deg,
+                                   default_calibration=args.default_calibration)
+
+        def make_body() -> Any:
+            return HardwareBody(robot, run_settings, args.rate, out / "hardware")
+        make_body.simulated = False
+    elif args.imu_port is not None or args.servo is not None:
+        raise cli.CliError("--servo, --imu-port and the other real-robot options go with --servo-port")
+    elif not args.kinematics:
+        from ..drive import SimBody
+
+        def make_body() -> Any:
+            return SimBody(robot)
+        make_body.simulated = True
+    server = Server(robot, settings, out, make_body,
+                    ControllerChoice(correction=args.correction, level=args.level, gait=args.gait))
+    if make_body is not None:
+        server._new_controller(server.choice)  # a bad configuration is refused before serving
+    server.start_web()
+    print(f"serving {robot.name} at {server.url}  (Ctrl-C stops)", flush=True)
+    if args.browser:
+        webbrowser.open(server.url)
+    try:
+        server.serve_forever()
+    except KeyboardInterrupt:
+        pass
+    print(f"stopped; session folder: {out}" if out.exists() else "stopped", file=sys.stderr)
+    return cli.EXIT_OK
+

@@ -1,0 +1,241 @@
+"""The page's side of the drive loop: commands in from the page, frames out to it.
+
+`PageSource` is a `drive.loop.CommandSource`. The server's thread (the WebSocket) sets what the
+page commands (`set_velocity`, `set_posture`, `set_gait`, `set_step_height`); the loop's thread
+asks for the `command` in force at each tick and reports each tick (`tick`), from which a frame
+of state is built at `publish_hz` and handed to `on_frame` (the server's thread-safe
+broadcast). Everything the two threads share goes through one lock, held for a few field copies.
+
+Velocity axes are fractions of the controller's speed limits (-1 to 1: forward, sideways, turn).
+A page sends them while an axis is held (20 times a second); an axis not refreshed for
+`hold_s` falls to zero, so a tab that closes or freezes with a key held stops the robot
+(the same rule as the terminal teleop's autorepeat).
+"""
+
+from __future__ import annotations
+
+import math
+import threading
+import time
+from dataclasses import dataclass
+from typing import Any, Callable
+
+import numpy as np
+
+from ..controller import Command, Controller
+from ..errors import HexaposeError
+from ..pose import CONVENTIONS, Pose
+from .recorder import SessionRecorder
+
+__all__ = ["PageSource", "CLAMP_WORDS", "Posture"]
+
+CLAMP_WORDS = {
+    "speed": "speed limited: the command was faster than the legs allow",
+    "posture": "posture limited: the commanded pose is beyond its bounds",
+    "gait": "gait, cycle or step height brought into range",
+    "reach": "out of reach: a leg cannot reach its target, the body holds at the edge",
+    "joint_limit": "a joint is at its limit: the motion is held there",
+    "joint_speed": "joint speed limited: the move is slowed",
+    "margin": "stability margin: the body waits until the support holds it",
+    "command": "a non-finite command was ignored",
+    "hold": "held: no feasible step, the last joint angles are kept",
+}
+"""What each clamp name (`hexapose.CLAMP_NAMES`) means, in the words the page shows."""
+
+
+@dataclass(frozen=True)
+class Posture:
+    """The commanded body in H: offset x, y and height (m), attitude angles (deg) in `convention`
+    order ("ypr": yaw, pitch, roll; "paper": heading, roll, pitch)."""
+
+    x: float
+    y: float
+    height: float
+    angles_deg: tuple[float, float, float]
+    convention: str = "ypr"
+
+    def pose(self) -> Pose:
+        return Pose.from_euler([self.x, self.y, self.height], list(self.angles_deg), self.convention,
+                               degrees=True)
+
+    def roll_pitch_deg(self) -> tuple[float, float]:
+        """The commanded roll and pitch (deg, about H's x and y: ypr's), for the plots."""
+        ypr = self.pose().euler("ypr", degrees=True)
+        return float(ypr[2]), float(ypr[1])
+
+
+def parse_posture(msg: dict[str, Any]) -> Posture:
+    """A `Posture` from a page's message; a bad one raises HexaposeError (shown on the page)."""
+    try:
+        x, y, h = (float(msg[k]) for k in ("x", "y", "height"))
+        angles = tuple(float(a) for a in msg["angles_deg"])
+        convention = str(msg.get("convention", "ypr"))
+    except (KeyError, TypeError, ValueError) as exc:
+        raise HexaposeError(f"a pose needs x, y, height (m) and angles_deg (3 numbers): {exc}") from None
+    if len(angles) != 3 or not all(math.isfinite(v) for v in (x, y, h, *angles)):
+        raise HexaposeError("a pose needs finite x, y, height and three attitude angles")
+    if convention not in CONVENTIONS:
+        raise HexaposeError(f"unknown convention {convention!r}; expected one of {', '.join(CONVENTIONS)}")
+    return Posture(x, y, h, angles, convention)  # type: ignore[arg-type]
+
+
+def _roll_pitch_deg(R: np.ndarray) -> tuple[float, float]:
+    ypr = Pose(np.zeros(3), R).euler("ypr", degrees=True)
+    return float(ypr[2]), float(ypr[1])
+
+
+class PageSource:
+    """Commands from the page, state to the page (module doc)."""
+
+    def __init__(self, controller: Controller, on_frame: Callable[[dict[str, Any]], None],
+                 publish_hz: float = 50.0, hold_s: float = 0.5) -> None:
+        self.controller = controller
+        lim = controller.limits
+        self.speed = (float(lim["max_forward"]), float(lim["max_sideways"]), float(lim["max_turn"]))
+        self.on_frame = on_frame
+        self.publish_period = 1.0 / publish_hz
+        self.hold_s = hold_s
+        self.quit_reason: str | None = None
+        self.recorder = SessionRecorder(controller)
+        self._lock = threading.Lock()
+        stance = controller.robot.stance_pose
+        self._axes = (0.0, 0.0, 0.0)
+        self._axes_at = -math.inf  # wall time of the last velocity message
+        self._axes_seq = 0  # the page's sequence number of that message (echoed: latency)
+        self._posture = Posture(0.0, 0.0, float(stance.position[2]), (0.0, 0.0, 0.0))
+        self._gait: str | None = None
+        self._step_height: float | None = None
+        self._changed = True
+        self._command: Command | None = None
+        self._velocity = (0.0, 0.0, 0.0)
+        self._next_publish = 0.0
+        self._applied_seq = 0
+        self._applied_wall = 0.0
+
+    # the server's thread --------------------------------------------------------------------
+
+    def set_velocity(self, axes: Any, seq: int = 0) -> None:
+        try:
+            a = tuple(max(-1.0, min(1.0, float(v))) for v in axes)
+        except (TypeError, ValueError):
+            raise HexaposeError("velocity needs three numbers (forward, sideways, turn, -1 to 1)") from None
+        if len(a) != 3 or not all(math.isfinite(v) for v in a):
+            raise HexaposeError("velocity needs three finite numbers (forward, sideways, turn, -1 to 1)")
+        with self._lock:
+            self._axes = a  # type: ignore[assignment]
+            self._axes_at = time.monotonic()
+            self._axes_seq = int(seq)
+
+    def set_posture(self, posture: Posture) -> None:
+        posture.pose()  # a bad convention or angle fails here, in the server's thread
+        with self._lock:
+            self._posture = posture
+            self._changed = True
+
+    def set_gait(self, gait: str) -> None:
+        with self._lock:
+            self._gait = gait
+            self._changed = True
+
+    def set_step_height(self, height: float) -> None:
+        if not math.isfinite(height):
+            raise HexaposeError("step height must be a finite number of m")
+        with self._lock:
+            self._step_height = float(height)
+            self._changed = True
+
+    def posture(self) -> Posture:
+        with self._lock:
+            return self._posture
+
+    # the loop's thread ----------------------------------------------------------------------
+
+    def command(self, t: float, period: float) -> Command:
+        with self._lock:
+            axes = self._axes if time.monotonic() - self._axes_at <= self.hold_s else (0.0, 0.0, 0.0)
+            changed, self._changed = self._changed, False
+            posture, gait, step_height = self._posture, self._gait, self._step_height
+            seq = self._axes_seq
+        v = (axes[0] * self.speed[0], axes[1] * self.speed[1], axes[2] * self.speed[2])
+        if seq != self._applied_seq:
+            self._applied_seq, self._applied_wall = seq, time.monotonic()
+        if self._command is not None and not changed and v == self._velocity:
+            return self._command
+        self._velocity = v
+        self._command = Command(velocity=v, pose=posture.pose(), gait=gait, step_height=step_height)
+        return self._command
+
+    def tick(self, k: int, t: float, q: np.ndarray, state: Any, attitude: np.ndarray | None,
+             body: Any) -> None:
+        recording = self.recorder.active
+        if not recording and t < self._next_publish:
+            return
+        loads = None
+        if hasattr(body, "feet"):
+            loads = body.feet()[0]
+        if recording:
+            self.recorder.add(k, t, q, state, attitude, body, loads)
+        if t < self._next_publish:
+            return
+        self._next_publish = t + self.publish_period
+        self.on_frame(self.frame(k, t, q, state, attitude, body, loads))
+
+    def frame(self, k: int, t: float, q: np.ndarray, state: Any, attitude: np.ndarray | None,
+              body: Any, loads: np.ndarray | None) -> dict[str, Any]:
+        """The page's view of one tick (JSON-ready): where to draw the robot (the simulation's
+        true body and joints when there is one, else the controller's), the controller's
+        contacts, support polygon (W), COG ground projection, margin and clamps, the commanded
+        and measured roll and pitch (deg), the feet's loads (N); `drift` is how far the
+        simulated body has slipped from the controller's (x, y m, heading deg)."""
+        pose = state.pose
+        contacts, support, cog = state.contacts, state.support, pose.position[:2]
+        drift = [0.0, 0.0, 0.0]
+        if hasattr(body, "position") and hasattr(body, "sim"):
+            shown_p, shown_R = body.position(), body.sim.body_rotation()
+            shown_q = body.sim.joint_angles()
+            # the controller's overlays (contacts, support, COG) are in its W; the simulated
+            # body has slipped from the controller's by a little: move them by the planar
+            # offset of the two bodies (x, y, heading) so they are drawn under the simulated one
+            yaw_c = math.atan2(pose.rotation[1, 0], pose.rotation[0, 0])
+            yaw_s = math.atan2(shown_R[1, 0], shown_R[0, 0])
+            d = yaw_s - yaw_c
+            c, s_ = math.cos(d), math.sin(d)
+            rot = np.array([[c, -s_], [s_, c]])
+            shift = shown_p[:2] - rot @ pose.position[:2]
+            contacts = contacts.copy()
+            contacts[:, :2] = contacts[:, :2] @ rot.T + shift
+            support = support @ rot.T + shift if len(support) else support
+            cog = rot @ cog + shift
+            drift = [float(shown_p[0] - pose.position[0]), float(shown_p[1] - pose.position[1]),
+                     math.degrees(d)]
+        else:
+            shown_p, shown_R, shown_q = pose.position, pose.rotation, q
+        clamped = state.clamped
+        posture = self.posture()
+        cmd_roll, cmd_pitch = posture.roll_pitch_deg()
+        meas = _roll_pitch_deg(attitude) if attitude is not None else None
+        p = pose.position
+        return {
+            "type": "state",
+            "k": k,
+            "t": t,
+            "joints": np.asarray(q).reshape(-1).tolist(),
+            "shown": {"p": np.asarray(shown_p).tolist(), "R": np.asarray(shown_R).reshape(-1).tolist(),
+                      "joints": np.asarray(shown_q).reshape(-1).tolist()},
+            "body": {"p": p.tolist(), "heading_deg": math.degrees(state.heading[2])},
+            "velocity": list(state.velocity),
+            "contacts": contacts.tolist(),
+            "in_stance": [bool(b) for b in state.in_stance],
+            "support": support.tolist(),
+            "cog": [float(cog[0]), float(cog[1])],
+            "drift": drift,
+            "margin": state.margin,
+            "walking": bool(state.walking),
+            "clamps": list(clamped),
+            "clamp_words": [CLAMP_WORDS.get(c, c) for c in clamped],
+            "attitude_cmd": [cmd_roll, cmd_pitch],
+            "attitude_meas": list(meas) if meas is not None else None,
+            "loads": loads.tolist() if loads is not None else None,
+            "ack": self._applied_seq,
+            "recording": self.recorder.active,
+        }

@@ -1,0 +1,316 @@
+// The page of `hexapose serve` (docs/serve.md). One WebSocket to the server that served this
+// page: `hello` (the robot: URDF, joint limits, speed limits, config) then `state` frames;
+// commands go back as small JSON messages. Two modes: live (the controller and the simulated
+// or real robot) and kinematics only (each pose is solved by `Robot.solve` on the server; the
+// view shows the result and where each contact has rolled to).
+// `window.hexapose` holds what the page last drew, for the browser tests and the benchmark.
+import { Scene } from './scene.js';
+import { DriveInput } from './drive.js';
+import { Plots } from './plots.js';
+
+const $ = (id) => document.getElementById(id);
+const DEG = Math.PI / 180;
+const ANGLE_NAMES = { ypr: ['yaw', 'pitch', 'roll'], paper: ['heading', 'roll', 'pitch'] };
+
+const page = window.hexapose = {
+  connected: false, hello: null, frame: null, solved: null, frames: 0, fps: 0, messages: [],
+  mode: 'live', velocitySent: [], latencies: [], drawn: 0,
+};
+
+const scene = new Scene($('scene'));
+const plots = new Plots($('plot-attitude'), $('plot-loads'));
+let ws = null;
+let seq = 0;
+let lastAxes = [0, 0, 0];
+let pressAt = null; // when a drive input last went from rest to moving (latency)
+
+function send(msg) {
+  if (ws && ws.readyState === WebSocket.OPEN) ws.send(JSON.stringify(msg));
+}
+
+function say(level, text) {
+  page.messages.push({ level, text });
+  const li = document.createElement('li');
+  li.className = level; li.textContent = text;
+  const ul = $('messages');
+  ul.prepend(li);
+  while (ul.children.length > 12) ul.lastChild.remove();
+}
+
+// --- connection -------------------------------------------------------------------------
+
+function connect() {
+  ws = new WebSocket(`${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/ws`);
+  ws.onopen = () => { page.connected = true; };
+  ws.onclose = () => {
+    if (page.connected) say('error', 'connection to the server lost: retrying every second');
+    page.connected = false;
+    $('status').classList.add('down');
+    $('status').textContent = 'disconnected: retrying';
+    setTimeout(connect, 1000);
+  };
+  ws.onmessage = (ev) => {
+    let msg;
+    try { msg = JSON.parse(ev.data); } catch (e) { say('error', `bad message from the server: ${e}`); return; }
+    try { handle(msg); } catch (e) { say('error', `page error: ${e.message}`); console.warn(e); }
+  };
+}
+
+function handle(msg) {
+  switch (msg.type) {
+    case 'hello': onHello(msg); break;
+    case 'state': onState(msg); break;
+    case 'solved': onSolved(msg); break;
+    case 'config': applyConfig(msg.config); break;
+    case 'message': say(msg.level, msg.text); break;
+    case 'recorded': $('record').classList.remove('on'); $('record').textContent = '\u25cf record'; break;
+    default: break;
+  }
+}
+
+function onHello(h) {
+  const first = !page.hello;
+  page.hello = h;
+  $('status').classList.remove('down');
+  if (first) {
+    scene.setRobot(h);
+    buildJointTable(h);
+    plots.setLegs(h.leg_names);
+    setupControls(h);
+  }
+  $('robot-name').textContent = h.robot;
+  applyConfig(h.config);
+  for (const m of h.messages || []) say(m.level, m.text);
+  if (h.config.body === 'none') setMode('kinematics', true);
+  else if (page.mode === 'kinematics') requestSolve();
+}
+
+function applyConfig(c) {
+  page.config = c;
+  $('body-kind').textContent = c.body === 'none' ? 'kinematics only' : c.body === 'sim' ? 'simulated' : 'real robot';
+  if (page.mode === 'live') $('correction').value = c.correction;
+  $('gait').value = c.gait;
+  $('level').checked = !!c.level;
+  plots.reset();
+}
+
+// --- live state -------------------------------------------------------------------------
+
+function onState(f) {
+  page.frame = f;
+  page.frames += 1;
+  if (pressAt !== null && Math.hypot(f.velocity[0], f.velocity[1], f.velocity[2]) > 1e-6) {
+    page.latencies.push({ press_to_frame_ms: performance.now() - pressAt });
+    pressAt = null;
+  }
+  plots.push(f);
+  if (page.mode !== 'live') return;
+  scene.setBody(f.shown);
+  scene.setContacts(f.contacts, f.in_stance);
+  scene.setSupport(f.support, f.cog);
+  scene.setRolled(null);
+  fillJointTable(f.joints);
+  const words = f.clamp_words.length ? f.clamp_words.map((w) => `<p>${escapeHtml(w)}</p>`).join('')
+    : '<p class="ok">ok: the command is followed</p>';
+  if ($('clamps').dataset.words !== words) { $('clamps').innerHTML = words; $('clamps').dataset.words = words; }
+  const v = f.velocity, p = f.body.p;
+  $('status').textContent =
+    `t ${f.t.toFixed(2)} s  v ${v[0].toFixed(3)} ${v[1].toFixed(3)} m/s ${(v[2] / DEG).toFixed(1)} deg/s\n` +
+    `body ${p[0].toFixed(3)} ${p[1].toFixed(3)} ${p[2].toFixed(3)} m  ${f.body.heading_deg.toFixed(1)} deg\n` +
+    `margin ${(f.margin * 1000).toFixed(1)} mm  ${f.walking ? 'walking' : 'standing'}` +
+    (f.recording ? '  \u25cf REC' : '');
+}
+
+function onSolved(s) {
+  if (page.mode !== 'kinematics') return;
+  if (s.error) {
+    // the robot holds the last pose that could be solved
+    $('clamps').innerHTML = `<p>${escapeHtml(`cannot solve this pose (${s.correction || ''}): ${s.error}; holding the last solved pose`)}</p>`;
+    $('clamps').dataset.words = '';
+    page.solveError = s.error;
+    return;
+  }
+  page.solveError = null;
+  page.solved = s;
+  scene.setBody(s.shown);
+  scene.setContacts(s.contacts, null);
+  scene.setSupport(null, s.cog);
+  scene.setRolled(s.footholds, s.contacts);
+  fillJointTable(s.joints);
+  const rolled = s.rolled_mm.map((r, i) => `${page.hello.leg_names[i]}: ${r.toFixed(1)}`).join('  ');
+  $('clamps').innerHTML = `<p class="ok">solved with ${escapeHtml(s.correction)}; contacts rolled (mm) ${escapeHtml(rolled)}</p>`;
+  $('clamps').dataset.words = '';
+}
+
+function escapeHtml(s) {
+  return String(s).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' }[c]));
+}
+
+// --- joint table ------------------------------------------------------------------------
+
+function buildJointTable(h) {
+  const body = $('joints').querySelector('tbody');
+  body.textContent = '';
+  h.leg_names.forEach((leg, i) => {
+    const tr = document.createElement('tr');
+    tr.innerHTML = `<th>${escapeHtml(leg)}</th>` + [0, 1, 2].map((j) => {
+      const k = 3 * i + j, [lo, hi] = h.joint_limits[k];
+      return `<td data-joint="${k}" title="${h.joint_names[k]}: limits ${(lo / DEG).toFixed(1)} to ${(hi / DEG).toFixed(1)} deg">` +
+        `<span>-</span><div class="bar"><i></i></div></td>`;
+    }).join('');
+    body.appendChild(tr);
+  });
+}
+
+function fillJointTable(q) {
+  const h = page.hello;
+  const cells = $('joints').querySelectorAll('td[data-joint]');
+  cells.forEach((td) => {
+    const k = +td.dataset.joint, v = q[k], [lo, hi] = h.joint_limits[k];
+    td.dataset.rad = String(v);
+    td.firstChild.textContent = (v / DEG).toFixed(1);
+    const share = (v - lo) / (hi - lo);
+    td.querySelector('i').style.left = `${Math.max(0, Math.min(1, share)) * 100}%`;
+    const edge = Math.min(v - lo, hi - v);
+    td.className = edge <= 1e-6 ? 'at' : edge < 3 * DEG ? 'near' : '';
+  });
+}
+
+// --- controls ---------------------------------------------------------------------------
+
+const poseIds = ['pose-x', 'pose-y', 'pose-z', 'pose-a0', 'pose-a1', 'pose-a2'];
+
+function setupControls(h) {
+  const off = Math.round(h.max_offset * 1000);
+  for (const id of ['pose-x', 'pose-y']) { $(id).min = -off; $(id).max = off; $(id).value = 0; }
+  const z0 = Math.round(h.stance.p[2] * 1000);
+  $('pose-z').min = Math.round(h.height_range[0] * 1000);
+  $('pose-z').max = Math.round(h.height_range[1] * 1000);
+  $('pose-z').value = z0;
+  const tilt = Math.round(h.max_tilt / DEG);
+  for (const id of ['pose-a0', 'pose-a1', 'pose-a2']) { $(id).min = -tilt; $(id).max = tilt; }
+  $('correction').innerHTML = h.corrections.map((c) => `<option>${c}</option>`).join('');
+  $('gait').innerHTML = h.gaits.map((g) => `<option>${g}</option>`).join('');
+  for (const id of poseIds) $(id).addEventListener('input', poseChanged);
+  $('convention').addEventListener('change', () => { labelAngles(); poseChanged(); });
+  $('centre').addEventListener('click', () => {
+    $('pose-x').value = 0; $('pose-y').value = 0; $('pose-z').value = z0;
+    for (const id of ['pose-a0', 'pose-a1', 'pose-a2']) $(id).value = 0;
+    poseChanged();
+  });
+  $('correction').addEventListener('change', () => {
+    if (page.mode === 'kinematics') requestSolve();
+    else send({ type: 'configure', correction: $('correction').value });
+  });
+  $('level').addEventListener('change', () => send({ type: 'configure', level: $('level').checked }));
+  $('gait').addEventListener('change', () => send({ type: 'gait', gait: $('gait').value }));
+  $('step-height').addEventListener('input', () => {
+    $('step-height-v').value = $('step-height').value;
+    send({ type: 'step_height', m: $('step-height').value / 1000 });
+  });
+  $('step-height').value = Math.round(h.config.step_height * 1000);
+  $('step-height-v').value = $('step-height').value;
+  $('stop').addEventListener('click', () => { drive.clear(); sendVelocity(true); });
+  $('record').addEventListener('click', () => {
+    const on = !$('record').classList.contains('on');
+    $('record').classList.toggle('on', on);
+    $('record').textContent = on ? '\u25a0 stop recording' : '\u25cf record';
+    send({ type: 'record', on });
+  });
+  for (const el of document.querySelectorAll('input[name=mode]')) {
+    el.addEventListener('change', () => setMode(el.value));
+  }
+  labelAngles();
+  showPoseValues();
+}
+
+function labelAngles() {
+  const names = ANGLE_NAMES[$('convention').value];
+  names.forEach((n, i) => { $(`pose-a${i}-l`).textContent = n; });
+}
+
+function showPoseValues() {
+  for (const id of poseIds) $(`${id}-v`).value = $(id).value;
+}
+
+function currentPose() {
+  return {
+    x: $('pose-x').value / 1000, y: $('pose-y').value / 1000, height: $('pose-z').value / 1000,
+    angles_deg: [+$('pose-a0').value, +$('pose-a1').value, +$('pose-a2').value],
+    convention: $('convention').value,
+  };
+}
+
+let posePending = false;
+function poseChanged() {
+  showPoseValues();
+  if (posePending) return;
+  posePending = true;
+  // at most one pose message a frame, however fast a slider is dragged
+  requestAnimationFrame(() => {
+    posePending = false;
+    if (page.mode === 'kinematics') requestSolve();
+    else send({ type: 'pose', pose: currentPose() });
+  });
+}
+
+function requestSolve() {
+  send({ type: 'solve', pose: currentPose(), correction: $('correction').value, seq: ++seq });
+}
+
+function setMode(mode, forced) {
+  page.mode = mode;
+  document.body.classList.toggle('kinematics', mode === 'kinematics');
+  for (const el of document.querySelectorAll('input[name=mode]')) {
+    el.checked = el.value === mode;
+    if (forced) el.disabled = true;
+  }
+  if (mode === 'kinematics') { drive.clear(); sendVelocity(true); requestSolve(); }
+  else { scene.setRolled(null); if (page.config) $('correction').value = page.config.correction; }
+}
+
+// --- driving ------------------------------------------------------------------------------
+
+const drive = new DriveInput($('joystick'), $('knob'), (why) => {
+  if (why === 'stop') { drive.clear(); }
+  sendVelocity(why === 'stop');
+});
+
+function sendVelocity(force) {
+  const axes = page.mode === 'live' ? drive.axes() : [0, 0, 0];
+  const moving = axes.some((a) => a !== 0);
+  const wasMoving = lastAxes.some((a) => a !== 0);
+  if (!force && !moving && !wasMoving) return;
+  if (moving && !wasMoving) pressAt = performance.now();
+  lastAxes = axes;
+  send({ type: 'velocity', axes, seq: ++seq });
+  page.velocitySent.push(performance.now());
+  if (page.velocitySent.length > 100) page.velocitySent.shift();
+}
+
+// held inputs are sent again 20 times a second: the server lets an axis fall to zero when it
+// has not heard of it for half a second (a closed or frozen tab stops the robot)
+setInterval(() => { if (lastAxes.some((a) => a !== 0) || drive.axes().some((a) => a !== 0)) sendVelocity(false); }, 50);
+
+// --- drawing ------------------------------------------------------------------------------
+
+let fpsFrames = 0, fpsSince = performance.now();
+function animate(now) {
+  const pad = drive.pollGamepad();
+  page.gamepad = pad;
+  scene.render();
+  plots.draw(now);
+  page.drawn += 1;
+  fpsFrames += 1;
+  if (now - fpsSince >= 1000) {
+    page.fps = (fpsFrames * 1000) / (now - fpsSince);
+    fpsFrames = 0; fpsSince = now;
+    page.pixelRatio = scene.adapt(page.fps);
+    $('fps').textContent = `${page.fps.toFixed(0)} fps${page.pixelRatio < 1 ? ` at ${Math.round(page.pixelRatio * 100)} %` : ''}` +
+      `${pad ? '  gamepad' : ''}`;
+  }
+  requestAnimationFrame(animate);
+}
+
+connect();
+requestAnimationFrame(animate);

@@ -1,0 +1,64 @@
+// Live plots with uPlot: commanded vs measured roll and pitch, and each foot's load. The data
+// is a ring of the last `span` seconds; the plots are redrawn a few times a second (the frames
+// come at ~50 Hz; redrawing each would cost the 3D view its frame rate).
+import uPlot from 'uplot';
+import 'uplot/dist/uPlot.min.css';
+
+const COLOURS = ['#1565c0', '#ef6c00', '#2e7d32', '#c62828', '#6a1b9a', '#00838f', '#8d6e63', '#ad1457'];
+
+class RollingPlot {
+  constructor(el, labels, dashed, span = 10) {
+    this.span = span;
+    this.data = [[], ...labels.map(() => [])];
+    const series = [{}, ...labels.map((label, i) => ({
+      label, stroke: COLOURS[dashed ? Math.floor(i / 2) : i % COLOURS.length],
+      dash: dashed && i % 2 === 1 ? [4, 3] : undefined, width: 1.5, spanGaps: false,
+    }))];
+    this.plot = new uPlot({
+      width: el.clientWidth || 350, height: 130, series, legend: { show: true },
+      scales: { x: { time: false } }, axes: [{ size: 24 }, { size: 36 }], cursor: { show: false },
+    }, this.data, el);
+    this.dirty = false;
+  }
+
+  push(t, values) {
+    const d = this.data;
+    d[0].push(t);
+    for (let i = 0; i < values.length; i++) d[i + 1].push(values[i] ?? null);
+    while (d[0].length && d[0][0] < t - this.span) for (const s of d) s.shift();
+    this.dirty = true;
+  }
+
+  reset() { for (const s of this.data) s.length = 0; this.dirty = true; }
+
+  draw() { if (this.dirty) { this.plot.setData(this.data); this.dirty = false; } }
+}
+
+export class Plots {
+  constructor(attitudeEl, loadsEl) {
+    this.attitudeEl = attitudeEl; this.loadsEl = loadsEl;
+    this.attitude = new RollingPlot(attitudeEl, ['roll cmd', 'roll meas', 'pitch cmd', 'pitch meas'], true);
+    this.loads = null;
+    this.lastDraw = 0;
+  }
+
+  setLegs(names) {
+    this.loadsEl.textContent = '';
+    this.loads = new RollingPlot(this.loadsEl, names.map((n) => `leg ${n}`), false);
+  }
+
+  push(frame) {
+    const c = frame.attitude_cmd, m = frame.attitude_meas || [null, null];
+    this.attitude.push(frame.t, [c[0], m[0], c[1], m[1]]);
+    if (this.loads && frame.loads) this.loads.push(frame.t, frame.loads);
+  }
+
+  reset() { this.attitude.reset(); if (this.loads) this.loads.reset(); }
+
+  draw(now) {
+    if (now - this.lastDraw < 200) return;
+    this.lastDraw = now;
+    this.attitude.draw();
+    if (this.loads) this.loads.draw();
+  }
+}

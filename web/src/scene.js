@@ -1,0 +1,151 @@
+// The 3D view: the robot from its URDF (the server sends the text that `hexapose export urdf`
+// writes, so the page draws the robot file's own geometry), the ground, each foot's contact
+// point, the support polygon, the COG's ground projection and the stance footholds.
+// Frames: the robot's world W is z up (as the URDF); three.js is y up, so everything of W
+// hangs under one group turned -90 deg about x.
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import URDFLoader from 'urdf-loader';
+
+export class Scene {
+  constructor(canvas) {
+    this.canvas = canvas;
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: false, powerPreference: 'high-performance' });
+    this.renderer.setPixelRatio(1); // software WebGL on a robot's computer: one sample a pixel
+    this.scene = new THREE.Scene();
+    this.scene.background = new THREE.Color(0xdfe6ec);
+    this.camera = new THREE.PerspectiveCamera(45, 1, 0.01, 50);
+    this.camera.position.set(0.75, 0.55, 0.75);
+    this.controls = new OrbitControls(this.camera, canvas);
+    this.controls.target.set(0, 0.15, 0);
+    this.controls.update();
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8899aa, 2.2));
+    const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+    sun.position.set(1, 2, 1.5);
+    this.scene.add(sun);
+    this.world = new THREE.Group(); // W, z up
+    this.world.rotation.x = -Math.PI / 2;
+    this.scene.add(this.world);
+    const ground = new THREE.Mesh(new THREE.PlaneGeometry(20, 20),
+      new THREE.MeshLambertMaterial({ color: 0xc9cdc4 }));
+    ground.position.z = -0.0005;
+    this.world.add(ground);
+    const grid = new THREE.GridHelper(20, 200, 0x888888, 0xaaaaaa);
+    grid.rotation.x = Math.PI / 2; // the helper lies in x-z; W's ground is x-y
+    this.world.add(grid);
+    this.robot = null;
+    this.markers = [];
+    this.footholds = [];
+    this.rollLines = [];
+    const polyGeom = new THREE.BufferGeometry();
+    polyGeom.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * 16), 3));
+    this.polygon = new THREE.LineLoop(polyGeom, new THREE.LineBasicMaterial({ color: 0x1565c0 }));
+    this.polygon.frustumCulled = false;
+    this.world.add(this.polygon);
+    this.cog = new THREE.Mesh(new THREE.CylinderGeometry(0.008, 0.008, 0.002, 24),
+      new THREE.MeshBasicMaterial({ color: 0xd32f2f }));
+    this.cog.rotation.x = Math.PI / 2;
+    this.world.add(this.cog);
+    this.follow = new THREE.Vector3(0, 0, 0);
+    this._m = new THREE.Matrix4();
+    this.resize();
+    window.addEventListener('resize', () => this.resize());
+  }
+
+  // software WebGL is bound by the pixels it fills: below 30 frames a second the view is drawn
+  // at fewer pixels (down to half a side) and scaled up by the browser; above 50, at more again
+  adapt(fps) {
+    const r = this.renderer.getPixelRatio();
+    const next = fps < 30 ? Math.max(0.5, r * 0.8) : fps > 50 ? Math.min(1, r * 1.15) : r;
+    if (Math.abs(next - r) > 1e-3) { this.renderer.setPixelRatio(next); this.resize(); }
+    return next;
+  }
+
+  resize() {
+    const w = this.canvas.clientWidth || 640, h = this.canvas.clientHeight || 480;
+    this.renderer.setSize(w, h, false);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+  }
+
+  setRobot(hello) {
+    const loader = new URDFLoader();
+    // the URDF has primitives only (box, cylinder, sphere): no mesh to load, nothing fetched
+    loader.loadMeshCb = (path, manager, done) => done(null, new Error(`no meshes: ${path}`));
+    this.robot = loader.parse(hello.urdf);
+    this.world.add(this.robot);
+    this.jointNames = hello.urdf_joints;
+    const n = hello.leg_names.length;
+    const stanceMat = new THREE.MeshBasicMaterial({ color: 0x2e7d32 });
+    const swingMat = new THREE.MeshBasicMaterial({ color: 0x9e9e9e });
+    this.stanceMat = stanceMat; this.swingMat = swingMat;
+    const r = Math.max(0.006, hello.foot_radius * 0.35);
+    for (let i = 0; i < n; i++) {
+      const m = new THREE.Mesh(new THREE.SphereGeometry(r, 16, 12), stanceMat);
+      this.world.add(m); this.markers.push(m);
+      const ring = new THREE.Mesh(new THREE.RingGeometry(r * 1.4, r * 1.9, 24),
+        new THREE.MeshBasicMaterial({ color: 0x6a1b9a, side: THREE.DoubleSide }));
+      ring.position.set(...hello.stance.footholds[i]); ring.position.z = 0.0008;
+      ring.visible = false;
+      this.world.add(ring); this.footholds.push(ring);
+      const lg = new THREE.BufferGeometry();
+      lg.setAttribute('position', new THREE.BufferAttribute(new Float32Array(6), 3));
+      const line = new THREE.Line(lg, new THREE.LineBasicMaterial({ color: 0x6a1b9a }));
+      line.frustumCulled = false; line.visible = false;
+      this.world.add(line); this.rollLines.push(line);
+    }
+  }
+
+  // shown: {p, R (row-major 3x3), joints (flat, robot-file order)}
+  setBody(shown) {
+    if (!this.robot) return;
+    const R = shown.R, p = shown.p;
+    this._m.set(R[0], R[1], R[2], p[0], R[3], R[4], R[5], p[1], R[6], R[7], R[8], p[2], 0, 0, 0, 1);
+    this.robot.position.set(p[0], p[1], p[2]);
+    this.robot.quaternion.setFromRotationMatrix(this._m);
+    for (let j = 0; j < this.jointNames.length; j++) this.robot.setJointValue(this.jointNames[j], shown.joints[j]);
+    this.follow.set(p[0], p[1], 0);
+  }
+
+  setContacts(contacts, inStance) {
+    for (let i = 0; i < this.markers.length && i < contacts.length; i++) {
+      const c = contacts[i];
+      this.markers[i].position.set(c[0], c[1], c[2]);
+      this.markers[i].material = (!inStance || inStance[i]) ? this.stanceMat : this.swingMat;
+    }
+  }
+
+  setSupport(support, cog) {
+    const a = this.polygon.geometry.attributes.position;
+    const n = Math.min(support ? support.length : 0, 16);
+    for (let i = 0; i < n; i++) a.setXYZ(i, support[i][0], support[i][1], 0.001);
+    a.needsUpdate = true;
+    this.polygon.geometry.setDrawRange(0, n);
+    this.polygon.visible = n >= 3;
+    if (cog) this.cog.position.set(cog[0], cog[1], 0.0015);
+  }
+
+  // kinematics mode: the stance footholds and a line from each to where its contact rolled
+  setRolled(footholds, contacts) {
+    const on = !!footholds;
+    for (let i = 0; i < this.footholds.length; i++) {
+      this.footholds[i].visible = on;
+      this.rollLines[i].visible = on;
+      if (!on) continue;
+      const a = this.rollLines[i].geometry.attributes.position;
+      a.setXYZ(0, footholds[i][0], footholds[i][1], 0.001);
+      a.setXYZ(1, contacts[i][0], contacts[i][1], 0.001);
+      a.needsUpdate = true;
+    }
+  }
+
+  render() {
+    // the camera's target follows the body over the ground (y up in three.js)
+    const t = this.controls.target;
+    const goal = new THREE.Vector3(this.follow.x, 0.12, -this.follow.y);
+    const d = goal.clone().sub(t).multiplyScalar(0.1);
+    t.add(d); this.camera.position.add(d);
+    this.controls.update();
+    this.renderer.render(this.scene, this.camera);
+  }
+}
