@@ -18,6 +18,7 @@ const page = window.hexapose = {
 };
 
 const scene = new Scene($('scene'));
+page.scene = scene; // the browser tests hide the robot to see that it was drawn
 const plots = new Plots($('plot-attitude'), $('plot-loads'));
 let ws = null;
 let seq = 0;
@@ -266,7 +267,12 @@ function setMode(mode, forced) {
     if (forced) el.disabled = true;
   }
   if (mode === 'kinematics') { drive.clear(); sendVelocity(true); requestSolve(); }
-  else { scene.setRolled(null); if (page.config) $('correction').value = page.config.correction; }
+  else {
+    // back to live: the sliders are the command again
+    scene.setRolled(null);
+    if (page.config) $('correction').value = page.config.correction;
+    send({ type: 'pose', pose: currentPose() });
+  }
 }
 
 // --- driving ------------------------------------------------------------------------------

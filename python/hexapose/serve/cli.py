@@ -42,7 +42,7 @@ def add_serve_command(commands: Any, robot_help: str) -> None:
     p.add_argument("--no-level", dest="level", action="store_false",
                    help="start with levelling off (the page switches it)")
     p.add_argument("--watchdog-ms", type=cli._positive_float, metavar="MS",
-                   help="stop the loop when a tick is this late (default 1000 with the simulation, "
+                   help="stop the loop when a tick is this late (default 5000 with the simulation, "
                         "which then starts again; 200 with a real robot, as drive)")
     p.add_argument("--out", metavar="DIR", type=pathlib.Path,
                    help="folder of the session's loop logs and recordings (default runs/serve-ROBOT-TIME)")
@@ -72,7 +72,7 @@ def _cmd_serve(args: argparse.Namespace) -> int:
 
     robot, _ = cli._load_robot(args.robot)
     watchdog_s = (args.watchdog_ms if args.watchdog_ms is not None
-                  else 200.0 if args.servo_port is not None else 1000.0) / 1e3
+                  else 200.0 if args.servo_port is not None else 5000.0) / 1e3
     if args.out is not None:
         out = args.out
     else:

@@ -1,0 +1,290 @@
+"""`hexapose serve` in a real browser: Playwright driving Debian's headless chromium (software
+WebGL) against the command-line server with the simulated robot, the default robot.
+
+These tests are not skipped when chromium is missing: `make test` installs it (the Makefile's
+`browser` step), and without it they fail saying so.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import pathlib
+import re
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+from playwright.sync_api import sync_playwright
+
+import hexapose
+
+CHROMIUM = os.environ.get("HEXAPOSE_CHROMIUM", "/usr/bin/chromium")
+CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--use-gl=swiftshader", "--enable-unsafe-swiftshader",
+                 "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                 "--no-first-run"]
+HEXAPOSE = pathlib.Path(sys.executable).with_name("hexapose")
+
+
+@pytest.fixture(scope="module")
+def server(tmp_path_factory):
+    """`hexapose serve --no-browser --port 0` (the simulated robot at 200 Hz); its URL, session
+    folder and process."""
+    out = tmp_path_factory.mktemp("serve")
+    proc = subprocess.Popen([str(HEXAPOSE), "serve", "--no-browser", "--port", "0", "--out", str(out)],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    line = proc.stdout.readline()  # type: ignore[union-attr]
+    m = re.search(r"at (http://127\.0\.0\.1:\d+/)", line)
+    if m is None:
+        proc.kill()
+        pytest.fail(f"hexapose serve did not print its URL: {line!r} {proc.stdout.read()!r}")  # type: ignore[union-attr]
+    try:
+        yield {"url": m.group(1), "out": out, "proc": proc}
+    finally:
+        proc.send_signal(signal.SIGINT)
+        try:
+            proc.wait(15)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+
+
+@pytest.fixture(scope="module")
+def browser(tmp_path_factory):
+    if not os.access(CHROMIUM, os.X_OK):
+        pytest.fail(f"{CHROMIUM} is missing: `make test` installs Debian's chromium (apt-get install "
+                    f"chromium); the browser tests are not skipped without it")
+    with sync_playwright() as p:
+        context = p.chromium.launch_persistent_context(
+            str(tmp_path_factory.mktemp("chromium-profile")), executable_path=CHROMIUM,
+            args=CHROMIUM_ARGS, headless=True, viewport={"width": 1100, "height": 760})
+        try:
+            yield context
+        finally:
+            context.close()
+
+
+class Tab:
+    """One tab of the page: what it logged and requested, and helpers on its `window.hexapose`."""
+
+    def __init__(self, context, url: str) -> None:
+        self.page = context.new_page()
+        self.errors: list[str] = []
+        self.requests: list[str] = []
+        self.websockets: list[str] = []
+        self.page.on("console", lambda m: self.errors.append(m.text) if m.type == "error" else None)
+        self.page.on("pageerror", lambda e: self.errors.append(f"page error: {e}"))
+        self.page.on("request", lambda r: self.requests.append(r.url))
+        self.page.on("websocket", lambda ws: self.websockets.append(ws.url))
+        self.page.goto(url)
+        self.page.wait_for_function("window.hexapose && window.hexapose.frames > 3", timeout=30000)
+
+    def js(self, expr: str):
+        return self.page.evaluate(expr)
+
+    def frame(self) -> dict:
+        return self.js("window.hexapose.frame")
+
+    def set_slider(self, element_id: str, value: float) -> None:
+        self.page.evaluate("([id, v]) => { const el = document.getElementById(id); el.value = v; "
+                           "el.dispatchEvent(new Event('input', {bubbles: true})); }", [element_id, value])
+
+    def wait(self, expr: str, timeout_s: float = 20.0) -> None:
+        self.page.wait_for_function(expr, timeout=timeout_s * 1e3)
+
+    def close(self) -> None:
+        self.page.close()
+
+
+@pytest.fixture
+def tab(browser, server):
+    t = Tab(browser, server["url"])
+    try:
+        yield t
+    finally:
+        if not t.page.is_closed():
+            t.close()
+
+
+def test_the_page_loads_from_the_local_server_alone_with_no_console_error(tab, server):
+    time.sleep(1.0)
+    assert tab.errors == []
+    assert tab.requests, "the page made no request"
+    local = server["url"]
+    assert all(u.startswith(local) for u in tab.requests), [u for u in tab.requests if not u.startswith(local)]
+    assert tab.websockets == [local.replace("http://", "ws://") + "ws"]
+    hello = tab.js("window.hexapose.hello")
+    assert hello["robot"] == hexapose.Robot.default().name
+    # the geometry drawn is the URDF export's, to the byte
+    from hexapose.export.urdf import robot_to_urdf
+
+    assert hello["urdf"] == robot_to_urdf(hexapose.Robot.default().spec)
+
+
+def test_the_3d_view_is_not_blank_the_robot_is_drawn(tab):
+    from PIL import Image
+
+    canvas = tab.page.locator("#scene")
+    tab.wait("window.hexapose.drawn > 5")
+
+    def shot() -> np.ndarray:
+        drawn = tab.js("window.hexapose.drawn")
+        tab.wait(f"window.hexapose.drawn > {drawn + 2}")
+        return np.asarray(Image.open(io.BytesIO(canvas.screenshot())).convert("RGB"), dtype=np.int16)
+
+    with_robot = shot()
+    tab.js("window.hexapose.scene.robot.visible = false")
+    without = shot()
+    tab.js("window.hexapose.scene.robot.visible = true")
+    # the view has more than the background's colour, and hiding the robot changes a part of it
+    assert len(np.unique(with_robot.reshape(-1, 3), axis=0)) > 20
+    changed = np.any(np.abs(with_robot - without) > 30, axis=2).mean()
+    assert changed > 0.01, f"the robot covers {changed:.2%} of the view"
+
+
+def _kinematics_mode(tab: Tab) -> None:
+    tab.page.check("input[name=mode][value=kinematics]")
+    tab.wait("window.hexapose.solved !== null")
+
+
+def test_moving_a_pose_control_moves_the_robot_and_the_joint_table_is_robot_solve(tab):
+    robot = hexapose.Robot.default()
+    _kinematics_mode(tab)
+    tab.page.select_option("#correction", "rolling")
+    z0 = tab.js("window.hexapose.scene.robot.position.z")
+    tab.set_slider("pose-z", 265)
+    tab.set_slider("pose-a1", 4)  # ypr: pitch
+    tab.wait("(() => { const s = window.hexapose.solved; return s && Math.abs(s.shown.p[2] - 0.265) < 1e-9 "
+             "&& s.correction === 'rolling' && document.querySelector('td[data-joint]').dataset.rad "
+             "=== String(s.joints[0]); })()")
+    table = np.array(tab.js("[...document.querySelectorAll('td[data-joint]')].map(td => +td.dataset.rad)"))
+    pose = hexapose.Pose.from_euler([0.0, 0.0, 0.265], [0.0, 4.0, 0.0], "ypr", degrees=True)
+    expected = robot.solve(pose, correction="rolling").reshape(-1)
+    np.testing.assert_allclose(table, expected, rtol=0, atol=1e-12)
+    # the view's robot moved with it: 25 mm down, pitched
+    tab.wait("window.hexapose.drawn > 0")
+    assert abs(tab.js("window.hexapose.scene.robot.position.z") - (z0 - 0.025)) < 1e-9
+    # and each contact has rolled from its foothold: the page says by how much
+    rolled = tab.js("window.hexapose.solved.rolled_mm")
+    assert len(rolled) == robot.n_legs and max(rolled) > 0.1
+    assert "contacts rolled" in tab.page.inner_text("#clamps")
+
+
+def test_an_unreachable_pose_shows_a_message_and_the_robot_holds(tab):
+    _kinematics_mode(tab)
+    tab.set_slider("pose-z", 300)
+    tab.wait("window.hexapose.solved && Math.abs(window.hexapose.solved.shown.p[2] - 0.3) < 1e-9")
+    held = tab.js("[...document.querySelectorAll('td[data-joint]')].map(td => td.dataset.rad)")
+    tab.set_slider("pose-z", 430)  # the legs reach 0.398 m
+    tab.wait("window.hexapose.solveError !== null && window.hexapose.solveError !== undefined")
+    text = tab.page.inner_text("#clamps")
+    assert "cannot solve this pose" in text and "out of reach" in text and "holding the last solved pose" in text
+    assert tab.js("[...document.querySelectorAll('td[data-joint]')].map(td => td.dataset.rad)") == held
+    assert abs(tab.js("window.hexapose.scene.robot.position.z") - 0.3) < 1e-9
+
+    # live: the controller clamps it at the edge of the reach, says so, and the body holds there
+    tab.page.check("input[name=mode][value=live]")
+    tab.wait("window.hexapose.frame.clamps.includes('reach') && "
+             "document.getElementById('clamps').innerText.includes('out of reach')")
+    heights = []
+    for _ in range(40):  # the posture rises at its rate limit (0.1 m/s) to the reach, then holds
+        time.sleep(0.25)
+        heights.append(tab.frame()["body"]["p"][2])
+        if len(heights) > 4 and max(heights[-4:]) - min(heights[-4:]) < 1e-4:
+            break
+    f = tab.frame()
+    assert 0.39 < heights[-1] < 0.398, heights  # at the edge of the reach, below the 0.43 asked
+    assert "reach" in f["clamps"] and "hold" not in f["clamps"], f["clamps"]
+    tab.page.click("#centre")
+    tab.wait("window.hexapose.frame.clamps.length === 0 && Math.abs(window.hexapose.frame.body.p[2] - 0.29) < 1e-3")
+    assert tab.errors == []
+
+
+def _hold_key(tab: Tab, key: str, seconds: float) -> None:
+    tab.page.keyboard.down(key)
+    time.sleep(seconds)
+    tab.page.keyboard.up(key)
+
+
+def test_a_held_w_key_makes_the_simulated_robot_walk_forward(tab):
+    tab.wait("window.hexapose.frame.walking === false")
+    start = tab.frame()
+    _hold_key(tab, "w", 3.0)
+    tab.wait("window.hexapose.frame.velocity[0] === 0 && window.hexapose.frame.walking === false", 10.0)
+    end = tab.frame()
+    moved = np.subtract(end["shown"]["p"], start["shown"]["p"])  # the simulated body's own
+    heading = np.radians(start["body"]["heading_deg"])
+    forward = moved[0] * np.cos(heading) + moved[1] * np.sin(heading)
+    assert forward > 0.15, moved  # 3 s at up to 0.149 m/s
+    assert abs(moved[0] * -np.sin(heading) + moved[1] * np.cos(heading)) < 0.05 * forward
+    lat = tab.js("window.hexapose.latencies")
+    assert lat, "the page saw no frame with the robot moving after the key"
+
+
+def test_two_tabs_at_once_both_follow_the_robot(browser, server):
+    a, b = Tab(browser, server["url"]), Tab(browser, server["url"])
+    try:
+        a.page.bring_to_front()
+        a.page.keyboard.down("w")
+        a.wait("window.hexapose.frame.velocity[0] > 0.05")
+        b.wait("window.hexapose.frame.velocity[0] > 0.05")
+        ka, kb = a.frame()["k"], b.frame()["k"]
+        time.sleep(0.5)
+        assert a.frame()["k"] > ka and b.frame()["k"] > kb  # both still streamed
+        a.page.keyboard.up("w")
+        b.wait("window.hexapose.frame.velocity[0] === 0", 10.0)
+        # a command from the second tab drives the same robot
+        b.set_slider("pose-z", 275)
+        a.wait("Math.abs(window.hexapose.frame.body.p[2] - 0.275) < 1e-3", 10.0)
+        b.page.click("#centre")
+        a.wait("Math.abs(window.hexapose.frame.body.p[2] - 0.29) < 1e-3", 10.0)
+        assert a.errors == [] and b.errors == []
+    finally:
+        a.close()
+        b.close()
+
+
+def test_closing_a_tab_mid_stream_leaves_the_server_serving_and_the_robot_stops(browser, server):
+    a = Tab(browser, server["url"])
+    a.page.keyboard.down("w")
+    a.wait("window.hexapose.frame.velocity[0] > 0.05")
+    a.close()  # mid-stream, the key still held
+    assert server["proc"].poll() is None
+    b = Tab(browser, server["url"])
+    try:
+        k = b.frame()["k"]
+        b.wait(f"window.hexapose.frame.k > {k + 50}")
+        # the velocity the closed tab held falls to zero: the robot stops
+        b.wait("window.hexapose.frame.velocity[0] === 0", 10.0)
+        assert b.errors == []
+    finally:
+        b.close()
+    assert server["proc"].poll() is None
+
+
+def test_the_record_button_writes_a_run_folder(tab, server):
+    tab.page.click("#record")
+    tab.wait("window.hexapose.frame.recording === true")
+    _hold_key(tab, "w", 1.0)
+    tab.page.click("#record")
+    tab.wait("window.hexapose.messages.some(m => m.text.includes('run folder'))")
+    text = [m["text"] for m in tab.js("window.hexapose.messages") if "run folder" in m["text"]][-1]
+    folder = pathlib.Path(text.rsplit("run folder ", 1)[1])
+    assert folder.parent == server["out"]
+    for name in ("joints.csv", "state.csv", "attitude.csv", "feet.csv", "log.npz", "robot.toml", "run.json"):
+        assert (folder / name).is_file(), name
+    run = json.loads((folder / "run.json").read_text())
+    ticks = run["ticks"]
+    assert 150 < ticks < 2000  # about 1 s and a little at 200 Hz
+    joints = np.loadtxt(folder / "joints.csv", delimiter=",", skiprows=1)
+    assert joints.shape == (ticks, 2 + 18)
+    assert np.all(np.diff(joints[:, 0]) == 1)  # every tick, none missed
+    state = np.genfromtxt(folder / "state.csv", delimiter=",", names=True, dtype=None, encoding="utf-8")
+    assert state["x_m"][-1] > state["x_m"][0]  # it walked while recording
+    log = np.load(folder / "log.npz")  # the Recording's arrays, the same ticks
+    np.testing.assert_array_equal(log["rolling.times"], joints[:, 1] - joints[0, 1])
+    np.testing.assert_array_equal(log["rolling.plan_positions"][:, 0], state["x_m"])
+    assert log["rolling.normal_force"].shape == (ticks, 6)
