@@ -46,6 +46,7 @@ __all__ = ["ServeSettings", "Server", "STATIC_DIR"]
 
 STATIC_DIR = pathlib.Path(__file__).with_name("static")
 _RESTART = "reconfigure"
+_LIVE_MESSAGES = ("velocity", "pose", "gait", "step_height", "configure", "record")
 
 
 @dataclass(frozen=True)
@@ -396,6 +397,8 @@ class Server:
                     "seq": msg.get("seq")}
         if kind == "ping":
             return {"type": "pong", "seq": msg.get("seq"), "server_wall": time.time()}
+        if kind not in _LIVE_MESSAGES:
+            raise HexaposeError(f"unknown message type {kind!r}")
         source = self.source
         if source is None:
             raise HexaposeError("no live robot: this server runs the kinematics mode only"

@@ -116,11 +116,12 @@ class PageSource:
 
     def set_velocity(self, axes: Any, seq: int = 0) -> None:
         try:
-            a = tuple(max(-1.0, min(1.0, float(v))) for v in axes)
+            raw = tuple(float(v) for v in axes)
         except (TypeError, ValueError):
             raise HexaposeError("velocity needs three numbers (forward, sideways, turn, -1 to 1)") from None
-        if len(a) != 3 or not all(math.isfinite(v) for v in a):
+        if len(raw) != 3 or not all(math.isfinite(v) for v in raw):
             raise HexaposeError("velocity needs three finite numbers (forward, sideways, turn, -1 to 1)")
+        a = tuple(max(-1.0, min(1.0, v)) for v in raw)
         with self._lock:
             self._axes = a  # type: ignore[assignment]
             self._axes_at = time.monotonic()

@@ -1,0 +1,161 @@
+"""`hexapose serve` without a browser: the page's command source in the drive loop, the record
+button's folder, the server's HTTP and WebSocket answers, the kinematics mode, the CLI's refusals."""
+
+from __future__ import annotations
+
+import asyncio
+import json
+import pathlib
+import subprocess
+import sys
+import threading
+import time
+import urllib.error
+import urllib.request
+
+import numpy as np
+import pytest
+
+import hexapose
+from hexapose.drive import DriveSettings, SimBody, drive
+from hexapose.serve.kinematics import solve_pose
+from hexapose.serve.recorder import write_folder
+from hexapose.serve.server import ServeSettings, Server, STATIC_DIR
+from hexapose.serve.session import PageSource, Posture
+
+HEXAPOSE = pathlib.Path(sys.executable).with_name("hexapose")
+
+
+def test_a_held_axis_falls_to_zero_when_the_page_stops_sending_it(robot):
+    controller = hexapose.Controller(robot, rate=200.0)
+    source = PageSource(controller, lambda _f: None, hold_s=0.2)
+    source.set_velocity((1.0, 0.0, -0.5), seq=7)
+    v = source.command(0.0, 0.005).velocity
+    assert v == pytest.approx((controller.limits["max_forward"], 0.0, -0.5 * controller.limits["max_turn"]))
+    time.sleep(0.3)
+    assert source.command(0.005, 0.005).velocity == (0.0, 0.0, 0.0)
+    source.set_velocity((5.0, -9.0, 0.0))  # clamped to the limits, never beyond
+    assert source.command(0.01, 0.005).velocity == pytest.approx(
+        (controller.limits["max_forward"], -controller.limits["max_sideways"], 0.0))
+    with pytest.raises(hexapose.HexaposeError):
+        source.set_velocity((float("nan"), 0.0, 0.0))
+
+
+def test_the_drive_loop_runs_a_page_source_records_and_stops_when_asked(robot, tmp_path):
+    controller = hexapose.Controller(robot, rate=200.0)
+    frames: list[dict] = []
+    source = PageSource(controller, frames.append, publish_hz=50.0)
+    source.set_posture(Posture(0.0, 0.0, 0.28, (0.0, 0.0, 0.0)))
+    source.recorder.start(tmp_path / "rec")
+    body = SimBody(robot)
+
+    def stop_later() -> None:
+        while not frames or frames[-1]["t"] < 1.0:
+            time.sleep(0.01)
+        source.set_velocity((1.0, 0.0, 0.0))
+        while frames[-1]["t"] < 2.0:
+            time.sleep(0.01)
+        source.quit_reason = "enough"
+
+    threading.Thread(target=stop_later, daemon=True).start()
+    result = drive(controller, body, source, DriveSettings(log_ticks=False, watchdog_s=5.0), tmp_path / "loop")
+    assert result.code == "quit" and result.reason == "enough"
+    assert result.summary["source"] == "live"
+    # the per-tick files are not written (a server runs for hours); events and run.json are
+    assert not (tmp_path / "loop" / "joints.csv").exists()
+    assert (tmp_path / "loop" / "run.json").is_file() and (tmp_path / "loop" / "events.jsonl").is_file()
+    # frames at about 50 Hz of controller time, each a JSON-ready view of its tick
+    ts = np.array([f["t"] for f in frames])
+    assert np.all(np.diff(ts) >= 0.02 - 1e-9) and np.median(np.diff(ts)) < 0.03
+    json.dumps(frames[-1])
+    assert frames[-1]["velocity"][0] > 0.0 and frames[-1]["loads"] is not None
+    rec, side = source.recorder.stop()
+    assert len(rec.times) == result.summary["ticks"]  # every tick recorded
+    out = write_folder(rec, side, controller, tmp_path / "rec")
+    joints = np.loadtxt(out / "joints.csv", delimiter=",", skiprows=1)
+    assert joints.shape == (len(rec.times), 2 + 3 * robot.n_legs)
+    np.testing.assert_array_equal(joints[:, 2:], rec.q_cmd.reshape(len(rec.times), -1))
+    feet = np.genfromtxt(out / "feet.csv", delimiter=",", names=True)
+    assert feet["1load_N"].mean() > 1.0  # genfromtxt drops the dot of "1.load_N"
+    att = np.genfromtxt(out / "attitude.csv", delimiter=",", names=True)
+    assert np.all(np.isfinite(att["roll_deg"]))
+    assert json.loads((out / "run.json").read_text())["ticks"] == len(rec.times)
+
+
+def test_kinematics_mode_is_robot_solve_and_says_an_unreachable_pose(robot):
+    posture = Posture(0.01, -0.005, 0.27, (2.0, 3.0, -1.0), "paper")
+    for correction in hexapose.CORRECTIONS:
+        got = solve_pose(robot, posture, correction)
+        pose = hexapose.Pose.from_euler([0.01, -0.005, 0.27], [2.0, 3.0, -1.0], "paper", degrees=True)
+        np.testing.assert_array_equal(np.reshape(got["joints"], (-1, 3)), robot.solve(pose, correction=correction))
+        fk = robot.forward(pose, robot.solve(pose, correction=correction))
+        np.testing.assert_array_equal(got["contacts"], fk.contacts)
+    # the round feet roll with the corrections that roll them, the tip stays put without
+    assert max(solve_pose(robot, posture, "rolling")["rolled_mm"]) > 0.5
+    bad = solve_pose(robot, Posture(0.0, 0.0, 0.43, (0.0, 0.0, 0.0)), "none")
+    assert "out of reach" in bad["error"] and "joints" not in bad
+
+
+def _serve(robot, tmp_path, **kw):
+    server = Server(robot, ServeSettings(port=0, **kw), tmp_path, None)
+    server.start_web()
+    return server
+
+
+def test_the_server_serves_its_files_only_and_answers_every_message_in_words(robot, tmp_path):
+    server = _serve(robot, tmp_path, kinematics_only=True)
+    try:
+        with urllib.request.urlopen(server.url) as r:
+            assert r.headers["Content-Type"].startswith("text/html") and b"page.js" in r.read()
+        with urllib.request.urlopen(server.url + "page.js") as r:
+            assert r.headers["Content-Type"].startswith("text/javascript")
+        for path in ("nothing.js", "..%2f__init__.py", "../server.py"):
+            with pytest.raises(urllib.error.HTTPError) as e:
+                urllib.request.urlopen(server.url + path)
+            assert e.value.code == 404
+
+        async def talk() -> list[dict]:
+            from websockets.asyncio.client import connect
+
+            async with connect(server.url.replace("http", "ws") + "ws") as ws:
+                hello = json.loads(await ws.recv())
+                replies = [hello]
+                for msg in ("not json", json.dumps([1]), json.dumps({"type": "fly"}),
+                            json.dumps({"type": "velocity", "axes": [1, 0, 0]}),
+                            json.dumps({"type": "solve", "pose": {"x": 0, "y": 0, "height": 0.28,
+                                                                  "angles_deg": [0, 0, 5]},
+                                        "correction": "holonomic", "seq": 3}),
+                            json.dumps({"type": "solve", "pose": {"x": 0}})):
+                    await ws.send(msg)
+                    replies.append(json.loads(await ws.recv()))
+                return replies
+
+        hello, *replies = asyncio.run(talk())
+        from hexapose.export.urdf import robot_to_urdf
+
+        assert hello["urdf"] == robot_to_urdf(robot.spec) and hello["config"]["body"] == "none"
+        assert [r["type"] for r in replies] == ["message"] * 4 + ["solved", "message"]
+        assert "unknown message type 'fly'" in replies[2]["text"]
+        assert "kinematics mode only" in replies[3]["text"]
+        assert replies[4]["seq"] == 3 and replies[4]["error"] is None
+        assert "x, y, height" in replies[5]["text"]
+    finally:
+        server.close()
+
+
+def test_the_page_must_be_built(robot, tmp_path):
+    with pytest.raises(hexapose.HexaposeError, match="make build"):
+        Server(robot, ServeSettings(port=0), tmp_path, None, static_dir=tmp_path)
+    assert (STATIC_DIR / "page.js").is_file()
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--servo-port", "/dev/null"], "--servo-port needs --servo"),
+    (["--imu-port", "/dev/null"], "go with --servo-port"),
+    (["--kinematics", "--servo-port", "/dev/null", "--servo", "dynamixel2"], "not with --servo-port"),
+    (["--port", "-1"], "--port"),
+])
+def test_bad_serve_options_are_one_line_exit_2(args, words):
+    r = subprocess.run([str(HEXAPOSE), "serve", "--no-browser", *args], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2, (r.stdout, r.stderr)
+    assert words in r.stderr and len(r.stderr.strip().splitlines()) <= 3
