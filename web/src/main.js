@@ -24,6 +24,7 @@ let ws = null;
 let seq = 0;
 let lastAxes = [0, 0, 0];
 let pressAt = null; // when a drive input last went from rest to moving (latency)
+const sentWall = new Map(); // velocity message seq -> Date.now() when sent
 
 function send(msg) {
   if (ws && ws.readyState === WebSocket.OPEN) ws.send(JSON.stringify(msg));
@@ -97,11 +98,21 @@ function applyConfig(c) {
 
 // --- live state -------------------------------------------------------------------------
 
+let textAt = -1e9, lastClampCount = 0;
 function onState(f) {
   page.frame = f;
   page.frames += 1;
-  if (pressAt !== null && Math.hypot(f.velocity[0], f.velocity[1], f.velocity[2]) > 1e-6) {
-    page.latencies.push({ press_to_frame_ms: performance.now() - pressAt });
+  if (pressAt !== null && (f.velocity[0] !== 0 || f.velocity[1] !== 0 || f.velocity[2] !== 0)) {
+    // where the time went (wall clocks of this machine: the page's Date.now, the server's time.time)
+    const sent = sentWall.get(f.ack), now = Date.now();
+    page.latencies.push({
+      press_to_frame_ms: performance.now() - pressAt,
+      page_to_server_ms: sent !== undefined ? f.ack_received_wall * 1000 - sent : null,
+      server_to_tick_ms: (f.ack_applied_wall - f.ack_received_wall) * 1000,
+      tick_to_publish_ms: (f.sent_wall - f.ack_applied_wall) * 1000,
+      publish_to_web_thread_ms: (f.web_wall - f.sent_wall) * 1000,
+      web_thread_to_page_ms: now - f.web_wall * 1000,
+    });
     pressAt = null;
   }
   plots.push(f);
@@ -110,6 +121,11 @@ function onState(f) {
   scene.setContacts(f.contacts, f.in_stance);
   scene.setSupport(f.support, f.cog);
   scene.setRolled(null);
+  dirty = true;
+  // the words and numbers at 10 Hz: the view takes every frame, text changes faster are not read
+  const now = performance.now();
+  if (now - textAt < 100 && f.clamps.length === lastClampCount) return;
+  textAt = now; lastClampCount = f.clamps.length;
   fillJointTable(f.joints);
   const words = f.clamp_words.length ? f.clamp_words.map((w) => `<p>${escapeHtml(w)}</p>`).join('')
     : '<p class="ok">ok: the command is followed</p>';
@@ -137,6 +153,7 @@ function onSolved(s) {
   scene.setContacts(s.contacts, null);
   scene.setSupport(null, s.cog);
   scene.setRolled(s.footholds, s.contacts);
+  dirty = true;
   fillJointTable(s.joints);
   const rolled = s.rolled_mm.map((r, i) => `${page.hello.leg_names[i]}: ${r.toFixed(1)}`).join('  ');
   $('clamps').innerHTML = `<p class="ok">solved with ${escapeHtml(s.correction)}; contacts rolled (mm) ${escapeHtml(rolled)}</p>`;
@@ -287,9 +304,11 @@ function sendVelocity(force) {
   const moving = axes.some((a) => a !== 0);
   const wasMoving = lastAxes.some((a) => a !== 0);
   if (!force && !moving && !wasMoving) return;
-  if (moving && !wasMoving) pressAt = performance.now();
+  if (moving && !wasMoving) page.pressedAt = pressAt = performance.now();
   lastAxes = axes;
   send({ type: 'velocity', axes, seq: ++seq });
+  sentWall.set(seq, Date.now());
+  if (sentWall.size > 200) sentWall.delete(sentWall.keys().next().value);
   page.velocitySent.push(performance.now());
   if (page.velocitySent.length > 100) page.velocitySent.shift();
 }
@@ -300,10 +319,17 @@ setInterval(() => { if (lastAxes.some((a) => a !== 0) || drive.axes().some((a) =
 
 // --- drawing ------------------------------------------------------------------------------
 
-let fpsFrames = 0, fpsSince = performance.now();
+// the view is drawn when there is something new (a frame, a solve, the camera moved): software
+// WebGL drawing the same picture again would take the processor from the controller
+let dirty = true;
+scene.controls.addEventListener('change', () => { dirty = true; });
+let fpsFrames = 0, fpsSince = performance.now(), framesAt = 0;
 function animate(now) {
   const pad = drive.pollGamepad();
   page.gamepad = pad;
+  requestAnimationFrame(animate);
+  if (!dirty && !scene.moving()) return;
+  dirty = false;
   scene.render();
   plots.draw(now);
   page.drawn += 1;
@@ -311,11 +337,14 @@ function animate(now) {
   if (now - fpsSince >= 1000) {
     page.fps = (fpsFrames * 1000) / (now - fpsSince);
     fpsFrames = 0; fpsSince = now;
-    page.pixelRatio = scene.adapt(page.fps);
+    // the resolution follows the frame rate only while frames stream in (live): a still view
+    // is drawn seldom, and that is not slowness
+    if (page.mode === 'live' && page.frames - framesAt > 25) page.pixelRatio = scene.adapt(page.fps);
+    else page.pixelRatio = scene.renderer.getPixelRatio();
+    framesAt = page.frames;
     $('fps').textContent = `${page.fps.toFixed(0)} fps${page.pixelRatio < 1 ? ` at ${Math.round(page.pixelRatio * 100)} %` : ''}` +
       `${pad ? '  gamepad' : ''}`;
   }
-  requestAnimationFrame(animate);
 }
 
 connect();

@@ -139,6 +139,12 @@ export class Scene {
     }
   }
 
+  // the camera is still gliding to the body
+  moving() {
+    const t = this.controls.target;
+    return Math.abs(t.x - this.follow.x) + Math.abs(t.z + this.follow.y) > 1e-4;
+  }
+
   render() {
     // the camera's target follows the body over the ground (y up in three.js)
     const t = this.controls.target;

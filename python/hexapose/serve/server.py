@@ -345,6 +345,7 @@ class Server:
         rec = self.source.recorder if self.source is not None else None
         if rec is not None and rec.stopped_reason is not None and not rec.active and rec.out is not None:
             self._finish_recording()
+        frame["web_wall"] = time.time()
         self.frame_text = json.dumps(frame)
         for c in self.clients:
             c.new_frame.set()

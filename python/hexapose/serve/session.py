@@ -102,6 +102,7 @@ class PageSource:
         self._axes = (0.0, 0.0, 0.0)
         self._axes_at = -math.inf  # wall time of the last velocity message
         self._axes_seq = 0  # the page's sequence number of that message (echoed: latency)
+        self._axes_wall = 0.0  # and when the server had it (wall clock, s)
         self._posture = Posture(0.0, 0.0, float(stance.position[2]), (0.0, 0.0, 0.0))
         self._gait: str | None = None
         self._step_height: float | None = None
@@ -111,6 +112,7 @@ class PageSource:
         self._next_publish = 0.0
         self._applied_seq = 0
         self._applied_wall = 0.0
+        self._received_wall = 0.0
 
     # the server's thread --------------------------------------------------------------------
 
@@ -126,6 +128,7 @@ class PageSource:
             self._axes = a  # type: ignore[assignment]
             self._axes_at = time.monotonic()
             self._axes_seq = int(seq)
+            self._axes_wall = time.time()
 
     def set_posture(self, posture: Posture) -> None:
         posture.pose()  # a bad convention or angle fails here, in the server's thread
@@ -156,10 +159,13 @@ class PageSource:
             axes = self._axes if time.monotonic() - self._axes_at <= self.hold_s else (0.0, 0.0, 0.0)
             changed, self._changed = self._changed, False
             posture, gait, step_height = self._posture, self._gait, self._step_height
-            seq = self._axes_seq
+            seq, received = self._axes_seq, self._axes_wall
         v = (axes[0] * self.speed[0], axes[1] * self.speed[1], axes[2] * self.speed[2])
         if seq != self._applied_seq:
-            self._applied_seq, self._applied_wall = seq, time.monotonic()
+            # a new velocity message: the next tick's frame goes out at once, not at the next
+            # publishing instant (command-to-motion latency)
+            self._applied_seq, self._applied_wall, self._received_wall = seq, time.time(), received
+            self._next_publish = -math.inf
         if self._command is not None and not changed and v == self._velocity:
             return self._command
         self._velocity = v
@@ -238,5 +244,7 @@ class PageSource:
             "attitude_meas": list(meas) if meas is not None else None,
             "loads": loads.tolist() if loads is not None else None,
             "ack": self._applied_seq,
+            "ack_received_wall": self._received_wall,
+            "ack_applied_wall": self._applied_wall,
             "recording": self.recorder.active,
         }
