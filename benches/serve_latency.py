@@ -49,6 +49,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--height", type=int, default=800)
     ap.add_argument("--chromium", default="/usr/bin/chromium")
     ap.add_argument("--screenshot", type=pathlib.Path, help="write a screenshot of the page here")
+    ap.add_argument("--client", choices=("chromium", "python"), default="chromium",
+                    help="python: no browser, a websockets client in this process (the server's "
+                         "own latency and CPU, without a browser competing for the processor)")
     args = ap.parse_args(argv)
     hexapose = pathlib.Path(sys.executable).with_name("hexapose")
     out = tempfile.mkdtemp(prefix="serve-bench-")
@@ -61,6 +64,12 @@ def main(argv: list[str] | None = None) -> int:
         print(f"serve did not start: {line}", file=sys.stderr)
         return 1
     url = m.group(1)
+    if args.client == "python":
+        try:
+            return _python_client(url, proc.pid, args)
+        finally:
+            proc.send_signal(signal.SIGINT)
+            proc.wait(20)
     try:
         with sync_playwright() as p:
             ctx = p.chromium.launch_persistent_context(
@@ -100,9 +109,7 @@ def main(argv: list[str] | None = None) -> int:
                 fps.append(ev("window.hexapose.fps"))
             cpu1, wall1, k1 = _cpu_seconds(proc.pid), time.monotonic(), ev("window.hexapose.frame.k")
             ratio = ev("window.hexapose.pixelRatio")
-            if args.screenshot is not None:
-                page.keyboard.up("w")
-                time.sleep(1.0)
+            if args.screenshot is not None:  # walking, the plots full
                 args.screenshot.parent.mkdir(parents=True, exist_ok=True)
                 page.screenshot(path=str(args.screenshot))
             page.keyboard.up("w")
@@ -126,6 +133,57 @@ def main(argv: list[str] | None = None) -> int:
           f"min {min(fps):.1f}; drawn at {ratio * 100:.0f} % resolution |")
     print(f"| server CPU, walking, one tab | {(cpu1 - cpu0) / (wall1 - wall0):.2f} of one core |")
     print(f"| control rate achieved | {(k1 - k0) / (wall1 - wall0):.0f} Hz of {args.rate:g} |")
+    return 0
+
+
+def _python_client(url: str, pid: int, args: argparse.Namespace) -> int:
+    import asyncio
+    import json
+
+    from websockets.asyncio.client import connect
+
+    async def run() -> tuple[list[float], float, float]:
+        async with connect(url.replace("http", "ws") + "ws", max_size=2 ** 22) as ws:
+            await ws.recv()  # hello
+
+            async def frame() -> dict:
+                while True:
+                    msg = json.loads(await ws.recv())
+                    if msg["type"] == "state":
+                        return msg
+
+            lat = []
+            for i in range(args.trials):
+                while True:
+                    f = await frame()
+                    if f["velocity"][0] == 0 and not f["walking"]:
+                        break
+                t0 = time.perf_counter()
+                await ws.send(json.dumps({"type": "velocity", "axes": [1, 0, 0], "seq": 2 * i + 1}))
+                while (await frame())["velocity"][0] == 0:
+                    pass
+                lat.append((time.perf_counter() - t0) * 1e3)
+                await ws.send(json.dumps({"type": "velocity", "axes": [0, 0, 0], "seq": 2 * i + 2}))
+            # CPU while walking, the client reading every frame (the axis sent again 20 times a second)
+            k0, cpu0, wall0 = (await frame())["k"], _cpu_seconds(pid), time.monotonic()
+            last = 0.0
+            while time.monotonic() - wall0 < args.fps_s:
+                if time.monotonic() - last > 0.05:
+                    await ws.send(json.dumps({"type": "velocity", "axes": [1, 0, 0], "seq": 10 ** 6}))
+                    last = time.monotonic()
+                f = await frame()
+            cpu = (_cpu_seconds(pid) - cpu0) / (time.monotonic() - wall0)
+            rate = (f["k"] - k0) / (time.monotonic() - wall0)
+            return lat, cpu, rate
+
+    lat, cpu, rate = asyncio.run(run())
+    med = statistics.median
+    print(f"control rate {args.rate:g} Hz; python client; load average {os.getloadavg()[0]:.1f} on "
+          f"{os.cpu_count()} cores")
+    print(f"| velocity message to the first frame with the robot moving (ms) | median {med(lat):.1f}, "
+          f"max {max(lat):.1f} of {len(lat)} |")
+    print(f"| server CPU, walking, one client | {cpu:.2f} of one core |")
+    print(f"| control rate achieved | {rate:.0f} Hz of {args.rate:g} |")
     return 0
 
 
