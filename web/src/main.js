@@ -25,6 +25,7 @@ let seq = 0;
 let lastAxes = [0, 0, 0];
 let pressAt = null; // when a drive input last went from rest to moving (latency)
 const sentWall = new Map(); // velocity message seq -> Date.now() when sent
+let velocitySeq = 0;
 
 function send(msg) {
   if (ws && ws.readyState === WebSocket.OPEN) ws.send(JSON.stringify(msg));
@@ -305,9 +306,11 @@ function sendVelocity(force) {
   const wasMoving = lastAxes.some((a) => a !== 0);
   if (!force && !moving && !wasMoving) return;
   if (moving && !wasMoving) page.pressedAt = pressAt = performance.now();
+  // a new number only when the axes change: the frame that echoes it is the one that took it
+  const same = axes.every((a, i) => a === lastAxes[i]) && velocitySeq !== 0;
   lastAxes = axes;
-  send({ type: 'velocity', axes, seq: ++seq });
-  sentWall.set(seq, Date.now());
+  if (!same) { velocitySeq = ++seq; sentWall.set(velocitySeq, Date.now()); }
+  send({ type: 'velocity', axes, seq: velocitySeq });
   if (sentWall.size > 200) sentWall.delete(sentWall.keys().next().value);
   page.velocitySent.push(performance.now());
   if (page.velocitySent.length > 100) page.velocitySent.shift();

@@ -15,7 +15,7 @@ class RollingPlot {
       dash: dashed && i % 2 === 1 ? [4, 3] : undefined, width: 1.5, spanGaps: false,
     }))];
     this.plot = new uPlot({
-      width: el.clientWidth || 350, height: 130, series, legend: { show: true },
+      width: el.clientWidth || 350, height: 130, series, legend: { show: true, live: false },
       scales: { x: { time: false } }, axes: [{ size: 24 }, { size: 36 }], cursor: { show: false },
     }, this.data, el);
     this.dirty = false;

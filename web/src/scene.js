@@ -15,7 +15,7 @@ export class Scene {
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color(0xdfe6ec);
     this.camera = new THREE.PerspectiveCamera(45, 1, 0.01, 50);
-    this.camera.position.set(0.75, 0.55, 0.75);
+    this.camera.position.set(1.0, 0.75, 1.15);
     this.controls = new OrbitControls(this.camera, canvas);
     this.controls.target.set(0, 0.15, 0);
     this.controls.update();
@@ -32,6 +32,7 @@ export class Scene {
     this.world.add(ground);
     const grid = new THREE.GridHelper(20, 200, 0x888888, 0xaaaaaa);
     grid.rotation.x = Math.PI / 2; // the helper lies in x-z; W's ground is x-y
+    grid.position.z = 0.0005;
     this.world.add(grid);
     this.robot = null;
     this.markers = [];
