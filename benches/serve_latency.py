@@ -49,6 +49,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--height", type=int, default=800)
     ap.add_argument("--chromium", default="/usr/bin/chromium")
     ap.add_argument("--screenshot", type=pathlib.Path, help="write a screenshot of the page here")
+    ap.add_argument("--no-view", action="store_true",
+                    help="the page does not draw its 3D view (how much of the latency is the drawing)")
     ap.add_argument("--client", choices=("chromium", "python"), default="chromium",
                     help="python: no browser, a websockets client in this process (the server's "
                          "own latency and CPU, without a browser competing for the processor)")
@@ -79,6 +81,8 @@ def main(argv: list[str] | None = None) -> int:
             page.goto(url)
             page.wait_for_function("window.hexapose && window.hexapose.frames > 3", timeout=30000)
             ev = page.evaluate
+            if args.no_view:
+                ev("window.hexapose.paused = true")
 
             # latency
             to_frame, to_body, parts = [], [], []
@@ -108,7 +112,7 @@ def main(argv: list[str] | None = None) -> int:
                 time.sleep(1.0)
                 fps.append(ev("window.hexapose.fps"))
             cpu1, wall1, k1 = _cpu_seconds(proc.pid), time.monotonic(), ev("window.hexapose.frame.k")
-            ratio = ev("window.hexapose.pixelRatio")
+            ratio = ev("window.hexapose.pixelRatio") or 1.0
             if args.screenshot is not None:  # walking, the plots full
                 args.screenshot.parent.mkdir(parents=True, exist_ok=True)
                 page.screenshot(path=str(args.screenshot))

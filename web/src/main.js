@@ -14,7 +14,7 @@ const ANGLE_NAMES = { ypr: ['yaw', 'pitch', 'roll'], paper: ['heading', 'roll', 
 
 const page = window.hexapose = {
   connected: false, hello: null, frame: null, solved: null, frames: 0, fps: 0, messages: [],
-  mode: 'live', velocitySent: [], latencies: [], drawn: 0,
+  mode: 'live', velocitySent: [], latencies: [], drawn: 0, paused: false,
 };
 
 const scene = new Scene($('scene'));
@@ -331,7 +331,7 @@ function animate(now) {
   const pad = drive.pollGamepad();
   page.gamepad = pad;
   requestAnimationFrame(animate);
-  if (!dirty && !scene.moving()) return;
+  if ((!dirty && !scene.moving()) || page.paused) return; // paused: the benchmark's view-off case
   dirty = false;
   scene.render();
   plots.draw(now);

@@ -54,10 +54,10 @@ export class Scene {
   }
 
   // software WebGL is bound by the pixels it fills: below 30 frames a second the view is drawn
-  // at fewer pixels (down to half a side) and scaled up by the browser; above 50, at more again
+  // at fewer pixels (down to a third of a side) and scaled up by the browser; above 50, at more again
   adapt(fps) {
     const r = this.renderer.getPixelRatio();
-    const next = fps < 30 ? Math.max(0.5, r * 0.8) : fps > 50 ? Math.min(1, r * 1.15) : r;
+    const next = fps < 30 ? Math.max(0.35, r * 0.8) : fps > 50 ? Math.min(1, r * 1.15) : r;
     if (Math.abs(next - r) > 1e-3) { this.renderer.setPixelRatio(next); this.resize(); }
     return next;
   }
