@@ -288,3 +288,39 @@ def test_the_record_button_writes_a_run_folder(tab, server):
     np.testing.assert_array_equal(log["rolling.times"], joints[:, 1] - joints[0, 1])
     np.testing.assert_array_equal(log["rolling.plan_positions"][:, 0], state["x_m"])
     assert log["rolling.normal_force"].shape == (ticks, 6)
+
+
+def test_the_joystick_and_a_gamepad_drive_the_robot(browser, server):
+    # a gamepad stands in through the Gamepad API: its left stick pushed forward (axis 1 at -1)
+    t = Tab(browser, server["url"])
+    try:
+        t.wait("window.hexapose.frame.velocity[0] === 0", 10.0)
+        box = t.page.locator("#joystick").bounding_box()
+        cx, cy = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+        t.page.mouse.move(cx, cy)
+        t.page.mouse.down()
+        t.page.mouse.move(cx, cy - box["height"] / 2, steps=4)  # pushed forward to the rim
+        t.wait("window.hexapose.frame.velocity[0] > 0.05")
+        t.page.mouse.up()
+        t.wait("window.hexapose.frame.velocity[0] === 0", 10.0)
+        t.js("""window.__pad = {id: 'test pad', connected: true, axes: [0, -1, 0, 0], buttons: []};
+                navigator.getGamepads = () => [window.__pad];""")
+        t.wait("window.hexapose.gamepad === 'test pad' && window.hexapose.frame.velocity[0] > 0.05")
+        t.js("window.__pad.axes = [0, 0, -0.8, 0]")  # right stick pushed left: turn left
+        t.wait("window.hexapose.frame.velocity[2] > 0.05 && window.hexapose.frame.velocity[0] < 0.05")
+        t.js("window.__pad.axes = [0.1, 0.1, 0.1, 0]")  # inside the dead zone: rest
+        t.wait("window.hexapose.frame.velocity.every(v => v === 0)", 10.0)
+        assert t.errors == []
+    finally:
+        t.close()
+
+
+def test_changing_the_correction_restarts_the_controller_and_the_page_follows(tab):
+    tab.page.select_option("#correction", "none")
+    tab.wait("window.hexapose.config.correction === 'none'", 30.0)
+    k = tab.frame()["k"]
+    tab.wait(f"window.hexapose.frame.k > {k + 20}")  # streaming from the new loop
+    assert any("controller: none" in m["text"] for m in tab.js("window.hexapose.messages"))
+    tab.page.select_option("#correction", "rolling")
+    tab.wait("window.hexapose.config.correction === 'rolling'", 30.0)
+    assert tab.errors == []
