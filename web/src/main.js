@@ -14,7 +14,7 @@ const ANGLE_NAMES = { ypr: ['yaw', 'pitch', 'roll'], paper: ['heading', 'roll', 
 
 const page = window.hexapose = {
   connected: false, hello: null, frame: null, solved: null, frames: 0, fps: 0, messages: [],
-  mode: 'live', velocitySent: [], latencies: [], drawn: 0, paused: false,
+  mode: 'live', velocitySent: [], latencies: [], drawn: 0, paused: false, fixedResolution: false,
 };
 
 const scene = new Scene($('scene'));
@@ -342,7 +342,7 @@ function animate(now) {
     fpsFrames = 0; fpsSince = now;
     // the resolution follows the frame rate only while frames stream in (live): a still view
     // is drawn seldom, and that is not slowness
-    if (page.mode === 'live' && page.frames - framesAt > 25) page.pixelRatio = scene.adapt(page.fps);
+    if (page.mode === 'live' && page.frames - framesAt > 25 && !page.fixedResolution) page.pixelRatio = scene.adapt(page.fps);
     else page.pixelRatio = scene.renderer.getPixelRatio();
     framesAt = page.frames;
     $('fps').textContent = `${page.fps.toFixed(0)} fps${page.pixelRatio < 1 ? ` at ${Math.round(page.pixelRatio * 100)} %` : ''}` +

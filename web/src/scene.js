@@ -30,7 +30,10 @@ export class Scene {
       new THREE.MeshLambertMaterial({ color: 0xc9cdc4 }));
     ground.position.z = -0.0005;
     this.world.add(ground);
-    const grid = new THREE.GridHelper(20, 200, 0x888888, 0xaaaaaa);
+    // 0.1 m cells, 6 m across, moved in whole metres with the body (a fine grid to the horizon
+    // only shimmers)
+    const grid = new THREE.GridHelper(6, 60, 0x888888, 0xaaaaaa);
+    this.grid = grid;
     grid.rotation.x = Math.PI / 2; // the helper lies in x-z; W's ground is x-y
     grid.position.z = 0.0005;
     this.world.add(grid);
@@ -106,6 +109,8 @@ export class Scene {
     this.robot.quaternion.setFromRotationMatrix(this._m);
     for (let j = 0; j < this.jointNames.length; j++) this.robot.setJointValue(this.jointNames[j], shown.joints[j]);
     this.follow.set(p[0], p[1], 0);
+    this.grid.position.x = Math.round(p[0]);
+    this.grid.position.y = Math.round(p[1]);
   }
 
   setContacts(contacts, inStance) {

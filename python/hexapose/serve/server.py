@@ -123,6 +123,11 @@ class Server:
     def serve_forever(self, stop: threading.Event | None = None) -> None:
         """Start the web thread, then run the loop (or, kinematics only, wait) until Ctrl-C,
         SIGTERM or `stop`."""
+        # the two threads share the interpreter: hand it over within 1 ms (default 5 ms), so a
+        # page's command is not kept waiting behind a tick's physics
+        import sys
+
+        sys.setswitchinterval(0.001)
         self.start_web()
         try:
             if self.settings.kinematics_only or self.make_body is None:
