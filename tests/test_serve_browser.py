@@ -318,8 +318,11 @@ def test_the_joystick_and_a_gamepad_drive_the_robot(browser, server):
 def test_changing_the_correction_restarts_the_controller_and_the_page_follows(tab):
     tab.page.select_option("#correction", "none")
     tab.wait("window.hexapose.config.correction === 'none'", 30.0)
+    n = tab.js("window.hexapose.frames")
+    # streaming from the new loop, whose ticks count from 0 again
+    tab.wait(f"window.hexapose.frames > {n + 20} && window.hexapose.frame.k < 20000")
     k = tab.frame()["k"]
-    tab.wait(f"window.hexapose.frame.k > {k + 20}")  # streaming from the new loop
+    tab.wait(f"window.hexapose.frame.k > {k + 20}")
     assert any("controller: none" in m["text"] for m in tab.js("window.hexapose.messages"))
     tab.page.select_option("#correction", "rolling")
     tab.wait("window.hexapose.config.correction === 'rolling'", 30.0)
