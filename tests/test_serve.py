@@ -159,3 +159,67 @@ def test_bad_serve_options_are_one_line_exit_2(args, words):
     r = subprocess.run([str(HEXAPOSE), "serve", "--no-browser", *args], capture_output=True, text=True, timeout=60)
     assert r.returncode == 2, (r.stdout, r.stderr)
     assert words in r.stderr and len(r.stderr.strip().splitlines()) <= 3
+
+
+def test_serve_drives_a_real_robot_over_its_links_the_virtual_one(tmp_path):
+    import re
+    import signal
+
+    from hexapose.hardware.virtual import VirtualRobot, VirtualSettings
+
+    robot = hexapose.Robot.default()
+    v = VirtualRobot(robot.spec, VirtualSettings(imu_rate_hz=100.0)).start()
+    proc = subprocess.Popen([str(HEXAPOSE), "serve", "--no-browser", "--port", "0", "--out", str(tmp_path),
+                             "--servo-port", v.servo_port, "--servo", "dynamixel2", "--imu-port", v.imu_port,
+                             "--default-calibration", "--rate", "100"],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        line = proc.stdout.readline()  # type: ignore[union-attr]
+        url = re.search(r"at (http://\S+/)", line).group(1)  # type: ignore[union-attr]
+        start = v.sim.body_position().copy()
+
+        async def talk() -> tuple[dict, list[dict], dict]:
+            from websockets.asyncio.client import connect
+
+            async with connect(url.replace("http", "ws") + "ws", max_size=2 ** 22) as ws:
+                hello = json.loads(await ws.recv())
+                frames, refused = [], None
+                t0 = time.monotonic()
+                await ws.send(json.dumps({"type": "configure", "correction": "none"}))
+                while time.monotonic() - t0 < 3.0:
+                    await ws.send(json.dumps({"type": "velocity", "axes": [1, 0, 0], "seq": 1}))
+                    msg = json.loads(await ws.recv())
+                    if msg["type"] == "state":
+                        frames.append(msg)
+                    elif msg["type"] == "message" and refused is None:
+                        refused = msg
+                return hello, frames, refused  # type: ignore[return-value]
+
+        hello, frames, refused = asyncio.run(talk())
+        assert hello["config"]["body"] == "hardware"
+        assert "real robot keeps the correction" in refused["text"]
+        assert frames and max(f["velocity"][0] for f in frames) > 0.05
+        assert frames[-1]["attitude_meas"] is not None  # the sensor's attitude reaches the page
+        time.sleep(0.5)
+        assert v.sim.body_position()[0] - start[0] > 0.05  # the virtual robot walked
+    finally:
+        proc.send_signal(signal.SIGINT)
+        out, _ = proc.communicate(timeout=30)
+        v.stop()
+    assert proc.returncode == 0, out
+    assert v.error is None, v.error
+    run = json.loads((tmp_path / "loop-1" / "run.json").read_text())
+    assert run["body"] == "hardware" and run["code"] == "interrupted" and run["source"] == "live"
+
+
+def test_a_port_in_use_is_one_line_exit_2():
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        s.listen()
+        port = s.getsockname()[1]
+        r = subprocess.run([str(HEXAPOSE), "serve", "--no-browser", "--kinematics", "--port", str(port)],
+                           capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2, (r.stdout, r.stderr)
+    assert f"cannot serve on 127.0.0.1:{port}" in r.stderr and len(r.stderr.strip().splitlines()) == 1

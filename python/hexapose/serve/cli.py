@@ -97,6 +97,7 @@ def _cmd_serve(args: argparse.Namespace) -> int:
                                    default_calibration=args.default_calibration)
 
         def make_body() -> Any:
+            (out / "hardware").mkdir(parents=True, exist_ok=True)  # the servo and sensor logs
             return HardwareBody(robot, run_settings, args.rate, out / "hardware")
         make_body.simulated = False
     elif args.imu_port is not None or args.servo is not None:
