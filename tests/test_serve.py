@@ -223,3 +223,19 @@ def test_a_port_in_use_is_one_line_exit_2():
                            capture_output=True, text=True, timeout=60)
     assert r.returncode == 2, (r.stdout, r.stderr)
     assert f"cannot serve on 127.0.0.1:{port}" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+
+
+def test_a_recording_stops_itself_at_its_limit_and_says_so(robot):
+    from hexapose.serve.recorder import SessionRecorder
+
+    controller = hexapose.Controller(robot, rate=200.0)
+    rec = SessionRecorder(controller, max_ticks=5)
+    rec.start(pathlib.Path("unused"))
+    for k in range(8):
+        q = controller.step(hexapose.Command(velocity=(0.05, 0.0, 0.0)))
+        rec.add(k, k / 200.0, q, controller.state, None, object(), None)
+    assert not rec.active and "limit of 5 ticks (0.025 s)" in rec.stopped_reason
+    recording, side = rec.stop()
+    assert len(recording.times) == 5 and list(side["k"]) == [0, 1, 2, 3, 4]
+    assert recording.normal_force is None and recording.p_WB is None  # no simulation: None, not zeros
+    assert np.all(np.isnan(recording.euler))  # no attitude measured

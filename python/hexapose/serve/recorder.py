@@ -16,7 +16,8 @@ when they take a Recording) can be handed the same object:
   log.npz       the Recording's arrays (`recording.save_npz`, keyed by the correction)
   robot.toml    the robot file; run.json: what was recorded, how long, clamps counted by name
 
-A recording longer than `max_s` stops itself (memory: about 1 kB a tick).
+A recording stops itself at `max_ticks` (memory: about 2 kB a tick, so 120 000 ticks, the
+default, are about 250 MB: 10 minutes at 200 Hz, 2 at 1 kHz).
 """
 
 from __future__ import annotations
@@ -43,15 +44,14 @@ def _paper_euler(R: np.ndarray) -> np.ndarray:
 class SessionRecorder:
     """Ticks between `start` and `stop` (module doc). Thread-safe start/stop."""
 
-    def __init__(self, controller: Controller, max_s: float = 600.0) -> None:
+    def __init__(self, controller: Controller, max_ticks: int = 120_000) -> None:
         self.controller = controller
-        self.max_s = max_s
+        self.max_ticks = max_ticks
         self.active = False
         self.out: pathlib.Path | None = None
         self.stopped_reason: str | None = None
         self._lock = threading.Lock()
         self._rows: dict[str, list[Any]] = {}
-        self._t0 = 0.0
 
     def start(self, out: pathlib.Path) -> None:
         with self._lock:
@@ -60,7 +60,6 @@ class SessionRecorder:
                                           "loads")}
             self.out = out
             self.stopped_reason = None
-            self._t0 = float("nan")
             self.active = True
 
     def add(self, k: int, t: float, q: np.ndarray, state: Any, attitude: np.ndarray | None,
@@ -69,11 +68,10 @@ class SessionRecorder:
             if not self.active:
                 return
             r = self._rows
-            if not r["t"]:
-                self._t0 = t
-            elif t - self._t0 > self.max_s:
+            if len(r["t"]) >= self.max_ticks:
                 self.active = False
-                self.stopped_reason = f"recording stopped at its limit of {self.max_s:g} s"
+                self.stopped_reason = (f"recording stopped at its limit of {self.max_ticks} ticks "
+                                       f"({self.max_ticks / self.controller.rate:g} s)")
                 return
             pose = state.pose
             r["k"].append(k)

@@ -106,6 +106,7 @@ class Server:
         self.loop_runs = 0
         self.recordings = 0
         self._pending_choice: ControllerChoice | None = None
+        self._recording_lock = threading.Lock()
         self._aloop: asyncio.AbstractEventLoop | None = None
         self._ready = threading.Event()
         self._stop_server: asyncio.Future[None] | None = None
@@ -349,7 +350,7 @@ class Server:
     def _set_frame(self, frame: dict[str, Any]) -> None:
         rec = self.source.recorder if self.source is not None else None
         if rec is not None and rec.stopped_reason is not None and not rec.active and rec.out is not None:
-            self._finish_recording()
+            threading.Thread(target=self._finish_recording, name="serve-recording").start()
         frame["web_wall"] = time.time()
         self.frame_text = json.dumps(frame)
         for c in self.clients:
@@ -448,17 +449,22 @@ class Server:
                 source.recorder.start(self.out / f"recording-{self.recordings}")
                 self._say("info", f"recording into {source.recorder.out}")
             else:
-                self._finish_recording()
+                # written in a thread of its own: a long recording takes seconds to write, and
+                # the web thread keeps serving the frames meanwhile
+                threading.Thread(target=self._finish_recording, name="serve-recording").start()
             return None
         raise HexaposeError(f"unknown message type {kind!r}")
 
     def _finish_recording(self) -> None:
         source = self.source
-        if source is None or source.recorder.out is None:
+        if source is None:
             return
         rec = source.recorder
-        out, reason = rec.out, rec.stopped_reason
-        rec.out = None
+        with self._recording_lock:  # the web thread, a writer thread and the loop's end may race
+            out, reason = rec.out, rec.stopped_reason
+            rec.out = None
+        if out is None:
+            return
         got = rec.stop()
         if got is None:
             self._say("error", "nothing was recorded (no tick between start and stop)")
