@@ -64,6 +64,7 @@ def add_serve_command(commands: Any, robot_help: str) -> None:
 
 def _cmd_serve(args: argparse.Namespace) -> int:
     import datetime
+    import os
     import webbrowser
 
     from .. import cli
@@ -115,7 +116,11 @@ def _cmd_serve(args: argparse.Namespace) -> int:
     server.start_web()
     print(f"serving {robot.name} at {server.url}  (Ctrl-C stops)", flush=True)
     if args.browser:
-        webbrowser.open(server.url)
+        # on Linux without a display, webbrowser would start a console browser in this terminal
+        if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+            print("no display here: open the URL in a browser (on another computer: --host 0.0.0.0)")
+        else:
+            webbrowser.open(server.url)
     try:
         server.serve_forever()
     except KeyboardInterrupt:
