@@ -70,7 +70,7 @@ def browser(tmp_path_factory):
 class Tab:
     """One tab of the page: what it logged and requested, and helpers on its `window.hexapose`."""
 
-    def __init__(self, context, url: str) -> None:
+    def __init__(self, context, url: str, ready: str = "window.hexapose.frames > 3") -> None:
         self.page = context.new_page()
         self.errors: list[str] = []
         self.requests: list[str] = []
@@ -80,7 +80,7 @@ class Tab:
         self.page.on("request", lambda r: self.requests.append(r.url))
         self.page.on("websocket", lambda ws: self.websockets.append(ws.url))
         self.page.goto(url)
-        self.page.wait_for_function("window.hexapose && window.hexapose.frames > 3", timeout=30000)
+        self.page.wait_for_function(f"window.hexapose && {ready}", timeout=30000)
 
     def js(self, expr: str):
         return self.page.evaluate(expr)
@@ -327,3 +327,35 @@ def test_changing_the_correction_restarts_the_controller_and_the_page_follows(ta
     tab.page.select_option("#correction", "rolling")
     tab.wait("window.hexapose.config.correction === 'rolling'", 30.0)
     assert tab.errors == []
+
+
+def _kinematics_server(port: int, out: pathlib.Path) -> tuple[subprocess.Popen, str]:
+    proc = subprocess.Popen([str(HEXAPOSE), "serve", "--no-browser", "--kinematics", "--port", str(port),
+                             "--out", str(out)], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    m = re.search(r"at (http://127\.0\.0\.1:(\d+)/)", proc.stdout.readline())  # type: ignore[union-attr]
+    assert m is not None
+    return proc, m.group(1)
+
+
+def test_a_kinematics_only_server_and_a_lost_connection_said_then_taken_up_again(browser, tmp_path):
+    proc, url = _kinematics_server(0, tmp_path)
+    port = int(url.rsplit(":", 1)[1].strip("/"))
+    t = Tab(browser, url, ready="window.hexapose.solved !== null")
+    try:
+        assert t.js("window.hexapose.mode") == "kinematics"  # no simulation: the mode is forced
+        assert t.page.is_disabled("input[name=mode][value=live]")
+        proc.send_signal(signal.SIGINT)
+        proc.wait(15)
+        t.wait("window.hexapose.messages.some(m => m.text.includes('connection to the server lost'))")
+        assert "retrying" in t.page.inner_text("#status")
+        t.set_slider("pose-z", 280)  # the page still answers its controls while disconnected
+        proc, _ = _kinematics_server(port, tmp_path)
+        t.wait("window.hexapose.connected && window.hexapose.solved && "
+               "Math.abs(window.hexapose.solved.shown.p[2] - 0.28) < 1e-9", 30.0)
+        # the browser's own line for each refused retry, and nothing else
+        assert t.errors and all(re.match(r"WebSocket connection to 'ws://127\.0\.0\.1:\d+/ws' failed: .*"
+                                         r"ERR_CONNECTION_REFUSED", e) for e in t.errors), t.errors
+    finally:
+        t.close()
+        proc.send_signal(signal.SIGINT)
+        proc.wait(15)
