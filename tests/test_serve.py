@@ -154,6 +154,8 @@ def test_the_page_must_be_built(robot, tmp_path):
     (["--imu-port", "/dev/null"], "go with --servo-port"),
     (["--kinematics", "--servo-port", "/dev/null", "--servo", "dynamixel2"], "not with --servo-port"),
     (["--port", "-1"], "--port"),
+    (["--kinematics", "--slope-deg", "5"], "for the simulated robot"),
+    (["--slope-deg", "10", "--ramp-start", "0"], "across the ramp's bend"),
 ])
 def test_bad_serve_options_are_one_line_exit_2(args, words):
     r = subprocess.run([str(HEXAPOSE), "serve", "--no-browser", *args], capture_output=True, text=True, timeout=60)

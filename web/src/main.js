@@ -77,6 +77,7 @@ function onHello(h) {
   $('status').classList.remove('down');
   if (first) {
     scene.setRobot(h);
+    scene.setGround(h.ground);
     buildJointTable(h);
     plots.setLegs(h.leg_names);
     setupControls(h);

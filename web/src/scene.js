@@ -100,6 +100,25 @@ export class Scene {
     }
   }
 
+  // the simulated ground beyond the flat part (sim.ground): a ramp rising along +x from
+  // ramp_start at `slope` rad, a step of step_height from step_start on
+  setGround(g) {
+    if (!g) return;
+    const mat = new THREE.MeshLambertMaterial({ color: 0xb7bdb0, side: THREE.DoubleSide });
+    if (g.slope > 0) {
+      const L = 10;
+      const ramp = new THREE.Mesh(new THREE.PlaneGeometry(L, 20), mat);
+      ramp.rotation.y = -g.slope; // +x rises
+      ramp.position.set(g.ramp_start + (L / 2) * Math.cos(g.slope), 0, (L / 2) * Math.sin(g.slope) + 0.0003);
+      this.world.add(ramp);
+    }
+    if (g.step_height > 0) {
+      const step = new THREE.Mesh(new THREE.BoxGeometry(10, 20, g.step_height), mat);
+      step.position.set(g.step_start + 5, 0, g.step_height / 2);
+      this.world.add(step);
+    }
+  }
+
   // shown: {p, R (row-major 3x3), joints (flat, robot-file order)}
   setBody(shown) {
     if (!this.robot) return;

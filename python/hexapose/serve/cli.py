@@ -44,6 +44,15 @@ def add_serve_command(commands: Any, robot_help: str) -> None:
     p.add_argument("--watchdog-ms", type=cli._positive_float, metavar="MS",
                    help="stop the loop when a tick is this late (default 5000 with the simulation, "
                         "which then starts again; 200 with a real robot, as drive)")
+    p.add_argument("--slope-deg", type=cli._non_negative_float, metavar="DEG", default=0.0,
+                   help="simulated ground: a ramp rising along +x at this slope (default flat; "
+                        "levelling shows here)")
+    p.add_argument("--ramp-start", type=cli._finite_float, metavar="M", default=0.0,
+                   help="x where the ramp leaves the flat ground, m (default %(default)g)")
+    p.add_argument("--ledge-height", type=cli._non_negative_float, metavar="M", default=0.0,
+                   help="simulated ground: a step up of this height (default none)")
+    p.add_argument("--ledge-start", type=cli._finite_float, metavar="M", default=0.0,
+                   help="x of the step's edge, m (default %(default)g)")
     p.add_argument("--out", metavar="DIR", type=pathlib.Path,
                    help="folder of the session's loop logs and recordings (default runs/serve-ROBOT-TIME)")
     hw = p.add_argument_group("real robot", "serve a real robot instead of the simulation")
@@ -64,6 +73,7 @@ def add_serve_command(commands: Any, robot_help: str) -> None:
 
 def _cmd_serve(args: argparse.Namespace) -> int:
     import datetime
+    import math
     import os
     import webbrowser
 
@@ -79,10 +89,18 @@ def _cmd_serve(args: argparse.Namespace) -> int:
     else:
         stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
         out = pathlib.Path("runs") / f"serve-{folder_name_part(robot.name)}-{stamp}"
-    settings = ServeSettings(host=args.host, port=args.port, rate=args.rate,
-                             kinematics_only=args.kinematics, watchdog_s=watchdog_s,
-                             step_height=args.step_height)
     make_body: Any = None
+    ground = None
+    if args.slope_deg or args.ledge_height:
+        if args.servo_port is not None or args.kinematics:
+            raise cli.CliError("--slope-deg and --ledge-height are for the simulated robot")
+        from ..sim.ground import GroundSettings
+
+        try:
+            ground = GroundSettings(slope=math.radians(args.slope_deg), ramp_start=args.ramp_start,
+                                    step_height=args.ledge_height, step_start=args.ledge_start)
+        except ValueError as exc:
+            raise cli.CliError(f"--slope-deg/--ledge-height: {exc}") from None
     if args.servo_port is not None:
         if args.kinematics:
             raise cli.CliError("--kinematics runs no robot: not with --servo-port")
@@ -106,9 +124,14 @@ def _cmd_serve(args: argparse.Namespace) -> int:
     elif not args.kinematics:
         from ..drive import SimBody
 
+        body = SimBody(robot, ground=ground)  # a start the ground cannot hold is refused here
+
         def make_body() -> Any:
-            return SimBody(robot)
+            return body
         make_body.simulated = True
+    settings = ServeSettings(host=args.host, port=args.port, rate=args.rate,
+                             kinematics_only=args.kinematics, watchdog_s=watchdog_s,
+                             step_height=args.step_height, ground=ground)
     server = Server(robot, settings, out, make_body,
                     ControllerChoice(correction=args.correction, level=args.level, gait=args.gait))
     if make_body is not None:

@@ -72,6 +72,8 @@ class ServeSettings:
     watchdog_s: float = 0.2
     cycle_time: float = 1.0
     step_height: float = 0.03
+    ground: Any = None
+    """the simulated ground (`sim.ground.GroundSettings`; None: flat), drawn by the page"""
 
 
 class _Client:
@@ -298,6 +300,7 @@ class Server:
             "max_tilt": float(lim["max_tilt"]) if lim else 0.5,
             "max_offset": float(lim["max_offset"]) if lim else 0.06,
             "config": self._config(),
+            "ground": dataclasses.asdict(self.settings.ground) if self.settings.ground is not None else None,
             "messages": self.messages[-5:],
         }
 
