@@ -6,6 +6,7 @@ value asked, the limit, why, and what would pass."""
 from __future__ import annotations
 
 import dataclasses
+import math
 import pathlib
 import re
 import subprocess
@@ -77,6 +78,15 @@ def test_a_walk_of_a_million_kilometres_is_refused(tmp_path):
 def test_a_rolling_solve_far_beyond_reach_says_it_is_out_of_reach(tmp_path, position):
     line = _one_error_line(*_cli(tmp_path, "solve", "--position", *position, "--correction", "rolling")[::2])
     assert "out of reach" in line, line
+
+
+@pytest.mark.parametrize("position", [("1e5", "0", "0.29"), ("0", "0", "1e308"), ("1e200", "0", "0.2")])
+def test_a_solve_far_beyond_reach_names_a_finite_excess_on_one_short_line(tmp_path, position):
+    line = _one_error_line(*_cli(tmp_path, "solve", "--position", *position, "--correction", "none")[::2])
+    excess = re.search(r"out of reach by (\S+) (mm|m)\b", line)
+    assert excess is not None, line
+    assert math.isfinite(float(excess.group(1))), line  # was "inf mm": the distance's square overflowed
+    assert len(line) < 300, line  # was a 300-digit position
 
 
 def test_a_tibia_of_1e308_m_is_refused_before_the_urdf_is_written(tmp_path):

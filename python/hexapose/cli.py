@@ -477,7 +477,7 @@ def _cmd_solve(args: argparse.Namespace) -> int:
         try:
             q_rad[c] = robot.solve(pose, correction=c)
         except HexaposeError as exc:
-            where = " ".join(f"{x:.4f}" for x in _tidy(pose.position))
+            where = " ".join(_fixed(x, 4) for x in _tidy(pose.position))
             angles = " ".join(f"{x:.3f}" for x in _tidy(pose.euler("paper", degrees=True)))
             raise CliError(f"{c} correction at pose {where} m, heading/roll/pitch {angles} deg "
                            f"({'the stance of ' + robot.name if args.position is None and args.attitude is None else 'as given'}): "
@@ -891,6 +891,13 @@ def _scenario_trajectory(robot: Robot, scenario: Scenario, rate: float) -> Traje
         profile=scenario.motion.profile,
         rotation=scenario.motion.rotation,
     )
+
+
+def _fixed(x: float, digits: int) -> str:
+    """`x` with `digits` decimals, or in exponent form when that would print more than a dozen
+    digits before the point (a position of 1e308 m is a valid float, and a message about it
+    should fit on a line)."""
+    return f"{x:.{digits}f}" if abs(x) < 1e6 else f"{x:.{digits}g}"
 
 
 def _tidy(values: Any, below: float = 5e-5) -> np.ndarray:

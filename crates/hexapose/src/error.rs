@@ -95,7 +95,13 @@ impl fmt::Display for Error {
         const DEG: f64 = 180.0 / core::f64::consts::PI;
         match *self {
             Error::Unreachable { leg, excess_m } => {
-                write!(f, "leg {leg}: target out of reach by {:.4} mm", excess_m * 1e3)
+                if excess_m < 1e3 {
+                    write!(f, "leg {leg}: target out of reach by {:.4} mm", excess_m * 1e3)
+                } else {
+                    // in mm a target 1e306 m away would print as "inf mm", and any far one as a
+                    // long row of digits
+                    write!(f, "leg {leg}: target out of reach by {excess_m:.4e} m")
+                }
             }
             Error::JointLimit { leg, joint, angle_rad, min_rad, max_rad } => write!(
                 f,

@@ -6,7 +6,7 @@
 //! theta3): coxa yaw, femur pitch (0 horizontal, + knee up), tibia pitch relative to the femur.
 
 use crate::error::{Error, Joint, Result};
-use crate::math::{acos, atan2, atan2_fast, sin_cos, sqrt};
+use crate::math::{acos, atan2, atan2_fast, hypot, sin_cos, sqrt};
 use crate::rotation::{rot_z, Mat3, Vec3};
 
 /// Joint angles (theta1, theta2, theta3), rad.
@@ -108,7 +108,15 @@ impl Leg {
         // coxa: theta1 = atan2(y, x)
         let rho = sqrt(p_L.x * p_L.x + p_L.y * p_L.y);
         // in the leg's vertical plane: r horizontal from the femur joint, z vertical
-        let planar = self.solve_planar(leg, rho - self.coxa_length, p_L.z, s)?;
+        let planar = self.solve_planar(leg, rho - self.coxa_length, p_L.z, s).map_err(|e| match e {
+            // rho's squares overflow for a target beyond 1e154 m: measure the excess again
+            // without squaring (cold path), so the message gives a finite distance
+            Error::Unreachable { leg, excess_m } if !excess_m.is_finite() => {
+                let dist = hypot(hypot(p_L.x, p_L.y) - self.coxa_length, p_L.z);
+                Error::Unreachable { leg, excess_m: dist - (self.femur_length + s) }
+            }
+            e => e,
+        })?;
         Ok(LegSolution { x1: p_L.x, y1: p_L.y, rho, planar })
     }
 
@@ -123,7 +131,9 @@ impl Leg {
         // with its reciprocal, it leaves the chain of dependent square roots and divisions
         let cos_knee = (d2 - l2 * l2 - s * s) * (0.5 / (l2 * s));
         if !(cos_knee.abs() <= 1.0 + 1e-12) {
-            let dist = sqrt(d2);
+            // hypot, not sqrt(d2): d2 overflows for targets beyond 1e154 m, and the message
+            // would say "out of reach by inf mm" (cold path: the cost does not matter)
+            let dist = hypot(r, z);
             let excess_m = if dist > l2 + s { dist - (l2 + s) } else { (l2 - s).abs() - dist };
             return Err(Error::Unreachable { leg, excess_m });
         }
