@@ -117,6 +117,14 @@ def test_unknown_sweep_key_or_value_is_a_clear_error_before_any_work(tmp_path):
     assert not any(tmp_path.iterdir())
 
 
+def test_a_sweep_value_the_robot_file_would_refuse_is_refused_before_any_work(tmp_path):
+    # servo kp 1e9 N m/rad is beyond the plausible range a robot file is checked against at load
+    # (the sweep once ran such variants unchecked, with a NOTE in their copied files)
+    with pytest.raises(HexaposeError, match=r"sweep servo_kp = 1e\+09: .*kp"):
+        run(out=tmp_path / "a", sweep=("servo_kp", ["200", "1e9"]), progress=False)
+    assert not any(tmp_path.iterdir())
+
+
 def test_sweep_variants_change_only_the_swept_setting_and_their_files_say_so():
     robot, scenario = Robot.default(), default_scenario()
     point, _ = apply_sweep_value(robot, scenario, "foot_radius", 0.0)

@@ -136,14 +136,18 @@ def _patch_toml(text: str, table: str, key: str, value: str) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _checked(text: str, parse: Callable[[str], Any], check: Callable[[Any], bool], original: str) -> str:
+def _checked(text: str, parse: Callable[[str], Any], check: Callable[[Any], bool], original: str,
+             what: str) -> str:
     """The patched text if it parses back to the swept value, else the original text with a
-    comment saying what was overridden."""
+    comment saying what was overridden. A value the file's own checks refuse (a plausible
+    range, a stance out of reach) is refused here, before any simulation, as loading a file
+    with it would be: the grid point is `what` (e.g. "servo_kp = 1e9")."""
     try:
-        if check(parse(text)):
-            return text
-    except ValueError:
-        pass
+        parsed = parse(text)
+    except HexaposeError as exc:
+        raise HexaposeError(f"sweep {what}: {exc}") from None
+    if check(parsed):
+        return text
     return "# NOTE: this run overrode a setting of this file (see sweep.md)\n" + original
 
 
@@ -166,19 +170,19 @@ def apply_sweep_value(robot: Robot, scenario: Scenario, key: str, value: Any) ->
                 raise HexaposeError(f"sweep foot_radius: {value:g} m must be below the tibia length {shortest:g} m")
         text = _patch_toml(_patch_toml(spec.text, "foot", "shape", f'"{foot.shape}"'), "foot", "radius",
                            repr(float(foot.radius)))
-        text = _checked(text, parse_robot_toml, lambda s: s.foot == foot, spec.text)
+        text = _checked(text, parse_robot_toml, lambda s: s.foot == foot, spec.text, f"{key} = {value:g}")
         return Robot(dataclasses.replace(spec, foot=foot, text=text)), scenario
     if key == "servo_kp":
         servo = dataclasses.replace(spec.servo, kp=value, damping=damping_at_same_ratio(spec.servo, value))
         text = _patch_toml(_patch_toml(spec.text, "servo", "kp", repr(float(value))), "servo", "damping",
                            repr(servo.damping))
-        text = _checked(text, parse_robot_toml, lambda s: s.servo == servo, spec.text)
+        text = _checked(text, parse_robot_toml, lambda s: s.servo == servo, spec.text, f"{key} = {value:g}")
         return Robot(dataclasses.replace(spec, servo=servo, text=text)), scenario
     if key == "friction":
         friction = (value,) + tuple(scenario.sim.friction[1:])
         sim = dataclasses.replace(scenario.sim, friction=friction)
         text = _checked(_patch_toml(scenario.text, "sim", "friction", "[" + ", ".join(map(repr, friction)) + "]"),
-                        parse_scenario_toml, lambda s: s.sim == sim, scenario.text)
+                        parse_scenario_toml, lambda s: s.sim == sim, scenario.text, f"{key} = {value:g}")
         return robot, dataclasses.replace(scenario, sim=sim, text=text)
     if key in _SIM_KEYS:
         sim = dataclasses.replace(scenario.sim, **{key: value})
@@ -188,12 +192,12 @@ def apply_sweep_value(robot: Robot, scenario: Scenario, key: str, value: Any) ->
             checked = parse_scenario_toml(text)  # e.g. a timestep that does not divide the period
         except ScenarioFileError as exc:
             raise HexaposeError(f"sweep {key}: value {value!r}: {exc}") from None
-        text = _checked(text, parse_scenario_toml, lambda s: s.sim == sim, scenario.text)
+        text = _checked(text, parse_scenario_toml, lambda s: s.sim == sim, scenario.text, f"{key} = {literal}")
         return robot, dataclasses.replace(scenario, sim=checked.sim, text=text)
     if key == "profile":
         motion = dataclasses.replace(scenario.motion, profile=value)
         text = _checked(_patch_toml(scenario.text, "motion", "profile", f'"{value}"'), parse_scenario_toml,
-                        lambda s: s.motion == motion, scenario.text)
+                        lambda s: s.motion == motion, scenario.text, f"{key} = {value}")
         return robot, dataclasses.replace(scenario, motion=motion, text=text)
     raise HexaposeError(f"unknown sweep key {key!r}")
 
@@ -230,9 +234,9 @@ def run_sweep(robot: Robot, scenario: Scenario, out: pathlib.Path,
 
     wall0 = time.perf_counter()
     key, values, labels = parsed
-    out.mkdir(parents=True, exist_ok=True)
-    # build every variant first, so a bad value fails before any simulation
+    # build every variant first, so a bad value fails before any simulation or folder
     variants = [apply_sweep_value(robot, scenario, key, v) for v in values]
+    out.mkdir(parents=True, exist_ok=True)
     points, results = [], []
     for value, label, (r, s) in zip(values, labels, variants):
         folder = out / f"{key}={label}"
