@@ -11,6 +11,7 @@ from typing import Any
 import numpy as np
 
 from ..metrics import AXES, FINAL_WINDOW_S, UNLOADED_N
+from ..mcap_export import write_run_mcap
 from ..recording import Recording, save_npz
 from ..robot import JOINTS, Robot
 from ..scenario import Scenario
@@ -24,7 +25,7 @@ __all__ = ["write_run_folder", "write_json", "timeseries_columns", "write_timese
            "SATURATION_WARNING_SHARE", "SLIP_WARNING_M"]
 
 RUN_FILES = ("attitude.png", "snapshots.png", "joints.png", "feet.png", "report.md", "metrics.json",
-             "timeseries.csv", "log.npz", "robot.toml", "scenario.toml")
+             "timeseries.csv", "log.npz", "robot.toml", "scenario.toml", "log.mcap")
 """Every file a run folder holds."""
 
 SATURATION_WARNING_SHARE = 0.01
@@ -281,6 +282,7 @@ def write_run_folder(out: pathlib.Path, robot: Robot, scenario: Scenario,
     (out / "robot.toml").write_text(robot.spec.text, encoding="utf-8")
     (out / "scenario.toml").write_text(scenario.text, encoding="utf-8")
     (out / "report.md").write_text(_report_md(metrics, wall_s), encoding="utf-8")
+    write_run_mcap(out, {**logs, **({REFERENCE_PREFIX: reference} if reference is not None else {})}, robot)
 
 
 # --- summaries ----------------------------------------------------------------------------

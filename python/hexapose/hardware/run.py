@@ -86,7 +86,7 @@ TORQUE_OFF_PROTOCOLS = ("dynamixel2", "lx16a")
 STOP_CODES = ("completed", "servo_silent", "sensor_silent", "servo_error", "interrupted",
               "servo_link_error", "sensor_link_error", "servo_missing", "not_at_start", "failed")
 RUN_FILES = ("run.json", "report.md", "attitude.png", "commands.csv", "imu.csv", "servo.csv",
-             "events.jsonl", "plan.csv", "robot.toml", "scenario.toml")
+             "events.jsonl", "plan.csv", "robot.toml", "scenario.toml", "log.mcap")
 
 
 @dataclass(frozen=True)
@@ -988,6 +988,7 @@ def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: R
     k_status, link_load = tick.status_per_tick, tick.load
     from ..metrics import attitude_block
     from ..experiment.report import write_json
+    from ..mcap_export import write_run_mcap
 
     robot, scenario, traj = prepared.robot, prepared.scenario, prepared.trajectory
     period = 1.0 / scenario.motion.control_rate
@@ -1066,6 +1067,7 @@ def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: R
         except Exception as exc:  # noqa: BLE001 - the report stands without it
             figure = {"error": f"{type(exc).__name__}: {exc}"}
         summary["figure"] = figure
+        write_run_mcap(out, {settings.correction: mlog}, robot)
         summary["files"] = [f for f in RUN_FILES
                             if (out / f).exists() or f in ("run.json", "report.md")]
         write_json(out / "run.json", summary)

@@ -11,6 +11,7 @@ import numpy as np
 from ..experiment.report import timeseries_columns as experiment_timeseries_columns
 from ..experiment.report import write_json, write_timeseries
 from ..metrics import AXES, UNLOADED_N
+from ..mcap_export import write_run_mcap
 from ..recording import Recording, save_npz
 from ..robot import Robot
 from ..walk import WalkPlan
@@ -20,7 +21,7 @@ from .runner import plan_parameters
 __all__ = ["write_run_folder", "timeseries_columns", "summary_table", "RUN_FILES"]
 
 RUN_FILES = ("path.png", "attitude.png", "gait.png", "margin.png", "joints.png", "feet.png", "report.md",
-             "metrics.json", "timeseries.csv", "log.npz", "robot.toml", "plan.json")
+             "metrics.json", "timeseries.csv", "log.npz", "robot.toml", "plan.json", "log.mcap")
 """Every file a walk run folder holds."""
 
 
@@ -147,6 +148,7 @@ def write_run_folder(out: pathlib.Path, robot: Robot, plan: WalkPlan, plan_kwarg
     save_npz(out / "log.npz", logs)
     (out / "robot.toml").write_text(robot.spec.text, encoding="utf-8")
     (out / "report.md").write_text(_report_md(metrics, wall_s), encoding="utf-8")
+    write_run_mcap(out, logs, robot)
 
 
 def summary_table(metrics: dict[str, Any], wall_s: float = 0.0):

@@ -1,0 +1,287 @@
+"""log.mcap (hexapose.mcap_export): every run folder's recordings as MCAP with Foxglove's schemas.
+Read back with the mcap reader, every message validates against the schema it was written with,
+each channel has one message per sample at the recording's times, the poses and link frames are
+the recording's and the core's, what a recording lacks gives no channel, and a failed write
+leaves the rest of the run folder."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import pathlib
+
+import jsonschema
+import numpy as np
+import pytest
+from mcap.reader import make_reader
+
+from hexapose import HexaposeError, Pose, Robot
+from hexapose.experiment import run
+from hexapose.experiment.report import REFERENCE_PREFIX, RUN_FILES, write_run_folder
+from hexapose.experiment.runner import default_scenario
+from hexapose.export.urdf import robot_to_urdf, urdf_joint_names
+from hexapose.mcap_export import MCAP_FILE, SCHEMAS, WORLD_FRAME, write_mcap, write_run_mcap
+from hexapose.recording import Recording
+from hexapose.walking import simulate_walk
+from hexapose.walking.runner import make_plan
+
+FOXGLOVE_SCHEMAS = {"foxglove.PoseInFrame", "foxglove.FrameTransform", "foxglove.FrameTransforms",
+                    "foxglove.SceneUpdate"}
+
+
+def short_scenario():
+    s = default_scenario()
+    return dataclasses.replace(s, motion=dataclasses.replace(s.motion, duration=0.5, settle=0.2, hold=0.2))
+
+
+@pytest.fixture(scope="module")
+def experiment_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("mcap") / "experiment"
+    return run(scenario=short_scenario(), out=out, corrections=["none", "rolling"], progress=False)
+
+
+@pytest.fixture(scope="module")
+def walk_recording(robot):
+    plan, _ = make_plan(robot, gait="tripod", velocity=(0.05, 0.0, 0.0), duration=1.5)
+    return simulate_walk(robot, plan, "rolling", settle=0.1, hold=0.1)
+
+
+def read_mcap(path: pathlib.Path):
+    """{topic: (schema name, schema dict, [(log_time, publish_time, message dict)])}, the
+    attachments by name and the metadata records by name."""
+    channels: dict[str, tuple[str, dict, list]] = {}
+    with open(path, "rb") as f:
+        reader = make_reader(f)
+        for schema, channel, message in reader.iter_messages(log_time_order=False):
+            assert schema.encoding == "jsonschema" and channel.message_encoding == "json"
+            entry = channels.setdefault(channel.topic, (schema.name, json.loads(schema.data), []))
+            entry[2].append((message.log_time, message.publish_time, json.loads(message.data)))
+        attachments = {a.name: a for a in reader.iter_attachments()}
+        metadata = {m.name: m.metadata for m in reader.iter_metadata()}
+    return channels, attachments, metadata
+
+
+def stamp_ns(stamp: dict) -> int:
+    return stamp["sec"] * 1_000_000_000 + stamp["nsec"]
+
+
+def quat_matrix(q: dict) -> np.ndarray:
+    x, y, z, w = q["x"], q["y"], q["z"], q["w"]
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
+
+def vec(v: dict) -> np.ndarray:
+    return np.array([v["x"], v["y"], v["z"]])
+
+
+@pytest.fixture(scope="module")
+def experiment_file(experiment_run):
+    return read_mcap(experiment_run.out / MCAP_FILE)
+
+
+def test_the_experiments_run_folder_holds_log_mcap_with_every_recording(experiment_run, experiment_file):
+    assert "log.mcap" in RUN_FILES
+    channels, attachments, metadata = experiment_file
+    names = ["none", "rolling", REFERENCE_PREFIX]
+    assert metadata["hexapose"]["recordings"] == ",".join(names)
+    for name in names:
+        assert {f"/{name}/body/pose", f"/{name}/body/transform", f"/{name}/links", f"/{name}/links/fixed",
+                f"/{name}/plan/pose", f"/{name}/attitude/measured", f"/{name}/attitude/plan",
+                f"/{name}/attitude/true", f"/{name}/joints/command", f"/{name}/joints/measured",
+                f"/{name}/contacts", f"/{name}/contacts/points"} == {t for t in channels if t.startswith(f"/{name}/")}
+    # the robot rides along for Foxglove's URDF layer and for repeating the run
+    assert attachments["robot.urdf"].data.decode() == robot_to_urdf(Robot.default().spec)
+    assert attachments["robot.toml"].data.decode() == Robot.default().spec.text
+
+
+def test_every_message_validates_against_the_schema_it_was_written_with(experiment_file, walk_recording,
+                                                                       robot, tmp_path):
+    walk_file = read_mcap(write_mcap(tmp_path / "walk.mcap", {"rolling": walk_recording}, robot))
+    assert "/rolling/plan/stance" in walk_file[0]
+    seen = set()
+    for channels, _, _ in (experiment_file, walk_file):
+        for topic, (schema_name, schema, messages) in channels.items():
+            assert schema == SCHEMAS[schema_name], topic
+            validator = jsonschema.Draft202012Validator(schema)
+            for _, _, message in messages:
+                validator.validate(message)
+            seen.add(schema_name)
+    assert FOXGLOVE_SCHEMAS <= seen
+    # the schemas themselves are valid JSON Schema, and closed: a stray field is refused
+    for schema in SCHEMAS.values():
+        jsonschema.Draft202012Validator.check_schema(schema)
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate({"timestamp": {"sec": 0, "nsec": 0}, "heading": 0.0, "roll": 0.0, "pitch": 0.0,
+                             "yaw": 0.0}, SCHEMAS["hexapose.Attitude"])
+
+
+def test_each_channel_has_one_message_per_sample_at_the_recordings_times(experiment_run, experiment_file):
+    channels, _, _ = experiment_file
+    recordings = {**experiment_run.logs, REFERENCE_PREFIX: experiment_run.reference}
+    for topic, (_, _, messages) in channels.items():
+        rec = recordings[topic.split("/")[1]]
+        if topic.endswith("/links/fixed"):
+            expected = rec.times[:1]
+        elif "/contacts" in topic:
+            expected = rec.times[rec.contact_index]
+        else:
+            expected = rec.times
+        log_times = np.array([m[0] for m in messages])
+        assert len(messages) == len(expected), topic
+        assert np.all(np.diff(log_times) > 0), topic
+        np.testing.assert_allclose(log_times * 1e-9, expected, rtol=0, atol=1e-9, err_msg=topic)
+        for log_time, publish_time, message in messages:
+            stamps = ([t["timestamp"] for t in message["transforms"]] if "transforms" in message
+                      else [e["timestamp"] for e in message["entities"]] if "entities" in message
+                      else [message["timestamp"]])
+            assert publish_time == log_time and all(stamp_ns(s) == log_time for s in stamps), topic
+
+
+def test_a_body_pose_message_round_trips_the_recordings_pose(experiment_run, experiment_file):
+    channels, _, _ = experiment_file
+    rec = experiment_run.logs["rolling"]
+    poses, transforms = channels["/rolling/body/pose"][2], channels["/rolling/body/transform"][2]
+    for k in (0, rec.n_motion // 2, len(rec.times) - 1):
+        pose = poses[k][2]
+        assert pose["frame_id"] == WORLD_FRAME
+        np.testing.assert_allclose(vec(pose["pose"]["position"]), rec.p_WB[k], rtol=0, atol=1e-12)
+        np.testing.assert_allclose(quat_matrix(pose["pose"]["orientation"]), rec.R_WB[k], rtol=0, atol=1e-12)
+        tf = transforms[k][2]
+        assert (tf["parent_frame_id"], tf["child_frame_id"]) == (WORLD_FRAME, "rolling/base_link")
+        np.testing.assert_allclose(vec(tf["translation"]), rec.p_WB[k], rtol=0, atol=1e-12)
+        np.testing.assert_allclose(quat_matrix(tf["rotation"]), rec.R_WB[k], rtol=0, atol=1e-12)
+    # the body really moved, so the round trip is not of one constant pose
+    assert np.degrees(np.ptp(rec.euler_true[:, 0])) > 1.0
+
+
+def test_the_link_frames_put_each_foot_where_the_cores_forward_kinematics_does(experiment_run,
+                                                                              experiment_file, robot):
+    channels, _, _ = experiment_file
+    rec = experiment_run.logs["rolling"]
+    fixed = channels["/rolling/links/fixed"][2][0][2]["transforms"]
+    for k in (0, rec.n_motion - 1):
+        edges = {t["child_frame_id"]: t for t in channels["/rolling/links"][2][k][2]["transforms"] + fixed}
+        edges["rolling/base_link"] = channels["/rolling/body/transform"][2][k][2]
+
+        def in_world(frame):
+            p, R = np.zeros(3), np.eye(3)
+            while frame != WORLD_FRAME:
+                t = edges[frame]
+                p = vec(t["translation"]) + quat_matrix(t["rotation"]) @ p
+                R = quat_matrix(t["rotation"]) @ R
+                frame = t["parent_frame_id"]
+            return p, R
+
+        fk = robot.forward(Pose(rec.p_WB[k], rec.R_WB[k]), rec.q_meas[k])
+        for i, leg in enumerate(robot.leg_names):
+            prefix = urdf_joint_names(robot.spec)[3 * i].removesuffix("_coxa")
+            tip, R_tibia = in_world(f"rolling/{prefix}_foot_tip")
+            centre, _ = in_world(f"rolling/{prefix}_foot_centre")
+            np.testing.assert_allclose(tip, fk.tips[i], rtol=0, atol=1e-12, err_msg=leg)
+            np.testing.assert_allclose(centre, fk.centres[i], rtol=0, atol=1e-12, err_msg=leg)
+            np.testing.assert_allclose(R_tibia, fk.tibia_rotations[i], rtol=0, atol=1e-12, err_msg=leg)
+
+
+def test_joint_states_carry_the_recordings_angles_velocities_and_torques(experiment_run, experiment_file,
+                                                                        robot):
+    channels, _, _ = experiment_file
+    rec = experiment_run.logs["none"]
+    k = rec.n_motion // 2
+    command = channels["/none/joints/command"][2][k][2]
+    measured = channels["/none/joints/measured"][2][k][2]
+    assert command["name"] == measured["name"] == urdf_joint_names(robot.spec)
+    np.testing.assert_array_equal(command["position"], rec.q_cmd[k].reshape(-1))
+    np.testing.assert_array_equal(command["velocity"], rec.qd_cmd[k].reshape(-1))
+    np.testing.assert_array_equal(measured["position"], rec.q_meas[k].reshape(-1))
+    np.testing.assert_array_equal(measured["effort"], rec.torques[k].reshape(-1))
+    assert command["effort"] == [] and measured["velocity"] == []
+    attitude = channels["/none/attitude/measured"][2][k][2]
+    np.testing.assert_array_equal([attitude["heading"], attitude["roll"], attitude["pitch"]], rec.euler[k])
+
+
+def test_contact_spheres_sit_at_the_loaded_feet_and_the_forces_are_the_recordings(experiment_run,
+                                                                                 experiment_file):
+    channels, _, _ = experiment_file
+    rec = experiment_run.logs["rolling"]
+    m = len(rec.contact_index) // 2
+    contacts = channels["/rolling/contacts"][2][m][2]
+    np.testing.assert_array_equal(contacts["normal_force"], rec.normal_force[m])
+    assert contacts["in_contact"] == rec.in_contact[m].tolist()
+    (entity,) = channels["/rolling/contacts/points"][2][m][2]["entities"]
+    centres = np.array([vec(s["pose"]["position"]) for s in entity["spheres"]])
+    loaded = rec.p_WA[m][rec.in_contact[m]]
+    assert len(loaded) >= 3
+    np.testing.assert_array_equal(centres, loaded)
+
+
+def test_a_recording_without_the_optional_arrays_gives_no_channel_for_them(tmp_path, robot):
+    times = np.arange(5) * 0.01
+    euler = np.zeros((5, 3))
+    rec = Recording(kind="hardware", correction="rolling", times=times, n_motion=3, plan_euler=euler,
+                    euler=euler + 0.001)
+    channels, attachments, _ = read_mcap(write_mcap(tmp_path / "bare.mcap", {"rolling": rec}, robot))
+    assert set(channels) == {"/rolling/attitude/measured", "/rolling/attitude/plan"}
+    assert all(len(messages) == 5 for _, _, messages in channels.values())
+    assert set(attachments) == {"robot.urdf", "robot.toml"}
+    # without a robot: no attachments, and joint names that say so rather than guess
+    rec = dataclasses.replace(rec, q_cmd=np.zeros((5, 2, 3)))
+    channels, attachments, _ = read_mcap(write_mcap(tmp_path / "norobot.mcap", {"rolling": rec}))
+    assert set(channels) == {"/rolling/attitude/measured", "/rolling/attitude/plan", "/rolling/joints/command"}
+    assert channels["/rolling/joints/command"][2][0][2]["name"][:3] == ["leg0_coxa", "leg0_femur", "leg0_tibia"]
+    assert attachments == {}
+
+
+@pytest.mark.parametrize("times, words", [
+    (np.array([0.0, 0.02, 0.01]), "never decrease"),
+    (np.array([-0.01, 0.0, 0.01]), "start at 0 s"),
+    (np.array([0.0, np.nan, 0.02]), "finite"),
+])
+def test_times_it_cannot_log_are_refused_in_one_line(tmp_path, times, words):
+    rec = Recording(kind="walk", correction="none", times=times, n_motion=3, plan_euler=np.zeros((3, 3)),
+                    euler=np.zeros((3, 3)))
+    with pytest.raises(HexaposeError, match=words):
+        write_mcap(tmp_path / "bad.mcap", {"none": rec})
+
+
+def test_a_failed_mcap_leaves_the_rest_of_the_run_folder_and_warns_in_one_line(experiment_run, tmp_path,
+                                                                              capsys, monkeypatch, robot):
+    def broken(path, recordings, robot=None):
+        pathlib.Path(path).write_bytes(b"partial")
+        raise OSError("No space left on device")
+
+    monkeypatch.setattr("hexapose.mcap_export.write_mcap", broken)
+    out = tmp_path / "folder"
+    out.mkdir()
+    write_run_folder(out, robot, short_scenario(), experiment_run.logs, experiment_run.metrics, 1.0,
+                     experiment_run.reference)
+    for name in ("report.md", "metrics.json", "timeseries.csv", "log.npz", "robot.toml", "scenario.toml"):
+        assert (out / name).stat().st_size > 0, name
+    assert not (out / MCAP_FILE).exists()
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["hexapose: warning: log.mcap not written (OSError: No space left on device); "
+                   "the rest of the run folder is complete"]
+    assert write_run_mcap(out, experiment_run.logs, robot) is None
+
+
+def test_the_hardware_run_folder_holds_log_mcap_of_what_it_measured(robot, make_virtual, tmp_path):
+    from hexapose.hardware.run import RunSettings
+    from hexapose.hardware.run import run as run_hardware
+    from hexapose.scenario import parse_scenario_toml
+
+    scenario = parse_scenario_toml((pathlib.Path(__file__).parent / "data" / "short-scenario.toml").read_text(),
+                                   "short.toml")
+    v = make_virtual(imu_rate_hz=100.0)
+    settings = RunSettings(servo="dynamixel2", servo_port=v.servo_port, imu_port=v.imu_port, baud=1_000_000,
+                           default_calibration=True)
+    result = run_hardware(robot, scenario, settings, tmp_path)
+    assert result.code == "completed", result.reason
+    assert "log.mcap" in json.loads((tmp_path / "run.json").read_text())["files"]
+    channels, attachments, metadata = read_mcap(tmp_path / MCAP_FILE)
+    # a hardware run measures the attitude only: no body truth, no contacts
+    assert set(channels) == {"/rolling/attitude/measured", "/rolling/attitude/plan"}
+    assert metadata["hexapose"]["kind"] == "hardware"
+    assert "robot.urdf" in attachments
+    n = result.summary["attitude"]["instants"]
+    assert all(len(messages) == n for _, _, messages in channels.values())
