@@ -20,7 +20,8 @@ from hexapose.experiment import run
 from hexapose.experiment.report import REFERENCE_PREFIX, RUN_FILES, write_run_folder
 from hexapose.experiment.runner import default_scenario
 from hexapose.export.urdf import robot_to_urdf, urdf_joint_names
-from hexapose.mcap_export import MCAP_FILE, SCHEMAS, WORLD_FRAME, write_mcap, write_run_mcap
+from hexapose.mcap_export import (LINKS_RATE_HZ, MCAP_FILE, SCHEMAS, WORLD_FRAME, links_samples, write_mcap,
+                                   write_run_mcap)
 from hexapose.recording import Recording
 from hexapose.walking import simulate_walk
 from hexapose.walking.runner import make_plan
@@ -42,7 +43,7 @@ def experiment_run(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def walk_recording(robot):
-    plan, _ = make_plan(robot, gait="tripod", velocity=(0.05, 0.0, 0.0), duration=1.5)
+    plan, _ = make_plan(robot, gait="tripod", velocity=(0.05, 0.0, 0.0), duration=1.5, rate=200.0)
     return simulate_walk(robot, plan, "rolling", settle=0.1, hold=0.1)
 
 
@@ -118,6 +119,7 @@ def test_every_message_validates_against_the_schema_it_was_written_with(experime
 
 
 def test_each_channel_has_one_message_per_sample_at_the_recordings_times(experiment_run, experiment_file):
+    """(the link transforms at most LINKS_RATE_HZ, the contacts at the contact instants)"""
     channels, _, _ = experiment_file
     recordings = {**experiment_run.logs, REFERENCE_PREFIX: experiment_run.reference}
     for topic, (_, _, messages) in channels.items():
@@ -126,6 +128,8 @@ def test_each_channel_has_one_message_per_sample_at_the_recordings_times(experim
             expected = rec.times[:1]
         elif "/contacts" in topic:
             expected = rec.times[rec.contact_index]
+        elif topic.endswith("/links"):
+            expected = rec.times[links_samples(rec.times)]
         else:
             expected = rec.times
         log_times = np.array([m[0] for m in messages])
@@ -161,8 +165,10 @@ def test_the_link_frames_put_each_foot_where_the_cores_forward_kinematics_does(e
     channels, _, _ = experiment_file
     rec = experiment_run.logs["rolling"]
     fixed = channels["/rolling/links/fixed"][2][0][2]["transforms"]
-    for k in (0, rec.n_motion - 1):
-        edges = {t["child_frame_id"]: t for t in channels["/rolling/links"][2][k][2]["transforms"] + fixed}
+    thin = links_samples(rec.times)
+    for j in (0, len(thin) // 2, len(thin) - 1):
+        k = thin[j]
+        edges = {t["child_frame_id"]: t for t in channels["/rolling/links"][2][j][2]["transforms"] + fixed}
         edges["rolling/base_link"] = channels["/rolling/body/transform"][2][k][2]
 
         def in_world(frame):
@@ -182,6 +188,17 @@ def test_the_link_frames_put_each_foot_where_the_cores_forward_kinematics_does(e
             np.testing.assert_allclose(tip, fk.tips[i], rtol=0, atol=1e-12, err_msg=leg)
             np.testing.assert_allclose(centre, fk.centres[i], rtol=0, atol=1e-12, err_msg=leg)
             np.testing.assert_allclose(R_tibia, fk.tibia_rotations[i], rtol=0, atol=1e-12, err_msg=leg)
+
+
+def test_the_link_transforms_are_thinned_to_their_rate_and_keep_the_first_and_last_sample():
+    kilohertz = np.arange(1001) * 1e-3
+    np.testing.assert_array_equal(links_samples(kilohertz), np.arange(0, 1001, 10))
+    np.testing.assert_array_equal(links_samples(kilohertz[:996]), np.r_[np.arange(0, 996, 10), 995])
+    slow = np.arange(20) / (0.5 * LINKS_RATE_HZ)
+    np.testing.assert_array_equal(links_samples(slow), np.arange(20))
+    uneven = np.array([0.0, 0.004, 0.011, 0.015, 0.016, 0.03])
+    np.testing.assert_array_equal(links_samples(uneven), [0, 2, 5])
+    assert links_samples(np.zeros(0)).size == 0
 
 
 def test_joint_states_carry_the_recordings_angles_velocities_and_torques(experiment_run, experiment_file,
@@ -285,3 +302,17 @@ def test_the_hardware_run_folder_holds_log_mcap_of_what_it_measured(robot, make_
     assert "robot.urdf" in attachments
     n = result.summary["attitude"]["instants"]
     assert all(len(messages) == n for _, _, messages in channels.values())
+
+
+def test_a_recording_json_cannot_carry_leaves_no_file_and_the_run_folder_hook_says_so(tmp_path, capsys):
+    euler = np.zeros((4, 3))
+    euler[2, 1] = np.nan  # JSON has no NaN: the file cannot be written
+    rec = Recording(kind="walk", correction="none", times=np.arange(4) * 0.01, n_motion=4,
+                    plan_euler=np.zeros((4, 3)), euler=euler)
+    with pytest.raises(HexaposeError, match="recording 'none': euler has values that are not finite"):
+        write_mcap(tmp_path / "nan.mcap", {"none": rec})
+    assert not (tmp_path / "nan.mcap").exists()
+    assert write_run_mcap(tmp_path, {"none": rec}) is None
+    assert not (tmp_path / MCAP_FILE).exists()
+    (line,) = capsys.readouterr().err.strip().splitlines()
+    assert line.startswith("hexapose: warning: log.mcap not written (HexaposeError: recording 'none': euler ")

@@ -15,7 +15,8 @@ arrays the recording has (a hardware run has no body truth, no contacts):
     /<name>/body/transform     foxglove.FrameTransform    world -> <name>/base_link (the same)
     /<name>/links              foxglove.FrameTransforms   every revolute URDF joint, parent -> child
                                                           link, at the measured joint angles (robot
-                                                          given; q_cmd when nothing was measured)
+                                                          given; q_cmd when nothing was measured),
+                                                          at most LINKS_RATE_HZ
     /<name>/links/fixed        foxglove.FrameTransforms   the fixed URDF joints (foot frames), once
     /<name>/plan/pose          foxglove.PoseInFrame       the planned COG and attitude
     /<name>/plan/stance        hexapose.Stance            the plan's legs on the ground (a walk)
@@ -37,14 +38,13 @@ frame prefix `<name>/`.
 
 from __future__ import annotations
 
-import heapq
 import json
 import math
 import pathlib
 import sys
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Iterator
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -55,13 +55,17 @@ from .recording import Recording
 if TYPE_CHECKING:
     from .robot import Robot
 
-__all__ = ["write_mcap", "write_run_mcap", "MCAP_FILE", "WORLD_FRAME", "SCHEMAS",
-           "log_time_ns", "link_transforms"]
+__all__ = ["write_mcap", "write_run_mcap", "MCAP_FILE", "WORLD_FRAME", "SCHEMAS", "LINKS_RATE_HZ",
+           "log_time_ns", "links_samples"]
 
 MCAP_FILE = "log.mcap"
 """The file's name in a run folder."""
 WORLD_FRAME = "world"
 """Foxglove's frame of W (z up)."""
+LINKS_RATE_HZ = 100.0
+"""Hz: the link transforms are logged at most this often (every sample of a slower run). They
+are 18 transforms an instant, most of the file at 1 kHz, and a 3D view draws at most 60 frames a
+second; every other channel has every sample."""
 _CONTACT_SPHERE_M = 0.02
 """m, the contact spheres' diameter when no robot is given (else the foot's diameter)."""
 _CONTACT_COLOUR = {"r": 0.95, "g": 0.45, "b": 0.1, "a": 0.9}
@@ -173,6 +177,9 @@ SCHEMAS: dict[str, dict[str, Any]] = {
 
 
 # --- message pieces ------------------------------------------------------------------------
+# The per-sample messages (thousands per channel) are formatted from templates rather than built
+# as dicts for json.dumps: five times faster, and the same text (`%r` of a float is json's
+# float repr). Every number they format is checked finite first: JSON has no NaN.
 
 
 def log_time_ns(times: np.ndarray) -> np.ndarray:
@@ -189,31 +196,39 @@ def _stamp(ns: int) -> dict[str, int]:
     return {"sec": int(ns // 1_000_000_000), "nsec": int(ns % 1_000_000_000)}
 
 
+def _stamp_texts(ns: np.ndarray) -> list[str]:
+    return ['{"sec":%d,"nsec":%d}' % (t // 1_000_000_000, t % 1_000_000_000) for t in ns.tolist()]
+
+
 def _vec(v: np.ndarray) -> dict[str, float] | None:
     if not np.isfinite(v).all():
         return None
     return {"x": float(v[0]), "y": float(v[1]), "z": float(v[2])}
 
 
-def _quat_wxyz(R: np.ndarray) -> np.ndarray:
-    q = np.empty(4)
-    # MuJoCo's conversion (the simulator's own), so the file agrees with the simulation
+_VEC_TEXT = '{"x":%r,"y":%r,"z":%r}'
+_QUAT_TEXT = '{"x":%r,"y":%r,"z":%r,"w":%r}'
+
+
+def _quats_xyzw(R: np.ndarray) -> np.ndarray:
+    """(K, 4) the rotations (K, 3, 3) as unit quaternions, Foxglove's order (x, y, z, w)."""
     import mujoco
 
-    mujoco.mju_mat2Quat(q, np.ascontiguousarray(R, dtype=float).reshape(9))
-    return q
-
-
-def _quat(q_wxyz: np.ndarray) -> dict[str, float]:
-    return {"x": float(q_wxyz[1]), "y": float(q_wxyz[2]), "z": float(q_wxyz[3]), "w": float(q_wxyz[0])}
-
-
-def _pose(p: np.ndarray, R: np.ndarray) -> dict[str, Any]:
-    return {"position": _vec(p), "orientation": _quat(_quat_wxyz(R))}
+    out = np.empty((len(R), 4))
+    q = np.empty(4)
+    # MuJoCo's conversion (the simulator's own), so the file agrees with the simulation
+    for k, R_k in enumerate(np.ascontiguousarray(R, dtype=float).reshape(-1, 9)):
+        mujoco.mju_mat2Quat(q, R_k)
+        out[k] = q[1], q[2], q[3], q[0]
+    return out
 
 
 def _number(x: float) -> float | None:
     return float(x) if math.isfinite(x) else None
+
+
+def _json_string(text: str) -> str:
+    return json.dumps(text)
 
 
 @dataclass(frozen=True)
@@ -243,36 +258,68 @@ def _urdf_joints(urdf: str) -> list[_UrdfJoint]:
         if el.get("type") != "fixed":
             axis_el = el.find("axis")
             axis = np.array([float(v) for v in (axis_el.get("xyz") if axis_el is not None else "1 0 0").split()])
+            axis = axis / np.linalg.norm(axis)
         joints.append(_UrdfJoint(el.get("name"), el.find("parent").get("link"), el.find("child").get("link"),
                                  xyz, q_origin, axis))  # type: ignore[arg-type]
     return joints
 
 
-def link_transforms(robot: "Robot", q: np.ndarray | None, prefix: str = "") -> list[dict[str, Any]]:
-    """The joints of `robot`'s URDF export as parent -> child link transforms: the revolute ones
-    at joint angles `q` (n_legs, 3) rad, or with `q` None the fixed ones (the same at every
-    instant); what a URDF reader (ROS's robot_state_publisher, say) makes of the joint angles.
-    Frames are `prefix` + the link name. Without timestamps (the caller adds them)."""
+def _joint_rotations(joint: _UrdfJoint, angles: np.ndarray) -> np.ndarray:
+    """(K, 4) x, y, z, w: the child link's orientation in the parent's, the joint's origin
+    rotation then its turn by `angles` (K,) rad about its axis (URDF's definition)."""
     import mujoco
 
+    # q_origin * q is linear in q: the matrix's columns are q_origin times the unit quaternions
+    left = np.empty((4, 4))
+    column = np.empty(4)
+    for i, unit in enumerate(np.eye(4)):
+        mujoco.mju_mulQuat(column, joint.q_origin_wxyz, unit)
+        left[:, i] = column
+    turn = np.column_stack([np.cos(0.5 * angles), np.outer(np.sin(0.5 * angles), joint.axis)])
+    wxyz = turn @ left.T
+    return wxyz[:, [1, 2, 3, 0]]
+
+
+def links_samples(times: np.ndarray, rate: float = LINKS_RATE_HZ) -> np.ndarray:
+    """The sample numbers whose link transforms are logged: the first, then each one at least
+    1 / `rate` s after the last one kept, and the last sample."""
+    t = np.asarray(times, dtype=float)
+    if t.size == 0:
+        return np.zeros(0, dtype=int)
+    period = 1.0 / rate - 1e-9  # a 1 kHz clock's 10th sample is 10 ms on, give or take rounding
+    keep = [0]
+    for k in range(1, len(t)):
+        if t[k] - t[keep[-1]] >= period:
+            keep.append(k)
+    if keep[-1] != len(t) - 1:
+        keep.append(len(t) - 1)
+    return np.asarray(keep, dtype=int)
+
+
+def _link_transform_texts(robot: "Robot", q: np.ndarray | None, prefix: str,
+                          stamps: list[str]) -> list[str]:
+    """Per instant, the `foxglove.FrameTransforms` text of `robot`'s URDF joints, parent ->
+    child link: the revolute ones at joint angles `q` (K, n_legs, 3) rad, or with `q` None
+    the fixed ones (one instant per stamp): what a URDF reader (ROS's robot_state_publisher,
+    say) makes of the joint angles. Frames are `prefix` + the link name."""
     from .export.urdf import robot_to_urdf, urdf_joint_names
 
-    angles = {} if q is None else dict(zip(urdf_joint_names(robot.spec), np.asarray(q, dtype=float).reshape(-1)))
-    out = []
-    rotation = np.empty(4)
-    turn = np.empty(4)
+    column = {name: i for i, name in enumerate(urdf_joint_names(robot.spec))}
+    flat = None if q is None else np.asarray(q, dtype=float).reshape(len(q), -1)
+    per_joint = []
     for j in _cached_urdf_joints(robot, robot_to_urdf):
         if (j.axis is None) != (q is None):
             continue
-        if j.axis is None:
-            rotation[:] = j.q_origin_wxyz
+        head = ('{"timestamp":%s,"parent_frame_id":' + _json_string(prefix + j.parent).replace("%", "%%")
+                + ',"child_frame_id":' + _json_string(prefix + j.child).replace("%", "%%")
+                + ',"translation":' + (_VEC_TEXT % j.xyz).replace("%", "%%") + ',"rotation":')
+        if flat is None:
+            wxyz = j.q_origin_wxyz
+            rotations = [(float(wxyz[1]), float(wxyz[2]), float(wxyz[3]), float(wxyz[0]))] * len(stamps)
         else:
-            mujoco.mju_axisAngle2Quat(turn, j.axis, angles[j.name])
-            mujoco.mju_mulQuat(rotation, j.q_origin_wxyz, turn)
-        out.append({"parent_frame_id": prefix + j.parent, "child_frame_id": prefix + j.child,
-                    "translation": {"x": j.xyz[0], "y": j.xyz[1], "z": j.xyz[2]},
-                    "rotation": _quat(rotation)})
-    return out
+            rotations = [tuple(r) for r in _joint_rotations(j, flat[:, column[j.name]]).tolist()]
+        per_joint.append([head % st + _QUAT_TEXT % r + "}" for st, r in zip(stamps, rotations)])
+    return ['{"transforms":[' + ",".join(parts) + "]}" for parts in zip(*per_joint)]
 
 
 _URDF_CACHE: dict[int, tuple[Any, list[_UrdfJoint]]] = {}
@@ -289,20 +336,19 @@ def _cached_urdf_joints(robot: "Robot", to_urdf: Any) -> list[_UrdfJoint]:
 
 # --- channels ------------------------------------------------------------------------------
 
-_Message = tuple[int, int, bytes]
-"""(log time ns, channel index, JSON bytes)"""
 
-
-def _dumps(message: dict[str, Any]) -> bytes:
-    return json.dumps(message, separators=(",", ":"), allow_nan=False).encode("utf-8")
+def _dumps(message: dict[str, Any]) -> str:
+    return json.dumps(message, separators=(",", ":"), allow_nan=False)
 
 
 @dataclass
 class _Channel:
     topic: str
     schema: str
-    messages: Iterator[tuple[int, dict[str, Any]]]
-    """(log time ns, message) in time order."""
+    log_times: np.ndarray
+    """(n,) int64 ns, increasing."""
+    messages: list[str]
+    """n JSON texts."""
 
 
 def _leg_names(rec: Recording, robot: "Robot | None") -> list[str]:
@@ -328,69 +374,82 @@ def _joint_names(rec: Recording, robot: "Robot | None") -> list[str]:
     return [f"{leg}_{j}" for leg in _leg_names(rec, None) for j in ("coxa", "femur", "tibia")]
 
 
+_SAMPLED = ("plan_euler", "euler", "plan_positions", "plan_stance", "q_cmd", "qd_cmd", "p_WB", "R_WB",
+            "euler_true", "q_meas", "torques")
+"""The recording's arrays with one row per sample."""
+
+
 def _channels(name: str, rec: Recording, robot: "Robot | None") -> list[_Channel]:
     """The channels of one recording (module doc), only those whose arrays it has."""
     ns = log_time_ns(rec.times)
     K = len(ns)
-    for field in ("plan_euler", "euler", "plan_positions", "plan_stance", "q_cmd", "qd_cmd", "p_WB", "R_WB",
-                  "euler_true", "q_meas", "torques"):
+    for field in _SAMPLED:
         value = getattr(rec, field)
-        if value is not None and len(value) != K:
+        if value is None:
+            continue
+        if len(value) != K:
             raise HexaposeError(f"recording {name!r}: {field} has {len(value)} samples, times {K}")
+        if value.dtype != bool and not np.isfinite(value).all():
+            raise HexaposeError(f"recording {name!r}: {field} has values that are not finite (NaN or "
+                                "infinite), which JSON cannot carry")
     frame = f"{name}/"
+    stamps = _stamp_texts(ns)
     out: list[_Channel] = []
 
-    def per_sample(make):
-        return ((int(ns[k]), make(k)) for k in range(K))
+    def add(topic: str, schema: str, texts: list[str]) -> None:
+        out.append(_Channel(f"/{name}/{topic}", schema, ns, texts))
+
+    def pose_texts(p: np.ndarray, quats: np.ndarray) -> list[str]:
+        template = ('{"timestamp":%s,"frame_id":' + _json_string(WORLD_FRAME) + ',"pose":{"position":'
+                    + _VEC_TEXT + ',"orientation":' + _QUAT_TEXT + "}}")
+        return [template % (st, *pk, *qk) for st, pk, qk in zip(stamps, p.tolist(), quats.tolist())]
 
     if rec.p_WB is not None and rec.R_WB is not None:
-        p, R = rec.p_WB, rec.R_WB
-        out.append(_Channel(f"/{name}/body/pose", "foxglove.PoseInFrame", per_sample(
-            lambda k: {"timestamp": _stamp(ns[k]), "frame_id": WORLD_FRAME, "pose": _pose(p[k], R[k])})))
-        out.append(_Channel(f"/{name}/body/transform", "foxglove.FrameTransform", per_sample(
-            lambda k: {"timestamp": _stamp(ns[k]), "parent_frame_id": WORLD_FRAME,
-                       "child_frame_id": frame + "base_link", "translation": _vec(p[k]),
-                       "rotation": _quat(_quat_wxyz(R[k]))})))
+        quats = _quats_xyzw(rec.R_WB)
+        add("body/pose", "foxglove.PoseInFrame", pose_texts(rec.p_WB, quats))
+        template = ('{"timestamp":%s,"parent_frame_id":' + _json_string(WORLD_FRAME).replace("%", "%%")
+                    + ',"child_frame_id":' + _json_string(frame + "base_link").replace("%", "%%")
+                    + ',"translation":' + _VEC_TEXT + ',"rotation":' + _QUAT_TEXT + "}")
+        add("body/transform", "foxglove.FrameTransform",
+            [template % (st, *pk, *qk) for st, pk, qk in zip(stamps, rec.p_WB.tolist(), quats.tolist())])
     q_links = rec.q_meas if rec.q_meas is not None else rec.q_cmd
-    if robot is not None and q_links is not None and robot.n_legs == q_links.shape[1]:
-        def links(k):
-            stamp = _stamp(ns[k])
-            return {"transforms": [{"timestamp": stamp, **t} for t in link_transforms(robot, q_links[k], frame)]}
-        out.append(_Channel(f"/{name}/links", "foxglove.FrameTransforms", per_sample(links)))
+    if robot is not None and q_links is not None and robot.n_legs == q_links.shape[1] and K:
+        thin = links_samples(rec.times)
+        out.append(_Channel(f"/{name}/links", "foxglove.FrameTransforms", ns[thin],
+                            _link_transform_texts(robot, q_links[thin], frame, [stamps[k] for k in thin])))
         # the fixed joints (foot centre and tip frames) once, at the first instant: Foxglove
         # keeps a transform until a newer one comes, and fetches the last one when seeking
-        fixed = [{"timestamp": _stamp(ns[0]), **t} for t in link_transforms(robot, None, frame)]
-        if fixed and K:
-            out.append(_Channel(f"/{name}/links/fixed", "foxglove.FrameTransforms",
-                                iter([(int(ns[0]), {"transforms": fixed})])))
+        fixed = _link_transform_texts(robot, None, frame, stamps[:1])
+        if fixed and fixed[0] != '{"transforms":[]}':
+            out.append(_Channel(f"/{name}/links/fixed", "foxglove.FrameTransforms", ns[:1], fixed))
     if rec.plan_positions is not None:
-        plan_R = [_core.euler_to_matrix(np.asarray(e, dtype=float), "paper") for e in rec.plan_euler]
-        out.append(_Channel(f"/{name}/plan/pose", "foxglove.PoseInFrame", per_sample(
-            lambda k: {"timestamp": _stamp(ns[k]), "frame_id": WORLD_FRAME,
-                       "pose": _pose(rec.plan_positions[k], plan_R[k])})))
+        plan_R = np.array([_core.euler_to_matrix(np.asarray(e, dtype=float), "paper") for e in rec.plan_euler])
+        add("plan/pose", "foxglove.PoseInFrame", pose_texts(rec.plan_positions, _quats_xyzw(plan_R)))
     if rec.plan_stance is not None:
-        legs = _leg_names(rec, robot)
-        out.append(_Channel(f"/{name}/plan/stance", "hexapose.Stance", per_sample(
-            lambda k: {"timestamp": _stamp(ns[k]), "name": legs,
-                       "in_stance": [bool(v) for v in rec.plan_stance[k]]})))
+        legs = json.dumps(_leg_names(rec, robot), separators=(",", ":")).replace("%", "%%")
+        template = '{"timestamp":%s,"name":' + legs + ',"in_stance":%s}'
+        add("plan/stance", "hexapose.Stance",
+            [template % (st, json.dumps([bool(v) for v in row], separators=(",", ":")))
+             for st, row in zip(stamps, rec.plan_stance.tolist())])
+    template = '{"timestamp":%s,"heading":%r,"roll":%r,"pitch":%r}'
     for which, euler in (("measured", rec.euler), ("plan", rec.plan_euler), ("true", rec.euler_true)):
         if euler is not None:
-            out.append(_Channel(f"/{name}/attitude/{which}", "hexapose.Attitude", per_sample(
-                lambda k, e=euler: {"timestamp": _stamp(ns[k]), "heading": float(e[k, 0]),
-                                    "roll": float(e[k, 1]), "pitch": float(e[k, 2])})))
-    joints = _joint_names(rec, robot)
+            add(f"attitude/{which}", "hexapose.Attitude",
+                [template % (st, *e) for st, e in zip(stamps, np.asarray(euler, dtype=float).tolist())])
+    joints = json.dumps(_joint_names(rec, robot), separators=(",", ":")).replace("%", "%%")
+    template = '{"timestamp":%s,"name":' + joints + ',"position":%s,"velocity":%s,"effort":%s}'
 
-    def flat(a, k):
-        return [] if a is None else [float(v) for v in a[k].reshape(-1)]
+    def lists(a: np.ndarray | None) -> list[str]:
+        if a is None:
+            return ["[]"] * K
+        return ["[" + ",".join(map(repr, row)) + "]" for row in np.asarray(a, dtype=float).reshape(K, -1).tolist()]
 
     if rec.q_cmd is not None:
-        out.append(_Channel(f"/{name}/joints/command", "hexapose.JointState", per_sample(
-            lambda k: {"timestamp": _stamp(ns[k]), "name": joints, "position": flat(rec.q_cmd, k),
-                       "velocity": flat(rec.qd_cmd, k), "effort": []})))
+        add("joints/command", "hexapose.JointState",
+            [template % parts for parts in zip(stamps, lists(rec.q_cmd), lists(rec.qd_cmd), lists(None))])
     if rec.q_meas is not None or rec.torques is not None:
-        out.append(_Channel(f"/{name}/joints/measured", "hexapose.JointState", per_sample(
-            lambda k: {"timestamp": _stamp(ns[k]), "name": joints, "position": flat(rec.q_meas, k),
-                       "velocity": [], "effort": flat(rec.torques, k)})))
+        add("joints/measured", "hexapose.JointState",
+            [template % parts for parts in zip(stamps, lists(rec.q_meas), lists(None), lists(rec.torques))])
     out += _contact_channels(name, rec, robot, ns)
     return out
 
@@ -419,8 +478,9 @@ def _contact_channels(name: str, rec: Recording, robot: "Robot | None", ns: np.n
         msg.update({k: encode[k](v[m]) for k, v in present.items()})
         return msg
 
-    out = [_Channel(f"/{name}/contacts", "hexapose.FootContacts",
-                    ((int(ns[index[m]]), contacts(m)) for m in range(len(index))))]
+    times = ns[index]
+    out = [_Channel(f"/{name}/contacts", "hexapose.FootContacts", times,
+                    [_dumps(contacts(m)) for m in range(len(index))])]
     if rec.p_WA is not None:
         size = 2.0 * robot.foot_radius if robot is not None and robot.foot_radius > 0 else _CONTACT_SPHERE_M
         p_WA, loaded = rec.p_WA, rec.in_contact
@@ -434,8 +494,8 @@ def _contact_channels(name: str, rec: Recording, robot: "Robot | None", ns: np.n
             return {"deletions": [], "entities": [{"timestamp": stamp, "frame_id": WORLD_FRAME,
                                                    "id": f"{name}/contacts", "lifetime": {"sec": 0, "nsec": 0},
                                                    "frame_locked": False, "spheres": balls}]}
-        out.append(_Channel(f"/{name}/contacts/points", "foxglove.SceneUpdate",
-                            ((int(ns[index[m]]), spheres(m)) for m in range(len(index)))))
+        out.append(_Channel(f"/{name}/contacts/points", "foxglove.SceneUpdate", times,
+                            [_dumps(spheres(m)) for m in range(len(index))]))
     return out
 
 
@@ -459,46 +519,54 @@ def write_mcap(path: str | pathlib.Path, recordings: dict[str, Recording],
         if not name or any(c in name for c in "/ \t\n"):
             raise HexaposeError(f"recording name {name!r} cannot start a topic (no '/', no spaces)")
         channels += _channels(name, rec, robot)
-    with path.open("wb") as stream:
-        writer = Writer(stream, compression=CompressionType.ZSTD)
-        writer.start(profile="", library="hexapose")
-        schema_ids = {}
-        for schema in sorted({c.schema for c in channels}):
-            schema_ids[schema] = writer.register_schema(name=schema, encoding="jsonschema",
-                                                        data=json.dumps(SCHEMAS[schema]).encode("utf-8"))
-        channel_ids = [writer.register_channel(topic=c.topic, message_encoding="json",
-                                               schema_id=schema_ids[c.schema]) for c in channels]
-
-        def stream_of(i: int, channel: _Channel) -> Iterator[_Message]:
-            for t, message in channel.messages:
-                yield t, i, _dumps(message)
-
-        # one merged stream in log-time order, so a chunk holds one stretch of time
-        sequence = [0] * len(channels)
-        for t, i, data in heapq.merge(*(stream_of(i, c) for i, c in enumerate(channels)),
-                                      key=lambda m: (m[0], m[1])):
-            writer.add_message(channel_id=channel_ids[i], log_time=t, publish_time=t, data=data,
-                               sequence=sequence[i])
-            sequence[i] += 1
-        first = next(iter(recordings.values()))
-        writer.add_metadata("hexapose", {
-            "kind": first.kind,
-            "recordings": ",".join(recordings),
-            "corrections": ",".join(r.correction for r in recordings.values()),
-            "robot": robot.name if robot is not None else "",
-            "time_origin": "log time 0 ns = 0 s of the recording (the end of settling)",
-            "attitude_convention": "paper (heading, roll, pitch), rad",
-            "frames": "world (z up); <recording>/<URDF link>",
-        })
-        if robot is not None:
-            from .export.urdf import robot_to_urdf
-
-            writer.add_attachment(create_time=0, log_time=0, name="robot.urdf", media_type="application/xml",
-                                  data=robot_to_urdf(robot.spec).encode("utf-8"))
-            writer.add_attachment(create_time=0, log_time=0, name="robot.toml", media_type="application/toml",
-                                  data=robot.spec.text.encode("utf-8"))
-        writer.finish()
+    try:
+        with path.open("wb") as stream:
+            _write(Writer(stream, compression=CompressionType.ZSTD), recordings, channels, robot)
+    except BaseException:
+        path.unlink(missing_ok=True)  # no half-written file that a reader would choke on
+        raise
     return path
+
+
+def _write(writer: Any, recordings: dict[str, Recording], channels: list[_Channel],
+           robot: "Robot | None") -> None:
+    """The file's records: header, schemas, channels, every message in log-time order, the
+    metadata, the attachments, the summary."""
+    writer.start(profile="", library="hexapose")
+    schema_ids = {}
+    for schema in sorted({c.schema for c in channels}):
+        schema_ids[schema] = writer.register_schema(name=schema, encoding="jsonschema",
+                                                    data=json.dumps(SCHEMAS[schema]).encode("utf-8"))
+    channel_ids = [writer.register_channel(topic=c.topic, message_encoding="json",
+                                           schema_id=schema_ids[c.schema]) for c in channels]
+
+    # every message in log-time order (channels in order at one instant), so a chunk holds one
+    # stretch of time
+    times = np.concatenate([c.log_times for c in channels])
+    owner = np.concatenate([np.full(len(c.log_times), i) for i, c in enumerate(channels)])
+    number = np.concatenate([np.arange(len(c.log_times)) for c in channels])
+    order = np.lexsort((owner, times))
+    for t, i, n in zip(times[order].tolist(), owner[order].tolist(), number[order].tolist()):
+        writer.add_message(channel_id=channel_ids[i], log_time=t, publish_time=t,
+                           data=channels[i].messages[n].encode("utf-8"), sequence=n)
+    first = next(iter(recordings.values()))
+    writer.add_metadata("hexapose", {
+        "kind": first.kind,
+        "recordings": ",".join(recordings),
+        "corrections": ",".join(r.correction for r in recordings.values()),
+        "robot": robot.name if robot is not None else "",
+        "time_origin": "log time 0 ns = 0 s of the recording (the end of settling)",
+        "attitude_convention": "paper (heading, roll, pitch), rad",
+        "frames": "world (z up); <recording>/<URDF link>",
+    })
+    if robot is not None:
+        from .export.urdf import robot_to_urdf
+
+        writer.add_attachment(create_time=0, log_time=0, name="robot.urdf", media_type="application/xml",
+                              data=robot_to_urdf(robot.spec).encode("utf-8"))
+        writer.add_attachment(create_time=0, log_time=0, name="robot.toml", media_type="application/toml",
+                              data=robot.spec.text.encode("utf-8"))
+    writer.finish()
 
 
 def write_run_mcap(out: str | pathlib.Path, recordings: dict[str, Recording],
