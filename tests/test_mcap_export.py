@@ -218,19 +218,28 @@ def test_joint_states_carry_the_recordings_angles_velocities_and_torques(experim
     np.testing.assert_array_equal([attitude["heading"], attitude["roll"], attitude["pitch"]], rec.euler[k])
 
 
-def test_contact_spheres_sit_at_the_loaded_feet_and_the_forces_are_the_recordings(experiment_run,
-                                                                                 experiment_file):
-    channels, _, _ = experiment_file
-    rec = experiment_run.logs["rolling"]
-    m = len(rec.contact_index) // 2
-    contacts = channels["/rolling/contacts"][2][m][2]
-    np.testing.assert_array_equal(contacts["normal_force"], rec.normal_force[m])
-    assert contacts["in_contact"] == rec.in_contact[m].tolist()
+def test_contact_spheres_sit_at_the_loaded_feet_and_the_forces_are_the_recordings(walk_recording, robot,
+                                                                                 tmp_path):
+    rec = walk_recording
+    channels, _, _ = read_mcap(write_mcap(tmp_path / "walk.mcap", {"rolling": rec}, robot))
+    airborne = ~np.isfinite(rec.p_WA).all(axis=2)
+    m = int(np.argmax(airborne.any(axis=1)))  # an instant with a foot in the air
+    assert airborne[m].any() and not airborne[m].all()
+    feet = channels["/rolling/contacts"][2][m][2]["feet"]
+    assert [f["name"] for f in feet] == list(robot.leg_names)
+    np.testing.assert_array_equal([f["normal_force"] for f in feet], rec.normal_force[m])
+    assert [f["in_contact"] for f in feet] == rec.in_contact[m].tolist()
+    for foot, point, up in zip(feet, rec.p_WA[m], airborne[m]):
+        if up:  # no contact point: absent, never made up
+            assert "point" not in foot and "slip_velocity" not in foot
+        else:
+            np.testing.assert_array_equal(vec(foot["point"]), point)
     (entity,) = channels["/rolling/contacts/points"][2][m][2]["entities"]
     centres = np.array([vec(s["pose"]["position"]) for s in entity["spheres"]])
-    loaded = rec.p_WA[m][rec.in_contact[m]]
+    loaded = rec.p_WA[m][rec.in_contact[m] & ~airborne[m]]
     assert len(loaded) >= 3
     np.testing.assert_array_equal(centres, loaded)
+    assert entity["spheres"][0]["size"]["x"] == 2 * robot.foot_radius
 
 
 def test_a_recording_without_the_optional_arrays_gives_no_channel_for_them(tmp_path, robot):

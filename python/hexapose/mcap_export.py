@@ -119,9 +119,6 @@ def _array(items: dict[str, Any], description: str) -> dict[str, Any]:
     return {"type": "array", "items": items, "description": description}
 
 
-_NULLABLE_NUMBER = {"type": ["number", "null"]}
-_NULLABLE_VECTOR3 = {"anyOf": [_VECTOR3, {"type": "null"}]}
-
 SCHEMAS: dict[str, dict[str, Any]] = {
     "foxglove.PoseInFrame": _obj({
         "timestamp": _TIME,
@@ -162,16 +159,18 @@ SCHEMAS: dict[str, dict[str, Any]] = {
     }, "hexapose.Stance", "The plan's stance legs"),
     "hexapose.FootContacts": _obj({
         "timestamp": _TIME,
-        "name": _array({"type": "string"}, "leg names"),
-        "in_contact": _array({"type": "boolean"}, "the foot touches the ground"),
-        "normal_force": _array(_NULLABLE_NUMBER, "N, >= 0"),
-        "tangential_force": _array(_VECTOR3, "N, world frame: the friction force on the foot"),
-        "point": _array(_NULLABLE_VECTOR3, "m, world frame: the contact point (null off the ground)"),
-        "slip_velocity": _array(_NULLABLE_VECTOR3,
-                                "m/s, world frame: the foot's material point at the contact point "
-                                "(0 for pure rolling; null off the ground)"),
-    }, "hexapose.FootContacts", "Each foot's contact with the ground",
-        optional=("in_contact", "normal_force", "tangential_force", "point", "slip_velocity")),
+        "feet": _array(_obj({
+            "name": {"type": "string", "description": "the leg's name"},
+            "in_contact": {"type": "boolean", "description": "the foot touches the ground"},
+            "normal_force": _num("N, >= 0"),
+            "tangential_force": _VECTOR3 | {"description": "N, world frame: the friction force on the foot"},
+            "point": _VECTOR3 | {"description": "m, world frame: the contact point (absent off the ground)"},
+            "slip_velocity": _VECTOR3 | {"description": "m/s, world frame: the foot's material point at the "
+                                                        "contact point (0 for pure rolling; absent off the ground)"},
+        }, optional=("in_contact", "normal_force", "tangential_force", "point", "slip_velocity")),
+            "one per leg, in robot-file order; a value the run did not record, or that is undefined "
+            "(a point off the ground), is absent"),
+    }, "hexapose.FootContacts", "Each foot's contact with the ground"),
 }
 """Every schema the file may hold, by name."""
 
@@ -467,16 +466,19 @@ def _contact_channels(name: str, rec: Recording, robot: "Robot | None", ns: np.n
         if len(v) != len(index):
             raise HexaposeError(f"recording {name!r}: {k} has {len(v)} instants, contact_index {len(index)}")
     legs = _leg_names(rec, robot)
-    encode = {"in_contact": lambda row: [bool(v) for v in row],
-              "normal_force": lambda row: [_number(float(v)) for v in row],
-              "tangential_force": lambda row: [_vec(np.nan_to_num(v)) for v in row],
-              "point": lambda row: [_vec(v) for v in row],
-              "slip_velocity": lambda row: [_vec(v) for v in row]}
+    encode = {"in_contact": bool, "normal_force": lambda v: _number(float(v)), "tangential_force": _vec,
+              "point": _vec, "slip_velocity": _vec}
 
     def contacts(m):
-        msg = {"timestamp": _stamp(ns[index[m]]), "name": legs}
-        msg.update({k: encode[k](v[m]) for k, v in present.items()})
-        return msg
+        feet = []
+        for i, leg in enumerate(legs):
+            foot = {"name": leg}
+            for key, values in present.items():
+                value = encode[key](values[m, i])
+                if value is not None:
+                    foot[key] = value
+            feet.append(foot)
+        return {"timestamp": _stamp(ns[index[m]]), "feet": feet}
 
     times = ns[index]
     out = [_Channel(f"/{name}/contacts", "hexapose.FootContacts", times,
