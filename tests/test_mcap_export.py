@@ -118,6 +118,26 @@ def test_every_message_validates_against_the_schema_it_was_written_with(experime
                              "yaw": 0.0}, SCHEMAS["hexapose.Attitude"])
 
 
+def test_every_schema_field_has_a_plain_type_a_foxglove_json_schema_reader_takes():
+    """Foxglove turns a JSON schema into its message definitions field by field and refuses a
+    field without one plain type (a list of types, anyOf, null): the whole channel would fail."""
+    plain = {"boolean", "string", "number", "integer", "object", "array"}
+
+    def check(schema, where):
+        assert schema.get("type") == "object", where
+        for field, sub in schema["properties"].items():
+            assert sub.get("type") in plain, f"{where}.{field}"
+            if sub["type"] == "object":
+                check(sub, f"{where}.{field}")
+            elif sub["type"] == "array":
+                assert sub["items"].get("type") in plain - {"array"}, f"{where}.{field}[]"
+                if sub["items"]["type"] == "object":
+                    check(sub["items"], f"{where}.{field}[]")
+
+    for name, schema in SCHEMAS.items():
+        check(schema, name)
+
+
 def test_each_channel_has_one_message_per_sample_at_the_recordings_times(experiment_run, experiment_file):
     """(the link transforms at most LINKS_RATE_HZ, the contacts at the contact instants)"""
     channels, _, _ = experiment_file
