@@ -74,10 +74,10 @@ def simulate(job: tuple[dict[str, Any], str]) -> dict[str, Any]:
 
 
 def _row_values(block: dict[str, Any]) -> dict[str, float]:
-    slip = block["foot_slip"]
-    total = slip["slip_distance_total_m"]
-    worst_unloaded = max(v for v in block["load_lost_share_per_foot"].values() if v is not None)
-    swing = [v for v in block["swing_loaded_share_per_foot"].values() if v is not None]
+    slip, contacts = block["stance_slip"], block["contacts"]
+    total = contacts["slip_distance_total_m"]
+    worst_unloaded = max(v for v in contacts["unloaded_share_per_foot"].values() if v is not None)
+    swing = [v for v in contacts["swing_loaded_share_per_foot"].values() if v is not None]
     return {"heading": block["heading_drift_deg_per_m"],
             "lateral": 1e3 * block["lateral_drift_m_per_m"],
             "along": 1e3 * block["along_track_error_m_per_m"],

@@ -92,9 +92,9 @@ def test_standing_still_stays_put_with_every_correction(standing_run):
         assert m["end_offset_m"] < 1e-5, c
         assert m["position"]["max_relative_to_settled_start_m"] < 2e-5, c
         assert m["heading_drift_deg_per_m"] is None, c   # no distance walked
-        assert all(v == 0.0 for v in m["load_lost_share_per_foot"].values()), c
-        assert all(v is None for v in m["swing_loaded_share_per_foot"].values()), c
-        assert m["foot_slip"]["contact_travel_total_m"] < 2e-3, c
+        assert all(v == 0.0 for v in m["contacts"]["unloaded_share_per_foot"].values()), c
+        assert all(v is None for v in m["contacts"]["swing_loaded_share_per_foot"].values()), c
+        assert m["contacts"]["contact_travel_total_m"] < 2e-3, c
         assert not m["mujoco_warnings"], c
     assert standing_run.metrics["plan"]["min_stability_margin_m"] == STANDING_MARGIN_M
     assert standing_run.metrics["plan"]["distance_m"] == 0.0
@@ -105,7 +105,7 @@ def test_the_run_folder_holds_every_file(standing_run):
     for name in RUN_FILES:
         assert (out / name).is_file() and (out / name).stat().st_size > 0, name
     metrics = json.loads((out / "metrics.json").read_text())
-    assert metrics["corrections"]["rolling"]["foot_slip"]["contact_travel_m"].keys() == set(Robot.default().leg_names)
+    assert metrics["corrections"]["rolling"]["contacts"]["contact_travel_m"].keys() == set(Robot.default().leg_names)
     header = (out / "timeseries.csv").read_text().splitlines()[0].split(",")
     assert header == timeseries_columns(Robot.default(), list(metrics["corrections"]))
     rows = np.loadtxt(out / "timeseries.csv", delimiter=",", skiprows=1)
@@ -320,7 +320,7 @@ def test_a_short_tripod_walk_moves_forward_about_the_planned_distance(tmp_path):
         assert result.metrics["corrections"][c]["min_body_height_m"] > 0.2, c
         # the swing lifts the feet off at once and lands them in its last 5 %: a swinging
         # foot carries load in few samples (the former swing profile: about 11 %)
-        swing_loaded = [v for v in result.metrics["corrections"][c]["swing_loaded_share_per_foot"].values()
+        swing_loaded = [v for v in result.metrics["corrections"][c]["contacts"]["swing_loaded_share_per_foot"].values()
                         if v is not None]
         assert np.mean(swing_loaded) < 0.06, (c, swing_loaded)
 

@@ -2,8 +2,11 @@
 defines every number): attitude and position errors against the plan, reductions of one
 correction's errors against another's, the feet's contact and slip statistics, the servos'
 torques and saturation, the settling. The experiment (`experiment.metrics`), the walk
-(`walking.metrics`) and the hardware run (`hardware.run`) all call these; their own metrics
-(the floor reference, the drift) stay in their modules.
+(`walking.metrics`), the hardware run (`hardware.run`) and the drive (`drive.record`) all call
+these; their own metrics (the floor reference, the drift and stance-end slip) stay in their
+modules. The contact statistics have one definition for every kind of run
+(`CONTACT_DEFINITIONS`): over the motion, for the feet in stance (the plan's or the
+controller's; every foot in a body move).
 
 Attitude is in the paper's convention, (heading, roll, pitch), from the IMU reading.
 error(t) = measured(t) - plan(t), wrapped to (-180, 180] deg, over the motion (0 <= t <=
@@ -27,10 +30,10 @@ import numpy as np
 
 from .recording import Recording
 from .robot import JOINTS, Robot
-from .sim.playback import CONTACT_PERIOD_S
 
-__all__ = ["AXES", "FINAL_WINDOW_S", "UNLOADED_N", "attitude_block", "attitude_errors", "contact_block",
-           "final_mask", "position_block", "reduction", "settle_block", "stats_deg", "torque_block", "wrap"]
+__all__ = ["AXES", "CONTACT_DEFINITIONS", "FINAL_WINDOW_S", "UNLOADED_N", "attitude_block", "attitude_errors",
+           "contact_block", "contact_period", "contact_travel", "slip_steps", "stance_at_contacts",
+           "final_mask", "joint_tracking_block", "position_block", "reduction", "settle_block", "stats_deg", "torque_block", "wrap"]
 
 AXES = ("heading", "roll", "pitch")
 FINAL_WINDOW_S = 0.2
@@ -94,52 +97,138 @@ def position_block(log: Recording, relative: bool) -> dict[str, Any]:
             "final_m": float(np.linalg.norm(final)), "final_xyz_m": [float(v) for v in final]}
 
 
+def contact_period(log: Recording) -> float:
+    """s between the recording's contact samples (their median spacing; 0 for fewer than
+    two)."""
+    t = log.times[log.contact_index]
+    return float(np.median(np.diff(t))) if t.size >= 2 else 0.0
+
+
+def stance_at_contacts(log: Recording) -> np.ndarray:
+    """(M, n_legs) bool: the feet the plan (or the controller) has on the ground at each
+    contact sample; every foot, for a run without a stance plan (a body move)."""
+    if log.plan_stance is not None:
+        return np.asarray(log.plan_stance, dtype=bool)[log.contact_index]
+    return np.ones(log.normal_force.shape, dtype=bool)
+
+
+def contact_travel(p_WA: np.ndarray, stance: np.ndarray) -> np.ndarray:
+    """(n_legs,) m: path length on the ground of each foot's contact point between
+    consecutive contact samples at both of which the foot is in stance and touches the ground
+    (p_WA finite). p_WA: (M, n_legs, 3) m; stance: (M, n_legs) bool."""
+    p = np.asarray(p_WA, dtype=np.float64)
+    if len(p) < 2:
+        return np.zeros(p.shape[1])
+    step = np.linalg.norm(np.diff(p[:, :, :2], axis=0), axis=2)     # (M-1, n), NaN off ground
+    both = stance[1:] & stance[:-1] & np.isfinite(step)
+    return np.where(both, step, 0.0).sum(axis=0)
+
+
+def slip_steps(log: Recording) -> np.ndarray:
+    """(M, n_legs) m: how far each foot slid over each contact sample, the ground speed of
+    its material point at its contact point times the sample spacing, where the foot is in
+    planned stance and touches the ground (0 elsewhere)."""
+    speed = np.linalg.norm(log.slip_velocity_W, axis=2)           # NaN off the ground
+    counted = stance_at_contacts(log) & np.isfinite(speed)
+    return np.where(counted, speed, 0.0) * contact_period(log)
+
+
 def contact_block(log: Recording, leg_names: tuple[str, ...]) -> dict[str, Any]:
-    # every contact metric is over the motion (0 <= t <= duration)
-    sel = log.contact_index < log.n_motion
-    fn = log.normal_force[sel]
-    ft = log.tangential_force_W[sel]
-    p = log.p_WA[sel]
-    slip = log.slip_velocity_W[sel]
-    t = log.times[log.contact_index[sel]]
-    unloaded = fn < UNLOADED_N
+    """The feet's contact and slip statistics (`CONTACT_DEFINITIONS`), over the motion; the
+    hold's slip speed apart."""
+    motion = log.contact_index < log.n_motion
+    stance_all = stance_at_contacts(log)
+    stance = stance_all[motion]
+    fn = log.normal_force[motion]
+    ft = log.tangential_force_W[motion]
+    p = log.p_WA[motion]
+    n = len(leg_names)
     ft_abs = np.linalg.norm(ft, axis=2)                 # (M, n) N
     ft_sum = ft_abs.sum(axis=1)                          # (M,) sum over feet of |f_t|
     ft_net = np.linalg.norm(ft.sum(axis=1), axis=1)      # (M,) |sum over feet of f_t|
-    steps = np.linalg.norm(np.diff(p[:, :, :2], axis=0), axis=2)  # (M-1, n) m, on the ground
-    travel = np.nansum(steps, axis=0)
-    dt = np.diff(t, append=t[-1] + CONTACT_PERIOD_S) if t.size else t
-    slip_speed = np.linalg.norm(slip, axis=2)            # NaN off the ground
-    slip_distance = np.nansum(slip_speed * dt[:, None], axis=0)
+    travel = contact_travel(p, stance)
+    slip = slip_steps(log)
+    slip_distance = slip[motion].sum(axis=0)
+    speed = np.linalg.norm(log.slip_velocity_W, axis=2)
+    speed_motion = np.where(stance, speed[motion], np.nan)
+    hold = ~motion
+    speed_hold = np.where(stance_all[hold], speed[hold], np.nan)
+    unloaded = (fn < UNLOADED_N) & stance                # a planned-stance foot without load
+    loaded_swing = (fn >= UNLOADED_N) & ~stance
     displacement = []
-    for leg in range(len(leg_names)):
-        ok = np.all(np.isfinite(p[:, leg]), axis=1)
-        if ok.sum() >= 2:
-            first, last = p[ok, leg][0], p[ok, leg][-1]
-            displacement.append(float(np.linalg.norm((last - first)[:2])))
-        else:
-            displacement.append(None)
-    per_leg = lambda values: {name: (None if v is None else float(v))  # noqa: E731
-                              for name, v in zip(leg_names, values)}
+    for leg in range(n):
+        # net displacement of the contact point over each stance phase, summed over them
+        total, found = 0.0, False
+        edges = np.diff(np.r_[0, stance[:, leg].astype(np.int8), 0])
+        for a, b in zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1)):
+            seg = p[a:b, leg]
+            seg = seg[np.all(np.isfinite(seg), axis=1)]
+            if len(seg) >= 2:
+                total += float(np.linalg.norm((seg[-1] - seg[0])[:2]))
+                found = True
+        displacement.append(total if found else None)
+
+    def per_leg(values) -> dict[str, float | None]:
+        return {name: (None if v is None or not np.isfinite(v) else float(v))
+                for name, v in zip(leg_names, values)}
+
+    def share(mask: np.ndarray, of: np.ndarray) -> list[float | None]:
+        counts = of.sum(axis=0)
+        return [float(m / c) if c else None for m, c in zip(mask.sum(axis=0), counts)]
+
+    def nan_stat(f, x: np.ndarray) -> float | None:
+        return float(f(x)) if np.isfinite(x).any() else None
+
+    fn_stance = np.where(stance, fn, np.nan)
+    with np.errstate(all="ignore"):
+        min_fn = [np.nanmin(fn_stance[:, i]) if stance[:, i].any() else None for i in range(n)]
+        mean_fn = [np.nanmean(fn_stance[:, i]) if stance[:, i].any() else None for i in range(n)]
     return {
-        "samples": int(sel.sum()),
-        "sample_period_s": CONTACT_PERIOD_S,
-        "min_normal_force_N": per_leg(fn.min(axis=0)),
-        "min_normal_force_any_N": float(fn.min()),
-        "mean_normal_force_N": per_leg(fn.mean(axis=0)),
+        "samples": int(motion.sum()),
+        "sample_period_s": contact_period(log),
+        "min_normal_force_N": per_leg(min_fn),
+        "min_normal_force_any_N": nan_stat(np.nanmin, fn_stance),
+        "mean_normal_force_N": per_leg(mean_fn),
         "unloaded_threshold_N": UNLOADED_N,
-        "unloaded_share_any": float(np.mean(unloaded.any(axis=1))),
-        "unloaded_share_per_foot": per_leg(unloaded.mean(axis=0)),
-        "tangential_sum_mean_N": float(ft_sum.mean()),
-        "tangential_sum_max_N": float(ft_sum.max()),
-        "tangential_net_mean_N": float(ft_net.mean()),
-        "tangential_internal_mean_N": float(np.mean(ft_sum - ft_net)),
-        "tangential_mean_per_foot_N": per_leg(ft_abs.mean(axis=0)),
+        "unloaded_share_any": float(np.mean(unloaded.any(axis=1))) if len(fn) else None,
+        "unloaded_share_per_foot": dict(zip(leg_names, share(unloaded, stance))),
+        "swing_loaded_share_per_foot": dict(zip(leg_names, share(loaded_swing, ~stance))),
+        "tangential_sum_mean_N": float(ft_sum.mean()) if len(ft) else None,
+        "tangential_sum_max_N": float(ft_sum.max()) if len(ft) else None,
+        "tangential_net_mean_N": float(ft_net.mean()) if len(ft) else None,
+        "tangential_internal_mean_N": float(np.mean(ft_sum - ft_net)) if len(ft) else None,
+        "tangential_mean_per_foot_N": per_leg(ft_abs.mean(axis=0)) if len(ft) else per_leg([None] * n),
         "contact_travel_m": per_leg(travel),
+        "contact_travel_total_m": float(travel.sum()),
         "contact_displacement_m": per_leg(displacement),
         "slip_distance_m": per_leg(slip_distance),
-        "slip_speed_max_m_per_s": float(np.nanmax(slip_speed)) if np.isfinite(slip_speed).any() else None,
+        "slip_distance_total_m": float(slip_distance.sum()),
+        "slip_speed_max_m_per_s": nan_stat(np.nanmax, speed_motion),
+        "slip_hold_mean_m_per_s": nan_stat(np.nanmean, speed_hold),
     }
+
+
+CONTACT_DEFINITIONS = {
+    "contacts": "over the motion, at the contact samples (sample_period_s apart); the hold apart",
+    "stance": "a foot is in stance where the plan (a walk) or the controller (a drive) has it on "
+              "the ground; in a body move every foot always is",
+    "min_normal_force": "the least load on a foot in stance (N)",
+    "unloaded_share": f"share of a foot's stance samples in which it carries < {UNLOADED_N:g} N "
+                      "(`_any`: of the samples in which any stance foot does)",
+    "swing_loaded_share": f"share of a foot's swing samples in which it carries >= {UNLOADED_N:g} N "
+                          "(late lift-off, early touchdown; None: never in swing)",
+    "tangential": "sum over feet of |friction force| (mean, max), |their vector sum| (net, what "
+                  "moves the body) and the difference (internal: legs fighting each other)",
+    "contact_travel": "path length on the ground of a foot's contact point between consecutive "
+                      "samples at both of which it is in stance and touches the ground",
+    "contact_displacement": "net displacement of the contact point over each stance phase, summed",
+    "slip_distance": "sum over the samples in stance and on the ground of the ground speed of the "
+                     "foot's material point at its contact point (MuJoCo's) times the sample spacing: "
+                     "how far the foot slid (0 for rolling without slip)",
+    "slip_hold_mean": "mean slip speed of the stance feet over the hold (standing still): the "
+                      "contact's floor",
+}
+"""What `contact_block`'s numbers mean (metrics.json's `definitions`)."""
 
 
 def torque_block(log: Recording, robot: Robot) -> dict[str, Any]:
@@ -154,6 +243,23 @@ def torque_block(log: Recording, robot: Robot) -> dict[str, Any]:
         "max_torque_Nm": limit,
         "saturated_share": float(np.mean((tau >= 0.999 * limit).any(axis=(1, 2)))),
     }
+
+
+def joint_tracking_block(log: Recording, robot: Robot) -> dict[str, Any]:
+    """The servos' tracking, measured - commanded joint angle (deg), over the motion's
+    instants with a measurement (a real servo reports its position only now and then)."""
+    e = np.degrees(log.q_meas - log.q_cmd)[:log.n_motion]         # (K, n, 3)
+    ok = np.isfinite(e).all(axis=(1, 2))
+    e = e[ok]
+    if not len(e):
+        return {"instants": 0, "rms_deg": None, "max_abs_deg": None, "max_abs_joint": None,
+                "rms_deg_per_joint": None}
+    names = [f"{leg}.{joint}" for leg in robot.leg_names for joint in JOINTS]
+    flat = e.reshape(len(e), -1)
+    worst = int(np.argmax(np.max(np.abs(flat), axis=0)))
+    return {"instants": int(len(e)), "rms_deg": float(np.sqrt(np.mean(flat ** 2))),
+            "max_abs_deg": float(np.max(np.abs(flat))), "max_abs_joint": names[worst],
+            "rms_deg_per_joint": {n: float(v) for n, v in zip(names, np.sqrt(np.mean(flat ** 2, axis=0)))}}
 
 
 def reduction(ours: dict[str, Any], none: dict[str, Any]) -> dict[str, Any]:

@@ -22,7 +22,7 @@ import numpy as np
 __all__ = ["Recording", "NPZ_FIELDS", "save_npz"]
 
 NPZ_FIELDS = ("times", "plan_positions", "plan_euler", "plan_stance", "p_WB", "euler", "euler_true",
-              "q_meas", "torques", "contact_index", "normal_force", "tangential_force_W", "p_WA",
+              "q_cmd", "q_meas", "torques", "contact_index", "normal_force", "tangential_force_W", "p_WA",
               "in_contact", "slip_velocity_W")
 """The arrays a run folder's log.npz keeps of each recording (those it has)."""
 

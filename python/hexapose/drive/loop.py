@@ -21,6 +21,10 @@ it ends, the body is stopped (`Body.stop`: hold, or torque off), and the run fol
   events.jsonl   start, stop and everything between; run.json: why it ended, the step rate
                  achieved, late ticks, send-time jitter, clamps counted by name, the body's
                  summary; robot.toml: the robot file
+  report.md, metrics.json, log.npz, attitude.png, joints.png, feet.png: at the end, the
+                 drive's `Recording` (kind "drive", `record.DriveRecorder`: every tick's commands,
+                 measurements, and the simulated body's truth and contacts) through the one
+                 report path (`hexapose.report`, `hexapose.figures`)
 
 With `DriveSettings.sim_time` (`hexapose drive --sim-time`, the simulated robot only) the
 clock is the controller's own instead of the wall clock: no tick waits or is late, and after
@@ -51,8 +55,10 @@ from ..errors import HexaposeError
 from ..hardware import run as _run
 from ..hardware.log import CsvLog, EventLog
 from ..pose import Pose
+from ..report import write_json
 from .bodies import Body
 from .keyboard import KeySource, Teleop
+from .record import DRIVE_REPORT_FILES, DriveRecorder
 from .script import CommandScript
 
 __all__ = ["DriveSettings", "DriveResult", "drive", "STOP_CODES", "DRIVE_FILES"]
@@ -60,8 +66,8 @@ __all__ = ["DriveSettings", "DriveResult", "drive", "STOP_CODES", "DRIVE_FILES"]
 STOP_CODES = ("completed", "quit", "interrupted", "overrun", "servo_silent", "sensor_silent",
               "servo_error", "servo_link_error", "sensor_link_error", "servo_missing",
               "not_at_start", "failed")
-DRIVE_FILES = ("run.json", "commands.csv", "joints.csv", "state.csv", "attitude.csv", "feet.csv",
-               "events.jsonl", "robot.toml", "servo.csv", "imu.csv")
+DRIVE_FILES = ("run.json", *DRIVE_REPORT_FILES, "commands.csv", "joints.csv", "state.csv", "attitude.csv",
+               "feet.csv", "events.jsonl", "robot.toml", "servo.csv", "imu.csv")
 
 
 @dataclass(frozen=True)
@@ -156,6 +162,7 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
                                          *(f"{n}.stance" for n in legs)]) if has_feet else None
     attitude_log = CsvLog(out / "attitude.csv", ["k", "t_s", "heading_deg", "roll_deg", "pitch_deg",
                                                  *(("x_m", "y_m", "z_m") if has_position else ())])
+    recorder = DriveRecorder(controller, body)
     events.write({"event": "start", "body": body.name, "rate_Hz": rate, "duration_s": duration,
                   "correction": controller.correction, "source": "script" if script else "keyboard",
                   "settings": asdict(settings), "limits": controller.limits})
@@ -232,6 +239,7 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
                 e = np.degrees(Pose(np.zeros(3), attitude).euler("paper"))
                 extra = body.position().tolist() if has_position else []  # type: ignore[attr-defined]
                 attitude_log.row([k, t, float(e[0]), float(e[1]), float(e[2]), *extra])
+            recorder.tick(k, q, command, attitude, state)
             if sim_time:
                 virtual[0] = deadline + period  # the body runs one control period on this target
             body.advance(clock())
@@ -304,11 +312,27 @@ def _drive(controller: Controller, body: Body, source: Any, settings: DriveSetti
         "keys": ({"seen": teleop.keys_seen, "unknown": teleop.unknown_keys} if teleop is not None else None),
         "files": [f for f in DRIVE_FILES if (out / f).exists() or f == "run.json"],
     }
-    from ..experiment.report import write_json
-
-    write_json(out / "run.json", summary)
+    write_json(out / "run.json", summary)  # first: the folder's core stands if the report fails
+    _write_report(out, recorder, body, summary)
     say(f"stopped: {stop.reason}")
     result = DriveResult(out=out, code=stop.code, reason=stop.reason, summary=summary)
     if pending is not None:
         raise pending
     return result
+
+
+def _write_report(out: pathlib.Path, recorder: DriveRecorder, body: Body, summary: dict[str, Any]) -> None:
+    """The end of the drive: what the loop recorded becomes the run's Recording, and its
+    report.md, metrics.json, log.npz and figures (`record.DriveRecorder.finish`); run.json then
+    lists the files. A failure here is named in run.json, the logs stand."""
+    try:
+        q_meas = None
+        mapping = getattr(body, "mapping", None)
+        if getattr(body, "sim", None) is None and mapping is not None and recorder.k:
+            q_meas = _run.present_positions(out / "servo.csv", mapping,
+                                            np.asarray(recorder.k, dtype=np.float64) / recorder.rate)
+        recorder.finish(out, summary, q_meas)
+    except Exception as exc:  # noqa: BLE001 - the logs and run.json are the drive's record
+        summary["report_error"] = f"{type(exc).__name__}: {exc}"
+    summary["files"] = [f for f in DRIVE_FILES if (out / f).exists() or f == "run.json"]
+    write_json(out / "run.json", summary)

@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from ..metrics import (AXES, FINAL_WINDOW_S, UNLOADED_N, attitude_block, attitude_errors,
+from ..metrics import (AXES, CONTACT_DEFINITIONS, FINAL_WINDOW_S, UNLOADED_N, attitude_block, attitude_errors,
                        contact_block, position_block, reduction, settle_block, torque_block, wrap)
 from ..recording import Recording
 from ..robot import Robot
@@ -112,7 +112,7 @@ def compute_metrics(robot: Robot, scenario: Scenario, logs: dict[str, Recording]
                                     "`none`, which every correction equals for point feet)",
             "feed_forward": "qd = np.gradient(q, t): central differences, one-sided at the ends; "
                             "0 from the last motion instant on",
-            "contacts": "over the motion, sampled every contact sample_period_s",
+            **CONTACT_DEFINITIONS,
         },
         "paper_reduction_percent": dict(PAPER_REDUCTION_PERCENT),
         "final_window_s": FINAL_WINDOW_S,

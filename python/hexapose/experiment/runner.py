@@ -217,9 +217,11 @@ def _progress_bar(enabled: bool):
 def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections: list[str],
                progress=None, label: str = "") -> ExperimentResult:
     """One run into `out` (created); `progress` is a rich Progress or None."""
-    from .figures import attitude_figure, feet_figure, joints_figure, snapshots_figure
+    from ..figures import run_figures
+    from ..report import run_warnings
+    from .figures import snapshots_figure
     from .metrics import compute_metrics
-    from .report import run_warnings, write_run_folder
+    from .report import write_run_folder
 
     wall0 = time.perf_counter()
     # before the run folder exists; the point-foot reference is one more recording
@@ -245,9 +247,7 @@ def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections:
                                         sensor_run=len(corrections))
     t_sim = time.perf_counter()
     metrics = compute_metrics(robot, scenario, logs, reference)
-    figures = {"attitude": attitude_figure(out / "attitude.png", logs, metrics),
-               "joints": joints_figure(out / "joints.png", robot, logs),
-               "feet": feet_figure(out / "feet.png", robot, logs, scenario.sim.friction[0])}
+    figures = run_figures(out, robot, logs, metrics, scenario.sim.friction[0])
     t_fig = time.perf_counter()
     figures["snapshots"] = snapshots_figure(out / "snapshots.png", robot, logs)
     t_snap = time.perf_counter()

@@ -194,7 +194,7 @@ def run_seeds(robot: Robot, scenario: Scenario, out: pathlib.Path, n_seeds: int,
     seed, + 1, ...), and write metrics.json, report.md, seeds.csv and reductions.png into
     `out`. Returns an ExperimentResult (metrics as in metrics.json)."""
     from .figures import seeds_figure
-    from .report import write_json
+    from ..report import write_json
     from .runner import REFERENCE_CORRECTION, ExperimentResult, point_foot_robot
 
     if n_seeds < 2:

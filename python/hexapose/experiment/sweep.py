@@ -225,7 +225,7 @@ def run_sweep(robot: Robot, scenario: Scenario, out: pathlib.Path,
     import time
 
     from .figures import sweep_figure
-    from .report import write_json
+    from ..report import write_json
     from .runner import ExperimentResult, run_single
 
     wall0 = time.perf_counter()

@@ -32,9 +32,12 @@
    servos hold the last one, or with `on_stop="torque-off"` torque is switched off
    (DYNAMIXEL, LX-16A). Corrupted and unexpected frames are counted and dropped.
 4. The end, whatever the way the run ended: `run.json` (why it ended, counters, send-time
-   jitter), the attitude measured against the plan (a `Recording` of what the run has, read by
-   the shared metrics, `hexapose.metrics`) and the experiment's Figure 6 (`experiment.figures.attitude_figure`), and
-   `report.md`; events.jsonl ends with the stop event.
+   jitter), the run's `Recording` (kind "hardware": the plan, the joint commands sent, the
+   measured attitude, and the joints the servos reported, `present_positions`) read by the
+   shared metrics (`hexapose.metrics`: the attitude against the plan, the joint tracking), and
+   through the one report path (`hexapose.report`, `hexapose.figures`) `report.md`,
+   `metrics.json`, `log.npz`, `attitude.png` (the experiment's Figure 6) and `joints.png`;
+   events.jsonl ends with the stop event.
 
 Measured attitude at the control instants: the last sample received at or before each
 instant (zero-order hold on the receive times; no latency compensation).
@@ -85,8 +88,8 @@ ON_STOP = ("hold", "torque-off")
 TORQUE_OFF_PROTOCOLS = ("dynamixel2", "lx16a")
 STOP_CODES = ("completed", "servo_silent", "sensor_silent", "servo_error", "interrupted",
               "servo_link_error", "sensor_link_error", "servo_missing", "not_at_start", "failed")
-RUN_FILES = ("run.json", "report.md", "attitude.png", "commands.csv", "imu.csv", "servo.csv",
-             "events.jsonl", "plan.csv", "robot.toml", "scenario.toml")
+RUN_FILES = ("run.json", "report.md", "metrics.json", "log.npz", "attitude.png", "joints.png", "commands.csv",
+             "imu.csv", "servo.csv", "events.jsonl", "plan.csv", "robot.toml", "scenario.toml")
 
 
 @dataclass(frozen=True)
@@ -981,13 +984,47 @@ def measured_at_instants(times_s: np.ndarray, sample_t: np.ndarray,
     return out
 
 
+def present_positions(servo_csv: pathlib.Path, mapping: JointMapping, times_s: np.ndarray) -> np.ndarray | None:
+    """(K, n_legs, 3) rad: each joint's present position at each instant, the last status reply
+    logged in `servo_csv` (servo.csv: the heartbeat's Sync Read of Present Position) at or
+    before it, held between replies (NaN before a joint's first); None when no reply carried a
+    position (a bus without replies)."""
+    try:
+        rows = np.genfromtxt(servo_csv, delimiter=",", skip_header=1, ndmin=2)
+    except (OSError, ValueError):
+        return None
+    if rows.size == 0 or rows.shape[1] < 4:
+        return None
+    rows = rows[np.isfinite(rows[:, 3])]
+    if not len(rows):
+        return None
+    K = len(times_s)
+    device = np.full((K, *mapping.addresses.shape), np.nan)
+    for (leg, j), servo_id in np.ndenumerate(mapping.addresses):
+        mine = rows[rows[:, 1] == servo_id]
+        if not len(mine):
+            continue
+        order = np.argsort(mine[:, 0], kind="stable")
+        t, pos = mine[order, 0], mine[order, 3]
+        idx = np.searchsorted(t, times_s, side="right") - 1
+        ok = idx >= 0
+        device[ok, leg, j] = pos[idx[ok]]
+    q = np.full(device.shape, np.nan)
+    known = np.isfinite(device)
+    if not known.any():
+        return None
+    filled = np.where(known, device, 0.0)
+    q[known] = mapping.from_device(filled)[known]
+    return q
+
+
 def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: RunLog,
             stop: _Stop, action: str, t_stop: float, k_sent: int, sent_error: np.ndarray,
             reader: _SensorReader | None, bus: _Bus | None, n_hold: int) -> RunResult:
     tick = _link(settings, prepared.scenario.motion.control_rate, prepared.mapping).budget()
     k_status, link_load = tick.status_per_tick, tick.load
-    from ..metrics import attitude_block
-    from ..experiment.report import write_json
+    from ..metrics import attitude_block, joint_tracking_block
+    from ..report import write_json
 
     robot, scenario, traj = prepared.robot, prepared.scenario, prepared.trajectory
     period = 1.0 / scenario.motion.control_rate
@@ -996,7 +1033,6 @@ def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: R
     times = np.concatenate([traj.times, traj.times[-1] + period * np.arange(1, n_hold + 1)])
     plan_all = np.concatenate([plan_euler, np.repeat(plan_euler[-1:], n_hold, axis=0)])
     attitude: dict[str, Any] | None = None
-    figure: dict[str, Any] | None = None
     mlog: Recording | None = None
     if reader is not None and reader.times:
         t_s = np.asarray(reader.times)
@@ -1004,8 +1040,7 @@ def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: R
         measured = measured_at_instants(times, t_s, e_s)
         keep = np.isfinite(measured).all(axis=1) & (times <= t_stop)
         if keep.sum() >= 2:
-            # the one recording every run fills, with what a hardware run has: the instants
-            # with a sensor sample, the plan and the measured attitude
+            # the attitude metrics read the instants with a sensor sample
             mlog = Recording(kind="hardware", correction=settings.correction, times=times[keep],
                              n_motion=int(np.sum(keep[:N])), plan_euler=plan_all[keep],
                              euler=measured[keep])
@@ -1014,6 +1049,8 @@ def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: R
             attitude["instants"] = int(keep.sum())
             attitude["final_measured_deg"] = np.degrees(mlog.euler[-1]).tolist()
             attitude["goal_deg"] = np.degrees(plan_euler[-1]).tolist()
+    rec = _recording(prepared, settings, out, times, plan_all, n_hold, k_sent, t_stop, reader)
+    tracking = joint_tracking_block(rec, robot) if rec is not None and rec.q_meas is not None else None
 
     errors = sent_error[np.isfinite(sent_error)]
     summary: dict[str, Any] = {
@@ -1045,32 +1082,86 @@ def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: R
             "sensor": reader.counters() if reader is not None else {},
         },
         "attitude": attitude,
-        "figure": figure,
-        "files": [f for f in RUN_FILES if (out / f).exists() or f in ("run.json", "report.md")],
+        "joint_tracking": tracking,
+        "figure": None,
+        "figures": {},
+        "files": [],
     }
-    # run.json and report.md first, the figure (the slow part) after: a second Ctrl-C while
-    # it renders still leaves both
-    write_json(out / "run.json", summary)
-    (out / "report.md").write_text(_report_md(summary), encoding="utf-8")
-    if mlog is not None:
-        from ..experiment.figures import attitude_figure
+    metrics: dict[str, Any] = {
+        "schema": 1, "run": {"code": stop.code, "scenario": scenario.name, "robot": robot.name,
+                             "servo": settings.servo, "control_rate_Hz": scenario.motion.control_rate},
+        "definitions": {"attitude": "measured - plan, paper convention, the experiment's definitions "
+                                    "(docs/experiment.md); measured = the last sample received at or "
+                                    "before each control instant",
+                        "joint_tracking": "present position (the last status reply at or before each "
+                                          "instant) - commanded, over the commands sent"},
+        "corrections": {settings.correction: {
+            **({"attitude": {k: v for k, v in attitude.items() if k != "relative_to_settled_start"},
+                "attitude_relative_to_settled_start": attitude["relative_to_settled_start"]}
+               if attitude is not None else {}),
+            **({"joint_tracking": tracking} if tracking is not None else {})}},
+    }
+    # run.json and report.md first, the figures (the slow part) after: a second Ctrl-C while
+    # they render still leaves both
+    _write_folder(out, summary, metrics, rec)
+    if rec is not None:
+        from ..figures import attitude_figure, joints_figure
 
-        fig_metrics = {"scenario": {"name": scenario.name},
-                       "robot": {"name": robot.name, "foot_shape": robot.foot_shape,
-                                 "foot_radius_m": robot.foot_radius,
-                                 "servo": {"kp_Nm_per_rad": robot.spec.servo.kp}},
-                       "corrections": {settings.correction: {}}}
+        figures: dict[str, Any] = {}
+        fig_metrics = {"corrections": {settings.correction: {}}}
+        title = (f"Attitude of the run: scenario {scenario.name}, robot {robot.name} ({settings.servo}), "
+                 f"measured vs plan, paper convention")
         try:
-            figure = attitude_figure(out / "attitude.png", {settings.correction: mlog},
-                                     fig_metrics)
-        except Exception as exc:  # noqa: BLE001 - the report stands without it
-            figure = {"error": f"{type(exc).__name__}: {exc}"}
-        summary["figure"] = figure
-        summary["files"] = [f for f in RUN_FILES
-                            if (out / f).exists() or f in ("run.json", "report.md")]
-        write_json(out / "run.json", summary)
-        (out / "report.md").write_text(_report_md(summary), encoding="utf-8")
+            if mlog is not None:
+                figures["attitude"] = attitude_figure(out / "attitude.png", {settings.correction: mlog},
+                                                      fig_metrics, title=title)
+            figures["joints"] = joints_figure(out / "joints.png", robot, {settings.correction: rec})
+        except Exception as exc:  # noqa: BLE001 - the report stands without them
+            figures["error"] = f"{type(exc).__name__}: {exc}"
+        summary["figures"] = figures
+        summary["figure"] = figures.get("attitude") or ({"error": figures["error"]} if "error" in figures else None)
+        metrics["figures"] = figures
+        _write_folder(out, summary, metrics, rec)
     return RunResult(out=out, code=stop.code, reason=stop.reason, summary=summary)
+
+
+def _recording(prepared: Prepared, settings: RunSettings, out: pathlib.Path, times: np.ndarray,
+               plan_all: np.ndarray, n_hold: int, k_sent: int, t_stop: float,
+               reader: "_SensorReader | None") -> Recording | None:
+    """The run's Recording (kind "hardware") over the instants whose command was sent (and
+    the hold's, up to the stop): the plan, the joint commands, the measured attitude (NaN
+    before the first sample, or without a sensor) and the joints the servos reported
+    (`present_positions`, None on a bus without replies)."""
+    N = len(prepared.trajectory)
+    sent = np.arange(len(times)) < k_sent
+    if k_sent >= N:
+        sent |= times <= t_stop
+    keep = np.flatnonzero(sent)
+    if len(keep) < 2:
+        return None
+    q_all = np.concatenate([prepared.q, np.repeat(prepared.q[-1:], n_hold, axis=0)])
+    euler = (measured_at_instants(times, np.asarray(reader.times), np.asarray(reader.euler))
+             if reader is not None and reader.times else np.full((len(times), 3), np.nan))
+    q_meas = present_positions(out / "servo.csv", prepared.mapping, times[keep])
+    return Recording(kind="hardware", correction=settings.correction, times=times[keep],
+                     n_motion=int(np.sum(keep < N)), plan_euler=plan_all[keep], euler=euler[keep],
+                     plan_positions=np.concatenate([prepared.trajectory.positions,
+                                                    np.repeat(prepared.trajectory.positions[-1:], n_hold,
+                                                              axis=0)])[keep],
+                     q_cmd=q_all[keep], q_meas=q_meas)
+
+
+def _write_folder(out: pathlib.Path, summary: dict[str, Any], metrics: dict[str, Any],
+                  rec: Recording | None) -> None:
+    """run.json, metrics.json, report.md and the recording's exports (log.npz), through the one
+    report path (`hexapose.report`)."""
+    from ..report import write_json, write_run_folder
+
+    summary["files"] = sorted(set([f for f in RUN_FILES if (out / f).exists()]
+                                  + ["run.json", "report.md", "metrics.json"] + (["log.npz"] if rec else [])),
+                              key=lambda f: RUN_FILES.index(f) if f in RUN_FILES else len(RUN_FILES))
+    write_json(out / "run.json", summary)
+    write_run_folder(out, {summary["correction"]: rec} if rec is not None else {}, metrics, _report_md(summary, out))
 
 
 def _f(x: Any, digits: int = 3) -> str:
@@ -1085,45 +1176,49 @@ def _calibration_words(servo: dict[str, Any]) -> str:
     return "the robot file's"
 
 
-def _report_md(s: dict[str, Any]) -> str:
+def _report_md(s: dict[str, Any], out: pathlib.Path) -> str:
+    from ..report import Figure, attitude_section, figures_section, report_md, table
+
     j = s["jitter"]
-    lines = [f"# Run: scenario `{s['scenario']}` on robot `{s['robot']}` ({s['servo']['protocol']})", "",
-             f"**Ended: {s['reason']}** (code `{s['code']}`, at t = {s['t_stop_s']:.3f} s; on stop: "
-             f"{s['on_stop']}).", "",
-             "| | |", "| --- | --- |",
-             f"| commands sent | {s['commands_sent']} of {s['commands_planned']} at "
-             f"{s['control_rate_Hz']:g} Hz, correction `{s['correction']}` |",
-             f"| attitude samples received | {s['samples_received']} |",
-             f"| send-time error (ms) | median {_f(j.get('median_ms'))}, p99 {_f(j.get('p99_ms'))}, "
-             f"max {_f(j.get('max_ms'))} |",
-             f"| watchdog | {s['watchdog_s'] * 1e3:g} ms |",
-             f"| calibration | {_calibration_words(s['servo'])} |",
-             ""]
+    sections: list[list[str]] = [[
+        f"**Ended: {s['reason']}** (code `{s['code']}`, at t = {s['t_stop_s']:.3f} s; on stop: {s['on_stop']}).",
+        "", *table(["", ""], [
+            ["commands sent", f"{s['commands_sent']} of {s['commands_planned']} at {s['control_rate_Hz']:g} Hz, "
+                              f"correction `{s['correction']}`"],
+            ["attitude samples received", f"{s['samples_received']}"],
+            ["send-time error (ms)", f"median {_f(j.get('median_ms'))}, p99 {_f(j.get('p99_ms'))}, "
+                                     f"max {_f(j.get('max_ms'))}"],
+            ["watchdog", f"{s['watchdog_s'] * 1e3:g} ms"],
+            ["calibration", _calibration_words(s["servo"])]]), ""]]
     a = s["attitude"]
     if a is not None:
-        lines += ["## Attitude against the plan (deg, paper convention)", "",
-                  "error = measured - plan, with the experiment's definitions (docs/experiment.md); "
-                  "measured = the last sample received at or before each control instant.", "",
-                  "| axis | mean abs | RMS | max abs | final | RMS rel. to settled start |",
-                  "| --- | --- | --- | --- | --- | --- |"]
-        for axis in ("heading", "roll", "pitch"):
-            m = a["motion"][axis]
-            lines.append(f"| {axis} | {_f(m['mean_abs_deg'], 4)} | {_f(m['rms_deg'], 4)} | "
-                         f"{_f(m['max_abs_deg'], 4)} | {_f(a['final_deg'][axis], 4)} | "
-                         f"{_f(a['relative_to_settled_start']['motion'][axis]['rms_deg'], 4)} |")
-        figure = s.get("figure")
-        if figure and "error" not in figure:
-            lines += ["", "![attitude](attitude.png)", ""]
-        else:
-            lines += ["", "(No figure" + (f": {figure['error']}" if figure else " yet") + ".)", ""]
+        sections.append(attitude_section(
+            {s["correction"]: {"stats": a["motion"], "final": a["final_deg"],
+                               "relative": a["relative_to_settled_start"]["motion"]}},
+            "Attitude against the plan (deg, paper convention)",
+            "error = measured - plan, with the experiment's definitions (docs/experiment.md); "
+            "measured = the last sample received at or before each control instant."))
     else:
-        lines += ["No attitude measured (no sensor, or no sample before the stop).", ""]
+        sections.append(["No attitude measured (no sensor, or no sample before the stop).", ""])
+    jt = s.get("joint_tracking")
+    if jt is not None and jt["instants"]:
+        sections.append(["## Joint tracking (deg)", "",
+                         f"present position - commanded over the commands sent: RMS {_f(jt['rms_deg'])}, max abs "
+                         f"{_f(jt['max_abs_deg'])} (joint {jt['max_abs_joint']}), {jt['instants']} instants; "
+                         "the position is the last status reply at or before each instant.", ""])
+    figures = s.get("figures") or {}
+    shown = figures_section([Figure("attitude.png", "Attitude against the plan (the experiment's Figure 6):"),
+                             Figure("joints.png", "Joint commands, and the servos' tracking error where they "
+                                                  "report their position:")], out)
+    if not shown:
+        shown = ["(No figure" + (f": {figures['error']}" if "error" in figures else " yet") + ".)", ""]
     c = s["counters"]
-    lines += ["## Counters", "", f"- servo: {c['servo']}", f"- sensor: {c['sensor']}", "",
-              "Files: `commands.csv` (every command sent), `imu.csv` (every sample), `servo.csv` "
-              "(every status reply), `events.jsonl`, `plan.csv`, `run.json`, `robot.toml`, "
-              "`scenario.toml`.", ""]
-    return "\n".join(lines)
+    sections.append(["## Counters", "", f"- servo: {c['servo']}", f"- sensor: {c['sensor']}", ""])
+    return report_md(f"Run: scenario `{s['scenario']}` on robot `{s['robot']}` ({s['servo']['protocol']})", "",
+                     None, sections, figures=shown,
+                     notes=["Files: `commands.csv` (every command sent), `imu.csv` (every sample), `servo.csv` "
+                            "(every status reply), `events.jsonl`, `plan.csv`, `run.json`, `metrics.json`, "
+                            "`log.npz` (the run's recording), `robot.toml`, `scenario.toml`."])
 
 
 def run(robot: Robot, scenario: Scenario, settings: RunSettings, out: pathlib.Path,

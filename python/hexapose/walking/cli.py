@@ -157,5 +157,6 @@ def handle(args: argparse.Namespace) -> int:
     result = run_walk(robot=robot, plan=plan, corrections=corrections, out=args.out,
                       progress=args.progress, plan_arguments=kwargs, **extra)
     main_cli._console().print(result.summary())
+    main_cli._print_warnings(result)
     print(f"run folder: {result.out}")
     return main_cli.EXIT_OK

@@ -12,12 +12,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from ..experiment.figures import COLOURS, attitude_figure  # noqa: E402
+from ..figures import COLOURS, attitude_figure  # noqa: E402
 from ..recording import Recording  # noqa: E402
 from ..robot import Robot  # noqa: E402
 from ..walk import WalkPlan  # noqa: E402
 
-__all__ = ["path_figure", "path_deviation", "attitude_walk_figure", "gait_figure", "margin_figure", "stance_intervals"]
+__all__ = ["path_figure", "path_deviation", "attitude_walk_figure", "attitude_walk_title", "gait_figure", "margin_figure", "stance_intervals"]
 
 
 def _robot_label(robot: Robot) -> str:
@@ -89,12 +89,16 @@ def path_figure(path: pathlib.Path, robot: Robot, plan: WalkPlan, logs: dict[str
     return {"file": path.name}
 
 
+def attitude_walk_title(robot: Robot, plan: WalkPlan) -> str:
+    """The title of the walk's attitude figure (`hexapose.figures.attitude_figure`)."""
+    return (f"Attitude while walking ({plan.gait} gait), paper convention, IMU vs plan\n"
+            f"robot {_robot_label(robot)}")
+
+
 def attitude_walk_figure(path: pathlib.Path, robot: Robot, plan: WalkPlan, logs: dict[str, Recording],
                          metrics: dict[str, Any]) -> dict[str, Any]:
-    """The experiment's attitude figure (heading, roll, pitch vs plan; errors below)."""
-    return attitude_figure(path, logs, metrics,  # type: ignore[arg-type]
-                           title=f"Attitude while walking ({plan.gait} gait), paper convention, "
-                                 f"IMU vs plan\nrobot {_robot_label(robot)}")
+    """The shared attitude figure (heading, roll, pitch vs plan; errors below), titled for a walk."""
+    return attitude_figure(path, logs, metrics, title=attitude_walk_title(robot, plan))
 
 
 def stance_intervals(times: np.ndarray, stance: np.ndarray) -> list[list[tuple[float, float]]]:

@@ -22,12 +22,13 @@ from typing import Any
 
 import numpy as np
 
-from ..metrics import UNLOADED_N, attitude_block, position_block, settle_block, torque_block
+from ..metrics import (CONTACT_DEFINITIONS, UNLOADED_N, attitude_block, contact_block, position_block,
+                       settle_block, slip_steps, torque_block)
+from ..metrics import contact_travel as stance_contact_travel
 from ..recording import Recording
 from ..robot import Robot
 from ..sim import ImuSettings, SimSettings
 from ..walk import WalkPlan
-from .runner import CONTACT_PERIOD_S
 
 __all__ = ["compute_walk_metrics", "drift", "travel_direction", "stance_contact_travel", "stance_ends",
            "METRICS_SCHEMA", "MIN_DISTANCE_M", "TANGENT_CHORD_M", "STANCE_END_S", "UNLOADED_N"]
@@ -98,19 +99,6 @@ def drift(plan_xy: np.ndarray, plan_heading: np.ndarray, sim_xy: np.ndarray,
     }
 
 
-def stance_contact_travel(p_WA: np.ndarray, planned_stance: np.ndarray) -> np.ndarray:
-    """(n_legs,) m: path length on the ground of each foot's contact point between
-    consecutive contact samples at both of which the plan has the foot in stance and the
-    simulated foot touches the ground (p_WA finite). p_WA: (M, n_legs, 3) m;
-    planned_stance: (M, n_legs) bool."""
-    p = np.asarray(p_WA, dtype=np.float64)
-    if len(p) < 2:
-        return np.zeros(p.shape[1])
-    step = np.linalg.norm(np.diff(p[:, :, :2], axis=0), axis=2)     # (M-1, n), NaN off ground
-    both = planned_stance[1:] & planned_stance[:-1] & np.isfinite(step)
-    return np.where(both, step, 0.0).sum(axis=0)
-
-
 def stance_ends(times: np.ndarray, phases: np.ndarray, n_legs: int, t_end: float) -> np.ndarray:
     """(M, n_legs) bool: the instants `times` (s) within `STANCE_END_S` after a planned
     touchdown (not the first stance, already down at t = 0) or before a planned lift-off (not
@@ -126,10 +114,6 @@ def stance_ends(times: np.ndarray, phases: np.ndarray, n_legs: int, t_end: float
     return out
 
 
-def _per_leg(names: tuple[str, ...], values: np.ndarray) -> dict[str, float]:
-    return {name: float(v) for name, v in zip(names, values)}
-
-
 def _correction_block(robot: Robot, plan: WalkPlan, log: Recording, distance: float) -> dict[str, Any]:
     names = robot.leg_names
     heading_true = log.euler_true[:, 0]
@@ -140,20 +124,12 @@ def _correction_block(robot: Robot, plan: WalkPlan, log: Recording, distance: fl
     position = position_block(log, relative=False)["motion"]
     position_rel = position_block(log, relative=True)["motion"]
 
-    # feet: every contact sample of the run (walk and hold)
-    stance = log.plan_stance[log.contact_index]                    # (M, n) planned
-    fn = log.normal_force
-    travel = stance_contact_travel(log.p_WA, stance)
-    slip_speed = np.linalg.norm(log.slip_velocity_W, axis=2)       # NaN off the ground
-    slip_step = np.where(stance & np.isfinite(slip_speed), slip_speed, 0.0) * CONTACT_PERIOD_S  # (M, n) m
-    slip_distance = slip_step.sum(axis=0)
-    ends = stance_ends(log.times[log.contact_index], plan.touchdowns, robot.n_legs,
+    # feet: the shared contact statistics (over the walk); the part of the slip at the stance
+    # ends, the walk's own
+    motion = log.contact_index < n
+    slip = slip_steps(log)[motion]
+    ends = stance_ends(log.times[log.contact_index[motion]], plan.touchdowns, robot.n_legs,
                        float(plan.times[-1] - plan.times[0]))
-    stance_samples = stance.sum(axis=0)
-    swing_samples = (~stance).sum(axis=0)
-    lost = ((fn < UNLOADED_N) & stance).sum(axis=0)
-    scuff = ((fn >= UNLOADED_N) & ~stance).sum(axis=0)
-    share = lambda a, b: [float(x / y) if y else None for x, y in zip(a, b)]  # noqa: E731
 
     tilt = np.degrees(np.arccos(np.clip(log.R_WB[:, 2, 2], -1.0, 1.0)))
     return {
@@ -173,17 +149,9 @@ def _correction_block(robot: Robot, plan: WalkPlan, log: Recording, distance: fl
         "position": {"rms_m": position["rms_m"], "max_m": position["max_m"],
                      "rms_relative_to_settled_start_m": position_rel["rms_m"],
                      "max_relative_to_settled_start_m": position_rel["max_m"]},
-        "foot_slip": {"contact_travel_m": _per_leg(names, travel),
-                      "contact_travel_total_m": float(travel.sum()),
-                      "slip_distance_m": _per_leg(names, slip_distance),
-                      "slip_distance_total_m": float(slip_distance.sum()),
-                      "slip_at_stance_ends_m": float(slip_step[ends].sum()),
-                      "slip_mid_stance_m": float(slip_step[~ends].sum()),
-                      "slip_hold_m_per_s": float(np.nanmean(np.where(stance, slip_speed, np.nan)[log.contact_index >= n]))
-                      if np.any(log.contact_index >= n) else None},
-        "load_lost_share_per_foot": dict(zip(names, share(lost, stance_samples))),
-        "load_lost_share_any_stance": float(np.mean(((fn < UNLOADED_N) & stance).any(axis=1))),
-        "swing_loaded_share_per_foot": dict(zip(names, share(scuff, swing_samples))),
+        "contacts": contact_block(log, names),
+        "stance_slip": {"slip_at_stance_ends_m": float(slip[ends].sum()),
+                        "slip_mid_stance_m": float(slip[~ends].sum())},
         "min_body_height_m": float(log.p_WB[:, 2].min()),
         "max_tilt_deg": float(tilt.max()),
         "torques": torque_block(log, robot),
@@ -224,22 +192,9 @@ def compute_walk_metrics(robot: Robot, plan: WalkPlan, logs: dict[str, Recording
             "per_m": f"divided by the planned path length (None below {MIN_DISTANCE_M} m)",
             "attitude": "IMU - plan, paper convention (heading, roll, pitch), over the walk (hold excluded)",
             "position": "|p_sim - p_plan| over the walk",
-            "contact_travel": "path length of a foot's contact point between consecutive contact samples "
-                              "at both of which the plan has it in stance and it touches the ground; "
-                              "over the whole run",
-            "slip_distance": "integral over planned stance of the ground speed of the foot's material point "
-                             "at its contact point (MuJoCo's), the sum of the samples taken every contact "
-                             "period times that period: the foot sliding, which rolling without slip does not "
-                             "do; it is what the contact lets slide, not what a correction commands: a stuck "
-                             "foot (no-slip contact) makes a wrong command a leg fight, not a slip",
+            **CONTACT_DEFINITIONS,
             "slip_at_stance_ends": f"the part of slip_distance within {STANCE_END_S} s after a planned "
                                    f"touchdown or before a planned lift-off; slip_mid_stance the rest",
-            "slip_hold": "mean slip speed over the hold (the robot standing still): the contact's floor",
-            "load_lost_share": f"share of the contact samples with the foot in planned stance in which it "
-                               f"carries < {UNLOADED_N} N",
-            "swing_loaded_share": f"share of the samples with the foot in planned swing in which it carries "
-                                  f">= {UNLOADED_N} N",
-            "contacts": f"sampled every {CONTACT_PERIOD_S} s over the walk and the hold",
             "torques": "peak |servo torque| per leg and per joint, and the share of samples with any "
                        "joint at its limit, over the walk and the hold (as the experiment's)",
         },

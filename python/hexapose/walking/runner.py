@@ -176,8 +176,9 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
     for a given plan, the plan_walk arguments it was made with (for plan.json).
     Raises HexaposeError on bad arguments.
     """
-    from ..experiment.figures import feet_figure, joints_figure
-    from .figures import attitude_walk_figure, gait_figure, margin_figure, path_figure
+    from ..figures import run_figures
+    from ..report import run_warnings
+    from .figures import attitude_walk_title, gait_figure, margin_figure, path_figure
     from .metrics import compute_walk_metrics
     from .report import write_run_folder
 
@@ -210,12 +211,11 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
     metrics = compute_walk_metrics(robot, plan, logs, settings, imu or ImuSettings(), settle, hold)
     metrics["figures"] = {
         "path": path_figure(out / "path.png", robot, plan, logs, metrics),
-        "attitude": attitude_walk_figure(out / "attitude.png", robot, plan, logs, metrics),
+        **run_figures(out, robot, logs, metrics, settings.friction[0], attitude_walk_title(robot, plan)),
         "gait": gait_figure(out / "gait.png", robot, plan),
         "margin": margin_figure(out / "margin.png", plan),
-        "joints": joints_figure(out / "joints.png", robot, logs),
-        "feet": feet_figure(out / "feet.png", robot, logs, settings.friction[0]),
     }
+    metrics["warnings"] = run_warnings(metrics, robot)  # also at the top of report.md
     wall = time.perf_counter() - wall0
     write_run_folder(out, robot, plan, used_kwargs, logs, metrics, wall)
     return WalkResult(out=out, metrics=metrics, plan=plan, logs=logs,

@@ -1,0 +1,263 @@
+"""The drive's `Recording` (kind "drive") and its run folder's report, figures and log.npz.
+
+The drive loop hands each tick to a `DriveRecorder` (`tick`, after the send, before the body
+advances: everything is sampled at t_k = k / rate, the instant whose measured attitude the
+controller stepped on) and at the end calls `finish`, which makes the Recording and writes,
+through the one report path (`hexapose.report`), metrics.json, report.md, log.npz and the
+figures (`hexapose.figures`: attitude.png, joints.png, feet.png with the simulated body).
+
+What a drive records, per tick:
+- `times` k / rate s; the whole drive is the motion (no hold);
+- `q_cmd`: the joint targets sent;
+- `plan_euler`: the commanded attitude against level, (heading, roll, pitch) of
+  Rz(h) Ypr(yaw, pitch, roll): h the heading frame's heading, (roll, pitch, yaw) the
+  controller's filtered posture (open loop: what the joints command) or, with levelling on, the
+  command's own (the law's target: the posture then holds the correction too);
+  `plan_positions`: the controller's body position; `plan_stance`: the controller's stance;
+- `euler`: the measured attitude given to the step (NaN where the body had none);
+- with the simulated body: the truth (`p_WB`, `R_WB`, `euler_true`), the measured joints and
+  servo torques, and every `CONTACT_PERIOD_S` the contacts and the feet's slip velocity (its
+  horizontal part: on a ramp, of a foot that slides, slightly less than the slip);
+- with the real robot: the joints its servos report (`hardware.run.present_positions`), where
+  they report any.
+"""
+
+from __future__ import annotations
+
+import pathlib
+from typing import Any
+
+import numpy as np
+
+from ..controller import Controller
+from ..metrics import (CONTACT_DEFINITIONS, attitude_block, contact_block, joint_tracking_block,
+                       position_block, torque_block)
+from ..pose import Pose
+from ..recording import Recording
+from ..report import (Figure, attitude_section, feet_section, figures_section, fmt, position_section,
+                      report_md, run_warnings, table, write_run_folder)
+
+__all__ = ["DriveRecorder", "DRIVE_REPORT_FILES", "METRICS_SCHEMA"]
+
+METRICS_SCHEMA = 1
+DRIVE_REPORT_FILES = ("report.md", "metrics.json", "log.npz", "attitude.png", "joints.png", "feet.png")
+"""The files `DriveRecorder.finish` writes (feet.png with the simulated body only)."""
+CONTACT_PERIOD_S = 0.01
+"""s between contact readouts of the simulated body (the experiment's and the walk's period)."""
+
+
+class DriveRecorder:
+    """Collects a drive's ticks (module doc) for `controller` driving `body`."""
+
+    def __init__(self, controller: Controller, body: Any) -> None:
+        self.robot = controller.robot
+        self.correction = controller.correction
+        self.rate = controller.rate
+        self.level = bool(controller.level)
+        self.body = body
+        self.sim = getattr(body, "sim", None)  # the simulated body's SimRobot
+        self.contact_every = max(1, int(round(CONTACT_PERIOD_S * self.rate)))
+        self._posture_cmd = tuple(controller.state.posture)
+        self._velocity6 = np.empty(6)
+        self.k: list[int] = []
+        self.q_cmd: list[np.ndarray] = []
+        self.plan_euler: list[np.ndarray] = []
+        self.plan_positions: list[np.ndarray] = []
+        self.stance: list[np.ndarray] = []
+        self.euler: list[np.ndarray] = []
+        self.truth: dict[str, list[np.ndarray]] = {"p_WB": [], "R_WB": [], "q_meas": [], "torques": [],
+                                                   "sim_times": []}
+        self.contacts: dict[str, list[np.ndarray]] = {"index": [], "normal_force": [], "tangential_force_W": [],
+                                                      "p_WA": [], "in_contact": [], "slip_velocity_W": []}
+        self._sim0: float | None = None
+
+    def tick(self, k: int, q: np.ndarray, command: Any, attitude: np.ndarray | None, state: Any) -> None:
+        """Tick k: the targets `q` sent, the `command` and measured `attitude` (R_WB or None)
+        the controller stepped on, its `state` after the step."""
+        if command.posture is not None:
+            self._posture_cmd = tuple(command.posture)
+        posture = self._posture_cmd if self.level else tuple(state.posture)
+        heading = state.heading[2]
+        R_cmd = Pose.from_euler(np.zeros(3), (heading + posture[5], posture[4], posture[3]), "ypr").rotation
+        self.k.append(k)
+        self.q_cmd.append(np.array(q, dtype=np.float64).reshape(self.robot.n_legs, 3))
+        self.plan_euler.append(Pose(np.zeros(3), R_cmd).euler("paper"))
+        self.plan_positions.append(np.asarray(state.pose.position, dtype=np.float64))
+        self.stance.append(np.asarray(state.in_stance, dtype=bool))
+        self.euler.append(Pose(np.zeros(3), attitude).euler("paper") if attitude is not None
+                          else np.full(3, np.nan))
+        sim = self.sim
+        if sim is None:
+            return
+        if self._sim0 is None:
+            self._sim0 = sim.time
+        t = self.truth
+        t["sim_times"].append(np.array(sim.time - self._sim0))
+        t["p_WB"].append(sim.body_position())
+        t["R_WB"].append(sim.body_rotation())
+        t["q_meas"].append(sim.joint_angles().copy())
+        t["torques"].append(sim.joint_torques())
+        if (len(self.k) - 1) % self.contact_every == 0:
+            from ..sim.playback import slip_velocities
+
+            c = sim.foot_contacts()
+            cs = self.contacts
+            cs["index"].append(np.array(len(self.k) - 1))
+            cs["normal_force"].append(c.normal_force.copy())
+            cs["tangential_force_W"].append(c.tangential_force_W.copy())
+            cs["p_WA"].append(c.p_WA.copy())
+            cs["in_contact"].append(c.in_contact.copy())
+            cs["slip_velocity_W"].append(slip_velocities(sim, c.p_WA, self._velocity6))
+
+    # --- the end ---------------------------------------------------------------------------
+
+    def recording(self, q_meas: np.ndarray | None = None) -> Recording | None:
+        """The drive's Recording (None before its second tick); `q_meas` (K, n_legs, 3) rad,
+        the joints a real robot reported, for a body without its own."""
+        K = len(self.k)
+        if K < 2:
+            return None
+        times = np.asarray(self.k, dtype=np.float64) / self.rate
+        truth: dict[str, Any] = {}
+        if self.sim is not None:
+            from .. import _core
+
+            t, cs = self.truth, self.contacts
+            R_WB = np.asarray(t["R_WB"])
+            truth = dict(sim_times=np.asarray(t["sim_times"]) - t["sim_times"][0] + times[0],
+                         p_WB=np.asarray(t["p_WB"]), R_WB=R_WB,
+                         euler_true=_core.matrices_to_euler(np.ascontiguousarray(R_WB), "paper"),
+                         q_meas=np.asarray(t["q_meas"]), torques=np.asarray(t["torques"]),
+                         contact_index=np.asarray(cs["index"], dtype=int),
+                         **{name: np.asarray(cs[name]) for name in
+                            ("normal_force", "tangential_force_W", "p_WA", "in_contact", "slip_velocity_W")},
+                         warnings=self.sim.warnings())
+        elif q_meas is not None:
+            truth = dict(q_meas=q_meas)
+        return Recording(kind="drive", correction=self.correction, times=times, n_motion=K,
+                         plan_euler=np.asarray(self.plan_euler), euler=np.asarray(self.euler),
+                         plan_positions=np.asarray(self.plan_positions), plan_stance=np.asarray(self.stance),
+                         q_cmd=np.asarray(self.q_cmd), **truth)
+
+    def finish(self, out: pathlib.Path, summary: dict[str, Any], q_meas: np.ndarray | None = None) -> dict[str, Any]:
+        """Write the folder's report.md, metrics.json, log.npz and figures into `out` from
+        what was recorded and the loop's `summary` (run.json's); returns metrics.json's
+        content (with `figures` and `warnings`). Whatever fails to draw is named in the
+        report, which stands without it."""
+        rec = self.recording(q_meas)
+        metrics = self.metrics(rec, summary)
+        recordings = {self.correction: rec} if rec is not None else {}
+        if rec is not None:
+            from ..figures import run_figures
+
+            try:
+                metrics["figures"] = run_figures(
+                    out, self.robot, recordings, metrics, None,
+                    f"Attitude while driving ({summary.get('body')} body, correction '{self.correction}'): "
+                    f"measured vs commanded, paper convention\nrobot {self.robot.name}")
+            except Exception as exc:  # noqa: BLE001 - the report stands without them
+                metrics["figures"] = {"error": f"{type(exc).__name__}: {exc}"}
+        metrics["warnings"] = run_warnings(metrics, self.robot) if rec is not None else []
+        write_run_folder(out, recordings, metrics, self._report(metrics, summary, out))
+        return metrics
+
+    def metrics(self, rec: Recording | None, summary: dict[str, Any]) -> dict[str, Any]:
+        robot = self.robot
+        out: dict[str, Any] = {
+            "schema": METRICS_SCHEMA,
+            "drive": {"body": summary.get("body"), "source": summary.get("source"), "clock": summary.get("clock"),
+                      "control_rate_Hz": self.rate, "ticks": summary.get("ticks"), "levelling": self.level,
+                      "code": summary.get("code"), "contact_period_s": self.contact_every / self.rate},
+            "robot": {"name": robot.name, "n_legs": robot.n_legs, "legs": list(robot.leg_names),
+                      "foot_shape": robot.foot_shape, "foot_radius_m": robot.foot_radius,
+                      "servo": {"kp_Nm_per_rad": robot.spec.servo.kp, "max_torque_Nm": robot.spec.servo.max_torque}},
+            "definitions": {
+                "motion": "the whole drive, tick 0 to the last tick sent (a drive has no hold)",
+                "plan": "what the controller commands: its body position and stance, and the attitude "
+                        "Rz(heading) Ypr(posture yaw, pitch, roll) against level (with levelling on, the "
+                        "command's posture, the levelling law's target; else the controller's filtered one)",
+                "attitude": "measured - commanded, paper convention (heading, roll, pitch), over the ticks "
+                            "with a measurement",
+                "position": "|p_sim - p_controller| (the simulated body only), each relative to its start",
+                **CONTACT_DEFINITIONS,
+            },
+            "corrections": {},
+        }
+        if rec is None:
+            return out
+        block: dict[str, Any] = {}
+        measured = np.isfinite(rec.euler).all(axis=1)
+        if measured.sum() >= 2:
+            keep = np.flatnonzero(measured)
+            sub = Recording(kind="drive", correction=rec.correction, times=rec.times[keep], n_motion=len(keep),
+                            plan_euler=rec.plan_euler[keep], euler=rec.euler[keep])
+            block["attitude"] = attitude_block(sub, relative=False)
+            block["attitude_relative_to_settled_start"] = attitude_block(sub, relative=True)
+            block["attitude"]["instants"] = int(len(keep))
+        if rec.p_WB is not None:
+            block["position_relative_to_start"] = position_block(rec, relative=True)
+            block["moved_m"] = [float(v) for v in rec.p_WB[-1] - rec.p_WB[0]]
+            block["commanded_moved_m"] = [float(v) for v in rec.plan_positions[-1] - rec.plan_positions[0]]
+        if rec.q_meas is not None:
+            block["joint_tracking"] = joint_tracking_block(rec, robot)
+        if rec.torques is not None:
+            block["torques"] = torque_block(rec, robot)
+        if rec.normal_force is not None and len(rec.contact_index) >= 2:
+            block["contacts"] = contact_block(rec, robot.leg_names)
+        if rec.warnings is not None:
+            block["mujoco_warnings"] = dict(rec.warnings)
+        out["corrections"][rec.correction] = block
+        return out
+
+    def _report(self, metrics: dict[str, Any], s: dict[str, Any], out: pathlib.Path) -> str:
+        d = metrics["drive"]
+        j = s.get("jitter", {})
+        sections: list[list[str]] = [[
+            f"**Ended: {s.get('reason')}** (code `{s.get('code')}`; on stop: {s.get('on_stop')}).", "",
+            *table(["", ""], [["ticks sent", f"{s.get('ticks')} at {self.rate:g} Hz ({d['clock']} clock), "
+                                             f"correction `{self.correction}`, levelling {'on' if self.level else 'off'}"],
+                              ["step rate achieved", f"{fmt(s.get('step_rate_Hz'), 1)} Hz, {s.get('late_ticks')} "
+                                                     "late ticks (> half a period)"],
+                              ["send-time error (ms)", f"median {fmt(j.get('median_ms'), 3)}, p99 "
+                                                       f"{fmt(j.get('p99_ms'), 3)}, max {fmt(j.get('max_ms'), 3)}"],
+                              ["clamps", ", ".join(f"{n} {c}" for n, c in s.get("clamps", {}).items()) or "none"]]),
+            ""]]
+        corr = metrics["corrections"]
+        b = corr.get(self.correction, {})
+        if "attitude" in b:
+            sections.append(attitude_section(
+                {self.correction: {"stats": b["attitude"]["motion"], "final": b["attitude"]["final_deg"],
+                                   "relative": b["attitude_relative_to_settled_start"]["motion"]}},
+                "Attitude against the command (deg)",
+                "error = measured - commanded (module `drive.record`), paper convention; final: the mean "
+                "over the last 0.2 s."))
+        if "position_relative_to_start" in b:
+            p = b["position_relative_to_start"]["motion"]
+            sections.append(position_section({self.correction: (p["rms_m"], p["max_m"], None)},
+                                             "Simulated body against the controller's, each from its start (mm)")
+                            + ["Moved (m, x / y / z): simulated " + " / ".join(fmt(v, 4) for v in b["moved_m"])
+                               + ", commanded " + " / ".join(fmt(v, 4) for v in b["commanded_moved_m"]), ""])
+        if "joint_tracking" in b:
+            jt = b["joint_tracking"]
+            sections.append(["## Joint tracking (deg)", "",
+                             f"measured - commanded over the drive: RMS {fmt(jt['rms_deg'], 3)}, max abs "
+                             f"{fmt(jt['max_abs_deg'], 3)} (joint {jt['max_abs_joint']}); "
+                             f"{jt['instants']} instants with a measurement.", ""])
+        sections.append(feet_section(corr, list(self.robot.leg_names)))
+        fig = metrics.get("figures", {})
+        figures = figures_section([
+            Figure("attitude.png", "Attitude measured against the command (paper convention) and its error:"),
+            Figure("joints.png", "Joint tracking error (measured - commanded) and servo torque, per joint and leg:"),
+            Figure("feet.png", "Foot forces: the load on each foot and the share of friction it uses:"),
+        ], out)
+        notes = [f"Files: `run.json` (why it ended, timing, clamps), `metrics.json` (every number here), `log.npz` "
+                 "(the recording's arrays), the CSV logs written tick by tick (`commands.csv`, `joints.csv`, "
+                 "`state.csv`, `attitude.csv`, `feet.csv` with the simulated body, `servo.csv`, `imu.csv` with "
+                 "the real one), `events.jsonl`, `robot.toml`."]
+        if "error" in fig:
+            notes.insert(0, f"The figures failed: {fig['error']}.")
+        return report_md(f"Drive: the {d['body']} robot `{self.robot.name}` ({d['source']})",
+                         "The online controller stepped at the control rate (docs/controller.md), "
+                         "its commands and the body's measurements recorded at every tick.",
+                         None, sections, warnings=metrics.get("warnings", ()), figures=figures, notes=notes)
+
