@@ -52,6 +52,41 @@ def test_a_scripted_drive_walks_the_simulated_robot_forward_and_writes_its_folde
     assert events[0]["event"] == "start" and events[-1]["event"] == "stop"
 
 
+def test_a_drive_folder_has_the_shared_report_metrics_recording_and_figures(tmp_path, capsys):
+    script = tmp_path / "fwd.toml"
+    script.write_text(FORWARD)
+    out = tmp_path / "run"
+    assert main(["drive", "--sim-time", "--commands", str(script), "--duration", "2", "--out", str(out)]) == 0
+    s = json.loads((out / "run.json").read_text())
+    for f in ("report.md", "metrics.json", "log.npz", "attitude.png", "joints.png", "feet.png"):
+        assert (out / f).stat().st_size > 0 and f in s["files"], f
+    m = json.loads((out / "metrics.json").read_text())
+    block = m["corrections"]["rolling"]
+    # the shared contact statistics, stance being the controller's: a tripod walk swings
+    # each foot about half the time, and a swing foot is not counted as unloaded
+    contacts = block["contacts"]
+    assert contacts["samples"] == 200                               # every 10 ms of 2 s
+    assert all(v is not None and v < 0.1 for v in contacts["unloaded_share_per_foot"].values())
+    assert all(v is not None for v in contacts["swing_loaded_share_per_foot"].values())
+    assert 0.0 < contacts["slip_distance_total_m"] < 0.02
+    # the simulated body followed the controller's: a few mm apart, attitude within 0.1 deg
+    assert block["position_relative_to_start"]["motion"]["max_m"] < 0.01
+    assert all(block["attitude"]["motion"][a]["rms_deg"] < 0.1 for a in ("heading", "roll", "pitch"))
+    assert block["joint_tracking"]["instants"] == 400 and block["joint_tracking"]["rms_deg"] < 3.0
+    assert 0.0 < block["torques"]["peak_abs_Nm"]["1"] < 5.0
+    # log.npz holds the recording: the commanded joints are joints.csv's, the stance feet.csv's
+    joints = np.loadtxt(out / "joints.csv", delimiter=",", skiprows=1)
+    feet = np.genfromtxt(out / "feet.csv", delimiter=",", skip_header=1)  # empty: off the ground
+    with np.load(out / "log.npz") as log:
+        np.testing.assert_allclose(log["rolling.q_cmd"].reshape(400, -1), joints[:, 2:], rtol=0, atol=1e-12)
+        np.testing.assert_array_equal(log["rolling.plan_stance"], feet[:, -6:].astype(bool))
+        np.testing.assert_allclose(log["rolling.times"], joints[:, 1], atol=1e-12)
+        assert log["rolling.q_meas"].shape == (400, 6, 3)
+    report = (out / "report.md").read_text()
+    assert report.startswith("# Drive: the sim robot") and "**Ended: completed**" in report
+    assert "## Feet and servos" in report and "![joints](joints.png)" in report
+
+
 def test_a_scripted_open_loop_drive_repeats_to_the_bit(tmp_path, capsys):
     script = tmp_path / "turns.toml"
     script.write_text(FORWARD + """
@@ -236,6 +271,10 @@ def test_drive_over_the_serial_links_sends_every_target_and_walks_the_virtual_ro
     assert s["body_summary"]["counters"]["servo"]["status_replies"] > 0
     attitude = np.loadtxt(out / "attitude.csv", delimiter=",", skiprows=1)
     assert attitude.shape[0] > 150 and np.all(np.abs(attitude[:, 2:5]) < 5.0)
+    # the recording has the joints the servos reported (the heartbeats' present positions)
+    tracking = json.loads((out / "metrics.json").read_text())["corrections"]["rolling"]["joint_tracking"]
+    assert tracking["instants"] > 150 and tracking["rms_deg"] < 5.0
+    assert (out / "joints.png").is_file() and not (out / "feet.png").exists()
 
 
 def test_a_silent_sensor_stops_the_drive_with_its_watchdog(tmp_path, virtual, capsys):

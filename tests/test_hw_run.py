@@ -56,6 +56,12 @@ def read_csv(path):
     return rows[0], rows[1:]
 
 
+def log_shape(n_commands: int, scenario, robot) -> tuple[int, int, int]:
+    """(K, n_legs, 3): the recording of a completed run, its commands then the hold."""
+    n_hold = int(round(scenario.motion.hold * scenario.motion.control_rate))
+    return (n_commands + n_hold, robot.n_legs, 3)
+
+
 def test_run_on_virtual_robot_follows_the_plan_and_logs_every_command(robot, scenario, virtual,
                                                                       tmp_path):
     settings = settings_for(virtual)
@@ -106,6 +112,16 @@ def test_run_on_virtual_robot_follows_the_plan_and_logs_every_command(robot, sce
                  "robot.toml", "scenario.toml"):
         assert (tmp_path / name).stat().st_size > 0, name
     assert "Ended: completed" in (tmp_path / "report.md").read_text()
+    # the joint part of the run's recording: the commands sent and the positions the servos
+    # reported, which follow them (the virtual robot's servos track within a few degrees)
+    assert (tmp_path / "joints.png").stat().st_size > 0
+    with np.load(tmp_path / "log.npz") as log:
+        np.testing.assert_array_equal(log[f"{s['correction']}.q_cmd"][:N], prepared.q)
+        q_meas = log[f"{s['correction']}.q_meas"]
+    assert q_meas.shape == log_shape(N, scenario, robot)
+    tracking = json.loads((tmp_path / "metrics.json").read_text())["corrections"][s["correction"]]["joint_tracking"]
+    assert tracking == s["joint_tracking"] and tracking["instants"] > 0.9 * N   # over the motion
+    assert 0.0 < tracking["rms_deg"] < 3.0
     last = json.loads((tmp_path / "events.jsonl").read_text().splitlines()[-1])
     assert last["event"] == "stop" and last["code"] == "completed"
 

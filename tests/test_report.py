@@ -104,7 +104,7 @@ def test_the_report_opens_with_its_warnings_and_names_only_figures_it_has(tmp_pa
     assert lines[0] == "# T" and lines[2] == "> **Warning: this run's numbers are doubtful.**"
     assert lines[4:6] == ["> - w1", "> - w2"]
     assert "![there](there.png)" in text and "missing.png" not in text
-    assert text.index("## Settings") < text.index("## S") < text.index("## Figures") < text.index("## Notes")
+    assert text.index("## Settings") < text.index("\n## S\n") < text.index("## Figures") < text.index("## Notes")
 
 
 def test_the_folder_writer_writes_metrics_report_exports_and_inputs(tmp_path):

@@ -327,10 +327,10 @@ def _write_report(out: pathlib.Path, recorder: DriveRecorder, body: Body, summar
     lists the files. A failure here is named in run.json, the logs stand."""
     try:
         q_meas = None
-        mapping = getattr(body, "mapping", None)
-        if getattr(body, "sim", None) is None and mapping is not None and recorder.k:
-            q_meas = _run.present_positions(out / "servo.csv", mapping,
-                                            np.asarray(recorder.k, dtype=np.float64) / recorder.rate)
+        mapping, bus = getattr(body, "mapping", None), getattr(body, "bus", None)
+        if getattr(body, "sim", None) is None and mapping is not None and bus is not None and recorder.k:
+            # servo.csv's times are from the bus's start: each tick's on that clock
+            q_meas = _run.present_positions(out / "servo.csv", mapping, np.asarray(recorder.wall) - bus.t0)
         recorder.finish(out, summary, q_meas)
     except Exception as exc:  # noqa: BLE001 - the logs and run.json are the drive's record
         summary["report_error"] = f"{type(exc).__name__}: {exc}"

@@ -25,6 +25,7 @@ What a drive records, per tick:
 from __future__ import annotations
 
 import pathlib
+import time
 from typing import Any
 
 import numpy as np
@@ -60,6 +61,8 @@ class DriveRecorder:
         self._posture_cmd = tuple(controller.state.posture)
         self._velocity6 = np.empty(6)
         self.k: list[int] = []
+        self.wall: list[float] = []
+        """perf_counter time of each tick's record (a real robot's logs are on this clock)"""
         self.q_cmd: list[np.ndarray] = []
         self.plan_euler: list[np.ndarray] = []
         self.plan_positions: list[np.ndarray] = []
@@ -80,6 +83,7 @@ class DriveRecorder:
         heading = state.heading[2]
         R_cmd = Pose.from_euler(np.zeros(3), (heading + posture[5], posture[4], posture[3]), "ypr").rotation
         self.k.append(k)
+        self.wall.append(time.perf_counter())
         self.q_cmd.append(np.array(q, dtype=np.float64).reshape(self.robot.n_legs, 3))
         self.plan_euler.append(Pose(np.zeros(3), R_cmd).euler("paper"))
         self.plan_positions.append(np.asarray(state.pose.position, dtype=np.float64))

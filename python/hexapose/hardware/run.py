@@ -1101,6 +1101,11 @@ def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: R
                if attitude is not None else {}),
             **({"joint_tracking": tracking} if tracking is not None else {})}},
     }
+    from ..report import run_warnings
+
+    # the shared warnings (saturation, slip) read blocks a hardware run does not measure: empty
+    # until it does, but from the same rule as every other run's
+    summary["warnings"] = metrics["warnings"] = run_warnings(metrics, robot)
     # run.json and report.md first, the figures (the slow part) after: a second Ctrl-C while
     # they render still leaves both
     _write_folder(out, summary, metrics, rec)
@@ -1215,7 +1220,7 @@ def _report_md(s: dict[str, Any], out: pathlib.Path) -> str:
     c = s["counters"]
     sections.append(["## Counters", "", f"- servo: {c['servo']}", f"- sensor: {c['sensor']}", ""])
     return report_md(f"Run: scenario `{s['scenario']}` on robot `{s['robot']}` ({s['servo']['protocol']})", "",
-                     None, sections, figures=shown,
+                     None, sections, warnings=s.get("warnings", ()), figures=shown,
                      notes=["Files: `commands.csv` (every command sent), `imu.csv` (every sample), `servo.csv` "
                             "(every status reply), `events.jsonl`, `plan.csv`, `run.json`, `metrics.json`, "
                             "`log.npz` (the run's recording), `robot.toml`, `scenario.toml`."])
