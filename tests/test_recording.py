@@ -11,7 +11,7 @@ import pytest
 
 from hexapose import Robot
 from hexapose.experiment.runner import default_scenario, plan_for, simulate_correction
-from hexapose.metrics import attitude_block, position_block, torque_block
+from hexapose.metrics import attitude_block, contact_block, position_block, torque_block
 from hexapose.recording import NPZ_FIELDS, Recording, save_npz
 from hexapose.sim import ImuSettings, SimSettings
 from hexapose.walking import simulate_walk
@@ -82,6 +82,26 @@ def test_the_walks_metrics_are_the_shared_metrics_of_its_recording(robot, walk_r
     assert max(walk["torques"]["peak_abs_Nm"].values()) == peak
     assert 0.0 < peak <= robot.spec.servo.max_torque * (1 + 1e-9)
     assert 0.0 <= walk["torques"]["saturated_share"] <= 1.0
+
+
+def test_the_walk_and_the_experiment_count_contacts_and_slip_by_one_definition(robot, experiment_recording,
+                                                                              walk_run):
+    from hexapose.experiment.metrics import compute_metrics
+
+    plan, rec = walk_run
+    walk = compute_walk_metrics(robot, plan, {"rolling": rec}, SimSettings(), ImuSettings(), 0.2, 0.2)
+    assert walk["corrections"]["rolling"]["contacts"] == contact_block(rec, robot.leg_names)
+    s = default_scenario()
+    scenario = dataclasses.replace(s, motion=dataclasses.replace(s.motion, duration=0.5, settle=0.2, hold=0.2))
+    experiment = compute_metrics(robot, scenario, {"rolling": experiment_recording})
+    block = experiment["corrections"]["rolling"]["contacts"]
+    assert block == contact_block(experiment_recording, robot.leg_names)
+    # a body move has every foot in stance: none is ever counted as swinging
+    assert all(v is None for v in block["swing_loaded_share_per_foot"].values())
+    # the walk's stance-end slip is a part of the shared slip total
+    ends = walk["corrections"]["rolling"]["stance_slip"]
+    assert ends["slip_at_stance_ends_m"] + ends["slip_mid_stance_m"] == \
+        pytest.approx(walk["corrections"]["rolling"]["contacts"]["slip_distance_total_m"], rel=1e-12)
 
 
 def test_a_recording_with_only_the_attitude_gets_the_attitude_metrics():

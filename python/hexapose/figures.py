@@ -198,8 +198,11 @@ def joints_figure(path: pathlib.Path, robot: Robot, logs: dict[str, Recording]) 
         axes[-1, j].set_xlabel("time from the start of the motion (s)")
     axes[0, 0].legend(fontsize=7, ncol=2, loc="best")
     held = any(logs[c].n_motion < len(logs[c].times) for c in shown)
-    fig.suptitle(f"Joint tracking and servo torque, {robot.name} (servo kp {robot.spec.servo.kp:g} N m/rad, "
-                 f"torque limit +-{max_torque:g} N m, dashed where in range"
+    torque = any(what == "torque" for _, what in rows)
+    fig.suptitle(f"Joint tracking{' and servo torque' if torque else ''}, {robot.name} (servo kp "
+                 f"{robot.spec.servo.kp:g} N m/rad"
+                 + (f", torque limit +-{max_torque:g} N m, dashed where in range" if torque else
+                    "; no torque measured")
                  + ("; dotted: end of motion)" if held else ")"), fontsize=11)
     fig.savefig(path, dpi=100)
     plt.close(fig)

@@ -1210,7 +1210,9 @@ def _report_md(s: dict[str, Any], out: pathlib.Path) -> str:
         sections.append(["## Joint tracking (deg)", "",
                          f"present position - commanded over the commands sent: RMS {_f(jt['rms_deg'])}, max abs "
                          f"{_f(jt['max_abs_deg'])} (joint {jt['max_abs_joint']}), {jt['instants']} instants; "
-                         "the position is the last status reply at or before each instant.", ""])
+                         "the position is the last status reply at or before each instant, held between replies "
+                         "(each servo is asked in turn, every `heartbeat_s`), so the error includes how far the "
+                         "command moved since the reply: the sawtooth of joints.png.", ""])
     figures = s.get("figures") or {}
     shown = figures_section([Figure("attitude.png", "Attitude against the plan (the experiment's Figure 6):"),
                              Figure("joints.png", "Joint commands, and the servos' tracking error where they "
