@@ -87,6 +87,23 @@ def test_a_drive_folder_has_the_shared_report_metrics_recording_and_figures(tmp_
     assert "## Feet and servos" in report and "![joints](joints.png)" in report
 
 
+def test_a_drive_longer_than_the_recordings_bound_keeps_its_first_ticks_and_says_so(tmp_path, capsys,
+                                                                                    monkeypatch):
+    import hexapose.drive.record as record
+
+    monkeypatch.setattr(record, "MAX_SAMPLES", 120)  # limits.MAX_SAMPLES: 10^6 ticks
+    script = tmp_path / "fwd.toml"
+    script.write_text(FORWARD)
+    out = tmp_path / "run"
+    assert main(["drive", "--sim-time", "--commands", str(script), "--duration", "1", "--out", str(out)]) == 0
+    drive = json.loads((out / "metrics.json").read_text())["drive"]
+    assert (drive["ticks_recorded"], drive["ticks_not_recorded"]) == (120, 80)
+    with np.load(out / "log.npz") as log:
+        assert log["rolling.q_cmd"].shape == (120, 6, 3)
+    assert len((out / "joints.csv").read_text().splitlines()) == 1 + 200      # the logs have every tick
+    assert "80 later ones are in the CSV logs only" in (out / "report.md").read_text()
+
+
 def test_a_scripted_open_loop_drive_repeats_to_the_bit(tmp_path, capsys):
     script = tmp_path / "turns.toml"
     script.write_text(FORWARD + """

@@ -1,15 +1,16 @@
 """One recording of one run: what every kind of run (the experiment's body move, the walk, the
-hardware run) fills, and what every metric, report, figure and export reads.
+hardware run, the drive) fills, and what every metric, report, figure and export reads.
 
 A run samples at its control instants t_k: K samples, the motion's `n_motion` first, then the
 hold's. The contacts are read at their own, sparser, instants (`contact_index`, M of them), and a
 few samples keep the simulator's whole state (`snapshot_index`, S of them). The plan and the
 measured attitude are always there; everything else is optional (None) because a kind of run may
-not have it: a hardware run has no body truth, no contact forces, no snapshots.
+not have it: a hardware run has no body truth, no contact forces, no snapshots; a drive has
+no hold (`n_motion` is K) and, on a real robot, no truth either.
 
 W is the world frame (z up), B the body; attitudes are (heading, roll, pitch) in the paper's
-convention. A new kind of run fills a `Recording`; the shared metrics (`hexapose.metrics`) and
-figures then work on it unchanged.
+convention. A new kind of run fills a `Recording`; the shared metrics (`hexapose.metrics`), figures
+(`hexapose.figures`) and report path (`hexapose.report`) then work on it unchanged.
 """
 
 from __future__ import annotations
@@ -32,7 +33,7 @@ class Recording:
     """Everything measured in one run with one foot correction (module doc)."""
 
     kind: str
-    """"experiment", "walk" or "hardware": which runner filled it."""
+    """"experiment", "walk", "hardware" or "drive": which runner filled it."""
     correction: str
     """The foot correction the joint angles were solved with."""
     times: np.ndarray
@@ -46,8 +47,8 @@ class Recording:
     plan_positions: np.ndarray | None = None
     """(K, 3) m, W: the planned COG (the last one during the hold)."""
     plan_stance: np.ndarray | None = None
-    """(K, n_legs) bool: the plan has the leg on the ground (a walk; all of the last row in the
-    hold)."""
+    """(K, n_legs) bool: the plan has the leg on the ground (a walk, or a drive's controller; all
+    of the last row in the hold). None: every foot always on the ground (a body move)."""
     q_cmd: np.ndarray | None = None
     """(K, n_legs, 3) rad, the joint command of instant t_k (the servo setpoint there; between
     instants as `[sim] servo_setpoint` says)."""

@@ -328,9 +328,9 @@ def _write_report(out: pathlib.Path, recorder: DriveRecorder, body: Body, summar
     try:
         q_meas = None
         mapping, bus = getattr(body, "mapping", None), getattr(body, "bus", None)
-        if getattr(body, "sim", None) is None and mapping is not None and bus is not None and recorder.k:
+        if getattr(body, "sim", None) is None and mapping is not None and bus is not None and recorder.ticks:
             # servo.csv's times are from the bus's start: each tick's on that clock
-            q_meas = _run.present_positions(out / "servo.csv", mapping, np.asarray(recorder.wall) - bus.t0)
+            q_meas = _run.present_positions(out / "servo.csv", mapping, recorder.wall_times() - bus.t0)
         recorder.finish(out, summary, q_meas)
     except Exception as exc:  # noqa: BLE001 - the logs and run.json are the drive's record
         summary["report_error"] = f"{type(exc).__name__}: {exc}"

@@ -20,6 +20,10 @@ What a drive records, per tick:
   horizontal part: on a ramp, of a foot that slides, slightly less than the slip);
 - with the real robot: the joints its servos report (`hardware.run.present_positions`), where
   they report any.
+A drive's length is not known before (the keyboard): the Recording keeps the first
+`limits.MAX_SAMPLES` ticks (83 min at 200 Hz; with the simulated body about 0.9 kB a tick of
+arrays, which grow by doubling, so up to twice that: measured 1.8 kB a tick over 2000), the CSV
+logs all of them, and metrics.json says how many were left out.
 """
 
 from __future__ import annotations
@@ -31,6 +35,7 @@ from typing import Any
 import numpy as np
 
 from ..controller import Controller
+from ..limits import MAX_SAMPLES
 from ..metrics import (CONTACT_DEFINITIONS, attitude_block, contact_block, joint_tracking_block,
                        position_block, torque_block)
 from ..pose import Pose
@@ -47,6 +52,24 @@ CONTACT_PERIOD_S = 0.01
 """s between contact readouts of the simulated body (the experiment's and the walk's period)."""
 
 
+class _Series:
+    """One recorded quantity, a row a tick, kept in one growing array (doubling: a drive's
+    length is not known before), not as one small array a tick."""
+
+    def __init__(self, shape: tuple[int, ...] = (), dtype: Any = np.float64) -> None:
+        self._buf = np.empty((256, *shape), dtype=dtype)
+        self.n = 0
+
+    def append(self, row: Any) -> None:
+        if self.n == len(self._buf):
+            self._buf = np.concatenate([self._buf, np.empty_like(self._buf)])
+        self._buf[self.n] = row
+        self.n += 1
+
+    def array(self) -> np.ndarray:
+        return self._buf[:self.n].copy()
+
+
 class DriveRecorder:
     """Collects a drive's ticks (module doc) for `controller` driving `body`."""
 
@@ -60,88 +83,99 @@ class DriveRecorder:
         self.contact_every = max(1, int(round(CONTACT_PERIOD_S * self.rate)))
         self._posture_cmd = tuple(controller.state.posture)
         self._velocity6 = np.empty(6)
-        self.k: list[int] = []
-        self.wall: list[float] = []
+        n = self.robot.n_legs
+        self.k = _Series(dtype=np.int64)
+        self.wall = _Series()
         """perf_counter time of each tick's record (a real robot's logs are on this clock)"""
-        self.q_cmd: list[np.ndarray] = []
-        self.plan_euler: list[np.ndarray] = []
-        self.plan_positions: list[np.ndarray] = []
-        self.stance: list[np.ndarray] = []
-        self.euler: list[np.ndarray] = []
-        self.truth: dict[str, list[np.ndarray]] = {"p_WB": [], "R_WB": [], "q_meas": [], "torques": [],
-                                                   "sim_times": []}
-        self.contacts: dict[str, list[np.ndarray]] = {"index": [], "normal_force": [], "tangential_force_W": [],
-                                                      "p_WA": [], "in_contact": [], "slip_velocity_W": []}
+        self.series = {"q_cmd": _Series((n, 3)), "plan_euler": _Series((3,)), "plan_positions": _Series((3,)),
+                       "plan_stance": _Series((n,), bool), "euler": _Series((3,))}
+        self.truth = {"sim_times": _Series(), "p_WB": _Series((3,)), "R_WB": _Series((3, 3)),
+                      "q_meas": _Series((n, 3)), "torques": _Series((n, 3))}
+        self.contacts = {"contact_index": _Series(dtype=np.int64), "normal_force": _Series((n,)),
+                         "tangential_force_W": _Series((n, 3)), "p_WA": _Series((n, 3)),
+                         "in_contact": _Series((n,), bool), "slip_velocity_W": _Series((n, 3))}
         self._sim0: float | None = None
+        self.ticks_not_recorded = 0
+        """ticks after the first `limits.MAX_SAMPLES` (the CSV logs have them, the Recording not)"""
+
+    @property
+    def ticks(self) -> int:
+        """ticks recorded"""
+        return self.k.n
 
     def tick(self, k: int, q: np.ndarray, command: Any, attitude: np.ndarray | None, state: Any) -> None:
         """Tick k: the targets `q` sent, the `command` and measured `attitude` (R_WB or None)
         the controller stepped on, its `state` after the step."""
         if command.posture is not None:
             self._posture_cmd = tuple(command.posture)
+        if self.k.n >= MAX_SAMPLES:  # a keyboard drive has no length known before
+            self.ticks_not_recorded += 1
+            return
         posture = self._posture_cmd if self.level else tuple(state.posture)
         heading = state.heading[2]
         R_cmd = Pose.from_euler(np.zeros(3), (heading + posture[5], posture[4], posture[3]), "ypr").rotation
+        i = self.k.n
         self.k.append(k)
         self.wall.append(time.perf_counter())
-        self.q_cmd.append(np.array(q, dtype=np.float64).reshape(self.robot.n_legs, 3))
-        self.plan_euler.append(Pose(np.zeros(3), R_cmd).euler("paper"))
-        self.plan_positions.append(np.asarray(state.pose.position, dtype=np.float64))
-        self.stance.append(np.asarray(state.in_stance, dtype=bool))
-        self.euler.append(Pose(np.zeros(3), attitude).euler("paper") if attitude is not None
-                          else np.full(3, np.nan))
+        s = self.series
+        s["q_cmd"].append(np.reshape(q, (self.robot.n_legs, 3)))
+        s["plan_euler"].append(Pose(np.zeros(3), R_cmd).euler("paper"))
+        s["plan_positions"].append(state.pose.position)
+        s["plan_stance"].append(state.in_stance)
+        s["euler"].append(Pose(np.zeros(3), attitude).euler("paper") if attitude is not None else np.nan)
         sim = self.sim
         if sim is None:
             return
         if self._sim0 is None:
             self._sim0 = sim.time
         t = self.truth
-        t["sim_times"].append(np.array(sim.time - self._sim0))
+        t["sim_times"].append(sim.time - self._sim0)
         t["p_WB"].append(sim.body_position())
         t["R_WB"].append(sim.body_rotation())
-        t["q_meas"].append(sim.joint_angles().copy())
+        t["q_meas"].append(sim.joint_angles())
         t["torques"].append(sim.joint_torques())
-        if (len(self.k) - 1) % self.contact_every == 0:
+        if i % self.contact_every == 0:
             from ..sim.playback import slip_velocities
 
             c = sim.foot_contacts()
             cs = self.contacts
-            cs["index"].append(np.array(len(self.k) - 1))
-            cs["normal_force"].append(c.normal_force.copy())
-            cs["tangential_force_W"].append(c.tangential_force_W.copy())
-            cs["p_WA"].append(c.p_WA.copy())
-            cs["in_contact"].append(c.in_contact.copy())
+            cs["contact_index"].append(i)
+            cs["normal_force"].append(c.normal_force)
+            cs["tangential_force_W"].append(c.tangential_force_W)
+            cs["p_WA"].append(c.p_WA)
+            cs["in_contact"].append(c.in_contact)
             cs["slip_velocity_W"].append(slip_velocities(sim, c.p_WA, self._velocity6))
 
     # --- the end ---------------------------------------------------------------------------
 
+    def times(self) -> np.ndarray:
+        """(K,) s, the recorded ticks' controller times k / rate."""
+        return self.k.array().astype(np.float64) / self.rate
+
+    def wall_times(self) -> np.ndarray:
+        """(K,) s, perf_counter at each recorded tick."""
+        return self.wall.array()
+
     def recording(self, q_meas: np.ndarray | None = None) -> Recording | None:
         """The drive's Recording (None before its second tick); `q_meas` (K, n_legs, 3) rad,
         the joints a real robot reported, for a body without its own."""
-        K = len(self.k)
+        K = self.k.n
         if K < 2:
             return None
-        times = np.asarray(self.k, dtype=np.float64) / self.rate
+        times = self.times()
         truth: dict[str, Any] = {}
         if self.sim is not None:
             from .. import _core
 
-            t, cs = self.truth, self.contacts
-            R_WB = np.asarray(t["R_WB"])
-            truth = dict(sim_times=np.asarray(t["sim_times"]) - t["sim_times"][0] + times[0],
-                         p_WB=np.asarray(t["p_WB"]), R_WB=R_WB,
-                         euler_true=_core.matrices_to_euler(np.ascontiguousarray(R_WB), "paper"),
-                         q_meas=np.asarray(t["q_meas"]), torques=np.asarray(t["torques"]),
-                         contact_index=np.asarray(cs["index"], dtype=int),
-                         **{name: np.asarray(cs[name]) for name in
-                            ("normal_force", "tangential_force_W", "p_WA", "in_contact", "slip_velocity_W")},
+            t = {name: x.array() for name, x in self.truth.items()}
+            truth = dict(t, sim_times=t["sim_times"] - t["sim_times"][0] + times[0],
+                         euler_true=_core.matrices_to_euler(np.ascontiguousarray(t["R_WB"]), "paper"),
+                         **{name: x.array() for name, x in self.contacts.items()},
                          warnings=self.sim.warnings())
         elif q_meas is not None:
             truth = dict(q_meas=q_meas)
         return Recording(kind="drive", correction=self.correction, times=times, n_motion=K,
-                         plan_euler=np.asarray(self.plan_euler), euler=np.asarray(self.euler),
-                         plan_positions=np.asarray(self.plan_positions), plan_stance=np.asarray(self.stance),
-                         q_cmd=np.asarray(self.q_cmd), **truth)
+                         **{name: x.array() for name, x in self.series.items()}, **truth)
 
     def finish(self, out: pathlib.Path, summary: dict[str, Any], q_meas: np.ndarray | None = None) -> dict[str, Any]:
         """Write the folder's report.md, metrics.json, log.npz and figures into `out` from
@@ -171,7 +205,8 @@ class DriveRecorder:
             "schema": METRICS_SCHEMA,
             "drive": {"body": summary.get("body"), "source": summary.get("source"), "clock": summary.get("clock"),
                       "control_rate_Hz": self.rate, "ticks": summary.get("ticks"), "levelling": self.level,
-                      "code": summary.get("code"), "contact_period_s": self.contact_every / self.rate},
+                      "code": summary.get("code"), "contact_period_s": self.contact_every / self.rate,
+                      "ticks_recorded": self.ticks, "ticks_not_recorded": self.ticks_not_recorded},
             "robot": {"name": robot.name, "n_legs": robot.n_legs, "legs": list(robot.leg_names),
                       "foot_shape": robot.foot_shape, "foot_radius_m": robot.foot_radius,
                       "servo": {"kp_Nm_per_rad": robot.spec.servo.kp, "max_torque_Nm": robot.spec.servo.max_torque}},
@@ -254,7 +289,9 @@ class DriveRecorder:
             Figure("joints.png", "Joint tracking error (measured - commanded) and servo torque, per joint and leg:"),
             Figure("feet.png", "Foot forces: the load on each foot and the share of friction it uses:"),
         ], out)
-        notes = [f"Files: `run.json` (why it ended, timing, clamps), `metrics.json` (every number here), `log.npz` "
+        notes = ([f"The recording keeps the first {self.ticks} ticks; {self.ticks_not_recorded} later ones "
+                  "are in the CSV logs only (`limits.MAX_SAMPLES`)."] if self.ticks_not_recorded else [])
+        notes += [f"Files: `run.json` (why it ended, timing, clamps), `metrics.json` (every number here), `log.npz` "
                  "(the recording's arrays), the CSV logs written tick by tick (`commands.csv`, `joints.csv`, "
                  "`state.csv`, `attitude.csv`, `feet.csv` with the simulated body, `servo.csv`, `imu.csv` with "
                  "the real one), `events.jsonl`, `robot.toml`."]

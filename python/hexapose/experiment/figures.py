@@ -15,13 +15,12 @@ import pathlib
 import subprocess
 import sys
 import tempfile
-from typing import Any, Sequence
+from typing import Any
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ..figures import COLOURS, attitude_figure, feet_figure, figure_correction, joints_figure  # noqa: E402
