@@ -134,3 +134,18 @@ def test_present_positions_hold_each_servos_last_reply(tmp_path):
     assert q[3, 0, 0] != q[2, 0, 0]
     (tmp_path / "none.csv").write_text("t_s,id,error,present_position\n0.1,1,0,\n")
     assert present_positions(tmp_path / "none.csv", mapping, np.array([0.2])) is None
+
+
+def test_a_long_curve_is_drawn_by_its_envelope_and_keeps_every_peak():
+    from hexapose.figures import thinned
+
+    t = np.arange(100_000) * 0.005
+    y = np.sin(t)
+    y[54_321] = 7.0                                           # one spike among 10^5 samples
+    y[77_777] = -5.0
+    tt, yy = thinned(t, y, 1000)
+    assert len(tt) <= 1000 and np.all(np.diff(tt) >= 0)
+    assert yy.max() == 7.0 and yy.min() == -5.0
+    short_t, short_y = thinned(t[:500], y[:500], 1000)      # few enough: drawn whole
+    np.testing.assert_array_equal(short_t, t[:500])
+    np.testing.assert_array_equal(short_y, y[:500])

@@ -22,14 +22,41 @@ from .metrics import AXES, attitude_errors  # noqa: E402
 from .recording import Recording  # noqa: E402
 from .robot import Robot  # noqa: E402
 
-__all__ = ["attitude_figure", "joints_figure", "feet_figure", "run_figures", "figure_correction",
-           "COLOURS", "FIGURE_FILES"]
+__all__ = ["attitude_figure", "joints_figure", "feet_figure", "run_figures", "figure_correction", "thinned",
+           "COLOURS", "FIGURE_FILES", "MAX_POINTS"]
 
+MAX_POINTS = 5000
+"""Samples drawn per curve at most: a longer series (a drive of minutes) is drawn as the
+minimum and maximum of each of MAX_POINTS / 2 stretches, which keeps every peak and costs no
+more than a short run to draw (the experiment's 1301 samples and a 4 s walk are drawn whole)."""
 FIGURE_FILES = ("attitude.png", "joints.png", "feet.png")
 """The figures `run_figures` draws (feet.png only for a run with contacts, joints.png only for
 one with joint commands)."""
 
 COLOURS = {"none": "tab:red", "paper": "tab:orange", "holonomic": "tab:blue", "rolling": "tab:green"}
+
+
+def thinned(t: np.ndarray, y: np.ndarray, max_points: int = MAX_POINTS) -> tuple[np.ndarray, np.ndarray]:
+    """(t, y) of a curve with at most `max_points` samples: `MAX_POINTS`'s envelope, the
+    samples themselves when there are few enough. t, y: (K,)."""
+    n = len(t)
+    if n <= max_points:
+        return t, y
+    edges = np.linspace(0, n, max_points // 2 + 1).astype(int)
+    keep = []
+    for a, b in zip(edges[:-1], edges[1:]):
+        seg = y[a:b]
+        if not np.isfinite(seg).any():
+            keep.append(a)
+            continue
+        lo, hi = a + int(np.nanargmin(seg)), a + int(np.nanargmax(seg))
+        keep += [lo, hi] if lo <= hi else [hi, lo]
+    idx = np.asarray(keep)
+    return t[idx], y[idx]
+
+
+def _plot(ax, t: np.ndarray, y: np.ndarray, *args: Any, **kwargs: Any) -> None:
+    ax.plot(*thinned(np.asarray(t), np.asarray(y)), *args, **kwargs)
 
 
 def figure_correction(corrections: Sequence[str]) -> str | None:
@@ -57,9 +84,9 @@ def attitude_figure(path: pathlib.Path, logs: dict[str, Recording],
     letters = "abcdef"
     for j, axis in enumerate(AXES):
         ax = axes[0, j]
-        ax.plot(t, np.degrees(any_log.plan_euler[:, j]), "k--", lw=1.4, label="plan")
+        _plot(ax, t, np.degrees(any_log.plan_euler[:, j]), "k--", lw=1.4, label="plan")
         for c, log in logs.items():
-            ax.plot(log.times, np.degrees(log.euler[:, j]), color=COLOURS.get(c), lw=1.0, label=c)
+            _plot(ax, log.times, np.degrees(log.euler[:, j]), color=COLOURS.get(c), lw=1.0, label=c)
         ax.set_title(f"({letters[j]}) {axis}")
         ax.set_ylabel(f"{axis} (deg)")
         ax.grid(alpha=0.3)
@@ -70,17 +97,17 @@ def attitude_figure(path: pathlib.Path, logs: dict[str, Recording],
         if chosen is not None and "none" in logs:
             e2 = np.degrees(np.abs(attitude_errors(logs["none"])[:, j]))
             e3 = np.degrees(np.abs(attitude_errors(logs[chosen])[:, j]))
-            ax.plot(t, e2, color=COLOURS["none"], lw=1.0, label="error2 = |none - plan|")
-            ax.plot(logs[chosen].times, e3, color=COLOURS.get(chosen), lw=1.0,
+            _plot(ax, t, e2, color=COLOURS["none"], lw=1.0, label="error2 = |none - plan|")
+            _plot(ax, logs[chosen].times, e3, color=COLOURS.get(chosen), lw=1.0,
                     label=f"error3 = |{chosen} - plan|")
-            ax.plot(t, e2 - e3, color="k", lw=1.0, label="error1 = error2 - error3")
+            _plot(ax, t, e2 - e3, color="k", lw=1.0, label="error1 = error2 - error3")
             red = metrics["corrections"][chosen].get("reduction_vs_none", {}).get("mean_abs_percent", {})
             if red.get(axis) is not None:
                 ax.text(0.02, 0.95, f"reduction (mean|e|) {red[axis]:.1f} %", transform=ax.transAxes,
                         va="top", fontsize=9, bbox=dict(fc="white", ec="0.8", alpha=0.9))
         else:
             for c, log in logs.items():
-                ax.plot(log.times, np.degrees(np.abs(attitude_errors(log)[:, j])),
+                _plot(ax, log.times, np.degrees(np.abs(attitude_errors(log)[:, j])),
                         color=COLOURS.get(c), lw=1.0, label=f"|{c} - plan|")
         ax.axhline(0.0, color="0.5", lw=0.6)
         if held:
@@ -190,7 +217,7 @@ def joints_figure(path: pathlib.Path, robot: Robot, logs: dict[str, Recording]) 
                 top = float(np.nanmax(np.abs(y[:, :, j]))) if np.isfinite(y[:, :, j]).any() else 0.0
                 ax.set_ylim(-max(1.15 * top, 0.05 * max_torque), max(1.15 * top, 0.05 * max_torque))
             for i, leg in enumerate(robot.spec.legs):
-                ax.plot(log.times, y[:, i, j], color=colours[i], lw=0.9, label=leg.name)
+                _plot(ax, log.times, y[:, i, j], color=colours[i], lw=0.9, label=leg.name)
             if ended:
                 ax.axvline(duration, color="0.6", lw=0.8, ls=":")
             ax.grid(alpha=0.3)
@@ -228,8 +255,8 @@ def feet_figure(path: pathlib.Path, robot: Robot, logs: dict[str, Recording],
         with np.errstate(divide="ignore", invalid="ignore"):
             ratio = np.where(f_n > 1e-6, f_t / f_n, np.nan)
         for i, leg in enumerate(robot.spec.legs):
-            axes[0, col].plot(t, f_n[:, i], color=colours[i], lw=0.9, label=leg.name)
-            axes[1, col].plot(t, ratio[:, i], color=colours[i], lw=0.9)
+            _plot(axes[0, col], t, f_n[:, i], color=colours[i], lw=0.9, label=leg.name)
+            _plot(axes[1, col], t, ratio[:, i], color=colours[i], lw=0.9)
         axes[0, col].set_title(f"'{c}'", fontsize=10)
         if friction is not None:
             axes[1, col].axhline(friction, color="0.4", lw=0.8, ls="--")
