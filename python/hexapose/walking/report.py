@@ -120,8 +120,8 @@ def _report(metrics: dict[str, Any], wall_s: float, out: pathlib.Path) -> str:
         _settings(metrics),
         [_drift_section(corr),
          attitude_section(motion, "Attitude against the plan over the walk (deg)",
-                          "error = IMU - plan, paper convention; the final error is the drift's business "
-                          "(above)."),
+                          "error = IMU - plan, paper convention, over the walk (the hold excluded: where "
+                          "the walk ended up is the drift, above)."),
          position_section(position, "Body position against the plan over the walk (mm)"),
          feet_section(corr, rb["legs"]), _stance_slip_section(corr)],
         warnings=metrics.get("warnings", ()), figures=figures,
