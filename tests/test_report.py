@@ -149,3 +149,22 @@ def test_a_long_curve_is_drawn_by_its_envelope_and_keeps_every_peak():
     short_t, short_y = thinned(t[:500], y[:500], 1000)      # few enough: drawn whole
     np.testing.assert_array_equal(short_t, t[:500])
     np.testing.assert_array_equal(short_y, y[:500])
+
+
+def test_joints_figure_draws_the_commands_where_no_joint_was_measured(tmp_path):
+    from hexapose.figures import joints_figure, run_figures
+
+    robot = Robot.default()
+    K = 50
+    q_cmd = np.tile(robot.solve(robot.stance_pose, correction="none"), (K, 1, 1))
+    rec = Recording(kind="hardware", correction="rolling", times=np.arange(K) * 0.01, n_motion=40,
+                    plan_euler=np.zeros((K, 3)), euler=np.full((K, 3), np.nan), q_cmd=q_cmd)
+    info = joints_figure(tmp_path / "joints.png", robot, {"rolling": rec})
+    assert info["rows"] == ["rolling.command"] and (tmp_path / "joints.png").stat().st_size > 10_000
+    # the figures a run has: no attitude sensor, no contacts: joints.png only
+    drawn = run_figures(tmp_path, robot, {"rolling": rec}, {"corrections": {"rolling": {}}}, attitude_title="t")
+    assert set(drawn) == {"joints"}
+    assert not (tmp_path / "attitude.png").exists() and not (tmp_path / "feet.png").exists()
+    rec.euler[10:] = 0.0                           # a sensor from t = 0.1 s on
+    assert set(run_figures(tmp_path, robot, {"rolling": rec}, {"corrections": {"rolling": {}}},
+                           attitude_title="t")) == {"attitude", "joints"}

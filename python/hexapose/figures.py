@@ -158,7 +158,10 @@ def _end_of_motion_inset(ax, j: int, plan_log: Recording, logs: dict[str, Record
     inset.axvline(duration, color="0.6", lw=0.8, ls=":")
     # the hold's values set the scale: around the goal, a few hundredths of a degree
     hold = np.concatenate([y[-max(2, len(y) // 3):] for y in series])
-    lo, hi = float(np.min(hold)), float(np.max(hold))
+    if not np.isfinite(hold).any():
+        inset.remove()
+        return
+    lo, hi = float(np.nanmin(hold)), float(np.nanmax(hold))
     pad = max(0.25 * (hi - lo), 2e-3)
     inset.set_ylim(lo - pad, hi + pad)
     inset.set_xlim(t0, t[-1])
@@ -281,12 +284,14 @@ def feet_figure(path: pathlib.Path, robot: Robot, logs: dict[str, Recording],
 def run_figures(out: pathlib.Path, robot: Robot, logs: dict[str, Recording], metrics: dict[str, Any],
                 friction: float | None = None, attitude_title: str | None = None) -> dict[str, Any]:
     """Draw the figures every run folder has into `out`, those its recordings allow:
-    attitude.png, joints.png (with joint commands), feet.png (with contacts). Returns, per
+    attitude.png (with a measured attitude), joints.png (with joint commands), feet.png (with
+    contacts). Returns, per
     figure drawn, what `metrics["figures"]` keeps of it. `attitude_title` replaces the
     experiment's title (which reads metrics["scenario"] and metrics["robot"])."""
     first = next(iter(logs.values()))
-    figures: dict[str, Any] = {"attitude": attitude_figure(out / "attitude.png", logs, metrics,
-                                                           title=attitude_title)}
+    figures: dict[str, Any] = {}
+    if np.isfinite(first.euler).all(axis=1).sum() >= 2:  # a real robot may have no attitude sensor
+        figures["attitude"] = attitude_figure(out / "attitude.png", logs, metrics, title=attitude_title)
     if first.q_cmd is not None:
         figures["joints"] = joints_figure(out / "joints.png", robot, logs)
     if first.normal_force is not None and len(first.contact_index) >= 2:
