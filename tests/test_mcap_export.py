@@ -325,12 +325,15 @@ def test_the_hardware_run_folder_holds_log_mcap_of_what_it_measured(robot, make_
     assert result.code == "completed", result.reason
     assert "log.mcap" in json.loads((tmp_path / "run.json").read_text())["files"]
     channels, attachments, metadata = read_mcap(tmp_path / MCAP_FILE)
-    # a hardware run measures the attitude only: no body truth, no contacts
-    assert set(channels) == {"/rolling/attitude/measured", "/rolling/attitude/plan"}
+    # a hardware run measures the attitude and the joints (commanded, and the servos' present
+    # positions): no body truth, no contacts
+    assert {"/rolling/attitude/measured", "/rolling/attitude/plan", "/rolling/joints/command",
+            "/rolling/joints/measured"} <= set(channels)
+    assert not any(t.startswith(("/rolling/body", "/rolling/contacts", "/rolling/attitude/true")) for t in channels)
     assert metadata["hexapose"]["kind"] == "hardware"
     assert "robot.urdf" in attachments
     n = result.summary["attitude"]["instants"]
-    assert all(len(messages) == n for _, _, messages in channels.values())
+    assert all(len(messages) == n for topic, (_, _, messages) in channels.items() if not topic.endswith(("links", "links/fixed")))
 
 
 def test_a_recording_json_cannot_carry_leaves_no_file_and_the_run_folder_hook_says_so(tmp_path, capsys):

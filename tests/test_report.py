@@ -111,7 +111,8 @@ def test_the_folder_writer_writes_metrics_report_exports_and_inputs(tmp_path):
     rec = _feet_recording()
     written = write_run_folder(tmp_path / "out", {"none": rec}, {"x": float("nan")}, "# r\n",
                                inputs={"robot.toml": "name = 'r'\n"}, json_files={"plan.json": {"a": 1}})
-    assert set(written) == {"metrics.json", "plan.json", "log.npz", "robot.toml", "report.md"}
+    assert set(written) == {"metrics.json", "plan.json", "log.npz", "robot.toml", "report.md", "log.mcap"}
+    assert written[-2:] == ["log.npz", "log.mcap"]  # the exports last: the rest stands without them
     assert (tmp_path / "out" / "metrics.json").read_text() == '{\n  "x": null\n}\n'
     with np.load(tmp_path / "out" / "log.npz") as log:
         np.testing.assert_array_equal(log["none.slip_velocity_W"], rec.slip_velocity_W)
