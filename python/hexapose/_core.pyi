@@ -173,6 +173,19 @@ class ControllerState:
     def support(self) -> _F64: ...
     @property
     def measured_attitude(self) -> _F64 | None: ...
+    @property
+    def levelling(self) -> LevellingState: ...
+
+class LevellingState:
+    enabled: bool
+    measured: bool
+    error: tuple[float, float, float]
+    integral: tuple[float, float, float]
+    correction: tuple[float, float, float]
+    limited: tuple[bool, bool, bool]
+    up: tuple[float, float, float]
+
+DEFAULT_MAX_JOINT_SPEED: float
 
 class Controller:
     def __init__(
@@ -188,12 +201,16 @@ class Controller:
         footholds: _F64,
         limits: dict[str, object] | None = None,
         level: bool = False,
+        max_joint_speed: float | None = None,
+        levelling: dict[str, object] | None = None,
     ) -> None: ...
     def step(self, command: Command, attitude: object = None) -> _F64: ...
     @property
     def state(self) -> ControllerState: ...
     @property
     def limits(self) -> dict[str, float | tuple[float, float]]: ...
+    @property
+    def levelling(self) -> dict[str, object]: ...
     rate: float
     n_legs: int
     leg_names: list[str]

@@ -33,13 +33,19 @@ from .pose import Pose
 if TYPE_CHECKING:
     from .robot import Robot
 
-__all__ = ["Controller", "ControllerState", "Command", "CLAMP_NAMES"]
+__all__ = ["Controller", "ControllerState", "Command", "CLAMP_NAMES", "LevellingState", "DEFAULT_MAX_JOINT_SPEED", "joint_speed_of"]
 
 Command = _core.Command
 """`Command(velocity=(vx, vy, wz), pose=None, gait=None, step_height=None, cycle_time=None)`:
 velocity (m/s, m/s, rad/s) in H; pose the body in H (COG offset and height, attitude R_HB);
 gait "tripod" | "ripple" | "wave"; step height m; cycle time s. A field left None keeps what was
 last commanded (at the start: the controller's configuration). SI units throughout."""
+
+LevellingState = _core.LevellingState
+"""What the levelling law did at a step (`ControllerState.levelling`; the core's
+`LevellingState`, docs/controller.md): `enabled`, `measured` bools; `error`, `integral`,
+`correction` (roll, pitch, yaw) rad; `limited` (roll, pitch, yaw) bools; `up` (x, y, z) the
+estimated up against gravity in W."""
 
 CLAMP_NAMES: tuple[str, ...] = tuple(_core.CLAMP_NAMES)
 """Every name `ControllerState.clamped` can hold (docs/controller.md, step 1 and 6)."""
@@ -57,7 +63,10 @@ class ControllerState:
     - `time` s, `joints` (n_legs, 3) rad, `velocity` (forward, sideways, turn) after the filter
       and clamps, `posture` (x, y, height, roll, pitch, yaw) of B in H, `heading` (x, y, heading)
       of H in W, `phase`, `walking`, `cycle_time`, `progress`, `support` (k, 2), and
-      `measured_attitude` (3, 3) or None (the attitude given to the step).
+      `measured_attitude` (3, 3) or None (the attitude given to the step);
+    - `levelling`: what the levelling law did (a `LevellingState`: `enabled`, `measured`,
+      `error`, `integral`, `correction` (roll, pitch, yaw) rad, `limited` (3,) bools, `up` the
+      estimated up in W), plain Python values.
     """
 
     __slots__ = ("_native",)
@@ -82,6 +91,25 @@ class ControllerState:
                 f"clamped={self._native.clamped})")
 
 
+DEFAULT_MAX_JOINT_SPEED: float = _core.DEFAULT_MAX_JOINT_SPEED
+"""rad/s, the core's joint speed limit when the robot file sets none (docs/controller.md)."""
+
+
+def joint_speed_of(robot: "Robot") -> float | None:
+    """rad/s, the joint speed the controller of `robot` derives its limits from: the robot
+    file's `controller.max_joint_speed_deg_s`; else the calibration's `max_speed_deg_s` when it
+    is below `DEFAULT_MAX_JOINT_SPEED` (a drive on the robot checks every command against it,
+    so the controller must not plan faster); else None, the core's default. (The calibration's
+    speed is a servo's no-load maximum, so it only ever lowers the default.)"""
+    spec = robot.spec
+    if spec.controller.max_joint_speed is not None:
+        return spec.controller.max_joint_speed
+    cal = spec.calibration
+    if cal is not None and cal.max_speed is not None and cal.max_speed < DEFAULT_MAX_JOINT_SPEED:
+        return cal.max_speed
+    return None
+
+
 class Controller:
     """The online controller for `robot` (docs/controller.md).
 
@@ -89,7 +117,14 @@ class Controller:
     (duty None: the gait's default); rate Hz (one `step` per period); cycle_time s;
     step_height m; stance_height m (None: the robot file's stance pose height); limits: the
     core's limits to change, by name (`Controller(...).limits` lists them and their defaults,
-    derived from the robot's geometry); level: close the loop on the measured attitude.
+    derived from the robot's geometry), over the robot file's; level: close the loop on the
+    measured attitude.
+
+    The robot file's [controller] table (`robot.spec.controller`) sets the limits it names and
+    the levelling gains; its joint speed, or without one the calibration's `max_speed` when that
+    is below the core's 6 rad/s, is the speed the walking speed, acceleration and jerk limits
+    are derived from (`joint_speed_of`). Without the table and a calibration this fast or none,
+    the limits are the core's defaults to the bit.
 
     The controller starts standing at the robot file's stance, the heading frame H on the
     world frame, every foot on its stance foothold.
@@ -109,10 +144,13 @@ class Controller:
         self.robot = robot
         self.correction = correction
         self.level = level
+        spec = robot.spec.controller
+        merged = {**spec.limits, **(limits or {})}
         self._native = _core.Controller(robot._native, correction, gait, duty, float(rate),
                                         float(cycle_time), float(step_height),
                                         float(stance_height), feet_H,
-                                        None if limits is None else dict(limits), bool(level))
+                                        merged or None, bool(level),
+                                        joint_speed_of(robot), dict(spec.levelling) or None)
         # bound once: the per-step call goes straight to the core
         self.step = self._native.step
 
@@ -131,6 +169,12 @@ class Controller:
     def limits(self) -> dict[str, float | tuple[float, float]]:
         """The limits in force, by name (SI units)."""
         return dict(self._native.limits)
+
+    @property
+    def levelling(self) -> dict[str, object]:
+        """The levelling law's settings in force (enabled, heading, kp and ki per roll, pitch,
+        yaw, max_integral and max_correction rad, max_rate rad/s)."""
+        return dict(self._native.levelling)
 
     @property
     def rate(self) -> float:

@@ -26,6 +26,8 @@ __all__ = [
     "TOTAL_MASS_MAX_KG",
     "ANGLE_MAX_DEG",
     "SERVO_RANGES",
+    "CONTROLLER_RANGES",
+    "LEVELLING_RANGES",
     "check_samples",
     "check_sim_steps",
 ]
@@ -79,6 +81,39 @@ SERVO_RANGES = {
 an industrial joint's 10^4-10^5 N m; beyond them MuJoCo's implicit integrator works with
 numbers (kp dt, damping dt / armature) that lose every digit."""
 
+
+CONTROLLER_RANGES = {
+    "max_joint_speed_deg_s": (1.0, 3600.0),
+    "max_linear_accel": (1e-3, 100.0),
+    "max_angular_accel_deg_s2": (0.1, 1e5),
+    "max_linear_jerk": (1e-3, 1e4),
+    "max_angular_jerk_deg_s3": (0.1, 1e7),
+    "max_height_rate": (1e-4, 10.0),
+    "max_offset_rate": (1e-4, 10.0),
+    "max_attitude_rate_deg_s": (0.01, 3600.0),
+    "max_height_accel": (1e-3, 100.0),
+    "max_offset_accel": (1e-3, 100.0),
+    "max_attitude_accel_deg_s2": (0.1, 1e5),
+    "min_margin": (0.0, 1.0),
+}
+"""[controller] keys: (min, max), in the key's unit (deg/s, m/s^2, deg/s^2, m/s^3, deg/s^3,
+m/s, m/s^2, m). A joint speed from 1 deg/s (a geared actuator) to 10 turns a second (no servo
+turns faster); accelerations up to 10 g and jerks to match, body rates to 10 m/s and 10 turns
+a second: past them a number is a unit mistake (rad for deg, mm for m), below them nothing
+would move in a run's time. The margin: 0 (the COG on the support's edge) to 1 m (no walking
+robot's support is wider). The core's own defaults (docs/controller.md) are inside every range."""
+
+LEVELLING_RANGES = {
+    "kp": (0.0, 10.0),
+    "ki": (0.0, 100.0),
+    "max_integral_deg": (0.0, 57.0),
+    "max_correction_deg": (0.01, 57.0),
+    "max_rate_deg_s": (0.01, 3600.0),
+}
+"""[controller.levelling] keys: (min, max); kp rad/rad, ki 1/s (each of roll, pitch, yaw), the
+bounds in deg and deg/s. The correction's bound stops below the core's 1 rad (57.3 deg, no leg
+reaches past it); a kp above 10 or a ki above 100/s makes the loop's gain at the sensor's rate
+far above 1, which any sensor delay turns into an oscillation (the defaults: 0.5 and 4/s)."""
 
 # s: a timestep worth suggesting (the default contact needs at most 1 ms, see SimSettings)
 _LARGEST_SUGGESTED_TIMESTEP_S = 0.001

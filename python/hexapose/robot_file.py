@@ -13,6 +13,13 @@ comments are its reference; in short:
     [servo]?   kp, damping, armature, max_torque
     [calibration]?  protocol, units_per_turn, centre, device_limits, max_speed_deg_s?,
                [calibration.legs] per leg: ids, direction?, zero_offset_deg?, centre?
+    [controller]?  the online controller's limits, each optional: max_joint_speed_deg_s,
+               max_linear_accel, max_angular_accel_deg_s2, max_linear_jerk,
+               max_angular_jerk_deg_s3, max_height_rate, max_offset_rate,
+               max_attitude_rate_deg_s, max_height_accel, max_offset_accel,
+               max_attitude_accel_deg_s2, min_margin;
+               [controller.levelling]? kp, ki (roll, pitch, yaw), max_integral_deg,
+               max_correction_deg, max_rate_deg_s, heading
     [[legs]]   name, root_position, mount_yaw_deg, coxa/femur/tibia_length,
                knee, coxa/femur/tibia_limits_deg
 
@@ -32,8 +39,9 @@ import math
 import pathlib
 import re
 import tomllib
-from dataclasses import dataclass
-from typing import Any, NoReturn
+import types
+from dataclasses import dataclass, field
+from typing import Any, Mapping, NoReturn
 
 import numpy as np
 
@@ -41,8 +49,8 @@ from . import _core
 from .errors import (HexaposeError, InvalidContactError, JointLimitError, NotConvergedError,
                      UnreachableError)
 from .files import read_text_file
-from .limits import (ANGLE_MAX_DEG, LENGTH_RANGE_M, MASS_RANGE_KG, POSITION_MAX_M, SERVO_RANGES,
-                     TOTAL_MASS_MAX_KG, WORLD_MAX_M)
+from .limits import (ANGLE_MAX_DEG, CONTROLLER_RANGES, LENGTH_RANGE_M, LEVELLING_RANGES,
+                     MASS_RANGE_KG, POSITION_MAX_M, SERVO_RANGES, TOTAL_MASS_MAX_KG, WORLD_MAX_M)
 
 __all__ = [
     "RobotFileError",
@@ -53,6 +61,7 @@ __all__ = [
     "ServoSpec",
     "CalibrationSpec",
     "LegCalibrationSpec",
+    "ControllerSpec",
     "RobotSpec",
     "FOOT_SHAPES",
     "KNEE_BRANCHES",
@@ -202,6 +211,25 @@ class CalibrationSpec:
     """In leg order."""
 
 
+@dataclass(frozen=True)
+class ControllerSpec:
+    """The optional [controller] table: the online controller's limits and levelling gains
+    that the robot file sets (docs/controller.md, "Configuration and defaults"); a key the
+    file does not set keeps the core's default. SI units, the core's names."""
+
+    max_joint_speed: float | None = None
+    """rad/s, every joint; None: not set (`Controller` then takes the core's 6 rad/s, or the
+    calibration's `max_speed` when that is lower)."""
+    limits: Mapping[str, float] = field(default_factory=lambda: types.MappingProxyType({}))
+    """The other limits set, by the core's name (`Controller(...).limits`): max_linear_accel
+    m/s^2, max_angular_accel rad/s^2, max_linear_jerk m/s^3, max_angular_jerk rad/s^3,
+    max_height_rate, max_offset_rate m/s, max_attitude_rate rad/s, max_height_accel,
+    max_offset_accel m/s^2, max_attitude_accel rad/s^2, min_margin m."""
+    levelling: Mapping[str, Any] = field(default_factory=lambda: types.MappingProxyType({}))
+    """[controller.levelling] set, by the core's name: kp, ki (roll, pitch, yaw), max_integral,
+    max_correction rad, max_rate rad/s, heading bool."""
+
+
 # Defaults of the optional [servo] table. damping 4.0 is critical damping,
 # c = 2 sqrt(kp J), for J = 0.02 kg m^2: the 0.005 armature plus an estimated
 # 0.015 kg m^2 of load on a stance femur joint (a sixth of the 2 kg body at
@@ -228,6 +256,8 @@ class RobotSpec:
     """The file's text, so a run folder can copy it verbatim."""
     calibration: CalibrationSpec | None = None
     """The optional [calibration] table, None when absent."""
+    controller: ControllerSpec = ControllerSpec()
+    """The optional [controller] table (every field unset when absent)."""
 
     @property
     def leg_names(self) -> tuple[str, ...]:
@@ -254,7 +284,7 @@ def _parse(text: str, label: str, source: pathlib.Path | None) -> RobotSpec:
     v = _Validator(label)
     doc = v.document(text, SCHEMA_VERSION,
                      required={"schema", "name", "foot", "masses", "stance", "legs"},
-                     optional={"description", "servo", "calibration"})
+                     optional={"description", "servo", "calibration", "controller"})
     name = v.string(doc, "name")
     description = v.string(doc, "description") if "description" in doc else ""
 
@@ -266,6 +296,8 @@ def _parse(text: str, label: str, source: pathlib.Path | None) -> RobotSpec:
     calibration = (_parse_calibration(v, v.table(doc, "calibration"),
                                       tuple(leg.name for leg in legs))
                    if "calibration" in doc else None)
+    controller = (_parse_controller(v, v.table(doc, "controller"), calibration)
+                  if "controller" in doc else ControllerSpec())
     total = masses.body + len(legs) * (masses.coxa + masses.femur + masses.tibia + masses.foot)
     if total > TOTAL_MASS_MAX_KG:
         v.fail("masses", f"the robot weighs {total:g} kg in all (body and {len(legs)} legs), above the "
@@ -282,6 +314,7 @@ def _parse(text: str, label: str, source: pathlib.Path | None) -> RobotSpec:
         source=source,
         text=text,
         calibration=calibration,
+        controller=controller,
     )
     _check_stance(v, spec)
     return spec
@@ -419,6 +452,71 @@ def _parse_calibration(v: _Validator, t: dict[str, Any],
                                        zero_offset=offset, centre=centres))  # type: ignore[arg-type]
     return CalibrationSpec(protocol=protocol, units_per_turn=units_per_turn,
                            device_limits=(lo, hi), max_speed=max_speed, legs=tuple(legs))
+
+
+# [controller] keys: the core's limit each sets and the factor to SI (deg to rad)
+_CONTROLLER_KEYS = {
+    "max_joint_speed_deg_s": ("max_joint_speed", math.pi / 180.0, "deg/s"),
+    "max_linear_accel": ("max_linear_accel", 1.0, "m/s^2"),
+    "max_angular_accel_deg_s2": ("max_angular_accel", math.pi / 180.0, "deg/s^2"),
+    "max_linear_jerk": ("max_linear_jerk", 1.0, "m/s^3"),
+    "max_angular_jerk_deg_s3": ("max_angular_jerk", math.pi / 180.0, "deg/s^3"),
+    "max_height_rate": ("max_height_rate", 1.0, "m/s"),
+    "max_offset_rate": ("max_offset_rate", 1.0, "m/s"),
+    "max_attitude_rate_deg_s": ("max_attitude_rate", math.pi / 180.0, "deg/s"),
+    "max_height_accel": ("max_height_accel", 1.0, "m/s^2"),
+    "max_offset_accel": ("max_offset_accel", 1.0, "m/s^2"),
+    "max_attitude_accel_deg_s2": ("max_attitude_accel", math.pi / 180.0, "deg/s^2"),
+    "min_margin": ("min_margin", 1.0, "m"),
+}
+_LEVELLING_KEYS = {
+    "kp": ("kp", 1.0, "rad/rad"),
+    "ki": ("ki", 1.0, "1/s"),
+    "max_integral_deg": ("max_integral", math.pi / 180.0, "deg"),
+    "max_correction_deg": ("max_correction", math.pi / 180.0, "deg"),
+    "max_rate_deg_s": ("max_rate", math.pi / 180.0, "deg/s"),
+}
+
+
+def _parse_controller(v: _Validator, t: dict[str, Any],
+                      calibration: CalibrationSpec | None) -> ControllerSpec:
+    v.keys(t, "controller", optional={*_CONTROLLER_KEYS, "levelling"})
+    limits: dict[str, float] = {}
+    for key, (name, to_si, unit) in _CONTROLLER_KEYS.items():
+        if key in t:
+            limits[name] = v.in_range(t, f"controller.{key}", *CONTROLLER_RANGES[key], unit) * to_si
+    speed = limits.pop("max_joint_speed", None)
+    if speed is not None and calibration is not None and calibration.max_speed is not None \
+            and speed > calibration.max_speed * (1 + 1e-12):
+        v.fail("controller.max_joint_speed_deg_s",
+               f"{math.degrees(speed):g} deg/s is faster than calibration.max_speed_deg_s "
+               f"{math.degrees(calibration.max_speed):g} deg/s, which every command to the servos "
+               "is checked against: a drive would be stopped by its own controller's motion")
+    levelling: dict[str, Any] = {}
+    if "levelling" in t:
+        lt = v.table(t, "controller.levelling")
+        v.keys(lt, "controller.levelling", optional={*_LEVELLING_KEYS, "heading"})
+        for key, (name, to_si, unit) in _LEVELLING_KEYS.items():
+            if key not in lt:
+                continue
+            dotted = f"controller.levelling.{key}"
+            lo, hi = LEVELLING_RANGES[key]
+            if key in ("kp", "ki"):
+                gains = v.vector(lt, dotted, 3, unit=unit)
+                for j, g in enumerate(gains):
+                    if not lo <= g <= hi:
+                        v.fail(f"{dotted}[{j}]", f"{float(g)!r} {unit} is outside the plausible range "
+                                                 f"{lo:g} to {hi:g} {unit} (hexapose.limits)")
+                levelling[name] = tuple(float(g) for g in gains)
+            else:
+                levelling[name] = v.in_range(lt, dotted, lo, hi, unit) * to_si
+        if "heading" in lt:
+            heading = lt["heading"]
+            if not isinstance(heading, bool):
+                v.fail("controller.levelling.heading", f"must be true or false, got {_type_name(heading)}")
+            levelling["heading"] = heading
+    return ControllerSpec(max_joint_speed=speed, limits=types.MappingProxyType(limits),
+                          levelling=types.MappingProxyType(levelling))
 
 
 _LEG_KEYS = {

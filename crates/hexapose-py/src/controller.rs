@@ -11,7 +11,7 @@
 //! only; the core clamps everything infeasible and says so in `state.clamped`.
 
 use hexapose::rotation::{to_euler, EulerConvention};
-use hexapose::{BodyPosture, Clamps, Command, Controller, ControllerConfig, GaitKind, GaitPattern, Levelling, Limits, Mat3, State, Twist};
+use hexapose::{BodyPosture, Clamps, Command, Controller, ControllerConfig, GaitKind, GaitPattern, Levelling, LevellingState, Limits, Mat3, State, Twist, DEFAULT_MAX_JOINT_SPEED};
 use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -188,6 +188,36 @@ fn limits_dict<'py>(py: Python<'py>, l: &Limits) -> PyResult<Bound<'py, PyDict>>
     Ok(d)
 }
 
+/// The names `levelling_from` takes.
+const LEVELLING_NAMES: [&str; 6] = ["kp", "ki", "max_integral", "max_correction", "max_rate", "heading"];
+
+/// `l` with the settings of `d` (names as `LEVELLING_NAMES`); the core checks the values when
+/// the controller is built.
+fn levelling_from(l: &mut Levelling, d: &Bound<'_, PyDict>) -> PyResult<()> {
+    for (key, value) in d.iter() {
+        let key: String = key.extract().map_err(|_| value_error("levelling keys must be strings".to_string()))?;
+        let bad = |why: &str| value_error(format!("levelling.{key}: {why}; the settings are {}", LEVELLING_NAMES.join(", ")));
+        match key.as_str() {
+            "kp" | "ki" => {
+                let v: (f64, f64, f64) = value.extract().map_err(|_| bad("must be (roll, pitch, yaw) numbers"))?;
+                let slot = if key == "kp" { &mut l.kp } else { &mut l.ki };
+                *slot = [v.0, v.1, v.2];
+            }
+            "max_integral" | "max_correction" | "max_rate" => {
+                let v: f64 = value.extract().map_err(|_| bad("must be a number"))?;
+                match key.as_str() {
+                    "max_integral" => l.max_integral = v,
+                    "max_correction" => l.max_correction = v,
+                    _ => l.max_rate = v,
+                }
+            }
+            "heading" => l.heading = value.extract().map_err(|_| bad("must be True or False"))?,
+            _ => return Err(bad("unknown setting")),
+        }
+    }
+    Ok(())
+}
+
 /// The online controller (see hexapose.Controller).
 #[pyclass(module = "hexapose._core", name = "Controller")]
 pub struct PyController {
@@ -205,10 +235,14 @@ impl PyController {
     /// (duty None: the gait's default); rate Hz; cycle_time s; step_height m; stance_height m
     /// (the COG standing); footholds (n_legs, 3) m, the nominal feet in H on z = 0; limits: a
     /// dict of `Limits` fields to override (names as `limits` gives them); level: the core's
-    /// levelling law on the measured attitude (`Levelling::on()`, its default gains).
+    /// levelling law on the measured attitude (`Levelling::on()`, its default gains);
+    /// max_joint_speed rad/s: the joints' speed limit the speed, acceleration and jerk limits
+    /// are derived from (None: `DEFAULT_MAX_JOINT_SPEED`), before `limits` is applied;
+    /// levelling: a dict of `Levelling` settings to change (kp, ki: (roll, pitch, yaw);
+    /// max_integral, max_correction rad; max_rate rad/s; heading bool).
     #[new]
     #[allow(clippy::too_many_arguments)]
-    #[pyo3(signature = (robot, correction, gait, duty, rate, cycle_time, step_height, stance_height, footholds, limits=None, level=false))]
+    #[pyo3(signature = (robot, correction, gait, duty, rate, cycle_time, step_height, stance_height, footholds, limits=None, level=false, max_joint_speed=None, levelling=None))]
     fn new(
         robot: &PyRobot,
         correction: &str,
@@ -221,6 +255,8 @@ impl PyController {
         footholds: PyReadonlyArray2<'_, f64>,
         limits: Option<&Bound<'_, PyDict>>,
         level: bool,
+        max_joint_speed: Option<f64>,
+        levelling: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
         let names = &robot.leg_names;
         let core = robot.inner;
@@ -228,8 +264,10 @@ impl PyController {
         let kind = gait_kind(gait)?;
         let pattern = GaitPattern::standard(&core, kind, duty).map_err(|e| to_py(e, names))?;
         let feet = convert::points("footholds", &footholds, Some(core.n_legs()))?;
-        let mut config = ControllerConfig::new(core, correction, pattern, rate, cycle_time, step_height, stance_height, &feet)
-            .map_err(|e| to_py(e, names))?;
+        let joint_speed = max_joint_speed.unwrap_or(DEFAULT_MAX_JOINT_SPEED);
+        let mut config =
+            ControllerConfig::with_joint_speed(core, correction, pattern, rate, cycle_time, step_height, stance_height, &feet, joint_speed)
+                .map_err(|e| to_py(e, names))?;
         if let Some(d) = limits {
             for (key, value) in d.iter() {
                 let key: String = key.extract().map_err(|_| value_error("limits keys must be strings".to_string()))?;
@@ -253,9 +291,10 @@ impl PyController {
                 *slot = v;
             }
         }
-        if level {
-            config.levelling = Levelling::on();
+        if let Some(d) = levelling {
+            levelling_from(&mut config.levelling, d)?;
         }
+        config.levelling.enabled = level;
         let inner = Controller::new(&config).map_err(|e| to_py(e, names))?;
         let mut gaits = [None; 3];
         for (slot, k) in gaits.iter_mut().zip(GaitKind::ALL) {
@@ -311,6 +350,21 @@ impl PyController {
     #[getter]
     fn limits<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         limits_dict(py, &self.inner.config().limits)
+    }
+
+    /// the levelling law's settings in force, by name (SI units; kp, ki per roll, pitch, yaw)
+    #[getter]
+    fn levelling<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let l = &self.inner.config().levelling;
+        let d = PyDict::new(py);
+        d.set_item("enabled", l.enabled)?;
+        d.set_item("heading", l.heading)?;
+        d.set_item("kp", (l.kp[0], l.kp[1], l.kp[2]))?;
+        d.set_item("ki", (l.ki[0], l.ki[1], l.ki[2]))?;
+        d.set_item("max_integral", l.max_integral)?;
+        d.set_item("max_correction", l.max_correction)?;
+        d.set_item("max_rate", l.max_rate)?;
+        Ok(d)
     }
 
     #[getter]
@@ -466,6 +520,12 @@ impl PyControllerState {
         a
     }
 
+    /// what the levelling law did at the step (see hexapose.LevellingState)
+    #[getter]
+    fn levelling(&self) -> PyLevellingState {
+        PyLevellingState { state: self.state.levelling }
+    }
+
     /// the measured attitude given to the step (3, 3) R_WB, or None
     #[getter]
     fn measured_attitude<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray2<f64>>> {
@@ -476,10 +536,82 @@ impl PyControllerState {
     }
 }
 
+/// The levelling law's state at one step (`hexapose::LevellingState`, docs/controller.md):
+/// plain Python values, angles in rad, axes (roll, pitch, yaw).
+#[pyclass(frozen, module = "hexapose._core", name = "LevellingState")]
+pub struct PyLevellingState {
+    state: LevellingState,
+}
+
+#[pymethods]
+impl PyLevellingState {
+    /// the law runs (the controller levels)
+    #[getter]
+    fn enabled(&self) -> bool {
+        self.state.enabled
+    }
+
+    /// a measured attitude came with this step (false: the last correction is held)
+    #[getter]
+    fn measured(&self) -> bool {
+        self.state.measured
+    }
+
+    /// rad (roll, pitch, yaw): the commanded attitude with respect to gravity less the
+    /// measured one, at the last measurement (yaw 0 unless the heading is levelled)
+    #[getter]
+    fn error(&self) -> (f64, f64, f64) {
+        let e = self.state.error;
+        (e[0], e[1], e[2])
+    }
+
+    /// rad (roll, pitch, yaw): the integrator
+    #[getter]
+    fn integral(&self) -> (f64, f64, f64) {
+        let i = self.state.integral;
+        (i[0], i[1], i[2])
+    }
+
+    /// rad (roll, pitch, yaw) added to the commanded attitude before the posture filter
+    #[getter]
+    fn correction(&self) -> (f64, f64, f64) {
+        let c = self.state.correction;
+        (c[0], c[1], c[2])
+    }
+
+    /// (roll, pitch, yaw): the correction was held at a bound or the posture did not follow
+    /// it (the integrator stood still)
+    #[getter]
+    fn limited(&self) -> (bool, bool, bool) {
+        let l = self.state.limited;
+        (l[0], l[1], l[2])
+    }
+
+    /// the estimated up (against gravity) in W, a unit (x, y, z): (0, 0, 1) on level ground
+    #[getter]
+    fn up(&self) -> (f64, f64, f64) {
+        let u = self.state.up;
+        (u.x, u.y, u.z)
+    }
+
+    fn __repr__(&self) -> String {
+        let s = &self.state;
+        format!(
+            "LevellingState(enabled={}, measured={}, error=({:.4}, {:.4}, {:.4}) rad, correction=({:.4}, {:.4}, {:.4}) rad, limited={:?})",
+            if s.enabled { "True" } else { "False" },
+            if s.measured { "True" } else { "False" },
+            s.error[0], s.error[1], s.error[2], s.correction[0], s.correction[1], s.correction[2],
+            (s.limited[0], s.limited[1], s.limited[2]),
+        )
+    }
+}
+
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyCommand>()?;
     m.add_class::<PyController>()?;
     m.add_class::<PyControllerState>()?;
+    m.add_class::<PyLevellingState>()?;
+    m.add("DEFAULT_MAX_JOINT_SPEED", DEFAULT_MAX_JOINT_SPEED)?;
     m.add("CLAMP_NAMES", Clamps::NAMES.to_vec())?;
     Ok(())
 }

@@ -155,6 +155,10 @@ pub struct Limits {
     pub min_margin: f64,
 }
 
+/// rad/s, the joints' speed limit of `ControllerConfig::new`: a typical hobby servo (0.16 s per
+/// 60 deg is 6.5 rad/s)
+pub const DEFAULT_MAX_JOINT_SPEED: f64 = 6.0;
+
 /// Everything constant during a run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ControllerConfig {
@@ -182,7 +186,8 @@ pub struct ControllerConfig {
 
 impl ControllerConfig {
     /// A configuration with the limits derived from the robot's geometry (docs/controller.md).
-    /// `footholds`: the nominal feet in H (n_legs, m, z = 0).
+    /// `footholds`: the nominal feet in H (n_legs, m, z = 0). The joints' speed limit is
+    /// `DEFAULT_MAX_JOINT_SPEED`.
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         robot: Robot,
@@ -194,22 +199,39 @@ impl ControllerConfig {
         stance_height: f64,
         footholds: &[Vec3],
     ) -> Result<ControllerConfig> {
+        Self::with_joint_speed(robot, correction, gait, rate, cycle_time, step_height, stance_height, footholds, DEFAULT_MAX_JOINT_SPEED)
+    }
+
+    /// As `new`, with the joints' speed limit `max_joint_speed` (rad/s, e.g. a robot file's):
+    /// the speed, acceleration and jerk limits derived from it, as `new` derives them from the
+    /// default (setting `limits.max_joint_speed` afterwards changes only the step's check).
+    #[allow(clippy::too_many_arguments)]
+    pub fn with_joint_speed(
+        robot: Robot,
+        correction: Correction,
+        gait: GaitPattern,
+        rate: f64,
+        cycle_time: f64,
+        step_height: f64,
+        stance_height: f64,
+        footholds: &[Vec3],
+        max_joint_speed: f64,
+    ) -> Result<ControllerConfig> {
         let n = robot.n_legs();
         if footholds.len() != n {
             return Err(Error::LengthMismatch { what: "nominal footholds", expected: n, got: footholds.len() });
         }
-        let numbers = [rate, cycle_time, step_height, stance_height];
+        let numbers = [rate, cycle_time, step_height, stance_height, max_joint_speed];
         if !numbers.iter().all(|x| x.is_finite()) || !footholds.iter().flatten().all(|x| x.is_finite()) {
             return Err(Error::NonFinite { what: "controller configuration" });
         }
-        if !(rate > 0.0 && cycle_time > 0.0 && stance_height > 0.0) {
-            return Err(Error::InvalidController { what: "rate, cycle time and stance height must be positive" });
+        if !(rate > 0.0 && cycle_time > 0.0 && stance_height > 0.0 && max_joint_speed > 0.0) {
+            return Err(Error::InvalidController { what: "rate, cycle time, stance height and joint speed must be positive" });
         }
         let mut storage = [Vec3::zeros(); MAX_LEGS];
         storage[..n].copy_from_slice(footholds);
         let stride = reach_radius(&robot, stance_height, &storage[..n]);
         let max_stride = 0.8 * stride;
-        let max_joint_speed = 6.0;
         let joint_rates = joint_rates(&robot, stance_height, &storage[..n]);
         // the most of each axis alone that the stride and the joints in swing allow
         let axis = |v: Twist| {
