@@ -191,3 +191,14 @@ def test_levelling_off_reports_disabled_and_no_correction():
         c.step(Command(velocity=(0.0, 0.0, 0.0)), tilted)
     lev = c.state.levelling
     assert lev.enabled is False and lev.correction == (0.0, 0.0, 0.0) and lev.integral == (0.0, 0.0, 0.0)
+
+
+def test_the_documented_controller_table_loads_and_reaches_the_controller():
+    import pathlib
+
+    doc = (pathlib.Path(__file__).parents[1] / "docs" / "controller.md").read_text()
+    start = doc.index("```toml\n[controller]")
+    block = doc[start + len("```toml\n"):doc.index("```", start + 8)]
+    c = Controller(_robot("\n" + block), rate=200.0, level=True)
+    assert c.limits["max_joint_speed"] == math.radians(300.0) and c.limits["min_margin"] == 0.02
+    assert c.levelling["ki"] == (4.0, 4.0, 2.0) and c.levelling["heading"] is False

@@ -111,12 +111,13 @@ class _RecordingLink:
 
 
 def test_status_requests_rotate_through_every_servo(robot, scenario, tmp_path):
-    from hexapose.hardware.log import RunLog
+    from hexapose.drive.bodies import _Logs
+    from hexapose.hardware.log import EventLog
 
     prepared = prepare(robot, at_rate(scenario, 100.0),
                        RunSettings(servo="dynamixel2", servo_port="unused"))
     link = _RecordingLink()
-    log = RunLog(tmp_path, robot.joint_names)
+    log = _Logs(tmp_path, EventLog(tmp_path / "events.jsonl"))  # the run's servo.csv and events
     bus = _Dynamixel(link, prepared.mapping, log, 0.0)
     k = budget.heartbeat_share(18, 100.0, 0.05)
     assert k == 4

@@ -145,7 +145,7 @@ class Controller:
         self.correction = correction
         self.level = level
         spec = robot.spec.controller
-        merged = {**spec.limits, **(limits or {})}
+        merged = {**dict(spec.limits), **(limits or {})}
         self._native = _core.Controller(robot._native, correction, gait, duty, float(rate),
                                         float(cycle_time), float(step_height),
                                         float(stance_height), feet_H,

@@ -39,9 +39,8 @@ import math
 import pathlib
 import re
 import tomllib
-import types
-from dataclasses import dataclass, field
-from typing import Any, Mapping, NoReturn
+from dataclasses import dataclass
+from typing import Any, NoReturn
 
 import numpy as np
 
@@ -220,13 +219,13 @@ class ControllerSpec:
     max_joint_speed: float | None = None
     """rad/s, every joint; None: not set (`Controller` then takes the core's 6 rad/s, or the
     calibration's `max_speed` when that is lower)."""
-    limits: Mapping[str, float] = field(default_factory=lambda: types.MappingProxyType({}))
-    """The other limits set, by the core's name (`Controller(...).limits`): max_linear_accel
+    limits: tuple[tuple[str, float], ...] = ()
+    """The other limits set, (name, value) pairs by the core's name (`Controller(...).limits`): max_linear_accel
     m/s^2, max_angular_accel rad/s^2, max_linear_jerk m/s^3, max_angular_jerk rad/s^3,
     max_height_rate, max_offset_rate m/s, max_attitude_rate rad/s, max_height_accel,
     max_offset_accel m/s^2, max_attitude_accel rad/s^2, min_margin m."""
-    levelling: Mapping[str, Any] = field(default_factory=lambda: types.MappingProxyType({}))
-    """[controller.levelling] set, by the core's name: kp, ki (roll, pitch, yaw), max_integral,
+    levelling: tuple[tuple[str, Any], ...] = ()
+    """[controller.levelling] set, (name, value) pairs by the core's name: kp, ki (roll, pitch, yaw), max_integral,
     max_correction rad, max_rate rad/s, heading bool."""
 
 
@@ -515,8 +514,9 @@ def _parse_controller(v: _Validator, t: dict[str, Any],
             if not isinstance(heading, bool):
                 v.fail("controller.levelling.heading", f"must be true or false, got {_type_name(heading)}")
             levelling["heading"] = heading
-    return ControllerSpec(max_joint_speed=speed, limits=types.MappingProxyType(limits),
-                          levelling=types.MappingProxyType(levelling))
+    # pairs, not dicts: the spec is frozen, hashable and pickled into worker processes
+    return ControllerSpec(max_joint_speed=speed, limits=tuple(limits.items()),
+                          levelling=tuple(levelling.items()))
 
 
 _LEG_KEYS = {

@@ -1,10 +1,12 @@
 """What the drive loop drives: one small interface, two bodies.
 
-A `Body` is started at the controller's first joint angles, then once per control tick is sent
-the joint targets (`send`), catches up with the wall clock and checks itself (`advance`: it
-raises `run._Stop` on a fault its watchdog sees), and gives the last measured attitude R_WB
-(`attitude`, or None). On any stop the loop calls `stop(code)`: no further target is sent, and
-a body that can switches torque off when asked to.
+A `Body` is started at the source's first joint targets (`start`, the clock's origin still
+provisional; a body with a `begin(t0)` is then told the origin the loop's ticks are timed from),
+then once per control tick is sent the joint targets (`send`), catches up with the wall clock
+and checks itself (`advance`: it raises `loop.Stop` on a fault its watchdog sees), and gives the
+last measured attitude R_WB (`attitude`, or None). On any stop the loop calls `stop(code)`: no
+further target is sent, and a body that can switches torque off when asked to. The same bodies
+serve `hexapose drive` and `hexapose run` (`loop.run_loop`).
 
 - `SimBody`: MuJoCo in this process (`sim.SimRobot`, the virtual robot's real-time physics, on
   the flat ground or the `sim.ground` given), stepped to the clock the loop gives at each tick
@@ -13,7 +15,8 @@ a body that can switches torque off when asked to.
 - `HardwareBody`: the servo bus and the attitude sensor over the serial links, with
   `hardware.run`'s pieces: the calibration and its per-command checks (device limits, joint
   speed), the link budget, the startup (ping, present position against the first targets,
-  torque on), the heartbeat, the watchdogs and the torque-off on stop.
+  torque on), the heartbeat, the watchdogs and the torque-off on stop. Its logs (servo.csv,
+  imu.csv) have times from the loop's origin (`begin`).
 """
 
 from __future__ import annotations
@@ -31,6 +34,7 @@ from ..hardware import CommandCheckError
 from ..hardware import run as _run
 from ..hardware.link import LinkError, SerialLink
 from ..hardware.log import CsvLog, EventLog
+from .loop import Stop
 
 if TYPE_CHECKING:  # the simulation (mujoco) is imported only when a SimBody is made
     from ..sim.ground import GroundSettings
@@ -42,6 +46,7 @@ class Body(Protocol):
     name: str
 
     def start(self, q0: np.ndarray, events: EventLog, t0: float) -> None: ...
+    # optional: def begin(self, t0: float) -> None, the clock's origin once started
     def send(self, q: np.ndarray, k: int) -> None: ...
     def advance(self, now: float) -> None: ...
     def attitude(self) -> np.ndarray | None: ...
@@ -167,15 +172,22 @@ class _Logs:
 
 
 class HardwareBody:
-    """The real robot over its servo and sensor links (module doc). `settings` as for `run`."""
+    """The real robot over its servo and sensor links (module doc). `settings` as for `run`;
+    `heading0` rad the heading the sensor's first sample is tared to (with `settings.tare`);
+    `live_queue` a queue the sensor's samples are also put on (run's live plot)."""
 
     name = "hardware"
 
-    def __init__(self, robot: Robot, settings: "_run.RunSettings", rate: float, out: Any) -> None:
+    def __init__(self, robot: Robot, settings: "_run.RunSettings", rate: float, out: Any,
+                 heading0: float = 0.0, live_queue: Any = None) -> None:
         self.robot = robot
         self.settings = settings
         self.rate = rate
         self.out = out
+        self.heading0 = heading0
+        self.live_queue = live_queue
+        self.events: EventLog | None = None
+        self.t0 = 0.0
         self.mapping, self.calibration_is_default = _run._mapping(robot, settings)
         problem = _run._link(settings, rate, self.mapping).problem()
         if problem is not None:
@@ -189,61 +201,105 @@ class HardwareBody:
         self._q_last: np.ndarray | None = None
 
     def start(self, q0: np.ndarray, events: EventLog, t0: float) -> None:
+        """Open the ports (exclusively), ping and check the servos against `q0`, torque on;
+        the sensor's reader is made but reads from `begin`. `t0`: the provisional origin of the
+        logs' times."""
         s = self.settings
+        self.events = events
+        self.t0 = t0
         self.logs = _Logs(self.out, events)
         try:
             self.servo_link = SerialLink(s.servo_port, s.baud_rate, write_timeout=s.watchdog_s, name="servo")
             if s.imu_port is not None:
                 self.imu_link = SerialLink(s.imu_port, s.imu_baud, write_timeout=s.watchdog_s, name="sensor")
         except LinkError as exc:
-            raise _run._Stop("servo_link_error" if self.servo_link is None else "sensor_link_error",
-                             str(exc)) from None
+            raise Stop("servo_link_error" if self.servo_link is None else "sensor_link_error",
+                       str(exc)) from None
         self.bus = _run._bus(s.servo, self.servo_link, self.mapping, self.logs, t0)
+        if self.imu_link is not None:
+            try:
+                self.imu_link.reset_input()
+            except LinkError as exc:
+                raise Stop("sensor_link_error", f"sensor link error: {exc}") from None
+            self.reader = _run._SensorReader(self.imu_link, self.logs, t0, self.heading0, s.tare,
+                                             self.live_queue)
         try:
             self.servo_link.reset_input()
             self.bus.startup(q0, math.radians(s.start_tolerance_deg), max(s.watchdog_s, 0.05))
         except LinkError as exc:
             raise _run._link_stop(exc) from None
-        if self.imu_link is not None:
-            self.reader = _run._SensorReader(self.imu_link, self.logs, t0, 0.0, s.tare)
+        self._q_last = np.asarray(q0, dtype=np.float64)
+
+    def begin(self, t0: float) -> None:
+        """The loop's clock starts, its origin `t0`: the logs' times from it, the sensor read,
+        every servo's watchdog restarted."""
+        assert self.bus is not None and self.events is not None
+        self.events.write({"event": "clock", "t0_shift_s": t0 - self.t0,
+                           "note": "times logged before this event are from a provisional "
+                                   "origin; subtract t0_shift_s to put them on the run's clock"})
+        self.t0 = t0
+        self.bus.t0 = t0
+        if self.reader is not None:
+            self.reader.t0 = t0
             self.reader.start()
         self.bus.restart_watch()
-        self._q_last = np.asarray(q0, dtype=np.float64)
 
     def send(self, q: np.ndarray, k: int) -> None:
         # the run's checks, per command: finite, within the servos' limits, no joint faster
-        # than the calibration's maximum from the last target
+        # than the calibration's maximum from the last target (a plan checked whole by
+        # `run.prepare` passes them again, to the same device values)
         try:
             checked = self.mapping.check_commands(q[None], self.rate, q_start=self._q_last)
         except CommandCheckError as exc:
-            raise _run._Stop("failed", f"command {k} refused: {exc}") from None
+            raise Stop("failed", f"command {k} refused: {exc}") from None
         try:
             self.servo_link.write(checked.encode(0))  # type: ignore[union-attr]
         except LinkError as exc:
+            if self.events is not None:
+                self.events.write({"event": "write_failed", "step": k,
+                                   "t_s": time.perf_counter() - self.t0, "error": str(exc),
+                                   "note": "this command may have reached the bus in part or whole"})
             raise _run._link_stop(exc) from None
         self._q_last = q
 
     def advance(self, now: float) -> None:
+        """The replies to the last tick's requests, then this tick's requests (the heartbeat);
+        the watchdogs: every servo's status, the sensor's samples."""
         wd = self.settings.watchdog_s
+        bus = self.bus
         try:
-            self.bus.poll()
+            bus.poll()
             if self.k_status:
-                self.bus.heartbeat(self.k_status)
+                bus.heartbeat(self.k_status)
         except LinkError as exc:
             raise _run._link_stop(exc) from None
         t = time.perf_counter()
-        silent = self.bus.silent(t, wd)
+        silent = bus.silent(t, wd)
         if silent:
-            raise _run._Stop("servo_silent", f"watchdog: dynamixel id{'s' if len(silent) > 1 else ''} "
-                                             f"{_run._id_list(silent)} gave no status for more than "
-                                             f"{wd * 1e3:.0f} ms")
+            worst = max(t - bus.last_reply[i] for i in silent)
+            newest = min(t - r for r in bus.last_reply.values())
+            if newest > wd / 2:  # every servo is asked within a heartbeat << watchdog / 2
+                raise Stop("servo_silent",
+                           f"watchdog: servo link silent (no status from any servo for "
+                           f"{newest * 1e3:.0f} ms; dynamixel ids {_run._id_list(silent)} for "
+                           f"more than {wd * 1e3:.0f} ms)")
+            late = (sorted(set(bus.unanswered(t, 2.0 / self.rate)) - set(silent))
+                    if hasattr(bus, "unanswered") else [])
+            raise Stop("servo_silent",
+                       f"watchdog: {len(silent)} of {len(bus.ids)} servos silent: dynamixel "
+                       f"id{'s' if len(silent) > 1 else ''} {_run._id_list(silent)} gave no status "
+                       f"for up to {worst * 1e3:.0f} ms > {wd * 1e3:.0f} ms while the others "
+                       "answer" + (f"; id{'s' if len(late) > 1 else ''} {_run._id_list(late)} "
+                                   "did not answer their last request either" if late else ""))
         r = self.reader
         if r is not None:
             if r.error is not None:
-                raise _run._Stop("sensor_link_error", f"sensor link error: {r.error}")
+                raise Stop("sensor_link_error", f"sensor link error: {r.error}")
             if t - r.last_sample > wd:
-                raise _run._Stop("sensor_silent", f"watchdog: sensor silent (no attitude sample for "
-                                                  f"{(t - r.last_sample) * 1e3:.0f} ms > {wd * 1e3:.0f} ms)")
+                hint = r.what_came()
+                raise Stop("sensor_silent", f"watchdog: sensor silent (no attitude sample for "
+                                            f"{(t - r.last_sample) * 1e3:.0f} ms > {wd * 1e3:.0f} ms"
+                                            + (f"; {hint}" if hint else "") + ")")
 
     def attitude(self) -> np.ndarray | None:
         r = self.reader

@@ -1,14 +1,26 @@
-"""The drive loop: the controller stepped in real time, one tick per control period.
+"""The one real-time loop: joint targets from a source sent to a body, one tick per control period.
 
-Tick k is due at t0 + k / rate (absolute deadlines: a late tick never shifts the later ones, and
-the controller's clock is k / rate whatever the wall clock did, so a script repeats exactly). At
-each tick: the command in force at k / rate (the script's, or the keys read since the last
-tick), one `Controller.step` (with the measured attitude when the controller levels), the joint
-targets sent to the body, the body brought up to the wall clock and checked (its watchdogs),
-the tick logged, the status line drawn. A tick later than `watchdog_s` stops the drive before its send
-(`overrun`): the targets would no longer be the controller's. Ctrl-C and SIGTERM stop it at
-the next tick (`hardware.run`'s stop signals: the handler only sets a flag). Whatever the way
-it ends, the body is stopped (`Body.stop`: hold, or torque off), and the run folder is written:
+Both `hexapose drive` (the controller fed commands) and `hexapose run` (a planned trajectory
+played sample by sample, `hardware.run`) run here: `run_loop(source, body, ...)`. Tick k is due
+at t0 + source.time_of(k) (absolute deadlines: a late tick never shifts the later ones; the
+drive's tick k is at k / rate, so the controller's clock is k / rate whatever the wall clock
+did and a script repeats exactly; the run's are the plan's own times, after `settle` s of ticks
+with no target). At each tick: the source's targets (`TargetSource.at`: the controller stepped
+on the command in force, with the measured attitude when it levels; or the plan's next sample;
+or None, a tick with no target), logged before they are handed to the body (so the log holds
+every target that may have reached it), sent to the body, the body brought up to the wall clock
+and checked (`Body.advance`: its watchdogs), the status line drawn. With `overrun_s` (the
+drive's watchdog), a target later than that stops the loop before its send (`overrun`): it
+would no longer be its source's. Without (the run: a plan checked whole, whose commands stay
+right at any time), a late tick is sent late and the later ones catch up on their deadlines;
+its lateness is in the jitter.
+Ctrl-C and SIGTERM stop it at the next tick (`StopSignals`: the handler only sets a flag, so a
+write or a log row is never cut in half). Whatever the way it ends, the body is stopped
+(`Body.stop`: hold, or torque off), the stop event ends events.jsonl, and the caller writes the
+rest of its folder from the `LoopEnd`.
+
+`drive` (below) is `hexapose drive`: a `sources.ControllerSource` and the drive's run.json.
+Its folder:
 
   commands.csv   the command of every tick: k, t_s (controller time), forward, sideways (m/s),
                  turn (rad/s), and the commanded posture when the tick changed it
@@ -29,39 +41,312 @@ each tick's send the body is advanced by exactly one control period, so a closed
 With a simulated body the loop also writes feet.csv: k, t_s, each foot's load along the ground's
 normal (N) and its contact point's x (m, empty off the ground) after the tick's physics, and
 whether the controller has it in stance.
-
-This loop is written to be `hardware.run`'s too: it uses run's deadline sleep, stop signals and
-jitter summary, and a `Body` is what run's bus and sensor reader become (`bodies.HardwareBody`
-already is them); moving run's streaming of a planned trajectory onto it is a later step.
 """
 
 from __future__ import annotations
 
 import math
 import pathlib
+import signal
+import threading
 import time
 import traceback
 from dataclasses import asdict, dataclass, field
-from typing import Any, Callable
+from typing import TYPE_CHECKING, Any, Callable, Protocol
 
 import numpy as np
 
-from ..controller import CLAMP_NAMES, Controller
 from ..errors import HexaposeError
-from ..hardware import run as _run
-from ..hardware.log import CsvLog, EventLog
-from ..pose import Pose
-from .bodies import Body
-from .keyboard import KeySource, Teleop
-from .script import CommandScript
+from ..hardware.log import EventLog
 
-__all__ = ["DriveSettings", "DriveResult", "drive", "STOP_CODES", "DRIVE_FILES"]
+if TYPE_CHECKING:  # bodies imports hardware.run, which imports this module
+    from ..controller import Controller
+    from .bodies import Body
+    from .keyboard import KeySource, Teleop
+    from .script import CommandScript
+
+__all__ = ["DriveSettings", "RunResult", "DriveResult", "drive", "run_loop", "LoopEnd", "Tick",
+           "TargetSource", "Stop", "StopSignals", "sleep_until", "jitter", "STOP_CODES",
+           "DRIVE_FILES"]
 
 STOP_CODES = ("completed", "quit", "interrupted", "overrun", "servo_silent", "sensor_silent",
               "servo_error", "servo_link_error", "sensor_link_error", "servo_missing",
               "not_at_start", "failed")
+"""Every way the loop ends (`quit`: the keyboard's x, drive only)."""
 DRIVE_FILES = ("run.json", "commands.csv", "joints.csv", "state.csv", "attitude.csv", "feet.csv",
                "events.jsonl", "robot.toml", "servo.csv", "imu.csv")
+
+
+# --- stopping, timing --------------------------------------------------------------------------
+
+
+class Stop(Exception):
+    """The loop stops: `code` (one of `STOP_CODES`) and one line of `reason`."""
+
+    def __init__(self, code: str, reason: str) -> None:
+        super().__init__(reason)
+        self.code = code
+        self.reason = reason
+
+
+class StopSignals:
+    """Ctrl-C (SIGINT) and SIGTERM during a run only set a flag, which the loop reads once a
+    tick: a KeyboardInterrupt raised anywhere would cut a write or a log row in half. A
+    second Ctrl-C raises KeyboardInterrupt as usual (a run stuck writing its report can still
+    be left). Installed only in the main thread (Python delivers signals there)."""
+
+    def __init__(self) -> None:
+        self.received: str | None = None
+        self._previous: dict[int, Any] = {}
+
+    def _handler(self, signum: int, _frame: Any) -> None:
+        if self.received is not None and signum == signal.SIGINT:
+            raise KeyboardInterrupt
+        self.received = "interrupted (Ctrl-C)" if signum == signal.SIGINT else \
+            f"interrupted ({signal.Signals(signum).name})"
+
+    def __enter__(self) -> "StopSignals":
+        if threading.current_thread() is threading.main_thread():
+            for sig in (signal.SIGINT, signal.SIGTERM):
+                self._previous[sig] = signal.signal(sig, self._handler)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        for sig, handler in self._previous.items():
+            signal.signal(sig, handler)
+
+    def check(self) -> None:
+        if self.received is not None:
+            raise Stop("interrupted", self.received)
+
+
+def sleep_until(deadline: float) -> None:
+    """Until `deadline` on `time.perf_counter`'s clock (sleep errors never accumulate: every
+    deadline is absolute)."""
+    while True:
+        left = deadline - time.perf_counter()
+        if left <= 0:
+            return
+        time.sleep(left)
+
+
+def jitter(errors_s: np.ndarray, period: float) -> dict[str, Any]:
+    """The send-time error summary (run.json `jitter`) of the ticks that sent a target."""
+    if errors_s.size == 0:
+        return {"samples": 0}
+    e = errors_s * 1e3
+    return {"samples": int(e.size), "median_ms": float(np.median(e)),
+            "p99_ms": float(np.percentile(e, 99)), "max_ms": float(np.max(e)),
+            "late_over_half_period": int(np.sum(errors_s > period / 2)),
+            "definition": "send time - deadline t0 + t_k, ms, over the ticks that sent a target"}
+
+
+@dataclass(eq=False)
+class RunResult:
+    """How a run of the loop ended, for every kind (drive, hardware run)."""
+
+    out: pathlib.Path
+    code: str
+    """One of `STOP_CODES`."""
+    reason: str
+    """One line: why it ended."""
+    summary: dict[str, Any] = field(default_factory=dict)
+    """The contents of run.json."""
+
+
+DriveResult = RunResult
+"""The drive's name for `RunResult` (one type)."""
+
+
+# --- what the loop plays -----------------------------------------------------------------------
+
+
+@dataclass(frozen=True, eq=False)
+class Tick:
+    """One tick's targets: `index`, the source's number of the target (the drive's tick, the
+    plan's sample), and `q` (n_legs, 3) rad."""
+
+    index: int
+    q: np.ndarray
+
+
+class TargetSource(Protocol):
+    """A source of joint targets (`sources.ControllerSource`, `sources.TrajectorySource`)."""
+
+    rate: float
+    """Hz, the control rate."""
+    n_ticks: int | None
+    """Ticks in all; None: until the source stops the loop (`Stop`)."""
+    q0: np.ndarray
+    """(n_legs, 3) rad: where the body starts (its startup checks it)."""
+    counted: str
+    """The stop event's name for the targets sent ("ticks", "commands_sent")."""
+    begin_event: str
+    """The event written when the clock starts."""
+
+    def time_of(self, k: int) -> float:
+        """s: tick k's time from the clock's origin t0 (its deadline is t0 + this)."""
+        ...
+
+    def begin_line(self) -> str:
+        """The console line when the clock starts."""
+        ...
+
+    def at(self, k: int, t: float, attitude: np.ndarray | None) -> Tick | None:
+        """Tick k's targets (None: nothing is sent this tick, the body is still checked);
+        `attitude` is the body's last measured R_WB or None. May raise `Stop` (a quit)."""
+        ...
+
+    def log(self, tick: Tick, t: float, sent_s: float, late_s: float,
+            attitude: np.ndarray | None) -> None:
+        """Log the tick's targets before they are sent (`sent_s` from t0, `late_s` after the
+        deadline)."""
+        ...
+
+    def sent(self, tick: Tick) -> None:
+        """After the body took the targets."""
+        ...
+
+    def after(self, k: int, t: float, tick: Tick | None) -> None:
+        """After the body caught up with the clock (its measurements of the tick)."""
+        ...
+
+    def status_line(self, t: float) -> str:
+        ...
+
+    def close(self) -> None:
+        ...
+
+
+@dataclass(eq=False)
+class LoopEnd:
+    """What `run_loop` leaves for the caller's end-of-run files."""
+
+    stop: Stop
+    action: str
+    """what the body did on the stop (`Body.stop`)"""
+    n_sent: int
+    """targets handed to the body (the last sent index + 1)"""
+    lateness: np.ndarray
+    """s after its deadline, each target sent, in order"""
+    t0: float
+    """the clock's origin (tick k due at t0 + time_of(k)), on the loop's clock"""
+    wall0: float
+    """perf_counter when the clock started"""
+    t_end: float
+    """perf_counter when the loop ended"""
+    body_summary: dict[str, Any]
+    pending: BaseException | None
+    """an exit (SystemExit and the like) to re-raise once the folder is written"""
+
+
+def run_loop(source: TargetSource, body: "Body", events: EventLog, signals: StopSignals, *,
+             overrun_s: float | None, sim_time: bool = False,
+             say: Callable[[str], None] = lambda _m: None,
+             status: Callable[[str], None] | None = None, status_every_s: float = 0.1,
+             progress: Callable[[int, int], None] | None = None) -> LoopEnd:
+    """Play `source` on `body` (module doc): start the body at `source.q0`, tick until the source
+    is done or a stop, stop and close the body and the source. Never raises but for an exit
+    (`LoopEnd.pending`, returned for the caller to re-raise after its folder)."""
+    rate = source.rate
+    period = 1.0 / rate
+    wall = time.perf_counter
+    # the loop's clock: the wall clock, or (sim_time) the source's, which the loop sets
+    virtual = [0.0]
+    clock: Callable[[], float] = (lambda: virtual[0]) if sim_time else wall
+    n_ticks = source.n_ticks
+    lead = (0.0 if sim_time else period) - source.time_of(0)  # the first tick a period ahead
+    lateness: list[float] = []
+    k = 0
+    n_sent = 0
+    t0 = clock() + lead  # provisional until the body has started
+    wall0 = wall()
+    stop: Stop | None = None
+    pending: BaseException | None = None
+    begin = getattr(body, "begin", None)  # a body that logs on the clock's origin is told it
+    try:
+        body.start(source.q0, events, t0)
+        signals.check()
+        t0 = clock() + lead
+        wall0 = wall()
+        if begin is not None:
+            begin(t0)
+        events.write({"event": source.begin_event, "t_s": clock() - t0, "wall_time": time.time()})
+        say(source.begin_line())
+        next_status = -math.inf
+        while True:
+            if n_ticks is not None and k >= n_ticks:
+                stop = Stop("completed", "completed")
+                break
+            t = source.time_of(k)
+            deadline = t0 + t
+            if sim_time:
+                virtual[0] = deadline
+            else:
+                sleep_until(deadline)
+            signals.check()
+            attitude = body.attitude()
+            tick = source.at(k, t, attitude)
+            if tick is not None:
+                sent = clock()
+                if overrun_s is not None and sent - deadline > overrun_s:
+                    # checked before the send: a target this late is not its source's any more
+                    raise Stop("overrun", f"tick {k} at t = {t:.3f} s was {(sent - deadline) * 1e3:.0f} ms "
+                                          f"late (> watchdog {overrun_s * 1e3:.0f} ms): the machine "
+                                          f"cannot keep {rate:g} Hz; try a lower --rate")
+                # logged before the send: a target that may have reached the body (a write cut
+                # by an unplugged adapter) is always in the log
+                source.log(tick, t, sent - t0, sent - deadline, attitude)
+                n_sent = tick.index + 1
+                body.send(tick.q, tick.index)
+                lateness.append(sent - deadline)
+                source.sent(tick)
+            if sim_time:
+                virtual[0] = deadline + period  # the body runs one control period on this target
+            body.advance(clock())
+            source.after(k, t, tick)
+            if t >= next_status:
+                if status is not None:
+                    status(source.status_line(t))
+                if progress is not None and n_ticks is not None:
+                    progress(k, n_ticks)
+                next_status = t + status_every_s
+            k += 1
+    except Stop as s:
+        stop = s
+    except KeyboardInterrupt:  # outside the loop's flag (e.g. a caller's own handler)
+        stop = Stop("interrupted", "interrupted (Ctrl-C)")
+    except Exception as exc:  # noqa: BLE001 - a bug must still stop the robot and keep the log
+        stop = Stop("failed", f"software error: {type(exc).__name__}: {exc}")
+        events.write({"event": "traceback", "text": traceback.format_exc()})
+    except BaseException as exc:  # SystemExit and the like: the folder first, then re-raised
+        stop = Stop("failed", f"stopped by {type(exc).__name__}")
+        pending = exc
+    finally:
+        t_end = wall()
+        if progress is not None and n_ticks is not None:
+            progress(n_sent - 1, n_ticks)  # where it ended
+        if stop is None:  # pragma: no cover - every exception is taken above
+            stop = Stop("failed", "stopped by an exception the loop could not handle")
+        try:
+            action = body.stop(stop.code)
+        except Exception as exc:  # noqa: BLE001
+            action = f"stop failed: {exc}"
+        events.write({"event": "stop", "code": stop.code, "reason": stop.reason,
+                      "t_s": t_end - t0, source.counted: n_sent, "on_stop": action})
+        body_summary: dict[str, Any] = {}
+        try:
+            body_summary = body.summary()
+        except Exception as exc:  # noqa: BLE001 - the folder stands without it
+            body_summary = {"error": str(exc)}
+        body.close()
+        source.close()
+    say(f"stopped: {stop.reason}")
+    return LoopEnd(stop=stop, action=action, n_sent=n_sent, lateness=np.asarray(lateness), t0=t0,
+                   wall0=wall0, t_end=t_end, body_summary=body_summary, pending=pending)
+
+
+# --- hexapose drive ----------------------------------------------------------------------------
 
 
 @dataclass(frozen=True)
@@ -82,233 +367,88 @@ class DriveSettings:
             raise HexaposeError(f"watchdog must be > 0 s, got {self.watchdog_s!r}")
 
 
-@dataclass(eq=False)
-class DriveResult:
-    out: pathlib.Path
-    code: str
-    reason: str
-    summary: dict[str, Any] = field(default_factory=dict)
-
-
-def _status_line(t: float, state: Any, clamped: list[str]) -> str:
-    v = state.velocity
-    p = state.pose.position
-    h = state.heading[2]
-    return (f"t {t:6.2f} s | v {v[0]:+.3f} {v[1]:+.3f} m/s {math.degrees(v[2]):+5.1f} deg/s | "
-            f"body {p[0]:+.3f} {p[1]:+.3f} {p[2]:.3f} m {math.degrees(h):+6.1f} deg | "
-            f"margin {state.margin * 1e3:5.1f} mm | {'+'.join(clamped) if clamped else 'ok'}")
-
-
-def drive(controller: Controller, body: Body, source: "CommandScript | tuple[Teleop, KeySource]",
+def drive(controller: "Controller", body: "Body",
+          source: "CommandScript | tuple[Teleop, KeySource]",
           settings: DriveSettings, out: pathlib.Path,
           status: Callable[[str], None] | None = None,
           echo: Callable[[str], None] | None = None,
-          progress: Callable[[int, int], None] | None = None) -> DriveResult:
+          progress: Callable[[int, int], None] | None = None) -> RunResult:
     """Drive `body` with `controller` from `source` (a script, or keyboard teleop) in real time
     or simulated time (`settings.sim_time`); writes the run folder `out` (module doc).
     `status(line)` draws the live status line; `progress(k, n_ticks)` is told how far a run of
     known length is, at the status line's rate."""
+    from .script import CommandScript
+
     if settings.sim_time:
         if not hasattr(body, "feet"):
             raise HexaposeError("simulated time needs the simulated robot (not a real one)")
         if settings.duration is None and not isinstance(source, CommandScript):
             raise HexaposeError("simulated time needs --commands or --duration (the keyboard runs "
                                 "on the wall clock)")
-    with _run._StopSignals() as signals:
+    with StopSignals() as signals:
         return _drive(controller, body, source, settings, out, status, echo, signals, progress)
 
 
-def _drive(controller: Controller, body: Body, source: Any, settings: DriveSettings,
+def _drive(controller: "Controller", body: "Body", source: Any, settings: DriveSettings,
            out: pathlib.Path, status: Callable[[str], None] | None,
-           echo: Callable[[str], None] | None, signals: Any,
-           progress: Callable[[int, int], None] | None = None) -> DriveResult:
+           echo: Callable[[str], None] | None, signals: StopSignals,
+           progress: Callable[[int, int], None] | None = None) -> RunResult:
+    from .sources import ControllerSource
+
     say = echo if echo is not None else (lambda _m: None)
     robot = controller.robot
-    rate = controller.rate
-    period = 1.0 / rate
-    sim_time = settings.sim_time
-    wall = time.perf_counter
-    # the loop's clock: the wall clock, or (sim_time) the controller's, which the loop sets
-    virtual = [0.0]
-    clock: Callable[[], float] = (lambda: virtual[0]) if sim_time else wall
-    script = source if isinstance(source, CommandScript) else None
-    teleop, keys = (None, None) if script is not None else source
-    duration = settings.duration
-    if duration is None and script is not None:
-        duration = script.end + 1.0
-    n_ticks = None if duration is None else int(math.floor(duration * rate + 1e-9))
     out.mkdir(parents=True, exist_ok=True)
     (out / "robot.toml").write_text(robot.spec.text, encoding="utf-8")
-    joints = [f"{n}_rad" for n in robot.joint_names]
     events = EventLog(out / "events.jsonl")
-    commands_log = CsvLog(out / "commands.csv", ["k", "t_s", "forward_m_s", "sideways_m_s", "turn_rad_s",
-                                                 "x_m", "y_m", "height_m", "roll_rad", "pitch_rad",
-                                                 "yaw_rad", "gait"])
-    joints_log = CsvLog(out / "joints.csv", ["k", "t_s", *joints])
-    state_log = CsvLog(out / "state.csv", ["k", "t_s", "t_sent_s", "late_s", "x_m", "y_m", "z_m",
-                                           "heading_rad", "forward_m_s", "sideways_m_s", "turn_rad_s",
-                                           "margin_m", "clamped"])
-    has_position = hasattr(body, "position")
-    has_feet = hasattr(body, "feet")
-    legs = robot.leg_names
-    feet_log = CsvLog(out / "feet.csv", ["k", "t_s", *(f"{n}.load_N" for n in legs),
-                                         *(f"{n}.contact_x_m" for n in legs),
-                                         *(f"{n}.stance" for n in legs)]) if has_feet else None
-    attitude_log = CsvLog(out / "attitude.csv", ["k", "t_s", "heading_deg", "roll_deg", "pitch_deg",
-                                                 *(("x_m", "y_m", "z_m") if has_position else ())])
-    events.write({"event": "start", "body": body.name, "rate_Hz": rate, "duration_s": duration,
-                  "correction": controller.correction, "source": "script" if script else "keyboard",
-                  "settings": asdict(settings), "limits": controller.limits})
-    late = np.zeros(0)
-    lateness: list[float] = []
-    clamp_counts = {name: 0 for name in CLAMP_NAMES}
-    k = 0
-    n_sent = 0  # ticks whose targets were handed to the body
-    t0 = clock()
-    wall0 = wall()
-    stop: _run._Stop | None = None
-    pending: BaseException | None = None
-    action = "none"
-    last_command = None
-    try:
-        body.start(controller.state.joints, events, clock())
-        signals.check()
-        t0 = clock() + (0.0 if sim_time else period)
-        wall0 = wall()
-        events.write({"event": "driving", "wall_time": time.time()})
-        say(f"driving the {body.name} robot at {rate:g} Hz"
-            + (f" for {duration:g} s" if duration is not None else "")
-            + (" in simulated time" if sim_time else "")
-            + ("" if script else ": w/s a/d q/e move, r/f height, arrows or i/k/j/l tilt, u/o yaw, "
-               "space stops, x quits"))
-        next_status = 0.0
-        while True:
-            if n_ticks is not None and k >= n_ticks:
-                stop = _run._Stop("completed", "completed")
-                break
-            deadline = t0 + k * period
-            if sim_time:
-                virtual[0] = deadline
-            else:
-                _run._sleep_until(deadline)
-            signals.check()
-            t = k * period
-            if script is not None:
-                command = script.at(t)
-            else:
-                for key in keys.keys():
-                    teleop.press(key, t)
-                if teleop.quit:
-                    stop = _run._Stop("quit", "quit (x)")
-                    break
-                command = teleop.command(t, period)
-            attitude = body.attitude()
-            q = controller.step(command, attitude if controller.level else None)
-            sent = clock()
-            if sent - deadline > settings.watchdog_s:
-                # checked before the send: a target this late is not the controller's any more
-                raise _run._Stop("overrun", f"tick {k} at t = {t:.3f} s was {(sent - deadline) * 1e3:.0f} ms "
-                                            f"late (> watchdog {settings.watchdog_s * 1e3:.0f} ms): the "
-                                            f"machine cannot keep {rate:g} Hz; try a lower --rate")
-            body.send(q, k)
-            n_sent = k + 1
-            lateness.append(sent - deadline)
-            state = controller.state
-            clamped = state.clamped
-            for name in clamped:
-                clamp_counts[name] += 1
-            if command is not last_command:
-                v = command.velocity
-                posture = command.posture
-                commands_log.row([k, t, *v, *(posture if posture is not None else ("",) * 6),
-                                  command.gait or ""])
-                last_command = command
-            joints_log.row([k, t, *q.reshape(-1).tolist()])
-            p = state.pose.position
-            vel = state.velocity
-            state_log.row([k, t, sent - t0, sent - deadline, float(p[0]), float(p[1]), float(p[2]),
-                           state.heading[2], *vel, state.margin, "+".join(clamped)])
-            if attitude is not None:
-                e = np.degrees(Pose(np.zeros(3), attitude).euler("paper"))
-                extra = body.position().tolist() if has_position else []  # type: ignore[attr-defined]
-                attitude_log.row([k, t, float(e[0]), float(e[1]), float(e[2]), *extra])
-            if sim_time:
-                virtual[0] = deadline + period  # the body runs one control period on this target
-            body.advance(clock())
-            if feet_log is not None:
-                load, contact_x = body.feet()  # type: ignore[attr-defined]
-                feet_log.row([k, t, *load.tolist(), *("" if math.isnan(x) else x for x in contact_x),
-                              *(int(b) for b in state.in_stance)])
-            if t >= next_status:
-                if status is not None:
-                    status(_status_line(t, state, clamped))
-                if progress is not None and n_ticks is not None:
-                    progress(k, n_ticks)
-                next_status = t + settings.status_every_s
-            k += 1
-    except _run._Stop as s:
-        stop = s
-    except KeyboardInterrupt:
-        stop = _run._Stop("interrupted", "interrupted (Ctrl-C)")
-    except Exception as exc:  # noqa: BLE001 - a bug must still stop the robot and keep the log
-        stop = _run._Stop("failed", f"software error: {type(exc).__name__}: {exc}")
-        events.write({"event": "traceback", "text": traceback.format_exc()})
-    except BaseException as exc:  # SystemExit and the like: the folder first, then re-raised
-        stop = _run._Stop("failed", f"stopped by {type(exc).__name__}")
-        pending = exc
-    finally:
-        t_stop = wall() - wall0
-        if progress is not None and n_ticks is not None:
-            progress(n_sent - 1, n_ticks)  # where it ended
-        if stop is None:  # pragma: no cover
-            stop = _run._Stop("failed", "stopped by an exception the drive could not handle")
-        try:
-            action = body.stop(stop.code)
-        except Exception as exc:  # noqa: BLE001
-            action = f"stop failed: {exc}"
-        events.write({"event": "stop", "code": stop.code, "reason": stop.reason, "t_s": t_stop,
-                      "ticks": n_sent, "on_stop": action})
-        body_summary: dict[str, Any] = {}
-        try:
-            body_summary = body.summary()
-        except Exception as exc:  # noqa: BLE001 - the folder stands without it
-            body_summary = {"error": str(exc)}
-        body.close()
-        for f in (commands_log, joints_log, state_log, attitude_log, feet_log, events):
-            if f is not None:
-                f.close()
-    late = np.asarray(lateness)
+    targets = ControllerSource(controller, source, body, out, settings.duration, settings.sim_time)
+    events.write({"event": "start", "body": body.name, "rate_Hz": controller.rate,
+                  "duration_s": targets.duration, "correction": controller.correction,
+                  "source": targets.source_name, "settings": asdict(settings),
+                  "limits": controller.limits})
+    end = run_loop(targets, body, events, signals, overrun_s=settings.watchdog_s,
+                   sim_time=settings.sim_time, say=say, status=status,
+                   status_every_s=settings.status_every_s, progress=progress)
+    events.close()
+    return _write_drive_summary(controller, body, targets, out, end)
+
+
+def _write_drive_summary(controller: "Controller", body: "Body", targets: Any, out: pathlib.Path,
+                         end: LoopEnd) -> RunResult:
+    """The drive's run.json (and its result)."""
+    from ..experiment.report import write_json
+
+    stop, late, n_sent = end.stop, end.lateness, end.n_sent
+    period = 1.0 / controller.rate
+    t_stop = end.t_end - end.wall0
     state = controller.state
     p = state.pose.position
+    teleop = targets.teleop
     summary: dict[str, Any] = {
         "code": stop.code,
         "reason": stop.reason,
-        "on_stop": action,
-        "robot": robot.name,
+        "on_stop": end.action,
+        "robot": controller.robot.name,
         "body": body.name,
         "correction": controller.correction,
-        "source": "script" if script is not None else "keyboard",
-        "control_rate_Hz": rate,
+        "source": targets.source_name,
+        "control_rate_Hz": controller.rate,
         "ticks": n_sent,
         "ticks_definition": "control steps whose joint targets were handed to the body",
-        "clock": "simulated" if sim_time else "wall",
+        "clock": "simulated" if targets.sim_time else "wall",
         "controller_time_s": n_sent * period,
         "wall_time_s": t_stop,
         "step_rate_Hz": n_sent / t_stop if t_stop > 0 else None,
         "late_ticks": int(np.sum(late > period / 2)),
         "late_ticks_definition": "ticks sent more than half a period after their deadline",
-        "jitter": _run._jitter(late, period),
-        "clamps": {n: c for n, c in clamp_counts.items() if c},
+        "jitter": jitter(late, period),
+        "clamps": {n: c for n, c in targets.clamp_counts.items() if c},
         "final": {"position_m": p.tolist(), "heading_rad": state.heading[2], "margin_m": state.margin},
-        "body_summary": body_summary,
+        "body_summary": end.body_summary,
         "keys": ({"seen": teleop.keys_seen, "unknown": teleop.unknown_keys} if teleop is not None else None),
         "files": [f for f in DRIVE_FILES if (out / f).exists() or f == "run.json"],
     }
-    from ..experiment.report import write_json
-
     write_json(out / "run.json", summary)
-    say(f"stopped: {stop.reason}")
-    result = DriveResult(out=out, code=stop.code, reason=stop.reason, summary=summary)
-    if pending is not None:
-        raise pending
+    result = RunResult(out=out, code=stop.code, reason=stop.reason, summary=summary)
+    if end.pending is not None:
+        raise end.pending
     return result

@@ -1,4 +1,8 @@
-"""The run log: CSV and JSON-lines files written as the run goes, so a crash loses nothing.
+"""The run logs: CSV and JSON-lines files written as the run goes, so a crash loses nothing.
+
+Every run folder's per-tick files are these (the drive's and the hardware run's: commands.csv
+by the loop's target source, servo.csv and imu.csv by the hardware body, events.jsonl; the
+columns are in docs/hardware.md and docs/controller.md).
 
 Every row is handed to the operating system when it is written (line-buffered text files,
 flushed per row), so a killed process or an unplugged cable loses no row already written;
@@ -15,7 +19,7 @@ import pathlib
 import threading
 from typing import Any, Sequence
 
-__all__ = ["CsvLog", "EventLog", "RunLog"]
+__all__ = ["CsvLog", "EventLog"]
 
 
 def _cell(x: Any) -> str:
@@ -80,35 +84,3 @@ class EventLog(_FlushedFile):
 
     def write(self, event: dict[str, Any]) -> None:
         self._write_line(json.dumps(event, default=str) + "\n")
-
-
-class RunLog:
-    """The streaming run's files in its folder (docs/hardware.md, "The run folder"):
-
-    commands.csv  every command handed to the port (logged just before the write, so it
-                  holds every command that may have reached the bus): step, planned time,
-                  send time, send-time error,
-                  then the device value of every joint (`<leg>.<joint>`)
-    imu.csv       every attitude sample received: receive time, the body's heading, roll,
-                  pitch (deg, paper convention) and the sensor's own roll, pitch, yaw (deg)
-    servo.csv     every status reply: receive time, id, error byte, present position
-    events.jsonl  everything else, in order: phases, heartbeats missed, faults, the stop
-    Times are s from the start of the motion (negative before it).
-    """
-
-    def __init__(self, out: pathlib.Path, joint_names: Sequence[str]) -> None:
-        out.mkdir(parents=True, exist_ok=True)
-        self.out = out
-        self.commands = CsvLog(out / "commands.csv",
-                               ["step", "t_plan_s", "t_sent_s", "send_error_s",
-                                *(f"{n}.device" for n in joint_names)])
-        self.imu = CsvLog(out / "imu.csv",
-                          ["t_s", "heading_deg", "roll_deg", "pitch_deg",
-                           "sensor_roll_deg", "sensor_pitch_deg", "sensor_yaw_deg"])
-        self.servo = CsvLog(out / "servo.csv",
-                            ["t_s", "id", "error", "present_position"])
-        self.events = EventLog(out / "events.jsonl")
-
-    def close(self) -> None:
-        for f in (self.commands, self.imu, self.servo, self.events):
-            f.close()

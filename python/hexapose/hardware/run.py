@@ -7,17 +7,20 @@
    tick (`budget`: the command and the status traffic within 80 % of the tick). Nothing is
    opened before this passes. `choose_rate` is the default control rate: the scenario's, or
    when the link cannot carry that, the fastest of `budget.RATES` that it can.
-2. `stream`: open the ports; on a DYNAMIXEL bus, ping every servo (naming any id that does
-   not answer, and saying when what came back was not DYNAMIXEL 2.0), read its present
-   position (refusing to start when the robot is more than `start_tolerance_deg` from the
-   plan's first pose) and enable torque. Then tick at the control rate on absolute
-   deadlines t0 + k / rate (the k-th planned time; sleep errors never accumulate): `settle`
-   s of ticks with no command (the sensor reference is taken), the N commands of the plan
-   (one `CheckedCommands.encode(k)` each, the only path from angles to bytes), then `hold`
-   s of ticks. A reader thread parses the attitude sensor continuously. Every command (logged
-   before it is handed to the port, so the log holds every command that may have reached
-   the bus), every sample, every status reply and every event is logged as it happens
-   (`log.RunLog`).
+2. `stream`: the plan played on the drive's real-time loop (`drive.loop.run_loop`, the one
+   loop of `hexapose drive` too), a `drive.sources.TrajectorySource` sent to a
+   `drive.bodies.HardwareBody`. The body opens the ports; on a DYNAMIXEL bus it pings every
+   servo (naming any id that does not answer, and saying when what came back was not
+   DYNAMIXEL 2.0), reads its present position (refusing to start when the robot is more than
+   `start_tolerance_deg` from the plan's first pose) and enables torque. Then the loop ticks
+   at the control rate on absolute deadlines t0 + t_k (the k-th planned time; sleep errors
+   never accumulate): `settle` s of ticks with no command (the sensor reference is taken),
+   the N commands of the plan (each checked again and encoded by `check_commands`, the only
+   path from angles to bytes), then `hold` s of ticks. A reader thread parses the attitude
+   sensor continuously. Every command (logged before it is handed to the port, so the log
+   holds every command that may have reached the bus), every sample, every status reply and
+   every event is logged as it happens (commands.csv by the source, servo.csv and imu.csv by
+   the body, events.jsonl).
 3. Safety, checked on every tick: a servo is silent when it gave no status reply for
    `watchdog_s` (DYNAMIXEL: after each tick's command, a Sync Read of Present Position asks
    the next `budget.heartbeat_share` servos in turn, so each is asked at least every
@@ -25,8 +28,8 @@
    the bus as a whole), or when a write does not complete within `watchdog_s`; the sensor is
    silent when no valid angle frame came for `watchdog_s`. A servo status with an error stops
    the run naming it (for a hardware alert, the servo's Hardware Error Status is read and
-   named). Ctrl-C (SIGINT) and SIGTERM stop it at the next tick: the handler only sets a
-   flag, so no write or log row is cut in half. A port that fails (an adapter unplugged) is a
+   named). Ctrl-C (SIGINT) and SIGTERM stop it at the next
+   tick: the handler only sets a flag, so no write or log row is cut in half. A port that fails (an adapter unplugged) is a
    `LinkError` and stops the run like the others; an unexpected exception stops it with code
    `failed` and its traceback in events.jsonl. On a stop, no further target is sent: the
    servos hold the last one, or with `on_stop="torque-off"` torque is switched off
@@ -45,12 +48,10 @@ from __future__ import annotations
 import math
 import os
 import pathlib
-import signal
 import sys
 import threading
 import time
-import traceback
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 from typing import TYPE_CHECKING, Any, Callable
 
 import numpy as np
@@ -64,8 +65,11 @@ from ..trajectory import Trajectory
 from . import CommandCheckError, budget, dynamixel2, lx16a, witmotion
 from .calibration import CheckedCommands, JointMapping
 from .link import LinkError, LinkTimeoutError, SerialLink
-from .log import RunLog
+from .log import EventLog
 from .virtual import ADDR_HARDWARE_ERROR_STATUS, HARDWARE_ERROR_BITS, default_calibration, mapping_for
+# the one real-time loop and its stops (drive/loop.py), and the planned trajectory as its source
+from ..drive.loop import RunResult, Stop as _Stop, StopSignals as _StopSignals, jitter as _jitter, run_loop
+from ..drive.sources import TrajectorySource
 
 if TYPE_CHECKING:
     from ..walk import WalkPlan
@@ -161,24 +165,6 @@ class Prepared:
     calibration_is_example: bool = False
     """The robot file's [calibration] is the documented example bus (`default_calibration`):
     right for the virtual robot, not a measurement of a real one."""
-
-
-@dataclass(eq=False)
-class RunResult:
-    out: pathlib.Path
-    code: str
-    """One of `STOP_CODES`."""
-    reason: str
-    """One line: why the run ended."""
-    summary: dict[str, Any] = field(default_factory=dict)
-    """The contents of run.json."""
-
-
-class _Stop(Exception):
-    def __init__(self, code: str, reason: str) -> None:
-        super().__init__(reason)
-        self.code = code
-        self.reason = reason
 
 
 # --- 1. plan, solve, check -------------------------------------------------------------------
@@ -303,7 +289,8 @@ class _Bus:
 
     has_replies = False
 
-    def __init__(self, link: SerialLink, mapping: JointMapping, log: RunLog, t0: float) -> None:
+    def __init__(self, link: SerialLink, mapping: JointMapping, log: Any, t0: float) -> None:
+        # log: the run folder's servo.csv and events.jsonl (`log.servo`, `log.events`)
         self.link = link
         self.mapping = mapping
         self.log = log
@@ -539,7 +526,7 @@ def _bus(protocol: str, *args: Any) -> _Bus:
 class _SensorReader:
     """Reads and parses the sensor in a thread; logs every sample as it arrives."""
 
-    def __init__(self, link: SerialLink, log: RunLog, t0: float, heading0: float,
+    def __init__(self, link: SerialLink, log: Any, t0: float, heading0: float,
                  tare: bool, live_queue: Any = None) -> None:
         self.link = link
         self.log = log
@@ -696,55 +683,6 @@ class _LivePlot:
 # --- 2. stream -------------------------------------------------------------------------------
 
 
-def _jitter(errors_s: np.ndarray, period: float) -> dict[str, Any]:
-    if errors_s.size == 0:
-        return {"samples": 0}
-    e = errors_s * 1e3
-    return {"samples": int(e.size), "median_ms": float(np.median(e)),
-            "p99_ms": float(np.percentile(e, 99)), "max_ms": float(np.max(e)),
-            "late_over_half_period": int(np.sum(errors_s > period / 2)),
-            "definition": "send time - deadline t0 + t_k, ms, over the motion's commands"}
-
-
-def _sleep_until(deadline: float) -> None:
-    while True:
-        left = deadline - time.perf_counter()
-        if left <= 0:
-            return
-        time.sleep(left)
-
-
-class _StopSignals:
-    """Ctrl-C (SIGINT) and SIGTERM during a run only set a flag, which the loop reads once a
-    tick: a KeyboardInterrupt raised anywhere would cut a write or a log row in half. A
-    second Ctrl-C raises KeyboardInterrupt as usual (a run stuck writing its report can still
-    be left). Installed only in the main thread (Python delivers signals there)."""
-
-    def __init__(self) -> None:
-        self.received: str | None = None
-        self._previous: dict[int, Any] = {}
-
-    def _handler(self, signum: int, _frame: Any) -> None:
-        if self.received is not None and signum == signal.SIGINT:
-            raise KeyboardInterrupt
-        self.received = "interrupted (Ctrl-C)" if signum == signal.SIGINT else \
-            f"interrupted ({signal.Signals(signum).name})"
-
-    def __enter__(self) -> "_StopSignals":
-        if threading.current_thread() is threading.main_thread():
-            for sig in (signal.SIGINT, signal.SIGTERM):
-                self._previous[sig] = signal.signal(sig, self._handler)
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        for sig, handler in self._previous.items():
-            signal.signal(sig, handler)
-
-    def check(self) -> None:
-        if self.received is not None:
-            raise _Stop("interrupted", self.received)
-
-
 def _link_stop(exc: LinkError) -> _Stop:
     if isinstance(exc, LinkTimeoutError):
         return _Stop("servo_silent", f"watchdog: servo link silent ({exc})")
@@ -764,12 +702,14 @@ def stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
 def _stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
             on_step: Callable[[int], None] | None, echo: Callable[[str], None] | None,
             signals: _StopSignals) -> RunResult:
+    """The plan played on the drive's loop: a `TrajectorySource` (settle, the plan's samples,
+    hold) sent to a `HardwareBody` (the ports, the startup, the watchdogs), then the end."""
+    from ..drive.bodies import HardwareBody  # (drive.bodies imports this module)
+
     say = echo if echo is not None else (lambda _msg: None)
     robot, scenario, traj = prepared.robot, prepared.scenario, prepared.trajectory
     motion = scenario.motion
     rate = motion.control_rate
-    period = 1.0 / rate
-    N = len(traj)
     n_settle = int(round(motion.settle * rate))
     n_hold = int(round(motion.hold * rate))
     out.mkdir(parents=True, exist_ok=True)
@@ -777,171 +717,38 @@ def _stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
     (out / "scenario.toml").write_text(scenario.text, encoding="utf-8")
     plan_euler = traj.euler("paper")
     _write_plan(out / "plan.csv", robot, traj, plan_euler, prepared.q)
-    log = RunLog(out, robot.joint_names)
+    events = EventLog(out / "events.jsonl")
+    source = TrajectorySource(traj.times, prepared.q, prepared.commands.device, rate, n_settle, n_hold,
+                              out, robot.joint_names, on_step)
     tick = _link(settings, rate, prepared.mapping).budget()
-    k_status = tick.status_per_tick
-    log.events.write({"event": "start", "settings": asdict(settings),
-                      "calibration_is_default": prepared.calibration_is_default,
-                      "calibration_is_example": prepared.calibration_is_example,
-                      "commands_planned": N, "rate_Hz": rate,
-                      "link_load": tick.load, "status_requests_per_tick": k_status})
-
-    t0 = time.perf_counter() + motion.settle + 0.05  # provisional; fixed before the ticks
-    sent_error = np.full(N, np.nan)
-    k_sent = 0
-    stop: _Stop | None = None
-    pending: BaseException | None = None
-    action = "none"
-    servo_link: SerialLink | None = None
-    imu_link: SerialLink | None = None
-    reader: _SensorReader | None = None
-    bus: _Bus | None = None
+    events.write({"event": "start", "settings": asdict(settings),
+                  "calibration_is_default": prepared.calibration_is_default,
+                  "calibration_is_example": prepared.calibration_is_example,
+                  "commands_planned": len(traj), "rate_Hz": rate,
+                  "link_load": tick.load, "status_requests_per_tick": tick.status_per_tick})
     live: _LivePlot | None = None
-    wd = settings.watchdog_s
+    if settings.live:
+        if _display_available():
+            live = _LivePlot(traj)
+            say("live plot: opened")
+        else:
+            say("live plot skipped: no display (DISPLAY is not set)")
+            events.write({"event": "live_plot_skipped", "why": "no display"})
+    body = HardwareBody(robot, settings, rate, out, heading0=float(plan_euler[0, 0]),
+                        live_queue=live.queue if live is not None else None)
     try:
-        try:
-            servo_link = SerialLink(settings.servo_port, settings.baud or DEFAULT_BAUD[settings.servo],
-                                    write_timeout=wd, name="servo")
-            if settings.imu_port is not None:
-                imu_link = SerialLink(settings.imu_port, settings.imu_baud, write_timeout=wd,
-                                      name="sensor")
-        except LinkError as exc:
-            raise _Stop("servo_link_error" if servo_link is None else "sensor_link_error",
-                        str(exc)) from None
-        if settings.live:
-            if _display_available():
-                live = _LivePlot(traj)
-                say("live plot: opened")
-            else:
-                say("live plot skipped: no display (DISPLAY is not set)")
-                log.events.write({"event": "live_plot_skipped", "why": "no display"})
-        bus = _bus(settings.servo, servo_link, prepared.mapping, log, t0)
-        if imu_link is not None:
-            try:
-                imu_link.reset_input()
-            except LinkError as exc:
-                raise _Stop("sensor_link_error", f"sensor link error: {exc}") from None
-            reader = _SensorReader(imu_link, log, t0, float(plan_euler[0, 0]), settings.tare,
-                                   live.queue if live is not None else None)
-        try:
-            servo_link.reset_input()
-            bus.startup(prepared.q[0], math.radians(settings.start_tolerance_deg),
-                        max(wd, 0.05))
-        except LinkError as exc:
-            raise _link_stop(exc) from None
-        signals.check()
-
-        # the clock of the run: tick j at t0 + j / rate, j < 0 settling, the motion's
-        # command k at t0 + t_k, then the hold
-        t_provisional = t0
-        t0 = time.perf_counter() + motion.settle + period
-        bus.t0 = t0
-        log.events.write({"event": "clock", "t0_shift_s": t0 - t_provisional,
-                          "note": "times logged before this event are from a provisional "
-                                  "origin; subtract t0_shift_s to put them on the run's clock"})
-        if reader is not None:
-            reader.t0 = t0
-            reader.start()
-        log.events.write({"event": "streaming", "t_s": time.perf_counter() - t0})
-        say(f"streaming {N} commands at {rate:g} Hz")
-        bus.restart_watch()
-        ticks = list(range(-n_settle, 0)) + list(range(N)) + [N - 1 + h for h in range(1, n_hold + 1)]
-        for j in ticks:
-            deadline = t0 + (traj.times[j] if 0 <= j < N else
-                             j * period if j < 0 else traj.times[-1] + (j - N + 1) * period)
-            _sleep_until(deadline)
-            signals.check()
-            if 0 <= j < N:
-                sent_at = time.perf_counter()
-                # logged before the write: a command that may have reached the bus (a write
-                # cut by an unplugged adapter) is always in the log
-                log.commands.row([j, float(traj.times[j]), sent_at - t0, sent_at - deadline,
-                                  *prepared.commands.device[j].reshape(-1).tolist()])
-                k_sent = j + 1
-                sent_error[j] = sent_at - deadline
-                try:
-                    servo_link.write(prepared.commands.encode(j))
-                except LinkError as exc:
-                    log.events.write({"event": "write_failed", "step": j,
-                                      "t_s": time.perf_counter() - t0, "error": str(exc),
-                                      "note": "this command may have reached the bus in part "
-                                              "or whole"})
-                    raise _link_stop(exc) from None
-                if on_step is not None:
-                    on_step(j)
-            try:
-                # the replies to the previous tick's requests first, then this tick's requests
-                bus.poll()
-                if k_status:
-                    bus.heartbeat(k_status)
-            except LinkError as exc:
-                raise _link_stop(exc) from None
-            now = time.perf_counter()
-            silent = bus.silent(now, wd)
-            if silent:
-                worst = max(now - bus.last_reply[i] for i in silent)
-                newest = min(now - t for t in bus.last_reply.values())
-                if newest > wd / 2:  # every servo is asked within a heartbeat << watchdog / 2
-                    raise _Stop("servo_silent",
-                                f"watchdog: servo link silent (no status from any servo for "
-                                f"{newest * 1e3:.0f} ms; dynamixel ids {_id_list(silent)} for "
-                                f"more than {wd * 1e3:.0f} ms)")
-                late = (sorted(set(bus.unanswered(now, 2 * period)) - set(silent))
-                        if isinstance(bus, _Dynamixel) else [])
-                raise _Stop("servo_silent",
-                            f"watchdog: {len(silent)} of {len(bus.ids)} servos silent: dynamixel "
-                            f"id{'s' if len(silent) > 1 else ''} {_id_list(silent)} gave no status "
-                            f"for up to {worst * 1e3:.0f} ms > {wd * 1e3:.0f} ms while the others "
-                            "answer" + (f"; id{'s' if len(late) > 1 else ''} {_id_list(late)} "
-                                        "did not answer their last request either" if late else ""))
-            if reader is not None:
-                if reader.error is not None:
-                    raise _Stop("sensor_link_error", f"sensor link error: {reader.error}")
-                if now - reader.last_sample > wd:
-                    hint = reader.what_came()
-                    raise _Stop("sensor_silent", f"watchdog: sensor silent (no attitude sample for "
-                                                 f"{(now - reader.last_sample) * 1e3:.0f} ms > "
-                                                 f"{wd * 1e3:.0f} ms" + (f"; {hint}" if hint else "")
-                                                 + ")")
-        stop = _Stop("completed", "completed")
-    except _Stop as s:
-        stop = s
-    except KeyboardInterrupt:  # outside the loop's flag (e.g. a caller's own handler)
-        stop = _Stop("interrupted", "interrupted (Ctrl-C)")
-    except Exception as exc:  # noqa: BLE001 - a bug must still stop the robot and keep the log
-        stop = _Stop("failed", f"software error: {type(exc).__name__}: {exc}")
-        log.events.write({"event": "traceback", "text": traceback.format_exc()})
-    except BaseException as exc:  # SystemExit and the like: the folder first, then re-raised
-        stop = _Stop("failed", f"stopped by {type(exc).__name__}")
-        pending = exc
+        # no overrun stop: the plan was checked whole, a late command is still the plan's
+        end = run_loop(source, body, events, signals, overrun_s=None, say=say)
     finally:
-        t_stop = time.perf_counter() - t0
-        if stop is None:  # pragma: no cover - every exception is taken above
-            stop = _Stop("failed", "stopped by an exception the run could not handle")
-        if stop.code != "completed" and bus is not None:
-            action = "hold (no further targets sent)"
-            if settings.on_stop == "torque-off":
-                try:
-                    bus.torque_off()
-                    action = "torque off"
-                except Exception as exc:  # noqa: BLE001 - LinkError, or anything: say it
-                    action = f"torque off failed ({exc}); no further targets sent"
-        log.events.write({"event": "stop", "code": stop.code, "reason": stop.reason,
-                          "t_s": t_stop, "commands_sent": k_sent, "on_stop": action})
-        if reader is not None:
-            reader.stop()
         if live is not None:
             live.close()
-        for link in (servo_link, imu_link):
-            if link is not None:
-                link.close()
-        log.close()
-    say(f"stopped: {stop.reason}")
-    result = _finish(prepared, settings, out, log, stop, action, t_stop, k_sent, sent_error,
-                     reader, bus, n_hold)
-    if pending is not None:
-        raise pending
+        events.close()
+    result = _finish(prepared, settings, out, events, end.stop, end.action, end.t_end - end.t0,
+                     end.n_sent, source.sent_error, body.reader, body.bus, n_hold)
+    if end.pending is not None:
+        raise end.pending
     return result
+
 
 
 def _id_list(ids: list[int]) -> str:
@@ -981,7 +788,7 @@ def measured_at_instants(times_s: np.ndarray, sample_t: np.ndarray,
     return out
 
 
-def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: RunLog,
+def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: Any,
             stop: _Stop, action: str, t_stop: float, k_sent: int, sent_error: np.ndarray,
             reader: _SensorReader | None, bus: _Bus | None, n_hold: int) -> RunResult:
     tick = _link(settings, prepared.scenario.motion.control_rate, prepared.mapping).budget()

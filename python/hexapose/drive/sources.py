@@ -1,0 +1,222 @@
+"""What the loop plays (`loop.TargetSource`): the controller fed commands, or a planned trajectory.
+
+- `ControllerSource`: `hexapose drive`. Tick k's targets are one `Controller.step` on the
+  command in force at k / rate (the script's, or the keys read since the last tick), with the
+  measured attitude when the controller levels; it writes the drive's per-tick files
+  (commands.csv, joints.csv, state.csv, attitude.csv, and with the simulated robot feet.csv;
+  `loop` module doc).
+- `TrajectorySource`: `hexapose run`. `settle` s of ticks with no target (the sensor's
+  reference is taken), then the plan's samples one a tick at their planned times (the plan's
+  last interval may be shorter than a period), then `hold` s of ticks with no target; it
+  writes run's commands.csv, the device value of every joint of every command, logged before
+  it is handed to the port (`hardware.run`, docs/hardware.md).
+"""
+
+from __future__ import annotations
+
+import math
+import pathlib
+from typing import TYPE_CHECKING, Any, Callable, Sequence
+
+import numpy as np
+
+from ..controller import CLAMP_NAMES
+from ..hardware.log import CsvLog
+from ..pose import Pose
+from .loop import Stop, Tick
+
+if TYPE_CHECKING:
+    from ..controller import Controller
+    from .bodies import Body
+
+__all__ = ["ControllerSource", "TrajectorySource"]
+
+
+def _status_line(t: float, state: Any, clamped: list[str]) -> str:
+    v = state.velocity
+    p = state.pose.position
+    h = state.heading[2]
+    return (f"t {t:6.2f} s | v {v[0]:+.3f} {v[1]:+.3f} m/s {math.degrees(v[2]):+5.1f} deg/s | "
+            f"body {p[0]:+.3f} {p[1]:+.3f} {p[2]:.3f} m {math.degrees(h):+6.1f} deg | "
+            f"margin {state.margin * 1e3:5.1f} mm | {'+'.join(clamped) if clamped else 'ok'}")
+
+
+class ControllerSource:
+    """The controller fed commands from a script or the keyboard (module doc)."""
+
+    counted = "ticks"
+    begin_event = "driving"
+
+    def __init__(self, controller: "Controller", source: Any, body: "Body", out: pathlib.Path,
+                 duration: float | None, sim_time: bool) -> None:
+        from .script import CommandScript
+
+        self.controller = controller
+        self.body = body
+        self.sim_time = sim_time
+        self.rate = controller.rate
+        self.period = 1.0 / self.rate
+        self.script = source if isinstance(source, CommandScript) else None
+        self.teleop, self.keys = (None, None) if self.script is not None else source
+        self.source_name = "script" if self.script is not None else "keyboard"
+        if duration is None and self.script is not None:
+            duration = self.script.end + 1.0
+        self.duration = duration
+        self.n_ticks = None if duration is None else int(math.floor(duration * self.rate + 1e-9))
+        self.q0 = controller.state.joints
+        self.clamp_counts = {name: 0 for name in CLAMP_NAMES}
+        self._last_command: Any = None
+        self._clamped: list[str] = []
+        robot = controller.robot
+        joints = [f"{n}_rad" for n in robot.joint_names]
+        self.commands_log = CsvLog(out / "commands.csv", ["k", "t_s", "forward_m_s", "sideways_m_s",
+                                                          "turn_rad_s", "x_m", "y_m", "height_m",
+                                                          "roll_rad", "pitch_rad", "yaw_rad", "gait"])
+        self.joints_log = CsvLog(out / "joints.csv", ["k", "t_s", *joints])
+        self.state_log = CsvLog(out / "state.csv", ["k", "t_s", "t_sent_s", "late_s", "x_m", "y_m", "z_m",
+                                                    "heading_rad", "forward_m_s", "sideways_m_s",
+                                                    "turn_rad_s", "margin_m", "clamped"])
+        self.has_position = hasattr(body, "position")
+        legs = robot.leg_names
+        self.feet_log = CsvLog(out / "feet.csv", ["k", "t_s", *(f"{n}.load_N" for n in legs),
+                                                  *(f"{n}.contact_x_m" for n in legs),
+                                                  *(f"{n}.stance" for n in legs)]) if hasattr(body, "feet") else None
+        self.attitude_log = CsvLog(out / "attitude.csv", ["k", "t_s", "heading_deg", "roll_deg", "pitch_deg",
+                                                          *(("x_m", "y_m", "z_m") if self.has_position else ())])
+
+    def time_of(self, k: int) -> float:
+        return k * self.period
+
+    def begin_line(self) -> str:
+        return (f"driving the {self.body.name} robot at {self.rate:g} Hz"
+                + (f" for {self.duration:g} s" if self.duration is not None else "")
+                + (" in simulated time" if self.sim_time else "")
+                + ("" if self.script else ": w/s a/d q/e move, r/f height, arrows or i/k/j/l tilt, "
+                   "u/o yaw, space stops, x quits"))
+
+    def at(self, k: int, t: float, attitude: np.ndarray | None) -> Tick:
+        if self.script is not None:
+            command = self.script.at(t)
+        else:
+            for key in self.keys.keys():
+                self.teleop.press(key, t)
+            if self.teleop.quit:
+                raise Stop("quit", "quit (x)")
+            command = self.teleop.command(t, self.period)
+        self._command = command
+        controller = self.controller
+        q = controller.step(command, attitude if controller.level else None)
+        return Tick(index=k, q=q)
+
+    def log(self, tick: Tick, t: float, sent_s: float, late_s: float,
+            attitude: np.ndarray | None) -> None:
+        k, command = tick.index, self._command
+        state = self.controller.state
+        self._state = state
+        clamped = state.clamped
+        self._clamped = clamped
+        for name in clamped:
+            self.clamp_counts[name] += 1
+        if command is not self._last_command:
+            v = command.velocity
+            posture = command.posture
+            self.commands_log.row([k, t, *v, *(posture if posture is not None else ("",) * 6),
+                                   command.gait or ""])
+            self._last_command = command
+        self.joints_log.row([k, t, *tick.q.reshape(-1).tolist()])
+        p = state.pose.position
+        vel = state.velocity
+        self.state_log.row([k, t, sent_s, late_s, float(p[0]), float(p[1]), float(p[2]),
+                            state.heading[2], *vel, state.margin, "+".join(clamped)])
+        if attitude is not None:
+            e = np.degrees(Pose(np.zeros(3), attitude).euler("paper"))
+            extra = self.body.position().tolist() if self.has_position else []  # type: ignore[attr-defined]
+            self.attitude_log.row([k, t, float(e[0]), float(e[1]), float(e[2]), *extra])
+
+    def sent(self, tick: Tick) -> None:
+        pass
+
+    def after(self, k: int, t: float, tick: Tick | None) -> None:
+        if self.feet_log is not None:
+            load, contact_x = self.body.feet()  # type: ignore[attr-defined]
+            self.feet_log.row([k, t, *load.tolist(), *("" if math.isnan(x) else x for x in contact_x),
+                               *(int(b) for b in self._state.in_stance)])
+
+    def status_line(self, t: float) -> str:
+        return _status_line(t, self._state, self._clamped)
+
+    def close(self) -> None:
+        for f in (self.commands_log, self.joints_log, self.state_log, self.attitude_log, self.feet_log):
+            if f is not None:
+                f.close()
+
+
+class TrajectorySource:
+    """A planned trajectory played sample by sample (module doc): `times` (N,) s, `q`
+    (N, n_legs, 3) rad, `device` (N, n_legs, 3) the checked device values `q` is sent as (the
+    log's columns, `joint_names`), `settle` and `hold` ticks with no target before and after.
+    `on_step(j)` is called after sample j was handed to the body (tests interrupt from it)."""
+
+    counted = "commands_sent"
+    begin_event = "streaming"
+
+    def __init__(self, times: np.ndarray, q: np.ndarray, device: np.ndarray, rate: float,
+                 n_settle: int, n_hold: int, out: pathlib.Path, joint_names: Sequence[str],
+                 on_step: Callable[[int], None] | None = None) -> None:
+        self.times = np.asarray(times, dtype=np.float64)
+        self.q = q
+        self.device = device
+        self.rate = rate
+        self.period = 1.0 / rate
+        self.N = len(self.times)
+        self.n_settle = n_settle
+        self.n_hold = n_hold
+        self.n_ticks = n_settle + self.N + n_hold
+        self.q0 = q[0]
+        self.on_step = on_step
+        self.sent_error = np.full(self.N, np.nan)
+        """s, each sample's send time after its deadline (NaN: not sent)"""
+        self._j = -1
+        self.commands = CsvLog(out / "commands.csv", ["step", "t_plan_s", "t_sent_s", "send_error_s",
+                                                      *(f"{n}.device" for n in joint_names)])
+
+    def _sample(self, k: int) -> int:
+        """tick k's sample: < 0 settling, N and beyond holding"""
+        return k - self.n_settle
+
+    def time_of(self, k: int) -> float:
+        j = self._sample(k)
+        if j < 0:
+            return j * self.period
+        if j < self.N:
+            return float(self.times[j])
+        return float(self.times[-1]) + (j - self.N + 1) * self.period
+
+    def begin_line(self) -> str:
+        return f"streaming {self.N} commands at {self.rate:g} Hz"
+
+    def at(self, k: int, t: float, attitude: np.ndarray | None) -> Tick | None:
+        j = self._sample(k)
+        self._j = j
+        return Tick(index=j, q=self.q[j]) if 0 <= j < self.N else None
+
+    def log(self, tick: Tick, t: float, sent_s: float, late_s: float,
+            attitude: np.ndarray | None) -> None:
+        j = tick.index
+        self.commands.row([j, float(self.times[j]), sent_s, late_s, *self.device[j].reshape(-1).tolist()])
+        self.sent_error[j] = late_s
+
+    def sent(self, tick: Tick) -> None:
+        if self.on_step is not None:
+            self.on_step(tick.index)
+
+    def after(self, k: int, t: float, tick: Tick | None) -> None:
+        pass
+
+    def status_line(self, t: float) -> str:
+        j = self._j
+        where = ("settling" if j < 0 else f"command {j + 1} of {self.N}" if j < self.N else "holding")
+        return f"t {t:+7.3f} s | {where}"
+
+    def close(self) -> None:
+        self.commands.close()
