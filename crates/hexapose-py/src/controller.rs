@@ -596,12 +596,13 @@ impl PyLevellingState {
 
     fn __repr__(&self) -> String {
         let s = &self.state;
+        let py = |b: bool| if b { "True" } else { "False" };
         format!(
-            "LevellingState(enabled={}, measured={}, error=({:.4}, {:.4}, {:.4}) rad, correction=({:.4}, {:.4}, {:.4}) rad, limited={:?})",
-            if s.enabled { "True" } else { "False" },
-            if s.measured { "True" } else { "False" },
+            "LevellingState(enabled={}, measured={}, error=({:.4}, {:.4}, {:.4}) rad, correction=({:.4}, {:.4}, {:.4}) rad, limited=({}, {}, {}))",
+            py(s.enabled),
+            py(s.measured),
             s.error[0], s.error[1], s.error[2], s.correction[0], s.correction[1], s.correction[2],
-            (s.limited[0], s.limited[1], s.limited[2]),
+            py(s.limited[0]), py(s.limited[1]), py(s.limited[2]),
         )
     }
 }

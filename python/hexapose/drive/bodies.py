@@ -37,6 +37,7 @@ from ..hardware.log import CsvLog, EventLog
 from .loop import Stop
 
 if TYPE_CHECKING:  # the simulation (mujoco) is imported only when a SimBody is made
+    from ..hardware.calibration import CheckedCommands
     from ..sim.ground import GroundSettings
 
 __all__ = ["Body", "SimBody", "HardwareBody"]
@@ -174,18 +175,23 @@ class _Logs:
 class HardwareBody:
     """The real robot over its servo and sensor links (module doc). `settings` as for `run`;
     `heading0` rad the heading the sensor's first sample is tared to (with `settings.tare`);
-    `live_queue` a queue the sensor's samples are also put on (run's live plot)."""
+    `live_queue` a queue the sensor's samples are also put on (run's live plot); `planned`
+    the commands of a plan checked whole (`run.prepare`): target k is then sent as its
+    `planned.encode(k)`, the check done once for the whole plan (run), instead of each target
+    checked as it comes (drive)."""
 
     name = "hardware"
 
     def __init__(self, robot: Robot, settings: "_run.RunSettings", rate: float, out: Any,
-                 heading0: float = 0.0, live_queue: Any = None) -> None:
+                 heading0: float = 0.0, live_queue: Any = None,
+                 planned: "CheckedCommands | None" = None) -> None:
         self.robot = robot
         self.settings = settings
         self.rate = rate
         self.out = out
         self.heading0 = heading0
         self.live_queue = live_queue
+        self.planned = planned
         self.events: EventLog | None = None
         self.t0 = 0.0
         self.mapping, self.calibration_is_default = _run._mapping(robot, settings)
@@ -246,14 +252,16 @@ class HardwareBody:
 
     def send(self, q: np.ndarray, k: int) -> None:
         # the run's checks, per command: finite, within the servos' limits, no joint faster
-        # than the calibration's maximum from the last target (a plan checked whole by
-        # `run.prepare` passes them again, to the same device values)
+        # than the calibration's maximum from the last target; a plan's were done whole
+        if self.planned is not None:
+            packet = self.planned.encode(k)
+        else:
+            try:
+                packet = self.mapping.check_commands(q[None], self.rate, q_start=self._q_last).encode(0)
+            except CommandCheckError as exc:
+                raise Stop("failed", f"command {k} refused: {exc}") from None
         try:
-            checked = self.mapping.check_commands(q[None], self.rate, q_start=self._q_last)
-        except CommandCheckError as exc:
-            raise Stop("failed", f"command {k} refused: {exc}") from None
-        try:
-            self.servo_link.write(checked.encode(0))  # type: ignore[union-attr]
+            self.servo_link.write(packet)  # type: ignore[union-attr]
         except LinkError as exc:
             if self.events is not None:
                 self.events.write({"event": "write_failed", "step": k,

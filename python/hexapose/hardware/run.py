@@ -15,8 +15,8 @@
    `start_tolerance_deg` from the plan's first pose) and enables torque. Then the loop ticks
    at the control rate on absolute deadlines t0 + t_k (the k-th planned time; sleep errors
    never accumulate): `settle` s of ticks with no command (the sensor reference is taken),
-   the N commands of the plan (each checked again and encoded by `check_commands`, the only
-   path from angles to bytes), then `hold` s of ticks. A reader thread parses the attitude
+   the N commands of the plan (one `CheckedCommands.encode(k)` each, the only path from
+   angles to bytes), then `hold` s of ticks. A reader thread parses the attitude
    sensor continuously. Every command (logged before it is handed to the port, so the log
    holds every command that may have reached the bus), every sample, every status reply and
    every event is logged as it happens (commands.csv by the source, servo.csv and imu.csv by
@@ -28,8 +28,8 @@
    the bus as a whole), or when a write does not complete within `watchdog_s`; the sensor is
    silent when no valid angle frame came for `watchdog_s`. A servo status with an error stops
    the run naming it (for a hardware alert, the servo's Hardware Error Status is read and
-   named). Ctrl-C (SIGINT) and SIGTERM stop it at the next
-   tick: the handler only sets a flag, so no write or log row is cut in half. A port that fails (an adapter unplugged) is a
+   named). Ctrl-C (SIGINT) and SIGTERM stop it at the next tick: the handler only sets a
+   flag, so no write or log row is cut in half. A port that fails (an adapter unplugged) is a
    `LinkError` and stops the run like the others; an unexpected exception stops it with code
    `failed` and its traceback in events.jsonl. On a stop, no further target is sent: the
    servos hold the last one, or with `on_stop="torque-off"` torque is switched off
@@ -735,7 +735,8 @@ def _stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
             say("live plot skipped: no display (DISPLAY is not set)")
             events.write({"event": "live_plot_skipped", "why": "no display"})
     body = HardwareBody(robot, settings, rate, out, heading0=float(plan_euler[0, 0]),
-                        live_queue=live.queue if live is not None else None)
+                        live_queue=live.queue if live is not None else None,
+                        planned=prepared.commands)
     try:
         # no overrun stop: the plan was checked whole, a late command is still the plan's
         end = run_loop(source, body, events, signals, overrun_s=None, say=say)
