@@ -327,7 +327,7 @@ def build_parser() -> argparse.ArgumentParser:
     drive_cmd.add_argument("--contacts", dest="contacts", action="store_true", default=None,
                            help="feed the simulated feet's contact signal to the controller "
                                 "(touchdowns from the feet's load, per-foot ground heights; on by "
-                                "default on the simulated robot when levelling)")
+                                "default on the simulated robot when levelling on a ramp or step)")
     drive_cmd.add_argument("--no-contacts", dest="contacts", action="store_false",
                            help="plan every foothold on the controller's plane, landing on time")
     drive_cmd.add_argument("--watchdog-ms", type=_positive_float, metavar="MS", default=200.0,
@@ -362,6 +362,10 @@ def build_parser() -> argparse.ArgumentParser:
     hw.add_argument("--default-calibration", action="store_true",
                     help="the documented XL430 default mapping (virtual robot)")
     drive_cmd.set_defaults(handler=_cmd_drive)
+
+    from .serve.cli import add_serve_command
+
+    add_serve_command(commands, robot_help)
 
     virtual = commands.add_parser(
         "virtual-robot", help="a simulated robot behind pseudo-terminals, to try `run` on",
@@ -483,7 +487,7 @@ def _cmd_solve(args: argparse.Namespace) -> int:
         try:
             q_rad[c] = robot.solve(pose, correction=c)
         except HexaposeError as exc:
-            where = " ".join(f"{x:.4f}" for x in _tidy(pose.position))
+            where = " ".join(_fixed(x, 4) for x in _tidy(pose.position))
             angles = " ".join(f"{x:.3f}" for x in _tidy(pose.euler("paper", degrees=True)))
             raise CliError(f"{c} correction at pose {where} m, heading/roll/pitch {angles} deg "
                            f"({'the stance of ' + robot.name if args.position is None and args.attitude is None else 'as given'}): "
@@ -897,6 +901,13 @@ def _scenario_trajectory(robot: Robot, scenario: Scenario, rate: float) -> Traje
         profile=scenario.motion.profile,
         rotation=scenario.motion.rotation,
     )
+
+
+def _fixed(x: float, digits: int) -> str:
+    """`x` with `digits` decimals, or in exponent form when that would print more than a dozen
+    digits before the point (a position of 1e308 m is a valid float, and a message about it
+    should fit on a line)."""
+    return f"{x:.{digits}f}" if abs(x) < 1e6 else f"{x:.{digits}g}"
 
 
 def _tidy(values: Any, below: float = 5e-5) -> np.ndarray:

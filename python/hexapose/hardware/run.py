@@ -7,17 +7,20 @@
    tick (`budget`: the command and the status traffic within 80 % of the tick). Nothing is
    opened before this passes. `choose_rate` is the default control rate: the scenario's, or
    when the link cannot carry that, the fastest of `budget.RATES` that it can.
-2. `stream`: open the ports; on a DYNAMIXEL bus, ping every servo (naming any id that does
-   not answer, and saying when what came back was not DYNAMIXEL 2.0), read its present
-   position (refusing to start when the robot is more than `start_tolerance_deg` from the
-   plan's first pose) and enable torque. Then tick at the control rate on absolute
-   deadlines t0 + k / rate (the k-th planned time; sleep errors never accumulate): `settle`
-   s of ticks with no command (the sensor reference is taken), the N commands of the plan
-   (one `CheckedCommands.encode(k)` each, the only path from angles to bytes), then `hold`
-   s of ticks. A reader thread parses the attitude sensor continuously. Every command (logged
-   before it is handed to the port, so the log holds every command that may have reached
-   the bus), every sample, every status reply and every event is logged as it happens
-   (`log.RunLog`).
+2. `stream`: the plan played on the drive's real-time loop (`drive.loop.run_loop`, the one
+   loop of `hexapose drive` too), a `drive.sources.TrajectorySource` sent to a
+   `drive.bodies.HardwareBody`. The body opens the ports; on a DYNAMIXEL bus it pings every
+   servo (naming any id that does not answer, and saying when what came back was not
+   DYNAMIXEL 2.0), reads its present position (refusing to start when the robot is more than
+   `start_tolerance_deg` from the plan's first pose) and enables torque. Then the loop ticks
+   at the control rate on absolute deadlines t0 + t_k (the k-th planned time; sleep errors
+   never accumulate): `settle` s of ticks with no command (the sensor reference is taken),
+   the N commands of the plan (one `CheckedCommands.encode(k)` each, the only path from
+   angles to bytes), then `hold` s of ticks. A reader thread parses the attitude
+   sensor continuously. Every command (logged before it is handed to the port, so the log
+   holds every command that may have reached the bus), every sample, every status reply and
+   every event is logged as it happens (commands.csv by the source, servo.csv and imu.csv by
+   the body, events.jsonl).
 3. Safety, checked on every tick: a servo is silent when it gave no status reply for
    `watchdog_s` (DYNAMIXEL: after each tick's command, a Sync Read of Present Position asks
    the next `budget.heartbeat_share` servos in turn, so each is asked at least every
@@ -32,9 +35,12 @@
    servos hold the last one, or with `on_stop="torque-off"` torque is switched off
    (DYNAMIXEL, LX-16A). Corrupted and unexpected frames are counted and dropped.
 4. The end, whatever the way the run ended: `run.json` (why it ended, counters, send-time
-   jitter), the attitude measured against the plan (a `Recording` of what the run has, read by
-   the shared metrics, `hexapose.metrics`) and the experiment's Figure 6 (`experiment.figures.attitude_figure`), and
-   `report.md`; events.jsonl ends with the stop event.
+   jitter), the run's `Recording` (kind "hardware": the plan, the joint commands sent, the
+   measured attitude, and the joints the servos reported, `present_positions`) read by the
+   shared metrics (`hexapose.metrics`: the attitude against the plan, the joint tracking), and
+   through the one report path (`hexapose.report`, `hexapose.figures`) `report.md`,
+   `metrics.json`, `log.npz`, `attitude.png` (the experiment's Figure 6) and `joints.png`;
+   events.jsonl ends with the stop event.
 
 Measured attitude at the control instants: the last sample received at or before each
 instant (zero-order hold on the receive times; no latency compensation).
@@ -45,12 +51,10 @@ from __future__ import annotations
 import math
 import os
 import pathlib
-import signal
 import sys
 import threading
 import time
-import traceback
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 from typing import TYPE_CHECKING, Any, Callable
 
 import numpy as np
@@ -64,8 +68,11 @@ from ..trajectory import Trajectory
 from . import CommandCheckError, budget, dynamixel2, lx16a, witmotion
 from .calibration import CheckedCommands, JointMapping
 from .link import LinkError, LinkTimeoutError, SerialLink
-from .log import RunLog
+from .log import EventLog
 from .virtual import ADDR_HARDWARE_ERROR_STATUS, HARDWARE_ERROR_BITS, default_calibration, mapping_for
+# the one real-time loop and its stops (drive/loop.py), and the planned trajectory as its source
+from ..drive.loop import RunResult, Stop as _Stop, StopSignals as _StopSignals, jitter as _jitter, run_loop
+from ..drive.sources import TrajectorySource
 
 if TYPE_CHECKING:
     from ..walk import WalkPlan
@@ -85,8 +92,8 @@ ON_STOP = ("hold", "torque-off")
 TORQUE_OFF_PROTOCOLS = ("dynamixel2", "lx16a")
 STOP_CODES = ("completed", "servo_silent", "sensor_silent", "servo_error", "interrupted",
               "servo_link_error", "sensor_link_error", "servo_missing", "not_at_start", "failed")
-RUN_FILES = ("run.json", "report.md", "attitude.png", "commands.csv", "imu.csv", "servo.csv",
-             "events.jsonl", "plan.csv", "robot.toml", "scenario.toml")
+RUN_FILES = ("run.json", "report.md", "metrics.json", "log.npz", "attitude.png", "joints.png", "commands.csv",
+             "imu.csv", "servo.csv", "events.jsonl", "plan.csv", "robot.toml", "scenario.toml", "log.mcap")
 
 
 @dataclass(frozen=True)
@@ -161,24 +168,6 @@ class Prepared:
     calibration_is_example: bool = False
     """The robot file's [calibration] is the documented example bus (`default_calibration`):
     right for the virtual robot, not a measurement of a real one."""
-
-
-@dataclass(eq=False)
-class RunResult:
-    out: pathlib.Path
-    code: str
-    """One of `STOP_CODES`."""
-    reason: str
-    """One line: why the run ended."""
-    summary: dict[str, Any] = field(default_factory=dict)
-    """The contents of run.json."""
-
-
-class _Stop(Exception):
-    def __init__(self, code: str, reason: str) -> None:
-        super().__init__(reason)
-        self.code = code
-        self.reason = reason
 
 
 # --- 1. plan, solve, check -------------------------------------------------------------------
@@ -303,7 +292,8 @@ class _Bus:
 
     has_replies = False
 
-    def __init__(self, link: SerialLink, mapping: JointMapping, log: RunLog, t0: float) -> None:
+    def __init__(self, link: SerialLink, mapping: JointMapping, log: Any, t0: float) -> None:
+        # log: the run folder's servo.csv and events.jsonl (`log.servo`, `log.events`)
         self.link = link
         self.mapping = mapping
         self.log = log
@@ -539,7 +529,7 @@ def _bus(protocol: str, *args: Any) -> _Bus:
 class _SensorReader:
     """Reads and parses the sensor in a thread; logs every sample as it arrives."""
 
-    def __init__(self, link: SerialLink, log: RunLog, t0: float, heading0: float,
+    def __init__(self, link: SerialLink, log: Any, t0: float, heading0: float,
                  tare: bool, live_queue: Any = None) -> None:
         self.link = link
         self.log = log
@@ -696,55 +686,6 @@ class _LivePlot:
 # --- 2. stream -------------------------------------------------------------------------------
 
 
-def _jitter(errors_s: np.ndarray, period: float) -> dict[str, Any]:
-    if errors_s.size == 0:
-        return {"samples": 0}
-    e = errors_s * 1e3
-    return {"samples": int(e.size), "median_ms": float(np.median(e)),
-            "p99_ms": float(np.percentile(e, 99)), "max_ms": float(np.max(e)),
-            "late_over_half_period": int(np.sum(errors_s > period / 2)),
-            "definition": "send time - deadline t0 + t_k, ms, over the motion's commands"}
-
-
-def _sleep_until(deadline: float) -> None:
-    while True:
-        left = deadline - time.perf_counter()
-        if left <= 0:
-            return
-        time.sleep(left)
-
-
-class _StopSignals:
-    """Ctrl-C (SIGINT) and SIGTERM during a run only set a flag, which the loop reads once a
-    tick: a KeyboardInterrupt raised anywhere would cut a write or a log row in half. A
-    second Ctrl-C raises KeyboardInterrupt as usual (a run stuck writing its report can still
-    be left). Installed only in the main thread (Python delivers signals there)."""
-
-    def __init__(self) -> None:
-        self.received: str | None = None
-        self._previous: dict[int, Any] = {}
-
-    def _handler(self, signum: int, _frame: Any) -> None:
-        if self.received is not None and signum == signal.SIGINT:
-            raise KeyboardInterrupt
-        self.received = "interrupted (Ctrl-C)" if signum == signal.SIGINT else \
-            f"interrupted ({signal.Signals(signum).name})"
-
-    def __enter__(self) -> "_StopSignals":
-        if threading.current_thread() is threading.main_thread():
-            for sig in (signal.SIGINT, signal.SIGTERM):
-                self._previous[sig] = signal.signal(sig, self._handler)
-        return self
-
-    def __exit__(self, *exc: object) -> None:
-        for sig, handler in self._previous.items():
-            signal.signal(sig, handler)
-
-    def check(self) -> None:
-        if self.received is not None:
-            raise _Stop("interrupted", self.received)
-
-
 def _link_stop(exc: LinkError) -> _Stop:
     if isinstance(exc, LinkTimeoutError):
         return _Stop("servo_silent", f"watchdog: servo link silent ({exc})")
@@ -764,12 +705,14 @@ def stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
 def _stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
             on_step: Callable[[int], None] | None, echo: Callable[[str], None] | None,
             signals: _StopSignals) -> RunResult:
+    """The plan played on the drive's loop: a `TrajectorySource` (settle, the plan's samples,
+    hold) sent to a `HardwareBody` (the ports, the startup, the watchdogs), then the end."""
+    from ..drive.bodies import HardwareBody  # (drive.bodies imports this module)
+
     say = echo if echo is not None else (lambda _msg: None)
     robot, scenario, traj = prepared.robot, prepared.scenario, prepared.trajectory
     motion = scenario.motion
     rate = motion.control_rate
-    period = 1.0 / rate
-    N = len(traj)
     n_settle = int(round(motion.settle * rate))
     n_hold = int(round(motion.hold * rate))
     out.mkdir(parents=True, exist_ok=True)
@@ -777,171 +720,39 @@ def _stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
     (out / "scenario.toml").write_text(scenario.text, encoding="utf-8")
     plan_euler = traj.euler("paper")
     _write_plan(out / "plan.csv", robot, traj, plan_euler, prepared.q)
-    log = RunLog(out, robot.joint_names)
+    events = EventLog(out / "events.jsonl")
+    source = TrajectorySource(traj.times, prepared.q, prepared.commands.device, rate, n_settle, n_hold,
+                              out, robot.joint_names, on_step)
     tick = _link(settings, rate, prepared.mapping).budget()
-    k_status = tick.status_per_tick
-    log.events.write({"event": "start", "settings": asdict(settings),
-                      "calibration_is_default": prepared.calibration_is_default,
-                      "calibration_is_example": prepared.calibration_is_example,
-                      "commands_planned": N, "rate_Hz": rate,
-                      "link_load": tick.load, "status_requests_per_tick": k_status})
-
-    t0 = time.perf_counter() + motion.settle + 0.05  # provisional; fixed before the ticks
-    sent_error = np.full(N, np.nan)
-    k_sent = 0
-    stop: _Stop | None = None
-    pending: BaseException | None = None
-    action = "none"
-    servo_link: SerialLink | None = None
-    imu_link: SerialLink | None = None
-    reader: _SensorReader | None = None
-    bus: _Bus | None = None
+    events.write({"event": "start", "settings": asdict(settings),
+                  "calibration_is_default": prepared.calibration_is_default,
+                  "calibration_is_example": prepared.calibration_is_example,
+                  "commands_planned": len(traj), "rate_Hz": rate,
+                  "link_load": tick.load, "status_requests_per_tick": tick.status_per_tick})
     live: _LivePlot | None = None
-    wd = settings.watchdog_s
+    if settings.live:
+        if _display_available():
+            live = _LivePlot(traj)
+            say("live plot: opened")
+        else:
+            say("live plot skipped: no display (DISPLAY is not set)")
+            events.write({"event": "live_plot_skipped", "why": "no display"})
+    body = HardwareBody(robot, settings, rate, out, heading0=float(plan_euler[0, 0]),
+                        live_queue=live.queue if live is not None else None,
+                        planned=prepared.commands)
     try:
-        try:
-            servo_link = SerialLink(settings.servo_port, settings.baud or DEFAULT_BAUD[settings.servo],
-                                    write_timeout=wd, name="servo")
-            if settings.imu_port is not None:
-                imu_link = SerialLink(settings.imu_port, settings.imu_baud, write_timeout=wd,
-                                      name="sensor")
-        except LinkError as exc:
-            raise _Stop("servo_link_error" if servo_link is None else "sensor_link_error",
-                        str(exc)) from None
-        if settings.live:
-            if _display_available():
-                live = _LivePlot(traj)
-                say("live plot: opened")
-            else:
-                say("live plot skipped: no display (DISPLAY is not set)")
-                log.events.write({"event": "live_plot_skipped", "why": "no display"})
-        bus = _bus(settings.servo, servo_link, prepared.mapping, log, t0)
-        if imu_link is not None:
-            try:
-                imu_link.reset_input()
-            except LinkError as exc:
-                raise _Stop("sensor_link_error", f"sensor link error: {exc}") from None
-            reader = _SensorReader(imu_link, log, t0, float(plan_euler[0, 0]), settings.tare,
-                                   live.queue if live is not None else None)
-        try:
-            servo_link.reset_input()
-            bus.startup(prepared.q[0], math.radians(settings.start_tolerance_deg),
-                        max(wd, 0.05))
-        except LinkError as exc:
-            raise _link_stop(exc) from None
-        signals.check()
-
-        # the clock of the run: tick j at t0 + j / rate, j < 0 settling, the motion's
-        # command k at t0 + t_k, then the hold
-        t_provisional = t0
-        t0 = time.perf_counter() + motion.settle + period
-        bus.t0 = t0
-        log.events.write({"event": "clock", "t0_shift_s": t0 - t_provisional,
-                          "note": "times logged before this event are from a provisional "
-                                  "origin; subtract t0_shift_s to put them on the run's clock"})
-        if reader is not None:
-            reader.t0 = t0
-            reader.start()
-        log.events.write({"event": "streaming", "t_s": time.perf_counter() - t0})
-        say(f"streaming {N} commands at {rate:g} Hz")
-        bus.restart_watch()
-        ticks = list(range(-n_settle, 0)) + list(range(N)) + [N - 1 + h for h in range(1, n_hold + 1)]
-        for j in ticks:
-            deadline = t0 + (traj.times[j] if 0 <= j < N else
-                             j * period if j < 0 else traj.times[-1] + (j - N + 1) * period)
-            _sleep_until(deadline)
-            signals.check()
-            if 0 <= j < N:
-                sent_at = time.perf_counter()
-                # logged before the write: a command that may have reached the bus (a write
-                # cut by an unplugged adapter) is always in the log
-                log.commands.row([j, float(traj.times[j]), sent_at - t0, sent_at - deadline,
-                                  *prepared.commands.device[j].reshape(-1).tolist()])
-                k_sent = j + 1
-                sent_error[j] = sent_at - deadline
-                try:
-                    servo_link.write(prepared.commands.encode(j))
-                except LinkError as exc:
-                    log.events.write({"event": "write_failed", "step": j,
-                                      "t_s": time.perf_counter() - t0, "error": str(exc),
-                                      "note": "this command may have reached the bus in part "
-                                              "or whole"})
-                    raise _link_stop(exc) from None
-                if on_step is not None:
-                    on_step(j)
-            try:
-                # the replies to the previous tick's requests first, then this tick's requests
-                bus.poll()
-                if k_status:
-                    bus.heartbeat(k_status)
-            except LinkError as exc:
-                raise _link_stop(exc) from None
-            now = time.perf_counter()
-            silent = bus.silent(now, wd)
-            if silent:
-                worst = max(now - bus.last_reply[i] for i in silent)
-                newest = min(now - t for t in bus.last_reply.values())
-                if newest > wd / 2:  # every servo is asked within a heartbeat << watchdog / 2
-                    raise _Stop("servo_silent",
-                                f"watchdog: servo link silent (no status from any servo for "
-                                f"{newest * 1e3:.0f} ms; dynamixel ids {_id_list(silent)} for "
-                                f"more than {wd * 1e3:.0f} ms)")
-                late = (sorted(set(bus.unanswered(now, 2 * period)) - set(silent))
-                        if isinstance(bus, _Dynamixel) else [])
-                raise _Stop("servo_silent",
-                            f"watchdog: {len(silent)} of {len(bus.ids)} servos silent: dynamixel "
-                            f"id{'s' if len(silent) > 1 else ''} {_id_list(silent)} gave no status "
-                            f"for up to {worst * 1e3:.0f} ms > {wd * 1e3:.0f} ms while the others "
-                            "answer" + (f"; id{'s' if len(late) > 1 else ''} {_id_list(late)} "
-                                        "did not answer their last request either" if late else ""))
-            if reader is not None:
-                if reader.error is not None:
-                    raise _Stop("sensor_link_error", f"sensor link error: {reader.error}")
-                if now - reader.last_sample > wd:
-                    hint = reader.what_came()
-                    raise _Stop("sensor_silent", f"watchdog: sensor silent (no attitude sample for "
-                                                 f"{(now - reader.last_sample) * 1e3:.0f} ms > "
-                                                 f"{wd * 1e3:.0f} ms" + (f"; {hint}" if hint else "")
-                                                 + ")")
-        stop = _Stop("completed", "completed")
-    except _Stop as s:
-        stop = s
-    except KeyboardInterrupt:  # outside the loop's flag (e.g. a caller's own handler)
-        stop = _Stop("interrupted", "interrupted (Ctrl-C)")
-    except Exception as exc:  # noqa: BLE001 - a bug must still stop the robot and keep the log
-        stop = _Stop("failed", f"software error: {type(exc).__name__}: {exc}")
-        log.events.write({"event": "traceback", "text": traceback.format_exc()})
-    except BaseException as exc:  # SystemExit and the like: the folder first, then re-raised
-        stop = _Stop("failed", f"stopped by {type(exc).__name__}")
-        pending = exc
+        # no overrun stop: the plan was checked whole, a late command is still the plan's
+        end = run_loop(source, body, events, signals, overrun_s=None, say=say)
     finally:
-        t_stop = time.perf_counter() - t0
-        if stop is None:  # pragma: no cover - every exception is taken above
-            stop = _Stop("failed", "stopped by an exception the run could not handle")
-        if stop.code != "completed" and bus is not None:
-            action = "hold (no further targets sent)"
-            if settings.on_stop == "torque-off":
-                try:
-                    bus.torque_off()
-                    action = "torque off"
-                except Exception as exc:  # noqa: BLE001 - LinkError, or anything: say it
-                    action = f"torque off failed ({exc}); no further targets sent"
-        log.events.write({"event": "stop", "code": stop.code, "reason": stop.reason,
-                          "t_s": t_stop, "commands_sent": k_sent, "on_stop": action})
-        if reader is not None:
-            reader.stop()
         if live is not None:
             live.close()
-        for link in (servo_link, imu_link):
-            if link is not None:
-                link.close()
-        log.close()
-    say(f"stopped: {stop.reason}")
-    result = _finish(prepared, settings, out, log, stop, action, t_stop, k_sent, sent_error,
-                     reader, bus, n_hold)
-    if pending is not None:
-        raise pending
+        events.close()
+    result = _finish(prepared, settings, out, events, end.stop, end.action, end.t_end - end.t0,
+                     end.n_sent, source.sent_error, body.reader, body.bus, n_hold)
+    if end.pending is not None:
+        raise end.pending
     return result
+
 
 
 def _id_list(ids: list[int]) -> str:
@@ -981,13 +792,47 @@ def measured_at_instants(times_s: np.ndarray, sample_t: np.ndarray,
     return out
 
 
-def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: RunLog,
+def present_positions(servo_csv: pathlib.Path, mapping: JointMapping, times_s: np.ndarray) -> np.ndarray | None:
+    """(K, n_legs, 3) rad: each joint's present position at each instant, the last status reply
+    logged in `servo_csv` (servo.csv: the heartbeat's Sync Read of Present Position) at or
+    before it, held between replies (NaN before a joint's first); None when no reply carried a
+    position (a bus without replies)."""
+    try:
+        rows = np.genfromtxt(servo_csv, delimiter=",", skip_header=1, ndmin=2)
+    except (OSError, ValueError):
+        return None
+    if rows.size == 0 or rows.shape[1] < 4:
+        return None
+    rows = rows[np.isfinite(rows[:, 3])]
+    if not len(rows):
+        return None
+    K = len(times_s)
+    device = np.full((K, *mapping.addresses.shape), np.nan)
+    for (leg, j), servo_id in np.ndenumerate(mapping.addresses):
+        mine = rows[rows[:, 1] == servo_id]
+        if not len(mine):
+            continue
+        order = np.argsort(mine[:, 0], kind="stable")
+        t, pos = mine[order, 0], mine[order, 3]
+        idx = np.searchsorted(t, times_s, side="right") - 1
+        ok = idx >= 0
+        device[ok, leg, j] = pos[idx[ok]]
+    q = np.full(device.shape, np.nan)
+    known = np.isfinite(device)
+    if not known.any():
+        return None
+    filled = np.where(known, device, 0.0)
+    q[known] = mapping.from_device(filled)[known]
+    return q
+
+
+def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: Any,
             stop: _Stop, action: str, t_stop: float, k_sent: int, sent_error: np.ndarray,
             reader: _SensorReader | None, bus: _Bus | None, n_hold: int) -> RunResult:
     tick = _link(settings, prepared.scenario.motion.control_rate, prepared.mapping).budget()
     k_status, link_load = tick.status_per_tick, tick.load
-    from ..metrics import attitude_block
-    from ..experiment.report import write_json
+    from ..metrics import attitude_block, joint_tracking_block
+    from ..report import write_json
 
     robot, scenario, traj = prepared.robot, prepared.scenario, prepared.trajectory
     period = 1.0 / scenario.motion.control_rate
@@ -996,7 +841,6 @@ def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: R
     times = np.concatenate([traj.times, traj.times[-1] + period * np.arange(1, n_hold + 1)])
     plan_all = np.concatenate([plan_euler, np.repeat(plan_euler[-1:], n_hold, axis=0)])
     attitude: dict[str, Any] | None = None
-    figure: dict[str, Any] | None = None
     mlog: Recording | None = None
     if reader is not None and reader.times:
         t_s = np.asarray(reader.times)
@@ -1004,8 +848,7 @@ def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: R
         measured = measured_at_instants(times, t_s, e_s)
         keep = np.isfinite(measured).all(axis=1) & (times <= t_stop)
         if keep.sum() >= 2:
-            # the one recording every run fills, with what a hardware run has: the instants
-            # with a sensor sample, the plan and the measured attitude
+            # the attitude metrics read the instants with a sensor sample
             mlog = Recording(kind="hardware", correction=settings.correction, times=times[keep],
                              n_motion=int(np.sum(keep[:N])), plan_euler=plan_all[keep],
                              euler=measured[keep])
@@ -1014,6 +857,8 @@ def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: R
             attitude["instants"] = int(keep.sum())
             attitude["final_measured_deg"] = np.degrees(mlog.euler[-1]).tolist()
             attitude["goal_deg"] = np.degrees(plan_euler[-1]).tolist()
+    rec = _recording(prepared, settings, out, times, plan_all, n_hold, k_sent, t_stop, reader)
+    tracking = joint_tracking_block(rec, robot) if rec is not None and rec.q_meas is not None else None
 
     errors = sent_error[np.isfinite(sent_error)]
     summary: dict[str, Any] = {
@@ -1045,32 +890,93 @@ def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: R
             "sensor": reader.counters() if reader is not None else {},
         },
         "attitude": attitude,
-        "figure": figure,
-        "files": [f for f in RUN_FILES if (out / f).exists() or f in ("run.json", "report.md")],
+        "joint_tracking": tracking,
+        "figure": None,
+        "figures": {},
+        "files": [],
     }
-    # run.json and report.md first, the figure (the slow part) after: a second Ctrl-C while
-    # it renders still leaves both
-    write_json(out / "run.json", summary)
-    (out / "report.md").write_text(_report_md(summary), encoding="utf-8")
-    if mlog is not None:
-        from ..experiment.figures import attitude_figure
+    metrics: dict[str, Any] = {
+        "schema": 1, "run": {"code": stop.code, "scenario": scenario.name, "robot": robot.name,
+                             "servo": settings.servo, "control_rate_Hz": scenario.motion.control_rate},
+        "definitions": {"attitude": "measured - plan, paper convention, the experiment's definitions "
+                                    "(docs/experiment.md); measured = the last sample received at or "
+                                    "before each control instant",
+                        "joint_tracking": "present position (the last status reply at or before each "
+                                          "instant) - commanded, over the commands sent"},
+        "corrections": {settings.correction: {
+            **({"attitude": {k: v for k, v in attitude.items() if k != "relative_to_settled_start"},
+                "attitude_relative_to_settled_start": attitude["relative_to_settled_start"]}
+               if attitude is not None else {}),
+            **({"joint_tracking": tracking} if tracking is not None else {})}},
+    }
+    from ..report import run_warnings
 
-        fig_metrics = {"scenario": {"name": scenario.name},
-                       "robot": {"name": robot.name, "foot_shape": robot.foot_shape,
-                                 "foot_radius_m": robot.foot_radius,
-                                 "servo": {"kp_Nm_per_rad": robot.spec.servo.kp}},
-                       "corrections": {settings.correction: {}}}
+    # the shared warnings (saturation, slip) read blocks a hardware run does not measure: empty
+    # until it does, but from the same rule as every other run's
+    summary["warnings"] = metrics["warnings"] = run_warnings(metrics, robot)
+    # run.json and report.md first, the figures (the slow part) after: a second Ctrl-C while
+    # they render still leaves both
+    _write_folder(out, summary, metrics, rec, mcap=False)
+    if rec is not None:
+        from ..figures import attitude_figure, joints_figure
+
+        figures: dict[str, Any] = {}
+        fig_metrics = {"corrections": {settings.correction: {}}}
+        title = (f"Attitude of the run: scenario {scenario.name}, robot {robot.name} ({settings.servo}), "
+                 f"measured vs plan, paper convention")
         try:
-            figure = attitude_figure(out / "attitude.png", {settings.correction: mlog},
-                                     fig_metrics)
-        except Exception as exc:  # noqa: BLE001 - the report stands without it
-            figure = {"error": f"{type(exc).__name__}: {exc}"}
-        summary["figure"] = figure
-        summary["files"] = [f for f in RUN_FILES
-                            if (out / f).exists() or f in ("run.json", "report.md")]
-        write_json(out / "run.json", summary)
-        (out / "report.md").write_text(_report_md(summary), encoding="utf-8")
+            if mlog is not None:
+                figures["attitude"] = attitude_figure(out / "attitude.png", {settings.correction: mlog},
+                                                      fig_metrics, title=title)
+            figures["joints"] = joints_figure(out / "joints.png", robot, {settings.correction: rec})
+        except Exception as exc:  # noqa: BLE001 - the report stands without them
+            figures["error"] = f"{type(exc).__name__}: {exc}"
+        summary["figures"] = figures
+        summary["figure"] = figures.get("attitude") or ({"error": figures["error"]} if "error" in figures else None)
+        metrics["figures"] = figures
+        _write_folder(out, summary, metrics, rec, robot=robot)
     return RunResult(out=out, code=stop.code, reason=stop.reason, summary=summary)
+
+
+def _recording(prepared: Prepared, settings: RunSettings, out: pathlib.Path, times: np.ndarray,
+               plan_all: np.ndarray, n_hold: int, k_sent: int, t_stop: float,
+               reader: "_SensorReader | None") -> Recording | None:
+    """The run's Recording (kind "hardware") over the instants whose command was sent (and
+    the hold's, up to the stop): the plan, the joint commands, the measured attitude (NaN
+    before the first sample, or without a sensor) and the joints the servos reported
+    (`present_positions`, None on a bus without replies)."""
+    N = len(prepared.trajectory)
+    sent = np.arange(len(times)) < k_sent
+    if k_sent >= N:
+        sent |= times <= t_stop
+    keep = np.flatnonzero(sent)
+    if len(keep) < 2:
+        return None
+    q_all = np.concatenate([prepared.q, np.repeat(prepared.q[-1:], n_hold, axis=0)])
+    euler = (measured_at_instants(times, np.asarray(reader.times), np.asarray(reader.euler))
+             if reader is not None and reader.times else np.full((len(times), 3), np.nan))
+    q_meas = present_positions(out / "servo.csv", prepared.mapping, times[keep])
+    return Recording(kind="hardware", correction=settings.correction, times=times[keep],
+                     n_motion=int(np.sum(keep < N)), plan_euler=plan_all[keep], euler=euler[keep],
+                     plan_positions=np.concatenate([prepared.trajectory.positions,
+                                                    np.repeat(prepared.trajectory.positions[-1:], n_hold,
+                                                              axis=0)])[keep],
+                     q_cmd=q_all[keep], q_meas=q_meas)
+
+
+def _write_folder(out: pathlib.Path, summary: dict[str, Any], metrics: dict[str, Any],
+                  rec: Recording | None, robot: Robot | None = None, mcap: bool = True) -> None:
+    """run.json, metrics.json, report.md and the recording's exports (log.npz, and log.mcap
+    unless `mcap` is False), through the one report path (`hexapose.report`)."""
+    from ..report import write_json, write_run_folder
+
+    summary["files"] = sorted(set([f for f in RUN_FILES if (out / f).exists()]
+                                  + ["run.json", "report.md", "metrics.json"] + (["log.npz"] if rec else [])
+                                  + (["log.mcap"] if rec and mcap else [])),
+                              key=lambda f: RUN_FILES.index(f) if f in RUN_FILES else len(RUN_FILES))
+    write_json(out / "run.json", summary)
+    write_run_folder(out, {summary["correction"]: rec} if rec is not None else {}, metrics, _report_md(summary, out),
+                     robot=robot, mcap=mcap)
 
 
 def _f(x: Any, digits: int = 3) -> str:
@@ -1085,45 +991,51 @@ def _calibration_words(servo: dict[str, Any]) -> str:
     return "the robot file's"
 
 
-def _report_md(s: dict[str, Any]) -> str:
+def _report_md(s: dict[str, Any], out: pathlib.Path) -> str:
+    from ..report import Figure, attitude_section, figures_section, report_md, table
+
     j = s["jitter"]
-    lines = [f"# Run: scenario `{s['scenario']}` on robot `{s['robot']}` ({s['servo']['protocol']})", "",
-             f"**Ended: {s['reason']}** (code `{s['code']}`, at t = {s['t_stop_s']:.3f} s; on stop: "
-             f"{s['on_stop']}).", "",
-             "| | |", "| --- | --- |",
-             f"| commands sent | {s['commands_sent']} of {s['commands_planned']} at "
-             f"{s['control_rate_Hz']:g} Hz, correction `{s['correction']}` |",
-             f"| attitude samples received | {s['samples_received']} |",
-             f"| send-time error (ms) | median {_f(j.get('median_ms'))}, p99 {_f(j.get('p99_ms'))}, "
-             f"max {_f(j.get('max_ms'))} |",
-             f"| watchdog | {s['watchdog_s'] * 1e3:g} ms |",
-             f"| calibration | {_calibration_words(s['servo'])} |",
-             ""]
+    sections: list[list[str]] = [[
+        f"**Ended: {s['reason']}** (code `{s['code']}`, at t = {s['t_stop_s']:.3f} s; on stop: {s['on_stop']}).",
+        "", *table(["", ""], [
+            ["commands sent", f"{s['commands_sent']} of {s['commands_planned']} at {s['control_rate_Hz']:g} Hz, "
+                              f"correction `{s['correction']}`"],
+            ["attitude samples received", f"{s['samples_received']}"],
+            ["send-time error (ms)", f"median {_f(j.get('median_ms'))}, p99 {_f(j.get('p99_ms'))}, "
+                                     f"max {_f(j.get('max_ms'))}"],
+            ["watchdog", f"{s['watchdog_s'] * 1e3:g} ms"],
+            ["calibration", _calibration_words(s["servo"])]]), ""]]
     a = s["attitude"]
     if a is not None:
-        lines += ["## Attitude against the plan (deg, paper convention)", "",
-                  "error = measured - plan, with the experiment's definitions (docs/experiment.md); "
-                  "measured = the last sample received at or before each control instant.", "",
-                  "| axis | mean abs | RMS | max abs | final | RMS rel. to settled start |",
-                  "| --- | --- | --- | --- | --- | --- |"]
-        for axis in ("heading", "roll", "pitch"):
-            m = a["motion"][axis]
-            lines.append(f"| {axis} | {_f(m['mean_abs_deg'], 4)} | {_f(m['rms_deg'], 4)} | "
-                         f"{_f(m['max_abs_deg'], 4)} | {_f(a['final_deg'][axis], 4)} | "
-                         f"{_f(a['relative_to_settled_start']['motion'][axis]['rms_deg'], 4)} |")
-        figure = s.get("figure")
-        if figure and "error" not in figure:
-            lines += ["", "![attitude](attitude.png)", ""]
-        else:
-            lines += ["", "(No figure" + (f": {figure['error']}" if figure else " yet") + ".)", ""]
+        sections.append(attitude_section(
+            {s["correction"]: {"stats": a["motion"], "final": a["final_deg"],
+                               "relative": a["relative_to_settled_start"]["motion"]}},
+            "Attitude against the plan (deg, paper convention)",
+            "error = measured - plan, with the experiment's definitions (docs/experiment.md); "
+            "measured = the last sample received at or before each control instant."))
     else:
-        lines += ["No attitude measured (no sensor, or no sample before the stop).", ""]
+        sections.append(["No attitude measured (no sensor, or no sample before the stop).", ""])
+    jt = s.get("joint_tracking")
+    if jt is not None and jt["instants"]:
+        sections.append(["## Joint tracking (deg)", "",
+                         f"present position - commanded over the commands sent: RMS {_f(jt['rms_deg'])}, max abs "
+                         f"{_f(jt['max_abs_deg'])} (joint {jt['max_abs_joint']}), {jt['instants']} instants; "
+                         "the position is the last status reply at or before each instant, held between replies "
+                         "(each servo is asked in turn, every `heartbeat_s`), so the error includes how far the "
+                         "command moved since the reply: the sawtooth of joints.png.", ""])
+    figures = s.get("figures") or {}
+    shown = figures_section([Figure("attitude.png", "Attitude against the plan (the experiment's Figure 6):"),
+                             Figure("joints.png", "Joint commands, and the servos' tracking error where they "
+                                                  "report their position:")], out)
+    if not shown:
+        shown = ["(No figure" + (f": {figures['error']}" if "error" in figures else " yet") + ".)", ""]
     c = s["counters"]
-    lines += ["## Counters", "", f"- servo: {c['servo']}", f"- sensor: {c['sensor']}", "",
-              "Files: `commands.csv` (every command sent), `imu.csv` (every sample), `servo.csv` "
-              "(every status reply), `events.jsonl`, `plan.csv`, `run.json`, `robot.toml`, "
-              "`scenario.toml`.", ""]
-    return "\n".join(lines)
+    sections.append(["## Counters", "", f"- servo: {c['servo']}", f"- sensor: {c['sensor']}", ""])
+    return report_md(f"Run: scenario `{s['scenario']}` on robot `{s['robot']}` ({s['servo']['protocol']})", "",
+                     None, sections, warnings=s.get("warnings", ()), figures=shown,
+                     notes=["Files: `commands.csv` (every command sent), `imu.csv` (every sample), `servo.csv` "
+                            "(every status reply), `events.jsonl`, `plan.csv`, `run.json`, `metrics.json`, "
+                            "`log.npz` (the run's recording), `robot.toml`, `scenario.toml`."])
 
 
 def run(robot: Robot, scenario: Scenario, settings: RunSettings, out: pathlib.Path,

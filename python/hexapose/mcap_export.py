@@ -1,0 +1,587 @@
+"""log.mcap: a run's recordings as an MCAP file with Foxglove's schemas, so it opens in Foxglove.
+
+Every run folder writes one beside log.npz (`write_run_mcap`). Messages are JSON (MCAP message
+encoding `json`, schema encoding `jsonschema`); Foxglove recognises its own schemas by name
+(`foxglove.PoseInFrame`, `foxglove.FrameTransform`, `foxglove.FrameTransforms`,
+`foxglove.SceneUpdate`), the others are ours (`hexapose.*`), plain JSON that the Plot, Raw
+Messages and Table panels read. The JSON schemas below are written from Foxglove's published
+field tables; ours also list which fields every message has (`required`) and refuse others, so a
+reader can validate every message.
+
+Topics, for each recording `<name>` (the correction, or `point_foot_reference`), only those whose
+arrays the recording has (a hardware run has no body truth, no contacts):
+
+    /<name>/body/pose          foxglove.PoseInFrame       p_WB, R_WB in frame `world`
+    /<name>/body/transform     foxglove.FrameTransform    world -> <name>/base_link (the same)
+    /<name>/links              foxglove.FrameTransforms   every revolute URDF joint, parent -> child
+                                                          link, at the measured joint angles (robot
+                                                          given; q_cmd when nothing was measured),
+                                                          at most LINKS_RATE_HZ
+    /<name>/links/fixed        foxglove.FrameTransforms   the fixed URDF joints (foot frames), once
+    /<name>/plan/pose          foxglove.PoseInFrame       the planned COG and attitude
+    /<name>/plan/stance        hexapose.Stance            the plan's legs on the ground (a walk)
+    /<name>/attitude/measured  hexapose.Attitude          the IMU's (heading, roll, pitch)
+    /<name>/attitude/plan      hexapose.Attitude          the plan's
+    /<name>/attitude/true      hexapose.Attitude          the simulation's truth
+    /<name>/joints/command     hexapose.JointState        q_cmd (position), qd_cmd (velocity)
+    /<name>/joints/measured    hexapose.JointState        q_meas (position), torques (effort)
+    /<name>/contacts           hexapose.FootContacts      per foot: in contact, forces, point, slip
+    /<name>/contacts/points    foxglove.SceneUpdate       a sphere at each loaded foot's contact point
+
+Attitudes are rad in the paper's convention (the Plot panel's `.@degrees` shows degrees). Times:
+a sample at t s of the recording (0 at the end of settling) is logged at round(t 1e9) ns, and
+each message's `timestamp` is that same instant (Foxglove places a message by its timestamp).
+Link frames are `<name>/<URDF link>` so several recordings share one scene: give Foxglove's URDF
+layer the robot's URDF (attached to the file as `robot.urdf`, also `hexapose export urdf`) with
+frame prefix `<name>/`.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import pathlib
+import sys
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from . import _core
+from .errors import HexaposeError
+from .recording import Recording
+
+if TYPE_CHECKING:
+    from .robot import Robot
+
+__all__ = ["write_mcap", "write_run_mcap", "MCAP_FILE", "WORLD_FRAME", "SCHEMAS", "LINKS_RATE_HZ",
+           "log_time_ns", "links_samples"]
+
+MCAP_FILE = "log.mcap"
+"""The file's name in a run folder."""
+WORLD_FRAME = "world"
+"""Foxglove's frame of W (z up)."""
+LINKS_RATE_HZ = 100.0
+"""Hz: the link transforms are logged at most this often (every sample of a slower run). They
+are 18 transforms an instant, most of the file at 1 kHz, and a 3D view draws at most 60 frames a
+second; every other channel has every sample."""
+_CONTACT_SPHERE_M = 0.02
+"""m, the contact spheres' diameter when no robot is given (else the foot's diameter)."""
+_CONTACT_COLOUR = {"r": 0.95, "g": 0.45, "b": 0.1, "a": 0.9}
+
+
+# --- JSON schemas --------------------------------------------------------------------------
+# Foxglove's are open (no `required`); ours, and the parts of Foxglove's we fill, are closed, so
+# a reader validates what we write. The field names and meanings are Foxglove's own.
+
+
+def _obj(properties: dict[str, Any], title: str | None = None, description: str | None = None,
+         optional: tuple[str, ...] = ()) -> dict[str, Any]:
+    out: dict[str, Any] = {"type": "object"}
+    if title:
+        out["title"] = title
+    if description:
+        out["description"] = description
+    out["properties"] = properties
+    out["required"] = [k for k in properties if k not in optional]
+    out["additionalProperties"] = False
+    return out
+
+
+def _num(description: str) -> dict[str, Any]:
+    return {"type": "number", "description": description}
+
+
+_TIME = _obj({"sec": {"type": "integer", "minimum": 0},
+              "nsec": {"type": "integer", "minimum": 0, "maximum": 999_999_999}}, "time")
+_VECTOR3 = _obj({a: _num(f"{a} coordinate length") for a in "xyz"}, "foxglove.Vector3")
+_QUATERNION = _obj({a: _num(f"{a} value") for a in "xyzw"}, "foxglove.Quaternion")
+_POSE = _obj({"position": _VECTOR3, "orientation": _QUATERNION}, "foxglove.Pose",
+             "A position and orientation for an object or reference frame in 3D space")
+_COLOUR = _obj({c: _num(f"{c} between 0 and 1") for c in "rgba"}, "foxglove.Color")
+_DURATION = _obj({"sec": {"type": "integer"},
+                  "nsec": {"type": "integer", "minimum": 0, "maximum": 999_999_999}}, "duration")
+
+_FRAME_TRANSFORM = _obj({
+    "timestamp": _TIME,
+    "parent_frame_id": {"type": "string", "description": "Name of the parent frame"},
+    "child_frame_id": {"type": "string", "description": "Name of the child frame"},
+    "translation": _VECTOR3,
+    "rotation": _QUATERNION,
+}, "foxglove.FrameTransform", "A transform between two reference frames in 3D space")
+
+_SPHERE = _obj({"pose": _POSE, "size": _VECTOR3, "color": _COLOUR}, "foxglove.SpherePrimitive",
+               "A sphere (size: its diameter along each axis)")
+
+
+def _array(items: dict[str, Any], description: str) -> dict[str, Any]:
+    return {"type": "array", "items": items, "description": description}
+
+
+SCHEMAS: dict[str, dict[str, Any]] = {
+    "foxglove.PoseInFrame": _obj({
+        "timestamp": _TIME,
+        "frame_id": {"type": "string", "description": "Frame of reference for pose position and orientation"},
+        "pose": _POSE,
+    }, "foxglove.PoseInFrame", "A timestamped pose for an object or reference frame in 3D space"),
+    "foxglove.FrameTransform": _FRAME_TRANSFORM,
+    "foxglove.FrameTransforms": _obj({"transforms": _array(_FRAME_TRANSFORM, "Array of transforms")},
+                                     "foxglove.FrameTransforms", "An array of FrameTransform messages"),
+    "foxglove.SceneUpdate": _obj({
+        "deletions": _array(_obj({}), "Scene entities to delete (none: each update replaces its entity)"),
+        "entities": _array(_obj({
+            "timestamp": _TIME,
+            "frame_id": {"type": "string"},
+            "id": {"type": "string"},
+            "lifetime": _DURATION,
+            "frame_locked": {"type": "boolean"},
+            "spheres": _array(_SPHERE, "Sphere primitives"),
+        }, "foxglove.SceneEntity"), "Scene entities to add or replace"),
+    }, "foxglove.SceneUpdate", "An update to the entities displayed in a 3D scene"),
+    "hexapose.Attitude": _obj({
+        "timestamp": _TIME,
+        "heading": _num("rad, rotation about the world's z axis (paper convention)"),
+        "roll": _num("rad (paper convention)"),
+        "pitch": _num("rad (paper convention)"),
+    }, "hexapose.Attitude", "The body's attitude (heading, roll, pitch) in the paper's convention"),
+    "hexapose.JointState": _obj({
+        "timestamp": _TIME,
+        "name": _array({"type": "string"}, "joint names, legs in robot-file order x (coxa, femur, tibia)"),
+        "position": _array({"type": "number"}, "rad, one per name, or empty"),
+        "velocity": _array({"type": "number"}, "rad/s, one per name, or empty"),
+        "effort": _array({"type": "number"}, "N m, one per name, or empty"),
+    }, "hexapose.JointState", "Joint states, the fields of ROS's sensor_msgs/JointState"),
+    "hexapose.Stance": _obj({
+        "timestamp": _TIME,
+        "name": _array({"type": "string"}, "leg names"),
+        "in_stance": _array({"type": "boolean"}, "the plan has the leg on the ground"),
+    }, "hexapose.Stance", "The plan's stance legs"),
+    "hexapose.FootContacts": _obj({
+        "timestamp": _TIME,
+        "feet": _array(_obj({
+            "name": {"type": "string", "description": "the leg's name"},
+            "in_contact": {"type": "boolean", "description": "the foot touches the ground"},
+            "normal_force": _num("N, >= 0"),
+            "tangential_force": _VECTOR3 | {"description": "N, world frame: the friction force on the foot"},
+            "point": _VECTOR3 | {"description": "m, world frame: the contact point (absent off the ground)"},
+            "slip_velocity": _VECTOR3 | {"description": "m/s, world frame: the foot's material point at the "
+                                                        "contact point (0 for pure rolling; absent off the ground)"},
+        }, optional=("in_contact", "normal_force", "tangential_force", "point", "slip_velocity")),
+            "one per leg, in robot-file order; a value the run did not record, or that is undefined "
+            "(a point off the ground), is absent"),
+    }, "hexapose.FootContacts", "Each foot's contact with the ground"),
+}
+"""Every schema the file may hold, by name."""
+
+
+# --- message pieces ------------------------------------------------------------------------
+# The per-sample messages (thousands per channel) are formatted from templates rather than built
+# as dicts for json.dumps: five times faster, and the same text (`%r` of a float is json's
+# float repr). Every number they format is checked finite first: JSON has no NaN.
+
+
+def log_time_ns(times: np.ndarray) -> np.ndarray:
+    """(K,) int64 ns: the log time of samples at `times` s (0 at the end of settling)."""
+    t = np.asarray(times, dtype=float)
+    if t.ndim != 1 or not np.isfinite(t).all():
+        raise HexaposeError("a recording's times must be a finite (K,) array of seconds")
+    if t.size and (t[0] < 0.0 or np.any(np.diff(t) < 0.0)):
+        raise HexaposeError("a recording's times must start at 0 s or later and never decrease")
+    return np.round(t * 1e9).astype(np.int64)
+
+
+def _stamp(ns: int) -> dict[str, int]:
+    return {"sec": int(ns // 1_000_000_000), "nsec": int(ns % 1_000_000_000)}
+
+
+def _stamp_texts(ns: np.ndarray) -> list[str]:
+    return ['{"sec":%d,"nsec":%d}' % (t // 1_000_000_000, t % 1_000_000_000) for t in ns.tolist()]
+
+
+def _vec(v: np.ndarray) -> dict[str, float] | None:
+    if not np.isfinite(v).all():
+        return None
+    return {"x": float(v[0]), "y": float(v[1]), "z": float(v[2])}
+
+
+_VEC_TEXT = '{"x":%r,"y":%r,"z":%r}'
+_QUAT_TEXT = '{"x":%r,"y":%r,"z":%r,"w":%r}'
+
+
+def _quats_xyzw(R: np.ndarray) -> np.ndarray:
+    """(K, 4) the rotations (K, 3, 3) as unit quaternions, Foxglove's order (x, y, z, w)."""
+    import mujoco
+
+    out = np.empty((len(R), 4))
+    q = np.empty(4)
+    # MuJoCo's conversion (the simulator's own), so the file agrees with the simulation
+    for k, R_k in enumerate(np.ascontiguousarray(R, dtype=float).reshape(-1, 9)):
+        mujoco.mju_mat2Quat(q, R_k)
+        out[k] = q[1], q[2], q[3], q[0]
+    return out
+
+
+def _number(x: float) -> float | None:
+    return float(x) if math.isfinite(x) else None
+
+
+def _json_string(text: str) -> str:
+    return json.dumps(text)
+
+
+@dataclass(frozen=True)
+class _UrdfJoint:
+    name: str
+    parent: str
+    child: str
+    xyz: tuple[float, float, float]
+    q_origin_wxyz: np.ndarray
+    axis: np.ndarray | None
+    """None for a fixed joint."""
+
+
+def _urdf_joints(urdf: str) -> list[_UrdfJoint]:
+    """The URDF's joints, in document order."""
+    import mujoco
+
+    joints = []
+    for el in ET.fromstring(urdf).iter("joint"):
+        origin = el.find("origin")
+        xyz = tuple(float(v) for v in (origin.get("xyz", "0 0 0") if origin is not None else "0 0 0").split())
+        rpy = np.array([float(v) for v in (origin.get("rpy", "0 0 0") if origin is not None else "0 0 0").split()])
+        q_origin = np.empty(4)
+        # URDF's rpy: roll about the fixed x, then pitch about the fixed y, then yaw about the fixed z
+        mujoco.mju_euler2Quat(q_origin, rpy, "XYZ")
+        axis = None
+        if el.get("type") != "fixed":
+            axis_el = el.find("axis")
+            axis = np.array([float(v) for v in (axis_el.get("xyz") if axis_el is not None else "1 0 0").split()])
+            axis = axis / np.linalg.norm(axis)
+        joints.append(_UrdfJoint(el.get("name"), el.find("parent").get("link"), el.find("child").get("link"),
+                                 xyz, q_origin, axis))  # type: ignore[arg-type]
+    return joints
+
+
+def _joint_rotations(joint: _UrdfJoint, angles: np.ndarray) -> np.ndarray:
+    """(K, 4) x, y, z, w: the child link's orientation in the parent's, the joint's origin
+    rotation then its turn by `angles` (K,) rad about its axis (URDF's definition)."""
+    import mujoco
+
+    # q_origin * q is linear in q: the matrix's columns are q_origin times the unit quaternions
+    left = np.empty((4, 4))
+    column = np.empty(4)
+    for i, unit in enumerate(np.eye(4)):
+        mujoco.mju_mulQuat(column, joint.q_origin_wxyz, unit)
+        left[:, i] = column
+    turn = np.column_stack([np.cos(0.5 * angles), np.outer(np.sin(0.5 * angles), joint.axis)])
+    wxyz = turn @ left.T
+    return wxyz[:, [1, 2, 3, 0]]
+
+
+def links_samples(times: np.ndarray, rate: float = LINKS_RATE_HZ) -> np.ndarray:
+    """The sample numbers whose link transforms are logged: the first, then each one at least
+    1 / `rate` s after the last one kept, and the last sample."""
+    t = np.asarray(times, dtype=float)
+    if t.size == 0:
+        return np.zeros(0, dtype=int)
+    period = 1.0 / rate - 1e-9  # a 1 kHz clock's 10th sample is 10 ms on, give or take rounding
+    keep = [0]
+    for k in range(1, len(t)):
+        if t[k] - t[keep[-1]] >= period:
+            keep.append(k)
+    if keep[-1] != len(t) - 1:
+        keep.append(len(t) - 1)
+    return np.asarray(keep, dtype=int)
+
+
+def _link_transform_texts(robot: "Robot", q: np.ndarray | None, prefix: str,
+                          stamps: list[str]) -> list[str]:
+    """Per instant, the `foxglove.FrameTransforms` text of `robot`'s URDF joints, parent ->
+    child link: the revolute ones at joint angles `q` (K, n_legs, 3) rad, or with `q` None
+    the fixed ones (one instant per stamp): what a URDF reader (ROS's robot_state_publisher,
+    say) makes of the joint angles. Frames are `prefix` + the link name."""
+    from .export.urdf import robot_to_urdf, urdf_joint_names
+
+    column = {name: i for i, name in enumerate(urdf_joint_names(robot.spec))}
+    flat = None if q is None else np.asarray(q, dtype=float).reshape(len(q), -1)
+    per_joint = []
+    for j in _cached_urdf_joints(robot, robot_to_urdf):
+        if (j.axis is None) != (q is None):
+            continue
+        head = ('{"timestamp":%s,"parent_frame_id":' + _json_string(prefix + j.parent).replace("%", "%%")
+                + ',"child_frame_id":' + _json_string(prefix + j.child).replace("%", "%%")
+                + ',"translation":' + (_VEC_TEXT % j.xyz).replace("%", "%%") + ',"rotation":')
+        if flat is None:
+            wxyz = j.q_origin_wxyz
+            rotations = [(float(wxyz[1]), float(wxyz[2]), float(wxyz[3]), float(wxyz[0]))] * len(stamps)
+        else:
+            rotations = [tuple(r) for r in _joint_rotations(j, flat[:, column[j.name]]).tolist()]
+        per_joint.append([head % st + _QUAT_TEXT % r + "}" for st, r in zip(stamps, rotations)])
+    return ['{"transforms":[' + ",".join(parts) + "]}" for parts in zip(*per_joint)]
+
+
+_URDF_CACHE: dict[int, tuple[Any, list[_UrdfJoint]]] = {}
+
+
+def _cached_urdf_joints(robot: "Robot", to_urdf: Any) -> list[_UrdfJoint]:
+    hit = _URDF_CACHE.get(id(robot))
+    if hit is None or hit[0] is not robot:
+        hit = (robot, _urdf_joints(to_urdf(robot.spec)))
+        _URDF_CACHE.clear()  # one robot at a time is all a run needs
+        _URDF_CACHE[id(robot)] = hit
+    return hit[1]
+
+
+# --- channels ------------------------------------------------------------------------------
+
+
+def _dumps(message: dict[str, Any]) -> str:
+    return json.dumps(message, separators=(",", ":"), allow_nan=False)
+
+
+@dataclass
+class _Channel:
+    topic: str
+    schema: str
+    log_times: np.ndarray
+    """(n,) int64 ns, increasing."""
+    messages: list[str]
+    """n JSON texts."""
+
+
+def _leg_names(rec: Recording, robot: "Robot | None") -> list[str]:
+    n = _n_legs(rec)
+    if robot is not None and robot.n_legs == n:
+        return list(robot.leg_names)
+    return [f"leg{i}" for i in range(n)]
+
+
+def _n_legs(rec: Recording) -> int:
+    for field in ("q_cmd", "q_meas", "torques", "plan_stance", "normal_force", "in_contact", "p_WA"):
+        value = getattr(rec, field)
+        if value is not None:
+            return int(value.shape[1])
+    return 0
+
+
+def _joint_names(rec: Recording, robot: "Robot | None") -> list[str]:
+    if robot is not None and robot.n_legs == _n_legs(rec):
+        from .export.urdf import urdf_joint_names
+
+        return urdf_joint_names(robot.spec)
+    return [f"{leg}_{j}" for leg in _leg_names(rec, None) for j in ("coxa", "femur", "tibia")]
+
+
+_SAMPLED = ("plan_euler", "euler", "plan_positions", "plan_stance", "q_cmd", "qd_cmd", "p_WB", "R_WB",
+            "euler_true", "q_meas", "torques")
+"""The recording's arrays with one row per sample."""
+
+
+def _channels(name: str, rec: Recording, robot: "Robot | None") -> list[_Channel]:
+    """The channels of one recording (module doc), only those whose arrays it has."""
+    ns = log_time_ns(rec.times)
+    K = len(ns)
+    for field in _SAMPLED:
+        value = getattr(rec, field)
+        if value is None:
+            continue
+        if len(value) != K:
+            raise HexaposeError(f"recording {name!r}: {field} has {len(value)} samples, times {K}")
+        if value.dtype != bool and not np.isfinite(value).all():
+            raise HexaposeError(f"recording {name!r}: {field} has values that are not finite (NaN or "
+                                "infinite), which JSON cannot carry")
+    frame = f"{name}/"
+    stamps = _stamp_texts(ns)
+    out: list[_Channel] = []
+
+    def add(topic: str, schema: str, texts: list[str]) -> None:
+        out.append(_Channel(f"/{name}/{topic}", schema, ns, texts))
+
+    def pose_texts(p: np.ndarray, quats: np.ndarray) -> list[str]:
+        template = ('{"timestamp":%s,"frame_id":' + _json_string(WORLD_FRAME) + ',"pose":{"position":'
+                    + _VEC_TEXT + ',"orientation":' + _QUAT_TEXT + "}}")
+        return [template % (st, *pk, *qk) for st, pk, qk in zip(stamps, p.tolist(), quats.tolist())]
+
+    if rec.p_WB is not None and rec.R_WB is not None:
+        quats = _quats_xyzw(rec.R_WB)
+        add("body/pose", "foxglove.PoseInFrame", pose_texts(rec.p_WB, quats))
+        template = ('{"timestamp":%s,"parent_frame_id":' + _json_string(WORLD_FRAME).replace("%", "%%")
+                    + ',"child_frame_id":' + _json_string(frame + "base_link").replace("%", "%%")
+                    + ',"translation":' + _VEC_TEXT + ',"rotation":' + _QUAT_TEXT + "}")
+        add("body/transform", "foxglove.FrameTransform",
+            [template % (st, *pk, *qk) for st, pk, qk in zip(stamps, rec.p_WB.tolist(), quats.tolist())])
+    q_links = rec.q_meas if rec.q_meas is not None else rec.q_cmd
+    if robot is not None and q_links is not None and robot.n_legs == q_links.shape[1] and K:
+        thin = links_samples(rec.times)
+        out.append(_Channel(f"/{name}/links", "foxglove.FrameTransforms", ns[thin],
+                            _link_transform_texts(robot, q_links[thin], frame, [stamps[k] for k in thin])))
+        # the fixed joints (foot centre and tip frames) once, at the first instant: Foxglove
+        # keeps a transform until a newer one comes, and fetches the last one when seeking
+        fixed = _link_transform_texts(robot, None, frame, stamps[:1])
+        if fixed and fixed[0] != '{"transforms":[]}':
+            out.append(_Channel(f"/{name}/links/fixed", "foxglove.FrameTransforms", ns[:1], fixed))
+    if rec.plan_positions is not None:
+        plan_R = np.array([_core.euler_to_matrix(np.asarray(e, dtype=float), "paper") for e in rec.plan_euler])
+        add("plan/pose", "foxglove.PoseInFrame", pose_texts(rec.plan_positions, _quats_xyzw(plan_R)))
+    if rec.plan_stance is not None:
+        legs = json.dumps(_leg_names(rec, robot), separators=(",", ":")).replace("%", "%%")
+        template = '{"timestamp":%s,"name":' + legs + ',"in_stance":%s}'
+        add("plan/stance", "hexapose.Stance",
+            [template % (st, json.dumps([bool(v) for v in row], separators=(",", ":")))
+             for st, row in zip(stamps, rec.plan_stance.tolist())])
+    template = '{"timestamp":%s,"heading":%r,"roll":%r,"pitch":%r}'
+    for which, euler in (("measured", rec.euler), ("plan", rec.plan_euler), ("true", rec.euler_true)):
+        if euler is not None:
+            add(f"attitude/{which}", "hexapose.Attitude",
+                [template % (st, *e) for st, e in zip(stamps, np.asarray(euler, dtype=float).tolist())])
+    joints = json.dumps(_joint_names(rec, robot), separators=(",", ":")).replace("%", "%%")
+    template = '{"timestamp":%s,"name":' + joints + ',"position":%s,"velocity":%s,"effort":%s}'
+
+    def lists(a: np.ndarray | None) -> list[str]:
+        if a is None:
+            return ["[]"] * K
+        return ["[" + ",".join(map(repr, row)) + "]" for row in np.asarray(a, dtype=float).reshape(K, -1).tolist()]
+
+    if rec.q_cmd is not None:
+        add("joints/command", "hexapose.JointState",
+            [template % parts for parts in zip(stamps, lists(rec.q_cmd), lists(rec.qd_cmd), lists(None))])
+    if rec.q_meas is not None or rec.torques is not None:
+        add("joints/measured", "hexapose.JointState",
+            [template % parts for parts in zip(stamps, lists(rec.q_meas), lists(None), lists(rec.torques))])
+    out += _contact_channels(name, rec, robot, ns)
+    return out
+
+
+def _contact_channels(name: str, rec: Recording, robot: "Robot | None", ns: np.ndarray) -> list[_Channel]:
+    fields = {"in_contact": rec.in_contact, "normal_force": rec.normal_force,
+              "tangential_force": rec.tangential_force_W, "point": rec.p_WA, "slip_velocity": rec.slip_velocity_W}
+    present = {k: v for k, v in fields.items() if v is not None}
+    if rec.contact_index is None or not present:
+        return []
+    index = np.asarray(rec.contact_index, dtype=int)
+    if index.ndim != 1 or np.any(index < 0) or np.any(index >= len(ns)) or np.any(np.diff(index) < 0):
+        raise HexaposeError(f"recording {name!r}: contact_index must be increasing sample numbers")
+    for k, v in present.items():
+        if len(v) != len(index):
+            raise HexaposeError(f"recording {name!r}: {k} has {len(v)} instants, contact_index {len(index)}")
+    legs = _leg_names(rec, robot)
+    encode = {"in_contact": bool, "normal_force": lambda v: _number(float(v)), "tangential_force": _vec,
+              "point": _vec, "slip_velocity": _vec}
+
+    def contacts(m):
+        feet = []
+        for i, leg in enumerate(legs):
+            foot = {"name": leg}
+            for key, values in present.items():
+                value = encode[key](values[m, i])
+                if value is not None:
+                    foot[key] = value
+            feet.append(foot)
+        return {"timestamp": _stamp(ns[index[m]]), "feet": feet}
+
+    times = ns[index]
+    out = [_Channel(f"/{name}/contacts", "hexapose.FootContacts", times,
+                    [_dumps(contacts(m)) for m in range(len(index))])]
+    if rec.p_WA is not None:
+        size = 2.0 * robot.foot_radius if robot is not None and robot.foot_radius > 0 else _CONTACT_SPHERE_M
+        p_WA, loaded = rec.p_WA, rec.in_contact
+
+        def spheres(m):
+            stamp = _stamp(ns[index[m]])
+            balls = [{"pose": {"position": _vec(p_WA[m, i]), "orientation": {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}},
+                      "size": {"x": size, "y": size, "z": size}, "color": _CONTACT_COLOUR}
+                     for i in range(p_WA.shape[1])
+                     if np.isfinite(p_WA[m, i]).all() and (loaded is None or loaded[m, i])]
+            return {"deletions": [], "entities": [{"timestamp": stamp, "frame_id": WORLD_FRAME,
+                                                   "id": f"{name}/contacts", "lifetime": {"sec": 0, "nsec": 0},
+                                                   "frame_locked": False, "spheres": balls}]}
+        out.append(_Channel(f"/{name}/contacts/points", "foxglove.SceneUpdate", times,
+                            [_dumps(spheres(m)) for m in range(len(index))]))
+    return out
+
+
+# --- the file ------------------------------------------------------------------------------
+
+
+def write_mcap(path: str | pathlib.Path, recordings: dict[str, Recording],
+               robot: "Robot | None" = None) -> pathlib.Path:
+    """Write `recordings` (keyed by their topic prefix: the correction, or a reference run's
+    name) to the MCAP file `path` (module doc); with `robot`, also the link transforms, the
+    joint and leg names, and the robot's URDF and robot file as attachments. Returns the path.
+    Raises HexaposeError on a recording it cannot write (times that go back, arrays of the
+    wrong length, a name that is not a topic)."""
+    from mcap.writer import CompressionType, Writer
+
+    path = pathlib.Path(path)
+    if not recordings:
+        raise HexaposeError("write_mcap needs at least one recording")
+    channels: list[_Channel] = []
+    for name, rec in recordings.items():
+        if not name or any(c in name for c in "/ \t\n"):
+            raise HexaposeError(f"recording name {name!r} cannot start a topic (no '/', no spaces)")
+        channels += _channels(name, rec, robot)
+    try:
+        with path.open("wb") as stream:
+            _write(Writer(stream, compression=CompressionType.ZSTD), recordings, channels, robot)
+    except BaseException:
+        path.unlink(missing_ok=True)  # no half-written file that a reader would choke on
+        raise
+    return path
+
+
+def _write(writer: Any, recordings: dict[str, Recording], channels: list[_Channel],
+           robot: "Robot | None") -> None:
+    """The file's records: header, schemas, channels, every message in log-time order, the
+    metadata, the attachments, the summary."""
+    writer.start(profile="", library="hexapose")
+    schema_ids = {}
+    for schema in sorted({c.schema for c in channels}):
+        schema_ids[schema] = writer.register_schema(name=schema, encoding="jsonschema",
+                                                    data=json.dumps(SCHEMAS[schema]).encode("utf-8"))
+    channel_ids = [writer.register_channel(topic=c.topic, message_encoding="json",
+                                           schema_id=schema_ids[c.schema]) for c in channels]
+
+    # every message in log-time order (channels in order at one instant), so a chunk holds one
+    # stretch of time
+    times = np.concatenate([c.log_times for c in channels])
+    owner = np.concatenate([np.full(len(c.log_times), i) for i, c in enumerate(channels)])
+    number = np.concatenate([np.arange(len(c.log_times)) for c in channels])
+    order = np.lexsort((owner, times))
+    for t, i, n in zip(times[order].tolist(), owner[order].tolist(), number[order].tolist()):
+        writer.add_message(channel_id=channel_ids[i], log_time=t, publish_time=t,
+                           data=channels[i].messages[n].encode("utf-8"), sequence=n)
+    first = next(iter(recordings.values()))
+    writer.add_metadata("hexapose", {
+        "kind": first.kind,
+        "recordings": ",".join(recordings),
+        "corrections": ",".join(r.correction for r in recordings.values()),
+        "robot": robot.name if robot is not None else "",
+        "time_origin": "log time 0 ns = 0 s of the recording (the end of settling)",
+        "attitude_convention": "paper (heading, roll, pitch), rad",
+        "frames": "world (z up); <recording>/<URDF link>",
+    })
+    if robot is not None:
+        from .export.urdf import robot_to_urdf
+
+        writer.add_attachment(create_time=0, log_time=0, name="robot.urdf", media_type="application/xml",
+                              data=robot_to_urdf(robot.spec).encode("utf-8"))
+        writer.add_attachment(create_time=0, log_time=0, name="robot.toml", media_type="application/toml",
+                              data=robot.spec.text.encode("utf-8"))
+    writer.finish()
+
+
+def write_run_mcap(out: str | pathlib.Path, recordings: dict[str, Recording],
+                   robot: "Robot | None" = None) -> pathlib.Path | None:
+    """A run folder's log.mcap: `write_mcap` into `out`/log.mcap, called after the folder's
+    other files; if it fails, the partial file is removed, one `hexapose: warning:` line goes to
+    stderr, and None is returned (the rest of the folder stands)."""
+    path = pathlib.Path(out) / MCAP_FILE
+    try:
+        return write_mcap(path, recordings, robot)
+    except Exception as exc:  # noqa: BLE001 - the run folder is complete without it
+        path.unlink(missing_ok=True)
+        words = " ".join(str(exc).split()) or type(exc).__name__
+        print(f"hexapose: warning: {MCAP_FILE} not written ({type(exc).__name__}: {words}); "
+              "the rest of the run folder is complete", file=sys.stderr)
+        return None
