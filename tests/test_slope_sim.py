@@ -47,6 +47,18 @@ def _stand_on_the_slope(robot, tmp_path, level: bool, seconds: float = 3.0):
     return out, controller
 
 
+@pytest.mark.parametrize("ground, level, fed", [(ON_THE_RAMP, True, True), (None, True, False),
+                                               (ON_THE_RAMP, False, False)])
+def test_the_drive_feeds_the_contact_signal_by_default_only_when_levelling_on_uneven_ground(
+        robot, tmp_path, ground, level, fed):
+    # on flat ground the signal costs heading (docs/controller.md), so it is off there by default
+    controller = Controller(robot, correction="rolling", rate=200.0, level=level)
+    result = drive(controller, SimBody(robot, ground=ground), _stand(),
+                   DriveSettings(duration=0.2, sim_time=True), tmp_path / "d")
+    assert result.code == "completed", result.reason
+    assert controller.state.sensing is fed
+
+
 @pytest.mark.parametrize("level", [True, False])
 def test_standing_on_a_10_deg_slope_levelling_brings_the_simulated_body_level_within_2_s(robot, tmp_path, level):
     out, controller = _stand_on_the_slope(robot, tmp_path, level)
