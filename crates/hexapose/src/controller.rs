@@ -27,7 +27,7 @@ use crate::math::{sin_cos, sqrt};
 use crate::pose::Pose;
 use crate::rotation::{from_euler, EulerConvention, Mat3, Vec3};
 use crate::support::SupportPolygon;
-use crate::swing::swing_point;
+use crate::swing::{swing_point, swing_profile};
 
 /// The posture of the body in the heading frame H.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -106,9 +106,12 @@ impl Clamps {
     pub const COMMAND: Clamps = Clamps(1 << 7);
     /// no step at all was feasible: the last joint angles were held
     pub const HOLD: Clamps = Clamps(1 << 8);
+    /// a foot searching for the ground below its planned touchdown reached
+    /// `Limits::max_search_depth` without contact: it was taken as down there
+    pub const GROUND: Clamps = Clamps(1 << 9);
 
-    pub const NAMES: [&'static str; 9] =
-        ["speed", "posture", "gait", "reach", "joint_limit", "joint_speed", "margin", "command", "hold"];
+    pub const NAMES: [&'static str; 10] =
+        ["speed", "posture", "gait", "reach", "joint_limit", "joint_speed", "margin", "command", "hold", "ground"];
 
     #[inline]
     pub fn contains(self, other: Clamps) -> bool {
@@ -168,7 +171,24 @@ pub struct Limits {
     pub max_joint_speed: f64,
     /// m, the least distance of the COG's ground projection inside the support polygon
     pub min_margin: f64,
+    /// m/s: with the contact signal, a foot that reaches its planned touchdown unloaded keeps
+    /// descending at this speed, searching for the ground
+    pub search_speed: f64,
+    /// m: how far below its planned foothold a foot searches before it is taken as down
+    /// there (reported as `Clamps::GROUND`)
+    pub max_search_depth: f64,
+    /// s: how long a foot lags its targets (the servos' response): a contact seen is taken as
+    /// begun where the foot's target was this long before the last step's
+    pub touchdown_lag: f64,
+    /// m/s: with the contact signal, a stance foot that is unloaded is pressed down at this
+    /// speed (to `max_search_depth`) until it is loaded, and with a `touchdown_lag` one that
+    /// landed rises back at it to where its contact began (0: neither)
+    pub press_speed: f64,
 }
+
+/// rad/s, the joints' speed limit of `ControllerConfig::new`: a typical hobby servo (0.16 s per
+/// 60 deg is 6.5 rad/s)
+pub const DEFAULT_MAX_JOINT_SPEED: f64 = 6.0;
 
 /// Everything constant during a run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -197,7 +217,8 @@ pub struct ControllerConfig {
 
 impl ControllerConfig {
     /// A configuration with the limits derived from the robot's geometry (docs/controller.md).
-    /// `footholds`: the nominal feet in H (n_legs, m, z = 0).
+    /// `footholds`: the nominal feet in H (n_legs, m, z = 0). The joints' speed limit is
+    /// `DEFAULT_MAX_JOINT_SPEED`.
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         robot: Robot,
@@ -209,22 +230,39 @@ impl ControllerConfig {
         stance_height: f64,
         footholds: &[Vec3],
     ) -> Result<ControllerConfig> {
+        Self::with_joint_speed(robot, correction, gait, rate, cycle_time, step_height, stance_height, footholds, DEFAULT_MAX_JOINT_SPEED)
+    }
+
+    /// As `new`, with the joints' speed limit `max_joint_speed` (rad/s, e.g. a robot file's):
+    /// the speed, acceleration and jerk limits derived from it, as `new` derives them from the
+    /// default (setting `limits.max_joint_speed` afterwards changes only the step's check).
+    #[allow(clippy::too_many_arguments)]
+    pub fn with_joint_speed(
+        robot: Robot,
+        correction: Correction,
+        gait: GaitPattern,
+        rate: f64,
+        cycle_time: f64,
+        step_height: f64,
+        stance_height: f64,
+        footholds: &[Vec3],
+        max_joint_speed: f64,
+    ) -> Result<ControllerConfig> {
         let n = robot.n_legs();
         if footholds.len() != n {
             return Err(Error::LengthMismatch { what: "nominal footholds", expected: n, got: footholds.len() });
         }
-        let numbers = [rate, cycle_time, step_height, stance_height];
+        let numbers = [rate, cycle_time, step_height, stance_height, max_joint_speed];
         if !numbers.iter().all(|x| x.is_finite()) || !footholds.iter().flatten().all(|x| x.is_finite()) {
             return Err(Error::NonFinite { what: "controller configuration" });
         }
-        if !(rate > 0.0 && cycle_time > 0.0 && stance_height > 0.0) {
-            return Err(Error::InvalidController { what: "rate, cycle time and stance height must be positive" });
+        if !(rate > 0.0 && cycle_time > 0.0 && stance_height > 0.0 && max_joint_speed > 0.0) {
+            return Err(Error::InvalidController { what: "rate, cycle time, stance height and joint speed must be positive" });
         }
         let mut storage = [Vec3::zeros(); MAX_LEGS];
         storage[..n].copy_from_slice(footholds);
         let stride = reach_radius(&robot, stance_height, &storage[..n]);
         let max_stride = 0.8 * stride;
-        let max_joint_speed = 6.0;
         let joint_rates = joint_rates(&robot, stance_height, &storage[..n]);
         // the most of each axis alone that the stride and the joints in swing allow
         let axis = |v: Twist| {
@@ -268,6 +306,15 @@ impl ControllerConfig {
             max_step_height: 0.5 * stance_height,
             max_joint_speed,
             min_margin: 0.02,
+            // 0.2 mm a step at 200 Hz: a contact seen a step late is at most that far off; as
+            // deep as the foot was lifted, at least 5 mm
+            search_speed: 0.04,
+            max_search_depth: step_height.max(0.005),
+            // none: the stance begins where the last step put the foot (0.02 s, about the
+            // simulated servos' lag, unloaded the feet beside a landing one longer on the ramp)
+            touchdown_lag: 0.0,
+            // 0.1 mm a step at 200 Hz (0.08 m/s made the feet juggle the load on flat ground)
+            press_speed: 0.02,
         };
         Ok(ControllerConfig {
             robot,
@@ -347,6 +394,7 @@ impl ControllerConfig {
             l.max_linear_jerk, l.max_angular_jerk, l.max_height_rate, l.max_offset_rate, l.max_attitude_rate,
             l.max_height_accel, l.max_offset_accel, l.max_attitude_accel, l.height_range[0], l.height_range[1],
             l.max_tilt, l.max_offset, l.max_sway, l.sway_buffer, l.max_step_height, l.max_joint_speed, l.min_margin,
+            l.search_speed, l.max_search_depth, l.touchdown_lag, l.press_speed,
         ];
         if !all.iter().all(|x| x.is_finite()) {
             return Err(Error::NonFinite { what: "controller limits" });
@@ -355,6 +403,12 @@ impl ControllerConfig {
         // or a range that must let something move
         if all[..14].iter().any(|x| !(*x > 0.0)) || !(l.max_joint_speed > 0.0) {
             return Err(Error::InvalidController { what: "speed, stride, acceleration, jerk and rate limits must be positive" });
+        }
+        if !(l.touchdown_lag >= 0.0 && l.press_speed >= 0.0) {
+            return Err(Error::InvalidController { what: "the touchdown lag and the press speed must not be negative" });
+        }
+        if !(l.search_speed > 0.0 && l.max_search_depth > 0.0) {
+            return Err(Error::InvalidController { what: "the ground search's speed and depth must be positive" });
         }
         if !(l.height_range[0] > 0.0 && l.height_range[0] <= self.stance_height && self.stance_height <= l.height_range[1]) {
             return Err(Error::InvalidController { what: "the height range must be positive and hold the stance height" });
@@ -572,11 +626,16 @@ impl Heading {
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum LegMode {
     /// on the ground at the foothold `p_WF`; the rolling contact if the correction rolls, and
-    /// how far its centre moved in the last step (the next step's first guess moves it as far)
-    Stance { p_WF: Vec3, contact: Option<FootContact>, centre_step: Vec3 },
+    /// how far its centre moved in the last step (the next step's first guess moves it as far);
+    /// with the contact signal, how far (m) the foot was pressed down since it landed because
+    /// it was unloaded, and how far it is still to rise back to where its contact began
+    Stance { p_WF: Vec3, contact: Option<FootContact>, centre_step: Vec3, pressed: f64, rise: f64 },
     /// in the air from `from` (the reference point at lift-off) to the foothold `p_WF`; lifted
-    /// at phase `lift` (cycles) for `share` of a cycle, `height` m high
-    Swing { from: Vec3, p_WF: Vec3, lift: f64, share: f64, height: f64 },
+    /// at phase `lift` (cycles) for `share` of a cycle, `height` m high. With the contact
+    /// signal: `aired`, the foot was seen unloaded since lift-off; `depth` (m), how far below
+    /// the foothold it has searched for the ground since its planned touchdown; `grade`, the ground's
+    /// gradient (dz/dx, dz/dy) its foothold's height is carried along from `from`
+    Swing { from: Vec3, p_WF: Vec3, lift: f64, share: f64, height: f64, aired: bool, depth: f64, grade: [f64; 2] },
 }
 
 /// The controller's output at one step.
@@ -628,6 +687,16 @@ pub struct State {
     pub ground: GroundPlane,
     /// the levelling law: error, integrator, correction, limits hit, estimated up in W
     pub levelling: LevellingState,
+    /// the controller has been given the feet's contact signal (`Controller::step_sensed`):
+    /// touchdowns are found from it and every foot keeps its own ground height
+    pub sensing: bool,
+    /// (n_legs) a foot past its planned touchdown, still unloaded, searching down for the
+    /// ground (the next lift-off waits for it)
+    pub searching: [bool; MAX_LEGS],
+    /// m, W's z of the ground under the body the body's height is held above (0 without the
+    /// contact signal): the plane fitted to every foot's last contact, at the COG's
+    /// projection, through the height filter
+    pub ground_height: f64,
     n_legs: usize,
 }
 
@@ -726,6 +795,12 @@ struct Candidate {
     /// the estimated up in W and in H the body was placed by
     up: Vec3,
     up_H: Vec3,
+    /// the ground height under the body (the contact signal's per-foot heights)
+    ground: Follower,
+    /// a lift-off due waits for a foot searching for the ground
+    waits_for_ground: bool,
+    /// a search reached its depth bound (`Clamps::GROUND`)
+    ground_bound: bool,
 }
 
 /// `SupportPolygon`'s vertices, kept for the state.
@@ -743,6 +818,10 @@ struct StepTargets {
     goal: [f64; 3],
     walking: bool,
     step_height: f64,
+    /// the ground height under the body through its filter (with the contact signal)
+    ground: Follower,
+    /// this step's contact signal (n_legs: foot loaded), None: none given
+    contacts: Option<[bool; MAX_LEGS]>,
 }
 
 /// The bisections of a step's back-off.
@@ -800,6 +879,15 @@ pub struct Controller {
     /// why the last step's first candidate was infeasible, or the margin a lift-off waited
     /// for (None: done in full)
     refusal: Option<Error>,
+    /// a contact signal has been given: touchdowns from it, per-foot ground heights (false:
+    /// the controller is the one of a flat W plane, to the bit)
+    sensing: bool,
+    /// the ground height under the body, filtered as the posture's height
+    ground: Follower,
+    /// the slope (dz/dx, dz/dy in W) of the plane fitted to every foot's last contact
+    ground_slope: [f64; 2],
+    /// each leg's last lift-off point (with the contact signal), for its ground's gradient
+    lifted_from: [Option<Vec3>; MAX_LEGS],
     state: State,
 }
 
@@ -814,7 +902,7 @@ impl Controller {
         let rolls = config.correction == Correction::Rolling && radius > 0.0;
         let corrected = config.correction != Correction::None && radius > 0.0;
         let X_WB = Pose::new(Mat3::identity(), Vec3::new(0.0, 0.0, config.stance_height));
-        let mut legs = [LegMode::Stance { p_WF: Vec3::zeros(), contact: None, centre_step: Vec3::zeros() }; MAX_LEGS];
+        let mut legs = [LegMode::Stance { p_WF: Vec3::zeros(), contact: None, centre_step: Vec3::zeros(), pressed: 0.0, rise: 0.0 }; MAX_LEGS];
         let mut q = [[0.0; 3]; MAX_LEGS];
         let mut contacts = [Vec3::zeros(); MAX_LEGS];
         let mut points = [[0.0f64; 2]; MAX_LEGS];
@@ -831,7 +919,7 @@ impl Controller {
                 q[i] = robot.solve_leg(i, &X_WB, &p_WF, &GroundPlane::FLAT, correction)?;
                 None
             };
-            legs[i] = LegMode::Stance { p_WF, contact, centre_step: Vec3::zeros() };
+            legs[i] = LegMode::Stance { p_WF, contact, centre_step: Vec3::zeros(), pressed: 0.0, rise: 0.0 };
             contacts[i] = if corrected && !rolls { contact_point(robot, i, &X_WB, &q[i]) } else { p_WF };
             points[i] = [contacts[i].x, contacts[i].y];
         }
@@ -868,6 +956,9 @@ impl Controller {
             measured_attitude: None,
             ground: GroundPlane::FLAT,
             levelling: LevellingState { enabled: config.levelling.enabled, ..LevellingState::START },
+            sensing: false,
+            searching: [false; MAX_LEGS],
+            ground_height: 0.0,
             n_legs: n,
         };
         Ok(Controller {
@@ -898,6 +989,10 @@ impl Controller {
             level_blocked: [false; 3],
             level_heading: 0.0,
             refusal: None,
+            sensing: false,
+            ground: Follower::default(),
+            ground_slope: [0.0; 2],
+            lifted_from: [None; MAX_LEGS],
             state,
         })
     }
@@ -922,8 +1017,32 @@ impl Controller {
     }
 
     /// One control step: the command (and, optionally, the measured attitude R_WB) in, the
-    /// joint angles and the state out (`State::joints`). Never fails.
+    /// joint angles and the state out (`State::joints`). Never fails. Without a contact
+    /// signal: `step_sensed(command, measured_attitude, None)`.
     pub fn step(&mut self, command: &Command, measured_attitude: Option<&Mat3>) -> &State {
+        self.step_sensed(command, measured_attitude, None)
+    }
+
+    /// One control step with, optionally, each foot's contact signal (`contacts[i]`: foot i
+    /// is loaded, as measured after the last step's targets; n_legs entries, else taken as
+    /// none given). From the first step given one, touchdowns are found from it: a swinging
+    /// foot that is loaded in the descending half of its swing lands there (the stance begins
+    /// at its present point), one that reaches its planned touchdown unloaded keeps
+    /// descending (`Limits::search_speed`, to `Limits::max_search_depth`: `Clamps::GROUND`)
+    /// until it is loaded, and the next lift-off waits for it; an unloaded stance foot is
+    /// pressed down (`Limits::press_speed`) until it is loaded; every foot keeps the height it
+    /// landed at, a swing's foothold takes its height from the foot's last contact along the
+    /// leg's own ground gradient, and the body's height is held above the plane fitted to
+    /// every foot's last contact. With `None` at every step the controller is `step`'s, to
+    /// the bit.
+    pub fn step_sensed(&mut self, command: &Command, measured_attitude: Option<&Mat3>, contacts: Option<&[bool]>) -> &State {
+        let n = self.config.robot.n_legs();
+        let contacts = contacts.filter(|c| c.len() == n).map(|c| {
+            let mut flags = [false; MAX_LEGS];
+            flags[..n].copy_from_slice(c);
+            flags
+        });
+        self.sensing |= contacts.is_some();
         let mut clamps = Clamps::default();
         let command = self.clamp_command(command, &mut clamps);
         let dt = self.dt;
@@ -982,8 +1101,18 @@ impl Controller {
             *f = f.follow(goal[j], rate, accel, dt);
         }
 
+        // the ground under the body: the plane fitted to every foot's last contact, at the
+        // COG's ground projection, through the height's filter
+        let mut ground = self.ground;
+        if self.sensing {
+            if let Some((slope, z)) = self.ground_fit(&posture) {
+                self.ground_slope = slope;
+                ground = ground.follow(z, l.max_height_rate, l.max_height_accel, dt);
+            }
+        }
+
         let goal = [command.twist.forward, command.twist.sideways, command.twist.turn];
-        let targets = StepTargets { twist, posture, goal, walking, step_height: command.step_height };
+        let targets = StepTargets { twist, posture, goal, walking, step_height: command.step_height, ground, contacts };
         if !self.back_off(&targets, &mut clamps, sway) {
             clamps.insert(Clamps::HOLD);
             self.twist = [Follower::default(); 3];
@@ -1007,7 +1136,64 @@ impl Controller {
         }
         self.state.walking = walking;
         self.state.gait_pending = self.pending.is_some();
+        self.state.sensing = self.sensing;
         &self.state
+    }
+
+    /// The slope (dz/dx, dz/dy) of the least-squares plane through every foot's last contact
+    /// (a stance foot's contact point, a swinging foot's point at lift-off), and its height
+    /// under the COG's ground projection at `posture` (the posture's x, y in H). None when the
+    /// points do not make a plane.
+    fn ground_fit(&self, posture: &[Follower; 6]) -> Option<([f64; 2], f64)> {
+        let n = self.config.robot.n_legs();
+        let mut points = [Vec3::zeros(); MAX_LEGS];
+        for i in 0..n {
+            points[i] = match self.legs[i] {
+                LegMode::Stance { .. } => self.state.contacts[i],
+                LegMode::Swing { from, .. } => from,
+            };
+        }
+        let plane = GroundPlane::fit(&points[..n]).ok()?;
+        let nz = plane.normal.z;
+        if !(nz > 1e-6) {
+            return None;
+        }
+        let slope = [-plane.normal.x / nz, -plane.normal.y / nz];
+        let p = self.heading.point_in_world(&Vec3::new(posture[0].value, posture[1].value, 0.0));
+        let z = plane.point.z + slope[0] * (p.x - plane.point.x) + slope[1] * (p.y - plane.point.y);
+        Some((slope, z))
+    }
+
+    /// The ground's gradient (dz/dx, dz/dy, W) a foot lifting off at `from` carries its
+    /// height along to its next foothold: the leg's own, along the line from where it last
+    /// lifted off to `from` (the ground it walks on: on a ramp its slope, on flat ground
+    /// zero, whatever the other feet stand on; across the line, none); before its second
+    /// lift-off, the slope of the plane fitted to every foot's last contact.
+    fn grade(&self, i: usize, from: &Vec3) -> [f64; 2] {
+        match self.lifted_from[i] {
+            Some(before) => {
+                let (dx, dy) = (from.x - before.x, from.y - before.y);
+                let d2 = dx * dx + dy * dy;
+                // a step shorter than 1 cm says little about the slope
+                if d2 < 1e-4 {
+                    return [0.0; 2];
+                }
+                let k = (from.z - before.z) / d2;
+                [k * dx, k * dy]
+            }
+            None => self.ground_slope,
+        }
+    }
+
+    /// The ground plane under a foot at height `z`: horizontal in W (flat z = 0 without the
+    /// contact signal).
+    #[inline]
+    fn foot_plane(&self, z: f64) -> GroundPlane {
+        if self.sensing {
+            GroundPlane { point: Vec3::new(0.0, 0.0, z), normal: Vec3::z() }
+        } else {
+            GroundPlane::FLAT
+        }
     }
 
     /// The command brought into the limits; what was changed is added to `clamps`.
@@ -1318,10 +1504,33 @@ impl Controller {
         } else {
             self.R_HB
         };
+        // the ground under the body (with the contact signal; else W's z = 0), moved with the
+        // posture's share
+        let ground = if !self.sensing {
+            Follower::default()
+        } else if s >= 1.0 {
+            targets.ground
+        } else {
+            self.ground.partial(targets.ground, s, l.max_height_rate, dt)
+        };
         // with levelling, the height is measured along the estimated up (so that the COG's
         // projection along gravity is at the posture's offset in H), and the COG is projected
         // onto the ground along it for the margin; without, both along W's z
-        let (p_WB, p_cog, up, up_H) = if self.config.levelling.enabled {
+        let (p_WB, p_cog, up, up_H) = if self.sensing {
+            // the same, above the ground under the body
+            let u = if !self.config.levelling.enabled {
+                Vec3::z()
+            } else if s >= 1.0 {
+                self.up_H
+            } else if s <= 0.0 {
+                self.up_H_done
+            } else {
+                (self.up_H_done + (self.up_H - self.up_H_done) * s).normalize()
+            };
+            let up = Vec3::new(heading.cos * u.x - heading.sin * u.y, heading.sin * u.x + heading.cos * u.y, u.z);
+            let p_WB = heading.point_in_world(&Vec3::new(posture[0].value, posture[1].value, ground.value)) + up * posture[2].value;
+            (p_WB, p_WB - up * ((p_WB.z - ground.value) / up.z), up, u)
+        } else if self.config.levelling.enabled {
             let u = if s >= 1.0 {
                 self.up_H
             } else if s <= 0.0 {
@@ -1347,13 +1556,19 @@ impl Controller {
         let mut cycle_time = self.cycle_time;
         let mut switched = false;
         let mut legs = self.legs;
-        // touchdowns first: a foot lands when its swing's share of the cycle is done
-        for mode in legs[..n].iter_mut() {
-            if let LegMode::Swing { p_WF, lift, share, .. } = *mode {
-                if phase1 >= lift + share {
-                    *mode = LegMode::Stance { p_WF, contact: None, centre_step: Vec3::zeros() };
+        let mut ground_bound = false;
+        let mut pressed = [false; MAX_LEGS];
+        if !self.sensing {
+            // touchdowns first: a foot lands when its swing's share of the cycle is done
+            for mode in legs[..n].iter_mut() {
+                if let LegMode::Swing { p_WF, lift, share, .. } = *mode {
+                    if phase1 >= lift + share {
+                        *mode = LegMode::Stance { p_WF, contact: None, centre_step: Vec3::zeros(), pressed: 0.0, rise: 0.0 };
+                    }
                 }
             }
+        } else {
+            (ground_bound, pressed) = self.touchdowns(&mut legs, &X_WB, phase0, phase1, p, targets.contacts.as_ref())?;
         }
         let cycle_start = libm::ceil(phase0);
         let (old_end, new_from) = match self.pending {
@@ -1402,7 +1617,10 @@ impl Controller {
         let first = due[..n].iter().cloned().fold(f64::INFINITY, f64::min);
         let mut deferred = false;
         let mut waits_for = None;
-        if first.is_finite() {
+        // and while a foot searches for the ground below its planned touchdown
+        let waits_for_ground = first.is_finite()
+            && legs[..n].iter().any(|m| matches!(*m, LegMode::Swing { lift, share, .. } if phase1 >= lift + share));
+        if first.is_finite() && !waits_for_ground {
             let mut points = [[0.0f64; 2]; MAX_LEGS];
             let mut m = 0;
             for i in (0..n).filter(|i| due[*i] != first) {
@@ -1426,11 +1644,16 @@ impl Controller {
                     // where the walk planner puts it: its nominal place under the heading
                     // frame predicted for the middle of its next stance
                     let ahead = (share + 0.5 * gait.duty()) * cycle_time;
-                    let p_WF = self.foothold(i, &heading, &targets.twist, &targets.goal, ahead);
+                    let mut p_WF = self.foothold(i, &heading, &targets.twist, &targets.goal, ahead);
+                    let from = self.state.contacts[i];
+                    let grade = self.grade(i, &from);
+                    if self.sensing {
+                        p_WF.z = foothold_height(&from, &grade, &p_WF);
+                    }
                     // on time: the swing from its phase; late: from now, landing on time (the
                     // clock stopped while it waited: it is late by one step at most)
                     let (lift, share) = if first >= phase0 { (first, share) } else { (phase1, first + share - phase1) };
-                    legs[i] = LegMode::Swing { from: self.state.contacts[i], p_WF, lift, share, height: targets.step_height };
+                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height: targets.step_height, aired: false, depth: 0.0, grade };
                     due[i] = f64::INFINITY;
                 }
             }
@@ -1440,7 +1663,8 @@ impl Controller {
         let still = X_WB == self.state.X_WB;
         let mut was_down = [false; MAX_LEGS];
         for i in 0..n {
-            was_down[i] = matches!(self.legs[i], LegMode::Stance { .. });
+            // (a foot pressed down this step is solved again)
+            was_down[i] = matches!(self.legs[i], LegMode::Stance { .. }) && !pressed[i];
         }
         let radius = robot.foot().radius();
         let mut q = [[0.0; 3]; MAX_LEGS];
@@ -1456,16 +1680,17 @@ impl Controller {
                 // iterations would move it by round-off)
                 LegMode::Stance { contact: Some(c), .. } if still && was_down[i] => (c.q, c.p_WA),
                 LegMode::Stance { .. } if still && was_down[i] => (self.state.q[i], self.state.contacts[i]),
-                LegMode::Stance { p_WF, contact, centre_step } => {
+                LegMode::Stance { p_WF, contact, centre_step, pressed, rise } => {
                     if self.rolls {
+                        let plane = self.foot_plane(p_WF.z);
                         let next = match contact {
-                            None => rolling_start(leg, i, radius, &placement, &p_WF, &GroundPlane::FLAT),
+                            None => rolling_start(leg, i, radius, &placement, &p_WF, &plane),
                             Some(previous) => rolling_step_from(
                                 leg,
                                 i,
                                 &robot.foot(),
                                 &placement,
-                                &GroundPlane::FLAT,
+                                &plane,
                                 &previous,
                                 &(previous.p_WC + centre_step),
                                 &self.convergence,
@@ -1473,35 +1698,39 @@ impl Controller {
                         }
                         .map_err(cause)?;
                         let centre_step = contact.map_or(Vec3::zeros(), |previous| next.p_WC - previous.p_WC);
-                        legs[i] = LegMode::Stance { p_WF, contact: Some(next), centre_step };
+                        legs[i] = LegMode::Stance { p_WF, contact: Some(next), centre_step, pressed, rise };
                         (next.q, next.p_WA)
                     } else if self.corrected {
-                        let qi = robot.solve_leg(i, &X_WB, &p_WF, &GroundPlane::FLAT, self.config.correction).map_err(cause)?;
+                        let qi = robot.solve_leg(i, &X_WB, &p_WF, &self.foot_plane(p_WF.z), self.config.correction).map_err(cause)?;
                         (qi, contact_point(robot, i, &X_WB, &qi))
                     } else {
                         (leg.inverse(i, &placement.to_leg(&p_WF), leg.tibia_length).map_err(cause)?, p_WF)
                     }
                 }
-                LegMode::Swing { from, p_WF: planned, lift, share, height } => {
+                LegMode::Swing { from, p_WF: planned, lift, share, height, aired, depth, grade } => {
                     let tau = ((phase1 - lift) / share).clamp(0.0, 1.0);
                     // the foothold follows the prediction as the command changes, at a bounded
                     // speed that vanishes at touchdown (the swing point moves by no more)
                     let ahead = ((lift + share - phase1).max(0.0) + 0.5 * gait.duty()) * cycle_time;
-                    let wanted = self.foothold(i, &heading, &targets.twist, &targets.goal, ahead);
+                    let mut wanted = self.foothold(i, &heading, &targets.twist, &targets.goal, ahead);
+                    if self.sensing {
+                        wanted.z = foothold_height(&from, &grade, &wanted);
+                    }
                     let step = wanted - planned;
                     let most = if retarget { RETARGET_SPEED * l.max_forward * (1.0 - tau) * dt } else { 0.0 };
                     let norm = step.norm();
                     let p_WF = if norm > most { planned + step * (most / norm) } else { wanted };
-                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height };
+                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade };
                     // the swing ends where the stance begins: the foothold, or the contact
                     // point of the stateless correction at this pose
                     let to = if self.corrected && !self.rolls {
-                        let qi = robot.solve_leg(i, &X_WB, &p_WF, &GroundPlane::FLAT, self.config.correction).map_err(cause)?;
+                        let qi = robot.solve_leg(i, &X_WB, &p_WF, &self.foot_plane(p_WF.z), self.config.correction).map_err(cause)?;
                         contact_point(robot, i, &X_WB, &qi)
                     } else {
                         p_WF
                     };
-                    let point = swing_point(&from, &to, height, tau);
+                    // past its touchdown, searching: straight down from there
+                    let point = if depth > 0.0 { to - Vec3::z() * depth } else { swing_point(&from, &to, height, tau) };
                     let (target, along) = if self.corrected {
                         (point + Vec3::z() * radius, leg.tibia_length - radius)
                     } else {
@@ -1552,7 +1781,122 @@ impl Controller {
             waits_for,
             up,
             up_H,
+            ground,
+            waits_for_ground,
+            ground_bound,
         })
+    }
+
+    /// The touchdowns of a step with the contact signal (`step_sensed`), in `legs` (the
+    /// candidate's, phase `phase0` to `phase1`, the body at `X_WB`, `p` the phase's share of
+    /// the step). `contacts` were measured after the last step's targets: a foot seen loaded
+    /// now met the ground on its way to the last step's point, and its stance begins there;
+    /// with a `touchdown_lag` it then rises back (at `press_speed`) to where its target was
+    /// that long before, where the lagging foot met the ground. A swinging foot lands so when it is loaded past its swing's peak (and was seen unloaded
+    /// since lift-off) or past its planned touchdown; past its planned touchdown and unloaded
+    /// it searches on down, and at `max_search_depth` is taken as down there (the first value
+    /// returned: reported). A stance foot that is unloaded is pressed down at `press_speed`
+    /// (to `max_search_depth` below where it landed) until it is loaded again: a foot that
+    /// landed short of the ground its neighbours found, or that they lifted off it, takes its
+    /// load back. Without a signal at this step a foot lands at its planned touchdown (or
+    /// where its search has brought it). The second value: the legs whose stance foothold
+    /// moved (pressed or risen), which must be solved again even under a body that stays put.
+    fn touchdowns(
+        &self,
+        legs: &mut [LegMode; MAX_LEGS],
+        X_WB: &Pose,
+        phase0: f64,
+        phase1: f64,
+        p: f64,
+        contacts: Option<&[bool; MAX_LEGS]>,
+    ) -> core::result::Result<(bool, [bool; MAX_LEGS]), Infeasible> {
+        let robot = &self.config.robot;
+        let l = &self.config.limits;
+        let mut bound = false;
+        let mut moved = [false; MAX_LEGS];
+        let search_step = l.search_speed * self.dt * p;
+        for i in 0..robot.n_legs() {
+            let loaded = contacts.map(|c| c[i]);
+            let (from, p_WF, lift, share, height, aired, depth, grade) = match legs[i] {
+                LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade } => {
+                    (from, p_WF, lift, share, height, aired, depth, grade)
+                }
+                LegMode::Stance { p_WF, contact, pressed, rise, .. } => {
+                    let here = contact.map_or(p_WF, |c| if self.rolls { c.p_WA } else { p_WF });
+                    let press_step = l.press_speed * self.dt * p;
+                    if loaded == Some(false) && pressed < l.max_search_depth && press_step > 0.0 {
+                        // unloaded in stance: pressed down (it has lost load it had, or has yet
+                        // to take it from its neighbours)
+                        let dz = press_step.min(l.max_search_depth - pressed);
+                        legs[i] = LegMode::Stance {
+                            p_WF: here - Vec3::z() * dz,
+                            contact: None,
+                            centre_step: Vec3::zeros(),
+                            pressed: pressed + dz,
+                            rise: 0.0,
+                        };
+                        moved[i] = true;
+                    } else if loaded == Some(true) && rise > 0.0 && press_step > 0.0 {
+                        // landed: back up to where its contact began
+                        let dz = press_step.min(rise);
+                        legs[i] = LegMode::Stance {
+                            p_WF: here + Vec3::z() * dz,
+                            contact: None,
+                            centre_step: Vec3::zeros(),
+                            pressed,
+                            rise: rise - dz,
+                        };
+                        moved[i] = true;
+                    }
+                    continue;
+                }
+            };
+            let Some(loaded) = loaded else {
+                if phase1 >= lift + share {
+                    legs[i] = LegMode::Stance { p_WF: p_WF - Vec3::z() * depth, contact: None, centre_step: Vec3::zeros(), pressed: 0.0, rise: 0.0 };
+                }
+                continue;
+            };
+            let tau0 = (phase0 - lift) / share;
+            let past = phase0 >= lift + share;
+            if loaded && (past || (aired && tau0 >= swing_profile::PEAK)) {
+                // the stance begins where the contact began: the foot lags its targets by
+                // `touchdown_lag`, so where the target was that long before the last step's
+                let swing_s = share * self.cycle_time;
+                let searched_s = if past { depth / l.search_speed } else { 0.0 };
+                let back = l.touchdown_lag;
+                let to = if self.corrected && !self.rolls {
+                    let plane = self.foot_plane(p_WF.z);
+                    let qi = robot.solve_leg(i, X_WB, &p_WF, &plane, self.config.correction).map_err(cause)?;
+                    contact_point(robot, i, X_WB, &qi)
+                } else {
+                    p_WF
+                };
+                let here = if back <= searched_s {
+                    to - Vec3::z() * (depth - back * l.search_speed)
+                } else {
+                    let tau = if past { 1.0 } else { tau0 } - (back - searched_s) / swing_s;
+                    swing_point(&from, &to, height, tau.max(swing_profile::PEAK))
+                };
+                // the stance begins where the last step put the foot, which then rises there
+                // (the foothold whose contact is there: the stateless corrections' offset)
+                let last = self.state.contacts[i];
+                let rise = (here.z - last.z).max(0.0);
+                let p_WF = last + (p_WF - to);
+                legs[i] = LegMode::Stance { p_WF, contact: None, centre_step: Vec3::zeros(), pressed: 0.0, rise };
+                continue;
+            }
+            let aired = aired || !loaded;
+            // past its planned touchdown and unloaded: down, at the search speed
+            let depth = if past { (depth + search_step).min(l.max_search_depth) } else { depth };
+            if depth >= l.max_search_depth {
+                bound = true;
+                legs[i] = LegMode::Stance { p_WF: p_WF - Vec3::z() * depth, contact: None, centre_step: Vec3::zeros(), pressed: 0.0, rise: 0.0 };
+            } else {
+                legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade };
+            }
+        }
+        Ok((bound, moved))
     }
 
     /// Where leg `i`'s foot goes: its nominal place under the heading frame predicted `ahead`
@@ -1588,6 +1932,9 @@ impl Controller {
         if c.deferred {
             clamps.insert(Clamps::MARGIN);
         }
+        if c.ground_bound {
+            clamps.insert(Clamps::GROUND);
+        }
         let n = self.config.robot.n_legs();
         self.heading = c.heading;
         self.twist = c.twist;
@@ -1599,9 +1946,17 @@ impl Controller {
             self.cycle_time = c.cycle_time;
             self.pending = None;
         }
+        if self.sensing {
+            for i in 0..n {
+                if let (LegMode::Stance { .. }, LegMode::Swing { from, .. }) = (self.legs[i], c.legs[i]) {
+                    self.lifted_from[i] = Some(from);
+                }
+            }
+        }
         self.legs = c.legs;
         self.due = c.due;
-        self.waiting = c.deferred;
+        self.waiting = c.deferred || c.waits_for_ground;
+        self.ground = c.ground;
         self.levelling.up = c.up;
         self.up_H_done = c.up_H;
         let st = &mut self.state;
@@ -1622,7 +1977,9 @@ impl Controller {
         st.cycle_time = self.cycle_time;
         for i in 0..n {
             st.stance[i] = matches!(c.legs[i], LegMode::Stance { .. });
+            st.searching[i] = matches!(c.legs[i], LegMode::Swing { lift, share, .. } if c.phase >= lift + share);
         }
+        st.ground_height = c.ground.value;
         st.contacts = c.contacts;
         st.support = c.polygon.hull;
         st.n_support = c.polygon.len;
@@ -1637,6 +1994,13 @@ impl Follower {
     fn partial_rate(self, previous: Follower, rate_max: f64, dt: f64) -> Follower {
         Follower { value: self.value, rate: ((self.value - previous.value) / dt).clamp(-rate_max, rate_max) }
     }
+}
+
+/// The height of a foothold at `p` (W) for a foot whose last contact was `from`: `from`'s
+/// height carried along the gradient `grade`.
+#[inline]
+fn foothold_height(from: &Vec3, grade: &[f64; 2], p: &Vec3) -> f64 {
+    from.z + grade[0] * (p.x - from.x) + grade[1] * (p.y - from.y)
 }
 
 /// Why a candidate step is infeasible: its clamp flag and the core error behind it.
