@@ -352,8 +352,9 @@ def test_a_kinematics_only_server_and_a_lost_connection_said_then_taken_up_again
         proc, _ = _kinematics_server(port, tmp_path)
         t.wait("window.hexapose.connected && window.hexapose.solved && "
                "Math.abs(window.hexapose.solved.shown.p[2] - 0.28) < 1e-9", 30.0)
-        # the browser's own line for each refused retry, and nothing else
-        assert t.errors and all(re.match(r"WebSocket connection to 'ws://127\.0\.0\.1:\d+/ws' failed: .*"
+        # the browser's own line for each refused retry (none when the server was back before
+        # the page's first retry), and nothing else
+        assert all(re.match(r"WebSocket connection to 'ws://127\.0\.0\.1:\d+/ws' failed: .*"
                                          r"ERR_CONNECTION_REFUSED", e) for e in t.errors), t.errors
     finally:
         t.close()
