@@ -31,7 +31,7 @@ from .metrics import AXES, UNLOADED_N
 from .recording import Recording, save_npz
 from .robot import Robot
 
-__all__ = ["write_run_folder", "export_recordings", "timeseries_columns", "write_timeseries", "write_json", "jsonable", "report_md", "Figure",
+__all__ = ["simulation_notes", "write_run_folder", "export_recordings", "timeseries_columns", "write_timeseries", "write_json", "jsonable", "report_md", "Figure",
            "run_warnings", "warnings_block", "table", "attitude_section", "position_section",
            "feet_section", "figures_section", "summary_table", "Column", "fmt", "pct",
            "SATURATION_WARNING_SHARE", "SLIP_WARNING_M", "EXPORT_FILES"]
@@ -308,6 +308,19 @@ def feet_section(blocks: dict[str, dict[str, Any]], legs: Sequence[str]) -> list
                         for c, b in blocks.items() if b.get("contacts")])
     lines.append("")
     return lines
+
+
+def simulation_notes(blocks: dict[str, dict[str, Any]], warnings: Any, wall_s: float,
+                     files: str) -> list[str]:
+    """The notes a simulated run's report.md ends with: each run's settling, MuJoCo's warnings,
+    the wall time, and `files` (what the folder's files are, after metrics.json, ending in
+    what repeats the run) with the exports every folder has."""
+    return ["Settling: " + "; ".join(f"`{c}` still after {fmt(b['settle']['still_after_s'], 3)} s"
+                                    for c, b in blocks.items()),
+            f"MuJoCo warnings: {warnings if warnings else 'none'}.",
+            f"Wall time of this run: {wall_s:.1f} s (not in metrics.json, which depends on the inputs only).",
+            f"Files: `metrics.json` (every number), `log.npz` (every sampled array), `log.mcap` (the same "
+            f"for Foxglove: poses, joints, attitudes, contacts, the URDF attached), {files}"]
 
 
 def report_md(title: str, intro: str, settings: Sequence[tuple[str, str]] | None,

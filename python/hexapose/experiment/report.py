@@ -11,7 +11,7 @@ from typing import Any
 from ..metrics import AXES, FINAL_WINDOW_S
 from ..recording import Recording
 from ..report import (SATURATION_WARNING_SHARE, SLIP_WARNING_M, Column, Figure, attitude_section, feet_section,
-                      figures_section, fmt, pct, position_section, report_md, run_warnings, summary_table as
+                      figures_section, fmt, pct, position_section, report_md, simulation_notes, run_warnings, summary_table as
                       _summary_table, timeseries_columns, write_json, write_run_folder as _write_folder,
                       write_timeseries)
 from ..robot import Robot
@@ -137,14 +137,10 @@ def _report(metrics: dict[str, Any], robot: Robot, wall_s: float, out: pathlib.P
          feet_section(corr, list(robot.leg_names))],
         warnings=metrics.get("warnings", ()),
         figures=_figures(metrics, out),
-        notes=["Settling: " + "; ".join(f"`{c}` still after {fmt(b['settle']['still_after_s'], 3)} s"
-                                        for c, b in corr.items()),
-               f"MuJoCo warnings: {warnings if warnings else 'none'}.",
-               f"Wall time of this run: {wall_s:.1f} s (not in metrics.json, which depends on the inputs only).",
-               "Files: `metrics.json` (every number), `timeseries.csv` (plan and measured attitude and "
-               "position, joint commands), `log.npz` (every sampled array), `robot.toml` and "
-               "`scenario.toml` (the inputs, to repeat the run).",
-               "Repeat: `hexapose experiment --robot robot.toml --scenario scenario.toml`"])
+        notes=simulation_notes(corr, warnings, wall_s,
+                               "`timeseries.csv` (plan and measured attitude and position, joint commands), "
+                               "`robot.toml` and `scenario.toml` (the inputs, to repeat the run).")
+        + ["Repeat: `hexapose experiment --robot robot.toml --scenario scenario.toml`"])
 
 
 def write_run_folder(out: pathlib.Path, robot: Robot, scenario: Scenario,

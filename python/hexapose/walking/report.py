@@ -10,7 +10,7 @@ from typing import Any
 
 from ..recording import Recording
 from ..report import (Column, Figure, attitude_section, feet_section, figures_section, fmt, position_section,
-                      report_md, summary_table as _summary_table, write_run_folder as _write_folder,
+                      report_md, simulation_notes, summary_table as _summary_table, write_run_folder as _write_folder,
                       write_timeseries)
 from ..report import timeseries_columns as _timeseries_columns
 from ..robot import Robot
@@ -125,14 +125,10 @@ def _report(metrics: dict[str, Any], wall_s: float, out: pathlib.Path) -> str:
          position_section(position, "Body position against the plan over the walk (mm)"),
          feet_section(corr, rb["legs"]), _stance_slip_section(corr)],
         warnings=metrics.get("warnings", ()), figures=figures,
-        notes=["Settling: " + "; ".join(f"`{c}` still after {fmt(b['settle']['still_after_s'], 3)} s"
-                                        for c, b in corr.items()),
-               f"MuJoCo warnings: {warnings if warnings else 'none'}.",
-               f"Wall time of this run: {wall_s:.1f} s (not in metrics.json, which depends on the inputs only).",
-               "Files: `metrics.json` (every number), `timeseries.csv` (plan and measured attitude and position, "
-               "planned stance, joint commands), `log.npz` (every sampled array), `plan.json` (the plan's "
-               "parameters, phase table, footholds and the arguments it was planned with), `robot.toml` (the "
-               "robot file)."])
+        notes=simulation_notes(corr, warnings, wall_s,
+                               "`timeseries.csv` (plan and measured attitude and position, planned stance, "
+                               "joint commands), `plan.json` (the plan's parameters, phase table, footholds and "
+                               "the arguments it was planned with), `robot.toml` (the robot file)."))
 
 
 def write_run_folder(out: pathlib.Path, robot: Robot, plan: WalkPlan, plan_kwargs: dict[str, Any] | None,
