@@ -41,23 +41,37 @@ def test_a_held_axis_falls_to_zero_when_the_page_stops_sending_it(robot):
         source.set_velocity((float("nan"), 0.0, 0.0))
 
 
+class _SendsKept(SimBody):
+    """The simulated robot, keeping every target sent to it by tick."""
+
+    def __init__(self, robot) -> None:
+        super().__init__(robot)
+        self.sent: dict[int, np.ndarray] = {}
+
+    def send(self, q, k):
+        self.sent[k] = np.array(q, dtype=np.float64)
+        super().send(q, k)
+
+
 def test_the_drive_loop_runs_a_page_source_records_and_stops_when_asked(robot, tmp_path):
     controller = hexapose.Controller(robot, rate=200.0)
     frames: list[dict] = []
     source = PageSource(controller, frames.append, publish_hz=50.0)
     source.set_posture(Posture(0.0, 0.0, 0.28, (0.0, 0.0, 0.0)))
-    source.recorder.start(tmp_path / "rec")
-    body = SimBody(robot)
+    body = _SendsKept(robot)
 
-    def stop_later() -> None:
-        while not frames or frames[-1]["t"] < 1.0:
+    def record_then_stop() -> None:
+        while not frames or frames[-1]["t"] < 0.5:
+            time.sleep(0.01)
+        source.recorder.start(tmp_path / "rec")  # mid-run, as the button: ticks from k > 0
+        while frames[-1]["t"] < 1.0:
             time.sleep(0.01)
         source.set_velocity((1.0, 0.0, 0.0))
         while frames[-1]["t"] < 2.0:
             time.sleep(0.01)
         source.quit_reason = "enough"
 
-    threading.Thread(target=stop_later, daemon=True).start()
+    threading.Thread(target=record_then_stop, daemon=True).start()
     result = drive(controller, body, source, DriveSettings(log_ticks=False, watchdog_s=5.0), tmp_path / "loop")
     assert result.code == "quit" and result.reason == "enough"
     assert result.summary["source"] == "live"
@@ -69,17 +83,36 @@ def test_the_drive_loop_runs_a_page_source_records_and_stops_when_asked(robot, t
     assert np.all(np.diff(ts) >= 0.02 - 1e-9) and np.median(np.diff(ts)) < 0.03
     json.dumps(frames[-1])
     assert frames[-1]["velocity"][0] > 0.0 and frames[-1]["loads"] is not None
-    rec, side = source.recorder.stop()
-    assert len(rec.times) == result.summary["ticks"]  # every tick recorded
-    out = write_folder(rec, side, controller, tmp_path / "rec")
+    ticks = source.recorder.stop()
+    assert ticks.drive.correction == "rolling" and ticks.body == "sim"
+    run = write_folder(ticks, tmp_path / "rec")
+    out = tmp_path / "rec"
+    # the drive's own folder: its report path, MCAP and figures, beside the CSVs
+    for name in ("report.md", "metrics.json", "log.npz", "log.mcap", "attitude.png", "joints.png", "feet.png",
+                 "joints.csv", "state.csv", "attitude.csv", "robot.toml", "run.json"):
+        assert (out / name).is_file(), name
+    assert "report_error" not in run and run["kind"] == "serve recording" and run["body"] == "sim"
+    assert sorted(run["files"]) == sorted(f.name for f in out.iterdir())
+    assert "Drive: the sim robot" in (out / "report.md").read_text()
+    metrics = json.loads((out / "metrics.json").read_text())
+    assert metrics["drive"]["ticks_recorded"] == ticks.ticks == run["ticks"]
+    assert metrics["corrections"]["rolling"]["contacts"]  # the simulated feet's contacts measured
+    # log.npz is what was sent: every tick from the first recorded to the quit, none missed
+    log = np.load(out / "log.npz")
+    k = np.rint(log["rolling.times"] * controller.rate).astype(int)
+    assert k[0] == run["first_tick"] > 50 and np.all(np.diff(k) == 1)
+    assert k[-1] == result.summary["ticks"] - 1  # recorded to the last tick sent
+    sent = np.stack([body.sent[i] for i in k]).reshape(len(k), robot.n_legs, 3)
+    np.testing.assert_array_equal(log["rolling.q_cmd"], sent)
+    assert log["rolling.p_WB"][-1, 0] - log["rolling.p_WB"][0, 0] > 0.02  # it walked while recorded
     joints = np.loadtxt(out / "joints.csv", delimiter=",", skiprows=1)
-    assert joints.shape == (len(rec.times), 2 + 3 * robot.n_legs)
-    np.testing.assert_array_equal(joints[:, 2:], rec.q_cmd.reshape(len(rec.times), -1))
-    feet = np.genfromtxt(out / "feet.csv", delimiter=",", names=True)
-    assert feet["1load_N"].mean() > 1.0  # genfromtxt drops the dot of "1.load_N"
+    np.testing.assert_array_equal(joints[:, 0], k)
+    np.testing.assert_array_equal(joints[:, 2:], sent.reshape(len(k), -1))
+    state = np.genfromtxt(out / "state.csv", delimiter=",", names=True, dtype=None, encoding="utf-8")
+    np.testing.assert_array_equal(state["x_m"], log["rolling.plan_positions"][:, 0])
+    assert state["forward_m_s"][-1] > 0.0
     att = np.genfromtxt(out / "attitude.csv", delimiter=",", names=True)
-    assert np.all(np.isfinite(att["roll_deg"]))
-    assert json.loads((out / "run.json").read_text())["ticks"] == len(rec.times)
+    np.testing.assert_allclose(att["roll_deg"], np.degrees(log["rolling.euler"][:, 1]), rtol=0, atol=1e-12)
 
 
 def test_kinematics_mode_is_robot_solve_and_says_an_unreachable_pose(robot):
@@ -233,11 +266,63 @@ def test_a_recording_stops_itself_at_its_limit_and_says_so(robot):
     controller = hexapose.Controller(robot, rate=200.0)
     rec = SessionRecorder(controller, max_ticks=5)
     rec.start(pathlib.Path("unused"))
+    command = hexapose.Command(velocity=(0.05, 0.0, 0.0))
+    sent = []
     for k in range(8):
-        q = controller.step(hexapose.Command(velocity=(0.05, 0.0, 0.0)))
-        rec.add(k, k / 200.0, q, controller.state, None, object(), None)
+        sent.append(controller.step(command))
+        rec.add(k, sent[-1], command, None, controller.state, object())
     assert not rec.active and "limit of 5 ticks (0.025 s)" in rec.stopped_reason
-    recording, side = rec.stop()
-    assert len(recording.times) == 5 and list(side["k"]) == [0, 1, 2, 3, 4]
+    ticks = rec.stop()
+    recording = ticks.drive.recording()
+    assert ticks.ticks == 5 and list(ticks.drive.k.array()) == [0, 1, 2, 3, 4]
+    np.testing.assert_array_equal(recording.q_cmd, np.stack(sent[:5]).reshape(5, -1, 3))
     assert recording.normal_force is None and recording.p_WB is None  # no simulation: None, not zeros
     assert np.all(np.isnan(recording.euler))  # no attitude measured
+    rec.start(pathlib.Path("unused"))
+    rec.add(8, sent[-1], command, None, controller.state, object())
+    assert rec.stop() is None  # one tick is not a recording
+
+
+def test_a_correction_change_ends_the_recording_for_the_controller_it_recorded(robot, tmp_path):
+    server = Server(robot, ServeSettings(port=0, publish_hz=20.0, watchdog_s=5.0), tmp_path,
+                    lambda: SimBody(robot))
+    stop = threading.Event()
+    said: list[str] = []
+    server.say = said.append
+
+    def wait_for(what, timeout=60.0):
+        end = time.monotonic() + timeout
+        while not what():
+            assert time.monotonic() < end, said
+            time.sleep(0.02)
+
+    def page() -> None:
+        try:
+            wait_for(lambda: server.source is not None)
+            time.sleep(0.5)
+            server._handle(None, {"type": "record", "on": True})
+            time.sleep(0.5)
+            server._handle(None, {"type": "configure", "correction": "none"})
+            wait_for(lambda: server.loop_runs == 2 and server.controller.correction == "none")
+            wait_for(lambda: any("run folder" in m for m in said))
+            server._handle(None, {"type": "record", "on": True})  # the new loop's recorder, for "none"
+            time.sleep(0.5)
+            server._handle(None, {"type": "record", "on": False})
+            wait_for(lambda: sum("run folder" in m for m in said) == 2)
+        finally:
+            stop.set()
+
+    threading.Thread(target=page, daemon=True).start()
+    server.serve_forever(stop)
+    folders = [tmp_path / "recording-1", tmp_path / "recording-2"]
+    for folder, correction in zip(folders, ("rolling", "none")):
+        run = json.loads((folder / "run.json").read_text())
+        assert run["correction"] == correction and "report_error" not in run, run
+        log = np.load(folder / "log.npz")
+        assert f"{correction}.q_cmd" in log and len(log[f"{correction}.times"]) == run["ticks"] > 20
+        assert (folder / "report.md").is_file() and (folder / "log.mcap").is_file()
+    # the first ended with its loop: recorded to that loop's last tick, and says why
+    assert "controller restarts" in json.loads((folders[0] / "run.json").read_text())["reason"]
+    assert json.loads((folders[1] / "run.json").read_text())["reason"] == "stopped from the page"
+    first = np.load(folders[0] / "log.npz")["rolling.times"] * 200.0
+    assert round(first[-1]) == json.loads((tmp_path / "loop-1" / "run.json").read_text())["ticks"] - 1

@@ -268,15 +268,26 @@ def test_closing_a_tab_mid_stream_leaves_the_server_serving_and_the_robot_stops(
 def test_the_record_button_writes_a_run_folder(tab, server):
     tab.page.click("#record")
     tab.wait("window.hexapose.frame.recording === true")
-    _hold_key(tab, "w", 1.0)
+    seen = []  # frames the page drew while recording: their ticks' targets, as the page had them
+    tab.page.keyboard.down("w")
+    end = time.monotonic() + 1.0
+    while time.monotonic() < end:
+        f = tab.frame()
+        if f["recording"]:
+            seen.append((f["k"], f["joints"]))
+        time.sleep(0.1)
+    tab.page.keyboard.up("w")
     tab.page.click("#record")
     tab.wait("window.hexapose.messages.some(m => m.text.includes('run folder'))")
     text = [m["text"] for m in tab.js("window.hexapose.messages") if "run folder" in m["text"]][-1]
     folder = pathlib.Path(text.rsplit("run folder ", 1)[1])
     assert folder.parent == server["out"]
-    for name in ("joints.csv", "state.csv", "attitude.csv", "feet.csv", "log.npz", "robot.toml", "run.json"):
+    # the drive's folder (its report path: report.md, metrics.json, log.npz, log.mcap, figures)
+    for name in ("report.md", "metrics.json", "log.npz", "log.mcap", "attitude.png", "joints.png", "feet.png",
+                 "joints.csv", "state.csv", "attitude.csv", "robot.toml", "run.json"):
         assert (folder / name).is_file(), name
     run = json.loads((folder / "run.json").read_text())
+    assert run["kind"] == "serve recording" and "report_error" not in run
     ticks = run["ticks"]
     assert 150 < ticks < 2000  # about 1 s and a little at 200 Hz
     joints = np.loadtxt(folder / "joints.csv", delimiter=",", skiprows=1)
@@ -284,10 +295,18 @@ def test_the_record_button_writes_a_run_folder(tab, server):
     assert np.all(np.diff(joints[:, 0]) == 1)  # every tick, none missed
     state = np.genfromtxt(folder / "state.csv", delimiter=",", names=True, dtype=None, encoding="utf-8")
     assert state["x_m"][-1] > state["x_m"][0]  # it walked while recording
-    log = np.load(folder / "log.npz")  # the Recording's arrays, the same ticks
-    np.testing.assert_array_equal(log["rolling.times"], joints[:, 1] - joints[0, 1])
+    log = np.load(folder / "log.npz")  # the Recording's arrays: the ticks sent, at k / rate
+    np.testing.assert_array_equal(np.rint(log["rolling.times"] * 200.0), joints[:, 0])
+    np.testing.assert_array_equal(log["rolling.q_cmd"].reshape(ticks, -1), joints[:, 2:])
     np.testing.assert_array_equal(log["rolling.plan_positions"][:, 0], state["x_m"])
-    assert log["rolling.normal_force"].shape == (ticks, 6)
+    rows = {int(k): i for i, k in enumerate(joints[:, 0])}
+    seen = [(k, q) for k, q in seen if k in rows]
+    assert len(seen) >= 5
+    for k, q in seen:  # what the page was shown is what the recording holds for that tick
+        np.testing.assert_array_equal(log["rolling.q_cmd"][rows[k]].reshape(-1), q)
+    assert log["rolling.p_WB"][-1, 0] - log["rolling.p_WB"][0, 0] > 0.01  # the simulated body walked
+    assert log["rolling.normal_force"].shape[1] == 6 and log["rolling.normal_force"].mean() > 1.0
+    assert "Drive: the sim robot" in (folder / "report.md").read_text()
 
 
 def test_the_joystick_and_a_gamepad_drive_the_robot(browser, server):

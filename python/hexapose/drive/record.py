@@ -177,11 +177,13 @@ class DriveRecorder:
         return Recording(kind="drive", correction=self.correction, times=times, n_motion=K,
                          **{name: x.array() for name, x in self.series.items()}, **truth)
 
-    def finish(self, out: pathlib.Path, summary: dict[str, Any], q_meas: np.ndarray | None = None) -> dict[str, Any]:
+    def finish(self, out: pathlib.Path, summary: dict[str, Any], q_meas: np.ndarray | None = None,
+               files_note: str | None = None) -> dict[str, Any]:
         """Write the folder's report.md, metrics.json, log.npz and figures into `out` from
         what was recorded and the loop's `summary` (run.json's); returns metrics.json's
         content (with `figures` and `warnings`). Whatever fails to draw is named in the
-        report, which stands without it."""
+        report, which stands without it. `files_note`: the report's line on the folder's
+        other files (None: a drive's, its CSV logs written tick by tick)."""
         rec = self.recording(q_meas)
         metrics = self.metrics(rec, summary)
         recordings = {self.correction: rec} if rec is not None else {}
@@ -196,7 +198,7 @@ class DriveRecorder:
             except Exception as exc:  # noqa: BLE001 - the report stands without them
                 metrics["figures"] = {"error": f"{type(exc).__name__}: {exc}"}
         metrics["warnings"] = run_warnings(metrics, self.robot) if rec is not None else []
-        write_run_folder(out, recordings, metrics, self._report(metrics, summary, out), robot=self.robot)
+        write_run_folder(out, recordings, metrics, self._report(metrics, summary, out, files_note), robot=self.robot)
         return metrics
 
     def metrics(self, rec: Recording | None, summary: dict[str, Any]) -> dict[str, Any]:
@@ -248,17 +250,20 @@ class DriveRecorder:
         out["corrections"][rec.correction] = block
         return out
 
-    def _report(self, metrics: dict[str, Any], s: dict[str, Any], out: pathlib.Path) -> str:
+    def _report(self, metrics: dict[str, Any], s: dict[str, Any], out: pathlib.Path,
+                files_note: str | None = None) -> str:
         d = metrics["drive"]
         j = s.get("jitter", {})
         sections: list[list[str]] = [[
             f"**Ended: {s.get('reason')}** (code `{s.get('code')}`; on stop: {s.get('on_stop')}).", "",
             *table(["", ""], [["ticks sent", f"{s.get('ticks')} at {self.rate:g} Hz ({d['clock']} clock), "
                                              f"correction `{self.correction}`, levelling {'on' if self.level else 'off'}"],
-                              ["step rate achieved", f"{fmt(s.get('step_rate_Hz'), 1)} Hz, {s.get('late_ticks')} "
-                                                     "late ticks (> half a period)"],
-                              ["send-time error (ms)", f"median {fmt(j.get('median_ms'), 3)}, p99 "
-                                                       f"{fmt(j.get('p99_ms'), 3)}, max {fmt(j.get('max_ms'), 3)}"],
+                              ["step rate achieved", f"{fmt(s.get('step_rate_Hz'), 1)} Hz"
+                               + (f", {s['late_ticks']} late ticks (> half a period)"
+                                  if s.get("late_ticks") is not None else "")],
+                              *([["send-time error (ms)", f"median {fmt(j.get('median_ms'), 3)}, p99 "
+                                                          f"{fmt(j.get('p99_ms'), 3)}, max {fmt(j.get('max_ms'), 3)}"]]
+                                if "jitter" in s else []),
                               ["clamps", ", ".join(f"{n} {c}" for n, c in s.get("clamps", {}).items()) or "none"]]),
             ""]]
         corr = metrics["corrections"]
@@ -291,10 +296,11 @@ class DriveRecorder:
         ], out)
         notes = ([f"The recording keeps the first {self.ticks} ticks; {self.ticks_not_recorded} later ones "
                   "are in the CSV logs only (`limits.MAX_SAMPLES`)."] if self.ticks_not_recorded else [])
-        notes += [f"Files: `run.json` (why it ended, timing, clamps), `metrics.json` (every number here), `log.npz` "
-                 "(the recording's arrays), the CSV logs written tick by tick (`commands.csv`, `joints.csv`, "
-                 "`state.csv`, `attitude.csv`, `feet.csv` with the simulated body, `servo.csv`, `imu.csv` with "
-                 "the real one), `events.jsonl`, `robot.toml`."]
+        notes.append(files_note if files_note is not None else
+                     "Files: `run.json` (why it ended, timing, clamps), `metrics.json` (every number here), "
+                     "`log.npz` (the recording's arrays), the CSV logs written tick by tick (`commands.csv`, "
+                     "`joints.csv`, `state.csv`, `attitude.csv`, `feet.csv` with the simulated body, `servo.csv`, "
+                     "`imu.csv` with the real one), `events.jsonl`, `robot.toml`.")
         if "error" in fig:
             notes.insert(0, f"The figures failed: {fig['error']}.")
         return report_md(f"Drive: the {d['body']} robot `{self.robot.name}` ({d['source']})",

@@ -172,8 +172,10 @@ class Server:
                                      log_ticks=False)
             result: DriveResult = drive(self.controller, body, source, settings,
                                         self.out / f"loop-{self.loop_runs}")
-            if self.source.recorder.active:
-                self._finish_recording()
+            if self.source.recorder.out is not None:  # recording, or stopped at its cap, unwritten:
+                # written now, for the controller it recorded (the next loop has a new one)
+                self._finish_recording("the controller restarts (correction or levelling changed)"
+                                       if result.reason == _RESTART else f"the loop ended: {result.reason}")
             if result.code == "quit" and result.reason == _RESTART and self._pending_choice is not None:
                 choice, self._pending_choice = self._pending_choice, None
                 try:
@@ -458,26 +460,29 @@ class Server:
             return None
         raise HexaposeError(f"unknown message type {kind!r}")
 
-    def _finish_recording(self) -> None:
+    def _finish_recording(self, ended: str | None = None) -> None:
+        """Write the recording's folder (`recorder.write_folder`); `ended`: why, when not the
+        page's stop nor the recording's cap."""
         source = self.source
         if source is None:
             return
         rec = source.recorder
         with self._recording_lock:  # the web thread, a writer thread and the loop's end may race
-            out, reason = rec.out, rec.stopped_reason
+            out, reason = rec.out, rec.stopped_reason or ended
             rec.out = None
         if out is None:
             return
-        got = rec.stop()
-        if got is None:
-            self._say("error", "nothing was recorded (no tick between start and stop)")
+        ticks = rec.stop()
+        if ticks is None:
+            self._say("error", "nothing was recorded (fewer than two ticks between start and stop)")
             return
-        recording, side = got
         try:
-            write_folder(recording, side, self.controller, out)  # type: ignore[arg-type]
+            summary = write_folder(ticks, out, reason)
         except OSError as exc:
             self._say("error", f"the recording could not be written to {out}: {exc}")
             return
+        if "report_error" in summary:
+            self._say("error", f"the recording's report failed ({summary['report_error']}); its CSVs are in {out}")
         self._say("info", (f"{reason}; " if reason else "") +
-                  f"recorded {len(recording.times)} ticks ({recording.times[-1]:.1f} s): run folder {out}")
-        self._broadcast({"type": "recorded", "folder": str(out), "ticks": len(recording.times)})
+                  f"recorded {ticks.ticks} ticks ({summary['controller_time_s']:.1f} s): run folder {out}")
+        self._broadcast({"type": "recorded", "folder": str(out), "ticks": ticks.ticks})

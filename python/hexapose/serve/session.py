@@ -174,17 +174,12 @@ class PageSource:
 
     def tick(self, k: int, t: float, q: np.ndarray, state: Any, attitude: np.ndarray | None,
              body: Any) -> None:
-        recording = self.recorder.active
-        if not recording and t < self._next_publish:
-            return
-        loads = None
-        if hasattr(body, "feet"):
-            loads = body.feet()[0]
-        if recording:
-            self.recorder.add(k, t, q, state, attitude, body, loads)
+        if self.recorder.active:  # the command this tick's step was given (`command`, this thread's)
+            self.recorder.add(k, q, self._command, attitude, state, body)
         if t < self._next_publish:
             return
         self._next_publish = t + self.publish_period
+        loads = body.feet()[0] if hasattr(body, "feet") else None
         self.on_frame(self.frame(k, t, q, state, attitude, body, loads))
 
     def frame(self, k: int, t: float, q: np.ndarray, state: Any, attitude: np.ndarray | None,
