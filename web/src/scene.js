@@ -56,11 +56,13 @@ export class Scene {
     window.addEventListener('resize', () => this.resize());
   }
 
-  // software WebGL is bound by the pixels it fills: below 30 frames a second the view is drawn
-  // at fewer pixels (down to a third of a side) and scaled up by the browser; above 50, at more again
+  // software WebGL is bound by the pixels it fills: below 40 frames a second the view is drawn
+  // at fewer pixels (down to a third of a side) and scaled up by the browser; above 55, at more
+  // again. 40, not 30: a state frame waits for the frame being drawn, so the frame time is most
+  // of the command-to-motion latency the page shows (at 34 fps: 46 of 52 ms)
   adapt(fps) {
     const r = this.renderer.getPixelRatio();
-    const next = fps < 30 ? Math.max(0.35, r * 0.8) : fps > 50 ? Math.min(1, r * 1.15) : r;
+    const next = fps < 40 ? Math.max(0.35, r * 0.8) : fps > 55 ? Math.min(1, r * 1.15) : r;
     if (Math.abs(next - r) > 1e-3) { this.renderer.setPixelRatio(next); this.resize(); }
     return next;
   }
