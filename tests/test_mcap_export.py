@@ -20,7 +20,7 @@ from hexapose.experiment import run
 from hexapose.experiment.report import REFERENCE_PREFIX, RUN_FILES, write_run_folder
 from hexapose.experiment.runner import default_scenario
 from hexapose.export.urdf import robot_to_urdf, urdf_joint_names
-from hexapose.mcap_export import (LINKS_RATE_HZ, MCAP_FILE, SCHEMAS, WORLD_FRAME, links_samples, write_mcap,
+from hexapose.mcap_export import (MCAP_RATE_HZ, MCAP_FILE, SCHEMAS, WORLD_FRAME, logged_samples, write_mcap,
                                    write_run_mcap)
 from hexapose.recording import Recording
 from hexapose.walking import simulate_walk
@@ -138,8 +138,8 @@ def test_every_schema_field_has_a_plain_type_a_foxglove_json_schema_reader_takes
         check(schema, name)
 
 
-def test_each_channel_has_one_message_per_sample_at_the_recordings_times(experiment_run, experiment_file):
-    """(the link transforms at most LINKS_RATE_HZ, the contacts at the contact instants)"""
+def test_each_channel_has_one_message_per_logged_sample_at_the_recordings_times(experiment_run, experiment_file):
+    """(every per-sample channel at most MCAP_RATE_HZ, the contacts at the contact instants)"""
     channels, _, _ = experiment_file
     recordings = {**experiment_run.logs, REFERENCE_PREFIX: experiment_run.reference}
     for topic, (_, _, messages) in channels.items():
@@ -148,10 +148,8 @@ def test_each_channel_has_one_message_per_sample_at_the_recordings_times(experim
             expected = rec.times[:1]
         elif "/contacts" in topic:
             expected = rec.times[rec.contact_index]
-        elif topic.endswith("/links"):
-            expected = rec.times[links_samples(rec.times)]
         else:
-            expected = rec.times
+            expected = rec.times[logged_samples(rec.times)]
         log_times = np.array([m[0] for m in messages])
         assert len(messages) == len(expected), topic
         assert np.all(np.diff(log_times) > 0), topic
@@ -167,12 +165,14 @@ def test_a_body_pose_message_round_trips_the_recordings_pose(experiment_run, exp
     channels, _, _ = experiment_file
     rec = experiment_run.logs["rolling"]
     poses, transforms = channels["/rolling/body/pose"][2], channels["/rolling/body/transform"][2]
-    for k in (0, rec.n_motion // 2, len(rec.times) - 1):
-        pose = poses[k][2]
+    thin = logged_samples(rec.times)
+    for j in (0, len(thin) // 2, len(thin) - 1):
+        k = thin[j]
+        pose = poses[j][2]
         assert pose["frame_id"] == WORLD_FRAME
         np.testing.assert_allclose(vec(pose["pose"]["position"]), rec.p_WB[k], rtol=0, atol=1e-12)
         np.testing.assert_allclose(quat_matrix(pose["pose"]["orientation"]), rec.R_WB[k], rtol=0, atol=1e-12)
-        tf = transforms[k][2]
+        tf = transforms[j][2]
         assert (tf["parent_frame_id"], tf["child_frame_id"]) == (WORLD_FRAME, "rolling/base_link")
         np.testing.assert_allclose(vec(tf["translation"]), rec.p_WB[k], rtol=0, atol=1e-12)
         np.testing.assert_allclose(quat_matrix(tf["rotation"]), rec.R_WB[k], rtol=0, atol=1e-12)
@@ -185,11 +185,11 @@ def test_the_link_frames_put_each_foot_where_the_cores_forward_kinematics_does(e
     channels, _, _ = experiment_file
     rec = experiment_run.logs["rolling"]
     fixed = channels["/rolling/links/fixed"][2][0][2]["transforms"]
-    thin = links_samples(rec.times)
+    thin = logged_samples(rec.times)
     for j in (0, len(thin) // 2, len(thin) - 1):
         k = thin[j]
         edges = {t["child_frame_id"]: t for t in channels["/rolling/links"][2][j][2]["transforms"] + fixed}
-        edges["rolling/base_link"] = channels["/rolling/body/transform"][2][k][2]
+        edges["rolling/base_link"] = channels["/rolling/body/transform"][2][j][2]
 
         def in_world(frame):
             p, R = np.zeros(3), np.eye(3)
@@ -212,29 +212,31 @@ def test_the_link_frames_put_each_foot_where_the_cores_forward_kinematics_does(e
 
 def test_the_link_transforms_are_thinned_to_their_rate_and_keep_the_first_and_last_sample():
     kilohertz = np.arange(1001) * 1e-3
-    np.testing.assert_array_equal(links_samples(kilohertz), np.arange(0, 1001, 10))
-    np.testing.assert_array_equal(links_samples(kilohertz[:996]), np.r_[np.arange(0, 996, 10), 995])
-    slow = np.arange(20) / (0.5 * LINKS_RATE_HZ)
-    np.testing.assert_array_equal(links_samples(slow), np.arange(20))
+    np.testing.assert_array_equal(logged_samples(kilohertz), np.arange(0, 1001, 10))
+    np.testing.assert_array_equal(logged_samples(kilohertz[:996]), np.r_[np.arange(0, 996, 10), 995])
+    slow = np.arange(20) / (0.5 * MCAP_RATE_HZ)
+    np.testing.assert_array_equal(logged_samples(slow), np.arange(20))
     uneven = np.array([0.0, 0.004, 0.011, 0.015, 0.016, 0.03])
-    np.testing.assert_array_equal(links_samples(uneven), [0, 2, 5])
-    assert links_samples(np.zeros(0)).size == 0
+    np.testing.assert_array_equal(logged_samples(uneven), [0, 2, 5])
+    assert logged_samples(np.zeros(0)).size == 0
 
 
 def test_joint_states_carry_the_recordings_angles_velocities_and_torques(experiment_run, experiment_file,
                                                                         robot):
     channels, _, _ = experiment_file
     rec = experiment_run.logs["none"]
-    k = rec.n_motion // 2
-    command = channels["/none/joints/command"][2][k][2]
-    measured = channels["/none/joints/measured"][2][k][2]
+    thin = logged_samples(rec.times)
+    j = int(np.searchsorted(thin, rec.n_motion // 2))
+    k = thin[j]  # a logged sample mid-motion
+    command = channels["/none/joints/command"][2][j][2]
+    measured = channels["/none/joints/measured"][2][j][2]
     assert command["name"] == measured["name"] == urdf_joint_names(robot.spec)
     np.testing.assert_array_equal(command["position"], rec.q_cmd[k].reshape(-1))
     np.testing.assert_array_equal(command["velocity"], rec.qd_cmd[k].reshape(-1))
     np.testing.assert_array_equal(measured["position"], rec.q_meas[k].reshape(-1))
     np.testing.assert_array_equal(measured["effort"], rec.torques[k].reshape(-1))
     assert command["effort"] == [] and measured["velocity"] == []
-    attitude = channels["/none/attitude/measured"][2][k][2]
+    attitude = channels["/none/attitude/measured"][2][j][2]
     np.testing.assert_array_equal([attitude["heading"], attitude["roll"], attitude["pitch"]], rec.euler[k])
 
 
@@ -332,8 +334,10 @@ def test_the_hardware_run_folder_holds_log_mcap_of_what_it_measured(robot, make_
     assert not any(t.startswith(("/rolling/body", "/rolling/contacts", "/rolling/attitude/true")) for t in channels)
     assert metadata["hexapose"]["kind"] == "hardware"
     assert "robot.urdf" in attachments
-    n = result.summary["attitude"]["instants"]
-    assert all(len(messages) == n for topic, (_, _, messages) in channels.items() if not topic.endswith(("links", "links/fixed")))
+    with np.load(tmp_path / "log.npz") as log:
+        n = len(logged_samples(log["rolling.times"]))  # the instants with a sensor sample, at most 100 Hz
+    assert n > 10
+    assert all(len(messages) == n for topic, (_, _, messages) in channels.items() if not topic.endswith("links/fixed"))
 
 
 def test_a_recording_json_cannot_carry_leaves_no_file_and_the_run_folder_hook_says_so(tmp_path, capsys):

@@ -15,8 +15,7 @@ arrays the recording has (a hardware run has no body truth, no contacts):
     /<name>/body/transform     foxglove.FrameTransform    world -> <name>/base_link (the same)
     /<name>/links              foxglove.FrameTransforms   every revolute URDF joint, parent -> child
                                                           link, at the measured joint angles (robot
-                                                          given; q_cmd when nothing was measured),
-                                                          at most LINKS_RATE_HZ
+                                                          given; q_cmd when nothing was measured)
     /<name>/links/fixed        foxglove.FrameTransforms   the fixed URDF joints (foot frames), once
     /<name>/plan/pose          foxglove.PoseInFrame       the planned COG and attitude
     /<name>/plan/stance        hexapose.Stance            the plan's legs on the ground (a walk)
@@ -27,6 +26,9 @@ arrays the recording has (a hardware run has no body truth, no contacts):
     /<name>/joints/measured    hexapose.JointState        q_meas (position), torques (effort)
     /<name>/contacts           hexapose.FootContacts      per foot: in contact, forces, point, slip
     /<name>/contacts/points    foxglove.SceneUpdate       a sphere at each loaded foot's contact point
+
+Every channel but the contacts is logged at most `MCAP_RATE_HZ` (100 Hz: the samples
+`logged_samples` keeps); the contacts at their own instants.
 
 Attitudes are rad in the paper's convention (the Plot panel's `.@degrees` shows degrees). Times:
 a sample at t s of the recording (0 at the end of settling) is logged at round(t 1e9) ns, and
@@ -55,17 +57,18 @@ from .recording import Recording
 if TYPE_CHECKING:
     from .robot import Robot
 
-__all__ = ["write_mcap", "write_run_mcap", "MCAP_FILE", "WORLD_FRAME", "SCHEMAS", "LINKS_RATE_HZ",
-           "log_time_ns", "links_samples"]
+__all__ = ["write_mcap", "write_run_mcap", "MCAP_FILE", "WORLD_FRAME", "SCHEMAS", "MCAP_RATE_HZ",
+           "log_time_ns", "logged_samples"]
 
 MCAP_FILE = "log.mcap"
 """The file's name in a run folder."""
 WORLD_FRAME = "world"
 """Foxglove's frame of W (z up)."""
-LINKS_RATE_HZ = 100.0
-"""Hz: the link transforms are logged at most this often (every sample of a slower run). They
-are 18 transforms an instant, most of the file at 1 kHz, and a 3D view draws at most 60 frames a
-second; every other channel has every sample."""
+MCAP_RATE_HZ = 100.0
+"""Hz: every per-sample channel is logged at most this often (every sample of a slower run; the
+contacts at their own instants, 100 Hz in every run). log.mcap is for looking at a run (a 3D view
+draws at most 60 frames a second, a plot is read by eye); log.npz keeps every sample. At 1 kHz
+every sample made the default experiment's file 23 MB and took 4.9 s of its 18 s."""
 _CONTACT_SPHERE_M = 0.02
 """m, the contact spheres' diameter when no robot is given (else the foot's diameter)."""
 _CONTACT_COLOUR = {"r": 0.95, "g": 0.45, "b": 0.1, "a": 0.9}
@@ -279,8 +282,8 @@ def _joint_rotations(joint: _UrdfJoint, angles: np.ndarray) -> np.ndarray:
     return wxyz[:, [1, 2, 3, 0]]
 
 
-def links_samples(times: np.ndarray, rate: float = LINKS_RATE_HZ) -> np.ndarray:
-    """The sample numbers whose link transforms are logged: the first, then each one at least
+def logged_samples(times: np.ndarray, rate: float = MCAP_RATE_HZ) -> np.ndarray:
+    """The sample numbers the per-sample channels log: the first, then each one at least
     1 / `rate` s after the last one kept, and the last sample."""
     t = np.asarray(times, dtype=float)
     if t.size == 0:
@@ -392,6 +395,10 @@ def _channels(name: str, rec: Recording, robot: "Robot | None") -> list[_Channel
             raise HexaposeError(f"recording {name!r}: {field} has values that are not finite (NaN or "
                                 "infinite), which JSON cannot carry")
     frame = f"{name}/"
+    full, contact_ns = rec, ns  # the contacts keep their own instants
+    keep = logged_samples(rec.times)
+    ns, K = ns[keep], len(keep)
+    rec = _samples_of(rec, keep)
     stamps = _stamp_texts(ns)
     out: list[_Channel] = []
 
@@ -413,9 +420,8 @@ def _channels(name: str, rec: Recording, robot: "Robot | None") -> list[_Channel
             [template % (st, *pk, *qk) for st, pk, qk in zip(stamps, rec.p_WB.tolist(), quats.tolist())])
     q_links = rec.q_meas if rec.q_meas is not None else rec.q_cmd
     if robot is not None and q_links is not None and robot.n_legs == q_links.shape[1] and K:
-        thin = links_samples(rec.times)
-        out.append(_Channel(f"/{name}/links", "foxglove.FrameTransforms", ns[thin],
-                            _link_transform_texts(robot, q_links[thin], frame, [stamps[k] for k in thin])))
+        out.append(_Channel(f"/{name}/links", "foxglove.FrameTransforms", ns,
+                            _link_transform_texts(robot, q_links, frame, stamps)))
         # the fixed joints (foot centre and tip frames) once, at the first instant: Foxglove
         # keeps a transform until a newer one comes, and fetches the last one when seeking
         fixed = _link_transform_texts(robot, None, frame, stamps[:1])
@@ -449,8 +455,17 @@ def _channels(name: str, rec: Recording, robot: "Robot | None") -> list[_Channel
     if rec.q_meas is not None or rec.torques is not None:
         add("joints/measured", "hexapose.JointState",
             [template % parts for parts in zip(stamps, lists(rec.q_meas), lists(None), lists(rec.torques))])
-    out += _contact_channels(name, rec, robot, ns)
+    out += _contact_channels(name, full, robot, contact_ns)
     return out
+
+
+def _samples_of(rec: Recording, keep: np.ndarray) -> Recording:
+    """`rec` with its per-sample arrays (`_SAMPLED`, and times) at the samples `keep` only;
+    the contacts as they were (their `contact_index` counts the full samples)."""
+    import dataclasses
+
+    thinned = {field: getattr(rec, field)[keep] for field in _SAMPLED if getattr(rec, field) is not None}
+    return dataclasses.replace(rec, times=rec.times[keep], **thinned)
 
 
 def _contact_channels(name: str, rec: Recording, robot: "Robot | None", ns: np.ndarray) -> list[_Channel]:
