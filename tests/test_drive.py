@@ -18,6 +18,8 @@ from hexapose.drive import KeySource, Teleop
 from hexapose.drive.keyboard import TeleopSettings
 from hexapose.drive.script import load_script
 
+from cue_body import CueBody
+
 
 def _hexapose() -> list[str]:
     return [sys.executable, "-m", "hexapose"]
@@ -320,41 +322,6 @@ def test_a_silent_sensor_stops_the_drive_with_its_watchdog(tmp_path, virtual, ca
 # --- the loop's safety, with a body that misbehaves on cue ------------------------------------
 
 
-class _FakeBody:
-    """A body that records what it is sent and, at tick `at`, does `what`."""
-
-    name = "fake"
-
-    def __init__(self, at: int, what):
-        self.at, self.what = at, what
-        self.sent: list[int] = []
-        self.stopped_with: str | None = None
-
-    def start(self, q0, events, t0):
-        pass
-
-    def send(self, q, k):
-        self.sent.append(k)
-        if k == self.at:
-            self.what()
-
-    def advance(self, now):
-        pass
-
-    def attitude(self):
-        return None
-
-    def stop(self, code):
-        self.stopped_with = code
-        return "hold"
-
-    def close(self):
-        pass
-
-    def summary(self):
-        return {}
-
-
 def _drive_with(body, tmp_path, duration=2.0):
     from hexapose import Controller, Robot
     from hexapose.drive import DriveSettings, drive
@@ -367,21 +334,21 @@ def _drive_with(body, tmp_path, duration=2.0):
 
 
 def test_a_tick_later_than_the_watchdog_stops_the_drive_and_sends_nothing_more(tmp_path):
-    body = _FakeBody(at=40, what=lambda: time.sleep(0.3))  # the machine stalls for 0.3 s
+    body = CueBody(at=40, what=lambda: time.sleep(0.3))  # the machine stalls for 0.3 s
     result = _drive_with(body, tmp_path)
     assert result.code == "overrun" and "late" in result.reason and "--rate" in result.reason
     assert body.stopped_with == "overrun"
-    assert body.sent == list(range(41))  # tick 41 was the late one: refused before its send
+    assert body.ticks == list(range(41))  # tick 41 was the late one: refused before its send
     assert result.summary["ticks"] == 41
 
 
 def test_ctrl_c_stops_the_drive_at_the_next_tick_and_writes_the_folder(tmp_path):
     import signal
 
-    body = _FakeBody(at=30, what=lambda: os.kill(os.getpid(), signal.SIGINT))
+    body = CueBody(at=30, what=lambda: os.kill(os.getpid(), signal.SIGINT))
     result = _drive_with(body, tmp_path)
     assert result.code == "interrupted"
     assert body.stopped_with == "interrupted"
-    assert body.sent == list(range(31))  # the signal only set a flag: tick 30 finished whole
+    assert body.ticks == list(range(31))  # the signal only set a flag: tick 30 finished whole
     assert json.loads((tmp_path / "out" / "run.json").read_text())["code"] == "interrupted"
     assert len((tmp_path / "out" / "joints.csv").read_text().splitlines()) == 1 + 31

@@ -14,6 +14,8 @@ from hexapose import Robot
 from hexapose.drive import DriveResult, RunResult, TrajectorySource, run_loop
 from hexapose.drive.loop import Stop, StopSignals
 from hexapose.hardware import run as hw_run
+
+from cue_body import CueBody
 from hexapose.hardware.log import EventLog
 from hexapose.hardware.run import RunSettings, prepare
 from hexapose.scenario import parse_scenario_toml
@@ -25,44 +27,6 @@ SHORT = (pathlib.Path(__file__).parent / "data" / "short-scenario.toml").read_te
 def prepared():
     scenario = parse_scenario_toml(SHORT, "short.toml")
     return prepare(Robot.default(), scenario, RunSettings(servo="dynamixel2", servo_port="unused"))
-
-
-class _Recorder:
-    """A body that keeps every target, counts its ticks and, at sample `at`, does `what`."""
-
-    name = "recorder"
-
-    def __init__(self, at: int = -1, what=None):
-        self.at, self.what = at, what
-        self.started_at = None
-        self.sent: list[tuple[int, np.ndarray]] = []
-        self.advanced = 0
-        self.stopped_with = None
-
-    def start(self, q0, events, t0):
-        self.started_at = np.array(q0)
-
-    def send(self, q, k):
-        self.sent.append((k, np.array(q)))
-
-    def advance(self, now):
-        self.advanced += 1
-        if self.sent and self.sent[-1][0] == self.at and self.what is not None:
-            what, self.what = self.what, None
-            what()
-
-    def attitude(self):
-        return None
-
-    def stop(self, code):
-        self.stopped_with = code
-        return "hold"
-
-    def close(self):
-        pass
-
-    def summary(self):
-        return {}
 
 
 def _play(prepared, out, body):
@@ -85,12 +49,12 @@ def _rows(path):
 
 def test_a_plan_on_the_loop_sends_each_sample_once_in_order_and_nothing_while_settling_or_holding(
         prepared, tmp_path):
-    body = _Recorder()
+    body = CueBody()
     source, end, n_settle, n_hold = _play(prepared, tmp_path, body)
     N = len(prepared.trajectory)
     assert end.stop.code == "completed" and end.n_sent == N
     np.testing.assert_array_equal(body.started_at, prepared.q[0])  # the startup checks the first pose
-    assert [k for k, _ in body.sent] == list(range(N))
+    assert body.ticks == list(range(N))
     for j, q in body.sent:
         np.testing.assert_array_equal(q, prepared.q[j])
     # every tick checks the body, the settle and hold ones too
@@ -113,10 +77,10 @@ def test_a_fault_the_body_sees_stops_the_plan_after_that_command_with_the_log_co
     def fault():
         raise Stop("servo_error", "servo error: dynamixel id 5: overload")
 
-    body = _Recorder(at=7, what=fault)
+    body = CueBody(at=7, what=fault, when="advance")
     _, end, _, _ = _play(prepared, tmp_path, body)
     assert end.stop.code == "servo_error" and body.stopped_with == "servo_error"
-    assert end.n_sent == 8 and [k for k, _ in body.sent] == list(range(8))
+    assert end.n_sent == 8 and body.ticks == list(range(8))
     assert len(_rows(tmp_path / "commands.csv")) == 1 + 8
     last = json.loads((tmp_path / "events.jsonl").read_text().splitlines()[-1])
     assert last["event"] == "stop" and last["commands_sent"] == 8 and last["on_stop"] == "hold"
