@@ -23,7 +23,7 @@ use crate::foot::{rolling_start, rolling_step_from, Convergence, Correction, Foo
 use crate::gait::GaitPattern;
 use crate::leg::JointAngles;
 use crate::levelling::{attitude_error, level_frame, pi_step, up_from_correction, Levelling, LevellingState};
-use crate::math::{sin_cos, sqrt};
+use crate::math::{bisect_highest, sin_cos, sqrt};
 use crate::pose::Pose;
 use crate::rotation::{from_euler, EulerConvention, Mat3, Vec3};
 use crate::support::SupportPolygon;
@@ -526,16 +526,7 @@ fn reach_radius(robot: &Robot, height: f64, footholds: &[Vec3]) -> f64 {
     if !reaches(0.0) {
         return 0.0;
     }
-    let (mut lo, mut hi) = (0.0, 0.5);
-    for _ in 0..30 {
-        let mid = 0.5 * (lo + hi);
-        if reaches(mid) {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    lo
+    bisect_highest(0.0, 0.5, 30, reaches)
 }
 
 /// A value that follows a target with its rate and the rate's change limited: time-optimal

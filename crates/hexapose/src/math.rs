@@ -74,6 +74,21 @@ pub fn hypot(x: f64, y: f64) -> f64 {
     }
 }
 
+/// The largest x in [lo, hi] that `passes` found by `iterations` halvings, given that `lo`
+/// passes and that passing is monotone (all below a threshold pass): the last passing midpoint,
+/// or `lo`. Within (hi - lo) / 2^iterations of the threshold, below it.
+pub fn bisect_highest(mut lo: f64, mut hi: f64, iterations: u32, mut passes: impl FnMut(f64) -> bool) -> f64 {
+    for _ in 0..iterations {
+        let mid = 0.5 * (lo + hi);
+        if passes(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    lo
+}
+
 /// Wraps an angle into (-pi, pi].
 #[inline]
 pub fn wrap_angle(a: f64) -> f64 {

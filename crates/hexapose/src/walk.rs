@@ -38,7 +38,7 @@ use crate::error::{Error, Result, StepError};
 use crate::foot::Correction;
 use crate::gait::GaitPattern;
 use crate::leg::JointAngles;
-use crate::math::atan2;
+use crate::math::{atan2, bisect_highest};
 use crate::pose::Pose;
 use crate::rotation::{rot_z, to_euler, EulerConvention, Vec3};
 use crate::support::support_margin;
@@ -403,19 +403,9 @@ fn refusal(controller: &Controller, config: &ControllerConfig, command: &Command
         // below (a slower stride passes nearer the coxa axis), so bisect above it
         let v = command.twist;
         let passes = |s: f64| config.speed_share(&Twist { forward: v.forward * s, sideways: v.sideways * s, turn: v.turn * s }) >= 1.0 - 1e-12;
-        let (mut lo, mut hi) = (config.speed_share(&v), 1.0);
-        if !passes(lo) {
-            lo = 0.0;
-        }
-        for _ in 0..30 {
-            let mid = 0.5 * (lo + hi);
-            if passes(mid) {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        return Error::SpeedLimit { share: lo };
+        let share = config.speed_share(&v);
+        let lo = if passes(share) { share } else { 0.0 };
+        return Error::SpeedLimit { share: bisect_highest(lo, 1.0, 30, passes) };
     }
     if clamps.contains(Clamps::MARGIN) {
         return Error::Unstable { time_s: t, margin_m: margin, required_m: config.limits.min_margin };
