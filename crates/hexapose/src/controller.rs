@@ -79,7 +79,9 @@ pub struct Command {
     pub gait: GaitPattern,
     /// m, how high a swinging foot's reference point rises; taken at each lift-off
     pub step_height: f64,
-    /// s, one gait cycle; takes effect with the gait, at the next cycle start
+    /// s, one gait cycle; takes effect with the gait, at the next cycle start (within one
+    /// cycle of the old one); brought into [the shortest whose swing lasts two control
+    /// periods, `Limits::max_cycle_time`] (`Clamps::GAIT`)
     pub cycle_time: f64,
 }
 
@@ -184,6 +186,80 @@ pub struct Limits {
     /// speed (to `max_search_depth`) until it is loaded, and with a `touchdown_lag` one that
     /// landed rises back at it to where its contact began (0: neither)
     pub press_speed: f64,
+    /// s: the longest gait cycle (`DEFAULT_MAX_CYCLE_TIME`); a longer commanded one is
+    /// brought to it (`Clamps::GAIT`)
+    pub max_cycle_time: f64,
+}
+
+/// s, `Limits::max_cycle_time` of `ControllerConfig::new`. A foot in the air lands only when
+/// its swing's share of the cycle is done, also after a stop command: the cycle bounds how long
+/// a stop leaves feet in the air (here 5 s on a tripod, 1.7 s on a wave). A cycle of 1e7 s
+/// would leave them there until the process is killed.
+pub const DEFAULT_MAX_CYCLE_TIME: f64 = 10.0;
+
+/// The largest entry of |R^T R - I| of a measured attitude that is taken as a rotation. A
+/// matrix built in f64 from a sensor's Euler angles is orthonormal to 1e-15, one from an f32
+/// quaternion to 1e-7, one from a 14-bit fixed-point quaternion (normalised or not) to 1e-4;
+/// what the slack admits moves an attitude by about this many rad (0.06 deg), below any
+/// attitude sensor's accuracy. A matrix scaled by 0.05 % or more, a mirror or garbage is not.
+pub const ATTITUDE_TOLERANCE: f64 = 1e-3;
+
+/// rad (20 deg): how far beyond the commanded tilt plus the levelling's bound (the slope it
+/// corrects) a measured attitude may be and still be taken as one the robot can be at while
+/// standing on its feet: the sensor's error under the body's accelerations, a slope steeper
+/// than the levelling corrects. Beyond it (upside down, on its side) the reading is held.
+pub const ATTITUDE_MARGIN: f64 = 0.35;
+
+/// Why a measured attitude was not acted on (`State::attitude_rejected`): the step ran as if
+/// none had come (levelling holds its correction and integrator).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum AttitudeRejection {
+    /// an entry is NaN or infinite
+    NotFinite,
+    /// not orthonormal: the largest entry of |R^T R - I| (above `ATTITUDE_TOLERANCE`)
+    NotRotation { deviation: f64 },
+    /// orthonormal but a reflection: det R (about -1)
+    Mirror { det: f64 },
+    /// a rotation whose body z axis is `tilt_rad` from up, beyond `bound_rad`: the commanded
+    /// tilt (in H) + the levelling's `max_correction` + `ATTITUDE_MARGIN`
+    Implausible { tilt_rad: f64, bound_rad: f64 },
+}
+
+impl AttitudeRejection {
+    /// every `name()`
+    pub const NAMES: [&'static str; 4] = ["not_finite", "not_rotation", "mirror", "implausible"];
+
+    pub fn name(&self) -> &'static str {
+        match self {
+            AttitudeRejection::NotFinite => Self::NAMES[0],
+            AttitudeRejection::NotRotation { .. } => Self::NAMES[1],
+            AttitudeRejection::Mirror { .. } => Self::NAMES[2],
+            AttitudeRejection::Implausible { .. } => Self::NAMES[3],
+        }
+    }
+}
+
+/// `R_GB` as a measured attitude: Ok when it is a rotation (`ATTITUDE_TOLERANCE`) whose body z
+/// axis is within `bound_rad` of up (G's z).
+pub fn check_attitude(R_GB: &Mat3, bound_rad: f64) -> core::result::Result<(), AttitudeRejection> {
+    if !R_GB.iter().all(|x| x.is_finite()) {
+        return Err(AttitudeRejection::NotFinite);
+    }
+    let gram = R_GB.tr_mul(R_GB) - Mat3::identity();
+    let deviation = gram.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if !(deviation <= ATTITUDE_TOLERANCE) {
+        return Err(AttitudeRejection::NotRotation { deviation });
+    }
+    let det = R_GB.determinant();
+    if !(det > 0.0) {
+        return Err(AttitudeRejection::Mirror { det });
+    }
+    // the body's z axis in G is R_GB's third column: its angle from G's z
+    let tilt_rad = libm::acos(R_GB[(2, 2)].clamp(-1.0, 1.0));
+    if !(tilt_rad <= bound_rad) {
+        return Err(AttitudeRejection::Implausible { tilt_rad, bound_rad });
+    }
+    Ok(())
 }
 
 /// rad/s, the joints' speed limit of `ControllerConfig::new`: a typical hobby servo (0.16 s per
@@ -315,6 +391,7 @@ impl ControllerConfig {
             touchdown_lag: 0.0,
             // 0.1 mm a step at 200 Hz (0.08 m/s made the feet juggle the load on flat ground)
             press_speed: 0.02,
+            max_cycle_time: DEFAULT_MAX_CYCLE_TIME,
         };
         Ok(ControllerConfig {
             robot,
@@ -396,7 +473,7 @@ impl ControllerConfig {
             l.max_tilt, l.max_offset, l.max_sway, l.sway_buffer, l.max_step_height, l.max_joint_speed, l.min_margin,
             l.search_speed, l.max_search_depth, l.touchdown_lag, l.press_speed,
         ];
-        if !all.iter().all(|x| x.is_finite()) {
+        if !all.iter().all(|x| x.is_finite()) || !l.max_cycle_time.is_finite() {
             return Err(Error::NonFinite { what: "controller limits" });
         }
         // everything but the bounds of the posture, the sway, the buffer and the margin is a rate
@@ -424,6 +501,11 @@ impl ControllerConfig {
         }
         if self.cycle_time < self.min_cycle_time(&self.gait) - 1e-12 {
             return Err(Error::InvalidController { what: "a swing must last at least two control periods" });
+        }
+        if !(l.max_cycle_time > 0.0 && self.cycle_time <= l.max_cycle_time) {
+            return Err(Error::InvalidController {
+                what: "the cycle time must be at most max_cycle_time (10 s by default: longer leaves feet in the air that long after a stop)",
+            });
         }
         self.levelling.check()?;
         self.check_gait(&self.gait)
@@ -670,8 +752,15 @@ pub struct State {
     pub progress: [f64; 3],
     /// (n_legs, rad) the joint angles
     pub q: [JointAngles; MAX_LEGS],
-    /// the attitude measured, as given to this step (the levelling input; not used yet)
+    /// the attitude measured, as given to this step (the levelling input, when it passes
+    /// `check_attitude`)
     pub measured_attitude: Option<Mat3>,
+    /// why this step's measured attitude was not acted on (None: none came, or it passed):
+    /// not a rotation, a mirror, or beyond what the robot can be at on its feet; the step ran
+    /// as without one (levelling held its correction and integrator)
+    pub attitude_rejected: Option<AttitudeRejection>,
+    /// how many measured attitudes were not acted on since the start
+    pub attitudes_rejected: u64,
     /// the ground-plane estimate in the level frame G (z up against gravity, x the horizontal
     /// direction of W's x, origin W's): the least-squares plane through the stance contacts
     /// mapped into G by the estimated up; flat z = 0 with levelling off
@@ -945,6 +1034,8 @@ impl Controller {
             progress: [1.0; 3],
             q,
             measured_attitude: None,
+            attitude_rejected: None,
+            attitudes_rejected: 0,
             ground: GroundPlane::FLAT,
             levelling: LevellingState { enabled: config.levelling.enabled, ..LevellingState::START },
             sensing: false,
@@ -1034,6 +1125,8 @@ impl Controller {
             flags
         });
         self.sensing |= contacts.is_some();
+        let given_attitude = measured_attitude;
+        let measured_attitude = self.accepted_attitude(measured_attitude);
         let mut clamps = Clamps::default();
         let command = self.clamp_command(command, &mut clamps);
         let dt = self.dt;
@@ -1115,7 +1208,7 @@ impl Controller {
         self.steps += 1;
         self.state.time = self.steps as f64 * dt;
         self.state.clamps = clamps;
-        self.state.measured_attitude = measured_attitude.copied();
+        self.state.measured_attitude = given_attitude.copied();
         if self.config.levelling.enabled {
             // the integrator stands still next step on an axis the posture did not follow
             let followed = self.state.progress[2] == 1.0 && !self.state.clamps.contains(Clamps::HOLD);
@@ -1129,6 +1222,24 @@ impl Controller {
         self.state.gait_pending = self.pending.is_some();
         self.state.sensing = self.sensing;
         &self.state
+    }
+
+    /// The measured attitude if it passes `check_attitude` (the bound: the tilt in H the body
+    /// was last put at, plus the levelling's `max_correction` and `ATTITUDE_MARGIN`), else None
+    /// with the reason and the count in the state.
+    fn accepted_attitude<'a>(&mut self, measured_attitude: Option<&'a Mat3>) -> Option<&'a Mat3> {
+        self.state.attitude_rejected = None;
+        let R_GB = measured_attitude?;
+        let commanded_tilt = libm::acos(self.R_HB[(2, 2)].clamp(-1.0, 1.0));
+        let bound = commanded_tilt + self.config.levelling.max_correction + ATTITUDE_MARGIN;
+        match check_attitude(R_GB, bound) {
+            Ok(()) => Some(R_GB),
+            Err(why) => {
+                self.state.attitude_rejected = Some(why);
+                self.state.attitudes_rejected += 1;
+                None
+            }
+        }
     }
 
     /// The slope (dz/dx, dz/dy) of the least-squares plane through every foot's last contact
@@ -1268,7 +1379,13 @@ impl Controller {
             }
         }
         c.step_height = clamp(c.step_height, 0.0, l.max_step_height, Clamps::GAIT, clamps);
-        c.cycle_time = clamp(c.cycle_time, self.config.min_cycle_time(&c.gait), f64::MAX, Clamps::GAIT, clamps);
+        // the shortest cycle whose swing lasts two control periods (it wins over the longest,
+        // which a configuration that passed its check keeps above it)
+        let cycle = c.cycle_time.min(l.max_cycle_time).max(self.config.min_cycle_time(&c.gait));
+        if cycle != c.cycle_time {
+            clamps.insert(Clamps::GAIT);
+        }
+        c.cycle_time = cycle;
         if c.gait != self.gait || c.cycle_time != self.cycle_time {
             self.pending = Some((c.gait, c.cycle_time));
         } else {

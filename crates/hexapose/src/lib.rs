@@ -28,7 +28,10 @@ pub mod trajectory;
 pub mod walk;
 
 pub use body::{FootKinematics, Robot, RollingState, MAX_LEGS, MAX_ROLLING_STEP_M, MAX_ROLLING_STEP_RAD};
-pub use controller::{BodyPosture, Clamps, Command, Controller, ControllerConfig, Limits, State, Twist, DEFAULT_MAX_JOINT_SPEED};
+pub use controller::{
+    check_attitude, AttitudeRejection, BodyPosture, Clamps, Command, Controller, ControllerConfig, Limits, State, Twist, ATTITUDE_MARGIN,
+    ATTITUDE_TOLERANCE, DEFAULT_MAX_CYCLE_TIME, DEFAULT_MAX_JOINT_SPEED,
+};
 pub use error::{Error, Joint, Result, StepError};
 pub use gait::{GaitKind, GaitPattern};
 pub use foot::{Convergence, Correction, FootContact, FootShape, GroundPlane, LegPlacement};
