@@ -90,6 +90,28 @@ def _positive_float(text: str) -> float:
     return value
 
 
+def _in_range(lo: float, hi: float, unit: str, limit: str, open_low: bool = False) -> Any:
+    """An argument type: a finite number in [lo, hi] (with `open_low`, (lo, hi]); the message
+    names the range and its name in `hexapose.limits`, where its why is."""
+    low = f"({lo:g}" if open_low else f"{lo:g}"
+    shown = f"{low} .. {hi:g} {unit}" if not open_low else f"({lo:g}, {hi:g}] {unit}"
+
+    def parse(text: str) -> float:
+        value = _finite_float(text)
+        if not ((lo < value if open_low else lo <= value) and value <= hi):
+            raise argparse.ArgumentTypeError(f"{value:g} {unit} is outside {shown} ({limit}, "
+                                             f"hexapose.limits says why)")
+        return value
+    return parse
+
+
+def _ranges() -> Any:
+    """`hexapose.limits`, imported when the parser is built (it loads the core)."""
+    from . import limits
+
+    return limits
+
+
 def _integer(text: str) -> int:
     try:
         return int(text)
@@ -141,6 +163,18 @@ def _corrections(text: str) -> list[str]:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    lim = _ranges()
+    robot_watchdog = _in_range(*lim.WATCHDOG_MS_RANGE, "ms", "WATCHDOG_MS_RANGE")
+    loop_watchdog = _in_range(*lim.LOOP_WATCHDOG_MS_RANGE, "ms", "LOOP_WATCHDOG_MS_RANGE")
+    start_tolerance = _in_range(*lim.START_TOLERANCE_DEG_RANGE, "deg", "START_TOLERANCE_DEG_RANGE")
+    loop_rate = _in_range(*lim.RATE_RANGE_HZ, "Hz", "RATE_RANGE_HZ")
+    cycle_time = _in_range(0.0, lim.CYCLE_TIME_MAX_S, "s", "CYCLE_TIME_MAX_S", open_low=True)
+    step_height = _in_range(*lim.STEP_HEIGHT_RANGE_M, "m", "STEP_HEIGHT_RANGE_M")
+    speed_limit = _in_range(0.0, lim.SPEED_MAX_M_S, "m/s", "SPEED_MAX_M_S", open_low=True)
+    turn_limit = _in_range(0.0, lim.TURN_MAX_DEG_S, "deg/s", "TURN_MAX_DEG_S", open_low=True)
+    speed = _in_range(-lim.SPEED_MAX_M_S, lim.SPEED_MAX_M_S, "m/s", "SPEED_MAX_M_S")
+    turn = _in_range(-lim.TURN_MAX_DEG_S, lim.TURN_MAX_DEG_S, "deg/s", "TURN_MAX_DEG_S")
+    duration = _in_range(0.0, lim.DURATION_MAX_S, "s", "DURATION_MAX_S", open_low=True)
     """The `hexapose` argument parser."""
     parser = _Parser(
         prog=PROG,
@@ -249,16 +283,16 @@ def build_parser() -> argparse.ArgumentParser:
                          help="sensor baud rate (default %(default)s, the WT901's)")
     run_cmd.add_argument("--correction", choices=CORRECTIONS, default=DEFAULT_PLAN_CORRECTION,
                          help="foot correction (default %(default)s)")
-    run_cmd.add_argument("--rate", type=_positive_float, metavar="HZ",
+    run_cmd.add_argument("--rate", type=loop_rate, metavar="HZ",
                          help="control rate, Hz (default: the scenario's motion.control_rate, "
                               "or the fastest the servo link carries when that is too fast)")
-    run_cmd.add_argument("--watchdog-ms", type=_positive_float, metavar="MS", default=200.0,
+    run_cmd.add_argument("--watchdog-ms", type=robot_watchdog, metavar="MS", default=200.0,
                          help="stop when the servo link or the sensor is silent this long "
                               "(default %(default)g)")
     run_cmd.add_argument("--on-stop", choices=("hold", "torque-off"), default="hold",
                          help="on a fault or Ctrl-C: hold the last pose, or switch torque off "
                               "(dynamixel2, lx16a) (default %(default)s)")
-    run_cmd.add_argument("--start-tolerance-deg", type=_positive_float, metavar="DEG", default=5.0,
+    run_cmd.add_argument("--start-tolerance-deg", type=start_tolerance, metavar="DEG", default=5.0,
                          help="dynamixel2: refuse to start when a joint is further than this "
                               "from the plan's first pose (default %(default)g)")
     run_cmd.add_argument("--no-tare", dest="tare", action="store_false",
@@ -279,9 +313,9 @@ def build_parser() -> argparse.ArgumentParser:
     walk_length.add_argument("--distance", type=_positive_float, metavar="M", help="walk this far (m)")
     walk_length.add_argument("--duration", type=_positive_float, metavar="S",
                              help="walk for this long (s; default 4)")
-    walking.add_argument("--speed", type=_finite_float, metavar="M/S", default=0.05,
+    walking.add_argument("--speed", type=speed, metavar="M/S", default=0.05,
                          help="forward speed, m/s (default %(default)s)")
-    walking.add_argument("--turn", type=_finite_float, metavar="DEG/S", default=0.0,
+    walking.add_argument("--turn", type=turn, metavar="DEG/S", default=0.0,
                          help="turn rate, deg/s (default 0)")
     from .walking.cli import add_gait_settings
 
@@ -303,23 +337,23 @@ def build_parser() -> argparse.ArgumentParser:
                            help="a TOML file of [[command]] tables (t, velocity, height, "
                                 "attitude_deg, offset, gait, step_height, cycle_time); "
                                 "default: the keyboard")
-    drive_cmd.add_argument("--duration", type=_positive_float, metavar="S",
+    drive_cmd.add_argument("--duration", type=duration, metavar="S",
                            help="stop after this long (default: x or Ctrl-C; with --commands, "
                                 "1 s after the last command)")
     drive_cmd.add_argument("--correction", choices=CORRECTIONS, default="rolling",
                            help="foot correction (default %(default)s)")
     drive_cmd.add_argument("--gait", choices=GAITS, default="tripod",
                            help="gait at the start (default %(default)s)")
-    drive_cmd.add_argument("--rate", type=_positive_float, metavar="HZ", default=200.0,
+    drive_cmd.add_argument("--rate", type=loop_rate, metavar="HZ", default=200.0,
                            help="control rate, Hz (default %(default)g)")
-    drive_cmd.add_argument("--cycle-time", type=_positive_float, metavar="S", default=1.0,
+    drive_cmd.add_argument("--cycle-time", type=cycle_time, metavar="S", default=1.0,
                            help="gait cycle, s (default %(default)g)")
-    drive_cmd.add_argument("--step-height", type=_non_negative_float, metavar="M", default=0.03,
+    drive_cmd.add_argument("--step-height", type=step_height, metavar="M", default=0.03,
                            help="swing height, m (default %(default)g)")
-    drive_cmd.add_argument("--max-speed", type=_positive_float, metavar="M/S",
+    drive_cmd.add_argument("--max-speed", type=speed_limit, metavar="M/S",
                            help="forward and sideways speed limit, m/s (default: the most the "
                                 "robot's legs allow at the gait and cycle)")
-    drive_cmd.add_argument("--max-turn", type=_positive_float, metavar="DEG/S",
+    drive_cmd.add_argument("--max-turn", type=turn_limit, metavar="DEG/S",
                            help="turn rate limit, deg/s (default: the most the legs allow)")
     drive_cmd.add_argument("--no-level", dest="level", action="store_false",
                            help="open loop: do not level the body on the measured attitude "
@@ -330,9 +364,10 @@ def build_parser() -> argparse.ArgumentParser:
                                 "default on the simulated robot when levelling on a ramp or step)")
     drive_cmd.add_argument("--no-contacts", dest="contacts", action="store_false",
                            help="plan every foothold on the controller's plane, landing on time")
-    drive_cmd.add_argument("--watchdog-ms", type=_positive_float, metavar="MS", default=200.0,
+    drive_cmd.add_argument("--watchdog-ms", type=loop_watchdog, metavar="MS", default=200.0,
                            help="stop when a tick is this late, or the servo link or the sensor "
-                                "is silent this long (default %(default)g)")
+                                "is silent this long (default %(default)g; at most "
+                                f"{lim.WATCHDOG_MS_RANGE[1]:g} with --servo-port)")
     drive_cmd.add_argument("--sim-time", action="store_true",
                            help="the simulated robot on the controller's clock, not the wall clock: "
                                 "one control period of physics a tick, as fast as the machine goes, "
@@ -357,7 +392,7 @@ def build_parser() -> argparse.ArgumentParser:
                     help="sensor baud rate (default %(default)s)")
     hw.add_argument("--on-stop", choices=("hold", "torque-off"), default="hold",
                     help="on a fault or Ctrl-C (default %(default)s)")
-    hw.add_argument("--start-tolerance-deg", type=_positive_float, metavar="DEG", default=5.0,
+    hw.add_argument("--start-tolerance-deg", type=start_tolerance, metavar="DEG", default=5.0,
                     help="refuse to start when a joint is further than this from the stance")
     hw.add_argument("--default-calibration", action="store_true",
                     help="the documented XL430 default mapping (virtual robot)")
@@ -721,6 +756,16 @@ def _cmd_drive(args: argparse.Namespace) -> int:
         except ValueError as exc:
             raise CliError(f"--slope-deg/--ledge-height: {exc}") from None
         body = SimBody(robot, ground=ground)
+        if args.sim_time:
+            # simulated time runs as fast as the machine goes: bounded before the first tick by
+            # its physics steps and its recording's samples (hexapose.limits)
+            from .limits import check_samples, check_sim_steps
+
+            seconds = args.duration if args.duration is not None else script.end + 1.0
+            check_sim_steps("hexapose drive --sim-time", seconds, body.sim.timestep)
+            check_samples(f"hexapose drive --sim-time of {seconds:g} s at {args.rate:g} Hz",
+                          seconds * args.rate,
+                          f"drive at most {_longest_recording_s(args.rate):g} s at this rate")
     status_out = sys.stderr
     status = None
     if args.status and status_out.isatty():
@@ -775,6 +820,13 @@ def _cmd_drive(args: argparse.Namespace) -> int:
         return EXIT_OK
     print(f"{PROG}: drive stopped: {result.reason}", file=sys.stderr)
     return 130 if result.code == "interrupted" else EXIT_FAILURE
+
+
+def _longest_recording_s(rate: float) -> float:
+    """s: the longest recording of `rate` Hz that `MAX_SAMPLES` allows."""
+    from .limits import MAX_SAMPLES
+
+    return MAX_SAMPLES / rate
 
 
 def _cmd_virtual_robot(args: argparse.Namespace) -> int:

@@ -28,12 +28,14 @@ from typing import TYPE_CHECKING, Mapping
 import numpy as np
 
 from . import _core
+from .checks import flag
 from .pose import Pose
 
 if TYPE_CHECKING:
     from .robot import Robot
 
-__all__ = ["Controller", "ControllerState", "Command", "CLAMP_NAMES", "LevellingState", "DEFAULT_MAX_JOINT_SPEED", "joint_speed_of"]
+__all__ = ["Controller", "ControllerState", "Command", "CLAMP_NAMES", "ATTITUDE_REJECTION_NAMES", "LevellingState",
+           "DEFAULT_MAX_JOINT_SPEED", "joint_speed_of"]
 
 Command = _core.Command
 """`Command(velocity=(vx, vy, wz), pose=None, gait=None, step_height=None, cycle_time=None)`:
@@ -49,6 +51,11 @@ estimated up against gravity in W."""
 
 CLAMP_NAMES: tuple[str, ...] = tuple(_core.CLAMP_NAMES)
 """Every name `ControllerState.clamped` can hold (docs/controller.md, step 1 and 6)."""
+
+ATTITUDE_REJECTION_NAMES: tuple[str, ...] = tuple(_core.ATTITUDE_REJECTION_NAMES)
+"""Every name `ControllerState.attitude_rejected` can hold: "not_finite", "not_rotation" (|R^T R -
+I| above `hexapose.limits.ATTITUDE_TOLERANCE`), "mirror" (det -1), "implausible" (tilted from
+up beyond the commanded tilt + the levelling's bound + `limits.ATTITUDE_MARGIN_DEG`)."""
 
 _new = object.__new__
 
@@ -67,6 +74,10 @@ class ControllerState:
     - with the contact signal: `sensing` (it has been given), `searching` (n_legs,) bool (a
       foot past its planned touchdown, unloaded, searching down), `ground_height` m (W's z of
       the ground under the body);
+    - `attitude_rejected`: why the step's measured attitude was not acted on (a name of
+      `ATTITUDE_REJECTION_NAMES`) or None; `attitude_rejected_reason` the same in words with
+      the numbers; `attitudes_rejected` how many since the start (docs/controller.md, "Inputs
+      refused");
     - `levelling`: what the levelling law did (a `LevellingState`: `enabled`, `measured`,
       `error`, `integral`, `correction` (roll, pitch, yaw) rad, `limited` (3,) bools, `up` the
       estimated up in W), plain Python values.
@@ -121,7 +132,7 @@ class Controller:
     step_height m; stance_height m (None: the robot file's stance pose height); limits: the
     core's limits to change, by name (`Controller(...).limits` lists them and their defaults,
     derived from the robot's geometry), over the robot file's; level: close the loop on the
-    measured attitude.
+    measured attitude (True or False: a string or a number is refused, `FlagError`).
 
     The robot file's [controller] table (`robot.spec.controller`) sets the limits it names and
     the levelling gains; its joint speed, or without one the calibration's `max_speed` when that
@@ -146,13 +157,13 @@ class Controller:
         feet_H[:, :2] -= stance.position[:2]
         self.robot = robot
         self.correction = correction
-        self.level = level
+        self.level = flag("level", level)
         spec = robot.spec.controller
         merged = {**dict(spec.limits), **(limits or {})}
         self._native = _core.Controller(robot._native, correction, gait, duty, float(rate),
                                         float(cycle_time), float(step_height),
                                         float(stance_height), feet_H,
-                                        merged or None, bool(level),
+                                        merged or None, flag("level", level),
                                         joint_speed_of(robot), dict(spec.levelling) or None)
         # bound once: the per-step call goes straight to the core
         self.step = self._native.step
@@ -165,7 +176,11 @@ class Controller:
         the touchdowns are found from them and every foot keeps its own ground height
         (docs/controller.md, "Touchdown sensing"); without, the footholds are on W's plane.
         Returns the joint angles (n_legs, 3) rad. Never raises for an infeasible command: it
-        is clamped (`state.clamped`)."""
+        is clamped (`state.clamped`). An attitude of the wrong shape, or contacts that are not
+        n_legs bools (a string, a number, a NaN), raise (`ShapeError`, `FlagError`): a program's
+        mistake. An attitude of the right shape that cannot be true (not a rotation, a mirror,
+        a NaN, upside down) is a sensor's: the step runs as without one and
+        `state.attitude_rejected` says why."""
         return self._native.step(command, attitude, contacts)
 
     @property

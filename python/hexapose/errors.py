@@ -27,6 +27,7 @@ __all__ = [
     "SpeedLimitError",
     "StepTooLargeError",
     "LimitError",
+    "FlagError",
 ]
 
 
@@ -162,3 +163,11 @@ class LimitError(HexaposeError):
     limit: str
     value: float
     maximum: float
+
+
+class FlagError(HexaposeError):
+    """An on/off input is not a bool (a Python bool or a numpy bool): a string ("false" is
+    truthy), a number, a NaN. Never taken by its truth value. Attributes: argument (its name),
+    value (what was given, when it is from Python)."""
+
+    argument: str

@@ -1,6 +1,6 @@
 """Every limit hexapose puts on its inputs, each once, with why it exists.
 
-Two kinds:
+Three kinds:
 - sizes, bounded before anything is allocated or run: a trajectory's samples (memory), a
   simulation's physics steps (run time). Going over one raises `LimitError`, whose message
   names the limit, the value asked, the limit, why it exists and what would pass;
@@ -9,6 +9,11 @@ Two kinds:
   that would otherwise come out as overflowing exports, a model MuJoCo refuses or a
   simulation whose every number is NaN. The robot file refuses it at load, naming the key
   and the range (robot_file.py; the ranges are also in the packaged robot file's comments).
+- ranges of what a person, a file or a program asks of a run (watchdogs, tolerances, cycle
+  times, step heights, speeds, rates, attitudes and durations): a value outside would switch a
+  safety off (a watchdog of 1e308 ms never fires) or is a unit mistake. The command line, the
+  commands file and the settings objects check them with `hexapose.checks`, whose messages
+  name the value and the range; each range is defined here once.
 """
 
 from __future__ import annotations
@@ -28,6 +33,20 @@ __all__ = [
     "SERVO_RANGES",
     "CONTROLLER_RANGES",
     "LEVELLING_RANGES",
+    "WATCHDOG_MS_RANGE",
+    "LOOP_WATCHDOG_MS_RANGE",
+    "START_TOLERANCE_DEG_RANGE",
+    "CYCLE_TIME_MAX_S",
+    "STEP_HEIGHT_RANGE_M",
+    "SPEED_MAX_M_S",
+    "TURN_MAX_DEG_S",
+    "COMMAND_ATTITUDE_MAX_DEG",
+    "COMMAND_HEIGHT_RANGE_M",
+    "COMMAND_OFFSET_MAX_M",
+    "RATE_RANGE_HZ",
+    "DURATION_MAX_S",
+    "ATTITUDE_TOLERANCE",
+    "ATTITUDE_MARGIN_DEG",
     "check_samples",
     "check_sim_steps",
 ]
@@ -142,3 +161,80 @@ def check_sim_steps(what: str, seconds: float, timestep: float) -> int:
                            if seconds / MAX_SIM_STEPS <= _LARGEST_SUGGESTED_TIMESTEP_S else ""),
             limit="MAX_SIM_STEPS", value=float(steps), maximum=MAX_SIM_STEPS)
     return int(round(steps))
+
+
+# --- ranges of a run's settings and commands (hexapose.checks applies them) --------------------
+
+WATCHDOG_MS_RANGE = (1.0, 1000.0)
+"""ms, a real robot's watchdogs (`RunSettings.watchdog_s`: `run`, and `drive` and `serve` with
+--servo-port): how long the servo link or the sensor may be silent, or a tick late. Beyond a
+second it no longer protects: a servo left on its last target by a hung loop, a robot walking
+on without its sensor, for that long (at the default joint speed limit a joint turns 6 rad in
+a second). Below 1 ms it would trip on the operating system's scheduling alone. The default
+200 ms."""
+
+LOOP_WATCHDOG_MS_RANGE = (1.0, 10_000.0)
+"""ms, the drive loop's own watchdog (`DriveSettings.watchdog_s`: a tick later than this stops
+the drive), simulated robot included: `serve` waits 5 s by default with the simulation (a
+loaded machine must not restart it at every hiccup), a real robot at most `WATCHDOG_MS_RANGE`'s
+second (its `RunSettings` refuses more). Beyond 10 s the loop is hung, not late."""
+
+START_TOLERANCE_DEG_RANGE = (1e-3, 45.0)
+"""deg, `--start-tolerance-deg`: how far a joint may be from the first commanded pose when a
+real robot starts (torque then brings it there at once). Beyond 45 deg the first command is
+the violent jump the check exists to refuse; 1e-3 deg is below any servo's resolution (the
+XL430's is 0.088 deg), i.e. "refuse unless exactly there". The default 5 deg."""
+
+CYCLE_TIME_MAX_S: float = _core.DEFAULT_MAX_CYCLE_TIME
+"""s, the longest gait cycle (the core's `DEFAULT_MAX_CYCLE_TIME`, `Limits::max_cycle_time`):
+a foot in the air lands only when its swing's share of the cycle is done, even after a stop,
+so the cycle bounds how long a stop leaves feet in the air (5 s on a tripod at 10 s). The
+shortest is the core's, derived from the rate and the gait (a swing of two control periods);
+a `Command` beyond either is brought into range and `state.clamped` says "gait"."""
+
+STEP_HEIGHT_RANGE_M = (0.0, 0.5)
+"""m, a swing's height (--step-height, a commands file's step_height). Above 0.5 m no walking
+robot lifts a foot (the core bounds it further, by half the stance height)."""
+
+SPEED_MAX_M_S = 10.0
+"""m/s, the largest |forward| or |sideways| speed asked (--speed, --sideways, --max-speed, a
+commands file's velocity): no walking robot walks 10 m/s; more is mm/s written as m/s. The
+core clamps to what the legs allow."""
+
+TURN_MAX_DEG_S = 3600.0
+"""deg/s, the largest |turn| rate asked (--turn, --max-turn, a commands file's velocity[2]): 10
+turns a second, as the attitude rates of `CONTROLLER_RANGES`."""
+
+COMMAND_ATTITUDE_MAX_DEG = 90.0
+"""deg, the largest |roll|, |pitch|, |yaw| of the body in the heading frame a commands file may
+ask for: past a quarter turn the body would stand on its side. The controller then bounds
+each by its `max_tilt` (28.6 deg by default) and says "posture"; an attitude of 1e308 deg is a
+typo, refused at load with the line."""
+
+COMMAND_HEIGHT_RANGE_M = (0.001, 10.0)
+"""m, a commands file's COG height: `LENGTH_RANGE_M`'s scale (the controller bounds it to its
+height range, half to 1.5 times the stance height)."""
+
+COMMAND_OFFSET_MAX_M = 10.0
+"""m, the largest |x|, |y| COG offset a commands file may ask for (the controller bounds it by
+the stride)."""
+
+RATE_RANGE_HZ = (1.0, 10_000.0)
+"""Hz, a control rate (--rate of drive, run, serve, plan): below 1 Hz no step is a control
+step; above 10 kHz no servo link carries a command a tick and the operating system's sleep
+(tens of microseconds) makes every tick late."""
+
+DURATION_MAX_S = 1e6
+"""s, the longest --duration (about 11.6 days): a longer run is a typo. Under --sim-time the
+drive is further bounded by `MAX_SIM_STEPS` (its physics) and `MAX_SAMPLES` (its recording)."""
+
+ATTITUDE_TOLERANCE: float = _core.ATTITUDE_TOLERANCE
+"""The largest entry of |R^T R - I| of a measured attitude that the controller takes as a
+rotation (the core's `ATTITUDE_TOLERANCE`, 1e-3: a matrix from an f32 or 14-bit quaternion
+passes, one scaled by 0.05 % does not). A matrix that fails, a mirror (det -1) or one with a
+NaN is held, not acted on, and reported in `state.attitude_rejected`."""
+
+ATTITUDE_MARGIN_DEG: float = _core.ATTITUDE_MARGIN * 180.0 / 3.141592653589793
+"""deg, how far beyond the commanded tilt plus the levelling's bound a measured attitude may
+tilt from up and still be acted on (the core's `ATTITUDE_MARGIN`, 20 deg); beyond (upside
+down, on its side) it is held and reported ("implausible")."""

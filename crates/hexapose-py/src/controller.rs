@@ -11,13 +11,13 @@
 //! only; the core clamps everything infeasible and says so in `state.clamped`.
 
 use hexapose::rotation::{to_euler, EulerConvention};
-use hexapose::{BodyPosture, Clamps, Command, Controller, ControllerConfig, GaitKind, GaitPattern, Levelling, LevellingState, Limits, Mat3, State, Twist, DEFAULT_MAX_JOINT_SPEED};
+use hexapose::{AttitudeRejection, BodyPosture, Clamps, ATTITUDE_MARGIN, ATTITUDE_TOLERANCE, DEFAULT_MAX_CYCLE_TIME, Command, Controller, ControllerConfig, GaitKind, GaitPattern, Levelling, LevellingState, Limits, Mat3, State, Twist, DEFAULT_MAX_JOINT_SPEED};
 use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 use crate::convert;
-use crate::errors::{shape_error, to_py, value_error};
+use crate::errors::{flag_error, shape_error, to_py, value_error};
 use crate::pose::{angles_array, floats3, floats3x3, PyPose};
 use crate::robot::{correction, PyRobot};
 
@@ -141,12 +141,12 @@ impl PyCommand {
 }
 
 /// The limit fields of `Limits` by name (height_range is a pair, taken apart).
-const LIMIT_NAMES: [&str; 26] = [
+const LIMIT_NAMES: [&str; 27] = [
     "max_forward", "max_sideways", "max_turn", "max_stride", "max_linear_accel", "max_angular_accel",
     "max_linear_jerk", "max_angular_jerk", "max_height_rate", "max_offset_rate", "max_attitude_rate",
     "max_height_accel", "max_offset_accel", "max_attitude_accel", "height_range", "max_tilt", "max_offset",
     "max_sway", "sway_buffer", "max_step_height", "max_joint_speed", "min_margin", "search_speed",
-    "max_search_depth", "touchdown_lag", "press_speed",
+    "max_search_depth", "touchdown_lag", "press_speed", "max_cycle_time",
 ];
 
 fn limit_mut<'a>(l: &'a mut Limits, name: &str) -> Option<&'a mut f64> {
@@ -176,6 +176,7 @@ fn limit_mut<'a>(l: &'a mut Limits, name: &str) -> Option<&'a mut f64> {
         "max_search_depth" => &mut l.max_search_depth,
         "touchdown_lag" => &mut l.touchdown_lag,
         "press_speed" => &mut l.press_speed,
+        "max_cycle_time" => &mut l.max_cycle_time,
         _ => return None,
     })
 }
@@ -404,26 +405,52 @@ impl PyController {
     }
 }
 
-/// `contacts` as n_legs flags into `out`: a numpy bool array or any sequence of truth values
-/// of that length.
+/// `contacts` as n_legs flags into `out`: a numpy bool array or a sequence of that length of
+/// Python or numpy bools. Anything else is refused (`FlagError`), never taken by its truth
+/// value: a string ("no" is truthy), a NaN (truthy: a foot whose load is unknown would count
+/// as loaded), a number (a load in N, 0/1 included: say `loads > threshold`).
 fn contact_flags(c: &Bound<'_, PyAny>, out: &mut [bool]) -> PyResult<()> {
-    let wrong = |got: String| shape_error(format!("contacts must be {} bools (one per leg: the foot is loaded), got {got}", out.len()));
+    let n = out.len();
+    let wrong = |got: String| shape_error(format!("contacts must be {n} bools (one per leg: the foot is loaded), got {got}"));
     if let Ok(a) = c.extract::<numpy::PyReadonlyArray1<'_, bool>>() {
         let v = a.as_slice().map_err(|_| wrong("a non-contiguous array".to_string()))?;
-        if v.len() != out.len() {
+        if v.len() != n {
             return Err(wrong(format!("{}", v.len())));
         }
         out.copy_from_slice(v);
         return Ok(());
     }
+    if c.is_instance_of::<pyo3::types::PyString>() || c.is_instance_of::<pyo3::types::PyBytes>() {
+        return Err(flag_error("contacts", format!("contacts must be {n} bools (one per leg: the foot is loaded), got the string {}", c.repr()?)));
+    }
     let v: Vec<Bound<'_, PyAny>> = c.extract().map_err(|_| wrong("a non-sequence".to_string()))?;
-    if v.len() != out.len() {
+    if v.len() != n {
         return Err(wrong(format!("{}", v.len())));
     }
-    for (o, x) in out.iter_mut().zip(&v) {
-        *o = x.is_truthy()?;
+    for (i, (o, x)) in out.iter_mut().zip(&v).enumerate() {
+        *o = strict_bool(x).ok_or_else(|| {
+            let shown = x.repr().map(|r| r.to_string()).unwrap_or_else(|_| "?".to_string());
+            let kind = x.get_type().name().map(|t| t.to_string()).unwrap_or_default();
+            flag_error(
+                "contacts",
+                format!("contacts[{i}] must be True or False (the foot is loaded), got {shown} ({kind}); a load in N: pass loads > threshold"),
+            )
+        })?;
     }
     Ok(())
+}
+
+/// `x` as a bool when it is a Python bool or a numpy bool, else None.
+pub(crate) fn strict_bool(x: &Bound<'_, PyAny>) -> Option<bool> {
+    if let Ok(b) = x.cast::<pyo3::types::PyBool>() {
+        return Some(b.is_true());
+    }
+    let t = x.get_type();
+    let is_numpy_bool = t.module().map(|m| m.to_string() == "numpy").unwrap_or(false) && t.name().map(|n| n.to_string() == "bool" || n.to_string() == "bool_").unwrap_or(false);
+    if is_numpy_bool {
+        return x.is_truthy().ok();
+    }
+    None
 }
 
 fn attitude_matrix(a: &Bound<'_, PyAny>) -> PyResult<Mat3> {
@@ -588,6 +615,37 @@ impl PyControllerState {
         PyLevellingState { state: self.state.levelling }
     }
 
+    /// why the step's measured attitude was not acted on, by name ("not_finite",
+    /// "not_rotation", "mirror", "implausible"), or None (none came, or it passed)
+    #[getter]
+    fn attitude_rejected(&self) -> Option<&'static str> {
+        self.state.attitude_rejected.map(|r| r.name())
+    }
+
+    /// the same in words, with the numbers, or None
+    #[getter]
+    fn attitude_rejected_reason(&self) -> Option<String> {
+        self.state.attitude_rejected.map(|r| match r {
+            AttitudeRejection::NotFinite => "a NaN or infinite entry".to_string(),
+            AttitudeRejection::NotRotation { deviation } => format!(
+                "not a rotation: |R^T R - I| reaches {deviation:.3e}, above the tolerance {ATTITUDE_TOLERANCE:e}"
+            ),
+            AttitudeRejection::Mirror { det } => format!("a mirror: det R = {det:.4}, a rotation's is +1"),
+            AttitudeRejection::Implausible { tilt_rad, bound_rad } => format!(
+                "the body tilted {:.1} deg from up, beyond the {:.1} deg it can be at standing on its feet (the commanded tilt + the levelling's bound + {:.0} deg)",
+                tilt_rad.to_degrees(),
+                bound_rad.to_degrees(),
+                ATTITUDE_MARGIN.to_degrees()
+            ),
+        })
+    }
+
+    /// how many measured attitudes were not acted on since the start
+    #[getter]
+    fn attitudes_rejected(&self) -> u64 {
+        self.state.attitudes_rejected
+    }
+
     /// the measured attitude given to the step (3, 3) R_WB, or None
     #[getter]
     fn measured_attitude<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray2<f64>>> {
@@ -676,5 +734,9 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyLevellingState>()?;
     m.add("DEFAULT_MAX_JOINT_SPEED", DEFAULT_MAX_JOINT_SPEED)?;
     m.add("CLAMP_NAMES", Clamps::NAMES.to_vec())?;
+    m.add("ATTITUDE_REJECTION_NAMES", AttitudeRejection::NAMES.to_vec())?;
+    m.add("ATTITUDE_TOLERANCE", ATTITUDE_TOLERANCE)?;
+    m.add("ATTITUDE_MARGIN", ATTITUDE_MARGIN)?;
+    m.add("DEFAULT_MAX_CYCLE_TIME", DEFAULT_MAX_CYCLE_TIME)?;
     Ok(())
 }

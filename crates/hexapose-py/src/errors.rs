@@ -59,6 +59,20 @@ pub fn value_error(message: String) -> PyErr {
     plain("HexaposeError", message)
 }
 
+/// A flag (an on/off input) that is not a bool, naming the argument.
+pub fn flag_error(argument: &str, message: String) -> PyErr {
+    Python::attach(|py| {
+        let kwargs = PyDict::new(py);
+        if let Err(e) = kwargs.set_item("argument", argument) {
+            return e;
+        }
+        match instantiate(py, "FlagError", &message, kwargs) {
+            Ok(e) => e,
+            Err(e) => e,
+        }
+    })
+}
+
 fn plain(class: &str, message: String) -> PyErr {
     Python::attach(|py| match instantiate(py, class, &message, PyDict::new(py)) {
         Ok(e) => e,

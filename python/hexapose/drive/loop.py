@@ -379,10 +379,19 @@ class DriveSettings:
     flat (on flat ground the signal costs heading: docs/controller.md, touchdown sensing)"""
 
     def __post_init__(self) -> None:
-        if self.duration is not None and not (math.isfinite(self.duration) and self.duration > 0):
-            raise HexaposeError(f"duration must be > 0 s, got {self.duration!r}")
-        if not (math.isfinite(self.watchdog_s) and self.watchdog_s > 0):
-            raise HexaposeError(f"watchdog must be > 0 s, got {self.watchdog_s!r}")
+        # ranges and flags (`hexapose.limits`, `hexapose.checks`): a watchdog of 1e308 ms never
+        # fires, contacts="no" is truthy
+        from .. import checks, limits
+
+        if self.duration is not None:
+            checks.at_most("duration (--duration)", self.duration, limits.DURATION_MAX_S, "s",
+                           "DURATION_MAX_S")
+        watchdog_ms = checks.number("watchdog (--watchdog-ms)", self.watchdog_s, "s") * 1e3
+        checks.in_range("watchdog (--watchdog-ms)", watchdog_ms, *limits.LOOP_WATCHDOG_MS_RANGE, "ms",
+                        "LOOP_WATCHDOG_MS_RANGE")
+        checks.flag("sim_time", self.sim_time)
+        checks.flag("log_ticks", self.log_ticks)
+        checks.optional_flag("contacts", self.contacts)
 
 
 class CommandSource(Protocol):

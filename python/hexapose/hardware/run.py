@@ -59,6 +59,7 @@ from typing import TYPE_CHECKING, Any, Callable
 
 import numpy as np
 
+from .. import checks, limits
 from ..errors import HexaposeError
 from ..pose import Pose
 from ..recording import Recording
@@ -132,8 +133,14 @@ class RunSettings:
         if self.on_stop == "torque-off" and self.servo not in TORQUE_OFF_PROTOCOLS:
             raise HexaposeError(f"--on-stop torque-off: {self.servo} has no torque-off command; "
                                 f"use hold (or a bus of {', '.join(TORQUE_OFF_PROTOCOLS)})")
-        if not (math.isfinite(self.watchdog_s) and self.watchdog_s > 0):
-            raise HexaposeError(f"watchdog must be > 0 s, got {self.watchdog_s!r}")
+        # a watchdog or a tolerance out of range switches the check off (`hexapose.limits`)
+        watchdog_ms = checks.number("watchdog (--watchdog-ms)", self.watchdog_s, "s") * 1e3
+        checks.in_range("watchdog (--watchdog-ms)", watchdog_ms, *limits.WATCHDOG_MS_RANGE, "ms",
+                        "WATCHDOG_MS_RANGE")
+        checks.in_range("start tolerance (--start-tolerance-deg)", self.start_tolerance_deg,
+                        *limits.START_TOLERANCE_DEG_RANGE, "deg", "START_TOLERANCE_DEG_RANGE")
+        for name in ("tare", "default_calibration", "live"):
+            checks.flag(name, getattr(self, name))
         if self.imu_port is not None and os.path.realpath(self.imu_port) == os.path.realpath(
                 self.servo_port):
             raise HexaposeError(f"--servo-port and --imu-port are the same port "

@@ -41,7 +41,9 @@ def add_serve_command(commands: Any, robot_help: str) -> None:
                    help="swing height at the start, m (default %(default)g)")
     p.add_argument("--no-level", dest="level", action="store_false",
                    help="start with levelling off (the page switches it)")
-    p.add_argument("--watchdog-ms", type=cli._positive_float, metavar="MS",
+    lim = cli._ranges()
+    p.add_argument("--watchdog-ms", type=cli._in_range(*lim.LOOP_WATCHDOG_MS_RANGE, "ms", "LOOP_WATCHDOG_MS_RANGE"),
+                   metavar="MS",
                    help="stop the loop when a tick is this late (default 5000 with the simulation, "
                         "which then starts again; 200 with a real robot, as drive)")
     p.add_argument("--slope-deg", type=cli._non_negative_float, metavar="DEG", default=0.0,
@@ -64,7 +66,8 @@ def add_serve_command(commands: Any, robot_help: str) -> None:
                     help="sensor baud rate (default %(default)s)")
     hw.add_argument("--on-stop", choices=("hold", "torque-off"), default="hold",
                     help="on a fault or Ctrl-C (default %(default)s)")
-    hw.add_argument("--start-tolerance-deg", type=cli._positive_float, metavar="DEG", default=5.0,
+    hw.add_argument("--start-tolerance-deg", type=cli._in_range(*lim.START_TOLERANCE_DEG_RANGE, "deg",
+                                                                "START_TOLERANCE_DEG_RANGE"), metavar="DEG", default=5.0,
                     help="refuse to start when a joint is further than this from the stance")
     hw.add_argument("--default-calibration", action="store_true",
                     help="the documented XL430 default mapping (virtual robot)")

@@ -60,9 +60,12 @@ def register(subparsers: Any) -> argparse.ArgumentParser:
                         help=f"walk for this long (s; default {DEFAULT_DURATION_S:g}), the ramp from "
                              "rest up to --speed and back down (one cycle each) included: the body "
                              "covers speed * (duration - cycle time); the robot then steps home and stands")
-    walk.add_argument("--speed", type=main_cli._finite_float, metavar="M/S",
+    lim = main_cli._ranges()
+    walk.add_argument("--speed", type=main_cli._in_range(-lim.SPEED_MAX_M_S, lim.SPEED_MAX_M_S, "m/s",
+                                                         "SPEED_MAX_M_S"), metavar="M/S",
                       default=DEFAULT_SPEED_M_PER_S, help="forward speed, m/s (default %(default)s)")
-    walk.add_argument("--turn", type=main_cli._finite_float, metavar="DEG/S", default=0.0,
+    walk.add_argument("--turn", type=main_cli._in_range(-lim.TURN_MAX_DEG_S, lim.TURN_MAX_DEG_S, "deg/s",
+                                                        "TURN_MAX_DEG_S"), metavar="DEG/S", default=0.0,
                       help="turn rate, deg/s, positive to the left (default 0)")
     add_gait_settings(walk)
     walk.add_argument("--corrections", type=main_cli._corrections, metavar="LIST",
@@ -78,12 +81,16 @@ def add_gait_settings(parser: Any) -> None:
     parser or argument group: `walk`'s, and `run`'s walking group."""
     from .. import cli as main_cli
 
-    parser.add_argument("--sideways", type=main_cli._finite_float, metavar="M/S", default=0.0,
+    lim = main_cli._ranges()
+    parser.add_argument("--sideways", type=main_cli._in_range(-lim.SPEED_MAX_M_S, lim.SPEED_MAX_M_S, "m/s",
+                                                              "SPEED_MAX_M_S"), metavar="M/S", default=0.0,
                         help="sideways speed, m/s, positive to the left (default 0)")
-    parser.add_argument("--cycle-time", type=main_cli._positive_float, metavar="S",
+    parser.add_argument("--cycle-time", type=main_cli._in_range(0.0, lim.CYCLE_TIME_MAX_S, "s", "CYCLE_TIME_MAX_S",
+                                                                open_low=True), metavar="S",
                         default=DEFAULT_CYCLE_TIME_S,
                         help="one gait cycle, s; also the ramp time (default %(default)g)")
-    parser.add_argument("--step-height", type=main_cli._non_negative_float, metavar="M",
+    parser.add_argument("--step-height", type=main_cli._in_range(*lim.STEP_HEIGHT_RANGE_M, "m",
+                                                                 "STEP_HEIGHT_RANGE_M"), metavar="M",
                         default=DEFAULT_STEP_HEIGHT_M,
                         help="how high a swinging foot rises, m (default %(default)g)")
     parser.add_argument("--duty", type=_duty, metavar="D",
