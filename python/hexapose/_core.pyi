@@ -122,6 +122,10 @@ def plan_walk(
 ) -> WalkPlan: ...
 
 CLAMP_NAMES: list[str]
+ATTITUDE_REJECTION_NAMES: list[str]
+ATTITUDE_TOLERANCE: float
+ATTITUDE_MARGIN: float
+DEFAULT_MAX_CYCLE_TIME: float
 
 class Command:
     """One command of the online controller (hexapose.Command). None fields keep the last."""
@@ -173,6 +177,12 @@ class ControllerState:
     def support(self) -> _F64: ...
     @property
     def measured_attitude(self) -> _F64 | None: ...
+    @property
+    def attitude_rejected(self) -> str | None: ...
+    @property
+    def attitude_rejected_reason(self) -> str | None: ...
+    @property
+    def attitudes_rejected(self) -> int: ...
     sensing: bool
     ground_height: float
     @property

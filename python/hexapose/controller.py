@@ -23,12 +23,13 @@ its rotation R_HB (yaw, pitch, roll about H); `state.pose` is the body in W.
 
 from __future__ import annotations
 
+import math
 from typing import TYPE_CHECKING, Mapping
 
 import numpy as np
 
 from . import _core
-from .checks import flag
+from .checks import at_most, flag
 from .pose import Pose
 
 if TYPE_CHECKING:
@@ -160,6 +161,11 @@ class Controller:
         self.level = flag("level", level)
         spec = robot.spec.controller
         merged = {**dict(spec.limits), **(limits or {})}
+        # the longest cycle (a longer one would leave feet in the air that long after a stop);
+        # the shortest, from the rate and gait, is the core's
+        max_cycle = merged.get("max_cycle_time", _core.DEFAULT_MAX_CYCLE_TIME)
+        if isinstance(max_cycle, (int, float)) and math.isfinite(max_cycle):
+            at_most("cycle_time", cycle_time, float(max_cycle), "s", "max_cycle_time, hexapose.limits.CYCLE_TIME_MAX_S")
         self._native = _core.Controller(robot._native, correction, gait, duty, float(rate),
                                         float(cycle_time), float(step_height),
                                         float(stance_height), feet_H,
