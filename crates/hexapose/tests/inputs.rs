@@ -116,8 +116,8 @@ fn scaled_nan_and_garbage_matrices_are_not_acted_on_and_named() {
 fn rotations_from_float_sensors_pass_the_check() {
     // a quaternion rounded to f32, and one in 14-bit fixed point not renormalised (as a
     // BNO055 gives it), made into matrices by the unit-quaternion formula
-    let (w, x, y, z) = (0.9, 0.3, -0.2, 0.25);
-    let norm = ((w * w + x * x + y * y + z * z) as f64).sqrt();
+    let (w, x, y, z): (f64, f64, f64, f64) = (0.9, 0.3, -0.2, 0.25);
+    let norm = (w * w + x * x + y * y + z * z).sqrt();
     let from_q = |q: [f64; 4]| {
         let [w, x, y, z] = q;
         Mat3::new(
@@ -139,12 +139,7 @@ fn rotations_from_float_sensors_pass_the_check() {
 
 /// Steps until `done(state)`, at most `limit`; the steps taken (None: not within the limit).
 fn steps_until(c: &mut Controller, command: &Command, limit: usize, done: impl Fn(&State) -> bool) -> Option<usize> {
-    for k in 1..=limit {
-        if done(c.step(command, None)) {
-            return Some(k);
-        }
-    }
-    None
+    (1..=limit).find(|_| done(c.step(command, None)))
 }
 
 fn all_down_at_rest(s: &State) -> bool {
