@@ -42,7 +42,10 @@ Command = _core.Command
 """`Command(velocity=(vx, vy, wz), pose=None, gait=None, step_height=None, cycle_time=None)`:
 velocity (m/s, m/s, rad/s) in H; pose the body in H (COG offset and height, attitude R_HB);
 gait "tripod" | "ripple" | "wave"; step height m; cycle time s. A field left None keeps what was
-last commanded (at the start: the controller's configuration). SI units throughout."""
+last commanded (at the start: the controller's configuration). SI units throughout. A value the
+controller cannot do is clamped at the step, never raised: a cycle time beyond `max_cycle_time`
+(10 s, `hexapose.limits.CYCLE_TIME_MAX_S`) or below the shortest the rate allows, a step height
+beyond `max_step_height` ("gait" in `state.clamped`); it takes effect at the next cycle start."""
 
 LevellingState = _core.LevellingState
 """What the levelling law did at a step (`ControllerState.levelling`; the core's
