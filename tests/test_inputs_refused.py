@@ -148,6 +148,10 @@ def _one_error(capsys) -> str:
     (["serve", "--no-browser", "--watchdog-ms", "1e308"], "1 .. 10000 ms"),
     (["run", "--servo", "dynamixel2", "--servo-port", "/dev/null", "--watchdog-ms", "1e308"], "1 .. 1000 ms"),
     (["run", "--servo", "dynamixel2", "--servo-port", "/dev/null", "--watchdog-ms", "2000"], "1 .. 1000 ms"),
+    # the loop's range lets 5 s through; a real robot's link does not
+    (["drive", "--servo", "dynamixel2", "--servo-port", "/dev/null", "--watchdog-ms", "5000"], "1 .. 1000 ms"),
+    (["serve", "--no-browser", "--servo", "dynamixel2", "--servo-port", "/dev/null", "--watchdog-ms", "5000"],
+     "1 .. 1000 ms"),
 ])
 def test_watchdog_range_in_message(tmp_path, capsys, argv, shown):
     assert main([*argv, "--out", str(tmp_path / "o")]) == 2
