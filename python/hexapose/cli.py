@@ -692,8 +692,9 @@ def _cmd_drive(args: argparse.Namespace) -> int:
     else:
         stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
         from .files import folder_name_part
+        from .outputs import new_run_folder
 
-        out = pathlib.Path("runs") / f"drive-{folder_name_part(robot.name)}-{stamp}"
+        out = new_run_folder(pathlib.Path("runs") / f"drive-{folder_name_part(robot.name)}-{stamp}")
     if args.servo_port is not None:
         from .drive import HardwareBody
         from .hardware.run import RunSettings
@@ -982,7 +983,9 @@ def _write(text: str, out: pathlib.Path | None) -> None:
         sys.stdout.write(text)
         sys.stdout.flush()
     else:
-        out.write_text(text, encoding="utf-8")
+        from .outputs import write_text
+
+        write_text(out, text)  # whole or not at all: a full disk leaves the previous file
 
 
 def _console() -> Any:

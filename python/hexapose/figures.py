@@ -19,6 +19,7 @@ import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 
 from .metrics import AXES, attitude_errors  # noqa: E402
+from .outputs import save_figure  # noqa: E402
 from .recording import Recording  # noqa: E402
 from .robot import Robot  # noqa: E402
 
@@ -125,7 +126,7 @@ def attitude_figure(path: pathlib.Path, logs: dict[str, Recording],
                  color="0.3")
     if title is not None:
         fig.suptitle(f"{title}; {which}", fontsize=11)
-        fig.savefig(path, dpi=110)
+        save_figure(fig, path, dpi=110)
         plt.close(fig)
         return {"file": path.name, "error_panels_correction": chosen}
     scen, rob = metrics["scenario"], metrics["robot"]
@@ -133,7 +134,7 @@ def attitude_figure(path: pathlib.Path, logs: dict[str, Recording],
                  f"{which}\nscenario {scen['name']}, robot {rob['name']} "
                  f"({rob['foot_shape']} feet, R = {rob['foot_radius_m'] * 1e3:g} mm, "
                  f"servo kp {rob['servo']['kp_Nm_per_rad']:g} N m/rad)", fontsize=11)
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, dpi=110)
     plt.close(fig)
     return {"file": path.name, "error_panels_correction": chosen}
 
@@ -234,7 +235,7 @@ def joints_figure(path: pathlib.Path, robot: Robot, logs: dict[str, Recording]) 
                  + (f", torque limit +-{max_torque:g} N m, dashed where in range" if torque else
                     "; no torque measured")
                  + ("; dotted: end of motion)" if held else ")"), fontsize=11)
-    fig.savefig(path, dpi=100)
+    save_figure(fig, path, dpi=100)
     plt.close(fig)
     return {"file": path.name, "corrections": shown, "rows": [f"{c}.{what}" for c, what in rows]}
 
@@ -276,7 +277,7 @@ def feet_figure(path: pathlib.Path, robot: Robot, logs: dict[str, Recording],
     note = f"; friction coefficient {friction:g} dashed" if friction is not None else ""
     fig.suptitle(f"Foot forces, {robot.name}: load on each foot and the share of friction it uses"
                  f"{note} (dotted: end of motion)", fontsize=11)
-    fig.savefig(path, dpi=100)
+    save_figure(fig, path, dpi=100)
     plt.close(fig)
     return {"file": path.name}
 

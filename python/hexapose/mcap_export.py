@@ -52,6 +52,7 @@ import numpy as np
 
 from . import _core
 from .errors import HexaposeError
+from .outputs import replacing
 from .recording import Recording
 
 if TYPE_CHECKING:
@@ -536,12 +537,10 @@ def write_mcap(path: str | pathlib.Path, recordings: dict[str, Recording],
         if not name or any(c in name for c in "/ \t\n"):
             raise HexaposeError(f"recording name {name!r} cannot start a topic (no '/', no spaces)")
         channels += _channels(name, rec, robot)
-    try:
-        with path.open("wb") as stream:
-            _write(Writer(stream, compression=CompressionType.ZSTD), recordings, channels, robot)
-    except BaseException:
-        path.unlink(missing_ok=True)  # no half-written file that a reader would choke on
-        raise
+    # through a temporary: no half-written file that a reader would choke on, and a failure
+    # leaves the previous log.mcap as it was
+    with replacing(path, "wb") as stream:
+        _write(Writer(stream, compression=CompressionType.ZSTD), recordings, channels, robot)
     return path
 
 

@@ -105,4 +105,7 @@ def save_npz(path, recordings: dict[str, Recording]) -> None:
             value = getattr(rec, field)
             if value is not None:
                 arrays[f"{name}.{field}"] = value
-    np.savez_compressed(path, **arrays)
+    from .outputs import replacing_path
+
+    with replacing_path(path) as tmp:  # whole or not at all; the previous file stands
+        np.savez_compressed(tmp, **arrays)

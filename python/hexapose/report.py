@@ -28,6 +28,7 @@ from typing import Any, Callable, Sequence
 import numpy as np
 
 from .metrics import AXES, UNLOADED_N
+from .outputs import replacing, write_text
 from .recording import Recording, save_npz
 from .robot import Robot
 
@@ -69,7 +70,9 @@ def jsonable(x: Any) -> Any:
 
 
 def write_json(path: pathlib.Path, data: dict[str, Any]) -> None:
-    path.write_text(json.dumps(jsonable(data), indent=2, allow_nan=False) + "\n", encoding="utf-8")
+    # the text first (a NaN or a bad value fails here), then one atomic write: a failure
+    # leaves the previous file
+    write_text(path, json.dumps(jsonable(data), indent=2, allow_nan=False) + "\n")
 
 
 def export_recordings(out: pathlib.Path, recordings: dict[str, Recording], robot: Robot | None = None,
@@ -107,9 +110,9 @@ def write_run_folder(out: pathlib.Path, recordings: dict[str, Recording], metric
         write_json(out / name, data)
         written.append(name)
     for name, text in (inputs or {}).items():
-        (out / name).write_text(text, encoding="utf-8")
+        write_text(out / name, text)
         written.append(name)
-    (out / "report.md").write_text(report, encoding="utf-8")
+    write_text(out / "report.md", report)
     written.append("report.md")
     if recordings:  # the exports last: the slow part, and the rest stands without them
         written += export_recordings(out, recordings, robot, mcap)
@@ -144,7 +147,8 @@ def write_timeseries(path: pathlib.Path, robot: Robot, logs: dict[str, Any],
     for log in logs.values():
         blocks += [np.degrees(log.euler), log.p_WB, log.q_cmd.reshape(len(log.times), -1)]
     header = ",".join(timeseries_columns(robot, list(logs), tuple(plan_extra)))
-    np.savetxt(path, np.hstack(blocks), delimiter=",", header=header, comments="", fmt="%.10g")
+    with replacing(path, "w") as f:
+        np.savetxt(f, np.hstack(blocks), delimiter=",", header=header, comments="", fmt="%.10g")
 
 
 # --- warnings ------------------------------------------------------------------------------

@@ -64,6 +64,7 @@ import numpy as np
 
 from ..errors import HexaposeError
 from ..hardware.log import EventLog
+from ..outputs import write_text
 from ..report import write_json
 from .record import DRIVE_REPORT_FILES, DriveRecorder
 
@@ -431,7 +432,7 @@ def _drive(controller: "Controller", body: "Body", source: Any, settings: DriveS
     say = echo if echo is not None else (lambda _m: None)
     robot = controller.robot
     out.mkdir(parents=True, exist_ok=True)
-    (out / "robot.toml").write_text(robot.spec.text, encoding="utf-8")
+    write_text(out / "robot.toml", robot.spec.text)
     events = EventLog(out / "events.jsonl")
     feed_contacts = settings.contacts if settings.contacts is not None else (
         hasattr(body, "feet") and controller.level and not getattr(body, "flat_ground", True))

@@ -25,6 +25,7 @@ import numpy as np  # noqa: E402
 
 from ..figures import COLOURS, attitude_figure, feet_figure, figure_correction, joints_figure  # noqa: E402
 from ..metrics import AXES  # noqa: E402
+from ..outputs import save_figure  # noqa: E402
 from ..pose import Pose  # noqa: E402
 from ..recording import Recording  # noqa: E402
 from ..robot import Robot  # noqa: E402
@@ -197,7 +198,7 @@ def snapshots_figure(path: pathlib.Path, robot: Robot, logs: dict[str, Recording
     every_s = float(log.times[idx[1]] - log.times[idx[0]]) if len(idx) > 1 else SNAPSHOT_PERIOD_S
     fig.suptitle(f"The robot every {every_s:g} s of the motion (paper Fig. 5): "
                  f"'{chosen}' run, {robot.name}; {how}", fontsize=11, y=0.995, va="top")
-    fig.savefig(path, dpi=100)
+    save_figure(fig, path, dpi=100)
     plt.close(fig)
     return {"file": path.name, "correction": chosen, "method": used, "problems": problems}
 
@@ -225,7 +226,7 @@ def sweep_figure(path: pathlib.Path, key: str, labels: list[str], x: list[float]
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=9)
     fig.suptitle(f"Sweep of {key}", fontsize=11)
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, dpi=110)
     plt.close(fig)
 
 
@@ -270,5 +271,5 @@ def seeds_figure(path: pathlib.Path, points: list[dict], corrections: list[str])
     axes[0, 0].legend(fontsize=8, loc="lower left")
     fig.suptitle("Reductions over sensor seeds: mean (dot), 95 % CI of the mean (thick),\n"
                  "95 % prediction interval of one run (thin)", fontsize=10)
-    fig.savefig(path, dpi=100)
+    save_figure(fig, path, dpi=100)
     plt.close(fig)

@@ -35,6 +35,7 @@ import numpy as np
 from ..errors import HexaposeError
 from ..files import folder_name_part
 from ..limits import check_samples, check_sim_steps
+from ..outputs import new_run_folder, removed_if_left_empty
 from ..pose import Pose
 from ..robot import Robot, check_corrections
 from ..robot_file import FootSpec
@@ -194,13 +195,11 @@ class ExperimentResult:
 
 
 def _default_out(scenario: Scenario, robot: Robot, suffix: str = "") -> pathlib.Path:
+    """Create the default run folder, `runs/<scenario>-<robot><suffix>-<UTC stamp>[-N]`, a new
+    one even for two runs started in the same second (`outputs.new_run_folder`)."""
     stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
-    base = pathlib.Path("runs") / f"{folder_name_part(scenario.name)}-{folder_name_part(robot.name)}{suffix}-{stamp}"
-    out, i = base, 1
-    while out.exists():
-        i += 1
-        out = base.with_name(f"{base.name}-{i}")
-    return out
+    return new_run_folder(pathlib.Path("runs") / f"{folder_name_part(scenario.name)}-"
+                          f"{folder_name_part(robot.name)}{suffix}-{stamp}")
 
 
 def _progress_bar(enabled: bool):
@@ -286,16 +285,15 @@ def run(robot: Robot | None = None, scenario: Scenario | None = None,
         from .seeds import run_seeds
 
         parsed_grid = [parse_sweep(g) for g in (grid or [])] + ([parsed] if parsed else [])
-        if out is None:
-            out = _default_out(scenario, robot, f"-seeds{seeds}")
-        with _progress_bar(progress and sys.stderr is not None) as bar:
-            return run_seeds(robot, scenario, pathlib.Path(out), seeds, chosen, parsed_grid, bar)
+        made = _default_out(scenario, robot, f"-seeds{seeds}") if out is None else None
+        with removed_if_left_empty(made), _progress_bar(progress and sys.stderr is not None) as bar:
+            return run_seeds(robot, scenario, pathlib.Path(out if out is not None else made), seeds, chosen,
+                             parsed_grid, bar)
     if grid:
         raise HexaposeError("grid needs seeds (one sweep key at a time otherwise: sweep=)")
-    if out is None:
-        out = _default_out(scenario, robot, f"-sweep-{parsed[0]}" if parsed else "")
-    out = pathlib.Path(out)
-    with _progress_bar(progress and sys.stderr is not None) as bar:
+    made = _default_out(scenario, robot, f"-sweep-{parsed[0]}" if parsed else "") if out is None else None
+    out = pathlib.Path(out if out is not None else made)
+    with removed_if_left_empty(made), _progress_bar(progress and sys.stderr is not None) as bar:
         if parsed is not None:
             return run_sweep(robot, scenario, out, parsed, chosen, bar)
         return run_single(robot, scenario, out, chosen, bar)

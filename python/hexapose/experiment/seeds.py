@@ -38,6 +38,7 @@ import numpy as np
 
 from .. import _core
 from ..errors import HexaposeError
+from ..outputs import write_text
 from ..robot import Robot
 from ..scenario import Scenario
 from ..sim import Imu
@@ -261,9 +262,9 @@ def run_seeds(robot: Robot, scenario: Scenario, out: pathlib.Path, n_seeds: int,
     write_json(out / "metrics.json", metrics)
     _write_csv(out / "seeds.csv", results, corrections)
     seeds_figure(out / "reductions.png", results, corrections)
-    (out / "report.md").write_text(seeds_report(metrics), encoding="utf-8")
-    (out / "scenario.toml").write_text(scenario.text, encoding="utf-8")
-    (out / "robot.toml").write_text(robot.spec.text, encoding="utf-8")
+    write_text(out / "report.md", seeds_report(metrics))
+    write_text(out / "scenario.toml", scenario.text)
+    write_text(out / "robot.toml", robot.spec.text)
     t_end = time.perf_counter()
     return ExperimentResult(out=out, metrics=metrics, wall_time_s=t_end - wall0,
                             timing={"simulation_s": t_sim - wall0, "seeds_s": t_end - t_sim,
@@ -280,7 +281,7 @@ def _write_csv(path: pathlib.Path, results: list[dict[str, Any]], corrections: l
                         continue
                     cells = ["" if row[c][d][a] is None else repr(row[c][d][a]) for a in AXES]
                     lines.append(f"\"{p['label']}\",{k},{c},{d}," + ",".join(cells))
-    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    write_text(path, "\n".join(lines) + "\n")
 
 
 def _fmt(s: dict[str, Any]) -> str:

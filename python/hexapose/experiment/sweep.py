@@ -32,6 +32,7 @@ from typing import Any, Callable
 import numpy as np
 
 from ..errors import HexaposeError
+from ..outputs import replacing, write_text
 from ..robot import Robot
 from ..robot_file import FootSpec, parse_robot_toml
 from ..scenario import PROFILES, Scenario, ScenarioFileError, parse_scenario_toml
@@ -263,7 +264,7 @@ def run_sweep(robot: Robot, scenario: Scenario, out: pathlib.Path,
     rms = {c: np.array([[p["corrections"][c]["rms_deg"][a] if not p["error"] else np.nan for a in AXES]
                         for p in points]) for c in corrections}
     sweep_figure(out / "sweep.png", key, labels, x, x_label, rms)
-    (out / "sweep.md").write_text(_sweep_md(metrics), encoding="utf-8")
+    write_text(out / "sweep.md", _sweep_md(metrics))
     return ExperimentResult(out=out, metrics=metrics, points=results, wall_time_s=time.perf_counter() - wall0)
 
 
@@ -273,7 +274,7 @@ def _write_csv(path: pathlib.Path, key: str, points: list[dict[str, Any]], corre
         + [f"reduction_rms_{a}_percent" for a in AXES] \
         + [f"reduction_floor_referenced_{a}_percent" for a in AXES] \
         + ["position_rms_m", "min_normal_force_N", "unloaded_share", "tangential_internal_mean_N", "error"]
-    with path.open("w", newline="", encoding="utf-8") as f:
+    with replacing(path, "w", newline="", encoding="utf-8") as f:
         w = csv.writer(f)
         w.writerow(header)
         for p in points:

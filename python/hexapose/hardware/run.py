@@ -60,6 +60,7 @@ from typing import TYPE_CHECKING, Any, Callable
 import numpy as np
 
 from ..errors import HexaposeError
+from ..outputs import write_text
 from ..pose import Pose
 from ..recording import Recording
 from ..robot import Robot
@@ -716,8 +717,8 @@ def _stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
     n_settle = int(round(motion.settle * rate))
     n_hold = int(round(motion.hold * rate))
     out.mkdir(parents=True, exist_ok=True)
-    (out / "robot.toml").write_text(robot.spec.text, encoding="utf-8")
-    (out / "scenario.toml").write_text(scenario.text, encoding="utf-8")
+    write_text(out / "robot.toml", robot.spec.text)
+    write_text(out / "scenario.toml", scenario.text)
     plan_euler = traj.euler("paper")
     _write_plan(out / "plan.csv", robot, traj, plan_euler, prepared.q)
     events = EventLog(out / "events.jsonl")

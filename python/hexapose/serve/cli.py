@@ -89,6 +89,10 @@ def _cmd_serve(args: argparse.Namespace) -> int:
     else:
         stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
         out = pathlib.Path("runs") / f"serve-{folder_name_part(robot.name)}-{stamp}"
+        if not args.kinematics:  # (the kinematics mode writes nothing)
+            from ..outputs import new_run_folder
+
+            out = new_run_folder(out)
     make_body: Any = None
     ground = None
     if args.slope_deg or args.ledge_height:

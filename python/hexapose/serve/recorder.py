@@ -43,6 +43,7 @@ import numpy as np
 from ..controller import CLAMP_NAMES, Controller
 from ..drive.record import DRIVE_REPORT_FILES, DriveRecorder
 from ..limits import MAX_SAMPLES
+from ..outputs import replacing, write_text
 from ..recording import Recording
 
 __all__ = ["SessionRecorder", "RecordedTicks", "write_folder", "SERVE_RECORDING_FILES"]
@@ -133,7 +134,7 @@ class SessionRecorder:
 
 def _csv(path: pathlib.Path, header: list[str], columns: list[np.ndarray | list[Any]]) -> None:
     n = len(columns[0])
-    with open(path, "w", encoding="utf-8", newline="") as f:
+    with replacing(path, "w", encoding="utf-8", newline="") as f:  # written at the end, whole
         f.write(",".join(header) + "\n")
         for i in range(n):
             f.write(",".join(_cell(c[i]) for c in columns) + "\n")
@@ -172,7 +173,7 @@ def write_folder(ticks: RecordedTicks, out: pathlib.Path, reason: str | None = N
     drive = ticks.drive
     robot = drive.robot
     out.mkdir(parents=True, exist_ok=True)
-    (out / "robot.toml").write_text(robot.spec.text, encoding="utf-8")
+    write_text(out / "robot.toml", robot.spec.text)
     k = drive.k.array()
     wall = drive.wall_times()
     K = len(k)
@@ -203,7 +204,7 @@ def write_folder(ticks: RecordedTicks, out: pathlib.Path, reason: str | None = N
 
     def write_run_json() -> None:
         summary["files"] = [f for f in SERVE_RECORDING_FILES if (out / f).exists() or f == "run.json"]
-        (out / "run.json").write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
+        write_text(out / "run.json", json.dumps(summary, indent=2) + "\n")
 
     rec = drive.recording()
     assert rec is not None  # stop hands over two ticks or more

@@ -35,6 +35,7 @@ from typing import Any, Callable
 from ..controller import Controller
 from ..drive.loop import DriveResult, DriveSettings, drive
 from ..errors import HexaposeError
+from ..outputs import new_run_folder, remove_if_empty
 from ..export.urdf import robot_to_urdf, urdf_joint_names
 from ..robot import CORRECTIONS, Robot
 from ..walk import GAITS
@@ -171,7 +172,7 @@ class Server:
             settings = DriveSettings(watchdog_s=self.settings.watchdog_s, status_every_s=1e9,
                                      log_ticks=False)
             result: DriveResult = drive(self.controller, body, source, settings,
-                                        self.out / f"loop-{self.loop_runs}")
+                                        new_run_folder(self.out / f"loop-{self.loop_runs}"))
             if self.source.recorder.out is not None:  # recording, or stopped at its cap, unwritten:
                 # written now, for the controller it recorded (the next loop has a new one)
                 self._finish_recording("the controller restarts (correction or levelling changed)"
@@ -451,7 +452,7 @@ class Server:
                 if source.recorder.active:
                     return None
                 self.recordings += 1
-                source.recorder.start(self.out / f"recording-{self.recordings}")
+                source.recorder.start(new_run_folder(self.out / f"recording-{self.recordings}"))
                 self._say("info", f"recording into {source.recorder.out}")
             else:
                 # written in a thread of its own: a long recording takes seconds to write, and
@@ -474,6 +475,7 @@ class Server:
             return
         ticks = rec.stop()
         if ticks is None:
+            remove_if_empty(out)  # the folder claimed at the start
             self._say("error", "nothing was recorded (fewer than two ticks between start and stop)")
             return
         try:

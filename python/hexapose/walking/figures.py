@@ -13,6 +13,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ..figures import COLOURS, attitude_figure  # noqa: E402
+from ..outputs import save_figure  # noqa: E402
 from ..recording import Recording  # noqa: E402
 from ..robot import Robot  # noqa: E402
 from ..walk import WalkPlan  # noqa: E402
@@ -84,7 +85,7 @@ def path_figure(path: pathlib.Path, robot: Robot, plan: WalkPlan, logs: dict[str
                frameon=False, bbox_to_anchor=(0.5, 0.0))
     fig.suptitle(f"{_robot_label(robot)}; dots: start, ends; drift per metre of planned path",
                  fontsize=10)
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, dpi=110)
     plt.close(fig)
     return {"file": path.name}
 
@@ -137,7 +138,7 @@ def gait_figure(path: pathlib.Path, robot: Robot, plan: WalkPlan) -> dict[str, A
     ax.set_title(f"Gait diagram: {plan.gait}, duty {plan.duty:.3g}, cycle {plan.cycle_time:.3g} s "
                  f"({robot.name})", fontsize=10)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, dpi=110)
     plt.close(fig)
     return {"file": path.name}
 
@@ -161,6 +162,6 @@ def margin_figure(path: pathlib.Path, plan: WalkPlan) -> dict[str, Any]:
     ax.set_title(f"Static stability margin of the plan ({plan.gait}): distance of the COG's ground "
                  "projection inside the support polygon", fontsize=10)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, dpi=110)
     plt.close(fig)
     return {"file": path.name, "min_margin_m": float(margin[k])}

@@ -28,6 +28,7 @@ import numpy as np
 from .. import _core
 from ..errors import HexaposeError
 from ..files import folder_name_part
+from ..outputs import new_run_folder
 from ..robot import Robot, check_corrections
 from ..sim import Imu, ImuSettings, SettleReport, SimRobot, SimSettings
 from ..experiment.runner import _progress_bar
@@ -150,13 +151,10 @@ class WalkResult:
 
 
 def _default_out(robot: Robot, gait: str) -> pathlib.Path:
+    """Create the default run folder, `runs/walk-<gait>-<robot>-<UTC stamp>[-N]`, a new one
+    even for two walks started in the same second (`outputs.new_run_folder`)."""
     stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
-    base = pathlib.Path("runs") / f"walk-{gait}-{folder_name_part(robot.name)}-{stamp}"
-    out, i = base, 1
-    while out.exists():
-        i += 1
-        out = base.with_name(f"{base.name}-{i}")
-    return out
+    return new_run_folder(pathlib.Path("runs") / f"walk-{gait}-{folder_name_part(robot.name)}-{stamp}")
 
 
 def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
