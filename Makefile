@@ -66,9 +66,18 @@ test-nostd:
 	$(call header,test: cargo build -p hexapose --no-default-features (no_std))
 	cargo build -p hexapose --no-default-features $(CARGO_LOCKED)
 
+# pytest in two runs, both of which must pass: every test not marked `realtime` in parallel
+# (pytest-xdist, PYTEST_WORKERS processes: one per core), then the `realtime` ones (the wall
+# clock: the virtual robot's pty links, real-time drives, the server, the browser;
+# tests/conftest.py) alone, one at a time, so that the load of the others cannot make them
+# late. pytest's exit 5 ("no tests collected", e.g. -k matching none of one run) is no failure.
+PYTEST_WORKERS ?= auto
+PYTEST_ARGS ?=
 test-python: build browser
-	$(call header,test: pytest)
-	$(VENV_BIN)/python -m pytest
+	$(call header,test: pytest -n $(PYTEST_WORKERS) -m "not realtime" (in parallel))
+	$(VENV_BIN)/python -m pytest -n $(PYTEST_WORKERS) -m "not realtime" $(PYTEST_ARGS) || test $$? -eq 5
+	$(call header,test: pytest -m realtime (one at a time))
+	$(VENV_BIN)/python -m pytest -p no:xdist -m realtime $(PYTEST_ARGS) || test $$? -eq 5
 
 ## demo: the paper's scenario on the default robot
 demo: build

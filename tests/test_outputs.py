@@ -166,6 +166,7 @@ def test_a_refused_seeds_run_leaves_no_empty_default_folder(tmp_path, monkeypatc
     assert not any((tmp_path / "runs").iterdir())  # (runs/ itself may stay)
 
 
+@pytest.mark.realtime  # the server's loop on the wall clock
 def test_a_serve_started_when_its_folder_exists_gets_its_own_and_its_loop_too(tmp_path):
     """The second's folder (and the next few) taken as by another `hexapose serve` started
     in the same second: this one writes beside them, never into them."""
@@ -202,6 +203,7 @@ def test_a_serve_started_when_its_folder_exists_gets_its_own_and_its_loop_too(tm
         assert (folder / "loop-1" / "run.json").read_text() == '{"theirs": true}'
 
 
+@pytest.mark.realtime  # the server's loop on the wall clock
 def test_a_server_in_a_reused_folder_writes_its_loop_beside_the_old_one(robot, tmp_path):
     from hexapose.drive import SimBody
     from hexapose.serve.server import Server, ServeSettings
