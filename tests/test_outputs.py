@@ -45,7 +45,8 @@ class _FullDisk:
     def write(self, data):
         raw = data.encode("utf-8") if isinstance(data, str) else bytes(data)
         if len(raw) > self.room:
-            self._f.write(data[:self.room] if isinstance(data, bytes) else raw[:self.room].decode("utf-8", "ignore"))
+            part = data[:self.room] if isinstance(data, bytes) else raw[:self.room].decode("utf-8", "ignore")
+            self._f.write(part)
             self._f.flush()
             self.room = 0
             raise OSError(errno.ENOSPC, "No space left on device")
@@ -250,6 +251,15 @@ def test_plan_out_replaces_the_file_with_what_stdout_gets_and_keeps_its_mode(tmp
     assert out.read_text(encoding="utf-8") == printed
     assert (out.stat().st_mode & 0o777) == 0o640
     _no_temporaries(tmp_path)
+
+
+def test_plan_out_to_a_device_writes_through_it_and_leaves_the_device(tmp_path, capsys):
+    import os
+    import stat
+
+    assert main(["plan", "--out", os.devnull]) == 0
+    assert stat.S_ISCHR(os.stat(os.devnull).st_mode)
+    assert not [p for p in pathlib.Path(os.devnull).parent.iterdir() if p.name.startswith(".null.")]
 
 
 def test_export_out_on_a_full_disk_leaves_the_previous_urdf(tmp_path, monkeypatch, capsys):

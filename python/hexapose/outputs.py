@@ -113,10 +113,16 @@ def _fsync_folder(folder: pathlib.Path) -> None:
 def replacing_path(path: pathlib.Path | str) -> Iterator[pathlib.Path]:
     """A temporary path beside `path` for a writer that wants a file name (matplotlib's
     savefig, np.savez); when the block ends without an exception it is fsynced and renamed
-    onto `path`, otherwise removed (the previous `path` stands)."""
+    onto `path`, otherwise removed (the previous `path` stands). A `path` that is there and
+    not a regular file (a device, a pipe) is given as it is."""
     path = pathlib.Path(path)
     if path.is_symlink():  # the file it names is replaced, as a plain write would, not the link
         path = pathlib.Path(os.path.realpath(path))
+    if path.exists() and not path.is_file():
+        # a device, a pipe (`--out /dev/stdout`): nothing to keep, and a rename would replace
+        # the device node itself; written straight (a folder fails in the writer, as before)
+        yield path
+        return
     tmp = _temporary_beside(path)
     try:
         with contextlib.suppress(FileNotFoundError):  # a replaced file keeps its mode
