@@ -173,7 +173,7 @@ def test_a_serve_started_when_its_folder_exists_gets_its_own_and_its_loop_too(tm
     in the same second: this one writes beside them, never into them."""
     now = datetime.datetime.now(datetime.timezone.utc)
     taken = []
-    for s in range(0, 30):
+    for s in range(0, 300):  # the next 5 minutes: however long this serve takes to start
         stamp = (now + datetime.timedelta(seconds=s)).strftime("%Y%m%dT%H%M%SZ")
         folder = tmp_path / "runs" / f"serve-paper-hexapod-{stamp}"
         (folder / "loop-1").mkdir(parents=True)
