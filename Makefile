@@ -74,7 +74,7 @@ test-nostd:
 PYTEST_WORKERS ?= auto
 PYTEST_ARGS ?=
 test-python: build browser
-	$(call header,test: pytest -n $(PYTEST_WORKERS) -m "not realtime" (in parallel))
+	$(call header,test: pytest -n $(PYTEST_WORKERS) -m 'not realtime' (in parallel))
 	$(VENV_BIN)/python -m pytest -n $(PYTEST_WORKERS) -m "not realtime" $(PYTEST_ARGS) || test $$? -eq 5
 	$(call header,test: pytest -m realtime (one at a time))
 	$(VENV_BIN)/python -m pytest -p no:xdist -m realtime $(PYTEST_ARGS) || test $$? -eq 5
