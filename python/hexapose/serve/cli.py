@@ -25,7 +25,14 @@ def add_serve_command(commands: Any, robot_help: str) -> None:
                     "kinematics-only mode; a record button that writes a run folder. Ctrl-C stops.")
     p.add_argument("--robot", metavar="FILE|NAME", help=robot_help)
     p.add_argument("--host", default="127.0.0.1",
-                   help="address to listen on (default %(default)s: this machine only)")
+                   help="address to listen on (default %(default)s: this machine only); beyond "
+                        "loopback ('', 0.0.0.0 and :: are every interface) the URL printed carries a "
+                        "secret token, and whoever has it can drive the robot")
+    p.add_argument("--token", action="store_true",
+                   help="need the secret token on loopback too (other users of this machine)")
+    p.add_argument("--allow-host", action="append", default=[], metavar="NAME",
+                   help="another name this machine is reached by (a DNS name, a proxy's): the page "
+                        "answers requests whose Host is NAME:PORT; repeatable")
     p.add_argument("--port", type=cli._non_negative_int, default=8765,
                    help="port (default %(default)s; 0: any free port)")
     p.add_argument("--no-browser", dest="browser", action="store_false",
@@ -131,13 +138,17 @@ def _cmd_serve(args: argparse.Namespace) -> int:
         make_body.simulated = True
     settings = ServeSettings(host=args.host, port=args.port, rate=args.rate,
                              kinematics_only=args.kinematics, watchdog_s=watchdog_s,
-                             step_height=args.step_height, ground=ground)
+                             step_height=args.step_height, ground=ground,
+                             require_token=True if args.token else None,
+                             allow_hosts=tuple(args.allow_host))
     server = Server(robot, settings, out, make_body,
                     ControllerChoice(correction=args.correction, level=args.level, gait=args.gait))
     if make_body is not None:
         server._new_controller(server.choice)  # a bad configuration is refused before serving
     server.start_web()
     print(f"serving {robot.name} at {server.url}  (Ctrl-C stops)", flush=True)
+    for line in server.start_lines():
+        print(line, flush=True)
     if args.browser:
         # on Linux without a display, webbrowser would start a console browser in this terminal
         if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):

@@ -25,6 +25,7 @@ import numpy as np
 from ..controller import Command, Controller
 from ..errors import HexaposeError
 from ..pose import CONVENTIONS, Pose
+from .messages import POSE_FIELDS, PageBounds, choice, fields_of, number
 from .recorder import SessionRecorder
 
 __all__ = ["PageSource", "CLAMP_WORDS", "Posture"]
@@ -64,19 +65,24 @@ class Posture:
         return float(ypr[2]), float(ypr[1])
 
 
-def parse_posture(msg: dict[str, Any]) -> Posture:
-    """A `Posture` from a page's message; a bad one raises HexaposeError (shown on the page)."""
-    try:
-        x, y, h = (float(msg[k]) for k in ("x", "y", "height"))
-        angles = tuple(float(a) for a in msg["angles_deg"])
-        convention = str(msg.get("convention", "ypr"))
-    except (KeyError, TypeError, ValueError) as exc:
-        raise HexaposeError(f"a pose needs x, y, height (m) and angles_deg (3 numbers): {exc}") from None
-    if len(angles) != 3 or not all(math.isfinite(v) for v in (x, y, h, *angles)):
-        raise HexaposeError("a pose needs finite x, y, height and three attitude angles")
-    if convention not in CONVENTIONS:
-        raise HexaposeError(f"unknown convention {convention!r}; expected one of {', '.join(CONVENTIONS)}")
-    return Posture(x, y, h, angles, convention)  # type: ignore[arg-type]
+def parse_posture(msg: Any, bounds: PageBounds = PageBounds()) -> Posture:
+    """A `Posture` from a page's message (its "pose" object); a bad one raises HexaposeError
+    (shown on the page) with the range of the value refused (`messages.PageBounds`)."""
+    msg = fields_of(msg, POSE_FIELDS, "a pose")
+    missing = [k for k in ("x", "y", "height", "angles_deg") if k not in msg]
+    if missing:
+        raise HexaposeError(f"a pose needs x, y, height (m) and angles_deg (3 numbers): "
+                            f"{', '.join(missing)} missing")
+    off, deg = bounds.offset_m, bounds.angle_deg
+    x = number(msg["x"], "the pose's x", -off, off, "m")
+    y = number(msg["y"], "the pose's y", -off, off, "m")
+    h = number(msg["height"], "the pose's height", 0.0, bounds.height_m, "m")
+    angles = msg["angles_deg"]
+    if not isinstance(angles, list) or len(angles) != 3:
+        raise HexaposeError("a pose's angles_deg must be a list of 3 numbers (deg)")
+    a = tuple(number(v, f"the pose's angle {i}", -deg, deg, "deg") for i, v in enumerate(angles))
+    convention = choice(msg.get("convention", "ypr"), "convention", CONVENTIONS)
+    return Posture(x, y, h, a, convention)  # type: ignore[arg-type]
 
 
 def _roll_pitch_deg(R: np.ndarray) -> tuple[float, float]:
