@@ -7,6 +7,7 @@
 import { Scene } from './scene.js';
 import { DriveInput } from './drive.js';
 import { Plots } from './plots.js';
+import { Control, DRIVING, socketUrl } from './control.js';
 
 const $ = (id) => document.getElementById(id);
 const DEG = Math.PI / 180;
@@ -15,6 +16,7 @@ const ANGLE_NAMES = { ypr: ['yaw', 'pitch', 'roll'], paper: ['heading', 'roll', 
 const page = window.hexapose = {
   connected: false, hello: null, frame: null, solved: null, frames: 0, fps: 0, messages: [],
   mode: 'live', velocitySent: [], latencies: [], drawn: 0, paused: false, fixedResolution: false,
+  control: null,
 };
 
 const scene = new Scene($('scene'));
@@ -27,8 +29,15 @@ let pressAt = null; // when a drive input last went from rest to moving (latency
 const sentWall = new Map(); // velocity message seq -> Date.now() when sent
 let velocitySeq = 0;
 
+// who drives: a watching tab does not send driving commands (control.js); the button takes over
+const control = new Control($('panel'), () => send({ type: 'take_control' }));
+
+// false when not sent: disconnected, or a driving command while another tab drives
 function send(msg) {
-  if (ws && ws.readyState === WebSocket.OPEN) ws.send(JSON.stringify(msg));
+  if (DRIVING.has(msg.type) && control.watching) { control.refused(); return false; }
+  if (!ws || ws.readyState !== WebSocket.OPEN) return false;
+  ws.send(JSON.stringify(msg));
+  return true;
 }
 
 function say(level, text) {
@@ -43,11 +52,12 @@ function say(level, text) {
 // --- connection -------------------------------------------------------------------------
 
 function connect() {
-  ws = new WebSocket(`${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/ws`);
+  ws = new WebSocket(socketUrl());
   ws.onopen = () => { page.connected = true; };
   ws.onclose = () => {
     if (page.connected) say('error', 'connection to the server lost: retrying every second');
     page.connected = false;
+    page.control = null; control.update(null);
     $('status').classList.add('down');
     $('status').textContent = 'disconnected: retrying';
     setTimeout(connect, 1000);
@@ -65,6 +75,7 @@ function handle(msg) {
     case 'state': onState(msg); break;
     case 'solved': onSolved(msg); break;
     case 'config': applyConfig(msg.config); break;
+    case 'control': page.control = msg; control.update(msg); break;
     case 'message': say(msg.level, msg.text); break;
     case 'recorded': $('record').classList.remove('on'); $('record').textContent = '\u25cf record'; break;
     default: break;
@@ -233,9 +244,9 @@ function setupControls(h) {
   $('stop').addEventListener('click', () => { drive.clear(); sendVelocity(true); });
   $('record').addEventListener('click', () => {
     const on = !$('record').classList.contains('on');
+    if (!send({ type: 'record', on })) return;
     $('record').classList.toggle('on', on);
     $('record').textContent = on ? '\u25a0 stop recording' : '\u25cf record';
-    send({ type: 'record', on });
   });
   for (const el of document.querySelectorAll('input[name=mode]')) {
     el.addEventListener('change', () => setMode(el.value));
@@ -304,6 +315,7 @@ const drive = new DriveInput($('joystick'), $('knob'), (why) => {
 function sendVelocity(force) {
   const axes = page.mode === 'live' ? drive.axes() : [0, 0, 0];
   const moving = axes.some((a) => a !== 0);
+  if (control.watching) { if (moving) control.refused(); return; } // another tab drives
   const wasMoving = lastAxes.some((a) => a !== 0);
   if (!force && !moving && !wasMoving) return;
   if (moving && !wasMoving) page.pressedAt = pressAt = performance.now();
