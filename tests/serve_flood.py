@@ -47,22 +47,33 @@ async def flood(url: str, kind: str, seconds: float, counts: dict[str, dict[str,
     from websockets.asyncio.client import connect
 
     c = counts.setdefault(kind, {"sent": 0, "replies": 0, "errors": 0})
-    async with connect(url, max_size=2 ** 22, open_timeout=30) as ws:
+    from websockets.exceptions import ConnectionClosed
+
+    # a short close: the server reads a flooding connection slowly, its close waits behind
+    async with connect(url, max_size=2 ** 22, open_timeout=30, close_timeout=1) as ws:
         await ws.recv()  # hello
         end = time.monotonic() + seconds
 
         async def read() -> None:
-            async for text in ws:
-                msg = json.loads(text)
-                if msg.get("type") != "state":
-                    c["replies"] += 1
-                    c["errors"] += msg.get("level") == "error"
+            try:
+                async for text in ws:
+                    msg = json.loads(text)
+                    if msg.get("type") != "state":
+                        c["replies"] += 1
+                        c["errors"] += msg.get("level") == "error"
+            except ConnectionClosed:  # the server may close a flooding connection (its keepalive)
+                pass
 
         reader = None if kind == "frozen" else asyncio.create_task(read())
         messages = KINDS[kind]
         while time.monotonic() < end:
-            await ws.send(next(messages))
+            try:
+                await ws.send(next(messages))
+            except ConnectionClosed:
+                c["closed_by_server"] = 1
+                break
             c["sent"] += 1
+            await asyncio.sleep(0)  # this process's reader tasks their turn
         if reader is not None:
             reader.cancel()
             await asyncio.gather(reader, return_exceptions=True)

@@ -326,3 +326,472 @@ def test_a_correction_change_ends_the_recording_for_the_controller_it_recorded(r
     assert json.loads((folders[1] / "run.json").read_text())["reason"] == "stopped from the page"
     first = np.load(folders[0] / "log.npz")["rolling.times"] * 200.0
     assert round(first[-1]) == json.loads((tmp_path / "loop-1" / "run.json").read_text())["ticks"] - 1
+
+
+# who may drive, and no client starving another (issue 16) -----------------------------------
+
+import http.client
+import re
+import signal
+import socket
+
+from hexapose.serve.guard import Access, bind_words, is_loopback
+from hexapose.serve.messages import PageBounds, decode, flag, number
+from hexapose.serve.session import parse_posture
+
+
+class _LiveServer:
+    """`hexapose serve --no-browser --port 0` (the simulated robot) in a process of its own,
+    every line it prints kept."""
+
+    def __init__(self, out: pathlib.Path, *args: str) -> None:
+        self.proc = subprocess.Popen([str(HEXAPOSE), "serve", "--no-browser", "--port", "0", "--out", str(out),
+                                      *args], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        first = self.proc.stdout.readline()  # type: ignore[union-attr]
+        m = re.search(r"at (http://127\.0\.0\.1:(\d+)/)", first)
+        assert m is not None, first + self.proc.stdout.read()  # type: ignore[union-attr]
+        self.url, self.port = m.group(1), int(m.group(2))
+        self.ws_url = self.url.replace("http://", "ws://") + "ws"
+        self.lines = [first]
+        threading.Thread(target=lambda: self.lines.extend(self.proc.stdout), daemon=True).start()  # type: ignore[arg-type]
+
+    def output(self) -> str:
+        return "".join(self.lines)
+
+    def rss_mb(self) -> float:
+        for line in open(f"/proc/{self.proc.pid}/status"):
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1]) / 1024
+        raise AssertionError("no VmRSS")
+
+    def stop(self) -> None:
+        self.proc.send_signal(signal.SIGINT)
+        try:
+            self.proc.wait(30)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+
+
+@pytest.fixture(scope="module")
+def live(tmp_path_factory):
+    server = _LiveServer(tmp_path_factory.mktemp("live"))
+    try:
+        yield server
+    finally:
+        server.stop()
+    assert "Traceback" not in server.output(), server.output()
+
+
+async def _next(ws, kinds: tuple[str, ...], timeout: float = 10.0) -> dict:
+    """The next message of one of `kinds` (frames of state skipped)."""
+    end = time.monotonic() + timeout
+    while True:
+        msg = json.loads(await asyncio.wait_for(ws.recv(), max(0.01, end - time.monotonic())))
+        if msg["type"] in kinds:
+            return msg
+
+
+async def _next_error(ws, timeout: float = 10.0) -> dict:
+    """The next error message (frames and the server's other words skipped)."""
+    end = time.monotonic() + timeout
+    while True:
+        msg = await _next(ws, ("message",), max(0.01, end - time.monotonic()))
+        if msg["level"] == "error":
+            return msg
+
+
+def _get(port: int, path: str = "/", headers: dict | None = None, method: str = "GET") -> tuple[int, str, dict]:
+    c = http.client.HTTPConnection("127.0.0.1", port, timeout=10)
+    c.putrequest(method, path, skip_host=True, skip_accept_encoding=True)
+    for k, v in {"Host": f"127.0.0.1:{port}", **(headers or {})}.items():
+        if v is not None:
+            c.putheader(k, v)
+    c.endheaders()
+    r = c.getresponse()
+    body = r.read().decode("utf-8", "replace")
+    c.close()
+    return r.status, body, dict(r.getheaders())
+
+
+def test_a_foreign_host_or_origin_is_refused_403_and_said_in_one_line(robot, tmp_path):
+    said: list[str] = []
+    server = Server(robot, ServeSettings(port=0, kinematics_only=True), tmp_path, None, echo=said.append)
+    server.start_web()
+    port = server.port
+    try:
+        assert _get(port)[0] == 200
+        for host in (f"localhost:{port}", f"[::1]:{port}"):  # loopback's equivalents are served
+            assert _get(port, headers={"Host": host})[0] == 200, host
+        assert _get(port, headers={"Origin": f"http://localhost:{port}"})[0] == 200
+        refused = [
+            ({"Host": f"evil.example:{port}"}, "Host 'evil.example"),  # DNS rebinding: its own name
+            ({"Host": f"127.0.0.1:{port + 1}"}, "is not an address this server serves"),
+            ({"Host": None}, "no Host header"),
+            ({"Origin": f"http://127.0.0.1:{port + 1}"}, "another site's page"),
+            ({"Origin": "http://evil.example"}, "another site's page"),
+            ({"Origin": "null"}, "another site's page"),
+        ]
+        for headers, words in refused:
+            n = len(said)
+            status, body, _ = _get(port, "/page.js", headers)
+            assert status == 403 and words in body, (headers, status, body)
+            assert len(said) == n + 1 and said[-1].startswith("refused 127.0.0.1:") and words in said[-1], said[n:]
+
+        async def ws_from(origin: str) -> int:
+            from websockets.asyncio.client import connect
+            from websockets.exceptions import InvalidStatus
+
+            try:
+                async with connect(server.url.replace("http", "ws") + "ws", origin=origin):
+                    return 101
+            except InvalidStatus as exc:
+                return exc.response.status_code
+
+        assert asyncio.run(ws_from(f"http://127.0.0.1:{port}")) == 101
+        assert asyncio.run(ws_from(f"http://127.0.0.1:{port + 7}")) == 403
+        assert "Origin 'http://127.0.0.1:" in said[-1]
+    finally:
+        server.close()
+
+
+def test_beyond_loopback_a_token_is_needed_and_the_start_says_so_in_words(robot, tmp_path):
+    # what a bind means: no non-loopback address is bound here, the rules are read off
+    for host in ("", "0.0.0.0", "::", "192.168.1.20", "robot.lan"):
+        assert not is_loopback(host) and Access.for_bind(host, 8765).token is not None, host
+    for host in ("127.0.0.1", "127.0.0.2", "::1", "localhost"):
+        assert is_loopback(host) and Access.for_bind(host, 8765).token is None, host
+    for host in ("", "0.0.0.0", "::"):
+        assert "every interface" in bind_words(host)
+    lines = Server(robot, ServeSettings(host="0.0.0.0", port=8765, kinematics_only=True), tmp_path,
+                   None).start_lines()
+    assert "every interface" in lines[0]
+    assert any(line.startswith("warning: anyone on the network who has this URL") for line in lines), lines
+    a = Access.for_bind("0.0.0.0", 8765)
+    assert a.refusal({"Host": "127.0.0.1:8765"}, f"token={a.token}", "127.0.0.1") is None
+    assert a.refusal({"Host": "10.1.2.3:8765"}, f"token={a.token}", "10.1.2.3") is None  # the address it came on
+    assert "not an address" in a.refusal({"Host": "evil.example:8765"}, f"token={a.token}", "10.1.2.3").reason
+    assert a.refusal({"Host": "10.1.2.3:8765"}, "token=wrong", "10.1.2.3").reason == "a wrong token"
+    with pytest.raises(hexapose.HexaposeError, match="without a token is refused"):
+        Server(robot, ServeSettings(host="0.0.0.0", require_token=False), tmp_path, None)
+
+    # the hook that treats loopback as beyond it (`--token`): the real server's answers
+    said: list[str] = []
+    server = Server(robot, ServeSettings(port=0, kinematics_only=True, require_token=True), tmp_path, None,
+                    echo=said.append)
+    server.start_web()
+    token, port = server.access.token, server.port
+    try:
+        assert server.url.endswith(f"/?token={token}") and len(token) >= 40
+        assert _get(port)[0] == 403 and "no token" in said[-1]
+        assert _get(port, "/?token=" + "x" * len(token))[0] == 403 and "wrong token" in said[-1]
+        status, body, headers = _get(port, f"/?token={token}")
+        assert status == 200 and "page.js" in body
+        cookie = headers["Set-Cookie"].split(";")[0]
+        assert "HttpOnly" in headers["Set-Cookie"] and "SameSite=Strict" in headers["Set-Cookie"]
+        assert _get(port, "/page.js", {"Cookie": cookie})[0] == 200  # the page's own files carry it
+        assert _get(port, "/page.js")[0] == 403
+
+        async def ws_status(query: str) -> int:
+            from websockets.asyncio.client import connect
+            from websockets.exceptions import InvalidStatus
+
+            try:
+                async with connect(f"ws://127.0.0.1:{port}/ws{query}") as ws:
+                    assert json.loads(await ws.recv())["type"] == "hello"
+                    return 101
+            except InvalidStatus as exc:
+                return exc.response.status_code
+
+        assert asyncio.run(ws_status(f"?token={token}")) == 101
+        assert asyncio.run(ws_status("")) == 403
+        assert asyncio.run(ws_status("?token=nope")) == 403
+    finally:
+        server.close()
+
+
+def test_no_http_route_prints_a_traceback_each_is_a_clean_4xx(robot, tmp_path):
+    said: list[str] = []
+    server = Server(robot, ServeSettings(port=0, kinematics_only=True), tmp_path, None, echo=said.append)
+    server.start_web()
+    port = server.port
+
+    def raw(request: bytes, end: bool = False) -> str:
+        """The status line answered, or "" when the connection was closed without one (`end`:
+        the request is followed by the end of the stream)."""
+        with socket.create_connection(("127.0.0.1", port), timeout=10) as s:
+            s.sendall(request)
+            if end:
+                s.shutdown(socket.SHUT_WR)
+            data = b""
+            try:
+                while b"\r\n" not in data:
+                    chunk = s.recv(4096)
+                    if not chunk:
+                        break
+                    data += chunk
+            except ConnectionResetError:
+                pass
+        return data.split(b"\r\n", 1)[0].decode("latin-1")
+
+    host = f"Host: 127.0.0.1:{port}\r\n".encode()
+    import logging
+
+    records: list[logging.LogRecord] = []
+    catcher = logging.Handler()
+    catcher.emit = records.append  # type: ignore[method-assign]
+    logging.getLogger().addHandler(catcher)
+    try:
+        cases = {
+            b"GET /" + b"a" * 8000 + b" HTTP/1.1\r\n": "404",  # an 8 KB URL (a name too long for the disk)
+            b"GET /" + b"a" * 9000 + b" HTTP/1.1\r\n": "414",  # beyond websockets' request line
+            b"GET /../server.py HTTP/1.1\r\n": "404",
+            b"GET /%2e%2e/server.py HTTP/1.1\r\n": "404",
+            b"GET /static/../../etc/passwd HTTP/1.1\r\n": "404",
+            b"GET //etc/passwd HTTP/1.1\r\n": "404",
+            b"GET /page.js%00.html HTTP/1.1\r\n": "404",
+            b"GET /.. HTTP/1.1\r\n": "404",
+            b"GET /?" + b"q=1&" * 1500 + b" HTTP/1.1\r\n": "200",
+            b"POST / HTTP/1.1\r\n": "405",
+            b"PUT /page.js HTTP/1.1\r\n": "405",
+            b"DELETE / HTTP/1.1\r\n": "405",
+            b"OPTIONS * HTTP/1.1\r\n": "405",
+            b"HEAD / HTTP/1.1\r\n": "405",
+            b"BREW /pot HTTP/1.1\r\n": "405",
+        }
+        for line, code in cases.items():
+            status = raw(line + host + b"\r\n")
+            assert status.split(" ")[1:2] == [code], (line[:60], status)
+        # what websockets cannot read as a request is closed without an answer, and said nowhere
+        for request in (b"\x16\x03\x01\x02\x00\x01\x00\x01\xfc\x03\x03" + b"\x00" * 40, b"GARBAGE\r\n\r\n",
+                        b"GET / HTTP/1.1\r\n" + host + b"Content-Length: 5\r\n\r\nhello",
+                        b"GET /\xff\xfe HTTP/1.1\r\n" + host + b"\r\n", b"GET / HTTP/1.1\r\n" + b"X: y\r\n" * 200 + b"\r\n"):
+            assert raw(request, end=True) in ("", "HTTP/1.1 431 Request Header Fields Too Large"), request[:30]
+        time.sleep(0.2)
+        assert _get(port)[0] == 200  # still serving
+    finally:
+        logging.getLogger().removeHandler(catcher)
+        server.close()
+    assert not any(r.exc_info for r in records), [r.getMessage() for r in records]
+    assert not any("Traceback" in s for s in said) and not any("error:" in s for s in said), said
+
+
+def test_page_values_that_cannot_be_true_are_refused_with_their_range(robot):
+    bounds = PageBounds.for_robot(robot)
+    lim = hexapose.Controller(robot).limits
+    assert bounds.offset_m == pytest.approx(10 * lim["max_offset"])
+    pose = {"x": 0.0, "y": 0.0, "height": 0.28, "angles_deg": [0.0, 0.0, 0.0]}
+    assert parse_posture(pose, bounds).height == 0.28
+    for change, words in [
+        ({"angles_deg": [1e308, 0, 0]}, "out of range: -180 to 180 deg"),
+        ({"angles_deg": [0, 181, 0]}, "-180 to 180 deg"),
+        ({"x": 5.0}, f"out of range: {-bounds.offset_m:g} to {bounds.offset_m:g} m"),
+        ({"height": -0.1}, f"0 to {bounds.height_m:g} m"),
+        ({"height": "0.28"}, "must be a number"),
+        ({"height": True}, "not a boolean"),
+        ({"x": None}, "not null"),
+        ({"angles_deg": [0, 0]}, "3 numbers"),
+        ({"angles_deg": {"a": 1}}, "3 numbers"),
+        ({"convention": "zyx"}, "unknown convention"),
+        ({"scale": 2}, "unknown field 'scale'"),
+    ]:
+        with pytest.raises(hexapose.HexaposeError, match=re.escape(words)):
+            parse_posture({**pose, **change}, bounds)
+    with pytest.raises(hexapose.HexaposeError, match="true or false"):
+        flag("false", "configure's level")
+    assert flag(False, "level") is False
+    with pytest.raises(hexapose.HexaposeError, match="out of range"):
+        number(10 ** 400, "seq", 0, 1)
+    for text, words in [("[1]", "JSON object"), ('{"type": "velocity", "axes": [NaN, 0, 0]}', "NaN is not"),
+                        (b"\xff", "binary frame"), ("[" * 2000 + "]" * 2000, "nested deeper"),
+                        ("{" + "x" * 5000 + "}", "at most 4096"), ('{"type": "fly"}', "unknown message type")]:
+        with pytest.raises(hexapose.HexaposeError, match=re.escape(words)):
+            decode(text)
+
+
+MALFORMED = [  # (the frame, words its error reply has)
+    (b"\xff\xfe\x80 binary, not UTF-8", "binary frame"),
+    (b'{"type": "ping"}', "binary frame"),
+    ("not json", "not a JSON message"),
+    ("[" * 2000 + "]" * 2000, "nested deeper"),
+    ('{"type": "velocity", "axes": [NaN, 0, 0]}', "NaN is not a JSON number"),
+    ('{"type": "velocity", "axes": [1e999, 0, 0]}', "out of range: -1 to 1"),
+    (json.dumps({"type": "velocity", "axes": ["fast", 0, 0]}), "must be a number"),
+    (json.dumps({"type": "velocity", "axes": [5, 0, 0]}), "out of range: -1 to 1"),
+    (json.dumps({"type": "velocity", "axes": [0, 0, 0], "seq": "abc"}), "whole number"),
+    ('{"type": "ping", "seq": ' + "9" * 3000 + "}", "out of range"),
+    ('{"type": "ping", "seq": ' + "9" * 4090 + "}", "at most 4096"),
+    (json.dumps({"type": "velocity", "axes": [0, 0, 0], "boost": 1}), "unknown field 'boost'"),
+    (json.dumps({"type": "pose", "pose": {"x": 0, "y": 0, "height": 0.28, "angles_deg": [1e308, 0, 0]}}),
+     "-180 to 180 deg"),
+    (json.dumps({"type": "pose", "pose": [1, 2]}), "a pose must be a JSON object"),
+    (json.dumps({"type": "configure", "level": "false"}), "true or false (a JSON boolean)"),
+    (json.dumps({"type": "record", "on": 1}), "true or false"),
+    (json.dumps({"type": "step_height", "m": "0.05"}), "must be a number"),
+    (json.dumps({"type": "step_height", "m": 1e308}), "out of range"),
+    (json.dumps({"type": "gait", "gait": 3}), "unknown gait"),
+    (json.dumps({"type": "solve", "pose": {"x": 0}}), "height"),
+    (json.dumps({"type": "fly"}), "unknown message type"),
+    (json.dumps([1, 2]), "JSON object"),
+    ("x" * 5000, "at most 4096"),
+]
+
+
+def test_every_malformed_message_gets_an_error_reply_and_the_connection_stays(live):
+    async def talk() -> list[str]:
+        from websockets.asyncio.client import connect
+
+        async with connect(live.ws_url, max_size=2 ** 22) as ws:
+            assert json.loads(await ws.recv())["type"] == "hello"
+            assert (await _next(ws, ("control",)))["you_drive"] is False
+            replies = []
+            for frame, _ in MALFORMED:
+                await ws.send(frame)
+                msg = await _next_error(ws)
+                replies.append(msg["text"])
+            await ws.send(json.dumps({"type": "ping", "seq": 9}))
+            assert (await _next(ws, ("pong",)))["seq"] == 9  # the same connection, still answered
+            return replies
+
+    replies = asyncio.run(talk())
+    for (frame, words), text in zip(MALFORMED, replies):
+        assert words in text, (str(frame)[:60], text)
+    assert "Traceback" not in live.output()
+
+
+def test_one_tab_drives_the_others_watch_until_they_take_control(live):
+    async def talk() -> None:
+        from websockets.asyncio.client import connect
+
+        async with connect(live.ws_url, max_size=2 ** 22) as a, connect(live.ws_url, max_size=2 ** 22) as b:
+            for ws in (a, b):
+                await ws.recv()
+                assert (await _next(ws, ("control",)))["driver"] is None
+            await a.send(json.dumps({"type": "velocity", "axes": [1, 0, 0], "seq": 1}))
+            ca, cb = await _next(a, ("control",)), await _next(b, ("control",))
+            assert ca["you_drive"] and not cb["you_drive"] and cb["driver"] == ca["you"]
+            await b.send(json.dumps({"type": "velocity", "axes": [0, 1, 0], "seq": 1}))
+            refusal = await _next_error(b)
+            assert f"watching: {ca['you']} drives" in refusal["text"] and "take control" in refusal["text"]
+            # the robot walks forward under a's command only
+            end = time.monotonic() + 10
+            while True:
+                await a.send(json.dumps({"type": "velocity", "axes": [1, 0, 0], "seq": 1}))
+                f = await _next(a, ("state",))
+                if f["velocity"][0] > 0.05:
+                    break
+                assert time.monotonic() < end
+            assert abs(f["velocity"][1]) < 1e-9
+            await b.send(json.dumps({"type": "take_control"}))
+            assert (await _next(b, ("control",)))["you_drive"] is True
+            assert (await _next(a, ("control",)))["you_drive"] is False
+            # a keeps holding W (its page sends it 20 times a second): refused, and the robot stops
+            end = time.monotonic() + 15
+            refused = 0
+            while True:
+                await a.send(json.dumps({"type": "velocity", "axes": [1, 0, 0], "seq": 2}))
+                msg = await _next(a, ("state", "message"))
+                refused += msg["type"] == "message" and msg["text"].startswith("watching")
+                if msg["type"] == "state" and msg["velocity"][0] == 0.0 and not msg["walking"]:
+                    break
+                assert time.monotonic() < end, msg
+                await asyncio.sleep(0.02)
+            assert refused > 0
+            await b.send(json.dumps({"type": "velocity", "axes": [0, 0, 0], "seq": 3}))
+        # both closed: nobody drives, the next tab's first command drives
+        async with connect(live.ws_url, max_size=2 ** 22) as c:
+            await c.recv()
+            assert (await _next(c, ("control",)))["driver"] is None
+
+    asyncio.run(talk())
+
+
+def test_a_flood_of_every_kind_from_other_tabs_never_displaces_the_driver_nor_delays_it(live):
+    """The driving tab sends a new velocity every 50 ms for 16 s; from 3 s on, another process
+    floods the server from eight other connections (tests/serve_flood.py: solve, record,
+    configure, velocity, pose, malformed frames, one that never reads). Each velocity's way to
+    the controller is measured on this machine's wall clock (time.time: the tab's send, the
+    server's receipt and the tick that took it, echoed in the frames), so it includes the web
+    thread's delay in reading it. Load-tolerant: the bound is on the 95th percentile (100 ms,
+    the issue's), the worst is printed; the median is held to the same 100 ms. The flooding
+    process runs at nice 10 (a flood from the network does not use this machine's processor;
+    on the two shared cores it would otherwise take one from the server)."""
+    async def drive_under_flood() -> dict:
+        from websockets.asyncio.client import connect
+
+        async with connect(live.ws_url, max_size=2 ** 22) as ws:
+            await ws.recv()
+            sent: dict[int, float] = {}
+            used: dict[int, tuple[float, float]] = {}
+            controls, errors = [], []
+
+            async def read() -> None:
+                async for text in ws:
+                    m = json.loads(text)
+                    if m["type"] == "state" and m["ack"] in sent and m["ack"] not in used:
+                        used[m["ack"]] = (m["ack_received_wall"], m["ack_applied_wall"])
+                    elif m["type"] == "control":
+                        controls.append(m)
+                    elif m["type"] == "message" and m["level"] == "error":
+                        errors.append(m["text"])
+
+            reader = asyncio.create_task(read())
+            flood = rss_before = None
+            t0 = time.monotonic()
+            seq = 0
+            while time.monotonic() - t0 < 16.0:
+                seq += 1
+                sent[seq] = time.time()
+                await ws.send(json.dumps({"type": "velocity", "axes": [0.5 + 0.5 * (seq % 2), 0, 0], "seq": seq}))
+                if flood is None and time.monotonic() - t0 > 3.0:
+                    rss_before = live.rss_mb()
+                    # at nice 10: an attacker on the network does not take this machine's processor
+                    flood = subprocess.Popen(["nice", "-n", "10", sys.executable,
+                                              str(pathlib.Path(__file__).with_name("serve_flood.py")),
+                                              live.ws_url, "11"], stdout=subprocess.PIPE, text=True)
+                await asyncio.sleep(0.05)
+            flood_out = flood.communicate(timeout=60)[0]  # type: ignore[union-attr]
+            rss_after = live.rss_mb()
+            await asyncio.sleep(0.3)
+            reader.cancel()
+            return {"sent": sent, "used": used, "controls": controls, "errors": errors,
+                    "flood": json.loads(flood_out), "rss": (rss_before, rss_after)}
+
+    r = asyncio.run(drive_under_flood())
+    sent, used = r["sent"], r["used"]
+    counts = r["flood"]["counts"]
+    print("flood:", json.dumps(counts), "rss MB before/after:", r["rss"])
+    # the flood was real: every kind sent thousands, and was answered (refused) in words
+    for kind in ("solve", "record", "configure", "velocity", "pose", "malformed", "frozen"):
+        assert counts[kind]["sent"] > 1000, (kind, counts)
+    for kind in ("record", "configure", "velocity", "pose", "malformed"):
+        assert counts[kind]["errors"] > 10, (kind, counts)
+    assert counts["solve"]["replies"] > 100
+    # never displaced: told it drives once, and nothing else
+    assert [c["you_drive"] for c in r["controls"]] == [False, True], r["controls"]
+    assert r["errors"] == [], r["errors"][:5]
+    # every command it sent reached the controller: the frame that echoes it, or (a frame
+    # skipped: a slow web thread sends the latest) the first that echoes a later one, which is
+    # when the controller had this command or a newer one (an upper bound on this one's time)
+    acked = sorted(used)
+    assert len(acked) > 0.5 * len(sent), (len(acked), len(sent))
+    to_tick, receipt_to_tick = [], []
+    for s in sent:
+        i = int(np.searchsorted(acked, s))
+        if i == len(acked):
+            assert s > len(sent) - 4, s  # only the last few may be in flight at the end
+            continue
+        received, applied = used[acked[i]]
+        to_tick.append((applied - sent[s]) * 1e3)
+        if acked[i] == s:
+            receipt_to_tick.append((applied - received) * 1e3)
+    to_tick, receipt_to_tick = np.array(to_tick), np.array(receipt_to_tick)
+    print(f"{len(acked)} of {len(sent)} commands echoed; send to the tick that took it: median "
+          f"{np.median(to_tick):.1f} ms, 95th percentile {np.percentile(to_tick, 95):.1f} ms, worst "
+          f"{to_tick.max():.1f} ms; the server's receipt to the tick: median {np.median(receipt_to_tick):.1f}, "
+          f"worst {receipt_to_tick.max():.1f} ms")
+    assert np.percentile(to_tick, 95) <= 100.0 and np.median(to_tick) <= 100.0
+    # memory stays flat: the flood of some 100 000 messages leaves the server within 60 MB
+    before, after = r["rss"]
+    assert after - before < 60.0, r["rss"]
+    out = live.output()
+    assert "Traceback" not in out and "the drive stopped" not in out, out[-3000:]

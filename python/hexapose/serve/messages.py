@@ -29,7 +29,8 @@ from typing import Any, Iterable
 from ..errors import HexaposeError
 
 __all__ = ["decode", "number", "integer", "flag", "choice", "PageBounds", "FIELDS", "DRIVING",
-           "COALESCED", "BUDGETS", "MAX_TEXT", "MAX_FRAME"]
+           "COALESCED", "BUDGETS", "READ_BUDGET", "WATCH_READ_BUDGET", "ERROR_BUDGET", "MAX_TEXT",
+           "MAX_FRAME", "POSE_FIELDS", "fields_of", "SEQ_MAX"]
 
 MAX_TEXT = 4096
 """characters: the longest message answered (the page's longest is about 200)"""
@@ -73,6 +74,10 @@ BUDGETS: dict[str, tuple[float, float]] = {
 READ_BUDGET = (400.0, 400.0)
 """Frames a second and burst, per connection, of any kind: beyond, that connection is not
 read until its budget allows (the WebSocket and then TCP push back on that client alone)."""
+WATCH_READ_BUDGET = (100.0, 100.0)
+"""The same for a tab that does not drive while another does (it may solve, ping, take
+control: a page sends far fewer), so that watchers cannot take the web thread's time from the
+driving tab."""
 ERROR_BUDGET = (10.0, 40.0)
 """Error messages a second and burst, per connection: beyond, they are counted and the count
 said with the next one that goes out."""

@@ -56,7 +56,7 @@ from ..walk import GAITS
 from .guard import EVERY_INTERFACE, Access, LineBudget, TokenBucket, bind_words, is_loopback
 from .kinematics import solve_pose
 from .messages import (BUDGETS, COALESCED, DRIVING, ERROR_BUDGET, FIELDS, MAX_FRAME, READ_BUDGET,
-                       SEQ_MAX, PageBounds, choice, decode, flag, integer, number)
+                       SEQ_MAX, WATCH_READ_BUDGET, PageBounds, choice, decode, flag, integer, number)
 from .recorder import write_folder
 from .session import PageSource, parse_posture
 
@@ -117,6 +117,7 @@ class _Client:
         self.frame_sent: str | None = None
         self.budgets = {kind: TokenBucket(*BUDGETS[kind]) for kind in FIELDS}
         self.reads = TokenBucket(*READ_BUDGET)
+        self.watch_reads = TokenBucket(*WATCH_READ_BUDGET)  # while another tab drives
         self.errors = TokenBucket(*ERROR_BUDGET)
         self.unsaid = 0  # error replies held back by the budget, said with the next one
         self.pending: dict[str, Callable[[], None]] = {}  # coalesced kinds waiting for budget
@@ -488,10 +489,12 @@ class Server:
         sender = asyncio.create_task(self._sender(client))
         try:
             async for data in ws:
-                wait = client.reads.wait_s()
+                watching = self.driver is not None and self.driver is not client
+                reads = client.watch_reads if watching else client.reads
+                wait = reads.wait_s()
                 if wait > 0:  # over its budget: this connection is not read meanwhile
                     await asyncio.sleep(wait)
-                client.reads.take()
+                reads.take()
                 self._on_message(client, data)
                 await asyncio.sleep(0)  # the other tabs' turn
         except ConnectionClosed:
