@@ -15,6 +15,7 @@ import re
 import signal
 import subprocess
 import sys
+import threading
 import time
 
 import numpy as np
@@ -42,8 +43,10 @@ def server(tmp_path_factory):
     if m is None:
         proc.kill()
         pytest.fail(f"hexapose serve did not print its URL: {line!r} {proc.stdout.read()!r}")  # type: ignore[union-attr]
+    lines = [line]  # every line it prints, read as it comes (a full pipe would hold the server)
+    threading.Thread(target=lambda: lines.extend(proc.stdout), daemon=True).start()  # type: ignore[arg-type]
     try:
-        yield {"url": m.group(1), "out": out, "proc": proc}
+        yield {"url": m.group(1), "out": out, "proc": proc, "lines": lines}
     finally:
         proc.send_signal(signal.SIGINT)
         try:
@@ -236,7 +239,9 @@ def test_two_tabs_at_once_both_follow_the_robot(browser, server):
         assert a.frame()["k"] > ka and b.frame()["k"] > kb  # both still streamed
         a.page.keyboard.up("w")
         b.wait("window.hexapose.frame.velocity[0] === 0", 10.0)
-        # a command from the second tab drives the same robot
+        # the second tab takes control: its command drives the same robot
+        b.page.click("#take-control")
+        b.wait("window.hexapose.control.you_drive === true")
         b.set_slider("pose-z", 275)
         a.wait("Math.abs(window.hexapose.frame.body.p[2] - 0.275) < 1e-3", 10.0)
         b.page.click("#centre")
@@ -379,3 +384,111 @@ def test_a_kinematics_only_server_and_a_lost_connection_said_then_taken_up_again
         t.close()
         proc.send_signal(signal.SIGINT)
         proc.wait(15)
+
+
+def _foreign_page(port_served: int) -> tuple[object, str]:
+    """A page of another origin (http.server on another port of 127.0.0.1) that opens the
+    server's WebSocket and sends it velocity, as the issue's attack did."""
+    import http.server
+
+    html = f"""<!doctype html><meta charset="utf-8"><title>another site</title><script>
+    window.result = {{events: []}};
+    const ws = new WebSocket("ws://127.0.0.1:{port_served}/ws");
+    ws.onopen = () => {{ window.result.events.push("open");
+      for (let i = 0; i < 50; i++) ws.send(JSON.stringify({{type: "velocity", axes: [1, 0, 0], seq: i + 1}})); }};
+    ws.onerror = () => window.result.events.push("error");
+    ws.onclose = (e) => window.result.events.push("close " + e.code);
+    fetch("http://127.0.0.1:{port_served}/").then((r) => {{ window.result.fetch = r.status; }})
+      .catch((e) => {{ window.result.fetch = "failed"; }});
+    </script>""".encode()
+
+    class Page(http.server.BaseHTTPRequestHandler):
+        def do_GET(self):  # noqa: N802 - http.server's name
+            self.send_response(200)
+            self.send_header("Content-Type", "text/html; charset=utf-8")
+            self.send_header("Content-Length", str(len(html)))
+            self.end_headers()
+            self.wfile.write(html)
+
+        def log_message(self, *args):
+            pass
+
+    httpd = http.server.ThreadingHTTPServer(("127.0.0.1", 0), Page)
+    threading.Thread(target=httpd.serve_forever, daemon=True).start()
+    return httpd, f"http://127.0.0.1:{httpd.server_address[1]}/"
+
+
+def test_a_page_of_another_origin_is_refused_and_cannot_move_the_robot(browser, server):
+    port = int(server["url"].rsplit(":", 1)[1].strip("/"))
+    real = Tab(browser, server["url"])  # the real page, served and streaming
+    httpd, foreign_url = _foreign_page(port)
+    foreign = browser.new_page()
+    errors: list[str] = []
+    foreign.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+    try:
+        real.wait("window.hexapose.frame.velocity[0] === 0 && window.hexapose.frame.walking === false", 10.0)
+        start = real.frame()["shown"]["p"]
+        foreign.goto(foreign_url)
+        foreign.wait_for_function("window.result.events.some(e => e.startsWith('close')) && "
+                                  "window.result.fetch !== undefined", timeout=20000)
+        result = foreign.evaluate("window.result")
+        assert "open" not in result["events"], result  # the handshake never succeeded
+        assert result["fetch"] == "failed"  # 403 without CORS: the page reads nothing
+        assert any("403" in e for e in errors), errors  # the browser's own words for the refusal
+        origin = foreign_url.rstrip("/")
+        said = "".join(server["lines"])
+        assert f"Origin '{origin}' is another site's page" in said, said[-2000:]
+        # the robot did not move, and nobody drives it
+        time.sleep(1.5)
+        f = real.frame()
+        assert f["velocity"] == [0.0, 0.0, 0.0] and not f["walking"]
+        assert np.linalg.norm(np.subtract(f["shown"]["p"][:2], start[:2])) < 0.005
+        assert real.js("window.hexapose.control.driver") is None
+        # while the real page drives it
+        real.page.keyboard.down("w")
+        real.wait("window.hexapose.frame.velocity[0] > 0.05 && window.hexapose.control.you_drive", 10.0)
+        real.page.keyboard.up("w")
+        assert real.errors == []
+    finally:
+        foreign.close()
+        httpd.shutdown()
+        real.close()
+
+
+def test_one_tab_drives_the_other_watches_until_it_takes_control(browser, server):
+    a, b = Tab(browser, server["url"]), Tab(browser, server["url"])
+    try:
+        for t in (a, b):
+            t.wait("window.hexapose.control !== null && window.hexapose.frame.velocity[0] === 0", 10.0)
+        assert "nobody drives" in b.page.inner_text("#control")
+        a.page.keyboard.down("w")  # held in a to the end
+        a.wait("window.hexapose.control.you_drive && window.hexapose.frame.velocity[0] > 0.05", 10.0)
+        assert "you drive" in a.page.inner_text("#control") and a.page.is_hidden("#take-control")
+        b.wait("window.hexapose.control.driver !== null && !window.hexapose.control.you_drive")
+        assert "watching: another tab drives" in b.page.inner_text("#control")
+        assert b.page.is_visible("#take-control")
+        # b's drive input is not sent while it watches: a still drives forward, nothing sideways
+        b.page.keyboard.down("a")
+        time.sleep(1.0)
+        f = b.frame()
+        assert b.js("window.hexapose.heldAxes()")[1] == 1 and abs(f["velocity"][1]) < 1e-9
+        assert f["velocity"][0] > 0.05 and a.js("window.hexapose.heldAxes()")[0] == 1
+        b.page.keyboard.up("a")
+        # b takes over: a watches, and the W it still holds no longer drives: the robot stops
+        b.page.click("#take-control")
+        b.wait("window.hexapose.control.you_drive === true")
+        a.wait("window.hexapose.control.you_drive === false")
+        assert "watching: another tab drives" in a.page.inner_text("#control")
+        assert "you drive" in b.page.inner_text("#control")
+        b.wait("window.hexapose.frame.velocity[0] === 0 && window.hexapose.frame.walking === false", 15.0)
+        assert a.js("window.hexapose.heldAxes()")[0] == 1  # still held in a, and not driving
+        # b drives now
+        b.page.keyboard.down("w")
+        b.wait("window.hexapose.frame.velocity[0] > 0.05", 10.0)
+        b.page.keyboard.up("w")
+        a.page.keyboard.up("w")
+        b.wait("window.hexapose.frame.velocity[0] === 0", 10.0)
+        assert a.errors == [] and b.errors == []
+    finally:
+        a.close()
+        b.close()

@@ -311,6 +311,7 @@ const drive = new DriveInput($('joystick'), $('knob'), (why) => {
   if (why === 'stop') { drive.clear(); }
   sendVelocity(why === 'stop');
 });
+page.heldAxes = () => drive.axes(); // what this tab's inputs hold, sent or not (the tests)
 
 function sendVelocity(force) {
   const axes = page.mode === 'live' ? drive.axes() : [0, 0, 0];
