@@ -350,7 +350,7 @@ class _LiveServer:
         first = self.proc.stdout.readline()  # type: ignore[union-attr]
         m = re.search(r"at (http://127\.0\.0\.1:(\d+)/)", first)
         assert m is not None, first + self.proc.stdout.read()  # type: ignore[union-attr]
-        self.url, self.port = m.group(1), int(m.group(2))
+        self.url, self.port, self.out = m.group(1), int(m.group(2)), out
         self.ws_url = self.url.replace("http://", "ws://") + "ws"
         self.lines = [first]
         threading.Thread(target=lambda: self.lines.extend(self.proc.stdout), daemon=True).start()  # type: ignore[arg-type]
@@ -753,6 +753,15 @@ def test_a_flood_of_every_kind_from_other_tabs_never_displaces_the_driver_nor_de
             rss_after = live.rss_mb()
             await asyncio.sleep(0.3)
             reader.cancel()
+            # still driving until the server has let every flooding connection go (what it had
+            # read of them is answered first)
+            end = time.monotonic() + 60.0
+            while True:
+                await ws.send(json.dumps({"type": "ping", "seq": 1}))
+                if (await _next(ws, ("pong",)))["tabs"] == 1:
+                    break
+                assert time.monotonic() < end, "the flooding connections were never let go"
+                await asyncio.sleep(0.5)
             return {"sent": sent, "used": used, "controls": controls, "errors": errors,
                     "flood": json.loads(flood_out), "rss": (rss_before, rss_after)}
 
@@ -795,3 +804,65 @@ def test_a_flood_of_every_kind_from_other_tabs_never_displaces_the_driver_nor_de
     assert after - before < 60.0, r["rss"]
     out = live.output()
     assert "Traceback" not in out and "the drive stopped" not in out, out[-3000:]
+
+
+def test_record_spam_from_the_driver_writes_one_folder_at_a_time_and_the_loop_keeps_going(live):
+    """Record on/off 400 times in 2 s from the driving tab: the budget (2 a second) and the one
+    writer refuse the rest in words, the loop is never restarted (its watchdog untripped) and
+    its ticks keep coming."""
+    before = set(live.out.glob("recording-*"))
+
+    async def spam() -> tuple[list[str], list[tuple[float, int]]]:
+        from websockets.asyncio.client import connect
+
+        async with connect(live.ws_url, max_size=2 ** 22) as ws:
+            await ws.recv()
+            await ws.send(json.dumps({"type": "velocity", "axes": [0, 0, 0], "seq": 1}))
+            assert (await _next(ws, ("control",)))["you_drive"] is False
+            assert (await _next(ws, ("control",)))["you_drive"] is True
+            errors: list[str] = []
+            ticks: list[tuple[float, int]] = []
+
+            async def read() -> None:
+                async for text in ws:
+                    m = json.loads(text)
+                    if m["type"] == "state":
+                        ticks.append((time.monotonic(), m["k"]))
+                    elif m["type"] == "message" and m["level"] == "error":
+                        errors.append(m["text"])
+
+            reader = asyncio.create_task(read())
+            for i in range(400):
+                await ws.send(json.dumps({"type": "record", "on": i % 2 == 0}))
+                await asyncio.sleep(0.005)
+            await ws.send(json.dumps({"type": "record", "on": False}))
+            await asyncio.sleep(6.0)  # the folders written meanwhile, the loop watched
+            reader.cancel()
+            return errors, ticks
+
+    errors, ticks = asyncio.run(spam())
+    assert any("too many record messages: at most 2 a second" in e for e in errors), errors[:5]
+    written = set(live.out.glob("recording-*")) - before
+    assert 1 <= len(written) <= 8, sorted(written)  # 2 s at 2 a second and a burst of 4: at most 4 starts
+    out = live.output()
+    assert "the drive stopped" not in out and "Traceback" not in out, out[-3000:]
+    # one loop throughout (a restart counts k from 0 again), ticking at the control rate's order
+    ks = [k for _, k in ticks]
+    assert ks == sorted(ks) and len(ks) > 100
+    elapsed = ticks[-1][0] - ticks[0][0]
+    assert ks[-1] - ks[0] > 0.5 * 200.0 * elapsed, (ks[0], ks[-1], elapsed)
+
+
+def test_the_command_line_prints_the_token_url_and_where_it_listens(tmp_path):
+    proc = subprocess.Popen([str(HEXAPOSE), "serve", "--no-browser", "--kinematics", "--port", "0", "--token",
+                             "--out", str(tmp_path)], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        first, second, third = (proc.stdout.readline() for _ in range(3))  # type: ignore[union-attr]
+        m = re.search(r"at (http://127\.0\.0\.1:(\d+)/)\?token=([\w-]+) ", first)
+        assert m is not None, first
+        assert "loopback (127.0.0.1: this machine only)" in second and "token is needed" in third
+        port, token = int(m.group(2)), m.group(3)
+        assert _get(port)[0] == 403 and _get(port, f"/?token={token}")[0] == 200
+    finally:
+        proc.send_signal(signal.SIGINT)
+        proc.wait(30)

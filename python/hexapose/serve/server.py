@@ -627,7 +627,7 @@ class Server:
         if kind == "ping":
             seq = integer(msg.get("seq", 0), "ping's seq", 0, SEQ_MAX)
             self._budgeted(client, kind, lambda: client.post(  # type: ignore[union-attr]
-                {"type": "pong", "seq": seq, "server_wall": time.time()}))
+                {"type": "pong", "seq": seq, "server_wall": time.time(), "tabs": len(self.clients)}))
             return
         if kind == "solve":
             posture = parse_posture(msg.get("pose"), self.bounds)
