@@ -818,8 +818,8 @@ def test_record_spam_from_the_driver_writes_one_folder_at_a_time_and_the_loop_ke
         async with connect(live.ws_url, max_size=2 ** 22) as ws:
             await ws.recv()
             await ws.send(json.dumps({"type": "velocity", "axes": [0, 0, 0], "seq": 1}))
-            assert (await _next(ws, ("control",)))["you_drive"] is False
-            assert (await _next(ws, ("control",)))["you_drive"] is True
+            first, then = await _next(ws, ("control",)), await _next(ws, ("control",))
+            assert first["driver"] is None and then["you_drive"] is True, (first, then)
             errors: list[str] = []
             ticks: list[tuple[float, int]] = []
 
@@ -848,7 +848,7 @@ def test_record_spam_from_the_driver_writes_one_folder_at_a_time_and_the_loop_ke
     assert "the drive stopped" not in out and "Traceback" not in out, out[-3000:]
     # one loop throughout (a restart counts k from 0 again), ticking at the control rate's order
     ks = [k for _, k in ticks]
-    assert ks == sorted(ks) and len(ks) > 100
+    assert ks == sorted(ks) and len(ks) > 100, (len(ks), ks[:5], ks[-5:])
     elapsed = ticks[-1][0] - ticks[0][0]
     assert ks[-1] - ks[0] > 0.5 * 200.0 * elapsed, (ks[0], ks[-1], elapsed)
 

@@ -7,6 +7,10 @@
 - `kinematics`: the kinematics-only mode (`Robot.solve` with a correction, and where each
   contact point has rolled to);
 - `recorder`: the record button: a `Recording` and its run folder;
+- `guard`: who may reach the server (Host, Origin, the token beyond loopback) and the token
+  buckets of the budgets;
+- `messages`: the page's messages at the boundary: each kind's fields, each value's range,
+  each kind's budget;
 - `static/`: index.html and style.css (sources) and page.js, bundled from web/ by `make build`.
 """
 

@@ -796,26 +796,34 @@ class Server:
             self._end_recording(self.source, ended)
 
     def _write_recording(self, rec: Any, out: pathlib.Path, reason: str | None) -> None:
+        said: list[tuple[str, str]] = []
+        recorded: dict[str, Any] | None = None
         try:
             ticks = rec.stop()
             if ticks is None:
-                self._say("error", "nothing was recorded (fewer than two ticks between start and stop)")
-                return
-            try:
-                summary = write_folder(ticks, out, reason)
-            except OSError as exc:
-                self._say("error", f"the recording could not be written to {out}: {exc}")
-                return
-            if "report_error" in summary:
-                self._say("error", f"the recording's report failed ({summary['report_error']}); its CSVs are in {out}")
-            self._say("info", (f"{reason}; " if reason else "") +
-                      f"recorded {ticks.ticks} ticks ({summary['controller_time_s']:.1f} s): run folder {out}")
-            self._broadcast({"type": "recorded", "folder": str(out), "ticks": ticks.ticks})
+                said.append(("error", "nothing was recorded (fewer than two ticks between start and stop)"))
+            else:
+                try:
+                    summary = write_folder(ticks, out, reason)
+                except OSError as exc:
+                    said.append(("error", f"the recording could not be written to {out}: {exc}"))
+                else:
+                    if "report_error" in summary:
+                        said.append(("error", f"the recording's report failed ({summary['report_error']}); "
+                                              f"its CSVs are in {out}"))
+                    said.append(("info", (f"{reason}; " if reason else "") +
+                                 f"recorded {ticks.ticks} ticks ({summary['controller_time_s']:.1f} s): "
+                                 f"run folder {out}"))
+                    recorded = {"type": "recorded", "folder": str(out), "ticks": ticks.ticks}
         except Exception as exc:  # noqa: BLE001 - said, never a traceback in the writer thread
-            self._say("error", f"the recording {out} failed: {type(exc).__name__}: {exc}")
+            said.append(("error", f"the recording {out} failed: {type(exc).__name__}: {exc}"))
         finally:
-            with self._recording_lock:
+            with self._recording_lock:  # written: the next may start (before it is said)
                 self._writes -= 1
+        for level, text in said:
+            self._say(level, text)
+        if recorded is not None:
+            self._broadcast(recorded)
 
 
 def _address(addr: Any) -> str:
