@@ -4,8 +4,12 @@ button's folder, the server's HTTP and WebSocket answers, the kinematics mode, t
 from __future__ import annotations
 
 import asyncio
+import http.client
 import json
 import pathlib
+import re
+import signal
+import socket
 import subprocess
 import sys
 import threading
@@ -18,10 +22,12 @@ import pytest
 
 import hexapose
 from hexapose.drive import DriveSettings, SimBody, drive
+from hexapose.serve.guard import Access, bind_words, is_loopback
 from hexapose.serve.kinematics import solve_pose
+from hexapose.serve.messages import PageBounds, decode, flag, number
 from hexapose.serve.recorder import write_folder
 from hexapose.serve.server import ServeSettings, Server, STATIC_DIR
-from hexapose.serve.session import PageSource, Posture
+from hexapose.serve.session import PageSource, Posture, parse_posture
 
 HEXAPOSE = pathlib.Path(sys.executable).with_name("hexapose")
 
@@ -330,14 +336,6 @@ def test_a_correction_change_ends_the_recording_for_the_controller_it_recorded(r
 
 # who may drive, and no client starving another (issue 16) -----------------------------------
 
-import http.client
-import re
-import signal
-import socket
-
-from hexapose.serve.guard import Access, bind_words, is_loopback
-from hexapose.serve.messages import PageBounds, decode, flag, number
-from hexapose.serve.session import parse_posture
 
 
 class _LiveServer:

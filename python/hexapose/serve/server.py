@@ -648,6 +648,8 @@ class Server:
             if client is not None:
                 self._budgeted(client, kind, lambda: self._take_control(client))  # type: ignore[arg-type]
             return
+        if kind not in DRIVING:
+            raise HexaposeError(f"unknown message type {kind!r}")
         apply = self._driving(msg, kind)
         if client is not None:
             if self.driver is None:
@@ -789,11 +791,6 @@ class Server:
             self._writer.submit(self._write_recording, rec, out, reason)
         except RuntimeError:  # shut down: the process is ending, written here
             self._write_recording(rec, out, reason)
-
-    def _finish_recording(self, ended: str | None = None) -> None:
-        """The current source's recording, handed to the writer (as `_end_recording`)."""
-        if self.source is not None:
-            self._end_recording(self.source, ended)
 
     def _write_recording(self, rec: Any, out: pathlib.Path, reason: str | None) -> None:
         said: list[tuple[str, str]] = []
