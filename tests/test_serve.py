@@ -747,7 +747,8 @@ def test_a_flood_of_every_kind_from_other_tabs_never_displaces_the_driver_nor_de
                                               str(pathlib.Path(__file__).with_name("serve_flood.py")),
                                               live.ws_url, "11"], stdout=subprocess.PIPE, text=True)
                 await asyncio.sleep(0.05)
-            flood_out = flood.communicate(timeout=60)[0]  # type: ignore[union-attr]
+            # waited for in a thread: this tab keeps reading (and answering the server's pings)
+            flood_out = (await asyncio.to_thread(flood.communicate, timeout=120))[0]  # type: ignore[union-attr]
             rss_after = live.rss_mb()
             await asyncio.sleep(0.3)
             reader.cancel()
