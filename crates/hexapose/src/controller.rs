@@ -22,7 +22,7 @@ use crate::error::{Error, Joint, Result};
 use crate::foot::{rolling_start, rolling_step_from, Convergence, Correction, FootContact, GroundPlane, LegPlacement};
 use crate::gait::GaitPattern;
 use crate::leg::JointAngles;
-use crate::levelling::{attitude_error, level_frame, pi_step, up_from_correction, Levelling, LevellingState};
+use crate::levelling::{at_bound, attitude_error, level_frame, pi_step, up_from_correction, Levelling, LevellingState};
 use crate::math::{bisect_highest, sin_cos, sqrt};
 use crate::pose::Pose;
 use crate::rotation::{from_euler, EulerConvention, Mat3, Vec3};
@@ -109,9 +109,13 @@ impl Clamps {
     /// a foot searching for the ground below its planned touchdown reached
     /// `Limits::max_search_depth` without contact: it was taken as down there
     pub const GROUND: Clamps = Clamps(1 << 9);
+    /// the levelling correction sits at its size bound (`Levelling::max_correction`) on a
+    /// levelled axis: the body is levelled only as far as the bound lets it (the rest of the
+    /// slope is left as tilt; the run's supervisor stops a drive that stays here)
+    pub const LEVELLING: Clamps = Clamps(1 << 10);
 
-    pub const NAMES: [&'static str; 10] =
-        ["speed", "posture", "gait", "reach", "joint_limit", "joint_speed", "margin", "command", "hold", "ground"];
+    pub const NAMES: [&'static str; 11] =
+        ["speed", "posture", "gait", "reach", "joint_limit", "joint_speed", "margin", "command", "hold", "ground", "levelling"];
 
     #[inline]
     pub fn contains(self, other: Clamps) -> bool {
@@ -1123,6 +1127,9 @@ impl Controller {
                 self.level_blocked[j] = tilt_clamped[j] || !followed;
             }
             self.state.levelling = self.levelling;
+            if at_bound(&self.config.levelling, &self.levelling) {
+                self.state.clamps.insert(Clamps::LEVELLING);
+            }
             self.state.ground = self.ground_estimate();
         }
         self.state.walking = walking;

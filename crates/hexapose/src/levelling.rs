@@ -155,6 +155,16 @@ pub(crate) fn pi_step(settings: &Levelling, state: &mut LevellingState, error: [
     }
 }
 
+/// The correction sits at its size bound `max_correction` on an axis the law levels (roll,
+/// pitch; yaw with `heading`): reported as `Clamps::LEVELLING`. Only the size bound: the rate
+/// bound holds the correction for a moment whenever the slope changes, and says nothing about
+/// whether the body can be levelled.
+#[inline]
+pub(crate) fn at_bound(settings: &Levelling, state: &LevellingState) -> bool {
+    let axes = if settings.heading { 3 } else { 2 };
+    state.correction[..axes].iter().any(|c| c.abs() >= settings.max_correction)
+}
+
 /// The commanded attitude (roll, pitch; yaw `commanded_yaw` in W) less the measured one
 /// `R_GB`, rad, the yaw wrapped to (-pi, pi].
 #[inline]

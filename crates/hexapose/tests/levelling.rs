@@ -168,6 +168,37 @@ fn a_saturated_correction_recovers_without_a_long_overshoot() {
 }
 
 #[test]
+fn a_correction_at_its_size_bound_is_reported_as_the_levelling_clamp_and_only_there() {
+    // a 12 deg tilt against a 0.1 rad (5.7 deg) bound, then 3 deg (within it): the clamp is
+    // set exactly on the steps whose correction sits at the bound, on no other (the rate
+    // bound, which holds the correction while it moves, is not it)
+    let mut levelling = Levelling::on();
+    levelling.max_correction = 0.1;
+    let config = config(Correction::Rolling, levelling);
+    let drop = 3000;
+    let (_, states) = closed_loop(&config, &config.standing_command(), 6000, |k| tilt(if k < drop { 12.0 } else { 3.0 } * DEG, -1.0));
+    let mut at_bound = 0;
+    for s in &states {
+        let sits = s.levelling.correction[..2].iter().any(|c| c.abs() >= levelling.max_correction);
+        assert_eq!(s.clamps.contains(Clamps::LEVELLING), sits, "at t = {} s: {:?}", s.time, s.levelling);
+        at_bound += sits as usize;
+    }
+    assert!(at_bound > 2000, "only {at_bound} steps at the bound");
+    assert!(states[drop - 1].clamps.names().any(|n| n == "levelling"));
+    // after the drop the correction leaves the bound: the clamp goes with it
+    assert!(!states.last().unwrap().clamps.contains(Clamps::LEVELLING));
+    // the rate bound alone (a 10 deg plane, within the default bound) never reports it
+    let config = config_on();
+    let (_, states) = closed_loop(&config, &config.standing_command(), 3000, |_| tilt(10.0 * DEG, 0.5));
+    assert!(states.iter().any(|s| s.levelling.limited[0] || s.levelling.limited[1]));
+    assert!(states.iter().all(|s| !s.clamps.contains(Clamps::LEVELLING)));
+}
+
+fn config_on() -> ControllerConfig {
+    config(Correction::Rolling, Levelling::on())
+}
+
+#[test]
 fn the_correction_never_moves_faster_than_its_rate_limit() {
     let levelling = Levelling::on();
     let config = config(Correction::Rolling, levelling);
