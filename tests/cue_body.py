@@ -48,6 +48,14 @@ class CueBody:
     def attitude(self):
         return None
 
+    unmeasured = {"attitude": "a stand-in body", "height": "a stand-in body", "loads": "a stand-in body",
+                  "position": "a stand-in body"}
+
+    def measure(self):
+        from hexapose.drive.supervisor import Measurement
+
+        return Measurement()
+
     def stop(self, code: str) -> str:
         self.stopped_with = code
         return "hold"

@@ -43,6 +43,9 @@ EXIT_FAILURE = 1
 """A run that started from valid input but could not finish (e.g. missing outputs)."""
 EXIT_BAD_INPUT = 2
 """Bad input of any kind, as argparse uses for usage errors."""
+EXIT_SUPERVISOR = 3
+"""`drive` and `run`: the supervisor stopped the robot (fell, dropped, unloaded, stuck,
+levelling_bound; docs/controller.md, "Supervisor"). 130: interrupted (Ctrl-C, SIGTERM)."""
 
 # `solve` without --position or --attitude takes them from the robot's stance
 DEFAULT_CONVENTION = "paper"
@@ -270,6 +273,9 @@ def build_parser() -> argparse.ArgumentParser:
     run_cmd.add_argument("--out", metavar="DIR", type=pathlib.Path, help="run folder")
     run_cmd.add_argument("--live", action="store_true",
                          help="a window of attitude vs plan while running (needs a display)")
+    run_cmd.add_argument("--no-supervisor", dest="supervise", action="store_false",
+                         help="do not stop when the body tilts beyond the plan (the supervisor; on "
+                              "by default, exit 3 when it stops the robot): a warning is printed")
     walking = run_cmd.add_argument_group(
         "walking", "play a planned walk instead of the scenario's motion (the scenario then "
                    "gives the control rate, settle and hold times only)")
@@ -361,6 +367,10 @@ def build_parser() -> argparse.ArgumentParser:
                     help="refuse to start when a joint is further than this from the stance")
     hw.add_argument("--default-calibration", action="store_true",
                     help="the documented XL430 default mapping (virtual robot)")
+    drive_cmd.add_argument("--no-supervisor", dest="supervise", action="store_false",
+                           help="do not stop when the body falls, drops, stands on too few feet, makes "
+                                "no progress or cannot be levelled (the supervisor; on by default, exit "
+                                "3 when it stops the robot): a warning is printed")
     drive_cmd.set_defaults(handler=_cmd_drive)
 
     from .serve.cli import add_serve_command
@@ -652,7 +662,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
         print(f"calibration: robot {robot.name}: its [calibration] is the documented example bus (XL430, ids "
               "1-18, no zero offsets), right for the virtual robot: measure yours before "
               "driving a real robot (docs/hardware.md)")
-    result = stream(prepared, settings, out, echo=print)
+    result = stream(prepared, settings, out, echo=print, supervise=args.supervise)
     jitter = result.summary["jitter"]
     if jitter.get("samples"):
         print(f"send-time error: median {jitter['median_ms']:.3f} ms, p99 {jitter['p99_ms']:.3f} "
@@ -661,7 +671,15 @@ def _cmd_run(args: argparse.Namespace) -> int:
     if result.code == "completed":
         return EXIT_OK
     print(f"{PROG}: run stopped: {result.reason}", file=sys.stderr)
-    return 130 if result.code == "interrupted" else EXIT_FAILURE
+    return _stop_exit(result.code)
+
+
+def _stop_exit(code: str) -> int:
+    """The exit status of a `drive` or `run` that did not complete: 130 interrupted,
+    `EXIT_SUPERVISOR` the supervisor's stop, else `EXIT_FAILURE`."""
+    from .drive.loop import SUPERVISOR_STOPS
+
+    return 130 if code == "interrupted" else EXIT_SUPERVISOR if code in SUPERVISOR_STOPS else EXIT_FAILURE
 
 
 def _cmd_drive(args: argparse.Namespace) -> int:
@@ -686,7 +704,7 @@ def _cmd_drive(args: argparse.Namespace) -> int:
     if args.sim_time and script is None:
         raise CliError("--sim-time needs --commands FILE (the keyboard runs on the wall clock)")
     settings = DriveSettings(duration=args.duration, watchdog_s=args.watchdog_ms / 1e3,
-                             sim_time=args.sim_time, contacts=args.contacts)
+                             sim_time=args.sim_time, contacts=args.contacts, supervise=args.supervise)
     if args.out is not None:
         out = args.out
     else:
@@ -774,7 +792,7 @@ def _cmd_drive(args: argparse.Namespace) -> int:
     if result.code in ("completed", "quit"):
         return EXIT_OK
     print(f"{PROG}: drive stopped: {result.reason}", file=sys.stderr)
-    return 130 if result.code == "interrupted" else EXIT_FAILURE
+    return _stop_exit(result.code)
 
 
 def _cmd_virtual_robot(args: argparse.Namespace) -> int:

@@ -28,6 +28,7 @@ __all__ = [
     "SERVO_RANGES",
     "CONTROLLER_RANGES",
     "LEVELLING_RANGES",
+    "SUPERVISOR_RANGES",
     "check_samples",
     "check_sim_steps",
 ]
@@ -114,6 +115,25 @@ LEVELLING_RANGES = {
 bounds in deg and deg/s. The correction's bound stops below the core's 1 rad (57.3 deg, no leg
 reaches past it); a kp above 10 or a ki above 100/s makes the loop's gain at the sensor's rate
 far above 1, which any sensor delay turns into an oscillation (the defaults: 0.5 and 4/s)."""
+
+SUPERVISOR_RANGES = {
+    "tilt_margin_deg": (1.0, 60.0),
+    "debounce_s": (0.0, 2.0),
+    "drop_margin": (0.001, 0.5),
+    "handover_s": (0.01, 2.0),
+    "stuck_s": (0.1, 60.0),
+    "stuck_progress": (0.01, 1.0),
+    "stuck_distance": (0.001, 1.0),
+    "stuck_tilt_deg": (1.0, 60.0),
+    "levelling_bound_s": (0.0, 60.0),
+}
+"""[supervisor] keys: (min, max), deg, s, m or a share (docs/controller.md, "Supervisor"). The
+upper ends keep every rule on: a hexapod tilted 60 deg from its command, a fall noticed after
+2 s, a body 0.5 m below its height, two seconds on too few feet, a minute without progress or
+at the levelling bound are each past any robot's recovery, so a larger number would be a way to
+switch the rule off (a supervisor is switched off by `--no-supervisor`, said out loud). The
+lower ends: 1 deg and 1 mm are below a sensor's noise; a zero debounce stops on one tick; a
+hand-over below 10 ms is shorter than any gait's (every step would stop the robot)."""
 
 # s: a timestep worth suggesting (the default contact needs at most 1 ms, see SimSettings)
 _LARGEST_SUGGESTED_TIMESTEP_S = 0.001

@@ -20,6 +20,9 @@ comments are its reference; in short:
                max_attitude_accel_deg_s2, min_margin;
                [controller.levelling]? kp, ki (roll, pitch, yaw), max_integral_deg,
                max_correction_deg, max_rate_deg_s, heading
+    [supervisor]?  the real-time loop's supervisor's thresholds, each optional:
+               tilt_margin_deg, debounce_s, drop_margin, handover_s, stuck_s,
+               stuck_progress, stuck_distance, stuck_tilt_deg, levelling_bound_s
     [[legs]]   name, root_position, mount_yaw_deg, coxa/femur/tibia_length,
                knee, coxa/femur/tibia_limits_deg
 
@@ -49,7 +52,8 @@ from .errors import (HexaposeError, InvalidContactError, JointLimitError, NotCon
                      UnreachableError)
 from .files import read_text_file
 from .limits import (ANGLE_MAX_DEG, CONTROLLER_RANGES, LENGTH_RANGE_M, LEVELLING_RANGES,
-                     MASS_RANGE_KG, POSITION_MAX_M, SERVO_RANGES, TOTAL_MASS_MAX_KG, WORLD_MAX_M)
+                     MASS_RANGE_KG, POSITION_MAX_M, SERVO_RANGES, SUPERVISOR_RANGES, TOTAL_MASS_MAX_KG,
+                     WORLD_MAX_M)
 
 __all__ = [
     "RobotFileError",
@@ -62,6 +66,7 @@ __all__ = [
     "LegCalibrationSpec",
     "ControllerSpec",
     "RobotSpec",
+    "SUPERVISOR_KEYS",
     "FOOT_SHAPES",
     "KNEE_BRANCHES",
     "ATTITUDE_CONVENTIONS",
@@ -257,6 +262,9 @@ class RobotSpec:
     """The optional [calibration] table, None when absent."""
     controller: ControllerSpec = ControllerSpec()
     """The optional [controller] table (every field unset when absent)."""
+    supervisor: tuple[tuple[str, float], ...] = ()
+    """The optional [supervisor] table: the thresholds it sets, (name, value) pairs by
+    `drive.supervisor.SupervisorSettings`'s field names, SI (deg to rad); empty when absent."""
 
     @property
     def leg_names(self) -> tuple[str, ...]:
@@ -283,7 +291,7 @@ def _parse(text: str, label: str, source: pathlib.Path | None) -> RobotSpec:
     v = _Validator(label)
     doc = v.document(text, SCHEMA_VERSION,
                      required={"schema", "name", "foot", "masses", "stance", "legs"},
-                     optional={"description", "servo", "calibration", "controller"})
+                     optional={"description", "servo", "calibration", "controller", "supervisor"})
     name = v.string(doc, "name")
     description = v.string(doc, "description") if "description" in doc else ""
 
@@ -297,6 +305,7 @@ def _parse(text: str, label: str, source: pathlib.Path | None) -> RobotSpec:
                    if "calibration" in doc else None)
     controller = (_parse_controller(v, v.table(doc, "controller"), calibration)
                   if "controller" in doc else ControllerSpec())
+    supervisor = _parse_supervisor(v, v.table(doc, "supervisor")) if "supervisor" in doc else ()
     total = masses.body + len(legs) * (masses.coxa + masses.femur + masses.tibia + masses.foot)
     if total > TOTAL_MASS_MAX_KG:
         v.fail("masses", f"the robot weighs {total:g} kg in all (body and {len(legs)} legs), above the "
@@ -314,6 +323,7 @@ def _parse(text: str, label: str, source: pathlib.Path | None) -> RobotSpec:
         text=text,
         calibration=calibration,
         controller=controller,
+        supervisor=supervisor,
     )
     _check_stance(v, spec)
     return spec
@@ -517,6 +527,31 @@ def _parse_controller(v: _Validator, t: dict[str, Any],
     # pairs, not dicts: the spec is frozen, hashable and pickled into worker processes
     return ControllerSpec(max_joint_speed=speed, limits=tuple(limits.items()),
                           levelling=tuple(levelling.items()))
+
+
+SUPERVISOR_KEYS = {
+    "tilt_margin_deg": ("tilt_margin", math.pi / 180.0, "deg"),
+    "debounce_s": ("debounce_s", 1.0, "s"),
+    "drop_margin": ("drop_margin", 1.0, "m"),
+    "handover_s": ("handover_s", 1.0, "s"),
+    "stuck_s": ("stuck_s", 1.0, "s"),
+    "stuck_progress": ("stuck_progress", 1.0, "(share)"),
+    "stuck_distance": ("stuck_distance", 1.0, "m"),
+    "stuck_tilt_deg": ("stuck_tilt", math.pi / 180.0, "deg"),
+    "levelling_bound_s": ("levelling_bound_s", 1.0, "s"),
+}
+"""[supervisor] keys: the `drive.supervisor.SupervisorSettings` field each sets, the factor to
+SI (deg to rad), the unit; the ranges are `limits.SUPERVISOR_RANGES`."""
+
+
+def _parse_supervisor(v: _Validator, t: dict[str, Any]) -> tuple[tuple[str, float], ...]:
+    v.keys(t, "supervisor", optional=set(SUPERVISOR_KEYS))
+    out = []
+    for key, (name, to_si, unit) in SUPERVISOR_KEYS.items():
+        if key in t:
+            lo, hi = SUPERVISOR_RANGES[key]
+            out.append((name, v.in_range(t, f"supervisor.{key}", lo, hi, unit) * to_si))
+    return tuple(out)
 
 
 _LEG_KEYS = {

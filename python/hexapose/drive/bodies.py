@@ -4,19 +4,26 @@ A `Body` is started at the source's first joint targets (`start`, the clock's or
 provisional; a body with a `begin(t0)` is then told the origin the loop's ticks are timed from),
 then once per control tick is sent the joint targets (`send`), catches up with the wall clock
 and checks itself (`advance`: it raises `loop.Stop` on a fault its watchdog sees), and gives the
-last measured attitude R_WB (`attitude`, or None). On any stop the loop calls `stop(code)`: no
-further target is sent, and a body that can switches torque off when asked to. The same bodies
-serve `hexapose drive` and `hexapose run` (`loop.run_loop`).
+last measured attitude R_WB (`attitude`, or None). After each tick the loop's supervisor reads
+what the body measures (`measure`: a `supervisor.Measurement`; `unmeasured` names what the body
+does not measure, and why, so that the run can say which rules were not checked). On any stop
+the loop calls `stop(code)`: no further target is sent, and a body that can switches torque
+off when asked to. The same bodies serve `hexapose drive` and `hexapose run` (`loop.run_loop`).
 
 - `SimBody`: MuJoCo in this process (`sim.SimRobot`, the virtual robot's real-time physics, on
   the flat ground or the `sim.ground` given), stepped to the clock the loop gives at each tick
   (the wall clock, or with `DriveSettings.sim_time` the controller's own: one control period a
-  tick); the attitude is the simulated body's own, and `feet()` reads each foot's load.
+  tick); the attitude is the simulated body's own, and `feet()` reads each foot's load; it
+  measures everything the supervisor reads (attitude, height above the ground under its feet,
+  position, the feet's loads), from the simulation's truth.
 - `HardwareBody`: the servo bus and the attitude sensor over the serial links, with
   `hardware.run`'s pieces: the calibration and its per-command checks (device limits, joint
   speed), the link budget, the startup (ping, present position against the first targets,
   torque on), the heartbeat, the watchdogs and the torque-off on stop. Its logs (servo.csv,
-  imu.csv) have times from the loop's origin (`begin`).
+  imu.csv) have times from the loop's origin (`begin`). It measures its attitude (with a
+  sensor) and nothing else the supervisor reads: not its height or position (a real robot
+  does not know them), not the feet's loads (the heartbeat reads the servos' present position
+  only).
 """
 
 from __future__ import annotations
@@ -35,6 +42,7 @@ from ..hardware import run as _run
 from ..hardware.link import LinkError, SerialLink
 from ..hardware.log import CsvLog, EventLog
 from .loop import Stop
+from .supervisor import Measurement
 
 if TYPE_CHECKING:  # the simulation (mujoco) is imported only when a SimBody is made
     from ..hardware.calibration import CheckedCommands
@@ -51,6 +59,9 @@ class Body(Protocol):
     def send(self, q: np.ndarray, k: int) -> None: ...
     def advance(self, now: float) -> None: ...
     def attitude(self) -> np.ndarray | None: ...
+    def measure(self) -> Measurement: ...
+    unmeasured: dict[str, str]
+    """what the body does not measure of `supervisor.QUANTITIES`, and why"""
     def stop(self, code: str) -> str: ...
     def close(self) -> None: ...
     def summary(self) -> dict[str, Any]: ...
@@ -60,6 +71,8 @@ class SimBody:
     """The simulated robot in real time, in process (module doc)."""
 
     name = "sim"
+    unmeasured: dict[str, str] = {}
+    """the simulation measures all the supervisor reads"""
 
     def __init__(self, robot: Robot, settle_s: float = 0.3, ground: "GroundSettings | None" = None) -> None:
         import dataclasses
@@ -77,6 +90,7 @@ class SimBody:
         self._sim0 = 0.0
         self.steps = 0
         self.max_catchup = 0
+        self._feet: tuple[float, np.ndarray, np.ndarray] | None = None  # (sim time, loads, contact x)
         self.start_pose()  # a start the ground cannot hold is refused here, before anything runs
 
     def start_pose(self) -> tuple[np.ndarray, np.ndarray]:
@@ -143,8 +157,31 @@ class SimBody:
     def feet(self) -> tuple[np.ndarray, np.ndarray]:
         """Each foot's load along the ground's normal (n_legs,) N, and its contact point's x
         in the simulation's world (n_legs,) m, NaN off the ground; of the last physics step."""
-        c = self.sim.foot_contacts()
-        return c.normal_force.copy(), c.p_WA[:, 0].copy()
+        # read once per physics state: the contact signal, the feet's log and the supervisor
+        # all ask after the same step
+        if self._feet is None or self._feet[0] != self.sim.time:
+            c = self.sim.foot_contacts()
+            self._feet = (self.sim.time, c.normal_force.copy(), c.p_WA[:, 0].copy())
+        return self._feet[1].copy(), self._feet[2].copy()
+
+    def measure(self) -> Measurement:
+        """The truth after the last physics step: the body's attitude and x, y in the
+        simulation's world, its COG's height above the ground under it (vertically, above the
+        plane fitted to the ground's height under each foot: the ground the feet stand on, as
+        the controller's height is above the plane of its feet), and the feet's loads."""
+        sim = self.sim
+        p = sim.body_position()
+        g = sim.settings.ground
+        if g.is_flat:
+            ground_z = 0.0
+        else:
+            feet = sim.data.geom_xpos[sim.foot_geom_ids]
+            z = np.array([g.height_at(float(x), float(y)) for x, y in feet[:, :2]])
+            A = np.column_stack([feet[:, 0], feet[:, 1], np.ones(len(z))])
+            coef = np.linalg.lstsq(A, z, rcond=None)[0]
+            ground_z = float(coef @ np.array([p[0], p[1], 1.0]))
+        return Measurement(attitude=sim.body_rotation(), height=float(p[2]) - ground_z,
+                           position=p[:2].copy(), loads=self.feet()[0])
 
     def stop(self, code: str) -> str:
         return "hold (the simulated servos keep the last target)"
@@ -316,6 +353,21 @@ class HardwareBody:
         if r is None or not r.euler:
             return None
         return Pose.from_euler(np.zeros(3), r.euler[-1], "paper").rotation
+
+    def measure(self) -> Measurement:
+        """The sensor's last attitude; nothing else (`unmeasured`)."""
+        return Measurement(attitude=self.attitude())
+
+    @property
+    def unmeasured(self) -> dict[str, str]:
+        out = {"height": "a real robot does not measure its height above the ground",
+               "position": "a real robot does not measure where it is (stuck judges the controller's own "
+                           "progress)",
+               "loads": f"the feet's loads are not measured (the {self.settings.servo} heartbeat reads the "
+                        "servos' present position only)"}
+        if self.settings.imu_port is None:
+            out["attitude"] = "no attitude sensor (--imu-port)"
+        return out
 
     def stop(self, code: str) -> str:
         if code == "completed" or self.bus is None:

@@ -9,7 +9,10 @@ with no target). At each tick: the source's targets (`TargetSource.at`: the cont
 on the command in force, with the measured attitude when it levels; or the plan's next sample;
 or None, a tick with no target), logged before they are handed to the body (so the log holds
 every target that may have reached it), sent to the body, the body brought up to the wall clock
-and checked (`Body.advance`: its watchdogs), the status line drawn. With `overrun_s` (the
+and checked (`Body.advance`: its watchdogs), the supervisor's rules run on what the body
+measures against what the source commanded (`supervisor.Supervisor`: a fall, a drop, unloaded
+feet, no progress, levelling at its bound stop the loop with that code), the status line drawn.
+With `overrun_s` (the
 drive's watchdog), a target later than that stops the loop before its send (`overrun`): it
 would no longer be its source's. Without (the run: a plan checked whole, whose commands stay
 right at any time), a late tick is sent late and the later ones catch up on their deadlines;
@@ -72,18 +75,21 @@ if TYPE_CHECKING:  # bodies imports hardware.run, which imports this module
     from .bodies import Body
     from .keyboard import KeySource, Teleop
     from .script import CommandScript
+    from .supervisor import Commanded, Supervisor, SupervisorSettings
 
 __all__ = ["DriveSettings", "RunResult", "DriveResult", "drive", "run_loop", "LoopEnd", "Tick",
            "TargetSource", "CommandSource", "Stop", "StopSignals", "sleep_until", "jitter",
-           "STOP_CODES", "DRIVE_FILES", "CONTACT_N"]
+           "STOP_CODES", "SUPERVISOR_STOPS", "DRIVE_FILES", "CONTACT_N"]
 
 CONTACT_N = 1.0
 """N: a simulated foot whose normal force is above this is loaded (the contact signal)"""
 
+SUPERVISOR_STOPS = ("fell", "dropped", "unloaded", "stuck", "levelling_bound")
+"""The supervisor's stop codes (`supervisor.SUPERVISOR_CODES`, the same)."""
 STOP_CODES = ("completed", "quit", "interrupted", "overrun", "servo_silent", "sensor_silent",
               "servo_error", "servo_link_error", "sensor_link_error", "servo_missing",
-              "not_at_start", "failed")
-"""Every way the loop ends (`quit`: the keyboard's x, drive only)."""
+              "not_at_start", "failed", *SUPERVISOR_STOPS)
+"""Every way the loop ends (`quit`: the keyboard's x, drive only; the supervisor's last)."""
 DRIVE_FILES = ("run.json", *DRIVE_REPORT_FILES, "commands.csv", "joints.csv", "state.csv", "attitude.csv",
                "feet.csv", "events.jsonl", "robot.toml", "servo.csv", "imu.csv")
 
@@ -194,6 +200,9 @@ class TargetSource(Protocol):
     """The stop event's name for the targets sent ("ticks", "commands_sent")."""
     begin_event: str
     """The event written when the clock starts."""
+    uncommanded: dict[str, str]
+    """What the source does not command of the supervisor's inputs ("attitude", "height",
+    "gait", "motion", "levelling"), and why."""
 
     def time_of(self, k: int) -> float:
         """s: tick k's time from the clock's origin t0 (its deadline is t0 + this)."""
@@ -220,6 +229,10 @@ class TargetSource(Protocol):
 
     def after(self, k: int, t: float, tick: Tick | None) -> None:
         """After the body caught up with the clock (its measurements of the tick)."""
+        ...
+
+    def commanded(self) -> "Commanded":
+        """What tick k commanded, for the supervisor (after `after`)."""
         ...
 
     def status_line(self, t: float) -> str:
@@ -255,10 +268,13 @@ def run_loop(source: TargetSource, body: "Body", events: EventLog, signals: Stop
              overrun_s: float | None, sim_time: bool = False,
              say: Callable[[str], None] = lambda _m: None,
              status: Callable[[str], None] | None = None, status_every_s: float = 0.1,
-             progress: Callable[[int, int], None] | None = None) -> LoopEnd:
+             progress: Callable[[int, int], None] | None = None,
+             supervisor: "Supervisor | None" = None) -> LoopEnd:
     """Play `source` on `body` (module doc): start the body at `source.q0`, tick until the source
-    is done or a stop, stop and close the body and the source. Never raises but for an exit
-    (`LoopEnd.pending`, returned for the caller to re-raise after its folder)."""
+    is done or a stop, stop and close the body and the source; with a `supervisor`, its rules
+    at every tick (a trip is a stop like the others, its numbers in the events' `supervisor`
+    line). Never raises but for an exit (`LoopEnd.pending`, returned for the caller to re-raise
+    after its folder)."""
     rate = source.rate
     period = 1.0 / rate
     wall = time.perf_counter
@@ -316,6 +332,11 @@ def run_loop(source: TargetSource, body: "Body", events: EventLog, signals: Stop
                 virtual[0] = deadline + period  # the body runs one control period on this target
             body.advance(clock())
             source.after(k, t, tick)
+            if supervisor is not None:
+                trip = supervisor.check(t, source.commanded(), body.measure())
+                if trip is not None:
+                    events.write({"event": "supervisor", **trip.details})
+                    raise trip
             if t >= next_status:
                 if status is not None:
                     status(source.status_line(t))
@@ -377,6 +398,11 @@ class DriveSettings:
     """feed the feet's contact signal (a foot's load above `CONTACT_N`) to the controller's
     step; None: on with the simulated body when the controller levels and the ground is not
     flat (on flat ground the signal costs heading: docs/controller.md, touchdown sensing)"""
+    supervise: bool = True
+    """run the supervisor (`supervisor.Supervisor`) at every tick; False: `--no-supervisor`,
+    said in the events and run.json"""
+    supervisor: "SupervisorSettings | None" = None
+    """its thresholds; None: the robot file's `[supervisor]` (the defaults where it sets none)"""
 
     def __post_init__(self) -> None:
         if self.duration is not None and not (math.isfinite(self.duration) and self.duration > 0):
@@ -437,19 +463,44 @@ def _drive(controller: "Controller", body: "Body", source: Any, settings: DriveS
         hasattr(body, "feet") and controller.level and not getattr(body, "flat_ground", True))
     targets = ControllerSource(controller, source, body, out, settings.duration, settings.sim_time,
                                log_ticks=settings.log_ticks, contacts=feed_contacts)
+    supervisor = make_supervisor(settings.supervise, settings.supervisor, robot, body, targets, say)
     events.write({"event": "start", "body": body.name, "rate_Hz": controller.rate,
                   "duration_s": targets.duration, "correction": controller.correction,
                   "source": targets.source_name, "settings": asdict(settings),
-                  "limits": controller.limits})
+                  "limits": controller.limits,
+                  "supervisor": supervisor_summary(supervisor)})
     end = run_loop(targets, body, events, signals, overrun_s=settings.watchdog_s,
                    sim_time=settings.sim_time, say=say, status=status,
-                   status_every_s=settings.status_every_s, progress=progress)
+                   status_every_s=settings.status_every_s, progress=progress, supervisor=supervisor)
     events.close()
-    return _write_drive_summary(controller, body, targets, out, end)
+    return _write_drive_summary(controller, body, targets, out, end, supervisor)
+
+
+def make_supervisor(on: bool, settings: "SupervisorSettings | None", robot: Any, body: "Body",
+                    source: TargetSource, say: Callable[[str], None]) -> "Supervisor | None":
+    """The loop's supervisor for `body` playing `source` (None when switched off, which is said
+    with `say`, as is what it guards): `settings`, or the robot file's."""
+    from .supervisor import Supervisor, SupervisorSettings
+
+    if not on:
+        say("warning: the supervisor is off (--no-supervisor): nothing stops the robot when it falls, "
+            "drops, stands on too few feet, makes no progress or cannot be levelled")
+        return None
+    supervisor = Supervisor(settings if settings is not None else SupervisorSettings.of(robot),
+                            getattr(body, "unmeasured", {}), getattr(source, "uncommanded", {}))
+    say(supervisor.line())
+    return supervisor
+
+
+def supervisor_summary(supervisor: "Supervisor | None") -> dict[str, Any]:
+    """run.json's (and the start event's) `supervisor`."""
+    from .supervisor import OFF
+
+    return dict(OFF) if supervisor is None else supervisor.summary()
 
 
 def _write_drive_summary(controller: "Controller", body: "Body", targets: Any, out: pathlib.Path,
-                         end: LoopEnd) -> RunResult:
+                         end: LoopEnd, supervisor: "Supervisor | None" = None) -> RunResult:
     """The drive's run.json, then its report (`_write_report`), and its result."""
 
     stop, late, n_sent = end.stop, end.lateness, end.n_sent
@@ -477,6 +528,7 @@ def _write_drive_summary(controller: "Controller", body: "Body", targets: Any, o
         "late_ticks_definition": "ticks sent more than half a period after their deadline",
         "jitter": jitter(late, period),
         "clamps": {n: c for n, c in targets.clamp_counts.items() if c},
+        "supervisor": supervisor_summary(supervisor),
         "final": {"position_m": p.tolist(), "heading_rad": state.heading[2], "margin_m": state.margin},
         "body_summary": end.body_summary,
         "keys": ({"seen": teleop.keys_seen, "unknown": teleop.unknown_keys} if teleop is not None else None),

@@ -252,6 +252,8 @@ class DriveRecorder:
 
     def _report(self, metrics: dict[str, Any], s: dict[str, Any], out: pathlib.Path,
                 files_note: str | None = None) -> str:
+        from .supervisor import report_words  # (the supervisor imports the loop, which imports this module)
+
         d = metrics["drive"]
         j = s.get("jitter", {})
         sections: list[list[str]] = [[
@@ -264,7 +266,8 @@ class DriveRecorder:
                               *([["send-time error (ms)", f"median {fmt(j.get('median_ms'), 3)}, p99 "
                                                           f"{fmt(j.get('p99_ms'), 3)}, max {fmt(j.get('max_ms'), 3)}"]]
                                 if "jitter" in s else []),
-                              ["clamps", ", ".join(f"{n} {c}" for n, c in s.get("clamps", {}).items()) or "none"]]),
+                              ["clamps", ", ".join(f"{n} {c}" for n, c in s.get("clamps", {}).items()) or "none"],
+                              ["supervisor", report_words(s.get("supervisor"))]]),
             ""]]
         corr = metrics["corrections"]
         b = corr.get(self.correction, {})

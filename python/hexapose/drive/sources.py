@@ -25,6 +25,7 @@ from ..hardware.log import CsvLog
 from ..pose import Pose
 from .loop import CONTACT_N, Stop, Tick
 from .record import DriveRecorder
+from .supervisor import Commanded
 
 if TYPE_CHECKING:
     from ..controller import Controller
@@ -84,6 +85,12 @@ class ControllerSource:
         self.clamp_counts = {name: 0 for name in CLAMP_NAMES}
         self._last_command: Any = None
         self._clamped: list[str] = []
+        self._velocity = (0.0, 0.0)  # the last commanded forward, sideways (a command may leave it None)
+        lim = controller.limits
+        self._max_speed = (float(lim["max_forward"]), float(lim["max_sideways"]))
+        self.uncommanded = {} if controller.level else {
+            "levelling": "the controller does not level (--no-level)"}
+        """what this source does not command of the supervisor's inputs, and why"""
         robot = controller.robot
         csv_log: Any = CsvLog if log_ticks else (lambda *_a: _NoLog())
         joints = [f"{n}_rad" for n in robot.joint_names]
@@ -162,6 +169,24 @@ class ControllerSource:
     def sent(self, tick: Tick) -> None:
         pass
 
+    def commanded(self) -> Commanded:
+        """The tick's command as the supervisor compares it (`supervisor.Commanded`): the
+        controller's body (its pose in W, the levelling correction in it) seen through its
+        estimated up, its height, position and stance, the commanded speed within the speed
+        limits, and whether the levelling correction sits at its bound."""
+        state = self._state
+        up_W = np.asarray(state.levelling.up, dtype=np.float64)
+        pose = state.pose
+        v = self._command.velocity
+        if v is not None:
+            self._velocity = (float(v[0]), float(v[1]))
+        (f, sd), (mf, ms) = self._velocity, self._max_speed
+        speed = math.hypot(min(abs(f), mf), min(abs(sd), ms)) if math.isfinite(f + sd) else 0.0
+        return Commanded(up_B=pose.rotation.T @ up_W, levels=self.controller.level,
+                         height=float(state.posture[2]), position=pose.position[:2],
+                         speed=speed, needed_feet=min(3, int(np.sum(state.in_stance))),
+                         levelling_at_bound=("levelling" in self._clamped) if self.controller.level else None)
+
     def after(self, k: int, t: float, tick: Tick | None) -> None:
         if self.feet_log is not None:
             load, contact_x = self.body.feet()  # type: ignore[attr-defined]
@@ -188,9 +213,15 @@ class TrajectorySource:
     counted = "commands_sent"
     begin_event = "streaming"
 
+    uncommanded = {"height": "a planned run's height is not measured", "gait": "a planned run has no gait's stance",
+                   "motion": "a planned run is played as planned (no progress to judge)",
+                   "levelling": "a planned run does not level"}
+    """what this source does not command of the supervisor's inputs, and why"""
+
     def __init__(self, times: np.ndarray, q: np.ndarray, device: np.ndarray, rate: float,
                  n_settle: int, n_hold: int, out: pathlib.Path, joint_names: Sequence[str],
-                 on_step: Callable[[int], None] | None = None) -> None:
+                 on_step: Callable[[int], None] | None = None,
+                 rotations: np.ndarray | None = None) -> None:
         self.times = np.asarray(times, dtype=np.float64)
         self.q = q
         self.device = device
@@ -204,6 +235,10 @@ class TrajectorySource:
         self.on_step = on_step
         self.sent_error = np.full(self.N, np.nan)
         """s, each sample's send time after its deadline (NaN: not sent)"""
+        # up (e_z of W) in each planned body's frame: R_WB^T e_z, the third row of R_WB
+        self._up_B = None if rotations is None else np.ascontiguousarray(np.asarray(rotations)[:, 2, :])
+        if rotations is None:
+            self.uncommanded = {**TrajectorySource.uncommanded, "attitude": "the plan's attitude was not given"}
         self._j = -1
         self.commands = CsvLog(out / "commands.csv", ["step", "t_plan_s", "t_sent_s", "send_error_s",
                                                       *(f"{n}.device" for n in joint_names)])
@@ -240,6 +275,13 @@ class TrajectorySource:
 
     def after(self, k: int, t: float, tick: Tick | None) -> None:
         pass
+
+    def commanded(self) -> Commanded:
+        """The plan's attitude at this tick (its first sample while settling, its last while
+        holding); nothing else (`uncommanded`)."""
+        if self._up_B is None:
+            return Commanded()
+        return Commanded(up_B=self._up_B[min(max(self._j, 0), self.N - 1)])
 
     def status_line(self, t: float) -> str:
         j = self._j

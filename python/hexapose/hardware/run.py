@@ -91,7 +91,10 @@ DEFAULT_IMU_BAUD = 9600
 ON_STOP = ("hold", "torque-off")
 TORQUE_OFF_PROTOCOLS = ("dynamixel2", "lx16a")
 STOP_CODES = ("completed", "servo_silent", "sensor_silent", "servo_error", "interrupted",
-              "servo_link_error", "sensor_link_error", "servo_missing", "not_at_start", "failed")
+              "servo_link_error", "sensor_link_error", "servo_missing", "not_at_start", "failed",
+              "fell")
+"""Every way a run ends; `fell` is the supervisor's (the plan's attitude against the sensor's;
+its other rules need what a planned run does not command or a real robot does not measure)."""
 RUN_FILES = ("run.json", "report.md", "metrics.json", "log.npz", "attitude.png", "joints.png", "commands.csv",
              "imu.csv", "servo.csv", "events.jsonl", "plan.csv", "robot.toml", "scenario.toml", "log.mcap")
 
@@ -694,17 +697,18 @@ def _link_stop(exc: LinkError) -> _Stop:
 
 def stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
            on_step: Callable[[int], None] | None = None,
-           echo: Callable[[str], None] | None = None) -> RunResult:
+           echo: Callable[[str], None] | None = None, supervise: bool = True) -> RunResult:
     """Open the ports and play `prepared`; writes the run folder `out`. `on_step(k)` is
     called after command k is sent (tests use it to interrupt). `echo` prints progress
-    lines (the CLI passes print)."""
+    lines (the CLI passes print). `supervise`: the loop's supervisor (`fell` against the
+    plan's attitude; False: `--no-supervisor`, with a warning)."""
     with _StopSignals() as signals:
-        return _stream(prepared, settings, out, on_step, echo, signals)
+        return _stream(prepared, settings, out, on_step, echo, signals, supervise)
 
 
 def _stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
             on_step: Callable[[int], None] | None, echo: Callable[[str], None] | None,
-            signals: _StopSignals) -> RunResult:
+            signals: _StopSignals, supervise: bool = True) -> RunResult:
     """The plan played on the drive's loop: a `TrajectorySource` (settle, the plan's samples,
     hold) sent to a `HardwareBody` (the ports, the startup, the watchdogs), then the end."""
     from ..drive.bodies import HardwareBody  # (drive.bodies imports this module)
@@ -722,7 +726,7 @@ def _stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
     _write_plan(out / "plan.csv", robot, traj, plan_euler, prepared.q)
     events = EventLog(out / "events.jsonl")
     source = TrajectorySource(traj.times, prepared.q, prepared.commands.device, rate, n_settle, n_hold,
-                              out, robot.joint_names, on_step)
+                              out, robot.joint_names, on_step, rotations=traj.rotations)
     tick = _link(settings, rate, prepared.mapping).budget()
     events.write({"event": "start", "settings": asdict(settings),
                   "calibration_is_default": prepared.calibration_is_default,
@@ -740,15 +744,20 @@ def _stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
     body = HardwareBody(robot, settings, rate, out, heading0=float(plan_euler[0, 0]),
                         live_queue=live.queue if live is not None else None,
                         planned=prepared.commands)
+    from ..drive.loop import make_supervisor, supervisor_summary
+
+    supervisor = make_supervisor(supervise, None, robot, body, source, say)
+    events.write({"event": "supervisor_settings", "supervisor": supervisor_summary(supervisor)})
     try:
         # no overrun stop: the plan was checked whole, a late command is still the plan's
-        end = run_loop(source, body, events, signals, overrun_s=None, say=say)
+        end = run_loop(source, body, events, signals, overrun_s=None, say=say, supervisor=supervisor)
     finally:
         if live is not None:
             live.close()
         events.close()
     result = _finish(prepared, settings, out, events, end.stop, end.action, end.t_end - end.t0,
-                     end.n_sent, source.sent_error, body.reader, body.bus, n_hold)
+                     end.n_sent, source.sent_error, body.reader, body.bus, n_hold,
+                     supervisor_summary(supervisor))
     if end.pending is not None:
         raise end.pending
     return result
@@ -828,7 +837,8 @@ def present_positions(servo_csv: pathlib.Path, mapping: JointMapping, times_s: n
 
 def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: Any,
             stop: _Stop, action: str, t_stop: float, k_sent: int, sent_error: np.ndarray,
-            reader: _SensorReader | None, bus: _Bus | None, n_hold: int) -> RunResult:
+            reader: _SensorReader | None, bus: _Bus | None, n_hold: int,
+            supervisor: dict[str, Any] | None = None) -> RunResult:
     tick = _link(settings, prepared.scenario.motion.control_rate, prepared.mapping).budget()
     k_status, link_load = tick.status_per_tick, tick.load
     from ..metrics import attitude_block, joint_tracking_block
@@ -891,6 +901,7 @@ def _finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: A
         },
         "attitude": attitude,
         "joint_tracking": tracking,
+        "supervisor": supervisor,
         "figure": None,
         "figures": {},
         "files": [],
@@ -992,6 +1003,7 @@ def _calibration_words(servo: dict[str, Any]) -> str:
 
 
 def _report_md(s: dict[str, Any], out: pathlib.Path) -> str:
+    from ..drive.supervisor import report_words
     from ..report import Figure, attitude_section, figures_section, report_md, table
 
     j = s["jitter"]
@@ -1004,6 +1016,7 @@ def _report_md(s: dict[str, Any], out: pathlib.Path) -> str:
             ["send-time error (ms)", f"median {_f(j.get('median_ms'))}, p99 {_f(j.get('p99_ms'))}, "
                                      f"max {_f(j.get('max_ms'))}"],
             ["watchdog", f"{s['watchdog_s'] * 1e3:g} ms"],
+            ["supervisor", report_words(s.get("supervisor"))],
             ["calibration", _calibration_words(s["servo"])]]), ""]]
     a = s["attitude"]
     if a is not None:

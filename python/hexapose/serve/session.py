@@ -39,6 +39,7 @@ CLAMP_WORDS = {
     "margin": "stability margin: the body waits until the support holds it",
     "command": "a non-finite command was ignored",
     "hold": "held: no feasible step, the last joint angles are kept",
+    "levelling": "levelling at its bound: the body is levelled only as far as the correction's bound",
 }
 """What each clamp name (`hexapose.CLAMP_NAMES`) means, in the words the page shows."""
 

@@ -1,0 +1,395 @@
+"""The supervisor of the one real-time loop: it stops the robot when the body does not do what it
+was commanded (issue 16, item 3; docs/controller.md, "Supervisor").
+
+At each tick, once the body has caught up with the clock (`loop.run_loop`), `Supervisor.check`
+compares what the body measures (`Measurement`: its attitude against gravity, and where the
+body measures them its height above the ground, its position and each foot's load) with what
+the source commanded at that tick (`Commanded`), and returns a `Trip` (a `loop.Stop`) when a
+rule has held long enough. The loop raises it: the body is stopped as on every other stop (no
+further target, hold, then the torque policy: `Body.stop`), and the run's code names the rule:
+
+- `fell`: the body's up (gravity, in the body frame) differs from the commanded body's by more
+  than `tilt_margin` for `debounce_s`. The commanded body is the controller's own (its
+  posture's roll and pitch, the levelling correction included) seen through its estimate of
+  up, or the plan's attitude for a planned run: a commanded tilt is never a fall;
+- `dropped`: the body's height above the ground is below the commanded height by more than
+  `drop_margin` for `debounce_s` (only where the body measures its height: the simulated
+  robot; a real robot does not);
+- `unloaded`: fewer feet carry load than the gait needs (three, or the feet the controller has
+  in stance when fewer) for longer than `handover_s` (only where the body measures the feet's
+  loads: the simulated robot's normal forces; a real robot's servos are not read for load);
+- `stuck`: over the last `stuck_s`, the command asked for at least `stuck_distance` of motion
+  and the body made less than `stuck_progress` of it (the measured body where the body
+  measures its position, else the controller's own); or, levelling, the body stayed more than
+  `stuck_tilt` from the commanded attitude for `stuck_s` while the correction was not at its
+  bound;
+- `levelling_bound`: the levelling correction sat at its size bound (the controller's clamp
+  `levelling`) for `levelling_bound_s`.
+
+A condition must hold at every tick of its time: one tick without it starts the time again. A
+rule whose inputs the body does not measure, or the source does not command, is not checked,
+and the run says so (`Supervisor.summary`, run.json's `supervisor`). The thresholds are the
+robot file's `[supervisor]` table (`SupervisorSettings.of`), each range-checked at load
+(`limits.SUPERVISOR_RANGES`); the defaults and why each is what it is are on the fields.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass, fields
+from typing import TYPE_CHECKING, Any, Mapping
+
+import numpy as np
+
+from ..errors import HexaposeError
+from ..robot_file import SUPERVISOR_KEYS
+from .loop import CONTACT_N, Stop
+
+if TYPE_CHECKING:
+    from ..robot import Robot
+
+__all__ = ["SupervisorSettings", "Supervisor", "Commanded", "Measurement", "Trip", "SUPERVISOR_CODES",
+           "QUANTITIES", "OFF", "report_words"]
+
+SUPERVISOR_CODES = ("fell", "dropped", "unloaded", "stuck", "levelling_bound")
+"""The stop codes of the supervisor, in the order its rules are checked at a tick."""
+
+QUANTITIES = ("attitude", "height", "loads", "position")
+"""What a body may measure (`Body.unmeasured` names those it does not, and why)."""
+
+# what each rule needs measured by the body and commanded by the source (stuck works on the
+# controller's own position where the body measures none)
+_MEASURED = {"fell": "attitude", "dropped": "height", "unloaded": "loads", "stuck": None,
+             "levelling_bound": None}
+_COMMANDED = {"fell": "attitude", "dropped": "height", "unloaded": "gait", "stuck": "motion",
+              "levelling_bound": "levelling"}
+
+
+@dataclass(frozen=True)
+class SupervisorSettings:
+    """The supervisor's thresholds, SI (the robot file's `[supervisor]` keys in degrees where
+    they end in `_deg`). Each default is what a user of the paper's hexapod would pick, and why
+    is on its field; every one has a range (`limits.SUPERVISOR_RANGES`), so none switches a
+    rule off."""
+
+    tilt_margin: float = math.radians(15.0)
+    """rad (`tilt_margin_deg`, 15): `fell` beyond this. Walking and levelling keep the body
+    within 1-3 deg of its command (docs/controller.md, the ramp and step tables), a 10 deg
+    slope open loop is 10 deg off (the controller takes its ground as level); 15 deg is past
+    both and well before a hexapod tips over its feet (the paper's support at 0.29 m tips at
+    about 40 deg)."""
+    debounce_s: float = 0.25
+    """s (`debounce_s`, 0.25): how long `fell` and `dropped` must hold. Longer than a foot's
+    landing jolt or a sensor spike (tens of ms), short enough that a falling body is held
+    within a few degrees of where it was caught."""
+    drop_margin: float = 0.05
+    """m (`drop_margin`, 0.05): `dropped` when the body is this far below its commanded
+    height. A 2-4 cm step changes the ground under the body by that much for a moment (the
+    controller's ground is the plane of its feet); 5 cm, 17 % of the paper's 0.29 m, is a
+    body sagging onto its belly, not a step."""
+    handover_s: float = 0.2
+    """s (`handover_s`, 0.2): `unloaded` when fewer feet than the gait needs carry load for
+    longer. A tripod's hand-over takes about 25 ms, but stepping onto new ground a foot that
+    lands early unloads its neighbours: on a 2 cm step the simulated robot stands on fewer than
+    three feet for up to 0.125 s (`none`; 0.095 s `rolling`, 0.06-0.095 s onto a 10 deg ramp)
+    and walks on. On two feet, a line, a body is tipping: 0.2 s is past every walk that goes on
+    (and the 4 cm step, where the body rests on two feet at 3.1 s and never climbs, is caught
+    there)."""
+    stuck_s: float = 3.0
+    """s (`stuck_s`, 3): the window of `stuck`. Three tripod cycles at the default 1 s: a body
+    that made no progress for that long is caught, not slowed by a step's hand-over."""
+    stuck_progress: float = 0.25
+    """(`stuck_progress`, 0.25): `stuck` when the body made less than this share of the
+    commanded distance over `stuck_s`. The simulated body makes 80-97 % of it on a ramp or a
+    step (docs/controller.md); a quarter leaves room for slip and the start's acceleration."""
+    stuck_distance: float = 0.03
+    """m (`stuck_distance`, 0.03): the least commanded distance over `stuck_s` for which
+    progress is judged (below it the sway and the feet's slip are as large as the motion)."""
+    stuck_tilt: float = math.radians(8.0)
+    """rad (`stuck_tilt_deg`, 8): levelling, `stuck` when the body stays this far from the
+    commanded attitude for `stuck_s` with the correction inside its bound (levelling brings
+    10 deg to 0.5 deg in about 1.2 s: a body still 8 deg off after 3 s is held by something)."""
+    levelling_bound_s: float = 2.0
+    """s (`levelling_bound_s`, 2): `levelling_bound` when the correction sits at its bound this
+    long. The correction moves at most 17 deg/s (`max_rate`) and reaches its bound only on
+    ground steeper than the body can be levelled on; 2 s lets a passing jolt go and stops the
+    robot before it walks far on ground it cannot level on."""
+
+    def __post_init__(self) -> None:
+        from ..limits import SUPERVISOR_RANGES
+
+        for key, (name, to_si, unit) in SUPERVISOR_KEYS.items():
+            lo, hi = SUPERVISOR_RANGES[key]
+            value = getattr(self, name)
+            if not (isinstance(value, (int, float)) and not isinstance(value, bool)
+                    and lo * to_si <= value <= hi * to_si):
+                raise HexaposeError(f"supervisor {key} must be in [{lo:g}, {hi:g}] {unit}, got "
+                                    f"{value / to_si if isinstance(value, (int, float)) else value!r}")
+
+    @classmethod
+    def of(cls, robot: "Robot") -> "SupervisorSettings":
+        """The robot file's `[supervisor]` table, the defaults for the keys it does not set."""
+        return cls(**dict(robot.spec.supervisor))
+
+    def as_file_keys(self) -> dict[str, float]:
+        """The settings by the robot file's keys and units (run.json)."""
+        return {key: getattr(self, name) / to_si for key, (name, to_si, _u) in SUPERVISOR_KEYS.items()}
+
+
+
+
+@dataclass(frozen=True, eq=False)
+class Commanded:
+    """What the source commanded at a tick, as the supervisor compares it (None: not
+    commanded by this source)."""
+
+    up_B: np.ndarray | None = None
+    """(3,) unit: up (against gravity) in the frame of the body as commanded: the controller's
+    body R_WB with its estimated up in W (R_WB^T up_W), or the plan's R_WB^T e_z."""
+    levels: bool = False
+    """the attitude is commanded against gravity (the controller levels on the measurement)"""
+    height: float | None = None
+    """m: the COG's commanded height above the ground (the posture's height)"""
+    position: np.ndarray | None = None
+    """(2,) m: the source's own body x, y (the controller's, in its W)"""
+    speed: float | None = None
+    """m/s: the commanded horizontal speed, within the controller's speed limits"""
+    needed_feet: int | None = None
+    """feet the gait needs loaded now: three, or those the controller has in stance when fewer"""
+    levelling_at_bound: bool | None = None
+    """the levelling correction sits at its size bound (the clamp `levelling`); None: no levelling"""
+
+
+@dataclass(frozen=True, eq=False)
+class Measurement:
+    """What the body measured after a tick (None: not measured)."""
+
+    attitude: np.ndarray | None = None
+    """(3, 3) R: the body against gravity (z up); the heading does not matter here"""
+    height: float | None = None
+    """m: the body's COG above the ground under it, vertically"""
+    position: np.ndarray | None = None
+    """(2,) m: the body's x, y in the body's world"""
+    loads: np.ndarray | None = None
+    """(n_legs,) N: each foot's load along the ground's normal"""
+
+
+class Trip(Stop):
+    """A supervisor's stop: `code` one of `SUPERVISOR_CODES`, `reason` one line, `details` the
+    numbers behind it (the events' `supervisor` line)."""
+
+    def __init__(self, code: str, reason: str, details: dict[str, Any]) -> None:
+        super().__init__(code, reason)
+        self.details = details
+
+
+class _Timer:
+    """How long a condition has held at every tick in a row (0 when it does not hold)."""
+
+    __slots__ = ("since", "longest")
+
+    def __init__(self) -> None:
+        self.since: float | None = None
+        self.longest = 0.0
+
+    def update(self, holds: bool, t: float) -> float:
+        if not holds:
+            self.since = None
+            return 0.0
+        if self.since is None:
+            self.since = t
+        held = t - self.since
+        self.longest = max(self.longest, held)
+        return held
+
+
+def _deg(x: float) -> float:
+    return math.degrees(x)
+
+
+class Supervisor:
+    """The rules of the module doc over one run. `unmeasured`: what the body does not measure
+    and why (`Body.unmeasured`); `uncommanded`: what the source does not command and why
+    (`TargetSource.uncommanded`)."""
+
+    def __init__(self, settings: SupervisorSettings, unmeasured: Mapping[str, str] | None = None,
+                 uncommanded: Mapping[str, str] | None = None) -> None:
+        self.settings = settings
+        self.unmeasured = dict(unmeasured or {})
+        self.uncommanded = dict(uncommanded or {})
+        self.not_checked: dict[str, str] = {}
+        """rule: why it is not checked in this run"""
+        for rule in SUPERVISOR_CODES:
+            m, c = _MEASURED[rule], _COMMANDED[rule]
+            if m is not None and m in self.unmeasured:
+                self.not_checked[rule] = self.unmeasured[m]
+            elif c in self.uncommanded:
+                self.not_checked[rule] = self.uncommanded[c]
+        self.guarded = tuple(r for r in SUPERVISOR_CODES if r not in self.not_checked)
+        self._tilt = _Timer()
+        self._drop = _Timer()
+        self._unloaded = _Timer()
+        self._stuck_tilt = _Timer()
+        self._bound = _Timer()
+        # the stuck window: (t, commanded distance so far, position) a tick
+        self._window: deque[tuple[float, float, np.ndarray]] = deque()
+        self._distance = 0.0
+        self._t_last: float | None = None
+        self.worst = {"tilt_error_deg": 0.0, "drop_m": 0.0, "fewest_feet_loaded": None}
+        self.tripped: Trip | None = None
+
+    def line(self) -> str:
+        """One line for the console at the start: what is guarded, what is not."""
+        off = "; ".join(f"not {r} ({why})" for r, why in self.not_checked.items())
+        return "supervisor: " + ", ".join(self.guarded) + (f"; {off}" if off else "")
+
+    def check(self, t: float, cmd: Commanded, meas: Measurement) -> Trip | None:
+        """The rules at tick time `t` s; a `Trip` when one has held its time (the first of
+        `SUPERVISOR_CODES` that has), else None."""
+        s = self.settings
+        trips: list[Trip] = []
+        dt = 0.0 if self._t_last is None else max(0.0, t - self._t_last)
+        self._t_last = t
+
+        # fell: the measured up against the commanded body's
+        error = None
+        R = meas.attitude
+        if R is not None and cmd.up_B is not None and np.all(np.isfinite(R)):
+            up_meas = np.asarray(R, dtype=np.float64)[2, :]  # R^T e_z: up in the body frame
+            error = math.acos(max(-1.0, min(1.0, float(up_meas @ cmd.up_B))))
+            self.worst["tilt_error_deg"] = max(self.worst["tilt_error_deg"], _deg(error))
+        held = self._tilt.update(error is not None and error > s.tilt_margin, t)
+        if error is not None and held >= s.debounce_s:
+            roll, pitch = _roll_pitch_deg(R)
+            trips.append(Trip("fell", f"fell: the body is {_deg(error):.1f} deg from its commanded attitude "
+                                      f"(roll {roll:+.1f}, pitch {pitch:+.1f} deg against gravity) for "
+                                      f"{held:.2f} s, beyond the supervisor's tilt_margin_deg "
+                                      f"{_deg(s.tilt_margin):g} for debounce_s {s.debounce_s:g}",
+                              {"tilt_error_deg": _deg(error), "roll_deg": roll, "pitch_deg": pitch,
+                               "held_s": held}))
+
+        # dropped: below the commanded height
+        drop = None
+        if meas.height is not None and cmd.height is not None and math.isfinite(meas.height):
+            drop = cmd.height - meas.height
+            self.worst["drop_m"] = max(self.worst["drop_m"], drop)
+        held = self._drop.update(drop is not None and drop > s.drop_margin, t)
+        if drop is not None and held >= s.debounce_s:
+            trips.append(Trip("dropped", f"dropped: the body is {meas.height * 1e3:.0f} mm above the ground, "
+                                         f"{drop * 1e3:.0f} mm below its commanded {cmd.height * 1e3:.0f} mm "
+                                         f"for {held:.2f} s, beyond the supervisor's drop_margin "
+                                         f"{s.drop_margin:g} m for debounce_s {s.debounce_s:g}",
+                              {"height_m": meas.height, "commanded_height_m": cmd.height, "held_s": held}))
+
+        # unloaded: fewer feet loaded than the gait needs (a NaN load is no load)
+        loaded = short = None
+        if meas.loads is not None and cmd.needed_feet is not None:
+            loaded = int(np.sum(np.asarray(meas.loads) > CONTACT_N))
+            short = loaded < cmd.needed_feet
+            f = self.worst["fewest_feet_loaded"]
+            self.worst["fewest_feet_loaded"] = loaded if f is None else min(f, loaded)
+        held = self._unloaded.update(bool(short), t)
+        if short and held > s.handover_s:
+            trips.append(Trip("unloaded", f"unloaded: {loaded} of {len(meas.loads)} feet carry load (the gait "  # type: ignore[arg-type]
+                                          f"needs {cmd.needed_feet}) for {held:.2f} s, longer than the "
+                                          f"supervisor's handover_s {s.handover_s:g}",
+                              {"feet_loaded": loaded, "feet_needed": cmd.needed_feet, "held_s": held,
+                               "loads_N": [float(x) for x in meas.loads]}))  # type: ignore[union-attr]
+
+        # stuck: progress over the last stuck_s, and (levelling) a tilt that does not close
+        stuck = self._stuck(t, dt, cmd, meas)
+        if stuck is not None:
+            trips.append(stuck)
+        if cmd.levels and error is not None:
+            held = self._stuck_tilt.update(error > s.stuck_tilt and not cmd.levelling_at_bound, t)
+            if held >= s.stuck_s:
+                trips.append(Trip("stuck", f"stuck: the body stayed {_deg(error):.1f} deg from its commanded "
+                                           f"attitude for {held:.2f} s with the levelling correction inside "
+                                           f"its bound (supervisor's stuck_tilt_deg {_deg(s.stuck_tilt):g} "
+                                           f"for stuck_s {s.stuck_s:g})",
+                                  {"tilt_error_deg": _deg(error), "held_s": held}))
+        else:
+            self._stuck_tilt.update(False, t)
+
+        # levelling_bound
+        held = self._bound.update(bool(cmd.levelling_at_bound), t)
+        if cmd.levelling_at_bound and held >= s.levelling_bound_s:
+            trips.append(Trip("levelling_bound", f"levelling_bound: the levelling correction sat at its bound "
+                                                 f"for {held:.2f} s (supervisor's levelling_bound_s "
+                                                 f"{s.levelling_bound_s:g}): the ground is steeper than the "
+                                                 "body can be levelled on, or the attitude reading is wrong",
+                              {"held_s": held}))
+        if not trips:
+            return None
+        trip = min(trips, key=lambda x: SUPERVISOR_CODES.index(x.code))
+        trip.details.update({"code": trip.code, "reason": trip.reason, "t_s": t})
+        self.tripped = trip
+        return trip
+
+    def _stuck(self, t: float, dt: float, cmd: Commanded, meas: Measurement) -> Trip | None:
+        s = self.settings
+        position = meas.position if meas.position is not None else cmd.position
+        if cmd.speed is None or position is None or not np.all(np.isfinite(position)):
+            self._window.clear()
+            return None
+        self._distance += cmd.speed * dt
+        w = self._window
+        w.append((t, self._distance, np.asarray(position, dtype=np.float64)))
+        while len(w) > 1 and t - w[1][0] >= s.stuck_s - 1e-9:
+            w.popleft()  # the oldest entry still at least stuck_s back
+        t0, d0, p0 = w[0]
+        span = t - t0
+        if span < s.stuck_s - 1e-9:
+            return None
+        asked = self._distance - d0
+        made = float(np.hypot(*(w[-1][2] - p0)))
+        if asked < s.stuck_distance or made >= s.stuck_progress * asked:
+            return None
+        whose = "the body" if meas.position is not None else "the controller's body"
+        return Trip("stuck", f"stuck: commanded {asked:.3f} m in the last {span:.2f} s, {whose} moved "
+                             f"{made:.3f} m ({100 * made / asked:.0f} %, below the supervisor's stuck_progress "
+                             f"{s.stuck_progress:g} over stuck_s {s.stuck_s:g})",
+                    {"commanded_m": asked, "moved_m": made, "window_s": span, "measured_by": whose})
+
+    def summary(self) -> dict[str, Any]:
+        """run.json's `supervisor`: on, its settings (the robot file's keys), the rules guarded
+        and those not (why), what it tripped on, and how close the run came."""
+        return {"enabled": True, "settings": self.settings.as_file_keys(), "guarded": list(self.guarded),
+                "not_checked": self.not_checked,
+                "tripped": None if self.tripped is None else {"code": self.tripped.code,
+                                                              "reason": self.tripped.reason,
+                                                              "t_s": self.tripped.details.get("t_s")},
+                "worst": {**self.worst, "longest_unloaded_s": self._unloaded.longest,
+                          "longest_at_levelling_bound_s": self._bound.longest},
+                "definitions": "tilt error: the angle between the measured and the commanded body's up; drop: "
+                               "commanded height - measured height (docs/controller.md, Supervisor)"}
+
+
+OFF = {"enabled": False, "note": "switched off (--no-supervisor): nothing stopped the robot for a fall, a drop, "
+                                 "unloaded feet, no progress or levelling at its bound"}
+"""run.json's `supervisor` when it is off."""
+
+
+def report_words(sup: dict[str, Any] | None) -> str:
+    """report.md's line on the supervisor, from run.json's `supervisor`."""
+    if not sup:
+        return "-"
+    if not sup.get("enabled"):
+        return "off (--no-supervisor)"
+    words = "on: " + (", ".join(f"`{r}`" for r in sup["guarded"]) or "nothing measured to guard")
+    if sup.get("not_checked"):
+        words += "; not checked: " + "; ".join(f"`{r}` ({why})" for r, why in sup["not_checked"].items())
+    t = sup.get("tripped")
+    return words + (f"; **stopped the robot: `{t['code']}`**" if t else "")
+
+
+def _roll_pitch_deg(R: np.ndarray) -> tuple[float, float]:
+    """roll, pitch (deg, paper convention) of R against gravity."""
+    from ..pose import Pose
+
+    try:
+        e = Pose(np.zeros(3), np.asarray(R, dtype=np.float64)).euler("paper")
+    except (HexaposeError, ValueError):  # a reading that is no rotation: its tilt error stands
+        return math.nan, math.nan
+    return math.degrees(float(e[1])), math.degrees(float(e[2]))
