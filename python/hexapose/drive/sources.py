@@ -171,21 +171,23 @@ class ControllerSource:
 
     def commanded(self) -> Commanded:
         """The tick's command as the supervisor compares it (`supervisor.Commanded`): the
-        controller's body (its pose in W, the levelling correction in it) seen through its
-        estimated up, its height, position and stance, the commanded speed within the speed
-        limits, and whether the levelling correction sits at its bound."""
+        controller's body (its attitude in W, the levelling correction in it), its height,
+        position and stance, the commanded speed within the speed limits, the levelling error
+        and whether the correction sits at its bound."""
         state = self._state
-        up_W = np.asarray(state.levelling.up, dtype=np.float64)
         pose = state.pose
         v = self._command.velocity
         if v is not None:
             self._velocity = (float(v[0]), float(v[1]))
         (f, sd), (mf, ms) = self._velocity, self._max_speed
         speed = math.hypot(min(abs(f), mf), min(abs(sd), ms)) if math.isfinite(f + sd) else 0.0
-        return Commanded(up_B=pose.rotation.T @ up_W, levels=self.controller.level,
+        level = self.controller.level
+        error = math.hypot(*state.levelling.error[:2]) if level else None
+        return Commanded(R_WB=pose.rotation, up_W=np.asarray(state.levelling.up, dtype=np.float64),
+                         levelling_error=error,
                          height=float(state.posture[2]), position=pose.position[:2],
                          speed=speed, needed_feet=min(3, int(np.sum(state.in_stance))),
-                         levelling_at_bound=("levelling" in self._clamped) if self.controller.level else None)
+                         levelling_at_bound=("levelling" in self._clamped) if level else None)
 
     def after(self, k: int, t: float, tick: Tick | None) -> None:
         if self.feet_log is not None:
@@ -235,8 +237,7 @@ class TrajectorySource:
         self.on_step = on_step
         self.sent_error = np.full(self.N, np.nan)
         """s, each sample's send time after its deadline (NaN: not sent)"""
-        # up (e_z of W) in each planned body's frame: R_WB^T e_z, the third row of R_WB
-        self._up_B = None if rotations is None else np.ascontiguousarray(np.asarray(rotations)[:, 2, :])
+        self._R_WB = None if rotations is None else np.asarray(rotations, dtype=np.float64)
         if rotations is None:
             self.uncommanded = {**TrajectorySource.uncommanded, "attitude": "the plan's attitude was not given"}
         self._j = -1
@@ -279,9 +280,9 @@ class TrajectorySource:
     def commanded(self) -> Commanded:
         """The plan's attitude at this tick (its first sample while settling, its last while
         holding); nothing else (`uncommanded`)."""
-        if self._up_B is None:
+        if self._R_WB is None:
             return Commanded()
-        return Commanded(up_B=self._up_B[min(max(self._j, 0), self.N - 1)])
+        return Commanded(R_WB=self._R_WB[min(max(self._j, 0), self.N - 1)])
 
     def status_line(self, t: float) -> str:
         j = self._j

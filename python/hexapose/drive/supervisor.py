@@ -8,10 +8,18 @@ the source commanded at that tick (`Commanded`), and returns a `Trip` (a `loop.S
 rule has held long enough. The loop raises it: the body is stopped as on every other stop (no
 further target, hold, then the torque policy: `Body.stop`), and the run's code names the rule:
 
-- `fell`: the body's up (gravity, in the body frame) differs from the commanded body's by more
-  than `tilt_margin` for `debounce_s`. The commanded body is the controller's own (its
-  posture's roll and pitch, the levelling correction included) seen through its estimate of
-  up, or the plan's attitude for a planned run: a commanded tilt is never a fall;
+- `fell`: the body's up (against gravity, in the body frame) is more than `tilt_margin` from
+  both what was commanded and where the legs put it, for `debounce_s`. Commanded: the
+  controller's body attitude in its W (its posture's roll and pitch, the levelling correction
+  included) seen through the controller's own estimate of up (levelling: the command's
+  attitude against gravity; open loop: W taken as level), or the plan's attitude. Where the
+  legs put it: the same attitude in W seen against gravity as it was at the start (the first
+  measurement: the body starts standing on its feet where the source starts it, so whatever
+  tilt it has then is the ground's, and W is fixed for the run). So a commanded tilt is never a
+  fall, nor is starting on a slope (levelling has not closed its error yet, open loop it never
+  does), nor is the body levelled while its legs cross a step (the controller's body then
+  differs from the true one by a few degrees): a body that is neither where it was asked to be
+  nor where its legs hold it has fallen;
 - `dropped`: the body's height above the ground is below the commanded height by more than
   `drop_margin` for `debounce_s` (only where the body measures its height: the simulated
   robot; a real robot does not);
@@ -20,9 +28,9 @@ further target, hold, then the torque policy: `Body.stop`), and the run's code n
   loads: the simulated robot's normal forces; a real robot's servos are not read for load);
 - `stuck`: over the last `stuck_s`, the command asked for at least `stuck_distance` of motion
   and the body made less than `stuck_progress` of it (the measured body where the body
-  measures its position, else the controller's own); or, levelling, the body stayed more than
-  `stuck_tilt` from the commanded attitude for `stuck_s` while the correction was not at its
-  bound;
+  measures its position, else the controller's own); or, levelling, the levelling error (the
+  commanded attitude against gravity less the measured) stayed above `stuck_tilt` for
+  `stuck_s` while the correction was not at its bound (the posture cannot follow it);
 - `levelling_bound`: the levelling correction sat at its size bound (the controller's clamp
   `levelling`) for `levelling_bound_s`.
 
@@ -54,6 +62,10 @@ __all__ = ["SupervisorSettings", "Supervisor", "Commanded", "Measurement", "Trip
 
 SUPERVISOR_CODES = ("fell", "dropped", "unloaded", "stuck", "levelling_bound")
 """The stop codes of the supervisor, in the order its rules are checked at a tick."""
+
+MAX_START_TILT_DEG = 45.0
+"""deg: a body whose first measured tilt from its commanded attitude is beyond this is not
+standing on its feet (no hexapod stands on ground that steep): `fell` at once."""
 
 QUANTITIES = ("attitude", "height", "loads", "position")
 """What a body may measure (`Body.unmeasured` names those it does not, and why)."""
@@ -144,11 +156,15 @@ class Commanded:
     """What the source commanded at a tick, as the supervisor compares it (None: not
     commanded by this source)."""
 
-    up_B: np.ndarray | None = None
-    """(3,) unit: up (against gravity) in the frame of the body as commanded: the controller's
-    body R_WB with its estimated up in W (R_WB^T up_W), or the plan's R_WB^T e_z."""
-    levels: bool = False
-    """the attitude is commanded against gravity (the controller levels on the measurement)"""
+    R_WB: np.ndarray | None = None
+    """(3, 3): the commanded body's attitude in the source's W (the controller's body, the
+    levelling correction in it; or the plan's)"""
+    up_W: np.ndarray | None = None
+    """(3,) unit: the source's own estimate of up in its W (the controller's levelling estimate;
+    +z open loop and for a plan: W taken as level); None: +z"""
+    levelling_error: float | None = None
+    """rad: the levelling law's error (commanded attitude against gravity less the measured,
+    roll and pitch together); None: the controller does not level"""
     height: float | None = None
     """m: the COG's commanded height above the ground (the posture's height)"""
     position: np.ndarray | None = None
@@ -208,6 +224,15 @@ def _deg(x: float) -> float:
     return math.degrees(x)
 
 
+_Z = np.array([0.0, 0.0, 1.0])
+
+
+def _angle(a: np.ndarray, b: np.ndarray) -> float:
+    """rad between unit vectors (b normalised: a source's estimate may be off by round-off)."""
+    nb = float(np.linalg.norm(b))
+    return math.acos(max(-1.0, min(1.0, float(a @ b) / nb))) if nb > 0.0 else math.pi
+
+
 class Supervisor:
     """The rules of the module doc over one run. `unmeasured`: what the body does not measure
     and why (`Body.unmeasured`); `uncommanded`: what the source does not command and why
@@ -232,6 +257,9 @@ class Supervisor:
         self._unloaded = _Timer()
         self._stuck_tilt = _Timer()
         self._bound = _Timer()
+        self.up_W: np.ndarray | None = None
+        """(3,) up against gravity in the source's W, from the first measurement (`check`)"""
+        self.start_tilt_deg: float | None = None
         # the stuck window: (t, commanded distance so far, position) a tick
         self._window: deque[tuple[float, float, np.ndarray]] = deque()
         self._distance = 0.0
@@ -255,18 +283,37 @@ class Supervisor:
         # fell: the measured up against the commanded body's
         error = None
         R = meas.attitude
-        if R is not None and cmd.up_B is not None and np.all(np.isfinite(R)):
+        if R is not None and cmd.R_WB is not None and np.all(np.isfinite(R)):
             up_meas = np.asarray(R, dtype=np.float64)[2, :]  # R^T e_z: up in the body frame
-            error = math.acos(max(-1.0, min(1.0, float(up_meas @ cmd.up_B))))
-            self.worst["tilt_error_deg"] = max(self.worst["tilt_error_deg"], _deg(error))
+            norm = float(np.linalg.norm(up_meas))
+            if norm > 0.0:
+                up_meas = up_meas / norm
+                if self.up_W is None:  # the start: the body stands on its feet as commanded
+                    self.up_W = cmd.R_WB @ up_meas
+                    self.start_tilt_deg = _deg(math.acos(max(-1.0, min(1.0, float(self.up_W[2])))))
+                # where the legs put it (gravity as at the start), and what was commanded
+                # (gravity as the source estimates it): a fall is far from both
+                placed = _angle(up_meas, cmd.R_WB.T @ self.up_W)
+                asked = _angle(up_meas, cmd.R_WB.T @ (_Z if cmd.up_W is None else cmd.up_W))
+                error = min(placed, asked)
+                self.worst["tilt_error_deg"] = max(self.worst["tilt_error_deg"], _deg(error))
         held = self._tilt.update(error is not None and error > s.tilt_margin, t)
-        if error is not None and held >= s.debounce_s:
+        if error is not None and self.start_tilt_deg is not None and self.start_tilt_deg > MAX_START_TILT_DEG:
             roll, pitch = _roll_pitch_deg(R)
-            trips.append(Trip("fell", f"fell: the body is {_deg(error):.1f} deg from its commanded attitude "
-                                      f"(roll {roll:+.1f}, pitch {pitch:+.1f} deg against gravity) for "
-                                      f"{held:.2f} s, beyond the supervisor's tilt_margin_deg "
-                                      f"{_deg(s.tilt_margin):g} for debounce_s {s.debounce_s:g}",
-                              {"tilt_error_deg": _deg(error), "roll_deg": roll, "pitch_deg": pitch,
+            trips.append(Trip("fell", f"fell: the body started {self.start_tilt_deg:.0f} deg from its commanded "
+                                      f"attitude against gravity, more than any robot stands at on its feet "
+                                      f"({MAX_START_TILT_DEG:g} deg): it is not standing, or its attitude "
+                                      "reading is wrong",
+                              {"start_tilt_deg": self.start_tilt_deg, "roll_deg": roll, "pitch_deg": pitch}))
+        elif error is not None and held >= s.debounce_s:
+            roll, pitch = _roll_pitch_deg(R)
+            trips.append(Trip("fell", f"fell: the body is {_deg(asked):.1f} deg from its commanded attitude and "
+                                      f"{_deg(placed):.1f} deg from where its legs hold it (roll {roll:+.1f}, pitch "
+                                      f"{pitch:+.1f} deg against gravity) for {held:.2f} s, beyond the "
+                                      f"supervisor's tilt_margin_deg {_deg(s.tilt_margin):g} for debounce_s "
+                                      f"{s.debounce_s:g}",
+                              {"tilt_error_deg": _deg(error), "from_commanded_deg": _deg(asked),
+                               "from_legs_deg": _deg(placed), "roll_deg": roll, "pitch_deg": pitch,
                                "held_s": held}))
 
         # dropped: below the commanded height
@@ -301,16 +348,14 @@ class Supervisor:
         stuck = self._stuck(t, dt, cmd, meas)
         if stuck is not None:
             trips.append(stuck)
-        if cmd.levels and error is not None:
-            held = self._stuck_tilt.update(error > s.stuck_tilt and not cmd.levelling_at_bound, t)
-            if held >= s.stuck_s:
-                trips.append(Trip("stuck", f"stuck: the body stayed {_deg(error):.1f} deg from its commanded "
-                                           f"attitude for {held:.2f} s with the levelling correction inside "
-                                           f"its bound (supervisor's stuck_tilt_deg {_deg(s.stuck_tilt):g} "
-                                           f"for stuck_s {s.stuck_s:g})",
-                                  {"tilt_error_deg": _deg(error), "held_s": held}))
-        else:
-            self._stuck_tilt.update(False, t)
+        e = cmd.levelling_error
+        held = self._stuck_tilt.update(e is not None and e > s.stuck_tilt and not cmd.levelling_at_bound, t)
+        if e is not None and held >= s.stuck_s:
+            trips.append(Trip("stuck", f"stuck: the levelling error stayed above {_deg(s.stuck_tilt):g} deg "
+                                       f"({_deg(e):.1f} deg now) for {held:.2f} s with the correction inside its "
+                                       f"bound: the posture does not follow it (supervisor's stuck_tilt_deg "
+                                       f"{_deg(s.stuck_tilt):g} for stuck_s {s.stuck_s:g})",
+                              {"levelling_error_deg": _deg(e), "held_s": held}))
 
         # levelling_bound
         held = self._bound.update(bool(cmd.levelling_at_bound), t)
@@ -360,9 +405,12 @@ class Supervisor:
                 "tripped": None if self.tripped is None else {"code": self.tripped.code,
                                                               "reason": self.tripped.reason,
                                                               "t_s": self.tripped.details.get("t_s")},
+                "start_tilt_deg": self.start_tilt_deg,
                 "worst": {**self.worst, "longest_unloaded_s": self._unloaded.longest,
                           "longest_at_levelling_bound_s": self._bound.longest},
-                "definitions": "tilt error: the angle between the measured and the commanded body's up; drop: "
+                "definitions": "tilt error: the smaller of the angles between the measured body's up and "
+                               "the commanded body's, seen through the source's estimate of up and through "
+                               "gravity as at the start (start_tilt_deg: the ground's tilt then); drop: "
                                "commanded height - measured height (docs/controller.md, Supervisor)"}
 
 

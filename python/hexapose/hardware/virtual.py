@@ -31,7 +31,9 @@ Faults for tests: `silence_imu()`, `silence_servos()` (stop answering and readin
 `silence_servo_ids(ids)` (those servos stop answering, the others go on),
 `inject_servo_error(id, error, hardware_error)` (every later status of that servo carries
 the error byte; Hardware Error Status reads `hardware_error`), `send_servo_bytes(data)`
-(bytes on the bus from nowhere: noise, another device).
+(bytes on the bus from nowhere: noise, another device), `tilt_imu(roll_deg, pitch_deg)` (the
+sensor reports the body tilted by that much more than it is: a fall as the sensor sees it, or
+a sensor knocked askew).
 """
 
 from __future__ import annotations
@@ -209,6 +211,7 @@ class VirtualRobot:
         self._servo: _Pty | None = None
         self._imu: _Pty | None = None
         self._imu_silent = False
+        self._imu_tilt: np.ndarray | None = None  # R_W'W: the tilt the sensor adds (tilt_imu)
         self._servo_silent = False
         self.error: BaseException | None = None
         """An exception that ended the simulation thread, if any."""
@@ -263,6 +266,15 @@ class VirtualRobot:
     def silence_imu(self) -> None:
         """The sensor stops sending (a loose cable)."""
         self._imu_silent = True
+
+    def tilt_imu(self, roll_deg: float, pitch_deg: float = 0.0) -> None:
+        """From now on the sensor reports the body's attitude tilted by `roll_deg` about the
+        world's x and `pitch_deg` about its y (paper convention: nose down positive), on top of
+        what the simulated body does: what a fall looks like to the sensor, or a sensor knocked
+        askew. (0, 0) reports the truth again."""
+        R = Pose.from_euler(np.zeros(3), [0.0, roll_deg, pitch_deg], "paper", degrees=True).rotation
+        with self._lock:
+            self._imu_tilt = None if roll_deg == 0.0 and pitch_deg == 0.0 else R
 
     def silence_servos(self) -> None:
         """The bus stops answering and taking bytes (servo power lost, adapter unplugged)."""
@@ -484,6 +496,8 @@ class VirtualRobot:
     def _send_imu(self) -> None:
         with self._lock:
             R_WB = self._imu_model.read(self.sim).R_WB
+            if self._imu_tilt is not None:
+                R_WB = self._imu_tilt @ R_WB
         # sensor axes along the body's: R_W_S = R_WB; its angles are our ypr convention
         yaw, pitch, roll = Pose(np.zeros(3), R_WB).euler("ypr")
         g_S = R_WB.T @ np.array([0.0, 0.0, _GRAVITY])  # an accelerometer at rest reads +g up
