@@ -503,15 +503,21 @@ def test_a_fall_the_sensor_reports_stops_the_real_robots_drive_fell_with_the_tor
     assert code == EXIT_SUPERVISOR
     run = json.loads((out / "run.json").read_text())
     assert run["code"] == "fell" and run["reason"].startswith("fell:"), run["reason"]
-    # within a second of the fall (the debounce and the sensor's latency), long before the end
-    assert 100 < run["ticks"] < 250
+    # stopped once the fall held the debounce (the ticks' measured roll says when it came), not
+    # before, and long before the end
+    roll = _columns(out / "attitude.csv")["roll_deg"]
+    k_fall = int(np.flatnonzero(np.abs(roll) > 15.0)[0])
+    debounce_ticks = SupervisorSettings().debounce_s * 100
+    assert debounce_ticks - 1 <= run["ticks"] - k_fall <= debounce_ticks + 10
+    assert run["ticks"] < 400
     assert "drive stopped: fell:" in capsys.readouterr().err
     sup = run["supervisor"]
     assert sup["guarded"] == ["fell", "stuck", "levelling_bound"]
     assert set(sup["not_checked"]) == {"dropped", "unloaded"}
     assert "does not measure its height" in sup["not_checked"]["dropped"]
-    # as every stop: no target after it, and the torque policy
-    assert virtual.counters["sync_writes"] == run["ticks"]
+    # as every stop: no target after it (one goal Sync Write a tick; torque off is one more
+    # Sync Write, of Torque Enable), and the torque policy
+    assert virtual.counters["goal_updates"] == run["ticks"]
     torque = virtual.torque_enabled()
     if on_stop == "hold":
         assert run["on_stop"].startswith("hold") and torque.all()
@@ -541,3 +547,18 @@ def test_a_planned_run_on_the_virtual_robot_is_stopped_fell_when_the_sensor_repo
 
 def scenario_samples(scenario):
     return range(int(round(scenario.motion.duration * scenario.motion.control_rate)) + 1)
+
+
+def test_a_run_the_supervisor_does_not_stop_is_the_same_to_the_bit_with_it_off(robot, tmp_path):
+    # it only reads: the joint targets and the simulated body's attitude are the same bytes
+    ground = GroundSettings(slope=math.radians(10.0), ramp_start=-20.0)
+    script = CommandScript([ScriptEntry(0.0, (0.05, 0.0, 0.0), None, None, None, None, None, None)])
+    outs = []
+    for on in (True, False):
+        out = tmp_path / f"on-{on}"
+        result = drive(Controller(robot, correction="rolling", rate=RATE, level=True), SimBody(robot, ground=ground),
+                       script, DriveSettings(duration=1.5, sim_time=True, supervise=on), out)
+        assert result.code == "completed"
+        outs.append(out)
+    for name in ("joints.csv", "attitude.csv", "feet.csv", "state.csv"):
+        assert (outs[0] / name).read_bytes() == (outs[1] / name).read_bytes(), name

@@ -167,8 +167,9 @@ class SimBody:
     def measure(self) -> Measurement:
         """The truth after the last physics step: the body's attitude and x, y in the
         simulation's world, its COG's height above the ground under it (vertically, above the
-        plane fitted to the ground's height under each foot: the ground the feet stand on, as
-        the controller's height is above the plane of its feet), and the feet's loads."""
+        mean height of the ground under its feet: the ground the feet stand on, as the
+        controller's height is above the plane of its feet; on a 10 deg ramp the sway's few cm
+        between the COG and the feet's centre make 5 mm of it), and the feet's loads."""
         sim = self.sim
         p = sim.body_position()
         g = sim.settings.ground
@@ -176,10 +177,8 @@ class SimBody:
             ground_z = 0.0
         else:
             feet = sim.data.geom_xpos[sim.foot_geom_ids]
-            z = np.array([g.height_at(float(x), float(y)) for x, y in feet[:, :2]])
-            A = np.column_stack([feet[:, 0], feet[:, 1], np.ones(len(z))])
-            coef = np.linalg.lstsq(A, z, rcond=None)[0]
-            ground_z = float(coef @ np.array([p[0], p[1], 1.0]))
+            heights = [g.height_at(x, y) for x, y in feet[:, :2].tolist()]
+            ground_z = sum(heights) / len(heights)
         return Measurement(attitude=sim.body_rotation(), height=float(p[2]) - ground_z,
                            position=p[:2].copy(), loads=self.feet()[0])
 

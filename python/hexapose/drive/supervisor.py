@@ -228,9 +228,12 @@ _Z = np.array([0.0, 0.0, 1.0])
 
 
 def _angle(a: np.ndarray, b: np.ndarray) -> float:
-    """rad between unit vectors (b normalised: a source's estimate may be off by round-off)."""
-    nb = float(np.linalg.norm(b))
-    return math.acos(max(-1.0, min(1.0, float(a @ b) / nb))) if nb > 0.0 else math.pi
+    """rad between `a` (unit) and `b` (normalised here: a source's estimate may be off by
+    round-off)."""
+    ax, ay, az = a.tolist()
+    bx, by, bz = b.tolist()
+    nb = math.sqrt(bx * bx + by * by + bz * bz)
+    return math.acos(max(-1.0, min(1.0, (ax * bx + ay * by + az * bz) / nb))) if nb > 0.0 else math.pi
 
 
 class Supervisor:
@@ -261,7 +264,7 @@ class Supervisor:
         """(3,) up against gravity in the source's W, from the first measurement (`check`)"""
         self.start_tilt_deg: float | None = None
         # the stuck window: (t, commanded distance so far, position) a tick
-        self._window: deque[tuple[float, float, np.ndarray]] = deque()
+        self._window: deque[tuple[float, float, tuple[float, float]]] = deque()
         self._distance = 0.0
         self._t_last: float | None = None
         self.worst = {"tilt_error_deg": 0.0, "drop_m": 0.0, "fewest_feet_loaded": None}
@@ -283,9 +286,10 @@ class Supervisor:
         # fell: the measured up against the commanded body's
         error = None
         R = meas.attitude
-        if R is not None and cmd.R_WB is not None and np.all(np.isfinite(R)):
+        if R is not None and cmd.R_WB is not None:
             up_meas = np.asarray(R, dtype=np.float64)[2, :]  # R^T e_z: up in the body frame
-            norm = float(np.linalg.norm(up_meas))
+            x, y, z = up_meas.tolist()
+            norm = math.sqrt(x * x + y * y + z * z)  # NaN for a reading that is not finite
             if norm > 0.0:
                 up_meas = up_meas / norm
                 if self.up_W is None:  # the start: the body stands on its feet as commanded
@@ -332,7 +336,7 @@ class Supervisor:
         # unloaded: fewer feet loaded than the gait needs (a NaN load is no load)
         loaded = short = None
         if meas.loads is not None and cmd.needed_feet is not None:
-            loaded = int(np.sum(np.asarray(meas.loads) > CONTACT_N))
+            loaded = sum(1 for f in meas.loads.tolist() if f > CONTACT_N)  # NaN > x is False
             short = loaded < cmd.needed_feet
             f = self.worst["fewest_feet_loaded"]
             self.worst["fewest_feet_loaded"] = loaded if f is None else min(f, loaded)
@@ -375,12 +379,16 @@ class Supervisor:
     def _stuck(self, t: float, dt: float, cmd: Commanded, meas: Measurement) -> Trip | None:
         s = self.settings
         position = meas.position if meas.position is not None else cmd.position
-        if cmd.speed is None or position is None or not np.all(np.isfinite(position)):
+        if cmd.speed is None or position is None:
+            self._window.clear()
+            return None
+        px, py = (float(v) for v in position)
+        if not math.isfinite(px + py):
             self._window.clear()
             return None
         self._distance += cmd.speed * dt
         w = self._window
-        w.append((t, self._distance, np.asarray(position, dtype=np.float64)))
+        w.append((t, self._distance, (px, py)))
         while len(w) > 1 and t - w[1][0] >= s.stuck_s - 1e-9:
             w.popleft()  # the oldest entry still at least stuck_s back
         t0, d0, p0 = w[0]
@@ -388,7 +396,7 @@ class Supervisor:
         if span < s.stuck_s - 1e-9:
             return None
         asked = self._distance - d0
-        made = float(np.hypot(*(w[-1][2] - p0)))
+        made = math.hypot(px - p0[0], py - p0[1])
         if asked < s.stuck_distance or made >= s.stuck_progress * asked:
             return None
         whose = "the body" if meas.position is not None else "the controller's body"
