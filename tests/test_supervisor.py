@@ -265,6 +265,21 @@ def test_a_setting_outside_its_range_is_refused_with_the_range(field, value, wor
 BASE = packaged_robot_path(DEFAULT_ROBOT).read_text()
 
 
+def test_every_robot_file_key_sets_one_setting_and_has_a_range():
+    import dataclasses
+
+    from hexapose.limits import SUPERVISOR_RANGES
+    from hexapose.robot_file import SUPERVISOR_KEYS
+
+    assert {name for name, _f, _u in SUPERVISOR_KEYS.values()} == {
+        f.name for f in dataclasses.fields(SupervisorSettings)}
+    assert set(SUPERVISOR_KEYS) == set(SUPERVISOR_RANGES)
+    # every default inside its range (the defaults load)
+    for key, value in SupervisorSettings().as_file_keys().items():
+        lo, hi = SUPERVISOR_RANGES[key]
+        assert lo <= value <= hi, key
+
+
 def test_the_robot_files_supervisor_table_sets_the_thresholds_in_si():
     spec = parse_robot_toml(BASE + "\n[supervisor]\ntilt_margin_deg = 20.0\nhandover_s = 0.3\nstuck_s = 5\n", "my.toml")
     s = SupervisorSettings.of(Robot(spec))

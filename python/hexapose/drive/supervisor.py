@@ -45,14 +45,14 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Mapping
 
 import numpy as np
 
 from ..errors import HexaposeError
 from ..robot_file import SUPERVISOR_KEYS
-from .loop import CONTACT_N, Stop
+from .loop import CONTACT_N, SUPERVISOR_STOPS, Stop
 
 if TYPE_CHECKING:
     from ..robot import Robot
@@ -60,8 +60,9 @@ if TYPE_CHECKING:
 __all__ = ["SupervisorSettings", "Supervisor", "Commanded", "Measurement", "Trip", "SUPERVISOR_CODES",
            "QUANTITIES", "OFF", "report_words"]
 
-SUPERVISOR_CODES = ("fell", "dropped", "unloaded", "stuck", "levelling_bound")
-"""The stop codes of the supervisor, in the order its rules are checked at a tick."""
+SUPERVISOR_CODES = SUPERVISOR_STOPS
+"""The stop codes of the supervisor (`loop.SUPERVISOR_STOPS`), in the order its rules are
+checked: when two trip at one tick, the first is named."""
 
 MAX_START_TILT_DEG = 45.0
 """deg: a body whose first measured tilt from its commanded attitude is beyond this is not
