@@ -126,6 +126,7 @@ class SimBody:
 
     def start(self, q0: np.ndarray, events: EventLog, t0: float) -> None:
         p_WB, R_WB = self.start_pose()
+        self._feet = None  # a body started again (serve's restarts) reads its feet afresh
         self.sim.reset(q0, p_WB, R_WB)
         self.sim.settle(self.settle_s)  # the feet take the weight before the clock starts
         self.start_position = self.sim.body_position().copy()
