@@ -577,3 +577,47 @@ def test_a_run_the_supervisor_does_not_stop_is_the_same_to_the_bit_with_it_off(r
         outs.append(out)
     for name in ("joints.csv", "attitude.csv", "feet.csv", "state.csv"):
         assert (outs[0] / name).read_bytes() == (outs[1] / name).read_bytes(), name
+
+
+# --- on the page ---------------------------------------------------------------------------------
+
+
+def test_the_page_is_told_the_supervisors_stop_by_its_code_and_the_simulated_robot_starts_again(robot, tmp_path):
+    import time
+
+    from hexapose.serve.server import ServeSettings, Server
+
+    class FallingSimBody(SimBody):
+        """The simulated robot whose measurement turns 40 deg of roll away after 1 s of ticks."""
+
+        def __init__(self) -> None:
+            super().__init__(robot)
+            self.measured = 0
+
+        def measure(self):
+            m = super().measure()
+            self.measured += 1
+            if self.measured <= 200:
+                return m
+            return Measurement(attitude=_R(40.0) @ m.attitude, height=m.height, position=m.position, loads=m.loads)
+
+    server = Server(robot, ServeSettings(port=0, publish_hz=20.0, watchdog_s=5.0), tmp_path, FallingSimBody)
+    said: list[str] = []
+    server.say = said.append
+    stop = threading.Event()
+
+    def page() -> None:
+        try:
+            end = time.monotonic() + 60.0
+            while server.loop_runs < 2 and time.monotonic() < end:
+                time.sleep(0.02)
+        finally:
+            stop.set()
+
+    threading.Thread(target=page, daemon=True).start()
+    server.serve_forever(stop)
+    stopped = [m for m in server.messages if m["text"].startswith("the drive stopped: ")]
+    assert stopped and stopped[0]["level"] == "error" and stopped[0]["text"].startswith("the drive stopped: fell:")
+    assert any("starts again at its stance" in m["text"] for m in server.messages)
+    run = json.loads((tmp_path / "loop-1" / "run.json").read_text())
+    assert run["code"] == "fell" and run["supervisor"]["tripped"]["code"] == "fell"
