@@ -621,3 +621,31 @@ def test_the_page_is_told_the_supervisors_stop_by_its_code_and_the_simulated_rob
     assert any("starts again at its stance" in m["text"] for m in server.messages)
     run = json.loads((tmp_path / "loop-1" / "run.json").read_text())
     assert run["code"] == "fell" and run["supervisor"]["tripped"]["code"] == "fell"
+
+
+def test_servos_gone_limp_let_the_body_sink_and_it_is_stopped_dropped(robot, tmp_path):
+    class LimpSimBody(SimBody):
+        """The simulated robot whose servos lose their torque after target 100 (power lost)."""
+
+        def send(self, q, k):
+            super().send(q, k)
+            if k == 100:
+                self.sim.model.actuator_gainprm[:, 0] = 0.0
+                self.sim.model.actuator_biasprm[:, :3] = 0.0
+
+    script = CommandScript([ScriptEntry(0.0, (0.0, 0.0, 0.0), None, None, None, None, None, None)])
+    result = drive(Controller(robot, rate=RATE), LimpSimBody(robot), script,
+                   DriveSettings(duration=3.0, sim_time=True), tmp_path / "limp")
+    assert result.code == "dropped", result.reason
+    # within half a second of the loss: the sink past the 5 cm margin, then the debounce
+    assert 0.5 + SupervisorSettings().debounce_s < result.summary["controller_time_s"] < 1.0
+    assert result.summary["supervisor"]["worst"]["drop_m"] > SupervisorSettings().drop_margin
+
+
+def test_the_exit_status_of_a_stop_says_the_supervisor_apart_from_other_failures():
+    from hexapose.cli import EXIT_FAILURE, _stop_exit
+
+    assert [_stop_exit(c) for c in SUPERVISOR_CODES] == [EXIT_SUPERVISOR] * len(SUPERVISOR_CODES)
+    assert _stop_exit("interrupted") == 130
+    assert {_stop_exit(c) for c in ("servo_silent", "sensor_silent", "overrun", "failed", "not_at_start")} == {EXIT_FAILURE}
+    assert EXIT_SUPERVISOR not in (0, EXIT_FAILURE, 2, 130)
