@@ -215,7 +215,7 @@ class TrajectorySource:
     counted = "commands_sent"
     begin_event = "streaming"
 
-    uncommanded = {"height": "a planned run's height is not measured", "gait": "a planned run has no gait's stance",
+    uncommanded = {"height": "a planned run's height is not compared", "gait": "a planned run has no gait's stance",
                    "motion": "a planned run is played as planned (no progress to judge)",
                    "levelling": "a planned run does not level"}
     """what this source does not command of the supervisor's inputs, and why"""
