@@ -184,7 +184,18 @@ pub struct Limits {
     /// speed (to `max_search_depth`) until it is loaded, and with a `touchdown_lag` one that
     /// landed rises back at it to where its contact began (0: neither)
     pub press_speed: f64,
+    /// m: the least horizontal distance of a leg's solved point (a round foot's centre, or the
+    /// tip) from its coxa axis. On the axis the coxa angle is undefined; next to it a step's
+    /// inverse kinematics (and the rolling contact's iteration) flips the coxa by up to pi, so a
+    /// posture that put a foot there could not be left again (docs/controller.md, "The roll
+    /// that jammed")
+    pub min_coxa_clearance: f64,
 }
+
+/// m, the least `Limits::min_coxa_clearance` of `ControllerConfig::new`: below it the rolling
+/// contact's iteration next to the coxa axis failed to converge at 200 Hz (1 mm did, 2 mm
+/// did not; docs/controller.md, "The roll that jammed")
+pub const MIN_COXA_CLEARANCE: f64 = 0.002;
 
 /// rad/s, the joints' speed limit of `ControllerConfig::new`: a typical hobby servo (0.16 s per
 /// 60 deg is 6.5 rad/s)
@@ -315,6 +326,7 @@ impl ControllerConfig {
             touchdown_lag: 0.0,
             // 0.1 mm a step at 200 Hz (0.08 m/s made the feet juggle the load on flat ground)
             press_speed: 0.02,
+            min_coxa_clearance: coxa_clearance(&robot, &storage[..n], stance_height, rate, max_speed),
         };
         Ok(ControllerConfig {
             robot,
@@ -394,7 +406,7 @@ impl ControllerConfig {
             l.max_linear_jerk, l.max_angular_jerk, l.max_height_rate, l.max_offset_rate, l.max_attitude_rate,
             l.max_height_accel, l.max_offset_accel, l.max_attitude_accel, l.height_range[0], l.height_range[1],
             l.max_tilt, l.max_offset, l.max_sway, l.sway_buffer, l.max_step_height, l.max_joint_speed, l.min_margin,
-            l.search_speed, l.max_search_depth, l.touchdown_lag, l.press_speed,
+            l.search_speed, l.max_search_depth, l.touchdown_lag, l.press_speed, l.min_coxa_clearance,
         ];
         if !all.iter().all(|x| x.is_finite()) {
             return Err(Error::NonFinite { what: "controller limits" });
@@ -403,6 +415,9 @@ impl ControllerConfig {
         // or a range that must let something move
         if all[..14].iter().any(|x| !(*x > 0.0)) || !(l.max_joint_speed > 0.0) {
             return Err(Error::InvalidController { what: "speed, stride, acceleration, jerk and rate limits must be positive" });
+        }
+        if !(l.min_coxa_clearance > 0.0) {
+            return Err(Error::InvalidController { what: "the coxa clearance must be positive" });
         }
         if !(l.touchdown_lag >= 0.0 && l.press_speed >= 0.0) {
             return Err(Error::InvalidController { what: "the touchdown lag and the press speed must not be negative" });
@@ -527,6 +542,21 @@ fn reach_radius(robot: &Robot, height: f64, footholds: &[Vec3]) -> f64 {
         return 0.0;
     }
     bisect_highest(0.0, 0.5, 30, reaches)
+}
+
+/// The default `Limits::min_coxa_clearance` (m): the farthest a stance foot moves relative to
+/// the body in one control step at the default posture rates and `max_forward` (offset rate,
+/// attitude rate times the farthest foot from the COG, walking speed), so that no single step
+/// carries a solved point across the coxa axis from outside it; at least `MIN_COXA_CLEARANCE`,
+/// at most a tenth of the nearest nominal foothold's horizontal distance from its coxa joint
+/// (at low rates a step is long: 8 Hz would ask for 10 cm). The paper's hexapod at 200 Hz,
+/// tripod: 3.9 mm.
+fn coxa_clearance(robot: &Robot, footholds: &[Vec3], height: f64, rate: f64, max_forward: f64) -> f64 {
+    let lever = footholds.iter().map(|p| sqrt(p.x * p.x + p.y * p.y + height * height)).fold(0.0, f64::max);
+    let nearest = robot.legs().iter().zip(footholds).map(|(leg, p)| (p - leg.p_BO).xy().norm()).fold(f64::INFINITY, f64::min);
+    // the posture rates of `ControllerConfig::new`: offset 0.2 m/s, attitude 1 rad/s
+    let step = (0.2 + 1.0 * lever + max_forward) / rate;
+    step.min(0.1 * nearest).max(MIN_COXA_CLEARANCE)
 }
 
 /// A value that follows a target with its rate and the rate's change limited: time-optimal
@@ -802,6 +832,7 @@ struct SupportPolygonCopy {
 }
 
 /// The filtered targets of one step, before any back-off.
+#[derive(Clone, Copy)]
 struct StepTargets {
     twist: [Follower; 3],
     posture: [Follower; 6],
@@ -813,6 +844,10 @@ struct StepTargets {
     ground: Follower,
     /// this step's contact signal (n_legs: foot loaded), None: none given
     contacts: Option<[bool; MAX_LEGS]>,
+    /// with levelling, the estimated up in H the body is placed by at a full step: the law's
+    /// (`Controller::up_H`), or short of it when it ran ahead of the last placed one
+    /// (`up_step`)
+    up_H: Vec3,
 }
 
 /// The bisections of a step's back-off.
@@ -1103,7 +1138,8 @@ impl Controller {
         }
 
         let goal = [command.twist.forward, command.twist.sideways, command.twist.turn];
-        let targets = StepTargets { twist, posture, goal, walking, step_height: command.step_height, ground, contacts };
+        let up_H = if self.config.levelling.enabled { self.up_step() } else { self.up_H };
+        let targets = StepTargets { twist, posture, goal, walking, step_height: command.step_height, ground, contacts, up_H };
         if !self.back_off(&targets, &mut clamps, sway) {
             clamps.insert(Clamps::HOLD);
             self.twist = [Follower::default(); 3];
@@ -1313,6 +1349,24 @@ impl Controller {
         self.levelling.correction
     }
 
+    /// The estimated up in H a full step places the body by: the law's (`up_H`, from this
+    /// step's correction) when it is within an angle of `2 max_rate dt + max_turn dt` of the
+    /// one the last step placed it by (`up_H_done`), as it is whenever the posture followed:
+    /// the correction moves at most `max_rate dt` a step and turns with the heading. Else that
+    /// far towards it. The law's correction moves on while the back-off holds the posture (at
+    /// the edge of the reach); without this bound the up a step would place the body by then
+    /// ran away from the one it stands by, until no share of the step was feasible and the
+    /// body stayed held for good (docs/controller.md, "The roll that jammed").
+    fn up_step(&self) -> Vec3 {
+        let most = (2.0 * self.config.levelling.max_rate + self.config.limits.max_turn) * self.dt;
+        let gap = self.up_H - self.up_H_done;
+        let chord2 = gap.norm_squared();
+        if chord2 <= most * most {
+            return self.up_H;
+        }
+        (self.up_H_done + gap * (most / sqrt(chord2))).normalize()
+    }
+
     /// The ground-plane estimate in the level frame G: the least-squares plane through the
     /// stance contacts (three or more), else the plane z = 0 of W seen from G.
     fn ground_estimate(&self) -> GroundPlane {
@@ -1401,8 +1455,14 @@ impl Controller {
     /// it; else the first of these schedules whose start is feasible, bisected: the posture
     /// slowed (so that an unreachable posture does not stop the walk), the body slowed (the
     /// posture in full, then held), the phase slowed (the body still; posture in full, then
-    /// held), the posture slowed alone; last, everything still. The first failure's cause is
-    /// reported. The step chosen is committed; false: not even holding still is feasible.
+    /// held), the posture slowed alone; last, everything still. With levelling, a step not
+    /// feasible in full is backed off with the estimated up held where the last step placed
+    /// the body by (tried first in full): the up moves with the law's correction, which can
+    /// carry the body against the edge of the reach faster than the posture's filter takes it
+    /// away, so that at that edge every share of a step that moves the up was infeasible and
+    /// the body stayed held for good (docs/controller.md, "The roll that jammed"). The first
+    /// failure's cause is reported. The step chosen is committed; false: not even holding
+    /// still is feasible.
     fn back_off(&mut self, targets: &StepTargets, clamps: &mut Clamps, sway: [f64; 2]) -> bool {
         // each candidate is committed where it is made: it is large (every leg's state)
         let first = match self.candidate(targets, [1.0; 3], true) {
@@ -1418,6 +1478,17 @@ impl Controller {
             }
         };
         clamps.insert(first);
+        let held;
+        let targets = if self.config.levelling.enabled && targets.up_H != self.up_H_done {
+            held = StepTargets { up_H: self.up_H_done, ..*targets };
+            if let Ok(c) = self.candidate(&held, [1.0; 3], true) {
+                self.commit(&c, [1.0; 3], sway, clamps);
+                return true;
+            }
+            &held
+        } else {
+            targets
+        };
         let schedules: [fn(f64) -> [f64; 3]; 6] = [
             |s| [1.0, 1.0, s],
             |s| [s, 1.0, 1.0],
@@ -1512,22 +1583,22 @@ impl Controller {
             let u = if !self.config.levelling.enabled {
                 Vec3::z()
             } else if s >= 1.0 {
-                self.up_H
+                targets.up_H
             } else if s <= 0.0 {
                 self.up_H_done
             } else {
-                (self.up_H_done + (self.up_H - self.up_H_done) * s).normalize()
+                (self.up_H_done + (targets.up_H - self.up_H_done) * s).normalize()
             };
             let up = Vec3::new(heading.cos * u.x - heading.sin * u.y, heading.sin * u.x + heading.cos * u.y, u.z);
             let p_WB = heading.point_in_world(&Vec3::new(posture[0].value, posture[1].value, ground.value)) + up * posture[2].value;
             (p_WB, p_WB - up * ((p_WB.z - ground.value) / up.z), up, u)
         } else if self.config.levelling.enabled {
             let u = if s >= 1.0 {
-                self.up_H
+                targets.up_H
             } else if s <= 0.0 {
                 self.up_H_done
             } else {
-                (self.up_H_done + (self.up_H - self.up_H_done) * s).normalize()
+                (self.up_H_done + (targets.up_H - self.up_H_done) * s).normalize()
             };
             let up = Vec3::new(heading.cos * u.x - heading.sin * u.y, heading.sin * u.x + heading.cos * u.y, u.z);
             let p_WB = heading.point_in_world(&Vec3::new(posture[0].value, posture[1].value, 0.0)) + up * posture[2].value;
@@ -1666,11 +1737,13 @@ impl Controller {
         for i in 0..n {
             let leg = &robot.legs()[i];
             let placement = LegPlacement::new(leg, &X_WB);
-            let (qi, contact) = match legs[i] {
+            // the point each leg is solved for, in its root frame (the round foot's centre, or
+            // the tip): kept clear of the coxa axis (`coxa_clear`); None: as it was
+            let (qi, contact, solved_L) = match legs[i] {
                 // a foot that stays down under a body that stays put stays as it is (the
                 // iterations would move it by round-off)
-                LegMode::Stance { contact: Some(c), .. } if still && was_down[i] => (c.q, c.p_WA),
-                LegMode::Stance { .. } if still && was_down[i] => (self.state.q[i], self.state.contacts[i]),
+                LegMode::Stance { contact: Some(c), .. } if still && was_down[i] => (c.q, c.p_WA, None),
+                LegMode::Stance { .. } if still && was_down[i] => (self.state.q[i], self.state.contacts[i], None),
                 LegMode::Stance { p_WF, contact, centre_step, pressed, rise } => {
                     if self.rolls {
                         let plane = self.foot_plane(p_WF.z);
@@ -1690,12 +1763,13 @@ impl Controller {
                         .map_err(cause)?;
                         let centre_step = contact.map_or(Vec3::zeros(), |previous| next.p_WC - previous.p_WC);
                         legs[i] = LegMode::Stance { p_WF, contact: Some(next), centre_step, pressed, rise };
-                        (next.q, next.p_WA)
+                        (next.q, next.p_WA, Some(placement.to_leg(&next.p_WC)))
                     } else if self.corrected {
                         let qi = robot.solve_leg(i, &X_WB, &p_WF, &self.foot_plane(p_WF.z), self.config.correction).map_err(cause)?;
-                        (qi, contact_point(robot, i, &X_WB, &qi))
+                        (qi, contact_point(robot, i, &X_WB, &qi), Some(leg.point_on_tibia(&qi, leg.tibia_length - radius)))
                     } else {
-                        (leg.inverse(i, &placement.to_leg(&p_WF), leg.tibia_length).map_err(cause)?, p_WF)
+                        let p_L = placement.to_leg(&p_WF);
+                        (leg.inverse(i, &p_L, leg.tibia_length).map_err(cause)?, p_WF, Some(p_L))
                     }
                 }
                 LegMode::Swing { from, p_WF: planned, lift, share, height, aired, depth, grade } => {
@@ -1727,10 +1801,14 @@ impl Controller {
                     } else {
                         (point, leg.tibia_length)
                     };
-                    (leg.inverse(i, &placement.to_leg(&target), along).map_err(cause)?, point)
+                    let p_L = placement.to_leg(&target);
+                    (leg.inverse(i, &p_L, along).map_err(cause)?, point, Some(p_L))
                 }
             };
             leg.check_limits(i, &qi).map_err(cause)?;
+            if let Some(p_L) = solved_L {
+                coxa_clear(i, &p_L, l.min_coxa_clearance).map_err(cause)?;
+            }
             let last = &self.state.q[i];
             if let Some(j) = (0..3).find(|j| (qi[*j] - last[*j]).abs() > max_change) {
                 let (speed_rad_s, max_rad_s) = ((qi[j] - last[j]).abs() / dt, l.max_joint_speed);
@@ -2012,6 +2090,17 @@ fn cause(error: Error) -> Infeasible {
 }
 
 /// The contact point of a round foot on flat ground at joint angles `q`: its lowest point.
+/// Err (`Unreachable`, by how much) when leg `i`'s solved point `p_L` (its root frame) is
+/// closer than `clearance` to the coxa axis.
+#[inline]
+pub(crate) fn coxa_clear(i: usize, p_L: &Vec3, clearance: f64) -> Result<()> {
+    let rho2 = p_L.x * p_L.x + p_L.y * p_L.y;
+    if rho2 >= clearance * clearance {
+        return Ok(());
+    }
+    Err(Error::Unreachable { leg: i, excess_m: clearance - sqrt(rho2) })
+}
+
 fn contact_point(robot: &Robot, i: usize, X_WB: &Pose, q: &JointAngles) -> Vec3 {
     let leg = &robot.legs()[i];
     let radius = robot.foot().radius();

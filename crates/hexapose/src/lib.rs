@@ -28,7 +28,7 @@ pub mod trajectory;
 pub mod walk;
 
 pub use body::{FootKinematics, Robot, RollingState, MAX_LEGS, MAX_ROLLING_STEP_M, MAX_ROLLING_STEP_RAD};
-pub use controller::{BodyPosture, Clamps, Command, Controller, ControllerConfig, Limits, State, Twist, DEFAULT_MAX_JOINT_SPEED};
+pub use controller::{BodyPosture, Clamps, Command, Controller, ControllerConfig, Limits, State, Twist, DEFAULT_MAX_JOINT_SPEED, MIN_COXA_CLEARANCE};
 pub use error::{Error, Joint, Result, StepError};
 pub use gait::{GaitKind, GaitPattern};
 pub use foot::{Convergence, Correction, FootContact, FootShape, GroundPlane, LegPlacement};
