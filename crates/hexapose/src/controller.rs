@@ -2101,7 +2101,7 @@ pub(crate) fn coxa_clear(i: usize, p_L: &Vec3, clearance: f64) -> Result<()> {
     Err(Error::Unreachable { leg: i, excess_m: clearance - sqrt(rho2) })
 }
 
-fn contact_point(robot: &Robot, i: usize, X_WB: &Pose, q: &JointAngles) -> Vec3 {
+pub(crate) fn contact_point(robot: &Robot, i: usize, X_WB: &Pose, q: &JointAngles) -> Vec3 {
     let leg = &robot.legs()[i];
     let radius = robot.foot().radius();
     LegPlacement::new(leg, X_WB).to_world(&leg.point_on_tibia(q, leg.tibia_length - radius)) - Vec3::z() * radius

@@ -21,6 +21,7 @@ pub mod leg;
 pub mod levelling;
 mod math;
 pub mod pose;
+pub mod reach;
 pub mod rotation;
 pub mod support;
 pub mod swing;
