@@ -178,6 +178,17 @@ class Controller:
         """The limits in force, by name (SI units)."""
         return dict(self._native.limits)
 
+    def posture_ranges(self) -> dict[str, tuple[float, float]]:
+        """What the robot can reach from its stance on each posture axis alone, with this
+        controller's correction, footholds and limits (the core's `reach`, docs/controller.md,
+        "Reachable posture ranges"): {"x", "y": (low, high) m offsets of the COG in H,
+        "height": (low, high) m, "roll", "pitch", "yaw": (low, high) rad}. Each end is found
+        by bisection: every foot on its stance foothold, every leg solved within its joint
+        limits and the coxa clearance, the margin at least `min_margin`, within the
+        controller's posture bounds. Axes combined may be out of reach (the controller clamps
+        them and says so). Computed once (about a second with `rolling`)."""
+        return dict(self._native.posture_ranges())
+
     @property
     def levelling(self) -> dict[str, object]:
         """The levelling law's settings in force (enabled, heading, kp and ki per roll, pitch,

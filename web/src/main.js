@@ -7,6 +7,7 @@
 import { Scene } from './scene.js';
 import { DriveInput } from './drive.js';
 import { Plots } from './plots.js';
+import { PostureControls } from './posture.js';
 
 const $ = (id) => document.getElementById(id);
 const DEG = Math.PI / 180;
@@ -20,6 +21,8 @@ const page = window.hexapose = {
 const scene = new Scene($('scene'));
 page.scene = scene; // the browser tests hide the robot to see that it was drawn
 const plots = new Plots($('plot-attitude'), $('plot-loads'));
+const posture = new PostureControls($);
+page.posture = posture; // the browser tests read the ranges the sliders were given
 let ws = null;
 let seq = 0;
 let lastAxes = [0, 0, 0];
@@ -96,6 +99,22 @@ function applyConfig(c) {
   $('gait').value = c.gait;
   $('level').checked = !!c.level;
   plots.reset();
+  applyRanges();
+}
+
+// the pose sliders span what the robot reaches with the correction in use (posture.js)
+function applyRanges() {
+  if (!page.hello || !page.config) return;
+  const correction = page.mode === 'kinematics' ? $('correction').value : page.config.correction;
+  posture.apply(page.hello, correction, ANGLE_NAMES[$('convention').value]);
+  showPoseValues();
+}
+
+// the commanded posture by the controller's axes (m, rad), for the limit labels
+function commandedAxes() {
+  const p = currentPose(), names = ANGLE_NAMES[p.convention], out = { x: p.x, y: p.y, height: p.height };
+  names.forEach((n, i) => { out[n === 'heading' ? 'yaw' : n] = p.angles_deg[i] * DEG; });
+  return out;
 }
 
 // --- live state -------------------------------------------------------------------------
@@ -119,6 +138,7 @@ function onState(f) {
   }
   plots.push(f);
   if (page.mode !== 'live') return;
+  posture.show(f, commandedAxes());
   scene.setBody(f.shown);
   scene.setContacts(f.contacts, f.in_stance);
   scene.setSupport(f.support, f.cog);
@@ -212,14 +232,14 @@ function setupControls(h) {
   $('correction').innerHTML = h.corrections.map((c) => `<option>${c}</option>`).join('');
   $('gait').innerHTML = h.gaits.map((g) => `<option>${g}</option>`).join('');
   for (const id of poseIds) $(id).addEventListener('input', poseChanged);
-  $('convention').addEventListener('change', () => { labelAngles(); poseChanged(); });
+  $('convention').addEventListener('change', () => { labelAngles(); applyRanges(); poseChanged(); });
   $('centre').addEventListener('click', () => {
     $('pose-x').value = 0; $('pose-y').value = 0; $('pose-z').value = z0;
     for (const id of ['pose-a0', 'pose-a1', 'pose-a2']) $(id).value = 0;
     poseChanged();
   });
   $('correction').addEventListener('change', () => {
-    if (page.mode === 'kinematics') requestSolve();
+    if (page.mode === 'kinematics') { applyRanges(); requestSolve(); }
     else send({ type: 'configure', correction: $('correction').value });
   });
   $('level').addEventListener('change', () => send({ type: 'configure', level: $('level').checked }));
@@ -285,11 +305,12 @@ function setMode(mode, forced) {
     el.checked = el.value === mode;
     if (forced) el.disabled = true;
   }
-  if (mode === 'kinematics') { drive.clear(); sendVelocity(true); requestSolve(); }
+  if (mode === 'kinematics') { drive.clear(); sendVelocity(true); applyRanges(); requestSolve(); }
   else {
-    // back to live: the sliders are the command again
+    // back to live: the sliders are the command again, within the live correction's reach
     scene.setRolled(null);
     if (page.config) $('correction').value = page.config.correction;
+    applyRanges();
     send({ type: 'pose', pose: currentPose() });
   }
 }

@@ -141,12 +141,12 @@ impl PyCommand {
 }
 
 /// The limit fields of `Limits` by name (height_range is a pair, taken apart).
-const LIMIT_NAMES: [&str; 26] = [
+const LIMIT_NAMES: [&str; 27] = [
     "max_forward", "max_sideways", "max_turn", "max_stride", "max_linear_accel", "max_angular_accel",
     "max_linear_jerk", "max_angular_jerk", "max_height_rate", "max_offset_rate", "max_attitude_rate",
     "max_height_accel", "max_offset_accel", "max_attitude_accel", "height_range", "max_tilt", "max_offset",
     "max_sway", "sway_buffer", "max_step_height", "max_joint_speed", "min_margin", "search_speed",
-    "max_search_depth", "touchdown_lag", "press_speed",
+    "max_search_depth", "touchdown_lag", "press_speed", "min_coxa_clearance",
 ];
 
 fn limit_mut<'a>(l: &'a mut Limits, name: &str) -> Option<&'a mut f64> {
@@ -176,6 +176,7 @@ fn limit_mut<'a>(l: &'a mut Limits, name: &str) -> Option<&'a mut f64> {
         "max_search_depth" => &mut l.max_search_depth,
         "touchdown_lag" => &mut l.touchdown_lag,
         "press_speed" => &mut l.press_speed,
+        "min_coxa_clearance" => &mut l.min_coxa_clearance,
         _ => return None,
     })
 }
@@ -232,6 +233,8 @@ pub struct PyController {
     gaits: [Option<GaitPattern>; 3],
     /// the last command as given, whose fields a command's None fields keep
     last: Command,
+    /// `posture_ranges`, once computed
+    ranges: Option<hexapose::reach::PostureRanges>,
 }
 
 #[pymethods]
@@ -305,7 +308,7 @@ impl PyController {
         for (slot, k) in gaits.iter_mut().zip(GaitKind::ALL) {
             *slot = if k == kind { Some(pattern) } else { GaitPattern::standard(&core, k, None).ok() };
         }
-        Ok(PyController { inner, leg_names: names.clone(), gaits, last: config.standing_command() })
+        Ok(PyController { inner, leg_names: names.clone(), gaits, last: config.standing_command(), ranges: None })
     }
 
     /// One control step: `command`, and optionally the measured attitude R_WB (a Pose, whose
@@ -371,6 +374,26 @@ impl PyController {
     #[getter]
     fn limits<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         limits_dict(py, &self.inner.config().limits)
+    }
+
+    /// Each posture axis's reachable range from the stance (`hexapose::reach`): a dict
+    /// {"x", "y", "height": (low, high) m; "roll", "pitch", "yaw": (low, high) rad}. Computed
+    /// once, at the first call (about a second with `rolling`, a few ms otherwise).
+    fn posture_ranges<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let ranges = match self.ranges {
+            Some(r) => r,
+            None => {
+                let config = *self.inner.config();
+                let r = hexapose::reach::posture_ranges(&config).map_err(|e| to_py(e, &self.leg_names))?;
+                self.ranges = Some(r);
+                r
+            }
+        };
+        let d = PyDict::new(py);
+        for (name, [lo, hi]) in hexapose::reach::AXES.iter().zip(ranges) {
+            d.set_item(name, (lo, hi))?;
+        }
+        Ok(d)
     }
 
     /// the levelling law's settings in force, by name (SI units; kp, ki per roll, pitch, yaw)

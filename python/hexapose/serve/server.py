@@ -301,10 +301,25 @@ class Server:
             [0.5 * float(stance.position[2]), 1.5 * float(stance.position[2])],
             "max_tilt": float(lim["max_tilt"]) if lim else 0.5,
             "max_offset": float(lim["max_offset"]) if lim else 0.06,
+            # what the sliders offer: each posture axis's reachable range from the stance, per
+            # correction (the core's bisection, `Controller.posture_ranges`; computed once)
+            "posture_ranges": self._posture_ranges(),
             "config": self._config(),
             "ground": dataclasses.asdict(self.settings.ground) if self.settings.ground is not None else None,
             "messages": self.messages[-5:],
         }
+
+    def _posture_ranges(self) -> dict[str, dict[str, list[float]]]:
+        """{correction: {axis: [low, high]}} (m, rad) of the controller's settings, each
+        correction's once (`Controller.posture_ranges`, docs/controller.md)."""
+        cached = getattr(self, "_ranges_cache", None)
+        if cached is None:
+            cached = {}
+            for correction in CORRECTIONS:
+                ranges = self._new_controller(dataclasses.replace(self.choice, correction=correction)).posture_ranges()
+                cached[correction] = {axis: [float(lo), float(hi)] for axis, (lo, hi) in ranges.items()}
+            self._ranges_cache = cached
+        return cached
 
     async def _handler(self, ws: Any) -> None:
         from websockets.exceptions import ConnectionClosed

@@ -226,6 +226,9 @@ class PageSource:
                       "joints": np.asarray(shown_q).reshape(-1).tolist()},
             "body": {"p": p.tolist(), "heading_deg": math.degrees(state.heading[2])},
             "velocity": list(state.velocity),
+            # the controller's posture of B in H (x, y, height m; roll, pitch, yaw rad): the page
+            # says beside a pose slider what the controller held it to
+            "posture": [float(v) for v in state.posture],
             "contacts": contacts.tolist(),
             "in_stance": [bool(b) for b in state.in_stance],
             "support": support.tolist(),
