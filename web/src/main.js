@@ -33,6 +33,7 @@ let velocitySeq = 0;
 function send(msg) {
   if (ws && ws.readyState === WebSocket.OPEN) ws.send(JSON.stringify(msg));
 }
+page.send = send; // the browser tests send what an old page could (a pose beyond the sliders)
 
 function say(level, text) {
   page.messages.push({ level, text });
