@@ -177,17 +177,18 @@ def test_an_unreachable_pose_shows_a_message_and_the_robot_holds(tab):
     _kinematics_mode(tab)
     tab.set_slider("pose-z", 300)
     tab.wait("window.hexapose.solved && Math.abs(window.hexapose.solved.shown.p[2] - 0.3) < 1e-9")
-    held = tab.js("[...document.querySelectorAll('td[data-joint]')].map(td => td.dataset.rad)")
-    # the sliders span each axis's reach alone (the height slider ends at 397 mm); together,
-    # the highest body and 15 deg of roll are out of reach
+    # the sliders span each axis's reach alone (the height slider ends at 397 mm, solved);
+    # together, the highest body and 25 deg of pitch are out of reach
     tab.set_slider("pose-z", 430)
     assert tab.js("+document.getElementById('pose-z').value") == 397
-    tab.set_slider("pose-a2", 15)  # ypr: roll
+    tab.wait("window.hexapose.solved && Math.abs(window.hexapose.solved.shown.p[2] - 0.397) < 1e-9")
+    held = tab.js("[...document.querySelectorAll('td[data-joint]')].map(td => td.dataset.rad)")
+    tab.set_slider("pose-a1", 25)  # ypr: pitch
     tab.wait("window.hexapose.solveError !== null && window.hexapose.solveError !== undefined")
     text = tab.page.inner_text("#clamps")
     assert "cannot solve this pose" in text and "out of reach" in text and "holding the last solved pose" in text
     assert tab.js("[...document.querySelectorAll('td[data-joint]')].map(td => td.dataset.rad)") == held
-    assert abs(tab.js("window.hexapose.scene.robot.position.z") - 0.3) < 1e-9
+    assert abs(tab.js("window.hexapose.scene.robot.position.z") - 0.397) < 1e-9
 
     # live: the controller clamps it at the edge of the reach, says so, and the body holds there
     tab.page.check("input[name=mode][value=live]")
