@@ -121,3 +121,23 @@ def test_every_posture_axis_at_its_old_slider_end_then_centred_walks(correction)
         back, share = _hold_then_centre_and_walk(correction, "tripod", True, Pose.from_euler(position, ypr, "ypr"))
         assert back is not None and back <= 3.0, (position, ypr, back)
         assert share >= 0.7, (position, ypr, share)
+
+
+def test_computing_the_ranges_does_not_hold_up_a_loop_in_another_thread():
+    # the server computes them for the first tab while the control loop runs in the main
+    # thread: the core works without the interpreter's lock (about 0.75 s with `rolling`)
+    import threading
+    import time
+
+    c = hexapose.Controller(ROBOT, correction="rolling", rate=RATE)
+    worker = threading.Thread(target=c.posture_ranges)
+    t0 = time.monotonic()
+    worker.start()
+    last, gap = t0, 0.0
+    while worker.is_alive():
+        time.sleep(0.002)
+        now = time.monotonic()
+        gap, last = max(gap, now - last), now
+    elapsed = last - t0
+    assert elapsed > 0.2, "too quick to tell"
+    assert gap < 0.5 * elapsed, (gap, elapsed)  # held, the loop would wait the whole computation

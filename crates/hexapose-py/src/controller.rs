@@ -378,13 +378,14 @@ impl PyController {
 
     /// Each posture axis's reachable range from the stance (`hexapose::reach`): a dict
     /// {"x", "y", "height": (low, high) m; "roll", "pitch", "yaw": (low, high) rad}. Computed
-    /// once, at the first call (about a second with `rolling`, a few ms otherwise).
+    /// once, at the first call (about a second with `rolling`, a few ms otherwise), without
+    /// the interpreter's lock: a control loop in another thread is not held up.
     fn posture_ranges<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let ranges = match self.ranges {
             Some(r) => r,
             None => {
                 let config = *self.inner.config();
-                let r = hexapose::reach::posture_ranges(&config).map_err(|e| to_py(e, &self.leg_names))?;
+                let r = py.detach(|| hexapose::reach::posture_ranges(&config)).map_err(|e| to_py(e, &self.leg_names))?;
                 self.ranges = Some(r);
                 r
             }

@@ -192,9 +192,10 @@ pub struct Limits {
     pub min_coxa_clearance: f64,
 }
 
-/// m, the least `Limits::min_coxa_clearance` of `ControllerConfig::new`: below it the rolling
-/// contact's iteration next to the coxa axis failed to converge at 200 Hz (1 mm did, 2 mm
-/// did not; docs/controller.md, "The roll that jammed")
+/// m, the least `Limits::min_coxa_clearance` of `ControllerConfig::new`: with 1 mm the rolling
+/// contact's iteration next to the coxa axis still failed to converge at 200 Hz and the robot
+/// stayed held at the edge of a roll; with 2 mm it came back (docs/controller.md, "The roll
+/// that jammed")
 pub const MIN_COXA_CLEARANCE: f64 = 0.002;
 
 /// rad/s, the joints' speed limit of `ControllerConfig::new`: a typical hobby servo (0.16 s per
@@ -2089,7 +2090,6 @@ fn cause(error: Error) -> Infeasible {
     Infeasible { clamp, error }
 }
 
-/// The contact point of a round foot on flat ground at joint angles `q`: its lowest point.
 /// Err (`Unreachable`, by how much) when leg `i`'s solved point `p_L` (its root frame) is
 /// closer than `clearance` to the coxa axis.
 #[inline]
@@ -2101,6 +2101,7 @@ pub(crate) fn coxa_clear(i: usize, p_L: &Vec3, clearance: f64) -> Result<()> {
     Err(Error::Unreachable { leg: i, excess_m: clearance - sqrt(rho2) })
 }
 
+/// The contact point of a round foot on flat ground at joint angles `q`: its lowest point.
 pub(crate) fn contact_point(robot: &Robot, i: usize, X_WB: &Pose, q: &JointAngles) -> Vec3 {
     let leg = &robot.legs()[i];
     let radius = robot.foot().radius();
