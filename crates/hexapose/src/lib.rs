@@ -21,6 +21,7 @@ pub mod leg;
 pub mod levelling;
 mod math;
 pub mod pose;
+pub mod reach;
 pub mod rotation;
 pub mod support;
 pub mod swing;
@@ -30,7 +31,7 @@ pub mod walk;
 pub use body::{FootKinematics, Robot, RollingState, MAX_LEGS, MAX_ROLLING_STEP_M, MAX_ROLLING_STEP_RAD};
 pub use controller::{
     check_attitude, AttitudeRejection, BodyPosture, Clamps, Command, Controller, ControllerConfig, Limits, State, Twist, ATTITUDE_MARGIN,
-    ATTITUDE_TOLERANCE, DEFAULT_MAX_CYCLE_TIME, DEFAULT_MAX_JOINT_SPEED,
+    ATTITUDE_TOLERANCE, DEFAULT_MAX_CYCLE_TIME, DEFAULT_MAX_JOINT_SPEED, MIN_COXA_CLEARANCE,
 };
 pub use error::{Error, Joint, Result, StepError};
 pub use gait::{GaitKind, GaitPattern};
