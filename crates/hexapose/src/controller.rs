@@ -286,6 +286,10 @@ pub struct ControllerConfig {
     pub limits: Limits,
     /// levelling on the measured attitude (`Levelling::default()`: off, the open loop)
     pub levelling: Levelling,
+    /// the servos' sag compensated (docs/controller.md, "Sag compensation"): `State::command`
+    /// is the joints plus the deflection the static load will cause; None (the default): off,
+    /// the command is the joints to the bit
+    pub sag: Option<crate::sag::SagModel>,
     /// each leg's joint rates per foot velocity along x, y and z at the stance, rad/m
     /// (central differences of the inverse kinematics), for the speed limits
     joint_rates: [[[f64; 3]; 3]; MAX_LEGS],
@@ -404,6 +408,7 @@ impl ControllerConfig {
             footholds: storage,
             limits,
             levelling: Levelling::default(),
+            sag: None,
             joint_rates,
         })
     }
@@ -465,6 +470,10 @@ impl ControllerConfig {
     }
 
     fn check(&self) -> Result<()> {
+        if let Some(s) = &self.sag {
+            // its fields are public: the checks of its constructor again
+            crate::sag::SagModel::new(s.body_mass, s.link_masses, s.stiffness, s.gravity)?;
+        }
         let l = &self.limits;
         let all = [
             l.max_forward, l.max_sideways, l.max_turn, l.max_stride, l.max_linear_accel, l.max_angular_accel,
@@ -752,6 +761,9 @@ pub struct State {
     pub progress: [f64; 3],
     /// (n_legs, rad) the joint angles
     pub q: [JointAngles; MAX_LEGS],
+    /// (n_legs, rad) the joint targets to send to the servos: `q`, plus with sag compensation
+    /// the deflection the static load will cause (`ControllerConfig::sag`)
+    pub command: [JointAngles; MAX_LEGS],
     /// the attitude measured, as given to this step (the levelling input, when it passes
     /// `check_attitude`)
     pub measured_attitude: Option<Mat3>,
@@ -784,6 +796,21 @@ impl State {
     /// the joint angles (n_legs, rad)
     pub fn joints(&self) -> &[JointAngles] {
         &self.q[..self.n_legs]
+    }
+
+    /// the joint targets to send to the servos (n_legs, rad): `joints` with the sag
+    /// feed-forward when it is on, else `joints` to the bit
+    pub fn joint_commands(&self) -> &[JointAngles] {
+        &self.command[..self.n_legs]
+    }
+
+    /// The feed-forward of `sag` on `q` (into `command`), at the estimated up `up_W`.
+    fn compensate_sag(&mut self, sag: &Option<crate::sag::SagModel>, robot: &Robot, up_W: &Vec3) {
+        let n = self.n_legs;
+        self.command = self.q;
+        if let Some(sag) = sag {
+            sag.add_deflections(robot, &self.X_WB, &self.q[..n], &self.contacts[..n], &self.stance[..n], up_W, &mut self.command[..n]);
+        }
     }
 
     pub fn n_legs(&self) -> usize {
@@ -1033,6 +1060,7 @@ impl Controller {
             clamps: Clamps::default(),
             progress: [1.0; 3],
             q,
+            command: q,
             measured_attitude: None,
             attitude_rejected: None,
             attitudes_rejected: 0,
@@ -1043,6 +1071,8 @@ impl Controller {
             ground_height: 0.0,
             n_legs: n,
         };
+        let mut state = state;
+        state.compensate_sag(&config.sag, robot, &Vec3::z());
         Ok(Controller {
             config: *config,
             dt: 1.0 / config.rate,
@@ -2094,6 +2124,8 @@ impl Controller {
         st.margin = c.margin;
         st.progress = progress;
         st.q = c.q;
+        // the single point the joint targets leave the controller
+        st.compensate_sag(&self.config.sag, &self.config.robot, &c.up);
     }
 }
 

@@ -115,6 +115,30 @@ impl SagModel {
         }
     }
 
+    /// The feed-forward: adds to `command` (n_legs, rad; the joints the kinematics want,
+    /// `q`) the deflection each joint will sag by (`deflections`), so that the servos settle
+    /// at `q`. The arguments as `deflections`'.
+    #[allow(clippy::too_many_arguments)]
+    pub fn add_deflections(
+        &self,
+        robot: &Robot,
+        X_WB: &Pose,
+        q: &[JointAngles],
+        p_WA: &[Vec3],
+        stance: &[bool],
+        up_W: &Vec3,
+        command: &mut [JointAngles],
+    ) {
+        let mut f = [Vec3::zeros(); MAX_LEGS];
+        let mut dq = [[0.0; 3]; MAX_LEGS];
+        self.deflections(robot, X_WB, q, p_WA, stance, up_W, &mut f, &mut dq);
+        for (c, d) in command.iter_mut().zip(dq.iter()).take(robot.n_legs()) {
+            for j in 0..3 {
+                c[j] += d[j];
+            }
+        }
+    }
+
     /// The torques (N m, joint order) the servos of `leg` exert to hold it still at `q` under
     /// the ground force `f_W` (N, W) at its contact point `p_WA` and the weight of its own
     /// links: tau = -sum_k a_k . ((p - o_k) x F) over every force F at p distal to joint k

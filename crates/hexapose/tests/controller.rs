@@ -476,3 +476,49 @@ fn walking_forward_or_turning_at_the_derived_speed_limits_is_never_clamped() {
         }
     }
 }
+
+fn paper_sag() -> SagModel {
+    // the packaged robot file's masses and [servo] kp
+    SagModel::new(2.0, [0.03, 0.05, 0.05, 0.01], [200.0; 3], STANDARD_GRAVITY).unwrap()
+}
+
+#[test]
+fn sag_compensation_off_sends_the_joints_to_the_bit_and_on_leaves_the_kinematics_unchanged() {
+    let off = hexapod(Correction::Rolling, GaitKind::Tripod);
+    let mut on = off;
+    on.sag = Some(paper_sag());
+    let (mut a, mut b) = (Controller::new(&off).unwrap(), Controller::new(&on).unwrap());
+    let command = walking(&off, 0.05, 0.0, 0.1);
+    let mut largest = 0.0f64;
+    for _ in 0..1500 {
+        let (sa, sb) = (*a.step(&command, None), *b.step(&command, None));
+        // off: the command is the joints, bit for bit
+        for (c, q) in sa.joint_commands().iter().zip(sa.joints()) {
+            assert_eq!(c.map(f64::to_bits), q.map(f64::to_bits));
+        }
+        // on: the controller's own joints are those of the controller without it, bit for bit
+        for (qa, qb) in sa.joints().iter().zip(sb.joints()) {
+            assert_eq!(qa.map(f64::to_bits), qb.map(f64::to_bits));
+        }
+        for i in 0..6 {
+            let d = [0, 1, 2].map(|j| sb.joint_commands()[i][j] - sb.joints()[i][j]);
+            largest = largest.max(d[1].abs());
+            if sb.stance[i] {
+                // a stance femur is commanded below: the load lifts the knee
+                assert!(d[1] < 0.0, "leg {i}: {d:?}");
+            }
+        }
+    }
+    // the weight of 2.84 kg on three feet (9.3 N each) at some 6 cm of reach from the femur
+    // joint, at 200 N m/rad: about 3 mrad
+    assert!(largest > 0.001 && largest < 0.01, "{largest}");
+}
+
+#[test]
+fn a_sag_model_without_stiffness_is_refused_by_the_controller() {
+    let mut config = hexapod(Correction::Rolling, GaitKind::Tripod);
+    let mut sag = paper_sag();
+    sag.stiffness[2] = 0.0;
+    config.sag = Some(sag);
+    assert!(Controller::new(&config).is_err());
+}
