@@ -71,7 +71,8 @@ class ControllerState:
       (each foot's contact point on the ground, in the air the swing path's point);
     - `margin` m (the COG's ground projection inside the support polygon); `clamped`: what was
       clamped at the step, by name (`CLAMP_NAMES`), empty when the command was feasible;
-    - `time` s, `joints` (n_legs, 3) rad, `velocity` (forward, sideways, turn) after the filter
+    - `time` s, `joints` (n_legs, 3) rad (the kinematics' joints), `joint_commands` (n_legs, 3)
+      rad (the targets `step` returns: `joints` plus the sag feed-forward when it is on), `velocity` (forward, sideways, turn) after the filter
       and clamps, `posture` (x, y, height, roll, pitch, yaw) of B in H, `heading` (x, y, heading)
       of H in W, `phase`, `walking`, `cycle_time`, `progress`, `support` (k, 2),
       `measured_attitude` (3, 3) or None (the attitude given to the step);
@@ -128,6 +129,18 @@ def joint_speed_of(robot: "Robot") -> float | None:
     return None
 
 
+STANDARD_GRAVITY: float = 9.81
+"""m/s^2, the gravity of the sag model (MuJoCo's default)."""
+
+
+def sag_model_of(robot: "Robot") -> tuple[float, tuple[float, float, float, float], tuple[float, float, float], float]:
+    """The sag model of `robot` for the core (docs/controller.md, "Sag compensation"): the
+    robot file's `[masses]` (body; coxa, femur, tibia, foot) and its `[servo]` kp as every
+    joint's stiffness, at `STANDARD_GRAVITY`."""
+    m, kp = robot.spec.masses, robot.spec.servo.kp
+    return (m.body, (m.coxa, m.femur, m.tibia, m.foot), (kp, kp, kp), STANDARD_GRAVITY)
+
+
 class Controller:
     """The online controller for `robot` (docs/controller.md).
 
@@ -136,7 +149,10 @@ class Controller:
     step_height m; stance_height m (None: the robot file's stance pose height); limits: the
     core's limits to change, by name (`Controller(...).limits` lists them and their defaults,
     derived from the robot's geometry), over the robot file's; level: close the loop on the
-    measured attitude (True or False: a string or a number is refused, `FlagError`).
+    measured attitude (True or False: a string or a number is refused, `FlagError`); sag: add
+    to every joint target the deflection the servos will sag by under the robot's weight
+    (`sag_model_of`: the robot file's masses and `[servo]` kp; docs/controller.md, "Sag
+    compensation"); off by default, the joints then to the bit as without it.
 
     The robot file's [controller] table (`robot.spec.controller`) sets the limits it names and
     the levelling gains; its joint speed, or without one the calibration's `max_speed` when that
@@ -152,7 +168,8 @@ class Controller:
                  rate: float = 1000.0, level: bool = False, *, duty: float | None = None,
                  cycle_time: float = 1.0, step_height: float = 0.03,
                  stance_height: float | None = None,
-                 limits: Mapping[str, float | tuple[float, float]] | None = None) -> None:
+                 limits: Mapping[str, float | tuple[float, float]] | None = None,
+                 sag: bool = False) -> None:
         stance = robot.stance_pose
         if stance_height is None:
             stance_height = float(stance.position[2])
@@ -162,6 +179,7 @@ class Controller:
         self.robot = robot
         self.correction = correction
         self.level = flag("level", level)
+        self.sag = flag("sag", sag)
         spec = robot.spec.controller
         merged = {**dict(spec.limits), **(limits or {})}
         # the longest cycle (a longer one would leave feet in the air that long after a stop);
@@ -173,7 +191,8 @@ class Controller:
                                         float(cycle_time), float(step_height),
                                         float(stance_height), feet_H,
                                         merged or None, flag("level", level),
-                                        joint_speed_of(robot), dict(spec.levelling) or None)
+                                        joint_speed_of(robot), dict(spec.levelling) or None,
+                                        sag_model_of(robot) if self.sag else None)
         # bound once: the per-step call goes straight to the core
         self.step = self._native.step
 

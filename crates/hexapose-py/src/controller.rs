@@ -245,10 +245,12 @@ impl PyController {
     /// max_joint_speed rad/s: the joints' speed limit the speed, acceleration and jerk limits
     /// are derived from (None: `DEFAULT_MAX_JOINT_SPEED`), before `limits` is applied;
     /// levelling: a dict of `Levelling` settings to change (kp, ki: (roll, pitch, yaw);
-    /// max_integral, max_correction rad; max_rate rad/s; heading bool).
+    /// max_integral, max_correction rad; max_rate rad/s; heading bool). sag: the servos' sag
+    /// compensated (`ControllerConfig::sag`), (body kg, (coxa, femur, tibia, foot) kg,
+    /// (coxa, femur, tibia) stiffness N m/rad, gravity m/s^2); None: off.
     #[new]
     #[allow(clippy::too_many_arguments)]
-    #[pyo3(signature = (robot, correction, gait, duty, rate, cycle_time, step_height, stance_height, footholds, limits=None, level=false, max_joint_speed=None, levelling=None))]
+    #[pyo3(signature = (robot, correction, gait, duty, rate, cycle_time, step_height, stance_height, footholds, limits=None, level=false, max_joint_speed=None, levelling=None, sag=None))]
     fn new(
         robot: &PyRobot,
         correction: &str,
@@ -263,6 +265,7 @@ impl PyController {
         level: bool,
         max_joint_speed: Option<f64>,
         levelling: Option<&Bound<'_, PyDict>>,
+        sag: Option<(f64, [f64; 4], [f64; 3], f64)>,
     ) -> PyResult<Self> {
         let names = &robot.leg_names;
         let core = robot.inner;
@@ -301,6 +304,9 @@ impl PyController {
             levelling_from(&mut config.levelling, d)?;
         }
         config.levelling.enabled = level;
+        if let Some((body, links, stiffness, gravity)) = sag {
+            config.sag = Some(hexapose::SagModel::new(body, links, stiffness, gravity).map_err(|e| to_py(e, names))?);
+        }
         let inner = Controller::new(&config).map_err(|e| to_py(e, names))?;
         let mut gaits = [None; 3];
         for (slot, k) in gaits.iter_mut().zip(GaitKind::ALL) {
@@ -359,7 +365,7 @@ impl PyController {
         }
         self.last = c;
         let state = self.inner.step_sensed(&c, measured.as_ref(), if sensed { Some(&flags[..n]) } else { None });
-        Ok(angles_array(py, state.joints()))
+        Ok(angles_array(py, state.joint_commands()))
     }
 
     /// The state after the last step (a copy; its arrays are made when read).
@@ -526,6 +532,13 @@ impl PyControllerState {
     #[getter]
     fn joints<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
         angles_array(py, self.state.joints())
+    }
+
+    /// (n_legs, 3) rad: the joint targets sent (`step`'s result): `joints`, plus the sag
+    /// feed-forward when it is on
+    #[getter]
+    fn joint_commands<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        angles_array(py, self.state.joint_commands())
     }
 
     /// the body velocity in H after the filter and the clamps: (forward m/s, sideways m/s, turn rad/s)

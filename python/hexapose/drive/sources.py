@@ -77,7 +77,7 @@ class ControllerSource:
             duration = self.script.end + 1.0
         self.duration = duration
         self.n_ticks = None if duration is None else int(math.floor(duration * self.rate + 1e-9))
-        self.q0 = controller.state.joints
+        self.q0 = controller.state.joint_commands
         self.contacts = contacts  # feed the simulated feet's contact signal to the step
         # the run's Recording, written at the end; a live source records on demand instead
         self.recorder = DriveRecorder(controller, body) if log_ticks else None

@@ -1,0 +1,75 @@
+"""The servos' sag compensated (docs/controller.md, "Sag compensation"): off, the joints are
+today's to the bit; on, a standing robot in the simulation settles nearer the commanded
+height and attitude, by what the model predicts."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from hexapose import Command, Controller, Robot
+from hexapose.controller import sag_model_of
+from hexapose.sim import SimRobot
+
+
+def test_sag_off_returns_the_joints_to_the_bit():
+    robot = Robot.default()
+    plain, off = Controller(robot, rate=200.0), Controller(robot, rate=200.0, sag=False)
+    walk = Command(velocity=(0.05, 0.0, 0.1))
+    for _ in range(300):
+        a, b = plain.step(walk), off.step(walk)
+        assert a.tobytes() == b.tobytes()
+        assert a.tobytes() == off.state.joints.tobytes() == off.state.joint_commands.tobytes()
+
+
+def test_sag_on_keeps_the_kinematic_joints_and_lowers_the_stance_femurs():
+    robot = Robot.default()
+    off, on = Controller(robot, rate=200.0), Controller(robot, rate=200.0, sag=True)
+    walk = Command(velocity=(0.05, 0.0, 0.1))
+    for _ in range(300):
+        a, b = off.step(walk), on.step(walk)
+        assert on.state.joints.tobytes() == a.tobytes()
+        d = b - on.state.joints
+        stance = on.state.in_stance
+        assert np.all(d[stance, 1] < 0.0), d
+
+
+def test_sag_flag_must_be_a_bool():
+    with pytest.raises(Exception):
+        Controller(Robot.default(), sag="yes")
+
+
+def test_sag_model_is_the_robot_files_masses_and_servo_kp():
+    spec = Robot.default().spec
+    body, links, stiffness, gravity = sag_model_of(Robot.default())
+    assert body == spec.masses.body and links == (spec.masses.coxa, spec.masses.femur, spec.masses.tibia, spec.masses.foot)
+    assert stiffness == (spec.servo.kp,) * 3 and gravity == 9.81
+
+
+def _settled(robot: Robot, sag: bool, seconds: float = 1.0):
+    controller = Controller(robot, correction="rolling", sag=sag)
+    state = controller.state
+    sim = SimRobot(robot.spec)
+    sim.reset(state.joints, state.pose.position, state.pose.rotation)
+    sim.command(state.joint_commands)
+    sim.settle(seconds)
+    return controller, sim
+
+
+def test_a_standing_robot_settles_nearer_the_commanded_height_with_sag_compensation():
+    robot = Robot.default()
+    controller, plain = _settled(robot, sag=False)
+    _, compensated = _settled(robot, sag=True)
+    state = controller.state
+    height = state.pose.position[2]
+    # the sag the model predicts: the feet rise in the body by the deflection q_ik - (q_ik - dq)
+    dq = Controller(robot, correction="rolling", sag=True).state.joint_commands - state.joints
+    rise = (robot.forward(state.pose, state.joints - dq).tips[:, 2] - robot.forward(state.pose, state.joints).tips[:, 2]).mean()
+    error_plain = height - plain.body_position()[2]
+    error_on = height - compensated.body_position()[2]
+    print(f"predicted sag {rise * 1e3:.3f} mm; height error off {error_plain * 1e3:.3f} mm, on {error_on * 1e3:.3f} mm")
+    assert rise > 0.0
+    # the simulated body sinks by the predicted sag (measured: 0.148 mm of 0.148 predicted),
+    # and with the feed-forward by a tenth of it (0.012 mm)
+    assert 0.8 * rise < error_plain < 1.25 * rise
+    assert abs(error_on) < 0.25 * abs(error_plain)
