@@ -16,7 +16,10 @@ The spread is the range (least .. most) over the walks of a group: a gait's two 
 or on the curve, and every gait's.
 
     python benches/walk_table.py [--corrections none,paper,holonomic,rolling] [--jobs 2] [--json out.json]
-        [--doc docs/walking.md] [--only tripod-0.05-4] [--from-json out.json]
+        [--doc docs/walking.md] [--only tripod-0.05-4] [--from-json out.json] [--sag]
+
+--sag walks every row with the servos' sag compensated (`simulate_walk(..., sag=True)`,
+docs/controller.md "Sag compensation").
 
 One simulation of a 0.6 m walk at 0.05 m/s takes about 15-25 s on a 2-core machine.
 """
@@ -57,7 +60,7 @@ def simulate(job: tuple[dict[str, Any], str]) -> dict[str, Any]:
     from hexapose.walking.metrics import compute_walk_metrics
     from hexapose.walking.runner import DEFAULT_HOLD_S, DEFAULT_SETTLE_S, make_plan, simulate_walk
 
-    walk, correction = job
+    walk, correction, sag = job
     wall0 = time.perf_counter()
     robot = hexapose.Robot.default()
     kwargs: dict[str, Any] = dict(gait=walk["gait"], distance=DISTANCE_M,
@@ -73,7 +76,7 @@ def simulate(job: tuple[dict[str, Any], str]) -> dict[str, Any]:
         if isinstance(exc, hexapose.SpeedLimitError):
             why = f"above the controller's speed limit, {100 * exc.share:.1f} % of the velocity passes"
         return {"walk": walk["name"], "correction": correction, "refused": why, "wall_s": time.perf_counter() - wall0}
-    log = simulate_walk(robot, plan, correction)
+    log = simulate_walk(robot, plan, correction, sag=sag)
     m = compute_walk_metrics(robot, plan, {correction: log}, SimSettings(), ImuSettings(),
                              DEFAULT_SETTLE_S, DEFAULT_HOLD_S)
     return {"walk": walk["name"], "correction": correction, "metrics": m["corrections"][correction],
@@ -165,13 +168,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--doc", type=Path, default=ROOT / "docs" / "walking.md")
     ap.add_argument("--from-json", type=Path, help="write the table from a former --json, simulating nothing")
     ap.add_argument("--only", help="comma-separated walk names (e.g. tripod-0.05-4, tilted); the doc is not written")
+    ap.add_argument("--sag", action="store_true", help="the servos' sag compensated on every walk")
     args = ap.parse_args(argv)
     corrections = [c.strip() for c in args.corrections.split(",") if c.strip()]
     chosen = walks()
     if args.only:
         names = set(args.only.split(","))
         chosen = [w for w in chosen if w["name"] in names]
-    jobs = [(w, c) for w in chosen for c in corrections]
+    jobs = [(w, c, args.sag) for w in chosen for c in corrections]
     results = []
     if args.from_json:
         results = [r for r in json.loads(args.from_json.read_text()) if r["correction"] in corrections]

@@ -73,3 +73,20 @@ def test_a_standing_robot_settles_nearer_the_commanded_height_with_sag_compensat
     # and with the feed-forward by a tenth of it (0.012 mm)
     assert 0.8 * rise < error_plain < 1.25 * rise
     assert abs(error_on) < 0.25 * abs(error_plain)
+
+
+def test_the_offline_feed_forward_is_the_controllers_at_the_stance():
+    robot = Robot.default()
+    controller = Controller(robot, correction="rolling", sag=True)
+    state = controller.state
+    online = state.joint_commands - state.joints
+    offline = robot.sag_deflections(state.pose.position[None], state.pose.rotation[None], state.joints[None],
+                                    np.ones((1, robot.n_legs), dtype=bool))[0]
+    np.testing.assert_allclose(offline, online, atol=1e-12)
+    assert np.abs(online).max() > 1e-4
+
+
+def test_the_offline_feed_forward_refuses_arrays_of_the_wrong_shape():
+    robot = Robot.default()
+    with pytest.raises(ValueError):
+        robot.sag_deflections(np.zeros((2, 3)), np.tile(np.eye(3), (2, 1, 1)), np.zeros((2, 5, 3)), np.ones((2, 6), dtype=bool))

@@ -50,6 +50,10 @@ class Robot:
     def forward(
         self, position: _F64, rotation: _F64, q: _F64, plane_points: _F64, plane_normals: _F64
     ) -> tuple[_F64, _F64, _F64, _F64]: ...
+    def sag_deflections(
+        self, positions: _F64, rotations: _F64, q: _F64, stance: npt.NDArray[np.bool_],
+        sag: tuple[float, tuple[float, float, float, float], tuple[float, float, float], float],
+    ) -> _F64: ...
 
 class RollingTracker:
     def __init__(

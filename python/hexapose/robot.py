@@ -325,6 +325,18 @@ class Robot:
         self._check_correction(correction)
         return solve_walk(self, plan, correction)
 
+    def sag_deflections(self, positions: object, rotations: object, q: object, stance: object) -> np.ndarray:
+        """The sag feed-forward of a joint path on flat ground (docs/controller.md, "Sag
+        compensation"): (N, n_legs, 3) rad, the deflection each servo will sag by under the
+        robot's weight on the stance feet (the robot file's masses and `[servo]` kp); add it
+        to the joint targets so that the joints settle at `q`. positions (N, 3) m and
+        rotations (N, 3, 3) the body in W, q (N, n_legs, 3) rad, stance (N, n_legs) bool."""
+        from .controller import sag_model_of
+
+        f64 = lambda a: np.ascontiguousarray(a, dtype=np.float64)  # noqa: E731
+        return self._native.sag_deflections(f64(positions), f64(rotations), f64(q),
+                                            np.ascontiguousarray(stance, dtype=bool), sag_model_of(self))
+
     # argument handling --------------------------------------------------------------------
 
     def _check_correction(self, correction: str) -> None:

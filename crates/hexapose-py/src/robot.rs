@@ -190,6 +190,63 @@ impl PyRobot {
         Ok(out.into_pyarray(py))
     }
 
+    /// The sag feed-forward of a joint path (docs/controller.md, "Sag compensation"): for each
+    /// sample, the deflection (rad) the servos will sag by under the robot's weight on the
+    /// stance feet, on flat ground z = 0 with gravity along -z (`SagModel::deflections`; each
+    /// stance foot's contact is its foot's lowest point). positions (N, 3) m, rotations
+    /// (N, 3, 3), q (N, n_legs, 3) rad, stance (N, n_legs) bool; sag: (body kg, (coxa, femur,
+    /// tibia, foot) kg, (coxa, femur, tibia) N m/rad, gravity m/s^2). Returns (N, n_legs, 3).
+    fn sag_deflections<'py>(
+        &self,
+        py: Python<'py>,
+        positions: PyReadonlyArray2<'py, f64>,
+        rotations: PyReadonlyArray3<'py, f64>,
+        q: PyReadonlyArray3<'py, f64>,
+        stance: PyReadonlyArray2<'py, bool>,
+        sag: (f64, [f64; 4], [f64; 3], f64),
+    ) -> PyResult<Bound<'py, PyArray3<f64>>> {
+        let n = self.inner.n_legs();
+        let model = hexapose::SagModel::new(sag.0, sag.1, sag.2, sag.3).map_err(|e| to_py(e, &self.leg_names))?;
+        let (p, r, q, st) = (positions.as_array(), rotations.as_array(), q.as_array(), stance.as_array());
+        let samples = p.shape()[0];
+        if p.shape() != [samples, 3] || r.shape() != [samples, 3, 3] || q.shape() != [samples, n, 3] || st.shape() != [samples, n] {
+            return Err(value_error(format!(
+                "sag_deflections takes positions (N, 3), rotations (N, 3, 3), q (N, {n}, 3), stance (N, {n}); got {:?}, {:?}, {:?}, {:?}",
+                p.shape(),
+                r.shape(),
+                q.shape(),
+                st.shape()
+            )));
+        }
+        let radius = self.inner.foot().radius();
+        let mut out = Array3::<f64>::zeros((samples, n, 3));
+        let mut qk = [[0.0; 3]; hexapose::MAX_LEGS];
+        let mut contacts = [Vec3::zeros(); hexapose::MAX_LEGS];
+        let mut down = [false; hexapose::MAX_LEGS];
+        let mut f = [Vec3::zeros(); hexapose::MAX_LEGS];
+        let mut dq = [[0.0; 3]; hexapose::MAX_LEGS];
+        for k in 0..samples {
+            let rotation = Mat3::from_fn(|a, b| r[[k, a, b]]);
+            let X_WB = Pose::new(rotation, Vec3::new(p[[k, 0]], p[[k, 1]], p[[k, 2]]));
+            if !X_WB.is_finite() {
+                return Err(value_error(format!("sag_deflections: the pose of sample {k} is not finite")));
+            }
+            for (i, leg) in self.inner.legs().iter().enumerate() {
+                qk[i] = [q[[k, i, 0]], q[[k, i, 1]], q[[k, i, 2]]];
+                down[i] = st[[k, i]];
+                let centre = X_WB.transform_point(&(leg.R_BL * leg.point_on_tibia(&qk[i], leg.tibia_length - radius) + leg.p_BO));
+                contacts[i] = centre - Vec3::z() * radius;
+            }
+            model.deflections(&self.inner, &X_WB, &qk[..n], &contacts[..n], &down[..n], &Vec3::z(), &mut f[..n], &mut dq[..n]);
+            for i in 0..n {
+                for j in 0..3 {
+                    out[[k, i, j]] = dq[i][j];
+                }
+            }
+        }
+        Ok(out.into_pyarray(py))
+    }
+
     /// Forward kinematics at a pose: (tips, centres, contacts) (n_legs, 3) m and tibia
     /// rotations (n_legs, 3, 3), all in W.
     #[allow(clippy::type_complexity)]

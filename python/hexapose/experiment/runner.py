@@ -116,13 +116,15 @@ def check_run_size(scenario: Scenario, n_corrections: int = 1) -> None:
 def simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory,
                         correction: str,
                         on_progress: Callable[[int], None] | None = None,
-                        sensor_run: int = 0) -> Recording:
-    """Solve `trajectory` with `correction` and play it on a fresh simulated robot;
+                        sensor_run: int = 0, sag: bool = False) -> Recording:
+    """Solve `trajectory` with `correction` and play it on a fresh simulated robot (with
+    `sag`, the joint targets carry the sag feed-forward, `Robot.sag_deflections`, every foot
+    down);
     `sensor_run` numbers the run for the sensor's noise (`Imu.measure_series`).
     Raises `UnstableSimulationError` naming the correction if the simulation goes unstable."""
     check_run_size(scenario)
     try:
-        return _simulate_correction(robot, scenario, trajectory, correction, on_progress, sensor_run)
+        return _simulate_correction(robot, scenario, trajectory, correction, on_progress, sensor_run, sag)
     except UnstableSimulationError as exc:
         settle = scenario.motion.settle
         raise UnstableSimulationError(f"correction {correction!r}: {exc} (the motion starts at t = {settle:g} s, "
@@ -130,10 +132,13 @@ def simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory
 
 
 def _simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory, correction: str,
-                         on_progress: Callable[[int], None] | None, sensor_run: int) -> Recording:
+                         on_progress: Callable[[int], None] | None, sensor_run: int,
+                         sag: bool = False) -> Recording:
     wall0 = time.perf_counter()
     motion = scenario.motion
     q = robot.solve_trajectory(trajectory, correction=correction)  # (N, n_legs, 3) rad
+    if sag:
+        q = q + robot.sag_deflections(trajectory.positions, trajectory.rotations, q, np.ones(q.shape[:2], dtype=bool))
     times_plan = trajectory.times
     N = len(times_plan)
     qd = feedforward_velocity(q, times_plan)

@@ -89,9 +89,10 @@ def _steps_per_period(plan: WalkPlan, sim: SimSettings) -> int:
 def simulate_walk(robot: Robot, plan: WalkPlan, correction: str, sim: SimSettings | None = None,
                   imu: ImuSettings | None = None, settle: float = DEFAULT_SETTLE_S,
                   hold: float = DEFAULT_HOLD_S, q: np.ndarray | None = None,
-                  on_progress: Callable[[int], None] | None = None) -> Recording:
+                  on_progress: Callable[[int], None] | None = None, sag: bool = False) -> Recording:
     """Solve `plan` with `correction` (unless its joint angles `q` (N, n_legs, 3) rad are
-    given) and play it on a fresh simulated robot."""
+    given) and play it on a fresh simulated robot; with `sag`, the joint targets carry the
+    sag feed-forward (`Robot.sag_deflections`)."""
     from .. import walk
 
     wall0 = time.perf_counter()
@@ -106,6 +107,8 @@ def simulate_walk(robot: Robot, plan: WalkPlan, correction: str, sim: SimSetting
     if q.shape != (N, n, 3):
         raise HexaposeError(f"joint angles of shape {q.shape} for a plan of {N} samples and "
                             f"{n} legs; expected ({N}, {n}, 3)")
+    if sag:
+        q = q + robot.sag_deflections(plan.positions, plan.rotations, q, plan.stance)
     qd = feedforward_velocity(q, times_plan)
 
     robot_sim = SimRobot(robot.spec, settings)
