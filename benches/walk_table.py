@@ -16,7 +16,7 @@ The spread is the range (least .. most) over the walks of a group: a gait's two 
 or on the curve, and every gait's.
 
     python benches/walk_table.py [--corrections none,paper,holonomic,rolling] [--jobs 2] [--json out.json]
-        [--doc docs/walking.md] [--only tripod-0.05-4] [--from-json out.json] [--sag]
+        [--doc docs/walking.md] [--only tripod-0.05-4] [--from-json out.json] [--sag] [--robot paper-hexapod-point]
 
 --sag walks every row with the servos' sag compensated (`simulate_walk(..., sag=True)`,
 docs/controller.md "Sag compensation").
@@ -60,9 +60,9 @@ def simulate(job: tuple[dict[str, Any], str]) -> dict[str, Any]:
     from hexapose.walking.metrics import compute_walk_metrics
     from hexapose.walking.runner import DEFAULT_HOLD_S, DEFAULT_SETTLE_S, make_plan, simulate_walk
 
-    walk, correction, sag = job
+    walk, correction, sag, robot_name = job
     wall0 = time.perf_counter()
-    robot = hexapose.Robot.default()
+    robot = hexapose.Robot.packaged(robot_name) if robot_name else hexapose.Robot.default()
     kwargs: dict[str, Any] = dict(gait=walk["gait"], distance=DISTANCE_M,
                                   velocity=(walk["speed"], 0.0, math.radians(walk["turn"])),
                                   check=[correction])
@@ -169,13 +169,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--from-json", type=Path, help="write the table from a former --json, simulating nothing")
     ap.add_argument("--only", help="comma-separated walk names (e.g. tripod-0.05-4, tilted); the doc is not written")
     ap.add_argument("--sag", action="store_true", help="the servos' sag compensated on every walk")
+    ap.add_argument("--robot", help="a packaged robot's name instead of the default (the doc is not written)")
     args = ap.parse_args(argv)
     corrections = [c.strip() for c in args.corrections.split(",") if c.strip()]
     chosen = walks()
     if args.only:
         names = set(args.only.split(","))
         chosen = [w for w in chosen if w["name"] in names]
-    jobs = [(w, c, args.sag) for w in chosen for c in corrections]
+    jobs = [(w, c, args.sag, args.robot) for w in chosen for c in corrections]
     results = []
     if args.from_json:
         results = [r for r in json.loads(args.from_json.read_text()) if r["correction"] in corrections]
@@ -194,7 +195,7 @@ def main(argv: list[str] | None = None) -> int:
         args.json.write_text(json.dumps(results, indent=1))
     text = markdown(results, corrections)
     print(text)
-    if not args.only:
+    if not args.only and not args.robot:
         write_doc(args.doc, text)
     return 0
 

@@ -248,6 +248,9 @@ def build_parser() -> argparse.ArgumentParser:
                                  "(default: the scenario's motion.corrections)")
     experiment.add_argument("--no-progress", dest="progress", action="store_false",
                             help="no progress bar")
+    experiment.add_argument("--sag", action="store_true",
+                            help="compensate the servos' sag: add to every joint target the "
+                                 "deflection the robot's weight will cause (docs/controller.md)")
     experiment.set_defaults(handler=_cmd_experiment)
 
     demo = commands.add_parser(
@@ -355,6 +358,9 @@ def build_parser() -> argparse.ArgumentParser:
                                 "robot's legs allow at the gait and cycle)")
     drive_cmd.add_argument("--max-turn", type=turn_limit, metavar="DEG/S",
                            help="turn rate limit, deg/s (default: the most the legs allow)")
+    drive_cmd.add_argument("--sag", action="store_true",
+                           help="compensate the servos' sag: add to every joint target the "
+                                "deflection the robot's weight will cause (docs/controller.md)")
     drive_cmd.add_argument("--no-level", dest="level", action="store_false",
                            help="open loop: do not level the body on the measured attitude "
                                 "(levelling is on by default when driving)")
@@ -632,7 +638,7 @@ def _cmd_experiment(args: argparse.Namespace) -> int:
                                      seeds=args.seeds, grid=sweeps)
         else:
             result = _run_experiment(robot, scenario, args.out, sweeps[0] if sweeps else None,
-                                     args.corrections, args.progress)
+                                     args.corrections, args.progress, sag=args.sag)
     _console().print(result.summary())
     _print_warnings(result)
     print(f"run folder: {result.out}")
@@ -717,7 +723,7 @@ def _cmd_drive(args: argparse.Namespace) -> int:
         limits["max_turn"] = math.radians(args.max_turn)
     controller = Controller(robot, correction=args.correction, gait=args.gait, rate=args.rate,
                             level=args.level, cycle_time=args.cycle_time,
-                            step_height=args.step_height, limits=limits or None)
+                            step_height=args.step_height, limits=limits or None, sag=args.sag)
     if args.sim_time and script is None:
         raise CliError("--sim-time needs --commands FILE (the keyboard runs on the wall clock)")
     settings = DriveSettings(duration=args.duration, watchdog_s=args.watchdog_ms / 1e3,
@@ -991,7 +997,7 @@ def _plan_csv(robot: Robot, robot_label: str, scenario: Scenario, scenario_label
 def _run_experiment(robot: Robot, scenario: Scenario, out: pathlib.Path | None,
                     sweep: tuple[str, list[Any]] | None, corrections: list[str] | None,
                     progress: bool, seeds: int | None = None,
-                    grid: list[tuple[str, list[Any]]] | None = None) -> Any:
+                    grid: list[tuple[str, list[Any]]] | None = None, sag: bool = False) -> Any:
     try:
         experiment = importlib.import_module("hexapose.experiment")
     except ModuleNotFoundError as exc:
@@ -1000,7 +1006,9 @@ def _run_experiment(robot: Robot, scenario: Scenario, out: pathlib.Path | None,
         raise CliError("this hexapose has no experiment module (hexapose.experiment)",
                        EXIT_FAILURE) from None
     try:
-        extra = {} if seeds is None else {"seeds": seeds, "grid": grid}
+        extra: dict[str, Any] = {} if seeds is None else {"seeds": seeds, "grid": grid}
+        if sag:
+            extra["sag"] = True
         return experiment.run(robot=robot, scenario=scenario, out=out, sweep=sweep,
                               corrections=corrections, progress=progress, **extra)
     except (HexaposeError, ScenarioFileError, OSError):

@@ -220,8 +220,9 @@ def _progress_bar(enabled: bool):
 
 
 def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections: list[str],
-               progress=None, label: str = "") -> ExperimentResult:
-    """One run into `out` (created); `progress` is a rich Progress or None."""
+               progress=None, label: str = "", sag: bool = False) -> ExperimentResult:
+    """One run into `out` (created); `progress` is a rich Progress or None; `sag`: every
+    correction's joint targets, and the point-foot reference's, carry the sag feed-forward."""
     from ..figures import run_figures
     from ..report import run_warnings
     from .figures import snapshots_figure
@@ -240,7 +241,7 @@ def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections:
         if progress is not None:
             task = progress.add_task(f"{label}{c:>9}", total=n_samples)
         advance = (lambda k, task=task: progress.update(task, advance=k)) if task is not None else None
-        logs[c] = simulate_correction(robot, scenario, trajectory, c, advance, sensor_run=j)
+        logs[c] = simulate_correction(robot, scenario, trajectory, c, advance, sensor_run=j, sag=sag)
     reference = None
     point_robot = point_foot_robot(robot)
     if point_robot is not None:
@@ -249,7 +250,7 @@ def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections:
             task = progress.add_task(f"{label}{'point ref':>9}", total=n_samples)
         advance = (lambda k, task=task: progress.update(task, advance=k)) if task is not None else None
         reference = simulate_correction(point_robot, scenario, trajectory, REFERENCE_CORRECTION, advance,
-                                        sensor_run=len(corrections))
+                                        sensor_run=len(corrections), sag=sag)
     t_sim = time.perf_counter()
     metrics = compute_metrics(robot, scenario, logs, reference)
     figures = run_figures(out, robot, logs, metrics, scenario.sim.friction[0])
@@ -269,7 +270,7 @@ def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections:
 def run(robot: Robot | None = None, scenario: Scenario | None = None,
         out: pathlib.Path | str | None = None, sweep: tuple[str, list[Any]] | None = None,
         corrections: list[str] | None = None, progress: bool = True, seeds: int | None = None,
-        grid: list[tuple[str, list[Any]]] | None = None) -> ExperimentResult:
+        grid: list[tuple[str, list[Any]]] | None = None, sag: bool = False) -> ExperimentResult:
     """Run the experiment and write the run folder.
 
     robot: default `Robot.default()`; scenario: default the packaged `paper`;
@@ -277,7 +278,9 @@ def run(robot: Robot | None = None, scenario: Scenario | None = None,
     sweep: (key, values), e.g. ("foot_radius", ["0", "0.005", "0.01"]), see `SWEEP_KEYS`;
     corrections: default the scenario's; progress: a rich progress bar on a terminal;
     seeds: repeat over this many sensor seeds, every reduction with a confidence interval
-    (`seeds.py`), over the grid of every combination of `grid`'s (key, values) (or `sweep`).
+    (`seeds.py`), over the grid of every combination of `grid`'s (key, values) (or `sweep`);
+    sag: the servos' sag compensated (docs/controller.md, "Sag compensation"; a single run
+    only).
     Raises HexaposeError on bad arguments (unknown correction, sweep key or value).
     """
     from .sweep import parse_sweep, run_sweep
@@ -297,10 +300,12 @@ def run(robot: Robot | None = None, scenario: Scenario | None = None,
             return run_seeds(robot, scenario, pathlib.Path(out), seeds, chosen, parsed_grid, bar)
     if grid:
         raise HexaposeError("grid needs seeds (one sweep key at a time otherwise: sweep=)")
+    if sag and (parsed is not None or seeds is not None):
+        raise HexaposeError("sag compensation is for a single run, not a sweep or seeds")
     if out is None:
         out = _default_out(scenario, robot, f"-sweep-{parsed[0]}" if parsed else "")
     out = pathlib.Path(out)
     with _progress_bar(progress and sys.stderr is not None) as bar:
         if parsed is not None:
             return run_sweep(robot, scenario, out, parsed, chosen, bar)
-        return run_single(robot, scenario, out, chosen, bar)
+        return run_single(robot, scenario, out, chosen, bar, sag=sag)

@@ -72,6 +72,9 @@ def register(subparsers: Any) -> argparse.ArgumentParser:
                       help=f"comma-separated, of {', '.join(CORRECTIONS)} (default: all)")
     walk.add_argument("--out", metavar="DIR", type=pathlib.Path, help="run folder")
     walk.add_argument("--no-progress", dest="progress", action="store_false", help="no progress bar")
+    walk.add_argument("--sag", action="store_true",
+                      help="compensate the servos' sag: add to every joint target the deflection "
+                           "the robot's weight will cause (docs/controller.md)")
     walk.set_defaults(handler=handle)
     return walk
 
@@ -162,7 +165,7 @@ def handle(args: argparse.Namespace) -> int:
         plan = plan_walk(robot, check=corrections, **kwargs)
     print(f"plan: {plan.describe()}")
     result = run_walk(robot=robot, plan=plan, corrections=corrections, out=args.out,
-                      progress=args.progress, plan_arguments=kwargs, **extra)
+                      progress=args.progress, plan_arguments=kwargs, sag=args.sag, **extra)
     main_cli._console().print(result.summary())
     main_cli._print_warnings(result)
     print(f"run folder: {result.out}")

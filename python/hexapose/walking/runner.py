@@ -167,7 +167,7 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
              progress: bool = True, sim: SimSettings | None = None, *,
              imu: ImuSettings | None = None, settle: float = DEFAULT_SETTLE_S,
              hold: float = DEFAULT_HOLD_S, plan_arguments: dict[str, Any] | None = None,
-             **plan_kwargs: Any) -> WalkResult:
+             sag: bool = False, **plan_kwargs: Any) -> WalkResult:
     """Simulate a walk with each foot correction and write the run folder.
 
     robot: default `Robot.default()`; plan: a `WalkPlan`, else `plan_walk(robot,
@@ -176,7 +176,8 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
     `runs/walk-<gait>-<robot>-<UTC timestamp>`; progress: a rich progress bar on a
     terminal; sim: MuJoCo settings (default `SimSettings()`); imu: the attitude sensor's
     error model (default exact); settle, hold: s before and after the walk; plan_arguments:
-    for a given plan, the plan_walk arguments it was made with (for plan.json).
+    for a given plan, the plan_walk arguments it was made with (for plan.json); sag: the
+    servos' sag compensated (docs/controller.md, "Sag compensation").
     Raises HexaposeError on bad arguments.
     """
     from ..figures import run_figures
@@ -209,7 +210,7 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
     with _progress_bar(progress and sys.stderr is not None) as bar:
         for c in chosen:
             task = bar.add_task(f"walk {plan.gait} {c:>9}", total=n_samples)
-            logs[c] = simulate_walk(robot, plan, c, settings, imu, settle, hold,
+            logs[c] = simulate_walk(robot, plan, c, settings, imu, settle, hold, sag=sag,
                                     on_progress=lambda k, task=task: bar.update(task, advance=k))
     metrics = compute_walk_metrics(robot, plan, logs, settings, imu or ImuSettings(), settle, hold)
     metrics["figures"] = {
