@@ -180,6 +180,16 @@ fn the_per_step_path_does_not_allocate() {
             }
         });
         assert_eq!(n, 0, "Controller({}) with contacts allocated {n} times", correction.name());
+        // with the sag feed-forward
+        let mut sagging = config;
+        sagging.sag = Some(SagModel::new(2.0, [0.03, 0.05, 0.05, 0.01], [200.0; 3], STANDARD_GRAVITY).unwrap());
+        let n = allocations_in(|| {
+            let mut controller = Controller::new(&sagging).unwrap();
+            for _ in 0..1500 {
+                black_box(controller.step(&walk, None).joint_commands());
+            }
+        });
+        assert_eq!(n, 0, "Controller({}) with sag compensation allocated {n} times", correction.name());
     }
 
     // and the error paths: a typed error is a value, not a boxed message
