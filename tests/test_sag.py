@@ -90,3 +90,24 @@ def test_the_offline_feed_forward_refuses_arrays_of_the_wrong_shape():
     robot = Robot.default()
     with pytest.raises(ValueError):
         robot.sag_deflections(np.zeros((2, 3)), np.tile(np.eye(3), (2, 1, 1)), np.zeros((2, 5, 3)), np.ones((2, 6), dtype=bool))
+
+
+def test_sag_compensation_is_refused_with_a_sweep():
+    from hexapose.errors import HexaposeError
+    from hexapose.experiment import run
+
+    with pytest.raises(HexaposeError, match="single run"):
+        run(sweep=("foot_radius", ["0", "0.01"]), sag=True, progress=False, out=None)
+
+
+def test_the_walk_feed_forward_lowers_the_stance_femurs_and_raises_the_swinging_ones():
+    from hexapose import plan_walk
+
+    robot = Robot.default()
+    plan = plan_walk(robot, gait="tripod", velocity=(0.05, 0.0, 0.0), distance=0.1)
+    q = robot.solve_walk(plan, "rolling")
+    dq = robot.sag_deflections(plan.positions, plan.rotations, q, plan.stance)
+    stance = np.asarray(plan.stance, dtype=bool)
+    # a stance femur is pushed up by the ground; a swinging one hangs by its own links' weight
+    assert np.all(dq[..., 1][stance] < 0.0)
+    assert np.all(dq[..., 1][~stance] > 0.0)

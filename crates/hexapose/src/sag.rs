@@ -153,7 +153,7 @@ impl SagModel {
         let down_L = R_WL.tr_mul(up_W) * -self.gravity;
         let mut load = [0.0; 3];
         // the ground's force at the contact: beyond every joint
-        points.add_load(&mut load, &to_L(p_WA), &R_WL.tr_mul(f_W), 0);
+        points.add_load(&mut load, &to_L(p_WA), &R_WL.tr_mul(f_W), 3);
         // each link's weight, beyond the joints before it (coxa link: the coxa joint only)
         for k in 0..4 {
             let first_not_moving = match k {
@@ -161,7 +161,7 @@ impl SagModel {
                 1 => 2,
                 _ => 3,
             };
-            points.add_load_upto(&mut load, &points.coms[k], &(down_L * self.link_masses[k]), first_not_moving);
+            points.add_load(&mut load, &points.coms[k], &(down_L * self.link_masses[k]), first_not_moving);
         }
         [-load[0], -load[1], -load[2]]
     }
@@ -195,17 +195,10 @@ impl LegPoints {
         }
     }
 
-    /// adds the generalised force of `f` at `p` to every joint from `from` on (L)
-    fn add_load(&self, load: &mut [f64; 3], p: &Vec3, f: &Vec3, from: usize) {
-        for j in from..3 {
-            load[j] += self.axes[j].dot(&(p - self.origins[j]).cross(f));
-        }
-    }
-
-    /// adds the generalised force of `f` at `p` to the joints before `upto`
-    fn add_load_upto(&self, load: &mut [f64; 3], p: &Vec3, f: &Vec3, upto: usize) {
-        for j in 0..upto {
-            load[j] += self.axes[j].dot(&(p - self.origins[j]).cross(f));
+    /// adds the generalised force of `f` at `p` (L) to the joints before `upto`: a_j . ((p - o_j) x f)
+    fn add_load(&self, load: &mut [f64; 3], p: &Vec3, f: &Vec3, upto: usize) {
+        for ((l, a), o) in load.iter_mut().zip(&self.axes).zip(&self.origins).take(upto) {
+            *l += a.dot(&(p - o).cross(f));
         }
     }
 }
