@@ -111,3 +111,25 @@ def test_the_walk_feed_forward_lowers_the_stance_femurs_and_raises_the_swinging_
     # a stance femur is pushed up by the ground; a swinging one hangs by its own links' weight
     assert np.all(dq[..., 1][stance] < 0.0)
     assert np.all(dq[..., 1][~stance] > 0.0)
+
+
+def test_a_drive_with_sag_sends_the_compensated_joints_and_says_so(tmp_path):
+    import json
+
+    from hexapose.cli import main
+
+    script = tmp_path / "stand.toml"
+    script.write_text("[[command]]\nt = 0.0\nvelocity = [0.0, 0.0, 0.0]\n")
+    runs = {}
+    for sag in (False, True):
+        out = tmp_path / f"sag{int(sag)}"
+        args = ["drive", "--sim-time", "--no-level", "--commands", str(script), "--duration", "0.2", "--out", str(out)]
+        assert main(args + (["--sag"] if sag else [])) == 0
+        assert json.loads((out / "metrics.json").read_text())["drive"]["sag_compensation"] is sag
+        runs[sag] = np.loadtxt(out / "joints.csv", delimiter=",", skiprows=1)[:, 2:]
+    # standing: the targets sent differ by the controller's feed-forward, every femur lower
+    robot = Robot.default()
+    controller = Controller(robot, sag=True)
+    expected = (controller.state.joint_commands - controller.state.joints).reshape(-1)
+    np.testing.assert_allclose(runs[True][-1] - runs[False][-1], expected, atol=1e-9)
+    assert np.all(expected[1::3] < 0.0)

@@ -78,6 +78,7 @@ class DriveRecorder:
         self.correction = controller.correction
         self.rate = controller.rate
         self.level = bool(controller.level)
+        self.sag = bool(controller.sag)
         self.body = body
         self.sim = getattr(body, "sim", None)  # the simulated body's SimRobot
         self.contact_every = max(1, int(round(CONTACT_PERIOD_S * self.rate)))
@@ -207,6 +208,7 @@ class DriveRecorder:
             "schema": METRICS_SCHEMA,
             "drive": {"body": summary.get("body"), "source": summary.get("source"), "clock": summary.get("clock"),
                       "control_rate_Hz": self.rate, "ticks": summary.get("ticks"), "levelling": self.level,
+                      "sag_compensation": self.sag,
                       "code": summary.get("code"), "contact_period_s": self.contact_every / self.rate,
                       "ticks_recorded": self.ticks, "ticks_not_recorded": self.ticks_not_recorded},
             "robot": {"name": robot.name, "n_legs": robot.n_legs, "legs": list(robot.leg_names),
