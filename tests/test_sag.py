@@ -133,3 +133,29 @@ def test_a_drive_with_sag_sends_the_compensated_joints_and_says_so(tmp_path):
     expected = (controller.state.joint_commands - controller.state.joints).reshape(-1)
     np.testing.assert_allclose(runs[True][-1] - runs[False][-1], expected, atol=1e-9)
     assert np.all(expected[1::3] < 0.0)
+
+
+def _tilted_walk_drift(correction: str, sag: bool) -> float:
+    """deg/m: the heading drift of docs/walking.md's tilted walk (the paper's posture change
+    while walking a tripod 0.6 m at 0.05 m/s, 15 mm step), as benches/walk_table.py makes it."""
+    from hexapose.cli import _load_scenario
+    from hexapose.sim import ImuSettings, SimSettings
+    from hexapose.walking.cli import posture_from_scenario
+    from hexapose.walking.metrics import compute_walk_metrics
+    from hexapose.walking.runner import DEFAULT_HOLD_S, DEFAULT_SETTLE_S, make_plan, simulate_walk
+
+    robot = Robot.default()
+    plan, _ = make_plan(robot, gait="tripod", distance=0.6, velocity=(0.05, 0.0, 0.0), check=[correction],
+                        step_height=0.015, posture=posture_from_scenario(robot, _load_scenario("paper")[0]))
+    log = simulate_walk(robot, plan, correction, sag=sag)
+    m = compute_walk_metrics(robot, plan, {correction: log}, SimSettings(), ImuSettings(), DEFAULT_SETTLE_S, DEFAULT_HOLD_S)
+    return m["corrections"][correction]["heading_drift_deg_per_m"]
+
+
+def test_on_the_tilted_walk_the_compensated_rolling_drifts_less_than_the_point_feet_did_and_than_none():
+    # measured (docs/walking.md, "With the sag compensated"): rolling +0.533 -> +0.098 deg/m,
+    # none +0.333 -> -0.167; the point feet drift +0.440 without compensation
+    rolling, none = _tilted_walk_drift("rolling", True), _tilted_walk_drift("none", True)
+    print(f"tilted walk with sag compensation: rolling {rolling:+.3f}, none {none:+.3f} deg/m")
+    assert abs(rolling) < 0.2
+    assert abs(rolling) < abs(none)
