@@ -159,3 +159,22 @@ def test_on_the_tilted_walk_the_compensated_rolling_drifts_less_than_the_point_f
     print(f"tilted walk with sag compensation: rolling {rolling:+.3f}, none {none:+.3f} deg/m")
     assert abs(rolling) < 0.2
     assert abs(rolling) < abs(none)
+
+
+def test_on_the_papers_move_the_compensated_rolling_keeps_the_attitude_ten_times_closer():
+    # measured (docs/controller.md, "Sag compensation"): RMS roll 0.0035 -> 0.0002 deg, pitch
+    # 0.0034 -> 0.0002, position 0.149 -> 0.029 mm
+    from hexapose.experiment.metrics import compute_metrics
+    from hexapose.experiment.runner import default_scenario, plan_for, simulate_correction
+
+    robot, scenario = Robot.default(), default_scenario()
+    trajectory = plan_for(robot, scenario)[2]
+    rms = {}
+    for sag in (False, True):
+        logs = {c: simulate_correction(robot, scenario, trajectory, c, sag=sag) for c in ("none", "rolling")}
+        block = compute_metrics(robot, scenario, logs)["corrections"]["rolling"]
+        rms[sag] = [block["attitude"]["motion"][a]["rms_deg"] for a in ("roll", "pitch")] + \
+            [block["position"]["motion"]["rms_m"]]
+    print(f"paper's move, rolling: RMS roll, pitch deg, position m: off {rms[False]}, on {rms[True]}")
+    assert rms[True][0] < 0.2 * rms[False][0] and rms[True][1] < 0.2 * rms[False][1]
+    assert rms[True][2] < 0.5 * rms[False][2]
