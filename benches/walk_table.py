@@ -168,7 +168,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--doc", type=Path, default=ROOT / "docs" / "walking.md")
     ap.add_argument("--from-json", type=Path, help="write the table from a former --json, simulating nothing")
     ap.add_argument("--only", help="comma-separated walk names (e.g. tripod-0.05-4, tilted); the doc is not written")
-    ap.add_argument("--sag", action="store_true", help="the servos' sag compensated on every walk")
+    ap.add_argument("--sag", action="store_true", help="the servos' sag compensated on every walk (the doc is not written)")
     ap.add_argument("--robot", help="a packaged robot's name instead of the default (the doc is not written)")
     args = ap.parse_args(argv)
     corrections = [c.strip() for c in args.corrections.split(",") if c.strip()]
@@ -195,7 +195,7 @@ def main(argv: list[str] | None = None) -> int:
         args.json.write_text(json.dumps(results, indent=1))
     text = markdown(results, corrections)
     print(text)
-    if not args.only and not args.robot:
+    if not args.only and not args.robot and not args.sag:
         write_doc(args.doc, text)
     return 0
 
