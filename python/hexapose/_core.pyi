@@ -50,6 +50,10 @@ class Robot:
     def forward(
         self, position: _F64, rotation: _F64, q: _F64, plane_points: _F64, plane_normals: _F64
     ) -> tuple[_F64, _F64, _F64, _F64]: ...
+    def sag_deflections(
+        self, positions: _F64, rotations: _F64, q: _F64, stance: npt.NDArray[np.bool_],
+        sag: tuple[float, tuple[float, float, float, float], tuple[float, float, float], float],
+    ) -> _F64: ...
 
 class RollingTracker:
     def __init__(
@@ -166,6 +170,8 @@ class ControllerState:
     @property
     def joints(self) -> _F64: ...
     @property
+    def joint_commands(self) -> _F64: ...
+    @property
     def velocity(self) -> tuple[float, float, float]: ...
     @property
     def posture(self) -> tuple[float, float, float, float, float, float]: ...
@@ -217,6 +223,7 @@ class Controller:
         level: bool = False,
         max_joint_speed: float | None = None,
         levelling: dict[str, object] | None = None,
+        sag: tuple[float, tuple[float, float, float, float], tuple[float, float, float], float] | None = None,
     ) -> None: ...
     def step(self, command: Command, attitude: object = None, contacts: object = None) -> _F64: ...
     @property

@@ -117,13 +117,15 @@ def check_run_size(scenario: Scenario, n_corrections: int = 1) -> None:
 def simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory,
                         correction: str,
                         on_progress: Callable[[int], None] | None = None,
-                        sensor_run: int = 0) -> Recording:
-    """Solve `trajectory` with `correction` and play it on a fresh simulated robot;
+                        sensor_run: int = 0, sag: bool = False) -> Recording:
+    """Solve `trajectory` with `correction` and play it on a fresh simulated robot (with
+    `sag`, the joint targets carry the sag feed-forward, `Robot.sag_deflections`, every foot
+    down);
     `sensor_run` numbers the run for the sensor's noise (`Imu.measure_series`).
     Raises `UnstableSimulationError` naming the correction if the simulation goes unstable."""
     check_run_size(scenario)
     try:
-        return _simulate_correction(robot, scenario, trajectory, correction, on_progress, sensor_run)
+        return _simulate_correction(robot, scenario, trajectory, correction, on_progress, sensor_run, sag)
     except UnstableSimulationError as exc:
         settle = scenario.motion.settle
         raise UnstableSimulationError(f"correction {correction!r}: {exc} (the motion starts at t = {settle:g} s, "
@@ -131,10 +133,13 @@ def simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory
 
 
 def _simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory, correction: str,
-                         on_progress: Callable[[int], None] | None, sensor_run: int) -> Recording:
+                         on_progress: Callable[[int], None] | None, sensor_run: int,
+                         sag: bool = False) -> Recording:
     wall0 = time.perf_counter()
     motion = scenario.motion
     q = robot.solve_trajectory(trajectory, correction=correction)  # (N, n_legs, 3) rad
+    if sag:
+        q = q + robot.sag_deflections(trajectory.positions, trajectory.rotations, q, np.ones(q.shape[:2], dtype=bool))
     times_plan = trajectory.times
     N = len(times_plan)
     qd = feedforward_velocity(q, times_plan)
@@ -214,8 +219,9 @@ def _progress_bar(enabled: bool):
 
 
 def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections: list[str],
-               progress=None, label: str = "") -> ExperimentResult:
-    """One run into `out` (created); `progress` is a rich Progress or None."""
+               progress=None, label: str = "", sag: bool = False) -> ExperimentResult:
+    """One run into `out` (created); `progress` is a rich Progress or None; `sag`: every
+    correction's joint targets, and the point-foot reference's, carry the sag feed-forward."""
     from ..figures import run_figures
     from ..report import run_warnings
     from .figures import snapshots_figure
@@ -234,7 +240,7 @@ def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections:
         if progress is not None:
             task = progress.add_task(f"{label}{c:>9}", total=n_samples)
         advance = (lambda k, task=task: progress.update(task, advance=k)) if task is not None else None
-        logs[c] = simulate_correction(robot, scenario, trajectory, c, advance, sensor_run=j)
+        logs[c] = simulate_correction(robot, scenario, trajectory, c, advance, sensor_run=j, sag=sag)
     reference = None
     point_robot = point_foot_robot(robot)
     if point_robot is not None:
@@ -243,7 +249,7 @@ def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections:
             task = progress.add_task(f"{label}{'point ref':>9}", total=n_samples)
         advance = (lambda k, task=task: progress.update(task, advance=k)) if task is not None else None
         reference = simulate_correction(point_robot, scenario, trajectory, REFERENCE_CORRECTION, advance,
-                                        sensor_run=len(corrections))
+                                        sensor_run=len(corrections), sag=sag)
     t_sim = time.perf_counter()
     metrics = compute_metrics(robot, scenario, logs, reference)
     figures = run_figures(out, robot, logs, metrics, scenario.sim.friction[0])
@@ -263,7 +269,7 @@ def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections:
 def run(robot: Robot | None = None, scenario: Scenario | None = None,
         out: pathlib.Path | str | None = None, sweep: tuple[str, list[Any]] | None = None,
         corrections: list[str] | None = None, progress: bool = True, seeds: int | None = None,
-        grid: list[tuple[str, list[Any]]] | None = None) -> ExperimentResult:
+        grid: list[tuple[str, list[Any]]] | None = None, sag: bool = False) -> ExperimentResult:
     """Run the experiment and write the run folder.
 
     robot: default `Robot.default()`; scenario: default the packaged `paper`;
@@ -271,7 +277,9 @@ def run(robot: Robot | None = None, scenario: Scenario | None = None,
     sweep: (key, values), e.g. ("foot_radius", ["0", "0.005", "0.01"]), see `SWEEP_KEYS`;
     corrections: default the scenario's; progress: a rich progress bar on a terminal;
     seeds: repeat over this many sensor seeds, every reduction with a confidence interval
-    (`seeds.py`), over the grid of every combination of `grid`'s (key, values) (or `sweep`).
+    (`seeds.py`), over the grid of every combination of `grid`'s (key, values) (or `sweep`);
+    sag: the servos' sag compensated (docs/controller.md, "Sag compensation"; a single run
+    only).
     Raises HexaposeError on bad arguments (unknown correction, sweep key or value).
     """
     from .sweep import parse_sweep, run_sweep
@@ -291,9 +299,11 @@ def run(robot: Robot | None = None, scenario: Scenario | None = None,
                              parsed_grid, bar)
     if grid:
         raise HexaposeError("grid needs seeds (one sweep key at a time otherwise: sweep=)")
+    if sag and (parsed is not None or seeds is not None):
+        raise HexaposeError("sag compensation is for a single run, not a sweep or seeds")
     made = _default_out(scenario, robot, f"-sweep-{parsed[0]}" if parsed else "") if out is None else None
     out = pathlib.Path(out if out is not None else made)
     with removed_if_left_empty(made), _progress_bar(progress and sys.stderr is not None) as bar:
         if parsed is not None:
             return run_sweep(robot, scenario, out, parsed, chosen, bar)
-        return run_single(robot, scenario, out, chosen, bar)
+        return run_single(robot, scenario, out, chosen, bar, sag=sag)

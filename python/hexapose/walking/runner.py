@@ -90,9 +90,10 @@ def _steps_per_period(plan: WalkPlan, sim: SimSettings) -> int:
 def simulate_walk(robot: Robot, plan: WalkPlan, correction: str, sim: SimSettings | None = None,
                   imu: ImuSettings | None = None, settle: float = DEFAULT_SETTLE_S,
                   hold: float = DEFAULT_HOLD_S, q: np.ndarray | None = None,
-                  on_progress: Callable[[int], None] | None = None) -> Recording:
+                  on_progress: Callable[[int], None] | None = None, sag: bool = False) -> Recording:
     """Solve `plan` with `correction` (unless its joint angles `q` (N, n_legs, 3) rad are
-    given) and play it on a fresh simulated robot."""
+    given) and play it on a fresh simulated robot; with `sag`, the joint targets carry the
+    sag feed-forward (`Robot.sag_deflections`)."""
     from .. import walk
 
     wall0 = time.perf_counter()
@@ -107,6 +108,8 @@ def simulate_walk(robot: Robot, plan: WalkPlan, correction: str, sim: SimSetting
     if q.shape != (N, n, 3):
         raise HexaposeError(f"joint angles of shape {q.shape} for a plan of {N} samples and "
                             f"{n} legs; expected ({N}, {n}, 3)")
+    if sag:
+        q = q + robot.sag_deflections(plan.positions, plan.rotations, q, plan.stance)
     qd = feedforward_velocity(q, times_plan)
 
     robot_sim = SimRobot(robot.spec, settings)
@@ -162,7 +165,7 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
              progress: bool = True, sim: SimSettings | None = None, *,
              imu: ImuSettings | None = None, settle: float = DEFAULT_SETTLE_S,
              hold: float = DEFAULT_HOLD_S, plan_arguments: dict[str, Any] | None = None,
-             **plan_kwargs: Any) -> WalkResult:
+             sag: bool = False, **plan_kwargs: Any) -> WalkResult:
     """Simulate a walk with each foot correction and write the run folder.
 
     robot: default `Robot.default()`; plan: a `WalkPlan`, else `plan_walk(robot,
@@ -171,7 +174,8 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
     `runs/walk-<gait>-<robot>-<UTC timestamp>`; progress: a rich progress bar on a
     terminal; sim: MuJoCo settings (default `SimSettings()`); imu: the attitude sensor's
     error model (default exact); settle, hold: s before and after the walk; plan_arguments:
-    for a given plan, the plan_walk arguments it was made with (for plan.json).
+    for a given plan, the plan_walk arguments it was made with (for plan.json); sag: the
+    servos' sag compensated (docs/controller.md, "Sag compensation").
     Raises HexaposeError on bad arguments.
     """
     from ..figures import run_figures
@@ -204,7 +208,7 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
     with _progress_bar(progress and sys.stderr is not None) as bar:
         for c in chosen:
             task = bar.add_task(f"walk {plan.gait} {c:>9}", total=n_samples)
-            logs[c] = simulate_walk(robot, plan, c, settings, imu, settle, hold,
+            logs[c] = simulate_walk(robot, plan, c, settings, imu, settle, hold, sag=sag,
                                     on_progress=lambda k, task=task: bar.update(task, advance=k))
     metrics = compute_walk_metrics(robot, plan, logs, settings, imu or ImuSettings(), settle, hold)
     metrics["figures"] = {
