@@ -30,6 +30,12 @@ use crate::rotation::{Mat3, Vec3};
 /// m/s^2, the gravity the simulator (MuJoCo's default) and most robots live in.
 pub const STANDARD_GRAVITY: f64 = 9.81;
 
+/// rad (about 5.7 deg), the largest deflection the feed-forward adds to one joint. The
+/// paper's hexapod sags by a few milliradians under its weight (XL430-like stiffness); a
+/// servo that would sag by more than this is not holding its load statically, and a robot
+/// file whose stiffness or masses are wrong must not turn the feed-forward into a large move.
+pub const MAX_DEFLECTION: f64 = 0.1;
+
 /// The robot's masses and its servos' stiffness: everything the sag depends on, fixed for a
 /// run (from the robot file's `[masses]` and `[servo]`).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -132,9 +138,13 @@ impl SagModel {
         let mut f = [Vec3::zeros(); MAX_LEGS];
         let mut dq = [[0.0; 3]; MAX_LEGS];
         self.deflections(robot, X_WB, q, p_WA, stance, up_W, &mut f, &mut dq);
-        for (c, d) in command.iter_mut().zip(dq.iter()).take(robot.n_legs()) {
+        for ((c, d), leg) in command.iter_mut().zip(dq.iter()).zip(robot.legs()).take(robot.n_legs()) {
             for j in 0..3 {
-                c[j] += d[j];
+                // bounded, and never past the joint's limits: a wrong stiffness or mass in a
+                // robot file must not turn a feed-forward of milliradians into a large move
+                let d = d[j].clamp(-MAX_DEFLECTION, MAX_DEFLECTION);
+                let [lo, hi] = leg.limits[j];
+                c[j] = (c[j] + d).clamp(lo.min(c[j]), hi.max(c[j]));
             }
         }
     }
@@ -406,6 +416,27 @@ mod tests {
             // joint (0.15 m), less the leg's own links' weight (about a tenth)
             let held = -dq[i][1] * m.stiffness[1];
             assert!(held < f[i].z * 0.15 && held > f[i].z * 0.15 * 0.8, "leg {i}: {held} N m, {} N", f[i].z);
+        }
+    }
+
+    #[test]
+    fn a_wrong_stiffness_cannot_make_the_feed_forward_a_large_move_nor_pass_a_joint_limit() {
+        // a robot file with servos 10^4 times too soft: the unbounded deflections are radians
+        let robot = hexapod(0.01);
+        let (X_WB, q, p) = standing(&robot);
+        let soft = SagModel::new(2.0, [0.03, 0.05, 0.05, 0.01], [0.02, 0.015, 0.01], STANDARD_GRAVITY).unwrap();
+        let (mut f, mut dq) = ([Vec3::zeros(); 6], [[0.0; 3]; 6]);
+        soft.deflections(&robot, &X_WB, &q, &p, &[true; 6], &Vec3::z(), &mut f, &mut dq);
+        assert!(dq.iter().flatten().any(|d| d.abs() > 1.0), "the case must need the bound: {dq:?}");
+        let mut command = q;
+        soft.add_deflections(&robot, &X_WB, &q, &p, &[true; 6], &Vec3::z(), &mut command);
+        for (i, leg) in robot.legs().iter().enumerate() {
+            for j in 0..3 {
+                let added = command[i][j] - q[i][j];
+                assert!(added.abs() <= MAX_DEFLECTION + 1e-15, "leg {i} joint {j}: {added}");
+                let [lo, hi] = leg.limits[j];
+                assert!(command[i][j] >= lo.min(q[i][j]) && command[i][j] <= hi.max(q[i][j]));
+            }
         }
     }
 
