@@ -189,7 +189,7 @@ def test_no_motion_commanded_or_too_little_to_judge_is_never_stuck():
 
 
 def test_without_a_measured_position_the_controllers_own_progress_is_judged():
-    # a real robot: the controller holds (out of reach) while 0.05 m/s is commanded
+    # no measured position (a real robot): the source's own body is judged against its speed
     sup = Supervisor(SupervisorSettings(), unmeasured={"position": "a real robot"})
     trip, _ = _run(sup, 5.0, lambda t: Commanded(speed=0.05, position=np.array([0.1, 0.0])),
                    lambda t: Measurement(attitude=LEVEL))
@@ -649,3 +649,35 @@ def test_the_exit_status_of_a_stop_says_the_supervisor_apart_from_other_failures
     assert _stop_exit("interrupted") == 130
     assert {_stop_exit(c) for c in ("servo_silent", "sensor_silent", "overrun", "failed", "not_at_start")} == {EXIT_FAILURE}
     assert EXIT_SUPERVISOR not in (0, EXIT_FAILURE, 2, 130)
+
+
+def _drive_flat(robot, entries, out, seconds: float):
+    controller = Controller(robot, correction="rolling", rate=RATE, level=True)
+    return drive(controller, SimBody(robot), CommandScript(entries),
+                 DriveSettings(duration=seconds, sim_time=True), out)
+
+
+def test_taps_on_the_walk_key_are_not_stuck_the_controllers_filtered_speed_is_judged(robot, tmp_path):
+    # 0.1 s at the forward limit every 0.5 s: the commands ask for 1.5 cm a tap, the controller's
+    # acceleration filter walks a few mm of it; judged against the command, a 3 s window read
+    # "stuck" (commanded 0.090 m, moved 0.015 m: found in serve, where a page's key taps did it)
+    top = float(Controller(robot, rate=RATE).limits["max_forward"])
+    entries = []
+    for i in range(14):
+        entries += [ScriptEntry(0.5 * i, (top, 0.0, 0.0), None, None, None, None, None, None),
+                    ScriptEntry(0.5 * i + 0.1, (0.0, 0.0, 0.0), None, None, None, None, None, None)]
+    result = _drive_flat(robot, entries, tmp_path / "taps", 7.5)
+    assert result.code == "completed", result.reason
+    # the commands did ask for more than the stuck rule's least distance in a window
+    assert 6 * 0.1 * top > SupervisorSettings().stuck_distance
+
+
+def test_a_posture_beyond_the_legs_reach_held_for_seconds_is_a_clamp_not_stuck(robot, tmp_path):
+    # the highest body with 25 deg of pitch, each within its own range, beyond the reach
+    # together: the controller holds the body short of it (clamped) and levelling's error
+    # stays above stuck_tilt; that is not a posture that fails to follow (found in serve: this
+    # slider pose stopped the robot "stuck")
+    entries = [ScriptEntry(0.0, (0.0, 0.0, 0.0), 0.397, (0.0, math.radians(25.0), 0.0), None, None, None, None)]
+    result = _drive_flat(robot, entries, tmp_path / "beyond", 3.0 + SupervisorSettings().stuck_s + 1.0)
+    assert result.code == "completed", result.reason
+    assert {"posture", "reach", "joint_limit", "margin"} & set(result.summary["clamps"]), result.summary["clamps"]

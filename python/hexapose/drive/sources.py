@@ -34,6 +34,10 @@ if TYPE_CHECKING:
 __all__ = ["ControllerSource", "TrajectorySource"]
 
 
+_POSTURE_HELD = ("posture", "reach", "joint_limit", "margin")
+"""clamps under which the body is held short of the commanded posture (`commanded`)"""
+
+
 def _status_line(t: float, state: Any, clamped: list[str]) -> str:
     v = state.velocity
     p = state.pose.position
@@ -85,9 +89,6 @@ class ControllerSource:
         self.clamp_counts = {name: 0 for name in CLAMP_NAMES}
         self._last_command: Any = None
         self._clamped: list[str] = []
-        self._velocity = (0.0, 0.0)  # the last commanded forward, sideways (a command may leave it None)
-        lim = controller.limits
-        self._max_speed = (float(lim["max_forward"]), float(lim["max_sideways"]))
         self.uncommanded = {} if controller.level else {
             "levelling": "the controller does not level (--no-level)"}
         """what this source does not command of the supervisor's inputs, and why"""
@@ -172,17 +173,22 @@ class ControllerSource:
     def commanded(self) -> Commanded:
         """The tick's command as the supervisor compares it (`supervisor.Commanded`): the
         controller's body (its attitude in W, the levelling correction in it), its height,
-        position and stance, the commanded speed within the speed limits, the levelling error
+        position and stance, the speed it walks at (after its filter and clamps), the levelling
+        error (None while the posture is clamped)
         and whether the correction sits at its bound."""
         state = self._state
         pose = state.pose
-        v = self._command.velocity
-        if v is not None:
-            self._velocity = (float(v[0]), float(v[1]))
-        (f, sd), (mf, ms) = self._velocity, self._max_speed
-        speed = math.hypot(min(abs(f), mf), min(abs(sd), ms)) if math.isfinite(f + sd) else 0.0
+        # the speed the controller walks the body at, after its acceleration filter and clamps:
+        # a short tap on a key commands a few cm that the filter turns into a few mm, and a
+        # clamped command is the controller's choice, said in state.clamped: neither is a body
+        # that does not follow
+        f, sd = (float(x) for x in state.velocity[:2])
+        speed = math.hypot(f, sd) if math.isfinite(f + sd) else 0.0
         level = self.controller.level
-        error = math.hypot(*state.levelling.error[:2]) if level else None
+        # while the posture is clamped the levelling error includes what was asked beyond the
+        # legs' reach, which no correction can close: not a posture that fails to follow
+        held = any(c in self._clamped for c in _POSTURE_HELD)
+        error = math.hypot(*state.levelling.error[:2]) if level and not held else None
         return Commanded(R_WB=pose.rotation, up_W=np.asarray(state.levelling.up, dtype=np.float64),
                          levelling_error=error,
                          height=float(state.posture[2]), position=pose.position[:2],

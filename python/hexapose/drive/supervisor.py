@@ -26,11 +26,14 @@ further target, hold, then the torque policy: `Body.stop`), and the run's code n
 - `unloaded`: fewer feet carry load than the gait needs (three, or the feet the controller has
   in stance when fewer) for longer than `handover_s` (only where the body measures the feet's
   loads: the simulated robot's normal forces; a real robot's servos are not read for load);
-- `stuck`: over the last `stuck_s`, the command asked for at least `stuck_distance` of motion
-  and the body made less than `stuck_progress` of it (the measured body where the body
-  measures its position, else the controller's own); or, levelling, the levelling error (the
-  commanded attitude against gravity less the measured) stayed above `stuck_tilt` for
-  `stuck_s` while the correction was not at its bound (the posture cannot follow it);
+- `stuck`: over the last `stuck_s`, the controller walked its body at least `stuck_distance`
+  (its velocity after its filter and clamps: a key tapped for 0.2 s is a few mm, not the
+  command's few cm) and the measured body made less than `stuck_progress` of it (only where
+  the body measures its position: against the controller's own body it always follows); or,
+  levelling, the levelling error (the commanded attitude against gravity less the measured)
+  stayed above `stuck_tilt` for `stuck_s` while the correction was not at its bound and the
+  posture not clamped (a posture asked beyond the legs' reach is a clamp, not a body that
+  does not follow);
 - `levelling_bound`: the levelling correction sat at its size bound (the controller's clamp
   `levelling`) for `levelling_bound_s`.
 
@@ -171,7 +174,8 @@ class Commanded:
     position: np.ndarray | None = None
     """(2,) m: the source's own body x, y (the controller's, in its W)"""
     speed: float | None = None
-    """m/s: the commanded horizontal speed, within the controller's speed limits"""
+    """m/s: the horizontal speed the source walks its body at (the controller's velocity after
+    its filter and clamps; a plan's own)"""
     needed_feet: int | None = None
     """feet the gait needs loaded now: three, or those the controller has in stance when fewer"""
     levelling_at_bound: bool | None = None
