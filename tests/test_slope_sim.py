@@ -94,10 +94,15 @@ def test_a_levelled_drive_in_simulated_time_repeats_to_the_bit(robot, tmp_path):
     assert run["body_summary"]["sim_time_s"] == pytest.approx(1.0, abs=1e-9)
 
 
-def test_walking_onto_a_10_deg_ramp_with_touchdown_sensing_roll_and_pitch_stay_within_half_a_degree(robot, tmp_path):
+@pytest.fixture(scope="module")
+def ramp_walk(robot, tmp_path_factory):
     # flat ground, then a 10 deg ramp 8 cm ahead of the front feet; 0.05 m/s for 20 s, the
     # feet's contact signal fed to the controller (touchdowns found from it, per-foot heights)
-    m = run_ramp(robot, RampWalk(correction="rolling", level=True), tmp_path / "ramp")
+    return run_ramp(robot, RampWalk(correction="rolling", level=True), tmp_path_factory.mktemp("ramp") / "ramp")
+
+
+def test_walking_onto_a_10_deg_ramp_with_touchdown_sensing_roll_and_pitch_stay_within_half_a_degree(ramp_walk):
+    m = ramp_walk
     assert m.completed and m.clamps == {}
     assert m.first_leg in ("3", "6") and m.t_on_ramp_s is not None  # a front foot first
     # issue 11 item 6: roll and pitch within 0.5 deg of level 2 s after the slope starts (and
@@ -110,10 +115,19 @@ def test_walking_onto_a_10_deg_ramp_with_touchdown_sensing_roll_and_pitch_stay_w
     # control period the signal takes, never for the 120-165 ms of feet landing on the ramp
     # ahead of the controller's plane
     assert max(lead for _, lead in m.early_touchdowns.values()) <= 1.5 / RampWalk().rate
-    # what does not hold yet (docs/controller.md): a foot that lands early on the ramp, fast,
+    # what does not hold yet (docs/controller.md): a foot that lands early on the ramp
     # unloads the stance feet beside it for longer than the tripod's hand-over (25 ms); pinned
     # below the 190 ms of the controller without the signal so that a change shows
     assert 0.025 < m.longest_unloaded_s < 0.15
+
+
+def test_on_the_ramp_the_slow_landing_halves_the_stance_feet_unloaded_longer_than_a_hand_over(ramp_walk):
+    # a foot's first step onto the ramp meets it up to 9 mm early; landing at full swing speed
+    # the servos' lag pressed it in, lifting its neighbours: 49 stance stretches below 1 N
+    # longer than 25 ms (2.2 s in all). The last 12 mm of the descent slow: 23 (1.1 s)
+    m = ramp_walk
+    assert m.unloaded_stretches < 32
+    assert m.fewest_loaded_feet >= 2
 
 
 def test_drive_sim_time_on_a_slope_from_the_command_line(tmp_path, capsys):

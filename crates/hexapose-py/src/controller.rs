@@ -141,7 +141,7 @@ impl PyCommand {
 }
 
 /// The limit fields of `Limits` by name (height_range is a pair, taken apart).
-const LIMIT_NAMES: [&str; 27] = [
+const LIMIT_NAMES: [&str; 28] = [
     "max_forward", "max_sideways", "max_turn", "max_stride", "max_linear_accel", "max_angular_accel",
     "max_linear_jerk", "max_angular_jerk", "max_height_rate", "max_offset_rate", "max_attitude_rate",
     "max_height_accel", "max_offset_accel", "max_attitude_accel", "height_range", "max_tilt", "max_offset",

@@ -27,7 +27,7 @@ use crate::math::{bisect_highest, sin_cos, sqrt};
 use crate::pose::Pose;
 use crate::rotation::{from_euler, EulerConvention, Mat3, Vec3};
 use crate::support::SupportPolygon;
-use crate::swing::{swing_point, swing_profile};
+use crate::swing::{swing_point, swing_point_landing, swing_profile};
 
 /// The posture of the body in the heading frame H.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -84,6 +84,11 @@ pub struct Command {
     /// periods, `Limits::max_cycle_time`] (`Clamps::GAIT`)
     pub cycle_time: f64,
 }
+
+/// m: with the contact signal, the last part of a swing's descent above its foothold that
+/// the foot goes slowly (`swing_point_landing`), where it may meet the ground: the 9 mm by
+/// which a first step onto a 10 deg ramp meets it early, with a margin
+const LANDING_BAND: f64 = 0.012;
 
 /// What was clamped at a step: a small bitset (`Clamps::NAMES` in bit order).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -1950,7 +1955,14 @@ impl Controller {
                         p_WF
                     };
                     // past its touchdown, searching: straight down from there
-                    let point = if depth > 0.0 { to - Vec3::z() * depth } else { swing_point(&from, &to, height, tau) };
+                    let point = if depth > 0.0 {
+                        to - Vec3::z() * depth
+                    } else if self.sensing {
+                        // where the ground is a guess: the last of the descent slowly
+                        swing_point_landing(&from, &to, height, tau, LANDING_BAND)
+                    } else {
+                        swing_point(&from, &to, height, tau)
+                    };
                     let (target, along) = if self.corrected {
                         (point + Vec3::z() * radius, leg.tibia_length - radius)
                     } else {
@@ -2100,7 +2112,7 @@ impl Controller {
                     to - Vec3::z() * (depth - back * l.search_speed)
                 } else {
                     let tau = if past { 1.0 } else { tau0 } - (back - searched_s) / swing_s;
-                    swing_point(&from, &to, height, tau.max(swing_profile::PEAK))
+                    swing_point_landing(&from, &to, height, tau.max(swing_profile::PEAK), LANDING_BAND)
                 };
                 // the stance begins where the last step put the foot, which then rises there
                 // (the foothold whose contact is there: the stateless corrections' offset)

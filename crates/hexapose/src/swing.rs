@@ -8,6 +8,8 @@ use crate::trajectory::Profile;
 pub mod swing_profile {
     /// where the foot is highest: it rises over the first half and descends over the second
     pub const PEAK: f64 = 0.5;
+    /// `swing_point_landing`: the share of the descent after which the foot goes slowly
+    pub const LANDING_FROM: f64 = 0.5;
 }
 
 /// The swing path of a foot's reference point (its contact point, or its tip without a
@@ -41,3 +43,82 @@ pub fn swing_point(from: &Vec3, to: &Vec3, height: f64, tau: f64) -> Vec3 {
     from + (to - from) * Profile::MinJerk.s(tau) + Vec3::z() * (height * lift)
 }
 
+
+/// The swing path of a foot landing where the ground is not known exactly (with the contact
+/// signal: a foothold's height is a guess from the foot's last contacts, and the foot meets
+/// the ground up to a centimetre early or late). The path of `swing_point` to its peak; then
+/// down to `band` (m) above the foothold by `swing_profile::LANDING_FROM` of the descent
+/// (from the peak at rest, a cubic Hermite), and the last `band` at a constant, slow vertical
+/// speed, band / (1 - LANDING_FROM) per unit of the descent's share, the speed at which it
+/// meets the ground wherever in the band the ground is. `swing_point`'s descent meets ground
+/// 9 mm above the plan at 0.1-0.16 m/s on the default walk, and the servos' lag (about
+/// 20 ms) presses the foot 2-3 mm in before its stop takes effect, lifting the stance feet
+/// beside it; this one meets it at 0.57 of that speed (a 12 mm band over half the descent of
+/// a 3 cm swing), and every ground in the band at that one speed. It reaches the foothold still descending
+/// at that speed, where the controller's search goes on at its own. Position and velocity
+/// are continuous; the band is at most half the height.
+pub fn swing_point_landing(from: &Vec3, to: &Vec3, height: f64, tau: f64, band: f64) -> Vec3 {
+    use swing_profile::{LANDING_FROM, PEAK};
+    let tau = tau.clamp(0.0, 1.0);
+    if tau <= PEAK || height <= 0.0 {
+        return swing_point(from, to, height, tau);
+    }
+    let b = (band / height).clamp(0.0, 0.5);
+    let u = (tau - PEAK) / (1.0 - PEAK);
+    let lift = if u >= LANDING_FROM {
+        b * (1.0 - u) / (1.0 - LANDING_FROM)
+    } else {
+        // on [0, LANDING_FROM] in t = u / LANDING_FROM: 1 at rest, then b with the band's slope
+        let t = u / LANDING_FROM;
+        let slope = -b / (1.0 - LANDING_FROM) * LANDING_FROM;
+        let (t2, t3) = (t * t, t * t * t);
+        (2.0 * t3 - 3.0 * t2 + 1.0) + (-2.0 * t3 + 3.0 * t2) * b + (t3 - t2) * slope
+    };
+    from + (to - from) * Profile::MinJerk.s(tau) + Vec3::z() * (height * lift)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_landing_path_is_the_swing_to_its_peak_and_continuous_after() {
+        let (from, to) = (Vec3::new(0.0, 0.0, 0.0), Vec3::new(0.05, 0.0, 0.01));
+        for k in 0..=500 {
+            let tau = k as f64 / 1000.0;
+            assert_eq!(swing_point_landing(&from, &to, 0.03, tau, 0.012), swing_point(&from, &to, 0.03, tau));
+        }
+        let d = 1e-6;
+        for k in 500..1000 {
+            let tau = k as f64 / 1000.0;
+            let (a, b) = (swing_point_landing(&from, &to, 0.03, tau, 0.012), swing_point_landing(&from, &to, 0.03, tau + d, 0.012));
+            assert!((b - a).norm() < 1e-6, "a jump at tau {tau}");
+        }
+        assert!((swing_point_landing(&from, &to, 0.03, 1.0, 0.012) - to).norm() < 1e-12);
+    }
+
+    #[test]
+    fn a_landing_foot_meets_ground_9_mm_early_at_under_six_tenths_of_the_swings_speed() {
+        // the fastest descent (per unit of tau) within 9 mm of the foothold (where a first
+        // step onto a 10 deg ramp meets it): constant on the landing path
+        let (from, to, h, band) = (Vec3::zeros(), Vec3::new(0.05, 0.0, 0.0), 0.03, 0.012);
+        let d = 1e-6;
+        let mut worst_landing: f64 = 0.0;
+        let mut worst_swing: f64 = 0.0;
+        for k in 0..2000 {
+            let tau = 0.5 + 0.5 * k as f64 / 2000.0;
+            let z = swing_point_landing(&from, &to, h, tau, band).z;
+            if z <= band * 0.75 {
+                let v = (swing_point_landing(&from, &to, h, tau + d, band).z - z) / d;
+                worst_landing = worst_landing.max(-v);
+            }
+            let zs = swing_point(&from, &to, h, tau).z;
+            if zs <= band * 0.75 && zs > 0.0 {
+                worst_swing = worst_swing.max(-(swing_point(&from, &to, h, tau + d).z - zs) / d);
+            }
+        }
+        // the band at a constant speed over half the descent: band / 0.25 per unit of tau
+        assert!((worst_landing - band / 0.25).abs() < 1e-3 * band / 0.25, "{worst_landing}");
+        assert!(worst_landing < 0.6 * worst_swing, "{worst_landing} against {worst_swing}");
+    }
+}

@@ -43,13 +43,15 @@ from .loop import DriveSettings, drive
 from .script import CommandScript, ScriptEntry
 
 __all__ = ["RampWalk", "RampMetrics", "ramp_script", "run_ramp", "analyse", "main",
-           "LEVEL_TOL_DEG", "UNLOADED_N", "EDGE_S"]
+           "LEVEL_TOL_DEG", "UNLOADED_N", "EDGE_S", "HANDOVER_S"]
 
 LEVEL_TOL_DEG = 0.5
 UNLOADED_N = 1.0
 """N: a stance foot with less than this has lost its load (the paper hexapod's feet carry
 about 4.6 N each standing)."""
 EDGE_S = 0.05
+HANDOVER_S = 0.025
+"""s: the tripod's hand-over; a stance foot unloaded longer than this has lost its load"""
 """s: the ends of a stance left out of its least load (the load passes through zero there)."""
 
 
@@ -76,7 +78,11 @@ class RampWalk:
     ledge_height: float = 0.0
     """m: a step up instead of (or beside) the ramp (0: none)"""
     ledge_start: float = 0.35
-    """m: x of the step's edge"""
+    """m: x of the step's edge (negative with a negative `speed`: the robot starts on the step
+    and walks backwards down it)"""
+    gait: str = "tripod"
+    swing_height: float | None = None
+    """m: the swing's step height commanded (None: the controller's default)"""
 
     @property
     def rise_x(self) -> float:
@@ -126,11 +132,18 @@ class RampMetrics:
     sideways_drift_mm_per_m: float
     climbed_m: float
     clamps: dict[str, int]
+    fewest_loaded_feet: int = 6
+    """the fewest feet with load above UNLOADED_N at any tick from the walk's start to its end"""
+    fewest_loaded_t_s: float = 0.0
+    unloaded_stretches: int = 0
+    """stance stretches with less than UNLOADED_N longer than HANDOVER_S (every leg)"""
+    code: str = "completed"
+    """the drive's stop code (a supervisor's stop: "unloaded", "fell", "stuck", ...)"""
 
 
 def ramp_script(walk: RampWalk) -> CommandScript:
     still = ScriptEntry(0.0, (0.0, 0.0, 0.0), None, None, None, None, None, None)
-    go = ScriptEntry(walk.start_s, (walk.speed, 0.0, 0.0), None, None, None, None, None, None)
+    go = ScriptEntry(walk.start_s, (walk.speed, 0.0, 0.0), None, None, None, None, walk.swing_height, None)
     stop = ScriptEntry(walk.start_s + walk.walk_s, (0.0, 0.0, 0.0), None, None, None, None, None, None)
     return CommandScript([still, go, stop], source="ramp walk")
 
@@ -142,11 +155,11 @@ def run_ramp(robot: Robot, walk: RampWalk, out: pathlib.Path) -> RampMetrics:
 
     ground = GroundSettings(slope=math.radians(walk.slope_deg), ramp_start=walk.ramp_start,
                             step_height=walk.ledge_height, step_start=walk.ledge_start)
-    controller = Controller(robot, correction=walk.correction, rate=walk.rate, level=walk.level)
+    controller = Controller(robot, correction=walk.correction, gait=walk.gait, rate=walk.rate, level=walk.level)
     body = SimBody(robot, ground=ground)
     result = drive(controller, body, ramp_script(walk),
                    DriveSettings(duration=walk.duration, sim_time=True, contacts=walk.contacts), out)
-    metrics = analyse(out, walk, completed=result.code == "completed")
+    metrics = analyse(out, walk, completed=result.code == "completed", code=result.code)
     (out / "ramp.json").write_text(json.dumps({"walk": asdict(walk), "metrics": asdict(metrics)},
                                               indent=2) + "\n", encoding="utf-8")
     return metrics
@@ -167,7 +180,7 @@ def _runs(mask: np.ndarray) -> list[tuple[int, int]]:
     return list(zip(np.flatnonzero(d == 1), np.flatnonzero(d == -1)))
 
 
-def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True) -> RampMetrics:
+def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True, code: str = "completed") -> RampMetrics:
     """The measures of the module doc, from the run folder `out`."""
     att = _columns(out / "attitude.csv")
     feet = _columns(out / "feet.csv")
@@ -209,10 +222,17 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True) -> RampMe
                 max_all = float(max(np.abs(roll[settled]).max(), np.abs(pitch[settled]).max()))
     k_end = int(np.searchsorted(t, walk_end))
     k_end = min(k_end, len(t) - 1)
+    # the fewest loaded feet over the walk (a run stopped early: to where it stopped)
+    k_go0 = int(np.searchsorted(t, walk.start_s))
+    n_loaded = np.sum(load > UNLOADED_N, axis=1)
+    span = slice(k_go0, max(k_go0 + 1, k_end + 1))
+    k_few = k_go0 + int(np.argmin(n_loaded[span])) if n_loaded[span].size else k_go0
+    fewest = (int(n_loaded[k_few]), float(t[k_few])) if n_loaded.size else (0, 0.0)
     # least load away from the ends of each stance; longest unloaded stretch in stance
     edge = int(round(EDGE_S / dt))
     best = (math.inf, legs[0], 0.0)
     longest = (0.0, legs[0], 0.0)
+    stretches = 0
     swing_loaded: dict[str, float] = {}
     early: dict[str, tuple[int, float]] = {}
     for j, n in enumerate(legs):
@@ -222,6 +242,7 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True) -> RampMe
                 if load[i, j] < best[0]:
                     best = (float(load[i, j]), n, float(t[i]))
             for c, d in _runs(load[a:b, j] < UNLOADED_N):
+                stretches += (d - c) * dt > HANDOVER_S + 1e-9
                 if (d - c) * dt > longest[0]:
                     longest = ((d - c) * dt, n, float(t[a + c]))
         swing_loaded[n] = float(np.sum(~stance[:, j] & (load[:, j] > UNLOADED_N)) * dt)
@@ -251,7 +272,8 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True) -> RampMe
         longest_unloaded_s=longest[0], longest_unloaded_leg=longest[1], longest_unloaded_t_s=longest[2],
         swing_loaded_s=swing_loaded, early_touchdowns=early, walked_m=walked, heading_drift_deg_per_m=drift,
         sideways_drift_mm_per_m=sideways, climbed_m=float(p[k_end, 2] - p[k_go, 2]),
-        clamps=dict(run.get("clamps", {})))
+        clamps=dict(run.get("clamps", {})), fewest_loaded_feet=fewest[0], fewest_loaded_t_s=fewest[1],
+        unloaded_stretches=stretches, code=code)
 
 
 def _fmt(x: float | None, spec: str) -> str:
@@ -322,14 +344,23 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--ledge-start", type=float, default=0.35)
     ap.add_argument("--no-contacts", dest="contacts", action="store_false",
                     help="without the contact signal: every foothold on the controller's plane")
+    ap.add_argument("--gait", choices=("tripod", "ripple", "wave"), default="tripod")
+    ap.add_argument("--swing-height", type=float, default=None,
+                    help="m: the swing's step height commanded (default: the controller's)")
+    ap.add_argument("--speed", type=float, default=RampWalk.speed,
+                    help="m/s forward (negative with a negative --ledge-start: down the step)")
+    ap.add_argument("--correction", choices=("none", "rolling"), action="append",
+                    help="only this correction (repeatable; default: none and rolling)")
+    ap.add_argument("--level-only", action="store_true", help="only the runs with levelling on")
     args = ap.parse_args(argv)
     robot = Robot.default()
     done = []
-    for correction in ("none", "rolling"):
-        for level in (True, False):
+    for correction in args.correction or ("none", "rolling"):
+        for level in ((True,) if args.level_only else (True, False)):
             walk = RampWalk(correction=correction, level=level, slope_deg=args.slope_deg,
                             ramp_start=args.ramp_start, contacts=args.contacts,
-                            ledge_height=args.ledge_height, ledge_start=args.ledge_start)
+                            ledge_height=args.ledge_height, ledge_start=args.ledge_start,
+                            gait=args.gait, swing_height=args.swing_height, speed=args.speed)
             out = args.out / f"{correction}-level-{'on' if level else 'off'}"
             m = run_ramp(robot, walk, out)
             done.append((walk, out, m))

@@ -1,0 +1,58 @@
+"""Steps and ramps with the feet's contact signal, closed through the simulated robot in
+simulated time (`drive/ramp.py`; issue 17 items 1 and 2): the figures the slow landing
+(`swing_point_landing`, docs/controller.md "Touchdown sensing") reaches, each held with a
+margin against what the controller did before it (in the comments)."""
+
+from __future__ import annotations
+
+import pytest
+
+from hexapose import Robot
+from hexapose.drive.ramp import HANDOVER_S, LEVEL_TOL_DEG, RampWalk, run_ramp
+
+STEP_2CM = RampWalk(correction="rolling", level=True, slope_deg=0.0, ledge_height=0.02)
+RIPPLE_RAMP = RampWalk(correction="rolling", level=True, slope_deg=10.0, gait="ripple")
+
+
+@pytest.fixture(scope="module")
+def robot():
+    return Robot.default()
+
+
+@pytest.fixture(scope="module")
+def step_2cm(robot, tmp_path_factory):
+    return run_ramp(robot, STEP_2CM, tmp_path_factory.mktemp("step") / "step-2cm")
+
+
+@pytest.fixture(scope="module")
+def ripple_ramp(robot, tmp_path_factory):
+    return run_ramp(robot, RIPPLE_RAMP, tmp_path_factory.mktemp("ramp") / "ripple")
+
+
+def test_the_tripod_climbs_a_2cm_step_level_to_the_end_of_the_walk(step_2cm):
+    m = step_2cm
+    assert m.completed and m.code == "completed" and m.clamps == {}
+    assert m.climbed_m == pytest.approx(0.02, abs=2e-3) and m.walked_m > 0.7
+    # once every foot is on the step, the body is level (0.19 deg reached)
+    assert m.max_tilt_all_on_ramp_deg is not None and m.max_tilt_all_on_ramp_deg < LEVEL_TOL_DEG
+
+
+def test_on_a_2cm_step_slow_landings_unload_the_stance_feet_less_often_and_for_less_long(step_2cm):
+    # before the slow landing: 59 stance stretches below 1 N longer than the hand-over, the
+    # longest 265 ms; with it 46 and 215 ms (the target, none longer than 25 ms, is not met:
+    # docs/controller.md)
+    m = step_2cm
+    assert m.unloaded_stretches < 53
+    assert m.longest_unloaded_s < 0.245
+    assert m.fewest_loaded_feet >= 1
+
+
+def test_the_ripple_walks_onto_a_10_deg_ramp_levelled_with_its_stance_feet_unloaded_less_long(ripple_ramp):
+    m = ripple_ramp
+    assert m.completed and m.clamps == {}
+    assert m.climbed_m > 0.08
+    # levelled within 0.5 deg from 2 s after its first foot on the ramp (0.37, 0.35 deg
+    # reached; 0.51, 0.51 before)
+    assert m.max_roll_after_2s_deg < LEVEL_TOL_DEG and m.max_pitch_after_2s_deg < LEVEL_TOL_DEG
+    # the longest stance foot below 1 N: 390 ms before, 225 ms with the slow landing
+    assert HANDOVER_S < m.longest_unloaded_s < 0.3
