@@ -242,7 +242,7 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True, code: str
                 if load[i, j] < best[0]:
                     best = (float(load[i, j]), n, float(t[i]))
             for c, d in _runs(load[a:b, j] < UNLOADED_N):
-                stretches += (d - c) * dt > HANDOVER_S + 1e-9
+                stretches += int((d - c) * dt > HANDOVER_S + 1e-9)
                 if (d - c) * dt > longest[0]:
                     longest = ((d - c) * dt, n, float(t[a + c]))
         swing_loaded[n] = float(np.sum(~stance[:, j] & (load[:, j] > UNLOADED_N)) * dt)
