@@ -11,6 +11,9 @@ from hexapose import Robot
 from hexapose.drive.ramp import HANDOVER_S, LEVEL_TOL_DEG, RampWalk, run_ramp
 
 STEP_2CM = RampWalk(correction="rolling", level=True, slope_deg=0.0, ledge_height=0.02)
+# the robot starts on a 4 cm step, its edge 35 cm behind it, and walks backwards off it
+STEP_DOWN_4CM = RampWalk(correction="rolling", level=True, slope_deg=0.0, ledge_height=0.04,
+                         ledge_start=-0.35, speed=-0.05)
 RIPPLE_RAMP = RampWalk(correction="rolling", level=True, slope_deg=10.0, gait="ripple")
 
 
@@ -56,3 +59,15 @@ def test_the_ripple_walks_onto_a_10_deg_ramp_levelled_with_its_stance_feet_unloa
     assert m.max_roll_after_2s_deg < LEVEL_TOL_DEG and m.max_pitch_after_2s_deg < LEVEL_TOL_DEG
     # the longest stance foot below 1 N: 390 ms before, 225 ms with the slow landing
     assert HANDOVER_S < m.longest_unloaded_s < 0.3
+
+
+def test_the_tripod_walks_down_a_4cm_step_with_the_default_swing_and_ends_level(robot, tmp_path):
+    # the search for the lower ground goes 1.6 step heights deep: at one step height (3 cm)
+    # each foot was taken as down 1 cm above it and the walk was stopped `unloaded` at 0.41 m
+    m = run_ramp(robot, STEP_DOWN_4CM, tmp_path / "down-4cm")
+    assert m.completed and m.code == "completed" and m.clamps == {}
+    assert m.climbed_m == pytest.approx(-0.04, abs=3e-3) and m.walked_m > 0.6
+    assert max(abs(a) for a in m.tilt_end_deg) < LEVEL_TOL_DEG
+    # levelled within 0.6, 0.35 deg on the way down; its longest unloaded stance 205 ms
+    assert m.max_roll_after_2s_deg < 1.0 and m.max_pitch_after_2s_deg < 1.0
+    assert m.longest_unloaded_s < 0.25 and m.fewest_loaded_feet >= 2

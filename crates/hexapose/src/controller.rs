@@ -407,10 +407,12 @@ impl ControllerConfig {
             max_step_height: 0.5 * stance_height,
             max_joint_speed,
             min_margin: 0.02,
-            // 0.2 mm a step at 200 Hz: a contact seen a step late is at most that far off; as
-            // deep as the foot was lifted, at least 5 mm
+            // 0.2 mm a step at 200 Hz: a contact seen a step late is at most that far off;
+            // 1.6 times as deep as the foot was lifted (a 4 cm step down with a 3 cm swing:
+            // at one step height the foot was taken as down 1 cm above the lower ground and
+            // the walk stopped `unloaded`), at least 5 mm
             search_speed: 0.04,
-            max_search_depth: step_height.max(0.005),
+            max_search_depth: (1.6 * step_height).max(0.005),
             // none: the stance begins where the last step put the foot (0.02 s, about the
             // simulated servos' lag, unloaded the feet beside a landing one longer on the ramp)
             touchdown_lag: 0.0,

@@ -22,7 +22,11 @@ foothold is on the controller's W plane. What each run measures, from its run fo
 
 `python -m hexapose.drive.ramp --out DIR [--figure PNG]` runs the four runs of the report
 (`none` and `rolling`, levelling on and off) and prints the table docs/controller.md holds;
-`--no-contacts` without the contact signal, `--ledge-height H --slope-deg 0` onto a step.
+`--no-contacts` without the contact signal, `--ledge-height H --slope-deg 0` onto a step,
+`--ledge-start -0.35 --speed -0.05` backwards down it (the robot starts on the step), `--gait`
+and `--swing-height` the gait and the swing's step height, `--correction` and `--level-only`
+fewer runs. Each run also counts the stance stretches below `UNLOADED_N` longer than
+`HANDOVER_S` and the fewest loaded feet at any tick of the walk (`RampMetrics`).
 """
 
 from __future__ import annotations
