@@ -141,7 +141,7 @@ impl PyCommand {
 }
 
 /// The limit fields of `Limits` by name (height_range is a pair, taken apart).
-const LIMIT_NAMES: [&str; 27] = [
+const LIMIT_NAMES: [&str; 28] = [
     "max_forward", "max_sideways", "max_turn", "max_stride", "max_linear_accel", "max_angular_accel",
     "max_linear_jerk", "max_angular_jerk", "max_height_rate", "max_offset_rate", "max_attitude_rate",
     "max_height_accel", "max_offset_accel", "max_attitude_accel", "height_range", "max_tilt", "max_offset",
@@ -749,6 +749,22 @@ impl PyLevellingState {
     fn up(&self) -> (f64, f64, f64) {
         let u = self.state.up;
         (u.x, u.y, u.z)
+    }
+
+    /// rad (roll, pitch, yaw 0): the plane fitted to the feet's last contacts relative to the
+    /// heading frame (with the contact signal; else zeros): the correction's bounds hold about it
+    #[getter]
+    fn anchor(&self) -> (f64, f64, f64) {
+        let a = self.state.anchor;
+        (a[0], a[1], a[2])
+    }
+
+    /// rad (roll, pitch, yaw): the correction less the anchor, the body's tilt relative to the
+    /// ground its feet stand on (on a ramp about its slope); its size bound is max_correction
+    #[getter]
+    fn relative(&self) -> (f64, f64, f64) {
+        let r = self.state.relative();
+        (r[0], r[1], r[2])
     }
 
     fn __repr__(&self) -> String {

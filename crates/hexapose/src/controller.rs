@@ -1236,9 +1236,11 @@ impl Controller {
         let mut tilt_clamped = [false; 3];
         if self.config.levelling.enabled {
             let correction = self.level(&command, measured_attitude);
+            // the tilt bound about the contacts' plane, as the correction's (zero without them)
+            let anchor = self.levelling.anchor;
             for j in 0..3 {
                 let wanted = goal[3 + j] + correction[j];
-                goal[3 + j] = wanted.clamp(-l.max_tilt, l.max_tilt);
+                goal[3 + j] = wanted.clamp(anchor[j] - l.max_tilt, anchor[j] + l.max_tilt);
                 if goal[3 + j] != wanted {
                     tilt_clamped[j] = true;
                     clamps.insert(Clamps::POSTURE);
@@ -1492,6 +1494,10 @@ impl Controller {
             rotate(&mut lv.correction);
             rotate(&mut lv.integral);
         }
+        // the anchor: the plane of the feet's last contacts relative to H (last step's fit;
+        // zero without the contact signal): the bounds hold the correction about it, so that W's
+        // drift from level, which the correction follows, never reads as a slope beyond reach
+        self.levelling.anchor = if self.sensing { self.ground_tilt_H() } else { [0.0; 3] };
         self.levelling.measured = false;
         if let Some(R_GB) = measured_attitude {
             if R_GB.iter().all(|x| x.is_finite()) {
@@ -1502,6 +1508,16 @@ impl Controller {
         }
         self.up_H = up_from_correction(commanded, self.levelling.correction);
         self.levelling.correction
+    }
+
+    /// Roll and pitch (rad, yaw 0) relative to H of the plane fitted to every foot's last
+    /// contact (`ground_slope`, dz/dx and dz/dy in W): the attitude in H of a body lying on it,
+    /// roll atan(dz/dy_H), pitch -atan(dz/dx_H) (Ry(pitch) takes x towards -z).
+    fn ground_tilt_H(&self) -> [f64; 3] {
+        let [gx, gy] = self.ground_slope;
+        let (s, c) = (self.heading.sin, self.heading.cos);
+        let (gx_H, gy_H) = (c * gx + s * gy, -s * gx + c * gy);
+        [libm::atan(gy_H), -libm::atan(gx_H), 0.0]
     }
 
     /// The estimated up in H a full step places the body by: the law's (`up_H`, from this

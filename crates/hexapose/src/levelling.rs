@@ -102,6 +102,12 @@ pub struct LevellingState {
     pub limited: [bool; 3],
     /// the estimated up (against gravity) in W, unit: +z on level ground
     pub up: Vec3,
+    /// rad, roll, pitch, yaw (0) relative to H of the plane fitted to the feet's last contacts
+    /// (with the contact signal; else 0): the ground the feet stand on, as W sees it. The
+    /// correction's size bound, the integrator's and `Limits::max_tilt` hold `correction -
+    /// anchor` (the body's tilt to that ground, what the legs must reach), not the
+    /// correction itself, which also carries W's own drift from level
+    pub anchor: [f64; 3],
 }
 
 impl LevellingState {
@@ -113,7 +119,15 @@ impl LevellingState {
         correction: [0.0; 3],
         limited: [false; 3],
         up: Vec3::new(0.0, 0.0, 1.0),
+        anchor: [0.0; 3],
     };
+
+    /// rad, roll, pitch, yaw: the correction less the anchor, the body's tilt relative to the
+    /// plane of the contacts (the part the legs must reach; on a ramp the body is levelled on,
+    /// about the ramp's slope whatever W has drifted to)
+    pub fn relative(&self) -> [f64; 3] {
+        [self.correction[0] - self.anchor[0], self.correction[1] - self.anchor[1], self.correction[2] - self.anchor[2]]
+    }
 }
 
 /// Roll, pitch and yaw (rad) of `R` = Rz(yaw) Ry(pitch) Rx(roll).
@@ -124,7 +138,9 @@ pub(crate) fn roll_pitch_yaw(r: &Mat3) -> [f64; 3] {
 }
 
 /// One step of the PI law on `error` (rad, roll pitch yaw), the state's integrator and last
-/// correction updated in place; the integrator bounded by `max_integral`. Anti-windup:
+/// correction updated in place; the integrator and the correction bounded by `max_integral`
+/// and `max_correction` about `state.anchor` (the contacts' plane relative to H; zero without
+/// the contact signal, the bounds then about zero to the bit). Anti-windup:
 /// - the correction asked for, kp e + I, is held within the size and rate bounds; when a bound
 ///   holds it, the integrator is set back to what the bounded correction leaves after the
 ///   proportional part, I = c - kp e (back-calculation, tracking in one step): it never holds
@@ -136,7 +152,9 @@ pub(crate) fn pi_step(settings: &Levelling, state: &mut LevellingState, error: [
     let axes = if settings.heading { 3 } else { 2 };
     let step = settings.max_rate * dt;
     let bound = settings.max_integral;
+    let max = settings.max_correction;
     for j in 0..3 {
+        let a = state.anchor[j];
         if j >= axes {
             state.error[j] = 0.0;
             state.limited[j] = false;
@@ -144,25 +162,26 @@ pub(crate) fn pi_step(settings: &Levelling, state: &mut LevellingState, error: [
         }
         let (e, kp) = (error[j], settings.kp[j]);
         let last = state.correction[j];
-        let integral = if blocked[j] { state.integral[j] } else { (state.integral[j] + settings.ki[j] * e * dt).clamp(-bound, bound) };
+        let integral = if blocked[j] { state.integral[j] } else { (state.integral[j] + settings.ki[j] * e * dt).clamp(a - bound, a + bound) };
         let wanted = kp * e + integral;
-        let c = wanted.clamp(-settings.max_correction, settings.max_correction).clamp(last - step, last + step);
+        let c = wanted.clamp(a - max, a + max).clamp(last - step, last + step);
         let held = c != wanted;
-        state.integral[j] = if held && !blocked[j] { (c - kp * e).clamp(-bound, bound) } else { integral };
+        state.integral[j] = if held && !blocked[j] { (c - kp * e).clamp(a - bound, a + bound) } else { integral };
         state.correction[j] = c;
         state.error[j] = e;
         state.limited[j] = held || blocked[j];
     }
 }
 
-/// The correction sits at its size bound `max_correction` on an axis the law levels (roll,
-/// pitch; yaw with `heading`): reported as `Clamps::LEVELLING`. Only the size bound: the rate
+/// The correction sits at its size bound `max_correction` about the anchor (the contacts'
+/// plane) on an axis the law levels (roll, pitch; yaw with `heading`): reported as
+/// `Clamps::LEVELLING`. Only the size bound: the rate
 /// bound holds the correction for a moment whenever the slope changes, and says nothing about
 /// whether the body can be levelled.
 #[inline]
 pub(crate) fn at_bound(settings: &Levelling, state: &LevellingState) -> bool {
     let axes = if settings.heading { 3 } else { 2 };
-    state.correction[..axes].iter().any(|c| c.abs() >= settings.max_correction)
+    state.relative()[..axes].iter().any(|c| c.abs() >= settings.max_correction)
 }
 
 /// The commanded attitude (roll, pitch; yaw `commanded_yaw` in W) less the measured one
