@@ -219,3 +219,39 @@ pub(crate) fn level_frame(up: &Vec3) -> Mat3 {
     // rows: G's axes in W
     Mat3::new(x.x, x.y, x.z, y.x, y.y, y.z, up.x, up.y, up.z)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Steps the law on a constant error `e` (pitch) with the anchor `anchor` (pitch) until it settles.
+    fn settle(anchor: f64, e: f64) -> LevellingState {
+        let settings = Levelling::on();
+        let mut state = LevellingState { enabled: true, anchor: [0.0, anchor, 0.0], ..LevellingState::START };
+        for _ in 0..2000 {
+            pi_step(&settings, &mut state, [0.0, e, 0.0], [false; 3], 0.005);
+        }
+        state
+    }
+
+    #[test]
+    fn the_correction_is_bounded_about_the_contacts_plane_so_a_drifted_w_is_not_a_slope_beyond_reach() {
+        let max = Levelling::on().max_correction;
+        // no anchor (no contact signal): held at the bound, reported
+        let flat = settle(0.0, 0.1);
+        assert_eq!(flat.correction[1], max);
+        assert!(at_bound(&Levelling::on(), &flat));
+        // the contacts' plane 0.25 rad from H (W has drifted): the same correction is 0.05 from it,
+        // well inside; it goes on to anchor + max and only there is at the bound
+        let state = LevellingState { correction: [0.0, max, 0.0], anchor: [0.0, 0.25, 0.0], ..flat };
+        assert!(!at_bound(&Levelling::on(), &state));
+        let drifted = settle(0.25, 0.1);
+        assert!((drifted.correction[1] - (0.25 + max)).abs() < 1e-12, "{:?}", drifted.correction);
+        assert!((drifted.relative()[1] - max).abs() < 1e-12);
+        assert!(drifted.integral[1] <= 0.25 + Levelling::on().max_integral + 1e-12);
+        assert!(at_bound(&Levelling::on(), &drifted));
+        // and below the anchor the same: the bound is about it, both ways
+        let below = settle(0.25, -0.1);
+        assert!((below.correction[1] - (0.25 - max)).abs() < 1e-12, "{:?}", below.correction);
+    }
+}

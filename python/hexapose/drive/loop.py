@@ -540,6 +540,7 @@ def _write_drive_summary(controller: "Controller", body: "Body", targets: Any, o
         "clamps": {n: c for n, c in targets.clamp_counts.items() if c},
         "supervisor": supervisor_summary(supervisor),
         "final": {"position_m": p.tolist(), "heading_rad": state.heading[2], "margin_m": state.margin},
+        "levelling": _levelling_summary(controller, state),
         "body_summary": end.body_summary,
         "keys": ({"seen": teleop.keys_seen, "unknown": teleop.unknown_keys} if teleop is not None else None),
         "files": [f for f in DRIVE_FILES if (out / f).exists() or f == "run.json"],
@@ -551,6 +552,21 @@ def _write_drive_summary(controller: "Controller", body: "Body", targets: Any, o
     if end.pending is not None:
         raise end.pending
     return result
+
+
+def _levelling_summary(controller: "Controller", state: Any) -> dict[str, Any] | None:
+    """The levelling law's state at the end (None when it is off), degrees: the correction (body
+    relative to H), the anchor (the contacts' plane relative to H) and the relative correction
+    (the body to that ground, held within the bound), the bound itself and whether it is reached."""
+    lv = state.levelling
+    if not lv.enabled:
+        return None
+    deg = lambda v: [math.degrees(x) for x in v]  # noqa: E731
+    bound = controller.levelling["max_correction"]
+    return {"correction_deg": deg(lv.correction), "anchor_deg": deg(lv.anchor),
+            "relative_deg": deg(lv.relative), "integral_deg": deg(lv.integral),
+            "max_correction_deg": math.degrees(bound),
+            "at_bound": any(abs(r) >= bound for r in lv.relative[:2])}
 
 
 def _write_report(out: pathlib.Path, recorder: DriveRecorder, body: "Body", summary: dict[str, Any]) -> None:

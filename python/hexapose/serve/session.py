@@ -248,8 +248,22 @@ class PageSource:
             "attitude_cmd": [cmd_roll, cmd_pitch],
             "attitude_meas": list(meas) if meas is not None else None,
             "loads": loads.tolist() if loads is not None else None,
+            "levelling": _levelling_frame(state.levelling, self.controller),
             "ack": self._applied_seq,
             "ack_received_wall": self._received_wall,
             "ack_applied_wall": self._applied_wall,
             "recording": self.recorder.active,
         }
+
+
+def _levelling_frame(lv: Any, controller: Any) -> dict[str, Any] | None:
+    """The levelling law's state for the page (None when it is off), degrees: the correction
+    (body relative to its footholds' frame H), the anchor (the contacts' plane in H), the
+    relative correction (the body to that ground) and the bound it is held within."""
+    if not lv.enabled:
+        return None
+    return {"correction_deg": [math.degrees(x) for x in lv.correction[:2]],
+            "anchor_deg": [math.degrees(x) for x in lv.anchor[:2]],
+            "relative_deg": [math.degrees(x) for x in lv.relative[:2]],
+            "max_correction_deg": math.degrees(controller.levelling["max_correction"]),
+            "limited": [bool(b) for b in lv.limited[:2]]}

@@ -1,0 +1,55 @@
+"""Every gait on a ramp (issue 17): levelling anchored to the plane of the feet's contacts.
+
+The wave gait walks from flat ground onto a 10 deg ramp in simulated time, levelling and the
+contact signal on. Its W drifts from level by far more than the ramp's slope (the feet's
+recorded heights, docs/controller.md "Levelling"), which the levelling correction follows:
+before the anchor, the correction's bound (17 deg) read that drift as a slope beyond reach, the
+correction sat at the bound for 16 s and the body was left 15 deg nose up. Held here: the bound
+is about the contacts' plane, never reached, and the body stays within 2.5 deg of level.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from hexapose.controller import Controller
+from hexapose.drive.bodies import SimBody
+from hexapose.drive.loop import DriveSettings, drive
+from hexapose.drive.ramp import _columns
+from hexapose.drive.script import CommandScript, ScriptEntry
+from hexapose.robot import Robot
+from hexapose.sim.ground import GroundSettings
+
+
+
+def _entry(t: float, v: tuple[float, float, float]) -> ScriptEntry:
+    return ScriptEntry(t, v, None, None, None, None, None, None)
+
+
+def test_the_wave_onto_a_10_deg_ramp_never_sits_at_the_levelling_bound_and_stays_level(tmp_path):
+    robot = Robot.default()
+    controller = Controller(robot, correction="rolling", gait="wave", rate=200.0, level=True)
+    body = SimBody(robot, ground=GroundSettings(slope=math.radians(10.0), ramp_start=0.35))
+    script = CommandScript([_entry(0.0, (0.0, 0.0, 0.0)), _entry(0.5, (0.035, 0.0, 0.0)),
+                            _entry(28.5, (0.0, 0.0, 0.0))], source="wave onto a ramp")
+    # the supervisor off: the feet's load (issue 17 item 2) would stop the run; the levelling is measured
+    drive(controller, body, script, DriveSettings(duration=29.0, sim_time=True, contacts=True, supervise=False),
+          tmp_path)
+    run = json.loads((tmp_path / "run.json").read_text())
+    assert "levelling" not in run["clamps"]  # before the anchor: 3257 ticks at the bound
+    att = _columns(tmp_path / "attitude.csv")
+    late = att["t_s"] >= 4.5
+    tilt = max(np.abs(att["roll_deg"][late]).max(), np.abs(att["pitch_deg"][late]).max())
+    assert tilt < 2.5  # 1.9 deg measured; 15.4 deg before the anchor
+    lv = run["levelling"]
+    assert not lv["at_bound"]
+    # the correction is the anchor (W's drift, the contacts' plane) plus the body's tilt to that
+    # ground, which alone is bounded; W has drifted beyond the bound here (34 deg measured)
+    for c, a, r in zip(lv["correction_deg"], lv["anchor_deg"], lv["relative_deg"]):
+        assert c == pytest.approx(a + r, abs=1e-9)
+    assert max(abs(r) for r in lv["relative_deg"][:2]) < lv["max_correction_deg"]
+    assert max(abs(c) for c in lv["correction_deg"][:2]) > lv["max_correction_deg"]
