@@ -53,3 +53,36 @@ def test_the_wave_onto_a_10_deg_ramp_never_sits_at_the_levelling_bound_and_stays
         assert c == pytest.approx(a + r, abs=1e-9)
     assert max(abs(r) for r in lv["relative_deg"][:2]) < lv["max_correction_deg"]
     assert max(abs(c) for c in lv["correction_deg"][:2]) > lv["max_correction_deg"]
+
+
+def test_on_flat_ground_the_ripples_drifted_w_is_the_anchor_and_the_relative_correction_is_level(tmp_path):
+    # the ripple with the contact signal tilts its W by 5.5 deg of roll in 20 s on flat ground
+    # (the feet's recorded heights); the correction follows, the anchor reads it from the
+    # contacts, and the body's tilt to the ground (relative) is the true slope: zero
+    robot = Robot.default()
+    controller = Controller(robot, correction="rolling", gait="ripple", rate=200.0, level=True)
+    script = CommandScript([_entry(0.0, (0.0, 0.0, 0.0)), _entry(0.5, (0.05, 0.0, 0.0)),
+                            _entry(20.5, (0.0, 0.0, 0.0))], source="ripple on flat ground")
+    drive(controller, SimBody(robot), script, DriveSettings(duration=21.0, sim_time=True, contacts=True), tmp_path)
+    lv = json.loads((tmp_path / "run.json").read_text())["levelling"]
+    assert abs(lv["correction_deg"][0]) > 2.0  # W has drifted (5.5 deg measured)
+    assert max(abs(r) for r in lv["relative_deg"][:2]) < 0.5  # 0.00 deg measured
+    assert not lv["at_bound"]
+
+
+def test_the_pages_levelling_is_the_correction_less_the_anchor_and_none_when_off():
+    from hexapose.serve.session import _levelling_frame
+
+    robot = Robot.default()
+    off = Controller(robot, rate=200.0)
+    assert _levelling_frame(off.state.levelling, off) is None
+    on = Controller(robot, rate=200.0, level=True)
+    tilt = np.array([[1.0, 0.0, 0.0], [0.0, math.cos(0.1), -math.sin(0.1)], [0.0, math.sin(0.1), math.cos(0.1)]])
+    from hexapose.controller import Command
+    for _ in range(50):
+        on.step(Command(velocity=(0.0, 0.0, 0.0)), tilt, [True] * robot.n_legs)
+    f = _levelling_frame(on.state.levelling, on)
+    assert f["correction_deg"][0] != 0.0
+    for c, a, r in zip(f["correction_deg"], f["anchor_deg"], f["relative_deg"]):
+        assert c == pytest.approx(a + r, abs=1e-9)
+    assert f["max_correction_deg"] == pytest.approx(math.degrees(on.levelling["max_correction"]))
