@@ -51,7 +51,10 @@ LevellingState = _core.LevellingState
 """What the levelling law did at a step (`ControllerState.levelling`; the core's
 `LevellingState`, docs/controller.md): `enabled`, `measured` bools; `error`, `integral`,
 `correction` (roll, pitch, yaw) rad; `limited` (roll, pitch, yaw) bools; `up` (x, y, z) the
-estimated up against gravity in W."""
+estimated up against gravity in W; `anchor` (roll, pitch, yaw) rad, the plane of the feet's
+last contacts relative to H (zeros without the contact signal), and `relative`, the correction
+less it: the body's tilt to the ground its feet stand on, which the bound `max_correction`
+holds (the correction itself also follows W's drift from level)."""
 
 CLAMP_NAMES: tuple[str, ...] = tuple(_core.CLAMP_NAMES)
 """Every name `ControllerState.clamped` can hold (docs/controller.md, step 1 and 6)."""
