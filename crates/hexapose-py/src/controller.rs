@@ -751,6 +751,22 @@ impl PyLevellingState {
         (u.x, u.y, u.z)
     }
 
+    /// rad (roll, pitch, yaw 0): the plane fitted to the feet's last contacts relative to the
+    /// heading frame (with the contact signal; else zeros): the correction's bounds hold about it
+    #[getter]
+    fn anchor(&self) -> (f64, f64, f64) {
+        let a = self.state.anchor;
+        (a[0], a[1], a[2])
+    }
+
+    /// rad (roll, pitch, yaw): the correction less the anchor, the body's tilt relative to the
+    /// ground its feet stand on (on a ramp about its slope); its size bound is max_correction
+    #[getter]
+    fn relative(&self) -> (f64, f64, f64) {
+        let r = self.state.relative();
+        (r[0], r[1], r[2])
+    }
+
     fn __repr__(&self) -> String {
         let s = &self.state;
         let py = |b: bool| if b { "True" } else { "False" };
