@@ -48,11 +48,11 @@ def test_the_wave_onto_a_10_deg_ramp_never_sits_at_the_levelling_bound_and_stays
     lv = run["levelling"]
     assert not lv["at_bound"]
     # the correction is the anchor (W's drift, the contacts' plane) plus the body's tilt to that
-    # ground, which alone is bounded; W has drifted beyond the bound here (34 deg measured)
+    # ground, which alone is bounded (W drifted 34 deg here before the slow landing, beyond the
+    # bound; 5.5 deg with it)
     for c, a, r in zip(lv["correction_deg"], lv["anchor_deg"], lv["relative_deg"]):
         assert c == pytest.approx(a + r, abs=1e-9)
     assert max(abs(r) for r in lv["relative_deg"][:2]) < lv["max_correction_deg"]
-    assert max(abs(c) for c in lv["correction_deg"][:2]) > lv["max_correction_deg"]
 
 
 def test_on_flat_ground_the_ripples_drifted_w_is_the_anchor_and_the_relative_correction_is_level(tmp_path):
