@@ -392,6 +392,7 @@ def build_parser() -> argparse.ArgumentParser:
                            help="simulated ground: a step up of this height (default none)")
     drive_cmd.add_argument("--ledge-start", type=_finite_float, metavar="M", default=0.0,
                            help="x of the step's edge, m (default %(default)g)")
+    add_sim_body_options(drive_cmd)
     drive_cmd.add_argument("--out", metavar="DIR", type=pathlib.Path, help="run folder")
     drive_cmd.add_argument("--no-status", dest="status", action="store_false",
                            help="no live status line")
@@ -723,6 +724,30 @@ def _stop_exit(code: str) -> int:
     return 130 if code == "interrupted" else EXIT_SUPERVISOR if code in SUPERVISOR_STOPS else EXIT_FAILURE
 
 
+FRICTION_RANGE = (0.05, 10.0)
+"""The simulated ground's friction coefficient: from wet ice (0.05) to `SimSettings`' most (10;
+rubber on concrete is about 1)."""
+
+
+def add_sim_body_options(p: argparse.ArgumentParser) -> None:
+    """The simulated robot's sensor and friction options (`drive` and `serve`)."""
+    p.add_argument("--sensor", "--sensor-preset", dest="sensor", metavar="NAME", default="perfect",
+                   choices=("perfect", "hardware-like", "paper-hardware"),
+                   help="simulated attitude sensor: perfect (the truth, default) or hardware-like "
+                        "(= paper-hardware: the paper-hardware scenario's WT901-like sensor, its bias, "
+                        "noise, 200 Hz output, 5 ms latency and resolution)")
+    p.add_argument("--sensor-seed", type=_non_negative_int, metavar="N", default=0,
+                   help="seed of the hardware-like sensor's bias and noise (default %(default)s)")
+    p.add_argument("--friction", metavar="MU",
+                   type=_in_range(*FRICTION_RANGE, "", "FRICTION_RANGE in hexapose.cli"),
+                   help="simulated ground: the feet's friction coefficient (default 1; "
+                        f"{FRICTION_RANGE[0]:g} .. {FRICTION_RANGE[1]:g})")
+
+
+def sim_body_options_used(args: argparse.Namespace) -> bool:
+    return args.sensor != "perfect" or args.sensor_seed != 0 or args.friction is not None
+
+
 def _cmd_drive(args: argparse.Namespace) -> int:
     import datetime
     import math
@@ -765,9 +790,9 @@ def _cmd_drive(args: argparse.Namespace) -> int:
                                    watchdog_s=args.watchdog_ms / 1e3, on_stop=args.on_stop,
                                    start_tolerance_deg=args.start_tolerance_deg,
                                    default_calibration=args.default_calibration)
-        if args.sim_time or args.slope_deg or args.ledge_height:
-            raise CliError("--sim-time, --slope-deg and --ledge-height are for the simulated robot, "
-                           "not with --servo-port")
+        if args.sim_time or args.slope_deg or args.ledge_height or sim_body_options_used(args):
+            raise CliError("--sim-time, --slope-deg, --ledge-height, --sensor, --sensor-seed and "
+                           "--friction are for the simulated robot, not with --servo-port")
         body = HardwareBody(robot, run_settings, args.rate, out)
     else:
         if args.imu_port is not None or args.servo is not None:
@@ -780,7 +805,10 @@ def _cmd_drive(args: argparse.Namespace) -> int:
                                     step_height=args.ledge_height, step_start=args.ledge_start)
         except ValueError as exc:
             raise CliError(f"--slope-deg/--ledge-height: {exc}") from None
-        body = SimBody(robot, ground=ground)
+        from .drive.bodies import sensor_settings
+
+        body = SimBody(robot, ground=ground, sensor=sensor_settings(args.sensor, args.sensor_seed),
+                       friction=args.friction)
         if args.sim_time:
             # simulated time runs as fast as the machine goes: bounded before the first tick by
             # its physics steps and its recording's samples (hexapose.limits)

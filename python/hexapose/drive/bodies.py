@@ -15,7 +15,13 @@ off when asked to. The same bodies serve `hexapose drive` and `hexapose run` (`l
   (the wall clock, or with `DriveSettings.sim_time` the controller's own: one control period a
   tick); the attitude is the simulated body's own, and `feet()` reads each foot's load; it
   measures everything the supervisor reads (attitude, height above the ground under its feet,
-  position, the feet's loads), from the simulation's truth.
+  position, the feet's loads), from the simulation's truth. With `sensor` (an `ImuSettings`, e.g.
+  `sensor_settings("hardware-like", seed)`, the `paper-hardware` scenario's WT901-like sensor)
+  the attitude the controller levels on is that sensor's reading (`sim.imu.ImuStream`: random
+  bias of the seed, noise, 200 Hz sample and hold, 5 ms latency, 16-bit resolution), the truth
+  stays what the supervisor measures and `true_attitude` gives; without it (the default) the
+  attitude is the truth itself, bit for bit. `friction` sets the feet's and the ground's
+  tangential friction coefficient (default the simulation's, 1).
 - `HardwareBody`: the servo bus and the attitude sensor over the serial links, with
   `hardware.run`'s pieces: the calibration and its per-command checks (device limits, joint
   speed), the link budget, the startup (ping, present position against the first targets,
@@ -47,8 +53,30 @@ from .supervisor import Measurement
 if TYPE_CHECKING:  # the simulation (mujoco) is imported only when a SimBody is made
     from ..hardware.calibration import CheckedCommands
     from ..sim.ground import GroundSettings
+    from ..sim.imu import ImuSettings
 
-__all__ = ["Body", "SimBody", "HardwareBody"]
+__all__ = ["Body", "SimBody", "HardwareBody", "SENSORS", "sensor_settings"]
+
+SENSORS = ("perfect", "hardware-like")
+"""The simulated body's attitude sensors: the truth, or the `paper-hardware` scenario's."""
+
+
+def sensor_settings(name: str, seed: int = 0) -> "ImuSettings | None":
+    """The `ImuSettings` of sensor `name` (one of `SENSORS`; "paper-hardware" is the same as
+    "hardware-like") with noise seed `seed` (>= 0), or None for the perfect one."""
+    import dataclasses
+
+    if name == "perfect":
+        return None
+    if name not in ("hardware-like", "paper-hardware"):
+        raise HexaposeError(f"sensor {name!r} is not one of {', '.join(SENSORS)} (or paper-hardware)")
+    if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+        raise HexaposeError(f"sensor seed must be an integer >= 0, got {seed!r}")
+    from ..scenario import load_scenario_file
+    from ..scenarios import packaged_scenario_path
+
+    preset = load_scenario_file(packaged_scenario_path("paper-hardware")).sensor
+    return dataclasses.replace(preset, seed=seed)
 
 
 class Body(Protocol):
@@ -74,7 +102,9 @@ class SimBody:
     unmeasured: dict[str, str] = {}
     """the simulation measures all the supervisor reads"""
 
-    def __init__(self, robot: Robot, settle_s: float = 0.3, ground: "GroundSettings | None" = None) -> None:
+    def __init__(self, robot: Robot, settle_s: float = 0.3, ground: "GroundSettings | None" = None,
+                 sensor: "ImuSettings | None" = None, friction: float | None = None,
+                 limb_collision: str = "terrain") -> None:
         import dataclasses
 
         from ..hardware.virtual import REALTIME_SIM
@@ -84,7 +114,20 @@ class SimBody:
         # flat unless a ramp or a step rises (the drive's contact signal is on by default then)
         self.flat_ground = ground is None or (ground.slope == 0.0 and ground.step_height == 0.0)
         sim = REALTIME_SIM if ground is None else dataclasses.replace(REALTIME_SIM, ground=ground)
+        if limb_collision != sim.limb_collision:
+            sim = dataclasses.replace(sim, limb_collision=limb_collision)
+        if friction is not None:
+            try:
+                sim = dataclasses.replace(sim, friction=(float(friction), *sim.friction[1:]))
+            except (ValueError, TypeError) as exc:
+                raise HexaposeError(f"friction: {exc}") from None
         self.sim = SimRobot(robot.spec, sim)
+        self.friction = float(sim.friction[0])
+        self.sensor = sensor
+        self._stream: Any = None  # the sensor's live state (sim.imu.ImuStream), made at start
+        self._friction_ticks = self._friction_at_cone = 0
+        self._friction_peak = 0.0
+        self._penetration: tuple[float, str, float] = (0.0, "", 0.0)  # depth m, geom, drive time s
         self.settle_s = settle_s
         self._wall0 = 0.0
         self._sim0 = 0.0
@@ -127,8 +170,16 @@ class SimBody:
     def start(self, q0: np.ndarray, events: EventLog, t0: float) -> None:
         p_WB, R_WB = self.start_pose()
         self._feet = None  # a body started again (serve's restarts) reads its feet afresh
+        self._friction_ticks = self._friction_at_cone = 0
+        self._friction_peak = 0.0
+        self._penetration = (0.0, "", 0.0)
         self.sim.reset(q0, p_WB, R_WB)
         self.sim.settle(self.settle_s)  # the feet take the weight before the clock starts
+        if self.sensor is not None:
+            from ..sim.imu import ImuStream
+
+            self._stream = ImuStream(self.sensor)
+            self._stream.observe(self.sim.time, self.sim.body_rotation())
         self.start_position = self.sim.body_position().copy()
         self._wall0 = t0
         self._sim0 = self.sim.time
@@ -144,12 +195,48 @@ class SimBody:
         # floored one step short by round-off)
         due = int((now - self._wall0) / dt + 1e-9) - int(round((self.sim.time - self._sim0) / dt))
         if due > 0:
-            self.sim.step(due)
+            if self._stream is None:
+                self.sim.step(due)
+            else:
+                # the sensor sees every physics step (its latency and output instants are
+                # finer than a control tick)
+                for _ in range(due):
+                    self.sim.step(1)
+                    self._stream.observe(self.sim.time, self.sim.body_rotation())
             self.steps += due
             self.max_catchup = max(self.max_catchup, due)
             self.sim.check_stable("while driving")
+            self._hard_ground_stats()
+
+    FRICTION_AT_CONE = 0.95
+    """A loaded foot using at least this share of its friction cone is at the cone (sliding or
+    about to)."""
+
+    def _hard_ground_stats(self) -> None:
+        """Once a tick: the feet at the friction cone (the share of loaded-foot ticks, a foot
+        loaded above 1 N, at `FRICTION_AT_CONE`), and on a ramp or step the deepest a leg or the
+        body went into it."""
+        sim = self.sim
+        loads = self.feet()[0]
+        loaded = loads > 1.0
+        if loaded.any():
+            use = sim.foot_friction_use()
+            self._friction_ticks += int(loaded.sum())
+            self._friction_at_cone += int(np.sum(loaded & (use >= self.FRICTION_AT_CONE)))
+            self._friction_peak = max(self._friction_peak, float(use[loaded].max()))
+        if sim.limb_geom_ids.size:
+            depth, geom = sim.limb_terrain_penetration()
+            if depth > self._penetration[0]:
+                self._penetration = (depth, geom, sim.time - self._sim0)
 
     def attitude(self) -> np.ndarray | None:
+        """R_WB as the body's sensor reads it: the truth (perfect sensor) or `sensor`'s reading."""
+        if self._stream is None:
+            return self.sim.body_rotation()
+        return self._stream.reading(self.sim.time)
+
+    def true_attitude(self) -> np.ndarray:
+        """R_WB, the simulation's truth (what a perfect sensor reads)."""
         return self.sim.body_rotation()
 
     def position(self) -> np.ndarray:
@@ -194,7 +281,22 @@ class SimBody:
         return {"body": "sim", "sim_time_s": self.sim.time - self._sim0, "physics_steps": self.steps,
                 "max_catchup_steps": self.max_catchup, "start_position_m": self.start_position.tolist(),
                 "final_position_m": p.tolist(),
-                "moved_m": (p - self.start_position).tolist()}
+                "moved_m": (p - self.start_position).tolist(),
+                "friction": self.friction,
+                "friction_at_cone_share": (self._friction_at_cone / self._friction_ticks
+                                           if self._friction_ticks else 0.0),
+                "friction_use_peak": self._friction_peak,
+                "limb_collision": self.sim.settings.limb_collision,
+                "limb_terrain_penetration_m": self._penetration[0],
+                "limb_terrain_penetration_geom": self._penetration[1],
+                "limb_terrain_penetration_t_s": self._penetration[2],
+                "sensor": "perfect" if self.sensor is None else dataclasses_asdict(self.sensor)}
+
+
+def dataclasses_asdict(x: Any) -> dict[str, Any]:
+    import dataclasses
+
+    return {k: (list(v) if isinstance(v, tuple) else v) for k, v in dataclasses.asdict(x).items()}
 
 
 class _Logs:

@@ -77,6 +77,16 @@ class RampWalk:
     """m: a step up instead of (or beside) the ramp (0: none)"""
     ledge_start: float = 0.35
     """m: x of the step's edge"""
+    gait: str = "tripod"
+    step_height: float = 0.03
+    """m: the swing's height"""
+    sensor: str = "perfect"
+    """the simulated attitude sensor (`drive.bodies.SENSORS`): the truth or hardware-like"""
+    sensor_seed: int = 0
+    friction: float = 1.0
+    """the feet's friction coefficient"""
+    limb_collision: str = "terrain"
+    """the legs and the body collide with the ramp or step ("terrain") or pass through ("off")"""
 
     @property
     def rise_x(self) -> float:
@@ -126,6 +136,15 @@ class RampMetrics:
     sideways_drift_mm_per_m: float
     climbed_m: float
     clamps: dict[str, int]
+    fewest_loaded_feet: int = -1
+    """the fewest feet above UNLOADED_N at any tick from the walk's start to its end"""
+    stop_code: str = ""
+    """the run's stop code (run.json: completed, or the supervisor's)"""
+    friction: float = 1.0
+    friction_at_cone_share: float = 0.0
+    """the share of loaded-foot ticks at the friction cone (run.json's body summary)"""
+    limb_terrain_penetration_m: float = 0.0
+    """the deepest a leg link or the body went into the ramp or step"""
 
 
 def ramp_script(walk: RampWalk) -> CommandScript:
@@ -142,8 +161,12 @@ def run_ramp(robot: Robot, walk: RampWalk, out: pathlib.Path) -> RampMetrics:
 
     ground = GroundSettings(slope=math.radians(walk.slope_deg), ramp_start=walk.ramp_start,
                             step_height=walk.ledge_height, step_start=walk.ledge_start)
-    controller = Controller(robot, correction=walk.correction, rate=walk.rate, level=walk.level)
-    body = SimBody(robot, ground=ground)
+    from .bodies import sensor_settings
+
+    controller = Controller(robot, correction=walk.correction, rate=walk.rate, level=walk.level,
+                            gait=walk.gait, step_height=walk.step_height)
+    body = SimBody(robot, ground=ground, sensor=sensor_settings(walk.sensor, walk.sensor_seed),
+                   friction=walk.friction, limb_collision=walk.limb_collision)
     result = drive(controller, body, ramp_script(walk),
                    DriveSettings(duration=walk.duration, sim_time=True, contacts=walk.contacts), out)
     metrics = analyse(out, walk, completed=result.code == "completed")
@@ -172,6 +195,7 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True) -> RampMe
     att = _columns(out / "attitude.csv")
     feet = _columns(out / "feet.csv")
     run = json.loads((out / "run.json").read_text())
+    body_sum = run.get("body_summary") or {}
     legs = [n[:-len(".load_N")] for n in feet if n.endswith(".load_N")]
     t = feet["t_s"]
     dt = 1.0 / walk.rate
@@ -179,7 +203,9 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True) -> RampMe
     x = np.stack([feet[f"{n}.contact_x_m"] for n in legs], axis=1)
     stance = np.stack([feet[f"{n}.stance"] for n in legs], axis=1) > 0.5
     # attitude.csv is the attitude measured before each tick's step: the same ticks
-    roll, pitch = att["roll_deg"], att["pitch_deg"]
+    # the truth: with a sensor that is not perfect attitude.csv has it beside the reading
+    roll = att.get("true_roll_deg", att["roll_deg"])
+    pitch = att.get("true_pitch_deg", att["pitch_deg"])
     walk_end = walk.start_s + walk.walk_s
     on_ramp = stance & (load > UNLOADED_N) & (x > walk.rise_x + 1e-3)
     hits = np.flatnonzero(on_ramp.any(axis=1))
@@ -240,7 +266,7 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True) -> RampMe
     p = np.stack([att["x_m"], att["y_m"], att["z_m"]], axis=1)
     # the distance made good (start to end, horizontal): a path length would count the rocking
     walked = float(np.linalg.norm(p[k_end, :2] - p[k_go, :2]))
-    heading = np.unwrap(np.radians(att["heading_deg"]))
+    heading = np.unwrap(np.radians(att.get("true_heading_deg", att["heading_deg"])))
     drift = math.degrees(heading[k_end] - heading[k_go]) / walked if walked > 0 else math.nan
     sideways = 1e3 * (p[k_end, 1] - p[k_go, 1]) / walked if walked > 0 else math.nan
     return RampMetrics(
@@ -251,7 +277,11 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True) -> RampMe
         longest_unloaded_s=longest[0], longest_unloaded_leg=longest[1], longest_unloaded_t_s=longest[2],
         swing_loaded_s=swing_loaded, early_touchdowns=early, walked_m=walked, heading_drift_deg_per_m=drift,
         sideways_drift_mm_per_m=sideways, climbed_m=float(p[k_end, 2] - p[k_go, 2]),
-        clamps=dict(run.get("clamps", {})))
+        clamps=dict(run.get("clamps", {})),
+        fewest_loaded_feet=int((load[k_go:k_end + 1] > UNLOADED_N).sum(axis=1).min()) if k_end >= k_go else -1,
+        stop_code=str(run.get("code", "")), friction=float(body_sum.get("friction", 1.0)),
+        friction_at_cone_share=float(body_sum.get("friction_at_cone_share", 0.0)),
+        limb_terrain_penetration_m=float(body_sum.get("limb_terrain_penetration_m", 0.0)))
 
 
 def _fmt(x: float | None, spec: str) -> str:

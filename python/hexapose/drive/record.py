@@ -269,7 +269,8 @@ class DriveRecorder:
                                                           f"{fmt(j.get('p99_ms'), 3)}, max {fmt(j.get('max_ms'), 3)}"]]
                                 if "jitter" in s else []),
                               ["clamps", ", ".join(f"{n} {c}" for n, c in s.get("clamps", {}).items()) or "none"],
-                              ["supervisor", report_words(s.get("supervisor"))]]),
+                              ["supervisor", report_words(s.get("supervisor"))],
+                              *_sim_rows(s.get("body_summary") or {})]),
             ""]]
         corr = metrics["corrections"]
         b = corr.get(self.correction, {})
@@ -313,3 +314,20 @@ class DriveRecorder:
                          "its commands and the body's measurements recorded at every tick.",
                          None, sections, warnings=metrics.get("warnings", ()), figures=figures, notes=notes)
 
+
+
+def _sim_rows(b: dict[str, Any]) -> list[list[str]]:
+    """The simulated body's ground and sensor (`drive.bodies.SimBody.summary`), for the report."""
+    if b.get("body") != "sim" or "friction" not in b:
+        return []
+    sensor = b.get("sensor")
+    rows = [["simulated ground", f"friction {b['friction']:g}; loaded feet at the friction cone "
+                                 f"{100 * b['friction_at_cone_share']:.1f} % of the time (peak use "
+                                 f"{b['friction_use_peak']:.2f} of the cone); legs and body against the "
+                                 f"terrain: {b['limb_collision']}, deepest {1e3 * b['limb_terrain_penetration_m']:.1f} mm"
+                                 + (f" ({b['limb_terrain_penetration_geom']})" if b['limb_terrain_penetration_geom'] else "")],
+            ["simulated sensor", "perfect (the truth)" if sensor == "perfect" else
+             f"hardware-like: seed {sensor['seed']}, noise {sensor['noise_deg']} deg, bias sigma "
+             f"{sensor['bias_sigma_deg']} deg, {sensor['rate']:g} Hz, latency {1e3 * sensor['latency']:g} ms, "
+             f"resolution {sensor['resolution_deg']:g} deg"]]
+    return rows

@@ -106,8 +106,12 @@ class ControllerSource:
         self.feet_log = csv_log(out / "feet.csv", ["k", "t_s", *(f"{n}.load_N" for n in legs),
                                                   *(f"{n}.contact_x_m" for n in legs),
                                                   *(f"{n}.stance" for n in legs)]) if hasattr(body, "feet") and log_ticks else None
+        # a simulated body with a sensor that is not the truth: the truth beside the reading
+        self.has_truth = getattr(body, "sensor", None) is not None and hasattr(body, "true_attitude")
         self.attitude_log = csv_log(out / "attitude.csv", ["k", "t_s", "heading_deg", "roll_deg", "pitch_deg",
-                                                          *(("x_m", "y_m", "z_m") if self.has_position else ())])
+                                                          *(("x_m", "y_m", "z_m") if self.has_position else ()),
+                                                          *(("true_heading_deg", "true_roll_deg", "true_pitch_deg")
+                                                            if self.has_truth else ())])
 
     def time_of(self, k: int) -> float:
         return k * self.period
@@ -161,6 +165,8 @@ class ControllerSource:
         if attitude is not None:
             e = np.degrees(Pose(np.zeros(3), attitude).euler("paper"))
             extra = self.body.position().tolist() if self.has_position else []  # type: ignore[attr-defined]
+            if self.has_truth:
+                extra += np.degrees(Pose(np.zeros(3), self.body.true_attitude()).euler("paper")).tolist()  # type: ignore[attr-defined]
             self.attitude_log.row([k, t, float(e[0]), float(e[1]), float(e[2]), *extra])
         self._attitude = attitude
         if self.recorder is not None:

@@ -62,6 +62,7 @@ def add_serve_command(commands: Any, robot_help: str) -> None:
                    help="simulated ground: a step up of this height (default none)")
     p.add_argument("--ledge-start", type=cli._finite_float, metavar="M", default=0.0,
                    help="x of the step's edge, m (default %(default)g)")
+    cli.add_sim_body_options(p)
     p.add_argument("--out", metavar="DIR", type=pathlib.Path,
                    help="folder of the session's loop logs and recordings (default runs/serve-ROBOT-TIME)")
     hw = p.add_argument_group("real robot", "serve a real robot instead of the simulation")
@@ -115,6 +116,8 @@ def _cmd_serve(args: argparse.Namespace) -> int:
                                     step_height=args.ledge_height, step_start=args.ledge_start)
         except ValueError as exc:
             raise cli.CliError(f"--slope-deg/--ledge-height: {exc}") from None
+    if cli.sim_body_options_used(args) and (args.servo_port is not None or args.kinematics):
+        raise cli.CliError("--sensor, --sensor-seed and --friction are for the simulated robot")
     if args.servo_port is not None:
         if args.kinematics:
             raise cli.CliError("--kinematics runs no robot: not with --servo-port")
@@ -138,7 +141,11 @@ def _cmd_serve(args: argparse.Namespace) -> int:
     elif not args.kinematics:
         from ..drive import SimBody
 
-        body = SimBody(robot, ground=ground)  # a start the ground cannot hold is refused here
+        from ..drive.bodies import sensor_settings
+
+        # a start the ground cannot hold is refused here
+        body = SimBody(robot, ground=ground, sensor=sensor_settings(args.sensor, args.sensor_seed),
+                       friction=args.friction)
 
         def make_body() -> Any:
             return body

@@ -39,7 +39,7 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
-__all__ = ["ImuSettings", "ImuReading", "Imu"]
+__all__ = ["ImuSettings", "ImuReading", "Imu", "ImuStream"]
 
 # columns: body-frame axes of the (heading, roll, pitch) errors
 _PAPER_AXES_IN_B = np.array([
@@ -209,3 +209,72 @@ def _rounded(R: np.ndarray, step: float) -> np.ndarray:
 
     angles = np.round(_core.matrices_to_euler(R, "paper") / step) * step
     return np.stack([_core.euler_to_matrix(a, "paper") for a in angles])
+
+
+class ImuStream:
+    """The sensor of `Imu.measure_series` read live: the body's true attitude is `observe`d as
+    the simulation runs (at every physics step, or every control tick), and `reading(t)` gives
+    the sensor's output at time t with the whole error model (random bias of the seed, noise
+    per output, output rate with sample and hold, latency, resolution). Fed the samples of a
+    series and read at its times it gives `measure_series`'s readings to the bit (tested), so a
+    drive with the hardware-like sensor sees what the experiment's sensor sees.
+
+    Each sensor output j (made at t_j = j / rate, or at every reading with rate 0) draws its
+    noise once, in the order the outputs are first read, from the stream `measure_series` uses
+    for `run`; readings within one output period return the same held reading."""
+
+    def __init__(self, settings: ImuSettings, run: int = 0) -> None:
+        s = settings
+        self.settings = s
+        imu = Imu(s)
+        self._bias = imu.bias(run)
+        self._sigma = imu._sigma
+        self._noise = np.random.default_rng(s.seed if run == 0 else [s.seed, _NOISE_STREAM, run])
+        self._times: list[float] = []
+        self._R: list[np.ndarray] = []
+        self._output: int | None = None
+        self._held: np.ndarray | None = None
+
+    def observe(self, t: float, R_WB: np.ndarray) -> None:
+        """The body's true rotation at simulated time t (s, increasing)."""
+        if self._times and t < self._times[-1]:
+            raise ValueError(f"ImuStream.observe: time {t!r} s is before the last one {self._times[-1]!r} s")
+        self._times.append(float(t))
+        self._R.append(np.array(R_WB, dtype=np.float64))
+        # keep what a latency can still reach (two output periods of margin)
+        horizon = self.settings.latency + 2.0 / self.settings.rate if self.settings.rate > 0 else self.settings.latency
+        cut = 0
+        while cut + 1 < len(self._times) and self._times[cut + 1] <= t - horizon - 1e-9:
+            cut += 1
+        if cut > 64:
+            del self._times[:cut]
+            del self._R[:cut]
+
+    def reading(self, t: float) -> np.ndarray:
+        """(3, 3) the sensor's reading of R_WB at time t (s), from what was observed up to t."""
+        if not self._times:
+            raise ValueError("ImuStream.reading before any observe")
+        s = self.settings
+        if s.rate > 0.0:
+            j = int(math.floor(t * s.rate + 1e-9))
+            if j == self._output and self._held is not None:
+                return self._held.copy()
+            made_at = j / s.rate
+        else:
+            j, made_at = None, t
+        times = self._times
+        k = int(np.searchsorted(times, made_at - s.latency + 1e-9, side="right")) - 1
+        R_true = self._R[max(k, 0)]
+        error = self._bias + self._sigma * self._noise.standard_normal(3)
+        if not np.any(error):
+            R = R_true.copy()
+        else:
+            quat_true = np.empty(4)
+            mujoco.mju_mat2Quat(quat_true, R_true.reshape(9))
+            flat = np.empty(9)
+            mujoco.mju_quat2Mat(flat, _with_error(quat_true, error))
+            R = flat.reshape(3, 3)
+        if s.resolution_deg > 0.0:
+            R = _rounded(R[None], math.radians(s.resolution_deg))[0]
+        self._output, self._held = j, R
+        return R.copy()

@@ -31,7 +31,16 @@ Foot geoms (the only geoms that collide, and only with the ground):
 Collision filter: feet have contype 1 / conaffinity 2, the ground contype 2 /
 conaffinity 1, every other geom 0 / 0. MuJoCo makes a contact when
 (contype_a & conaffinity_b) or (contype_b & conaffinity_a) is non-zero, so a foot
-touches the ground and nothing else; links and the body touch nothing.
+touches the ground and nothing else. On a ramp or a step (`SimSettings.limb_collision`
+"terrain", the default) the legs and the body touch the terrain too: the ramp's and the
+step's geoms have contype 2 | 4, and each leg link and the body get a collision geom
+"<link>_hit" (contype 0 / conaffinity 4, invisible: the visual capsules stay as they were),
+so a shin cannot pass through a step's edge; they touch neither each other nor the feet nor
+the flat plane z = 0 (the flat walks and the paper's experiment are the model they were, bit
+for bit). The tibia's collision capsule stops two link radii short of the foot's centre, so
+in stance the foot, not the shin, takes the ground. "off": the same geoms, colliding with
+nothing (the model before, for measuring how deep a leg goes into the terrain:
+`SimRobot.limb_terrain_penetration`).
 
 Mass model: explicit `<inertial>` elements equal to the URDF's (solid box body,
 solid rods for coxa and femur, a rod to the foot centre for the tibia, a solid
@@ -84,6 +93,8 @@ __all__ = [
     "SERVO_SETPOINTS",
     "CONTACT_MODELS",
     "POINT_FOOT_RADIUS",
+    "LIMB_COLLISIONS",
+    "LIMB_HIT_SUFFIX",
     "GROUND_GEOM",
     "BASE_BODY",
     "IMU_SITE",
@@ -114,6 +125,11 @@ _POINT_FOOT_INERTIA_RADIUS = 0.005  # m, inertia of a point foot's mass only
 # contact filter bits, see the module doc
 _FOOT_CONTYPE, _FOOT_CONAFFINITY = 1, 2
 _GROUND_CONTYPE, _GROUND_CONAFFINITY = 2, 1
+_TERRAIN_CONTYPE = _GROUND_CONTYPE | 4  # the ramp and the step: the feet's ground, and the limbs'
+_LIMB_CONTYPE, _LIMB_CONAFFINITY = 0, 4
+LIMB_COLLISIONS = ("terrain", "off")
+"""Whether the legs' links and the body collide with the ramp and the step (module doc)."""
+LIMB_HIT_SUFFIX = "_hit"
 
 _JOINTS = ("coxa", "femur", "tibia")
 _GRAVITY = -9.81  # m/s^2 along world z
@@ -177,6 +193,9 @@ class SimSettings:
     moving falls linearly to 0 at it (0: no speed limit on the torque)."""
     ground: GroundSettings = GroundSettings()
     """The ground (`sim/ground.py`): flat z = 0 by default; a scenario's [ground] sets it."""
+    limb_collision: str = "terrain"
+    """One of `LIMB_COLLISIONS`: on a ramp or a step the legs and the body collide with it
+    ("terrain") or pass through it ("off", as before issue 17); no effect on flat ground."""
 
     @property
     def hardware_servo(self) -> bool:
@@ -210,6 +229,9 @@ class SimSettings:
             if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x) \
                     or x < 0.0:
                 raise ValueError(f"SimSettings.{field} must be a finite number >= 0, got {x!r}")
+        if self.limb_collision not in LIMB_COLLISIONS:
+            raise ValueError(f"SimSettings.limb_collision {self.limb_collision!r} is not one of "
+                             f"{', '.join(LIMB_COLLISIONS)}")
         if not isinstance(self.ground, GroundSettings):
             raise ValueError(f"SimSettings.ground must be a GroundSettings, got {type(self.ground).__name__}")
         if self.condim not in CONDIMS:
@@ -291,8 +313,10 @@ def robot_to_mjcf(spec: RobotSpec, sim: SimSettings | None = None) -> str:
                   conaffinity=str(_GROUND_CONAFFINITY), condim=str(sim.condim),
                   **_contact_attributes(sim))
     # the ramp and the step: more ground, with the same contact settings
+    terrain = bool(sim.ground.geoms())
     for attributes in sim.ground.geoms():
-        ET.SubElement(world, "geom", material="ground", contype=str(_GROUND_CONTYPE),
+        ET.SubElement(world, "geom", material="ground",
+                      contype=str(_TERRAIN_CONTYPE if sim.limb_collision == "terrain" else _GROUND_CONTYPE),
                       conaffinity=str(_GROUND_CONAFFINITY), condim=str(sim.condim),
                       **attributes, **_contact_attributes(sim))
 
@@ -304,9 +328,12 @@ def robot_to_mjcf(spec: RobotSpec, sim: SimSettings | None = None) -> str:
     ET.SubElement(base, "geom", name="body", type="box", size=_vec(tuple(s / 2 for s in size)),
                   material="body", **_no_collision())
     ET.SubElement(base, "site", name=IMU_SITE, pos="0 0 0", size="0.01")
+    if terrain:
+        ET.SubElement(base, "geom", name="body" + LIMB_HIT_SUFFIX, type="box",
+                      size=_vec(tuple(s / 2 for s in size)), **_limb_collision(sim))
 
     for leg in spec.legs:
-        _leg(base, spec, leg, sim)
+        _leg(base, spec, leg, sim, terrain)
 
     actuators = ET.SubElement(root, "actuator")
     # the hardware-like servo's stall torque, when set, replaces the robot file's limit
@@ -327,7 +354,7 @@ def robot_to_mjcf(spec: RobotSpec, sim: SimSettings | None = None) -> str:
     return ET.tostring(root, encoding="unicode") + "\n"
 
 
-def _leg(base: ET.Element, spec: RobotSpec, leg: LegSpec, sim: SimSettings) -> None:
+def _leg(base: ET.Element, spec: RobotSpec, leg: LegSpec, sim: SimSettings, terrain: bool = False) -> None:
     p = urdf_leg_prefix(leg.name)
     m = spec.masses
     radius = spec.foot.radius
@@ -349,6 +376,13 @@ def _leg(base: ET.Element, spec: RobotSpec, leg: LegSpec, sim: SimSettings) -> N
                       limited="true", range=_vec((lo, hi)),
                       armature=_num(spec.servo.armature), damping="0")
         _rod(body, f"{p}_{joint}_rod", *rods[k])
+        if terrain:
+            # the tibia's stops short of the foot, which is what takes the ground (module doc)
+            end = rods[k][1] - (2.0 * _LINK_RADIUS if joint == "tibia" else 0.0)
+            if end >= _MIN_CAPSULE_LENGTH:
+                ET.SubElement(body, "geom", name=f"{p}_{joint}_link{LIMB_HIT_SUFFIX}", type="capsule",
+                              size=_num(_LINK_RADIUS), fromto=_vec((0.0, 0.0, 0.0, end, 0.0, 0.0)),
+                              **_limb_collision(sim))
         parent = body
     tibia = parent
 
@@ -419,6 +453,13 @@ def _inertial(body: ET.Element, mass: float, com: tuple[float, float, float],
 def _no_collision() -> dict[str, str]:
     # group 1: visual only; contype = conaffinity = 0 never collides
     return {"contype": "0", "conaffinity": "0", "group": "1"}
+
+
+def _limb_collision(sim: SimSettings) -> dict[str, str]:
+    # invisible (group 3, transparent); with "off" it collides with nothing
+    on = sim.limb_collision == "terrain"
+    return {"contype": str(_LIMB_CONTYPE), "conaffinity": str(_LIMB_CONAFFINITY if on else 0),
+            "condim": str(sim.condim), "group": "3", "rgba": "0 0 0 0", **_contact_attributes(sim)}
 
 
 def _contact_attributes(sim: SimSettings) -> dict[str, str]:

@@ -20,6 +20,7 @@ state readouts avoid paying for that pass after every step.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import mujoco
@@ -29,7 +30,7 @@ from ..errors import HexaposeError
 from ..export.urdf import urdf_joint_names
 from ..limits import check_sim_steps
 from ..robot_file import RobotSpec
-from .mjcf import (BASE_BODY, BASE_JOINT, GROUND_GEOM, SimSettings, foot_geom_names,
+from .mjcf import (BASE_BODY, BASE_JOINT, GROUND_GEOM, LIMB_HIT_SUFFIX, SimSettings, foot_geom_names,
                    robot_to_mjcf)
 from .servo import HardwareServo
 
@@ -144,6 +145,13 @@ class SimRobot:
         self.ground_geom_ids = frozenset(
             [self.ground_geom_id] + [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, g["name"])
                                      for g in self.settings.ground.geoms()])
+        # the ramp's and the step's geoms, and the legs' and body's collision geoms against them
+        self.terrain_geom_ids = np.array(sorted(g for g in self.ground_geom_ids if g != self.ground_geom_id),
+                                         dtype=np.int64)
+        self.limb_geom_ids = np.array([g for g in range(m.ngeom)
+                                       if (mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or "")
+                                       .endswith(LIMB_HIT_SUFFIX)], dtype=np.int64)
+        self._elliptic = int(m.opt.cone) == int(mujoco.mjtCone.mjCONE_ELLIPTIC)
         # ctrl = q_d + (kd / kp) qd_d gives the velocity feed-forward (mjcf module doc)
         self._feedforward_gain = spec.servo.damping / spec.servo.kp
         # a view of MjData's warning counters (it stays valid: MjData is reset in place)
@@ -319,6 +327,55 @@ class SimRobot:
         p_WA[loaded] = moment_W[loaded] / normal[loaded, None]
         return FootContacts(normal_force=normal, tangential_force_W=tangential, p_WA=p_WA,
                             in_contact=touching)
+
+    def limb_terrain_penetration(self, distmax: float = 0.05) -> tuple[float, str]:
+        """The deepest a leg link or the body is inside the ramp or the step now: (depth m,
+        >= 0, 0 when none is inside; the geom's name), from MuJoCo's distance query between
+        each limb collision geom and each terrain geom (`mjcf` module doc: the geoms exist on
+        terrain whether or not they collide, so this measures the model that lets legs pass
+        through as well as the one that does not)."""
+        m, d = self.model, self.data
+        deepest, which = 0.0, ""
+        if self.settings.limb_collision == "terrain":
+            # they collide: MuJoCo's own contacts have the depth (no query needed)
+            limbs, terrain = set(self.limb_geom_ids.tolist()), set(self.terrain_geom_ids.tolist())
+            pairs, dists = d.contact.geom, d.contact.dist
+            for c in range(d.ncon):
+                g1, g2 = int(pairs[c, 0]), int(pairs[c, 1])
+                g = g1 if g1 in limbs and g2 in terrain else g2 if g2 in limbs and g1 in terrain else None
+                if g is not None and -float(dists[c]) > deepest:
+                    deepest, which = -float(dists[c]), mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or str(g)
+            return deepest, which
+        for g in self.limb_geom_ids.tolist():
+            for t in self.terrain_geom_ids.tolist():
+                dist = mujoco.mj_geomDistance(m, d, g, t, distmax, None)
+                if -dist > deepest:
+                    deepest, which = -dist, mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or str(g)
+        return float(deepest), which
+
+    def foot_friction_use(self) -> np.ndarray:
+        """(n_legs,) the share of the friction cone each foot's contacts use in the last step:
+        the largest over a foot's contacts of |f_t| / (mu f_n) (elliptic cone) or
+        (|f_t1| + |f_t2|) / (mu f_n) (MuJoCo's default pyramidal cone, whose faces are those);
+        1 is at the cone (the foot slides or is about to), 0 off the ground."""
+        m, d = self.model, self.data
+        use = np.zeros(self.n_legs)
+        f = np.zeros(6)
+        geom_pairs = d.contact.geom
+        mus = d.contact.friction
+        ground, leg_of_geom = self.ground_geom_ids, self._leg_of_geom
+        for c in range(d.ncon):
+            g1, g2 = int(geom_pairs[c, 0]), int(geom_pairs[c, 1])
+            leg = leg_of_geom.get(g1) if g2 in ground else leg_of_geom.get(g2) if g1 in ground else None
+            if leg is None:
+                continue
+            mujoco.mj_contactForce(m, d, c, f)
+            mu = float(mus[c, 0])
+            if f[0] <= 0.0 or mu <= 0.0:
+                continue
+            t = math.hypot(f[1], f[2]) if self._elliptic else abs(f[1]) + abs(f[2])
+            use[leg] = max(use[leg], t / (mu * f[0]))
+        return use
 
     def warnings(self) -> dict[str, int]:
         """MuJoCo warnings raised since `reset`: {name: count}, only the non-zero ones."""

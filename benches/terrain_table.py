@@ -1,0 +1,186 @@
+"""Regenerates the ramp and step table of docs/controller.md: every gait onto 5, 10 and 15 deg
+ramps and 2 and 4 cm steps, with the perfect and the hardware-like attitude sensor side by side.
+
+Each row is one closed-loop walk of `hexapose.drive.ramp` (`run_ramp`: `hexapose drive
+--sim-time` on the simulated robot, levelling and the contact signal on, correction `rolling`):
+0.5 s standing, 20 s walking forward up onto the ramp or the step (tripod and ripple at
+0.05 m/s, wave at 0.035 m/s, its speed limit at the 1 s cycle), 3 s standing. The ground
+module builds ramps and steps up only (`sim/ground.py`), so every row goes up. Columns, per
+sensor (perfect | hardware-like, the `paper-hardware` preset's WT901-like sensor, seed 0):
+
+- levelled: the largest |roll|, |pitch| of the true body from 2 s after the first foot loads
+  the ramp or step to the walk's end (deg);
+- unloaded: the longest stretch a stance foot carried less than 1 N (ms);
+- fewest: the fewest feet above 1 N at any tick of the walk;
+- drift: the true heading's change per metre made good (deg/m);
+- made good: the horizontal distance from the walk's start to its end (m);
+- stop: the run's stop code (`completed`, or the supervisor's).
+
+The friction column is the coefficient the row ran at (`--friction`, default 1) and the share
+of loaded-foot time at the friction cone with each sensor; `pen.` the deepest a leg or the
+body went into the terrain (mm: they collide with it, `sim/mjcf.py`, so this is MuJoCo's
+contact depth).
+
+Regenerates only the part of the file between the marker comments
+
+    <!-- terrain-table:begin -->
+    <!-- terrain-table:end -->
+
+(appended at the end, markers and all, when the file has none).
+
+    python benches/terrain_table.py [--jobs 2] [--only ramp-10,step-4] [--gaits tripod,ripple,wave]
+        [--sensors perfect,hardware-like] [--friction 1.0] [--json out.json] [--from-json out.json]
+        [--doc docs/controller.md] [--out DIR] [--no-doc]
+
+A row (one walk, 23.5 s simulated at 200 Hz) takes about 25-60 s of one core on a loaded
+2-core machine; the 30 walks of the full table about 15 minutes with 2 workers.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import multiprocessing
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parent.parent
+BEGIN, END = "<!-- terrain-table:begin -->", "<!-- terrain-table:end -->"
+GROUNDS = {"ramp-5": (5.0, 0.0), "ramp-10": (10.0, 0.0), "ramp-15": (15.0, 0.0),
+           "step-2": (0.0, 0.02), "step-4": (0.0, 0.04)}
+"""name: (slope deg, step height m)"""
+GAITS = ("tripod", "ripple", "wave")
+SPEEDS_M_S = {"tripod": 0.05, "ripple": 0.05, "wave": 0.035}
+SENSORS = ("perfect", "hardware-like")
+
+
+def jobs_of(grounds: list[str], gaits: list[str], sensors: list[str], friction: float) -> list[dict[str, Any]]:
+    return [{"ground": g, "gait": gait, "sensor": s, "friction": friction}
+            for g in grounds for gait in gaits for s in sensors]
+
+
+def simulate(job: dict[str, Any]) -> dict[str, Any]:
+    """One walk: its metrics (`drive.ramp.RampMetrics` as a dict) and wall time."""
+    from dataclasses import asdict
+
+    from hexapose.drive.ramp import RampWalk, run_ramp
+    from hexapose.robot import Robot
+
+    slope, step = GROUNDS[job["ground"]]
+    walk = RampWalk(correction="rolling", level=True, slope_deg=slope, ledge_height=step,
+                    gait=job["gait"], speed=SPEEDS_M_S[job["gait"]], sensor=job["sensor"],
+                    friction=job["friction"])
+    t0 = time.perf_counter()
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(job["out"]) if job.get("out") else Path(tmp)
+        name = f"{job['ground']}-{job['gait']}-{job['sensor']}-mu{job['friction']:g}"
+        m = run_ramp(Robot.default(), walk, out / name)
+    return {**job, "metrics": asdict(m), "wall_s": time.perf_counter() - t0}
+
+
+def _cell(m: dict[str, Any] | None) -> list[str]:
+    if m is None:
+        return ["not run"] * 6
+    r, p = m["max_roll_after_2s_deg"], m["max_pitch_after_2s_deg"]
+    levelled = "never on it" if r is None else f"{r:.2f} / {p:.2f}"
+    return [levelled, f"{m['longest_unloaded_s'] * 1e3:.0f}", str(m["fewest_loaded_feet"]),
+            f"{m['heading_drift_deg_per_m']:+.1f}", f"{m['walked_m']:.2f}", f"`{m['stop_code']}`"]
+
+
+def table(results: list[dict[str, Any]], sensors: list[str]) -> str:
+    rows: dict[tuple[str, str, float], dict[str, dict[str, Any]]] = {}
+    for r in results:
+        rows.setdefault((r["ground"], r["gait"], r["friction"]), {})[r["sensor"]] = r["metrics"]
+    cols = ["levelled roll / pitch deg", "longest stance foot < 1 N ms", "fewest loaded feet",
+            "heading drift deg/m", "made good m", "stop"]
+    head = ["ground", "gait", "friction (at the cone)", "pen. mm"]
+    for s in sensors:
+        head += [f"{c} ({s})" for c in cols]
+    lines = ["| " + " | ".join(head) + " |", "|" + " --- |" * len(head)]
+    order = list(GROUNDS)
+    for (ground, gait, mu), by in sorted(rows.items(), key=lambda kv: (order.index(kv[0][0]),
+                                                                      GAITS.index(kv[0][1]), kv[0][2])):
+        slope, step = GROUNDS[ground]
+        what = f"{slope:g} deg ramp up" if slope else f"{step * 100:g} cm step up"
+        cone = " / ".join(f"{100 * by[s]['friction_at_cone_share']:.0f} %" if s in by else "-" for s in sensors)
+        pen = max(by[s]["limb_terrain_penetration_m"] for s in by) * 1e3
+        line = [what, gait, f"{mu:g} ({cone})", f"{pen:.1f}"]
+        for s in sensors:
+            line += _cell(by.get(s))
+        lines.append("| " + " | ".join(line) + " |")
+    return "\n".join(lines)
+
+
+def write_doc(doc: Path, text: str) -> None:
+    old = doc.read_text(encoding="utf-8")
+    block = f"{BEGIN}\n{text}\n{END}"
+    if BEGIN in old and END in old:
+        a, b = old.index(BEGIN), old.index(END) + len(END)
+        new = old[:a] + block + old[b:]
+    else:
+        new = old.rstrip("\n") + "\n\n" + block + "\n"
+    doc.write_text(new, encoding="utf-8")
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--jobs", type=int, default=2, help="worker processes (default 2)")
+    ap.add_argument("--only", help=f"comma-separated grounds of {', '.join(GROUNDS)} (default all)")
+    ap.add_argument("--gaits", default=",".join(GAITS))
+    ap.add_argument("--sensors", default=",".join(SENSORS))
+    ap.add_argument("--friction", type=float, default=1.0, help="the feet's friction coefficient")
+    ap.add_argument("--json", type=Path, help="write every row's metrics here")
+    ap.add_argument("--from-json", type=Path, help="make the table from a --json file, run nothing")
+    ap.add_argument("--doc", type=Path, default=ROOT / "docs" / "controller.md")
+    ap.add_argument("--no-doc", action="store_true", help="print the table, leave the doc as it is")
+    ap.add_argument("--out", type=Path, help="keep every run folder under this folder")
+    args = ap.parse_args(argv)
+    grounds = args.only.split(",") if args.only else list(GROUNDS)
+    gaits, sensors = args.gaits.split(","), args.sensors.split(",")
+    for name, given, known in (("ground", grounds, GROUNDS), ("gait", gaits, GAITS), ("sensor", sensors, SENSORS)):
+        bad = [g for g in given if g not in known]
+        if bad:
+            ap.error(f"unknown {name} {', '.join(bad)} (known: {', '.join(known)})")
+    if args.jobs < 1:
+        ap.error("--jobs must be >= 1")
+    t_start = time.perf_counter()
+    if args.from_json is not None:
+        results = json.loads(args.from_json.read_text())["rows"]
+    else:
+        jobs = jobs_of(grounds, gaits, sensors, args.friction)
+        if args.out is not None:
+            args.out.mkdir(parents=True, exist_ok=True)
+            for j in jobs:
+                j["out"] = str(args.out)
+        results = []
+        ctx = multiprocessing.get_context("spawn")
+        with ctx.Pool(min(args.jobs, len(jobs))) as pool:
+            for i, r in enumerate(pool.imap_unordered(simulate, jobs), 1):
+                m = r["metrics"]
+                print(f"[{i}/{len(jobs)}] {r['ground']} {r['gait']} {r['sensor']} mu {r['friction']:g}: "
+                      f"{r['wall_s']:.0f} s, stop {m['stop_code']}, made good {m['walked_m']:.2f} m, "
+                      f"unloaded {m['longest_unloaded_s'] * 1e3:.0f} ms", flush=True)
+                results.append(r)
+        if args.json is not None:
+            args.json.write_text(json.dumps({"rows": results}, indent=1) + "\n")
+    text = table(results, sensors)
+    print(text)
+    wall = time.perf_counter() - t_start
+    note = (f"\n\n_Generated by `python benches/terrain_table.py"
+            f"{' --only ' + args.only if args.only else ''}"
+            f"{' --gaits ' + args.gaits if args.gaits != ','.join(GAITS) else ''}"
+            f"{' --friction %g' % args.friction if args.friction != 1.0 else ''}` "
+            f"({len(results)} walks, {wall / 60:.1f} min with {args.jobs} workers)._")
+    if not args.no_doc and args.from_json is None:
+        write_doc(args.doc, text + note)
+    elif not args.no_doc:
+        write_doc(args.doc, text)
+    print(f"{len(results)} walks in {wall:.0f} s", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
