@@ -52,9 +52,10 @@ def test_the_generated_ramp_and_step_are_where_the_ground_settings_say():
     # the ramp plane's normal (its z axis) is the one GroundSettings gives
     ramp = model.geom(GROUND_RAMP_GEOM).id
     np.testing.assert_allclose(data.geom_xmat[ramp].reshape(3, 3)[:, 2], ground.ramp_normal(), atol=1e-12)
-    # and flat ground adds no geom
+    # and flat ground adds no geom (on terrain: the ramp, the step and the limbs' collision
+    # geoms against them, one per leg link and the body, sim/mjcf.py)
     flat = SimRobot(_spec())
-    assert flat.model.ngeom == robot.model.ngeom - 2
+    assert flat.model.ngeom == robot.model.ngeom - 2 - (1 + 3 * flat.n_legs)
     assert flat.ground_geom_ids == {flat.ground_geom_id}
 
 

@@ -729,6 +729,15 @@ FRICTION_RANGE = (0.05, 10.0)
 rubber on concrete is about 1)."""
 
 
+def _friction(text: str) -> float:
+    value = _finite_float(text)
+    lo, hi = FRICTION_RANGE
+    if not lo <= value <= hi:
+        raise argparse.ArgumentTypeError(f"{value:g} is outside {lo:g} .. {hi:g} (below {lo:g} the feet "
+                                         f"are on ice; {hi:g} is the simulation's most)")
+    return value
+
+
 def add_sim_body_options(p: argparse.ArgumentParser) -> None:
     """The simulated robot's sensor and friction options (`drive` and `serve`)."""
     p.add_argument("--sensor", "--sensor-preset", dest="sensor", metavar="NAME", default="perfect",
@@ -738,8 +747,7 @@ def add_sim_body_options(p: argparse.ArgumentParser) -> None:
                         "noise, 200 Hz output, 5 ms latency and resolution)")
     p.add_argument("--sensor-seed", type=_non_negative_int, metavar="N", default=0,
                    help="seed of the hardware-like sensor's bias and noise (default %(default)s)")
-    p.add_argument("--friction", metavar="MU",
-                   type=_in_range(*FRICTION_RANGE, "", "FRICTION_RANGE in hexapose.cli"),
+    p.add_argument("--friction", metavar="MU", type=_friction,
                    help="simulated ground: the feet's friction coefficient (default 1; "
                         f"{FRICTION_RANGE[0]:g} .. {FRICTION_RANGE[1]:g})")
 
