@@ -3,9 +3,11 @@ ramps and 2 and 4 cm steps, with the perfect and the hardware-like attitude sens
 
 Each row is one closed-loop walk of `hexapose.drive.ramp` (`run_ramp`: `hexapose drive
 --sim-time` on the simulated robot, levelling and the contact signal on, correction `rolling`):
-0.5 s standing, 20 s walking forward up onto the ramp or the step (tripod and ripple at
-0.05 m/s, wave at 0.035 m/s, its speed limit at the 1 s cycle), 3 s standing. The ground
-module builds ramps and steps up only (`sim/ground.py`), so every row goes up. Columns, per
+0.5 s standing, 20 s walking (tripod and ripple at 0.05 m/s, wave at 0.035 m/s, its speed
+limit at the 1 s cycle), 3 s standing. Up: forward from flat ground onto the ramp or the step,
+its bend or edge 8 cm ahead of the front feet. Down: the ground module builds rising ground
+only (`sim/ground.py`), so the robot starts on the ramp or the step (its bend or edge 8 cm
+behind the rear feet) and walks backwards off it onto the flat ground. Columns, per
 sensor (perfect | hardware-like, the `paper-hardware` preset's WT901-like sensor, seed 0):
 
 - levelled: the largest |roll|, |pitch| of the true body from 2 s after the first foot loads
@@ -28,12 +30,12 @@ Regenerates only the part of the file between the marker comments
 
 (appended at the end, markers and all, when the file has none).
 
-    python benches/terrain_table.py [--jobs 2] [--only ramp-10,step-4] [--gaits tripod,ripple,wave]
+    python benches/terrain_table.py [--jobs 2] [--only ramp-10,step-4] [--gaits tripod,ripple,wave] [--directions up,down]
         [--sensors perfect,hardware-like] [--friction 1.0] [--json out.json] [--from-json out.json]
         [--doc docs/controller.md] [--out DIR] [--no-doc]
 
 A row (one walk, 23.5 s simulated at 200 Hz) takes about 25-60 s of one core on a loaded
-2-core machine; the 30 walks of the full table about 15 minutes with 2 workers.
+2-core machine; the 60 walks of the full table about 10 minutes with 2 workers.
 """
 
 from __future__ import annotations
@@ -52,14 +54,19 @@ BEGIN, END = "<!-- terrain-table:begin -->", "<!-- terrain-table:end -->"
 GROUNDS = {"ramp-5": (5.0, 0.0), "ramp-10": (10.0, 0.0), "ramp-15": (15.0, 0.0),
            "step-2": (0.0, 0.02), "step-4": (0.0, 0.04)}
 """name: (slope deg, step height m)"""
+DIRECTIONS = ("up", "down")
+EDGE_X = 0.35
+"""m: going up, the bend or the edge this far ahead of the body (8 cm ahead of the front feet);
+going down, this far behind it (8 cm behind the rear feet)"""
 GAITS = ("tripod", "ripple", "wave")
 SPEEDS_M_S = {"tripod": 0.05, "ripple": 0.05, "wave": 0.035}
 SENSORS = ("perfect", "hardware-like")
 
 
-def jobs_of(grounds: list[str], gaits: list[str], sensors: list[str], friction: float) -> list[dict[str, Any]]:
-    return [{"ground": g, "gait": gait, "sensor": s, "friction": friction}
-            for g in grounds for gait in gaits for s in sensors]
+def jobs_of(grounds: list[str], gaits: list[str], sensors: list[str], friction: float,
+            directions: list[str]) -> list[dict[str, Any]]:
+    return [{"ground": g, "direction": d, "gait": gait, "sensor": s, "friction": friction}
+            for g in grounds for d in directions for gait in gaits for s in sensors]
 
 
 def simulate(job: dict[str, Any]) -> dict[str, Any]:
@@ -70,13 +77,16 @@ def simulate(job: dict[str, Any]) -> dict[str, Any]:
     from hexapose.robot import Robot
 
     slope, step = GROUNDS[job["ground"]]
+    down = job["direction"] == "down"
+    edge = -EDGE_X if down else EDGE_X
     walk = RampWalk(correction="rolling", level=True, slope_deg=slope, ledge_height=step,
-                    gait=job["gait"], speed=SPEEDS_M_S[job["gait"]], sensor=job["sensor"],
-                    friction=job["friction"])
+                    ramp_start=edge, ledge_start=edge, down=down,
+                    gait=job["gait"], speed=(-1.0 if down else 1.0) * SPEEDS_M_S[job["gait"]],
+                    sensor=job["sensor"], friction=job["friction"])
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(job["out"]) if job.get("out") else Path(tmp)
-        name = f"{job['ground']}-{job['gait']}-{job['sensor']}-mu{job['friction']:g}"
+        name = f"{job['ground']}-{job['direction']}-{job['gait']}-{job['sensor']}-mu{job['friction']:g}"
         m = run_ramp(Robot.default(), walk, out / name)
     return {**job, "metrics": asdict(m), "wall_s": time.perf_counter() - t0}
 
@@ -91,9 +101,9 @@ def _cell(m: dict[str, Any] | None) -> list[str]:
 
 
 def table(results: list[dict[str, Any]], sensors: list[str]) -> str:
-    rows: dict[tuple[str, str, float], dict[str, dict[str, Any]]] = {}
+    rows: dict[tuple[str, str, str, float], dict[str, dict[str, Any]]] = {}
     for r in results:
-        rows.setdefault((r["ground"], r["gait"], r["friction"]), {})[r["sensor"]] = r["metrics"]
+        rows.setdefault((r["ground"], r.get("direction", "up"), r["gait"], r["friction"]), {})[r["sensor"]] = r["metrics"]
     cols = ["levelled roll / pitch deg", "longest stance foot < 1 N ms", "fewest loaded feet",
             "heading drift deg/m", "made good m", "stop"]
     head = ["ground", "gait", "friction (at the cone)", "pen. mm"]
@@ -101,10 +111,11 @@ def table(results: list[dict[str, Any]], sensors: list[str]) -> str:
         head += [f"{c} ({s})" for c in cols]
     lines = ["| " + " | ".join(head) + " |", "|" + " --- |" * len(head)]
     order = list(GROUNDS)
-    for (ground, gait, mu), by in sorted(rows.items(), key=lambda kv: (order.index(kv[0][0]),
-                                                                      GAITS.index(kv[0][1]), kv[0][2])):
+    for (ground, direction, gait, mu), by in sorted(
+            rows.items(), key=lambda kv: (order.index(kv[0][0]), DIRECTIONS.index(kv[0][1]),
+                                          GAITS.index(kv[0][2]), kv[0][3])):
         slope, step = GROUNDS[ground]
-        what = f"{slope:g} deg ramp up" if slope else f"{step * 100:g} cm step up"
+        what = f"{slope:g} deg ramp {direction}" if slope else f"{step * 100:g} cm step {direction}"
         cone = " / ".join(f"{100 * by[s]['friction_at_cone_share']:.0f} %" if s in by else "-" for s in sensors)
         pen = max(by[s]["limb_terrain_penetration_m"] for s in by) * 1e3
         line = [what, gait, f"{mu:g} ({cone})", f"{pen:.1f}"]
@@ -130,6 +141,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--jobs", type=int, default=2, help="worker processes (default 2)")
     ap.add_argument("--only", help=f"comma-separated grounds of {', '.join(GROUNDS)} (default all)")
     ap.add_argument("--gaits", default=",".join(GAITS))
+    ap.add_argument("--directions", default=",".join(DIRECTIONS), help="up, down or both (default)")
     ap.add_argument("--sensors", default=",".join(SENSORS))
     ap.add_argument("--friction", type=float, default=1.0, help="the feet's friction coefficient")
     ap.add_argument("--json", type=Path, help="write every row's metrics here")
@@ -139,8 +151,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", type=Path, help="keep every run folder under this folder")
     args = ap.parse_args(argv)
     grounds = args.only.split(",") if args.only else list(GROUNDS)
-    gaits, sensors = args.gaits.split(","), args.sensors.split(",")
-    for name, given, known in (("ground", grounds, GROUNDS), ("gait", gaits, GAITS), ("sensor", sensors, SENSORS)):
+    gaits, sensors, directions = args.gaits.split(","), args.sensors.split(","), args.directions.split(",")
+    for name, given, known in (("ground", grounds, GROUNDS), ("gait", gaits, GAITS), ("sensor", sensors, SENSORS),
+                               ("direction", directions, DIRECTIONS)):
         bad = [g for g in given if g not in known]
         if bad:
             ap.error(f"unknown {name} {', '.join(bad)} (known: {', '.join(known)})")
@@ -150,7 +163,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.from_json is not None:
         results = json.loads(args.from_json.read_text())["rows"]
     else:
-        jobs = jobs_of(grounds, gaits, sensors, args.friction)
+        jobs = jobs_of(grounds, gaits, sensors, args.friction, directions)
         if args.out is not None:
             args.out.mkdir(parents=True, exist_ok=True)
             for j in jobs:
@@ -160,7 +173,8 @@ def main(argv: list[str] | None = None) -> int:
         with ctx.Pool(min(args.jobs, len(jobs))) as pool:
             for i, r in enumerate(pool.imap_unordered(simulate, jobs), 1):
                 m = r["metrics"]
-                print(f"[{i}/{len(jobs)}] {r['ground']} {r['gait']} {r['sensor']} mu {r['friction']:g}: "
+                print(f"[{i}/{len(jobs)}] {r['ground']} {r['direction']} {r['gait']} {r['sensor']} "
+                      f"mu {r['friction']:g}: "
                       f"{r['wall_s']:.0f} s, stop {m['stop_code']}, made good {m['walked_m']:.2f} m, "
                       f"unloaded {m['longest_unloaded_s'] * 1e3:.0f} ms", flush=True)
                 results.append(r)
@@ -172,6 +186,7 @@ def main(argv: list[str] | None = None) -> int:
     note = (f"\n\n_Generated by `python benches/terrain_table.py"
             f"{' --only ' + args.only if args.only else ''}"
             f"{' --gaits ' + args.gaits if args.gaits != ','.join(GAITS) else ''}"
+            f"{' --directions ' + args.directions if args.directions != ','.join(DIRECTIONS) else ''}"
             f"{' --friction %g' % args.friction if args.friction != 1.0 else ''}` "
             f"({len(results)} walks, {wall / 60:.1f} min with {args.jobs} workers)._")
     if not args.no_doc and args.from_json is None:

@@ -235,3 +235,30 @@ def test_serve_takes_the_sensor_and_friction_for_the_simulated_robot_only(args, 
                        capture_output=True, text=True, timeout=60)
     assert r.returncode == 2, (r.stdout, r.stderr)
     assert words in r.stderr
+
+
+def test_a_walk_down_starts_on_the_step_and_steps_backwards_off_it(robot, tmp_path):
+    walk = RampWalk(slope_deg=0.0, ledge_height=0.02, ledge_start=-0.35, down=True, speed=-0.05,
+                    stand_s=0.5)  # 20 s, 1 m: every foot off the step and the body down
+    m = run_ramp(robot, walk, tmp_path / "down")
+    # a foot found the lower ground behind the edge, and the body came down the step's height
+    assert m.t_on_ramp_s is not None and m.t_on_ramp_s > walk.start_s
+    assert m.climbed_m == pytest.approx(-0.02, abs=0.006)
+    assert m.walked_m > 0.3
+
+
+def test_the_terrain_table_rewrites_only_its_part_of_the_doc(tmp_path):
+    import importlib.util
+    import pathlib
+
+    path = pathlib.Path(__file__).resolve().parent.parent / "benches" / "terrain_table.py"
+    spec = importlib.util.spec_from_file_location("terrain_table", path)
+    tt = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tt)
+    doc = tmp_path / "c.md"
+    doc.write_text(f"before\n{tt.BEGIN}\nold table\n{tt.END}\nafter\n")
+    tt.write_doc(doc, "new table")
+    assert doc.read_text() == f"before\n{tt.BEGIN}\nnew table\n{tt.END}\nafter\n"
+    # every ground in both directions, every gait and sensor: one job each
+    jobs = tt.jobs_of(list(tt.GROUNDS), list(tt.GAITS), list(tt.SENSORS), 1.0, list(tt.DIRECTIONS))
+    assert len(jobs) == 5 * 2 * 3 * 2 and len({tuple(sorted(j.items())) for j in jobs}) == len(jobs)

@@ -87,6 +87,10 @@ class RampWalk:
     """the feet's friction coefficient"""
     limb_collision: str = "terrain"
     """the legs and the body collide with the ramp or step ("terrain") or pass through ("off")"""
+    down: bool = False
+    """walk down instead of up: the robot starts on the ramp or the step (its bend or edge,
+    `ramp_start` / `ledge_start`, behind every foot) and walks backwards (a negative `speed`)
+    off it onto the flat ground; the new ground is then x < rise_x"""
 
     @property
     def rise_x(self) -> float:
@@ -207,7 +211,10 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True) -> RampMe
     roll = att.get("true_roll_deg", att["roll_deg"])
     pitch = att.get("true_pitch_deg", att["pitch_deg"])
     walk_end = walk.start_s + walk.walk_s
-    on_ramp = stance & (load > UNLOADED_N) & (x > walk.rise_x + 1e-3)
+    # the new ground: past the bend or the edge going up, behind it going down
+    sign = -1.0 if walk.down else 1.0
+    past = sign * (x - walk.rise_x) > 1e-3
+    on_ramp = stance & (load > UNLOADED_N) & past
     hits = np.flatnonzero(on_ramp.any(axis=1))
     t_ramp = first_leg = time_to_level = max_after = max_roll = max_pitch = None
     t_all = max_all = None
@@ -226,7 +233,7 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True) -> RampMe
             max_roll = float(np.abs(roll[late]).max())
             max_pitch = float(np.abs(pitch[late]).max())
             max_after = max(max_roll, max_pitch)
-        on_flat = stance & (load > UNLOADED_N) & ~(x > walk.rise_x + 1e-3)
+        on_flat = stance & (load > UNLOADED_N) & ~past
         flat_ticks = np.flatnonzero(on_flat.any(axis=1) & (t <= walk_end))
         if flat_ticks.size and flat_ticks[-1] + 1 < len(t):
             t_all = float(t[flat_ticks[-1] + 1])

@@ -33,6 +33,7 @@ A sensor like a real one (`measure_series`, over a recorded motion) adds:
 
 from __future__ import annotations
 
+import bisect
 import math
 from dataclasses import dataclass, field
 
@@ -243,9 +244,8 @@ class ImuStream:
         self._R.append(np.array(R_WB, dtype=np.float64))
         # keep what a latency can still reach (two output periods of margin)
         horizon = self.settings.latency + 2.0 / self.settings.rate if self.settings.rate > 0 else self.settings.latency
-        cut = 0
-        while cut + 1 < len(self._times) and self._times[cut + 1] <= t - horizon - 1e-9:
-            cut += 1
+        # the samples before the latest one at or before t - horizon can no longer be shown
+        cut = bisect.bisect_right(self._times, t - horizon - 1e-9) - 1
         if cut > 64:
             del self._times[:cut]
             del self._R[:cut]
@@ -262,8 +262,7 @@ class ImuStream:
             made_at = j / s.rate
         else:
             j, made_at = None, t
-        times = self._times
-        k = int(np.searchsorted(times, made_at - s.latency + 1e-9, side="right")) - 1
+        k = bisect.bisect_right(self._times, made_at - s.latency + 1e-9) - 1
         R_true = self._R[max(k, 0)]
         error = self._bias + self._sigma * self._noise.standard_normal(3)
         if not np.any(error):
