@@ -420,7 +420,9 @@ def test_without_the_supervisor_the_4cm_step_completes_tipped_and_the_run_says_i
     # because the supervisor stops it, not because the walk got better)
     code, _out, run, att = _drive_onto_a_step(tmp_path, 0.04, "--no-supervisor")
     assert code == 0 and run["code"] == "completed"
-    assert np.abs(att["pitch_deg"]).max() > 15.0
+    # tipped far past levelling's 0.5 deg: 24 deg while the shins passed through the step's
+    # edge; about 10 deg since the legs collide with it (issue 17, sim/mjcf.py)
+    assert np.abs(att["pitch_deg"]).max() > 5.0
     assert run["supervisor"]["enabled"] is False
     assert "warning: the supervisor is off (--no-supervisor)" in capsys.readouterr().out
 
