@@ -87,6 +87,20 @@ class RampWalk:
     gait: str = "tripod"
     swing_height: float | None = None
     """m: the swing's step height commanded (None: the controller's default)"""
+    sensor: str = "perfect"
+    """the simulated attitude sensor (`drive.bodies.SENSORS`): the truth or hardware-like"""
+    sensor_seed: int = 0
+    friction: float = 1.0
+    """the feet's friction coefficient"""
+    limb_collision: str = "terrain"
+    """the legs and the body collide with the ramp or step ("terrain") or pass through ("off")"""
+
+    @property
+    def down(self) -> bool:
+        """walking down (a negative `speed`): the robot starts on the ramp or the step (its bend
+        or edge, `ramp_start` / `ledge_start`, behind every foot) and walks backwards off it onto
+        the flat ground; the new ground is then x < rise_x"""
+        return self.speed < 0.0
 
     @property
     def rise_x(self) -> float:
@@ -143,6 +157,11 @@ class RampMetrics:
     """stance stretches with less than UNLOADED_N longer than HANDOVER_S (every leg)"""
     code: str = "completed"
     """the drive's stop code (a supervisor's stop: "unloaded", "fell", "stuck", ...)"""
+    friction: float = 1.0
+    friction_at_cone_share: float = 0.0
+    """the share of loaded-foot ticks at the friction cone (run.json's body summary)"""
+    limb_terrain_penetration_m: float = 0.0
+    """the deepest a leg link or the body went into the ramp or step"""
 
 
 def ramp_script(walk: RampWalk) -> CommandScript:
@@ -159,8 +178,11 @@ def run_ramp(robot: Robot, walk: RampWalk, out: pathlib.Path) -> RampMetrics:
 
     ground = GroundSettings(slope=math.radians(walk.slope_deg), ramp_start=walk.ramp_start,
                             step_height=walk.ledge_height, step_start=walk.ledge_start)
+    from .bodies import sensor_settings
+
     controller = Controller(robot, correction=walk.correction, gait=walk.gait, rate=walk.rate, level=walk.level)
-    body = SimBody(robot, ground=ground)
+    body = SimBody(robot, ground=ground, sensor=sensor_settings(walk.sensor, walk.sensor_seed),
+                   friction=walk.friction, limb_collision=walk.limb_collision)
     result = drive(controller, body, ramp_script(walk),
                    DriveSettings(duration=walk.duration, sim_time=True, contacts=walk.contacts), out)
     metrics = analyse(out, walk, completed=result.code == "completed", code=result.code)
@@ -189,6 +211,7 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True, code: str
     att = _columns(out / "attitude.csv")
     feet = _columns(out / "feet.csv")
     run = json.loads((out / "run.json").read_text())
+    body_sum = run.get("body_summary") or {}
     legs = [n[:-len(".load_N")] for n in feet if n.endswith(".load_N")]
     t = feet["t_s"]
     dt = 1.0 / walk.rate
@@ -196,9 +219,14 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True, code: str
     x = np.stack([feet[f"{n}.contact_x_m"] for n in legs], axis=1)
     stance = np.stack([feet[f"{n}.stance"] for n in legs], axis=1) > 0.5
     # attitude.csv is the attitude measured before each tick's step: the same ticks
-    roll, pitch = att["roll_deg"], att["pitch_deg"]
+    # the truth: with a sensor that is not perfect attitude.csv has it beside the reading
+    roll = att.get("true_roll_deg", att["roll_deg"])
+    pitch = att.get("true_pitch_deg", att["pitch_deg"])
     walk_end = walk.start_s + walk.walk_s
-    on_ramp = stance & (load > UNLOADED_N) & (x > walk.rise_x + 1e-3)
+    # the new ground: past the bend or the edge going up, behind it going down
+    sign = -1.0 if walk.down else 1.0
+    past = sign * (x - walk.rise_x) > 1e-3
+    on_ramp = stance & (load > UNLOADED_N) & past
     hits = np.flatnonzero(on_ramp.any(axis=1))
     t_ramp = first_leg = time_to_level = max_after = max_roll = max_pitch = None
     t_all = max_all = None
@@ -217,7 +245,7 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True, code: str
             max_roll = float(np.abs(roll[late]).max())
             max_pitch = float(np.abs(pitch[late]).max())
             max_after = max(max_roll, max_pitch)
-        on_flat = stance & (load > UNLOADED_N) & ~(x > walk.rise_x + 1e-3)
+        on_flat = stance & (load > UNLOADED_N) & ~past
         flat_ticks = np.flatnonzero(on_flat.any(axis=1) & (t <= walk_end))
         if flat_ticks.size and flat_ticks[-1] + 1 < len(t):
             t_all = float(t[flat_ticks[-1] + 1])
@@ -265,7 +293,7 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True, code: str
     p = np.stack([att["x_m"], att["y_m"], att["z_m"]], axis=1)
     # the distance made good (start to end, horizontal): a path length would count the rocking
     walked = float(np.linalg.norm(p[k_end, :2] - p[k_go, :2]))
-    heading = np.unwrap(np.radians(att["heading_deg"]))
+    heading = np.unwrap(np.radians(att.get("true_heading_deg", att["heading_deg"])))
     drift = math.degrees(heading[k_end] - heading[k_go]) / walked if walked > 0 else math.nan
     sideways = 1e3 * (p[k_end, 1] - p[k_go, 1]) / walked if walked > 0 else math.nan
     return RampMetrics(
@@ -277,7 +305,9 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True, code: str
         swing_loaded_s=swing_loaded, early_touchdowns=early, walked_m=walked, heading_drift_deg_per_m=drift,
         sideways_drift_mm_per_m=sideways, climbed_m=float(p[k_end, 2] - p[k_go, 2]),
         clamps=dict(run.get("clamps", {})), fewest_loaded_feet=fewest[0], fewest_loaded_t_s=fewest[1],
-        unloaded_stretches=stretches, code=code)
+        unloaded_stretches=stretches, code=code, friction=float(body_sum.get("friction", 1.0)),
+        friction_at_cone_share=float(body_sum.get("friction_at_cone_share", 0.0)),
+        limb_terrain_penetration_m=float(body_sum.get("limb_terrain_penetration_m", 0.0)))
 
 
 def _fmt(x: float | None, spec: str) -> str:
