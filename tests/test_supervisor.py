@@ -491,15 +491,8 @@ velocity = [0.05, 0.0, 0.0]
 
 
 @pytest.fixture
-def virtual(robot):
-    from hexapose.hardware.virtual import VirtualRobot, VirtualSettings
-
-    v = VirtualRobot(robot.spec, VirtualSettings(imu_rate_hz=100.0)).start()
-    try:
-        yield v
-    finally:
-        v.stop()
-    assert v.error is None, v.error
+def virtual(make_virtual):
+    return make_virtual(imu_rate_hz=100.0)
 
 
 @pytest.mark.parametrize("on_stop", ["hold", "torque-off"])
