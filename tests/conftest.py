@@ -57,6 +57,7 @@ REALTIME_MODULES = frozenset({
     "test_hw_virtual.py",     # the virtual robot's pty links
     "test_serve.py",          # the server's real-time loop and its clients
     "test_serve_browser.py",  # chromium driving the page
+    "test_serve_browser_posture.py",  # chromium: the pose sliders, the held roll, a walk
 })
 # a test that takes one of these runs the virtual robot (a real-time thread on pty links)
 REALTIME_FIXTURES = frozenset({"make_virtual", "virtual"})

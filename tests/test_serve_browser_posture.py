@@ -72,7 +72,10 @@ def test_a_29_deg_roll_is_held_at_the_reach_said_and_after_centre_the_robot_leve
     # controller's) and the robot walks forward
     tab.page.click("#centre")
     tab.wait("Math.abs(window.hexapose.frame.posture[3]) < 0.5 * Math.PI / 180", 3.0)
-    assert abs(_roll_deg(tab.frame()["shown"]["R"])) < 1.0
+    # the simulated body follows its servos a moment later (1.3 deg when the controller's roll
+    # passed 0.5 deg, once): its own roll within a degree soon after
+    tab.wait("Math.abs(Math.atan2(window.hexapose.frame.shown.R[7], window.hexapose.frame.shown.R[8]))"
+             " < Math.PI / 180", 3.0)
     tab.wait(f"document.getElementById('{ROLL}-limit').textContent === ''", 5.0)
     start = tab.frame()
     _hold_key(tab, "w", 3.0)

@@ -577,6 +577,7 @@ def test_a_run_the_supervisor_does_not_stop_is_the_same_to_the_bit_with_it_off(r
 # --- on the page ---------------------------------------------------------------------------------
 
 
+@pytest.mark.realtime  # a server's loop on the wall clock
 def test_the_page_is_told_the_supervisors_stop_by_its_code_and_the_simulated_robot_starts_again(robot, tmp_path):
     import time
 
