@@ -91,6 +91,7 @@ def _cmd_serve(args: argparse.Namespace) -> int:
     from .. import cli
     from ..files import folder_name_part
     from .server import ControllerChoice, Server, ServeSettings
+    from .guard import is_loopback
 
     robot, _ = cli._load_robot(args.robot)
     watchdog_s = (args.watchdog_ms if args.watchdog_ms is not None
@@ -166,7 +167,9 @@ def _cmd_serve(args: argparse.Namespace) -> int:
     if args.browser:
         # on Linux without a display, webbrowser would start a console browser in this terminal
         if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
-            print("no display here: open the URL in a browser (on another computer: --host 0.0.0.0)")
+            # beyond loopback the start lines above already gave the address for another computer
+            hint = "" if not is_loopback(args.host) else " (on another computer: --host 0.0.0.0)"
+            print(f"no display here: open the URL in a browser{hint}")
         else:
             webbrowser.open(server.url)
     try:
