@@ -19,8 +19,9 @@ import hexapose
 from hexapose import LimitError, Pose, Robot, UnreachableError
 from hexapose.experiment import run
 from hexapose.experiment.report import SATURATION_WARNING_SHARE, SLIP_WARNING_M, run_warnings
-from hexapose.experiment.runner import (MAX_SNAPSHOTS, _snapshot_every, default_scenario, plan_for,
+from hexapose.experiment.runner import (MAX_SNAPSHOTS, _snapshot_every, default_scenario,
                                         simulate_correction)
+from hexapose.scenario import plan_for
 from hexapose.limits import MAX_SAMPLES, MAX_SIM_STEPS
 from hexapose.robots import packaged_robot_path
 from hexapose.scenario import ScenarioFileError, parse_scenario_toml

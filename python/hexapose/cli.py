@@ -852,10 +852,10 @@ def _cmd_drive(args: argparse.Namespace) -> int:
     bar = None
     progress = None
     if args.sim_time:
-        from .experiment.runner import _progress_bar
+        from .progress import progress_bar
 
         status = None  # the bar instead: simulated time runs faster than a status line is read
-        bar = _progress_bar(args.status)
+        bar = progress_bar(args.status)
         task = bar.add_task("simulating", total=None)
 
         def progress(k: int, n: int) -> None:

@@ -44,6 +44,9 @@ from .robot_file import ATTITUDE_CONVENTIONS, RobotSpec, _frozen, _Validator
 from .sim.imu import ImuSettings
 from .sim.ground import GroundSettings
 from .sim.mjcf import CONDIMS, CONTACT_MODELS, INTEGRATORS, SERVO_SETPOINTS, SimSettings
+from .pose import Pose
+from .robot import Robot
+from .trajectory import Trajectory, plan
 
 __all__ = [
     "ScenarioFileError",
@@ -412,3 +415,13 @@ def _parse_sensor(v: _ScenarioValidator, t: dict[str, Any]) -> ImuSettings:
                        bias_deg=tuple(float(x) for x in bias), seed=seed,
                        bias_sigma_deg=tuple(float(x) for x in sigmas["bias_sigma_deg"]),
                        bias_per_run=per_run, **extra)
+
+
+def plan_for(robot: Robot, scenario: Scenario) -> tuple[Pose, Pose, Trajectory]:
+    """The scenario's start and goal poses on `robot`, and the planned trajectory."""
+    s, g = scenario.start_pose(robot.spec), scenario.goal_pose(robot.spec)
+    start = Pose.from_euler(s.position, s.attitude, s.convention)
+    goal = Pose.from_euler(g.position, g.attitude, g.convention)
+    m = scenario.motion
+    trajectory = plan(start, goal, m.duration, m.control_rate, m.profile, m.rotation)
+    return start, goal, trajectory

@@ -36,17 +36,17 @@ from ..errors import HexaposeError
 from ..files import folder_name_part
 from ..limits import check_samples, check_sim_steps
 from ..outputs import new_run_folder, removed_if_left_empty
-from ..pose import Pose
+from ..progress import progress_bar
 from ..robot import Robot, check_corrections
 from ..robot_file import FootSpec
-from ..scenario import Scenario, load_scenario_file
+from ..scenario import Scenario, load_scenario_file, plan_for
 from ..scenarios import DEFAULT_SCENARIO, packaged_scenario_path
 from ..sim import Imu, SettleReport, SimRobot, UnstableSimulationError
 from ..recording import Recording
 from ..sim.playback import CONTACT_PERIOD_S, feedforward_velocity, play, recording_of
-from ..trajectory import Trajectory, plan
+from ..trajectory import Trajectory
 
-__all__ = ["Recording", "ExperimentResult", "run", "simulate_correction", "plan_for",
+__all__ = ["Recording", "ExperimentResult", "run", "simulate_correction",
            "point_foot_robot", "REFERENCE_CORRECTION", "MAX_SNAPSHOTS",
            "CONTACT_PERIOD_S", "SNAPSHOT_PERIOD_S", "default_scenario"]
 
@@ -64,16 +64,6 @@ same joint angles (tested), so the choice does not matter."""
 def default_scenario() -> Scenario:
     """The packaged `paper` scenario."""
     return load_scenario_file(packaged_scenario_path(DEFAULT_SCENARIO))
-
-
-def plan_for(robot: Robot, scenario: Scenario) -> tuple[Pose, Pose, Trajectory]:
-    """The scenario's start and goal poses on `robot`, and the planned trajectory."""
-    s, g = scenario.start_pose(robot.spec), scenario.goal_pose(robot.spec)
-    start = Pose.from_euler(s.position, s.attitude, s.convention)
-    goal = Pose.from_euler(g.position, g.attitude, g.convention)
-    m = scenario.motion
-    trajectory = plan(start, goal, m.duration, m.control_rate, m.profile, m.rotation)
-    return start, goal, trajectory
 
 
 def point_foot_robot(robot: Robot) -> Robot | None:
@@ -207,17 +197,6 @@ def _default_out(scenario: Scenario, robot: Robot, suffix: str = "") -> pathlib.
                           f"{folder_name_part(robot.name)}{suffix}-{stamp}")
 
 
-def _progress_bar(enabled: bool):
-    from rich.console import Console
-    from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
-                               TimeElapsedColumn)
-
-    console = Console(stderr=True)
-    return Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
-                    TimeElapsedColumn(), console=console,
-                    disable=not (enabled and console.is_terminal), transient=False)
-
-
 def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections: list[str],
                progress=None, label: str = "", sag: bool = False) -> ExperimentResult:
     """One run into `out` (created); `progress` is a rich Progress or None; `sag`: every
@@ -294,7 +273,7 @@ def run(robot: Robot | None = None, scenario: Scenario | None = None,
 
         parsed_grid = [parse_sweep(g) for g in (grid or [])] + ([parsed] if parsed else [])
         made = _default_out(scenario, robot, f"-seeds{seeds}") if out is None else None
-        with removed_if_left_empty(made), _progress_bar(progress and sys.stderr is not None) as bar:
+        with removed_if_left_empty(made), progress_bar(progress and sys.stderr is not None) as bar:
             return run_seeds(robot, scenario, pathlib.Path(out if out is not None else made), seeds, chosen,
                              parsed_grid, bar)
     if grid:
@@ -303,7 +282,7 @@ def run(robot: Robot | None = None, scenario: Scenario | None = None,
         raise HexaposeError("sag compensation is for a single run, not a sweep or seeds")
     made = _default_out(scenario, robot, f"-sweep-{parsed[0]}" if parsed else "") if out is None else None
     out = pathlib.Path(out if out is not None else made)
-    with removed_if_left_empty(made), _progress_bar(progress and sys.stderr is not None) as bar:
+    with removed_if_left_empty(made), progress_bar(progress and sys.stderr is not None) as bar:
         if parsed is not None:
             return run_sweep(robot, scenario, out, parsed, chosen, bar)
         return run_single(robot, scenario, out, chosen, bar, sag=sag)

@@ -97,7 +97,8 @@ def interval_stats(values: list[float | None]) -> dict[str, Any]:
 
 def _simulate(job: tuple[int, str, Any, Scenario, str]) -> tuple[int, str, Any]:
     """One (grid point, run) in a worker: (point index, run name, Recording)."""
-    from .runner import plan_for, simulate_correction
+    from ..scenario import plan_for
+    from .runner import simulate_correction
 
     index, name, spec, scenario, correction = job
     robot = Robot(spec)

@@ -190,7 +190,7 @@ def prepare(robot: Robot, scenario: Scenario, settings: RunSettings, walk: "Walk
     walk is played instead of the scenario's motion; the scenario gives settle and hold."""
     from dataclasses import replace
 
-    from ..experiment.runner import plan_for
+    from ..scenario import plan_for
 
     mapping, is_default = _mapping(robot, settings)
     if walk is None:

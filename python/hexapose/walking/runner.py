@@ -31,7 +31,7 @@ from ..files import folder_name_part
 from ..outputs import new_run_folder
 from ..robot import Robot, check_corrections
 from ..sim import Imu, ImuSettings, SettleReport, SimRobot, SimSettings
-from ..experiment.runner import _progress_bar
+from ..progress import progress_bar
 from ..recording import Recording
 from ..sim.playback import CONTACT_PERIOD_S, feedforward_velocity, play, recording_of
 from ..walk import WalkPlan
@@ -205,7 +205,7 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
 
     n_samples = len(plan.times) + int(round(hold * plan.rate))
     logs: dict[str, Recording] = {}
-    with _progress_bar(progress and sys.stderr is not None) as bar:
+    with progress_bar(progress and sys.stderr is not None) as bar:
         for c in chosen:
             task = bar.add_task(f"walk {plan.gait} {c:>9}", total=n_samples)
             logs[c] = simulate_walk(robot, plan, c, settings, imu, settle, hold, sag=sag,
