@@ -19,8 +19,8 @@ import hexapose
 from hexapose import LimitError, Pose, Robot, UnreachableError
 from hexapose.experiment import run
 from hexapose.experiment.report import SATURATION_WARNING_SHARE, SLIP_WARNING_M, run_warnings
-from hexapose.experiment.runner import (MAX_SNAPSHOTS, _snapshot_every, default_scenario,
-                                        simulate_correction)
+from hexapose.experiment.simulation import (MAX_SNAPSHOTS, _snapshot_every, default_scenario,
+                                            simulate_correction)
 from hexapose.scenario import plan_for
 from hexapose.limits import MAX_SAMPLES, MAX_SIM_STEPS
 from hexapose.robots import packaged_robot_path
@@ -194,7 +194,7 @@ def test_the_recordings_of_every_correction_together_are_bounded(robot, tmp_path
     scenario = _scenario(duration=300.0, settle=0.0, hold=0.0)
     with pytest.raises(LimitError, match=r"the 4 corrections' recordings .* run fewer corrections"):
         run(robot=robot, scenario=scenario, out=tmp_path / "r", progress=False)
-    from hexapose.experiment.runner import check_run_size
+    from hexapose.experiment.simulation import check_run_size
 
     check_run_size(scenario, 1)
     assert not (tmp_path / "r").exists()

@@ -15,7 +15,7 @@ from hexapose import HexaposeError, Robot
 from hexapose.experiment import run
 from hexapose.experiment.metrics import AXES, PAPER_REDUCTION_PERCENT
 from hexapose.experiment.report import RUN_FILES, timeseries_columns
-from hexapose.experiment.runner import default_scenario
+from hexapose.experiment.simulation import default_scenario
 from hexapose.experiment.sweep import SWEEP_FILES, apply_sweep_value
 from hexapose.robot_file import parse_robot_toml
 from hexapose.scenario import parse_scenario_toml

@@ -12,11 +12,11 @@ import numpy as np
 import pytest
 
 from hexapose import Robot
-from hexapose.experiment.runner import plan_for, simulate_correction
+from hexapose.experiment.simulation import simulate_correction
 from hexapose.experiment.seeds import interval_stats, run_seeds, t_quantile_975
 from hexapose.robot_file import load_robot_file
 from hexapose.robots import packaged_robot_path
-from hexapose.scenario import ScenarioFileError, load_scenario_file, parse_scenario_toml
+from hexapose.scenario import ScenarioFileError, load_scenario_file, parse_scenario_toml, plan_for
 from hexapose.scenarios import packaged_scenario_path
 from hexapose.sim import Imu, ImuSettings, SimRobot, SimSettings
 from hexapose.sim.servo import HardwareServo

@@ -22,10 +22,10 @@ import pytest
 
 from hexapose.cli import main
 from hexapose.metrics import attitude_block
-from hexapose.experiment.runner import plan_for, simulate_correction
+from hexapose.experiment.simulation import simulate_correction
 from hexapose.hardware.run import RunSettings, prepare, run
 from hexapose.hardware.virtual import VirtualRobot, VirtualSettings
-from hexapose.scenario import parse_scenario_toml
+from hexapose.scenario import parse_scenario_toml, plan_for
 
 SHORT = (pathlib.Path(__file__).parent / "data" / "short-scenario.toml").read_text()
 

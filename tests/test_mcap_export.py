@@ -18,7 +18,7 @@ from mcap.reader import make_reader
 from hexapose import HexaposeError, Pose, Robot
 from hexapose.experiment import run
 from hexapose.experiment.report import REFERENCE_PREFIX, RUN_FILES, write_run_folder
-from hexapose.experiment.runner import default_scenario
+from hexapose.experiment.simulation import default_scenario
 from hexapose.export.urdf import robot_to_urdf, urdf_joint_names
 from hexapose.mcap_export import (MCAP_RATE_HZ, MCAP_FILE, SCHEMAS, WORLD_FRAME, logged_samples, write_mcap,
                                    write_run_mcap)

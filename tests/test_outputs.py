@@ -147,7 +147,8 @@ def test_two_drives_in_the_same_second_write_two_folders(tmp_path, monkeypatch, 
 
 
 def test_two_experiments_in_the_same_second_write_two_folders(tmp_path, monkeypatch):
-    from hexapose.experiment.runner import _default_out, default_scenario
+    from hexapose.experiment.runner import _default_out
+    from hexapose.experiment.simulation import default_scenario
     from hexapose import Robot
 
     monkeypatch.chdir(tmp_path)

@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from hexapose import Robot
-from hexapose.experiment.runner import default_scenario, plan_for, simulate_correction
+from hexapose.experiment.simulation import default_scenario, simulate_correction
+from hexapose.scenario import plan_for
 from hexapose.metrics import attitude_block, contact_block, position_block, torque_block
 from hexapose.recording import NPZ_FIELDS, Recording, save_npz
 from hexapose.sim import ImuSettings, SimSettings

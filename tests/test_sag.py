@@ -165,7 +165,8 @@ def test_on_the_papers_move_the_compensated_rolling_keeps_the_attitude_ten_times
     # measured (docs/controller.md, "Sag compensation"): RMS roll 0.0035 -> 0.0002 deg, pitch
     # 0.0034 -> 0.0002, position 0.149 -> 0.029 mm
     from hexapose.experiment.metrics import compute_metrics
-    from hexapose.experiment.runner import default_scenario, plan_for, simulate_correction
+    from hexapose.experiment.simulation import default_scenario, simulate_correction
+    from hexapose.scenario import plan_for
 
     robot, scenario = Robot.default(), default_scenario()
     trajectory = plan_for(robot, scenario)[2]

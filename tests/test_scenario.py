@@ -298,7 +298,7 @@ def test_lower_and_tilt_is_the_papers_motion_on_the_papers_robot():
                                         "scaled-0.6", "scaled-1.5"])
 def test_lower_and_tilt_solves_with_every_correction_on_every_packaged_and_a_scaled_robot(robot_name):
     from hexapose import CORRECTIONS, Robot
-    from hexapose.experiment.runner import plan_for
+    from hexapose.scenario import plan_for
 
     robot = (_scaled_robot(float(robot_name.split("-")[1]), robot_name) if robot_name.startswith("scaled")
              else Robot.packaged(robot_name))
@@ -313,7 +313,7 @@ def test_lower_and_tilt_solves_with_every_correction_on_every_packaged_and_a_sca
 
 def test_a_scaled_robot_gives_the_same_joint_angles_on_lower_and_tilt():
     from hexapose import Robot
-    from hexapose.experiment.runner import plan_for
+    from hexapose.scenario import plan_for
 
     scenario = load_scenario_file(packaged_scenario_path("lower-and-tilt"))
     default, scaled = Robot.default(), _scaled_robot(0.6)
@@ -324,7 +324,7 @@ def test_a_scaled_robot_gives_the_same_joint_angles_on_lower_and_tilt():
 
 def test_the_papers_absolute_scenario_fails_on_a_smaller_robot_naming_time_and_pose():
     from hexapose import UnreachableError
-    from hexapose.experiment.runner import plan_for
+    from hexapose.scenario import plan_for
 
     robot = _scaled_robot(0.6)
     scenario = load_scenario_file(packaged_scenario_path("paper"))

@@ -12,7 +12,7 @@ import pytest
 
 from hexapose import HexaposeError, Robot
 from hexapose.experiment.metrics import AXES, compute_metrics, floor_referenced_reduction
-from hexapose.experiment.runner import default_scenario, point_foot_robot, simulate_correction
+from hexapose.experiment.simulation import default_scenario, point_foot_robot, simulate_correction
 from hexapose.scenario import plan_for
 from hexapose.experiment.sweep import apply_sweep_value, parse_sweep
 from hexapose.robot_file import FootSpec, load_robot_file, parse_robot_toml

@@ -22,7 +22,7 @@ from hexapose.walking.cli import posture_from_scenario, register, walk_arguments
 from hexapose.walking.figures import stance_intervals
 from hexapose.walking.metrics import stance_contact_travel, stance_ends
 from hexapose.walking.report import RUN_FILES, timeseries_columns
-from hexapose.experiment.runner import default_scenario
+from hexapose.experiment.simulation import default_scenario
 
 RATE_HZ = 500.0
 # the default robot's stance footholds are (+-0.2635 or -0.0135, +-0.1855): the support

@@ -18,7 +18,9 @@ file and scenario. `sweep=(key, values)` repeats the run over a grid (`sweep.SWE
 from __future__ import annotations
 
 from .metrics import PAPER_REDUCTION_PERCENT, compute_metrics
-from .runner import ExperimentResult, Recording, run, simulate_correction
+from .result import ExperimentResult
+from .runner import run
+from .simulation import Recording, simulate_correction
 from .sweep import SWEEP_KEYS
 
 __all__ = [

@@ -29,7 +29,7 @@ from ..outputs import save_figure  # noqa: E402
 from ..pose import Pose  # noqa: E402
 from ..recording import Recording  # noqa: E402
 from ..robot import Robot  # noqa: E402
-from .runner import SNAPSHOT_PERIOD_S  # noqa: E402
+from .simulation import SNAPSHOT_PERIOD_S  # noqa: E402
 
 __all__ = ["attitude_figure", "snapshots_figure", "joints_figure", "feet_figure", "sweep_figure",
            "seeds_figure", "figure_correction", "render_frames", "COLOURS"]

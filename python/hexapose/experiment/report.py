@@ -201,3 +201,31 @@ def sweep_summary_table(metrics: dict[str, Any]):
                             else "-" for a in AXES),
                           f"{row['min_normal_force_any_N']:.2f}")
     return table
+
+
+def seeds_summary_table(metrics: dict[str, Any]):
+    """A rich Table: per grid point, correction and definition, each axis's mean reduction and
+    its 95 % confidence interval, D = detectable in one run."""
+    from rich.table import Table
+
+    sd = metrics["seeds"]
+    table = Table(title=f"{sd['scenario']} on {sd['robot']}, {sd['n']} sensor seeds",
+                  caption="reduction %, mean [95 % CI of the mean]; D: the 95 % prediction "
+                          "interval of one run excludes 0")
+    for name in ("point", "correction", "reduction"):
+        table.add_column(name)
+    for a in AXES:
+        table.add_column(f"{a} (%)", justify="right")
+    for p in sd["points"]:
+        for c, by_def in p["stats"].items():
+            for d, by_axis in by_def.items():
+                cells = []
+                for a in AXES:
+                    s = by_axis[a]
+                    if s["ci95"] is None:
+                        cells.append("-")
+                        continue
+                    cells.append(f"{s['mean']:.1f} [{s['ci95'][0]:.1f}, {s['ci95'][1]:.1f}]"
+                                 + (" D" if s["detectable"] else ""))
+                table.add_row(p["label"] or "-", c, d.replace("_", "-"), *cells)
+    return table

@@ -28,7 +28,6 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import math
-import multiprocessing
 import pathlib
 import time
 from dataclasses import dataclass
@@ -39,10 +38,15 @@ import numpy as np
 from .. import _core
 from ..errors import HexaposeError
 from ..outputs import write_text
+from ..report import write_json
 from ..robot import Robot
 from ..scenario import Scenario
 from ..sim import Imu
+from .figures import seeds_figure
 from .metrics import AXES, compute_metrics
+from .result import ExperimentResult
+from .simulation import REFERENCE_CORRECTION, Simulation, point_foot_robot, simulate_all, worker_count
+from .sweep import apply_sweep_value
 
 __all__ = ["DEFAULT_SEEDS", "DEFINITIONS", "t_quantile_975", "interval_stats", "run_seeds",
            "sensor_variant_logs"]
@@ -90,39 +94,6 @@ def interval_stats(values: list[float | None]) -> dict[str, Any]:
     return {"n": n, "mean": mean, "sd": sd, "ci95": list(ci), "pi95": list(pi),
             "detectable": bool(excludes(pi)), "mean_nonzero": bool(excludes(ci)),
             "share_positive": float(np.mean(x > 0))}
-
-
-# --- simulation, in worker processes ------------------------------------------------------
-
-
-def _simulate(job: tuple[int, str, Any, Scenario, str]) -> tuple[int, str, Any]:
-    """One (grid point, run) in a worker: (point index, run name, Recording)."""
-    from ..scenario import plan_for
-    from .runner import simulate_correction
-
-    index, name, spec, scenario, correction = job
-    robot = Robot(spec)
-    _, _, trajectory = plan_for(robot, scenario)
-    log = simulate_correction(robot, scenario, trajectory, correction)
-    # the snapshots are for figures; the seeds need none
-    return index, name, dataclasses.replace(log, snapshot_index=log.snapshot_index[:0],
-                                            snapshot_qpos=log.snapshot_qpos[:0])
-
-
-def _simulate_all(jobs: list[tuple], workers: int, on_done) -> list[tuple]:
-    if workers <= 1 or len(jobs) <= 1:
-        out = []
-        for job in jobs:
-            out.append(_simulate(job))
-            on_done()
-        return out
-    # spawn: a fresh interpreter per worker, no state forked from this one (MuJoCo, rich)
-    with multiprocessing.get_context("spawn").Pool(min(workers, len(jobs))) as pool:
-        out = []
-        for result in pool.imap_unordered(_simulate, jobs):
-            out.append(result)
-            on_done()
-        return out
 
 
 # --- seeds --------------------------------------------------------------------------------
@@ -174,8 +145,6 @@ class _Point:
 
 def _grid_points(robot: Robot, scenario: Scenario, grid: list[tuple[str, list[Any], list[str]]]
                  ) -> list[_Point]:
-    from .sweep import apply_sweep_value
-
     if not grid:
         return [_Point("", {}, robot, scenario)]
     points = []
@@ -195,10 +164,6 @@ def run_seeds(robot: Robot, scenario: Scenario, out: pathlib.Path, n_seeds: int,
     processes, default min(2, cores)), read them with `n_seeds` sensor seeds (the scenario's
     seed, + 1, ...), and write metrics.json, report.md, seeds.csv and reductions.png into
     `out`. Returns an ExperimentResult (metrics as in metrics.json)."""
-    from .figures import seeds_figure
-    from ..report import write_json
-    from .runner import REFERENCE_CORRECTION, ExperimentResult, point_foot_robot
-
     if n_seeds < 2:
         raise HexaposeError(f"seeds: {n_seeds} seed(s) give no interval; use 2 or more (20 is the default)")
     if "none" not in corrections or len(corrections) < 2:
@@ -207,20 +172,24 @@ def run_seeds(robot: Robot, scenario: Scenario, out: pathlib.Path, n_seeds: int,
     wall0 = time.perf_counter()
     out.mkdir(parents=True, exist_ok=True)
     points = _grid_points(robot, scenario, grid or [])
-    jobs = []
+    jobs, owners = [], []  # the simulations, and whose each is: (point index, run name)
     for i, p in enumerate(points):
-        jobs += [(i, c, p.robot.spec, p.scenario, c) for c in corrections]
+        for c in corrections:
+            jobs.append(Simulation(p.robot.spec, p.scenario, c, snapshots=False))
+            owners.append((i, c))
         point_robot = point_foot_robot(p.robot)
         if point_robot is not None:
-            jobs.append((i, "point ref", point_robot.spec, p.scenario, REFERENCE_CORRECTION))
-    workers = min(2, multiprocessing.cpu_count()) if workers is None else workers
+            jobs.append(Simulation(point_robot.spec, p.scenario, REFERENCE_CORRECTION, snapshots=False))
+            owners.append((i, "point ref"))
+    workers = min(2, worker_count(len(jobs))) if workers is None else workers
     sim_task = seed_task = None
     if progress is not None:
         sim_task = progress.add_task("simulations", total=len(jobs))
         seed_task = progress.add_task("seeds", total=n_seeds * len(points))
     advance = (lambda task: (lambda: progress.update(task, advance=1))) if progress is not None \
         else (lambda task: (lambda: None))
-    for i, name, log in _simulate_all(jobs, workers, advance(sim_task)):
+    logs_played = simulate_all(jobs, workers, on_done=advance(sim_task))
+    for (i, name), log in zip(owners, logs_played):
         if name == "point ref":
             points[i].reference = log
         else:
@@ -334,31 +303,3 @@ def seeds_report(metrics: dict[str, Any]) -> str:
             lines.append(f"| {p['label'] or 'scenario'} | `{c}` | "
                          + " / ".join(f"{row['rms_deg'][a]:.4f}" for a in AXES) + " |")
     return "\n".join(lines) + "\n"
-
-
-def seeds_summary_table(metrics: dict[str, Any]):
-    """A rich Table: per grid point, correction and definition, each axis's mean reduction and
-    its 95 % confidence interval, D = detectable in one run."""
-    from rich.table import Table
-
-    sd = metrics["seeds"]
-    table = Table(title=f"{sd['scenario']} on {sd['robot']}, {sd['n']} sensor seeds",
-                  caption="reduction %, mean [95 % CI of the mean]; D: the 95 % prediction "
-                          "interval of one run excludes 0")
-    for name in ("point", "correction", "reduction"):
-        table.add_column(name)
-    for a in AXES:
-        table.add_column(f"{a} (%)", justify="right")
-    for p in sd["points"]:
-        for c, by_def in p["stats"].items():
-            for d, by_axis in by_def.items():
-                cells = []
-                for a in AXES:
-                    s = by_axis[a]
-                    if s["ci95"] is None:
-                        cells.append("-")
-                        continue
-                    cells.append(f"{s['mean']:.1f} [{s['ci95'][0]:.1f}, {s['ci95'][1]:.1f}]"
-                                 + (" D" if s["detectable"] else ""))
-                table.add_row(p["label"] or "-", c, d.replace("_", "-"), *cells)
-    return table

@@ -27,17 +27,22 @@ import dataclasses
 import math
 import pathlib
 import re
+import time
 from typing import Any, Callable
 
 import numpy as np
 
 from ..errors import HexaposeError
 from ..outputs import replacing, write_text
+from ..report import write_json
 from ..robot import Robot
 from ..robot_file import FootSpec, parse_robot_toml
 from ..scenario import PROFILES, Scenario, ScenarioFileError, parse_scenario_toml
 from ..sim.mjcf import CONTACT_MODELS, INTEGRATORS, SERVO_SETPOINTS
+from .figures import sweep_figure
 from .metrics import AXES
+from .result import ExperimentResult
+from .single import run_single
 
 __all__ = ["SWEEP_KEYS", "parse_sweep", "apply_sweep_value", "damping_at_same_ratio", "run_sweep",
            "SWEEP_FILES"]
@@ -227,12 +232,6 @@ def _point_row(metrics: dict[str, Any]) -> dict[str, Any]:
 def run_sweep(robot: Robot, scenario: Scenario, out: pathlib.Path,
               parsed: tuple[str, list[Any], list[str]], corrections: list[str], progress):
     """Run every grid point into `out/<key>=<value>/` and write the sweep's files."""
-    import time
-
-    from .figures import sweep_figure
-    from ..report import write_json
-    from .runner import ExperimentResult, run_single
-
     wall0 = time.perf_counter()
     key, values, labels = parsed
     # build every variant first, so a bad value fails before any simulation or folder
