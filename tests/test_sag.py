@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from hexapose import Command, Controller, Robot
-from hexapose.controller import sag_model_of
+from hexapose.robot import sag_model_of
 from hexapose.sim import SimRobot
 
 

@@ -24,16 +24,14 @@ its rotation R_HB (yaw, pitch, roll about H); `state.pose` is the body in W.
 from __future__ import annotations
 
 import math
-from typing import TYPE_CHECKING, Mapping
+from typing import Mapping
 
 import numpy as np
 
 from . import _core
 from .checks import at_most, flag
 from .pose import Pose
-
-if TYPE_CHECKING:
-    from .robot import Robot
+from .robot import Robot, sag_model_of
 
 __all__ = ["Controller", "ControllerState", "Command", "CLAMP_NAMES", "ATTITUDE_REJECTION_NAMES", "LevellingState",
            "DEFAULT_MAX_JOINT_SPEED", "joint_speed_of"]
@@ -130,18 +128,6 @@ def joint_speed_of(robot: "Robot") -> float | None:
     if cal is not None and cal.max_speed is not None and cal.max_speed < DEFAULT_MAX_JOINT_SPEED:
         return cal.max_speed
     return None
-
-
-STANDARD_GRAVITY: float = 9.81
-"""m/s^2, the gravity of the sag model (MuJoCo's default)."""
-
-
-def sag_model_of(robot: "Robot") -> tuple[float, tuple[float, float, float, float], tuple[float, float, float], float]:
-    """The sag model of `robot` for the core (docs/controller.md, "Sag compensation"): the
-    robot file's `[masses]` (body; coxa, femur, tibia, foot) and its `[servo]` kp as every
-    joint's stiffness, at `STANDARD_GRAVITY`."""
-    m, kp = robot.spec.masses, robot.spec.servo.kp
-    return (m.body, (m.coxa, m.femur, m.tibia, m.foot), (kp, kp, kp), STANDARD_GRAVITY)
 
 
 class Controller:

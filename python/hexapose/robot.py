@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 import pathlib
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Literal, Sequence
+from typing import Literal, Sequence
 
 import numpy as np
 
@@ -22,10 +22,8 @@ from .robot_file import RobotSpec, load_robot_file, native_robot
 from .robots import DEFAULT_ROBOT, packaged_robot_names, packaged_robot_path
 from .trajectory import Trajectory, plan
 
-if TYPE_CHECKING:
-    from .walk import WalkPlan
-
-__all__ = ["Robot", "RollingTracker", "ForwardKinematics", "GroundPlane", "CORRECTIONS", "JOINTS"]
+__all__ = ["Robot", "RollingTracker", "ForwardKinematics", "GroundPlane", "CORRECTIONS", "JOINTS",
+           "STANDARD_GRAVITY", "sag_model_of", "solve_planned_walk"]
 
 Correction = Literal["none", "paper", "holonomic", "rolling"]
 CORRECTIONS: tuple[str, ...] = ("none", "paper", "holonomic", "rolling")
@@ -123,6 +121,29 @@ class RollingTracker:
     def joint_angles(self) -> np.ndarray:
         """(n_legs, 3) rad: the joint angles of the last step."""
         return self._native.joint_angles
+
+
+
+STANDARD_GRAVITY: float = 9.81
+"""m/s^2, the gravity of the sag model (MuJoCo's default)."""
+
+
+def sag_model_of(robot: "Robot") -> tuple[float, tuple[float, float, float, float], tuple[float, float, float], float]:
+    """The sag model of `robot` for the core (docs/controller.md, "Sag compensation"): the
+    robot file's `[masses]` (body; coxa, femur, tibia, foot) and its `[servo]` kp as every
+    joint's stiffness, at `STANDARD_GRAVITY`."""
+    m, kp = robot.spec.masses, robot.spec.servo.kp
+    return (m.body, (m.coxa, m.femur, m.tibia, m.foot), (kp, kp, kp), STANDARD_GRAVITY)
+
+
+def solve_planned_walk(plan: object, correction: str) -> np.ndarray:
+    """Joint angles (N, n_legs, 3) rad of a walk planned by `hexapose.plan_walk` (the core's
+    walk it holds) with `correction`; `Robot.solve_walk` and `walk.solve_walk` both solve it
+    here, so the robot needs nothing of the walk module."""
+    native = getattr(plan, "_native", None)
+    if native is None:
+        raise HexaposeError("solve_walk takes a plan made by plan_walk")
+    return native.solve(correction)
 
 
 class Robot:
@@ -318,12 +339,11 @@ class Robot:
         tips, centres, contacts, rotations = self._native.forward(pose.position, pose.rotation, q_array, points, normals)
         return ForwardKinematics(tips, centres, contacts, rotations)
 
-    def solve_walk(self, plan: "WalkPlan", correction: Correction = "none") -> np.ndarray:
-        """Joint angles (N, n_legs, 3) rad of a walk from `hexapose.plan_walk` (see there)."""
-        from .walk import solve_walk
-
+    def solve_walk(self, plan: object, correction: Correction = "none") -> np.ndarray:
+        """Joint angles (N, n_legs, 3) rad of a walk (a `WalkPlan`) from `hexapose.plan_walk`
+        (see there)."""
         self._check_correction(correction)
-        return solve_walk(self, plan, correction)
+        return solve_planned_walk(plan, correction)
 
     def sag_deflections(self, positions: object, rotations: object, q: object, stance: object) -> np.ndarray:
         """The sag feed-forward of a joint path on flat ground (docs/controller.md, "Sag
@@ -331,8 +351,6 @@ class Robot:
         robot's weight on the stance feet (the robot file's masses and `[servo]` kp); add it
         to the joint targets so that the joints settle at `q`. positions (N, 3) m and
         rotations (N, 3, 3) the body in W, q (N, n_legs, 3) rad, stance (N, n_legs) bool."""
-        from .controller import sag_model_of
-
         f64 = lambda a: np.ascontiguousarray(a, dtype=np.float64)  # noqa: E731
         return self._native.sag_deflections(f64(positions), f64(rotations), f64(q),
                                             np.ascontiguousarray(stance, dtype=bool), sag_model_of(self))

@@ -25,16 +25,15 @@ legs on each side walks.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Literal, Sequence
+from typing import Literal, Sequence
 
 import numpy as np
 
 from . import _core
 from .errors import HexaposeError, InvalidWalkError, JointSpeedError, SpeedLimitError, UnstableWalkError
 from .pose import Pose
-
-if TYPE_CHECKING:
-    from .robot import Robot
+from .robot import Robot, check_corrections, solve_planned_walk
+from .trajectory import PROFILES, ROTATIONS
 
 __all__ = ["GAITS", "Posture", "VelocityCommand", "WalkPlan", "plan_walk", "solve_walk", "gait_groups"]
 
@@ -169,8 +168,6 @@ def plan_walk(
     applies the same limit, give `float("inf")` for none). Each error names the time and the
     body pose, and where a lower speed, a shorter cycle or a lower step would pass (tried by
     planning it), says so."""
-    from .robot import Robot, check_corrections
-
     if not isinstance(robot, Robot):
         raise HexaposeError("plan_walk(robot, ...) takes a hexapose.Robot")
     if gait not in GAITS:
@@ -208,8 +205,6 @@ def plan_walk(
     if posture is not None and not (isinstance(posture, Posture) and isinstance(posture.goal, Pose)):
         raise HexaposeError("posture must be a hexapose.Posture whose goal is a hexapose.Pose")
     if posture is not None:
-        from .trajectory import PROFILES, ROTATIONS
-
         _number("posture.start_time", posture.start_time, "s", low=0.0, low_ok=True)
         _number("posture.duration", posture.duration, "s", low=0.0)
         for name, value, allowed in (("profile", posture.profile, PROFILES), ("rotation", posture.rotation, ROTATIONS)):
@@ -374,7 +369,4 @@ def solve_walk(robot: "Robot", plan: WalkPlan, correction: str = "none") -> np.n
     (and, for the round-foot corrections, swings that land the contact point on the foothold).
     Errors name the time and the pose: e.g. a JointLimitError "at t = 2.340 s (pose ...): leg
     3: ...". A plan checked with `correction` (plan_walk's `check`) solves."""
-    native = getattr(plan, "_native", None)
-    if native is None:
-        raise HexaposeError("solve_walk takes a plan made by plan_walk")
-    return native.solve(correction)
+    return solve_planned_walk(plan, correction)

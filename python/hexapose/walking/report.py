@@ -5,8 +5,11 @@ timeseries.csv, log.npz and the robot file are written by `hexapose.report`."""
 
 from __future__ import annotations
 
+import dataclasses
 import pathlib
 from typing import Any
+
+import numpy as np
 
 from ..recording import Recording
 from ..report import (Column, Figure, attitude_section, feet_section, figures_section, fmt, position_section,
@@ -16,9 +19,8 @@ from ..report import timeseries_columns as _timeseries_columns
 from ..robot import Robot
 from ..walk import WalkPlan
 from .metrics import STANCE_END_S
-from .runner import plan_parameters
 
-__all__ = ["write_run_folder", "timeseries_columns", "summary_table", "RUN_FILES"]
+__all__ = ["write_run_folder", "timeseries_columns", "summary_table", "plan_parameters", "RUN_FILES"]
 
 RUN_FILES = ("path.png", "attitude.png", "gait.png", "margin.png", "joints.png", "feet.png", "report.md",
              "metrics.json", "timeseries.csv", "log.npz", "robot.toml", "plan.json", "log.mcap")
@@ -154,3 +156,37 @@ def summary_table(metrics: dict[str, Any], wall_s: float = 0.0):
             Column("lateral\n(mm/m)", lambda b: fmt(b["lateral_drift_m_per_m"], 2, 1e3, True)),
             Column("along\n(mm/m)", lambda b: fmt(b["along_track_error_m_per_m"], 2, 1e3, True))],
         wall_s=wall_s)
+
+
+def plan_parameters(plan: WalkPlan, plan_kwargs: dict[str, Any] | None) -> dict[str, Any]:
+    """plan.json: the plan's parameters, its phase table and footholds, and the arguments
+    plan_walk was called with (None for a plan given ready-made)."""
+    def plain(x: Any) -> Any:
+        if dataclasses.is_dataclass(x) and not isinstance(x, type):
+            return {"type": type(x).__name__,
+                    **{f.name: plain(getattr(x, f.name)) for f in dataclasses.fields(x)}}
+        if isinstance(x, dict):
+            return {str(k): plain(v) for k, v in x.items()}
+        if isinstance(x, (list, tuple, np.ndarray)):
+            return [plain(v) for v in x]
+        if isinstance(x, (np.floating, np.integer, np.bool_)):
+            return x.item()
+        if hasattr(x, "position") and hasattr(x, "rotation"):  # a Pose
+            return {"position_m": plain(x.position),
+                    "heading_roll_pitch_deg": plain(np.degrees(x.euler("paper")))}
+        return x
+
+    td = np.asarray(plan.touchdowns, dtype=np.float64)
+    return {
+        "gait": plan.gait, "duty": plan.duty, "cycle_time_s": plan.cycle_time,
+        "step_height_m": plan.step_height, "rate_Hz": plan.rate, "samples": len(plan.times),
+        "duration_s": float(plan.times[-1] - plan.times[0]), "distance_m": plan.distance,
+        "walk_duration_s": plan.walk_duration, "ramp_s": plan.ramp,
+        "max_joint_speed_rad_s": plan.max_joint_speed if np.isfinite(plan.max_joint_speed) else None,
+        "min_margin_m": plan.min_margin,
+        "lowest_stability_margin_m": float(np.min(plan.stability_margin)),
+        "groups": [int(g) for g in plan.groups],
+        "touchdowns": [{"leg": int(r[0]), "touchdown_s": float(r[1]), "liftoff_s": float(r[2]),
+                        "foothold_xy_m": [float(r[3]), float(r[4])]} for r in td],
+        "plan_walk_arguments": None if plan_kwargs is None else plain(plan_kwargs),
+    }

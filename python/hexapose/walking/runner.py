@@ -15,7 +15,6 @@ Per correction c:
 
 from __future__ import annotations
 
-import dataclasses
 import datetime
 import pathlib
 import sys
@@ -25,8 +24,9 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from .. import _core
+from .. import _core, walk
 from ..errors import HexaposeError
+from ..figures import run_figures
 from ..files import folder_name_part
 from ..outputs import new_run_folder
 from ..robot import Robot, check_corrections
@@ -34,7 +34,11 @@ from ..sim import Imu, ImuSettings, SettleReport, SimRobot, SimSettings
 from ..progress import progress_bar
 from ..recording import Recording
 from ..sim.playback import CONTACT_PERIOD_S, feedforward_velocity, play, recording_of
+from ..report import run_warnings
 from ..walk import WalkPlan
+from .figures import attitude_walk_title, gait_figure, margin_figure, path_figure
+from .metrics import compute_walk_metrics
+from .report import summary_table, write_run_folder
 
 __all__ = ["Recording", "WalkResult", "run_walk", "simulate_walk", "make_plan",
            "DEFAULT_PLAN", "DEFAULT_SETTLE_S", "DEFAULT_HOLD_S", "CONTACT_PERIOD_S"]
@@ -50,8 +54,6 @@ DEFAULT_HOLD_S = 0.5
 def make_plan(robot: Robot, **plan_kwargs: Any) -> tuple[WalkPlan, dict[str, Any]]:
     """`plan_walk(robot, **kwargs)` with `DEFAULT_PLAN` under the given keys; the plan and
     the arguments it was made with."""
-    from .. import walk
-
     kwargs = dict(DEFAULT_PLAN)
     if "distance" in plan_kwargs:  # plan_walk takes one of duration and distance
         kwargs.pop("duration")
@@ -94,8 +96,6 @@ def simulate_walk(robot: Robot, plan: WalkPlan, correction: str, sim: SimSetting
     """Solve `plan` with `correction` (unless its joint angles `q` (N, n_legs, 3) rad are
     given) and play it on a fresh simulated robot; with `sag`, the joint targets carry the
     sag feed-forward (`Robot.sag_deflections`)."""
-    from .. import walk
-
     wall0 = time.perf_counter()
     settings = SimSettings() if sim is None else sim
     _check_plan(robot, plan)
@@ -148,8 +148,6 @@ class WalkResult:
 
     def summary(self):
         """A rich Table fitting one screen."""
-        from .report import summary_table
-
         return summary_table(self.metrics, self.wall_time_s)
 
 
@@ -178,12 +176,6 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
     servos' sag compensated (docs/controller.md, "Sag compensation").
     Raises HexaposeError on bad arguments.
     """
-    from ..figures import run_figures
-    from ..report import run_warnings
-    from .figures import attitude_walk_title, gait_figure, margin_figure, path_figure
-    from .metrics import compute_walk_metrics
-    from .report import write_run_folder
-
     wall0 = time.perf_counter()
     robot = Robot.default() if robot is None else robot
     chosen = check_corrections(corrections)
@@ -222,37 +214,3 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
     write_run_folder(out, robot, plan, used_kwargs, logs, metrics, wall)
     return WalkResult(out=out, metrics=metrics, plan=plan, logs=logs,
                       wall_time_s=time.perf_counter() - wall0)
-
-
-def plan_parameters(plan: WalkPlan, plan_kwargs: dict[str, Any] | None) -> dict[str, Any]:
-    """plan.json: the plan's parameters, its phase table and footholds, and the arguments
-    plan_walk was called with (None for a plan given ready-made)."""
-    def plain(x: Any) -> Any:
-        if dataclasses.is_dataclass(x) and not isinstance(x, type):
-            return {"type": type(x).__name__,
-                    **{f.name: plain(getattr(x, f.name)) for f in dataclasses.fields(x)}}
-        if isinstance(x, dict):
-            return {str(k): plain(v) for k, v in x.items()}
-        if isinstance(x, (list, tuple, np.ndarray)):
-            return [plain(v) for v in x]
-        if isinstance(x, (np.floating, np.integer, np.bool_)):
-            return x.item()
-        if hasattr(x, "position") and hasattr(x, "rotation"):  # a Pose
-            return {"position_m": plain(x.position),
-                    "heading_roll_pitch_deg": plain(np.degrees(x.euler("paper")))}
-        return x
-
-    td = np.asarray(plan.touchdowns, dtype=np.float64)
-    return {
-        "gait": plan.gait, "duty": plan.duty, "cycle_time_s": plan.cycle_time,
-        "step_height_m": plan.step_height, "rate_Hz": plan.rate, "samples": len(plan.times),
-        "duration_s": float(plan.times[-1] - plan.times[0]), "distance_m": plan.distance,
-        "walk_duration_s": plan.walk_duration, "ramp_s": plan.ramp,
-        "max_joint_speed_rad_s": plan.max_joint_speed if np.isfinite(plan.max_joint_speed) else None,
-        "min_margin_m": plan.min_margin,
-        "lowest_stability_margin_m": float(np.min(plan.stability_margin)),
-        "groups": [int(g) for g in plan.groups],
-        "touchdowns": [{"leg": int(r[0]), "touchdown_s": float(r[1]), "liftoff_s": float(r[2]),
-                        "foothold_xy_m": [float(r[3]), float(r[4])]} for r in td],
-        "plan_walk_arguments": None if plan_kwargs is None else plain(plan_kwargs),
-    }
