@@ -41,9 +41,8 @@ import dataclasses
 import math
 import pathlib
 import re
-import tomllib
 from dataclasses import dataclass
-from typing import Any, NoReturn
+from typing import Any
 
 import numpy as np
 
@@ -51,9 +50,10 @@ from . import _core
 from .errors import (HexaposeError, InvalidContactError, JointLimitError, NotConvergedError,
                      UnreachableError)
 from .files import read_text_file
-from .limits import (ANGLE_MAX_DEG, CONTROLLER_RANGES, LENGTH_RANGE_M, LEVELLING_RANGES,
-                     MASS_RANGE_KG, POSITION_MAX_M, SERVO_RANGES, SUPERVISOR_RANGES, TOTAL_MASS_MAX_KG,
-                     WORLD_MAX_M)
+from .controller_spec import ControllerSpec, parse_controller
+from .limits import (ANGLE_MAX_DEG, LENGTH_RANGE_M, MASS_RANGE_KG, POSITION_MAX_M, SERVO_RANGES, SUPERVISOR_RANGES,
+                     TOTAL_MASS_MAX_KG, WORLD_MAX_M)
+from .toml_fields import FieldReader, frozen, type_name
 
 __all__ = [
     "RobotFileError",
@@ -64,7 +64,6 @@ __all__ = [
     "ServoSpec",
     "CalibrationSpec",
     "LegCalibrationSpec",
-    "ControllerSpec",
     "RobotSpec",
     "SUPERVISOR_KEYS",
     "FOOT_SHAPES",
@@ -94,10 +93,6 @@ SERVO_PROTOCOLS = {
 
 # m: a stance foothold this far off the ground z = 0 is not on it
 _ON_GROUND_TOLERANCE_M = 1e-6
-
-# a robot's name is the URDF's and the MJCF's robot name, an XML attribute: no control
-# characters (XML 1.0 cannot carry most of them in any form) and no U+FFFE, U+FFFF
-_NOT_XML = frozenset(chr(c) for c in (*range(0x20), *range(0x7F, 0xA0), 0xFFFE, 0xFFFF))
 
 # leg names become parts of URDF/MJCF identifiers and file columns, so keep
 # them to characters every consumer accepts without escaping
@@ -215,25 +210,6 @@ class CalibrationSpec:
     """In leg order."""
 
 
-@dataclass(frozen=True)
-class ControllerSpec:
-    """The optional [controller] table: the online controller's limits and levelling gains
-    that the robot file sets (docs/controller.md, "Configuration and defaults"); a key the
-    file does not set keeps the core's default. SI units, the core's names."""
-
-    max_joint_speed: float | None = None
-    """rad/s, every joint; None: not set (`Controller` then takes the core's 6 rad/s, or the
-    calibration's `max_speed` when that is lower)."""
-    limits: tuple[tuple[str, float], ...] = ()
-    """The other limits set, (name, value) pairs by the core's name (`Controller(...).limits`): max_linear_accel
-    m/s^2, max_angular_accel rad/s^2, max_linear_jerk m/s^3, max_angular_jerk rad/s^3,
-    max_height_rate, max_offset_rate m/s, max_attitude_rate rad/s, max_height_accel,
-    max_offset_accel m/s^2, max_attitude_accel rad/s^2, min_margin m."""
-    levelling: tuple[tuple[str, Any], ...] = ()
-    """[controller.levelling] set, (name, value) pairs by the core's name: kp, ki (roll, pitch, yaw), max_integral,
-    max_correction rad, max_rate rad/s, heading bool."""
-
-
 # Defaults of the optional [servo] table. damping 4.0 is critical damping,
 # c = 2 sqrt(kp J), for J = 0.02 kg m^2: the 0.005 armature plus an estimated
 # 0.015 kg m^2 of load on a stance femur joint (a sixth of the 2 kg body at
@@ -288,7 +264,7 @@ def parse_robot_toml(text: str, source: str = "<string>") -> RobotSpec:
 
 
 def _parse(text: str, label: str, source: pathlib.Path | None) -> RobotSpec:
-    v = _Validator(label)
+    v = FieldReader(label, RobotFileError)
     doc = v.document(text, SCHEMA_VERSION,
                      required={"schema", "name", "foot", "masses", "stance", "legs"},
                      optional={"description", "servo", "calibration", "controller", "supervisor"})
@@ -303,7 +279,8 @@ def _parse(text: str, label: str, source: pathlib.Path | None) -> RobotSpec:
     calibration = (_parse_calibration(v, v.table(doc, "calibration"),
                                       tuple(leg.name for leg in legs))
                    if "calibration" in doc else None)
-    controller = (_parse_controller(v, v.table(doc, "controller"), calibration)
+    controller = (parse_controller(v, v.table(doc, "controller"),
+                                   calibration.max_speed if calibration is not None else None)
                   if "controller" in doc else ControllerSpec())
     supervisor = _parse_supervisor(v, v.table(doc, "supervisor")) if "supervisor" in doc else ()
     total = masses.body + len(legs) * (masses.coxa + masses.femur + masses.tibia + masses.foot)
@@ -347,7 +324,7 @@ def native_robot(spec: RobotSpec, stance_footholds: np.ndarray | None = None) ->
     return _core.Robot(legs, spec.foot.shape, float(spec.foot.radius), stance_footholds)
 
 
-def _check_stance(v: _Validator, spec: RobotSpec) -> None:
+def _check_stance(v: FieldReader, spec: RobotSpec) -> None:
     """The stance stands: every foot reaches its foothold on the flat ground z = 0 within its
     joint limits, by the core's inverse kinematics, with the tip on the foothold (`none`) and,
     for round feet, with the contact there (`holonomic`, where every correction starts)."""
@@ -383,7 +360,7 @@ def _check_stance(v: _Validator, spec: RobotSpec) -> None:
         v.fail("stance", f"the stance cannot be solved: {e}")
 
 
-def _parse_foot(v: _Validator, t: dict[str, Any]) -> FootSpec:
+def _parse_foot(v: FieldReader, t: dict[str, Any]) -> FootSpec:
     v.keys(t, "foot", required={"shape"}, optional={"radius"})
     shape = v.choice(t, "foot.shape", FOOT_SHAPES)
     if shape == "point":
@@ -397,13 +374,13 @@ def _parse_foot(v: _Validator, t: dict[str, Any]) -> FootSpec:
     return FootSpec(shape=shape, radius=float(radius))
 
 
-def _parse_masses(v: _Validator, t: dict[str, Any]) -> MassSpec:
+def _parse_masses(v: FieldReader, t: dict[str, Any]) -> MassSpec:
     fields = ("body", "coxa", "femur", "tibia", "foot")
     v.keys(t, "masses", required=set(fields))
     return MassSpec(**{f: v.in_range(t, f"masses.{f}", *MASS_RANGE_KG, "kg") for f in fields})
 
 
-def _parse_servo(v: _Validator, t: dict[str, Any]) -> ServoSpec:
+def _parse_servo(v: FieldReader, t: dict[str, Any]) -> ServoSpec:
     v.keys(t, "servo", optional={"kp", "damping", "armature", "max_torque"})
     units = {"kp": "N m/rad", "damping": "N m s/rad", "armature": "kg m^2", "max_torque": "N m"}
     values = {key: v.in_range(t, f"servo.{key}", *SERVO_RANGES[key], units[key])
@@ -411,7 +388,7 @@ def _parse_servo(v: _Validator, t: dict[str, Any]) -> ServoSpec:
     return dataclasses.replace(DEFAULT_SERVO, **values)
 
 
-def _parse_calibration(v: _Validator, t: dict[str, Any],
+def _parse_calibration(v: FieldReader, t: dict[str, Any],
                        leg_names: tuple[str, ...]) -> CalibrationSpec:
     v.keys(t, "calibration",
            required={"protocol", "units_per_turn", "centre", "device_limits", "legs"},
@@ -438,7 +415,7 @@ def _parse_calibration(v: _Validator, t: dict[str, Any],
         k = f"calibration.legs.{name}"
         x = lt[name]
         if not isinstance(x, dict):
-            v.fail(k, f"must be a table, got {_type_name(x)}")
+            v.fail(k, f"must be a table, got {type_name(x)}")
         v.keys(x, k, required={"ids"}, optional={"direction", "zero_offset_deg", "centre"})
         ids = v.int_vector(x, f"{k}.ids", 3)
         for j, i in enumerate(ids):
@@ -463,72 +440,6 @@ def _parse_calibration(v: _Validator, t: dict[str, Any],
                            device_limits=(lo, hi), max_speed=max_speed, legs=tuple(legs))
 
 
-# [controller] keys: the core's limit each sets and the factor to SI (deg to rad)
-_CONTROLLER_KEYS = {
-    "max_joint_speed_deg_s": ("max_joint_speed", math.pi / 180.0, "deg/s"),
-    "max_linear_accel": ("max_linear_accel", 1.0, "m/s^2"),
-    "max_angular_accel_deg_s2": ("max_angular_accel", math.pi / 180.0, "deg/s^2"),
-    "max_linear_jerk": ("max_linear_jerk", 1.0, "m/s^3"),
-    "max_angular_jerk_deg_s3": ("max_angular_jerk", math.pi / 180.0, "deg/s^3"),
-    "max_height_rate": ("max_height_rate", 1.0, "m/s"),
-    "max_offset_rate": ("max_offset_rate", 1.0, "m/s"),
-    "max_attitude_rate_deg_s": ("max_attitude_rate", math.pi / 180.0, "deg/s"),
-    "max_height_accel": ("max_height_accel", 1.0, "m/s^2"),
-    "max_offset_accel": ("max_offset_accel", 1.0, "m/s^2"),
-    "max_attitude_accel_deg_s2": ("max_attitude_accel", math.pi / 180.0, "deg/s^2"),
-    "min_margin": ("min_margin", 1.0, "m"),
-}
-_LEVELLING_KEYS = {
-    "kp": ("kp", 1.0, "rad/rad"),
-    "ki": ("ki", 1.0, "1/s"),
-    "max_integral_deg": ("max_integral", math.pi / 180.0, "deg"),
-    "max_correction_deg": ("max_correction", math.pi / 180.0, "deg"),
-    "max_rate_deg_s": ("max_rate", math.pi / 180.0, "deg/s"),
-}
-
-
-def _parse_controller(v: _Validator, t: dict[str, Any],
-                      calibration: CalibrationSpec | None) -> ControllerSpec:
-    v.keys(t, "controller", optional={*_CONTROLLER_KEYS, "levelling"})
-    limits: dict[str, float] = {}
-    for key, (name, to_si, unit) in _CONTROLLER_KEYS.items():
-        if key in t:
-            limits[name] = v.in_range(t, f"controller.{key}", *CONTROLLER_RANGES[key], unit) * to_si
-    speed = limits.pop("max_joint_speed", None)
-    if speed is not None and calibration is not None and calibration.max_speed is not None \
-            and speed > calibration.max_speed * (1 + 1e-12):
-        v.fail("controller.max_joint_speed_deg_s",
-               f"{math.degrees(speed):g} deg/s is faster than calibration.max_speed_deg_s "
-               f"{math.degrees(calibration.max_speed):g} deg/s, which every command to the servos "
-               "is checked against: a drive would be stopped by its own controller's motion")
-    levelling: dict[str, Any] = {}
-    if "levelling" in t:
-        lt = v.table(t, "controller.levelling")
-        v.keys(lt, "controller.levelling", optional={*_LEVELLING_KEYS, "heading"})
-        for key, (name, to_si, unit) in _LEVELLING_KEYS.items():
-            if key not in lt:
-                continue
-            dotted = f"controller.levelling.{key}"
-            lo, hi = LEVELLING_RANGES[key]
-            if key in ("kp", "ki"):
-                gains = v.vector(lt, dotted, 3, unit=unit)
-                for j, g in enumerate(gains):
-                    if not lo <= g <= hi:
-                        v.fail(f"{dotted}[{j}]", f"{float(g)!r} {unit} is outside the plausible range "
-                                                 f"{lo:g} to {hi:g} {unit} (hexapose.limits)")
-                levelling[name] = tuple(float(g) for g in gains)
-            else:
-                levelling[name] = v.in_range(lt, dotted, lo, hi, unit) * to_si
-        if "heading" in lt:
-            heading = lt["heading"]
-            if not isinstance(heading, bool):
-                v.fail("controller.levelling.heading", f"must be true or false, got {_type_name(heading)}")
-            levelling["heading"] = heading
-    # pairs, not dicts: the spec is frozen, hashable and pickled into worker processes
-    return ControllerSpec(max_joint_speed=speed, limits=tuple(limits.items()),
-                          levelling=tuple(levelling.items()))
-
-
 SUPERVISOR_KEYS = {
     "tilt_margin_deg": ("tilt_margin", math.pi / 180.0, "deg"),
     "debounce_s": ("debounce_s", 1.0, "s"),
@@ -544,7 +455,7 @@ SUPERVISOR_KEYS = {
 SI (deg to rad), the unit; the ranges are `limits.SUPERVISOR_RANGES`."""
 
 
-def _parse_supervisor(v: _Validator, t: dict[str, Any]) -> tuple[tuple[str, float], ...]:
+def _parse_supervisor(v: FieldReader, t: dict[str, Any]) -> tuple[tuple[str, float], ...]:
     v.keys(t, "supervisor", optional=set(SUPERVISOR_KEYS))
     out = []
     for key, (name, to_si, unit) in SUPERVISOR_KEYS.items():
@@ -560,10 +471,10 @@ _LEG_KEYS = {
 }
 
 
-def _parse_legs(v: _Validator, doc: dict[str, Any], foot: FootSpec) -> tuple[LegSpec, ...]:
+def _parse_legs(v: FieldReader, doc: dict[str, Any], foot: FootSpec) -> tuple[LegSpec, ...]:
     raw_legs = doc["legs"]
     if not isinstance(raw_legs, list) or not all(isinstance(x, dict) for x in raw_legs):
-        v.fail("legs", f"must be an array of tables ([[legs]]), got {_type_name(raw_legs)}")
+        v.fail("legs", f"must be an array of tables ([[legs]]), got {type_name(raw_legs)}")
     if len(raw_legs) == 0:
         v.fail("legs", "at least 1 leg is required")
     if len(raw_legs) > MAX_LEGS:
@@ -605,18 +516,18 @@ def _parse_legs(v: _Validator, doc: dict[str, Any], foot: FootSpec) -> tuple[Leg
 
         legs.append(LegSpec(
             name=name,
-            p_BO=_frozen(p_BO),
+            p_BO=frozen(p_BO),
             mount_yaw=mount_yaw,
             coxa_length=coxa,
             femur_length=femur,
             tibia_length=tibia,
             knee=knee,
-            limits=_frozen(np.radians(limits_deg)),
+            limits=frozen(np.radians(limits_deg)),
         ))
     return tuple(legs)
 
 
-def _parse_stance(v: _Validator, t: dict[str, Any], leg_names: tuple[str, ...]) -> StanceSpec:
+def _parse_stance(v: FieldReader, t: dict[str, Any], leg_names: tuple[str, ...]) -> StanceSpec:
     v.keys(t, "stance",
            required={"body_position", "body_attitude_deg", "attitude_convention", "footholds"})
     p_WB = v.vector(t, "stance.body_position", 3, bound=WORLD_MAX_M)
@@ -634,174 +545,8 @@ def _parse_stance(v: _Validator, t: dict[str, Any], leg_names: tuple[str, ...]) 
                    f"a stance foothold is on the ground z = 0 (the simulation's and walking's), got {float(p[2])!r} m")
 
     return StanceSpec(
-        body_position=_frozen(p_WB),
-        body_attitude=_frozen(np.radians(attitude_deg)),
+        body_position=frozen(p_WB),
+        body_attitude=frozen(np.radians(attitude_deg)),
         attitude_convention=convention,
-        footholds=_frozen(p_WF),
+        footholds=frozen(p_WF),
     )
-
-
-def _frozen(a: np.ndarray) -> np.ndarray:
-    out = np.array(a, dtype=np.float64)
-    out.setflags(write=False)
-    return out
-
-
-def _type_name(x: Any) -> str:
-    names = {bool: "a boolean", int: "an integer", float: "a float", str: "a string",
-             list: "an array", dict: "a table"}
-    return names.get(type(x), type(x).__name__)
-
-
-class _Validator:
-    """Typed getters that raise `RobotFileError` with file and dotted key."""
-
-    def __init__(self, label: str) -> None:
-        self.label = label
-
-    def fail(self, key: str, problem: str) -> NoReturn:
-        where = f"{self.label}: {key}" if key else self.label
-        raise RobotFileError(f"{where}: {problem}")
-
-    def document(self, text: str, schema_version: int, required: set[str],
-                 optional: set[str]) -> dict[str, Any]:
-        """The TOML document `text`, its top-level keys checked and its `schema` equal to
-        `schema_version`."""
-        try:
-            doc = tomllib.loads(text)
-        except tomllib.TOMLDecodeError as exc:
-            # tomllib's message ends with "(at line N, column M)"; failed outside this
-            # handler, so that the error carries no chained TOML traceback
-            syntax_error = f"TOML syntax error: {exc}"
-        else:
-            self.keys(doc, "", required=required, optional=optional)
-            schema = self.integer(doc, "schema")
-            if schema != schema_version:
-                self.fail("schema", f"unsupported schema version {schema}; "
-                                    f"this hexapose reads {schema_version}")
-            return doc
-        self.fail("", syntax_error)
-
-    def per_leg_table(self, t: dict[str, Any], dotted: str, leg_names: tuple[str, ...],
-                      need: str) -> dict[str, Any]:
-        """The table at `dotted` with one key per leg name, no other and none missing
-        (`need`: what every leg needs there, for the message)."""
-        x = self.table(t, dotted)
-        unknown = [key for key in x if key not in leg_names]
-        if unknown:
-            self.fail(f"{dotted}.{unknown[0]}", f"names no leg (legs are {', '.join(leg_names)})")
-        missing = [n for n in leg_names if n not in x]
-        if missing:
-            self.fail(f"{dotted}.{missing[0]}", f"missing key (every leg needs {need})")
-        return x
-
-    def keys(self, t: dict[str, Any], where: str, required: set[str] = frozenset(),
-             optional: set[str] = frozenset()) -> None:
-        prefix = f"{where}." if where else ""
-        for key in t:
-            if key not in required and key not in optional:
-                allowed = ", ".join(sorted(required | optional))
-                self.fail(f"{prefix}{key}", f"unknown key (allowed here: {allowed})")
-        for key in sorted(required):
-            if key not in t:
-                self.fail(f"{prefix}{key}", "missing key")
-
-    @staticmethod
-    def _leaf(dotted: str) -> str:
-        return dotted.rsplit(".", 1)[-1]
-
-    def table(self, t: dict[str, Any], dotted: str) -> dict[str, Any]:
-        x = t[self._leaf(dotted)]
-        if not isinstance(x, dict):
-            self.fail(dotted, f"must be a table, got {_type_name(x)}")
-        return x
-
-    def string(self, t: dict[str, Any], dotted: str) -> str:
-        x = t[self._leaf(dotted)]
-        if not isinstance(x, str):
-            self.fail(dotted, f"must be a string, got {_type_name(x)}")
-        if dotted == "name" and not x.strip():
-            self.fail(dotted, "must not be empty")
-        if dotted == "name" and any(c in _NOT_XML for c in x):
-            self.fail(dotted, f"{x!r} has a control character (or U+FFFE, U+FFFF), which a "
-                              "URDF or MJCF robot name cannot carry")
-        return x
-
-    def integer(self, t: dict[str, Any], dotted: str) -> int:
-        x = t[self._leaf(dotted)]
-        if isinstance(x, bool) or not isinstance(x, int):
-            self.fail(dotted, f"must be an integer, got {_type_name(x)}")
-        return x
-
-    def choice(self, t: dict[str, Any], dotted: str, allowed: tuple[str, ...]) -> str:
-        x = self.string(t, dotted)
-        if x not in allowed:
-            options = " | ".join(f'"{a}"' for a in allowed)
-            self.fail(dotted, f"unknown value {x!r}, expected {options}")
-        return x
-
-    def _as_float(self, x: Any, dotted: str) -> float:
-        # bool is an int in Python, but `true` is never a length
-        if isinstance(x, bool) or not isinstance(x, (int, float)):
-            self.fail(dotted, f"must be a number, got {_type_name(x)}")
-        f = float(x)
-        if not math.isfinite(f):
-            self.fail(dotted, f"must be finite, got {x!r}")
-        return f
-
-    def number(self, t: dict[str, Any], dotted: str) -> float:
-        return self._as_float(t[self._leaf(dotted)], dotted)
-
-    def positive(self, t: dict[str, Any], dotted: str) -> float:
-        f = self.number(t, dotted)
-        if not f > 0.0:
-            self.fail(dotted, f"must be > 0, got {f!r}")
-        return f
-
-    def in_range(self, t: dict[str, Any], dotted: str, lo: float, hi: float, unit: str,
-                 also: str = "") -> float:
-        """A number in [lo, hi] (`also`: what else is allowed, for the message)."""
-        f = self.number(t, dotted)
-        if not lo <= f <= hi:
-            extra = f" {also}" if also else ""
-            self.fail(dotted, f"{f!r} {unit} is outside the plausible range {lo:g} to {hi:g} {unit}{extra} "
-                              "(hexapose.limits)")
-        return f
-
-    def angles(self, t: dict[str, Any], dotted: str, n: int) -> np.ndarray:
-        """`n` angles in degrees, each within +-ANGLE_MAX_DEG."""
-        return self.vector(t, dotted, n, bound=ANGLE_MAX_DEG, unit="deg")
-
-    def non_negative(self, t: dict[str, Any], dotted: str) -> float:
-        f = self.number(t, dotted)
-        if not f >= 0.0:
-            self.fail(dotted, f"must be >= 0, got {f!r}")
-        return f
-
-    def int_vector(self, t: dict[str, Any], dotted: str, n: int) -> tuple[int, ...]:
-        x = t[self._leaf(dotted)]
-        if not isinstance(x, list):
-            self.fail(dotted, f"must be an array of {n} integers, got {_type_name(x)}")
-        if len(x) != n:
-            self.fail(dotted, f"must be an array of {n} integers, got {len(x)}")
-        for j, e in enumerate(x):
-            if isinstance(e, bool) or not isinstance(e, int):
-                self.fail(f"{dotted}[{j}]", f"must be an integer, got {_type_name(e)}")
-        return tuple(x)
-
-    def vector(self, t: dict[str, Any], dotted: str, n: int, key: str | None = None,
-               bound: float | None = None, unit: str = "m") -> np.ndarray:
-        # `key` is given when the leaf itself contains dots or is a leg name; `bound`: the
-        # largest |element| allowed (hexapose.limits)
-        x = t[key if key is not None else self._leaf(dotted)]
-        if not isinstance(x, list):
-            self.fail(dotted, f"must be an array of {n} numbers, got {_type_name(x)}")
-        if len(x) != n:
-            self.fail(dotted, f"must be an array of {n} numbers, got {len(x)}")
-        out = np.array([self._as_float(e, f"{dotted}[{j}]") for j, e in enumerate(x)])
-        if bound is not None:
-            for j, e in enumerate(out):
-                if not abs(e) <= bound:
-                    self.fail(f"{dotted}[{j}]", f"{float(e)!r} {unit} is outside the plausible range -{bound:g} to "
-                                                f"{bound:g} {unit} (hexapose.limits)")
-        return out

@@ -34,13 +34,14 @@ import math
 import pathlib
 import dataclasses
 from dataclasses import dataclass, fields
-from typing import Any, NoReturn
+from typing import Any
 
 import numpy as np
 
 from .errors import HexaposeError
 from .files import read_text_file
-from .robot_file import ATTITUDE_CONVENTIONS, RobotSpec, _frozen, _Validator
+from .robot_file import ATTITUDE_CONVENTIONS, RobotSpec
+from .toml_fields import FieldReader, frozen
 from .sim.imu import ImuSettings
 from .sim.ground import GroundSettings
 from .sim.mjcf import CONDIMS, CONTACT_MODELS, INTEGRATORS, SERVO_SETPOINTS, SimSettings
@@ -118,7 +119,7 @@ class PoseSpec:
         position[2] *= self.height_ratio
         position += self.position
         attitude = Pose(position, R_WB).euler(self.convention)
-        return PoseSpec(position=_frozen(position), attitude=_frozen(attitude), convention=self.convention)
+        return PoseSpec(position=frozen(position), attitude=frozen(attitude), convention=self.convention)
 
     def describe(self) -> str:
         """The pose as written, in the file's units (m, deg), for messages."""
@@ -214,16 +215,8 @@ def parse_scenario_toml(text: str, source: str = "<string>") -> Scenario:
     return _parse(text, source, None)
 
 
-class _ScenarioValidator(_Validator):
-    """The robot-file getters, raising `ScenarioFileError`."""
-
-    def fail(self, key: str, problem: str) -> NoReturn:
-        where = f"{self.label}: {key}" if key else self.label
-        raise ScenarioFileError(f"{where}: {problem}")
-
-
 def _parse(text: str, label: str, source: pathlib.Path | None) -> Scenario:
-    v = _ScenarioValidator(label)
+    v = FieldReader(label, ScenarioFileError)
     doc = v.document(text, SCHEMA_VERSION, required={"schema", "name", "goal", "motion"},
                      optional={"description", "start", "sim", "ground", "sensor"})
     name = v.string(doc, "name")
@@ -252,7 +245,7 @@ def _parse(text: str, label: str, source: pathlib.Path | None) -> Scenario:
 _MAX_ATTITUDE_DEG = 360.0
 
 
-def _parse_pose(v: _ScenarioValidator, t: dict[str, Any], where: str) -> PoseSpec:
+def _parse_pose(v: FieldReader, t: dict[str, Any], where: str) -> PoseSpec:
     if "relative_to" in t:
         return _parse_relative_pose(v, t, where)
     if "position_offset" in t or "height_ratio" in t:
@@ -264,11 +257,11 @@ def _parse_pose(v: _ScenarioValidator, t: dict[str, Any], where: str) -> PoseSpe
         v.fail(f"{where}.position[2]", f"the COG must be above the ground z = 0, got {float(position[2])!r} m")
     attitude_deg = _attitude(v, t, where)
     convention = v.choice(t, f"{where}.convention", ATTITUDE_CONVENTIONS)
-    return PoseSpec(position=_frozen(position), attitude=_frozen(np.radians(attitude_deg)),
+    return PoseSpec(position=frozen(position), attitude=frozen(np.radians(attitude_deg)),
                     convention=convention)
 
 
-def _parse_relative_pose(v: _ScenarioValidator, t: dict[str, Any], where: str) -> PoseSpec:
+def _parse_relative_pose(v: FieldReader, t: dict[str, Any], where: str) -> PoseSpec:
     v.keys(t, where, required={"relative_to"},
            optional={"height_ratio", "position_offset", "attitude_deg", "convention"})
     relative_to = v.choice(t, f"{where}.relative_to", RELATIVE_TO)
@@ -281,11 +274,11 @@ def _parse_relative_pose(v: _ScenarioValidator, t: dict[str, Any], where: str) -
     else:
         attitude_deg = np.zeros(3)
     convention = v.choice(t, f"{where}.convention", ATTITUDE_CONVENTIONS) if "convention" in t else "paper"
-    return PoseSpec(position=_frozen(offset), attitude=_frozen(np.radians(attitude_deg)),
+    return PoseSpec(position=frozen(offset), attitude=frozen(np.radians(attitude_deg)),
                     convention=convention, relative_to=relative_to, height_ratio=ratio)
 
 
-def _attitude(v: _ScenarioValidator, t: dict[str, Any], where: str) -> np.ndarray:
+def _attitude(v: FieldReader, t: dict[str, Any], where: str) -> np.ndarray:
     attitude_deg = v.vector(t, f"{where}.attitude_deg", 3)
     for j, a in enumerate(attitude_deg):
         if abs(a) > _MAX_ATTITUDE_DEG:
@@ -294,7 +287,7 @@ def _attitude(v: _ScenarioValidator, t: dict[str, Any], where: str) -> np.ndarra
     return attitude_deg
 
 
-def _parse_motion(v: _ScenarioValidator, t: dict[str, Any]) -> MotionSpec:
+def _parse_motion(v: FieldReader, t: dict[str, Any]) -> MotionSpec:
     keys = {"duration", "profile", "rotation", "control_rate", "settle", "hold", "corrections"}
     v.keys(t, "motion", required=keys)
     corrections = t["corrections"]
@@ -331,7 +324,7 @@ _SERVO_KEYS = {"servo_ticks_per_turn": ("servo_ticks_per_turn", 1.0),
                "servo_no_load_speed_rpm": ("servo_no_load_speed", 2.0 * np.pi / 60.0)}
 
 
-def _parse_sim(v: _ScenarioValidator, t: dict[str, Any]) -> SimSettings:
+def _parse_sim(v: FieldReader, t: dict[str, Any]) -> SimSettings:
     fields_si = {field for field, _ in _SERVO_KEYS.values()}
     # the ground has its own table, [ground]
     allowed = {f.name for f in fields(SimSettings)} - fields_si - {"ground"} | set(_SERVO_KEYS)
@@ -370,7 +363,7 @@ def _parse_sim(v: _ScenarioValidator, t: dict[str, Any]) -> SimSettings:
         raise  # unreachable: fail raises
 
 
-def _parse_ground(v: _ScenarioValidator, t: dict[str, Any]) -> GroundSettings:
+def _parse_ground(v: FieldReader, t: dict[str, Any]) -> GroundSettings:
     v.keys(t, "ground", optional={"slope_deg", "ramp_start", "step_height", "step_start"})
     values: dict[str, float] = {}
     if "slope_deg" in t:
@@ -392,7 +385,7 @@ def _parse_ground(v: _ScenarioValidator, t: dict[str, Any]) -> GroundSettings:
         raise  # unreachable: fail raises
 
 
-def _parse_sensor(v: _ScenarioValidator, t: dict[str, Any]) -> ImuSettings:
+def _parse_sensor(v: FieldReader, t: dict[str, Any]) -> ImuSettings:
     v.keys(t, "sensor", optional={"noise_deg", "bias_deg", "seed", "bias_sigma_deg",
                                   "resolution_deg", "rate", "latency", "bias_per_run"})
     per_run = t.get("bias_per_run", False)
