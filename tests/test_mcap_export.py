@@ -20,8 +20,9 @@ from hexapose.experiment import run
 from hexapose.experiment.report import REFERENCE_PREFIX, RUN_FILES, write_run_folder
 from hexapose.experiment.simulation import default_scenario
 from hexapose.export.urdf import robot_to_urdf, urdf_joint_names
-from hexapose.mcap_export import (MCAP_RATE_HZ, MCAP_FILE, SCHEMAS, WORLD_FRAME, logged_samples, write_mcap,
+from hexapose.mcap_export import (MCAP_RATE_HZ, MCAP_FILE, WORLD_FRAME, logged_samples, write_mcap,
                                    write_run_mcap)
+from hexapose.mcap_schemas import SCHEMAS
 from hexapose.recording import Recording
 from hexapose.walking import simulate_walk
 from hexapose.walking.runner import make_plan

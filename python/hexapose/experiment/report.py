@@ -10,7 +10,8 @@ from typing import Any
 
 from ..metrics import AXES, FINAL_WINDOW_S
 from ..recording import Recording
-from ..report import (SATURATION_WARNING_SHARE, SLIP_WARNING_M, Column, Figure, attitude_section, feet_section,
+from ..report import (SATURATION_WARNING_SHARE, SLIP_WARNING_M, Column, Figure, attitude_section,
+                      export_recordings as _export_recordings, feet_section,
                       figures_section, fmt, pct, position_section, report_md, simulation_notes, run_warnings, summary_table as
                       _summary_table, timeseries_columns, write_json, write_run_folder as _write_folder,
                       write_timeseries)
@@ -21,8 +22,8 @@ from .metrics import PAPER_REDUCTION_PERCENT
 REFERENCE_PREFIX = "point_foot_reference"
 """log.npz names the point-foot reference run's arrays `<this>.<name>`."""
 
-__all__ = ["write_run_folder", "write_json", "timeseries_columns", "write_timeseries",
-           "summary_table", "sweep_summary_table", "run_warnings", "RUN_FILES",
+__all__ = ["write_run_folder", "write_exports", "write_json", "timeseries_columns", "write_timeseries",
+           "summary_table", "sweep_summary_table", "seeds_summary_table", "run_warnings", "RUN_FILES",
            "SATURATION_WARNING_SHARE", "SLIP_WARNING_M"]
 
 RUN_FILES = ("attitude.png", "snapshots.png", "joints.png", "feet.png", "report.md", "metrics.json",
@@ -145,13 +146,25 @@ def _report(metrics: dict[str, Any], robot: Robot, wall_s: float, out: pathlib.P
 
 def write_run_folder(out: pathlib.Path, robot: Robot, scenario: Scenario,
                      logs: dict[str, Recording], metrics: dict[str, Any], wall_s: float,
-                     reference: Recording | None = None) -> None:
+                     reference: Recording | None = None, exports: bool = True) -> None:
     """Write every file of `RUN_FILES` but the figures (already drawn) into `out`;
-    `reference`, the point-foot reference run, goes into log.npz."""
+    `reference`, the point-foot reference run, goes into log.npz. `exports` False leaves out
+    timeseries.csv and the exports of the recordings (`write_exports` writes them)."""
+    if exports:
+        write_timeseries(out / "timeseries.csv", robot, logs)
+    recordings = {**logs, **({REFERENCE_PREFIX: reference} if reference is not None else {})}
+    _write_folder(out, recordings if exports else {}, metrics, _report(metrics, robot, wall_s, out),
+                  inputs={"robot.toml": robot.spec.text, "scenario.toml": scenario.text}, robot=robot)
+
+
+def write_exports(out: pathlib.Path, robot: Robot, logs: dict[str, Recording],
+                  reference: Recording | None = None) -> None:
+    """The files of the run folder that its recordings alone make, the slow part:
+    timeseries.csv and the exports (log.npz, log.mcap; `report.export_recordings`); the
+    same bytes as `write_run_folder` writes."""
     write_timeseries(out / "timeseries.csv", robot, logs)
     recordings = {**logs, **({REFERENCE_PREFIX: reference} if reference is not None else {})}
-    _write_folder(out, recordings, metrics, _report(metrics, robot, wall_s, out),
-                  inputs={"robot.toml": robot.spec.text, "scenario.toml": scenario.text}, robot=robot)
+    _export_recordings(out, recordings, robot)
 
 
 # --- summaries ----------------------------------------------------------------------------

@@ -20,17 +20,14 @@ Per correction (docs/experiment.md, MATH.md section 6):
 
 Each simulation depends on its inputs only (a fresh SimRobot, the sensor seeded by the
 scenario and the run's index), so `simulate_all` plays a run's simulations side by side in
-worker processes, one per core, and returns them in the order they were asked for: the same
-recordings, bit for bit, as one after another (tested).
+worker processes (`workers.py`), one per core, and returns them in the order they were asked
+for: the same recordings, bit for bit, as one after another (tested).
 """
 
 from __future__ import annotations
 
 import dataclasses
 import math
-import multiprocessing
-import os
-import signal
 import time
 from dataclasses import dataclass
 from typing import Any, Callable, Sequence
@@ -47,10 +44,11 @@ from ..sim import Imu, SimRobot, UnstableSimulationError
 from ..recording import Recording
 from ..sim.playback import CONTACT_PERIOD_S, feedforward_velocity, play, recording_of
 from ..trajectory import Trajectory
+from .workers import Workers, worker_count, worker_progress
 
 __all__ = ["Recording", "simulate_correction", "point_foot_robot", "REFERENCE_CORRECTION",
            "MAX_SNAPSHOTS", "CONTACT_PERIOD_S", "SNAPSHOT_PERIOD_S", "default_scenario",
-           "check_run_size", "Simulation", "simulate_all", "worker_count"]
+           "check_run_size", "Simulation", "simulate_all", "simulate_in_worker"]
 
 SNAPSHOT_PERIOD_S = 0.5
 """s, the paper's Figure 5 shows the robot this often."""
@@ -175,16 +173,6 @@ class Simulation:
     snapshots: bool = True
 
 
-def worker_count(n_jobs: int) -> int:
-    """Worker processes for `n_jobs` simulations: one per core this process may run on, no
-    more than there are simulations."""
-    try:
-        cores = len(os.sched_getaffinity(0))
-    except AttributeError:  # not on Linux
-        cores = os.cpu_count() or 1
-    return max(1, min(cores, n_jobs))
-
-
 def _simulate(job: Simulation, trajectory: Trajectory | None,
               on_progress: Callable[[int], None] | None) -> Recording:
     robot = Robot(job.spec)
@@ -198,22 +186,9 @@ def _simulate(job: Simulation, trajectory: Trajectory | None,
     return log
 
 
-_progress_queue: Any = None
-"""In a worker process: where its simulation's progress goes (None: nobody watches)."""
-
-
-def _start_worker(queue: Any) -> None:
-    # Ctrl-C is the parent's to handle: it stops the pool (a worker interrupted on its own
-    # would be replaced by a fresh one, and print a traceback)
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    global _progress_queue
-    _progress_queue = queue
-
-
-def _simulate_in_worker(index: int, job: Simulation) -> Recording:
-    queue = _progress_queue
-    on_progress = (lambda k: queue.put((index, k))) if queue is not None else None
-    return _simulate(job, None, on_progress)
+def simulate_in_worker(index: int, job: Simulation) -> Recording:
+    """`job` in a worker process (`Workers.submit`), its progress reported under `index`."""
+    return _simulate(job, None, worker_progress(index))
 
 
 def simulate_all(jobs: Sequence[Simulation], workers: int | None = None,
@@ -236,31 +211,7 @@ def simulate_all(jobs: Sequence[Simulation], workers: int | None = None,
             if on_done is not None:
                 on_done()
         return results
-    # spawn: a fresh interpreter per worker, no state forked from this one (MuJoCo, rich, threads)
-    context = multiprocessing.get_context("spawn")
-    queue = context.SimpleQueue() if progress is not None else None
-    pool = context.Pool(n, initializer=_start_worker, initargs=(queue,))
-    try:
-        pending = [pool.apply_async(_simulate_in_worker, (i, job)) for i, job in enumerate(jobs)]
-        finished = [False] * len(pending)
-
-        def report() -> None:
-            while queue is not None and not queue.empty():
-                progress(*queue.get())
-            for i, result in enumerate(pending):
-                if not finished[i] and result.ready():
-                    finished[i] = True
-                    if on_done is not None:
-                        on_done()
-
-        results = []
-        for result in pending:
-            while not result.ready():
-                result.wait(0.1)
-                report()
-            report()
-            results.append(result.get())  # raises the job's own error
-        return results
-    finally:
-        pool.terminate()
-        pool.join()
+    with Workers(n, progress) as pool:
+        pending = [pool.submit(simulate_in_worker, i, job, on_done=on_done) for i, job in enumerate(jobs)]
+        # in order: the first failing job's error, raised once every job before it has finished
+        return [pool.result(p) for p in pending]

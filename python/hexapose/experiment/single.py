@@ -1,21 +1,31 @@
 """One run of the experiment into its folder: every correction and the point-foot reference
-simulated (side by side, `simulation.simulate_all`), measured, drawn and written."""
+simulated, measured, drawn and written.
+
+On several cores the pieces that do not depend on each other run side by side (`workers.py`):
+the simulations, one per worker; the snapshot figure (it needs the `rolling` run only) while the
+last simulations play; the exports (timeseries.csv, log.npz, log.mcap) while this process draws
+the other figures and writes metrics.json and report.md. Every file is the same, bit for bit, as
+one piece after another (tested); on one core they run one after another, in this process."""
 
 from __future__ import annotations
 
 import pathlib
 import time
+from typing import Any
 
-from ..figures import run_figures
+from ..figures import figure_correction, run_figures
 from ..recording import Recording
 from ..report import run_warnings
 from ..robot import Robot
+from ..robot_file import RobotSpec
 from ..scenario import Scenario, plan_for
 from .figures import snapshots_figure
 from .metrics import compute_metrics
-from .report import write_run_folder
+from .report import write_exports, write_run_folder
 from .result import ExperimentResult
-from .simulation import REFERENCE_CORRECTION, Simulation, check_run_size, point_foot_robot, simulate_all
+from .simulation import (REFERENCE_CORRECTION, Simulation, check_run_size, point_foot_robot, simulate_all,
+                         simulate_in_worker)
+from .workers import Workers, worker_count
 
 __all__ = ["run_single"]
 
@@ -25,7 +35,8 @@ def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections:
                workers: int | None = None) -> ExperimentResult:
     """One run into `out` (created); `progress` is a rich Progress or None; `sag`: every
     correction's joint targets, and the point-foot reference's, carry the sag feed-forward;
-    `workers`: processes for the simulations (default one per core, `simulate_all`)."""
+    `workers`: processes side by side (default one per core, `workers.worker_count`; 1: all
+    in this process)."""
     wall0 = time.perf_counter()
     # before the run folder exists; the point-foot reference is one more recording
     check_run_size(scenario, len(corrections) + 1)
@@ -43,20 +54,59 @@ def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections:
     if progress is not None:
         tasks = [progress.add_task(f"{label}{name}", total=n_samples) for name in names]
         advance = lambda i, k: progress.update(tasks[i], advance=k)  # noqa: E731
-    played = simulate_all(jobs, workers, advance, trajectory)
-    logs: dict[str, Recording] = dict(zip(corrections, played))
-    reference = played[len(corrections)] if point_robot is not None else None
-    t_sim = time.perf_counter()
-    metrics = compute_metrics(robot, scenario, logs, reference)
-    figures = run_figures(out, robot, logs, metrics, scenario.sim.friction[0])
-    t_fig = time.perf_counter()
-    figures["snapshots"] = snapshots_figure(out / "snapshots.png", robot, logs)
-    t_snap = time.perf_counter()
-    metrics["figures"] = figures
-    metrics["warnings"] = run_warnings(metrics, robot)  # also at the top of report.md
-    write_run_folder(out, robot, scenario, logs, metrics, t_snap - wall0, reference)
+    n = worker_count(len(jobs)) if workers is None else max(1, min(workers, len(jobs)))
+    if n <= 1:
+        played = simulate_all(jobs, 1, advance, trajectory)
+        logs, reference = _split(corrections, played, point_robot)
+        t_sim = time.perf_counter()
+        metrics = compute_metrics(robot, scenario, logs, reference)
+        figures = run_figures(out, robot, logs, metrics, scenario.sim.friction[0])
+        t_fig = time.perf_counter()
+        figures["snapshots"] = snapshots_figure(out / "snapshots.png", robot, logs)
+        t_snap = time.perf_counter()
+        metrics["figures"] = figures
+        metrics["warnings"] = run_warnings(metrics, robot)  # also at the top of report.md
+        write_run_folder(out, robot, scenario, logs, metrics, t_snap - wall0, reference)
+    else:
+        shown = figure_correction(corrections) or corrections[0]  # the one snapshots.png shows
+        with Workers(n, advance) as pool:
+            pending = [pool.submit(simulate_in_worker, i, job) for i, job in enumerate(jobs)]
+            played, snapshots = [], None
+            for i, result in enumerate(pending):  # in order: the first failing one's error
+                played.append(pool.result(result))
+                if i == corrections.index(shown):  # queued behind the simulations left
+                    snapshots = pool.submit(_draw_snapshots, out / "snapshots.png", robot.spec, shown, played[i])
+            logs, reference = _split(corrections, played, point_robot)
+            t_sim = time.perf_counter()
+            metrics = compute_metrics(robot, scenario, logs, reference)
+            exports = pool.submit(_write_exports, out, robot.spec, logs, reference)
+            figures = run_figures(out, robot, logs, metrics, scenario.sim.friction[0])
+            t_fig = time.perf_counter()
+            figures["snapshots"] = pool.result(snapshots)
+            t_snap = time.perf_counter()
+            metrics["figures"] = figures
+            metrics["warnings"] = run_warnings(metrics, robot)  # also at the top of report.md
+            write_run_folder(out, robot, scenario, logs, metrics, t_snap - wall0, reference, exports=False)
+            pool.result(exports)
     t_end = time.perf_counter()
     timing = {"simulation_s": t_sim - wall0, "attitude_figure_s": t_fig - t_sim,
               "snapshots_s": t_snap - t_fig, "files_s": t_end - t_snap, "total_s": t_end - wall0}
     return ExperimentResult(out=out, metrics=metrics, logs=logs, reference=reference,
                             wall_time_s=t_end - wall0, timing=timing)
+
+
+def _split(corrections: list[str], played: list[Recording], point_robot: Robot | None
+           ) -> tuple[dict[str, Recording], Recording | None]:
+    """The corrections' recordings by name, and the point-foot reference's (None without one)."""
+    return dict(zip(corrections, played)), (played[len(corrections)] if point_robot is not None else None)
+
+
+def _draw_snapshots(path: pathlib.Path, spec: RobotSpec, correction: str, log: Recording) -> dict[str, Any]:
+    """snapshots.png in a worker: `snapshots_figure` of the one run it shows."""
+    return snapshots_figure(path, Robot(spec), {correction: log})
+
+
+def _write_exports(out: pathlib.Path, spec: RobotSpec, logs: dict[str, Recording],
+                   reference: Recording | None) -> None:
+    """timeseries.csv, log.npz and log.mcap in a worker (`report.write_exports`)."""
+    write_exports(out, Robot(spec), logs, reference)

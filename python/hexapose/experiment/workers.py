@@ -1,0 +1,97 @@
+"""Worker processes for the pieces of a run that do not depend on each other.
+
+A run's simulations (one per correction, and the point-foot reference) each start from a fresh
+SimRobot and depend on their inputs only; so do its snapshot figure and its exports. On a
+machine with several cores `Workers` plays them side by side: a pool of spawned processes
+(fresh interpreters: nothing forked from this one, MuJoCo, rich or threads), one per core. A
+result is taken in the order the caller asks for it, so the run folder is the same, bit for
+bit, as one piece after another (tested). Ctrl-C is the parent's alone (the workers ignore
+it); leaving the `with` block for any reason, an error or Ctrl-C included, terminates the
+workers, so none is left running."""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+import signal
+from multiprocessing.pool import AsyncResult
+from typing import Any, Callable
+
+__all__ = ["Workers", "worker_count", "worker_progress"]
+
+_POLL_S = 0.1
+"""s between two looks at the workers' progress while a result is awaited."""
+
+
+def worker_count(n_jobs: int) -> int:
+    """Worker processes for `n_jobs` pieces: one per core this process may run on, no more
+    than there are pieces."""
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        cores = os.cpu_count() or 1
+    return max(1, min(cores, n_jobs))
+
+
+_progress_queue: Any = None
+"""In a worker process: where its progress goes (None: nobody watches)."""
+
+
+def _start_worker(queue: Any) -> None:
+    # Ctrl-C is the parent's to handle: it stops the pool (a worker interrupted on its own
+    # would be replaced by a fresh one, and print a traceback)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    global _progress_queue
+    _progress_queue = queue
+
+
+def worker_progress(key: Any) -> Callable[[int], None] | None:
+    """In a worker: the callback that reports k more samples of the piece `key` to the
+    parent's `progress(key, k)`; None when the parent gave none."""
+    queue = _progress_queue
+    return None if queue is None else (lambda k: queue.put((key, k)))
+
+
+class Workers:
+    """`n` worker processes; `progress(key, k)` is called in this process with what the
+    workers report through `worker_progress`. Use as a context manager."""
+
+    def __init__(self, n: int, progress: Callable[[Any, int], None] | None = None) -> None:
+        context = multiprocessing.get_context("spawn")
+        self._progress = progress
+        self._queue = context.SimpleQueue() if progress is not None else None
+        self._watched: list[tuple[AsyncResult, Callable[[], None]]] = []
+        self._pool = context.Pool(n, initializer=_start_worker, initargs=(self._queue,))
+
+    def __enter__(self) -> "Workers":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self._pool.terminate()
+        self._pool.join()
+
+    def submit(self, function: Callable[..., Any], *args: Any,
+               on_done: Callable[[], None] | None = None) -> AsyncResult:
+        """Start `function(*args)` (a module-level function, its arguments picklable) in a
+        worker as soon as one is free; `on_done()` is called in this process once it finished."""
+        result = self._pool.apply_async(function, args)
+        if on_done is not None:
+            self._watched.append((result, on_done))
+        return result
+
+    def result(self, pending: AsyncResult) -> Any:
+        """What `pending` returned (its own error raised here), reporting progress meanwhile."""
+        while not pending.ready():
+            pending.wait(_POLL_S)
+            self.poll()
+        self.poll()
+        return pending.get()
+
+    def poll(self) -> None:
+        """Report the workers' progress and the pieces finished since the last look."""
+        while self._queue is not None and not self._queue.empty():
+            self._progress(*self._queue.get())  # type: ignore[misc]
+        done = [(r, f) for r, f in self._watched if r.ready()]
+        self._watched = [(r, f) for r, f in self._watched if not r.ready()]
+        for _, on_done in done:
+            on_done()
