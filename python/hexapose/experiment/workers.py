@@ -14,6 +14,7 @@ from __future__ import annotations
 import multiprocessing
 import os
 import signal
+import threading
 from multiprocessing.pool import AsyncResult
 from typing import Any, Callable
 
@@ -61,7 +62,16 @@ class Workers:
         self._progress = progress
         self._queue = context.SimpleQueue() if progress is not None else None
         self._watched: list[tuple[AsyncResult, Callable[[], None]]] = []
-        self._pool = context.Pool(n, initializer=_start_worker, initargs=(self._queue,))
+        # the workers ignore Ctrl-C from their first instruction: an ignored signal stays
+        # ignored across exec, and Python keeps it so (a Ctrl-C while a worker still imports
+        # would otherwise print its traceback)
+        main = threading.current_thread() is threading.main_thread()
+        previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
+        try:
+            self._pool = context.Pool(n, initializer=_start_worker, initargs=(self._queue,))
+        finally:
+            if main:
+                signal.signal(signal.SIGINT, previous)
 
     def __enter__(self) -> "Workers":
         return self
