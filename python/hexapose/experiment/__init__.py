@@ -17,11 +17,8 @@ file and scenario. `sweep=(key, values)` repeats the run over a grid (`sweep.SWE
 
 from __future__ import annotations
 
-from .metrics import PAPER_REDUCTION_PERCENT, compute_metrics
-from .result import ExperimentResult
-from .runner import run
-from .simulation import Recording, simulate_correction
-from .sweep import SWEEP_KEYS
+import importlib
+from typing import Any
 
 __all__ = [
     "run",
@@ -32,3 +29,20 @@ __all__ = [
     "PAPER_REDUCTION_PERCENT",
     "SWEEP_KEYS",
 ]
+
+_HOMES = {"run": "runner", "ExperimentResult": "result", "Recording": "simulation",
+          "simulate_correction": "simulation", "compute_metrics": "metrics",
+          "PAPER_REDUCTION_PERCENT": "metrics", "SWEEP_KEYS": "sweep"}
+"""Each public name's module, imported on first use: a worker process that simulates one
+correction (`workers.py`) then imports `simulation` and what it needs, not the figures and
+matplotlib of the whole experiment (about a second of its start on a busy machine)."""
+
+
+def __getattr__(name: str) -> Any:
+    if name in _HOMES:
+        return getattr(importlib.import_module(f".{_HOMES[name]}", __name__), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    return sorted([*globals(), *__all__])
