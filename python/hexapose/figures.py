@@ -23,7 +23,8 @@ from .outputs import save_figure  # noqa: E402
 from .recording import Recording  # noqa: E402
 from .robot import Robot  # noqa: E402
 
-__all__ = ["attitude_figure", "joints_figure", "feet_figure", "run_figures", "figure_correction", "thinned",
+__all__ = ["attitude_figure", "joints_figure", "feet_figure", "run_figures", "run_figure", "run_figure_names",
+           "figure_correction", "thinned",
            "COLOURS", "FIGURE_FILES", "MAX_POINTS"]
 
 MAX_POINTS = 5000
@@ -282,19 +283,39 @@ def feet_figure(path: pathlib.Path, robot: Robot, logs: dict[str, Recording],
     return {"file": path.name}
 
 
+def run_figure_names(logs: dict[str, Recording]) -> list[str]:
+    """The figures of `run_figures` that the recordings allow, in order: attitude (with a
+    measured attitude), joints (with joint commands), feet (with contacts)."""
+    first = next(iter(logs.values()))
+    names = []
+    if np.isfinite(first.euler).all(axis=1).sum() >= 2:  # a real robot may have no attitude sensor
+        names.append("attitude")
+    if first.q_cmd is not None:
+        names.append("joints")
+    if first.normal_force is not None and len(first.contact_index) >= 2:
+        names.append("feet")
+    return names
+
+
+def run_figure(name: str, out: pathlib.Path, robot: Robot, logs: dict[str, Recording],
+               metrics: dict[str, Any] | None, friction: float | None = None,
+               attitude_title: str | None = None) -> dict[str, Any]:
+    """One figure of `run_figures` drawn into `out` (`<name>.png`); what `metrics["figures"]`
+    keeps of it. Only attitude reads `metrics` (joints and feet need the recordings alone)."""
+    if name == "attitude":
+        return attitude_figure(out / "attitude.png", logs, metrics, title=attitude_title)
+    if name == "joints":
+        return joints_figure(out / "joints.png", robot, logs)
+    if name == "feet":
+        return feet_figure(out / "feet.png", robot, logs, friction)
+    raise ValueError(f"no run figure {name!r}")
+
+
 def run_figures(out: pathlib.Path, robot: Robot, logs: dict[str, Recording], metrics: dict[str, Any],
                 friction: float | None = None, attitude_title: str | None = None) -> dict[str, Any]:
-    """Draw the figures every run folder has into `out`, those its recordings allow:
-    attitude.png (with a measured attitude), joints.png (with joint commands), feet.png (with
-    contacts). Returns, per
-    figure drawn, what `metrics["figures"]` keeps of it. `attitude_title` replaces the
-    experiment's title (which reads metrics["scenario"] and metrics["robot"])."""
-    first = next(iter(logs.values()))
-    figures: dict[str, Any] = {}
-    if np.isfinite(first.euler).all(axis=1).sum() >= 2:  # a real robot may have no attitude sensor
-        figures["attitude"] = attitude_figure(out / "attitude.png", logs, metrics, title=attitude_title)
-    if first.q_cmd is not None:
-        figures["joints"] = joints_figure(out / "joints.png", robot, logs)
-    if first.normal_force is not None and len(first.contact_index) >= 2:
-        figures["feet"] = feet_figure(out / "feet.png", robot, logs, friction)
-    return figures
+    """Draw the figures every run folder has into `out`, those its recordings allow
+    (`run_figure_names`): attitude.png, joints.png, feet.png. Returns, per figure drawn, what
+    `metrics["figures"]` keeps of it. `attitude_title` replaces the experiment's title (which
+    reads metrics["scenario"] and metrics["robot"])."""
+    return {name: run_figure(name, out, robot, logs, metrics, friction, attitude_title)
+            for name in run_figure_names(logs)}

@@ -76,16 +76,19 @@ def write_json(path: pathlib.Path, data: dict[str, Any]) -> None:
 
 
 def export_recordings(out: pathlib.Path, recordings: dict[str, Recording], robot: Robot | None = None,
-                      mcap: bool = True) -> list[str]:
+                      mcap: bool = True, npz: bool = True) -> list[str]:
     """Every export of the run's recordings (keyed by name: the correction, or a reference
-    run) into `out`; the files written. log.npz (`recording.save_npz`) for every kind of run,
-    then log.mcap (`mcap_export.write_run_mcap`, Foxglove's schemas, the robot's URDF attached
-    when `robot` is given) unless `mcap` is False (a quick first write that a second one
-    completes). A failed log.mcap is one warning line, never a lost folder."""
+    run) into `out`; the files written. log.npz (`recording.save_npz`) for every kind of run
+    unless `npz` is False, then log.mcap (`mcap_export.write_run_mcap`, Foxglove's schemas,
+    the robot's URDF attached when `robot` is given) unless `mcap` is False (a quick first
+    write that a second one completes; or each written by its own worker process). A failed
+    log.mcap is one warning line, never a lost folder."""
     from .mcap_export import write_run_mcap
 
-    save_npz(out / "log.npz", recordings)
-    written = ["log.npz"]
+    written = []
+    if npz:
+        save_npz(out / "log.npz", recordings)
+        written.append("log.npz")
     if mcap and write_run_mcap(out, recordings, robot) is not None:
         written.append("log.mcap")
     return written

@@ -158,13 +158,15 @@ def write_run_folder(out: pathlib.Path, robot: Robot, scenario: Scenario,
 
 
 def write_exports(out: pathlib.Path, robot: Robot, logs: dict[str, Recording],
-                  reference: Recording | None = None) -> None:
-    """The files of the run folder that its recordings alone make, the slow part:
-    timeseries.csv and the exports (log.npz, log.mcap; `report.export_recordings`); the
-    same bytes as `write_run_folder` writes."""
-    write_timeseries(out / "timeseries.csv", robot, logs)
+                  reference: Recording | None = None,
+                  parts: tuple[str, ...] = ("timeseries", "npz", "mcap")) -> None:
+    """The files of the run folder that its recordings alone make, the slow part: `parts` of
+    timeseries.csv, log.npz and log.mcap (`report.export_recordings`; two worker processes
+    can share them); the same bytes as `write_run_folder` writes."""
+    if "timeseries" in parts:
+        write_timeseries(out / "timeseries.csv", robot, logs)
     recordings = {**logs, **({REFERENCE_PREFIX: reference} if reference is not None else {})}
-    _export_recordings(out, recordings, robot)
+    _export_recordings(out, recordings, robot, mcap="mcap" in parts, npz="npz" in parts)
 
 
 # --- summaries ----------------------------------------------------------------------------
