@@ -69,16 +69,19 @@ def criterion_median_us(criterion_dir: Path, bench_id: str) -> float | None:
     return json.loads(path.read_text())["median"]["point_estimate"] / 1000.0  # ns -> us
 
 
-def experiment_seconds(hexapose: str, runs: int) -> list[float]:
-    """Wall times of `hexapose experiment --no-progress`, each into a fresh temporary folder."""
-    times = []
+def experiment_seconds(hexapose: str, runs: int) -> tuple[list[float], list[float]]:
+    """Wall times of `hexapose experiment --no-progress`, each into a fresh temporary folder,
+    and the machine's 1-minute load average before each (the experiment runs its simulations
+    side by side, one per core: on a busy machine it cannot)."""
+    times, loads = [], []
     for _ in range(runs):
         with tempfile.TemporaryDirectory() as out:
+            loads.append(os.getloadavg()[0])
             start = time.perf_counter()
             subprocess.run([hexapose, "experiment", "--no-progress", "--out", out], check=True,
                            stdout=subprocess.DEVNULL)
             times.append(time.perf_counter() - start)
-    return times
+    return times, loads
 
 
 def _duration(us: float) -> str:
@@ -116,13 +119,14 @@ def section(args: argparse.Namespace) -> str:
         lines += ["", "Python level (benches/bench_python.py):", ""]
         lines += Path(args.python_md).read_text().strip().splitlines()
     if args.hexapose:
-        times = experiment_seconds(args.hexapose, args.experiment_runs)
+        times, loads = experiment_seconds(args.hexapose, args.experiment_runs)
         median = statistics.median(times)
         meets = "yes" if median <= EXPERIMENT_TARGET_S else "no"
         lines += [
             "",
             f"The whole default experiment (`hexapose experiment --no-progress`): median "
-            f"{median:.2f} s wall of {len(times)} runs ({', '.join(f'{t:.2f}' for t in times)} s); "
+            f"{median:.2f} s wall of {len(times)} runs ({', '.join(f'{t:.2f}' for t in times)} s; "
+            f"load average before each {', '.join(f'{x:.1f}' for x in loads)}); "
             f"target < {EXPERIMENT_TARGET_S:g} s: {meets}.",
         ]
     lines.append(END)
