@@ -131,3 +131,16 @@ def test_ctrl_c_stops_the_workers_and_leaves_no_run_folder(tmp_path):
     runs = tmp_path / "runs"
     assert not runs.exists() or list(runs.iterdir()) == []
     assert b"Traceback" not in proc.stderr.read()
+
+
+def test_a_script_without_the_main_guard_runs_its_experiment_in_one_process(tmp_path):
+    # a spawned worker imports the main module anew: an unguarded script would run in every
+    # worker again, so its experiment stays in one process, as before workers existed
+    probe = "from hexapose.experiment.workers import worker_count\nprint(worker_count(5))\n"
+    (tmp_path / "unguarded.py").write_text(probe)
+    (tmp_path / "guarded.py").write_text("if __name__ == '__main__':\n" + "".join(
+        f"    {line}\n" for line in probe.splitlines()))
+    run = lambda name: subprocess.run([sys.executable, str(tmp_path / name)], capture_output=True,  # noqa: E731
+                                      text=True, check=True).stdout.strip()
+    assert run("unguarded.py") == "1"
+    assert run("guarded.py") == str(worker_count(5))

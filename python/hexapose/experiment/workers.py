@@ -13,12 +13,15 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import pathlib
+import re
 import signal
+import sys
 import threading
 from multiprocessing.pool import AsyncResult
 from typing import Any, Callable
 
-__all__ = ["Workers", "worker_count", "worker_progress"]
+__all__ = ["Workers", "worker_count", "worker_progress", "main_module_reimportable"]
 
 _POLL_S = 0.1
 """s between two looks at the workers' progress while a result is awaited."""
@@ -26,12 +29,40 @@ _POLL_S = 0.1
 
 def worker_count(n_jobs: int) -> int:
     """Worker processes for `n_jobs` pieces: one per core this process may run on, no more
-    than there are pieces."""
+    than there are pieces; 1 (everything in this process) where the main module cannot be
+    imported again safely (`main_module_reimportable`)."""
     try:
         cores = len(os.sched_getaffinity(0))
     except AttributeError:  # not on Linux
         cores = os.cpu_count() or 1
+    if not main_module_reimportable():
+        return 1
     return max(1, min(cores, n_jobs))
+
+
+_GUARD = re.compile(r"""^if\s+__name__\s*==\s*['"]__main__['"]\s*:""", re.M)
+
+
+def main_module_reimportable() -> bool:
+    """Whether a spawned worker can start without running the program again: a worker
+    imports the program's main module anew (Python's spawn start method), so a script that
+    calls `hexapose.experiment.run()` at its top level, without the
+    `if __name__ == "__main__":` guard, would run in every worker again. True for the
+    `hexapose` command (a console script with the guard, or `python -m hexapose`), an
+    interactive session, `python -c`, a notebook, a module run with -m whose name ends in
+    `.__main__` (never imported again), and any main file that has the guard."""
+    main = sys.modules.get("__main__")
+    spec = getattr(main, "__spec__", None)
+    if spec is not None and (spec.name == "__main__" or spec.name.endswith(".__main__")):
+        return True
+    path = getattr(main, "__file__", None)
+    if path is None:
+        return True
+    try:
+        text = pathlib.Path(path).read_text(encoding="utf-8", errors="replace")
+    except OSError:
+        return False
+    return _GUARD.search(text) is not None
 
 
 _progress_queue: Any = None
