@@ -7,9 +7,13 @@
 
 use crate::error::{Error, Result};
 use crate::leg::{JointAngles, JointTrig, Leg, LegSolution};
-use crate::math::{asin_small, atan, atan2_fast, sqrt, wrap_angle, ASIN_SMALL_MAX};
+use crate::math::{asin_small, atan, atan2_fast, sqrt, ASIN_SMALL_MAX};
 use crate::pose::Pose;
-use crate::rotation::{log_so3, Mat3, Vec3};
+use crate::rotation::product::{mul, mul_tr, mul_vec, tr_mul, tr_mul_vec};
+use crate::rotation::{log_so3_small, Mat3, Vec3};
+
+mod iteration;
+use iteration::{not_converged, NewtonStep, Stopping};
 
 /// The shape of every foot of a robot.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -155,18 +159,18 @@ pub struct LegPlacement {
 impl LegPlacement {
     #[inline]
     pub fn new(leg: &Leg, X_WB: &Pose) -> LegPlacement {
-        LegPlacement { R_WL: X_WB.rotation * leg.R_BL, p_WO: X_WB.transform_point(&leg.p_BO) }
+        LegPlacement { R_WL: mul(&X_WB.rotation, &leg.R_BL), p_WO: mul_vec(&X_WB.rotation, &leg.p_BO) + X_WB.position }
     }
 
     /// p_L = R_WL^T (p_W - p_WO): paper eqs. 21-23 for one point (docs/math.md section 3)
     #[inline]
     pub fn to_leg(&self, p_W: &Vec3) -> Vec3 {
-        self.R_WL.tr_mul(&(p_W - self.p_WO))
+        tr_mul_vec(&self.R_WL, &(p_W - self.p_WO))
     }
 
     #[inline]
     pub fn to_world(&self, p_L: &Vec3) -> Vec3 {
-        self.R_WL * p_L + self.p_WO
+        mul_vec(&self.R_WL, p_L) + self.p_WO
     }
 }
 
@@ -249,73 +253,6 @@ fn roll_offset_and_slope(
     Ok((u_t * (radius * f), radius * f, radius * g, u_t))
 }
 
-/// The stopping rule of `Convergence` over the updates of one iteration.
-#[derive(Debug, Clone, Copy)]
-struct Stopping {
-    tolerance: f64,
-    /// the update before the last one, rad (infinite before the second update)
-    previous: f64,
-}
-
-impl Stopping {
-    #[inline]
-    fn new(convergence: &Convergence) -> Stopping {
-        Stopping { tolerance: convergence.tolerance_rad, previous: f64::INFINITY }
-    }
-
-    /// true when an update of `d` rad leaves an error below the tolerance: d itself below it,
-    /// or the error c d / (1 - c) left by a contraction of the ratio c = d / (previous update)
-    /// the iteration has shown (only a clear contraction, c <= 1/2, is trusted)
-    #[inline]
-    fn done(&mut self, d: f64) -> bool {
-        let c = d / self.previous;
-        let first = self.previous == f64::INFINITY;
-        self.previous = d;
-        d < self.tolerance || (!first && c <= 0.5 && c * d < self.tolerance * (1.0 - c))
-    }
-}
-
-/// One Newton step on a fixed point C = G(C) in R^3 whose Jacobian dG/dC is
-/// a1 b1^T + a2 b2^T (rank 2, as the contact equations': the foot's centre moves G through the
-/// joints theta1 and theta23 only): C + (I - J)^-1 (G(C) - C). The plain step C = G(C)
-/// contracts by about R / leg length; with the Jacobian of the first pass the error is squared
-/// instead, roughly. `None` (no usable Jacobian) gives the plain step.
-///
-/// With J = U V^T, U = [a1 a2], V = [b1 b2], the inverse is the Woodbury identity
-/// (I - U V^T)^-1 = I + U S^-1 V^T with the 2x2 S = I - V^T U: a few dot products per step
-/// instead of a 3x3 inverse.
-#[derive(Debug, Clone, Copy)]
-struct NewtonStep {
-    /// a1, a2, and the rows of S^-1 V^T as (b1', b2'): the step is r + a1 (b1' . r) + a2 (b2' . r)
-    terms: Option<[(Vec3, Vec3); 2]>,
-}
-
-impl NewtonStep {
-    #[inline]
-    fn new(jacobian: Option<[(Vec3, Vec3); 2]>) -> NewtonStep {
-        let terms = jacobian.and_then(|[(a1, b1), (a2, b2)]| {
-            let (s11, s12, s21, s22) = (1.0 - b1.dot(&a1), -b1.dot(&a2), -b2.dot(&a1), 1.0 - b2.dot(&a2));
-            let det = s11 * s22 - s12 * s21;
-            // |J| ~ R / leg length keeps S near I; anything else is no Jacobian to trust
-            if !(det > 0.25) {
-                return None;
-            }
-            let inv = 1.0 / det;
-            // S^-1 = [s22 -s12; -s21 s11] / det applied to the rows b1^T, b2^T
-            Some([(a1, (b1 * s22 - b2 * s12) * inv), (a2, (b2 * s11 - b1 * s21) * inv)])
-        });
-        NewtonStep { terms }
-    }
-
-    #[inline]
-    fn next(&self, c: &Vec3, g: &Vec3) -> Vec3 {
-        let r = g - c;
-        match &self.terms {
-            Some([(a1, b1), (a2, b2)]) => g + a1 * b1.dot(&r) + a2 * b2.dot(&r),
-            None => *g,
-        }
-    }
-}
 
 /// The correction `none`: the tip on the foothold p_LF (leg frame).
 #[inline]
@@ -541,6 +478,27 @@ pub(crate) fn rolling_step_from(
     p_WC_guess: &Vec3,
     convergence: &Convergence,
 ) -> Result<FootContact> {
+    // written whole on success (so this placeholder costs nothing once inlined)
+    let mut next = FootContact { p_WC: Vec3::zeros(), p_WA: Vec3::zeros(), R_WT: Mat3::zeros(), q: [0.0; 3] };
+    rolling_step_into(leg, i, shape, placement, plane, previous, p_WC_guess, convergence, &mut next)?;
+    Ok(next)
+}
+
+/// `rolling_step_from` written into `next` (left as it was on error), for `RollingState`,
+/// whose contacts a returned value would be copied into twice.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub(crate) fn rolling_step_into(
+    leg: &Leg,
+    i: usize,
+    shape: &FootShape,
+    placement: &LegPlacement,
+    plane: &GroundPlane,
+    previous: &FootContact,
+    p_WC_guess: &Vec3,
+    convergence: &Convergence,
+    next: &mut FootContact,
+) -> Result<()> {
     let radius = shape.radius();
     let n_W = plane.normal;
     let s_centre = leg.tibia_length - radius;
@@ -548,15 +506,15 @@ pub(crate) fn rolling_step_from(
     // R_WT R_WT,prev^T = R_WL (R_LT R_LT,prev^T) R_WL^T, so its rotation vector is R_WL times
     // that of R_LT R_LT,prev^T, and the rolled centre can be formed in L without going through
     // W on every pass; the state is stored in W.
-    let R_LT_prev = placement.R_WL.tr_mul(&previous.R_WT);
+    let R_LT_prev = tr_mul(&placement.R_WL, &previous.R_WT);
     let p_LC_prev = placement.to_leg(&previous.p_WC);
-    let n_L = placement.R_WL.tr_mul(&n_W);
+    let n_L = tr_mul_vec(&placement.R_WL, &n_W);
     // the plane in L: height(p_L) = p_L . n_L + (p_WO - plane point) . n_W
     let height0 = (placement.p_WO - plane.point).dot(&n_W);
     // C_{k-1} + R (w x n) for the tibia rotating from R_LT,prev to R_LT, kept on the plane's
     // offset surface (C . n = height + R) against round-off
     let rolled_centre_L = |R_LT: &Mat3| -> Vec3 {
-        let mut w_L = log_so3(&(R_LT * R_LT_prev.transpose()));
+        let mut w_L = log_so3_small(&mul_tr(R_LT, &R_LT_prev));
         match *shape {
             FootShape::Point => return p_LC_prev,
             FootShape::Sphere { .. } => {}
@@ -604,23 +562,10 @@ pub(crate) fn rolling_step_from(
             let R_LT = q.tibia_rotation();
             check_contact(i, &R_LT.column(0).into_owned(), &n_L)?;
             let p_WC = placement.to_world(&p_LC);
-            return Ok(FootContact { p_WC, p_WA: p_WC - n_W * radius, R_WT: placement.R_WL * R_LT, q: solution.angles() });
+            *next = FootContact { p_WC, p_WA: p_WC - n_W * radius, R_WT: mul(&placement.R_WL, &R_LT), q: solution.angles() };
+            return Ok(());
         }
     }
     Err(not_converged(i, convergence, &q, &last))
-}
-
-/// The error of an iteration that ran out of passes; the residual is the last update of the
-/// angles themselves (taken here, off the hot path), rad.
-#[cold]
-fn not_converged(i: usize, convergence: &Convergence, q: &JointTrig, previous: &JointTrig) -> Error {
-    let (a, b) = (q.angles(), previous.angles());
-    // no pass at all (max_iterations = 0): no update to report
-    let residual_rad = if convergence.max_iterations == 0 {
-        f64::INFINITY
-    } else {
-        (0..3).map(|j| wrap_angle(a[j] - b[j]).abs()).fold(0.0, f64::max)
-    };
-    Error::NotConverged { leg: i, iterations: convergence.max_iterations, residual_rad }
 }
 

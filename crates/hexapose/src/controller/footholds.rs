@@ -1,0 +1,85 @@
+//! Where a foot goes: its nominal place under the heading frame predicted for the middle of its
+//! next stance, a swing's foothold moving towards the latest prediction, the height a foothold
+//! takes from the foot's last contact along its ground's gradient, and when every foot is home.
+
+use crate::math::sin_cos;
+use crate::rotation::Vec3;
+
+use super::heading::Heading;
+use super::shaping::Follower;
+use super::types::LegMode;
+use super::Controller;
+
+/// a swinging foot's foothold moves towards the latest prediction at up to this many times
+/// `Limits::max_forward`
+pub(super) const RETARGET_SPEED: f64 = 2.0;
+
+/// m: a foot this close to its place is home (and does not step when stopping)
+pub(super) const HOME: f64 = 1e-3;
+
+impl Controller {
+    /// Where leg `i`'s foot goes: its nominal place under the heading frame predicted `ahead`
+    /// s after `heading`, with each axis of the body velocity going from `twist` to `goal` at
+    /// its acceleration limit (jerk neglected: a foothold needs no more), the planar motion
+    /// turned by half the heading change (the midpoint rule over the whole interval).
+    pub(super) fn foothold(&self, i: usize, heading: &Heading, twist: &[Follower; 3], goal: &[f64; 3], ahead: f64) -> Vec3 {
+        let l = &self.config.limits;
+        let mut moved = [0.0; 3];
+        for j in 0..3 {
+            let a = if j < 2 { l.max_linear_accel } else { l.max_angular_accel };
+            let (v0, g) = (twist[j].value, goal[j]);
+            let ramp = (g - v0).abs() / a;
+            moved[j] = if ahead >= ramp {
+                0.5 * (v0 + g) * ramp + g * (ahead - ramp)
+            } else {
+                v0 * ahead + 0.5 * a * ahead * ahead * (g - v0).signum()
+            };
+        }
+        let (sh, ch) = sin_cos(0.5 * moved[2]);
+        let (s, c) = (2.0 * sh * ch, ch * ch - sh * sh);
+        let p_HF = &self.config.footholds[i];
+        // in H now: the heading frame moved by R(turn / 2) (forward, sideways), turned by turn
+        let p = Vec3::new(
+            ch * moved[0] - sh * moved[1] + c * p_HF.x - s * p_HF.y,
+            sh * moved[0] + ch * moved[1] + s * p_HF.x + c * p_HF.y,
+            0.0,
+        );
+        heading.point_in_world(&p)
+    }
+
+    /// The ground's gradient (dz/dx, dz/dy, W) a foot lifting off at `from` carries its
+    /// height along to its next foothold: the leg's own, along the line from where it last
+    /// lifted off to `from` (the ground it walks on: on a ramp its slope, on flat ground
+    /// zero, whatever the other feet stand on; across the line, none); before its second
+    /// lift-off, the slope of the plane fitted to every foot's last contact.
+    pub(super) fn grade(&self, i: usize, from: &Vec3) -> [f64; 2] {
+        match self.lifted_from[i] {
+            Some(before) => {
+                let (dx, dy) = (from.x - before.x, from.y - before.y);
+                let d2 = dx * dx + dy * dy;
+                // a step shorter than 1 cm says little about the slope
+                if d2 < 1e-4 {
+                    return [0.0; 2];
+                }
+                let k = (from.z - before.z) / d2;
+                [k * dx, k * dy]
+            }
+            None => self.ground_slope,
+        }
+    }
+
+    /// true when no foot is in the air and every foot is within `HOME` of its nominal place
+    pub(super) fn all_home(&self) -> bool {
+        self.legs[..self.config.robot.n_legs()].iter().zip(self.config.footholds()).all(|(mode, p_HF)| match mode {
+            LegMode::Stance { p_WF, .. } => (self.heading.point_in_world(p_HF) - p_WF).xy().norm() < HOME,
+            LegMode::Swing { .. } => false,
+        })
+    }
+}
+
+/// The height of a foothold at `p` (W) for a foot whose last contact was `from`: `from`'s
+/// height carried along the gradient `grade`.
+#[inline]
+pub(super) fn foothold_height(from: &Vec3, grade: &[f64; 2], p: &Vec3) -> f64 {
+    from.z + grade[0] * (p.x - from.x) + grade[1] * (p.y - from.y)
+}

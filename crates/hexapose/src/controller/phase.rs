@@ -1,0 +1,168 @@
+//! The gait's phase clock in a candidate step: the phase advanced by its share of the step
+//! (stopped while a lift-off waits), a commanded gait taking effect at a cycle start,
+//! touchdowns when a swing's share is done (or sensed: `touchdown`), and the lift-offs due,
+//! deferred until the legs that stay down hold the COG with the minimum margin.
+
+use crate::body::MAX_LEGS;
+use crate::error::Error;
+use crate::gait::GaitPattern;
+use crate::pose::Pose;
+use crate::rotation::Vec3;
+use crate::support::SupportPolygon;
+
+use super::backoff::Infeasible;
+use super::candidate::StepTargets;
+use super::footholds::{foothold_height, HOME};
+use super::heading::Heading;
+use super::types::LegMode;
+use super::Controller;
+
+/// The phase clock's part of a candidate step (`Candidate`'s fields of the same names).
+pub(super) struct PhaseStep {
+    pub(super) phase: f64,
+    pub(super) gait: GaitPattern,
+    pub(super) cycle_time: f64,
+    pub(super) switched: bool,
+    /// a search reached its depth bound (`Clamps::GROUND`)
+    pub(super) ground_bound: bool,
+    /// the legs whose stance foothold moved (pressed or risen): solved again
+    pub(super) pressed: [bool; MAX_LEGS],
+    pub(super) due: [f64; MAX_LEGS],
+    pub(super) deferred: bool,
+    pub(super) waits_for: Option<Error>,
+    pub(super) waits_for_ground: bool,
+}
+
+impl Controller {
+    /// The phase clock, a gait change at a cycle start, lift-offs and touchdowns of the
+    /// candidate step with `p` the phase's share of it, the body at `X_WB` under `heading`,
+    /// its COG's ground projection `p_cog`, at `time_s`, into `legs` (the candidate's, from the
+    /// last step's); Err: a touchdown's foothold out of reach.
+    // always inlined: a single call site, whose large outputs would otherwise be copied
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn phase_step(
+        &self,
+        targets: &StepTargets,
+        p: f64,
+        X_WB: &Pose,
+        heading: &Heading,
+        p_cog: &Vec3,
+        time_s: f64,
+        legs: &mut [LegMode; MAX_LEGS],
+    ) -> core::result::Result<PhaseStep, Infeasible> {
+        let dt = self.dt;
+        let n = self.config.robot.n_legs();
+        let l = &self.config.limits;
+        let phase0 = self.phase;
+        // the clock stops while a lift-off waits for the sway (the feet in the air have landed:
+        // they land before the next group's phase), so that no later lift-off comes due
+        let phase1 = if targets.walking && !self.waiting { phase0 + p * dt / self.cycle_time } else { phase0 };
+        let mut gait = self.gait;
+        let mut cycle_time = self.cycle_time;
+        let mut switched = false;
+        let mut ground_bound = false;
+        let mut pressed = [false; MAX_LEGS];
+        if !self.sensing {
+            // touchdowns first: a foot lands when its swing's share of the cycle is done
+            for mode in legs[..n].iter_mut() {
+                if let LegMode::Swing { p_WF, lift, share, .. } = *mode {
+                    if phase1 >= lift + share {
+                        *mode = LegMode::Stance { p_WF, contact: None, centre_step: Vec3::zeros(), pressed: 0.0, rise: 0.0 };
+                    }
+                }
+            }
+        } else {
+            (ground_bound, pressed) = self.touchdowns(legs, &X_WB, phase0, phase1, p, targets.contacts.as_ref())?;
+        }
+        let cycle_start = libm::ceil(phase0);
+        let (old_end, new_from) = match self.pending {
+            Some((new_gait, new_cycle)) if cycle_start < phase1 => {
+                gait = new_gait;
+                cycle_time = new_cycle;
+                switched = true;
+                (cycle_start, cycle_start)
+            }
+            _ => (phase1, phase1),
+        };
+        let stopping = targets.twist.iter().all(|f| f.value == 0.0);
+        // legs whose lift-off is due: their phase came in [phase0, phase1) (by the old gait
+        // before a switch, by the new one from it), or came earlier and was deferred; `due`
+        // holds the phase at which it came (infinite: not due)
+        let mut due = self.due;
+        for i in 0..n {
+            let LegMode::Stance { p_WF: here, .. } = legs[i] else { continue };
+            let boundary = |g: &GaitPattern, from: f64, to: f64| {
+                let start = g.swing_start(i);
+                let b = start + libm::ceil(from - start);
+                if b < to {
+                    Some(b)
+                } else {
+                    None
+                }
+            };
+            let lift = boundary(&self.gait, phase0, old_end).or_else(|| {
+                if switched {
+                    boundary(&gait, new_from, phase1)
+                } else {
+                    None
+                }
+            });
+            if let Some(b) = lift {
+                due[i] = due[i].min(b);
+            }
+            // stopping: a foot already at its place stays down
+            if due[i].is_finite() && stopping && (self.heading.point_in_world(&self.config.footholds[i]) - here).xy().norm() < HOME {
+                due[i] = f64::INFINITY;
+            }
+        }
+        // the legs due first lift together once the feet that stay down hold the COG with the
+        // minimum margin (the sway brings it there); until then they wait on the ground, the
+        // phase clock stopped and the body slowing
+        let first = due[..n].iter().cloned().fold(f64::INFINITY, f64::min);
+        let mut deferred = false;
+        let mut waits_for = None;
+        // and while a foot searches for the ground below its planned touchdown
+        let waits_for_ground = first.is_finite()
+            && legs[..n].iter().any(|m| matches!(*m, LegMode::Swing { lift, share, .. } if phase1 >= lift + share));
+        if first.is_finite() && !waits_for_ground {
+            let mut points = [[0.0f64; 2]; MAX_LEGS];
+            let mut m = 0;
+            for i in (0..n).filter(|i| due[*i] != first) {
+                if let LegMode::Stance { p_WF, .. } = legs[i] {
+                    points[m] = [p_WF.x, p_WF.y];
+                    m += 1;
+                }
+            }
+            // half the sway's buffer above the minimum: the final check below, on the contact
+            // points themselves (a rolling contact is a little off its foothold), then passes
+            let staying = SupportPolygon::new(&points[..m]).margin([p_cog.x, p_cog.y]);
+            if staying < l.min_margin + 0.5 * l.sway_buffer {
+                deferred = true;
+                waits_for = Some(Error::Unstable { time_s, margin_m: staying, required_m: l.min_margin });
+            } else {
+                let share = gait.swing_share();
+                for i in 0..n {
+                    if due[i] != first {
+                        continue;
+                    }
+                    // where the walk planner puts it: its nominal place under the heading
+                    // frame predicted for the middle of its next stance
+                    let ahead = (share + 0.5 * gait.duty()) * cycle_time;
+                    let mut p_WF = self.foothold(i, &heading, &targets.twist, &targets.goal, ahead);
+                    let from = self.state.contacts[i];
+                    let grade = self.grade(i, &from);
+                    if self.sensing {
+                        p_WF.z = foothold_height(&from, &grade, &p_WF);
+                    }
+                    // on time: the swing from its phase; late: from now, landing on time (the
+                    // clock stopped while it waited: it is late by one step at most)
+                    let (lift, share) = if first >= phase0 { (first, share) } else { (phase1, first + share - phase1) };
+                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height: targets.step_height, aired: false, depth: 0.0, grade };
+                    due[i] = f64::INFINITY;
+                }
+            }
+        }
+        Ok(PhaseStep { phase: phase1, gait, cycle_time, switched, ground_bound, pressed, due, deferred, waits_for, waits_for_ground })
+    }
+}

@@ -1,0 +1,169 @@
+//! Touchdown sensing with the feet's contact signal (`Controller::step_sensed`): a swinging
+//! foot lands where it is loaded, or searches down past its planned touchdown; an unloaded
+//! stance foot is pressed down; the ground plane under each foot and under the body.
+
+use crate::body::MAX_LEGS;
+use crate::foot::GroundPlane;
+use crate::pose::Pose;
+use crate::rotation::Vec3;
+use crate::swing::{swing_point_landing, swing_profile};
+
+use super::backoff::{cause, Infeasible};
+use super::legs::contact_point;
+use super::shaping::Follower;
+use super::types::LegMode;
+use super::Controller;
+
+/// m: with the contact signal, the last part of a swing's descent above its foothold that
+/// the foot goes slowly (`swing_point_landing`), where it may meet the ground: the 9 mm by
+/// which a first step onto a 10 deg ramp meets it early, with a margin
+pub(super) const LANDING_BAND: f64 = 0.012;
+
+impl Controller {
+    /// The touchdowns of a step with the contact signal (`step_sensed`), in `legs` (the
+    /// candidate's, phase `phase0` to `phase1`, the body at `X_WB`, `p` the phase's share of
+    /// the step). `contacts` were measured after the last step's targets: a foot seen loaded
+    /// now met the ground on its way to the last step's point, and its stance begins there;
+    /// with a `touchdown_lag` it then rises back (at `press_speed`) to where its target was
+    /// that long before, where the lagging foot met the ground. A swinging foot lands so when it is loaded past its swing's peak (and was seen unloaded
+    /// since lift-off) or past its planned touchdown; past its planned touchdown and unloaded
+    /// it searches on down, and at `max_search_depth` is taken as down there (the first value
+    /// returned: reported). A stance foot that is unloaded is pressed down at `press_speed`
+    /// (to `max_search_depth` below where it landed) until it is loaded again: a foot that
+    /// landed short of the ground its neighbours found, or that they lifted off it, takes its
+    /// load back. Without a signal at this step a foot lands at its planned touchdown (or
+    /// where its search has brought it). The second value: the legs whose stance foothold
+    /// moved (pressed or risen), which must be solved again even under a body that stays put.
+    pub(super) fn touchdowns(
+        &self,
+        legs: &mut [LegMode; MAX_LEGS],
+        X_WB: &Pose,
+        phase0: f64,
+        phase1: f64,
+        p: f64,
+        contacts: Option<&[bool; MAX_LEGS]>,
+    ) -> core::result::Result<(bool, [bool; MAX_LEGS]), Infeasible> {
+        let robot = &self.config.robot;
+        let l = &self.config.limits;
+        let mut bound = false;
+        let mut moved = [false; MAX_LEGS];
+        let search_step = l.search_speed * self.dt * p;
+        for i in 0..robot.n_legs() {
+            let loaded = contacts.map(|c| c[i]);
+            let (from, p_WF, lift, share, height, aired, depth, grade) = match legs[i] {
+                LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade } => {
+                    (from, p_WF, lift, share, height, aired, depth, grade)
+                }
+                LegMode::Stance { p_WF, contact, pressed, rise, .. } => {
+                    let here = contact.map_or(p_WF, |c| if self.rolls { c.p_WA } else { p_WF });
+                    let press_step = l.press_speed * self.dt * p;
+                    if loaded == Some(false) && pressed < l.max_search_depth && press_step > 0.0 {
+                        // unloaded in stance: pressed down (it has lost load it had, or has yet
+                        // to take it from its neighbours)
+                        let dz = press_step.min(l.max_search_depth - pressed);
+                        legs[i] = LegMode::Stance {
+                            p_WF: here - Vec3::z() * dz,
+                            contact: None,
+                            centre_step: Vec3::zeros(),
+                            pressed: pressed + dz,
+                            rise: 0.0,
+                        };
+                        moved[i] = true;
+                    } else if loaded == Some(true) && rise > 0.0 && press_step > 0.0 {
+                        // landed: back up to where its contact began
+                        let dz = press_step.min(rise);
+                        legs[i] = LegMode::Stance {
+                            p_WF: here + Vec3::z() * dz,
+                            contact: None,
+                            centre_step: Vec3::zeros(),
+                            pressed,
+                            rise: rise - dz,
+                        };
+                        moved[i] = true;
+                    }
+                    continue;
+                }
+            };
+            let Some(loaded) = loaded else {
+                if phase1 >= lift + share {
+                    legs[i] = LegMode::Stance { p_WF: p_WF - Vec3::z() * depth, contact: None, centre_step: Vec3::zeros(), pressed: 0.0, rise: 0.0 };
+                }
+                continue;
+            };
+            let tau0 = (phase0 - lift) / share;
+            let past = phase0 >= lift + share;
+            if loaded && (past || (aired && tau0 >= swing_profile::PEAK)) {
+                // the stance begins where the contact began: the foot lags its targets by
+                // `touchdown_lag`, so where the target was that long before the last step's
+                let swing_s = share * self.cycle_time;
+                let searched_s = if past { depth / l.search_speed } else { 0.0 };
+                let back = l.touchdown_lag;
+                let to = if self.corrected && !self.rolls {
+                    let plane = self.foot_plane(p_WF.z);
+                    let qi = robot.solve_leg(i, X_WB, &p_WF, &plane, self.config.correction).map_err(cause)?;
+                    contact_point(robot, i, X_WB, &qi)
+                } else {
+                    p_WF
+                };
+                let here = if back <= searched_s {
+                    to - Vec3::z() * (depth - back * l.search_speed)
+                } else {
+                    let tau = if past { 1.0 } else { tau0 } - (back - searched_s) / swing_s;
+                    swing_point_landing(&from, &to, height, tau.max(swing_profile::PEAK), LANDING_BAND)
+                };
+                // the stance begins where the last step put the foot, which then rises there
+                // (the foothold whose contact is there: the stateless corrections' offset)
+                let last = self.state.contacts[i];
+                let rise = (here.z - last.z).max(0.0);
+                let p_WF = last + (p_WF - to);
+                legs[i] = LegMode::Stance { p_WF, contact: None, centre_step: Vec3::zeros(), pressed: 0.0, rise };
+                continue;
+            }
+            let aired = aired || !loaded;
+            // past its planned touchdown and unloaded: down, at the search speed
+            let depth = if past { (depth + search_step).min(l.max_search_depth) } else { depth };
+            if depth >= l.max_search_depth {
+                bound = true;
+                legs[i] = LegMode::Stance { p_WF: p_WF - Vec3::z() * depth, contact: None, centre_step: Vec3::zeros(), pressed: 0.0, rise: 0.0 };
+            } else {
+                legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade };
+            }
+        }
+        Ok((bound, moved))
+    }
+
+    /// The slope (dz/dx, dz/dy) of the least-squares plane through every foot's last contact
+    /// (a stance foot's contact point, a swinging foot's point at lift-off), and its height
+    /// under the COG's ground projection at `posture` (the posture's x, y in H). None when the
+    /// points do not make a plane.
+    pub(super) fn ground_fit(&self, posture: &[Follower; 6]) -> Option<([f64; 2], f64)> {
+        let n = self.config.robot.n_legs();
+        let mut points = [Vec3::zeros(); MAX_LEGS];
+        for i in 0..n {
+            points[i] = match self.legs[i] {
+                LegMode::Stance { .. } => self.state.contacts[i],
+                LegMode::Swing { from, .. } => from,
+            };
+        }
+        let plane = GroundPlane::fit(&points[..n]).ok()?;
+        let nz = plane.normal.z;
+        if !(nz > 1e-6) {
+            return None;
+        }
+        let slope = [-plane.normal.x / nz, -plane.normal.y / nz];
+        let p = self.heading.point_in_world(&Vec3::new(posture[0].value, posture[1].value, 0.0));
+        let z = plane.point.z + slope[0] * (p.x - plane.point.x) + slope[1] * (p.y - plane.point.y);
+        Some((slope, z))
+    }
+
+    /// The ground plane under a foot at height `z`: horizontal in W (flat z = 0 without the
+    /// contact signal).
+    #[inline]
+    pub(super) fn foot_plane(&self, z: f64) -> GroundPlane {
+        if self.sensing {
+            GroundPlane { point: Vec3::new(0.0, 0.0, z), normal: Vec3::z() }
+        } else {
+            GroundPlane::FLAT
+        }
+    }
+}
