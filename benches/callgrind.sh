@@ -51,4 +51,5 @@ holonomic Robot::solve, 6 legs, holonomic
 rolling RollingState::step, 6 legs
 inverse Leg::inverse
 path_at PosePath::at
+controller Controller::step, 6 legs, rolling
 EOF

@@ -6,7 +6,9 @@
 //!
 //! kind: none | paper | holonomic (one 6-leg `Robot::solve` at the middle of the paper path),
 //! rolling (one 6-leg `RollingState::step` along the path at 1 kHz, there and back),
-//! inverse (one `Leg::inverse`), path_at (one `PosePath::at`).
+//! inverse (one `Leg::inverse`), path_at (one `PosePath::at`), controller (one `Controller::step`
+//! with `rolling`, walking a tripod at 0.05 m/s and 5 deg/s at 1 kHz after 3000 steps, as the
+//! bench `controller_step_6legs_rolling`).
 #![allow(non_snake_case)]
 
 use hexapose::rotation::from_euler;
@@ -32,7 +34,7 @@ fn paper_robot() -> Robot {
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().collect();
     let (Some(kind), Some(Ok(n))) = (args.get(1), args.get(2).map(|a| a.parse::<usize>())) else {
-        eprintln!("usage: solve_loop <none|paper|holonomic|rolling|inverse|path_at> <N>");
+        eprintln!("usage: solve_loop <none|paper|holonomic|rolling|inverse|path_at|controller> <N>");
         return ExitCode::from(2);
     };
     let robot = paper_robot();
@@ -57,6 +59,14 @@ fn main() -> ExitCode {
     let mut p_LF = [Vec3::zeros(); 6];
     robot.leg_targets(&X_WB, &p_WF, &mut p_LF).unwrap();
     let leg = robot.legs()[0];
+    let gait = GaitPattern::standard(&robot, GaitKind::Tripod, None).unwrap();
+    let config = ControllerConfig::new(robot, Correction::Rolling, gait, 1000.0, 1.0, 0.03, 0.29, &p_WF).unwrap();
+    let mut controller = Controller::new(&config).unwrap();
+    let mut command = config.standing_command();
+    command.twist = Twist { forward: 0.05, sideways: 0.0, turn: 5f64.to_radians() };
+    for _ in 0..3000 {
+        controller.step(&command, None);
+    }
 
     let correction = match kind.as_str() {
         "none" => Some(Correction::None),
@@ -75,6 +85,11 @@ fn main() -> ExitCode {
             for k in 1..=n {
                 state.step(&robot, black_box(&poses[k % poses.len()]), &mut q).unwrap();
                 black_box(&q);
+            }
+        }
+        ("controller", _) => {
+            for _ in 0..n {
+                black_box(controller.step(black_box(&command), None).joints());
             }
         }
         ("inverse", _) => {

@@ -7,12 +7,13 @@
 
 use crate::error::{Error, Result, StepError};
 use crate::foot::{
-    holonomic_solutions, rolling_start, rolling_step_from, solve_holonomic, solve_paper, solve_uncorrected,
+    holonomic_solutions, rolling_start, rolling_step_into, solve_holonomic, solve_paper, solve_uncorrected,
     Convergence, Correction, FootContact, FootShape, GroundPlane, HolonomicTarget, LegPlacement,
 };
 use crate::leg::{JointAngles, JointTrig, Leg, LegSolution};
 use crate::pose::Pose;
-use crate::rotation::{log_so3, Mat3, Vec3};
+use crate::rotation::product::tr_mul;
+use crate::rotation::{log_so3_small, Mat3, Vec3};
 
 /// The most legs a robot may have (fixed-size storage, no allocation).
 pub const MAX_LEGS: usize = 8;
@@ -340,7 +341,7 @@ impl Robot {
 /// step may (`MAX_ROLLING_STEP_M`, `MAX_ROLLING_STEP_RAD`).
 pub(crate) fn check_rolling_step(from: &Pose, to: &Pose) -> Result<()> {
     let translation_m = (to.position - from.position).norm();
-    let rotation_rad = log_so3(&from.rotation.tr_mul(&to.rotation)).norm();
+    let rotation_rad = log_so3_small(&tr_mul(&from.rotation, &to.rotation)).norm();
     if translation_m > MAX_ROLLING_STEP_M || rotation_rad > MAX_ROLLING_STEP_RAD {
         return Err(Error::StepTooLarge {
             translation_m,
@@ -354,9 +355,13 @@ pub(crate) fn check_rolling_step(from: &Pose, to: &Pose) -> Result<()> {
 
 /// The contacts of all feet of a robot rolling along a path (the `rolling` correction).
 /// Start it where the feet touch their footholds, then `step` it once per control step.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy)]
 pub struct RollingState {
-    contacts: [FootContact; MAX_LEGS],
+    /// the contacts of the last step (`contacts[current]`) and the spare set the next step is
+    /// written into, which becomes the last when the step succeeds: a step copies no
+    /// contacts, and one that fails leaves the last as it was
+    contacts: [[FootContact; MAX_LEGS]; 2],
+    current: usize,
     planes: [GroundPlane; MAX_LEGS],
     /// how far each foot's centre moved in the last step (W, m): the next step's first guess
     /// moves it as far again
@@ -365,6 +370,19 @@ pub struct RollingState {
     last_pose: Pose,
     n_legs: usize,
     pub convergence: Convergence,
+}
+
+/// Two states are equal when their last contacts (not the spare set a step writes into) and
+/// everything else are.
+impl PartialEq for RollingState {
+    fn eq(&self, other: &RollingState) -> bool {
+        self.contacts() == other.contacts()
+            && self.planes == other.planes
+            && self.centre_steps == other.centre_steps
+            && self.last_pose == other.last_pose
+            && self.n_legs == other.n_legs
+            && self.convergence == other.convergence
+    }
 }
 
 impl RollingState {
@@ -387,7 +405,8 @@ impl RollingState {
             plane_storage[i] = planes[i];
         }
         Ok(RollingState {
-            contacts,
+            contacts: [contacts; 2],
+            current: 0,
             planes: plane_storage,
             centre_steps: [Vec3::zeros(); MAX_LEGS],
             last_pose: *X_WB,
@@ -411,19 +430,19 @@ impl RollingState {
         }
         check_rolling_step(&self.last_pose, X_WB)?;
         let shape = robot.foot;
-        let mut next = self.contacts;
+        let [first, second] = &mut self.contacts;
+        let (last, next) = if self.current == 0 { (&*first, second) } else { (&*second, first) };
         for (i, leg) in robot.legs().iter().enumerate() {
             let placement = LegPlacement::new(leg, X_WB);
-            let previous = &self.contacts[i];
+            let previous = &last[i];
             let guess = previous.p_WC + self.centre_steps[i];
-            next[i] =
-                rolling_step_from(leg, i, &shape, &placement, &self.planes[i], previous, &guess, &self.convergence)?;
+            rolling_step_into(leg, i, &shape, &placement, &self.planes[i], previous, &guess, &self.convergence, &mut next[i])?;
             leg.check_limits(i, &next[i].q)?;
         }
         for i in 0..n {
-            self.centre_steps[i] = next[i].p_WC - self.contacts[i].p_WC;
+            self.centre_steps[i] = next[i].p_WC - last[i].p_WC;
         }
-        self.contacts = next;
+        self.current = 1 - self.current;
         self.last_pose = *X_WB;
         self.joint_angles(q_out);
         Ok(())
@@ -432,7 +451,7 @@ impl RollingState {
     /// The current contact state of every foot (n_legs).
     #[inline]
     pub fn contacts(&self) -> &[FootContact] {
-        &self.contacts[..self.n_legs]
+        &self.contacts[self.current][..self.n_legs]
     }
 
     /// The joint angles of the last step (n_legs, rad) into `q_out`.

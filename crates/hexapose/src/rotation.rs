@@ -102,6 +102,68 @@ pub fn exp_so3(v: &Vec3) -> Mat3 {
     Mat3::identity() + k * a + k * k * b
 }
 
+/// The products of the per-step path written out: every entry is (t0 + t1) + t2 over k = 0, 1,
+/// 2, the order nalgebra's products sum in (`gemm`, `gemv`, `dot`), so that the bits are the
+/// same; without its loops, bounds checks and temporaries (docs/performance.md, round 6).
+/// Matrices are column-major (`m.data.0[column][row]`).
+pub(crate) mod product {
+    use super::{Mat3, Vec3};
+
+    /// A B
+    #[inline(always)]
+    pub(crate) fn mul(a: &Mat3, b: &Mat3) -> Mat3 {
+        let (a, b) = (&a.data.0, &b.data.0);
+        let e = |i: usize, j: usize| a[0][i] * b[j][0] + a[1][i] * b[j][1] + a[2][i] * b[j][2];
+        Mat3::new(e(0, 0), e(0, 1), e(0, 2), e(1, 0), e(1, 1), e(1, 2), e(2, 0), e(2, 1), e(2, 2))
+    }
+
+    /// A^T B (nalgebra's `tr_mul`: the columns' dot products)
+    #[inline(always)]
+    pub(crate) fn tr_mul(a: &Mat3, b: &Mat3) -> Mat3 {
+        let (a, b) = (&a.data.0, &b.data.0);
+        let e = |i: usize, j: usize| a[i][0] * b[j][0] + a[i][1] * b[j][1] + a[i][2] * b[j][2];
+        Mat3::new(e(0, 0), e(0, 1), e(0, 2), e(1, 0), e(1, 1), e(1, 2), e(2, 0), e(2, 1), e(2, 2))
+    }
+
+    /// A B^T (nalgebra's `a * b.transpose()`)
+    #[inline(always)]
+    pub(crate) fn mul_tr(a: &Mat3, b: &Mat3) -> Mat3 {
+        let (a, b) = (&a.data.0, &b.data.0);
+        let e = |i: usize, j: usize| a[0][i] * b[0][j] + a[1][i] * b[1][j] + a[2][i] * b[2][j];
+        Mat3::new(e(0, 0), e(0, 1), e(0, 2), e(1, 0), e(1, 1), e(1, 2), e(2, 0), e(2, 1), e(2, 2))
+    }
+
+    /// A v
+    #[inline(always)]
+    pub(crate) fn mul_vec(a: &Mat3, v: &Vec3) -> Vec3 {
+        let a = &a.data.0;
+        let e = |i: usize| a[0][i] * v.x + a[1][i] * v.y + a[2][i] * v.z;
+        Vec3::new(e(0), e(1), e(2))
+    }
+
+    /// A^T v (nalgebra's `tr_mul`)
+    #[inline(always)]
+    pub(crate) fn tr_mul_vec(a: &Mat3, v: &Vec3) -> Vec3 {
+        let a = &a.data.0;
+        let e = |i: usize| a[i][0] * v.x + a[i][1] * v.y + a[i][2] * v.z;
+        Vec3::new(e(0), e(1), e(2))
+    }
+}
+
+/// `log_so3` with its small-rotation branch inlined (the rotation of one control step), the
+/// rest out of line: the same vector, to the bit, without the call for a small rotation.
+#[inline(always)]
+pub(crate) fn log_so3_small(r: &Mat3) -> Vec3 {
+    let w = Vec3::new(r[(2, 1)] - r[(1, 2)], r[(0, 2)] - r[(2, 0)], r[(1, 0)] - r[(0, 1)]);
+    let sin2_sq = w.norm_squared();
+    let cos2 = r.trace() - 1.0;
+    if cos2 > 0.0 && sin2_sq < 4e-6 {
+        let x2 = 0.25 * sin2_sq;
+        return w * (0.5 * (1.0 + x2 * (1.0 / 6.0 + x2 * (3.0 / 40.0 + x2 * (5.0 / 112.0)))));
+    }
+    log_so3(r)
+}
+
 /// log: the rotation vector v (axis times angle, angle in [0, pi]) with exp(v) = R.
 ///
 /// The angle comes from atan2(|axis part|, cos part), accurate near 0 where acos of the trace
