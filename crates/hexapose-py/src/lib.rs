@@ -6,6 +6,7 @@
 #![allow(non_snake_case)] // frame names: X_WB, p_WF
 
 mod controller;
+mod controller_state;
 mod convert;
 mod errors;
 mod pose;
