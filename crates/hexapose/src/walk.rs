@@ -1,4 +1,4 @@
-//! The offline walk: the online controller (`controller.rs`) fed a scripted command sequence,
+//! The offline walk: the online controller (`controller/`) fed a scripted command sequence,
 //! stepped at the control rate, its states collected into the walk's arrays (docs/walking.md).
 //!
 //! There is one implementation of walking, the controller's: its phase clock, foothold rule,
