@@ -28,8 +28,7 @@ impl Controller {
     /// `retarget`: a swing's foothold follows the prediction. Into `q` and `contacts` (n_legs:
     /// joint angles, reference points) and `points` (the stance feet's, for the support
     /// polygon); returns how many points. Err: the first leg infeasible.
-    // always inlined: a single call site, whose large outputs would otherwise be copied
-    #[inline(always)]
+    #[inline]
     #[allow(clippy::too_many_arguments)]
     pub(super) fn solve_legs(
         &self,

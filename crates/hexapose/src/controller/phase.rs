@@ -38,8 +38,7 @@ impl Controller {
     /// candidate step with `p` the phase's share of it, the body at `X_WB` under `heading`,
     /// its COG's ground projection `p_cog`, at `time_s`, into `legs` (the candidate's, from the
     /// last step's); Err: a touchdown's foothold out of reach.
-    // always inlined: a single call site, whose large outputs would otherwise be copied
-    #[inline(always)]
+    #[inline]
     #[allow(clippy::too_many_arguments)]
     pub(super) fn phase_step(
         &self,
