@@ -14,11 +14,11 @@ import os, json, math, pathlib, sys, time
 import numpy as np
 from hexapose.controller import Controller
 from hexapose.robot import Robot
-from hexapose.drive.loop import DriveSettings, drive
+from hexapose.drive.job import DriveSettings, drive
 from hexapose.drive.script import CommandScript, ScriptEntry
 from hexapose.drive.ramp import _columns
 from hexapose.sim.ground import GroundSettings
-from hexapose.drive.bodies import SimBody
+from hexapose.runtime.bodies import SimBody
 
 def run(gait, slope, direction, speed, walk_s, out, start=0.5, stand=3.0, approach_s=0.0):
     robot = Robot.default()

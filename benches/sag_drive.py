@@ -11,7 +11,7 @@ import numpy as np
 from hexapose import Robot
 from hexapose.controller import Controller
 from hexapose.drive import DriveSettings, drive
-from hexapose.drive.bodies import SimBody
+from hexapose.runtime.bodies import SimBody
 from hexapose.drive.script import CommandScript, ScriptEntry
 from hexapose.drive.ramp import RampWalk, analyse, _columns
 from hexapose.sim.ground import GroundSettings

@@ -52,7 +52,7 @@ class CueBody:
                   "position": "a stand-in body"}
 
     def measure(self):
-        from hexapose.drive.supervisor import Measurement
+        from hexapose.runtime.supervisor import Measurement
 
         return Measurement()
 

@@ -91,7 +91,7 @@ def test_a_drive_folder_has_the_shared_report_metrics_recording_and_figures(tmp_
 
 def test_a_drive_longer_than_the_recordings_bound_keeps_its_first_ticks_and_says_so(tmp_path, capsys,
                                                                                     monkeypatch):
-    import hexapose.drive.record as record
+    import hexapose.runtime.record as record
 
     monkeypatch.setattr(record, "MAX_SAMPLES", 120)  # limits.MAX_SAMPLES: 10^6 ticks
     script = tmp_path / "fwd.toml"

@@ -13,8 +13,7 @@ import pytest
 
 from hexapose import Robot
 from hexapose.cli import main
-from hexapose.drive import SimBody
-from hexapose.drive.bodies import sensor_settings
+from hexapose.runtime.bodies import SimBody, sensor_settings
 from hexapose.drive.ramp import RampWalk, run_ramp
 from hexapose.errors import HexaposeError
 from hexapose.pose import Pose

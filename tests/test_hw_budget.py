@@ -16,8 +16,9 @@ import pytest
 
 from hexapose.errors import HexaposeError
 from hexapose.hardware import budget, dynamixel2
-from hexapose.hardware.run import (DEFAULT_BAUD, RunSettings, _Dynamixel, _command_bytes,
-                                   choose_rate, prepare, stream)
+from hexapose.hardware.dynamixel2_session import DynamixelSession as _Dynamixel
+from hexapose.hardware.settings import DEFAULT_BAUD, RunSettings, command_bytes as _command_bytes
+from hexapose.run import choose_rate, prepare, stream
 from hexapose.scenario import parse_scenario_toml
 
 SHORT = (pathlib.Path(__file__).parent / "data" / "short-scenario.toml").read_text()
@@ -111,7 +112,7 @@ class _RecordingLink:
 
 
 def test_status_requests_rotate_through_every_servo(robot, scenario, tmp_path):
-    from hexapose.drive.bodies import _Logs
+    from hexapose.runtime.bodies import _Logs
     from hexapose.hardware.log import EventLog
 
     prepared = prepare(robot, at_rate(scenario, 100.0),

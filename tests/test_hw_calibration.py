@@ -30,7 +30,7 @@ def without_calibration(text: str = PAPER_TOML) -> str:
 
 
 def test_packaged_robot_carries_the_documented_example_calibration():
-    from hexapose.hardware.virtual import default_calibration
+    from hexapose.hardware.calibration import default_calibration
 
     spec = hexapose.load_robot_file(resources.files("hexapose").joinpath("robots/paper-hexapod.toml"))
     cal = spec.calibration

@@ -16,7 +16,8 @@ import time
 import numpy as np
 import pytest
 
-from hexapose.hardware.run import RunSettings, prepare, stream
+from hexapose.hardware.settings import RunSettings
+from hexapose.run import prepare, stream
 from hexapose.scenario import parse_scenario_toml
 
 SHORT = (pathlib.Path(__file__).parent / "data" / "short-scenario.toml").read_text()

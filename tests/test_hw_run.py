@@ -23,7 +23,8 @@ import pytest
 from hexapose.cli import main
 from hexapose.metrics import attitude_block
 from hexapose.experiment.runner import plan_for, simulate_correction
-from hexapose.hardware.run import RunSettings, prepare, run
+from hexapose.hardware.settings import RunSettings
+from hexapose.run import prepare, run
 from hexapose.hardware.virtual import VirtualRobot, VirtualSettings
 from hexapose.scenario import parse_scenario_toml
 

@@ -12,8 +12,8 @@ from hexapose.hardware import dynamixel2, witmotion
 from hexapose.hardware.calibration import JointMapping
 from hexapose.hardware.link import LinkTimeoutError, SerialLink
 from hexapose.hardware.log import CsvLog
-from hexapose.hardware.virtual import (XL430_MODEL_NUMBER, VirtualRobot,
-                                       default_calibration)
+from hexapose.hardware.calibration import default_calibration
+from hexapose.hardware.virtual import XL430_MODEL_NUMBER, VirtualRobot
 from hexapose.pose import Pose
 
 

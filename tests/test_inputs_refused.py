@@ -18,7 +18,7 @@ from hexapose.cli import main
 from hexapose.drive import DriveSettings
 from hexapose.drive.script import load_script
 from hexapose.errors import FlagError, HexaposeError, LimitError, ShapeError
-from hexapose.hardware.run import RunSettings
+from hexapose.hardware.settings import RunSettings
 
 RATE = 200.0
 

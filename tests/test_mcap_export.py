@@ -314,8 +314,8 @@ def test_a_failed_mcap_leaves_the_rest_of_the_run_folder_and_warns_in_one_line(e
 
 
 def test_the_hardware_run_folder_holds_log_mcap_of_what_it_measured(robot, make_virtual, tmp_path):
-    from hexapose.hardware.run import RunSettings
-    from hexapose.hardware.run import run as run_hardware
+    from hexapose.hardware.settings import RunSettings
+    from hexapose.run import run as run_hardware
     from hexapose.scenario import parse_scenario_toml
 
     scenario = parse_scenario_toml((pathlib.Path(__file__).parent / "data" / "short-scenario.toml").read_text(),

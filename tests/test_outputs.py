@@ -206,7 +206,7 @@ def test_a_serve_started_when_its_folder_exists_gets_its_own_and_its_loop_too(tm
 
 @pytest.mark.realtime  # the server's loop on the wall clock
 def test_a_server_in_a_reused_folder_writes_its_loop_beside_the_old_one(robot, tmp_path):
-    from hexapose.drive import SimBody
+    from hexapose.runtime import SimBody
     from hexapose.serve.server import Server, ServeSettings
 
     (tmp_path / "loop-1").mkdir()

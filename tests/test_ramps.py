@@ -17,8 +17,8 @@ import numpy as np
 import pytest
 
 from hexapose.controller import Controller
-from hexapose.drive.bodies import SimBody
-from hexapose.drive.loop import DriveSettings, drive
+from hexapose.runtime.bodies import SimBody
+from hexapose.drive.job import DriveSettings, drive
 from hexapose.drive.ramp import _columns
 from hexapose.drive.script import CommandScript, ScriptEntry
 from hexapose.robot import Robot

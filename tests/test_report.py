@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from hexapose import Robot
-from hexapose.hardware.run import present_positions
-from hexapose.hardware.virtual import mapping_for
+from hexapose.hardware.log import present_positions
+from hexapose.hardware.calibration import mapping_for
 from hexapose.metrics import contact_block, joint_tracking_block, slip_steps
 from hexapose.recording import Recording
 from hexapose.report import (SLIP_WARNING_M, Figure, figures_section, report_md, run_warnings,

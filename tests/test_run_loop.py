@@ -11,13 +11,15 @@ import numpy as np
 import pytest
 
 from hexapose import Robot
-from hexapose.drive import DriveResult, RunResult, TrajectorySource, run_loop
-from hexapose.drive.loop import Stop, StopSignals
-from hexapose.hardware import run as hw_run
+from hexapose.drive import DriveResult
+from hexapose.runtime import RunResult, TrajectorySource, run_loop
+from hexapose.runtime.stops import Stop, StopSignals
+from hexapose.run import streaming as hw_run
 
 from cue_body import CueBody
 from hexapose.hardware.log import EventLog
-from hexapose.hardware.run import RunSettings, prepare
+from hexapose.hardware.settings import RunSettings
+from hexapose.run import prepare
 from hexapose.scenario import parse_scenario_toml
 
 SHORT = (pathlib.Path(__file__).parent / "data" / "short-scenario.toml").read_text()

@@ -21,7 +21,8 @@ import numpy as np
 import pytest
 
 import hexapose
-from hexapose.drive import DriveSettings, SimBody, drive
+from hexapose.drive import DriveSettings, drive
+from hexapose.runtime import SimBody
 from hexapose.serve.guard import Access, bind_words, is_loopback
 from hexapose.serve.kinematics import solve_pose
 from hexapose.serve.messages import PageBounds, decode, flag, number

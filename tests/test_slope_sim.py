@@ -13,8 +13,8 @@ import pytest
 from hexapose import Robot
 from hexapose.cli import main
 from hexapose.controller import Controller
-from hexapose.drive import SimBody
-from hexapose.drive.loop import DriveSettings, drive
+from hexapose.runtime import SimBody
+from hexapose.drive.job import DriveSettings, drive
 from hexapose.drive.ramp import LEVEL_TOL_DEG, UNLOADED_N, RampWalk, run_ramp
 from hexapose.drive.script import CommandScript, ScriptEntry
 from hexapose.sim.ground import GroundSettings

@@ -15,10 +15,12 @@ import pytest
 
 from hexapose import Controller, Pose, Robot
 from hexapose.cli import EXIT_SUPERVISOR, main
-from hexapose.drive import SimBody
-from hexapose.drive.loop import STOP_CODES, SUPERVISOR_STOPS, DriveSettings, StopSignals, drive, run_loop
+from hexapose.runtime import SimBody
+from hexapose.drive.job import DriveSettings, drive
+from hexapose.runtime.loop import run_loop
+from hexapose.runtime.stops import STOP_CODES, SUPERVISOR_STOPS, StopSignals
 from hexapose.drive.script import CommandScript, ScriptEntry
-from hexapose.drive.supervisor import (SUPERVISOR_CODES, Commanded, Measurement, Supervisor,
+from hexapose.runtime.supervisor import (SUPERVISOR_CODES, Commanded, Measurement, Supervisor,
                                        SupervisorSettings)
 from hexapose.errors import HexaposeError
 from hexapose.hardware.log import EventLog
@@ -244,7 +246,7 @@ def test_a_rule_whose_input_is_not_measured_is_not_checked_and_says_why():
 
 
 def test_the_supervisors_codes_are_stop_codes_of_the_loop_and_of_run():
-    from hexapose.hardware.run import STOP_CODES as RUN_CODES
+    from hexapose.run import STOP_CODES as RUN_CODES
 
     assert SUPERVISOR_STOPS == SUPERVISOR_CODES and set(SUPERVISOR_CODES) <= set(STOP_CODES)
     assert "fell" in RUN_CODES  # the only rule a planned run on a real robot can check
@@ -332,8 +334,9 @@ class TiltedCueBody(CueBody):
 
 
 def test_a_trip_stops_the_loop_through_the_bodys_stop_with_its_code_in_the_events(robot, tmp_path):
-    from hexapose.drive.sources import TrajectorySource
-    from hexapose.hardware.run import RunSettings, prepare
+    from hexapose.hardware.settings import RunSettings
+    from hexapose.run import prepare
+    from hexapose.runtime.sources import TrajectorySource
     from hexapose.scenario import parse_scenario_toml
     import pathlib
 
@@ -539,7 +542,8 @@ def test_a_fall_the_sensor_reports_stops_the_real_robots_drive_fell_with_the_tor
 
 def test_a_planned_run_on_the_virtual_robot_is_stopped_fell_when_the_sensor_reports_a_fall(
         robot, tmp_path, virtual):
-    from hexapose.hardware.run import RunSettings, run
+    from hexapose.hardware.settings import RunSettings
+    from hexapose.run import run
     from hexapose.scenario import parse_scenario_toml
     import pathlib
 

@@ -672,7 +672,8 @@ def _cmd_demo(args: argparse.Namespace) -> int:
 def _cmd_run(args: argparse.Namespace) -> int:
     from dataclasses import replace
 
-    from .hardware.run import RunSettings, choose_rate, prepare, stream
+    from .hardware.settings import RunSettings
+    from .run import choose_rate, prepare, stream
     from .experiment.runner import _default_out
 
     robot, _ = _load_robot(args.robot)
@@ -719,7 +720,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
 def _stop_exit(code: str) -> int:
     """The exit status of a `drive` or `run` that did not complete: 130 interrupted,
     `EXIT_SUPERVISOR` the supervisor's stop, else `EXIT_FAILURE`."""
-    from .drive.loop import SUPERVISOR_STOPS
+    from .runtime.stops import SUPERVISOR_STOPS
 
     return 130 if code == "interrupted" else EXIT_SUPERVISOR if code in SUPERVISOR_STOPS else EXIT_FAILURE
 
@@ -788,8 +789,8 @@ def _cmd_drive(args: argparse.Namespace) -> int:
 
         out = new_run_folder(pathlib.Path("runs") / f"drive-{folder_name_part(robot.name)}-{stamp}")
     if args.servo_port is not None:
-        from .drive import HardwareBody
-        from .hardware.run import RunSettings
+        from .hardware.settings import RunSettings
+        from .runtime.bodies import HardwareBody
 
         if args.servo is None:
             raise CliError("--servo-port needs --servo (the protocol)")
@@ -805,7 +806,7 @@ def _cmd_drive(args: argparse.Namespace) -> int:
     else:
         if args.imu_port is not None or args.servo is not None:
             raise CliError("--servo, --imu-port and the other real-robot options go with --servo-port")
-        from .drive import SimBody
+        from .runtime.bodies import SimBody
         from .sim.ground import GroundSettings
 
         try:
@@ -813,7 +814,7 @@ def _cmd_drive(args: argparse.Namespace) -> int:
                                     step_height=args.ledge_height, step_start=args.ledge_start)
         except ValueError as exc:
             raise CliError(f"--slope-deg/--ledge-height: {exc}") from None
-        from .drive.bodies import sensor_settings
+        from .runtime.bodies import sensor_settings
 
         body = SimBody(robot, ground=ground, sensor=sensor_settings(args.sensor, args.sensor_seed),
                        friction=args.friction)

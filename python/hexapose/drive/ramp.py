@@ -43,7 +43,7 @@ import numpy as np
 
 from ..controller import Controller
 from ..robot import Robot
-from .loop import DriveSettings, drive
+from .job import DriveSettings, drive
 from .script import CommandScript, ScriptEntry
 
 __all__ = ["RampWalk", "RampMetrics", "ramp_script", "run_ramp", "analyse", "main",
@@ -88,7 +88,7 @@ class RampWalk:
     swing_height: float | None = None
     """m: the swing's step height commanded (None: the controller's default)"""
     sensor: str = "perfect"
-    """the simulated attitude sensor (`drive.bodies.SENSORS`): the truth or hardware-like"""
+    """the simulated attitude sensor (`runtime.bodies.SENSORS`): the truth or hardware-like"""
     sensor_seed: int = 0
     friction: float = 1.0
     """the feet's friction coefficient"""
@@ -174,11 +174,11 @@ def ramp_script(walk: RampWalk) -> CommandScript:
 def run_ramp(robot: Robot, walk: RampWalk, out: pathlib.Path) -> RampMetrics:
     """Run `walk` into the run folder `out` and measure it (module doc)."""
     from ..sim.ground import GroundSettings
-    from .bodies import SimBody
+    from ..runtime.bodies import SimBody
 
     ground = GroundSettings(slope=math.radians(walk.slope_deg), ramp_start=walk.ramp_start,
                             step_height=walk.ledge_height, step_start=walk.ledge_start)
-    from .bodies import sensor_settings
+    from ..runtime.bodies import sensor_settings
 
     controller = Controller(robot, correction=walk.correction, gait=walk.gait, rate=walk.rate, level=walk.level)
     body = SimBody(robot, ground=ground, sensor=sensor_settings(walk.sensor, walk.sensor_seed),

@@ -14,6 +14,10 @@ integers, rounded to the nearest unit, and must lie within [device_min, device_m
 trajectory if any value is non-finite, outside a servo's limits, or faster than the maximum
 joint speed, and returns `CheckedCommands`, whose `encode(step)` is the only path from
 angles to bytes here. The encoders check their integer ranges again.
+
+The defaults are here too, beside what they configure (the real robot's path and the virtual
+robot's both take them from this module): `default_calibration`, the documented XL430 bus of
+paper-hexapod.toml's commented example, and `mapping_for`, the robot's mapping or that default.
 """
 
 from __future__ import annotations
@@ -24,8 +28,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..robot_file import CalibrationSpec, RobotSpec
-from . import CommandCheckError, dynamixel2, lx16a, maestro, ssc32
+from ..robot_file import CalibrationSpec, LegCalibrationSpec, RobotSpec
+from . import dynamixel2, lx16a, maestro, ssc32
+from .errors import CommandCheckError
 
 __all__ = [
     "JOINT_NAMES",
@@ -33,6 +38,8 @@ __all__ = [
     "JointCalibration",
     "JointMapping",
     "CheckedCommands",
+    "default_calibration",
+    "mapping_for",
 ]
 
 JOINT_NAMES = ("coxa", "femur", "tibia")
@@ -292,3 +299,34 @@ class JointMapping:
             f"{where}: joint speed {math.degrees(speed):.1f} deg/s exceeds the maximum "
             f"{math.degrees(float(max_speed[leg, j])):.1f} deg/s",
             reason="speed", value=speed, limit=float(max_speed[leg, j]), **fields)
+
+
+# --- the defaults -------------------------------------------------------------------------------
+
+
+def default_calibration(spec: RobotSpec) -> CalibrationSpec:
+    """The documented default mapping: DYNAMIXEL XL430 in position mode (4096 ticks per
+    turn, centre 2048 at joint angle 0, limits 0-4095, at most 366 deg/s, the XL430-W250's
+    no-load speed at 12 V), ids 3 i + 1,
+    3 i + 2, 3 i + 3 for leg i (file order), femur and tibia mirrored on left legs
+    (root y > 0), as in paper-hexapod.toml's commented example."""
+    legs = []
+    for i, leg in enumerate(spec.legs):
+        left = float(leg.p_BO[1]) > 0.0
+        legs.append(LegCalibrationSpec(ids=(3 * i + 1, 3 * i + 2, 3 * i + 3),
+                                       direction=(1, -1, -1) if left else (1, 1, 1),
+                                       zero_offset=(0.0, 0.0, 0.0), centre=(2048, 2048, 2048)))
+    return CalibrationSpec(protocol="dynamixel2", units_per_turn=4096.0, device_limits=(0, 4095),
+                           max_speed=math.radians(366.0), legs=tuple(legs))
+
+
+def mapping_for(spec: RobotSpec, allow_default: bool) -> tuple[JointMapping, bool]:
+    """The robot's joint mapping and whether it is `default_calibration`'s (only when the
+    robot file has no [calibration] and `allow_default`)."""
+    if spec.calibration is not None:
+        return JointMapping.from_spec(spec), False
+    if not allow_default:
+        return JointMapping.from_spec(spec), False  # raises: no [calibration] table
+    from dataclasses import replace
+
+    return JointMapping.from_spec(replace(spec, calibration=default_calibration(spec))), True

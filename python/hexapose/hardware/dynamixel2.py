@@ -22,10 +22,12 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
-from . import CommandCheckError, CrcError, FrameError, ServoStatusError, _int_in_range
+from .errors import CommandCheckError, CrcError, FrameError, ServoStatusError, _int_in_range
 from .framing import FrameSplitter
 
 __all__ = [
+    "ADDR_HARDWARE_ERROR_STATUS",
+    "HARDWARE_ERROR_BITS",
     "HEADER",
     "BROADCAST_ID",
     "MAX_ID",
@@ -84,6 +86,15 @@ SYNC_WRITE = 0x83
 ADDR_TORQUE_ENABLE = 64  # 1 byte
 ADDR_GOAL_POSITION = 116  # 4 bytes, signed
 ADDR_PRESENT_POSITION = 132  # 4 bytes, signed
+ADDR_HARDWARE_ERROR_STATUS = 70  # 1 byte (X series)
+HARDWARE_ERROR_BITS = {
+    0x01: "input voltage error",
+    0x04: "overheating error",
+    0x08: "motor encoder error",
+    0x10: "electrical shock error",
+    0x20: "overload error",
+}
+"""Bits of Hardware Error Status (X series, address 70)."""
 
 # goal position range of extended position mode; position mode is 0-4095
 GOAL_POSITION_RANGE = (-1_048_575, 1_048_575)

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from . import CrcError, FrameError
+from .errors import CrcError, FrameError
 
 __all__ = ["FrameSplitter"]
 

@@ -8,6 +8,9 @@ Every row is handed to the operating system when it is written (line-buffered te
 flushed per row), so a killed process or an unplugged cable loses no row already written;
 `close()` flushes and fsyncs every file so the rows also survive a power cut after the
 run. Writers may be called from several threads (the streaming loop and the sensor reader).
+
+Read back: `present_positions`, the joints the servos reported (servo.csv) at given instants,
+for the run's and the drive's Recording on the real robot.
 """
 
 from __future__ import annotations
@@ -19,7 +22,11 @@ import pathlib
 import threading
 from typing import Any, Sequence
 
-__all__ = ["CsvLog", "EventLog"]
+import numpy as np
+
+from .calibration import JointMapping
+
+__all__ = ["CsvLog", "EventLog", "present_positions"]
 
 
 def _cell(x: Any) -> str:
@@ -84,3 +91,37 @@ class EventLog(_FlushedFile):
 
     def write(self, event: dict[str, Any]) -> None:
         self._write_line(json.dumps(event, default=str) + "\n")
+
+
+def present_positions(servo_csv: pathlib.Path, mapping: JointMapping, times_s: np.ndarray) -> np.ndarray | None:
+    """(K, n_legs, 3) rad: each joint's present position at each instant, the last status reply
+    logged in `servo_csv` (servo.csv: the heartbeat's Sync Read of Present Position) at or
+    before it, held between replies (NaN before a joint's first); None when no reply carried a
+    position (a bus without replies)."""
+    try:
+        rows = np.genfromtxt(servo_csv, delimiter=",", skip_header=1, ndmin=2)
+    except (OSError, ValueError):
+        return None
+    if rows.size == 0 or rows.shape[1] < 4:
+        return None
+    rows = rows[np.isfinite(rows[:, 3])]
+    if not len(rows):
+        return None
+    K = len(times_s)
+    device = np.full((K, *mapping.addresses.shape), np.nan)
+    for (leg, j), servo_id in np.ndenumerate(mapping.addresses):
+        mine = rows[rows[:, 1] == servo_id]
+        if not len(mine):
+            continue
+        order = np.argsort(mine[:, 0], kind="stable")
+        t, pos = mine[order, 0], mine[order, 3]
+        idx = np.searchsorted(t, times_s, side="right") - 1
+        ok = idx >= 0
+        device[ok, leg, j] = pos[idx[ok]]
+    q = np.full(device.shape, np.nan)
+    known = np.isfinite(device)
+    if not known.any():
+        return None
+    filled = np.where(known, device, 0.0)
+    q[known] = mapping.from_device(filled)[known]
+    return q

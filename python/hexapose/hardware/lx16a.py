@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from . import CrcError, FrameError, _int_in_range
+from .errors import CrcError, FrameError, _int_in_range
 from .framing import FrameSplitter
 
 __all__ = [

@@ -17,7 +17,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from . import FrameError, _int_in_range
+from .errors import FrameError, _int_in_range
 
 __all__ = [
     "SET_TARGET",

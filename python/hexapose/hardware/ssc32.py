@@ -14,7 +14,7 @@ import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
-from . import FrameError, _int_in_range
+from .errors import FrameError, _int_in_range
 
 __all__ = [
     "N_CHANNELS",

@@ -23,7 +23,7 @@ stance the simulation settled into (a real bus starts with torque off and the ro
 down; here it stands, so a run can start at once).
 
 Calibration: the robot file's [calibration] table; a robot without one gets
-`default_calibration` (the 18-servo XL430 example of paper-hexapod.toml, generalised: ids
+`calibration.default_calibration` (the 18-servo XL430 example of paper-hexapod.toml, generalised: ids
 1, 2, 3 for the first leg's coxa, femur, tibia and so on, femur and tibia servos mirrored on
 the left legs), and `VirtualRobot.calibration_is_default` says so.
 
@@ -50,57 +50,19 @@ import numpy as np
 
 from ..pose import Pose
 from ..robot import Robot
-from ..robot_file import CalibrationSpec, LegCalibrationSpec, RobotSpec
+from ..robot_file import RobotSpec
 from ..sim import Imu, ImuSettings, SimRobot, SimSettings
 from . import dynamixel2, witmotion
-from .calibration import JointMapping
+from .calibration import mapping_for
 
-__all__ = ["VirtualRobot", "VirtualSettings", "default_calibration", "mapping_for",
-           "XL430_MODEL_NUMBER", "ADDR_HARDWARE_ERROR_STATUS", "HARDWARE_ERROR_BITS"]
+__all__ = ["VirtualRobot", "VirtualSettings", "XL430_MODEL_NUMBER"]
 
 XL430_MODEL_NUMBER = 1060
 """Model number an XL430-W250 reports to Ping (e-Manual, XL430-W250, Control Table)."""
 FIRMWARE_VERSION = 46
-ADDR_HARDWARE_ERROR_STATUS = 70  # 1 byte (X series)
-HARDWARE_ERROR_BITS = {
-    0x01: "input voltage error",
-    0x04: "overheating error",
-    0x08: "motor encoder error",
-    0x10: "electrical shock error",
-    0x20: "overload error",
-}
-"""Bits of Hardware Error Status (X series, address 70)."""
 
 _GRAVITY = 9.80665
 _ACC_FULL_SCALE = 16.0 * _GRAVITY  # m/s^2 at 32768 counts
-
-
-def default_calibration(spec: RobotSpec) -> CalibrationSpec:
-    """The documented default mapping: DYNAMIXEL XL430 in position mode (4096 ticks per
-    turn, centre 2048 at joint angle 0, limits 0-4095, at most 366 deg/s, the XL430-W250's
-    no-load speed at 12 V), ids 3 i + 1,
-    3 i + 2, 3 i + 3 for leg i (file order), femur and tibia mirrored on left legs
-    (root y > 0), as in paper-hexapod.toml's commented example."""
-    legs = []
-    for i, leg in enumerate(spec.legs):
-        left = float(leg.p_BO[1]) > 0.0
-        legs.append(LegCalibrationSpec(ids=(3 * i + 1, 3 * i + 2, 3 * i + 3),
-                                       direction=(1, -1, -1) if left else (1, 1, 1),
-                                       zero_offset=(0.0, 0.0, 0.0), centre=(2048, 2048, 2048)))
-    return CalibrationSpec(protocol="dynamixel2", units_per_turn=4096.0, device_limits=(0, 4095),
-                           max_speed=math.radians(366.0), legs=tuple(legs))
-
-
-def mapping_for(spec: RobotSpec, allow_default: bool) -> tuple[JointMapping, bool]:
-    """The robot's joint mapping and whether it is `default_calibration`'s (only when the
-    robot file has no [calibration] and `allow_default`)."""
-    if spec.calibration is not None:
-        return JointMapping.from_spec(spec), False
-    if not allow_default:
-        return JointMapping.from_spec(spec), False  # raises: no [calibration] table
-    from dataclasses import replace
-
-    return JointMapping.from_spec(replace(spec, calibration=default_calibration(spec))), True
 
 
 @dataclass(frozen=True)
@@ -461,7 +423,7 @@ class VirtualRobot:
         elif address == dynamixel2.ADDR_TORQUE_ENABLE and length >= 1:
             leg, j = self._where[sid]
             data[0] = int(self._torque[leg, j])
-        elif address == ADDR_HARDWARE_ERROR_STATUS and length >= 1:
+        elif address == dynamixel2.ADDR_HARDWARE_ERROR_STATUS and length >= 1:
             data[0] = self._errors.get(sid, (0, 0))[1]
         return bytes(data)
 

@@ -31,7 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..pose import Pose
-from . import CrcError, FrameError
+from .errors import CrcError, FrameError
 from .framing import FrameSplitter
 
 __all__ = [

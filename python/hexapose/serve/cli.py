@@ -124,8 +124,8 @@ def _cmd_serve(args: argparse.Namespace) -> int:
             raise cli.CliError("--kinematics runs no robot: not with --servo-port")
         if args.servo is None:
             raise cli.CliError("--servo-port needs --servo (the protocol)")
-        from ..drive import HardwareBody
-        from ..hardware.run import RunSettings
+        from ..runtime.bodies import HardwareBody
+        from ..hardware.settings import RunSettings
 
         run_settings = RunSettings(servo=args.servo, servo_port=args.servo_port, imu_port=args.imu_port,
                                    baud=args.baud, imu_baud=args.imu_baud, correction=args.correction,
@@ -140,9 +140,9 @@ def _cmd_serve(args: argparse.Namespace) -> int:
     elif args.imu_port is not None or args.servo is not None:
         raise cli.CliError("--servo, --imu-port and the other real-robot options go with --servo-port")
     elif not args.kinematics:
-        from ..drive import SimBody
+        from ..runtime.bodies import SimBody
 
-        from ..drive.bodies import sensor_settings
+        from ..runtime.bodies import sensor_settings
 
         # a start the ground cannot hold is refused here
         body = SimBody(robot, ground=ground, sensor=sensor_settings(args.sensor, args.sensor_seed),

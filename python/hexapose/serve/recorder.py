@@ -1,6 +1,6 @@
 """The page's record button: the ticks between start and stop, recorded as `hexapose drive` records them.
 
-A recording is a `drive.record.DriveRecorder` (the drive's own: the same Recording, kind
+A recording is a `runtime.record.DriveRecorder` (the drive's own: the same Recording, kind
 "drive", and the same report path) fed by `SessionRecorder.add` once a tick in the drive loop's
 thread while recording. The DriveRecorder is made at the first tick after `start`, in that
 thread, for the controller the loop steps and the body it drives (the controller's state is read
@@ -21,7 +21,7 @@ outlives its controller: the server ends it before the restart. `stop` hands the
 The CSVs are written from the Recording (t_s its times: the controller's k / rate, the loop's
 clock, so they match the loop's events and the page's frames) and the few columns it has no
 place for (heading, velocity, margin, clamps). The loop tells the page of a tick after the
-body's advance (`drive.sources.ControllerSource.after`): in real time the simulation is then at
+body's advance (`runtime.sources.ControllerSource.after`): in real time the simulation is then at
 the wall clock of the tick's send, so its truth is sampled at that instant, not before the send
 as in `hexapose drive`.
 
@@ -41,7 +41,7 @@ from typing import Any
 import numpy as np
 
 from ..controller import CLAMP_NAMES, Controller
-from ..drive.record import DRIVE_REPORT_FILES, DriveRecorder
+from ..runtime.record import DRIVE_REPORT_FILES, DriveRecorder
 from ..limits import MAX_SAMPLES
 from ..outputs import replacing, write_text
 from ..recording import Recording

@@ -1,6 +1,6 @@
 """`hexapose serve`: one process, two threads.
 
-- The main thread runs the drive loop (`drive.loop.drive`, the one real-time loop, so Ctrl-C
+- The main thread runs the drive loop (`drive.job.drive`, the one real-time loop, so Ctrl-C
   and SIGTERM stop it as they stop `hexapose drive`) with a `PageSource` as its command source,
   against the simulated robot (`SimBody`) or a real one (`HardwareBody`). Changing the
   correction or levelling builds a new controller: the loop is ended and started again, the
@@ -48,7 +48,7 @@ from dataclasses import dataclass
 from typing import Any, Callable
 
 from ..controller import Controller
-from ..drive.loop import DriveResult, DriveSettings, drive
+from ..drive.job import DriveResult, DriveSettings, drive
 from ..errors import HexaposeError
 from ..outputs import new_run_folder, remove_if_empty
 from ..export.urdf import robot_to_urdf, urdf_joint_names
@@ -235,9 +235,9 @@ class Server:
             self.close()
 
     def _wait(self, stop: threading.Event | None) -> None:
-        from ..hardware import run as _run
+        from ..runtime.stops import StopSignals
 
-        with _run._StopSignals() as signals:
+        with StopSignals() as signals:
             while stop is None or not stop.is_set():
                 time.sleep(0.05)
                 if signals.received is not None:

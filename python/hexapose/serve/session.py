@@ -1,6 +1,6 @@
 """The page's side of the drive loop: commands in from the page, frames out to it.
 
-`PageSource` is a `drive.loop.CommandSource`. The server's thread (the WebSocket) sets what the
+`PageSource` is a `runtime.sources.CommandSource`. The server's thread (the WebSocket) sets what the
 page commands (`set_velocity`, `set_posture`, `set_gait`, `set_step_height`); the loop's thread
 asks for the `command` in force at each tick and reports each tick (`tick`), from which a frame
 of state is built at `publish_hz` and handed to `on_frame` (the server's thread-safe

@@ -4,7 +4,7 @@ was commanded (issue 16, item 3; docs/controller.md, "Supervisor").
 At each tick, once the body has caught up with the clock (`loop.run_loop`), `Supervisor.check`
 compares what the body measures (`Measurement`: its attitude against gravity, and where the
 body measures them its height above the ground, its position and each foot's load) with what
-the source commanded at that tick (`Commanded`), and returns a `Trip` (a `loop.Stop`) when a
+the source commanded at that tick (`Commanded`), and returns a `Trip` (a `stops.Stop`) when a
 rule has held long enough. The loop raises it: the body is stopped as on every other stop (no
 further target, hold, then the torque policy: `Body.stop`), and the run's code names the rule:
 
@@ -49,22 +49,28 @@ from __future__ import annotations
 import math
 from collections import deque
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Mapping
+from typing import TYPE_CHECKING, Any, Callable, Mapping
 
 import numpy as np
 
 from ..errors import HexaposeError
 from ..robot_file import SUPERVISOR_KEYS
-from .loop import CONTACT_N, SUPERVISOR_STOPS, Stop
+from .stops import SUPERVISOR_STOPS, Stop
 
 if TYPE_CHECKING:
     from ..robot import Robot
+    from .bodies import Body
+    from .loop import TargetSource
 
 __all__ = ["SupervisorSettings", "Supervisor", "Commanded", "Measurement", "Trip", "SUPERVISOR_CODES",
-           "QUANTITIES", "OFF", "report_words"]
+           "QUANTITIES", "OFF", "report_words", "make_supervisor", "supervisor_summary", "CONTACT_N"]
+
+CONTACT_N = 1.0
+"""N: a simulated foot whose normal force is above this is loaded (the contact signal, which the
+drive's controller may be fed, and the `unloaded` rule's count of loaded feet)"""
 
 SUPERVISOR_CODES = SUPERVISOR_STOPS
-"""The stop codes of the supervisor (`loop.SUPERVISOR_STOPS`), in the order its rules are
+"""The stop codes of the supervisor (`stops.SUPERVISOR_STOPS`), in the order its rules are
 checked: when two trip at one tick, the first is named."""
 
 MAX_START_TILT_DEG = 45.0
@@ -443,6 +449,25 @@ def report_words(sup: dict[str, Any] | None) -> str:
         words += "; not checked: " + "; ".join(f"`{r}` ({why})" for r, why in sup["not_checked"].items())
     t = sup.get("tripped")
     return words + (f"; **stopped the robot: `{t['code']}`**" if t else "")
+
+
+def make_supervisor(on: bool, settings: "SupervisorSettings | None", robot: Any, body: "Body",
+                    source: "TargetSource", say: Callable[[str], None]) -> "Supervisor | None":
+    """The loop's supervisor for `body` playing `source` (None when switched off, which is said
+    with `say`, as is what it guards): `settings`, or the robot file's."""
+    if not on:
+        say("warning: the supervisor is off (--no-supervisor): nothing stops the robot when it falls, "
+            "drops, stands on too few feet, makes no progress or cannot be levelled")
+        return None
+    supervisor = Supervisor(settings if settings is not None else SupervisorSettings.of(robot),
+                            getattr(body, "unmeasured", {}), getattr(source, "uncommanded", {}))
+    say(supervisor.line())
+    return supervisor
+
+
+def supervisor_summary(supervisor: "Supervisor | None") -> dict[str, Any]:
+    """run.json's (and the start event's) `supervisor`."""
+    return dict(OFF) if supervisor is None else supervisor.summary()
 
 
 def _roll_pitch_deg(R: np.ndarray) -> tuple[float, float]:

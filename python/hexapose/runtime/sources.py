@@ -4,34 +4,36 @@
   command in force at k / rate (the script's, or the keys read since the last tick), with the
   measured attitude when the controller levels; it writes the drive's per-tick files
   (commands.csv, joints.csv, state.csv, attitude.csv, and with the simulated robot feet.csv;
-  `loop` module doc).
+  `drive.job` module doc). Its commands come from a script, the keyboard, or a live
+  `CommandSource` (the page of `hexapose serve`).
 - `TrajectorySource`: `hexapose run`. `settle` s of ticks with no target (the sensor's
   reference is taken), then the plan's samples one a tick at their planned times (the plan's
   last interval may be shorter than a period), then `hold` s of ticks with no target; it
   writes run's commands.csv, the device value of every joint of every command, logged before
-  it is handed to the port (`hardware.run`, docs/hardware.md).
+  it is handed to the port (`run`, docs/hardware.md).
 """
 
 from __future__ import annotations
 
 import math
 import pathlib
-from typing import TYPE_CHECKING, Any, Callable, Sequence
+from typing import TYPE_CHECKING, Any, Callable, Protocol, Sequence
 
 import numpy as np
 
 from ..controller import CLAMP_NAMES
 from ..hardware.log import CsvLog
 from ..pose import Pose
-from .loop import CONTACT_N, Stop, Tick
+from .loop import Tick
 from .record import DriveRecorder
-from .supervisor import Commanded
+from .stops import Stop
+from .supervisor import CONTACT_N, Commanded
 
 if TYPE_CHECKING:
-    from ..controller import Controller
+    from ..controller import Command, Controller
     from .bodies import Body
 
-__all__ = ["ControllerSource", "TrajectorySource"]
+__all__ = ["ControllerSource", "TrajectorySource", "CommandSource"]
 
 
 _POSTURE_HELD = ("posture", "reach", "joint_limit", "margin")
@@ -57,6 +59,19 @@ class _NoLog:
         pass
 
 
+class CommandSource(Protocol):
+    """A live source of commands (module doc). `command` and `tick` run in the loop's thread,
+    once a tick each: they must be quick."""
+
+    quit_reason: str | None
+    """set (from any thread) to end the drive at the next tick, code "quit", this reason"""
+
+    def command(self, t: float, period: float) -> "Command": ...
+
+    def tick(self, k: int, t: float, q: np.ndarray, state: Any, attitude: np.ndarray | None,
+             body: "Body") -> None: ...
+
+
 class ControllerSource:
     """The controller fed commands from a script, the keyboard or a live `CommandSource` (module doc)."""
 
@@ -65,15 +80,15 @@ class ControllerSource:
 
     def __init__(self, controller: "Controller", source: Any, body: "Body", out: pathlib.Path,
                  duration: float | None, sim_time: bool, log_ticks: bool = True,
-                 contacts: bool = False) -> None:
-        from .script import CommandScript
-
+                 contacts: bool = False, scripted: bool = False) -> None:
+        # source: a script of timed commands (`scripted`: `at(t)` and `end`, the drive's
+        # `drive.script.CommandScript`), a (teleop, keys) pair, or a live `CommandSource`
         self.controller = controller
         self.body = body
         self.sim_time = sim_time
         self.rate = controller.rate
         self.period = 1.0 / self.rate
-        self.script = source if isinstance(source, CommandScript) else None
+        self.script = source if scripted else None
         # a live CommandSource (the page of `hexapose serve`): neither a script nor (teleop, keys)
         self.live = source if self.script is None and not isinstance(source, tuple) else None
         self.teleop, self.keys = (None, None) if self.script is not None or self.live is not None else source

@@ -1,8 +1,9 @@
-"""The drive's `Recording` (kind "drive") and its run folder's report, figures and log.npz.
+"""The one recorder of the real-time loop: the drive's `Recording` (kind "drive") and its run
+folder's report, figures and log.npz (the page's recordings are one too, `serve.recorder`).
 
-The drive loop hands each tick to a `DriveRecorder` (`tick`, after the send, before the body
-advances: everything is sampled at t_k = k / rate, the instant whose measured attitude the
-controller stepped on) and at the end calls `finish`, which makes the Recording and writes,
+The loop's controller source (`sources.ControllerSource`) hands each tick to a `DriveRecorder`
+(`tick`, after the send, before the body advances: everything is sampled at t_k = k / rate,
+the instant whose measured attitude the controller stepped on) and at the end calls `finish`, which makes the Recording and writes,
 through the one report path (`hexapose.report`), metrics.json, report.md, log.npz and the
 figures (`hexapose.figures`: attitude.png, joints.png, feet.png with the simulated body).
 
@@ -18,7 +19,7 @@ What a drive records, per tick:
 - with the simulated body: the truth (`p_WB`, `R_WB`, `euler_true`), the measured joints and
   servo torques, and every `CONTACT_PERIOD_S` the contacts and the feet's slip velocity (its
   horizontal part: on a ramp, of a foot that slides, slightly less than the slip);
-- with the real robot: the joints its servos report (`hardware.run.present_positions`), where
+- with the real robot: the joints its servos report (`hardware.log.present_positions`), where
   they report any.
 A drive's length is not known before (the keyboard): the Recording keeps the first
 `limits.MAX_SAMPLES` ticks (83 min at 200 Hz; with the simulated body about 0.9 kB a tick of
@@ -42,6 +43,7 @@ from ..pose import Pose
 from ..recording import Recording
 from ..report import (Figure, attitude_section, feet_section, figures_section, fmt, position_section,
                       report_md, run_warnings, table, write_run_folder)
+from .supervisor import report_words
 
 __all__ = ["DriveRecorder", "DRIVE_REPORT_FILES", "METRICS_SCHEMA"]
 
@@ -254,8 +256,6 @@ class DriveRecorder:
 
     def _report(self, metrics: dict[str, Any], s: dict[str, Any], out: pathlib.Path,
                 files_note: str | None = None) -> str:
-        from .supervisor import report_words  # (the supervisor imports the loop, which imports this module)
-
         d = metrics["drive"]
         j = s.get("jitter", {})
         sections: list[list[str]] = [[
@@ -317,7 +317,7 @@ class DriveRecorder:
 
 
 def _sim_rows(b: dict[str, Any]) -> list[list[str]]:
-    """The simulated body's ground and sensor (`drive.bodies.SimBody.summary`), for the report."""
+    """The simulated body's ground and sensor (`bodies.SimBody.summary`), for the report."""
     if b.get("body") != "sim" or "friction" not in b:
         return []
     sensor = b.get("sensor")

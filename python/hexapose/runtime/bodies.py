@@ -3,7 +3,7 @@
 A `Body` is started at the source's first joint targets (`start`, the clock's origin still
 provisional; a body with a `begin(t0)` is then told the origin the loop's ticks are timed from),
 then once per control tick is sent the joint targets (`send`), catches up with the wall clock
-and checks itself (`advance`: it raises `loop.Stop` on a fault its watchdog sees), and gives the
+and checks itself (`advance`: it raises `stops.Stop` on a fault its watchdog sees), and gives the
 last measured attitude R_WB (`attitude`, or None). After each tick the loop's supervisor reads
 what the body measures (`measure`: a `supervisor.Measurement`; `unmeasured` names what the body
 does not measure, and why, so that the run can say which rules were not checked). On any stop
@@ -23,9 +23,12 @@ off when asked to. The same bodies serve `hexapose drive` and `hexapose run` (`l
   attitude is the truth itself, bit for bit. `friction` sets the feet's and the ground's
   tangential friction coefficient (default the simulation's, 1).
 - `HardwareBody`: the servo bus and the attitude sensor over the serial links, with
-  `hardware.run`'s pieces: the calibration and its per-command checks (device limits, joint
-  speed), the link budget, the startup (ping, present position against the first targets,
-  torque on), the heartbeat, the watchdogs and the torque-off on stop. Its logs (servo.csv,
+  `hardware`'s pieces: the calibration and its per-command checks (device limits, joint
+  speed), the link budget (`hardware.settings`), the protocol's session (`hardware.session`,
+  `dynamixel2_session`, `lx16a_session`: the startup (ping, present position against the first
+  targets, torque on), the heartbeat, the replies' errors, the torque-off on stop), the sensor's
+  reader (`hardware.sensor`), and the watchdogs. A session's stop (`SessionStop`) is the loop's
+  `Stop` with its code and reason. Its logs (servo.csv,
   imu.csv) have times from the loop's origin (`begin`). It measures its attitude (with a
   sensor) and nothing else the supervisor reads: not its height or position (a real robot
   does not know them), not the feet's loads (the heartbeat reads the servos' present position
@@ -43,11 +46,15 @@ import numpy as np
 from ..errors import HexaposeError
 from ..pose import Pose
 from ..robot import Robot
-from ..hardware import CommandCheckError
-from ..hardware import run as _run
-from ..hardware.link import LinkError, SerialLink
+from ..hardware.dynamixel2_session import DynamixelSession
+from ..hardware.errors import CommandCheckError
+from ..hardware.link import LinkError, LinkTimeoutError, SerialLink
 from ..hardware.log import CsvLog, EventLog
-from .loop import Stop
+from ..hardware.lx16a_session import Lx16aSession
+from ..hardware.sensor import SensorReader
+from ..hardware.session import ServoSession, SessionStop, id_list
+from ..hardware.settings import RunSettings, link_for, run_mapping
+from .stops import Stop
 from .supervisor import Measurement
 
 if TYPE_CHECKING:  # the simulation (mujoco) is imported only when a SimBody is made
@@ -300,7 +307,7 @@ def dataclasses_asdict(x: Any) -> dict[str, Any]:
 
 
 class _Logs:
-    """The servo and sensor logs `hardware.run`'s bus and reader write into."""
+    """The servo and sensor logs the hardware body's session and sensor reader write into."""
 
     def __init__(self, out: Any, events: EventLog) -> None:
         self.servo = CsvLog(out / "servo.csv", ["t_s", "id", "error", "present_position"])
@@ -323,7 +330,7 @@ class HardwareBody:
 
     name = "hardware"
 
-    def __init__(self, robot: Robot, settings: "_run.RunSettings", rate: float, out: Any,
+    def __init__(self, robot: Robot, settings: RunSettings, rate: float, out: Any,
                  heading0: float = 0.0, live_queue: Any = None,
                  planned: "CheckedCommands | None" = None) -> None:
         self.robot = robot
@@ -335,11 +342,11 @@ class HardwareBody:
         self.planned = planned
         self.events: EventLog | None = None
         self.t0 = 0.0
-        self.mapping, self.calibration_is_default = _run._mapping(robot, settings)
-        problem = _run._link(settings, rate, self.mapping).problem()
+        self.mapping, self.calibration_is_default = run_mapping(robot, settings)
+        problem = link_for(settings, rate, self.mapping).problem()
         if problem is not None:
             raise HexaposeError(problem)
-        self.k_status = _run._link(settings, rate, self.mapping).budget().status_per_tick
+        self.k_status = link_for(settings, rate, self.mapping).budget().status_per_tick
         self.servo_link: SerialLink | None = None
         self.imu_link: SerialLink | None = None
         self.bus: Any = None
@@ -362,19 +369,21 @@ class HardwareBody:
         except LinkError as exc:
             raise Stop("servo_link_error" if self.servo_link is None else "sensor_link_error",
                        str(exc)) from None
-        self.bus = _run._bus(s.servo, self.servo_link, self.mapping, self.logs, t0)
+        self.bus = _session(s.servo, self.servo_link, self.mapping, self.logs, t0)
         if self.imu_link is not None:
             try:
                 self.imu_link.reset_input()
             except LinkError as exc:
                 raise Stop("sensor_link_error", f"sensor link error: {exc}") from None
-            self.reader = _run._SensorReader(self.imu_link, self.logs, t0, self.heading0, s.tare,
+            self.reader = SensorReader(self.imu_link, self.logs, t0, self.heading0, s.tare,
                                              self.live_queue)
         try:
             self.servo_link.reset_input()
             self.bus.startup(q0, math.radians(s.start_tolerance_deg), max(s.watchdog_s, 0.05))
         except LinkError as exc:
-            raise _run._link_stop(exc) from None
+            raise _link_stop(exc) from None
+        except SessionStop as exc:
+            raise Stop(exc.code, exc.reason) from None
         self._q_last = np.asarray(q0, dtype=np.float64)
 
     def begin(self, t0: float) -> None:
@@ -408,7 +417,7 @@ class HardwareBody:
                 self.events.write({"event": "write_failed", "step": k,
                                    "t_s": time.perf_counter() - self.t0, "error": str(exc),
                                    "note": "this command may have reached the bus in part or whole"})
-            raise _run._link_stop(exc) from None
+            raise _link_stop(exc) from None
         self._q_last = q
 
     def advance(self, now: float) -> None:
@@ -421,7 +430,9 @@ class HardwareBody:
             if self.k_status:
                 bus.heartbeat(self.k_status)
         except LinkError as exc:
-            raise _run._link_stop(exc) from None
+            raise _link_stop(exc) from None
+        except SessionStop as exc:
+            raise Stop(exc.code, exc.reason) from None
         t = time.perf_counter()
         silent = bus.silent(t, wd)
         if silent:
@@ -430,15 +441,15 @@ class HardwareBody:
             if newest > wd / 2:  # every servo is asked within a heartbeat << watchdog / 2
                 raise Stop("servo_silent",
                            f"watchdog: servo link silent (no status from any servo for "
-                           f"{newest * 1e3:.0f} ms; dynamixel ids {_run._id_list(silent)} for "
+                           f"{newest * 1e3:.0f} ms; dynamixel ids {id_list(silent)} for "
                            f"more than {wd * 1e3:.0f} ms)")
             late = (sorted(set(bus.unanswered(t, 2.0 / self.rate)) - set(silent))
                     if hasattr(bus, "unanswered") else [])
             raise Stop("servo_silent",
                        f"watchdog: {len(silent)} of {len(bus.ids)} servos silent: dynamixel "
-                       f"id{'s' if len(silent) > 1 else ''} {_run._id_list(silent)} gave no status "
+                       f"id{'s' if len(silent) > 1 else ''} {id_list(silent)} gave no status "
                        f"for up to {worst * 1e3:.0f} ms > {wd * 1e3:.0f} ms while the others "
-                       "answer" + (f"; id{'s' if len(late) > 1 else ''} {_run._id_list(late)} "
+                       "answer" + (f"; id{'s' if len(late) > 1 else ''} {id_list(late)} "
                                    "did not answer their last request either" if late else ""))
         r = self.reader
         if r is not None:
@@ -498,3 +509,19 @@ class HardwareBody:
                 "sensor": {"port": s.imu_port, "baud": s.imu_baud} if s.imu_port else None,
                 "counters": {"servo": dict(self.bus.counters) if self.bus is not None else {},
                              "sensor": self.reader.counters() if self.reader is not None else {}}}
+
+
+def _session(protocol: str, *args: Any) -> ServoSession:
+    """The servo protocol's session: DYNAMIXEL 2.0 and LX-16A their own, the others the base
+    (no replies)."""
+    if protocol == "dynamixel2":
+        return DynamixelSession(*args)
+    if protocol == "lx16a":
+        return Lx16aSession(*args)
+    return ServoSession(*args)
+
+
+def _link_stop(exc: LinkError) -> Stop:
+    if isinstance(exc, LinkTimeoutError):
+        return Stop("servo_silent", f"watchdog: servo link silent ({exc})")
+    return Stop("servo_link_error", f"servo link error: {exc}")

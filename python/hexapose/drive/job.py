@@ -1,0 +1,232 @@
+"""The job `hexapose drive`: the controller driven from a command source, on the one real-time
+loop (`runtime.loop.run_loop`), into a run folder.
+
+`drive` is `hexapose drive`: a `runtime.sources.ControllerSource` (the controller stepped on
+the command in force) on the simulated or the real body (`runtime.bodies`), the loop, then the
+drive's run.json and report (`runtime.record.DriveRecorder`). Its folder:
+
+  commands.csv   the command of every tick: k, t_s (controller time), forward, sideways (m/s),
+                 turn (rad/s), and the commanded posture when the tick changed it
+  joints.csv     the joint targets of every tick: k, t_s, <leg>.<joint>_rad (the same to the
+                 bit for two drives of one script)
+  state.csv      k, t_s, wall-clock send time and lateness (s), the body in W (x, y, z m,
+                 heading rad), velocity after the clamps, margin (m), clamps (names joined by +)
+  attitude.csv   k, t_s, the measured attitude (heading, roll, pitch deg, paper convention);
+                 with the simulated robot also its true position (x, y, z m)
+  events.jsonl   start, stop and everything between; run.json: why it ended, the step rate
+                 achieved, late ticks, send-time jitter, clamps counted by name, the body's
+                 summary; robot.toml: the robot file
+
+A live `runtime.sources.CommandSource` (the page of `hexapose serve`) is the third kind of the
+drive's command sources: asked for the command at each tick, told each tick's outcome (`tick`),
+and it may end the drive (`quit_reason`). With `DriveSettings.log_ticks` False the per-tick files (commands,
+joints, state, attitude, feet) and the drive's Recording are not kept (a server that runs for
+hours records on demand instead); events.jsonl, run.json and robot.toml still are.
+
+With `DriveSettings.sim_time` (`hexapose drive --sim-time`, the simulated robot only) the
+clock is the controller's own instead of the wall clock: no tick waits or is late, and after
+each tick's send the body is advanced by exactly one control period, so a closed-loop run
+(levelling on the simulated attitude) repeats to the bit and runs as fast as the machine can.
+With a simulated body the loop also writes feet.csv: k, t_s, each foot's load along the ground's
+normal (N) and its contact point's x (m, empty off the ground) after the tick's physics, and
+whether the controller has it in stance.
+"""
+
+from __future__ import annotations
+
+import math
+import pathlib
+from dataclasses import asdict, dataclass
+from typing import TYPE_CHECKING, Any, Callable
+
+import numpy as np
+
+from ..errors import HexaposeError
+from ..hardware.log import EventLog, present_positions
+from ..outputs import write_text
+from ..report import write_json
+from ..runtime.loop import LoopEnd, RunResult, jitter, run_loop
+from ..runtime.record import DRIVE_REPORT_FILES, DriveRecorder
+from ..runtime.sources import CommandSource, ControllerSource
+from ..runtime.stops import StopSignals
+from ..runtime.supervisor import make_supervisor, supervisor_summary
+from .script import CommandScript
+
+if TYPE_CHECKING:
+    from ..controller import Controller
+    from ..runtime.bodies import Body
+    from ..runtime.supervisor import Supervisor, SupervisorSettings
+    from .keyboard import KeySource, Teleop
+
+__all__ = ["DriveSettings", "DriveResult", "drive", "DRIVE_FILES"]
+
+DRIVE_FILES = ("run.json", *DRIVE_REPORT_FILES, "commands.csv", "joints.csv", "state.csv", "attitude.csv",
+               "feet.csv", "events.jsonl", "robot.toml", "servo.csv", "imu.csv")
+
+DriveResult = RunResult
+"""The drive's name for `RunResult` (one type)."""
+
+
+@dataclass(frozen=True)
+class DriveSettings:
+    duration: float | None = None
+    """s of controller time; None: until quit (x), Ctrl-C, or 1 s after a script's last command."""
+    watchdog_s: float = 0.2
+    """a tick later than this stops the drive (`overrun`)"""
+    status_every_s: float = 0.1
+    sim_time: bool = False
+    """the controller's clock instead of the wall clock (module doc); needs a body that can be
+    stepped (the simulated one) and a duration or a script"""
+    log_ticks: bool = True
+    """write the per-tick files and the Recording (module doc); False: events, run.json and
+    robot.toml only"""
+    contacts: bool | None = None
+    """feed the feet's contact signal (a foot's load above `CONTACT_N`) to the controller's
+    step; None: on with the simulated body when the controller levels and the ground is not
+    flat (on flat ground the signal costs heading: docs/controller.md, touchdown sensing)"""
+    supervise: bool = True
+    """run the supervisor (`supervisor.Supervisor`) at every tick; False: `--no-supervisor`,
+    said in the events and run.json"""
+    supervisor: "SupervisorSettings | None" = None
+    """its thresholds; None: the robot file's `[supervisor]` (the defaults where it sets none)"""
+
+    def __post_init__(self) -> None:
+        # ranges and flags (`hexapose.limits`, `hexapose.checks`): a watchdog of 1e308 ms never
+        # fires, contacts="no" is truthy
+        from .. import checks, limits
+
+        if self.duration is not None:
+            checks.at_most("duration (--duration)", self.duration, limits.DURATION_MAX_S, "s",
+                           "DURATION_MAX_S")
+        watchdog_ms = checks.number("watchdog (--watchdog-ms)", self.watchdog_s, "s") * 1e3
+        checks.in_range("watchdog (--watchdog-ms)", watchdog_ms, *limits.LOOP_WATCHDOG_MS_RANGE, "ms",
+                        "LOOP_WATCHDOG_MS_RANGE")
+        checks.flag("sim_time", self.sim_time)
+        checks.flag("log_ticks", self.log_ticks)
+        checks.optional_flag("contacts", self.contacts)
+
+
+def drive(controller: "Controller", body: "Body",
+          source: "CommandScript | tuple[Teleop, KeySource] | CommandSource",
+          settings: DriveSettings, out: pathlib.Path,
+          status: Callable[[str], None] | None = None,
+          echo: Callable[[str], None] | None = None,
+          progress: Callable[[int, int], None] | None = None) -> RunResult:
+    """Drive `body` with `controller` from `source` (a script, or keyboard teleop) in real time
+    or simulated time (`settings.sim_time`); writes the run folder `out` (module doc).
+    `status(line)` draws the live status line; `progress(k, n_ticks)` is told how far a run of
+    known length is, at the status line's rate."""
+    if settings.contacts and not hasattr(body, "feet"):
+        raise HexaposeError("the contact signal (--contacts) needs the simulated robot (its feet's loads)")
+    if settings.sim_time:
+        if not hasattr(body, "feet"):
+            raise HexaposeError("simulated time needs the simulated robot (not a real one)")
+        if settings.duration is None and not isinstance(source, CommandScript):
+            raise HexaposeError("simulated time needs --commands or --duration (the keyboard runs "
+                                "on the wall clock)")
+    with StopSignals() as signals:
+        return _drive(controller, body, source, settings, out, status, echo, signals, progress)
+
+
+def _drive(controller: "Controller", body: "Body", source: Any, settings: DriveSettings,
+           out: pathlib.Path, status: Callable[[str], None] | None,
+           echo: Callable[[str], None] | None, signals: StopSignals,
+           progress: Callable[[int, int], None] | None = None) -> RunResult:
+    say = echo if echo is not None else (lambda _m: None)
+    robot = controller.robot
+    out.mkdir(parents=True, exist_ok=True)
+    write_text(out / "robot.toml", robot.spec.text)
+    events = EventLog(out / "events.jsonl")
+    feed_contacts = settings.contacts if settings.contacts is not None else (
+        hasattr(body, "feet") and controller.level and not getattr(body, "flat_ground", True))
+    targets = ControllerSource(controller, source, body, out, settings.duration, settings.sim_time,
+                               log_ticks=settings.log_ticks, contacts=feed_contacts,
+                               scripted=isinstance(source, CommandScript))
+    supervisor = make_supervisor(settings.supervise, settings.supervisor, robot, body, targets, say)
+    events.write({"event": "start", "body": body.name, "rate_Hz": controller.rate,
+                  "duration_s": targets.duration, "correction": controller.correction,
+                  "source": targets.source_name, "settings": asdict(settings),
+                  "limits": controller.limits,
+                  "supervisor": supervisor_summary(supervisor)})
+    end = run_loop(targets, body, events, signals, overrun_s=settings.watchdog_s,
+                   sim_time=settings.sim_time, say=say, status=status,
+                   status_every_s=settings.status_every_s, progress=progress, supervisor=supervisor)
+    events.close()
+    return _write_drive_summary(controller, body, targets, out, end, supervisor)
+
+
+def _write_drive_summary(controller: "Controller", body: "Body", targets: Any, out: pathlib.Path,
+                         end: LoopEnd, supervisor: "Supervisor | None" = None) -> RunResult:
+    """The drive's run.json, then its report (`_write_report`), and its result."""
+
+    stop, late, n_sent = end.stop, end.lateness, end.n_sent
+    period = 1.0 / controller.rate
+    t_stop = end.t_end - end.wall0
+    state = controller.state
+    p = state.pose.position
+    teleop = targets.teleop
+    summary: dict[str, Any] = {
+        "code": stop.code,
+        "reason": stop.reason,
+        "on_stop": end.action,
+        "robot": controller.robot.name,
+        "body": body.name,
+        "correction": controller.correction,
+        "source": targets.source_name,
+        "control_rate_Hz": controller.rate,
+        "ticks": n_sent,
+        "ticks_definition": "control steps whose joint targets were handed to the body",
+        "clock": "simulated" if targets.sim_time else "wall",
+        "controller_time_s": n_sent * period,
+        "wall_time_s": t_stop,
+        "step_rate_Hz": n_sent / t_stop if t_stop > 0 else None,
+        "late_ticks": int(np.sum(late > period / 2)),
+        "late_ticks_definition": "ticks sent more than half a period after their deadline",
+        "jitter": jitter(late, period),
+        "clamps": {n: c for n, c in targets.clamp_counts.items() if c},
+        "supervisor": supervisor_summary(supervisor),
+        "final": {"position_m": p.tolist(), "heading_rad": state.heading[2], "margin_m": state.margin},
+        "levelling": _levelling_summary(controller, state),
+        "body_summary": end.body_summary,
+        "keys": ({"seen": teleop.keys_seen, "unknown": teleop.unknown_keys} if teleop is not None else None),
+        "files": [f for f in DRIVE_FILES if (out / f).exists() or f == "run.json"],
+    }
+    write_json(out / "run.json", summary)  # first: the folder's core stands if the report fails
+    if targets.recorder is not None:
+        _write_report(out, targets.recorder, body, summary)
+    result = RunResult(out=out, code=stop.code, reason=stop.reason, summary=summary)
+    if end.pending is not None:
+        raise end.pending
+    return result
+
+
+def _levelling_summary(controller: "Controller", state: Any) -> dict[str, Any] | None:
+    """The levelling law's state at the end (None when it is off), degrees: the correction (body
+    relative to H), the anchor (the contacts' plane relative to H) and the relative correction
+    (the body to that ground, held within the bound), the bound itself and whether it is reached."""
+    lv = state.levelling
+    if not lv.enabled:
+        return None
+    deg = lambda v: [math.degrees(x) for x in v]  # noqa: E731
+    bound = controller.levelling["max_correction"]
+    return {"correction_deg": deg(lv.correction), "anchor_deg": deg(lv.anchor),
+            "relative_deg": deg(lv.relative), "integral_deg": deg(lv.integral),
+            "max_correction_deg": math.degrees(bound),
+            "at_bound": any(abs(r) >= bound for r in lv.relative[:2])}
+
+
+def _write_report(out: pathlib.Path, recorder: DriveRecorder, body: "Body", summary: dict[str, Any]) -> None:
+    """The end of the drive: what the loop recorded becomes the run's Recording, and its
+    report.md, metrics.json, log.npz, log.mcap and figures (`record.DriveRecorder.finish`);
+    run.json then lists the files. A failure here is named in run.json, the logs stand."""
+    try:
+        q_meas = None
+        mapping, bus = getattr(body, "mapping", None), getattr(body, "bus", None)
+        if getattr(body, "sim", None) is None and mapping is not None and bus is not None and recorder.ticks:
+            # servo.csv's times are from the bus's start: each tick's on that clock
+            q_meas = present_positions(out / "servo.csv", mapping, recorder.wall_times() - bus.t0)
+        recorder.finish(out, summary, q_meas)
+    except Exception as exc:  # noqa: BLE001 - the logs and run.json are the drive's record
+        summary["report_error"] = f"{type(exc).__name__}: {exc}"
+    summary["files"] = [f for f in DRIVE_FILES if (out / f).exists() or f == "run.json"]
+    write_json(out / "run.json", summary)

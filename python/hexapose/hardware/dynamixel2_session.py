@@ -1,0 +1,208 @@
+"""The DYNAMIXEL Protocol 2.0 session of a run (`session.ServoSession`).
+
+Startup: a broadcast Ping that every servo of the calibration must answer (naming any id that
+does not, and saying when what came back was not DYNAMIXEL 2.0; refusing models with another
+control table), each servo's Present Position against the plan's first pose, then torque on.
+Heartbeat: after each tick's command, a Sync Read of Present Position of the next servos in
+turn (`budget.heartbeat_share`), each reply logged (servo.csv) and its error byte read; a
+hardware alert is named from the servo's Hardware Error Status.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from typing import Any
+
+import numpy as np
+
+from . import budget, dynamixel2
+from .link import LinkError
+from .session import ServoSession, SessionStop, id_list
+
+__all__ = ["DynamixelSession", "OTHER_CONTROL_TABLES"]
+
+OTHER_CONTROL_TABLES = {350: "XL-320"}
+"""DYNAMIXEL models that speak Protocol 2.0 with a control table other than the X series'
+(the run's addresses would write other registers): refused at the startup ping."""
+
+
+class DynamixelSession(ServoSession):
+    """A DYNAMIXEL Protocol 2.0 bus: the startup ping and position check, the heartbeat's Sync
+    Read, the status replies' errors (module doc)."""
+
+    has_replies = True
+
+    def __init__(self, *args: Any) -> None:
+        super().__init__(*args)
+        self.parser = dynamixel2.StatusParser()
+        self._cursor = 0
+        self.pending_since: dict[int, float] = {}
+        """servo id -> perf_counter time of its oldest status request not answered yet"""
+
+    def _now(self) -> float:
+        return time.perf_counter() - self.t0
+
+    def _statuses(self) -> list[dynamixel2.StatusPacket]:
+        out = self.parser.feed(self.link.read_available())
+        now = time.perf_counter()
+        for s in out:
+            self.counters["status_replies"] += 1
+            if s.servo_id in self.last_reply:
+                self.last_reply[s.servo_id] = now
+                self.pending_since.pop(s.servo_id, None)
+            else:  # a servo on the bus that the calibration does not list
+                self.counters["unexpected_ids"] = self.counters.get("unexpected_ids", 0) + 1
+            position = s.u32() if len(s.params) >= 4 else ""
+            self.log.servo.row([now - self.t0, s.servo_id, s.error, position])
+        return out
+
+    def _what_came_back(self) -> str:
+        """What the bus answered so far, for a message about a servo that did not."""
+        p = self.parser
+        if self.link.bytes_read == 0:
+            return ("nothing came back at all: check the servos' power and wiring, the port, "
+                    "and --baud (the servos' own baud rate)")
+        if p.packets == 0 or p.packets == p.skipped:
+            return (f"{self.link.bytes_read} bytes came back but no DYNAMIXEL 2.0 status packet "
+                    f"({p.crc_errors} CRC errors, {p.discarded_bytes} bytes discarded): is it "
+                    "a DYNAMIXEL Protocol 2.0 bus (--servo), at --baud?")
+        return ""
+
+    def _request(self, packet: bytes, servo_id: int, timeout: float) -> dynamixel2.StatusPacket:
+        self.link.write(packet)
+        end = time.perf_counter() + timeout
+        while True:
+            for s in self._statuses():
+                if s.servo_id == servo_id:
+                    return s
+            if time.perf_counter() > end:
+                hint = self._what_came_back()
+                raise SessionStop("servo_silent", f"watchdog: servo link silent (no reply from "
+                                            f"dynamixel id {servo_id} within {timeout * 1e3:.0f} ms"
+                                            + (f"; {hint}" if hint else "") + ")")
+            time.sleep(0.0005)
+
+    def _find_servos(self, timeout: float) -> None:
+        """Broadcast Ping: every listed servo must answer; name the ones that do not."""
+        self.link.write(dynamixel2.ping(dynamixel2.BROADCAST_ID))
+        answered: set[int] = set()
+        models: dict[int, int] = {}
+        want = set(self.ids)
+        # servos answer a broadcast ping one after another, each after its return delay
+        end = time.perf_counter() + timeout + len(self.ids) * budget.STATUS_DELAY_S
+        while not want <= answered and time.perf_counter() < end:
+            for s in self._statuses():
+                answered.add(s.servo_id)
+                if len(s.params) >= 2:
+                    models[s.servo_id] = int.from_bytes(s.params[:2], "little")
+                if s.error and s.servo_id in want:
+                    self._raise_error(s)
+            time.sleep(0.0005)
+        missing = sorted(want - answered)
+        self.log.events.write({"event": "ping", "t_s": self._now(), "answered": sorted(answered),
+                               "missing": missing, "model_numbers": models})
+        other_table = sorted(i for i in want & answered if models.get(i) in OTHER_CONTROL_TABLES)
+        if other_table:
+            i = other_table[0]
+            raise SessionStop("servo_error",
+                        f"dynamixel id{'s' if len(other_table) > 1 else ''} {id_list(other_table)}: "
+                        f"model {models[i]} ({OTHER_CONTROL_TABLES[models[i]]}) has another "
+                        "control table than the X series hexapose drives (Goal Position 116, "
+                        "Present Position 132); use X-series servos (XL430, XM430, XC430, ...)")
+        if not missing:
+            return
+        hint = self._what_came_back()
+        if hint:
+            raise SessionStop("servo_silent", f"no servo answered a ping within {timeout * 1e3:.0f} ms: "
+                                        f"{hint}")
+        where = {int(i): (self.mapping.leg_names[leg], ("coxa", "femur", "tibia")[j])
+                 for (leg, j), i in np.ndenumerate(self.mapping.addresses)}
+        named = ", ".join(f"{i} (leg {where[i][0]} {where[i][1]})" for i in missing[:6])
+        more = f" and {len(missing) - 6} more" if len(missing) > 6 else ""
+        others = sorted(answered - want)
+        raise SessionStop("servo_missing",
+                    f"dynamixel id{'s' if len(missing) > 1 else ''} {named}{more} did not answer "
+                    f"a ping ({len(answered & want)} of {len(want)} listed servos did"
+                    + (f"; ids not in the calibration answered: {others}" if others else "")
+                    + "): check the id set on each servo and calibration.legs.<leg>.ids")
+
+    def _raise_error(self, s: dynamixel2.StatusPacket) -> None:
+        parts = []
+        if s.error_number:
+            parts.append(s.error_name)
+        if s.alert:
+            hw = None
+            try:
+                reply = self._request(dynamixel2.read(s.servo_id, dynamixel2.ADDR_HARDWARE_ERROR_STATUS, 1),
+                                      s.servo_id, 0.05)
+                hw = reply.params[0] if reply.params else None
+            except (SessionStop, LinkError):
+                pass
+            names = ([n for bit, n in dynamixel2.HARDWARE_ERROR_BITS.items() if hw & bit] if hw else [])
+            parts.append("hardware alert" + (f": {', '.join(names)}" if names else "")
+                         + (f" (hardware error status 0x{hw:02X})" if hw is not None else ""))
+        raise SessionStop("servo_error", f"servo error: dynamixel id {s.servo_id}: {'; '.join(parts)} "
+                                   f"(error byte 0x{s.error:02X})")
+
+    def startup(self, q0: np.ndarray, tolerance: float, timeout: float) -> None:
+        self._find_servos(timeout)
+        ticks = np.zeros(self.mapping.addresses.shape, dtype=np.int64)
+        for (leg, j), i in np.ndenumerate(self.mapping.addresses):
+            s = self._request(dynamixel2.read(int(i), dynamixel2.ADDR_PRESENT_POSITION, 4),
+                              int(i), timeout)
+            if s.error:
+                self._raise_error(s)
+            ticks[leg, j] = s.u32()
+        q_now = self.mapping.from_device(ticks)
+        self.log.events.write({"event": "present_position", "t_s": self._now(),
+                               "q_deg": np.degrees(q_now).round(3).tolist()})
+        off = np.abs(q_now - q0)
+        if np.max(off) > tolerance:
+            leg, j = (int(x) for x in np.unravel_index(np.argmax(off), off.shape))
+            raise SessionStop("not_at_start",
+                        f"refused: the robot is not at the plan's start pose: leg "
+                        f"{self.mapping.leg_names[leg]} {('coxa', 'femur', 'tibia')[j]} is at "
+                        f"{math.degrees(q_now[leg, j]):.1f} deg, the plan starts at "
+                        f"{math.degrees(q0[leg, j]):.1f} deg (tolerance "
+                        f"{math.degrees(tolerance):.1f} deg); move it there first")
+        for i in self.ids:
+            s = self._request(dynamixel2.torque_enable(i, True), i, timeout)
+            if s.error:
+                self._raise_error(s)
+        self.restart_watch()
+
+    def heartbeat_packet(self, ids: list[int]) -> bytes:
+        """Sync Read (0x82) of Present Position from `ids`: one reply per servo, in the
+        order of the ids, each carrying that servo's error byte."""
+        params = (dynamixel2.ADDR_PRESENT_POSITION.to_bytes(2, "little")
+                  + (4).to_bytes(2, "little") + bytes(ids))
+        return dynamixel2.instruction_packet(dynamixel2.BROADCAST_ID, dynamixel2.SYNC_READ, params)
+
+    def heartbeat(self, k: int) -> None:
+        """Ask the next `k` servos in turn (the run's `budget.heartbeat_share`)."""
+        start = self._cursor
+        ids = [self.ids[(start + m) % len(self.ids)] for m in range(k)]
+        self._cursor = (start + k) % len(self.ids)
+        self.link.write(self.heartbeat_packet(ids))
+        now = time.perf_counter()
+        for i in ids:
+            self.pending_since.setdefault(i, now)
+        self.counters["heartbeats_sent"] += 1
+
+    def unanswered(self, now: float, grace_s: float) -> list[int]:
+        """Servos with a status request older than `grace_s` still unanswered."""
+        return [i for i, t in self.pending_since.items() if now - t > grace_s]
+
+    def poll(self) -> None:
+        for s in self._statuses():
+            if s.error:
+                self._raise_error(s)
+
+    def torque_off(self) -> None:
+        self.link.write(dynamixel2.sync_torque_enable(self.ids, False))
+
+    def parser_counters(self) -> dict[str, int]:
+        p = self.parser
+        return {"packets": p.packets, "crc_errors": p.crc_errors, "frame_errors": p.frame_errors,
+                "discarded_bytes": p.discarded_bytes, "skipped_instruction_packets": p.skipped}
