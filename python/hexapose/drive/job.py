@@ -45,11 +45,10 @@ from ..errors import HexaposeError
 from ..hardware.log import EventLog, present_positions
 from ..outputs import write_text
 from ..report import write_json
-from ..runtime.loop import LoopEnd, RunResult, jitter, run_loop
+from ..runtime.loop import LoopEnd, RunResult, jitter, make_supervisor, run_loop, supervisor_summary
 from ..runtime.record import DRIVE_REPORT_FILES, DriveRecorder
 from ..runtime.sources import CommandSource, ControllerSource
 from ..runtime.stops import StopSignals
-from ..runtime.supervisor import make_supervisor, supervisor_summary
 from .script import CommandScript
 
 if TYPE_CHECKING:

@@ -19,11 +19,10 @@ from ..hardware.settings import RunSettings, link_for
 from ..outputs import write_text
 from ..robot import Robot
 from ..runtime.bodies import HardwareBody
-from ..runtime.loop import RunResult, run_loop
+from ..runtime.loop import RunResult, make_supervisor, run_loop, supervisor_summary
 from ..runtime.sources import TrajectorySource
 # the run's stops and signals are the loop's own (one type each, as `RunResult`)
 from ..runtime.stops import Stop as _Stop, StopSignals as _StopSignals  # noqa: F401
-from ..runtime.supervisor import make_supervisor, supervisor_summary
 from ..scenario import Scenario
 from ..trajectory import Trajectory
 from .live_plot import LivePlot, display_available

@@ -40,12 +40,14 @@ import numpy as np
 
 from ..hardware.log import EventLog
 from .stops import Stop, StopSignals
+from .supervisor import OFF, Supervisor, SupervisorSettings
 
 if TYPE_CHECKING:
     from .bodies import Body
-    from .supervisor import Commanded, Supervisor
+    from .supervisor import Commanded
 
-__all__ = ["RunResult", "run_loop", "LoopEnd", "Tick", "TargetSource", "sleep_until", "jitter"]
+__all__ = ["RunResult", "run_loop", "LoopEnd", "Tick", "TargetSource", "sleep_until", "jitter",
+           "make_supervisor", "supervisor_summary"]
 
 
 # --- timing ------------------------------------------------------------------------------------
@@ -286,3 +288,25 @@ def run_loop(source: TargetSource, body: "Body", events: EventLog, signals: Stop
     say(f"stopped: {stop.reason}")
     return LoopEnd(stop=stop, action=action, n_sent=n_sent, lateness=np.asarray(lateness), t0=t0,
                    wall0=wall0, t_end=t_end, body_summary=body_summary, pending=pending)
+
+
+# --- the loop's supervisor ---------------------------------------------------------------------
+
+
+def make_supervisor(on: bool, settings: "SupervisorSettings | None", robot: Any, body: "Body",
+                    source: TargetSource, say: Callable[[str], None]) -> "Supervisor | None":
+    """The loop's supervisor for `body` playing `source` (None when switched off, which is said
+    with `say`, as is what it guards): `settings`, or the robot file's."""
+    if not on:
+        say("warning: the supervisor is off (--no-supervisor): nothing stops the robot when it falls, "
+            "drops, stands on too few feet, makes no progress or cannot be levelled")
+        return None
+    supervisor = Supervisor(settings if settings is not None else SupervisorSettings.of(robot),
+                            getattr(body, "unmeasured", {}), getattr(source, "uncommanded", {}))
+    say(supervisor.line())
+    return supervisor
+
+
+def supervisor_summary(supervisor: "Supervisor | None") -> dict[str, Any]:
+    """run.json's (and the start event's) `supervisor`."""
+    return dict(OFF) if supervisor is None else supervisor.summary()

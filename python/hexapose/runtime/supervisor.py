@@ -49,7 +49,7 @@ from __future__ import annotations
 import math
 from collections import deque
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Callable, Mapping
+from typing import TYPE_CHECKING, Any, Mapping
 
 import numpy as np
 
@@ -59,11 +59,9 @@ from .stops import SUPERVISOR_STOPS, Stop
 
 if TYPE_CHECKING:
     from ..robot import Robot
-    from .bodies import Body
-    from .loop import TargetSource
 
 __all__ = ["SupervisorSettings", "Supervisor", "Commanded", "Measurement", "Trip", "SUPERVISOR_CODES",
-           "QUANTITIES", "OFF", "report_words", "make_supervisor", "supervisor_summary", "CONTACT_N"]
+           "QUANTITIES", "OFF", "report_words", "CONTACT_N"]
 
 CONTACT_N = 1.0
 """N: a simulated foot whose normal force is above this is loaded (the contact signal, which the
@@ -449,25 +447,6 @@ def report_words(sup: dict[str, Any] | None) -> str:
         words += "; not checked: " + "; ".join(f"`{r}` ({why})" for r, why in sup["not_checked"].items())
     t = sup.get("tripped")
     return words + (f"; **stopped the robot: `{t['code']}`**" if t else "")
-
-
-def make_supervisor(on: bool, settings: "SupervisorSettings | None", robot: Any, body: "Body",
-                    source: "TargetSource", say: Callable[[str], None]) -> "Supervisor | None":
-    """The loop's supervisor for `body` playing `source` (None when switched off, which is said
-    with `say`, as is what it guards): `settings`, or the robot file's."""
-    if not on:
-        say("warning: the supervisor is off (--no-supervisor): nothing stops the robot when it falls, "
-            "drops, stands on too few feet, makes no progress or cannot be levelled")
-        return None
-    supervisor = Supervisor(settings if settings is not None else SupervisorSettings.of(robot),
-                            getattr(body, "unmeasured", {}), getattr(source, "uncommanded", {}))
-    say(supervisor.line())
-    return supervisor
-
-
-def supervisor_summary(supervisor: "Supervisor | None") -> dict[str, Any]:
-    """run.json's (and the start event's) `supervisor`."""
-    return dict(OFF) if supervisor is None else supervisor.summary()
 
 
 def _roll_pitch_deg(R: np.ndarray) -> tuple[float, float]:
