@@ -2,7 +2,7 @@
 defines every number): attitude and position errors against the plan, reductions of one
 correction's errors against another's, the feet's contact and slip statistics, the servos'
 torques and saturation, the settling. The experiment (`experiment.metrics`), the walk
-(`walking.metrics`), the hardware run (`hardware.run`) and the drive (`drive.record`) all call
+(`walking.metrics`), the hardware run (`run.report`) and the drive (`runtime.record`) all call
 these; their own metrics (the floor reference, the drift and stance-end slip) stay in their
 modules. The contact statistics have one definition for every kind of run
 (`CONTACT_DEFINITIONS`): over the motion, for the feet in stance (the plan's or the

@@ -264,7 +264,7 @@ class RobotSpec:
     """The optional [controller] table (every field unset when absent)."""
     supervisor: tuple[tuple[str, float], ...] = ()
     """The optional [supervisor] table: the thresholds it sets, (name, value) pairs by
-    `drive.supervisor.SupervisorSettings`'s field names, SI (deg to rad); empty when absent."""
+    `runtime.supervisor.SupervisorSettings`'s field names, SI (deg to rad); empty when absent."""
 
     @property
     def leg_names(self) -> tuple[str, ...]:
@@ -540,7 +540,7 @@ SUPERVISOR_KEYS = {
     "stuck_tilt_deg": ("stuck_tilt", math.pi / 180.0, "deg"),
     "levelling_bound_s": ("levelling_bound_s", 1.0, "s"),
 }
-"""[supervisor] keys: the `drive.supervisor.SupervisorSettings` field each sets, the factor to
+"""[supervisor] keys: the `runtime.supervisor.SupervisorSettings` field each sets, the factor to
 SI (deg to rad), the unit; the ranges are `limits.SUPERVISOR_RANGES`."""
 
 

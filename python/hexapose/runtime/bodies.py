@@ -1,4 +1,4 @@
-"""What the drive loop drives: one small interface, two bodies.
+"""What the one real-time loop drives: one small interface, two bodies.
 
 A `Body` is started at the source's first joint targets (`start`, the clock's origin still
 provisional; a body with a `begin(t0)` is then told the origin the loop's ticks are timed from),
@@ -324,7 +324,7 @@ class HardwareBody:
     """The real robot over its servo and sensor links (module doc). `settings` as for `run`;
     `heading0` rad the heading the sensor's first sample is tared to (with `settings.tare`);
     `live_queue` a queue the sensor's samples are also put on (run's live plot); `planned`
-    the commands of a plan checked whole (`run.prepare`): target k is then sent as its
+    the commands of a plan checked whole (`run.preparation.prepare`): target k is then sent as its
     `planned.encode(k)`, the check done once for the whole plan (run), instead of each target
     checked as it comes (drive)."""
 
