@@ -18,7 +18,6 @@ from typing import Any
 
 import numpy as np
 
-from ..figures import attitude_figure, joints_figure
 from ..hardware.log import present_positions
 from ..hardware.sensor import SensorReader, measured_at_instants
 from ..hardware.session import ServoSession
@@ -128,6 +127,10 @@ def finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: An
     # they render still leaves both
     _write_folder(out, summary, metrics, rec, mcap=False)
     if rec is not None:
+        # here, not at the top: `hexapose.figures` sets matplotlib's Agg backend, and the live
+        # plot's window (`live_plot`, a child process that imports this package) needs its own
+        from ..figures import attitude_figure, joints_figure
+
         figures: dict[str, Any] = {}
         fig_metrics = {"corrections": {settings.correction: {}}}
         title = (f"Attitude of the run: scenario {scenario.name}, robot {robot.name} ({settings.servo}), "
