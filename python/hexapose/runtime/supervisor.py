@@ -4,7 +4,7 @@ was commanded (issue 16, item 3; docs/controller.md, "Supervisor").
 At each tick, once the body has caught up with the clock (`loop.run_loop`), `Supervisor.check`
 compares what the body measures (`Measurement`: its attitude against gravity, and where the
 body measures them its height above the ground, its position and each foot's load) with what
-the source commanded at that tick (`Commanded`), and returns a `Trip` (a `loop.Stop`) when a
+the source commanded at that tick (`Commanded`), and returns a `Trip` (a `stops.Stop`) when a
 rule has held long enough. The loop raises it: the body is stopped as on every other stop (no
 further target, hold, then the torque policy: `Body.stop`), and the run's code names the rule:
 
@@ -55,16 +55,20 @@ import numpy as np
 
 from ..errors import HexaposeError
 from ..robot_file import SUPERVISOR_KEYS
-from .loop import CONTACT_N, SUPERVISOR_STOPS, Stop
+from .stops import SUPERVISOR_STOPS, Stop
 
 if TYPE_CHECKING:
     from ..robot import Robot
 
 __all__ = ["SupervisorSettings", "Supervisor", "Commanded", "Measurement", "Trip", "SUPERVISOR_CODES",
-           "QUANTITIES", "OFF", "report_words"]
+           "QUANTITIES", "OFF", "report_words", "CONTACT_N"]
+
+CONTACT_N = 1.0
+"""N: a simulated foot whose normal force is above this is loaded (the contact signal, which the
+drive's controller may be fed, and the `unloaded` rule's count of loaded feet)"""
 
 SUPERVISOR_CODES = SUPERVISOR_STOPS
-"""The stop codes of the supervisor (`loop.SUPERVISOR_STOPS`), in the order its rules are
+"""The stop codes of the supervisor (`stops.SUPERVISOR_STOPS`), in the order its rules are
 checked: when two trip at one tick, the first is named."""
 
 MAX_START_TILT_DEG = 45.0
