@@ -1,6 +1,6 @@
 """The online controller: walking and posture control stepped once per control period.
 
-`Controller(robot, ...)` wraps the Rust core's controller (crates/hexapose/src/controller.rs,
+`Controller(robot, ...)` wraps the Rust core's controller (crates/hexapose/src/controller/,
 docs/controller.md): each `step(command, attitude=None)` takes a `Command` (body velocity in the
 heading frame, optionally the standing pose, gait, step height and cycle time) and returns the
 joint angles (n_legs, 3) rad. It never raises for an infeasible command: the command is clamped
