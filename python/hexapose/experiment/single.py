@@ -17,6 +17,7 @@ import os
 import pathlib
 import shutil
 import signal
+import stat
 import tempfile
 import threading
 import time
@@ -134,13 +135,16 @@ def _staging(out: pathlib.Path) -> Iterator[pathlib.Path]:
 
 
 def _move_into(staged: pathlib.Path, out: pathlib.Path) -> None:
-    """Every file of `staged` renamed into `out` (replacing a file of the same name), with
-    Ctrl-C held off for the few renames, so that the folder gets all of them or none."""
+    """Every file of `staged` renamed into `out` (replacing a file of the same name, whose
+    mode it keeps, as `outputs.replacing` does), with Ctrl-C held off for the few renames, so
+    that the folder gets all of them or none."""
     main = threading.current_thread() is threading.main_thread()
     if main:
         signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
     try:
         for path in sorted(staged.iterdir()):
+            with contextlib.suppress(FileNotFoundError):  # a replaced file keeps its mode
+                os.chmod(path, stat.S_IMODE(os.stat(out / path.name).st_mode))
             os.replace(path, out / path.name)
     finally:
         if main:
