@@ -20,7 +20,7 @@ CARGO_LOCKED := $(if $(CI),--locked,)
 
 header = @printf '\n==> %s\n' "$(1)"
 
-.PHONY: venv page browser build test test-rust test-nostd test-python demo bench fuzz clean distclean
+.PHONY: venv page browser build test test-rust-build test-rust test-nostd test-python test-python-only demo bench fuzz clean distclean
 
 ## venv: .venv with the pinned tools; reinstalls only when requirements change
 venv: $(STAMP)
@@ -55,16 +55,30 @@ build: venv page
 	$(call header,build: maturin develop --release)
 	VIRTUAL_ENV=$(VENV) $(VENV_BIN)/maturin develop --release $(CARGO_LOCKED)
 
-## test: every test, stopping at the first failing stage
-test: build test-rust test-nostd test-python
+## test: every test, stopping at the first failing stage. The core's test build (and the no_std
+## build) runs beside `build` (-j3): pip and npm mostly wait on the network and the disk, and
+## maturin's fat-LTO release link runs on one core, so the test build takes the other. Each
+## stage's output is kept together (--output-sync) and a failing one stops the run, named.
+test:
+	@$(MAKE) --no-print-directory -j3 --output-sync=target test-rust-build build browser test-nostd
+	@$(MAKE) --no-print-directory test-rust test-python-only
 
-test-rust:
+# the core's tests build into a target directory of their own: cargo locks its target directory
+# for the whole of a build, so in target/ they would wait for maturin's build to end
+RUST_TEST_TARGET := target/core-tests
+RUST_TESTS := cargo test --workspace --exclude hexapose-py --target-dir $(RUST_TEST_TARGET) $(CARGO_LOCKED)
+
+test-rust-build:
+	$(call header,test: cargo test --no-run (the core's tests, built))
+	$(RUST_TESTS) --no-run
+
+test-rust: test-rust-build
 	$(call header,test: cargo test (core))
-	cargo test --workspace --exclude hexapose-py $(CARGO_LOCKED)
+	$(RUST_TESTS)
 
-test-nostd:
+test-nostd: test-rust-build
 	$(call header,test: cargo build -p hexapose --no-default-features (no_std))
-	cargo build -p hexapose --no-default-features $(CARGO_LOCKED)
+	cargo build -p hexapose --no-default-features --target-dir $(RUST_TEST_TARGET) $(CARGO_LOCKED)
 
 # pytest in two runs, both of which must pass: every test not marked `realtime` in parallel
 # (pytest-xdist, PYTEST_WORKERS processes: one per core), then the `realtime` ones (the wall
@@ -74,6 +88,10 @@ test-nostd:
 PYTEST_WORKERS ?= auto
 PYTEST_ARGS ?=
 test-python: build browser
+	@$(MAKE) --no-print-directory test-python-only
+
+# the two runs on what is built (`make test` builds first, beside the core's test build)
+test-python-only:
 	$(call header,test: pytest -n $(PYTEST_WORKERS) -m 'not realtime' (in parallel))
 	$(VENV_BIN)/python -m pytest -n $(PYTEST_WORKERS) -m "not realtime" $(PYTEST_ARGS) || test $$? -eq 5
 	$(call header,test: pytest -m realtime (one at a time))

@@ -43,27 +43,19 @@ def make_virtual(robot):
 
 
 # --- the real-time tests ----------------------------------------------------------------------
-# `make test` runs the tests in parallel (pytest-xdist), then these alone, one at a time: they
-# run on the wall clock (the virtual robot over its pty links, drives in real time, watchdogs,
-# the server and the browser), and the load of parallel workers would make them late and fail
-# for no fault of the code. Marked here rather than in each file so that a new test in these
-# modules, or a new test on the virtual robot anywhere, is kept serial without anyone
-# remembering to mark it; mark others with @pytest.mark.realtime.
-REALTIME_MODULES = frozenset({
-    "test_drive.py",          # real-time drives, keyboard teleop over a pty, watchdogs, Ctrl-C
-    "test_hw_faults.py",      # the virtual robot's links failing, the watchdogs that notice
-    "test_hw_readme.py",      # `hexapose virtual-robot` then `hexapose run`, two processes
-    "test_hw_run.py",         # runs streamed to the virtual robot in real time
-    "test_hw_virtual.py",     # the virtual robot's pty links
-    "test_serve.py",          # the server's real-time loop and its clients
-    "test_serve_browser.py",  # chromium driving the page
-    "test_serve_browser_posture.py",  # chromium: the pose sliders, the held roll, a walk
-})
-# a test that takes one of these runs the virtual robot (a real-time thread on pty links)
+# `make test` runs the tests in parallel (pytest-xdist), then those marked `realtime` alone, one
+# at a time: they run on the wall clock (the virtual robot over its pty links, drives in real
+# time, watchdogs, the server's loop and the browser), and the load of parallel workers would
+# make them late and fail for no fault of the code. Each such test is marked where it is written
+# (@pytest.mark.realtime, or a module's `pytestmark` when every test of it is one); the others of
+# the same modules (refused arguments, file checks, the kinematics mode, --sim-time drives) run
+# in parallel. A test that takes one of these fixtures runs the virtual robot (a real-time
+# thread on pty links) and is marked here, so that a new one is kept serial without anyone
+# remembering to mark it.
 REALTIME_FIXTURES = frozenset({"make_virtual", "virtual"})
 
 
 def pytest_collection_modifyitems(config, items):
     for item in items:
-        if item.path.name in REALTIME_MODULES or REALTIME_FIXTURES.intersection(item.fixturenames):
+        if REALTIME_FIXTURES.intersection(item.fixturenames):
             item.add_marker(pytest.mark.realtime)

@@ -32,6 +32,7 @@ velocity = [0.1, 0.0, 0.0]
 """
 
 
+@pytest.mark.realtime  # a drive in real time
 def test_a_scripted_drive_walks_the_simulated_robot_forward_and_writes_its_folder(tmp_path, capsys):
     script = tmp_path / "fwd.toml"
     script.write_text(FORWARD)
@@ -106,6 +107,7 @@ def test_a_drive_longer_than_the_recordings_bound_keeps_its_first_ticks_and_says
     assert "80 later ones are in the CSV logs only" in (out / "report.md").read_text()
 
 
+@pytest.mark.realtime  # two drives in real time
 def test_a_scripted_open_loop_drive_repeats_to_the_bit(tmp_path, capsys):
     script = tmp_path / "turns.toml"
     script.write_text(FORWARD + """
@@ -162,6 +164,7 @@ def test_bad_drive_options_are_one_line_and_exit_2(tmp_path, capsys, argv, words
     assert len(err.strip().splitlines()) == 1
 
 
+@pytest.mark.realtime  # keys over a pty, timed
 def test_keyboard_teleop_through_a_pty_walks_forward_and_x_quits(tmp_path):
     # the whole terminal path: stdin, stdout and stderr on a pty (cbreak mode, the status line)
     import threading
@@ -333,6 +336,7 @@ def _drive_with(body, tmp_path, duration=2.0):
                  tmp_path / "out")
 
 
+@pytest.mark.realtime  # the loop's watchdog (0.1 s)
 def test_a_tick_later_than_the_watchdog_stops_the_drive_and_sends_nothing_more(tmp_path):
     body = CueBody(at=40, what=lambda: time.sleep(0.3))  # the machine stalls for 0.3 s
     result = _drive_with(body, tmp_path)
@@ -342,6 +346,7 @@ def test_a_tick_later_than_the_watchdog_stops_the_drive_and_sends_nothing_more(t
     assert result.summary["ticks"] == 41
 
 
+@pytest.mark.realtime  # a real-time loop under its 0.1 s watchdog
 def test_ctrl_c_stops_the_drive_at_the_next_tick_and_writes_the_folder(tmp_path):
     import signal
 

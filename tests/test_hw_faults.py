@@ -297,6 +297,7 @@ def test_a_servo_id_not_on_the_bus_is_named_before_any_command(robot, scenario, 
     assert_log_complete_up_to_the_stop(tmp_path, json.loads((tmp_path / "run.json").read_text()))
 
 
+@pytest.mark.realtime  # a pty thread answering within the reply deadline
 def test_a_device_that_does_not_speak_dynamixel_is_named(robot, scenario, tmp_path):
     """A port where something answers every write with bytes that are no DYNAMIXEL 2.0
     packet (another protocol, or the wrong baud rate)."""

@@ -16,6 +16,8 @@ import subprocess
 import sys
 import threading
 
+import pytest
+
 README = (pathlib.Path(__file__).resolve().parents[1] / "README.md").read_text()
 SECTION = "## Drive the robot, first the virtual one"
 
@@ -39,6 +41,7 @@ def with_ports(args: list[str], servo: str, imu: str) -> list[str]:
     return out
 
 
+@pytest.mark.realtime  # the virtual robot of another process, streamed to in real time
 def test_readme_virtual_robot_then_run_works_as_written(tmp_path):
     virtual_args, run_args = readme_lines()
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}

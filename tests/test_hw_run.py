@@ -214,6 +214,7 @@ def test_bad_run_settings_are_refused_in_one_line(args, message, tmp_path, capsy
         os.close(slave)
 
 
+@pytest.mark.realtime  # the virtual robot of another process, streamed to in real time
 def test_cli_run_drives_the_cli_virtual_robot_in_another_process(tmp_path, capsys, monkeypatch):
     monkeypatch.delenv("DISPLAY", raising=False)
     monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)

@@ -32,6 +32,7 @@ from hexapose.serve.session import PageSource, Posture, parse_posture
 HEXAPOSE = pathlib.Path(sys.executable).with_name("hexapose")
 
 
+@pytest.mark.realtime  # the hold (0.2 s) on the wall clock
 def test_a_held_axis_falls_to_zero_when_the_page_stops_sending_it(robot):
     controller = hexapose.Controller(robot, rate=200.0)
     source = PageSource(controller, lambda _f: None, hold_s=0.2)
@@ -59,6 +60,7 @@ class _SendsKept(SimBody):
         super().send(q, k)
 
 
+@pytest.mark.realtime  # the drive loop in real time
 def test_the_drive_loop_runs_a_page_source_records_and_stops_when_asked(robot, tmp_path):
     controller = hexapose.Controller(robot, rate=200.0)
     frames: list[dict] = []
@@ -202,6 +204,7 @@ def test_bad_serve_options_are_one_line_exit_2(args, words):
     assert words in r.stderr and len(r.stderr.strip().splitlines()) <= 3
 
 
+@pytest.mark.realtime  # the server driving the virtual robot in real time
 def test_serve_drives_a_real_robot_over_its_links_the_virtual_one(tmp_path):
     import re
     import signal
@@ -289,6 +292,7 @@ def test_a_recording_stops_itself_at_its_limit_and_says_so(robot):
     assert rec.stop() is None  # one tick is not a recording
 
 
+@pytest.mark.realtime  # the server loop in real time
 def test_a_correction_change_ends_the_recording_for_the_controller_it_recorded(robot, tmp_path):
     server = Server(robot, ServeSettings(port=0, publish_hz=20.0, watchdog_s=5.0), tmp_path,
                     lambda: SimBody(robot))
@@ -634,6 +638,7 @@ MALFORMED = [  # (the frame, words its error reply has)
 ]
 
 
+@pytest.mark.realtime  # the live server (its loop in real time)
 def test_every_malformed_message_gets_an_error_reply_and_the_connection_stays(live):
     async def talk() -> list[str]:
         from websockets.asyncio.client import connect
@@ -656,6 +661,7 @@ def test_every_malformed_message_gets_an_error_reply_and_the_connection_stays(li
     assert "Traceback" not in live.output()
 
 
+@pytest.mark.realtime  # the live server (its loop in real time)
 def test_one_tab_drives_the_others_watch_until_they_take_control(live):
     async def talk() -> None:
         from websockets.asyncio.client import connect
@@ -703,6 +709,7 @@ def test_one_tab_drives_the_others_watch_until_they_take_control(live):
     asyncio.run(talk())
 
 
+@pytest.mark.realtime  # the live server, its delays timed
 def test_a_flood_of_every_kind_from_other_tabs_never_displaces_the_driver_nor_delays_it(live):
     """The driving tab sends a new velocity every 50 ms for 16 s; from 3 s on, another process
     floods the server from eight other connections (tests/serve_flood.py: solve, record,
@@ -805,6 +812,7 @@ def test_a_flood_of_every_kind_from_other_tabs_never_displaces_the_driver_nor_de
     assert "Traceback" not in out and "the drive stopped" not in out, out[-3000:]
 
 
+@pytest.mark.realtime  # the live server, its ticks timed
 def test_record_spam_from_the_driver_writes_one_folder_at_a_time_and_the_loop_keeps_going(live):
     """Record on/off 400 times in 2 s from the driving tab: the budget (2 a second) and the one
     writer refuse the rest in words, the loop is never restarted (its watchdog untripped) and

@@ -30,6 +30,9 @@ CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--use-gl=swiftshader", "--enable
                  "--no-first-run"]
 HEXAPOSE = pathlib.Path(sys.executable).with_name("hexapose")
 
+# chromium driving the page of a live server (its loop in real time): every test here
+pytestmark = pytest.mark.realtime
+
 
 @pytest.fixture(scope="module")
 def server(tmp_path_factory):

@@ -11,8 +11,12 @@ import math
 import time
 
 import numpy as np
+import pytest
 
 from test_serve_browser import Tab, _hold_key, browser, server, tab  # noqa: F401 - fixtures
+
+# chromium driving the page of a live server (its loop in real time): every test here
+pytestmark = pytest.mark.realtime
 
 ROLL = "pose-a2"  # the ypr convention's third angle
 
