@@ -1,5 +1,5 @@
 """A flood of every kind of message at `hexapose serve`, from connections that do not drive
-(tests/test_serve.py runs it in a process of its own beside a driving tab).
+(tests/test_serve_clients.py runs it in a process of its own beside a driving tab).
 
     python tests/serve_flood.py WS_URL SECONDS
 
