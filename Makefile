@@ -82,9 +82,10 @@ test-nostd: test-rust-build
 
 # pytest in two runs, both of which must pass: every test not marked `realtime` in parallel
 # (pytest-xdist, PYTEST_WORKERS processes: one per core), then the `realtime` ones (the wall
-# clock: the virtual robot's pty links, real-time drives, the server, the browser;
-# tests/conftest.py) alone, one at a time, so that the load of the others cannot make them
-# late. pytest's exit 5 ("no tests collected", e.g. -k matching none of one run) is no failure.
+# clock: the virtual robot's pty links, real-time drives, the server's loop, the browser; marked
+# on each test, and by tests/conftest.py on every test of the virtual robot) alone, one at a
+# time, so that the load of the others cannot make them late (two side by side failed 7 of 41
+# on this 2-core machine: docs/performance.md). pytest's exit 5 ("no tests collected", e.g. -k matching none of one run) is no failure.
 PYTEST_WORKERS ?= auto
 PYTEST_ARGS ?=
 test-python: build browser

@@ -22,7 +22,8 @@ import numpy as np
 import pytest
 
 import hexapose
-from hexapose.drive import DriveSettings, SimBody, drive
+from hexapose.drive import DriveSettings, drive
+from hexapose.runtime import SimBody
 from hexapose.serve.kinematics import solve_pose
 from hexapose.serve.recorder import write_folder
 from hexapose.serve.server import ServeSettings, Server, STATIC_DIR

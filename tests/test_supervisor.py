@@ -1,4 +1,4 @@
-"""The real-time loop's supervisor (drive/supervisor.py; issue 16, item 3): each rule on synthetic
+"""The real-time loop's supervisor (runtime/supervisor.py; issue 16, item 3): each rule on synthetic
 measurement sequences, its settings and the robot file's [supervisor] table. The supervisor in
 runs (the loop's stop path, the simulated and the virtual robot, the page):
 tests/test_supervisor_runs.py."""
@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 
 from hexapose import Pose, Robot
-from hexapose.drive.loop import STOP_CODES, SUPERVISOR_STOPS
-from hexapose.drive.supervisor import SUPERVISOR_CODES, Commanded, Measurement, Supervisor, SupervisorSettings
+from hexapose.runtime.stops import STOP_CODES, SUPERVISOR_STOPS
+from hexapose.runtime.supervisor import SUPERVISOR_CODES, Commanded, Measurement, Supervisor, SupervisorSettings
 from hexapose.errors import HexaposeError
 from hexapose.robot_file import RobotFileError, parse_robot_toml
 from hexapose.robots import DEFAULT_ROBOT, packaged_robot_path
@@ -234,7 +234,7 @@ def test_a_rule_whose_input_is_not_measured_is_not_checked_and_says_why():
 
 
 def test_the_supervisors_codes_are_stop_codes_of_the_loop_and_of_run():
-    from hexapose.hardware.run import STOP_CODES as RUN_CODES
+    from hexapose.run import STOP_CODES as RUN_CODES
 
     assert SUPERVISOR_STOPS == SUPERVISOR_CODES and set(SUPERVISOR_CODES) <= set(STOP_CODES)
     assert "fell" in RUN_CODES  # the only rule a planned run on a real robot can check

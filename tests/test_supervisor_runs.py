@@ -1,4 +1,4 @@
-"""The real-time loop's supervisor in runs (drive/supervisor.py; issue 16, item 3): the loop's
+"""The real-time loop's supervisor in runs (runtime/supervisor.py; issue 16, item 3): the loop's
 stop path, closed through the simulated robot (a 4 cm step, a slope too steep to level, servos
 gone limp) and the virtual robot over its serial links (a fall seen by the sensor), the page told
 of a stop, and the exit status. Its rules one by one: tests/test_supervisor.py."""
@@ -14,10 +14,12 @@ import pytest
 
 from hexapose import Controller, Robot
 from hexapose.cli import EXIT_SUPERVISOR, main
-from hexapose.drive import SimBody
-from hexapose.drive.loop import DriveSettings, StopSignals, drive, run_loop
+from hexapose.runtime import SimBody
+from hexapose.drive.job import DriveSettings, drive
+from hexapose.runtime.loop import run_loop
+from hexapose.runtime.stops import StopSignals
 from hexapose.drive.script import CommandScript, ScriptEntry
-from hexapose.drive.supervisor import SUPERVISOR_CODES, Measurement, Supervisor, SupervisorSettings
+from hexapose.runtime.supervisor import SUPERVISOR_CODES, Measurement, Supervisor, SupervisorSettings
 from hexapose.hardware.log import EventLog
 from hexapose.robot_file import parse_robot_toml
 from hexapose.sim.ground import GroundSettings
@@ -44,8 +46,9 @@ class TiltedCueBody(CueBody):
 
 
 def test_a_trip_stops_the_loop_through_the_bodys_stop_with_its_code_in_the_events(robot, tmp_path):
-    from hexapose.drive.sources import TrajectorySource
-    from hexapose.hardware.run import RunSettings, prepare
+    from hexapose.hardware.settings import RunSettings
+    from hexapose.run import prepare
+    from hexapose.runtime.sources import TrajectorySource
     from hexapose.scenario import parse_scenario_toml
     import pathlib
 
@@ -251,7 +254,8 @@ def test_a_fall_the_sensor_reports_stops_the_real_robots_drive_fell_with_the_tor
 
 def test_a_planned_run_on_the_virtual_robot_is_stopped_fell_when_the_sensor_reports_a_fall(
         robot, tmp_path, virtual):
-    from hexapose.hardware.run import RunSettings, run
+    from hexapose.hardware.settings import RunSettings
+    from hexapose.run import run
     from hexapose.scenario import parse_scenario_toml
     import pathlib
 
