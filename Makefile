@@ -85,7 +85,8 @@ test-nostd: test-rust-build
 # clock: the virtual robot's pty links, real-time drives, the server's loop, the browser; marked
 # on each test, and by tests/conftest.py on every test of the virtual robot) alone, one at a
 # time, so that the load of the others cannot make them late (two side by side failed 7 of 41
-# on this 2-core machine: docs/performance.md). pytest's exit 5 ("no tests collected", e.g. -k matching none of one run) is no failure.
+# on this 2-core machine: docs/performance.md). pytest's exit 5 ("no tests collected", e.g. -k
+# matching none of one run) is no failure.
 PYTEST_WORKERS ?= auto
 PYTEST_ARGS ?=
 test-python: build browser
