@@ -54,9 +54,9 @@ def walks() -> list[dict[str, Any]]:
 def simulate(job: tuple[dict[str, Any], str]) -> dict[str, Any]:
     """One walk with one correction: its metrics block (walking/metrics.py) and wall time."""
     import hexapose
-    from hexapose.cli import _load_scenario
+    from hexapose.options import load_scenario as _load_scenario
     from hexapose.sim import ImuSettings, SimSettings
-    from hexapose.walking.cli import posture_from_scenario
+    from hexapose.cli.walk import posture_from_scenario
     from hexapose.walking.metrics import compute_walk_metrics
     from hexapose.walking.runner import DEFAULT_HOLD_S, DEFAULT_SETTLE_S, make_plan, simulate_walk
 

@@ -24,7 +24,7 @@ from hypothesis import strategies as st
 
 from contract import PROPERTY, Violation, attempt, dumps, finite_or_violation, run_cli_subprocess
 from hexapose import Robot
-from hexapose.cli import _scenario_trajectory
+from hexapose.cli.model import _scenario_trajectory
 from hexapose.scenario import parse_scenario_toml
 from hexapose.scenarios import packaged_scenario_names, packaged_scenario_path
 from hexapose.sim.robot import SimRobot

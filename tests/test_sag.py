@@ -138,9 +138,9 @@ def test_a_drive_with_sag_sends_the_compensated_joints_and_says_so(tmp_path):
 def _tilted_walk_drift(correction: str, sag: bool) -> float:
     """deg/m: the heading drift of docs/walking.md's tilted walk (the paper's posture change
     while walking a tripod 0.6 m at 0.05 m/s, 15 mm step), as benches/walk_table.py makes it."""
-    from hexapose.cli import _load_scenario
+    from hexapose.options import load_scenario as _load_scenario
     from hexapose.sim import ImuSettings, SimSettings
-    from hexapose.walking.cli import posture_from_scenario
+    from hexapose.cli.walk import posture_from_scenario
     from hexapose.walking.metrics import compute_walk_metrics
     from hexapose.walking.runner import DEFAULT_HOLD_S, DEFAULT_SETTLE_S, make_plan, simulate_walk
 

@@ -14,7 +14,8 @@ import numpy as np
 import pytest
 
 from hexapose import Controller, Pose, Robot
-from hexapose.cli import EXIT_SUPERVISOR, main
+from hexapose.cli import main
+from hexapose.options import EXIT_SUPERVISOR
 from hexapose.drive import SimBody
 from hexapose.drive.loop import STOP_CODES, SUPERVISOR_STOPS, DriveSettings, StopSignals, drive, run_loop
 from hexapose.drive.script import CommandScript, ScriptEntry
@@ -639,7 +640,7 @@ def test_servos_gone_limp_let_the_body_sink_and_it_is_stopped_dropped(robot, tmp
 
 
 def test_the_exit_status_of_a_stop_says_the_supervisor_apart_from_other_failures():
-    from hexapose.cli import EXIT_FAILURE, _stop_exit
+    from hexapose.options import EXIT_FAILURE, stop_exit as _stop_exit
 
     assert [_stop_exit(c) for c in SUPERVISOR_CODES] == [EXIT_SUPERVISOR] * len(SUPERVISOR_CODES)
     assert _stop_exit("interrupted") == 130

@@ -18,7 +18,7 @@ from hexapose import HexaposeError, Pose, Robot, plan
 from hexapose import walk as walk_module
 from hexapose.walk import WalkPlan
 from hexapose.walking import drift, run_walk
-from hexapose.walking.cli import posture_from_scenario, register, walk_arguments
+from hexapose.cli.walk import posture_from_scenario, register, walk_arguments
 from hexapose.walking.figures import stance_intervals
 from hexapose.walking.metrics import stance_contact_travel, stance_ends
 from hexapose.walking.report import RUN_FILES, timeseries_columns

@@ -1,4 +1,9 @@
-"""`hexapose serve`: its options and its handler (registered from `hexapose.cli`)."""
+"""`hexapose serve`: its options, and the handler that starts the page's server (`hexapose.serve`).
+
+The options become a `ServeSettings`, a `ControllerChoice` and the body the loop drives (the
+simulation, or with --servo-port the real robot: the groups `drive` has too, from
+`hexapose.options`); `hexapose.serve.Server` does the rest until Ctrl-C.
+"""
 
 from __future__ import annotations
 
@@ -7,14 +12,18 @@ import pathlib
 import sys
 from typing import Any
 
-__all__ = ["add_serve_command"]
+from ..options import (EXIT_OK, ROBOT_HELP, CliError, add_ground_options, add_real_robot_group,
+                       add_sim_body_options, ground_from_args, in_range, load_robot,
+                       non_negative_float, non_negative_int, positive_float, ranges,
+                       real_robot_settings, sim_body_options_used)
+from ..robot import CORRECTIONS
+from ..walk import GAITS
+
+__all__ = ["register"]
 
 
-def add_serve_command(commands: Any, robot_help: str) -> None:
-    from .. import cli
-    from ..robot import CORRECTIONS
-    from ..walk import GAITS
-
+def register(commands: Any) -> None:
+    """Add serve to the main parser's subcommands."""
     p = commands.add_parser(
         "serve", help="a 3D page to pose, drive and watch the robot live, in a browser",
         description="Serve a page (loopback by default) that shows the robot in 3D from its robot "
@@ -23,7 +32,7 @@ def add_serve_command(commands: Any, robot_help: str) -> None:
                     "correction, gait, step height, levelling; WASD/QE held keys, an on-screen "
                     "joystick or a gamepad; live plots, the joint table, clamps in words; a "
                     "kinematics-only mode; a record button that writes a run folder. Ctrl-C stops.")
-    p.add_argument("--robot", metavar="FILE|NAME", help=robot_help)
+    p.add_argument("--robot", metavar="FILE|NAME", help=ROBOT_HELP)
     p.add_argument("--host", default="127.0.0.1",
                    help="address to listen on (default %(default)s: this machine only); beyond "
                         "loopback ('', 0.0.0.0 and :: are every interface) the URL printed carries a "
@@ -33,7 +42,7 @@ def add_serve_command(commands: Any, robot_help: str) -> None:
     p.add_argument("--allow-host", action="append", default=[], metavar="NAME",
                    help="another name this machine is reached by (a DNS name, a proxy's): the page "
                         "answers requests whose Host is NAME:PORT; repeatable")
-    p.add_argument("--port", type=cli._non_negative_int, default=8765,
+    p.add_argument("--port", type=non_negative_int, default=8765,
                    help="port (default %(default)s; 0: any free port)")
     p.add_argument("--no-browser", dest="browser", action="store_false",
                    help="do not open a browser (print the URL only)")
@@ -42,58 +51,35 @@ def add_serve_command(commands: Any, robot_help: str) -> None:
     p.add_argument("--correction", choices=CORRECTIONS, default="rolling",
                    help="foot correction at the start (default %(default)s; the page changes it)")
     p.add_argument("--gait", choices=GAITS, default="tripod", help="gait at the start")
-    p.add_argument("--rate", type=cli._positive_float, metavar="HZ", default=200.0,
+    p.add_argument("--rate", type=positive_float, metavar="HZ", default=200.0,
                    help="control rate, Hz (default %(default)g)")
-    p.add_argument("--step-height", type=cli._non_negative_float, metavar="M", default=0.03,
+    p.add_argument("--step-height", type=non_negative_float, metavar="M", default=0.03,
                    help="swing height at the start, m (default %(default)g)")
     p.add_argument("--no-level", dest="level", action="store_false",
                    help="start with levelling off (the page switches it)")
-    lim = cli._ranges()
-    p.add_argument("--watchdog-ms", type=cli._in_range(*lim.LOOP_WATCHDOG_MS_RANGE, "ms", "LOOP_WATCHDOG_MS_RANGE"),
+    lim = ranges()
+    p.add_argument("--watchdog-ms", type=in_range(*lim.LOOP_WATCHDOG_MS_RANGE, "ms", "LOOP_WATCHDOG_MS_RANGE"),
                    metavar="MS",
                    help="stop the loop when a tick is this late (default 5000 with the simulation, "
                         "which then starts again; 200 with a real robot, as drive)")
-    p.add_argument("--slope-deg", type=cli._non_negative_float, metavar="DEG", default=0.0,
-                   help="simulated ground: a ramp rising along +x at this slope (default flat; "
-                        "levelling shows here)")
-    p.add_argument("--ramp-start", type=cli._finite_float, metavar="M", default=0.0,
-                   help="x where the ramp leaves the flat ground, m (default %(default)g)")
-    p.add_argument("--ledge-height", type=cli._non_negative_float, metavar="M", default=0.0,
-                   help="simulated ground: a step up of this height (default none)")
-    p.add_argument("--ledge-start", type=cli._finite_float, metavar="M", default=0.0,
-                   help="x of the step's edge, m (default %(default)g)")
-    cli.add_sim_body_options(p)
+    add_ground_options(p, "; levelling shows here")
+    add_sim_body_options(p)
     p.add_argument("--out", metavar="DIR", type=pathlib.Path,
                    help="folder of the session's loop logs and recordings (default runs/serve-ROBOT-TIME)")
-    hw = p.add_argument_group("real robot", "serve a real robot instead of the simulation")
-    hw.add_argument("--servo-port", metavar="PORT", help="servo controller port")
-    hw.add_argument("--servo", choices=cli._SERVO_PROTOCOLS, help="servo protocol")
-    hw.add_argument("--imu-port", metavar="PORT", help="attitude sensor port (optional)")
-    hw.add_argument("--baud", type=cli._positive_int, metavar="N", help="servo baud rate")
-    hw.add_argument("--imu-baud", type=cli._positive_int, metavar="N", default=9600,
-                    help="sensor baud rate (default %(default)s)")
-    hw.add_argument("--on-stop", choices=("hold", "torque-off"), default="hold",
-                    help="on a fault or Ctrl-C (default %(default)s)")
-    hw.add_argument("--start-tolerance-deg", type=cli._in_range(*lim.START_TOLERANCE_DEG_RANGE, "deg",
-                                                                "START_TOLERANCE_DEG_RANGE"), metavar="DEG", default=5.0,
-                    help="refuse to start when a joint is further than this from the stance")
-    hw.add_argument("--default-calibration", action="store_true",
-                    help="the documented XL430 default mapping (virtual robot)")
+    add_real_robot_group(p, "serve")
     p.set_defaults(handler=_cmd_serve)
 
 
 def _cmd_serve(args: argparse.Namespace) -> int:
     import datetime
-    import math
     import os
     import webbrowser
 
-    from .. import cli
     from ..files import folder_name_part
-    from .server import ControllerChoice, Server, ServeSettings
-    from .guard import is_loopback
+    from ..serve.guard import is_loopback
+    from ..serve.server import ControllerChoice, Server, ServeSettings
 
-    robot, _ = cli._load_robot(args.robot)
+    robot, _ = load_robot(args.robot)
     watchdog_s = (args.watchdog_ms if args.watchdog_ms is not None
                   else 200.0 if args.servo_port is not None else 5000.0) / 1e3
     if args.out is not None:
@@ -109,36 +95,25 @@ def _cmd_serve(args: argparse.Namespace) -> int:
     ground = None
     if args.slope_deg or args.ledge_height:
         if args.servo_port is not None or args.kinematics:
-            raise cli.CliError("--slope-deg and --ledge-height are for the simulated robot")
-        from ..sim.ground import GroundSettings
-
-        try:
-            ground = GroundSettings(slope=math.radians(args.slope_deg), ramp_start=args.ramp_start,
-                                    step_height=args.ledge_height, step_start=args.ledge_start)
-        except ValueError as exc:
-            raise cli.CliError(f"--slope-deg/--ledge-height: {exc}") from None
-    if cli.sim_body_options_used(args) and (args.servo_port is not None or args.kinematics):
-        raise cli.CliError("--sensor, --sensor-seed and --friction are for the simulated robot")
+            raise CliError("--slope-deg and --ledge-height are for the simulated robot")
+        ground = ground_from_args(args)
+    if sim_body_options_used(args) and (args.servo_port is not None or args.kinematics):
+        raise CliError("--sensor, --sensor-seed and --friction are for the simulated robot")
     if args.servo_port is not None:
         if args.kinematics:
-            raise cli.CliError("--kinematics runs no robot: not with --servo-port")
+            raise CliError("--kinematics runs no robot: not with --servo-port")
         if args.servo is None:
-            raise cli.CliError("--servo-port needs --servo (the protocol)")
+            raise CliError("--servo-port needs --servo (the protocol)")
         from ..drive import HardwareBody
-        from ..hardware.run import RunSettings
 
-        run_settings = RunSettings(servo=args.servo, servo_port=args.servo_port, imu_port=args.imu_port,
-                                   baud=args.baud, imu_baud=args.imu_baud, correction=args.correction,
-                                   watchdog_s=watchdog_s, on_stop=args.on_stop,
-                                   start_tolerance_deg=args.start_tolerance_deg,
-                                   default_calibration=args.default_calibration)
+        run_settings = real_robot_settings(args, watchdog_s)
 
         def make_body() -> Any:
             (out / "hardware").mkdir(parents=True, exist_ok=True)  # the servo and sensor logs
             return HardwareBody(robot, run_settings, args.rate, out / "hardware")
         make_body.simulated = False
     elif args.imu_port is not None or args.servo is not None:
-        raise cli.CliError("--servo, --imu-port and the other real-robot options go with --servo-port")
+        raise CliError("--servo, --imu-port and the other real-robot options go with --servo-port")
     elif not args.kinematics:
         from ..drive import SimBody
 
@@ -177,5 +152,5 @@ def _cmd_serve(args: argparse.Namespace) -> int:
     except KeyboardInterrupt:
         pass
     print(f"stopped; session folder: {out}" if out.exists() else "stopped", file=sys.stderr)
-    return cli.EXIT_OK
+    return EXIT_OK
 

@@ -2,6 +2,7 @@
 
 `register(subparsers)` adds the subcommand to the main parser (`hexapose.cli`), whose
 `main` calls `handle(args)` and turns a `HexaposeError` into one line and exit status 2.
+`run --walk` takes its walking options from here too (`add_gait_settings`, `walk_arguments`).
 Degrees (--turn) exist only here; everything handed to the library is SI.
 """
 
@@ -12,10 +13,13 @@ import math
 import pathlib
 from typing import Any
 
+from ..options import (EXIT_OK, correction_list, finite_float, in_range, load_robot, load_scenario,
+                       positive_float, ranges, scenario_hint)
 from ..pose import Pose
 from ..robot import CORRECTIONS, Robot
 from ..scenario import Scenario
 from ..walk import GAITS, Posture
+from .output import console, print_warnings
 
 __all__ = ["register", "handle", "walk_arguments", "posture_from_scenario", "add_gait_settings",
            "DEFAULT_SPEED_M_PER_S", "DEFAULT_DURATION_S", "DEFAULT_CYCLE_TIME_S",
@@ -29,9 +33,7 @@ DEFAULT_STEP_HEIGHT_M = 0.03
 
 def _duty(text: str) -> float:
     """A duty factor: a number in (0, 1); plan_walk checks the gait's own lower bound."""
-    from .. import cli as main_cli
-
-    value = main_cli._finite_float(text)
+    value = finite_float(text)
     if not 0.0 < value < 1.0:
         raise argparse.ArgumentTypeError(f"must be in (0, 1) (the share of a cycle a foot is down), got {text!r}")
     return value
@@ -39,8 +41,6 @@ def _duty(text: str) -> float:
 
 def register(subparsers: Any) -> argparse.ArgumentParser:
     """Add `walk` to the main parser's subparsers; its handler is `handle`."""
-    from .. import cli as main_cli
-
     walk = subparsers.add_parser(
         "walk", help="simulate a walk with each correction: drift, slip, figures",
         description="Plan a statically stable walk (optionally with the posture change of a "
@@ -54,21 +54,21 @@ def register(subparsers: Any) -> argparse.ArgumentParser:
                            "start is the posture change during the walk (over its motion.duration)")
     walk.add_argument("--gait", choices=GAITS, default="tripod", help="default %(default)s")
     length = walk.add_mutually_exclusive_group()
-    length.add_argument("--distance", type=main_cli._positive_float, metavar="M",
+    length.add_argument("--distance", type=positive_float, metavar="M",
                         help="walk this far (m) at --speed (the ramps are added to the time)")
-    length.add_argument("--duration", type=main_cli._positive_float, metavar="S",
+    length.add_argument("--duration", type=positive_float, metavar="S",
                         help=f"walk for this long (s; default {DEFAULT_DURATION_S:g}), the ramp from "
                              "rest up to --speed and back down (one cycle each) included: the body "
                              "covers speed * (duration - cycle time); the robot then steps home and stands")
-    lim = main_cli._ranges()
-    walk.add_argument("--speed", type=main_cli._in_range(-lim.SPEED_MAX_M_S, lim.SPEED_MAX_M_S, "m/s",
-                                                         "SPEED_MAX_M_S"), metavar="M/S",
+    lim = ranges()
+    walk.add_argument("--speed", type=in_range(-lim.SPEED_MAX_M_S, lim.SPEED_MAX_M_S, "m/s",
+                                               "SPEED_MAX_M_S"), metavar="M/S",
                       default=DEFAULT_SPEED_M_PER_S, help="forward speed, m/s (default %(default)s)")
-    walk.add_argument("--turn", type=main_cli._in_range(-lim.TURN_MAX_DEG_S, lim.TURN_MAX_DEG_S, "deg/s",
-                                                        "TURN_MAX_DEG_S"), metavar="DEG/S", default=0.0,
+    walk.add_argument("--turn", type=in_range(-lim.TURN_MAX_DEG_S, lim.TURN_MAX_DEG_S, "deg/s",
+                                              "TURN_MAX_DEG_S"), metavar="DEG/S", default=0.0,
                       help="turn rate, deg/s, positive to the left (default 0)")
     add_gait_settings(walk)
-    walk.add_argument("--corrections", type=main_cli._corrections, metavar="LIST",
+    walk.add_argument("--corrections", type=correction_list, metavar="LIST",
                       help=f"comma-separated, of {', '.join(CORRECTIONS)} (default: all)")
     walk.add_argument("--out", metavar="DIR", type=pathlib.Path, help="run folder")
     walk.add_argument("--no-progress", dest="progress", action="store_false", help="no progress bar")
@@ -82,18 +82,16 @@ def register(subparsers: Any) -> argparse.ArgumentParser:
 def add_gait_settings(parser: Any) -> None:
     """--sideways, --cycle-time, --step-height and --duty (plan_walk's gait settings) on a
     parser or argument group: `walk`'s, and `run`'s walking group."""
-    from .. import cli as main_cli
-
-    lim = main_cli._ranges()
-    parser.add_argument("--sideways", type=main_cli._in_range(-lim.SPEED_MAX_M_S, lim.SPEED_MAX_M_S, "m/s",
-                                                              "SPEED_MAX_M_S"), metavar="M/S", default=0.0,
+    lim = ranges()
+    parser.add_argument("--sideways", type=in_range(-lim.SPEED_MAX_M_S, lim.SPEED_MAX_M_S, "m/s",
+                                                    "SPEED_MAX_M_S"), metavar="M/S", default=0.0,
                         help="sideways speed, m/s, positive to the left (default 0)")
-    parser.add_argument("--cycle-time", type=main_cli._in_range(0.0, lim.CYCLE_TIME_MAX_S, "s", "CYCLE_TIME_MAX_S",
-                                                                open_low=True), metavar="S",
+    parser.add_argument("--cycle-time", type=in_range(0.0, lim.CYCLE_TIME_MAX_S, "s", "CYCLE_TIME_MAX_S",
+                                                      open_low=True), metavar="S",
                         default=DEFAULT_CYCLE_TIME_S,
                         help="one gait cycle, s; also the ramp time (default %(default)g)")
-    parser.add_argument("--step-height", type=main_cli._in_range(*lim.STEP_HEIGHT_RANGE_M, "m",
-                                                                 "STEP_HEIGHT_RANGE_M"), metavar="M",
+    parser.add_argument("--step-height", type=in_range(*lim.STEP_HEIGHT_RANGE_M, "m",
+                                                       "STEP_HEIGHT_RANGE_M"), metavar="M",
                         default=DEFAULT_STEP_HEIGHT_M,
                         help="how high a swinging foot rises, m (default %(default)g)")
     parser.add_argument("--duty", type=_duty, metavar="D",
@@ -144,14 +142,13 @@ def walk_arguments(args: argparse.Namespace, robot: Robot, scenario: Scenario | 
 
 def handle(args: argparse.Namespace) -> int:
     """Run `hexapose walk`; the exit status."""
-    from .. import cli as main_cli
-    from .runner import run_walk
+    from ..walking.runner import run_walk
 
     from ..robot import check_corrections
     from ..walk import plan_walk
 
-    robot, _ = main_cli._load_robot(args.robot)
-    scenario = main_cli._load_scenario(args.scenario)[0] if args.scenario is not None else None
+    robot, _ = load_robot(args.robot)
+    scenario = load_scenario(args.scenario)[0] if args.scenario is not None else None
     kwargs = walk_arguments(args, robot, scenario)
     extra: dict[str, Any] = {}
     if scenario is not None:
@@ -159,14 +156,14 @@ def handle(args: argparse.Namespace) -> int:
     corrections = check_corrections(args.corrections)
     # planned (and checked with the corrections to be simulated) before any simulation
     if scenario is not None:
-        with main_cli.scenario_hint(robot, scenario):
+        with scenario_hint(robot, scenario):
             plan = plan_walk(robot, check=corrections, **kwargs)
     else:
         plan = plan_walk(robot, check=corrections, **kwargs)
     print(f"plan: {plan.describe()}")
     result = run_walk(robot=robot, plan=plan, corrections=corrections, out=args.out,
                       progress=args.progress, plan_arguments=kwargs, sag=args.sag, **extra)
-    main_cli._console().print(result.summary())
-    main_cli._print_warnings(result)
+    console().print(result.summary())
+    print_warnings(result)
     print(f"run folder: {result.out}")
-    return main_cli.EXIT_OK
+    return EXIT_OK
