@@ -196,11 +196,11 @@ def _cmd_export(args: argparse.Namespace) -> int:
     robot, _ = load_robot(args.robot)
     try:
         if args.format == "urdf":
-            from .export.urdf import robot_to_urdf
+            from ..export.urdf import robot_to_urdf
 
             text = robot_to_urdf(robot.spec)
         else:
-            from .sim.mjcf import robot_to_mjcf
+            from ..sim.mjcf import robot_to_mjcf
 
             text = robot_to_mjcf(robot.spec)
     except ValueError as exc:  # a robot the format cannot name (clashing leg prefixes)
