@@ -11,8 +11,8 @@ Python API and the page refuse the same values in the same words.
   `hexapose.limits`), e.g. "watchdog 1e+308 ms is outside 1 .. 1000 ms (WATCHDOG_MS_RANGE)";
 - `at_most(name, value, hi, unit, limit)`: a finite number in (0, hi].
 
-The command line's argument types (`cli._in_range_type`) wrap `in_range`; the page's messages
-can call these directly.
+The command line's argument types (`hexapose.options.in_range`) check the same ranges; the
+page's messages can call these directly.
 """
 
 from __future__ import annotations
