@@ -24,7 +24,7 @@ import collections
 import dataclasses
 import json
 import time
-from typing import TYPE_CHECKING, Any, Callable
+from typing import Any, Callable
 
 from ..errors import HexaposeError
 from ..robot import CORRECTIONS
@@ -35,9 +35,6 @@ from .messages import (BUDGETS, COALESCED, DRIVING, ERROR_BUDGET, FIELDS, READ_B
                        WATCH_READ_BUDGET, choice, decode, flag, integer, number)
 from .routes import address
 from .session import parse_posture
-
-if TYPE_CHECKING:
-    from .server import Server
 
 __all__ = ["Tab", "Tabs"]
 
@@ -81,10 +78,11 @@ class Tab:
 
 
 class Tabs:
-    """The open tabs of one `Server` and what they send (module doc): `connection` is the
-    WebSocket's handler, `handle` one message; what they change goes to the server's loop."""
+    """The open tabs of one `server.Server` and what they send (module doc): `connection` is
+    the WebSocket's handler, `handle` one message; what they change goes to the server's loop.
+    (`server` is typed Any: naming its class here would make tabs and server import each other.)"""
 
-    def __init__(self, server: Server) -> None:
+    def __init__(self, server: Any) -> None:
         self.server = server
         self.clients: set[Tab] = set()
         self.driver: Tab | None = None
@@ -160,7 +158,8 @@ class Tabs:
         self.driver = client
         if self.server.source is not None:  # what the previous tab held stops here
             self.server.source.set_velocity((0.0, 0.0, 0.0))
-        self.server._say("info", f"{client.name} drives" + (f" (taken from {previous.name})" if previous else ""))
+        self.server._say("info", f"{client.name} drives"
+                         + (f" (taken from {previous.name})" if previous else ""))
         self._control_changed()
 
     # the page's messages -----------------------------------------------------------------
@@ -246,7 +245,8 @@ class Tabs:
             m = number(msg.get("m"), "step height", 0.0, b.step_height_m, "m")
             return lambda: self.server.source.set_step_height(m)  # type: ignore[union-attr]
         if kind == "configure":
-            correction = choice(msg.get("correction", self.server.choice.correction), "correction", CORRECTIONS)
+            correction = choice(msg.get("correction", self.server.choice.correction), "correction",
+                                CORRECTIONS)
             level = flag(msg.get("level", self.server.choice.level), "configure's level")
             return lambda: self.server._configure(correction, level)
         if kind == "record":
