@@ -48,7 +48,7 @@ levelling_bound; docs/controller.md, "Supervisor"). 130: interrupted (Ctrl-C, SI
 def stop_exit(code: str) -> int:
     """The exit status of a `drive` or `run` that did not complete: 130 interrupted,
     `EXIT_SUPERVISOR` the supervisor's stop, else `EXIT_FAILURE`."""
-    from .drive.loop import SUPERVISOR_STOPS
+    from .runtime.stops import SUPERVISOR_STOPS
 
     return 130 if code == "interrupted" else EXIT_SUPERVISOR if code in SUPERVISOR_STOPS else EXIT_FAILURE
 
@@ -241,7 +241,7 @@ def add_real_robot_group(p: argparse.ArgumentParser, verb: str) -> None:
 
 def real_robot_settings(args: argparse.Namespace, watchdog_s: float) -> Any:
     """The `RunSettings` of `add_real_robot_group`'s options (`drive` and `serve`)."""
-    from .hardware.run import RunSettings
+    from .hardware.settings import RunSettings
 
     return RunSettings(servo=args.servo, servo_port=args.servo_port, imu_port=args.imu_port,
                        baud=args.baud, imu_baud=args.imu_baud, correction=args.correction,

@@ -1,9 +1,9 @@
 """`hexapose drive`: the online controller in real time, against the simulated or a real robot.
 
 Commands come from the keyboard (`Teleop` over `KeySource`) or a commands file
-(`hexapose.drive.load_script`); the body is the simulation (`SimBody`: its ground, sensor and
-friction from `hexapose.options`' shared groups) or, with --servo-port, the real robot
-(`HardwareBody`). The loop is `hexapose.drive.drive`; its run folder and exit status (an
+(`hexapose.drive.load_script`); the body is the simulation (`runtime.bodies.SimBody`: its ground,
+sensor and friction from `hexapose.options`' shared groups) or, with --servo-port, the real
+robot (`HardwareBody`). The loop is `hexapose.drive.drive`; its run folder and exit status (an
 incomplete drive: `hexapose.options.stop_exit`) are said at the end.
 """
 
@@ -132,7 +132,7 @@ def _cmd_drive(args: argparse.Namespace) -> int:
 
         out = new_run_folder(pathlib.Path("runs") / f"drive-{folder_name_part(robot.name)}-{stamp}")
     if args.servo_port is not None:
-        from ..drive import HardwareBody
+        from ..runtime.bodies import HardwareBody
 
         if args.servo is None:
             raise CliError("--servo-port needs --servo (the protocol)")
@@ -144,8 +144,7 @@ def _cmd_drive(args: argparse.Namespace) -> int:
     else:
         if args.imu_port is not None or args.servo is not None:
             raise CliError("--servo, --imu-port and the other real-robot options go with --servo-port")
-        from ..drive import SimBody
-        from ..drive.bodies import sensor_settings
+        from ..runtime.bodies import SimBody, sensor_settings
 
         ground = ground_from_args(args)
 

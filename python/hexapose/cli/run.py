@@ -2,7 +2,7 @@
 robot over its serial ports, and the simulated robot behind pseudo-terminals to try it on.
 
 `run` plans and checks the whole joint trajectory before any port is opened
-(`hexapose.hardware.run.prepare`), then streams it (`stream`); its exit status says why it
+(`hexapose.run.prepare`), then streams it (`hexapose.run.stream`); its exit status says why it
 ended (`hexapose.options.stop_exit`).
 """
 
@@ -128,7 +128,8 @@ def register_virtual_robot(commands: Any) -> None:
 def _cmd_run(args: argparse.Namespace) -> int:
     from dataclasses import replace
 
-    from ..hardware.run import RunSettings, choose_rate, prepare, stream
+    from ..hardware.settings import RunSettings
+    from ..run import choose_rate, prepare, stream
     from ..experiment.runner import _default_out
 
     robot, _ = load_robot(args.robot)

@@ -104,7 +104,7 @@ def _cmd_serve(args: argparse.Namespace) -> int:
             raise CliError("--kinematics runs no robot: not with --servo-port")
         if args.servo is None:
             raise CliError("--servo-port needs --servo (the protocol)")
-        from ..drive import HardwareBody
+        from ..runtime.bodies import HardwareBody
 
         run_settings = real_robot_settings(args, watchdog_s)
 
@@ -115,9 +115,9 @@ def _cmd_serve(args: argparse.Namespace) -> int:
     elif args.imu_port is not None or args.servo is not None:
         raise CliError("--servo, --imu-port and the other real-robot options go with --servo-port")
     elif not args.kinematics:
-        from ..drive import SimBody
+        from ..runtime.bodies import SimBody
 
-        from ..drive.bodies import sensor_settings
+        from ..runtime.bodies import sensor_settings
 
         # a start the ground cannot hold is refused here
         body = SimBody(robot, ground=ground, sensor=sensor_settings(args.sensor, args.sensor_seed),
