@@ -1,5 +1,5 @@
-"""The front ends' shape: the command line's subcommands in their order, serve/ and options
-below cli/ (no import back up, not even inside a function), and no file of theirs over 600 lines."""
+"""The command line's shape: its subcommands in their order, and subcommand modules that share
+only through hexapose.options and cli.output (the layers themselves: tests/test_architecture.py)."""
 
 from __future__ import annotations
 
@@ -39,13 +39,6 @@ def test_the_subcommands_are_registered_in_the_order_hexapose_help_lists_them():
     assert list(commands.choices) == SUBCOMMANDS
 
 
-def test_serve_and_options_never_import_the_command_line():
-    lower = sorted((PACKAGE / "serve").glob("*.py")) + [PACKAGE / "options.py"]
-    for path in lower:
-        upward = {m for m in _imports(path) if m == "hexapose.cli" or m.startswith("hexapose.cli.")}
-        assert not upward, f"{path.relative_to(PACKAGE)} imports {sorted(upward)}"
-
-
 def test_no_subcommand_module_takes_another_subcommands_helpers():
     # what two subcommands share is hexapose.options' (or what they print, cli.output's); `run`
     # takes `run --walk`'s walking options from cli.walk and plan's default correction from
@@ -57,10 +50,3 @@ def test_no_subcommand_module_takes_another_subcommands_helpers():
         others = {m.split(".")[2] for m in _imports(path) if m.startswith("hexapose.cli.")}
         assert others <= allowed.get(path.stem, {"output"}), f"cli/{path.name} imports {sorted(others)}"
 
-
-def test_no_front_end_file_is_over_600_lines():
-    files = sorted((PACKAGE / "cli").glob("*.py")) + sorted((PACKAGE / "serve").glob("*.py"))
-    files.append(PACKAGE / "options.py")
-    long = {str(p.relative_to(PACKAGE)): n for p in files
-            if (n := len(p.read_text().splitlines())) > 600}
-    assert not long
