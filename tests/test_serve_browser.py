@@ -27,7 +27,12 @@ import hexapose
 CHROMIUM = os.environ.get("HEXAPOSE_CHROMIUM", "/usr/bin/chromium")
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--use-gl=swiftshader", "--enable-unsafe-swiftshader",
                  "--disable-background-networking", "--disable-component-update", "--disable-sync",
-                 "--no-first-run"]
+                 "--no-first-run",
+                 # two tabs of one test are two windows side by side, both in view: a tab behind
+                 # the other would have its timers throttled (the page resends a held key's
+                 # velocity every 50 ms; at 1 Hz the server's command timeout lets it lapse)
+                 "--disable-background-timer-throttling", "--disable-renderer-backgrounding",
+                 "--disable-backgrounding-occluded-windows"]
 HEXAPOSE = pathlib.Path(sys.executable).with_name("hexapose")
 
 # chromium driving the page of a live server (its loop in real time): every test here
