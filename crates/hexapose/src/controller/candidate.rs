@@ -124,31 +124,14 @@ impl Controller {
         // with levelling, the height is measured along the estimated up (so that the COG's
         // projection along gravity is at the posture's offset in H), and the COG is projected
         // onto the ground along it for the margin; without, both along W's z
-        let (p_WB, p_cog, up, up_H) = if self.sensing {
-            // the same, above the ground under the body
-            let u = if !self.config.levelling.enabled {
-                Vec3::z()
-            } else if s >= 1.0 {
-                targets.up_H
-            } else if s <= 0.0 {
-                self.up_H_done
-            } else {
-                (self.up_H_done + (targets.up_H - self.up_H_done) * s).normalize()
-            };
-            let up = Vec3::new(heading.cos * u.x - heading.sin * u.y, heading.sin * u.x + heading.cos * u.y, u.z);
+        let (p_WB, p_cog, up, up_H) = if self.sensing || self.config.levelling.enabled {
+            // the estimated up in H, moved with the posture's share (level without levelling)
+            let u = if self.config.levelling.enabled { self.up_H_toward(targets.up_H, s) } else { Vec3::z() };
+            let up = heading.vector_in_world(&u);
+            // the body above the ground under it (`ground` is W's z = 0 without the contact
+            // signal), the COG projected onto that ground along up
             let p_WB = heading.point_in_world(&Vec3::new(posture[0].value, posture[1].value, ground.value)) + up * posture[2].value;
             (p_WB, p_WB - up * ((p_WB.z - ground.value) / up.z), up, u)
-        } else if self.config.levelling.enabled {
-            let u = if s >= 1.0 {
-                targets.up_H
-            } else if s <= 0.0 {
-                self.up_H_done
-            } else {
-                (self.up_H_done + (targets.up_H - self.up_H_done) * s).normalize()
-            };
-            let up = Vec3::new(heading.cos * u.x - heading.sin * u.y, heading.sin * u.x + heading.cos * u.y, u.z);
-            let p_WB = heading.point_in_world(&Vec3::new(posture[0].value, posture[1].value, 0.0)) + up * posture[2].value;
-            (p_WB, p_WB - up * (p_WB.z / up.z), up, u)
         } else {
             let p_WB = heading.point_in_world(&Vec3::new(posture[0].value, posture[1].value, posture[2].value));
             (p_WB, p_WB, Vec3::z(), Vec3::z())
@@ -199,5 +182,20 @@ impl Controller {
             waits_for_ground,
             ground_bound,
         })
+    }
+}
+
+impl Controller {
+    /// The estimated up in H a share `s` of the way from where the last step left it
+    /// (`up_H_done`) to `target`: the posture's share of the step, so the tilt moves with it.
+    #[inline]
+    fn up_H_toward(&self, target: Vec3, s: f64) -> Vec3 {
+        if s >= 1.0 {
+            target
+        } else if s <= 0.0 {
+            self.up_H_done
+        } else {
+            (self.up_H_done + (target - self.up_H_done) * s).normalize()
+        }
     }
 }

@@ -51,6 +51,12 @@ impl Heading {
         Vec3::new(self.x + self.cos * p_H.x - self.sin * p_H.y, self.y + self.sin * p_H.x + self.cos * p_H.y, p_H.z)
     }
 
+    /// a direction in H turned into W (the heading's rotation about z, no translation)
+    #[inline]
+    pub(super) fn vector_in_world(&self, v_H: &Vec3) -> Vec3 {
+        Vec3::new(self.cos * v_H.x - self.sin * v_H.y, self.sin * v_H.x + self.cos * v_H.y, v_H.z)
+    }
+
     #[inline]
     pub(super) fn rotation(&self) -> Mat3 {
         Mat3::new(self.cos, -self.sin, 0.0, self.sin, self.cos, 0.0, 0.0, 0.0, 1.0)
