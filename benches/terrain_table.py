@@ -82,7 +82,7 @@ def simulate(job: dict[str, Any]) -> dict[str, Any]:
     walk = RampWalk(correction="rolling", level=True, slope_deg=slope, ledge_height=step,
                     ramp_start=edge, ledge_start=edge,
                     gait=job["gait"], speed=(-1.0 if down else 1.0) * SPEEDS_M_S[job["gait"]],
-                    sensor=job["sensor"], friction=job["friction"])
+                    sensor=job["sensor"], friction=job["friction"], loads=job.get("loads", False))
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(job["out"]) if job.get("out") else Path(tmp)
@@ -144,6 +144,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--directions", default=",".join(DIRECTIONS), help="up, down or both (default)")
     ap.add_argument("--sensors", default=",".join(SENSORS))
     ap.add_argument("--friction", type=float, default=1.0, help="the feet's friction coefficient")
+    ap.add_argument("--loads", action="store_true",
+                    help="feed the feet's loads (N) to the controller instead of the contact flags")
     ap.add_argument("--json", type=Path, help="write every row's metrics here")
     ap.add_argument("--from-json", type=Path, help="make the table from a --json file, run nothing")
     ap.add_argument("--doc", type=Path, default=ROOT / "docs" / "controller.md")
@@ -164,6 +166,8 @@ def main(argv: list[str] | None = None) -> int:
         results = json.loads(args.from_json.read_text())["rows"]
     else:
         jobs = jobs_of(grounds, gaits, sensors, args.friction, directions)
+        for j in jobs:
+            j["loads"] = args.loads
         if args.out is not None:
             args.out.mkdir(parents=True, exist_ok=True)
             for j in jobs:
@@ -187,7 +191,8 @@ def main(argv: list[str] | None = None) -> int:
             f"{' --only ' + args.only if args.only else ''}"
             f"{' --gaits ' + args.gaits if args.gaits != ','.join(GAITS) else ''}"
             f"{' --directions ' + args.directions if args.directions != ','.join(DIRECTIONS) else ''}"
-            f"{' --friction %g' % args.friction if args.friction != 1.0 else ''}` "
+            f"{' --friction %g' % args.friction if args.friction != 1.0 else ''}"
+            f"{' --loads' if args.loads else ''}` "
             f"({len(results)} walks, {wall / 60:.1f} min with {args.jobs} workers)._")
     if not args.no_doc and args.from_json is None:
         write_doc(args.doc, text + note)

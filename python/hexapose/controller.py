@@ -33,7 +33,7 @@ from .checks import at_most, flag
 from .pose import Pose
 from .robot import Robot, sag_model_of
 
-__all__ = ["Controller", "ControllerState", "Command", "CLAMP_NAMES", "ATTITUDE_REJECTION_NAMES", "LevellingState",
+__all__ = ["Controller", "ControllerState", "Command", "CLAMP_NAMES", "ATTITUDE_REJECTION_NAMES", "LOAD_REJECTION_NAMES", "CONTACT_LOAD_N", "LevellingState",
            "DEFAULT_MAX_JOINT_SPEED", "joint_speed_of"]
 
 Command = _core.Command
@@ -62,6 +62,11 @@ ATTITUDE_REJECTION_NAMES: tuple[str, ...] = tuple(_core.ATTITUDE_REJECTION_NAMES
 I| above `hexapose.limits.ATTITUDE_TOLERANCE`), "mirror" (det -1), "implausible" (tilted from
 up beyond the commanded tilt + the levelling's bound + `limits.ATTITUDE_MARGIN_DEG`)."""
 
+LOAD_REJECTION_NAMES: tuple[str, ...] = tuple(_core.LOAD_REJECTION_NAMES)
+"""Every name `ControllerState.load_rejected` can hold: why a foot's load reading was refused: "not_finite", "negative" (below -1 N), "too_large" (above `max_foot_load`)"""
+CONTACT_LOAD_N: float = _core.CONTACT_LOAD_N
+"""N: a foot above this load is in contact (the contact flag the loads make)"""
+
 _new = object.__new__
 
 
@@ -80,6 +85,11 @@ class ControllerState:
     - with the contact signal: `sensing` (it has been given), `searching` (n_legs,) bool (a
       foot past its planned touchdown, unloaded, searching down), `ground_height` m (W's z of
       the ground under the body);
+    - with the loads: `weighing` (they have been given), `loads` (n_legs,) N as used (a refused
+      reading: the last accepted), `load_shares` (n_legs,) N each stance foot's share of the
+      weight, `handover` (n_legs,) bool (landed, yet to take its hand-over load),
+      `load_rejected` (a name of `LOAD_REJECTION_NAMES`, the step's first refused reading) or
+      None, `load_rejected_reason` in words (leg and numbers), `loads_rejected` since the start;
     - `attitude_rejected`: why the step's measured attitude was not acted on (a name of
       `ATTITUDE_REJECTION_NAMES`) or None; `attitude_rejected_reason` the same in words with
       the numbers; `attitudes_rejected` how many since the start (docs/controller.md, "Inputs
@@ -186,7 +196,7 @@ class Controller:
         self.step = self._native.step
 
     def step(self, command: Command, attitude: object = None,  # type: ignore[no-redef]
-             contacts: object = None) -> np.ndarray:
+             contacts: object = None, loads: object = None) -> np.ndarray:
         """One control step: `command`, and optionally the measured attitude R_WB (a `Pose`,
         whose rotation is taken, or a (3, 3) array) and the feet's contact signal `contacts`
         ((n_legs,) bools, array-like: the foot is loaded). From the first step given contacts
@@ -197,8 +207,14 @@ class Controller:
         n_legs bools (a string, a number, a NaN), raise (`ShapeError`, `FlagError`): a program's
         mistake. An attitude of the right shape that cannot be true (not a rotation, a mirror,
         a NaN, upside down) is a sensor's: the step runs as without one and
-        `state.attitude_rejected` says why."""
-        return self._native.step(command, attitude, contacts)
+        `state.attitude_rejected` says why. Instead of `contacts`, `loads`: each foot's normal
+        load ((n_legs,) numbers, N; docs/controller.md, "Loads and hand-over by force"): the
+        contacts are then the loads above `CONTACT_LOAD_N`, a foot that lands carries its
+        `handover_share` of its share of the weight before the next lift-off, and a stance foot
+        below `press_share` of it is pressed down. Loads that are not n_legs numbers raise
+        `ShapeError`; a reading that cannot be a load (NaN, a pull, above `max_foot_load`) is
+        held at the foot's last load and `state.load_rejected` says why."""
+        return self._native.step(command, attitude, contacts, loads)
 
     @property
     def state(self) -> ControllerState:

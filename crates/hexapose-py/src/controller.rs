@@ -142,12 +142,13 @@ impl PyCommand {
 }
 
 /// The limit fields of `Limits` by name (height_range is a pair, taken apart).
-const LIMIT_NAMES: [&str; 28] = [
+const LIMIT_NAMES: [&str; 31] = [
     "max_forward", "max_sideways", "max_turn", "max_stride", "max_linear_accel", "max_angular_accel",
     "max_linear_jerk", "max_angular_jerk", "max_height_rate", "max_offset_rate", "max_attitude_rate",
     "max_height_accel", "max_offset_accel", "max_attitude_accel", "height_range", "max_tilt", "max_offset",
     "max_sway", "sway_buffer", "max_step_height", "max_joint_speed", "min_margin", "search_speed",
     "max_search_depth", "touchdown_lag", "press_speed", "max_cycle_time", "min_coxa_clearance",
+    "max_foot_load", "handover_share", "press_share",
 ];
 
 fn limit_mut<'a>(l: &'a mut Limits, name: &str) -> Option<&'a mut f64> {
@@ -179,6 +180,9 @@ fn limit_mut<'a>(l: &'a mut Limits, name: &str) -> Option<&'a mut f64> {
         "press_speed" => &mut l.press_speed,
         "max_cycle_time" => &mut l.max_cycle_time,
         "min_coxa_clearance" => &mut l.min_coxa_clearance,
+        "max_foot_load" => &mut l.max_foot_load,
+        "handover_share" => &mut l.handover_share,
+        "press_share" => &mut l.press_share,
         _ => return None,
     })
 }
@@ -323,14 +327,22 @@ impl PyController {
     /// rotation is taken, or a (3, 3) array) and each foot's contact signal (n_legs bools:
     /// the foot is loaded; the core's `step_sensed`); the joint angles (n_legs, 3) rad. Never
     /// raises for an infeasible command: it is clamped (`state.clamped`).
-    #[pyo3(signature = (command, attitude=None, contacts=None))]
+    /// Or, instead of the contact signal, each foot's normal load (`loads`: n_legs numbers, N;
+    /// the core's `step_loaded`): a reading that cannot be a load (NaN, a pull, above
+    /// `limits["max_foot_load"]`) is held at the foot's last load and reported
+    /// (`state.load_rejected`), the loop goes on.
+    #[pyo3(signature = (command, attitude=None, contacts=None, loads=None))]
     fn step<'py>(
         &mut self,
         py: Python<'py>,
         command: &PyCommand,
         attitude: Option<&Bound<'py, PyAny>>,
         contacts: Option<&Bound<'py, PyAny>>,
+        loads: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        if contacts.is_some() && loads.is_some() {
+            return Err(value_error("give the contact signal or the loads, not both (the contacts are loads above 1 N)".to_string()));
+        }
         let measured = match attitude {
             None => None,
             Some(a) => Some(attitude_matrix(a)?),
@@ -344,6 +356,10 @@ impl PyController {
                 true
             }
         };
+        let mut newtons = [0.0f64; hexapose::MAX_LEGS];
+        if let Some(f) = loads {
+            load_values(f, &mut newtons[..n])?;
+        }
         let mut c = self.last;
         c.twist = command.twist;
         if let Some(p) = command.posture {
@@ -368,7 +384,11 @@ impl PyController {
             c.cycle_time = t;
         }
         self.last = c;
-        let state = self.inner.step_sensed(&c, measured.as_ref(), if sensed { Some(&flags[..n]) } else { None });
+        let state = if loads.is_some() {
+            self.inner.step_loaded(&c, measured.as_ref(), Some(&newtons[..n]))
+        } else {
+            self.inner.step_sensed(&c, measured.as_ref(), if sensed { Some(&flags[..n]) } else { None })
+        };
         Ok(angles_array(py, state.joint_commands()))
     }
 
@@ -440,6 +460,36 @@ impl PyController {
 /// Python or numpy bools. Anything else is refused (`FlagError`), never taken by its truth
 /// value: a string ("no" is truthy), a NaN (truthy: a foot whose load is unknown would count
 /// as loaded), a number (a load in N, 0/1 included: say `loads > threshold`).
+/// `f` as n_legs loads (N) into `out`: a numpy float array or a sequence of numbers (bools
+/// and strings refused: a flag is not a load). Their values are the core's to check.
+fn load_values(f: &Bound<'_, PyAny>, out: &mut [f64]) -> PyResult<()> {
+    let n = out.len();
+    let wrong = |got: String| shape_error(format!("loads must be {n} numbers (one per leg: its normal load, N), got {got}"));
+    if let Ok(a) = f.extract::<numpy::PyReadonlyArray1<'_, f64>>() {
+        let v = a.as_slice().map_err(|_| wrong("a non-contiguous array".to_string()))?;
+        if v.len() != n {
+            return Err(wrong(format!("{}", v.len())));
+        }
+        out.copy_from_slice(v);
+        return Ok(());
+    }
+    if f.is_instance_of::<pyo3::types::PyString>() || f.is_instance_of::<pyo3::types::PyBytes>() {
+        return Err(wrong(format!("the string {}", f.repr()?)));
+    }
+    let v: Vec<Bound<'_, PyAny>> = f.extract().map_err(|_| wrong("a non-sequence".to_string()))?;
+    if v.len() != n {
+        return Err(wrong(format!("{}", v.len())));
+    }
+    for (i, (o, x)) in out.iter_mut().zip(&v).enumerate() {
+        let number = strict_bool(x).is_none();
+        *o = if number { x.extract::<f64>().ok() } else { None }.ok_or_else(|| {
+            let shown = x.repr().map(|r| r.to_string()).unwrap_or_else(|_| "?".to_string());
+            wrong(format!("loads[{i}] = {shown}"))
+        })?;
+    }
+    Ok(())
+}
+
 fn contact_flags(c: &Bound<'_, PyAny>, out: &mut [bool]) -> PyResult<()> {
     let n = out.len();
     let wrong = |got: String| shape_error(format!("contacts must be {n} bools (one per leg: the foot is loaded), got {got}"));
@@ -505,6 +555,8 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("DEFAULT_MAX_JOINT_SPEED", DEFAULT_MAX_JOINT_SPEED)?;
     m.add("CLAMP_NAMES", Clamps::NAMES.to_vec())?;
     m.add("ATTITUDE_REJECTION_NAMES", AttitudeRejection::NAMES.to_vec())?;
+    m.add("LOAD_REJECTION_NAMES", hexapose::LoadRejection::NAMES.to_vec())?;
+    m.add("CONTACT_LOAD_N", hexapose::CONTACT_LOAD)?;
     m.add("ATTITUDE_TOLERANCE", ATTITUDE_TOLERANCE)?;
     m.add("ATTITUDE_MARGIN", ATTITUDE_MARGIN)?;
     m.add("DEFAULT_MAX_CYCLE_TIME", DEFAULT_MAX_CYCLE_TIME)?;

@@ -2,7 +2,7 @@
 //! `hexapose.ControllerState` (`Controller.state`), copied whole from the core's fixed-size
 //! state; its arrays and plain values are built only when Python reads them.
 
-use hexapose::{AttitudeRejection, LevellingState, State, ATTITUDE_MARGIN, ATTITUDE_TOLERANCE};
+use hexapose::{AttitudeRejection, LevellingState, LoadRejection, LOAD_SLACK, State, ATTITUDE_MARGIN, ATTITUDE_TOLERANCE};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyList;
@@ -188,6 +188,53 @@ impl PyControllerState {
                 ATTITUDE_MARGIN.to_degrees()
             ),
         })
+    }
+
+    /// the controller has been given the feet's loads (hand-overs by force)
+    #[getter]
+    fn weighing(&self) -> bool {
+        self.state.weighing
+    }
+
+    /// (n_legs,) N: each foot's load as used at the step (a refused reading: the last accepted)
+    #[getter]
+    fn loads<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, &self.state.loads[..self.state.n_legs()])
+    }
+
+    /// (n_legs,) N: each stance foot's share of the weight the feet carry (0 in the air)
+    #[getter]
+    fn load_shares<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_slice(py, &self.state.load_shares[..self.state.n_legs()])
+    }
+
+    /// (n_legs,) bool: a foot that landed and has yet to take its hand-over load
+    #[getter]
+    fn handover<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<bool>> {
+        PyArray1::from_slice(py, &self.state.handover[..self.state.n_legs()])
+    }
+
+    /// why the step's first refused load reading was refused, by name ("not_finite",
+    /// "negative", "too_large"), or None (none came, or all passed)
+    #[getter]
+    fn load_rejected(&self) -> Option<&'static str> {
+        self.state.load_rejected.map(|(_, r)| r.name())
+    }
+
+    /// the same in words, with the leg and the numbers, or None
+    #[getter]
+    fn load_rejected_reason(&self) -> Option<String> {
+        self.state.load_rejected.map(|(i, r)| match r {
+            LoadRejection::NotFinite => format!("leg {i}: a NaN or infinite load"),
+            LoadRejection::Negative { load_n } => format!("leg {i}: a load of {load_n:.3} N, a pull (accepted from -{LOAD_SLACK} N)"),
+            LoadRejection::TooLarge { load_n, max_n } => format!("leg {i}: a load of {load_n:.1} N, above the {max_n:.1} N bound (max_foot_load)"),
+        })
+    }
+
+    /// how many load readings were refused since the start
+    #[getter]
+    fn loads_rejected(&self) -> u64 {
+        self.state.loads_rejected
     }
 
     /// how many measured attitudes were not acted on since the start

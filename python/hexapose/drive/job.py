@@ -83,6 +83,9 @@ class DriveSettings:
     """feed the feet's contact signal (a foot's load above `CONTACT_N`) to the controller's
     step; None: on with the simulated body when the controller levels and the ground is not
     flat (on flat ground the signal costs heading: docs/controller.md, touchdown sensing)"""
+    loads: bool = False
+    """with the contact signal, feed the feet's normal loads (N) instead of the flags (the
+    controller's hand-over by force: docs/controller.md, "Loads and hand-over by force")"""
     supervise: bool = True
     """run the supervisor (`supervisor.Supervisor`) at every tick; False: `--no-supervisor`,
     said in the events and run.json"""
@@ -103,6 +106,9 @@ class DriveSettings:
         checks.flag("sim_time", self.sim_time)
         checks.flag("log_ticks", self.log_ticks)
         checks.optional_flag("contacts", self.contacts)
+        checks.flag("loads", self.loads)
+        if self.loads and self.contacts is False:
+            raise HexaposeError("the feet's loads (--loads) are the contact signal in newtons: not with --no-contacts")
 
 
 def drive(controller: "Controller", body: "Body",
@@ -139,7 +145,8 @@ def _drive(controller: "Controller", body: "Body", source: Any, settings: DriveS
     feed_contacts = settings.contacts if settings.contacts is not None else (
         hasattr(body, "feet") and controller.level and not getattr(body, "flat_ground", True))
     targets = ControllerSource(controller, source, body, out, settings.duration, settings.sim_time,
-                               log_ticks=settings.log_ticks, contacts=feed_contacts,
+                               log_ticks=settings.log_ticks, contacts=feed_contacts or settings.loads,
+                               loads=settings.loads,
                                scripted=isinstance(source, CommandScript))
     supervisor = make_supervisor(settings.supervise, settings.supervisor, robot, body, targets, say)
     events.write({"event": "start", "body": body.name, "rate_Hz": controller.rate,

@@ -79,6 +79,8 @@ class RampWalk:
     contacts: bool = True
     """feed the feet's contact signal to the controller (touchdowns from the feet's load,
     per-foot ground heights); False: every foothold on the controller's W plane, on time"""
+    loads: bool = False
+    """with `contacts`, feed the feet's loads in N instead of the flags (hand-over by force)"""
     ledge_height: float = 0.0
     """m: a step up instead of (or beside) the ramp (0: none)"""
     ledge_start: float = 0.35
@@ -184,7 +186,8 @@ def run_ramp(robot: Robot, walk: RampWalk, out: pathlib.Path) -> RampMetrics:
     body = SimBody(robot, ground=ground, sensor=sensor_settings(walk.sensor, walk.sensor_seed),
                    friction=walk.friction, limb_collision=walk.limb_collision)
     result = drive(controller, body, ramp_script(walk),
-                   DriveSettings(duration=walk.duration, sim_time=True, contacts=walk.contacts), out)
+                   DriveSettings(duration=walk.duration, sim_time=True, contacts=walk.contacts,
+                                 loads=walk.loads and walk.contacts), out)
     metrics = analyse(out, walk, completed=result.code == "completed", code=result.code)
     (out / "ramp.json").write_text(json.dumps({"walk": asdict(walk), "metrics": asdict(metrics)},
                                               indent=2) + "\n", encoding="utf-8")
@@ -378,6 +381,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--ledge-start", type=float, default=0.35)
     ap.add_argument("--no-contacts", dest="contacts", action="store_false",
                     help="without the contact signal: every foothold on the controller's plane")
+    ap.add_argument("--loads", action="store_true",
+                    help="feed the feet's loads (N) instead of the contact flags (hand-over by force)")
     ap.add_argument("--gait", choices=("tripod", "ripple", "wave"), default="tripod")
     ap.add_argument("--swing-height", type=float, default=None,
                     help="m: the swing's step height commanded (default: the controller's)")
@@ -392,7 +397,7 @@ def main(argv: list[str] | None = None) -> int:
     for correction in args.correction or ("none", "rolling"):
         for level in ((True,) if args.level_only else (True, False)):
             walk = RampWalk(correction=correction, level=level, slope_deg=args.slope_deg,
-                            ramp_start=args.ramp_start, contacts=args.contacts,
+                            ramp_start=args.ramp_start, contacts=args.contacts, loads=args.loads,
                             ledge_height=args.ledge_height, ledge_start=args.ledge_start,
                             gait=args.gait, swing_height=args.swing_height, speed=args.speed)
             out = args.out / f"{correction}-level-{'on' if level else 'off'}"

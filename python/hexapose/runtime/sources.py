@@ -80,7 +80,7 @@ class ControllerSource:
 
     def __init__(self, controller: "Controller", source: Any, body: "Body", out: pathlib.Path,
                  duration: float | None, sim_time: bool, log_ticks: bool = True,
-                 contacts: bool = False, scripted: bool = False) -> None:
+                 contacts: bool = False, scripted: bool = False, loads: bool = False) -> None:
         # source: a script of timed commands (`scripted`: `at(t)` and `end`, the drive's
         # `drive.script.CommandScript`), a (teleop, keys) pair, or a live `CommandSource`
         self.controller = controller
@@ -99,6 +99,7 @@ class ControllerSource:
         self.n_ticks = None if duration is None else int(math.floor(duration * self.rate + 1e-9))
         self.q0 = controller.state.joint_commands
         self.contacts = contacts  # feed the simulated feet's contact signal to the step
+        self.loads = loads and contacts  # as their loads in N (`Controller.step`'s `loads`)
         # the run's Recording, written at the end; a live source records on demand instead
         self.recorder = DriveRecorder(controller, body) if log_ticks else None
         self.clamp_counts = {name: 0 for name in CLAMP_NAMES}
@@ -154,8 +155,12 @@ class ControllerSource:
             command = self.teleop.command(t, self.period)
         self._command = command
         controller = self.controller
-        loaded = self.body.feet()[0] > CONTACT_N if self.contacts else None  # type: ignore[attr-defined]
-        q = controller.step(command, attitude if controller.level else None, loaded)
+        level = attitude if controller.level else None
+        if self.loads:
+            q = controller.step(command, level, None, self.body.feet()[0])  # type: ignore[attr-defined]
+        else:
+            loaded = self.body.feet()[0] > CONTACT_N if self.contacts else None  # type: ignore[attr-defined]
+            q = controller.step(command, level, loaded)
         return Tick(index=k, q=q)
 
     def log(self, tick: Tick, t: float, sent_s: float, late_s: float,

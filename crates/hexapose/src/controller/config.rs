@@ -65,6 +65,17 @@ pub struct Limits {
     /// speed (to `max_search_depth`) until it is loaded, and with a `touchdown_lag` one that
     /// landed rises back at it to where its contact began (0: neither)
     pub press_speed: f64,
+    /// N: with the feet's loads (`Controller::step_loaded`), the largest reading taken as a
+    /// load (above: refused, the foot's last load held, `State::load_rejected`)
+    pub max_foot_load: f64,
+    /// with the feet's loads: the share of its static load (its part of the weight the feet
+    /// carry, `sag::stance_forces`) a foot that has just landed must carry before the feet
+    /// that hand over to it lift off; until then it is pressed down at `press_speed` (0: the
+    /// contact flag's 1 N is enough)
+    pub handover_share: f64,
+    /// with the feet's loads: a stance foot below this share of its static load is pressed
+    /// down at `press_speed` (to `max_search_depth` in a stance) until it carries it again
+    pub press_share: f64,
     /// s: the longest gait cycle (`DEFAULT_MAX_CYCLE_TIME`); a longer commanded one is
     /// brought to it (`Clamps::GAIT`)
     pub max_cycle_time: f64,
@@ -223,6 +234,10 @@ impl ControllerConfig {
             touchdown_lag: 0.0,
             // 0.1 mm a step at 200 Hz (0.08 m/s made the feet juggle the load on flat ground)
             press_speed: 0.02,
+            // 25 times the weight of a 2 kg robot; landings measured to 105 N
+            max_foot_load: 500.0,
+            handover_share: 0.5,
+            press_share: 0.25,
             max_cycle_time: DEFAULT_MAX_CYCLE_TIME,
             min_coxa_clearance: coxa_clearance(&robot, &storage[..n], stance_height, rate, max_speed),
         };
@@ -310,6 +325,7 @@ impl ControllerConfig {
             l.max_height_accel, l.max_offset_accel, l.max_attitude_accel, l.height_range[0], l.height_range[1],
             l.max_tilt, l.max_offset, l.max_sway, l.sway_buffer, l.max_step_height, l.max_joint_speed, l.min_margin,
             l.search_speed, l.max_search_depth, l.touchdown_lag, l.press_speed, l.min_coxa_clearance,
+            l.max_foot_load, l.handover_share, l.press_share,
         ];
         if !all.iter().all(|x| x.is_finite()) || !l.max_cycle_time.is_finite() {
             return Err(Error::NonFinite { what: "controller limits" });
@@ -324,6 +340,9 @@ impl ControllerConfig {
         }
         if !(l.touchdown_lag >= 0.0 && l.press_speed >= 0.0) {
             return Err(Error::InvalidController { what: "the touchdown lag and the press speed must not be negative" });
+        }
+        if !(l.max_foot_load > 0.0) || !(0.0..=1.0).contains(&l.handover_share) || !(0.0..=1.0).contains(&l.press_share) {
+            return Err(Error::InvalidController { what: "the foot load bound must be positive and the hand-over and press shares in [0, 1]" });
         }
         if !(l.search_speed > 0.0 && l.max_search_depth > 0.0) {
             return Err(Error::InvalidController { what: "the ground search's speed and depth must be positive" });

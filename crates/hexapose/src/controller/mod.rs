@@ -33,6 +33,7 @@ mod footholds;
 mod heading;
 mod legs;
 mod levelling;
+mod loads;
 mod phase;
 mod shaping;
 mod sway;
@@ -41,6 +42,7 @@ mod types;
 
 pub use config::{ControllerConfig, Limits, DEFAULT_MAX_CYCLE_TIME, DEFAULT_MAX_JOINT_SPEED, MIN_COXA_CLEARANCE};
 pub use levelling::{check_attitude, AttitudeRejection, ATTITUDE_MARGIN, ATTITUDE_TOLERANCE};
+pub use loads::{check_load, LoadRejection, CONTACT_LOAD, LOAD_SLACK};
 pub use types::{BodyPosture, Clamps, Command, State, Twist};
 pub(crate) use legs::{contact_point, coxa_clear};
 
@@ -114,6 +116,13 @@ pub struct Controller {
     ground_slope: [f64; 2],
     /// each leg's last lift-off point (with the contact signal), for its ground's gradient
     lifted_from: [Option<Vec3>; MAX_LEGS],
+    /// the feet's loads have been given (`step_loaded`; false: the contact flags alone)
+    weighing: bool,
+    /// N: each foot's last accepted load, and each stance foot's share of the weight
+    loads: [f64; MAX_LEGS],
+    shares: [f64; MAX_LEGS],
+    /// a foot that landed and has yet to take its hand-over load
+    handover: [bool; MAX_LEGS],
     state: State,
 }
 
@@ -188,6 +197,12 @@ impl Controller {
             sensing: false,
             searching: [false; MAX_LEGS],
             ground_height: 0.0,
+            weighing: false,
+            loads: [0.0; MAX_LEGS],
+            load_shares: [0.0; MAX_LEGS],
+            handover: [false; MAX_LEGS],
+            load_rejected: None,
+            loads_rejected: 0,
             n_legs: n,
         };
         let mut state = state;
@@ -224,6 +239,10 @@ impl Controller {
             ground: Follower::default(),
             ground_slope: [0.0; 2],
             lifted_from: [None; MAX_LEGS],
+            weighing: false,
+            loads: [0.0; MAX_LEGS],
+            shares: [0.0; MAX_LEGS],
+            handover: [false; MAX_LEGS],
             state,
         })
     }
@@ -266,6 +285,41 @@ impl Controller {
     /// leg's own ground gradient, and the body's height is held above the plane fitted to
     /// every foot's last contact. With `None` at every step the controller is `step`'s, to
     /// the bit.
+    /// One control step with, optionally, each foot's normal load (`loads[i]`, N, as measured
+    /// after the last step's targets; n_legs entries, else taken as none given). A reading that
+    /// cannot be a load (NaN, below -`LOAD_SLACK`, above `Limits::max_foot_load`) is refused and
+    /// the foot's last accepted load held (`State::load_rejected`, `loads_rejected`). The
+    /// contact signal of `step_sensed` is then each load above `CONTACT_LOAD`, and from the
+    /// first step given loads (`State::weighing`): a foot that lands must carry
+    /// `Limits::handover_share` of its share of the weight (`State::load_shares`) before the
+    /// next lift-off (meanwhile it is pressed down at `press_speed`, to `max_search_depth`),
+    /// and a stance foot below `press_share` of its share is pressed down. With `None` at
+    /// every step the controller is `step`'s, to the bit.
+    pub fn step_loaded(&mut self, command: &Command, measured_attitude: Option<&Mat3>, loads: Option<&[f64]>) -> &State {
+        let n = self.config.robot.n_legs();
+        let Some(loads) = loads.filter(|f| f.len() == n) else {
+            self.state.load_rejected = None;
+            return self.step_sensed(command, measured_attitude, None);
+        };
+        let (rejected, count) = self.accept_loads(loads);
+        self.weighing = true;
+        self.update_shares();
+        self.release_handovers();
+        let mut flags = [false; MAX_LEGS];
+        for i in 0..n {
+            flags[i] = self.loads[i] > CONTACT_LOAD;
+        }
+        self.step_sensed(command, measured_attitude, Some(&flags[..n]));
+        let st = &mut self.state;
+        st.weighing = true;
+        st.loads = self.loads;
+        st.load_shares = self.shares;
+        st.handover = self.handover;
+        st.load_rejected = rejected;
+        st.loads_rejected += count;
+        &self.state
+    }
+
     pub fn step_sensed(&mut self, command: &Command, measured_attitude: Option<&Mat3>, contacts: Option<&[bool]>) -> &State {
         let n = self.config.robot.n_legs();
         let contacts = contacts.filter(|c| c.len() == n).map(|c| {
@@ -402,6 +456,9 @@ impl Controller {
                 if let (LegMode::Stance { .. }, LegMode::Swing { from, .. }) = (self.legs[i], c.legs[i]) {
                     self.lifted_from[i] = Some(from);
                 }
+                // landed: it takes its hand-over load before the next lift-off
+                let landed = matches!((self.legs[i], c.legs[i]), (LegMode::Swing { .. }, LegMode::Stance { .. }));
+                self.handover[i] = self.weighing && (landed || (self.handover[i] && matches!(c.legs[i], LegMode::Stance { .. })));
             }
         }
         self.legs = c.legs;

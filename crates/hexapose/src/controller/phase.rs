@@ -122,8 +122,11 @@ impl Controller {
         let mut deferred = false;
         let mut waits_for = None;
         // and while a foot searches for the ground below its planned touchdown
+        // (and, with the feet's loads, while a foot that stays down has yet to take its
+        // hand-over load: `handover_pending`)
         let waits_for_ground = first.is_finite()
-            && legs[..n].iter().any(|m| matches!(*m, LegMode::Swing { lift, share, .. } if phase1 >= lift + share));
+            && (legs[..n].iter().any(|m| matches!(*m, LegMode::Swing { lift, share, .. } if phase1 >= lift + share))
+                || self.handover_pending(legs, &due, first));
         if first.is_finite() && !waits_for_ground {
             let mut points = [[0.0f64; 2]; MAX_LEGS];
             let mut m = 0;

@@ -57,7 +57,9 @@ impl Controller {
                 LegMode::Stance { p_WF, contact, pressed, rise, .. } => {
                     let here = contact.map_or(p_WF, |c| if self.rolls { c.p_WA } else { p_WF });
                     let press_step = l.press_speed * self.dt * p;
-                    if loaded == Some(false) && pressed < l.max_search_depth && press_step > 0.0 {
+                    // (with the feet's loads: also one below its hand-over load or its share's
+                    // `press_share`, `wants_press`)
+                    if (loaded == Some(false) || (loaded.is_some() && self.wants_press(i))) && pressed < l.max_search_depth && press_step > 0.0 {
                         // unloaded in stance: pressed down (it has lost load it had, or has yet
                         // to take it from its neighbours)
                         let dz = press_step.min(l.max_search_depth - pressed);

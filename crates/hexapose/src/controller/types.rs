@@ -10,6 +10,7 @@ use crate::pose::Pose;
 use crate::rotation::{Mat3, Vec3};
 
 use super::levelling::AttitudeRejection;
+use super::loads::LoadRejection;
 
 /// The posture of the body in the heading frame H.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -206,6 +207,22 @@ pub struct State {
     /// contact signal): the plane fitted to every foot's last contact, at the COG's
     /// projection, through the height filter
     pub ground_height: f64,
+    /// the controller has been given the feet's loads (`Controller::step_loaded`): hand-overs
+    /// by force and stance feet pressed towards their share
+    pub weighing: bool,
+    /// (n_legs, N) each foot's load as used at this step (a refused reading: the last
+    /// accepted one; 0 before any, and without loads)
+    pub loads: [f64; MAX_LEGS],
+    /// (n_legs, N) each stance foot's share of the weight the feet carried (0 in the air and
+    /// without loads)
+    pub load_shares: [f64; MAX_LEGS],
+    /// (n_legs) a foot that has landed and has yet to take its hand-over load (the next
+    /// lift-off waits for it)
+    pub handover: [bool; MAX_LEGS],
+    /// the first foot whose load reading this step was refused, and why (None: all passed)
+    pub load_rejected: Option<(usize, LoadRejection)>,
+    /// how many load readings were refused since the start
+    pub loads_rejected: u64,
     pub(super) n_legs: usize,
 }
 

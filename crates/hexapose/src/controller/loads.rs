@@ -1,0 +1,143 @@
+//! The feet's normal loads (N) as the controller's contact input (`Controller::step_loaded`):
+//! each reading checked (untrusted: a NaN, a pull, a load no foot of a walking robot carries is
+//! refused and the foot's last accepted load held), the contact flags made from them, and each
+//! stance foot's share of the weight (`sag::stance_forces`), which a foot that has just landed
+//! must carry before the feet that hand over to it lift off and below which a stance foot is
+//! pressed down.
+
+use crate::body::MAX_LEGS;
+use crate::rotation::Vec3;
+use crate::sag::stance_forces;
+
+use super::types::LegMode;
+use super::Controller;
+
+/// N: a foot whose load is above this is in contact (the contact flag made from a load; the
+/// "loaded" of the supervisor and of the terrain table)
+pub const CONTACT_LOAD: f64 = 1.0;
+
+/// N: a reading down to -`LOAD_SLACK` is taken as 0 (a load cell's or a current sensor's
+/// offset around zero); below, a pull the ground cannot give, refused
+pub const LOAD_SLACK: f64 = 1.0;
+
+/// Why a foot's load reading was not used (`State::load_rejected`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum LoadRejection {
+    /// NaN or infinite
+    NotFinite,
+    /// below -`LOAD_SLACK` N: a pull
+    Negative { load_n: f64 },
+    /// above `Limits::max_foot_load`
+    TooLarge { load_n: f64, max_n: f64 },
+}
+
+impl LoadRejection {
+    /// every `name()`
+    pub const NAMES: [&'static str; 3] = ["not_finite", "negative", "too_large"];
+
+    pub fn name(&self) -> &'static str {
+        match self {
+            LoadRejection::NotFinite => Self::NAMES[0],
+            LoadRejection::Negative { .. } => Self::NAMES[1],
+            LoadRejection::TooLarge { .. } => Self::NAMES[2],
+        }
+    }
+}
+
+/// A foot's load reading as the controller uses it: in [0, `max_n`] (a reading in
+/// [-`LOAD_SLACK`, 0) is 0), or why not.
+pub fn check_load(load_n: f64, max_n: f64) -> core::result::Result<f64, LoadRejection> {
+    if !load_n.is_finite() {
+        return Err(LoadRejection::NotFinite);
+    }
+    if load_n < -LOAD_SLACK {
+        return Err(LoadRejection::Negative { load_n });
+    }
+    if load_n > max_n {
+        return Err(LoadRejection::TooLarge { load_n, max_n });
+    }
+    Ok(load_n.max(0.0))
+}
+
+impl Controller {
+    /// The readings `loads` (n_legs) checked into `self.loads` (a refused one leaves the
+    /// foot's last accepted load); the first refused (leg, why) and how many were refused.
+    pub(super) fn accept_loads(&mut self, loads: &[f64]) -> (Option<(usize, LoadRejection)>, u64) {
+        let max_n = self.config.limits.max_foot_load;
+        let mut first = None;
+        let mut count = 0;
+        for (i, &f) in loads.iter().enumerate().take(MAX_LEGS) {
+            match check_load(f, max_n) {
+                Ok(v) => self.loads[i] = v,
+                Err(why) => {
+                    first = first.or(Some((i, why)));
+                    count += 1;
+                }
+            }
+        }
+        (first, count)
+    }
+
+    /// Each stance foot's share of the weight the feet carry now (N): the minimum-norm
+    /// vertical forces (`stance_forces`) on the last step's stance contacts about the COG (the
+    /// mass model's with `sag`, else the body's origin), the weight the sum of the accepted
+    /// loads (so that no mass model is needed, and a robot lifted off the ground asks for no
+    /// load); a pull (the COG near an edge) asks for none. Into `self.shares`.
+    pub(super) fn update_shares(&mut self) {
+        let n = self.config.robot.n_legs();
+        let st = &self.state;
+        let weight: f64 = self.loads[..n].iter().sum();
+        let cog = match &self.config.sag {
+            Some(s) => s.cog(&self.config.robot, &st.X_WB, &st.q[..n]),
+            None => st.X_WB.position,
+        };
+        let mut f = [Vec3::zeros(); MAX_LEGS];
+        stance_forces(&st.contacts[..n], &st.stance[..n], &cog, &Vec3::z(), weight, &mut f[..n]);
+        for i in 0..n {
+            self.shares[i] = f[i].z.max(0.0);
+        }
+    }
+
+    /// With loads (`step_loaded`): a foot that has just landed (`handover[i]`) has taken its
+    /// hand-over load, `handover_share` of its share and above `CONTACT_LOAD`, or has been
+    /// pressed as deep as a stance may be (then it is taken as loaded: the wait is bounded).
+    pub(super) fn release_handovers(&mut self) {
+        let l = &self.config.limits;
+        for i in 0..self.config.robot.n_legs() {
+            if !self.handover[i] {
+                continue;
+            }
+            let done = match self.legs[i] {
+                LegMode::Stance { pressed, .. } => {
+                    self.loads[i] > CONTACT_LOAD.max(l.handover_share * self.shares[i]) || pressed >= l.max_search_depth
+                }
+                LegMode::Swing { .. } => true,
+            };
+            if done {
+                self.handover[i] = false;
+            }
+        }
+    }
+
+    /// With loads: stance foot `i` is to be pressed down this step: it has yet to take its
+    /// hand-over load, or carries less than `press_share` of its share (it has lost load it
+    /// had, or never took it from its neighbours).
+    #[inline]
+    pub(super) fn wants_press(&self, i: usize) -> bool {
+        if !self.weighing {
+            return false;
+        }
+        let l = &self.config.limits;
+        let load = self.loads[i];
+        (self.handover[i] && load <= CONTACT_LOAD.max(l.handover_share * self.shares[i])) || load < l.press_share * self.shares[i]
+    }
+
+    /// With loads: a lift-off waits while a foot that stays down has yet to take its
+    /// hand-over load (`due`: the legs due first, which hand over).
+    #[inline]
+    pub(super) fn handover_pending(&self, legs: &[LegMode; MAX_LEGS], due: &[f64; MAX_LEGS], first: f64) -> bool {
+        self.weighing
+            && (0..self.config.robot.n_legs())
+                .any(|i| due[i] != first && self.handover[i] && matches!(legs[i], LegMode::Stance { .. }))
+    }
+}

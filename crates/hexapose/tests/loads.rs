@@ -1,0 +1,232 @@
+//! The feet's loads in newtons as the controller's contact input (`Controller::step_loaded`,
+//! docs/controller.md "Loads and hand-over by force"): readings that cannot be loads are
+//! refused and held; a landed foot takes its hand-over load before the next lift-off; a stance
+//! foot that carries less than its share is pressed down; without loads the controller is
+//! `step`'s to the bit.
+#![allow(non_snake_case)]
+
+mod common;
+use common::*;
+use hexapose::*;
+
+const RATE: f64 = 1000.0;
+/// N, the test robot's weight
+const WEIGHT: f64 = 60.0;
+/// N/m, each foot's ground spring (1 mm of compression per 60 N)
+const STIFFNESS: f64 = 6.0e4;
+
+fn config(kind: GaitKind) -> ControllerConfig {
+    let robot = sphere_robot();
+    let gait = GaitPattern::standard(&robot, kind, None).unwrap();
+    ControllerConfig::new(robot, Correction::Rolling, gait, RATE, 1.0, 0.03, 0.29, &paper_footholds()).unwrap()
+}
+
+fn walking(config: &ControllerConfig, forward: f64) -> Command {
+    let mut c = config.standing_command();
+    c.twist = Twist { forward, sideways: 0.0, turn: 0.0 };
+    c
+}
+
+/// The loads a ground of height `ground(x, y)` gives the feet at `state`'s points: each foot a
+/// spring into the ground, the body settling by the one vertical offset `d` at which the
+/// springs carry the weight (a rigid body on six springs, its tilt left out):
+/// load_i = k max(0, ground(p_i) - p_i.z + d), sum = WEIGHT.
+fn spring_loads(state: &State, ground: &dyn Fn(f64, f64) -> f64) -> Vec<f64> {
+    let n = state.n_legs();
+    let gap: Vec<f64> = state.contacts[..n].iter().map(|p| ground(p.x, p.y) - p.z).collect();
+    let total = |d: f64| gap.iter().map(|g| STIFFNESS * (g + d).max(0.0)).sum::<f64>();
+    let (mut lo, mut hi) = (-1.0, 1.0);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if total(mid) < WEIGHT {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let d = 0.5 * (lo + hi);
+    gap.iter().map(|g| STIFFNESS * (g + d).max(0.0)).collect()
+}
+
+/// `steps` steps of `command` with the loads of `ground`; the states.
+fn run_on(controller: &mut Controller, command: &Command, ground: &dyn Fn(f64, f64) -> f64, steps: usize) -> Vec<State> {
+    let mut states = Vec::with_capacity(steps);
+    for _ in 0..steps {
+        let f = spring_loads(controller.state(), ground);
+        states.push(*controller.step_loaded(command, None, Some(&f)));
+    }
+    states
+}
+
+#[test]
+fn without_loads_step_loaded_is_step_to_the_bit() {
+    let cfg = config(GaitKind::Tripod);
+    let go = walking(&cfg, 0.05);
+    let (mut a, mut b) = (Controller::new(&cfg).unwrap(), Controller::new(&cfg).unwrap());
+    for k in 0..3000 {
+        let qa = a.step(&go, None).joints().to_vec();
+        let qb = b.step_loaded(&go, None, None).joints().to_vec();
+        assert_eq!(qa, qb, "step {k}");
+        // loads of the wrong length count as none given
+        let _ = k;
+    }
+    let mut c = Controller::new(&cfg).unwrap();
+    let mut d = Controller::new(&cfg).unwrap();
+    for k in 0..500 {
+        assert_eq!(c.step(&go, None).joints().to_vec(), d.step_loaded(&go, None, Some(&[1.0; 5])).joints().to_vec(), "step {k}");
+    }
+    assert!(!b.state().weighing && !d.state().weighing);
+}
+
+#[test]
+fn check_load_refuses_what_cannot_be_a_load_and_zeroes_a_small_offset() {
+    assert_eq!(check_load(f64::NAN, 500.0), Err(LoadRejection::NotFinite));
+    assert_eq!(check_load(f64::INFINITY, 500.0), Err(LoadRejection::NotFinite));
+    assert_eq!(check_load(-3.0, 500.0), Err(LoadRejection::Negative { load_n: -3.0 }));
+    assert_eq!(check_load(501.0, 500.0), Err(LoadRejection::TooLarge { load_n: 501.0, max_n: 500.0 }));
+    assert_eq!(check_load(-0.5, 500.0), Ok(0.0));
+    assert_eq!(check_load(3.25, 500.0), Ok(3.25));
+    assert_eq!(check_load(500.0, 500.0), Ok(500.0));
+}
+
+#[test]
+fn a_refused_load_is_held_at_the_foots_last_load_and_reported() {
+    // two controllers on flat ground: one given a glitching reading on leg 2 at some steps,
+    // the other given leg 2's last good reading there instead: the same joints at every step
+    let cfg = config(GaitKind::Tripod);
+    let go = walking(&cfg, 0.05);
+    let flat = |_x: f64, _y: f64| 0.0;
+    let mut glitching = Controller::new(&cfg).unwrap();
+    let mut held = Controller::new(&cfg).unwrap();
+    let bad = [f64::NAN, -40.0, 1e6, f64::NEG_INFINITY];
+    let mut last_good = 0.0;
+    let mut refused = 0u64;
+    for k in 0..3000 {
+        let f = spring_loads(glitching.state(), &flat);
+        let mut g = f.clone();
+        let mut h = f.clone();
+        let glitch = k % 7 == 3;
+        if glitch {
+            g[2] = bad[(k / 7) % bad.len()];
+            h[2] = last_good;
+            refused += 1;
+        } else {
+            last_good = f[2];
+        }
+        let qg = glitching.step_loaded(&go, None, Some(&g)).joints().to_vec();
+        let qh = held.step_loaded(&go, None, Some(&h)).joints().to_vec();
+        assert_eq!(qg, qh, "step {k}");
+        let s = glitching.state();
+        assert_eq!(s.loads_rejected, refused);
+        if glitch {
+            let (leg, why) = s.load_rejected.expect("a refused reading is reported");
+            assert_eq!(leg, 2);
+            assert_eq!(why.name(), ["not_finite", "negative", "too_large", "not_finite"][(k / 7) % bad.len()]);
+            assert_eq!(s.loads[2], last_good);
+        } else {
+            assert!(s.load_rejected.is_none());
+        }
+    }
+    // and it walked
+    assert!(glitching.state().X_WB.position.x > 0.1);
+}
+
+/// Over a walk on `ground`, at every lift-off (a foot's stance ending), every foot that stays
+/// down and landed since the last lift-off carries its hand-over load: the loads given to that
+/// step above 1 N and above `handover_share` of the foot's share. Returns how many lift-offs,
+/// and at how many a landed foot had waited for its load (a hand-over checked).
+fn assert_handovers(cfg: &ControllerConfig, states: &[State]) -> (usize, usize) {
+    let share = cfg.limits.handover_share;
+    let mut lift_offs = 0;
+    let mut checked = 0;
+    for k in 1..states.len() {
+        let (before, now) = (&states[k - 1], &states[k]);
+        let lifting: Vec<usize> = (0..6).filter(|&i| before.stance[i] && !now.stance[i]).collect();
+        if lifting.is_empty() {
+            continue;
+        }
+        lift_offs += 1;
+        for j in (0..6).filter(|j| !lifting.contains(j) && now.stance[*j]) {
+            assert!(!before.handover[j] || !now.handover[j], "step {k}: leg {j} still waits for its load at a lift-off");
+            if before.handover[j] {
+                checked += 1;
+                let needed = CONTACT_LOAD.max(share * now.load_shares[j]);
+                assert!(now.loads[j] > needed, "step {k}: leg {j} carries {} N at the lift-off, needs {needed} N", now.loads[j]);
+            }
+        }
+    }
+    (lift_offs, checked)
+}
+
+#[test]
+fn on_flat_ground_every_landed_foot_takes_its_handover_load_before_the_next_lift_off() {
+    for kind in [GaitKind::Tripod, GaitKind::Ripple, GaitKind::Wave] {
+        let cfg = config(kind);
+        let mut controller = Controller::new(&cfg).unwrap();
+        let go = walking(&cfg, 0.03);
+        let states = run_on(&mut controller, &go, &|_x, _y| 0.0, 6000);
+        let (lift_offs, checked) = assert_handovers(&cfg, &states);
+        assert!(lift_offs >= 6 && checked >= 1, "{kind:?}: {lift_offs} lift-offs, {checked} hand-overs waited for");
+        let x = states.last().unwrap().X_WB.position.x;
+        assert!(x > 0.1, "{kind:?}: walked {x} m in 6 s at 0.03 m/s");
+    }
+}
+
+#[test]
+fn a_foot_landing_on_low_ground_is_pressed_until_it_carries_its_share_before_the_others_lift() {
+    // the ground drops by 4 mm beyond x = 0.285 m: the front feet land there, the spring body
+    // stays on the other feet, and the landed front feet are unloaded until pressed down
+    let drop = |x: f64, _y: f64| if x > 0.285 { -0.004 } else { 0.0 };
+    let cfg = config(GaitKind::Tripod);
+    let front: Vec<usize> = (0..6).filter(|i| cfg.footholds[*i].x > 0.1).collect();
+    let mut controller = Controller::new(&cfg).unwrap();
+    let go = walking(&cfg, 0.05);
+    let states = run_on(&mut controller, &go, &drop, 5000);
+    let (lift_offs, checked) = assert_handovers(&cfg, &states);
+    assert!(lift_offs >= 4 && checked >= 1, "{lift_offs} lift-offs, {checked} hand-overs waited for");
+    // the front feet on the lower ground carry load in the end: none is left hanging
+    let last = states.last().unwrap();
+    for &i in &front {
+        if last.stance[i] && last.contacts[i].x > 0.29 {
+            assert!(last.loads[i] > 1.0, "front leg {i} carries {} N on the lower ground", last.loads[i]);
+        }
+    }
+    // and every stance foot below its press share was pressed down at press_speed at most
+    let step = cfg.limits.press_speed / RATE * (1.0 + 1e-9);
+    for k in 1..states.len() {
+        for i in 0..6 {
+            if states[k - 1].stance[i] && states[k].stance[i] {
+                let dz = states[k - 1].contacts[i].z - states[k].contacts[i].z;
+                assert!(dz <= step + 1e-6, "step {k} leg {i}: pressed {dz} m in one step");
+            }
+        }
+    }
+    assert!(last.X_WB.position.x > 0.15, "walked {} m", last.X_WB.position.x);
+}
+
+#[test]
+fn a_stance_foot_carrying_less_than_its_press_share_is_pressed_and_takes_load() {
+    // standing on springs with a 2 mm dip under leg 0: with the contact flags it stays as it
+    // is (it touches: > 1 N? no, it hangs: 0 N, pressed to contact only); with the loads it is
+    // pressed until it carries its press share of its share of the weight
+    let cfg = config(GaitKind::Tripod);
+    let p0 = cfg.footholds[0];
+    let dip = move |x: f64, y: f64| if (x - p0.x).abs() < 0.02 && (y - p0.y).abs() < 0.02 { -0.002 } else { 0.0 };
+    let stand = cfg.standing_command();
+    let mut controller = Controller::new(&cfg).unwrap();
+    let states = run_on(&mut controller, &stand, &dip, 1000);
+    let last = states.last().unwrap();
+    let needed = cfg.limits.press_share * last.load_shares[0];
+    assert!(needed > 1.0, "share {} N", last.load_shares[0]);
+    assert!(last.loads[0] >= needed, "leg 0 carries {} N, its press share {needed} N", last.loads[0]);
+    assert!(last.contacts[0].z < -0.001, "leg 0 at {} m", last.contacts[0].z);
+    // with the flags alone it is pressed only until it touches: 1 N (5e-5 m) and no more
+    let mut flags = Controller::new(&cfg).unwrap();
+    for _ in 0..1000 {
+        let f = spring_loads(flags.state(), &dip);
+        let c: Vec<bool> = f.iter().map(|x| *x > CONTACT_LOAD).collect();
+        flags.step_sensed(&stand, None, Some(&c));
+    }
+    let f = spring_loads(flags.state(), &dip);
+    assert!(f[0] < needed, "with the flags leg 0 carries {} N", f[0]);
+}
