@@ -230,3 +230,53 @@ fn a_stance_foot_carrying_less_than_its_press_share_is_pressed_and_takes_load() 
     let f = spring_loads(flags.state(), &dip);
     assert!(f[0] < needed, "with the flags leg 0 carries {} N", f[0]);
 }
+
+/// `spring_loads` with each foot's compression capped at 1 mm: a foot pushed into a step's
+/// face (the kinematic ground has no face: a foot past the edge below the top is "in" it)
+/// makes a light contact, not one that carries the body
+fn capped_loads(state: &State, ground: &dyn Fn(f64, f64) -> f64) -> Vec<f64> {
+    let capped = |x: f64, y: f64| ground(x, y);
+    let f = spring_loads(state, &capped);
+    let n = state.n_legs();
+    (0..n)
+        .map(|i| {
+            let p = state.contacts[i];
+            if ground(p.x, p.y) - p.z > 0.002 {
+                f[i].min(STIFFNESS * 0.001)
+            } else {
+                f[i]
+            }
+        })
+        .collect()
+}
+
+#[test]
+fn with_loads_every_foot_climbs_a_4_cm_step_rising_where_it_meets_the_face() {
+    const EDGE: f64 = 0.32;
+    const TOP: f64 = 0.04;
+    let step = |x: f64, _y: f64| if x > EDGE { TOP } else { 0.0 };
+    let cfg = config(GaitKind::Tripod);
+    let mut controller = Controller::new(&cfg).unwrap();
+    let go = walking(&cfg, 0.05);
+    let mut states = Vec::new();
+    for _ in 0..16000 {
+        let f = capped_loads(controller.state(), &step);
+        states.push(*controller.step_loaded(&go, None, Some(&f)));
+    }
+    let last = states.last().unwrap();
+    // every foot ends on the top (the rear ones started 0.58 m behind the edge)
+    for i in 0..6 {
+        let p = last.contacts[i];
+        assert!(p.x > EDGE + 0.01, "leg {i} at x {} m: not over the edge", p.x);
+        assert!((p.z - TOP).abs() < 0.005, "leg {i} stands at z {} m, the top is {TOP} m", p.z);
+    }
+    // no foot ever stood on the face (past the edge and below the top)
+    for (k, s) in states.iter().enumerate() {
+        for i in 0..6 {
+            let p = s.contacts[i];
+            assert!(!(s.stance[i] && p.x > EDGE + 1e-3 && p.z < TOP - 0.005), "step {k}: leg {i} stands on the face at {p:?}");
+        }
+    }
+    // the body climbed with its feet
+    assert!((last.ground_height - TOP).abs() < 0.005, "ground under the body {} m", last.ground_height);
+}

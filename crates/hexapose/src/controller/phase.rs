@@ -14,8 +14,14 @@ use super::backoff::Infeasible;
 use super::candidate::StepTargets;
 use super::footholds::{foothold_height, HOME};
 use super::heading::Heading;
+use super::loads::CONTACT_LOAD;
 use super::types::LegMode;
 use super::Controller;
+
+/// s: with the feet's loads, how long before its lift-off's phase a stance foot that carries no
+/// load (at most `CONTACT_LOAD`) lifts off: on a 10 deg ramp the feet that hand over were
+/// unloaded 30-55 ms before their lift-off while the landed feet carried the body
+pub(super) const EARLY_LIFT: f64 = 0.06;
 
 /// The phase clock's part of a candidate step (`Candidate`'s fields of the same names).
 pub(super) struct PhaseStep {
@@ -89,6 +95,13 @@ impl Controller {
         // before a switch, by the new one from it), or came earlier and was deferred; `due`
         // holds the phase at which it came (infinite: not due)
         let mut due = self.due;
+        let mut early = [false; MAX_LEGS];
+        let early_ok = self.weighing
+            && !switched
+            && self.pending.is_none()
+            && targets.walking
+            && !self.waiting
+            && (0..n).all(|i| matches!(legs[i], LegMode::Stance { .. }) && !self.handover[i]);
         for i in 0..n {
             let LegMode::Stance { p_WF: here, .. } = legs[i] else { continue };
             let boundary = |g: &GaitPattern, from: f64, to: f64| {
@@ -110,6 +123,17 @@ impl Controller {
             if let Some(b) = lift {
                 due[i] = due[i].min(b);
             }
+            // with the feet's loads, a foot whose lift-off comes within `EARLY_LIFT` and that
+            // carries nothing already (the feet that landed took its load) lifts now, landing on
+            // time: it would stand unloaded until its phase
+            // (only while every other foot is down and loaded: a foot still in the air must
+            // land first, and a lift-off that waited would stop the clock it lands by)
+            if early_ok && !due[i].is_finite() && self.loads[i] <= CONTACT_LOAD && !self.handover[i] {
+                if let Some(b) = boundary(&self.gait, phase1, phase1 + EARLY_LIFT / self.cycle_time) {
+                    due[i] = b;
+                    early[i] = true;
+                }
+            }
             // stopping: a foot already at its place stays down
             if due[i].is_finite() && stopping && (self.heading.point_in_world(&self.config.footholds[i]) - here).xy().norm() < HOME {
                 due[i] = f64::INFINITY;
@@ -126,7 +150,8 @@ impl Controller {
         // hand-over load: `handover_pending`)
         let waits_for_ground = first.is_finite()
             && (legs[..n].iter().any(|m| matches!(*m, LegMode::Swing { lift, share, .. } if phase1 >= lift + share))
-                || self.handover_pending(legs, &due, first));
+                || self.handover_pending(legs, &due, first)
+                || legs[..n].iter().any(|m| matches!(*m, LegMode::Swing { raised, lift, share, .. } if raised > 0 && lift + share > first)));
         if first.is_finite() && !waits_for_ground {
             let mut points = [[0.0f64; 2]; MAX_LEGS];
             let mut m = 0;
@@ -139,7 +164,14 @@ impl Controller {
             // half the sway's buffer above the minimum: the final check below, on the contact
             // points themselves (a rolling contact is a little off its foothold), then passes
             let staying = SupportPolygon::new(&points[..m]).margin([p_cog.x, p_cog.y]);
-            if staying < l.min_margin + 0.5 * l.sway_buffer {
+            if staying < l.min_margin + 0.5 * l.sway_buffer && (0..n).all(|i| due[i] != first || early[i]) {
+                // an early lift-off that the others cannot hold yet: on time, then
+                for i in 0..n {
+                    if early[i] {
+                        due[i] = f64::INFINITY;
+                    }
+                }
+            } else if staying < l.min_margin + 0.5 * l.sway_buffer {
                 deferred = true;
                 waits_for = Some(Error::Unstable { time_s, margin_m: staying, required_m: l.min_margin });
             } else {
@@ -159,8 +191,9 @@ impl Controller {
                     }
                     // on time: the swing from its phase; late: from now, landing on time (the
                     // clock stopped while it waited: it is late by one step at most)
-                    let (lift, share) = if first >= phase0 { (first, share) } else { (phase1, first + share - phase1) };
-                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height: targets.step_height, aired: false, depth: 0.0, grade };
+                    // (early, `EARLY_LIFT`: from now, landing on time too)
+                    let (lift, share) = if first > phase1 || first < phase0 { (phase1, first + share - phase1) } else { (first, share) };
+                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height: targets.step_height, aired: false, depth: 0.0, grade, raised: 0 };
                     due[i] = f64::INFINITY;
                 }
             }

@@ -9,6 +9,7 @@ use crate::rotation::Vec3;
 use crate::swing::{swing_point_landing, swing_profile};
 
 use super::backoff::{cause, Infeasible};
+use super::footholds::foothold_height;
 use super::legs::contact_point;
 use super::shaping::Follower;
 use super::types::LegMode;
@@ -18,6 +19,17 @@ use super::Controller;
 /// the foot goes slowly (`swing_point_landing`), where it may meet the ground: the 9 mm by
 /// which a first step onto a 10 deg ramp meets it early, with a margin
 pub(super) const LANDING_BAND: f64 = 0.012;
+
+/// m: with the feet's loads, a swinging foot loaded past its peak but still this far (or
+/// more) from its foothold has met a step's face on its way, not its ground: it rises
+/// (`Controller::raise`). An early touchdown on a ramp comes within 2 mm of the foothold
+pub(super) const BUMP_DISTANCE: f64 = 0.01;
+
+/// how many times one swing may rise so
+pub(super) const MAX_RAISES: u8 = 3;
+
+/// a risen swing takes what was left of its swing, but at least this share of a swing
+pub(super) const RAISE_SHARE: f64 = 0.6;
 
 impl Controller {
     /// The touchdowns of a step with the contact signal (`step_sensed`), in `legs` (the
@@ -50,9 +62,9 @@ impl Controller {
         let search_step = l.search_speed * self.dt * p;
         for i in 0..robot.n_legs() {
             let loaded = contacts.map(|c| c[i]);
-            let (from, p_WF, lift, share, height, aired, depth, grade) = match legs[i] {
-                LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade } => {
-                    (from, p_WF, lift, share, height, aired, depth, grade)
+            let (from, p_WF, mut lift, share, height, aired, depth, grade, raised) = match legs[i] {
+                LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised } => {
+                    (from, p_WF, lift, share, height, aired, depth, grade, raised)
                 }
                 LegMode::Stance { p_WF, contact, pressed, rise, .. } => {
                     let here = contact.map_or(p_WF, |c| if self.rolls { c.p_WA } else { p_WF });
@@ -92,8 +104,26 @@ impl Controller {
                 }
                 continue;
             };
+            if raised > 0 && phase1 == phase0 {
+                // a risen swing goes on while the clock waits for it (its lift-off shifted back
+                // by the step's share of the cycle): the next lift-off waits for it to land
+                lift -= p * self.dt / self.cycle_time;
+            }
             let tau0 = (phase0 - lift) / share;
             let past = phase0 >= lift + share;
+            // with the feet's loads: met on its way (before its peak, or still short of its
+            // foothold by `BUMP_DISTANCE`): a step's face, not the ground it lands on. It
+            // rises from there (`raise`), or, where the legs cannot take that step, lands
+            // there and the walk is stopped (`GROUND`)
+            let point = self.state.contacts[i];
+            if self.weighing && loaded && aired && !past && (tau0 < swing_profile::PEAK || (p_WF - point).xy().norm() > BUMP_DISTANCE) {
+                let lifted_z = self.lifted_from[i].map_or(from.z, |p| p.z);
+                if raised < MAX_RAISES && point.z + height - lifted_z <= l.max_step_height {
+                    legs[i] = self.raise(&point, &p_WF, phase1, lift + share, height, grade, raised);
+                    continue;
+                }
+                bound = true;
+            }
             if loaded && (past || (aired && tau0 >= swing_profile::PEAK)) {
                 // the stance begins where the contact began: the foot lags its targets by
                 // `touchdown_lag`, so where the target was that long before the last step's
@@ -128,10 +158,23 @@ impl Controller {
                 bound = true;
                 legs[i] = LegMode::Stance { p_WF: p_WF - Vec3::z() * depth, contact: None, centre_step: Vec3::zeros(), pressed: 0.0, rise: 0.0 };
             } else {
-                legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade };
+                legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised };
             }
         }
         Ok((bound, moved))
+    }
+
+    /// A swing that met ground on its way at `point` (the last step's), at phase `now`, due to
+    /// land at phase `end`, `height` m high, towards `p_WF`: it starts again from there, `height`
+    /// above the line to its foothold, whose height is then carried from `point` (at least the
+    /// face's height: the step's top is higher), for what is left of its swing but at least
+    /// `RAISE_SHARE` of a swing (the next lift-off waits for it).
+    #[allow(clippy::too_many_arguments)]
+    fn raise(&self, point: &Vec3, p_WF: &Vec3, now: f64, end: f64, height: f64, grade: [f64; 2], raised: u8) -> LegMode {
+        let share = (end - now).max(RAISE_SHARE * self.gait.swing_share());
+        let mut to = *p_WF;
+        to.z = to.z.max(foothold_height(point, &grade, p_WF));
+        LegMode::Swing { from: *point, p_WF: to, lift: now, share, height, aired: false, depth: 0.0, grade, raised: raised + 1 }
     }
 
     /// The slope (dz/dx, dz/dy) of the least-squares plane through every foot's last contact

@@ -134,8 +134,10 @@ pub(super) enum LegMode {
     /// at phase `lift` (cycles) for `share` of a cycle, `height` m high. With the contact
     /// signal: `aired`, the foot was seen unloaded since lift-off; `depth` (m), how far below
     /// the foothold it has searched for the ground since its planned touchdown; `grade`, the ground's
-    /// gradient (dz/dx, dz/dy) its foothold's height is carried along from `from`
-    Swing { from: Vec3, p_WF: Vec3, lift: f64, share: f64, height: f64, aired: bool, depth: f64, grade: [f64; 2] },
+    /// gradient (dz/dx, dz/dy) its foothold's height is carried along from `from`; with the
+    /// feet's loads, `raised`: how many times the swing met ground on its way (a step's face)
+    /// and rose from there (`from` is then that point, `lift` the phase it rose at)
+    Swing { from: Vec3, p_WF: Vec3, lift: f64, share: f64, height: f64, aired: bool, depth: f64, grade: [f64; 2], raised: u8 },
 }
 
 /// The controller's output at one step.
