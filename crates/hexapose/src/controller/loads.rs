@@ -132,6 +132,19 @@ impl Controller {
         (self.handover[i] && load <= CONTACT_LOAD.max(l.handover_share * self.shares[i])) || load < l.press_share * self.shares[i]
     }
 
+    /// With loads: stance foot `i` is to rise this step: it carries more than its share by as
+    /// much as `press_share` allows below it (load > (2 - press_share) share) while another
+    /// stance foot is to be pressed (`wants_press`): the load goes back to it.
+    #[inline]
+    pub(super) fn wants_rise(&self, i: usize) -> bool {
+        if !self.weighing || self.handover[i] {
+            return false;
+        }
+        let l = &self.config.limits;
+        self.loads[i] > (2.0 - l.press_share) * self.shares[i] + CONTACT_LOAD
+            && (0..self.config.robot.n_legs()).any(|j| j != i && self.state.stance[j] && (self.loads[j] <= CONTACT_LOAD || self.wants_press(j)))
+    }
+
     /// With loads: a lift-off waits while a foot that stays down has yet to take its
     /// hand-over load (`due`: the legs due first, which hand over).
     #[inline]

@@ -25,6 +25,10 @@ pub(super) const LANDING_BAND: f64 = 0.012;
 /// (`Controller::raise`). An early touchdown on a ramp comes within 2 mm of the foothold
 pub(super) const BUMP_DISTANCE: f64 = 0.01;
 
+/// with the feet's loads, a stance foot that carries nothing is pressed at this many times
+/// `press_speed`
+pub(super) const UNLOADED_PRESS: f64 = 2.0;
+
 /// how many times one swing may rise so
 pub(super) const MAX_RAISES: u8 = 3;
 
@@ -68,7 +72,11 @@ impl Controller {
                 }
                 LegMode::Stance { p_WF, contact, pressed, rise, .. } => {
                     let here = contact.map_or(p_WF, |c| if self.rolls { c.p_WA } else { p_WF });
-                    let press_step = l.press_speed * self.dt * p;
+                    // with the feet's loads, a foot that carries nothing is pressed at twice the speed
+                    // (its neighbours carry the body meanwhile; the flag alone juggled the load
+                    // at four times)
+                    let fast = if self.weighing && loaded == Some(false) { UNLOADED_PRESS } else { 1.0 };
+                    let press_step = fast * l.press_speed * self.dt * p;
                     // (with the feet's loads: also one below its hand-over load or its share's
                     // `press_share`, `wants_press`)
                     if (loaded == Some(false) || (loaded.is_some() && self.wants_press(i))) && pressed < l.max_search_depth && press_step > 0.0 {
@@ -80,6 +88,19 @@ impl Controller {
                             contact: None,
                             centre_step: Vec3::zeros(),
                             pressed: pressed + dz,
+                            rise: 0.0,
+                        };
+                        moved[i] = true;
+                    } else if loaded == Some(true) && press_step > 0.0 && pressed > -l.max_search_depth && self.wants_rise(i) {
+                        // with the feet's loads: carrying much more than its share while a
+                        // neighbour goes without (a landing foot pressed in by the servos' lag):
+                        // it rises, handing load back
+                        let dz = press_step.min(pressed + l.max_search_depth);
+                        legs[i] = LegMode::Stance {
+                            p_WF: here + Vec3::z() * dz,
+                            contact: None,
+                            centre_step: Vec3::zeros(),
+                            pressed: pressed - dz,
                             rise: 0.0,
                         };
                         moved[i] = true;
