@@ -180,6 +180,22 @@ fn the_per_step_path_does_not_allocate() {
             }
         });
         assert_eq!(n, 0, "Controller({}) with contacts allocated {n} times", correction.name());
+        // with the feet's loads: a 4 cm step ahead (hand-overs, presses, swings that rise)
+        let n = allocations_in(|| {
+            let mut controller = Controller::new(&config).unwrap();
+            let mut loads = [0.0f64; 6];
+            for k in 0..4000 {
+                let command = if k < 3000 { &walk } else { &stand };
+                let s = controller.state();
+                for (i, f) in loads.iter_mut().enumerate() {
+                    let p = s.contacts[i];
+                    let gap = if p.x > 0.3 { 0.04 } else { 0.0 } - p.z;
+                    *f = (2.0e4 * (gap + 1e-4)).clamp(0.0, 20.0);
+                }
+                black_box(controller.step_loaded(command, None, Some(&loads)).joints());
+            }
+        });
+        assert_eq!(n, 0, "Controller({}) with loads allocated {n} times", correction.name());
         // with the sag feed-forward
         let mut sagging = config;
         sagging.sag = Some(SagModel::new(2.0, [0.03, 0.05, 0.05, 0.01], [200.0; 3], STANDARD_GRAVITY).unwrap());

@@ -79,6 +79,10 @@ def register(commands: Any) -> None:
                                 "default on the simulated robot when levelling on a ramp or step)")
     drive_cmd.add_argument("--no-contacts", dest="contacts", action="store_false",
                            help="plan every foothold on the controller's plane, landing on time")
+    drive_cmd.add_argument("--loads", action="store_true",
+                           help="feed the simulated feet's loads in N instead of the contact flags: "
+                                "hand-overs by force, stance feet pressed towards their share, a "
+                                "swing that meets a step's face rises (docs/controller.md)")
     drive_cmd.add_argument("--watchdog-ms", type=loop_watchdog, metavar="MS", default=200.0,
                            help="stop when a tick is this late, or the servo link or the sensor "
                                 "is silent this long (default %(default)g; at most "
@@ -122,7 +126,8 @@ def _cmd_drive(args: argparse.Namespace) -> int:
     if args.sim_time and script is None:
         raise CliError("--sim-time needs --commands FILE (the keyboard runs on the wall clock)")
     settings = DriveSettings(duration=args.duration, watchdog_s=args.watchdog_ms / 1e3,
-                             sim_time=args.sim_time, contacts=args.contacts, supervise=args.supervise)
+                             sim_time=args.sim_time, contacts=args.contacts, loads=args.loads,
+                             supervise=args.supervise)
     if args.out is not None:
         out = args.out
     else:

@@ -121,6 +121,9 @@ def drive(controller: "Controller", body: "Body",
     or simulated time (`settings.sim_time`); writes the run folder `out` (module doc).
     `status(line)` draws the live status line; `progress(k, n_ticks)` is told how far a run of
     known length is, at the status line's rate."""
+    if settings.loads and not hasattr(body, "feet"):
+        raise HexaposeError("the feet's loads (--loads) need the simulated robot: a real robot's "
+                            "servos are not read for load yet (docs/controller.md)")
     if settings.contacts and not hasattr(body, "feet"):
         raise HexaposeError("the contact signal (--contacts) needs the simulated robot (its feet's loads)")
     if settings.sim_time:

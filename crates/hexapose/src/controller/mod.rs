@@ -22,7 +22,9 @@
 //! clamps), `heading` (the heading frame's motion), `phase` (the gait's phase clock and
 //! lift-offs), `footholds` (where a foot goes), `sway` (the sway and the support polygon),
 //! `legs` (each leg's joints at a candidate step), `touchdown` (touchdown sensing with the
-//! contact signal), `levelling` (the levelling law's use in the controller), `candidate` (one
+//! contact signal, and a swing that meets a step's face rising), `loads` (the feet's loads in
+//! N: checked, each stance foot's share, the hand-over by force), `levelling` (the levelling
+//! law's use in the controller), `candidate` (one
 //! candidate step, all of it) and `backoff` (the back-off towards the last feasible state).
 //! This file holds the `Controller` itself: its state, its start and its step.
 

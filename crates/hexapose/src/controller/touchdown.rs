@@ -1,6 +1,8 @@
 //! Touchdown sensing with the feet's contact signal (`Controller::step_sensed`): a swinging
 //! foot lands where it is loaded, or searches down past its planned touchdown; an unloaded
-//! stance foot is pressed down; the ground plane under each foot and under the body.
+//! stance foot is pressed down; the ground plane under each foot and under the body. With the
+//! feet's loads (`loads`): pressed towards their share, an overloaded one rising, and a swing
+//! that meets a step's face rising from there (`Controller::raise`).
 
 use crate::body::MAX_LEGS;
 use crate::foot::GroundPlane;
