@@ -2,7 +2,8 @@
 ramps and 2 and 4 cm steps, with the perfect and the hardware-like attitude sensor side by side.
 
 Each row is one closed-loop walk of `hexapose.drive.ramp` (`run_ramp`: `hexapose drive
---sim-time` on the simulated robot, levelling and the contact signal on, correction `rolling`):
+--sim-time --loads` on the simulated robot, levelling on and the feet's loads in N fed to the
+controller, `--flags` the contact flags instead; correction `rolling`):
 0.5 s standing, 20 s walking (tripod and ripple at 0.05 m/s, wave at 0.035 m/s, its speed
 limit at the 1 s cycle), 3 s standing. Up: forward from flat ground onto the ramp or the step,
 its bend or edge 8 cm ahead of the front feet. Down: the ground module builds rising ground
@@ -30,7 +31,7 @@ Regenerates only the part of the file between the marker comments
 
 (appended at the end, markers and all, when the file has none).
 
-    python benches/terrain_table.py [--jobs 2] [--only ramp-10,step-4] [--gaits tripod,ripple,wave] [--directions up,down]
+    python benches/terrain_table.py [--jobs 2] [--flags] [--only ramp-10,step-4] [--gaits tripod,ripple,wave] [--directions up,down]
         [--sensors perfect,hardware-like] [--friction 1.0] [--json out.json] [--from-json out.json]
         [--doc docs/controller.md] [--out DIR] [--no-doc]
 
@@ -144,8 +145,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--directions", default=",".join(DIRECTIONS), help="up, down or both (default)")
     ap.add_argument("--sensors", default=",".join(SENSORS))
     ap.add_argument("--friction", type=float, default=1.0, help="the feet's friction coefficient")
-    ap.add_argument("--loads", action="store_true",
-                    help="feed the feet's loads (N) to the controller instead of the contact flags")
+    ap.add_argument("--flags", dest="loads", action="store_false",
+                    help="feed the feet's contact flags (a load above 1 N) instead of their loads in N "
+                         "(the default: hand-over by force, docs/controller.md)")
     ap.add_argument("--json", type=Path, help="write every row's metrics here")
     ap.add_argument("--from-json", type=Path, help="make the table from a --json file, run nothing")
     ap.add_argument("--doc", type=Path, default=ROOT / "docs" / "controller.md")
@@ -192,7 +194,7 @@ def main(argv: list[str] | None = None) -> int:
             f"{' --gaits ' + args.gaits if args.gaits != ','.join(GAITS) else ''}"
             f"{' --directions ' + args.directions if args.directions != ','.join(DIRECTIONS) else ''}"
             f"{' --friction %g' % args.friction if args.friction != 1.0 else ''}"
-            f"{' --loads' if args.loads else ''}` "
+            f"{' --flags' if not args.loads else ''}` "
             f"({len(results)} walks, {wall / 60:.1f} min with {args.jobs} workers)._")
     if not args.no_doc and args.from_json is None:
         write_doc(args.doc, text + note)
