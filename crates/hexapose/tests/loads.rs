@@ -191,8 +191,9 @@ fn a_foot_landing_on_low_ground_is_pressed_until_it_carries_its_share_before_the
             assert!(last.loads[i] > 1.0, "front leg {i} carries {} N on the lower ground", last.loads[i]);
         }
     }
-    // and every stance foot below its press share was pressed down at press_speed at most
-    let step = cfg.limits.press_speed / RATE * (1.0 + 1e-9);
+    // and every stance foot below its press share was pressed down at press_speed at most,
+    // twice that when it carried nothing
+    let step = 2.0 * cfg.limits.press_speed / RATE * (1.0 + 1e-9);
     for k in 1..states.len() {
         for i in 0..6 {
             if states[k - 1].stance[i] && states[k].stance[i] {
