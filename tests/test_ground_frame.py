@@ -1,0 +1,41 @@
+"""The body held relative to the ground its feet stand on (issue 17 items 1 and 3).
+
+With the contact signal the controller's W drifts from the true ground: the feet's recorded
+heights are where the controller commanded them when they were loaded, and the pressing, the
+searches and the servos' lag lower them unevenly (the ripple on flat ground: 8-15 cm down in
+20 s, 3.8 deg of roll and 3.1 deg of pitch of the true body with levelling off, before this).
+The body's attitude is now held relative to the plane fitted to the feet's contacts (the
+anchor), which is the true ground whatever W has drifted to. Simulated time throughout.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from hexapose.controller import Controller
+from hexapose.drive.job import DriveSettings, drive
+from hexapose.drive.ramp import _columns
+from hexapose.drive.script import CommandScript, ScriptEntry
+from hexapose.robot import Robot
+from hexapose.runtime.bodies import SimBody
+
+def _entry(t: float, v: tuple[float, float, float]) -> ScriptEntry:
+    return ScriptEntry(t, v, None, None, None, None, None, None)
+
+def test_the_ripple_on_flat_ground_with_levelling_off_stays_level_while_its_w_drifts(tmp_path):
+    robot = Robot.default()
+    controller = Controller(robot, correction="rolling", gait="ripple", rate=200.0, level=False)
+    script = CommandScript([_entry(0.0, (0.0, 0.0, 0.0)), _entry(0.5, (0.05, 0.0, 0.0)),
+                            _entry(20.5, (0.0, 0.0, 0.0))], source="ripple on flat ground")
+    # the supervisor off: the feet's load hand-over (issue 17 item 2) is not what is measured
+    drive(controller, SimBody(robot), script,
+          DriveSettings(duration=21.0, sim_time=True, contacts=True, supervise=False), tmp_path)
+    att = _columns(tmp_path / "attitude.csv")
+    settled = att["t_s"] >= 4.0
+    # the true body: 0.44/0.50 deg measured; 3.82/3.09 deg when it was held level in W
+    assert np.abs(att["roll_deg"][settled]).max() < 1.0
+    assert np.abs(att["pitch_deg"][settled]).max() < 1.0
+    # and W has drifted all the same (the feet 8-15 cm below where they started, unevenly):
+    # the body is level because it follows the contacts' plane, not because W stayed put
+    z = np.asarray(controller.state.contacts)[:, 2]
+    assert z.max() - z.min() > 0.01
