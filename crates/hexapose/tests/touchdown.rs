@@ -280,17 +280,13 @@ fn with_the_contact_signal_on_uneven_ground_joints_stay_within_their_speed_and_t
 /// Standing on a cross slope with the contact signal: the feet downhill are pressed down to the
 /// ground and the plane of the contacts tilts in W. Levelling off, the body's attitude in W
 /// follows that plane (its z axis along the plane's normal), for it is the ground the feet
-/// stand on; with levelling on and no attitude measured, the correction is the plane's tilt
-/// (the anchor) fed forward, the law's own part (`relative`) zero. Before, the body stayed
-/// level in W whatever the contacts' plane did (the ripple on flat ground rolled 3.8 deg so).
+/// stand on, whatever W has drifted to. Before, the body stayed level in W whatever the
+/// contacts' plane did (the ripple on flat ground rolled 3.8 deg so, its W drifting).
 #[test]
-fn with_the_contact_signal_the_body_follows_the_plane_of_the_contacts() {
+fn with_the_contact_signal_and_levelling_off_the_body_follows_the_plane_of_the_contacts() {
     let slope = |_x: f64, y: f64| 0.1 * y;
-    for levelling in [false, true] {
-        let mut cfg = config(Correction::Rolling);
-        if levelling {
-            cfg.levelling = Levelling::on();
-        }
+    for correction in [Correction::None, Correction::Rolling] {
+        let cfg = config(correction);
         let mut controller = Controller::new(&cfg).unwrap();
         let stand = cfg.standing_command();
         let states = run_on(&mut controller, &stand, &slope, 3000);
@@ -300,16 +296,8 @@ fn with_the_contact_signal_the_body_follows_the_plane_of_the_contacts() {
         let normal = plane.normal / plane.normal.norm();
         let z_B = last.X_WB.rotation * Vec3::z();
         // the contacts' plane has tilted (the feet at y < 0 pressed down towards 0.1 y)
-        assert!(normal.z < 0.02f64.cos(), "levelling {levelling}: plane normal {normal:?}");
+        assert!(normal.z < 0.02f64.cos(), "{correction:?}: plane normal {normal:?}");
         let angle = z_B.dot(&normal).clamp(-1.0, 1.0).acos();
-        assert!(angle < 1e-3, "levelling {levelling}: body z {z_B:?} is {angle} rad from the contacts' plane normal {normal:?}");
-        if levelling {
-            let lv = &last.levelling;
-            assert!(lv.anchor[0].abs() > 0.02, "{lv:?}");
-            for j in 0..2 {
-                assert!((lv.correction[j] - lv.anchor[j]).abs() < 1e-12, "{lv:?}");
-                assert!(lv.relative()[j].abs() < 1e-12, "{lv:?}");
-            }
-        }
+        assert!(angle < 1e-3, "{correction:?}: body z {z_B:?} is {angle} rad from the contacts' plane normal {normal:?}");
     }
 }

@@ -108,9 +108,8 @@ impl Controller {
         // on a slope needs no error to follow the slope round (0.8 deg without, at max_turn)
         let turn = self.heading.angle - self.level_heading;
         self.level_heading = self.heading.angle;
-        let anchor = if self.sensing { self.ground_tilt_H() } else { [0.0; 3] };
         let lv = &mut self.levelling;
-        if turn != 0.0 && (lv.correction[..2] != [0.0; 2] || lv.integral[..2] != [0.0; 2] || lv.anchor[..2] != [0.0; 2]) {
+        if turn != 0.0 && (lv.correction[..2] != [0.0; 2] || lv.integral[..2] != [0.0; 2]) {
             let (s, c) = sin_cos_small(turn);
             let rotate = |v: &mut [f64; 3]| {
                 let (x, y) = (v[0], v[1]);
@@ -119,22 +118,11 @@ impl Controller {
             };
             rotate(&mut lv.correction);
             rotate(&mut lv.integral);
-            rotate(&mut lv.anchor);
         }
         // the anchor: the plane of the feet's last contacts relative to H (last step's fit;
-        // zero without the contact signal). The body's attitude is held relative to it: as it
-        // moves (W's drift from the ground the feet stand on, or a new slope under them), the
-        // correction and the integrator move with it, fed forward, so that the law's own part
-        // (`relative`) is the body's tilt to that ground and needs no error to follow W; the
-        // bounds hold that part
-        if self.sensing {
-            for j in 0..2 {
-                let d = anchor[j] - lv.anchor[j];
-                lv.correction[j] += d;
-                lv.integral[j] += d;
-            }
-        }
-        lv.anchor = anchor;
+        // zero without the contact signal): the bounds hold the correction about it, so that W's
+        // drift from level, which the correction follows, never reads as a slope beyond reach
+        self.levelling.anchor = if self.sensing { self.ground_tilt_H() } else { [0.0; 3] };
         self.levelling.measured = false;
         if let Some(R_GB) = measured_attitude {
             if R_GB.iter().all(|x| x.is_finite()) {

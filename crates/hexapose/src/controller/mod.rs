@@ -313,11 +313,11 @@ impl Controller {
         goal[1] += sway[1];
         // levelling: the correction added to the commanded attitude, within the tilt bound
         let mut tilt_clamped = [false; 3];
-        // with the contact signal the body's attitude is held relative to the plane of the feet's
-        // contacts (the anchor): that is the ground the feet stand on, which W drifts from as the
-        // feet's recorded heights do (docs/controller.md, "A W that drifts, a body that does not")
+        // with the contact signal and no levelling the body's attitude is held relative to the
+        // plane of the feet's contacts: that is the ground the feet stand on, which W drifts
+        // from as the feet's recorded heights do (docs/controller.md, "The body on the contacts'
+        // plane"); levelling's correction follows that drift through the measured attitude
         if self.config.levelling.enabled || self.sensing {
-            // levelling's correction carries the anchor (and the law's own part about it)
             let correction = if self.config.levelling.enabled { self.level(&command, measured_attitude) } else { self.ground_tilt_H() };
             // the tilt bound about the contacts' plane, as the correction's (zero without them)
             let anchor = if self.config.levelling.enabled { self.levelling.anchor } else { correction };
