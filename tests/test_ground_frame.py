@@ -10,6 +10,8 @@ anchor), which is the true ground whatever W has drifted to. Simulated time thro
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from hexapose.controller import Controller
@@ -39,3 +41,24 @@ def test_the_ripple_on_flat_ground_with_levelling_off_stays_level_while_its_w_dr
     # the body is level because it follows the contacts' plane, not because W stayed put
     z = np.asarray(controller.state.contacts)[:, 2]
     assert z.max() - z.min() > 0.01
+
+
+def test_without_the_stance_feet_pressed_down_the_ripple_walks_straight_on_flat_ground(tmp_path):
+    # where the ripple's heading drift comes from: the unloaded stance feet pressed down
+    # (`press_speed`, the load hand-over), not W's tilt nor the levelling. The same walk with
+    # the default 2 cm/s press turns +5.7 deg/m (the tripod, whose three stance feet are all
+    # loaded and rarely pressed, +0.05); without it 0.10 deg/m measured
+    robot = Robot.default()
+    controller = Controller(robot, correction="rolling", gait="ripple", rate=200.0, level=False,
+                            limits={"press_speed": 0.0})
+    script = CommandScript([_entry(0.0, (0.0, 0.0, 0.0)), _entry(0.5, (0.05, 0.0, 0.0)),
+                            _entry(20.5, (0.0, 0.0, 0.0))], source="ripple on flat ground, no press")
+    drive(controller, SimBody(robot), script,
+          DriveSettings(duration=21.0, sim_time=True, contacts=True, supervise=False), tmp_path)
+    att = _columns(tmp_path / "attitude.csv")
+    walked = float(np.hypot(att["x_m"][-1] - att["x_m"][0], att["y_m"][-1] - att["y_m"][0]))
+    assert walked > 0.9
+    heading = np.unwrap(np.radians(att["heading_deg"]))
+    assert abs(math.degrees(heading[-1] - heading[0])) / walked < 0.5
+    settled = att["t_s"] >= 4.0
+    assert max(np.abs(att["roll_deg"][settled]).max(), np.abs(att["pitch_deg"][settled]).max()) < 1.0
