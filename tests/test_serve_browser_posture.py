@@ -92,3 +92,24 @@ def test_a_29_deg_roll_is_held_at_the_reach_said_and_after_centre_the_robot_leve
     assert abs(_roll_deg(end["shown"]["R"])) < 1.0
     assert "hold" not in end["clamps"]
     assert tab.errors == []
+
+
+def test_the_status_shows_levellings_correction_to_the_ground_and_its_bound_only_while_on(tab):
+    # issue 17 item 3: the correction's state and its bound visible on the page (the frame's
+    # `levelling`, tests/test_ramps.py), not only in run.json
+    was_on = tab.js("document.getElementById('level').checked")
+    if not was_on:
+        tab.page.click("#level")
+    try:
+        tab.wait("window.hexapose.frame.levelling !== null", 10.0)
+        lv = tab.frame()["levelling"]
+        tab.wait("document.getElementById('status').textContent.includes('levelling roll')", 5.0)
+        text = tab.js("document.getElementById('status').textContent")
+        assert f"(bound \u00b1{lv['max_correction_deg']:.1f}" in text, text
+        assert "to the ground" in text and "AT BOUND" not in text, text
+        tab.page.click("#level")
+        tab.wait("window.hexapose.frame.levelling === null", 10.0)
+        tab.wait("!document.getElementById('status').textContent.includes('levelling')", 5.0)
+    finally:
+        if tab.js("document.getElementById('level').checked") != was_on:
+            tab.page.click("#level")

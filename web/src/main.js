@@ -169,7 +169,17 @@ function onState(f) {
     `t ${f.t.toFixed(2)} s  v ${v[0].toFixed(3)} ${v[1].toFixed(3)} m/s ${(v[2] / DEG).toFixed(1)} deg/s\n` +
     `body ${p[0].toFixed(3)} ${p[1].toFixed(3)} ${p[2].toFixed(3)} m  ${f.body.heading_deg.toFixed(1)} deg\n` +
     `margin ${(f.margin * 1000).toFixed(1)} mm  ${f.walking ? 'walking' : 'standing'}` +
-    (f.recording ? '  \u25cf REC' : '');
+    (f.recording ? '  \u25cf REC' : '') + levellingLine(f.levelling);
+}
+
+// levelling's state (null when off): the correction to the ground the feet stand on, the
+// bound it is held within (about that ground), and the ground's tilt in the heading frame
+function levellingLine(lv) {
+  if (!lv) return '';
+  const r = lv.relative_deg, a = lv.anchor_deg, b = lv.max_correction_deg;
+  const at = Math.max(Math.abs(r[0]), Math.abs(r[1])) >= b - 1e-9;
+  return `\nlevelling roll ${r[0].toFixed(1)} pitch ${r[1].toFixed(1)} deg to the ground ` +
+    `(bound \u00b1${b.toFixed(1)}${at ? ', AT BOUND' : ''}), ground ${a[0].toFixed(1)} ${a[1].toFixed(1)} deg`;
 }
 
 function onSolved(s) {
