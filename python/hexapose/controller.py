@@ -191,7 +191,9 @@ class Controller:
         whose rotation is taken, or a (3, 3) array) and the feet's contact signal `contacts`
         ((n_legs,) bools, array-like: the foot is loaded). From the first step given contacts
         the touchdowns are found from them and every foot keeps its own ground height
-        (docs/controller.md, "Touchdown sensing"); without, the footholds are on W's plane.
+        (docs/controller.md, "Touchdown sensing"), and with levelling off the body's attitude is
+        held relative to the plane of the feet's contacts ("The body on the contacts' plane");
+        without, the footholds are on W's plane.
         Returns the joint angles (n_legs, 3) rad. Never raises for an infeasible command: it
         is clamped (`state.clamped`). An attitude of the wrong shape, or contacts that are not
         n_legs bools (a string, a number, a NaN), raise (`ShapeError`, `FlagError`): a program's
