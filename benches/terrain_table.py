@@ -16,7 +16,11 @@ sensor (perfect | hardware-like, the `paper-hardware` preset's WT901-like sensor
 - fewest: the fewest feet above 1 N at any tick of the walk;
 - drift: the true heading's change per metre made good (deg/m);
 - made good: the horizontal distance from the walk's start to its end (m);
-- stop: the run's stop code (`completed`, or the supervisor's).
+- stop: the run's stop code (`completed`, or the supervisor's);
+- meets: issue 17's four targets (`hexapose.drive.terrain_criteria`), in this order: levelled
+  within 0.5 deg, heading drift no worse than the tripod's on the same ground (with the same
+  sensor and friction), no stance foot below 1 N for longer than 25 ms, never fewer than three
+  loaded feet; each "yes", "no" or "-" (not judged: never on the new ground, or no tripod row).
 
 The friction column is the coefficient the row ran at (`--friction`, default 1) and the share
 of loaded-foot time at the friction cone with each sensor; `pen.` the deepest a leg or the
@@ -48,6 +52,8 @@ import tempfile
 import time
 from pathlib import Path
 from typing import Any
+
+from hexapose.drive.terrain_criteria import CRITERIA, judge, tripod_key
 
 ROOT = Path(__file__).resolve().parent.parent
 BEGIN, END = "<!-- terrain-table:begin -->", "<!-- terrain-table:end -->"
@@ -82,7 +88,9 @@ def simulate(job: dict[str, Any]) -> dict[str, Any]:
     walk = RampWalk(correction="rolling", level=True, slope_deg=slope, ledge_height=step,
                     ramp_start=edge, ledge_start=edge,
                     gait=job["gait"], speed=(-1.0 if down else 1.0) * SPEEDS_M_S[job["gait"]],
-                    sensor=job["sensor"], friction=job["friction"])
+                    sensor=job["sensor"], friction=job["friction"],
+                    # a test's shorter walk (tests/test_terrain_criteria.py); the table's: 20 s, 3 s
+                    walk_s=job.get("walk_s", 20.0), stand_s=job.get("stand_s", 3.0))
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(job["out"]) if job.get("out") else Path(tmp)
@@ -91,21 +99,33 @@ def simulate(job: dict[str, Any]) -> dict[str, Any]:
     return {**job, "metrics": asdict(m), "wall_s": time.perf_counter() - t0}
 
 
-def _cell(m: dict[str, Any] | None) -> list[str]:
-    if m is None:
-        return ["not run"] * 6
+def _cell(m: dict[str, Any] | None, met: dict[str, bool | None] | None) -> list[str]:
+    if m is None or met is None:
+        return ["not run"] * 7
     r, p = m["max_roll_after_2s_deg"], m["max_pitch_after_2s_deg"]
     levelled = "never on it" if r is None else f"{r:.2f} / {p:.2f}"
+    meets = ", ".join("-" if met[c] is None else ("yes" if met[c] else "no") for c in CRITERIA)
     return [levelled, f"{m['longest_unloaded_s'] * 1e3:.0f}", str(m["fewest_loaded_feet"]),
-            f"{m['heading_drift_deg_per_m']:+.1f}", f"{m['walked_m']:.2f}", f"`{m['code']}`"]
+            f"{m['heading_drift_deg_per_m']:+.1f}", f"{m['walked_m']:.2f}", f"`{m['code']}`", meets]
+
+
+def criteria(results: list[dict[str, Any]]) -> list[dict[str, bool | None]]:
+    """Each row's `terrain_criteria.judge`, in the order of `results` (the drift against the
+    tripod's row on the same ground, sensor and friction among `results`)."""
+    by_key = {(r["ground"], r.get("direction", "up"), r["gait"], r["sensor"], r["friction"]): r["metrics"]
+              for r in results}
+    return [judge(r["metrics"], by_key.get(tripod_key(r))) for r in results]
 
 
 def table(results: list[dict[str, Any]], sensors: list[str]) -> str:
     rows: dict[tuple[str, str, str, float], dict[str, dict[str, Any]]] = {}
-    for r in results:
-        rows.setdefault((r["ground"], r.get("direction", "up"), r["gait"], r["friction"]), {})[r["sensor"]] = r["metrics"]
+    met: dict[tuple[str, str, str, float, str], dict[str, bool | None]] = {}
+    for r, judged in zip(results, criteria(results)):
+        key = (r["ground"], r.get("direction", "up"), r["gait"], r["friction"])
+        rows.setdefault(key, {})[r["sensor"]] = r["metrics"]
+        met[(*key, r["sensor"])] = judged
     cols = ["levelled roll / pitch deg", "longest stance foot < 1 N ms", "fewest loaded feet",
-            "heading drift deg/m", "made good m", "stop"]
+            "heading drift deg/m", "made good m", "stop", "meets: levelled, drift, 25 ms, 3 feet"]
     head = ["ground", "gait", "friction (at the cone)", "pen. mm"]
     for s in sensors:
         head += [f"{c} ({s})" for c in cols]
@@ -120,7 +140,7 @@ def table(results: list[dict[str, Any]], sensors: list[str]) -> str:
         pen = max(by[s]["limb_terrain_penetration_m"] for s in by) * 1e3
         line = [what, gait, f"{mu:g} ({cone})", f"{pen:.1f}"]
         for s in sensors:
-            line += _cell(by.get(s))
+            line += _cell(by.get(s), met.get((ground, direction, gait, mu, s)))
         lines.append("| " + " | ".join(line) + " |")
     return "\n".join(lines)
 

@@ -31,7 +31,7 @@ import numpy as np
 from . import _core
 from .checks import at_most, flag
 from .pose import Pose
-from .robot import Robot, sag_model_of
+from .robot import Robot, sag_model_of, sag_of
 
 __all__ = ["Controller", "ControllerState", "Command", "CLAMP_NAMES", "ATTITUDE_REJECTION_NAMES", "LevellingState",
            "DEFAULT_MAX_JOINT_SPEED", "joint_speed_of"]
@@ -140,8 +140,10 @@ class Controller:
     derived from the robot's geometry), over the robot file's; level: close the loop on the
     measured attitude (True or False: a string or a number is refused, `FlagError`); sag: add
     to every joint target the deflection the servos will sag by under the robot's weight
-    (`sag_model_of`: the robot file's masses and `[servo]` kp; docs/controller.md, "Sag
-    compensation"); off by default, the joints then to the bit as without it.
+    (`sag_model_of`: the robot file's masses and the joints' stiffness; docs/controller.md,
+    "Sag compensation"): True or False, or None (the default) for the robot file's
+    `[controller.sag] compensate`, itself off when absent: the joints then to the bit as
+    without it.
 
     The robot file's [controller] table (`robot.spec.controller`) sets the limits it names and
     the levelling gains; its joint speed, or without one the calibration's `max_speed` when that
@@ -158,7 +160,7 @@ class Controller:
                  cycle_time: float = 1.0, step_height: float = 0.03,
                  stance_height: float | None = None,
                  limits: Mapping[str, float | tuple[float, float]] | None = None,
-                 sag: bool = False) -> None:
+                 sag: bool | None = None) -> None:
         stance = robot.stance_pose
         if stance_height is None:
             stance_height = float(stance.position[2])
@@ -168,7 +170,7 @@ class Controller:
         self.robot = robot
         self.correction = correction
         self.level = flag("level", level)
-        self.sag = flag("sag", sag)
+        self.sag = sag_of(robot, sag)
         spec = robot.spec.controller
         merged = {**dict(spec.limits), **(limits or {})}
         # the longest cycle (a longer one would leave feet in the air that long after a stop);

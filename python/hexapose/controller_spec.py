@@ -1,7 +1,8 @@
-"""The robot file's optional [controller] table: the online controller's limits and its
-levelling gains (docs/controller.md, "Configuration and defaults"), read and checked into a
-`ControllerSpec` (SI units, the core's names; the ranges are `limits.CONTROLLER_RANGES` and
-`limits.LEVELLING_RANGES`)."""
+"""The robot file's optional [controller] table: the online controller's limits, its
+levelling gains (docs/controller.md, "Configuration and defaults") and its sag compensation
+([controller.sag]: on or off and the joints' stiffness; "Sag compensation"), read and checked
+into a `ControllerSpec` (SI units, the core's names; the ranges are `limits.CONTROLLER_RANGES`,
+`limits.LEVELLING_RANGES` and `limits.SERVO_RANGES`' kp)."""
 
 from __future__ import annotations
 
@@ -9,7 +10,7 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-from .limits import CONTROLLER_RANGES, LEVELLING_RANGES
+from .limits import CONTROLLER_RANGES, LEVELLING_RANGES, SERVO_RANGES
 from .toml_fields import FieldReader, type_name
 
 __all__ = ["ControllerSpec", "parse_controller"]
@@ -32,6 +33,13 @@ class ControllerSpec:
     levelling: tuple[tuple[str, Any], ...] = ()
     """[controller.levelling] set, (name, value) pairs by the core's name: kp, ki (roll, pitch, yaw), max_integral,
     max_correction rad, max_rate rad/s, heading bool."""
+    sag: bool = False
+    """[controller.sag] compensate: the controller adds the servos' sag to its joint targets
+    when the run does not say (`Controller(sag=None)`, no --sag / --no-sag); off when absent."""
+    sag_stiffness: tuple[float, float, float] | None = None
+    """[controller.sag] stiffness: N m/rad, the coxa, femur and tibia joints' stiffness the
+    feed-forward divides the torques by (identified on the robot); None: the [servo] kp for
+    every joint."""
 
 
 # [controller] keys: the core's limit each sets and the factor to SI (deg to rad)
@@ -62,7 +70,7 @@ def parse_controller(v: FieldReader, t: dict[str, Any], calibration_max_speed: f
     """The [controller] table `t` (with [controller.levelling]); `calibration_max_speed`:
     rad/s, the [calibration]'s max_speed_deg_s (None when it has none), which the joint speed
     must not exceed."""
-    v.keys(t, "controller", optional={*_CONTROLLER_KEYS, "levelling"})
+    v.keys(t, "controller", optional={*_CONTROLLER_KEYS, "levelling", "sag"})
     limits: dict[str, float] = {}
     for key, (name, to_si, unit) in _CONTROLLER_KEYS.items():
         if key in t:
@@ -96,6 +104,26 @@ def parse_controller(v: FieldReader, t: dict[str, Any], calibration_max_speed: f
             if not isinstance(heading, bool):
                 v.fail("controller.levelling.heading", f"must be true or false, got {type_name(heading)}")
             levelling["heading"] = heading
+    sag, stiffness = _parse_sag(v, v.table(t, "controller.sag")) if "sag" in t else (False, None)
     # pairs, not dicts: the spec is frozen, hashable and pickled into worker processes
     return ControllerSpec(max_joint_speed=speed, limits=tuple(limits.items()),
-                          levelling=tuple(levelling.items()))
+                          levelling=tuple(levelling.items()), sag=sag, sag_stiffness=stiffness)
+
+
+def _parse_sag(v: FieldReader, t: dict[str, Any]) -> tuple[bool, tuple[float, float, float] | None]:
+    """[controller.sag]: `compensate` (true or false, default false) and `stiffness` (three
+    N m/rad, coxa, femur, tibia, each in the [servo] kp's range: a joint that is not stiff
+    would be given a feed-forward without bound, which `sag::MAX_DEFLECTION` then cuts)."""
+    v.keys(t, "controller.sag", optional={"compensate", "stiffness"})
+    compensate = t.get("compensate", False)
+    if not isinstance(compensate, bool):
+        v.fail("controller.sag.compensate", f"must be true or false, got {type_name(compensate)}")
+    if "stiffness" not in t:
+        return compensate, None
+    lo, hi = SERVO_RANGES["kp"]
+    values = v.vector(t, "controller.sag.stiffness", 3, unit="N m/rad")
+    for j, k in enumerate(values):
+        if not lo <= k <= hi:
+            v.fail(f"controller.sag.stiffness[{j}]", f"{float(k)!r} N m/rad is outside the plausible "
+                                                    f"range {lo:g} to {hi:g} N m/rad (hexapose.limits)")
+    return compensate, (float(values[0]), float(values[1]), float(values[2]))

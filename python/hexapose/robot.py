@@ -15,6 +15,7 @@ from typing import Literal, Sequence
 import numpy as np
 
 from . import _core
+from .checks import optional_flag
 from .errors import HexaposeError, ShapeError, StepTooLargeError
 from .limits import MAX_SAMPLES, check_samples
 from .pose import Pose
@@ -23,7 +24,7 @@ from .robots import DEFAULT_ROBOT, packaged_robot_names, packaged_robot_path
 from .trajectory import Trajectory, plan
 
 __all__ = ["Robot", "RollingTracker", "ForwardKinematics", "GroundPlane", "CORRECTIONS", "JOINTS",
-           "STANDARD_GRAVITY", "sag_model_of", "solve_planned_walk"]
+           "STANDARD_GRAVITY", "sag_model_of", "sag_of", "solve_planned_walk"]
 
 Correction = Literal["none", "paper", "holonomic", "rolling"]
 CORRECTIONS: tuple[str, ...] = ("none", "paper", "holonomic", "rolling")
@@ -130,10 +131,20 @@ STANDARD_GRAVITY: float = 9.81
 
 def sag_model_of(robot: "Robot") -> tuple[float, tuple[float, float, float, float], tuple[float, float, float], float]:
     """The sag model of `robot` for the core (docs/controller.md, "Sag compensation"): the
-    robot file's `[masses]` (body; coxa, femur, tibia, foot) and its `[servo]` kp as every
-    joint's stiffness, at `STANDARD_GRAVITY`."""
+    robot file's `[masses]` (body; coxa, femur, tibia, foot) and the joints' stiffness,
+    `[controller.sag] stiffness` (coxa, femur, tibia; identified on the robot) or, without it,
+    the `[servo]` kp for every joint, at `STANDARD_GRAVITY`."""
     m, kp = robot.spec.masses, robot.spec.servo.kp
-    return (m.body, (m.coxa, m.femur, m.tibia, m.foot), (kp, kp, kp), STANDARD_GRAVITY)
+    stiffness = robot.spec.controller.sag_stiffness or (kp, kp, kp)
+    return (m.body, (m.coxa, m.femur, m.tibia, m.foot), stiffness, STANDARD_GRAVITY)
+
+
+def sag_of(robot: "Robot", sag: object) -> bool:
+    """Whether a run compensates the sag: `sag` True or False as given (a run's --sag /
+    --no-sag, a `sag=` argument), None for the robot file's `[controller.sag] compensate`
+    (off when the file does not say). Anything else raises `FlagError`."""
+    chosen = optional_flag("sag", sag)
+    return robot.spec.controller.sag if chosen is None else chosen
 
 
 def solve_planned_walk(plan: object, correction: str) -> np.ndarray:

@@ -19,7 +19,8 @@ comments are its reference; in short:
                max_attitude_rate_deg_s, max_height_accel, max_offset_accel,
                max_attitude_accel_deg_s2, min_margin;
                [controller.levelling]? kp, ki (roll, pitch, yaw), max_integral_deg,
-               max_correction_deg, max_rate_deg_s, heading
+               max_correction_deg, max_rate_deg_s, heading;
+               [controller.sag]? compensate, stiffness (coxa, femur, tibia)
     [supervisor]?  the real-time loop's supervisor's thresholds, each optional:
                tilt_margin_deg, debounce_s, drop_margin, handover_s, stuck_s,
                stuck_progress, stuck_distance, stuck_tilt_deg, levelling_bound_s

@@ -67,9 +67,10 @@ def register(commands: Any) -> None:
                                 "robot's legs allow at the gait and cycle)")
     drive_cmd.add_argument("--max-turn", type=turn_limit, metavar="DEG/S",
                            help="turn rate limit, deg/s (default: the most the legs allow)")
-    drive_cmd.add_argument("--sag", action="store_true",
-                           help="compensate the servos' sag: add to every joint target the "
-                                "deflection the robot's weight will cause (docs/controller.md)")
+    drive_cmd.add_argument("--sag", action=argparse.BooleanOptionalAction, default=None,
+                           help="compensate the servos\' sag (--no-sag: do not): add to every joint target the "
+                                "deflection the robot\'s weight will cause; default: the robot file\'s "
+                                "[controller.sag] compensate, off without it (docs/controller.md)")
     drive_cmd.add_argument("--no-level", dest="level", action="store_false",
                            help="open loop: do not level the body on the measured attitude "
                                 "(levelling is on by default when driving)")

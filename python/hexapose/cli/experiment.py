@@ -52,9 +52,10 @@ def register(commands: Any) -> None:
                                  "(default: the scenario's motion.corrections)")
     experiment.add_argument("--no-progress", dest="progress", action="store_false",
                             help="no progress bar")
-    experiment.add_argument("--sag", action="store_true",
-                            help="compensate the servos' sag: add to every joint target the "
-                                 "deflection the robot's weight will cause (docs/controller.md)")
+    experiment.add_argument("--sag", action=argparse.BooleanOptionalAction, default=None,
+                            help="compensate the servos\' sag (--no-sag: do not): add to every joint target the "
+                                 "deflection the robot\'s weight will cause; default: the robot file\'s "
+                                 "[controller.sag] compensate, off without it (docs/controller.md)")
     experiment.set_defaults(handler=_cmd_experiment)
 
     demo = commands.add_parser(
@@ -128,7 +129,7 @@ def _cmd_demo(args: argparse.Namespace) -> int:
 def _run_experiment(robot: Robot, scenario: Scenario, out: pathlib.Path | None,
                     sweep: tuple[str, list[Any]] | None, corrections: list[str] | None,
                     progress: bool, seeds: int | None = None,
-                    grid: list[tuple[str, list[Any]]] | None = None, sag: bool = False) -> Any:
+                    grid: list[tuple[str, list[Any]]] | None = None, sag: bool | None = None) -> Any:
     try:
         experiment = importlib.import_module("hexapose.experiment")
     except ModuleNotFoundError as exc:
@@ -138,8 +139,8 @@ def _run_experiment(robot: Robot, scenario: Scenario, out: pathlib.Path | None,
                        EXIT_FAILURE) from None
     try:
         extra: dict[str, Any] = {} if seeds is None else {"seeds": seeds, "grid": grid}
-        if sag:
-            extra["sag"] = True
+        if sag is not None:
+            extra["sag"] = sag
         return experiment.run(robot=robot, scenario=scenario, out=out, sweep=sweep,
                               corrections=corrections, progress=progress, **extra)
     except (HexaposeError, ScenarioFileError, OSError):

@@ -72,9 +72,10 @@ def register(subparsers: Any) -> argparse.ArgumentParser:
                       help=f"comma-separated, of {', '.join(CORRECTIONS)} (default: all)")
     walk.add_argument("--out", metavar="DIR", type=pathlib.Path, help="run folder")
     walk.add_argument("--no-progress", dest="progress", action="store_false", help="no progress bar")
-    walk.add_argument("--sag", action="store_true",
-                      help="compensate the servos' sag: add to every joint target the deflection "
-                           "the robot's weight will cause (docs/controller.md)")
+    walk.add_argument("--sag", action=argparse.BooleanOptionalAction, default=None,
+                      help="compensate the servos\' sag (--no-sag: do not): add to every joint target the "
+                           "deflection the robot\'s weight will cause; default: the robot file\'s "
+                           "[controller.sag] compensate, off without it (docs/controller.md)")
     walk.set_defaults(handler=handle)
     return walk
 

@@ -36,7 +36,7 @@ import numpy as np
 
 from ..errors import HexaposeError
 from ..limits import check_samples, check_sim_steps
-from ..robot import Robot
+from ..robot import Robot, sag_of
 from ..robot_file import FootSpec, RobotSpec
 from ..scenario import Scenario, load_scenario_file, plan_for
 from ..scenarios import DEFAULT_SCENARIO, packaged_scenario_path
@@ -107,10 +107,11 @@ def check_run_size(scenario: Scenario, n_corrections: int = 1) -> None:
 def simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory,
                         correction: str,
                         on_progress: Callable[[int], None] | None = None,
-                        sensor_run: int = 0, sag: bool = False) -> Recording:
+                        sensor_run: int = 0, sag: bool | None = None) -> Recording:
     """Solve `trajectory` with `correction` and play it on a fresh simulated robot (with
-    `sag`, the joint targets carry the sag feed-forward, `Robot.sag_deflections`, every foot
-    down);
+    `sag`, or with None when the robot file's `[controller.sag] compensate` says so
+    (`sag_of`), the joint targets carry the sag feed-forward, `Robot.sag_deflections`, every
+    foot down);
     `sensor_run` numbers the run for the sensor's noise (`Imu.measure_series`).
     Raises `UnstableSimulationError` naming the correction if the simulation goes unstable."""
     check_run_size(scenario)
@@ -124,11 +125,11 @@ def simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory
 
 def _simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajectory, correction: str,
                          on_progress: Callable[[int], None] | None, sensor_run: int,
-                         sag: bool = False) -> Recording:
+                         sag: bool | None = None) -> Recording:
     wall0 = time.perf_counter()
     motion = scenario.motion
     q = robot.solve_trajectory(trajectory, correction=correction)  # (N, n_legs, 3) rad
-    if sag:
+    if sag_of(robot, sag):
         q = q + robot.sag_deflections(trajectory.positions, trajectory.rotations, q, np.ones(q.shape[:2], dtype=bool))
     times_plan = trajectory.times
     N = len(times_plan)
@@ -169,7 +170,7 @@ class Simulation:
     scenario: Scenario
     correction: str
     sensor_run: int = 0
-    sag: bool = False
+    sag: bool | None = None
     snapshots: bool = True
 
 

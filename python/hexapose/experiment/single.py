@@ -41,10 +41,11 @@ __all__ = ["run_single"]
 
 
 def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections: list[str],
-               progress=None, label: str = "", sag: bool = False,
+               progress=None, label: str = "", sag: bool | None = None,
                workers: int | None = None) -> ExperimentResult:
     """One run into `out` (created); `progress` is a rich Progress or None; `sag`: every
-    correction's joint targets, and the point-foot reference's, carry the sag feed-forward;
+    correction's joint targets, and the point-foot reference's, carry the sag feed-forward
+    (None: as the robot file says, `sag_of`);
     `workers`: processes side by side (default one per core, `workers.worker_count`; 1: all
     in this process)."""
     wall0 = time.perf_counter()

@@ -29,7 +29,7 @@ from ..errors import HexaposeError
 from ..figures import run_figures
 from ..files import folder_name_part
 from ..outputs import new_run_folder
-from ..robot import Robot, check_corrections
+from ..robot import Robot, check_corrections, sag_of
 from ..sim import Imu, ImuSettings, SettleReport, SimRobot, SimSettings
 from ..progress import progress_bar
 from ..recording import Recording
@@ -92,10 +92,11 @@ def _steps_per_period(plan: WalkPlan, sim: SimSettings) -> int:
 def simulate_walk(robot: Robot, plan: WalkPlan, correction: str, sim: SimSettings | None = None,
                   imu: ImuSettings | None = None, settle: float = DEFAULT_SETTLE_S,
                   hold: float = DEFAULT_HOLD_S, q: np.ndarray | None = None,
-                  on_progress: Callable[[int], None] | None = None, sag: bool = False) -> Recording:
+                  on_progress: Callable[[int], None] | None = None, sag: bool | None = None) -> Recording:
     """Solve `plan` with `correction` (unless its joint angles `q` (N, n_legs, 3) rad are
-    given) and play it on a fresh simulated robot; with `sag`, the joint targets carry the
-    sag feed-forward (`Robot.sag_deflections`)."""
+    given) and play it on a fresh simulated robot; with `sag` (None: the robot file's
+    `[controller.sag] compensate`, `sag_of`), the joint targets carry the sag feed-forward
+    (`Robot.sag_deflections`)."""
     wall0 = time.perf_counter()
     settings = SimSettings() if sim is None else sim
     _check_plan(robot, plan)
@@ -108,7 +109,7 @@ def simulate_walk(robot: Robot, plan: WalkPlan, correction: str, sim: SimSetting
     if q.shape != (N, n, 3):
         raise HexaposeError(f"joint angles of shape {q.shape} for a plan of {N} samples and "
                             f"{n} legs; expected ({N}, {n}, 3)")
-    if sag:
+    if sag_of(robot, sag):
         q = q + robot.sag_deflections(plan.positions, plan.rotations, q, plan.stance)
     qd = feedforward_velocity(q, times_plan)
 
@@ -163,7 +164,7 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
              progress: bool = True, sim: SimSettings | None = None, *,
              imu: ImuSettings | None = None, settle: float = DEFAULT_SETTLE_S,
              hold: float = DEFAULT_HOLD_S, plan_arguments: dict[str, Any] | None = None,
-             sag: bool = False, **plan_kwargs: Any) -> WalkResult:
+             sag: bool | None = None, **plan_kwargs: Any) -> WalkResult:
     """Simulate a walk with each foot correction and write the run folder.
 
     robot: default `Robot.default()`; plan: a `WalkPlan`, else `plan_walk(robot,
@@ -173,7 +174,8 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
     terminal; sim: MuJoCo settings (default `SimSettings()`); imu: the attitude sensor's
     error model (default exact); settle, hold: s before and after the walk; plan_arguments:
     for a given plan, the plan_walk arguments it was made with (for plan.json); sag: the
-    servos' sag compensated (docs/controller.md, "Sag compensation").
+    servos' sag compensated (docs/controller.md, "Sag compensation"; None: as the robot file
+    says, `sag_of`).
     Raises HexaposeError on bad arguments.
     """
     wall0 = time.perf_counter()

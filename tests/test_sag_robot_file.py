@@ -1,0 +1,89 @@
+"""Sag compensation from the robot file (docs/controller.md, "Sag compensation"): the
+`[controller.sag]` table switches it on and gives the joints' identified stiffness, each key
+range-checked; without the table every run is as before, to the bit; a run's own choice
+(`sag=`, --sag / --no-sag) overrides the file."""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+import pytest
+
+from hexapose import Command, Controller, Robot
+from hexapose.errors import FlagError
+from hexapose.robot import sag_model_of, sag_of
+from hexapose.robot_file import RobotFileError, parse_robot_toml
+from hexapose.robots import packaged_robot_path
+
+
+def _robot(table: str) -> Robot:
+    text = packaged_robot_path("paper-hexapod").read_text()
+    return Robot(parse_robot_toml(text + "\n[controller.sag]\n" + table, "sag-test.toml"))
+
+
+def _commands(controller: Controller, steps: int = 200) -> list[bytes]:
+    walk = Command(velocity=(0.05, 0.0, 0.1))
+    return [controller.step(walk).tobytes() for _ in range(steps)]
+
+
+def test_without_the_table_a_controller_sends_the_kinematic_joints_to_the_bit():
+    robot = Robot.default()
+    assert robot.spec.controller.sag is False and robot.spec.controller.sag_stiffness is None
+    default = Controller(robot, rate=200.0)
+    assert default.sag is False
+    walk = Command(velocity=(0.05, 0.0, 0.1))
+    for _ in range(100):
+        q = default.step(walk)
+        assert q.tobytes() == default.state.joints.tobytes()
+
+
+def test_compensate_true_in_the_file_is_the_same_feed_forward_as_sag_true():
+    on_in_file = Controller(_robot("compensate = true\n"), rate=200.0)
+    assert on_in_file.sag is True
+    assert _commands(on_in_file) == _commands(Controller(Robot.default(), rate=200.0, sag=True))
+
+
+def test_the_runs_choice_overrides_the_file_both_ways():
+    on_in_file = _robot("compensate = true\n")
+    assert sag_of(on_in_file, None) is True and sag_of(on_in_file, False) is False
+    assert sag_of(Robot.default(), True) is True
+    off = Controller(on_in_file, rate=200.0, sag=False)
+    assert _commands(off) == _commands(Controller(Robot.default(), rate=200.0))
+    with pytest.raises(FlagError):
+        sag_of(on_in_file, "no")
+
+
+def test_the_servo_kp_as_stiffness_gives_the_default_model_to_the_bit():
+    same = _robot("compensate = true\nstiffness = [200.0, 200.0, 200.0]\n")
+    assert sag_model_of(same) == sag_model_of(Robot.default())
+    assert _commands(Controller(same, rate=200.0)) == _commands(Controller(Robot.default(), rate=200.0, sag=True))
+
+
+def test_an_identified_stiffness_scales_each_joints_deflection_by_its_inverse():
+    # the femur half as stiff, the tibia twice: their deflections double and halve, the coxa's stays
+    soft = Controller(_robot("compensate = true\nstiffness = [200.0, 100.0, 400.0]\n"), rate=200.0)
+    plain = Controller(Robot.default(), rate=200.0, sag=True)
+    d_soft = soft.state.joint_commands - soft.state.joints
+    d_plain = plain.state.joint_commands - plain.state.joints
+    assert np.abs(d_plain[:, 1]).min() > 1e-4  # a femur deflection well above rounding
+    np.testing.assert_allclose(d_soft[:, 0], d_plain[:, 0], rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(d_soft[:, 1], 2.0 * d_plain[:, 1], rtol=1e-9)
+    np.testing.assert_allclose(d_soft[:, 2], 0.5 * d_plain[:, 2], rtol=1e-9)
+
+
+@pytest.mark.parametrize("table, key, words", [
+    ("compensate = \"yes\"\n", "controller.sag.compensate", "true or false"),
+    ("compensate = 1\n", "controller.sag.compensate", "true or false"),
+    ("stiffness = [200.0, 0.0, 200.0]\n", r"controller.sag.stiffness\[1\]", "0.001 to 1e\\+06 N m/rad"),
+    ("stiffness = [200.0, 200.0, -5.0]\n", r"controller.sag.stiffness\[2\]", "0.001 to 1e\\+06 N m/rad"),
+    ("stiffness = [2e7, 200.0, 200.0]\n", r"controller.sag.stiffness\[0\]", "0.001 to 1e\\+06 N m/rad"),
+    ("stiffness = [200.0, 200.0]\n", "controller.sag.stiffness", "array of 3"),
+    ("stiffness = 200.0\n", "controller.sag.stiffness", "array of 3"),
+    ("stiffness = [200.0, nan, 200.0]\n", r"controller.sag.stiffness\[1\]", ""),
+    ("kp = 200.0\n", "controller.sag", "kp"),
+])
+def test_a_wrong_sag_table_is_refused_naming_the_key_and_the_range(table, key, words):
+    with pytest.raises(RobotFileError, match=key) as info:
+        _robot(table)
+    assert re.search(words, str(info.value)), str(info.value)

@@ -1,0 +1,103 @@
+"""The terrain table's criteria (issue 17 items 1-2; `hexapose.drive.terrain_criteria`,
+benches/terrain_table.py): each judged right at its bound, printed beside each row, and held on
+a few short walks in simulated time where the code meets them today, so they cannot regress.
+
+`ROWS` lists the walks and the criteria each must meet. When a branch makes another row meet
+another criterion (landing: `unloaded`, `loaded_feet`; world-frame drift: `drift`), add the
+criterion to its row, or a row: the walks are the terrain table's (`terrain_table.simulate`),
+shortened (`WALK_S`) so that the module stays cheap."""
+
+from __future__ import annotations
+
+import importlib.util
+import pathlib
+
+import pytest
+
+from hexapose.drive.terrain_criteria import (CRITERIA, FEWEST_LOADED_FEET, LEVELLED_DEG,
+                                             LONGEST_UNLOADED_S, judge, tripod_key)
+
+
+def _bench():
+    path = pathlib.Path(__file__).resolve().parent.parent / "benches" / "terrain_table.py"
+    spec = importlib.util.spec_from_file_location("terrain_table", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _metrics(**changes):
+    """A walk that meets every criterion, with `changes`."""
+    m = {"max_roll_after_2s_deg": 0.2, "max_pitch_after_2s_deg": -0.3, "heading_drift_deg_per_m": 0.3,
+         "longest_unloaded_s": 0.02, "fewest_loaded_feet": 3, "walked_m": 0.9, "code": "completed",
+         "friction_at_cone_share": 0.0, "limb_terrain_penetration_m": 0.0}
+    return {**m, **changes}
+
+
+def test_each_criterion_is_met_at_its_bound_and_not_beyond():
+    tripod = _metrics(heading_drift_deg_per_m=0.4)
+    assert judge(_metrics(), tripod) == dict.fromkeys(CRITERIA, True)
+    assert judge(_metrics(max_pitch_after_2s_deg=-LEVELLED_DEG), tripod)["levelled"] is True
+    assert judge(_metrics(max_roll_after_2s_deg=LEVELLED_DEG + 0.01), tripod)["levelled"] is False
+    assert judge(_metrics(max_pitch_after_2s_deg=-(LEVELLED_DEG + 0.01)), tripod)["levelled"] is False
+    assert judge(_metrics(longest_unloaded_s=LONGEST_UNLOADED_S), tripod)["unloaded"] is True
+    assert judge(_metrics(longest_unloaded_s=LONGEST_UNLOADED_S + 0.005), tripod)["unloaded"] is False
+    assert judge(_metrics(fewest_loaded_feet=FEWEST_LOADED_FEET - 1), tripod)["loaded_feet"] is False
+
+
+def test_the_drift_is_judged_by_its_size_against_the_tripods_on_the_same_ground():
+    tripod = _metrics(heading_drift_deg_per_m=0.4)
+    assert judge(_metrics(heading_drift_deg_per_m=-0.42), tripod)["drift"] is True
+    assert judge(_metrics(heading_drift_deg_per_m=-0.5), tripod)["drift"] is False
+    assert judge(_metrics(heading_drift_deg_per_m=4.4), tripod)["drift"] is False
+    # without the tripod's row, or a walk that never reached the ramp: not judged, not met
+    assert judge(_metrics(), None)["drift"] is None
+    assert judge(_metrics(max_roll_after_2s_deg=None, max_pitch_after_2s_deg=None), tripod)["levelled"] is None
+
+
+def test_the_table_compares_each_row_with_the_tripod_of_its_own_ground_and_sensor():
+    tt = _bench()
+    row = {"ground": "ramp-10", "direction": "up", "friction": 1.0}
+    results = [
+        {**row, "gait": "tripod", "sensor": "perfect", "metrics": _metrics(heading_drift_deg_per_m=0.2)},
+        {**row, "gait": "tripod", "sensor": "hardware-like", "metrics": _metrics(heading_drift_deg_per_m=5.0)},
+        {**row, "gait": "ripple", "sensor": "perfect", "metrics": _metrics(heading_drift_deg_per_m=4.4)},
+        {**row, "gait": "ripple", "sensor": "hardware-like", "metrics": _metrics(heading_drift_deg_per_m=4.4)},
+        {**row, "ground": "ramp-5", "gait": "wave", "sensor": "perfect", "metrics": _metrics()},
+    ]
+    assert tripod_key(results[2]) == ("ramp-10", "up", "tripod", "perfect", 1.0)
+    judged = tt.criteria(results)
+    # the ripple's 4.4 deg/m is worse than the perfect sensor's tripod, not the hardware-like one's
+    assert [j["drift"] for j in judged] == [True, True, False, True, None]
+    text = tt.table(results, ["perfect", "hardware-like"])
+    ripple = next(line for line in text.splitlines() if "| ripple |" in line)
+    assert ripple.count("yes, no, yes, yes") == 1 and ripple.count("yes, yes, yes, yes") == 1
+    assert "meets: levelled, drift, 25 ms, 3 feet (perfect)" in text
+
+
+WALK_S = 6.0
+"""s walked in each row here (the table's: 20 s): the front feet reach the new ground in about
+1.6 s, and the levelled figure is taken from 2 s after the first foot loads it."""
+
+ROWS = [
+    # (ground, direction, gait, sensor): the criteria the walk meets today
+    (("ramp-10", "up", "tripod", "perfect"), {"levelled"}),
+    (("ramp-10", "up", "tripod", "hardware-like"), {"levelled"}),
+]
+
+
+@pytest.mark.parametrize("row, meets", ROWS, ids=["-".join(r) for r, _ in ROWS])
+def test_a_short_walk_of_the_terrain_table_meets_what_the_code_meets_today(row, meets, tmp_path):
+    tt = _bench()
+    ground, direction, gait, sensor = row
+    job = {"ground": ground, "direction": direction, "gait": gait, "sensor": sensor, "friction": 1.0,
+           "walk_s": WALK_S, "stand_s": 0.5, "out": str(tmp_path)}
+    results = [tt.simulate(job)]
+    if gait != "tripod" and "drift" in meets:
+        results.append(tt.simulate({**job, "gait": "tripod"}))
+    judged = tt.criteria(results)[0]
+    m = results[0]["metrics"]
+    print(row, {k: m[k] for k in ("max_roll_after_2s_deg", "max_pitch_after_2s_deg", "heading_drift_deg_per_m",
+                                  "longest_unloaded_s", "fewest_loaded_feet", "walked_m", "code")}, judged)
+    assert m["code"] == "completed"
+    assert {c for c in meets if judged[c] is not True} == set(), judged
