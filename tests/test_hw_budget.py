@@ -10,6 +10,7 @@ import pathlib
 import re
 from collections import defaultdict
 from dataclasses import replace
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -40,9 +41,33 @@ def test_budget_bytes_are_the_real_packets(robot, scenario):
     for k in (1, 4, 18):
         request = dynamixel2.instruction_packet(
             dynamixel2.BROADCAST_ID, dynamixel2.SYNC_READ,
-            (132).to_bytes(2, "little") + (4).to_bytes(2, "little") + bytes(range(1, k + 1)))
+            (126).to_bytes(2, "little") + (10).to_bytes(2, "little") + bytes(range(1, k + 1)))
         assert len(request) == budget.SYNC_READ_BYTES + k
-    assert len(dynamixel2.status_packet(1, 0, (2048).to_bytes(4, "little"))) == budget.STATUS_BYTES
+        reads_loads = SimpleNamespace(read_loads=True)  # a session's heartbeat, as configured
+        assert request == _Dynamixel.heartbeat_packet(reads_loads, list(range(1, k + 1)))
+    # the heartbeat's reply: Present Load, Velocity and Position, 10 bytes
+    assert len(dynamixel2.status_packet(1, 0, bytes(10))) == budget.STATUS_BYTES
+
+
+def test_the_heartbeat_reads_the_loads_where_the_link_carries_them_and_the_position_alone_where_not(robot, scenario):
+    from hexapose.hardware.settings import link_for
+
+    fast = RunSettings(servo="dynamixel2", servo_port="unused")  # 1 Mbaud
+    prepared = prepare(robot, at_rate(scenario, 100.0), fast)
+    link = link_for(fast, 100.0, prepared.mapping)
+    assert link.loads and link.passes
+    # at the factory 57600 baud the load block does not fit at 10 Hz, the position alone does:
+    # the run goes as it did before loads were read
+    slow = replace(fast, baud=57600)
+    link = link_for(slow, 10.0, prepared.mapping)
+    assert not link.loads and link.passes
+    assert not replace(link, loads=True).passes
+    # the budget is the real packets': 6 bytes a reply more with the loads
+    k = link.budget().status_per_tick
+    assert replace(link, loads=True).budget().busy_s - link.budget().busy_s == pytest.approx(10 * 6 * k / 57600)
+    assert len(dynamixel2.status_packet(1, 0, bytes(4))) == budget.POSITION_STATUS_BYTES
+    request = _Dynamixel.heartbeat_packet(SimpleNamespace(read_loads=False), [1, 2])
+    assert dynamixel2.decode_packet(request).params[:4] == (132).to_bytes(2, "little") + (4).to_bytes(2, "little")
 
 
 def test_each_servo_is_asked_at_least_every_heartbeat():

@@ -135,6 +135,17 @@ def test_heartbeat_replies_are_logged_with_present_positions(robot, scenario, vi
     assert len(positions) >= 18 + 5  # the startup reads and the streaming heartbeats
     assert all(0 <= p <= 4095 for p in positions)
     assert result.summary["counters"]["servo"]["heartbeats_sent"] >= 5
+    # every heartbeat reply carries the servo's Present Load too, and the feet's loads estimated
+    # from them (loads.csv, a row a tick) carry the robot's weight once every servo has answered
+    loads = [int(r[4]) for r in rows if r[4]]
+    assert len(loads) >= 5 and all(-1000 <= x <= 1000 for x in loads)
+    header, load_rows = read_csv(tmp_path / "loads.csv")
+    assert header == ["t_s", *(f"load_{leg}_N" for leg in robot.leg_names)]
+    known = np.array([[float(x) for x in r[1:]] for r in load_rows if all(r[1:])])
+    weight = 9.81 * (robot.spec.masses.body + robot.n_legs * (robot.spec.masses.coxa + robot.spec.masses.femur
+                                                              + robot.spec.masses.tibia + robot.spec.masses.foot))
+    assert len(known) > 10
+    assert np.median(known.sum(axis=1)) == pytest.approx(weight, rel=0.1)
 
 
 def without_calibration(text):

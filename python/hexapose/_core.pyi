@@ -54,6 +54,10 @@ class Robot:
         self, positions: _F64, rotations: _F64, q: _F64, stance: npt.NDArray[np.bool_],
         sag: tuple[float, tuple[float, float, float, float], tuple[float, float, float], float],
     ) -> _F64: ...
+    def foot_forces(
+        self, rotation: _F64, q: _F64, tau: _F64,
+        sag: tuple[float, tuple[float, float, float, float], tuple[float, float, float], float],
+    ) -> _F64: ...
 
 class RollingTracker:
     def __init__(

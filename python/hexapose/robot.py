@@ -356,10 +356,23 @@ class Robot:
         self._check_correction(correction)
         return solve_planned_walk(plan, correction)
 
+    def foot_forces(self, R_WB: object, q: object, tau: object) -> np.ndarray:
+        """(n_legs, 3) N in W: the ground's force on each foot read back from the torques its
+        servos exert (the core's `SagModel::contact_force`, the inverse of the sag model's
+        torques: tau = -J^T f less the legs' own weight). R_WB (3, 3) the body's attitude
+        against gravity (W's z up), q (n_legs, 3) rad, tau (n_legs, 3) N m (a servo's measured
+        load, `hardware.foot_loads.joint_torques`). A leg at a singularity (stretched straight),
+        or with a NaN angle or torque, reads NaN. The load of foot i along the up is
+        `foot_forces(...)[i, 2]`."""
+        def f64(a: object) -> np.ndarray:
+            return np.ascontiguousarray(a, dtype=np.float64)
+
+        return self._native.foot_forces(f64(R_WB), f64(q), f64(tau), sag_model_of(self))
+
     def sag_deflections(self, positions: object, rotations: object, q: object, stance: object) -> np.ndarray:
         """The sag feed-forward of a joint path on flat ground (docs/controller.md, "Sag
         compensation"): (N, n_legs, 3) rad, the deflection each servo will sag by under the
-        robot's weight on the stance feet (the robot file's masses and `[servo]` kp); add it
+        robot's weight on the stance feet (the robot file's masses and the joints' stiffness, `sag_model_of`); add it
         to the joint targets so that the joints settle at `q`. positions (N, 3) m and
         rotations (N, 3, 3) the body in W, q (N, n_legs, 3) rad, stance (N, n_legs) bool."""
         f64 = lambda a: np.ascontiguousarray(a, dtype=np.float64)  # noqa: E731

@@ -247,6 +247,51 @@ impl PyRobot {
         Ok(out.into_pyarray(py))
     }
 
+    /// The ground's force on each foot (N, W) read back from its servos' torques
+    /// (`SagModel::contact_force`, the inverse of the sag model's torques): rotation (3, 3) the
+    /// body's attitude R_WB (gravity along -z of W), q (n_legs, 3) rad, tau (n_legs, 3) N m the
+    /// torque each servo exerts; sag as `sag_deflections`' (the masses, the gravity). Returns
+    /// (n_legs, 3); a leg at a singularity, or with a torque or angle not finite, reads NaN.
+    fn foot_forces<'py>(
+        &self,
+        py: Python<'py>,
+        rotation: PyReadonlyArray2<'py, f64>,
+        q: PyReadonlyArray2<'py, f64>,
+        tau: PyReadonlyArray2<'py, f64>,
+        sag: (f64, [f64; 4], [f64; 3], f64),
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let n = self.inner.n_legs();
+        let model = hexapose::SagModel::new(sag.0, sag.1, sag.2, sag.3).map_err(|e| to_py(e, &self.leg_names))?;
+        let (r, q, tau) = (rotation.as_array(), q.as_array(), tau.as_array());
+        if r.shape() != [3, 3] || q.shape() != [n, 3] || tau.shape() != [n, 3] {
+            return Err(value_error(format!(
+                "foot_forces takes rotation (3, 3), q ({n}, 3), tau ({n}, 3); got {:?}, {:?}, {:?}",
+                r.shape(),
+                q.shape(),
+                tau.shape()
+            )));
+        }
+        let R_WB = Mat3::from_fn(|a, b| r[[a, b]]);
+        if !R_WB.iter().all(|x| x.is_finite()) {
+            return Err(value_error("foot_forces: the attitude is not finite".to_string()));
+        }
+        let radius = self.inner.foot().radius();
+        let mut out = Array2::<f64>::from_elem((n, 3), f64::NAN);
+        for (i, leg) in self.inner.legs().iter().enumerate() {
+            let qi = [q[[i, 0]], q[[i, 1]], q[[i, 2]]];
+            let ti = [tau[[i, 0]], tau[[i, 1]], tau[[i, 2]]];
+            if !qi.iter().chain(ti.iter()).all(|x| x.is_finite()) {
+                continue;
+            }
+            if let Some(f) = model.contact_force(leg, &R_WB, &qi, &ti, &Vec3::z(), radius) {
+                for c in 0..3 {
+                    out[[i, c]] = f[c];
+                }
+            }
+        }
+        Ok(out.into_pyarray(py))
+    }
+
     /// Forward kinematics at a pose: (tips, centres, contacts) (n_legs, 3) m and tibia
     /// rotations (n_legs, 3, 3), all in W.
     #[allow(clippy::type_complexity)]

@@ -164,16 +164,60 @@ impl SagModel {
         let mut load = [0.0; 3];
         // the ground's force at the contact: beyond every joint
         points.add_load(&mut load, &to_L(p_WA), &R_WL.tr_mul(f_W), 3);
-        // each link's weight, beyond the joints before it (coxa link: the coxa joint only)
+        self.add_link_weights(&points, &down_L, &mut load);
+        [-load[0], -load[1], -load[2]]
+    }
+
+    /// adds each link's weight (`down_L`: gravity in L) to `load`, beyond the joints before it
+    /// (coxa link: the coxa joint only)
+    fn add_link_weights(&self, points: &LegPoints, down_L: &Vec3, load: &mut [f64; 3]) {
         for k in 0..4 {
             let first_not_moving = match k {
                 0 => 1,
                 1 => 2,
                 _ => 3,
             };
-            points.add_load(&mut load, &points.coms[k], &(down_L * self.link_masses[k]), first_not_moving);
+            points.add_load(load, &points.coms[k], &(down_L * self.link_masses[k]), first_not_moving);
         }
-        [-load[0], -load[1], -load[2]]
+    }
+}
+
+impl SagModel {
+    /// The ground's force on a foot (N, W), read back from the torques its servos exert
+    /// (`tau`, N m, coxa, femur, tibia: a servo's measured load, or kp times its position
+    /// error) at joints `q`, the body's attitude `R_WB` (a measured one on a robot) and the up
+    /// `up_W` (unit, against gravity): the inverse of `leg_torques`. The contact is the foot's
+    /// lowest point along -up (its centre less the radius); the links' own weight is taken out
+    /// first, then the 3x3 system
+    ///     J^T f = -(tau + w),   row k of J^T: (a_k x (p - o_k))^T   (L frame)
+    /// is solved for f, turned into W. None when the leg is at a singularity (the three rows
+    /// nearly dependent, |det| below 1e-6 of the leg's reach cubed: a leg stretched straight,
+    /// or the contact on the coxa axis), where a torque says nothing of some force. A foot's
+    /// load is `up_W . f` (issue 17's "loaded" is above 1 N).
+    #[allow(clippy::too_many_arguments)]
+    pub fn contact_force(&self, leg: &Leg, R_WB: &Mat3, q: &JointAngles, tau: &[f64; 3], up_W: &Vec3, foot_radius: f64) -> Option<Vec3> {
+        let R_WL = R_WB * leg.R_BL;
+        let up_L = R_WL.tr_mul(up_W);
+        let points = LegPoints::new(leg, q, foot_radius);
+        let p_L = points.coms[3] - up_L * foot_radius;
+        // the links' weight, as `leg_torques` adds it: the generalised force with no ground force
+        let down_L = up_L * -self.gravity;
+        let mut weight = [0.0; 3];
+        self.add_link_weights(&points, &down_L, &mut weight);
+        let mut jt = Mat3::zeros();
+        for k in 0..3 {
+            let row = points.axes[k].cross(&(p_L - points.origins[k]));
+            for c in 0..3 {
+                jt[(k, c)] = row[c];
+            }
+        }
+        let reach = leg.coxa_length + leg.femur_length + leg.tibia_length;
+        if !(jt.determinant().abs() > 1e-6 * reach * reach * reach) {
+            return None;
+        }
+        let b = Vec3::new(-tau[0] - weight[0], -tau[1] - weight[1], -tau[2] - weight[2]);
+        let f_L = jt.try_inverse()? * b;
+        Some(R_WL * f_L)
     }
 }
 
@@ -397,6 +441,32 @@ mod tests {
             let column = (p_W(&qp) - p_W(&qm)) / (2.0 * h);
             assert!((tau[j] + column.dot(&f)).abs() < 1e-7, "joint {j}: {} vs {}", tau[j], -column.dot(&f));
         }
+    }
+
+    #[test]
+    fn the_contact_force_read_back_from_the_torques_is_the_force_that_made_them() {
+        // leg_torques of a force at the foot's lowest point, with the links' weight, then
+        // contact_force of those torques: the same force, on a tilted body and a tilted up
+        let robot = hexapod(0.01);
+        let m = model();
+        let R_WB = rot_z(0.3) * crate::rotation::rot_x(0.1);
+        let X_WB = Pose::new(R_WB, Vec3::new(0.0, 0.0, 0.15));
+        for (i, q) in [(2usize, [0.2, 0.4, -1.3]), (4, [-0.3, -0.2, -1.6]), (0, [0.0, 0.1, -1.9])] {
+            let leg = &robot.legs()[i];
+            for up in [Vec3::z(), Vec3::new(0.1, -0.2, 1.0).normalize()] {
+                let centre = X_WB.transform_point(&(leg.R_BL * leg.point_on_tibia(&q, leg.tibia_length - 0.01) + leg.p_BO));
+                let contact = centre - up * 0.01;
+                for f in [Vec3::new(1.0, -2.0, 7.0), up * 9.5, Vec3::zeros()] {
+                    let tau = m.leg_torques(leg, &X_WB, &q, &contact, &f, &up, 0.01);
+                    let back = m.contact_force(leg, &R_WB, &q, &tau, &up, 0.01).unwrap();
+                    assert!((back - f).norm() < 1e-9, "leg {i}: {back:?} against {f:?}");
+                }
+            }
+        }
+        // a leg stretched straight out (femur and tibia in line, the foot on the pitch axes'
+        // plane): the pitch rows are dependent, no force is read
+        let leg = &robot.legs()[1];
+        assert!(m.contact_force(leg, &R_WB, &[0.0, 0.0, 0.0], &[0.0; 3], &Vec3::z(), 0.0).is_none());
     }
 
     #[test]

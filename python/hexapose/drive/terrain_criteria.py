@@ -48,13 +48,14 @@ def judge(metrics: Mapping[str, Any], tripod: Mapping[str, Any] | None) -> dict[
     """Each criterion of `CRITERIA` for one walk's metrics (`RampMetrics` as a dict), `tripod`
     the tripod's metrics on the same ground (None: not run; the drift is then not judged)."""
     roll, pitch = metrics["max_roll_after_2s_deg"], metrics["max_pitch_after_2s_deg"]
-    levelled = None if roll is None or pitch is None else max(abs(roll), abs(pitch)) <= LEVELLED_DEG
+    # plain bools (the metrics may hold numpy numbers): the rows are written as JSON
+    levelled = None if roll is None or pitch is None else bool(max(abs(roll), abs(pitch)) <= LEVELLED_DEG)
     drift = metrics["heading_drift_deg_per_m"]
     if tripod is None or not math.isfinite(drift) or not math.isfinite(tripod["heading_drift_deg_per_m"]):
         no_worse = None
     else:
-        no_worse = abs(drift) <= abs(tripod["heading_drift_deg_per_m"]) + DRIFT_SLACK_DEG_PER_M
+        no_worse = bool(abs(drift) <= abs(tripod["heading_drift_deg_per_m"]) + DRIFT_SLACK_DEG_PER_M)
     return {"levelled": levelled,
             "drift": no_worse,
-            "unloaded": metrics["longest_unloaded_s"] <= LONGEST_UNLOADED_S,
-            "loaded_feet": metrics["fewest_loaded_feet"] >= FEWEST_LOADED_FEET}
+            "unloaded": bool(metrics["longest_unloaded_s"] <= LONGEST_UNLOADED_S),
+            "loaded_feet": bool(metrics["fewest_loaded_feet"] >= FEWEST_LOADED_FEET)}

@@ -9,9 +9,14 @@ the next tick's command goes out, or the two collide on the wire. The run plans 
 `LOAD_LIMIT` of each tick.
 
 DYNAMIXEL status requests (the run's heartbeat): after each tick's command, one Sync Read
-of Present Position to the next `k` servos in turn, k = ceil(n * period / heartbeat), so
-that every servo is asked at least every `heartbeat` s and answers in its own status packet
-(15 bytes, after its Return Delay Time: `STATUS_DELAY_S`, the XL430's factory 500 us).
+of Present Load, Velocity and Position (addresses 126-135, `dynamixel2.HEARTBEAT_READ`) to the
+next `k` servos in turn, k = ceil(n * period / heartbeat), so that every servo is asked at
+least every `heartbeat` s and answers in its own status packet (21 bytes, after its Return
+Delay Time: `STATUS_DELAY_S`, the XL430's factory 500 us). Reading the load with the position
+costs 6 bytes a reply: 60 us a tick at 1 Mbaud for the 2 replies of 18 servos at 200 Hz. Where
+the link cannot carry that (`Link.loads`; the factory 57600 baud), the heartbeat reads Present
+Position alone (15 bytes a reply, `POSITION_STATUS_BYTES`), and the run's budget, refusals and
+default rate are those of the position-only heartbeat (`settings.link_for` chooses).
 Per tick:
 
     bytes = command + (14 + k) + 15 k;   time = 10 bits * bytes / baud + k * STATUS_DELAY_S
@@ -39,8 +44,10 @@ LOAD_LIMIT = 0.8
 STATUS_DELAY_S = 500e-6
 """A DYNAMIXEL servo's Return Delay Time before its status packet: the XL430's factory
 value (250 x 2 us). Servos set to 0 answer sooner; the budget keeps the factory value."""
-STATUS_BYTES = 15
-"""A status packet carrying 4 bytes (Present Position)."""
+STATUS_BYTES = 21
+"""A status packet carrying the heartbeat's 10 bytes (Present Load, Velocity, Position)."""
+POSITION_STATUS_BYTES = 15
+"""A status packet carrying Present Position alone (4 bytes)."""
 SYNC_READ_BYTES = 14
 """A Sync Read instruction without its id list."""
 
@@ -88,9 +95,10 @@ def heartbeat_share(n_servos: int, rate_hz: float, heartbeat_s: float) -> int:
 
 
 def tick_budget(protocol: str, n_servos: int, command_bytes: int, rate_hz: float, baud: int,
-                heartbeat_s: float) -> TickBudget:
+                heartbeat_s: float, loads: bool = True) -> TickBudget:
     k = heartbeat_share(n_servos, rate_hz, heartbeat_s) if protocol == "dynamixel2" else 0
-    nbytes = command_bytes + ((SYNC_READ_BYTES + k + STATUS_BYTES * k) if k else 0)
+    status = STATUS_BYTES if loads else POSITION_STATUS_BYTES
+    nbytes = command_bytes + ((SYNC_READ_BYTES + k + status * k) if k else 0)
     busy = 10.0 * nbytes / baud + k * STATUS_DELAY_S
     return TickBudget(rate_hz=rate_hz, baud=baud, command_bytes=command_bytes,
                       status_per_tick=k, busy_s=busy)
@@ -124,6 +132,8 @@ class Link:
     heartbeat_s: float | None = None
     """An explicit heartbeat; None: `heartbeat_for(watchdog_s)` (then a longer watchdog is
     also a way out)."""
+    loads: bool = True
+    """The heartbeat reads Present Load with the position (DYNAMIXEL); False: the position alone."""
 
     @property
     def heartbeat(self) -> float:
@@ -131,7 +141,7 @@ class Link:
 
     def budget(self) -> TickBudget:
         return tick_budget(self.protocol, self.n_servos, self.command_bytes, self.rate_hz,
-                           self.baud, self.heartbeat)
+                           self.baud, self.heartbeat, self.loads)
 
     @property
     def passes(self) -> bool:

@@ -154,7 +154,10 @@ class JointMapping:
         self.addresses = grid("address", np.int64)
         """(n_legs, 3) bus ids or channels."""
         self._offset = grid("zero_offset", np.float64)
-        self._scale = grid("units_per_rad", np.float64) * grid("direction", np.float64)
+        self.direction = grid("direction", np.float64)
+        """(n_legs, 3) 1 or -1: the device's position (and its Present Load) grows with the
+        joint angle, or against it."""
+        self._scale = grid("units_per_rad", np.float64) * self.direction
         self._centre = grid("centre", np.float64)
         self.device_min = grid("device_min", np.int64)
         """(n_legs, 3) device units."""

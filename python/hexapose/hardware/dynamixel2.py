@@ -85,7 +85,15 @@ SYNC_WRITE = 0x83
 # X-series control table (e-Manual, XL430-W250, "Control Table")
 ADDR_TORQUE_ENABLE = 64  # 1 byte
 ADDR_GOAL_POSITION = 116  # 4 bytes, signed
+ADDR_PRESENT_LOAD = 126  # 2 bytes, signed, 0.1 % of the servo's maximum torque, -1000 to 1000
+ADDR_PRESENT_VELOCITY = 128  # 4 bytes, signed, 0.229 rev/min
 ADDR_PRESENT_POSITION = 132  # 4 bytes, signed
+LOAD_FULL_SCALE = 1000
+"""Present Load at the servo's maximum torque (its unit is 0.1 %); positive: the torque turns
+the horn the way its position counts up (the e-Manual's CCW)."""
+HEARTBEAT_READ = (ADDR_PRESENT_LOAD, 10)
+"""(address, length): the heartbeat's Sync Read, Present Load, Velocity and Position in one
+block of the control table (126-135), so one status packet carries the load and the position."""
 ADDR_HARDWARE_ERROR_STATUS = 70  # 1 byte (X series)
 HARDWARE_ERROR_BITS = {
     0x01: "input voltage error",
@@ -315,6 +323,15 @@ class StatusPacket:
             raise FrameError(f"dynamixel id {self.servo_id}: status has {len(self.params)} "
                              "data bytes, 4 needed")
         return int.from_bytes(self.params[:4], "little", signed=True)
+
+
+def heartbeat_values(params: bytes) -> tuple[int, int]:
+    """(Present Load in 0.1 %, Present Position in ticks) of a status packet's data read from
+    `HEARTBEAT_READ` (Present Load at its offset 0, Present Position at 6)."""
+    if len(params) < HEARTBEAT_READ[1]:
+        raise FrameError(f"a heartbeat status has {len(params)} data bytes, {HEARTBEAT_READ[1]} needed")
+    return (int.from_bytes(params[0:2], "little", signed=True),
+            int.from_bytes(params[6:10], "little", signed=True))
 
 
 def decode_packet(frame: bytes) -> Packet:

@@ -3,9 +3,11 @@
 Startup: a broadcast Ping that every servo of the calibration must answer (naming any id that
 does not, and saying when what came back was not DYNAMIXEL 2.0; refusing models with another
 control table), each servo's Present Position against the plan's first pose, then torque on.
-Heartbeat: after each tick's command, a Sync Read of Present Position of the next servos in
-turn (`budget.heartbeat_share`), each reply logged (servo.csv) and its error byte read; a
-hardware alert is named from the servo's Hardware Error Status.
+Heartbeat: after each tick's command, a Sync Read of Present Load, Velocity and Position (one
+block, `dynamixel2.HEARTBEAT_READ`) of the next servos in turn (`budget.heartbeat_share`), each
+reply logged (servo.csv: position and load) and its error byte read, the latest of each servo
+kept (`present`: what `hardware.foot_loads` turns into the feet's loads); a hardware alert is
+named from the servo's Hardware Error Status.
 """
 
 from __future__ import annotations
@@ -39,6 +41,12 @@ class DynamixelSession(ServoSession):
         self._cursor = 0
         self.pending_since: dict[int, float] = {}
         """servo id -> perf_counter time of its oldest status request not answered yet"""
+        self.read_loads = True
+        """the heartbeat reads Present Load with the position (`HEARTBEAT_READ`); False (a
+        link that cannot carry it, `budget.Link.loads`): Present Position alone"""
+        self.present: dict[int, tuple[float, int, int]] = {}
+        """servo id -> (run time s, Present Load 0.1 %, Present Position ticks) of its latest
+        heartbeat reply"""
 
     def _now(self) -> float:
         return time.perf_counter() - self.t0
@@ -53,8 +61,15 @@ class DynamixelSession(ServoSession):
                 self.pending_since.pop(s.servo_id, None)
             else:  # a servo on the bus that the calibration does not list
                 self.counters["unexpected_ids"] = self.counters.get("unexpected_ids", 0) + 1
-            position = s.u32() if len(s.params) >= 4 else ""
-            self.log.servo.row([now - self.t0, s.servo_id, s.error, position])
+            position: int | str = ""
+            load: int | str = ""
+            if len(s.params) >= dynamixel2.HEARTBEAT_READ[1]:  # the heartbeat's block
+                load, position = dynamixel2.heartbeat_values(s.params)
+                if s.servo_id in self.last_reply:
+                    self.present[s.servo_id] = (now - self.t0, load, position)
+            elif len(s.params) >= 4:  # the startup's Present Position
+                position = s.u32()
+            self.log.servo.row([now - self.t0, s.servo_id, s.error, position, load])
         return out
 
     def _what_came_back(self) -> str:
@@ -173,10 +188,12 @@ class DynamixelSession(ServoSession):
         self.restart_watch()
 
     def heartbeat_packet(self, ids: list[int]) -> bytes:
-        """Sync Read (0x82) of Present Position from `ids`: one reply per servo, in the
-        order of the ids, each carrying that servo's error byte."""
-        params = (dynamixel2.ADDR_PRESENT_POSITION.to_bytes(2, "little")
-                  + (4).to_bytes(2, "little") + bytes(ids))
+        """Sync Read (0x82) of Present Load, Velocity and Position (`HEARTBEAT_READ`; Present
+        Position alone without `read_loads`) from `ids`: one reply per servo, in the order of
+        the ids, each carrying that servo's error byte."""
+        address, length = (dynamixel2.HEARTBEAT_READ if self.read_loads
+                           else (dynamixel2.ADDR_PRESENT_POSITION, 4))
+        params = address.to_bytes(2, "little") + length.to_bytes(2, "little") + bytes(ids)
         return dynamixel2.instruction_packet(dynamixel2.BROADCAST_ID, dynamixel2.SYNC_READ, params)
 
     def heartbeat(self, k: int) -> None:

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -123,8 +123,12 @@ def command_bytes(mapping: JointMapping) -> int:
 
 
 def link_for(settings: RunSettings, rate: float, mapping: JointMapping) -> budget.Link:
-    """The servo link of the run at `rate` Hz (`budget.Link`: what a tick puts on it)."""
-    return budget.Link(protocol=settings.servo, n_servos=mapping.addresses.size,
+    """The servo link of the run at `rate` Hz (`budget.Link`: what a tick puts on it): its
+    heartbeat reads the servos' Present Load with their position where the link carries it
+    (`Link.loads`), else the position alone, whose budget (passing or not, the refusal's
+    words and the default rate) is then the run's, as before loads were read."""
+    link = budget.Link(protocol=settings.servo, n_servos=mapping.addresses.size,
                        command_bytes=command_bytes(mapping), rate_hz=rate,
                        baud=settings.baud_rate, watchdog_s=settings.watchdog_s,
                        heartbeat_s=settings.heartbeat_s)
+    return link if link.passes else replace(link, loads=False)

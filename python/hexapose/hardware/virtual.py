@@ -9,7 +9,9 @@ hardware behind them would, so `hexapose run` can be tried (and tested) without 
   a real bus. Ping, Read (Present Position, Torque Enable, Hardware Error Status, anything
   else reads as zeros) and Write (Torque Enable, Goal Position) to one id answer with a
   status packet; to the broadcast id, Ping (every servo, in id order) and Sync Read (every
-  listed servo, in the listed order) answer.
+  listed servo, in the listed order) answer. A read of a block of the control table returns
+  every register it covers: Present Load (the simulated servo's torque against the robot
+  file's [servo] max_torque, in 0.1 %), Present Velocity and Present Position.
   Torque Enable 0 makes that joint's simulated servo limp.
 - sensor port: WitMotion WT901 angle frames (0x53), each followed by an acceleration frame
   (0x51) as the real sensor sends by default, at `imu_rate_hz`, reporting the simulated
@@ -416,15 +418,37 @@ class VirtualRobot:
         model = self.model_numbers.get(servo_id, XL430_MODEL_NUMBER)
         return model.to_bytes(2, "little") + bytes([FIRMWARE_VERSION])
 
+    def _present_load(self, servo_id: int) -> int:
+        """Present Load (0.1 %): the simulated servo's torque on its joint against the robot
+        file's [servo] max_torque, the torque at 100 % (the sign the device's: its direction)."""
+        leg, j = self._where[servo_id]
+        tau = float(self.sim.joint_torques()[leg, j]) * float(self.mapping.direction[leg, j])
+        full = dynamixel2.LOAD_FULL_SCALE
+        return int(np.clip(np.rint(full * tau / self.spec.servo.max_torque), -full, full))
+
+    def _present_velocity(self, servo_id: int) -> int:
+        """Present Velocity (0.229 rev/min) of the simulated joint, in the device's direction."""
+        leg, j = self._where[servo_id]
+        qd = float(self.sim.joint_velocities()[leg, j]) * float(self.mapping.direction[leg, j])
+        return int(np.rint(qd * 60.0 / (2.0 * math.pi) / 0.229))
+
     def _read(self, sid: int, address: int, length: int) -> bytes:
+        """`length` bytes of the control table from `address`: the registers the virtual servo
+        has (Torque Enable, Hardware Error Status, Present Load, Velocity, Position) where the
+        block covers them whole, zeros elsewhere, as a block read of a real servo returns."""
+        leg, j = self._where[sid]
+        registers = (
+            (dynamixel2.ADDR_TORQUE_ENABLE, 1, lambda: int(self._torque[leg, j])),
+            (dynamixel2.ADDR_HARDWARE_ERROR_STATUS, 1, lambda: self._errors.get(sid, (0, 0))[1]),
+            (dynamixel2.ADDR_PRESENT_LOAD, 2, lambda: self._present_load(sid)),
+            (dynamixel2.ADDR_PRESENT_VELOCITY, 4, lambda: self._present_velocity(sid)),
+            (dynamixel2.ADDR_PRESENT_POSITION, 4, lambda: self._present_ticks(sid)),
+        )
         data = bytearray(length)
-        if address == dynamixel2.ADDR_PRESENT_POSITION and length >= 4:
-            data[:4] = self._present_ticks(sid).to_bytes(4, "little", signed=True)
-        elif address == dynamixel2.ADDR_TORQUE_ENABLE and length >= 1:
-            leg, j = self._where[sid]
-            data[0] = int(self._torque[leg, j])
-        elif address == dynamixel2.ADDR_HARDWARE_ERROR_STATUS and length >= 1:
-            data[0] = self._errors.get(sid, (0, 0))[1]
+        for start, size, value in registers:
+            at = start - address
+            if 0 <= at and at + size <= length:
+                data[at:at + size] = value().to_bytes(size, "little", signed=size > 1)
         return bytes(data)
 
     def _sync_write(self, params: bytes) -> None:

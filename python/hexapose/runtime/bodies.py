@@ -48,6 +48,7 @@ from ..pose import Pose
 from ..robot import Robot
 from ..hardware.dynamixel2_session import DynamixelSession
 from ..hardware.errors import CommandCheckError
+from ..hardware.foot_loads import foot_loads, joint_torques, present_arrays
 from ..hardware.link import LinkError, LinkTimeoutError, SerialLink
 from ..hardware.log import CsvLog, EventLog
 from ..hardware.lx16a_session import Lx16aSession
@@ -309,8 +310,12 @@ def dataclasses_asdict(x: Any) -> dict[str, Any]:
 class _Logs:
     """The servo and sensor logs the hardware body's session and sensor reader write into."""
 
-    def __init__(self, out: Any, events: EventLog) -> None:
-        self.servo = CsvLog(out / "servo.csv", ["t_s", "id", "error", "present_position"])
+    def __init__(self, out: Any, events: EventLog, load_legs: tuple[str, ...] = ()) -> None:
+        self.servo = CsvLog(out / "servo.csv", ["t_s", "id", "error", "present_position", "present_load"])
+        # the feet's loads estimated from the servos' Present Load (`hardware.foot_loads`), a
+        # row a tick, where the bus reports loads (DYNAMIXEL)
+        self.loads = (CsvLog(out / "loads.csv", ["t_s", *(f"load_{leg}_N" for leg in load_legs)])
+                      if load_legs else None)
         self.imu = CsvLog(out / "imu.csv", ["t_s", "heading_deg", "roll_deg", "pitch_deg",
                                             "sensor_roll_deg", "sensor_pitch_deg", "sensor_yaw_deg"])
         self.events = events
@@ -318,6 +323,8 @@ class _Logs:
     def close(self) -> None:
         self.servo.close()
         self.imu.close()
+        if self.loads is not None:
+            self.loads.close()
 
 
 class HardwareBody:
@@ -343,10 +350,13 @@ class HardwareBody:
         self.events: EventLog | None = None
         self.t0 = 0.0
         self.mapping, self.calibration_is_default = run_mapping(robot, settings)
-        problem = link_for(settings, rate, self.mapping).problem()
+        link = link_for(settings, rate, self.mapping)
+        problem = link.problem()
         if problem is not None:
             raise HexaposeError(problem)
-        self.k_status = link_for(settings, rate, self.mapping).budget().status_per_tick
+        self.k_status = link.budget().status_per_tick
+        # the heartbeat reads the servos' loads where the link carries them (DYNAMIXEL)
+        self.read_loads = settings.servo == "dynamixel2" and link.loads
         self.servo_link: SerialLink | None = None
         self.imu_link: SerialLink | None = None
         self.bus: Any = None
@@ -361,7 +371,7 @@ class HardwareBody:
         s = self.settings
         self.events = events
         self.t0 = t0
-        self.logs = _Logs(self.out, events)
+        self.logs = _Logs(self.out, events, self.robot.leg_names if self.read_loads else ())
         try:
             self.servo_link = SerialLink(s.servo_port, s.baud_rate, write_timeout=s.watchdog_s, name="servo")
             if s.imu_port is not None:
@@ -370,6 +380,8 @@ class HardwareBody:
             raise Stop("servo_link_error" if self.servo_link is None else "sensor_link_error",
                        str(exc)) from None
         self.bus = _session(s.servo, self.servo_link, self.mapping, self.logs, t0)
+        if isinstance(self.bus, DynamixelSession):
+            self.bus.read_loads = self.read_loads
         if self.imu_link is not None:
             try:
                 self.imu_link.reset_input()
@@ -434,6 +446,7 @@ class HardwareBody:
         except SessionStop as exc:
             raise Stop(exc.code, exc.reason) from None
         t = time.perf_counter()
+        self._log_loads(t)
         silent = bus.silent(t, wd)
         if silent:
             worst = max(t - bus.last_reply[i] for i in silent)
@@ -461,6 +474,31 @@ class HardwareBody:
                                             f"{(t - r.last_sample) * 1e3:.0f} ms > {wd * 1e3:.0f} ms"
                                             + (f"; {hint}" if hint else "") + ")")
 
+    def foot_loads(self) -> np.ndarray | None:
+        """(n_legs,) N: each foot's load estimated from the servos' latest Present Load and
+        Position and the sensor's attitude (level without a sensor), `hardware.foot_loads`;
+        NaN for a foot whose servos were not heard from yet; None on a bus that reports no
+        load. For the controller's per-foot load input and the supervisor's `unloaded` (not
+        connected yet: `measure` leaves `loads` None)."""
+        present = getattr(self.bus, "present", None)
+        if present is None or self.logs is None or self.logs.loads is None:
+            return None
+        load, ticks = present_arrays(self.mapping, present)
+        known = np.isfinite(ticks)
+        q = np.full(ticks.shape, np.nan)
+        if known.any():
+            q[known] = self.mapping.from_device(np.where(known, ticks, 0.0))[known]
+        tau = joint_torques(load, self.mapping, self.robot.spec.servo.max_torque)
+        R_WB = self.attitude()
+        return foot_loads(self.robot, np.eye(3) if R_WB is None else R_WB, q, tau)
+
+    def _log_loads(self, t: float) -> None:
+        if self.logs is None or self.logs.loads is None:
+            return
+        loads = self.foot_loads()
+        if loads is not None:
+            self.logs.loads.row([t - self.t0, *(float(x) for x in loads)])
+
     def attitude(self) -> np.ndarray | None:
         r = self.reader
         if r is None or not r.euler:
@@ -476,8 +514,11 @@ class HardwareBody:
         out = {"height": "a real robot does not measure its height above the ground",
                "position": "a real robot does not measure where it is (stuck judges the controller's own "
                            "progress)",
-               "loads": f"the feet's loads are not measured (the {self.settings.servo} heartbeat reads the "
-                        "servos' present position only)"}
+               "loads": ("the feet's loads are estimated from the servos' Present Load (loads.csv) but not "
+                         "judged: the supervisor's unloaded rule waits for the estimate to be validated on a robot"
+                         if self.read_loads else
+                         f"the feet's loads are not measured (the {self.settings.servo} heartbeat reads no "
+                         "load: a bus without it, or a link too slow to carry it)")}
         if self.settings.imu_port is None:
             out["attitude"] = "no attitude sensor (--imu-port)"
         return out

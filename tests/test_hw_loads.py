@@ -1,0 +1,108 @@
+"""The feet's loads on a real robot from the servos' Present Load (docs/hardware.md, "The feet's
+loads"): the heartbeat reads load and position in one block, the virtual robot's servos report
+the simulated servo's torque there, and the core's inverse of the sag model's torques turns
+them into each foot's load, which matches the simulator's contact forces."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from hexapose import Robot
+from hexapose.hardware import budget, dynamixel2
+from hexapose.hardware.foot_loads import foot_loads, joint_torques, present_arrays
+from hexapose.hardware.virtual import VirtualRobot
+
+
+@pytest.fixture(scope="module")
+def standing():
+    """A virtual robot standing settled on its stance (its simulation stepped here, no threads)."""
+    robot = Robot.default()
+    virtual = VirtualRobot(robot.spec)
+    q0 = robot.solve(virtual.start_pose)
+    virtual.sim.reset(q0, virtual.start_pose.position, virtual.start_pose.rotation)
+    virtual.sim.command(q0)
+    virtual.sim.settle(1.0)
+    return robot, virtual
+
+
+def _heartbeat(virtual):
+    """What the run's session keeps of one heartbeat reply of every servo: id -> (t, load, ticks)."""
+    address, length = dynamixel2.HEARTBEAT_READ
+    present = {}
+    for servo_id in virtual.mapping.addresses.reshape(-1):
+        params = virtual._read(int(servo_id), address, length)
+        # the same bytes a status packet carries, and its size is the budget's
+        assert len(dynamixel2.status_packet(int(servo_id), 0, params)) == budget.STATUS_BYTES
+        load, ticks = dynamixel2.heartbeat_values(params)
+        present[int(servo_id)] = (0.0, load, ticks)
+    return present
+
+
+def _estimate(robot, virtual, present):
+    load, ticks = present_arrays(virtual.mapping, present)
+    q = virtual.mapping.from_device(ticks)
+    tau = joint_torques(load, virtual.mapping, robot.spec.servo.max_torque)
+    return q, tau, foot_loads(robot, virtual.sim.body_rotation(), q, tau)
+
+
+def test_the_heartbeat_block_holds_the_load_and_the_same_position_as_a_position_read(standing):
+    _, virtual = standing
+    for servo_id in (1, 11, 18):
+        block = virtual._read(servo_id, *dynamixel2.HEARTBEAT_READ)
+        position = virtual._read(servo_id, dynamixel2.ADDR_PRESENT_POSITION, 4)
+        assert dynamixel2.heartbeat_values(block)[1] == int.from_bytes(position, "little", signed=True)
+    with pytest.raises(Exception, match="10 needed"):
+        dynamixel2.heartbeat_values(bytes(4))
+
+
+def test_the_present_load_is_the_simulated_servos_torque_in_the_devices_direction(standing):
+    robot, virtual = standing
+    _, tau, _ = _estimate(robot, virtual, _heartbeat(virtual))
+    true = virtual.sim.joint_torques()
+    # one count is 0.1 % of the 5 N m max torque: 5 mN m
+    step = robot.spec.servo.max_torque / dynamixel2.LOAD_FULL_SCALE
+    np.testing.assert_allclose(tau, true, atol=0.51 * step)
+    # a standing femur holds its knee down (negative), every one, mirrored servos too
+    assert np.all(tau[:, 1] < -20 * step)
+
+
+def test_the_feet_loads_from_the_servos_are_the_simulators_contact_forces(standing):
+    robot, virtual = standing
+    _, _, loads = _estimate(robot, virtual, _heartbeat(virtual))
+    contacts = virtual.sim.foot_contacts().normal_force
+    weight = (robot.spec.masses.body + robot.n_legs * (robot.spec.masses.coxa + robot.spec.masses.femur
+                                                       + robot.spec.masses.tibia + robot.spec.masses.foot)) * 9.81
+    print("estimated", np.round(loads, 2), "simulated", np.round(contacts, 2), "weight", round(weight, 2))
+    assert loads.sum() == pytest.approx(weight, rel=0.03)
+    # each foot within 0.3 N of MuJoCo's own contact force (about 4.6 N each): the Present Load's
+    # 5 mN m steps and the tangential forces the estimate does not separate
+    np.testing.assert_allclose(loads, contacts, atol=0.3)
+
+
+def test_a_limp_servo_reads_no_load_and_a_servo_not_heard_from_leaves_its_foot_unknown(standing):
+    robot, virtual = standing
+    present = _heartbeat(virtual)
+    del present[int(virtual.mapping.addresses[2, 1])]  # leg 3's femur: no reply yet
+    _, _, loads = _estimate(robot, virtual, present)
+    assert np.isnan(loads[2]) and np.all(np.isfinite(np.delete(loads, 2)))
+    servo_id = int(virtual.mapping.addresses[0, 1])
+    virtual._set_torque(servo_id, False)
+    try:
+        virtual.sim.step(1)
+        assert dynamixel2.heartbeat_values(virtual._read(servo_id, *dynamixel2.HEARTBEAT_READ))[0] == 0
+    finally:
+        virtual._set_torque(servo_id, True)
+
+
+def test_a_mirrored_servos_load_counts_against_its_joint():
+    robot = Robot.default()
+    mapping = VirtualRobot(robot.spec).mapping
+    load = np.full((6, 3), 100.0)  # 10 % each
+    tau = joint_torques(load, mapping, 2.0)
+    # the left legs' femur and tibia servos are mirrored (paper-hexapod.toml's calibration)
+    np.testing.assert_array_equal(tau[:3], 0.2)
+    np.testing.assert_array_equal(tau[3:, 0], 0.2)
+    np.testing.assert_array_equal(tau[3:, 1:], -0.2)
+    with pytest.raises(ValueError, match="max_torque"):
+        joint_torques(load, mapping, 0.0)
