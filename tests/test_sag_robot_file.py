@@ -87,3 +87,23 @@ def test_a_wrong_sag_table_is_refused_naming_the_key_and_the_range(table, key, w
     with pytest.raises(RobotFileError, match=key) as info:
         _robot(table)
     assert re.search(words, str(info.value)), str(info.value)
+
+
+@pytest.mark.parametrize("command", ["walk", "experiment", "drive"])
+def test_the_cli_leaves_the_choice_to_the_file_unless_told_sag_or_no_sag(command):
+    from hexapose.cli import build_parser
+
+    parser = build_parser()
+    assert parser.parse_args([command]).sag is None
+    assert parser.parse_args([command, "--sag"]).sag is True
+    assert parser.parse_args([command, "--no-sag"]).sag is False
+
+
+def test_a_sweep_or_seeds_refuse_a_sag_other_than_the_files_naming_the_key():
+    from hexapose.errors import HexaposeError
+    from hexapose.experiment import run
+
+    with pytest.raises(HexaposeError, match=r"\[controller.sag\] compensate = false.*single run"):
+        run(sweep=("foot_radius", ["0", "0.01"]), sag=True, progress=False, out=None)
+    with pytest.raises(HexaposeError, match=r"compensate = true.*single run"):
+        run(robot=_robot("compensate = true\n"), seeds=2, sag=False, progress=False, out=None)
