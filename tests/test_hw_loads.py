@@ -10,7 +10,7 @@ import pytest
 
 from hexapose import Robot
 from hexapose.hardware import budget, dynamixel2
-from hexapose.hardware.foot_loads import foot_loads, joint_torques, present_arrays
+from hexapose.hardware.foot_loads import foot_loads, joint_angles, joint_torques
 from hexapose.hardware.virtual import VirtualRobot
 
 
@@ -27,21 +27,22 @@ def standing():
 
 
 def _heartbeat(virtual):
-    """What the run's session keeps of one heartbeat reply of every servo: id -> (t, load, ticks)."""
+    """What the run's session keeps of one heartbeat reply of every servo (`present_load`,
+    `present_ticks`, (n_legs, 3))."""
     address, length = dynamixel2.HEARTBEAT_READ
-    present = {}
-    for servo_id in virtual.mapping.addresses.reshape(-1):
+    load = np.full(virtual.mapping.addresses.shape, np.nan)
+    ticks = np.full(virtual.mapping.addresses.shape, np.nan)
+    for (leg, j), servo_id in np.ndenumerate(virtual.mapping.addresses):
         params = virtual._read(int(servo_id), address, length)
         # the same bytes a status packet carries, and its size is the budget's
         assert len(dynamixel2.status_packet(int(servo_id), 0, params)) == budget.STATUS_BYTES
-        load, ticks = dynamixel2.heartbeat_values(params)
-        present[int(servo_id)] = (0.0, load, ticks)
-    return present
+        load[leg, j], ticks[leg, j] = dynamixel2.heartbeat_values(params)
+    return load, ticks
 
 
 def _estimate(robot, virtual, present):
-    load, ticks = present_arrays(virtual.mapping, present)
-    q = virtual.mapping.from_device(ticks)
+    load, ticks = present
+    q = joint_angles(ticks, virtual.mapping)
     tau = joint_torques(load, virtual.mapping, robot.spec.servo.max_torque)
     return q, tau, foot_loads(robot, virtual.sim.body_rotation(), q, tau)
 
@@ -82,9 +83,10 @@ def test_the_feet_loads_from_the_servos_are_the_simulators_contact_forces(standi
 
 def test_a_limp_servo_reads_no_load_and_a_servo_not_heard_from_leaves_its_foot_unknown(standing):
     robot, virtual = standing
-    present = _heartbeat(virtual)
-    del present[int(virtual.mapping.addresses[2, 1])]  # leg 3's femur: no reply yet
-    _, _, loads = _estimate(robot, virtual, present)
+    load, ticks = _heartbeat(virtual)
+    load[2, 1] = ticks[2, 1] = np.nan  # leg 3's femur: no reply yet
+    q, _, loads = _estimate(robot, virtual, (load, ticks))
+    assert np.isnan(q[2, 1]) and np.isfinite(np.delete(q.reshape(-1), 7)).all()
     assert np.isnan(loads[2]) and np.all(np.isfinite(np.delete(loads, 2)))
     servo_id = int(virtual.mapping.addresses[0, 1])
     virtual._set_torque(servo_id, False)

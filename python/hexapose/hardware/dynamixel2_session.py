@@ -6,7 +6,8 @@ control table), each servo's Present Position against the plan's first pose, the
 Heartbeat: after each tick's command, a Sync Read of Present Load, Velocity and Position (one
 block, `dynamixel2.HEARTBEAT_READ`) of the next servos in turn (`budget.heartbeat_share`), each
 reply logged (servo.csv: position and load) and its error byte read, the latest of each servo
-kept (`present`: what `hardware.foot_loads` turns into the feet's loads); a hardware alert is
+kept (`present_load`, `present_ticks`: what `hardware.foot_loads` turns into the feet's loads);
+a hardware alert is
 named from the servo's Hardware Error Status.
 """
 
@@ -44,9 +45,14 @@ class DynamixelSession(ServoSession):
         self.read_loads = True
         """the heartbeat reads Present Load with the position (`HEARTBEAT_READ`); False (a
         link that cannot carry it, `budget.Link.loads`): Present Position alone"""
-        self.present: dict[int, tuple[float, int, int]] = {}
-        """servo id -> (run time s, Present Load 0.1 %, Present Position ticks) of its latest
-        heartbeat reply"""
+        self._joint_of = {int(i): (leg, j) for (leg, j), i in np.ndenumerate(self.mapping.addresses)}
+        self.present_load = np.full(self.mapping.addresses.shape, np.nan)
+        """(n_legs, 3) Present Load (0.1 %) of each joint's servo's latest heartbeat reply (NaN:
+        none yet); with `present_ticks` (Present Position, ticks), what
+        `hardware.foot_loads` turns into the feet's loads"""
+        self.present_ticks = np.full(self.mapping.addresses.shape, np.nan)
+        self.present_replies = 0
+        """heartbeat replies with a load so far (a new one: the arrays changed)"""
 
     def _now(self) -> float:
         return time.perf_counter() - self.t0
@@ -65,8 +71,11 @@ class DynamixelSession(ServoSession):
             load: int | str = ""
             if len(s.params) >= dynamixel2.HEARTBEAT_READ[1]:  # the heartbeat's block
                 load, position = dynamixel2.heartbeat_values(s.params)
-                if s.servo_id in self.last_reply:
-                    self.present[s.servo_id] = (now - self.t0, load, position)
+                joint = self._joint_of.get(s.servo_id)
+                if joint is not None:
+                    self.present_load[joint] = load
+                    self.present_ticks[joint] = position
+                    self.present_replies += 1
             elif len(s.params) >= 4:  # the startup's Present Position
                 position = s.u32()
             self.log.servo.row([now - self.t0, s.servo_id, s.error, position, load])

@@ -24,29 +24,21 @@ controller do not use it yet (`Measurement.loads`, the controller's per-foot loa
 from __future__ import annotations
 
 import math
-from typing import Mapping
-
 import numpy as np
 
 from ..robot import Robot
 from .calibration import JointMapping
 from .dynamixel2 import LOAD_FULL_SCALE
 
-__all__ = ["joint_torques", "foot_loads", "present_arrays"]
+__all__ = ["joint_torques", "joint_angles", "foot_loads"]
 
 
-def present_arrays(mapping: JointMapping, present: Mapping[int, tuple[float, int, int]]
-                   ) -> tuple[np.ndarray, np.ndarray]:
-    """(load in 0.1 %, position in ticks), each (n_legs, 3) float, from the session's latest
-    reply per servo id (`DynamixelSession.present`: id -> (t, load, position)); NaN for a
-    servo not heard from yet."""
-    load = np.full(mapping.addresses.shape, np.nan)
-    ticks = np.full(mapping.addresses.shape, np.nan)
-    for (leg, j), servo_id in np.ndenumerate(mapping.addresses):
-        got = present.get(int(servo_id))
-        if got is not None:
-            load[leg, j], ticks[leg, j] = got[1], got[2]
-    return load, ticks
+def joint_angles(ticks: np.ndarray, mapping: JointMapping) -> np.ndarray:
+    """(n_legs, 3) rad: the joints at the servos' Present Position (`ticks`, (n_legs, 3),
+    `DynamixelSession.present_ticks`); NaN where a servo was not heard from yet."""
+    ticks = np.asarray(ticks, dtype=np.float64)
+    known = np.isfinite(ticks)
+    return np.where(known, mapping.from_device(np.where(known, ticks, 0.0)), np.nan)
 
 
 def joint_torques(load: np.ndarray, mapping: JointMapping, max_torque: float) -> np.ndarray:

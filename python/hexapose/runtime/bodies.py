@@ -48,7 +48,7 @@ from ..pose import Pose
 from ..robot import Robot
 from ..hardware.dynamixel2_session import DynamixelSession
 from ..hardware.errors import CommandCheckError
-from ..hardware.foot_loads import foot_loads, joint_torques, present_arrays
+from ..hardware.foot_loads import foot_loads, joint_angles, joint_torques
 from ..hardware.link import LinkError, LinkTimeoutError, SerialLink
 from ..hardware.log import CsvLog, EventLog
 from ..hardware.lx16a_session import Lx16aSession
@@ -363,6 +363,7 @@ class HardwareBody:
         self.reader: Any = None
         self.logs: _Logs | None = None
         self._q_last: np.ndarray | None = None
+        self._replies_logged = 0
 
     def start(self, q0: np.ndarray, events: EventLog, t0: float) -> None:
         """Open the ports (exclusively), ping and check the servos against `q0`, torque on;
@@ -480,21 +481,19 @@ class HardwareBody:
         NaN for a foot whose servos were not heard from yet; None on a bus that reports no
         load. For the controller's per-foot load input and the supervisor's `unloaded` (not
         connected yet: `measure` leaves `loads` None)."""
-        present = getattr(self.bus, "present", None)
-        if present is None or self.logs is None or self.logs.loads is None:
+        bus = self.bus
+        if not self.read_loads or not isinstance(bus, DynamixelSession):
             return None
-        load, ticks = present_arrays(self.mapping, present)
-        known = np.isfinite(ticks)
-        q = np.full(ticks.shape, np.nan)
-        if known.any():
-            q[known] = self.mapping.from_device(np.where(known, ticks, 0.0))[known]
-        tau = joint_torques(load, self.mapping, self.robot.spec.servo.max_torque)
+        q = joint_angles(bus.present_ticks, self.mapping)
+        tau = joint_torques(bus.present_load, self.mapping, self.robot.spec.servo.max_torque)
         R_WB = self.attitude()
         return foot_loads(self.robot, np.eye(3) if R_WB is None else R_WB, q, tau)
 
     def _log_loads(self, t: float) -> None:
-        if self.logs is None or self.logs.loads is None:
+        """A row of loads.csv when a reply with a load came since the last (at most one a tick)."""
+        if self.logs is None or self.logs.loads is None or self.bus.present_replies == self._replies_logged:
             return
+        self._replies_logged = self.bus.present_replies
         loads = self.foot_loads()
         if loads is not None:
             self.logs.loads.row([t - self.t0, *(float(x) for x in loads)])
