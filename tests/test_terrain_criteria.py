@@ -83,6 +83,7 @@ ROWS = [
     # (ground, direction, gait, sensor): the criteria the walk meets today
     (("ramp-10", "up", "tripod", "perfect"), {"levelled"}),
     (("ramp-10", "up", "tripod", "hardware-like"), {"levelled"}),
+    (("ramp-10", "up", "ripple", "perfect"), {"levelled"}),  # its drift (+3 deg/m) is not the tripod's
 ]
 
 
