@@ -108,3 +108,43 @@ def test_a_mirrored_servos_load_counts_against_its_joint():
     np.testing.assert_array_equal(tau[3:, 1:], -0.2)
     with pytest.raises(ValueError, match="max_torque"):
         joint_torques(load, mapping, 0.0)
+
+
+def test_the_session_keeps_each_servos_latest_load_and_position_and_no_load_from_another_model(tmp_path):
+    from hexapose.hardware.dynamixel2_session import DynamixelSession
+    from hexapose.hardware.log import EventLog
+    from hexapose.runtime.bodies import _Logs
+
+    mapping = VirtualRobot(Robot.default().spec).mapping
+
+    class Bus:  # the bytes the servos answered the heartbeat with
+        bytes_read = 0
+        data = b""
+
+        def write(self, data):
+            pass
+
+        def read_available(self):
+            out, self.data = self.data, b""
+            return out
+
+    link = Bus()
+    logs = _Logs(tmp_path, EventLog(tmp_path / "events.jsonl"), ("1", "2", "3", "4", "5", "6"))
+    session = DynamixelSession(link, mapping, logs, 0.0)
+    session.model_numbers.update({int(i): 1060 for i in mapping.addresses.reshape(-1)})
+    session.model_numbers[5] = 1020  # an XM430-W350: Present Current at 126, not a load
+    for servo_id in mapping.addresses.reshape(-1):
+        block = (-30 - int(servo_id)).to_bytes(2, "little", signed=True) + bytes(4) + (2000 + int(servo_id)).to_bytes(4, "little")
+        link.data += dynamixel2.status_packet(int(servo_id), 0, block)
+    session.poll()
+    logs.close()
+    assert session.present_replies == 18
+    leg, j = (int(x) for x in np.argwhere(mapping.addresses == 5)[0])
+    expected_load = -30.0 - mapping.addresses
+    expected_load[leg, j] = np.nan
+    np.testing.assert_array_equal(session.present_load, expected_load)
+    np.testing.assert_array_equal(session.present_ticks, 2000.0 + mapping.addresses)
+    # servo.csv has every reply's position and raw 126, the XM's too
+    rows = (tmp_path / "servo.csv").read_text().splitlines()
+    assert rows[0] == "t_s,id,error,present_position,present_load" and len(rows) == 19
+    assert rows[5].split(",")[1:] == ["5", "0", "2005", "-35"]

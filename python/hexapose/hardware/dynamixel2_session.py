@@ -23,7 +23,13 @@ from . import budget, dynamixel2
 from .link import LinkError
 from .session import ServoSession, SessionStop, id_list
 
-__all__ = ["DynamixelSession", "OTHER_CONTROL_TABLES"]
+__all__ = ["DynamixelSession", "OTHER_CONTROL_TABLES", "PRESENT_LOAD_MODELS"]
+
+PRESENT_LOAD_MODELS = {1060: "XL430-W250", 1090: "2XL430-W250"}
+"""DYNAMIXEL models known to hold Present Load (0.1 % of the maximum torque) at address 126
+(e-Manual control tables). Others of the X series hold Present Current there (the XM430's, in
+mA): their 126 is logged raw in servo.csv but not taken as a load (`present_load` stays NaN
+and the foot's load unknown) until its conversion is written."""
 
 OTHER_CONTROL_TABLES = {350: "XL-320"}
 """DYNAMIXEL models that speak Protocol 2.0 with a control table other than the X series'
@@ -51,6 +57,8 @@ class DynamixelSession(ServoSession):
         none yet); with `present_ticks` (Present Position, ticks), what
         `hardware.foot_loads` turns into the feet's loads"""
         self.present_ticks = np.full(self.mapping.addresses.shape, np.nan)
+        self.model_numbers: dict[int, int] = {}
+        """servo id -> the model number it answered the startup ping with"""
         self.present_replies = 0
         """heartbeat replies with a load so far (a new one: the arrays changed)"""
 
@@ -73,7 +81,8 @@ class DynamixelSession(ServoSession):
                 load, position = dynamixel2.heartbeat_values(s.params)
                 joint = self._joint_of.get(s.servo_id)
                 if joint is not None:
-                    self.present_load[joint] = load
+                    if self.model_numbers.get(s.servo_id) in PRESENT_LOAD_MODELS:
+                        self.present_load[joint] = load
                     self.present_ticks[joint] = position
                     self.present_replies += 1
             elif len(s.params) >= 4:  # the startup's Present Position
@@ -111,7 +120,7 @@ class DynamixelSession(ServoSession):
         """Broadcast Ping: every listed servo must answer; name the ones that do not."""
         self.link.write(dynamixel2.ping(dynamixel2.BROADCAST_ID))
         answered: set[int] = set()
-        models: dict[int, int] = {}
+        models = self.model_numbers
         want = set(self.ids)
         # servos answer a broadcast ping one after another, each after its return delay
         end = time.perf_counter() + timeout + len(self.ids) * budget.STATUS_DELAY_S
