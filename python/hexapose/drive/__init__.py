@@ -7,7 +7,8 @@ robot or a real one, into a run folder.
 - `script`: `--commands FILE`, times and commands for runs that repeat exactly;
 - `keyboard`: teleop in the terminal (raw mode), keys read from any file descriptor;
 - `ramp`: the closed-loop walk onto a ramp or a step and its table (`python -m
-  hexapose.drive.ramp`).
+  hexapose.drive.ramp`);
+- `terrain_criteria`: issue 17's targets judged on one such walk (benches/terrain_table.py).
 """
 
 from .job import DriveResult, DriveSettings, drive

@@ -60,7 +60,7 @@ if TYPE_CHECKING:
 __all__ = ["DriveSettings", "DriveResult", "drive", "DRIVE_FILES"]
 
 DRIVE_FILES = ("run.json", *DRIVE_REPORT_FILES, "commands.csv", "joints.csv", "state.csv", "attitude.csv",
-               "feet.csv", "events.jsonl", "robot.toml", "servo.csv", "imu.csv")
+               "feet.csv", "events.jsonl", "robot.toml", "servo.csv", "loads.csv", "imu.csv")
 
 DriveResult = RunResult
 """The drive's name for `RunResult` (one type)."""

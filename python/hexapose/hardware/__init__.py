@@ -24,10 +24,13 @@ The robot's side of a run (I/O), below the run's loop (`runtime`) and its jobs:
                   back: the joints the servos reported)
     session       a servo bus's session during a run (`ServoSession`: the base, for buses
                   without replies; `SessionStop`), one module per protocol that does more:
-    dynamixel2_session   startup (ping, present position, torque on), heartbeat, errors
+    dynamixel2_session   startup (ping, present position, torque on), heartbeat (load and
+                         position), errors
     lx16a_session        torque-off
     sensor        the attitude sensor's reader thread, `measured_at_instants`
     virtual       the simulated robot behind pseudo-terminals (`hexapose virtual-robot`)
+    foot_loads    the feet's loads from the servos' Present Load (the core's inverse of the
+                  sag model's torques)
 
 Errors: `ProtocolError` (a `HexaposeError`) and its subclasses (`errors`). A parser fed
 arbitrary bytes never raises anything else, and never loops without consuming input.
