@@ -148,3 +148,21 @@ def test_the_session_keeps_each_servos_latest_load_and_position_and_no_load_from
     rows = (tmp_path / "servo.csv").read_text().splitlines()
     assert rows[0] == "t_s,id,error,present_position,present_load" and len(rows) == 19
     assert rows[5].split(",")[1:] == ["5", "0", "2005", "-35"]
+
+
+def test_foot_forces_refuses_arrays_of_the_wrong_shape_and_reads_nan_for_a_nan_joint():
+    robot = Robot.default()
+    q = robot.solve(robot.stance_pose)
+    with pytest.raises(ValueError, match="foot_forces takes"):
+        robot.foot_forces(np.eye(3), q[:5], np.zeros((6, 3)))
+    with pytest.raises(ValueError, match="not finite"):
+        robot.foot_forces(np.full((3, 3), np.nan), q, np.zeros((6, 3)))
+    q = q.copy()
+    q[4, 2] = np.nan
+    f = robot.foot_forces(np.eye(3), q, np.zeros((6, 3)))
+    assert np.isnan(f[4]).all() and np.isfinite(np.delete(f, 4, axis=0)).all()
+    # limp servos (no torque) hold nothing: the ground then carries part of each leg's own
+    # weight, a push below the whole leg's
+    m = robot.spec.masses
+    leg_weight = 9.81 * (m.coxa + m.femur + m.tibia + m.foot)
+    assert np.all((np.delete(f, 4, axis=0)[:, 2] > 0.0) & (np.delete(f, 4, axis=0)[:, 2] < leg_weight))
