@@ -107,3 +107,21 @@ def test_a_sweep_or_seeds_refuse_a_sag_other_than_the_files_naming_the_key():
         run(sweep=("foot_radius", ["0", "0.01"]), sag=True, progress=False, out=None)
     with pytest.raises(HexaposeError, match=r"compensate = true.*single run"):
         run(robot=_robot("compensate = true\n"), seeds=2, sag=False, progress=False, out=None)
+
+
+def test_a_run_on_the_robot_sends_the_compensated_targets_when_the_file_says_so():
+    import pathlib
+
+    from hexapose.hardware.settings import RunSettings
+    from hexapose.run import prepare
+    from hexapose.scenario import parse_scenario_toml
+
+    scenario = parse_scenario_toml((pathlib.Path(__file__).parent / "data" / "short-scenario.toml").read_text(), "s.toml")
+    settings = RunSettings(servo="dynamixel2", servo_port="unused")
+    plain = prepare(Robot.default(), scenario, settings)
+    on = prepare(_robot("compensate = true\n"), scenario, settings)
+    trajectory = plain.trajectory
+    dq = Robot.default().sag_deflections(trajectory.positions, trajectory.rotations, plain.q,
+                                         np.ones(plain.q.shape[:2], dtype=bool))
+    assert np.abs(dq).max() > 1e-4
+    assert (on.q == plain.q + dq).all()

@@ -22,7 +22,7 @@ from ..hardware import budget
 from ..hardware.calibration import CheckedCommands, JointMapping, default_calibration
 from ..hardware.errors import CommandCheckError
 from ..hardware.settings import RunSettings, link_for, run_mapping
-from ..robot import Robot
+from ..robot import Robot, sag_of
 from ..scenario import Scenario, plan_for
 from ..trajectory import Trajectory
 
@@ -65,6 +65,11 @@ def prepare(robot: Robot, scenario: Scenario, settings: RunSettings, walk: "Walk
         q = robot.solve_walk(walk, settings.correction)
         # the run's report covers the whole walk
         scenario = replace(scenario, motion=replace(scenario.motion, duration=float(walk.times[-1])))
+    if sag_of(robot, None):
+        # the robot file's [controller.sag] compensate: the targets carry the servos' sag, as
+        # the experiment's and the walk's simulations add it (docs/controller.md, "Sag compensation")
+        stance = np.ones(q.shape[:2], dtype=bool) if walk is None else walk.stance
+        q = q + robot.sag_deflections(trajectory.positions, trajectory.rotations, q, stance)
     rate = scenario.motion.control_rate
     try:
         commands = mapping.check_commands(q, rate)
