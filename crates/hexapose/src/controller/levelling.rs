@@ -138,7 +138,7 @@ impl Controller {
     /// Roll and pitch (rad, yaw 0) relative to H of the plane fitted to every foot's last
     /// contact (`ground_slope`, dz/dx and dz/dy in W): the attitude in H of a body lying on it,
     /// roll atan(dz/dy_H), pitch -atan(dz/dx_H) (Ry(pitch) takes x towards -z).
-    fn ground_tilt_H(&self) -> [f64; 3] {
+    pub(super) fn ground_tilt_H(&self) -> [f64; 3] {
         let [gx, gy] = self.ground_slope;
         let (s, c) = (self.heading.sin, self.heading.cos);
         let (gx_H, gy_H) = (c * gx + s * gy, -s * gx + c * gy);
