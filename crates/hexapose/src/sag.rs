@@ -257,35 +257,6 @@ impl LegPoints {
     }
 }
 
-/// The direction (W) to move a foot's target so that the servos, springs of `stiffness` (N m
-/// per rad, joint order; only their ratios matter) between the target and a foot held by the
-/// ground, push on the ground along `up_W` only: d = J_C K^-1 J_A^T up, J_A the Jacobian of the
-/// contact point (the foot's lowest point, where the ground's force acts), J_C that of the
-/// point the leg is solved for (the foot's centre), at joints `q` and the body at `X_WB`;
-/// scaled to d . up = 1 (a metre of press down is -d). A target pressed straight down pushes
-/// the ground sideways too (a leg's stiffness is not the same every way), and the stance feet
-/// turn the body by as much (docs/controller.md, "The press along the leg's stiffness"). None
-/// where the servos cannot push along up (the leg straight, or d . up below a tenth).
-pub fn press_direction(leg: &Leg, X_WB: &Pose, q: &JointAngles, foot_radius: f64, stiffness: &[f64; 3], up_W: &Vec3) -> Option<Vec3> {
-    let R_WL = X_WB.rotation * leg.R_BL;
-    let up_L = R_WL.tr_mul(up_W);
-    let points = LegPoints::new(leg, q, foot_radius);
-    let p_C = points.coms[3];
-    let p_A = p_C - up_L * foot_radius;
-    let mut d = Vec3::zeros();
-    for k in 0..3 {
-        let a_k = points.axes[k];
-        let o_k = points.origins[k];
-        d += a_k.cross(&(p_C - o_k)) * (a_k.cross(&(p_A - o_k)).dot(&up_L) / stiffness[k]);
-    }
-    let along = d.dot(&up_L);
-    let scale = d.norm();
-    if !(scale > 0.0) || !(along > 0.1 * scale) {
-        return None;
-    }
-    Some(R_WL * (d / along))
-}
-
 /// The ground reactions (N, W) that carry `weight` (N) at the COG `c_W` on the stance feet's
 /// contact points `p_WA` (`stance[i]`), all along `up_W` (unit): f_i = lambda_i up with
 /// lambda the minimum-norm solution of
@@ -470,45 +441,6 @@ mod tests {
             let column = (p_W(&qp) - p_W(&qm)) / (2.0 * h);
             assert!((tau[j] + column.dot(&f)).abs() < 1e-7, "joint {j}: {} vs {}", tau[j], -column.dot(&f));
         }
-    }
-
-    #[test]
-    fn a_target_pressed_along_press_direction_pushes_the_ground_only_along_up_and_straight_down_does_not() {
-        // the servos' springs K dq between a target moved by e (the foot held where it was):
-        // dq = J_C^-1 e, the ground's force read back from K dq (no link weight). Along
-        // press_direction it is along up; straight down it leans sideways
-        let robot = hexapod(0.01);
-        let stiffness = [200.0, 150.0, 100.0];
-        let m = SagModel::new(2.0, [0.0; 4], stiffness, STANDARD_GRAVITY).unwrap();
-        let X_WB = Pose::new(rot_z(0.3) * crate::rotation::rot_x(0.05), Vec3::new(0.0, 0.0, 0.15));
-        let mut leaning = 0.0_f64;
-        for (i, q) in [(2usize, [0.2, 0.4, -1.3]), (4, [-0.3, -0.2, -1.6]), (0, [0.0, 0.1, -1.9])] {
-            let (leg, q) = (&robot.legs()[i], &q);
-            let up = Vec3::z();
-            let centre = |q: &JointAngles| X_WB.transform_point(&(leg.R_BL * leg.point_on_tibia(q, leg.tibia_length - 0.01) + leg.p_BO));
-            let mut j_c = Mat3::zeros();
-            for k in 0..3 {
-                let (mut qp, mut qm) = (*q, *q);
-                qp[k] += 1e-6;
-                qm[k] -= 1e-6;
-                let column = (centre(&qp) - centre(&qm)) / 2e-6;
-                for r in 0..3 {
-                    j_c[(r, k)] = column[r];
-                }
-            }
-            let force = |e: Vec3| {
-                let dq = j_c.try_inverse().unwrap() * e;
-                let tau = [stiffness[0] * dq[0], stiffness[1] * dq[1], stiffness[2] * dq[2]];
-                m.contact_force(leg, &X_WB.rotation, q, &tau, &up, 0.01).unwrap()
-            };
-            let d = press_direction(leg, &X_WB, q, 0.01, &stiffness, &up).unwrap();
-            assert!((d.dot(&up) - 1.0).abs() < 1e-12);
-            let f = force(-d * 1e-3);
-            assert!(f.dot(&up) > 0.0 && (f - up * f.dot(&up)).norm() < 1e-6 * f.norm(), "leg {i}: {f:?}");
-            let g = force(-up * 1e-3);
-            leaning = leaning.max((g - up * g.dot(&up)).norm() / g.norm());
-        }
-        assert!(leaning > 0.05, "straight down leans by {leaning}");
     }
 
     #[test]

@@ -86,7 +86,7 @@ impl Controller {
                         // to take it from its neighbours)
                         let dz = press_step.min(l.max_search_depth - pressed);
                         legs[i] = LegMode::Stance {
-                            p_WF: here - self.press_direction(i) * dz,
+                            p_WF: here - Vec3::z() * dz,
                             contact: None,
                             centre_step: Vec3::zeros(),
                             pressed: pressed + dz,
@@ -99,7 +99,7 @@ impl Controller {
                         // it rises, handing load back
                         let dz = press_step.min(pressed + l.max_search_depth);
                         legs[i] = LegMode::Stance {
-                            p_WF: here + self.press_direction(i) * dz,
+                            p_WF: here + Vec3::z() * dz,
                             contact: None,
                             centre_step: Vec3::zeros(),
                             pressed: pressed - dz,
@@ -110,7 +110,7 @@ impl Controller {
                         // landed: back up to where its contact began
                         let dz = press_step.min(rise);
                         legs[i] = LegMode::Stance {
-                            p_WF: here + self.press_direction(i) * dz,
+                            p_WF: here + Vec3::z() * dz,
                             contact: None,
                             centre_step: Vec3::zeros(),
                             pressed,
@@ -185,19 +185,6 @@ impl Controller {
             }
         }
         Ok((bound, moved))
-    }
-
-    /// The direction a stance foot `i` is pressed down (minus it) or raised (plus it) along, per
-    /// metre of height: the one along which its servos' springs push on the ground only
-    /// vertically (`sag::press_direction`, at the joints and body of the last step; the robot
-    /// file's `[controller.sag]` stiffness, else equal servos). Straight down in W, as before,
-    /// where the leg cannot push so. Pressed straight down, a foot held by the ground pushes it
-    /// sideways too, and the ripple's pressed feet turned it +5.7 deg/m on flat ground.
-    fn press_direction(&self, i: usize) -> Vec3 {
-        let robot = &self.config.robot;
-        let stiffness = self.config.sag.as_ref().map_or([1.0; 3], |s| s.stiffness);
-        crate::sag::press_direction(&robot.legs()[i], &self.state.X_WB, &self.state.q[i], robot.foot().radius(), &stiffness, &Vec3::z())
-            .unwrap_or_else(Vec3::z)
     }
 
     /// A swing that met ground on its way at `point` (the last step's), at phase `now`, due to
