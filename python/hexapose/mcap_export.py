@@ -82,14 +82,18 @@ _CONTACT_COLOUR = {"r": 0.95, "g": 0.45, "b": 0.1, "a": 0.9}
 # float repr). Every number they format is checked finite first: JSON has no NaN.
 
 
-def log_time_ns(times: np.ndarray) -> np.ndarray:
-    """(K,) int64 ns: the log time of samples at `times` s (0 at the end of settling)."""
+def log_time_ns(times: np.ndarray, start_unix_ns: int | None = None) -> np.ndarray:
+    """(K,) int64 ns since the Unix epoch: the log time of samples at `times` s (0 at the end of
+    settling) of a run whose `times` 0 was at `start_unix_ns` (None: 0, 1970-01-01)."""
     t = np.asarray(times, dtype=float)
     if t.ndim != 1 or not np.isfinite(t).all():
         raise HexaposeError("a recording's times must be a finite (K,) array of seconds")
     if t.size and (t[0] < 0.0 or np.any(np.diff(t) < 0.0)):
         raise HexaposeError("a recording's times must start at 0 s or later and never decrease")
-    return np.round(t * 1e9).astype(np.int64)
+    start = 0 if start_unix_ns is None else int(start_unix_ns)
+    if not 0 <= start <= 2**62:
+        raise HexaposeError(f"a recording's start must be 0 .. {2**62} ns since 1970, not {start}")
+    return np.round(t * 1e9).astype(np.int64) + np.int64(start)
 
 
 def _stamp(ns: int) -> dict[str, int]:
@@ -281,7 +285,7 @@ _SAMPLED = ("plan_euler", "euler", "plan_positions", "plan_stance", "q_cmd", "qd
 
 def _channels(name: str, rec: Recording, robot: "Robot | None") -> list[_Channel]:
     """The channels of one recording (module doc), only those whose arrays it has."""
-    ns = log_time_ns(rec.times)
+    ns = log_time_ns(rec.times, rec.start_unix_ns)
     K = len(ns)
     for field in _SAMPLED:
         value = getattr(rec, field)
@@ -339,20 +343,30 @@ def _channels(name: str, rec: Recording, robot: "Robot | None") -> list[_Channel
         if euler is not None:
             add(f"attitude/{which}", "hexapose.Attitude",
                 [template % (st, *e) for st, e in zip(stamps, np.asarray(euler, dtype=float).tolist())])
-    joints = json.dumps(_joint_names(rec, robot), separators=(",", ":")).replace("%", "%%")
-    template = '{"timestamp":%s,"name":' + joints + ',"position":%s,"velocity":%s,"effort":%s}'
+    names = _joint_names(rec, robot)
 
-    def lists(a: np.ndarray | None) -> list[str]:
-        if a is None:
-            return ["[]"] * K
-        return ["[" + ",".join(map(repr, row)) + "]" for row in np.asarray(a, dtype=float).reshape(K, -1).tolist()]
+    def joint_texts(**fields: np.ndarray | None) -> list[str]:
+        # foxglove.JointStates: per joint its name and the fields recorded (the others absent)
+        present = {k: np.asarray(v, dtype=float).reshape(K, -1) for k, v in fields.items() if v is not None}
+        heads = [('{"name":' + _json_string(n)).replace("%", "%%") for n in names]
+        template = ('{"timestamp":%s,"joints":['
+                    + ",".join(h + "".join(',"%s":%%r' % k for k in present) + "}" for h in heads) + "]}")
+        columns = [c.tolist() for c in present.values()]  # plain floats: %r is then json's repr
+        return [template % (st, *[v for j in range(len(names)) for v in (c[k][j] for c in columns)])
+                for k, st in enumerate(stamps)]
 
     if rec.q_cmd is not None:
-        add("joints/command", "hexapose.JointState",
-            [template % parts for parts in zip(stamps, lists(rec.q_cmd), lists(rec.qd_cmd), lists(None))])
+        add("joints/command", "foxglove.JointStates", joint_texts(position=rec.q_cmd, velocity=rec.qd_cmd))
     if rec.q_meas is not None or rec.torques is not None:
-        add("joints/measured", "hexapose.JointState",
-            [template % parts for parts in zip(stamps, lists(rec.q_meas), lists(None), lists(rec.torques))])
+        add("joints/measured", "foxglove.JointStates", joint_texts(position=rec.q_meas, effort=rec.torques))
+    if robot is not None and K:
+        from .export.urdf import robot_to_urdf
+
+        # the robot with this recording's frames, once at its first instant (a viewer keeps the
+        # last message of a topic, and fetches it when seeking); `/robot_description` is the
+        # first recording's (`write_mcap`)
+        description = _dumps({"data": robot_to_urdf(robot.spec, frame_prefix=frame)})
+        out.append(_Channel(f"/{name}/robot_description", "std_msgs/String", ns[:1], [description]))
     out += _contact_channels(name, full, robot, contact_ns)
     return out
 
@@ -406,9 +420,11 @@ def _contact_channels(name: str, rec: Recording, robot: "Robot | None", ns: np.n
                       "size": {"x": size, "y": size, "z": size}, "color": _CONTACT_COLOUR}
                      for i in range(p_WA.shape[1])
                      if np.isfinite(p_WA[m, i]).all() and (loaded is None or loaded[m, i])]
-            return {"deletions": [], "entities": [{"timestamp": stamp, "frame_id": WORLD_FRAME,
-                                                   "id": f"{name}/contacts", "lifetime": {"sec": 0, "nsec": 0},
-                                                   "frame_locked": False, "spheres": balls}]}
+            return {"deletions": [], "entities": [{
+                "timestamp": stamp, "frame_id": WORLD_FRAME, "id": f"{name}/contacts",
+                "lifetime": {"sec": 0, "nsec": 0}, "frame_locked": False, "metadata": [],
+                "arrows": [], "cubes": [], "spheres": balls, "cylinders": [], "lines": [], "triangles": [],
+                "texts": [], "models": []}]}
         out.append(_Channel(f"/{name}/contacts/points", "foxglove.SceneUpdate", times,
                             [_dumps(spheres(m)) for m in range(len(index))]))
     return out
@@ -434,6 +450,12 @@ def write_mcap(path: str | pathlib.Path, recordings: dict[str, Recording],
         if not name or any(c in name for c in "/ \t\n"):
             raise HexaposeError(f"recording name {name!r} cannot start a topic (no '/', no spaces)")
         channels += _channels(name, rec, robot)
+    # Foxglove and Lichtblick draw the URDF of the topic `/robot_description` with no manual
+    # step: the first recording's; the others' are `/<name>/robot_description` (a URDF layer
+    # with source "topic" draws each)
+    first = next((c for c in channels if c.topic.endswith("/robot_description")), None)
+    if first is not None:
+        channels.append(_Channel("/robot_description", first.schema, first.log_times, first.messages))
     # through a temporary: no half-written file that a reader would choke on, and a failure
     # leaves the previous log.mcap as it was
     with replacing(path, "wb") as stream:
@@ -468,16 +490,20 @@ def _write(writer: Any, recordings: dict[str, Recording], channels: list[_Channe
         "recordings": ",".join(recordings),
         "corrections": ",".join(r.correction for r in recordings.values()),
         "robot": robot.name if robot is not None else "",
-        "time_origin": "log time 0 ns = 0 s of the recording (the end of settling)",
+        "time_origin": "log time = the recording's start_unix_ns (the wall clock at its 0 s, the end of "
+                       "settling; a simulated run's start plus simulated time) + its time, ns since 1970 UTC",
+        "start_unix_ns": ",".join(str(r.start_unix_ns if r.start_unix_ns is not None else 0)
+                                  for r in recordings.values()),
         "attitude_convention": "paper (heading, roll, pitch), rad",
         "frames": "world (z up); <recording>/<URDF link>",
     })
     if robot is not None:
         from .export.urdf import robot_to_urdf
 
-        writer.add_attachment(create_time=0, log_time=0, name="robot.urdf", media_type="application/xml",
+        at = int(first.start_unix_ns or 0)  # the run's start
+        writer.add_attachment(create_time=at, log_time=at, name="robot.urdf", media_type="application/xml",
                               data=robot_to_urdf(robot.spec).encode("utf-8"))
-        writer.add_attachment(create_time=0, log_time=0, name="robot.toml", media_type="application/toml",
+        writer.add_attachment(create_time=at, log_time=at, name="robot.toml", media_type="application/toml",
                               data=robot.spec.text.encode("utf-8"))
     writer.finish()
 

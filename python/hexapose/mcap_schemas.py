@@ -1,19 +1,32 @@
 """The JSON schemas of log.mcap's messages (`mcap_export.py`), by name: Foxglove's own
 (`foxglove.PoseInFrame`, `foxglove.FrameTransform`, `foxglove.FrameTransforms`,
-`foxglove.SceneUpdate`), written from Foxglove's published field tables, and ours
-(`hexapose.*`), which also list the fields every message has (`required`) and refuse others,
-so that a reader can validate every message."""
+`foxglove.SceneUpdate`, `foxglove.JointStates`), verbatim from the npm package
+`@foxglove/schemas` 2.1.0 (`foxglove_schemas.json` beside this file, MIT licence; the same
+package is pinned in web/package-lock.json and the tests compare the two), `std_msgs/String` (the
+robot description, the one type Foxglove and Lichtblick draw a URDF from), and ours
+(`hexapose.*`), which list the fields every message has (`required`) and refuse others, so
+that a reader can validate every message."""
 
 from __future__ import annotations
 
+import json
+import pathlib
 from typing import Any
 
-__all__ = ["SCHEMAS"]
+__all__ = ["SCHEMAS", "FOXGLOVE_SCHEMAS", "FOXGLOVE_SCHEMAS_VERSION"]
+
+FOXGLOVE_SCHEMAS_VERSION = "2.1.0"
+"""The version of `@foxglove/schemas` (npm) that `foxglove_schemas.json` is copied from."""
+_FOXGLOVE_FILE = pathlib.Path(__file__).with_name("foxglove_schemas.json")
+FOXGLOVE_SCHEMAS: dict[str, dict[str, Any]] = {
+    name: schema for name, schema in json.loads(_FOXGLOVE_FILE.read_text(encoding="utf-8")).items()
+    if not name.startswith("_")}
+"""Foxglove's official JSON schemas of the types log.mcap writes, by name (`foxglove.*`)."""
 
 
 # --- JSON schemas --------------------------------------------------------------------------
-# Foxglove's are open (no `required`); ours, and the parts of Foxglove's we fill, are closed, so
-# a reader validates what we write. The field names and meanings are Foxglove's own.
+# Ours are closed (every field required but the optional ones, no other field), so a reader
+# validates what we write; the pieces (time, vector, colour) have Foxglove's field names.
 
 
 def _obj(properties: dict[str, Any], title: str | None = None, description: str | None = None,
@@ -36,23 +49,6 @@ def _num(description: str) -> dict[str, Any]:
 _TIME = _obj({"sec": {"type": "integer", "minimum": 0},
               "nsec": {"type": "integer", "minimum": 0, "maximum": 999_999_999}}, "time")
 _VECTOR3 = _obj({a: _num(f"{a} coordinate length") for a in "xyz"}, "foxglove.Vector3")
-_QUATERNION = _obj({a: _num(f"{a} value") for a in "xyzw"}, "foxglove.Quaternion")
-_POSE = _obj({"position": _VECTOR3, "orientation": _QUATERNION}, "foxglove.Pose",
-             "A position and orientation for an object or reference frame in 3D space")
-_COLOUR = _obj({c: _num(f"{c} between 0 and 1") for c in "rgba"}, "foxglove.Color")
-_DURATION = _obj({"sec": {"type": "integer"},
-                  "nsec": {"type": "integer", "minimum": 0, "maximum": 999_999_999}}, "duration")
-
-_FRAME_TRANSFORM = _obj({
-    "timestamp": _TIME,
-    "parent_frame_id": {"type": "string", "description": "Name of the parent frame"},
-    "child_frame_id": {"type": "string", "description": "Name of the child frame"},
-    "translation": _VECTOR3,
-    "rotation": _QUATERNION,
-}, "foxglove.FrameTransform", "A transform between two reference frames in 3D space")
-
-_SPHERE = _obj({"pose": _POSE, "size": _VECTOR3, "color": _COLOUR}, "foxglove.SpherePrimitive",
-               "A sphere (size: its diameter along each axis)")
 
 
 def _array(items: dict[str, Any], description: str) -> dict[str, Any]:
@@ -60,38 +56,15 @@ def _array(items: dict[str, Any], description: str) -> dict[str, Any]:
 
 
 SCHEMAS: dict[str, dict[str, Any]] = {
-    "foxglove.PoseInFrame": _obj({
-        "timestamp": _TIME,
-        "frame_id": {"type": "string", "description": "Frame of reference for pose position and orientation"},
-        "pose": _POSE,
-    }, "foxglove.PoseInFrame", "A timestamped pose for an object or reference frame in 3D space"),
-    "foxglove.FrameTransform": _FRAME_TRANSFORM,
-    "foxglove.FrameTransforms": _obj({"transforms": _array(_FRAME_TRANSFORM, "Array of transforms")},
-                                     "foxglove.FrameTransforms", "An array of FrameTransform messages"),
-    "foxglove.SceneUpdate": _obj({
-        "deletions": _array(_obj({}), "Scene entities to delete (none: each update replaces its entity)"),
-        "entities": _array(_obj({
-            "timestamp": _TIME,
-            "frame_id": {"type": "string"},
-            "id": {"type": "string"},
-            "lifetime": _DURATION,
-            "frame_locked": {"type": "boolean"},
-            "spheres": _array(_SPHERE, "Sphere primitives"),
-        }, "foxglove.SceneEntity"), "Scene entities to add or replace"),
-    }, "foxglove.SceneUpdate", "An update to the entities displayed in a 3D scene"),
+    **FOXGLOVE_SCHEMAS,
+    "std_msgs/String": _obj({"data": {"type": "string", "description": "the robot's URDF"}},
+                            "std_msgs/String", "ROS's std_msgs/String: here the robot description"),
     "hexapose.Attitude": _obj({
         "timestamp": _TIME,
         "heading": _num("rad, rotation about the world's z axis (paper convention)"),
         "roll": _num("rad (paper convention)"),
         "pitch": _num("rad (paper convention)"),
     }, "hexapose.Attitude", "The body's attitude (heading, roll, pitch) in the paper's convention"),
-    "hexapose.JointState": _obj({
-        "timestamp": _TIME,
-        "name": _array({"type": "string"}, "joint names, legs in robot-file order x (coxa, femur, tibia)"),
-        "position": _array({"type": "number"}, "rad, one per name, or empty"),
-        "velocity": _array({"type": "number"}, "rad/s, one per name, or empty"),
-        "effort": _array({"type": "number"}, "N m, one per name, or empty"),
-    }, "hexapose.JointState", "Joint states, the fields of ROS's sensor_msgs/JointState"),
     "hexapose.Stance": _obj({
         "timestamp": _TIME,
         "name": _array({"type": "string"}, "leg names"),

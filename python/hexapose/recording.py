@@ -20,11 +20,11 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["Recording", "NPZ_FIELDS", "save_npz"]
+__all__ = ["Recording", "NPZ_FIELDS", "save_npz", "run_start_unix_ns", "with_start", "START_ENV"]
 
-NPZ_FIELDS = ("times", "plan_positions", "plan_euler", "plan_stance", "p_WB", "euler", "euler_true",
+NPZ_FIELDS = ("start_unix_ns", "times", "plan_positions", "plan_euler", "plan_stance", "p_WB", "euler", "euler_true",
               "q_cmd", "q_meas", "torques", "contact_index", "normal_force", "tangential_force_W", "p_WA",
-              "in_contact", "slip_velocity_W")
+              "in_contact", "contact_normal_W", "slip_velocity_W")
 """The arrays a run folder's log.npz keeps of each recording (those it has)."""
 
 
@@ -79,6 +79,10 @@ class Recording:
     """(M, n_legs, 3) m, W: contact points (centre of pressure), NaN off the ground."""
     in_contact: np.ndarray | None = None
     """(M, n_legs) bool."""
+    contact_normal_W: np.ndarray | None = None
+    """(M, n_legs, 3) W: the ground's unit normal at each contact point, out of the ground (+z on
+    flat ground), NaN off the ground: a foot's whole force is `normal_force` times this plus
+    `tangential_force_W`."""
     slip_velocity_W: np.ndarray | None = None
     """(M, n_legs, 3) m/s, W: ground velocity of the foot's material point at the contact point
     (0 for pure rolling), NaN off the ground."""
@@ -94,6 +98,47 @@ class Recording:
     """The MJCF model the simulation ran, for rendering the snapshots."""
     wall_time_s: float = 0.0
     """s of wall clock for the solve and the run (not part of the metrics)."""
+    start_unix_ns: int | None = None
+    """ns since the Unix epoch (UTC): the wall clock at `times` 0, so a log's times are wall-clock
+    times (log.mcap's, the ROS 2 bag's) and line up with other logs: a simulated run's is the
+    run's start (`run_start_unix_ns`) and its samples that plus simulated time; a hardware run's
+    or a drive's is the wall clock at its loop's origin. None: not known (the logs then count
+    from 1970-01-01)."""
+
+
+START_ENV = "SOURCE_DATE_EPOCH"
+"""The environment variable that, when set (s since the Unix epoch, an integer, the
+reproducible-builds convention), is every run's start: a run folder then is the same bytes
+each time (tests, golden checks)."""
+
+
+def run_start_unix_ns(seconds_ago: float = 0.0) -> int:
+    """ns since the Unix epoch: now (less `seconds_ago`: a clock's origin that far back), or
+    `START_ENV`'s time when it is set. Raises
+    HexaposeError on a value that is not a whole number of seconds in 0 .. 2**33."""
+    import os
+    import time
+
+    text = os.environ.get(START_ENV)
+    if text is None or text == "":
+        return time.time_ns() - int(round(seconds_ago * 1e9))
+    try:
+        seconds = int(text)
+    except ValueError:
+        seconds = -1
+    if not 0 <= seconds <= 2**33:
+        from .errors import HexaposeError
+
+        raise HexaposeError(f"{START_ENV}={text!r} must be a whole number of seconds since 1970 "
+                            f"in 0 .. {2**33}")
+    return seconds * 1_000_000_000
+
+
+def with_start(recordings: dict[str, Recording], start_unix_ns: int) -> dict[str, Recording]:
+    """`recordings` with `start_unix_ns` set on each (the run's start)."""
+    import dataclasses
+
+    return {name: dataclasses.replace(rec, start_unix_ns=int(start_unix_ns)) for name, rec in recordings.items()}
 
 
 def save_npz(path, recordings: dict[str, Recording]) -> None:
@@ -104,7 +149,7 @@ def save_npz(path, recordings: dict[str, Recording]) -> None:
         for field in NPZ_FIELDS:
             value = getattr(rec, field)
             if value is not None:
-                arrays[f"{name}.{field}"] = value
+                arrays[f"{name}.{field}"] = np.asarray(value, dtype=np.int64) if field == "start_unix_ns" else value
     from .outputs import replacing_path
 
     with replacing_path(path) as tmp:  # whole or not at all; the previous file stands

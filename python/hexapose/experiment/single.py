@@ -24,7 +24,9 @@ import time
 from typing import Any, Iterator
 
 from ..figures import figure_correction, run_figure, run_figure_names, run_figures
-from ..recording import Recording
+import dataclasses
+
+from ..recording import Recording, run_start_unix_ns, with_start
 from ..report import run_warnings
 from ..robot import Robot
 from ..robot_file import RobotSpec
@@ -48,6 +50,7 @@ def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections:
     `workers`: processes side by side (default one per core, `workers.worker_count`; 1: all
     in this process)."""
     wall0 = time.perf_counter()
+    start = run_start_unix_ns()  # the wall clock at the motion's 0 s: the logs' time base
     # before the run folder exists; the point-foot reference is one more recording
     check_run_size(scenario, len(corrections) + 1)
     out.mkdir(parents=True, exist_ok=True)
@@ -67,7 +70,7 @@ def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections:
     n = worker_count(len(jobs)) if workers is None else max(1, min(workers, len(jobs)))
     if n <= 1:
         played = simulate_all(jobs, 1, advance, trajectory)
-        logs, reference = _split(corrections, played, point_robot)
+        logs, reference = _split(corrections, played, point_robot, start)
         t_sim = time.perf_counter()
         metrics = compute_metrics(robot, scenario, logs, reference)
         figures = run_figures(out, robot, logs, metrics, scenario.sim.friction[0])
@@ -80,7 +83,7 @@ def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections:
     else:
         with _staging(out) as staged, Workers(n, advance) as pool:
             logs, reference, metrics, figures, t_sim, t_fig, t_snap = _side_by_side(
-                pool, staged, robot, scenario, out, corrections, jobs, point_robot, wall0)
+                pool, staged, robot, scenario, out, corrections, jobs, point_robot, wall0, start)
     t_end = time.perf_counter()
     timing = {"simulation_s": t_sim - wall0, "attitude_figure_s": t_fig - t_sim,
               "snapshots_s": t_snap - t_fig, "files_s": t_end - t_snap, "total_s": t_end - wall0}
@@ -89,7 +92,8 @@ def run_single(robot: Robot, scenario: Scenario, out: pathlib.Path, corrections:
 
 
 def _side_by_side(pool: Workers, staged: pathlib.Path, robot: Robot, scenario: Scenario, out: pathlib.Path,
-                  corrections: list[str], jobs: list[Simulation], point_robot: Robot | None, wall0: float):
+                  corrections: list[str], jobs: list[Simulation], point_robot: Robot | None, wall0: float,
+                  start: int):
     """`run_single`'s pieces in `pool`, every file written into `staged` and moved into `out`
     at the end: a failing simulation or Ctrl-C leaves `out` as it was. What needs the
     corrections' runs alone (snapshots.png, joints.png, feet.png) is drawn while the
@@ -98,12 +102,14 @@ def _side_by_side(pool: Workers, staged: pathlib.Path, robot: Robot, scenario: S
     shown = figure_correction(corrections) or corrections[0]  # the run snapshots.png shows
     pending = [pool.submit(simulate_in_worker, i, job) for i, job in enumerate(jobs)]
     # in order: the first failing simulation's error, as one after another raises it
-    logs = dict(zip(corrections, [pool.result(p) for p in pending[:len(corrections)]]))
+    logs = with_start(dict(zip(corrections, [pool.result(p) for p in pending[:len(corrections)]])), start)
     names = run_figure_names(logs)
     snapshots = pool.submit(_draw_snapshots, staged / "snapshots.png", robot.spec, shown, logs[shown])
     drawn = {name: pool.submit(_draw_figure, name, staged, robot.spec, logs, friction)
              for name in names if name != "attitude"}  # the attitude figure needs the metrics
     reference = pool.result(pending[-1]) if point_robot is not None else None
+    if reference is not None:
+        reference = dataclasses.replace(reference, start_unix_ns=start)
     t_sim = time.perf_counter()
     metrics = compute_metrics(robot, scenario, logs, reference)
     exports = [pool.submit(_write_exports, staged, robot.spec, logs, reference, parts)
@@ -151,9 +157,11 @@ def _move_into(staged: pathlib.Path, out: pathlib.Path) -> None:
             signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
 
 
-def _split(corrections: list[str], played: list[Recording], point_robot: Robot | None
+def _split(corrections: list[str], played: list[Recording], point_robot: Robot | None, start: int
            ) -> tuple[dict[str, Recording], Recording | None]:
-    """The corrections' recordings by name, and the point-foot reference's (None without one)."""
+    """The corrections' recordings by name, and the point-foot reference's (None without one),
+    each with the run's `start` (ns since 1970)."""
+    played = [dataclasses.replace(rec, start_unix_ns=start) for rec in played]
     return dict(zip(corrections, played)), (played[len(corrections)] if point_robot is not None else None)
 
 

@@ -75,8 +75,11 @@ def urdf_joint_names(spec: RobotSpec) -> list[str]:
     return [f"{urdf_leg_prefix(leg.name)}_{j}" for leg in spec.legs for j in _JOINTS]
 
 
-def robot_to_urdf(spec: RobotSpec) -> str:
-    """URDF (XML text) of the robot, generated from `spec` alone."""
+def robot_to_urdf(spec: RobotSpec, frame_prefix: str = "") -> str:
+    """URDF (XML text) of the robot, generated from `spec` alone; with `frame_prefix`, every
+    link's name starts with it (`rolling/base_link`): the frames of one recording among several
+    in a log, which a viewer that takes the URDF as it is (Foxglove's and Lichtblick's
+    /robot_description) then finds. The joints keep their names."""
     prefixes = [urdf_leg_prefix(leg.name) for leg in spec.legs]
     for i, p in enumerate(prefixes):
         if p in prefixes[:i]:
@@ -97,6 +100,14 @@ def robot_to_urdf(spec: RobotSpec) -> str:
     _base_link(robot, spec)
     for leg, prefix in zip(spec.legs, prefixes):
         _leg(robot, spec, leg, prefix)
+    if frame_prefix:
+        for link in robot.iter("link"):
+            link.set("name", frame_prefix + link.get("name", ""))
+        for joint in robot.iter("joint"):
+            for end in ("parent", "child"):
+                el = joint.find(end)
+                if el is not None:
+                    el.set("link", frame_prefix + el.get("link", ""))
 
     ET.indent(robot, space="  ")
     return '<?xml version="1.0"?>\n' + ET.tostring(robot, encoding="unicode") + "\n"

@@ -12,6 +12,8 @@ instants: the last sample received at or before each instant
 
 from __future__ import annotations
 
+import dataclasses
+
 import math
 import pathlib
 from typing import Any
@@ -41,7 +43,7 @@ RUN_FILES = ("run.json", "report.md", "metrics.json", "log.npz", "attitude.png",
 def finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: Any,
             stop: Stop, action: str, t_stop: float, k_sent: int, sent_error: np.ndarray,
             reader: SensorReader | None, bus: ServoSession | None, n_hold: int,
-            supervisor: dict[str, Any] | None = None) -> RunResult:
+            supervisor: dict[str, Any] | None = None, start_unix_ns: int | None = None) -> RunResult:
     tick = link_for(settings, prepared.scenario.motion.control_rate, prepared.mapping).budget()
     k_status, link_load = tick.status_per_tick, tick.load
     robot, scenario, traj = prepared.robot, prepared.scenario, prepared.trajectory
@@ -68,6 +70,8 @@ def finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: An
             attitude["final_measured_deg"] = np.degrees(mlog.euler[-1]).tolist()
             attitude["goal_deg"] = np.degrees(plan_euler[-1]).tolist()
     rec = _recording(prepared, settings, out, times, plan_all, n_hold, k_sent, t_stop, reader)
+    if rec is not None:
+        rec = dataclasses.replace(rec, start_unix_ns=start_unix_ns)
     tracking = joint_tracking_block(rec, robot) if rec is not None and rec.q_meas is not None else None
 
     errors = sent_error[np.isfinite(sent_error)]

@@ -9,6 +9,7 @@ is written (`report.finish`). `run` is `prepare` then `stream`.
 from __future__ import annotations
 
 import pathlib
+import time
 from dataclasses import asdict
 from typing import TYPE_CHECKING, Callable
 
@@ -17,6 +18,7 @@ import numpy as np
 from ..hardware.log import EventLog
 from ..hardware.settings import RunSettings, link_for
 from ..outputs import write_text
+from ..recording import run_start_unix_ns
 from ..robot import Robot
 from ..runtime.bodies import HardwareBody
 from ..runtime.loop import RunResult, make_supervisor, run_loop, supervisor_summary
@@ -97,9 +99,11 @@ def _stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
         if live is not None:
             live.close()
         events.close()
+    # the wall clock at the loop's origin t0 (perf_counter's): the log's time base
+    start = run_start_unix_ns(time.perf_counter() - end.t0)
     result = finish(prepared, settings, out, events, end.stop, end.action, end.t_end - end.t0,
                      end.n_sent, source.sent_error, body.reader, body.bus, n_hold,
-                     supervisor_summary(supervisor))
+                     supervisor_summary(supervisor), start)
     if end.pending is not None:
         raise end.pending
     return result

@@ -40,7 +40,7 @@ from ..limits import MAX_SAMPLES
 from ..metrics import (CONTACT_DEFINITIONS, attitude_block, contact_block, joint_tracking_block,
                        position_block, torque_block)
 from ..pose import Pose
-from ..recording import Recording
+from ..recording import Recording, run_start_unix_ns
 from ..report import (Figure, attitude_section, feet_section, figures_section, fmt, position_section,
                       report_md, run_warnings, table, write_run_folder)
 from .supervisor import report_words
@@ -96,8 +96,10 @@ class DriveRecorder:
                       "q_meas": _Series((n, 3)), "torques": _Series((n, 3))}
         self.contacts = {"contact_index": _Series(dtype=np.int64), "normal_force": _Series((n,)),
                          "tangential_force_W": _Series((n, 3)), "p_WA": _Series((n, 3)),
-                         "in_contact": _Series((n,), bool), "slip_velocity_W": _Series((n, 3))}
+                         "in_contact": _Series((n,), bool), "contact_normal_W": _Series((n, 3)),
+                         "slip_velocity_W": _Series((n, 3))}
         self._sim0: float | None = None
+        self._start_ns: int | None = None
         self.ticks_not_recorded = 0
         """ticks after the first `limits.MAX_SAMPLES` (the CSV logs have them, the Recording not)"""
 
@@ -118,6 +120,8 @@ class DriveRecorder:
         heading = state.heading[2]
         R_cmd = Pose.from_euler(np.zeros(3), (heading + posture[5], posture[4], posture[3]), "ypr").rotation
         i = self.k.n
+        if i == 0:  # the wall clock at tick 0 (the run's start, or SOURCE_DATE_EPOCH's)
+            self._start_ns = run_start_unix_ns(k / self.rate)
         self.k.append(k)
         self.wall.append(time.perf_counter())
         s = self.series
@@ -147,6 +151,7 @@ class DriveRecorder:
             cs["tangential_force_W"].append(c.tangential_force_W)
             cs["p_WA"].append(c.p_WA)
             cs["in_contact"].append(c.in_contact)
+            cs["contact_normal_W"].append(c.normal_W)
             cs["slip_velocity_W"].append(slip_velocities(sim, c.p_WA, self._velocity6))
 
     # --- the end ---------------------------------------------------------------------------
@@ -178,7 +183,8 @@ class DriveRecorder:
         elif q_meas is not None:
             truth = dict(q_meas=q_meas)
         return Recording(kind="drive", correction=self.correction, times=times, n_motion=K,
-                         **{name: x.array() for name, x in self.series.items()}, **truth)
+                         **{name: x.array() for name, x in self.series.items()}, **truth,
+                         start_unix_ns=self._start_ns)
 
     def finish(self, out: pathlib.Path, summary: dict[str, Any], q_meas: np.ndarray | None = None,
                files_note: str | None = None) -> dict[str, Any]:

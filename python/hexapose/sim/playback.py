@@ -66,6 +66,8 @@ class Playback:
     """(M, n_legs, 3) m, contact points (NaN off the ground)."""
     in_contact: np.ndarray
     """(M, n_legs) bool."""
+    contact_normal_W: np.ndarray
+    """(M, n_legs, 3), the ground's normal at the contact points (NaN off the ground)."""
     slip_velocity_W: np.ndarray
     """(M, n_legs, 3) m/s, see `slip_velocities`."""
     snapshot_index: np.ndarray
@@ -104,7 +106,8 @@ def play(sim: SimRobot, imu: Imu, q: np.ndarray, qd: np.ndarray, times: np.ndarr
         R_WB_imu=np.empty((K, 3, 3)), q_meas=np.empty((K, n, 3)), torques=np.empty((K, n, 3)),
         contact_index=contact_index, normal_force=np.empty((M, n)),
         tangential_force_W=np.empty((M, n, 3)), p_WA=np.empty((M, n, 3)),
-        in_contact=np.empty((M, n), dtype=bool), slip_velocity_W=np.empty((M, n, 3)),
+        in_contact=np.empty((M, n), dtype=bool), contact_normal_W=np.empty((M, n, 3)),
+        slip_velocity_W=np.empty((M, n, 3)),
         snapshot_index=snapshot_index, snapshot_qpos=np.empty((len(snapshot_index), sim.model.nq)),
     )
     j_contact = j_snap = done = 0
@@ -126,6 +129,7 @@ def play(sim: SimRobot, imu: Imu, q: np.ndarray, qd: np.ndarray, times: np.ndarr
             rec.tangential_force_W[j_contact] = c.tangential_force_W
             rec.p_WA[j_contact] = c.p_WA
             rec.in_contact[j_contact] = c.in_contact
+            rec.contact_normal_W[j_contact] = c.normal_W
             rec.slip_velocity_W[j_contact] = slip_velocities(sim, c.p_WA, velocity6)
             j_contact += 1
         if j_snap < len(snapshot_index) and snapshot_index[j_snap] == k:
@@ -178,7 +182,8 @@ def recording_of(kind: str, correction: str, played: Playback, times: np.ndarray
         euler_true=_core.matrices_to_euler(played.R_WB, "paper"), q_meas=played.q_meas,
         torques=played.torques, contact_index=played.contact_index,
         normal_force=played.normal_force, tangential_force_W=played.tangential_force_W,
-        p_WA=played.p_WA, in_contact=played.in_contact, slip_velocity_W=played.slip_velocity_W,
+        p_WA=played.p_WA, in_contact=played.in_contact, contact_normal_W=played.contact_normal_W,
+        slip_velocity_W=played.slip_velocity_W,
         snapshot_index=played.snapshot_index, snapshot_qpos=played.snapshot_qpos, settle=settle,
         warnings=warnings, mjcf=mjcf, wall_time_s=wall_time_s)
 

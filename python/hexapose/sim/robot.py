@@ -90,6 +90,10 @@ class FootContacts:
     contact."""
     in_contact: np.ndarray
     """(n_legs,) bool: the foot had at least one contact with the ground."""
+    normal_W: np.ndarray
+    """(n_legs, 3) world frame W: the ground's unit normal at A, out of the ground (the
+    normal-force-weighted mean of the foot's contacts'; +z on flat ground); NaN where `p_WA` is.
+    The foot's whole force is `normal_force` * this + `tangential_force_W`."""
 
 
 @dataclass(frozen=True)
@@ -294,6 +298,7 @@ class SimRobot:
         tangential = np.zeros((n, 3))
         normal = np.zeros(n)
         moment_W = np.zeros((n, 3))  # sum of normal force x point, for the centre of pressure
+        normal_sum_W = np.zeros((n, 3))  # sum of normal force x normal, for the mean normal
         touching = np.zeros(n, dtype=bool)
         # read the contact arrays once (indexing d.contact[c] builds a Python
         # object per contact and dominates the cost)
@@ -321,12 +326,15 @@ class SimRobot:
             tangential[leg] += f_W - f_n * n_W
             normal[leg] += f_n
             moment_W[leg] += f_n * points[c]
+            normal_sum_W[leg] += f_n * n_W
             touching[leg] = True
         p_WA = np.full((n, 3), np.nan)
         loaded = touching & (normal > 0.0)
         p_WA[loaded] = moment_W[loaded] / normal[loaded, None]
+        normal_W = np.full((n, 3), np.nan)
+        normal_W[loaded] = normal_sum_W[loaded] / np.linalg.norm(normal_sum_W[loaded], axis=1, keepdims=True)
         return FootContacts(normal_force=normal, tangential_force_W=tangential, p_WA=p_WA,
-                            in_contact=touching)
+                            in_contact=touching, normal_W=normal_W)
 
     def limb_terrain_penetration(self, distmax: float = 0.05) -> tuple[float, str]:
         """The deepest a leg link or the body is inside the ramp or the step now: (depth m,

@@ -32,7 +32,7 @@ from ..outputs import new_run_folder
 from ..robot import Robot, check_corrections
 from ..sim import Imu, ImuSettings, SettleReport, SimRobot, SimSettings
 from ..progress import progress_bar
-from ..recording import Recording
+from ..recording import Recording, run_start_unix_ns, with_start
 from ..sim.playback import CONTACT_PERIOD_S, feedforward_velocity, play, recording_of
 from ..report import run_warnings
 from ..walk import WalkPlan
@@ -177,6 +177,7 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
     Raises HexaposeError on bad arguments.
     """
     wall0 = time.perf_counter()
+    start = run_start_unix_ns()  # the wall clock at the walk's 0 s: the logs' time base
     robot = Robot.default() if robot is None else robot
     chosen = check_corrections(corrections)
     for name, value in (("settle", settle), ("hold", hold)):
@@ -202,6 +203,7 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
             task = bar.add_task(f"walk {plan.gait} {c:>9}", total=n_samples)
             logs[c] = simulate_walk(robot, plan, c, settings, imu, settle, hold, sag=sag,
                                     on_progress=lambda k, task=task: bar.update(task, advance=k))
+    logs = with_start(logs, start)
     metrics = compute_walk_metrics(robot, plan, logs, settings, imu or ImuSettings(), settle, hold)
     metrics["figures"] = {
         "path": path_figure(out / "path.png", robot, plan, logs, metrics),
