@@ -1,7 +1,9 @@
 """log.mcap (hexapose.mcap_export): every run folder's recordings as MCAP with Foxglove's schemas.
-Read back with the mcap reader, every message validates against the schema it was written with,
-each channel has one message per sample at the recording's times, the poses and link frames are
-the recording's and the core's, what a recording lacks gives no channel, and a failed write
+Read back with the mcap reader, every message validates against the schema it was written with
+and every foxglove.* one against Foxglove's official JSON schemas (the npm package pinned in
+web/package-lock.json), each channel has one message per sample at the recording's wall-clock
+times, the poses and link frames are the recording's and the core's, the robot description's
+links are the recording's frames, what a recording lacks gives no channel, and a failed write
 leaves the rest of the run folder."""
 
 from __future__ import annotations
@@ -9,6 +11,8 @@ from __future__ import annotations
 import dataclasses
 import json
 import pathlib
+import subprocess
+import xml.etree.ElementTree as ET
 
 import jsonschema
 import numpy as np
@@ -22,13 +26,35 @@ from hexapose.experiment.simulation import default_scenario
 from hexapose.export.urdf import robot_to_urdf, urdf_joint_names
 from hexapose.mcap_export import (MCAP_RATE_HZ, MCAP_FILE, WORLD_FRAME, logged_samples, write_mcap,
                                    write_run_mcap)
-from hexapose.mcap_schemas import SCHEMAS
-from hexapose.recording import Recording
+from hexapose.mcap_schemas import FOXGLOVE_SCHEMAS_VERSION, SCHEMAS
+from hexapose.recording import START_ENV, Recording, run_start_unix_ns
 from hexapose.walking import simulate_walk
 from hexapose.walking.runner import make_plan
 
 FOXGLOVE_SCHEMAS = {"foxglove.PoseInFrame", "foxglove.FrameTransform", "foxglove.FrameTransforms",
-                    "foxglove.SceneUpdate"}
+                    "foxglove.SceneUpdate", "foxglove.JointStates"}
+START_S = 1_766_000_000
+"""The runs' start in these tests (SOURCE_DATE_EPOCH): 2025-12-17 19:33:20 UTC."""
+WEB = pathlib.Path(__file__).resolve().parents[1] / "web"
+
+
+@pytest.fixture(scope="module", autouse=True)
+def fixed_start():
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setenv(START_ENV, str(START_S))
+        yield
+
+
+def official_schemas() -> dict[str, dict]:
+    """Foxglove's JSON schemas as the npm package @foxglove/schemas (web/'s lock) exports them."""
+    package = WEB / "node_modules" / "@foxglove" / "schemas" / "package.json"
+    assert package.is_file(), "web/node_modules lacks @foxglove/schemas: run make build (npm ci in web/)"
+    assert json.loads(package.read_text())["version"] == FOXGLOVE_SCHEMAS_VERSION
+    script = ('const s = require("@foxglove/schemas/jsonschema"); const out = {};'
+              'for (const [k, v] of Object.entries(s)) out[v.title || k] = v;'
+              'process.stdout.write(JSON.stringify(out));')
+    text = subprocess.run(["node", "-e", script], cwd=WEB, check=True, capture_output=True, text=True).stdout
+    return json.loads(text)
 
 
 def short_scenario():
@@ -43,9 +69,23 @@ def experiment_run(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
+def drive_folder(tmp_path_factory):
+    """A sim-time drive's run folder: a tripod walk forward for 1 s."""
+    from hexapose.cli import main
+
+    folder = tmp_path_factory.mktemp("mcap-drive")
+    script = folder / "forward.toml"
+    script.write_text("[[command]]\nt = 0.0\nvelocity = [0.1, 0.0, 0.0]\n")
+    assert main(["drive", "--sim-time", "--commands", str(script), "--duration", "1", "--no-status",
+                 "--out", str(folder / "run")]) == 0
+    return folder / "run"
+
+
+@pytest.fixture(scope="module")
 def walk_recording(robot):
     plan, _ = make_plan(robot, gait="tripod", velocity=(0.05, 0.0, 0.0), duration=1.5, rate=200.0)
-    return simulate_walk(robot, plan, "rolling", settle=0.1, hold=0.1)
+    rec = simulate_walk(robot, plan, "rolling", settle=0.1, hold=0.1)
+    return dataclasses.replace(rec, start_unix_ns=START_S * 1_000_000_000)
 
 
 def read_mcap(path: pathlib.Path):
@@ -92,25 +132,39 @@ def test_the_experiments_run_folder_holds_log_mcap_with_every_recording(experime
         assert {f"/{name}/body/pose", f"/{name}/body/transform", f"/{name}/links", f"/{name}/links/fixed",
                 f"/{name}/plan/pose", f"/{name}/attitude/measured", f"/{name}/attitude/plan",
                 f"/{name}/attitude/true", f"/{name}/joints/command", f"/{name}/joints/measured",
-                f"/{name}/contacts", f"/{name}/contacts/points"} == {t for t in channels if t.startswith(f"/{name}/")}
+                f"/{name}/contacts", f"/{name}/contacts/points",
+                f"/{name}/robot_description"} == {t for t in channels if t.startswith(f"/{name}/")}
+    assert "/robot_description" in channels
     # the robot rides along for Foxglove's URDF layer and for repeating the run
     assert attachments["robot.urdf"].data.decode() == robot_to_urdf(Robot.default().spec)
     assert attachments["robot.toml"].data.decode() == Robot.default().spec.text
 
 
-def test_every_message_validates_against_the_schema_it_was_written_with(experiment_file, walk_recording,
-                                                                       robot, tmp_path):
+def test_every_message_of_the_experiment_walk_and_drive_validates_against_foxgloves_official_schemas(
+        experiment_file, walk_recording, drive_folder, robot, tmp_path):
+    official = official_schemas()
     walk_file = read_mcap(write_mcap(tmp_path / "walk.mcap", {"rolling": walk_recording}, robot))
-    assert "/rolling/plan/stance" in walk_file[0]
+    drive_file = read_mcap(drive_folder / MCAP_FILE)
+    assert "/rolling/plan/stance" in walk_file[0] and "/rolling/contacts/points" in drive_file[0]
     seen = set()
-    for channels, _, _ in (experiment_file, walk_file):
+    for channels, _, _ in (experiment_file, walk_file, drive_file):
         for topic, (schema_name, schema, messages) in channels.items():
             assert schema == SCHEMAS[schema_name], topic
-            validator = jsonschema.Draft202012Validator(schema)
+            validators = [jsonschema.Draft202012Validator(schema)]
+            if schema_name.startswith("foxglove."):
+                # the file's schema is Foxglove's own text, and each message passes it
+                assert schema == official[schema_name], topic
+                validators.append(jsonschema.Draft202012Validator(official[schema_name]))
             for _, _, message in messages:
-                validator.validate(message)
+                for validator in validators:
+                    validator.validate(message)
             seen.add(schema_name)
     assert FOXGLOVE_SCHEMAS <= seen
+    # a scene entity without the official required lists is refused: the check can fail
+    (entity,) = walk_file[0]["/rolling/contacts/points"][2][0][2]["entities"]
+    bare = {k: v for k, v in entity.items() if k != "models"}
+    with pytest.raises(jsonschema.ValidationError, match="models"):
+        jsonschema.validate({"deletions": [], "entities": [bare]}, official["foxglove.SceneUpdate"])
     # the schemas themselves are valid JSON Schema, and closed: a stray field is refused
     for schema in SCHEMAS.values():
         jsonschema.Draft202012Validator.check_schema(schema)
@@ -136,7 +190,8 @@ def test_every_schema_field_has_a_plain_type_a_foxglove_json_schema_reader_takes
                     check(sub["items"], f"{where}.{field}[]")
 
     for name, schema in SCHEMAS.items():
-        check(schema, name)
+        if not name.startswith("foxglove."):  # Foxglove's own are Foxglove's to read
+            check(schema, name)
 
 
 def test_each_channel_has_one_message_per_logged_sample_at_the_recordings_times(experiment_run, experiment_file):
@@ -144,8 +199,8 @@ def test_each_channel_has_one_message_per_logged_sample_at_the_recordings_times(
     channels, _, _ = experiment_file
     recordings = {**experiment_run.logs, REFERENCE_PREFIX: experiment_run.reference}
     for topic, (_, _, messages) in channels.items():
-        rec = recordings[topic.split("/")[1]]
-        if topic.endswith("/links/fixed"):
+        rec = recordings[topic.split("/")[1] if topic != "/robot_description" else "none"]
+        if topic.endswith(("/links/fixed", "/robot_description")):
             expected = rec.times[:1]
         elif "/contacts" in topic:
             expected = rec.times[rec.contact_index]
@@ -154,11 +209,13 @@ def test_each_channel_has_one_message_per_logged_sample_at_the_recordings_times(
         log_times = np.array([m[0] for m in messages])
         assert len(messages) == len(expected), topic
         assert np.all(np.diff(log_times) > 0), topic
-        np.testing.assert_allclose(log_times * 1e-9, expected, rtol=0, atol=1e-9, err_msg=topic)
+        # wall-clock times: the run's start (SOURCE_DATE_EPOCH here) plus the recording's
+        np.testing.assert_array_equal(log_times - START_S * 1_000_000_000, np.round(expected * 1e9).astype(np.int64),
+                                      err_msg=topic)
         for log_time, publish_time, message in messages:
             stamps = ([t["timestamp"] for t in message["transforms"]] if "transforms" in message
                       else [e["timestamp"] for e in message["entities"]] if "entities" in message
-                      else [message["timestamp"]])
+                      else [] if "data" in message else [message["timestamp"]])
             assert publish_time == log_time and all(stamp_ns(s) == log_time for s in stamps), topic
 
 
@@ -229,14 +286,15 @@ def test_joint_states_carry_the_recordings_angles_velocities_and_torques(experim
     thin = logged_samples(rec.times)
     j = int(np.searchsorted(thin, rec.n_motion // 2))
     k = thin[j]  # a logged sample mid-motion
-    command = channels["/none/joints/command"][2][j][2]
-    measured = channels["/none/joints/measured"][2][j][2]
-    assert command["name"] == measured["name"] == urdf_joint_names(robot.spec)
-    np.testing.assert_array_equal(command["position"], rec.q_cmd[k].reshape(-1))
-    np.testing.assert_array_equal(command["velocity"], rec.qd_cmd[k].reshape(-1))
-    np.testing.assert_array_equal(measured["position"], rec.q_meas[k].reshape(-1))
-    np.testing.assert_array_equal(measured["effort"], rec.torques[k].reshape(-1))
-    assert command["effort"] == [] and measured["velocity"] == []
+    command = channels["/none/joints/command"][2][j][2]["joints"]
+    measured = channels["/none/joints/measured"][2][j][2]["joints"]
+    assert [c["name"] for c in command] == [m["name"] for m in measured] == urdf_joint_names(robot.spec)
+    np.testing.assert_array_equal([c["position"] for c in command], rec.q_cmd[k].reshape(-1))
+    np.testing.assert_array_equal([c["velocity"] for c in command], rec.qd_cmd[k].reshape(-1))
+    np.testing.assert_array_equal([m["position"] for m in measured], rec.q_meas[k].reshape(-1))
+    np.testing.assert_array_equal([m["effort"] for m in measured], rec.torques[k].reshape(-1))
+    # what was not recorded is absent, never a made-up 0
+    assert all("effort" not in c for c in command) and all("velocity" not in m for m in measured)
     attitude = channels["/none/attitude/measured"][2][j][2]
     np.testing.assert_array_equal([attitude["heading"], attitude["roll"], attitude["pitch"]], rec.euler[k])
 
@@ -271,14 +329,16 @@ def test_a_recording_without_the_optional_arrays_gives_no_channel_for_them(tmp_p
     rec = Recording(kind="hardware", correction="rolling", times=times, n_motion=3, plan_euler=euler,
                     euler=euler + 0.001)
     channels, attachments, _ = read_mcap(write_mcap(tmp_path / "bare.mcap", {"rolling": rec}, robot))
-    assert set(channels) == {"/rolling/attitude/measured", "/rolling/attitude/plan"}
-    assert all(len(messages) == 5 for _, _, messages in channels.values())
+    assert set(channels) == {"/rolling/attitude/measured", "/rolling/attitude/plan", "/rolling/robot_description",
+                             "/robot_description"}
+    assert all(len(messages) == 5 for t, (_, _, messages) in channels.items() if not t.endswith("robot_description"))
     assert set(attachments) == {"robot.urdf", "robot.toml"}
     # without a robot: no attachments, and joint names that say so rather than guess
     rec = dataclasses.replace(rec, q_cmd=np.zeros((5, 2, 3)))
     channels, attachments, _ = read_mcap(write_mcap(tmp_path / "norobot.mcap", {"rolling": rec}))
     assert set(channels) == {"/rolling/attitude/measured", "/rolling/attitude/plan", "/rolling/joints/command"}
-    assert channels["/rolling/joints/command"][2][0][2]["name"][:3] == ["leg0_coxa", "leg0_femur", "leg0_tibia"]
+    joints = channels["/rolling/joints/command"][2][0][2]["joints"]
+    assert [j["name"] for j in joints[:3]] == ["leg0_coxa", "leg0_femur", "leg0_tibia"]
     assert attachments == {}
 
 
@@ -338,7 +398,8 @@ def test_the_hardware_run_folder_holds_log_mcap_of_what_it_measured(robot, make_
     with np.load(tmp_path / "log.npz") as log:
         n = len(logged_samples(log["rolling.times"]))  # the instants with a sensor sample, at most 100 Hz
     assert n > 10
-    assert all(len(messages) == n for topic, (_, _, messages) in channels.items() if not topic.endswith("links/fixed"))
+    assert all(len(messages) == n for topic, (_, _, messages) in channels.items()
+               if not topic.endswith(("links/fixed", "robot_description")))
 
 
 def test_a_recording_json_cannot_carry_leaves_no_file_and_the_run_folder_hook_says_so(tmp_path, capsys):
@@ -353,3 +414,40 @@ def test_a_recording_json_cannot_carry_leaves_no_file_and_the_run_folder_hook_sa
     assert not (tmp_path / MCAP_FILE).exists()
     (line,) = capsys.readouterr().err.strip().splitlines()
     assert line.startswith("hexapose: warning: log.mcap not written (HexaposeError: recording 'none': euler ")
+
+
+def test_the_robot_description_draws_each_recordings_robot_in_its_own_frames(experiment_file, robot):
+    """Foxglove and Lichtblick draw the URDF of /robot_description as it is: its links must be
+    the frames the file moves (`<name>/base_link`, ...), or the robot is not drawn."""
+    channels, _, _ = experiment_file
+    for name in ("none", "rolling", REFERENCE_PREFIX):
+        (schema_name, _, messages) = channels[f"/{name}/robot_description"]
+        assert schema_name == "std_msgs/String" and len(messages) == 1
+        urdf = ET.fromstring(messages[0][2]["data"])
+        links = {el.get("name") for el in urdf.iter("link")}
+        frames = {t["child_frame_id"] for topic in (f"/{name}/links", f"/{name}/links/fixed")
+                  for t in channels[topic][2][0][2]["transforms"]}
+        frames.add(channels[f"/{name}/body/transform"][2][0][2]["child_frame_id"])
+        assert links == frames and f"{name}/base_link" in links
+        for joint in urdf.iter("joint"):
+            assert {joint.find("parent").get("link"), joint.find("child").get("link")} <= links
+    # the one a viewer loads with no manual step is the first recording's
+    assert channels["/robot_description"][2] == channels["/none/robot_description"][2]
+
+
+def test_log_times_are_the_runs_start_plus_its_time_and_the_start_is_kept_in_log_npz(experiment_run,
+                                                                                    monkeypatch):
+    with np.load(experiment_run.out / "log.npz") as log:
+        assert int(log["rolling.start_unix_ns"]) == START_S * 1_000_000_000
+        assert int(log[f"{REFERENCE_PREFIX}.start_unix_ns"]) == START_S * 1_000_000_000
+    with open(experiment_run.out / MCAP_FILE, "rb") as f:
+        summary = make_reader(f).get_summary()
+    assert summary.statistics.message_start_time == START_S * 1_000_000_000  # 2025-12-17, not 1970
+    # without SOURCE_DATE_EPOCH a run starts now; a bad value is refused with the range
+    monkeypatch.delenv(START_ENV)
+    import time
+
+    assert abs(run_start_unix_ns() - time.time_ns()) < 60e9
+    monkeypatch.setenv(START_ENV, "yesterday")
+    with pytest.raises(HexaposeError, match="SOURCE_DATE_EPOCH='yesterday' must be a whole number"):
+        run_start_unix_ns()

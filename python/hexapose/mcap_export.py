@@ -60,7 +60,7 @@ if TYPE_CHECKING:
     from .robot import Robot
 
 __all__ = ["write_mcap", "write_run_mcap", "MCAP_FILE", "WORLD_FRAME", "MCAP_RATE_HZ",
-           "log_time_ns", "logged_samples"]
+           "log_time_ns", "logged_samples", "urdf_link_transforms", "quaternions_xyzw"]
 
 MCAP_FILE = "log.mcap"
 """The file's name in a run folder."""
@@ -114,7 +114,7 @@ _VEC_TEXT = '{"x":%r,"y":%r,"z":%r}'
 _QUAT_TEXT = '{"x":%r,"y":%r,"z":%r,"w":%r}'
 
 
-def _quats_xyzw(R: np.ndarray) -> np.ndarray:
+def quaternions_xyzw(R: np.ndarray) -> np.ndarray:
     """(K, 4) the rotations (K, 3, 3) as unit quaternions, Foxglove's order (x, y, z, w)."""
     import mujoco
 
@@ -226,6 +226,29 @@ def _link_transform_texts(robot: "Robot", q: np.ndarray | None, prefix: str,
     return ['{"transforms":[' + ",".join(parts) + "]}" for parts in zip(*per_joint)]
 
 
+def urdf_link_transforms(robot: "Robot", q: np.ndarray | None
+                         ) -> list[tuple[str, str, tuple[float, float, float], np.ndarray]]:
+    """`robot`'s URDF joints as (parent link, child link, translation m, rotations (K, 4)
+    x, y, z, w): the revolute ones at joint angles `q` (K, n_legs, 3) rad, or with `q` None the
+    fixed ones ((1, 4) each): the child link's pose in the parent's, what a URDF reader (ROS's
+    robot_state_publisher) makes of the joint angles. Shared by log.mcap and the ROS 2 bag."""
+    from .export.urdf import robot_to_urdf, urdf_joint_names
+
+    column = {name: i for i, name in enumerate(urdf_joint_names(robot.spec))}
+    flat = None if q is None else np.asarray(q, dtype=float).reshape(len(q), -1)
+    out = []
+    for j in _cached_urdf_joints(robot, robot_to_urdf):
+        if (j.axis is None) != (q is None):
+            continue
+        if flat is None:
+            w = j.q_origin_wxyz
+            rotations = np.array([[w[1], w[2], w[3], w[0]]])
+        else:
+            rotations = _joint_rotations(j, flat[:, column[j.name]])
+        out.append((j.parent, j.child, j.xyz, rotations))
+    return out
+
+
 _URDF_CACHE: dict[int, tuple[Any, list[_UrdfJoint]]] = {}
 
 
@@ -313,7 +336,7 @@ def _channels(name: str, rec: Recording, robot: "Robot | None") -> list[_Channel
         return [template % (st, *pk, *qk) for st, pk, qk in zip(stamps, p.tolist(), quats.tolist())]
 
     if rec.p_WB is not None and rec.R_WB is not None:
-        quats = _quats_xyzw(rec.R_WB)
+        quats = quaternions_xyzw(rec.R_WB)
         add("body/pose", "foxglove.PoseInFrame", pose_texts(rec.p_WB, quats))
         template = ('{"timestamp":%s,"parent_frame_id":' + _json_string(WORLD_FRAME).replace("%", "%%")
                     + ',"child_frame_id":' + _json_string(frame + "base_link").replace("%", "%%")
@@ -331,7 +354,7 @@ def _channels(name: str, rec: Recording, robot: "Robot | None") -> list[_Channel
             out.append(_Channel(f"/{name}/links/fixed", "foxglove.FrameTransforms", ns[:1], fixed))
     if rec.plan_positions is not None:
         plan_R = np.array([_core.euler_to_matrix(np.asarray(e, dtype=float), "paper") for e in rec.plan_euler])
-        add("plan/pose", "foxglove.PoseInFrame", pose_texts(rec.plan_positions, _quats_xyzw(plan_R)))
+        add("plan/pose", "foxglove.PoseInFrame", pose_texts(rec.plan_positions, quaternions_xyzw(plan_R)))
     if rec.plan_stance is not None:
         legs = json.dumps(_leg_names(rec, robot), separators=(",", ":")).replace("%", "%%")
         template = '{"timestamp":%s,"name":' + legs + ',"in_stance":%s}'
