@@ -73,11 +73,15 @@ def register(commands: Any) -> None:
     plan_cmd.add_argument("--json", action="store_true", help="JSON instead of CSV")
     plan_cmd.set_defaults(handler=_cmd_plan)
 
-    export = commands.add_parser("export", help="URDF or MJCF generated from a robot file")
-    export.add_argument("format", choices=("urdf", "mjcf"))
-    export.add_argument("--robot", metavar="FILE|NAME", help=ROBOT_HELP)
+    export = commands.add_parser("export", help="URDF or MJCF generated from a robot file, or a run "
+                                                "folder as a ROS 2 bag")
+    export.add_argument("format", choices=("urdf", "mjcf", "ros2bag"))
+    export.add_argument("run_folder", nargs="?", type=pathlib.Path, metavar="RUN_FOLDER",
+                        help="ros2bag: the run folder to convert (its log.npz and robot.toml)")
+    export.add_argument("--robot", metavar="FILE|NAME", help=ROBOT_HELP + " (urdf, mjcf)")
     export.add_argument("--out", metavar="FILE", type=pathlib.Path,
-                        help="write here instead of stdout")
+                        help="write here instead of stdout (ros2bag: the bag's folder, default "
+                             "RUN_FOLDER/rosbag2, replaced if there)")
     export.set_defaults(handler=_cmd_export)
 
 
@@ -193,6 +197,10 @@ def _cmd_plan(args: argparse.Namespace) -> int:
 
 
 def _cmd_export(args: argparse.Namespace) -> int:
+    if args.format == "ros2bag":
+        return _cmd_export_bag(args)
+    if args.run_folder is not None:
+        raise CliError(f"export {args.format} takes no RUN_FOLDER (only export ros2bag does)")
     robot, _ = load_robot(args.robot)
     try:
         if args.format == "urdf":
@@ -210,6 +218,22 @@ def _cmd_export(args: argparse.Namespace) -> int:
         print(f"wrote {args.out}: {args.format.upper()} of {robot.name}")
     return EXIT_OK
 
+
+
+def _cmd_export_bag(args: argparse.Namespace) -> int:
+    from ..errors import HexaposeError
+    from ..ros2bag import write_run_bag
+
+    if args.run_folder is None:
+        raise CliError("export ros2bag needs the RUN_FOLDER to convert")
+    if args.robot is not None:
+        raise CliError("export ros2bag takes the robot from the run folder's robot.toml, not --robot")
+    try:
+        bag = write_run_bag(args.run_folder, args.out)
+    except HexaposeError as exc:
+        raise CliError(str(exc)) from None
+    print(f"wrote {bag}: ROS 2 bag (rosbag2, MCAP storage, CDR) of {args.run_folder}")
+    return EXIT_OK
 
 
 def _scenario_trajectory(robot: Robot, scenario: Scenario, rate: float) -> Trajectory:
