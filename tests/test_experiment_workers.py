@@ -20,6 +20,7 @@ from hexapose import HexaposeError, Robot
 from hexapose.experiment.simulation import Simulation, default_scenario, simulate_all
 from hexapose.experiment.single import run_single
 from hexapose.experiment.workers import worker_count
+from hexapose.recording import START_ENV
 
 
 def short_scenario(duration: float = 0.5, settle: float = 0.1, hold: float = 0.1):
@@ -41,7 +42,9 @@ def _files(folder: pathlib.Path) -> dict[str, bytes]:
     return out
 
 
-def test_a_run_side_by_side_writes_the_files_of_one_after_another(tmp_path):
+def test_a_run_side_by_side_writes_the_files_of_one_after_another(tmp_path, monkeypatch):
+    # one start for both (the logs' times are the run's start plus its own): the same bytes
+    monkeypatch.setenv(START_ENV, "1766000000")
     robot, scenario = Robot.default(), short_scenario()
     corrections = ["none", "paper", "rolling"]
     serial = run_single(robot, scenario, tmp_path / "serial", corrections, workers=1)
