@@ -3,14 +3,18 @@
 Every run folder writes one beside log.npz (`write_run_mcap`). Messages are JSON (MCAP message
 encoding `json`, schema encoding `jsonschema`); Foxglove recognises its own schemas by name
 (`foxglove.PoseInFrame`, `foxglove.FrameTransform`, `foxglove.FrameTransforms`,
-`foxglove.SceneUpdate`), the others are ours (`hexapose.*`), plain JSON that the Plot, Raw
-Messages and Table panels read. The JSON schemas (`mcap_schemas.py`) are written from
-Foxglove's published field tables; ours also list which fields every message has (`required`)
-and refuse others, so a reader can validate every message.
+`foxglove.SceneUpdate`, `foxglove.JointStates`), whose text in the file is Foxglove's official
+JSON schema (`mcap_schemas.py`: the npm package @foxglove/schemas, which lists the fields every
+message must have, `required`, and every message here has them); the others are ours
+(`hexapose.*`, closed the same way), plain JSON that the Plot, Raw Messages and Table panels read,
+and `std_msgs/String` for the robot description.
 
 Topics, for each recording `<name>` (the correction, or `point_foot_reference`), only those whose
 arrays the recording has (a hardware run has no body truth, no contacts):
 
+    /robot_description         std_msgs/String            the first recording's URDF (below)
+    /<name>/robot_description  std_msgs/String            the robot file's URDF with every link
+                                                          named <name>/<link>, once
     /<name>/body/pose          foxglove.PoseInFrame       p_WB, R_WB in frame `world`
     /<name>/body/transform     foxglove.FrameTransform    world -> <name>/base_link (the same)
     /<name>/links              foxglove.FrameTransforms   every revolute URDF joint, parent -> child
@@ -22,20 +26,23 @@ arrays the recording has (a hardware run has no body truth, no contacts):
     /<name>/attitude/measured  hexapose.Attitude          the IMU's (heading, roll, pitch)
     /<name>/attitude/plan      hexapose.Attitude          the plan's
     /<name>/attitude/true      hexapose.Attitude          the simulation's truth
-    /<name>/joints/command     hexapose.JointState        q_cmd (position), qd_cmd (velocity)
-    /<name>/joints/measured    hexapose.JointState        q_meas (position), torques (effort)
+    /<name>/joints/command     foxglove.JointStates       q_cmd (position), qd_cmd (velocity)
+    /<name>/joints/measured    foxglove.JointStates       q_meas (position), torques (effort)
     /<name>/contacts           hexapose.FootContacts      per foot: in contact, forces, point, slip
     /<name>/contacts/points    foxglove.SceneUpdate       a sphere at each loaded foot's contact point
 
 Every channel but the contacts is logged at most `MCAP_RATE_HZ` (100 Hz: the samples
 `logged_samples` keeps); the contacts at their own instants.
 
-Attitudes are rad in the paper's convention (the Plot panel's `.@degrees` shows degrees). Times:
-a sample at t s of the recording (0 at the end of settling) is logged at round(t 1e9) ns, and
-each message's `timestamp` is that same instant (Foxglove places a message by its timestamp).
-Link frames are `<name>/<URDF link>` so several recordings share one scene: give Foxglove's URDF
-layer the robot's URDF (attached to the file as `robot.urdf`, also `hexapose export urdf`) with
-frame prefix `<name>/`.
+Attitudes are rad in the paper's convention (the Plot panel's `.@degrees` shows degrees). Times
+are wall-clock: a sample at t s of the recording (0 at the end of settling) is logged at the
+recording's `start_unix_ns` + round(t 1e9) ns (`log_time_ns`; a simulated run's start plus
+simulated time), and each message's `timestamp` is that same instant (Foxglove places a message
+by its timestamp). Link frames are `<name>/<URDF link>` so several recordings share one scene,
+and the robot descriptions name their links so: Foxglove and Lichtblick draw the URDF of
+`/robot_description` in those frames with no manual step (a URDF layer on
+`/<name>/robot_description` draws another recording's). The robot's URDF and robot file are
+also attached (`robot.urdf`, `robot.toml`).
 """
 
 from __future__ import annotations
@@ -206,23 +213,15 @@ def _link_transform_texts(robot: "Robot", q: np.ndarray | None, prefix: str,
     child link: the revolute ones at joint angles `q` (K, n_legs, 3) rad, or with `q` None
     the fixed ones (one instant per stamp): what a URDF reader (ROS's robot_state_publisher,
     say) makes of the joint angles. Frames are `prefix` + the link name."""
-    from .export.urdf import robot_to_urdf, urdf_joint_names
-
-    column = {name: i for i, name in enumerate(urdf_joint_names(robot.spec))}
-    flat = None if q is None else np.asarray(q, dtype=float).reshape(len(q), -1)
     per_joint = []
-    for j in _cached_urdf_joints(robot, robot_to_urdf):
-        if (j.axis is None) != (q is None):
-            continue
-        head = ('{"timestamp":%s,"parent_frame_id":' + _json_string(prefix + j.parent).replace("%", "%%")
-                + ',"child_frame_id":' + _json_string(prefix + j.child).replace("%", "%%")
-                + ',"translation":' + (_VEC_TEXT % j.xyz).replace("%", "%%") + ',"rotation":')
-        if flat is None:
-            wxyz = j.q_origin_wxyz
-            rotations = [(float(wxyz[1]), float(wxyz[2]), float(wxyz[3]), float(wxyz[0]))] * len(stamps)
-        else:
-            rotations = [tuple(r) for r in _joint_rotations(j, flat[:, column[j.name]]).tolist()]
-        per_joint.append([head % st + _QUAT_TEXT % r + "}" for st, r in zip(stamps, rotations)])
+    for parent, child, xyz, rotations in urdf_link_transforms(robot, q):
+        head = ('{"timestamp":%s,"parent_frame_id":' + _json_string(prefix + parent).replace("%", "%%")
+                + ',"child_frame_id":' + _json_string(prefix + child).replace("%", "%%")
+                + ',"translation":' + (_VEC_TEXT % xyz).replace("%", "%%") + ',"rotation":')
+        rows = [tuple(r) for r in rotations.tolist()]
+        if q is None:
+            rows = rows * len(stamps)
+        per_joint.append([head % st + _QUAT_TEXT % r + "}" for st, r in zip(stamps, rows)])
     return ['{"transforms":[' + ",".join(parts) + "]}" for parts in zip(*per_joint)]
 
 
