@@ -104,6 +104,7 @@ def read_run_folder(folder: str | pathlib.Path) -> tuple[dict[str, Recording], "
         if missing:
             raise HexaposeError(f"{npz}: recording {name!r} lacks {', '.join(missing)}")
         start = fields.pop("start_unix_ns", None)
+        # kind "folder": read back, whichever runner filled it (a bag does not need it)
         recordings[name] = Recording(kind="folder", correction=name, n_motion=len(fields["times"]),
                                      start_unix_ns=None if start is None else int(start), **fields)
     return recordings, robot
@@ -182,7 +183,10 @@ def write_bag(path: str | pathlib.Path, recordings: dict[str, Recording], robot:
     bag = _Bag()
     T = bag.T
     static, descriptions = [], []
-    first_ns = min(int(log_time_ns(r.times[:1], r.start_unix_ns)[0]) for r in recordings.values() if len(r.times))
+    starts = [int(log_time_ns(r.times[:1], r.start_unix_ns)[0]) for r in recordings.values() if len(r.times)]
+    if not starts:
+        raise HexaposeError("a ROS 2 bag needs a recording with at least one sample")
+    first_ns = min(starts)  # the latched messages' instant: the bag's first
     for name, rec in recordings.items():
         if not name or any(c in name for c in "/ \t\n"):
             raise HexaposeError(f"recording name {name!r} cannot start a topic (no '/', no spaces)")
