@@ -31,9 +31,9 @@ import numpy as np
 from . import _core
 from .checks import at_most, flag
 from .pose import Pose
-from .robot import Robot, sag_model_of
+from .robot import Robot, sag_model_of, sag_of
 
-__all__ = ["Controller", "ControllerState", "Command", "CLAMP_NAMES", "ATTITUDE_REJECTION_NAMES", "LevellingState",
+__all__ = ["Controller", "ControllerState", "Command", "CLAMP_NAMES", "ATTITUDE_REJECTION_NAMES", "LOAD_REJECTION_NAMES", "CONTACT_LOAD_N", "LevellingState",
            "DEFAULT_MAX_JOINT_SPEED", "joint_speed_of"]
 
 Command = _core.Command
@@ -62,6 +62,11 @@ ATTITUDE_REJECTION_NAMES: tuple[str, ...] = tuple(_core.ATTITUDE_REJECTION_NAMES
 I| above `hexapose.limits.ATTITUDE_TOLERANCE`), "mirror" (det -1), "implausible" (tilted from
 up beyond the commanded tilt + the levelling's bound + `limits.ATTITUDE_MARGIN_DEG`)."""
 
+LOAD_REJECTION_NAMES: tuple[str, ...] = tuple(_core.LOAD_REJECTION_NAMES)
+"""Every name `ControllerState.load_rejected` can hold: why a foot's load reading was refused: "not_finite", "negative" (below -1 N), "too_large" (above `max_foot_load`)"""
+CONTACT_LOAD_N: float = _core.CONTACT_LOAD_N
+"""N: a foot above this load is in contact (the contact flag the loads make)"""
+
 _new = object.__new__
 
 
@@ -80,6 +85,11 @@ class ControllerState:
     - with the contact signal: `sensing` (it has been given), `searching` (n_legs,) bool (a
       foot past its planned touchdown, unloaded, searching down), `ground_height` m (W's z of
       the ground under the body);
+    - with the loads: `weighing` (they have been given), `loads` (n_legs,) N as used (a refused
+      reading: the last accepted), `load_shares` (n_legs,) N each stance foot's share of the
+      weight, `handover` (n_legs,) bool (landed, yet to take its hand-over load),
+      `load_rejected` (a name of `LOAD_REJECTION_NAMES`, the step's first refused reading) or
+      None, `load_rejected_reason` in words (leg and numbers), `loads_rejected` since the start;
     - `attitude_rejected`: why the step's measured attitude was not acted on (a name of
       `ATTITUDE_REJECTION_NAMES`) or None; `attitude_rejected_reason` the same in words with
       the numbers; `attitudes_rejected` how many since the start (docs/controller.md, "Inputs
@@ -140,8 +150,10 @@ class Controller:
     derived from the robot's geometry), over the robot file's; level: close the loop on the
     measured attitude (True or False: a string or a number is refused, `FlagError`); sag: add
     to every joint target the deflection the servos will sag by under the robot's weight
-    (`sag_model_of`: the robot file's masses and `[servo]` kp; docs/controller.md, "Sag
-    compensation"); off by default, the joints then to the bit as without it.
+    (`sag_model_of`: the robot file's masses and the joints' stiffness; docs/controller.md,
+    "Sag compensation"): True or False, or None (the default) for the robot file's
+    `[controller.sag] compensate`, itself off when absent: the joints then to the bit as
+    without it.
 
     The robot file's [controller] table (`robot.spec.controller`) sets the limits it names and
     the levelling gains; its joint speed, or without one the calibration's `max_speed` when that
@@ -158,7 +170,7 @@ class Controller:
                  cycle_time: float = 1.0, step_height: float = 0.03,
                  stance_height: float | None = None,
                  limits: Mapping[str, float | tuple[float, float]] | None = None,
-                 sag: bool = False) -> None:
+                 sag: bool | None = None) -> None:
         stance = robot.stance_pose
         if stance_height is None:
             stance_height = float(stance.position[2])
@@ -168,7 +180,7 @@ class Controller:
         self.robot = robot
         self.correction = correction
         self.level = flag("level", level)
-        self.sag = flag("sag", sag)
+        self.sag = sag_of(robot, sag)
         spec = robot.spec.controller
         merged = {**dict(spec.limits), **(limits or {})}
         # the longest cycle (a longer one would leave feet in the air that long after a stop);
@@ -186,19 +198,27 @@ class Controller:
         self.step = self._native.step
 
     def step(self, command: Command, attitude: object = None,  # type: ignore[no-redef]
-             contacts: object = None) -> np.ndarray:
+             contacts: object = None, loads: object = None) -> np.ndarray:
         """One control step: `command`, and optionally the measured attitude R_WB (a `Pose`,
         whose rotation is taken, or a (3, 3) array) and the feet's contact signal `contacts`
         ((n_legs,) bools, array-like: the foot is loaded). From the first step given contacts
         the touchdowns are found from them and every foot keeps its own ground height
-        (docs/controller.md, "Touchdown sensing"); without, the footholds are on W's plane.
+        (docs/controller.md, "Touchdown sensing"), and with levelling off the body's attitude is
+        held relative to the plane of the feet's contacts ("The body on the contacts' plane");
+        without, the footholds are on W's plane.
         Returns the joint angles (n_legs, 3) rad. Never raises for an infeasible command: it
         is clamped (`state.clamped`). An attitude of the wrong shape, or contacts that are not
         n_legs bools (a string, a number, a NaN), raise (`ShapeError`, `FlagError`): a program's
         mistake. An attitude of the right shape that cannot be true (not a rotation, a mirror,
         a NaN, upside down) is a sensor's: the step runs as without one and
-        `state.attitude_rejected` says why."""
-        return self._native.step(command, attitude, contacts)
+        `state.attitude_rejected` says why. Instead of `contacts`, `loads`: each foot's normal
+        load ((n_legs,) numbers, N; docs/controller.md, "Loads and hand-over by force"): the
+        contacts are then the loads above `CONTACT_LOAD_N`, a foot that lands carries its
+        `handover_share` of its share of the weight before the next lift-off, and a stance foot
+        below `press_share` of it is pressed down. Loads that are not n_legs numbers raise
+        `ShapeError`; a reading that cannot be a load (NaN, a pull, above `max_foot_load`) is
+        held at the foot's last load and `state.load_rejected` says why."""
+        return self._native.step(command, attitude, contacts, loads)
 
     @property
     def state(self) -> ControllerState:
