@@ -6,8 +6,9 @@
 Each connection sends one kind as fast as the server takes it: solve requests, record toggles,
 configure changes, velocity and pose commands (refused: another tab drives), malformed frames
 (binary not UTF-8, deeply nested JSON, non-numbers, huge numbers, unknown fields, texts over
-the size limit); one connection reads nothing back at all (a tab that froze). It prints one
-JSON line: per kind, the messages sent and the replies read.
+the size limit); one connection reads nothing back at all (a tab that froze). A connection the
+server closes is opened again. It prints one JSON line: per kind, the messages sent, the
+replies read and the times the server closed the connection.
 """
 
 from __future__ import annotations
@@ -44,39 +45,42 @@ KINDS = {
 
 
 async def flood(url: str, kind: str, seconds: float, counts: dict[str, dict[str, int]]) -> None:
+    """Send `kind` as fast as the server takes it for `seconds`; when the server closes the
+    connection (over its read budget for a few seconds: messages.FLOOD_CLOSE_S), open another,
+    as a flood that means it would."""
     from websockets.asyncio.client import connect
-
-    c = counts.setdefault(kind, {"sent": 0, "replies": 0, "errors": 0})
     from websockets.exceptions import ConnectionClosed
 
-    # a short close: the server reads a flooding connection slowly, its close waits behind
-    async with connect(url, max_size=2 ** 22, open_timeout=30, close_timeout=1) as ws:
-        await ws.recv()  # hello
-        end = time.monotonic() + seconds
+    c = counts.setdefault(kind, {"sent": 0, "replies": 0, "errors": 0, "closed_by_server": 0})
+    end = time.monotonic() + seconds
+    messages = KINDS[kind]
+    while time.monotonic() < end:
+        # a short close: the server reads a flooding connection slowly, its close waits behind
+        async with connect(url, max_size=2 ** 22, open_timeout=30, close_timeout=1) as ws:
+            await ws.recv()  # hello
 
-        async def read() -> None:
-            try:
-                async for text in ws:
-                    msg = json.loads(text)
-                    if msg.get("type") != "state":
-                        c["replies"] += 1
-                        c["errors"] += msg.get("level") == "error"
-            except ConnectionClosed:  # the server may close a flooding connection (its keepalive)
-                pass
+            async def read() -> None:
+                try:
+                    async for text in ws:
+                        msg = json.loads(text)
+                        if msg.get("type") != "state":
+                            c["replies"] += 1
+                            c["errors"] += msg.get("level") == "error"
+                except ConnectionClosed:  # closed by the server: the sender sees it too
+                    pass
 
-        reader = None if kind == "frozen" else asyncio.create_task(read())
-        messages = KINDS[kind]
-        while time.monotonic() < end:
-            try:
-                await ws.send(next(messages))
-            except ConnectionClosed:
-                c["closed_by_server"] = 1
-                break
-            c["sent"] += 1
-            await asyncio.sleep(0)  # this process's reader tasks their turn
-        if reader is not None:
-            reader.cancel()
-            await asyncio.gather(reader, return_exceptions=True)
+            reader = None if kind == "frozen" else asyncio.create_task(read())
+            while time.monotonic() < end:
+                try:
+                    await ws.send(next(messages))
+                except ConnectionClosed:
+                    c["closed_by_server"] += 1
+                    break
+                c["sent"] += 1
+                await asyncio.sleep(0)  # this process's reader tasks their turn
+            if reader is not None:
+                reader.cancel()
+                await asyncio.gather(reader, return_exceptions=True)
 
 
 async def main(url: str, seconds: float) -> None:

@@ -18,6 +18,8 @@ import time
 import numpy as np
 import pytest
 
+from hexapose.serve.messages import FLOOD_CLOSE_S, READ_BUDGET
+
 
 HEXAPOSE = pathlib.Path(sys.executable).with_name("hexapose")
 
@@ -185,10 +187,12 @@ def test_one_tab_drives_the_others_watch_until_they_take_control(live):
 
 
 @pytest.mark.realtime  # the live server, its delays timed
-def test_a_flood_of_every_kind_from_other_tabs_never_displaces_the_driver_nor_delays_it(live):
+def test_a_flood_of_every_kind_from_other_tabs_never_displaces_the_driver_nor_delays_it_and_is_cut_off(live):
     """The driving tab sends a new velocity every 50 ms for 16 s; from 3 s on, another process
     floods the server from eight other connections (tests/serve_flood.py: solve, record,
-    configure, velocity, pose, malformed frames, one that never reads). Each velocity's way to
+    configure, velocity, pose, malformed frames, one that never reads), each opened again when
+    the server closes it (over its read budget for FLOOD_CLOSE_S: the last are let go within
+    seconds of the flood's end, where they were read for a minute before). Each velocity's way to
     the controller is measured on this machine's wall clock (time.time: the tab's send, the
     server's receipt and the tick that took it, echoed in the frames), so it includes the web
     thread's delay in reading it. Load-tolerant: the bound is on the 95th percentile (100 ms,
@@ -235,8 +239,8 @@ def test_a_flood_of_every_kind_from_other_tabs_never_displaces_the_driver_nor_de
             await asyncio.sleep(0.3)
             reader.cancel()
             # still driving until the server has let every flooding connection go (what it had
-            # read of them is answered first)
-            end = time.monotonic() + 60.0
+            # read of them is answered first; their unread backlog goes with the close)
+            end = time.monotonic() + 3 * FLOOD_CLOSE_S + 5.0
             while True:
                 await ws.send(json.dumps({"type": "ping", "seq": 1}))
                 if (await _next(ws, ("pong",)))["tabs"] == 1:
@@ -285,6 +289,45 @@ def test_a_flood_of_every_kind_from_other_tabs_never_displaces_the_driver_nor_de
     assert after - before < 60.0, r["rss"]
     out = live.output()
     assert "Traceback" not in out and "the drive stopped" not in out, out[-3000:]
+
+
+@pytest.mark.realtime  # the live server, a flood's duration timed
+def test_a_connection_over_its_read_budget_for_seconds_is_closed_and_its_backlog_dropped(live):
+    """One connection sends pings as fast as it can and reads nothing (its socket buffers fill
+    with thousands of unread messages): the server closes it (1008, policy violation) after
+    FLOOD_CLOSE_S over its read budget and says so in one line, rather than reading the backlog
+    at the budget for as long as it takes (a minute and more); a tab open beside it all along
+    is not closed and is answered after it."""
+    async def talk() -> tuple[float, int, int, dict]:
+        from websockets.asyncio.client import connect
+        from websockets.exceptions import ConnectionClosed
+
+        ping = json.dumps({"type": "ping", "seq": 7})
+        async with connect(live.ws_url, max_size=2 ** 22) as calm, \
+                connect(live.ws_url, max_size=2 ** 22, close_timeout=1) as flood:
+            await calm.recv()
+            await flood.recv()
+            t0, code, sent = time.monotonic(), 0, 0
+            while time.monotonic() - t0 < 4 * FLOOD_CLOSE_S + 10.0:
+                try:
+                    for _ in range(200):
+                        await flood.send(ping)
+                        sent += 1
+                except ConnectionClosed as exc:
+                    code = exc.rcvd.code if exc.rcvd is not None else -1
+                    break
+                await asyncio.sleep(0)
+            took = time.monotonic() - t0
+            await calm.send(json.dumps({"type": "ping", "seq": 8}))
+            return took, code, sent, await _next(calm, ("pong",), timeout=30.0)
+
+    took, code, sent, pong = asyncio.run(talk())
+    print(f"closed after {took:.1f} s and {sent} messages sent, code {code}")
+    assert code in (1008, -1), code  # 1008 read, or the TCP connection ended first (the abort)
+    assert took < 4 * FLOOD_CLOSE_S + 10.0
+    assert sent > FLOOD_CLOSE_S * READ_BUDGET[0]  # a flood: more than the budget lets be read
+    assert pong["seq"] == 8
+    assert f"over its read budget for {FLOOD_CLOSE_S:g} s" in live.output(), live.output()[-2000:]
 
 
 @pytest.mark.realtime  # the live server, its ticks timed

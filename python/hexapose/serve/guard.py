@@ -237,6 +237,10 @@ class TokenBucket:
             return True
         return False
 
+    def available(self) -> float:
+        """How many are allowed now (up to the burst)."""
+        return self._fill()
+
     def wait_s(self) -> float:
         """How long until one is allowed (0: now)."""
         level = self._fill()

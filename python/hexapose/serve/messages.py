@@ -29,7 +29,7 @@ from typing import Any, Iterable
 from ..errors import HexaposeError
 
 __all__ = ["decode", "number", "integer", "flag", "choice", "PageBounds", "FIELDS", "DRIVING",
-           "COALESCED", "BUDGETS", "READ_BUDGET", "WATCH_READ_BUDGET", "ERROR_BUDGET", "MAX_TEXT",
+           "COALESCED", "BUDGETS", "READ_BUDGET", "FLOOD_CLOSE_S", "WATCH_READ_BUDGET", "ERROR_BUDGET", "MAX_TEXT",
            "MAX_FRAME", "POSE_FIELDS", "fields_of", "SEQ_MAX"]
 
 MAX_TEXT = 4096
@@ -78,6 +78,12 @@ WATCH_READ_BUDGET = (100.0, 100.0)
 """The same for a tab that does not drive while another does (it may solve, ping, take
 control: a page sends far fewer), so that watchers cannot take the web thread's time from the
 driving tab."""
+FLOOD_CLOSE_S = 3.0
+"""A connection held back by its read budget this long without a break is closed (WebSocket
+code 1008, policy violation). A page never sends that much (the budgets above are several
+times its rates); a flood's sender fills the socket buffers with tens of thousands of
+messages in its first seconds, and without this the server would go on reading them, at the
+budget, for a minute or more after the sender stopped or went away."""
 ERROR_BUDGET = (10.0, 40.0)
 """Error messages a second and burst, per connection: beyond, they are counted and the count
 said with the next one that goes out."""

@@ -31,8 +31,8 @@ from ..robot import CORRECTIONS
 from ..walk import GAITS
 from .guard import TokenBucket
 from .kinematics import solve_pose
-from .messages import (BUDGETS, COALESCED, DRIVING, ERROR_BUDGET, FIELDS, READ_BUDGET, SEQ_MAX,
-                       WATCH_READ_BUDGET, choice, decode, flag, integer, number)
+from .messages import (BUDGETS, COALESCED, DRIVING, ERROR_BUDGET, FIELDS, FLOOD_CLOSE_S, READ_BUDGET,
+                       SEQ_MAX, WATCH_READ_BUDGET, choice, decode, flag, integer, number)
 from .routes import address
 from .session import parse_posture
 
@@ -102,13 +102,24 @@ class Tabs:
         if self.server.source is not None or not self.server._kinematics_only:
             client.post(self._control_for(client))
         sender = asyncio.create_task(self._sender(client))
+        # since when this connection has been at its read budget: from the first read that had
+        # to wait, until the budget is half full again (the client sent less than it allows
+        # for a while; a single read without a wait is only the scheduler's lateness)
+        held_since: float | None = None
         try:
             async for data in ws:
                 watching = self.driver is not None and self.driver is not client
                 reads = client.watch_reads if watching else client.reads
                 wait = reads.wait_s()
                 if wait > 0:  # over its budget: this connection is not read meanwhile
+                    now = time.monotonic()
+                    held_since = now if held_since is None else held_since
+                    if now - held_since > FLOOD_CLOSE_S:
+                        await self._close_flooding(client)
+                        break
                     await asyncio.sleep(wait)
+                elif reads.available() >= 0.5 * reads.burst:
+                    held_since = None
                 reads.take()
                 self._on_message(client, data)
                 await asyncio.sleep(0)  # the other tabs' turn
@@ -125,6 +136,16 @@ class Tabs:
                 if self.server.source is not None:
                     self.server.source.set_velocity((0.0, 0.0, 0.0))
                 self._control_changed()
+
+    async def _close_flooding(self, client: Tab) -> None:
+        """Close a connection over its read budget for FLOOD_CLOSE_S (messages.py says why),
+        said in one rate-limited line. What it had sent and was not read is dropped with it:
+        the close waits a moment for the client's answer, then ends the TCP connection (its
+        answer is behind the unread backlog)."""
+        self.server._line(f"closed {client.name}: over its read budget for {FLOOD_CLOSE_S:g} s "
+                          f"(a flood: a page sends far fewer messages)")
+        client.ws.close_timeout = 0.5
+        await client.ws.close(1008, f"over the read budget for {FLOOD_CLOSE_S:g} s")
 
     async def _sender(self, client: Tab) -> None:
         from websockets.exceptions import ConnectionClosed
