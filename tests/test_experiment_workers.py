@@ -12,6 +12,7 @@ import pathlib
 import signal
 import subprocess
 import sys
+import threading
 import time
 
 import pytest
@@ -19,6 +20,7 @@ import pytest
 from hexapose import HexaposeError, Robot
 from hexapose.experiment.simulation import Simulation, default_scenario, simulate_all
 from hexapose.experiment.single import run_single
+from hexapose.experiment import workers
 from hexapose.experiment.workers import worker_count
 
 
@@ -100,6 +102,32 @@ def _alive(pid: int) -> bool:
     except OSError:
         return False
     return state != "Z"
+
+
+@pytest.mark.skipif(threading.current_thread() is not threading.main_thread(),
+                    reason="signals reach Python's main thread only")
+def test_a_ctrl_c_while_the_pool_starts_is_raised_once_it_has_started_not_lost(monkeypatch):
+    """The Ctrl-C comes at the worst moment: while the pool's processes are being started
+    (sent to this process from inside the pool's construction). It must be raised as soon as
+    the pool exists, and the pool stopped with it: before, Ctrl-C was ignored for that while
+    and a run went on to its end."""
+    real = multiprocessing.get_context("spawn")
+
+    class InterruptedWhileStarting:
+        def __getattr__(self, name: str):
+            return getattr(real, name)
+
+        def Pool(self, *args, **kwargs):  # noqa: N802 (multiprocessing's name)
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(0.2)  # the signal has arrived, and waits
+            return real.Pool(*args, **kwargs)
+
+    monkeypatch.setattr(workers.multiprocessing, "get_context", lambda method: InterruptedWhileStarting())
+    before = set(multiprocessing.active_children())
+    with pytest.raises(KeyboardInterrupt):
+        workers.Workers(2)
+    assert [p for p in multiprocessing.active_children() if p not in before] == []
+    assert signal.pthread_sigmask(signal.SIG_BLOCK, set()) == set()  # nothing left blocked
 
 
 @pytest.mark.skipif(not pathlib.Path("/proc/self/stat").exists(), reason="reads /proc")

@@ -73,6 +73,9 @@ def _start_worker(queue: Any) -> None:
     # Ctrl-C is the parent's to handle: it stops the pool (a worker interrupted on its own
     # would be replaced by a fresh one, and print a traceback)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    # it started with Ctrl-C blocked (the parent's mask, kept across exec: `Workers`); one that
+    # came meanwhile is pending, and now ignored, so it is dropped on unblocking
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
     global _progress_queue
     _progress_queue = queue
 
@@ -93,16 +96,25 @@ class Workers:
         self._progress = progress
         self._queue = context.SimpleQueue() if progress is not None else None
         self._watched: list[tuple[AsyncResult, Callable[[], None]]] = []
-        # the workers ignore Ctrl-C from their first instruction: an ignored signal stays
-        # ignored across exec, and Python keeps it so (a Ctrl-C while a worker still imports
-        # would otherwise print its traceback)
+        # the workers must not take Ctrl-C from their first instruction (one while a worker
+        # still imports would print its traceback): they start with it blocked, as a blocked
+        # signal stays blocked across exec, until their initializer ignores it. Blocked here
+        # and not ignored: a Ctrl-C while the pool starts is held, not lost, and raised when
+        # it is unblocked below (ignoring it for that while lost a Ctrl-C sent as the second
+        # worker started on a loaded machine: the run went on to its end)
         main = threading.current_thread() is threading.main_thread()
-        previous = signal.signal(signal.SIGINT, signal.SIG_IGN) if main else None
+        if main:
+            signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
         try:
             self._pool = context.Pool(n, initializer=_start_worker, initargs=(self._queue,))
         finally:
             if main:
-                signal.signal(signal.SIGINT, previous)
+                try:
+                    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})  # a held Ctrl-C raises here
+                except BaseException:
+                    if hasattr(self, "_pool"):
+                        self.__exit__()
+                    raise
 
     def __enter__(self) -> "Workers":
         return self
