@@ -397,6 +397,10 @@ def test_the_hardware_run_folder_holds_log_mcap_of_what_it_measured(robot, make_
     assert "robot.urdf" in attachments
     with np.load(tmp_path / "log.npz") as log:
         n = len(logged_samples(log["rolling.times"]))  # the instants with a sensor sample, at most 100 Hz
+        # the wall clock at the loop's origin (SOURCE_DATE_EPOCH here): the log's time base
+        assert int(log["rolling.start_unix_ns"]) == START_S * 1_000_000_000
+        first = START_S * 1_000_000_000 + round(float(log["rolling.times"][0]) * 1e9)
+    assert min(m[0] for _, _, messages in channels.values() for m in messages) == first
     assert n > 10
     assert all(len(messages) == n for topic, (_, _, messages) in channels.items()
                if not topic.endswith(("links/fixed", "robot_description")))
@@ -436,10 +440,12 @@ def test_the_robot_description_draws_each_recordings_robot_in_its_own_frames(exp
 
 
 def test_log_times_are_the_runs_start_plus_its_time_and_the_start_is_kept_in_log_npz(experiment_run,
-                                                                                    monkeypatch):
+                                                                                    drive_folder, monkeypatch):
     with np.load(experiment_run.out / "log.npz") as log:
         assert int(log["rolling.start_unix_ns"]) == START_S * 1_000_000_000
         assert int(log[f"{REFERENCE_PREFIX}.start_unix_ns"]) == START_S * 1_000_000_000
+    with np.load(drive_folder / "log.npz") as log:  # a sim-time drive: the start at its tick 0
+        assert int(log["rolling.start_unix_ns"]) == START_S * 1_000_000_000 and log["rolling.times"][0] == 0.0
     with open(experiment_run.out / MCAP_FILE, "rb") as f:
         summary = make_reader(f).get_summary()
     assert summary.statistics.message_start_time == START_S * 1_000_000_000  # 2025-12-17, not 1970
