@@ -2,8 +2,8 @@
 ROS tools a user already has (`hexapose export ros2bag RUN_FOLDER`, `write_run_bag`).
 
 Made from the folder alone (log.npz and robot.toml), so any run folder, old or new, converts.
-Needs the optional `rosbags` package (`pip install hexapose[ros]`). The bag is rosbag2 format
-version 8 (ROS 2 Jazzy's metadata.yaml) with the message definitions of ROS 2 Jazzy's
+Needs the optional `rosbags` package (`pip install hexapose[ros]`). The bag's MCAP file has
+zstd-compressed chunks (no rosbag2-level compression); it is rosbag2 format version 8 (ROS 2 Jazzy's metadata.yaml) with the message definitions of ROS 2 Jazzy's
 common_interfaces, which Humble's are the same as for these types.
 
 Topics; frames are those of log.mcap (`world`, z up, and `<name>/<URDF link>`), for each
@@ -151,7 +151,7 @@ class _Bag:
 
     def write(self, path: pathlib.Path) -> None:
         from rosbags.interfaces import Qos, QosDurability, QosHistory, QosLiveliness, QosReliability, QosTime
-        from rosbags.rosbag2 import StoragePlugin, Writer
+        from rosbags.rosbag2 import CompressionFormat, CompressionMode, StoragePlugin, Writer
 
         never = QosTime(sec=0x7FFFFFFF, nsec=0xFFFFFFFF)  # rclcpp's "infinite" duration
 
@@ -161,7 +161,11 @@ class _Bag:
                        deadline=never, lifespan=never, liveliness=QosLiveliness.AUTOMATIC,
                        liveliness_lease_duration=never, avoid_ros_namespace_conventions=False)
 
-        with Writer(path, version=BAG_VERSION, storage_plugin=StoragePlugin.MCAP) as writer:
+        writer = Writer(path, version=BAG_VERSION, storage_plugin=StoragePlugin.MCAP)
+        # zstd chunks inside the MCAP file (what rosbag2's own MCAP storage writes with its zstd
+        # presets): the bag is a third the size, and any MCAP reader decompresses it
+        writer.set_compression(CompressionMode.STORAGE, CompressionFormat.ZSTD)
+        with writer:
             connections = {topic: writer.add_connection(topic, msgtype, typestore=self.store,
                                                         offered_qos_profiles=[qos(latched)])
                            for topic, (msgtype, latched) in self.topics.items()}
