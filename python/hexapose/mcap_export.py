@@ -3,14 +3,18 @@
 Every run folder writes one beside log.npz (`write_run_mcap`). Messages are JSON (MCAP message
 encoding `json`, schema encoding `jsonschema`); Foxglove recognises its own schemas by name
 (`foxglove.PoseInFrame`, `foxglove.FrameTransform`, `foxglove.FrameTransforms`,
-`foxglove.SceneUpdate`), the others are ours (`hexapose.*`), plain JSON that the Plot, Raw
-Messages and Table panels read. The JSON schemas (`mcap_schemas.py`) are written from
-Foxglove's published field tables; ours also list which fields every message has (`required`)
-and refuse others, so a reader can validate every message.
+`foxglove.SceneUpdate`, `foxglove.JointStates`), whose text in the file is Foxglove's official
+JSON schema (`mcap_schemas.py`: the npm package @foxglove/schemas, which lists the fields every
+message must have, `required`, and every message here has them); the others are ours
+(`hexapose.*`, closed the same way), plain JSON that the Plot, Raw Messages and Table panels read,
+and `std_msgs/String` for the robot description.
 
 Topics, for each recording `<name>` (the correction, or `point_foot_reference`), only those whose
 arrays the recording has (a hardware run has no body truth, no contacts):
 
+    /robot_description         std_msgs/String            the first recording's URDF (below)
+    /<name>/robot_description  std_msgs/String            the robot file's URDF with every link
+                                                          named <name>/<link>, once
     /<name>/body/pose          foxglove.PoseInFrame       p_WB, R_WB in frame `world`
     /<name>/body/transform     foxglove.FrameTransform    world -> <name>/base_link (the same)
     /<name>/links              foxglove.FrameTransforms   every revolute URDF joint, parent -> child
@@ -22,20 +26,23 @@ arrays the recording has (a hardware run has no body truth, no contacts):
     /<name>/attitude/measured  hexapose.Attitude          the IMU's (heading, roll, pitch)
     /<name>/attitude/plan      hexapose.Attitude          the plan's
     /<name>/attitude/true      hexapose.Attitude          the simulation's truth
-    /<name>/joints/command     hexapose.JointState        q_cmd (position), qd_cmd (velocity)
-    /<name>/joints/measured    hexapose.JointState        q_meas (position), torques (effort)
+    /<name>/joints/command     foxglove.JointStates       q_cmd (position), qd_cmd (velocity)
+    /<name>/joints/measured    foxglove.JointStates       q_meas (position), torques (effort)
     /<name>/contacts           hexapose.FootContacts      per foot: in contact, forces, point, slip
     /<name>/contacts/points    foxglove.SceneUpdate       a sphere at each loaded foot's contact point
 
 Every channel but the contacts is logged at most `MCAP_RATE_HZ` (100 Hz: the samples
 `logged_samples` keeps); the contacts at their own instants.
 
-Attitudes are rad in the paper's convention (the Plot panel's `.@degrees` shows degrees). Times:
-a sample at t s of the recording (0 at the end of settling) is logged at round(t 1e9) ns, and
-each message's `timestamp` is that same instant (Foxglove places a message by its timestamp).
-Link frames are `<name>/<URDF link>` so several recordings share one scene: give Foxglove's URDF
-layer the robot's URDF (attached to the file as `robot.urdf`, also `hexapose export urdf`) with
-frame prefix `<name>/`.
+Attitudes are rad in the paper's convention (the Plot panel's `.@degrees` shows degrees). Times
+are wall-clock: a sample at t s of the recording (0 at the end of settling) is logged at the
+recording's `start_unix_ns` + round(t 1e9) ns (`log_time_ns`; a simulated run's start plus
+simulated time), and each message's `timestamp` is that same instant (Foxglove places a message
+by its timestamp). Link frames are `<name>/<URDF link>` so several recordings share one scene,
+and the robot descriptions name their links so: Foxglove and Lichtblick draw the URDF of
+`/robot_description` in those frames with no manual step (a URDF layer on
+`/<name>/robot_description` draws another recording's). The robot's URDF and robot file are
+also attached (`robot.urdf`, `robot.toml`).
 """
 
 from __future__ import annotations
@@ -60,7 +67,7 @@ if TYPE_CHECKING:
     from .robot import Robot
 
 __all__ = ["write_mcap", "write_run_mcap", "MCAP_FILE", "WORLD_FRAME", "MCAP_RATE_HZ",
-           "log_time_ns", "logged_samples"]
+           "log_time_ns", "logged_samples", "urdf_link_transforms", "quaternions_xyzw"]
 
 MCAP_FILE = "log.mcap"
 """The file's name in a run folder."""
@@ -82,14 +89,18 @@ _CONTACT_COLOUR = {"r": 0.95, "g": 0.45, "b": 0.1, "a": 0.9}
 # float repr). Every number they format is checked finite first: JSON has no NaN.
 
 
-def log_time_ns(times: np.ndarray) -> np.ndarray:
-    """(K,) int64 ns: the log time of samples at `times` s (0 at the end of settling)."""
+def log_time_ns(times: np.ndarray, start_unix_ns: int | None = None) -> np.ndarray:
+    """(K,) int64 ns since the Unix epoch: the log time of samples at `times` s (0 at the end of
+    settling) of a run whose `times` 0 was at `start_unix_ns` (None: 0, 1970-01-01)."""
     t = np.asarray(times, dtype=float)
     if t.ndim != 1 or not np.isfinite(t).all():
         raise HexaposeError("a recording's times must be a finite (K,) array of seconds")
     if t.size and (t[0] < 0.0 or np.any(np.diff(t) < 0.0)):
         raise HexaposeError("a recording's times must start at 0 s or later and never decrease")
-    return np.round(t * 1e9).astype(np.int64)
+    start = 0 if start_unix_ns is None else int(start_unix_ns)
+    if not 0 <= start <= 2**62:
+        raise HexaposeError(f"a recording's start must be 0 .. {2**62} ns since 1970, not {start}")
+    return np.round(t * 1e9).astype(np.int64) + np.int64(start)
 
 
 def _stamp(ns: int) -> dict[str, int]:
@@ -110,7 +121,7 @@ _VEC_TEXT = '{"x":%r,"y":%r,"z":%r}'
 _QUAT_TEXT = '{"x":%r,"y":%r,"z":%r,"w":%r}'
 
 
-def _quats_xyzw(R: np.ndarray) -> np.ndarray:
+def quaternions_xyzw(R: np.ndarray) -> np.ndarray:
     """(K, 4) the rotations (K, 3, 3) as unit quaternions, Foxglove's order (x, y, z, w)."""
     import mujoco
 
@@ -202,24 +213,39 @@ def _link_transform_texts(robot: "Robot", q: np.ndarray | None, prefix: str,
     child link: the revolute ones at joint angles `q` (K, n_legs, 3) rad, or with `q` None
     the fixed ones (one instant per stamp): what a URDF reader (ROS's robot_state_publisher,
     say) makes of the joint angles. Frames are `prefix` + the link name."""
+    per_joint = []
+    for parent, child, xyz, rotations in urdf_link_transforms(robot, q):
+        head = ('{"timestamp":%s,"parent_frame_id":' + _json_string(prefix + parent).replace("%", "%%")
+                + ',"child_frame_id":' + _json_string(prefix + child).replace("%", "%%")
+                + ',"translation":' + (_VEC_TEXT % xyz).replace("%", "%%") + ',"rotation":')
+        rows = [tuple(r) for r in rotations.tolist()]
+        if q is None:
+            rows = rows * len(stamps)
+        per_joint.append([head % st + _QUAT_TEXT % r + "}" for st, r in zip(stamps, rows)])
+    return ['{"transforms":[' + ",".join(parts) + "]}" for parts in zip(*per_joint)]
+
+
+def urdf_link_transforms(robot: "Robot", q: np.ndarray | None
+                         ) -> list[tuple[str, str, tuple[float, float, float], np.ndarray]]:
+    """`robot`'s URDF joints as (parent link, child link, translation m, rotations (K, 4)
+    x, y, z, w): the revolute ones at joint angles `q` (K, n_legs, 3) rad, or with `q` None the
+    fixed ones ((1, 4) each): the child link's pose in the parent's, what a URDF reader (ROS's
+    robot_state_publisher) makes of the joint angles. Shared by log.mcap and the ROS 2 bag."""
     from .export.urdf import robot_to_urdf, urdf_joint_names
 
     column = {name: i for i, name in enumerate(urdf_joint_names(robot.spec))}
     flat = None if q is None else np.asarray(q, dtype=float).reshape(len(q), -1)
-    per_joint = []
+    out = []
     for j in _cached_urdf_joints(robot, robot_to_urdf):
         if (j.axis is None) != (q is None):
             continue
-        head = ('{"timestamp":%s,"parent_frame_id":' + _json_string(prefix + j.parent).replace("%", "%%")
-                + ',"child_frame_id":' + _json_string(prefix + j.child).replace("%", "%%")
-                + ',"translation":' + (_VEC_TEXT % j.xyz).replace("%", "%%") + ',"rotation":')
         if flat is None:
-            wxyz = j.q_origin_wxyz
-            rotations = [(float(wxyz[1]), float(wxyz[2]), float(wxyz[3]), float(wxyz[0]))] * len(stamps)
+            w = j.q_origin_wxyz
+            rotations = np.array([[w[1], w[2], w[3], w[0]]])
         else:
-            rotations = [tuple(r) for r in _joint_rotations(j, flat[:, column[j.name]]).tolist()]
-        per_joint.append([head % st + _QUAT_TEXT % r + "}" for st, r in zip(stamps, rotations)])
-    return ['{"transforms":[' + ",".join(parts) + "]}" for parts in zip(*per_joint)]
+            rotations = _joint_rotations(j, flat[:, column[j.name]])
+        out.append((j.parent, j.child, j.xyz, rotations))
+    return out
 
 
 _URDF_CACHE: dict[int, tuple[Any, list[_UrdfJoint]]] = {}
@@ -281,7 +307,7 @@ _SAMPLED = ("plan_euler", "euler", "plan_positions", "plan_stance", "q_cmd", "qd
 
 def _channels(name: str, rec: Recording, robot: "Robot | None") -> list[_Channel]:
     """The channels of one recording (module doc), only those whose arrays it has."""
-    ns = log_time_ns(rec.times)
+    ns = log_time_ns(rec.times, rec.start_unix_ns)
     K = len(ns)
     for field in _SAMPLED:
         value = getattr(rec, field)
@@ -309,7 +335,7 @@ def _channels(name: str, rec: Recording, robot: "Robot | None") -> list[_Channel
         return [template % (st, *pk, *qk) for st, pk, qk in zip(stamps, p.tolist(), quats.tolist())]
 
     if rec.p_WB is not None and rec.R_WB is not None:
-        quats = _quats_xyzw(rec.R_WB)
+        quats = quaternions_xyzw(rec.R_WB)
         add("body/pose", "foxglove.PoseInFrame", pose_texts(rec.p_WB, quats))
         template = ('{"timestamp":%s,"parent_frame_id":' + _json_string(WORLD_FRAME).replace("%", "%%")
                     + ',"child_frame_id":' + _json_string(frame + "base_link").replace("%", "%%")
@@ -327,7 +353,7 @@ def _channels(name: str, rec: Recording, robot: "Robot | None") -> list[_Channel
             out.append(_Channel(f"/{name}/links/fixed", "foxglove.FrameTransforms", ns[:1], fixed))
     if rec.plan_positions is not None:
         plan_R = np.array([_core.euler_to_matrix(np.asarray(e, dtype=float), "paper") for e in rec.plan_euler])
-        add("plan/pose", "foxglove.PoseInFrame", pose_texts(rec.plan_positions, _quats_xyzw(plan_R)))
+        add("plan/pose", "foxglove.PoseInFrame", pose_texts(rec.plan_positions, quaternions_xyzw(plan_R)))
     if rec.plan_stance is not None:
         legs = json.dumps(_leg_names(rec, robot), separators=(",", ":")).replace("%", "%%")
         template = '{"timestamp":%s,"name":' + legs + ',"in_stance":%s}'
@@ -339,20 +365,30 @@ def _channels(name: str, rec: Recording, robot: "Robot | None") -> list[_Channel
         if euler is not None:
             add(f"attitude/{which}", "hexapose.Attitude",
                 [template % (st, *e) for st, e in zip(stamps, np.asarray(euler, dtype=float).tolist())])
-    joints = json.dumps(_joint_names(rec, robot), separators=(",", ":")).replace("%", "%%")
-    template = '{"timestamp":%s,"name":' + joints + ',"position":%s,"velocity":%s,"effort":%s}'
+    names = _joint_names(rec, robot)
 
-    def lists(a: np.ndarray | None) -> list[str]:
-        if a is None:
-            return ["[]"] * K
-        return ["[" + ",".join(map(repr, row)) + "]" for row in np.asarray(a, dtype=float).reshape(K, -1).tolist()]
+    def joint_texts(**fields: np.ndarray | None) -> list[str]:
+        # foxglove.JointStates: per joint its name and the fields recorded (the others absent)
+        present = {k: np.asarray(v, dtype=float).reshape(K, -1) for k, v in fields.items() if v is not None}
+        heads = [('{"name":' + _json_string(n)).replace("%", "%%") for n in names]
+        template = ('{"timestamp":%s,"joints":['
+                    + ",".join(h + "".join(',"%s":%%r' % k for k in present) + "}" for h in heads) + "]}")
+        columns = [c.tolist() for c in present.values()]  # plain floats: %r is then json's repr
+        return [template % (st, *[v for j in range(len(names)) for v in (c[k][j] for c in columns)])
+                for k, st in enumerate(stamps)]
 
     if rec.q_cmd is not None:
-        add("joints/command", "hexapose.JointState",
-            [template % parts for parts in zip(stamps, lists(rec.q_cmd), lists(rec.qd_cmd), lists(None))])
+        add("joints/command", "foxglove.JointStates", joint_texts(position=rec.q_cmd, velocity=rec.qd_cmd))
     if rec.q_meas is not None or rec.torques is not None:
-        add("joints/measured", "hexapose.JointState",
-            [template % parts for parts in zip(stamps, lists(rec.q_meas), lists(None), lists(rec.torques))])
+        add("joints/measured", "foxglove.JointStates", joint_texts(position=rec.q_meas, effort=rec.torques))
+    if robot is not None and K:
+        from .export.urdf import robot_to_urdf
+
+        # the robot with this recording's frames, once at its first instant (a viewer keeps the
+        # last message of a topic, and fetches it when seeking); `/robot_description` is the
+        # first recording's (`write_mcap`)
+        description = _dumps({"data": robot_to_urdf(robot.spec, frame_prefix=frame)})
+        out.append(_Channel(f"/{name}/robot_description", "std_msgs/String", ns[:1], [description]))
     out += _contact_channels(name, full, robot, contact_ns)
     return out
 
@@ -406,9 +442,11 @@ def _contact_channels(name: str, rec: Recording, robot: "Robot | None", ns: np.n
                       "size": {"x": size, "y": size, "z": size}, "color": _CONTACT_COLOUR}
                      for i in range(p_WA.shape[1])
                      if np.isfinite(p_WA[m, i]).all() and (loaded is None or loaded[m, i])]
-            return {"deletions": [], "entities": [{"timestamp": stamp, "frame_id": WORLD_FRAME,
-                                                   "id": f"{name}/contacts", "lifetime": {"sec": 0, "nsec": 0},
-                                                   "frame_locked": False, "spheres": balls}]}
+            return {"deletions": [], "entities": [{
+                "timestamp": stamp, "frame_id": WORLD_FRAME, "id": f"{name}/contacts",
+                "lifetime": {"sec": 0, "nsec": 0}, "frame_locked": False, "metadata": [],
+                "arrows": [], "cubes": [], "spheres": balls, "cylinders": [], "lines": [], "triangles": [],
+                "texts": [], "models": []}]}
         out.append(_Channel(f"/{name}/contacts/points", "foxglove.SceneUpdate", times,
                             [_dumps(spheres(m)) for m in range(len(index))]))
     return out
@@ -434,6 +472,12 @@ def write_mcap(path: str | pathlib.Path, recordings: dict[str, Recording],
         if not name or any(c in name for c in "/ \t\n"):
             raise HexaposeError(f"recording name {name!r} cannot start a topic (no '/', no spaces)")
         channels += _channels(name, rec, robot)
+    # Foxglove and Lichtblick draw the URDF of the topic `/robot_description` with no manual
+    # step: the first recording's; the others' are `/<name>/robot_description` (a URDF layer
+    # with source "topic" draws each)
+    first = next((c for c in channels if c.topic.endswith("/robot_description")), None)
+    if first is not None:
+        channels.append(_Channel("/robot_description", first.schema, first.log_times, first.messages))
     # through a temporary: no half-written file that a reader would choke on, and a failure
     # leaves the previous log.mcap as it was
     with replacing(path, "wb") as stream:
@@ -468,16 +512,20 @@ def _write(writer: Any, recordings: dict[str, Recording], channels: list[_Channe
         "recordings": ",".join(recordings),
         "corrections": ",".join(r.correction for r in recordings.values()),
         "robot": robot.name if robot is not None else "",
-        "time_origin": "log time 0 ns = 0 s of the recording (the end of settling)",
+        "time_origin": "log time = the recording's start_unix_ns (the wall clock at its 0 s, the end of "
+                       "settling; a simulated run's start plus simulated time) + its time, ns since 1970 UTC",
+        "start_unix_ns": ",".join(str(r.start_unix_ns if r.start_unix_ns is not None else 0)
+                                  for r in recordings.values()),
         "attitude_convention": "paper (heading, roll, pitch), rad",
         "frames": "world (z up); <recording>/<URDF link>",
     })
     if robot is not None:
         from .export.urdf import robot_to_urdf
 
-        writer.add_attachment(create_time=0, log_time=0, name="robot.urdf", media_type="application/xml",
+        at = int(first.start_unix_ns or 0)  # the run's start
+        writer.add_attachment(create_time=at, log_time=at, name="robot.urdf", media_type="application/xml",
                               data=robot_to_urdf(robot.spec).encode("utf-8"))
-        writer.add_attachment(create_time=0, log_time=0, name="robot.toml", media_type="application/toml",
+        writer.add_attachment(create_time=at, log_time=at, name="robot.toml", media_type="application/toml",
                               data=robot.spec.text.encode("utf-8"))
     writer.finish()
 
