@@ -1,5 +1,6 @@
-# hexapose entry points: make demo | make test | make bench | make fuzz
-# Needs python3 (>= 3.11), cargo, node with npm, and GNU make; everything else comes from
+# hexapose entry points: make demo | make test | make page | make bench | make fuzz
+# Needs python3 (>= 3.11), cargo and GNU make; node with npm for `make test` and `make page`
+# (the page's bundle is kept built in python/hexapose/serve/static/); everything else comes from
 # PyPI (requirements-dev.txt), crates.io (Cargo.lock) and npm (web/package-lock.json); the
 # browser tests' chromium from Debian's packages (installed by `make test` when missing).
 
@@ -13,14 +14,14 @@ VENV := $(CURDIR)/.venv
 VENV_BIN := $(VENV)/bin
 STAMP := $(VENV)/.requirements-stamp
 WEB_STAMP := web/node_modules/.lock-stamp
-PAGE := python/hexapose/serve/static/page.js
+STATIC := python/hexapose/serve/static
 CHROMIUM ?= /usr/bin/chromium
 # CI must build exactly what Cargo.lock says; locally cargo may update it
 CARGO_LOCKED := $(if $(CI),--locked,)
 
 header = @printf '\n==> %s\n' "$(1)"
 
-.PHONY: venv page browser build test test-rust-build test-rust test-nostd test-python test-python-only demo bench fuzz clean distclean
+.PHONY: venv web page browser build test test-rust-build test-rust test-nostd test-python test-python-only demo bench fuzz clean distclean
 
 ## venv: .venv with the pinned tools; reinstalls only when requirements change
 venv: $(STAMP)
@@ -31,17 +32,21 @@ $(STAMP): requirements-dev.txt
 	$(VENV_BIN)/python -m pip install --disable-pip-version-check -q -r requirements-dev.txt
 	@touch $@
 
-## page: the page of `hexapose serve`, bundled from web/ (npm ci only when the lock changed)
-page: $(PAGE)
+## web: web/node_modules from web/package-lock.json (npm ci, only when the lock changed)
+web: $(WEB_STAMP)
 
 $(WEB_STAMP): web/package-lock.json web/package.json
-	$(call header,page: npm ci in web/)
+	$(call header,web: npm ci in web/)
 	@command -v npm >/dev/null || { echo "make: npm (node) is needed to bundle the page of hexapose serve"; exit 1; }
 	cd web && npm ci --no-audit --no-fund
 	@touch $@
 
-$(PAGE): $(WEB_STAMP) $(wildcard web/src/*.js)
-	$(call header,page: esbuild web/src -> $(PAGE))
+## page: bundle web/src into $(STATIC)/page.js and page.css, which git keeps (so that
+## `pip install .` and a wheel have the page with no node on the installing machine): run it
+## after every change to web/src or to web's packages, and commit the two files with it; a test
+## of `make test` (tests/test_page_bundle.py) bundles again and fails on a stale copy
+page: $(WEB_STAMP)
+	$(call header,page: esbuild web/src -> $(STATIC)/page.js, page.css)
 	cd web && npm run --silent build
 
 ## browser: Debian's chromium for the browser tests (apt-get, only when it is missing)
@@ -50,8 +55,9 @@ browser:
 		apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium; }
 	@test -x $(CHROMIUM) || { echo "make: $(CHROMIUM) is still missing (the browser tests need it)"; exit 1; }
 
-## build: compile the extension (release), install hexapose into .venv, bundle the page
-build: venv page
+## build: compile the extension (release) and install hexapose into .venv (the page is kept built:
+## `make page` bundles it again)
+build: venv
 	$(call header,build: maturin develop --release)
 	VIRTUAL_ENV=$(VENV) $(VENV_BIN)/maturin develop --release $(CARGO_LOCKED)
 
@@ -60,7 +66,7 @@ build: venv page
 ## maturin's fat-LTO release link runs on one core, so the test build takes the other. Each
 ## stage's output is kept together (--output-sync) and a failing one stops the run, named.
 test:
-	@$(MAKE) --no-print-directory -j3 --output-sync=target test-rust-build build browser test-nostd
+	@$(MAKE) --no-print-directory -j3 --output-sync=target test-rust-build build web browser test-nostd
 	@$(MAKE) --no-print-directory test-rust test-python-only
 
 # the core's tests build into a target directory of their own: cargo locks its target directory
@@ -89,7 +95,7 @@ test-nostd: test-rust-build
 # matching none of one run) is no failure.
 PYTEST_WORKERS ?= auto
 PYTEST_ARGS ?=
-test-python: build browser
+test-python: build web browser
 	@$(MAKE) --no-print-directory test-python-only
 
 # the two runs on what is built (`make test` builds first, beside the core's test build)
