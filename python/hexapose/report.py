@@ -76,19 +76,25 @@ def write_json(path: pathlib.Path, data: dict[str, Any]) -> None:
 
 
 def export_recordings(out: pathlib.Path, recordings: dict[str, Recording], robot: Robot | None = None,
-                      mcap: bool = True, npz: bool = True) -> list[str]:
+                      mcap: bool = True, npz: bool = True,
+                      before: Callable[[str], None] | None = None) -> list[str]:
     """Every export of the run's recordings (keyed by name: the correction, or a reference
     run) into `out`; the files written. log.npz (`recording.save_npz`) for every kind of run
     unless `npz` is False, then log.mcap (`mcap_export.write_run_mcap`, Foxglove's schemas,
     the robot's URDF attached when `robot` is given) unless `mcap` is False (a quick first
     write that a second one completes; or each written by its own worker process). A failed
-    log.mcap is one warning line, never a lost folder."""
+    log.mcap is one warning line, never a lost folder. `before(name)` is told each file's name
+    before it is written (a progress line)."""
     from .mcap_export import write_run_mcap
 
+    tell = before or (lambda name: None)
     written = []
     if npz:
+        tell("log.npz")
         save_npz(out / "log.npz", recordings)
         written.append("log.npz")
+    if mcap:
+        tell("log.mcap")
     if mcap and write_run_mcap(out, recordings, robot) is not None:
         written.append("log.mcap")
     return written
@@ -98,13 +104,13 @@ def write_run_folder(out: pathlib.Path, recordings: dict[str, Recording], metric
                      report: str, inputs: dict[str, str] | None = None,
                      json_files: dict[str, dict[str, Any]] | None = None,
                      metrics_file: str = "metrics.json", robot: Robot | None = None,
-                     mcap: bool = True) -> list[str]:
+                     mcap: bool = True, before: Callable[[str], None] | None = None) -> list[str]:
     """Write a run folder's shared files into `out` (created): `metrics_file` (metrics.json),
     report.md, the exports of `recordings` (`export_recordings`; none if empty), `inputs`
     (file name -> text: the robot file, the scenario, verbatim) and `json_files` (file name
     -> data: plan.json). The figures are drawn before (`hexapose.figures.run_figures`), so
     that report.md and metrics.json name them; the exports come last, the slow part
-    (`robot` and `mcap` as in `export_recordings`). Returns the files written."""
+    (`robot`, `mcap` and `before` as in `export_recordings`). Returns the files written."""
     out.mkdir(parents=True, exist_ok=True)
     written = []
     write_json(out / metrics_file, metrics)
@@ -118,7 +124,7 @@ def write_run_folder(out: pathlib.Path, recordings: dict[str, Recording], metric
     write_text(out / "report.md", report)
     written.append("report.md")
     if recordings:  # the exports last: the slow part, and the rest stands without them
-        written += export_recordings(out, recordings, robot, mcap)
+        written += export_recordings(out, recordings, robot, mcap, before=before)
     return written
 
 

@@ -193,18 +193,38 @@ def _cmd_drive(args: argparse.Namespace) -> int:
 
         def progress(k: int, n: int) -> None:
             bar.update(task, completed=k + 1, total=n)
+    from ..progress import StepsLine
+
+    # after the loop the folder's report, figures and logs take seconds (12.6 s after a
+    # minute's drive): one line of their steps on a terminal, where the status line or the
+    # bar was (both ended at the first step: one live line at a time)
+    line = StepsLine(args.status, f"writing {out.name}")
+    ended = {"loop": False}
+
+    def end_loop_lines() -> None:
+        if ended["loop"]:
+            return
+        ended["loop"] = True
+        if bar is not None:
+            bar.stop()
+        if status is not None:
+            status_out.write("\n")
+            status_out.flush()
+
+    def writing(name: str, i: int, n: int) -> None:
+        end_loop_lines()
+        line(name, i, n)
+
     try:
         if bar is not None:
             bar.start()
         result = drive(controller, body, source, settings, out, status=status, echo=print,
-                       progress=progress)
+                       progress=progress, writing=writing)
     finally:
-        if bar is not None:
-            bar.stop()
+        line.close()
+        end_loop_lines()
         if restore is not None:
             restore()
-        if status is not None:
-            status_out.write("\n")
     s = result.summary
     print(f"{s['ticks']} ticks in {s['wall_time_s']:.2f} s ({s['step_rate_Hz'] or 0:.1f} Hz of "
           f"{s['control_rate_Hz']:g}), {s['late_ticks']} late; body moved "

@@ -53,6 +53,7 @@ from .script import CommandScript
 
 if TYPE_CHECKING:
     from ..controller import Controller
+    from ..progress import Steps
     from ..runtime.bodies import Body
     from ..runtime.supervisor import Supervisor, SupervisorSettings
     from .keyboard import KeySource, Teleop
@@ -110,11 +111,13 @@ def drive(controller: "Controller", body: "Body",
           settings: DriveSettings, out: pathlib.Path,
           status: Callable[[str], None] | None = None,
           echo: Callable[[str], None] | None = None,
-          progress: Callable[[int, int], None] | None = None) -> RunResult:
+          progress: Callable[[int, int], None] | None = None,
+          writing: "Steps | None" = None) -> RunResult:
     """Drive `body` with `controller` from `source` (a script, or keyboard teleop) in real time
     or simulated time (`settings.sim_time`); writes the run folder `out` (module doc).
     `status(line)` draws the live status line; `progress(k, n_ticks)` is told how far a run of
-    known length is, at the status line's rate."""
+    known length is, at the status line's rate; `writing` each step of writing the folder's
+    report, figures and logs after the loop (`progress.Steps`)."""
     if settings.contacts and not hasattr(body, "feet"):
         raise HexaposeError("the contact signal (--contacts) needs the simulated robot (its feet's loads)")
     if settings.sim_time:
@@ -124,13 +127,14 @@ def drive(controller: "Controller", body: "Body",
             raise HexaposeError("simulated time needs --commands or --duration (the keyboard runs "
                                 "on the wall clock)")
     with StopSignals() as signals:
-        return _drive(controller, body, source, settings, out, status, echo, signals, progress)
+        return _drive(controller, body, source, settings, out, status, echo, signals, progress, writing)
 
 
 def _drive(controller: "Controller", body: "Body", source: Any, settings: DriveSettings,
            out: pathlib.Path, status: Callable[[str], None] | None,
            echo: Callable[[str], None] | None, signals: StopSignals,
-           progress: Callable[[int, int], None] | None = None) -> RunResult:
+           progress: Callable[[int, int], None] | None = None,
+           writing: "Steps | None" = None) -> RunResult:
     say = echo if echo is not None else (lambda _m: None)
     robot = controller.robot
     out.mkdir(parents=True, exist_ok=True)
@@ -151,11 +155,12 @@ def _drive(controller: "Controller", body: "Body", source: Any, settings: DriveS
                    sim_time=settings.sim_time, say=say, status=status,
                    status_every_s=settings.status_every_s, progress=progress, supervisor=supervisor)
     events.close()
-    return _write_drive_summary(controller, body, targets, out, end, supervisor)
+    return _write_drive_summary(controller, body, targets, out, end, supervisor, writing)
 
 
 def _write_drive_summary(controller: "Controller", body: "Body", targets: Any, out: pathlib.Path,
-                         end: LoopEnd, supervisor: "Supervisor | None" = None) -> RunResult:
+                         end: LoopEnd, supervisor: "Supervisor | None" = None,
+                         writing: "Steps | None" = None) -> RunResult:
     """The drive's run.json, then its report (`_write_report`), and its result."""
 
     stop, late, n_sent = end.stop, end.lateness, end.n_sent
@@ -192,7 +197,7 @@ def _write_drive_summary(controller: "Controller", body: "Body", targets: Any, o
     }
     write_json(out / "run.json", summary)  # first: the folder's core stands if the report fails
     if targets.recorder is not None:
-        _write_report(out, targets.recorder, body, summary)
+        _write_report(out, targets.recorder, body, summary, writing)
     result = RunResult(out=out, code=stop.code, reason=stop.reason, summary=summary)
     if end.pending is not None:
         raise end.pending
@@ -214,7 +219,8 @@ def _levelling_summary(controller: "Controller", state: Any) -> dict[str, Any] |
             "at_bound": any(abs(r) >= bound for r in lv.relative[:2])}
 
 
-def _write_report(out: pathlib.Path, recorder: DriveRecorder, body: "Body", summary: dict[str, Any]) -> None:
+def _write_report(out: pathlib.Path, recorder: DriveRecorder, body: "Body", summary: dict[str, Any],
+                  writing: "Steps | None" = None) -> None:
     """The end of the drive: what the loop recorded becomes the run's Recording, and its
     report.md, metrics.json, log.npz, log.mcap and figures (`record.DriveRecorder.finish`);
     run.json then lists the files. A failure here is named in run.json, the logs stand."""
@@ -224,7 +230,7 @@ def _write_report(out: pathlib.Path, recorder: DriveRecorder, body: "Body", summ
         if getattr(body, "sim", None) is None and mapping is not None and bus is not None and recorder.ticks:
             # servo.csv's times are from the bus's start: each tick's on that clock
             q_meas = present_positions(out / "servo.csv", mapping, recorder.wall_times() - bus.t0)
-        recorder.finish(out, summary, q_meas)
+        recorder.finish(out, summary, q_meas, steps=writing)
     except Exception as exc:  # noqa: BLE001 - the logs and run.json are the drive's record
         summary["report_error"] = f"{type(exc).__name__}: {exc}"
     summary["files"] = [f for f in DRIVE_FILES if (out / f).exists() or f == "run.json"]

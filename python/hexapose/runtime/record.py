@@ -40,6 +40,7 @@ from ..limits import MAX_SAMPLES
 from ..metrics import (CONTACT_DEFINITIONS, attitude_block, contact_block, joint_tracking_block,
                        position_block, torque_block)
 from ..pose import Pose
+from ..progress import Steps
 from ..recording import Recording
 from ..report import (Figure, attitude_section, feet_section, figures_section, fmt, position_section,
                       report_md, run_warnings, table, write_run_folder)
@@ -181,27 +182,43 @@ class DriveRecorder:
                          **{name: x.array() for name, x in self.series.items()}, **truth)
 
     def finish(self, out: pathlib.Path, summary: dict[str, Any], q_meas: np.ndarray | None = None,
-               files_note: str | None = None) -> dict[str, Any]:
+               files_note: str | None = None, steps: Steps | None = None) -> dict[str, Any]:
         """Write the folder's report.md, metrics.json, log.npz and figures into `out` from
         what was recorded and the loop's `summary` (run.json's); returns metrics.json's
         content (with `figures` and `warnings`). Whatever fails to draw is named in the
         report, which stands without it. `files_note`: the report's line on the folder's
-        other files (None: a drive's, its CSV logs written tick by tick)."""
-        rec = self.recording(q_meas)
-        metrics = self.metrics(rec, summary)
-        recordings = {self.correction: rec} if rec is not None else {}
-        if rec is not None:
-            from ..figures import run_figures
+        other files (None: a drive's, its CSV logs written tick by tick). `steps` is told each
+        step as it begins (`progress.Steps`: the metrics, each figure, the report, log.npz,
+        log.mcap), for a progress line: a long drive's folder takes seconds."""
+        from ..figures import run_figure, run_figure_names
 
+        rec = self.recording(q_meas)
+        recordings = {self.correction: rec} if rec is not None else {}
+        names = run_figure_names(recordings) if rec is not None else []
+        plan = ["metrics", *(f"{name}.png" for name in names), "report.md",
+                *(("log.npz", "log.mcap") if rec is not None else ())]
+        done = iter(range(len(plan)))
+
+        def tell(name: str) -> None:
+            if steps is not None:
+                steps(name, next(done, len(plan) - 1), len(plan))
+
+        tell("metrics")
+        metrics = self.metrics(rec, summary)
+        if rec is not None:
+            title = (f"Attitude while driving ({summary.get('body')} body, correction '{self.correction}'): "
+                     f"measured vs commanded, paper convention\nrobot {self.robot.name}")
             try:
-                metrics["figures"] = run_figures(
-                    out, self.robot, recordings, metrics, None,
-                    f"Attitude while driving ({summary.get('body')} body, correction '{self.correction}'): "
-                    f"measured vs commanded, paper convention\nrobot {self.robot.name}")
+                metrics["figures"] = {}
+                for name in names:  # `figures.run_figures`, one figure a step
+                    tell(f"{name}.png")
+                    metrics["figures"][name] = run_figure(name, out, self.robot, recordings, metrics, None, title)
             except Exception as exc:  # noqa: BLE001 - the report stands without them
                 metrics["figures"] = {"error": f"{type(exc).__name__}: {exc}"}
         metrics["warnings"] = run_warnings(metrics, self.robot) if rec is not None else []
-        write_run_folder(out, recordings, metrics, self._report(metrics, summary, out, files_note), robot=self.robot)
+        tell("report.md")
+        write_run_folder(out, recordings, metrics, self._report(metrics, summary, out, files_note), robot=self.robot,
+                         before=tell)
         return metrics
 
     def metrics(self, rec: Recording | None, summary: dict[str, Any]) -> dict[str, Any]:
