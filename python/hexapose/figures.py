@@ -8,6 +8,7 @@ Degrees appear only here, on the axes.
 
 from __future__ import annotations
 
+import dataclasses
 import pathlib
 from typing import Any, Sequence
 
@@ -24,7 +25,7 @@ from .recording import Recording  # noqa: E402
 from .robot import Robot  # noqa: E402
 
 __all__ = ["attitude_figure", "joints_figure", "feet_figure", "run_figures", "run_figure", "run_figure_names",
-           "figure_correction", "thinned",
+           "figure_correction", "thinned", "from_start", "time_label", "margins_in",
            "COLOURS", "FIGURE_FILES", "MAX_POINTS"]
 
 MAX_POINTS = 5000
@@ -34,6 +35,14 @@ more than a short run to draw (the experiment's 1301 samples and a 4 s walk are 
 FIGURE_FILES = ("attitude.png", "joints.png", "feet.png")
 """The figures `run_figures` draws (feet.png only for a run with contacts, joints.png only for
 one with joint commands)."""
+
+def time_label(log: Recording) -> str:
+    """The time axis of a run's figures, from the recording's first sample (`from_start`): the
+    start of the motion (the experiment, the walk, the hardware run), or of the drive or the
+    page's recording."""
+    if log.kind == "drive":
+        return "time from the recording's start (s)"
+    return "time from the start of the motion (s)"
 
 COLOURS = {"none": "tab:red", "paper": "tab:orange", "holonomic": "tab:blue", "rolling": "tab:green"}
 
@@ -57,6 +66,25 @@ def thinned(t: np.ndarray, y: np.ndarray, max_points: int = MAX_POINTS) -> tuple
     return t[idx], y[idx]
 
 
+def from_start(logs: dict[str, Recording]) -> dict[str, Recording]:
+    """`logs` with their times from the first one's first sample: a drive's and a page
+    recording's times are the loop's clock (k / rate since the server's loop began: 91.6 s
+    into a session), the experiment's and the walk's already start at 0 (unchanged)."""
+    t0 = float(next(iter(logs.values())).times[0])
+    if t0 == 0.0:
+        return logs
+    return {c: dataclasses.replace(log, times=log.times - t0) for c, log in logs.items()}
+
+
+def margins_in(fig, left: float, right: float, bottom: float, top: float, **spacing: float) -> None:
+    """`fig.subplots_adjust` with the margins in inches: the room of the axis labels and tick
+    labels, which does not shrink with a narrower figure (a fraction of the width did: feet.png
+    of one correction cut its y labels off). `spacing`: wspace, hspace as subplots_adjust's.
+    (matplotlib's constrained layout finds the margins itself, at twice the drawing's time.)"""
+    w, h = fig.get_size_inches()
+    fig.subplots_adjust(left=left / w, right=1.0 - right / w, bottom=bottom / h, top=1.0 - top / h, **spacing)
+
+
 def _plot(ax, t: np.ndarray, y: np.ndarray, *args: Any, **kwargs: Any) -> None:
     ax.plot(*thinned(np.asarray(t), np.asarray(y)), *args, **kwargs)
 
@@ -77,12 +105,13 @@ def attitude_figure(path: pathlib.Path, logs: dict[str, Recording],
     error3 for one corrected run (`figure_correction`). `title` replaces the experiment's
     title (which reads metrics["scenario"] and metrics["robot"])."""
     chosen = figure_correction(list(logs))
+    logs = from_start(logs)
     any_log = next(iter(logs.values()))
     t = any_log.times
     duration = t[any_log.n_motion - 1]
     held = any_log.n_motion < len(t)  # a hold after the motion (not in a drive)
     fig, axes = plt.subplots(2, 3, figsize=(15, 7.5), sharex=True)
-    fig.subplots_adjust(left=0.05, right=0.985, bottom=0.1, top=0.88, wspace=0.25, hspace=0.2)
+    margins_in(fig, left=1.0, right=0.22, bottom=0.75, top=0.9, wspace=0.25, hspace=0.2)
     letters = "abcdef"
     for j, axis in enumerate(AXES):
         ax = axes[0, j]
@@ -116,17 +145,16 @@ def attitude_figure(path: pathlib.Path, logs: dict[str, Recording],
             ax.axvline(duration, color="0.6", lw=0.8, ls=":")
         ax.set_title(f"({letters[3 + j]}) {axis} errors")
         ax.set_ylabel(f"{axis} error (deg)")
-        ax.set_xlabel("time from the start of the motion (s)")
+        ax.set_xlabel(time_label(any_log))
         ax.grid(alpha=0.3)
     axes[0, 0].legend(fontsize=8, loc="upper left")
     axes[1, 0].legend(fontsize=8, loc="center left")
     which = f"errors of '{chosen}' vs 'none'" if chosen and "none" in logs else "absolute errors"
     if held:
-        fig.text(0.5, 0.005, "dotted line: end of the motion, the goal is held after it; insets: the "
-                 "last 10 % of the motion and the hold, magnified", ha="center", va="bottom", fontsize=9,
-                 color="0.3")
+        fig.supxlabel("dotted line: end of the motion, the goal is held after it; insets: the "
+                      "last 10 % of the motion and the hold, magnified", fontsize=9, color="0.3")
     if title is not None:
-        fig.suptitle(f"{title}; {which}", fontsize=11)
+        fig.suptitle(f"{title}; {which}", fontsize=11, wrap=True)
         save_figure(fig, path, dpi=110)
         plt.close(fig)
         return {"file": path.name, "error_panels_correction": chosen}
@@ -134,7 +162,7 @@ def attitude_figure(path: pathlib.Path, logs: dict[str, Recording],
     fig.suptitle(f"Attitude during the position-posture adjustment (paper Fig. 6), paper convention; "
                  f"{which}\nscenario {scen['name']}, robot {rob['name']} "
                  f"({rob['foot_shape']} feet, R = {rob['foot_radius_m'] * 1e3:g} mm, "
-                 f"servo kp {rob['servo']['kp_Nm_per_rad']:g} N m/rad)", fontsize=11)
+                 f"servo kp {rob['servo']['kp_Nm_per_rad']:g} N m/rad)", fontsize=11, wrap=True)
     save_figure(fig, path, dpi=110)
     plt.close(fig)
     return {"file": path.name, "error_panels_correction": chosen}
@@ -190,6 +218,7 @@ def joints_figure(path: pathlib.Path, robot: Robot, logs: dict[str, Recording]) 
     has no torque row."""
     shown = [c for c in ("none", figure_correction(list(logs))) if c in logs] or [next(iter(logs))]
     shown = list(dict.fromkeys(shown))
+    logs = from_start(logs)
     n = robot.n_legs
     colours = _leg_colours(n)
     max_torque = robot.spec.servo.max_torque
@@ -227,7 +256,7 @@ def joints_figure(path: pathlib.Path, robot: Robot, logs: dict[str, Recording]) 
                 ax.axvline(duration, color="0.6", lw=0.8, ls=":")
             ax.grid(alpha=0.3)
     for j in range(3):
-        axes[-1, j].set_xlabel("time from the start of the motion (s)")
+        axes[-1, j].set_xlabel(time_label(logs[shown[-1]]))
     axes[0, 0].legend(fontsize=7, ncol=2, loc="best")
     held = any(logs[c].n_motion < len(logs[c].times) for c in shown)
     torque = any(what == "torque" for _, what in rows)
@@ -235,7 +264,7 @@ def joints_figure(path: pathlib.Path, robot: Robot, logs: dict[str, Recording]) 
                  f"{robot.spec.servo.kp:g} N m/rad"
                  + (f", torque limit +-{max_torque:g} N m, dashed where in range" if torque else
                     "; no torque measured")
-                 + ("; dotted: end of motion)" if held else ")"), fontsize=11)
+                 + ("; dotted: end of motion)" if held else ")"), fontsize=11, wrap=True)
     save_figure(fig, path, dpi=100)
     plt.close(fig)
     return {"file": path.name, "corrections": shown, "rows": [f"{c}.{what}" for c, what in rows]}
@@ -247,10 +276,12 @@ def feet_figure(path: pathlib.Path, robot: Robot, logs: dict[str, Recording],
     |f_t| / f_n (the friction coefficient dashed, if given), one line per leg."""
     n = robot.n_legs
     colours = _leg_colours(n)
+    logs = from_start(logs)
     corrections = list(logs)
-    fig, axes = plt.subplots(2, len(corrections), figsize=(3.9 * len(corrections) + 1, 6.4),
+    # one correction (a drive) as wide as two: the title's lines and the axes' labels fit
+    fig, axes = plt.subplots(2, len(corrections), figsize=(3.9 * max(2, len(corrections)) + 1, 6.4),
                              sharex=True, sharey="row", squeeze=False)
-    fig.subplots_adjust(left=0.06, right=0.99, bottom=0.09, top=0.88, wspace=0.08, hspace=0.25)
+    margins_in(fig, left=0.85, right=0.1, bottom=0.58, top=0.77, wspace=0.08, hspace=0.25)
     for col, c in enumerate(corrections):
         log = logs[c]
         t = log.times[log.contact_index]
@@ -269,7 +300,7 @@ def feet_figure(path: pathlib.Path, robot: Robot, logs: dict[str, Recording],
             if log.n_motion < len(log.times):
                 ax.axvline(duration, color="0.6", lw=0.8, ls=":")
             ax.grid(alpha=0.3)
-        axes[1, col].set_xlabel("time (s)")
+        axes[1, col].set_xlabel(time_label(log))
     axes[0, 0].set_ylabel("normal force (N)")
     axes[1, 0].set_ylabel("|tangential| / normal")
     axes[0, 0].set_ylim(bottom=0.0)
@@ -277,7 +308,7 @@ def feet_figure(path: pathlib.Path, robot: Robot, logs: dict[str, Recording],
     axes[0, -1].legend(fontsize=7, ncol=2, loc="lower right")
     note = f"; friction coefficient {friction:g} dashed" if friction is not None else ""
     fig.suptitle(f"Foot forces, {robot.name}: load on each foot and the share of friction it uses"
-                 f"{note} (dotted: end of motion)", fontsize=11)
+                 f"{note} (dotted: end of motion)", fontsize=11, wrap=True)
     save_figure(fig, path, dpi=100)
     plt.close(fig)
     return {"file": path.name}

@@ -23,7 +23,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from ..figures import COLOURS, attitude_figure, feet_figure, figure_correction, joints_figure  # noqa: E402
+from ..figures import COLOURS, attitude_figure, feet_figure, figure_correction, joints_figure, margins_in  # noqa: E402
 from ..metrics import AXES  # noqa: E402
 from ..outputs import save_figure  # noqa: E402
 from ..pose import Pose  # noqa: E402
@@ -145,6 +145,15 @@ def _line_drawings(fig, n_rows: int, n_cols: int, robot: Robot, log: Recording,
         ax.set_title(f"t = {log.times[k]:.1f} s", fontsize=10)
 
 
+def _lines(text: str, fontsize: float, width_px: float, dpi: float = 100) -> int:
+    """Lines `text` takes at `fontsize` pt wrapped to `width_px` (its one line's width, with a
+    tenth more for the words' breaks)."""
+    from matplotlib.textpath import TextPath
+
+    one_line_px = TextPath((0, 0), text, size=fontsize).get_extents().width * dpi / 72
+    return max(1, int(np.ceil(1.1 * one_line_px / max(width_px, 1.0))))
+
+
 def snapshots_figure(path: pathlib.Path, robot: Robot, logs: dict[str, Recording],
                      method: str = "auto") -> dict[str, Any]:
     """The paper's Figure 5: the robot every 0.5 s of the motion of one run (`rolling` if
@@ -172,11 +181,19 @@ def snapshots_figure(path: pathlib.Path, robot: Robot, logs: dict[str, Recording
     if frames is None:
         used = "lines"
 
+    how = ("MuJoCo render, the start pose translucent" if frames is not None
+           else "line drawing from Robot.forward")
+    # every SNAPSHOT_PERIOD_S, or sparser over a long motion (runner.MAX_SNAPSHOTS)
+    every_s = float(log.times[idx[1]] - log.times[idx[0]]) if len(idx) > 1 else SNAPSHOT_PERIOD_S
+    title = f"The robot every {every_s:g} s of the motion (paper Fig. 5): '{chosen}' run, {robot.name}; {how}"
     if frames is not None:
-        # one image at the frames' own resolution: a grid with a label strip over each frame
-        gap, strip, top = 6, 22, 34
+        # one image at the frames' own resolution: a grid with a label strip over each frame,
+        # under the title's lines (a few frames are narrower than its one line: wrapped)
         h, w = frames.shape[1:3]
-        mosaic = np.full((top + n_rows * (strip + h + gap), n_cols * (w + gap) + gap, 3), 255, np.uint8)
+        gap, strip = 6, 22
+        width = n_cols * (w + gap) + gap
+        top = 34 + 17 * (_lines(title, 11, width - 2 * gap) - 1)
+        mosaic = np.full((top + n_rows * (strip + h + gap), width, 3), 255, np.uint8)
         dpi = 100
         fig = plt.figure(figsize=(mosaic.shape[1] / dpi, mosaic.shape[0] / dpi), dpi=dpi)
         ax = fig.add_axes((0, 0, 1, 1))
@@ -192,12 +209,7 @@ def snapshots_figure(path: pathlib.Path, robot: Robot, logs: dict[str, Recording
         fig.subplots_adjust(left=0.01, right=0.99, bottom=0.01, top=1 - 0.5 / (2.85 * n_rows + 0.5),
                             wspace=0.03, hspace=0.12)
         _line_drawings(fig, n_rows, n_cols, robot, log, idx)
-    how = ("MuJoCo render, the start pose translucent" if frames is not None
-           else "line drawing from Robot.forward")
-    # every SNAPSHOT_PERIOD_S, or sparser over a long motion (runner.MAX_SNAPSHOTS)
-    every_s = float(log.times[idx[1]] - log.times[idx[0]]) if len(idx) > 1 else SNAPSHOT_PERIOD_S
-    fig.suptitle(f"The robot every {every_s:g} s of the motion (paper Fig. 5): "
-                 f"'{chosen}' run, {robot.name}; {how}", fontsize=11, y=0.995, va="top")
+    fig.suptitle(title, fontsize=11, y=0.995, va="top", wrap=True)
     save_figure(fig, path, dpi=100)
     plt.close(fig)
     return {"file": path.name, "correction": chosen, "method": used, "problems": problems}
@@ -239,7 +251,7 @@ def seeds_figure(path: pathlib.Path, points: list[dict], corrections: list[str])
     shown = [c for c in corrections if c != "none"]
     fig, axes = plt.subplots(len(definitions), 1, figsize=(max(8.0, 1.6 * len(points) * 3), 10.5),
                              squeeze=False)
-    fig.subplots_adjust(left=0.07, right=0.99, bottom=0.06, top=0.9, hspace=0.45)
+    margins_in(fig, left=0.8, right=0.1, bottom=0.63, top=1.05, hspace=0.45)
     width = 0.8 / max(1, len(shown))
     for r, d in enumerate(definitions):
         ax = axes[r, 0]

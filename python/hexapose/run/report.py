@@ -133,8 +133,7 @@ def finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: An
 
         figures: dict[str, Any] = {}
         fig_metrics = {"corrections": {settings.correction: {}}}
-        title = (f"Attitude of the run: scenario {scenario.name}, robot {robot.name} ({settings.servo}), "
-                 f"measured vs plan, paper convention")
+        title = run_attitude_title(scenario.name, robot.name, settings.servo)
         try:
             if mlog is not None:
                 figures["attitude"] = attitude_figure(out / "attitude.png", {settings.correction: mlog},
@@ -244,3 +243,10 @@ def _report_md(s: dict[str, Any], out: pathlib.Path) -> str:
                      notes=["Files: `commands.csv` (every command sent), `imu.csv` (every sample), `servo.csv` "
                             "(every status reply), `events.jsonl`, `plan.csv`, `run.json`, `metrics.json`, "
                             "`log.npz` (the run's recording), `robot.toml`, `scenario.toml`."])
+
+
+def run_attitude_title(scenario: str, robot: str, servo: str) -> str:
+    """attitude.png's title for a run of `scenario` on `robot` with `servo`s (two lines: the
+    figure is as wide as the experiment's)."""
+    return (f"Attitude of the run: scenario {scenario}, robot {robot} ({servo})\n"
+            f"measured vs plan, paper convention")
