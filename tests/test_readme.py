@@ -25,9 +25,10 @@ def test_readme_python_examples_run():
         exec(compile(block, "README.md", "exec"), {})
 
 
-def test_readme_first_screen_shows_the_two_commands():
+def test_readme_first_screen_shows_the_two_commands_and_the_pip_install():
     first_screen = "\n".join(README.splitlines()[:20])
     assert "make demo" in first_screen and "make test" in first_screen
+    assert "pip install ." in first_screen and "make page" in first_screen
 
 
 @pytest.mark.parametrize(
