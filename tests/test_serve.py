@@ -186,7 +186,7 @@ def test_the_server_serves_its_files_only_and_answers_every_message_in_words(rob
 
 
 def test_the_page_must_be_built(robot, tmp_path):
-    with pytest.raises(hexapose.HexaposeError, match="make build"):
+    with pytest.raises(hexapose.HexaposeError, match="make page"):
         Server(robot, ServeSettings(port=0), tmp_path, None, static_dir=tmp_path)
     assert (STATIC_DIR / "page.js").is_file()
 

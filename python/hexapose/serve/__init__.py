@@ -17,7 +17,8 @@ The command's options are `hexapose.cli.serve`'s; this package is the server the
   buckets of the budgets;
 - `messages`: the page's messages at the boundary: each kind's fields, each value's range,
   each kind's budget;
-- `static/`: index.html and style.css (sources) and page.js, bundled from web/ by `make build`.
+- `static/`: index.html and style.css (sources) and page.js, page.css, bundled from web/ by `make page`
+  and kept by git (the package and its wheel have the page: docs/serve.md).
 """
 
 from .server import ServeSettings, Server

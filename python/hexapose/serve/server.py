@@ -121,8 +121,8 @@ class Server:
         self.static_dir = static_dir
         self.say = echo
         if not (static_dir / "page.js").is_file():
-            raise HexaposeError(f"the page is not built ({static_dir / 'page.js'} is missing): run "
-                                f"`make build` (it bundles web/ with npm and esbuild)")
+            raise HexaposeError(f"the page is missing ({static_dir / 'page.js'}): it is kept built in the "
+                                f"package; in a checkout `make page` bundles it again from web/ (npm, esbuild)")
         if settings.require_token is False and not is_loopback(settings.host):
             raise HexaposeError(f"serving {bind_words(settings.host)} without a token is refused: "
                                 f"anyone who reaches the port would drive the robot")
