@@ -46,7 +46,7 @@ $(WEB_STAMP): web/package-lock.json web/package.json
 ## after every change to web/src or to web's packages, and commit the two files with it; a test
 ## of `make test` (tests/test_page_bundle.py) bundles again and fails on a stale copy
 page: $(WEB_STAMP)
-	$(call header,page: esbuild web/src -> $(STATIC)/page.js, page.css)
+	$(call header,page: esbuild web/src -> $(STATIC)/page.js and page.css)
 	cd web && npm run --silent build
 
 ## browser: Debian's chromium for the browser tests (apt-get, only when it is missing)
