@@ -68,3 +68,22 @@ def test_the_line_draws_nothing_off_a_terminal_or_when_asked_not_to(tmp_path, mo
     assert main(["drive", "--sim-time", "--no-status", "--commands", str(_script(tmp_path)), "--duration", "1",
                  "--out", str(out)]) == 0
     assert "writing" not in capsys.readouterr().err and (out / "log.mcap").is_file()
+
+
+def test_each_step_of_writing_a_walk_folder_is_told_before_its_file_is_written(tmp_path, monkeypatch):
+    seen: list[tuple[str, int, int, set[str]]] = []
+    out = tmp_path / "walk"
+
+    def record(self, name: str, i: int, n: int) -> None:
+        seen.append((name, i, n, {p.name for p in out.iterdir()}))
+
+    monkeypatch.setattr(StepsLine, "__call__", record)
+    assert main(["walk", "--duration", "1.5", "--corrections", "rolling", "--no-progress", "--out", str(out)]) == 0
+    names = [s[0] for s in seen]
+    assert names == ["metrics", "path.png", "attitude.png", "joints.png", "feet.png", "gait.png", "margin.png",
+                     "timeseries.csv", "report.md", "log.npz", "log.mcap"]
+    assert [s[1] for s in seen] == list(range(11)) and {s[2] for s in seen} == {11}
+    for k, (name, _i, _n, files) in enumerate(seen):
+        assert name not in files, (name, files)
+        assert {e for e in names[:k] if "." in e} <= files, (name, files)
+    assert {"log.mcap", "report.md", "timeseries.csv"} <= {p.name for p in out.iterdir()}

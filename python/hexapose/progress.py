@@ -7,14 +7,29 @@ so that logs, pipes and tests get no control characters.
 
 from __future__ import annotations
 
-from typing import Any, Callable
+from typing import Any, Callable, Sequence
 
-__all__ = ["progress_bar", "StepsLine", "Steps"]
+__all__ = ["progress_bar", "StepsLine", "Steps", "step_teller"]
 
 Steps = Callable[[str, int, int], None]
 """`step(name, i, n)`: step i (from 0) of n begins, `name` saying what it writes (a file's name).
 What a run folder's writer (`runtime.record.DriveRecorder.finish`, `report.write_run_folder`)
 tells as it goes; it never waits on it."""
+
+
+def step_teller(steps: Steps | None, names: Sequence[str]) -> Callable[[str], None]:
+    """`tell(name)` for a writer whose steps are `names`, in order: tells `steps` (if any) the
+    step's name, its index and their number (a name told twice, or one not planned, counts as
+    the next step, never past the last)."""
+    n = len(names)
+    done = {"i": 0}
+
+    def tell(name: str) -> None:
+        if steps is not None:
+            steps(name, min(done["i"], max(n - 1, 0)), n)
+        done["i"] += 1
+
+    return tell
 
 
 def progress_bar(enabled: bool):

@@ -40,7 +40,7 @@ from ..limits import MAX_SAMPLES
 from ..metrics import (CONTACT_DEFINITIONS, attitude_block, contact_block, joint_tracking_block,
                        position_block, torque_block)
 from ..pose import Pose
-from ..progress import Steps
+from ..progress import Steps, step_teller
 from ..recording import Recording
 from ..report import (Figure, attitude_section, feet_section, figures_section, fmt, position_section,
                       report_md, run_warnings, table, write_run_folder)
@@ -195,14 +195,8 @@ class DriveRecorder:
         rec = self.recording(q_meas)
         recordings = {self.correction: rec} if rec is not None else {}
         names = run_figure_names(recordings) if rec is not None else []
-        plan = ["metrics", *(f"{name}.png" for name in names), "report.md",
-                *(("log.npz", "log.mcap") if rec is not None else ())]
-        done = iter(range(len(plan)))
-
-        def tell(name: str) -> None:
-            if steps is not None:
-                steps(name, next(done, len(plan) - 1), len(plan))
-
+        tell = step_teller(steps, ["metrics", *(f"{name}.png" for name in names), "report.md",
+                                   *(("log.npz", "log.mcap") if rec is not None else ())])
         tell("metrics")
         metrics = self.metrics(rec, summary)
         if rec is not None:

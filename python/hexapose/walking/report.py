@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import dataclasses
 import pathlib
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 
@@ -134,11 +134,16 @@ def _report(metrics: dict[str, Any], wall_s: float, out: pathlib.Path) -> str:
 
 
 def write_run_folder(out: pathlib.Path, robot: Robot, plan: WalkPlan, plan_kwargs: dict[str, Any] | None,
-                     logs: dict[str, Recording], metrics: dict[str, Any], wall_s: float) -> None:
-    """Write every file of `RUN_FILES` but the figures (already drawn) into `out`."""
+                     logs: dict[str, Recording], metrics: dict[str, Any], wall_s: float,
+                     before: Callable[[str], None] | None = None) -> None:
+    """Write every file of `RUN_FILES` but the figures (already drawn) into `out`; `before(name)`
+    is told timeseries.csv, report.md and each export before it is written (a progress line)."""
+    tell = before or (lambda name: None)
+    tell("timeseries.csv")
     _write_timeseries(out / "timeseries.csv", robot, logs)
+    tell("report.md")
     _write_folder(out, logs, metrics, _report(metrics, wall_s, out), inputs={"robot.toml": robot.spec.text},
-                  json_files={"plan.json": plan_parameters(plan, plan_kwargs)}, robot=robot)
+                  json_files={"plan.json": plan_parameters(plan, plan_kwargs)}, robot=robot, before=before)
 
 
 def summary_table(metrics: dict[str, Any], wall_s: float = 0.0):

@@ -26,12 +26,12 @@ import numpy as np
 
 from .. import _core, walk
 from ..errors import HexaposeError
-from ..figures import run_figures
+from ..figures import run_figure, run_figure_names
 from ..files import folder_name_part
 from ..outputs import new_run_folder
 from ..robot import Robot, check_corrections
 from ..sim import Imu, ImuSettings, SettleReport, SimRobot, SimSettings
-from ..progress import progress_bar
+from ..progress import StepsLine, progress_bar, step_teller
 from ..recording import Recording
 from ..sim.playback import CONTACT_PERIOD_S, feedforward_velocity, play, recording_of
 from ..report import run_warnings
@@ -202,15 +202,26 @@ def run_walk(robot: Robot | None = None, plan: WalkPlan | None = None,
             task = bar.add_task(f"walk {plan.gait} {c:>9}", total=n_samples)
             logs[c] = simulate_walk(robot, plan, c, settings, imu, settle, hold, sag=sag,
                                     on_progress=lambda k, task=task: bar.update(task, advance=k))
-    metrics = compute_walk_metrics(robot, plan, logs, settings, imu or ImuSettings(), settle, hold)
-    metrics["figures"] = {
-        "path": path_figure(out / "path.png", robot, plan, logs, metrics),
-        **run_figures(out, robot, logs, metrics, settings.friction[0], attitude_walk_title(robot, plan)),
-        "gait": gait_figure(out / "gait.png", robot, plan),
-        "margin": margin_figure(out / "margin.png", plan),
-    }
-    metrics["warnings"] = run_warnings(metrics, robot)  # also at the top of report.md
-    wall = time.perf_counter() - wall0
-    write_run_folder(out, robot, plan, used_kwargs, logs, metrics, wall)
+    # the folder after the simulations: seconds of figures and logs, one line of their steps
+    names = run_figure_names(logs)
+    with StepsLine(progress and sys.stderr is not None, f"writing {out.name}") as line:
+        tell = step_teller(line, ["metrics", "path.png", *(f"{n}.png" for n in names), "gait.png", "margin.png",
+                                  "timeseries.csv", "report.md", "log.npz", "log.mcap"])
+        tell("metrics")
+        metrics = compute_walk_metrics(robot, plan, logs, settings, imu or ImuSettings(), settle, hold)
+        tell("path.png")
+        figures = {"path": path_figure(out / "path.png", robot, plan, logs, metrics)}
+        for name in names:  # `figures.run_figures`, one figure a step
+            tell(f"{name}.png")
+            figures[name] = run_figure(name, out, robot, logs, metrics, settings.friction[0],
+                                       attitude_walk_title(robot, plan))
+        tell("gait.png")
+        figures["gait"] = gait_figure(out / "gait.png", robot, plan)
+        tell("margin.png")
+        figures["margin"] = margin_figure(out / "margin.png", plan)
+        metrics["figures"] = figures
+        metrics["warnings"] = run_warnings(metrics, robot)  # also at the top of report.md
+        wall = time.perf_counter() - wall0
+        write_run_folder(out, robot, plan, used_kwargs, logs, metrics, wall, before=tell)
     return WalkResult(out=out, metrics=metrics, plan=plan, logs=logs,
                       wall_time_s=time.perf_counter() - wall0)
