@@ -7,7 +7,7 @@
 // watching tab does not send driving commands (the server would refuse them), it says so in
 // the banner instead.
 
-export const DRIVING = new Set(['velocity', 'pose', 'gait', 'step_height', 'configure', 'record']);
+export const DRIVING = new Set(['velocity', 'pose', 'gait', 'step_height', 'cycle_time', 'configure', 'record']);
 
 // the token of the URL the server printed (beyond loopback), kept for every reconnection even
 // if the address bar changes

@@ -6,7 +6,7 @@
 // `window.hexapose` holds what the page last drew, for the browser tests and the benchmark.
 import { Scene } from './scene.js';
 import { DriveInput } from './drive.js';
-import { Plots } from './plots.js';
+import { Plots, tickLabels } from './plots.js';
 import { Control, DRIVING, socketUrl } from './control.js';
 import { PostureControls } from './posture.js';
 
@@ -22,6 +22,7 @@ const page = window.hexapose = {
 
 const scene = new Scene($('scene'));
 page.scene = scene; // the browser tests hide the robot to see that it was drawn
+page.tickLabels = tickLabels; // and read the plots' tick labels
 const plots = new Plots($('plot-attitude'), $('plot-loads'));
 const posture = new PostureControls($);
 page.posture = posture; // the browser tests read the ranges the sliders were given
@@ -105,12 +106,15 @@ function onHello(h) {
 }
 
 function applyConfig(c) {
+  const old = page.config;
   page.config = c;
   $('body-kind').textContent = c.body === 'none' ? 'kinematics only' : c.body === 'sim' ? 'simulated' : 'real robot';
   if (page.mode === 'live') $('correction').value = c.correction;
   $('gait').value = c.gait;
   $('level').checked = !!c.level;
-  plots.reset();
+  applyGaitLimits(c);
+  // a new controller (its loop's time starts again): the plots too; a live gait change keeps them
+  if (!old || old.correction !== c.correction || old.level !== c.level || old.duty !== c.duty) plots.reset();
   applyRanges();
 }
 
@@ -149,7 +153,7 @@ function onState(f) {
     pressAt = null;
   }
   plots.push(f);
-  if (page.mode !== 'live') return;
+  if (page.mode !== 'live') { showStatus(f); return; } // the robot below lives on: said, not drawn
   posture.show(f, commandedAxes());
   scene.setBody(f.shown);
   scene.setContacts(f.contacts, f.in_stance);
@@ -164,12 +168,33 @@ function onState(f) {
   const words = f.clamp_words.length ? f.clamp_words.map((w) => `<p>${escapeHtml(w)}</p>`).join('')
     : '<p class="ok">ok: the command is followed</p>';
   if ($('clamps').dataset.words !== words) { $('clamps').innerHTML = words; $('clamps').dataset.words = words; }
-  const v = f.velocity, p = f.body.p;
-  $('status').textContent =
-    `t ${f.t.toFixed(2)} s  v ${v[0].toFixed(3)} ${v[1].toFixed(3)} m/s ${(v[2] / DEG).toFixed(1)} deg/s\n` +
-    `body ${p[0].toFixed(3)} ${p[1].toFixed(3)} ${p[2].toFixed(3)} m  ${f.body.heading_deg.toFixed(1)} deg\n` +
-    `margin ${(f.margin * 1000).toFixed(1)} mm  ${f.walking ? 'walking' : 'standing'}` +
-    (f.recording ? '  \u25cf REC' : '');
+  showStatus(f);
+}
+
+// the status box at 10 Hz in both modes: the live robot's time, velocity, body and margin (in
+// the kinematics mode it keeps running under the solved pose the view shows), and the solve's
+let statusAt = -1e9;
+function showStatus(f) {
+  const now = performance.now();
+  if (now - statusAt < 100) return;
+  statusAt = now;
+  const lines = [];
+  if (f) {
+    const v = f.velocity, p = f.body.p;
+    lines.push(`t ${f.t.toFixed(2)} s  v ${v[0].toFixed(3)} ${v[1].toFixed(3)} m/s ${(v[2] / DEG).toFixed(1)} deg/s`,
+      `body ${p[0].toFixed(3)} ${p[1].toFixed(3)} ${p[2].toFixed(3)} m  ${f.body.heading_deg.toFixed(1)} deg`,
+      `margin ${(f.margin * 1000).toFixed(1)} mm  ${f.walking ? 'walking' : 'standing'}` +
+      (f.recording ? '  \u25cf REC' : ''));
+  }
+  if (page.mode === 'kinematics') {
+    const s = page.solved, pose = currentPose();
+    lines.push(`kinematics: ${page.solveError ? 'cannot solve this pose' : s ? `solved (${s.correction})` : 'solving'}` +
+      `  height ${(pose.height * 1000).toFixed(0)} mm` +
+      (s && !page.solveError ? `  rolled <= ${Math.max(...s.rolled_mm).toFixed(1)} mm` : '') +
+      (f ? '\n(the live robot above is not drawn)' : ''));
+  }
+  $('status').textContent = lines.join('\n');
+  page.statusUpdates = (page.statusUpdates || 0) + 1;
 }
 
 function onSolved(s) {
@@ -179,6 +204,7 @@ function onSolved(s) {
     $('clamps').innerHTML = `<p>${escapeHtml(`cannot solve this pose (${s.correction || ''}): ${s.error}; holding the last solved pose`)}</p>`;
     $('clamps').dataset.words = '';
     page.solveError = s.error;
+    statusAt = -1e9; showStatus(page.mode === 'kinematics' ? page.frame : null);
     return;
   }
   page.solveError = null;
@@ -192,6 +218,7 @@ function onSolved(s) {
   const rolled = s.rolled_mm.map((r, i) => `${page.hello.leg_names[i]}: ${r.toFixed(1)}`).join('  ');
   $('clamps').innerHTML = `<p class="ok">solved with ${escapeHtml(s.correction)}; contacts rolled (mm) ${escapeHtml(rolled)}</p>`;
   $('clamps').dataset.words = '';
+  statusAt = -1e9; showStatus(page.frame);
 }
 
 function escapeHtml(s) {
@@ -260,8 +287,21 @@ function setupControls(h) {
     $('step-height-v').value = $('step-height').value;
     send({ type: 'step_height', m: $('step-height').value / 1000 });
   });
-  $('step-height').value = Math.round(h.config.step_height * 1000);
-  $('step-height-v').value = $('step-height').value;
+  $('cycle-time').addEventListener('input', () => {
+    $('cycle-time-v').value = (+$('cycle-time').value).toFixed(2);
+    send({ type: 'cycle_time', s: +$('cycle-time').value });
+  });
+  // a duty is the core's at a controller's start: a change is a new controller (on release)
+  $('duty').addEventListener('input', () => { $('duty-v').value = (+$('duty').value).toFixed(2); });
+  $('duty').addEventListener('change', () => send({ type: 'configure', duty: +$('duty').value }));
+  $('camera-reset').addEventListener('click', () => { scene.resetCamera(); dirty = true; });
+  $('camera-follow').addEventListener('change', () => { scene.setFollowing($('camera-follow').checked); dirty = true; });
+  window.addEventListener('keydown', (e) => {
+    if (e.target && (e.target.tagName === 'SELECT' || e.target.tagName === 'INPUT' && e.target.type !== 'range' && e.target.type !== 'checkbox')) return;
+    const k = e.key.toLowerCase();
+    if (k === 'c') { scene.resetCamera(); dirty = true; }
+    else if (k === 'f') { $('camera-follow').checked = !$('camera-follow').checked; scene.setFollowing($('camera-follow').checked); dirty = true; }
+  });
   $('stop').addEventListener('click', () => { drive.clear(); sendVelocity(true); });
   $('record').addEventListener('click', () => {
     const on = !$('record').classList.contains('on');
@@ -274,6 +314,27 @@ function setupControls(h) {
   }
   labelAngles();
   showPoseValues();
+}
+
+// the gait's sliders within the controller's limits (the hello's gait_limits: the core's
+// max_cycle_time and max_step_height, each gait's duty range), set to the configuration in force
+function applyGaitLimits(c) {
+  const g = page.hello && page.hello.gait_limits;
+  if (!g) return;
+  const maxStep = Math.floor(g.max_step_height * 1000);
+  $('step-height').max = maxStep;
+  $('step-height-ends').textContent = `0 to ${maxStep} mm (max_step_height)`;
+  $('cycle-time').max = g.max_cycle_time;
+  $('cycle-time-ends').textContent = `${$('cycle-time').min} to ${g.max_cycle_time} s (max_cycle_time; shorter than the rate allows is brought into range)`;
+  const duty = g.duty[c.gait];
+  if (duty) {
+    const lo = Math.ceil(duty[0] * 100 - 1e-9) / 100;
+    $('duty').min = lo; $('duty').max = duty[1];
+    $('duty-ends').textContent = `${lo.toFixed(2)} to ${duty[1].toFixed(2)} for ${c.gait} (one group in the air at ${duty[0].toFixed(2)}); a change restarts the controller`;
+  }
+  if (c.step_height !== undefined) { $('step-height').value = Math.round(c.step_height * 1000); $('step-height-v').value = $('step-height').value; }
+  if (c.cycle_time !== undefined) { $('cycle-time').value = c.cycle_time; $('cycle-time-v').value = (+c.cycle_time).toFixed(2); }
+  if (c.duty !== undefined && c.duty !== null) { $('duty').value = c.duty; $('duty-v').value = (+c.duty).toFixed(2); }
 }
 
 function labelAngles() {
@@ -381,6 +442,7 @@ function animate(now) {
     if (page.mode === 'live' && page.frames - framesAt > 25 && !page.fixedResolution) page.pixelRatio = scene.adapt(page.fps);
     else page.pixelRatio = scene.renderer.getPixelRatio();
     framesAt = page.frames;
+    page.sizes = scene.sizes();
     $('fps').textContent = `${page.fps.toFixed(0)} fps${page.pixelRatio < 1 ? ` at ${Math.round(page.pixelRatio * 100)} %` : ''}` +
       `${pad ? '  gamepad' : ''}`;
   }

@@ -6,6 +6,25 @@ import 'uplot/dist/uPlot.min.css';
 
 const COLOURS = ['#1565c0', '#ef6c00', '#2e7d32', '#c62828', '#6a1b9a', '#00838f', '#8d6e63', '#ad1457'];
 
+// tick labels with as many decimals as the spacing of the ticks needs (0.05 apart: two), so
+// that neighbours never read the same ("0 0 0") and a small one keeps its leading zero ("0.05",
+// not ".05"); -0 is 0
+export function tickLabels(splits) {
+  const finite = splits.filter((v) => v !== null && Number.isFinite(v));
+  let step = Infinity;
+  for (let i = 1; i < finite.length; i++) step = Math.min(step, Math.abs(finite[i] - finite[i - 1]));
+  // the fewest decimals that write the spacing exactly (0.25 apart: two, 0.5: one, 2: none)
+  let decimals = 2;
+  if (Number.isFinite(step) && step > 0) {
+    for (decimals = 0; decimals < 6; decimals++) {
+      const x = step * 10 ** decimals;
+      if (x >= 1 - 1e-9 && Math.abs(x - Math.round(x)) < 1e-6 * x) break;
+    }
+  }
+  return splits.map((v) => (v === null || !Number.isFinite(v) ? '' : (Math.abs(v) < 0.5 * 10 ** -decimals ? 0 : v).toFixed(decimals)));
+}
+const ticks = (u, splits) => tickLabels(splits);
+
 class RollingPlot {
   constructor(el, labels, dashed, span = 10) {
     this.span = span;
@@ -16,7 +35,8 @@ class RollingPlot {
     }))];
     this.plot = new uPlot({
       width: el.clientWidth || 350, height: 130, series, legend: { show: true, live: false },
-      scales: { x: { time: false } }, axes: [{ size: 24 }, { size: 36 }], cursor: { show: false },
+      scales: { x: { time: false } }, cursor: { show: false },
+      axes: [{ size: 24, values: ticks }, { size: 44, values: ticks }],
     }, this.data, el);
     this.dirty = false;
   }

@@ -7,6 +7,10 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import URDFLoader from 'urdf-loader';
 
+// the most pixels the drawing buffer holds (about 640 x 480): measured with software WebGL
+// (docs/serve.md, "Speed"), where the time of a frame grows with the pixels filled
+const MAX_PIXELS = 320000;
+
 export class Scene {
   constructor(canvas) {
     this.canvas = canvas;
@@ -15,10 +19,12 @@ export class Scene {
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color(0xdfe6ec);
     this.camera = new THREE.PerspectiveCamera(45, 1, 0.01, 50);
-    this.camera.position.set(1.0, 0.75, 1.15);
     this.controls = new OrbitControls(this.camera, canvas);
-    this.controls.target.set(0, 0.15, 0);
-    this.controls.update();
+    // follow: the camera's target glides to the body (the body stays centred); off, the camera
+    // stays where it is put
+    this.following = true;
+    this.follow = new THREE.Vector3(0, 0, 0.12); // the body's centre in W
+    this.resetCamera();
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8899aa, 2.2));
     const sun = new THREE.DirectionalLight(0xffffff, 1.6);
     sun.position.set(1, 2, 1.5);
@@ -50,10 +56,25 @@ export class Scene {
       new THREE.MeshBasicMaterial({ color: 0xd32f2f }));
     this.cog.rotation.x = Math.PI / 2;
     this.world.add(this.cog);
-    this.follow = new THREE.Vector3(0, 0, 0);
     this._m = new THREE.Matrix4();
+    this.scale = 1; // the drawing buffer's pixels per CSS pixel (setScale)
     this.resize();
-    window.addEventListener('resize', () => this.resize());
+    // the canvas fills its box at every size: its box changes with the window and with the
+    // panel beside it (a scroll bar), so it is watched, not only the window
+    new ResizeObserver(() => this.resize()).observe(canvas);
+  }
+
+  // the camera back to where it starts: behind and to the right of the body, looking at it
+  resetCamera() {
+    const f = this.follow;
+    const target = new THREE.Vector3(f.x, f.z, -f.y); // three.js is y up
+    this.controls.target.copy(target);
+    this.camera.position.copy(target).add(new THREE.Vector3(1.0, 0.6, 1.15));
+    this.controls.update();
+  }
+
+  setFollowing(on) {
+    this.following = !!on;
   }
 
   // software WebGL is bound by the pixels it fills: below 40 frames a second the view is drawn
@@ -61,17 +82,31 @@ export class Scene {
   // again. 40, not 30: a state frame waits for the frame being drawn, so the frame time is most
   // of the command-to-motion latency the page shows (at 34 fps: 46 of 52 ms)
   adapt(fps) {
-    const r = this.renderer.getPixelRatio();
+    const r = this.scale;
     const next = fps < 40 ? Math.max(0.35, r * 0.8) : fps > 55 ? Math.min(1, r * 1.15) : r;
-    if (Math.abs(next - r) > 1e-3) { this.renderer.setPixelRatio(next); this.resize(); }
-    return next;
+    if (Math.abs(next - r) > 1e-3) this.setScale(next);
+    return this.scale;
   }
 
-  resize() {
+  // the drawing buffer at `scale` of the canvas's CSS pixels, and never more than MAX_PIXELS
+  // in all: software WebGL's time is the pixels it fills, so a large window starts at the
+  // scale that keeps it under the budget instead of at full size and seconds of 3 fps
+  setScale(scale) {
     const w = this.canvas.clientWidth || 640, h = this.canvas.clientHeight || 480;
-    this.renderer.setSize(w, h, false);
+    const cap = Math.sqrt(MAX_PIXELS / (w * h));
+    this.scale = Math.max(0.2, Math.min(1, scale, cap));
+    this.renderer.setPixelRatio(this.scale);
+    this.renderer.setSize(w, h, false); // false: the canvas's CSS size stays 100 % of its box
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
+  }
+
+  resize() { this.setScale(this.scale); }
+
+  // the drawing buffer (px) and the canvas's box (CSS px), for the page's tests
+  sizes() {
+    const c = this.canvas;
+    return { buffer: [c.width, c.height], box: [c.clientWidth, c.clientHeight], scale: this.scale };
   }
 
   setRobot(hello) {
@@ -129,7 +164,7 @@ export class Scene {
     this.robot.position.set(p[0], p[1], p[2]);
     this.robot.quaternion.setFromRotationMatrix(this._m);
     for (let j = 0; j < this.jointNames.length; j++) this.robot.setJointValue(this.jointNames[j], shown.joints[j]);
-    this.follow.set(p[0], p[1], 0);
+    this.follow.set(p[0], p[1], p[2]);
     this.grid.position.x = Math.round(p[0]);
     this.grid.position.y = Math.round(p[1]);
   }
@@ -142,14 +177,17 @@ export class Scene {
     }
   }
 
+  // on the ground under the feet (the server's serve/overlays.py: each vertex on the simulated
+  // ground, the COG projected onto the support's plane), lifted 2 mm so the ground does not
+  // hide them; a z missing (an older server, kinematics mode) is the flat ground
   setSupport(support, cog) {
     const a = this.polygon.geometry.attributes.position;
     const n = Math.min(support ? support.length : 0, 16);
-    for (let i = 0; i < n; i++) a.setXYZ(i, support[i][0], support[i][1], 0.001);
+    for (let i = 0; i < n; i++) a.setXYZ(i, support[i][0], support[i][1], (support[i][2] ?? 0) + 0.002);
     a.needsUpdate = true;
     this.polygon.geometry.setDrawRange(0, n);
     this.polygon.visible = n >= 3;
-    if (cog) this.cog.position.set(cog[0], cog[1], 0.0015);
+    if (cog) this.cog.position.set(cog[0], cog[1], (cog[2] ?? 0) + 0.0025);
   }
 
   // kinematics mode: the stance footholds and a line from each to where its contact rolled
@@ -168,17 +206,27 @@ export class Scene {
 
   // the camera is still gliding to the body
   moving() {
-    const t = this.controls.target;
-    return Math.abs(t.x - this.follow.x) + Math.abs(t.z + this.follow.y) > 1e-4;
+    if (!this.following) return false;
+    const t = this.controls.target, f = this.follow;
+    return Math.abs(t.x - f.x) + Math.abs(t.y - f.z) + Math.abs(t.z + f.y) > 1e-4;
   }
 
   render() {
-    // the camera's target follows the body over the ground (y up in three.js)
-    const t = this.controls.target;
-    const goal = new THREE.Vector3(this.follow.x, 0.12, -this.follow.y);
-    const d = goal.clone().sub(t).multiplyScalar(0.1);
-    t.add(d); this.camera.position.add(d);
+    if (this.following) {
+      // the camera's target glides to the body's centre (y up in three.js), the camera with it
+      const t = this.controls.target;
+      const goal = new THREE.Vector3(this.follow.x, this.follow.z, -this.follow.y);
+      const d = goal.clone().sub(t).multiplyScalar(0.1);
+      t.add(d); this.camera.position.add(d);
+    }
     this.controls.update();
     this.renderer.render(this.scene, this.camera);
+  }
+
+  // where the body is drawn on the canvas, in 0..1 of its width and height (the tests: follow
+  // keeps it centred)
+  bodyOnScreen() {
+    const v = new THREE.Vector3(this.follow.x, this.follow.z, -this.follow.y).project(this.camera);
+    return [(v.x + 1) / 2, (1 - v.y) / 2];
   }
 }

@@ -30,7 +30,7 @@ from ..errors import HexaposeError
 
 __all__ = ["decode", "number", "integer", "flag", "choice", "PageBounds", "FIELDS", "DRIVING",
            "COALESCED", "BUDGETS", "READ_BUDGET", "WATCH_READ_BUDGET", "ERROR_BUDGET", "MAX_TEXT",
-           "MAX_FRAME", "POSE_FIELDS", "fields_of", "SEQ_MAX"]
+           "MAX_FRAME", "POSE_FIELDS", "fields_of", "SEQ_MAX", "MAX_DUTY", "duty_ranges"]
 
 MAX_TEXT = 4096
 """characters: the longest message answered (the page's longest is about 200)"""
@@ -43,7 +43,8 @@ FIELDS: dict[str, tuple[str, ...]] = {
     "pose": ("pose",),
     "gait": ("gait",),
     "step_height": ("m",),
-    "configure": ("correction", "level"),
+    "cycle_time": ("s",),
+    "configure": ("correction", "level", "duty"),
     "record": ("on",),
     "take_control": (),
     "solve": ("pose", "correction", "seq"),
@@ -53,16 +54,17 @@ FIELDS: dict[str, tuple[str, ...]] = {
 
 POSE_FIELDS = ("x", "y", "height", "angles_deg", "convention")
 
-DRIVING = frozenset({"velocity", "pose", "gait", "step_height", "configure", "record"})
+DRIVING = frozenset({"velocity", "pose", "gait", "step_height", "cycle_time", "configure", "record"})
 """The kinds that command the robot (or its recordings): the driving tab's alone."""
 
-COALESCED = frozenset({"velocity", "pose", "step_height", "solve"})
+COALESCED = frozenset({"velocity", "pose", "step_height", "cycle_time", "solve"})
 """The kinds whose latest alone matters: beyond their rate, the latest waits (module doc)."""
 
 BUDGETS: dict[str, tuple[float, float]] = {
     "velocity": (120.0, 60.0),  # the page: 20 a second while held, and each change (one a frame)
     "pose": (120.0, 60.0),  # one a frame while a slider is dragged
     "step_height": (120.0, 60.0),
+    "cycle_time": (120.0, 60.0),  # as step height: one a frame while its slider is dragged
     "solve": (60.0, 20.0),  # one a frame in the kinematics mode; a rolling solve is 0.4 ms
     "gait": (5.0, 5.0),
     "configure": (1.0, 3.0),  # each change restarts the controller
@@ -196,6 +198,7 @@ class PageBounds:
     height_m: float = 5.0
     step_height_m: float = 1.0
     angle_deg: float = 180.0
+    cycle_time_s: float = 100.0
 
     FACTOR = 10.0
 
@@ -203,7 +206,8 @@ class PageBounds:
     def from_limits(cls, limits: dict[str, Any]) -> "PageBounds":
         f = cls.FACTOR
         return cls(offset_m=f * float(limits["max_offset"]), height_m=f * float(limits["height_range"][1]),
-                   step_height_m=f * float(limits["max_step_height"]))
+                   step_height_m=f * float(limits["max_step_height"]),
+                   cycle_time_s=f * float(limits["max_cycle_time"]))
 
     @classmethod
     def for_robot(cls, robot: Any) -> "PageBounds":
@@ -211,3 +215,22 @@ class PageBounds:
         from ..controller import Controller
 
         return cls.from_limits(Controller(robot).limits)
+
+
+MAX_DUTY = 0.95
+"""the page's highest duty factor (the core takes any below 1): beyond, a foot swings in under a
+twentieth of the cycle, where the swing's speed, not the duty, limits the walk"""
+
+
+def duty_ranges(robot: Any) -> dict[str, list[float]]:
+    """{gait: [the gait's least duty factor (1 - 1/groups: one group in the air at a time),
+    MAX_DUTY]} for the gaits that fit `robot`."""
+    from ..walk import GAITS, gait_groups
+
+    out = {}
+    for g in GAITS:
+        try:
+            out[g] = [1.0 - 1.0 / gait_groups(robot, g), MAX_DUTY]
+        except (KeyError, ZeroDivisionError):
+            continue
+    return out

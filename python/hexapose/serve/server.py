@@ -42,7 +42,7 @@ from ..outputs import new_run_folder
 from ..robot import CORRECTIONS, Robot
 from ..walk import GAITS
 from .guard import EVERY_INTERFACE, Access, LineBudget, bind_words, is_loopback
-from .messages import MAX_FRAME, PageBounds
+from .messages import MAX_FRAME, PageBounds, duty_ranges
 from .recording_writer import RecordingWriter
 from .routes import HttpRoutes
 from .session import PageSource
@@ -61,6 +61,15 @@ class ControllerChoice:
     correction: str = "rolling"
     level: bool = True
     gait: str = "tripod"
+    duty: float | None = None
+    """the gait's duty factor (None: the gait's own, 1 - 1/groups); the core takes it at the
+    start only, so a change restarts the controller"""
+    cycle_time: float | None = None
+    """s (None: the settings'); changed live too, kept here for the next controller"""
+    step_height: float | None = None
+    """m (None: the settings'); as cycle_time"""
+
+
 
 
 @dataclass(frozen=True)
@@ -160,7 +169,9 @@ class Server:
     def _new_controller(self, choice: ControllerChoice) -> Controller:
         s = self.settings
         return Controller(self.robot, correction=choice.correction, gait=choice.gait, rate=s.rate,
-                          level=choice.level, cycle_time=s.cycle_time, step_height=s.step_height)
+                          level=choice.level, duty=choice.duty,
+                          cycle_time=s.cycle_time if choice.cycle_time is None else choice.cycle_time,
+                          step_height=s.step_height if choice.step_height is None else choice.step_height)
 
     def serve_forever(self, stop: threading.Event | None = None) -> None:
         """Start the web thread, then run the loop (or, kinematics only, wait) until Ctrl-C,
@@ -220,8 +231,10 @@ class Server:
                 try:
                     self.controller = self._new_controller(choice)
                     self.choice = choice
+                    duty = self._config()["duty"]
                     self._say("info", f"controller: {choice.correction}, levelling "
-                                      f"{'on' if choice.level else 'off'}; the robot starts again at its stance")
+                                      f"{'on' if choice.level else 'off'}, {choice.gait} at duty {duty:.2f}; "
+                                      f"the robot starts again at its stance")
                 except HexaposeError as exc:
                     self._say("error", f"that configuration is refused: {exc}")
                     self.controller = self._new_controller(self.choice)
@@ -237,9 +250,12 @@ class Server:
             self.controller = self._new_controller(self.choice)
 
     def _config(self) -> dict[str, Any]:
-        c = self.choice
+        c, s = self.choice, self.settings
+        duties = duty_ranges(self.robot)
         return {"correction": c.correction, "level": c.level, "gait": c.gait,
-                "rate": self.settings.rate, "step_height": self.settings.step_height,
+                "rate": s.rate, "step_height": s.step_height if c.step_height is None else c.step_height,
+                "cycle_time": s.cycle_time if c.cycle_time is None else c.cycle_time,
+                "duty": c.duty if c.duty is not None else duties.get(c.gait, [None])[0],
                 "body": "none" if self.settings.kinematics_only or self.make_body is None else
                 "sim" if getattr(self.make_body, "simulated", True) else "hardware"}
 
@@ -354,6 +370,11 @@ class Server:
             [0.5 * float(stance.position[2]), 1.5 * float(stance.position[2])],
             "max_tilt": float(lim["max_tilt"]) if lim else 0.5,
             "max_offset": float(lim["max_offset"]) if lim else 0.06,
+            # the gait controls' ends: the core's limits (the cycle, the step's height) and each
+            # gait's duty range
+            "gait_limits": {"max_cycle_time": float(lim["max_cycle_time"]),
+                            "max_step_height": float(lim["max_step_height"]),
+                            "duty": duty_ranges(r)} if lim else None,
             # what the sliders offer: each posture axis's reachable range from the stance, per
             # correction (the core's bisection, `Controller.posture_ranges`; computed once)
             "posture_ranges": self._posture_ranges(),
@@ -440,13 +461,20 @@ class Server:
         process's own call, no budget nor driver (`Tabs.handle`)."""
         self.tabs.handle(client, msg)
 
-    def _configure(self, correction: str, level: bool) -> None:
+    def _configure(self, correction: str, level: bool, duty: float | None = None,
+                   gait: str | None = None) -> None:
+        """A new controller with this correction, levelling, duty (None: as it is) and gait
+        (None: as it is; a gait given comes with its own duty)."""
         source = self.source
         choice = dataclasses.replace(self.choice, correction=correction, level=level)
+        if duty is not None:
+            choice = dataclasses.replace(choice, duty=duty)
+        if gait is not None:
+            choice = dataclasses.replace(choice, gait=gait, duty=None)
         if choice == self.choice or source is None:
             return
         if self.make_body is not None and not getattr(self.make_body, "simulated", True):
-            raise HexaposeError("a real robot keeps the correction and levelling it was started "
+            raise HexaposeError("a real robot keeps the correction, levelling and duty it was started "
                                 "with: restart `hexapose serve` to change them")
         self._pending_choice = choice
         source.quit_reason = _RESTART

@@ -1,7 +1,7 @@
 """The page's side of the drive loop: commands in from the page, frames out to it.
 
 `PageSource` is a `runtime.sources.CommandSource`. The server's thread (the WebSocket) sets what the
-page commands (`set_velocity`, `set_posture`, `set_gait`, `set_step_height`); the loop's thread
+page commands (`set_velocity`, `set_posture`, `set_gait`, `set_step_height`, `set_cycle_time`); the loop's thread
 asks for the `command` in force at each tick and reports each tick (`tick`), from which a frame
 of state is built at `publish_hz` and handed to `on_frame` (the server's thread-safe
 broadcast). Everything the two threads share goes through one lock, held for a few field copies.
@@ -26,6 +26,7 @@ from ..controller import Command, Controller
 from ..errors import HexaposeError
 from ..pose import CONVENTIONS, Pose
 from .messages import POSE_FIELDS, PageBounds, choice, fields_of, number
+from .overlays import on_ground
 from .recorder import SessionRecorder
 
 __all__ = ["PageSource", "CLAMP_WORDS", "Posture"]
@@ -113,6 +114,7 @@ class PageSource:
         self._posture = Posture(0.0, 0.0, float(stance.position[2]), (0.0, 0.0, 0.0))
         self._gait: str | None = None
         self._step_height: float | None = None
+        self._cycle_time: float | None = None
         self._changed = True
         self._command: Command | None = None
         self._velocity = (0.0, 0.0, 0.0)
@@ -155,6 +157,13 @@ class PageSource:
             self._step_height = float(height)
             self._changed = True
 
+    def set_cycle_time(self, seconds: float) -> None:
+        if not (math.isfinite(seconds) and seconds > 0.0):
+            raise HexaposeError("cycle time must be a finite number of s above 0")
+        with self._lock:
+            self._cycle_time = float(seconds)
+            self._changed = True
+
     def posture(self) -> Posture:
         with self._lock:
             return self._posture
@@ -166,6 +175,7 @@ class PageSource:
             axes = self._axes if time.monotonic() - self._axes_at <= self.hold_s else (0.0, 0.0, 0.0)
             changed, self._changed = self._changed, False
             posture, gait, step_height = self._posture, self._gait, self._step_height
+            cycle_time = self._cycle_time
             seq, received = self._axes_seq, self._axes_wall
         v = (axes[0] * self.speed[0], axes[1] * self.speed[1], axes[2] * self.speed[2])
         if seq != self._applied_seq:
@@ -176,7 +186,8 @@ class PageSource:
         if self._command is not None and not changed and v == self._velocity:
             return self._command
         self._velocity = v
-        self._command = Command(velocity=v, pose=posture.pose(), gait=gait, step_height=step_height)
+        self._command = Command(velocity=v, pose=posture.pose(), gait=gait, step_height=step_height,
+                                cycle_time=cycle_time)
         return self._command
 
     def tick(self, k: int, t: float, q: np.ndarray, state: Any, attitude: np.ndarray | None,
@@ -193,7 +204,8 @@ class PageSource:
               body: Any, loads: np.ndarray | None) -> dict[str, Any]:
         """The page's view of one tick (JSON-ready): where to draw the robot (the simulation's
         true body and joints when there is one, else the controller's), the controller's
-        contacts, support polygon (W), COG ground projection, margin and clamps, the commanded
+        contacts, support polygon and COG ground projection (W, on the simulated ground:
+        `overlays`), margin and clamps, the commanded
         and measured roll and pitch (deg), the feet's loads (N); `drift` is how far the
         simulated body has slipped from the controller's (x, y m, heading deg)."""
         pose = state.pose
@@ -219,6 +231,9 @@ class PageSource:
                      math.degrees(d)]
         else:
             shown_p, shown_R, shown_q = pose.position, pose.rotation, q
+        # on the simulated ground, not the controller's plane (overlays.py)
+        contacts, support, cog3 = on_ground(body, self.controller.robot.foot_radius, contacts,
+                                            state.in_stance, support, cog)
         clamped = state.clamped
         posture = self.posture()
         cmd_roll, cmd_pitch = posture.roll_pitch_deg()
@@ -239,10 +254,11 @@ class PageSource:
             "contacts": contacts.tolist(),
             "in_stance": [bool(b) for b in state.in_stance],
             "support": support.tolist(),
-            "cog": [float(cog[0]), float(cog[1])],
+            "cog": cog3,
             "drift": drift,
             "margin": state.margin,
             "walking": bool(state.walking),
+            "cycle_time": float(state.cycle_time),
             "clamps": list(clamped),
             "clamp_words": [CLAMP_WORDS.get(c, c) for c in clamped],
             "attitude_cmd": [cmd_roll, cmd_pitch],

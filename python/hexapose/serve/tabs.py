@@ -32,7 +32,7 @@ from ..walk import GAITS
 from .guard import TokenBucket
 from .kinematics import solve_pose
 from .messages import (BUDGETS, COALESCED, DRIVING, ERROR_BUDGET, FIELDS, READ_BUDGET, SEQ_MAX,
-                       WATCH_READ_BUDGET, choice, decode, flag, integer, number)
+                       WATCH_READ_BUDGET, choice, decode, duty_ranges, flag, integer, number)
 from .routes import address
 from .session import parse_posture
 
@@ -238,17 +238,43 @@ class Tabs:
             gait = choice(msg.get("gait"), "gait", GAITS)
 
             def set_gait() -> None:
+                c = self.server.choice
+                if c.duty is not None and gait != c.gait:
+                    # the core keeps a set duty with the gait it was set for: another gait comes
+                    # with its own duty, in a new controller (said, as a correction change)
+                    self.server._configure(c.correction, c.level, gait=gait)
+                    return
                 self.server.source.set_gait(gait)  # type: ignore[union-attr]
-                self.server.choice = dataclasses.replace(self.server.choice, gait=gait)
+                self.server.choice = dataclasses.replace(c, gait=gait)
+                # every tab's gait controls: the new gait's duty and its range
+                self.server._broadcast({"type": "config", "config": self.server._config()})
             return set_gait
         if kind == "step_height":
             m = number(msg.get("m"), "step height", 0.0, b.step_height_m, "m")
-            return lambda: self.server.source.set_step_height(m)  # type: ignore[union-attr]
+
+            def set_step_height() -> None:
+                self.server.source.set_step_height(m)  # type: ignore[union-attr]
+                self.server.choice = dataclasses.replace(self.server.choice, step_height=m)
+            return set_step_height
+        if kind == "cycle_time":
+            # beyond max_cycle_time (or below the shortest the rate allows) the core clamps
+            # (the `gait` clamp, said on the page); 0 or less is no cycle
+            s = number(msg.get("s"), "cycle time", 1e-3, b.cycle_time_s, "s")
+
+            def set_cycle_time() -> None:
+                self.server.source.set_cycle_time(s)  # type: ignore[union-attr]
+                self.server.choice = dataclasses.replace(self.server.choice, cycle_time=s)
+            return set_cycle_time
         if kind == "configure":
             correction = choice(msg.get("correction", self.server.choice.correction), "correction",
                                 CORRECTIONS)
             level = flag(msg.get("level", self.server.choice.level), "configure's level")
-            return lambda: self.server._configure(correction, level)
+            duty = None
+            if "duty" in msg:
+                gait = self.server.choice.gait
+                lo, hi = duty_ranges(self.server.robot)[gait]
+                duty = number(msg.get("duty"), f"the {gait} gait's duty factor", lo, hi)
+            return lambda: self.server._configure(correction, level, duty)
         if kind == "record":
             on = flag(msg.get("on"), "record's on")
             return lambda: self.server._record(on)
