@@ -16,7 +16,7 @@ export function tickLabels(splits) {
   // the fewest decimals that write the spacing exactly (0.25 apart: two, 0.5: one, 2: none)
   let decimals = 2;
   if (Number.isFinite(step) && step > 0) {
-    for (decimals = 0; decimals < 6; decimals++) {
+    for (decimals = 0; decimals < 4; decimals++) {
       const x = step * 10 ** decimals;
       if (x >= 1 - 1e-9 && Math.abs(x - Math.round(x)) < 1e-6 * x) break;
     }
@@ -25,8 +25,17 @@ export function tickLabels(splits) {
 }
 const ticks = (u, splits) => tickLabels(splits);
 
+// the data's range, widened to `least` = [lo, hi] at least, with 5 % of room
+function yRange(lo, hi, least) {
+  const a = Math.min(lo ?? least[0], least[0]), b = Math.max(hi ?? least[1], least[1]);
+  const pad = 0.05 * (b - a);
+  return [a - pad, b + pad];
+}
+
 class RollingPlot {
-  constructor(el, labels, dashed, span = 10) {
+  // least: the y range always spans at least this (a flat line at 0 would get a range of 1e-6
+  // and labels of six decimals)
+  constructor(el, labels, dashed, least, span = 10) {
     this.span = span;
     this.data = [[], ...labels.map(() => [])];
     const series = [{}, ...labels.map((label, i) => ({
@@ -35,10 +44,15 @@ class RollingPlot {
     }))];
     this.plot = new uPlot({
       width: el.clientWidth || 350, height: 130, series, legend: { show: true, live: false },
-      scales: { x: { time: false } }, cursor: { show: false },
+      scales: { x: { time: false }, y: { range: (u, lo, hi) => yRange(lo, hi, least) } }, cursor: { show: false },
       axes: [{ size: 24, values: ticks }, { size: 44, values: ticks }],
     }, this.data, el);
     this.dirty = false;
+    // as wide as its box at every size (the panel's width follows the window's)
+    new ResizeObserver(() => {
+      const w = el.clientWidth;
+      if (w > 0 && w !== this.plot.width) this.plot.setSize({ width: w, height: 130 });
+    }).observe(el);
   }
 
   push(t, values) {
@@ -57,14 +71,14 @@ class RollingPlot {
 export class Plots {
   constructor(attitudeEl, loadsEl) {
     this.attitudeEl = attitudeEl; this.loadsEl = loadsEl;
-    this.attitude = new RollingPlot(attitudeEl, ['roll cmd', 'roll meas', 'pitch cmd', 'pitch meas'], true);
+    this.attitude = new RollingPlot(attitudeEl, ['roll cmd', 'roll meas', 'pitch cmd', 'pitch meas'], true, [-1, 1]);
     this.loads = null;
     this.lastDraw = 0;
   }
 
   setLegs(names) {
     this.loadsEl.textContent = '';
-    this.loads = new RollingPlot(this.loadsEl, names.map((n) => `leg ${n}`), false);
+    this.loads = new RollingPlot(this.loadsEl, names.map((n) => `leg ${n}`), false, [0, 1]);
   }
 
   push(frame) {

@@ -58,6 +58,7 @@ export class Scene {
     this.world.add(this.cog);
     this._m = new THREE.Matrix4();
     this.scale = 1; // the drawing buffer's pixels per CSS pixel (setScale)
+    this.maxPixels = MAX_PIXELS; // the docs' screenshots are taken at every pixel
     this.resize();
     // the canvas fills its box at every size: its box changes with the window and with the
     // panel beside it (a scroll bar), so it is watched, not only the window
@@ -78,14 +79,28 @@ export class Scene {
   }
 
   // software WebGL is bound by the pixels it fills: below 40 frames a second the view is drawn
-  // at fewer pixels (down to a third of a side) and scaled up by the browser; above 55, at more
+  // at fewer pixels (down to a fifth of a side) and scaled up by the browser; above 55, at more
   // again. 40, not 30: a state frame waits for the frame being drawn, so the frame time is most
   // of the command-to-motion latency the page shows (at 34 fps: 46 of 52 ms)
+  // from the frame rate measured over the last second while frames stream in: below 40 the
+  // pixels are cut in proportion to the shortfall (the time of a frame is mostly its pixels:
+  // a frame's time = fixed + per pixel; at most halved a second), above 55 raised by 15 %
   adapt(fps) {
     const r = this.scale;
-    const next = fps < 40 ? Math.max(0.35, r * 0.8) : fps > 55 ? Math.min(1, r * 1.15) : r;
+    const next = fps < 40 ? r * Math.sqrt(Math.max(0.5, fps / 40)) : fps > 55 ? r * 1.15 : r;
     if (Math.abs(next - r) > 1e-3) this.setScale(next);
     return this.scale;
+  }
+
+  // ms a frame takes to draw, waited for (render, then a one-pixel read that waits for the
+  // drawing): the tests and the benchmark report it beside the frame rate
+  frameMs(n = 5) {
+    const gl = this.renderer.getContext(), px = new Uint8Array(4);
+    const one = () => { this.render(); gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px); };
+    one();
+    const t0 = performance.now();
+    for (let i = 0; i < n; i++) one();
+    return (performance.now() - t0) / n;
   }
 
   // the drawing buffer at `scale` of the canvas's CSS pixels, and never more than MAX_PIXELS
@@ -93,7 +108,7 @@ export class Scene {
   // scale that keeps it under the budget instead of at full size and seconds of 3 fps
   setScale(scale) {
     const w = this.canvas.clientWidth || 640, h = this.canvas.clientHeight || 480;
-    const cap = Math.sqrt(MAX_PIXELS / (w * h));
+    const cap = Math.sqrt(this.maxPixels / (w * h));
     this.scale = Math.max(0.2, Math.min(1, scale, cap));
     this.renderer.setPixelRatio(this.scale);
     this.renderer.setSize(w, h, false); // false: the canvas's CSS size stays 100 % of its box
@@ -120,7 +135,8 @@ export class Scene {
     const stanceMat = new THREE.MeshBasicMaterial({ color: 0x2e7d32 });
     const swingMat = new THREE.MeshBasicMaterial({ color: 0x9e9e9e });
     this.stanceMat = stanceMat; this.swingMat = swingMat;
-    const r = Math.max(0.006, hello.foot_radius * 0.35);
+    // at the contact, under the foot: larger than the foot's half, so it shows beside it
+    const r = Math.max(0.008, hello.foot_radius * 0.7);
     for (let i = 0; i < n; i++) {
       const m = new THREE.Mesh(new THREE.SphereGeometry(r, 16, 12), stanceMat);
       this.world.add(m); this.markers.push(m);
@@ -148,6 +164,11 @@ export class Scene {
       ramp.rotation.y = -g.slope; // +x rises
       ramp.position.set(g.ramp_start + (L / 2) * Math.cos(g.slope), 0, (L / 2) * Math.sin(g.slope) + 0.0003);
       this.world.add(ramp);
+      // the ramp's own 0.1 m grid, lying on it: its slope reads against the flat ground's
+      const grid = new THREE.GridHelper(4, 40, 0x8a8f86, 0x9ea399);
+      grid.rotation.set(Math.PI / 2, -g.slope, 0, 'YXZ'); // onto x-y, then up along +x
+      grid.position.set(g.ramp_start + 2 * Math.cos(g.slope), 0, 2 * Math.sin(g.slope) + 0.0008);
+      this.world.add(grid);
     }
     if (g.step_height > 0) {
       const step = new THREE.Mesh(new THREE.BoxGeometry(10, 20, g.step_height), mat);
