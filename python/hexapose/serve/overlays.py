@@ -35,11 +35,13 @@ def feet_on_ground(body: Any, foot_radius: float) -> np.ndarray | None:
     if sim is None:
         return None
     ground = sim.settings.ground
-    centres = np.asarray(sim.data.geom_xpos[sim.foot_geom_ids], dtype=float)
-    out = centres.copy()
+    centres = np.array(sim.data.geom_xpos[sim.foot_geom_ids], dtype=float)
+    if ground.is_flat:  # every normal is z (the frame's cost: 50 a second)
+        centres[:, 2] -= foot_radius
+        return centres
     for i, (x, y, _z) in enumerate(centres.tolist()):
-        out[i] -= foot_radius * ground.normal_at(x, y)
-    return out
+        centres[i] -= foot_radius * ground.normal_at(x, y)
+    return centres
 
 
 def cog_on_plane(cog_xy: np.ndarray, vertices: np.ndarray) -> float:
@@ -47,11 +49,21 @@ def cog_on_plane(cog_xy: np.ndarray, vertices: np.ndarray) -> float:
     than three vertices, or all on one line, their mean height."""
     if len(vertices) == 0:
         return 0.0
-    if len(vertices) >= 3:
-        A = np.column_stack([vertices[:, 0], vertices[:, 1], np.ones(len(vertices))])
-        coef, _res, rank, _sv = np.linalg.lstsq(A, vertices[:, 2], rcond=None)
-        if rank == 3:
-            return float(coef[0] * cog_xy[0] + coef[1] * cog_xy[1] + coef[2])
+    pts = np.asarray(vertices, dtype=float).tolist()
+    if len(pts) >= 3:
+        # least squares by its normal equations about the vertices' centroid (as well
+        # conditioned as the footprint is wide), in floats: six points, 50 times a second
+        n = len(pts)
+        cx, cy, cz = (sum(p[i] for p in pts) / n for i in range(3))
+        d = [(x - cx, y - cy, z - cz) for x, y, z in pts]
+        sxx, syy = sum(u * u for u, _, _ in d), sum(v * v for _, v, _ in d)
+        sxy = sum(u * v for u, v, _ in d)
+        sxz, syz = sum(u * w for u, _, w in d), sum(v * w for _, v, w in d)
+        det = sxx * syy - sxy * sxy
+        if det > 1e-12 * (sxx + syy) ** 2 and det > 0.0:
+            a = (sxz * syy - syz * sxy) / det
+            b = (syz * sxx - sxz * sxy) / det
+            return float(cz + a * (cog_xy[0] - cx) + b * (cog_xy[1] - cy))
     return float(np.mean(vertices[:, 2]))
 
 
@@ -74,7 +86,8 @@ def on_ground(body: Any, foot_radius: float, contacts: np.ndarray, in_stance: An
     # foot's simulated contact (the controller's W is the plane of its feet, so on a ramp its
     # horizontal distances are the ramp's, cos(slope) longer than the simulated ones)
     near = np.asarray(contacts, dtype=float)[stance, :2]
-    which = [int(stance[np.argmin(np.linalg.norm(near - v, axis=1))]) for v in support]
+    d2 = ((support[:, None, :] - near[None, :, :]) ** 2).sum(axis=2)
+    which = stance[np.argmin(d2, axis=1)].tolist() if len(support) else []
     vertices = feet[which] if which else np.zeros((0, 3))
     # the COG: the simulated body's (its frame's origin is its COG), projected vertically
     # onto the stance contacts' plane
