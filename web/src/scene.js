@@ -11,6 +11,23 @@ import URDFLoader from 'urdf-loader';
 // (docs/serve.md, "Speed"), where the time of a frame grows with the pixels filled
 const MAX_PIXELS = 320000;
 
+// urdf-loader makes its primitives' spheres of 30 x 30 segments (1 800 triangles) and its
+// cylinders of 30: with software WebGL a frame's time beyond its pixels is its triangles (the
+// robot's 12 600 of a frame's 14 800 took about half of it at the smallest buffer, docs/serve.md
+// "Speed"), and a foot 10 mm across shows no facet at 12 x 8
+function coarsen(root) {
+  root.traverse((o) => {
+    const g = o.geometry;
+    if (!g || !g.parameters) return;
+    if (g.type === 'SphereGeometry' && g.parameters.widthSegments > 12) {
+      o.geometry = new THREE.SphereGeometry(g.parameters.radius, 12, 8); g.dispose();
+    } else if (g.type === 'CylinderGeometry' && g.parameters.radialSegments > 16) {
+      const q = g.parameters;
+      o.geometry = new THREE.CylinderGeometry(q.radiusTop, q.radiusBottom, q.height, 16); g.dispose();
+    }
+  });
+}
+
 export class Scene {
   constructor(canvas) {
     this.canvas = canvas;
@@ -129,6 +146,7 @@ export class Scene {
     // the URDF has primitives only (box, cylinder, sphere): no mesh to load, nothing fetched
     loader.loadMeshCb = (path, manager, done) => done(null, new Error(`no meshes: ${path}`));
     this.robot = loader.parse(hello.urdf);
+    coarsen(this.robot);
     this.world.add(this.robot);
     this.jointNames = hello.urdf_joints;
     const n = hello.leg_names.length;
@@ -138,7 +156,7 @@ export class Scene {
     // at the contact, under the foot: larger than the foot's half, so it shows beside it
     const r = Math.max(0.008, hello.foot_radius * 0.7);
     for (let i = 0; i < n; i++) {
-      const m = new THREE.Mesh(new THREE.SphereGeometry(r, 16, 12), stanceMat);
+      const m = new THREE.Mesh(new THREE.SphereGeometry(r, 10, 6), stanceMat);
       this.world.add(m); this.markers.push(m);
       const ring = new THREE.Mesh(new THREE.RingGeometry(r * 1.4, r * 1.9, 24),
         new THREE.MeshBasicMaterial({ color: 0x6a1b9a, side: THREE.DoubleSide }));
