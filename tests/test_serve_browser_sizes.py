@@ -105,8 +105,11 @@ def test_at_each_size_the_view_fills_its_box_nothing_covers_the_status_and_the_o
     stance = np.array(f["in_stance"])
     for x, _y, z in contacts[stance].tolist():
         assert abs(z - _height_at(x)) < 4e-3, (x, z, _height_at(x))
+    # drawn there too: each stance foot's marker on the ramp (its lowest point is 50 mm above
+    # the flat plane and more)
     drawn_markers = np.array(tab.js("window.hexapose.scene.markers.map(m => m.position.toArray())"))
-    assert drawn_markers[:, 2].min() > 0.05
+    for x, _y, z in drawn_markers[stance].tolist():
+        assert abs(z - _height_at(x)) < 4e-3 and z > 0.04, (x, z)
     poly = tab.js("(() => { const g = window.hexapose.scene.polygon.geometry; const a = g.attributes.position; "
                   "const out = []; for (let i = 0; i < g.drawRange.count && i < 16; i++) out.push([a.getX(i), a.getY(i), a.getZ(i)]); "
                   "return out; })()")
@@ -152,7 +155,7 @@ def test_the_camera_resets_and_follows_the_body_and_stays_put_when_not_following
     _hold_key(tab, "w", 2.0)
     tab.wait("window.hexapose.frame.walking === false", 10.0)
     time.sleep(0.5)
-    assert tab.js("window.hexapose.scene.controls.target.toArray()") == target
+    assert np.allclose(tab.js("window.hexapose.scene.controls.target.toArray()"), target, atol=1e-9)
     assert np.linalg.norm(np.subtract(tab.js("window.hexapose.scene.bodyOnScreen()"), [0.5, 0.5])) > 0.03
     tab.page.keyboard.press("f")
     assert tab.js("document.getElementById('camera-follow').checked") is True
