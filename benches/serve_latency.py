@@ -114,8 +114,8 @@ def main(argv: list[str] | None = None) -> int:
             cpu1, wall1, k1 = _cpu_seconds(proc.pid), time.monotonic(), ev("window.hexapose.frame.k")
             ratio = ev("window.hexapose.pixelRatio") or 1.0
             if args.screenshot is not None:  # walking, the plots full, the view at full resolution
-                ev("window.hexapose.fixedResolution = true; window.hexapose.scene.renderer.setPixelRatio(1); "
-                   "window.hexapose.scene.resize()")
+                ev("window.hexapose.fixedResolution = true; window.hexapose.scene.maxPixels = Infinity; "
+                   "window.hexapose.scene.setScale(1)")
                 time.sleep(1.0)
                 args.screenshot.parent.mkdir(parents=True, exist_ok=True)
                 page.screenshot(path=str(args.screenshot))
