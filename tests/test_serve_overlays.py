@@ -122,3 +122,13 @@ def test_the_server_refuses_a_cycle_time_or_duty_beyond_its_range_saying_the_ran
 
 def lim_of(robot):
     return Controller(robot).limits
+
+
+def test_on_a_step_the_overlays_are_on_its_top(robot):
+    ground = GroundSettings(step_height=0.05, step_start=-0.6)  # every foot on the step's top
+    frame, body, _c = _frame_on(robot, ground)
+    stance = np.array(frame["in_stance"])
+    contacts = np.array(frame["contacts"])
+    assert np.abs(contacts[stance, 2] - 0.05).max() < 1e-3
+    assert np.abs(np.array(frame["support"])[:, 2] - 0.05).max() < 1e-3
+    assert abs(frame["cog"][2] - 0.05) < 1e-3 and frame["cog"][:2] == pytest.approx(body.position()[:2].tolist())
