@@ -67,9 +67,10 @@ def register(commands: Any) -> None:
                                 "robot's legs allow at the gait and cycle)")
     drive_cmd.add_argument("--max-turn", type=turn_limit, metavar="DEG/S",
                            help="turn rate limit, deg/s (default: the most the legs allow)")
-    drive_cmd.add_argument("--sag", action="store_true",
-                           help="compensate the servos' sag: add to every joint target the "
-                                "deflection the robot's weight will cause (docs/controller.md)")
+    drive_cmd.add_argument("--sag", action=argparse.BooleanOptionalAction, default=None,
+                           help="compensate the servos\' sag (--no-sag: do not): add to every joint target the "
+                                "deflection the robot\'s weight will cause; default: the robot file\'s "
+                                "[controller.sag] compensate, off without it (docs/controller.md)")
     drive_cmd.add_argument("--no-level", dest="level", action="store_false",
                            help="open loop: do not level the body on the measured attitude "
                                 "(levelling is on by default when driving)")
@@ -79,6 +80,10 @@ def register(commands: Any) -> None:
                                 "default on the simulated robot when levelling on a ramp or step)")
     drive_cmd.add_argument("--no-contacts", dest="contacts", action="store_false",
                            help="plan every foothold on the controller's plane, landing on time")
+    drive_cmd.add_argument("--loads", action="store_true",
+                           help="feed the simulated feet's loads in N instead of the contact flags: "
+                                "hand-overs by force, stance feet pressed towards their share, a "
+                                "swing that meets a step's face rises (docs/controller.md)")
     drive_cmd.add_argument("--watchdog-ms", type=loop_watchdog, metavar="MS", default=200.0,
                            help="stop when a tick is this late, or the servo link or the sensor "
                                 "is silent this long (default %(default)g; at most "
@@ -122,7 +127,8 @@ def _cmd_drive(args: argparse.Namespace) -> int:
     if args.sim_time and script is None:
         raise CliError("--sim-time needs --commands FILE (the keyboard runs on the wall clock)")
     settings = DriveSettings(duration=args.duration, watchdog_s=args.watchdog_ms / 1e3,
-                             sim_time=args.sim_time, contacts=args.contacts, supervise=args.supervise)
+                             sim_time=args.sim_time, contacts=args.contacts, loads=args.loads,
+                             supervise=args.supervise)
     if args.out is not None:
         out = args.out
     else:
