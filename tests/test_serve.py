@@ -227,13 +227,16 @@ def test_serve_drives_a_real_robot_over_its_links_the_virtual_one(tmp_path):
             from websockets.asyncio.client import connect
 
             async with connect(url.replace("http", "ws") + "ws", max_size=2 ** 22) as ws:
-                hello = json.loads(await ws.recv())
+                hello = json.loads(await asyncio.wait_for(ws.recv(), 30.0))
                 frames, refused = [], None
                 t0 = time.monotonic()
                 await ws.send(json.dumps({"type": "configure", "correction": "none"}))
                 while time.monotonic() - t0 < 3.0:
                     await ws.send(json.dumps({"type": "velocity", "axes": [1, 0, 0], "seq": 1}))
-                    msg = json.loads(await ws.recv())
+                    try:  # the loop stopped (its watchdog on a starved machine) sends nothing more
+                        msg = json.loads(await asyncio.wait_for(ws.recv(), 10.0))
+                    except TimeoutError:
+                        raise AssertionError(f"no message for 10 s after {len(frames)} frames") from None
                     if msg["type"] == "state":
                         frames.append(msg)
                     elif msg["type"] == "message" and refused is None:
