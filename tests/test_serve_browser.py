@@ -21,6 +21,7 @@ import time
 import numpy as np
 import pytest
 from playwright.sync_api import sync_playwright
+from served import serving
 
 import hexapose
 
@@ -43,24 +44,8 @@ pytestmark = pytest.mark.realtime
 def server(tmp_path_factory):
     """`hexapose serve --no-browser --port 0` (the simulated robot at 200 Hz); its URL, session
     folder and process."""
-    out = tmp_path_factory.mktemp("serve")
-    proc = subprocess.Popen([str(HEXAPOSE), "serve", "--no-browser", "--port", "0", "--out", str(out)],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    line = proc.stdout.readline()  # type: ignore[union-attr]
-    m = re.search(r"at (http://127\.0\.0\.1:\d+/)", line)
-    if m is None:
-        proc.kill()
-        pytest.fail(f"hexapose serve did not print its URL: {line!r} {proc.stdout.read()!r}")  # type: ignore[union-attr]
-    lines = [line]  # every line it prints, read as it comes (a full pipe would hold the server)
-    threading.Thread(target=lambda: lines.extend(proc.stdout), daemon=True).start()  # type: ignore[arg-type]
-    try:
-        yield {"url": m.group(1), "out": out, "proc": proc, "lines": lines}
-    finally:
-        proc.send_signal(signal.SIGINT)
-        try:
-            proc.wait(15)
-        except subprocess.TimeoutExpired:
-            proc.kill()
+    with serving(HEXAPOSE, tmp_path_factory.mktemp("serve")) as served:
+        yield served
 
 
 @pytest.fixture(scope="module")

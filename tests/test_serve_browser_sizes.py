@@ -10,15 +10,12 @@ from __future__ import annotations
 import math
 import os
 import pathlib
-import re
-import signal
-import subprocess
-import threading
 import time
 
 import numpy as np
 import pytest
 
+from served import serving
 from test_serve_browser import HEXAPOSE, Tab, _hold_key, browser  # noqa: F401 - fixtures
 
 pytestmark = pytest.mark.realtime  # chromium against a live server in real time
@@ -30,24 +27,9 @@ IMAGES = pathlib.Path(__file__).resolve().parents[1] / "docs" / "images"
 
 @pytest.fixture(scope="module")
 def ramp_server(tmp_path_factory):
-    out = tmp_path_factory.mktemp("serve-ramp")
-    proc = subprocess.Popen([str(HEXAPOSE), "serve", "--no-browser", "--port", "0", "--out", str(out),
-                             "--slope-deg", str(SLOPE_DEG), "--ramp-start", str(RAMP_START)],
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    line = proc.stdout.readline()  # type: ignore[union-attr]
-    m = re.search(r"at (http://127\.0\.0\.1:\d+/)", line)
-    if m is None:
-        proc.kill()
-        pytest.fail(f"hexapose serve did not print its URL: {line!r} {proc.stdout.read()!r}")  # type: ignore[union-attr]
-    threading.Thread(target=lambda: list(proc.stdout), daemon=True).start()  # type: ignore[arg-type]
-    try:
-        yield m.group(1)
-    finally:
-        proc.send_signal(signal.SIGINT)
-        try:
-            proc.wait(15)
-        except subprocess.TimeoutExpired:
-            proc.kill()
+    with serving(HEXAPOSE, tmp_path_factory.mktemp("serve-ramp"),
+                 "--slope-deg", str(SLOPE_DEG), "--ramp-start", str(RAMP_START)) as served:
+        yield served["url"]
 
 
 @pytest.fixture(scope="module")

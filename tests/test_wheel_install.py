@@ -21,16 +21,14 @@ from __future__ import annotations
 
 import os
 import pathlib
-import re
-import signal
 import subprocess
 import sys
 import sysconfig
-import threading
 
 import pytest
 from playwright.sync_api import sync_playwright
 
+from served import serving
 from test_serve_browser import CHROMIUM, CHROMIUM_ARGS
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -86,14 +84,8 @@ def test_hexapose_serve_from_the_fresh_venv_serves_a_page_that_draws_and_gets_fr
     import numpy as np
 
     hexapose = installed.with_name("hexapose")
-    proc = subprocess.Popen([str(hexapose), "serve", "--no-browser", "--port", "0", "--out", str(tmp_path / "serve")],
-                            cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                            env={k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")})
-    try:
-        line = proc.stdout.readline()  # type: ignore[union-attr]
-        m = re.search(r"at (http://127\.0\.0\.1:\d+/)", line)
-        assert m is not None, f"hexapose serve did not print its URL: {line!r} {proc.stdout.read()!r}"  # type: ignore[union-attr]
-        threading.Thread(target=lambda: proc.stdout.read(), daemon=True).start()  # type: ignore[union-attr]
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "VIRTUAL_ENV")}
+    with serving(hexapose, tmp_path / "serve", cwd=tmp_path, env=env) as served:
         if not os.access(CHROMIUM, os.X_OK):
             pytest.fail(f"{CHROMIUM} is missing: `make test` installs Debian's chromium")
         with sync_playwright() as p:
@@ -103,7 +95,7 @@ def test_hexapose_serve_from_the_fresh_venv_serves_a_page_that_draws_and_gets_fr
                 errors: list[str] = []
                 page.on("console", lambda msg: errors.append(msg.text) if msg.type == "error" else None)
                 page.on("pageerror", lambda e: errors.append(f"page error: {e}"))
-                page.goto(m.group(1))
+                page.goto(served["url"])
                 # frames of state arrive over the WebSocket, and the 3D view draws
                 page.wait_for_function("window.hexapose && window.hexapose.frames > 3 && window.hexapose.drawn > 5",
                                        timeout=60000)
@@ -112,9 +104,3 @@ def test_hexapose_serve_from_the_fresh_venv_serves_a_page_that_draws_and_gets_fr
                 assert errors == []
             finally:
                 browser.close()
-    finally:
-        proc.send_signal(signal.SIGINT)
-        try:
-            proc.wait(15)
-        except subprocess.TimeoutExpired:
-            proc.kill()
