@@ -31,8 +31,8 @@ from ..robot import CORRECTIONS
 from ..walk import GAITS
 from .guard import TokenBucket
 from .kinematics import solve_pose
-from .messages import (BUDGETS, COALESCED, DRIVING, ERROR_BUDGET, FIELDS, READ_BUDGET, SEQ_MAX,
-                       WATCH_READ_BUDGET, choice, decode, flag, integer, number)
+from .messages import (BUDGETS, COALESCED, DRIVING, ERROR_BUDGET, FIELDS, FLOOD_CLOSE_S, READ_BUDGET,
+                       SEQ_MAX, WATCH_READ_BUDGET, choice, decode, duty_ranges, flag, integer, number)
 from .routes import address
 from .session import parse_posture
 
@@ -102,13 +102,24 @@ class Tabs:
         if self.server.source is not None or not self.server._kinematics_only:
             client.post(self._control_for(client))
         sender = asyncio.create_task(self._sender(client))
+        # since when this connection has been at its read budget: from the first read that had
+        # to wait, until the budget is half full again (the client sent less than it allows
+        # for a while; a single read without a wait is only the scheduler's lateness)
+        held_since: float | None = None
         try:
             async for data in ws:
                 watching = self.driver is not None and self.driver is not client
                 reads = client.watch_reads if watching else client.reads
                 wait = reads.wait_s()
                 if wait > 0:  # over its budget: this connection is not read meanwhile
+                    now = time.monotonic()
+                    held_since = now if held_since is None else held_since
+                    if now - held_since > FLOOD_CLOSE_S:
+                        await self._close_flooding(client)
+                        break
                     await asyncio.sleep(wait)
+                elif reads.available() >= 0.5 * reads.burst:
+                    held_since = None
                 reads.take()
                 self._on_message(client, data)
                 await asyncio.sleep(0)  # the other tabs' turn
@@ -125,6 +136,16 @@ class Tabs:
                 if self.server.source is not None:
                     self.server.source.set_velocity((0.0, 0.0, 0.0))
                 self._control_changed()
+
+    async def _close_flooding(self, client: Tab) -> None:
+        """Close a connection over its read budget for FLOOD_CLOSE_S (messages.py says why),
+        said in one rate-limited line. What it had sent and was not read is dropped with it:
+        the close waits a moment for the client's answer, then ends the TCP connection (its
+        answer is behind the unread backlog)."""
+        self.server._line(f"closed {client.name}: over its read budget for {FLOOD_CLOSE_S:g} s "
+                          f"(a flood: a page sends far fewer messages)")
+        client.ws.close_timeout = 0.5
+        await client.ws.close(1008, f"over the read budget for {FLOOD_CLOSE_S:g} s")
 
     async def _sender(self, client: Tab) -> None:
         from websockets.exceptions import ConnectionClosed
@@ -238,17 +259,43 @@ class Tabs:
             gait = choice(msg.get("gait"), "gait", GAITS)
 
             def set_gait() -> None:
+                c = self.server.choice
+                if c.duty is not None and gait != c.gait:
+                    # the core keeps a set duty with the gait it was set for: another gait comes
+                    # with its own duty, in a new controller (said, as a correction change)
+                    self.server._configure(c.correction, c.level, gait=gait)
+                    return
                 self.server.source.set_gait(gait)  # type: ignore[union-attr]
-                self.server.choice = dataclasses.replace(self.server.choice, gait=gait)
+                self.server.choice = dataclasses.replace(c, gait=gait)
+                # every tab's gait controls: the new gait's duty and its range
+                self.server._broadcast({"type": "config", "config": self.server._config()})
             return set_gait
         if kind == "step_height":
             m = number(msg.get("m"), "step height", 0.0, b.step_height_m, "m")
-            return lambda: self.server.source.set_step_height(m)  # type: ignore[union-attr]
+
+            def set_step_height() -> None:
+                self.server.source.set_step_height(m)  # type: ignore[union-attr]
+                self.server.choice = dataclasses.replace(self.server.choice, step_height=m)
+            return set_step_height
+        if kind == "cycle_time":
+            # beyond max_cycle_time (or below the shortest the rate allows) the core clamps
+            # (the `gait` clamp, said on the page); 0 or less is no cycle
+            s = number(msg.get("s"), "cycle time", 1e-3, b.cycle_time_s, "s")
+
+            def set_cycle_time() -> None:
+                self.server.source.set_cycle_time(s)  # type: ignore[union-attr]
+                self.server.choice = dataclasses.replace(self.server.choice, cycle_time=s)
+            return set_cycle_time
         if kind == "configure":
             correction = choice(msg.get("correction", self.server.choice.correction), "correction",
                                 CORRECTIONS)
             level = flag(msg.get("level", self.server.choice.level), "configure's level")
-            return lambda: self.server._configure(correction, level)
+            duty = None
+            if "duty" in msg:
+                gait = self.server.choice.gait
+                lo, hi = duty_ranges(self.server.robot)[gait]
+                duty = number(msg.get("duty"), f"the {gait} gait's duty factor", lo, hi)
+            return lambda: self.server._configure(correction, level, duty)
         if kind == "record":
             on = flag(msg.get("on"), "record's on")
             return lambda: self.server._record(on)
