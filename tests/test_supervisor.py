@@ -233,6 +233,15 @@ def test_a_rule_whose_input_is_not_measured_is_not_checked_and_says_why():
     assert "not dropped (a real robot does not measure its height)" in sup.line()
 
 
+def test_what_a_body_measures_told_again_after_its_start_changes_the_rules_guarded():
+    # a real robot's loads are read until its servos answer the ping with a model without them
+    sup = Supervisor(SupervisorSettings(), unmeasured={"height": "no height"})
+    assert "unloaded" in sup.guarded
+    assert sup.remeasure({"height": "no height", "loads": "id 7 holds no Present Load"})
+    assert "unloaded" not in sup.guarded and sup.not_checked["unloaded"] == "id 7 holds no Present Load"
+    assert not sup.remeasure({"height": "no height", "loads": "id 7 holds no Present Load"})
+
+
 def test_the_supervisors_codes_are_stop_codes_of_the_loop_and_of_run():
     from hexapose.run import STOP_CODES as RUN_CODES
 

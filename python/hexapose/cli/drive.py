@@ -81,9 +81,11 @@ def register(commands: Any) -> None:
     drive_cmd.add_argument("--no-contacts", dest="contacts", action="store_false",
                            help="plan every foothold on the controller's plane, landing on time")
     drive_cmd.add_argument("--loads", action="store_true",
-                           help="feed the simulated feet's loads in N instead of the contact flags: "
+                           help="feed the feet's loads in N instead of the contact flags: "
                                 "hand-overs by force, stance feet pressed towards their share, a "
-                                "swing that meets a step's face rises (docs/controller.md)")
+                                "swing that meets a step's face rises (docs/controller.md); on a "
+                                "real robot from its servos' Present Load (DYNAMIXEL XL430 at a "
+                                "baud that carries it, docs/hardware.md)")
     drive_cmd.add_argument("--watchdog-ms", type=loop_watchdog, metavar="MS", default=200.0,
                            help="stop when a tick is this late, or the servo link or the sensor "
                                 "is silent this long (default %(default)g; at most "

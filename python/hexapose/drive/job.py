@@ -122,8 +122,11 @@ def drive(controller: "Controller", body: "Body",
     `status(line)` draws the live status line; `progress(k, n_ticks)` is told how far a run of
     known length is, at the status line's rate."""
     if settings.loads and not hasattr(body, "feet"):
-        raise HexaposeError("the feet's loads (--loads) need the simulated robot: a real robot's "
-                            "servos are not read for load yet (docs/controller.md)")
+        # a real robot: its servos' Present Load (`HardwareBody.foot_loads`), where they report it
+        problem = getattr(body, "loads_problem", "this body measures no load")
+        if problem is not None:
+            raise HexaposeError(f"the feet's loads (--loads) cannot be read on this robot: {problem}")
+        body.wants_loads = True  # type: ignore[attr-defined]  # the startup checks the models
     if settings.contacts and not hasattr(body, "feet"):
         raise HexaposeError("the contact signal (--contacts) needs the simulated robot (its feet's loads)")
     if settings.sim_time:

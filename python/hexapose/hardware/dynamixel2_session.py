@@ -23,13 +23,30 @@ from . import budget, dynamixel2
 from .link import LinkError
 from .session import ServoSession, SessionStop, id_list
 
-__all__ = ["DynamixelSession", "OTHER_CONTROL_TABLES", "PRESENT_LOAD_MODELS"]
+__all__ = ["DynamixelSession", "OTHER_CONTROL_TABLES", "PRESENT_LOAD_MODELS", "LOADS_NEED",
+           "models_without_load"]
 
 PRESENT_LOAD_MODELS = {1060: "XL430-W250", 1090: "2XL430-W250"}
 """DYNAMIXEL models known to hold Present Load (0.1 % of the maximum torque) at address 126
 (e-Manual control tables). Others of the X series hold Present Current there (the XM430's, in
 mA): their 126 is logged raw in servo.csv but not taken as a load (`present_load` stays NaN
 and the foot's load unknown) until its conversion is written."""
+
+LOADS_NEED = ("the feet's loads need DYNAMIXEL XL430-W250 or 2XL430-W250 servos (Present Load) on a "
+              "link fast enough to read it with the position")
+"""What makes the feet's loads readable, for a refusal's words."""
+
+
+def models_without_load(model_numbers: dict[int, int]) -> str | None:
+    """The servos whose model holds no Present Load (`PRESENT_LOAD_MODELS`), in words, or None
+    when every servo's does."""
+    bad = {i: m for i, m in sorted(model_numbers.items()) if m not in PRESENT_LOAD_MODELS}
+    if not bad:
+        return None
+    return ("dynamixel " + ", ".join(f"id {i} (model {m})" for i, m in bad.items())
+            + " hold no Present Load at address 126 (another model's register, Present Current): "
+            + LOADS_NEED)
+
 
 OTHER_CONTROL_TABLES = {350: "XL-320"}
 """DYNAMIXEL models that speak Protocol 2.0 with a control table other than the X series'
@@ -48,6 +65,9 @@ class DynamixelSession(ServoSession):
         self._cursor = 0
         self.pending_since: dict[int, float] = {}
         """servo id -> perf_counter time of its oldest status request not answered yet"""
+        self.needs_loads = False
+        """drive --loads: the startup refuses, before the torque goes on, servos whose model
+        reports no load (`models_without_load`)"""
         self.read_loads = True
         """the heartbeat reads Present Load with the position (`HEARTBEAT_READ`); False (a
         link that cannot carry it, `budget.Link.loads`): Present Position alone"""
@@ -180,6 +200,9 @@ class DynamixelSession(ServoSession):
 
     def startup(self, q0: np.ndarray, tolerance: float, timeout: float) -> None:
         self._find_servos(timeout)
+        missing = models_without_load(self.model_numbers) if self.needs_loads else None
+        if missing is not None:
+            raise SessionStop("servo_error", f"the feet's loads (--loads) refused: {missing}")
         ticks = np.zeros(self.mapping.addresses.shape, dtype=np.int64)
         for (leg, j), i in np.ndenumerate(self.mapping.addresses):
             s = self._request(dynamixel2.read(int(i), dynamixel2.ADDR_PRESENT_POSITION, 4),

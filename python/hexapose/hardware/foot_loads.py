@@ -16,9 +16,12 @@ legs' own weight)).
 
 The estimate is as good as the servo's load reading: Present Load is the motor current's
 share, so gear friction and the servo's own dead band are in it (a foot in the air reads a
-few N either way); a joint not yet heard from makes its foot NaN. This module only
-estimates: the run logs it (loads.csv, `runtime.bodies.HardwareBody`); the supervisor and the
-controller do not use it yet (`Measurement.loads`, the controller's per-foot load input).
+few N either way); a joint not yet heard from makes its foot NaN, and so does one not heard
+from within the watchdog (`stale_feet`: an old load is not a load). The run logs the estimate
+(loads.csv, `runtime.bodies.HardwareBody`), the supervisor judges it (`Measurement.loads`: its
+`unloaded`) and `drive --loads` feeds it to the controller; `loads_problem` says why a link
+cannot (the protocol, the baud rate) and
+`dynamixel2_session.models_without_load` which servos report none.
 """
 
 from __future__ import annotations
@@ -29,8 +32,9 @@ import numpy as np
 from ..robot import Robot
 from .calibration import JointMapping
 from .dynamixel2 import LOAD_FULL_SCALE
+from .dynamixel2_session import LOADS_NEED
 
-__all__ = ["joint_torques", "joint_angles", "foot_loads"]
+__all__ = ["joint_torques", "joint_angles", "foot_loads", "stale_feet", "loads_problem"]
 
 
 def joint_angles(ticks: np.ndarray, mapping: JointMapping) -> np.ndarray:
@@ -57,3 +61,28 @@ def foot_loads(robot: Robot, R_WB: np.ndarray, q: np.ndarray, tau: np.ndarray) -
     body at attitude `R_WB` (3, 3; the sensor's, W's z up); NaN where a joint is unknown or
     the leg is at a singularity."""
     return robot.foot_forces(R_WB, q, tau)[:, 2]
+
+
+def stale_feet(addresses: np.ndarray, last_reply: dict[int, float], now: float,
+               watchdog_s: float) -> np.ndarray:
+    """(n_legs,) bool: the feet one of whose servos (`addresses`, (n_legs, 3) ids) has not
+    answered within `watchdog_s` of `now` (`last_reply`: id -> the time of its last status,
+    the session's): their load is not known now. (The run's watchdog stops on such a servo;
+    this keeps its last load from counting as a load until it does.)"""
+    ages = np.array([[now - last_reply.get(int(i), -math.inf) for i in row] for row in addresses])
+    return np.any(~(ages <= watchdog_s), axis=1)
+
+
+def loads_problem(protocol: str, baud: int, carries_loads: bool, loads_link_problem: str | None) -> str | None:
+    """Why the feet's loads cannot be read on this servo link (one line naming what would make
+    it work), or None when the link reads them (the servos' models are checked at the startup
+    ping: `dynamixel2_session.models_without_load`). `carries_loads`: the run's link reads Present Load with the
+    position (`budget.Link.loads`); `loads_link_problem`: that link's own `problem()` (its
+    ways out: baud, rate, watchdog)."""
+    if protocol != "dynamixel2":
+        return (f"the {protocol} servos report no load ({'the LX-16A has no load register' if protocol == 'lx16a' else 'a bus that does not answer'}): " + LOADS_NEED)
+    if carries_loads:
+        return None
+    return (f"at {baud} baud the DYNAMIXEL heartbeat reads the position alone (the link cannot carry "
+            f"Present Load too: {loads_link_problem})")
+

@@ -30,15 +30,16 @@ off when asked to. The same bodies serve `hexapose drive` and `hexapose run` (`l
   reader (`hardware.sensor`), and the watchdogs. A session's stop (`SessionStop`) is the loop's
   `Stop` with its code and reason. Its logs (servo.csv,
   imu.csv) have times from the loop's origin (`begin`). It measures its attitude (with a
-  sensor) and nothing else the supervisor reads: not its height or position (a real robot
-  does not know them), not the feet's loads (the heartbeat reads the servos' present position
-  only).
+  sensor) and, where the servos report load (DYNAMIXEL XL430 at a baud that carries it:
+  `foot_loads`), the feet's loads, which `unloaded` then judges; not its height or position (a
+  real robot does not know them).
 """
 
 from __future__ import annotations
 
 import math
 import time
+from dataclasses import replace
 from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
@@ -48,7 +49,8 @@ from ..pose import Pose
 from ..robot import Robot
 from ..hardware.dynamixel2_session import DynamixelSession
 from ..hardware.errors import CommandCheckError
-from ..hardware.foot_loads import foot_loads, joint_angles, joint_torques
+from ..hardware.dynamixel2_session import models_without_load
+from ..hardware.foot_loads import foot_loads, joint_angles, joint_torques, loads_problem, stale_feet
 from ..hardware.link import LinkError, LinkTimeoutError, SerialLink
 from ..hardware.log import CsvLog, EventLog
 from ..hardware.lx16a_session import Lx16aSession
@@ -357,6 +359,11 @@ class HardwareBody:
         self.k_status = link.budget().status_per_tick
         # the heartbeat reads the servos' loads where the link carries them (DYNAMIXEL)
         self.read_loads = settings.servo == "dynamixel2" and link.loads
+        self.loads_problem = loads_problem(settings.servo, settings.baud_rate, self.read_loads,
+                                           replace(link, loads=True).problem())
+        """why the feet's loads are not read (None: they are; the models are checked at `start`)"""
+        self.wants_loads = False
+        """drive --loads: the startup refuses servos whose model reports no load"""
         self.servo_link: SerialLink | None = None
         self.imu_link: SerialLink | None = None
         self.bus: Any = None
@@ -383,6 +390,7 @@ class HardwareBody:
         self.bus = _session(s.servo, self.servo_link, self.mapping, self.logs, t0)
         if isinstance(self.bus, DynamixelSession):
             self.bus.read_loads = self.read_loads
+            self.bus.needs_loads = self.wants_loads
         if self.imu_link is not None:
             try:
                 self.imu_link.reset_input()
@@ -398,6 +406,10 @@ class HardwareBody:
         except SessionStop as exc:
             raise Stop(exc.code, exc.reason) from None
         self._q_last = np.asarray(q0, dtype=np.float64)
+        missing = models_without_load(self.bus.model_numbers) if self.read_loads else None
+        if missing is not None:  # their 126 is no load: the feet's loads are not measured
+            self.read_loads, self.loads_problem = False, missing
+            events.write({"event": "loads_not_measured", "reason": missing})
 
     def begin(self, t0: float) -> None:
         """The loop's clock starts, its origin `t0`: the logs' times from it, the sensor read,
@@ -478,16 +490,20 @@ class HardwareBody:
     def foot_loads(self) -> np.ndarray | None:
         """(n_legs,) N: each foot's load estimated from the servos' latest Present Load and
         Position and the sensor's attitude (level without a sensor), `hardware.foot_loads`;
-        NaN for a foot whose servos were not heard from yet; None on a bus that reports no
-        load. For the controller's per-foot load input and the supervisor's `unloaded` (not
-        connected yet: `measure` leaves `loads` None)."""
+        NaN for a foot whose servos were not heard from yet or not within the watchdog (a load
+        that old is no load: the supervisor counts it unloaded, the controller holds the foot's
+        last, and the watchdog stops the run); None on a bus that reports no load. For drive
+        --loads (the controller's per-foot load input) and the supervisor's `unloaded`."""
         bus = self.bus
         if not self.read_loads or not isinstance(bus, DynamixelSession):
             return None
         q = joint_angles(bus.present_ticks, self.mapping)
         tau = joint_torques(bus.present_load, self.mapping, self.robot.spec.servo.max_torque)
         R_WB = self.attitude()
-        return foot_loads(self.robot, np.eye(3) if R_WB is None else R_WB, q, tau)
+        loads = np.array(foot_loads(self.robot, np.eye(3) if R_WB is None else R_WB, q, tau), dtype=np.float64)
+        loads[stale_feet(self.mapping.addresses, bus.last_reply, time.perf_counter(),
+                         self.settings.watchdog_s)] = np.nan
+        return loads
 
     def _log_loads(self, t: float) -> None:
         """A row of loads.csv when a reply with a load came since the last (at most one a tick)."""
@@ -505,19 +521,16 @@ class HardwareBody:
         return Pose.from_euler(np.zeros(3), r.euler[-1], "paper").rotation
 
     def measure(self) -> Measurement:
-        """The sensor's last attitude; nothing else (`unmeasured`)."""
-        return Measurement(attitude=self.attitude())
+        """The sensor's last attitude and the feet's loads where read (`unmeasured`)."""
+        return Measurement(attitude=self.attitude(), loads=self.foot_loads())
 
     @property
     def unmeasured(self) -> dict[str, str]:
         out = {"height": "a real robot does not measure its height above the ground",
                "position": "a real robot does not measure where it is (stuck judges the controller's own "
                            "progress)",
-               "loads": ("the feet's loads are estimated from the servos' Present Load (loads.csv) but not "
-                         "judged: the supervisor's unloaded rule waits for the estimate to be validated on a robot"
-                         if self.read_loads else
-                         f"the feet's loads are not measured (the {self.settings.servo} heartbeat reads no "
-                         "load: a bus without it, or a link too slow to carry it)")}
+               **({} if self.read_loads else
+                  {"loads": f"the feet's loads are not measured: {self.loads_problem}"})}
         if self.settings.imu_port is None:
             out["attitude"] = "no attitude sensor (--imu-port)"
         return out

@@ -205,6 +205,11 @@ def run_loop(source: TargetSource, body: "Body", events: EventLog, signals: Stop
     begin = getattr(body, "begin", None)  # a body that logs on the clock's origin is told it
     try:
         body.start(source.q0, events, t0)
+        # what a real robot measures is known once its servos answered (their models' loads)
+        if supervisor is not None and supervisor.remeasure(getattr(body, "unmeasured", {})):
+            events.write({"event": "supervisor_inputs", "guarded": list(supervisor.guarded),
+                          "not_checked": supervisor.not_checked})
+            say(supervisor.line())
         signals.check()
         t0 = clock() + lead
         wall0 = wall()

@@ -100,6 +100,11 @@ class ControllerSource:
         self.q0 = controller.state.joint_commands
         self.contacts = contacts  # feed the simulated feet's contact signal to the step
         self.loads = loads and contacts  # as their loads in N (`Controller.step`'s `loads`)
+        # the simulated feet's loads, or a real robot's from its servos (`HardwareBody.foot_loads`:
+        # NaN for a foot not heard from; fed from the tick every foot has been, before plain steps)
+        self._foot_loads = ((lambda: body.feet()[0]) if hasattr(body, "feet")  # type: ignore[attr-defined]
+                            else getattr(body, "foot_loads", lambda: None))
+        self._weighing = hasattr(body, "feet")
         # the run's Recording, written at the end; a live source records on demand instead
         self.recorder = DriveRecorder(controller, body) if log_ticks else None
         self.clamp_counts = {name: 0 for name in CLAMP_NAMES}
@@ -157,7 +162,9 @@ class ControllerSource:
         controller = self.controller
         level = attitude if controller.level else None
         if self.loads:
-            q = controller.step(command, level, None, self.body.feet()[0])  # type: ignore[attr-defined]
+            loads = self._foot_loads()
+            self._weighing = self._weighing or (loads is not None and bool(np.isfinite(loads).all()))
+            q = controller.step(command, level, None, loads if self._weighing else None)
         else:
             loaded = self.body.feet()[0] > CONTACT_N if self.contacts else None  # type: ignore[attr-defined]
             q = controller.step(command, level, loaded)

@@ -25,7 +25,8 @@ further target, hold, then the torque policy: `Body.stop`), and the run's code n
   robot; a real robot does not);
 - `unloaded`: fewer feet carry load than the gait needs (three, or the feet the controller has
   in stance when fewer) for longer than `handover_s` (only where the body measures the feet's
-  loads: the simulated robot's normal forces; a real robot's servos are not read for load);
+  loads: the simulated robot's normal forces, a real robot's estimated from its servos' Present
+  Load where they report it, `HardwareBody.foot_loads`);
 - `stuck`: over the last `stuck_s`, the controller walked its body at least `stuck_distance`
   (its velocity after its filter and clamps: a key tapped for 0.2 s is a few mm, not the
   command's few cm) and the measured body made less than `stuck_progress` of it (only where
@@ -253,17 +254,10 @@ class Supervisor:
     def __init__(self, settings: SupervisorSettings, unmeasured: Mapping[str, str] | None = None,
                  uncommanded: Mapping[str, str] | None = None) -> None:
         self.settings = settings
-        self.unmeasured = dict(unmeasured or {})
         self.uncommanded = dict(uncommanded or {})
         self.not_checked: dict[str, str] = {}
         """rule: why it is not checked in this run"""
-        for rule in SUPERVISOR_CODES:
-            m, c = _MEASURED[rule], _COMMANDED[rule]
-            if m is not None and m in self.unmeasured:
-                self.not_checked[rule] = self.unmeasured[m]
-            elif c in self.uncommanded:
-                self.not_checked[rule] = self.uncommanded[c]
-        self.guarded = tuple(r for r in SUPERVISOR_CODES if r not in self.not_checked)
+        self.remeasure(unmeasured or {})
         self._tilt = _Timer()
         self._drop = _Timer()
         self._unloaded = _Timer()
@@ -278,6 +272,21 @@ class Supervisor:
         self._t_last: float | None = None
         self.worst = {"tilt_error_deg": 0.0, "drop_m": 0.0, "fewest_feet_loaded": None}
         self.tripped: Trip | None = None
+
+    def remeasure(self, unmeasured: Mapping[str, str]) -> bool:
+        """What the body does not measure, again (a real robot knows once its servos answered
+        whether they report load); True when the rules guarded changed."""
+        self.unmeasured = dict(unmeasured)
+        before = dict(self.not_checked)
+        self.not_checked = {}
+        for rule in SUPERVISOR_CODES:
+            m, c = _MEASURED[rule], _COMMANDED[rule]
+            if m is not None and m in self.unmeasured:
+                self.not_checked[rule] = self.unmeasured[m]
+            elif c in self.uncommanded:
+                self.not_checked[rule] = self.uncommanded[c]
+        self.guarded = tuple(r for r in SUPERVISOR_CODES if r not in self.not_checked)
+        return self.not_checked != before
 
     def line(self) -> str:
         """One line for the console at the start: what is guarded, what is not."""
