@@ -12,6 +12,8 @@ instants: the last sample received at or before each instant
 
 from __future__ import annotations
 
+import dataclasses
+
 import math
 import pathlib
 from typing import Any
@@ -41,7 +43,7 @@ RUN_FILES = ("run.json", "report.md", "metrics.json", "log.npz", "attitude.png",
 def finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: Any,
             stop: Stop, action: str, t_stop: float, k_sent: int, sent_error: np.ndarray,
             reader: SensorReader | None, bus: ServoSession | None, n_hold: int,
-            supervisor: dict[str, Any] | None = None) -> RunResult:
+            supervisor: dict[str, Any] | None = None, start_unix_ns: int | None = None) -> RunResult:
     tick = link_for(settings, prepared.scenario.motion.control_rate, prepared.mapping).budget()
     k_status, link_load = tick.status_per_tick, tick.load
     robot, scenario, traj = prepared.robot, prepared.scenario, prepared.trajectory
@@ -68,6 +70,8 @@ def finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: An
             attitude["final_measured_deg"] = np.degrees(mlog.euler[-1]).tolist()
             attitude["goal_deg"] = np.degrees(plan_euler[-1]).tolist()
     rec = _recording(prepared, settings, out, times, plan_all, n_hold, k_sent, t_stop, reader)
+    if rec is not None:
+        rec = dataclasses.replace(rec, start_unix_ns=start_unix_ns)
     tracking = joint_tracking_block(rec, robot) if rec is not None and rec.q_meas is not None else None
 
     errors = sent_error[np.isfinite(sent_error)]
@@ -133,8 +137,7 @@ def finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: An
 
         figures: dict[str, Any] = {}
         fig_metrics = {"corrections": {settings.correction: {}}}
-        title = (f"Attitude of the run: scenario {scenario.name}, robot {robot.name} ({settings.servo}), "
-                 f"measured vs plan, paper convention")
+        title = run_attitude_title(scenario.name, robot.name, settings.servo)
         try:
             if mlog is not None:
                 figures["attitude"] = attitude_figure(out / "attitude.png", {settings.correction: mlog},
@@ -244,3 +247,10 @@ def _report_md(s: dict[str, Any], out: pathlib.Path) -> str:
                      notes=["Files: `commands.csv` (every command sent), `imu.csv` (every sample), `servo.csv` "
                             "(every status reply), `events.jsonl`, `plan.csv`, `run.json`, `metrics.json`, "
                             "`log.npz` (the run's recording), `robot.toml`, `scenario.toml`."])
+
+
+def run_attitude_title(scenario: str, robot: str, servo: str) -> str:
+    """attitude.png's title for a run of `scenario` on `robot` with `servo`s (two lines: the
+    figure is as wide as the experiment's)."""
+    return (f"Attitude of the run: scenario {scenario}, robot {robot} ({servo})\n"
+            f"measured vs plan, paper convention")

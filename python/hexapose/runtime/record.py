@@ -40,7 +40,8 @@ from ..limits import MAX_SAMPLES
 from ..metrics import (CONTACT_DEFINITIONS, attitude_block, contact_block, joint_tracking_block,
                        position_block, torque_block)
 from ..pose import Pose
-from ..recording import Recording
+from ..progress import Steps, step_teller
+from ..recording import Recording, run_start_unix_ns
 from ..report import (Figure, attitude_section, feet_section, figures_section, fmt, position_section,
                       report_md, run_warnings, table, write_run_folder)
 from .supervisor import report_words
@@ -96,8 +97,10 @@ class DriveRecorder:
                       "q_meas": _Series((n, 3)), "torques": _Series((n, 3))}
         self.contacts = {"contact_index": _Series(dtype=np.int64), "normal_force": _Series((n,)),
                          "tangential_force_W": _Series((n, 3)), "p_WA": _Series((n, 3)),
-                         "in_contact": _Series((n,), bool), "slip_velocity_W": _Series((n, 3))}
+                         "in_contact": _Series((n,), bool), "contact_normal_W": _Series((n, 3)),
+                         "slip_velocity_W": _Series((n, 3))}
         self._sim0: float | None = None
+        self._start_ns: int | None = None
         self.ticks_not_recorded = 0
         """ticks after the first `limits.MAX_SAMPLES` (the CSV logs have them, the Recording not)"""
 
@@ -118,6 +121,8 @@ class DriveRecorder:
         heading = state.heading[2]
         R_cmd = Pose.from_euler(np.zeros(3), (heading + posture[5], posture[4], posture[3]), "ypr").rotation
         i = self.k.n
+        if i == 0:  # the wall clock at tick 0 (the run's start, or SOURCE_DATE_EPOCH's)
+            self._start_ns = run_start_unix_ns(k / self.rate)
         self.k.append(k)
         self.wall.append(time.perf_counter())
         s = self.series
@@ -147,6 +152,7 @@ class DriveRecorder:
             cs["tangential_force_W"].append(c.tangential_force_W)
             cs["p_WA"].append(c.p_WA)
             cs["in_contact"].append(c.in_contact)
+            cs["contact_normal_W"].append(c.normal_W)
             cs["slip_velocity_W"].append(slip_velocities(sim, c.p_WA, self._velocity6))
 
     # --- the end ---------------------------------------------------------------------------
@@ -178,30 +184,41 @@ class DriveRecorder:
         elif q_meas is not None:
             truth = dict(q_meas=q_meas)
         return Recording(kind="drive", correction=self.correction, times=times, n_motion=K,
-                         **{name: x.array() for name, x in self.series.items()}, **truth)
+                         **{name: x.array() for name, x in self.series.items()}, **truth,
+                         start_unix_ns=self._start_ns)
 
     def finish(self, out: pathlib.Path, summary: dict[str, Any], q_meas: np.ndarray | None = None,
-               files_note: str | None = None) -> dict[str, Any]:
+               files_note: str | None = None, steps: Steps | None = None) -> dict[str, Any]:
         """Write the folder's report.md, metrics.json, log.npz and figures into `out` from
         what was recorded and the loop's `summary` (run.json's); returns metrics.json's
         content (with `figures` and `warnings`). Whatever fails to draw is named in the
         report, which stands without it. `files_note`: the report's line on the folder's
-        other files (None: a drive's, its CSV logs written tick by tick)."""
-        rec = self.recording(q_meas)
-        metrics = self.metrics(rec, summary)
-        recordings = {self.correction: rec} if rec is not None else {}
-        if rec is not None:
-            from ..figures import run_figures
+        other files (None: a drive's, its CSV logs written tick by tick). `steps` is told each
+        step as it begins (`progress.Steps`: the metrics, each figure, the report, log.npz,
+        log.mcap), for a progress line: a long drive's folder takes seconds."""
+        from ..figures import run_figure, run_figure_names
 
+        rec = self.recording(q_meas)
+        recordings = {self.correction: rec} if rec is not None else {}
+        names = run_figure_names(recordings) if rec is not None else []
+        tell = step_teller(steps, ["metrics", *(f"{name}.png" for name in names), "report.md",
+                                   *(("log.npz", "log.mcap") if rec is not None else ())])
+        tell("metrics")
+        metrics = self.metrics(rec, summary)
+        if rec is not None:
+            title = (f"Attitude while driving ({summary.get('body')} body, correction '{self.correction}'): "
+                     f"measured vs commanded, paper convention\nrobot {self.robot.name}")
             try:
-                metrics["figures"] = run_figures(
-                    out, self.robot, recordings, metrics, None,
-                    f"Attitude while driving ({summary.get('body')} body, correction '{self.correction}'): "
-                    f"measured vs commanded, paper convention\nrobot {self.robot.name}")
+                metrics["figures"] = {}
+                for name in names:  # `figures.run_figures`, one figure a step
+                    tell(f"{name}.png")
+                    metrics["figures"][name] = run_figure(name, out, self.robot, recordings, metrics, None, title)
             except Exception as exc:  # noqa: BLE001 - the report stands without them
                 metrics["figures"] = {"error": f"{type(exc).__name__}: {exc}"}
         metrics["warnings"] = run_warnings(metrics, self.robot) if rec is not None else []
-        write_run_folder(out, recordings, metrics, self._report(metrics, summary, out, files_note), robot=self.robot)
+        tell("report.md")
+        write_run_folder(out, recordings, metrics, self._report(metrics, summary, out, files_note), robot=self.robot,
+                         before=tell)
         return metrics
 
     def metrics(self, rec: Recording | None, summary: dict[str, Any]) -> dict[str, Any]:
