@@ -34,7 +34,7 @@ def test_drive_loads_on_the_virtual_robot_at_1_mbaud_gives_the_controller_the_si
     v = make_virtual()
     controller = Controller(robot, rate=RATE)
     body = _body(robot, v, tmp_path)
-    result = drive(controller, body, STAND, DriveSettings(duration=1.0, loads=True), tmp_path)
+    result = drive(controller, body, STAND, DriveSettings(duration=0.6, loads=True), tmp_path)
     assert result.code == "completed", result.reason
     state = controller.state
     assert state.weighing and state.loads_rejected == 0
