@@ -125,8 +125,11 @@ def drive(controller: "Controller", body: "Body",
     known length is, at the status line's rate; `writing` each step of writing the folder's
     report, figures and logs after the loop (`progress.Steps`)."""
     if settings.loads and not hasattr(body, "feet"):
-        raise HexaposeError("the feet's loads (--loads) need the simulated robot: a real robot's "
-                            "servos are not read for load yet (docs/controller.md)")
+        # a real robot: its servos' Present Load (`HardwareBody.foot_loads`), where they report it
+        problem = getattr(body, "loads_problem", "this body measures no load")
+        if problem is not None:
+            raise HexaposeError(f"the feet's loads (--loads) cannot be read on this robot: {problem}")
+        body.wants_loads = True  # type: ignore[attr-defined]  # the startup checks the models
     if settings.contacts and not hasattr(body, "feet"):
         raise HexaposeError("the contact signal (--contacts) needs the simulated robot (its feet's loads)")
     if settings.sim_time:
