@@ -53,8 +53,9 @@ def test_drive_loads_on_the_virtual_robot_at_1_mbaud_gives_the_controller_the_si
 
 def test_servos_gone_limp_on_the_virtual_robot_are_stopped_unloaded(robot, make_virtual, tmp_path):
     v = make_virtual()
-    # after target 50 (0.5 s) the femur and tibia servos of four legs lose their torque: those
-    # feet read no load, two stand, fewer than the three the supervisor needs
+    # with --loads (the estimate judged only then), after target 50 (0.5 s) the femur and tibia
+    # servos of four legs lose their torque: those feet read no load, two stand, fewer than the
+    # three the supervisor needs
     limp = [int(i) for i in v.mapping.addresses[:4, 1:].reshape(-1)]
 
     class LimpAt50(HardwareBody):
@@ -67,7 +68,7 @@ def test_servos_gone_limp_on_the_virtual_robot_are_stopped_unloaded(robot, make_
 
     body = LimpAt50(robot, RunSettings(servo="dynamixel2", servo_port=v.servo_port, baud=1_000_000,
                                        default_calibration=True), RATE, tmp_path)
-    result = drive(Controller(robot, rate=RATE), body, STAND, DriveSettings(duration=3.0), tmp_path)
+    result = drive(Controller(robot, rate=RATE), body, STAND, DriveSettings(duration=3.0, loads=True), tmp_path)
     assert result.code == "unloaded", result.reason
     assert "of 6 feet carry load" in result.reason
     # the loss, the hand-over time held, then the stop: not before, and well before the end

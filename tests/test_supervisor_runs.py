@@ -238,9 +238,10 @@ def test_a_fall_the_sensor_reports_stops_the_real_robots_drive_fell_with_the_tor
     assert run["ticks"] < 400
     assert "drive stopped: fell:" in capsys.readouterr().err
     sup = run["supervisor"]
-    # the XL430s at 1 Mbaud report their load: unloaded is judged on the feet's estimate
-    assert sup["guarded"] == ["fell", "unloaded", "stuck", "levelling_bound"]
-    assert set(sup["not_checked"]) == {"dropped"}
+    # the XL430s at 1 Mbaud report their load, but without --loads the estimate is not judged
+    assert sup["guarded"] == ["fell", "stuck", "levelling_bound"]
+    assert set(sup["not_checked"]) == {"dropped", "unloaded"}
+    assert "judged only with --loads" in sup["not_checked"]["unloaded"]
     assert "does not measure its height" in sup["not_checked"]["dropped"]
     # as every stop: no target after it (one goal Sync Write a tick; torque off is one more
     # Sync Write, of Torque Enable), and the torque policy

@@ -521,16 +521,20 @@ class HardwareBody:
         return Pose.from_euler(np.zeros(3), r.euler[-1], "paper").rotation
 
     def measure(self) -> Measurement:
-        """The sensor's last attitude and the feet's loads where read (`unmeasured`)."""
-        return Measurement(attitude=self.attitude(), loads=self.foot_loads())
+        """The sensor's last attitude, and the feet's loads where read and asked for (`drive
+        --loads`): the static estimate while walking is too rough to stop a robot on unasked
+        (-40 to +28 N a foot on the virtual robot, where MuJoCo's are 0-13 N), so without
+        --loads it is logged (loads.csv) and not judged (`unmeasured`)."""
+        return Measurement(attitude=self.attitude(), loads=self.foot_loads() if self.wants_loads else None)
 
     @property
     def unmeasured(self) -> dict[str, str]:
         out = {"height": "a real robot does not measure its height above the ground",
                "position": "a real robot does not measure where it is (stuck judges the controller's own "
                            "progress)",
-               **({} if self.read_loads else
-                  {"loads": f"the feet's loads are not measured: {self.loads_problem}"})}
+               **({} if self.read_loads and self.wants_loads else
+                  {"loads": f"the feet's loads are not measured: {self.loads_problem}" if not self.read_loads
+                   else "the feet's loads are estimated (loads.csv) but judged only with --loads"})}
         if self.settings.imu_port is None:
             out["attitude"] = "no attitude sensor (--imu-port)"
         return out
