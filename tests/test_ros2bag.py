@@ -176,6 +176,14 @@ def test_a_sim_time_drives_bag_reads_back_equal_to_its_log_npz(drive_folder, tmp
     assert main(["export", "ros2bag", str(drive_folder), "--out", str(bag)]) == 0
 
 
+def test_a_walks_bag_reads_back_equal_to_its_log_npz(tmp_path):
+    out = tmp_path / "walk"
+    assert main(["walk", "--duration", "1.5", "--corrections", "rolling", "--no-progress", "--out", str(out)]) == 0
+    assert main(["export", "ros2bag", str(out)]) == 0
+    checked = check_bag_equals_log(out, out / BAG_DIR)
+    assert {"/rolling/joint_states", "/rolling/imu", "/rolling/contacts/leg1"} <= checked
+
+
 def test_the_latched_topics_come_first_with_transient_local_qos_and_the_urdf_has_the_frames(
         experiment_folder, robot):
     bag = experiment_folder / "latched-bag"
