@@ -81,7 +81,9 @@ test-nostd: test-rust-build
 	cargo build -p hexapose --no-default-features --target-dir $(RUST_TEST_TARGET) $(CARGO_LOCKED)
 
 # pytest in two runs, both of which must pass: every test not marked `realtime` in parallel
-# (pytest-xdist, PYTEST_WORKERS processes: one per core), then the `realtime` ones (the wall
+# (pytest-xdist, PYTEST_WORKERS processes: one per core; `--dist worksteal`: an idle worker takes
+# the not-yet-started tests of a busy one, and tests/conftest.py orders the longest modules of
+# the last run first, so that the phase does not end on one long test), then the `realtime` ones (the wall
 # clock: the virtual robot's pty links, real-time drives, the server's loop, the browser; marked
 # on each test, and by tests/conftest.py on every test of the virtual robot) alone, one at a
 # time, so that the load of the others cannot make them late (two side by side failed 7 of 41
@@ -95,7 +97,7 @@ test-python: build browser
 # the two runs on what is built (`make test` builds first, beside the core's test build)
 test-python-only:
 	$(call header,test: pytest -n $(PYTEST_WORKERS) -m 'not realtime' (in parallel))
-	$(VENV_BIN)/python -m pytest -n $(PYTEST_WORKERS) -m "not realtime" $(PYTEST_ARGS) || test $$? -eq 5
+	$(VENV_BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist worksteal -m "not realtime" $(PYTEST_ARGS) || test $$? -eq 5
 	$(call header,test: pytest -m realtime (one at a time))
 	$(VENV_BIN)/python -m pytest -p no:xdist -m realtime $(PYTEST_ARGS) || test $$? -eq 5
 

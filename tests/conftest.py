@@ -59,3 +59,90 @@ def pytest_collection_modifyitems(config, items):
     for item in items:
         if REALTIME_FIXTURES.intersection(item.fixturenames):
             item.add_marker(pytest.mark.realtime)
+    if hasattr(config, "workerinput"):  # an xdist worker of the parallel run (below)
+        _order_longest_modules_first(config, items)
+
+
+
+# --- the experiment in-process in the parallel run ----------------------------------------
+# An experiment's run plays its simulations side by side in a pool of spawned processes, one per
+# core (hexapose.experiment.workers). In the parallel run every core already runs a pytest-xdist
+# worker, so the pool gains no time there and costs its start: each spawned interpreter imports
+# numpy, MuJoCo and hexapose again (the short paper run, none + rolling: 10.6 s of CPU with the
+# pool of 2, 7.9 s in-process). So in an xdist worker the experiment's default is one process,
+# as on a one-core machine. The pool's own path is still tested: test_experiment_workers.py
+# asks for workers=1 and workers=2 by argument and compares the two run folders byte for byte,
+# a failing worker, Ctrl-C; and every command-line experiment (a subprocess) keeps the pool.
+_IN_PROCESS_MODULES = ("hexapose.experiment.single", "hexapose.experiment.simulation",
+                       "hexapose.experiment.seeds")
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _experiment_in_process_under_xdist(request):
+    if not hasattr(request.config, "workerinput"):
+        yield
+        return
+    import importlib
+
+    with pytest.MonkeyPatch.context() as mp:
+        for name in _IN_PROCESS_MODULES:
+            mp.setattr(importlib.import_module(name), "worker_count", lambda n_jobs: 1)
+        yield
+
+# --- the parallel phase's order: the longest modules first ----------------------------------
+# pytest-xdist (`make test`: `--dist worksteal`) hands each worker a share of the tests in
+# collection order and lets an idle worker take the not-yet-started tail of another's; a phase
+# that starts one of its longest modules last ends with one worker busy and the other idle. So
+# each xdist worker orders whole modules (a module's tests stay together, in their order, so
+# that its module-scoped fixtures are set up once per worker as before) by the time they took in
+# the last run this checkout recorded (pytest's cache, below), longest first; modules without
+# a recorded time (a fresh clone, a new module) keep their places after them. The order is the
+# same on every worker (xdist refuses workers that collected differently), since each reads the
+# same cache file, which only the controller writes, at the end of the session. Only the order
+# changes: every test still runs, with the same fixtures. The serial run (`-p no:xdist`, the
+# `realtime` tests) keeps the collection order.
+MODULE_SECONDS_KEY = "hexapose/module_seconds"
+
+
+def _module_of(nodeid: str) -> str:
+    return nodeid.split("::", 1)[0]
+
+
+def _order_longest_modules_first(config, items) -> None:
+    cache = getattr(config, "cache", None)  # None with -p no:cacheprovider
+    seconds = cache.get(MODULE_SECONDS_KEY, {}) if cache is not None else {}
+    if not isinstance(seconds, dict) or not seconds:
+        return
+    first_index: dict[str, int] = {}
+    for i, item in enumerate(items):
+        first_index.setdefault(_module_of(item.nodeid), i)
+
+    def key(item):
+        module = _module_of(item.nodeid)
+        recorded = seconds.get(module)
+        known = isinstance(recorded, (int, float)) and recorded >= 0
+        # known modules first, longest first; then the others in collection order
+        return (0 if known else 1, -float(recorded) if known else 0.0, first_index[module])
+
+    items.sort(key=key)  # stable: the tests of one module keep their order
+
+
+_MODULE_SECONDS_RUN: dict[str, float] = {}
+
+
+def pytest_runtest_logreport(report):
+    # on the controller (xdist sends it every worker's reports) and in a serial run alike
+    _MODULE_SECONDS_RUN[_module_of(report.nodeid)] = (
+        _MODULE_SECONDS_RUN.get(_module_of(report.nodeid), 0.0) + float(report.duration))
+
+
+def pytest_sessionfinish(session):
+    config = session.config
+    if hasattr(config, "workerinput") or getattr(config, "cache", None) is None or not _MODULE_SECONDS_RUN:
+        return
+    if config.pluginmanager.getplugin("dsession") is None:
+        return  # only the parallel run's times order the parallel run
+    seconds = config.cache.get(MODULE_SECONDS_KEY, {})
+    seconds = dict(seconds) if isinstance(seconds, dict) else {}
+    seconds.update({m: round(s, 3) for m, s in _MODULE_SECONDS_RUN.items()})  # a -k run updates its own
+    config.cache.set(MODULE_SECONDS_KEY, seconds)

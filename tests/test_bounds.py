@@ -302,11 +302,8 @@ def test_a_heavy_body_run_warns_at_the_top_of_its_report_and_on_the_console(tmp_
     assert "servos saturate" in report[4] and "feet slip" in report[5]
 
 
-def test_a_sound_run_has_no_warning(robot, tmp_path):
-    result = run(robot=robot, scenario=_scenario(duration=1.0, settle=0.3, hold=0.2), out=tmp_path / "ok",
-                 corrections=["none", "rolling"], progress=False)
-    assert result.metrics["warnings"] == []
-    assert "Warning" not in (tmp_path / "ok" / "report.md").read_text()
+# a sound run has no warning: tests/test_experiment.py, on that module's short run of the
+# default robot (the same run as was made here, but for 0.1 s more hold), not a run of its own
 
 
 def test_warnings_come_from_the_thresholds(robot):

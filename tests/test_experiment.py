@@ -69,6 +69,13 @@ def test_a_repeated_run_gives_identical_metrics(short_run, tmp_path):
     np.testing.assert_array_equal(short_run.logs["rolling"].euler, again.logs["rolling"].euler)
 
 
+def test_a_sound_run_has_no_warning(short_run):
+    # moved from test_bounds.py (which ran the same short paper run of the default robot, none and
+    # rolling, 0.1 s less hold, for this alone): the module's run is that sound run
+    assert short_run.metrics["warnings"] == []
+    assert "Warning" not in (short_run.out / "report.md").read_text()
+
+
 def test_the_run_folder_has_every_file_and_documented_columns(short_run):
     out = short_run.out
     for name in RUN_FILES:
