@@ -54,6 +54,10 @@ class Robot:
         self, positions: _F64, rotations: _F64, q: _F64, stance: npt.NDArray[np.bool_],
         sag: tuple[float, tuple[float, float, float, float], tuple[float, float, float], float],
     ) -> _F64: ...
+    def foot_forces(
+        self, rotation: _F64, q: _F64, tau: _F64,
+        sag: tuple[float, tuple[float, float, float, float], tuple[float, float, float], float],
+    ) -> _F64: ...
 
 class RollingTracker:
     def __init__(
@@ -127,6 +131,8 @@ def plan_walk(
 
 CLAMP_NAMES: list[str]
 ATTITUDE_REJECTION_NAMES: list[str]
+LOAD_REJECTION_NAMES: list[str]
+CONTACT_LOAD_N: float
 ATTITUDE_TOLERANCE: float
 ATTITUDE_MARGIN: float
 DEFAULT_MAX_CYCLE_TIME: float
@@ -189,6 +195,19 @@ class ControllerState:
     def attitude_rejected_reason(self) -> str | None: ...
     @property
     def attitudes_rejected(self) -> int: ...
+    weighing: bool
+    @property
+    def loads(self) -> _F64: ...
+    @property
+    def load_shares(self) -> _F64: ...
+    @property
+    def handover(self) -> npt.NDArray[np.bool_]: ...
+    @property
+    def load_rejected(self) -> str | None: ...
+    @property
+    def load_rejected_reason(self) -> str | None: ...
+    @property
+    def loads_rejected(self) -> int: ...
     sensing: bool
     ground_height: float
     @property
@@ -225,7 +244,8 @@ class Controller:
         levelling: dict[str, object] | None = None,
         sag: tuple[float, tuple[float, float, float, float], tuple[float, float, float], float] | None = None,
     ) -> None: ...
-    def step(self, command: Command, attitude: object = None, contacts: object = None) -> _F64: ...
+    def step(self, command: Command, attitude: object = None, contacts: object = None,
+             loads: object = None) -> _F64: ...
     @property
     def state(self) -> ControllerState: ...
     @property

@@ -3,9 +3,12 @@
 Startup: a broadcast Ping that every servo of the calibration must answer (naming any id that
 does not, and saying when what came back was not DYNAMIXEL 2.0; refusing models with another
 control table), each servo's Present Position against the plan's first pose, then torque on.
-Heartbeat: after each tick's command, a Sync Read of Present Position of the next servos in
-turn (`budget.heartbeat_share`), each reply logged (servo.csv) and its error byte read; a
-hardware alert is named from the servo's Hardware Error Status.
+Heartbeat: after each tick's command, a Sync Read of Present Load, Velocity and Position (one
+block, `dynamixel2.HEARTBEAT_READ`) of the next servos in turn (`budget.heartbeat_share`), each
+reply logged (servo.csv: position and load) and its error byte read, the latest of each servo
+kept (`present_load`, `present_ticks`: what `hardware.foot_loads` turns into the feet's loads);
+a hardware alert is
+named from the servo's Hardware Error Status.
 """
 
 from __future__ import annotations
@@ -20,7 +23,13 @@ from . import budget, dynamixel2
 from .link import LinkError
 from .session import ServoSession, SessionStop, id_list
 
-__all__ = ["DynamixelSession", "OTHER_CONTROL_TABLES"]
+__all__ = ["DynamixelSession", "OTHER_CONTROL_TABLES", "PRESENT_LOAD_MODELS"]
+
+PRESENT_LOAD_MODELS = {1060: "XL430-W250", 1090: "2XL430-W250"}
+"""DYNAMIXEL models known to hold Present Load (0.1 % of the maximum torque) at address 126
+(e-Manual control tables). Others of the X series hold Present Current there (the XM430's, in
+mA): their 126 is logged raw in servo.csv but not taken as a load (`present_load` stays NaN
+and the foot's load unknown) until its conversion is written."""
 
 OTHER_CONTROL_TABLES = {350: "XL-320"}
 """DYNAMIXEL models that speak Protocol 2.0 with a control table other than the X series'
@@ -39,6 +48,19 @@ class DynamixelSession(ServoSession):
         self._cursor = 0
         self.pending_since: dict[int, float] = {}
         """servo id -> perf_counter time of its oldest status request not answered yet"""
+        self.read_loads = True
+        """the heartbeat reads Present Load with the position (`HEARTBEAT_READ`); False (a
+        link that cannot carry it, `budget.Link.loads`): Present Position alone"""
+        self._joint_of = {int(i): (leg, j) for (leg, j), i in np.ndenumerate(self.mapping.addresses)}
+        self.present_load = np.full(self.mapping.addresses.shape, np.nan)
+        """(n_legs, 3) Present Load (0.1 %) of each joint's servo's latest heartbeat reply (NaN:
+        none yet); with `present_ticks` (Present Position, ticks), what
+        `hardware.foot_loads` turns into the feet's loads"""
+        self.present_ticks = np.full(self.mapping.addresses.shape, np.nan)
+        self.model_numbers: dict[int, int] = {}
+        """servo id -> the model number it answered the startup ping with"""
+        self.present_replies = 0
+        """heartbeat replies with a load so far (a new one: the arrays changed)"""
 
     def _now(self) -> float:
         return time.perf_counter() - self.t0
@@ -53,8 +75,19 @@ class DynamixelSession(ServoSession):
                 self.pending_since.pop(s.servo_id, None)
             else:  # a servo on the bus that the calibration does not list
                 self.counters["unexpected_ids"] = self.counters.get("unexpected_ids", 0) + 1
-            position = s.u32() if len(s.params) >= 4 else ""
-            self.log.servo.row([now - self.t0, s.servo_id, s.error, position])
+            position: int | str = ""
+            load: int | str = ""
+            if len(s.params) >= dynamixel2.HEARTBEAT_READ[1]:  # the heartbeat's block
+                load, position = dynamixel2.heartbeat_values(s.params)
+                joint = self._joint_of.get(s.servo_id)
+                if joint is not None:
+                    if self.model_numbers.get(s.servo_id) in PRESENT_LOAD_MODELS:
+                        self.present_load[joint] = load
+                    self.present_ticks[joint] = position
+                    self.present_replies += 1
+            elif len(s.params) >= 4:  # the startup's Present Position
+                position = s.u32()
+            self.log.servo.row([now - self.t0, s.servo_id, s.error, position, load])
         return out
 
     def _what_came_back(self) -> str:
@@ -87,7 +120,7 @@ class DynamixelSession(ServoSession):
         """Broadcast Ping: every listed servo must answer; name the ones that do not."""
         self.link.write(dynamixel2.ping(dynamixel2.BROADCAST_ID))
         answered: set[int] = set()
-        models: dict[int, int] = {}
+        models = self.model_numbers
         want = set(self.ids)
         # servos answer a broadcast ping one after another, each after its return delay
         end = time.perf_counter() + timeout + len(self.ids) * budget.STATUS_DELAY_S
@@ -173,10 +206,12 @@ class DynamixelSession(ServoSession):
         self.restart_watch()
 
     def heartbeat_packet(self, ids: list[int]) -> bytes:
-        """Sync Read (0x82) of Present Position from `ids`: one reply per servo, in the
-        order of the ids, each carrying that servo's error byte."""
-        params = (dynamixel2.ADDR_PRESENT_POSITION.to_bytes(2, "little")
-                  + (4).to_bytes(2, "little") + bytes(ids))
+        """Sync Read (0x82) of Present Load, Velocity and Position (`HEARTBEAT_READ`; Present
+        Position alone without `read_loads`) from `ids`: one reply per servo, in the order of
+        the ids, each carrying that servo's error byte."""
+        address, length = (dynamixel2.HEARTBEAT_READ if self.read_loads
+                           else (dynamixel2.ADDR_PRESENT_POSITION, 4))
+        params = address.to_bytes(2, "little") + length.to_bytes(2, "little") + bytes(ids)
         return dynamixel2.instruction_packet(dynamixel2.BROADCAST_ID, dynamixel2.SYNC_READ, params)
 
     def heartbeat(self, k: int) -> None:
