@@ -63,7 +63,6 @@ def pytest_collection_modifyitems(config, items):
         _order_longest_modules_first(config, items)
 
 
-
 # --- the experiment in-process in the parallel run ----------------------------------------
 # An experiment's run plays its simulations side by side in a pool of spawned processes, one per
 # core (hexapose.experiment.workers). In the parallel run every core already runs a pytest-xdist
@@ -88,6 +87,7 @@ def _experiment_in_process_under_xdist(request):
         for name in _IN_PROCESS_MODULES:
             mp.setattr(importlib.import_module(name), "worker_count", lambda n_jobs: 1)
         yield
+
 
 # --- the parallel phase's order: the longest modules first ----------------------------------
 # pytest-xdist (`make test`: `--dist worksteal`) hands each worker a share of the tests in
