@@ -126,9 +126,15 @@ def test_a_ctrl_c_while_the_pool_starts_is_raised_once_it_has_started_not_lost(m
             return real.Pool(*args, **kwargs)
 
     monkeypatch.setattr(workers.multiprocessing, "get_context", lambda method: InterruptedWhileStarting())
+    # Python's own Ctrl-C handler, whatever this process was started with (a background job of
+    # a shell that is not interactive starts with SIGINT ignored, and so do its children)
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     before = set(multiprocessing.active_children())
-    with pytest.raises(KeyboardInterrupt):
-        workers.Workers(2)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            workers.Workers(2)
+    finally:
+        signal.signal(signal.SIGINT, previous)
     assert [p for p in multiprocessing.active_children() if p not in before] == []
     assert signal.pthread_sigmask(signal.SIG_BLOCK, set()) == set()  # nothing left blocked
 
@@ -138,8 +144,11 @@ def test_a_ctrl_c_while_the_pool_starts_is_raised_once_it_has_started_not_lost(m
 def test_ctrl_c_stops_the_workers_and_leaves_no_run_folder(tmp_path):
     env = dict(os.environ, MUJOCO_GL=os.environ.get("MUJOCO_GL", "egl"))
     # its own session, so that the SIGINT goes to its process group as a terminal's Ctrl-C does
+    # Ctrl-C's default action in it, whatever this process was started with (a background job
+    # of a shell that is not interactive starts with SIGINT ignored, and its children inherit it)
     proc = subprocess.Popen([sys.executable, "-m", "hexapose", "experiment", "--no-progress"], cwd=tmp_path,
-                            env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, start_new_session=True)
+                            env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, start_new_session=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     try:
         workers: list[int] = []
         deadline = time.monotonic() + 120.0
