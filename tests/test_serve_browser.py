@@ -470,7 +470,10 @@ def test_one_tab_drives_the_other_watches_until_it_takes_control(browser, server
         time.sleep(1.0)
         f = b.frame()
         assert b.js("window.hexapose.heldAxes()")[1] == 1 and abs(f["velocity"][1]) < 1e-9
-        assert f["velocity"][0] > 0.05 and a.js("window.hexapose.heldAxes()")[0] == 1
+        assert a.js("window.hexapose.heldAxes()")[0] == 1
+        # still forward at a's speed (waited for: with two tabs drawing in software on two
+        # cores, a's 50 ms resend is at times late past the server's hold, and the speed dips)
+        a.wait("window.hexapose.frame.velocity[0] > 0.05 && Math.abs(window.hexapose.frame.velocity[1]) < 1e-9", 5.0)
         b.page.keyboard.up("a")
         # b takes over: a watches, and the W it still holds no longer drives: the robot stops
         b.page.click("#take-control")
