@@ -24,7 +24,7 @@ from hexapose.cli import main
 from hexapose.metrics import attitude_block
 from hexapose.experiment.simulation import simulate_correction
 from hexapose.hardware.settings import RunSettings
-from hexapose.run import prepare, run
+from hexapose.run import prepare, run, stream
 from hexapose.hardware.virtual import VirtualRobot, VirtualSettings
 from hexapose.scenario import parse_scenario_toml, plan_for
 
@@ -67,10 +67,15 @@ def test_run_on_virtual_robot_follows_the_plan_and_logs_every_command(robot, sce
                                                                       tmp_path):
     settings = settings_for(virtual)
     prepared = prepare(robot, scenario, settings)
-    result = run(robot, scenario, settings, tmp_path)
+    told: list[tuple[str, int, int]] = []
+    result = stream(prepared, settings, tmp_path, steps=lambda name, i, n: told.append((name, i, n)))
     assert result.code == "completed", result.reason
     s = json.loads((tmp_path / "run.json").read_text())
     assert s["code"] == "completed" and s["reason"] == "completed"
+    # the folder's writing told step by step after the loop (the progress line), every file there
+    names = ["report.md", "attitude.png", "joints.png", "log.npz", "log.mcap"]
+    assert told == [(name, i, len(names)) for i, name in enumerate(names)]
+    assert all((tmp_path / name).exists() for name in names)
 
     # every command of the plan was sent once, in order, with the checked device values
     header, rows = read_csv(tmp_path / "commands.csv")

@@ -64,6 +64,9 @@ class StepsLine:
             self._task = self._bar.add_task(self.what, total=n)
         self._n = n
         self._bar.update(self._task, description=f"{self.what}: {name}", completed=i, total=n)
+        # drawn now, not at the next of rich's 10 refreshes a second: a step quicker than that
+        # (a short run's log.mcap) would otherwise never be shown
+        self._bar.refresh()
 
     def close(self) -> None:
         if self._bar is None:

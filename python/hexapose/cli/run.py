@@ -129,6 +129,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
     from dataclasses import replace
 
     from ..hardware.settings import RunSettings
+    from ..progress import StepsLine
     from ..run import choose_rate, prepare, stream
     from ..experiment.runner import _default_out
 
@@ -160,7 +161,10 @@ def _cmd_run(args: argparse.Namespace) -> int:
         print(f"calibration: robot {robot.name}: its [calibration] is the documented example bus (XL430, ids "
               "1-18, no zero offsets), right for the virtual robot: measure yours before "
               "driving a real robot (docs/hardware.md)")
-    result = stream(prepared, settings, out, echo=print, supervise=args.supervise)
+    # after the loop the folder's figures and logs take seconds: one line of their steps on a
+    # terminal (`progress.StepsLine`; nothing in a pipe or a log)
+    with StepsLine(True, f"writing {out.name}") as line:
+        result = stream(prepared, settings, out, echo=print, supervise=args.supervise, steps=line)
     jitter = result.summary["jitter"]
     if jitter.get("samples"):
         print(f"send-time error: median {jitter['median_ms']:.3f} ms, p99 {jitter['p99_ms']:.3f} "

@@ -16,7 +16,7 @@ import dataclasses
 
 import math
 import pathlib
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 
@@ -25,6 +25,7 @@ from ..hardware.sensor import SensorReader, measured_at_instants
 from ..hardware.session import ServoSession
 from ..hardware.settings import RunSettings, link_for
 from ..metrics import attitude_block, joint_tracking_block
+from ..progress import Steps, step_teller
 from ..recording import Recording
 from ..report import (Figure, attitude_section, figures_section, report_md, run_warnings, table, write_json,
                       write_run_folder)
@@ -43,7 +44,10 @@ RUN_FILES = ("run.json", "report.md", "metrics.json", "log.npz", "attitude.png",
 def finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: Any,
             stop: Stop, action: str, t_stop: float, k_sent: int, sent_error: np.ndarray,
             reader: SensorReader | None, bus: ServoSession | None, n_hold: int,
-            supervisor: dict[str, Any] | None = None, start_unix_ns: int | None = None) -> RunResult:
+            supervisor: dict[str, Any] | None = None, start_unix_ns: int | None = None,
+            steps: Steps | None = None) -> RunResult:
+    """The run folder after the loop: run.json, report.md, the figures and the logs, each step
+    told to `steps` as it begins (`progress.StepsLine` draws them on a terminal)."""
     tick = link_for(settings, prepared.scenario.motion.control_rate, prepared.mapping).budget()
     k_status, link_load = tick.status_per_tick, tick.load
     robot, scenario, traj = prepared.robot, prepared.scenario, prepared.trajectory
@@ -129,6 +133,9 @@ def finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: An
     summary["warnings"] = metrics["warnings"] = run_warnings(metrics, robot)
     # run.json and report.md first, the figures (the slow part) after: a second Ctrl-C while
     # they render still leaves both
+    tell = step_teller(steps, ["report.md"] + (["attitude.png", "joints.png", "log.npz", "log.mcap"]
+                                               if rec is not None else []))
+    tell("report.md")
     _write_folder(out, summary, metrics, rec, mcap=False)
     if rec is not None:
         # here, not at the top: `hexapose.figures` sets matplotlib's Agg backend, and the live
@@ -139,16 +146,18 @@ def finish(prepared: Prepared, settings: RunSettings, out: pathlib.Path, log: An
         fig_metrics = {"corrections": {settings.correction: {}}}
         title = run_attitude_title(scenario.name, robot.name, settings.servo)
         try:
+            tell("attitude.png")
             if mlog is not None:
                 figures["attitude"] = attitude_figure(out / "attitude.png", {settings.correction: mlog},
                                                       fig_metrics, title=title)
+            tell("joints.png")
             figures["joints"] = joints_figure(out / "joints.png", robot, {settings.correction: rec})
         except Exception as exc:  # noqa: BLE001 - the report stands without them
             figures["error"] = f"{type(exc).__name__}: {exc}"
         summary["figures"] = figures
         summary["figure"] = figures.get("attitude") or ({"error": figures["error"]} if "error" in figures else None)
         metrics["figures"] = figures
-        _write_folder(out, summary, metrics, rec, robot=robot)
+        _write_folder(out, summary, metrics, rec, robot=robot, before=tell)
     return RunResult(out=out, code=stop.code, reason=stop.reason, summary=summary)
 
 
@@ -179,16 +188,18 @@ def _recording(prepared: Prepared, settings: RunSettings, out: pathlib.Path, tim
 
 
 def _write_folder(out: pathlib.Path, summary: dict[str, Any], metrics: dict[str, Any],
-                  rec: Recording | None, robot: Robot | None = None, mcap: bool = True) -> None:
+                  rec: Recording | None, robot: Robot | None = None, mcap: bool = True,
+                  before: Callable[[str], None] | None = None) -> None:
     """run.json, metrics.json, report.md and the recording's exports (log.npz, and log.mcap
-    unless `mcap` is False), through the one report path (`hexapose.report`)."""
+    unless `mcap` is False), through the one report path (`hexapose.report`; `before(name)` as
+    each export begins)."""
     summary["files"] = sorted(set([f for f in RUN_FILES if (out / f).exists()]
                                   + ["run.json", "report.md", "metrics.json"] + (["log.npz"] if rec else [])
                                   + (["log.mcap"] if rec and mcap else [])),
                               key=lambda f: RUN_FILES.index(f) if f in RUN_FILES else len(RUN_FILES))
     write_json(out / "run.json", summary)
     write_run_folder(out, {summary["correction"]: rec} if rec is not None else {}, metrics, _report_md(summary, out),
-                     robot=robot, mcap=mcap)
+                     robot=robot, mcap=mcap, before=before)
 
 
 def _f(x: Any, digits: int = 3) -> str:

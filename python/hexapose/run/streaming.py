@@ -18,6 +18,7 @@ import numpy as np
 from ..hardware.log import EventLog
 from ..hardware.settings import RunSettings, link_for
 from ..outputs import write_text
+from ..progress import Steps
 from ..recording import run_start_unix_ns
 from ..robot import Robot
 from ..runtime.bodies import HardwareBody
@@ -45,18 +46,20 @@ its other rules need what a planned run does not command or a real robot does no
 
 def stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
            on_step: Callable[[int], None] | None = None,
-           echo: Callable[[str], None] | None = None, supervise: bool = True) -> RunResult:
+           echo: Callable[[str], None] | None = None, supervise: bool = True,
+           steps: Steps | None = None) -> RunResult:
     """Open the ports and play `prepared`; writes the run folder `out`. `on_step(k)` is
     called after command k is sent (tests use it to interrupt). `echo` prints progress
     lines (the CLI passes print). `supervise`: the loop's supervisor (`fell` against the
-    plan's attitude; False: `--no-supervisor`, with a warning)."""
+    plan's attitude; False: `--no-supervisor`, with a warning). `steps`: told each step of
+    writing the folder after the loop (`report.finish`)."""
     with _StopSignals() as signals:
-        return _stream(prepared, settings, out, on_step, echo, signals, supervise)
+        return _stream(prepared, settings, out, on_step, echo, signals, supervise, steps)
 
 
 def _stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
             on_step: Callable[[int], None] | None, echo: Callable[[str], None] | None,
-            signals: _StopSignals, supervise: bool = True) -> RunResult:
+            signals: _StopSignals, supervise: bool = True, steps: Steps | None = None) -> RunResult:
     """The plan played on the drive's loop: a `TrajectorySource` (settle, the plan's samples,
     hold) sent to a `HardwareBody` (the ports, the startup, the watchdogs), then the end."""
     say = echo if echo is not None else (lambda _msg: None)
@@ -103,7 +106,7 @@ def _stream(prepared: Prepared, settings: RunSettings, out: pathlib.Path,
     start = run_start_unix_ns(time.perf_counter() - end.t0)
     result = finish(prepared, settings, out, events, end.stop, end.action, end.t_end - end.t0,
                      end.n_sent, source.sent_error, body.reader, body.bus, n_hold,
-                     supervisor_summary(supervisor), start)
+                     supervisor_summary(supervisor), start, steps)
     if end.pending is not None:
         raise end.pending
     return result
