@@ -170,6 +170,15 @@ def friction(text: str) -> float:
     return value
 
 
+def add_sag_option(p: argparse.ArgumentParser) -> None:
+    """--sag / --no-sag (walk, experiment, drive): None when neither is given, so that the robot
+    file's [controller.sag] decides (`robot.sag_of`)."""
+    p.add_argument("--sag", action=argparse.BooleanOptionalAction, default=None,
+                   help="compensate the servos' sag (--no-sag: do not): add to every joint target the "
+                        "deflection the robot's weight will cause; default: the robot file's "
+                        "[controller.sag] compensate, off without it (docs/controller.md)")
+
+
 def add_ground_options(p: argparse.ArgumentParser, slope_note: str = "") -> None:
     """The simulated ground's ramp and step (`drive` and `serve`); `slope_note` ends the
     default of --slope-deg's help (serve: where levelling shows)."""

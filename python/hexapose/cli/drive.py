@@ -15,7 +15,7 @@ import sys
 from typing import Any
 
 from ..options import (EXIT_OK, ROBOT_HELP, CliError, add_ground_options, add_real_robot_group,
-                       add_sim_body_options, ground_from_args, in_range, load_robot, ranges,
+                       add_sag_option, add_sim_body_options, ground_from_args, in_range, load_robot, ranges,
                        real_robot_settings, sim_body_options_used, stop_exit)
 from ..robot import CORRECTIONS
 from ..walk import GAITS
@@ -67,10 +67,7 @@ def register(commands: Any) -> None:
                                 "robot's legs allow at the gait and cycle)")
     drive_cmd.add_argument("--max-turn", type=turn_limit, metavar="DEG/S",
                            help="turn rate limit, deg/s (default: the most the legs allow)")
-    drive_cmd.add_argument("--sag", action=argparse.BooleanOptionalAction, default=None,
-                           help="compensate the servos\' sag (--no-sag: do not): add to every joint target the "
-                                "deflection the robot\'s weight will cause; default: the robot file\'s "
-                                "[controller.sag] compensate, off without it (docs/controller.md)")
+    add_sag_option(drive_cmd)
     drive_cmd.add_argument("--no-level", dest="level", action="store_false",
                            help="open loop: do not level the body on the measured attitude "
                                 "(levelling is on by default when driving)")

@@ -15,8 +15,8 @@ import shutil
 from typing import Any
 
 from ..errors import HexaposeError
-from ..options import (EXIT_FAILURE, EXIT_OK, ROBOT_HELP, SCENARIO_HELP, CliError, correction_list,
-                       integer, load_robot, load_scenario, scenario_hint)
+from ..options import (EXIT_FAILURE, EXIT_OK, ROBOT_HELP, SCENARIO_HELP, CliError, add_sag_option,
+                       correction_list, integer, load_robot, load_scenario, scenario_hint)
 from ..robot import CORRECTIONS, Robot
 from ..robots import DEFAULT_ROBOT
 from ..scenario import Scenario, ScenarioFileError
@@ -52,10 +52,7 @@ def register(commands: Any) -> None:
                                  "(default: the scenario's motion.corrections)")
     experiment.add_argument("--no-progress", dest="progress", action="store_false",
                             help="no progress bar")
-    experiment.add_argument("--sag", action=argparse.BooleanOptionalAction, default=None,
-                            help="compensate the servos\' sag (--no-sag: do not): add to every joint target the "
-                                 "deflection the robot\'s weight will cause; default: the robot file\'s "
-                                 "[controller.sag] compensate, off without it (docs/controller.md)")
+    add_sag_option(experiment)
     experiment.set_defaults(handler=_cmd_experiment)
 
     demo = commands.add_parser(

@@ -13,7 +13,7 @@ import math
 import pathlib
 from typing import Any
 
-from ..options import (EXIT_OK, correction_list, finite_float, in_range, load_robot, load_scenario,
+from ..options import (EXIT_OK, add_sag_option, correction_list, finite_float, in_range, load_robot, load_scenario,
                        positive_float, ranges, scenario_hint)
 from ..pose import Pose
 from ..robot import CORRECTIONS, Robot
@@ -72,10 +72,7 @@ def register(subparsers: Any) -> argparse.ArgumentParser:
                       help=f"comma-separated, of {', '.join(CORRECTIONS)} (default: all)")
     walk.add_argument("--out", metavar="DIR", type=pathlib.Path, help="run folder")
     walk.add_argument("--no-progress", dest="progress", action="store_false", help="no progress bar")
-    walk.add_argument("--sag", action=argparse.BooleanOptionalAction, default=None,
-                      help="compensate the servos\' sag (--no-sag: do not): add to every joint target the "
-                           "deflection the robot\'s weight will cause; default: the robot file\'s "
-                           "[controller.sag] compensate, off without it (docs/controller.md)")
+    add_sag_option(walk)
     walk.set_defaults(handler=handle)
     return walk
 
