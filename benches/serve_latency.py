@@ -1,7 +1,7 @@
 """`hexapose serve` measured in headless chromium (Playwright, software WebGL): command-to-motion
 latency, the page's frames per second, the server's CPU share; docs/serve.md has the figures.
 
-    .venv/bin/python benches/serve_latency.py [--rate 1000] [--trials 10] [--screenshot docs/images/serve.png]
+    .venv/bin/python benches/serve_latency.py [--rate 1000] [--trials 10] [--screenshot serve.png]
 
 - latency: a held W key, from the page's keydown (`performance.now()` when the page sends the
   velocity) to the first frame of state the page receives whose controller velocity is not zero
