@@ -60,9 +60,11 @@ def simulate(job: tuple[dict[str, Any], str]) -> dict[str, Any]:
     from hexapose.walking.metrics import compute_walk_metrics
     from hexapose.walking.runner import DEFAULT_HOLD_S, DEFAULT_SETTLE_S, make_plan, simulate_walk
 
-    walk, correction, sag, robot_name = job
+    walk, correction, sag, robot_name, handover = job
     wall0 = time.perf_counter()
     robot = hexapose.Robot.packaged(robot_name) if robot_name else hexapose.Robot.default()
+    if handover:
+        robot = with_sag_handover(robot, handover)
     kwargs: dict[str, Any] = dict(gait=walk["gait"], distance=DISTANCE_M,
                                   velocity=(walk["speed"], 0.0, math.radians(walk["turn"])),
                                   check=[correction])
@@ -81,6 +83,16 @@ def simulate(job: tuple[dict[str, Any], str]) -> dict[str, Any]:
                              DEFAULT_SETTLE_S, DEFAULT_HOLD_S)
     return {"walk": walk["name"], "correction": correction, "metrics": m["corrections"][correction],
             "plan_distance_m": m["plan"]["distance_m"], "wall_s": time.perf_counter() - wall0}
+
+
+def with_sag_handover(robot: Any, handover_s: float) -> Any:
+    """`robot` with `[controller.sag] handover = handover_s` added to its robot file (the
+    feed-forward's hand-over ramp, docs/controller.md "Sag compensation")."""
+    import hexapose
+    from hexapose.robot_file import parse_robot_toml
+
+    text = robot.spec.source.read_text()
+    return hexapose.Robot(parse_robot_toml(text + f"\n[controller.sag]\nhandover = {handover_s!r}\n", str(robot.spec.source)))
 
 
 def _row_values(block: dict[str, Any]) -> dict[str, float]:
@@ -170,13 +182,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--only", help="comma-separated walk names (e.g. tripod-0.05-4, tilted); the doc is not written")
     ap.add_argument("--sag", action="store_true", help="the servos' sag compensated on every walk (the doc is not written)")
     ap.add_argument("--robot", help="a packaged robot's name instead of the default (the doc is not written)")
+    ap.add_argument("--sag-handover", type=float, default=0.0,
+                    help="s, the robot file's [controller.sag] handover for every walk (with --sag)")
     args = ap.parse_args(argv)
     corrections = [c.strip() for c in args.corrections.split(",") if c.strip()]
     chosen = walks()
     if args.only:
         names = set(args.only.split(","))
         chosen = [w for w in chosen if w["name"] in names]
-    jobs = [(w, c, args.sag, args.robot) for w in chosen for c in corrections]
+    jobs = [(w, c, args.sag, args.robot, args.sag_handover) for w in chosen for c in corrections]
     results = []
     if args.from_json:
         results = [r for r in json.loads(args.from_json.read_text()) if r["correction"] in corrections]

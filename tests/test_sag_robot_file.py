@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from hexapose import Command, Controller, Robot
-from hexapose.errors import FlagError
+from hexapose.errors import FlagError, HexaposeError
 from hexapose.robot import sag_model_of, sag_of
 from hexapose.robot_file import RobotFileError, parse_robot_toml
 from hexapose.robots import packaged_robot_path
@@ -125,3 +125,64 @@ def test_a_run_on_the_robot_sends_the_compensated_targets_when_the_file_says_so(
                                          np.ones(plain.q.shape[:2], dtype=bool))
     assert np.abs(dq).max() > 1e-4
     assert (on.q == plain.q + dq).all()
+
+
+def _tripod_plan(robot: Robot):
+    from hexapose import plan_walk
+
+    plan = plan_walk(robot, gait="tripod", velocity=(0.05, 0.0, 0.0), distance=0.1)
+    return plan, robot.solve_walk(plan, "rolling")
+
+
+def test_a_handover_of_zero_is_the_instant_feed_forward_to_the_bit():
+    plain, zero = Robot.default(), _robot("handover = 0.0\n")
+    assert zero.spec.controller.sag_handover == 0.0
+    plan, q = _tripod_plan(plain)
+    a = plain.sag_deflections(plan.positions, plan.rotations, q, plan.stance)
+    b = zero.sag_deflections(plan.positions, plan.rotations, q, plan.stance, plan.times)
+    assert a.tobytes() == b.tobytes()
+
+
+def test_a_handover_ramps_each_foots_deflection_across_its_touchdown_and_nothing_far_from_it():
+    plain, ramped = Robot.default(), _robot("handover = 0.04\n")
+    plan, q = _tripod_plan(plain)
+    flags = plain.sag_deflections(plan.positions, plan.rotations, q, plan.stance)
+    ramp = ramped.sag_deflections(plan.positions, plan.rotations, q, plan.stance, plan.times)
+    stance = np.asarray(plan.stance, dtype=bool)
+    times = np.asarray(plan.times)
+    changes = [k for k in range(1, len(times)) if np.any(stance[k] != stance[k - 1])]
+    assert len(changes) >= 4
+    # farther than half the ramp from every change: the same feed-forward (shares 0 or 1)
+    far = np.ones(len(times), dtype=bool)
+    for k in changes:
+        far &= np.abs(times - 0.5 * (times[k - 1] + times[k])) > 0.02 + 1e-9
+    np.testing.assert_allclose(ramp[far], flags[far], rtol=0, atol=1e-15)
+    # at each hand-over's first stance sample (x just past 1/2), the landing femur is part way
+    # from its swing deflection (a few samples before) to its stance one (a few after), and
+    # the deflections change by at most a fifth of that from one sample to the next
+    assert np.allclose(np.diff(times), 1e-3)  # 25 samples: 25 ms, beyond the 20 ms half ramp
+    inside = [k for k in changes if 25 <= k < len(times) - 25]
+    assert len(inside) >= 3
+    for k in inside:
+        landing = np.nonzero(stance[k] & ~stance[k - 1])[0]
+        for i in landing:
+            before, after, at = flags[k - 25, i, 1], flags[k + 25, i, 1], ramp[k, i, 1]
+            assert min(before, after) < at < max(before, after), (k, i, before, at, after)
+            steps = np.abs(np.diff(ramp[k - 25:k + 25, i, 1]))
+            assert steps.max() < 0.2 * abs(after - before), steps.max()
+
+
+def test_a_handover_needs_the_samples_times():
+    ramped = _robot("handover = 0.04\n")
+    plan, q = _tripod_plan(ramped)
+    with pytest.raises(HexaposeError, match="times"):
+        ramped.sag_deflections(plan.positions, plan.rotations, q, plan.stance)
+
+
+@pytest.mark.parametrize("table, words", [("handover = -0.01\n", "0 to 0.5 s"), ("handover = 0.6\n", "0 to 0.5 s"),
+                                          ("handover = \"fast\"\n", "must be a number"),
+                                          ("handover = nan\n", "must be finite")])
+def test_a_wrong_handover_is_refused_naming_the_key_and_the_range(table, words):
+    with pytest.raises(RobotFileError, match="controller.sag.handover") as info:
+        _robot(table)
+    assert words in str(info.value), str(info.value)

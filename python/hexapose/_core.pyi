@@ -53,6 +53,7 @@ class Robot:
     def sag_deflections(
         self, positions: _F64, rotations: _F64, q: _F64, stance: npt.NDArray[np.bool_],
         sag: tuple[float, tuple[float, float, float, float], tuple[float, float, float], float],
+        times: _F64 | None = None, handover: float = 0.0,
     ) -> _F64: ...
     def foot_forces(
         self, rotation: _F64, q: _F64, tau: _F64,

@@ -10,7 +10,7 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
-from .limits import CONTROLLER_RANGES, LEVELLING_RANGES, SERVO_RANGES
+from .limits import CONTROLLER_RANGES, LEVELLING_RANGES, SAG_HANDOVER_RANGE_S, SERVO_RANGES
 from .toml_fields import FieldReader, type_name
 
 __all__ = ["ControllerSpec", "parse_controller"]
@@ -40,6 +40,10 @@ class ControllerSpec:
     """[controller.sag] stiffness: N m/rad, the coxa, femur and tibia joints' stiffness the
     feed-forward divides the torques by (identified on the robot); None: the [servo] kp for
     every joint."""
+    sag_handover: float = 0.0
+    """[controller.sag] handover: s, the time over which the offline feed-forward ramps each
+    foot's share of the load at its touchdowns and lift-offs (`Robot.sag_deflections`); 0 (the
+    default): at the planned instant."""
 
 
 # [controller] keys: the core's limit each sets and the factor to SI (deg to rad)
@@ -104,26 +108,33 @@ def parse_controller(v: FieldReader, t: dict[str, Any], calibration_max_speed: f
             if not isinstance(heading, bool):
                 v.fail("controller.levelling.heading", f"must be true or false, got {type_name(heading)}")
             levelling["heading"] = heading
-    sag, stiffness = _parse_sag(v, v.table(t, "controller.sag")) if "sag" in t else (False, None)
+    sag, stiffness, handover = _parse_sag(v, v.table(t, "controller.sag")) if "sag" in t else (False, None, 0.0)
     # pairs, not dicts: the spec is frozen, hashable and pickled into worker processes
     return ControllerSpec(max_joint_speed=speed, limits=tuple(limits.items()),
-                          levelling=tuple(levelling.items()), sag=sag, sag_stiffness=stiffness)
+                          levelling=tuple(levelling.items()), sag=sag, sag_stiffness=stiffness,
+                          sag_handover=handover)
 
 
-def _parse_sag(v: FieldReader, t: dict[str, Any]) -> tuple[bool, tuple[float, float, float] | None]:
-    """[controller.sag]: `compensate` (true or false, default false) and `stiffness` (three
+def _parse_sag(v: FieldReader, t: dict[str, Any]) -> tuple[bool, tuple[float, float, float] | None, float]:
+    """[controller.sag]: `compensate` (true or false, default false), `stiffness` (three
     N m/rad, coxa, femur, tibia, each in the [servo] kp's range: a joint that is not stiff
-    would be given a feed-forward without bound, which `sag::MAX_DEFLECTION` then cuts)."""
-    v.keys(t, "controller.sag", optional={"compensate", "stiffness"})
+    would be given a feed-forward without bound, which `sag::MAX_DEFLECTION` then cuts) and
+    `handover` (s, in `SAG_HANDOVER_RANGE_S`: a ramp longer than a stance would load a foot
+    through its whole swing)."""
+    v.keys(t, "controller.sag", optional={"compensate", "stiffness", "handover"})
     compensate = t.get("compensate", False)
     if not isinstance(compensate, bool):
         v.fail("controller.sag.compensate", f"must be true or false, got {type_name(compensate)}")
+    handover = 0.0
+    if "handover" in t:
+        lo, hi = SAG_HANDOVER_RANGE_S
+        handover = v.in_range(t, "controller.sag.handover", lo, hi, "s")
     if "stiffness" not in t:
-        return compensate, None
+        return compensate, None, handover
     lo, hi = SERVO_RANGES["kp"]
     values = v.vector(t, "controller.sag.stiffness", 3, unit="N m/rad")
     for j, k in enumerate(values):
         if not lo <= k <= hi:
             v.fail(f"controller.sag.stiffness[{j}]", f"{float(k)!r} N m/rad is outside the plausible "
                                                     f"range {lo:g} to {hi:g} N m/rad (hexapose.limits)")
-    return compensate, (float(values[0]), float(values[1]), float(values[2]))
+    return compensate, (float(values[0]), float(values[1]), float(values[2])), handover

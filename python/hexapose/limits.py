@@ -31,6 +31,7 @@ __all__ = [
     "TOTAL_MASS_MAX_KG",
     "ANGLE_MAX_DEG",
     "SERVO_RANGES",
+    "SAG_HANDOVER_RANGE_S",
     "CONTROLLER_RANGES",
     "LEVELLING_RANGES",
     "WATCHDOG_MS_RANGE",
@@ -100,6 +101,12 @@ SERVO_RANGES = {
 """[servo] keys: (min, max), N m/rad, N m s/rad, kg m^2, N m. From a micro servo's 0.1 N m to
 an industrial joint's 10^4-10^5 N m; beyond them MuJoCo's implicit integrator works with
 numbers (kp dt, damping dt / armature) that lose every digit."""
+
+SAG_HANDOVER_RANGE_S = (0.0, 0.5)
+"""s, [controller.sag] handover: the time over which the sag feed-forward ramps a foot's
+load at its touchdown and lift-off. 0 is the static model's instant; half a second is
+already half the default 1 s gait cycle, a ramp longer than a stance would load a foot
+through its swing."""
 
 
 CONTROLLER_RANGES = {

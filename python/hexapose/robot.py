@@ -369,15 +369,20 @@ class Robot:
 
         return self._native.foot_forces(f64(R_WB), f64(q), f64(tau), sag_model_of(self))
 
-    def sag_deflections(self, positions: object, rotations: object, q: object, stance: object) -> np.ndarray:
+    def sag_deflections(self, positions: object, rotations: object, q: object, stance: object,
+                        times: object = None) -> np.ndarray:
         """The sag feed-forward of a joint path on flat ground (docs/controller.md, "Sag
         compensation"): (N, n_legs, 3) rad, the deflection each servo will sag by under the
         robot's weight on the stance feet (the robot file's masses and the joints' stiffness, `sag_model_of`); add it
         to the joint targets so that the joints settle at `q`. positions (N, 3) m and
-        rotations (N, 3, 3) the body in W, q (N, n_legs, 3) rad, stance (N, n_legs) bool."""
+        rotations (N, 3, 3) the body in W, q (N, n_legs, 3) rad, stance (N, n_legs) bool.
+        times (N,) s: the samples' times, for the robot file's `[controller.sag] handover`
+        (each foot's load ramped over its touchdowns and lift-offs; needed when it is > 0)."""
         f64 = lambda a: np.ascontiguousarray(a, dtype=np.float64)  # noqa: E731
+        handover = self.spec.controller.sag_handover
         return self._native.sag_deflections(f64(positions), f64(rotations), f64(q),
-                                            np.ascontiguousarray(stance, dtype=bool), sag_model_of(self))
+                                            np.ascontiguousarray(stance, dtype=bool), sag_model_of(self),
+                                            None if times is None else f64(times), handover)
 
     # argument handling --------------------------------------------------------------------
 

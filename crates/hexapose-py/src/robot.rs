@@ -196,6 +196,11 @@ impl PyRobot {
     /// stance foot's contact is its foot's lowest point). positions (N, 3) m, rotations
     /// (N, 3, 3), q (N, n_legs, 3) rad, stance (N, n_legs) bool; sag: (body kg, (coxa, femur,
     /// tibia, foot) kg, (coxa, femur, tibia) N m/rad, gravity m/s^2). Returns (N, n_legs, 3).
+    /// handover (s, with times (N,) s increasing): each foot's share of the load ramps over
+    /// that time centred on its touchdowns and lift-offs (`load_share::handover_share`,
+    /// `SagModel::deflections_shared`); 0: the stance flags as they are, to the bit.
+    #[pyo3(signature = (positions, rotations, q, stance, sag, times=None, handover=0.0))]
+    #[allow(clippy::too_many_arguments)]
     fn sag_deflections<'py>(
         &self,
         py: Python<'py>,
@@ -204,6 +209,8 @@ impl PyRobot {
         q: PyReadonlyArray3<'py, f64>,
         stance: PyReadonlyArray2<'py, bool>,
         sag: (f64, [f64; 4], [f64; 3], f64),
+        times: Option<PyReadonlyArray1<'py, f64>>,
+        handover: f64,
     ) -> PyResult<Bound<'py, PyArray3<f64>>> {
         let n = self.inner.n_legs();
         let model = hexapose::SagModel::new(sag.0, sag.1, sag.2, sag.3).map_err(|e| to_py(e, &self.leg_names))?;
@@ -218,6 +225,37 @@ impl PyRobot {
                 st.shape()
             )));
         }
+        if !(handover.is_finite() && handover >= 0.0) {
+            return Err(value_error(format!("sag_deflections: handover {handover} s must be finite and >= 0")));
+        }
+        // each foot's signed margin from its nearest touchdown or lift-off, for the shares
+        let margins = if handover > 0.0 {
+            let t = times.ok_or_else(|| value_error("sag_deflections: a handover needs the samples' times".to_string()))?;
+            let t = t.as_array();
+            let t: Vec<f64> = t.iter().copied().collect();
+            if t.len() != samples || t.iter().any(|x| !x.is_finite()) || t.windows(2).any(|w| !(w[1] > w[0])) {
+                return Err(value_error(format!(
+                    "sag_deflections: times must be ({samples},), finite and increasing; got {} values",
+                    t.len()
+                )));
+            }
+            let mut m = vec![0.0; samples * n];
+            let mut column = vec![false; samples];
+            let mut out_column = vec![0.0; samples];
+            for i in 0..n {
+                for k in 0..samples {
+                    column[k] = st[[k, i]];
+                }
+                hexapose::load_share::stance_margins(&t, &column, &mut out_column);
+                for k in 0..samples {
+                    m[k * n + i] = out_column[k];
+                }
+            }
+            Some(m)
+        } else {
+            None
+        };
+        let mut share = [0.0; hexapose::MAX_LEGS];
         let radius = self.inner.foot().radius();
         let mut out = Array3::<f64>::zeros((samples, n, 3));
         let mut qk = [[0.0; 3]; hexapose::MAX_LEGS];
@@ -237,7 +275,15 @@ impl PyRobot {
                 let centre = X_WB.transform_point(&(leg.R_BL * leg.point_on_tibia(&qk[i], leg.tibia_length - radius) + leg.p_BO));
                 contacts[i] = centre - Vec3::z() * radius;
             }
-            model.deflections(&self.inner, &X_WB, &qk[..n], &contacts[..n], &down[..n], &Vec3::z(), &mut f[..n], &mut dq[..n]);
+            match &margins {
+                Some(m) => {
+                    for i in 0..n {
+                        share[i] = hexapose::load_share::handover_share(m[k * n + i], handover);
+                    }
+                    model.deflections_shared(&self.inner, &X_WB, &qk[..n], &contacts[..n], &share[..n], &Vec3::z(), &mut f[..n], &mut dq[..n]);
+                }
+                None => model.deflections(&self.inner, &X_WB, &qk[..n], &contacts[..n], &down[..n], &Vec3::z(), &mut f[..n], &mut dq[..n]),
+            }
             for i in 0..n {
                 for j in 0..3 {
                     out[[k, i, j]] = dq[i][j];

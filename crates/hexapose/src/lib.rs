@@ -23,6 +23,7 @@ mod math;
 pub mod pose;
 pub mod reach;
 pub mod rotation;
+pub mod load_share;
 pub mod sag;
 pub mod support;
 pub mod swing;

@@ -26,6 +26,8 @@ use crate::leg::{JointAngles, Leg};
 use crate::math::{cos, sin};
 use crate::pose::Pose;
 use crate::rotation::{Mat3, Vec3};
+// the ground reactions the deflections come from (the module's step 2), where they always were
+pub use crate::load_share::{stance_forces, stance_forces_shared};
 
 /// m/s^2, the gravity the simulator (MuJoCo's default) and most robots live in.
 pub const STANDARD_GRAVITY: f64 = 9.81;
@@ -110,9 +112,32 @@ impl SagModel {
         dq_out: &mut [JointAngles],
     ) {
         let n = robot.n_legs();
+        let mut share = [0.0; MAX_LEGS];
+        for (s, &down) in share.iter_mut().zip(&stance[..n]) {
+            *s = if down { 1.0 } else { 0.0 };
+        }
+        self.deflections_shared(robot, X_WB, q, p_WA, &share[..n], up_W, f_W_out, dq_out);
+    }
+
+    /// `deflections` with each foot's share of the load in [0, 1] (`stance_forces_shared`: 1 a
+    /// stance foot, 0 a swinging one, between a foot taking or giving up its load over a
+    /// hand-over, `handover_share`); with shares of 0 and 1 it is `deflections`, to the bit.
+    #[allow(clippy::too_many_arguments)]
+    pub fn deflections_shared(
+        &self,
+        robot: &Robot,
+        X_WB: &Pose,
+        q: &[JointAngles],
+        p_WA: &[Vec3],
+        share: &[f64],
+        up_W: &Vec3,
+        f_W_out: &mut [Vec3],
+        dq_out: &mut [JointAngles],
+    ) {
+        let n = robot.n_legs();
         let c_W = self.cog(robot, X_WB, q);
         let weight = self.total_mass(n) * self.gravity;
-        stance_forces(&p_WA[..n], &stance[..n], &c_W, up_W, weight, &mut f_W_out[..n]);
+        stance_forces_shared(&p_WA[..n], &share[..n], &c_W, up_W, weight, &mut f_W_out[..n]);
         for (i, leg) in robot.legs().iter().enumerate() {
             let tau = self.leg_torques(leg, X_WB, &q[i], &p_WA[i], &f_W_out[i], up_W, robot.foot().radius());
             for j in 0..3 {
@@ -257,65 +282,6 @@ impl LegPoints {
     }
 }
 
-/// The ground reactions (N, W) that carry `weight` (N) at the COG `c_W` on the stance feet's
-/// contact points `p_WA` (`stance[i]`), all along `up_W` (unit): f_i = lambda_i up with
-/// lambda the minimum-norm solution of
-///   sum lambda_i = weight,  sum lambda_i d_i = 0  (d_i: p_i - c projected on the plane
-///   normal to up, in two axes of it: the moments about the COG),
-/// lambda = A^T (A A^T)^-1 b, rows of A (1, d_i). It is the share of equal vertical springs
-/// under a rigid body (each foot's load linear in its position), the load of equally stiff
-/// legs. With fewer than three stance feet, or all on a line, the moments cannot be balanced
-/// in every direction: the weight is then shared equally. A foot may come out with a negative
-/// load (a pull) when the COG is near the support polygon's edge: kept, so that the balance
-/// holds (the controller keeps the COG inside by its margin). Swinging feet get zero.
-pub fn stance_forces(p_WA: &[Vec3], stance: &[bool], c_W: &Vec3, up_W: &Vec3, weight: f64, f_W_out: &mut [Vec3]) {
-    let n = p_WA.len().min(stance.len()).min(f_W_out.len()).min(MAX_LEGS);
-    let up = up_W / up_W.norm();
-    // two unit axes normal to up
-    let helper = if up.x.abs() < 0.9 { Vec3::x() } else { Vec3::y() };
-    let e1 = up.cross(&helper).normalize();
-    let e2 = up.cross(&e1);
-    let mut rows = [[0.0f64; 3]; MAX_LEGS];
-    let mut gram = Mat3::zeros();
-    let mut n_stance = 0usize;
-    for i in 0..n {
-        f_W_out[i] = Vec3::zeros();
-        if stance[i] {
-            let d = p_WA[i] - c_W;
-            let row = [1.0, d.dot(&e1), d.dot(&e2)];
-            for a in 0..3 {
-                for b in 0..3 {
-                    gram[(a, b)] += row[a] * row[b];
-                }
-            }
-            rows[i] = row;
-            n_stance += 1;
-        }
-    }
-    if n_stance == 0 {
-        return;
-    }
-    // the Gram matrix's determinant against its scale (m^4 per foot^3): below, the feet are
-    // (nearly) on a line
-    let scale = gram[(1, 1)] + gram[(2, 2)];
-    let inverse = if n_stance >= 3 && gram.determinant() > 1e-9 * (n_stance as f64) * scale * scale {
-        gram.try_inverse()
-    } else {
-        None
-    };
-    for i in 0..n {
-        if !stance[i] {
-            continue;
-        }
-        let lambda = match inverse {
-            // y = (A A^T)^-1 (weight, 0, 0): the first column times the weight
-            Some(inv) => weight * (rows[i][0] * inv[(0, 0)] + rows[i][1] * inv[(1, 0)] + rows[i][2] * inv[(2, 0)]),
-            None => weight / n_stance as f64,
-        };
-        f_W_out[i] = up * lambda;
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -353,49 +319,6 @@ mod tests {
             p[i] = p_WF;
         }
         (X_WB, q, p)
-    }
-
-    #[test]
-    fn stance_forces_carry_the_weight_and_balance_the_moments_about_the_cog() {
-        let feet = [
-            Vec3::new(0.3, 0.2, 0.0),
-            Vec3::new(0.0, 0.25, 0.01),
-            Vec3::new(-0.3, 0.2, 0.0),
-            Vec3::new(0.3, -0.2, -0.02),
-            Vec3::new(0.02, -0.25, 0.0),
-            Vec3::new(-0.3, -0.2, 0.0),
-        ];
-        let c = Vec3::new(0.05, -0.03, 0.2);
-        for (stance, up) in [
-            ([true; 6], Vec3::z()),
-            ([true, false, true, false, true, false], Vec3::z()),
-            ([true, true, false, true, true, true], Vec3::new(0.1, -0.05, 1.0).normalize()),
-        ] {
-            let mut f = [Vec3::zeros(); 6];
-            stance_forces(&feet, &stance, &c, &up, 30.0, &mut f);
-            let total: Vec3 = f.iter().sum();
-            assert!((total - up * 30.0).norm() < 1e-9, "{total:?}");
-            let moment: Vec3 = feet.iter().zip(f.iter()).map(|(p, f)| (p - c).cross(f)).sum();
-            assert!(moment.norm() < 1e-9, "{moment:?}");
-            for i in 0..6 {
-                if !stance[i] {
-                    assert_eq!(f[i], Vec3::zeros());
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn stance_forces_share_equally_on_a_symmetric_stance_and_more_on_the_nearer_feet() {
-        let feet = [Vec3::new(0.2, 0.2, 0.0), Vec3::new(-0.2, 0.2, 0.0), Vec3::new(-0.2, -0.2, 0.0), Vec3::new(0.2, -0.2, 0.0)];
-        let mut f = [Vec3::zeros(); 4];
-        stance_forces(&feet, &[true; 4], &Vec3::new(0.0, 0.0, 0.3), &Vec3::z(), 40.0, &mut f);
-        for fi in f {
-            assert!((fi.z - 10.0).abs() < 1e-9);
-        }
-        stance_forces(&feet, &[true; 4], &Vec3::new(0.1, 0.0, 0.3), &Vec3::z(), 40.0, &mut f);
-        // linear in x: 15 N at the front, 5 N at the back
-        assert!((f[0].z - 15.0).abs() < 1e-9 && (f[1].z - 5.0).abs() < 1e-9, "{f:?}");
     }
 
     #[test]

@@ -129,11 +129,13 @@ def _simulate_correction(robot: Robot, scenario: Scenario, trajectory: Trajector
     wall0 = time.perf_counter()
     motion = scenario.motion
     q = robot.solve_trajectory(trajectory, correction=correction)  # (N, n_legs, 3) rad
-    if sag_of(robot, sag):
-        q = q + robot.sag_deflections(trajectory.positions, trajectory.rotations, q, np.ones(q.shape[:2], dtype=bool))
     times_plan = trajectory.times
     N = len(times_plan)
+    # the servos' velocity reference is the kinematics' (docs/controller.md, "Sag compensation"):
+    # the deflection is held by the servo's stiffness, the joint does not move with it
     qd = feedforward_velocity(q, times_plan)
+    if sag_of(robot, sag):
+        q = q + robot.sag_deflections(trajectory.positions, trajectory.rotations, q, np.ones(q.shape[:2], dtype=bool))
 
     sim = SimRobot(robot.spec, scenario.sim)
     start = trajectory.pose(0)

@@ -69,7 +69,7 @@ def prepare(robot: Robot, scenario: Scenario, settings: RunSettings, walk: "Walk
         # the robot file's [controller.sag] compensate: the targets carry the servos' sag, as
         # the experiment's and the walk's simulations add it (docs/controller.md, "Sag compensation")
         stance = np.ones(q.shape[:2], dtype=bool) if walk is None else walk.stance
-        q = q + robot.sag_deflections(trajectory.positions, trajectory.rotations, q, stance)
+        q = q + robot.sag_deflections(trajectory.positions, trajectory.rotations, q, stance, trajectory.times)
     rate = scenario.motion.control_rate
     try:
         commands = mapping.check_commands(q, rate)

@@ -109,9 +109,12 @@ def simulate_walk(robot: Robot, plan: WalkPlan, correction: str, sim: SimSetting
     if q.shape != (N, n, 3):
         raise HexaposeError(f"joint angles of shape {q.shape} for a plan of {N} samples and "
                             f"{n} legs; expected ({N}, {n}, 3)")
-    if sag_of(robot, sag):
-        q = q + robot.sag_deflections(plan.positions, plan.rotations, q, plan.stance)
+    # the servos' velocity reference is the kinematics' (docs/controller.md, "Sag compensation"):
+    # the deflection is held by the servo's stiffness, the joint does not move with it, and the
+    # rate of a deflection that steps at a touchdown would kick the servo through its damping
     qd = feedforward_velocity(q, times_plan)
+    if sag_of(robot, sag):
+        q = q + robot.sag_deflections(plan.positions, plan.rotations, q, plan.stance, plan.times)
 
     robot_sim = SimRobot(robot.spec, settings)
     sensor = Imu(ImuSettings() if imu is None else imu)
