@@ -179,3 +179,36 @@ def test_on_the_papers_move_the_compensated_rolling_keeps_the_attitude_ten_times
     print(f"paper's move, rolling: RMS roll, pitch deg, position m: off {rms[False]}, on {rms[True]}")
     assert rms[True][0] < 0.2 * rms[False][0] and rms[True][1] < 0.2 * rms[False][1]
     assert rms[True][2] < 0.5 * rms[False][2]
+
+
+def _short_tripod_walk(sag: bool):
+    from hexapose.walking.runner import make_plan, simulate_walk
+
+    robot = Robot.default()
+    plan, _ = make_plan(robot, gait="tripod", distance=0.15, velocity=(0.05, 0.0, 0.0), check=["rolling"])
+    return robot, plan, simulate_walk(robot, plan, "rolling", sag=sag)
+
+
+def test_a_compensated_walk_lands_without_the_deflections_kick():
+    # the servos' velocity reference is the kinematics': the deflection, which steps at each
+    # touchdown, is held by kp; its rate given as a velocity (as before) kicked the landing
+    # feet through the damping (docs/controller.md "Sag compensation": 37 N on average at a
+    # tripod's touchdown sample against 9.3 N of stance load; 7.6 N now)
+    from hexapose import walk as walkmod
+    from hexapose.sim.playback import feedforward_velocity
+    from hexapose.walking.runner import simulate_walk
+
+    robot, plan, log = _short_tripod_walk(True)
+    n = len(plan.times)
+    q_ik = walkmod.solve_walk(robot, plan, "rolling")
+    np.testing.assert_array_equal(log.qd_cmd[:n], feedforward_velocity(q_ik, np.asarray(plan.times)))
+    assert np.abs(log.q_cmd[:n] - q_ik).max() > 1e-3  # the targets do carry the deflection
+    # the same targets with their own rate as the velocity: the kick
+    kicked = simulate_walk(robot, plan, "rolling", q=log.q_cmd[:n], sag=False)
+    peaks = [float(r.normal_force[r.contact_index < n].max()) for r in (log, kicked)]
+    body, links, _, gravity = sag_model_of(robot)
+    stance_load = (body + robot.n_legs * sum(links)) * gravity / 3
+    print(f"peak foot load walking, sag compensated: {peaks[0]:.2f} N, with the deflection's rate as "
+          f"velocity {peaks[1]:.2f} N ({stance_load:.2f} N a tripod foot)")
+    assert peaks[1] > 3.0 * stance_load
+    assert peaks[0] < 0.5 * peaks[1] and peaks[0] < 2.0 * stance_load
