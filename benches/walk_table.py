@@ -188,7 +188,8 @@ def sag_markdown(results: list[dict[str, Any]], floor: list[dict[str, Any]] | No
     for w in walks():
         name = w["name"]
         if name in refused:
-            lines.append(f"| {_describe(w)} | refused | refused | |" + (" refused |" if floor else ""))
+            cell = (f" {points[name]:+.4f} |" if name in points else " refused |") if floor else ""
+            lines.append(f"| {_describe(w)} | refused | refused | |" + cell)
             continue
         n, r = heading.get((name, "none")), heading.get((name, "rolling"))
         if n is None or r is None:
