@@ -135,30 +135,47 @@ def test_a_drive_with_sag_sends_the_compensated_joints_and_says_so(tmp_path):
     assert np.all(expected[1::3] < 0.0)
 
 
-def _tilted_walk_drift(correction: str, sag: bool) -> float:
-    """deg/m: the heading drift of docs/walking.md's tilted walk (the paper's posture change
-    while walking a tripod 0.6 m at 0.05 m/s, 15 mm step), as benches/walk_table.py makes it."""
+def _walk_drift(correction: str, sag: bool, robot_name: str = "paper-hexapod", tilted: bool = True,
+                gait: str = "tripod") -> float:
+    """deg/m: the heading drift of one of docs/walking.md's walks as benches/walk_table.py
+    makes it: the tilted walk (the paper's posture change while walking a tripod 0.6 m at 0.05
+    m/s, 15 mm step), or `gait` straight at 0.05 m/s."""
     from hexapose.options import load_scenario as _load_scenario
     from hexapose.sim import ImuSettings, SimSettings
     from hexapose.cli.walk import posture_from_scenario
     from hexapose.walking.metrics import compute_walk_metrics
     from hexapose.walking.runner import DEFAULT_HOLD_S, DEFAULT_SETTLE_S, make_plan, simulate_walk
 
-    robot = Robot.default()
-    plan, _ = make_plan(robot, gait="tripod", distance=0.6, velocity=(0.05, 0.0, 0.0), check=[correction],
-                        step_height=0.015, posture=posture_from_scenario(robot, _load_scenario("paper")[0]))
+    robot = Robot.packaged(robot_name)
+    kwargs = dict(gait=gait, distance=0.6, velocity=(0.05, 0.0, 0.0), check=[correction])
+    if tilted:
+        kwargs.update(step_height=0.015, posture=posture_from_scenario(robot, _load_scenario("paper")[0]))
+    plan, _ = make_plan(robot, **kwargs)
     log = simulate_walk(robot, plan, correction, sag=sag)
     m = compute_walk_metrics(robot, plan, {correction: log}, SimSettings(), ImuSettings(), DEFAULT_SETTLE_S, DEFAULT_HOLD_S)
     return m["corrections"][correction]["heading_drift_deg_per_m"]
 
 
-def test_on_the_tilted_walk_the_compensated_rolling_drifts_less_than_the_point_feet_did_and_than_none():
-    # measured (docs/walking.md, "With the sag compensated"): rolling +0.533 -> +0.098 deg/m,
-    # none +0.333 -> -0.167; the point feet drift +0.440 without compensation
-    rolling, none = _tilted_walk_drift("rolling", True), _tilted_walk_drift("none", True)
-    print(f"tilted walk with sag compensation: rolling {rolling:+.3f}, none {none:+.3f} deg/m")
-    assert abs(rolling) < 0.2
+def test_on_the_tilted_walk_the_compensated_rolling_drifts_less_than_none_and_the_point_feet():
+    # measured (docs/walking.md, "With the sag compensated"): rolling -0.033 deg/m, none
+    # -0.403, the compensated point feet -0.089 (uncompensated: rolling +0.533, points +0.440)
+    rolling, none = _walk_drift("rolling", True), _walk_drift("none", True)
+    points = _walk_drift("none", True, "paper-hexapod-point")
+    print(f"tilted walk with sag compensation: rolling {rolling:+.4f}, none {none:+.4f}, point feet {points:+.4f} deg/m")
+    assert abs(rolling) < 0.06
     assert abs(rolling) < abs(none)
+    assert abs(rolling) <= abs(points)
+
+
+def test_straight_on_the_ripple_the_compensated_rolling_drifts_as_the_point_feet_and_none_less():
+    # docs/walking.md's sag table, ripple 0.05 m/s straight: rolling -0.0059, the point feet
+    # -0.0058, none -0.0002 deg/m: rolling reproduces the point feet (what is left is the
+    # servos' compliance, no round-foot error) and none's round-foot error cancels part of it
+    rolling, none = _walk_drift("rolling", True, tilted=False, gait="ripple"), _walk_drift("none", True, tilted=False, gait="ripple")
+    points = _walk_drift("none", True, "paper-hexapod-point", tilted=False, gait="ripple")
+    print(f"ripple straight with sag compensation: rolling {rolling:+.5f}, none {none:+.5f}, point feet {points:+.5f} deg/m")
+    assert abs(rolling - points) < 0.0005
+    assert abs(none) < abs(rolling) < 0.01
 
 
 def test_on_the_papers_move_the_compensated_rolling_keeps_the_attitude_ten_times_closer():

@@ -434,6 +434,25 @@ mod tests {
     }
 
     #[test]
+    fn shares_of_one_and_zero_give_the_flags_deflections_to_the_bit_and_a_half_share_lies_between() {
+        let robot = hexapod(0.01);
+        let (X_WB, q, p) = standing(&robot);
+        let m = model();
+        let stance = [true, false, true, false, true, true];
+        let share = [1.0, 0.0, 1.0, 0.0, 1.0, 1.0];
+        let (mut f, mut a, mut b) = ([Vec3::zeros(); 6], [[0.0; 3]; 6], [[0.0; 3]; 6]);
+        m.deflections(&robot, &X_WB, &q, &p, &stance, &Vec3::z(), &mut f, &mut a);
+        m.deflections_shared(&robot, &X_WB, &q, &p, &share, &Vec3::z(), &mut f, &mut b);
+        assert_eq!(a, b);
+        // leg 1 half way through its touchdown: its femur between its swing and stance values
+        let mut down = [[0.0; 3]; 6];
+        m.deflections(&robot, &X_WB, &q, &p, &[true, true, true, false, true, true], &Vec3::z(), &mut f, &mut down);
+        let mut half = [[0.0; 3]; 6];
+        m.deflections_shared(&robot, &X_WB, &q, &p, &[1.0, 0.5, 1.0, 0.0, 1.0, 1.0], &Vec3::z(), &mut f, &mut half);
+        assert!(down[1][1] < half[1][1] && half[1][1] < a[1][1], "{} {} {}", down[1][1], half[1][1], a[1][1]);
+    }
+
+    #[test]
     fn the_cog_includes_the_legs() {
         let robot = hexapod(0.0);
         let (X_WB, q, _) = standing(&robot);
