@@ -407,17 +407,45 @@ def test_the_hardware_run_folder_holds_log_mcap_of_what_it_measured(robot, make_
 
 
 def test_a_recording_json_cannot_carry_leaves_no_file_and_the_run_folder_hook_says_so(tmp_path, capsys):
-    euler = np.zeros((4, 3))
-    euler[2, 1] = np.nan  # JSON has no NaN: the file cannot be written
+    plan = np.zeros((4, 3))
+    plan[2, 1] = np.nan  # a plan is never unmeasured, and JSON has no NaN: the file cannot be written
     rec = Recording(kind="walk", correction="none", times=np.arange(4) * 0.01, n_motion=4,
-                    plan_euler=np.zeros((4, 3)), euler=euler)
-    with pytest.raises(HexaposeError, match="recording 'none': euler has values that are not finite"):
+                    plan_euler=plan, euler=np.zeros((4, 3)))
+    with pytest.raises(HexaposeError, match="recording 'none': plan_euler has values that are not finite"):
         write_mcap(tmp_path / "nan.mcap", {"none": rec})
     assert not (tmp_path / "nan.mcap").exists()
     assert write_run_mcap(tmp_path, {"none": rec}) is None
     assert not (tmp_path / MCAP_FILE).exists()
     (line,) = capsys.readouterr().err.strip().splitlines()
-    assert line.startswith("hexapose: warning: log.mcap not written (HexaposeError: recording 'none': euler ")
+    assert line.startswith("hexapose: warning: log.mcap not written (HexaposeError: recording 'none': plan_euler ")
+
+
+def test_what_a_sensor_did_not_measure_is_left_out_of_its_channels_and_the_file_is_written(tmp_path, robot):
+    # a hardware run without an IMU (every attitude NaN) and a servo that missed two ticks
+    K = 6
+    times = np.arange(K) * 0.01
+    q = np.full((K, robot.n_legs, 3), 0.1)
+    q_meas = q + 0.01 * np.arange(K)[:, None, None]
+    q_meas[[1, 4], 2, 0] = np.nan
+    rec = Recording(kind="hardware", correction="rolling", times=times, n_motion=K, plan_euler=np.zeros((K, 3)),
+                    euler=np.full((K, 3), np.nan), q_cmd=q, q_meas=q_meas)
+    channels, _, _ = read_mcap(write_mcap(tmp_path / "noimu.mcap", {"rolling": rec}, robot))
+    assert "/rolling/attitude/measured" not in channels  # nothing measured: no channel, not zeros
+    plan_stamps = [log_ns for log_ns, _, _ in channels["/rolling/attitude/plan"][2]]
+    assert len(plan_stamps) == K
+    for topic in ("/rolling/joints/measured", "/rolling/links"):
+        stamps = [log_ns for log_ns, _, _ in channels[topic][2]]
+        # the two instants with a joint unmeasured are left out, the others kept at their times
+        assert stamps == [plan_stamps[k] for k in (0, 2, 3, 5)], topic
+    third = channels["/rolling/joints/measured"][2][2][2]["joints"]  # the instant k = 3
+    assert np.allclose([j["position"] for j in third], q_meas[3].ravel())
+    # one measured attitude among NaNs: exactly that instant is written, with its values
+    euler = np.full((K, 3), np.nan)
+    euler[3] = (0.1, 0.2, 0.3)
+    rec = dataclasses.replace(rec, euler=euler)
+    channels, _, _ = read_mcap(write_mcap(tmp_path / "one.mcap", {"rolling": rec}, robot))
+    ((_, _, message),) = channels["/rolling/attitude/measured"][2]
+    assert (message["heading"], message["roll"], message["pitch"]) == (0.1, 0.2, 0.3)
 
 
 def test_the_robot_description_draws_each_recordings_robot_in_its_own_frames(experiment_file, robot):

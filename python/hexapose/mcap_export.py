@@ -19,15 +19,18 @@ arrays the recording has (a hardware run has no body truth, no contacts):
     /<name>/body/transform     foxglove.FrameTransform    world -> <name>/base_link (the same)
     /<name>/links              foxglove.FrameTransforms   every revolute URDF joint, parent -> child
                                                           link, at the measured joint angles (robot
-                                                          given; q_cmd when nothing was measured)
+                                                          given; q_cmd when nothing was measured;
+                                                          the instants with every joint measured)
     /<name>/links/fixed        foxglove.FrameTransforms   the fixed URDF joints (foot frames), once
     /<name>/plan/pose          foxglove.PoseInFrame       the planned COG and attitude
     /<name>/plan/stance        hexapose.Stance            the plan's legs on the ground (a walk)
-    /<name>/attitude/measured  hexapose.Attitude          the IMU's (heading, roll, pitch)
+    /<name>/attitude/measured  hexapose.Attitude          the IMU's (heading, roll, pitch); only
+                                                          the instants it was measured at
     /<name>/attitude/plan      hexapose.Attitude          the plan's
     /<name>/attitude/true      hexapose.Attitude          the simulation's truth
     /<name>/joints/command     foxglove.JointStates       q_cmd (position), qd_cmd (velocity)
-    /<name>/joints/measured    foxglove.JointStates       q_meas (position), torques (effort)
+    /<name>/joints/measured    foxglove.JointStates       q_meas (position), torques (effort); the
+                                                          instants with every joint measured
     /<name>/contacts           hexapose.FootContacts      per foot: in contact, forces, point, slip
     /<name>/contacts/points    foxglove.SceneUpdate       a sphere at each loaded foot's contact point
 
@@ -303,6 +306,17 @@ def _joint_names(rec: Recording, robot: "Robot | None") -> list[str]:
 _SAMPLED = ("plan_euler", "euler", "plan_positions", "plan_stance", "q_cmd", "qd_cmd", "p_WB", "R_WB",
             "euler_true", "q_meas", "torques")
 """The recording's arrays with one row per sample."""
+_MEASURED = ("euler", "q_meas", "torques")
+"""Of those, the ones a sensor fills: NaN where nothing was measured (a hardware run without an
+IMU, a servo that did not answer). Their channels leave such samples out (a viewer keeps the
+last message), as the ROS 2 bag does; a non-finite value in any other array is an error."""
+
+
+def _finite_rows(value: np.ndarray | None) -> np.ndarray | None:
+    """Per sample, whether every value of `value`'s row is finite (None without the array)."""
+    if value is None:
+        return None
+    return np.isfinite(np.asarray(value, dtype=float).reshape(len(value), -1)).all(axis=1)
 
 
 def _channels(name: str, rec: Recording, robot: "Robot | None") -> list[_Channel]:
@@ -315,7 +329,7 @@ def _channels(name: str, rec: Recording, robot: "Robot | None") -> list[_Channel
             continue
         if len(value) != K:
             raise HexaposeError(f"recording {name!r}: {field} has {len(value)} samples, times {K}")
-        if value.dtype != bool and not np.isfinite(value).all():
+        if field not in _MEASURED and value.dtype != bool and not np.isfinite(value).all():
             raise HexaposeError(f"recording {name!r}: {field} has values that are not finite (NaN or "
                                 "infinite), which JSON cannot carry")
     frame = f"{name}/"
@@ -326,8 +340,13 @@ def _channels(name: str, rec: Recording, robot: "Robot | None") -> list[_Channel
     stamps = _stamp_texts(ns)
     out: list[_Channel] = []
 
-    def add(topic: str, schema: str, texts: list[str]) -> None:
-        out.append(_Channel(f"/{name}/{topic}", schema, ns, texts))
+    def add(topic: str, schema: str, texts: list[str], measured: np.ndarray | None = None) -> None:
+        # `measured`: per sample whether its values were measured (the others left out)
+        if measured is None:
+            out.append(_Channel(f"/{name}/{topic}", schema, ns, texts))
+        elif measured.any():
+            out.append(_Channel(f"/{name}/{topic}", schema, ns[measured],
+                                [t for t, m in zip(texts, measured.tolist()) if m]))
 
     def pose_texts(p: np.ndarray, quats: np.ndarray) -> list[str]:
         template = ('{"timestamp":%s,"frame_id":' + _json_string(WORLD_FRAME) + ',"pose":{"position":'
@@ -344,8 +363,12 @@ def _channels(name: str, rec: Recording, robot: "Robot | None") -> list[_Channel
             [template % (st, *pk, *qk) for st, pk, qk in zip(stamps, rec.p_WB.tolist(), quats.tolist())])
     q_links = rec.q_meas if rec.q_meas is not None else rec.q_cmd
     if robot is not None and q_links is not None and robot.n_legs == q_links.shape[1] and K:
-        out.append(_Channel(f"/{name}/links", "foxglove.FrameTransforms", ns,
-                            _link_transform_texts(robot, q_links, frame, stamps)))
+        # the instants with every joint measured (q_cmd's are all finite)
+        links_at = _finite_rows(q_links)
+        if links_at.any():
+            out.append(_Channel(f"/{name}/links", "foxglove.FrameTransforms", ns[links_at],
+                                _link_transform_texts(robot, q_links[links_at], frame,
+                                                      [st for st, m in zip(stamps, links_at.tolist()) if m])))
         # the fixed joints (foot centre and tip frames) once, at the first instant: Foxglove
         # keeps a transform until a newer one comes, and fetches the last one when seeking
         fixed = _link_transform_texts(robot, None, frame, stamps[:1])
@@ -363,8 +386,9 @@ def _channels(name: str, rec: Recording, robot: "Robot | None") -> list[_Channel
     template = '{"timestamp":%s,"heading":%r,"roll":%r,"pitch":%r}'
     for which, euler in (("measured", rec.euler), ("plan", rec.plan_euler), ("true", rec.euler_true)):
         if euler is not None:
+            rows = np.where(np.isfinite(euler), euler, 0.0).astype(float)  # the unmeasured left out below
             add(f"attitude/{which}", "hexapose.Attitude",
-                [template % (st, *e) for st, e in zip(stamps, np.asarray(euler, dtype=float).tolist())])
+                [template % (st, *e) for st, e in zip(stamps, rows.tolist())], _finite_rows(euler))
     names = _joint_names(rec, robot)
 
     def joint_texts(**fields: np.ndarray | None) -> list[str]:
@@ -380,7 +404,12 @@ def _channels(name: str, rec: Recording, robot: "Robot | None") -> list[_Channel
     if rec.q_cmd is not None:
         add("joints/command", "foxglove.JointStates", joint_texts(position=rec.q_cmd, velocity=rec.qd_cmd))
     if rec.q_meas is not None or rec.torques is not None:
-        add("joints/measured", "foxglove.JointStates", joint_texts(position=rec.q_meas, effort=rec.torques))
+        # an instant is written when each of its measured fields is finite for every joint
+        measured = [m for m in (_finite_rows(rec.q_meas), _finite_rows(rec.torques)) if m is not None]
+        measured = np.logical_and.reduce(measured)
+        clean = {k: None if v is None else np.where(np.isfinite(v), v, 0.0)
+                 for k, v in (("position", rec.q_meas), ("effort", rec.torques))}
+        add("joints/measured", "foxglove.JointStates", joint_texts(**clean), measured)
     if robot is not None and K:
         from .export.urdf import robot_to_urdf
 
