@@ -21,7 +21,7 @@ CARGO_LOCKED := $(if $(CI),--locked,)
 
 header = @printf '\n==> %s\n' "$(1)"
 
-.PHONY: venv web page browser build test test-rust-build test-rust test-nostd test-python test-python-only demo bench fuzz clean distclean
+.PHONY: venv web page browser build test test-rust-build test-rust test-nostd test-python test-python-only demo docs-images bench fuzz clean distclean
 
 ## venv: .venv with the pinned tools; reinstalls only when requirements change
 venv: $(STAMP)
@@ -111,6 +111,11 @@ test-python-only:
 demo: build
 	$(call header,demo: hexapose demo)
 	$(VENV_BIN)/hexapose demo
+
+## docs-images: the page's screenshots in docs/images (serve-WxH.png) from its browser test
+docs-images: build web browser
+	$(call header,docs-images: tests/test_serve_browser_sizes.py with HEXAPOSE_DOCS_IMAGES=1)
+	HEXAPOSE_DOCS_IMAGES=1 $(VENV_BIN)/python -m pytest -p no:xdist -q tests/test_serve_browser_sizes.py
 
 ## bench: Rust core benchmarks, instruction counts (if valgrind is installed), the Python-level
 ## ones and the default experiment's wall time; writes the figures into docs/performance.md

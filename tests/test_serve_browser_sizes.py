@@ -2,8 +2,10 @@
 its box, the boxes over it do not cover each other, the panel's controls stay inside it, the
 overlays are drawn on the ramp under the feet, the camera resets and follows, the gait controls
 show the controller's limits and reach the controller, the status box lives in both modes.
-Writes docs/images/serve-WxH.png (docs/serve.md) and prints the frame rate at each size (not
-asserted: the machine is shared)."""
+Takes a screenshot at each size (into the test's temporary folder; into docs/images/serve-WxH.png,
+the pictures of docs/serve.md and the README, only with HEXAPOSE_DOCS_IMAGES=1: `make
+docs-images`, so that a test run leaves the checkout as it was) and prints the frame rate at each
+size (not asserted: the machine is shared)."""
 
 from __future__ import annotations
 
@@ -22,7 +24,13 @@ pytestmark = pytest.mark.realtime  # chromium against a live server in real time
 
 SLOPE_DEG, RAMP_START = 10.0, -0.6  # every foot on the ramp from the start
 SIZES = [(800, 600), (1280, 800), (1920, 1080)]
-IMAGES = pathlib.Path(__file__).resolve().parents[1] / "docs" / "images"
+DOCS_IMAGES = pathlib.Path(__file__).resolve().parents[1] / "docs" / "images"
+
+
+@pytest.fixture(scope="module")
+def images(tmp_path_factory) -> pathlib.Path:
+    """Where the screenshots go: docs/images with HEXAPOSE_DOCS_IMAGES=1, else a temporary folder."""
+    return DOCS_IMAGES if os.environ.get("HEXAPOSE_DOCS_IMAGES") == "1" else tmp_path_factory.mktemp("images")
 
 
 @pytest.fixture(scope="module")
@@ -55,7 +63,7 @@ def _height_at(x: float) -> float:
 
 
 @pytest.mark.parametrize("size", SIZES, ids=[f"{w}x{h}" for w, h in SIZES])
-def test_at_each_size_the_view_fills_its_box_nothing_covers_the_status_and_the_overlays_are_on_the_ramp(ramp_tab, size):
+def test_at_each_size_the_view_fills_its_box_nothing_covers_the_status_and_the_overlays_are_on_the_ramp(ramp_tab, size, images):
     tab = ramp_tab
     tab.page.set_viewport_size({"width": size[0], "height": size[1]})
     tab.page.mouse.move(5, 5)
@@ -112,8 +120,9 @@ def test_at_each_size_the_view_fills_its_box_nothing_covers_the_status_and_the_o
     tab.js("(() => { const h = window.hexapose; h.fixedResolution = true; h.scene.maxPixels = Infinity; h.scene.setScale(1); })()")
     drawn = tab.js("window.hexapose.drawn")
     tab.wait(f"window.hexapose.drawn > {drawn + 2}")
-    IMAGES.mkdir(exist_ok=True)
-    tab.page.screenshot(path=str(IMAGES / f"serve-{size[0]}x{size[1]}.png"))
+    shot = images / f"serve-{size[0]}x{size[1]}.png"
+    tab.page.screenshot(path=str(shot))
+    assert shot.stat().st_size > 10_000  # a drawn view, not an empty one
     tab.js("(() => { const h = window.hexapose; h.scene.maxPixels = 320000; h.scene.setScale(0.5); h.fixedResolution = false; })()")
 
 
