@@ -12,7 +12,7 @@ import numpy as np
 
 from hexapose import Controller
 from hexapose.cli import main
-from hexapose.drive.job import DriveSettings, drive
+from hexapose.drive.job import REAL_ROBOT_LOADS_WARNING, DriveSettings, drive
 from hexapose.drive.script import CommandScript, ScriptEntry
 from hexapose.hardware.foot_loads import loads_problem, stale_feet
 from hexapose.hardware.settings import RunSettings
@@ -34,8 +34,11 @@ def test_drive_loads_on_the_virtual_robot_at_1_mbaud_gives_the_controller_the_si
     v = make_virtual()
     controller = Controller(robot, rate=RATE)
     body = _body(robot, v, tmp_path)
-    result = drive(controller, body, STAND, DriveSettings(duration=0.6, loads=True), tmp_path)
+    said: list[str] = []
+    result = drive(controller, body, STAND, DriveSettings(duration=0.6, loads=True), tmp_path, echo=said.append)
     assert result.code == "completed", result.reason
+    # the person is told, before the loop, that the estimate is not yet one to walk on
+    assert said.index(REAL_ROBOT_LOADS_WARNING) < said.index(next(m for m in said if m.startswith("stopped")))
     state = controller.state
     assert state.weighing and state.loads_rejected == 0
     with v._lock:  # the simulation's thread steps it under this lock

@@ -82,7 +82,8 @@ def register(commands: Any) -> None:
                                 "hand-overs by force, stance feet pressed towards their share, a "
                                 "swing that meets a step's face rises (docs/controller.md); on a "
                                 "real robot from its servos' Present Load (DYNAMIXEL XL430 at a "
-                                "baud that carries it, docs/hardware.md)")
+                                "baud that carries it; a static estimate, not yet good enough "
+                                "to walk on: docs/hardware.md)")
     drive_cmd.add_argument("--watchdog-ms", type=loop_watchdog, metavar="MS", default=200.0,
                            help="stop when a tick is this late, or the servo link or the sensor "
                                 "is silent this long (default %(default)g; at most "

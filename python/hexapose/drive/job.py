@@ -142,6 +142,15 @@ def drive(controller: "Controller", body: "Body",
         return _drive(controller, body, source, settings, out, status, echo, signals, progress, writing)
 
 
+REAL_ROBOT_LOADS_WARNING = (
+    "warning: --loads on a real robot feeds the controller each foot's load estimated from its "
+    "servos' Present Load by a static model; walking, that estimate is far from the truth (on the "
+    "virtual robot -40 to +28 N a foot against 0-13 N, and a walk stopped `unloaded` at 4.9 s): "
+    "hold the robot on a stand or close to the ground first (docs/hardware.md)")
+"""Said at the start of a real robot's `drive --loads` (docs/hardware.md: why it is not yet
+good enough to walk on)."""
+
+
 def _drive(controller: "Controller", body: "Body", source: Any, settings: DriveSettings,
            out: pathlib.Path, status: Callable[[str], None] | None,
            echo: Callable[[str], None] | None, signals: StopSignals,
@@ -158,6 +167,8 @@ def _drive(controller: "Controller", body: "Body", source: Any, settings: DriveS
                                log_ticks=settings.log_ticks, contacts=feed_contacts or settings.loads,
                                loads=settings.loads,
                                scripted=isinstance(source, CommandScript))
+    if settings.loads and not hasattr(body, "feet"):
+        say(REAL_ROBOT_LOADS_WARNING)
     supervisor = make_supervisor(settings.supervise, settings.supervisor, robot, body, targets, say)
     events.write({"event": "start", "body": body.name, "rate_Hz": controller.rate,
                   "duration_s": targets.duration, "correction": controller.correction,
