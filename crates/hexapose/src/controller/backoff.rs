@@ -4,7 +4,7 @@
 
 use crate::error::Error;
 
-use super::candidate::StepTargets;
+use super::candidate::{CandidateLegs, StepTargets};
 use super::types::Clamps;
 use super::Controller;
 
@@ -25,12 +25,14 @@ impl Controller {
     /// failure's cause is reported. The step chosen is committed; false: not even holding
     /// still is feasible.
     pub(super) fn back_off(&mut self, targets: &StepTargets, clamps: &mut Clamps, sway: [f64; 2]) -> bool {
-        // each candidate is committed where it is made: it is large (every leg's state)
-        let first = match self.candidate(targets, [1.0; 3], true) {
+        // each candidate is committed where it is made: it is large (every leg's state); its
+        // legs' states are changed in place in `legs`, which holds the last step's before each
+        let mut legs: CandidateLegs = self.legs;
+        let first = match self.candidate(targets, [1.0; 3], true, &mut legs) {
             Ok(c) => {
                 // None, or the margin a lift-off waits for
                 self.refusal = c.waits_for;
-                self.commit(&c, [1.0; 3], sway, clamps);
+                self.commit(&c, &legs, [1.0; 3], sway, clamps);
                 return true;
             }
             Err(Infeasible { clamp, error }) => {
@@ -42,8 +44,9 @@ impl Controller {
         let held;
         let targets = if self.config.levelling.enabled && targets.up_H != self.up_H_done {
             held = StepTargets { up_H: self.up_H_done, ..*targets };
-            if let Ok(c) = self.candidate(&held, [1.0; 3], true) {
-                self.commit(&c, [1.0; 3], sway, clamps);
+            legs = self.legs;
+            if let Ok(c) = self.candidate(&held, [1.0; 3], true, &mut legs) {
+                self.commit(&c, &legs, [1.0; 3], sway, clamps);
                 return true;
             }
             &held
@@ -59,26 +62,36 @@ impl Controller {
             |s| [0.0, 0.0, s],
         ];
         for schedule in schedules {
-            let Ok(mut best) = self.candidate(targets, schedule(0.0), true) else { continue };
+            legs = self.legs;
+            let Ok(mut best) = self.candidate(targets, schedule(0.0), true, &mut legs) else { continue };
+            // the bisection's trials in a second buffer; the best one's legs stay where they were
+            // made (the two buffers change roles, not contents)
+            let mut spare: CandidateLegs = self.legs;
+            let (mut best_legs, mut trial_legs) = (&mut legs, &mut spare);
             let (mut lo, mut hi) = (0.0, 1.0);
-            for _ in 0..BISECTIONS {
+            for k in 0..BISECTIONS {
                 let mid = 0.5 * (lo + hi);
-                match self.candidate(targets, schedule(mid), true) {
+                match self.candidate(targets, schedule(mid), true, trial_legs) {
                     Ok(c) => {
                         lo = mid;
                         best = c;
+                        core::mem::swap(&mut best_legs, &mut trial_legs);
                     }
                     Err(_) => hi = mid,
                 }
+                if k + 1 < BISECTIONS {
+                    *trial_legs = self.legs;
+                }
             }
-            self.commit(&best, schedule(lo), sway, clamps);
+            self.commit(&best, best_legs, schedule(lo), sway, clamps);
             return true;
         }
         // the swinging feet's footholds move even when nothing else does: without that, the
         // state as it was
-        match self.candidate(targets, [0.0; 3], false) {
+        legs = self.legs;
+        match self.candidate(targets, [0.0; 3], false, &mut legs) {
             Ok(c) => {
-                self.commit(&c, [0.0; 3], sway, clamps);
+                self.commit(&c, &legs, [0.0; 3], sway, clamps);
                 true
             }
             Err(_) => false,

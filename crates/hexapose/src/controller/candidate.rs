@@ -1,7 +1,9 @@
 //! One candidate step, all of it (`Candidate`), from the filtered targets (`StepTargets`) and
 //! the shares of (body motion, phase, posture) done: the body placed in W, the phase clock and
 //! lift-offs (`phase`), every leg's joints (`legs`), the stability margin. It is committed
-//! only if feasible (`backoff`).
+//! only if feasible (`backoff`). Its legs' states (about 1.8 kB) are changed in a buffer the
+//! back-off holds (`CandidateLegs`) rather than returned with it: they are copied once from the
+//! last step's and once more when committed (returned, they were copied a third time).
 
 use crate::body::MAX_LEGS;
 use crate::error::Error;
@@ -19,7 +21,8 @@ use super::sway::{copy_hull, SupportPolygonCopy};
 use super::types::{Clamps, LegMode, Twist};
 use super::Controller;
 
-/// A candidate next step, all of it; committed only if feasible.
+/// A candidate next step, all of it but its legs' states (`CandidateLegs`); committed only if
+/// feasible.
 #[derive(Clone, Copy)]
 pub(super) struct Candidate {
     pub(super) heading: Heading,
@@ -31,7 +34,6 @@ pub(super) struct Candidate {
     pub(super) gait: GaitPattern,
     pub(super) cycle_time: f64,
     pub(super) switched: bool,
-    pub(super) legs: [LegMode; MAX_LEGS],
     pub(super) q: [JointAngles; MAX_LEGS],
     pub(super) contacts: [Vec3; MAX_LEGS],
     pub(super) polygon: SupportPolygonCopy,
@@ -51,6 +53,10 @@ pub(super) struct Candidate {
     /// a search reached its depth bound (`Clamps::GROUND`)
     pub(super) ground_bound: bool,
 }
+
+/// Every leg's state at a candidate step (the candidate's, from the last step's), written in
+/// place by `Controller::candidate`.
+pub(super) type CandidateLegs = [LegMode; MAX_LEGS];
 
 /// The filtered targets of one step, before any back-off.
 #[derive(Clone, Copy)]
@@ -72,9 +78,16 @@ pub(super) struct StepTargets {
 }
 
 impl Controller {
-    /// The step with `progress` = (body, phase, posture) shares done; Err: why it is not
-    /// feasible.
-    pub(super) fn candidate(&self, targets: &StepTargets, progress: [f64; 3], retarget: bool) -> core::result::Result<Candidate, Infeasible> {
+    /// The step with `progress` = (body, phase, posture) shares done, its legs' states in
+    /// `legs`, which holds the last step's (`self.legs`) on entry; Err: why it is not feasible
+    /// (`legs` then holds a part of the step: set it to the last step's again before the next).
+    pub(super) fn candidate(
+        &self,
+        targets: &StepTargets,
+        progress: [f64; 3],
+        retarget: bool,
+        legs: &mut CandidateLegs,
+    ) -> core::result::Result<Candidate, Infeasible> {
         let [b, p, s] = progress;
         let dt = self.dt;
         let l = &self.config.limits;
@@ -139,16 +152,15 @@ impl Controller {
         let X_WB = Pose::new(heading.rotation() * R_HB, p_WB);
 
         // the phase clock, a gait change at a cycle start, lift-offs and touchdowns
-        let mut legs = self.legs;
         let PhaseStep { phase: phase1, gait, cycle_time, switched, ground_bound, pressed, due, deferred, waits_for, waits_for_ground } =
-            self.phase_step(targets, p, &X_WB, &heading, &p_cog, time_s, &mut legs)?;
+            self.phase_step(targets, p, &X_WB, &heading, &p_cog, time_s, legs)?;
 
         // every leg's joint angles
         let mut q = [[0.0; 3]; MAX_LEGS];
         let mut contacts = [Vec3::zeros(); MAX_LEGS];
         let mut points = [[0.0f64; 2]; MAX_LEGS];
         let n_points = self.solve_legs(
-            targets, &mut legs, &pressed, &X_WB, &heading, phase1, &gait, cycle_time, retarget, &mut q, &mut contacts, &mut points,
+            targets, legs, &pressed, &X_WB, &heading, phase1, &gait, cycle_time, retarget, &mut q, &mut contacts, &mut points,
         )?;
 
         // static stability: at or above the minimum, or no worse than it was
@@ -168,7 +180,6 @@ impl Controller {
             gait,
             cycle_time,
             switched,
-            legs,
             q,
             contacts,
             polygon: copy_hull(&polygon),

@@ -56,7 +56,7 @@ use crate::levelling::{at_bound, LevellingState};
 use crate::pose::Pose;
 use crate::rotation::{Mat3, Vec3};
 use crate::support::SupportPolygon;
-use candidate::{Candidate, StepTargets};
+use candidate::{Candidate, CandidateLegs, StepTargets};
 use heading::Heading;
 use shaping::Follower;
 use sway::{copy_hull, SwayRegion};
@@ -439,7 +439,7 @@ impl Controller {
         &self.state
     }
 
-    fn commit(&mut self, c: &Candidate, progress: [f64; 3], sway: [f64; 2], clamps: &mut Clamps) {
+    fn commit(&mut self, c: &Candidate, legs: &CandidateLegs, progress: [f64; 3], sway: [f64; 2], clamps: &mut Clamps) {
         if c.deferred {
             clamps.insert(Clamps::MARGIN);
         }
@@ -459,15 +459,15 @@ impl Controller {
         }
         if self.sensing {
             for i in 0..n {
-                if let (LegMode::Stance { .. }, LegMode::Swing { from, .. }) = (self.legs[i], c.legs[i]) {
+                if let (LegMode::Stance { .. }, LegMode::Swing { from, .. }) = (self.legs[i], legs[i]) {
                     self.lifted_from[i] = Some(from);
                 }
                 // landed: it takes its hand-over load before the next lift-off
-                let landed = matches!((self.legs[i], c.legs[i]), (LegMode::Swing { .. }, LegMode::Stance { .. }));
-                self.handover[i] = self.weighing && (landed || (self.handover[i] && matches!(c.legs[i], LegMode::Stance { .. })));
+                let landed = matches!((self.legs[i], legs[i]), (LegMode::Swing { .. }, LegMode::Stance { .. }));
+                self.handover[i] = self.weighing && (landed || (self.handover[i] && matches!(legs[i], LegMode::Stance { .. })));
             }
         }
-        self.legs = c.legs;
+        self.legs = *legs;
         self.due = c.due;
         self.waiting = c.deferred || c.waits_for_ground;
         self.ground = c.ground;
@@ -490,8 +490,8 @@ impl Controller {
         st.gait = self.gait;
         st.cycle_time = self.cycle_time;
         for i in 0..n {
-            st.stance[i] = matches!(c.legs[i], LegMode::Stance { .. });
-            st.searching[i] = matches!(c.legs[i], LegMode::Swing { lift, share, .. } if c.phase >= lift + share);
+            st.stance[i] = matches!(legs[i], LegMode::Stance { .. });
+            st.searching[i] = matches!(legs[i], LegMode::Swing { lift, share, .. } if c.phase >= lift + share);
         }
         st.ground_height = c.ground.value;
         st.contacts = c.contacts;
