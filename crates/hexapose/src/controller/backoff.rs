@@ -25,9 +25,10 @@ impl Controller {
     /// failure's cause is reported. The step chosen is committed; false: not even holding
     /// still is feasible.
     pub(super) fn back_off(&mut self, targets: &StepTargets, clamps: &mut Clamps, sway: [f64; 2]) -> bool {
-        // each candidate is committed where it is made: it is large (every leg's state); its
-        // legs' states are changed in place in `legs`, which holds the last step's before each
-        let mut legs: CandidateLegs = self.legs;
+        // each candidate is committed where it is made: it is large; its legs (every leg's
+        // state, about 1.8 kB) are changed in place in `legs`, whose states are set to the last
+        // step's before each
+        let mut legs = CandidateLegs::from_last(&self.legs);
         let first = match self.candidate(targets, [1.0; 3], true, &mut legs) {
             Ok(c) => {
                 // None, or the margin a lift-off waits for
@@ -44,7 +45,7 @@ impl Controller {
         let held;
         let targets = if self.config.levelling.enabled && targets.up_H != self.up_H_done {
             held = StepTargets { up_H: self.up_H_done, ..*targets };
-            legs = self.legs;
+            legs.modes = self.legs;
             if let Ok(c) = self.candidate(&held, [1.0; 3], true, &mut legs) {
                 self.commit(&c, &legs, [1.0; 3], sway, clamps);
                 return true;
@@ -62,11 +63,11 @@ impl Controller {
             |s| [0.0, 0.0, s],
         ];
         for schedule in schedules {
-            legs = self.legs;
+            legs.modes = self.legs;
             let Ok(mut best) = self.candidate(targets, schedule(0.0), true, &mut legs) else { continue };
             // the bisection's trials in a second buffer; the best one's legs stay where they were
             // made (the two buffers change roles, not contents)
-            let mut spare: CandidateLegs = self.legs;
+            let mut spare = CandidateLegs::from_last(&self.legs);
             let (mut best_legs, mut trial_legs) = (&mut legs, &mut spare);
             let (mut lo, mut hi) = (0.0, 1.0);
             for k in 0..BISECTIONS {
@@ -80,7 +81,7 @@ impl Controller {
                     Err(_) => hi = mid,
                 }
                 if k + 1 < BISECTIONS {
-                    *trial_legs = self.legs;
+                    trial_legs.modes = self.legs;
                 }
             }
             self.commit(&best, best_legs, schedule(lo), sway, clamps);
@@ -88,7 +89,7 @@ impl Controller {
         }
         // the swinging feet's footholds move even when nothing else does: without that, the
         // state as it was
-        legs = self.legs;
+        legs.modes = self.legs;
         match self.candidate(targets, [0.0; 3], false, &mut legs) {
             Ok(c) => {
                 self.commit(&c, &legs, [0.0; 3], sway, clamps);

@@ -1,9 +1,10 @@
 //! One candidate step, all of it (`Candidate`), from the filtered targets (`StepTargets`) and
 //! the shares of (body motion, phase, posture) done: the body placed in W, the phase clock and
 //! lift-offs (`phase`), every leg's joints (`legs`), the stability margin. It is committed
-//! only if feasible (`backoff`). Its legs' states (about 1.8 kB) are changed in a buffer the
-//! back-off holds (`CandidateLegs`) rather than returned with it: they are copied once from the
-//! last step's and once more when committed (returned, they were copied a third time).
+//! only if feasible (`backoff`). Its legs' states (about 1.8 kB), joints and reference points
+//! are changed in a buffer the back-off holds (`CandidateLegs`) rather than returned with it:
+//! the legs' states are copied once from the last step's and once more when committed
+//! (returned, they were copied a third time).
 
 use crate::body::MAX_LEGS;
 use crate::error::Error;
@@ -21,7 +22,7 @@ use super::sway::{copy_hull, SupportPolygonCopy};
 use super::types::{Clamps, LegMode, Twist};
 use super::Controller;
 
-/// A candidate next step, all of it but its legs' states (`CandidateLegs`); committed only if
+/// A candidate next step, all of it but its legs (`CandidateLegs`); committed only if
 /// feasible.
 #[derive(Clone, Copy)]
 pub(super) struct Candidate {
@@ -34,8 +35,6 @@ pub(super) struct Candidate {
     pub(super) gait: GaitPattern,
     pub(super) cycle_time: f64,
     pub(super) switched: bool,
-    pub(super) q: [JointAngles; MAX_LEGS],
-    pub(super) contacts: [Vec3; MAX_LEGS],
     pub(super) polygon: SupportPolygonCopy,
     pub(super) margin: f64,
     /// the phase at which each leg's lift-off came due, while it waits (infinite: not due)
@@ -54,9 +53,23 @@ pub(super) struct Candidate {
     pub(super) ground_bound: bool,
 }
 
-/// Every leg's state at a candidate step (the candidate's, from the last step's), written in
-/// place by `Controller::candidate`.
-pub(super) type CandidateLegs = [LegMode; MAX_LEGS];
+/// The legs of a candidate step, changed in place by `Controller::candidate`: each leg's state
+/// (the last step's on entry), joint angles and reference point in W (n_legs written by each
+/// feasible candidate; the rest stay zero).
+#[derive(Clone, Copy)]
+pub(super) struct CandidateLegs {
+    pub(super) modes: [LegMode; MAX_LEGS],
+    pub(super) q: [JointAngles; MAX_LEGS],
+    pub(super) contacts: [Vec3; MAX_LEGS],
+}
+
+impl CandidateLegs {
+    /// The legs of the last step (`modes`), before a candidate
+    #[inline]
+    pub(super) fn from_last(modes: &[LegMode; MAX_LEGS]) -> CandidateLegs {
+        CandidateLegs { modes: *modes, q: [[0.0; 3]; MAX_LEGS], contacts: [Vec3::zeros(); MAX_LEGS] }
+    }
+}
 
 /// The filtered targets of one step, before any back-off.
 #[derive(Clone, Copy)]
@@ -78,9 +91,9 @@ pub(super) struct StepTargets {
 }
 
 impl Controller {
-    /// The step with `progress` = (body, phase, posture) shares done, its legs' states in
-    /// `legs`, which holds the last step's (`self.legs`) on entry; Err: why it is not feasible
-    /// (`legs` then holds a part of the step: set it to the last step's again before the next).
+    /// The step with `progress` = (body, phase, posture) shares done, its legs in `legs`, whose
+    /// states are the last step's (`self.legs`) on entry; Err: why it is not feasible (`legs`
+    /// then holds a part of the step: set its states to the last step's again before the next).
     pub(super) fn candidate(
         &self,
         targets: &StepTargets,
@@ -153,15 +166,13 @@ impl Controller {
 
         // the phase clock, a gait change at a cycle start, lift-offs and touchdowns
         let PhaseStep { phase: phase1, gait, cycle_time, switched, ground_bound, pressed, due, deferred, waits_for, waits_for_ground } =
-            self.phase_step(targets, p, &X_WB, &heading, &p_cog, time_s, legs)?;
+            self.phase_step(targets, p, &X_WB, &heading, &p_cog, time_s, &mut legs.modes)?;
 
         // every leg's joint angles
-        let mut q = [[0.0; 3]; MAX_LEGS];
-        let mut contacts = [Vec3::zeros(); MAX_LEGS];
         let mut points = [[0.0f64; 2]; MAX_LEGS];
-        let n_points = self.solve_legs(
-            targets, legs, &pressed, &X_WB, &heading, phase1, &gait, cycle_time, retarget, &mut q, &mut contacts, &mut points,
-        )?;
+        let CandidateLegs { modes, q, contacts } = legs;
+        let n_points =
+            self.solve_legs(targets, modes, &pressed, &X_WB, &heading, phase1, &gait, cycle_time, retarget, q, contacts, &mut points)?;
 
         // static stability: at or above the minimum, or no worse than it was
         let polygon = SupportPolygon::new(&points[..n_points]);
@@ -180,8 +191,6 @@ impl Controller {
             gait,
             cycle_time,
             switched,
-            q,
-            contacts,
             polygon: copy_hull(&polygon),
             margin,
             due,

@@ -459,15 +459,15 @@ impl Controller {
         }
         if self.sensing {
             for i in 0..n {
-                if let (LegMode::Stance { .. }, LegMode::Swing { from, .. }) = (self.legs[i], legs[i]) {
+                if let (LegMode::Stance { .. }, LegMode::Swing { from, .. }) = (self.legs[i], legs.modes[i]) {
                     self.lifted_from[i] = Some(from);
                 }
                 // landed: it takes its hand-over load before the next lift-off
-                let landed = matches!((self.legs[i], legs[i]), (LegMode::Swing { .. }, LegMode::Stance { .. }));
-                self.handover[i] = self.weighing && (landed || (self.handover[i] && matches!(legs[i], LegMode::Stance { .. })));
+                let landed = matches!((self.legs[i], legs.modes[i]), (LegMode::Swing { .. }, LegMode::Stance { .. }));
+                self.handover[i] = self.weighing && (landed || (self.handover[i] && matches!(legs.modes[i], LegMode::Stance { .. })));
             }
         }
-        self.legs = *legs;
+        self.legs = legs.modes;
         self.due = c.due;
         self.waiting = c.deferred || c.waits_for_ground;
         self.ground = c.ground;
@@ -490,16 +490,16 @@ impl Controller {
         st.gait = self.gait;
         st.cycle_time = self.cycle_time;
         for i in 0..n {
-            st.stance[i] = matches!(legs[i], LegMode::Stance { .. });
-            st.searching[i] = matches!(legs[i], LegMode::Swing { lift, share, .. } if c.phase >= lift + share);
+            st.stance[i] = matches!(legs.modes[i], LegMode::Stance { .. });
+            st.searching[i] = matches!(legs.modes[i], LegMode::Swing { lift, share, .. } if c.phase >= lift + share);
         }
         st.ground_height = c.ground.value;
-        st.contacts = c.contacts;
+        st.contacts = legs.contacts;
         st.support = c.polygon.hull;
         st.n_support = c.polygon.len;
         st.margin = c.margin;
         st.progress = progress;
-        st.q = c.q;
+        st.q = legs.q;
         // the single point the joint targets leave the controller
         st.compensate_sag(&self.config.sag, &self.config.robot, &c.up);
     }
