@@ -311,6 +311,41 @@ fn the_same_command_script_twice_gives_bit_identical_joints() {
     assert!(a.iter().flatten().zip(b.iter().flatten()).all(|(x, y)| x.to_bits() == y.to_bits()));
 }
 
+/// The back-off bisects a step over candidates whose legs are built in buffers that change
+/// roles: what it commits must be one candidate whole. Every step's joints, at its body pose,
+/// put each foot on the point the state gives for it (the tip with `none`, the contact point of
+/// the rolling sphere), backed-off steps included.
+#[test]
+fn a_backed_off_step_commits_the_body_joints_and_feet_of_one_candidate() {
+    for correction in [Correction::None, Correction::Rolling] {
+        let config = hexapod(correction, GaitKind::Tripod);
+        let mut controller = Controller::new(&config).unwrap();
+        let (mut bisected, mut worst) = (0, 0.0f64);
+        for k in 0..8000 {
+            // postures and turns beyond what the legs can follow at once: reach, joint-speed and
+            // margin clamps, each step backed off to the most of it that is feasible
+            let t = k as f64 / RATE;
+            let mut command = walking(&config, 0.2 * (0.9 * t).sin(), 0.1 * (0.5 * t).cos(), 0.6 * (0.4 * t).sin());
+            command.posture.x = 0.08 * (1.1 * t).sin();
+            command.posture.y = 0.06 * (0.8 * t).cos();
+            command.posture.roll = 0.25 * (1.3 * t).sin();
+            command.posture.pitch = 0.2 * (0.7 * t).cos();
+            command.posture.height += 0.08 * (0.6 * t).sin();
+            let state = *controller.step(&command, None);
+            // a share strictly between none and all of one of the three: a bisection's result
+            bisected += state.progress.iter().any(|p| *p > 0.0 && *p < 1.0) as usize;
+            let fk = forward(&config, &state);
+            for i in 0..6 {
+                let foot = if correction == Correction::None { fk[i].p_WT } else { fk[i].p_WA };
+                worst = worst.max((foot - state.contacts[i]).norm());
+            }
+        }
+        println!("{}: {bisected} bisected steps, feet within {worst:.1e} m", correction.name());
+        assert!(worst < 1e-9, "{}: a foot is {worst:e} m off the point its joints put it on", correction.name());
+        assert!(bisected > 300, "{}: only {bisected} bisected steps", correction.name());
+    }
+}
+
 #[test]
 fn the_commanded_forward_speed_is_reached_and_the_body_moves_at_it() {
     let config = hexapod(Correction::Rolling, GaitKind::Tripod);
