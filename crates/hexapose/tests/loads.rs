@@ -292,3 +292,55 @@ fn with_loads_every_foot_climbs_a_4_cm_step_rising_where_it_meets_the_face() {
     let mean = tops.iter().sum::<f64>() / 6.0;
     assert!((last.ground_height - mean).abs() < 0.005, "ground under the body {} m, the feet at {mean} m", last.ground_height);
 }
+
+/// The longest and shortest swing (s) any leg made in `states` (whole swings only: from a
+/// lift-off to the next touchdown).
+fn swing_lengths(states: &[State]) -> (f64, f64, usize) {
+    let (mut shortest, mut longest, mut count) = (f64::INFINITY, 0.0f64, 0);
+    for i in 0..6 {
+        let mut lifted = None;
+        for k in 1..states.len() {
+            if states[k - 1].stance[i] && !states[k].stance[i] {
+                lifted = Some(k);
+            } else if !states[k - 1].stance[i] && states[k].stance[i] {
+                if let Some(a) = lifted.take() {
+                    let s = (k - a) as f64 / RATE;
+                    shortest = shortest.min(s);
+                    longest = longest.max(s);
+                    count += 1;
+                }
+            }
+        }
+    }
+    (shortest, longest, count)
+}
+
+#[test]
+fn with_the_contact_signal_no_swing_is_shorter_than_min_sensed_swing_and_without_it_the_cycle_is_as_commanded() {
+    // the wave commanded at a 1 s cycle swings in a sixth of it, 167 ms: with the contact signal
+    // its cycle is lengthened so that a swing lasts `min_sensed_swing` (0.5 s: 3 s), the ripple's
+    // to 1.5 s, the tripod's (a half) stays 1 s; none of it is a clamp of the command
+    for (kind, cycle) in [(GaitKind::Wave, 3.0), (GaitKind::Ripple, 1.5), (GaitKind::Tripod, 1.0)] {
+        let cfg = config(kind);
+        assert_eq!(cfg.limits.min_sensed_swing, 0.5);
+        let go = walking(&cfg, 0.03);
+        let mut sensed = Controller::new(&cfg).unwrap();
+        let states = run_on(&mut sensed, &go, &|_x, _y| 0.0, 9000);
+        assert!(states.iter().all(|s| (s.cycle_time - cycle).abs() < 1e-9), "{kind:?}: cycle {} s, not {cycle}", states[10].cycle_time);
+        assert!(states.iter().all(|s| !s.clamps.contains(Clamps::GAIT)), "{kind:?}: the lengthened cycle reported as a clamp");
+        let (shortest, _, count) = swing_lengths(&states);
+        assert!(count >= 6, "{kind:?}: {count} swings");
+        // a swing lands when it is loaded past its peak, a little before its planned end
+        assert!(shortest > 0.4, "{kind:?}: a swing of {shortest} s");
+        // without the signal the commanded cycle, as before
+        let mut blind = Controller::new(&cfg).unwrap();
+        let mut last = *blind.state();
+        for _ in 0..3000 {
+            last = *blind.step(&go, None);
+        }
+        assert_eq!(last.cycle_time, 1.0, "{kind:?}");
+        let mut refused = cfg;
+        refused.limits.min_sensed_swing = -0.1;
+        assert!(Controller::new(&refused).is_err(), "{kind:?}: a negative shortest swing accepted");
+    }
+}

@@ -79,6 +79,15 @@ pub struct Limits {
     /// s: the longest gait cycle (`DEFAULT_MAX_CYCLE_TIME`); a longer commanded one is
     /// brought to it (`Clamps::GAIT`)
     pub max_cycle_time: f64,
+    /// s: with the contact signal, the shortest swing: a commanded cycle whose swing is shorter
+    /// is lengthened to it (`Clamps::GAIT`; at most to `max_cycle_time`). The slow landing
+    /// (`LANDING_BAND`) descends its band in a quarter of the swing, and the lift takes the
+    /// joints' speed in proportion to 1 / swing: the wave's swing at a 1 s cycle (167 ms)
+    /// landed at 0.29 m/s, its foot driven 6-7 mm into the ground by the servos' lag (landings
+    /// of 70-140 N, the body bounced off every other foot), and its lift ran into the joints'
+    /// speed, the back-off stopping the body at each such swing (docs/controller.md, "The wave
+    /// on the contact signal"). 0: the cycle commanded
+    pub min_sensed_swing: f64,
     /// m: the least horizontal distance of a leg's solved point (a round foot's centre, or the
     /// tip) from its coxa axis. On the axis the coxa angle is undefined; next to it a step's
     /// inverse kinematics (and the rolling contact's iteration) flips the coxa by up to pi, so a
@@ -239,6 +248,9 @@ impl ControllerConfig {
             handover_share: 0.5,
             press_share: 0.25,
             max_cycle_time: DEFAULT_MAX_CYCLE_TIME,
+            // the tripod's swing at its 1 s cycle, for which the slow landing was measured: the
+            // wave's cycle 3 s with the contact signal, the ripple's 1.5 s
+            min_sensed_swing: 0.5,
             min_coxa_clearance: coxa_clearance(&robot, &storage[..n], stance_height, rate, max_speed),
         };
         Ok(ControllerConfig {
@@ -325,7 +337,7 @@ impl ControllerConfig {
             l.max_height_accel, l.max_offset_accel, l.max_attitude_accel, l.height_range[0], l.height_range[1],
             l.max_tilt, l.max_offset, l.max_sway, l.sway_buffer, l.max_step_height, l.max_joint_speed, l.min_margin,
             l.search_speed, l.max_search_depth, l.touchdown_lag, l.press_speed, l.min_coxa_clearance,
-            l.max_foot_load, l.handover_share, l.press_share,
+            l.max_foot_load, l.handover_share, l.press_share, l.min_sensed_swing,
         ];
         if !all.iter().all(|x| x.is_finite()) || !l.max_cycle_time.is_finite() {
             return Err(Error::NonFinite { what: "controller limits" });
@@ -343,6 +355,9 @@ impl ControllerConfig {
         }
         if !(l.max_foot_load > 0.0) || !(0.0..=1.0).contains(&l.handover_share) || !(0.0..=1.0).contains(&l.press_share) {
             return Err(Error::InvalidController { what: "the foot load bound must be positive and the hand-over and press shares in [0, 1]" });
+        }
+        if !(l.min_sensed_swing >= 0.0) {
+            return Err(Error::InvalidController { what: "the shortest swing with the contact signal must not be negative" });
         }
         if !(l.search_speed > 0.0 && l.max_search_depth > 0.0) {
             return Err(Error::InvalidController { what: "the ground search's speed and depth must be positive" });

@@ -136,7 +136,10 @@ impl Controller {
         if cycle != c.cycle_time {
             clamps.insert(Clamps::GAIT);
         }
-        c.cycle_time = cycle;
+        // with the contact signal, at least the swing the slow landing is made for
+        // (`min_sensed_swing`, within `max_cycle_time`): the controller's own cycle on sensed
+        // ground, not a refusal of the command (no clamp; `State::cycle_time` is the one in use)
+        c.cycle_time = if self.sensing { cycle.max((l.min_sensed_swing / c.gait.swing_share()).min(l.max_cycle_time)) } else { cycle };
         if c.gait != self.gait || c.cycle_time != self.cycle_time {
             self.pending = Some((c.gait, c.cycle_time));
         } else {
