@@ -12,6 +12,10 @@ from hexapose.drive.ramp import LEVEL_TOL_DEG, RampWalk, run_ramp
 
 RAMP_10 = RampWalk(correction="rolling", level=True, slope_deg=10.0, loads=True)
 STEP_4CM = RampWalk(correction="rolling", level=True, slope_deg=0.0, ledge_height=0.04, loads=True)
+# the wave at the terrain table's 0.035 m/s (its speed limit, whatever the cycle: its swing's
+# horizontal speed is the body's over the swing's share of the cycle)
+WAVE_FLAT = RampWalk(correction="rolling", level=True, slope_deg=0.0, gait="wave", speed=0.035, loads=True)
+WAVE_RAMP_10 = RampWalk(correction="rolling", level=True, slope_deg=10.0, gait="wave", speed=0.035, loads=True)
 
 
 @pytest.fixture(scope="module")
@@ -52,3 +56,39 @@ def test_with_loads_the_tripod_climbs_a_4cm_step_with_the_default_3cm_swing(step
     assert m.max_roll_after_2s_deg < LEVEL_TOL_DEG and m.max_pitch_after_2s_deg < LEVEL_TOL_DEG
     # the legs no deeper into the step than MuJoCo's contact depth
     assert m.limb_terrain_penetration_m < 5e-4
+
+
+@pytest.fixture(scope="module")
+def wave_flat(robot, tmp_path_factory):
+    return run_ramp(robot, WAVE_FLAT, tmp_path_factory.mktemp("loads") / "wave-flat")
+
+
+@pytest.fixture(scope="module")
+def wave_ramp_10(robot, tmp_path_factory):
+    return run_ramp(robot, WAVE_RAMP_10, tmp_path_factory.mktemp("loads") / "wave-ramp-10")
+
+
+def test_with_loads_the_wave_on_flat_ground_makes_nine_tenths_of_its_distance_level_never_on_no_foot(wave_flat):
+    # at the commanded 1 s cycle (a 167 ms swing) the wave made 0.35 of 0.70 m: its swings ran
+    # into the joints' speed (the back-off stopped the body 60 times) and landed at 0.29 m/s,
+    # 70-140 N, the body bounced off every other foot (no foot above 1 N at 10 ticks), rolled
+    # 3.0 deg; with the contact signal its swing lasts `min_sensed_swing` (a 3 s cycle)
+    m = wave_flat
+    commanded = WAVE_FLAT.speed * WAVE_FLAT.walk_s
+    assert m.completed and m.code == "completed"
+    assert m.walked_m >= 0.9 * commanded
+    assert m.fewest_loaded_feet >= 1
+    assert m.max_roll_after_2s_deg < LEVEL_TOL_DEG and m.max_pitch_after_2s_deg < LEVEL_TOL_DEG
+    assert abs(m.heading_drift_deg_per_m) < 1.0
+    assert "joint_speed" not in m.clamps
+
+
+def test_with_loads_the_wave_walks_onto_a_10_deg_ramp_making_nine_tenths_of_its_distance_level(wave_ramp_10):
+    # at the 1 s cycle: 0.28 of 0.70 m, levelled 1.46 / 0.90 deg, heading -10.9 deg/m (the
+    # terrain table of session 7)
+    m = wave_ramp_10
+    commanded = WAVE_RAMP_10.speed * WAVE_RAMP_10.walk_s
+    assert m.completed and m.code == "completed"
+    assert m.walked_m >= 0.9 * commanded and m.climbed_m > 0.04
+    assert m.max_roll_after_2s_deg < LEVEL_TOL_DEG and m.max_pitch_after_2s_deg < LEVEL_TOL_DEG
+    assert abs(m.heading_drift_deg_per_m) < 1.5
