@@ -56,16 +56,17 @@ def test_the_wave_onto_a_10_deg_ramp_never_sits_at_the_levelling_bound_and_stays
 
 
 def test_on_flat_ground_the_ripples_drifted_w_is_the_anchor_and_the_relative_correction_is_level(tmp_path):
-    # the ripple with the contact signal tilts its W by 5.5 deg of roll in 20 s on flat ground
-    # (the feet's recorded heights); the correction follows, the anchor reads it from the
-    # contacts, and the body's tilt to the ground (relative) is the true slope: zero
+    # the ripple with the contact signal tilts its W in 20 s on flat ground (the feet's
+    # recorded heights: 5.5 deg of roll at its 1 s cycle, 1.2 deg at the 1.5 s of
+    # `min_sensed_swing`); the correction follows, the anchor reads it from the contacts, and
+    # the body's tilt to the ground (relative) is the true slope: zero
     robot = Robot.default()
     controller = Controller(robot, correction="rolling", gait="ripple", rate=200.0, level=True)
     script = CommandScript([_entry(0.0, (0.0, 0.0, 0.0)), _entry(0.5, (0.05, 0.0, 0.0)),
                             _entry(20.5, (0.0, 0.0, 0.0))], source="ripple on flat ground")
     drive(controller, SimBody(robot), script, DriveSettings(duration=21.0, sim_time=True, contacts=True), tmp_path)
     lv = json.loads((tmp_path / "run.json").read_text())["levelling"]
-    assert abs(lv["correction_deg"][0]) > 2.0  # W has drifted (5.5 deg measured)
+    assert abs(lv["correction_deg"][0]) > 0.6  # W has drifted (1.19 deg measured)
     assert max(abs(r) for r in lv["relative_deg"][:2]) < 0.5  # 0.00 deg measured
     assert not lv["at_bound"]
 

@@ -31,12 +31,6 @@ pub(super) const BUMP_DISTANCE: f64 = 0.01;
 /// `press_speed`
 pub(super) const UNLOADED_PRESS: f64 = 2.0;
 
-/// m/s: with the feet's loads, a landed foot rises back to where its contact began
-/// (`load_touchdown_lag`) this fast: 1 mm a step at 200 Hz, the 2-6 mm of a landing in a few
-/// steps, within the joints' speed at any rate (at once, a 1 kHz step asked more of them and
-/// the step was backed off for good)
-pub(super) const LAG_RISE_SPEED: f64 = 0.2;
-
 /// how many times one swing may rise so
 pub(super) const MAX_RAISES: u8 = 3;
 
@@ -113,12 +107,8 @@ impl Controller {
                         };
                         moved[i] = true;
                     } else if loaded == Some(true) && rise > 0.0 && press_step > 0.0 {
-                        // landed: back up to where its contact began (with the feet's loads at
-                        // `LAG_RISE_SPEED`: the foot is there already, its servos lagging the
-                        // target, and the lower target pressed the landing foot into the ground
-                        // and lifted the body off its neighbours)
-                        let step = if self.weighing { LAG_RISE_SPEED * self.dt * p } else { press_step };
-                        let dz = step.min(rise);
+                        // landed: back up to where its contact began
+                        let dz = press_step.min(rise);
                         legs[i] = LegMode::Stance {
                             p_WF: here + Vec3::z() * dz,
                             contact: None,
@@ -162,8 +152,7 @@ impl Controller {
                 // `touchdown_lag`, so where the target was that long before the last step's
                 let swing_s = share * self.cycle_time;
                 let searched_s = if past { depth / l.search_speed } else { 0.0 };
-                // (with the feet's loads `load_touchdown_lag`, risen back fast: `LAG_RISE_SPEED`)
-                let back = if self.weighing { l.load_touchdown_lag } else { l.touchdown_lag };
+                let back = l.touchdown_lag;
                 let to = if self.corrected && !self.rolls {
                     let plane = self.foot_plane(p_WF.z);
                     let qi = robot.solve_leg(i, X_WB, &p_WF, &plane, self.config.correction).map_err(cause)?;
