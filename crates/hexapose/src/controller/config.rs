@@ -80,7 +80,8 @@ pub struct Limits {
     /// brought to it (`Clamps::GAIT`)
     pub max_cycle_time: f64,
     /// s: with the contact signal, the shortest swing: a commanded cycle whose swing is shorter
-    /// is lengthened to it (`Clamps::GAIT`; at most to `max_cycle_time`). The slow landing
+    /// is lengthened to it, at most to `max_cycle_time` (the controller's own cycle on sensed
+    /// ground, no clamp reported; `State::cycle_time` is the one in use). The slow landing
     /// (`LANDING_BAND`) descends its band in a quarter of the swing, and the lift takes the
     /// joints' speed in proportion to 1 / swing: the wave's swing at a 1 s cycle (167 ms)
     /// landed at 0.29 m/s, its foot driven 6-7 mm into the ground by the servos' lag (landings
