@@ -5,7 +5,8 @@ Each row is one closed-loop walk of `hexapose.drive.ramp` (`run_ramp`: `hexapose
 --sim-time --loads` on the simulated robot, levelling on and the feet's loads in N fed to the
 controller, `--flags` the contact flags instead; correction `rolling`):
 0.5 s standing, 20 s walking (tripod and ripple at 0.05 m/s, wave at 0.035 m/s, its speed
-limit at the 1 s cycle), 3 s standing. Up: forward from flat ground onto the ramp or the step,
+limit, whatever the cycle; with the feet's loads or flags the controller lengthens the ripple's
+1 s cycle to 1.5 s and the wave's to 3 s, `Limits::min_sensed_swing`), 3 s standing. Up: forward from flat ground onto the ramp or the step,
 its bend or edge 8 cm ahead of the front feet. Down: the ground module builds rising ground
 only (`sim/ground.py`), so the robot starts on the ramp or the step (its bend or edge 8 cm
 behind the rear feet) and walks backwards off it onto the flat ground. Columns, per
