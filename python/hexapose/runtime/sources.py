@@ -160,7 +160,9 @@ class ControllerSource:
             command = self.teleop.command(t, self.period)
         self._command = command
         controller = self.controller
-        level = attitude if controller.level else None
+        # the attitude to the step: for levelling, and with the contact signal for the heading
+        # the controller holds on it (docs/controller.md, "The heading held")
+        level = attitude if controller.level or self.contacts else None
         if self.loads:
             loads = self._foot_loads()
             self._weighing = self._weighing or (loads is not None and bool(np.isfinite(loads).all()))

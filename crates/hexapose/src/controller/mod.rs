@@ -33,6 +33,7 @@ mod candidate;
 mod config;
 mod footholds;
 mod heading;
+mod heading_hold;
 mod legs;
 mod levelling;
 mod loads;
@@ -73,6 +74,13 @@ pub struct Controller {
     posture: [Follower; 6],
     R_HB: Mat3,
     heading: Heading,
+    /// rad: the attitude sensor's heading of W (`heading_hold`), from the first step measured
+    /// with the contact signal
+    heading_offset: Option<f64>,
+    /// rad: the turn `heading_hold` has added to the commands so far
+    heading_held: f64,
+    /// rad s: the heading error's integral while walking (`heading_hold`)
+    heading_integral: f64,
     /// cycles since the start (the cycle fraction is its fractional part)
     phase: f64,
     gait: GaitPattern,
@@ -205,6 +213,7 @@ impl Controller {
             handover: [false; MAX_LEGS],
             load_rejected: None,
             loads_rejected: 0,
+            heading_error: 0.0,
             n_legs: n,
         };
         let mut state = state;
@@ -218,6 +227,9 @@ impl Controller {
             posture,
             R_HB: Mat3::identity(),
             heading: Heading { x: 0.0, y: 0.0, angle: 0.0, cos: 1.0, sin: 0.0 },
+            heading_offset: None,
+            heading_held: 0.0,
+            heading_integral: 0.0,
             phase: 0.0,
             gait: config.gait,
             cycle_time: config.cycle_time,
@@ -333,9 +345,16 @@ impl Controller {
         let given_attitude = measured_attitude;
         let measured_attitude = self.accepted_attitude(measured_attitude);
         let mut clamps = Clamps::default();
-        let command = self.clamp_command(command, &mut clamps);
+        let mut command = self.clamp_command(command, &mut clamps);
         let dt = self.dt;
         let l = self.config.limits;
+        // with the contact signal: the measured heading held (`heading_hold`: the pressed feet
+        // turn the body on its compliant legs, which nothing commanded sees)
+        let t = command.twist;
+        let hold = self.heading_hold(measured_attitude, t.forward != 0.0 || t.sideways != 0.0 || t.turn != 0.0);
+        if hold != 0.0 {
+            command.twist.turn = (command.twist.turn + hold).clamp(-l.max_turn, l.max_turn);
+        }
 
         // the commanded twist through the jerk-limited filter; while a lift-off waits for the
         // sway, towards rest

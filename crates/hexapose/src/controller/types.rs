@@ -225,6 +225,10 @@ pub struct State {
     pub load_rejected: Option<(usize, LoadRejection)>,
     /// how many load readings were refused since the start
     pub loads_rejected: u64,
+    /// rad: with the contact signal and a measured attitude, the measured heading less the one
+    /// the controller holds the body at (offset by the first such reading), which the walk's
+    /// turn takes back (`heading_hold`); 0 before
+    pub heading_error: f64,
     pub(super) n_legs: usize,
 }
 
