@@ -19,7 +19,8 @@ use super::Controller;
 
 /// 1/s: the heading error's proportional gain into the commanded turn (with
 /// `HEADING_HOLD_INTEGRAL`: a critically damped hold, 1 s; the body's elastic twist on its
-/// feet, 0.02 deg, asks for a turn of 0.0007 rad/s)
+/// feet, 0.02 deg, asks for a turn of 0.0007 rad/s; 4 and 4 measured worse, +0.51 deg/m
+/// on flat ground against +0.19)
 pub(super) const HEADING_HOLD_GAIN: f64 = 2.0;
 
 /// 1/s^2: the integral gain. The pressed feet turn W steadily (the ripple 0.29 deg/s at
@@ -72,9 +73,16 @@ impl Controller {
         // (the integral bounded to what the turn may be: no wind-up past it)
         let bound = HEADING_HOLD_MAX_RATE / HEADING_HOLD_INTEGRAL;
         self.heading_integral = (self.heading_integral + error * self.dt).clamp(-bound, bound);
-        let turn = (-HEADING_HOLD_GAIN * error - HEADING_HOLD_INTEGRAL * self.heading_integral)
-            .clamp(-HEADING_HOLD_MAX_RATE, HEADING_HOLD_MAX_RATE);
-        self.heading_held += turn * self.dt;
-        turn
+        (-HEADING_HOLD_GAIN * error - HEADING_HOLD_INTEGRAL * self.heading_integral).clamp(-HEADING_HOLD_MAX_RATE, HEADING_HOLD_MAX_RATE)
+    }
+
+    /// After the step: the heading turned `turned` rad in W, on a commanded turn `total` rad/s of
+    /// which `hold` was the hold's: the hold's share of what was turned (not of what was
+    /// commanded: a lift-off that waits slows the body, and its turn, below the command) into
+    /// `heading_held`.
+    pub(super) fn heading_turned(&mut self, turned: f64, hold: f64, total: f64) {
+        if hold != 0.0 && total != 0.0 {
+            self.heading_held += turned * (hold / total);
+        }
     }
 }

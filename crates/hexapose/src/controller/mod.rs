@@ -351,10 +351,14 @@ impl Controller {
         // with the contact signal: the measured heading held (`heading_hold`: the pressed feet
         // turn the body on its compliant legs, which nothing commanded sees)
         let t = command.twist;
-        let hold = self.heading_hold(measured_attitude, t.forward != 0.0 || t.sideways != 0.0 || t.turn != 0.0);
+        // (while a walk is commanded or the body still slows down from one: W turns as long as
+        // feet are pressed, but a hold alone, its turn, must not keep the robot walking)
+        let slowing = self.twist[0].value != 0.0 || self.twist[1].value != 0.0;
+        let hold = self.heading_hold(measured_attitude, slowing || t.forward != 0.0 || t.sideways != 0.0 || t.turn != 0.0);
         if hold != 0.0 {
             command.twist.turn = (command.twist.turn + hold).clamp(-l.max_turn, l.max_turn);
         }
+        let angle_before = self.heading.angle;
 
         // the commanded twist through the jerk-limited filter; while a lift-off waits for the
         // sway, towards rest
@@ -436,6 +440,7 @@ impl Controller {
             }
             self.state.progress = [0.0; 3];
         }
+        self.heading_turned(self.heading.angle - angle_before, hold, command.twist.turn);
         self.steps += 1;
         self.state.time = self.steps as f64 * dt;
         self.state.clamps = clamps;

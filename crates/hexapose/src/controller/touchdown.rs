@@ -5,7 +5,7 @@
 //! that meets a step's face rising from there (`Controller::raise`).
 
 use crate::body::MAX_LEGS;
-use crate::foot::{FootContact, GroundPlane};
+use crate::foot::GroundPlane;
 use crate::pose::Pose;
 use crate::rotation::Vec3;
 use crate::swing::{swing_point_landing, swing_profile};
@@ -36,17 +36,6 @@ pub(super) const MAX_RAISES: u8 = 3;
 
 /// a risen swing takes what was left of its swing, but at least this share of a swing
 pub(super) const RAISE_SHARE: f64 = 0.6;
-
-/// A stance foot's rolling contact (`rolling`) moved `dz` m up in W with its foothold (a press,
-/// `dz` < 0, or a rise): the same contact, centre and tibia, lower or higher, so that the foot
-/// goes on rolling from where it has rolled to. Starting it afresh there (`rolling_start`, the
-/// centre straight above the contact point) took every pressed tick's roll back: the foot the
-/// simulation rolled (its contact moving up to 1 mm in a stance) was held as if it pivoted
-/// about a point, and the legs' disagreement turned the ripple (+5.75 deg/m on flat ground).
-#[inline]
-fn moved_contact(contact: Option<FootContact>, dz: f64) -> Option<FootContact> {
-    contact.map(|c| FootContact { p_WC: c.p_WC + Vec3::z() * dz, p_WA: c.p_WA + Vec3::z() * dz, ..c })
-}
 
 impl Controller {
     /// The touchdowns of a step with the contact signal (`step_sensed`), in `legs` (the
@@ -83,7 +72,7 @@ impl Controller {
                 LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised } => {
                     (from, p_WF, lift, share, height, aired, depth, grade, raised)
                 }
-                LegMode::Stance { p_WF, contact, centre_step, pressed, rise } => {
+                LegMode::Stance { p_WF, contact, pressed, rise, .. } => {
                     let here = contact.map_or(p_WF, |c| if self.rolls { c.p_WA } else { p_WF });
                     // with the feet's loads, a foot that carries nothing is pressed at twice the speed
                     // (its neighbours carry the body meanwhile; the flag alone juggled the load
@@ -98,8 +87,8 @@ impl Controller {
                         let dz = press_step.min(l.max_search_depth - pressed);
                         legs[i] = LegMode::Stance {
                             p_WF: here - Vec3::z() * dz,
-                            contact: moved_contact(contact, -dz),
-                            centre_step,
+                            contact: None,
+                            centre_step: Vec3::zeros(),
                             pressed: pressed + dz,
                             rise: 0.0,
                         };
@@ -111,8 +100,8 @@ impl Controller {
                         let dz = press_step.min(pressed + l.max_search_depth);
                         legs[i] = LegMode::Stance {
                             p_WF: here + Vec3::z() * dz,
-                            contact: moved_contact(contact, dz),
-                            centre_step,
+                            contact: None,
+                            centre_step: Vec3::zeros(),
                             pressed: pressed - dz,
                             rise: 0.0,
                         };
@@ -122,8 +111,8 @@ impl Controller {
                         let dz = press_step.min(rise);
                         legs[i] = LegMode::Stance {
                             p_WF: here + Vec3::z() * dz,
-                            contact: moved_contact(contact, dz),
-                            centre_step,
+                            contact: None,
+                            centre_step: Vec3::zeros(),
                             pressed,
                             rise: rise - dz,
                         };
