@@ -32,13 +32,12 @@ def ripple_ramp(robot, tmp_path_factory):
     return run_ramp(robot, RIPPLE_RAMP, tmp_path_factory.mktemp("ramp") / "ripple")
 
 
-@pytest.mark.xfail(strict=True, reason="issue 17 item 1, not met: the unloaded stance feet pressed down "
-                   "turn the ripple (+4.5 deg/m measured; +0.20 with press_speed 0), docs/controller.md "
-                   "'The body on the contacts' plane'; passing means the target is met: drop this mark")
 def test_the_ripple_onto_a_10_deg_ramp_drifts_in_heading_no_more_than_the_tripod(ripple_ramp):
-    # the tripod on the same ramp: +0.1 deg/m (docs/controller.md's terrain table); issue 17
-    # asks no worse than the tripod's, which it puts at +0.4 deg/m
-    assert abs(ripple_ramp.heading_drift_deg_per_m) < 0.4
+    # the tripod on the same ramp: +0.1 deg/m (docs/controller.md's terrain table; -0.00 with
+    # the heading held); issue 17 asks no worse than the tripod's, the table's criterion with
+    # 0.05 deg/m of slack. The ripple's pressed feet turned it +4.5 deg/m before the heading
+    # was held on the measured attitude (docs/controller.md, "The heading held"); +0.00 now
+    assert abs(ripple_ramp.heading_drift_deg_per_m) < 0.15
 
 
 def test_the_tripod_climbs_a_2cm_step_level_to_the_end_of_the_walk(step_2cm):

@@ -90,6 +90,8 @@ class ControllerState:
       weight, `handover` (n_legs,) bool (landed, yet to take its hand-over load),
       `load_rejected` (a name of `LOAD_REJECTION_NAMES`, the step's first refused reading) or
       None, `load_rejected_reason` in words (leg and numbers), `loads_rejected` since the start;
+    - `heading_error` rad: with the contact signal and a measured attitude, the measured heading
+      less the commanded one, which the walk turns back (docs/controller.md, "The heading held");
     - `attitude_rejected`: why the step's measured attitude was not acted on (a name of
       `ATTITUDE_REJECTION_NAMES`) or None; `attitude_rejected_reason` the same in words with
       the numbers; `attitudes_rejected` how many since the start (docs/controller.md, "Inputs

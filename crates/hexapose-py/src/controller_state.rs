@@ -237,6 +237,14 @@ impl PyControllerState {
         self.state.loads_rejected
     }
 
+    /// rad: with the contact signal and a measured attitude, the body's measured heading less
+    /// the commanded one, which the walk's turn takes back (docs/controller.md, "The heading
+    /// held"); 0 before
+    #[getter]
+    fn heading_error(&self) -> f64 {
+        self.state.heading_error
+    }
+
     /// how many measured attitudes were not acted on since the start
     #[getter]
     fn attitudes_rejected(&self) -> u64 {
