@@ -65,7 +65,9 @@ def test_on_flat_ground_the_ripples_drifted_w_is_the_anchor_and_the_relative_cor
                             _entry(20.5, (0.0, 0.0, 0.0))], source="ripple on flat ground")
     drive(controller, SimBody(robot), script, DriveSettings(duration=21.0, sim_time=True, contacts=True), tmp_path)
     lv = json.loads((tmp_path / "run.json").read_text())["levelling"]
-    assert abs(lv["correction_deg"][0]) > 2.0  # W has drifted (5.5 deg measured)
+    # W has drifted (5.5 deg measured before the heading was held, 2.0 with it: the walk goes
+    # straight, its feet pressed all the same); the test needs it drifted, not by how much
+    assert abs(lv["correction_deg"][0]) > 1.0
     assert max(abs(r) for r in lv["relative_deg"][:2]) < 0.5  # 0.00 deg measured
     assert not lv["at_bound"]
 

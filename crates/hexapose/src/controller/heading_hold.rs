@@ -28,10 +28,12 @@ pub(super) const HEADING_HOLD_GAIN: f64 = 2.0;
 /// 1/s, measured); the integral takes that rate up
 pub(super) const HEADING_HOLD_INTEGRAL: f64 = 1.0;
 
-/// rad/s: at most this turn is added to the command (a fifth of the paper's hexapod's
-/// `max_turn`): a heading reading that is wrong (a sensor that jumps, a magnetometer near
-/// iron) turns the robot no faster than this
-pub(super) const HEADING_HOLD_MAX_RATE: f64 = 0.05;
+/// rad/s: at most this turn is added to the command, twice what the ripple's pressed feet turn
+/// W at 0.05 m/s (0.005 rad/s): a heading reading that is wrong (a sensor that jumps, a
+/// magnetometer near iron) turns the robot no faster than this (0.6 deg/s), and the body's
+/// twist on its legs while a 4 cm step is climbed does not steer the climb (0.05 rad/s did:
+/// the tripod's pitch after the step 0.58 deg against 0.33, and 0.02 rad/s its roll 0.54)
+pub(super) const HEADING_HOLD_MAX_RATE: f64 = 0.01;
 
 /// rad: the heading (yaw of the body's x axis projected on the level plane) of a rotation
 #[inline]
