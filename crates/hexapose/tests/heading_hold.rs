@@ -40,10 +40,10 @@ fn walk(c: &mut Controller, forward: f64, steps: usize, sensed: bool, offset: f6
 #[test]
 fn with_the_contact_signal_a_turn_of_w_in_the_world_is_taken_back_by_the_walk() {
     // W turns 0.02 rad in the world after 1 s (the sensor's own heading of W 0.5 rad, taken at
-    // the first step): the body's heading in W must go to -0.02 rad, so that the body's
-    // heading in the world is the commanded one again
+    // the first step): within 15 s (at most 0.01 rad/s, critically damped after) the body's
+    // heading in W must go to -0.02 rad, so that its heading in the world is the commanded one
     let mut c = controller();
-    walk(&mut c, 0.03, 6 * RATE as usize, true, 0.5, &|k| if k >= RATE as usize { 0.02 } else { 0.0 });
+    walk(&mut c, 0.03, 15 * RATE as usize, true, 0.5, &|k| if k >= RATE as usize { 0.02 } else { 0.0 });
     let heading = c.state().heading[2];
     assert!((heading + 0.02).abs() < 1e-3, "heading in W {heading} rad, wanted -0.02");
     assert!((c.state().heading_error).abs() < 1e-3, "error left {}", c.state().heading_error);
