@@ -36,7 +36,7 @@ def test_the_ripple_onto_a_10_deg_ramp_drifts_in_heading_no_more_than_the_tripod
     # the tripod on the same ramp: +0.1 deg/m (docs/controller.md's terrain table; -0.00 with
     # the heading held); issue 17 asks no worse than the tripod's, the table's criterion with
     # 0.05 deg/m of slack. The ripple's pressed feet turned it +4.5 deg/m before the heading
-    # was held on the measured attitude (docs/controller.md, "The heading held"); -0.09 now
+    # was held on the measured attitude (docs/controller.md, "The heading held"); +0.01 now
     assert abs(ripple_ramp.heading_drift_deg_per_m) < 0.15
 
 
