@@ -209,6 +209,7 @@ class ControllerState:
     def load_rejected_reason(self) -> str | None: ...
     @property
     def loads_rejected(self) -> int: ...
+    heading_error: float
     sensing: bool
     ground_height: float
     @property
