@@ -115,8 +115,6 @@ def run(walk: RampWalk, limits: dict[str, float], out: pathlib.Path) -> dict:
                    DriveSettings(duration=walk.duration, sim_time=True, contacts=walk.contacts,
                                  loads=walk.loads and walk.contacts, supervise=False), out)
     metrics = analyse(out, walk, completed=result.code == "completed", code=result.code)
-    feet_W = body.sim.data.geom_xpos[body.sim.foot_geom_ids]  # only for the legs' names' order
-    del feet_W
     slip = np.array([r[0] for r in body.rows])  # (ticks, n, 2)
     loads = np.array([r[1] for r in body.rows])
     stance = np.array([r[2] for r in body.rows])
@@ -125,8 +123,7 @@ def run(walk: RampWalk, limits: dict[str, float], out: pathlib.Path) -> dict:
     contact_W = np.array([r[5] for r in body.rows])
     contact_world = np.array([r[6] for r in body.rows])
     return {"slip": slip, "loads": loads, "stance": stance, "pressed": pressed, "centre": centre, "contact_W": contact_W, "contact_world": contact_world,
-            "metrics": metrics, "names": [leg.name for leg in robot.spec.legs] if hasattr(robot.spec, "legs") else
-            [str(i) for i in range(n)], "body": body}
+            "metrics": metrics, "body": body}
 
 
 def yaw_of_slip(slip: np.ndarray, centre: np.ndarray, feet_xy: np.ndarray) -> np.ndarray:
@@ -199,13 +196,11 @@ def main(argv: list[str] | None = None) -> int:
     cross = (r[..., 0] * slip[:k, :, 1] - r[..., 1] * slip[:k, :, 0]) * touching
     lever = np.sum(np.sum(r * r, axis=-1) * touching, axis=1)
     body_yaw = np.sum(cross, axis=1) / np.maximum(lever, 1e-6)
-    weight = np.sum(r * r, axis=-1) * touching / np.maximum(lever, 1e-6)[:, None]
     per_leg = cross / np.maximum(lever, 1e-6)[:, None]
     print("the body's turn from each foot's slip, deg: " + ", ".join(
         f"{i} {math.degrees(per_leg[:, i].sum()):+.2f} (pressed {math.degrees(per_leg[pressed[:k, i], i].sum()):+.2f}, "
         f"<1N {math.degrees(per_leg[loads[:k, i] < lo, i].sum()):+.2f})" for i in range(n)))
     print(f"the body's turn from the slip {math.degrees(body_yaw.sum()):+.2f} deg")
-    del weight
     # the yaw of W in the world: per tick the rigid turn of the controller's stance contacts
     # (W) onto the simulated ones (world) over the feet that are in stance and loaded at both
     # this tick and the last; its increments summed where the set of such feet is the same as
