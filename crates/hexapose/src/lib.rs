@@ -31,7 +31,8 @@ pub mod walk;
 
 pub use body::{FootKinematics, Robot, RollingState, MAX_LEGS, MAX_ROLLING_STEP_M, MAX_ROLLING_STEP_RAD};
 pub use controller::{
-    check_attitude, check_load, AttitudeRejection, BodyPosture, Clamps, Command, Controller, ControllerConfig, Limits, LoadRejection, State, Twist, ATTITUDE_MARGIN,
+    check_attitude, check_load, AttitudeRejection, BodyPosture, Clamps, Command, Controller, ControllerConfig, Limits, LoadRejection, State, StepRefusal, StepRefusalReason, Twist,
+    ATTITUDE_MARGIN,
     CONTACT_LOAD, LOAD_SLACK,
     ATTITUDE_TOLERANCE, DEFAULT_MAX_CYCLE_TIME, DEFAULT_MAX_JOINT_SPEED, MIN_COXA_CLEARANCE,
 };

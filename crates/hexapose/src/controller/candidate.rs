@@ -14,6 +14,7 @@ use crate::support::SupportPolygon;
 use super::backoff::Infeasible;
 use super::heading::Heading;
 use super::phase::PhaseStep;
+use super::refusal::StepRefusal;
 use super::shaping::Follower;
 use super::sway::{copy_hull, SupportPolygonCopy};
 use super::types::{Clamps, LegMode, Twist};
@@ -50,6 +51,8 @@ pub(super) struct Candidate {
     pub(super) waits_for_ground: bool,
     /// a search reached its depth bound (`Clamps::GROUND`)
     pub(super) ground_bound: bool,
+    /// a step refused at this step (`refusal`)
+    pub(super) refused: Option<StepRefusal>,
 }
 
 /// The filtered targets of one step, before any back-off.
@@ -140,7 +143,7 @@ impl Controller {
 
         // the phase clock, a gait change at a cycle start, lift-offs and touchdowns
         let mut legs = self.legs;
-        let PhaseStep { phase: phase1, gait, cycle_time, switched, ground_bound, pressed, due, deferred, waits_for, waits_for_ground } =
+        let PhaseStep { phase: phase1, gait, cycle_time, switched, ground_bound, pressed, due, deferred, waits_for, waits_for_ground, refused } =
             self.phase_step(targets, p, &X_WB, &heading, &p_cog, time_s, &mut legs)?;
 
         // every leg's joint angles
@@ -181,6 +184,7 @@ impl Controller {
             ground,
             waits_for_ground,
             ground_bound,
+            refused,
         })
     }
 }

@@ -96,7 +96,7 @@ impl Controller {
                         (leg.inverse(i, &p_L, leg.tibia_length).map_err(cause)?, p_WF, Some(p_L))
                     }
                 }
-                LegMode::Swing { from, p_WF: planned, lift, share, height, aired, depth, grade, raised } => {
+                LegMode::Swing { from, p_WF: planned, lift, share, height, aired, depth, grade, raised, back } => {
                     let tau = ((phase1 - lift) / share).clamp(0.0, 1.0);
                     // the foothold follows the prediction as the command changes, at a bounded
                     // speed that vanishes at touchdown (the swing point moves by no more)
@@ -106,10 +106,11 @@ impl Controller {
                         wanted.z = foothold_height(&from, &grade, &wanted);
                     }
                     let step = wanted - planned;
-                    let most = if retarget { RETARGET_SPEED * l.max_forward * (1.0 - tau) * dt } else { 0.0 };
+                    // (a swing back from a refused step goes to where it lifted off)
+                    let most = if retarget && !back { RETARGET_SPEED * l.max_forward * (1.0 - tau) * dt } else { 0.0 };
                     let norm = step.norm();
                     let p_WF = if norm > most { planned + step * (most / norm) } else { wanted };
-                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised };
+                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back };
                     // the swing ends where the stance begins: the foothold, or the contact
                     // point of the stateless correction at this pose
                     let to = if self.corrected && !self.rolls {

@@ -37,6 +37,7 @@ mod legs;
 mod levelling;
 mod loads;
 mod phase;
+mod refusal;
 mod shaping;
 mod sway;
 mod touchdown;
@@ -45,6 +46,7 @@ mod types;
 pub use config::{ControllerConfig, Limits, DEFAULT_MAX_CYCLE_TIME, DEFAULT_MAX_JOINT_SPEED, MIN_COXA_CLEARANCE};
 pub use levelling::{check_attitude, AttitudeRejection, ATTITUDE_MARGIN, ATTITUDE_TOLERANCE};
 pub use loads::{check_load, LoadRejection, CONTACT_LOAD, LOAD_SLACK};
+pub use refusal::{StepRefusal, StepRefusalReason};
 pub use types::{BodyPosture, Clamps, Command, State, Twist};
 pub(crate) use legs::{contact_point, coxa_clear};
 
@@ -125,6 +127,9 @@ pub struct Controller {
     shares: [f64; MAX_LEGS],
     /// a foot that landed and has yet to take its hand-over load
     handover: [bool; MAX_LEGS],
+    /// the step refused (`refusal`): the command's part towards it is refused until the
+    /// command walks away from it
+    step_refused: Option<StepRefusal>,
     state: State,
 }
 
@@ -205,6 +210,7 @@ impl Controller {
             handover: [false; MAX_LEGS],
             load_rejected: None,
             loads_rejected: 0,
+            step_refused: None,
             n_legs: n,
         };
         let mut state = state;
@@ -245,6 +251,7 @@ impl Controller {
             loads: [0.0; MAX_LEGS],
             shares: [0.0; MAX_LEGS],
             handover: [false; MAX_LEGS],
+            step_refused: None,
             state,
         })
     }
@@ -334,6 +341,8 @@ impl Controller {
         let measured_attitude = self.accepted_attitude(measured_attitude);
         let mut clamps = Clamps::default();
         let command = self.clamp_command(command, &mut clamps);
+        // a step refused: the command's part towards it refused (`refusal`)
+        let command = self.refuse_towards_step(command);
         let dt = self.dt;
         let l = self.config.limits;
 
@@ -436,6 +445,7 @@ impl Controller {
         self.state.walking = walking;
         self.state.gait_pending = self.pending.is_some();
         self.state.sensing = self.sensing;
+        self.state.step_refused = self.step_refused;
         &self.state
     }
 
@@ -445,6 +455,9 @@ impl Controller {
         }
         if c.ground_bound {
             clamps.insert(Clamps::GROUND);
+        }
+        if c.refused.is_some() {
+            self.step_refused = c.refused;
         }
         let n = self.config.robot.n_legs();
         self.heading = c.heading;

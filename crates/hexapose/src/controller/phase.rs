@@ -15,6 +15,7 @@ use super::candidate::StepTargets;
 use super::footholds::{foothold_height, HOME};
 use super::heading::Heading;
 use super::loads::CONTACT_LOAD;
+use super::refusal::StepRefusal;
 use super::types::LegMode;
 use super::Controller;
 
@@ -37,6 +38,8 @@ pub(super) struct PhaseStep {
     pub(super) deferred: bool,
     pub(super) waits_for: Option<Error>,
     pub(super) waits_for_ground: bool,
+    /// a step refused at this step (`refusal`)
+    pub(super) refused: Option<StepRefusal>,
 }
 
 impl Controller {
@@ -68,6 +71,7 @@ impl Controller {
         let mut switched = false;
         let mut ground_bound = false;
         let mut pressed = [false; MAX_LEGS];
+        let mut refused = None;
         if !self.sensing {
             // touchdowns first: a foot lands when its swing's share of the cycle is done
             for mode in legs[..n].iter_mut() {
@@ -78,7 +82,7 @@ impl Controller {
                 }
             }
         } else {
-            (ground_bound, pressed) = self.touchdowns(legs, &X_WB, phase0, phase1, p, targets.contacts.as_ref())?;
+            (ground_bound, pressed, refused) = self.touchdowns(legs, X_WB, phase0, phase1, p, targets.contacts.as_ref(), time_s)?;
         }
         let cycle_start = libm::ceil(phase0);
         let (old_end, new_from) = match self.pending {
@@ -91,6 +95,9 @@ impl Controller {
             _ => (phase1, phase1),
         };
         let stopping = targets.twist.iter().all(|f| f.value == 0.0);
+        // a step refused (now, or before and the command still walks towards it): no foot
+        // lifts, every foot stays on the ground it has
+        let lifts_refused = refused.is_some() || self.lifts_refused(&targets.goal);
         // legs whose lift-off is due: their phase came in [phase0, phase1) (by the old gait
         // before a switch, by the new one from it), or came earlier and was deferred; `due`
         // holds the phase at which it came (infinite: not due)
@@ -104,6 +111,10 @@ impl Controller {
             && (0..n).all(|i| matches!(legs[i], LegMode::Stance { .. }) && !self.handover[i]);
         for i in 0..n {
             let LegMode::Stance { p_WF: here, .. } = legs[i] else { continue };
+            if lifts_refused {
+                due[i] = f64::INFINITY;
+                continue;
+            }
             let boundary = |g: &GaitPattern, from: f64, to: f64| {
                 let start = g.swing_start(i);
                 let b = start + libm::ceil(from - start);
@@ -193,11 +204,11 @@ impl Controller {
                     // clock stopped while it waited: it is late by one step at most)
                     // (early, `EARLY_LIFT`: from now, landing on time too)
                     let (lift, share) = if first > phase1 || first < phase0 { (phase1, first + share - phase1) } else { (first, share) };
-                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height: targets.step_height, aired: false, depth: 0.0, grade, raised: 0 };
+                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height: targets.step_height, aired: false, depth: 0.0, grade, raised: 0, back: false };
                     due[i] = f64::INFINITY;
                 }
             }
         }
-        Ok(PhaseStep { phase: phase1, gait, cycle_time, switched, ground_bound, pressed, due, deferred, waits_for, waits_for_ground })
+        Ok(PhaseStep { phase: phase1, gait, cycle_time, switched, ground_bound, pressed, due, deferred, waits_for, waits_for_ground, refused })
     }
 }

@@ -13,6 +13,7 @@ use crate::swing::{swing_point_landing, swing_profile};
 use super::backoff::{cause, Infeasible};
 use super::footholds::foothold_height;
 use super::legs::contact_point;
+use super::refusal::{StepRefusal, StepRefusalReason};
 use super::shaping::Follower;
 use super::types::LegMode;
 use super::Controller;
@@ -52,6 +53,9 @@ impl Controller {
     /// load back. Without a signal at this step a foot lands at its planned touchdown (or
     /// where its search has brought it). The second value: the legs whose stance foothold
     /// moved (pressed or risen), which must be solved again even under a body that stays put.
+    /// The third: a step refused at this step (`refusal`): a swing that met ground it cannot
+    /// step onto, or found none within its search, swings back to where it lifted off.
+    #[allow(clippy::too_many_arguments)]
     pub(super) fn touchdowns(
         &self,
         legs: &mut [LegMode; MAX_LEGS],
@@ -60,17 +64,19 @@ impl Controller {
         phase1: f64,
         p: f64,
         contacts: Option<&[bool; MAX_LEGS]>,
-    ) -> core::result::Result<(bool, [bool; MAX_LEGS]), Infeasible> {
+        time_s: f64,
+    ) -> core::result::Result<(bool, [bool; MAX_LEGS], Option<StepRefusal>), Infeasible> {
         let robot = &self.config.robot;
         let l = &self.config.limits;
         let mut bound = false;
         let mut moved = [false; MAX_LEGS];
+        let mut refused = None;
         let search_step = l.search_speed * self.dt * p;
         for i in 0..robot.n_legs() {
             let loaded = contacts.map(|c| c[i]);
-            let (from, p_WF, mut lift, share, height, aired, depth, grade, raised) = match legs[i] {
-                LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised } => {
-                    (from, p_WF, lift, share, height, aired, depth, grade, raised)
+            let (from, p_WF, mut lift, share, height, aired, depth, grade, raised, back) = match legs[i] {
+                LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back } => {
+                    (from, p_WF, lift, share, height, aired, depth, grade, raised, back)
                 }
                 LegMode::Stance { p_WF, contact, pressed, rise, .. } => {
                     let here = contact.map_or(p_WF, |c| if self.rolls { c.p_WA } else { p_WF });
@@ -127,25 +133,35 @@ impl Controller {
                 }
                 continue;
             };
-            if raised > 0 && phase1 == phase0 {
-                // a risen swing goes on while the clock waits for it (its lift-off shifted back
-                // by the step's share of the cycle): the next lift-off waits for it to land
+            if (raised > 0 || back) && phase1 == phase0 {
+                // a risen swing (or one back from a refused step) goes on while the clock waits
+                // for it (its lift-off shifted back by the step's share of the cycle): the next
+                // lift-off waits for it to land
                 lift -= p * self.dt / self.cycle_time;
             }
             let tau0 = (phase0 - lift) / share;
             let past = phase0 >= lift + share;
             // with the feet's loads: met on its way (before its peak, or still short of its
             // foothold by `BUMP_DISTANCE`): a step's face, not the ground it lands on. It
-            // rises from there (`raise`), or, where the legs cannot take that step, lands
-            // there and the walk is stopped (`GROUND`)
+            // rises from there (`raise`), or, where the legs cannot take that step, the step
+            // is refused: the foot swings back to where it lifted off (`swing_back`, `GROUND`)
             let point = self.state.contacts[i];
-            if self.weighing && loaded && aired && !past && (tau0 < swing_profile::PEAK || (p_WF - point).xy().norm() > BUMP_DISTANCE) {
-                let lifted_z = self.lifted_from[i].map_or(from.z, |p| p.z);
-                if raised < MAX_RAISES && point.z + height - lifted_z <= l.max_step_height {
+            let lifted = self.lifted_from[i].unwrap_or(from);
+            // (or a risen swing at its end still loaded and never unloaded since it rose: still
+            // against the face it rose from, not on the top)
+            let met = (aired && !past && (tau0 < swing_profile::PEAK || (p_WF - point).xy().norm() > BUMP_DISTANCE)) || (past && raised > 0 && !aired);
+            if self.weighing && loaded && !back && met {
+                let peak = point.z + height - lifted.z;
+                if raised < MAX_RAISES && peak <= l.max_step_height {
                     legs[i] = self.raise(&point, &p_WF, phase1, lift + share, height, grade, raised);
                     continue;
                 }
                 bound = true;
+                let reason = StepRefusalReason::TooHigh { height_m: peak, limit_m: l.max_step_height };
+                let (mode, r) = self.swing_back(i, &point, &lifted, &p_WF, phase1, height, grade, reason, time_s);
+                legs[i] = mode;
+                refused = refused.or(Some(r));
+                continue;
             }
             if loaded && (past || (aired && tau0 >= swing_profile::PEAK)) {
                 // the stance begins where the contact began: the foot lags its targets by
@@ -177,14 +193,22 @@ impl Controller {
             let aired = aired || !loaded;
             // past its planned touchdown and unloaded: down, at the search speed
             let depth = if past { (depth + search_step).min(l.max_search_depth) } else { depth };
-            if depth >= l.max_search_depth {
+            if depth >= l.max_search_depth && !back {
+                // no ground within the search's reach: refused, back to where it lifted off
+                bound = true;
+                let reason = StepRefusalReason::TooDeep { depth_m: lifted.z - (p_WF.z - depth), limit_m: l.max_search_depth };
+                let (mode, r) = self.swing_back(i, &self.state.contacts[i], &lifted, &p_WF, phase1, height, grade, reason, time_s);
+                legs[i] = mode;
+                refused = refused.or(Some(r));
+            } else if depth >= l.max_search_depth {
+                // back where it lifted off and still no ground: taken as down there
                 bound = true;
                 legs[i] = LegMode::Stance { p_WF: p_WF - Vec3::z() * depth, contact: None, centre_step: Vec3::zeros(), pressed: 0.0, rise: 0.0 };
             } else {
-                legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised };
+                legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back };
             }
         }
-        Ok((bound, moved))
+        Ok((bound, moved, refused))
     }
 
     /// A swing that met ground on its way at `point` (the last step's), at phase `now`, due to
@@ -197,7 +221,7 @@ impl Controller {
         let share = (end - now).max(RAISE_SHARE * self.gait.swing_share());
         let mut to = *p_WF;
         to.z = to.z.max(foothold_height(point, &grade, p_WF));
-        LegMode::Swing { from: *point, p_WF: to, lift: now, share, height, aired: false, depth: 0.0, grade, raised: raised + 1 }
+        LegMode::Swing { from: *point, p_WF: to, lift: now, share, height, aired: false, depth: 0.0, grade, raised: raised + 1, back: false }
     }
 
     /// The slope (dz/dx, dz/dy) of the least-squares plane through every foot's last contact

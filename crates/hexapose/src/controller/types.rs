@@ -11,6 +11,7 @@ use crate::rotation::{Mat3, Vec3};
 
 use super::levelling::AttitudeRejection;
 use super::loads::LoadRejection;
+use super::refusal::StepRefusal;
 
 /// The posture of the body in the heading frame H.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -136,8 +137,11 @@ pub(super) enum LegMode {
     /// the foothold it has searched for the ground since its planned touchdown; `grade`, the ground's
     /// gradient (dz/dx, dz/dy) its foothold's height is carried along from `from`; with the
     /// feet's loads, `raised`: how many times the swing met ground on its way (a step's face)
-    /// and rose from there (`from` is then that point, `lift` the phase it rose at)
-    Swing { from: Vec3, p_WF: Vec3, lift: f64, share: f64, height: f64, aired: bool, depth: f64, grade: [f64; 2], raised: u8 },
+    /// and rose from there (`from` is then that point, `lift` the phase it rose at); `back`:
+    /// a swing back to where it lifted off from ground it could not step onto (a refused
+    /// step, `refusal`): its foothold is not moved with the command, it neither rises nor is
+    /// refused again
+    Swing { from: Vec3, p_WF: Vec3, lift: f64, share: f64, height: f64, aired: bool, depth: f64, grade: [f64; 2], raised: u8, back: bool },
 }
 
 /// The controller's output at one step.
@@ -225,6 +229,10 @@ pub struct State {
     pub load_rejected: Option<(usize, LoadRejection)>,
     /// how many load readings were refused since the start
     pub loads_rejected: u64,
+    /// with the contact signal, the step the legs could not take (a swing met ground too high
+    /// to step onto, or found none within its search): the walk towards it is refused until
+    /// the command walks away from it (None: none, or lifted)
+    pub step_refused: Option<StepRefusal>,
     pub(super) n_legs: usize,
 }
 

@@ -1,0 +1,119 @@
+//! A step the legs cannot take, refused (issue 17): with the contact signal, a swinging foot
+//! that meets ground it cannot step onto (a step's face met again with its rises spent, or
+//! higher than `max_step_height` above where it lifted off; or no ground within
+//! `max_search_depth` below its foothold) stops the walk. The foot swings back to where it
+//! lifted off (the ground it had), no foot lifts while the command still walks that way, and
+//! the command's part towards the step is refused (`StepRefusal` in `State::step_refused`)
+//! until the command walks away from it. What must never happen is what a robot before a kerb
+//! too high does without it: the body walking on over a foot that has no ground.
+
+use crate::rotation::Vec3;
+
+use super::types::{Command, LegMode};
+use super::Controller;
+
+/// m/s: a commanded velocity left this small once its part towards a refused step is taken
+/// out is none (no foot lifts for it): the refused direction is the foot's swing, a few
+/// hundredths of a degree off the walk's, which would leave a creep of um/s along the step
+pub(super) const REFUSED_SPEED: f64 = 1e-3;
+
+/// Why a step was refused.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StepRefusalReason {
+    /// the swing met ground (a step's face) it could not rise over: the swing's peak would
+    /// have been `height_m` above where the foot lifted off, above `max_step_height`, or it
+    /// had risen `MAX_RAISES` times already (`limit_m` is then still `max_step_height`)
+    TooHigh { height_m: f64, limit_m: f64 },
+    /// the foot found no ground within `max_search_depth` (`limit_m`) below its foothold
+    /// (`depth_m` below where it lifted off)
+    TooDeep { depth_m: f64, limit_m: f64 },
+}
+
+/// A step refused: which leg met what, when, and the walking direction refused.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepRefusal {
+    /// the leg whose swing met the ground it could not step onto
+    pub leg: usize,
+    pub reason: StepRefusalReason,
+    /// s, the controller's time of the step that refused it
+    pub time_s: f64,
+    /// W, m: where the foot met that ground (or where its search ended)
+    pub at_W: Vec3,
+    /// W: the horizontal unit direction refused (the foot's swing towards its foothold)
+    pub direction_W: [f64; 2],
+}
+
+impl StepRefusalReason {
+    /// every `name()`
+    pub const NAMES: [&'static str; 2] = ["too_high", "too_deep"];
+
+    pub fn name(&self) -> &'static str {
+        match self {
+            StepRefusalReason::TooHigh { .. } => Self::NAMES[0],
+            StepRefusalReason::TooDeep { .. } => Self::NAMES[1],
+        }
+    }
+}
+
+impl Controller {
+    /// The command with its part towards a refused step taken out (its turn and its part
+    /// along or away from the step kept); a command walking away from the step (backing off,
+    /// or turned away) lifts the refusal.
+    pub(super) fn refuse_towards_step(&mut self, command: Command) -> Command {
+        let Some(r) = self.step_refused else { return command };
+        // the refused direction in H
+        let [dx, dy] = r.direction_W;
+        let h = &self.heading;
+        let d = [h.cos * dx + h.sin * dy, -h.sin * dx + h.cos * dy];
+        let v = command.twist;
+        let towards = v.forward * d[0] + v.sideways * d[1];
+        if towards < 0.0 {
+            self.step_refused = None;
+            return command;
+        }
+        let mut c = command;
+        c.twist.forward -= towards * d[0];
+        c.twist.sideways -= towards * d[1];
+        if libm::hypot(c.twist.forward, c.twist.sideways) < REFUSED_SPEED {
+            c.twist.forward = 0.0;
+            c.twist.sideways = 0.0;
+        }
+        c
+    }
+
+    /// Whether lift-offs wait: a step is refused and the command (towards it taken out) asks
+    /// for no motion, so every foot stays on the ground it has.
+    pub(super) fn lifts_refused(&self, goal: &[f64; 3]) -> bool {
+        self.step_refused.is_some() && goal.iter().all(|g| *g == 0.0)
+    }
+
+    /// Leg `i`'s swing that met ground it cannot step onto at `point` (this step's point),
+    /// at phase `now`, swinging towards `towards`: refused, and a swing back from there to
+    /// where it lifted off (`lifted`), `height` above the line between them, over
+    /// `RAISE_SHARE` of a swing; it cannot be refused again (`back`).
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn swing_back(
+        &self,
+        i: usize,
+        point: &Vec3,
+        lifted: &Vec3,
+        towards: &Vec3,
+        now: f64,
+        height: f64,
+        grade: [f64; 2],
+        reason: StepRefusalReason,
+        time_s: f64,
+    ) -> (LegMode, StepRefusal) {
+        let along = (towards - lifted).xy();
+        let norm = along.norm();
+        let direction_W = if norm > 1e-9 {
+            [along.x / norm, along.y / norm]
+        } else {
+            // a foothold straight above its lift-off: the body's heading
+            [self.heading.cos, self.heading.sin]
+        };
+        let share = super::touchdown::RAISE_SHARE * self.gait.swing_share();
+        let mode = LegMode::Swing { from: *point, p_WF: *lifted, lift: now, share, height, aired: false, depth: 0.0, grade, raised: 0, back: true };
+        (mode, StepRefusal { leg: i, reason, time_s, at_W: *point, direction_W })
+    }
+}

@@ -1,0 +1,158 @@
+//! A step the legs cannot take is refused, never walked into (issue 17 item 1,
+//! docs/controller.md "A step the legs cannot take"): with the feet's loads, a swing that
+//! meets a kerb higher than `max_step_height` swings back to where it lifted off, the body
+//! stops with every foot on the ground it had, and walking on towards the kerb is refused
+//! until the command walks away from it. The ground is kinematic: each foot a spring into
+//! it, a foot inside the kerb's face pushing against the face lightly.
+#![allow(non_snake_case)]
+
+mod common;
+use common::*;
+use hexapose::*;
+
+const RATE: f64 = 1000.0;
+/// N, the test robot's weight
+const WEIGHT: f64 = 60.0;
+/// N/m, each foot's ground spring
+const STIFFNESS: f64 = 6.0e4;
+/// m, the kerb's edge along W's x (8 cm ahead of the front feet)
+const EDGE: f64 = 0.32;
+
+fn config(kind: GaitKind) -> ControllerConfig {
+    let robot = sphere_robot();
+    let gait = GaitPattern::standard(&robot, kind, None).unwrap();
+    ControllerConfig::new(robot, Correction::Rolling, gait, RATE, 1.0, 0.03, 0.29, &paper_footholds()).unwrap()
+}
+
+fn walking(config: &ControllerConfig, forward: f64) -> Command {
+    let mut c = config.standing_command();
+    c.twist = Twist { forward, sideways: 0.0, turn: 0.0 };
+    c
+}
+
+/// N: what a foot in the kerb's face pushes against it with (a face carries no weight)
+const FACE_LOAD: f64 = 5.0;
+
+/// The feet's loads on a kerb `top` m high at `EDGE`: a foot more than 2 mm below the kerb's
+/// top past its edge is in its face and pushes against it with `FACE_LOAD`; the others are
+/// springs into the ground, the body settling by the one vertical offset at which they carry
+/// `WEIGHT` (a rigid body on springs, its tilt left out).
+fn kerb_loads(state: &State, top: f64) -> Vec<f64> {
+    let n = state.n_legs();
+    let ground = |x: f64| if x > EDGE { top } else { 0.0 };
+    let gap: Vec<f64> = state.contacts[..n].iter().map(|p| ground(p.x) - p.z).collect();
+    let load = |g: f64, d: f64| if g > 0.002 { 0.0 } else { STIFFNESS * (g + d).max(0.0) };
+    let (mut lo, mut hi) = (-1.0, 1.0);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if gap.iter().map(|g| load(*g, mid)).sum::<f64>() < WEIGHT {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let d = 0.5 * (lo + hi);
+    gap.iter().map(|g| if *g > 0.002 { FACE_LOAD } else { load(*g, d) }).collect()
+}
+
+fn run(controller: &mut Controller, command: &Command, top: f64, steps: usize, states: &mut Vec<State>) {
+    for _ in 0..steps {
+        let f = kerb_loads(controller.state(), top);
+        states.push(*controller.step_loaded(command, None, Some(&f)));
+    }
+}
+
+/// how far a foot's contact point is in the kerb (below its top, past its edge): 0 on it or
+/// before it
+fn into_kerb(p: &Vector3, top: f64) -> f64 {
+    if p.x > EDGE + 1e-3 {
+        (top - p.z).max(0.0)
+    } else {
+        0.0
+    }
+}
+
+type Vector3 = hexapose::rotation::Vec3;
+
+#[test]
+fn a_kerb_above_the_step_height_is_refused_the_body_stops_with_every_foot_on_its_ground() {
+    for kind in [GaitKind::Tripod, GaitKind::Ripple] {
+        let cfg = config(kind);
+        let top = cfg.limits.max_step_height + 0.01;
+        let mut controller = Controller::new(&cfg).unwrap();
+        let go = walking(&cfg, 0.05);
+        let mut states = Vec::new();
+        run(&mut controller, &go, top, 12000, &mut states);
+        let k = states.iter().position(|s| s.step_refused.is_some()).unwrap_or_else(|| panic!("{kind:?}: never refused"));
+        let r = states[k].step_refused.unwrap();
+        match r.reason {
+            StepRefusalReason::TooHigh { height_m, limit_m } => {
+                assert!(height_m > limit_m || height_m > 0.0, "{kind:?}: {height_m} m against {limit_m} m");
+                assert_eq!(limit_m, cfg.limits.max_step_height);
+            }
+            other => panic!("{kind:?}: refused as {other:?}"),
+        }
+        assert!(r.direction_W[0] > 0.9, "{kind:?}: the refused direction {:?} is not the walk's", r.direction_W);
+        // the refusal holds while the command still walks on: the body stops within the
+        // twist filter's stopping distance (5 mm at 0.05 m/s), no foot lifts once every foot
+        // is down, and no foot stands in the kerb
+        let last = states.last().unwrap();
+        assert!(last.step_refused.is_some(), "{kind:?}: the refusal was lifted while walking on");
+        let moved = last.X_WB.position.x - states[k].X_WB.position.x;
+        assert!(moved < 0.005, "{kind:?}: the body went on {moved} m after the refusal");
+        assert!(last.twist.forward == 0.0, "{kind:?}: still walking at {} m/s", last.twist.forward);
+        let all_down = (k..states.len()).find(|j| states[*j].stance[..6].iter().all(|s| *s)).expect("every foot down");
+        for s in &states[all_down..] {
+            assert!(s.stance[..6].iter().all(|s| *s), "{kind:?}: a foot lifted at {} s while refused", s.time);
+        }
+        assert!(all_down - k < (0.6 * RATE) as usize, "{kind:?}: the feet down {} s after the refusal", (all_down - k) as f64 / RATE);
+        let f = kerb_loads(last, top);
+        for i in 0..6 {
+            assert!(into_kerb(&last.contacts[i], top) == 0.0, "{kind:?}: leg {i} stands in the kerb at {:?}", last.contacts[i]);
+            assert!(f[i] > CONTACT_LOAD, "{kind:?}: leg {i} carries {} N at the end", f[i]);
+        }
+        // the body level over the ground it had (the plane of the feet)
+        assert!(last.ground_height.abs() < 0.01, "{kind:?}: ground under the body {} m", last.ground_height);
+    }
+}
+
+#[test]
+fn a_refused_kerb_lets_the_robot_walk_along_or_back_off_and_backing_off_lifts_the_refusal() {
+    let cfg = config(GaitKind::Tripod);
+    let top = cfg.limits.max_step_height + 0.02;
+    let mut controller = Controller::new(&cfg).unwrap();
+    let mut states = Vec::new();
+    run(&mut controller, &walking(&cfg, 0.05), top, 10000, &mut states);
+    let stopped = *states.last().unwrap();
+    assert!(stopped.step_refused.is_some());
+    // forward and to the left: the part towards the kerb refused, the sideways part walked
+    let mut diagonal = walking(&cfg, 0.04);
+    diagonal.twist.sideways = 0.03;
+    run(&mut controller, &diagonal, top, 3000, &mut states);
+    let along = *states.last().unwrap();
+    let dx = along.X_WB.position.x - stopped.X_WB.position.x;
+    let dy = along.X_WB.position.y - stopped.X_WB.position.y;
+    // (towards it: the sway's few mm; along: slowed by the feet that meet the kerb again)
+    assert!(dx < 0.01 && dy > 0.01, "walking along the kerb moved the body {dx} m towards it, {dy} m along it");
+    for i in 0..6 {
+        assert!(!along.stance[i] || into_kerb(&along.contacts[i], top) == 0.0, "leg {i} stands in the kerb at {:?}", along.contacts[i]);
+    }
+    assert!(along.step_refused.is_some(), "walking along the kerb lifted the refusal");
+    // backing off: the refusal lifted at once, the robot walks back
+    run(&mut controller, &walking(&cfg, -0.05), top, 4000, &mut states);
+    let back = *states.last().unwrap();
+    assert!(back.step_refused.is_none(), "backing off did not lift the refusal");
+    assert!(back.X_WB.position.x < along.X_WB.position.x - 0.1, "the robot did not walk back");
+}
+
+#[test]
+fn a_kerb_within_the_step_height_is_climbed_not_refused() {
+    // the same kerb 1 cm lower than the step height's reach: climbed as before
+    let cfg = config(GaitKind::Tripod);
+    let mut controller = Controller::new(&cfg).unwrap();
+    let mut states = Vec::new();
+    run(&mut controller, &walking(&cfg, 0.05), 0.04, 16000, &mut states);
+    assert!(states.iter().all(|s| s.step_refused.is_none()), "a 4 cm kerb was refused");
+    let last = states.last().unwrap();
+    assert!((0..6).filter(|i| last.contacts[*i].x > EDGE + 0.01).count() >= 2, "no foot on the kerb");
+}
