@@ -126,18 +126,36 @@ fn a_missing_ground_makes_the_foot_search_and_the_next_lift_off_wait() {
 }
 
 #[test]
-fn a_search_that_reaches_its_depth_bound_takes_the_foot_as_down_and_reports_it() {
+fn a_search_that_reaches_its_depth_bound_refuses_the_step_and_puts_the_foot_back_where_it_lifted_off() {
+    // a pit below the search's reach: the foot is not taken as down at the bound (it used to
+    // be, in the air, and the walk went on over it): the step is refused (`TooDeep`), the
+    // foot swings back to where it lifted off, the walk stops with every foot on the ground
     let pit = |x: f64, _y: f64| if x > 0.285 { -1.0 } else { 0.0 };
     let cfg = config(Correction::None);
     let depth = cfg.limits.max_search_depth;
     let mut controller = Controller::new(&cfg).unwrap();
-    let states = run_on(&mut controller, &walking(&cfg, 0.05), &pit, 2500);
+    let states = run_on(&mut controller, &walking(&cfg, 0.05), &pit, 6000);
     let k = states.iter().position(|s| s.clamps.contains(Clamps::GROUND)).expect("no GROUND clamp");
     let s = &states[k];
-    let i = (0..6).find(|i| s.stance[*i] && states[k - 1].searching[*i]).expect("a leg that ended its search");
-    assert!((s.contacts[i].z - states[k - 1].contacts[i].z).abs() <= cfg.limits.search_speed / RATE + 1e-12);
-    assert!((s.contacts[i].z + depth).abs() < 0.5 * cfg.limits.search_speed / RATE + 1e-9, "down at {}", s.contacts[i].z);
+    let r = s.step_refused.expect("the step was not refused");
+    let i = r.leg;
+    assert!(states[k - 1].searching[i] && !s.stance[i], "leg {i} did not end its search in the air");
+    match r.reason {
+        StepRefusalReason::TooDeep { depth_m, limit_m } => {
+            assert_eq!(limit_m, depth);
+            assert!(depth_m > depth - 1e-3, "{depth_m} m below its lift-off");
+        }
+        other => panic!("refused as {other:?}"),
+    }
+    assert!((r.at_W.z + depth).abs() < cfg.limits.search_speed / RATE + 1e-9, "searched to {}", r.at_W.z);
     assert!(!s.clamps.contains(Clamps::HOLD));
+    // back on the ground it had, every foot down, the body stopped before the pit
+    let last = states.last().unwrap();
+    assert!(last.stance[..6].iter().all(|s| *s), "a foot in the air at the end");
+    for j in 0..6 {
+        assert!(last.contacts[j].x < 0.285 && last.contacts[j].z.abs() < 1e-3, "leg {j} at {:?}", last.contacts[j]);
+    }
+    assert!(last.twist.forward == 0.0 && last.step_refused.is_some());
 }
 
 #[test]
