@@ -132,6 +132,7 @@ def plan_walk(
 CLAMP_NAMES: list[str]
 ATTITUDE_REJECTION_NAMES: list[str]
 LOAD_REJECTION_NAMES: list[str]
+STEP_REFUSAL_NAMES: list[str]
 CONTACT_LOAD_N: float
 ATTITUDE_TOLERANCE: float
 ATTITUDE_MARGIN: float
@@ -208,6 +209,12 @@ class ControllerState:
     def load_rejected_reason(self) -> str | None: ...
     @property
     def loads_rejected(self) -> int: ...
+    @property
+    def step_refused(self) -> str | None: ...
+    @property
+    def step_refused_reason(self) -> str | None: ...
+    @property
+    def step_refused_at(self) -> tuple[int, float, float, float, float, float] | None: ...
     sensing: bool
     ground_height: float
     @property

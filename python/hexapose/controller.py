@@ -33,7 +33,7 @@ from .checks import at_most, flag
 from .pose import Pose
 from .robot import Robot, sag_model_of, sag_of
 
-__all__ = ["Controller", "ControllerState", "Command", "CLAMP_NAMES", "ATTITUDE_REJECTION_NAMES", "LOAD_REJECTION_NAMES", "CONTACT_LOAD_N", "LevellingState",
+__all__ = ["Controller", "ControllerState", "Command", "CLAMP_NAMES", "ATTITUDE_REJECTION_NAMES", "LOAD_REJECTION_NAMES", "STEP_REFUSAL_NAMES", "CONTACT_LOAD_N", "LevellingState",
            "DEFAULT_MAX_JOINT_SPEED", "joint_speed_of"]
 
 Command = _core.Command
@@ -64,6 +64,11 @@ up beyond the commanded tilt + the levelling's bound + `limits.ATTITUDE_MARGIN_D
 
 LOAD_REJECTION_NAMES: tuple[str, ...] = tuple(_core.LOAD_REJECTION_NAMES)
 """Every name `ControllerState.load_rejected` can hold: why a foot's load reading was refused: "not_finite", "negative" (below -1 N), "too_large" (above `max_foot_load`)"""
+STEP_REFUSAL_NAMES: tuple[str, ...] = tuple(_core.STEP_REFUSAL_NAMES)
+"""Every name `ControllerState.step_refused` can hold: why the controller stopped the walk
+before a step the legs cannot take: "too_high" (a swing met ground above what it may rise to,
+`max_step_height`, or still a face after its rises), "too_deep" (no ground within
+`max_search_depth` below its foothold)"""
 CONTACT_LOAD_N: float = _core.CONTACT_LOAD_N
 """N: a foot above this load is in contact (the contact flag the loads make)"""
 
@@ -90,6 +95,10 @@ class ControllerState:
       weight, `handover` (n_legs,) bool (landed, yet to take its hand-over load),
       `load_rejected` (a name of `LOAD_REJECTION_NAMES`, the step's first refused reading) or
       None, `load_rejected_reason` in words (leg and numbers), `loads_rejected` since the start;
+    - with the contact signal: `step_refused`, why the walk was stopped before a step the legs
+      cannot take (a name of `STEP_REFUSAL_NAMES`) or None, `step_refused_reason` in words
+      (leg, time, numbers), `step_refused_at` (leg, x, y, z where the foot met it, the refused
+      direction's x, y; W); held until the command walks away from it;
     - `attitude_rejected`: why the step's measured attitude was not acted on (a name of
       `ATTITUDE_REJECTION_NAMES`) or None; `attitude_rejected_reason` the same in words with
       the numbers; `attitudes_rejected` how many since the start (docs/controller.md, "Inputs

@@ -47,10 +47,12 @@ levelling_bound; docs/controller.md, "Supervisor"). 130: interrupted (Ctrl-C, SI
 
 def stop_exit(code: str) -> int:
     """The exit status of a `drive` or `run` that did not complete: 130 interrupted,
-    `EXIT_SUPERVISOR` the supervisor's stop, else `EXIT_FAILURE`."""
-    from .runtime.stops import SUPERVISOR_STOPS
+    `EXIT_SUPERVISOR` a safety stop (the supervisor's, or the controller's `step_refused`),
+    else `EXIT_FAILURE`."""
+    from .runtime.stops import CONTROLLER_STOPS, SUPERVISOR_STOPS
 
-    return 130 if code == "interrupted" else EXIT_SUPERVISOR if code in SUPERVISOR_STOPS else EXIT_FAILURE
+    safety = code in SUPERVISOR_STOPS or code in CONTROLLER_STOPS
+    return 130 if code == "interrupted" else EXIT_SUPERVISOR if safety else EXIT_FAILURE
 
 
 class CliError(Exception):

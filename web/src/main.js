@@ -184,7 +184,8 @@ function showStatus(f) {
     lines.push(`t ${f.t.toFixed(2)} s  v ${v[0].toFixed(3)} ${v[1].toFixed(3)} m/s ${(v[2] / DEG).toFixed(1)} deg/s`,
       `body ${p[0].toFixed(3)} ${p[1].toFixed(3)} ${p[2].toFixed(3)} m  ${f.body.heading_deg.toFixed(1)} deg`,
       `margin ${(f.margin * 1000).toFixed(1)} mm  ${f.walking ? 'walking' : 'standing'}` +
-      (f.recording ? '  \u25cf REC' : '') + levellingLine(f.levelling));
+      (f.recording ? '  \u25cf REC' : '') + levellingLine(f.levelling) +
+      (f.step_refused ? `\nSTEP REFUSED: ${f.step_refused}` : ''));
   }
   if (page.mode === 'kinematics') {
     const s = page.solved, pose = currentPose();

@@ -556,6 +556,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("CLAMP_NAMES", Clamps::NAMES.to_vec())?;
     m.add("ATTITUDE_REJECTION_NAMES", AttitudeRejection::NAMES.to_vec())?;
     m.add("LOAD_REJECTION_NAMES", hexapose::LoadRejection::NAMES.to_vec())?;
+    m.add("STEP_REFUSAL_NAMES", hexapose::StepRefusalReason::NAMES.to_vec())?;
     m.add("CONTACT_LOAD_N", hexapose::CONTACT_LOAD)?;
     m.add("ATTITUDE_TOLERANCE", ATTITUDE_TOLERANCE)?;
     m.add("ATTITUDE_MARGIN", ATTITUDE_MARGIN)?;

@@ -2,7 +2,7 @@
 //! `hexapose.ControllerState` (`Controller.state`), copied whole from the core's fixed-size
 //! state; its arrays and plain values are built only when Python reads them.
 
-use hexapose::{AttitudeRejection, LevellingState, LoadRejection, LOAD_SLACK, State, ATTITUDE_MARGIN, ATTITUDE_TOLERANCE};
+use hexapose::{AttitudeRejection, LevellingState, LoadRejection, LOAD_SLACK, State, StepRefusalReason, ATTITUDE_MARGIN, ATTITUDE_TOLERANCE};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyList;
@@ -235,6 +235,48 @@ impl PyControllerState {
     #[getter]
     fn loads_rejected(&self) -> u64 {
         self.state.loads_rejected
+    }
+
+    /// with the contact signal, why the walk was stopped before a step the legs cannot take,
+    /// by name ("too_high": ground met above what the swing can rise to, "too_deep": no ground
+    /// within the search's reach), or None; held until the command walks away from it
+    #[getter]
+    fn step_refused(&self) -> Option<&'static str> {
+        self.state.step_refused.map(|r| r.reason.name())
+    }
+
+    /// the same in words, with the leg, the time and the numbers, or None
+    #[getter]
+    fn step_refused_reason(&self) -> Option<String> {
+        self.state.step_refused.map(|r| {
+            let what = match r.reason {
+                StepRefusalReason::TooHigh { height_m, limit_m } if height_m > limit_m => format!(
+                    "met ground it cannot step onto: its swing would rise {:.1} cm above where it lifted off, above the {:.1} cm it may (max_step_height)",
+                    100.0 * height_m,
+                    100.0 * limit_m
+                ),
+                StepRefusalReason::TooHigh { height_m, .. } => format!(
+                    "met ground it cannot step onto: still a face after rising 3 times (its swing to {:.1} cm above where it lifted off)",
+                    100.0 * height_m
+                ),
+                StepRefusalReason::Lifted { load_n, weight_n } => format!(
+                    "was on its way when the body was lifted off its feet: they carried {load_n:.1} N of the {weight_n:.1} N they carry walking (its leg on something it cannot step over)"
+                ),
+                StepRefusalReason::TooDeep { depth_m, limit_m } => format!(
+                    "found no ground {:.1} cm below where it lifted off, beyond the search's {:.1} cm (max_search_depth)",
+                    100.0 * depth_m,
+                    100.0 * limit_m
+                ),
+            };
+            format!("leg {} at {:.2} s {what}: the walk towards it is refused until the command walks away from it", r.leg, r.time_s)
+        })
+    }
+
+    /// the refused step as (leg, x, y, z in W where the foot met it, refused direction x, y in
+    /// W), or None
+    #[getter]
+    fn step_refused_at(&self) -> Option<(usize, f64, f64, f64, f64, f64)> {
+        self.state.step_refused.map(|r| (r.leg, r.at_W.x, r.at_W.y, r.at_W.z, r.direction_W[0], r.direction_W[1]))
     }
 
     /// how many measured attitudes were not acted on since the start

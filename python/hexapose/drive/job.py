@@ -208,6 +208,9 @@ def _write_drive_summary(controller: "Controller", body: "Body", targets: Any, o
         "keys": ({"seen": teleop.keys_seen, "unknown": teleop.unknown_keys} if teleop is not None else None),
         "files": [f for f in DRIVE_FILES if (out / f).exists() or f == "run.json"],
     }
+    if getattr(targets, "refusals", None):
+        # only when the controller refused a step (every other run.json as before)
+        summary["step_refused"] = targets.refusals
     write_json(out / "run.json", summary)  # first: the folder's core stands if the report fails
     if targets.recorder is not None:
         _write_report(out, targets.recorder, body, summary, writing)

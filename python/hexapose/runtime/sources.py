@@ -44,9 +44,16 @@ def _status_line(t: float, state: Any, clamped: list[str]) -> str:
     v = state.velocity
     p = state.pose.position
     h = state.heading[2]
+    refused = state.step_refused
     return (f"t {t:6.2f} s | v {v[0]:+.3f} {v[1]:+.3f} m/s {math.degrees(v[2]):+5.1f} deg/s | "
             f"body {p[0]:+.3f} {p[1]:+.3f} {p[2]:.3f} m {math.degrees(h):+6.1f} deg | "
-            f"margin {state.margin * 1e3:5.1f} mm | {'+'.join(clamped) if clamped else 'ok'}")
+            f"margin {state.margin * 1e3:5.1f} mm | {'+'.join(clamped) if clamped else 'ok'}"
+            + (f" | STEP REFUSED ({refused}): back off" if refused is not None else ""))
+
+
+REFUSED_STAND_S = 0.5
+"""s: a scripted drive whose controller refused a step stands this long with every foot down
+before it stops `step_refused` (the body settles level on the ground it had)"""
 
 
 class _NoLog:
@@ -108,6 +115,10 @@ class ControllerSource:
         # the run's Recording, written at the end; a live source records on demand instead
         self.recorder = DriveRecorder(controller, body) if log_ticks else None
         self.clamp_counts = {name: 0 for name in CLAMP_NAMES}
+        # each step the controller refused (run.json's `step_refused`), in order
+        self.refusals: list[dict[str, Any]] = []
+        self._state: Any = None
+        self._refused_down_s = 0.0
         self._last_command: Any = None
         self._clamped: list[str] = []
         self.uncommanded = {} if controller.level else {
@@ -147,6 +158,16 @@ class ControllerSource:
 
     def at(self, k: int, t: float, attitude: np.ndarray | None) -> Tick:
         if self.script is not None:
+            # a script cannot back off: once the controller has refused a step and every foot is
+            # back on its ground, the drive stops (a live drive stands, refused, until its
+            # command walks away from the step), standing `REFUSED_STAND_S` first: the body
+            # settles on its feet, level, before the loop's hold
+            last = self._state
+            down = last is not None and last.step_refused is not None and bool(np.all(last.in_stance))
+            self._refused_down_s = self._refused_down_s + self.period if down else 0.0
+            if self._refused_down_s >= REFUSED_STAND_S:
+                raise Stop("step_refused", "the controller stopped the walk before a step the legs "
+                           f"cannot take: {last.step_refused_reason}")
             command = self.script.at(t)
         elif self.live is not None:
             if self.live.quit_reason is not None:
@@ -179,6 +200,11 @@ class ControllerSource:
         self._clamped = clamped
         for name in clamped:
             self.clamp_counts[name] += 1
+        at = state.step_refused_at
+        if at is not None and (not self.refusals or self.refusals[-1]["at_m"] != list(at[1:4])):
+            self.refusals.append({"t_s": t, "leg": at[0], "reason": state.step_refused,
+                                  "why": state.step_refused_reason, "at_m": list(at[1:4]),
+                                  "direction": list(at[4:6])})
         if command is not self._last_command:
             v = command.velocity
             posture = command.posture

@@ -12,13 +12,17 @@ import signal
 import threading
 from typing import Any
 
-__all__ = ["Stop", "StopSignals", "STOP_CODES", "SUPERVISOR_STOPS"]
+__all__ = ["Stop", "StopSignals", "STOP_CODES", "SUPERVISOR_STOPS", "CONTROLLER_STOPS"]
 
 SUPERVISOR_STOPS = ("fell", "dropped", "unloaded", "stuck", "levelling_bound")
 """The supervisor's stop codes (`supervisor.SUPERVISOR_CODES`, the same)."""
+CONTROLLER_STOPS = ("step_refused",)
+"""The controller's own safety stops: `step_refused`, a scripted drive whose controller stopped
+the walk before a step the legs cannot take (`ControllerState.step_refused`), every foot back
+on its ground (a live drive stands instead, until its command walks away from the step)."""
 STOP_CODES = ("completed", "quit", "interrupted", "overrun", "servo_silent", "sensor_silent",
               "servo_error", "servo_link_error", "sensor_link_error", "servo_missing",
-              "not_at_start", "failed", *SUPERVISOR_STOPS)
+              "not_at_start", "failed", *CONTROLLER_STOPS, *SUPERVISOR_STOPS)
 """Every way the loop ends (`quit`: the keyboard's x, drive only; the supervisor's last)."""
 
 

@@ -265,6 +265,9 @@ class PageSource:
             "attitude_meas": list(meas) if meas is not None else None,
             "loads": loads.tolist() if loads is not None else None,
             "levelling": _levelling_frame(state.levelling, self.controller),
+            # the controller stopped the walk before a step the legs cannot take (in words), or
+            # None: shown in the status until the command walks away from it
+            "step_refused": state.step_refused_reason,
             "ack": self._applied_seq,
             "ack_received_wall": self._received_wall,
             "ack_applied_wall": self._applied_wall,

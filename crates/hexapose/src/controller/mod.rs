@@ -130,6 +130,10 @@ pub struct Controller {
     /// the step refused (`refusal`): the command's part towards it is refused until the
     /// command walks away from it
     step_refused: Option<StepRefusal>,
+    /// N: with the feet's loads, the weight the feet carry walking, and for how long (s) they
+    /// have carried much less (`refusal::follow_weight`)
+    weight: f64,
+    lifted_s: f64,
     state: State,
 }
 
@@ -252,6 +256,8 @@ impl Controller {
             shares: [0.0; MAX_LEGS],
             handover: [false; MAX_LEGS],
             step_refused: None,
+            weight: 0.0,
+            lifted_s: 0.0,
             state,
         })
     }
@@ -312,6 +318,7 @@ impl Controller {
         };
         let (rejected, count) = self.accept_loads(loads);
         self.weighing = true;
+        self.follow_weight();
         self.update_shares();
         self.release_handovers();
         let mut flags = [false; MAX_LEGS];

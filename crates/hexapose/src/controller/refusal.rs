@@ -27,6 +27,10 @@ pub enum StepRefusalReason {
     /// the foot found no ground within `max_search_depth` (`limit_m`) below its foothold
     /// (`depth_m` below where it lifted off)
     TooDeep { depth_m: f64, limit_m: f64 },
+    /// while it swung, the feet together carried `load_n`, less than `LIFTED_SHARE` of the
+    /// `weight_n` they carry walking, for `LIFTED_S`: the body was lifted off its feet, a
+    /// swinging leg's shin or knee on something it cannot step over (a kerb's edge)
+    Lifted { load_n: f64, weight_n: f64 },
 }
 
 /// A step refused: which leg met what, when, and the walking direction refused.
@@ -45,17 +49,61 @@ pub struct StepRefusal {
 
 impl StepRefusalReason {
     /// every `name()`
-    pub const NAMES: [&'static str; 2] = ["too_high", "too_deep"];
+    pub const NAMES: [&'static str; 3] = ["too_high", "too_deep", "lifted"];
 
     pub fn name(&self) -> &'static str {
         match self {
             StepRefusalReason::TooHigh { .. } => Self::NAMES[0],
             StepRefusalReason::TooDeep { .. } => Self::NAMES[1],
+            StepRefusalReason::Lifted { .. } => Self::NAMES[2],
         }
     }
 }
 
+/// m: a foot swung back from a refused step lands this far back from where it lifted off
+/// (against the refused direction)
+pub(super) const RETREAT: f64 = 0.02;
+
+/// with the feet's loads, the feet together carrying less than this share of what they carry
+/// walking (`Controller::weight`) while a foot swings...
+pub(super) const LIFTED_SHARE: f64 = 0.3;
+
+/// s: ...for this long: the body is carried by something else than its feet (a swinging
+/// leg's shin on a kerb's edge lifted the paper hexapod off all its feet for 10-20 ms at a
+/// time, then rocked it on its shins until the supervisor stopped it `unloaded`); longer
+/// than a landing's bounce
+pub(super) const LIFTED_S: f64 = 0.02;
+
+/// s: the time constant the weight the feet carry is followed with (`Controller::weight`)
+pub(super) const WEIGHT_TAU: f64 = 0.5;
+
 impl Controller {
+    /// With the feet's loads, the weight the feet carry (followed over `WEIGHT_TAU` while
+    /// they carry at least `LIFTED_SHARE` of it, from the first reading) and how long they
+    /// have carried less (`lifted_s`).
+    pub(super) fn follow_weight(&mut self) {
+        let n = self.config.robot.n_legs();
+        let total: f64 = self.loads[..n].iter().sum();
+        if self.weight <= 0.0 {
+            self.weight = total;
+        } else if total < LIFTED_SHARE * self.weight {
+            self.lifted_s += self.dt;
+        } else {
+            self.lifted_s = 0.0;
+            self.weight += (total - self.weight) * (self.dt / WEIGHT_TAU).min(1.0);
+        }
+    }
+
+    /// The body lifted off its feet (`follow_weight`) while a foot swings: the reason, or None.
+    pub(super) fn lifted(&self) -> Option<StepRefusalReason> {
+        if self.weighing && self.weight > 0.0 && self.lifted_s >= LIFTED_S {
+            let n = self.config.robot.n_legs();
+            Some(StepRefusalReason::Lifted { load_n: self.loads[..n].iter().sum(), weight_n: self.weight })
+        } else {
+            None
+        }
+    }
+
     /// The command with its part towards a refused step taken out (its turn and its part
     /// along or away from the step kept); a command walking away from the step (backing off,
     /// or turned away) lifts the refusal.
@@ -89,8 +137,9 @@ impl Controller {
 
     /// Leg `i`'s swing that met ground it cannot step onto at `point` (this step's point),
     /// at phase `now`, swinging towards `towards`: refused, and a swing back from there to
-    /// where it lifted off (`lifted`), `height` above the line between them, over
-    /// `RAISE_SHARE` of a swing; it cannot be refused again (`back`).
+    /// where it lifted off (`lifted`, `RETREAT` back from the step), `height` above the line
+    /// between them (and as far again as `point` is below `lifted`), over `RAISE_SHARE` of a
+    /// swing; it cannot be refused again (`back`).
     #[allow(clippy::too_many_arguments)]
     pub(super) fn swing_back(
         &self,
@@ -113,7 +162,16 @@ impl Controller {
             [self.heading.cos, self.heading.sin]
         };
         let share = super::touchdown::RAISE_SHARE * self.gait.swing_share();
-        let mode = LegMode::Swing { from: *point, p_WF: *lifted, lift: now, share, height, aired: false, depth: 0.0, grade, raised: 0, back: true };
+        // where it lifted off, `RETREAT` back from the step (a foot lifts off at the edge of
+        // ground it walks off: on the paper hexapod walking off a 7 cm step, right on it, and
+        // the foot put back there slid off), as high; and from below it (a search that found
+        // nothing) as high above it as the swing was above the ground, so that the foot is
+        // over the edge before it moves back over it
+        let mut to = *lifted;
+        to.x -= RETREAT * direction_W[0];
+        to.y -= RETREAT * direction_W[1];
+        let height = height + (lifted.z - point.z).max(0.0);
+        let mode = LegMode::Swing { from: *point, p_WF: to, lift: now, share, height, aired: false, depth: 0.0, grade, raised: 0, back: true };
         (mode, StepRefusal { leg: i, reason, time_s, at_W: *point, direction_W })
     }
 }

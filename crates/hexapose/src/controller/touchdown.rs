@@ -150,6 +150,15 @@ impl Controller {
             // (or a risen swing at its end still loaded and never unloaded since it rose: still
             // against the face it rose from, not on the top)
             let met = (aired && !past && (tau0 < swing_profile::PEAK || (p_WF - point).xy().norm() > BUMP_DISTANCE)) || (past && raised > 0 && !aired);
+            // (or the body lifted off its feet while it swung: its leg on something it cannot
+            // step over)
+            if let (Some(reason), false, false) = (self.lifted(), back, past) {
+                bound = true;
+                let (mode, r) = self.swing_back(i, &point, &lifted, &p_WF, phase1, height, grade, reason, time_s);
+                legs[i] = mode;
+                refused = refused.or(Some(r));
+                continue;
+            }
             if self.weighing && loaded && !back && met {
                 let peak = point.z + height - lifted.z;
                 if raised < MAX_RAISES && peak <= l.max_step_height {
@@ -234,6 +243,9 @@ impl Controller {
         for i in 0..n {
             points[i] = match self.legs[i] {
                 LegMode::Stance { .. } => self.state.contacts[i],
+                // (a swing back from a refused step: where it lifted off, not where it met the
+                // ground it could not take, or its search ended)
+                LegMode::Swing { p_WF, back: true, .. } => p_WF,
                 LegMode::Swing { from, .. } => from,
             };
         }
