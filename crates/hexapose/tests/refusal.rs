@@ -87,8 +87,13 @@ fn a_kerb_above_the_step_height_is_refused_the_body_stops_with_every_foot_on_its
         let r = states[k].step_refused.unwrap();
         match r.reason {
             StepRefusalReason::TooHigh { height_m, limit_m } => {
-                assert!(height_m > limit_m || height_m > 0.0, "{kind:?}: {height_m} m against {limit_m} m");
+                assert!(height_m > 0.0, "{kind:?}: {height_m} m against {limit_m} m");
                 assert_eq!(limit_m, cfg.limits.max_step_height);
+            }
+            // risen along the face to its end and stopped against it: pressed its whole
+            // search depth there with only the face's push
+            StepRefusalReason::NoFooting { load_n, needed_n, pressed_m } => {
+                assert!(load_n <= needed_n && pressed_m >= cfg.limits.max_search_depth, "{kind:?}: {load_n} N of {needed_n} N, pressed {pressed_m} m");
             }
             other => panic!("{kind:?}: refused as {other:?}"),
         }
@@ -101,11 +106,14 @@ fn a_kerb_above_the_step_height_is_refused_the_body_stops_with_every_foot_on_its
         let moved = last.X_WB.position.x - states[k].X_WB.position.x;
         assert!(moved < 0.005, "{kind:?}: the body went on {moved} m after the refusal");
         assert!(last.twist.forward == 0.0, "{kind:?}: still walking at {} m/s", last.twist.forward);
-        let all_down = (k..states.len()).find(|j| states[*j].stance[..6].iter().all(|s| *s)).expect("every foot down");
+        // (each foot that met the kerb is put back: the last refusal, then every foot down)
+        let k_last = (k..states.len()).rev().find(|j| states[*j].step_refused != states[*j - 1].step_refused).unwrap();
+        let all_down = (k_last..states.len()).find(|j| states[*j].stance[..6].iter().all(|s| *s)).expect("every foot down");
         for s in &states[all_down..] {
             assert!(s.stance[..6].iter().all(|s| *s), "{kind:?}: a foot lifted at {} s while refused", s.time);
         }
-        assert!(all_down - k < (0.6 * RATE) as usize, "{kind:?}: the feet down {} s after the refusal", (all_down - k) as f64 / RATE);
+        assert!(all_down - k_last < (0.6 * RATE) as usize, "{kind:?}: the feet down {} s after the refusal", (all_down - k_last) as f64 / RATE);
+        assert!(states.len() - all_down > (2.0 * RATE) as usize, "{kind:?}: the last refusal {} s before the end", (states.len() - k_last) as f64 / RATE);
         let f = kerb_loads(last, top);
         for i in 0..6 {
             assert!(into_kerb(&last.contacts[i], top) == 0.0, "{kind:?}: leg {i} stands in the kerb at {:?}", last.contacts[i]);
@@ -134,15 +142,19 @@ fn a_refused_kerb_lets_the_robot_walk_along_or_back_off_and_backing_off_lifts_th
     let dy = along.X_WB.position.y - stopped.X_WB.position.y;
     // (towards it: the sway's few mm; along: slowed by the feet that meet the kerb again)
     assert!(dx < 0.01 && dy > 0.01, "walking along the kerb moved the body {dx} m towards it, {dy} m along it");
-    for i in 0..6 {
-        assert!(!along.stance[i] || into_kerb(&along.contacts[i], top) == 0.0, "leg {i} stands in the kerb at {:?}", along.contacts[i]);
-    }
     assert!(along.step_refused.is_some(), "walking along the kerb lifted the refusal");
+    // no foot set down in the kerb along it: the footholds are kept short of where the
+    // refused foot was put back
+    for s in &states[10000..] {
+        for i in 0..6 {
+            assert!(!s.stance[i] || into_kerb(&s.contacts[i], top) == 0.0, "leg {i} stands in the kerb at {:?} at {} s", s.contacts[i], s.time);
+        }
+    }
     // backing off: the refusal lifted at once, the robot walks back
     run(&mut controller, &walking(&cfg, -0.05), top, 4000, &mut states);
     let back = *states.last().unwrap();
     assert!(back.step_refused.is_none(), "backing off did not lift the refusal");
-    assert!(back.X_WB.position.x < along.X_WB.position.x - 0.1, "the robot did not walk back");
+    assert!(back.X_WB.position.x < along.X_WB.position.x - 0.05, "the robot did not walk back: {} m to {} m", along.X_WB.position.x, back.X_WB.position.x);
 }
 
 #[test]

@@ -101,7 +101,7 @@ impl Controller {
                     // the foothold follows the prediction as the command changes, at a bounded
                     // speed that vanishes at touchdown (the swing point moves by no more)
                     let ahead = ((lift + share - phase1).max(0.0) + 0.5 * gait.duty()) * cycle_time;
-                    let mut wanted = self.foothold(i, &heading, &targets.twist, &targets.goal, ahead);
+                    let mut wanted = self.short_of_refusal(self.foothold(i, &heading, &targets.twist, &targets.goal, ahead));
                     if self.sensing {
                         wanted.z = foothold_height(&from, &grade, &wanted);
                     }

@@ -47,6 +47,7 @@ pub use config::{ControllerConfig, Limits, DEFAULT_MAX_CYCLE_TIME, DEFAULT_MAX_J
 pub use levelling::{check_attitude, AttitudeRejection, ATTITUDE_MARGIN, ATTITUDE_TOLERANCE};
 pub use loads::{check_load, LoadRejection, CONTACT_LOAD, LOAD_SLACK};
 pub use refusal::{StepRefusal, StepRefusalReason};
+use refusal::StepRefusalReason as Reason;
 pub use types::{BodyPosture, Clamps, Command, State, Twist};
 pub(crate) use legs::{contact_point, coxa_clear};
 
@@ -134,6 +135,8 @@ pub struct Controller {
     /// have carried much less (`refusal::follow_weight`)
     weight: f64,
     lifted_s: f64,
+    /// a landed foot that found no footing (`refusal::find_no_footing`), refused at this step
+    no_footing: Option<(usize, Reason)>,
     state: State,
 }
 
@@ -258,6 +261,7 @@ impl Controller {
             step_refused: None,
             weight: 0.0,
             lifted_s: 0.0,
+            no_footing: None,
             state,
         })
     }
@@ -320,6 +324,7 @@ impl Controller {
         self.weighing = true;
         self.follow_weight();
         self.update_shares();
+        self.find_no_footing();
         self.release_handovers();
         let mut flags = [false; MAX_LEGS];
         for i in 0..n {

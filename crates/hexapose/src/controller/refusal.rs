@@ -31,6 +31,10 @@ pub enum StepRefusalReason {
     /// `weight_n` they carry walking, for `LIFTED_S`: the body was lifted off its feet, a
     /// swinging leg's shin or knee on something it cannot step over (a kerb's edge)
     Lifted { load_n: f64, weight_n: f64 },
+    /// the foot landed and was pressed `max_search_depth` (`pressed_m`) carrying `load_n`,
+    /// short of its hand-over load `needed_n`: not ground it can stand on (a step's face it
+    /// rose along and stopped against)
+    NoFooting { load_n: f64, needed_n: f64, pressed_m: f64 },
 }
 
 /// A step refused: which leg met what, when, and the walking direction refused.
@@ -45,17 +49,20 @@ pub struct StepRefusal {
     pub at_W: Vec3,
     /// W: the horizontal unit direction refused (the foot's swing towards its foothold)
     pub direction_W: [f64; 2],
+    /// W, m: where the foot was put back (`RETREAT` back from where it lifted off)
+    pub back_to_W: Vec3,
 }
 
 impl StepRefusalReason {
     /// every `name()`
-    pub const NAMES: [&'static str; 3] = ["too_high", "too_deep", "lifted"];
+    pub const NAMES: [&'static str; 4] = ["too_high", "too_deep", "lifted", "no_footing"];
 
     pub fn name(&self) -> &'static str {
         match self {
             StepRefusalReason::TooHigh { .. } => Self::NAMES[0],
             StepRefusalReason::TooDeep { .. } => Self::NAMES[1],
             StepRefusalReason::Lifted { .. } => Self::NAMES[2],
+            StepRefusalReason::NoFooting { .. } => Self::NAMES[3],
         }
     }
 }
@@ -94,6 +101,23 @@ impl Controller {
         }
     }
 
+    /// With the feet's loads, before the hand-overs are released: the first landed foot that
+    /// was pressed its whole `max_search_depth` without taking its hand-over load
+    /// (`no_footing`, refused at this step's touchdowns).
+    pub(super) fn find_no_footing(&mut self) {
+        let l = &self.config.limits;
+        self.no_footing = None;
+        for i in 0..self.config.robot.n_legs() {
+            if let (true, LegMode::Stance { pressed, .. }) = (self.handover[i], self.legs[i]) {
+                let needed = super::loads::CONTACT_LOAD.max(l.handover_share * self.shares[i]);
+                if pressed >= l.max_search_depth && self.loads[i] <= needed {
+                    self.no_footing = Some((i, StepRefusalReason::NoFooting { load_n: self.loads[i], needed_n: needed, pressed_m: pressed }));
+                    return;
+                }
+            }
+        }
+    }
+
     /// The body lifted off its feet (`follow_weight`) while a foot swings: the reason, or None.
     pub(super) fn lifted(&self) -> Option<StepRefusalReason> {
         if self.weighing && self.weight > 0.0 && self.lifted_s >= LIFTED_S {
@@ -127,6 +151,21 @@ impl Controller {
             c.twist.sideways = 0.0;
         }
         c
+    }
+
+    /// A foothold `p` kept short of a refused step: no further along the refused direction
+    /// than where the refused foot was put back (walking along a kerb, the front feet's
+    /// nominal places under a body that stopped before it are on it, or in its face).
+    pub(super) fn short_of_refusal(&self, mut p: Vec3) -> Vec3 {
+        if let Some(r) = self.step_refused {
+            let [dx, dy] = r.direction_W;
+            let beyond = (p.x - r.back_to_W.x) * dx + (p.y - r.back_to_W.y) * dy;
+            if beyond > 0.0 {
+                p.x -= beyond * dx;
+                p.y -= beyond * dy;
+            }
+        }
+        p
     }
 
     /// Whether lift-offs wait: a step is refused and the command (towards it taken out) asks
@@ -172,6 +211,6 @@ impl Controller {
         to.y -= RETREAT * direction_W[1];
         let height = height + (lifted.z - point.z).max(0.0);
         let mode = LegMode::Swing { from: *point, p_WF: to, lift: now, share, height, aired: false, depth: 0.0, grade, raised: 0, back: true };
-        (mode, StepRefusal { leg: i, reason, time_s, at_W: *point, direction_W })
+        (mode, StepRefusal { leg: i, reason, time_s, at_W: *point, direction_W, back_to_W: to })
     }
 }

@@ -80,6 +80,19 @@ impl Controller {
                 }
                 LegMode::Stance { p_WF, contact, pressed, rise, .. } => {
                     let here = contact.map_or(p_WF, |c| if self.rolls { c.p_WA } else { p_WF });
+                    // with the feet's loads, a landed foot pressed its whole depth without taking
+                    // its hand-over load (`no_footing`): not ground it can stand on, refused
+                    if let Some((j, reason)) = self.no_footing {
+                        if j == i {
+                            let lifted = self.lifted_from[i].unwrap_or(here);
+                            let (height, grade) = (self.last_command.step_height, self.ground_slope);
+                            let (mode, r) = self.swing_back(i, &here, &lifted, &here, phase1, height, grade, reason, time_s);
+                            legs[i] = mode;
+                            refused = refused.or(Some(r));
+                            bound = true;
+                            continue;
+                        }
+                    }
                     // with the feet's loads, a foot that carries nothing is pressed at twice the speed
                     // (its neighbours carry the body meanwhile; the flag alone juggled the load
                     // at four times)
@@ -147,9 +160,7 @@ impl Controller {
             // is refused: the foot swings back to where it lifted off (`swing_back`, `GROUND`)
             let point = self.state.contacts[i];
             let lifted = self.lifted_from[i].unwrap_or(from);
-            // (or a risen swing at its end still loaded and never unloaded since it rose: still
-            // against the face it rose from, not on the top)
-            let met = (aired && !past && (tau0 < swing_profile::PEAK || (p_WF - point).xy().norm() > BUMP_DISTANCE)) || (past && raised > 0 && !aired);
+            let met = aired && !past && (tau0 < swing_profile::PEAK || (p_WF - point).xy().norm() > BUMP_DISTANCE);
             // (or the body lifted off its feet while it swung: its leg on something it cannot
             // step over)
             if let (Some(reason), false, false) = (self.lifted(), back, past) {
