@@ -250,14 +250,10 @@ impl PyControllerState {
     fn step_refused_reason(&self) -> Option<String> {
         self.state.step_refused.map(|r| {
             let what = match r.reason {
-                StepRefusalReason::TooHigh { height_m, limit_m } if height_m > limit_m => format!(
+                StepRefusalReason::TooHigh { height_m, limit_m } => format!(
                     "met ground it cannot step onto: its swing would rise {:.1} cm above where it lifted off, above the {:.1} cm it may (max_step_height)",
                     100.0 * height_m,
                     100.0 * limit_m
-                ),
-                StepRefusalReason::TooHigh { height_m, .. } => format!(
-                    "met ground it cannot step onto: still a face after rising 3 times (its swing to {:.1} cm above where it lifted off)",
-                    100.0 * height_m
                 ),
                 StepRefusalReason::Lifted { load_n, weight_n } => format!(
                     "was on its way when the body was lifted off its feet: they carried {load_n:.1} N of the {weight_n:.1} N they carry walking (its leg on something it cannot step over)"

@@ -21,8 +21,8 @@ pub(super) const REFUSED_SPEED: f64 = 1e-3;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum StepRefusalReason {
     /// the swing met ground (a step's face) it could not rise over: the swing's peak would
-    /// have been `height_m` above where the foot lifted off, above `max_step_height`, or it
-    /// had risen `MAX_RAISES` times already (`limit_m` is then still `max_step_height`)
+    /// have been `height_m` above where the foot lifted off, above `max_step_height`
+    /// (`limit_m`)
     TooHigh { height_m: f64, limit_m: f64 },
     /// the foot found no ground within `max_search_depth` (`limit_m`) below its foothold
     /// (`depth_m` below where it lifted off)

@@ -177,11 +177,17 @@ impl Controller {
                     continue;
                 }
                 bound = true;
-                let reason = StepRefusalReason::TooHigh { height_m: peak, limit_m: l.max_step_height };
-                let (mode, r) = self.swing_back(i, &point, &lifted, &p_WF, phase1, height, grade, reason, time_s);
-                legs[i] = mode;
-                refused = refused.or(Some(r));
-                continue;
+                if peak > l.max_step_height {
+                    let reason = StepRefusalReason::TooHigh { height_m: peak, limit_m: l.max_step_height };
+                    let (mode, r) = self.swing_back(i, &point, &lifted, &p_WF, phase1, height, grade, reason, time_s);
+                    legs[i] = mode;
+                    refused = refused.or(Some(r));
+                    continue;
+                }
+                // its rises spent below the step height: on as before (it lands where it is
+                // loaded past its peak; on the paper hexapod the 4 cm step's face is met a fourth
+                // time low down and climbed so), refused only if it finds no footing there
+                // (`no_footing`)
             }
             if loaded && (past || (aired && tau0 >= swing_profile::PEAK)) {
                 // the stance begins where the contact began: the foot lags its targets by
