@@ -135,9 +135,11 @@ def test_without_the_supervisor_the_4cm_step_completes_tipped_and_the_run_says_i
     # the same walk with --no-supervisor: the run, as it was (so the test above holds
     # because the supervisor stops it, not because the walk got better)
     code, _out, run, att = _drive_onto_a_step(tmp_path, 0.04, "--no-supervisor")
-    assert code == 0 and run["code"] == "completed"
     # pitched far from the level command on the way (24 deg while the shins passed through the
-    # step's edge, before the slow landing), and "completed" all the same
+    # step's edge, before the slow landing), and "completed" all the same; or, since the
+    # controller refuses a step the legs cannot take, stopped by it later (a foot's search on
+    # the tipped body found no ground: exit 3), tipped all the same
+    assert (code, run["code"]) in ((0, "completed"), (3, "step_refused")), run["reason"]
     assert np.abs(att["pitch_deg"]).max() > 5.0
     assert run["supervisor"]["enabled"] is False
     assert "warning: the supervisor is off (--no-supervisor)" in capsys.readouterr().out

@@ -263,9 +263,10 @@ impl PyControllerState {
                     100.0 * pressed_m
                 ),
                 StepRefusalReason::TooDeep { depth_m, limit_m } => format!(
-                    "found no ground {:.1} cm below where it lifted off, beyond the search's {:.1} cm (max_search_depth)",
-                    100.0 * depth_m,
-                    100.0 * limit_m
+                    "found no ground within the search's {:.1} cm (max_search_depth) below its foothold ({:.1} cm {} where it lifted off)",
+                    100.0 * limit_m,
+                    100.0 * depth_m.abs(),
+                    if depth_m >= 0.0 { "below" } else { "above" }
                 ),
             };
             format!("leg {} at {:.2} s {what}: the walk towards it is refused until the command walks away from it", r.leg, r.time_s)

@@ -2,7 +2,6 @@
 //! next stance, a swing's foothold moving towards the latest prediction, the height a foothold
 //! takes from the foot's last contact along its ground's gradient, and when every foot is home.
 
-use crate::body::MAX_LEGS;
 use crate::math::sin_cos;
 use crate::rotation::Vec3;
 
@@ -17,19 +16,6 @@ pub(super) const RETARGET_SPEED: f64 = 2.0;
 
 /// m: a foot this close to its place is home (and does not step when stopping)
 pub(super) const HOME: f64 = 1e-3;
-
-/// m: with the feet's loads, ground this much (or more) above the fitted ground's slope, found
-/// by another foot ahead of a swing, raises the swing by it (`terrain_height`): the few mm the
-/// pressing leaves between the feet on flat ground do not
-pub(super) const TERRAIN_STEP: f64 = 0.01;
-
-/// m: how far past a swing's foothold (along the swing) another foot's contact is ahead of it:
-/// the paper hexapod's legs stand 12-13 cm apart along the body
-pub(super) const TERRAIN_AHEAD: f64 = 0.16;
-
-/// m: how far to either side of a swing's line another foot's contact is ahead of it (the feet
-/// of the same side, not the other side's)
-pub(super) const TERRAIN_SIDE: f64 = 0.08;
 
 impl Controller {
     /// Where leg `i`'s foot goes: its nominal place under the heading frame predicted `ahead`
@@ -80,42 +66,6 @@ impl Controller {
             }
             None => self.ground_slope,
         }
-    }
-
-    /// With the feet's loads, the step height of leg `i`'s swing from `from` to `p_WF`: the
-    /// commanded `height`, raised by the ground the other feet found ahead of it (their last
-    /// contacts in `legs`, `TERRAIN_AHEAD` past the foothold along the swing and within
-    /// `TERRAIN_SIDE` of its line) above what the fitted ground's slope predicts from `from`,
-    /// when that is `TERRAIN_STEP` or more, the peak kept within `max_step_height`: a step the
-    /// front feet climbed is then cleared by the feet behind them, rather than met on its face
-    /// and risen from (issue 17). Without loads, the commanded height.
-    pub(super) fn terrain_height(&self, i: usize, legs: &[LegMode; MAX_LEGS], from: &Vec3, p_WF: &Vec3, height: f64) -> f64 {
-        if !self.weighing {
-            return height;
-        }
-        let d = (p_WF - from).xy();
-        let len = d.norm();
-        if len < 1e-6 {
-            return height;
-        }
-        let u = d / len;
-        let mut rise = 0.0f64;
-        for (j, mode) in legs[..self.config.robot.n_legs()].iter().enumerate() {
-            let c = match mode {
-                LegMode::Stance { .. } if j != i => self.state.contacts[j],
-                _ => continue,
-            };
-            let r = (c - from).xy();
-            let along = r.dot(&u);
-            let side = (r.x * u.y - r.y * u.x).abs();
-            if along > 0.0 && along < len + TERRAIN_AHEAD && side < TERRAIN_SIDE {
-                rise = rise.max(c.z - foothold_height(from, &self.ground_slope, &c));
-            }
-        }
-        if rise < TERRAIN_STEP {
-            return height;
-        }
-        (height + rise).min(self.config.limits.max_step_height).max(height)
     }
 
     /// true when no foot is in the air and every foot is within `HOME` of its nominal place
