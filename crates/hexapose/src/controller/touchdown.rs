@@ -35,6 +35,12 @@ pub(super) const UNLOADED_PRESS: f64 = 2.0;
 /// how many times one swing may rise so
 pub(super) const MAX_RAISES: u8 = 3;
 
+/// a search that found no ground refuses the step (`refusal`) only when it ended at least this
+/// share of `max_search_depth` below where the foot lifted off (on the simulated 4 cm step, with
+/// the hardware-like sensor, a foot's search from a foothold its gradient planned 4.4 cm high
+/// ended 0.6 cm above its lift-off: taken as down there, not refused)
+pub(super) const TOO_DEEP_SHARE: f64 = 0.5;
+
 /// a risen swing takes what was left of its swing, but at least this share of a swing
 pub(super) const RAISE_SHARE: f64 = 0.6;
 
@@ -219,10 +225,14 @@ impl Controller {
             let aired = aired || !loaded;
             // past its planned touchdown and unloaded: down, at the search speed
             let depth = if past { (depth + search_step).min(l.max_search_depth) } else { depth };
-            if depth >= l.max_search_depth && !back {
+            // (no ground within the search's reach and more than half of it below where the
+            // foot lifted off: a search from a foothold planned high, along a gradient that
+            // climbed a step, ends near the lift-off's height and is taken as down as before)
+            let below = lifted.z - (p_WF.z - depth);
+            if depth >= l.max_search_depth && !back && below >= TOO_DEEP_SHARE * l.max_search_depth {
                 // no ground within the search's reach: refused, back to where it lifted off
                 bound = true;
-                let reason = StepRefusalReason::TooDeep { depth_m: lifted.z - (p_WF.z - depth), limit_m: l.max_search_depth };
+                let reason = StepRefusalReason::TooDeep { depth_m: below, limit_m: l.max_search_depth };
                 let (mode, r) = self.swing_back(i, &self.state.contacts[i], &lifted, &p_WF, phase1, height, grade, reason, time_s);
                 legs[i] = mode;
                 refused = refused.or(Some(r));
