@@ -255,9 +255,6 @@ impl PyControllerState {
                     100.0 * height_m,
                     100.0 * limit_m
                 ),
-                StepRefusalReason::Lifted { load_n, weight_n } => format!(
-                    "was on its way when the body was lifted off its feet: they carried {load_n:.1} N of the {weight_n:.1} N they carry walking (its leg on something it cannot step over)"
-                ),
                 StepRefusalReason::NoFooting { load_n, needed_n, pressed_m } => format!(
                     "landed and was pressed {:.1} cm (max_search_depth) carrying {load_n:.1} N, short of its {needed_n:.1} N hand-over load: no ground it can stand on",
                     100.0 * pressed_m

@@ -131,10 +131,6 @@ pub struct Controller {
     /// the step refused (`refusal`): the command's part towards it is refused until the
     /// command walks away from it
     step_refused: Option<StepRefusal>,
-    /// N: with the feet's loads, the weight the feet carry walking, and for how long (s) they
-    /// have carried much less (`refusal::follow_weight`)
-    weight: f64,
-    lifted_s: f64,
     /// a landed foot that found no footing (`refusal::find_no_footing`), refused at this step
     no_footing: Option<(usize, Reason)>,
     state: State,
@@ -259,8 +255,6 @@ impl Controller {
             shares: [0.0; MAX_LEGS],
             handover: [false; MAX_LEGS],
             step_refused: None,
-            weight: 0.0,
-            lifted_s: 0.0,
             no_footing: None,
             state,
         })
@@ -322,7 +316,6 @@ impl Controller {
         };
         let (rejected, count) = self.accept_loads(loads);
         self.weighing = true;
-        self.follow_weight();
         self.update_shares();
         self.find_no_footing();
         self.release_handovers();

@@ -27,10 +27,6 @@ pub enum StepRefusalReason {
     /// the foot found no ground within `max_search_depth` (`limit_m`) below its foothold
     /// (`depth_m` below where it lifted off)
     TooDeep { depth_m: f64, limit_m: f64 },
-    /// while it swung, the feet together carried `load_n`, less than `LIFTED_SHARE` of the
-    /// `weight_n` they carry walking, for `LIFTED_S`: the body was lifted off its feet, a
-    /// swinging leg's shin or knee on something it cannot step over (a kerb's edge)
-    Lifted { load_n: f64, weight_n: f64 },
     /// the foot landed and was pressed `max_search_depth` (`pressed_m`) carrying `load_n`,
     /// short of its hand-over load `needed_n`: not ground it can stand on (a step's face it
     /// rose along and stopped against)
@@ -55,14 +51,13 @@ pub struct StepRefusal {
 
 impl StepRefusalReason {
     /// every `name()`
-    pub const NAMES: [&'static str; 4] = ["too_high", "too_deep", "lifted", "no_footing"];
+    pub const NAMES: [&'static str; 3] = ["too_high", "too_deep", "no_footing"];
 
     pub fn name(&self) -> &'static str {
         match self {
             StepRefusalReason::TooHigh { .. } => Self::NAMES[0],
             StepRefusalReason::TooDeep { .. } => Self::NAMES[1],
-            StepRefusalReason::Lifted { .. } => Self::NAMES[2],
-            StepRefusalReason::NoFooting { .. } => Self::NAMES[3],
+            StepRefusalReason::NoFooting { .. } => Self::NAMES[2],
         }
     }
 }
@@ -71,36 +66,7 @@ impl StepRefusalReason {
 /// (against the refused direction)
 pub(super) const RETREAT: f64 = 0.02;
 
-/// with the feet's loads, the feet together carrying less than this share of what they carry
-/// walking (`Controller::weight`) while a foot swings...
-pub(super) const LIFTED_SHARE: f64 = 0.3;
-
-/// s: ...for this long: the body is carried by something else than its feet (a swinging
-/// leg's shin on a kerb's edge lifted the paper hexapod off all its feet for 10-20 ms at a
-/// time, then rocked it on its shins until the supervisor stopped it `unloaded`); longer
-/// than a landing's bounce
-pub(super) const LIFTED_S: f64 = 0.02;
-
-/// s: the time constant the weight the feet carry is followed with (`Controller::weight`)
-pub(super) const WEIGHT_TAU: f64 = 0.5;
-
 impl Controller {
-    /// With the feet's loads, the weight the feet carry (followed over `WEIGHT_TAU` while
-    /// they carry at least `LIFTED_SHARE` of it, from the first reading) and how long they
-    /// have carried less (`lifted_s`).
-    pub(super) fn follow_weight(&mut self) {
-        let n = self.config.robot.n_legs();
-        let total: f64 = self.loads[..n].iter().sum();
-        if self.weight <= 0.0 {
-            self.weight = total;
-        } else if total < LIFTED_SHARE * self.weight {
-            self.lifted_s += self.dt;
-        } else {
-            self.lifted_s = 0.0;
-            self.weight += (total - self.weight) * (self.dt / WEIGHT_TAU).min(1.0);
-        }
-    }
-
     /// With the feet's loads, before the hand-overs are released: the first landed foot that
     /// was pressed its whole `max_search_depth` without taking its hand-over load
     /// (`no_footing`, refused at this step's touchdowns).
@@ -115,16 +81,6 @@ impl Controller {
                     return;
                 }
             }
-        }
-    }
-
-    /// The body lifted off its feet (`follow_weight`) while a foot swings: the reason, or None.
-    pub(super) fn lifted(&self) -> Option<StepRefusalReason> {
-        if self.weighing && self.weight > 0.0 && self.lifted_s >= LIFTED_S {
-            let n = self.config.robot.n_legs();
-            Some(StepRefusalReason::Lifted { load_n: self.loads[..n].iter().sum(), weight_n: self.weight })
-        } else {
-            None
         }
     }
 

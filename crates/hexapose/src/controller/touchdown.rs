@@ -167,15 +167,6 @@ impl Controller {
             let point = self.state.contacts[i];
             let lifted = self.lifted_from[i].unwrap_or(from);
             let met = aired && !past && (tau0 < swing_profile::PEAK || (p_WF - point).xy().norm() > BUMP_DISTANCE);
-            // (or the body lifted off its feet while it swung: its leg on something it cannot
-            // step over)
-            if let (Some(reason), false, false) = (self.lifted(), back, past) {
-                bound = true;
-                let (mode, r) = self.swing_back(i, &point, &lifted, &p_WF, phase1, height, grade, reason, time_s);
-                legs[i] = mode;
-                refused = refused.or(Some(r));
-                continue;
-            }
             if self.weighing && loaded && !back && met {
                 let peak = point.z + height - lifted.z;
                 if raised < MAX_RAISES && peak <= l.max_step_height {
