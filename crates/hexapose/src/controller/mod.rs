@@ -23,7 +23,8 @@
 //! lift-offs), `footholds` (where a foot goes), `sway` (the sway and the support polygon),
 //! `legs` (each leg's joints at a candidate step), `touchdown` (touchdown sensing with the
 //! contact signal, and a swing that meets a step's face rising), `loads` (the feet's loads in
-//! N: checked, each stance foot's share, the hand-over by force), `levelling` (the levelling
+//! N: checked, each stance foot's share, the hand-over by force), `refusal` (a step the legs
+//! cannot take, refused), `levelling` (the levelling
 //! law's use in the controller), `candidate` (one
 //! candidate step, all of it) and `backoff` (the back-off towards the last feasible state).
 //! This file holds the `Controller` itself: its state, its start and its step.

@@ -1,11 +1,13 @@
 //! A step the legs cannot take, refused (issue 17): with the contact signal, a swinging foot
-//! that meets ground it cannot step onto (a step's face met again with its rises spent, or
-//! higher than `max_step_height` above where it lifted off; or no ground within
-//! `max_search_depth` below its foothold) stops the walk. The foot swings back to where it
-//! lifted off (the ground it had), no foot lifts while the command still walks that way, and
-//! the command's part towards the step is refused (`StepRefusal` in `State::step_refused`)
-//! until the command walks away from it. What must never happen is what a robot before a kerb
-//! too high does without it: the body walking on over a foot that has no ground.
+//! that meets ground it cannot step onto (a step's face higher than `max_step_height` above
+//! where it lifted off, or no ground within `max_search_depth` below its foothold and half
+//! that below its lift-off), or a landed foot pressed that deep without taking its load, stops
+//! the walk. The foot swings back to where it lifted off (the ground it had), no foot lifts
+//! while the command still walks that way, no foothold is planned beyond where it was put
+//! back, and the command's part towards the step is refused (`StepRefusal` in
+//! `State::step_refused`) until the command walks away from it. What must never happen is what
+//! a robot before a kerb too high does without it: the body walking on over a foot that has no
+//! ground.
 
 use crate::rotation::Vec3;
 
