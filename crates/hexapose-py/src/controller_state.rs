@@ -2,7 +2,7 @@
 //! `hexapose.ControllerState` (`Controller.state`), copied whole from the core's fixed-size
 //! state; its arrays and plain values are built only when Python reads them.
 
-use hexapose::{AttitudeRejection, LevellingState, LoadRejection, LOAD_SLACK, State, ATTITUDE_MARGIN, ATTITUDE_TOLERANCE};
+use hexapose::{AttitudeRejection, LevellingState, LoadRejection, LOAD_SLACK, State, StepRefusalReason, ATTITUDE_MARGIN, ATTITUDE_TOLERANCE};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyList;
@@ -243,6 +243,46 @@ impl PyControllerState {
     #[getter]
     fn heading_error(&self) -> f64 {
         self.state.heading_error
+    }
+
+    /// with the contact signal, why the walk was stopped before a step the legs cannot take,
+    /// by name ("too_high": ground met above what the swing can rise to, "too_deep": no ground
+    /// within the search's reach), or None; held until the command walks away from it
+    #[getter]
+    fn step_refused(&self) -> Option<&'static str> {
+        self.state.step_refused.map(|r| r.reason.name())
+    }
+
+    /// the same in words, with the leg, the time and the numbers, or None
+    #[getter]
+    fn step_refused_reason(&self) -> Option<String> {
+        self.state.step_refused.map(|r| {
+            let what = match r.reason {
+                StepRefusalReason::TooHigh { height_m, limit_m } => format!(
+                    "met ground it cannot step onto: its swing would rise {:.1} cm above where it lifted off, above the {:.1} cm it may (max_step_height)",
+                    100.0 * height_m,
+                    100.0 * limit_m
+                ),
+                StepRefusalReason::NoFooting { load_n, needed_n, pressed_m } => format!(
+                    "landed and was pressed {:.1} cm (max_search_depth) carrying {load_n:.1} N, short of its {needed_n:.1} N hand-over load: no ground it can stand on",
+                    100.0 * pressed_m
+                ),
+                StepRefusalReason::TooDeep { depth_m, limit_m } => format!(
+                    "found no ground within the search's {:.1} cm (max_search_depth) below its foothold ({:.1} cm {} where it lifted off)",
+                    100.0 * limit_m,
+                    100.0 * depth_m.abs(),
+                    if depth_m >= 0.0 { "below" } else { "above" }
+                ),
+            };
+            format!("leg {} at {:.2} s {what}: the walk towards it is refused until the command walks away from it", r.leg, r.time_s)
+        })
+    }
+
+    /// the refused step as (leg, x, y, z in W where the foot met it, refused direction x, y in
+    /// W), or None
+    #[getter]
+    fn step_refused_at(&self) -> Option<(usize, f64, f64, f64, f64, f64)> {
+        self.state.step_refused.map(|r| (r.leg, r.at_W.x, r.at_W.y, r.at_W.z, r.direction_W[0], r.direction_W[1]))
     }
 
     /// how many measured attitudes were not acted on since the start

@@ -17,6 +17,7 @@ use crate::support::SupportPolygon;
 use super::backoff::Infeasible;
 use super::heading::Heading;
 use super::phase::PhaseStep;
+use super::refusal::StepRefusal;
 use super::shaping::Follower;
 use super::sway::{copy_hull, SupportPolygonCopy};
 use super::types::{Clamps, LegMode, Twist};
@@ -51,6 +52,8 @@ pub(super) struct Candidate {
     pub(super) waits_for_ground: bool,
     /// a search reached its depth bound (`Clamps::GROUND`)
     pub(super) ground_bound: bool,
+    /// a step refused at this step (`refusal`)
+    pub(super) refused: Option<StepRefusal>,
 }
 
 /// The legs of a candidate step, changed in place by `Controller::candidate`: each leg's state
@@ -165,7 +168,7 @@ impl Controller {
         let X_WB = Pose::new(heading.rotation() * R_HB, p_WB);
 
         // the phase clock, a gait change at a cycle start, lift-offs and touchdowns
-        let PhaseStep { phase: phase1, gait, cycle_time, switched, ground_bound, pressed, due, deferred, waits_for, waits_for_ground } =
+        let PhaseStep { phase: phase1, gait, cycle_time, switched, ground_bound, pressed, due, deferred, waits_for, waits_for_ground, refused } =
             self.phase_step(targets, p, &X_WB, &heading, &p_cog, time_s, &mut legs.modes)?;
 
         // every leg's joint angles
@@ -201,6 +204,7 @@ impl Controller {
             ground,
             waits_for_ground,
             ground_bound,
+            refused,
         })
     }
 }

@@ -23,7 +23,8 @@
 //! lift-offs), `footholds` (where a foot goes), `sway` (the sway and the support polygon),
 //! `legs` (each leg's joints at a candidate step), `touchdown` (touchdown sensing with the
 //! contact signal, and a swing that meets a step's face rising), `loads` (the feet's loads in
-//! N: checked, each stance foot's share, the hand-over by force), `levelling` (the levelling
+//! N: checked, each stance foot's share, the hand-over by force), `refusal` (a step the legs
+//! cannot take, refused), `levelling` (the levelling
 //! law's use in the controller), `candidate` (one
 //! candidate step, all of it) and `backoff` (the back-off towards the last feasible state).
 //! This file holds the `Controller` itself: its state, its start and its step.
@@ -38,6 +39,7 @@ mod legs;
 mod levelling;
 mod loads;
 mod phase;
+mod refusal;
 mod shaping;
 mod sway;
 mod touchdown;
@@ -46,6 +48,8 @@ mod types;
 pub use config::{ControllerConfig, Limits, DEFAULT_MAX_CYCLE_TIME, DEFAULT_MAX_JOINT_SPEED, MIN_COXA_CLEARANCE};
 pub use levelling::{check_attitude, AttitudeRejection, ATTITUDE_MARGIN, ATTITUDE_TOLERANCE};
 pub use loads::{check_load, LoadRejection, CONTACT_LOAD, LOAD_SLACK};
+pub use refusal::{StepRefusal, StepRefusalReason};
+use refusal::StepRefusalReason as Reason;
 pub use types::{BodyPosture, Clamps, Command, State, Twist};
 pub(crate) use legs::{contact_point, coxa_clear};
 
@@ -133,6 +137,11 @@ pub struct Controller {
     shares: [f64; MAX_LEGS],
     /// a foot that landed and has yet to take its hand-over load
     handover: [bool; MAX_LEGS],
+    /// the step refused (`refusal`): the command's part towards it is refused until the
+    /// command walks away from it
+    step_refused: Option<StepRefusal>,
+    /// a landed foot that found no footing (`refusal::find_no_footing`), refused at this step
+    no_footing: Option<(usize, Reason)>,
     state: State,
 }
 
@@ -214,6 +223,7 @@ impl Controller {
             load_rejected: None,
             loads_rejected: 0,
             heading_error: 0.0,
+            step_refused: None,
             n_legs: n,
         };
         let mut state = state;
@@ -257,6 +267,8 @@ impl Controller {
             loads: [0.0; MAX_LEGS],
             shares: [0.0; MAX_LEGS],
             handover: [false; MAX_LEGS],
+            step_refused: None,
+            no_footing: None,
             state,
         })
     }
@@ -318,6 +330,7 @@ impl Controller {
         let (rejected, count) = self.accept_loads(loads);
         self.weighing = true;
         self.update_shares();
+        self.find_no_footing();
         self.release_handovers();
         let mut flags = [false; MAX_LEGS];
         for i in 0..n {
@@ -345,7 +358,9 @@ impl Controller {
         let given_attitude = measured_attitude;
         let measured_attitude = self.accepted_attitude(measured_attitude);
         let mut clamps = Clamps::default();
-        let mut command = self.clamp_command(command, &mut clamps);
+        let command = self.clamp_command(command, &mut clamps);
+        // a step refused: the command's part towards it refused (`refusal`)
+        let mut command = self.refuse_towards_step(command);
         let dt = self.dt;
         let l = self.config.limits;
         // with the contact signal: the measured heading held (`heading_hold`: the pressed feet
@@ -354,7 +369,10 @@ impl Controller {
         // (while a walk is commanded or the body still slows down from one: W turns as long as
         // feet are pressed, but a hold alone, its turn, must not keep the robot walking)
         let slowing = self.twist[0].value != 0.0 || self.twist[1].value != 0.0;
-        let hold = self.heading_hold(measured_attitude, slowing || t.forward != 0.0 || t.sideways != 0.0 || t.turn != 0.0);
+        // (and not while a step is refused: the body stands on the ground it has, and a held
+        // turn would be a command that lifts its feet)
+        let asked = slowing || t.forward != 0.0 || t.sideways != 0.0 || t.turn != 0.0;
+        let hold = self.heading_hold(measured_attitude, asked && self.step_refused.is_none());
         if hold != 0.0 {
             command.twist.turn = (command.twist.turn + hold).clamp(-l.max_turn, l.max_turn);
         }
@@ -460,6 +478,7 @@ impl Controller {
         self.state.walking = walking;
         self.state.gait_pending = self.pending.is_some();
         self.state.sensing = self.sensing;
+        self.state.step_refused = self.step_refused;
         &self.state
     }
 
@@ -469,6 +488,9 @@ impl Controller {
         }
         if c.ground_bound {
             clamps.insert(Clamps::GROUND);
+        }
+        if c.refused.is_some() {
+            self.step_refused = c.refused;
         }
         let n = self.config.robot.n_legs();
         self.heading = c.heading;

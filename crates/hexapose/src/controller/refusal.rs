@@ -1,0 +1,174 @@
+//! A step the legs cannot take, refused (issue 17): with the contact signal, a swinging foot
+//! that meets ground it cannot step onto (a step's face higher than `max_step_height` above
+//! where it lifted off, or no ground within `max_search_depth` below its foothold and half
+//! that below its lift-off), or a landed foot pressed that deep without taking its load, stops
+//! the walk. The foot swings back to where it lifted off (the ground it had), no foot lifts
+//! while the command still walks that way, no foothold is planned beyond where it was put
+//! back, and the command's part towards the step is refused (`StepRefusal` in
+//! `State::step_refused`) until the command walks away from it. What must never happen is what
+//! a robot before a kerb too high does without it: the body walking on over a foot that has no
+//! ground.
+
+use crate::rotation::Vec3;
+
+use super::types::{Command, LegMode};
+use super::Controller;
+
+/// m/s: a commanded velocity left this small once its part towards a refused step is taken
+/// out is none (no foot lifts for it): the refused direction is the foot's swing, a few
+/// hundredths of a degree off the walk's, which would leave a creep of um/s along the step
+pub(super) const REFUSED_SPEED: f64 = 1e-3;
+
+/// Why a step was refused.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum StepRefusalReason {
+    /// the swing met ground (a step's face) it could not rise over: the swing's peak would
+    /// have been `height_m` above where the foot lifted off, above `max_step_height`
+    /// (`limit_m`)
+    TooHigh { height_m: f64, limit_m: f64 },
+    /// the foot found no ground within `max_search_depth` (`limit_m`) below its foothold
+    /// (`depth_m` below where it lifted off)
+    TooDeep { depth_m: f64, limit_m: f64 },
+    /// the foot landed and was pressed `max_search_depth` (`pressed_m`) carrying `load_n`,
+    /// short of its hand-over load `needed_n`: not ground it can stand on (a step's face it
+    /// rose along and stopped against)
+    NoFooting { load_n: f64, needed_n: f64, pressed_m: f64 },
+}
+
+/// A step refused: which leg met what, when, and the walking direction refused.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepRefusal {
+    /// the leg whose swing met the ground it could not step onto
+    pub leg: usize,
+    pub reason: StepRefusalReason,
+    /// s, the controller's time of the step that refused it
+    pub time_s: f64,
+    /// W, m: where the foot met that ground (or where its search ended)
+    pub at_W: Vec3,
+    /// W: the horizontal unit direction refused (the foot's swing towards its foothold)
+    pub direction_W: [f64; 2],
+    /// W, m: where the foot was put back (`RETREAT` back from where it lifted off)
+    pub back_to_W: Vec3,
+}
+
+impl StepRefusalReason {
+    /// every `name()`
+    pub const NAMES: [&'static str; 3] = ["too_high", "too_deep", "no_footing"];
+
+    pub fn name(&self) -> &'static str {
+        match self {
+            StepRefusalReason::TooHigh { .. } => Self::NAMES[0],
+            StepRefusalReason::TooDeep { .. } => Self::NAMES[1],
+            StepRefusalReason::NoFooting { .. } => Self::NAMES[2],
+        }
+    }
+}
+
+/// m: a foot swung back from a refused step lands this far back from where it lifted off
+/// (against the refused direction)
+pub(super) const RETREAT: f64 = 0.02;
+
+impl Controller {
+    /// With the feet's loads, before the hand-overs are released: the first landed foot that
+    /// was pressed its whole `max_search_depth` without taking its hand-over load
+    /// (`no_footing`, refused at this step's touchdowns).
+    pub(super) fn find_no_footing(&mut self) {
+        let l = &self.config.limits;
+        self.no_footing = None;
+        for i in 0..self.config.robot.n_legs() {
+            if let (true, LegMode::Stance { pressed, .. }) = (self.handover[i], self.legs[i]) {
+                let needed = super::loads::CONTACT_LOAD.max(l.handover_share * self.shares[i]);
+                if pressed >= l.max_search_depth && self.loads[i] <= needed {
+                    self.no_footing = Some((i, StepRefusalReason::NoFooting { load_n: self.loads[i], needed_n: needed, pressed_m: pressed }));
+                    return;
+                }
+            }
+        }
+    }
+
+    /// The command with its part towards a refused step taken out (its turn and its part
+    /// along or away from the step kept); a command walking away from the step (backing off,
+    /// or turned away) lifts the refusal.
+    pub(super) fn refuse_towards_step(&mut self, command: Command) -> Command {
+        let Some(r) = self.step_refused else { return command };
+        // the refused direction in H
+        let [dx, dy] = r.direction_W;
+        let h = &self.heading;
+        let d = [h.cos * dx + h.sin * dy, -h.sin * dx + h.cos * dy];
+        let v = command.twist;
+        let towards = v.forward * d[0] + v.sideways * d[1];
+        if towards < 0.0 {
+            self.step_refused = None;
+            return command;
+        }
+        let mut c = command;
+        c.twist.forward -= towards * d[0];
+        c.twist.sideways -= towards * d[1];
+        if libm::hypot(c.twist.forward, c.twist.sideways) < REFUSED_SPEED {
+            c.twist.forward = 0.0;
+            c.twist.sideways = 0.0;
+        }
+        c
+    }
+
+    /// A foothold `p` kept short of a refused step: no further along the refused direction
+    /// than where the refused foot was put back (walking along a kerb, the front feet's
+    /// nominal places under a body that stopped before it are on it, or in its face).
+    pub(super) fn short_of_refusal(&self, mut p: Vec3) -> Vec3 {
+        if let Some(r) = self.step_refused {
+            let [dx, dy] = r.direction_W;
+            let beyond = (p.x - r.back_to_W.x) * dx + (p.y - r.back_to_W.y) * dy;
+            if beyond > 0.0 {
+                p.x -= beyond * dx;
+                p.y -= beyond * dy;
+            }
+        }
+        p
+    }
+
+    /// Whether lift-offs wait: a step is refused and the command (towards it taken out) asks
+    /// for no motion, so every foot stays on the ground it has.
+    pub(super) fn lifts_refused(&self, goal: &[f64; 3]) -> bool {
+        self.step_refused.is_some() && goal.iter().all(|g| *g == 0.0)
+    }
+
+    /// Leg `i`'s swing that met ground it cannot step onto at `point` (this step's point),
+    /// at phase `now`, swinging towards `towards`: refused, and a swing back from there to
+    /// where it lifted off (`lifted`, `RETREAT` back from the step), `height` above the line
+    /// between them (and as far again as `point` is below `lifted`), over `RAISE_SHARE` of a
+    /// swing; it cannot be refused again (`back`).
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn swing_back(
+        &self,
+        i: usize,
+        point: &Vec3,
+        lifted: &Vec3,
+        towards: &Vec3,
+        now: f64,
+        height: f64,
+        grade: [f64; 2],
+        reason: StepRefusalReason,
+        time_s: f64,
+    ) -> (LegMode, StepRefusal) {
+        let along = (towards - lifted).xy();
+        let norm = along.norm();
+        let direction_W = if norm > 1e-9 {
+            [along.x / norm, along.y / norm]
+        } else {
+            // a foothold straight above its lift-off: the body's heading
+            [self.heading.cos, self.heading.sin]
+        };
+        let share = super::touchdown::RAISE_SHARE * self.gait.swing_share();
+        // where it lifted off, `RETREAT` back from the step (a foot lifts off at the edge of
+        // ground it walks off: on the paper hexapod walking off a 7 cm step, right on it, and
+        // the foot put back there slid off), as high; and from below it (a search that found
+        // nothing) as high above it as the swing was above the ground, so that the foot is
+        // over the edge before it moves back over it
+        let mut to = *lifted;
+        to.x -= RETREAT * direction_W[0];
+        to.y -= RETREAT * direction_W[1];
+        let height = height + (lifted.z - point.z).max(0.0);
+        let mode = LegMode::Swing { from: *point, p_WF: to, lift: now, share, height, aired: false, depth: 0.0, grade, raised: 0, back: true };
+        (mode, StepRefusal { leg: i, reason, time_s, at_W: *point, direction_W, back_to_W: to })
+    }
+}
