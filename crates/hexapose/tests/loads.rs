@@ -16,15 +16,11 @@ const WEIGHT: f64 = 60.0;
 const STIFFNESS: f64 = 6.0e4;
 
 fn config(kind: GaitKind) -> ControllerConfig {
-    let robot = sphere_robot();
-    let gait = GaitPattern::standard(&robot, kind, None).unwrap();
-    ControllerConfig::new(robot, Correction::Rolling, gait, RATE, 1.0, 0.03, 0.29, &paper_footholds()).unwrap()
+    sphere_gait_config(kind)
 }
 
 fn walking(config: &ControllerConfig, forward: f64) -> Command {
-    let mut c = config.standing_command();
-    c.twist = Twist { forward, sideways: 0.0, turn: 0.0 };
-    c
+    walking_forward(config, forward)
 }
 
 /// The loads a ground of height `ground(x, y)` gives the feet at `state`'s points: each foot a

@@ -218,3 +218,18 @@ pub fn legged_robot(per_side: usize) -> (Robot, Vec<Vec3>) {
     }
     (Robot::new(&legs, FootShape::Sphere { radius: 0.010 }).unwrap(), feet)
 }
+
+/// The sphere-footed paper hexapod's controller in `kind`'s standard gait: `rolling`, 1 kHz,
+/// 1 s cycle, 3 cm swing, 0.29 m high (the hand-over and refusal tests' robot).
+pub fn sphere_gait_config(kind: GaitKind) -> ControllerConfig {
+    let robot = sphere_robot();
+    let gait = GaitPattern::standard(&robot, kind, None).unwrap();
+    ControllerConfig::new(robot, Correction::Rolling, gait, 1000.0, 1.0, 0.03, 0.29, &paper_footholds()).unwrap()
+}
+
+/// `config`'s standing command walking `forward` m/s.
+pub fn walking_forward(config: &ControllerConfig, forward: f64) -> Command {
+    let mut c = config.standing_command();
+    c.twist = Twist { forward, sideways: 0.0, turn: 0.0 };
+    c
+}
