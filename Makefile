@@ -21,7 +21,7 @@ CARGO_LOCKED := $(if $(CI),--locked,)
 
 header = @printf '\n==> %s\n' "$(1)"
 
-.PHONY: venv web page browser build test test-rust-build test-rust test-nostd test-python test-python-only test-python-parallel test-python-realtime demo docs-images bench fuzz clean distclean
+.PHONY: venv web page browser build test test-rust-build test-rust test-nostd test-python test-python-only demo docs-images bench fuzz clean distclean
 
 ## venv: .venv with the pinned tools; reinstalls only when requirements change
 venv: $(STAMP)
@@ -63,19 +63,11 @@ build: venv
 
 ## test: every test, stopping at the first failing stage. The core's test build (and the no_std
 ## build) runs beside `build` (-j3): pip and npm mostly wait on the network and the disk, and
-## maturin's fat-LTO release link runs on one core, so the test build takes the other. Then the
-## tests, in two runs side by side (-j3): the real-time ones alone at the normal priority, the
-## others (and the core's) at the lowest one, on what the real-time ones leave (below). Each
+## maturin's fat-LTO release link runs on one core, so the test build takes the other. Each
 ## stage's output is kept together (--output-sync) and a failing one stops the run, named.
 test:
 	@$(MAKE) --no-print-directory -j3 --output-sync=target test-rust-build build web browser test-nostd
-	@$(MAKE) --no-print-directory -j3 --output-sync=target test-rust test-python-parallel test-python-realtime
-
-# The CPU priority of the tests that run beside the real-time ones: Linux's SCHED_IDLE class
-# (chrt, util-linux), whose tasks run only on what the others leave and give a core up at once
-# to a task of the normal class that wakes (a real-time test's tick, chromium's frame); nice 19
-# where chrt cannot set it. Their children inherit it.
-LOW_PRIORITY := $(shell chrt --idle 0 true 2>/dev/null && echo 'chrt --idle 0' || echo 'nice -n 19')
+	@$(MAKE) --no-print-directory test-rust test-python-only
 
 # the core's tests build into a target directory of their own: cargo locks its target directory
 # for the whole of a build, so in target/ they would wait for maturin's build to end
@@ -87,43 +79,33 @@ test-rust-build:
 	$(RUST_TESTS) --no-run
 
 test-rust: test-rust-build
-	$(call header,test: cargo test (core; at the lowest priority, beside the real-time tests))
-	$(LOW_PRIORITY) $(RUST_TESTS)
+	$(call header,test: cargo test (core))
+	$(RUST_TESTS)
 
 test-nostd: test-rust-build
 	$(call header,test: cargo build -p hexapose --no-default-features (no_std))
 	cargo build -p hexapose --no-default-features --target-dir $(RUST_TEST_TARGET) $(CARGO_LOCKED)
 
-# pytest in two runs, both of which must pass, side by side: every test not marked `realtime`
-# in parallel (pytest-xdist, PYTEST_WORKERS processes: one per core; `--dist worksteal`: an
-# idle worker takes the not-yet-started tests of a busy one, and tests/conftest.py orders the
-# longest modules of the last run first, so that the phase does not end on one long test) at the
-# lowest CPU priority (LOW_PRIORITY, above), and the `realtime` ones (the wall clock: the virtual
-# robot's pty links, real-time drives, the server's loop, the browser; marked on each test, and
-# by tests/conftest.py on every test of the virtual robot) one at a time at the normal priority,
-# so that the parallel tests take only the CPU the real-time test of the moment leaves and
-# cannot make it late (two real-time tests side by side at the same priority failed 7 of 41 on
-# this 2-core machine; the real-time run alone uses under one core: docs/performance.md). The
-# real-time run keeps its own pytest cache (its last failures for `--lf`: two runs writing one
-# cache at once would each drop the other's). pytest's exit 5 ("no tests collected", e.g. -k
+# pytest in two runs, both of which must pass: every test not marked `realtime` in parallel
+# (pytest-xdist, PYTEST_WORKERS processes: one per core; `--dist worksteal`: an idle worker takes
+# the not-yet-started tests of a busy one, and tests/conftest.py orders the longest modules of
+# the last run first, so that the phase does not end on one long test), then the `realtime` ones (the wall
+# clock: the virtual robot's pty links, real-time drives, the server's loop, the browser; marked
+# on each test, and by tests/conftest.py on every test of the virtual robot) alone, one at a
+# time, so that the load of the others cannot make them late (two side by side failed 7 of 41
+# on this 2-core machine: docs/performance.md). pytest's exit 5 ("no tests collected", e.g. -k
 # matching none of one run) is no failure.
 PYTEST_WORKERS ?= auto
 PYTEST_ARGS ?=
-REALTIME_CACHE := .pytest_cache-realtime
 test-python: build web browser
 	@$(MAKE) --no-print-directory test-python-only
 
 # the two runs on what is built (`make test` builds first, beside the core's test build)
 test-python-only:
-	@$(MAKE) --no-print-directory -j2 --output-sync=target test-python-parallel test-python-realtime
-
-test-python-parallel:
-	$(call header,test: pytest -n $(PYTEST_WORKERS) -m 'not realtime' (in parallel, at the lowest priority))
-	$(LOW_PRIORITY) $(VENV_BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist worksteal -m "not realtime" $(PYTEST_ARGS) || test $$? -eq 5
-
-test-python-realtime:
-	$(call header,test: pytest -m realtime (one at a time, beside the parallel run))
-	$(VENV_BIN)/python -m pytest -p no:xdist -m realtime -o cache_dir=$(REALTIME_CACHE) $(PYTEST_ARGS) || test $$? -eq 5
+	$(call header,test: pytest -n $(PYTEST_WORKERS) -m 'not realtime' (in parallel))
+	$(VENV_BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist worksteal -m "not realtime" $(PYTEST_ARGS) || test $$? -eq 5
+	$(call header,test: pytest -m realtime (one at a time))
+	$(VENV_BIN)/python -m pytest -p no:xdist -m realtime $(PYTEST_ARGS) || test $$? -eq 5
 
 ## demo: the paper's scenario on the default robot
 demo: build
@@ -166,7 +148,7 @@ fuzz: build
 clean:
 	$(call header,clean)
 	cargo clean
-	rm -rf .pytest_cache $(REALTIME_CACHE) .hypothesis build dist fuzz-out
+	rm -rf .pytest_cache .hypothesis build dist fuzz-out
 	rm -f python/hexapose/_core*.so python/hexapose/_core*.pyd
 	find . -name __pycache__ -type d -not -path './.venv/*' -prune -exec rm -rf {} +
 
