@@ -92,3 +92,20 @@ def test_with_loads_the_wave_walks_onto_a_10_deg_ramp_making_nine_tenths_of_its_
     assert m.walked_m >= 0.9 * commanded and m.climbed_m > 0.04
     assert m.max_roll_after_2s_deg < LEVEL_TOL_DEG and m.max_pitch_after_2s_deg < LEVEL_TOL_DEG
     assert abs(m.heading_drift_deg_per_m) < 1.5
+
+
+@pytest.mark.xfail(strict=True, reason="issue 17 item 1, not met: session 7's code got the ripple "
+                   "0.61 m on, then `unloaded`, and the wave 0.29 of 0.70 m; session 8's regressed "
+                   "(ripple `unloaded` at 0.11 m, wave `step_refused` at 0.05 m; bisected to the "
+                   "longer sensed cycle and the heading hold, each alone: docs/controller.md, the "
+                   "terrain table's prose); passing means it is met: drop this mark")
+@pytest.mark.parametrize("gait, speed", [("ripple", 0.05), ("wave", 0.035)])
+def test_with_loads_the_ripple_and_the_wave_climb_a_4cm_step_as_the_tripod_does(robot, tmp_path, gait, speed):
+    # the terrain table's 4 cm step up for these gaits (perfect sensor); session 7's code got
+    # the ripple 0.61 m on (then `unloaded`) and the wave through (0.29 m)
+    walk = RampWalk(correction="rolling", level=True, slope_deg=0.0, ledge_height=0.04, gait=gait,
+                    speed=speed, loads=True)
+    m = run_ramp(robot, walk, tmp_path / f"step-4cm-{gait}")
+    assert m.completed and m.code == "completed", m.code
+    assert m.climbed_m == pytest.approx(0.04, abs=4e-3)
+    assert m.walked_m > 0.5 * speed * walk.walk_s  # half its commanded distance at least
