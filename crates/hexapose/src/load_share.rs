@@ -138,16 +138,21 @@ pub fn stance_margins(times_s: &[f64], stance: &[bool], out: &mut [f64]) {
 mod tests {
     use super::*;
 
-    #[test]
-    fn stance_forces_carry_the_weight_and_balance_the_moments_about_the_cog() {
-        let feet = [
+    /// six feet of a hexapod's stance, not quite level nor symmetric (m, H)
+    fn uneven_six_feet() -> [Vec3; 6] {
+        [
             Vec3::new(0.3, 0.2, 0.0),
             Vec3::new(0.0, 0.25, 0.01),
             Vec3::new(-0.3, 0.2, 0.0),
             Vec3::new(0.3, -0.2, -0.02),
             Vec3::new(0.02, -0.25, 0.0),
             Vec3::new(-0.3, -0.2, 0.0),
-        ];
+        ]
+    }
+
+    #[test]
+    fn stance_forces_carry_the_weight_and_balance_the_moments_about_the_cog() {
+        let feet = uneven_six_feet();
         let c = Vec3::new(0.05, -0.03, 0.2);
         for (stance, up) in [
             ([true; 6], Vec3::z()),
@@ -183,14 +188,7 @@ mod tests {
 
     #[test]
     fn shares_of_one_and_zero_are_the_stance_flags_to_the_bit() {
-        let feet = [
-            Vec3::new(0.3, 0.2, 0.0),
-            Vec3::new(0.0, 0.25, 0.01),
-            Vec3::new(-0.3, 0.2, 0.0),
-            Vec3::new(0.3, -0.2, -0.02),
-            Vec3::new(0.02, -0.25, 0.0),
-            Vec3::new(-0.3, -0.2, 0.0),
-        ];
+        let feet = uneven_six_feet();
         let c = Vec3::new(0.05, -0.03, 0.2);
         let up = Vec3::new(0.1, -0.05, 1.0).normalize();
         // six, a tripod, and two feet (the equal-share fallback)
