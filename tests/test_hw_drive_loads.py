@@ -32,7 +32,17 @@ def _body(robot, v, out, **kw):
 def test_drive_loads_on_the_virtual_robot_at_1_mbaud_gives_the_controller_the_simulated_contact_forces(
         robot, make_virtual, tmp_path):
     v = make_virtual()
+    given: list[np.ndarray] = []
+
     controller = Controller(robot, rate=RATE)
+    core_step = controller.step  # the core's, bound per instance
+
+    def recording_step(command, attitude=None, contacts=None, loads=None):
+        if loads is not None:
+            given.append(np.array(loads, dtype=np.float64))
+        return core_step(command, attitude, contacts, loads)
+
+    controller.step = recording_step  # type: ignore[method-assign]
     body = _body(robot, v, tmp_path)
     said: list[str] = []
     result = drive(controller, body, STAND, DriveSettings(duration=0.6, loads=True), tmp_path, echo=said.append)
@@ -40,7 +50,12 @@ def test_drive_loads_on_the_virtual_robot_at_1_mbaud_gives_the_controller_the_si
     # the person is told, before the loop, that the estimate is not yet one to walk on
     assert said.index(REAL_ROBOT_LOADS_WARNING) < said.index(next(m for m in said if m.startswith("stopped")))
     state = controller.state
-    assert state.weighing and state.loads_rejected == 0
+    # every reading the controller refused was a stale one (a servo not heard from within the
+    # watchdog, NaN: on a loaded machine a heartbeat can be late), never a number the virtual
+    # robot's servos reported that could not be a load
+    stale = sum(int(np.count_nonzero(~np.isfinite(f))) for f in given)
+    assert state.weighing and len(given) > 30
+    assert state.loads_rejected == stale, (state.loads_rejected, stale, state.load_rejected_reason)
     with v._lock:  # the simulation's thread steps it under this lock
         truth = v.sim.foot_contacts().normal_force.copy()
     loads = np.asarray(state.loads)
