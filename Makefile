@@ -72,7 +72,10 @@ test:
 # the core's tests build into a target directory of their own: cargo locks its target directory
 # for the whole of a build, so in target/ they would wait for maturin's build to end
 RUST_TEST_TARGET := target/core-tests
-RUST_TESTS := cargo test --workspace --exclude hexapose-py --target-dir $(RUST_TEST_TARGET) $(CARGO_LOCKED)
+# CI builds a fresh clone once: cargo's incremental cache of the core's crates (on by default in
+# the test and dev profiles) would be written and never read, about 15 % of their compile time
+CARGO_ONCE := $(if $(CI),CARGO_INCREMENTAL=0,)
+RUST_TESTS := $(CARGO_ONCE) cargo test --workspace --exclude hexapose-py --target-dir $(RUST_TEST_TARGET) $(CARGO_LOCKED)
 
 test-rust-build:
 	$(call header,test: cargo test --no-run (the core's tests, built))
@@ -84,7 +87,7 @@ test-rust: test-rust-build
 
 test-nostd: test-rust-build
 	$(call header,test: cargo build -p hexapose --no-default-features (no_std))
-	cargo build -p hexapose --no-default-features --target-dir $(RUST_TEST_TARGET) $(CARGO_LOCKED)
+	$(CARGO_ONCE) cargo build -p hexapose --no-default-features --target-dir $(RUST_TEST_TARGET) $(CARGO_LOCKED)
 
 # pytest in two runs, both of which must pass: every test not marked `realtime` in parallel
 # (pytest-xdist, PYTEST_WORKERS processes: one per core; `--dist worksteal`: an idle worker takes
