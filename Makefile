@@ -85,9 +85,11 @@ test-rust: test-rust-build
 	$(call header,test: cargo test (core))
 	$(RUST_TESTS)
 
-test-nostd: test-rust-build
+# the no_std build in a target directory of its own too, so that it runs beside the others (it
+# shares no artifact with the test build: other features, other profile)
+test-nostd:
 	$(call header,test: cargo build -p hexapose --no-default-features (no_std))
-	$(CARGO_ONCE) cargo build -p hexapose --no-default-features --target-dir $(RUST_TEST_TARGET) $(CARGO_LOCKED)
+	$(CARGO_ONCE) cargo build -p hexapose --no-default-features --target-dir target/core-nostd $(CARGO_LOCKED)
 
 # pytest in two runs, both of which must pass: every test not marked `realtime` in parallel
 # (pytest-xdist, PYTEST_WORKERS processes: one per core; `--dist worksteal`: an idle worker takes
