@@ -340,3 +340,84 @@ fn with_the_contact_signal_no_swing_is_shorter_than_min_sensed_swing_and_without
         assert!(Controller::new(&refused).is_err(), "{kind:?}: a negative shortest swing accepted");
     }
 }
+
+/// A walk of `steps` steps of `command` on `ground` whose feet lag their targets in the air, as
+/// a servo's tracking does: each foot's height follows its target's at the rate 1 / `lag_s`
+/// (a first-order lag) and stops at the ground; a foot that has reached the ground presses on
+/// it as `spring_loads` does with its target (a servo's force follows its target at once),
+/// a foot still above it carries nothing. The states.
+fn lagging_spring_walk(controller: &mut Controller, command: &Command, ground: &dyn Fn(f64, f64) -> f64, lag_s: f64, steps: usize) -> Vec<State> {
+    let mut feet: Vec<f64> = (0..6).map(|i| controller.state().contacts[i].z).collect();
+    let mut states = Vec::with_capacity(steps);
+    for _ in 0..steps {
+        let mut touching = *controller.state();
+        for i in 0..6 {
+            let target = touching.contacts[i];
+            let floor = ground(target.x, target.y);
+            feet[i] = (feet[i] + (target.z - feet[i]) / (lag_s * RATE)).max(floor);
+            if feet[i] > floor + 1e-9 {
+                // in the air: no spring
+                touching.contacts[i].z = f64::INFINITY;
+            }
+        }
+        let f: Vec<f64> = spring_loads(&touching, ground).iter().map(|x| if x.is_finite() { *x } else { 0.0 }).collect();
+        states.push(*controller.step_loaded(command, None, Some(&f)));
+    }
+    states
+}
+
+/// Each touchdown in `states` (a foot's swing turning to stance at step k): the leg, how far
+/// its stance target rose in its first `within` steps above the target it had when its contact
+/// was seen (k - 1), and how far its target had come down in the `lag` steps before that.
+fn touchdown_rises(states: &[State], lag: usize, within: usize) -> Vec<(usize, f64, f64)> {
+    let mut rises = Vec::new();
+    for k in lag + 1..states.len().saturating_sub(within) {
+        for i in 0..6 {
+            if states[k - 1].stance[i] || !states[k].stance[i] {
+                continue;
+            }
+            let seen = states[k - 1].contacts[i].z;
+            let top = (k..k + within).take_while(|&j| states[j].stance[i]).map(|j| states[j].contacts[i].z).fold(f64::MIN, f64::max);
+            rises.push((i, top - seen, states[k - 1 - lag].contacts[i].z - seen));
+        }
+    }
+    rises
+}
+
+#[test]
+fn with_loads_a_foot_that_lands_early_rises_back_by_its_lag_within_the_joints_speed() {
+    // a 6 mm plateau beyond x = 0.285 m: the front feet meet it in their slow landing, above the
+    // ground they planned for; the feet lag their targets by 20 ms in the air, so when a contact
+    // is seen the target is already below where the foot met the ground
+    const LAG: f64 = 0.02;
+    let plateau = |x: f64, _y: f64| if x > 0.285 { 0.006 } else { 0.0 };
+    let run = |landing_lag: f64| {
+        let mut cfg = sphere_gait_config(GaitKind::Tripod);
+        cfg.limits.landing_lag = landing_lag;
+        let mut controller = Controller::new(&cfg).unwrap();
+        let go = walking(&cfg, 0.05);
+        lagging_spring_walk(&mut controller, &go, &plateau, LAG, 5000)
+    };
+    let lag_steps = (LAG * RATE) as usize;
+    for landing_lag in [LAG, 0.0] {
+        let states = run(landing_lag);
+        // at 1 kHz the rise takes several steps and no step is backed off for the joints' speed
+        assert!(states.iter().all(|s| !s.clamps.contains(Clamps::JOINT_SPEED)), "landing lag {landing_lag}: the joints' speed bound a step");
+        assert!(states.last().unwrap().X_WB.position.x > 0.15, "landing lag {landing_lag}: walked {} m", states.last().unwrap().X_WB.position.x);
+        // (over 10 steps: a foot carrying more than its share may also rise at `press_speed`,
+        // 0.2 mm in them)
+        let rises = touchdown_rises(&states, lag_steps, 10);
+        let slack = 10.0 * 0.02 / RATE;
+        let early: Vec<_> = rises.iter().filter(|r| r.2 > 5e-4).collect();
+        assert!(early.len() >= 2, "landing lag {landing_lag}: touchdowns {rises:?}");
+        for &&(i, rise, came_down) in &early {
+            if landing_lag > 0.0 {
+                // back up by most of what its target came down in the lag (it stops once its load
+                // is its hand-over load), never above it
+                assert!(rise > 0.5 * came_down && rise <= came_down + slack, "leg {i} rose {rise} m, its target came down {came_down} m in the lag");
+            } else {
+                assert!(rise <= slack, "leg {i} rose {rise} m at landing lag 0 (its target came down {came_down} m)");
+            }
+        }
+    }
+}

@@ -61,6 +61,13 @@ pub struct Limits {
     /// s: how long a foot lags its targets (the servos' response): a contact seen is taken as
     /// begun where the foot's target was this long before the last step's
     pub touchdown_lag: f64,
+    /// s: with the feet's loads (`Controller::step_loaded`), how long a foot lags its target
+    /// (the servos' tracking lag, about 20 ms for the simulated ones): a foot that lands is
+    /// taken as having met the ground where its target was this long before the contact was
+    /// seen, and its stance target rises back there at the joints' speed (`landing_rise_speed`)
+    /// while it carries more than its hand-over load. 0: its stance stays at the last target
+    /// (the flags' `touchdown_lag` is not used with loads)
+    pub landing_lag: f64,
     /// m/s: with the contact signal, a stance foot that is unloaded is pressed down at this
     /// speed (to `max_search_depth`) until it is loaded, and with a `touchdown_lag` one that
     /// landed rises back at it to where its contact began (0: neither)
@@ -242,6 +249,9 @@ impl ControllerConfig {
             // none: the stance begins where the last step put the foot (0.02 s, about the
             // simulated servos' lag, unloaded the feet beside a landing one longer on the ramp)
             touchdown_lag: 0.0,
+            // the simulated servos' lag: at 0 a foot that met a ramp early took 28-38 N, pressed
+            // 1.5-2 mm in, and lifted the body off the two old feet beside it for 30-45 ms
+            landing_lag: 0.02,
             // 0.1 mm a step at 200 Hz (0.08 m/s made the feet juggle the load on flat ground)
             press_speed: 0.02,
             // 25 times the weight of a 2 kg robot; landings measured to 105 N
@@ -338,7 +348,7 @@ impl ControllerConfig {
             l.max_height_accel, l.max_offset_accel, l.max_attitude_accel, l.height_range[0], l.height_range[1],
             l.max_tilt, l.max_offset, l.max_sway, l.sway_buffer, l.max_step_height, l.max_joint_speed, l.min_margin,
             l.search_speed, l.max_search_depth, l.touchdown_lag, l.press_speed, l.min_coxa_clearance,
-            l.max_foot_load, l.handover_share, l.press_share, l.min_sensed_swing,
+            l.max_foot_load, l.landing_lag, l.handover_share, l.press_share, l.min_sensed_swing,
         ];
         if !all.iter().all(|x| x.is_finite()) || !l.max_cycle_time.is_finite() {
             return Err(Error::NonFinite { what: "controller limits" });
@@ -351,8 +361,8 @@ impl ControllerConfig {
         if !(l.min_coxa_clearance > 0.0) {
             return Err(Error::InvalidController { what: "the coxa clearance must be positive" });
         }
-        if !(l.touchdown_lag >= 0.0 && l.press_speed >= 0.0) {
-            return Err(Error::InvalidController { what: "the touchdown lag and the press speed must not be negative" });
+        if !(l.touchdown_lag >= 0.0 && l.press_speed >= 0.0 && l.landing_lag >= 0.0) {
+            return Err(Error::InvalidController { what: "the touchdown and landing lags and the press speed must not be negative" });
         }
         if !(l.max_foot_load > 0.0) || !(0.0..=1.0).contains(&l.handover_share) || !(0.0..=1.0).contains(&l.press_share) {
             return Err(Error::InvalidController { what: "the foot load bound must be positive and the hand-over and press shares in [0, 1]" });

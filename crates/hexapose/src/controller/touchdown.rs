@@ -32,6 +32,10 @@ pub(super) const BUMP_DISTANCE: f64 = 0.01;
 /// `press_speed`
 pub(super) const UNLOADED_PRESS: f64 = 2.0;
 
+/// the share of `max_joint_speed` a landed foot's rise back to where it met the ground may
+/// take (`landing_rise_speed`; the rest for the body's own motion over it)
+pub(super) const LANDING_RISE_BUDGET: f64 = 0.5;
+
 /// how many times one swing may rise so
 pub(super) const MAX_RAISES: u8 = 3;
 
@@ -104,6 +108,25 @@ impl Controller {
                     // at four times)
                     let fast = if self.weighing && loaded == Some(false) { UNLOADED_PRESS } else { 1.0 };
                     let press_step = fast * l.press_speed * self.dt * p;
+                    // with the feet's loads, a foot that landed rises back to where it met the
+                    // ground (`landing_lag`) at the joints' speed while it carries more than its
+                    // hand-over load: the servos' lag had its target below the ground, pressing
+                    // it in and lifting the body off the feet beside it. Once it carries no more
+                    // (or nothing), it has reached the ground: no more rising
+                    if self.weighing && rise > 0.0 {
+                        if loaded == Some(true) && !self.wants_press(i) {
+                            let dz = (self.landing_rise_speed(i) * self.dt * p).min(rise);
+                            if dz > 0.0 {
+                                legs[i] = LegMode::Stance { p_WF: here + Vec3::z() * dz, contact: None, centre_step: Vec3::zeros(), pressed, rise: rise - dz };
+                                moved[i] = true;
+                            }
+                            continue;
+                        }
+                        if let LegMode::Stance { rise, .. } = &mut legs[i] {
+                            *rise = 0.0;
+                        }
+                    }
+                    let rise = if self.weighing { 0.0 } else { rise };
                     // (with the feet's loads: also one below its hand-over load or its share's
                     // `press_share`, `wants_press`)
                     if (loaded == Some(false) || (loaded.is_some() && self.wants_press(i))) && pressed < l.max_search_depth && press_step > 0.0 {
@@ -191,7 +214,7 @@ impl Controller {
                 // `touchdown_lag`, so where the target was that long before the last step's
                 let swing_s = share * self.cycle_time;
                 let searched_s = if past { depth / l.search_speed } else { 0.0 };
-                let back = l.touchdown_lag;
+                let back = if self.weighing { l.landing_lag } else { l.touchdown_lag };
                 let to = if self.corrected && !self.rolls {
                     let plane = self.foot_plane(p_WF.z);
                     let qi = robot.solve_leg(i, X_WB, &p_WF, &plane, self.config.correction).map_err(cause)?;
@@ -209,8 +232,11 @@ impl Controller {
                 // (the foothold whose contact is there: the stateless corrections' offset)
                 let last = self.state.contacts[i];
                 let rise = (here.z - last.z).max(0.0);
-                let p_WF = last + (p_WF - to);
-                legs[i] = LegMode::Stance { p_WF, contact: None, centre_step: Vec3::zeros(), pressed: 0.0, rise };
+                let mut p_WF = last + (p_WF - to);
+                // with the feet's loads the rise begins at once, at the joints' speed
+                let now = if self.weighing { (self.landing_rise_speed(i) * self.dt * p).min(rise) } else { 0.0 };
+                p_WF.z += now;
+                legs[i] = LegMode::Stance { p_WF, contact: None, centre_step: Vec3::zeros(), pressed: 0.0, rise: rise - now };
                 continue;
             }
             let aired = aired || !loaded;
@@ -276,6 +302,19 @@ impl Controller {
         let p = self.heading.point_in_world(&Vec3::new(posture[0].value, posture[1].value, 0.0));
         let z = plane.point.z + slope[0] * (p.x - plane.point.x) + slope[1] * (p.y - plane.point.y);
         Some((slope, z))
+    }
+
+    /// m/s: how fast leg `i`'s stance target may rise back to where its foot met the ground
+    /// (`landing_lag`): `LANDING_RISE_BUDGET` of `max_joint_speed` on its fastest joint, by
+    /// the joints' rates per vertical foot velocity at its nominal foothold (rad/m).
+    pub(super) fn landing_rise_speed(&self, i: usize) -> f64 {
+        let rates = &self.config.joint_rates[i];
+        let fastest = rates.iter().map(|r| r[2].abs()).fold(0.0, f64::max);
+        if fastest > 0.0 {
+            LANDING_RISE_BUDGET * self.config.limits.max_joint_speed / fastest
+        } else {
+            0.0
+        }
     }
 
     /// The ground plane under a foot at height `z`: horizontal in W (flat z = 0 without the
