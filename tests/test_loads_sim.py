@@ -33,14 +33,16 @@ def step_4cm(robot, tmp_path_factory):
     return run_ramp(robot, STEP_4CM, tmp_path_factory.mktemp("loads") / "step-4cm")
 
 
-def test_with_loads_the_tripod_onto_a_10_deg_ramp_keeps_its_stance_feet_loaded_longer(ramp_10):
-    # with the contact flag: the longest stance stretch below 1 N 75 ms, 23 stretches over
-    # the 25 ms hand-over; with the loads 50 ms and 12 (the 25 ms target is not met)
+def test_with_loads_the_tripod_onto_a_10_deg_ramp_has_no_stance_foot_unloaded_longer_than_a_handover(ramp_10):
+    # issue 17 item 2's 25 ms: with the contact flag the longest stance stretch below 1 N was
+    # 75 ms (23 stretches over the 25 ms hand-over); with the loads 45 ms (10), the stance of a
+    # foot that met the ramp early begun at its lagging target, pressed in; with the lag undone
+    # (`landing_lag`) 25 ms and none over
     m = ramp_10
     assert m.completed and m.code == "completed" and m.clamps == {}
     assert m.walked_m > 0.9 and m.climbed_m > 0.09
-    assert m.longest_unloaded_s <= 0.065
-    assert m.unloaded_stretches <= 18
+    assert m.longest_unloaded_s <= 0.025 + 1e-9
+    assert m.unloaded_stretches == 0
     assert m.fewest_loaded_feet >= 2
     assert m.max_roll_after_2s_deg < LEVEL_TOL_DEG and m.max_pitch_after_2s_deg < LEVEL_TOL_DEG
 
