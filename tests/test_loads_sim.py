@@ -5,9 +5,13 @@ the contact flag's (in the comments; docs/controller.md "Loads and hand-over by 
 
 from __future__ import annotations
 
+import functools
+
 import pytest
 
 from hexapose import Robot
+from hexapose.controller import Controller
+from hexapose.drive import ramp
 from hexapose.drive.ramp import LEVEL_TOL_DEG, RampWalk, run_ramp
 
 RAMP_10 = RampWalk(correction="rolling", level=True, slope_deg=10.0, loads=True)
@@ -33,18 +37,39 @@ def step_4cm(robot, tmp_path_factory):
     return run_ramp(robot, STEP_4CM, tmp_path_factory.mktemp("loads") / "step-4cm")
 
 
-def test_with_loads_the_tripod_onto_a_10_deg_ramp_has_no_stance_foot_unloaded_longer_than_a_handover(ramp_10):
-    # issue 17 item 2's 25 ms: with the contact flag the longest stance stretch below 1 N was
-    # 75 ms (23 stretches over the 25 ms hand-over); with the loads 45 ms (10), the stance of a
-    # foot that met the ramp early begun at its lagging target, pressed in; with the lag undone
-    # (`landing_lag`) 25 ms and none over
+def test_with_loads_the_tripod_onto_a_10_deg_ramp_keeps_its_stance_feet_loaded_longer(ramp_10):
+    # with the contact flag: the longest stance stretch below 1 N 75 ms, 23 stretches over
+    # the 25 ms hand-over; with the loads 50 ms and 12 (the 25 ms target is not met)
     m = ramp_10
+    assert m.completed and m.code == "completed" and m.clamps == {}
+    assert m.walked_m > 0.9 and m.climbed_m > 0.09
+    assert m.longest_unloaded_s <= 0.065
+    assert m.unloaded_stretches <= 18
+    assert m.fewest_loaded_feet >= 2
+    assert m.max_roll_after_2s_deg < LEVEL_TOL_DEG and m.max_pitch_after_2s_deg < LEVEL_TOL_DEG
+
+
+@pytest.fixture(scope="module")
+def ramp_10_lag_undone(robot, tmp_path_factory):
+    # the controller told its feet lag their targets by the simulated servos' 20 ms (the limit
+    # `landing_lag`, 0 by default: on the steps it tilts the body, docs/controller.md)
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(ramp, "Controller", functools.partial(Controller, limits={"landing_lag": 0.02}))
+        return run_ramp(robot, RAMP_10, tmp_path_factory.mktemp("loads") / "ramp-10-lag")
+
+
+def test_with_loads_and_the_lag_undone_the_tripod_onto_10_deg_has_no_stance_foot_unloaded_past_a_handover(ramp_10_lag_undone):
+    # issue 17 item 2's 25 ms: with the lag undone (`landing_lag` 0.02 s) a foot that met the
+    # ramp early rises back to where it met it, and the old feet beside it keep their load:
+    # the longest stance stretch below 1 N 25 ms, none over 25 ms (at the last target, above:
+    # 45 ms and 10); levelled 0.06 / 0.07 deg (0.17 / 0.13)
+    m = ramp_10_lag_undone
     assert m.completed and m.code == "completed" and m.clamps == {}
     assert m.walked_m > 0.9 and m.climbed_m > 0.09
     assert m.longest_unloaded_s <= 0.025 + 1e-9
     assert m.unloaded_stretches == 0
     assert m.fewest_loaded_feet >= 2
-    assert m.max_roll_after_2s_deg < LEVEL_TOL_DEG and m.max_pitch_after_2s_deg < LEVEL_TOL_DEG
+    assert m.max_roll_after_2s_deg < 0.15 and m.max_pitch_after_2s_deg < 0.15
 
 
 def test_with_loads_the_tripod_climbs_a_4cm_step_with_the_default_3cm_swing(step_4cm):

@@ -421,3 +421,13 @@ fn with_loads_a_foot_that_lands_early_rises_back_by_its_lag_within_the_joints_sp
         }
     }
 }
+
+#[test]
+fn the_landing_lag_is_off_by_default_and_a_negative_or_non_finite_one_is_refused() {
+    let mut cfg = config(GaitKind::Tripod);
+    assert_eq!(cfg.limits.landing_lag, 0.0);
+    for bad in [-0.001, f64::NAN, f64::INFINITY] {
+        cfg.limits.landing_lag = bad;
+        assert!(Controller::new(&cfg).is_err(), "landing lag {bad} accepted");
+    }
+}

@@ -65,8 +65,8 @@ pub struct Limits {
     /// (the servos' tracking lag, about 20 ms for the simulated ones): a foot that lands is
     /// taken as having met the ground where its target was this long before the contact was
     /// seen, and its stance target rises back there at the joints' speed (`landing_rise_speed`)
-    /// while it carries more than its hand-over load. 0: its stance stays at the last target
-    /// (the flags' `touchdown_lag` is not used with loads)
+    /// while it carries more than its hand-over load. 0 (the default): its stance stays at the
+    /// last target, as before (the flags' `touchdown_lag` is not used with loads)
     pub landing_lag: f64,
     /// m/s: with the contact signal, a stance foot that is unloaded is pressed down at this
     /// speed (to `max_search_depth`) until it is loaded, and with a `touchdown_lag` one that
@@ -249,9 +249,10 @@ impl ControllerConfig {
             // none: the stance begins where the last step put the foot (0.02 s, about the
             // simulated servos' lag, unloaded the feet beside a landing one longer on the ramp)
             touchdown_lag: 0.0,
-            // the simulated servos' lag: at 0 a foot that met a ramp early took 28-38 N, pressed
-            // 1.5-2 mm in, and lifted the body off the two old feet beside it for 30-45 ms
-            landing_lag: 0.02,
+            // none (session 8's stance at the last target). The simulated servos' lag, 0.02 s,
+            // meets the 25 ms hand-over on the tripod's ramps but tilts the body on the steps
+            // (docs/controller.md, "Loads and hand-over by force")
+            landing_lag: 0.0,
             // 0.1 mm a step at 200 Hz (0.08 m/s made the feet juggle the load on flat ground)
             press_speed: 0.02,
             // 25 times the weight of a 2 kg robot; landings measured to 105 N

@@ -108,12 +108,13 @@ impl Controller {
                     // at four times)
                     let fast = if self.weighing && loaded == Some(false) { UNLOADED_PRESS } else { 1.0 };
                     let press_step = fast * l.press_speed * self.dt * p;
-                    // with the feet's loads, a foot that landed rises back to where it met the
-                    // ground (`landing_lag`) at the joints' speed while it carries more than its
+                    // with the feet's loads and a `landing_lag`, a foot that landed rises back to
+                    // where it met the ground at the joints' speed while it carries more than its
                     // hand-over load: the servos' lag had its target below the ground, pressing
                     // it in and lifting the body off the feet beside it. Once it carries no more
                     // (or nothing), it has reached the ground: no more rising
-                    if self.weighing && rise > 0.0 {
+                    let undo = self.weighing && l.landing_lag > 0.0;
+                    if undo && rise > 0.0 {
                         if loaded == Some(true) && !self.wants_press(i) {
                             let dz = (self.landing_rise_speed(i) * self.dt * p).min(rise);
                             if dz > 0.0 {
@@ -126,7 +127,7 @@ impl Controller {
                             *rise = 0.0;
                         }
                     }
-                    let rise = if self.weighing { 0.0 } else { rise };
+                    let rise = if undo { 0.0 } else { rise };
                     // (with the feet's loads: also one below its hand-over load or its share's
                     // `press_share`, `wants_press`)
                     if (loaded == Some(false) || (loaded.is_some() && self.wants_press(i))) && pressed < l.max_search_depth && press_step > 0.0 {
@@ -214,7 +215,8 @@ impl Controller {
                 // `touchdown_lag`, so where the target was that long before the last step's
                 let swing_s = share * self.cycle_time;
                 let searched_s = if past { depth / l.search_speed } else { 0.0 };
-                let back = if self.weighing { l.landing_lag } else { l.touchdown_lag };
+                let undo = self.weighing && l.landing_lag > 0.0;
+                let back = if undo { l.landing_lag } else { l.touchdown_lag };
                 let to = if self.corrected && !self.rolls {
                     let plane = self.foot_plane(p_WF.z);
                     let qi = robot.solve_leg(i, X_WB, &p_WF, &plane, self.config.correction).map_err(cause)?;
@@ -233,8 +235,9 @@ impl Controller {
                 let last = self.state.contacts[i];
                 let rise = (here.z - last.z).max(0.0);
                 let mut p_WF = last + (p_WF - to);
-                // with the feet's loads the rise begins at once, at the joints' speed
-                let now = if self.weighing { (self.landing_rise_speed(i) * self.dt * p).min(rise) } else { 0.0 };
+                // with the feet's loads and `landing_lag` the rise begins at once, at the joints'
+                // speed
+                let now = if undo { (self.landing_rise_speed(i) * self.dt * p).min(rise) } else { 0.0 };
                 p_WF.z += now;
                 legs[i] = LegMode::Stance { p_WF, contact: None, centre_step: Vec3::zeros(), pressed: 0.0, rise: rise - now };
                 continue;

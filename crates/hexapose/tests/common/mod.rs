@@ -220,16 +220,11 @@ pub fn legged_robot(per_side: usize) -> (Robot, Vec<Vec3>) {
 }
 
 /// The sphere-footed paper hexapod's controller in `kind`'s standard gait: `rolling`, 1 kHz,
-/// 1 s cycle, 3 cm swing, 0.29 m high (the hand-over and refusal tests' robot). Those tests'
-/// spring grounds give the loads of the last step's targets themselves (feet that do not lag
-/// them), so it is told its feet lag none (`landing_lag` 0; loads.rs's `lagging_spring_walk`
-/// has feet that lag).
+/// 1 s cycle, 3 cm swing, 0.29 m high (the hand-over and refusal tests' robot).
 pub fn sphere_gait_config(kind: GaitKind) -> ControllerConfig {
     let robot = sphere_robot();
     let gait = GaitPattern::standard(&robot, kind, None).unwrap();
-    let mut cfg = ControllerConfig::new(robot, Correction::Rolling, gait, 1000.0, 1.0, 0.03, 0.29, &paper_footholds()).unwrap();
-    cfg.limits.landing_lag = 0.0;
-    cfg
+    ControllerConfig::new(robot, Correction::Rolling, gait, 1000.0, 1.0, 0.03, 0.29, &paper_footholds()).unwrap()
 }
 
 /// `config`'s standing command walking `forward` m/s.
