@@ -29,6 +29,7 @@ max_height_accel = 0.5
 max_offset_accel = 1.0
 max_attitude_accel_deg_s2 = 200.0
 min_margin = 0.03
+max_heading_hold_rate_deg_s = 0.0
 
 [controller.levelling]
 kp = [0.4, 0.3, 0.2]
@@ -57,6 +58,9 @@ def test_every_controller_key_reaches_the_core_limits_in_si_units():
     assert lim["max_height_accel"] == 0.5 and lim["max_offset_accel"] == 1.0
     assert lim["max_attitude_accel"] == math.radians(200.0)
     assert lim["min_margin"] == 0.03
+    # 0: the heading hold off (a sensor whose heading drifts); the default is the core's
+    assert lim["max_heading_hold_rate"] == 0.0
+    assert Controller(_robot(""), rate=200.0).limits["max_heading_hold_rate"] == 0.01
 
 
 def test_the_levelling_table_reaches_the_core_and_level_switches_it_on():
@@ -130,6 +134,8 @@ def test_a_calibration_slower_than_the_default_lowers_the_controllers_joint_spee
      "faster than calibration.max_speed_deg_s 366 deg/s"),
     ("[controller]\nmax_linear_accel = -1.0\n", "controller.max_linear_accel", "plausible range"),
     ("[controller]\nmin_margin = 20.0\n", "controller.min_margin", "outside the plausible range 0 to 1 m"),
+    ("[controller]\nmax_heading_hold_rate_deg_s = -0.5\n", "controller.max_heading_hold_rate_deg_s",
+     "outside the plausible range 0 to 10 deg/s"),
     ("[controller]\nmax_attitude_rate_deg_s = \"fast\"\n", "controller.max_attitude_rate_deg_s",
      "must be a number"),
     ("[controller]\nmax_speed = 1.0\n", "controller.max_speed", "unknown key"),

@@ -60,6 +60,7 @@ _CONTROLLER_KEYS = {
     "max_offset_accel": ("max_offset_accel", 1.0, "m/s^2"),
     "max_attitude_accel_deg_s2": ("max_attitude_accel", math.pi / 180.0, "deg/s^2"),
     "min_margin": ("min_margin", 1.0, "m"),
+    "max_heading_hold_rate_deg_s": ("max_heading_hold_rate", math.pi / 180.0, "deg/s"),
 }
 _LEVELLING_KEYS = {
     "kp": ("kp", 1.0, "rad/rad"),

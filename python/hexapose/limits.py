@@ -122,13 +122,15 @@ CONTROLLER_RANGES = {
     "max_offset_accel": (1e-3, 100.0),
     "max_attitude_accel_deg_s2": (0.1, 1e5),
     "min_margin": (0.0, 1.0),
+    "max_heading_hold_rate_deg_s": (0.0, 10.0),
 }
 """[controller] keys: (min, max), in the key's unit (deg/s, m/s^2, deg/s^2, m/s^3, deg/s^3,
 m/s, m/s^2, m). A joint speed from 1 deg/s (a geared actuator) to 10 turns a second (no servo
 turns faster); accelerations up to 10 g and jerks to match, body rates to 10 m/s and 10 turns
 a second: past them a number is a unit mistake (rad for deg, mm for m), below them nothing
 would move in a run's time. The margin: 0 (the COG on the support's edge) to 1 m (no walking
-robot's support is wider). The core's own defaults (docs/controller.md) are inside every range."""
+robot's support is wider). The heading hold's turn: 0 (off, for a sensor whose heading drifts)
+to 10 deg/s (the hold is for a slow twist; past it a wrong heading would steer the walk). The core's own defaults (docs/controller.md) are inside every range."""
 
 LEVELLING_RANGES = {
     "kp": (0.0, 10.0),

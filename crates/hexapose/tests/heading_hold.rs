@@ -63,3 +63,44 @@ fn without_the_contact_signal_or_standing_the_measured_heading_turns_nothing() {
     assert!(!c.state().walking);
     assert!((c.state().heading_error - 0.02).abs() < 1e-9);
 }
+
+/// The body's heading in W after `steps` steps of a walk whose sensor's heading drifts at
+/// `drift` rad/s from the first (a gyro-only sensor's), with `max_rate` the hold's bound
+fn heading_after_drift(max_rate: f64, drift: f64, steps: usize) -> f64 {
+    let robot = sphere_robot();
+    let gait = GaitPattern::standard(&robot, GaitKind::Tripod, None).unwrap();
+    let mut config = ControllerConfig::new(robot, Correction::Rolling, gait, RATE, 1.0, 0.03, 0.29, &paper_footholds()).unwrap();
+    config.limits.max_heading_hold_rate = max_rate;
+    let mut c = Controller::new(&config).unwrap();
+    walk(&mut c, 0.03, steps, true, 0.0, &|k| drift * k as f64 / RATE);
+    c.state().heading[2]
+}
+
+#[test]
+fn a_drifting_sensor_heading_turns_the_walk_no_faster_than_max_heading_hold_rate_and_not_at_all_at_zero() {
+    // what a wrong heading does to the robot: the hold follows a drift below its bound (the
+    // walk turns with the sensor, against it in W), one above it only at the bound, and at 0
+    // the sensor's heading turns nothing (the commanded walk, straight)
+    let seconds = 20.0;
+    let steps = (seconds * RATE) as usize;
+    assert_eq!(DEFAULT_MAX_HEADING_HOLD_RATE, 0.01);
+    let slow = heading_after_drift(0.01, 0.002, steps);
+    // the PI hold has no steady lag on a ramp: after its 1 s transient W's heading is -drift t
+    assert!((slow + 0.002 * seconds).abs() < 0.002 * 2.0, "followed a 0.002 rad/s drift to {slow} rad in {seconds} s");
+    let fast = heading_after_drift(0.01, 0.05, steps);
+    assert!(fast <= 0.0 && fast.abs() <= 0.01 * seconds + 1e-9, "a 0.05 rad/s drift turned {fast} rad in {seconds} s, more than 0.01 rad/s");
+    assert!(fast.abs() > 0.9 * 0.01 * (seconds - 2.0), "the bound is what it turns at: {fast} rad");
+    let off = heading_after_drift(0.0, 0.05, steps);
+    assert_eq!(off, 0.0, "with the hold off the drift turned the walk {off} rad");
+}
+
+#[test]
+fn a_negative_or_non_finite_heading_hold_bound_is_refused() {
+    let robot = sphere_robot();
+    let gait = GaitPattern::standard(&robot, GaitKind::Tripod, None).unwrap();
+    for bad in [-0.01, f64::NAN, f64::INFINITY] {
+        let mut config = ControllerConfig::new(robot.clone(), Correction::Rolling, gait.clone(), RATE, 1.0, 0.03, 0.29, &paper_footholds()).unwrap();
+        config.limits.max_heading_hold_rate = bad;
+        assert!(Controller::new(&config).is_err(), "max_heading_hold_rate {bad} was taken");
+    }
+}

@@ -146,7 +146,10 @@ REAL_ROBOT_LOADS_WARNING = (
     "warning: --loads on a real robot feeds the controller each foot's load estimated from its "
     "servos' Present Load by a static model; walking, that estimate is far from the truth (on the "
     "virtual robot -40 to +28 N a foot against 0-13 N, and a walk stopped `unloaded` at 4.9 s): "
-    "hold the robot on a stand or close to the ground first (docs/hardware.md)")
+    "hold the robot on a stand or close to the ground first (docs/hardware.md). With the loads the "
+    "controller also holds the IMU's heading while walking: a sensor whose heading drifts (no "
+    "magnetometer) turns the walk with it, at most max_heading_hold_rate (0.01 rad/s); set "
+    "max_heading_hold_rate_deg_s = 0 in the robot file's [controller] to turn the hold off (docs/controller.md, \"The heading held\")")
 """Said at the start of a real robot's `drive --loads` (docs/hardware.md: why it is not yet
 good enough to walk on)."""
 

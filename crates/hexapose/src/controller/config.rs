@@ -89,6 +89,12 @@ pub struct Limits {
     /// speed, the back-off stopping the body at each such swing (docs/controller.md, "The wave
     /// on the contact signal"). 0: the cycle commanded
     pub min_sensed_swing: f64,
+    /// rad/s: with the contact signal and a measured attitude, the most turn the heading hold
+    /// (`Controller::heading_hold`, docs/controller.md "The heading held") adds to a walk's
+    /// command. A heading reading that is wrong turns the robot no faster than this: a
+    /// gyro-only sensor's drift (no magnetometer) becomes the walk's own turn up to it. 0: no
+    /// hold (the sensor's heading is not trusted), the commanded turn alone
+    pub max_heading_hold_rate: f64,
     /// m: the least horizontal distance of a leg's solved point (a round foot's centre, or the
     /// tip) from its coxa axis. On the axis the coxa angle is undefined; next to it a step's
     /// inverse kinematics (and the rolling contact's iteration) flips the coxa by up to pi, so a
@@ -102,6 +108,13 @@ pub struct Limits {
 /// a stop leaves feet in the air (here 5 s on a tripod, 1.7 s on a wave). A cycle of 1e7 s
 /// would leave them there until the process is killed.
 pub const DEFAULT_MAX_CYCLE_TIME: f64 = 10.0;
+
+/// rad/s, `Limits::max_heading_hold_rate` of `ControllerConfig::new`: twice what the ripple's
+/// pressed feet turn W at 0.05 m/s (0.005 rad/s), 0.6 deg/s. A heading reading that is wrong (a
+/// sensor that jumps, a magnetometer near iron) turns the robot no faster; and the body's twist
+/// on its legs while a 4 cm step is climbed does not steer the climb (0.05 rad/s did: the
+/// tripod's pitch after the step 0.58 deg against 0.33, and 0.02 rad/s its roll 0.54)
+pub const DEFAULT_MAX_HEADING_HOLD_RATE: f64 = 0.01;
 
 /// m, the least `Limits::min_coxa_clearance` of `ControllerConfig::new`: with 1 mm the rolling
 /// contact's iteration next to the coxa axis still failed to converge at 200 Hz and the robot
@@ -252,6 +265,7 @@ impl ControllerConfig {
             // the tripod's swing at its 1 s cycle, for which the slow landing was measured: the
             // wave's cycle 3 s with the contact signal, the ripple's 1.5 s
             min_sensed_swing: 0.5,
+            max_heading_hold_rate: DEFAULT_MAX_HEADING_HOLD_RATE,
             min_coxa_clearance: coxa_clearance(&robot, &storage[..n], stance_height, rate, max_speed),
         };
         Ok(ControllerConfig {
@@ -339,6 +353,7 @@ impl ControllerConfig {
             l.max_tilt, l.max_offset, l.max_sway, l.sway_buffer, l.max_step_height, l.max_joint_speed, l.min_margin,
             l.search_speed, l.max_search_depth, l.touchdown_lag, l.press_speed, l.min_coxa_clearance,
             l.max_foot_load, l.handover_share, l.press_share, l.min_sensed_swing,
+            l.max_heading_hold_rate,
         ];
         if !all.iter().all(|x| x.is_finite()) || !l.max_cycle_time.is_finite() {
             return Err(Error::NonFinite { what: "controller limits" });
@@ -359,6 +374,9 @@ impl ControllerConfig {
         }
         if !(l.min_sensed_swing >= 0.0) {
             return Err(Error::InvalidController { what: "the shortest swing with the contact signal must not be negative" });
+        }
+        if !(l.max_heading_hold_rate >= 0.0) {
+            return Err(Error::InvalidController { what: "the heading hold's turn bound must not be negative (0: no hold)" });
         }
         if !(l.search_speed > 0.0 && l.max_search_depth > 0.0) {
             return Err(Error::InvalidController { what: "the ground search's speed and depth must be positive" });

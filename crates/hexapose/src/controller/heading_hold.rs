@@ -28,13 +28,6 @@ pub(super) const HEADING_HOLD_GAIN: f64 = 2.0;
 /// 1/s, measured); the integral takes that rate up
 pub(super) const HEADING_HOLD_INTEGRAL: f64 = 1.0;
 
-/// rad/s: at most this turn is added to the command, twice what the ripple's pressed feet turn
-/// W at 0.05 m/s (0.005 rad/s): a heading reading that is wrong (a sensor that jumps, a
-/// magnetometer near iron) turns the robot no faster than this (0.6 deg/s), and the body's
-/// twist on its legs while a 4 cm step is climbed does not steer the climb (0.05 rad/s did:
-/// the tripod's pitch after the step 0.58 deg against 0.33, and 0.02 rad/s its roll 0.54)
-pub(super) const HEADING_HOLD_MAX_RATE: f64 = 0.01;
-
 /// rad: the heading (yaw of the body's x axis projected on the level plane) of a rotation
 #[inline]
 fn heading_of(R: &Mat3) -> f64 {
@@ -51,7 +44,7 @@ fn wrapped(a: f64) -> f64 {
 impl Controller {
     /// The turn (rad/s) to add to the commanded one this step: with the contact signal, a
     /// measured attitude (accepted) and a walk commanded (a twist not zero), -(`HEADING_HOLD_GAIN` e +
-    /// `HEADING_HOLD_INTEGRAL` times e's integral over the walk) for the heading error e, within `HEADING_HOLD_MAX_RATE`; 0 otherwise (standing still the error is
+    /// `HEADING_HOLD_INTEGRAL` times e's integral over the walk) for the heading error e, within `Limits::max_heading_hold_rate`; 0 otherwise (and always with that bound 0) (standing still the error is
     /// kept, not acted on). The error is the measured heading less the body's heading in W at
     /// the last step (less the sensor's heading of W, taken at the first step measured with
     /// the signal): W's turn in the world, which a turn in W does not change; plus the turn
@@ -69,13 +62,14 @@ impl Controller {
         // take it back: the body's heading less the commanded one
         let error = wrapped(measured - offset - held) + self.heading_held;
         self.state.heading_error = error;
-        if !walking_commanded {
+        let max_rate = self.config.limits.max_heading_hold_rate;
+        if !walking_commanded || max_rate == 0.0 {
             return 0.0;
         }
         // (the integral bounded to what the turn may be: no wind-up past it)
-        let bound = HEADING_HOLD_MAX_RATE / HEADING_HOLD_INTEGRAL;
+        let bound = max_rate / HEADING_HOLD_INTEGRAL;
         self.heading_integral = (self.heading_integral + error * self.dt).clamp(-bound, bound);
-        (-HEADING_HOLD_GAIN * error - HEADING_HOLD_INTEGRAL * self.heading_integral).clamp(-HEADING_HOLD_MAX_RATE, HEADING_HOLD_MAX_RATE)
+        (-HEADING_HOLD_GAIN * error - HEADING_HOLD_INTEGRAL * self.heading_integral).clamp(-max_rate, max_rate)
     }
 
     /// After the step: the heading turned `turned` rad in W, on a commanded turn `total` rad/s of
