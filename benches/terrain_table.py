@@ -48,6 +48,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import multiprocessing
 import sys
 import tempfile
@@ -108,7 +109,7 @@ def _cell(m: dict[str, Any] | None, met: dict[str, bool | None] | None) -> list[
     levelled = "never on it" if r is None else f"{r:.2f} / {p:.2f}"
     meets = ", ".join("-" if met[c] is None else ("yes" if met[c] else "no") for c in CRITERIA)
     return [levelled, f"{m['longest_unloaded_s'] * 1e3:.0f}", str(m["fewest_loaded_feet"]),
-            f"{m['heading_drift_deg_per_m']:+.1f}", f"{m['walked_m']:.2f}", f"`{m['code']}`", meets]
+            f"{m['heading_drift_deg_per_m']:+.2f} ({m.get('heading_wobble_deg', math.nan):.1f})", f"{m['walked_m']:.2f}", f"`{m['code']}`", meets]
 
 
 def criteria(results: list[dict[str, Any]]) -> list[dict[str, bool | None]]:
@@ -127,7 +128,7 @@ def table(results: list[dict[str, Any]], sensors: list[str]) -> str:
         rows.setdefault(key, {})[r["sensor"]] = r["metrics"]
         met[(*key, r["sensor"])] = judged
     cols = ["levelled roll / pitch deg", "longest stance foot < 1 N ms", "fewest loaded feet",
-            "heading drift deg/m", "made good m", "stop", "meets: levelled, drift, 25 ms, 3 feet"]
+            "heading drift deg/m (wobble deg)", "made good m", "stop", "meets: levelled, drift, 25 ms, 3 feet"]
     head = ["ground", "gait", "friction (at the cone)", "pen. mm"]
     for s in sensors:
         head += [f"{c} ({s})" for c in cols]

@@ -14,6 +14,7 @@ import pathlib
 
 import pytest
 
+from hexapose.drive.ramp import heading_drift
 from hexapose.drive.terrain_criteria import (CRITERIA, FEWEST_LOADED_FEET, LEVELLED_DEG,
                                              LONGEST_UNLOADED_S, judge, tripod_key)
 
@@ -32,6 +33,29 @@ def _metrics(**changes):
          "longest_unloaded_s": 0.02, "fewest_loaded_feet": 3, "walked_m": 0.9, "code": "completed",
          "friction_at_cone_share": 0.0, "limb_terrain_penetration_m": 0.0}
     return {**m, **changes}
+
+
+def test_the_drift_is_the_cycle_averaged_headings_change_per_metre_and_a_gaits_rocking_its_wobble():
+    # a walk of 0.63 m along a diagonal that drifts -0.04 deg/m while rocking +-0.6 deg at its
+    # 3 s gait cycle (the wave at 0.035 m/s on 15 deg): the drift and the peak-to-peak come back
+    # whichever phase the walk ends on, where the change from end to end per metre, or a
+    # least-squares slope over its six cycles, reads the rocking as drift
+    import numpy as np
+    rate = 200.0
+    t = np.arange(0.0, 18.0 + 0.5 / rate, 1.0 / rate)
+    along = 0.035 * t
+    xy = np.stack([along * np.cos(0.3), along * np.sin(0.3)], axis=1) + 1e-4 * np.sin(7.0 * t)[:, None]
+    cycle = int(3.0 * rate)
+    for phase in (0.0, 0.8, 1.9, 4.0):
+        heading = 2.0 - 0.04 * along + 0.6 * np.sin(2 * np.pi * t / 3.0 + phase)
+        drift, wobble = heading_drift(xy, heading, cycle)
+        assert drift == pytest.approx(-0.04, abs=0.005), phase
+        assert wobble == pytest.approx(1.2, abs=0.05), phase
+        end_to_end, _ = heading_drift(xy, heading, 1)
+        fitted = np.polyfit(along, heading, 1)[0]
+        assert abs(end_to_end + 0.04) > 0.05 or abs(fitted + 0.04) > 0.05, phase  # what the cycle mean is for
+    # no walk, no drift
+    assert all(np.isnan(heading_drift(np.zeros((5, 2)), np.arange(5.0), 1)))
 
 
 def test_each_criterion_is_met_at_its_bound_and_not_beyond():

@@ -149,6 +149,9 @@ class RampMetrics:
     longest lead (s from the first loaded tick to the touchdown)"""
     walked_m: float
     heading_drift_deg_per_m: float
+    """deg/m: the true heading's change over the walk, averaged over a gait cycle at each end,
+    per metre made good (`heading_drift`): what accumulates with distance, not the yaw a gait
+    rocks by within its cycle"""
     sideways_drift_mm_per_m: float
     climbed_m: float
     clamps: dict[str, int]
@@ -164,6 +167,12 @@ class RampMetrics:
     """the share of loaded-foot ticks at the friction cone (run.json's body summary)"""
     limb_terrain_penetration_m: float = 0.0
     """the deepest a leg link or the body went into the ramp or step"""
+    heading_change_deg: float = 0.0
+    """deg: the true heading at the walk's end less at its start (the net change, which the
+    wobble below makes differ from the drift times the distance)"""
+    heading_wobble_deg: float = 0.0
+    """deg: the true heading's peak-to-peak about the drift's line over the walk (the wave rocks
+    +-0.6 deg at its 3 s cycle on a 15 deg ramp)"""
 
 
 def ramp_script(walk: RampWalk) -> CommandScript:
@@ -297,7 +306,10 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True, code: str
     # the distance made good (start to end, horizontal): a path length would count the rocking
     walked = float(np.linalg.norm(p[k_end, :2] - p[k_go, :2]))
     heading = np.unwrap(np.radians(att.get("true_heading_deg", att["heading_deg"])))
-    drift = math.degrees(heading[k_end] - heading[k_go]) / walked if walked > 0 else math.nan
+    # (attitude.csv and feet.csv are sampled alike, at every tick)
+    drift, wobble = heading_drift(p[k_go:k_end + 1, :2], np.degrees(heading[k_go:k_end + 1]),
+                                  _cycle_ticks(stance[k_go:k_end + 1]))
+    change = math.degrees(heading[k_end] - heading[k_go])
     sideways = 1e3 * (p[k_end, 1] - p[k_go, 1]) / walked if walked > 0 else math.nan
     return RampMetrics(
         completed=completed, t_on_ramp_s=t_ramp, first_leg=first_leg, time_to_level_s=time_to_level,
@@ -310,105 +322,41 @@ def analyse(out: pathlib.Path, walk: RampWalk, completed: bool = True, code: str
         clamps=dict(run.get("clamps", {})), fewest_loaded_feet=fewest[0], fewest_loaded_t_s=fewest[1],
         unloaded_stretches=stretches, code=code, friction=float(body_sum.get("friction", 1.0)),
         friction_at_cone_share=float(body_sum.get("friction_at_cone_share", 0.0)),
-        limb_terrain_penetration_m=float(body_sum.get("limb_terrain_penetration_m", 0.0)))
+        limb_terrain_penetration_m=float(body_sum.get("limb_terrain_penetration_m", 0.0)),
+        heading_change_deg=change, heading_wobble_deg=wobble)
 
 
-def _fmt(x: float | None, spec: str) -> str:
-    return "never" if x is None else format(x, spec)
+def heading_drift(xy: np.ndarray, heading_deg: np.ndarray, window: int) -> tuple[float, float]:
+    """(deg/m, deg): the heading's drift over a walk and its wobble. The drift is the change of
+    the heading averaged over one gait cycle (`window` samples), from the walk's first cycle to
+    its last, over the distance made good between them (the positions `xy` (n, 2) m projected
+    on the line from the first to the last); the wobble is the peak-to-peak of the heading about
+    that drift's line. A gait rocks its yaw within its cycle (the wave on 15 deg +-0.6 deg at its
+    3 s cycle): the change from the first sample to the last, per metre, read that rocking as
+    drift at whichever phase the walk ended on (-0.5 deg/m), and so would a least-squares slope
+    over a few cycles; a cycle's mean does not see it. With fewer than two cycles of samples,
+    the first and the last sample. (nan, nan) for a walk under 1 mm."""
+    n = len(xy)
+    chord = xy[-1] - xy[0] if n else np.zeros(2)
+    length = float(np.linalg.norm(chord))
+    if n < 2 or not length > 1e-3:
+        return math.nan, math.nan
+    along = (xy - xy[0]) @ (chord / length)
+    w = window if 1 <= window <= n // 2 else 1
+    a0, a1 = float(along[:w].mean()), float(along[-w:].mean())
+    h0, h1 = float(heading_deg[:w].mean()), float(heading_deg[-w:].mean())
+    if not a1 - a0 > 1e-3:
+        return math.nan, math.nan
+    drift = (h1 - h0) / (a1 - a0)
+    residual = heading_deg - (h0 + drift * (along - a0))
+    return drift, float(residual.max() - residual.min())
 
 
-def table(results: list[tuple[RampWalk, RampMetrics]]) -> str:
-    lines = ["| correction | levelling | first foot on the ramp | time to within 0.5 deg | "
-             "max roll, pitch from +2 s | all feet on the ramp | max tilt from then +2 s | "
-             "least stance load | longest unloaded stance | early touchdowns | heading drift | "
-             "sideways drift | climbed | clamps |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
-    for w, m in results:
-        early = ", ".join(f"{n}: {c} ({lead * 1e3:.0f} ms)" for n, (c, lead) in m.early_touchdowns.items() if c)
-        clamps = ", ".join(f"{k} {v}" for k, v in sorted(m.clamps.items())) or "none"
-        lines.append(
-            f"| `{w.correction}` | {'on' if w.level else 'off'} | "
-            f"leg {m.first_leg} at {_fmt(m.t_on_ramp_s, '.2f')} s | {_fmt(m.time_to_level_s, '.2f')}"
-            f"{' s' if m.time_to_level_s is not None else ''} | {_fmt(m.max_roll_after_2s_deg, '.2f')}, "
-            f"{_fmt(m.max_pitch_after_2s_deg, '.2f')} deg | {_fmt(m.t_all_on_ramp_s, '.2f')} s | "
-            f"{_fmt(m.max_tilt_all_on_ramp_deg, '.2f')} deg | "
-            f"{m.min_stance_load_N:.2f} N (leg {m.min_stance_load_leg}, {m.min_stance_load_t_s:.2f} s) | "
-            f"{m.longest_unloaded_s * 1e3:.0f} ms (leg {m.longest_unloaded_leg}, {m.longest_unloaded_t_s:.2f} s) | "
-            f"{early or 'none'} | {m.heading_drift_deg_per_m:+.3f} deg/m | "
-            f"{m.sideways_drift_mm_per_m:+.1f} mm/m | {m.climbed_m * 1e3:.0f} mm | {clamps} |")
-    return "\n".join(lines)
-
-
-def figure(path: pathlib.Path, results: list[tuple[RampWalk, pathlib.Path, RampMetrics]]) -> None:
-    """Roll and pitch against gravity vs time from the first foot on the ramp, every run."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, axes = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
-    for w, out, m in results:
-        att = _columns(out / "attitude.csv")
-        t0 = m.t_on_ramp_s if m.t_on_ramp_s is not None else 0.0
-        style = "-" if w.level else "--"
-        label = f"{w.correction}, levelling {'on' if w.level else 'off'}"
-        for ax, key in zip(axes, ("roll_deg", "pitch_deg")):
-            ax.plot(att["t_s"] - t0, att[key], style, lw=1.0, label=label)
-    for ax, name in zip(axes, ("roll", "pitch (nose up +)")):
-        ax.axhspan(-LEVEL_TOL_DEG, LEVEL_TOL_DEG, color="0.9", zorder=0)
-        ax.axvline(2.0, color="0.5", lw=0.8, ls=":")
-        ax.set_ylabel(f"{name}, deg")
-        ax.grid(True, lw=0.3)
-    axes[0].legend(fontsize=8, loc="upper left")
-    w0 = results[0][0]
-    axes[1].set_xlabel("s from the first foot loaded on the ramp")
-    fig.suptitle(f"Walking at {w0.speed:g} m/s from flat ground onto a {w0.slope_deg:g} deg ramp\n"
-                 f"(simulated, closed loop); grey: +-{LEVEL_TOL_DEG:g} deg", fontsize=11)
-    fig.tight_layout()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-
-
-def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m hexapose.drive.ramp", description=__doc__.splitlines()[0])
-    ap.add_argument("--out", type=pathlib.Path, required=True, help="folder for the four run folders")
-    ap.add_argument("--figure", type=pathlib.Path, help="write the roll/pitch figure here (PNG)")
-    ap.add_argument("--slope-deg", type=float, default=10.0)
-    ap.add_argument("--ramp-start", type=float, default=0.35)
-    ap.add_argument("--ledge-height", type=float, default=0.0,
-                    help="m: a step up at --ledge-start (give --slope-deg 0 for the step alone)")
-    ap.add_argument("--ledge-start", type=float, default=0.35)
-    ap.add_argument("--no-contacts", dest="contacts", action="store_false",
-                    help="without the contact signal: every foothold on the controller's plane")
-    ap.add_argument("--loads", action="store_true",
-                    help="feed the feet's loads (N) instead of the contact flags (hand-over by force)")
-    ap.add_argument("--gait", choices=("tripod", "ripple", "wave"), default="tripod")
-    ap.add_argument("--swing-height", type=float, default=None,
-                    help="m: the swing's step height commanded (default: the controller's)")
-    ap.add_argument("--speed", type=float, default=RampWalk.speed,
-                    help="m/s forward (negative with a negative --ledge-start: down the step)")
-    ap.add_argument("--correction", choices=("none", "rolling"), action="append",
-                    help="only this correction (repeatable; default: none and rolling)")
-    ap.add_argument("--level-only", action="store_true", help="only the runs with levelling on")
-    args = ap.parse_args(argv)
-    robot = Robot.default()
-    done = []
-    for correction in args.correction or ("none", "rolling"):
-        for level in ((True,) if args.level_only else (True, False)):
-            walk = RampWalk(correction=correction, level=level, slope_deg=args.slope_deg,
-                            ramp_start=args.ramp_start, contacts=args.contacts, loads=args.loads,
-                            ledge_height=args.ledge_height, ledge_start=args.ledge_start,
-                            gait=args.gait, swing_height=args.swing_height, speed=args.speed)
-            out = args.out / f"{correction}-level-{'on' if level else 'off'}"
-            m = run_ramp(robot, walk, out)
-            done.append((walk, out, m))
-            print(f"{correction} level {'on' if level else 'off'}: {json.dumps(asdict(m))}", flush=True)
-    print(table([(w, m) for w, _, m in done]))
-    if args.figure is not None:
-        figure(args.figure, done)
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
+def _cycle_ticks(stance: np.ndarray) -> int:
+    """The gait's cycle in ticks over `stance` (ticks, legs): the median time from a foot's
+    lift-off to its next (0 without two lift-offs of one foot)."""
+    gaps: list[int] = []
+    for j in range(stance.shape[1]):
+        lifts = np.flatnonzero(np.diff(stance[:, j].astype(np.int8)) == -1)
+        gaps.extend(int(g) for g in np.diff(lifts))
+    return int(np.median(gaps)) if gaps else 0
