@@ -60,9 +60,10 @@ from hexapose.drive.terrain_criteria import CRITERIA, judge, tripod_key
 
 ROOT = Path(__file__).resolve().parent.parent
 BEGIN, END = "<!-- terrain-table:begin -->", "<!-- terrain-table:end -->"
-GROUNDS = {"ramp-5": (5.0, 0.0), "ramp-10": (10.0, 0.0), "ramp-15": (15.0, 0.0),
-           "step-2": (0.0, 0.02), "step-4": (0.0, 0.04)}
-"""name: (slope deg, step height m)"""
+GROUNDS = {"ramp-5": (5.0, 0.0, 0.0), "ramp-10": (10.0, 0.0, 0.0), "ramp-15": (15.0, 0.0, 0.0),
+           "step-2": (0.0, 0.02, 0.0), "step-4": (0.0, 0.04, 0.0), "stones-2": (0.0, 0.0, 0.02)}
+"""name: (slope deg, step height m, stones' height m: a garden path of 0.1 m paving stones, each
+0 to 2 cm high, seed 0, from 8 cm ahead of the front feet for 1.2 m; walked forward only)"""
 DIRECTIONS = ("up", "down")
 EDGE_X = 0.35
 """m: going up, the bend or the edge this far ahead of the body (8 cm ahead of the front feet);
@@ -74,8 +75,10 @@ SENSORS = ("perfect", "hardware-like")
 
 def jobs_of(grounds: list[str], gaits: list[str], sensors: list[str], friction: float,
             directions: list[str]) -> list[dict[str, Any]]:
+    # (the stones are one path, walked forward: the ground module builds no path down onto them)
     return [{"ground": g, "direction": d, "gait": gait, "sensor": s, "friction": friction}
-            for g in grounds for d in directions for gait in gaits for s in sensors]
+            for g in grounds for d in directions for gait in gaits for s in sensors
+            if d == "up" or GROUNDS[g][2] == 0.0]
 
 
 def simulate(job: dict[str, Any]) -> dict[str, Any]:
@@ -85,11 +88,11 @@ def simulate(job: dict[str, Any]) -> dict[str, Any]:
     from hexapose.drive.ramp import RampWalk, run_ramp
     from hexapose.robot import Robot
 
-    slope, step = GROUNDS[job["ground"]]
+    slope, step, stones = GROUNDS[job["ground"]]
     down = job["direction"] == "down"
     edge = -EDGE_X if down else EDGE_X
     walk = RampWalk(correction="rolling", level=True, slope_deg=slope, ledge_height=step,
-                    ramp_start=edge, ledge_start=edge,
+                    ramp_start=edge, ledge_start=edge, stones_height=stones, stones_start=edge,
                     gait=job["gait"], speed=(-1.0 if down else 1.0) * SPEEDS_M_S[job["gait"]],
                     sensor=job["sensor"], friction=job["friction"], loads=job.get("loads", False),
                     # a test's shorter walk (tests/test_terrain_criteria.py); the table's: 20 s, 3 s
@@ -137,8 +140,9 @@ def table(results: list[dict[str, Any]], sensors: list[str]) -> str:
     for (ground, direction, gait, mu), by in sorted(
             rows.items(), key=lambda kv: (order.index(kv[0][0]), DIRECTIONS.index(kv[0][1]),
                                           GAITS.index(kv[0][2]), kv[0][3])):
-        slope, step = GROUNDS[ground]
-        what = f"{slope:g} deg ramp {direction}" if slope else f"{step * 100:g} cm step {direction}"
+        slope, step, stones = GROUNDS[ground]
+        what = (f"{slope:g} deg ramp {direction}" if slope else f"{step * 100:g} cm step {direction}" if step
+                else f"stones 0-{stones * 100:g} cm")
         cone = " / ".join(f"{100 * by[s]['friction_at_cone_share']:.0f} %" if s in by else "-" for s in sensors)
         pen = max(by[s]["limb_terrain_penetration_m"] for s in by) * 1e3
         line = [what, gait, f"{mu:g} ({cone})", f"{pen:.1f}"]

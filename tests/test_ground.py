@@ -16,7 +16,7 @@ from hexapose.robots import packaged_robot_path
 from hexapose.scenario import ScenarioFileError, parse_scenario_toml
 from hexapose.scenarios import packaged_scenario_path
 from hexapose.sim import GroundSettings, SimRobot, SimSettings
-from hexapose.sim.ground import GROUND_RAMP_GEOM, GROUND_STEP_GEOM
+from hexapose.sim.ground import GROUND_RAMP_GEOM, GROUND_STEP_GEOM, GROUND_STONE_GEOM
 
 from test_sim_robot import paper_stance_q
 
@@ -119,3 +119,60 @@ def test_ground_settings_refuse_what_they_cannot_build():
     assert ramp.height_at(0.0) == 0.0 and ramp.height_at(2.0) == pytest.approx(math.tan(math.radians(10.0)))
     np.testing.assert_allclose(ramp.normal_at(0.0), [0.0, 0.0, 1.0])
     np.testing.assert_allclose(ramp.normal_at(2.0), ramp.ramp_normal())
+
+
+def test_the_generated_stones_are_where_the_ground_settings_say_and_the_seed_draws_them():
+    ground = GroundSettings(stones_height=0.03, stones_start=0.4, stones_length=0.5, stone_size=0.1, stones_seed=7)
+    heights = ground.stone_heights()
+    assert heights.shape == (5, 7)  # 0.5 m along x, 0.7 m across, of 0.1 m stones
+    assert heights.min() >= 0.0 and heights.max() <= 0.03 and heights.std() > 0.005
+    # the seed draws them: the same seed the same path, another another
+    np.testing.assert_array_equal(heights, dataclasses.replace(ground).stone_heights())
+    assert not np.array_equal(heights, dataclasses.replace(ground, stones_seed=8).stone_heights())
+    robot = SimRobot(_spec(), SimSettings(ground=ground))
+    model, data = robot.model, robot.data
+    mujoco.mj_forward(model, data)
+    # MuJoCo's ray casts at the centre of every stone and off the path (y = 2 m and x < 0.4)
+    # meet the heights height_at gives, on the geom of that stone
+    for (i, j), h in np.ndenumerate(heights):
+        x, y = 0.4 + (i + 0.5) * 0.1, -0.35 + (j + 0.5) * 0.1
+        z, geom = _ray_height(model, data, x, y)
+        assert z == pytest.approx(h, abs=1e-9) and z == pytest.approx(ground.height_at(x, y), abs=1e-12)
+        assert geom == f"{GROUND_STONE_GEOM}_{i}_{j}"
+        np.testing.assert_allclose(ground.normal_at(x, y), [0.0, 0.0, 1.0])
+    for x, y in ((0.3, 0.0), (0.6, 2.0), (1.0, 0.0)):
+        assert _ray_height(model, data, x, y) == (pytest.approx(0.0, abs=1e-9), "ground")
+        assert ground.height_at(x, y) == 0.0
+    assert not ground.is_flat and GroundSettings(stones_start=0.4).is_flat
+    # the limbs collide with the stones as with a step (their geoms are terrain)
+    assert len(robot.terrain_geom_ids) == heights.size
+
+
+@pytest.mark.parametrize("changes, words", [
+    ({"stones_height": 0.2}, "stones_height must be in"),
+    ({"stones_height": -0.01}, "stones_height must be in"),
+    ({"stone_size": 0.005}, "stone_size must be in"),
+    ({"stones_length": 0.0}, "stones_length must be > 0"),
+    ({"stones_seed": -1}, "stones_seed must be an integer"),
+    ({"stones_seed": 1.5}, "stones_seed must be an integer"),
+    ({"stones_start": math.inf}, "stones_start must be a finite number"),
+    ({"stones_length": 100.0, "stone_size": 0.02}, "more than 4000"),
+])
+def test_stones_the_simulation_cannot_build_are_refused_naming_the_setting(changes, words):
+    with pytest.raises(ValueError, match=words):
+        GroundSettings(**{"stones_height": 0.02, **changes})
+
+
+def test_the_page_is_sent_the_stones_the_simulation_drew():
+    # the hello's ground (serve): the settings, and the heights the seed drew (the page draws
+    # them; it cannot draw numpy's numbers again), as JSON
+    import json
+
+    from hexapose.serve.server import ground_message
+
+    ground = GroundSettings(stones_height=0.03, stones_start=0.4, stones_seed=3)
+    sent = json.loads(json.dumps(ground_message(ground)))
+    np.testing.assert_array_equal(np.array(sent["stone_heights"]), ground.stone_heights())
+    assert sent["stone_size"] == 0.1 and sent["stones_start"] == 0.4 and sent["stones_half_width"] == 0.35
+    assert ground_message(None) is None
+    assert ground_message(GroundSettings(slope=0.1))["stone_heights"] == []

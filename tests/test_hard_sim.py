@@ -258,6 +258,7 @@ def test_the_terrain_table_rewrites_only_its_part_of_the_doc(tmp_path):
     doc.write_text(f"before\n{tt.BEGIN}\nold table\n{tt.END}\nafter\n")
     tt.write_doc(doc, "new table")
     assert doc.read_text() == f"before\n{tt.BEGIN}\nnew table\n{tt.END}\nafter\n"
-    # every ground in both directions, every gait and sensor: one job each
+    # every ramp and step in both directions, the stones forward, every gait and sensor: one job each
     jobs = tt.jobs_of(list(tt.GROUNDS), list(tt.GAITS), list(tt.SENSORS), 1.0, list(tt.DIRECTIONS))
-    assert len(jobs) == 5 * 2 * 3 * 2 and len({tuple(sorted(j.items())) for j in jobs}) == len(jobs)
+    assert len(jobs) == (5 * 2 + 1) * 3 * 2 and len({tuple(sorted(j.items())) for j in jobs}) == len(jobs)
+    assert {j["direction"] for j in jobs if j["ground"] == "stones-2"} == {"up"}

@@ -198,6 +198,9 @@ def test_the_page_must_be_built(robot, tmp_path):
     (["--port", "-1"], "--port"),
     (["--kinematics", "--slope-deg", "5"], "for the simulated robot"),
     (["--slope-deg", "10", "--ramp-start", "0"], "across the ramp's bend"),
+    (["--kinematics", "--stones-height", "0.02"], "for the simulated robot"),
+    (["--stones-height", "0.02", "--stones-start", "0"], "are on the stones"),
+    (["--stones-height", "0.5"], "stones_height must be in [0, 0.1] m"),
 ])
 def test_bad_serve_options_are_one_line_exit_2(args, words):
     r = subprocess.run([str(HEXAPOSE), "serve", "--no-browser", *args], capture_output=True, text=True, timeout=60)

@@ -108,6 +108,7 @@ ROWS = [
     (("ramp-10", "up", "tripod", "perfect"), {"levelled"}),
     (("ramp-10", "up", "tripod", "hardware-like"), {"levelled"}),
     (("ramp-10", "up", "ripple", "perfect"), {"levelled"}),  # its drift (+3 deg/m) is not the tripod's
+    (("stones-2", "up", "tripod", "hardware-like"), {"levelled"}),  # a garden path of 0-2 cm stones
 ]
 
 
@@ -125,4 +126,7 @@ def test_a_short_walk_of_the_terrain_table_meets_what_the_code_meets_today(row, 
     print(row, {k: m[k] for k in ("max_roll_after_2s_deg", "max_pitch_after_2s_deg", "heading_drift_deg_per_m",
                                   "longest_unloaded_s", "fewest_loaded_feet", "walked_m", "code")}, judged)
     assert m["code"] == "completed"
+    if ground.startswith("stones"):
+        # on the stones, not beside them: the body climbed onto them (their mean height 1 cm)
+        assert m["climbed_m"] > 0.003, m["climbed_m"]
     assert {c for c in meets if judged[c] is not True} == set(), judged

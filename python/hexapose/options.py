@@ -182,7 +182,7 @@ def add_sag_option(p: argparse.ArgumentParser) -> None:
 
 
 def add_ground_options(p: argparse.ArgumentParser, slope_note: str = "") -> None:
-    """The simulated ground's ramp and step (`drive` and `serve`); `slope_note` ends the
+    """The simulated ground's ramp, step and stones (`drive` and `serve`); `slope_note` ends the
     default of --slope-deg's help (serve: where levelling shows)."""
     p.add_argument("--slope-deg", type=non_negative_float, metavar="DEG", default=0.0,
                    help=f"simulated ground: a ramp rising along +x at this slope (default flat{slope_note})")
@@ -192,6 +192,22 @@ def add_ground_options(p: argparse.ArgumentParser, slope_note: str = "") -> None
                    help="simulated ground: a step up of this height (default none)")
     p.add_argument("--ledge-start", type=finite_float, metavar="M", default=0.0,
                    help="x of the step's edge, m (default %(default)g)")
+    p.add_argument("--stones-height", type=non_negative_float, metavar="M", default=0.0,
+                   help="simulated ground: a path of paving stones, each of a random height up to "
+                        "this (a garden path; default none)")
+    p.add_argument("--stones-start", type=finite_float, metavar="M", default=0.35,
+                   help="x where the stones begin, m (default %(default)g: 8 cm ahead of the front feet)")
+    p.add_argument("--stones-length", type=finite_float, metavar="M", default=1.2,
+                   help="how far the stones go along +x, m (default %(default)g)")
+    p.add_argument("--stone-size", type=finite_float, metavar="M", default=0.1,
+                   help="a stone's side, m (default %(default)g)")
+    p.add_argument("--stones-seed", type=non_negative_int, metavar="N", default=0,
+                   help="seed of the stones' heights (default %(default)s)")
+
+
+def ground_options_used(args: argparse.Namespace) -> bool:
+    """Whether `add_ground_options`' options ask for ground that is not flat."""
+    return bool(args.slope_deg or args.ledge_height or args.stones_height)
 
 
 def ground_from_args(args: argparse.Namespace) -> Any:
@@ -201,9 +217,12 @@ def ground_from_args(args: argparse.Namespace) -> Any:
 
     try:
         return GroundSettings(slope=math.radians(args.slope_deg), ramp_start=args.ramp_start,
-                              step_height=args.ledge_height, step_start=args.ledge_start)
+                              step_height=args.ledge_height, step_start=args.ledge_start,
+                              stones_height=args.stones_height, stones_start=args.stones_start,
+                              stones_length=args.stones_length, stone_size=args.stone_size,
+                              stones_seed=args.stones_seed)
     except ValueError as exc:
-        raise CliError(f"--slope-deg/--ledge-height: {exc}") from None
+        raise CliError(f"--slope-deg/--ledge-height/--stones-*: {exc}") from None
 
 
 def add_sim_body_options(p: argparse.ArgumentParser) -> None:

@@ -17,7 +17,9 @@ format (its comments document every key); in short:
                the hardware-like servo: servo_ticks_per_turn, servo_deadband_deg,
                servo_backlash_deg, servo_stall_torque (N m), servo_no_load_speed_rpm
     [ground]?  slope_deg (0 to 30, rising along +x), ramp_start (m), step_height (m, 0 to 0.2),
-               step_start (m): flat ground z = 0 that rises at x = ramp_start / step_start
+               step_start (m): flat ground z = 0 that rises at x = ramp_start / step_start;
+               stones_height (m, 0 to 0.1), stones_start, stones_length (m), stone_size (m),
+               stones_seed: a path of paving stones of random heights from x = stones_start
                (`sim/ground.py`; it goes into `Scenario.sim.ground`)
     [sensor]?  noise_deg, bias_deg, bias_sigma_deg (deg, heading/roll/pitch), seed,
                resolution_deg, rate (Hz), latency (s), bias_per_run
@@ -364,15 +366,19 @@ def _parse_sim(v: FieldReader, t: dict[str, Any]) -> SimSettings:
 
 
 def _parse_ground(v: FieldReader, t: dict[str, Any]) -> GroundSettings:
-    v.keys(t, "ground", optional={"slope_deg", "ramp_start", "step_height", "step_start"})
-    values: dict[str, float] = {}
+    v.keys(t, "ground", optional={"slope_deg", "ramp_start", "step_height", "step_start", "stones_height",
+                                  "stones_start", "stones_length", "stone_size", "stones_seed"})
+    values: dict[str, Any] = {}
     if "slope_deg" in t:
         values["slope"] = float(np.radians(v.non_negative(t, "ground.slope_deg")))
-    for key in ("ramp_start", "step_start"):
+    for key in ("ramp_start", "step_start", "stones_start"):
         if key in t:
             values[key] = float(v.number(t, f"ground.{key}"))
-    if "step_height" in t:
-        values["step_height"] = float(v.non_negative(t, "ground.step_height"))
+    for key in ("step_height", "stones_height", "stones_length", "stone_size"):
+        if key in t:
+            values[key] = float(v.non_negative(t, f"ground.{key}"))
+    if "stones_seed" in t:
+        values["stones_seed"] = v.integer(t, "ground.stones_seed")
     try:
         return GroundSettings(**values)
     except ValueError as exc:

@@ -172,7 +172,7 @@ export class Scene {
   }
 
   // the simulated ground beyond the flat part (sim.ground): a ramp rising along +x from
-  // ramp_start at `slope` rad, a step of step_height from step_start on
+  // ramp_start at `slope` rad, a step of step_height from step_start on, paving stones
   setGround(g) {
     if (!g) return;
     const mat = new THREE.MeshLambertMaterial({ color: 0xb7bdb0, side: THREE.DoubleSide });
@@ -192,6 +192,21 @@ export class Scene {
       const step = new THREE.Mesh(new THREE.BoxGeometry(10, 20, g.step_height), mat);
       step.position.set(g.step_start + 5, 0, g.step_height / 2);
       this.world.add(step);
+    }
+    // the paving stones, as the simulation drew them (the hello's heights, along x then y),
+    // each a box from the ground up, a shade by its height so that the steps between read
+    const heights = g.stone_heights || [];
+    const size = g.stone_size, top = Math.max(g.stones_height || 0, 1e-9);
+    for (let i = 0; i < heights.length; i++) {
+      for (let j = 0; j < heights[i].length; j++) {
+        const h = heights[i][j];
+        if (!(h > 0)) continue;
+        const shade = new THREE.Color(0x9ea399).lerp(new THREE.Color(0xd8d2c0), h / top);
+        const stone = new THREE.Mesh(new THREE.BoxGeometry(size * 0.985, size * 0.985, h),
+          new THREE.MeshLambertMaterial({ color: shade }));
+        stone.position.set(g.stones_start + (i + 0.5) * size, -g.stones_half_width + (j + 0.5) * size, h / 2);
+        this.world.add(stone);
+      }
     }
   }
 

@@ -14,7 +14,7 @@ import pathlib
 import sys
 from typing import Any
 
-from ..options import (EXIT_OK, ROBOT_HELP, CliError, add_ground_options, add_real_robot_group,
+from ..options import (EXIT_OK, ROBOT_HELP, CliError, add_ground_options, add_real_robot_group, ground_options_used,
                        add_sag_option, add_sim_body_options, ground_from_args, in_range, load_robot, ranges,
                        real_robot_settings, sim_body_options_used, stop_exit)
 from ..robot import CORRECTIONS
@@ -143,9 +143,9 @@ def _cmd_drive(args: argparse.Namespace) -> int:
         if args.servo is None:
             raise CliError("--servo-port needs --servo (the protocol)")
         run_settings = real_robot_settings(args, args.watchdog_ms / 1e3)
-        if args.sim_time or args.slope_deg or args.ledge_height or sim_body_options_used(args):
-            raise CliError("--sim-time, --slope-deg, --ledge-height, --sensor, --sensor-seed and "
-                           "--friction are for the simulated robot, not with --servo-port")
+        if args.sim_time or ground_options_used(args) or sim_body_options_used(args):
+            raise CliError("--sim-time, --slope-deg, --ledge-height, --stones-height, --sensor, --sensor-seed "
+                           "and --friction are for the simulated robot, not with --servo-port")
         body = HardwareBody(robot, run_settings, args.rate, out)
     else:
         if args.imu_port is not None or args.servo is not None:

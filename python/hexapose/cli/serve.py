@@ -13,7 +13,7 @@ import sys
 from typing import Any
 
 from ..options import (EXIT_OK, ROBOT_HELP, CliError, add_ground_options, add_real_robot_group,
-                       add_sim_body_options, ground_from_args, in_range, load_robot,
+                       add_sim_body_options, ground_from_args, ground_options_used, in_range, load_robot,
                        non_negative_float, non_negative_int, positive_float, ranges,
                        real_robot_settings, sim_body_options_used)
 from ..robot import CORRECTIONS
@@ -93,9 +93,9 @@ def _cmd_serve(args: argparse.Namespace) -> int:
             out = new_run_folder(out)
     make_body: Any = None
     ground = None
-    if args.slope_deg or args.ledge_height:
+    if ground_options_used(args):
         if args.servo_port is not None or args.kinematics:
-            raise CliError("--slope-deg and --ledge-height are for the simulated robot")
+            raise CliError("--slope-deg, --ledge-height and --stones-height are for the simulated robot")
         ground = ground_from_args(args)
     if sim_body_options_used(args) and (args.servo_port is not None or args.kinematics):
         raise CliError("--sensor, --sensor-seed and --friction are for the simulated robot")

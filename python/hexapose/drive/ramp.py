@@ -96,6 +96,12 @@ class RampWalk:
     """the feet's friction coefficient"""
     limb_collision: str = "terrain"
     """the legs and the body collide with the ramp or step ("terrain") or pass through ("off")"""
+    stones_height: float = 0.0
+    """m: instead of a ramp or a step, a path of paving stones of random heights up to this
+    (`sim.ground.GroundSettings`' stones, 1.2 m of 0.1 m stones; 0: none)"""
+    stones_start: float = 0.35
+    """m: x where the stones begin (8 cm ahead of the front feet)"""
+    stones_seed: int = 0
 
     @property
     def down(self) -> bool:
@@ -106,7 +112,9 @@ class RampWalk:
 
     @property
     def rise_x(self) -> float:
-        """m: x where the ground first rises (the bend, or the step's edge)"""
+        """m: x where the ground first rises (the bend, the step's edge, or the first stone)"""
+        if self.stones_height > 0:
+            return self.stones_start
         if self.slope_deg > 0 and self.ledge_height > 0:
             return min(self.ramp_start, self.ledge_start)
         return self.ramp_start if self.slope_deg > 0 else self.ledge_start
@@ -187,9 +195,12 @@ def run_ramp(robot: Robot, walk: RampWalk, out: pathlib.Path) -> RampMetrics:
     from ..sim.ground import GroundSettings
     from ..runtime.bodies import SimBody
 
-    ground = GroundSettings(slope=math.radians(walk.slope_deg), ramp_start=walk.ramp_start,
-                            step_height=walk.ledge_height, step_start=walk.ledge_start)
     from ..runtime.bodies import sensor_settings
+
+    ground = GroundSettings(slope=math.radians(walk.slope_deg), ramp_start=walk.ramp_start,
+                            step_height=walk.ledge_height, step_start=walk.ledge_start,
+                            stones_height=walk.stones_height, stones_start=walk.stones_start,
+                            stones_seed=walk.stones_seed)
 
     controller = Controller(robot, correction=walk.correction, gait=walk.gait, rate=walk.rate, level=walk.level)
     body = SimBody(robot, ground=ground, sensor=sensor_settings(walk.sensor, walk.sensor_seed),

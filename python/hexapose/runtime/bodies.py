@@ -121,8 +121,8 @@ class SimBody:
         from ..sim.robot import SimRobot
 
         self.robot = robot
-        # flat unless a ramp or a step rises (the drive's contact signal is on by default then)
-        self.flat_ground = ground is None or (ground.slope == 0.0 and ground.step_height == 0.0)
+        # flat unless a ramp, a step or stones rise (the drive's contact signal is on by default then)
+        self.flat_ground = ground is None or ground.is_flat
         sim = REALTIME_SIM if ground is None else dataclasses.replace(REALTIME_SIM, ground=ground)
         if limb_collision != sim.limb_collision:
             sim = dataclasses.replace(sim, limb_collision=limb_collision)
@@ -151,7 +151,8 @@ class SimBody:
         under its feet. On a ramp whose bend is behind every foot the stance is turned rigidly
         about the bend (nose up), on a step ahead of every foot's edge it is raised; a stance
         whose feet are on different pieces of the ground (across the bend or the edge) is
-        refused, as the controller's ground is one plane under its feet."""
+        refused, as the controller's ground is one plane under its feet, and so is one on the
+        stones (they start ahead of the feet, or end behind them)."""
         stance = self.robot.stance_pose
         p_WB, R_WB = stance.position.copy(), stance.rotation.copy()
         g = self.sim.settings.ground
@@ -175,6 +176,10 @@ class SimBody:
                                     f"{', a ramp' if g.slope > 0.0 else ''}): put the edge ahead of them "
                                     f"(step_start > {hi:.3f})")
             p_WB = p_WB + np.array([0.0, 0.0, g.step_height])
+        if g.stones_height > 0.0 and not (hi < g.stones_start or lo >= g.stones_start + g.stones_length):
+            raise HexaposeError(f"the stance's feet (x {lo:+.3f} to {hi:+.3f} m) are on the stones (x "
+                                f"{g.stones_start:g} to {g.stones_start + g.stones_length:g} m): start them "
+                                f"ahead of the feet (stones_start > {hi:.3f}) or behind them")
         return p_WB, R_WB
 
     def start(self, q0: np.ndarray, events: EventLog, t0: float) -> None:

@@ -54,6 +54,19 @@ STATIC_DIR = pathlib.Path(__file__).with_name("static")
 _RESTART = "reconfigure"
 
 
+
+def ground_message(ground: Any) -> dict[str, Any] | None:
+    """The hello's `ground`: the simulation's `sim.ground.GroundSettings` as a dict (None on
+    flat ground the run did not set), with the stones' heights drawn (`stone_heights`, m, along
+    x then y; the page draws each as a box from z = 0, the path `stones_half_width` either side
+    of y = 0): the page does not draw the seed's numbers again, it shows the simulation's."""
+    if ground is None:
+        return None
+    from ..sim.ground import STONES_HALF_WIDTH
+
+    return {**dataclasses.asdict(ground), "stone_heights": ground.stone_heights().tolist(),
+            "stones_half_width": STONES_HALF_WIDTH}
+
 @dataclass(frozen=True)
 class ControllerChoice:
     """What the page may change that needs a new controller."""
@@ -379,7 +392,7 @@ class Server:
             # correction (the core's bisection, `Controller.posture_ranges`; computed once)
             "posture_ranges": self._posture_ranges(),
             "config": self._config(),
-            "ground": dataclasses.asdict(self.settings.ground) if self.settings.ground is not None else None,
+            "ground": ground_message(self.settings.ground),
             "messages": self.messages[-5:],
         }
 
