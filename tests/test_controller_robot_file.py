@@ -30,6 +30,7 @@ max_offset_accel = 1.0
 max_attitude_accel_deg_s2 = 200.0
 min_margin = 0.03
 max_heading_hold_rate_deg_s = 0.0
+landing_lag_ms = 20.0
 
 [controller.levelling]
 kp = [0.4, 0.3, 0.2]
@@ -61,6 +62,9 @@ def test_every_controller_key_reaches_the_core_limits_in_si_units():
     # 0: the heading hold off (a sensor whose heading drifts); the default is the core's
     assert lim["max_heading_hold_rate"] == 0.0
     assert Controller(_robot(""), rate=200.0).limits["max_heading_hold_rate"] == 0.01
+    # the landing lag in ms, the core's in s; off by default
+    assert lim["landing_lag"] == pytest.approx(0.02)
+    assert Controller(_robot(""), rate=200.0).limits["landing_lag"] == 0.0
 
 
 def test_the_levelling_table_reaches_the_core_and_level_switches_it_on():
@@ -136,6 +140,8 @@ def test_a_calibration_slower_than_the_default_lowers_the_controllers_joint_spee
     ("[controller]\nmin_margin = 20.0\n", "controller.min_margin", "outside the plausible range 0 to 1 m"),
     ("[controller]\nmax_heading_hold_rate_deg_s = -0.5\n", "controller.max_heading_hold_rate_deg_s",
      "outside the plausible range 0 to 10 deg/s"),
+    ("[controller]\nlanding_lag_ms = 20000.0\n", "controller.landing_lag_ms",
+     "outside the plausible range 0 to 200 ms"),
     ("[controller]\nmax_attitude_rate_deg_s = \"fast\"\n", "controller.max_attitude_rate_deg_s",
      "must be a number"),
     ("[controller]\nmax_speed = 1.0\n", "controller.max_speed", "unknown key"),

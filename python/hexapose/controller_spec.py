@@ -61,6 +61,7 @@ _CONTROLLER_KEYS = {
     "max_attitude_accel_deg_s2": ("max_attitude_accel", math.pi / 180.0, "deg/s^2"),
     "min_margin": ("min_margin", 1.0, "m"),
     "max_heading_hold_rate_deg_s": ("max_heading_hold_rate", math.pi / 180.0, "deg/s"),
+    "landing_lag_ms": ("landing_lag", 1e-3, "ms"),
 }
 _LEVELLING_KEYS = {
     "kp": ("kp", 1.0, "rad/rad"),

@@ -123,6 +123,9 @@ CONTROLLER_RANGES = {
     "max_attitude_accel_deg_s2": (0.1, 1e5),
     "min_margin": (0.0, 1.0),
     "max_heading_hold_rate_deg_s": (0.0, 10.0),
+    # the servos' tracking lag with the feet's loads: a hobby servo's is tens of ms; a second
+    # would be a unit mistake (s for ms)
+    "landing_lag_ms": (0.0, 200.0),
 }
 """[controller] keys: (min, max), in the key's unit (deg/s, m/s^2, deg/s^2, m/s^3, deg/s^3,
 m/s, m/s^2, m). A joint speed from 1 deg/s (a geared actuator) to 10 turns a second (no servo
