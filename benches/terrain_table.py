@@ -96,7 +96,8 @@ def simulate(job: dict[str, Any]) -> dict[str, Any]:
                     gait=job["gait"], speed=(-1.0 if down else 1.0) * SPEEDS_M_S[job["gait"]],
                     sensor=job["sensor"], friction=job["friction"], loads=job.get("loads", False),
                     # a test's shorter walk (tests/test_terrain_criteria.py); the table's: 20 s, 3 s
-                    walk_s=job.get("walk_s", 20.0), stand_s=job.get("stand_s", 3.0))
+                    walk_s=job.get("walk_s", 20.0), stand_s=job.get("stand_s", 3.0),
+                    landing_lag=job.get("landing_lag", 0.0))
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(job["out"]) if job.get("out") else Path(tmp)
@@ -174,6 +175,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--flags", dest="loads", action="store_false",
                     help="feed the feet's contact flags (a load above 1 N) instead of their loads in N "
                          "(the default: hand-over by force, docs/controller.md)")
+    ap.add_argument("--landing-lag", type=float, default=0.0,
+                    help="s, the controller's landing_lag (with the loads: the servos' lag undone at a "
+                         "landing; default 0, off; the simulated servos': 0.02)")
     ap.add_argument("--json", type=Path, help="write every row's metrics here")
     ap.add_argument("--from-json", type=Path, help="make the table from a --json file, run nothing")
     ap.add_argument("--doc", type=Path, default=ROOT / "docs" / "controller.md")
@@ -196,6 +200,7 @@ def main(argv: list[str] | None = None) -> int:
         jobs = jobs_of(grounds, gaits, sensors, args.friction, directions)
         for j in jobs:
             j["loads"] = args.loads
+            j["landing_lag"] = args.landing_lag
         if args.out is not None:
             args.out.mkdir(parents=True, exist_ok=True)
             for j in jobs:
@@ -220,7 +225,8 @@ def main(argv: list[str] | None = None) -> int:
             f"{' --gaits ' + args.gaits if args.gaits != ','.join(GAITS) else ''}"
             f"{' --directions ' + args.directions if args.directions != ','.join(DIRECTIONS) else ''}"
             f"{' --friction %g' % args.friction if args.friction != 1.0 else ''}"
-            f"{' --flags' if not args.loads else ''}` "
+            f"{' --flags' if not args.loads else ''}"
+            f"{' --landing-lag %g' % args.landing_lag if args.landing_lag else ''}` "
             f"({len(results)} walks, {wall / 60:.1f} min with {args.jobs} workers)._")
     if not args.no_doc and args.from_json is None:
         write_doc(args.doc, text + note)

@@ -5,13 +5,11 @@ the contact flag's (in the comments; docs/controller.md "Loads and hand-over by 
 
 from __future__ import annotations
 
-import functools
+import dataclasses
 
 import pytest
 
 from hexapose import Robot
-from hexapose.controller import Controller
-from hexapose.drive import ramp
 from hexapose.drive.ramp import LEVEL_TOL_DEG, RampWalk, run_ramp
 
 RAMP_10 = RampWalk(correction="rolling", level=True, slope_deg=10.0, loads=True)
@@ -53,9 +51,8 @@ def test_with_loads_the_tripod_onto_a_10_deg_ramp_keeps_its_stance_feet_loaded_l
 def ramp_10_lag_undone(robot, tmp_path_factory):
     # the controller told its feet lag their targets by the simulated servos' 20 ms (the limit
     # `landing_lag`, 0 by default: on the steps it tilts the body, docs/controller.md)
-    with pytest.MonkeyPatch.context() as mp:
-        mp.setattr(ramp, "Controller", functools.partial(Controller, limits={"landing_lag": 0.02}))
-        return run_ramp(robot, RAMP_10, tmp_path_factory.mktemp("loads") / "ramp-10-lag")
+    walk = dataclasses.replace(RAMP_10, landing_lag=0.02)
+    return run_ramp(robot, walk, tmp_path_factory.mktemp("loads") / "ramp-10-lag")
 
 
 def test_with_loads_and_the_lag_undone_the_tripod_onto_10_deg_has_no_stance_foot_unloaded_past_a_handover(ramp_10_lag_undone):

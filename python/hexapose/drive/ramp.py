@@ -102,6 +102,9 @@ class RampWalk:
     stones_start: float = 0.35
     """m: x where the stones begin (8 cm ahead of the front feet)"""
     stones_seed: int = 0
+    landing_lag: float = 0.0
+    """s: the controller's `landing_lag` (with `loads`: the servos' lag undone at a landing,
+    docs/controller.md "Loads and hand-over by force"; 0, the core's default: off)"""
 
     @property
     def down(self) -> bool:
@@ -202,7 +205,10 @@ def run_ramp(robot: Robot, walk: RampWalk, out: pathlib.Path) -> RampMetrics:
                             stones_height=walk.stones_height, stones_start=walk.stones_start,
                             stones_seed=walk.stones_seed)
 
-    controller = Controller(robot, correction=walk.correction, gait=walk.gait, rate=walk.rate, level=walk.level)
+    # (the core's limits as they are unless a landing lag is asked for)
+    limits = {"landing_lag": walk.landing_lag} if walk.landing_lag > 0 else None
+    controller = Controller(robot, correction=walk.correction, gait=walk.gait, rate=walk.rate, level=walk.level,
+                            limits=limits)
     body = SimBody(robot, ground=ground, sensor=sensor_settings(walk.sensor, walk.sensor_seed),
                    friction=walk.friction, limb_collision=walk.limb_collision)
     result = drive(controller, body, ramp_script(walk),
