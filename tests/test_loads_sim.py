@@ -5,6 +5,8 @@ the contact flag's (in the comments; docs/controller.md "Loads and hand-over by 
 
 from __future__ import annotations
 
+import dataclasses
+
 import pytest
 
 from hexapose import Robot
@@ -43,6 +45,28 @@ def test_with_loads_the_tripod_onto_a_10_deg_ramp_keeps_its_stance_feet_loaded_l
     assert m.unloaded_stretches <= 18
     assert m.fewest_loaded_feet >= 2
     assert m.max_roll_after_2s_deg < LEVEL_TOL_DEG and m.max_pitch_after_2s_deg < LEVEL_TOL_DEG
+
+
+@pytest.fixture(scope="module")
+def ramp_10_lag_undone(robot, tmp_path_factory):
+    # the controller told its feet lag their targets by the simulated servos' 20 ms (the limit
+    # `landing_lag`, 0 by default: on the steps it tilts the body, docs/controller.md)
+    walk = dataclasses.replace(RAMP_10, landing_lag=0.02)
+    return run_ramp(robot, walk, tmp_path_factory.mktemp("loads") / "ramp-10-lag")
+
+
+def test_with_loads_and_the_lag_undone_the_tripod_onto_10_deg_has_no_stance_foot_unloaded_past_a_handover(ramp_10_lag_undone):
+    # issue 17 item 2's 25 ms: with the lag undone (`landing_lag` 0.02 s) a foot that met the
+    # ramp early rises back to where it met it, and the old feet beside it keep their load:
+    # the longest stance stretch below 1 N 25 ms, none over 25 ms (at the last target, above:
+    # 45 ms and 10); levelled 0.06 / 0.07 deg (0.17 / 0.13)
+    m = ramp_10_lag_undone
+    assert m.completed and m.code == "completed" and m.clamps == {}
+    assert m.walked_m > 0.9 and m.climbed_m > 0.09
+    assert m.longest_unloaded_s <= 0.025 + 1e-9
+    assert m.unloaded_stretches == 0
+    assert m.fewest_loaded_feet >= 2
+    assert m.max_roll_after_2s_deg < 0.15 and m.max_pitch_after_2s_deg < 0.15
 
 
 def test_with_loads_the_tripod_climbs_a_4cm_step_with_the_default_3cm_swing(step_4cm):
