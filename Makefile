@@ -61,13 +61,14 @@ build: venv
 	$(call header,build: maturin develop --release)
 	VIRTUAL_ENV=$(VENV) $(VENV_BIN)/maturin develop --release $(CARGO_LOCKED)
 
-## test: every test, stopping at the first failing stage. The core's test build (and the no_std
-## build) runs beside `build` (-j3): pip and npm mostly wait on the network and the disk, and
-## maturin's fat-LTO release link runs on one core, so the test build takes the other. Each
-## stage's output is kept together (--output-sync) and a failing one stops the run, named.
+## test: every test, stopping at the first failing stage. The core's test build, its tests (none
+## on the wall clock) and the no_std build run beside `build` (-j3): pip and npm mostly wait on
+## the network and the disk, and maturin's fat-LTO release link runs on one core, so the core's
+## build and tests take the other. Each stage's output is kept together (--output-sync) and a
+## failing one stops the run, named; the pytest runs start when all of them have passed.
 test:
-	@$(MAKE) --no-print-directory -j3 --output-sync=target test-rust-build build web browser test-nostd
-	@$(MAKE) --no-print-directory test-rust test-python-only
+	@$(MAKE) --no-print-directory -j3 --output-sync=target test-rust build web browser test-nostd
+	@$(MAKE) --no-print-directory test-python-only
 
 # the core's tests build into a target directory of their own: cargo locks its target directory
 # for the whole of a build, so in target/ they would wait for maturin's build to end
