@@ -82,9 +82,11 @@ test-rust-build:
 	$(call header,test: cargo test --no-run (the core's tests, built))
 	$(RUST_TESTS) --no-run
 
+# MAKEFLAGS cleared: under `make test`'s -j3, rustdoc (the doc-tests) would warn that it cannot
+# reach make's jobserver, whose descriptors make passes to recursive makes only
 test-rust: test-rust-build
 	$(call header,test: cargo test (core))
-	$(RUST_TESTS)
+	MAKEFLAGS= $(RUST_TESTS)
 
 # the no_std build in a target directory of its own too, so that it runs beside the others (it
 # shares no artifact with the test build: other features, other profile)
