@@ -1,6 +1,7 @@
 """Test-session setup shared by every test file."""
 
 import os
+import signal
 import sys
 
 import pytest
@@ -10,6 +11,15 @@ import pytest
 # off-screen snapshots render in-process as they do from the command line
 if sys.platform.startswith("linux") and not os.environ.get("DISPLAY"):
     os.environ.setdefault("MUJOCO_GL", "egl")
+
+
+# Ctrl-C as in a terminal: a shell starts a background job (`make test &`, a CI runner's step)
+# with SIGINT ignored, and a child inherits that through exec, so the tests' Ctrl-C to a
+# `hexapose` process they started (tests/test_hw_readme.py's virtual robot, which stops on
+# KeyboardInterrupt) would be ignored and the process killed after its wait. A handler here makes
+# the children start with SIGINT at its default, as a user's terminal gives it.
+if signal.getsignal(signal.SIGINT) == signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
 @pytest.fixture(scope="module")
