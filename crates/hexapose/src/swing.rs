@@ -77,6 +77,26 @@ pub fn swing_point_landing(from: &Vec3, to: &Vec3, height: f64, tau: f64, band: 
     from + (to - from) * Profile::MinJerk.s(tau) + Vec3::z() * (height * lift)
 }
 
+/// The path of a swing that met a step's face on its way (with the feet's loads: it was
+/// loaded before its peak, or still short of its foothold; `Controller::raise` starts it
+/// again from the point where it met the face): straight up to its peak, `height` above
+/// `from`, and only then along the ground to `to`, descending as `swing_point_landing` does
+/// after its peak. A risen swing that moved along the ground while it rose (the path of
+/// `swing_point`) pressed its foot into the face it had met: on the 4 cm step the ripple's
+/// front foot, lifted off 4 mm from the face, slid up it at 25-48 N, met it three times below
+/// its top and lifted the body off its other feet (docs/controller.md, "A foot that meets a
+/// step's face"). Position and velocity are continuous (the along-ground part starts and
+/// ends at rest).
+pub fn swing_point_over(from: &Vec3, to: &Vec3, height: f64, tau: f64, band: f64) -> Vec3 {
+    use swing_profile::PEAK;
+    let tau = tau.clamp(0.0, 1.0);
+    // the along-ground share: none while rising, minimum jerk over the descent
+    let along = if tau <= PEAK { 0.0 } else { Profile::MinJerk.s((tau - PEAK) / (1.0 - PEAK)) };
+    // the height part of `swing_point_landing` (its along-ground part taken out)
+    let up = swing_point_landing(from, to, height, tau, band) - (to - from) * Profile::MinJerk.s(tau);
+    up + (to - from) * along
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

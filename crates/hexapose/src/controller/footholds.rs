@@ -7,6 +7,7 @@ use crate::rotation::Vec3;
 
 use super::heading::Heading;
 use super::shaping::Follower;
+use super::touchdown::TOO_DEEP_SHARE;
 use super::types::LegMode;
 use super::Controller;
 
@@ -68,6 +69,16 @@ impl Controller {
         }
     }
 
+    /// m: the most a foothold's height is carried up along a foot's gradient
+    /// (`foothold_height`): half the search's depth (`TOO_DEEP_SHARE` of `max_search_depth`),
+    /// so that a search from a foothold planned that high still reaches as far below the
+    /// lift-off's height as a step down the legs may take before it is refused. On ramps up
+    /// to 15 deg the tripod's and the ripple's footholds rise less than this (1.3 and 2.0 cm);
+    /// the wave's 10.5 cm step on 15 deg, 2.8 cm, meets the ramp 4 mm early, in its landing band.
+    pub(super) fn max_graded_rise(&self) -> f64 {
+        TOO_DEEP_SHARE * self.config.limits.max_search_depth
+    }
+
     /// true when no foot is in the air and every foot is within `HOME` of its nominal place
     pub(super) fn all_home(&self) -> bool {
         self.legs[..self.config.robot.n_legs()].iter().zip(self.config.footholds()).all(|(mode, p_HF)| match mode {
@@ -78,8 +89,17 @@ impl Controller {
 }
 
 /// The height of a foothold at `p` (W) for a foot whose last contact was `from`: `from`'s
-/// height carried along the gradient `grade`.
+/// height carried along the gradient `grade`, rising by at most `max_rise` m
+/// (`Controller::max_graded_rise`).
+///
+/// Why the bound: the gradient is the line from the foot's last lift-off to this one, and a
+/// foot whose last swing climbed a step's face has a line as steep as the face over a short
+/// step (on the 4 cm step the ripple's middle foot: 3.4 cm up over 3.3 cm, 46 deg), carried
+/// along its next 10.8 cm to a foothold 11 cm above the step's top: its search
+/// (`max_search_depth`, 4.8 cm) ended 6.3 cm up in the air, where it was taken as down and the
+/// body was handed to it. A rise planned too low costs nothing (the foot meets the ground
+/// early and lands there); one planned too high must stay within what the search reaches.
 #[inline]
-pub(super) fn foothold_height(from: &Vec3, grade: &[f64; 2], p: &Vec3) -> f64 {
-    from.z + grade[0] * (p.x - from.x) + grade[1] * (p.y - from.y)
+pub(super) fn foothold_height(from: &Vec3, grade: &[f64; 2], p: &Vec3, max_rise: f64) -> f64 {
+    from.z + (grade[0] * (p.x - from.x) + grade[1] * (p.y - from.y)).min(max_rise)
 }

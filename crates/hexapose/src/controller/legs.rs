@@ -11,7 +11,7 @@ use crate::leg::JointAngles;
 use crate::math::sqrt;
 use crate::pose::Pose;
 use crate::rotation::Vec3;
-use crate::swing::{swing_point, swing_point_landing};
+use crate::swing::{swing_point, swing_point_landing, swing_point_over};
 
 use super::backoff::{cause, Infeasible};
 use super::candidate::StepTargets;
@@ -103,7 +103,7 @@ impl Controller {
                     let ahead = ((lift + share - phase1).max(0.0) + 0.5 * gait.duty()) * cycle_time;
                     let mut wanted = self.short_of_refusal(self.foothold(i, &heading, &targets.twist, &targets.goal, ahead));
                     if self.sensing {
-                        wanted.z = foothold_height(&from, &grade, &wanted);
+                        wanted.z = foothold_height(&from, &grade, &wanted, self.max_graded_rise());
                     }
                     let step = wanted - planned;
                     // (a swing back from a refused step goes to where it lifted off)
@@ -122,6 +122,9 @@ impl Controller {
                     // past its touchdown, searching: straight down from there
                     let point = if depth > 0.0 {
                         to - Vec3::z() * depth
+                    } else if self.sensing && raised > 0 {
+                        // risen from a step's face it met: up clear of it first, then over
+                        swing_point_over(&from, &to, height, tau, LANDING_BAND)
                     } else if self.sensing {
                         // where the ground is a guess: the last of the descent slowly
                         swing_point_landing(&from, &to, height, tau, LANDING_BAND)

@@ -199,7 +199,7 @@ impl Controller {
                     let from = self.state.contacts[i];
                     let grade = self.grade(i, &from);
                     if self.sensing {
-                        p_WF.z = foothold_height(&from, &grade, &p_WF);
+                        p_WF.z = foothold_height(&from, &grade, &p_WF, self.max_graded_rise());
                     }
                     // on time: the swing from its phase; late: from now, landing on time (the
                     // clock stopped while it waited: it is late by one step at most)

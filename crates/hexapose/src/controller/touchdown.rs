@@ -8,7 +8,7 @@ use crate::body::MAX_LEGS;
 use crate::foot::GroundPlane;
 use crate::pose::Pose;
 use crate::rotation::Vec3;
-use crate::swing::{swing_point_landing, swing_profile};
+use crate::swing::{swing_point_landing, swing_point_over, swing_profile};
 
 use super::backoff::{cause, Infeasible};
 use super::footholds::foothold_height;
@@ -203,7 +203,12 @@ impl Controller {
                     to - Vec3::z() * (depth - back * l.search_speed)
                 } else {
                     let tau = if past { 1.0 } else { tau0 } - (back - searched_s) / swing_s;
-                    swing_point_landing(&from, &to, height, tau.max(swing_profile::PEAK), LANDING_BAND)
+                    let tau = tau.max(swing_profile::PEAK);
+                    if raised > 0 {
+                        swing_point_over(&from, &to, height, tau, LANDING_BAND)
+                    } else {
+                        swing_point_landing(&from, &to, height, tau, LANDING_BAND)
+                    }
                 };
                 // the stance begins where the last step put the foot, which then rises there
                 // (the foothold whose contact is there: the stateless corrections' offset)
@@ -247,7 +252,7 @@ impl Controller {
     fn raise(&self, point: &Vec3, p_WF: &Vec3, now: f64, end: f64, height: f64, grade: [f64; 2], raised: u8) -> LegMode {
         let share = (end - now).max(RAISE_SHARE * self.gait.swing_share());
         let mut to = *p_WF;
-        to.z = to.z.max(foothold_height(point, &grade, p_WF));
+        to.z = to.z.max(foothold_height(point, &grade, p_WF, self.max_graded_rise()));
         LegMode::Swing { from: *point, p_WF: to, lift: now, share, height, aired: false, depth: 0.0, grade, raised: raised + 1, back: false }
     }
 
