@@ -178,6 +178,29 @@ def test_no_motion_commanded_or_too_little_to_judge_is_never_stuck():
     assert trip is None  # 15 mm in 3 s: below stuck_distance
 
 
+def _settles_uphill_then_walks_down(t: float) -> float:
+    # the wave's controller on the 15 deg ramp down (terrain table): its body moved 6 cm
+    # uphill over its first 0.9 s (levelling set it over the ground along gravity) while the
+    # walk down began at 0.5 s, then walked down at 0.035 m/s
+    return 0.06 * min(t, 0.9) / 0.9 - 0.035 * max(0.0, t - 0.9)
+
+
+def test_a_body_that_follows_its_controllers_posture_against_the_walk_is_not_stuck():
+    cmd = lambda t: Commanded(speed=0.035 if t >= 0.5 else 0.0,  # noqa: E731
+                              position=np.array([_settles_uphill_then_walks_down(t), 0.0]))
+    # the measured body follows the controller's to 2 mm: at 3 s both are back where they
+    # started, 0.09 m walked down (judged against the walk alone: 3 % of it, `stuck` at 3.0 s)
+    follows = lambda t: Measurement(position=np.array([_settles_uphill_then_walks_down(t) + 0.002, 0.0]))  # noqa: E731
+    trip, _ = _run(Supervisor(SupervisorSettings()), 8.0, cmd, follows)
+    assert trip is None
+    # the same walk with a body that stays where it settled is stuck (the controller's body
+    # walked 0.1 m down in the window that ends at 3.9 s)
+    settled = lambda t: Measurement(position=np.array([_settles_uphill_then_walks_down(min(t, 0.9)), 0.0]))  # noqa: E731
+    trip, t = _run(Supervisor(SupervisorSettings()), 8.0, cmd, settled)
+    assert trip is not None and trip.code == "stuck", trip
+    assert 3.0 < t < 5.0
+
+
 def test_without_a_measured_position_the_controllers_own_progress_is_judged():
     # no measured position (a real robot): the source's own body is judged against its speed
     sup = Supervisor(SupervisorSettings(), unmeasured={"position": "a real robot"})

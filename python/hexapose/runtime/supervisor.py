@@ -30,7 +30,10 @@ further target, hold, then the torque policy: `Body.stop`), and the run's code n
 - `stuck`: over the last `stuck_s`, the controller walked its body at least `stuck_distance`
   (its velocity after its filter and clamps: a key tapped for 0.2 s is a few mm, not the
   command's few cm) and the measured body made less than `stuck_progress` of it (only where
-  the body measures its position: against the controller's own body it always follows); or,
+  the body measures its position: against the controller's own body it always follows); where
+  the body measures its position, of the controller's own body's displacement over the window
+  when that is less (a posture that moves the body against its walk, as levelling does on a
+  ramp, takes the walk's progress back, and the measured body that follows it is not stuck); or,
   levelling, the levelling error (the commanded attitude against gravity less the measured)
   stayed above `stuck_tilt` for `stuck_s` while the correction was not at its bound and the
   posture not clamped (a posture asked beyond the legs' reach is a clamp, not a body that
@@ -266,8 +269,9 @@ class Supervisor:
         self.up_W: np.ndarray | None = None
         """(3,) up against gravity in the source's W, from the first measurement (`check`)"""
         self.start_tilt_deg: float | None = None
-        # the stuck window: (t, commanded distance so far, position) a tick
-        self._window: deque[tuple[float, float, tuple[float, float]]] = deque()
+        # the stuck window: (t, commanded distance so far, position, the source's own body's
+        # position or None) a tick
+        self._window: deque[tuple[float, float, tuple[float, float], tuple[float, float] | None]] = deque()
         self._distance = 0.0
         self._t_last: float | None = None
         self.worst = {"tilt_error_deg": 0.0, "drop_m": 0.0, "fewest_feet_loaded": None}
@@ -405,17 +409,34 @@ class Supervisor:
             self._window.clear()
             return None
         self._distance += cmd.speed * dt
+        # the source's own body, where the body measures its own position: what the measured
+        # one is to follow
+        own = None
+        if meas.position is not None and cmd.position is not None:
+            ox, oy = (float(v) for v in cmd.position)
+            own = (ox, oy) if math.isfinite(ox + oy) else None
         w = self._window
-        w.append((t, self._distance, (px, py)))
+        w.append((t, self._distance, (px, py), own))
         while len(w) > 1 and t - w[1][0] >= s.stuck_s - 1e-9:
             w.popleft()  # the oldest entry still at least stuck_s back
-        t0, d0, p0 = w[0]
+        t0, d0, p0, own0 = w[0]
         span = t - t0
         if span < s.stuck_s - 1e-9:
             return None
         asked = self._distance - d0
         made = math.hypot(px - p0[0], py - p0[1])
-        if asked < s.stuck_distance or made >= s.stuck_progress * asked:
+        if asked < s.stuck_distance:
+            return None
+        if own is not None and own0 is not None:
+            # the progress asked of the measured body is the source's own body's, whose posture
+            # may move it against its walk (levelling on a 15 deg ramp sets the body over the
+            # ground along gravity: the wave's controller moved its body 6 cm uphill while it
+            # stood and began to walk down, and 3 s of walking later it was back where it
+            # started, followed by the measured body to 2 mm: not stuck)
+            asked = min(asked, math.hypot(own[0] - own0[0], own[1] - own0[1]))
+            if asked < s.stuck_distance:
+                return None
+        if made >= s.stuck_progress * asked:
             return None
         whose = "the body" if meas.position is not None else "the controller's body"
         return Trip("stuck", f"stuck: commanded {asked:.3f} m in the last {span:.2f} s, {whose} moved "
