@@ -77,16 +77,13 @@ pub fn swing_point_landing(from: &Vec3, to: &Vec3, height: f64, tau: f64, band: 
     from + (to - from) * Profile::MinJerk.s(tau) + Vec3::z() * (height * lift)
 }
 
-/// The path of a swing that met a step's face on its way (with the feet's loads: it was
-/// loaded before its peak, or still short of its foothold; `Controller::raise` starts it
-/// again from the point where it met the face): straight up to its peak, `height` above
-/// `from`, and only then along the ground to `to`, descending as `swing_point_landing` does
-/// after its peak. A risen swing that moved along the ground while it rose (the path of
-/// `swing_point`) pressed its foot into the face it had met: on the 4 cm step the ripple's
-/// front foot, lifted off 4 mm from the face, slid up it at 25-48 N, met it three times below
-/// its top and lifted the body off its other feet (docs/controller.md, "A foot that meets a
-/// step's face"). Position and velocity are continuous (the along-ground part starts and
-/// ends at rest).
+/// The path of a swing whose leg was caught on an edge (with the feet's loads, `caught`: its
+/// foot searched below its foothold while its shin rested on a step's edge just ahead;
+/// `Controller::raise` starts it again from where the foot is): straight up to its peak,
+/// `height` above `from`, and only then along the ground to `to` beyond the edge, descending
+/// as `swing_point_landing` does after its peak. Going along while it rose (the path of
+/// `swing_point`) would drag the shin over the edge it rests on. Position and velocity are
+/// continuous (the along-ground part starts and ends at rest).
 pub fn swing_point_over(from: &Vec3, to: &Vec3, height: f64, tau: f64, band: f64) -> Vec3 {
     use swing_profile::PEAK;
     let tau = tau.clamp(0.0, 1.0);
@@ -100,6 +97,27 @@ pub fn swing_point_over(from: &Vec3, to: &Vec3, height: f64, tau: f64, band: f64
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_caught_swing_goes_straight_up_to_its_peak_then_over_continuously() {
+        // caught 7 mm up, its foothold 7 cm further on: it must not move towards the edge
+        // while it rises
+        let (from, to, h, band) = (Vec3::new(0.36, -0.18, 0.007), Vec3::new(0.43, -0.18, 0.007), 0.03, 0.012);
+        for k in 0..=500 {
+            let tau = k as f64 / 1000.0;
+            let p = swing_point_over(&from, &to, h, tau, band);
+            assert_eq!((p.x, p.y), (from.x, from.y), "moved along at tau {tau}");
+            assert!((p.z - swing_point(&from, &to, h, tau).z).abs() < 1e-15, "not the swing's rise at tau {tau}");
+        }
+        assert!((swing_point_over(&from, &to, h, 0.5, band).z - (from.z + h)).abs() < 1e-15);
+        let d = 1e-6;
+        for k in 0..1000 {
+            let tau = k as f64 / 1000.0;
+            let (a, b) = (swing_point_over(&from, &to, h, tau, band), swing_point_over(&from, &to, h, tau + d, band));
+            assert!((b - a).norm() < 1e-6, "a jump at tau {tau}");
+        }
+        assert!((swing_point_over(&from, &to, h, 1.0, band) - to).norm() < 1e-12);
+    }
 
     #[test]
     fn the_landing_path_is_the_swing_to_its_peak_and_continuous_after() {

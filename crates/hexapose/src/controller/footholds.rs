@@ -103,3 +103,24 @@ impl Controller {
 pub(super) fn foothold_height(from: &Vec3, grade: &[f64; 2], p: &Vec3, max_rise: f64) -> f64 {
     from.z + (grade[0] * (p.x - from.x) + grade[1] * (p.y - from.y)).min(max_rise)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_foothold_is_carried_up_its_gradient_by_at_most_the_bound_and_down_it_unbounded() {
+        let from = Vec3::new(0.394, 0.197, 0.0053);
+        // the ripple's middle foot after it climbed the 4 cm step: 46 deg over its last step
+        let steep = [1.03, 0.0];
+        let ahead = Vec3::new(0.502, 0.197, 0.0);
+        assert!((foothold_height(&from, &steep, &ahead, 0.024) - (from.z + 0.024)).abs() < 1e-15);
+        // a 15 deg ramp over the ripple's 7.5 cm step: 2.0 cm, within the bound, as it was
+        let ramp = [libm::tan(15f64.to_radians()), 0.0];
+        let step = Vec3::new(from.x + 0.075, from.y, 0.0);
+        assert_eq!(foothold_height(&from, &ramp, &step, 0.024), from.z + ramp[0] * (step.x - from.x));
+        // down a ramp or a step: not bounded (planned too low, the foot meets the ground early)
+        let down = [-1.03, 0.0];
+        assert_eq!(foothold_height(&from, &down, &ahead, 0.024), from.z + down[0] * (ahead.x - from.x));
+    }
+}

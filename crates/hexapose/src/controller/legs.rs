@@ -96,12 +96,15 @@ impl Controller {
                         (leg.inverse(i, &p_L, leg.tibia_length).map_err(cause)?, p_WF, Some(p_L))
                     }
                 }
-                LegMode::Swing { from, p_WF: planned, lift, share, height, aired, depth, grade, raised, back } => {
+                LegMode::Swing { from, p_WF: planned, lift, share, height, aired, depth, grade, raised, back, advance, over } => {
                     let tau = ((phase1 - lift) / share).clamp(0.0, 1.0);
                     // the foothold follows the prediction as the command changes, at a bounded
                     // speed that vanishes at touchdown (the swing point moves by no more)
                     let ahead = ((lift + share - phase1).max(0.0) + 0.5 * gait.duty()) * cycle_time;
                     let mut wanted = self.short_of_refusal(self.foothold(i, &heading, &targets.twist, &targets.goal, ahead));
+                    // (a leg caught on an edge: its foothold beyond it, `caught`)
+                    wanted.x += advance[0];
+                    wanted.y += advance[1];
                     if self.sensing {
                         wanted.z = foothold_height(&from, &grade, &wanted, self.max_graded_rise());
                     }
@@ -110,7 +113,7 @@ impl Controller {
                     let most = if retarget && !back { RETARGET_SPEED * l.max_forward * (1.0 - tau) * dt } else { 0.0 };
                     let norm = step.norm();
                     let p_WF = if norm > most { planned + step * (most / norm) } else { wanted };
-                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back };
+                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over };
                     // the swing ends where the stance begins: the foothold, or the contact
                     // point of the stateless correction at this pose
                     let to = if self.corrected && !self.rolls {
@@ -122,8 +125,8 @@ impl Controller {
                     // past its touchdown, searching: straight down from there
                     let point = if depth > 0.0 {
                         to - Vec3::z() * depth
-                    } else if self.sensing && raised > 0 {
-                        // risen from a step's face it met: up clear of it first, then over
+                    } else if self.sensing && over {
+                        // its leg caught on an edge (`caught`): up clear of it first, then over
                         swing_point_over(&from, &to, height, tau, LANDING_BAND)
                     } else if self.sensing {
                         // where the ground is a guess: the last of the descent slowly

@@ -31,6 +31,7 @@
 
 mod backoff;
 mod candidate;
+mod caught;
 mod config;
 mod footholds;
 mod heading;
@@ -132,6 +133,10 @@ pub struct Controller {
     lifted_from: [Option<Vec3>; MAX_LEGS],
     /// the feet's loads have been given (`step_loaded`; false: the contact flags alone)
     weighing: bool,
+    /// N: the feet's total load at the last step with every foot in stance and loaded, and
+    /// the share of it they carry now, filtered (`caught`)
+    carried_weight: f64,
+    carried_share: f64,
     /// N: each foot's last accepted load, and each stance foot's share of the weight
     loads: [f64; MAX_LEGS],
     shares: [f64; MAX_LEGS],
@@ -264,6 +269,8 @@ impl Controller {
             ground_slope: [0.0; 2],
             lifted_from: [None; MAX_LEGS],
             weighing: false,
+            carried_weight: 0.0,
+            carried_share: 1.0,
             loads: [0.0; MAX_LEGS],
             shares: [0.0; MAX_LEGS],
             handover: [false; MAX_LEGS],
@@ -329,6 +336,7 @@ impl Controller {
         };
         let (rejected, count) = self.accept_loads(loads);
         self.weighing = true;
+        self.update_carried();
         self.update_shares();
         self.find_no_footing();
         self.release_handovers();

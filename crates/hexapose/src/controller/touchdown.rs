@@ -1,8 +1,9 @@
 //! Touchdown sensing with the feet's contact signal (`Controller::step_sensed`): a swinging
 //! foot lands where it is loaded, or searches down past its planned touchdown; an unloaded
 //! stance foot is pressed down; the ground plane under each foot and under the body. With the
-//! feet's loads (`loads`): pressed towards their share, an overloaded one rising, and a swing
-//! that meets a step's face rising from there (`Controller::raise`).
+//! feet's loads (`loads`): pressed towards their share, an overloaded one rising, a swing
+//! that meets a step's face rising from there (`Controller::raise`), and one whose leg is
+//! caught on an edge rising clear of it and landing beyond (`caught`).
 
 use crate::body::MAX_LEGS;
 use crate::foot::GroundPlane;
@@ -11,6 +12,7 @@ use crate::rotation::Vec3;
 use crate::swing::{swing_point_landing, swing_point_over, swing_profile};
 
 use super::backoff::{cause, Infeasible};
+use super::caught::CAUGHT_ADVANCE;
 use super::footholds::foothold_height;
 use super::legs::contact_point;
 use super::refusal::{StepRefusal, StepRefusalReason};
@@ -34,6 +36,9 @@ pub(super) const UNLOADED_PRESS: f64 = 2.0;
 
 /// how many times one swing may rise so
 pub(super) const MAX_RAISES: u8 = 3;
+
+/// and how many more times one that meets the face again high up while it still rises
+pub(super) const MAX_RAISES_UP: u8 = 2;
 
 /// a search that found no ground refuses the step (`refusal`) only when it ended at least this
 /// share of `max_search_depth` below where the foot lifted off (on the simulated 4 cm step, with
@@ -80,9 +85,9 @@ impl Controller {
         let search_step = l.search_speed * self.dt * p;
         for i in 0..robot.n_legs() {
             let loaded = contacts.map(|c| c[i]);
-            let (from, p_WF, mut lift, share, height, aired, depth, grade, raised, back) = match legs[i] {
-                LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back } => {
-                    (from, p_WF, lift, share, height, aired, depth, grade, raised, back)
+            let (from, p_WF, mut lift, share, height, aired, depth, grade, raised, back, advance, over) = match legs[i] {
+                LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over } => {
+                    (from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over)
                 }
                 LegMode::Stance { p_WF, contact, pressed, rise, .. } => {
                     let here = contact.map_or(p_WF, |c| if self.rolls { c.p_WA } else { p_WF });
@@ -170,7 +175,17 @@ impl Controller {
             if self.weighing && loaded && !back && met {
                 let peak = point.z + height - lifted.z;
                 if raised < MAX_RAISES && peak <= l.max_step_height {
-                    legs[i] = self.raise(&point, &p_WF, phase1, lift + share, height, grade, raised);
+                    legs[i] = self.raise(&point, &p_WF, phase1, lift + share, height, grade, raised, advance, over);
+                    continue;
+                }
+                // its rises spent and still rising against the face it met, high up: it slides
+                // up the face (the ripple's front foot, lifted off 4 mm from the 4 cm step, met
+                // it at 0.7, 1.1 and 2.5 cm and then pushed on up it at 28-48 N, its body turned
+                // 6 deg and lifted off its other feet): it rises again, up to `MAX_RAISES_UP`
+                // more times (a face met low down, within `LANDING_BAND` of the lift-off's
+                // height, is climbed as before)
+                if raised < MAX_RAISES + MAX_RAISES_UP && tau0 < swing_profile::PEAK && point.z - lifted.z > LANDING_BAND && peak <= l.max_step_height {
+                    legs[i] = self.raise(&point, &p_WF, phase1, lift + share, height, grade, raised, advance, over);
                     continue;
                 }
                 bound = true;
@@ -185,6 +200,20 @@ impl Controller {
                 // loaded past its peak; on the paper hexapod the 4 cm step's face is met a fourth
                 // time low down and climbed so), refused only if it finds no footing there
                 // (`no_footing`)
+            }
+            if self.weighing && !loaded && past && aired && !back && raised < MAX_RAISES && self.leg_caught() {
+                // searching below its foothold while the feet carry much less than the weight:
+                // its leg rests on an edge just ahead (`caught`). Up clear of it from here and
+                // on, `CAUGHT_ADVANCE` further along its step, to land beyond the edge
+                let along = (p_WF - lifted).xy();
+                let norm = along.norm();
+                if norm > 1e-3 {
+                    let d = along * (CAUGHT_ADVANCE / norm);
+                    let advance = [advance[0] + d.x, advance[1] + d.y];
+                    let to = p_WF + Vec3::new(d.x, d.y, 0.0);
+                    legs[i] = self.raise(&point, &to, phase1, lift + share, height, grade, raised, advance, true);
+                    continue;
+                }
             }
             if loaded && (past || (aired && tau0 >= swing_profile::PEAK)) {
                 // the stance begins where the contact began: the foot lags its targets by
@@ -204,7 +233,7 @@ impl Controller {
                 } else {
                     let tau = if past { 1.0 } else { tau0 } - (back - searched_s) / swing_s;
                     let tau = tau.max(swing_profile::PEAK);
-                    if raised > 0 {
+                    if over {
                         swing_point_over(&from, &to, height, tau, LANDING_BAND)
                     } else {
                         swing_point_landing(&from, &to, height, tau, LANDING_BAND)
@@ -237,7 +266,7 @@ impl Controller {
                 bound = true;
                 legs[i] = LegMode::Stance { p_WF: p_WF - Vec3::z() * depth, contact: None, centre_step: Vec3::zeros(), pressed: 0.0, rise: 0.0 };
             } else {
-                legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back };
+                legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over };
             }
         }
         Ok((bound, moved, refused))
@@ -249,11 +278,12 @@ impl Controller {
     /// face's height: the step's top is higher), for what is left of its swing but at least
     /// `RAISE_SHARE` of a swing (the next lift-off waits for it).
     #[allow(clippy::too_many_arguments)]
-    fn raise(&self, point: &Vec3, p_WF: &Vec3, now: f64, end: f64, height: f64, grade: [f64; 2], raised: u8) -> LegMode {
+    #[allow(clippy::too_many_arguments)]
+    fn raise(&self, point: &Vec3, p_WF: &Vec3, now: f64, end: f64, height: f64, grade: [f64; 2], raised: u8, advance: [f64; 2], over: bool) -> LegMode {
         let share = (end - now).max(RAISE_SHARE * self.gait.swing_share());
         let mut to = *p_WF;
         to.z = to.z.max(foothold_height(point, &grade, p_WF, self.max_graded_rise()));
-        LegMode::Swing { from: *point, p_WF: to, lift: now, share, height, aired: false, depth: 0.0, grade, raised: raised + 1, back: false }
+        LegMode::Swing { from: *point, p_WF: to, lift: now, share, height, aired: false, depth: 0.0, grade, raised: raised + 1, back: false, advance, over }
     }
 
     /// The slope (dz/dx, dz/dy) of the least-squares plane through every foot's last contact

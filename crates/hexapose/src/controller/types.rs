@@ -140,8 +140,10 @@ pub(super) enum LegMode {
     /// and rose from there (`from` is then that point, `lift` the phase it rose at); `back`:
     /// a swing back to where it lifted off from ground it could not step onto (a refused
     /// step, `refusal`): its foothold is not moved with the command, it neither rises nor is
-    /// refused again
-    Swing { from: Vec3, p_WF: Vec3, lift: f64, share: f64, height: f64, aired: bool, depth: f64, grade: [f64; 2], raised: u8, back: bool },
+    /// refused again; `advance` (m, W): its foothold this far beyond the walk's (a leg caught
+    /// on an edge, `caught`); `over`: it rose from where its leg was caught, straight up before
+    /// it goes along (`swing_point_over`)
+    Swing { from: Vec3, p_WF: Vec3, lift: f64, share: f64, height: f64, aired: bool, depth: f64, grade: [f64; 2], raised: u8, back: bool, advance: [f64; 2], over: bool },
 }
 
 /// The controller's output at one step.

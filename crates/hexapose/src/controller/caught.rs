@@ -1,0 +1,50 @@
+//! A leg caught on an edge, with the feet's loads (`Controller::step_loaded`): a foot that
+//! searches below its foothold while the feet together carry much less than the body's
+//! weight has its leg (the shin, which the foot loads do not see) resting on an edge just
+//! ahead of the foothold: it rises clear of it and lands beyond it (`touchdowns`).
+//!
+//! Why: on the 4 cm step a front foot whose foothold falls within a centimetre of the step's
+//! face meets the face's edge with its shin on the way down (the shin leans forward from the
+//! foot to the knee). Measured on the wave (perfect sensor, 3 s cycle): its front foot at
+//! 1.955 s, 0.9 cm above its foothold 0.6 cm short of the face, the body pushed 5 mm back and
+//! the feet's total load down from 27.9 N to 7-17 N (0.26-0.63 of it for 1.3 s, filtered
+//! below 0.75 from 2.045 s); the foot searched its whole depth in the air and the step was
+//! refused (`too_deep`) at 3.27 s. On the walks of the terrain table that climb and walk,
+//! the filtered share never went below 0.75.
+
+use super::loads::CONTACT_LOAD;
+use super::Controller;
+
+/// the share of the weight below which the feet, filtered over `CARRIED_FILTER`, carry too
+/// little for the body to stand on them alone: something else carries it
+pub(super) const CAUGHT_SHARE: f64 = 0.75;
+
+/// s: the first-order filter on the share the feet carry (a landing's bounce takes load off
+/// every foot for 5-20 ms, which is not a leg caught)
+pub(super) const CARRIED_FILTER: f64 = 0.1;
+
+/// m: how much further along its step a caught leg's foothold goes: the foot's diameter
+/// (2 cm) and a margin, beyond the edge it met short of
+pub(super) const CAUGHT_ADVANCE: f64 = 0.025;
+
+impl Controller {
+    /// At each step given loads, after they are accepted: the weight (the feet's total load
+    /// when every foot is in stance and loaded) and the filtered share of it the feet carry.
+    pub(super) fn update_carried(&mut self) {
+        let n = self.config.robot.n_legs();
+        let total: f64 = self.loads[..n].iter().sum();
+        if self.state.stance[..n].iter().all(|s| *s) && self.loads[..n].iter().all(|f| *f > CONTACT_LOAD) {
+            self.carried_weight = total;
+        }
+        if self.carried_weight > 0.0 {
+            let k = (self.dt / CARRIED_FILTER).min(1.0);
+            self.carried_share += (total / self.carried_weight - self.carried_share) * k;
+        }
+    }
+
+    /// Whether the feet carry less than `CAUGHT_SHARE` of the weight (filtered; false before
+    /// the weight is known).
+    pub(super) fn leg_caught(&self) -> bool {
+        self.carried_weight > 0.0 && self.carried_share < CAUGHT_SHARE
+    }
+}
