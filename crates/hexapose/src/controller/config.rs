@@ -61,6 +61,13 @@ pub struct Limits {
     /// s: how long a foot lags its targets (the servos' response): a contact seen is taken as
     /// begun where the foot's target was this long before the last step's
     pub touchdown_lag: f64,
+    /// s: with the feet's loads (`Controller::step_loaded`), how long a foot lags its target
+    /// (the servos' tracking lag, about 20 ms for the simulated ones): a foot that lands is
+    /// taken as having met the ground where its target was this long before the contact was
+    /// seen, and its stance target rises back there at the joints' speed (`landing_rise_speed`)
+    /// while it carries more than its hand-over load. 0 (the default): its stance stays at the
+    /// last target, as before (the flags' `touchdown_lag` is not used with loads)
+    pub landing_lag: f64,
     /// m/s: with the contact signal, a stance foot that is unloaded is pressed down at this
     /// speed (to `max_search_depth`) until it is loaded, and with a `touchdown_lag` one that
     /// landed rises back at it to where its contact began (0: neither)
@@ -89,6 +96,12 @@ pub struct Limits {
     /// speed, the back-off stopping the body at each such swing (docs/controller.md, "The wave
     /// on the contact signal"). 0: the cycle commanded
     pub min_sensed_swing: f64,
+    /// rad/s: with the contact signal and a measured attitude, the most turn the heading hold
+    /// (`Controller::heading_hold`, docs/controller.md "The heading held") adds to a walk's
+    /// command. A heading reading that is wrong turns the robot no faster than this: a
+    /// gyro-only sensor's drift (no magnetometer) becomes the walk's own turn up to it. 0: no
+    /// hold (the sensor's heading is not trusted), the commanded turn alone
+    pub max_heading_hold_rate: f64,
     /// m: the least horizontal distance of a leg's solved point (a round foot's centre, or the
     /// tip) from its coxa axis. On the axis the coxa angle is undefined; next to it a step's
     /// inverse kinematics (and the rolling contact's iteration) flips the coxa by up to pi, so a
@@ -102,6 +115,13 @@ pub struct Limits {
 /// a stop leaves feet in the air (here 5 s on a tripod, 1.7 s on a wave). A cycle of 1e7 s
 /// would leave them there until the process is killed.
 pub const DEFAULT_MAX_CYCLE_TIME: f64 = 10.0;
+
+/// rad/s, `Limits::max_heading_hold_rate` of `ControllerConfig::new`: twice what the ripple's
+/// pressed feet turn W at 0.05 m/s (0.005 rad/s), 0.6 deg/s. A heading reading that is wrong (a
+/// sensor that jumps, a magnetometer near iron) turns the robot no faster; and the body's twist
+/// on its legs while a 4 cm step is climbed does not steer the climb (0.05 rad/s did: the
+/// tripod's pitch after the step 0.58 deg against 0.33, and 0.02 rad/s its roll 0.54)
+pub const DEFAULT_MAX_HEADING_HOLD_RATE: f64 = 0.01;
 
 /// m, the least `Limits::min_coxa_clearance` of `ControllerConfig::new`: with 1 mm the rolling
 /// contact's iteration next to the coxa axis still failed to converge at 200 Hz and the robot
@@ -242,6 +262,10 @@ impl ControllerConfig {
             // none: the stance begins where the last step put the foot (0.02 s, about the
             // simulated servos' lag, unloaded the feet beside a landing one longer on the ramp)
             touchdown_lag: 0.0,
+            // none (session 8's stance at the last target). The simulated servos' lag, 0.02 s,
+            // meets the 25 ms hand-over on the tripod's ramps but tilts the body on the steps
+            // (docs/controller.md, "Loads and hand-over by force")
+            landing_lag: 0.0,
             // 0.1 mm a step at 200 Hz (0.08 m/s made the feet juggle the load on flat ground)
             press_speed: 0.02,
             // 25 times the weight of a 2 kg robot; landings measured to 105 N
@@ -252,6 +276,7 @@ impl ControllerConfig {
             // the tripod's swing at its 1 s cycle, for which the slow landing was measured: the
             // wave's cycle 3 s with the contact signal, the ripple's 1.5 s
             min_sensed_swing: 0.5,
+            max_heading_hold_rate: DEFAULT_MAX_HEADING_HOLD_RATE,
             min_coxa_clearance: coxa_clearance(&robot, &storage[..n], stance_height, rate, max_speed),
         };
         Ok(ControllerConfig {
@@ -338,7 +363,8 @@ impl ControllerConfig {
             l.max_height_accel, l.max_offset_accel, l.max_attitude_accel, l.height_range[0], l.height_range[1],
             l.max_tilt, l.max_offset, l.max_sway, l.sway_buffer, l.max_step_height, l.max_joint_speed, l.min_margin,
             l.search_speed, l.max_search_depth, l.touchdown_lag, l.press_speed, l.min_coxa_clearance,
-            l.max_foot_load, l.handover_share, l.press_share, l.min_sensed_swing,
+            l.max_foot_load, l.landing_lag, l.handover_share, l.press_share, l.min_sensed_swing,
+            l.max_heading_hold_rate,
         ];
         if !all.iter().all(|x| x.is_finite()) || !l.max_cycle_time.is_finite() {
             return Err(Error::NonFinite { what: "controller limits" });
@@ -351,14 +377,17 @@ impl ControllerConfig {
         if !(l.min_coxa_clearance > 0.0) {
             return Err(Error::InvalidController { what: "the coxa clearance must be positive" });
         }
-        if !(l.touchdown_lag >= 0.0 && l.press_speed >= 0.0) {
-            return Err(Error::InvalidController { what: "the touchdown lag and the press speed must not be negative" });
+        if !(l.touchdown_lag >= 0.0 && l.press_speed >= 0.0 && l.landing_lag >= 0.0) {
+            return Err(Error::InvalidController { what: "the touchdown and landing lags and the press speed must not be negative" });
         }
         if !(l.max_foot_load > 0.0) || !(0.0..=1.0).contains(&l.handover_share) || !(0.0..=1.0).contains(&l.press_share) {
             return Err(Error::InvalidController { what: "the foot load bound must be positive and the hand-over and press shares in [0, 1]" });
         }
         if !(l.min_sensed_swing >= 0.0) {
             return Err(Error::InvalidController { what: "the shortest swing with the contact signal must not be negative" });
+        }
+        if !(l.max_heading_hold_rate >= 0.0) {
+            return Err(Error::InvalidController { what: "the heading hold's turn bound must not be negative (0: no hold)" });
         }
         if !(l.search_speed > 0.0 && l.max_search_depth > 0.0) {
             return Err(Error::InvalidController { what: "the ground search's speed and depth must be positive" });
