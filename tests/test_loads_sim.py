@@ -118,11 +118,12 @@ def test_with_loads_the_wave_walks_onto_a_10_deg_ramp_making_nine_tenths_of_its_
     assert abs(m.heading_drift_deg_per_m) < 1.5
 
 
-@pytest.mark.xfail(strict=True, reason="issue 17 item 1, not met: session 7's code got the ripple "
-                   "0.61 m on, then `unloaded`, and the wave 0.29 of 0.70 m; session 8's regressed "
-                   "(ripple `unloaded` at 0.11 m, wave `step_refused` at 0.05 m; bisected to the "
-                   "longer sensed cycle and the heading hold, each alone: docs/controller.md, the "
-                   "terrain table's prose); passing means it is met: drop this mark")
+@pytest.mark.xfail(strict=True, reason="issue 17 item 1, not met: session 8's regression (ripple "
+                   "`unloaded` at 0.11 m, wave `step_refused` at 0.05 m) is found and fixed "
+                   "(docs/controller.md, 'Where a leg meets the 4 cm step'): the ripple gets 0.62 m "
+                   "on and is stopped `unloaded` (session 7: 0.61 m), the wave completes but at "
+                   "0.50 of 0.70 m its rear feet are not yet up the step; passing means it is met: "
+                   "drop this mark")
 @pytest.mark.parametrize("gait, speed", [("ripple", 0.05), ("wave", 0.035)])
 def test_with_loads_the_ripple_and_the_wave_climb_a_4cm_step_as_the_tripod_does(robot, tmp_path, gait, speed):
     # the terrain table's 4 cm step up for these gaits (perfect sensor); session 7's code got
