@@ -131,16 +131,17 @@ def test_the_4cm_step_with_the_default_swing_ends_climbed_or_stopped_never_compl
         assert events[-1]["event"] == "stop" and events[-1]["code"] == run["code"]
 
 
-def test_without_the_supervisor_the_4cm_step_completes_tipped_and_the_run_says_it_was_off(tmp_path, capsys):
-    # the same walk with --no-supervisor: the issue's run, as it was (so the test above holds
-    # because the supervisor stops it, not because the walk got better)
+def test_without_the_supervisor_the_4cm_step_runs_to_its_end_within_5_deg_and_the_run_says_it_was_off(tmp_path, capsys):
+    # the same walk with --no-supervisor (the contact flags, on by default on a step). Until
+    # issue 17's step4 branch it pitched far from the level command on the way (24 deg while
+    # the shins passed through the step's edge, before the slow landing; 5 deg and more after
+    # it) and "completed" all the same. With a foothold no longer planned high along a step's
+    # rise (`footholds::foothold_height`) it stays within 3.6 deg of level and runs to its end
+    # (its body 1 cm up: with the flags, not the loads, a swing that meets the face does not
+    # rise, so it does not climb: the supervisor's test above catches that as a stop)
     code, _out, run, att = _drive_onto_a_step(tmp_path, 0.04, "--no-supervisor")
-    # pitched far from the level command on the way (24 deg while the shins passed through the
-    # step's edge, before the slow landing), and "completed" all the same; or, since the
-    # controller refuses a step the legs cannot take, stopped by it later (a foot's search on
-    # the tipped body found no ground: exit 3), tipped all the same
     assert (code, run["code"]) in ((0, "completed"), (3, "step_refused")), run["reason"]
-    assert np.abs(att["pitch_deg"]).max() > 5.0
+    assert np.maximum(np.abs(att["roll_deg"]), np.abs(att["pitch_deg"])).max() < 5.0
     assert run["supervisor"]["enabled"] is False
     assert "warning: the supervisor is off (--no-supervisor)" in capsys.readouterr().out
 
