@@ -199,13 +199,13 @@ impl Controller {
                     let from = self.state.contacts[i];
                     let grade = self.grade(i, &from);
                     if self.sensing {
-                        p_WF.z = foothold_height(&from, &grade, &p_WF);
+                        p_WF.z = foothold_height(&from, &grade, &p_WF, self.max_graded_rise());
                     }
                     // on time: the swing from its phase; late: from now, landing on time (the
                     // clock stopped while it waited: it is late by one step at most)
                     // (early, `EARLY_LIFT`: from now, landing on time too)
                     let (lift, share) = if first > phase1 || first < phase0 { (phase1, first + share - phase1) } else { (first, share) };
-                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height: targets.step_height, aired: false, depth: 0.0, grade, raised: 0, back: false };
+                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height: targets.step_height, aired: false, depth: 0.0, grade, raised: 0, back: false, advance: [0.0; 2], over: false };
                     due[i] = f64::INFINITY;
                 }
             }
