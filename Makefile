@@ -61,30 +61,38 @@ build: venv
 	$(call header,build: maturin develop --release)
 	VIRTUAL_ENV=$(VENV) $(VENV_BIN)/maturin develop --release $(CARGO_LOCKED)
 
-## test: every test, stopping at the first failing stage. The core's test build (and the no_std
-## build) runs beside `build` (-j3): pip and npm mostly wait on the network and the disk, and
-## maturin's fat-LTO release link runs on one core, so the test build takes the other. Each
-## stage's output is kept together (--output-sync) and a failing one stops the run, named.
+## test: every test, stopping at the first failing stage. The core's test build, its tests (none
+## on the wall clock) and the no_std build run beside `build` (-j3): pip and npm mostly wait on
+## the network and the disk, and maturin's fat-LTO release link runs on one core, so the core's
+## build and tests take the other. Each stage's output is kept together (--output-sync) and a
+## failing one stops the run, named; the pytest runs start when all of them have passed.
 test:
-	@$(MAKE) --no-print-directory -j3 --output-sync=target test-rust-build build web browser test-nostd
-	@$(MAKE) --no-print-directory test-rust test-python-only
+	@$(MAKE) --no-print-directory -j3 --output-sync=target test-rust build web browser test-nostd
+	@$(MAKE) --no-print-directory test-python-only
 
 # the core's tests build into a target directory of their own: cargo locks its target directory
 # for the whole of a build, so in target/ they would wait for maturin's build to end
 RUST_TEST_TARGET := target/core-tests
-RUST_TESTS := cargo test --workspace --exclude hexapose-py --target-dir $(RUST_TEST_TARGET) $(CARGO_LOCKED)
+# CI builds a fresh clone once: cargo's incremental cache of the core's crates (on by default in
+# the test and dev profiles) would be written and never read, about 15 % of their compile time
+CARGO_ONCE := $(if $(CI),CARGO_INCREMENTAL=0,)
+RUST_TESTS := $(CARGO_ONCE) cargo test --workspace --exclude hexapose-py --target-dir $(RUST_TEST_TARGET) $(CARGO_LOCKED)
 
 test-rust-build:
 	$(call header,test: cargo test --no-run (the core's tests, built))
 	$(RUST_TESTS) --no-run
 
+# MAKEFLAGS cleared: under `make test`'s -j3, rustdoc (the doc-tests) would warn that it cannot
+# reach make's jobserver, whose descriptors make passes to recursive makes only
 test-rust: test-rust-build
 	$(call header,test: cargo test (core))
-	$(RUST_TESTS)
+	MAKEFLAGS= $(RUST_TESTS)
 
-test-nostd: test-rust-build
+# the no_std build in a target directory of its own too, so that it runs beside the others (it
+# shares no artifact with the test build: other features, other profile)
+test-nostd:
 	$(call header,test: cargo build -p hexapose --no-default-features (no_std))
-	cargo build -p hexapose --no-default-features --target-dir $(RUST_TEST_TARGET) $(CARGO_LOCKED)
+	$(CARGO_ONCE) cargo build -p hexapose --no-default-features --target-dir target/core-nostd $(CARGO_LOCKED)
 
 # pytest in two runs, both of which must pass: every test not marked `realtime` in parallel
 # (pytest-xdist, PYTEST_WORKERS processes: one per core; `--dist worksteal`: an idle worker takes
