@@ -70,6 +70,28 @@ def test_the_live_sensor_reads_what_the_experiments_sensor_reads_to_the_bit():
     assert err.max() > 0.01
 
 
+def test_a_drifting_sensors_heading_error_grows_as_drift_times_time_live_as_in_the_series():
+    # a gyro-only heading (drift_deg_s): the reading's heading error is drift x t at the output's
+    # instant (the held 200 Hz output, 5 ms late), the same live as over the recorded motion
+    import dataclasses
+
+    settings = dataclasses.replace(sensor_settings("hardware-like", seed=3), drift_deg_s=(0.5, 0.0, 0.0))
+    t, R = _motion()
+    series = Imu(settings).measure_series(t, R)
+    without = Imu(sensor_settings("hardware-like", seed=3)).measure_series(t, R)
+    stream = ImuStream(settings)
+    live = []
+    for tk, Rk in zip(t, R):
+        stream.observe(tk, Rk)
+        live.append(stream.reading(tk))
+    assert np.array_equal(np.array(live), series)
+    heading = lambda Rs: np.degrees(np.unwrap(np.arctan2(Rs[:, 1, 0], Rs[:, 0, 0])))  # noqa: E731
+    grown = heading(series) - heading(without)
+    made_at = np.floor(t * 200.0 + 1e-9) / 200.0
+    np.testing.assert_allclose(grown, 0.5 * made_at, atol=0.02)
+    assert not settings.is_live  # Imu.read (noise and a fixed bias) cannot give it
+
+
 def test_the_sensor_holds_each_reading_for_its_output_period_and_lags_by_its_latency():
     s = sensor_settings("hardware-like", seed=0)
     assert (s.rate, s.latency) == (200.0, 0.005)

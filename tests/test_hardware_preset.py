@@ -294,3 +294,12 @@ def test_three_seeds_give_intervals_per_reduction_and_write_the_run_folder(tmp_p
     st = p["stats"]["rolling"]["floor_referenced"]["heading"]
     assert st["sd"] == 0.0
     assert st["mean"] == pytest.approx(p["exact_sensor"]["rolling"]["floor_referenced"]["heading"])
+
+
+def test_a_scenario_sensor_drift_reaches_the_sensor_and_a_bad_one_is_refused_naming_the_key():
+    from hexapose.scenario import ScenarioFileError
+
+    s = parse_scenario_toml(_SHORT + "drift_deg_s = [0.05, 0.0, 0.0]\n")
+    assert s.sensor.drift_deg_s == (0.05, 0.0, 0.0) and parse_scenario_toml(_SHORT).sensor.drift_deg_s == (0.0, 0.0, 0.0)
+    with pytest.raises(ScenarioFileError, match=r"sensor\.drift_deg_s"):
+        parse_scenario_toml(_SHORT + "drift_deg_s = [0.05, 0.0]\n")

@@ -22,7 +22,8 @@ format (its comments document every key); in short:
                stones_seed: a path of paving stones of random heights from x = stones_start
                (`sim/ground.py`; it goes into `Scenario.sim.ground`)
     [sensor]?  noise_deg, bias_deg, bias_sigma_deg (deg, heading/roll/pitch), seed,
-               resolution_deg, rate (Hz), latency (s), bias_per_run
+               resolution_deg, rate (Hz), latency (s), bias_per_run, drift_deg_s (deg/s, a
+               bias growing with time)
 
 Degrees exist only in the file (`*_deg`); every `Scenario` field is SI.
 Every problem is a `ScenarioFileError` naming the file, the dotted key and what
@@ -393,7 +394,7 @@ def _parse_ground(v: FieldReader, t: dict[str, Any]) -> GroundSettings:
 
 def _parse_sensor(v: FieldReader, t: dict[str, Any]) -> ImuSettings:
     v.keys(t, "sensor", optional={"noise_deg", "bias_deg", "seed", "bias_sigma_deg",
-                                  "resolution_deg", "rate", "latency", "bias_per_run"})
+                                  "resolution_deg", "rate", "latency", "bias_per_run", "drift_deg_s"})
     per_run = t.get("bias_per_run", False)
     if not isinstance(per_run, bool):
         v.fail("sensor.bias_per_run", f"must be true or false, got {per_run!r}")
@@ -410,10 +411,11 @@ def _parse_sensor(v: FieldReader, t: dict[str, Any]) -> ImuSettings:
         v.fail("sensor.seed", f"must be >= 0, got {seed}")
     extra = {key: float(v.non_negative(t, f"sensor.{key}"))
              for key in ("resolution_deg", "rate", "latency") if key in t}
+    drift = v.angles(t, "sensor.drift_deg_s", 3) if "drift_deg_s" in t else np.zeros(3)
     return ImuSettings(noise_deg=tuple(float(x) for x in sigmas["noise_deg"]),
                        bias_deg=tuple(float(x) for x in bias), seed=seed,
                        bias_sigma_deg=tuple(float(x) for x in sigmas["bias_sigma_deg"]),
-                       bias_per_run=per_run, **extra)
+                       bias_per_run=per_run, drift_deg_s=tuple(float(x) for x in drift), **extra)
 
 
 def plan_for(robot: Robot, scenario: Scenario) -> tuple[Pose, Pose, Trajectory]:

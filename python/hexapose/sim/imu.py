@@ -25,6 +25,7 @@ A sensor like a real one (`measure_series`, over a recorded motion) adds:
   next one (sample and hold), each with its own noise draw;
 - a latency: the reading made at t_j shows the body at t_j - latency (the latest recorded
   state at or before it; before the first, the first);
+- a drift: a bias drift_deg_s x t growing with the reading's time t (a gyro's integrated bias);
 - a resolution: each reading's (heading, roll, pitch) rounded to a multiple of it (the core
   converts; the sensor rounds its own Euler angles, whose order differs slightly from the
   paper's, which at these small angles changes the rounding by far less than a step).
@@ -72,14 +73,19 @@ class ImuSettings:
     bias_per_run: bool = False
     """Draw the random bias anew for every run of a seed (the sensor re-mounted or the robot
     re-placed between runs) instead of once per seed."""
+    drift_deg_s: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    """deg/s, (heading, roll, pitch): a bias that grows with time, drift x t at the reading's
+    instant (MuJoCo's clock; a gyro's bias integrated, as in the heading of a sensor without a
+    magnetometer)."""
 
     @property
     def is_live(self) -> bool:
         """Whether `Imu.read` can produce it (noise and a fixed bias only)."""
-        return not (any(self.bias_sigma_deg) or self.resolution_deg or self.rate or self.latency)
+        return not (any(self.bias_sigma_deg) or self.resolution_deg or self.rate or self.latency
+                    or any(self.drift_deg_s))
 
     def __post_init__(self) -> None:
-        for name in ("noise_deg", "bias_deg", "bias_sigma_deg"):
+        for name in ("noise_deg", "bias_deg", "bias_sigma_deg", "drift_deg_s"):
             v = getattr(self, name)
             if len(v) != 3 or not all(math.isfinite(x) for x in v):
                 raise ValueError(f"ImuSettings.{name} must be 3 finite numbers, got {v!r}")
@@ -171,6 +177,8 @@ class Imu:
         shown = np.clip(np.searchsorted(times, made_at - s.latency + 1e-9, side="right") - 1, 0, K - 1)
         noise_rng = np.random.default_rng(s.seed if run == 0 else [s.seed, _NOISE_STREAM, run])
         errors = self.bias(run) + self._sigma * noise_rng.standard_normal((len(made_at), 3))
+        if any(s.drift_deg_s):
+            errors = errors + np.radians(np.asarray(s.drift_deg_s)) * np.asarray(made_at, dtype=np.float64)[:, None]
         R_out = np.empty((len(made_at), 3, 3))
         quat_true = np.empty(4)
         R = np.empty(9)
@@ -265,6 +273,8 @@ class ImuStream:
         k = bisect.bisect_right(self._times, made_at - s.latency + 1e-9) - 1
         R_true = self._R[max(k, 0)]
         error = self._bias + self._sigma * self._noise.standard_normal(3)
+        if any(s.drift_deg_s):
+            error = error + np.radians(np.asarray(s.drift_deg_s)) * made_at
         if not np.any(error):
             R = R_true.copy()
         else:
