@@ -52,18 +52,23 @@ def _motion(n: int = 400, dt: float = 0.0005) -> tuple[np.ndarray, np.ndarray]:
 
 # --- the sensor -----------------------------------------------------------------------------
 
+def _read_live(settings, t, R) -> np.ndarray:
+    """(K, 3, 3): the drive's sensor (ImuStream) fed the motion sample by sample, read at each."""
+    stream = ImuStream(settings)
+    live = []
+    for tk, Rk in zip(t, R):
+        stream.observe(tk, Rk)
+        live.append(stream.reading(tk))
+    return np.array(live)
+
+
 def test_the_live_sensor_reads_what_the_experiments_sensor_reads_to_the_bit():
     # the drive's sensor (ImuStream, fed step by step) and the experiment's (measure_series over
     # the recorded motion) are one error model: bias, noise, 200 Hz hold, latency, resolution
     settings = sensor_settings("hardware-like", seed=3)
     t, R = _motion()
     series = Imu(settings).measure_series(t, R)
-    stream = ImuStream(settings)
-    live = []
-    for tk, Rk in zip(t, R):
-        stream.observe(tk, Rk)
-        live.append(stream.reading(tk))
-    assert np.array_equal(np.array(live), series)
+    assert np.array_equal(_read_live(settings, t, R), series)
     # and it is not the truth: the bias of the seed and the 5 ms latency show
     err = np.degrees(np.abs(np.array([Pose(np.zeros(3), a).euler("paper") - Pose(np.zeros(3), b).euler("paper")
                                       for a, b in zip(series, R)])))
@@ -79,12 +84,7 @@ def test_a_drifting_sensors_heading_error_grows_as_drift_times_time_live_as_in_t
     t, R = _motion()
     series = Imu(settings).measure_series(t, R)
     without = Imu(sensor_settings("hardware-like", seed=3)).measure_series(t, R)
-    stream = ImuStream(settings)
-    live = []
-    for tk, Rk in zip(t, R):
-        stream.observe(tk, Rk)
-        live.append(stream.reading(tk))
-    assert np.array_equal(np.array(live), series)
+    assert np.array_equal(_read_live(settings, t, R), series)
     heading = lambda Rs: np.degrees(np.unwrap(np.arctan2(Rs[:, 1, 0], Rs[:, 0, 0])))  # noqa: E731
     grown = heading(series) - heading(without)
     made_at = np.floor(t * 200.0 + 1e-9) / 200.0
