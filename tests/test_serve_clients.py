@@ -364,6 +364,14 @@ def test_record_spam_from_the_driver_writes_one_folder_at_a_time_and_the_loop_ke
                 await ws.send(json.dumps({"type": "record", "on": i % 2 == 0}))
                 await asyncio.sleep(0.005)
             await ws.send(json.dumps({"type": "record", "on": False}))
+            # which of the spam's messages the budget lets through (one each 0.5 s) is the
+            # timing's: each may be an "on" or an "off", and a recording of fewer than two ticks
+            # is not written, so the spam alone may write no folder. Then, with the budget
+            # refilled and the writer done, one recording of 1 s: the recorder still works
+            await asyncio.sleep(3.0)
+            await ws.send(json.dumps({"type": "record", "on": True}))
+            await asyncio.sleep(1.0)
+            await ws.send(json.dumps({"type": "record", "on": False}))
             await asyncio.sleep(6.0)  # the folders written meanwhile, the loop watched
             reader.cancel()
             return errors, ticks
@@ -371,7 +379,8 @@ def test_record_spam_from_the_driver_writes_one_folder_at_a_time_and_the_loop_ke
     errors, ticks = asyncio.run(spam())
     assert any("too many record messages: at most 2 a second" in e for e in errors), errors[:5]
     written = set(live.out.glob("recording-*")) - before
-    assert 1 <= len(written) <= 8, sorted(written)  # 2 s at 2 a second and a burst of 4: at most 4 starts
+    # 2 s at 2 a second and a burst of 4: at most 4 starts, and the one after
+    assert 1 <= len(written) <= 9, (sorted(written), errors[-5:])
     out = live.output()
     assert "the drive stopped" not in out and "Traceback" not in out, out[-3000:]
     # one loop throughout (a restart counts k from 0 again), ticking at the control rate's order
