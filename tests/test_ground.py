@@ -157,6 +157,7 @@ def test_the_generated_stones_are_where_the_ground_settings_say_and_the_seed_dra
     ({"stones_seed": 1.5}, "stones_seed must be an integer"),
     ({"stones_start": math.inf}, "stones_start must be a finite number"),
     ({"stones_length": 100.0, "stone_size": 0.02}, "more than 4000"),
+    ({"stones_length": 1e308}, "more than 4000"),
 ])
 def test_stones_the_simulation_cannot_build_are_refused_naming_the_setting(changes, words):
     with pytest.raises(ValueError, match=words):

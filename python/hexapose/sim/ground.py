@@ -23,6 +23,7 @@ against MuJoCo's own ray casts of the generated model.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -109,16 +110,28 @@ class GroundSettings:
 
     def _stone_counts(self) -> tuple[int, int]:
         """(along x, along y): whole stones over the length and the width."""
-        return (max(1, math.ceil(self.stones_length / self.stone_size - 1e-9)),
+        # (a length of 1e308 m overflows the count as a float: a count beyond MAX_STONES is
+        # refused whatever it is)
+        return (max(1, math.ceil(min(self.stones_length / self.stone_size, 1e12) - 1e-9)),
                 max(1, math.ceil(2.0 * STONES_HALF_WIDTH / self.stone_size - 1e-9)))
 
     def stone_heights(self) -> np.ndarray:
         """(along x, along y) m: each stone's height, [0, stones_height], from `stones_seed`
-        (empty without stones). Stone (i, j) covers x in stones_start + [i, i + 1) stone_size
-        and y in -`STONES_HALF_WIDTH` + [j, j + 1) stone_size."""
+        (empty without stones; read-only, drawn once per settings: `height_at` and `normal_at`
+        are asked for every foot of every frame the page is sent). Stone (i, j) covers x in
+        stones_start + [i, i + 1) stone_size and y in -`STONES_HALF_WIDTH` + [j, j + 1)
+        stone_size."""
+        return self._stone_heights
+
+    @functools.cached_property
+    def _stone_heights(self) -> np.ndarray:
+        # (a frozen dataclass's cached_property writes the instance's __dict__, not a field)
         if self.stones_height == 0.0:
-            return np.zeros((0, 0))
-        return np.random.default_rng(self.stones_seed).uniform(0.0, self.stones_height, self._stone_counts())
+            heights = np.zeros((0, 0))
+        else:
+            heights = np.random.default_rng(self.stones_seed).uniform(0.0, self.stones_height, self._stone_counts())
+        heights.setflags(write=False)
+        return heights
 
     def _stone_at(self, x: float, y: float) -> tuple[int, int] | None:
         if self.stones_height == 0.0:
