@@ -192,11 +192,10 @@ def _step_interpolated(sim: SimRobot, q0: np.ndarray, qd0: np.ndarray, q1: np.nd
                        qd1: np.ndarray, n_steps: int) -> None:
     """Advance `n_steps` physics steps from control instant k to k + 1, the servo setpoint
     (angles and feed-forward velocities) interpolated linearly between the two commands and
-    taken at the middle of each physics step (the step's mean setpoint)."""
-    for j in range(n_steps):
-        f = (j + 0.5) / n_steps
-        sim.command(q0 + f * (q1 - q0), qd0 + f * (qd1 - qd0))
-        sim.step(1)
+    taken at the middle of each physics step (the step's mean setpoint): for step j the
+    fraction f = (j + 0.5) / n_steps, setpoint q0 + f (q1 - q0), all steps' at once."""
+    f = ((np.arange(n_steps) + 0.5) / n_steps)[:, None, None]
+    sim.step_commands(q0 + f * (q1 - q0), qd0 + f * (qd1 - qd0))
 
 
 def slip_velocities(sim: SimRobot, p_WA: np.ndarray, buffer: np.ndarray) -> np.ndarray:

@@ -158,8 +158,19 @@ class SimRobot:
         self._elliptic = int(m.opt.cone) == int(mujoco.mjtCone.mjCONE_ELLIPTIC)
         # ctrl = q_d + (kd / kp) qd_d gives the velocity feed-forward (mjcf module doc)
         self._feedforward_gain = spec.servo.damping / spec.servo.kp
-        # a view of MjData's warning counters (it stays valid: MjData is reset in place)
+        # views of MjData's arrays (they stay valid: MjData is reset in place), read at every
+        # step or control instant without a lookup or a copy
         self._warning_counts = self.data.warning.number
+        self._unstable_counts = self._warning_counts[_UNSTABLE_SLICE]
+        d = self.data
+        self._ctrl = d.ctrl
+        self._qpos_base = d.qpos[self._base_qpos:self._base_qpos + 3]
+        self._quat_base = d.qpos[self._base_qpos + 3:self._base_qpos + 7]
+        self._qvel_base = d.qvel[self._base_dof:self._base_dof + 3]
+        self._omega_base = d.qvel[self._base_dof + 3:self._base_dof + 6]
+        # the model's options are fixed once it is built (from `settings`)
+        self._timestep = float(m.opt.timestep)
+        self._joint_shape = (self.n_legs, 3)
         # the hardware-like servo (sim/servo.py) when the settings ask for it: it sets ctrl
         # from the state at every physics step
         self._servo = HardwareServo(self.settings, spec.servo, 3 * self.n_legs) \
@@ -203,19 +214,54 @@ class SimRobot:
             self._servo.set_setpoint(q_des, qd)
             return
         if qd_des is None:
-            self.data.ctrl[:] = q_des
+            self._ctrl[:] = q_des
         else:
             qd = self._joint_array(qd_des, "qd_des").reshape(-1)
-            self.data.ctrl[:] = q_des + self._feedforward_gain * qd
+            self._ctrl[:] = q_des + self._feedforward_gain * qd
 
     def step(self, n: int = 1) -> None:
         """Advance n physics steps of `settings.timestep`."""
         m, d = self.model, self.data
         servo = self._servo
+        mj_step = mujoco.mj_step
+        if servo is None:
+            for _ in range(n):
+                mj_step(m, d)
+            return
         for _ in range(n):
-            if servo is not None:
+            d.ctrl[:] = servo.ctrl(d.qpos[self._qpos_adr], d.qvel[self._dof_adr])
+            mj_step(m, d)
+
+    def step_commands(self, q_des: np.ndarray, qd_des: np.ndarray) -> None:
+        """One physics step per row: `command(q_des[j], qd_des[j])` then `step(1)`, for q_des,
+        qd_des (n_steps, n_legs, 3) rad, rad/s; the same numbers as that loop, to the bit
+        (tested), with the commands checked and the velocity feed-forward computed once for
+        all rows. Rows that are not all finite go through that loop, which steps up to the
+        first bad row and refuses it as `command` does."""
+        q_des = np.asarray(q_des, dtype=np.float64)
+        qd_des = np.asarray(qd_des, dtype=np.float64)
+        n_steps = len(q_des)
+        shape = (n_steps, *self._joint_shape)
+        if q_des.shape != shape or qd_des.shape != shape \
+                or not (np.isfinite(q_des).all() and np.isfinite(qd_des).all()):
+            for j in range(n_steps):
+                self.command(q_des[j], qd_des[j])
+                self.step(1)
+            return
+        m, d = self.model, self.data
+        mj_step = mujoco.mj_step
+        servo = self._servo
+        if servo is not None:
+            q_flat, qd_flat = q_des.reshape(n_steps, -1), qd_des.reshape(n_steps, -1)
+            for j in range(n_steps):
+                servo.set_setpoint(q_flat[j], qd_flat[j])
                 d.ctrl[:] = servo.ctrl(d.qpos[self._qpos_adr], d.qvel[self._dof_adr])
-            mujoco.mj_step(m, d)
+                mj_step(m, d)
+            return
+        ctrl = self._ctrl
+        for row in (q_des + self._feedforward_gain * qd_des).reshape(n_steps, -1):
+            ctrl[:] = row
+            mj_step(m, d)
 
     def settle(self, seconds: float, speed_tol: float = 1e-3, angular_tol: float = 1e-2,
                check_every: int = 10) -> SettleReport:
@@ -251,16 +297,16 @@ class SimRobot:
     @property
     def timestep(self) -> float:
         """s, physics step."""
-        return float(self.model.opt.timestep)
+        return self._timestep
 
     def body_position(self) -> np.ndarray:
         """(3,) m, world frame W: the COG, p_WB."""
-        return self.data.qpos[self._base_qpos:self._base_qpos + 3].copy()
+        return self._qpos_base.copy()
 
     def body_quat_wxyz(self) -> np.ndarray:
         """(4,) R_WB as a unit quaternion in MuJoCo's order (w, x, y, z)."""
-        q = self.data.qpos[self._base_qpos + 3:self._base_qpos + 7]
-        return q / np.linalg.norm(q)
+        q = self._quat_base
+        return q / math.sqrt(q.dot(q))  # np.linalg.norm's own sum, without its checks
 
     def body_rotation(self) -> np.ndarray:
         """(3, 3) R_WB: columns are the body axes in W."""
@@ -270,12 +316,12 @@ class SimRobot:
 
     def body_velocity(self) -> np.ndarray:
         """(3,) m/s, world frame W: velocity of the COG."""
-        return self.data.qvel[self._base_dof:self._base_dof + 3].copy()
+        return self._qvel_base.copy()
 
     def body_angular_velocity(self) -> np.ndarray:
         """(3,) rad/s, body frame B: angular velocity of B (MuJoCo's free joint keeps it
         in the body frame)."""
-        return self.data.qvel[self._base_dof + 3:self._base_dof + 6].copy()
+        return self._omega_base.copy()
 
     def joint_angles(self) -> np.ndarray:
         """(n_legs, 3) rad."""
@@ -293,48 +339,68 @@ class SimRobot:
         """Per-foot ground contact forces and points of the last step."""
         m, d = self.model, self.data
         n = self.n_legs
-        # friction: each contact's force less its part along its own normal (+z on flat
-        # ground, the ramp's on the ramp)
-        tangential = np.zeros((n, 3))
-        normal = np.zeros(n)
-        moment_W = np.zeros((n, 3))  # sum of normal force x point, for the centre of pressure
-        normal_sum_W = np.zeros((n, 3))  # sum of normal force x normal, for the mean normal
-        touching = np.zeros(n, dtype=bool)
-        # read the contact arrays once (indexing d.contact[c] builds a Python
-        # object per contact and dominates the cost)
-        geom_pairs = d.contact.geom
-        frames = d.contact.frame.reshape(-1, 3, 3)
-        points = d.contact.pos
-        leg_of_geom = self._leg_of_geom
-        ground = self.ground_geom_ids
-        f_contact = np.zeros(6)
-        for c in range(d.ncon):
-            g1, g2 = int(geom_pairs[c, 0]), int(geom_pairs[c, 1])
-            if g2 in ground and g1 in leg_of_geom:
-                leg, sign = leg_of_geom[g1], -1.0
-            elif g1 in ground and g2 in leg_of_geom:
-                leg, sign = leg_of_geom[g2], 1.0
-            else:
-                continue
-            # contact frame rows: normal (from geom1 to geom2), then two tangents; the
-            # force is the one on geom2, so flip it when the foot is geom1
-            mujoco.mj_contactForce(m, d, c, f_contact)
-            frame = frames[c]
-            f_W = sign * (frame.T @ f_contact[:3])
-            n_W = sign * frame[0]  # the contact's normal, out of the ground
-            f_n = float(f_W @ n_W)
-            tangential[leg] += f_W - f_n * n_W
-            normal[leg] += f_n
-            moment_W[leg] += f_n * points[c]
-            normal_sum_W[leg] += f_n * n_W
-            touching[leg] = True
-        p_WA = np.full((n, 3), np.nan)
-        loaded = touching & (normal > 0.0)
-        p_WA[loaded] = moment_W[loaded] / normal[loaded, None]
-        normal_W = np.full((n, 3), np.nan)
-        normal_W[loaded] = normal_sum_W[loaded] / np.linalg.norm(normal_sum_W[loaded], axis=1, keepdims=True)
-        return FootContacts(normal_force=normal, tangential_force_W=tangential, p_WA=p_WA,
-                            in_contact=touching, normal_W=normal_W)
+        # per foot, summed over its contacts: the friction force, the normal force, the normal
+        # force x point (for the centre of pressure), the normal force x normal (for the mean
+        # normal)
+        tangential = [[0.0, 0.0, 0.0] for _ in range(n)]
+        normal = [0.0] * n
+        moment_W = [[0.0, 0.0, 0.0] for _ in range(n)]
+        normal_sum_W = [[0.0, 0.0, 0.0] for _ in range(n)]
+        touching = [False] * n
+        ncon = d.ncon
+        if ncon:
+            # the contact list read once, as Python floats: a few contacts' 3-vectors cost far
+            # less in floats than in numpy's small arrays (or d.contact[c]'s objects), and the
+            # sums are the ones numpy's matrix products make of them, term by term in order
+            contact = d.contact
+            pairs = contact.geom.tolist()
+            frames = contact.frame.tolist()
+            points = contact.pos.tolist()
+            leg_of_geom = self._leg_of_geom
+            ground = self.ground_geom_ids
+            f_contact = np.zeros(6)
+            contact_force = mujoco.mj_contactForce
+            for c in range(ncon):
+                g1, g2 = pairs[c]
+                if g2 in ground and g1 in leg_of_geom:
+                    leg, sign = leg_of_geom[g1], -1.0
+                elif g1 in ground and g2 in leg_of_geom:
+                    leg, sign = leg_of_geom[g2], 1.0
+                else:
+                    continue
+                # contact frame rows: normal (from geom1 to geom2), then two tangents; the
+                # force is the one on geom2, so flip it when the foot is geom1
+                contact_force(m, d, c, f_contact)
+                f0, f1, f2 = f_contact.tolist()[:3]
+                r = frames[c]
+                fx = sign * (r[0] * f0 + r[3] * f1 + r[6] * f2)  # frame^T f, in W
+                fy = sign * (r[1] * f0 + r[4] * f1 + r[7] * f2)
+                fz = sign * (r[2] * f0 + r[5] * f1 + r[8] * f2)
+                nx, ny, nz = sign * r[0], sign * r[1], sign * r[2]  # the normal, out of the ground
+                f_n = fx * nx + fy * ny + fz * nz
+                t, mo, ns, p = tangential[leg], moment_W[leg], normal_sum_W[leg], points[c]
+                t[0] += fx - f_n * nx
+                t[1] += fy - f_n * ny
+                t[2] += fz - f_n * nz
+                normal[leg] += f_n
+                mo[0] += f_n * p[0]
+                mo[1] += f_n * p[1]
+                mo[2] += f_n * p[2]
+                ns[0] += f_n * nx
+                ns[1] += f_n * ny
+                ns[2] += f_n * nz
+                touching[leg] = True
+        nan = math.nan
+        on = [touching[i] and normal[i] > 0.0 for i in range(n)]
+        p_WA = np.array([[mo[0] / f, mo[1] / f, mo[2] / f] if loaded else [nan, nan, nan]
+                         for mo, f, loaded in zip(moment_W, normal, on)])
+        normal_W = np.full((n, 3), nan)
+        if any(on):
+            loaded = np.array(on)
+            sums = np.array(normal_sum_W)[loaded]
+            normal_W[loaded] = sums / np.linalg.norm(sums, axis=1, keepdims=True)
+        return FootContacts(normal_force=np.array(normal), tangential_force_W=np.array(tangential), p_WA=p_WA,
+                            in_contact=np.array(touching), normal_W=normal_W)
 
     def limb_terrain_penetration(self, distmax: float = 0.05) -> tuple[float, str]:
         """The deepest a leg link or the body is inside the ramp or the step now: (depth m,
@@ -408,7 +474,7 @@ class SimRobot:
         what was being simulated and `time` (s) when, for the message: MuJoCo restarts its
         clock when it resets a bad state, so `time` defaults to a clock that may have
         restarted. Costs about 2 us (one look at MuJoCo's warning counters)."""
-        if not self._warning_counts[_UNSTABLE_SLICE].any():
+        if not self._unstable_counts.any():
             return
         bad = [mujoco.mjtWarning(w).name.removeprefix("mjWARN_") for w in _UNSTABLE_WARNINGS
                if self._warning_counts[w]]
@@ -448,8 +514,8 @@ class SimRobot:
 
     def _joint_array(self, a: np.ndarray, name: str) -> np.ndarray:
         a = np.asarray(a, dtype=np.float64)
-        if a.shape != (self.n_legs, 3):
+        if a.shape != self._joint_shape:
             raise ValueError(f"{name} must have shape ({self.n_legs}, 3), got {a.shape}")
-        if not np.all(np.isfinite(a)):
+        if not np.isfinite(a).all():
             raise ValueError(f"{name} must be finite, got {a!r}")
         return a
