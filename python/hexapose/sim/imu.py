@@ -124,6 +124,7 @@ class Imu:
         self._bias = np.radians(np.asarray(self.settings.bias_deg, dtype=np.float64))
         self._sigma = np.radians(np.asarray(self.settings.noise_deg, dtype=np.float64))
         self._exact = not (np.any(self._bias) or np.any(self._sigma))
+        self._live = self.settings.is_live  # (asked at every reading)
 
     def reset(self) -> None:
         """Restart the noise sequence from the seed."""
@@ -131,7 +132,7 @@ class Imu:
 
     def read(self, robot) -> ImuReading:
         """Sample the IMU on `robot` (a `SimRobot`) now."""
-        if not self.settings.is_live:
+        if not self._live:
             raise ValueError("ImuSettings with a random bias, rate, latency or resolution need "
                              "the recorded motion: use Imu.measure_series")
         quat_true = robot.body_quat_wxyz()

@@ -29,13 +29,14 @@ from .. import _core
 from ..limits import check_samples, check_sim_steps
 from ..recording import Recording
 from .imu import Imu
-from .robot import SimRobot, UnstableSimulationError
+from .robot import CommandRows, SimRobot, UnstableSimulationError
 
 __all__ = ["CONTACT_PERIOD_S", "Playback", "feedforward_velocity", "play", "recording_of", "slip_velocities"]
 
 CONTACT_PERIOD_S = 0.01
 """s between foot-contact readouts."""
 _PROGRESS_CHUNK = 250  # samples between progress callbacks
+_INTERVALS_PER_BLOCK = 256  # control intervals whose interpolated setpoints are made at once
 _OBJ_GEOM = int(mujoco.mjtObj.mjOBJ_GEOM)
 
 
@@ -91,6 +92,8 @@ def play(sim: SimRobot, imu: Imu, q: np.ndarray, qd: np.ndarray, times: np.ndarr
     reset and settled), then hold q[-1] for `n_hold` control periods."""
     N, n = len(times), sim.n_legs
     K = N + n_hold
+    # (the setpoints between instants are computed in float64, as `SimRobot.command` takes them)
+    q, qd = np.asarray(q, dtype=np.float64), np.asarray(qd, dtype=np.float64)
     check_samples("the recording of the motion and the hold", K,
                   "shorten the motion or the hold, or lower the control rate")
     # physics steps from each control instant to the next (the last interval may be short)
@@ -113,6 +116,9 @@ def play(sim: SimRobot, imu: Imu, q: np.ndarray, qd: np.ndarray, times: np.ndarr
     j_contact = j_snap = done = 0
     interpolate = sim.settings.servo_setpoint == "interpolated"
     velocity6 = np.empty(6)
+    rows: CommandRows | None = None
+    first_row = np.zeros(1, dtype=np.int64)
+    block_start = block_stop = 0
     t_now = sim.time  # kept apart from MuJoCo's clock, which restarts if it resets a bad state
     for k in range(K):
         # sample the state at t_k, before the command of t_k acts
@@ -137,7 +143,13 @@ def play(sim: SimRobot, imu: Imu, q: np.ndarray, qd: np.ndarray, times: np.ndarr
             j_snap += 1
         # command and advance to the next control instant
         if k < N - 1 and interpolate:
-            _step_interpolated(sim, q[k], qd[k], q[k + 1], qd[k + 1], int(steps[k]))
+            if k >= block_stop:  # the setpoints of the next block of intervals, checked at once
+                block_start, block_stop = k, min(k + _INTERVALS_PER_BLOCK, N - 1)
+                rows, first_row = _interpolated_rows(sim, q, qd, steps, block_start, block_stop)
+            if rows is None:  # a setpoint not finite: one interval at a time, refused where it is
+                _step_interpolated(sim, q[k], qd[k], q[k + 1], qd[k + 1], int(steps[k]))
+            else:
+                sim.step_rows(rows, int(first_row[k - block_start]), int(first_row[k - block_start + 1]))
             t_now += int(steps[k]) * sim.timestep
         elif k < K - 1:
             if k < N:
@@ -192,10 +204,27 @@ def _step_interpolated(sim: SimRobot, q0: np.ndarray, qd0: np.ndarray, q1: np.nd
                        qd1: np.ndarray, n_steps: int) -> None:
     """Advance `n_steps` physics steps from control instant k to k + 1, the servo setpoint
     (angles and feed-forward velocities) interpolated linearly between the two commands and
-    taken at the middle of each physics step (the step's mean setpoint): for step j the
-    fraction f = (j + 0.5) / n_steps, setpoint q0 + f (q1 - q0), all steps' at once."""
+    taken at the middle of each physics step (the step's mean setpoint): at step j the
+    fraction f = (j + 0.5) / n_steps of the way, q0 + f (q1 - q0)."""
     f = ((np.arange(n_steps) + 0.5) / n_steps)[:, None, None]
     sim.step_commands(q0 + f * (q1 - q0), qd0 + f * (qd1 - qd0))
+
+
+def _interpolated_rows(sim: SimRobot, q: np.ndarray, qd: np.ndarray, steps: np.ndarray, start: int,
+                       stop: int) -> tuple[CommandRows | None, np.ndarray]:
+    """The setpoints `_step_interpolated` gives the physics steps of control intervals start
+    to stop - 1 (interval k from instant k to k + 1, `steps[k]` steps), the same numbers made for
+    all of them at once: (`SimRobot.command_rows` of them, None if one is not finite; the row
+    of each interval's first step, and after the last the number of rows)."""
+    counts = np.maximum(steps[start:stop], 0)  # (a negative count steps nothing, as range does)
+    first_row = np.concatenate([[0], np.cumsum(counts)])
+    k = np.repeat(np.arange(start, stop), counts)
+    j = np.arange(first_row[-1]) - np.repeat(first_row[:-1], counts)
+    f = ((j + 0.5) / np.repeat(counts, counts))[:, None, None]
+    q0, qd0 = q[k], qd[k]
+    q_rows = q0 + f * (q[k + 1] - q0)
+    qd_rows = qd0 + f * (qd[k + 1] - qd0)
+    return sim.command_rows(q_rows, qd_rows), first_row
 
 
 def slip_velocities(sim: SimRobot, p_WA: np.ndarray, buffer: np.ndarray) -> np.ndarray:

@@ -34,7 +34,7 @@ from .mjcf import (BASE_BODY, BASE_JOINT, GROUND_GEOM, LIMB_HIT_SUFFIX, SimSetti
                    robot_to_mjcf)
 from .servo import HardwareServo
 
-__all__ = ["SimRobot", "FootContacts", "SettleReport", "SimWarningError", "UnstableSimulationError"]
+__all__ = ["SimRobot", "CommandRows", "FootContacts", "SettleReport", "SimWarningError", "UnstableSimulationError"]
 
 
 class SimWarningError(RuntimeError):
@@ -94,6 +94,19 @@ class FootContacts:
     """(n_legs, 3) world frame W: the ground's unit normal at A, out of the ground (the
     normal-force-weighted mean of the foot's contacts'; +z on flat ground); NaN where `p_WA` is.
     The foot's whole force is `normal_force` * this + `tangential_force_W`."""
+
+
+@dataclass(frozen=True, eq=False)
+class CommandRows:
+    """Servo commands of consecutive physics steps, checked (`SimRobot.command_rows`)."""
+
+    q_des: np.ndarray
+    """(n_steps, 3 n_legs) rad, joint i of leg l at column 3 l + i."""
+    qd_des: np.ndarray
+    """(n_steps, 3 n_legs) rad/s."""
+    ctrl: np.ndarray | None
+    """(n_steps, 3 n_legs) the ideal servo's ctrl of each step; None with the hardware-like
+    servo, which sets ctrl from the state at every step."""
 
 
 @dataclass(frozen=True)
@@ -235,32 +248,48 @@ class SimRobot:
     def step_commands(self, q_des: np.ndarray, qd_des: np.ndarray) -> None:
         """One physics step per row: `command(q_des[j], qd_des[j])` then `step(1)`, for q_des,
         qd_des (n_steps, n_legs, 3) rad, rad/s; the same numbers as that loop, to the bit
-        (tested), with the commands checked and the velocity feed-forward computed once for
-        all rows. Rows that are not all finite go through that loop, which steps up to the
-        first bad row and refuses it as `command` does."""
+        (tested), the commands checked once (`command_rows`). Rows that are not all finite go
+        through that loop, which steps up to the first bad row and refuses it as `command`
+        does."""
+        rows = self.command_rows(q_des, qd_des)
+        if rows is None:
+            for j in range(len(q_des)):
+                self.command(q_des[j], qd_des[j])
+                self.step(1)
+            return
+        self.step_rows(rows, 0, len(rows.q_des))
+
+    def command_rows(self, q_des: np.ndarray, qd_des: np.ndarray) -> CommandRows | None:
+        """The servo commands of consecutive physics steps, q_des, qd_des (n_steps, n_legs, 3)
+        rad, rad/s, checked as `command` checks each and made ready for `step_rows` (the ideal
+        servo's ctrl, q_des + (kd / kp) qd_des, computed for all rows at once); None when a
+        shape is wrong or a value not finite (`command` says which)."""
         q_des = np.asarray(q_des, dtype=np.float64)
         qd_des = np.asarray(qd_des, dtype=np.float64)
         n_steps = len(q_des)
         shape = (n_steps, *self._joint_shape)
         if q_des.shape != shape or qd_des.shape != shape \
                 or not (np.isfinite(q_des).all() and np.isfinite(qd_des).all()):
-            for j in range(n_steps):
-                self.command(q_des[j], qd_des[j])
-                self.step(1)
-            return
+            return None
+        q_flat, qd_flat = q_des.reshape(n_steps, -1), qd_des.reshape(n_steps, -1)
+        ctrl = None if self._servo is not None else q_flat + self._feedforward_gain * qd_flat
+        return CommandRows(q_des=q_flat, qd_des=qd_flat, ctrl=ctrl)
+
+    def step_rows(self, rows: CommandRows, start: int, stop: int) -> None:
+        """One physics step for each of the rows start to stop - 1 of `rows` (`command_rows`),
+        its command acting through the step: as `command` of the row then `step(1)`."""
         m, d = self.model, self.data
         mj_step = mujoco.mj_step
         servo = self._servo
-        if servo is not None:
-            q_flat, qd_flat = q_des.reshape(n_steps, -1), qd_des.reshape(n_steps, -1)
-            for j in range(n_steps):
-                servo.set_setpoint(q_flat[j], qd_flat[j])
-                d.ctrl[:] = servo.ctrl(d.qpos[self._qpos_adr], d.qvel[self._dof_adr])
+        if servo is None:
+            ctrl = self._ctrl
+            for row in rows.ctrl[start:stop]:
+                ctrl[:] = row
                 mj_step(m, d)
             return
-        ctrl = self._ctrl
-        for row in (q_des + self._feedforward_gain * qd_des).reshape(n_steps, -1):
-            ctrl[:] = row
+        for j in range(start, stop):
+            servo.set_setpoint(rows.q_des[j], rows.qd_des[j])
+            d.ctrl[:] = servo.ctrl(d.qpos[self._qpos_adr], d.qvel[self._dof_adr])
             mj_step(m, d)
 
     def settle(self, seconds: float, speed_tol: float = 1e-3, angular_tol: float = 1e-2,
