@@ -181,6 +181,10 @@ class SimRobot:
         self._quat_base = d.qpos[self._base_qpos + 3:self._base_qpos + 7]
         self._qvel_base = d.qvel[self._base_dof:self._base_dof + 3]
         self._omega_base = d.qvel[self._base_dof + 3:self._base_dof + 6]
+        # the joints' qpos and qvel as slices where they are consecutive (they are, in the
+        # MJCF's order): a view instead of a gather
+        self._qpos_joints = _as_slice(self._qpos_adr)
+        self._qvel_joints = _as_slice(self._dof_adr)
         # the model's options are fixed once it is built (from `settings`)
         self._timestep = float(m.opt.timestep)
         self._joint_shape = (self.n_legs, 3)
@@ -242,7 +246,7 @@ class SimRobot:
                 mj_step(m, d)
             return
         for _ in range(n):
-            d.ctrl[:] = servo.ctrl(d.qpos[self._qpos_adr], d.qvel[self._dof_adr])
+            d.ctrl[:] = servo.ctrl(d.qpos[self._qpos_joints], d.qvel[self._qvel_joints])
             mj_step(m, d)
 
     def step_commands(self, q_des: np.ndarray, qd_des: np.ndarray) -> None:
@@ -289,7 +293,7 @@ class SimRobot:
             return
         for j in range(start, stop):
             servo.set_setpoint(rows.q_des[j], rows.qd_des[j])
-            d.ctrl[:] = servo.ctrl(d.qpos[self._qpos_adr], d.qvel[self._dof_adr])
+            d.ctrl[:] = servo.ctrl(d.qpos[self._qpos_joints], d.qvel[self._qvel_joints])
             mj_step(m, d)
 
     def settle(self, seconds: float, speed_tol: float = 1e-3, angular_tol: float = 1e-2,
@@ -354,11 +358,11 @@ class SimRobot:
 
     def joint_angles(self) -> np.ndarray:
         """(n_legs, 3) rad."""
-        return self.data.qpos[self._qpos_adr].reshape(self.n_legs, 3)
+        return self.data.qpos[self._qpos_joints].reshape(self._joint_shape).copy()
 
     def joint_velocities(self) -> np.ndarray:
         """(n_legs, 3) rad/s."""
-        return self.data.qvel[self._dof_adr].reshape(self.n_legs, 3)
+        return self.data.qvel[self._qvel_joints].reshape(self._joint_shape).copy()
 
     def joint_torques(self) -> np.ndarray:
         """(n_legs, 3) N m: servo torques of the last step (actuator i is joint i, gear 1)."""
@@ -548,3 +552,11 @@ class SimRobot:
         if not np.isfinite(a).all():
             raise ValueError(f"{name} must be finite, got {a!r}")
         return a
+
+
+def _as_slice(index: np.ndarray) -> slice | np.ndarray:
+    """`index` as the slice it is when it counts up by one, else itself: the same elements
+    (a slice reads a view, an index array copies)."""
+    if len(index) and np.array_equal(index, np.arange(index[0], index[0] + len(index))):
+        return slice(int(index[0]), int(index[0]) + len(index))
+    return index
