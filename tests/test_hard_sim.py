@@ -245,6 +245,8 @@ def test_a_shin_no_longer_passes_through_the_steps_edge(robot, tmp_path):
 @pytest.mark.parametrize("args, words", [
     (["--kinematics", "--sensor", "hardware-like"], "for the simulated robot"),
     (["--kinematics", "--friction", "0.5"], "for the simulated robot"),
+    (["--kinematics", "--sensor-drift", "0.2"], "for the simulated robot"),
+    (["--sensor-drift", "12"], "SENSOR_DRIFT_MAX_DEG_S"),
     (["--friction", "20"], "--friction"),
     (["--sensor", "ideal"], "--sensor"),
 ])

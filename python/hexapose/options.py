@@ -29,7 +29,7 @@ __all__ = [
     "EXIT_OK", "EXIT_FAILURE", "EXIT_BAD_INPUT", "EXIT_SUPERVISOR", "stop_exit", "CliError",
     "finite_float", "positive_float", "non_negative_float", "integer", "positive_int",
     "non_negative_int", "probability", "correction_list", "in_range", "ranges", "SERVO_PROTOCOLS",
-    "FRICTION_RANGE", "friction", "add_ground_options", "ground_from_args",
+    "FRICTION_RANGE", "friction", "SENSOR_DRIFT_MAX_DEG_S", "sensor_drift", "add_ground_options", "ground_from_args",
     "add_sim_body_options", "sim_body_options_used", "add_real_robot_group",
     "real_robot_settings", "ROBOT_HELP", "SCENARIO_HELP", "load_robot", "load_scenario",
     "scenario_hint", "RELATIVE_SCENARIO",
@@ -172,6 +172,20 @@ def friction(text: str) -> float:
     return value
 
 
+SENSOR_DRIFT_MAX_DEG_S = 10.0
+"""deg/s: the most heading drift a simulated sensor may be given (`--sensor-drift`). A gyro
+without a magnetometer drifts about 0.01 to 1 deg/s; 10 is a broken one."""
+
+
+def sensor_drift(text: str) -> float:
+    value = finite_float(text)
+    if not abs(value) <= SENSOR_DRIFT_MAX_DEG_S:
+        raise argparse.ArgumentTypeError(f"{value:g} deg/s is outside -{SENSOR_DRIFT_MAX_DEG_S:g} .. "
+                                         f"{SENSOR_DRIFT_MAX_DEG_S:g} (SENSOR_DRIFT_MAX_DEG_S: a gyro "
+                                         f"without a magnetometer drifts about 0.01 to 1 deg/s)")
+    return value
+
+
 def add_sag_option(p: argparse.ArgumentParser) -> None:
     """--sag / --no-sag (walk, experiment, drive): None when neither is given, so that the robot
     file's [controller.sag] decides (`robot.sag_of`)."""
@@ -234,13 +248,18 @@ def add_sim_body_options(p: argparse.ArgumentParser) -> None:
                         "noise, 200 Hz output, 5 ms latency and resolution)")
     p.add_argument("--sensor-seed", type=non_negative_int, metavar="N", default=0,
                    help="seed of the hardware-like sensor's bias and noise (default %(default)s)")
+    p.add_argument("--sensor-drift", metavar="DEG/S", type=sensor_drift, default=0.0,
+                   help="the simulated sensor's heading drifts at this rate, as a gyro's without a "
+                        "magnetometer (with either sensor; default 0): what the controller's heading "
+                        "hold does with it (docs/controller.md, \"The heading held\")")
     p.add_argument("--friction", metavar="MU", type=friction,
                    help="simulated ground: the feet's friction coefficient (default 1; "
                         f"{FRICTION_RANGE[0]:g} .. {FRICTION_RANGE[1]:g})")
 
 
 def sim_body_options_used(args: argparse.Namespace) -> bool:
-    return args.sensor != "perfect" or args.sensor_seed != 0 or args.friction is not None
+    return args.sensor != "perfect" or args.sensor_seed != 0 or args.sensor_drift != 0.0 \
+        or args.friction is not None
 
 
 # the real robot's options (run, drive and serve) --------------------------------------------

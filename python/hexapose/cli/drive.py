@@ -144,8 +144,8 @@ def _cmd_drive(args: argparse.Namespace) -> int:
             raise CliError("--servo-port needs --servo (the protocol)")
         run_settings = real_robot_settings(args, args.watchdog_ms / 1e3)
         if args.sim_time or ground_options_used(args) or sim_body_options_used(args):
-            raise CliError("--sim-time, --slope-deg, --ledge-height, --stones-height, --sensor, --sensor-seed "
-                           "and --friction are for the simulated robot, not with --servo-port")
+            raise CliError("--sim-time, --slope-deg, --ledge-height, --stones-height, --sensor, --sensor-seed, "
+                           "--sensor-drift and --friction are for the simulated robot, not with --servo-port")
         body = HardwareBody(robot, run_settings, args.rate, out)
     else:
         if args.imu_port is not None or args.servo is not None:
@@ -154,7 +154,7 @@ def _cmd_drive(args: argparse.Namespace) -> int:
 
         ground = ground_from_args(args)
 
-        body = SimBody(robot, ground=ground, sensor=sensor_settings(args.sensor, args.sensor_seed),
+        body = SimBody(robot, ground=ground, sensor=sensor_settings(args.sensor, args.sensor_seed, args.sensor_drift),
                        friction=args.friction)
         if args.sim_time:
             # simulated time runs as fast as the machine goes: bounded before the first tick by

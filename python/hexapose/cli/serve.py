@@ -98,7 +98,7 @@ def _cmd_serve(args: argparse.Namespace) -> int:
             raise CliError("--slope-deg, --ledge-height and --stones-height are for the simulated robot")
         ground = ground_from_args(args)
     if sim_body_options_used(args) and (args.servo_port is not None or args.kinematics):
-        raise CliError("--sensor, --sensor-seed and --friction are for the simulated robot")
+        raise CliError("--sensor, --sensor-seed, --sensor-drift and --friction are for the simulated robot")
     if args.servo_port is not None:
         if args.kinematics:
             raise CliError("--kinematics runs no robot: not with --servo-port")
@@ -120,7 +120,7 @@ def _cmd_serve(args: argparse.Namespace) -> int:
         from ..runtime.bodies import sensor_settings
 
         # a start the ground cannot hold is refused here
-        body = SimBody(robot, ground=ground, sensor=sensor_settings(args.sensor, args.sensor_seed),
+        body = SimBody(robot, ground=ground, sensor=sensor_settings(args.sensor, args.sensor_seed, args.sensor_drift),
                        friction=args.friction)
 
         def make_body() -> Any:

@@ -71,22 +71,27 @@ SENSORS = ("perfect", "hardware-like")
 """The simulated body's attitude sensors: the truth, or the `paper-hardware` scenario's."""
 
 
-def sensor_settings(name: str, seed: int = 0) -> "ImuSettings | None":
+def sensor_settings(name: str, seed: int = 0, heading_drift_deg_s: float = 0.0) -> "ImuSettings | None":
     """The `ImuSettings` of sensor `name` (one of `SENSORS`; "paper-hardware" is the same as
-    "hardware-like") with noise seed `seed` (>= 0), or None for the perfect one."""
-    import dataclasses
+    "hardware-like") with noise seed `seed` (>= 0) and a heading drifting at
+    `heading_drift_deg_s` (a gyro without a magnetometer; 0: none), or None for the perfect one
+    that does not drift."""
+    from ..sim import ImuSettings
 
-    if name == "perfect":
-        return None
-    if name not in ("hardware-like", "paper-hardware"):
-        raise HexaposeError(f"sensor {name!r} is not one of {', '.join(SENSORS)} (or paper-hardware)")
     if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
         raise HexaposeError(f"sensor seed must be an integer >= 0, got {seed!r}")
+    if not (isinstance(heading_drift_deg_s, (int, float)) and math.isfinite(heading_drift_deg_s)):
+        raise HexaposeError(f"sensor heading drift must be a finite number of deg/s, got {heading_drift_deg_s!r}")
+    drift = (float(heading_drift_deg_s), 0.0, 0.0)
+    if name == "perfect":
+        return ImuSettings(drift_deg_s=drift) if heading_drift_deg_s else None
+    if name not in ("hardware-like", "paper-hardware"):
+        raise HexaposeError(f"sensor {name!r} is not one of {', '.join(SENSORS)} (or paper-hardware)")
     from ..scenario import load_scenario_file
     from ..scenarios import packaged_scenario_path
 
     preset = load_scenario_file(packaged_scenario_path("paper-hardware")).sensor
-    return dataclasses.replace(preset, seed=seed)
+    return replace(preset, seed=seed, drift_deg_s=drift)
 
 
 class Body(Protocol):
