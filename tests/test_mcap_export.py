@@ -485,3 +485,59 @@ def test_log_times_are_the_runs_start_plus_its_time_and_the_start_is_kept_in_log
     monkeypatch.setenv(START_ENV, "yesterday")
     with pytest.raises(HexaposeError, match="SOURCE_DATE_EPOCH='yesterday' must be a whole number"):
         run_start_unix_ns()
+
+
+def _contact_messages_as_dicts(name, rec, legs, ns, size):
+    """The contact channels' messages as json.dumps writes them from dicts (the messages'
+    definition: what the templates of `_contact_channels` must write to the byte)."""
+    def vec(v):
+        return {"x": float(v[0]), "y": float(v[1]), "z": float(v[2])} if np.isfinite(v).all() else None
+
+    def number(v):
+        return float(v) if np.isfinite(v) else None
+
+    fields = {"in_contact": (rec.in_contact, bool), "normal_force": (rec.normal_force, number),
+              "tangential_force": (rec.tangential_force_W, vec), "point": (rec.p_WA, vec),
+              "slip_velocity": (rec.slip_velocity_W, vec)}
+    dumps = lambda m: json.dumps(m, separators=(",", ":"), allow_nan=False)  # noqa: E731
+    feet, points = [], []
+    for m, n in enumerate(ns[rec.contact_index].tolist()):
+        stamp = {"sec": n // 1_000_000_000, "nsec": n % 1_000_000_000}
+        foot = [{"name": leg, **{k: v for k, v in ((k, f(a[m, i])) for k, (a, f) in fields.items()) if v is not None}}
+                for i, leg in enumerate(legs)]
+        feet.append(dumps({"timestamp": stamp, "feet": foot}))
+        balls = [{"pose": {"position": vec(rec.p_WA[m, i]), "orientation": {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}},
+                  "size": {"x": size, "y": size, "z": size}, "color": {"r": 0.95, "g": 0.45, "b": 0.1, "a": 0.9}}
+                 for i in range(len(legs)) if np.isfinite(rec.p_WA[m, i]).all() and rec.in_contact[m, i]]
+        points.append(dumps({"deletions": [], "entities": [{
+            "timestamp": stamp, "frame_id": WORLD_FRAME, "id": f"{name}/contacts", "lifetime": {"sec": 0, "nsec": 0},
+            "frame_locked": False, "metadata": [], "arrows": [], "cubes": [], "spheres": balls, "cylinders": [],
+            "lines": [], "triangles": [], "texts": [], "models": []}]}))
+    return feet, points
+
+
+def test_contact_messages_are_the_text_json_dumps_writes_of_them_with_nan_parts_left_out(walk_recording, robot,
+                                                                                         tmp_path):
+    from hexapose.mcap_export import _contact_channels, log_time_ns
+
+    rec = walk_recording
+    rng = np.random.default_rng(19)
+    # odd values where the recording has none: NaN forces and partly NaN vectors (left out),
+    # signed zeros, tiny and huge numbers (repr's exponent form), a foot loaded off the ground
+    normal = rec.normal_force.copy()
+    normal[1, 2], normal[3, 0], normal[4, 1] = np.nan, -0.0, 1e-300
+    slip = rec.slip_velocity_W.copy()
+    slip[2, 3, 1], slip[5, 0] = np.nan, [1e17, -1e-7, 0.1 + 0.2]
+    tangential = rng.normal(size=rec.tangential_force_W.shape) * 10.0 ** rng.integers(-8, 8, size=rec.tangential_force_W.shape)
+    in_contact = rec.in_contact.copy()
+    airborne = ~np.isfinite(rec.p_WA).all(axis=2)
+    in_contact[np.argmax(airborne.any(axis=1))] = True
+    rec = dataclasses.replace(rec, normal_force=normal, slip_velocity_W=slip, tangential_force_W=tangential,
+                              in_contact=in_contact)
+    ns = log_time_ns(rec.times, rec.start_unix_ns)
+    contacts, points = _contact_channels("rolling", rec, robot, ns)
+    feet_text, points_text = _contact_messages_as_dicts("rolling", rec, list(robot.leg_names), ns,
+                                                        2.0 * robot.foot_radius)
+    assert contacts.messages == feet_text
+    assert points.messages == points_text
+    assert "normal_force" not in json.loads(contacts.messages[1])["feet"][2]  # the NaN one

@@ -51,7 +51,6 @@ also attached (`robot.urdf`, `robot.toml`).
 from __future__ import annotations
 
 import json
-import math
 import pathlib
 import sys
 import xml.etree.ElementTree as ET
@@ -106,18 +105,8 @@ def log_time_ns(times: np.ndarray, start_unix_ns: int | None = None) -> np.ndarr
     return np.round(t * 1e9).astype(np.int64) + np.int64(start)
 
 
-def _stamp(ns: int) -> dict[str, int]:
-    return {"sec": int(ns // 1_000_000_000), "nsec": int(ns % 1_000_000_000)}
-
-
 def _stamp_texts(ns: np.ndarray) -> list[str]:
     return ['{"sec":%d,"nsec":%d}' % (t // 1_000_000_000, t % 1_000_000_000) for t in ns.tolist()]
-
-
-def _vec(v: np.ndarray) -> dict[str, float] | None:
-    if not np.isfinite(v).all():
-        return None
-    return {"x": float(v[0]), "y": float(v[1]), "z": float(v[2])}
 
 
 _VEC_TEXT = '{"x":%r,"y":%r,"z":%r}'
@@ -135,10 +124,6 @@ def quaternions_xyzw(R: np.ndarray) -> np.ndarray:
         mujoco.mju_mat2Quat(q, R_k)
         out[k] = q[1], q[2], q[3], q[0]
     return out
-
-
-def _number(x: float) -> float | None:
-    return float(x) if math.isfinite(x) else None
 
 
 def _json_string(text: str) -> str:
@@ -443,42 +428,64 @@ def _contact_channels(name: str, rec: Recording, robot: "Robot | None", ns: np.n
     for k, v in present.items():
         if len(v) != len(index):
             raise HexaposeError(f"recording {name!r}: {k} has {len(v)} instants, contact_index {len(index)}")
-    legs = _leg_names(rec, robot)
-    encode = {"in_contact": bool, "normal_force": lambda v: _number(float(v)), "tangential_force": _vec,
-              "point": _vec, "slip_velocity": _vec}
-
-    def contacts(m):
-        feet = []
-        for i, leg in enumerate(legs):
-            foot = {"name": leg}
-            for key, values in present.items():
-                value = encode[key](values[m, i])
-                if value is not None:
-                    foot[key] = value
-            feet.append(foot)
-        return {"timestamp": _stamp(ns[index[m]]), "feet": feet}
-
+    legs = [_json_string(leg) for leg in _leg_names(rec, robot)]
     times = ns[index]
+    stamps = _stamp_texts(times)
+    # per field, per instant and foot, its JSON text, or None where it is not finite (left out);
+    # formatted from plain floats (`%r` is json's float repr), not dicts a message for json.dumps
+    texts = {k: _field_texts(k, v) for k, v in present.items()}
+    heads = ['{"name":' + leg for leg in legs]
+
+    def feet(m: int) -> str:
+        parts = []
+        for i, head in enumerate(heads):
+            parts.append(head + "".join(f',"{k}":{t[m][i]}' for k, t in texts.items() if t[m][i] is not None) + "}")
+        return ",".join(parts)
+
     out = [_Channel(f"/{name}/contacts", "hexapose.FootContacts", times,
-                    [_dumps(contacts(m)) for m in range(len(index))])]
+                    ['{"timestamp":%s,"feet":[%s]}' % (stamps[m], feet(m)) for m in range(len(index))])]
     if rec.p_WA is not None:
         size = 2.0 * robot.foot_radius if robot is not None and robot.foot_radius > 0 else _CONTACT_SPHERE_M
-        p_WA, loaded = rec.p_WA, rec.in_contact
-
-        def spheres(m):
-            stamp = _stamp(ns[index[m]])
-            balls = [{"pose": {"position": _vec(p_WA[m, i]), "orientation": {"x": 0.0, "y": 0.0, "z": 0.0, "w": 1.0}},
-                      "size": {"x": size, "y": size, "z": size}, "color": _CONTACT_COLOUR}
-                     for i in range(p_WA.shape[1])
-                     if np.isfinite(p_WA[m, i]).all() and (loaded is None or loaded[m, i])]
-            return {"deletions": [], "entities": [{
-                "timestamp": stamp, "frame_id": WORLD_FRAME, "id": f"{name}/contacts",
-                "lifetime": {"sec": 0, "nsec": 0}, "frame_locked": False, "metadata": [],
-                "arrows": [], "cubes": [], "spheres": balls, "cylinders": [], "lines": [], "triangles": [],
-                "texts": [], "models": []}]}
-        out.append(_Channel(f"/{name}/contacts/points", "foxglove.SceneUpdate", times,
-                            [_dumps(spheres(m)) for m in range(len(index))]))
+        points = texts["point"]
+        loaded = None if rec.in_contact is None else np.asarray(rec.in_contact).astype(bool).tolist()
+        ball = ('{"pose":{"position":%s,"orientation":{"x":0.0,"y":0.0,"z":0.0,"w":1.0}},"size":'
+                + _dumps({"x": size, "y": size, "z": size}).replace("%", "%%")
+                + ',"color":' + _dumps(_CONTACT_COLOUR).replace("%", "%%") + "}")
+        scene = _template({"deletions": [], "entities": [{
+            "timestamp": _SLOT, "frame_id": WORLD_FRAME, "id": f"{name}/contacts",
+            "lifetime": {"sec": 0, "nsec": 0}, "frame_locked": False, "metadata": [],
+            "arrows": [], "cubes": [], "spheres": _SLOT, "cylinders": [], "lines": [], "triangles": [],
+            "texts": [], "models": []}]})
+        messages = []
+        for m in range(len(index)):
+            balls = [ball % point for i, point in enumerate(points[m])
+                     if point is not None and (loaded is None or loaded[m][i])]
+            messages.append(scene % (stamps[m], "[" + ",".join(balls) + "]"))
+        out.append(_Channel(f"/{name}/contacts/points", "foxglove.SceneUpdate", times, messages))
     return out
+
+
+_SLOT = "\x00slot"
+"""a placeholder value in a message `_template` makes a %-template of"""
+
+
+def _template(message: dict[str, Any]) -> str:
+    """`_dumps(message)` as a %-template, each `_SLOT` value its `%s`: the message's text
+    exactly, its variable parts formatted in."""
+    return _dumps(message).replace("%", "%%").replace(_dumps(_SLOT), "%s")
+
+
+def _field_texts(field: str, values: np.ndarray) -> list[list[str | None]]:
+    """Per instant and foot, the JSON text of a contact field (`_contact_channels`): a bool,
+    a number, or an {x, y, z}; None where a number is not finite (JSON has no NaN)."""
+    if field == "in_contact":
+        return [["true" if v else "false" for v in row] for row in np.asarray(values).astype(bool).tolist()]
+    v = np.asarray(values, dtype=np.float64)
+    finite = np.isfinite(v) if field == "normal_force" else np.isfinite(v).all(axis=-1)
+    if field == "normal_force":
+        return [[repr(x) if f else None for x, f in zip(row, ok)] for row, ok in zip(v.tolist(), finite.tolist())]
+    return [[_VEC_TEXT % tuple(x) if f else None for x, f in zip(row, ok)]
+            for row, ok in zip(v.tolist(), finite.tolist())]
 
 
 # --- the file ------------------------------------------------------------------------------

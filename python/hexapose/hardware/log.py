@@ -35,6 +35,25 @@ def _cell(x: Any) -> str:
     return str(x)
 
 
+_PLAIN_NUMBERS = frozenset((int, float))
+"""the types whose rows `_row_text` joins in one pass (a list from `ndarray.tolist()`, counts)"""
+
+
+def _row_text(values: Sequence[Any]) -> str:
+    """The CSV row of `values`, each cell `_cell`'s text. A row of plain Python ints and floats
+    (a drive's per-tick rows: about 4 a tick) is joined in one pass of repr, whose text for
+    those types is `_cell`'s (an int's repr is its str; a non-finite float's, the only reprs
+    with an "n" in them, "nan", "inf" and "-inf", becomes the empty cell); any other row (a
+    numpy scalar, a bool, a string) goes cell by cell."""
+    if _PLAIN_NUMBERS.issuperset(map(type, values)):
+        cells = list(map(repr, values))
+        line = ",".join(cells)
+        if "n" not in line:
+            return line
+        return ",".join(["" if "n" in c else c for c in cells])
+    return ",".join(_cell(v) for v in values)
+
+
 class _FlushedFile:
     """A text file written line by line from any thread, each line flushed; `close` fsyncs.
     Lines written after `close` are dropped (a late sensor sample after the stop)."""
@@ -79,7 +98,7 @@ class CsvLog(_FlushedFile):
         if len(values) != len(self.columns):
             raise ValueError(f"{self.path.name}: {len(values)} values for "
                              f"{len(self.columns)} columns")
-        self._write_line(",".join(_cell(v) for v in values) + "\n")
+        self._write_line(_row_text(values) + "\n")
 
 
 class EventLog(_FlushedFile):

@@ -35,6 +35,7 @@ from typing import Any
 
 import numpy as np
 
+from .. import _core
 from ..controller import Controller
 from ..limits import MAX_SAMPLES
 from ..metrics import (CONTACT_DEFINITIONS, attitude_block, contact_block, joint_tracking_block,
@@ -51,6 +52,9 @@ __all__ = ["DriveRecorder", "DRIVE_REPORT_FILES", "METRICS_SCHEMA"]
 METRICS_SCHEMA = 1
 DRIVE_REPORT_FILES = ("report.md", "metrics.json", "log.npz", "attitude.png", "joints.png", "feet.png", "log.mcap")
 """The files `DriveRecorder.finish` writes (feet.png with the simulated body only)."""
+_ORIGIN = np.zeros(3)
+"""the position of the poses made only for their rotation's angles (never written to)"""
+_ORIGIN.flags.writeable = False
 CONTACT_PERIOD_S = 0.01
 """s between contact readouts of the simulated body (the experiment's and the walk's period)."""
 
@@ -88,6 +92,7 @@ class DriveRecorder:
         self._posture_cmd = tuple(controller.state.posture)
         self._velocity6 = np.empty(6)
         n = self.robot.n_legs
+        self._q_shape = (n, 3)
         self.k = _Series(dtype=np.int64)
         self.wall = _Series()
         """perf_counter time of each tick's record (a real robot's logs are on this clock)"""
@@ -109,9 +114,12 @@ class DriveRecorder:
         """ticks recorded"""
         return self.k.n
 
-    def tick(self, k: int, q: np.ndarray, command: Any, attitude: np.ndarray | None, state: Any) -> None:
+    def tick(self, k: int, q: np.ndarray, command: Any, attitude: np.ndarray | None, state: Any,
+             euler: np.ndarray | None = None) -> None:
         """Tick k: the targets `q` sent, the `command` and measured `attitude` (R_WB or None)
-        the controller stepped on, its `state` after the step."""
+        the controller stepped on, its `state` after the step; `euler`: the attitude's paper
+        angles (3,) rad when the caller has them already (`Pose(0, attitude).euler("paper")`,
+        which also checked it is a rotation), else they are made here."""
         if command.posture is not None:
             self._posture_cmd = tuple(command.posture)
         if self.k.n >= MAX_SAMPLES:  # a keyboard drive has no length known before
@@ -119,18 +127,22 @@ class DriveRecorder:
             return
         posture = self._posture_cmd if self.level else tuple(state.posture)
         heading = state.heading[2]
-        R_cmd = Pose.from_euler(np.zeros(3), (heading + posture[5], posture[4], posture[3]), "ypr").rotation
+        # a rotation by construction: its paper angles straight from the core (`Pose.euler`'s own
+        # call, without a Pose that would check it again)
+        R_cmd = Pose.from_euler(_ORIGIN, (heading + posture[5], posture[4], posture[3]), "ypr").rotation
         i = self.k.n
         if i == 0:  # the wall clock at tick 0 (the run's start, or SOURCE_DATE_EPOCH's)
             self._start_ns = run_start_unix_ns(k / self.rate)
         self.k.append(k)
         self.wall.append(time.perf_counter())
         s = self.series
-        s["q_cmd"].append(np.reshape(q, (self.robot.n_legs, 3)))
-        s["plan_euler"].append(Pose(np.zeros(3), R_cmd).euler("paper"))
+        s["q_cmd"].append(np.reshape(q, self._q_shape))
+        s["plan_euler"].append(_core.matrices_to_euler(R_cmd[None], "paper")[0])
         s["plan_positions"].append(state.pose.position)
         s["plan_stance"].append(state.in_stance)
-        s["euler"].append(Pose(np.zeros(3), attitude).euler("paper") if attitude is not None else np.nan)
+        if attitude is not None and euler is None:
+            euler = Pose(_ORIGIN, attitude).euler("paper")
+        s["euler"].append(euler if attitude is not None else np.nan)
         sim = self.sim
         if sim is None:
             return
@@ -174,8 +186,6 @@ class DriveRecorder:
         times = self.times()
         truth: dict[str, Any] = {}
         if self.sim is not None:
-            from .. import _core
-
             t = {name: x.array() for name, x in self.truth.items()}
             truth = dict(t, sim_times=t["sim_times"] - t["sim_times"][0] + times[0],
                          euler_true=_core.matrices_to_euler(np.ascontiguousarray(t["R_WB"]), "paper"),

@@ -218,15 +218,17 @@ class ControllerSource:
         vel = state.velocity
         self.state_log.row([k, t, sent_s, late_s, float(p[0]), float(p[1]), float(p[2]),
                             state.heading[2], *vel, state.margin, "+".join(clamped)])
+        euler = None
         if attitude is not None:
-            e = np.degrees(Pose(np.zeros(3), attitude).euler("paper"))
+            euler = Pose(np.zeros(3), attitude).euler("paper")  # rad, for the recorder too
+            e = np.degrees(euler)
             extra = self.body.position().tolist() if self.has_position else []  # type: ignore[attr-defined]
             if self.has_truth:
                 extra += np.degrees(Pose(np.zeros(3), self.body.true_attitude()).euler("paper")).tolist()  # type: ignore[attr-defined]
             self.attitude_log.row([k, t, float(e[0]), float(e[1]), float(e[2]), *extra])
         self._attitude = attitude
         if self.recorder is not None:
-            self.recorder.tick(k, tick.q, command, attitude, state)
+            self.recorder.tick(k, tick.q, command, attitude, state, euler)
 
     def sent(self, tick: Tick) -> None:
         pass
@@ -259,8 +261,10 @@ class ControllerSource:
     def after(self, k: int, t: float, tick: Tick | None) -> None:
         if self.feet_log is not None:
             load, contact_x = self.body.feet()  # type: ignore[attr-defined]
-            self.feet_log.row([k, t, *load.tolist(), *("" if math.isnan(x) else x for x in contact_x),
-                               *(int(b) for b in self._state.in_stance)])
+            # plain floats and ints (a NaN contact point, a foot with no contact, is written
+            # as the empty cell), so the row is joined in one pass (`hardware.log`)
+            self.feet_log.row([k, t, *load.tolist(), *np.asarray(contact_x, dtype=np.float64).tolist(),
+                               *np.asarray(self._state.in_stance, dtype=np.int64).tolist()])
         if self.live is not None and tick is not None:
             self.live.tick(k, t, tick.q, self._state, self._attitude, self.body)
 
