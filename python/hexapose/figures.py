@@ -54,6 +54,38 @@ def thinned(t: np.ndarray, y: np.ndarray, max_points: int = MAX_POINTS) -> tuple
     if n <= max_points:
         return t, y
     edges = np.linspace(0, n, max_points // 2 + 1).astype(int)
+    if y.ndim == 1 and y.dtype.kind == "f" and len(edges) > 1 and bool(np.all(np.diff(edges) > 0)):
+        idx = _envelope(y, edges)
+        return t[idx], y[idx]
+    return _envelope_by_stretch(t, y, edges)
+
+
+def _envelope(y: np.ndarray, edges: np.ndarray) -> np.ndarray:
+    """The samples `thinned` keeps of a float curve `y` (K,) cut at `edges` (increasing, every
+    stretch a sample or more), found for all stretches at once: per stretch with a finite
+    value its first minimum and first maximum as nanargmin and nanargmax find them (NaN
+    counted as +inf, -inf), in order; its first sample where it has none. The samples
+    `_envelope_by_stretch` keeps (tests/test_figures_thinned.py), without its 2500 numpy calls
+    a curve: the default walk's 144 curves took most of its folder's 15 s CPU that way."""
+    starts = edges[:-1]
+    nan = np.isnan(y)
+    has_finite = np.logical_or.reduceat(np.isfinite(y), starts)
+    position = np.arange(len(y))
+    beyond = len(y)  # never a stretch's first position: the stretch's own samples are smaller
+
+    def first_where(values: np.ndarray, reduce: np.ufunc) -> np.ndarray:
+        extreme = reduce.reduceat(values, starts)
+        stretch = np.repeat(np.arange(len(starts)), np.diff(edges))
+        return np.minimum.reduceat(np.where(values == extreme[stretch], position, beyond), starts)
+
+    lo = first_where(np.where(nan, np.inf, y), np.minimum)
+    hi = first_where(np.where(nan, -np.inf, y), np.maximum)
+    pairs = np.column_stack([np.where(has_finite, np.minimum(lo, hi), starts), np.maximum(lo, hi)])
+    return pairs[np.column_stack([np.ones(len(starts), dtype=bool), has_finite])]
+
+
+def _envelope_by_stretch(t: np.ndarray, y: np.ndarray, edges: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """`thinned`'s envelope one stretch at a time (any curve: `_envelope` takes the float ones)."""
     keep = []
     for a, b in zip(edges[:-1], edges[1:]):
         seg = y[a:b]
