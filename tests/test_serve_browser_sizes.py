@@ -9,6 +9,7 @@ size (not asserted: the machine is shared)."""
 
 from __future__ import annotations
 
+import json
 import math
 import os
 import pathlib
@@ -36,13 +37,13 @@ def images(tmp_path_factory) -> pathlib.Path:
 @pytest.fixture(scope="module")
 def ramp_server(tmp_path_factory):
     with serving(HEXAPOSE, tmp_path_factory.mktemp("serve-ramp"),
-                 "--slope-deg", str(SLOPE_DEG), "--ramp-start", str(RAMP_START)) as served:
-        yield served["url"]
+                 "--slope-deg", str(SLOPE_DEG), "--ramp-start", str(RAMP_START), "--loads") as served:
+        yield served
 
 
 @pytest.fixture(scope="module")
 def ramp_tab(browser, ramp_server):  # noqa: F811 - the fixture of test_serve_browser
-    t = Tab(browser, ramp_server)
+    t = Tab(browser, ramp_server["url"])
     try:
         yield t
     finally:
@@ -152,7 +153,7 @@ def test_the_camera_resets_and_follows_the_body_and_stays_put_when_not_following
     assert tab.js("document.getElementById('camera-follow').checked") is True
 
 
-def test_the_gait_controls_show_the_controllers_limits_and_reach_the_controller(ramp_tab):
+def test_the_gait_controls_show_the_controllers_limits_and_reach_the_controller(ramp_tab, ramp_server):
     tab = ramp_tab
     g = tab.js("window.hexapose.hello.gait_limits")
     assert tab.js("+document.getElementById('step-height').max") == math.floor(g["max_step_height"] * 1000)
@@ -175,6 +176,12 @@ def test_the_gait_controls_show_the_controllers_limits_and_reach_the_controller(
     tab.wait("window.hexapose.config.duty === 0.6", 20.0)
     tab.wait("window.hexapose.frame && Math.abs(window.hexapose.frame.cycle_time - 1.6) < 1e-9", 20.0)
     assert tab.js("document.getElementById('duty-v').value") == "0.60"
+    # `serve --loads` reaches every loop's controller, the new duty's too (each loop's start
+    # event), and the page says it
+    starts = [next(e for e in map(json.loads, p.read_text().splitlines()) if e["event"] == "start")
+              for p in sorted(ramp_server["out"].glob("loop-*/events.jsonl"))]
+    assert len(starts) >= 2 and all(e["settings"]["loads"] is True for e in starts), starts
+    assert tab.js("document.getElementById('body-kind').textContent") == "simulated, feet's loads"
 
 
 def test_the_status_box_is_live_in_the_kinematics_mode_and_the_plot_ticks_read_apart(ramp_tab):

@@ -30,7 +30,7 @@ __all__ = [
     "finite_float", "positive_float", "non_negative_float", "integer", "positive_int",
     "non_negative_int", "probability", "correction_list", "in_range", "ranges", "SERVO_PROTOCOLS",
     "FRICTION_RANGE", "friction", "SENSOR_DRIFT_MAX_DEG_S", "sensor_drift", "add_ground_options", "ground_from_args",
-    "add_sim_body_options", "sim_body_options_used", "add_real_robot_group",
+    "add_loads_option", "add_sim_body_options", "sim_body_options_used", "add_real_robot_group",
     "real_robot_settings", "ROBOT_HELP", "SCENARIO_HELP", "load_robot", "load_scenario",
     "scenario_hint", "RELATIVE_SCENARIO",
 ]
@@ -237,6 +237,17 @@ def ground_from_args(args: argparse.Namespace) -> Any:
                               stones_seed=args.stones_seed)
     except ValueError as exc:
         raise CliError(f"--slope-deg/--ledge-height/--stones-*: {exc}") from None
+
+
+def add_loads_option(p: argparse.ArgumentParser) -> None:
+    """--loads (`drive` and `serve`): the feet's loads in N as the controller's contact signal."""
+    p.add_argument("--loads", action="store_true",
+                   help="feed the feet's loads in N instead of the contact flags: "
+                        "hand-overs by force, stance feet pressed towards their share, a "
+                        "swing that meets a step's face rises (docs/controller.md); on a "
+                        "real robot from its servos' Present Load (DYNAMIXEL XL430 at a "
+                        "baud that carries it; a static estimate, not yet good enough "
+                        "to walk on: docs/hardware.md)")
 
 
 def add_sim_body_options(p: argparse.ArgumentParser) -> None:

@@ -108,7 +108,8 @@ function onHello(h) {
 function applyConfig(c) {
   const old = page.config;
   page.config = c;
-  $('body-kind').textContent = c.body === 'none' ? 'kinematics only' : c.body === 'sim' ? 'simulated' : 'real robot';
+  $('body-kind').textContent = (c.body === 'none' ? 'kinematics only' : c.body === 'sim' ? 'simulated' : 'real robot')
+    + (c.loads && c.body !== 'none' ? ", feet's loads" : '');
   if (page.mode === 'live') $('correction').value = c.correction;
   $('gait').value = c.gait;
   $('level').checked = !!c.level;

@@ -15,7 +15,7 @@ import sys
 from typing import Any
 
 from ..options import (EXIT_OK, ROBOT_HELP, CliError, add_ground_options, add_real_robot_group, ground_options_used,
-                       add_sag_option, add_sim_body_options, ground_from_args, in_range, load_robot, ranges,
+                       add_loads_option, add_sag_option, add_sim_body_options, ground_from_args, in_range, load_robot, ranges,
                        real_robot_settings, sim_body_options_used, stop_exit)
 from ..robot import CORRECTIONS
 from ..walk import GAITS
@@ -77,13 +77,7 @@ def register(commands: Any) -> None:
                                 "default on the simulated robot when levelling on a ramp or step)")
     drive_cmd.add_argument("--no-contacts", dest="contacts", action="store_false",
                            help="plan every foothold on the controller's plane, landing on time")
-    drive_cmd.add_argument("--loads", action="store_true",
-                           help="feed the feet's loads in N instead of the contact flags: "
-                                "hand-overs by force, stance feet pressed towards their share, a "
-                                "swing that meets a step's face rises (docs/controller.md); on a "
-                                "real robot from its servos' Present Load (DYNAMIXEL XL430 at a "
-                                "baud that carries it; a static estimate, not yet good enough "
-                                "to walk on: docs/hardware.md)")
+    add_loads_option(drive_cmd)
     drive_cmd.add_argument("--watchdog-ms", type=loop_watchdog, metavar="MS", default=200.0,
                            help="stop when a tick is this late, or the servo link or the sensor "
                                 "is silent this long (default %(default)g; at most "

@@ -13,7 +13,7 @@ import sys
 from typing import Any
 
 from ..options import (EXIT_OK, ROBOT_HELP, CliError, add_ground_options, add_real_robot_group,
-                       add_sim_body_options, ground_from_args, ground_options_used, in_range, load_robot,
+                       add_loads_option, add_sim_body_options, ground_from_args, ground_options_used, in_range, load_robot,
                        non_negative_float, non_negative_int, positive_float, ranges,
                        real_robot_settings, sim_body_options_used)
 from ..robot import CORRECTIONS
@@ -57,6 +57,7 @@ def register(commands: Any) -> None:
                    help="swing height at the start, m (default %(default)g)")
     p.add_argument("--no-level", dest="level", action="store_false",
                    help="start with levelling off (the page switches it)")
+    add_loads_option(p)
     lim = ranges()
     p.add_argument("--watchdog-ms", type=in_range(*lim.LOOP_WATCHDOG_MS_RANGE, "ms", "LOOP_WATCHDOG_MS_RANGE"),
                    metavar="MS",
@@ -99,6 +100,8 @@ def _cmd_serve(args: argparse.Namespace) -> int:
         ground = ground_from_args(args)
     if sim_body_options_used(args) and (args.servo_port is not None or args.kinematics):
         raise CliError("--sensor, --sensor-seed, --sensor-drift and --friction are for the simulated robot")
+    if args.loads and args.kinematics:
+        raise CliError("--loads feeds the feet's loads to the controller: the kinematics mode has none")
     if args.servo_port is not None:
         if args.kinematics:
             raise CliError("--kinematics runs no robot: not with --servo-port")
@@ -129,7 +132,7 @@ def _cmd_serve(args: argparse.Namespace) -> int:
     settings = ServeSettings(host=args.host, port=args.port, rate=args.rate,
                              kinematics_only=args.kinematics, watchdog_s=watchdog_s,
                              step_height=args.step_height, ground=ground,
-                             require_token=True if args.token else None,
+                             require_token=True if args.token else None, loads=args.loads,
                              allow_hosts=tuple(args.allow_host))
     server = Server(robot, settings, out, make_body,
                     ControllerChoice(correction=args.correction, level=args.level, gait=args.gait))

@@ -35,7 +35,7 @@ from dataclasses import dataclass
 from typing import Any, Callable
 
 from ..controller import Controller
-from ..drive.job import DriveResult, DriveSettings, drive
+from ..drive.job import REAL_ROBOT_LOADS_WARNING, DriveResult, DriveSettings, drive
 from ..errors import HexaposeError
 from ..export.urdf import robot_to_urdf, urdf_joint_names
 from ..outputs import new_run_folder
@@ -99,6 +99,9 @@ class ServeSettings:
     watchdog_s: float = 0.2
     cycle_time: float = 1.0
     step_height: float = 0.03
+    loads: bool = False
+    """the feet's loads in N as the controller's contact signal (`drive --loads`): the simulated
+    feet's, or a real robot's servos' Present Load"""
     ground: Any = None
     """the simulated ground (`sim.ground.GroundSettings`; None: flat), drawn by the page"""
     require_token: bool | None = None
@@ -232,7 +235,7 @@ class Server:
                 watcher = threading.Thread(target=watch, daemon=True, name="serve-stop")
                 watcher.start()
             settings = DriveSettings(watchdog_s=self.settings.watchdog_s, status_every_s=1e9,
-                                     log_ticks=False)
+                                     log_ticks=False, loads=self.settings.loads)
             result: DriveResult = drive(self.controller, body, source, settings,
                                         new_run_folder(self.out / f"loop-{self.loop_runs}"))
             # a recording under way, or stopped at its cap, unwritten: to the writer thread, for
@@ -270,7 +273,8 @@ class Server:
                 "cycle_time": s.cycle_time if c.cycle_time is None else c.cycle_time,
                 "duty": c.duty if c.duty is not None else duties.get(c.gait, [None])[0],
                 "body": "none" if self.settings.kinematics_only or self.make_body is None else
-                "sim" if getattr(self.make_body, "simulated", True) else "hardware"}
+                "sim" if getattr(self.make_body, "simulated", True) else "hardware",
+                "loads": s.loads}
 
     # the web thread ------------------------------------------------------------------------
 
@@ -318,6 +322,8 @@ class Server:
                          "robot; the token is new at each start, keep it to the people who may drive")
         elif token is not None:
             lines.append("a token is needed (--token): the URL above has it")
+        if self.settings.loads and self.make_body is not None and not getattr(self.make_body, "simulated", True):
+            lines.append(REAL_ROBOT_LOADS_WARNING)
         return lines
 
     def _web_main(self) -> None:
