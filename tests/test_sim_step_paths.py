@@ -1,7 +1,8 @@
 """The simulation's stepping fast paths give the general paths' numbers to the bit: commands
 checked once for a block of physics steps (`SimRobot.step_commands`, `step_rows`) against a
 `command` and a `step(1)` per row, and the playback's interpolated setpoints made a block of
-control intervals at a time against one interval at a time."""
+control intervals at a time against one interval at a time; the feet's contacts, read once a
+physics step, are that step's."""
 
 from __future__ import annotations
 
@@ -102,3 +103,36 @@ def test_play_gives_the_same_recording_with_its_setpoints_made_per_block_or_per_
                  "tangential_force_W", "p_WA", "in_contact", "contact_normal_W", "slip_velocity_W"):
         a, b = getattr(blocks, name), getattr(intervals, name)
         assert a.shape == b.shape and a.tobytes() == b.tobytes(), name
+
+
+def _contact_bytes(c) -> bytes:
+    return b"".join(a.tobytes() for a in (c.normal_force, c.tangential_force_W, c.p_WA, c.in_contact, c.normal_W))
+
+
+def test_foot_contacts_are_read_once_a_physics_step_and_each_call_gets_its_own_arrays():
+    robot = Robot.default()
+    sim = _standing(robot, SimSettings())
+    first = sim.foot_contacts()
+    assert first.in_contact.all()
+    first.normal_force[:] = -1.0  # a caller's change reaches no other caller
+    again = sim.foot_contacts()
+    assert _contact_bytes(again) == _contact_bytes(sim._read_foot_contacts())
+    # a step (the servos pushing the body up) is a new readout, the contacts of that step
+    sim.command(robot.solve(robot.stance_pose) + np.array([0.0, -0.05, 0.05]))
+    sim.step(5)
+    stepped = sim.foot_contacts()
+    assert _contact_bytes(stepped) == _contact_bytes(sim._read_foot_contacts())
+    assert _contact_bytes(stepped) != _contact_bytes(again)
+    q, qd = _setpoint_rows(robot, 4)
+    sim.step_commands(q, qd)
+    assert _contact_bytes(sim.foot_contacts()) == _contact_bytes(sim._read_foot_contacts())
+    # and so is a reset, whose clock restarts at 0: two at different heights, two readouts
+    stance = robot.stance_pose
+    q0 = robot.solve(stance)
+    sim.reset(q0, stance.position, stance.rotation)
+    high = sim.foot_contacts()
+    sim.reset(q0, stance.position + np.array([0.0, 0.0, -0.002]), stance.rotation)
+    assert sim.time == 0.0
+    low = sim.foot_contacts()
+    assert _contact_bytes(low) == _contact_bytes(sim._read_foot_contacts())
+    assert low.normal_force.sum() > high.normal_force.sum()

@@ -188,6 +188,10 @@ class SimRobot:
         # the model's options are fixed once it is built (from `settings`)
         self._timestep = float(m.opt.timestep)
         self._joint_shape = (self.n_legs, 3)
+        # counts the calls that change the state (reset and the steps): with MuJoCo's clock,
+        # which physics step the cached foot contacts are of
+        self._state_serial = 0
+        self._contacts: tuple[tuple[int, float], FootContacts] | None = None
         # the hardware-like servo (sim/servo.py) when the settings ask for it: it sets ctrl
         # from the state at every physics step
         self._servo = HardwareServo(self.settings, spec.servo, 3 * self.n_legs) \
@@ -211,6 +215,7 @@ class SimRobot:
         p_WB = np.asarray(p_WB, dtype=np.float64).reshape(3)
         if not np.all(np.isfinite(p_WB)):
             raise ValueError(f"p_WB must be finite, got {p_WB!r}")
+        self._state_serial += 1
         mujoco.mj_resetData(self.model, self.data)
         quat_wxyz = np.empty(4)
         mujoco.mju_mat2Quat(quat_wxyz, R_WB.reshape(9))
@@ -241,6 +246,7 @@ class SimRobot:
         m, d = self.model, self.data
         servo = self._servo
         mj_step = mujoco.mj_step
+        self._state_serial += 1
         if servo is None:
             for _ in range(n):
                 mj_step(m, d)
@@ -285,6 +291,7 @@ class SimRobot:
         m, d = self.model, self.data
         mj_step = mujoco.mj_step
         servo = self._servo
+        self._state_serial += 1
         if servo is None:
             ctrl = self._ctrl
             for row in rows.ctrl[start:stop]:
@@ -369,7 +376,19 @@ class SimRobot:
         return self.data.actuator_force.reshape(self.n_legs, 3).copy()
 
     def foot_contacts(self) -> FootContacts:
-        """Per-foot ground contact forces and points of the last step."""
+        """Per-foot ground contact forces and points of the last step. Read once per physics
+        step (the body's feet, the drive's recorder and the contact signal ask after the
+        same one), each call given its own arrays. The step is known by the calls that take
+        one (`reset`, `step`, `step_rows`) and MuJoCo's clock: a state changed directly in
+        `data` and recomputed without a step (mj_forward) is not seen."""
+        key = (self._state_serial, float(self.data.time))
+        if self._contacts is None or self._contacts[0] != key:
+            self._contacts = (key, self._read_foot_contacts())
+        c = self._contacts[1]
+        return FootContacts(normal_force=c.normal_force.copy(), tangential_force_W=c.tangential_force_W.copy(),
+                            p_WA=c.p_WA.copy(), in_contact=c.in_contact.copy(), normal_W=c.normal_W.copy())
+
+    def _read_foot_contacts(self) -> FootContacts:
         m, d = self.model, self.data
         n = self.n_legs
         # per foot, summed over its contacts: the friction force, the normal force, the normal
