@@ -9,7 +9,10 @@ instants k and k + 1 follows `SimSettings.servo_setpoint`:
 After the motion the last command (zero velocity) is held for the hold. At every instant,
 before its command acts: body pose, the IMU's reading, measured joint angles and the servo
 torques of the step that ended there; every `contact_every` instants the foot contacts
-(costly: about 0.2 ms a readout) and each foot's slip velocity.
+(about 0.05-0.1 ms a readout, the costliest) and each foot's slip velocity. The interpolated
+setpoints of 256 control intervals are made at once and checked once
+(`SimRobot.command_rows`), the same numbers as interval by interval, which a setpoint that
+is not finite falls back to (it is refused where it is, as before).
 
 Bounded before the first step: at most `limits.MAX_SAMPLES` samples and `limits.MAX_SIM_STEPS`
 physics steps. Checked at every control instant: a state gone bad (`SimRobot.check_stable`)
