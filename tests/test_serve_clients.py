@@ -146,7 +146,12 @@ def test_one_tab_drives_the_others_watch_until_they_take_control(live):
     async def talk() -> None:
         from websockets.asyncio.client import connect
 
-        async with connect(live.ws_url, max_size=2 ** 22) as a, connect(live.ws_url, max_size=2 ** 22) as b:
+        # close_timeout: this test stops reading a's and b's frames before it closes them (a page
+        # reads every one), so their receive queues are full and the close handshake would wait
+        # the library's 10 s each (20 s of this test's 23); after 0.5 s the TCP connection ends,
+        # as a closed tab's does, which is what the server must see
+        async with connect(live.ws_url, max_size=2 ** 22, close_timeout=0.5) as a, \
+                connect(live.ws_url, max_size=2 ** 22, close_timeout=0.5) as b:
             for ws in (a, b):
                 await ws.recv()
                 assert (await _next(ws, ("control",)))["driver"] is None
