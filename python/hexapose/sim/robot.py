@@ -34,7 +34,7 @@ from .mjcf import (BASE_BODY, BASE_JOINT, GROUND_GEOM, LIMB_HIT_SUFFIX, SimSetti
                    robot_to_mjcf)
 from .servo import HardwareServo
 
-__all__ = ["SimRobot", "FootContacts", "SettleReport", "SimWarningError", "UnstableSimulationError"]
+__all__ = ["SimRobot", "CommandRows", "FootContacts", "SettleReport", "SimWarningError", "UnstableSimulationError"]
 
 
 class SimWarningError(RuntimeError):
@@ -94,6 +94,19 @@ class FootContacts:
     """(n_legs, 3) world frame W: the ground's unit normal at A, out of the ground (the
     normal-force-weighted mean of the foot's contacts'; +z on flat ground); NaN where `p_WA` is.
     The foot's whole force is `normal_force` * this + `tangential_force_W`."""
+
+
+@dataclass(frozen=True, eq=False)
+class CommandRows:
+    """Servo commands of consecutive physics steps, checked (`SimRobot.command_rows`)."""
+
+    q_des: np.ndarray
+    """(n_steps, 3 n_legs) rad, joint i of leg l at column 3 l + i."""
+    qd_des: np.ndarray
+    """(n_steps, 3 n_legs) rad/s."""
+    ctrl: np.ndarray | None
+    """(n_steps, 3 n_legs) the ideal servo's ctrl of each step; None with the hardware-like
+    servo, which sets ctrl from the state at every step."""
 
 
 @dataclass(frozen=True)
@@ -158,8 +171,27 @@ class SimRobot:
         self._elliptic = int(m.opt.cone) == int(mujoco.mjtCone.mjCONE_ELLIPTIC)
         # ctrl = q_d + (kd / kp) qd_d gives the velocity feed-forward (mjcf module doc)
         self._feedforward_gain = spec.servo.damping / spec.servo.kp
-        # a view of MjData's warning counters (it stays valid: MjData is reset in place)
+        # views of MjData's arrays (they stay valid: MjData is reset in place), read at every
+        # step or control instant without a lookup or a copy
         self._warning_counts = self.data.warning.number
+        self._unstable_counts = self._warning_counts[_UNSTABLE_SLICE]
+        d = self.data
+        self._ctrl = d.ctrl
+        self._qpos_base = d.qpos[self._base_qpos:self._base_qpos + 3]
+        self._quat_base = d.qpos[self._base_qpos + 3:self._base_qpos + 7]
+        self._qvel_base = d.qvel[self._base_dof:self._base_dof + 3]
+        self._omega_base = d.qvel[self._base_dof + 3:self._base_dof + 6]
+        # the joints' qpos and qvel as slices where they are consecutive (they are, in the
+        # MJCF's order): a view instead of a gather
+        self._qpos_joints = _as_slice(self._qpos_adr)
+        self._qvel_joints = _as_slice(self._dof_adr)
+        # the model's options are fixed once it is built (from `settings`)
+        self._timestep = float(m.opt.timestep)
+        self._joint_shape = (self.n_legs, 3)
+        # counts the calls that change the state (reset and the steps): with MuJoCo's clock,
+        # which physics step the cached foot contacts are of
+        self._state_serial = 0
+        self._contacts: tuple[tuple[int, float], FootContacts] | None = None
         # the hardware-like servo (sim/servo.py) when the settings ask for it: it sets ctrl
         # from the state at every physics step
         self._servo = HardwareServo(self.settings, spec.servo, 3 * self.n_legs) \
@@ -183,6 +215,7 @@ class SimRobot:
         p_WB = np.asarray(p_WB, dtype=np.float64).reshape(3)
         if not np.all(np.isfinite(p_WB)):
             raise ValueError(f"p_WB must be finite, got {p_WB!r}")
+        self._state_serial += 1
         mujoco.mj_resetData(self.model, self.data)
         quat_wxyz = np.empty(4)
         mujoco.mju_mat2Quat(quat_wxyz, R_WB.reshape(9))
@@ -203,19 +236,72 @@ class SimRobot:
             self._servo.set_setpoint(q_des, qd)
             return
         if qd_des is None:
-            self.data.ctrl[:] = q_des
+            self._ctrl[:] = q_des
         else:
             qd = self._joint_array(qd_des, "qd_des").reshape(-1)
-            self.data.ctrl[:] = q_des + self._feedforward_gain * qd
+            self._ctrl[:] = q_des + self._feedforward_gain * qd
 
     def step(self, n: int = 1) -> None:
         """Advance n physics steps of `settings.timestep`."""
         m, d = self.model, self.data
         servo = self._servo
+        mj_step = mujoco.mj_step
+        self._state_serial += 1
+        if servo is None:
+            for _ in range(n):
+                mj_step(m, d)
+            return
         for _ in range(n):
-            if servo is not None:
-                d.ctrl[:] = servo.ctrl(d.qpos[self._qpos_adr], d.qvel[self._dof_adr])
-            mujoco.mj_step(m, d)
+            d.ctrl[:] = servo.ctrl(d.qpos[self._qpos_joints], d.qvel[self._qvel_joints])
+            mj_step(m, d)
+
+    def step_commands(self, q_des: np.ndarray, qd_des: np.ndarray) -> None:
+        """One physics step per row: `command(q_des[j], qd_des[j])` then `step(1)`, for q_des,
+        qd_des (n_steps, n_legs, 3) rad, rad/s; the same numbers as that loop, to the bit
+        (tested), the commands checked once (`command_rows`). Rows that are not all finite go
+        through that loop, which steps up to the first bad row and refuses it as `command`
+        does."""
+        rows = self.command_rows(q_des, qd_des)
+        if rows is None:
+            for j in range(len(q_des)):
+                self.command(q_des[j], qd_des[j])
+                self.step(1)
+            return
+        self.step_rows(rows, 0, len(rows.q_des))
+
+    def command_rows(self, q_des: np.ndarray, qd_des: np.ndarray) -> CommandRows | None:
+        """The servo commands of consecutive physics steps, q_des, qd_des (n_steps, n_legs, 3)
+        rad, rad/s, checked as `command` checks each and made ready for `step_rows` (the ideal
+        servo's ctrl, q_des + (kd / kp) qd_des, computed for all rows at once); None when a
+        shape is wrong or a value not finite (`command` says which)."""
+        q_des = np.asarray(q_des, dtype=np.float64)
+        qd_des = np.asarray(qd_des, dtype=np.float64)
+        n_steps = len(q_des)
+        shape = (n_steps, *self._joint_shape)
+        if q_des.shape != shape or qd_des.shape != shape \
+                or not (np.isfinite(q_des).all() and np.isfinite(qd_des).all()):
+            return None
+        q_flat, qd_flat = q_des.reshape(n_steps, -1), qd_des.reshape(n_steps, -1)
+        ctrl = None if self._servo is not None else q_flat + self._feedforward_gain * qd_flat
+        return CommandRows(q_des=q_flat, qd_des=qd_flat, ctrl=ctrl)
+
+    def step_rows(self, rows: CommandRows, start: int, stop: int) -> None:
+        """One physics step for each of the rows start to stop - 1 of `rows` (`command_rows`),
+        its command acting through the step: as `command` of the row then `step(1)`."""
+        m, d = self.model, self.data
+        mj_step = mujoco.mj_step
+        servo = self._servo
+        self._state_serial += 1
+        if servo is None:
+            ctrl = self._ctrl
+            for row in rows.ctrl[start:stop]:
+                ctrl[:] = row
+                mj_step(m, d)
+            return
+        for j in range(start, stop):
+            servo.set_setpoint(rows.q_des[j], rows.qd_des[j])
+            d.ctrl[:] = servo.ctrl(d.qpos[self._qpos_joints], d.qvel[self._qvel_joints])
+            mj_step(m, d)
 
     def settle(self, seconds: float, speed_tol: float = 1e-3, angular_tol: float = 1e-2,
                check_every: int = 10) -> SettleReport:
@@ -251,16 +337,16 @@ class SimRobot:
     @property
     def timestep(self) -> float:
         """s, physics step."""
-        return float(self.model.opt.timestep)
+        return self._timestep
 
     def body_position(self) -> np.ndarray:
         """(3,) m, world frame W: the COG, p_WB."""
-        return self.data.qpos[self._base_qpos:self._base_qpos + 3].copy()
+        return self._qpos_base.copy()
 
     def body_quat_wxyz(self) -> np.ndarray:
         """(4,) R_WB as a unit quaternion in MuJoCo's order (w, x, y, z)."""
-        q = self.data.qpos[self._base_qpos + 3:self._base_qpos + 7]
-        return q / np.linalg.norm(q)
+        q = self._quat_base
+        return q / math.sqrt(q.dot(q))  # np.linalg.norm's own sum, without its checks
 
     def body_rotation(self) -> np.ndarray:
         """(3, 3) R_WB: columns are the body axes in W."""
@@ -270,71 +356,103 @@ class SimRobot:
 
     def body_velocity(self) -> np.ndarray:
         """(3,) m/s, world frame W: velocity of the COG."""
-        return self.data.qvel[self._base_dof:self._base_dof + 3].copy()
+        return self._qvel_base.copy()
 
     def body_angular_velocity(self) -> np.ndarray:
         """(3,) rad/s, body frame B: angular velocity of B (MuJoCo's free joint keeps it
         in the body frame)."""
-        return self.data.qvel[self._base_dof + 3:self._base_dof + 6].copy()
+        return self._omega_base.copy()
 
     def joint_angles(self) -> np.ndarray:
         """(n_legs, 3) rad."""
-        return self.data.qpos[self._qpos_adr].reshape(self.n_legs, 3)
+        return self.data.qpos[self._qpos_joints].reshape(self._joint_shape).copy()
 
     def joint_velocities(self) -> np.ndarray:
         """(n_legs, 3) rad/s."""
-        return self.data.qvel[self._dof_adr].reshape(self.n_legs, 3)
+        return self.data.qvel[self._qvel_joints].reshape(self._joint_shape).copy()
 
     def joint_torques(self) -> np.ndarray:
         """(n_legs, 3) N m: servo torques of the last step (actuator i is joint i, gear 1)."""
         return self.data.actuator_force.reshape(self.n_legs, 3).copy()
 
     def foot_contacts(self) -> FootContacts:
-        """Per-foot ground contact forces and points of the last step."""
+        """Per-foot ground contact forces and points of the last step. Read once per physics
+        step (the body's feet, the drive's recorder and the contact signal ask after the
+        same one), each call given its own arrays. The step is known by the calls that take
+        one (`reset`, `step`, `step_rows`) and MuJoCo's clock: a state changed directly in
+        `data` and recomputed without a step (mj_forward) is not seen."""
+        key = (self._state_serial, float(self.data.time))
+        if self._contacts is None or self._contacts[0] != key:
+            self._contacts = (key, self._read_foot_contacts())
+        c = self._contacts[1]
+        return FootContacts(normal_force=c.normal_force.copy(), tangential_force_W=c.tangential_force_W.copy(),
+                            p_WA=c.p_WA.copy(), in_contact=c.in_contact.copy(), normal_W=c.normal_W.copy())
+
+    def _read_foot_contacts(self) -> FootContacts:
         m, d = self.model, self.data
         n = self.n_legs
-        # friction: each contact's force less its part along its own normal (+z on flat
-        # ground, the ramp's on the ramp)
-        tangential = np.zeros((n, 3))
-        normal = np.zeros(n)
-        moment_W = np.zeros((n, 3))  # sum of normal force x point, for the centre of pressure
-        normal_sum_W = np.zeros((n, 3))  # sum of normal force x normal, for the mean normal
-        touching = np.zeros(n, dtype=bool)
-        # read the contact arrays once (indexing d.contact[c] builds a Python
-        # object per contact and dominates the cost)
-        geom_pairs = d.contact.geom
-        frames = d.contact.frame.reshape(-1, 3, 3)
-        points = d.contact.pos
-        leg_of_geom = self._leg_of_geom
-        ground = self.ground_geom_ids
-        f_contact = np.zeros(6)
-        for c in range(d.ncon):
-            g1, g2 = int(geom_pairs[c, 0]), int(geom_pairs[c, 1])
-            if g2 in ground and g1 in leg_of_geom:
-                leg, sign = leg_of_geom[g1], -1.0
-            elif g1 in ground and g2 in leg_of_geom:
-                leg, sign = leg_of_geom[g2], 1.0
-            else:
-                continue
-            # contact frame rows: normal (from geom1 to geom2), then two tangents; the
-            # force is the one on geom2, so flip it when the foot is geom1
-            mujoco.mj_contactForce(m, d, c, f_contact)
-            frame = frames[c]
-            f_W = sign * (frame.T @ f_contact[:3])
-            n_W = sign * frame[0]  # the contact's normal, out of the ground
-            f_n = float(f_W @ n_W)
-            tangential[leg] += f_W - f_n * n_W
-            normal[leg] += f_n
-            moment_W[leg] += f_n * points[c]
-            normal_sum_W[leg] += f_n * n_W
-            touching[leg] = True
-        p_WA = np.full((n, 3), np.nan)
-        loaded = touching & (normal > 0.0)
-        p_WA[loaded] = moment_W[loaded] / normal[loaded, None]
-        normal_W = np.full((n, 3), np.nan)
-        normal_W[loaded] = normal_sum_W[loaded] / np.linalg.norm(normal_sum_W[loaded], axis=1, keepdims=True)
-        return FootContacts(normal_force=normal, tangential_force_W=tangential, p_WA=p_WA,
-                            in_contact=touching, normal_W=normal_W)
+        # per foot, summed over its contacts: the friction force, the normal force, the normal
+        # force x point (for the centre of pressure), the normal force x normal (for the mean
+        # normal)
+        tangential = [[0.0, 0.0, 0.0] for _ in range(n)]
+        normal = [0.0] * n
+        moment_W = [[0.0, 0.0, 0.0] for _ in range(n)]
+        normal_sum_W = [[0.0, 0.0, 0.0] for _ in range(n)]
+        touching = [False] * n
+        ncon = d.ncon
+        if ncon:
+            # the contact list read once, as Python floats: a few contacts' 3-vectors cost far
+            # less in floats than in numpy's small arrays (or d.contact[c]'s objects), and the
+            # sums are the ones numpy's matrix products make of them, term by term in order
+            contact = d.contact
+            pairs = contact.geom.tolist()
+            frames = contact.frame.tolist()
+            points = contact.pos.tolist()
+            leg_of_geom = self._leg_of_geom
+            ground = self.ground_geom_ids
+            f_contact = np.zeros(6)
+            contact_force = mujoco.mj_contactForce
+            for c in range(ncon):
+                g1, g2 = pairs[c]
+                if g2 in ground and g1 in leg_of_geom:
+                    leg, sign = leg_of_geom[g1], -1.0
+                elif g1 in ground and g2 in leg_of_geom:
+                    leg, sign = leg_of_geom[g2], 1.0
+                else:
+                    continue
+                # contact frame rows: normal (from geom1 to geom2), then two tangents; the
+                # force is the one on geom2, so flip it when the foot is geom1
+                contact_force(m, d, c, f_contact)
+                f0, f1, f2 = f_contact.tolist()[:3]
+                r = frames[c]
+                fx = sign * (r[0] * f0 + r[3] * f1 + r[6] * f2)  # frame^T f, in W
+                fy = sign * (r[1] * f0 + r[4] * f1 + r[7] * f2)
+                fz = sign * (r[2] * f0 + r[5] * f1 + r[8] * f2)
+                nx, ny, nz = sign * r[0], sign * r[1], sign * r[2]  # the normal, out of the ground
+                f_n = fx * nx + fy * ny + fz * nz
+                t, mo, ns, p = tangential[leg], moment_W[leg], normal_sum_W[leg], points[c]
+                t[0] += fx - f_n * nx
+                t[1] += fy - f_n * ny
+                t[2] += fz - f_n * nz
+                normal[leg] += f_n
+                mo[0] += f_n * p[0]
+                mo[1] += f_n * p[1]
+                mo[2] += f_n * p[2]
+                ns[0] += f_n * nx
+                ns[1] += f_n * ny
+                ns[2] += f_n * nz
+                touching[leg] = True
+        nan = math.nan
+        on = [touching[i] and normal[i] > 0.0 for i in range(n)]
+        p_WA = np.array([[mo[0] / f, mo[1] / f, mo[2] / f] if loaded else [nan, nan, nan]
+                         for mo, f, loaded in zip(moment_W, normal, on)])
+        normal_W = np.full((n, 3), nan)
+        if any(on):
+            loaded = np.array(on)
+            sums = np.array(normal_sum_W)[loaded]
+            normal_W[loaded] = sums / np.linalg.norm(sums, axis=1, keepdims=True)
+        return FootContacts(normal_force=np.array(normal), tangential_force_W=np.array(tangential), p_WA=p_WA,
+                            in_contact=np.array(touching), normal_W=normal_W)
 
     def limb_terrain_penetration(self, distmax: float = 0.05) -> tuple[float, str]:
         """The deepest a leg link or the body is inside the ramp or the step now: (depth m,
@@ -408,7 +526,7 @@ class SimRobot:
         what was being simulated and `time` (s) when, for the message: MuJoCo restarts its
         clock when it resets a bad state, so `time` defaults to a clock that may have
         restarted. Costs about 2 us (one look at MuJoCo's warning counters)."""
-        if not self._warning_counts[_UNSTABLE_SLICE].any():
+        if not self._unstable_counts.any():
             return
         bad = [mujoco.mjtWarning(w).name.removeprefix("mjWARN_") for w in _UNSTABLE_WARNINGS
                if self._warning_counts[w]]
@@ -448,8 +566,16 @@ class SimRobot:
 
     def _joint_array(self, a: np.ndarray, name: str) -> np.ndarray:
         a = np.asarray(a, dtype=np.float64)
-        if a.shape != (self.n_legs, 3):
+        if a.shape != self._joint_shape:
             raise ValueError(f"{name} must have shape ({self.n_legs}, 3), got {a.shape}")
-        if not np.all(np.isfinite(a)):
+        if not np.isfinite(a).all():
             raise ValueError(f"{name} must be finite, got {a!r}")
         return a
+
+
+def _as_slice(index: np.ndarray) -> slice | np.ndarray:
+    """`index` as the slice it is when it counts up by one, else itself: the same elements
+    (a slice reads a view, an index array copies)."""
+    if len(index) and np.array_equal(index, np.arange(index[0], index[0] + len(index))):
+        return slice(int(index[0]), int(index[0]) + len(index))
+    return index
