@@ -2,7 +2,7 @@
 //! next stance, a swing's foothold moving towards the latest prediction, the height a foothold
 //! takes from the foot's last contact along its ground's gradient, and when every foot is home.
 
-use crate::math::sin_cos;
+use crate::math::{sin_cos, sqrt};
 use crate::rotation::Vec3;
 
 use super::heading::Heading;
@@ -17,6 +17,18 @@ pub(super) const RETARGET_SPEED: f64 = 2.0;
 
 /// m: a foot this close to its place is home (and does not step when stopping)
 pub(super) const HOME: f64 = 1e-3;
+
+/// dz per m along a foot's walk: the steepest fall of the line from its last lift-off to this
+/// one (`Controller::grade`) that is taken as the ground's slope and carried down to its next
+/// foothold; a steeper one crossed a step's edge and the ground beyond is taken as flat, at the
+/// lift-off's height (the foot then meets it on time, or searches down slowly). tan 16.7 deg:
+/// above the 15 deg ramps walked levelled, below the levelling's 0.3 rad bound. Carried down,
+/// the line that stepped off the 4 cm step (0.8: 4 cm over 5 cm) planned the tripod's next
+/// foothold 1 cm below the flat ground; the foot met it early in its fast descent, was taken as
+/// meeting a step's face (`BUMP_DISTANCE`: 1.4 cm short of its foothold), rose and came down
+/// again at 0.4 m/s, and its target ended 8 mm below the ground: the body tilted 0.67 deg
+/// when its tripod took the load.
+pub(super) const MAX_FALLING_GRADE: f64 = 0.3;
 
 impl Controller {
     /// Where leg `i`'s foot goes: its nominal place under the heading frame predicted `ahead`
@@ -63,6 +75,12 @@ impl Controller {
                     return [0.0; 2];
                 }
                 let k = (from.z - before.z) / d2;
+                // a line that falls more steeply than any ground walked levelled crossed a
+                // step's edge on its way down: the ground beyond is the step's foot, flat
+                // (`MAX_FALLING_GRADE`)
+                if k * d2 < -MAX_FALLING_GRADE * sqrt(d2) {
+                    return [0.0; 2];
+                }
                 [k * dx, k * dy]
             }
             None => self.ground_slope,
