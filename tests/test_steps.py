@@ -69,13 +69,18 @@ def test_the_ripple_walks_onto_a_10_deg_ramp_levelled_with_its_stance_feet_unloa
     assert HANDOVER_S < m.longest_unloaded_s < 0.3
 
 
-def test_the_tripod_walks_down_a_4cm_step_with_the_default_swing_and_ends_level(robot, tmp_path):
+def test_the_tripod_walks_down_a_4cm_step_with_the_default_swing_levelled_within_half_a_degree(robot, tmp_path):
     # the search for the lower ground goes 1.6 step heights deep: at one step height (3 cm)
     # each foot was taken as down 1 cm above it and the walk was stopped `unloaded` at 0.41 m
     m = run_ramp(robot, STEP_DOWN_4CM, tmp_path / "down-4cm")
     assert m.completed and m.code == "completed" and m.clamps == {}
     assert m.climbed_m == pytest.approx(-0.04, abs=3e-3) and m.walked_m > 0.6
     assert max(abs(a) for a in m.tilt_end_deg) < LEVEL_TOL_DEG
-    # levelled within 0.6, 0.35 deg on the way down; its longest unloaded stance 205 ms
-    assert m.max_roll_after_2s_deg < 1.0 and m.max_pitch_after_2s_deg < 1.0
+    # levelled within 0.5 deg on the way down (issue 17), from 2 s after its first foot is
+    # below: 0.18 / 0.19 deg. Before a line down the step's edge stopped being carried on as
+    # the ground's slope (`walked_grade`), each foot's next foothold after it stepped down was
+    # planned up to 1 cm under the lower ground, met it hard, and tilted the body 0.60 / 0.35
+    # deg (0.67 / 0.55 with the loads) as its tripod took the load
+    assert m.max_roll_after_2s_deg < LEVEL_TOL_DEG and m.max_pitch_after_2s_deg < LEVEL_TOL_DEG
+    # its longest unloaded stance 155 ms (205 ms before)
     assert m.longest_unloaded_s < 0.25 and m.fewest_loaded_feet >= 2

@@ -63,26 +63,12 @@ impl Controller {
     /// The ground's gradient (dz/dx, dz/dy, W) a foot lifting off at `from` carries its
     /// height along to its next foothold: the leg's own, along the line from where it last
     /// lifted off to `from` (the ground it walks on: on a ramp its slope, on flat ground
-    /// zero, whatever the other feet stand on; across the line, none); before its second
-    /// lift-off, the slope of the plane fitted to every foot's last contact.
+    /// zero, whatever the other feet stand on; across the line, none; down a step's edge, none:
+    /// `walked_grade`); before its second lift-off, the slope of the plane fitted to every
+    /// foot's last contact.
     pub(super) fn grade(&self, i: usize, from: &Vec3) -> [f64; 2] {
         match self.lifted_from[i] {
-            Some(before) => {
-                let (dx, dy) = (from.x - before.x, from.y - before.y);
-                let d2 = dx * dx + dy * dy;
-                // a step shorter than 1 cm says little about the slope
-                if d2 < 1e-4 {
-                    return [0.0; 2];
-                }
-                let k = (from.z - before.z) / d2;
-                // a line that falls more steeply than any ground walked levelled crossed a
-                // step's edge on its way down: the ground beyond is the step's foot, flat
-                // (`MAX_FALLING_GRADE`)
-                if k * d2 < -MAX_FALLING_GRADE * sqrt(d2) {
-                    return [0.0; 2];
-                }
-                [k * dx, k * dy]
-            }
+            Some(before) => walked_grade(&before, from),
             None => self.ground_slope,
         }
     }
@@ -106,6 +92,24 @@ impl Controller {
     }
 }
 
+/// The gradient (dz/dx, dz/dy, W) of the ground a foot walked on from its lift-off at `before`
+/// to the next at `from`, along the line between them (none across it): zero for a step shorter
+/// than 1 cm, which says little about the slope, and for a line that falls more steeply than
+/// `MAX_FALLING_GRADE` (it went down a step's edge: the ground beyond is the step's foot).
+pub(super) fn walked_grade(before: &Vec3, from: &Vec3) -> [f64; 2] {
+    let (dx, dy) = (from.x - before.x, from.y - before.y);
+    let d2 = dx * dx + dy * dy;
+    if d2 < 1e-4 {
+        return [0.0; 2];
+    }
+    let rise = from.z - before.z;
+    if rise < -MAX_FALLING_GRADE * sqrt(d2) {
+        return [0.0; 2];
+    }
+    let k = rise / d2;
+    [k * dx, k * dy]
+}
+
 /// The height of a foothold at `p` (W) for a foot whose last contact was `from`: `from`'s
 /// height carried along the gradient `grade`, rising by at most `max_rise` m
 /// (`Controller::max_graded_rise`).
@@ -125,6 +129,32 @@ pub(super) fn foothold_height(from: &Vec3, grade: &[f64; 2], p: &Vec3, max_rise:
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_line_down_a_steps_edge_is_no_gradient_but_a_ramps_slope_is_carried_either_way() {
+        // the tripod's rear foot walking backwards off the 4 cm step: lifted off on its top, 1 cm
+        // short of the edge, and next 4 cm beyond it on the ground below (a fall of 0.8)
+        let top = Vec3::new(-0.319, 0.2, 0.04);
+        let below = Vec3::new(-0.370, 0.2, 0.0);
+        assert_eq!(walked_grade(&top, &below), [0.0; 2]);
+        // so its next foothold, 5 cm further on, is planned at the ground's height, not 4 cm under it
+        let next = Vec3::new(-0.420, 0.2, 0.0);
+        assert_eq!(foothold_height(&below, &walked_grade(&top, &below), &next, 0.024), below.z);
+        // down a 15 deg ramp (0.27, below the bound), sideways too: its slope, carried down
+        let t15 = libm::tan(15f64.to_radians());
+        let (dx, dy) = (-0.03, -0.04);
+        let on = Vec3::new(top.x + dx, top.y + dy, top.z - t15 * 0.05);
+        let g = walked_grade(&top, &on);
+        // (dz/dx, dz/dy: the ground rises back the way it came)
+        assert!((g[0] + t15 * dx / 0.05).abs() < 1e-12 && (g[1] + t15 * dy / 0.05).abs() < 1e-12);
+        // and just past the bound is a step's edge; up a step as steep, the line still counts
+        let steep = Vec3::new(top.x - 0.05, top.y, top.z - (MAX_FALLING_GRADE + 1e-3) * 0.05);
+        assert_eq!(walked_grade(&top, &steep), [0.0; 2]);
+        let up = walked_grade(&below, &top);
+        assert!((up[0] - 0.04 / 0.051).abs() < 1e-12 && up[1] == 0.0);
+        // a step shorter than 1 cm: none
+        assert_eq!(walked_grade(&top, &Vec3::new(top.x - 0.005, top.y, 0.0)), [0.0; 2]);
+    }
 
     #[test]
     fn a_foothold_is_carried_up_its_gradient_by_at_most_the_bound_and_down_it_unbounded() {
