@@ -105,6 +105,8 @@ impl Controller {
                     // (a leg caught on an edge: its foothold beyond it, `caught`)
                     wanted.x += advance[0];
                     wanted.y += advance[1];
+                    // (off a step's edge its neighbours stepped off, `edges`)
+                    let mut wanted = self.off_edge(wanted);
                     if self.sensing {
                         wanted.z = foothold_height(&from, &grade, &wanted, self.max_graded_rise());
                     }

@@ -33,6 +33,7 @@ mod backoff;
 mod candidate;
 mod caught;
 mod config;
+mod edges;
 mod footholds;
 mod heading;
 mod heading_hold;
@@ -131,6 +132,9 @@ pub struct Controller {
     ground_slope: [f64; 2],
     /// each leg's last lift-off point (with the contact signal), for its ground's gradient
     lifted_from: [Option<Vec3>; MAX_LEGS],
+    /// the band a step's edge the feet stepped off lies in (with the contact signal), which
+    /// swings' footholds are kept off (`edges`)
+    edge: Option<edges::EdgeBand>,
     /// the feet's loads have been given (`step_loaded`; false: the contact flags alone)
     weighing: bool,
     /// N: the feet's total load at the last step with every foot in stance and loaded, and
@@ -268,6 +272,7 @@ impl Controller {
             ground: Follower::default(),
             ground_slope: [0.0; 2],
             lifted_from: [None; MAX_LEGS],
+            edge: None,
             weighing: false,
             carried_weight: 0.0,
             carried_share: 1.0,
@@ -515,6 +520,10 @@ impl Controller {
             for i in 0..n {
                 if let (LegMode::Stance { .. }, LegMode::Swing { from, .. }) = (self.legs[i], legs.modes[i]) {
                     self.lifted_from[i] = Some(from);
+                }
+                // landed below an edge it lifted off above: the edge seen (`edges`)
+                if let (LegMode::Swing { back: false, .. }, LegMode::Stance { p_WF, .. }, Some(from)) = (self.legs[i], legs.modes[i], self.lifted_from[i]) {
+                    self.note_edge(&from, &p_WF);
                 }
                 // landed: it takes its hand-over load before the next lift-off
                 let landed = matches!((self.legs[i], legs.modes[i]), (LegMode::Swing { .. }, LegMode::Stance { .. }));

@@ -194,8 +194,8 @@ impl Controller {
                     // where the walk planner puts it: its nominal place under the heading
                     // frame predicted for the middle of its next stance
                     let ahead = (share + 0.5 * gait.duty()) * cycle_time;
-                    // (short of a refused step)
-                    let mut p_WF = self.short_of_refusal(self.foothold(i, &heading, &targets.twist, &targets.goal, ahead));
+                    // (short of a refused step, off a step's edge seen: `edges`)
+                    let mut p_WF = self.off_edge(self.short_of_refusal(self.foothold(i, &heading, &targets.twist, &targets.goal, ahead)));
                     let from = self.state.contacts[i];
                     let grade = self.grade(i, &from);
                     if self.sensing {

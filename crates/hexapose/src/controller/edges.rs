@@ -1,0 +1,158 @@
+//! A step's edge the feet have seen, and the footholds kept off it: a foot that lifted off on
+//! a step's top and landed below it (a fall steeper than `MAX_FALLING_GRADE`, by more than
+//! `EDGE_DROP`) crossed an edge somewhere along its line; taken as straight across that line
+//! (a kerb), the edge lies in a band along it, narrowed by every foot that crosses it next.
+//! A swing's foothold within a foot's radius plus `EDGE_MARGIN` of that band goes to the
+//! nearer side of it (`Controller::off_edge`).
+//!
+//! Why: walking down the 4 cm step, the ripple's front left foot landed right on its edge
+//! (contact x -0.350, the edge), slid off it at 16.75 s while its neighbours swung, the body
+//! pitched 1.19 deg and that foot carried nothing for 1.6 s; nothing kept a foothold off an
+//! edge its neighbours had already crossed.
+
+use crate::math::sqrt;
+use crate::rotation::Vec3;
+
+use super::footholds::MAX_FALLING_GRADE;
+use super::Controller;
+
+/// m: the least fall from a lift-off to the landing that says the foot stepped off an edge
+/// (below it, the unevenness of a ground walked on, or the servos' lag)
+pub(super) const EDGE_DROP: f64 = 0.01;
+
+/// m: how much further than the foot's radius a foothold is kept from the band the edge lies in
+pub(super) const EDGE_MARGIN: f64 = 0.005;
+
+/// the least cosine between two feet's lines for the second to narrow the first's band (the
+/// same edge); below it, the second's band replaces it (another edge)
+const SAME_EDGE_COS: f64 = 0.94;
+
+/// Where an edge lies: across the unit direction `normal_W` (W, xy: from the top towards the
+/// ground below), between `top` and `below` along it (m, from W's origin).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct EdgeBand {
+    pub normal_W: [f64; 2],
+    pub top: f64,
+    pub below: f64,
+}
+
+impl EdgeBand {
+    /// The band a foot's line from its lift-off `from` to its landing `to` (W) says an edge
+    /// lies in, for a foot of radius `radius`: None if the line is no step down. The edge is
+    /// beyond the lift-off's contact and short of the landing's by the foot's radius (the foot
+    /// came down the last of its swing nearly straight, past the top's height there).
+    pub(super) fn seen(from: &Vec3, to: &Vec3, radius: f64) -> Option<EdgeBand> {
+        let (dx, dy) = (to.x - from.x, to.y - from.y);
+        let d = sqrt(dx * dx + dy * dy);
+        let fall = from.z - to.z;
+        if d < 1e-2 || fall < EDGE_DROP || fall < MAX_FALLING_GRADE * d {
+            return None;
+        }
+        let n = [dx / d, dy / d];
+        let top = from.x * n[0] + from.y * n[1];
+        let below = (to.x * n[0] + to.y * n[1] - radius).max(top);
+        Some(EdgeBand { normal_W: n, top, below })
+    }
+
+    /// This band narrowed by `other` where both say the same edge (lines within
+    /// `SAME_EDGE_COS`, bands that overlap); `other` where they do not.
+    pub(super) fn narrowed(&self, other: &EdgeBand) -> EdgeBand {
+        let [a, b] = self.normal_W;
+        let [c, d] = other.normal_W;
+        if a * c + b * d < SAME_EDGE_COS {
+            return *other;
+        }
+        // `other`'s band along this normal (the feet's lines nearly parallel)
+        let (top, below) = (self.top.max(other.top), self.below.min(other.below));
+        if top > below {
+            return *other;
+        }
+        EdgeBand { normal_W: self.normal_W, top, below }
+    }
+
+    /// `p` (W) moved along the normal to the nearer side of this band widened by `keep` m,
+    /// if it is within it; else `p`.
+    pub(super) fn kept_off(&self, p: Vec3, keep: f64) -> Vec3 {
+        let [nx, ny] = self.normal_W;
+        let s = p.x * nx + p.y * ny;
+        let (lo, hi) = (self.top - keep, self.below + keep);
+        if s <= lo || s >= hi {
+            return p;
+        }
+        let to = if s - lo < hi - s { lo } else { hi };
+        Vec3::new(p.x + (to - s) * nx, p.y + (to - s) * ny, p.z)
+    }
+}
+
+impl Controller {
+    /// A foot that lifted off at `from` and landed at `to` (W): the edge it stepped off, if it
+    /// did, narrows (or replaces) the edge band seen so far.
+    pub(super) fn note_edge(&mut self, from: &Vec3, to: &Vec3) {
+        if let Some(seen) = EdgeBand::seen(from, to, self.config.robot.foot().radius()) {
+            self.edge = Some(match self.edge {
+                Some(band) => band.narrowed(&seen),
+                None => seen,
+            });
+        }
+    }
+
+    /// Foothold `p` (W) kept a foot's radius plus `EDGE_MARGIN` off the edge seen (`p` if none).
+    pub(super) fn off_edge(&self, p: Vec3) -> Vec3 {
+        match self.edge {
+            Some(band) => band.kept_off(p, self.config.robot.foot().radius() + EDGE_MARGIN),
+            None => p,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_foothold_on_an_edge_two_feet_stepped_off_goes_to_the_nearer_side_of_it() {
+        // walking in -x down a 4 cm step whose edge is at x = -0.350, a 1 cm foot: the rear foot
+        // from its top at -0.319 to -0.370 below; the middle one from -0.338 to -0.395
+        let r = 0.01;
+        let rear = EdgeBand::seen(&Vec3::new(-0.319, -0.2, 0.04), &Vec3::new(-0.370, -0.2, 0.0), r).unwrap();
+        assert_eq!(rear.normal_W, [-1.0, 0.0]);
+        assert!((rear.top - 0.319).abs() < 1e-12 && (rear.below - 0.360).abs() < 1e-12);
+        let middle = EdgeBand::seen(&Vec3::new(-0.338, 0.0, 0.04), &Vec3::new(-0.395, 0.0, 0.001), r).unwrap();
+        let band = rear.narrowed(&middle);
+        // the edge lies between the middle's lift-off and the rear's landing less its radius
+        assert!((band.top - 0.338).abs() < 1e-12 && (band.below - 0.360).abs() < 1e-12);
+        assert!(band.top <= 0.350 && 0.350 <= band.below);
+        // the front foot's foothold right on the edge: beyond the band by the radius and margin
+        // (nearer that side), its height and its y kept
+        let keep = r + EDGE_MARGIN;
+        let p = band.kept_off(Vec3::new(-0.352, 0.2, 0.04), keep);
+        assert!((p.x + 0.360 + keep).abs() < 1e-12 && p.y == 0.2 && p.z == 0.04);
+        // nearer the top: back on the top, short of the band
+        let p = band.kept_off(Vec3::new(-0.345, 0.2, 0.04), keep);
+        assert!((p.x + 0.338 - keep).abs() < 1e-12);
+        // off the band: untouched, on either side
+        for x in [-0.300, -0.400] {
+            assert_eq!(band.kept_off(Vec3::new(x, 0.2, 0.04), keep), Vec3::new(x, 0.2, 0.04));
+        }
+    }
+
+    #[test]
+    fn a_ramps_fall_a_small_fall_or_a_step_up_is_no_edge_and_another_line_replaces_the_band() {
+        let r = 0.01;
+        let from = Vec3::new(-0.30, 0.0, 0.04);
+        // down a 15 deg ramp over 5 cm: 1.3 cm, below the grade bound
+        let t15 = libm::tan(15f64.to_radians());
+        assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.35, 0.0, 0.04 - t15 * 0.05), r), None);
+        // 8 mm down over 2 cm: steep, but too small a fall
+        assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.32, 0.0, 0.032), r), None);
+        // up a step
+        assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.35, 0.0, 0.08), r), None);
+        // a foot that crossed an edge along another line (sideways): a band of its own
+        let one = EdgeBand::seen(&from, &Vec3::new(-0.35, 0.0, 0.0), r).unwrap();
+        let side = EdgeBand::seen(&from, &Vec3::new(-0.30, 0.05, 0.0), r).unwrap();
+        assert_eq!(one.narrowed(&side), side);
+        // and one whose band misses the first (another edge further on): replaces it
+        let further = EdgeBand::seen(&Vec3::new(-0.45, 0.0, 0.0), &Vec3::new(-0.50, 0.0, -0.04), r).unwrap();
+        assert_eq!(one.narrowed(&further), further);
+    }
+}
