@@ -87,12 +87,25 @@ impl EdgeBand {
 impl Controller {
     /// A foot that lifted off at `from` and landed at `to` (W): the edge it stepped off, if it
     /// did, narrows (or replaces) the edge band seen so far.
-    pub(super) fn note_edge(&mut self, from: &Vec3, to: &Vec3) {
-        if let Some(seen) = EdgeBand::seen(from, to, self.config.robot.foot().radius()) {
-            self.edge = Some(match self.edge {
+    /// The band is narrowed too by every foot standing (`stood`, W contacts) on the top
+    /// (within `EDGE_DROP` / 2 of the lift-off's height: the edge is beyond it) or below it (more
+    /// than `EDGE_DROP` lower: the edge is short of it by the foot's radius).
+    pub(super) fn note_edge(&mut self, from: &Vec3, to: &Vec3, stood: &[Vec3]) {
+        let radius = self.config.robot.foot().radius();
+        if let Some(seen) = EdgeBand::seen(from, to, radius) {
+            let mut band = match self.edge {
                 Some(band) => band.narrowed(&seen),
                 None => seen,
-            });
+            };
+            for p in stood {
+                let s = p.x * band.normal_W[0] + p.y * band.normal_W[1];
+                if p.z > from.z - 0.5 * EDGE_DROP && s > band.top && s < band.below {
+                    band.top = s;
+                } else if p.z < from.z - EDGE_DROP && s - radius > band.top && s - radius < band.below {
+                    band.below = s - radius;
+                }
+            }
+            self.edge = Some(band);
         }
     }
 

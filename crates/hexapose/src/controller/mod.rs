@@ -523,7 +523,15 @@ impl Controller {
                 }
                 // landed below an edge it lifted off above: the edge seen (`edges`)
                 if let (LegMode::Swing { back: false, .. }, LegMode::Stance { p_WF, .. }, Some(from)) = (self.legs[i], legs.modes[i], self.lifted_from[i]) {
-                    self.note_edge(&from, &p_WF);
+                    let mut stood = [Vec3::zeros(); MAX_LEGS];
+                    let mut k = 0;
+                    for (j, mode) in legs.modes[..n].iter().enumerate() {
+                        if j != i && matches!(mode, LegMode::Stance { .. }) {
+                            stood[k] = self.state.contacts[j];
+                            k += 1;
+                        }
+                    }
+                    self.note_edge(&from, &p_WF, &stood[..k]);
                 }
                 // landed: it takes its hand-over load before the next lift-off
                 let landed = matches!((self.legs[i], legs.modes[i]), (LegMode::Swing { .. }, LegMode::Stance { .. }));
