@@ -17,8 +17,11 @@ use super::footholds::MAX_FALLING_GRADE;
 use super::Controller;
 
 /// m: the least fall from a lift-off to the landing that says the foot stepped off an edge
-/// (below it, the unevenness of a ground walked on, or the servos' lag)
-pub(super) const EDGE_DROP: f64 = 0.01;
+/// (below it, the unevenness of a ground walked on, the servos' lag, or a step low enough to
+/// slide off). Measured: at 1 cm the 2 cm step was an edge too, and the tripod walking down it
+/// levelled worse (0.19 -> 0.32 deg roll with the hardware-like sensor, drift -0.01 -> +0.05
+/// deg/m; why not studied); at 2.5 cm the 2 cm steps walk as before and the 4 cm step is one.
+pub(super) const EDGE_DROP: f64 = 0.025;
 
 /// m: how much further than the foot's radius a foothold is kept from the band the edge lies in
 pub(super) const EDGE_MARGIN: f64 = 0.005;
@@ -156,8 +159,8 @@ mod tests {
         // down a 15 deg ramp over 5 cm: 1.3 cm, below the grade bound
         let t15 = libm::tan(15f64.to_radians());
         assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.35, 0.0, 0.04 - t15 * 0.05), r), None);
-        // 8 mm down over 2 cm: steep, but too small a fall
-        assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.32, 0.0, 0.032), r), None);
+        // the 2 cm step's fall over 3 cm: steep, but too small a fall
+        assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.33, 0.0, 0.02), r), None);
         // up a step
         assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.35, 0.0, 0.08), r), None);
         // a foot that crossed an edge along another line (sideways): a band of its own
