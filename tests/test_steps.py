@@ -84,3 +84,17 @@ def test_the_tripod_walks_down_a_4cm_step_with_the_default_swing_levelled_within
     assert m.max_roll_after_2s_deg < LEVEL_TOL_DEG and m.max_pitch_after_2s_deg < LEVEL_TOL_DEG
     # its longest unloaded stance 155 ms (205 ms before)
     assert m.longest_unloaded_s < 0.25 and m.fewest_loaded_feet >= 2
+
+
+def test_the_ripple_walks_down_a_4cm_step_levelled_its_feet_kept_off_the_edge_they_stepped_off(robot, tmp_path):
+    # the terrain table's row (the feet's loads, perfect sensor): its front left foot landed on
+    # the step's very edge, slid off it at 16.75 s and carried nothing for 1.1 s, the body
+    # pitched 1.19 deg (0.76 roll); with each swing's foothold kept off the band the feet that
+    # stepped off before put the edge in (`controller::edges`): 0.16 / 0.13 deg, 60 ms
+    walk = RampWalk(correction="rolling", level=True, slope_deg=0.0, ledge_height=0.04,
+                    ledge_start=-0.35, speed=-0.05, gait="ripple", loads=True)
+    m = run_ramp(robot, walk, tmp_path / "ripple-down-4cm")
+    assert m.completed and m.code == "completed"
+    assert m.climbed_m == pytest.approx(-0.04, abs=3e-3) and m.walked_m > 0.6
+    assert m.max_roll_after_2s_deg < LEVEL_TOL_DEG and m.max_pitch_after_2s_deg < LEVEL_TOL_DEG
+    assert m.longest_unloaded_s < 0.25
