@@ -48,7 +48,8 @@ impl EdgeBand {
         let (dx, dy) = (to.x - from.x, to.y - from.y);
         let d = sqrt(dx * dx + dy * dy);
         let fall = from.z - to.z;
-        if d < 1e-2 || fall < EDGE_DROP || fall < MAX_FALLING_GRADE * d {
+        // (written so that a contact that is not a number is no edge)
+        if !(d >= 1e-2 && fall >= EDGE_DROP && fall >= MAX_FALLING_GRADE * d) {
             return None;
         }
         let n = [dx / d, dy / d];
@@ -79,7 +80,7 @@ impl EdgeBand {
         let [nx, ny] = self.normal_W;
         let s = p.x * nx + p.y * ny;
         let (lo, hi) = (self.top - keep, self.below + keep);
-        if s <= lo || s >= hi {
+        if !(s > lo && s < hi) {
             return p;
         }
         let to = if s - lo < hi - s { lo } else { hi };
@@ -153,7 +154,7 @@ mod tests {
     }
 
     #[test]
-    fn a_ramps_fall_a_small_fall_or_a_step_up_is_no_edge_and_another_line_replaces_the_band() {
+    fn a_ramps_fall_a_small_fall_a_step_up_or_nan_is_no_edge_and_another_line_replaces_the_band() {
         let r = 0.01;
         let from = Vec3::new(-0.30, 0.0, 0.04);
         // down a 15 deg ramp over 5 cm: 1.3 cm, below the grade bound
@@ -163,6 +164,9 @@ mod tests {
         assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.33, 0.0, 0.02), r), None);
         // up a step
         assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.35, 0.0, 0.08), r), None);
+        // a landing that is not a number: none (a band of NaN would move every foothold to NaN)
+        assert_eq!(EdgeBand::seen(&from, &Vec3::new(f64::NAN, 0.0, 0.0), r), None);
+        assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.35, 0.0, f64::NAN), r), None);
         // a foot that crossed an edge along another line (sideways): a band of its own
         let one = EdgeBand::seen(&from, &Vec3::new(-0.35, 0.0, 0.0), r).unwrap();
         let side = EdgeBand::seen(&from, &Vec3::new(-0.30, 0.05, 0.0), r).unwrap();
