@@ -76,7 +76,9 @@ RUST_TEST_TARGET := target/core-tests
 # CI builds a fresh clone once: cargo's incremental cache of the core's crates (on by default in
 # the test and dev profiles) would be written and never read, about 15 % of their compile time
 CARGO_ONCE := $(if $(CI),CARGO_INCREMENTAL=0,)
-RUST_TESTS := $(CARGO_ONCE) cargo test --workspace --exclude hexapose-py --target-dir $(RUST_TEST_TARGET) $(CARGO_LOCKED)
+# (the benchmarks' package, hexapose-bench, is not built: criterion and its dependencies were a
+# quarter of the test build's CPU, 106 -> 80 s; `make bench` builds it)
+RUST_TESTS := $(CARGO_ONCE) cargo test --workspace --exclude hexapose-py --exclude hexapose-bench --target-dir $(RUST_TEST_TARGET) $(CARGO_LOCKED)
 
 test-rust-build:
 	$(call header,test: cargo test --no-run (the core's tests, built))
@@ -128,8 +130,8 @@ docs-images: build web browser
 ## bench: Rust core benchmarks, instruction counts (if valgrind is installed), the Python-level
 ## ones and the default experiment's wall time; writes the figures into docs/performance.md
 bench: build
-	$(call header,bench: cargo bench -p hexapose)
-	cargo bench -p hexapose $(CARGO_LOCKED)
+	$(call header,bench: cargo bench -p hexapose-bench)
+	cargo bench -p hexapose-bench $(CARGO_LOCKED)
 	@tmp=$$(mktemp -d) && trap 'rm -rf "$$tmp"' EXIT && \
 	if command -v valgrind >/dev/null; then \
 		printf '\n==> %s\n' "bench: benches/callgrind.sh" && \

@@ -7,7 +7,7 @@ Regenerates only the part of the file between the marker comments
 
 (appended at the end, markers and all, when the file has none), so that the hand-written
 prose around it stays. The section holds: the machine (nproc, CPU model, rustc) and the date;
-the criterion medians of `cargo bench -p hexapose` against the targets, read from
+the criterion medians of `cargo bench -p hexapose-bench` against the targets, read from
 `target/criterion/*/new/estimates.json`; the instruction counts of benches/callgrind.sh when
 given; the Python benchmark's table (benches/bench_python.py --markdown) when given; and the
 wall time of the whole default experiment (`hexapose experiment --no-progress`), the median

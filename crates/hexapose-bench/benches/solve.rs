@@ -10,7 +10,7 @@
 //! - `controller_step_6legs_rolling`: one online `Controller::step`, walking, with `rolling`.
 //! - `controller_step_6legs_rolling_levelling`: the same with levelling on a 5 deg slope.
 //!
-//! Run with `cargo bench -p hexapose`; docs/performance.md has the figures and targets.
+//! Run with `cargo bench -p hexapose-bench` (`make bench`); docs/performance.md has the figures and targets.
 #![allow(non_snake_case)]
 
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -18,7 +18,7 @@ use hexapose::*;
 use std::hint::black_box;
 
 // the same robot, footholds and path as the tests
-#[path = "../tests/common/mod.rs"]
+#[path = "../../hexapose/tests/common/mod.rs"]
 mod common;
 use common::{paper_footholds, paper_path, sphere_robot};
 
