@@ -94,9 +94,8 @@ def test_play_gives_the_same_recording_with_its_setpoints_made_per_block_or_per_
     # blocks of 7 intervals: a block ends inside the motion many times
     monkeypatch.setattr(playback, "_INTERVALS_PER_BLOCK", 7)
     blocks = _played(robot, settings, q, qd, times)
-    # every block refused as if a setpoint were not finite: one interval at a time
-    monkeypatch.setattr(playback, "_interpolated_rows",
-                        lambda sim, q, qd, steps, start, stop: (None, np.zeros(1, dtype=np.int64)))
+    # every block refused as if a setpoint were not finite: `command` then `step(1)` per step
+    monkeypatch.setattr(SimRobot, "command_rows", lambda self, q_des, qd_des: None)
     intervals = _played(robot, settings, q, qd, times)
     assert np.ptp(blocks.p_WB[:, 0]) > 1e-4  # the body moved
     for name in ("sim_times", "p_WB", "R_WB", "R_WB_imu", "q_meas", "torques", "normal_force",

@@ -11,8 +11,8 @@ before its command acts: body pose, the IMU's reading, measured joint angles and
 torques of the step that ended there; every `contact_every` instants the foot contacts
 (about 0.05-0.1 ms a readout, the costliest) and each foot's slip velocity. The interpolated
 setpoints of 256 control intervals are made at once and checked once
-(`SimRobot.command_rows`), the same numbers as interval by interval, which a setpoint that
-is not finite falls back to (it is refused where it is, as before).
+(`SimRobot.command_rows`), the same numbers as `command` then `step` per physics step, which
+an interval with a setpoint that is not finite falls back to (it is refused where it is).
 
 Bounded before the first step: at most `limits.MAX_SAMPLES` samples and `limits.MAX_SIM_STEPS`
 physics steps. Checked at every control instant: a state gone bad (`SimRobot.check_stable`)
@@ -120,7 +120,7 @@ def play(sim: SimRobot, imu: Imu, q: np.ndarray, qd: np.ndarray, times: np.ndarr
     interpolate = sim.settings.servo_setpoint == "interpolated"
     velocity6 = np.empty(6)
     rows: CommandRows | None = None
-    first_row = np.zeros(1, dtype=np.int64)
+    q_rows = qd_rows = first_row = np.zeros(0)
     block_start = block_stop = 0
     t_now = sim.time  # kept apart from MuJoCo's clock, which restarts if it resets a bad state
     for k in range(K):
@@ -148,11 +148,13 @@ def play(sim: SimRobot, imu: Imu, q: np.ndarray, qd: np.ndarray, times: np.ndarr
         if k < N - 1 and interpolate:
             if k >= block_stop:  # the setpoints of the next block of intervals, checked at once
                 block_start, block_stop = k, min(k + _INTERVALS_PER_BLOCK, N - 1)
-                rows, first_row = _interpolated_rows(sim, q, qd, steps, block_start, block_stop)
-            if rows is None:  # a setpoint not finite: one interval at a time, refused where it is
-                _step_interpolated(sim, q[k], qd[k], q[k + 1], qd[k + 1], int(steps[k]))
+                q_rows, qd_rows, first_row = _interpolated_setpoints(q, qd, steps, block_start, block_stop)
+                rows = sim.command_rows(q_rows, qd_rows)
+            a, b = int(first_row[k - block_start]), int(first_row[k - block_start + 1])
+            if rows is None:  # a setpoint not finite: this interval's steps one by one, refused where it is
+                sim.step_commands(q_rows[a:b], qd_rows[a:b])
             else:
-                sim.step_rows(rows, int(first_row[k - block_start]), int(first_row[k - block_start + 1]))
+                sim.step_rows(rows, a, b)
             t_now += int(steps[k]) * sim.timestep
         elif k < K - 1:
             if k < N:
@@ -203,31 +205,21 @@ def recording_of(kind: str, correction: str, played: Playback, times: np.ndarray
         warnings=warnings, mjcf=mjcf, wall_time_s=wall_time_s)
 
 
-def _step_interpolated(sim: SimRobot, q0: np.ndarray, qd0: np.ndarray, q1: np.ndarray,
-                       qd1: np.ndarray, n_steps: int) -> None:
-    """Advance `n_steps` physics steps from control instant k to k + 1, the servo setpoint
-    (angles and feed-forward velocities) interpolated linearly between the two commands and
-    taken at the middle of each physics step (the step's mean setpoint): at step j the
-    fraction f = (j + 0.5) / n_steps of the way, q0 + f (q1 - q0)."""
-    f = ((np.arange(n_steps) + 0.5) / n_steps)[:, None, None]
-    sim.step_commands(q0 + f * (q1 - q0), qd0 + f * (qd1 - qd0))
-
-
-def _interpolated_rows(sim: SimRobot, q: np.ndarray, qd: np.ndarray, steps: np.ndarray, start: int,
-                       stop: int) -> tuple[CommandRows | None, np.ndarray]:
-    """The setpoints `_step_interpolated` gives the physics steps of control intervals start
-    to stop - 1 (interval k from instant k to k + 1, `steps[k]` steps), the same numbers made for
-    all of them at once: (`SimRobot.command_rows` of them, None if one is not finite; the row
-    of each interval's first step, and after the last the number of rows)."""
+def _interpolated_setpoints(q: np.ndarray, qd: np.ndarray, steps: np.ndarray, start: int,
+                            stop: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The servo setpoints (angles and feed-forward velocities) of the physics steps of control
+    intervals start to stop - 1 (interval k from instant k to k + 1, `steps[k]` steps),
+    interpolated linearly between the two commands and taken at the middle of each physics
+    step (the step's mean setpoint): at step j of n the fraction f = (j + 0.5) / n of the way,
+    q_k + f (q_k+1 - q_k). Returns (q_rows, qd_rows, first_row): one row per physics step, and
+    the row of each interval's first step, after the last the number of rows."""
     counts = np.maximum(steps[start:stop], 0)  # (a negative count steps nothing, as range does)
     first_row = np.concatenate([[0], np.cumsum(counts)])
     k = np.repeat(np.arange(start, stop), counts)
     j = np.arange(first_row[-1]) - np.repeat(first_row[:-1], counts)
     f = ((j + 0.5) / np.repeat(counts, counts))[:, None, None]
     q0, qd0 = q[k], qd[k]
-    q_rows = q0 + f * (q[k + 1] - q0)
-    qd_rows = qd0 + f * (qd[k + 1] - qd0)
-    return sim.command_rows(q_rows, qd_rows), first_row
+    return q0 + f * (q[k + 1] - q0), qd0 + f * (qd[k + 1] - qd0), first_row
 
 
 def slip_velocities(sim: SimRobot, p_WA: np.ndarray, buffer: np.ndarray) -> np.ndarray:
