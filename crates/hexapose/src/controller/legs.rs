@@ -15,6 +15,7 @@ use crate::swing::{swing_point, swing_point_landing, swing_point_over};
 
 use super::backoff::{cause, Infeasible};
 use super::candidate::StepTargets;
+use super::faces::{face_swing_point, FACE_BACK};
 use super::footholds::{foothold_height, RETARGET_SPEED};
 use super::heading::Heading;
 use super::touchdown::LANDING_BAND;
@@ -130,6 +131,9 @@ impl Controller {
                     } else if self.sensing && over {
                         // its leg caught on an edge (`caught`): up clear of it first, then over
                         swing_point_over(&from, &to, height, tau, LANDING_BAND)
+                    } else if self.sensing && raised > 0 {
+                        // risen from a face it met: back from it as it rises (`faces`)
+                        face_swing_point(&from, &to, height, tau, LANDING_BAND, FACE_BACK)
                     } else if self.sensing {
                         // where the ground is a guess: the last of the descent slowly
                         swing_point_landing(&from, &to, height, tau, LANDING_BAND)

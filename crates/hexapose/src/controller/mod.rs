@@ -34,6 +34,7 @@ mod candidate;
 mod caught;
 mod config;
 mod edges;
+mod faces;
 mod footholds;
 mod heading;
 mod heading_hold;

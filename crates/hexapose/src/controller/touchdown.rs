@@ -13,6 +13,7 @@ use crate::swing::{swing_point_landing, swing_point_over, swing_profile};
 
 use super::backoff::{cause, Infeasible};
 use super::caught::CAUGHT_ADVANCE;
+use super::faces::{face_swing_point, FACE_BACK};
 use super::footholds::foothold_height;
 use super::legs::contact_point;
 use super::refusal::{StepRefusal, StepRefusalReason};
@@ -260,6 +261,8 @@ impl Controller {
                     let tau = tau.max(swing_profile::PEAK);
                     if over {
                         swing_point_over(&from, &to, height, tau, LANDING_BAND)
+                    } else if raised > 0 {
+                        face_swing_point(&from, &to, height, tau, LANDING_BAND, FACE_BACK)
                     } else {
                         swing_point_landing(&from, &to, height, tau, LANDING_BAND)
                     }
