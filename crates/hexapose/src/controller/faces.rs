@@ -22,8 +22,10 @@
 use crate::rotation::Vec3;
 use crate::swing::swing_point_landing;
 
-/// m: how far a risen swing goes back from the face it met, at its peak: the foot's radius on
-/// the paper hexapod (its target was 3.5 mm into the face when the load was seen)
+/// m: the bump's height, how far a risen swing is set back from its usual path at its peak.
+/// Less the swing's own way along, the ripple's rear foot on the 4 cm step (3.7 cm to go) goes
+/// back about 4 mm (its target was 3.5 mm into the face when the load was seen); 1 cm would
+/// take it back about 2 mm, less than that (both from the path, not measured on a walk)
 pub(super) const FACE_BACK: f64 = 0.015;
 
 /// The path of a swing that rose from a face it met (module doc): `swing_point_landing` from

@@ -97,7 +97,7 @@ impl Controller {
                         (leg.inverse(i, &p_L, leg.tibia_length).map_err(cause)?, p_WF, Some(p_L))
                     }
                 }
-                LegMode::Swing { from, p_WF: planned, lift, share, height, aired, depth, grade, raised, back, advance, over } => {
+                LegMode::Swing { from, p_WF: planned, lift, share, height, aired, depth, grade, raised, back, advance, over, face } => {
                     let tau = ((phase1 - lift) / share).clamp(0.0, 1.0);
                     // the foothold follows the prediction as the command changes, at a bounded
                     // speed that vanishes at touchdown (the swing point moves by no more)
@@ -116,7 +116,7 @@ impl Controller {
                     let most = if retarget && !back { RETARGET_SPEED * l.max_forward * (1.0 - tau) * dt } else { 0.0 };
                     let norm = step.norm();
                     let p_WF = if norm > most { planned + step * (most / norm) } else { wanted };
-                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over };
+                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over, face };
                     // the swing ends where the stance begins: the foothold, or the contact
                     // point of the stateless correction at this pose
                     let to = if self.corrected && !self.rolls {
@@ -131,7 +131,7 @@ impl Controller {
                     } else if self.sensing && over {
                         // its leg caught on an edge (`caught`): up clear of it first, then over
                         swing_point_over(&from, &to, height, tau, LANDING_BAND)
-                    } else if self.sensing && raised > 0 {
+                    } else if self.sensing && face {
                         // risen from a face it met: back from it as it rises (`faces`)
                         face_swing_point(&from, &to, height, tau, LANDING_BAND, FACE_BACK)
                     } else if self.sensing {

@@ -205,7 +205,7 @@ impl Controller {
                     // clock stopped while it waited: it is late by one step at most)
                     // (early, `EARLY_LIFT`: from now, landing on time too)
                     let (lift, share) = if first > phase1 || first < phase0 { (phase1, first + share - phase1) } else { (first, share) };
-                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height: targets.step_height, aired: false, depth: 0.0, grade, raised: 0, back: false, advance: [0.0; 2], over: false };
+                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height: targets.step_height, aired: false, depth: 0.0, grade, raised: 0, back: false, advance: [0.0; 2], over: false, face: false };
                     due[i] = f64::INFINITY;
                 }
             }

@@ -90,9 +90,9 @@ impl Controller {
         let search_step = l.search_speed * self.dt * p;
         for i in 0..robot.n_legs() {
             let loaded = contacts.map(|c| c[i]);
-            let (from, p_WF, mut lift, share, height, aired, depth, grade, raised, back, advance, over) = match legs[i] {
-                LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over } => {
-                    (from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over)
+            let (from, p_WF, mut lift, share, height, aired, depth, grade, raised, back, advance, over, face) = match legs[i] {
+                LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over, face } => {
+                    (from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over, face)
                 }
                 LegMode::Stance { p_WF, contact, pressed, rise, .. } => {
                     let here = contact.map_or(p_WF, |c| if self.rolls { c.p_WA } else { p_WF });
@@ -199,8 +199,13 @@ impl Controller {
             let met = aired && !past && (tau0 < swing_profile::PEAK || (p_WF - point).xy().norm() > BUMP_DISTANCE);
             if self.weighing && loaded && !back && met {
                 let peak = point.z + height - lifted.z;
+                // met before its peak, or higher than it lifted off by more than the landing's
+                // band: a step's face in front of it, which its rise goes back from (`faces`);
+                // met past its peak no higher, the ground came early (a ramp, a stone): it rises
+                // as before
+                let face = face || tau0 < swing_profile::PEAK || point.z - lifted.z > LANDING_BAND;
                 if raised < MAX_RAISES && peak <= l.max_step_height {
-                    legs[i] = self.raise(&point, &p_WF, phase1, lift + share, height, grade, raised, advance, over);
+                    legs[i] = self.raise(&point, &p_WF, phase1, lift + share, height, grade, raised, advance, over, face);
                     continue;
                 }
                 // its rises spent and still rising against the face it met, high up: it slides
@@ -210,7 +215,7 @@ impl Controller {
                 // more times (a face met low down, within `LANDING_BAND` of the lift-off's
                 // height, is climbed as before)
                 if raised < MAX_RAISES + MAX_RAISES_UP && tau0 < swing_profile::PEAK && point.z - lifted.z > LANDING_BAND && peak <= l.max_step_height {
-                    legs[i] = self.raise(&point, &p_WF, phase1, lift + share, height, grade, raised, advance, over);
+                    legs[i] = self.raise(&point, &p_WF, phase1, lift + share, height, grade, raised, advance, over, face);
                     continue;
                 }
                 bound = true;
@@ -236,7 +241,7 @@ impl Controller {
                     let d = along * (CAUGHT_ADVANCE / norm);
                     let advance = [advance[0] + d.x, advance[1] + d.y];
                     let to = p_WF + Vec3::new(d.x, d.y, 0.0);
-                    legs[i] = self.raise(&point, &to, phase1, lift + share, height, grade, raised, advance, true);
+                    legs[i] = self.raise(&point, &to, phase1, lift + share, height, grade, raised, advance, true, face);
                     continue;
                 }
             }
@@ -261,7 +266,7 @@ impl Controller {
                     let tau = tau.max(swing_profile::PEAK);
                     if over {
                         swing_point_over(&from, &to, height, tau, LANDING_BAND)
-                    } else if raised > 0 {
+                    } else if face {
                         face_swing_point(&from, &to, height, tau, LANDING_BAND, FACE_BACK)
                     } else {
                         swing_point_landing(&from, &to, height, tau, LANDING_BAND)
@@ -298,7 +303,7 @@ impl Controller {
                 bound = true;
                 legs[i] = LegMode::Stance { p_WF: p_WF - Vec3::z() * depth, contact: None, centre_step: Vec3::zeros(), pressed: 0.0, rise: 0.0 };
             } else {
-                legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over };
+                legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over, face };
             }
         }
         Ok((bound, moved, refused))
@@ -311,11 +316,11 @@ impl Controller {
     /// `RAISE_SHARE` of a swing (the next lift-off waits for it).
     #[allow(clippy::too_many_arguments)]
     #[allow(clippy::too_many_arguments)]
-    fn raise(&self, point: &Vec3, p_WF: &Vec3, now: f64, end: f64, height: f64, grade: [f64; 2], raised: u8, advance: [f64; 2], over: bool) -> LegMode {
+    fn raise(&self, point: &Vec3, p_WF: &Vec3, now: f64, end: f64, height: f64, grade: [f64; 2], raised: u8, advance: [f64; 2], over: bool, face: bool) -> LegMode {
         let share = (end - now).max(RAISE_SHARE * self.gait.swing_share());
         let mut to = *p_WF;
         to.z = to.z.max(foothold_height(point, &grade, p_WF, self.max_graded_rise()));
-        LegMode::Swing { from: *point, p_WF: to, lift: now, share, height, aired: false, depth: 0.0, grade, raised: raised + 1, back: false, advance, over }
+        LegMode::Swing { from: *point, p_WF: to, lift: now, share, height, aired: false, depth: 0.0, grade, raised: raised + 1, back: false, advance, over, face }
     }
 
     /// The slope (dz/dx, dz/dy) of the least-squares plane through every foot's last contact
