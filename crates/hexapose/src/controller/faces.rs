@@ -1,10 +1,13 @@
-//! A step's face a swing has met, with the feet's loads: a swing that is loaded on its way (a
-//! face, before its peak or short of its foothold, `Controller::touchdowns`) rises again from
-//! where it met it (`Controller::raise`). The risen swing goes back from the face as it rises
-//! and comes forward over it as it descends (`face_swing_point`): its path is the landing swing's
-//! (`swing::swing_point_landing`) less `FACE_BACK` times a bump along its line,
+//! A step's face a swing has met, with the feet's loads: a swing that is loaded on its way
+//! before its peak, or higher than it lifted off by more than the landing's band, has met a
+//! face (`Controller::touchdowns`) and rises again from where it met it (`Controller::raise`).
+//! The risen swing goes back from the face as it rises and comes forward over it as it descends
+//! (`face_swing_point`): its path is the landing swing's (`swing::swing_point_landing`) less
+//! `FACE_BACK` times a bump along its line,
 //!
-//!     p(tau) = landing(tau) - FACE_BACK b(tau) n,   b(tau) = 16 tau^2 (1 - tau)^2,
+//! ```text
+//! p(tau) = landing(tau) - FACE_BACK b(tau) n,   b(tau) = 16 tau^2 (1 - tau)^2,
+//! ```
 //!
 //! n the unit horizontal from its start to its foothold: b is 0 with zero slope at both ends
 //! (the same start and landing, no jump in position or speed), 1 at the peak, and
