@@ -97,7 +97,9 @@ def simulate(job: dict[str, Any]) -> dict[str, Any]:
                     sensor=job["sensor"], friction=job["friction"], loads=job.get("loads", False),
                     # a test's shorter walk (tests/test_terrain_criteria.py); the table's: 20 s, 3 s
                     walk_s=job.get("walk_s", 20.0), stand_s=job.get("stand_s", 3.0),
-                    landing_lag=job.get("landing_lag", 0.0))
+                    landing_lag=job.get("landing_lag", 0.0),
+                    landing_share=job.get("landing_share", 0.0),
+                    min_sensed_swing=job.get("min_sensed_swing"))
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(job["out"]) if job.get("out") else Path(tmp)
@@ -178,6 +180,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--landing-lag", type=float, default=0.0,
                     help="s, the controller's landing_lag (with the loads: the servos' lag undone at a "
                          "landing; default 0, off; the simulated servos': 0.02)")
+    ap.add_argument("--landing-share", type=float, default=0.0,
+                    help="the controller's landing_share (with the loads: the share of a swing its last 12 mm "
+                         "take, straight down and slowly; default 0, off; 0.5 halves the landing's speed)")
+    ap.add_argument("--min-sensed-swing", type=float, default=None,
+                    help="s, the controller's min_sensed_swing (the shortest swing on sensed ground: "
+                         "a longer one lands slower; default the core's 0.5, the tripod's at its 1 s cycle)")
     ap.add_argument("--json", type=Path, help="write every row's metrics here")
     ap.add_argument("--from-json", type=Path, help="make the table from a --json file, run nothing")
     ap.add_argument("--doc", type=Path, default=ROOT / "docs" / "controller.md")
@@ -201,6 +209,8 @@ def main(argv: list[str] | None = None) -> int:
         for j in jobs:
             j["loads"] = args.loads
             j["landing_lag"] = args.landing_lag
+            j["min_sensed_swing"] = args.min_sensed_swing
+            j["landing_share"] = args.landing_share
         if args.out is not None:
             args.out.mkdir(parents=True, exist_ok=True)
             for j in jobs:
@@ -226,7 +236,9 @@ def main(argv: list[str] | None = None) -> int:
             f"{' --directions ' + args.directions if args.directions != ','.join(DIRECTIONS) else ''}"
             f"{' --friction %g' % args.friction if args.friction != 1.0 else ''}"
             f"{' --flags' if not args.loads else ''}"
-            f"{' --landing-lag %g' % args.landing_lag if args.landing_lag else ''}` "
+            f"{' --landing-lag %g' % args.landing_lag if args.landing_lag else ''}"
+            f"{' --landing-share %g' % args.landing_share if args.landing_share else ''}"
+            f"{' --min-sensed-swing %g' % args.min_sensed_swing if args.min_sensed_swing is not None else ''}` "
             f"({len(results)} walks, {wall / 60:.1f} min with {args.jobs} workers)._")
     if not args.no_doc and args.from_json is None:
         write_doc(args.doc, text + note)

@@ -142,13 +142,14 @@ impl PyCommand {
 }
 
 /// The limit fields of `Limits` by name (height_range is a pair, taken apart).
-const LIMIT_NAMES: [&str; 34] = [
+const LIMIT_NAMES: [&str; 35] = [
     "max_forward", "max_sideways", "max_turn", "max_stride", "max_linear_accel", "max_angular_accel",
     "max_linear_jerk", "max_angular_jerk", "max_height_rate", "max_offset_rate", "max_attitude_rate",
     "max_height_accel", "max_offset_accel", "max_attitude_accel", "height_range", "max_tilt", "max_offset",
     "max_sway", "sway_buffer", "max_step_height", "max_joint_speed", "min_margin", "search_speed",
     "max_search_depth", "touchdown_lag", "press_speed", "max_cycle_time", "min_coxa_clearance",
     "max_foot_load", "handover_share", "press_share", "min_sensed_swing", "max_heading_hold_rate", "landing_lag",
+    "landing_share",
 ];
 
 fn limit_mut<'a>(l: &'a mut Limits, name: &str) -> Option<&'a mut f64> {
@@ -178,6 +179,7 @@ fn limit_mut<'a>(l: &'a mut Limits, name: &str) -> Option<&'a mut f64> {
         "max_search_depth" => &mut l.max_search_depth,
         "touchdown_lag" => &mut l.touchdown_lag,
         "landing_lag" => &mut l.landing_lag,
+        "landing_share" => &mut l.landing_share,
         "press_speed" => &mut l.press_speed,
         "max_cycle_time" => &mut l.max_cycle_time,
         "min_coxa_clearance" => &mut l.min_coxa_clearance,

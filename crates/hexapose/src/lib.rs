@@ -35,7 +35,7 @@ pub use controller::{
     check_attitude, check_load, AttitudeRejection, BodyPosture, Clamps, Command, Controller, ControllerConfig, Limits, LoadRejection, State, StepRefusal, StepRefusalReason, Twist,
     ATTITUDE_MARGIN,
     CONTACT_LOAD, LOAD_SLACK,
-    ATTITUDE_TOLERANCE, DEFAULT_MAX_CYCLE_TIME, DEFAULT_MAX_HEADING_HOLD_RATE, DEFAULT_MAX_JOINT_SPEED, MIN_COXA_CLEARANCE,
+    ATTITUDE_TOLERANCE, DEFAULT_MAX_CYCLE_TIME, DEFAULT_MAX_HEADING_HOLD_RATE, DEFAULT_MAX_JOINT_SPEED, MAX_LANDING_SHARE, MIN_COXA_CLEARANCE,
 };
 pub use error::{Error, Joint, Result, StepError};
 pub use gait::{GaitKind, GaitPattern};

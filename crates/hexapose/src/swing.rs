@@ -77,6 +77,43 @@ pub fn swing_point_landing(from: &Vec3, to: &Vec3, height: f64, tau: f64, band: 
     from + (to - from) * Profile::MinJerk.s(tau) + Vec3::z() * (height * lift)
 }
 
+/// The swing path of a foot that lands vertically and slowly (with the feet's loads and
+/// `Limits::landing_share` = `share` > 0): its move along done by 1 - `share` of the swing
+/// (minimum jerk over it), its height rising to its peak over 0.6 of that (the rise of
+/// `swing_point`, compressed) and down to `band` above the foothold over the rest of it (a
+/// cubic Hermite from rest), then the last `band` straight down at one constant speed over the
+/// swing's last `share`: band / share per unit of tau, the speed at which it meets any ground
+/// in the band, with nothing left to go along. A landing foot meets the ground at its target's
+/// speed v and the servos' lag L has its target v L below it then: the stiff leg (about
+/// 14 N/mm on the simulated servos) is first read with K v L, 21 N median on the tripod's
+/// ramps with `swing_point_landing` (its band over a quarter of the swing, 0.096 m/s in a
+/// 0.5 s swing), the whole weight lifted off the feet beside it. With `share` 1/2 the band is
+/// half as fast in the same swing (0.048 m/s: 14 N median), the rise and the move along faster
+/// instead. Position and velocity are continuous; the band is at most half the height.
+pub fn swing_point_vertical(from: &Vec3, to: &Vec3, height: f64, tau: f64, band: f64, share: f64) -> Vec3 {
+    let tau = tau.clamp(0.0, 1.0);
+    let share = share.clamp(0.05, 0.8);
+    let moved = 1.0 - share;
+    let peak = 0.6 * moved;
+    let b = if height > 0.0 { (band / height).clamp(0.0, 0.5) } else { 0.0 };
+    let lift = if height <= 0.0 {
+        0.0
+    } else if tau <= peak {
+        let u = tau / peak;
+        u + u * u - u * u * u
+    } else if tau < moved {
+        // from 1 at rest to b with the band's slope (-b / share per unit of tau)
+        let w = moved - peak;
+        let t = (tau - peak) / w;
+        let slope = -b / share * w;
+        let (t2, t3) = (t * t, t * t * t);
+        (2.0 * t3 - 3.0 * t2 + 1.0) + (-2.0 * t3 + 3.0 * t2) * b + (t3 - t2) * slope
+    } else {
+        b * (1.0 - tau) / share
+    };
+    from + (to - from) * Profile::MinJerk.s((tau / moved).min(1.0)) + Vec3::z() * (height * lift)
+}
+
 /// The path of a swing whose leg was caught on an edge (with the feet's loads, `caught`: its
 /// foot searched below its foothold while its shin rested on a step's edge just ahead;
 /// `Controller::raise` starts it again from where the foot is): straight up to its peak,
@@ -158,5 +195,41 @@ mod tests {
         // the band at a constant speed over half the descent: band / 0.25 per unit of tau
         assert!((worst_landing - band / 0.25).abs() < 1e-3 * band / 0.25, "{worst_landing}");
         assert!(worst_landing < 0.6 * worst_swing, "{worst_landing} against {worst_swing}");
+    }
+
+    #[test]
+    fn the_vertical_landing_goes_along_first_then_straight_down_its_band_at_band_per_share() {
+        // (a 5 cm step onto ground 1 cm higher, the 3 cm swing, the 12 mm band, share 1/2)
+        let (from, to, h, band, share) = (Vec3::new(0.1, -0.2, 0.0), Vec3::new(0.15, -0.2, 0.01), 0.03, 0.012, 0.5);
+        let d = 1e-6;
+        let mut fastest_in_band: f64 = 0.0;
+        let mut slowest_in_band = f64::INFINITY;
+        for k in 0..=1000 {
+            let tau = k as f64 / 1000.0;
+            let p = swing_point_vertical(&from, &to, h, tau, band, share);
+            // continuous
+            if k < 1000 {
+                assert!((swing_point_vertical(&from, &to, h, tau + d, band, share) - p).norm() < 1e-6, "a jump at tau {tau}");
+            }
+            // never below the line from lift-off to foothold, at most the height above it
+            let s = Profile::MinJerk.s((tau / (1.0 - share)).min(1.0));
+            let above = p.z - (from.z + (to.z - from.z) * s);
+            assert!(above >= -1e-12 && above <= h + 1e-12, "{above} m above the line at tau {tau}");
+            if tau >= 1.0 - share {
+                // over the foothold, straight down
+                assert!((p.x - to.x).abs() < 1e-12 && (p.y - to.y).abs() < 1e-12, "moving along at tau {tau}");
+                if tau < 1.0 {
+                    let v = -(swing_point_vertical(&from, &to, h, tau + d, band, share).z - p.z) / d;
+                    fastest_in_band = fastest_in_band.max(v);
+                    slowest_in_band = slowest_in_band.min(v);
+                }
+            }
+        }
+        assert!((fastest_in_band - band / share).abs() < 1e-6 && (slowest_in_band - band / share).abs() < 1e-6, "{slowest_in_band}..{fastest_in_band}");
+        // half `swing_point_landing`'s band speed (band / 0.25) in the same swing
+        assert!((fastest_in_band - 0.5 * band / 0.25).abs() < 1e-6);
+        assert!((swing_point_vertical(&from, &to, h, 0.3, band, share).z - (from.z + (to.z - from.z) * Profile::MinJerk.s(0.6) + h)).abs() < 1e-12, "not at its peak");
+        assert!((swing_point_vertical(&from, &to, h, 1.0, band, share) - to).norm() < 1e-12);
+        assert!((swing_point_vertical(&from, &to, h, 0.0, band, share) - from).norm() < 1e-12);
     }
 }

@@ -431,3 +431,98 @@ fn the_landing_lag_is_off_by_default_and_a_negative_or_non_finite_one_is_refused
         assert!(Controller::new(&cfg).is_err(), "landing lag {bad} accepted");
     }
 }
+
+/// At each touchdown in `states` (a foot's swing turning to stance at step k), the fastest its
+/// target descended (m/s) over the `lag` steps before its contact was seen (k - 1): the speed at
+/// which the lagging foot met the ground, which the servo's lag presses into it.
+fn landing_speeds(states: &[State], lag: usize) -> Vec<f64> {
+    let mut speeds = Vec::new();
+    for k in lag + 2..states.len() {
+        for i in 0..6 {
+            if !states[k - 1].stance[i] && states[k].stance[i] {
+                let v = (k - 1 - lag..k - 1).map(|j| (states[j].contacts[i].z - states[j + 1].contacts[i].z) * RATE).fold(0.0, f64::max);
+                speeds.push(v);
+            }
+        }
+    }
+    speeds
+}
+
+#[test]
+fn a_longer_sensed_swing_lands_every_foot_slower_whatever_the_ground() {
+    // a landing foot meets the ground at its target's descent speed, and the servo's lag presses
+    // it in by that speed times the lag before its stop takes effect, lifting the feet beside
+    // it (docs/controller.md, "A slower landing"). The landing band's speed is 4 LANDING_BAND /
+    // swing: 0.096 m/s at the default 0.5 s, 0.048 at 1 s (`min_sensed_swing`, the tripod's
+    // cycle then 2 s), on the flat and where a 6 mm plateau is met early in the band
+    const LAG: f64 = 0.02;
+    let plateau = |x: f64, _y: f64| if x > 0.285 { 0.006 } else { 0.0 };
+    let run = |swing: f64| {
+        let mut cfg = sphere_gait_config(GaitKind::Tripod);
+        cfg.limits.min_sensed_swing = swing;
+        let mut controller = Controller::new(&cfg).unwrap();
+        let go = walking(&cfg, 0.05);
+        lagging_spring_walk(&mut controller, &go, &plateau, LAG, 12000)
+    };
+    let lag_steps = (LAG * RATE) as usize;
+    for (swing, cycle) in [(0.5, 1.0), (1.0, 2.0)] {
+        let states = run(swing);
+        assert!(states[100..].iter().all(|s| (s.cycle_time - cycle).abs() < 1e-9), "swing {swing} s: cycle {}", states[100].cycle_time);
+        assert!(states.iter().all(|s| !s.clamps.contains(Clamps::JOINT_SPEED)), "swing {swing} s: the joints' speed bound a step");
+        assert!(states.last().unwrap().X_WB.position.x > 0.3, "swing {swing} s: walked {} m", states.last().unwrap().X_WB.position.x);
+        let speeds = landing_speeds(&states, lag_steps);
+        assert!(speeds.len() >= 12, "swing {swing} s: {} touchdowns", speeds.len());
+        let band_speed = 4.0 * 0.012 / swing;
+        // (a swing that starts late, after a wait, is shorter by a step or two)
+        let worst = speeds.iter().cloned().fold(0.0, f64::max);
+        assert!(worst <= 1.05 * band_speed, "swing {swing} s: a foot met the ground at {worst} m/s, its band's {band_speed}");
+        // and the band's speed it is: most touchdowns meet the ground within it
+        let within = speeds.iter().filter(|v| **v > 0.8 * band_speed).count();
+        assert!(within * 2 > speeds.len(), "swing {swing} s: {within} of {} touchdowns at the band's speed", speeds.len());
+    }
+}
+
+#[test]
+fn with_loads_and_a_landing_share_every_foot_lands_straight_down_at_half_the_speed_in_the_same_swing() {
+    // `landing_share` 1/2: the last LANDING_BAND over half the swing, straight down (0.024 m
+    // / 0.5 s = 0.048 m/s at the tripod's 0.5 s swing, against 0.096 with the default path),
+    // on the flat and where the 6 mm plateau is met early in the band; the cycle as before, no
+    // step bound by the joints' speed; 0 is the default and a share above MAX_LANDING_SHARE
+    // or not a number is refused
+    const LAG: f64 = 0.02;
+    let plateau = |x: f64, _y: f64| if x > 0.285 { 0.006 } else { 0.0 };
+    let lag_steps = (LAG * RATE) as usize;
+    assert_eq!(config(GaitKind::Tripod).limits.landing_share, 0.0);
+    for (share, band_speed) in [(0.0, 0.096), (0.5, 0.048)] {
+        let mut cfg = sphere_gait_config(GaitKind::Tripod);
+        cfg.limits.landing_share = share;
+        let mut controller = Controller::new(&cfg).unwrap();
+        let go = walking(&cfg, 0.05);
+        let states = lagging_spring_walk(&mut controller, &go, &plateau, LAG, 8000);
+        assert!(states[100..].iter().all(|s| (s.cycle_time - 1.0).abs() < 1e-9), "share {share}: cycle {}", states[100].cycle_time);
+        assert!(states.iter().all(|s| !s.clamps.contains(Clamps::JOINT_SPEED)), "share {share}: the joints' speed bound a step");
+        assert!(states.last().unwrap().X_WB.position.x > 0.25, "share {share}: walked {} m", states.last().unwrap().X_WB.position.x);
+        let speeds = landing_speeds(&states, lag_steps);
+        assert!(speeds.len() >= 12, "share {share}: {} touchdowns", speeds.len());
+        let worst = speeds.iter().cloned().fold(0.0, f64::max);
+        assert!(worst <= 1.05 * band_speed, "share {share}: a foot met the ground at {worst} m/s, its band's {band_speed}");
+        let within = speeds.iter().filter(|v| **v > 0.8 * band_speed).count();
+        assert!(within * 2 > speeds.len(), "share {share}: {within} of {} touchdowns at the band's speed", speeds.len());
+        if share > 0.0 {
+            // straight down: over the lag before each touchdown the target stays over its foothold
+            for k in lag_steps + 2..states.len() {
+                for i in 0..6 {
+                    if !states[k - 1].stance[i] && states[k].stance[i] && states[k - 1].contacts[i].x < 0.28 {
+                        let moved = (states[k - 1 - lag_steps].contacts[i] - states[k - 1].contacts[i]).xy().norm();
+                        assert!(moved < 1e-4 + 0.05 * LAG, "leg {i} moved {moved} m along in the lag before its touchdown");
+                    }
+                }
+            }
+        }
+    }
+    for bad in [MAX_LANDING_SHARE + 0.01, -0.1, f64::NAN] {
+        let mut cfg = config(GaitKind::Tripod);
+        cfg.limits.landing_share = bad;
+        assert!(Controller::new(&cfg).is_err(), "landing share {bad} accepted");
+    }
+}

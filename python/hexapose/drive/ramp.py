@@ -105,6 +105,14 @@ class RampWalk:
     landing_lag: float = 0.0
     """s: the controller's `landing_lag` (with `loads`: the servos' lag undone at a landing,
     docs/controller.md "Loads and hand-over by force"; 0, the core's default: off)"""
+    landing_share: float = 0.0
+    """the controller's `landing_share` (with `loads`: the share of a swing its last 12 mm take,
+    straight down and slowly, docs/controller.md "A slower landing"; 0, the core's default:
+    off)"""
+    min_sensed_swing: float | None = None
+    """s: the controller's `min_sensed_swing` (with the contact signal, the shortest swing:
+    a longer one lands slower, docs/controller.md "A slower landing"); None: the core's
+    default, 0.5 s"""
 
     @property
     def down(self) -> bool:
@@ -205,10 +213,14 @@ def run_ramp(robot: Robot, walk: RampWalk, out: pathlib.Path) -> RampMetrics:
                             stones_height=walk.stones_height, stones_start=walk.stones_start,
                             stones_seed=walk.stones_seed)
 
-    # (the core's limits as they are unless a landing lag is asked for)
-    limits = {"landing_lag": walk.landing_lag} if walk.landing_lag > 0 else None
+    # (the core's limits as they are unless a landing lag, share or shortest swing is asked for)
+    limits = {"landing_lag": walk.landing_lag} if walk.landing_lag > 0 else {}
+    if walk.landing_share > 0:
+        limits["landing_share"] = walk.landing_share
+    if walk.min_sensed_swing is not None:
+        limits["min_sensed_swing"] = walk.min_sensed_swing
     controller = Controller(robot, correction=walk.correction, gait=walk.gait, rate=walk.rate, level=walk.level,
-                            limits=limits)
+                            limits=limits or None)
     body = SimBody(robot, ground=ground, sensor=sensor_settings(walk.sensor, walk.sensor_seed),
                    friction=walk.friction, limb_collision=walk.limb_collision)
     result = drive(controller, body, ramp_script(walk),

@@ -68,6 +68,13 @@ pub struct Limits {
     /// while it carries more than its hand-over load. 0 (the default): its stance stays at the
     /// last target, as before (the flags' `touchdown_lag` is not used with loads)
     pub landing_lag: f64,
+    /// with the feet's loads (`Controller::step_loaded`), the share of a swing (not risen from a
+    /// face it met) that its last `LANDING_BAND` takes straight down, at one slow speed
+    /// (`swing_point_vertical`: band / share per unit of the swing, 0.048 m/s at 0.5 in the
+    /// tripod's 0.5 s swing), its move along done before; 0 (the default): the landing band
+    /// of `swing_point_landing`, as before (its speed 0.096 m/s there). At most
+    /// `MAX_LANDING_SHARE`
+    pub landing_share: f64,
     /// m/s: with the contact signal, a stance foot that is unloaded is pressed down at this
     /// speed (to `max_search_depth`) until it is loaded, and with a `touchdown_lag` one that
     /// landed rises back at it to where its contact began (0: neither)
@@ -128,6 +135,9 @@ pub const DEFAULT_MAX_HEADING_HOLD_RATE: f64 = 0.01;
 /// stayed held at the edge of a roll; with 2 mm it came back (docs/controller.md, "The roll
 /// that jammed")
 pub const MIN_COXA_CLEARANCE: f64 = 0.002;
+
+/// the largest `Limits::landing_share`: the rise and the move along take the rest of the swing
+pub const MAX_LANDING_SHARE: f64 = 0.8;
 
 /// rad/s, the joints' speed limit of `ControllerConfig::new`: a typical hobby servo (0.16 s per
 /// 60 deg is 6.5 rad/s)
@@ -266,6 +276,10 @@ impl ControllerConfig {
             // meets the 25 ms hand-over on the tripod's ramps but tilts the body on the steps
             // (docs/controller.md, "Loads and hand-over by force")
             landing_lag: 0.0,
+            // off: on the tripod's ramps and the 2 cm steps and the steps down it halves the
+            // landing's speed and meets the 25 ms hand-over on 7 of 12 ramp cells, but the 4 cm
+            // step up is stopped `unloaded` (docs/controller.md, "A slower landing")
+            landing_share: 0.0,
             // 0.1 mm a step at 200 Hz (0.08 m/s made the feet juggle the load on flat ground)
             press_speed: 0.02,
             // 25 times the weight of a 2 kg robot; landings measured to 105 N
@@ -364,7 +378,7 @@ impl ControllerConfig {
             l.max_tilt, l.max_offset, l.max_sway, l.sway_buffer, l.max_step_height, l.max_joint_speed, l.min_margin,
             l.search_speed, l.max_search_depth, l.touchdown_lag, l.press_speed, l.min_coxa_clearance,
             l.max_foot_load, l.landing_lag, l.handover_share, l.press_share, l.min_sensed_swing,
-            l.max_heading_hold_rate,
+            l.max_heading_hold_rate, l.landing_share,
         ];
         if !all.iter().all(|x| x.is_finite()) || !l.max_cycle_time.is_finite() {
             return Err(Error::NonFinite { what: "controller limits" });
@@ -382,6 +396,9 @@ impl ControllerConfig {
         }
         if !(l.max_foot_load > 0.0) || !(0.0..=1.0).contains(&l.handover_share) || !(0.0..=1.0).contains(&l.press_share) {
             return Err(Error::InvalidController { what: "the foot load bound must be positive and the hand-over and press shares in [0, 1]" });
+        }
+        if !(0.0..=MAX_LANDING_SHARE).contains(&l.landing_share) {
+            return Err(Error::InvalidController { what: "the landing's share of a swing must be in [0, MAX_LANDING_SHARE = 0.8]" });
         }
         if !(l.min_sensed_swing >= 0.0) {
             return Err(Error::InvalidController { what: "the shortest swing with the contact signal must not be negative" });

@@ -11,7 +11,7 @@ use crate::leg::JointAngles;
 use crate::math::sqrt;
 use crate::pose::Pose;
 use crate::rotation::Vec3;
-use crate::swing::{swing_point, swing_point_landing, swing_point_over};
+use crate::swing::{swing_point, swing_point_over};
 
 use super::backoff::{cause, Infeasible};
 use super::candidate::StepTargets;
@@ -132,7 +132,7 @@ impl Controller {
                         swing_point_over(&from, &to, height, tau, LANDING_BAND)
                     } else if self.sensing {
                         // where the ground is a guess: the last of the descent slowly
-                        swing_point_landing(&from, &to, height, tau, LANDING_BAND)
+                        self.landing_point(&from, &to, height, tau, raised)
                     } else {
                         swing_point(&from, &to, height, tau)
                     };

@@ -9,7 +9,7 @@ use crate::body::MAX_LEGS;
 use crate::foot::GroundPlane;
 use crate::pose::Pose;
 use crate::rotation::Vec3;
-use crate::swing::{swing_point_landing, swing_point_over, swing_profile};
+use crate::swing::{swing_point_landing, swing_point_over, swing_point_vertical, swing_profile};
 
 use super::backoff::{cause, Infeasible};
 use super::caught::CAUGHT_ADVANCE;
@@ -261,7 +261,7 @@ impl Controller {
                     if over {
                         swing_point_over(&from, &to, height, tau, LANDING_BAND)
                     } else {
-                        swing_point_landing(&from, &to, height, tau, LANDING_BAND)
+                        self.landing_point(&from, &to, height, tau, raised)
                     }
                 };
                 // the stance begins where the last step put the foot, which then rises there
@@ -352,6 +352,22 @@ impl Controller {
             LANDING_RISE_BUDGET * self.config.limits.max_joint_speed / fastest
         } else {
             0.0
+        }
+    }
+
+    /// A sensed swing's point at `tau` from `from` to `to`, `height` high, `raised` times risen
+    /// from a face it met: with the feet's loads, a `landing_share` and not risen, the vertical,
+    /// slow landing (`swing_point_vertical`: its last `LANDING_BAND` over the swing's last
+    /// `landing_share`; at 0.5 half the speed of `swing_point_landing`'s in the same swing, so
+    /// that the servos' lag presses a landing foot in half as deep); else `swing_point_landing`.
+    /// A risen swing keeps the path that meets a step's top slantwise (with the vertical path
+    /// there too the tripod's 4 cm step up tilted 8 deg and was stopped `unloaded`).
+    pub(super) fn landing_point(&self, from: &Vec3, to: &Vec3, height: f64, tau: f64, raised: u8) -> Vec3 {
+        let share = self.config.limits.landing_share;
+        if self.weighing && share > 0.0 && raised == 0 {
+            swing_point_vertical(from, to, height, tau, LANDING_BAND, share)
+        } else {
+            swing_point_landing(from, to, height, tau, LANDING_BAND)
         }
     }
 
