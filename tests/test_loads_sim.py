@@ -37,14 +37,37 @@ def step_4cm(robot, tmp_path_factory):
 
 def test_with_loads_the_tripod_onto_a_10_deg_ramp_keeps_its_stance_feet_loaded_longer(ramp_10):
     # with the contact flag: the longest stance stretch below 1 N 75 ms, 23 stretches over
-    # the 25 ms hand-over; with the loads 50 ms and 12 (the 25 ms target is not met)
+    # the 25 ms hand-over; with the loads 45 ms and 10 (session 10; the 25 ms target is not met)
     m = ramp_10
     assert m.completed and m.code == "completed" and m.clamps == {}
     assert m.walked_m > 0.9 and m.climbed_m > 0.09
-    assert m.longest_unloaded_s <= 0.065
-    assert m.unloaded_stretches <= 18
+    assert m.longest_unloaded_s <= 0.05 + 1e-9
+    assert m.unloaded_stretches <= 14
     assert m.fewest_loaded_feet >= 2
     assert m.max_roll_after_2s_deg < LEVEL_TOL_DEG and m.max_pitch_after_2s_deg < LEVEL_TOL_DEG
+
+
+@pytest.fixture(scope="module")
+def ramp_10_landing_slowly(robot, tmp_path_factory):
+    # the last 12 mm of every swing straight down over half the swing (the limit
+    # `landing_share`, 0 by default: the ripple and the wave walk a third slower with it and the
+    # 4 cm step up is not climbed, docs/controller.md "A slower landing")
+    walk = dataclasses.replace(RAMP_10, landing_share=0.5)
+    return run_ramp(robot, walk, tmp_path_factory.mktemp("loads") / "ramp-10-landing")
+
+
+def test_with_loads_and_a_slow_vertical_landing_the_tripod_onto_10_deg_has_no_stance_foot_unloaded_past_a_handover(ramp_10_landing_slowly):
+    # issue 17 item 2's 25 ms: a landing foot meets the ramp at half the speed (0.048 m/s, the
+    # same 0.5 s swing), its first reading half as high, and the old feet beside it keep their
+    # load: the longest stance stretch below 1 N 20 ms, none over 25 ms (the default path: 45 ms
+    # and 10); levelled 0.09 / 0.05 deg (0.17 / 0.13); three loaded feet still not (2)
+    m = ramp_10_landing_slowly
+    assert m.completed and m.code == "completed" and m.clamps == {}
+    assert m.walked_m > 0.93 and m.climbed_m > 0.09
+    assert m.longest_unloaded_s <= 0.025 + 1e-9
+    assert m.unloaded_stretches == 0
+    assert m.fewest_loaded_feet >= 2
+    assert m.max_roll_after_2s_deg < 0.12 and m.max_pitch_after_2s_deg < 0.12
 
 
 @pytest.fixture(scope="module")
