@@ -136,8 +136,11 @@ pub const DEFAULT_MAX_HEADING_HOLD_RATE: f64 = 0.01;
 /// that jammed")
 pub const MIN_COXA_CLEARANCE: f64 = 0.002;
 
-/// the largest `Limits::landing_share`: the rise and the move along take the rest of the swing
-pub const MAX_LANDING_SHARE: f64 = 0.8;
+/// the largest `Limits::landing_share`: the band then begins at the swing's peak share
+/// (`swing_profile::PEAK`), from which a contact is a landing; a contact before it is a face met
+/// on the way and rises (with 0.7, its band from 0.3 of the swing, the tripod walked up the
+/// ramps at a quarter of its speed: not traced)
+pub const MAX_LANDING_SHARE: f64 = 0.5;
 
 /// rad/s, the joints' speed limit of `ControllerConfig::new`: a typical hobby servo (0.16 s per
 /// 60 deg is 6.5 rad/s)
@@ -398,7 +401,7 @@ impl ControllerConfig {
             return Err(Error::InvalidController { what: "the foot load bound must be positive and the hand-over and press shares in [0, 1]" });
         }
         if !(0.0..=MAX_LANDING_SHARE).contains(&l.landing_share) {
-            return Err(Error::InvalidController { what: "the landing's share of a swing must be in [0, MAX_LANDING_SHARE = 0.8]" });
+            return Err(Error::InvalidController { what: "the landing's share of a swing must be in [0, MAX_LANDING_SHARE = 0.5]" });
         }
         if !(l.min_sensed_swing >= 0.0) {
             return Err(Error::InvalidController { what: "the shortest swing with the contact signal must not be negative" });
