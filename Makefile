@@ -26,10 +26,12 @@ header = @printf '\n==> %s\n' "$(1)"
 ## venv: .venv with the pinned tools; reinstalls only when requirements change
 venv: $(STAMP)
 
+# --no-compile: Python compiles a module when it is first imported, and most of the 0.9 GB
+# installed never is (pip compiling all of it was 11 of its 42 CPU s, on the path to maturin)
 $(STAMP): requirements-dev.txt
 	$(call header,venv: $(VENV))
 	@test -x $(VENV_BIN)/python || $(PYTHON) -m venv $(VENV)
-	$(VENV_BIN)/python -m pip install --disable-pip-version-check -q -r requirements-dev.txt
+	$(VENV_BIN)/python -m pip install --disable-pip-version-check --no-compile -q -r requirements-dev.txt
 	@touch $@
 
 ## web: web/node_modules from web/package-lock.json (npm ci, only when the lock changed)
@@ -96,26 +98,38 @@ test-nostd:
 	$(call header,test: cargo build -p hexapose --no-default-features (no_std))
 	$(CARGO_ONCE) cargo build -p hexapose --no-default-features --target-dir target/core-nostd $(CARGO_LOCKED)
 
-# pytest in two runs, both of which must pass: every test not marked `realtime` in parallel
-# (pytest-xdist, PYTEST_WORKERS processes: one per core; `--dist worksteal`: an idle worker takes
-# the not-yet-started tests of a busy one, and tests/conftest.py orders the longest modules of
-# the last run first, so that the phase does not end on one long test), then the `realtime` ones (the wall
+# pytest in two runs side by side, both of which must pass: the `realtime` tests (the wall
 # clock: the virtual robot's pty links, real-time drives, the server's loop, the browser; marked
-# on each test, and by tests/conftest.py on every test of the virtual robot) alone, one at a
-# time, so that the load of the others cannot make them late (two side by side failed 7 of 41
-# on this 2-core machine: docs/performance.md). pytest's exit 5 ("no tests collected", e.g. -k
-# matching none of one run) is no failure.
+# on each test, and by tests/conftest.py on every test of the virtual robot) one at a time at the
+# normal CPU priority, and every other test in parallel (pytest-xdist, PYTEST_WORKERS processes:
+# one per core; `--dist worksteal`: an idle worker takes the not-yet-started tests of a busy one,
+# and tests/conftest.py orders the longest modules of the last run first) at the idle one
+# (Linux's SCHED_IDLE, `chrt --idle 0`: it runs only on CPU time no normal process wants, so it
+# cannot make a real-time test late; `nice -n 19` where chrt is missing). The real-time run uses
+# about two thirds of one core, the parallel run is CPU-bound: one after the other they took
+# 530 s of the 602-670 s `make test` (docs/performance.md). The parallel run's output is kept
+# in a file and printed after the real-time run's; pytest's exit 5 ("no tests collected", e.g.
+# -k matching none of one run) is no failure.
 PYTEST_WORKERS ?= auto
 PYTEST_ARGS ?=
+IDLE_CLASS := $(if $(shell command -v chrt),chrt --idle 0,nice -n 19)
 test-python: build web browser
 	@$(MAKE) --no-print-directory test-python-only
 
 # the two runs on what is built (`make test` builds first, beside the core's test build)
 test-python-only:
-	$(call header,test: pytest -n $(PYTEST_WORKERS) -m 'not realtime' (in parallel))
-	$(VENV_BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist worksteal -m "not realtime" $(PYTEST_ARGS) || test $$? -eq 5
-	$(call header,test: pytest -m realtime (one at a time))
-	$(VENV_BIN)/python -m pytest -p no:xdist -m realtime $(PYTEST_ARGS) || test $$? -eq 5
+	$(call header,test: pytest -m realtime (one at a time) beside pytest -n $(PYTEST_WORKERS) -m 'not realtime' (in parallel, idle priority))
+	@log=$$(mktemp) && trap 'rm -f "$$log"' EXIT && \
+	$(IDLE_CLASS) $(VENV_BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist worksteal -m "not realtime" \
+		$(PYTEST_ARGS) >"$$log" 2>&1 & parallel=$$! ; \
+	realtime=0; $(VENV_BIN)/python -m pytest -p no:xdist -m realtime $(PYTEST_ARGS) || realtime=$$? ; \
+	par=0; wait $$parallel || par=$$? ; \
+	printf '\n==> %s\n' "test: pytest -n $(PYTEST_WORKERS) -m 'not realtime' (in parallel, beside the above)" ; \
+	cat "$$log" ; \
+	ok() { test "$$1" -eq 0 || test "$$1" -eq 5; } ; \
+	ok $$realtime || echo "make: the real-time tests failed (exit $$realtime)" ; \
+	ok $$par || echo "make: the parallel tests failed (exit $$par)" ; \
+	ok $$realtime && ok $$par
 
 ## demo: the paper's scenario on the default robot
 demo: build

@@ -14,8 +14,9 @@ drive's run.json and report (`runtime.record.DriveRecorder`). Its folder:
   attitude.csv   k, t_s, the measured attitude (heading, roll, pitch deg, paper convention);
                  with the simulated robot also its true position (x, y, z m)
   events.jsonl   start, stop and everything between; run.json: why it ended, the step rate
-                 achieved, late ticks, send-time jitter, clamps counted by name, the body's
-                 summary; robot.toml: the robot file
+                 achieved, late ticks, send-time jitter, the stalls held through (`held_late`:
+                 a tick more than a period late moves the later deadlines on, `run_loop`),
+                 clamps counted by name, the body's summary; robot.toml: the robot file
 
 A live `runtime.sources.CommandSource` (the page of `hexapose serve`) is the third kind of the
 drive's command sources: asked for the command at each tick, told each tick's outcome (`tick`),
@@ -179,10 +180,20 @@ def _drive(controller: "Controller", body: "Body", source: Any, settings: DriveS
                   "limits": controller.limits,
                   "supervisor": supervisor_summary(supervisor)})
     end = run_loop(targets, body, events, signals, overrun_s=settings.watchdog_s,
-                   sim_time=settings.sim_time, say=say, status=status,
+                   sim_time=settings.sim_time, hold_when_late=True, say=say, status=status,
                    status_every_s=settings.status_every_s, progress=progress, supervisor=supervisor)
     events.close()
     return _write_drive_summary(controller, body, targets, out, end, supervisor, writing)
+
+
+def _held_late(held: np.ndarray) -> dict[str, Any]:
+    """run.json's `held_late`: the stalls the loop held the gait through (`run_loop`'s
+    `hold_when_late`)."""
+    return {"times": int(held.size), "total_s": float(held.sum()),
+            "longest_ms": float(held.max() * 1e3) if held.size else 0.0,
+            "definition": "ticks sent more than a control period late, after which every later "
+                          "deadline was moved on by that lateness (the robot held its targets "
+                          "through the stall instead of being sent its catch-up at once)"}
 
 
 def _write_drive_summary(controller: "Controller", body: "Body", targets: Any, out: pathlib.Path,
@@ -214,6 +225,7 @@ def _write_drive_summary(controller: "Controller", body: "Body", targets: Any, o
         "late_ticks": int(np.sum(late > period / 2)),
         "late_ticks_definition": "ticks sent more than half a period after their deadline",
         "jitter": jitter(late, period),
+        **({} if targets.sim_time else {"held_late": _held_late(end.held)}),
         "clamps": {n: c for n, c in targets.clamp_counts.items() if c},
         "supervisor": supervisor_summary(supervisor),
         "final": {"position_m": p.tolist(), "heading_rad": state.heading[2], "margin_m": state.margin},

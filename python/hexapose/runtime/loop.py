@@ -2,10 +2,10 @@
 
 Both `hexapose drive` (the controller fed commands) and `hexapose run` (a planned trajectory
 played sample by sample, `run`) run here: `run_loop(source, body, ...)`. Tick k is due
-at t0 + source.time_of(k) (absolute deadlines: a late tick never shifts the later ones; the
-drive's tick k is at k / rate, so the controller's clock is k / rate whatever the wall clock
-did and a script repeats exactly; the run's are the plan's own times, after `settle` s of ticks
-with no target). At each tick: the source's targets (`TargetSource.at`: the controller stepped
+at t0 + source.time_of(k) (absolute deadlines: the jitter of a sleep never shifts the later
+ones; only a stall does, in the drive, below; the drive's tick k is at k / rate, so the
+controller's clock is k / rate whatever the wall clock did and a script repeats exactly; the
+run's are the plan's own times, after `settle` s of ticks with no target). At each tick: the source's targets (`TargetSource.at`: the controller stepped
 on the command in force, with the measured attitude when it levels; or the plan's next sample;
 or None, a tick with no target), logged before they are handed to the body (so the log holds
 every target that may have reached it), sent to the body, the body brought up to the wall clock
@@ -16,7 +16,13 @@ With `overrun_s` (the
 drive's watchdog), a target later than that stops the loop before its send (`overrun`): it
 would no longer be its source's. Without (the run: a plan checked whole, whose commands stay
 right at any time), a late tick is sent late and the later ones catch up on their deadlines;
-its lateness is in the jitter.
+its lateness is in the jitter. With `hold_when_late` (the drive), a tick sent more than a
+control period late moves every later deadline on by its lateness instead: the ticks after a
+stall of the machine come one period apart, not back to back. Caught up, the controller's
+clock (k / rate) would play the stall's length of gait in one instant, and the servos would be
+sent a swing's landing and the next lift-off at once (a 150 ms stall every half second stopped
+the simulated tripod `unloaded` within a second); held, the robot stands on its last targets
+through the stall and walks on from there. The time held is `LoopEnd.held`.
 Ctrl-C and SIGTERM stop it at the next tick (`stops.StopSignals`: the handler only sets a flag, so a
 write or a log row is never cut in half). Whatever the way it ends, the body is stopped
 (`Body.stop`: hold, or torque off), the stop event ends events.jsonl, and the caller writes the
@@ -174,10 +180,12 @@ class LoopEnd:
     body_summary: dict[str, Any]
     pending: BaseException | None
     """an exit (SystemExit and the like) to re-raise once the folder is written"""
+    held: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    """s, each time the later deadlines were moved on by a late tick (`hold_when_late`)"""
 
 
 def run_loop(source: TargetSource, body: "Body", events: EventLog, signals: StopSignals, *,
-             overrun_s: float | None, sim_time: bool = False,
+             overrun_s: float | None, sim_time: bool = False, hold_when_late: bool = False,
              say: Callable[[str], None] = lambda _m: None,
              status: Callable[[str], None] | None = None, status_every_s: float = 0.1,
              progress: Callable[[int, int], None] | None = None,
@@ -196,6 +204,7 @@ def run_loop(source: TargetSource, body: "Body", events: EventLog, signals: Stop
     n_ticks = source.n_ticks
     lead = (0.0 if sim_time else period) - source.time_of(0)  # the first tick a period ahead
     lateness: list[float] = []
+    held: list[float] = []  # s the deadlines were moved on, each time (hold_when_late)
     k = 0
     n_sent = 0
     t0 = clock() + lead  # provisional until the body has started
@@ -218,12 +227,13 @@ def run_loop(source: TargetSource, body: "Body", events: EventLog, signals: Stop
         events.write({"event": source.begin_event, "t_s": clock() - t0, "wall_time": time.time()})
         say(source.begin_line())
         next_status = -math.inf
+        sum_held = 0.0
         while True:
             if n_ticks is not None and k >= n_ticks:
                 stop = Stop("completed", "completed")
                 break
             t = source.time_of(k)
-            deadline = t0 + t
+            deadline = t0 + sum_held + t
             if sim_time:
                 virtual[0] = deadline
             else:
@@ -245,6 +255,9 @@ def run_loop(source: TargetSource, body: "Body", events: EventLog, signals: Stop
                 body.send(tick.q, tick.index)
                 lateness.append(sent - deadline)
                 source.sent(tick)
+                if hold_when_late and sent - deadline > period:
+                    held.append(sent - deadline)  # the later ticks are due from this one on
+                    sum_held += sent - deadline
             if sim_time:
                 virtual[0] = deadline + period  # the body runs one control period on this target
             body.advance(clock())
@@ -292,7 +305,8 @@ def run_loop(source: TargetSource, body: "Body", events: EventLog, signals: Stop
         source.close()
     say(f"stopped: {stop.reason}")
     return LoopEnd(stop=stop, action=action, n_sent=n_sent, lateness=np.asarray(lateness), t0=t0,
-                   wall0=wall0, t_end=t_end, body_summary=body_summary, pending=pending)
+                   wall0=wall0, t_end=t_end, body_summary=body_summary, pending=pending,
+                   held=np.asarray(held))
 
 
 # --- the loop's supervisor ---------------------------------------------------------------------
