@@ -1,5 +1,5 @@
 """The walking API: plan_walk's arrays, options and refusals, and solve_walk (the planner
-and solver themselves are tested in crates/hexapose/tests/walk.rs)."""
+and solver themselves are tested in crates/hexapose/tests/suite/walk.rs)."""
 
 from __future__ import annotations
 

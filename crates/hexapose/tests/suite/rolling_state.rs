@@ -4,8 +4,7 @@
 //! to the bit as from a state that never tried it.
 #![allow(non_snake_case)]
 
-mod common;
-use common::*;
+use crate::common::*;
 use hexapose::*;
 
 #[test]

@@ -2,8 +2,7 @@
 //! allocated, never an abort, whatever the numbers (huge, overflowing, at the edge).
 #![allow(non_snake_case)]
 
-mod common;
-use common::*;
+use crate::common::*;
 use hexapose::*;
 
 #[test]

@@ -4,8 +4,7 @@
 //! a long one cannot leave feet in the air, and a change takes effect within one cycle.
 #![allow(non_snake_case)]
 
-mod common;
-use common::*;
+use crate::common::*;
 use hexapose::rotation::exp_so3;
 use hexapose::*;
 

@@ -6,8 +6,7 @@
 //! it, a foot inside the kerb's face pushing against the face lightly.
 #![allow(non_snake_case)]
 
-mod common;
-use common::*;
+use crate::common::*;
 use hexapose::*;
 
 const RATE: f64 = 1000.0;

@@ -1,9 +1,8 @@
 //! The `rolling` correction: rolling without slip, stepped along a path (docs/math.md 4).
 #![allow(non_snake_case)]
 
-mod common;
 use approx::assert_relative_eq;
-use common::*;
+use crate::common::*;
 use hexapose::rotation::{from_euler, rot_z};
 use hexapose::*;
 use nalgebra::Rotation3;

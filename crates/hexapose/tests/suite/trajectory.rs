@@ -1,9 +1,8 @@
 //! Pose trajectories: the paper's linear profile (eqs. 24-25) and minimum jerk with slerp.
 #![allow(non_snake_case)]
 
-mod common;
 use approx::assert_relative_eq;
-use common::*;
+use crate::common::*;
 use hexapose::rotation::{angle_between, from_euler, to_euler};
 use hexapose::*;
 

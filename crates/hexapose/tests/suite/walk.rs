@@ -4,9 +4,8 @@
 //! with each correction (continuity, swing clearance, stance feet exact).
 #![allow(non_snake_case)]
 
-mod common;
 use approx::assert_relative_eq;
-use common::*;
+use crate::common::*;
 use hexapose::support::support_margin;
 use hexapose::swing::{swing_point, swing_profile};
 use hexapose::*;
@@ -410,7 +409,7 @@ fn four_and_eight_legs_use_the_same_machinery() {
     // four legs: trot and crawl phase tables; the trot leaves two feet down, refused at its
     // first lift-off; the
     // crawl's lift-offs wait for the sway to bring the COG over (the online controller walks
-    // it so, slowing: tests/controller.rs), which is not the walk asked for: refused, naming
+    // it so, slowing: tests/suite/controller.rs), which is not the walk asked for: refused, naming
     // the margin the feet that stay down would leave
     let (quadruped, feet4) = legged_robot(2);
     assert_eq!(GaitPattern::standard(&quadruped, GaitKind::Tripod, None).unwrap().groups(), &[0, 1, 1, 0]);

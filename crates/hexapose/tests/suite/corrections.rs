@@ -2,9 +2,8 @@
 //! values worked out by hand from the paper's construction.
 #![allow(non_snake_case)]
 
-mod common;
 use approx::assert_relative_eq;
-use common::*;
+use crate::common::*;
 use hexapose::foot::{roll_offset, solve_holonomic, solve_paper, Convergence, LegPlacement};
 use hexapose::rotation::from_euler;
 use hexapose::*;

@@ -1,9 +1,8 @@
 //! Leg forward and inverse kinematics (docs/math.md section 2).
 #![allow(non_snake_case)]
 
-mod common;
 use approx::assert_relative_eq;
-use common::*;
+use crate::common::*;
 use hexapose::*;
 use proptest::prelude::*;
 

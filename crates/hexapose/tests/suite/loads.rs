@@ -5,8 +5,7 @@
 //! `step`'s to the bit.
 #![allow(non_snake_case)]
 
-mod common;
-use common::*;
+use crate::common::*;
 use hexapose::*;
 
 const RATE: f64 = 1000.0;

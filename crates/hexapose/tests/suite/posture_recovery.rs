@@ -5,8 +5,7 @@
 //! the law's estimated up carried the body against that edge faster than the posture left it.
 #![allow(non_snake_case)]
 
-mod common;
-use common::*;
+use crate::common::*;
 use hexapose::controller::Clamps;
 use hexapose::*;
 

@@ -4,8 +4,7 @@
 //! standing, the measured heading changes nothing.
 #![allow(non_snake_case)]
 
-mod common;
-use common::*;
+use crate::common::*;
 use hexapose::rotation::rot_z;
 use hexapose::*;
 

@@ -2,9 +2,8 @@
 //! reachability of the paper's scenario, and input errors.
 #![allow(non_snake_case)]
 
-mod common;
 use approx::assert_relative_eq;
-use common::*;
+use crate::common::*;
 use hexapose::rotation::from_euler;
 use hexapose::*;
 

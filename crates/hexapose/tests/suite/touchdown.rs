@@ -5,8 +5,7 @@
 //! the one of a flat plane to the bit.
 #![allow(non_snake_case)]
 
-mod common;
-use common::*;
+use crate::common::*;
 use hexapose::controller::Clamps;
 use hexapose::*;
 

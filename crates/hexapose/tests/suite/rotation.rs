@@ -1,9 +1,8 @@
 //! Euler conventions, rotation vectors and slerp against hand-built matrices.
 #![allow(non_snake_case)]
 
-mod common;
 use approx::assert_relative_eq;
-use common::DEG;
+use crate::common::DEG;
 use hexapose::rotation::*;
 use proptest::prelude::*;
 

@@ -3,8 +3,7 @@
 //! clamped; the checker agrees with the controller's own feasibility.
 #![allow(non_snake_case)]
 
-mod common;
-use common::*;
+use crate::common::*;
 use hexapose::controller::Clamps;
 use hexapose::reach::{check_posture, posture_ranges, AXES};
 use hexapose::*;

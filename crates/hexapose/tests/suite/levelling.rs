@@ -3,8 +3,7 @@
 //! without a measurement, and levelling off (or never measured) being the open loop to the bit.
 #![allow(non_snake_case)]
 
-mod common;
-use common::*;
+use crate::common::*;
 use hexapose::rotation::exp_so3;
 use hexapose::*;
 use std::collections::VecDeque;

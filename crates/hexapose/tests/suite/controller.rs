@@ -2,8 +2,7 @@
 //! feet, standing, clamps instead of errors, repeatability, sway on four legs, speed tracking.
 #![allow(non_snake_case)]
 
-mod common;
-use common::*;
+use crate::common::*;
 use hexapose::controller::Clamps;
 use hexapose::*;
 use nalgebra::Rotation3;
@@ -168,7 +167,7 @@ fn stance_tips_stay_fixed_with_none() {
 
 #[test]
 fn rolling_stance_feet_roll_without_slip() {
-    // the check of tests/rolling.rs: forward kinematics of the returned angles, and the
+    // the check of tests/suite/rolling.rs: forward kinematics of the returned angles, and the
     // no-slip step C_k = C_{k-1} + R (rotvec(R_k R_{k-1}^T) x n) with nalgebra's own log
     let config = hexapod(Correction::Rolling, GaitKind::Tripod);
     let script = random_script(&config, 11, 10_000);
@@ -432,7 +431,7 @@ fn a_four_legged_robot_walks_with_body_sway() {
         assert!(matches!(Controller::new(&config), Err(Error::InvalidGait { .. })), "{}", kind.name());
     }
     // the wave (crawl) walks, swaying (the offline walk, now this controller, walks it too:
-    // tests/walk.rs)
+    // tests/suite/walk.rs)
     for duty in [0.75, 0.85] {
         let gait = GaitPattern::standard(&robot, GaitKind::Wave, Some(duty)).unwrap();
         let config = config_for(robot, &feet, Correction::Rolling, gait);
