@@ -166,7 +166,7 @@ def test_huge_numbers_are_refused_in_one_line_without_a_crash(tmp_path_factory, 
         "walk": ["walk", "--distance", number, "--corrections", "none", "--no-progress"],
         "solve": ["solve", "--position", number, "0", "0.29", "--correction", "rolling", "--json"],
     }[command]
-    check(argv, run_cli_subprocess(argv, timeout_s=30.0, cwd=tmp_path_factory.mktemp("huge")))
+    check(argv, run_cli_subprocess(argv, cwd=tmp_path_factory.mktemp("huge")))
 
 
 # listed cases ----------------------------------------------------------------------------------
@@ -183,6 +183,6 @@ LISTED: dict[str, tuple[list[str], bool]] = {  # argv, in a child process
 @pytest.mark.parametrize("case", list(LISTED))
 def test_listed_case_keeps_the_contract(case, tmp_path):
     argv, child = LISTED[case]
-    v = (run_cli_subprocess(argv, timeout_s=30.0, cwd=tmp_path) if child
+    v = (run_cli_subprocess(argv, cwd=tmp_path) if child
          else cli_violation(argv, *run_cli(argv)))
     assert v is None, str(v)

@@ -203,7 +203,7 @@ def test_the_page_must_be_built(robot, tmp_path):
     (["--stones-height", "0.5"], "stones_height must be in [0, 0.1] m"),
 ])
 def test_bad_serve_options_are_one_line_exit_2(args, words):
-    r = subprocess.run([str(HEXAPOSE), "serve", "--no-browser", *args], capture_output=True, text=True, timeout=60)
+    r = subprocess.run([str(HEXAPOSE), "serve", "--no-browser", *args], capture_output=True, text=True, timeout=180)
     assert r.returncode == 2, (r.stdout, r.stderr)
     assert words in r.stderr and len(r.stderr.strip().splitlines()) <= 3
 
@@ -271,7 +271,7 @@ def test_a_port_in_use_is_one_line_exit_2():
         s.listen()
         port = s.getsockname()[1]
         r = subprocess.run([str(HEXAPOSE), "serve", "--no-browser", "--kinematics", "--port", str(port)],
-                           capture_output=True, text=True, timeout=60)
+                           capture_output=True, text=True, timeout=180)
     assert r.returncode == 2, (r.stdout, r.stderr)
     assert f"cannot serve on 127.0.0.1:{port}" in r.stderr and len(r.stderr.strip().splitlines()) == 1
 

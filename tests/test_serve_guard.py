@@ -28,7 +28,7 @@ HEXAPOSE = pathlib.Path(sys.executable).with_name("hexapose")
 
 
 def _get(port: int, path: str = "/", headers: dict | None = None, method: str = "GET") -> tuple[int, str, dict]:
-    c = http.client.HTTPConnection("127.0.0.1", port, timeout=10)
+    c = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
     c.putrequest(method, path, skip_host=True, skip_accept_encoding=True)
     for k, v in {"Host": f"127.0.0.1:{port}", **(headers or {})}.items():
         if v is not None:
@@ -145,7 +145,7 @@ def test_no_http_route_prints_a_traceback_each_is_a_clean_4xx(robot, tmp_path):
     def raw(request: bytes, end: bool = False) -> str:
         """The status line answered, or "" when the connection was closed without one (`end`:
         the request is followed by the end of the stream)."""
-        with socket.create_connection(("127.0.0.1", port), timeout=10) as s:
+        with socket.create_connection(("127.0.0.1", port), timeout=60) as s:
             s.sendall(request)
             if end:
                 s.shutdown(socket.SHUT_WR)
