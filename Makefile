@@ -103,32 +103,32 @@ test-nostd:
 # on each test, and by tests/conftest.py on every test of the virtual robot) one at a time at the
 # normal CPU priority, and every other test in parallel (pytest-xdist, PYTEST_WORKERS processes:
 # one per core; `--dist worksteal`: an idle worker takes the not-yet-started tests of a busy one,
-# and tests/conftest.py orders the longest modules of the last run first) at the idle one
-# (Linux's SCHED_IDLE, `chrt --idle 0`: it runs only on CPU time no normal process wants, so it
-# cannot make a real-time test late; `nice -n 19` where chrt is missing). The real-time run uses
-# about two thirds of one core, the parallel run is CPU-bound: one after the other they took
-# 530 s of the 602-670 s `make test` (docs/performance.md). The parallel run's output is kept
-# in a file and printed after the real-time run's; pytest's exit 5 ("no tests collected", e.g.
-# -k matching none of one run) is no failure.
+# and tests/conftest.py orders the longest modules of the last run first) whose workers put
+# themselves at the idle priority (Linux's SCHED_IDLE, tests/conftest.py with
+# HEXAPOSE_TEST_WORKERS_IDLE=1: they run only on CPU time no normal process wants, so they cannot
+# make a real-time test late; their controller stays at the normal priority: starved, it held
+# them waiting on their reports, and the whole parallel run at the idle priority gained nothing,
+# docs/performance.md). The parallel run's output is kept in a file and printed after the
+# real-time run's. pytest's exit 5 ("no tests collected", e.g. -k matching none of one run) is
+# no failure.
 PYTEST_WORKERS ?= auto
 PYTEST_ARGS ?=
-IDLE_CLASS := $(if $(shell command -v chrt),chrt --idle 0,nice -n 19)
 test-python: build web browser
 	@$(MAKE) --no-print-directory test-python-only
 
 # the two runs on what is built (`make test` builds first, beside the core's test build)
 test-python-only:
-	$(call header,test: pytest -m realtime (one at a time) beside pytest -n $(PYTEST_WORKERS) -m 'not realtime' (in parallel, idle priority))
-	@log=$$(mktemp) && trap 'rm -f "$$log"' EXIT && \
-	$(IDLE_CLASS) $(VENV_BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist worksteal -m "not realtime" \
-		$(PYTEST_ARGS) >"$$log" 2>&1 & parallel=$$! ; \
-	realtime=0; $(VENV_BIN)/python -m pytest -p no:xdist -m realtime $(PYTEST_ARGS) || realtime=$$? ; \
-	par=0; wait $$parallel || par=$$? ; \
-	printf '\n==> %s\n' "test: pytest -n $(PYTEST_WORKERS) -m 'not realtime' (in parallel, beside the above)" ; \
-	cat "$$log" ; \
-	ok() { test "$$1" -eq 0 || test "$$1" -eq 5; } ; \
-	ok $$realtime || echo "make: the real-time tests failed (exit $$realtime)" ; \
-	ok $$par || echo "make: the parallel tests failed (exit $$par)" ; \
+	$(call header,test: pytest -m realtime (one at a time) beside pytest -n $(PYTEST_WORKERS) -m 'not realtime' (in parallel, its workers at the idle priority))
+	@log=$$(mktemp); trap 'rm -f "$$log"' EXIT; \
+	HEXAPOSE_TEST_WORKERS_IDLE=1 $(VENV_BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist worksteal \
+		-m "not realtime" $(PYTEST_ARGS) >"$$log" 2>&1 & parallel=$$!; \
+	realtime=0; $(VENV_BIN)/python -m pytest -p no:xdist -m realtime $(PYTEST_ARGS) || realtime=$$?; \
+	par=0; wait $$parallel || par=$$?; \
+	printf '\n==> %s\n' "test: pytest -n $(PYTEST_WORKERS) -m 'not realtime' (in parallel, beside the above)"; \
+	cat "$$log"; \
+	ok() { test "$$1" -eq 0 || test "$$1" -eq 5; }; \
+	ok $$realtime || echo "make: the real-time tests failed (exit $$realtime)"; \
+	ok $$par || echo "make: the parallel tests failed (exit $$par)"; \
 	ok $$realtime && ok $$par
 
 ## demo: the paper's scenario on the default robot
