@@ -98,19 +98,15 @@ test-nostd:
 	$(call header,test: cargo build -p hexapose --no-default-features (no_std))
 	$(CARGO_ONCE) cargo build -p hexapose --no-default-features --target-dir target/core-nostd $(CARGO_LOCKED)
 
-# pytest in two runs side by side, both of which must pass: the `realtime` tests (the wall
+# pytest in two runs, both of which must pass: every test not marked `realtime` in parallel
+# (pytest-xdist, PYTEST_WORKERS processes: one per core; `--dist worksteal`: an idle worker takes
+# the not-yet-started tests of a busy one, and tests/conftest.py orders the longest modules of
+# the last run first, so that the phase does not end on one long test), then the `realtime` ones (the wall
 # clock: the virtual robot's pty links, real-time drives, the server's loop, the browser; marked
-# on each test, and by tests/conftest.py on every test of the virtual robot) one at a time at the
-# normal CPU priority, and every other test in parallel (pytest-xdist, PYTEST_WORKERS processes:
-# one per core; `--dist worksteal`: an idle worker takes the not-yet-started tests of a busy one,
-# and tests/conftest.py orders the longest modules of the last run first) whose workers put
-# themselves at the idle priority (Linux's SCHED_IDLE, tests/conftest.py with
-# HEXAPOSE_TEST_WORKERS_IDLE=1: they run only on CPU time no normal process wants, so they cannot
-# make a real-time test late; their controller stays at the normal priority: starved, it held
-# them waiting on their reports, and the whole parallel run at the idle priority gained nothing,
-# docs/performance.md). The parallel run's output is kept in a file and printed after the
-# real-time run's. pytest's exit 5 ("no tests collected", e.g. -k matching none of one run) is
-# no failure.
+# on each test, and by tests/conftest.py on every test of the virtual robot) alone, one at a
+# time, so that the load of the others cannot make them late (two side by side failed 7 of 41
+# on this 2-core machine: docs/performance.md). pytest's exit 5 ("no tests collected", e.g. -k
+# matching none of one run) is no failure.
 PYTEST_WORKERS ?= auto
 PYTEST_ARGS ?=
 test-python: build web browser
@@ -118,18 +114,10 @@ test-python: build web browser
 
 # the two runs on what is built (`make test` builds first, beside the core's test build)
 test-python-only:
-	$(call header,test: pytest -m realtime (one at a time) beside pytest -n $(PYTEST_WORKERS) -m 'not realtime' (in parallel, its workers at the idle priority))
-	@log=$$(mktemp); trap 'rm -f "$$log"' EXIT; \
-	HEXAPOSE_TEST_WORKERS_IDLE=1 $(VENV_BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist worksteal \
-		-m "not realtime" $(PYTEST_ARGS) >"$$log" 2>&1 & parallel=$$!; \
-	realtime=0; $(VENV_BIN)/python -m pytest -p no:xdist -m realtime $(PYTEST_ARGS) || realtime=$$?; \
-	par=0; wait $$parallel || par=$$?; \
-	printf '\n==> %s\n' "test: pytest -n $(PYTEST_WORKERS) -m 'not realtime' (in parallel, beside the above)"; \
-	cat "$$log"; \
-	ok() { test "$$1" -eq 0 || test "$$1" -eq 5; }; \
-	ok $$realtime || echo "make: the real-time tests failed (exit $$realtime)"; \
-	ok $$par || echo "make: the parallel tests failed (exit $$par)"; \
-	ok $$realtime && ok $$par
+	$(call header,test: pytest -n $(PYTEST_WORKERS) -m 'not realtime' (in parallel))
+	$(VENV_BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist worksteal -m "not realtime" $(PYTEST_ARGS) || test $$? -eq 5
+	$(call header,test: pytest -m realtime (one at a time))
+	$(VENV_BIN)/python -m pytest -p no:xdist -m realtime $(PYTEST_ARGS) || test $$? -eq 5
 
 ## demo: the paper's scenario on the default robot
 demo: build

@@ -52,20 +52,6 @@ def make_virtual(robot):
         assert v.error is None, v.error
 
 
-# --- the parallel run beside the real-time one ------------------------------------------------
-# `make test` runs the parallel tests beside the real-time ones; with HEXAPOSE_TEST_WORKERS_IDLE=1
-# each xdist worker (and what it starts) runs at Linux's idle CPU priority, so that it takes only
-# the CPU time the real-time tests leave (the Makefile's test-python-only). The workers' controller
-# stays at the normal priority: it only hands out tests and reads their reports, and a starved
-# one holds every worker waiting.
-WORKERS_IDLE = "HEXAPOSE_TEST_WORKERS_IDLE"
-
-
-def pytest_configure(config):
-    if hasattr(config, "workerinput") and os.environ.get(WORKERS_IDLE) == "1" and hasattr(os, "SCHED_IDLE"):
-        os.sched_setscheduler(0, os.SCHED_IDLE, os.sched_param(0))
-
-
 # --- the real-time tests ----------------------------------------------------------------------
 # `make test` runs the tests in parallel (pytest-xdist), then those marked `realtime` alone, one
 # at a time: they run on the wall clock (the virtual robot over its pty links, drives in real

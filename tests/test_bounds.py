@@ -39,8 +39,8 @@ def _patched(text: str, old: str, new: str) -> str:
 
 def _cli(tmp_path: pathlib.Path, *argv: str) -> tuple[int, str, str]:
     # a subprocess: a regression to a Rust abort must fail this test, not kill the test run. The
-    # timeout only ends a hang: the plan at the limit takes about 20 s of CPU, and `make test`
-    # runs this at the idle CPU priority beside the real-time tests
+    # timeout only ends a hang, on a machine however loaded: the plan at the limit takes about
+    # 20 s of CPU (120 s was not enough beside the real-time tests and two other sessions' walks)
     done = subprocess.run([sys.executable, "-m", "hexapose", *argv], cwd=tmp_path, capture_output=True,
                           text=True, timeout=600)
     return done.returncode, done.stdout, done.stderr

@@ -153,9 +153,9 @@ LISTED: dict[str, tuple[str, list[str]]] = {
     "control-rate-tiny": (_edited(_set(("motion", "control_rate"), 5e-324)), ["plan", "--scenario", "{scenario}"]),
 }
 # each listed case must be refused before any simulation starts (about a second); before the
-# fixes the hangs would have run for years. The bound only tells a hang from an end: `make test`
-# runs these at the idle CPU priority beside the real-time tests, which may hold both cores for
-# seconds (so it is the contract's own default, not a second's margin)
+# fixes the hangs would have run for years. The bound only tells a hang from an end, on a machine
+# however loaded (the contract's own default, not a second's margin: 8 s failed all three cases
+# beside the real-time tests and two other sessions' walks)
 LISTED_TIMEOUT_S = 60.0
 
 

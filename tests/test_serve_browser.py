@@ -273,8 +273,10 @@ def test_the_record_button_writes_a_run_folder(tab, server):
     tab.wait("window.hexapose.frame.recording === true")
     seen = []  # frames the page drew while recording: their ticks' targets, as the page had them
     tab.page.keyboard.down("w")
-    end = time.monotonic() + 1.0
-    while time.monotonic() < end:
+    # about a second of frames, and at least five seen whatever the machine's load makes each
+    # read of the page take (a read took 250 ms beside the parallel tests: four in the second)
+    start = time.monotonic()
+    while time.monotonic() < start + 1.0 or (len(seen) < 5 and time.monotonic() < start + 8.0):
         f = tab.frame()
         if f["recording"]:
             seen.append((f["k"], f["joints"]))
@@ -292,7 +294,7 @@ def test_the_record_button_writes_a_run_folder(tab, server):
     run = json.loads((folder / "run.json").read_text())
     assert run["kind"] == "serve recording" and "report_error" not in run
     ticks = run["ticks"]
-    assert 150 < ticks < 2000  # about 1 s and a little at 200 Hz
+    assert 150 < ticks < 2400  # about 1 s at 200 Hz (up to 8 s while the page is read slowly, above)
     joints = np.loadtxt(folder / "joints.csv", delimiter=",", skiprows=1)
     assert joints.shape == (ticks, 2 + 18)
     assert np.all(np.diff(joints[:, 0]) == 1)  # every tick, none missed
