@@ -63,6 +63,16 @@ def log_shape(n_commands: int, scenario, robot) -> tuple[int, int, int]:
     return (n_commands + n_hold, robot.n_legs, 3)
 
 
+
+def _put_lines(stream, lines: "queue.Queue") -> None:
+    """Each line of a child's pipe into `lines`, until the pipe ends or is closed (the test's
+    `communicate` at its end closes it under this thread)."""
+    try:
+        for line in stream:
+            lines.put(line)
+    except ValueError:  # I/O operation on closed file
+        pass
+
 def test_run_on_virtual_robot_follows_the_plan_and_logs_every_command(robot, scenario, virtual,
                                                                       tmp_path):
     settings = settings_for(virtual)
@@ -243,7 +253,7 @@ def test_cli_run_drives_the_cli_virtual_robot_in_another_process(tmp_path, capsy
     try:
         # read its lines in a thread: a buffered pipe and select() do not mix
         lines: queue.Queue = queue.Queue()
-        threading.Thread(target=lambda: [lines.put(ln) for ln in proc.stdout], daemon=True).start()
+        threading.Thread(target=_put_lines, args=(proc.stdout, lines), daemon=True).start()
         ports = {}
         while "imu-port" not in ports:
             line = lines.get(timeout=60)

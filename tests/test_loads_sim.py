@@ -61,13 +61,16 @@ def test_with_loads_and_a_slow_vertical_landing_the_tripod_onto_10_deg_has_no_st
     # same 0.5 s swing), its first reading half as high, and the old feet beside it keep their
     # load: the longest stance stretch below 1 N 20 ms, none over 25 ms (the default path: 45 ms
     # and 10); levelled 0.09 / 0.05 deg (0.17 / 0.13); three loaded feet still not (2)
-    m = ramp_10_landing_slowly
+    _up_the_ramp_with_no_stance_foot_unloaded_past_a_handover(ramp_10_landing_slowly, walked_m=0.93, level_deg=0.12)
+
+
+def _up_the_ramp_with_no_stance_foot_unloaded_past_a_handover(m, walked_m: float, level_deg: float) -> None:
     assert m.completed and m.code == "completed" and m.clamps == {}
-    assert m.walked_m > 0.93 and m.climbed_m > 0.09
+    assert m.walked_m > walked_m and m.climbed_m > 0.09
     assert m.longest_unloaded_s <= 0.025 + 1e-9
     assert m.unloaded_stretches == 0
     assert m.fewest_loaded_feet >= 2
-    assert m.max_roll_after_2s_deg < 0.12 and m.max_pitch_after_2s_deg < 0.12
+    assert m.max_roll_after_2s_deg < level_deg and m.max_pitch_after_2s_deg < level_deg
 
 
 @pytest.fixture(scope="module")
@@ -83,13 +86,7 @@ def test_with_loads_and_the_lag_undone_the_tripod_onto_10_deg_has_no_stance_foot
     # ramp early rises back to where it met it, and the old feet beside it keep their load:
     # the longest stance stretch below 1 N 25 ms, none over 25 ms (at the last target, above:
     # 45 ms and 10); levelled 0.06 / 0.07 deg (0.17 / 0.13)
-    m = ramp_10_lag_undone
-    assert m.completed and m.code == "completed" and m.clamps == {}
-    assert m.walked_m > 0.9 and m.climbed_m > 0.09
-    assert m.longest_unloaded_s <= 0.025 + 1e-9
-    assert m.unloaded_stretches == 0
-    assert m.fewest_loaded_feet >= 2
-    assert m.max_roll_after_2s_deg < 0.15 and m.max_pitch_after_2s_deg < 0.15
+    _up_the_ramp_with_no_stance_foot_unloaded_past_a_handover(ramp_10_lag_undone, walked_m=0.9, level_deg=0.15)
 
 
 def test_with_loads_the_tripod_climbs_a_4cm_step_with_the_default_3cm_swing(step_4cm):
