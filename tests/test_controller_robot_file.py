@@ -31,6 +31,7 @@ max_attitude_accel_deg_s2 = 200.0
 min_margin = 0.03
 max_heading_hold_rate_deg_s = 0.0
 landing_lag_ms = 20.0
+landing_share = 0.5
 
 [controller.levelling]
 kp = [0.4, 0.3, 0.2]
@@ -65,6 +66,9 @@ def test_every_controller_key_reaches_the_core_limits_in_si_units():
     # the landing lag in ms, the core's in s; off by default
     assert lim["landing_lag"] == pytest.approx(0.02)
     assert Controller(_robot(""), rate=200.0).limits["landing_lag"] == 0.0
+    # the slower vertical landing's share of the swing, as the core takes it; off by default
+    assert lim["landing_share"] == 0.5
+    assert Controller(_robot(""), rate=200.0).limits["landing_share"] == 0.0
 
 
 def test_the_levelling_table_reaches_the_core_and_level_switches_it_on():
@@ -142,6 +146,8 @@ def test_a_calibration_slower_than_the_default_lowers_the_controllers_joint_spee
      "outside the plausible range 0 to 10 deg/s"),
     ("[controller]\nlanding_lag_ms = 20000.0\n", "controller.landing_lag_ms",
      "outside the plausible range 0 to 200 ms"),
+    ("[controller]\nlanding_share = 0.7\n", "controller.landing_share",
+     "outside the plausible range 0 to 0.5 of the swing"),
     ("[controller]\nmax_attitude_rate_deg_s = \"fast\"\n", "controller.max_attitude_rate_deg_s",
      "must be a number"),
     ("[controller]\nmax_speed = 1.0\n", "controller.max_speed", "unknown key"),

@@ -126,6 +126,9 @@ CONTROLLER_RANGES = {
     # the servos' tracking lag with the feet's loads: a hobby servo's is tens of ms; a second
     # would be a unit mistake (s for ms)
     "landing_lag_ms": (0.0, 200.0),
+    # the slower vertical landing's share of the swing: the core's MAX_LANDING_SHARE (its band
+    # begins at the swing's peak at most)
+    "landing_share": (0.0, 0.5),
 }
 """[controller] keys: (min, max), in the key's unit (deg/s, m/s^2, deg/s^2, m/s^3, deg/s^3,
 m/s, m/s^2, m). A joint speed from 1 deg/s (a geared actuator) to 10 turns a second (no servo
