@@ -101,12 +101,16 @@ class _ClockedBody:
         pass
 
 
+HOLD_AFTER_S = 2 * PERIOD  # this file's loop holds after two periods (the drive's: 50 ms)
+
+
 def _play(clock, tmp_path, hold: bool, stall_s: float):
     tmp_path.mkdir(parents=True, exist_ok=True)
     source, body = _StallingSource(clock, 30, 10, stall_s), _ClockedBody(clock)
     events = EventLog(tmp_path / "events.jsonl")
     with StopSignals() as signals:
-        end = loop_module.run_loop(source, body, events, signals, overrun_s=None, hold_when_late=hold)
+        end = loop_module.run_loop(source, body, events, signals, overrun_s=None,
+                                   hold_after_s=HOLD_AFTER_S if hold else None)
     events.close()
     assert end.stop.code == "completed" and end.n_sent == 30
     return np.diff(body.sent_at), end
@@ -126,11 +130,12 @@ def test_after_a_stall_the_drives_ticks_come_a_period_apart_and_a_planned_run_ca
     assert gaps[13] == pytest.approx(0.5 * PERIOD, abs=1e-9) and end.held.size == 0
 
 
-def test_a_tick_late_by_less_than_a_period_moves_no_deadline(fake_clock, tmp_path):
-    # the jitter of sleeps is not a stall: the deadlines stay on the clock's origin
-    gaps, end = _play(fake_clock, tmp_path, True, 0.6 * PERIOD)
+def test_a_tick_late_by_less_than_the_hold_moves_no_deadline(fake_clock, tmp_path):
+    # jitter is not a stall: the deadlines stay on the clock's origin, the next tick catches up
+    gaps, end = _play(fake_clock, tmp_path, True, 1.5 * PERIOD)
     assert end.held.size == 0
-    assert gaps[10] == pytest.approx(0.4 * PERIOD, abs=1e-9)  # the tick after is on its deadline
+    assert gaps[10] == 0.0  # the tick after is already due: sent at once
+    assert gaps[11] == pytest.approx(0.5 * PERIOD, abs=1e-9)  # and the next on its deadline
 
 
 STALL_S, STALL_EVERY = 0.15, 97  # ticks at 200 Hz: about twice a second, below the 0.2 s watchdog
@@ -155,7 +160,7 @@ def test_a_walk_through_150_ms_stalls_walks_on_when_held_and_falls_when_caught_u
     monkeypatch.setattr(sources.ControllerSource, "at", stalling)
     if not hold:
         run_loop = job.run_loop
-        monkeypatch.setattr(job, "run_loop", lambda *a, **kw: run_loop(*a, **{**kw, "hold_when_late": False}))
+        monkeypatch.setattr(job, "run_loop", lambda *a, **kw: run_loop(*a, **{**kw, "hold_after_s": None}))
     script = tmp_path / "fwd.toml"
     script.write_text("[[command]]\nt = 0.0\nvelocity = [0.1, 0.0, 0.0]\n")
     out = tmp_path / "run"

@@ -15,7 +15,7 @@ drive's run.json and report (`runtime.record.DriveRecorder`). Its folder:
                  with the simulated robot also its true position (x, y, z m)
   events.jsonl   start, stop and everything between; run.json: why it ended, the step rate
                  achieved, late ticks, send-time jitter, the stalls held through (`held_late`:
-                 a tick more than a period late moves the later deadlines on, `run_loop`),
+                 a tick over `HOLD_AFTER_S` late moves the later deadlines on, `run_loop`),
                  clamps counted by name, the body's summary; robot.toml: the robot file
 
 A live `runtime.sources.CommandSource` (the page of `hexapose serve`) is the third kind of the
@@ -46,7 +46,7 @@ from ..errors import HexaposeError
 from ..hardware.log import EventLog, present_positions
 from ..outputs import write_text
 from ..report import write_json
-from ..runtime.loop import LoopEnd, RunResult, jitter, make_supervisor, run_loop, supervisor_summary
+from ..runtime.loop import HOLD_AFTER_S, LoopEnd, RunResult, jitter, make_supervisor, run_loop, supervisor_summary
 from ..runtime.record import DRIVE_REPORT_FILES, DriveRecorder
 from ..runtime.sources import CommandSource, ControllerSource
 from ..runtime.stops import StopSignals
@@ -180,7 +180,7 @@ def _drive(controller: "Controller", body: "Body", source: Any, settings: DriveS
                   "limits": controller.limits,
                   "supervisor": supervisor_summary(supervisor)})
     end = run_loop(targets, body, events, signals, overrun_s=settings.watchdog_s,
-                   sim_time=settings.sim_time, hold_when_late=True, say=say, status=status,
+                   sim_time=settings.sim_time, hold_after_s=HOLD_AFTER_S, say=say, status=status,
                    status_every_s=settings.status_every_s, progress=progress, supervisor=supervisor)
     events.close()
     return _write_drive_summary(controller, body, targets, out, end, supervisor, writing)
@@ -188,10 +188,10 @@ def _drive(controller: "Controller", body: "Body", source: Any, settings: DriveS
 
 def _held_late(held: np.ndarray) -> dict[str, Any]:
     """run.json's `held_late`: the stalls the loop held the gait through (`run_loop`'s
-    `hold_when_late`)."""
+    `hold_after_s`)."""
     return {"times": int(held.size), "total_s": float(held.sum()),
             "longest_ms": float(held.max() * 1e3) if held.size else 0.0,
-            "definition": "ticks sent more than a control period late, after which every later "
+            "definition": f"ticks sent more than {HOLD_AFTER_S * 1e3:g} ms late, after which every later "
                           "deadline was moved on by that lateness (the robot held its targets "
                           "through the stall instead of being sent its catch-up at once)"}
 

@@ -16,13 +16,15 @@ With `overrun_s` (the
 drive's watchdog), a target later than that stops the loop before its send (`overrun`): it
 would no longer be its source's. Without (the run: a plan checked whole, whose commands stay
 right at any time), a late tick is sent late and the later ones catch up on their deadlines;
-its lateness is in the jitter. With `hold_when_late` (the drive), a tick sent more than a
-control period late moves every later deadline on by its lateness instead: the ticks after a
-stall of the machine come one period apart, not back to back. Caught up, the controller's
-clock (k / rate) would play the stall's length of gait in one instant, and the servos would be
-sent a swing's landing and the next lift-off at once (a 150 ms stall every half second stopped
-the simulated tripod `unloaded` within a second); held, the robot stands on its last targets
-through the stall and walks on from there. The time held is `LoopEnd.held`.
+its lateness is in the jitter. With `hold_after_s` (the drive: `HOLD_AFTER_S`), a tick sent
+later than that moves every later deadline on by its lateness instead: the ticks after a stall
+of the machine come one period apart, not back to back. Caught up, the controller's clock
+(k / rate) would play the stall's length of gait in one instant, and the servos would be sent a
+swing's landing and the next lift-off at once (a 150 ms stall every half second stopped the
+simulated tripod `unloaded` within a second; 100 ms ones it walked through); held, the robot
+stands on its last targets through the stall and walks on from there. Lateness below it (a
+sleep's or a busy moment's) is caught up as before, so the controller keeps the wall clock's
+pace. The time held is `LoopEnd.held`.
 Ctrl-C and SIGTERM stop it at the next tick (`stops.StopSignals`: the handler only sets a flag, so a
 write or a log row is never cut in half). Whatever the way it ends, the body is stopped
 (`Body.stop`: hold, or torque off), the stop event ends events.jsonl, and the caller writes the
@@ -52,11 +54,16 @@ if TYPE_CHECKING:
     from .bodies import Body
     from .supervisor import Commanded
 
-__all__ = ["RunResult", "run_loop", "LoopEnd", "Tick", "TargetSource", "sleep_until", "jitter",
+__all__ = ["HOLD_AFTER_S", "RunResult", "run_loop", "LoopEnd", "Tick", "TargetSource", "sleep_until", "jitter",
            "make_supervisor", "supervisor_summary"]
 
 
 # --- timing ------------------------------------------------------------------------------------
+
+HOLD_AFTER_S = 0.05
+"""s: a drive's tick sent later than this holds the gait (module doc): a stall, ten ticks at
+200 Hz, a tenth of the tripod's swing; the 150 ms stalls that stopped the walk are three times
+it, and the jitter of a busy page (a few ms) is far below it."""
 
 
 def sleep_until(deadline: float) -> None:
@@ -181,11 +188,11 @@ class LoopEnd:
     pending: BaseException | None
     """an exit (SystemExit and the like) to re-raise once the folder is written"""
     held: np.ndarray = field(default_factory=lambda: np.zeros(0))
-    """s, each time the later deadlines were moved on by a late tick (`hold_when_late`)"""
+    """s, each time the later deadlines were moved on by a late tick (`hold_after_s`)"""
 
 
 def run_loop(source: TargetSource, body: "Body", events: EventLog, signals: StopSignals, *,
-             overrun_s: float | None, sim_time: bool = False, hold_when_late: bool = False,
+             overrun_s: float | None, sim_time: bool = False, hold_after_s: float | None = None,
              say: Callable[[str], None] = lambda _m: None,
              status: Callable[[str], None] | None = None, status_every_s: float = 0.1,
              progress: Callable[[int, int], None] | None = None,
@@ -204,7 +211,7 @@ def run_loop(source: TargetSource, body: "Body", events: EventLog, signals: Stop
     n_ticks = source.n_ticks
     lead = (0.0 if sim_time else period) - source.time_of(0)  # the first tick a period ahead
     lateness: list[float] = []
-    held: list[float] = []  # s the deadlines were moved on, each time (hold_when_late)
+    held: list[float] = []  # s the deadlines were moved on, each time (hold_after_s)
     k = 0
     n_sent = 0
     t0 = clock() + lead  # provisional until the body has started
@@ -255,7 +262,7 @@ def run_loop(source: TargetSource, body: "Body", events: EventLog, signals: Stop
                 body.send(tick.q, tick.index)
                 lateness.append(sent - deadline)
                 source.sent(tick)
-                if hold_when_late and sent - deadline > period:
+                if hold_after_s is not None and sent - deadline > hold_after_s:
                     held.append(sent - deadline)  # the later ticks are due from this one on
                     sum_held += sent - deadline
             if sim_time:
