@@ -11,14 +11,12 @@ use crate::leg::JointAngles;
 use crate::math::sqrt;
 use crate::pose::Pose;
 use crate::rotation::Vec3;
-use crate::swing::{swing_point, swing_point_over};
+use crate::swing::swing_point;
 
 use super::backoff::{cause, Infeasible};
 use super::candidate::StepTargets;
-use super::faces::{face_swing_point, FACE_BACK};
 use super::footholds::{foothold_height, RETARGET_SPEED};
 use super::heading::Heading;
-use super::touchdown::LANDING_BAND;
 use super::types::{Clamps, LegMode};
 use super::Controller;
 
@@ -128,15 +126,10 @@ impl Controller {
                     // past its touchdown, searching: straight down from there
                     let point = if depth > 0.0 {
                         to - Vec3::z() * depth
-                    } else if self.sensing && over {
-                        // its leg caught on an edge (`caught`): up clear of it first, then over
-                        swing_point_over(&from, &to, height, tau, LANDING_BAND)
-                    } else if self.sensing && face {
-                        // risen from a face it met: back from it as it rises (`faces`)
-                        face_swing_point(&from, &to, height, tau, LANDING_BAND, FACE_BACK)
                     } else if self.sensing {
-                        // where the ground is a guess: the last of the descent slowly
-                        self.landing_point(&from, &to, height, tau, raised)
+                        // where the ground is a guess: the last of the descent slowly (over an
+                        // edge its leg caught on, back from a face it met: `sensed_swing_point`)
+                        self.sensed_swing_point(&from, &to, height, tau, raised, over, face)
                     } else {
                         swing_point(&from, &to, height, tau)
                     };

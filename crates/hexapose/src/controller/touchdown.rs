@@ -264,13 +264,7 @@ impl Controller {
                 } else {
                     let tau = if past { 1.0 } else { tau0 } - (back - searched_s) / swing_s;
                     let tau = tau.max(swing_profile::PEAK);
-                    if over {
-                        swing_point_over(&from, &to, height, tau, LANDING_BAND)
-                    } else if face {
-                        face_swing_point(&from, &to, height, tau, LANDING_BAND, FACE_BACK)
-                    } else {
-                        self.landing_point(&from, &to, height, tau, raised)
-                    }
+                    self.sensed_swing_point(&from, &to, height, tau, raised, over, face)
                 };
                 // the stance begins where the last step put the foot, which then rises there
                 // (the foothold whose contact is there: the stateless corrections' offset)
@@ -364,15 +358,23 @@ impl Controller {
     }
 
     /// A sensed swing's point at `tau` from `from` to `to`, `height` high, `raised` times risen
-    /// from a face it met: with the feet's loads, a `landing_share` and not risen, the vertical,
+    /// from a face it met: a leg caught on an edge (`over`) up clear of it first, then over
+    /// (`swing_point_over`); a swing risen from a face it met (`face`) back from it as it rises
+    /// (`faces`); else the landing: with the feet's loads, a `landing_share` and not risen, the vertical,
     /// slow landing (`swing_point_vertical`: its last `LANDING_BAND` over the swing's last
     /// `landing_share`; at 0.5 half the speed of `swing_point_landing`'s in the same swing, so
     /// that the servos' lag presses a landing foot in half as deep); else `swing_point_landing`.
     /// A risen swing keeps the path that meets a step's top slantwise (with the vertical path
     /// there too the tripod's 4 cm step up tilted 8 deg and was stopped `unloaded`).
-    pub(super) fn landing_point(&self, from: &Vec3, to: &Vec3, height: f64, tau: f64, raised: u8) -> Vec3 {
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn sensed_swing_point(&self, from: &Vec3, to: &Vec3, height: f64, tau: f64, raised: u8,
+                                     over: bool, face: bool) -> Vec3 {
         let share = self.config.limits.landing_share;
-        if self.weighing && share > 0.0 && raised == 0 {
+        if over {
+            swing_point_over(from, to, height, tau, LANDING_BAND)
+        } else if face {
+            face_swing_point(from, to, height, tau, LANDING_BAND, FACE_BACK)
+        } else if self.weighing && share > 0.0 && raised == 0 {
             swing_point_vertical(from, to, height, tau, LANDING_BAND, share)
         } else {
             swing_point_landing(from, to, height, tau, LANDING_BAND)
