@@ -37,6 +37,12 @@ pub(super) struct EdgeBand {
     pub normal_W: [f64; 2],
     pub top: f64,
     pub below: f64,
+    /// a step's face a foot climbed (`top` then the near side, the lower ground's, and
+    /// `below` the far one, the top's), not an edge it stepped off
+    pub rises: bool,
+    /// m: how much higher than its lift-off the foot that climbed the face landed (the step's
+    /// height as the feet saw it; 0 for an edge stepped off)
+    pub rise: f64,
 }
 
 impl EdgeBand {
@@ -55,7 +61,27 @@ impl EdgeBand {
         let n = [dx / d, dy / d];
         let top = from.x * n[0] + from.y * n[1];
         let below = (to.x * n[0] + to.y * n[1] - radius).max(top);
-        Some(EdgeBand { normal_W: n, top, below })
+        Some(EdgeBand { normal_W: n, top, below, rises: false, rise: 0.0 })
+    }
+
+    /// The band a step's face lies in, seen by a swing that met it at `met` (W, where the swing
+    /// rose from: its foot's front on the face or its top's edge) on its way from its lift-off
+    /// `from` and then landed at `to` at least `EDGE_DROP` higher (on the step's top): None
+    /// else. The face is across the line from `from` to `to`, between the met point less the
+    /// foot's radius and the met point (the servos' lag had its target a few mm into the face
+    /// when the load was seen). Along the line, `top` is then the band's near side and
+    /// `below` its far one (`rises`). The line's own grade says nothing here: the wave's 13 cm
+    /// stride climbs the 4 cm step at a grade of 0.25, a 15 deg ramp's.
+    pub(super) fn climbed(from: &Vec3, met: &Vec3, to: &Vec3, radius: f64) -> Option<EdgeBand> {
+        let (dx, dy) = (to.x - from.x, to.y - from.y);
+        let d = sqrt(dx * dx + dy * dy);
+        // (written so that a contact that is not a number is no face)
+        if !(d >= 1e-2 && to.z - from.z >= EDGE_DROP && met.x.is_finite() && met.y.is_finite()) {
+            return None;
+        }
+        let n = [dx / d, dy / d];
+        let below = met.x * n[0] + met.y * n[1];
+        Some(EdgeBand { normal_W: n, top: below - radius, below, rises: true, rise: to.z - from.z })
     }
 
     /// This band narrowed by `other` where both say the same edge (lines within
@@ -63,7 +89,7 @@ impl EdgeBand {
     pub(super) fn narrowed(&self, other: &EdgeBand) -> EdgeBand {
         let [a, b] = self.normal_W;
         let [c, d] = other.normal_W;
-        if a * c + b * d < SAME_EDGE_COS {
+        if a * c + b * d < SAME_EDGE_COS || self.rises != other.rises {
             return *other;
         }
         // `other`'s band along this normal (the feet's lines nearly parallel)
@@ -71,7 +97,7 @@ impl EdgeBand {
         if top > below {
             return *other;
         }
-        EdgeBand { normal_W: self.normal_W, top, below }
+        EdgeBand { normal_W: self.normal_W, top, below, rises: self.rises, rise: self.rise }
     }
 
     /// `p` (W) moved along the normal to the nearer side of this band widened by `keep` m,
@@ -94,9 +120,14 @@ impl Controller {
     /// The band is narrowed too by every foot standing (`stood`, W contacts) on the top
     /// (within `EDGE_DROP` / 2 of the lift-off's height: the edge is beyond it) or below it (more
     /// than `EDGE_DROP` lower: the edge is short of it by the foot's radius).
-    pub(super) fn note_edge(&mut self, from: &Vec3, to: &Vec3, stood: &[Vec3]) {
+    /// A swing that met a step's face at `face` (the point it rose from) and landed on its top
+    /// (`EdgeBand::climbed`) replaces the band with the face's.
+    pub(super) fn note_edge(&mut self, from: &Vec3, to: &Vec3, stood: &[Vec3], face: Option<Vec3>) {
         let radius = self.config.robot.foot().radius();
-        if let Some(seen) = EdgeBand::seen(from, to, radius) {
+        if let Some(seen) = face.and_then(|met| EdgeBand::climbed(from, &met, to, radius)) {
+            // (the next face met along the same line replaces it: its band is the met point's)
+            self.edge = Some(seen);
+        } else if let Some(seen) = EdgeBand::seen(from, to, radius) {
             let mut band = match self.edge {
                 Some(band) => band.narrowed(&seen),
                 None => seen,
@@ -110,6 +141,26 @@ impl Controller {
                 }
             }
             self.edge = Some(band);
+        }
+    }
+
+    /// The height of foothold `p` (W, its height planned from the lift-off `from`) on a
+    /// step's top: where the band is a face's (`rises`), `from` short of it and `p` beyond it,
+    /// at least `from`'s height plus the step's rise as the climbing foot saw it; else `p`'s.
+    /// Why: the wave's right middle foot, its foothold kept just beyond the 4 cm step's face
+    /// but planned at the lower ground's height, swung into the step's edge (3 cm of swing
+    /// over a foothold 4 cm below the top), was caught, and pushed the body 1.2 deg over.
+    pub(super) fn on_top(&self, from: &Vec3, p: Vec3) -> Vec3 {
+        match self.edge {
+            Some(band) if band.rises => {
+                let [nx, ny] = band.normal_W;
+                if from.x * nx + from.y * ny < band.top && p.x * nx + p.y * ny > band.below {
+                    Vec3::new(p.x, p.y, p.z.max(from.z + band.rise))
+                } else {
+                    p
+                }
+            }
+            _ => p,
         }
     }
 

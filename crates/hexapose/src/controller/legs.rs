@@ -108,6 +108,8 @@ impl Controller {
                     let mut wanted = self.off_edge(wanted);
                     if self.sensing {
                         wanted.z = foothold_height(&from, &grade, &wanted, self.max_graded_rise());
+                        // (on a step's top its face was seen: `edges`)
+                        wanted = self.on_top(&from, wanted);
                     }
                     let step = wanted - planned;
                     // (a swing back from a refused step goes to where it lifted off)

@@ -523,7 +523,7 @@ impl Controller {
                     self.lifted_from[i] = Some(from);
                 }
                 // landed below an edge it lifted off above: the edge seen (`edges`)
-                if let (LegMode::Swing { back: false, .. }, LegMode::Stance { p_WF, .. }, Some(from)) = (self.legs[i], legs.modes[i], self.lifted_from[i]) {
+                if let (LegMode::Swing { back: false, from: met, face, .. }, LegMode::Stance { p_WF, .. }, Some(from)) = (self.legs[i], legs.modes[i], self.lifted_from[i]) {
                     let mut stood = [Vec3::zeros(); MAX_LEGS];
                     let mut k = 0;
                     for (j, mode) in legs.modes[..n].iter().enumerate() {
@@ -532,7 +532,8 @@ impl Controller {
                             k += 1;
                         }
                     }
-                    self.note_edge(&from, &p_WF, &stood[..k]);
+                    // (a swing that met a step's face rose from where it met it: `from` then)
+                    self.note_edge(&from, &p_WF, &stood[..k], if face { Some(met) } else { None });
                 }
                 // landed: it takes its hand-over load before the next lift-off
                 let landed = matches!((self.legs[i], legs.modes[i]), (LegMode::Swing { .. }, LegMode::Stance { .. }));

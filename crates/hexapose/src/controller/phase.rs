@@ -200,6 +200,8 @@ impl Controller {
                     let grade = self.grade(i, &from);
                     if self.sensing {
                         p_WF.z = foothold_height(&from, &grade, &p_WF, self.max_graded_rise());
+                        // (on a step's top its face was seen: `edges`)
+                        p_WF = self.on_top(&from, p_WF);
                     }
                     // on time: the swing from its phase; late: from now, landing on time (the
                     // clock stopped while it waited: it is late by one step at most)
