@@ -138,20 +138,16 @@ def test_with_loads_the_wave_walks_onto_a_10_deg_ramp_making_nine_tenths_of_its_
     assert abs(m.heading_drift_deg_per_m) < 1.5
 
 
-WAVE_NOT_LEVELLED = pytest.mark.xfail(strict=True, reason=(
-    "issue 17 item 1, not met for the wave: it completes but makes 0.50 of its 0.70 m (its rear "
-    "feet not yet up the step in the 20 s) and its right middle foot lands on the step's edge at "
-    "13.27 s (roll 0.58 deg; docs/controller.md, 'A swing risen from a step's face'); passing "
-    "means it is met: drop this mark"))
-
-
-@pytest.mark.parametrize("gait, speed", [("ripple", 0.05), pytest.param("wave", 0.035, marks=WAVE_NOT_LEVELLED)])
+@pytest.mark.parametrize("gait, speed", [("ripple", 0.05), ("wave", 0.035)])
 def test_with_loads_the_ripple_and_the_wave_climb_a_4cm_step_as_the_tripod_does(robot, tmp_path, gait, speed):
     # the terrain table's 4 cm step up for these gaits (perfect sensor); session 7's code got
     # the ripple 0.61 m on (then `unloaded`) and the wave through (0.29 m); session 10's
     # stopped the ripple `unloaded` at 0.62 m, 2.06 / 3.93 deg, its left rear foot pushed on up
     # the step's face at 22-42 N by its risen swing (`controller::faces`: it now goes back
-    # from the face as it rises; 0.29 / 0.41 deg, completed)
+    # from the face as it rises; 0.29 / 0.41 deg, completed); the wave's right middle foot,
+    # its foothold at the face at the lower ground's height, was caught on the step's edge and
+    # landed on it (0.58 deg): `controller::edges` now keeps a foothold off a face a foot met
+    # and climbed and plans one beyond it on the top
     walk = RampWalk(correction="rolling", level=True, slope_deg=0.0, ledge_height=0.04, gait=gait,
                     speed=speed, loads=True)
     m = run_ramp(robot, walk, tmp_path / f"step-4cm-{gait}")

@@ -5,10 +5,19 @@
 //! A swing's foothold within a foot's radius plus `EDGE_MARGIN` of that band goes to the
 //! nearer side of it (`Controller::off_edge`).
 //!
+//! A swing that met a step's face (`faces`) and landed on its top, `EDGE_DROP` or more above
+//! its lift-off, saw the face where it met it: a band too (`EdgeBand::climbed`), footholds
+//! kept off it the same way, and a foothold beyond it from a lift-off short of it planned on
+//! the top (`Controller::on_top`: the lift-off's height plus the rise the climbing foot saw),
+//! not at the lower ground's height its gradient carries.
+//!
 //! Why: walking down the 4 cm step, the ripple's front left foot landed right on its edge
 //! (contact x -0.350, the edge), slid off it at 16.75 s while its neighbours swung, the body
 //! pitched 1.19 deg and that foot carried nothing for 1.6 s; nothing kept a foothold off an
-//! edge its neighbours had already crossed.
+//! edge its neighbours had already crossed. Up the 4 cm step, the wave's right middle foot
+//! (foothold at the face, at the lower ground's height) was caught on the step's edge, rose
+//! over it with 3 cm of swing above a foothold 4 cm below the top, met the edge twice and
+//! landed on it (13.6 s, roll 0.58 deg).
 
 use crate::math::sqrt;
 use crate::rotation::Vec3;
@@ -100,6 +109,17 @@ impl EdgeBand {
         EdgeBand { normal_W: self.normal_W, top, below, rises: self.rises, rise: self.rise }
     }
 
+    /// Foothold `p` (W) of a swing from `from`: where this band is a face's (`rises`), `from`
+    /// short of it and `p` beyond it, at least `from`'s height plus `rise`; else `p`.
+    pub(super) fn on_top(&self, from: &Vec3, p: Vec3) -> Vec3 {
+        let [nx, ny] = self.normal_W;
+        if self.rises && from.x * nx + from.y * ny < self.top && p.x * nx + p.y * ny > self.below {
+            Vec3::new(p.x, p.y, p.z.max(from.z + self.rise))
+        } else {
+            p
+        }
+    }
+
     /// `p` (W) moved along the normal to the nearer side of this band widened by `keep` m,
     /// if it is within it; else `p`.
     pub(super) fn kept_off(&self, p: Vec3, keep: f64) -> Vec3 {
@@ -152,15 +172,8 @@ impl Controller {
     /// over a foothold 4 cm below the top), was caught, and pushed the body 1.2 deg over.
     pub(super) fn on_top(&self, from: &Vec3, p: Vec3) -> Vec3 {
         match self.edge {
-            Some(band) if band.rises => {
-                let [nx, ny] = band.normal_W;
-                if from.x * nx + from.y * ny < band.top && p.x * nx + p.y * ny > band.below {
-                    Vec3::new(p.x, p.y, p.z.max(from.z + band.rise))
-                } else {
-                    p
-                }
-            }
-            _ => p,
+            Some(band) => band.on_top(from, p),
+            None => p,
         }
     }
 
@@ -202,6 +215,55 @@ mod tests {
         for x in [-0.300, -0.400] {
             assert_eq!(band.kept_off(Vec3::new(x, 0.2, 0.04), keep), Vec3::new(x, 0.2, 0.04));
         }
+    }
+
+    #[test]
+    fn a_face_met_and_climbed_keeps_footholds_off_it_and_plans_those_beyond_it_on_the_top() {
+        // the wave's front foot up the 4 cm step (W, the face at x = 0.350): lifted off 8.6 cm
+        // short of it, met it at 0.3535 2.7 cm up, landed on the top 13.3 cm on, 3.35 cm up: a
+        // grade of 0.25, a 15 deg ramp's, which says nothing; the face it met does
+        let r = 0.01;
+        let from = Vec3::new(0.2639, 0.1847, -0.0072);
+        let met = Vec3::new(0.3535, 0.1911, 0.0202);
+        let to = Vec3::new(0.3973, 0.1928, 0.0263);
+        assert_eq!(EdgeBand::seen(&from, &to, r), None);
+        let face = EdgeBand::climbed(&from, &met, &to, r).unwrap();
+        assert!(face.rises && (face.rise - 0.0335).abs() < 1e-12);
+        let [nx, ny] = face.normal_W;
+        let s_met = met.x * nx + met.y * ny;
+        // the face lies between the met point less the foot's radius and the met point
+        assert!((face.below - s_met).abs() < 1e-12 && (face.top - (s_met - r)).abs() < 1e-12);
+        // the right middle foot's foothold at the face: off it, to the nearer side, far enough
+        // that the foot (radius r) touches neither the face nor the top's edge
+        let keep = r + EDGE_MARGIN;
+        let at_face = Vec3::new(0.3535, -0.1795, -0.0328);
+        let p = face.kept_off(at_face, keep);
+        let s = p.x * nx + p.y * ny;
+        assert!(s >= face.below + keep - 1e-12 || s <= face.top - keep + 1e-12, "still on the face at {s}");
+        assert_eq!(p.z, at_face.z);
+        // planned from a lift-off short of the face and beyond it: on the top (the lift-off's
+        // height plus the rise seen), not at the lower ground's height it was planned at
+        let lift = Vec3::new(0.2688, -0.1817, -0.0270);
+        let beyond = Vec3::new(0.3912, -0.1783, -0.0339);
+        assert!((face.on_top(&lift, beyond).z - (lift.z + face.rise)).abs() < 1e-12);
+        // a foothold planned higher already keeps its height; one short of the face, or a
+        // lift-off from the top (its grade plans it there), is untouched
+        let high = Vec3::new(0.3912, -0.1783, 0.02);
+        assert_eq!(face.on_top(&lift, high), high);
+        let short = Vec3::new(0.32, -0.1783, -0.0339);
+        assert_eq!(face.on_top(&lift, short), short);
+        let on_top = Vec3::new(0.40, -0.18, 0.006);
+        assert_eq!(face.on_top(&on_top, Vec3::new(0.50, -0.18, 0.006)), Vec3::new(0.50, -0.18, 0.006));
+        // an edge stepped off is no face: its footholds keep their heights
+        let down = EdgeBand::seen(&to, &Vec3::new(0.45, 0.19, -0.02), r).unwrap();
+        assert!(!down.rises && down.on_top(&lift, beyond) == beyond);
+        // a climb smaller than EDGE_DROP (the 2 cm step), a met point or a landing that is not
+        // a number: no face
+        assert_eq!(EdgeBand::climbed(&from, &met, &Vec3::new(0.3973, 0.1928, 0.0128), r), None);
+        assert_eq!(EdgeBand::climbed(&from, &Vec3::new(f64::NAN, 0.19, 0.02), &to, r), None);
+        assert_eq!(EdgeBand::climbed(&from, &met, &Vec3::new(0.3973, 0.1928, f64::NAN), r), None);
+        // a face and an edge along the same line are two edges: the second replaces the first
+        assert_eq!(face.narrowed(&down), down);
     }
 
     #[test]

@@ -133,8 +133,8 @@ pub struct Controller {
     ground_slope: [f64; 2],
     /// each leg's last lift-off point (with the contact signal), for its ground's gradient
     lifted_from: [Option<Vec3>; MAX_LEGS],
-    /// the band a step's edge the feet stepped off lies in (with the contact signal), which
-    /// swings' footholds are kept off (`edges`)
+    /// the band a step's edge the feet stepped off, or a step's face they climbed, lies in
+    /// (with the contact signal), which swings' footholds are kept off (`edges`)
     edge: Option<edges::EdgeBand>,
     /// the feet's loads have been given (`step_loaded`; false: the contact flags alone)
     weighing: bool,
@@ -522,7 +522,8 @@ impl Controller {
                 if let (LegMode::Stance { .. }, LegMode::Swing { from, .. }) = (self.legs[i], legs.modes[i]) {
                     self.lifted_from[i] = Some(from);
                 }
-                // landed below an edge it lifted off above: the edge seen (`edges`)
+                // landed below an edge it lifted off above, or on a step's top from a face it
+                // met: the edge or the face seen (`edges`)
                 if let (LegMode::Swing { back: false, from: met, face, .. }, LegMode::Stance { p_WF, .. }, Some(from)) = (self.legs[i], legs.modes[i], self.lifted_from[i]) {
                     let mut stood = [Vec3::zeros(); MAX_LEGS];
                     let mut k = 0;
