@@ -4,8 +4,8 @@ ramps and 2 and 4 cm steps, with the perfect and the hardware-like attitude sens
 Each row is one closed-loop walk of `hexapose.drive.ramp` (`run_ramp`: `hexapose drive
 --sim-time --loads` on the simulated robot, levelling on and the feet's loads in N fed to the
 controller, `--flags` the contact flags instead; correction `rolling`):
-0.5 s standing, 20 s walking (the wave's step rows 30 s, `STEP_WALK_S`: every foot up or down
-the step and settled; tripod and ripple at 0.05 m/s, wave at 0.035 m/s, its speed
+0.5 s standing, 20 s walking (the wave 30 s, `WALK_S`: every foot on the new ground and
+settled; tripod and ripple at 0.05 m/s, wave at 0.035 m/s, its speed
 limit, whatever the cycle; with the feet's loads or flags the controller lengthens the ripple's
 1 s cycle to 1.5 s and the wave's to 3 s, `Limits::min_sensed_swing`), 3 s standing. Up: forward from flat ground onto the ramp or the step,
 its bend or edge 8 cm ahead of the front feet. Down: the ground module builds rising ground
@@ -41,7 +41,7 @@ Regenerates only the part of the file between the marker comments
         [--sensors perfect,hardware-like] [--friction 1.0] [--json out.json] [--from-json out.json]
         [--doc docs/controller.md] [--out DIR] [--no-doc]
 
-A row (one walk, 23.5 s simulated at 200 Hz, the wave's steps 33.5 s) takes about 25-60 s of one core on a loaded
+A row (one walk, 23.5 s simulated at 200 Hz, the wave's 33.5 s) takes about 25-60 s of one core on a loaded
 2-core machine; the 60 walks of the full table about 10 minutes with 2 workers.
 """
 
@@ -72,19 +72,18 @@ going down, this far behind it (8 cm behind the rear feet)"""
 GAITS = ("tripod", "ripple", "wave")
 SPEEDS_M_S = {"tripod": 0.05, "ripple": 0.05, "wave": 0.035}
 SENSORS = ("perfect", "hardware-like")
-WALK_S = 20.0
-"""s of walking: the tripod and the ripple at 0.05 m/s have every foot on the new ground by
-16-18 s (the 4 cm step up: the last foot's stance there from 16.0-16.6 s, measured)"""
-STEP_WALK_S = {"wave": 30.0}
-"""s of walking on a step, per gait where it is longer than `WALK_S`: the wave at 0.035 m/s, its
-speed limit, made 0.48-0.51 m in 20 s up the 4 cm step, its rear feet still 10.5 cm short of the
-face at the end (the row never saw them climb); in 30 s every foot stands on the top from
-23.7-24.9 s, more than 2 s (the settling of `levelled`) before the walk's end"""
+WALK_S = {"tripod": 20.0, "ripple": 20.0, "wave": 30.0}
+"""s of walking, per gait: long enough for every foot to be on the new ground and settled (2 s,
+`levelled`'s) before the walk's end. The tripod and the ripple at 0.05 m/s have every foot there
+by 16-18 s (the 4 cm step up: 16.0-16.6 s). The wave at 0.035 m/s, its speed limit, made 0.48-0.51
+m in 20 s up the 4 cm step, its rear feet still 10.5 cm short of the face at the end (the row never
+saw them climb), and on the 15 deg ramp down had its last foot off the ramp at 18.5 s, 2 s before
+the end; in 30 s every foot stands on the step's top from 23.7-24.9 s."""
 
 
-def walk_s_of(ground: str, gait: str) -> float:
-    """s of walking for a row of the table (`WALK_S`, `STEP_WALK_S`)."""
-    return STEP_WALK_S.get(gait, WALK_S) if GROUNDS[ground][1] > 0 else WALK_S
+def walk_s_of(gait: str) -> float:
+    """s of walking for a row of the table with this gait (`WALK_S`)."""
+    return WALK_S[gait]
 
 
 def jobs_of(grounds: list[str], gaits: list[str], sensors: list[str], friction: float,
@@ -110,8 +109,8 @@ def simulate(job: dict[str, Any]) -> dict[str, Any]:
                     gait=job["gait"], speed=(-1.0 if down else 1.0) * SPEEDS_M_S[job["gait"]],
                     sensor=job["sensor"], friction=job["friction"], loads=job.get("loads", False),
                     # a test's shorter walk (tests/test_terrain_criteria.py); the table's:
-                    # `walk_s_of` (20 s; the wave's steps 30 s), 3 s
-                    walk_s=job.get("walk_s", walk_s_of(job["ground"], job["gait"])), stand_s=job.get("stand_s", 3.0),
+                    # `walk_s_of` (20 s; the wave's 30 s), 3 s
+                    walk_s=job.get("walk_s", walk_s_of(job["gait"])), stand_s=job.get("stand_s", 3.0),
                     landing_lag=job.get("landing_lag", 0.0),
                     landing_share=job.get("landing_share", 0.0),
                     min_sensed_swing=job.get("min_sensed_swing"))

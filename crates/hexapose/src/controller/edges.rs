@@ -73,24 +73,42 @@ impl EdgeBand {
         Some(EdgeBand { normal_W: n, top, below, rises: false, rise: 0.0 })
     }
 
-    /// The band a step's face lies in, seen by a swing that met it at `met` (W, where the swing
-    /// rose from: its foot's front on the face or its top's edge) on its way from its lift-off
-    /// `from` and then landed at `to` at least `EDGE_DROP` higher (on the step's top): None
-    /// else. The face is across the line from `from` to `to`, between the met point less the
-    /// foot's radius and the met point (the servos' lag had its target a few mm into the face
-    /// when the load was seen). Along the line, `top` is then the band's near side and
-    /// `below` its far one (`rises`). The line's own grade says nothing here: the wave's 13 cm
-    /// stride climbs the 4 cm step at a grade of 0.25, a 15 deg ramp's.
-    pub(super) fn climbed(from: &Vec3, met: &Vec3, to: &Vec3, radius: f64) -> Option<EdgeBand> {
+    /// The band a step's face lies in, seen by a foot that lifted off at `from` and landed at
+    /// `to` (W) at least `EDGE_DROP` higher (on the step's top), its swing having met the face
+    /// at `met` (where it last rose from: its foot's front on the face or on the top's edge),
+    /// or, with no face met (its foothold was planned on the top), a climb as steep as a step
+    /// down's fall (`MAX_FALLING_GRADE`): None else. The face is across the line from `from`
+    /// to `to`, beyond the lift-off's contact by the foot's radius (the foot stood below,
+    /// short of it) and short of the met point (or, without one, the landing's contact).
+    /// Along the line, `top` is then the band's near side and `below` its far one (`rises`).
+    /// With a face met the line's grade says nothing: the wave's 13 cm stride climbs the 4 cm
+    /// step at a grade of 0.25, a 15 deg ramp's.
+    pub(super) fn climbed(from: &Vec3, met: Option<&Vec3>, to: &Vec3, radius: f64) -> Option<EdgeBand> {
         let (dx, dy) = (to.x - from.x, to.y - from.y);
         let d = sqrt(dx * dx + dy * dy);
+        let rise = to.z - from.z;
         // (written so that a contact that is not a number is no face)
-        if !(d >= 1e-2 && to.z - from.z >= EDGE_DROP && met.x.is_finite() && met.y.is_finite()) {
+        if !(d >= 1e-2 && rise >= EDGE_DROP) {
             return None;
         }
         let n = [dx / d, dy / d];
-        let below = met.x * n[0] + met.y * n[1];
-        Some(EdgeBand { normal_W: n, top: below - radius, below, rises: true, rise: to.z - from.z })
+        let top = from.x * n[0] + from.y * n[1] + radius;
+        match met {
+            Some(met) if met.x.is_finite() && met.y.is_finite() => {
+                // (a swing that met the face again over its top rose last from there: the face
+                // is short of it, beyond the lift-off)
+                let below = (met.x * n[0] + met.y * n[1]).max(top);
+                Some(EdgeBand { normal_W: n, top, below, rises: true, rise })
+            }
+            // no face met on the way (its foothold was planned on the top): a climb as steep
+            // as a step down's fall says where the face lies, beyond the lift-off's contact by
+            // the foot's radius and short of the landing's
+            None if rise >= MAX_FALLING_GRADE * d => {
+                let below = (to.x * n[0] + to.y * n[1]).max(top);
+                Some(EdgeBand { normal_W: n, top, below, rises: true, rise })
+            }
+            _ => None,
+        }
     }
 
     /// This band narrowed by `other` where both say the same edge (lines within
@@ -144,9 +162,22 @@ impl Controller {
     /// (`EdgeBand::climbed`) replaces the band with the face's.
     pub(super) fn note_edge(&mut self, from: &Vec3, to: &Vec3, stood: &[Vec3], face: Option<Vec3>) {
         let radius = self.config.robot.foot().radius();
-        if let Some(seen) = face.and_then(|met| EdgeBand::climbed(from, &met, to, radius)) {
-            // (the next face met along the same line replaces it: its band is the met point's)
-            self.edge = Some(seen);
+        if let Some(mut band) = EdgeBand::climbed(from, face.as_ref(), to, radius) {
+            // the band of the latest foot up, not narrowed by older ones: W drifts from the
+            // ground under a walk (2.5 cm in 12 s up the 4 cm step), and a band seen by the
+            // front feet put the tripod's rear foot, 12 s later, on the step's edge, planned
+            // beyond it; the feet standing now narrow it: one below it (within `EDGE_DROP` / 2
+            // of the lift-off's height) has the face beyond it by its radius, one on the top
+            // (`EDGE_DROP` or more higher) has it short of it
+            for p in stood {
+                let s = p.x * band.normal_W[0] + p.y * band.normal_W[1];
+                if p.z < from.z + 0.5 * EDGE_DROP && s + radius > band.top && s + radius < band.below {
+                    band.top = s + radius;
+                } else if p.z > from.z + EDGE_DROP && s > band.top && s < band.below {
+                    band.below = s;
+                }
+            }
+            self.edge = Some(band);
         } else if let Some(seen) = EdgeBand::seen(from, to, radius) {
             let mut band = match self.edge {
                 Some(band) => band.narrowed(&seen),
@@ -227,12 +258,12 @@ mod tests {
         let met = Vec3::new(0.3535, 0.1911, 0.0202);
         let to = Vec3::new(0.3973, 0.1928, 0.0263);
         assert_eq!(EdgeBand::seen(&from, &to, r), None);
-        let face = EdgeBand::climbed(&from, &met, &to, r).unwrap();
+        let face = EdgeBand::climbed(&from, Some(&met), &to, r).unwrap();
         assert!(face.rises && (face.rise - 0.0335).abs() < 1e-12);
         let [nx, ny] = face.normal_W;
         let s_met = met.x * nx + met.y * ny;
-        // the face lies between the met point less the foot's radius and the met point
-        assert!((face.below - s_met).abs() < 1e-12 && (face.top - (s_met - r)).abs() < 1e-12);
+        // the face lies beyond the lift-off by the foot's radius, short of the met point
+        assert!((face.below - s_met).abs() < 1e-12 && (face.top - (from.x * nx + from.y * ny + r)).abs() < 1e-12);
         // the right middle foot's foothold at the face: off it, to the nearer side, far enough
         // that the foot (radius r) touches neither the face nor the top's edge
         let keep = r + EDGE_MARGIN;
@@ -259,9 +290,18 @@ mod tests {
         assert!(!down.rises && down.on_top(&lift, beyond) == beyond);
         // a climb smaller than EDGE_DROP (the 2 cm step), a met point or a landing that is not
         // a number: no face
-        assert_eq!(EdgeBand::climbed(&from, &met, &Vec3::new(0.3973, 0.1928, 0.0128), r), None);
-        assert_eq!(EdgeBand::climbed(&from, &Vec3::new(f64::NAN, 0.19, 0.02), &to, r), None);
-        assert_eq!(EdgeBand::climbed(&from, &met, &Vec3::new(0.3973, 0.1928, f64::NAN), r), None);
+        assert_eq!(EdgeBand::climbed(&from, Some(&met), &Vec3::new(0.3973, 0.1928, 0.0128), r), None);
+        assert_eq!(EdgeBand::climbed(&from, Some(&Vec3::new(f64::NAN, 0.19, 0.02)), &to, r), None);
+        assert_eq!(EdgeBand::climbed(&from, Some(&met), &Vec3::new(0.3973, 0.1928, f64::NAN), r), None);
+        // no face met: the same climb over 13 cm, a ramp's grade, is none; over 5 cm (the
+        // tripod's step up) the face lies beyond the lift-off by the radius, short of the landing
+        assert_eq!(EdgeBand::climbed(&from, None, &to, r), None);
+        let short = Vec3::new(0.325, -0.184, -0.032);
+        let up = Vec3::new(0.3795, -0.1824, 0.013);
+        let line = EdgeBand::climbed(&short, None, &up, r).unwrap();
+        let [lx, ly] = line.normal_W;
+        assert!(line.rises && (line.top - (short.x * lx + short.y * ly + r)).abs() < 1e-12);
+        assert!((line.below - (up.x * lx + up.y * ly)).abs() < 1e-12);
         // a face and an edge along the same line are two edges: the second replaces the first
         assert_eq!(face.narrowed(&down), down);
     }
