@@ -138,8 +138,10 @@ def test_with_loads_the_wave_walks_onto_a_10_deg_ramp_making_nine_tenths_of_its_
     assert abs(m.heading_drift_deg_per_m) < 1.5
 
 
-@pytest.mark.parametrize("gait, speed", [("ripple", 0.05), ("wave", 0.035)])
-def test_with_loads_the_ripple_and_the_wave_climb_a_4cm_step_as_the_tripod_does(robot, tmp_path, gait, speed):
+# (the wave walks the terrain table's 30 s: in 20 s at its 0.035 m/s its rear feet are not up
+# yet, the body 2.8 cm up, `benches/terrain_table.py` WALK_S)
+@pytest.mark.parametrize("gait, speed, walk_s", [("ripple", 0.05, 20.0), ("wave", 0.035, 30.0)])
+def test_with_loads_the_ripple_and_the_wave_climb_a_4cm_step_as_the_tripod_does(robot, tmp_path, gait, speed, walk_s):
     # the terrain table's 4 cm step up for these gaits (perfect sensor); session 7's code got
     # the ripple 0.61 m on (then `unloaded`) and the wave through (0.29 m); session 10's
     # stopped the ripple `unloaded` at 0.62 m, 2.06 / 3.93 deg, its left rear foot pushed on up
@@ -147,9 +149,9 @@ def test_with_loads_the_ripple_and_the_wave_climb_a_4cm_step_as_the_tripod_does(
     # from the face as it rises; 0.29 / 0.41 deg, completed); the wave's right middle foot,
     # its foothold at the face at the lower ground's height, was caught on the step's edge and
     # landed on it (0.58 deg): `controller::edges` now keeps a foothold off a face a foot met
-    # and climbed and plans one beyond it on the top
+    # and climbed and plans one beyond it on the top (0.36 / 0.12 deg)
     walk = RampWalk(correction="rolling", level=True, slope_deg=0.0, ledge_height=0.04, gait=gait,
-                    speed=speed, loads=True)
+                    speed=speed, loads=True, walk_s=walk_s)
     m = run_ramp(robot, walk, tmp_path / f"step-4cm-{gait}")
     assert m.completed and m.code == "completed", m.code
     assert m.climbed_m == pytest.approx(0.04, abs=4e-3)
