@@ -177,11 +177,32 @@ def test_the_gait_controls_show_the_controllers_limits_and_reach_the_controller(
     tab.wait("window.hexapose.frame && Math.abs(window.hexapose.frame.cycle_time - 1.6) < 1e-9", 20.0)
     assert tab.js("document.getElementById('duty-v').value") == "0.60"
     # `serve --loads` reaches every loop's controller, the new duty's too (each loop's start
-    # event), and the page says it
-    starts = [next(e for e in map(json.loads, p.read_text().splitlines()) if e["event"] == "start")
-              for p in sorted(ramp_server["out"].glob("loop-*/events.jsonl"))]
+    # event), and the page says it. The page hears of the new configuration before the new loop
+    # writes its start event (and the old loop's frames already had the cycle time), so the
+    # second start is waited for, not expected at once
+    starts = _loop_starts(ramp_server["out"], at_least=2, timeout_s=20.0)
     assert len(starts) >= 2 and all(e["settings"]["loads"] is True for e in starts), starts
     assert tab.js("document.getElementById('body-kind').textContent") == "simulated, feet's loads"
+
+
+def _loop_starts(out: pathlib.Path, at_least: int, timeout_s: float) -> list[dict]:
+    """The start events of the served loops' run folders, read until there are `at_least` of them
+    or `timeout_s` has passed (a loop writes its start event a moment after it begins)."""
+    deadline = time.monotonic() + timeout_s
+    while True:
+        starts = []
+        for path in sorted(out.glob("loop-*/events.jsonl")):
+            lines = path.read_text().splitlines()
+            events = [json.loads(line) for line in lines[:-1]]  # the last line may be half written
+            if lines:
+                try:
+                    events.append(json.loads(lines[-1]))
+                except json.JSONDecodeError:
+                    pass
+            starts += [e for e in events if e["event"] == "start"][:1]
+        if len(starts) >= at_least or time.monotonic() > deadline:
+            return starts
+        time.sleep(0.1)
 
 
 def test_the_status_box_is_live_in_the_kinematics_mode_and_the_plot_ticks_read_apart(ramp_tab):
