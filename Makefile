@@ -13,6 +13,7 @@ PYTHON ?= python3
 VENV := $(CURDIR)/.venv
 VENV_BIN := $(VENV)/bin
 STAMP := $(VENV)/.requirements-stamp
+MATURIN_STAMP := $(VENV)/.maturin-stamp
 WEB_STAMP := web/node_modules/.lock-stamp
 STATIC := python/hexapose/serve/static
 CHROMIUM ?= /usr/bin/chromium
@@ -21,16 +22,23 @@ CARGO_LOCKED := $(if $(CI),--locked,)
 
 header = @printf '\n==> %s\n' "$(1)"
 
-.PHONY: venv web page browser build test test-rust-build test-rust test-nostd test-python test-python-only demo docs-images bench fuzz clean distclean
+.PHONY: venv web page browser build extension test test-rust-build test-rust test-nostd test-python test-python-only demo docs-images bench fuzz clean distclean
 
 ## venv: .venv with the pinned tools; reinstalls only when requirements change
 venv: $(STAMP)
 
+# maturin alone first (its pin in requirements-dev.txt), so that the extension compiles while
+# pip fetches and unpacks the rest (a minute of network and disk on a fresh machine), not after
+$(MATURIN_STAMP): requirements-dev.txt
+	$(call header,venv: $(VENV) (maturin))
+	@test -x $(VENV_BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(VENV_BIN)/python -m pip install --disable-pip-version-check --no-compile -q "$$(grep -E '^maturin==' requirements-dev.txt)"
+	@touch $@
+
 # --no-compile: Python compiles a module when it is first imported, and most of the 0.9 GB
 # installed never is (pip compiling all of it was 11 of its 42 CPU s, on the path to maturin)
-$(STAMP): requirements-dev.txt
+$(STAMP): requirements-dev.txt $(MATURIN_STAMP)
 	$(call header,venv: $(VENV))
-	@test -x $(VENV_BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(VENV_BIN)/python -m pip install --disable-pip-version-check --no-compile -q -r requirements-dev.txt
 	@touch $@
 
@@ -59,14 +67,20 @@ browser:
 
 ## build: compile the extension (release) and install hexapose into .venv (the page is kept built:
 ## `make page` bundles it again)
-build: venv
+build: venv extension
 	$(call header,build: maturin develop --release)
 	VIRTUAL_ENV=$(VENV) $(VENV_BIN)/maturin develop --release $(CARGO_LOCKED)
 
+# the extension compiled in place (python/hexapose/_core.abi3.so) beside pip's install of the
+# rest; `build` then finds cargo's build fresh and only installs the package into .venv
+extension: $(MATURIN_STAMP)
+	$(call header,build: maturin develop --release --skip-install (the extension))
+	VIRTUAL_ENV=$(VENV) $(VENV_BIN)/maturin develop --release --skip-install $(CARGO_LOCKED)
+
 ## test: every test, stopping at the first failing stage. The core's test build, its tests (none
 ## on the wall clock) and the no_std build run beside `build` (-j3): pip and npm mostly wait on
-## the network and the disk, and maturin's fat-LTO release link runs on one core, so the core's
-## build and tests take the other. Each stage's output is kept together (--output-sync) and a
+## the network and the disk (the extension compiles meanwhile: `extension`), and maturin's
+## fat-LTO release link runs on one core, so the core's build and tests take the other. Each stage's output is kept together (--output-sync) and a
 ## failing one stops the run, named; the pytest runs start when all of them have passed.
 test:
 	@$(MAKE) --no-print-directory -j3 --output-sync=target test-rust build web browser test-nostd
