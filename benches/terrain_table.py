@@ -104,7 +104,9 @@ def simulate(job: dict[str, Any]) -> dict[str, Any]:
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(job["out"]) if job.get("out") else Path(tmp)
         name = f"{job['ground']}-{job['direction']}-{job['gait']}-{job['sensor']}-mu{job['friction']:g}"
-        m = run_ramp(Robot.default(), walk, out / name)
+        # (a walk's folder kept, `--out`, has its report and figures to look at; one in a
+        # temporary folder is only measured, from its logs: a third less time)
+        m = run_ramp(Robot.default(), walk, out / name, report=bool(job.get("out")))
     return {**job, "metrics": asdict(m), "wall_s": time.perf_counter() - t0}
 
 

@@ -35,7 +35,7 @@ def flat_ripple(tmp_path_factory):
                             _entry(20.5, (0.0, 0.0, 0.0))], source="ripple on flat ground")
     # the supervisor off: the feet's load hand-over (issue 17 item 2) is not what is measured
     drive(controller, SimBody(robot), script,
-          DriveSettings(duration=21.0, sim_time=True, contacts=True, supervise=False), out)
+          DriveSettings(report=False, duration=21.0, sim_time=True, contacts=True, supervise=False), out)
     return controller, out
 
 
@@ -76,7 +76,7 @@ def test_without_the_stance_feet_pressed_down_the_ripple_walks_straight_on_flat_
     script = CommandScript([_entry(0.0, (0.0, 0.0, 0.0)), _entry(0.5, (0.05, 0.0, 0.0)),
                             _entry(20.5, (0.0, 0.0, 0.0))], source="ripple on flat ground, no press")
     drive(controller, SimBody(robot), script,
-          DriveSettings(duration=21.0, sim_time=True, contacts=True, supervise=False), tmp_path)
+          DriveSettings(report=False, duration=21.0, sim_time=True, contacts=True, supervise=False), tmp_path)
     att = _columns(tmp_path / "attitude.csv")
     walked = float(np.hypot(att["x_m"][-1] - att["x_m"][0], att["y_m"][-1] - att["y_m"][0]))
     assert walked > 0.9

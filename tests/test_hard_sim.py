@@ -232,7 +232,7 @@ def _step_walk(limb_collision: str) -> RampWalk:
 def test_a_shin_no_longer_passes_through_the_steps_edge(robot, tmp_path):
     deepest = {}
     for lc in ("off", "terrain"):
-        run_ramp(robot, _step_walk(lc), tmp_path / lc)
+        run_ramp(robot, _step_walk(lc), tmp_path / lc, report=False)
         b = json.loads((tmp_path / lc / "run.json").read_text())["body_summary"]
         assert b["limb_collision"] == lc
         deepest[lc] = (b["limb_terrain_penetration_m"], b["limb_terrain_penetration_geom"])
@@ -263,7 +263,7 @@ def test_serve_takes_the_sensor_and_friction_for_the_simulated_robot_only(args, 
 def test_a_walk_down_starts_on_the_step_and_steps_backwards_off_it(robot, tmp_path):
     walk = RampWalk(slope_deg=0.0, ledge_height=0.02, ledge_start=-0.35, speed=-0.05,
                     stand_s=0.5)  # 20 s, 1 m: every foot off the step and the body down
-    m = run_ramp(robot, walk, tmp_path / "down")
+    m = run_ramp(robot, walk, tmp_path / "down", report=False)
     # a foot found the lower ground behind the edge, and the body came down the step's height
     assert m.t_on_ramp_s is not None and m.t_on_ramp_s > walk.start_s
     assert m.climbed_m == pytest.approx(-0.02, abs=0.006)

@@ -32,7 +32,7 @@ def _true_heading_change_deg(robot, tmp_path, max_rate: float) -> float:
                             ScriptEntry(0.5, (0.05, 0.0, 0.0), *still),
                             ScriptEntry(0.5 + WALK_S, (0.0, 0.0, 0.0), *still)], source="test")
     start = body.start_pose()[1]
-    result = drive(controller, body, script, DriveSettings(duration=WALK_S + 2.0, sim_time=True,
+    result = drive(controller, body, script, DriveSettings(report=False, duration=WALK_S + 2.0, sim_time=True,
                                                             contacts=True, loads=True), tmp_path)
     assert result.code == "completed", result.reason
     end = body.sim.body_rotation()

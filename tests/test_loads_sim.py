@@ -27,12 +27,12 @@ def robot():
 
 @pytest.fixture(scope="module")
 def ramp_10(robot, tmp_path_factory):
-    return run_ramp(robot, RAMP_10, tmp_path_factory.mktemp("loads") / "ramp-10")
+    return run_ramp(robot, RAMP_10, tmp_path_factory.mktemp("loads") / "ramp-10", report=False)
 
 
 @pytest.fixture(scope="module")
 def step_4cm(robot, tmp_path_factory):
-    return run_ramp(robot, STEP_4CM, tmp_path_factory.mktemp("loads") / "step-4cm")
+    return run_ramp(robot, STEP_4CM, tmp_path_factory.mktemp("loads") / "step-4cm", report=False)
 
 
 def test_with_loads_the_tripod_onto_a_10_deg_ramp_keeps_its_stance_feet_loaded_longer(ramp_10):
@@ -53,7 +53,7 @@ def ramp_10_landing_slowly(robot, tmp_path_factory):
     # `landing_share`, 0 by default: the ripple and the wave walk a third slower with it and the
     # 4 cm step up is not climbed, docs/controller.md "A slower landing")
     walk = dataclasses.replace(RAMP_10, landing_share=0.5)
-    return run_ramp(robot, walk, tmp_path_factory.mktemp("loads") / "ramp-10-landing")
+    return run_ramp(robot, walk, tmp_path_factory.mktemp("loads") / "ramp-10-landing", report=False)
 
 
 def test_with_loads_and_a_slow_vertical_landing_the_tripod_onto_10_deg_has_no_stance_foot_unloaded_past_a_handover(ramp_10_landing_slowly):
@@ -78,7 +78,7 @@ def ramp_10_lag_undone(robot, tmp_path_factory):
     # the controller told its feet lag their targets by the simulated servos' 20 ms (the limit
     # `landing_lag`, 0 by default: on the steps it tilts the body, docs/controller.md)
     walk = dataclasses.replace(RAMP_10, landing_lag=0.02)
-    return run_ramp(robot, walk, tmp_path_factory.mktemp("loads") / "ramp-10-lag")
+    return run_ramp(robot, walk, tmp_path_factory.mktemp("loads") / "ramp-10-lag", report=False)
 
 
 def test_with_loads_and_the_lag_undone_the_tripod_onto_10_deg_has_no_stance_foot_unloaded_past_a_handover(ramp_10_lag_undone):
@@ -104,12 +104,12 @@ def test_with_loads_the_tripod_climbs_a_4cm_step_with_the_default_3cm_swing(step
 
 @pytest.fixture(scope="module")
 def wave_flat(robot, tmp_path_factory):
-    return run_ramp(robot, WAVE_FLAT, tmp_path_factory.mktemp("loads") / "wave-flat")
+    return run_ramp(robot, WAVE_FLAT, tmp_path_factory.mktemp("loads") / "wave-flat", report=False)
 
 
 @pytest.fixture(scope="module")
 def wave_ramp_10(robot, tmp_path_factory):
-    return run_ramp(robot, WAVE_RAMP_10, tmp_path_factory.mktemp("loads") / "wave-ramp-10")
+    return run_ramp(robot, WAVE_RAMP_10, tmp_path_factory.mktemp("loads") / "wave-ramp-10", report=False)
 
 
 def test_with_loads_the_wave_on_flat_ground_makes_nine_tenths_of_its_distance_level_never_on_no_foot(wave_flat):
@@ -154,7 +154,7 @@ def test_with_loads_the_ripple_and_the_wave_climb_a_4cm_step_as_the_tripod_does(
     # from the face as it rises; 0.29 / 0.41 deg, completed)
     walk = RampWalk(correction="rolling", level=True, slope_deg=0.0, ledge_height=0.04, gait=gait,
                     speed=speed, loads=True)
-    m = run_ramp(robot, walk, tmp_path / f"step-4cm-{gait}")
+    m = run_ramp(robot, walk, tmp_path / f"step-4cm-{gait}", report=False)
     assert m.completed and m.code == "completed", m.code
     assert m.climbed_m == pytest.approx(0.04, abs=4e-3)
     assert m.walked_m > 0.5 * speed * walk.walk_s  # half its commanded distance at least

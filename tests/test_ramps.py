@@ -37,7 +37,7 @@ def test_the_wave_onto_a_10_deg_ramp_never_sits_at_the_levelling_bound_and_stays
     script = CommandScript([_entry(0.0, (0.0, 0.0, 0.0)), _entry(0.5, (0.035, 0.0, 0.0)),
                             _entry(28.5, (0.0, 0.0, 0.0))], source="wave onto a ramp")
     # the supervisor off: the feet's load (issue 17 item 2) would stop the run; the levelling is measured
-    drive(controller, body, script, DriveSettings(duration=29.0, sim_time=True, contacts=True, supervise=False),
+    drive(controller, body, script, DriveSettings(report=False, duration=29.0, sim_time=True, contacts=True, supervise=False),
           tmp_path)
     run = json.loads((tmp_path / "run.json").read_text())
     assert "levelling" not in run["clamps"]  # before the anchor: 3257 ticks at the bound
@@ -64,7 +64,7 @@ def test_on_flat_ground_the_ripples_drifted_w_is_the_anchor_and_the_relative_cor
     controller = Controller(robot, correction="rolling", gait="ripple", rate=200.0, level=True)
     script = CommandScript([_entry(0.0, (0.0, 0.0, 0.0)), _entry(0.5, (0.05, 0.0, 0.0)),
                             _entry(20.5, (0.0, 0.0, 0.0))], source="ripple on flat ground")
-    drive(controller, SimBody(robot), script, DriveSettings(duration=21.0, sim_time=True, contacts=True), tmp_path)
+    drive(controller, SimBody(robot), script, DriveSettings(report=False, duration=21.0, sim_time=True, contacts=True), tmp_path)
     lv = json.loads((tmp_path / "run.json").read_text())["levelling"]
     # W has drifted (1.19 deg measured on main; the heading held changes it, the test needs it
     # drifted, not by how much)

@@ -42,7 +42,7 @@ def _stand_on_the_slope(robot, tmp_path, level: bool, seconds: float = 3.0):
     controller = Controller(robot, correction="rolling", rate=200.0, level=level)
     out = tmp_path / f"level-{level}"
     result = drive(controller, SimBody(robot, ground=ON_THE_RAMP), _stand(),
-                   DriveSettings(duration=seconds, sim_time=True), out)
+                   DriveSettings(report=False, duration=seconds, sim_time=True), out)
     assert result.code == "completed", result.reason
     return out, controller
 
@@ -54,7 +54,7 @@ def test_the_drive_feeds_the_contact_signal_by_default_only_when_levelling_on_un
     # on flat ground the signal costs heading (docs/controller.md), so it is off there by default
     controller = Controller(robot, correction="rolling", rate=200.0, level=level)
     result = drive(controller, SimBody(robot, ground=ground), _stand(),
-                   DriveSettings(duration=0.2, sim_time=True), tmp_path / "d")
+                   DriveSettings(report=False, duration=0.2, sim_time=True), tmp_path / "d")
     assert result.code == "completed", result.reason
     assert controller.state.sensing is fed
 
@@ -98,7 +98,7 @@ def test_a_levelled_drive_in_simulated_time_repeats_to_the_bit(robot, tmp_path):
 def ramp_walk(robot, tmp_path_factory):
     # flat ground, then a 10 deg ramp 8 cm ahead of the front feet; 0.05 m/s for 20 s, the
     # feet's contact signal fed to the controller (touchdowns found from it, per-foot heights)
-    return run_ramp(robot, RampWalk(correction="rolling", level=True), tmp_path_factory.mktemp("ramp") / "ramp")
+    return run_ramp(robot, RampWalk(correction="rolling", level=True), tmp_path_factory.mktemp("ramp") / "ramp", report=False)
 
 
 def test_walking_onto_a_10_deg_ramp_with_touchdown_sensing_roll_and_pitch_stay_within_half_a_degree(ramp_walk):

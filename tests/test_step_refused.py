@@ -42,7 +42,7 @@ def test_a_7cm_step_down_is_refused_by_the_controller_before_the_supervisor_leve
         robot, tmp_path, gait):
     walk = RampWalk(**{**STEP_DOWN_7CM.__dict__, "gait": gait})
     out = tmp_path / gait
-    m = run_ramp(robot, walk, out)
+    m = run_ramp(robot, walk, out, report=False)
     # the controller's own stop (once every foot is back down and has stood 0.5 s), not the
     # supervisor's
     assert m.code == "step_refused" and m.code in CONTROLLER_STOPS and m.code not in SUPERVISOR_STOPS

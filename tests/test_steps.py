@@ -24,12 +24,12 @@ def robot():
 
 @pytest.fixture(scope="module")
 def step_2cm(robot, tmp_path_factory):
-    return run_ramp(robot, STEP_2CM, tmp_path_factory.mktemp("step") / "step-2cm")
+    return run_ramp(robot, STEP_2CM, tmp_path_factory.mktemp("step") / "step-2cm", report=False)
 
 
 @pytest.fixture(scope="module")
 def ripple_ramp(robot, tmp_path_factory):
-    return run_ramp(robot, RIPPLE_RAMP, tmp_path_factory.mktemp("ramp") / "ripple")
+    return run_ramp(robot, RIPPLE_RAMP, tmp_path_factory.mktemp("ramp") / "ripple", report=False)
 
 
 def test_the_ripple_onto_a_10_deg_ramp_drifts_in_heading_no_more_than_the_tripod(ripple_ramp):
@@ -72,7 +72,7 @@ def test_the_ripple_walks_onto_a_10_deg_ramp_levelled_with_its_stance_feet_unloa
 def test_the_tripod_walks_down_a_4cm_step_with_the_default_swing_levelled_within_half_a_degree(robot, tmp_path):
     # the search for the lower ground goes 1.6 step heights deep: at one step height (3 cm)
     # each foot was taken as down 1 cm above it and the walk was stopped `unloaded` at 0.41 m
-    m = run_ramp(robot, STEP_DOWN_4CM, tmp_path / "down-4cm")
+    m = run_ramp(robot, STEP_DOWN_4CM, tmp_path / "down-4cm", report=False)
     assert m.completed and m.code == "completed" and m.clamps == {}
     assert m.climbed_m == pytest.approx(-0.04, abs=3e-3) and m.walked_m > 0.6
     assert max(abs(a) for a in m.tilt_end_deg) < LEVEL_TOL_DEG
@@ -93,7 +93,7 @@ def test_the_ripple_walks_down_a_4cm_step_levelled_its_feet_kept_off_the_edge_th
     # stepped off before put the edge in (`controller::edges`): 0.16 / 0.13 deg, 60 ms
     walk = RampWalk(correction="rolling", level=True, slope_deg=0.0, ledge_height=0.04,
                     ledge_start=-0.35, speed=-0.05, gait="ripple", loads=True)
-    m = run_ramp(robot, walk, tmp_path / "ripple-down-4cm")
+    m = run_ramp(robot, walk, tmp_path / "ripple-down-4cm", report=False)
     assert m.completed and m.code == "completed"
     assert m.climbed_m == pytest.approx(-0.04, abs=3e-3) and m.walked_m > 0.6
     assert m.max_roll_after_2s_deg < LEVEL_TOL_DEG and m.max_pitch_after_2s_deg < LEVEL_TOL_DEG

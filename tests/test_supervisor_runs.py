@@ -163,7 +163,7 @@ def _stand(robot, slope_deg: float, out, seconds: float):
     script = CommandScript([ScriptEntry(0.0, (0.0, 0.0, 0.0), None, None, None, None, None, None)])
     ground = GroundSettings(slope=math.radians(slope_deg), ramp_start=-20.0)  # every foot on the ramp
     return controller, drive(controller, SimBody(robot, ground=ground), script,
-                             DriveSettings(duration=seconds, sim_time=True), out)
+                             DriveSettings(report=False, duration=seconds, sim_time=True), out)
 
 
 def test_levelling_at_its_bound_is_a_clamp_in_state_and_run_json_then_a_levelling_bound_stop(robot, tmp_path):
@@ -289,7 +289,7 @@ def test_a_run_the_supervisor_does_not_stop_is_the_same_to_the_bit_with_it_off(r
     for on in (True, False):
         out = tmp_path / f"on-{on}"
         result = drive(Controller(robot, correction="rolling", rate=RATE, level=True), SimBody(robot, ground=ground),
-                       script, DriveSettings(duration=1.5, sim_time=True, supervise=on), out)
+                       script, DriveSettings(report=False, duration=1.5, sim_time=True, supervise=on), out)
         assert result.code == "completed"
         outs.append(out)
     for name in ("joints.csv", "attitude.csv", "feet.csv", "state.csv"):
@@ -353,7 +353,7 @@ def test_servos_gone_limp_let_the_body_sink_and_it_is_stopped_dropped(robot, tmp
 
     script = CommandScript([ScriptEntry(0.0, (0.0, 0.0, 0.0), None, None, None, None, None, None)])
     result = drive(Controller(robot, rate=RATE), LimpSimBody(robot), script,
-                   DriveSettings(duration=3.0, sim_time=True), tmp_path / "limp")
+                   DriveSettings(report=False, duration=3.0, sim_time=True), tmp_path / "limp")
     assert result.code == "dropped", result.reason
     # within half a second of the loss: the sink past the 5 cm margin, then the debounce
     assert 0.5 + SupervisorSettings().debounce_s < result.summary["controller_time_s"] < 1.0
@@ -372,7 +372,7 @@ def test_the_exit_status_of_a_stop_says_the_supervisor_apart_from_other_failures
 def _drive_flat(robot, entries, out, seconds: float):
     controller = Controller(robot, correction="rolling", rate=RATE, level=True)
     return drive(controller, SimBody(robot), CommandScript(entries),
-                 DriveSettings(duration=seconds, sim_time=True), out)
+                 DriveSettings(report=False, duration=seconds, sim_time=True), out)
 
 
 def test_taps_on_the_walk_key_are_not_stuck_the_controllers_filtered_speed_is_judged(robot, tmp_path):

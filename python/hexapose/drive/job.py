@@ -22,7 +22,11 @@ A live `runtime.sources.CommandSource` (the page of `hexapose serve`) is the thi
 drive's command sources: asked for the command at each tick, told each tick's outcome (`tick`),
 and it may end the drive (`quit_reason`). With `DriveSettings.log_ticks` False the per-tick files (commands,
 joints, state, attitude, feet) and the drive's Recording are not kept (a server that runs for
-hours records on demand instead); events.jsonl, run.json and robot.toml still are.
+hours records on demand instead); events.jsonl, run.json and robot.toml still are. With
+`DriveSettings.report` False the per-tick files are kept but the drive's Recording and the
+report made from it (report.md, metrics.json, log.npz, log.mcap, the figures) are not: a walk
+measured from its logs (`drive.ramp.run_ramp`, the terrain table) takes about a third less
+time, and every file it does write is the same to the byte.
 
 With `DriveSettings.sim_time` (`hexapose drive --sim-time`, the simulated robot only) the
 clock is the controller's own instead of the wall clock: no tick waits or is late, and after
@@ -81,6 +85,9 @@ class DriveSettings:
     log_ticks: bool = True
     """write the per-tick files and the Recording (module doc); False: events, run.json and
     robot.toml only"""
+    report: bool = True
+    """with `log_ticks`, keep the Recording and write the report from it (report.md,
+    metrics.json, log.npz, log.mcap, figures); False: the per-tick files only (module doc)"""
     contacts: bool | None = None
     """feed the feet's contact signal (a foot's load above `CONTACT_N`) to the controller's
     step; None: on with the simulated body when the controller levels and the ground is not
@@ -107,6 +114,7 @@ class DriveSettings:
                         "LOOP_WATCHDOG_MS_RANGE")
         checks.flag("sim_time", self.sim_time)
         checks.flag("log_ticks", self.log_ticks)
+        checks.flag("report", self.report)
         checks.optional_flag("contacts", self.contacts)
         checks.flag("loads", self.loads)
         if self.loads and self.contacts is False:
@@ -168,15 +176,19 @@ def _drive(controller: "Controller", body: "Body", source: Any, settings: DriveS
     feed_contacts = settings.contacts if settings.contacts is not None else (
         hasattr(body, "feet") and controller.level and not getattr(body, "flat_ground", True))
     targets = ControllerSource(controller, source, body, out, settings.duration, settings.sim_time,
-                               log_ticks=settings.log_ticks, contacts=feed_contacts or settings.loads,
+                               log_ticks=settings.log_ticks, report=settings.report,
+                               contacts=feed_contacts or settings.loads,
                                loads=settings.loads,
                                scripted=isinstance(source, CommandScript))
     if settings.loads and not hasattr(body, "feet"):
         say(REAL_ROBOT_LOADS_WARNING)
     supervisor = make_supervisor(settings.supervise, settings.supervisor, robot, body, targets, say)
+    logged = asdict(settings)
+    if settings.report:
+        del logged["report"]  # said only when off: a reported drive's events as before, to the byte
     events.write({"event": "start", "body": body.name, "rate_Hz": controller.rate,
                   "duration_s": targets.duration, "correction": controller.correction,
-                  "source": targets.source_name, "settings": asdict(settings),
+                  "source": targets.source_name, "settings": logged,
                   "limits": controller.limits,
                   "supervisor": supervisor_summary(supervisor)})
     end = run_loop(targets, body, events, signals, overrun_s=settings.watchdog_s,

@@ -201,8 +201,10 @@ def ramp_script(walk: RampWalk) -> CommandScript:
     return CommandScript([still, go, stop], source="ramp walk")
 
 
-def run_ramp(robot: Robot, walk: RampWalk, out: pathlib.Path) -> RampMetrics:
-    """Run `walk` into the run folder `out` and measure it (module doc)."""
+def run_ramp(robot: Robot, walk: RampWalk, out: pathlib.Path, report: bool = True) -> RampMetrics:
+    """Run `walk` into the run folder `out` and measure it (module doc). The measures come
+    from the per-tick logs: `report` False leaves out the drive's report, its figures and
+    exports (`DriveSettings.report`), a third of the walk's time."""
     from ..sim.ground import GroundSettings
     from ..runtime.bodies import SimBody
 
@@ -225,7 +227,7 @@ def run_ramp(robot: Robot, walk: RampWalk, out: pathlib.Path) -> RampMetrics:
                    friction=walk.friction, limb_collision=walk.limb_collision)
     result = drive(controller, body, ramp_script(walk),
                    DriveSettings(duration=walk.duration, sim_time=True, contacts=walk.contacts,
-                                 loads=walk.loads and walk.contacts), out)
+                                 loads=walk.loads and walk.contacts, report=report), out)
     metrics = analyse(out, walk, completed=result.code == "completed", code=result.code)
     (out / "ramp.json").write_text(json.dumps({"walk": asdict(walk), "metrics": asdict(metrics)},
                                               indent=2) + "\n", encoding="utf-8")

@@ -86,7 +86,7 @@ class ControllerSource:
     begin_event = "driving"
 
     def __init__(self, controller: "Controller", source: Any, body: "Body", out: pathlib.Path,
-                 duration: float | None, sim_time: bool, log_ticks: bool = True,
+                 duration: float | None, sim_time: bool, log_ticks: bool = True, report: bool = True,
                  contacts: bool = False, scripted: bool = False, loads: bool = False) -> None:
         # source: a script of timed commands (`scripted`: `at(t)` and `end`, the drive's
         # `drive.script.CommandScript`), a (teleop, keys) pair, or a live `CommandSource`
@@ -112,8 +112,9 @@ class ControllerSource:
         self._foot_loads = ((lambda: body.feet()[0]) if hasattr(body, "feet")  # type: ignore[attr-defined]
                             else getattr(body, "foot_loads", lambda: None))
         self._weighing = hasattr(body, "feet")
-        # the run's Recording, written at the end; a live source records on demand instead
-        self.recorder = DriveRecorder(controller, body) if log_ticks else None
+        # the run's Recording, written at the end (unless no report is wanted); a live source
+        # records on demand instead
+        self.recorder = DriveRecorder(controller, body) if log_ticks and report else None
         self.clamp_counts = {name: 0 for name in CLAMP_NAMES}
         # each step the controller refused (run.json's `step_refused`), in order
         self.refusals: list[dict[str, Any]] = []
