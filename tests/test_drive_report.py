@@ -1,11 +1,14 @@
 """A drive without its report (`DriveSettings.report` False: the terrain table's walks and the
 simulated tests that measure a walk from its logs) writes every file it keeps to the byte as
-the reported drive does, and leaves out only the report, its figures and exports."""
+the reported drive does, and leaves out only the report, its figures and exports; either way
+a simulated-time drive's events are on the controller's clock."""
 
 from __future__ import annotations
 
 import json
 import math
+
+import pytest
 
 from hexapose import Controller, Robot
 from hexapose.drive.job import DRIVE_REPORT_FILES, DriveSettings, drive
@@ -20,18 +23,30 @@ def _walk_up_a_ramp(robot: Robot, report: bool, out):
     script = CommandScript([ScriptEntry(0.0, (0.05, 0.0, 0.0), None, None, None, None, None, None)])
     ground = GroundSettings(slope=math.radians(10.0), ramp_start=0.28)  # 1.5 cm ahead of the front feet
     return drive(Controller(robot, correction="rolling", rate=200.0, level=True), SimBody(robot, ground=ground),
-                 script, DriveSettings(duration=2.0, sim_time=True, loads=True, report=report), out)
+                 script, DriveSettings(duration=DURATION_S, sim_time=True, loads=True, report=report), out)
 
 
-def _without_machine_time(event: dict) -> dict:
-    return {k: v for k, v in event.items() if k != "wall_time" and not (event["event"] == "stop" and k == "t_s")}
+DURATION_S = 2.0
 
 
-def test_a_drive_without_its_report_writes_every_file_it_keeps_to_the_byte_and_no_report(tmp_path):
-    robot = Robot.default()
-    with_report, without = tmp_path / "report", tmp_path / "logs-only"
+@pytest.fixture(scope="module")
+def folders(tmp_path_factory):
+    """The same walk's folder with its report and without it."""
+    robot, tmp = Robot.default(), tmp_path_factory.mktemp("report")
+    with_report, without = tmp / "report", tmp / "logs-only"
     assert _walk_up_a_ramp(robot, True, with_report).code == "completed"
     assert _walk_up_a_ramp(robot, False, without).code == "completed"
+    return with_report, without
+
+
+def _events(folder) -> list[dict]:
+    # the machine's clock left out (each event's wall time)
+    return [{k: v for k, v in json.loads(x).items() if k != "wall_time"}
+            for x in (folder / "events.jsonl").read_text().splitlines()]
+
+
+def test_a_drive_without_its_report_writes_every_file_it_keeps_to_the_byte_and_no_report(folders):
+    with_report, without = folders
     kept = {p.name for p in without.iterdir()}
     reported = {p.name for p in with_report.iterdir()}
     # only the report's files are left out, and the report had them all
@@ -45,11 +60,19 @@ def test_a_drive_without_its_report_writes_every_file_it_keeps_to_the_byte_and_n
         assert run["clock"] == "simulated" and run.pop("wall_time_s") > 0 and run.pop("step_rate_Hz") > 0
     assert runs[0] == runs[1]
     # the start event says the report was not asked for (a reported drive's says nothing, as
-    # before the setting); every other event is the same but for the machine's clock (the
-    # wall time of each, the stop's t_s)
-    events = [[_without_machine_time(json.loads(x)) for x in (d / "events.jsonl").read_text().splitlines()]
-              for d in (with_report, without)]
+    # before the setting); every other event is the same but for the machine's clock
+    events = [_events(d) for d in (with_report, without)]
     start = [e for e in events[1] if e["event"] == "start"][0]
     assert start["settings"].pop("report") is False
     assert "report" not in [e for e in events[0] if e["event"] == "start"][0]["settings"]
     assert events[0] == events[1]
+
+
+def test_a_simulated_time_drives_begin_and_stop_events_are_on_the_controllers_clock(folders):
+    # the stop's t_s was the wall clock's end less the simulated clock's start: the machine's
+    # uptime, in every simulated-time drive's events
+    for folder in folders:
+        events = {e["event"]: e for e in _events(folder)}
+        assert events["driving"]["t_s"] == 0.0
+        assert events["stop"]["code"] == "completed" and events["stop"]["ticks"] == 400
+        assert events["stop"]["t_s"] == pytest.approx(DURATION_S, abs=1e-9)

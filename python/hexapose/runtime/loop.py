@@ -292,7 +292,7 @@ def run_loop(source: TargetSource, body: "Body", events: EventLog, signals: Stop
         stop = Stop("failed", f"stopped by {type(exc).__name__}")
         pending = exc
     finally:
-        t_end = wall()
+        t_end, t_end_clock = wall(), clock()
         if progress is not None and n_ticks is not None:
             progress(n_sent - 1, n_ticks)  # where it ended
         if stop is None:  # pragma: no cover - every exception is taken above
@@ -301,8 +301,10 @@ def run_loop(source: TargetSource, body: "Body", events: EventLog, signals: Stop
             action = body.stop(stop.code)
         except Exception as exc:  # noqa: BLE001
             action = f"stop failed: {exc}"
+        # on the loop's clock, as the begin event's t_s (in simulated time the wall clock's
+        # t_end less the virtual t0 was no time at all: the machine's uptime)
         events.write({"event": "stop", "code": stop.code, "reason": stop.reason,
-                      "t_s": t_end - t0, source.counted: n_sent, "on_stop": action})
+                      "t_s": t_end_clock - t0, source.counted: n_sent, "on_stop": action})
         body_summary: dict[str, Any] = {}
         try:
             body_summary = body.summary()
