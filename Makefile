@@ -22,7 +22,7 @@ CARGO_LOCKED := $(if $(CI),--locked,)
 
 header = @printf '\n==> %s\n' "$(1)"
 
-.PHONY: venv web page browser build extension test test-rust-build test-rust test-nostd test-python test-python-only demo docs-images bench fuzz clean distclean
+.PHONY: venv web page browser build extension test test-rust-build test-rust test-nostd test-python test-python-only test-realtime-page test-realtime-links demo docs-images bench fuzz clean distclean
 
 ## venv: .venv with the pinned tools; reinstalls only when requirements change
 venv: $(STAMP)
@@ -112,26 +112,41 @@ test-nostd:
 	$(call header,test: cargo build -p hexapose --no-default-features (no_std))
 	$(CARGO_ONCE) cargo build -p hexapose --no-default-features --target-dir target/core-nostd $(CARGO_LOCKED)
 
-# pytest in two runs, both of which must pass: every test not marked `realtime` in parallel
+# pytest in two phases, both of which must pass: every test not marked `realtime` in parallel
 # (pytest-xdist, PYTEST_WORKERS processes: one per core; `--dist worksteal`: an idle worker takes
 # the not-yet-started tests of a busy one, and tests/conftest.py orders the longest modules of
-# the last run first, so that the phase does not end on one long test), then the `realtime` ones (the wall
-# clock: the virtual robot's pty links, real-time drives, the server's loop, the browser; marked
-# on each test, and by tests/conftest.py on every test of the virtual robot) alone, one at a
-# time, so that the load of the others cannot make them late (two side by side failed 7 of 41
-# on this 2-core machine: docs/performance.md). pytest's exit 5 ("no tests collected", e.g. -k
-# matching none of one run) is no failure.
+# the last run first, so that the phase does not end on one long test), then the `realtime` ones
+# (the wall clock: the virtual robot's pty links, real-time drives, the server's loop, the
+# browser; marked on each test, and by tests/conftest.py on every test of the virtual robot) in
+# two runs side by side, each one test at a time: the page's (the server and chromium: the
+# test_serve* modules and the installed wheel's page, CPU-bound, about one core) and the links'
+# (every other: the virtual robot's serial links and the real-time drives, about half a core).
+# The parallel phase's load is over before them, so that it cannot make them late (the whole
+# parallel run beside them failed 7 of 41 on this 2-core machine: docs/performance.md). Each
+# run's output is printed whole when it ends (--output-sync). pytest's exit 5 ("no tests
+# collected", e.g. -k matching none of one run) is no failure.
 PYTEST_WORKERS ?= auto
 PYTEST_ARGS ?=
+REALTIME_PAGE := tests/test_serve*.py tests/test_wheel_install.py
+# (-p no:cacheprovider: the two runs would write pytest's cache at once; only the parallel
+# phase's module times are used, by its ordering)
+REALTIME_PYTEST := $(VENV_BIN)/python -m pytest -p no:xdist -p no:cacheprovider -m realtime $(PYTEST_ARGS)
 test-python: build web browser
 	@$(MAKE) --no-print-directory test-python-only
 
-# the two runs on what is built (`make test` builds first, beside the core's test build)
+# the two phases on what is built (`make test` builds first, beside the core's test build)
 test-python-only:
 	$(call header,test: pytest -n $(PYTEST_WORKERS) -m 'not realtime' (in parallel))
 	$(VENV_BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist worksteal -m "not realtime" $(PYTEST_ARGS) || test $$? -eq 5
-	$(call header,test: pytest -m realtime (one at a time))
-	$(VENV_BIN)/python -m pytest -p no:xdist -m realtime $(PYTEST_ARGS) || test $$? -eq 5
+	@$(MAKE) --no-print-directory -j2 --output-sync=target test-realtime-page test-realtime-links
+
+test-realtime-page:
+	$(call header,test: pytest -m realtime: the page's tests one at a time (beside the links'))
+	$(REALTIME_PYTEST) $(wildcard $(REALTIME_PAGE)) || test $$? -eq 5
+
+test-realtime-links:
+	$(call header,test: pytest -m realtime: the links' and the drives' tests one at a time (beside the page's))
+	$(REALTIME_PYTEST) $(addprefix --ignore=,$(wildcard $(REALTIME_PAGE))) || test $$? -eq 5
 
 ## demo: the paper's scenario on the default robot
 demo: build

@@ -283,7 +283,8 @@ def test_the_record_button_writes_a_run_folder(tab, server):
         time.sleep(0.1)
     tab.page.keyboard.up("w")
     tab.page.click("#record")
-    tab.wait("window.hexapose.messages.some(m => m.text.includes('run folder'))")
+    # (a hang guard: the writer thread draws the figures, seconds on a loaded machine)
+    tab.wait("window.hexapose.messages.some(m => m.text.includes('run folder'))", 60.0)
     text = [m["text"] for m in tab.js("window.hexapose.messages") if "run folder" in m["text"]][-1]
     folder = pathlib.Path(text.rsplit("run folder ", 1)[1])
     assert folder.parent == server["out"]

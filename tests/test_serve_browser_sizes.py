@@ -25,6 +25,9 @@ pytestmark = pytest.mark.realtime  # chromium against a live server in real time
 
 SLOPE_DEG, RAMP_START = 10.0, -0.6  # every foot on the ramp from the start
 SIZES = [(800, 600), (1280, 800), (1920, 1080)]
+# s: a hang guard on a walk's end after W is let go (the gait ends its cycle: a second or two
+# here, many more on a loaded machine, where the served loop holds its gait through stalls)
+WALK_ENDS_S = 40.0
 DOCS_IMAGES = pathlib.Path(__file__).resolve().parents[1] / "docs" / "images"
 
 
@@ -137,7 +140,7 @@ def test_the_camera_resets_and_follows_the_body_and_stays_put_when_not_following
     assert np.allclose(tab.js(offset), [1.0, 0.6, 1.15], atol=1e-9)
     # following: after walking, the body is at the view's centre
     _hold_key(tab, "w", 2.0)
-    tab.wait("window.hexapose.frame.walking === false", 10.0)
+    tab.wait("window.hexapose.frame.walking === false", WALK_ENDS_S)
     time.sleep(1.0)  # the camera glides to the body
     assert np.allclose(tab.js("window.hexapose.scene.bodyOnScreen()"), [0.5, 0.5], atol=0.03)
     # F: no longer following; the camera stays where it is while the body walks away
@@ -145,7 +148,7 @@ def test_the_camera_resets_and_follows_the_body_and_stays_put_when_not_following
     assert tab.js("document.getElementById('camera-follow').checked") is False
     target = tab.js("window.hexapose.scene.controls.target.toArray()")
     _hold_key(tab, "w", 2.0)
-    tab.wait("window.hexapose.frame.walking === false", 10.0)
+    tab.wait("window.hexapose.frame.walking === false", WALK_ENDS_S)
     time.sleep(0.5)
     assert np.allclose(tab.js("window.hexapose.scene.controls.target.toArray()"), target, atol=1e-9)
     assert np.linalg.norm(np.subtract(tab.js("window.hexapose.scene.bodyOnScreen()"), [0.5, 0.5])) > 0.03
@@ -166,10 +169,10 @@ def test_the_gait_controls_show_the_controllers_limits_and_reach_the_controller(
     tab.set_slider("cycle-time", 1.6)
     tab.page.keyboard.down("w")
     try:
-        tab.wait("Math.abs(window.hexapose.frame.cycle_time - 1.6) < 1e-9", 10.0)
+        tab.wait("Math.abs(window.hexapose.frame.cycle_time - 1.6) < 1e-9", WALK_ENDS_S)
     finally:
         tab.page.keyboard.up("w")
-    tab.wait("window.hexapose.frame.walking === false", 10.0)
+    tab.wait("window.hexapose.frame.walking === false", WALK_ENDS_S)
     # a duty is a new controller's: the configuration in force says it, and the cycle carries over
     tab.page.evaluate("() => { const d = document.getElementById('duty'); d.value = 0.6; "
                       "d.dispatchEvent(new Event('change', {bubbles: true})); }")
