@@ -10,6 +10,36 @@ pub mod swing_profile {
     pub const PEAK: f64 = 0.5;
     /// `swing_point_landing`: the share of the descent after which the foot goes slowly
     pub const LANDING_FROM: f64 = 0.5;
+    /// `swing_point_vertical`: how many times faster its band begins than it ends, at the
+    /// expected ground (the foothold's height): its speed falls with the height left, so that
+    /// the foot meets the ground slowly where it is expected (on the tripod's ramps within 1 mm
+    /// of it) in the same time as a band at one speed. 4: the tripod's 5 and 10 deg ramps meet
+    /// the 25 ms hand-over on all 8 cells of the terrain table (8: on 4, the ground met early
+    /// in the band, at its faster top, pressed harder; docs/controller.md, "The band slowest
+    /// where the ground is expected")
+    pub const LANDING_SLOWDOWN: f64 = 4.0;
+}
+
+/// The share of the band's mean speed that `swing_point_vertical` keeps at the expected
+/// ground, ln r / (r - 1) with r = `swing_profile::LANDING_SLOWDOWN` (0.462 at 4), and the
+/// share it begins with, r ln r / (r - 1) (1.85).
+fn band_speed_shares() -> (f64, f64) {
+    let r = swing_profile::LANDING_SLOWDOWN;
+    let k = libm::log(r) / (r - 1.0);
+    (k, r * k)
+}
+
+/// m/s: the speed at which `swing_point_vertical` reaches its foothold, the band `band` m over
+/// the last `share` of a swing of `swing_s` s: (band / (share swing_s)) ln r / (r - 1). The
+/// controller's search below the foothold goes on at no more than it for its first
+/// `SLOW_SEARCH` (controller/touchdown.rs): a foot that meets the ground just below where it
+/// was expected meets it as slowly.
+pub fn vertical_landing_end_speed(band: f64, share: f64, swing_s: f64) -> f64 {
+    let share = share.clamp(0.05, 0.8);
+    if !(swing_s > 0.0) {
+        return 0.0;
+    }
+    band / (share * swing_s) * band_speed_shares().0
 }
 
 /// The swing path of a foot's reference point (its contact point, or its tip without a
@@ -81,15 +111,21 @@ pub fn swing_point_landing(from: &Vec3, to: &Vec3, height: f64, tau: f64, band: 
 /// `Limits::landing_share` = `share` > 0): its move along done by 1 - `share` of the swing
 /// (minimum jerk over it), its height rising to its peak over 0.6 of that (the rise of
 /// `swing_point`, compressed) and down to `band` above the foothold over the rest of it (a
-/// cubic Hermite from rest), then the last `band` straight down at one constant speed over the
-/// swing's last `share`: band / share per unit of tau, the speed at which it meets any ground
-/// in the band, with nothing left to go along. A landing foot meets the ground at its target's
+/// cubic Hermite from rest), then the last `band` straight down over the swing's last `share`,
+/// ever slower: h(u) = band (r^(1 - u) - 1) / (r - 1) above the foothold at u in [0, 1] of the
+/// band's time (r = `swing_profile::LANDING_SLOWDOWN`), whose speed, ln r (h + band / (r - 1))
+/// per unit of u, falls with the height left, from r ln r / (r - 1) (1.85 at r = 4) times the
+/// mean speed band / share per unit of tau at its top to ln r / (r - 1) (0.462) of it at the
+/// foothold, with nothing left to go along. A landing foot meets the ground at its target's
 /// speed v and the servos' lag L has its target v L below it then: the stiff leg (about
 /// 14 N/mm on the simulated servos) is first read with K v L, 21 N median on the tripod's
 /// ramps with `swing_point_landing` (its band over a quarter of the swing, 0.096 m/s in a
 /// 0.5 s swing), the whole weight lifted off the feet beside it. With `share` 1/2 the band is
-/// half as fast in the same swing (0.048 m/s: 14 N median), the rise and the move along faster
-/// instead. Position and velocity are continuous; the band is at most half the height.
+/// half as fast in the same swing (0.048 m/s at one speed: 14 N median), the rise and the move
+/// along faster instead; and as the tripod's feet meet its ramps within 1 mm of the foothold
+/// (the foothold's height from the last contacts' gradient), the band's speed is spent above:
+/// 0.022 m/s at the foothold, 0.028 m/s 1 mm above it, 0.089 m/s at the band's top (r = 4).
+/// Position and velocity are continuous; the band is at most half the height.
 pub fn swing_point_vertical(from: &Vec3, to: &Vec3, height: f64, tau: f64, band: f64, share: f64) -> Vec3 {
     let tau = tau.clamp(0.0, 1.0);
     let share = share.clamp(0.05, 0.8);
@@ -102,14 +138,18 @@ pub fn swing_point_vertical(from: &Vec3, to: &Vec3, height: f64, tau: f64, band:
         let u = tau / peak;
         u + u * u - u * u * u
     } else if tau < moved {
-        // from 1 at rest to b with the band's slope (-b / share per unit of tau)
+        // from 1 at rest to b with the band's slope at its top (-b top / share per unit of tau)
+        let (_, top) = band_speed_shares();
         let w = moved - peak;
         let t = (tau - peak) / w;
-        let slope = -b / share * w;
+        let slope = -b * top / share * w;
         let (t2, t3) = (t * t, t * t * t);
         (2.0 * t3 - 3.0 * t2 + 1.0) + (-2.0 * t3 + 3.0 * t2) * b + (t3 - t2) * slope
     } else {
-        b * (1.0 - tau) / share
+        // b (r^(1 - u) - 1) / (r - 1), u the band's share done
+        let r = swing_profile::LANDING_SLOWDOWN;
+        let u = ((tau - moved) / share).min(1.0);
+        b * (libm::exp((1.0 - u) * libm::log(r)) - 1.0) / (r - 1.0)
     };
     from + (to - from) * Profile::MinJerk.s((tau / moved).min(1.0)) + Vec3::z() * (height * lift)
 }
@@ -198,12 +238,14 @@ mod tests {
     }
 
     #[test]
-    fn the_vertical_landing_goes_along_first_then_straight_down_its_band_at_band_per_share() {
+    fn the_vertical_landing_goes_along_first_then_straight_down_its_band_ever_slower_to_the_foothold() {
         // (a 5 cm step onto ground 1 cm higher, the 3 cm swing, the 12 mm band, share 1/2)
         let (from, to, h, band, share) = (Vec3::new(0.1, -0.2, 0.0), Vec3::new(0.15, -0.2, 0.01), 0.03, 0.012, 0.5);
         let d = 1e-6;
-        let mut fastest_in_band: f64 = 0.0;
-        let mut slowest_in_band = f64::INFINITY;
+        let r = swing_profile::LANDING_SLOWDOWN;
+        let mean = band / share;
+        let (mut at_top, mut at_foothold) = (0.0, 0.0);
+        let mut last_v = f64::INFINITY;
         for k in 0..=1000 {
             let tau = k as f64 / 1000.0;
             let p = swing_point_vertical(&from, &to, h, tau, band, share);
@@ -216,20 +258,36 @@ mod tests {
             let above = p.z - (from.z + (to.z - from.z) * s);
             assert!(above >= -1e-12 && above <= h + 1e-12, "{above} m above the line at tau {tau}");
             if tau >= 1.0 - share {
-                // over the foothold, straight down
+                // over the foothold, straight down, ever slower: its speed falls with the height
+                // left, ln r (height + band / (r - 1)) per unit of the band's share
                 assert!((p.x - to.x).abs() < 1e-12 && (p.y - to.y).abs() < 1e-12, "moving along at tau {tau}");
                 if tau < 1.0 {
                     let v = -(swing_point_vertical(&from, &to, h, tau + d, band, share).z - p.z) / d;
-                    fastest_in_band = fastest_in_band.max(v);
-                    slowest_in_band = slowest_in_band.min(v);
+                    let left = p.z - to.z;
+                    let expected = libm::log(r) * (left + band / (r - 1.0)) / share;
+                    assert!((v - expected).abs() < 1e-4 * mean, "{v} at {left} m above, expected {expected}");
+                    assert!(v <= last_v + 1e-9, "faster at tau {tau}");
+                    last_v = v;
+                    if k == 500 {
+                        at_top = v;
+                    }
+                    at_foothold = v;
                 }
             }
         }
-        assert!((fastest_in_band - band / share).abs() < 1e-6 && (slowest_in_band - band / share).abs() < 1e-6, "{slowest_in_band}..{fastest_in_band}");
-        // half `swing_point_landing`'s band speed (band / 0.25) in the same swing
-        assert!((fastest_in_band - 0.5 * band / 0.25).abs() < 1e-6);
+        // r ln r / (r - 1) times the mean speed band / share at the band's top (where the Hermite
+        // above meets it with that slope), ln r / (r - 1) of it at the foothold (under half of
+        // a band at one speed: r > 1)
+        let k = libm::log(r) / (r - 1.0);
+        assert!(r > 1.0 && k < 0.5);
+        assert!((at_top / mean - r * k).abs() < 1e-3, "{at_top}");
+        assert!((at_foothold / mean - k).abs() < 0.01 * k, "{at_foothold}");
+        // the band's end speed in m/s in a 0.5 s swing: ln r / (r - 1) of 0.048 m/s
+        let v_end = vertical_landing_end_speed(band, share, 0.5);
+        assert!((v_end - 0.048 * k).abs() < 1e-12 && (v_end - at_foothold / 0.5).abs() < 0.01 * v_end, "{v_end}");
         assert!((swing_point_vertical(&from, &to, h, 0.3, band, share).z - (from.z + (to.z - from.z) * Profile::MinJerk.s(0.6) + h)).abs() < 1e-12, "not at its peak");
         assert!((swing_point_vertical(&from, &to, h, 1.0, band, share) - to).norm() < 1e-12);
         assert!((swing_point_vertical(&from, &to, h, 0.0, band, share) - from).norm() < 1e-12);
+        assert!((swing_point_vertical(&from, &to, h, 1.0 - share, band, share).z - (to.z + band)).abs() < 1e-12, "the band's top");
     }
 }

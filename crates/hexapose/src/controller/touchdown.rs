@@ -9,7 +9,7 @@ use crate::body::MAX_LEGS;
 use crate::foot::GroundPlane;
 use crate::pose::Pose;
 use crate::rotation::Vec3;
-use crate::swing::{swing_point_landing, swing_point_over, swing_point_vertical, swing_profile};
+use crate::swing::{swing_point_landing, swing_point_over, swing_point_vertical, swing_profile, vertical_landing_end_speed};
 
 use super::backoff::{cause, Infeasible};
 use super::caught::CAUGHT_ADVANCE;
@@ -38,6 +38,13 @@ pub(super) const UNLOADED_PRESS: f64 = 2.0;
 /// the share of `max_joint_speed` a landed foot's rise back to where it met the ground may
 /// take (`landing_rise_speed`; the rest for the body's own motion over it)
 pub(super) const LANDING_RISE_BUDGET: f64 = 0.5;
+
+/// m: with the feet's loads and a `landing_share`, the first this much of a search below a
+/// vertically landing swing's foothold goes at no more than the band's end speed
+/// (`vertical_landing_end_speed`, 0.022 m/s on the tripod at 0.5): half the tripod's landings
+/// on its ramps are read just past the foothold (within 0.2 mm), where the search's own 0.04
+/// m/s had the servos' lag press the foot in with 14 N
+pub(super) const SLOW_SEARCH: f64 = 0.002;
 
 /// how many times one swing may rise so
 pub(super) const MAX_RAISES: u8 = 3;
@@ -279,7 +286,14 @@ impl Controller {
                 continue;
             }
             let aired = aired || !loaded;
-            // past its planned touchdown and unloaded: down, at the search speed
+            // past its planned touchdown and unloaded: down, at the search speed (a vertical
+            // landing's first `SLOW_SEARCH` at no more than its band's end speed)
+            let search_step = if self.vertical_landing(raised, over, face) && depth < SLOW_SEARCH {
+                let v_end = vertical_landing_end_speed(LANDING_BAND, l.landing_share, share * self.cycle_time);
+                search_step.min(v_end * self.dt * p)
+            } else {
+                search_step
+            };
             let depth = if past { (depth + search_step).min(l.max_search_depth) } else { depth };
             // (no ground within the search's reach and more than half of it below where the
             // foot lifted off: a search from a foothold planned high, along a gradient that
@@ -374,11 +388,18 @@ impl Controller {
             swing_point_over(from, to, height, tau, LANDING_BAND)
         } else if face {
             face_swing_point(from, to, height, tau, LANDING_BAND, FACE_BACK)
-        } else if self.weighing && share > 0.0 && raised == 0 {
+        } else if self.vertical_landing(raised, over, face) {
             swing_point_vertical(from, to, height, tau, LANDING_BAND, share)
         } else {
             swing_point_landing(from, to, height, tau, LANDING_BAND)
         }
+    }
+
+    /// A sensed swing `raised` times, `over` an edge or back from a `face`, lands vertically
+    /// (`swing_point_vertical`): with the feet's loads and a `landing_share`, not risen.
+    #[inline]
+    pub(super) fn vertical_landing(&self, raised: u8, over: bool, face: bool) -> bool {
+        self.weighing && self.config.limits.landing_share > 0.0 && raised == 0 && !over && !face
     }
 
     /// The ground plane under a foot at height `z`: horizontal in W (flat z = 0 without the

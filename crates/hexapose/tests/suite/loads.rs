@@ -482,17 +482,22 @@ fn a_longer_sensed_swing_lands_every_foot_slower_whatever_the_ground() {
 }
 
 #[test]
-fn with_loads_and_a_landing_share_every_foot_lands_straight_down_at_half_the_speed_in_the_same_swing() {
-    // `landing_share` 1/2: the last LANDING_BAND over half the swing, straight down (0.024 m
-    // / 0.5 s = 0.048 m/s at the tripod's 0.5 s swing, against 0.096 with the default path),
-    // on the flat and where the 6 mm plateau is met early in the band; the cycle as before, no
-    // step bound by the joints' speed; 0 is the default and a share above MAX_LANDING_SHARE
-    // or not a number is refused
+fn with_loads_and_a_landing_share_every_foot_lands_straight_down_slowest_where_the_ground_is_expected() {
+    // `landing_share` 1/2: the last LANDING_BAND over half the swing, straight down, its speed
+    // falling with the height left (`swing_point_vertical`: ln r (h + band / (r - 1)) / (share
+    // swing), 0.022 m/s at the foothold at the tripod's 0.5 s swing, against one speed of 0.096
+    // with the default path), and the search's first SLOW_SEARCH below it no faster: on the flat
+    // most feet meet the ground at under 0.6 of the 0.048 m/s a band at one speed would have;
+    // where the 6 mm plateau is met early in the band, at no more than the band's speed 6 mm up
+    // (and what the target comes down in the lag); the cycle as before, no step bound by the
+    // joints' speed; 0 is the default and a share above MAX_LANDING_SHARE or not a number is
+    // refused
     const LAG: f64 = 0.02;
     let plateau = |x: f64, _y: f64| if x > 0.285 { 0.006 } else { 0.0 };
     let lag_steps = (LAG * RATE) as usize;
     assert_eq!(config(GaitKind::Tripod).limits.landing_share, 0.0);
-    for (share, band_speed) in [(0.0, 0.096), (0.5, 0.048)] {
+    let r = hexapose::swing::swing_profile::LANDING_SLOWDOWN;
+    for share in [0.0, 0.5] {
         let mut cfg = sphere_gait_config(GaitKind::Tripod);
         cfg.limits.landing_share = share;
         let mut controller = Controller::new(&cfg).unwrap();
@@ -504,17 +509,28 @@ fn with_loads_and_a_landing_share_every_foot_lands_straight_down_at_half_the_spe
         let speeds = landing_speeds(&states, lag_steps);
         assert!(speeds.len() >= 12, "share {share}: {} touchdowns", speeds.len());
         let worst = speeds.iter().cloned().fold(0.0, f64::max);
-        assert!(worst <= 1.05 * band_speed, "share {share}: a foot met the ground at {worst} m/s, its band's {band_speed}");
-        let within = speeds.iter().filter(|v| **v > 0.8 * band_speed).count();
-        assert!(within * 2 > speeds.len(), "share {share}: {within} of {} touchdowns at the band's speed", speeds.len());
-        if share > 0.0 {
-            // straight down: over the lag before each touchdown the target stays over its foothold
-            for k in lag_steps + 2..states.len() {
-                for i in 0..6 {
-                    if !states[k - 1].stance[i] && states[k].stance[i] && states[k - 1].contacts[i].x < 0.28 {
-                        let moved = (states[k - 1 - lag_steps].contacts[i] - states[k - 1].contacts[i]).xy().norm();
-                        assert!(moved < 1e-4 + 0.05 * LAG, "leg {i} moved {moved} m along in the lag before its touchdown");
-                    }
+        if share == 0.0 {
+            // the default path: one speed, 4 LANDING_BAND / swing
+            let band_speed = 0.096;
+            assert!(worst <= 1.05 * band_speed, "share 0: a foot met the ground at {worst} m/s, its band's {band_speed}");
+            let within = speeds.iter().filter(|v| **v > 0.8 * band_speed).count();
+            assert!(within * 2 > speeds.len(), "share 0: {within} of {} touchdowns at the band's speed", speeds.len());
+            continue;
+        }
+        let band_at = |h: f64| r.ln() * (h + 0.012 / (r - 1.0)) / (share * 0.5);
+        let mut sorted = speeds.clone();
+        sorted.sort_by(f64::total_cmp);
+        let median = sorted[sorted.len() / 2];
+        assert!(median < 0.6 * 0.048, "share {share}: the median touchdown at {median} m/s ({sorted:?})");
+        assert!(median < 1.05 * band_at(0.001), "share {share}: the median touchdown at {median} m/s, the band's 1 mm up {}", band_at(0.001));
+        let plateau_most = band_at(0.006 + band_at(0.006) * LAG);
+        assert!(worst <= plateau_most, "share {share}: a foot met the ground at {worst} m/s, the band's where the plateau is {plateau_most}");
+        // straight down: over the lag before each touchdown the target stays over its foothold
+        for k in lag_steps + 2..states.len() {
+            for i in 0..6 {
+                if !states[k - 1].stance[i] && states[k].stance[i] && states[k - 1].contacts[i].x < 0.28 {
+                    let moved = (states[k - 1 - lag_steps].contacts[i] - states[k - 1].contacts[i]).xy().norm();
+                    assert!(moved < 1e-4 + 0.05 * LAG, "leg {i} moved {moved} m along in the lag before its touchdown");
                 }
             }
         }
