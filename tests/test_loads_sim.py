@@ -57,10 +57,12 @@ def ramp_10_landing_slowly(robot, tmp_path_factory):
 
 
 def test_with_loads_and_a_slow_vertical_landing_the_tripod_onto_10_deg_has_no_stance_foot_unloaded_past_a_handover(ramp_10_landing_slowly):
-    # issue 17 item 2's 25 ms: a landing foot meets the ramp at half the speed (0.048 m/s, the
-    # same 0.5 s swing), its first reading half as high, and the old feet beside it keep their
-    # load: the longest stance stretch below 1 N 20 ms, none over 25 ms (the default path: 45 ms
-    # and 10); levelled 0.09 / 0.05 deg (0.17 / 0.13); three loaded feet still not (2)
+    # issue 17 item 2's 25 ms: a landing foot meets the ramp straight down, slowest at its
+    # foothold (0.022 m/s there, the band's mean 0.048 m/s in the same 0.5 s swing; the default
+    # path 0.096), its first reading lower, and the old feet beside it keep their load: the
+    # longest stance stretch below 1 N 25 ms, none over 25 ms (the default path: 45 ms and 10;
+    # the band at one speed, session 11: 20 ms); levelled 0.11 / 0.06 deg (0.17 / 0.13); three
+    # loaded feet still not (2)
     _up_the_ramp_with_no_stance_foot_unloaded_past_a_handover(ramp_10_landing_slowly, walked_m=0.93, level_deg=0.12)
 
 

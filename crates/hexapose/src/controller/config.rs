@@ -69,9 +69,10 @@ pub struct Limits {
     /// last target, as before (the flags' `touchdown_lag` is not used with loads)
     pub landing_lag: f64,
     /// with the feet's loads (`Controller::step_loaded`), the share of a swing (not risen from a
-    /// face it met) that its last `LANDING_BAND` takes straight down, at one slow speed
-    /// (`swing_point_vertical`: band / share per unit of the swing, 0.048 m/s at 0.5 in the
-    /// tripod's 0.5 s swing), its move along done before; 0 (the default): the landing band
+    /// face it met) that its last `LANDING_BAND` takes straight down, slowest at the foothold
+    /// (`swing_point_vertical`: band / share per unit of the swing on average, 0.048 m/s at 0.5
+    /// in the tripod's 0.5 s swing, 0.022 m/s at the foothold), its move along done before, and
+    /// the search's first `SLOW_SEARCH` below it no faster; 0 (the default): the landing band
     /// of `swing_point_landing`, as before (its speed 0.096 m/s there). At most
     /// `MAX_LANDING_SHARE`
     pub landing_share: f64,
