@@ -541,3 +541,62 @@ fn with_loads_and_a_landing_share_every_foot_lands_straight_down_slowest_where_t
         assert!(Controller::new(&cfg).is_err(), "landing share {bad} accepted");
     }
 }
+
+#[test]
+fn with_a_landing_share_a_swing_whose_neighbour_stands_on_a_step_up_moves_along_as_it_descends_not_first() {
+    // the vertical landing moves a foot along in the first half of its swing (half its way by a
+    // quarter of it): on the 4 cm step up that ran the tripod's middle foot into the step's edge
+    // at 125 N. A swing lifting off while a stance foot within STEP_SEEN_RADIUS climbed a step
+    // up in its last swing by more than LANDING_BAND (here a 2 cm plateau beyond x = 0.285 m) keeps
+    // the path that moves along while it descends (a tenth of its way by a quarter of it); the
+    // others land vertically
+    const LAG: f64 = 0.02;
+    let plateau = |x: f64, _y: f64| if x > 0.285 { 0.02 } else { 0.0 };
+    let mut cfg = sphere_gait_config(GaitKind::Tripod);
+    cfg.limits.landing_share = 0.5;
+    let mut controller = Controller::new(&cfg).unwrap();
+    let go = walking(&cfg, 0.05);
+    let states = lagging_spring_walk(&mut controller, &go, &plateau, LAG, 9000);
+    let quarter = (0.25 * 0.5 * RATE) as usize;
+    let (mut seen, mut unseen) = (Vec::new(), Vec::new());
+    // each leg's last lift-off point, as the walk goes
+    let mut lifted: [Option<Vec3>; 6] = [None; 6];
+    for k in 1..states.len() {
+        let lifted_before = lifted;
+        for i in 0..6 {
+            if states[k - 1].stance[i] && !states[k].stance[i] {
+                lifted[i] = Some(states[k - 1].contacts[i]);
+            }
+        }
+        // (from 2 s: the first swings' footholds move on as the body speeds up)
+        if k < (2.0 * RATE) as usize {
+            continue;
+        }
+        for i in 0..6 {
+            if !(states[k - 1].stance[i] && !states[k].stance[i]) {
+                continue;
+            }
+            let Some(land) = (k..states.len()).find(|&j| states[j].stance[i]) else { continue };
+            // a whole swing on the plan (not one risen from the plateau's face, nor cut short)
+            if land - k < (0.45 * RATE) as usize || land - k > (0.55 * RATE) as usize {
+                continue;
+            }
+            let start = states[k - 1].contacts[i];
+            let way = (states[land].contacts[i] - start).xy().norm();
+            if way < 0.02 {
+                continue;
+            }
+            let done = (states[k + quarter].contacts[i] - start).xy().norm() / way;
+            // a stance foot near its foothold that climbed onto the plateau in its last swing
+            let on_step = (0..6).any(|j| {
+                j != i && states[k].stance[j]
+                    && lifted_before[j].is_some_and(|l| states[k].contacts[j].z - l.z > 0.012)
+                    && (states[k].contacts[j] - states[land].contacts[i]).xy().norm() < 0.4
+            });
+            if on_step { seen.push(done) } else { unseen.push(done) }
+        }
+    }
+    assert!(seen.len() >= 2 && unseen.len() >= 6, "swings: {} with a step seen, {} without", seen.len(), unseen.len());
+    assert!(unseen.iter().all(|d| *d > 0.4), "a vertical landing not half its way by a quarter of its swing: {unseen:?}");
+    assert!(seen.iter().all(|d| *d < 0.2), "a swing with a step seen moved along first: {seen:?}");
+}
