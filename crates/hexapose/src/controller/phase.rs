@@ -187,10 +187,6 @@ impl Controller {
                 waits_for = Some(Error::Unstable { time_s, margin_m: staying, required_m: l.min_margin });
             } else {
                 let share = gait.swing_share();
-                let mut staying = [false; MAX_LEGS];
-                for j in 0..n {
-                    staying[j] = due[j] != first && matches!(legs[j], LegMode::Stance { .. });
-                }
                 for i in 0..n {
                     if due[i] != first {
                         continue;
@@ -209,9 +205,7 @@ impl Controller {
                     // clock stopped while it waited: it is late by one step at most)
                     // (early, `EARLY_LIFT`: from now, landing on time too)
                     let (lift, share) = if first > phase1 || first < phase0 { (phase1, first + share - phase1) } else { (first, share) };
-                    // (with a `landing_share`: a step up seen near its foothold, `step_seen`)
-                    let stepped = self.sensing && self.step_seen(&staying, &p_WF, &grade);
-                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height: targets.step_height, aired: false, depth: 0.0, grade, raised: 0, back: false, advance: [0.0; 2], over: false, face: false, stepped };
+                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height: targets.step_height, aired: false, depth: 0.0, grade, raised: 0, back: false, advance: [0.0; 2], over: false, face: false };
                     due[i] = f64::INFINITY;
                 }
             }

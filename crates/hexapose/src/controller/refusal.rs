@@ -168,7 +168,7 @@ impl Controller {
         to.x -= RETREAT * direction_W[0];
         to.y -= RETREAT * direction_W[1];
         let height = height + (lifted.z - point.z).max(0.0);
-        let mode = LegMode::Swing { from: *point, p_WF: to, lift: now, share, height, aired: false, depth: 0.0, grade, raised: 0, back: true, advance: [0.0; 2], over: false, face: false, stepped: false };
+        let mode = LegMode::Swing { from: *point, p_WF: to, lift: now, share, height, aired: false, depth: 0.0, grade, raised: 0, back: true, advance: [0.0; 2], over: false, face: false };
         (mode, StepRefusal { leg: i, reason, time_s, at_W: *point, direction_W, back_to_W: to })
     }
 }

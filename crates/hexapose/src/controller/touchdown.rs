@@ -46,11 +46,6 @@ pub(super) const LANDING_RISE_BUDGET: f64 = 0.5;
 /// m/s had the servos' lag press the foot in with 14 N
 pub(super) const SLOW_SEARCH: f64 = 0.002;
 
-/// m: how near a swing's foothold a stance foot standing higher than its ground is taken as a
-/// step up it may cross (`Controller::step_seen`): a leg's neighbours across the body (0.36 m on
-/// the paper hexapod) and along it (0.26 m)
-pub(super) const STEP_SEEN_RADIUS: f64 = 0.4;
-
 /// how many times one swing may rise so
 pub(super) const MAX_RAISES: u8 = 3;
 
@@ -102,9 +97,9 @@ impl Controller {
         let search_step = l.search_speed * self.dt * p;
         for i in 0..robot.n_legs() {
             let loaded = contacts.map(|c| c[i]);
-            let (from, p_WF, mut lift, share, height, aired, depth, grade, raised, back, advance, over, face, stepped) = match legs[i] {
-                LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over, face, stepped } => {
-                    (from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over, face, stepped)
+            let (from, p_WF, mut lift, share, height, aired, depth, grade, raised, back, advance, over, face) = match legs[i] {
+                LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over, face } => {
+                    (from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over, face)
                 }
                 LegMode::Stance { p_WF, contact, pressed, rise, .. } => {
                     let here = contact.map_or(p_WF, |c| if self.rolls { c.p_WA } else { p_WF });
@@ -276,7 +271,7 @@ impl Controller {
                 } else {
                     let tau = if past { 1.0 } else { tau0 } - (back - searched_s) / swing_s;
                     let tau = tau.max(swing_profile::PEAK);
-                    self.sensed_swing_point(&from, &to, height, tau, raised, over, face, stepped)
+                    self.sensed_swing_point(&from, &to, height, tau, raised, over, face)
                 };
                 // the stance begins where the last step put the foot, which then rises there
                 // (the foothold whose contact is there: the stateless corrections' offset)
@@ -293,7 +288,7 @@ impl Controller {
             let aired = aired || !loaded;
             // past its planned touchdown and unloaded: down, at the search speed (a vertical
             // landing's first `SLOW_SEARCH` at no more than its band's end speed)
-            let search_step = if self.vertical_landing(raised, over, face, stepped) && depth < SLOW_SEARCH {
+            let search_step = if self.vertical_landing(raised, over, face) && depth < SLOW_SEARCH {
                 let v_end = vertical_landing_end_speed(LANDING_BAND, l.landing_share, share * self.cycle_time);
                 search_step.min(v_end * self.dt * p)
             } else {
@@ -316,7 +311,7 @@ impl Controller {
                 bound = true;
                 legs[i] = LegMode::Stance { p_WF: p_WF - Vec3::z() * depth, contact: None, centre_step: Vec3::zeros(), pressed: 0.0, rise: 0.0 };
             } else {
-                legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over, face, stepped };
+                legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over, face };
             }
         }
         Ok((bound, moved, refused))
@@ -333,7 +328,7 @@ impl Controller {
         let share = (end - now).max(RAISE_SHARE * self.gait.swing_share());
         let mut to = *p_WF;
         to.z = to.z.max(foothold_height(point, &grade, p_WF, self.max_graded_rise()));
-        LegMode::Swing { from: *point, p_WF: to, lift: now, share, height, aired: false, depth: 0.0, grade, raised: raised + 1, back: false, advance, over, face, stepped: false }
+        LegMode::Swing { from: *point, p_WF: to, lift: now, share, height, aired: false, depth: 0.0, grade, raised: raised + 1, back: false, advance, over, face }
     }
 
     /// The slope (dz/dx, dz/dy) of the least-squares plane through every foot's last contact
@@ -387,50 +382,24 @@ impl Controller {
     /// there too the tripod's 4 cm step up tilted 8 deg and was stopped `unloaded`).
     #[allow(clippy::too_many_arguments)]
     pub(super) fn sensed_swing_point(&self, from: &Vec3, to: &Vec3, height: f64, tau: f64, raised: u8,
-                                     over: bool, face: bool, stepped: bool) -> Vec3 {
+                                     over: bool, face: bool) -> Vec3 {
         let share = self.config.limits.landing_share;
         if over {
             swing_point_over(from, to, height, tau, LANDING_BAND)
         } else if face {
             face_swing_point(from, to, height, tau, LANDING_BAND, FACE_BACK)
-        } else if self.vertical_landing(raised, over, face, stepped) {
+        } else if self.vertical_landing(raised, over, face) {
             swing_point_vertical(from, to, height, tau, LANDING_BAND, share)
         } else {
             swing_point_landing(from, to, height, tau, LANDING_BAND)
         }
     }
 
-    /// A sensed swing `raised` times, `over` an edge or back from a `face`, `stepped` (a step up
-    /// seen near its foothold at its lift-off) lands vertically (`swing_point_vertical`): with
-    /// the feet's loads and a `landing_share`, not risen, no step seen.
+    /// A sensed swing `raised` times, `over` an edge or back from a `face`, lands vertically
+    /// (`swing_point_vertical`): with the feet's loads and a `landing_share`, not risen.
     #[inline]
-    pub(super) fn vertical_landing(&self, raised: u8, over: bool, face: bool, stepped: bool) -> bool {
-        self.weighing && self.config.limits.landing_share > 0.0 && raised == 0 && !over && !face && !stepped
-    }
-
-    /// With the feet's loads and a `landing_share`: a stance foot within `STEP_SEEN_RADIUS` of
-    /// the foothold `to` climbed a step up in its last swing: it landed higher than it lifted off
-    /// by more than `LANDING_BAND` beyond what this swing's `grade` makes of its stride (a ramp's
-    /// rise; the contacts' heights are compared along one stride, so a tilt of W between the
-    /// estimate and the ground, the levelling's, cancels out). The vertical
-    /// landing's move along, done in the first 1 - share of the swing, ran the tripod's middle
-    /// foot into the 4 cm step's edge at 125 N (the default path's same swing: 49 N); a swing
-    /// that may cross a step keeps the path that moves along while it descends.
-    /// (`staying`: the feet that stay down at this lift-off)
-    pub(super) fn step_seen(&self, staying: &[bool; MAX_LEGS], to: &Vec3, grade: &[f64; 2]) -> bool {
-        if !(self.weighing && self.config.limits.landing_share > 0.0) {
-            return false;
-        }
-        (0..self.config.robot.n_legs()).any(|j| {
-            if !staying[j] {
-                return false;
-            }
-            let Some(lifted) = self.lifted_from[j] else { return false };
-            let c = self.state.contacts[j];
-            let stride = (c - lifted).xy();
-            let climbed = c.z - lifted.z - (grade[0] * stride.x + grade[1] * stride.y);
-            (c - to).xy().norm() < STEP_SEEN_RADIUS && climbed > LANDING_BAND
-        })
+    pub(super) fn vertical_landing(&self, raised: u8, over: bool, face: bool) -> bool {
+        self.weighing && self.config.limits.landing_share > 0.0 && raised == 0 && !over && !face
     }
 
     /// The ground plane under a foot at height `z`: horizontal in W (flat z = 0 without the

@@ -143,11 +143,8 @@ pub(super) enum LegMode {
     /// refused again; `advance` (m, W): its foothold this far beyond the walk's (a leg caught
     /// on an edge, `caught`); `over`: it rose from where its leg was caught, straight up before
     /// it goes along (`swing_point_over`); `face`: it rose from a step's face it met before its
-    /// peak, back from it as it rises (`faces::face_swing_point`); `stepped`: at its lift-off a
-    /// stance foot near its foothold stood higher than its ground by more than the landing band
-    /// (a step up seen by its neighbours, `Controller::step_seen`): it keeps the landing path
-    /// that moves along while it descends, not the vertical one (`landing_share`)
-    Swing { from: Vec3, p_WF: Vec3, lift: f64, share: f64, height: f64, aired: bool, depth: f64, grade: [f64; 2], raised: u8, back: bool, advance: [f64; 2], over: bool, face: bool, stepped: bool },
+    /// peak, back from it as it rises (`faces::face_swing_point`)
+    Swing { from: Vec3, p_WF: Vec3, lift: f64, share: f64, height: f64, aired: bool, depth: f64, grade: [f64; 2], raised: u8, back: bool, advance: [f64; 2], over: bool, face: bool },
 }
 
 /// The controller's output at one step.
