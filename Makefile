@@ -13,6 +13,7 @@ PYTHON ?= python3
 VENV := $(CURDIR)/.venv
 VENV_BIN := $(VENV)/bin
 STAMP := $(VENV)/.requirements-stamp
+MATURIN_STAMP := $(VENV)/.maturin-stamp
 WEB_STAMP := web/node_modules/.lock-stamp
 STATIC := python/hexapose/serve/static
 CHROMIUM ?= /usr/bin/chromium
@@ -21,16 +22,23 @@ CARGO_LOCKED := $(if $(CI),--locked,)
 
 header = @printf '\n==> %s\n' "$(1)"
 
-.PHONY: venv web page browser build test test-rust-build test-rust test-nostd test-python test-python-only demo docs-images bench fuzz clean distclean
+.PHONY: venv web page browser build extension test test-rust-build test-rust test-nostd test-python test-python-only test-realtime-page test-realtime-links demo docs-images bench fuzz clean distclean
 
 ## venv: .venv with the pinned tools; reinstalls only when requirements change
 venv: $(STAMP)
 
+# maturin alone first (its pin in requirements-dev.txt), so that the extension compiles while
+# pip fetches and unpacks the rest (a minute of network and disk on a fresh machine), not after
+$(MATURIN_STAMP): requirements-dev.txt
+	$(call header,venv: $(VENV) (maturin))
+	@test -x $(VENV_BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(VENV_BIN)/python -m pip install --disable-pip-version-check --no-compile -q "$$(grep -E '^maturin==' requirements-dev.txt)"
+	@touch $@
+
 # --no-compile: Python compiles a module when it is first imported, and most of the 0.9 GB
 # installed never is (pip compiling all of it was 11 of its 42 CPU s, on the path to maturin)
-$(STAMP): requirements-dev.txt
+$(STAMP): requirements-dev.txt $(MATURIN_STAMP)
 	$(call header,venv: $(VENV))
-	@test -x $(VENV_BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(VENV_BIN)/python -m pip install --disable-pip-version-check --no-compile -q -r requirements-dev.txt
 	@touch $@
 
@@ -59,14 +67,20 @@ browser:
 
 ## build: compile the extension (release) and install hexapose into .venv (the page is kept built:
 ## `make page` bundles it again)
-build: venv
+build: venv extension
 	$(call header,build: maturin develop --release)
 	VIRTUAL_ENV=$(VENV) $(VENV_BIN)/maturin develop --release $(CARGO_LOCKED)
 
+# the extension compiled in place (python/hexapose/_core.abi3.so) beside pip's install of the
+# rest; `build` then finds cargo's build fresh and only installs the package into .venv
+extension: $(MATURIN_STAMP)
+	$(call header,build: maturin develop --release --skip-install (the extension))
+	VIRTUAL_ENV=$(VENV) $(VENV_BIN)/maturin develop --release --skip-install $(CARGO_LOCKED)
+
 ## test: every test, stopping at the first failing stage. The core's test build, its tests (none
 ## on the wall clock) and the no_std build run beside `build` (-j3): pip and npm mostly wait on
-## the network and the disk, and maturin's fat-LTO release link runs on one core, so the core's
-## build and tests take the other. Each stage's output is kept together (--output-sync) and a
+## the network and the disk (the extension compiles meanwhile: `extension`), and maturin's
+## fat-LTO release link runs on one core, so the core's build and tests take the other. Each stage's output is kept together (--output-sync) and a
 ## failing one stops the run, named; the pytest runs start when all of them have passed.
 test:
 	@$(MAKE) --no-print-directory -j3 --output-sync=target test-rust build web browser test-nostd
@@ -98,26 +112,42 @@ test-nostd:
 	$(call header,test: cargo build -p hexapose --no-default-features (no_std))
 	$(CARGO_ONCE) cargo build -p hexapose --no-default-features --target-dir target/core-nostd $(CARGO_LOCKED)
 
-# pytest in two runs, both of which must pass: every test not marked `realtime` in parallel
+# pytest in two phases, both of which must pass: every test not marked `realtime` in parallel
 # (pytest-xdist, PYTEST_WORKERS processes: one per core; `--dist worksteal`: an idle worker takes
 # the not-yet-started tests of a busy one, and tests/conftest.py orders the longest modules of
-# the last run first, so that the phase does not end on one long test), then the `realtime` ones (the wall
-# clock: the virtual robot's pty links, real-time drives, the server's loop, the browser; marked
-# on each test, and by tests/conftest.py on every test of the virtual robot) alone, one at a
-# time, so that the load of the others cannot make them late (two side by side failed 7 of 41
-# on this 2-core machine: docs/performance.md). pytest's exit 5 ("no tests collected", e.g. -k
-# matching none of one run) is no failure.
+# the last run first, so that the phase does not end on one long test), then the `realtime` ones
+# (the wall clock: the virtual robot's pty links, real-time drives, the server's loop, the
+# browser; marked on each test, and by tests/conftest.py on every test of the virtual robot) in
+# two runs side by side, each one test at a time: the page's (chromium and the clients of the
+# served simulated robot: the test_serve_browser* and test_serve_clients modules, the installed
+# wheel's page; CPU-bound, about one core) and the links' (every other: the virtual robot's
+# serial links, the real-time drives, the server's loop; about half a core).
+# The parallel phase's load is over before them, so that it cannot make them late (the whole
+# parallel run beside them failed 7 of 41 on this 2-core machine: docs/performance.md). Each
+# run's output is printed whole when it ends (--output-sync). pytest's exit 5 ("no tests
+# collected", e.g. -k matching none of one run) is no failure.
 PYTEST_WORKERS ?= auto
 PYTEST_ARGS ?=
+REALTIME_PAGE := tests/test_serve_browser*.py tests/test_serve_clients.py tests/test_wheel_install.py
+# (-p no:cacheprovider: the two runs would write pytest's cache at once; only the parallel
+# phase's module times are used, by its ordering)
+REALTIME_PYTEST := $(VENV_BIN)/python -m pytest -p no:xdist -p no:cacheprovider -m realtime $(PYTEST_ARGS)
 test-python: build web browser
 	@$(MAKE) --no-print-directory test-python-only
 
-# the two runs on what is built (`make test` builds first, beside the core's test build)
+# the two phases on what is built (`make test` builds first, beside the core's test build)
 test-python-only:
 	$(call header,test: pytest -n $(PYTEST_WORKERS) -m 'not realtime' (in parallel))
 	$(VENV_BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist worksteal -m "not realtime" $(PYTEST_ARGS) || test $$? -eq 5
-	$(call header,test: pytest -m realtime (one at a time))
-	$(VENV_BIN)/python -m pytest -p no:xdist -m realtime $(PYTEST_ARGS) || test $$? -eq 5
+	@$(MAKE) --no-print-directory -j2 --output-sync=target test-realtime-page test-realtime-links
+
+test-realtime-page:
+	$(call header,test: pytest -m realtime: the page's tests one at a time (beside the links'))
+	$(REALTIME_PYTEST) $(wildcard $(REALTIME_PAGE)) || test $$? -eq 5
+
+test-realtime-links:
+	$(call header,test: pytest -m realtime: the links' and the drives' tests one at a time (beside the page's))
+	$(REALTIME_PYTEST) $(addprefix --ignore=,$(wildcard $(REALTIME_PAGE))) || test $$? -eq 5
 
 ## demo: the paper's scenario on the default robot
 demo: build

@@ -25,6 +25,9 @@ pytestmark = pytest.mark.realtime  # chromium against a live server in real time
 
 SLOPE_DEG, RAMP_START = 10.0, -0.6  # every foot on the ramp from the start
 SIZES = [(800, 600), (1280, 800), (1920, 1080)]
+# s: a hang guard on a walk's end after W is let go (the gait ends its cycle: a second or two
+# here, many more on a loaded machine, where the served loop holds its gait through stalls)
+WALK_ENDS_S = 40.0
 DOCS_IMAGES = pathlib.Path(__file__).resolve().parents[1] / "docs" / "images"
 
 
@@ -137,7 +140,7 @@ def test_the_camera_resets_and_follows_the_body_and_stays_put_when_not_following
     assert np.allclose(tab.js(offset), [1.0, 0.6, 1.15], atol=1e-9)
     # following: after walking, the body is at the view's centre
     _hold_key(tab, "w", 2.0)
-    tab.wait("window.hexapose.frame.walking === false", 10.0)
+    tab.wait("window.hexapose.frame.walking === false", WALK_ENDS_S)
     time.sleep(1.0)  # the camera glides to the body
     assert np.allclose(tab.js("window.hexapose.scene.bodyOnScreen()"), [0.5, 0.5], atol=0.03)
     # F: no longer following; the camera stays where it is while the body walks away
@@ -145,7 +148,7 @@ def test_the_camera_resets_and_follows_the_body_and_stays_put_when_not_following
     assert tab.js("document.getElementById('camera-follow').checked") is False
     target = tab.js("window.hexapose.scene.controls.target.toArray()")
     _hold_key(tab, "w", 2.0)
-    tab.wait("window.hexapose.frame.walking === false", 10.0)
+    tab.wait("window.hexapose.frame.walking === false", WALK_ENDS_S)
     time.sleep(0.5)
     assert np.allclose(tab.js("window.hexapose.scene.controls.target.toArray()"), target, atol=1e-9)
     assert np.linalg.norm(np.subtract(tab.js("window.hexapose.scene.bodyOnScreen()"), [0.5, 0.5])) > 0.03
@@ -166,10 +169,10 @@ def test_the_gait_controls_show_the_controllers_limits_and_reach_the_controller(
     tab.set_slider("cycle-time", 1.6)
     tab.page.keyboard.down("w")
     try:
-        tab.wait("Math.abs(window.hexapose.frame.cycle_time - 1.6) < 1e-9", 10.0)
+        tab.wait("Math.abs(window.hexapose.frame.cycle_time - 1.6) < 1e-9", WALK_ENDS_S)
     finally:
         tab.page.keyboard.up("w")
-    tab.wait("window.hexapose.frame.walking === false", 10.0)
+    tab.wait("window.hexapose.frame.walking === false", WALK_ENDS_S)
     # a duty is a new controller's: the configuration in force says it, and the cycle carries over
     tab.page.evaluate("() => { const d = document.getElementById('duty'); d.value = 0.6; "
                       "d.dispatchEvent(new Event('change', {bubbles: true})); }")
@@ -177,11 +180,32 @@ def test_the_gait_controls_show_the_controllers_limits_and_reach_the_controller(
     tab.wait("window.hexapose.frame && Math.abs(window.hexapose.frame.cycle_time - 1.6) < 1e-9", 20.0)
     assert tab.js("document.getElementById('duty-v').value") == "0.60"
     # `serve --loads` reaches every loop's controller, the new duty's too (each loop's start
-    # event), and the page says it
-    starts = [next(e for e in map(json.loads, p.read_text().splitlines()) if e["event"] == "start")
-              for p in sorted(ramp_server["out"].glob("loop-*/events.jsonl"))]
+    # event), and the page says it. The page hears of the new configuration before the new loop
+    # writes its start event (and the old loop's frames already had the cycle time), so the
+    # second start is waited for, not expected at once
+    starts = _loop_starts(ramp_server["out"], at_least=2, timeout_s=20.0)
     assert len(starts) >= 2 and all(e["settings"]["loads"] is True for e in starts), starts
     assert tab.js("document.getElementById('body-kind').textContent") == "simulated, feet's loads"
+
+
+def _loop_starts(out: pathlib.Path, at_least: int, timeout_s: float) -> list[dict]:
+    """The start events of the served loops' run folders, read until there are `at_least` of them
+    or `timeout_s` has passed (a loop writes its start event a moment after it begins)."""
+    deadline = time.monotonic() + timeout_s
+    while True:
+        starts = []
+        for path in sorted(out.glob("loop-*/events.jsonl")):
+            lines = path.read_text().splitlines()
+            events = [json.loads(line) for line in lines[:-1]]  # the last line may be half written
+            if lines:
+                try:
+                    events.append(json.loads(lines[-1]))
+                except json.JSONDecodeError:
+                    pass
+            starts += [e for e in events if e["event"] == "start"][:1]
+        if len(starts) >= at_least or time.monotonic() > deadline:
+            return starts
+        time.sleep(0.1)
 
 
 def test_the_status_box_is_live_in_the_kinematics_mode_and_the_plot_ticks_read_apart(ramp_tab):
