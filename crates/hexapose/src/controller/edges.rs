@@ -5,10 +5,19 @@
 //! A swing's foothold within a foot's radius plus `EDGE_MARGIN` of that band goes to the
 //! nearer side of it (`Controller::off_edge`).
 //!
+//! A swing that met a step's face (`faces`) and landed on its top, `EDGE_DROP` or more above
+//! its lift-off, saw the face where it met it: a band too (`EdgeBand::climbed`), footholds
+//! kept off it the same way, and a foothold beyond it from a lift-off short of it planned on
+//! the top (`Controller::on_top`: the lift-off's height plus the rise the climbing foot saw),
+//! not at the lower ground's height its gradient carries.
+//!
 //! Why: walking down the 4 cm step, the ripple's front left foot landed right on its edge
 //! (contact x -0.350, the edge), slid off it at 16.75 s while its neighbours swung, the body
 //! pitched 1.19 deg and that foot carried nothing for 1.6 s; nothing kept a foothold off an
-//! edge its neighbours had already crossed.
+//! edge its neighbours had already crossed. Up the 4 cm step, the wave's right middle foot
+//! (foothold at the face, at the lower ground's height) was caught on the step's edge, rose
+//! over it with 3 cm of swing above a foothold 4 cm below the top, met the edge twice and
+//! landed on it (13.6 s, roll 0.58 deg).
 
 use crate::math::sqrt;
 use crate::rotation::Vec3;
@@ -37,6 +46,12 @@ pub(super) struct EdgeBand {
     pub normal_W: [f64; 2],
     pub top: f64,
     pub below: f64,
+    /// a step's face a foot climbed (`top` then the near side, the lower ground's, and
+    /// `below` the far one, the top's), not an edge it stepped off
+    pub rises: bool,
+    /// m: how much higher than its lift-off the foot that climbed the face landed (the step's
+    /// height as the feet saw it; 0 for an edge stepped off)
+    pub rise: f64,
 }
 
 impl EdgeBand {
@@ -55,7 +70,45 @@ impl EdgeBand {
         let n = [dx / d, dy / d];
         let top = from.x * n[0] + from.y * n[1];
         let below = (to.x * n[0] + to.y * n[1] - radius).max(top);
-        Some(EdgeBand { normal_W: n, top, below })
+        Some(EdgeBand { normal_W: n, top, below, rises: false, rise: 0.0 })
+    }
+
+    /// The band a step's face lies in, seen by a foot that lifted off at `from` and landed at
+    /// `to` (W) at least `EDGE_DROP` higher (on the step's top), its swing having met the face
+    /// at `met` (where it last rose from: its foot's front on the face or on the top's edge),
+    /// or, with no face met (its foothold was planned on the top), a climb as steep as a step
+    /// down's fall (`MAX_FALLING_GRADE`): None else. The face is across the line from `from`
+    /// to `to`, beyond the lift-off's contact by the foot's radius (the foot stood below,
+    /// short of it) and short of the met point (or, without one, the landing's contact).
+    /// Along the line, `top` is then the band's near side and `below` its far one (`rises`).
+    /// With a face met the line's grade says nothing: the wave's 13 cm stride climbs the 4 cm
+    /// step at a grade of 0.25, a 15 deg ramp's.
+    pub(super) fn climbed(from: &Vec3, met: Option<&Vec3>, to: &Vec3, radius: f64) -> Option<EdgeBand> {
+        let (dx, dy) = (to.x - from.x, to.y - from.y);
+        let d = sqrt(dx * dx + dy * dy);
+        let rise = to.z - from.z;
+        // (written so that a contact that is not a number is no face)
+        if !(d >= 1e-2 && rise >= EDGE_DROP) {
+            return None;
+        }
+        let n = [dx / d, dy / d];
+        let top = from.x * n[0] + from.y * n[1] + radius;
+        match met {
+            Some(met) if met.x.is_finite() && met.y.is_finite() => {
+                // (a swing that met the face again over its top rose last from there: the face
+                // is short of it, beyond the lift-off)
+                let below = (met.x * n[0] + met.y * n[1]).max(top);
+                Some(EdgeBand { normal_W: n, top, below, rises: true, rise })
+            }
+            // no face met on the way (its foothold was planned on the top): a climb as steep
+            // as a step down's fall says where the face lies, beyond the lift-off's contact by
+            // the foot's radius and short of the landing's
+            None if rise >= MAX_FALLING_GRADE * d => {
+                let below = (to.x * n[0] + to.y * n[1]).max(top);
+                Some(EdgeBand { normal_W: n, top, below, rises: true, rise })
+            }
+            _ => None,
+        }
     }
 
     /// This band narrowed by `other` where both say the same edge (lines within
@@ -63,7 +116,7 @@ impl EdgeBand {
     pub(super) fn narrowed(&self, other: &EdgeBand) -> EdgeBand {
         let [a, b] = self.normal_W;
         let [c, d] = other.normal_W;
-        if a * c + b * d < SAME_EDGE_COS {
+        if a * c + b * d < SAME_EDGE_COS || self.rises != other.rises {
             return *other;
         }
         // `other`'s band along this normal (the feet's lines nearly parallel)
@@ -71,7 +124,18 @@ impl EdgeBand {
         if top > below {
             return *other;
         }
-        EdgeBand { normal_W: self.normal_W, top, below }
+        EdgeBand { normal_W: self.normal_W, top, below, rises: self.rises, rise: self.rise }
+    }
+
+    /// Foothold `p` (W) of a swing from `from`: where this band is a face's (`rises`), `from`
+    /// short of it and `p` beyond it, at least `from`'s height plus `rise`; else `p`.
+    pub(super) fn on_top(&self, from: &Vec3, p: Vec3) -> Vec3 {
+        let [nx, ny] = self.normal_W;
+        if self.rises && from.x * nx + from.y * ny < self.top && p.x * nx + p.y * ny > self.below {
+            Vec3::new(p.x, p.y, p.z.max(from.z + self.rise))
+        } else {
+            p
+        }
     }
 
     /// `p` (W) moved along the normal to the nearer side of this band widened by `keep` m,
@@ -94,9 +158,27 @@ impl Controller {
     /// The band is narrowed too by every foot standing (`stood`, W contacts) on the top
     /// (within `EDGE_DROP` / 2 of the lift-off's height: the edge is beyond it) or below it (more
     /// than `EDGE_DROP` lower: the edge is short of it by the foot's radius).
-    pub(super) fn note_edge(&mut self, from: &Vec3, to: &Vec3, stood: &[Vec3]) {
+    /// A swing that met a step's face at `face` (the point it rose from) and landed on its top
+    /// (`EdgeBand::climbed`) replaces the band with the face's.
+    pub(super) fn note_edge(&mut self, from: &Vec3, to: &Vec3, stood: &[Vec3], face: Option<Vec3>) {
         let radius = self.config.robot.foot().radius();
-        if let Some(seen) = EdgeBand::seen(from, to, radius) {
+        if let Some(mut band) = EdgeBand::climbed(from, face.as_ref(), to, radius) {
+            // the band of the latest foot up, not narrowed by older ones: W drifts from the
+            // ground under a walk (2.5 cm in 12 s up the 4 cm step), and a band seen by the
+            // front feet put the tripod's rear foot, 12 s later, on the step's edge, planned
+            // beyond it; the feet standing now narrow it: one below it (within `EDGE_DROP` / 2
+            // of the lift-off's height) has the face beyond it by its radius, one on the top
+            // (`EDGE_DROP` or more higher) has it short of it
+            for p in stood {
+                let s = p.x * band.normal_W[0] + p.y * band.normal_W[1];
+                if p.z < from.z + 0.5 * EDGE_DROP && s + radius > band.top && s + radius < band.below {
+                    band.top = s + radius;
+                } else if p.z > from.z + EDGE_DROP && s > band.top && s < band.below {
+                    band.below = s;
+                }
+            }
+            self.edge = Some(band);
+        } else if let Some(seen) = EdgeBand::seen(from, to, radius) {
             let mut band = match self.edge {
                 Some(band) => band.narrowed(&seen),
                 None => seen,
@@ -110,6 +192,19 @@ impl Controller {
                 }
             }
             self.edge = Some(band);
+        }
+    }
+
+    /// The height of foothold `p` (W, its height planned from the lift-off `from`) on a
+    /// step's top: where the band is a face's (`rises`), `from` short of it and `p` beyond it,
+    /// at least `from`'s height plus the step's rise as the climbing foot saw it; else `p`'s.
+    /// Why: the wave's right middle foot, its foothold kept just beyond the 4 cm step's face
+    /// but planned at the lower ground's height, swung into the step's edge (3 cm of swing
+    /// over a foothold 4 cm below the top), was caught, and pushed the body 1.2 deg over.
+    pub(super) fn on_top(&self, from: &Vec3, p: Vec3) -> Vec3 {
+        match self.edge {
+            Some(band) => band.on_top(from, p),
+            None => p,
         }
     }
 
@@ -151,6 +246,64 @@ mod tests {
         for x in [-0.300, -0.400] {
             assert_eq!(band.kept_off(Vec3::new(x, 0.2, 0.04), keep), Vec3::new(x, 0.2, 0.04));
         }
+    }
+
+    #[test]
+    fn a_face_met_and_climbed_keeps_footholds_off_it_and_plans_those_beyond_it_on_the_top() {
+        // the wave's front foot up the 4 cm step (W, the face at x = 0.350): lifted off 8.6 cm
+        // short of it, met it at 0.3535 2.7 cm up, landed on the top 13.3 cm on, 3.35 cm up: a
+        // grade of 0.25, a 15 deg ramp's, which says nothing; the face it met does
+        let r = 0.01;
+        let from = Vec3::new(0.2639, 0.1847, -0.0072);
+        let met = Vec3::new(0.3535, 0.1911, 0.0202);
+        let to = Vec3::new(0.3973, 0.1928, 0.0263);
+        assert_eq!(EdgeBand::seen(&from, &to, r), None);
+        let face = EdgeBand::climbed(&from, Some(&met), &to, r).unwrap();
+        assert!(face.rises && (face.rise - 0.0335).abs() < 1e-12);
+        let [nx, ny] = face.normal_W;
+        let s_met = met.x * nx + met.y * ny;
+        // the face lies beyond the lift-off by the foot's radius, short of the met point
+        assert!((face.below - s_met).abs() < 1e-12 && (face.top - (from.x * nx + from.y * ny + r)).abs() < 1e-12);
+        // the right middle foot's foothold at the face: off it, to the nearer side, far enough
+        // that the foot (radius r) touches neither the face nor the top's edge
+        let keep = r + EDGE_MARGIN;
+        let at_face = Vec3::new(0.3535, -0.1795, -0.0328);
+        let p = face.kept_off(at_face, keep);
+        let s = p.x * nx + p.y * ny;
+        assert!(s >= face.below + keep - 1e-12 || s <= face.top - keep + 1e-12, "still on the face at {s}");
+        assert_eq!(p.z, at_face.z);
+        // planned from a lift-off short of the face and beyond it: on the top (the lift-off's
+        // height plus the rise seen), not at the lower ground's height it was planned at
+        let lift = Vec3::new(0.2688, -0.1817, -0.0270);
+        let beyond = Vec3::new(0.3912, -0.1783, -0.0339);
+        assert!((face.on_top(&lift, beyond).z - (lift.z + face.rise)).abs() < 1e-12);
+        // a foothold planned higher already keeps its height; one short of the face, or a
+        // lift-off from the top (its grade plans it there), is untouched
+        let high = Vec3::new(0.3912, -0.1783, 0.02);
+        assert_eq!(face.on_top(&lift, high), high);
+        let short = Vec3::new(0.32, -0.1783, -0.0339);
+        assert_eq!(face.on_top(&lift, short), short);
+        let on_top = Vec3::new(0.40, -0.18, 0.006);
+        assert_eq!(face.on_top(&on_top, Vec3::new(0.50, -0.18, 0.006)), Vec3::new(0.50, -0.18, 0.006));
+        // an edge stepped off is no face: its footholds keep their heights
+        let down = EdgeBand::seen(&to, &Vec3::new(0.45, 0.19, -0.02), r).unwrap();
+        assert!(!down.rises && down.on_top(&lift, beyond) == beyond);
+        // a climb smaller than EDGE_DROP (the 2 cm step), a met point or a landing that is not
+        // a number: no face
+        assert_eq!(EdgeBand::climbed(&from, Some(&met), &Vec3::new(0.3973, 0.1928, 0.0128), r), None);
+        assert_eq!(EdgeBand::climbed(&from, Some(&Vec3::new(f64::NAN, 0.19, 0.02)), &to, r), None);
+        assert_eq!(EdgeBand::climbed(&from, Some(&met), &Vec3::new(0.3973, 0.1928, f64::NAN), r), None);
+        // no face met: the same climb over 13 cm, a ramp's grade, is none; over 5 cm (the
+        // tripod's step up) the face lies beyond the lift-off by the radius, short of the landing
+        assert_eq!(EdgeBand::climbed(&from, None, &to, r), None);
+        let short = Vec3::new(0.325, -0.184, -0.032);
+        let up = Vec3::new(0.3795, -0.1824, 0.013);
+        let line = EdgeBand::climbed(&short, None, &up, r).unwrap();
+        let [lx, ly] = line.normal_W;
+        assert!(line.rises && (line.top - (short.x * lx + short.y * ly + r)).abs() < 1e-12);
+        assert!((line.below - (up.x * lx + up.y * ly)).abs() < 1e-12);
+        // a face and an edge along the same line are two edges: the second replaces the first
+        assert_eq!(face.narrowed(&down), down);
     }
 
     #[test]
