@@ -118,17 +118,18 @@ test-nostd:
 # the last run first, so that the phase does not end on one long test), then the `realtime` ones
 # (the wall clock: the virtual robot's pty links, real-time drives, the server's loop, the
 # browser; marked on each test, and by tests/conftest.py on every test of the virtual robot) in
-# two runs side by side, each one test at a time: the page's (chromium and the clients of the
-# served simulated robot: the test_serve_browser* and test_serve_clients modules; CPU-bound,
-# about one core) and the links' (every other: the virtual robot's serial links, the real-time
-# drives, the server's loop, the installed wheel; about half a core).
+# two runs side by side, each one test at a time: the page's (the server's loop and chromium:
+# the test_serve* modules; CPU-bound, about one core) and the links' (every other: the virtual
+# robot's serial links, the real-time drives, the installed wheel; about half a core). The
+# served virtual robot (test_serve.py) beside the browser tests lost its loop's frames for 10 s
+# in two of three runs: it stays in the page's run, one after them.
 # The parallel phase's load is over before them, so that it cannot make them late (the whole
 # parallel run beside them failed 7 of 41 on this 2-core machine: docs/performance.md). Each
 # run's output is printed whole when it ends (--output-sync). pytest's exit 5 ("no tests
 # collected", e.g. -k matching none of one run) is no failure.
 PYTEST_WORKERS ?= auto
 PYTEST_ARGS ?=
-REALTIME_PAGE := tests/test_serve_browser*.py tests/test_serve_clients.py
+REALTIME_PAGE := tests/test_serve*.py
 # (-p no:cacheprovider: the two runs would write pytest's cache at once; only the parallel
 # phase's module times are used, by its ordering)
 REALTIME_PYTEST := $(VENV_BIN)/python -m pytest -p no:xdist -p no:cacheprovider -m realtime $(PYTEST_ARGS)
