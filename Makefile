@@ -80,8 +80,9 @@ extension: $(MATURIN_STAMP)
 ## test: every test, stopping at the first failing stage. The core's test build, its tests (none
 ## on the wall clock) and the no_std build run beside `build` (-j3): pip and npm mostly wait on
 ## the network and the disk (the extension compiles meanwhile: `extension`), and maturin's
-## fat-LTO release link runs on one core, so the core's build and tests take the other. Each stage's output is kept together (--output-sync) and a
-## failing one stops the run, named; the pytest runs start when all of them have passed.
+## fat-LTO release link runs on one core, so the core's build and tests take the other. Each
+## stage's output is kept together (--output-sync) and a failing one stops the run, named; the
+## pytest runs start when all of them have passed.
 test:
 	@$(MAKE) --no-print-directory -j3 --output-sync=target test-rust build web browser test-nostd
 	@$(MAKE) --no-print-directory test-python-only
