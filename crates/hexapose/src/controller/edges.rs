@@ -46,15 +46,19 @@ pub(super) struct EdgeBand {
     pub normal_W: [f64; 2],
     pub top: f64,
     pub below: f64,
-    /// a step's face a foot climbed (`top` then the near side, the lower ground's, and
-    /// `below` the far one, the top's), not an edge it stepped off
-    pub rises: bool,
     /// m: how much higher than its lift-off the foot that climbed the face landed (the step's
-    /// height as the feet saw it; 0 for an edge stepped off)
+    /// height as the feet saw it, at least `EDGE_DROP`; 0 for an edge stepped off): `rises`
     pub rise: f64,
 }
 
 impl EdgeBand {
+    /// A step's face a foot climbed (`top` then the near side, the lower ground's, and `below`
+    /// the far one, the top's), not an edge it stepped off.
+    #[inline]
+    pub(super) fn rises(&self) -> bool {
+        self.rise > 0.0
+    }
+
     /// The band a foot's line from its lift-off `from` to its landing `to` (W) says an edge
     /// lies in, for a foot of radius `radius`: None if the line is no step down. The edge is
     /// beyond the lift-off's contact and short of the landing's by the foot's radius (the foot
@@ -70,7 +74,7 @@ impl EdgeBand {
         let n = [dx / d, dy / d];
         let top = from.x * n[0] + from.y * n[1];
         let below = (to.x * n[0] + to.y * n[1] - radius).max(top);
-        Some(EdgeBand { normal_W: n, top, below, rises: false, rise: 0.0 })
+        Some(EdgeBand { normal_W: n, top, below, rise: 0.0 })
     }
 
     /// The band a step's face lies in, seen by a foot that lifted off at `from` and landed at
@@ -98,14 +102,14 @@ impl EdgeBand {
                 // (a swing that met the face again over its top rose last from there: the face
                 // is short of it, beyond the lift-off)
                 let below = (met.x * n[0] + met.y * n[1]).max(top);
-                Some(EdgeBand { normal_W: n, top, below, rises: true, rise })
+                Some(EdgeBand { normal_W: n, top, below, rise })
             }
             // no face met on the way (its foothold was planned on the top): a climb as steep
             // as a step down's fall says where the face lies, beyond the lift-off's contact by
             // the foot's radius and short of the landing's
             None if rise >= MAX_FALLING_GRADE * d => {
                 let below = (to.x * n[0] + to.y * n[1]).max(top);
-                Some(EdgeBand { normal_W: n, top, below, rises: true, rise })
+                Some(EdgeBand { normal_W: n, top, below, rise })
             }
             _ => None,
         }
@@ -116,7 +120,7 @@ impl EdgeBand {
     pub(super) fn narrowed(&self, other: &EdgeBand) -> EdgeBand {
         let [a, b] = self.normal_W;
         let [c, d] = other.normal_W;
-        if a * c + b * d < SAME_EDGE_COS || self.rises != other.rises {
+        if a * c + b * d < SAME_EDGE_COS || self.rises() != other.rises() {
             return *other;
         }
         // `other`'s band along this normal (the feet's lines nearly parallel)
@@ -124,14 +128,14 @@ impl EdgeBand {
         if top > below {
             return *other;
         }
-        EdgeBand { normal_W: self.normal_W, top, below, rises: self.rises, rise: self.rise }
+        EdgeBand { normal_W: self.normal_W, top, below, rise: self.rise }
     }
 
     /// Foothold `p` (W) of a swing from `from`: where this band is a face's (`rises`), `from`
     /// short of it and `p` beyond it, at least `from`'s height plus `rise`; else `p`.
     pub(super) fn on_top(&self, from: &Vec3, p: Vec3) -> Vec3 {
         let [nx, ny] = self.normal_W;
-        if self.rises && from.x * nx + from.y * ny < self.top && p.x * nx + p.y * ny > self.below {
+        if self.rises() && from.x * nx + from.y * ny < self.top && p.x * nx + p.y * ny > self.below {
             Vec3::new(p.x, p.y, p.z.max(from.z + self.rise))
         } else {
             p
@@ -259,7 +263,7 @@ mod tests {
         let to = Vec3::new(0.3973, 0.1928, 0.0263);
         assert_eq!(EdgeBand::seen(&from, &to, r), None);
         let face = EdgeBand::climbed(&from, Some(&met), &to, r).unwrap();
-        assert!(face.rises && (face.rise - 0.0335).abs() < 1e-12);
+        assert!(face.rises() && (face.rise - 0.0335).abs() < 1e-12);
         let [nx, ny] = face.normal_W;
         let s_met = met.x * nx + met.y * ny;
         // the face lies beyond the lift-off by the foot's radius, short of the met point
@@ -287,7 +291,7 @@ mod tests {
         assert_eq!(face.on_top(&on_top, Vec3::new(0.50, -0.18, 0.006)), Vec3::new(0.50, -0.18, 0.006));
         // an edge stepped off is no face: its footholds keep their heights
         let down = EdgeBand::seen(&to, &Vec3::new(0.45, 0.19, -0.02), r).unwrap();
-        assert!(!down.rises && down.on_top(&lift, beyond) == beyond);
+        assert!(!down.rises() && down.on_top(&lift, beyond) == beyond);
         // a climb smaller than EDGE_DROP (the 2 cm step), a met point or a landing that is not
         // a number: no face
         assert_eq!(EdgeBand::climbed(&from, Some(&met), &Vec3::new(0.3973, 0.1928, 0.0128), r), None);
@@ -300,7 +304,7 @@ mod tests {
         let up = Vec3::new(0.3795, -0.1824, 0.013);
         let line = EdgeBand::climbed(&short, None, &up, r).unwrap();
         let [lx, ly] = line.normal_W;
-        assert!(line.rises && (line.top - (short.x * lx + short.y * ly + r)).abs() < 1e-12);
+        assert!(line.rises() && (line.top - (short.x * lx + short.y * ly + r)).abs() < 1e-12);
         assert!((line.below - (up.x * lx + up.y * ly)).abs() < 1e-12);
         // a face and an edge along the same line are two edges: the second replaces the first
         assert_eq!(face.narrowed(&down), down);

@@ -83,6 +83,15 @@ impl Controller {
         TOO_DEEP_SHARE * self.config.limits.max_search_depth
     }
 
+    /// Foothold `p` (W) of a swing from `from` with the contact signal: its height carried
+    /// from the lift-off along the leg's ground `grade` (`foothold_height`), and on a step's
+    /// top whose face a foot climbed at least the lift-off's height plus that rise
+    /// (`Controller::on_top`, `edges`).
+    pub(super) fn sensed_foothold(&self, from: &Vec3, grade: &[f64; 2], mut p: Vec3) -> Vec3 {
+        p.z = foothold_height(from, grade, &p, self.max_graded_rise());
+        self.on_top(from, p)
+    }
+
     /// true when no foot is in the air and every foot is within `HOME` of its nominal place
     pub(super) fn all_home(&self) -> bool {
         self.legs[..self.config.robot.n_legs()].iter().zip(self.config.footholds()).all(|(mode, p_HF)| match mode {

@@ -15,7 +15,7 @@ use crate::swing::swing_point;
 
 use super::backoff::{cause, Infeasible};
 use super::candidate::StepTargets;
-use super::footholds::{foothold_height, RETARGET_SPEED};
+use super::footholds::RETARGET_SPEED;
 use super::heading::Heading;
 use super::types::{Clamps, LegMode};
 use super::Controller;
@@ -107,9 +107,7 @@ impl Controller {
                     // (off a step's edge its neighbours stepped off, `edges`)
                     let mut wanted = self.off_edge(wanted);
                     if self.sensing {
-                        wanted.z = foothold_height(&from, &grade, &wanted, self.max_graded_rise());
-                        // (on a step's top its face was seen: `edges`)
-                        wanted = self.on_top(&from, wanted);
+                        wanted = self.sensed_foothold(&from, &grade, wanted);
                     }
                     let step = wanted - planned;
                     // (a swing back from a refused step goes to where it lifted off)

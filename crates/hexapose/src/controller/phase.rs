@@ -12,7 +12,7 @@ use crate::support::SupportPolygon;
 
 use super::backoff::Infeasible;
 use super::candidate::StepTargets;
-use super::footholds::{foothold_height, HOME};
+use super::footholds::HOME;
 use super::heading::Heading;
 use super::loads::CONTACT_LOAD;
 use super::refusal::StepRefusal;
@@ -199,9 +199,7 @@ impl Controller {
                     let from = self.state.contacts[i];
                     let grade = self.grade(i, &from);
                     if self.sensing {
-                        p_WF.z = foothold_height(&from, &grade, &p_WF, self.max_graded_rise());
-                        // (on a step's top its face was seen: `edges`)
-                        p_WF = self.on_top(&from, p_WF);
+                        p_WF = self.sensed_foothold(&from, &grade, p_WF);
                     }
                     // on time: the swing from its phase; late: from now, landing on time (the
                     // clock stopped while it waited: it is late by one step at most)
