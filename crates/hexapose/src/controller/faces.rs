@@ -12,7 +12,19 @@
 //! n the unit horizontal from its start to its foothold: b is 0 with zero slope at both ends
 //! (the same start and landing, no jump in position or speed), 1 at the peak, and
 //! `FACE_BACK` b outruns the swing's own way along, (to - from) . n s(tau), over its rise, so
-//! the foot goes no nearer the face than where it met it until it is well up.
+//! the foot goes no nearer the face than where it met it until it is well up. A line shorter
+//! than `FACE_BACK` (a face met just short of the foothold) sets the swing back by its own
+//! length, `(to - from)_xy b(tau)`: the set-back then shrinks to nothing with the line
+//! instead of pointing along a direction that a tenth of a millimetre of the foothold's
+//! retarget turns round, so that the swing's point never moves faster than its foothold does.
+//!
+//! Why that bound: on a 10 deg ramp with the served loop's late ticks a swing that met the
+//! ramp 1.0-1.5 mm short of its foothold rose as from a face; the foothold's retarget turned
+//! the short line's direction (and, past 1 mm, switched the set-back of 1.5 cm off), so that its
+//! target jumped by centimetres at every phase the back-off tried: every share of the step
+//! was too fast for the coxa (9-34 rad/s against 6), the back-off held the robot still on
+//! three to five feet, and the clock that waited for that swing to land never ran again
+//! (docs/controller.md, "The gait that stalled").
 //!
 //! Why: on the 4 cm step up the ripple's left rear foot stood 1.1 cm short of the face (its
 //! contact x 0.329, the face at 0.350, the foot 1 cm in radius). Lifting off at 16.35 s it met
@@ -32,18 +44,16 @@ use crate::swing::swing_point_landing;
 pub(super) const FACE_BACK: f64 = 0.015;
 
 /// The path of a swing that rose from a face it met (module doc): `swing_point_landing` from
-/// `from` to `to` less `back` m times the bump 16 tau^2 (1 - tau)^2 along the unit horizontal
-/// from `from` to `to` (none for a line shorter than 1 mm).
+/// `from` to `to` less the bump 16 tau^2 (1 - tau)^2 times `back` m along the unit horizontal
+/// from `from` to `to`, or times the line itself where it is shorter than `back` (the set-back
+/// moves no faster than `to` does, and is none for a line of no length).
 pub(super) fn face_swing_point(from: &Vec3, to: &Vec3, height: f64, tau: f64, band: f64, back: f64) -> Vec3 {
     let p = swing_point_landing(from, to, height, tau, band);
     let along = (to - from).xy();
-    let norm = along.norm();
-    if !(norm > 1e-3) {
-        return p;
-    }
     let t = tau.clamp(0.0, 1.0);
     let b = 16.0 * t * t * (1.0 - t) * (1.0 - t);
-    let d = along * (back * b / norm);
+    // (f64::max: a NaN line gives a NaN point, as the landing path's)
+    let d = along * (back * b / along.norm().max(back));
     Vec3::new(p.x - d.x, p.y - d.y, p.z)
 }
 
@@ -83,10 +93,39 @@ mod tests {
             let tau = k as f64 / 1000.0;
             assert!((face(tau + 1e-6) - face(tau)).norm() < 1e-6, "a jump at tau {tau}");
         }
-        // a line too short to say which way is back, or not a number: the landing path
+        // a line of no length: the landing path; not a number: not a number
         assert_eq!(face_swing_point(&from, &from, h, 0.3, band, FACE_BACK), swing_point_landing(&from, &from, h, 0.3, band));
         let nan = Vec3::new(f64::NAN, 0.19, 0.04);
         let p = face_swing_point(&from, &nan, h, 0.3, band, FACE_BACK);
         assert!(p.x.is_nan() == swing_point_landing(&from, &nan, h, 0.3, band).x.is_nan());
+    }
+
+    #[test]
+    fn a_face_swings_point_moves_no_faster_than_its_foothold_however_short_its_line() {
+        // the stalled swings on the 10 deg ramp: met 1.0-1.5 mm short of the foothold; the
+        // foothold retargeted by up to 0.3 mm a tick, round the start and across 1 mm
+        let (h, band) = (0.03, 0.012);
+        let from = Vec3::new(1.1108552723825342, 0.18053958231927084, -0.04488724434521941);
+        let mut worst: f64 = 0.0;
+        for k in 0..4000 {
+            // to on a circle of 0.2-3 mm round `from`, stepped by 0.05 mm along and across
+            let a = k as f64 * 0.013;
+            let r = 2e-4 + 2.8e-3 * (k as f64 / 4000.0);
+            let to = from + Vec3::new(r * libm::cos(a), r * libm::sin(a), -4e-5);
+            let step = Vec3::new(-5e-5 * libm::sin(a) + 3e-5, 5e-5 * libm::cos(a), 0.0);
+            for tau in [0.1, 0.3, 0.5286, 0.7, 0.9] {
+                let moved = (face_swing_point(&from, &(to + step), h, tau, band, FACE_BACK)
+                    - face_swing_point(&from, &to, h, tau, band, FACE_BACK)).norm();
+                worst = worst.max(moved / step.norm());
+            }
+        }
+        // the landing path moves with its foothold at most one for one, the set-back at most
+        // as much again
+        assert!(worst <= 2.0 + 1e-9, "the point moved {worst} times as far as the foothold");
+        // the old set-back (the unit direction, off below 1 mm) moved it 1.5 cm for 0.05 mm
+        let to = from + Vec3::new(1.0e-3 + 2e-5, 0.0, 0.0);
+        let jump = (face_swing_point(&from, &to, h, 0.5, band, FACE_BACK)
+            - face_swing_point(&from, &(to - Vec3::new(4e-5, 0.0, 0.0)), h, 0.5, band, FACE_BACK)).norm();
+        assert!(jump < 1e-4, "{jump}");
     }
 }
