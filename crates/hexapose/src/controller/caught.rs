@@ -29,12 +29,23 @@ pub(super) const CAUGHT_ADVANCE: f64 = 0.025;
 
 impl Controller {
     /// At each step given loads, after they are accepted: the weight (the feet's total load
-    /// when every foot is in stance and loaded) and the filtered share of it the feet carry.
+    /// when every foot is in stance and loaded, filtered over `CARRIED_FILTER` from its first
+    /// such reading) and the filtered share of it the feet carry.
+    ///
+    /// The weight filtered, not the last such reading: one reading taken in a landing's jolt
+    /// (the served robot's late ticks on its 10 deg ramp read its feet after a catch-up burst
+    /// of physics: 62 N on two feet, twice its 28 N) held the weight at twice the truth until
+    /// every foot stood again, so that every searching swing after it was a leg caught,
+    /// landed 7.5 cm beyond its place and stepped back again, and a walk let go never ended.
     pub(super) fn update_carried(&mut self) {
         let n = self.config.robot.n_legs();
         let total: f64 = self.loads[..n].iter().sum();
         if self.state.stance[..n].iter().all(|s| *s) && self.loads[..n].iter().all(|f| *f > CONTACT_LOAD) {
-            self.carried_weight = total;
+            self.carried_weight = if self.carried_weight > 0.0 {
+                self.carried_weight + (total - self.carried_weight) * (self.dt / CARRIED_FILTER).min(1.0)
+            } else {
+                total
+            };
         }
         if self.carried_weight > 0.0 {
             let k = (self.dt / CARRIED_FILTER).min(1.0);
