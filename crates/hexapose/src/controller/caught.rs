@@ -41,11 +41,7 @@ impl Controller {
         let n = self.config.robot.n_legs();
         let total: f64 = self.loads[..n].iter().sum();
         if self.state.stance[..n].iter().all(|s| *s) && self.loads[..n].iter().all(|f| *f > CONTACT_LOAD) {
-            self.carried_weight = if self.carried_weight > 0.0 {
-                self.carried_weight + (total - self.carried_weight) * (self.dt / CARRIED_FILTER).min(1.0)
-            } else {
-                total
-            };
+            self.carried_weight = filtered_weight(self.carried_weight, total, self.dt);
         }
         if self.carried_weight > 0.0 {
             let k = (self.dt / CARRIED_FILTER).min(1.0);
@@ -57,5 +53,39 @@ impl Controller {
     /// the weight is known).
     pub(super) fn leg_caught(&self) -> bool {
         self.carried_weight > 0.0 && self.carried_share < CAUGHT_SHARE
+    }
+}
+
+/// The weight after a reading `total` (N) of every foot loaded, from `weight` (0: none yet, the
+/// reading taken as it is), `dt` s after the last: first-order over `CARRIED_FILTER`.
+fn filtered_weight(weight: f64, total: f64, dt: f64) -> f64 {
+    if weight > 0.0 {
+        weight + (total - weight) * (dt / CARRIED_FILTER).min(1.0)
+    } else {
+        total
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_weight_takes_its_first_reading_and_a_landings_jolt_moves_it_by_a_few_percent() {
+        let dt = 0.005;
+        // the served ramp robot: 28 N standing, one reading of 62 N in a catch-up burst
+        let w = filtered_weight(0.0, 28.0, dt);
+        assert_eq!(w, 28.0);
+        let jolted = filtered_weight(w, 62.0, dt);
+        assert!(jolted < 28.0 * 1.07, "{jolted}");
+        // the share a searching swing then sees (the feet carrying their 28 N) stays above
+        // CAUGHT_SHARE: no leg caught (the last reading alone made it 0.45)
+        assert!(28.0 / jolted > CAUGHT_SHARE && 28.0 / 62.0 < CAUGHT_SHARE);
+        // a weight that really changes (a load put on the robot) is followed within a second
+        let mut w = 28.0;
+        for _ in 0..200 {
+            w = filtered_weight(w, 40.0, dt);
+        }
+        assert!((w - 40.0).abs() < 1e-3, "{w}");
     }
 }
