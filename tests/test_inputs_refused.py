@@ -314,3 +314,11 @@ def test_a_configured_cycle_beyond_the_longest_is_refused(robot):
     with pytest.raises(HexaposeError, match="max_cycle_time"):
         hexapose.Controller(robot, cycle_time=20.0)
     assert hexapose.Controller(robot, cycle_time=20.0, limits={"max_cycle_time": 25.0}).limits["max_cycle_time"] == 25.0
+
+
+@pytest.mark.parametrize("flag, shown", [("--loads", "--loads feeds"), ("--log-ticks", "--log-ticks keeps")])
+def test_serves_kinematics_mode_refuses_the_options_of_a_loop_it_does_not_run(tmp_path, capsys, flag, shown):
+    assert main(["serve", "--no-browser", "--kinematics", flag, "--out", str(tmp_path / "o")]) == 2
+    line = _one_error(capsys)
+    assert shown in line and "kinematics mode" in line, line
+    assert not (tmp_path / "o").exists()

@@ -39,8 +39,10 @@ def images(tmp_path_factory) -> pathlib.Path:
 
 @pytest.fixture(scope="module")
 def ramp_server(tmp_path_factory):
+    # (--log-ticks: each loop's per-tick logs, to see what the served robot did if a test fails)
     with serving(HEXAPOSE, tmp_path_factory.mktemp("serve-ramp"),
-                 "--slope-deg", str(SLOPE_DEG), "--ramp-start", str(RAMP_START), "--loads") as served:
+                 "--slope-deg", str(SLOPE_DEG), "--ramp-start", str(RAMP_START), "--loads",
+                 "--log-ticks") as served:
         yield served
 
 
@@ -186,6 +188,12 @@ def test_the_gait_controls_show_the_controllers_limits_and_reach_the_controller(
     starts = _loop_starts(ramp_server["out"], at_least=2, timeout_s=20.0)
     assert len(starts) >= 2 and all(e["settings"]["loads"] is True for e in starts), starts
     assert tab.js("document.getElementById('body-kind').textContent") == "simulated, feet's loads"
+    # `serve --log-ticks`: the first loop (ended by the duty's restart) kept its per-tick logs,
+    # a row a tick, the stop in its run.json
+    first = ramp_server["out"] / "loop-1"
+    ticks = json.loads((first / "run.json").read_text())["ticks"]
+    for name in ("joints.csv", "state.csv", "feet.csv", "attitude.csv"):
+        assert len((first / name).read_text().splitlines()) == ticks + 1, name
 
 
 def _loop_starts(out: pathlib.Path, at_least: int, timeout_s: float) -> list[dict]:

@@ -217,6 +217,9 @@ class ControllerState:
     def step_refused_reason(self) -> str | None: ...
     @property
     def step_refused_at(self) -> tuple[int, float, float, float, float, float] | None: ...
+    stalled_s: float
+    @property
+    def stalled_reason(self) -> str | None: ...
     sensing: bool
     ground_height: float
     @property

@@ -42,12 +42,14 @@ EXIT_BAD_INPUT = 2
 """Bad input of any kind, as argparse uses for usage errors."""
 EXIT_SUPERVISOR = 3
 """`drive` and `run`: the supervisor stopped the robot (fell, dropped, unloaded, stuck,
-levelling_bound; docs/controller.md, "Supervisor"). 130: interrupted (Ctrl-C, SIGTERM)."""
+levelling_bound; docs/controller.md, "Supervisor"), or the controller's own safety stop
+(step_refused, stalled). 130: interrupted (Ctrl-C, SIGTERM)."""
 
 
 def stop_exit(code: str) -> int:
     """The exit status of a `drive` or `run` that did not complete: 130 interrupted,
-    `EXIT_SUPERVISOR` a safety stop (the supervisor's, or the controller's `step_refused`),
+    `EXIT_SUPERVISOR` a safety stop (the supervisor's, or the controller's `step_refused` or
+    `stalled`),
     else `EXIT_FAILURE`."""
     from .runtime.stops import CONTROLLER_STOPS, SUPERVISOR_STOPS
 

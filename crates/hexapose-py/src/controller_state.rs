@@ -285,6 +285,21 @@ impl PyControllerState {
         self.state.step_refused.map(|r| (r.leg, r.at_W.x, r.at_W.y, r.at_W.z, r.direction_W[0], r.direction_W[1]))
     }
 
+    /// s: how long in a row the steps of a walk have done none of it (the body's motion and
+    /// the phase both held by the back-off); 0: this step walked, or the robot stands. Longer
+    /// than a tick or two: the controller cannot go on (the supervisor's `stalled`)
+    #[getter]
+    fn stalled_s(&self) -> f64 {
+        self.state.stalled_s
+    }
+
+    /// why, while `stalled_s` > 0: the first failure of the step held, in words (a joint's
+    /// speed, a leg's reach, ...), or None
+    #[getter]
+    fn stalled_reason(&self) -> Option<String> {
+        self.state.stalled_by.map(|e| e.to_string())
+    }
+
     /// how many measured attitudes were not acted on since the start
     #[getter]
     fn attitudes_rejected(&self) -> u64 {

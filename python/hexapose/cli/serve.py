@@ -58,6 +58,9 @@ def register(commands: Any) -> None:
     p.add_argument("--no-level", dest="level", action="store_false",
                    help="start with levelling off (the page switches it)")
     add_loads_option(p)
+    p.add_argument("--log-ticks", action="store_true",
+                   help="keep each loop's per-tick logs (commands, joints, state, attitude, feet "
+                        "CSVs) in its folder under --out, as drive's")
     lim = ranges()
     p.add_argument("--watchdog-ms", type=in_range(*lim.LOOP_WATCHDOG_MS_RANGE, "ms", "LOOP_WATCHDOG_MS_RANGE"),
                    metavar="MS",
@@ -102,6 +105,8 @@ def _cmd_serve(args: argparse.Namespace) -> int:
         raise CliError("--sensor, --sensor-seed, --sensor-drift and --friction are for the simulated robot")
     if args.loads and args.kinematics:
         raise CliError("--loads feeds the feet's loads to the controller: the kinematics mode has none")
+    if args.log_ticks and args.kinematics:
+        raise CliError("--log-ticks keeps the loops' per-tick logs: the kinematics mode runs no loop")
     if args.servo_port is not None:
         if args.kinematics:
             raise CliError("--kinematics runs no robot: not with --servo-port")
@@ -132,7 +137,7 @@ def _cmd_serve(args: argparse.Namespace) -> int:
     settings = ServeSettings(host=args.host, port=args.port, rate=args.rate,
                              kinematics_only=args.kinematics, watchdog_s=watchdog_s,
                              step_height=args.step_height, ground=ground,
-                             require_token=True if args.token else None, loads=args.loads,
+                             require_token=True if args.token else None, loads=args.loads, log_ticks=args.log_ticks,
                              allow_hosts=tuple(args.allow_host))
     server = Server(robot, settings, out, make_body,
                     ControllerChoice(correction=args.correction, level=args.level, gait=args.gait))

@@ -55,6 +55,14 @@ REFUSED_STAND_S = 0.5
 """s: a scripted drive whose controller refused a step stands this long with every foot down
 before it stops `step_refused` (the body settles level on the ground it had)"""
 
+STALLED_S = 0.5
+"""s: a drive whose controller has done none of its walk this long in a row
+(`ControllerState.stalled_s`: neither the body's motion nor the phase feasible at any share)
+stops `stalled`, whatever its source (a script, the keyboard, the page): the gait would wait
+for good, a foot in the air, deaf to the command to stop walking. Half a tripod cycle at the
+default 1 s; a back-off at a joint's speed limit holds a tick or two (docs/controller.md,
+"The gait that stalled")"""
+
 
 class _NoLog:
     """Stands in for a per-tick CsvLog when the ticks are not logged (a live source)."""
@@ -158,12 +166,16 @@ class ControllerSource:
                    "u/o yaw, space stops, x quits"))
 
     def at(self, k: int, t: float, attitude: np.ndarray | None) -> Tick:
+        last = self._state
+        if last is not None and last.stalled_s >= STALLED_S:
+            raise Stop("stalled", f"stalled: the controller has done none of its walk for {last.stalled_s:.2f} s "
+                                  f"(neither the body's motion nor the gait's phase at any share: "
+                                  f"{last.stalled_reason}); the gait cannot go on")
         if self.script is not None:
             # a script cannot back off: once the controller has refused a step and every foot is
             # back on its ground, the drive stops (a live drive stands, refused, until its
             # command walks away from the step), standing `REFUSED_STAND_S` first: the body
             # settles on its feet, level, before the loop's hold
-            last = self._state
             down = last is not None and last.step_refused is not None and bool(np.all(last.in_stance))
             self._refused_down_s = self._refused_down_s + self.period if down else 0.0
             if self._refused_down_s >= REFUSED_STAND_S:

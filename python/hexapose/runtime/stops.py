@@ -16,10 +16,12 @@ __all__ = ["Stop", "StopSignals", "STOP_CODES", "SUPERVISOR_STOPS", "CONTROLLER_
 
 SUPERVISOR_STOPS = ("fell", "dropped", "unloaded", "stuck", "levelling_bound")
 """The supervisor's stop codes (`supervisor.SUPERVISOR_CODES`, the same)."""
-CONTROLLER_STOPS = ("step_refused",)
+CONTROLLER_STOPS = ("step_refused", "stalled")
 """The controller's own safety stops: `step_refused`, a scripted drive whose controller stopped
 the walk before a step the legs cannot take (`ControllerState.step_refused`), every foot back
-on its ground (a live drive stands instead, until its command walks away from the step)."""
+on its ground (a live drive stands instead, until its command walks away from the step);
+`stalled`, any drive whose controller has done none of its walk for `sources.STALLED_S`
+(`ControllerState.stalled_s`)."""
 STOP_CODES = ("completed", "quit", "interrupted", "overrun", "servo_silent", "sensor_silent",
               "servo_error", "servo_link_error", "sensor_link_error", "servo_missing",
               "not_at_start", "failed", *CONTROLLER_STOPS, *SUPERVISOR_STOPS)

@@ -102,6 +102,9 @@ class ServeSettings:
     loads: bool = False
     """the feet's loads in N as the controller's contact signal (`drive --loads`): the simulated
     feet's, or a real robot's servos' Present Load"""
+    log_ticks: bool = False
+    """each loop's per-tick logs (commands, joints, state, attitude, feet CSVs) in its folder, as
+    a drive's without its report: to see afterwards what the served robot did tick by tick"""
     ground: Any = None
     """the simulated ground (`sim.ground.GroundSettings`; None: flat), drawn by the page"""
     require_token: bool | None = None
@@ -235,7 +238,8 @@ class Server:
                 watcher = threading.Thread(target=watch, daemon=True, name="serve-stop")
                 watcher.start()
             settings = DriveSettings(watchdog_s=self.settings.watchdog_s, status_every_s=1e9,
-                                     log_ticks=False, loads=self.settings.loads)
+                                     log_ticks=self.settings.log_ticks, report=False,
+                                     loads=self.settings.loads)
             result: DriveResult = drive(self.controller, body, source, settings,
                                         new_run_folder(self.out / f"loop-{self.loop_runs}"))
             # a recording under way, or stopped at its cap, unwritten: to the writer thread, for

@@ -124,6 +124,8 @@ pub struct Controller {
     /// why the last step's first candidate was infeasible, or the margin a lift-off waited
     /// for (None: done in full)
     refusal: Option<Error>,
+    /// steps in a row that did none of their walk (`State::stalled_s`)
+    held_steps: u64,
     /// a contact signal has been given: touchdowns from it, per-foot ground heights (false:
     /// the controller is the one of a flat W plane, to the bit)
     sensing: bool,
@@ -234,6 +236,8 @@ impl Controller {
             loads_rejected: 0,
             heading_error: 0.0,
             step_refused: None,
+            stalled_s: 0.0,
+            stalled_by: None,
             n_legs: n,
         };
         let mut state = state;
@@ -269,6 +273,7 @@ impl Controller {
             level_blocked: [false; 3],
             level_heading: 0.0,
             refusal: None,
+            held_steps: 0,
             sensing: false,
             ground: Follower::default(),
             ground_slope: [0.0; 2],
@@ -476,6 +481,13 @@ impl Controller {
         self.steps += 1;
         self.state.time = self.steps as f64 * dt;
         self.state.clamps = clamps;
+        // walking, and none of the step's walk done (the body's motion and the phase both held
+        // by the back-off, whatever the posture did): a stall while it lasts
+        let [body, phase, _] = self.state.progress;
+        let stalled = walking && body == 0.0 && phase == 0.0;
+        self.held_steps = if stalled { self.held_steps.saturating_add(1) } else { 0 };
+        self.state.stalled_s = self.held_steps as f64 * dt;
+        self.state.stalled_by = if self.held_steps > 0 { self.refusal } else { None };
         self.state.measured_attitude = given_attitude.copied();
         if self.config.levelling.enabled {
             // the integrator stands still next step on an axis the posture did not follow

@@ -9,6 +9,8 @@ use crate::levelling::LevellingState;
 use crate::pose::Pose;
 use crate::rotation::{Mat3, Vec3};
 
+use crate::error::Error;
+
 use super::levelling::AttitudeRejection;
 use super::loads::LoadRejection;
 use super::refusal::StepRefusal;
@@ -240,6 +242,15 @@ pub struct State {
     /// to step onto, or found none within its search): the walk towards it is refused until
     /// the command walks away from it (None: none, or lifted)
     pub step_refused: Option<StepRefusal>,
+    /// s: how long in a row the steps of a walk have done none of it (`walking`, and the
+    /// back-off found no share of the body's motion nor of the phase feasible: `progress`'
+    /// first two 0; 0: this step walked, or the robot stands). A tick or two at a joint's
+    /// speed limit is nothing; longer, the controller cannot go on (a target it cannot reach
+    /// at the joints' speed) and would wait for good: the supervisor's `stalled`
+    pub stalled_s: f64,
+    /// why, while `stalled_s` > 0: the first failure of the step held (a joint's speed, a
+    /// leg's reach, ...)
+    pub stalled_by: Option<Error>,
     pub(super) n_legs: usize,
 }
 

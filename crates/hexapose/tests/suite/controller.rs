@@ -556,3 +556,33 @@ fn a_sag_model_without_stiffness_is_refused_by_the_controller() {
     config.sag = Some(sag);
     assert!(Controller::new(&config).is_err());
 }
+
+#[test]
+fn a_controller_that_can_do_none_of_its_step_counts_the_stall_and_says_why_and_one_that_moves_never_does() {
+    // the joints' speed checked far below what the walk is planned at (set after the
+    // configuration: the walk's speed is the default's): once walking, no share of a step is
+    // within it, and every step is held whole
+    let mut config = hexapod(Correction::Rolling, GaitKind::Tripod);
+    let walk = walking(&config, 0.1, 0.0, 0.0);
+    let mut free = Controller::new(&config).unwrap();
+    config.limits.max_joint_speed = 1e-3;
+    let mut slow = Controller::new(&config).unwrap();
+    let dt = 1.0 / RATE;
+    let (mut held, mut last_moving) = (0, 0);
+    for k in 1..=2000 {
+        let s = slow.step(&walk, None);
+        if s.walking && s.progress[0] == 0.0 && s.progress[1] == 0.0 {
+            held += 1;
+            // the stall's length is the steps held in a row, and its reason the joint's speed
+            assert!((s.stalled_s - (k - last_moving) as f64 * dt).abs() < 1e-12, "step {k}: {}", s.stalled_s);
+            assert!(matches!(s.stalled_by, Some(Error::JointSpeed { max_rad_s, .. }) if max_rad_s == 1e-3), "{:?}", s.stalled_by);
+        } else {
+            last_moving = k;
+            assert!(s.stalled_s == 0.0 && s.stalled_by.is_none());
+        }
+        let f = free.step(&walk, None);
+        assert!(f.stalled_s == 0.0 && f.stalled_by.is_none(), "the free walk held at step {k}");
+    }
+    assert!(held > 1000 && slow.state().stalled_s > 1.0, "held {held} steps, stalled {} s", slow.state().stalled_s);
+    assert!(free.state().walking && free.state().X_WB.position.x > 0.1);
+}

@@ -1,0 +1,110 @@
+"""A gait that cannot go on is stopped, never left waiting (docs/controller.md, "The gait that
+stalled"): a controller that has done none of its walk for `STALLED_S` in a row stops the drive
+`stalled`, naming why; and the swing that stalled the served robot on its 10 deg ramp (a face
+swing met just short of its foothold, whose set-back turned with the foothold's retarget) now
+lands, under the served loop's late ticks and holds, closed through the simulated robot in
+simulated time."""
+
+from __future__ import annotations
+
+import json
+import math
+import random
+
+import numpy as np
+import pytest
+
+from hexapose import Command, Controller, Robot
+from hexapose.drive.job import DriveSettings, drive
+from hexapose.drive.script import CommandScript, ScriptEntry
+from hexapose.options import EXIT_SUPERVISOR, stop_exit
+from hexapose.pose import Pose
+from hexapose.runtime.bodies import SimBody
+from hexapose.runtime.sources import STALLED_S
+from hexapose.runtime.stops import CONTROLLER_STOPS
+from hexapose.sim.ground import GroundSettings
+
+RATE = 200.0
+PERIOD = 1.0 / RATE
+
+
+@pytest.fixture(scope="module")
+def robot():
+    return Robot.default()
+
+
+def _entry(t, forward):
+    return ScriptEntry(t, (forward, 0.0, 0.0), None, None, None, None, None, None)
+
+
+def test_a_drive_whose_controller_can_do_none_of_its_walk_stops_stalled_naming_the_joint(robot, tmp_path):
+    # the joints' speed checked at 0.001 rad/s (the walk planned at the default 6): once the
+    # first legs swing, no share of a step is within it
+    controller = Controller(robot, rate=RATE, limits={"max_joint_speed": 1e-3})
+    walk = CommandScript([_entry(0.0, 0.0), _entry(0.2, 0.1)])
+    result = drive(controller, SimBody(robot), walk, DriveSettings(duration=4.0, sim_time=True, report=False), tmp_path)
+    assert result.code == "stalled" and result.code in CONTROLLER_STOPS
+    assert stop_exit(result.code) == EXIT_SUPERVISOR
+    assert "done none of its walk for 0.50 s" in result.reason and "joint speed" in result.reason
+    # stopped STALLED_S after its last walking step, not at the end of the 4 s
+    t_stop = result.summary["controller_time_s"]
+    assert 0.2 + STALLED_S <= t_stop < 1.5, t_stop
+    events = [json.loads(line) for line in (tmp_path / "events.jsonl").read_text().splitlines()]
+    assert any(e.get("event") == "stop" and e.get("code") == "stalled" for e in events)
+    # the same walk under the default limit walks on to its end
+    free = drive(Controller(robot, rate=RATE), SimBody(robot), CommandScript([_entry(0.0, 0.0), _entry(0.2, 0.1)]),
+                 DriveSettings(duration=1.5, sim_time=True, report=False), tmp_path / "free")
+    assert free.code == "completed", free.reason
+
+
+def test_on_the_10_deg_ramp_under_late_ticks_and_holds_every_walk_ends_soon_after_its_release(robot):
+    # the served loop's wall clock in simulated time: the controller is fed the simulated
+    # body's attitude and loads each tick, as `serve --loads` does; 3 % of ticks late by 5-45 ms
+    # (the physics waits, then catches up in one go: the ticks after it find it unmoved), 0.3 %
+    # holds of 50-100 ms (the later deadlines move on by it). Seeded: with the face swing's old
+    # set-back this seed's third walk stalled at 13.9 s, three feet in the air, for good
+    rng = random.Random(6)
+    body = SimBody(robot, ground=GroundSettings(slope=math.radians(10.0), ramp_start=-0.6))
+    controller = Controller(robot, correction="rolling", rate=RATE, level=True)
+
+    class _NoEvents:
+        def write(self, *_args, **_kw):
+            pass
+
+    body.start(controller.state.joint_commands, _NoEvents(), 0.0)
+    pose = Pose.from_euler([0.0, 0.0, float(robot.stance_pose.position[2])], [0.0, 0.0, 0.0], "ypr")
+    stand = Command(velocity=(0.0, 0.0, 0.0), pose=pose, step_height=0.03, cycle_time=1.0)
+    forward = Command(velocity=(0.149, 0.0, 0.0), pose=pose, step_height=0.03, cycle_time=1.0)
+    k, held_s, worst_stall = 0, 0.0, 0.0
+
+    def tick(command):
+        nonlocal k, held_s, worst_stall
+        q = controller.step(command, body.attitude(), None, body.feet()[0])
+        body.send(q, k)
+        k += 1
+        late, r = 0.0, rng.random()
+        if r < 0.003:
+            held_s += rng.uniform(0.05, 0.1)
+        elif r < 0.03:
+            late = rng.uniform(0.005, 0.045)
+        body.advance(k * PERIOD + held_s + late)
+        worst_stall = max(worst_stall, controller.state.stalled_s)
+
+    for _ in range(int(rng.uniform(0.5, 5.0) / PERIOD)):
+        tick(stand)
+    ends = []
+    for _walk in range(3):
+        for _ in range(int(rng.uniform(0.3, 2.5) / PERIOD)):
+            tick(forward)
+        released = k
+        while controller.state.walking and k - released < 3.0 / PERIOD:
+            tick(stand)
+        ends.append((k - released) * PERIOD)
+        assert not controller.state.walking, (f"walk {_walk + 1} still walking 3 s after its release "
+                                              f"(stalled {controller.state.stalled_s:.2f} s: "
+                                              f"{controller.state.stalled_reason})")
+        for _ in range(int(rng.uniform(0.2, 3.0) / PERIOD)):
+            tick(stand)
+    # each walk ends within its cycle and a hand-over (1.14-1.84 s here), never stalled for long
+    assert max(ends) < 2.5 and worst_stall < STALLED_S, (ends, worst_stall)
+    assert float(body.position()[0]) > 0.25  # it walked up the ramp
