@@ -72,9 +72,10 @@ def test_on_the_10_deg_ramp_under_late_ticks_and_holds_every_walk_ends_soon_afte
             pass
 
     body.start(controller.state.joint_commands, _NoEvents(), 0.0)
-    pose = Pose.from_euler([0.0, 0.0, float(robot.stance_pose.position[2])], [0.0, 0.0, 0.0], "ypr")
+    # the page's posture and its W: the stance height, the speed limit at the page's 1 s cycle
+    pose = Pose.from_euler([0.0, 0.0, 0.29], [0.0, 0.0, 0.0], "ypr")
     stand = Command(velocity=(0.0, 0.0, 0.0), pose=pose, step_height=0.03, cycle_time=1.0)
-    forward = Command(velocity=(0.149, 0.0, 0.0), pose=pose, step_height=0.03, cycle_time=1.0)
+    forward = Command(velocity=(0.14923636363636367, 0.0, 0.0), pose=pose, step_height=0.03, cycle_time=1.0)
     k, held_s, worst_stall = 0, 0.0, 0.0
 
     def tick(command):
