@@ -204,3 +204,24 @@ def test_tare_zeroes_heading_only():
 def test_mounting_must_be_a_rotation():
     with pytest.raises(hexapose.HexaposeError):
         wm.AttitudeConverter(np.diag([1.0, 1.0, -1.0]))
+
+
+def test_a_stray_header_byte_before_a_frame_does_not_swallow_it():
+    # 55 before an angle frame numbered 3 after a zero sample: 55 55 53 0 0 0 0 0 0 3 0 is a
+    # type-55 frame whose 8-bit checksum passes, made of the real frame's own bytes (Hypothesis
+    # found it: the frame was lost); it is taken only when a header follows it, which here it
+    # does not, so the search goes on one byte later and finds the real one
+    stream = (wm.frame(wm.ANGLE, (0, 0, 0, 2)) + wm.frame(wm.ACCELERATION, (0, 0, 0, 0)) + b"\x55"
+              + wm.frame(wm.ANGLE, (0, 0, 0, 3)) + wm.frame(wm.ACCELERATION, (0, 0, 0, 0)))
+    parser = wm.FrameParser()
+    got = parser.feed(stream)
+    assert [g.version for g in got] == [2, 3]
+    assert parser.frame_errors >= 1 and parser.other_frames[wm.ACCELERATION] == 1  # the last one waits
+
+
+def test_an_angle_frame_is_returned_at_once_and_another_kind_waits_for_the_next_header():
+    parser = wm.FrameParser()
+    assert len(parser.feed(wm.frame(wm.ANGLE, (1, 2, 3, 0)))) == 1  # no wait for what follows
+    assert parser.feed(wm.frame(wm.ACCELERATION, (0, 0, 0, 0))) == [] and not parser.other_frames
+    parser.feed(b"\x55")  # the next frame's header: the acceleration frame is taken
+    assert parser.other_frames[wm.ACCELERATION] == 1

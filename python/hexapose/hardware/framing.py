@@ -40,6 +40,12 @@ class FrameSplitter:
         """The frame's value; raises CrcError or FrameError."""
         raise NotImplementedError
 
+    def confirmed_by_next(self, buf: bytearray) -> bool:
+        """Whether the frame at the start of `buf` is taken only once the bytes after it start
+        a header (a frame whose check is too weak to trust alone; it waits for them). None by
+        default."""
+        return False
+
     def accept(self, value: Any, out: list) -> None:
         out.append(value)
 
@@ -67,6 +73,14 @@ class FrameSplitter:
                 continue
             if len(buf) < total:
                 return out
+            if self.confirmed_by_next(buf):
+                h = len(self.header)
+                if len(buf) < total + h:
+                    return out
+                if buf[total:total + h] != self.header:
+                    self.frame_errors += 1
+                    self._drop_one(buf)
+                    continue
             try:
                 value = self.decode(bytes(buf[:total]))
             except CrcError:

@@ -151,7 +151,15 @@ class FrameParser(FrameSplitter):
     Byte-by-byte resynchronisation: a frame must start 55 <known type>; otherwise (counted in
     `frame_errors`), or when its checksum fails (counted in `checksum_errors`), one byte is
     dropped and the search goes on. Frames of other types are counted in `other_frames` (a
-    Counter by type)."""
+    Counter by type).
+
+    A frame of another type than the angle is taken only once the next frame's header follows
+    it (`confirmed_by_next`; else a `frame_errors` and one byte dropped): a stray 55 byte before
+    a frame makes a frame of type 55 of it and that frame's own bytes, and the 8-bit checksum
+    passes 1 time in 256 (an angle frame numbered 3 after a zero sample always: the frame was
+    lost). The angle frames, which the parser returns, are taken at once (waiting for the next
+    frame would add its 10 ms to every reading); a false one needs two stray bytes, 55 53, and
+    the checksum's chance."""
 
     header = bytes([HEADER])
     min_bytes = 2  # header, type
@@ -165,6 +173,9 @@ class FrameParser(FrameSplitter):
 
     def decode(self, frame: bytes) -> RawFrame:
         return decode_frame(frame)
+
+    def confirmed_by_next(self, buf: bytearray) -> bool:
+        return buf[1] != ANGLE
 
     def feed_frames(self, chunk: bytes) -> list[RawFrame]:
         return self.split(chunk)
