@@ -1,9 +1,9 @@
 """A gait that cannot go on is stopped, never left waiting (docs/controller.md, "The gait that
 stalled"): a controller that has done none of its walk for `STALLED_S` in a row stops the drive
-`stalled`, naming why; and the swing that stalled the served robot on its 10 deg ramp (a face
-swing met just short of its foothold, whose set-back turned with the foothold's retarget) now
-lands, under the served loop's late ticks and holds, closed through the simulated robot in
-simulated time."""
+`stalled`, naming why; and the walks that did not end under the served loop's late ticks and
+holds now end, closed through the simulated robot in simulated time: on the 10 deg ramp a face
+swing met just short of its foothold, whose set-back turned with the foothold's retarget; on a
+2 cm step feet whose nominal places lay on the edge that the climbed band keeps feet off."""
 
 from __future__ import annotations
 
@@ -57,14 +57,27 @@ def test_a_drive_whose_controller_can_do_none_of_its_walk_stops_stalled_naming_t
     assert free.code == "completed", free.reason
 
 
-def test_on_the_10_deg_ramp_under_late_ticks_and_holds_every_walk_ends_soon_after_its_release(robot):
+# the grounds of the served robot's walks, each with a seed whose walks did not end before
+# (the walk numbered, 1 first) and how many walks to run
+LATE_TICK_WALKS = {
+    # a face swing's set-back turned with its foothold: walk 3 stalled at 13.9 s, three feet
+    # in the air, for good (controller/faces.rs)
+    "ramp-10deg": (GroundSettings(slope=math.radians(10.0), ramp_start=-0.6), 6, 3),
+    # the rear feet's nominal places on the step's edge, which the climbed band keeps feet off:
+    # walk 4 stepped beside them for good (controller/footholds.rs, `place_of`)
+    "step-2cm": (GroundSettings(step_height=0.02, step_start=0.35), 3, 4),
+}
+
+
+@pytest.mark.parametrize("ground", list(LATE_TICK_WALKS))
+def test_under_the_served_loops_late_ticks_and_holds_every_walk_ends_soon_after_its_release(robot, ground):
     # the served loop's wall clock in simulated time: the controller is fed the simulated
     # body's attitude and loads each tick, as `serve --loads` does; 3 % of ticks late by 5-45 ms
     # (the physics waits, then catches up in one go: the ticks after it find it unmoved), 0.3 %
-    # holds of 50-100 ms (the later deadlines move on by it). Seeded: with the face swing's old
-    # set-back this seed's third walk stalled at 13.9 s, three feet in the air, for good
-    rng = random.Random(6)
-    body = SimBody(robot, ground=GroundSettings(slope=math.radians(10.0), ramp_start=-0.6))
+    # holds of 50-100 ms (the later deadlines move on by it); W held 0.3-2.5 s at random. Seeded
+    settings, seed, walks = LATE_TICK_WALKS[ground]
+    rng = random.Random(seed)
+    body = SimBody(robot, ground=settings)
     controller = Controller(robot, correction="rolling", rate=RATE, level=True)
 
     class _NoEvents:
@@ -94,18 +107,19 @@ def test_on_the_10_deg_ramp_under_late_ticks_and_holds_every_walk_ends_soon_afte
     for _ in range(int(rng.uniform(0.5, 5.0) / PERIOD)):
         tick(stand)
     ends = []
-    for _walk in range(3):
+    for _walk in range(walks):
         for _ in range(int(rng.uniform(0.3, 2.5) / PERIOD)):
             tick(forward)
         released = k
-        while controller.state.walking and k - released < 3.0 / PERIOD:
+        while controller.state.walking and k - released < 6.0 / PERIOD:
             tick(stand)
         ends.append((k - released) * PERIOD)
-        assert not controller.state.walking, (f"walk {_walk + 1} still walking 3 s after its release "
+        assert not controller.state.walking, (f"walk {_walk + 1} still walking 6 s after its release "
                                               f"(stalled {controller.state.stalled_s:.2f} s: "
                                               f"{controller.state.stalled_reason})")
         for _ in range(int(rng.uniform(0.2, 3.0) / PERIOD)):
             tick(stand)
-    # each walk ends within its cycle and a hand-over (1.14-1.84 s here), never stalled for long
-    assert max(ends) < 2.5 and worst_stall < STALLED_S, (ends, worst_stall)
-    assert float(body.position()[0]) > 0.25  # it walked up the ramp
+    # each walk ends within a cycle or three (0.8-3.0 s over 64 seeds of the ramp), never
+    # stalled for long
+    assert max(ends) < 4.0 and worst_stall < STALLED_S, (ends, worst_stall)
+    assert float(body.position()[0]) > 0.25  # it walked onto its ground

@@ -92,12 +92,22 @@ impl Controller {
         self.on_top(from, p)
     }
 
-    /// true when no foot is in the air and every foot is within `HOME` of its nominal place
+    /// true when no foot is in the air and every foot is within `HOME` of its place
+    /// (`place_of`)
     pub(super) fn all_home(&self) -> bool {
-        self.legs[..self.config.robot.n_legs()].iter().zip(self.config.footholds()).all(|(mode, p_HF)| match mode {
-            LegMode::Stance { p_WF, .. } => (self.heading.point_in_world(p_HF) - p_WF).xy().norm() < HOME,
+        self.legs[..self.config.robot.n_legs()].iter().enumerate().all(|(i, mode)| match mode {
+            LegMode::Stance { p_WF, .. } => (self.place_of(i) - p_WF).xy().norm() < HOME,
             LegMode::Swing { .. } => false,
         })
+    }
+
+    /// Where a step of a standing robot would put foot `i` (W; its x, y count): its nominal
+    /// place under the heading frame, short of a refused step and off a step's edge seen, as a
+    /// lift-off plans it. A foot there is home: with a nominal place on an edge that a band keeps
+    /// feet off, the foot landed beside it at every step and the gait, never home, stepped on
+    /// for good after its command stopped (the served robot on a 2 cm step, late ticks).
+    pub(super) fn place_of(&self, i: usize) -> Vec3 {
+        self.off_edge(self.short_of_refusal(self.heading.point_in_world(&self.config.footholds()[i])))
     }
 }
 

@@ -146,7 +146,7 @@ impl Controller {
                 }
             }
             // stopping: a foot already at its place stays down
-            if due[i].is_finite() && stopping && (self.heading.point_in_world(&self.config.footholds[i]) - here).xy().norm() < HOME {
+            if due[i].is_finite() && stopping && (self.place_of(i) - here).xy().norm() < HOME {
                 due[i] = f64::INFINITY;
             }
         }
