@@ -154,6 +154,61 @@ pub fn swing_point_vertical(from: &Vec3, to: &Vec3, height: f64, tau: f64, band:
     from + (to - from) * Profile::MinJerk.s((tau / moved).min(1.0)) + Vec3::z() * (height * lift)
 }
 
+/// The swing path of a foot that climbs a step and lands slowly (with the feet's loads, a
+/// `landing_share` = `share` > 0 and its foothold `to` planned on a step's top, above the
+/// ground its gradient expected: `Controller::climbs`): straight up until its lowest point is
+/// `band` above the foothold (the top, with the band's margin), only then along (minimum jerk,
+/// done by 1 - `share` of the swing) while it rises on to its peak, `height` above the higher of
+/// lift-off and foothold, and down to the band's top over the foothold; then the last `band`
+/// straight down as `swing_point_vertical`'s, ever slower (the same heights and speeds at the
+/// same shares of the band). Why: the vertical landing goes along while it rises, and on the
+/// 4 cm step up reached its foothold's x by a quarter of the swing still below the step's top:
+/// its foot ran into the edge at 125 N (the default path, 49 N). Position and velocity are
+/// continuous (the move along starts and ends at rest; the descent meets the band with its
+/// slope). A `height` no more than `band` above the foothold has nothing to clear first: it
+/// goes along from lift-off.
+pub fn swing_point_climbing(from: &Vec3, to: &Vec3, height: f64, tau: f64, band: f64, share: f64) -> Vec3 {
+    let tau = tau.clamp(0.0, 1.0);
+    let share = share.clamp(0.05, 0.8);
+    let moved = 1.0 - share;
+    let peak_t = 0.6 * moved;
+    let band = band.max(0.0);
+    let top = to.z + band;
+    let peak_z = from.z.max(to.z) + height.max(band);
+    let rise = |u: f64| u + u * u - u * u * u;
+    let z = if tau <= peak_t {
+        from.z + (peak_z - from.z) * rise(tau / peak_t)
+    } else if tau < moved {
+        // from the peak at rest to the band's top with the band's slope there, per unit of tau
+        let (_, top_share) = band_speed_shares();
+        let w = moved - peak_t;
+        let t = (tau - peak_t) / w;
+        let slope = -band * top_share / share * w;
+        let (t2, t3) = (t * t, t * t * t);
+        (2.0 * t3 - 3.0 * t2 + 1.0) * peak_z + (-2.0 * t3 + 3.0 * t2) * top + (t3 - t2) * slope
+    } else {
+        let r = swing_profile::LANDING_SLOWDOWN;
+        let u = ((tau - moved) / share).min(1.0);
+        to.z + band * (libm::exp((1.0 - u) * libm::log(r)) - 1.0) / (r - 1.0)
+    };
+    // the share of the rise at which its lowest point is the band's top: rise(u) is increasing
+    // on [0, 1], found by bisection (the ends: none to clear, or the peak itself)
+    let f = if peak_z > from.z { ((top - from.z) / (peak_z - from.z)).clamp(0.0, 1.0) } else { 0.0 };
+    let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
+    for _ in 0..40 {
+        let mid = 0.5 * (lo + hi);
+        if rise(mid) < f {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let t_up = hi * peak_t;
+    let along = Profile::MinJerk.s(((tau - t_up) / (moved - t_up)).clamp(0.0, 1.0));
+    let p = from + (to - from) * along;
+    Vec3::new(p.x, p.y, z)
+}
+
 /// The path of a swing whose leg was caught on an edge (with the feet's loads, `caught`: its
 /// foot searched below its foothold while its shin rested on a step's edge just ahead;
 /// `Controller::raise` starts it again from where the foot is): straight up to its peak,
@@ -289,5 +344,47 @@ mod tests {
         assert!((swing_point_vertical(&from, &to, h, 1.0, band, share) - to).norm() < 1e-12);
         assert!((swing_point_vertical(&from, &to, h, 0.0, band, share) - from).norm() < 1e-12);
         assert!((swing_point_vertical(&from, &to, h, 1.0 - share, band, share).z - (to.z + band)).abs() < 1e-12, "the band's top");
+    }
+    #[test]
+    fn a_climbing_landing_goes_straight_up_above_the_top_before_it_goes_along_then_down_its_band_as_the_vertical_one() {
+        // the tripod's middle foot 1 cm short of the 4 cm step's face (its front touches it),
+        // its foothold 5 cm on, on the top: the 3 cm swing, the 12 mm band, share 1/2
+        let (from, to, h, band, share) = (Vec3::new(0.30, 0.2, 0.0), Vec3::new(0.35, 0.2, 0.04), 0.03, 0.012, 0.5);
+        let d = 1e-6;
+        let moved = 1.0 - share;
+        let mut went_along = false;
+        for k in 0..=1000 {
+            let tau = k as f64 / 1000.0;
+            let p = swing_point_climbing(&from, &to, h, tau, band, share);
+            if k < 1000 {
+                assert!((swing_point_climbing(&from, &to, h, tau + d, band, share) - p).norm() < 1e-6, "a jump at tau {tau}");
+            }
+            // not a millimetre along until its lowest point is over the top by the band, and
+            // no lower until it is over its foothold: the face is never met on the way,
+            // wherever it stands between lift-off and foothold
+            if (p.xy() - from.xy()).norm() > 1e-9 && tau < moved {
+                went_along = true;
+                assert!(p.z >= to.z + band - 1e-9, "{} m along at {} m, under the top's band at tau {tau}", (p.xy() - from.xy()).norm(), p.z);
+            }
+            // never higher than its peak, the height above the higher end
+            assert!(p.z <= to.z + h + 1e-12, "{} at tau {tau}", p.z);
+            // over the foothold from 1 - share on: the vertical landing's band, to the bit's
+            // tolerance (the same heights at the same shares, hence the same speeds)
+            if tau >= moved {
+                assert!((p.x - to.x).abs() < 1e-12 && (p.y - to.y).abs() < 1e-12, "moving along at tau {tau}");
+                let v = swing_point_vertical(&from, &to, h, tau, band, share);
+                assert!((p.z - v.z).abs() < 1e-12, "{} against the vertical band's {} at tau {tau}", p.z, v.z);
+            }
+        }
+        assert!(went_along);
+        assert!((swing_point_climbing(&from, &to, h, 0.0, band, share) - from).norm() < 1e-12);
+        assert!((swing_point_climbing(&from, &to, h, 1.0, band, share) - to).norm() < 1e-12);
+        // the vertical landing, by contrast, is along the way while still under the top: what ran
+        // the foot into the edge
+        let p = swing_point_vertical(&from, &to, h, 0.1, band, share);
+        assert!((p.x - from.x) > 0.002 && p.z < to.z, "{p:?}");
+        // and the ground: a step down (the foothold below) has nothing to clear, along from the start
+        let low = Vec3::new(0.35, 0.2, -0.04);
+        assert!(swing_point_climbing(&from, &low, h, 0.05, band, share).x > from.x);
     }
 }

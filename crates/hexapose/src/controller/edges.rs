@@ -22,7 +22,9 @@
 use crate::math::sqrt;
 use crate::rotation::Vec3;
 
-use super::footholds::MAX_FALLING_GRADE;
+use super::footholds::{foothold_height, MAX_FALLING_GRADE};
+use super::touchdown::LANDING_BAND;
+use super::types::ByFace;
 use super::Controller;
 
 /// m: the least fall from a lift-off to the landing that says the foot stepped off an edge
@@ -34,6 +36,15 @@ pub(super) const EDGE_DROP: f64 = 0.025;
 
 /// m: how much further than the foot's radius a foothold is kept from the band the edge lies in
 pub(super) const EDGE_MARGIN: f64 = 0.005;
+
+/// m: a foothold short of a climbed face by less than this (along the band's normal, from its
+/// near side) lands on the default path, not the vertical one (`Controller::by_face`): the band's
+/// normal is one climbing foot's line, and the wave's front right foot's (drifting 9 mm sideways
+/// over its 8.7 cm step) slanted it 5.6 deg, 3.6 cm across the 37 cm to the feet of the other
+/// side: the middle foot's foothold, kept its 1.5 cm off that band, came down straight beside the
+/// real face, on its edge (landing_share 0.5: the right side lifted off its feet for 0.3 s,
+/// 1.2 deg of roll)
+pub(super) const FACE_NEAR: f64 = 0.03;
 
 /// the least cosine between two feet's lines for the second to narrow the first's band (the
 /// same edge); below it, the second's band replaces it (another edge)
@@ -209,6 +220,31 @@ impl Controller {
         match self.edge {
             Some(band) => band.on_top(from, p),
             None => p,
+        }
+    }
+
+    /// Where the foothold `p` (W, `sensed_foothold`'s) of a swing from `from` along `grade` lies
+    /// against the face a foot climbed (`ByFace`): `Climbs` where it is planned more than the
+    /// landing's band (`LANDING_BAND`) above the height its gradient carries (`on_top`: the face
+    /// stands across its way, and a path that goes along before it is above the top runs into
+    /// the edge: the vertical landing, 125 N on the 4 cm step up); `Short` from short of the face
+    /// to within `FACE_NEAR` of it; else `Away` (on a ramp, whatever its slope, the foothold is
+    /// the gradient's: no climb).
+    pub(super) fn by_face(&self, from: &Vec3, grade: &[f64; 2], p: &Vec3) -> ByFace {
+        if p.z - foothold_height(from, grade, p, self.max_graded_rise()) > LANDING_BAND {
+            return ByFace::Climbs;
+        }
+        match self.edge {
+            Some(band) if band.rises() => {
+                let [nx, ny] = band.normal_W;
+                let (s_from, s_p) = (from.x * nx + from.y * ny, p.x * nx + p.y * ny);
+                if s_from < band.top && s_p > band.top - FACE_NEAR && s_p <= band.below {
+                    ByFace::Short
+                } else {
+                    ByFace::Away
+                }
+            }
+            _ => ByFace::Away,
         }
     }
 

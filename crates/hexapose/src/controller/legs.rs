@@ -95,7 +95,7 @@ impl Controller {
                         (leg.inverse(i, &p_L, leg.tibia_length).map_err(cause)?, p_WF, Some(p_L))
                     }
                 }
-                LegMode::Swing { from, p_WF: planned, lift, share, height, aired, depth, grade, raised, back, advance, over, face } => {
+                LegMode::Swing { from, p_WF: planned, lift, share, height, aired, depth, grade, raised, back, advance, over, face, by_face } => {
                     let tau = ((phase1 - lift) / share).clamp(0.0, 1.0);
                     // the foothold follows the prediction as the command changes, at a bounded
                     // speed that vanishes at touchdown (the swing point moves by no more)
@@ -114,7 +114,7 @@ impl Controller {
                     let most = if retarget && !back { RETARGET_SPEED * l.max_forward * (1.0 - tau) * dt } else { 0.0 };
                     let norm = step.norm();
                     let p_WF = if norm > most { planned + step * (most / norm) } else { wanted };
-                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over, face };
+                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over, face, by_face };
                     // the swing ends where the stance begins: the foothold, or the contact
                     // point of the stateless correction at this pose
                     let to = if self.corrected && !self.rolls {
@@ -129,7 +129,7 @@ impl Controller {
                     } else if self.sensing {
                         // where the ground is a guess: the last of the descent slowly (over an
                         // edge its leg caught on, back from a face it met: `sensed_swing_point`)
-                        self.sensed_swing_point(&from, &to, height, tau, raised, over, face)
+                        self.sensed_swing_point(&from, &to, height, tau, raised, over, face, by_face)
                     } else {
                         swing_point(&from, &to, height, tau)
                     };

@@ -16,7 +16,7 @@ use super::footholds::HOME;
 use super::heading::Heading;
 use super::loads::CONTACT_LOAD;
 use super::refusal::StepRefusal;
-use super::types::LegMode;
+use super::types::{ByFace, LegMode};
 use super::Controller;
 
 /// s: with the feet's loads, how long before its lift-off's phase a stance foot that carries no
@@ -198,14 +198,16 @@ impl Controller {
                     let mut p_WF = self.off_edge(self.short_of_refusal(self.foothold(i, &heading, &targets.twist, &targets.goal, ahead)));
                     let from = self.state.contacts[i];
                     let grade = self.grade(i, &from);
+                    let mut by_face = ByFace::Away;
                     if self.sensing {
                         p_WF = self.sensed_foothold(&from, &grade, p_WF);
+                        by_face = self.by_face(&from, &grade, &p_WF);
                     }
                     // on time: the swing from its phase; late: from now, landing on time (the
                     // clock stopped while it waited: it is late by one step at most)
                     // (early, `EARLY_LIFT`: from now, landing on time too)
                     let (lift, share) = if first > phase1 || first < phase0 { (phase1, first + share - phase1) } else { (first, share) };
-                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height: targets.step_height, aired: false, depth: 0.0, grade, raised: 0, back: false, advance: [0.0; 2], over: false, face: false };
+                    legs[i] = LegMode::Swing { from, p_WF, lift, share, height: targets.step_height, aired: false, depth: 0.0, grade, raised: 0, back: false, advance: [0.0; 2], over: false, face: false, by_face };
                     due[i] = f64::INFINITY;
                 }
             }

@@ -11,7 +11,7 @@
 
 use crate::rotation::Vec3;
 
-use super::types::{Command, LegMode};
+use super::types::{ByFace, Command, LegMode};
 use super::Controller;
 
 /// m/s: a commanded velocity left this small once its part towards a refused step is taken
@@ -168,7 +168,7 @@ impl Controller {
         to.x -= RETREAT * direction_W[0];
         to.y -= RETREAT * direction_W[1];
         let height = height + (lifted.z - point.z).max(0.0);
-        let mode = LegMode::Swing { from: *point, p_WF: to, lift: now, share, height, aired: false, depth: 0.0, grade, raised: 0, back: true, advance: [0.0; 2], over: false, face: false };
+        let mode = LegMode::Swing { from: *point, p_WF: to, lift: now, share, height, aired: false, depth: 0.0, grade, raised: 0, back: true, advance: [0.0; 2], over: false, face: false, by_face: ByFace::Away };
         (mode, StepRefusal { leg: i, reason, time_s, at_W: *point, direction_W, back_to_W: to })
     }
 }

@@ -9,7 +9,7 @@ use crate::body::MAX_LEGS;
 use crate::foot::GroundPlane;
 use crate::pose::Pose;
 use crate::rotation::Vec3;
-use crate::swing::{swing_point_landing, swing_point_over, swing_point_vertical, swing_profile, vertical_landing_end_speed};
+use crate::swing::{swing_point_climbing, swing_point_landing, swing_point_over, swing_point_vertical, swing_profile, vertical_landing_end_speed};
 
 use super::backoff::{cause, Infeasible};
 use super::caught::CAUGHT_ADVANCE;
@@ -18,7 +18,7 @@ use super::footholds::foothold_height;
 use super::legs::contact_point;
 use super::refusal::{StepRefusal, StepRefusalReason};
 use super::shaping::Follower;
-use super::types::LegMode;
+use super::types::{ByFace, LegMode};
 use super::Controller;
 
 /// m: with the contact signal, the last part of a swing's descent above its foothold that
@@ -97,9 +97,9 @@ impl Controller {
         let search_step = l.search_speed * self.dt * p;
         for i in 0..robot.n_legs() {
             let loaded = contacts.map(|c| c[i]);
-            let (from, p_WF, mut lift, share, height, aired, depth, grade, raised, back, advance, over, face) = match legs[i] {
-                LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over, face } => {
-                    (from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over, face)
+            let (from, p_WF, mut lift, share, height, aired, depth, grade, raised, back, advance, over, face, by_face) = match legs[i] {
+                LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over, face, by_face } => {
+                    (from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over, face, by_face)
                 }
                 LegMode::Stance { p_WF, contact, pressed, rise, .. } => {
                     let here = contact.map_or(p_WF, |c| if self.rolls { c.p_WA } else { p_WF });
@@ -271,7 +271,7 @@ impl Controller {
                 } else {
                     let tau = if past { 1.0 } else { tau0 } - (back - searched_s) / swing_s;
                     let tau = tau.max(swing_profile::PEAK);
-                    self.sensed_swing_point(&from, &to, height, tau, raised, over, face)
+                    self.sensed_swing_point(&from, &to, height, tau, raised, over, face, by_face)
                 };
                 // the stance begins where the last step put the foot, which then rises there
                 // (the foothold whose contact is there: the stateless corrections' offset)
@@ -288,7 +288,7 @@ impl Controller {
             let aired = aired || !loaded;
             // past its planned touchdown and unloaded: down, at the search speed (a vertical
             // landing's first `SLOW_SEARCH` at no more than its band's end speed)
-            let search_step = if self.vertical_landing(raised, over, face) && depth < SLOW_SEARCH {
+            let search_step = if self.vertical_landing(raised, over, face, by_face) && depth < SLOW_SEARCH {
                 let v_end = vertical_landing_end_speed(LANDING_BAND, l.landing_share, share * self.cycle_time);
                 search_step.min(v_end * self.dt * p)
             } else {
@@ -311,7 +311,7 @@ impl Controller {
                 bound = true;
                 legs[i] = LegMode::Stance { p_WF: p_WF - Vec3::z() * depth, contact: None, centre_step: Vec3::zeros(), pressed: 0.0, rise: 0.0 };
             } else {
-                legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over, face };
+                legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over, face, by_face };
             }
         }
         Ok((bound, moved, refused))
@@ -328,7 +328,7 @@ impl Controller {
         let share = (end - now).max(RAISE_SHARE * self.gait.swing_share());
         let mut to = *p_WF;
         to.z = to.z.max(foothold_height(point, &grade, p_WF, self.max_graded_rise()));
-        LegMode::Swing { from: *point, p_WF: to, lift: now, share, height, aired: false, depth: 0.0, grade, raised: raised + 1, back: false, advance, over, face }
+        LegMode::Swing { from: *point, p_WF: to, lift: now, share, height, aired: false, depth: 0.0, grade, raised: raised + 1, back: false, advance, over, face, by_face: ByFace::Away }
     }
 
     /// The slope (dz/dx, dz/dy) of the least-squares plane through every foot's last contact
@@ -374,32 +374,38 @@ impl Controller {
     /// A sensed swing's point at `tau` from `from` to `to`, `height` high, `raised` times risen
     /// from a face it met: a leg caught on an edge (`over`) up clear of it first, then over
     /// (`swing_point_over`); a swing risen from a face it met (`face`) back from it as it rises
-    /// (`faces`); else the landing: with the feet's loads, a `landing_share` and not risen, the vertical,
-    /// slow landing (`swing_point_vertical`: its last `LANDING_BAND` over the swing's last
-    /// `landing_share`; at 0.5 half the speed of `swing_point_landing`'s in the same swing, so
-    /// that the servos' lag presses a landing foot in half as deep); else `swing_point_landing`.
+    /// (`faces`); else the landing: with the feet's loads, a `landing_share`, not risen and not
+    /// beside a step's face (`by_face`), the vertical, slow landing (`swing_point_vertical`: its last
+    /// `LANDING_BAND` over the swing's last `landing_share`; at 0.5 half the speed of
+    /// `swing_point_landing`'s in the same swing, so that the servos' lag presses a landing foot
+    /// in half as deep); one that climbs a face with a `landing_share` the climb's
+    /// (`swing_point_climbing`: straight up above the top, then along, then straight down the
+    /// band as slowly); else (and one short of a face) `swing_point_landing`.
     /// A risen swing keeps the path that meets a step's top slantwise (with the vertical path
     /// there too the tripod's 4 cm step up tilted 8 deg and was stopped `unloaded`).
     #[allow(clippy::too_many_arguments)]
     pub(super) fn sensed_swing_point(&self, from: &Vec3, to: &Vec3, height: f64, tau: f64, raised: u8,
-                                     over: bool, face: bool) -> Vec3 {
+                                     over: bool, face: bool, by_face: ByFace) -> Vec3 {
         let share = self.config.limits.landing_share;
         if over {
             swing_point_over(from, to, height, tau, LANDING_BAND)
         } else if face {
             face_swing_point(from, to, height, tau, LANDING_BAND, FACE_BACK)
-        } else if self.vertical_landing(raised, over, face) {
+        } else if self.vertical_landing(raised, over, face, by_face) {
             swing_point_vertical(from, to, height, tau, LANDING_BAND, share)
+        } else if self.weighing && share > 0.0 && by_face == ByFace::Climbs && raised == 0 {
+            swing_point_climbing(from, to, height, tau, LANDING_BAND, share)
         } else {
             swing_point_landing(from, to, height, tau, LANDING_BAND)
         }
     }
 
-    /// A sensed swing `raised` times, `over` an edge or back from a `face`, lands vertically
-    /// (`swing_point_vertical`): with the feet's loads and a `landing_share`, not risen.
+    /// A sensed swing `raised` times, `over` an edge, back from a `face`, its foothold `by_face`,
+    /// lands vertically (`swing_point_vertical`): with the feet's loads and a `landing_share`,
+    /// not risen, no climbed face near its foothold.
     #[inline]
-    pub(super) fn vertical_landing(&self, raised: u8, over: bool, face: bool) -> bool {
-        self.weighing && self.config.limits.landing_share > 0.0 && raised == 0 && !over && !face
+    pub(super) fn vertical_landing(&self, raised: u8, over: bool, face: bool, by_face: ByFace) -> bool {
+        self.weighing && self.config.limits.landing_share > 0.0 && raised == 0 && !over && !face && by_face == ByFace::Away
     }
 
     /// The ground plane under a foot at height `z`: horizontal in W (flat z = 0 without the

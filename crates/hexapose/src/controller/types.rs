@@ -124,6 +124,21 @@ impl Clamps {
     }
 }
 
+/// Where a swing's foothold lies against a step's face a foot climbed (`edges`), decided at its
+/// lift-off (a path switched in the air jumps): with the feet's loads and a `landing_share`,
+/// which path it lands on (`Controller::sensed_swing_point`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum ByFace {
+    /// no face near: the vertical landing (`swing::swing_point_vertical`)
+    Away,
+    /// planned on the step's top beyond it, above the ground its gradient expects: up above the
+    /// top first, then along, then down the band (`swing::swing_point_climbing`)
+    Climbs,
+    /// short of it, within `edges::FACE_NEAR`: the default path (`swing::swing_point_landing`),
+    /// which is not along its way low down beside the face
+    Short,
+}
+
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) enum LegMode {
     /// on the ground at the foothold `p_WF`; the rolling contact if the correction rolls, and
@@ -143,8 +158,10 @@ pub(super) enum LegMode {
     /// refused again; `advance` (m, W): its foothold this far beyond the walk's (a leg caught
     /// on an edge, `caught`); `over`: it rose from where its leg was caught, straight up before
     /// it goes along (`swing_point_over`); `face`: it rose from a step's face it met before its
-    /// peak, back from it as it rises (`faces::face_swing_point`)
-    Swing { from: Vec3, p_WF: Vec3, lift: f64, share: f64, height: f64, aired: bool, depth: f64, grade: [f64; 2], raised: u8, back: bool, advance: [f64; 2], over: bool, face: bool },
+    /// peak, back from it as it rises (`faces::face_swing_point`); `by_face`: where its
+    /// foothold lay at lift-off against a step's face a foot climbed (`Controller::by_face`):
+    /// with a `landing_share` it decides the landing's path (`Controller::sensed_swing_point`)
+    Swing { from: Vec3, p_WF: Vec3, lift: f64, share: f64, height: f64, aired: bool, depth: f64, grade: [f64; 2], raised: u8, back: bool, advance: [f64; 2], over: bool, face: bool, by_face: ByFace },
 }
 
 /// The controller's output at one step.
