@@ -291,6 +291,57 @@ fn with_loads_every_foot_climbs_a_4_cm_step_rising_where_it_meets_the_face() {
     assert!((last.ground_height - mean).abs() < 0.005, "ground under the body {} m, the feet at {mean} m", last.ground_height);
 }
 
+/// How many steps of `states` (from `from` on) had a swinging foot (`radius` m, its point the
+/// lowest, the reference point) more than 2 mm into a step's face at `edge` and more than 2 mm
+/// below its `top`: a swing inside the face, on its way to the top (the kinematic ground does
+/// not stop it). A foot landing on the lower ground against the face, or on the top, is none.
+fn swings_into_the_face(states: &[State], from: usize, edge: f64, radius: f64, top: f64) -> usize {
+    states[from..]
+        .iter()
+        .map(|s| (0..6).filter(|&i| !s.stance[i] && s.contacts[i].x + radius > edge + 0.002 && s.contacts[i].z < top - 0.002).count())
+        .sum()
+}
+
+#[test]
+fn with_a_landing_share_no_swing_goes_along_into_a_climbed_faces_step_and_every_foot_climbs_it() {
+    // the 4 cm step of the test above, `landing_share` 1/2: the vertical landing goes along in
+    // the first half of the swing while it rises, and a foot whose foothold is on the top ran
+    // into the step's edge below its top (125 N on the simulated step). Once a foot has climbed
+    // the face (the band it leaves, `controller::edges`), a swing to the top goes up above it
+    // first (`swing_point_climbing`), one short of the face lands on the default path: none is
+    // against the face below its top (the first feet, which meet a face no foot has climbed
+    // yet, rise from it: not counted)
+    const EDGE: f64 = 0.32;
+    const TOP: f64 = 0.04;
+    let step = |x: f64, _y: f64| if x > EDGE { TOP } else { 0.0 };
+    let mut cfg = config(GaitKind::Tripod);
+    cfg.limits.landing_share = 0.5;
+    let radius = cfg.robot.foot().radius();
+    let mut controller = Controller::new(&cfg).unwrap();
+    let go = walking(&cfg, 0.05);
+    let stand = cfg.standing_command();
+    let mut states: Vec<State> = Vec::new();
+    // the step at which a foot first stands on the top
+    let mut climbed = None;
+    for k in 0..24000 {
+        let f = face_loads(controller.state(), &step);
+        let s = *controller.step_loaded(if k < 22000 { &go } else { &stand }, None, Some(&f));
+        if climbed.is_none() && (0..6).any(|i| s.stance[i] && s.contacts[i].x > EDGE && s.contacts[i].z > TOP - 0.005) {
+            climbed = Some(k);
+        }
+        states.push(s);
+    }
+    let climbed = climbed.expect("no foot climbed the step");
+    // (from one second on after the first foot climbed: the swings lifted off since)
+    let into = swings_into_the_face(&states, climbed + 1000, EDGE, radius, TOP);
+    assert_eq!(into, 0, "{into} steps of a swing against the face below the top");
+    let last = states.last().unwrap();
+    for i in 0..6 {
+        let p = last.contacts[i];
+        assert!(last.stance[i] && p.x > EDGE + 0.01 && p.z > TOP - 0.01, "leg {i} at {p:?} (stance {}): not on the top", last.stance[i]);
+    }
+}
+
 /// The longest and shortest swing (s) any leg made in `states` (whole swings only: from a
 /// lift-off to the next touchdown).
 fn swing_lengths(states: &[State]) -> (f64, f64, usize) {
