@@ -22,7 +22,7 @@ CARGO_LOCKED := $(if $(CI),--locked,)
 
 header = @printf '\n==> %s\n' "$(1)"
 
-.PHONY: venv web page browser build extension test test-rust-build test-rust test-nostd test-python test-python-only test-parallel test-realtime-page test-realtime-links demo docs-images bench fuzz clean distclean
+.PHONY: venv web page browser build extension test test-rust-build test-rust test-nostd test-python test-python-only test-realtime-page test-realtime-links demo docs-images bench fuzz clean distclean
 
 ## venv: .venv with the pinned tools; reinstalls only when requirements change
 venv: $(STAMP)
@@ -113,48 +113,42 @@ test-nostd:
 	$(call header,test: cargo build -p hexapose --no-default-features (no_std))
 	$(CARGO_ONCE) cargo build -p hexapose --no-default-features --target-dir target/core-nostd $(CARGO_LOCKED)
 
-# pytest in two parts at once, both of which must pass: the `realtime` tests (the wall clock: the
-# virtual robot's pty links, real-time drives, the server's loop, the browser; marked on each
-# test, and by tests/conftest.py on every test of the virtual robot) in two runs side by side,
-# each one test at a time: the page's (the server's loop and chromium: the test_serve* modules)
-# and the links' (every other: the virtual robot's serial links, the real-time drives, the
-# installed wheel); and beside them every other test in parallel (pytest-xdist, PYTEST_WORKERS
-# processes: one per core; `--dist worksteal`: an idle worker takes the not-yet-started tests
-# of a busy one, and tests/conftest.py orders the longest modules of the last run first, so that
-# the run does not end on one long test) at the scheduler's idle priority (`chrt --idle 0`;
-# `nice -n 19` where chrt is missing): it runs on what the real-time runs leave of the two
-# cores (they use about one between them: the page's 132 CPU s in 247 s, the links' 66 in 130)
-# and gives way to them at once, so that it cannot make them late. At the same priority the
-# whole parallel run beside them failed 7 of 41 real-time tests on this 2-core machine
-# (docs/performance.md), and one after the other they took 390 s. The served virtual robot
-# (test_serve.py) beside the browser tests lost its loop's frames for 10 s in two of three
-# runs: it stays in the page's run, one after them. Each run's output is printed whole when it
-# ends (--output-sync). pytest's exit 5 ("no tests collected", e.g. -k matching none of one
-# run) is no failure.
+# pytest in two phases, both of which must pass: every test not marked `realtime` in parallel
+# (pytest-xdist, PYTEST_WORKERS processes: one per core; `--dist worksteal`: an idle worker takes
+# the not-yet-started tests of a busy one, and tests/conftest.py orders the longest modules of
+# the last run first, so that the phase does not end on one long test), then the `realtime` ones
+# (the wall clock: the virtual robot's pty links, real-time drives, the server's loop, the
+# browser; marked on each test, and by tests/conftest.py on every test of the virtual robot) in
+# two runs side by side, each one test at a time: the page's (the server's loop and chromium:
+# the test_serve* modules; CPU-bound, about one core) and the links' (every other: the virtual
+# robot's serial links, the real-time drives, the installed wheel; about half a core). The
+# served virtual robot (test_serve.py) beside the browser tests lost its loop's frames for 10 s
+# in two of three runs: it stays in the page's run, one after them.
+# The parallel phase's load is over before them, so that it cannot make them late (the whole
+# parallel run beside them failed 7 of 41 on this 2-core machine: docs/performance.md). Each
+# run's output is printed whole when it ends (--output-sync). pytest's exit 5 ("no tests
+# collected", e.g. -k matching none of one run) is no failure.
 PYTEST_WORKERS ?= auto
 PYTEST_ARGS ?=
 REALTIME_PAGE := tests/test_serve*.py
-IDLE_PRIORITY := $(shell command -v chrt >/dev/null 2>&1 && echo chrt --idle 0 || echo nice -n 19)
-# (-p no:cacheprovider: the three runs would write pytest's cache at once; only the parallel
-# run's module times are used, by its ordering, and only it writes them)
+# (-p no:cacheprovider: the two runs would write pytest's cache at once; only the parallel
+# phase's module times are used, by its ordering)
 REALTIME_PYTEST := $(VENV_BIN)/python -m pytest -p no:xdist -p no:cacheprovider -m realtime $(PYTEST_ARGS)
 test-python: build web browser
 	@$(MAKE) --no-print-directory test-python-only
 
-# the three runs on what is built (`make test` builds first, beside the core's test build)
+# the two phases on what is built (`make test` builds first, beside the core's test build)
 test-python-only:
-	@$(MAKE) --no-print-directory -j3 --output-sync=target test-parallel test-realtime-page test-realtime-links
-
-test-parallel:
-	$(call header,test: pytest -n $(PYTEST_WORKERS) -m 'not realtime' (in parallel, at idle priority, beside the real-time runs))
-	$(IDLE_PRIORITY) $(VENV_BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist worksteal -m "not realtime" $(PYTEST_ARGS) || test $$? -eq 5
+	$(call header,test: pytest -n $(PYTEST_WORKERS) -m 'not realtime' (in parallel))
+	$(VENV_BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist worksteal -m "not realtime" $(PYTEST_ARGS) || test $$? -eq 5
+	@$(MAKE) --no-print-directory -j2 --output-sync=target test-realtime-page test-realtime-links
 
 test-realtime-page:
-	$(call header,test: pytest -m realtime: the page's tests one at a time (beside the links' and the parallel run))
+	$(call header,test: pytest -m realtime: the page's tests one at a time (beside the links'))
 	$(REALTIME_PYTEST) $(wildcard $(REALTIME_PAGE)) || test $$? -eq 5
 
 test-realtime-links:
-	$(call header,test: pytest -m realtime: the links' and the drives' tests one at a time (beside the page's and the parallel run))
+	$(call header,test: pytest -m realtime: the links' and the drives' tests one at a time (beside the page's))
 	$(REALTIME_PYTEST) $(addprefix --ignore=,$(wildcard $(REALTIME_PAGE))) || test $$? -eq 5
 
 ## demo: the paper's scenario on the default robot
