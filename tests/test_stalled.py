@@ -3,7 +3,8 @@ stalled"): a controller that has done none of its walk for `STALLED_S` in a row 
 `stalled`, naming why; and the walks that did not end under the served loop's late ticks and
 holds now end, closed through the simulated robot in simulated time: on the 10 deg ramp a face
 swing met just short of its foothold, whose set-back turned with the foothold's retarget; on a
-2 cm step feet whose nominal places lay on the edge that the climbed band keeps feet off."""
+2 cm step feet whose nominal places lay on the edge that the climbed band keeps feet off; on
+the 15 deg ramp a stance foot pressed beyond its leg's reach."""
 
 from __future__ import annotations
 
@@ -66,6 +67,9 @@ LATE_TICK_WALKS = {
     # the rear feet's nominal places on the step's edge, which the climbed band keeps feet off:
     # walk 4 stepped beside them for good (controller/footholds.rs, `place_of`)
     "step-2cm": (GroundSettings(step_height=0.02, step_start=0.35), 3, 4),
+    # a stance foot pressed past its leg's reach while the clock waited for a searching foot:
+    # every share of the step out of reach, walk 6 stalled (controller/touchdown.rs)
+    "ramp-15deg": (GroundSettings(slope=math.radians(15.0), ramp_start=-0.6), 2, 6),
 }
 
 

@@ -163,6 +163,32 @@ impl Controller {
     }
 }
 
+impl Controller {
+    /// Whether leg `i` can stand with its foot on `p_WF` under the body at `X_WB`, solved as a
+    /// stance foot placed anew is in `solve_legs` (a rolling contact started there, the
+    /// stateless correction's foot, or the tip), within its joint limits and clear of its coxa
+    /// axis.
+    pub(super) fn stance_reachable(&self, i: usize, X_WB: &Pose, p_WF: &Vec3) -> bool {
+        let robot = &self.config.robot;
+        let leg = &robot.legs()[i];
+        let radius = robot.foot().radius();
+        let placement = LegPlacement::new(leg, X_WB);
+        let plane = self.foot_plane(p_WF.z);
+        let solved = if self.rolls {
+            rolling_start(leg, i, radius, &placement, p_WF, &plane).map(|c| (c.q, placement.to_leg(&c.p_WC)))
+        } else if self.corrected {
+            robot.solve_leg(i, X_WB, p_WF, &plane, self.config.correction).map(|q| (q, leg.point_on_tibia(&q, leg.tibia_length - radius)))
+        } else {
+            let p_L = placement.to_leg(p_WF);
+            leg.inverse(i, &p_L, leg.tibia_length).map(|q| (q, p_L))
+        };
+        match solved {
+            Ok((q, p_L)) => leg.check_limits(i, &q).is_ok() && coxa_clear(i, &p_L, self.config.limits.min_coxa_clearance).is_ok(),
+            Err(_) => false,
+        }
+    }
+}
+
 /// Err (`Unreachable`, by how much) when leg `i`'s solved point `p_L` (its root frame) is
 /// closer than `clearance` to the coxa axis.
 #[inline]

@@ -145,16 +145,17 @@ impl Controller {
                     // `press_share`, `wants_press`)
                     if (loaded == Some(false) || (loaded.is_some() && self.wants_press(i))) && pressed < l.max_search_depth && press_step > 0.0 {
                         // unloaded in stance: pressed down (it has lost load it had, or has yet
-                        // to take it from its neighbours)
+                        // to take it from its neighbours), no deeper than its leg reaches: a
+                        // press beyond the reach was out of reach at every share of the step,
+                        // and a search the clock waited for, which goes on with the phase's
+                        // share, stalled with it (a rear foot stretched on the 15 deg ramp,
+                        // docs/controller.md "The gait that stalled")
                         let dz = press_step.min(l.max_search_depth - pressed);
-                        legs[i] = LegMode::Stance {
-                            p_WF: here - Vec3::z() * dz,
-                            contact: None,
-                            centre_step: Vec3::zeros(),
-                            pressed: pressed + dz,
-                            rise: 0.0,
-                        };
-                        moved[i] = true;
+                        let deeper = here - Vec3::z() * dz;
+                        if self.stance_reachable(i, X_WB, &deeper) {
+                            legs[i] = LegMode::Stance { p_WF: deeper, contact: None, centre_step: Vec3::zeros(), pressed: pressed + dz, rise: 0.0 };
+                            moved[i] = true;
+                        }
                     } else if loaded == Some(true) && press_step > 0.0 && pressed > -l.max_search_depth && self.wants_rise(i) {
                         // with the feet's loads: carrying much more than its share while a
                         // neighbour goes without (a landing foot pressed in by the servos' lag):
