@@ -104,8 +104,8 @@ class ControllerState:
     - `stalled_s`: how long in a row the steps of a walk have done none of it (the body's
       motion and the phase both held by the back-off; 0: this step walked, or it stands),
       `stalled_reason` why in words while it lasts (the first failure: a joint's speed, a leg's
-      reach); longer than a tick or two the controller cannot go on (the supervisor's
-      `stalled`, docs/controller.md, "The gait that stalled");
+      reach); longer than a tick or two the controller cannot go on (a drive's
+      `stalled` stop, docs/controller.md, "The gait that stalled");
     - `attitude_rejected`: why the step's measured attitude was not acted on (a name of
       `ATTITUDE_REJECTION_NAMES`) or None; `attitude_rejected_reason` the same in words with
       the numbers; `attitudes_rejected` how many since the start (docs/controller.md, "Inputs

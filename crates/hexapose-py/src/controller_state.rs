@@ -287,7 +287,7 @@ impl PyControllerState {
 
     /// s: how long in a row the steps of a walk have done none of it (the body's motion and
     /// the phase both held by the back-off); 0: this step walked, or the robot stands. Longer
-    /// than a tick or two: the controller cannot go on (the supervisor's `stalled`)
+    /// than a tick or two: the controller cannot go on (a drive's `stalled` stop)
     #[getter]
     fn stalled_s(&self) -> f64 {
         self.state.stalled_s

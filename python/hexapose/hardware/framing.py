@@ -42,8 +42,8 @@ class FrameSplitter:
 
     def confirmed_by_next(self, buf: bytearray) -> bool:
         """Whether the frame at the start of `buf` is taken only once the bytes after it start
-        a header (a frame whose check is too weak to trust alone; it waits for them). None by
-        default."""
+        a header (a frame whose check is too weak to trust alone; it waits for them). No frame
+        by default."""
         return False
 
     def accept(self, value: Any, out: list) -> None:

@@ -263,7 +263,7 @@ pub struct State {
     /// back-off found no share of the body's motion nor of the phase feasible: `progress`'
     /// first two 0; 0: this step walked, or the robot stands). A tick or two at a joint's
     /// speed limit is nothing; longer, the controller cannot go on (a target it cannot reach
-    /// at the joints' speed) and would wait for good: the supervisor's `stalled`
+    /// at the joints' speed) and would wait for good: a drive's `stalled` stop
     pub stalled_s: f64,
     /// why, while `stalled_s` > 0: the first failure of the step held (a joint's speed, a
     /// leg's reach, ...)
