@@ -1,6 +1,8 @@
 """Test-session setup shared by every test file."""
 
+import json
 import os
+import pathlib
 import signal
 import sys
 
@@ -105,13 +107,17 @@ def _experiment_in_process_under_xdist(request):
 # that starts one of its longest modules last ends with one worker busy and the other idle. So
 # each xdist worker orders whole modules (a module's tests stay together, in their order, so
 # that its module-scoped fixtures are set up once per worker as before) by the time they took in
-# the last run this checkout recorded (pytest's cache, below), longest first; modules without
-# a recorded time (a fresh clone, a new module) keep their places after them. The order is the
-# same on every worker (xdist refuses workers that collected differently), since each reads the
-# same cache file, which only the controller writes, at the end of the session. Only the order
-# changes: every test still runs, with the same fixtures. The serial run (`-p no:xdist`, the
-# `realtime` tests) keeps the collection order.
+# the last run this checkout recorded (pytest's cache, below), longest first, or in a fresh
+# clone, which has no cache (CI's every run), by the times kept in tests/module_seconds.json (a
+# fresh clone's parallel run, copied from its .pytest_cache/v/hexapose/module_seconds; only the
+# order matters, so it is renewed now and then, not at every change); modules without a time (a
+# new module) keep their places after them. The order is the same on every worker (xdist
+# refuses workers that collected differently), since each reads the same files, which only the
+# controller writes, at the end of the session. Only the order changes: every test still runs,
+# with the same fixtures. The serial run (`-p no:xdist`, the `realtime` tests) keeps the
+# collection order.
 MODULE_SECONDS_KEY = "hexapose/module_seconds"
+KEPT_MODULE_SECONDS = pathlib.Path(__file__).with_name("module_seconds.json")
 
 
 def _module_of(nodeid: str) -> str:
@@ -121,6 +127,8 @@ def _module_of(nodeid: str) -> str:
 def _order_longest_modules_first(config, items) -> None:
     cache = getattr(config, "cache", None)  # None with -p no:cacheprovider
     seconds = cache.get(MODULE_SECONDS_KEY, {}) if cache is not None else {}
+    if (not isinstance(seconds, dict) or not seconds) and KEPT_MODULE_SECONDS.exists():
+        seconds = json.loads(KEPT_MODULE_SECONDS.read_text())
     if not isinstance(seconds, dict) or not seconds:
         return
     first_index: dict[str, int] = {}
