@@ -143,15 +143,25 @@ pub fn swing_point_vertical(from: &Vec3, to: &Vec3, height: f64, tau: f64, band:
         let w = moved - peak;
         let t = (tau - peak) / w;
         let slope = -b * top / share * w;
-        let (t2, t3) = (t * t, t * t * t);
-        (2.0 * t3 - 3.0 * t2 + 1.0) + (-2.0 * t3 + 3.0 * t2) * b + (t3 - t2) * slope
+        hermite_descent(t, 1.0, b, slope)
     } else {
-        // b (r^(1 - u) - 1) / (r - 1), u the band's share done
-        let r = swing_profile::LANDING_SLOWDOWN;
-        let u = ((tau - moved) / share).min(1.0);
-        b * (libm::exp((1.0 - u) * libm::log(r)) - 1.0) / (r - 1.0)
+        band_height(b, ((tau - moved) / share).min(1.0))
     };
     from + (to - from) * Profile::MinJerk.s((tau / moved).min(1.0)) + Vec3::z() * (height * lift)
+}
+
+/// The cubic from `a` at rest (t = 0) to `b` with slope `slope` (per unit of t) at t = 1: the
+/// descent of the vertical and climbing landings onto their band's top.
+fn hermite_descent(t: f64, a: f64, b: f64, slope: f64) -> f64 {
+    let (t2, t3) = (t * t, t * t * t);
+    (2.0 * t3 - 3.0 * t2 + 1.0) * a + (-2.0 * t3 + 3.0 * t2) * b + (t3 - t2) * slope
+}
+
+/// The height above the foothold in a landing band `b` high, `u` of it done: b (r^(1 - u) - 1)
+/// / (r - 1), r = `LANDING_SLOWDOWN` (slowest at the foothold).
+fn band_height(b: f64, u: f64) -> f64 {
+    let r = swing_profile::LANDING_SLOWDOWN;
+    b * (libm::exp((1.0 - u) * libm::log(r)) - 1.0) / (r - 1.0)
 }
 
 /// The swing path of a foot that climbs a step and lands slowly (with the feet's loads, a
@@ -184,12 +194,9 @@ pub fn swing_point_climbing(from: &Vec3, to: &Vec3, height: f64, tau: f64, band:
         let w = moved - peak_t;
         let t = (tau - peak_t) / w;
         let slope = -band * top_share / share * w;
-        let (t2, t3) = (t * t, t * t * t);
-        (2.0 * t3 - 3.0 * t2 + 1.0) * peak_z + (-2.0 * t3 + 3.0 * t2) * top + (t3 - t2) * slope
+        hermite_descent(t, peak_z, top, slope)
     } else {
-        let r = swing_profile::LANDING_SLOWDOWN;
-        let u = ((tau - moved) / share).min(1.0);
-        to.z + band * (libm::exp((1.0 - u) * libm::log(r)) - 1.0) / (r - 1.0)
+        to.z + band_height(band, ((tau - moved) / share).min(1.0))
     };
     // the share of the rise at which its lowest point is the band's top: rise(u) is increasing
     // on [0, 1], found by bisection (the ends: none to clear, or the peak itself)

@@ -5,7 +5,7 @@
 
 use crate::body::{Robot, MAX_LEGS};
 use crate::error::{Error, Joint, Result};
-use crate::foot::{rolling_start, rolling_step_from, LegPlacement};
+use crate::foot::{rolling_start, rolling_step_from, FootContact, LegPlacement};
 use crate::gait::GaitPattern;
 use crate::leg::JointAngles;
 use crate::math::sqrt;
@@ -68,32 +68,13 @@ impl Controller {
                 LegMode::Stance { contact: Some(c), .. } if still && was_down[i] => (c.q, c.p_WA, None),
                 LegMode::Stance { .. } if still && was_down[i] => (self.state.q[i], self.state.contacts[i], None),
                 LegMode::Stance { p_WF, contact, centre_step, pressed, rise } => {
-                    if self.rolls {
-                        let plane = self.foot_plane(p_WF.z);
-                        let next = match contact {
-                            None => rolling_start(leg, i, radius, &placement, &p_WF, &plane),
-                            Some(previous) => rolling_step_from(
-                                leg,
-                                i,
-                                &robot.foot(),
-                                &placement,
-                                &plane,
-                                &previous,
-                                &(previous.p_WC + centre_step),
-                                &self.convergence,
-                            ),
-                        }
-                        .map_err(cause)?;
+                    let (qi, p_WA, p_L, next) =
+                        self.solve_stance(i, &X_WB, &placement, &p_WF, contact.map(|c| (c, centre_step))).map_err(cause)?;
+                    if let Some(next) = next {
                         let centre_step = contact.map_or(Vec3::zeros(), |previous| next.p_WC - previous.p_WC);
                         legs[i] = LegMode::Stance { p_WF, contact: Some(next), centre_step, pressed, rise };
-                        (next.q, next.p_WA, Some(placement.to_leg(&next.p_WC)))
-                    } else if self.corrected {
-                        let qi = robot.solve_leg(i, &X_WB, &p_WF, &self.foot_plane(p_WF.z), self.config.correction).map_err(cause)?;
-                        (qi, contact_point(robot, i, &X_WB, &qi), Some(leg.point_on_tibia(&qi, leg.tibia_length - radius)))
-                    } else {
-                        let p_L = placement.to_leg(&p_WF);
-                        (leg.inverse(i, &p_L, leg.tibia_length).map_err(cause)?, p_WF, Some(p_L))
                     }
+                    (qi, p_WA, Some(p_L))
                 }
                 LegMode::Swing { from, p_WF: planned, lift, share, height, aired, depth, grade, raised, back, advance, over, face, by_face } => {
                     let tau = ((phase1 - lift) / share).clamp(0.0, 1.0);
@@ -164,26 +145,48 @@ impl Controller {
 }
 
 impl Controller {
-    /// Whether leg `i` can stand with its foot on `p_WF` under the body at `X_WB`, solved as a
-    /// stance foot placed anew is in `solve_legs` (a rolling contact started there, the
-    /// stateless correction's foot, or the tip), within its joint limits and clear of its coxa
-    /// axis.
-    pub(super) fn stance_reachable(&self, i: usize, X_WB: &Pose, p_WF: &Vec3) -> bool {
+    /// Leg `i`'s stance foot on its foothold `p_WF` under the body at `X_WB` (`placement`, the
+    /// leg's root there): with `rolling` its contact rolled on from `previous` by its centre's
+    /// step (or started on `p_WF`), with a stateless correction that correction's foot, else
+    /// the tip on `p_WF`; (joints, contact point, the point solved for in the leg's root frame,
+    /// the rolling contact). Err: out of reach.
+    fn solve_stance(&self, i: usize, X_WB: &Pose, placement: &LegPlacement, p_WF: &Vec3,
+                    previous: Option<(FootContact, Vec3)>) -> Result<(JointAngles, Vec3, Vec3, Option<FootContact>)> {
         let robot = &self.config.robot;
         let leg = &robot.legs()[i];
         let radius = robot.foot().radius();
-        let placement = LegPlacement::new(leg, X_WB);
-        let plane = self.foot_plane(p_WF.z);
-        let solved = if self.rolls {
-            rolling_start(leg, i, radius, &placement, p_WF, &plane).map(|c| (c.q, placement.to_leg(&c.p_WC)))
+        if self.rolls {
+            let plane = self.foot_plane(p_WF.z);
+            let next = match previous {
+                None => rolling_start(leg, i, radius, placement, p_WF, &plane),
+                Some((previous, centre_step)) => rolling_step_from(
+                    leg,
+                    i,
+                    &robot.foot(),
+                    placement,
+                    &plane,
+                    &previous,
+                    &(previous.p_WC + centre_step),
+                    &self.convergence,
+                ),
+            }?;
+            Ok((next.q, next.p_WA, placement.to_leg(&next.p_WC), Some(next)))
         } else if self.corrected {
-            robot.solve_leg(i, X_WB, p_WF, &plane, self.config.correction).map(|q| (q, leg.point_on_tibia(&q, leg.tibia_length - radius)))
+            let qi = robot.solve_leg(i, X_WB, p_WF, &self.foot_plane(p_WF.z), self.config.correction)?;
+            Ok((qi, contact_point(robot, i, X_WB, &qi), leg.point_on_tibia(&qi, leg.tibia_length - radius), None))
         } else {
             let p_L = placement.to_leg(p_WF);
-            leg.inverse(i, &p_L, leg.tibia_length).map(|q| (q, p_L))
-        };
-        match solved {
-            Ok((q, p_L)) => leg.check_limits(i, &q).is_ok() && coxa_clear(i, &p_L, self.config.limits.min_coxa_clearance).is_ok(),
+            Ok((leg.inverse(i, &p_L, leg.tibia_length)?, *p_WF, p_L, None))
+        }
+    }
+
+    /// Whether leg `i` can stand with its foot on `p_WF` under the body at `X_WB`, a stance
+    /// foot placed anew (`solve_stance` with no contact to roll on from), within its joint
+    /// limits and clear of its coxa axis.
+    pub(super) fn stance_reachable(&self, i: usize, X_WB: &Pose, p_WF: &Vec3) -> bool {
+        let leg = &self.config.robot.legs()[i];
+        match self.solve_stance(i, X_WB, &LegPlacement::new(leg, X_WB), p_WF, None) {
+            Ok((q, _, p_L, _)) => leg.check_limits(i, &q).is_ok() && coxa_clear(i, &p_L, self.config.limits.min_coxa_clearance).is_ok(),
             Err(_) => false,
         }
     }
