@@ -56,13 +56,19 @@ def _one_error_line(status: int, err: str) -> str:
 
 # --- the crashes and aborts, from the command line ---------------------------------
 
-def test_a_rate_of_a_gigahertz_is_refused_with_the_limit_and_a_rate_that_passes(tmp_path):
+def test_a_rate_of_a_gigahertz_is_refused_with_the_limit_and_a_rate_that_passes(tmp_path, robot):
     line = _one_error_line(*_cli(tmp_path, "plan", "--rate", "1e9", "--out", "q.csv")[::2])
     assert f"above the limit of {MAX_SAMPLES} (MAX_SAMPLES" in line and "memory" in line, line
-    rate = float(re.search(r"lower the rate to at most ([0-9.]+) Hz", line).group(1))
-    status, out, err = _cli(tmp_path, "plan", "--rate", f"{rate:.3f}", "--json", "--out", "q.json")
-    assert status == 0, err
     assert not (tmp_path / "q.csv").exists()
+    duration = float(re.search(r"([0-9.e+]+) s at 1\.0000e9 Hz", line).group(1))
+    rate = float(re.search(r"lower the rate to at most ([0-9.]+) Hz", line).group(1))
+    # the rate it suggests is planned, as the command plans it (its text, 380 MB of JSON at the
+    # limit, took 22 s of this test's 23 and tested no bound), and a rate 0.1 % above it is not:
+    # the suggestion is the limit's own, not merely below it
+    start, goal = robot.stance_pose, Pose([0, 0, 0.22])
+    assert len(hexapose.plan(start, goal, duration, rate)) <= MAX_SAMPLES
+    with pytest.raises(LimitError, match="MAX_SAMPLES"):
+        hexapose.plan(start, goal, duration, rate * 1.001)
 
 
 def test_a_scenario_of_1e9_seconds_is_refused_before_planning(tmp_path):

@@ -355,6 +355,8 @@ def test_record_spam_from_the_driver_writes_one_folder_at_a_time_and_the_loop_ke
             assert first["driver"] is None and then["you_drive"] is True, (first, then)
             errors: list[str] = []
             ticks: list[tuple[float, int]] = []
+            started: list[str] = []  # the folders "recording into", in order
+            recorded: set[str] = set()  # the folders said written
 
             async def read() -> None:
                 async for text in ws:
@@ -363,6 +365,10 @@ def test_record_spam_from_the_driver_writes_one_folder_at_a_time_and_the_loop_ke
                         ticks.append((time.monotonic(), m["k"]))
                     elif m["type"] == "message" and m["level"] == "error":
                         errors.append(m["text"])
+                    elif m["type"] == "message" and m["text"].startswith("recording into "):
+                        started.append(m["text"].removeprefix("recording into "))
+                    elif m["type"] == "recorded":
+                        recorded.add(m["folder"])
 
             reader = asyncio.create_task(read())
             for i in range(400):
@@ -377,7 +383,12 @@ def test_record_spam_from_the_driver_writes_one_folder_at_a_time_and_the_loop_ke
             await ws.send(json.dumps({"type": "record", "on": True}))
             await asyncio.sleep(1.0)
             await ws.send(json.dumps({"type": "record", "on": False}))
-            await asyncio.sleep(6.0)  # the folders written meanwhile, the loop watched
+            # the folders written meanwhile (the last one said written), the loop watched
+            end = time.monotonic() + 30.0
+            while not (started and started[-1] in recorded):
+                assert time.monotonic() < end, ("the last recording was never said written", started, recorded)
+                await asyncio.sleep(0.1)
+            await asyncio.sleep(1.0)
             reader.cancel()
             return errors, ticks
 
