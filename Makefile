@@ -20,15 +20,15 @@ CHROMIUM ?= /usr/bin/chromium
 # Python's bytecode written on first import, whatever the calling shell says: a machine that
 # sets PYTHONDONTWRITEBYTECODE (this one's image does) has every Python process compile every
 # module it imports from source, again and again: 0.5 s of a 0.7 s `hexapose --version`, in
-# each of the hundreds of processes a test run starts. .venv and the checkout's __pycache__
-# folders are this Makefile's own (`make clean` removes them).
+# each process a test starts (the links' real-time run: 150 -> 126 s). .venv and the
+# checkout's __pycache__ folders are this Makefile's own (`make clean` removes them).
 unexport PYTHONDONTWRITEBYTECODE
 # CI must build exactly what Cargo.lock says; locally cargo may update it
 CARGO_LOCKED := $(if $(CI),--locked,)
 
 header = @printf '\n==> %s\n' "$(1)"
 
-.PHONY: venv web page browser build extension test test-rust-build test-rust test-nostd test-python test-python-only test-python-parallel test-core-beside test-realtime-page test-realtime-links demo docs-images bench fuzz clean distclean
+.PHONY: venv web page browser build extension test test-rust-build test-rust test-nostd test-python test-python-only test-realtime-page test-realtime-links demo docs-images bench fuzz clean distclean
 
 ## venv: .venv with the pinned tools; reinstalls only when requirements change
 venv: $(STAMP)
@@ -83,23 +83,15 @@ extension: $(MATURIN_STAMP)
 	$(call header,build: maturin develop --release --skip-install (the extension))
 	VIRTUAL_ENV=$(VENV) $(VENV_BIN)/maturin develop --release --skip-install $(CARGO_LOCKED)
 
-## test: every test. First the build alone (-j3: the extension compiles while pip and npm
-## mostly wait on the network and the disk, and chromium installs), then pytest's parallel run
-## (both cores), then the real-time runs (the page's and the links', on the wall clock) with the
-## core's test build and tests and the no_std build beside them at the lowest priority (nice 19):
-## the real-time runs use about one core of two, and the core's build, about 100 s of CPU and on
-## no clock, takes what they leave (in the first phase it took a core from the extension's
-## compile: docs/performance.md, session 14). Each stage's output is kept together
-## (--output-sync) and a failing one fails the run, named.
+## test: every test, stopping at the first failing stage. The core's test build, its tests (none
+## on the wall clock) and the no_std build run beside `build` (-j3): pip and npm mostly wait on
+## the network and the disk (the extension compiles meanwhile: `extension`), and maturin's
+## fat-LTO release link runs on one core, so the core's build and tests take the other. Each
+## stage's output is kept together (--output-sync) and a failing one stops the run, named; the
+## pytest runs start when all of them have passed.
 test:
-	@$(MAKE) --no-print-directory -j3 --output-sync=target build web browser
-	@$(MAKE) --no-print-directory test-python-parallel
-	@$(MAKE) --no-print-directory -j3 --output-sync=target test-realtime-page test-realtime-links test-core-beside
-
-# the core's tests and the no_std build, one after the other at nice 19 (beside the real-time
-# runs, `make test`; alone, `make test-core-beside` is `make test-rust test-nostd`)
-test-core-beside:
-	nice -n 19 $(MAKE) --no-print-directory test-rust test-nostd
+	@$(MAKE) --no-print-directory -j3 --output-sync=target test-rust build web browser test-nostd
+	@$(MAKE) --no-print-directory test-python-only
 
 # the core's tests build into a target directory of their own: cargo locks its target directory
 # for the whole of a build, so in target/ they would wait for maturin's build to end
@@ -151,13 +143,11 @@ REALTIME_PYTEST := $(VENV_BIN)/python -m pytest -p no:xdist -p no:cacheprovider 
 test-python: build web browser
 	@$(MAKE) --no-print-directory test-python-only
 
-# the two phases on what is built
-test-python-only: test-python-parallel
-	@$(MAKE) --no-print-directory -j2 --output-sync=target test-realtime-page test-realtime-links
-
-test-python-parallel:
+# the two phases on what is built (`make test` builds first, beside the core's test build)
+test-python-only:
 	$(call header,test: pytest -n $(PYTEST_WORKERS) -m 'not realtime' (in parallel))
 	$(VENV_BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist worksteal -m "not realtime" $(PYTEST_ARGS) || test $$? -eq 5
+	@$(MAKE) --no-print-directory -j2 --output-sync=target test-realtime-page test-realtime-links
 
 test-realtime-page:
 	$(call header,test: pytest -m realtime: the page's tests one at a time (beside the links'))

@@ -228,7 +228,7 @@ impl ControllerConfig {
         // the most of each axis alone that the stride and the joints in swing allow
         let axis = |v: Twist| {
             let share = |v: &Twist| {
-                speed_share(&robot, &storage[..n], &joint_rates, max_stride, max_joint_speed, v, &gait, cycle_time)
+                speed_share(&robot, &storage[..n], &joint_rates, max_stride, max_joint_speed, v, &gait, cycle_time, 1.0)
             };
             // the coxa's radius along the stride depends on the speed: a few fixed-point passes
             let mut s = share(&v);
@@ -335,7 +335,7 @@ impl ControllerConfig {
         let l = &self.limits;
         let n = self.robot.n_legs();
         let (feet, rates) = (&self.footholds[..n], &self.joint_rates);
-        speed_share(&self.robot, feet, rates, l.max_stride, l.max_joint_speed, twist, &self.gait, self.cycle_time).min(1.0)
+        speed_share(&self.robot, feet, rates, l.max_stride, l.max_joint_speed, twist, &self.gait, self.cycle_time, 1.0).min(1.0)
     }
 
     /// the shortest cycle of `gait` whose swing lasts two control periods
@@ -447,8 +447,10 @@ const JOINT_BUDGET: f64 = 0.8;
 /// the ground's velocity under foot i relative to the body:
 /// - the stride: a foot at mid-stance is at its nominal place, so at either end of its stance
 ///   it is |v_i| duty T / 2 from it, which must stay within `max_stride`;
-/// - the joints in swing: the foot covers |v_i| T in (1 - duty) T on a minimum-jerk path, peak
-///   speed 1.875 |v_i| / (1 - duty) in the world, less v_i relative to the body. Femur and
+/// - the joints in swing: the foot covers |v_i| T in `along` (1 - duty) T on a minimum-jerk
+///   path, peak speed 1.875 |v_i| / (`along` (1 - duty)) in the world, less v_i relative to the
+///   body (`along` the share of the swing its move along takes: 1, or 1 - `landing_share` for
+///   the vertical landing, `swing::swing_point_vertical`, which goes along first). Femur and
 ///   tibia: their rates per horizontal foot velocity at the stance (`joint_rates`) times it;
 ///   the coxa: the relative speed across the radius over the radius, where the foot's stride
 ///   passes nearest the coxa axis (there it turns fastest). Each within `JOINT_BUDGET` of
@@ -464,9 +466,10 @@ pub(super) fn speed_share(
     v: &Twist,
     gait: &GaitPattern,
     cycle_time: f64,
+    along: f64,
 ) -> f64 {
     let half_stance = 0.5 * gait.duty() * cycle_time;
-    let swing_peak = 1.875 / gait.swing_share() - 1.0;
+    let swing_peak = 1.875 / (gait.swing_share() * along) - 1.0;
     let budget = JOINT_BUDGET * max_joint_speed;
     let mut share = f64::INFINITY;
     let mut limit = |a: f64, b: f64| {

@@ -101,8 +101,9 @@ pub struct Controller {
     legs: [LegMode; MAX_LEGS],
     /// the sway's target region, kept while no leg lifts, lands or comes next
     sway_region: SwayRegion,
-    /// the last `speed_share` and the (velocity, duty, cycle time) it was for
-    speed_share: Option<((Twist, f64, f64), f64)>,
+    /// the last `speed_share` and the (velocity, duty, cycle time, share of a swing going
+    /// along) it was for
+    speed_share: Option<((Twist, f64, f64, f64), f64)>,
     /// the phase at which each leg's lift-off came due, while it waits for the margin
     /// (infinite: not due)
     due: [f64; MAX_LEGS],

@@ -83,9 +83,11 @@ impl Controller {
         v.forward = clamp(v.forward, -l.max_forward, l.max_forward, Clamps::SPEED, clamps);
         v.sideways = clamp(v.sideways, -l.max_sideways, l.max_sideways, Clamps::SPEED, clamps);
         v.turn = clamp(v.turn, -l.max_turn, l.max_turn, Clamps::SPEED, clamps);
-        // the share depends on the velocity, the gait's duty and the cycle only: kept while
-        // they stay
-        let key = (*v, self.gait.duty(), self.cycle_time);
+        // the share depends on the velocity, the gait's duty, the cycle and the share of a
+        // swing its move along takes only: kept while they stay (with the feet's loads and a
+        // `landing_share` the swing goes along first and down its band after, in the same time)
+        let along = if self.weighing && l.landing_share > 0.0 { 1.0 - l.landing_share } else { 1.0 };
+        let key = (*v, self.gait.duty(), self.cycle_time, along);
         let share = match self.speed_share {
             Some((k, share)) if k == key => share,
             _ => {
@@ -98,6 +100,7 @@ impl Controller {
                     v,
                     &self.gait,
                     self.cycle_time,
+                    along,
                 );
                 self.speed_share = Some((key, share));
                 share

@@ -595,3 +595,31 @@ fn with_loads_and_a_landing_share_every_foot_lands_straight_down_slowest_where_t
         assert!(Controller::new(&cfg).is_err(), "landing share {bad} accepted");
     }
 }
+
+#[test]
+fn with_a_landing_share_the_shaping_slows_a_fast_gait_so_that_its_swings_going_along_first_are_not_backed_off_for_the_joints_speed() {
+    // the vertical landing goes along in 1 - `landing_share` of the swing (`swing_point_vertical`),
+    // so the move along is that much faster: the wave's 0.035 m/s at its 3 s sensed cycle covers
+    // 10.5 cm in a quarter of a second at share 1/2. The command's speed share counts it
+    // (`speed_share`'s `along`): the wave is slowed by the shaping (`SPEED`), ahead of its swings,
+    // and the back-off for a joint's speed is left the lift's few steps, which the share leaves
+    // out (31 of 12,000 here; 596 when the share did not count the landing, the body held at
+    // each); with share 0 the same command is not slowed and never backed off
+    for share in [0.0, 0.5] {
+        let mut cfg = config(GaitKind::Wave);
+        cfg.limits.landing_share = share;
+        let mut controller = Controller::new(&cfg).unwrap();
+        let go = walking(&cfg, 0.035);
+        let states = run_on(&mut controller, &go, &|_, _| 0.0, 12000);
+        let joint_bound = states.iter().filter(|s| s.clamps.contains(Clamps::JOINT_SPEED)).count();
+        let slowed = states[1..].iter().filter(|s| s.clamps.contains(Clamps::SPEED)).count();
+        let walked = states.last().unwrap().X_WB.position.x;
+        if share == 0.0 {
+            assert_eq!((joint_bound, slowed), (0, 0), "share 0: backed off at {joint_bound} steps, slowed at {slowed}");
+        } else {
+            assert!(joint_bound * 200 < states.len(), "share {share}: {joint_bound} steps backed off for the joints' speed");
+            assert_eq!(slowed, states.len() - 1, "share {share}: the command slowed at only {slowed} steps");
+        }
+        assert!(walked > 0.15, "share {share}: walked {walked} m");
+    }
+}
