@@ -27,12 +27,18 @@ use super::touchdown::LANDING_BAND;
 use super::types::ByFace;
 use super::Controller;
 
-/// m: the least fall from a lift-off to the landing that says the foot stepped off an edge
-/// (below it, the unevenness of a ground walked on, the servos' lag, or a step low enough to
-/// slide off). Measured: at 1 cm the 2 cm step was an edge too, and the tripod walking down it
-/// levelled worse (0.19 -> 0.32 deg roll with the hardware-like sensor, drift -0.01 -> +0.05
-/// deg/m; why not studied); at 2.5 cm the 2 cm steps walk as before and the 4 cm step is one.
-pub(super) const EDGE_DROP: f64 = 0.025;
+/// m: the least fall from a lift-off to the landing that says the foot stepped off an edge,
+/// and the least climb that says it climbed a face (below it, the unevenness of a ground
+/// walked on, the servos' lag, or a step low enough to slide off). Until session 14 2.5 cm:
+/// the 2 cm step was no edge, and feet landed on its corner and slid off it (the tripod up it
+/// with the hardware-like sensor and `landing_share` 0.5: the rear feet landed 1 cm past the
+/// edge, carried nothing for 60 ms while their tripod stood, the body rolled 1.0 deg, then
+/// pitched 1.0). At 1.5 cm over the terrain table (docs/controller.md, session 14) every cell
+/// is levelled (65 -> 66 of 66: the tripod's stones 0.72 -> 0.19 deg, the 2 cm steps up
+/// 0.24-0.39 -> 0.14-0.17, the 15 deg ramps down 0.31-0.36 -> 0.18-0.26), the tripod's 2 cm
+/// step down a little worse (0.16 -> 0.20, hardware-like 0.19 -> 0.29); at 1 cm (session 10)
+/// that step down 0.32.
+pub(super) const EDGE_DROP: f64 = 0.015;
 
 /// m: how much further than the foot's radius a foothold is kept from the band the edge lies in
 pub(super) const EDGE_MARGIN: f64 = 0.005;
@@ -328,9 +334,9 @@ mod tests {
         // an edge stepped off is no face: its footholds keep their heights
         let down = EdgeBand::seen(&to, &Vec3::new(0.45, 0.19, -0.02), r).unwrap();
         assert!(!down.rises() && down.on_top(&lift, beyond) == beyond);
-        // a climb smaller than EDGE_DROP (the 2 cm step), a met point or a landing that is not
+        // a climb smaller than EDGE_DROP (a 1 cm step), a met point or a landing that is not
         // a number: no face
-        assert_eq!(EdgeBand::climbed(&from, Some(&met), &Vec3::new(0.3973, 0.1928, 0.0128), r), None);
+        assert_eq!(EdgeBand::climbed(&from, Some(&met), &Vec3::new(0.3973, 0.1928, 0.0028), r), None);
         assert_eq!(EdgeBand::climbed(&from, Some(&Vec3::new(f64::NAN, 0.19, 0.02)), &to, r), None);
         assert_eq!(EdgeBand::climbed(&from, Some(&met), &Vec3::new(0.3973, 0.1928, f64::NAN), r), None);
         // no face met: the same climb over 13 cm, a ramp's grade, is none; over 5 cm (the
@@ -353,8 +359,9 @@ mod tests {
         // down a 15 deg ramp over 5 cm: 1.3 cm, below the grade bound
         let t15 = libm::tan(15f64.to_radians());
         assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.35, 0.0, 0.04 - t15 * 0.05), r), None);
-        // the 2 cm step's fall over 3 cm: steep, but too small a fall
-        assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.33, 0.0, 0.02), r), None);
+        // a 1 cm step's fall over 3 cm: steep, but too small a fall (the 2 cm step's is an edge)
+        assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.33, 0.0, 0.03), r), None);
+        assert!(EdgeBand::seen(&from, &Vec3::new(-0.33, 0.0, 0.02), r).is_some());
         // up a step
         assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.35, 0.0, 0.08), r), None);
         // a landing that is not a number: none (a band of NaN would move every foothold to NaN)

@@ -8,6 +8,7 @@ mod controller;
 mod corrections;
 mod heading_hold;
 mod inputs;
+mod landing;
 mod leg;
 mod levelling;
 mod limits;
