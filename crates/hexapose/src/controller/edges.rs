@@ -31,12 +31,12 @@ use super::Controller;
 /// and the least climb that says it climbed a face (below it, the unevenness of a ground
 /// walked on, the servos' lag, or a step low enough to slide off). Until session 14 2.5 cm:
 /// the 2 cm step was no edge, and feet landed on its corner and slid off it (the tripod up it
-/// with the hardware-like sensor and `landing_share` 0.5: the rear feet landed 1 cm past the
+/// with the hardware-like sensor and `landing_share` 0.5: the rear feet landed 7 mm past the
 /// edge, carried nothing for 60 ms while their tripod stood, the body rolled 1.0 deg, then
 /// pitched 1.0). At 1.5 cm over the terrain table (docs/controller.md, session 14) every cell
 /// is levelled (65 -> 66 of 66: the tripod's stones 0.72 -> 0.19 deg, the 2 cm steps up
-/// 0.24-0.39 -> 0.14-0.17, the 15 deg ramps down 0.31-0.36 -> 0.18-0.26), the tripod's 2 cm
-/// step down a little worse (0.16 -> 0.20, hardware-like 0.19 -> 0.29); at 1 cm (session 10)
+/// 0.24-0.39 -> 0.16-0.18, the 15 deg ramps down 0.31-0.36 -> 0.18-0.26), the tripod's 2 cm
+/// step down a little worse (0.16 -> 0.20, hardware-like 0.19 -> 0.29); at 1 cm (tried before)
 /// that step down 0.32.
 pub(super) const EDGE_DROP: f64 = 0.015;
 
