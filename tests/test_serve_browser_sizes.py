@@ -112,9 +112,11 @@ def test_at_each_size_the_view_fills_its_box_nothing_covers_the_status_and_the_o
     assert len(poly) >= 3 and all(abs(z - 0.002 - _height_at(x)) < 6e-3 for x, _y, z in poly), poly
     cog_z = tab.js("window.hexapose.scene.cog.position.z")
     assert abs(cog_z - _height_at(f["cog"][0])) < 6e-3
-    # the frame rate at this size, over 4 s while the frames stream in (reported, not asserted)
+    # the frame rate at this size while the frames stream in (reported, not asserted): once a
+    # second over 4 s for docs/serve.md's table (`make docs-images`), one reading in a test run
+    # (the 3 s more at each size were 9 s of the page's real-time run, `make test`'s longest)
     fps = []
-    for _ in range(4):
+    for _ in range(4 if os.environ.get("HEXAPOSE_DOCS_IMAGES") == "1" else 1):
         time.sleep(1.0)
         fps.append(tab.js("window.hexapose.fps"))
     sizes = tab.js("window.hexapose.scene.sizes()")
