@@ -58,18 +58,28 @@ def test_a_drive_whose_controller_can_do_none_of_its_walk_stops_stalled_naming_t
     assert free.code == "completed", free.reason
 
 
+# the page's W: the tripod's speed limit at the page's 1 s cycle; the wave's at its 3 s sensed
+# cycle (as `hexapose serve` gives it)
+PAGE_TRIPOD_W = ("tripod", 0.14923636363636367)
+WAVE_W = ("wave", 0.035)
+
 # the grounds of the served robot's walks, each with a seed whose walks did not end before
-# (the walk numbered, 1 first) and how many walks to run
+# (the walk numbered, 1 first), how many walks to run, the gait and its speed, and how soon
+# after its release each walk must end (s)
 LATE_TICK_WALKS = {
     # a face swing's set-back turned with its foothold: walk 3 stalled at 13.9 s, three feet
     # in the air, for good (controller/faces.rs)
-    "ramp-10deg": (GroundSettings(slope=math.radians(10.0), ramp_start=-0.6), 6, 3),
+    "ramp-10deg": (GroundSettings(slope=math.radians(10.0), ramp_start=-0.6), 6, 3, PAGE_TRIPOD_W, 4.0),
     # the rear feet's nominal places on the step's edge, which the climbed band keeps feet off:
     # walk 4 stepped beside them for good (controller/footholds.rs, `place_of`)
-    "step-2cm": (GroundSettings(step_height=0.02, step_start=0.35), 3, 4),
+    "step-2cm": (GroundSettings(step_height=0.02, step_start=0.35), 3, 4, PAGE_TRIPOD_W, 4.0),
     # a stance foot pressed past its leg's reach while the clock waited for a searching foot:
     # every share of the step out of reach, walk 6 stalled (controller/touchdown.rs)
-    "ramp-15deg": (GroundSettings(slope=math.radians(15.0), ramp_start=-0.6), 2, 6),
+    "ramp-15deg": (GroundSettings(slope=math.radians(15.0), ramp_start=-0.6), 2, 6, PAGE_TRIPOD_W, 4.0),
+    # the wave: walk 5 stood 5 mm short of a place an edge band moved at each of its landings
+    # and stepped on for good, one lift-off a cycle (controller/footholds.rs, `HOME_STEPS`);
+    # its walks end within two and a half of its 3 s cycles
+    "step-4cm-wave": (GroundSettings(step_height=0.04, step_start=0.35), 5, 5, WAVE_W, 8.5),
 }
 
 
@@ -79,7 +89,7 @@ def test_under_the_served_loops_late_ticks_and_holds_every_walk_ends_soon_after_
     # body's attitude and loads each tick, as `serve --loads` does; 3 % of ticks late by 5-45 ms
     # (the physics waits, then catches up in one go: the ticks after it find it unmoved), 0.3 %
     # holds of 50-100 ms (the later deadlines move on by it); W held 0.3-2.5 s at random. Seeded
-    settings, seed, walks = LATE_TICK_WALKS[ground]
+    settings, seed, walks, (gait, speed), end_s = LATE_TICK_WALKS[ground]
     rng = random.Random(seed)
     body = SimBody(robot, ground=settings)
     controller = Controller(robot, correction="rolling", rate=RATE, level=True)
@@ -91,8 +101,8 @@ def test_under_the_served_loops_late_ticks_and_holds_every_walk_ends_soon_after_
     body.start(controller.state.joint_commands, _NoEvents(), 0.0)
     # the page's posture and its W: the stance height, the speed limit at the page's 1 s cycle
     pose = Pose.from_euler([0.0, 0.0, 0.29], [0.0, 0.0, 0.0], "ypr")
-    stand = Command(velocity=(0.0, 0.0, 0.0), pose=pose, step_height=0.03, cycle_time=1.0)
-    forward = Command(velocity=(0.14923636363636367, 0.0, 0.0), pose=pose, step_height=0.03, cycle_time=1.0)
+    stand = Command(velocity=(0.0, 0.0, 0.0), pose=pose, gait=gait, step_height=0.03, cycle_time=1.0)
+    forward = Command(velocity=(speed, 0.0, 0.0), pose=pose, gait=gait, step_height=0.03, cycle_time=1.0)
     k, held_s, worst_stall = 0, 0.0, 0.0
 
     def tick(command):
@@ -115,15 +125,15 @@ def test_under_the_served_loops_late_ticks_and_holds_every_walk_ends_soon_after_
         for _ in range(int(rng.uniform(0.3, 2.5) / PERIOD)):
             tick(forward)
         released = k
-        while controller.state.walking and k - released < 6.0 / PERIOD:
+        while controller.state.walking and k - released < (end_s + 2.0) / PERIOD:
             tick(stand)
         ends.append((k - released) * PERIOD)
-        assert not controller.state.walking, (f"walk {_walk + 1} still walking 6 s after its release "
+        assert not controller.state.walking, (f"walk {_walk + 1} still walking {end_s + 2.0:g} s after its release "
                                               f"(stalled {controller.state.stalled_s:.2f} s: "
                                               f"{controller.state.stalled_reason})")
         for _ in range(int(rng.uniform(0.2, 3.0) / PERIOD)):
             tick(stand)
-    # each walk ends within a cycle or three (0.8-3.0 s over 64 seeds of the ramp), never
-    # stalled for long
-    assert max(ends) < 4.0 and worst_stall < STALLED_S, (ends, worst_stall)
+    # each walk ends within a cycle or three (the tripod: 0.8-3.0 s over 64 seeds of the
+    # ramp), never stalled for long
+    assert max(ends) < end_s and worst_stall < STALLED_S, (ends, worst_stall)
     assert float(body.position()[0]) > 0.25  # it walked onto its ground

@@ -18,6 +18,16 @@ pub(super) const RETARGET_SPEED: f64 = 2.0;
 /// m: a foot this close to its place is home (and does not step when stopping)
 pub(super) const HOME: f64 = 1e-3;
 
+/// Lift-offs a foot makes after the body has stopped before it counts as home wherever it
+/// stands: a walk released ends after them, whatever keeps a foot from its place (it then
+/// stands a few mm from it). The wave on the 4 cm step (the served loop's late ticks, seed 5)
+/// stood 5 mm short of a place that moved with each of its landings (an edge band narrowed by
+/// the feet standing, `edges`) and stepped on for good, one lift-off a 3 s cycle. A foot comes
+/// home in one step, or two when the first was planned before the body stopped: with 2, the
+/// late-tick walks of the ripple and the wave on four grounds (288 walks) end within 4.0 and
+/// 7.5 s of their release (without it up to 5.5 s, and two of the wave's never).
+pub(super) const HOME_STEPS: u8 = 2;
+
 /// dz per m along a foot's walk: the steepest fall of the line from its last lift-off to this
 /// one (`Controller::grade`) that is taken as the ground's slope and carried down to its next
 /// foothold; a steeper one crossed a step's edge and the ground beyond is taken as flat, at the
@@ -92,13 +102,18 @@ impl Controller {
         self.on_top(from, p)
     }
 
-    /// true when no foot is in the air and every foot is within `HOME` of its place
-    /// (`place_of`)
+    /// true when no foot is in the air and every foot is home (`is_home`)
     pub(super) fn all_home(&self) -> bool {
         self.legs[..self.config.robot.n_legs()].iter().enumerate().all(|(i, mode)| match mode {
-            LegMode::Stance { p_WF, .. } => (self.place_of(i) - p_WF).xy().norm() < HOME,
+            LegMode::Stance { p_WF, .. } => self.is_home(i, p_WF),
             LegMode::Swing { .. } => false,
         })
+    }
+
+    /// Foot `i` standing at `p_WF` (W) is home: within `HOME` of its place (`place_of`), or
+    /// it has made `HOME_STEPS` lift-offs since the body stopped.
+    pub(super) fn is_home(&self, i: usize, p_WF: &Vec3) -> bool {
+        (self.place_of(i) - p_WF).xy().norm() < HOME || self.home_steps[i] >= HOME_STEPS
     }
 
     /// Where a step of a standing robot would put foot `i` (W; its x, y count): its nominal

@@ -12,7 +12,6 @@ use crate::support::SupportPolygon;
 
 use super::backoff::Infeasible;
 use super::candidate::StepTargets;
-use super::footholds::HOME;
 use super::heading::Heading;
 use super::loads::CONTACT_LOAD;
 use super::refusal::StepRefusal;
@@ -145,8 +144,8 @@ impl Controller {
                     early[i] = true;
                 }
             }
-            // stopping: a foot already at its place stays down
-            if due[i].is_finite() && stopping && (self.place_of(i) - here).xy().norm() < HOME {
+            // stopping: a foot already home stays down
+            if due[i].is_finite() && stopping && self.is_home(i, &here) {
                 due[i] = f64::INFINITY;
             }
         }
