@@ -2,6 +2,7 @@
 //! next stance, a swing's foothold moving towards the latest prediction, the height a foothold
 //! takes from the foot's last contact along its ground's gradient, and when every foot is home.
 
+use crate::body::MAX_LEGS;
 use crate::math::{sin_cos, sqrt};
 use crate::rotation::Vec3;
 
@@ -108,6 +109,16 @@ impl Controller {
             LegMode::Stance { p_WF, .. } => self.is_home(i, p_WF),
             LegMode::Swing { .. } => false,
         })
+    }
+
+    /// Each foot's lift-offs since the body stopped (`HOME_STEPS`), counted as a step commits
+    /// the legs' `next` modes: one more for a foot that lifts off while the body is `stopped`,
+    /// 0 for every foot while it moves.
+    pub(super) fn count_home_steps(&mut self, next: &[LegMode; MAX_LEGS], stopped: bool) {
+        for i in 0..self.config.robot.n_legs() {
+            let lifted = matches!((self.legs[i], next[i]), (LegMode::Stance { .. }, LegMode::Swing { .. }));
+            self.home_steps[i] = if stopped { self.home_steps[i].saturating_add(u8::from(lifted)) } else { 0 };
+        }
     }
 
     /// Foot `i` standing at `p_WF` (W) is home: within `HOME` of its place (`place_of`), or

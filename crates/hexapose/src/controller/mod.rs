@@ -136,7 +136,7 @@ pub struct Controller {
     ground_slope: [f64; 2],
     /// each leg's last lift-off point (with the contact signal), for its ground's gradient
     lifted_from: [Option<Vec3>; MAX_LEGS],
-    /// each leg's lift-offs since the body stopped (0 while it moves; `HOME_STEPS`)
+    /// each leg's lift-offs since the body stopped (`HOME_STEPS`)
     home_steps: [u8; MAX_LEGS],
     /// the band a step's edge the feet stepped off, or a step's face they climbed, lies in
     /// (with the contact signal), which swings' footholds are kept off (`edges`)
@@ -557,12 +557,7 @@ impl Controller {
                 self.handover[i] = self.weighing && (landed || (self.handover[i] && matches!(legs.modes[i], LegMode::Stance { .. })));
             }
         }
-        // each foot's lift-offs since the body stopped (`HOME_STEPS`)
-        let stopped = c.twist.iter().all(|f| f.value == 0.0);
-        for i in 0..n {
-            let lifted = matches!((self.legs[i], legs.modes[i]), (LegMode::Stance { .. }, LegMode::Swing { .. }));
-            self.home_steps[i] = if stopped { self.home_steps[i].saturating_add(u8::from(lifted)) } else { 0 };
-        }
+        self.count_home_steps(&legs.modes, c.twist.iter().all(|f| f.value == 0.0));
         self.legs = legs.modes;
         self.due = c.due;
         self.waiting = c.deferred || c.waits_for_ground;
