@@ -356,7 +356,7 @@ def test_record_spam_from_the_driver_writes_one_folder_at_a_time_and_the_loop_ke
             errors: list[str] = []
             ticks: list[tuple[float, int]] = []
             started: list[str] = []  # the folders "recording into", in order
-            recorded: set[str] = set()  # the folders said written
+            ended: list[str] = []  # each recording's last word: written, or why not
 
             async def read() -> None:
                 async for text in ws:
@@ -365,10 +365,12 @@ def test_record_spam_from_the_driver_writes_one_folder_at_a_time_and_the_loop_ke
                         ticks.append((time.monotonic(), m["k"]))
                     elif m["type"] == "message" and m["level"] == "error":
                         errors.append(m["text"])
+                        if m["text"].startswith(("nothing was recorded", "the recording ")):
+                            ended.append(m["text"])
                     elif m["type"] == "message" and m["text"].startswith("recording into "):
                         started.append(m["text"].removeprefix("recording into "))
                     elif m["type"] == "recorded":
-                        recorded.add(m["folder"])
+                        ended.append(m["folder"])
 
             reader = asyncio.create_task(read())
             for i in range(400):
@@ -383,10 +385,11 @@ def test_record_spam_from_the_driver_writes_one_folder_at_a_time_and_the_loop_ke
             await ws.send(json.dumps({"type": "record", "on": True}))
             await asyncio.sleep(1.0)
             await ws.send(json.dumps({"type": "record", "on": False}))
-            # the folders written meanwhile (the last one said written), the loop watched
+            # the folders written meanwhile (every recording started has had its last word:
+            # written, or nothing recorded; the writer writes one at a time), the loop watched
             end = time.monotonic() + 30.0
-            while not (started and started[-1] in recorded):
-                assert time.monotonic() < end, ("the last recording was never said written", started, recorded)
+            while len(ended) < len(started):
+                assert time.monotonic() < end, ("a recording never ended", started, ended)
                 await asyncio.sleep(0.1)
             await asyncio.sleep(1.0)
             reader.cancel()
