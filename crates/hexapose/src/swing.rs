@@ -1,6 +1,7 @@
 //! The swing path: how a foot's reference point travels through the air from lift-off to
 //! touchdown (docs/math.md section 6). The controller carries every swinging foot on it.
 
+use crate::math::bisect_highest;
 use crate::rotation::Vec3;
 use crate::trajectory::Profile;
 
@@ -63,9 +64,7 @@ pub fn swing_point(from: &Vec3, to: &Vec3, height: f64, tau: f64) -> Vec3 {
     use swing_profile::PEAK;
     let tau = tau.clamp(0.0, 1.0);
     let lift = if tau <= PEAK {
-        // z(0) = 0, z'(0) = 1, z(1) = 1, z'(1) = 0 in u: 3u^2 - 2u^3 + u (1 - u)^2
-        let u = tau / PEAK;
-        u + u * u - u * u * u
+        rise(tau / PEAK)
     } else {
         let u = (tau - PEAK) / (1.0 - PEAK);
         1.0 - 3.0 * u * u + 2.0 * u * u * u
@@ -135,8 +134,7 @@ pub fn swing_point_vertical(from: &Vec3, to: &Vec3, height: f64, tau: f64, band:
     let lift = if height <= 0.0 {
         0.0
     } else if tau <= peak {
-        let u = tau / peak;
-        u + u * u - u * u * u
+        rise(tau / peak)
     } else if tau < moved {
         // from 1 at rest to b with the band's slope at its top (-b top / share per unit of tau)
         let (_, top) = band_speed_shares();
@@ -148,6 +146,13 @@ pub fn swing_point_vertical(from: &Vec3, to: &Vec3, height: f64, tau: f64, band:
         band_height(b, ((tau - moved) / share).min(1.0))
     };
     from + (to - from) * Profile::MinJerk.s((tau / moved).min(1.0)) + Vec3::z() * (height * lift)
+}
+
+/// The swings' rise to their peak, in the share `u` of it done: z(0) = 0, z'(0) = 1, z(1) = 1,
+/// z'(1) = 0, 3u^2 - 2u^3 + u (1 - u)^2; increasing on [0, 1].
+#[inline]
+fn rise(u: f64) -> f64 {
+    u + u * u - u * u * u
 }
 
 /// The cubic from `a` at rest (t = 0) to `b` with slope `slope` (per unit of t) at t = 1: the
@@ -185,7 +190,6 @@ pub fn swing_point_climbing(from: &Vec3, to: &Vec3, height: f64, tau: f64, band:
     let band = band.max(0.0);
     let top = to.z + band;
     let peak_z = from.z.max(to.z) + height.max(band);
-    let rise = |u: f64| u + u * u - u * u * u;
     let z = if tau <= peak_t {
         from.z + (peak_z - from.z) * rise(tau / peak_t)
     } else if tau < moved {
@@ -198,19 +202,10 @@ pub fn swing_point_climbing(from: &Vec3, to: &Vec3, height: f64, tau: f64, band:
     } else {
         to.z + band_height(band, ((tau - moved) / share).min(1.0))
     };
-    // the share of the rise at which its lowest point is the band's top: rise(u) is increasing
-    // on [0, 1], found by bisection (the ends: none to clear, or the peak itself)
+    // the share of the rise at which its lowest point is the band's top (the ends: none to
+    // clear, or the peak itself), to 2^-40 of it
     let f = if peak_z > from.z { ((top - from.z) / (peak_z - from.z)).clamp(0.0, 1.0) } else { 0.0 };
-    let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
-    for _ in 0..40 {
-        let mid = 0.5 * (lo + hi);
-        if rise(mid) < f {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    let t_up = hi * peak_t;
+    let t_up = bisect_highest(0.0, 1.0, 40, |u| rise(u) < f) * peak_t;
     let along = Profile::MinJerk.s(((tau - t_up) / (moved - t_up)).clamp(0.0, 1.0));
     let p = from + (to - from) * along;
     Vec3::new(p.x, p.y, z)

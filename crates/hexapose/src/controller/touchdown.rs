@@ -392,21 +392,30 @@ impl Controller {
             swing_point_over(from, to, height, tau, LANDING_BAND)
         } else if face {
             face_swing_point(from, to, height, tau, LANDING_BAND, FACE_BACK)
-        } else if self.vertical_landing(raised, over, face, by_face) {
-            swing_point_vertical(from, to, height, tau, LANDING_BAND, share)
-        } else if self.weighing && share > 0.0 && by_face == ByFace::Climbs && raised == 0 {
-            swing_point_climbing(from, to, height, tau, LANDING_BAND, share)
+        } else if self.slow_landing(raised, over, face) {
+            match by_face {
+                ByFace::Away => swing_point_vertical(from, to, height, tau, LANDING_BAND, share),
+                ByFace::Climbs => swing_point_climbing(from, to, height, tau, LANDING_BAND, share),
+                ByFace::Short => swing_point_landing(from, to, height, tau, LANDING_BAND),
+            }
         } else {
             swing_point_landing(from, to, height, tau, LANDING_BAND)
         }
     }
 
-    /// A sensed swing `raised` times, `over` an edge, back from a `face`, its foothold `by_face`,
-    /// lands vertically (`swing_point_vertical`): with the feet's loads and a `landing_share`,
-    /// not risen, no climbed face near its foothold.
+    /// A sensed swing `raised` times, `over` an edge or back from a `face`, lands slowly along
+    /// its `by_face` path (`sensed_swing_point`): with the feet's loads and a `landing_share`,
+    /// not risen, neither over an edge nor back from a face.
+    #[inline]
+    fn slow_landing(&self, raised: u8, over: bool, face: bool) -> bool {
+        self.weighing && self.config.limits.landing_share > 0.0 && raised == 0 && !over && !face
+    }
+
+    /// A sensed swing lands vertically (`swing_point_vertical`): a slow landing
+    /// (`slow_landing`) with no climbed face near its foothold (`ByFace::Away`).
     #[inline]
     pub(super) fn vertical_landing(&self, raised: u8, over: bool, face: bool, by_face: ByFace) -> bool {
-        self.weighing && self.config.limits.landing_share > 0.0 && raised == 0 && !over && !face && by_face == ByFace::Away
+        self.slow_landing(raised, over, face) && by_face == ByFace::Away
     }
 
     /// The ground plane under a foot at height `z`: horizontal in W (flat z = 0 without the
