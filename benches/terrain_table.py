@@ -57,7 +57,9 @@ import time
 from pathlib import Path
 from typing import Any
 
+from hexapose import options
 from hexapose.drive.terrain_criteria import CRITERIA, judge, tripod_key
+from hexapose.limits import CONTROLLER_RANGES
 
 ROOT = Path(__file__).resolve().parent.parent
 BEGIN, END = "<!-- terrain-table:begin -->", "<!-- terrain-table:end -->"
@@ -182,6 +184,13 @@ def write_doc(doc: Path, text: str) -> None:
     doc.write_text(new, encoding="utf-8")
 
 
+# the controller's own ranges (hexapose.limits, as the robot file's [controller] has them), so
+# that a share of NaN or 1e308 is one line here, not a traceback from every worker
+_LANDING_LAG_S = options.in_range(0.0, CONTROLLER_RANGES["landing_lag_ms"][1] * 1e-3, "s",
+                                  "CONTROLLER_RANGES['landing_lag_ms']")
+_LANDING_SHARE = options.in_range(*CONTROLLER_RANGES["landing_share"], "of the swing", "CONTROLLER_RANGES['landing_share']")
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--jobs", type=int, default=2, help="worker processes (default 2)")
@@ -189,17 +198,17 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--gaits", default=",".join(GAITS))
     ap.add_argument("--directions", default=",".join(DIRECTIONS), help="up, down or both (default)")
     ap.add_argument("--sensors", default=",".join(SENSORS))
-    ap.add_argument("--friction", type=float, default=1.0, help="the feet's friction coefficient")
+    ap.add_argument("--friction", type=options.friction, default=1.0, help="the feet's friction coefficient")
     ap.add_argument("--flags", dest="loads", action="store_false",
                     help="feed the feet's contact flags (a load above 1 N) instead of their loads in N "
                          "(the default: hand-over by force, docs/controller.md)")
-    ap.add_argument("--landing-lag", type=float, default=0.0,
+    ap.add_argument("--landing-lag", type=_LANDING_LAG_S, default=0.0,
                     help="s, the controller's landing_lag (with the loads: the servos' lag undone at a "
                          "landing; default 0, off; the simulated servos': 0.02)")
-    ap.add_argument("--landing-share", type=float, default=0.0,
+    ap.add_argument("--landing-share", type=_LANDING_SHARE, default=0.0,
                     help="the controller's landing_share (with the loads: the share of a swing its last 12 mm "
                          "take, straight down and slowly; default 0, off; 0.5 halves the landing's speed)")
-    ap.add_argument("--min-sensed-swing", type=float, default=None,
+    ap.add_argument("--min-sensed-swing", type=options.positive_float, default=None,
                     help="s, the controller's min_sensed_swing (the shortest swing on sensed ground: "
                          "a longer one lands slower; default the core's 0.5, the tripod's at its 1 s cycle)")
     ap.add_argument("--json", type=Path, help="write every row's metrics here")

@@ -19,7 +19,8 @@ import pytest
 from hexapose.controller import Controller
 from hexapose.runtime.bodies import SimBody
 from hexapose.drive.job import DriveSettings, drive
-from hexapose.drive.ramp import _columns
+from hexapose.drive.ramp import RampWalk, _columns, run_ramp
+from hexapose.errors import HexaposeError
 from hexapose.drive.script import CommandScript, ScriptEntry
 from hexapose.robot import Robot
 from hexapose.sim.ground import GroundSettings
@@ -89,3 +90,14 @@ def test_the_pages_levelling_is_the_correction_less_the_anchor_and_none_when_off
     for c, a, r in zip(f["correction_deg"], f["anchor_deg"], f["relative_deg"]):
         assert c == pytest.approx(a + r, abs=1e-9)
     assert f["max_correction_deg"] == pytest.approx(math.degrees(on.levelling["max_correction"]))
+
+
+@pytest.mark.parametrize("limit, value", [("landing_share", float("nan")), ("landing_share", -0.1),
+                                          ("landing_share", 0.6), ("landing_lag", -0.01), ("landing_lag", float("inf"))])
+def test_a_ramp_walk_with_a_landing_setting_out_of_range_is_refused_not_walked_without_it(limit, value, tmp_path):
+    # a NaN or negative landing share or lag was dropped (only values above 0 reached the
+    # controller) and the walk ran with the core's default: now the controller refuses it,
+    # before anything is simulated or written
+    with pytest.raises(HexaposeError, match="landing"):
+        run_ramp(Robot.default(), RampWalk(**{limit: value}), tmp_path / "run")
+    assert not (tmp_path / "run").exists()

@@ -215,9 +215,11 @@ def run_ramp(robot: Robot, walk: RampWalk, out: pathlib.Path, report: bool = Tru
                             stones_height=walk.stones_height, stones_start=walk.stones_start,
                             stones_seed=walk.stones_seed)
 
-    # (the core's limits as they are unless a landing lag, share or shortest swing is asked for)
-    limits = {"landing_lag": walk.landing_lag} if walk.landing_lag > 0 else {}
-    if walk.landing_share > 0:
+    # (the core's limits as they are unless a landing lag, share or shortest swing is asked
+    # for: any value but the default 0 goes to the controller, which refuses one out of its
+    # range, a NaN or a negative one too, rather than running the walk without it)
+    limits = {"landing_lag": walk.landing_lag} if walk.landing_lag != 0.0 else {}
+    if walk.landing_share != 0.0:
         limits["landing_share"] = walk.landing_share
     if walk.min_sensed_swing is not None:
         limits["min_sensed_swing"] = walk.min_sensed_swing
