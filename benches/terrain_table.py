@@ -4,9 +4,9 @@ ramps and 2 and 4 cm steps, with the perfect and the hardware-like attitude sens
 Each row is one closed-loop walk of `hexapose.drive.ramp` (`run_ramp`: `hexapose drive
 --sim-time --loads` on the simulated robot, levelling on and the feet's loads in N fed to the
 controller, `--flags` the contact flags instead; correction `rolling`):
-0.5 s standing, 20 s walking (the wave 30 s, `WALK_S`: every foot on the new ground and
-settled; tripod and ripple at 0.05 m/s, wave at 0.035 m/s, its speed
-limit, whatever the cycle; with the feet's loads or flags the controller lengthens the ripple's
+0.5 s standing, 20 s walking (the ripple 30 s, the wave 55 s, `WALK_S`: every foot on the new ground and
+settled; tripod and ripple at 0.05 m/s, wave at 0.035 m/s (its speed
+limit without the slow landing, whatever the cycle); with the feet's loads or flags the controller lengthens the ripple's
 1 s cycle to 1.5 s and the wave's to 3 s, `Limits::min_sensed_swing`), 3 s standing. Up: forward from flat ground onto the ramp or the step,
 its bend or edge 8 cm ahead of the front feet. Down: the ground module builds rising ground
 only (`sim/ground.py`), so the robot starts on the ramp or the step (its bend or edge 8 cm
@@ -74,13 +74,16 @@ going down, this far behind it (8 cm behind the rear feet)"""
 GAITS = ("tripod", "ripple", "wave")
 SPEEDS_M_S = {"tripod": 0.05, "ripple": 0.05, "wave": 0.035}
 SENSORS = ("perfect", "hardware-like")
-WALK_S = {"tripod": 20.0, "ripple": 20.0, "wave": 30.0}
+WALK_S = {"tripod": 20.0, "ripple": 30.0, "wave": 55.0}
 """s of walking, per gait: long enough for every foot to be on the new ground and settled (2 s,
 `levelled`'s) before the walk's end. The tripod and the ripple at 0.05 m/s have every foot there
 by 16-18 s (the 4 cm step up: 16.0-16.6 s). The wave at 0.035 m/s, its speed limit, made 0.48-0.51
 m in 20 s up the 4 cm step, its rear feet still 10.5 cm short of the face at the end (the row never
 saw them climb), and on the 15 deg ramp down had its last foot off the ramp at 18.5 s, 2 s before
-the end; in 30 s every foot stands on the step's top from 23.7-24.9 s."""
+the end; in 30 s every foot stands on the step's top from 23.7-24.9 s. Since the slow landing is
+the default (session 15) the ripple's and the wave's speed limits on sensed ground are about 3/4
+and 1/2 of their commands (their swings go along in half of themselves): in 20 and 30 s several of
+their rows still had a foot on the old ground at the end; the ripple walks 30 s, the wave 55 s."""
 
 
 def walk_s_of(gait: str) -> float:
@@ -111,10 +114,10 @@ def simulate(job: dict[str, Any]) -> dict[str, Any]:
                     gait=job["gait"], speed=(-1.0 if down else 1.0) * SPEEDS_M_S[job["gait"]],
                     sensor=job["sensor"], friction=job["friction"], loads=job.get("loads", False),
                     # a test's shorter walk (tests/test_terrain_criteria.py); the table's:
-                    # `walk_s_of` (20 s; the wave's 30 s), 3 s
+                    # `walk_s_of` (20 s; the ripple 30 s, the wave 55 s), 3 s
                     walk_s=job.get("walk_s", walk_s_of(job["gait"])), stand_s=job.get("stand_s", 3.0),
-                    landing_lag=job.get("landing_lag", 0.0),
-                    landing_share=job.get("landing_share", 0.0),
+                    landing_lag=job.get("landing_lag"),
+                    landing_share=job.get("landing_share"),
                     min_sensed_swing=job.get("min_sensed_swing"))
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
@@ -202,12 +205,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--flags", dest="loads", action="store_false",
                     help="feed the feet's contact flags (a load above 1 N) instead of their loads in N "
                          "(the default: hand-over by force, docs/controller.md)")
-    ap.add_argument("--landing-lag", type=_LANDING_LAG_S, default=0.0,
+    ap.add_argument("--landing-lag", type=_LANDING_LAG_S, default=None,
                     help="s, the controller's landing_lag (with the loads: the servos' lag undone at a "
-                         "landing; default 0, off; the simulated servos': 0.02)")
-    ap.add_argument("--landing-share", type=_LANDING_SHARE, default=0.0,
+                         "landing; default the core's, 0.02, the simulated servos'; 0: off)")
+    ap.add_argument("--landing-share", type=_LANDING_SHARE, default=None,
                     help="the controller's landing_share (with the loads: the share of a swing its last 12 mm "
-                         "take, straight down and slowly; default 0, off; 0.5 halves the landing's speed)")
+                         "take, straight down and slowly; default the core's, 0.5; 0: off)")
     ap.add_argument("--min-sensed-swing", type=options.positive_float, default=None,
                     help="s, the controller's min_sensed_swing (the shortest swing on sensed ground: "
                          "a longer one lands slower; default the core's 0.5, the tripod's at its 1 s cycle)")
@@ -261,8 +264,8 @@ def main(argv: list[str] | None = None) -> int:
             f"{' --directions ' + args.directions if args.directions != ','.join(DIRECTIONS) else ''}"
             f"{' --friction %g' % args.friction if args.friction != 1.0 else ''}"
             f"{' --flags' if not args.loads else ''}"
-            f"{' --landing-lag %g' % args.landing_lag if args.landing_lag else ''}"
-            f"{' --landing-share %g' % args.landing_share if args.landing_share else ''}"
+            f"{' --landing-lag %g' % args.landing_lag if args.landing_lag is not None else ''}"
+            f"{' --landing-share %g' % args.landing_share if args.landing_share is not None else ''}"
             f"{' --min-sensed-swing %g' % args.min_sensed_swing if args.min_sensed_swing is not None else ''}` "
             f"({len(results)} walks, {wall / 60:.1f} min with {args.jobs} workers)._")
     if not args.no_doc and args.from_json is None:

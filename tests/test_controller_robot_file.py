@@ -30,8 +30,8 @@ max_offset_accel = 1.0
 max_attitude_accel_deg_s2 = 200.0
 min_margin = 0.03
 max_heading_hold_rate_deg_s = 0.0
-landing_lag_ms = 20.0
-landing_share = 0.5
+landing_lag_ms = 35.0
+landing_share = 0.25
 
 [controller.levelling]
 kp = [0.4, 0.3, 0.2]
@@ -63,12 +63,12 @@ def test_every_controller_key_reaches_the_core_limits_in_si_units():
     # 0: the heading hold off (a sensor whose heading drifts); the default is the core's
     assert lim["max_heading_hold_rate"] == 0.0
     assert Controller(_robot(""), rate=200.0).limits["max_heading_hold_rate"] == 0.01
-    # the landing lag in ms, the core's in s; off by default
-    assert lim["landing_lag"] == pytest.approx(0.02)
-    assert Controller(_robot(""), rate=200.0).limits["landing_lag"] == 0.0
-    # the slower vertical landing's share of the swing, as the core takes it; off by default
-    assert lim["landing_share"] == 0.5
-    assert Controller(_robot(""), rate=200.0).limits["landing_share"] == 0.0
+    # the landing lag in ms, the core's in s; by default the simulated servos' 20 ms
+    assert lim["landing_lag"] == pytest.approx(0.035)
+    assert Controller(_robot(""), rate=200.0).limits["landing_lag"] == 0.02
+    # the slower vertical landing's share of the swing, as the core takes it; by default 0.5
+    assert lim["landing_share"] == 0.25
+    assert Controller(_robot(""), rate=200.0).limits["landing_share"] == 0.5
 
 
 def test_the_levelling_table_reaches_the_core_and_level_switches_it_on():

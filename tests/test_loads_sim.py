@@ -16,8 +16,12 @@ RAMP_10 = RampWalk(correction="rolling", level=True, slope_deg=10.0, loads=True)
 STEP_4CM = RampWalk(correction="rolling", level=True, slope_deg=0.0, ledge_height=0.04, loads=True)
 # the wave at the terrain table's 0.035 m/s (its speed limit, whatever the cycle: its swing's
 # horizontal speed is the body's over the swing's share of the cycle)
-WAVE_FLAT = RampWalk(correction="rolling", level=True, slope_deg=0.0, gait="wave", speed=0.035, loads=True)
-WAVE_RAMP_10 = RampWalk(correction="rolling", level=True, slope_deg=10.0, gait="wave", speed=0.035, loads=True)
+# (the slow landing off, `landing_share` 0: with it, the default, the wave's speed limit is about
+# half, below)
+WAVE_FLAT = RampWalk(correction="rolling", level=True, slope_deg=0.0, gait="wave", speed=0.035, loads=True,
+                     landing_share=0.0)
+WAVE_RAMP_10 = RampWalk(correction="rolling", level=True, slope_deg=10.0, gait="wave", speed=0.035, loads=True,
+                        landing_share=0.0)
 
 
 @pytest.fixture(scope="module")
@@ -35,28 +39,24 @@ def step_4cm(robot, tmp_path_factory):
     return run_ramp(robot, STEP_4CM, tmp_path_factory.mktemp("loads") / "step-4cm", report=False)
 
 
-def test_with_loads_the_tripod_onto_a_10_deg_ramp_keeps_its_stance_feet_loaded_longer(ramp_10):
-    # with the contact flag: the longest stance stretch below 1 N 75 ms, 23 stretches over
-    # the 25 ms hand-over; with the loads 45 ms and 10 (session 10; the 25 ms target is not met)
-    m = ramp_10
-    assert m.completed and m.code == "completed" and m.clamps == {}
-    assert m.walked_m > 0.9 and m.climbed_m > 0.09
-    assert m.longest_unloaded_s <= 0.05 + 1e-9
-    assert m.unloaded_stretches <= 14
-    assert m.fewest_loaded_feet >= 2
-    assert m.max_roll_after_2s_deg < LEVEL_TOL_DEG and m.max_pitch_after_2s_deg < LEVEL_TOL_DEG
+def test_with_loads_by_default_the_tripod_onto_10_deg_has_no_stance_foot_unloaded_past_a_handover(ramp_10):
+    # issue 17 item 2's 25 ms, with the core's defaults (session 15): the slow vertical landing
+    # (`landing_share` 0.5) and the servos' lag undone (`landing_lag` 0.02 s). With the contact
+    # flag: the longest stance stretch below 1 N 75 ms, 23 stretches over the 25 ms hand-over;
+    # with the loads and neither 45 ms and 10 (session 10); with both 20 ms and none, levelled
+    # 0.04 deg (neither: 0.17)
+    _up_the_ramp_with_no_stance_foot_unloaded_past_a_handover(ramp_10, walked_m=0.93, level_deg=0.1)
 
 
 @pytest.fixture(scope="module")
 def ramp_10_landing_slowly(robot, tmp_path_factory):
-    # the last 12 mm of every swing straight down over half the swing (the limit
-    # `landing_share`, 0 by default: the ripple and the wave walk a third slower with it and the
-    # 4 cm step up is not climbed, docs/controller.md "A slower landing")
-    walk = dataclasses.replace(RAMP_10, landing_share=0.5)
+    # the last 12 mm of every swing straight down over half the swing (`landing_share`, 0.5 by
+    # default), the servos' lag not undone (`landing_lag` 0, off)
+    walk = dataclasses.replace(RAMP_10, landing_share=0.5, landing_lag=0.0)
     return run_ramp(robot, walk, tmp_path_factory.mktemp("loads") / "ramp-10-landing", report=False)
 
 
-def test_with_loads_and_a_slow_vertical_landing_the_tripod_onto_10_deg_has_no_stance_foot_unloaded_past_a_handover(ramp_10_landing_slowly):
+def test_with_loads_and_a_slow_vertical_landing_alone_the_tripod_onto_10_deg_has_no_stance_foot_unloaded_past_a_handover(ramp_10_landing_slowly):
     # issue 17 item 2's 25 ms: a landing foot meets the ramp straight down, slowest at its
     # foothold (0.022 m/s there, the band's mean 0.048 m/s in the same 0.5 s swing; the default
     # path 0.096), its first reading lower, and the old feet beside it keep their load: the
@@ -78,12 +78,12 @@ def _up_the_ramp_with_no_stance_foot_unloaded_past_a_handover(m, walked_m: float
 @pytest.fixture(scope="module")
 def ramp_10_lag_undone(robot, tmp_path_factory):
     # the controller told its feet lag their targets by the simulated servos' 20 ms (the limit
-    # `landing_lag`, 0 by default: on the steps it tilts the body, docs/controller.md)
-    walk = dataclasses.replace(RAMP_10, landing_lag=0.02)
+    # `landing_lag`, 0.02 s by default), the landing along the default path (`landing_share` 0)
+    walk = dataclasses.replace(RAMP_10, landing_lag=0.02, landing_share=0.0)
     return run_ramp(robot, walk, tmp_path_factory.mktemp("loads") / "ramp-10-lag", report=False)
 
 
-def test_with_loads_and_the_lag_undone_the_tripod_onto_10_deg_has_no_stance_foot_unloaded_past_a_handover(ramp_10_lag_undone):
+def test_with_loads_and_the_lag_undone_alone_the_tripod_onto_10_deg_has_no_stance_foot_unloaded_past_a_handover(ramp_10_lag_undone):
     # issue 17 item 2's 25 ms: with the lag undone (`landing_lag` 0.02 s) a foot that met the
     # ramp early rises back to where it met it, and the old feet beside it keep their load:
     # the longest stance stretch below 1 N 25 ms, none over 25 ms (at the last target, above:
@@ -131,7 +131,8 @@ def test_with_loads_the_wave_on_flat_ground_makes_nine_tenths_of_its_distance_le
 
 def test_with_loads_the_wave_walks_onto_a_10_deg_ramp_making_nine_tenths_of_its_distance_level(wave_ramp_10):
     # at the 1 s cycle: 0.28 of 0.70 m, levelled 1.46 / 0.90 deg, heading -10.9 deg/m (the
-    # terrain table of session 7)
+    # terrain table of session 7). (With the default slow landing its speed limit is about half:
+    # 0.36 m in these 20 s, 1.8 cm up; the 4 cm step below holds the wave with it)
     m = wave_ramp_10
     commanded = WAVE_RAMP_10.speed * WAVE_RAMP_10.walk_s
     assert m.completed and m.code == "completed"
@@ -140,9 +141,10 @@ def test_with_loads_the_wave_walks_onto_a_10_deg_ramp_making_nine_tenths_of_its_
     assert abs(m.heading_drift_deg_per_m) < 1.5
 
 
-# (the wave walks the terrain table's 30 s: in 20 s at its 0.035 m/s its rear feet are not up
-# yet, the body 2.8 cm up, `benches/terrain_table.py` WALK_S)
-@pytest.mark.parametrize("gait, speed, walk_s", [("ripple", 0.05, 20.0), ("wave", 0.035, 30.0)])
+# (each walks the terrain table's time, `benches/terrain_table.py` WALK_S: with the default slow
+# landing the ripple's speed limit is about 3/4 of its 0.05 m/s and the wave's about half its
+# 0.035: in 20 and 30 s their rear feet were not up yet, the body 3.4 and 2.8 cm up)
+@pytest.mark.parametrize("gait, speed, walk_s", [("ripple", 0.05, 30.0), ("wave", 0.035, 55.0)])
 def test_with_loads_the_ripple_and_the_wave_climb_a_4cm_step_as_the_tripod_does(robot, tmp_path, gait, speed, walk_s):
     # the terrain table's 4 cm step up for these gaits (perfect sensor); session 7's code got
     # the ripple 0.61 m on (then `unloaded`) and the wave through (0.29 m); session 10's
@@ -157,5 +159,7 @@ def test_with_loads_the_ripple_and_the_wave_climb_a_4cm_step_as_the_tripod_does(
     m = run_ramp(robot, walk, tmp_path / f"step-4cm-{gait}", report=False)
     assert m.completed and m.code == "completed", m.code
     assert m.climbed_m == pytest.approx(0.04, abs=4e-3)
-    assert m.walked_m > 0.5 * speed * walk.walk_s  # half its commanded distance at least
+    # half its commanded distance at least (the wave's speed limit with the default slow
+    # landing is about half its command: 0.4)
+    assert m.walked_m > (0.4 if gait == "wave" else 0.5) * speed * walk.walk_s
     assert m.max_roll_after_2s_deg < LEVEL_TOL_DEG and m.max_pitch_after_2s_deg < LEVEL_TOL_DEG

@@ -65,7 +65,11 @@ WAVE_W = ("wave", 0.035)
 
 # the grounds of the served robot's walks, each with a seed whose walks did not end before
 # (the walk numbered, 1 first), how many walks to run, the gait and its speed, and how soon
-# after its release each walk must end (s)
+# after its release each walk must end (s). The seeds were found with the landing as it was
+# then (`OLD_LANDING`: the slow landing and the lag undone off, the defaults since session 15),
+# which these walks keep so that each still meets what it was chosen for
+OLD_LANDING = {"landing_share": 0.0, "landing_lag": 0.0}
+
 LATE_TICK_WALKS = {
     # a face swing's set-back turned with its foothold: walk 3 stalled at 13.9 s, three feet
     # in the air, for good (controller/faces.rs)
@@ -92,7 +96,7 @@ def test_under_the_served_loops_late_ticks_and_holds_every_walk_ends_soon_after_
     settings, seed, walks, (gait, speed), end_s = LATE_TICK_WALKS[ground]
     rng = random.Random(seed)
     body = SimBody(robot, ground=settings)
-    controller = Controller(robot, correction="rolling", rate=RATE, level=True)
+    controller = Controller(robot, correction="rolling", rate=RATE, level=True, limits=OLD_LANDING)
 
     class _NoEvents:
         def write(self, *_args, **_kw):

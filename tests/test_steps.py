@@ -91,8 +91,10 @@ def test_the_ripple_walks_down_a_4cm_step_levelled_its_feet_kept_off_the_edge_th
     # the step's very edge, slid off it at 16.75 s and carried nothing for 1.1 s, the body
     # pitched 1.19 deg (0.76 roll); with each swing's foothold kept off the band the feet that
     # stepped off before put the edge in (`controller::edges`): 0.16 / 0.13 deg, 60 ms
+    # (30 s, the table's walk for the ripple since the slow landing is the default: its speed
+    # limit about 3/4 of its command; in 20 s its front feet were still on the step)
     walk = RampWalk(correction="rolling", level=True, slope_deg=0.0, ledge_height=0.04,
-                    ledge_start=-0.35, speed=-0.05, gait="ripple", loads=True)
+                    ledge_start=-0.35, speed=-0.05, gait="ripple", loads=True, walk_s=30.0)
     m = run_ramp(robot, walk, tmp_path / "ripple-down-4cm", report=False)
     assert m.completed and m.code == "completed"
     assert m.climbed_m == pytest.approx(-0.04, abs=3e-3) and m.walked_m > 0.6

@@ -102,13 +102,13 @@ class RampWalk:
     stones_start: float = 0.35
     """m: x where the stones begin (8 cm ahead of the front feet)"""
     stones_seed: int = 0
-    landing_lag: float = 0.0
+    landing_lag: float | None = None
     """s: the controller's `landing_lag` (with `loads`: the servos' lag undone at a landing,
-    docs/controller.md "Loads and hand-over by force"; 0, the core's default: off)"""
-    landing_share: float = 0.0
+    docs/controller.md "Loads and hand-over by force"; 0: off); None: the core's default, 0.02 s"""
+    landing_share: float | None = None
     """the controller's `landing_share` (with `loads`: the share of a swing its last 12 mm take,
-    straight down and slowly, docs/controller.md "A slower landing"; 0, the core's default:
-    off)"""
+    straight down and slowly, docs/controller.md "A slower landing"; 0: off); None: the core's
+    default, 0.5"""
     min_sensed_swing: float | None = None
     """s: the controller's `min_sensed_swing` (with the contact signal, the shortest swing:
     a longer one lands slower, docs/controller.md "A slower landing"); None: the core's
@@ -216,13 +216,11 @@ def run_ramp(robot: Robot, walk: RampWalk, out: pathlib.Path, report: bool = Tru
                             stones_seed=walk.stones_seed)
 
     # (the core's limits as they are unless a landing lag, share or shortest swing is asked
-    # for: any value but the default 0 goes to the controller, which refuses one out of its
-    # range, a NaN or a negative one too, rather than running the walk without it)
-    limits = {"landing_lag": walk.landing_lag} if walk.landing_lag != 0.0 else {}
-    if walk.landing_share != 0.0:
-        limits["landing_share"] = walk.landing_share
-    if walk.min_sensed_swing is not None:
-        limits["min_sensed_swing"] = walk.min_sensed_swing
+    # for: any value given goes to the controller, which refuses one out of its range, a NaN or
+    # a negative one too, rather than running the walk without it)
+    given = {"landing_lag": walk.landing_lag, "landing_share": walk.landing_share,
+             "min_sensed_swing": walk.min_sensed_swing}
+    limits = {k: v for k, v in given.items() if v is not None}
     controller = Controller(robot, correction=walk.correction, gait=walk.gait, rate=walk.rate, level=walk.level,
                             limits=limits or None)
     body = SimBody(robot, ground=ground, sensor=sensor_settings(walk.sensor, walk.sensor_seed),

@@ -65,16 +65,16 @@ pub struct Limits {
     /// (the servos' tracking lag, about 20 ms for the simulated ones): a foot that lands is
     /// taken as having met the ground where its target was this long before the contact was
     /// seen, and its stance target rises back there at the joints' speed (`landing_rise_speed`)
-    /// while it carries more than its hand-over load. 0 (the default): its stance stays at the
-    /// last target, as before (the flags' `touchdown_lag` is not used with loads)
+    /// while it carries more than its hand-over load. Default 0.02 s (the simulated servos'); 0:
+    /// its stance stays at the last target (the flags' `touchdown_lag` is not used with loads)
     pub landing_lag: f64,
     /// with the feet's loads (`Controller::step_loaded`), the share of a swing (not risen from a
     /// face it met) that its last `LANDING_BAND` takes straight down, slowest at the foothold
     /// (`swing_point_vertical`: band / share per unit of the swing on average, 0.048 m/s at 0.5
     /// in the tripod's 0.5 s swing, 0.022 m/s at the foothold), its move along done before, and
-    /// the search's first `SLOW_SEARCH` below it no faster; 0 (the default): the landing band
-    /// of `swing_point_landing`, as before (its speed 0.096 m/s there). At most
-    /// `MAX_LANDING_SHARE`
+    /// the search's first `SLOW_SEARCH` below it no faster; default 0.5; 0: the landing band
+    /// of `swing_point_landing` (its speed 0.096 m/s there), the ripple and the wave as fast as
+    /// without loads. At most `MAX_LANDING_SHARE`
     pub landing_share: f64,
     /// m/s: with the contact signal, a stance foot that is unloaded is pressed down at this
     /// speed (to `max_search_depth`) until it is loaded, and with a `touchdown_lag` one that
@@ -276,14 +276,14 @@ impl ControllerConfig {
             // none: the stance begins where the last step put the foot (0.02 s, about the
             // simulated servos' lag, unloaded the feet beside a landing one longer on the ramp)
             touchdown_lag: 0.0,
-            // none (session 8's stance at the last target). The simulated servos' lag, 0.02 s,
-            // meets the 25 ms hand-over on the tripod's ramps but tilts the body on the steps
-            // (docs/controller.md, "Loads and hand-over by force")
-            landing_lag: 0.0,
-            // off: on the tripod's ramps and the 2 cm steps and the steps down it halves the
-            // landing's speed and meets the 25 ms hand-over on 7 of 12 ramp cells, but the 4 cm
-            // step up is stopped `unloaded` (docs/controller.md, "A slower landing")
-            landing_share: 0.0,
+            // the simulated servos' lag (the default [servo]'s damping / kp, 4 / 200 s), with the
+            // slow vertical landing below: over the terrain table (66 walks, session 15) the
+            // 25 ms hand-over is met on 36 cells and three loaded feet on 22 (both off: 0 and 0;
+            // the lag alone 14 and 0, the landing alone 26 and 20), levelled 64 (66), the ripple
+            // and the wave slower (docs/controller.md, "The slow landing by default")
+            landing_lag: 0.02,
+            // the last 12 mm of a swing straight down over half of it (with the lag above)
+            landing_share: 0.5,
             // 0.1 mm a step at 200 Hz (0.08 m/s made the feet juggle the load on flat ground)
             press_speed: 0.02,
             // 25 times the weight of a 2 kg robot; landings measured to 105 N

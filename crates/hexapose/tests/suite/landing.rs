@@ -194,9 +194,9 @@ fn with_loads_a_foot_that_lands_early_rises_back_by_its_lag_within_the_joints_sp
 }
 
 #[test]
-fn the_landing_lag_is_off_by_default_and_a_negative_or_non_finite_one_is_refused() {
+fn the_landing_lag_is_the_simulated_servos_20_ms_by_default_and_a_negative_or_non_finite_one_is_refused() {
     let mut cfg = config(GaitKind::Tripod);
-    assert_eq!(cfg.limits.landing_lag, 0.0);
+    assert_eq!(cfg.limits.landing_lag, 0.02);
     for bad in [-0.001, f64::NAN, f64::INFINITY] {
         cfg.limits.landing_lag = bad;
         assert!(Controller::new(&cfg).is_err(), "landing lag {bad} accepted");
@@ -225,12 +225,16 @@ fn a_longer_sensed_swing_lands_every_foot_slower_whatever_the_ground() {
     // it in by that speed times the lag before its stop takes effect, lifting the feet beside
     // it (docs/controller.md, "A slower landing"). The landing band's speed is 4 LANDING_BAND /
     // swing: 0.096 m/s at the default 0.5 s, 0.048 at 1 s (`min_sensed_swing`, the tripod's
-    // cycle then 2 s), on the flat and where a 6 mm plateau is met early in the band
+    // cycle then 2 s), on the flat and where a 6 mm plateau is met early in the band (the band
+    // of `swing_point_landing`: `landing_share` 0)
     const LAG: f64 = 0.02;
     let plateau = |x: f64, _y: f64| if x > 0.285 { 0.006 } else { 0.0 };
     let run = |swing: f64| {
         let mut cfg = sphere_gait_config(GaitKind::Tripod);
         cfg.limits.min_sensed_swing = swing;
+        // (and no lag undone: the touchdowns as the path brings them, the lag's own test above)
+        cfg.limits.landing_share = 0.0;
+        cfg.limits.landing_lag = 0.0;
         let mut controller = Controller::new(&cfg).unwrap();
         let go = walking(&cfg, 0.05);
         lagging_spring_walk(&mut controller, &go, &plateau, LAG, 12000)
@@ -262,16 +266,18 @@ fn with_loads_and_a_landing_share_every_foot_lands_straight_down_slowest_where_t
     // most feet meet the ground at under 0.6 of the 0.048 m/s a band at one speed would have;
     // where the 6 mm plateau is met early in the band, at no more than the band's speed 6 mm up
     // (and what the target comes down in the lag); the cycle as before, no step bound by the
-    // joints' speed; 0 is the default and a share above MAX_LANDING_SHARE or not a number is
+    // joints' speed; 1/2 is the default and a share above MAX_LANDING_SHARE or not a number is
     // refused
     const LAG: f64 = 0.02;
     let plateau = |x: f64, _y: f64| if x > 0.285 { 0.006 } else { 0.0 };
     let lag_steps = (LAG * RATE) as usize;
-    assert_eq!(config(GaitKind::Tripod).limits.landing_share, 0.0);
+    assert_eq!(config(GaitKind::Tripod).limits.landing_share, 0.5);
     let r = hexapose::swing::swing_profile::LANDING_SLOWDOWN;
     for share in [0.0, 0.5] {
         let mut cfg = sphere_gait_config(GaitKind::Tripod);
         cfg.limits.landing_share = share;
+        // (no lag undone: the touchdowns as the path brings them)
+        cfg.limits.landing_lag = 0.0;
         let mut controller = Controller::new(&cfg).unwrap();
         let go = walking(&cfg, 0.05);
         let states = lagging_spring_walk(&mut controller, &go, &plateau, LAG, 8000);
