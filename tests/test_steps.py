@@ -86,6 +86,21 @@ def test_the_tripod_walks_down_a_4cm_step_with_the_default_swing_levelled_within
     assert m.longest_unloaded_s < 0.25 and m.fewest_loaded_feet >= 2
 
 
+def test_the_ripple_walks_down_a_2cm_step_levelled_no_foot_landing_on_its_edge(robot, tmp_path):
+    # the terrain table's row (the feet's loads, the default slow landing, perfect sensor): its
+    # lines down the step fell 1.6-1.9 cm over its 6.4 cm stride, under the 0.3 grade that made
+    # an edge band then, and its middle and front feet landed on the edge's corner and slid off
+    # it: 0.67 / 0.62 deg. With `EDGE_GRADE` 0.2 the band is made, and a swing's foothold that
+    # follows the prediction stays on the band's side it was planned on (`off_edge_beside`: the
+    # front foot's crossed the band's middle in the air and landed on the corner): 0.26 / 0.28
+    walk = RampWalk(correction="rolling", level=True, slope_deg=0.0, ledge_height=0.02,
+                    ledge_start=-0.35, speed=-0.05, gait="ripple", loads=True, walk_s=30.0)
+    m = run_ramp(robot, walk, tmp_path / "ripple-down-2cm", report=False)
+    assert m.completed and m.code == "completed"
+    assert m.climbed_m == pytest.approx(-0.02, abs=3e-3) and m.walked_m > 0.9
+    assert m.max_roll_after_2s_deg < 0.4 and m.max_pitch_after_2s_deg < 0.4
+
+
 def test_the_ripple_walks_down_a_4cm_step_levelled_its_feet_kept_off_the_edge_they_stepped_off(robot, tmp_path):
     # the terrain table's row (the feet's loads, perfect sensor): its front left foot landed on
     # the step's very edge, slid off it at 16.75 s and carried nothing for 1.1 s, the body

@@ -1,5 +1,5 @@
 //! A step's edge the feet have seen, and the footholds kept off it: a foot that lifted off on
-//! a step's top and landed below it (a fall steeper than `MAX_FALLING_GRADE`, by more than
+//! a step's top and landed below it (a fall steeper than `EDGE_GRADE`, by more than
 //! `EDGE_DROP`) crossed an edge somewhere along its line; taken as straight across that line
 //! (a kerb), the edge lies in a band along it, narrowed by every foot that crosses it next.
 //! A swing's foothold within a foot's radius plus `EDGE_MARGIN` of that band goes to the
@@ -40,6 +40,17 @@ use super::Controller;
 /// that step down 0.32.
 pub(super) const EDGE_DROP: f64 = 0.015;
 
+/// dz per m: the least fall of a foot's line from its lift-off to its landing (by `EDGE_DROP` or
+/// more) that says it stepped off an edge. Below `MAX_FALLING_GRADE` (above which the ground's
+/// slope is no longer carried on to the next foothold): walking down the 2 cm step the ripple's
+/// lines fell 1.6-1.9 cm over its 6.4 cm stride (0.25-0.29; the drop seen less than the step's,
+/// W tilting with the body), no band was made, and its middle and front feet landed on the
+/// edge's corner and slid off it (0.67 / 0.72 deg, the only cells of the terrain table not
+/// levelled, session 15). At 0.2 a 15 deg ramp's line (0.27) may make a band too, which keeps a
+/// foothold at most a foot's radius and `EDGE_MARGIN` from where it was: the table's 15 deg
+/// ramps are the same to the printed digit
+pub(super) const EDGE_GRADE: f64 = 0.2;
+
 /// m: how much further than the foot's radius a foothold is kept from the band the edge lies in
 pub(super) const EDGE_MARGIN: f64 = 0.005;
 
@@ -51,6 +62,9 @@ pub(super) const EDGE_MARGIN: f64 = 0.005;
 /// real face, on its edge (landing_share 0.5: the right side lifted off its feet for 0.3 s,
 /// 1.2 deg of roll)
 pub(super) const FACE_NEAR: f64 = 0.03;
+
+/// m: a point this close to a side of a widened band is on that side (`kept_off_beside`)
+const ON_SIDE: f64 = 1e-9;
 
 /// the least cosine between two feet's lines for the second to narrow the first's band (the
 /// same edge); below it, the second's band replaces it (another edge)
@@ -85,7 +99,7 @@ impl EdgeBand {
         let d = sqrt(dx * dx + dy * dy);
         let fall = from.z - to.z;
         // (written so that a contact that is not a number is no edge)
-        if !(d >= 1e-2 && fall >= EDGE_DROP && fall >= MAX_FALLING_GRADE * d) {
+        if !(d >= 1e-2 && fall >= EDGE_DROP && fall >= EDGE_GRADE * d) {
             return None;
         }
         let n = [dx / d, dy / d];
@@ -159,16 +173,24 @@ impl EdgeBand {
         }
     }
 
-    /// `p` (W) moved along the normal to the nearer side of this band widened by `keep` m,
-    /// if it is within it; else `p`.
-    pub(super) fn kept_off(&self, p: Vec3, keep: f64) -> Vec3 {
+    /// `p` (W) moved along the normal to a side of this band widened by `keep` m, if it is
+    /// within it (else `p`): to the side `beside` (W) is on where that is off the widened band (a
+    /// swing's foothold as its lift-off planned it), else to the nearer side.
+    pub(super) fn kept_off_beside(&self, p: Vec3, keep: f64, beside: Option<&Vec3>) -> Vec3 {
         let [nx, ny] = self.normal_W;
         let s = p.x * nx + p.y * ny;
         let (lo, hi) = (self.top - keep, self.below + keep);
         if !(s > lo && s < hi) {
             return p;
         }
-        let to = if s - lo < hi - s { lo } else { hi };
+        // (a foothold kept to a side lies on it to rounding: within `ON_SIDE` of it counts)
+        let side = beside.map(|b| b.x * nx + b.y * ny).filter(|&b| !(b > lo + ON_SIDE && b < hi - ON_SIDE));
+        let to = match side {
+            Some(b) if b <= lo + ON_SIDE => lo,
+            Some(_) => hi,
+            None if s - lo < hi - s => lo,
+            None => hi,
+        };
         Vec3::new(p.x + (to - s) * nx, p.y + (to - s) * ny, p.z)
     }
 }
@@ -256,8 +278,19 @@ impl Controller {
 
     /// Foothold `p` (W) kept a foot's radius plus `EDGE_MARGIN` off the edge seen (`p` if none).
     pub(super) fn off_edge(&self, p: Vec3) -> Vec3 {
+        self.off_edge_beside(p, None)
+    }
+
+    /// `off_edge`, kept on the side of the edge `beside` is on (`EdgeBand::kept_off_beside`): a
+    /// swing's foothold, which follows the prediction in the air, stays on the side its lift-off
+    /// planned it on. Why: walking down the 2 cm step the ripple's front foot was planned beyond
+    /// the band; as the command slowed its prediction crossed the band's middle, the side kept
+    /// flipped to the top's, and the foothold, following at its bounded speed, was over the edge
+    /// when the foot landed: on the edge's corner (x -0.357 for the edge at -0.35), where it
+    /// carried 0-14 N by turns and slid off, the body tipping 0.64 deg.
+    pub(super) fn off_edge_beside(&self, p: Vec3, beside: Option<&Vec3>) -> Vec3 {
         match self.edge {
-            Some(band) => band.kept_off(p, self.config.robot.foot().radius() + EDGE_MARGIN),
+            Some(band) => band.kept_off_beside(p, self.config.robot.foot().radius() + EDGE_MARGIN, beside),
             None => p,
         }
     }
@@ -283,15 +316,45 @@ mod tests {
         // the front foot's foothold right on the edge: beyond the band by the radius and margin
         // (nearer that side), its height and its y kept
         let keep = r + EDGE_MARGIN;
-        let p = band.kept_off(Vec3::new(-0.352, 0.2, 0.04), keep);
+        let p = band.kept_off_beside(Vec3::new(-0.352, 0.2, 0.04), keep, None);
         assert!((p.x + 0.360 + keep).abs() < 1e-12 && p.y == 0.2 && p.z == 0.04);
         // nearer the top: back on the top, short of the band
-        let p = band.kept_off(Vec3::new(-0.345, 0.2, 0.04), keep);
+        let p = band.kept_off_beside(Vec3::new(-0.345, 0.2, 0.04), keep, None);
         assert!((p.x + 0.338 - keep).abs() < 1e-12);
         // off the band: untouched, on either side
         for x in [-0.300, -0.400] {
-            assert_eq!(band.kept_off(Vec3::new(x, 0.2, 0.04), keep), Vec3::new(x, 0.2, 0.04));
+            assert_eq!(band.kept_off_beside(Vec3::new(x, 0.2, 0.04), keep, None), Vec3::new(x, 0.2, 0.04));
         }
+    }
+
+    #[test]
+    fn a_swings_foothold_that_crosses_the_bands_middle_in_the_air_stays_on_the_side_it_was_planned_on() {
+        // the ripple down the 2 cm step (W, walking in -x, the band s in [0.357, 0.3705] along
+        // the normal -x, a 1 cm foot): planned beyond the band at its lift-off (s 0.3846); as the
+        // command slowed, its prediction came back past the widened band's middle (s 0.3638)
+        let r = 0.01;
+        let keep = r + EDGE_MARGIN;
+        let band = EdgeBand { normal_W: [-1.0, 0.0], top: 0.357, below: 0.3705, rise: 0.0 };
+        // (kept there at its lift-off: on the widened band's far side, to rounding)
+        let planned = band.kept_off_beside(Vec3::new(-0.3659, -0.185, 0.0018), keep, None);
+        assert!((planned.x + band.below + keep).abs() < 1e-12);
+        let wanted = Vec3::new(-0.355, -0.185, 0.0018);
+        // alone, the nearer side: the top's, short of the band
+        let near = band.kept_off_beside(wanted, keep, None);
+        assert!((near.x + band.top - keep).abs() < 1e-12, "{near:?}");
+        // beside the foothold planned beyond it: beyond it still, never dragged across the edge
+        let kept = band.kept_off_beside(wanted, keep, Some(&planned));
+        assert!((kept.x + band.below + keep).abs() < 1e-12 && kept.y == wanted.y && kept.z == wanted.z, "{kept:?}");
+        // planned short of it: short of it whatever the side nearer
+        let short = Vec3::new(-0.33, -0.185, 0.0018);
+        let kept = band.kept_off_beside(Vec3::new(-0.37, -0.185, 0.0018), keep, Some(&short));
+        assert!((kept.x + band.top - keep).abs() < 1e-12, "{kept:?}");
+        // a planned point within the band (the band changed under the swing): the nearer side
+        let inside = Vec3::new(-0.36, -0.185, 0.0018);
+        assert_eq!(band.kept_off_beside(wanted, keep, Some(&inside)), near);
+        // off the band: untouched, wherever the swing was planned
+        let off = Vec3::new(-0.40, -0.185, 0.0018);
+        assert_eq!(band.kept_off_beside(off, keep, Some(&short)), off);
     }
 
     #[test]
@@ -314,7 +377,7 @@ mod tests {
         // that the foot (radius r) touches neither the face nor the top's edge
         let keep = r + EDGE_MARGIN;
         let at_face = Vec3::new(0.3535, -0.1795, -0.0328);
-        let p = face.kept_off(at_face, keep);
+        let p = face.kept_off_beside(at_face, keep, None);
         let s = p.x * nx + p.y * ny;
         assert!(s >= face.below + keep - 1e-12 || s <= face.top - keep + 1e-12, "still on the face at {s}");
         assert_eq!(p.z, at_face.z);
@@ -356,9 +419,16 @@ mod tests {
     fn a_ramps_fall_a_small_fall_a_step_up_or_nan_is_no_edge_and_another_line_replaces_the_band() {
         let r = 0.01;
         let from = Vec3::new(-0.30, 0.0, 0.04);
-        // down a 15 deg ramp over 5 cm: 1.3 cm, below the grade bound
+        // down a 15 deg ramp over 5 cm: 1.3 cm, too small a fall (its grade 0.27 is above
+        // EDGE_GRADE: over a longer stride it makes a band, which keeps footholds a few mm off it)
         let t15 = libm::tan(15f64.to_radians());
         assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.35, 0.0, 0.04 - t15 * 0.05), r), None);
+        // down a 10 deg ramp over 10 cm: 1.8 cm, but a ramp's grade (0.18)
+        let t10 = libm::tan(10f64.to_radians());
+        assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.40, 0.0, 0.04 - t10 * 0.10), r), None);
+        // the ripple down the 2 cm step: 1.6 cm over its 6.4 cm stride (0.25, below
+        // MAX_FALLING_GRADE): an edge
+        assert!(EdgeBand::seen(&from, &Vec3::new(-0.364, 0.0, 0.024), r).is_some());
         // a 1 cm step's fall over 3 cm: steep, but too small a fall (the 2 cm step's is an edge)
         assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.33, 0.0, 0.03), r), None);
         assert!(EdgeBand::seen(&from, &Vec3::new(-0.33, 0.0, 0.02), r).is_some());

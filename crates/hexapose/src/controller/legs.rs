@@ -85,8 +85,9 @@ impl Controller {
                     // (a leg caught on an edge: its foothold beyond it, `caught`)
                     wanted.x += advance[0];
                     wanted.y += advance[1];
-                    // (off a step's edge its neighbours stepped off, `edges`)
-                    let mut wanted = self.off_edge(wanted);
+                    // (off a step's edge its neighbours stepped off, on the side it was planned
+                    // on, `edges`)
+                    let mut wanted = self.off_edge_beside(wanted, Some(&planned));
                     if self.sensing {
                         wanted = self.sensed_foothold(&from, &grade, wanted);
                     }
