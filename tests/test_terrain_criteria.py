@@ -104,11 +104,14 @@ WALK_S = 6.0
 1.6 s, and the levelled figure is taken from 2 s after the first foot loads it."""
 
 ROWS = [
-    # (ground, direction, gait, sensor): the criteria the walk meets today
-    (("ramp-10", "up", "tripod", "perfect"), {"levelled"}),
-    (("ramp-10", "up", "tripod", "hardware-like"), {"levelled"}),
-    (("ramp-10", "up", "ripple", "perfect"), {"levelled"}),  # its drift (+3 deg/m) is not the tripod's
-    (("stones-2", "up", "tripod", "hardware-like"), {"levelled"}),  # a garden path of 0-2 cm stones
+    # (ground, direction, gait, sensor): the criteria the walk meets today, with the table's
+    # input (the feet's loads in N, the core's default slow landing with the lag undone: session
+    # 15; with the contact flags and no slow landing these rows met `levelled` alone, the ripple
+    # drifting +3 deg/m and every row 50-90 ms on an unloaded stance foot, two loaded feet)
+    (("ramp-10", "up", "tripod", "perfect"), {"levelled", "drift", "unloaded", "loaded_feet"}),  # 20 ms, 3 feet
+    (("ramp-10", "up", "tripod", "hardware-like"), {"levelled", "drift", "unloaded"}),  # 15 ms, 2 feet
+    (("ramp-10", "up", "ripple", "perfect"), {"levelled", "drift", "unloaded", "loaded_feet"}),  # 10 ms, 4 feet
+    (("stones-2", "up", "tripod", "hardware-like"), {"levelled", "drift"}),  # a garden path of 0-2 cm stones
 ]
 
 
@@ -117,7 +120,7 @@ def test_a_short_walk_of_the_terrain_table_meets_what_the_code_meets_today(row, 
     tt = _bench()
     ground, direction, gait, sensor = row
     job = {"ground": ground, "direction": direction, "gait": gait, "sensor": sensor, "friction": 1.0,
-           "walk_s": WALK_S, "stand_s": 0.5, "out": str(tmp_path)}
+           "walk_s": WALK_S, "stand_s": 0.5, "out": str(tmp_path), "loads": True}
     results = [tt.simulate(job)]
     if gait != "tripod" and "drift" in meets:
         results.append(tt.simulate({**job, "gait": "tripod"}))
