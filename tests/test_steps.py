@@ -93,11 +93,8 @@ def test_the_ripple_walks_down_a_2cm_step_levelled_no_foot_landing_on_its_edge(r
     # it: 0.67 / 0.62 deg. With `EDGE_GRADE` 0.2 the band is made, and a swing's foothold that
     # follows the prediction stays on the band's side it was planned on (`off_edge_beside`: the
     # front foot's crossed the band's middle in the air and landed on the corner): 0.26 / 0.28
-    walk = RampWalk(correction="rolling", level=True, slope_deg=0.0, ledge_height=0.02,
-                    ledge_start=-0.35, speed=-0.05, gait="ripple", loads=True, walk_s=30.0)
-    m = run_ramp(robot, walk, tmp_path / "ripple-down-2cm", report=False)
-    assert m.completed and m.code == "completed"
-    assert m.climbed_m == pytest.approx(-0.02, abs=3e-3) and m.walked_m > 0.9
+    m = _ripple_down_a_step(robot, tmp_path, 0.02)
+    assert m.walked_m > 0.9
     assert m.max_roll_after_2s_deg < 0.4 and m.max_pitch_after_2s_deg < 0.4
 
 
@@ -106,12 +103,20 @@ def test_the_ripple_walks_down_a_4cm_step_levelled_its_feet_kept_off_the_edge_th
     # the step's very edge, slid off it at 16.75 s and carried nothing for 1.1 s, the body
     # pitched 1.19 deg (0.76 roll); with each swing's foothold kept off the band the feet that
     # stepped off before put the edge in (`controller::edges`): 0.16 / 0.13 deg, 60 ms
-    # (30 s, the table's walk for the ripple since the slow landing is the default: its speed
-    # limit about 3/4 of its command; in 20 s its front feet were still on the step)
-    walk = RampWalk(correction="rolling", level=True, slope_deg=0.0, ledge_height=0.04,
-                    ledge_start=-0.35, speed=-0.05, gait="ripple", loads=True, walk_s=30.0)
-    m = run_ramp(robot, walk, tmp_path / "ripple-down-4cm", report=False)
-    assert m.completed and m.code == "completed"
-    assert m.climbed_m == pytest.approx(-0.04, abs=3e-3) and m.walked_m > 0.6
+    m = _ripple_down_a_step(robot, tmp_path, 0.04)
+    assert m.walked_m > 0.6
     assert m.max_roll_after_2s_deg < LEVEL_TOL_DEG and m.max_pitch_after_2s_deg < LEVEL_TOL_DEG
     assert m.longest_unloaded_s < 0.25
+
+
+def _ripple_down_a_step(robot, tmp_path, height: float):
+    """The terrain table's row for the ripple walking backwards down a step `height` m high (the
+    feet's loads, perfect sensor), completed and all the way down. (30 s, the table's walk for
+    the ripple since the slow landing is the default: its speed limit about 3/4 of its command;
+    in 20 s its front feet were still on the 4 cm step.)"""
+    walk = RampWalk(correction="rolling", level=True, slope_deg=0.0, ledge_height=height,
+                    ledge_start=-0.35, speed=-0.05, gait="ripple", loads=True, walk_s=30.0)
+    m = run_ramp(robot, walk, tmp_path / f"ripple-down-{height * 100:g}cm", report=False)
+    assert m.completed and m.code == "completed"
+    assert m.climbed_m == pytest.approx(-height, abs=3e-3)
+    return m

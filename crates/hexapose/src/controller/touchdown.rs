@@ -324,7 +324,6 @@ impl Controller {
     /// face's height: the step's top is higher), for what is left of its swing but at least
     /// `RAISE_SHARE` of a swing (the next lift-off waits for it).
     #[allow(clippy::too_many_arguments)]
-    #[allow(clippy::too_many_arguments)]
     fn raise(&self, point: &Vec3, p_WF: &Vec3, now: f64, end: f64, height: f64, grade: [f64; 2], raised: u8, advance: [f64; 2], over: bool, face: bool) -> LegMode {
         let share = (end - now).max(RAISE_SHARE * self.gait.swing_share());
         let mut to = *p_WF;
