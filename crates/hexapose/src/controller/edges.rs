@@ -330,8 +330,9 @@ mod tests {
     #[test]
     fn a_swings_foothold_that_crosses_the_bands_middle_in_the_air_stays_on_the_side_it_was_planned_on() {
         // the ripple down the 2 cm step (W, walking in -x, the band s in [0.357, 0.3705] along
-        // the normal -x, a 1 cm foot): planned beyond the band at its lift-off (s 0.3846); as the
-        // command slowed, its prediction came back past the widened band's middle (s 0.3638)
+        // the normal -x, a 1 cm foot): planned beyond the band at its lift-off (on the widened
+        // band's far side, s 0.3855); as the command slowed, its prediction came back past the
+        // widened band's middle (s 0.3638)
         let r = 0.01;
         let keep = r + EDGE_MARGIN;
         let band = EdgeBand { normal_W: [-1.0, 0.0], top: 0.357, below: 0.3705, rise: 0.0 };
