@@ -62,8 +62,9 @@ def test_with_loads_and_a_slow_vertical_landing_alone_the_tripod_onto_10_deg_has
     # path 0.096), its first reading lower, and the old feet beside it keep their load: the
     # longest stance stretch below 1 N 25 ms, none over 25 ms (the default path: 45 ms and 10;
     # the band at one speed, session 11: 20 ms); levelled 0.11 / 0.06 deg (0.17 / 0.13); three
-    # loaded feet still not (2)
-    _up_the_ramp_with_no_stance_foot_unloaded_past_a_handover(ramp_10_landing_slowly, walked_m=0.93, level_deg=0.12)
+    # loaded feet still not (2); 0.92 m made good since the footholds are raised to the ground
+    # the feet found (`controller::found`; 0.93 before)
+    _up_the_ramp_with_no_stance_foot_unloaded_past_a_handover(ramp_10_landing_slowly, walked_m=0.9, level_deg=0.12)
 
 
 def _up_the_ramp_with_no_stance_foot_unloaded_past_a_handover(m, walked_m: float, level_deg: float) -> None:

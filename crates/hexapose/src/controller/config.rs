@@ -279,9 +279,9 @@ impl ControllerConfig {
             // the simulated servos' lag (the default [servo]'s damping / kp, 4 / 200 s), with the
             // slow vertical landing below: over the terrain table (66 walks, session 15) the
             // 25 ms hand-over is met on 36 cells and three loaded feet on 22 (both off: 0 and 0;
-            // the lag alone 14 and 0, the landing alone 26 and 20), levelled 64 (66; 66 with
-            // `EDGE_GRADE`), the ripple and the wave slower (docs/controller.md, "The slow
-            // landing by default")
+            // the lag alone 14 and 0, the landing alone 26 and 20; 43 and 25 with the ground the
+            // feet found, `found`), levelled 64 (66; 66 with `EDGE_GRADE`), the ripple and the
+            // wave slower (docs/controller.md, "The slow landing by default")
             landing_lag: 0.02,
             // the last 12 mm of a swing straight down over half of it (with the lag above)
             landing_share: 0.5,

@@ -276,6 +276,22 @@ impl Controller {
         }
     }
 
+    /// `q` and `p` (W) lie on the same side of the edge seen (of its band's middle), or none is
+    /// seen: the ground found at `q` may say the height at `p` (`found`). Why: up the 4 cm step
+    /// the wave's middle foot, its foothold below the step beside the face, was planned on the
+    /// top from a landing 3 cm away on it, landed on the edge's corner and carried nothing for
+    /// 0.82 s.
+    pub(super) fn beside_edge(&self, q: &Vec3, p: &Vec3) -> bool {
+        match self.edge {
+            Some(band) => {
+                let [nx, ny] = band.normal_W;
+                let mid = 0.5 * (band.top + band.below);
+                ((q.x * nx + q.y * ny) < mid) == ((p.x * nx + p.y * ny) < mid)
+            }
+            None => true,
+        }
+    }
+
     /// Foothold `p` (W) kept a foot's radius plus `EDGE_MARGIN` off the edge seen (`p` if none).
     pub(super) fn off_edge(&self, p: Vec3) -> Vec3 {
         self.off_edge_beside(p, None)

@@ -6,6 +6,7 @@ use crate::body::MAX_LEGS;
 use crate::math::{sin_cos, sqrt};
 use crate::rotation::Vec3;
 
+use super::found::{FOUND_MARGIN, FOUND_MOST, FOUND_NEAR};
 use super::heading::Heading;
 use super::shaping::Follower;
 use super::touchdown::TOO_DEEP_SHARE;
@@ -95,11 +96,23 @@ impl Controller {
     }
 
     /// Foothold `p` (W) of a swing from `from` with the contact signal: its height carried
-    /// from the lift-off along the leg's ground `grade` (`foothold_height`), and on a step's
-    /// top whose face a foot climbed at least the lift-off's height plus that rise
+    /// from the lift-off along the leg's ground `grade` (`foothold_height`), with the feet's
+    /// loads and a `landing_share` no lower than the ground a foot found within `FOUND_NEAR` of
+    /// it less `FOUND_MARGIN` (`found`), and on a
+    /// step's top whose face a foot climbed at least the lift-off's height plus that rise
     /// (`Controller::on_top`, `edges`).
     pub(super) fn sensed_foothold(&self, from: &Vec3, grade: &[f64; 2], mut p: Vec3) -> Vec3 {
         p.z = foothold_height(from, grade, &p, self.max_graded_rise());
+        // (with the feet's loads and the slow landing, whose band the margin is for: raised to
+        // the ground found on its side of a step's edge seen, `edges`, less than `FOUND_MOST`
+        // above its own plan, no more than `max_graded_rise` above the lift-off: a search from
+        // there still reaches as far below it)
+        if self.weighing && self.config.limits.landing_share > 0.0 {
+            let own = p.z;
+            if let Some(z) = self.landings.height_near(&p, FOUND_NEAR, |q| self.beside_edge(q, &p) && q.z - own < FOUND_MOST) {
+                p.z = p.z.max((z - FOUND_MARGIN).min(from.z + self.max_graded_rise()));
+            }
+        }
         self.on_top(from, p)
     }
 

@@ -36,6 +36,7 @@ mod config;
 mod edges;
 mod faces;
 mod footholds;
+mod found;
 mod heading;
 mod heading_hold;
 mod legs;
@@ -157,6 +158,8 @@ pub struct Controller {
     step_refused: Option<StepRefusal>,
     /// a landed foot that found no footing (`refusal::find_no_footing`), refused at this step
     no_footing: Option<(usize, Reason)>,
+    /// with the contact signal, the feet's last landings (`found`)
+    landings: found::Landings,
     state: State,
 }
 
@@ -291,6 +294,7 @@ impl Controller {
             handover: [false; MAX_LEGS],
             step_refused: None,
             no_footing: None,
+            landings: found::Landings::NONE,
             state,
         })
     }
@@ -551,6 +555,8 @@ impl Controller {
                     }
                     // (a swing that met a step's face rose from where it met it: `from` then)
                     self.note_edge(&from, &p_WF, &stood[..k], if face { Some(met) } else { None });
+                    // (and the ground it found there, for the footholds near it: `found`)
+                    self.landings.push(p_WF);
                 }
                 // landed: it takes its hand-over load before the next lift-off
                 let landed = matches!((self.legs[i], legs.modes[i]), (LegMode::Swing { .. }, LegMode::Stance { .. }));

@@ -347,3 +347,38 @@ fn with_a_landing_share_the_shaping_slows_a_fast_gait_so_that_its_swings_going_a
         assert!(walked > 0.15, "share {share}: walked {walked} m");
     }
 }
+
+#[test]
+fn onto_a_15_deg_ramp_the_feet_behind_the_front_ones_meet_it_slowly_at_the_ground_those_found() {
+    // a 15 deg ramp from x = 0.285 m: a foot's own gradient is the flat's, so a middle or rear
+    // foot whose foothold is past the bend met the ramp above its foothold, above the slow
+    // landing's band, in the swing's fast descent; they land near where the front feet did
+    // (`found`), and their footholds are the ground found there: each meets the ramp in the
+    // slow part of its band
+    const LAG: f64 = 0.02;
+    let t15 = libm::tan(15f64.to_radians());
+    let ramp = move |x: f64, _y: f64| if x > 0.285 { (x - 0.285) * t15 } else { 0.0 };
+    let lag_steps = (LAG * RATE) as usize;
+    let cfg = sphere_gait_config(GaitKind::Tripod);
+    let mut controller = Controller::new(&cfg).unwrap();
+    let x0: Vec<f64> = (0..6).map(|i| controller.state().contacts[i].x).collect();
+    let go = walking(&cfg, 0.05);
+    let states = lagging_spring_walk(&mut controller, &go, &ramp, LAG, 14000);
+    assert!(states.last().unwrap().X_WB.position.x > 0.5, "walked {} m", states.last().unwrap().X_WB.position.x);
+    let mut behind = Vec::new();
+    for k in lag_steps + 2..states.len() {
+        for i in 0..6 {
+            // the middle and rear feet (behind the front pair) touching down on the ramp
+            let front = x0.iter().filter(|&&x| x > x0[i] + 0.05).count() == 0;
+            if !front && !states[k - 1].stance[i] && states[k].stance[i] && states[k].contacts[i].x > 0.30 {
+                let v = (k - 1 - lag_steps..k - 1).map(|j| (states[j].contacts[i].z - states[j + 1].contacts[i].z) * RATE).fold(0.0, f64::max);
+                behind.push(v);
+            }
+        }
+    }
+    assert!(behind.len() >= 8, "{} touchdowns of the feet behind on the ramp", behind.len());
+    // none faster than 0.07 m/s (0.060 at the bend's first; the band's top is 0.089): without
+    // the ground found, 0.142 m/s, and five over 0.05
+    let worst = behind.iter().cloned().fold(0.0, f64::max);
+    assert!(worst < 0.07, "a foot behind met the ramp at {worst} m/s: {behind:?}");
+}

@@ -1,0 +1,92 @@
+//! The ground the feet have found: the feet's last landings (W), and a foothold's height raised
+//! to the ground a foot found near it (`Controller::sensed_foothold`). Walking, a middle foot
+//! steps near where the front foot of its side stepped a few strides before, and a rear foot
+//! near where the middle one did: the ground there is known to within the landing's own error,
+//! where a foot's own gradient (the line from its last lift-off to this one) knows only the
+//! ground it walked on. At a ramp's bend that gradient is the flat's, and the foot meets the
+//! ramp above its foothold, above the slow landing's band, in the swing's fast descent.
+//!
+//! Why: on the 15 deg ramps up, with the slow landing, the feet behind the front ones met the
+//! ramp early, at the swing's speed (the tripod's middle foot read 29 N at once, the body lifted
+//! off the feet beside it): a stance foot carried nothing for 55 ms (the tripod), 100-120 ms (the
+//! ripple). With the footholds raised to the ground found near them: 15-25 ms on every gait's
+//! 15 deg ramp up (docs/controller.md, "The ground the feet found").
+
+use crate::rotation::Vec3;
+
+/// how many of the feet's last landings are kept: ten a foot on a hexapod, so that a rear
+/// foot's foothold finds the landings of the front foot of its side (the feet 25 cm apart along
+/// the body, four of the tripod's 6 cm strides); 24 (four a foot) found none of them
+pub(super) const LANDINGS: usize = 60;
+
+/// m: a landing this near a foothold (horizontally) says the ground's height there (2 cm
+/// found too few: the feet's strides do not repeat each other's footholds to the centimetre)
+pub(super) const FOUND_NEAR: f64 = 0.03;
+
+/// m: a foothold is raised to this much below the ground found near it: ground met a little
+/// above the foothold is met in the slowest part of the landing's band
+pub(super) const FOUND_MARGIN: f64 = 0.003;
+
+/// m: ground found this much or more above a foot's own plan is not taken (a step's top: its
+/// face and edge are the `faces` and `edges` logic's). Up the 4 cm step the wave's middle foot,
+/// its foothold below the top beside the face, was planned 2.4 cm higher (`max_graded_rise`)
+/// from a landing on the top, landed on the edge's corner and carried nothing for 0.82 s; a
+/// 15 deg ramp's bend raises the ripple's footholds by up to about 2 cm
+pub(super) const FOUND_MOST: f64 = 0.03;
+
+/// The feet's last `LANDINGS` landings (W), the oldest replaced first.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Landings {
+    points: [Vec3; LANDINGS],
+    count: usize,
+}
+
+impl Landings {
+    /// none yet
+    pub(super) const NONE: Landings = Landings { points: [Vec3::new(0.0, 0.0, 0.0); LANDINGS], count: 0 };
+
+    /// A foot landed at `p` (W).
+    pub(super) fn push(&mut self, p: Vec3) {
+        self.points[self.count % LANDINGS] = p;
+        self.count = self.count.wrapping_add(1);
+    }
+
+    /// The height of the landing nearest to `p` horizontally of those `counts`, if one is within
+    /// `within` m.
+    pub(super) fn height_near(&self, p: &Vec3, within: f64, counts: impl Fn(&Vec3) -> bool) -> Option<f64> {
+        let mut best = (within, None);
+        for q in &self.points[..self.count.min(LANDINGS)] {
+            let d = (q - p).xy().norm();
+            if d < best.0 && counts(q) {
+                best = (d, Some(q.z));
+            }
+        }
+        best.1
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_nearest_landing_within_reach_gives_the_height_and_the_oldest_is_forgotten_first() {
+        let mut found = Landings::NONE;
+        assert_eq!(found.height_near(&Vec3::zeros(), 1.0, |_| true), None);
+        found.push(Vec3::new(0.10, 0.0, 0.02));
+        found.push(Vec3::new(0.13, 0.0, 0.05));
+        // the nearer of two, horizontally (the foothold's own height says nothing)
+        assert_eq!(found.height_near(&Vec3::new(0.11, 0.0, -1.0), FOUND_NEAR, |_| true), Some(0.02));
+        assert_eq!(found.height_near(&Vec3::new(0.125, 0.0, 0.0), FOUND_NEAR, |_| true), Some(0.05));
+        // none within reach
+        assert_eq!(found.height_near(&Vec3::new(0.10, 0.05, 0.0), FOUND_NEAR, |_| true), None);
+        // the nearest of those that count (one across a step's edge does not)
+        assert_eq!(found.height_near(&Vec3::new(0.125, 0.0, 0.0), FOUND_NEAR, |q| q.x < 0.12), Some(0.02));
+        // a full ring forgets the oldest: the first landing is gone after LANDINGS more
+        for k in 0..LANDINGS - 1 {
+            found.push(Vec3::new(1.0 + k as f64, 0.0, 0.0));
+        }
+        assert_eq!(found.height_near(&Vec3::new(0.10, 0.0, 0.0), 0.005, |_| true), None);
+        assert_eq!(found.height_near(&Vec3::new(0.13, 0.0, 0.0), 0.005, |_| true), Some(0.05));
+    }
+}
