@@ -19,12 +19,13 @@
 //! over it with 3 cm of swing above a foothold 4 cm below the top, met the edge twice and
 //! landed on it (13.6 s, roll 0.58 deg).
 
+use crate::body::MAX_LEGS;
 use crate::math::sqrt;
 use crate::rotation::Vec3;
 
 use super::footholds::{foothold_height, MAX_FALLING_GRADE};
 use super::touchdown::LANDING_BAND;
-use super::types::ByFace;
+use super::types::{ByFace, LegMode};
 use super::Controller;
 
 /// m: the least fall from a lift-off to the landing that says the foot stepped off an edge,
@@ -196,6 +197,20 @@ impl EdgeBand {
 }
 
 impl Controller {
+    /// Foot `i` lifted off at `from` and landed at `to` (W), the legs now in `modes`, its swing
+    /// risen from a step's face at `face`: `note_edge` with the other stance feet's contacts.
+    pub(super) fn note_landing_edge(&mut self, i: usize, from: &Vec3, to: &Vec3, modes: &[LegMode; MAX_LEGS], face: Option<Vec3>) {
+        let mut stood = [Vec3::zeros(); MAX_LEGS];
+        let mut k = 0;
+        for (j, mode) in modes[..self.config.robot.n_legs()].iter().enumerate() {
+            if j != i && matches!(mode, LegMode::Stance { .. }) {
+                stood[k] = self.state.contacts[j];
+                k += 1;
+            }
+        }
+        self.note_edge(from, to, &stood[..k], face);
+    }
+
     /// A foot that lifted off at `from` and landed at `to` (W): the edge it stepped off, if it
     /// did, narrows (or replaces) the edge band seen so far.
     /// The band is narrowed too by every foot standing (`stood`, W contacts) on the top

@@ -543,19 +543,10 @@ impl Controller {
                     self.lifted_from[i] = Some(from);
                 }
                 // landed below an edge it lifted off above, or on a step's top from a face it
-                // met: the edge or the face seen (`edges`)
+                // met: the edge or the face seen (`edges`); and the ground it found (`found`)
                 if let (LegMode::Swing { back: false, from: met, face, .. }, LegMode::Stance { p_WF, .. }, Some(from)) = (self.legs[i], legs.modes[i], self.lifted_from[i]) {
-                    let mut stood = [Vec3::zeros(); MAX_LEGS];
-                    let mut k = 0;
-                    for (j, mode) in legs.modes[..n].iter().enumerate() {
-                        if j != i && matches!(mode, LegMode::Stance { .. }) {
-                            stood[k] = self.state.contacts[j];
-                            k += 1;
-                        }
-                    }
                     // (a swing that met a step's face rose from where it met it: `from` then)
-                    self.note_edge(&from, &p_WF, &stood[..k], if face { Some(met) } else { None });
-                    // (and the ground it found there, for the footholds near it: `found`)
+                    self.note_landing_edge(i, &from, &p_WF, &legs.modes, if face { Some(met) } else { None });
                     self.landings.push(p_WF);
                 }
                 // landed: it takes its hand-over load before the next lift-off
