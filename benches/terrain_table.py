@@ -230,8 +230,12 @@ def main(argv: list[str] | None = None) -> int:
     if args.jobs < 1:
         ap.error("--jobs must be >= 1")
     t_start = time.perf_counter()
+    kept_note = None
     if args.from_json is not None:
-        results = json.loads(args.from_json.read_text())["rows"]
+        kept = json.loads(args.from_json.read_text())
+        results = kept["rows"]
+        # (the note of the run that made the rows, if it kept one)
+        kept_note = kept.get("note")
     else:
         jobs = jobs_of(grounds, gaits, sensors, args.friction, directions)
         for j in jobs:
@@ -254,6 +258,7 @@ def main(argv: list[str] | None = None) -> int:
                       f"unloaded {m['longest_unloaded_s'] * 1e3:.0f} ms", flush=True)
                 results.append(r)
         if args.json is not None:
+            # (the rows kept at once: a table that fails to render loses none of the walks)
             args.json.write_text(json.dumps({"rows": results}, indent=1) + "\n")
     text = table(results, sensors)
     print(text)
@@ -268,10 +273,13 @@ def main(argv: list[str] | None = None) -> int:
             f"{' --landing-share %g' % args.landing_share if args.landing_share is not None else ''}"
             f"{' --min-sensed-swing %g' % args.min_sensed_swing if args.min_sensed_swing is not None else ''}` "
             f"({len(results)} walks, {wall / 60:.1f} min with {args.jobs} workers)._")
+    if args.from_json is None and args.json is not None:
+        # (and with the run's note, for a table written later `--from-json`)
+        args.json.write_text(json.dumps({"rows": results, "note": note}, indent=1) + "\n")
     if not args.no_doc and args.from_json is None:
         write_doc(args.doc, text + note)
     elif not args.no_doc:
-        write_doc(args.doc, text)
+        write_doc(args.doc, text + (kept_note.replace(")._", "), written with `--from-json`._") if kept_note else ""))
     print(f"{len(results)} walks in {wall:.0f} s", file=sys.stderr)
     return 0
 
