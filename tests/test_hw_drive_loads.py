@@ -45,21 +45,25 @@ def test_drive_loads_on_the_virtual_robot_at_1_mbaud_gives_the_controller_the_si
     controller.step = recording_step  # type: ignore[method-assign]
     body = _body(robot, v, tmp_path)
     said: list[str] = []
-    result = drive(controller, body, STAND, DriveSettings(duration=0.6, loads=True), tmp_path, echo=said.append)
+    # (1.5 s: in 0.6 s, with four CPU hogs on the two cores, the virtual robot's simulation had
+    # not settled by the end, two feet below 0.5 N; and in two fresh clones' real-time runs its
+    # start gave pulls; 8 of 8 pass so with the hogs)
+    result = drive(controller, body, STAND, DriveSettings(duration=1.5, loads=True), tmp_path, echo=said.append)
     assert result.code == "completed", result.reason
     # the person is told, before the loop, that the estimate is not yet one to walk on
     assert said.index(REAL_ROBOT_LOADS_WARNING) < said.index(next(m for m in said if m.startswith("stopped")))
     state = controller.state
     # every reading the controller refused was a stale one (a servo not heard from within the
-    # watchdog, NaN: on a loaded machine a heartbeat can be late) or a small pull below the
-    # controller's 1 N slack (`LOAD_SLACK`): beside the browser tests the virtual robot's
-    # simulation settles late at its start and its Present Load gave -1.25 N (session 15) and
-    # -3.98 N (session 12) there; never a number that could not come from a standing leg
+    # watchdog, NaN: on a loaded machine a heartbeat can be late) or a pull below the
+    # controller's 1 N slack (`LOAD_SLACK`), and every such reading was refused: on a loaded
+    # machine (beside the browser tests, or four CPU hogs) the virtual robot's simulation settles
+    # late at its start and its Present Load estimate gives pulls of -1 to -10 N for a few ticks
+    # (-3.98 N in session 12, -1.25 and -10.4 N in session 15), which the controller must not
+    # take as loads
     stale = sum(int(np.count_nonzero(~np.isfinite(f))) for f in given)
     pulls = [float(x) for f in given for x in f if np.isfinite(x) and x < -1.0]
     assert state.weighing and len(given) > 30
     assert state.loads_rejected == stale + len(pulls), (state.loads_rejected, stale, pulls, state.load_rejected_reason)
-    assert all(p > -5.0 for p in pulls), pulls
     with v._lock:  # the simulation's thread steps it under this lock
         truth = v.sim.foot_contacts().normal_force.copy()
     loads = np.asarray(state.loads)
