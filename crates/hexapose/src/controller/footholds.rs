@@ -107,7 +107,7 @@ impl Controller {
         // the ground found on its side of a step's edge seen, `edges`, less than `FOUND_MOST`
         // above its own plan, no more than `max_graded_rise` above the lift-off: a search from
         // there still reaches as far below it)
-        if self.weighing && self.config.limits.landing_share > 0.0 {
+        if self.lands_slowly() {
             let own = p.z;
             if let Some(z) = self.landings.height_near(&p, FOUND_NEAR, |q| self.beside_edge(q, &p) && q.z - own < FOUND_MOST) {
                 p.z = p.z.max((z - FOUND_MARGIN).min(from.z + self.max_graded_rise()));

@@ -86,7 +86,7 @@ impl Controller {
         // the share depends on the velocity, the gait's duty, the cycle and the share of a
         // swing its move along takes only: kept while they stay (with the feet's loads and a
         // `landing_share` the swing goes along first and down its band after, in the same time)
-        let along = if self.weighing && l.landing_share > 0.0 { 1.0 - l.landing_share } else { 1.0 };
+        let along = if self.lands_slowly() { 1.0 - l.landing_share } else { 1.0 };
         let key = (*v, self.gait.duty(), self.cycle_time, along);
         let share = match self.speed_share {
             Some((k, share)) if k == key => share,

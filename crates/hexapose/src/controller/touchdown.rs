@@ -402,12 +402,20 @@ impl Controller {
         }
     }
 
+    /// The feet land slowly (with the feet's loads and a `landing_share`): the swings that may
+    /// (`slow_landing`), the command's speed share (`shaping`) and the footholds at the ground
+    /// found (`found`) follow it.
+    #[inline]
+    pub(super) fn lands_slowly(&self) -> bool {
+        self.weighing && self.config.limits.landing_share > 0.0
+    }
+
     /// A sensed swing `raised` times, `over` an edge or back from a `face`, lands slowly along
-    /// its `by_face` path (`sensed_swing_point`): with the feet's loads and a `landing_share`,
-    /// not risen, neither over an edge nor back from a face.
+    /// its `by_face` path (`sensed_swing_point`): `lands_slowly`, not risen, neither over an
+    /// edge nor back from a face.
     #[inline]
     fn slow_landing(&self, raised: u8, over: bool, face: bool) -> bool {
-        self.weighing && self.config.limits.landing_share > 0.0 && raised == 0 && !over && !face
+        self.lands_slowly() && raised == 0 && !over && !face
     }
 
     /// A sensed swing lands vertically (`swing_point_vertical`): a slow landing

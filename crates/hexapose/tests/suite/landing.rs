@@ -137,38 +137,55 @@ fn lagging_spring_walk(controller: &mut Controller, command: &Command, ground: &
     states
 }
 
+/// s: the feet's lag behind their targets in the air (`lagging_spring_walk`), the simulated
+/// servos'
+const LAG: f64 = 0.02;
+
+/// a 6 mm plateau beyond x = 0.285 m: the front feet meet it in their landing band, above the
+/// ground they planned for
+fn plateau(x: f64, _y: f64) -> f64 {
+    if x > 0.285 {
+        0.006
+    } else {
+        0.0
+    }
+}
+
+/// The tripod on sphere feet walking at 0.05 m/s over `ground` for `steps` steps of
+/// `lagging_spring_walk` (the feet `LAG` behind), its limits as `limits` leaves them.
+fn tripod_walk(ground: &dyn Fn(f64, f64) -> f64, limits: impl FnOnce(&mut Limits), steps: usize) -> Vec<State> {
+    let mut cfg = sphere_gait_config(GaitKind::Tripod);
+    limits(&mut cfg.limits);
+    let mut controller = Controller::new(&cfg).unwrap();
+    let go = walking(&cfg, 0.05);
+    lagging_spring_walk(&mut controller, &go, ground, LAG, steps)
+}
+
+/// Each touchdown in `states` at a step k in `steps` (leg i's swing turning to stance at k), as
+/// (k, i), in the order of k and then i.
+fn touchdowns(states: &[State], steps: core::ops::Range<usize>) -> impl Iterator<Item = (usize, usize)> + '_ {
+    steps.flat_map(move |k| (0..6).filter(move |&i| !states[k - 1].stance[i] && states[k].stance[i]).map(move |i| (k, i)))
+}
+
 /// Each touchdown in `states` (a foot's swing turning to stance at step k): the leg, how far
 /// its stance target rose in its first `within` steps above the target it had when its contact
 /// was seen (k - 1), and how far its target had come down in the `lag` steps before that.
 fn touchdown_rises(states: &[State], lag: usize, within: usize) -> Vec<(usize, f64, f64)> {
-    let mut rises = Vec::new();
-    for k in lag + 1..states.len().saturating_sub(within) {
-        for i in 0..6 {
-            if states[k - 1].stance[i] || !states[k].stance[i] {
-                continue;
-            }
+    touchdowns(states, lag + 1..states.len().saturating_sub(within))
+        .map(|(k, i)| {
             let seen = states[k - 1].contacts[i].z;
             let top = (k..k + within).take_while(|&j| states[j].stance[i]).map(|j| states[j].contacts[i].z).fold(f64::MIN, f64::max);
-            rises.push((i, top - seen, states[k - 1 - lag].contacts[i].z - seen));
-        }
-    }
-    rises
+            (i, top - seen, states[k - 1 - lag].contacts[i].z - seen)
+        })
+        .collect()
 }
 
 #[test]
 fn with_loads_a_foot_that_lands_early_rises_back_by_its_lag_within_the_joints_speed() {
-    // a 6 mm plateau beyond x = 0.285 m: the front feet meet it in their slow landing, above the
+    // the 6 mm plateau (`plateau`): the front feet meet it in their slow landing, above the
     // ground they planned for; the feet lag their targets by 20 ms in the air, so when a contact
     // is seen the target is already below where the foot met the ground
-    const LAG: f64 = 0.02;
-    let plateau = |x: f64, _y: f64| if x > 0.285 { 0.006 } else { 0.0 };
-    let run = |landing_lag: f64| {
-        let mut cfg = sphere_gait_config(GaitKind::Tripod);
-        cfg.limits.landing_lag = landing_lag;
-        let mut controller = Controller::new(&cfg).unwrap();
-        let go = walking(&cfg, 0.05);
-        lagging_spring_walk(&mut controller, &go, &plateau, LAG, 5000)
-    };
+    let run = |landing_lag: f64| tripod_walk(&plateau, |l| l.landing_lag = landing_lag, 5000);
     let lag_steps = (LAG * RATE) as usize;
     for landing_lag in [LAG, 0.0] {
         let states = run(landing_lag);
@@ -203,20 +220,16 @@ fn the_landing_lag_is_the_simulated_servos_20_ms_by_default_and_a_negative_or_no
     }
 }
 
-/// At each touchdown in `states` (a foot's swing turning to stance at step k), the fastest its
-/// target descended (m/s) over the `lag` steps before its contact was seen (k - 1): the speed at
-/// which the lagging foot met the ground, which the servo's lag presses into it.
+/// At leg `i`'s touchdown at step `k` of `states`, the fastest its target descended (m/s) over
+/// the `lag` steps before its contact was seen (k - 1): the speed at which the lagging foot met
+/// the ground, which the servo's lag presses into it.
+fn landing_speed(states: &[State], k: usize, i: usize, lag: usize) -> f64 {
+    (k - 1 - lag..k - 1).map(|j| (states[j].contacts[i].z - states[j + 1].contacts[i].z) * RATE).fold(0.0, f64::max)
+}
+
+/// `landing_speed` at each touchdown in `states`.
 fn landing_speeds(states: &[State], lag: usize) -> Vec<f64> {
-    let mut speeds = Vec::new();
-    for k in lag + 2..states.len() {
-        for i in 0..6 {
-            if !states[k - 1].stance[i] && states[k].stance[i] {
-                let v = (k - 1 - lag..k - 1).map(|j| (states[j].contacts[i].z - states[j + 1].contacts[i].z) * RATE).fold(0.0, f64::max);
-                speeds.push(v);
-            }
-        }
-    }
-    speeds
+    touchdowns(states, lag + 2..states.len()).map(|(k, i)| landing_speed(states, k, i, lag)).collect()
 }
 
 #[test]
@@ -227,17 +240,13 @@ fn a_longer_sensed_swing_lands_every_foot_slower_whatever_the_ground() {
     // swing: 0.096 m/s at the default 0.5 s, 0.048 at 1 s (`min_sensed_swing`, the tripod's
     // cycle then 2 s), on the flat and where a 6 mm plateau is met early in the band (the band
     // of `swing_point_landing`: `landing_share` 0)
-    const LAG: f64 = 0.02;
-    let plateau = |x: f64, _y: f64| if x > 0.285 { 0.006 } else { 0.0 };
     let run = |swing: f64| {
-        let mut cfg = sphere_gait_config(GaitKind::Tripod);
-        cfg.limits.min_sensed_swing = swing;
-        // (and no lag undone: the touchdowns as the path brings them, the lag's own test above)
-        cfg.limits.landing_share = 0.0;
-        cfg.limits.landing_lag = 0.0;
-        let mut controller = Controller::new(&cfg).unwrap();
-        let go = walking(&cfg, 0.05);
-        lagging_spring_walk(&mut controller, &go, &plateau, LAG, 12000)
+        tripod_walk(&plateau, |l| {
+            l.min_sensed_swing = swing;
+            // (and no lag undone: the touchdowns as the path brings them, the lag's own test above)
+            l.landing_share = 0.0;
+            l.landing_lag = 0.0;
+        }, 12000)
     };
     let lag_steps = (LAG * RATE) as usize;
     for (swing, cycle) in [(0.5, 1.0), (1.0, 2.0)] {
@@ -268,19 +277,15 @@ fn with_loads_and_a_landing_share_every_foot_lands_straight_down_slowest_where_t
     // (and what the target comes down in the lag); the cycle as before, no step bound by the
     // joints' speed; 1/2 is the default and a share above MAX_LANDING_SHARE or not a number is
     // refused
-    const LAG: f64 = 0.02;
-    let plateau = |x: f64, _y: f64| if x > 0.285 { 0.006 } else { 0.0 };
     let lag_steps = (LAG * RATE) as usize;
     assert_eq!(config(GaitKind::Tripod).limits.landing_share, 0.5);
     let r = hexapose::swing::swing_profile::LANDING_SLOWDOWN;
     for share in [0.0, 0.5] {
-        let mut cfg = sphere_gait_config(GaitKind::Tripod);
-        cfg.limits.landing_share = share;
         // (no lag undone: the touchdowns as the path brings them)
-        cfg.limits.landing_lag = 0.0;
-        let mut controller = Controller::new(&cfg).unwrap();
-        let go = walking(&cfg, 0.05);
-        let states = lagging_spring_walk(&mut controller, &go, &plateau, LAG, 8000);
+        let states = tripod_walk(&plateau, |l| {
+            l.landing_share = share;
+            l.landing_lag = 0.0;
+        }, 8000);
         assert!(states[100..].iter().all(|s| (s.cycle_time - 1.0).abs() < 1e-9), "share {share}: cycle {}", states[100].cycle_time);
         assert!(states.iter().all(|s| !s.clamps.contains(Clamps::JOINT_SPEED)), "share {share}: the joints' speed bound a step");
         assert!(states.last().unwrap().X_WB.position.x > 0.25, "share {share}: walked {} m", states.last().unwrap().X_WB.position.x);
@@ -355,27 +360,19 @@ fn onto_a_15_deg_ramp_the_feet_behind_the_front_ones_meet_it_slowly_at_the_groun
     // landing's band, in the swing's fast descent; they land near where the front feet did
     // (`found`), and their footholds are the ground found there: each meets the ramp in the
     // slow part of its band
-    const LAG: f64 = 0.02;
     let t15 = libm::tan(15f64.to_radians());
     let ramp = move |x: f64, _y: f64| if x > 0.285 { (x - 0.285) * t15 } else { 0.0 };
     let lag_steps = (LAG * RATE) as usize;
-    let cfg = sphere_gait_config(GaitKind::Tripod);
-    let mut controller = Controller::new(&cfg).unwrap();
-    let x0: Vec<f64> = (0..6).map(|i| controller.state().contacts[i].x).collect();
-    let go = walking(&cfg, 0.05);
-    let states = lagging_spring_walk(&mut controller, &go, &ramp, LAG, 14000);
+    let standing = Controller::new(&sphere_gait_config(GaitKind::Tripod)).unwrap();
+    let x0: Vec<f64> = (0..6).map(|i| standing.state().contacts[i].x).collect();
+    let states = tripod_walk(&ramp, |_| {}, 14000);
     assert!(states.last().unwrap().X_WB.position.x > 0.5, "walked {} m", states.last().unwrap().X_WB.position.x);
-    let mut behind = Vec::new();
-    for k in lag_steps + 2..states.len() {
-        for i in 0..6 {
-            // the middle and rear feet (behind the front pair) touching down on the ramp
-            let front = x0.iter().filter(|&&x| x > x0[i] + 0.05).count() == 0;
-            if !front && !states[k - 1].stance[i] && states[k].stance[i] && states[k].contacts[i].x > 0.30 {
-                let v = (k - 1 - lag_steps..k - 1).map(|j| (states[j].contacts[i].z - states[j + 1].contacts[i].z) * RATE).fold(0.0, f64::max);
-                behind.push(v);
-            }
-        }
-    }
+    // the middle and rear feet (behind the front pair) touching down on the ramp
+    let behind_front = |i: usize| x0.iter().any(|&x| x > x0[i] + 0.05);
+    let behind: Vec<f64> = touchdowns(&states, lag_steps + 2..states.len())
+        .filter(|&(k, i)| behind_front(i) && states[k].contacts[i].x > 0.30)
+        .map(|(k, i)| landing_speed(&states, k, i, lag_steps))
+        .collect();
     assert!(behind.len() >= 8, "{} touchdowns of the feet behind on the ramp", behind.len());
     // none faster than 0.07 m/s (0.060 at the bend's first; the band's top is 0.089): without
     // the ground found, 0.142 m/s, and five over 0.05
