@@ -232,7 +232,14 @@ def main(argv: list[str] | None = None) -> int:
     t_start = time.perf_counter()
     kept_note = None
     if args.from_json is not None:
-        kept = json.loads(args.from_json.read_text())
+        try:
+            kept = json.loads(args.from_json.read_text())
+        except (OSError, ValueError) as e:
+            ap.error(f"--from-json {args.from_json}: {e}")
+        if not (isinstance(kept, dict) and isinstance(kept.get("rows"), list)
+                and all(isinstance(r, dict) and isinstance(r.get("metrics"), dict) for r in kept["rows"])):
+            ap.error(f"--from-json {args.from_json}: not this script's --json (a 'rows' list of walks, "
+                     f"each with its 'metrics')")
         results = kept["rows"]
         # (the note of the run that made the rows, if it kept one)
         kept_note = kept.get("note")

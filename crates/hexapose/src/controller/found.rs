@@ -52,12 +52,12 @@ impl Landings {
     }
 
     /// The height of the landing nearest to `p` horizontally of those `counts`, if one is within
-    /// `within` m.
+    /// `within` m (a landing that is not a number never is: no foothold is raised to NaN).
     pub(super) fn height_near(&self, p: &Vec3, within: f64, counts: impl Fn(&Vec3) -> bool) -> Option<f64> {
         let mut best = (within, None);
         for q in &self.points[..self.count.min(LANDINGS)] {
             let d = (q - p).xy().norm();
-            if d < best.0 && counts(q) {
+            if d < best.0 && q.z.is_finite() && counts(q) {
                 best = (d, Some(q.z));
             }
         }
@@ -80,10 +80,14 @@ mod tests {
         assert_eq!(found.height_near(&Vec3::new(0.125, 0.0, 0.0), FOUND_NEAR, |_| true), Some(0.05));
         // none within reach
         assert_eq!(found.height_near(&Vec3::new(0.10, 0.05, 0.0), FOUND_NEAR, |_| true), None);
+        // a landing that is not a number: never the nearest (its x, y or its height)
+        found.push(Vec3::new(0.12, 0.0, f64::NAN));
+        found.push(Vec3::new(f64::NAN, 0.0, 0.03));
+        assert_eq!(found.height_near(&Vec3::new(0.12, 0.0, 0.0), FOUND_NEAR, |_| true), Some(0.05));
         // the nearest of those that count (one across a step's edge does not)
         assert_eq!(found.height_near(&Vec3::new(0.125, 0.0, 0.0), FOUND_NEAR, |q| q.x < 0.12), Some(0.02));
-        // a full ring forgets the oldest: the first landing is gone after LANDINGS more
-        for k in 0..LANDINGS - 1 {
+        // a full ring forgets the oldest: with LANDINGS + 1 taken the first is gone, the second kept
+        for k in 0..LANDINGS - 3 {
             found.push(Vec3::new(1.0 + k as f64, 0.0, 0.0));
         }
         assert_eq!(found.height_near(&Vec3::new(0.10, 0.0, 0.0), 0.005, |_| true), None);
