@@ -181,6 +181,7 @@ def _cmd_virtual_robot(args: argparse.Namespace) -> int:
     import shlex
     import signal
     import threading
+    import time
 
     from ..hardware.virtual import VirtualRobot, VirtualSettings
 
@@ -210,8 +211,12 @@ def _cmd_virtual_robot(args: argparse.Namespace) -> int:
             run_line.append("--default-calibration")
         print(f"in another terminal: {shlex.join(run_line)}")
         print("ready (Ctrl-C to stop)", flush=True)
+        # sleeps, not `done.wait`: Ctrl-C raised inside an Event's Condition can leave a
+        # RuntimeError ("release unlocked lock") in place of KeyboardInterrupt
+        end = None if args.duration is None else time.monotonic() + args.duration
         try:
-            done.wait(args.duration)
+            while not done.is_set() and (end is None or time.monotonic() < end):
+                time.sleep(0.05)
         except KeyboardInterrupt:
             pass
     finally:

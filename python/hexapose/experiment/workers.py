@@ -18,12 +18,13 @@ import re
 import signal
 import sys
 import threading
+import time
 from multiprocessing.pool import AsyncResult
 from typing import Any, Callable
 
 __all__ = ["Workers", "worker_count", "worker_progress", "main_module_reimportable"]
 
-_POLL_S = 0.1
+_POLL_S = 0.05
 """s between two looks at the workers' progress while a result is awaited."""
 
 
@@ -135,7 +136,10 @@ class Workers:
     def result(self, pending: AsyncResult) -> Any:
         """What `pending` returned (its own error raised here), reporting progress meanwhile."""
         while not pending.ready():
-            pending.wait(_POLL_S)
+            # a sleep, not `pending.wait`: Ctrl-C raised inside the Event's Condition, between
+            # its lock's re-acquiring and release, left a RuntimeError ("release unlocked lock")
+            # and a traceback in place of KeyboardInterrupt (a CI run); a sleep is left cleanly
+            time.sleep(_POLL_S)
             self.poll()
         self.poll()
         return pending.get()
