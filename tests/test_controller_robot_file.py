@@ -32,6 +32,7 @@ min_margin = 0.03
 max_heading_hold_rate_deg_s = 0.0
 landing_lag_ms = 35.0
 landing_share = 0.25
+handover_hold_ms = 20.0
 
 [controller.levelling]
 kp = [0.4, 0.3, 0.2]
@@ -69,6 +70,9 @@ def test_every_controller_key_reaches_the_core_limits_in_si_units():
     # the slower vertical landing's share of the swing, as the core takes it; by default 0.5
     assert lim["landing_share"] == 0.25
     assert Controller(_robot(""), rate=200.0).limits["landing_share"] == 0.5
+    # the hand-over's hold in ms; by default none (one reading)
+    assert lim["handover_hold"] == pytest.approx(0.020)
+    assert Controller(_robot(""), rate=200.0).limits["handover_hold"] == 0.0
 
 
 def test_the_levelling_table_reaches_the_core_and_level_switches_it_on():
@@ -148,6 +152,8 @@ def test_a_calibration_slower_than_the_default_lowers_the_controllers_joint_spee
      "outside the plausible range 0 to 200 ms"),
     ("[controller]\nlanding_share = 0.7\n", "controller.landing_share",
      "outside the plausible range 0 to 0.5 of the swing"),
+    ("[controller]\nhandover_hold_ms = 0.5e3\n", "controller.handover_hold_ms",
+     "outside the plausible range 0 to 200 ms"),
     ("[controller]\nmax_attitude_rate_deg_s = \"fast\"\n", "controller.max_attitude_rate_deg_s",
      "must be a number"),
     ("[controller]\nmax_speed = 1.0\n", "controller.max_speed", "unknown key"),

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import hexapose
-from hexapose.controller import CONTACT_LOAD_N, LOAD_REJECTION_NAMES
+from hexapose.controller import CONTACT_LOAD_N, LIFTED_S, LOAD_REJECTION_NAMES
 from hexapose.errors import ShapeError
 
 
@@ -72,3 +72,17 @@ def test_the_loads_make_the_contact_signal_and_each_stance_foots_share(controlle
 def test_a_controller_given_no_loads_is_not_weighing(controller):
     controller.step(WALK)
     assert not controller.state.weighing and controller.state.loads.tolist() == [0.0] * 6
+
+
+def test_a_robot_whose_feet_carry_nothing_for_lifted_s_is_lifted_and_one_load_puts_it_down(controller):
+    # at 200 Hz: LIFTED_S of readings with no foot above 1 N; a jolt's shorter stretch is not
+    rate = 200.0
+    steps = round(LIFTED_S * rate)
+    controller.step(WALK, None, None, STANDING)
+    for _ in range(steps - 1):
+        controller.step(WALK, None, None, [0.5] * 6)
+        assert not controller.state.lifted
+    controller.step(WALK, None, None, [0.0] * 6)
+    assert controller.state.lifted
+    controller.step(WALK, None, None, [0.0] * 5 + [4.7])
+    assert not controller.state.lifted

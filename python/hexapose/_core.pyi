@@ -135,6 +135,7 @@ ATTITUDE_REJECTION_NAMES: list[str]
 LOAD_REJECTION_NAMES: list[str]
 STEP_REFUSAL_NAMES: list[str]
 CONTACT_LOAD_N: float
+LIFTED_S: float
 ATTITUDE_TOLERANCE: float
 ATTITUDE_MARGIN: float
 DEFAULT_MAX_CYCLE_TIME: float
@@ -204,6 +205,8 @@ class ControllerState:
     def load_shares(self) -> _F64: ...
     @property
     def handover(self) -> npt.NDArray[np.bool_]: ...
+    @property
+    def lifted(self) -> bool: ...
     @property
     def load_rejected(self) -> str | None: ...
     @property

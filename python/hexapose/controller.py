@@ -33,7 +33,7 @@ from .checks import at_most, flag
 from .pose import Pose
 from .robot import Robot, sag_model_of, sag_of
 
-__all__ = ["Controller", "ControllerState", "Command", "CLAMP_NAMES", "ATTITUDE_REJECTION_NAMES", "LOAD_REJECTION_NAMES", "STEP_REFUSAL_NAMES", "CONTACT_LOAD_N", "LevellingState",
+__all__ = ["Controller", "ControllerState", "Command", "CLAMP_NAMES", "ATTITUDE_REJECTION_NAMES", "LOAD_REJECTION_NAMES", "STEP_REFUSAL_NAMES", "CONTACT_LOAD_N", "LIFTED_S", "LevellingState",
            "DEFAULT_MAX_JOINT_SPEED", "joint_speed_of"]
 
 Command = _core.Command
@@ -71,6 +71,8 @@ before a step the legs cannot take: "too_high" (a swing met ground above what it
 `max_search_depth` below its foothold)"""
 CONTACT_LOAD_N: float = _core.CONTACT_LOAD_N
 """N: a foot above this load is in contact (the contact flag the loads make)"""
+LIFTED_S: float = _core.LIFTED_S
+"""s: no foot loaded this long is a robot off the ground (`ControllerState.lifted`)"""
 
 _new = object.__new__
 
@@ -92,7 +94,9 @@ class ControllerState:
       the ground under the body);
     - with the loads: `weighing` (they have been given), `loads` (n_legs,) N as used (a refused
       reading: the last accepted), `load_shares` (n_legs,) N each stance foot's share of the
-      weight, `handover` (n_legs,) bool (landed, yet to take its hand-over load),
+      weight, `handover` (n_legs,) bool (landed, yet to take its hand-over load and hold it
+      `handover_hold`), `lifted` (no foot loaded for `LIFTED_S`: off the ground, the ground
+      its feet found forgotten),
       `load_rejected` (a name of `LOAD_REJECTION_NAMES`, the step's first refused reading) or
       None, `load_rejected_reason` in words (leg and numbers), `loads_rejected` since the start;
     - `heading_error` rad: with the contact signal and a measured attitude, the measured heading
@@ -230,7 +234,8 @@ class Controller:
         `state.attitude_rejected` says why. Instead of `contacts`, `loads`: each foot's normal
         load ((n_legs,) numbers, N; docs/controller.md, "Loads and hand-over by force"): the
         contacts are then the loads above `CONTACT_LOAD_N`, a foot that lands carries its
-        `handover_share` of its share of the weight before the next lift-off, and a stance foot
+        `handover_share` of its share of the weight (for `handover_hold`) before the next
+        lift-off, and a stance foot
         below `press_share` of it is pressed down. Loads that are not n_legs numbers raise
         `ShapeError`; a reading that cannot be a load (NaN, a pull, above `max_foot_load`) is
         held at the foot's last load and `state.load_rejected` says why."""

@@ -63,6 +63,7 @@ _CONTROLLER_KEYS = {
     "max_heading_hold_rate_deg_s": ("max_heading_hold_rate", math.pi / 180.0, "deg/s"),
     "landing_lag_ms": ("landing_lag", 1e-3, "ms"),
     "landing_share": ("landing_share", 1.0, "of the swing"),
+    "handover_hold_ms": ("handover_hold", 1e-3, "ms"),
 }
 _LEVELLING_KEYS = {
     "kp": ("kp", 1.0, "rad/rad"),

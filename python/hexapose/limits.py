@@ -129,6 +129,10 @@ CONTROLLER_RANGES = {
     # the slower vertical landing's share of the swing: the core's MAX_LANDING_SHARE (its band
     # begins at the swing's peak at most)
     "landing_share": (0.0, 0.5),
+    # how long a landed foot holds its hand-over load before the others lift: a few readings;
+    # past 0.2 s every hand-over would wait for it (and a robot off the ground is lifted at
+    # 0.25 s)
+    "handover_hold_ms": (0.0, 200.0),
 }
 """[controller] keys: (min, max), in the key's unit (deg/s, m/s^2, deg/s^2, m/s^3, deg/s^3,
 m/s, m/s^2, m). A joint speed from 1 deg/s (a geared actuator) to 10 turns a second (no servo

@@ -18,7 +18,7 @@ comments are its reference; in short:
                max_angular_jerk_deg_s3, max_height_rate, max_offset_rate,
                max_attitude_rate_deg_s, max_height_accel, max_offset_accel,
                max_attitude_accel_deg_s2, min_margin, max_heading_hold_rate_deg_s,
-               landing_lag_ms, landing_share;
+               landing_lag_ms, landing_share, handover_hold_ms;
                [controller.levelling]? kp, ki (roll, pitch, yaw), max_integral_deg,
                max_correction_deg, max_rate_deg_s, heading;
                [controller.sag]? compensate, stiffness (coxa, femur, tibia)

@@ -214,6 +214,13 @@ impl PyControllerState {
         PyArray1::from_slice(py, &self.state.handover[..self.state.n_legs()])
     }
 
+    /// with the loads: no foot has carried a load for `LIFTED_S` (0.25 s): the robot is off
+    /// the ground, and the ground its feet found and the edge it saw are forgotten
+    #[getter]
+    fn lifted(&self) -> bool {
+        self.state.lifted
+    }
+
     /// why the step's first refused load reading was refused, by name ("not_finite",
     /// "negative", "too_large"), or None (none came, or all passed)
     #[getter]

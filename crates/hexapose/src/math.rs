@@ -14,7 +14,7 @@ macro_rules! unary {
         }
     )*};
 }
-unary!(sin, cos, acos, atan, sqrt);
+unary!(sin, cos, acos, atan, sqrt, ceil);
 
 #[inline(always)]
 pub fn atan2(y: f64, x: f64) -> f64 {

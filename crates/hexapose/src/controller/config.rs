@@ -88,6 +88,14 @@ pub struct Limits {
     /// that hand over to it lift off; until then it is pressed down at `press_speed` (0: the
     /// contact flag's 1 N is enough)
     pub handover_share: f64,
+    /// s: with the feet's loads, how long a landed foot must carry its hand-over load before
+    /// the feet that hand over to it lift off. 0 (the default): one reading above it is enough.
+    /// For a robot whose load readings are noisy (a servo's current-based load: a spike on a
+    /// swinging foot reads as a touchdown) or that bounce: a landing's first reading can be its
+    /// impact and the next nothing (the simulated feet read a few newtons, then 0, at most
+    /// landings), and on that one reading the old feet lifted onto a foot that carried nothing.
+    /// Given in s, counted in readings (at least one): 0.015 s is two of a 100 Hz loop
+    pub handover_hold: f64,
     /// with the feet's loads: a stance foot below this share of its static load is pressed
     /// down at `press_speed` (to `max_search_depth` in a stance) until it carries it again
     pub press_share: f64,
@@ -290,6 +298,7 @@ impl ControllerConfig {
             // 25 times the weight of a 2 kg robot; landings measured to 105 N
             max_foot_load: 500.0,
             handover_share: 0.5,
+            handover_hold: 0.0,
             press_share: 0.25,
             max_cycle_time: DEFAULT_MAX_CYCLE_TIME,
             // the tripod's swing at its 1 s cycle, for which the slow landing was measured: the
@@ -383,7 +392,7 @@ impl ControllerConfig {
             l.max_tilt, l.max_offset, l.max_sway, l.sway_buffer, l.max_step_height, l.max_joint_speed, l.min_margin,
             l.search_speed, l.max_search_depth, l.touchdown_lag, l.press_speed, l.min_coxa_clearance,
             l.max_foot_load, l.landing_lag, l.handover_share, l.press_share, l.min_sensed_swing,
-            l.max_heading_hold_rate, l.landing_share,
+            l.max_heading_hold_rate, l.landing_share, l.handover_hold,
         ];
         if !all.iter().all(|x| x.is_finite()) || !l.max_cycle_time.is_finite() {
             return Err(Error::NonFinite { what: "controller limits" });
@@ -396,8 +405,8 @@ impl ControllerConfig {
         if !(l.min_coxa_clearance > 0.0) {
             return Err(Error::InvalidController { what: "the coxa clearance must be positive" });
         }
-        if !(l.touchdown_lag >= 0.0 && l.press_speed >= 0.0 && l.landing_lag >= 0.0) {
-            return Err(Error::InvalidController { what: "the touchdown and landing lags and the press speed must not be negative" });
+        if !(l.touchdown_lag >= 0.0 && l.press_speed >= 0.0 && l.landing_lag >= 0.0 && l.handover_hold >= 0.0) {
+            return Err(Error::InvalidController { what: "the touchdown and landing lags, the hand-over's hold and the press speed must not be negative" });
         }
         if !(l.max_foot_load > 0.0) || !(0.0..=1.0).contains(&l.handover_share) || !(0.0..=1.0).contains(&l.press_share) {
             return Err(Error::InvalidController { what: "the foot load bound must be positive and the hand-over and press shares in [0, 1]" });

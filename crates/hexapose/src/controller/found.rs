@@ -14,6 +14,14 @@
 
 use crate::rotation::Vec3;
 
+use super::loads::CONTACT_LOAD;
+use super::Controller;
+
+/// s: with the feet's loads, no foot carrying a load this long means the robot is off the
+/// ground: lifted, or fallen onto its body. A walking robot's feet all read nothing only in a
+/// landing's jolt (5-40 ms on the simulated robot's hardest, a 4 cm step's edge met)
+pub const LIFTED_S: f64 = 0.25;
+
 /// how many of the feet's last landings are kept: ten a foot on a hexapod, so that a rear
 /// foot's foothold finds the landings of the front foot of its side (the feet 25 cm apart along
 /// the body, four of the tripod's 6 cm strides); 24 (four a foot) found none of them
@@ -45,6 +53,11 @@ impl Landings {
     /// none yet
     pub(super) const NONE: Landings = Landings { points: [Vec3::new(0.0, 0.0, 0.0); LANDINGS], count: 0 };
 
+    /// how many are kept
+    pub(super) fn len(&self) -> usize {
+        self.count.min(LANDINGS)
+    }
+
     /// A foot landed at `p` (W).
     pub(super) fn push(&mut self, p: Vec3) {
         self.points[self.count % LANDINGS] = p;
@@ -62,6 +75,33 @@ impl Landings {
             }
         }
         best.1
+    }
+}
+
+impl Controller {
+    /// With the feet's loads, at each step once they are accepted: a robot off the ground
+    /// (`LIFTED_S`) forgets the ground its feet found and the edge band it saw. Put down
+    /// elsewhere, a foothold raised to a landing of the old ground, or kept off an old edge,
+    /// would be planned for ground that is not there (raised: met late and searched for;
+    /// kept off: a stride shortened or lengthened for nothing).
+    pub(super) fn forget_when_lifted(&mut self) {
+        let n = self.config.robot.n_legs();
+        let unloaded = self.loads[..n].iter().all(|f| *f <= CONTACT_LOAD);
+        self.unloaded_steps = if unloaded { self.unloaded_steps.saturating_add(1) } else { 0 };
+        if self.lifted() {
+            self.landings = Landings::NONE;
+            self.edge = None;
+        }
+    }
+
+    /// no foot has carried a load for `LIFTED_S`
+    pub(super) fn lifted(&self) -> bool {
+        f64::from(self.unloaded_steps) * self.dt >= LIFTED_S * (1.0 - 1e-9)
+    }
+
+    /// how many landings the ground found holds (for tests and the state's readers)
+    pub fn landings_known(&self) -> usize {
+        self.landings.len()
     }
 }
 

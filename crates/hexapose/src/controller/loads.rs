@@ -6,10 +6,11 @@
 //! pressed down.
 
 use crate::body::MAX_LEGS;
-use crate::rotation::Vec3;
+use crate::math::ceil;
+use crate::rotation::{Mat3, Vec3};
 use crate::sag::stance_forces;
 
-use super::types::LegMode;
+use super::types::{Command, LegMode, State};
 use super::Controller;
 
 /// N: a foot whose load is above this is in contact (the contact flag made from a load; the
@@ -60,6 +61,46 @@ pub fn check_load(load_n: f64, max_n: f64) -> core::result::Result<f64, LoadReje
 }
 
 impl Controller {
+    /// One control step with, optionally, each foot's normal load (`loads[i]`, N, as measured
+    /// after the last step's targets; n_legs entries, else taken as none given). A reading that
+    /// cannot be a load (NaN, below -`LOAD_SLACK`, above `Limits::max_foot_load`) is refused and
+    /// the foot's last accepted load held (`State::load_rejected`, `loads_rejected`). The
+    /// contact signal of `step_sensed` is then each load above `CONTACT_LOAD`, and from the
+    /// first step given loads (`State::weighing`): a foot that lands must carry
+    /// `Limits::handover_share` of its share of the weight (`State::load_shares`) before the
+    /// next lift-off (meanwhile it is pressed down at `press_speed`, to `max_search_depth`),
+    /// and a stance foot below `press_share` of its share is pressed down. With `None` at
+    /// every step the controller is `step`'s, to the bit.
+    pub fn step_loaded(&mut self, command: &Command, measured_attitude: Option<&Mat3>, loads: Option<&[f64]>) -> &State {
+        let n = self.config.robot.n_legs();
+        let Some(loads) = loads.filter(|f| f.len() == n) else {
+            self.state.load_rejected = None;
+            return self.step_sensed(command, measured_attitude, None);
+        };
+        let (rejected, count) = self.accept_loads(loads);
+        self.weighing = true;
+        self.forget_when_lifted();
+        self.update_carried();
+        self.update_shares();
+        self.find_no_footing();
+        self.release_handovers();
+        let mut flags = [false; MAX_LEGS];
+        for i in 0..n {
+            flags[i] = self.loads[i] > CONTACT_LOAD;
+        }
+        self.step_sensed(command, measured_attitude, Some(&flags[..n]));
+        let lifted = self.lifted();
+        let st = &mut self.state;
+        st.weighing = true;
+        st.lifted = lifted;
+        st.loads = self.loads;
+        st.load_shares = self.shares;
+        st.handover = self.handover;
+        st.load_rejected = rejected;
+        st.loads_rejected += count;
+        &self.state
+    }
+
     /// The readings `loads` (n_legs) checked into `self.loads` (a refused one leaves the
     /// foot's last accepted load); the first refused (leg, why) and how many were refused.
     pub(super) fn accept_loads(&mut self, loads: &[f64]) -> (Option<(usize, LoadRejection)>, u64) {
@@ -99,18 +140,21 @@ impl Controller {
     }
 
     /// With loads (`step_loaded`): a foot that has just landed (`handover[i]`) has taken its
-    /// hand-over load, `handover_share` of its share and above `CONTACT_LOAD`, or has been
-    /// pressed as deep as a stance may be (then it is taken as loaded: the wait is bounded).
+    /// hand-over load, `handover_share` of its share and above `CONTACT_LOAD`, and held it for
+    /// `Limits::handover_hold` (at least one reading), or has been pressed as deep as a stance
+    /// may be (then it is taken as loaded: the wait is bounded).
     pub(super) fn release_handovers(&mut self) {
         let l = &self.config.limits;
+        // readings in a row that make the hold (at least one)
+        let hold = ceil((l.handover_hold / self.dt) * (1.0 - 1e-9)).max(1.0) as u32;
         for i in 0..self.config.robot.n_legs() {
+            let above = self.loads[i] > CONTACT_LOAD.max(l.handover_share * self.shares[i]);
+            self.handover_held[i] = if above { self.handover_held[i].saturating_add(1) } else { 0 };
             if !self.handover[i] {
                 continue;
             }
             let done = match self.legs[i] {
-                LegMode::Stance { pressed, .. } => {
-                    self.loads[i] > CONTACT_LOAD.max(l.handover_share * self.shares[i]) || pressed >= l.max_search_depth
-                }
+                LegMode::Stance { pressed, .. } => self.handover_held[i] >= hold || pressed >= l.max_search_depth,
                 LegMode::Swing { .. } => true,
             };
             if done {

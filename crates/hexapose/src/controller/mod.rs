@@ -51,6 +51,7 @@ mod types;
 
 pub use config::{ControllerConfig, Limits, DEFAULT_MAX_CYCLE_TIME, DEFAULT_MAX_HEADING_HOLD_RATE, DEFAULT_MAX_JOINT_SPEED, MAX_LANDING_SHARE, MIN_COXA_CLEARANCE};
 pub use levelling::{check_attitude, AttitudeRejection, ATTITUDE_MARGIN, ATTITUDE_TOLERANCE};
+pub use found::LIFTED_S;
 pub use loads::{check_load, LoadRejection, CONTACT_LOAD, LOAD_SLACK};
 pub use refusal::{StepRefusal, StepRefusalReason};
 use refusal::StepRefusalReason as Reason;
@@ -153,6 +154,9 @@ pub struct Controller {
     shares: [f64; MAX_LEGS],
     /// a foot that landed and has yet to take its hand-over load
     handover: [bool; MAX_LEGS],
+    /// how many readings in a row each foot's load has been above its hand-over load
+    /// (`Limits::handover_hold`)
+    handover_held: [u32; MAX_LEGS],
     /// the step refused (`refusal`): the command's part towards it is refused until the
     /// command walks away from it
     step_refused: Option<StepRefusal>,
@@ -160,6 +164,8 @@ pub struct Controller {
     no_footing: Option<(usize, Reason)>,
     /// with the contact signal, the feet's last landings (`found`)
     landings: found::Landings,
+    /// with the feet's loads, steps in a row at which no foot carried a load (`found::LIFTED_S`)
+    unloaded_steps: u32,
     state: State,
 }
 
@@ -238,6 +244,7 @@ impl Controller {
             loads: [0.0; MAX_LEGS],
             load_shares: [0.0; MAX_LEGS],
             handover: [false; MAX_LEGS],
+            lifted: false,
             load_rejected: None,
             loads_rejected: 0,
             heading_error: 0.0,
@@ -292,9 +299,11 @@ impl Controller {
             loads: [0.0; MAX_LEGS],
             shares: [0.0; MAX_LEGS],
             handover: [false; MAX_LEGS],
+            handover_held: [0; MAX_LEGS],
             step_refused: None,
             no_footing: None,
             landings: found::Landings::NONE,
+            unloaded_steps: 0,
             state,
         })
     }
@@ -337,43 +346,6 @@ impl Controller {
     /// leg's own ground gradient, and the body's height is held above the plane fitted to
     /// every foot's last contact. With `None` at every step the controller is `step`'s, to
     /// the bit.
-    /// One control step with, optionally, each foot's normal load (`loads[i]`, N, as measured
-    /// after the last step's targets; n_legs entries, else taken as none given). A reading that
-    /// cannot be a load (NaN, below -`LOAD_SLACK`, above `Limits::max_foot_load`) is refused and
-    /// the foot's last accepted load held (`State::load_rejected`, `loads_rejected`). The
-    /// contact signal of `step_sensed` is then each load above `CONTACT_LOAD`, and from the
-    /// first step given loads (`State::weighing`): a foot that lands must carry
-    /// `Limits::handover_share` of its share of the weight (`State::load_shares`) before the
-    /// next lift-off (meanwhile it is pressed down at `press_speed`, to `max_search_depth`),
-    /// and a stance foot below `press_share` of its share is pressed down. With `None` at
-    /// every step the controller is `step`'s, to the bit.
-    pub fn step_loaded(&mut self, command: &Command, measured_attitude: Option<&Mat3>, loads: Option<&[f64]>) -> &State {
-        let n = self.config.robot.n_legs();
-        let Some(loads) = loads.filter(|f| f.len() == n) else {
-            self.state.load_rejected = None;
-            return self.step_sensed(command, measured_attitude, None);
-        };
-        let (rejected, count) = self.accept_loads(loads);
-        self.weighing = true;
-        self.update_carried();
-        self.update_shares();
-        self.find_no_footing();
-        self.release_handovers();
-        let mut flags = [false; MAX_LEGS];
-        for i in 0..n {
-            flags[i] = self.loads[i] > CONTACT_LOAD;
-        }
-        self.step_sensed(command, measured_attitude, Some(&flags[..n]));
-        let st = &mut self.state;
-        st.weighing = true;
-        st.loads = self.loads;
-        st.load_shares = self.shares;
-        st.handover = self.handover;
-        st.load_rejected = rejected;
-        st.loads_rejected += count;
-        &self.state
-    }
-
     pub fn step_sensed(&mut self, command: &Command, measured_attitude: Option<&Mat3>, contacts: Option<&[bool]>) -> &State {
         let n = self.config.robot.n_legs();
         let contacts = contacts.filter(|c| c.len() == n).map(|c| {

@@ -247,6 +247,10 @@ pub struct State {
     /// (n_legs) a foot that has landed and has yet to take its hand-over load (the next
     /// lift-off waits for it)
     pub handover: [bool; MAX_LEGS],
+    /// with the feet's loads, no foot has carried a load for `LIFTED_S`: the robot is off the
+    /// ground (lifted, or fallen onto its body), and the ground its feet found and the step's
+    /// edge or face it saw are forgotten (it may be put down anywhere)
+    pub lifted: bool,
     /// the first foot whose load reading this step was refused, and why (None: all passed)
     pub load_rejected: Option<(usize, LoadRejection)>,
     /// how many load readings were refused since the start

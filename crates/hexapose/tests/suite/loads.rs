@@ -168,6 +168,89 @@ fn on_flat_ground_every_landed_foot_takes_its_handover_load_before_the_next_lift
 }
 
 #[test]
+fn a_landings_impact_and_bounce_is_no_handover_the_others_lift_once_its_load_is_held() {
+    // each landing's first reading is an impact (three times the spring's load, at least 20 N)
+    // and the next a bounce off the ground (0 N), as the simulated robot's feet read: with a
+    // `handover_hold` a lift-off may come only once every foot handing over has carried its
+    // hand-over load for it (on the impact alone, the default, the old feet lifted onto a foot
+    // that read 0 next)
+    let mut cfg = config(GaitKind::Tripod);
+    cfg.limits.handover_hold = 0.015;
+    let go = walking(&cfg, 0.05);
+    let mut controller = Controller::new(&cfg).unwrap();
+    let hold = (cfg.limits.handover_hold * RATE).round() as usize;
+    let mut touching = [true; 6];
+    let mut bounce = [false; 6];
+    let mut states: Vec<State> = Vec::new();
+    for _ in 0..6000 {
+        let mut f = spring_loads(controller.state(), &|_x, _y| 0.0);
+        for i in 0..6 {
+            let landing = f[i] > 0.0 && !touching[i];
+            touching[i] = f[i] > 0.0;
+            if bounce[i] {
+                f[i] = 0.0;
+                bounce[i] = false;
+            } else if landing {
+                f[i] = (3.0 * f[i]).max(20.0);
+                bounce[i] = true;
+            }
+        }
+        states.push(*controller.step_loaded(&go, None, Some(&f)));
+    }
+    let share = cfg.limits.handover_share;
+    let mut checked = 0;
+    for k in hold..states.len() {
+        let (before, now) = (&states[k - 1], &states[k]);
+        let lifting: Vec<usize> = (0..6).filter(|&i| before.stance[i] && !now.stance[i]).collect();
+        if lifting.is_empty() {
+            continue;
+        }
+        for j in (0..6).filter(|j| !lifting.contains(j) && now.stance[*j] && before.handover[*j]) {
+            checked += 1;
+            for s in &states[k + 1 - hold..=k] {
+                let needed = CONTACT_LOAD.max(share * s.load_shares[j]);
+                assert!(s.loads[j] > needed, "step {k}: leg {j} handed over to with {} N within the hold, needs {needed} N", s.loads[j]);
+            }
+        }
+    }
+    assert!(checked >= 6, "{checked} hand-overs checked");
+    let x = states.last().unwrap().X_WB.position.x;
+    assert!(x > 0.1, "walked {x} m in 6 s at 0.05 m/s");
+}
+
+#[test]
+fn a_robot_lifted_off_the_ground_forgets_the_ground_its_feet_found_and_a_jolt_does_not() {
+    let cfg = config(GaitKind::Tripod);
+    let go = walking(&cfg, 0.05);
+    let mut controller = Controller::new(&cfg).unwrap();
+    run_on(&mut controller, &go, &|_x, _y| 0.0, 3000);
+    let known = controller.landings_known();
+    assert!(known >= 6, "{known} landings after 3 s");
+    let nothing = [0.0; 6];
+    let steps = |s: f64| (s * RATE).round() as usize;
+    // every foot unloaded for a jolt's while (and more): still on the ground
+    for _ in 0..steps(0.8 * LIFTED_S) {
+        assert!(!controller.step_loaded(&go, None, Some(&nothing)).lifted);
+    }
+    assert_eq!(controller.landings_known(), known);
+    // a reading in between starts the count again
+    run_on(&mut controller, &go, &|_x, _y| 0.0, 1);
+    for _ in 0..steps(0.8 * LIFTED_S) {
+        assert!(!controller.step_loaded(&go, None, Some(&nothing)).lifted);
+    }
+    // lifted: LIFTED_S with no foot loaded, and the landings forgotten
+    for _ in 0..steps(0.2 * LIFTED_S) {
+        controller.step_loaded(&go, None, Some(&nothing));
+    }
+    assert!(controller.state().lifted);
+    assert_eq!(controller.landings_known(), 0);
+    // put down, it walks on and finds the ground anew
+    let states = run_on(&mut controller, &go, &|_x, _y| 0.0, 3000);
+    assert!(!states.last().unwrap().lifted);
+    assert!(controller.landings_known() >= 3, "{} landings after being put down", controller.landings_known());
+}
+
+#[test]
 fn a_foot_landing_on_low_ground_is_pressed_until_it_carries_its_share_before_the_others_lift() {
     // the ground drops by 4 mm beyond x = 0.285 m: the front feet land there, the spring body
     // stays on the other feet, and the landed front feet are unloaded until pressed down
