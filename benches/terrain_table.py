@@ -38,7 +38,7 @@ Regenerates only the part of the file between the marker comments
 (appended at the end, markers and all, when the file has none).
 
     python benches/terrain_table.py [--jobs 2] [--flags] [--only ramp-10,step-4] [--gaits tripod,ripple,wave] [--directions up,down]
-        [--sensors perfect,hardware-like] [--friction 1.0] [--json out.json] [--from-json out.json]
+        [--sensors perfect,hardware-like] [--friction 1.0] [--shift MM] [--json out.json] [--from-json out.json]
         [--doc docs/controller.md] [--out DIR] [--no-doc]
 
 A row (one walk, 23.5 s simulated at 200 Hz, the wave's 33.5 s) takes about 25-60 s of one core on a loaded
@@ -71,6 +71,8 @@ DIRECTIONS = ("up", "down")
 EDGE_X = 0.35
 """m: going up, the bend or the edge this far ahead of the body (8 cm ahead of the front feet);
 going down, this far behind it (8 cm behind the rear feet)"""
+SHIFT_MM = 30.0
+"""mm: the most `--shift` moves the new ground (the front feet stay 5 cm or more from it)"""
 GAITS = ("tripod", "ripple", "wave")
 SPEEDS_M_S = {"tripod": 0.05, "ripple": 0.05, "wave": 0.035}
 SENSORS = ("perfect", "hardware-like")
@@ -99,16 +101,15 @@ def jobs_of(grounds: list[str], gaits: list[str], sensors: list[str], friction: 
             if d == "up" or GROUNDS[g][2] == 0.0]
 
 
-def simulate(job: dict[str, Any]) -> dict[str, Any]:
-    """One walk: its metrics (`drive.ramp.RampMetrics` as a dict) and wall time."""
-    from dataclasses import asdict
-
-    from hexapose.drive.ramp import RampWalk, run_ramp
-    from hexapose.robot import Robot
+def walk_of(job: dict[str, Any]) -> Any:
+    """The `drive.ramp.RampWalk` of one row."""
+    from hexapose.drive.ramp import RampWalk
 
     slope, step, stones = GROUNDS[job["ground"]]
     down = job["direction"] == "down"
-    edge = -EDGE_X if down else EDGE_X
+    # (`--shift`: the new ground that much further from the feet, the walk otherwise the same)
+    edge = EDGE_X + job.get("shift_m", 0.0)
+    edge = -edge if down else edge
     walk = RampWalk(correction="rolling", level=True, slope_deg=slope, ledge_height=step,
                     ramp_start=edge, ledge_start=edge, stones_height=stones, stones_start=edge,
                     gait=job["gait"], speed=(-1.0 if down else 1.0) * SPEEDS_M_S[job["gait"]],
@@ -119,10 +120,23 @@ def simulate(job: dict[str, Any]) -> dict[str, Any]:
                     landing_lag=job.get("landing_lag"),
                     landing_share=job.get("landing_share"),
                     min_sensed_swing=job.get("min_sensed_swing"))
+    return walk
+
+
+def simulate(job: dict[str, Any]) -> dict[str, Any]:
+    """One walk: its metrics (`drive.ramp.RampMetrics` as a dict) and wall time."""
+    from dataclasses import asdict
+
+    from hexapose.drive.ramp import run_ramp
+    from hexapose.robot import Robot
+
+    walk = walk_of(job)
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(job["out"]) if job.get("out") else Path(tmp)
         name = f"{job['ground']}-{job['direction']}-{job['gait']}-{job['sensor']}-mu{job['friction']:g}"
+        if job.get("shift_m"):
+            name += f"-shift{job['shift_m'] * 1e3:g}mm"
         # (a walk's folder kept, `--out`, has its report and figures to look at; one in a
         # temporary folder is only measured, from its logs: a third less time)
         m = run_ramp(Robot.default(), walk, out / name, report=bool(job.get("out")))
@@ -194,6 +208,14 @@ _LANDING_LAG_S = options.in_range(0.0, CONTROLLER_RANGES["landing_lag_ms"][1] * 
 _LANDING_SHARE = options.in_range(*CONTROLLER_RANGES["landing_share"], "of the swing", "CONTROLLER_RANGES['landing_share']")
 
 
+def _shift_mm(text: str) -> float:
+    value = options.finite_float(text)
+    if not -SHIFT_MM <= value <= SHIFT_MM:
+        raise argparse.ArgumentTypeError(f"{value:g} mm is outside -{SHIFT_MM:g} .. {SHIFT_MM:g} mm "
+                                         "(the new ground 5 to 11 cm from the feet)")
+    return value
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--jobs", type=int, default=2, help="worker processes (default 2)")
@@ -214,6 +236,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--min-sensed-swing", type=options.positive_float, default=None,
                     help="s, the controller's min_sensed_swing (the shortest swing on sensed ground: "
                          "a longer one lands slower; default the core's 0.5, the tripod's at its 1 s cycle)")
+    ap.add_argument("--shift", type=_shift_mm, default=0.0, metavar="MM",
+                    help="mm: every walk's new ground (the bend, the edge, the first stone) this much "
+                         f"further from the feet (within {SHIFT_MM:g}; default 0): the same table a few "
+                         "mm off, to see which cells a small change of phase decides")
     ap.add_argument("--json", type=Path, help="write every row's metrics here")
     ap.add_argument("--from-json", type=Path, help="make the table from a --json file, run nothing")
     ap.add_argument("--doc", type=Path, default=ROOT / "docs" / "controller.md")
@@ -250,6 +276,7 @@ def main(argv: list[str] | None = None) -> int:
             j["landing_lag"] = args.landing_lag
             j["min_sensed_swing"] = args.min_sensed_swing
             j["landing_share"] = args.landing_share
+            j["shift_m"] = args.shift * 1e-3
         if args.out is not None:
             args.out.mkdir(parents=True, exist_ok=True)
             for j in jobs:
@@ -275,6 +302,7 @@ def main(argv: list[str] | None = None) -> int:
             f"{' --gaits ' + args.gaits if args.gaits != ','.join(GAITS) else ''}"
             f"{' --directions ' + args.directions if args.directions != ','.join(DIRECTIONS) else ''}"
             f"{' --friction %g' % args.friction if args.friction != 1.0 else ''}"
+            f"{' --shift %g' % args.shift if args.shift else ''}"
             f"{' --flags' if not args.loads else ''}"
             f"{' --landing-lag %g' % args.landing_lag if args.landing_lag is not None else ''}"
             f"{' --landing-share %g' % args.landing_share if args.landing_share is not None else ''}"

@@ -9,6 +9,7 @@ shortened (`WALK_S`) so that the module stays cheap."""
 
 from __future__ import annotations
 
+import dataclasses
 import importlib.util
 import pathlib
 
@@ -97,6 +98,23 @@ def test_the_table_compares_each_row_with_the_tripod_of_its_own_ground_and_senso
     ripple = next(line for line in text.splitlines() if "| ripple |" in line)
     assert ripple.count("yes, no, yes, yes") == 1 and ripple.count("yes, yes, yes, yes") == 1
     assert "meets: levelled, drift, 25 ms, 3 feet (perfect)" in text
+
+
+def test_a_shift_moves_only_the_new_grounds_start_away_from_the_feet_and_a_wild_one_is_refused():
+    tt = _bench()
+    row = {"ground": "step-4", "gait": "ripple", "sensor": "perfect", "friction": 1.0}
+    for direction, sign in (("up", 1.0), ("down", -1.0)):
+        plain = tt.walk_of({**row, "direction": direction})
+        shifted = tt.walk_of({**row, "direction": direction, "shift_m": 0.007})
+        assert plain.ledge_start == sign * tt.EDGE_X
+        assert shifted.ledge_start == pytest.approx(sign * (tt.EDGE_X + 0.007), abs=1e-15)
+        assert shifted.rise_x == pytest.approx(plain.rise_x + sign * 0.007, abs=1e-15)
+        # nothing else of the walk changes
+        assert dataclasses.replace(shifted, ledge_start=plain.ledge_start, ramp_start=plain.ramp_start,
+                                   stones_start=plain.stones_start) == plain
+    for bad in ("31", "-40", "nan", "inf"):
+        with pytest.raises(SystemExit):
+            tt.main(["--shift", bad, "--no-doc"])
 
 
 WALK_S = 6.0
