@@ -235,8 +235,7 @@ class Controller:
         load ((n_legs,) numbers, N; docs/controller.md, "Loads and hand-over by force"): the
         contacts are then the loads above `CONTACT_LOAD_N`, a foot that lands carries its
         `handover_share` of its share of the weight (for `handover_hold`) before the next
-        lift-off, and a stance foot
-        below `press_share` of it is pressed down. Loads that are not n_legs numbers raise
+        lift-off, and a stance foot below `press_share` of it is pressed down. Loads that are not n_legs numbers raise
         `ShapeError`; a reading that cannot be a load (NaN, a pull, above `max_foot_load`) is
         held at the foot's last load and `state.load_rejected` says why."""
         return self._native.step(command, attitude, contacts, loads)
