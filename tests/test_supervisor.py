@@ -144,6 +144,10 @@ def test_fewer_feet_loaded_than_the_gait_needs_for_longer_than_a_hand_over_is_un
                    lambda t: Measurement(loads=np.array([10.0, 10.0, np.nan, 0.0, 0.0, 0.0])), t0=5.0)
     assert trip is not None and trip.code == "unloaded" and t - 5.0 > s.handover_s
     assert "2 of 6 feet carry load (the gait needs 3)" in trip.reason
+    # none loaded: the robot lifted off its feet, said so
+    trip, _ = _run(Supervisor(s), 1.0, lambda t: Commanded(needed_feet=3), lambda t: Measurement(loads=_loads(0)))
+    assert trip is not None and trip.code == "unloaded"
+    assert "no foot carries load (the robot is lifted, or fell onto its body; the gait needs 3)" in trip.reason
 
 
 def test_the_feet_needed_follow_the_gait_stance_when_fewer_than_three():

@@ -364,8 +364,11 @@ class Supervisor:
             self.worst["fewest_feet_loaded"] = loaded if f is None else min(f, loaded)
         held = self._unloaded.update(bool(short), t)
         if short and held > s.handover_s:
-            trips.append(Trip("unloaded", f"unloaded: {loaded} of {len(meas.loads)} feet carry load (the gait "  # type: ignore[arg-type]
-                                          f"needs {cmd.needed_feet}) for {held:.2f} s, longer than the "
+            # (none at all: the robot is off its feet, which the person should hear as such)
+            what = (f"no foot carries load (the robot is lifted, or fell onto its body; the gait needs "
+                    f"{cmd.needed_feet})" if loaded == 0 else
+                    f"{loaded} of {len(meas.loads)} feet carry load (the gait needs {cmd.needed_feet})")  # type: ignore[arg-type]
+            trips.append(Trip("unloaded", f"unloaded: {what} for {held:.2f} s, longer than the "
                                           f"supervisor's handover_s {s.handover_s:g}",
                               {"feet_loaded": loaded, "feet_needed": cmd.needed_feet, "held_s": held,
                                "loads_N": [float(x) for x in meas.loads]}))  # type: ignore[union-attr]
