@@ -130,6 +130,9 @@ ROWS = [
     (("ramp-10", "up", "tripod", "hardware-like"), {"levelled", "drift", "unloaded"}),  # 15 ms, 2 feet
     (("ramp-10", "up", "ripple", "perfect"), {"levelled", "drift", "unloaded", "loaded_feet"}),  # 10 ms, 4 feet
     (("stones-2", "up", "tripod", "hardware-like"), {"levelled", "drift"}),  # a garden path of 0-2 cm stones
+    # the rear feet onto the 15 deg rise: with the 12 mm band (before session 17) one met it
+    # 15.8 mm above its foothold at 40 N and two stance feet read 0 N for 50 ms; 15 ms now
+    (("ramp-15", "down", "tripod", "perfect"), {"levelled", "drift", "unloaded"}),
 ]
 
 

@@ -123,8 +123,10 @@ pub fn swing_point_landing(from: &Vec3, to: &Vec3, height: f64, tau: f64, band: 
 /// half as fast in the same swing (0.048 m/s at one speed: 14 N median), the rise and the move
 /// along faster instead; and as the tripod's feet meet its ramps within 1 mm of the foothold
 /// (the foothold's height from the last contacts' gradient), the band's speed is spent above:
-/// 0.022 m/s at the foothold, 0.028 m/s 1 mm above it, 0.089 m/s at the band's top (r = 4).
-/// Position and velocity are continuous; the band is at most half the height.
+/// 0.022 m/s at the foothold, 0.028 m/s 1 mm above it, 0.089 m/s at the band's top (r = 4, the
+/// 12 mm band of the time; with the controller's 15 mm since session 17, `LANDING_BAND`:
+/// 0.028, 0.033 and 0.111 m/s). Position and velocity are continuous; the band is at most half
+/// the height.
 pub fn swing_point_vertical(from: &Vec3, to: &Vec3, height: f64, tau: f64, band: f64, share: f64) -> Vec3 {
     let tau = tau.clamp(0.0, 1.0);
     let share = share.clamp(0.05, 0.8);

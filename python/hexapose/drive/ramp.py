@@ -106,7 +106,7 @@ class RampWalk:
     """s: the controller's `landing_lag` (with `loads`: the servos' lag undone at a landing,
     docs/controller.md "Loads and hand-over by force"; 0: off); None: the core's default, 0.02 s"""
     landing_share: float | None = None
-    """the controller's `landing_share` (with `loads`: the share of a swing its last 12 mm take,
+    """the controller's `landing_share` (with `loads`: the share of a swing its last 15 mm take,
     straight down and slowly, docs/controller.md "A slower landing"; 0: off); None: the core's
     default, 0.5"""
     min_sensed_swing: float | None = None

@@ -69,11 +69,11 @@ pub struct Limits {
     /// its stance stays at the last target (the flags' `touchdown_lag` is not used with loads)
     pub landing_lag: f64,
     /// with the feet's loads (`Controller::step_loaded`), the share of a swing (not risen from a
-    /// face it met) that its last `LANDING_BAND` takes straight down, slowest at the foothold
-    /// (`swing_point_vertical`: band / share per unit of the swing on average, 0.048 m/s at 0.5
-    /// in the tripod's 0.5 s swing, 0.022 m/s at the foothold), its move along done before, and
+    /// face it met) that its last `SLOW_LANDING_BAND` takes straight down, slowest at the foothold
+    /// (`swing_point_vertical`: band / share per unit of the swing on average, 0.06 m/s at 0.5
+    /// in the tripod's 0.5 s swing, 0.028 m/s at the foothold), its move along done before, and
     /// the search's first `SLOW_SEARCH` below it no faster; default 0.5; 0: the landing band
-    /// of `swing_point_landing` (its speed 0.096 m/s there), the ripple and the wave as fast as
+    /// of `swing_point_landing` (`LANDING_BAND`, its speed 0.096 m/s there), the ripple and the wave as fast as
     /// without loads. At most `MAX_LANDING_SHARE`
     pub landing_share: f64,
     /// m/s: with the contact signal, a stance foot that is unloaded is pressed down at this
@@ -291,7 +291,7 @@ impl ControllerConfig {
             // feet found, `found`), levelled 64 (66; 66 with `EDGE_GRADE`), the ripple and the
             // wave slower (docs/controller.md, "The slow landing by default")
             landing_lag: 0.02,
-            // the last 12 mm of a swing straight down over half of it (with the lag above)
+            // the last `SLOW_LANDING_BAND` (15 mm) of a swing straight down over half of it (with the lag above)
             landing_share: 0.5,
             // 0.1 mm a step at 200 Hz (0.08 m/s made the feet juggle the load on flat ground)
             press_speed: 0.02,

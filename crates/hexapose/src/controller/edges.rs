@@ -24,7 +24,6 @@ use crate::math::sqrt;
 use crate::rotation::Vec3;
 
 use super::footholds::{foothold_height, MAX_FALLING_GRADE};
-use super::touchdown::LANDING_BAND;
 use super::types::{ByFace, LegMode};
 use super::Controller;
 
@@ -268,13 +267,13 @@ impl Controller {
 
     /// Where the foothold `p` (W, `sensed_foothold`'s) of a swing from `from` along `grade` lies
     /// against the face a foot climbed (`ByFace`): `Climbs` where it is planned more than the
-    /// landing's band (`LANDING_BAND`) above the height its gradient carries (`on_top`: the face
+    /// landing's band (`Controller::landing_band`) above the height its gradient carries (`on_top`: the face
     /// stands across its way, and a path that goes along before it is above the top runs into
     /// the edge: the vertical landing, 125 N on the 4 cm step up); `Short` from short of the face
     /// to within `FACE_NEAR` of it; else `Away` (on a ramp, whatever its slope, the foothold is
     /// the gradient's: no climb).
     pub(super) fn by_face(&self, from: &Vec3, grade: &[f64; 2], p: &Vec3) -> ByFace {
-        if p.z - foothold_height(from, grade, p, self.max_graded_rise()) > LANDING_BAND {
+        if p.z - foothold_height(from, grade, p, self.max_graded_rise()) > self.landing_band() {
             return ByFace::Climbs;
         }
         match self.edge {

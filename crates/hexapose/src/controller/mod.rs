@@ -54,6 +54,7 @@ pub use levelling::{check_attitude, AttitudeRejection, ATTITUDE_MARGIN, ATTITUDE
 pub use found::LIFTED_S;
 pub use loads::{check_load, LoadRejection, CONTACT_LOAD, LOAD_SLACK};
 pub use refusal::{StepRefusal, StepRefusalReason};
+pub use touchdown::{LANDING_BAND, SLOW_LANDING_BAND};
 use refusal::StepRefusalReason as Reason;
 pub use types::{BodyPosture, Clamps, Command, State, Twist};
 pub(crate) use legs::{contact_point, coxa_clear};

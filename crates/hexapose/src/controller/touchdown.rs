@@ -23,8 +23,18 @@ use super::Controller;
 
 /// m: with the contact signal, the last part of a swing's descent above its foothold that
 /// the foot goes slowly (`swing_point_landing`), where it may meet the ground: the 9 mm by
-/// which a first step onto a 10 deg ramp meets it early, with a margin
-pub(super) const LANDING_BAND: f64 = 0.012;
+/// which a first step onto a 10 deg ramp meets it early, with a margin; ground met higher past
+/// the swing's peak is met in its fast descent (and more than this above the lift-off, before
+/// it, is a step's face). With the feet's loads and a `landing_share`: `SLOW_LANDING_BAND`
+pub const LANDING_BAND: f64 = 0.012;
+
+/// m: `LANDING_BAND` where the feet land slowly (`Controller::lands_slowly`: the feet's loads
+/// and a `landing_share`, the default with loads), for the landing's path and the faces alike
+/// (`Controller::landing_band`). 12 mm until session 17; 15 since: the first feet onto a 15 deg
+/// ramp meet it 13-16 mm early, and the terrain table met the 25 ms hand-over on 44 of 66 cells
+/// at each of three phases of the new ground and three loaded feet on 25 (12 mm: 35 and 18;
+/// docs/controller.md, "A taller landing band")
+pub const SLOW_LANDING_BAND: f64 = 0.015;
 
 /// m: with the feet's loads, a swinging foot loaded past its peak but still this far (or
 /// more) from its foothold has met a step's face on its way, not its ground: it rises
@@ -41,7 +51,7 @@ pub(super) const LANDING_RISE_BUDGET: f64 = 0.5;
 
 /// m: with the feet's loads and a `landing_share`, the first this much of a search below a
 /// vertically landing swing's foothold goes at no more than the band's end speed
-/// (`vertical_landing_end_speed`, 0.022 m/s on the tripod at 0.5): half the tripod's landings
+/// (`vertical_landing_end_speed`, 0.028 m/s on the tripod at 0.5): half the tripod's landings
 /// on its ramps are read just past the foothold (within 0.2 mm), where the search's own 0.04
 /// m/s had the servos' lag press the foot in with 14 N
 pub(super) const SLOW_SEARCH: f64 = 0.002;
@@ -211,7 +221,7 @@ impl Controller {
                 // band: a step's face in front of it, which its rise goes back from (`faces`);
                 // met past its peak no higher, the ground came early (a ramp, a stone): it rises
                 // as before
-                let face = face || tau0 < swing_profile::PEAK || point.z - lifted.z > LANDING_BAND;
+                let face = face || tau0 < swing_profile::PEAK || point.z - lifted.z > self.landing_band();
                 if raised < MAX_RAISES && peak <= l.max_step_height {
                     legs[i] = self.raise(&point, &p_WF, phase1, lift + share, height, grade, raised, advance, over, face);
                     continue;
@@ -222,7 +232,7 @@ impl Controller {
                 // 6 deg and lifted off its other feet): it rises again, up to `MAX_RAISES_UP`
                 // more times (a face met low down, within `LANDING_BAND` of the lift-off's
                 // height, is climbed as before)
-                if raised < MAX_RAISES + MAX_RAISES_UP && tau0 < swing_profile::PEAK && point.z - lifted.z > LANDING_BAND && peak <= l.max_step_height {
+                if raised < MAX_RAISES + MAX_RAISES_UP && tau0 < swing_profile::PEAK && point.z - lifted.z > self.landing_band() && peak <= l.max_step_height {
                     legs[i] = self.raise(&point, &p_WF, phase1, lift + share, height, grade, raised, advance, over, face);
                     continue;
                 }
@@ -290,7 +300,7 @@ impl Controller {
             // past its planned touchdown and unloaded: down, at the search speed (a vertical
             // landing's first `SLOW_SEARCH` at no more than its band's end speed)
             let search_step = if self.vertical_landing(raised, over, face, by_face) && depth < SLOW_SEARCH {
-                let v_end = vertical_landing_end_speed(LANDING_BAND, l.landing_share, share * self.cycle_time);
+                let v_end = vertical_landing_end_speed(self.landing_band(), l.landing_share, share * self.cycle_time);
                 search_step.min(v_end * self.dt * p)
             } else {
                 search_step
@@ -387,18 +397,19 @@ impl Controller {
     pub(super) fn sensed_swing_point(&self, from: &Vec3, to: &Vec3, height: f64, tau: f64, raised: u8,
                                      over: bool, face: bool, by_face: ByFace) -> Vec3 {
         let share = self.config.limits.landing_share;
+        let band = self.landing_band();
         if over {
-            swing_point_over(from, to, height, tau, LANDING_BAND)
+            swing_point_over(from, to, height, tau, band)
         } else if face {
-            face_swing_point(from, to, height, tau, LANDING_BAND, FACE_BACK)
+            face_swing_point(from, to, height, tau, band, FACE_BACK)
         } else if self.slow_landing(raised, over, face) {
             match by_face {
-                ByFace::Away => swing_point_vertical(from, to, height, tau, LANDING_BAND, share),
-                ByFace::Climbs => swing_point_climbing(from, to, height, tau, LANDING_BAND, share),
-                ByFace::Short => swing_point_landing(from, to, height, tau, LANDING_BAND),
+                ByFace::Away => swing_point_vertical(from, to, height, tau, band, share),
+                ByFace::Climbs => swing_point_climbing(from, to, height, tau, band, share),
+                ByFace::Short => swing_point_landing(from, to, height, tau, band),
             }
         } else {
-            swing_point_landing(from, to, height, tau, LANDING_BAND)
+            swing_point_landing(from, to, height, tau, band)
         }
     }
 
@@ -408,6 +419,13 @@ impl Controller {
     #[inline]
     pub(super) fn lands_slowly(&self) -> bool {
         self.weighing && self.config.limits.landing_share > 0.0
+    }
+
+    /// m: the landing's band (`LANDING_BAND`; `SLOW_LANDING_BAND` where the feet land slowly,
+    /// `lands_slowly`)
+    #[inline]
+    pub(super) fn landing_band(&self) -> f64 {
+        if self.lands_slowly() { SLOW_LANDING_BAND } else { LANDING_BAND }
     }
 
     /// A sensed swing `raised` times, `over` an edge or back from a `face`, lands slowly along

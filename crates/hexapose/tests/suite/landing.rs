@@ -256,7 +256,7 @@ fn a_longer_sensed_swing_lands_every_foot_slower_whatever_the_ground() {
         assert!(states.last().unwrap().X_WB.position.x > 0.3, "swing {swing} s: walked {} m", states.last().unwrap().X_WB.position.x);
         let speeds = landing_speeds(&states, lag_steps);
         assert!(speeds.len() >= 12, "swing {swing} s: {} touchdowns", speeds.len());
-        let band_speed = 4.0 * 0.012 / swing;
+        let band_speed = 4.0 * LANDING_BAND / swing;
         // (a swing that starts late, after a wait, is shorter by a step or two)
         let worst = speeds.iter().cloned().fold(0.0, f64::max);
         assert!(worst <= 1.05 * band_speed, "swing {swing} s: a foot met the ground at {worst} m/s, its band's {band_speed}");
@@ -268,11 +268,12 @@ fn a_longer_sensed_swing_lands_every_foot_slower_whatever_the_ground() {
 
 #[test]
 fn with_loads_and_a_landing_share_every_foot_lands_straight_down_slowest_where_the_ground_is_expected() {
-    // `landing_share` 1/2: the last LANDING_BAND over half the swing, straight down, its speed
+    // `landing_share` 1/2: the last SLOW_LANDING_BAND over half the swing, straight down, its speed
     // falling with the height left (`swing_point_vertical`: ln r (h + band / (r - 1)) / (share
-    // swing), 0.022 m/s at the foothold at the tripod's 0.5 s swing, against one speed of 0.096
-    // with the default path), and the search's first SLOW_SEARCH below it no faster: on the flat
-    // most feet meet the ground at under 0.6 of the 0.048 m/s a band at one speed would have;
+    // swing), 0.028 m/s at the foothold at the tripod's 0.5 s swing, against one speed of 0.096
+    // with the default path and its 12 mm LANDING_BAND), and the search's first SLOW_SEARCH
+    // below it no faster: on the flat most feet meet the ground at under 0.6 of the 0.06 m/s a
+    // band at one speed would have;
     // where the 6 mm plateau is met early in the band, at no more than the band's speed 6 mm up
     // (and what the target comes down in the lag); the cycle as before, no step bound by the
     // joints' speed; 1/2 is the default and a share above MAX_LANDING_SHARE or not a number is
@@ -294,17 +295,17 @@ fn with_loads_and_a_landing_share_every_foot_lands_straight_down_slowest_where_t
         let worst = speeds.iter().cloned().fold(0.0, f64::max);
         if share == 0.0 {
             // the default path: one speed, 4 LANDING_BAND / swing
-            let band_speed = 0.096;
+            let band_speed = 4.0 * LANDING_BAND / 0.5;
             assert!(worst <= 1.05 * band_speed, "share 0: a foot met the ground at {worst} m/s, its band's {band_speed}");
             let within = speeds.iter().filter(|v| **v > 0.8 * band_speed).count();
             assert!(within * 2 > speeds.len(), "share 0: {within} of {} touchdowns at the band's speed", speeds.len());
             continue;
         }
-        let band_at = |h: f64| r.ln() * (h + 0.012 / (r - 1.0)) / (share * 0.5);
+        let band_at = |h: f64| r.ln() * (h + SLOW_LANDING_BAND / (r - 1.0)) / (share * 0.5);
         let mut sorted = speeds.clone();
         sorted.sort_by(f64::total_cmp);
         let median = sorted[sorted.len() / 2];
-        assert!(median < 0.6 * 0.048, "share {share}: the median touchdown at {median} m/s ({sorted:?})");
+        assert!(median < 0.6 * SLOW_LANDING_BAND / (share * 0.5), "share {share}: the median touchdown at {median} m/s ({sorted:?})");
         assert!(median < 1.05 * band_at(0.001), "share {share}: the median touchdown at {median} m/s, the band's 1 mm up {}", band_at(0.001));
         let plateau_most = band_at(0.006 + band_at(0.006) * LAG);
         assert!(worst <= plateau_most, "share {share}: a foot met the ground at {worst} m/s, the band's where the plateau is {plateau_most}");
