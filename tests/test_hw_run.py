@@ -47,6 +47,11 @@ def virtual(robot):
 
 
 def settings_for(v, **kw):
+    # the watchdog at its largest (1 s, was the default 0.2 s): these runs test what a run logs,
+    # not how soon a silent link stops it (tests/test_hw_faults.py does), and they run beside the
+    # page's browser tests on two cores, where the virtual robot's thread once went unanswered
+    # for 0.2 s (`servo_silent` in a fresh clone's real-time run, session 17)
+    kw.setdefault("watchdog_s", 1.0)
     return RunSettings(servo="dynamixel2", servo_port=v.servo_port, imu_port=v.imu_port,
                        baud=1_000_000, default_calibration=True, **kw)
 
@@ -144,7 +149,7 @@ def test_run_on_virtual_robot_follows_the_plan_and_logs_every_command(robot, sce
 
 def test_heartbeat_replies_are_logged_with_present_positions(robot, scenario, virtual, tmp_path):
     result = run(robot, scenario, settings_for(virtual), tmp_path)
-    assert result.code == "completed"
+    assert result.code == "completed", result.reason
     _, rows = read_csv(tmp_path / "servo.csv")
     positions = [int(r[3]) for r in rows if r[3]]
     assert len(positions) >= 18 + 5  # the startup reads and the streaming heartbeats

@@ -31,9 +31,10 @@ pub const LANDING_BAND: f64 = 0.012;
 /// m: `LANDING_BAND` where the feet land slowly (`Controller::lands_slowly`: the feet's loads
 /// and a `landing_share`, the default with loads), for the landing's path and the faces alike
 /// (`Controller::landing_band`). 12 mm until session 17; 15 since: the first feet onto a 15 deg
-/// ramp meet it 13-16 mm early, and the terrain table met the 25 ms hand-over on 44 of 66 cells
-/// at each of three phases of the new ground and three loaded feet on 25 (12 mm: 35 and 18;
-/// docs/controller.md, "A taller landing band")
+/// ramp meet it up to a stride's rise early (the tripod's rear foot 15.8 mm, 5.9 cm past the
+/// bend), and the terrain table met the 25 ms hand-over on 44 of 66 cells at each of three
+/// phases of the new ground and three loaded feet on 25 (12 mm: 35 and 18; docs/controller.md,
+/// "A taller landing band")
 pub const SLOW_LANDING_BAND: f64 = 0.015;
 
 /// m: with the feet's loads, a swinging foot loaded past its peak but still this far (or
