@@ -124,7 +124,7 @@ pub fn swing_point_landing(from: &Vec3, to: &Vec3, height: f64, tau: f64, band: 
 /// along faster instead; and as the tripod's feet meet its ramps within 1 mm of the foothold
 /// (the foothold's height from the last contacts' gradient), the band's speed is spent above:
 /// 0.022 m/s at the foothold, 0.028 m/s 1 mm above it, 0.089 m/s at the band's top (r = 4, the
-/// 12 mm band of the time; with the controller's 15 mm since session 17, `LANDING_BAND`:
+/// 12 mm band of the time; with the controller's 15 mm since session 17, `SLOW_LANDING_BAND`:
 /// 0.028, 0.033 and 0.111 m/s). Position and velocity are continuous; the band is at most half
 /// the height.
 pub fn swing_point_vertical(from: &Vec3, to: &Vec3, height: f64, tau: f64, band: f64, share: f64) -> Vec3 {

@@ -72,9 +72,9 @@ pub struct Limits {
     /// face it met) that its last `SLOW_LANDING_BAND` takes straight down, slowest at the foothold
     /// (`swing_point_vertical`: band / share per unit of the swing on average, 0.06 m/s at 0.5
     /// in the tripod's 0.5 s swing, 0.028 m/s at the foothold), its move along done before, and
-    /// the search's first `SLOW_SEARCH` below it no faster; default 0.5; 0: the landing band
-    /// of `swing_point_landing` (`LANDING_BAND`, its speed 0.096 m/s there), the ripple and the wave as fast as
-    /// without loads. At most `MAX_LANDING_SHARE`
+    /// the search's first `SLOW_SEARCH` below it no faster; default 0.5; 0: the landing band of
+    /// `swing_point_landing` (`LANDING_BAND`, its speed 0.096 m/s there), the ripple and the
+    /// wave as fast as without loads. At most `MAX_LANDING_SHARE`
     pub landing_share: f64,
     /// m/s: with the contact signal, a stance foot that is unloaded is pressed down at this
     /// speed (to `max_search_depth`) until it is loaded, and with a `touchdown_lag` one that
@@ -291,7 +291,8 @@ impl ControllerConfig {
             // feet found, `found`), levelled 64 (66; 66 with `EDGE_GRADE`), the ripple and the
             // wave slower (docs/controller.md, "The slow landing by default")
             landing_lag: 0.02,
-            // the last `SLOW_LANDING_BAND` (15 mm) of a swing straight down over half of it (with the lag above)
+            // the last `SLOW_LANDING_BAND` (15 mm) of a swing straight down over half of it (with
+            // the lag above)
             landing_share: 0.5,
             // 0.1 mm a step at 200 Hz (0.08 m/s made the feet juggle the load on flat ground)
             press_speed: 0.02,

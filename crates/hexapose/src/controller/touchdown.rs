@@ -231,8 +231,8 @@ impl Controller {
                 // up the face (the ripple's front foot, lifted off 4 mm from the 4 cm step, met
                 // it at 0.7, 1.1 and 2.5 cm and then pushed on up it at 28-48 N, its body turned
                 // 6 deg and lifted off its other feet): it rises again, up to `MAX_RAISES_UP`
-                // more times (a face met low down, within `LANDING_BAND` of the lift-off's
-                // height, is climbed as before)
+                // more times (a face met low down, within the landing's band of the lift-off's
+                // height, `landing_band`, is climbed as before)
                 if raised < MAX_RAISES + MAX_RAISES_UP && tau0 < swing_profile::PEAK && point.z - lifted.z > self.landing_band() && peak <= l.max_step_height {
                     legs[i] = self.raise(&point, &p_WF, phase1, lift + share, height, grade, raised, advance, over, face);
                     continue;
@@ -387,9 +387,9 @@ impl Controller {
     /// (`swing_point_over`); a swing risen from a face it met (`face`) back from it as it rises
     /// (`faces`); else the landing: with the feet's loads, a `landing_share`, not risen and not
     /// beside a step's face (`by_face`), the vertical, slow landing (`swing_point_vertical`: its last
-    /// `LANDING_BAND` over the swing's last `landing_share`; at 0.5 half the speed of
-    /// `swing_point_landing`'s in the same swing, so that the servos' lag presses a landing foot
-    /// in half as deep); one that climbs a face with a `landing_share` the climb's
+    /// `SLOW_LANDING_BAND` over the swing's last `landing_share`; at 0.5 five eighths of the
+    /// speed of `swing_point_landing`'s 12 mm band in the same swing, so that the servos' lag
+    /// presses a landing foot in less deep); one that climbs a face with a `landing_share` the climb's
     /// (`swing_point_climbing`: straight up above the top, then along, then straight down the
     /// band as slowly); else (and one short of a face) `swing_point_landing`.
     /// A risen swing keeps the path that meets a step's top slantwise (with the vertical path
