@@ -68,9 +68,12 @@ def test_drive_loads_on_the_virtual_robot_at_1_mbaud_gives_the_controller_the_si
         truth = v.sim.foot_contacts().normal_force.copy()
     loads = np.asarray(state.loads)
     print("controller's loads", loads.round(2), "simulated", truth.round(2))
-    # every foot carries about a sixth of the weight (4.6 N), and the controller has each one
-    # within 0.5 N of MuJoCo's contact force (the Present Load's 5 mN m steps, a heartbeat old)
-    assert np.all(loads > 2.0)
+    # every foot carries load, about a sixth of the weight (4.6 N; a start disturbed on a
+    # loaded machine settles within the band between pressing and rising: 2.4-7.7 N in 4 of 30
+    # runs with ten CPU hogs, where session 17's controller rocked at 0-19 N in 1 of 12), and
+    # the controller has each one within 0.5 N of MuJoCo's contact force (the Present Load's
+    # 5 mN m steps, a heartbeat old)
+    assert np.all(truth > 1.0), truth
     np.testing.assert_allclose(loads, truth, atol=0.5)
     run = json.loads((tmp_path / "run.json").read_text())
     assert "unloaded" in run["supervisor"]["guarded"]

@@ -237,7 +237,8 @@ class Controller:
         `handover_share` of its share of the weight (for `handover_hold`) before the next
         lift-off, and a stance foot below `press_share` of it is pressed down. Loads that are not n_legs numbers raise
         `ShapeError`; a reading that cannot be a load (NaN, a pull, above `max_foot_load`) is
-        held at the foot's last load and `state.load_rejected` says why."""
+        held at the foot's last load (the foot is not pressed or risen on it) and
+        `state.load_rejected` says why."""
         return self._native.step(command, attitude, contacts, loads)
 
     @property

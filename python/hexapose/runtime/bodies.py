@@ -502,7 +502,7 @@ class HardwareBody:
         Position and the sensor's attitude (level without a sensor), `hardware.foot_loads`;
         NaN for a foot whose servos were not heard from yet or not within the watchdog (a load
         that old is no load: the supervisor counts it unloaded, the controller holds the foot's
-        last, and the watchdog stops the run); None on a bus that reports no load. For drive
+        last and does not press or rise it on that, and the watchdog stops the run); None on a bus that reports no load. For drive
         --loads (the controller's per-foot load input) and the supervisor's `unloaded`."""
         bus = self.bus
         if not self.read_loads or not isinstance(bus, DynamixelSession):

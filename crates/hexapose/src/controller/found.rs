@@ -12,6 +12,7 @@
 //! ripple). With the footholds raised to the ground found near them: 15-25 ms on every gait's
 //! 15 deg ramp up (docs/controller.md, "The ground the feet found").
 
+use crate::body::MAX_LEGS;
 use crate::rotation::Vec3;
 
 use super::loads::CONTACT_LOAD;
@@ -80,10 +81,11 @@ impl Landings {
 
 impl Controller {
     /// With the feet's loads, at each step once they are accepted: a robot off the ground
-    /// (`LIFTED_S`) forgets the ground its feet found and the edge band it saw. Put down
-    /// elsewhere, a foothold raised to a landing of the old ground, or kept off an old edge,
-    /// would be planned for ground that is not there (raised: met late and searched for;
-    /// kept off: a stride shortened or lengthened for nothing).
+    /// (`LIFTED_S`) forgets the ground its feet found, the edge band it saw and where each
+    /// foot last lifted off. Put down elsewhere, a foothold raised to a landing of the old
+    /// ground, kept off an old edge, or carried along a gradient from an old lift-off
+    /// (`grade`), would be planned for ground that is not there (raised: met late and
+    /// searched for; kept off: a stride shortened or lengthened for nothing).
     pub(super) fn forget_when_lifted(&mut self) {
         let n = self.config.robot.n_legs();
         let unloaded = self.loads[..n].iter().all(|f| *f <= CONTACT_LOAD);
@@ -91,6 +93,7 @@ impl Controller {
         if self.lifted() {
             self.landings = Landings::NONE;
             self.edge = None;
+            self.lifted_from = [None; MAX_LEGS];
         }
     }
 
@@ -102,6 +105,12 @@ impl Controller {
     /// how many landings the ground found holds (for tests and the state's readers)
     pub fn landings_known(&self) -> usize {
         self.landings.len()
+    }
+
+    /// how many feet's last lift-off points are known, which their next footholds' gradients
+    /// are drawn from (`grade`; for tests and the state's readers)
+    pub fn lift_offs_known(&self) -> usize {
+        self.lifted_from[..self.config.robot.n_legs()].iter().filter(|p| p.is_some()).count()
     }
 }
 

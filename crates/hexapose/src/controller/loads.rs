@@ -102,13 +102,16 @@ impl Controller {
     }
 
     /// The readings `loads` (n_legs) checked into `self.loads` (a refused one leaves the
-    /// foot's last accepted load); the first refused (leg, why) and how many were refused.
+    /// foot's last accepted load, and the foot not `load_fresh`); the first refused (leg, why)
+    /// and how many were refused.
     pub(super) fn accept_loads(&mut self, loads: &[f64]) -> (Option<(usize, LoadRejection)>, u64) {
         let max_n = self.config.limits.max_foot_load;
         let mut first = None;
         let mut count = 0;
         for (i, &f) in loads.iter().enumerate().take(MAX_LEGS) {
-            match check_load(f, max_n) {
+            let checked = check_load(f, max_n);
+            self.load_fresh[i] = checked.is_ok();
+            match checked {
                 Ok(v) => self.loads[i] = v,
                 Err(why) => {
                     first = first.or(Some((i, why)));

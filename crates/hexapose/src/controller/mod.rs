@@ -158,6 +158,14 @@ pub struct Controller {
     /// how many readings in a row each foot's load has been above its hand-over load
     /// (`Limits::handover_hold`)
     handover_held: [u32; MAX_LEGS],
+    /// which feet's load readings were accepted at this step (a foot without one is neither
+    /// pressed nor risen on its held load: `touchdowns`)
+    load_fresh: [bool; MAX_LEGS],
+    /// steps each stance foot has been pressed or risen on its load in a row, and steps it
+    /// waits after such a pulse for a reading that can show it before it is judged again
+    /// (`touchdown::PRESS_PULSE`, `load_settle_steps`)
+    load_pulse: [u32; MAX_LEGS],
+    load_settle: [u32; MAX_LEGS],
     /// the step refused (`refusal`): the command's part towards it is refused until the
     /// command walks away from it
     step_refused: Option<StepRefusal>,
@@ -301,6 +309,9 @@ impl Controller {
             shares: [0.0; MAX_LEGS],
             handover: [false; MAX_LEGS],
             handover_held: [0; MAX_LEGS],
+            load_fresh: [false; MAX_LEGS],
+            load_pulse: [0; MAX_LEGS],
+            load_settle: [0; MAX_LEGS],
             step_refused: None,
             no_footing: None,
             landings: found::Landings::NONE,
@@ -525,6 +536,7 @@ impl Controller {
                 // landed: it takes its hand-over load before the next lift-off
                 let landed = matches!((self.legs[i], legs.modes[i]), (LegMode::Swing { .. }, LegMode::Stance { .. }));
                 self.handover[i] = self.weighing && (landed || (self.handover[i] && matches!(legs.modes[i], LegMode::Stance { .. })));
+                self.count_load_pulse(i, &legs.modes[i]);
             }
         }
         self.count_home_steps(&legs.modes, c.twist.iter().all(|f| f.value == 0.0));

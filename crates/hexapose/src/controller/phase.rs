@@ -81,7 +81,7 @@ impl Controller {
                 }
             }
         } else {
-            (ground_bound, pressed, refused) = self.touchdowns(legs, X_WB, phase0, phase1, p, targets.contacts.as_ref(), time_s)?;
+            (ground_bound, pressed, refused) = self.touchdowns(legs, X_WB, phase0, phase1, p, targets.walking, targets.contacts.as_ref(), time_s)?;
         }
         let cycle_start = libm::ceil(phase0);
         let (old_end, new_from) = match self.pending {

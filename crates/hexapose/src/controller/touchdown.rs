@@ -7,6 +7,7 @@
 
 use crate::body::MAX_LEGS;
 use crate::foot::GroundPlane;
+use crate::math::ceil;
 use crate::pose::Pose;
 use crate::rotation::Vec3;
 use crate::swing::{swing_point_climbing, swing_point_landing, swing_point_over, swing_point_vertical, swing_profile, vertical_landing_end_speed};
@@ -45,6 +46,14 @@ pub(super) const BUMP_DISTANCE: f64 = 0.01;
 /// with the feet's loads, a stance foot that carries nothing is pressed at this many times
 /// `press_speed`
 pub(super) const UNLOADED_PRESS: f64 = 2.0;
+
+/// s: with the feet's loads, a stance foot is pressed or risen on its load for at most this
+/// long before it waits for a reading taken after the servos followed (`load_settle_steps`;
+/// one step at 100 Hz, its 0.2-0.4 mm). A loop that acts on every reading, its moves' effect a
+/// lag behind, overshoots by the press's speed x the lag x the legs' stiffness (0.04 m/s x 30
+/// ms x 14 N/mm = 17 N on the paper's hexapod), more than the band between pressing and rising
+/// (1.5 shares, 7 N): a standing robot whose readings came 40 ms late rocked at 0-14 N for good
+pub(super) const PRESS_PULSE: f64 = 0.01;
 
 /// the share of `max_joint_speed` a landed foot's rise back to where it met the ground may
 /// take (`landing_rise_speed`; the rest for the body's own motion over it)
@@ -97,6 +106,7 @@ impl Controller {
         phase0: f64,
         phase1: f64,
         p: f64,
+        walking: bool,
         contacts: Option<&[bool; MAX_LEGS]>,
         time_s: f64,
     ) -> core::result::Result<(bool, [bool; MAX_LEGS], Option<StepRefusal>), Infeasible> {
@@ -138,10 +148,12 @@ impl Controller {
                     // it in and lifting the body off the feet beside it. Once it carries no more
                     // (or nothing), it has reached the ground: no more rising
                     let undo = self.weighing && l.landing_lag > 0.0;
+                    // no reading at this step: no move on the held one (below, `judged`)
+                    let fresh = !self.weighing || self.load_fresh[i];
                     if undo && rise > 0.0 {
                         if loaded == Some(true) && !self.wants_press(i) {
                             let dz = (self.landing_rise_speed(i) * self.dt * p).min(rise);
-                            if dz > 0.0 {
+                            if dz > 0.0 && fresh {
                                 legs[i] = LegMode::Stance { p_WF: here + Vec3::z() * dz, contact: None, centre_step: Vec3::zeros(), pressed, rise: rise - dz };
                                 moved[i] = true;
                             }
@@ -152,9 +164,16 @@ impl Controller {
                         }
                     }
                     let rise = if undo { 0.0 } else { rise };
+                    // with the feet's loads, a foot is pressed or risen only on a reading taken
+                    // at this step (not on a held one: no reading, no move), and, standing, in
+                    // pulses, each judged on a reading that can show the last (`PRESS_PULSE`,
+                    // `load_settle_steps`). Walking, a foot that lost its load must have it back
+                    // within a hand-over (the next lift-off waits for it): the pulses' wait is
+                    // longer than that (docs/controller.md, "Pressing on late readings")
+                    let judged = fresh && (!self.weighing || walking || self.handover[i] || self.load_settle[i] == 0);
                     // (with the feet's loads: also one below its hand-over load or its share's
                     // `press_share`, `wants_press`)
-                    if (loaded == Some(false) || (loaded.is_some() && self.wants_press(i))) && pressed < l.max_search_depth && press_step > 0.0 {
+                    if judged && (loaded == Some(false) || (loaded.is_some() && self.wants_press(i))) && pressed < l.max_search_depth && press_step > 0.0 {
                         // unloaded in stance: pressed down (it has lost load it had, or has yet
                         // to take it from its neighbours), no deeper than its leg reaches: a
                         // press beyond the reach was out of reach at every share of the step,
@@ -167,7 +186,7 @@ impl Controller {
                             legs[i] = LegMode::Stance { p_WF: deeper, contact: None, centre_step: Vec3::zeros(), pressed: pressed + dz, rise: 0.0 };
                             moved[i] = true;
                         }
-                    } else if loaded == Some(true) && press_step > 0.0 && pressed > -l.max_search_depth && self.wants_rise(i) {
+                    } else if judged && loaded == Some(true) && press_step > 0.0 && pressed > -l.max_search_depth && self.wants_rise(i) {
                         // with the feet's loads: carrying much more than its share while a
                         // neighbour goes without (a landing foot pressed in by the servos' lag):
                         // it rises, handing load back
@@ -367,6 +386,34 @@ impl Controller {
         let p = self.heading.point_in_world(&Vec3::new(posture[0].value, posture[1].value, 0.0));
         let z = plane.point.z + slope[0] * (p.x - plane.point.x) + slope[1] * (p.y - plane.point.y);
         Some((slope, z))
+    }
+
+    /// With the feet's loads: the steps a stance foot pressed or risen on its load waits after
+    /// a pulse (`PRESS_PULSE`) before its load is judged again, so that the reading judged was
+    /// taken after the servos followed the move: the servos' lag (`landing_lag`) and one step
+    /// for the reading.
+    pub(super) fn load_settle_steps(&self) -> u32 {
+        ceil(self.config.limits.landing_lag / self.dt * (1.0 - 1e-9)) as u32 + 1
+    }
+
+    /// With the feet's loads, at a step's commit: stance foot `i`'s pulse of presses or rises
+    /// on its load (`pressed` changed; a hand-over's too) counted, and once it is `PRESS_PULSE`
+    /// long, or ends, the wait for a reading that shows it (`load_settle_steps`) begun.
+    pub(super) fn count_load_pulse(&mut self, i: usize, next: &LegMode) {
+        let moved = match (self.legs[i], next) {
+            (LegMode::Stance { pressed: a, .. }, LegMode::Stance { pressed: b, .. }) => self.weighing && a != *b,
+            _ => false,
+        };
+        let pulse_steps = libm::round(PRESS_PULSE / self.dt).max(1.0) as u32;
+        if moved {
+            self.load_pulse[i] += 1;
+        }
+        if self.load_pulse[i] > 0 && (!moved || self.load_pulse[i] >= pulse_steps) {
+            self.load_pulse[i] = 0;
+            self.load_settle[i] = self.load_settle_steps();
+        } else if !moved {
+            self.load_settle[i] = self.load_settle[i].saturating_sub(1);
+        }
     }
 
     /// m/s: how fast leg `i`'s stance target may rise back to where its foot met the ground

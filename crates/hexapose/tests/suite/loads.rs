@@ -85,43 +85,46 @@ fn check_load_refuses_what_cannot_be_a_load_and_zeroes_a_small_offset() {
 }
 
 #[test]
-fn a_refused_load_is_held_at_the_foots_last_load_and_reported() {
-    // two controllers on flat ground: one given a glitching reading on leg 2 at some steps,
-    // the other given leg 2's last good reading there instead: the same joints at every step
+fn a_refused_load_is_held_at_the_foots_last_load_reported_and_moves_no_foot() {
+    // on flat ground, leg 2's reading glitches at some steps: the load held is its last good
+    // one, the refusal is named, and at such a step leg 2's stance foot is neither pressed nor
+    // risen (no reading, no move: a held load may be long out of date)
     let cfg = config(GaitKind::Tripod);
     let go = walking(&cfg, 0.05);
     let flat = |_x: f64, _y: f64| 0.0;
     let mut glitching = Controller::new(&cfg).unwrap();
-    let mut held = Controller::new(&cfg).unwrap();
     let bad = [f64::NAN, -40.0, 1e6, f64::NEG_INFINITY];
     let mut last_good = 0.0;
     let mut refused = 0u64;
+    let mut held_in_stance = 0;
     for k in 0..3000 {
-        let f = spring_loads(glitching.state(), &flat);
-        let mut g = f.clone();
-        let mut h = f.clone();
+        let before = *glitching.state();
+        let mut g = spring_loads(&before, &flat);
         let glitch = k % 7 == 3;
         if glitch {
             g[2] = bad[(k / 7) % bad.len()];
-            h[2] = last_good;
             refused += 1;
         } else {
-            last_good = f[2];
+            last_good = g[2];
         }
-        let qg = glitching.step_loaded(&go, None, Some(&g)).joints().to_vec();
-        let qh = held.step_loaded(&go, None, Some(&h)).joints().to_vec();
-        assert_eq!(qg, qh, "step {k}");
-        let s = glitching.state();
+        let s = glitching.step_loaded(&go, None, Some(&g));
         assert_eq!(s.loads_rejected, refused);
         if glitch {
             let (leg, why) = s.load_rejected.expect("a refused reading is reported");
             assert_eq!(leg, 2);
             assert_eq!(why.name(), ["not_finite", "negative", "too_large", "not_finite"][(k / 7) % bad.len()]);
             assert_eq!(s.loads[2], last_good);
+            if before.stance[2] && s.stance[2] {
+                // (to the contact point's rounding as the body moves over it)
+                let dz = s.contacts[2].z - before.contacts[2].z;
+                assert!(dz.abs() < 1e-12, "step {k}: leg 2 moved {dz} m on a held load");
+                held_in_stance += 1;
+            }
         } else {
             assert!(s.load_rejected.is_none());
         }
     }
+    assert!(held_in_stance > 100, "{held_in_stance} glitches in stance");
     // and it walked
     assert!(glitching.state().X_WB.position.x > 0.1);
 }
@@ -219,13 +222,14 @@ fn a_landings_impact_and_bounce_is_no_handover_the_others_lift_once_its_load_is_
 }
 
 #[test]
-fn a_robot_lifted_off_the_ground_forgets_the_ground_its_feet_found_and_a_jolt_does_not() {
+fn a_robot_lifted_off_the_ground_forgets_the_ground_its_feet_found_and_their_lift_offs_and_a_jolt_does_not() {
     let cfg = config(GaitKind::Tripod);
     let go = walking(&cfg, 0.05);
     let mut controller = Controller::new(&cfg).unwrap();
     run_on(&mut controller, &go, &|_x, _y| 0.0, 3000);
     let known = controller.landings_known();
     assert!(known >= 6, "{known} landings after 3 s");
+    assert_eq!(controller.lift_offs_known(), 6);
     let nothing = [0.0; 6];
     let steps = |s: f64| (s * RATE).round() as usize;
     // every foot unloaded for a jolt's while (and more): still on the ground
@@ -233,6 +237,7 @@ fn a_robot_lifted_off_the_ground_forgets_the_ground_its_feet_found_and_a_jolt_do
         assert!(!controller.step_loaded(&go, None, Some(&nothing)).lifted);
     }
     assert_eq!(controller.landings_known(), known);
+    assert_eq!(controller.lift_offs_known(), 6);
     // a reading in between starts the count again
     run_on(&mut controller, &go, &|_x, _y| 0.0, 1);
     for _ in 0..steps(0.8 * LIFTED_S) {
@@ -244,6 +249,7 @@ fn a_robot_lifted_off_the_ground_forgets_the_ground_its_feet_found_and_a_jolt_do
     }
     assert!(controller.state().lifted);
     assert_eq!(controller.landings_known(), 0);
+    assert_eq!(controller.lift_offs_known(), 0);
     // put down, it walks on and finds the ground anew
     let states = run_on(&mut controller, &go, &|_x, _y| 0.0, 3000);
     assert!(!states.last().unwrap().lifted);
