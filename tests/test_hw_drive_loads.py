@@ -99,7 +99,9 @@ def test_servos_gone_limp_on_the_virtual_robot_are_stopped_unloaded(robot, make_
                                        default_calibration=True), RATE, tmp_path)
     result = drive(Controller(robot, rate=RATE), body, STAND, DriveSettings(duration=3.0, loads=True), tmp_path)
     assert result.code == "unloaded", result.reason
-    assert "of 6 feet carry load" in result.reason
+    # (two feet carry load; on a loaded machine the stop can come after the body has sunk onto
+    # its limp legs and none does: seen once beside a Rust build, session 18)
+    assert "of 6 feet carry load" in result.reason or "no foot carries load" in result.reason, result.reason
     # the loss, the hand-over time held, then the stop: not before, and well before the end
     t_stop = result.summary["controller_time_s"]
     assert 0.5 + SupervisorSettings().handover_s <= t_stop < 1.5, t_stop

@@ -118,6 +118,10 @@ impl Controller {
         let search_step = l.search_speed * self.dt * p;
         for i in 0..robot.n_legs() {
             let loaded = contacts.map(|c| c[i]);
+            // with the feet's loads: no reading of this foot at this step (refused), no move on
+            // the one held (a stance foot is not pressed or risen, a swing's landing is not
+            // judged nor its search taken deeper: below)
+            let fresh = !self.weighing || self.load_fresh[i];
             let (from, p_WF, mut lift, share, height, aired, depth, grade, raised, back, advance, over, face, by_face) = match legs[i] {
                 LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over, face, by_face } => {
                     (from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over, face, by_face)
@@ -148,8 +152,6 @@ impl Controller {
                     // it in and lifting the body off the feet beside it. Once it carries no more
                     // (or nothing), it has reached the ground: no more rising
                     let undo = self.weighing && l.landing_lag > 0.0;
-                    // no reading at this step: no move on the held one (below, `judged`)
-                    let fresh = !self.weighing || self.load_fresh[i];
                     if undo && rise > 0.0 {
                         if loaded == Some(true) && !self.wants_press(i) {
                             let dz = (self.landing_rise_speed(i) * self.dt * p).min(rise);
@@ -225,6 +227,11 @@ impl Controller {
                 // for it (its lift-off shifted back by the step's share of the cycle): the next
                 // lift-off waits for it to land
                 lift -= p * self.dt / self.cycle_time;
+            }
+            if !fresh {
+                // its swing goes on along its path; a search below its foothold holds its depth
+                legs[i] = LegMode::Swing { from, p_WF, lift, share, height, aired, depth, grade, raised, back, advance, over, face, by_face };
+                continue;
             }
             let tau0 = (phase0 - lift) / share;
             let past = phase0 >= lift + share;

@@ -129,6 +129,41 @@ fn a_refused_load_is_held_at_the_foots_last_load_reported_and_moves_no_foot() {
     assert!(glitching.state().X_WB.position.x > 0.1);
 }
 
+#[test]
+fn a_search_below_its_foothold_goes_no_deeper_on_a_refused_reading() {
+    // the ground drops by 4 mm beyond x = 0.285 m: the front feet search for it below their
+    // footholds; every 7th step every foot's reading is refused, and at such a step no search
+    // goes deeper (nor lands: a held load may be long out of date); at the others it goes on
+    let drop = |x: f64, _y: f64| if x > 0.285 { -0.004 } else { 0.0 };
+    let cfg = config(GaitKind::Tripod);
+    let go = walking(&cfg, 0.05);
+    let mut controller = Controller::new(&cfg).unwrap();
+    let (mut held, mut searched) = (0, 0);
+    for k in 0..5000 {
+        let before = *controller.state();
+        let mut f = spring_loads(&before, &drop);
+        let glitch = k % 7 == 3;
+        if glitch {
+            f.iter_mut().for_each(|x| *x = f64::NAN);
+        }
+        let s = controller.step_loaded(&go, None, Some(&f));
+        for i in 0..6 {
+            if before.searching[i] && !before.stance[i] {
+                let dz = s.contacts[i].z - before.contacts[i].z;
+                if glitch {
+                    assert!(!s.stance[i], "step {k}: leg {i} landed on a refused reading");
+                    assert!(dz.abs() < 1e-12, "step {k}: leg {i}'s search moved {dz} m on a refused reading");
+                    held += 1;
+                } else if dz < -1e-6 {
+                    searched += 1;
+                }
+            }
+        }
+    }
+    assert!(held >= 5 && searched >= 30, "{held} searching steps held, {searched} searched deeper");
+    assert!(controller.state().X_WB.position.x > 0.15, "walked {} m", controller.state().X_WB.position.x);
+}
+
 /// Over a walk on `ground`, at every lift-off (a foot's stance ending), every foot that stays
 /// down and landed since the last lift-off carries its hand-over load: the loads given to that
 /// step above 1 N and above `handover_share` of the foot's share. Returns how many lift-offs,
