@@ -74,6 +74,8 @@ impl Controller {
     pub fn step_loaded(&mut self, command: &Command, measured_attitude: Option<&Mat3>, loads: Option<&[f64]>) -> &State {
         let n = self.config.robot.n_legs();
         let Some(loads) = loads.filter(|f| f.len() == n) else {
+            // no reading of any foot at this step (`load_fresh`)
+            self.load_fresh = [false; MAX_LEGS];
             self.state.load_rejected = None;
             return self.step_sensed(command, measured_attitude, None);
         };
@@ -145,19 +147,24 @@ impl Controller {
     /// With loads (`step_loaded`): a foot that has just landed (`handover[i]`) has taken its
     /// hand-over load, `handover_share` of its share and above `CONTACT_LOAD`, and held it for
     /// `Limits::handover_hold` (at least one reading), or has been pressed as deep as a stance
-    /// may be (then it is taken as loaded: the wait is bounded).
+    /// may be (then it is taken as loaded: the wait is bounded). Only on a reading taken at this
+    /// step: a refused one neither counts towards the hold nor breaks it, and releases nothing
+    /// (the feet that hand over to it would lift off onto a load that may be out of date).
     pub(super) fn release_handovers(&mut self) {
         let l = &self.config.limits;
         // readings in a row that make the hold (at least one)
         let hold = ceil((l.handover_hold / self.dt) * (1.0 - 1e-9)).max(1.0) as u32;
         for i in 0..self.config.robot.n_legs() {
-            let above = self.loads[i] > CONTACT_LOAD.max(l.handover_share * self.shares[i]);
-            self.handover_held[i] = if above { self.handover_held[i].saturating_add(1) } else { 0 };
+            let fresh = self.load_fresh[i];
+            if fresh {
+                let above = self.loads[i] > CONTACT_LOAD.max(l.handover_share * self.shares[i]);
+                self.handover_held[i] = if above { self.handover_held[i].saturating_add(1) } else { 0 };
+            }
             if !self.handover[i] {
                 continue;
             }
             let done = match self.legs[i] {
-                LegMode::Stance { pressed, .. } => self.handover_held[i] >= hold || pressed >= l.max_search_depth,
+                LegMode::Stance { pressed, .. } => (fresh && self.handover_held[i] >= hold) || pressed >= l.max_search_depth,
                 LegMode::Swing { .. } => true,
             };
             if done {

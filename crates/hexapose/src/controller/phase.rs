@@ -137,8 +137,9 @@ impl Controller {
             // carries nothing already (the feet that landed took its load) lifts now, landing on
             // time: it would stand unloaded until its phase
             // (only while every other foot is down and loaded: a foot still in the air must
-            // land first, and a lift-off that waited would stop the clock it lands by)
-            if early_ok && !due[i].is_finite() && self.loads[i] <= CONTACT_LOAD && !self.handover[i] {
+            // land first, and a lift-off that waited would stop the clock it lands by; and only
+            // on a reading taken at this step, not a held one)
+            if early_ok && !due[i].is_finite() && self.loads[i] <= CONTACT_LOAD && !self.handover[i] && self.load_fresh[i] {
                 if let Some(b) = boundary(&self.gait, phase1, phase1 + EARLY_LIFT / self.cycle_time) {
                     due[i] = b;
                     early[i] = true;

@@ -164,6 +164,50 @@ fn a_search_below_its_foothold_goes_no_deeper_on_a_refused_reading() {
     assert!(controller.state().X_WB.position.x > 0.15, "walked {} m", controller.state().X_WB.position.x);
 }
 
+#[test]
+fn a_handover_is_released_only_on_a_reading_taken_at_that_step() {
+    // with a hold of three readings: each landed foot reads well above its hand-over load once
+    // after the reading it landed on, then its next reading is refused. On that held load its
+    // hand-over must not be released (the feet that hand over to it would lift off onto a load
+    // that may be out of date: a held reading counted towards the hold did release it, where
+    // the landing's own reading was above); the readings taken after release it
+    let mut cfg = config(GaitKind::Tripod);
+    cfg.limits.handover_hold = 3.0 / RATE;
+    let go = walking(&cfg, 0.05);
+    let flat = |_x: f64, _y: f64| 0.0;
+    let mut controller = Controller::new(&cfg).unwrap();
+    let mut after_landing = [0u32; 6];
+    let (mut held, mut released) = (0, 0);
+    for k in 0..4000 {
+        let before = *controller.state();
+        let mut f = spring_loads(&before, &flat);
+        for i in 0..6 {
+            if !before.handover[i] {
+                after_landing[i] = 0;
+                continue;
+            }
+            after_landing[i] += 1;
+            match after_landing[i] {
+                1 => f[i] = WEIGHT / 2.0, // above any foot's hand-over load
+                2 => f[i] = f64::NAN,
+                _ => {}
+            }
+        }
+        let s = controller.step_loaded(&go, None, Some(&f));
+        for i in 0..6 {
+            let freed = before.handover[i] && !s.handover[i] && s.stance[i];
+            if after_landing[i] == 2 {
+                assert!(!freed, "step {k}: leg {i}'s hand-over released on a refused reading");
+                held += 1;
+            } else if freed {
+                released += 1;
+            }
+        }
+    }
+    assert!(held >= 12 && released >= 12, "{held} refused readings after a landing, {released} hand-overs released");
+    assert!(controller.state().X_WB.position.x > 0.1, "walked {} m", controller.state().X_WB.position.x);
+}
+
 /// Over a walk on `ground`, at every lift-off (a foot's stance ending), every foot that stays
 /// down and landed since the last lift-off carries its hand-over load: the loads given to that
 /// step above 1 N and above `handover_share` of the foot's share. Returns how many lift-offs,
