@@ -158,8 +158,9 @@ pub struct Controller {
     /// how many readings in a row each foot's load has been above its hand-over load
     /// (`Limits::handover_hold`)
     handover_held: [u32; MAX_LEGS],
-    /// which feet's load readings were accepted at this step (a foot without one is neither
-    /// pressed nor risen on its held load: `touchdowns`)
+    /// which feet's load readings were accepted at this step: nothing is decided on a held
+    /// load (no press or rise, landing, deeper search, hand-over or early lift-off of that
+    /// foot; docs/controller.md, "Pressing on late readings")
     load_fresh: [bool; MAX_LEGS],
     /// steps each stance foot has been pressed or risen on its load in a row, and steps it
     /// waits after such a pulse for a reading that can show it before it is judged again
