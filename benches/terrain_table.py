@@ -231,7 +231,7 @@ def main(argv: list[str] | None = None) -> int:
                     help="s, the controller's landing_lag (with the loads: the servos' lag undone at a "
                          "landing; default the core's, 0.02, the simulated servos'; 0: off)")
     ap.add_argument("--landing-share", type=_LANDING_SHARE, default=None,
-                    help="the controller's landing_share (with the loads: the share of a swing its last 12 mm "
+                    help="the controller's landing_share (with the loads: the share of a swing its last 15 mm "
                          "take, straight down and slowly; default the core's, 0.5; 0: off)")
     ap.add_argument("--min-sensed-swing", type=options.positive_float, default=None,
                     help="s, the controller's min_sensed_swing (the shortest swing on sensed ground: "
