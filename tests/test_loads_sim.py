@@ -50,7 +50,7 @@ def test_with_loads_by_default_the_tripod_onto_10_deg_has_no_stance_foot_unloade
 
 @pytest.fixture(scope="module")
 def ramp_10_landing_slowly(robot, tmp_path_factory):
-    # the last 12 mm of every swing straight down over half the swing (`landing_share`, 0.5 by
+    # the last 15 mm of every swing straight down over half the swing (`landing_share`, 0.5 by
     # default), the servos' lag not undone (`landing_lag` 0, off)
     walk = dataclasses.replace(RAMP_10, landing_share=0.5, landing_lag=0.0)
     return run_ramp(robot, walk, tmp_path_factory.mktemp("loads") / "ramp-10-landing", report=False)
