@@ -154,7 +154,8 @@ def drive(controller: "Controller", body: "Body",
 REAL_ROBOT_LOADS_WARNING = (
     "warning: --loads on a real robot feeds the controller each foot's load estimated from its "
     "servos' Present Load by a static model; walking, that estimate is far from the truth (on the "
-    "virtual robot -40 to +28 N a foot against 0-13 N, and a walk stopped `unloaded` at 4.9 s): "
+    "virtual robot -40 to +28 N a foot against 0-13 N; its 6 s walks tilt up to 16 deg off the "
+    "command): "
     "hold the robot on a stand or close to the ground first (docs/hardware.md). With the loads the "
     "controller also holds the IMU's heading while walking: a sensor whose heading drifts (no "
     "magnetometer) turns the walk with it, at most max_heading_hold_rate (0.01 rad/s); set "
