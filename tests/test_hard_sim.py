@@ -271,13 +271,9 @@ def test_a_walk_down_starts_on_the_step_and_steps_backwards_off_it(robot, tmp_pa
 
 
 def test_the_terrain_table_rewrites_only_its_part_of_the_doc(tmp_path):
-    import importlib.util
-    import pathlib
+    from bench_scripts import load_bench
 
-    path = pathlib.Path(__file__).resolve().parent.parent / "benches" / "terrain_table.py"
-    spec = importlib.util.spec_from_file_location("terrain_table", path)
-    tt = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(tt)
+    tt = load_bench("terrain_table")
     doc = tmp_path / "c.md"
     doc.write_text(f"before\n{tt.BEGIN}\nold table\n{tt.END}\nafter\n")
     tt.write_doc(doc, "new table")

@@ -9,25 +9,15 @@ pressed on every reading overshot past the band between pressing and rising and 
 
 from __future__ import annotations
 
-import importlib.util
-import pathlib
-
 import numpy as np
 import pytest
 
 import hexapose
+from bench_scripts import load_bench
 from hexapose.controller import CONTACT_LOAD_N
 
 
-def _bench():
-    path = pathlib.Path(__file__).resolve().parent.parent / "benches" / "loads_lag.py"
-    spec = importlib.util.spec_from_file_location("loads_lag", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-bench = _bench()
+bench = load_bench("loads_lag")
 
 
 @pytest.mark.parametrize("rate", [100.0, 200.0])

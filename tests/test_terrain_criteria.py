@@ -10,22 +10,17 @@ shortened (`WALK_S`) so that the module stays cheap."""
 from __future__ import annotations
 
 import dataclasses
-import importlib.util
-import pathlib
 
 import pytest
 
+from bench_scripts import load_bench
 from hexapose.drive.ramp import heading_drift
 from hexapose.drive.terrain_criteria import (CRITERIA, FEWEST_LOADED_FEET, LEVELLED_DEG,
                                              LONGEST_UNLOADED_S, judge, tripod_key)
 
 
 def _bench():
-    path = pathlib.Path(__file__).resolve().parent.parent / "benches" / "terrain_table.py"
-    spec = importlib.util.spec_from_file_location("terrain_table", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_bench("terrain_table")
 
 
 def _metrics(**changes):
