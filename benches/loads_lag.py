@@ -18,10 +18,11 @@ import argparse
 import numpy as np
 
 import hexapose
+from hexapose.controller import CONTACT_LOAD_N
+from hexapose.walk import GAITS
 
 STIFFNESS = 14_000.0  # N/m: one leg of the paper's hexapod against the ground (its servos' 200 N m/rad)
 WEIGHT = 28.0  # N
-CONTACT_LOAD = 1.0  # N: a foot above carries load (the controller's `CONTACT_LOAD_N`)
 
 
 def spring_loads(depth: np.ndarray, xy: np.ndarray) -> np.ndarray:
@@ -83,10 +84,10 @@ def walk_on_springs(rate: float, delay_s: float, gait: str, seconds: float = 8.0
         controller.step(go, None, None, f)
         if k >= rate:
             stance = np.asarray(controller.state.in_stance)
-            unloaded = np.where(stance & (f <= CONTACT_LOAD), unloaded + 1, 0)
+            unloaded = np.where(stance & (f <= CONTACT_LOAD_N), unloaded + 1, 0)
             longest = max(longest, unloaded.max() / rate)
             largest = max(largest, float(f.max()))
-            fewest = min(fewest, int(np.count_nonzero(f > CONTACT_LOAD)))
+            fewest = min(fewest, int(np.count_nonzero(f > CONTACT_LOAD_N)))
         commanded.append((controller.state.contacts.copy(), controller.state.pose.position.copy()))
     return longest, largest, fewest, float(controller.state.pose.position[0])
 
@@ -101,16 +102,25 @@ def _ms_list(text: str) -> list[float]:
     return values
 
 
+def _gait_list(text: str) -> list[str]:
+    gaits = [g for g in text.split(",") if g]
+    unknown = [g for g in gaits if g not in GAITS]
+    if not gaits or unknown:
+        raise argparse.ArgumentTypeError(f"gaits must be comma-separated of {', '.join(GAITS)}, got {text!r}")
+    return gaits
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--rate", type=float, default=100.0, help="control rate, Hz (default 100)")
     parser.add_argument("--delays", type=_ms_list, default=_ms_list("10,20,40,60,80"),
                         help="the loads' delays, comma-separated ms (default 10,20,40,60,80)")
-    parser.add_argument("--gaits", default="tripod,wave", help="the walks' gaits (default tripod,wave)")
+    parser.add_argument("--gaits", type=_gait_list, default=_gait_list("tripod,wave"),
+                        help="the walks' gaits, comma-separated (default tripod,wave)")
     args = parser.parse_args(argv)
     if not (10.0 <= args.rate <= 2000.0):
         parser.error(f"--rate must be within 10-2000 Hz, got {args.rate:g}")
-    gaits = [g for g in args.gaits.split(",") if g]
+    gaits = args.gaits
     print(f"standing, the ground under foot 1 down 5 mm at 0.5 s ({args.rate:g} Hz): each foot's load's range over the last second")
     print("| delay | range per foot, N | least load, N |\n| --- | --- | --- |")
     for d in args.delays:

@@ -42,7 +42,6 @@ def test_the_spring_model_carries_the_weight_and_gives_a_dropped_foot_less():
     np.testing.assert_allclose(dropped.sum(), bench.WEIGHT)
     np.testing.assert_allclose(dropped @ xy, [0.0, 0.0], atol=1e-9)  # no moment about the COG
     assert dropped[0] < at_rest[0] - 1.0
-    assert bench.CONTACT_LOAD == CONTACT_LOAD_N
 
 
 def test_the_walking_model_carries_a_tripod_walk_on_three_loaded_feet_with_its_loads_a_step_late():
