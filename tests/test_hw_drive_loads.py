@@ -77,6 +77,8 @@ def test_drive_loads_on_the_virtual_robot_at_1_mbaud_gives_the_controller_the_si
     np.testing.assert_allclose(loads, truth, atol=0.5)
     run = json.loads((tmp_path / "run.json").read_text())
     assert "unloaded" in run["supervisor"]["guarded"]
+    # the run says how many readings were refused (absent when none was)
+    assert run.get("loads_refused", {"count": 0})["count"] == state.loads_rejected
     assert (tmp_path / "loads.csv").read_text().count("\n") > 10
 
 

@@ -154,8 +154,8 @@ def drive(controller: "Controller", body: "Body",
 REAL_ROBOT_LOADS_WARNING = (
     "warning: --loads on a real robot feeds the controller each foot's load estimated from its "
     "servos' Present Load by a static model; walking, that estimate is far from the truth (on the "
-    "virtual robot -40 to +28 N a foot against 0-13 N; its 6 s walks tilt up to 16 deg off the "
-    "command): "
+    "virtual robot -40 to +28 N a foot against 0-13 N, and a third of its 6 s walks fell or were "
+    "stopped): "
     "hold the robot on a stand or close to the ground first (docs/hardware.md). With the loads the "
     "controller also holds the IMU's heading while walking: a sensor whose heading drifts (no "
     "magnetometer) turns the walk with it, at most max_heading_hold_rate (0.01 rad/s); set "
@@ -250,6 +250,12 @@ def _write_drive_summary(controller: "Controller", body: "Body", targets: Any, o
     if getattr(targets, "refusals", None):
         # only when the controller refused a step (every other run.json as before)
         summary["step_refused"] = targets.refusals
+    if getattr(state, "weighing", False) and state.loads_rejected:
+        # only when a foot's load reading was refused (NaN, a pull, too large): each held the
+        # foot's last load, and nothing was decided on it (docs/controller.md, "Pressing on late
+        # readings")
+        summary["loads_refused"] = {"count": int(state.loads_rejected),
+                                    "definition": "foot load readings the controller refused and acted on none of"}
     write_json(out / "run.json", summary)  # first: the folder's core stands if the report fails
     if targets.recorder is not None:
         _write_report(out, targets.recorder, body, summary, writing)
