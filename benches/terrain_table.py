@@ -60,6 +60,8 @@ from typing import Any
 from hexapose import options
 from hexapose.drive.terrain_criteria import CRITERIA, judge, tripod_key
 from hexapose.limits import CONTROLLER_RANGES
+from hexapose.robot_file import GOAL_PROFILES
+from hexapose.runtime.bodies import LOAD_SOURCES
 
 ROOT = Path(__file__).resolve().parent.parent
 BEGIN, END = "<!-- terrain-table:begin -->", "<!-- terrain-table:end -->"
@@ -114,6 +116,8 @@ def walk_of(job: dict[str, Any]) -> Any:
                     ramp_start=edge, ledge_start=edge, stones_height=stones, stones_start=edge,
                     gait=job["gait"], speed=(-1.0 if down else 1.0) * SPEEDS_M_S[job["gait"]],
                     sensor=job["sensor"], friction=job["friction"], loads=job.get("loads", False),
+                    load_source=job.get("load_source", "contacts"),
+                    goal_profile=job.get("goal_profile"), contact_load=job.get("contact_load"),
                     # a test's shorter walk (tests/test_terrain_criteria.py); the table's:
                     # `walk_s_of` (20 s; the ripple 30 s, the wave 55 s), 3 s
                     walk_s=job.get("walk_s", walk_s_of(job["gait"])), stand_s=job.get("stand_s", 3.0),
@@ -206,6 +210,7 @@ def write_doc(doc: Path, text: str) -> None:
 _LANDING_LAG_S = options.in_range(0.0, CONTROLLER_RANGES["landing_lag_ms"][1] * 1e-3, "s",
                                   "CONTROLLER_RANGES['landing_lag_ms']")
 _LANDING_SHARE = options.in_range(*CONTROLLER_RANGES["landing_share"], "of the swing", "CONTROLLER_RANGES['landing_share']")
+_CONTACT_LOAD_N = options.in_range(*CONTROLLER_RANGES["contact_load_n"], "N", "CONTROLLER_RANGES['contact_load_n']")
 
 
 def _shift_mm(text: str) -> float:
@@ -227,6 +232,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--flags", dest="loads", action="store_false",
                     help="feed the feet's contact flags (a load above 1 N) instead of their loads in N "
                          "(the default: hand-over by force, docs/controller.md)")
+    ap.add_argument("--load-source", choices=LOAD_SOURCES, default="contacts",
+                    help="the loads fed to the controller: the simulated contact forces (default) or "
+                         "the estimate a real robot makes from its servos' torques (servos)")
+    ap.add_argument("--goal-profile", choices=GOAL_PROFILES, default=None,
+                    help="the robot file's [servo] goal_profile for every walk (default the file's, step; "
+                         "linear: each goal at a constant speed over one period, for --load-source servos)")
+    ap.add_argument("--contact-load", type=_CONTACT_LOAD_N, default=None, metavar="N",
+                    help="N, the controller's contact_load (the loads' noise; default the core's, 1; "
+                         "3 for --load-source servos)")
     ap.add_argument("--landing-lag", type=_LANDING_LAG_S, default=None,
                     help="s, the controller's landing_lag (with the loads: the servos' lag undone at a "
                          "landing; default the core's, 0.02, the simulated servos'; 0: off)")
@@ -255,6 +269,8 @@ def main(argv: list[str] | None = None) -> int:
             ap.error(f"unknown {name} {', '.join(bad)} (known: {', '.join(known)})")
     if args.jobs < 1:
         ap.error("--jobs must be >= 1")
+    if not args.loads and args.load_source != "contacts":
+        ap.error("--load-source is where the loads come from: --flags feeds none")
     t_start = time.perf_counter()
     kept_note = None
     if args.from_json is not None:
@@ -273,6 +289,9 @@ def main(argv: list[str] | None = None) -> int:
         jobs = jobs_of(grounds, gaits, sensors, args.friction, directions)
         for j in jobs:
             j["loads"] = args.loads
+            j["load_source"] = args.load_source
+            j["goal_profile"] = args.goal_profile
+            j["contact_load"] = args.contact_load
             j["landing_lag"] = args.landing_lag
             j["min_sensed_swing"] = args.min_sensed_swing
             j["landing_share"] = args.landing_share
@@ -304,6 +323,9 @@ def main(argv: list[str] | None = None) -> int:
             f"{' --friction %g' % args.friction if args.friction != 1.0 else ''}"
             f"{' --shift %g' % args.shift if args.shift else ''}"
             f"{' --flags' if not args.loads else ''}"
+            f"{' --load-source ' + args.load_source if args.load_source != 'contacts' else ''}"
+            f"{' --goal-profile ' + args.goal_profile if args.goal_profile is not None else ''}"
+            f"{' --contact-load %g' % args.contact_load if args.contact_load is not None else ''}"
             f"{' --landing-lag %g' % args.landing_lag if args.landing_lag is not None else ''}"
             f"{' --landing-share %g' % args.landing_share if args.landing_share is not None else ''}"
             f"{' --min-sensed-swing %g' % args.min_sensed_swing if args.min_sensed_swing is not None else ''}` "

@@ -33,6 +33,7 @@ max_heading_hold_rate_deg_s = 0.0
 landing_lag_ms = 35.0
 landing_share = 0.25
 handover_hold_ms = 20.0
+contact_load_n = 3.0
 
 [controller.levelling]
 kp = [0.4, 0.3, 0.2]
@@ -73,6 +74,9 @@ def test_every_controller_key_reaches_the_core_limits_in_si_units():
     # the hand-over's hold in ms; by default none (one reading)
     assert lim["handover_hold"] == pytest.approx(0.020)
     assert Controller(_robot(""), rate=200.0).limits["handover_hold"] == 0.0
+    # the loads' noise in N; by default the simulated contacts' 1 N
+    assert lim["contact_load"] == 3.0
+    assert Controller(_robot(""), rate=200.0).limits["contact_load"] == 1.0
 
 
 def test_the_levelling_table_reaches_the_core_and_level_switches_it_on():
@@ -154,6 +158,8 @@ def test_a_calibration_slower_than_the_default_lowers_the_controllers_joint_spee
      "outside the plausible range 0 to 0.5 of the swing"),
     ("[controller]\nhandover_hold_ms = 0.5e3\n", "controller.handover_hold_ms",
      "outside the plausible range 0 to 200 ms"),
+    ("[controller]\ncontact_load_n = 0.0\n", "controller.contact_load_n",
+     "outside the plausible range 0.1 to 20 N"),
     ("[controller]\nmax_attitude_rate_deg_s = \"fast\"\n", "controller.max_attitude_rate_deg_s",
      "must be a number"),
     ("[controller]\nmax_speed = 1.0\n", "controller.max_speed", "unknown key"),

@@ -137,7 +137,7 @@ class _RecordingLink:
 
 
 def test_status_requests_rotate_through_every_servo(robot, scenario, tmp_path):
-    from hexapose.runtime.bodies import _Logs
+    from hexapose.runtime.hardware_body import _Logs
     from hexapose.hardware.log import EventLog
 
     prepared = prepare(robot, at_rate(scenario, 100.0),

@@ -16,7 +16,7 @@ from hexapose.drive.job import REAL_ROBOT_LOADS_WARNING, DriveSettings, drive
 from hexapose.drive.script import CommandScript, ScriptEntry
 from hexapose.hardware.foot_loads import loads_problem, stale_feet
 from hexapose.hardware.settings import RunSettings
-from hexapose.runtime.bodies import HardwareBody
+from hexapose.runtime.hardware_body import HardwareBody
 from hexapose.runtime.supervisor import SupervisorSettings
 
 RATE = 100.0

@@ -113,7 +113,7 @@ def test_a_mirrored_servos_load_counts_against_its_joint():
 def test_the_session_keeps_each_servos_latest_load_and_position_and_no_load_from_another_model(tmp_path):
     from hexapose.hardware.dynamixel2_session import DynamixelSession
     from hexapose.hardware.log import EventLog
-    from hexapose.runtime.bodies import _Logs
+    from hexapose.runtime.hardware_body import _Logs
 
     mapping = VirtualRobot(Robot.default().spec).mapping
 

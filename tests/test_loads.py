@@ -58,6 +58,25 @@ def test_a_small_negative_reading_is_a_zero_load_not_a_refusal(controller):
     assert s.load_rejected is None and s.loads[0] == 0.0
 
 
+def test_a_noisier_load_takes_a_larger_contact_load_for_its_noise_both_ways():
+    # `contact_load` 3 N (a servo's estimate): -2.5 N is its noise, a 0 load
+    noisy = hexapose.Controller(hexapose.Robot.default(), correction="rolling", rate=200.0,
+                                limits={"contact_load": 3.0})
+    assert noisy.limits["contact_load"] == 3.0
+    noisy.step(WALK, None, None, [-2.5, 2.5, 4.7, 4.7, 4.7, 4.7])
+    s = noisy.state
+    assert s.load_rejected is None and s.loads[0] == 0.0
+    plain = hexapose.Controller(hexapose.Robot.default(), correction="rolling", rate=200.0)
+    plain.step(WALK, None, None, [-2.5, 2.5, 4.7, 4.7, 4.7, 4.7])
+    assert plain.state.load_rejected == "negative" and "accepted from -1 N" in plain.state.load_rejected_reason
+    noisy.step(WALK, None, None, [-3.5, 4.7, 4.7, 4.7, 4.7, 4.7])
+    assert noisy.state.load_rejected == "negative" and "accepted from -3 N" in noisy.state.load_rejected_reason
+    # it must lie below the foot load bound and above 0
+    for bad in (0.0, -1.0, 600.0, math.nan):
+        with pytest.raises(ValueError):
+            hexapose.Controller(hexapose.Robot.default(), rate=200.0, limits={"contact_load": bad})
+
+
 def test_the_loads_make_the_contact_signal_and_each_stance_foots_share(controller):
     controller.step(WALK, None, None, STANDING)
     s = controller.state

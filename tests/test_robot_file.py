@@ -252,6 +252,8 @@ BAD_FILES = [
      "servo.max_torque", "outside the plausible range"),
     ("a huge armature", replace_once("kp = 100.0", "kp = 100.0\narmature = 1e9"),
      "servo.armature", "outside the plausible range 0 to 100 kg m^2"),
+    ("a goal profile neither step nor linear", replace_once("kp = 100.0", "kp = 100.0\ngoal_profile = \"cubic\""),
+     "servo.goal_profile", "unknown value 'cubic'"),
     ("a mount yaw beyond a turn", replace_once("mount_yaw_deg = -90.0", "mount_yaw_deg = -9000.0"),
      "legs[0].mount_yaw_deg", "outside the plausible range -360 to 360 deg"),
     ("joint limits beyond a turn", replace_once("coxa_limits_deg = [-45.0, 45.0]", "coxa_limits_deg = [-45.0, 1e9]"),
@@ -375,6 +377,8 @@ def test_servo_keys_left_out_take_the_defaults():
     assert spec.servo.kp == 100.0 and spec.servo.max_torque == 2.5
     assert spec.servo.damping == DEFAULT_SERVO.damping
     assert spec.servo.armature == DEFAULT_SERVO.armature
+    assert spec.servo.goal_profile == "step"
+    assert parse_robot_toml(GOOD.replace("kp = 100.0", "kp = 100.0\ngoal_profile = \"linear\"")).servo.goal_profile == "linear"
     no_servo = GOOD.replace("[servo]\nkp = 100.0\nmax_torque = 2.5\n", "")
     assert no_servo != GOOD
     assert parse_robot_toml(no_servo).servo == DEFAULT_SERVO

@@ -58,6 +58,7 @@ class Robot:
     def foot_forces(
         self, rotation: _F64, q: _F64, tau: _F64,
         sag: tuple[float, tuple[float, float, float, float], tuple[float, float, float], float],
+        qdd: _F64 | None = None, armature: float = 0.0,
     ) -> _F64: ...
 
 class RollingTracker:

@@ -64,6 +64,7 @@ _CONTROLLER_KEYS = {
     "landing_lag_ms": ("landing_lag", 1e-3, "ms"),
     "landing_share": ("landing_share", 1.0, "of the swing"),
     "handover_hold_ms": ("handover_hold", 1e-3, "ms"),
+    "contact_load_n": ("contact_load", 1.0, "N"),
 }
 _LEVELLING_KEYS = {
     "kp": ("kp", 1.0, "rad/rad"),

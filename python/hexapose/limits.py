@@ -133,6 +133,9 @@ CONTROLLER_RANGES = {
     # past 0.2 s every hand-over would wait for it (and a robot off the ground is lifted at
     # 0.25 s)
     "handover_hold_ms": (0.0, 200.0),
+    # the loads' noise: a load cell's is a fraction of a newton, a servo's current-based
+    # estimate a few N; past 20 N (the paper's hexapod weighs 28 N) no foot would ever land
+    "contact_load_n": (0.1, 20.0),
 }
 """[controller] keys: (min, max), in the key's unit (deg/s, m/s^2, deg/s^2, m/s^3, deg/s^3,
 m/s, m/s^2, m). A joint speed from 1 deg/s (a geared actuator) to 10 turns a second (no servo

@@ -268,11 +268,22 @@ def add_sim_body_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--friction", metavar="MU", type=friction,
                    help="simulated ground: the feet's friction coefficient (default 1; "
                         f"{FRICTION_RANGE[0]:g} .. {FRICTION_RANGE[1]:g})")
+    p.add_argument("--load-source", choices=("contacts", "servos"), default="contacts",
+                   help="with --loads, the simulated feet's loads the controller is given: the "
+                        "contact forces (the truth, default) or servos (what a real robot "
+                        "estimates from its servos' Present Load: docs/hardware.md)")
 
 
 def sim_body_options_used(args: argparse.Namespace) -> bool:
     return args.sensor != "perfect" or args.sensor_seed != 0 or args.sensor_drift != 0.0 \
-        or args.friction is not None
+        or args.friction is not None or args.load_source != "contacts"
+
+
+def load_source_of(args: argparse.Namespace) -> str:
+    """--load-source, which needs --loads (the flags are made from the contact forces)."""
+    if args.load_source != "contacts" and not args.loads:
+        raise CliError("--load-source is where the loads given to the controller come from: it needs --loads")
+    return args.load_source
 
 
 # the real robot's options (run, drive and serve) --------------------------------------------

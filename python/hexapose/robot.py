@@ -356,18 +356,21 @@ class Robot:
         self._check_correction(correction)
         return solve_planned_walk(plan, correction)
 
-    def foot_forces(self, R_WB: object, q: object, tau: object) -> np.ndarray:
+    def foot_forces(self, R_WB: object, q: object, tau: object, qdd: object = None) -> np.ndarray:
         """(n_legs, 3) N in W: the ground's force on each foot read back from the torques its
         servos exert (the core's `SagModel::contact_force`, the inverse of the sag model's
         torques: tau = -J^T f less the legs' own weight). R_WB (3, 3) the body's attitude
         against gravity (W's z up), q (n_legs, 3) rad, tau (n_legs, 3) N m (a servo's measured
         load, `hardware.foot_loads.joint_torques`). A leg at a singularity (stretched straight),
         or with a NaN angle or torque, reads NaN. The load of foot i along the up is
-        `foot_forces(...)[i, 2]`."""
+        `foot_forces(...)[i, 2]`. With `qdd` (n_legs, 3) rad/s^2, the joints' accelerations,
+        each torque is first taken less its rotor's, `[servo] armature` times qdd (a servo that
+        measures its motor's current measures that too: `hexapose::rotor_torques_removed`)."""
         def f64(a: object) -> np.ndarray:
             return np.ascontiguousarray(a, dtype=np.float64)
 
-        return self._native.foot_forces(f64(R_WB), f64(q), f64(tau), sag_model_of(self))
+        return self._native.foot_forces(f64(R_WB), f64(q), f64(tau), sag_model_of(self),
+                                        None if qdd is None else f64(qdd), float(self.spec.servo.armature))
 
     def sag_deflections(self, positions: object, rotations: object, q: object, stance: object,
                         times: object = None) -> np.ndarray:

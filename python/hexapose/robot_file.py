@@ -10,7 +10,7 @@ comments are its reference; in short:
     [masses]   body, coxa, femur, tibia, foot (kg)
     [stance]   body_position (m, W), body_attitude_deg, attitude_convention,
                [stance.footholds] one (3,) point in W per leg name
-    [servo]?   kp, damping, armature, max_torque
+    [servo]?   kp, damping, armature, max_torque, goal_profile
     [calibration]?  protocol, units_per_turn, centre, device_limits, max_speed_deg_s?,
                [calibration.legs] per leg: ids, direction?, zero_offset_deg?, centre?
     [controller]?  the online controller's limits, each optional: max_joint_speed_deg_s,
@@ -18,7 +18,7 @@ comments are its reference; in short:
                max_angular_jerk_deg_s3, max_height_rate, max_offset_rate,
                max_attitude_rate_deg_s, max_height_accel, max_offset_accel,
                max_attitude_accel_deg_s2, min_margin, max_heading_hold_rate_deg_s,
-               landing_lag_ms, landing_share, handover_hold_ms;
+               landing_lag_ms, landing_share, handover_hold_ms, contact_load_n;
                [controller.levelling]? kp, ki (roll, pitch, yaw), max_integral_deg,
                max_correction_deg, max_rate_deg_s, heading;
                [controller.sag]? compensate, stiffness (coxa, femur, tibia)
@@ -74,6 +74,7 @@ __all__ = [
     "SERVO_PROTOCOLS",
     "MAX_LEGS",
     "DEFAULT_SERVO",
+    "GOAL_PROFILES",
     "load_robot_file",
     "parse_robot_toml",
     "native_robot",
@@ -180,6 +181,10 @@ class ServoSpec:
     """kg m^2, rotor inertia reflected to the joint."""
     max_torque: float
     """N m, symmetric saturation."""
+    goal_profile: str = "step"
+    """How a servo moves to each new goal (`GOAL_PROFILES`): "step", at once (the goal jumps at
+    every control tick); "linear", at a constant speed over one control period (a DYNAMIXEL X's
+    time-based profile: docs/hardware.md, "Goals that do not jump")."""
 
 
 @dataclass(frozen=True)
@@ -211,6 +216,9 @@ class CalibrationSpec:
     legs: tuple[LegCalibrationSpec, ...]
     """In leg order."""
 
+
+GOAL_PROFILES = ("step", "linear")
+"""`[servo] goal_profile`'s values (`ServoSpec.goal_profile`)."""
 
 # Defaults of the optional [servo] table. damping 4.0 is critical damping,
 # c = 2 sqrt(kp J), for J = 0.02 kg m^2: the 0.005 armature plus an estimated
@@ -383,10 +391,12 @@ def _parse_masses(v: FieldReader, t: dict[str, Any]) -> MassSpec:
 
 
 def _parse_servo(v: FieldReader, t: dict[str, Any]) -> ServoSpec:
-    v.keys(t, "servo", optional={"kp", "damping", "armature", "max_torque"})
+    v.keys(t, "servo", optional={"kp", "damping", "armature", "max_torque", "goal_profile"})
     units = {"kp": "N m/rad", "damping": "N m s/rad", "armature": "kg m^2", "max_torque": "N m"}
-    values = {key: v.in_range(t, f"servo.{key}", *SERVO_RANGES[key], units[key])
-              for key in units if key in t}
+    values: dict[str, Any] = {key: v.in_range(t, f"servo.{key}", *SERVO_RANGES[key], units[key])
+                              for key in units if key in t}
+    if "goal_profile" in t:
+        values["goal_profile"] = v.choice(t, "servo.goal_profile", GOAL_PROFILES)
     return dataclasses.replace(DEFAULT_SERVO, **values)
 
 

@@ -142,14 +142,14 @@ impl PyCommand {
 }
 
 /// The limit fields of `Limits` by name (height_range is a pair, taken apart).
-const LIMIT_NAMES: [&str; 36] = [
+const LIMIT_NAMES: [&str; 37] = [
     "max_forward", "max_sideways", "max_turn", "max_stride", "max_linear_accel", "max_angular_accel",
     "max_linear_jerk", "max_angular_jerk", "max_height_rate", "max_offset_rate", "max_attitude_rate",
     "max_height_accel", "max_offset_accel", "max_attitude_accel", "height_range", "max_tilt", "max_offset",
     "max_sway", "sway_buffer", "max_step_height", "max_joint_speed", "min_margin", "search_speed",
     "max_search_depth", "touchdown_lag", "press_speed", "max_cycle_time", "min_coxa_clearance",
     "max_foot_load", "handover_share", "press_share", "min_sensed_swing", "max_heading_hold_rate", "landing_lag",
-    "landing_share", "handover_hold",
+    "landing_share", "handover_hold", "contact_load",
 ];
 
 fn limit_mut<'a>(l: &'a mut Limits, name: &str) -> Option<&'a mut f64> {
@@ -186,6 +186,7 @@ fn limit_mut<'a>(l: &'a mut Limits, name: &str) -> Option<&'a mut f64> {
         "max_foot_load" => &mut l.max_foot_load,
         "handover_share" => &mut l.handover_share,
         "handover_hold" => &mut l.handover_hold,
+        "contact_load" => &mut l.contact_load,
         "press_share" => &mut l.press_share,
         "min_sensed_swing" => &mut l.min_sensed_swing,
         "max_heading_hold_rate" => &mut l.max_heading_hold_rate,

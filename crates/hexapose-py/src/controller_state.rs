@@ -2,7 +2,7 @@
 //! `hexapose.ControllerState` (`Controller.state`), copied whole from the core's fixed-size
 //! state; its arrays and plain values are built only when Python reads them.
 
-use hexapose::{AttitudeRejection, LevellingState, LoadRejection, LOAD_SLACK, State, StepRefusalReason, ATTITUDE_MARGIN, ATTITUDE_TOLERANCE};
+use hexapose::{AttitudeRejection, LevellingState, LoadRejection, State, StepRefusalReason, ATTITUDE_MARGIN, ATTITUDE_TOLERANCE};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyList;
@@ -233,7 +233,7 @@ impl PyControllerState {
     fn load_rejected_reason(&self) -> Option<String> {
         self.state.load_rejected.map(|(i, r)| match r {
             LoadRejection::NotFinite => format!("leg {i}: a NaN or infinite load"),
-            LoadRejection::Negative { load_n } => format!("leg {i}: a load of {load_n:.3} N, a pull (accepted from -{LOAD_SLACK} N)"),
+            LoadRejection::Negative { load_n, slack_n } => format!("leg {i}: a load of {load_n:.3} N, a pull (accepted from -{slack_n} N)"),
             LoadRejection::TooLarge { load_n, max_n } => format!("leg {i}: a load of {load_n:.1} N, above the {max_n:.1} N bound (max_foot_load)"),
         })
     }

@@ -298,6 +298,11 @@ impl PyRobot {
     /// body's attitude R_WB (gravity along -z of W), q (n_legs, 3) rad, tau (n_legs, 3) N m the
     /// torque each servo exerts; sag as `sag_deflections`' (the masses, the gravity). Returns
     /// (n_legs, 3); a leg at a singularity, or with a torque or angle not finite, reads NaN.
+    /// With qdd (n_legs, 3) rad/s^2, the joints' accelerations, each torque is first taken less
+    /// its rotor's, `armature` (kg m^2) times qdd (`hexapose::rotor_torques_removed`); a NaN
+    /// acceleration reads NaN too.
+    #[pyo3(signature = (rotation, q, tau, sag, qdd=None, armature=0.0))]
+    #[allow(clippy::too_many_arguments)]
     fn foot_forces<'py>(
         &self,
         py: Python<'py>,
@@ -305,6 +310,8 @@ impl PyRobot {
         q: PyReadonlyArray2<'py, f64>,
         tau: PyReadonlyArray2<'py, f64>,
         sag: (f64, [f64; 4], [f64; 3], f64),
+        qdd: Option<PyReadonlyArray2<'py, f64>>,
+        armature: f64,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let n = self.inner.n_legs();
         let model = hexapose::SagModel::new(sag.0, sag.1, sag.2, sag.3).map_err(|e| to_py(e, &self.leg_names))?;
@@ -321,11 +328,23 @@ impl PyRobot {
         if !R_WB.iter().all(|x| x.is_finite()) {
             return Err(value_error("foot_forces: the attitude is not finite".to_string()));
         }
+        let qdd = qdd.as_ref().map(|a| a.as_array());
+        if let Some(a) = &qdd {
+            if a.shape() != [n, 3] {
+                return Err(value_error(format!("foot_forces takes qdd ({n}, 3); got {:?}", a.shape())));
+            }
+        }
+        if !(armature.is_finite() && armature >= 0.0) {
+            return Err(value_error(format!("foot_forces: armature must be >= 0 kg m^2, got {armature}")));
+        }
         let radius = self.inner.foot().radius();
         let mut out = Array2::<f64>::from_elem((n, 3), f64::NAN);
         for (i, leg) in self.inner.legs().iter().enumerate() {
             let qi = [q[[i, 0]], q[[i, 1]], q[[i, 2]]];
-            let ti = [tau[[i, 0]], tau[[i, 1]], tau[[i, 2]]];
+            let mut ti = [tau[[i, 0]], tau[[i, 1]], tau[[i, 2]]];
+            if let Some(a) = &qdd {
+                ti = hexapose::rotor_torques_removed(&ti, &[a[[i, 0]], a[[i, 1]], a[[i, 2]]], armature);
+            }
             if !qi.iter().chain(ti.iter()).all(|x| x.is_finite()) {
                 continue;
             }

@@ -219,6 +219,9 @@ impl SagModel {
     /// nearly dependent, |det| below 1e-6 of the leg's reach cubed: a leg stretched straight,
     /// or the contact on the coxa axis), where a torque says nothing of some force. A foot's
     /// load is `up_W . f` (issue 17's "loaded" is above 1 N).
+    ///
+    /// A servo that measures its torque by its motor's current (a DYNAMIXEL's Present Load) also
+    /// measures what accelerates its own rotor: give this `rotor_torques_removed` of it.
     #[allow(clippy::too_many_arguments)]
     pub fn contact_force(&self, leg: &Leg, R_WB: &Mat3, q: &JointAngles, tau: &[f64; 3], up_W: &Vec3, foot_radius: f64) -> Option<Vec3> {
         let R_WL = R_WB * leg.R_BL;
@@ -280,6 +283,16 @@ impl LegPoints {
             *l += a.dot(&(p - o).cross(f));
         }
     }
+}
+
+/// N m: the torques `tau` a leg's servos measured less what accelerated their rotors,
+///     tau_leg = tau - I_a qdd,
+/// `armature` I_a the rotor's inertia reflected to the joint (kg m^2, the robot file's `[servo]
+/// armature`) and `qdd` the joints' accelerations (rad/s^2). A servo that measures its torque by
+/// its motor's current holds both: swinging a leg, the rotor's share is the whole reading (5 to
+/// 10 N at the foot on the paper's hexapod, docs/hardware.md "The estimate in simulated time").
+pub fn rotor_torques_removed(tau: &[f64; 3], qdd: &[f64; 3], armature: f64) -> [f64; 3] {
+    [tau[0] - armature * qdd[0], tau[1] - armature * qdd[1], tau[2] - armature * qdd[2]]
 }
 
 #[cfg(test)]
@@ -386,6 +399,18 @@ mod tests {
                 }
             }
         }
+        // a swinging servo's reading is its load and its rotor's acceleration: taken off, the
+        // same force again
+        let (leg, q) = (&robot.legs()[2], [0.2, 0.4, -1.3]);
+        let f = Vec3::new(0.5, 1.0, 6.0);
+        let centre = X_WB.transform_point(&(leg.R_BL * leg.point_on_tibia(&q, leg.tibia_length - 0.01) + leg.p_BO));
+        let tau = m.leg_torques(leg, &X_WB, &q, &(centre - Vec3::z() * 0.01), &f, &Vec3::z(), 0.01);
+        let (qdd, armature) = ([120.0, -80.0, 300.0], 0.005);
+        let measured = [tau[0] + armature * qdd[0], tau[1] + armature * qdd[1], tau[2] + armature * qdd[2]];
+        let back = m.contact_force(leg, &R_WB, &q, &rotor_torques_removed(&measured, &qdd, armature), &Vec3::z(), 0.01).unwrap();
+        assert!((back - f).norm() < 1e-9, "{back:?} against {f:?}");
+        let raw = m.contact_force(leg, &R_WB, &q, &measured, &Vec3::z(), 0.01).unwrap();
+        assert!((raw - f).norm() > 1.0, "the rotors' torques read as a force: {raw:?}");
         // a leg stretched straight out (femur and tibia in line, the foot on the pitch axes'
         // plane): the pitch rows are dependent, no force is read
         let leg = &robot.legs()[1];

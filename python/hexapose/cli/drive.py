@@ -15,7 +15,7 @@ import sys
 from typing import Any
 
 from ..options import (EXIT_OK, ROBOT_HELP, CliError, add_ground_options, add_real_robot_group, ground_options_used,
-                       add_loads_option, add_sag_option, add_sim_body_options, ground_from_args, in_range, load_robot, ranges,
+                       add_loads_option, add_sag_option, add_sim_body_options, ground_from_args, in_range, load_robot, load_source_of, ranges,
                        real_robot_settings, sim_body_options_used, stop_exit)
 from ..robot import CORRECTIONS
 from ..walk import GAITS
@@ -132,14 +132,14 @@ def _cmd_drive(args: argparse.Namespace) -> int:
 
         out = new_run_folder(pathlib.Path("runs") / f"drive-{folder_name_part(robot.name)}-{stamp}")
     if args.servo_port is not None:
-        from ..runtime.bodies import HardwareBody
+        from ..runtime.hardware_body import HardwareBody
 
         if args.servo is None:
             raise CliError("--servo-port needs --servo (the protocol)")
         run_settings = real_robot_settings(args, args.watchdog_ms / 1e3)
         if args.sim_time or ground_options_used(args) or sim_body_options_used(args):
             raise CliError("--sim-time, --slope-deg, --ledge-height, --stones-height, --sensor, --sensor-seed, "
-                           "--sensor-drift and --friction are for the simulated robot, not with --servo-port")
+                           "--sensor-drift, --friction and --load-source are for the simulated robot, not with --servo-port")
         body = HardwareBody(robot, run_settings, args.rate, out)
     else:
         if args.imu_port is not None or args.servo is not None:
@@ -149,7 +149,7 @@ def _cmd_drive(args: argparse.Namespace) -> int:
         ground = ground_from_args(args)
 
         body = SimBody(robot, ground=ground, sensor=sensor_settings(args.sensor, args.sensor_seed, args.sensor_drift),
-                       friction=args.friction)
+                       friction=args.friction, load_source=load_source_of(args))
         if args.sim_time:
             # simulated time runs as fast as the machine goes: bounded before the first tick by
             # its physics steps and its recording's samples (hexapose.limits)

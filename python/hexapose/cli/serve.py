@@ -13,7 +13,7 @@ import sys
 from typing import Any
 
 from ..options import (EXIT_OK, ROBOT_HELP, CliError, add_ground_options, add_real_robot_group,
-                       add_loads_option, add_sim_body_options, ground_from_args, ground_options_used, in_range, load_robot,
+                       add_loads_option, add_sim_body_options, ground_from_args, ground_options_used, in_range, load_robot, load_source_of,
                        non_negative_float, non_negative_int, positive_float, ranges,
                        real_robot_settings, sim_body_options_used)
 from ..robot import CORRECTIONS
@@ -102,7 +102,7 @@ def _cmd_serve(args: argparse.Namespace) -> int:
             raise CliError("--slope-deg, --ledge-height and --stones-height are for the simulated robot")
         ground = ground_from_args(args)
     if sim_body_options_used(args) and (args.servo_port is not None or args.kinematics):
-        raise CliError("--sensor, --sensor-seed, --sensor-drift and --friction are for the simulated robot")
+        raise CliError("--sensor, --sensor-seed, --sensor-drift, --friction and --load-source are for the simulated robot")
     if args.loads and args.kinematics:
         raise CliError("--loads feeds the feet's loads to the controller: the kinematics mode has none")
     if args.log_ticks and args.kinematics:
@@ -112,7 +112,7 @@ def _cmd_serve(args: argparse.Namespace) -> int:
             raise CliError("--kinematics runs no robot: not with --servo-port")
         if args.servo is None:
             raise CliError("--servo-port needs --servo (the protocol)")
-        from ..runtime.bodies import HardwareBody
+        from ..runtime.hardware_body import HardwareBody
 
         run_settings = real_robot_settings(args, watchdog_s)
 
@@ -129,7 +129,7 @@ def _cmd_serve(args: argparse.Namespace) -> int:
 
         # a start the ground cannot hold is refused here
         body = SimBody(robot, ground=ground, sensor=sensor_settings(args.sensor, args.sensor_seed, args.sensor_drift),
-                       friction=args.friction)
+                       friction=args.friction, load_source=load_source_of(args))
 
         def make_body() -> Any:
             return body

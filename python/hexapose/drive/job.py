@@ -153,9 +153,10 @@ def drive(controller: "Controller", body: "Body",
 
 REAL_ROBOT_LOADS_WARNING = (
     "warning: --loads on a real robot feeds the controller each foot's load estimated from its "
-    "servos' Present Load by a static model; walking, that estimate is far from the truth (on the "
-    "virtual robot -40 to +28 N a foot against 0-13 N, and a third of its 6 s walks fell or were "
-    "stopped): "
+    "servos' Present Load by a static model; walking, that estimate is far from the truth (a "
+    "swinging leg's servos read their rotors accelerating at each goal step as a load of +-10 N; "
+    "on the virtual robot -40 to +28 N a foot against 0-13 N, and a third of its 6 s walks fell or "
+    "were stopped): "
     "hold the robot on a stand or close to the ground first (docs/hardware.md). With the loads the "
     "controller also holds the IMU's heading while walking: a sensor whose heading drifts (no "
     "magnetometer) turns the walk with it, at most max_heading_hold_rate (0.01 rad/s); set "

@@ -42,6 +42,7 @@ from typing import Any
 import numpy as np
 
 from ..controller import Controller
+from ..errors import HexaposeError
 from ..robot import Robot
 from .job import DriveSettings, drive
 from .script import CommandScript, ScriptEntry
@@ -81,6 +82,15 @@ class RampWalk:
     per-foot ground heights); False: every foothold on the controller's W plane, on time"""
     loads: bool = False
     """with `contacts`, feed the feet's loads in N instead of the flags (hand-over by force)"""
+    load_source: str = "contacts"
+    """with `loads`, where they come from (`runtime.bodies.LOAD_SOURCES`): the simulated contact
+    forces, or the estimate a real robot makes from its servos' torques (`SimBody.foot_loads`)"""
+    goal_profile: str | None = None
+    """the robot file's `[servo] goal_profile` for this walk (None: the file's, "step"); with the
+    servos' estimate, "linear" (docs/hardware.md, "Goals that do not jump")"""
+    contact_load: float | None = None
+    """N: the controller's `contact_load` (the loads' noise; None: the core's default, 1 N); with
+    the servos' estimate, 3"""
     ledge_height: float = 0.0
     """m: a step up instead of (or beside) the ramp (0: none)"""
     ledge_start: float = 0.35
@@ -219,12 +229,22 @@ def run_ramp(robot: Robot, walk: RampWalk, out: pathlib.Path, report: bool = Tru
     # for: any value given goes to the controller, which refuses one out of its range, a NaN or
     # a negative one too, rather than running the walk without it)
     given = {"landing_lag": walk.landing_lag, "landing_share": walk.landing_share,
-             "min_sensed_swing": walk.min_sensed_swing}
+             "min_sensed_swing": walk.min_sensed_swing, "contact_load": walk.contact_load}
     limits = {k: v for k, v in given.items() if v is not None}
+    if walk.goal_profile is not None:
+        import dataclasses
+
+        from ..robot_file import GOAL_PROFILES
+
+        if walk.goal_profile not in GOAL_PROFILES:
+            raise HexaposeError(f"goal_profile must be one of {', '.join(GOAL_PROFILES)}, got {walk.goal_profile!r}")
+        robot = Robot(dataclasses.replace(robot.spec, servo=dataclasses.replace(robot.spec.servo,
+                                                                                goal_profile=walk.goal_profile)))
     controller = Controller(robot, correction=walk.correction, gait=walk.gait, rate=walk.rate, level=walk.level,
                             limits=limits or None)
     body = SimBody(robot, ground=ground, sensor=sensor_settings(walk.sensor, walk.sensor_seed),
-                   friction=walk.friction, limb_collision=walk.limb_collision)
+                   friction=walk.friction, limb_collision=walk.limb_collision,
+                   load_source=walk.load_source)
     result = drive(controller, body, ramp_script(walk),
                    DriveSettings(duration=walk.duration, sim_time=True, contacts=walk.contacts,
                                  loads=walk.loads and walk.contacts, report=report), out)

@@ -87,6 +87,8 @@ ADDR_TORQUE_ENABLE = 64  # 1 byte
 ADDR_GOAL_POSITION = 116  # 4 bytes, signed
 ADDR_PRESENT_LOAD = 126  # 2 bytes, signed, 0.1 % of the servo's maximum torque, -1000 to 1000
 ADDR_PRESENT_VELOCITY = 128  # 4 bytes, signed, 0.229 rev/min
+VELOCITY_UNIT_RAD_S = 0.229 * 2.0 * 3.141592653589793 / 60.0
+"""rad/s of one unit of Present Velocity (0.229 rev/min)."""
 ADDR_PRESENT_POSITION = 132  # 4 bytes, signed
 LOAD_FULL_SCALE = 1000
 """Present Load at the servo's maximum torque (its unit is 0.1 %); positive: the torque turns

@@ -18,7 +18,7 @@ The estimate is as good as the servo's load reading: Present Load is the motor c
 share, so gear friction and the servo's own dead band are in it (a foot in the air reads a
 few N either way); a joint not yet heard from makes its foot NaN, and so does one not heard
 from within the watchdog (`stale_feet`: an old load is not a load). The run logs the estimate
-(loads.csv, `runtime.bodies.HardwareBody`), the supervisor judges it (`Measurement.loads`: its
+(loads.csv, `runtime.hardware_body.HardwareBody`), the supervisor judges it (`Measurement.loads`: its
 `unloaded`) and `drive --loads` feeds it to the controller; `loads_problem` says why a link
 cannot (the protocol, the baud rate) and
 `dynamixel2_session.models_without_load` which servos report none.
@@ -31,10 +31,35 @@ import numpy as np
 
 from ..robot import Robot
 from .calibration import JointMapping
-from .dynamixel2 import LOAD_FULL_SCALE
+from .dynamixel2 import LOAD_FULL_SCALE, VELOCITY_UNIT_RAD_S
 from .dynamixel2_session import LOADS_NEED
 
-__all__ = ["joint_torques", "joint_angles", "foot_loads", "stale_feet", "loads_problem"]
+__all__ = ["present_load", "present_velocity", "joint_accelerations", "joint_torques", "joint_angles", "foot_loads", "stale_feet", "loads_problem"]
+
+
+def present_load(tau: np.ndarray, max_torque: float) -> np.ndarray:
+    """Present Load (0.1 %, whole numbers in [-1000, 1000]) of servos exerting the torques
+    `tau` (N m, in the device's direction) against `max_torque` (the torque at 100 %): what the
+    virtual robot's servos report and what a simulated body's `servos` load source reads (its
+    resolution, 0.1 % of `max_torque`, and its clip at 100 %)."""
+    full = LOAD_FULL_SCALE
+    return np.clip(np.rint(full * np.asarray(tau, dtype=np.float64) / max_torque), -full, full)
+
+
+def present_velocity(qd: np.ndarray) -> np.ndarray:
+    """Present Velocity (whole units of 0.229 rev/min) of joints turning at `qd` (rad/s, in the
+    device's direction)."""
+    return np.rint(np.asarray(qd, dtype=np.float64) / VELOCITY_UNIT_RAD_S)
+
+
+def joint_accelerations(v: np.ndarray, t: np.ndarray, v_before: np.ndarray, t_before: np.ndarray) -> np.ndarray:
+    """rad/s^2 (the arrays' shape): each joint's acceleration between its last two velocity
+    readings, v at t and v_before at t_before (rad/s, s); NaN where either is unknown or they
+    are not apart in time. For `foot_loads`' rotors (a servo's measured torque holds its rotor's
+    I_a qdd too)."""
+    dt = np.asarray(t, dtype=np.float64) - np.asarray(t_before, dtype=np.float64)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(dt > 0.0, (np.asarray(v, dtype=np.float64) - v_before) / dt, np.nan)
 
 
 def joint_angles(ticks: np.ndarray, mapping: JointMapping) -> np.ndarray:
@@ -55,12 +80,14 @@ def joint_torques(load: np.ndarray, mapping: JointMapping, max_torque: float) ->
     return mapping.direction * load / LOAD_FULL_SCALE * max_torque
 
 
-def foot_loads(robot: Robot, R_WB: np.ndarray, q: np.ndarray, tau: np.ndarray) -> np.ndarray:
+def foot_loads(robot: Robot, R_WB: np.ndarray, q: np.ndarray, tau: np.ndarray,
+               qdd: np.ndarray | None = None) -> np.ndarray:
     """(n_legs,) N: each foot's load along the up (against gravity), read back from its
     servos' torques `tau` (n_legs, 3) N m at the present joints `q` (n_legs, 3) rad with the
-    body at attitude `R_WB` (3, 3; the sensor's, W's z up); NaN where a joint is unknown or
-    the leg is at a singularity."""
-    return robot.foot_forces(R_WB, q, tau)[:, 2]
+    body at attitude `R_WB` (3, 3; the sensor's, W's z up), the rotors' share taken off where
+    the joints' accelerations `qdd` (n_legs, 3) rad/s^2 are given (`joint_accelerations`); NaN
+    where a joint is unknown or the leg is at a singularity."""
+    return robot.foot_forces(R_WB, q, tau, qdd)[:, 2]
 
 
 def stale_feet(addresses: np.ndarray, last_reply: dict[int, float], now: float,

@@ -5,7 +5,7 @@ replies mean (startup, heartbeat, the replies' errors), behind one interface.
 no startup, no heartbeat, no torque-off. One module per protocol that does more
 (`dynamixel2_session`, `lx16a_session`). A session that must stop the run raises `SessionStop`
 (the run's stop code and one line of reason), which the body the run drives
-(`runtime.bodies.HardwareBody`) hands on to the loop as its stop.
+(`runtime.hardware_body.HardwareBody`) hands on to the loop as its stop.
 """
 
 from __future__ import annotations

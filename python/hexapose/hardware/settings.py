@@ -1,7 +1,7 @@
 """How a run reaches the robot: `RunSettings` (ports, protocols, baud rates, watchdog,
 heartbeat, what to do on a stop), and what they make with a robot's calibration.
 
-`hexapose run` and `hexapose drive` on the real robot (`runtime.bodies.HardwareBody`) both take
+`hexapose run` and `hexapose drive` on the real robot (`runtime.hardware_body.HardwareBody`) both take
 these: `run_mapping` (the robot file's calibration, or with `default_calibration` the documented
 default, checked against --servo), and `link_for` (the link budget of a tick at a control rate,
 `budget.Link`, with `command_bytes` the longest command of the protocol for the robot).

@@ -56,6 +56,7 @@ from ..robot_file import RobotSpec
 from ..sim import Imu, ImuSettings, SimRobot, SimSettings
 from . import dynamixel2, witmotion
 from .calibration import mapping_for
+from .foot_loads import present_load, present_velocity
 
 __all__ = ["VirtualRobot", "VirtualSettings", "XL430_MODEL_NUMBER"]
 
@@ -423,14 +424,13 @@ class VirtualRobot:
         file's [servo] max_torque, the torque at 100 % (the sign the device's: its direction)."""
         leg, j = self._where[servo_id]
         tau = float(self.sim.joint_torques()[leg, j]) * float(self.mapping.direction[leg, j])
-        full = dynamixel2.LOAD_FULL_SCALE
-        return int(np.clip(np.rint(full * tau / self.spec.servo.max_torque), -full, full))
+        return int(present_load(np.array(tau), self.spec.servo.max_torque))
 
     def _present_velocity(self, servo_id: int) -> int:
         """Present Velocity (0.229 rev/min) of the simulated joint, in the device's direction."""
         leg, j = self._where[servo_id]
         qd = float(self.sim.joint_velocities()[leg, j]) * float(self.mapping.direction[leg, j])
-        return int(np.rint(qd * 60.0 / (2.0 * math.pi) / 0.229))
+        return int(present_velocity(np.array(qd)))
 
     def _read(self, sid: int, address: int, length: int) -> bytes:
         """`length` bytes of the control table from `address`: the registers the virtual servo

@@ -9,7 +9,7 @@
    when the link cannot carry that, the fastest of `budget.RATES` that it can.
 2. `stream` (`run.streaming`): the plan played on the one real-time loop (`runtime.loop.run_loop`,
    the loop of `hexapose drive` too), a `runtime.sources.TrajectorySource` sent to a
-   `runtime.bodies.HardwareBody`. The body opens the ports; on a DYNAMIXEL bus (its session,
+   `runtime.hardware_body.HardwareBody`. The body opens the ports; on a DYNAMIXEL bus (its session,
    `hardware.dynamixel2_session`) it pings every
    servo (naming any id that does not answer, and saying when what came back was not
    DYNAMIXEL 2.0), reads its present position (refusing to start when the robot is more than

@@ -1,7 +1,7 @@
 """`hexapose run`, 2: the plan played on the one real-time loop.
 
 `stream` opens nothing itself: a `runtime.sources.TrajectorySource` (settle, the plan's
-samples, hold) is played by `runtime.loop.run_loop` on a `runtime.bodies.HardwareBody` (the
+samples, hold) is played by `runtime.loop.run_loop` on a `runtime.hardware_body.HardwareBody` (the
 ports, the protocol's startup, the watchdogs), under the loop's supervisor, then the run folder
 is written (`report.finish`). `run` is `prepare` then `stream`.
 """
@@ -21,7 +21,7 @@ from ..outputs import write_text
 from ..progress import Steps
 from ..recording import run_start_unix_ns
 from ..robot import Robot
-from ..runtime.bodies import HardwareBody
+from ..runtime.hardware_body import HardwareBody
 from ..runtime.loop import RunResult, make_supervisor, run_loop, supervisor_summary
 from ..runtime.sources import TrajectorySource
 # the run's stops and signals are the loop's own (one type each, as `RunResult`)

@@ -10,13 +10,15 @@ supervisor and the one recorder. Every job that runs in real time (`hexapose dri
   commands (a script, the keyboard, a live `CommandSource`), and `TrajectorySource`, a
   planned trajectory played sample by sample (`run`);
 - `bodies`: what the loop drives, behind one small interface (`Body`): `SimBody`, MuJoCo in
-  process stepped to the clock, and `HardwareBody`, the servo bus and attitude sensor over the
-  serial links (`hardware`: the protocol's session, the sensor's reader, the watchdogs);
+  process stepped to the clock;
+- `hardware_body`: `HardwareBody`, the servo bus and attitude sensor over the serial links
+  (`hardware`: the protocol's session, the sensor's reader, the watchdogs);
 - `supervisor`: the rules that stop a body that does not do what it was commanded;
 - `record`: the one recorder (`DriveRecorder`: the Recording, report, figures and exports).
 """
 
-from .bodies import Body, HardwareBody, SimBody
+from .bodies import Body, SimBody
+from .hardware_body import HardwareBody
 from .loop import RunResult, TargetSource, run_loop
 from .sources import ControllerSource, TrajectorySource
 

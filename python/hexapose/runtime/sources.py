@@ -117,8 +117,7 @@ class ControllerSource:
         self.loads = loads and contacts  # as their loads in N (`Controller.step`'s `loads`)
         # the simulated feet's loads, or a real robot's from its servos (`HardwareBody.foot_loads`:
         # NaN for a foot not heard from; fed from the tick every foot has been, before plain steps)
-        self._foot_loads = ((lambda: body.feet()[0]) if hasattr(body, "feet")  # type: ignore[attr-defined]
-                            else getattr(body, "foot_loads", lambda: None))
+        self._foot_loads = getattr(body, "foot_loads", lambda: None)
         self._weighing = hasattr(body, "feet")
         # the run's Recording, written at the end (unless no report is wanted); a live source
         # records on demand instead

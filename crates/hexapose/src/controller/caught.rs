@@ -12,7 +12,6 @@
 //! refused (`too_deep`) at 3.27 s. On the walks of the terrain table that climb and walk,
 //! the filtered share never went below 0.75.
 
-use super::loads::CONTACT_LOAD;
 use super::Controller;
 
 /// the share of the weight below which the feet, filtered over `CARRIED_FILTER`, carry too
@@ -40,7 +39,7 @@ impl Controller {
     pub(super) fn update_carried(&mut self) {
         let n = self.config.robot.n_legs();
         let total: f64 = self.loads[..n].iter().sum();
-        if self.state.stance[..n].iter().all(|s| *s) && self.loads[..n].iter().all(|f| *f > CONTACT_LOAD) {
+        if self.state.stance[..n].iter().all(|s| *s) && self.loads[..n].iter().all(|f| *f > self.config.limits.contact_load) {
             self.carried_weight = filtered_weight(self.carried_weight, total, self.dt);
         }
         if self.carried_weight > 0.0 {

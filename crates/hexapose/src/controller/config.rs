@@ -96,6 +96,11 @@ pub struct Limits {
     /// landings), and on that one reading the old feet lifted onto a foot that carried nothing.
     /// Given in s, counted in readings (at least one): 0.015 s is two of a 100 Hz loop
     pub handover_hold: f64,
+    /// N: with the feet's loads, a foot loaded above this is in contact, and a reading down to
+    /// minus this is 0 (below, a pull, refused): the loads' noise. The default, `CONTACT_LOAD`
+    /// (1 N), is the simulated contacts'; a load estimated from servos' torques reads a few N
+    /// in the air (docs/hardware.md, "The estimate in simulated time")
+    pub contact_load: f64,
     /// with the feet's loads: a stance foot below this share of its static load is pressed
     /// down at `press_speed` (to `max_search_depth` in a stance) until it carries it again
     pub press_share: f64,
@@ -300,6 +305,7 @@ impl ControllerConfig {
             max_foot_load: 500.0,
             handover_share: 0.5,
             handover_hold: 0.0,
+            contact_load: super::loads::CONTACT_LOAD,
             press_share: 0.25,
             max_cycle_time: DEFAULT_MAX_CYCLE_TIME,
             // the tripod's swing at its 1 s cycle, for which the slow landing was measured: the
@@ -393,7 +399,7 @@ impl ControllerConfig {
             l.max_tilt, l.max_offset, l.max_sway, l.sway_buffer, l.max_step_height, l.max_joint_speed, l.min_margin,
             l.search_speed, l.max_search_depth, l.touchdown_lag, l.press_speed, l.min_coxa_clearance,
             l.max_foot_load, l.landing_lag, l.handover_share, l.press_share, l.min_sensed_swing,
-            l.max_heading_hold_rate, l.landing_share, l.handover_hold,
+            l.max_heading_hold_rate, l.landing_share, l.handover_hold, l.contact_load,
         ];
         if !all.iter().all(|x| x.is_finite()) || !l.max_cycle_time.is_finite() {
             return Err(Error::NonFinite { what: "controller limits" });
@@ -411,6 +417,9 @@ impl ControllerConfig {
         }
         if !(l.max_foot_load > 0.0) || !(0.0..=1.0).contains(&l.handover_share) || !(0.0..=1.0).contains(&l.press_share) {
             return Err(Error::InvalidController { what: "the foot load bound must be positive and the hand-over and press shares in [0, 1]" });
+        }
+        if !(l.contact_load > 0.0 && l.contact_load < l.max_foot_load) {
+            return Err(Error::InvalidController { what: "the contact load must be positive and below the foot load bound" });
         }
         if !(0.0..=MAX_LANDING_SHARE).contains(&l.landing_share) {
             return Err(Error::InvalidController { what: "the landing's share of a swing must be in [0, MAX_LANDING_SHARE = 0.5]" });

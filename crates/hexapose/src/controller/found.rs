@@ -15,7 +15,6 @@
 use crate::body::MAX_LEGS;
 use crate::rotation::Vec3;
 
-use super::loads::CONTACT_LOAD;
 use super::Controller;
 
 /// s: with the feet's loads, no foot carrying a load this long means the robot is off the
@@ -88,7 +87,8 @@ impl Controller {
     /// searched for; kept off: a stride shortened or lengthened for nothing).
     pub(super) fn forget_when_lifted(&mut self) {
         let n = self.config.robot.n_legs();
-        let unloaded = self.loads[..n].iter().all(|f| *f <= CONTACT_LOAD);
+        let contact = self.config.limits.contact_load;
+        let unloaded = self.loads[..n].iter().all(|f| *f <= contact);
         self.unloaded_steps = if unloaded { self.unloaded_steps.saturating_add(1) } else { 0 };
         if self.lifted() {
             self.landings = Landings::NONE;

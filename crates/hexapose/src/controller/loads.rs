@@ -13,21 +13,17 @@ use crate::sag::stance_forces;
 use super::types::{Command, LegMode, State};
 use super::Controller;
 
-/// N: a foot whose load is above this is in contact (the contact flag made from a load; the
-/// "loaded" of the supervisor and of the terrain table)
+/// N: a foot whose load is above this is in contact: the "loaded" of the supervisor and of the
+/// terrain table, and the default of `Limits::contact_load`, the controller's
 pub const CONTACT_LOAD: f64 = 1.0;
-
-/// N: a reading down to -`LOAD_SLACK` is taken as 0 (a load cell's or a current sensor's
-/// offset around zero); below, a pull the ground cannot give, refused
-pub const LOAD_SLACK: f64 = 1.0;
 
 /// Why a foot's load reading was not used (`State::load_rejected`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum LoadRejection {
     /// NaN or infinite
     NotFinite,
-    /// below -`LOAD_SLACK` N: a pull
-    Negative { load_n: f64 },
+    /// below -`slack_n` N (`Limits::contact_load`): a pull
+    Negative { load_n: f64, slack_n: f64 },
     /// above `Limits::max_foot_load`
     TooLarge { load_n: f64, max_n: f64 },
 }
@@ -46,13 +42,14 @@ impl LoadRejection {
 }
 
 /// A foot's load reading as the controller uses it: in [0, `max_n`] (a reading in
-/// [-`LOAD_SLACK`, 0) is 0), or why not.
-pub fn check_load(load_n: f64, max_n: f64) -> core::result::Result<f64, LoadRejection> {
+/// [-`slack_n`, 0) is 0: a load cell's or a current sensor's offset around zero, as large as
+/// the loads' noise, `Limits::contact_load`), or why not (below, a pull the ground cannot give).
+pub fn check_load(load_n: f64, slack_n: f64, max_n: f64) -> core::result::Result<f64, LoadRejection> {
     if !load_n.is_finite() {
         return Err(LoadRejection::NotFinite);
     }
-    if load_n < -LOAD_SLACK {
-        return Err(LoadRejection::Negative { load_n });
+    if load_n < -slack_n {
+        return Err(LoadRejection::Negative { load_n, slack_n });
     }
     if load_n > max_n {
         return Err(LoadRejection::TooLarge { load_n, max_n });
@@ -63,9 +60,9 @@ pub fn check_load(load_n: f64, max_n: f64) -> core::result::Result<f64, LoadReje
 impl Controller {
     /// One control step with, optionally, each foot's normal load (`loads[i]`, N, as measured
     /// after the last step's targets; n_legs entries, else taken as none given). A reading that
-    /// cannot be a load (NaN, below -`LOAD_SLACK`, above `Limits::max_foot_load`) is refused and
+    /// cannot be a load (NaN, below -`Limits::contact_load`, above `Limits::max_foot_load`) is refused and
     /// the foot's last accepted load held (`State::load_rejected`, `loads_rejected`). The
-    /// contact signal of `step_sensed` is then each load above `CONTACT_LOAD`, and from the
+    /// contact signal of `step_sensed` is then each load above `Limits::contact_load`, and from the
     /// first step given loads (`State::weighing`): a foot that lands must carry
     /// `Limits::handover_share` of its share of the weight (`State::load_shares`) before the
     /// next lift-off (meanwhile it is pressed down at `press_speed`, to `max_search_depth`),
@@ -87,8 +84,9 @@ impl Controller {
         self.find_no_footing();
         self.release_handovers();
         let mut flags = [false; MAX_LEGS];
+        let contact = self.config.limits.contact_load;
         for i in 0..n {
-            flags[i] = self.loads[i] > CONTACT_LOAD;
+            flags[i] = self.loads[i] > contact;
         }
         self.step_sensed(command, measured_attitude, Some(&flags[..n]));
         let lifted = self.lifted();
@@ -107,11 +105,11 @@ impl Controller {
     /// foot's last accepted load, and the foot not `load_fresh`); the first refused (leg, why)
     /// and how many were refused.
     pub(super) fn accept_loads(&mut self, loads: &[f64]) -> (Option<(usize, LoadRejection)>, u64) {
-        let max_n = self.config.limits.max_foot_load;
+        let (slack_n, max_n) = (self.config.limits.contact_load, self.config.limits.max_foot_load);
         let mut first = None;
         let mut count = 0;
         for (i, &f) in loads.iter().enumerate().take(MAX_LEGS) {
-            let checked = check_load(f, max_n);
+            let checked = check_load(f, slack_n, max_n);
             self.load_fresh[i] = checked.is_ok();
             match checked {
                 Ok(v) => self.loads[i] = v,
@@ -145,7 +143,7 @@ impl Controller {
     }
 
     /// With loads (`step_loaded`): a foot that has just landed (`handover[i]`) has taken its
-    /// hand-over load, `handover_share` of its share and above `CONTACT_LOAD`, and held it for
+    /// hand-over load, `handover_share` of its share and above `Limits::contact_load`, and held it for
     /// `Limits::handover_hold` (at least one reading), or has been pressed as deep as a stance
     /// may be (then it is taken as loaded: the wait is bounded). Only on a reading taken at this
     /// step: a refused one neither counts towards the hold nor breaks it, and releases nothing
@@ -157,7 +155,7 @@ impl Controller {
         for i in 0..self.config.robot.n_legs() {
             let fresh = self.load_fresh[i];
             if fresh {
-                let above = self.loads[i] > CONTACT_LOAD.max(l.handover_share * self.shares[i]);
+                let above = self.loads[i] > l.contact_load.max(l.handover_share * self.shares[i]);
                 self.handover_held[i] = if above { self.handover_held[i].saturating_add(1) } else { 0 };
             }
             if !self.handover[i] {
@@ -183,7 +181,7 @@ impl Controller {
         }
         let l = &self.config.limits;
         let load = self.loads[i];
-        (self.handover[i] && load <= CONTACT_LOAD.max(l.handover_share * self.shares[i])) || load < l.press_share * self.shares[i]
+        (self.handover[i] && load <= l.contact_load.max(l.handover_share * self.shares[i])) || load < l.press_share * self.shares[i]
     }
 
     /// With loads: stance foot `i` is to rise this step: it carries more than its share by as
@@ -195,8 +193,8 @@ impl Controller {
             return false;
         }
         let l = &self.config.limits;
-        self.loads[i] > (2.0 - l.press_share) * self.shares[i] + CONTACT_LOAD
-            && (0..self.config.robot.n_legs()).any(|j| j != i && self.state.stance[j] && (self.loads[j] <= CONTACT_LOAD || self.wants_press(j)))
+        self.loads[i] > (2.0 - l.press_share) * self.shares[i] + l.contact_load
+            && (0..self.config.robot.n_legs()).any(|j| j != i && self.state.stance[j] && (self.loads[j] <= l.contact_load || self.wants_press(j)))
     }
 
     /// With loads: a lift-off waits while a foot that stays down has yet to take its

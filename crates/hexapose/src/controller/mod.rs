@@ -52,7 +52,7 @@ mod types;
 pub use config::{ControllerConfig, Limits, DEFAULT_MAX_CYCLE_TIME, DEFAULT_MAX_HEADING_HOLD_RATE, DEFAULT_MAX_JOINT_SPEED, MAX_LANDING_SHARE, MIN_COXA_CLEARANCE};
 pub use levelling::{check_attitude, AttitudeRejection, ATTITUDE_MARGIN, ATTITUDE_TOLERANCE};
 pub use found::LIFTED_S;
-pub use loads::{check_load, LoadRejection, CONTACT_LOAD, LOAD_SLACK};
+pub use loads::{check_load, LoadRejection, CONTACT_LOAD};
 pub use refusal::{StepRefusal, StepRefusalReason};
 pub use touchdown::{LANDING_BAND, SLOW_LANDING_BAND};
 use refusal::StepRefusalReason as Reason;

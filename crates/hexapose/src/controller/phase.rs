@@ -13,7 +13,6 @@ use crate::support::SupportPolygon;
 use super::backoff::Infeasible;
 use super::candidate::StepTargets;
 use super::heading::Heading;
-use super::loads::CONTACT_LOAD;
 use super::refusal::StepRefusal;
 use super::types::{ByFace, LegMode};
 use super::Controller;
@@ -139,7 +138,7 @@ impl Controller {
             // (only while every other foot is down and loaded: a foot still in the air must
             // land first, and a lift-off that waited would stop the clock it lands by; and only
             // on a reading taken at this step, not a held one)
-            if early_ok && !due[i].is_finite() && self.loads[i] <= CONTACT_LOAD && !self.handover[i] && self.load_fresh[i] {
+            if early_ok && !due[i].is_finite() && self.loads[i] <= self.config.limits.contact_load && !self.handover[i] && self.load_fresh[i] {
                 if let Some(b) = boundary(&self.gait, phase1, phase1 + EARLY_LIFT / self.cycle_time) {
                     due[i] = b;
                     early[i] = true;

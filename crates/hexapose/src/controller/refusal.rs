@@ -77,7 +77,7 @@ impl Controller {
         self.no_footing = None;
         for i in 0..self.config.robot.n_legs() {
             if let (true, LegMode::Stance { pressed, .. }) = (self.handover[i], self.legs[i]) {
-                let needed = super::loads::CONTACT_LOAD.max(l.handover_share * self.shares[i]);
+                let needed = l.contact_load.max(l.handover_share * self.shares[i]);
                 if pressed >= l.max_search_depth && self.loads[i] <= needed {
                     self.no_footing = Some((i, StepRefusalReason::NoFooting { load_n: self.loads[i], needed_n: needed, pressed_m: pressed }));
                     return;

@@ -75,13 +75,16 @@ fn without_loads_step_loaded_is_step_to_the_bit() {
 
 #[test]
 fn check_load_refuses_what_cannot_be_a_load_and_zeroes_a_small_offset() {
-    assert_eq!(check_load(f64::NAN, 500.0), Err(LoadRejection::NotFinite));
-    assert_eq!(check_load(f64::INFINITY, 500.0), Err(LoadRejection::NotFinite));
-    assert_eq!(check_load(-3.0, 500.0), Err(LoadRejection::Negative { load_n: -3.0 }));
-    assert_eq!(check_load(501.0, 500.0), Err(LoadRejection::TooLarge { load_n: 501.0, max_n: 500.0 }));
-    assert_eq!(check_load(-0.5, 500.0), Ok(0.0));
-    assert_eq!(check_load(3.25, 500.0), Ok(3.25));
-    assert_eq!(check_load(500.0, 500.0), Ok(500.0));
+    assert_eq!(check_load(f64::NAN, 1.0, 500.0), Err(LoadRejection::NotFinite));
+    assert_eq!(check_load(f64::INFINITY, 1.0, 500.0), Err(LoadRejection::NotFinite));
+    assert_eq!(check_load(-3.0, 1.0, 500.0), Err(LoadRejection::Negative { load_n: -3.0, slack_n: 1.0 }));
+    assert_eq!(check_load(501.0, 1.0, 500.0), Err(LoadRejection::TooLarge { load_n: 501.0, max_n: 500.0 }));
+    assert_eq!(check_load(-0.5, 1.0, 500.0), Ok(0.0));
+    assert_eq!(check_load(3.25, 1.0, 500.0), Ok(3.25));
+    assert_eq!(check_load(500.0, 1.0, 500.0), Ok(500.0));
+    // a noisier load (`Limits::contact_load` 3 N, a servo's estimate): -3 N is its noise
+    assert_eq!(check_load(-3.0, 3.0, 500.0), Ok(0.0));
+    assert_eq!(check_load(-3.5, 3.0, 500.0), Err(LoadRejection::Negative { load_n: -3.5, slack_n: 3.0 }));
 }
 
 #[test]

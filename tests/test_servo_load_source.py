@@ -1,0 +1,186 @@
+"""The simulated body's `servos` load source (`runtime.bodies.SimBody.foot_loads`): the estimate a
+real robot makes of its feet's loads from its servos' Present Load, given to the controller in
+simulated time instead of the contact forces (docs/hardware.md, "The feet's loads"). It matches
+the contacts standing; in a swing it reads the servos' rotors accelerating the leg, which is
+what the static model leaves out."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from hexapose import Controller, Robot
+from hexapose.drive.script import CommandScript, ScriptEntry
+from hexapose.errors import HexaposeError
+from hexapose.runtime.bodies import SimBody
+from hexapose.drive.job import DriveSettings, drive
+
+from bench_scripts import load_bench
+
+
+class _Events:
+    def write(self, event):
+        pass
+
+
+@pytest.fixture(scope="module")
+def robot():
+    return Robot.default()
+
+
+def test_a_load_source_other_than_the_contacts_or_the_servos_is_refused(robot):
+    with pytest.raises(HexaposeError, match="load_source must be one of contacts, servos"):
+        SimBody(robot, load_source="strain gauges")
+
+
+def test_the_servo_estimate_of_a_standing_robot_is_its_contact_forces(robot, tmp_path):
+    body = SimBody(robot, load_source="servos")
+    q0 = robot.solve(robot.stance_pose)
+    body.start(q0, _Events(), 0.0)
+    body.send(q0, 0)
+    body.advance(1.0)
+    truth, servos = body.feet()[0], body.foot_loads()
+    m = robot.spec.masses
+    weight = (m.body + robot.n_legs * (m.coxa + m.femur + m.tibia + m.foot)) * 9.80665
+    assert truth.sum() == pytest.approx(weight, rel=0.02)
+    # each foot within 0.3 N (Present Load's 0.1 % of 5 N m is 5 mN m, a few mN at the foot)
+    np.testing.assert_allclose(servos, truth, atol=0.3)
+
+
+def _walk_readings(robot, tmp_path):
+    """A 3 s flat tripod walk in simulated time fed the contact forces, with at every tick each
+    air foot's servo estimate, the same with the rotors' inertia taken off (the joints'
+    accelerations MuJoCo computed, times `[servo] armature`), and the truth."""
+    body = SimBody(robot, load_source="servos")
+    rows = []
+    advance = body.advance
+
+    def advance_and_read(now):
+        advance(now)
+        sim = body.sim
+        qdd = sim.data.qacc[sim._qvel_joints].reshape(sim.joint_angles().shape)
+        tau = sim.joint_torques() - robot.spec.servo.armature * qdd
+        rotor_off = robot.foot_forces(sim.body_rotation(), sim.joint_angles(), tau)[:, 2]
+        rows.append((body.feet()[0], body.foot_loads(), rotor_off))
+
+    body.advance = advance_and_read
+    script = CommandScript([ScriptEntry(0.0, (0.0, 0.0, 0.0), *(None,) * 6),
+                            ScriptEntry(0.3, (0.05, 0.0, 0.0), *(None,) * 6)], source="test")
+    controller = Controller(robot, correction="rolling", rate=100.0, level=True)
+    drive(controller, body, script, DriveSettings(duration=3.0, sim_time=True, contacts=True, report=False),
+          tmp_path)
+    truth, servos, rotor_off = (np.array(x) for x in zip(*rows))
+    return truth, servos, rotor_off
+
+
+def test_a_swinging_legs_servo_reading_is_its_rotors_inertia_not_a_load(robot, tmp_path):
+    truth, servos, rotor_off = _walk_readings(robot, tmp_path)
+    air = truth <= 0.0
+    assert air.sum() > 300  # every foot swung
+    # read as a load, a swing is several N either way (the controller would take the ground
+    # met, or a pull) ...
+    assert servos[air].max() > 5.0 and servos[air].min() < -5.0
+    # ... and it is the rotors: with I_a qdd taken off the torques the air reads 0 within 1.5 N,
+    # and a loaded foot its contact force within 0.1 N (99 % of its ticks; the rest are
+    # landings' impacts, up to 4 N, the foot's own mass stopped by the ground)
+    assert np.abs(rotor_off[air]).max() < 1.5
+    loaded = truth > 1.0
+    assert np.percentile(np.abs(rotor_off[loaded] - truth[loaded]), 99) < 0.1
+
+
+def test_the_tripod_walks_flat_ground_on_the_servo_estimate_and_refuses_its_pulls(tmp_path):
+    # what the code does today: the walk completes with three feet loaded at every tick, and
+    # the estimate's pulls in the swings are refused readings (run.json's loads_refused)
+    tt = load_bench("terrain_table")
+    walk = tt.walk_of({"ground": "ramp-10", "direction": "up", "gait": "tripod", "sensor": "perfect",
+                       "friction": 1.0, "loads": True, "load_source": "servos", "walk_s": 6.0, "stand_s": 1.0})
+    from hexapose.drive.ramp import run_ramp
+
+    walk = type(walk)(**{**walk.__dict__, "slope_deg": 0.0})
+    m = run_ramp(Robot.default(), walk, tmp_path, report=False)
+    import json
+
+    refused = json.loads((tmp_path / "run.json").read_text()).get("loads_refused") or {}
+    assert m.code == "completed"
+    assert m.fewest_loaded_feet >= 3
+    assert refused.get("count", 0) > 100
+    assert math.isfinite(m.walked_m) and m.walked_m > 0.15
+
+
+def test_the_terrain_tables_load_source_needs_the_loads():
+    tt = load_bench("terrain_table")
+    with pytest.raises(SystemExit):
+        tt.main(["--flags", "--load-source", "servos", "--no-doc"])
+    assert tt.walk_of({"ground": "ramp-10", "direction": "up", "gait": "tripod", "sensor": "perfect",
+                       "friction": 1.0, "load_source": "servos"}).load_source == "servos"
+
+
+FORWARD = """
+[[command]]
+t = 0.0
+velocity = [0.05, 0.0, 0.0]
+"""
+
+
+def test_drive_takes_the_servo_estimate_with_the_loads_and_its_run_says_so(tmp_path, capsys):
+    from hexapose.cli import main
+
+    script = tmp_path / "fwd.toml"
+    script.write_text(FORWARD)
+    out = tmp_path / "run"
+    assert main(["drive", "--sim-time", "--commands", str(script), "--duration", "2", "--loads",
+                 "--load-source", "servos", "--out", str(out)]) == 0
+    import json
+
+    run = json.loads((out / "run.json").read_text())
+    assert run["body_summary"]["load_source"] == "servos"
+    assert run["loads_refused"]["count"] > 0  # the swings' pulls
+    # the flags are made from the contact forces: a load source without --loads is refused
+    assert main(["drive", "--sim-time", "--commands", str(script), "--duration", "1",
+                 "--load-source", "servos", "--out", str(tmp_path / "no")]) == 2
+    assert "--load-source" in capsys.readouterr().err
+
+
+def _robot_with(goal_profile):
+    import dataclasses
+
+    base = Robot.default()
+    return Robot(dataclasses.replace(base.spec, servo=dataclasses.replace(base.spec.servo, goal_profile=goal_profile)))
+
+
+def test_a_linear_goal_profile_moves_the_setpoint_to_each_goal_at_a_constant_speed_over_the_tick():
+    robot = _robot_with("linear")
+    body = SimBody(robot)
+    q0 = robot.solve(robot.stance_pose)
+    body.start(q0, _Events(), 0.0)
+    sent = []
+    command = body.sim.command
+    body.sim.command = lambda q, qd=None: (sent.append(np.array(q)), command(q, qd))
+    q1 = q0 + 0.01
+    body.send(q1, 0)
+    body.advance(0.005)  # a 200 Hz tick: ten 0.5 ms physics steps
+    assert len(sent) == 10
+    for m, q in enumerate(sent, 1):
+        np.testing.assert_allclose(q, q0 + 0.001 * m, rtol=0, atol=1e-15)
+    np.testing.assert_array_equal(sent[-1], q1)  # the goal itself at the tick's end
+    body.advance(0.010)  # no new goal: held
+    assert len(sent) == 10
+    # the default, "step": the goal at once, when it is sent
+    step = SimBody(Robot.default())
+    step.start(q0, _Events(), 0.0)
+    sent.clear()
+    step.sim.command = lambda q, qd=None: sent.append(np.array(q))
+    step.send(q1, 0)
+    assert len(sent) == 1 and np.array_equal(sent[0], q1)
+
+
+def test_a_real_robot_refuses_a_goal_profile_hexapose_does_not_set_on_its_servos(tmp_path):
+    from hexapose.hardware.settings import RunSettings
+    from hexapose.runtime.hardware_body import HardwareBody
+
+    settings = RunSettings(servo="dynamixel2", servo_port="/dev/null-not-opened", baud=1_000_000,
+                           default_calibration=True)
+    with pytest.raises(HexaposeError, match='goal_profile = "linear" is the simulated servos'):
+        HardwareBody(_robot_with("linear"), settings, 100.0, tmp_path)
