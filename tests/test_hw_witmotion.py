@@ -118,7 +118,9 @@ def test_parser_finds_every_frame_between_garbage(samples, noise, seed):
 def test_parser_and_decoder_on_garbage(data):
     parser = wm.FrameParser()
     parser.feed(data)
-    assert len(parser._buf) < wm.FRAME_LENGTH
+    # at most one whole frame kept: a frame of another type than the angle waits for the next
+    # frame's header to be taken (`confirmed_by_next`); hypothesis found b"UP" + 9 zeros
+    assert len(parser._buf) <= wm.FRAME_LENGTH
     try:
         wm.decode_frame(data)
     except ProtocolError:

@@ -90,23 +90,35 @@ def test_a_swinging_legs_servo_reading_is_its_rotors_inertia_not_a_load(robot, t
     assert np.percentile(np.abs(rotor_off[loaded] - truth[loaded]), 99) < 0.1
 
 
-def test_the_tripod_walks_flat_ground_on_the_servo_estimate_and_refuses_its_pulls(tmp_path):
-    # what the code does today: the walk completes with three feet loaded at every tick, and
-    # the estimate's pulls in the swings are refused readings (run.json's loads_refused)
-    tt = load_bench("terrain_table")
-    walk = tt.walk_of({"ground": "ramp-10", "direction": "up", "gait": "tripod", "sensor": "perfect",
-                       "friction": 1.0, "loads": True, "load_source": "servos", "walk_s": 6.0, "stand_s": 1.0})
-    from hexapose.drive.ramp import run_ramp
-
-    walk = type(walk)(**{**walk.__dict__, "slope_deg": 0.0})
-    m = run_ramp(Robot.default(), walk, tmp_path, report=False)
+def _flat_walk(tmp_path, name, **kw):
+    """A 6 s tripod walk of the terrain table's settings on flat ground: its metrics and the
+    readings the controller refused."""
+    import dataclasses
     import json
 
-    refused = json.loads((tmp_path / "run.json").read_text()).get("loads_refused") or {}
-    assert m.code == "completed"
-    assert m.fewest_loaded_feet >= 3
-    assert refused.get("count", 0) > 100
-    assert math.isfinite(m.walked_m) and m.walked_m > 0.15
+    from hexapose.drive.ramp import run_ramp
+
+    tt = load_bench("terrain_table")
+    walk = tt.walk_of({"ground": "ramp-10", "direction": "up", "gait": "tripod", "sensor": "perfect",
+                       "friction": 1.0, "loads": True, "walk_s": 6.0, "stand_s": 1.0, **kw})
+    out = tmp_path / name
+    m = run_ramp(Robot.default(), dataclasses.replace(walk, slope_deg=0.0), out, report=False)
+    refused = json.loads((out / "run.json").read_text()).get("loads_refused") or {}
+    return m, refused.get("count", 0)
+
+
+def test_goals_that_glide_and_a_3_n_contact_load_make_the_servo_estimate_walk_as_the_contacts_do(tmp_path):
+    truth, _ = _flat_walk(tmp_path, "contacts")
+    # the estimate as it comes (goals that jump, the 1 N of the contacts): the swings' rotors
+    # read as pulls, refused by the thousand, and as faces met
+    raw, raw_refused = _flat_walk(tmp_path, "raw", load_source="servos")
+    fixed, fixed_refused = _flat_walk(tmp_path, "fixed", load_source="servos", goal_profile="linear",
+                                      contact_load=3.0)
+    assert truth.code == raw.code == fixed.code == "completed"
+    assert raw_refused > 1000 and fixed_refused < raw_refused / 10
+    assert fixed.walked_m == pytest.approx(truth.walked_m, rel=0.05)
+    assert fixed.fewest_loaded_feet >= 2 and fixed.longest_unloaded_s <= 0.05
+    assert math.isfinite(raw.walked_m)
 
 
 def test_the_terrain_tables_load_source_needs_the_loads():
@@ -174,13 +186,3 @@ def test_a_linear_goal_profile_moves_the_setpoint_to_each_goal_at_a_constant_spe
     step.sim.command = lambda q, qd=None: sent.append(np.array(q))
     step.send(q1, 0)
     assert len(sent) == 1 and np.array_equal(sent[0], q1)
-
-
-def test_a_real_robot_refuses_a_goal_profile_hexapose_does_not_set_on_its_servos(tmp_path):
-    from hexapose.hardware.settings import RunSettings
-    from hexapose.runtime.hardware_body import HardwareBody
-
-    settings = RunSettings(servo="dynamixel2", servo_port="/dev/null-not-opened", baud=1_000_000,
-                           default_calibration=True)
-    with pytest.raises(HexaposeError, match='goal_profile = "linear" is the simulated servos'):
-        HardwareBody(_robot_with("linear"), settings, 100.0, tmp_path)

@@ -249,7 +249,7 @@ def add_loads_option(p: argparse.ArgumentParser) -> None:
                         "swing that meets a step's face rises (docs/controller.md); on a "
                         "real robot from its servos' Present Load (DYNAMIXEL XL430 at a "
                         "baud that carries it; a static estimate, not yet good enough "
-                        "to walk on: docs/hardware.md)")
+                        "to walk on: docs/hardware.md; in simulation see --load-source)")
 
 
 def add_sim_body_options(p: argparse.ArgumentParser) -> None:

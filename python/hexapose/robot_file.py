@@ -184,7 +184,7 @@ class ServoSpec:
     goal_profile: str = "step"
     """How a servo moves to each new goal (`GOAL_PROFILES`): "step", at once (the goal jumps at
     every control tick); "linear", at a constant speed over one control period (a DYNAMIXEL X's
-    time-based profile: docs/hardware.md, "Goals that do not jump")."""
+    time-based profile: docs/hardware.md, "The estimate in simulated time")."""
 
 
 @dataclass(frozen=True)

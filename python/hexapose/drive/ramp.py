@@ -87,7 +87,7 @@ class RampWalk:
     forces, or the estimate a real robot makes from its servos' torques (`SimBody.foot_loads`)"""
     goal_profile: str | None = None
     """the robot file's `[servo] goal_profile` for this walk (None: the file's, "step"); with the
-    servos' estimate, "linear" (docs/hardware.md, "Goals that do not jump")"""
+    servos' estimate, "linear" (docs/hardware.md, "The estimate in simulated time")"""
     contact_load: float | None = None
     """N: the controller's `contact_load` (the loads' noise; None: the core's default, 1 N); with
     the servos' estimate, 3"""

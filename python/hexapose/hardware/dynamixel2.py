@@ -83,6 +83,15 @@ SYNC_READ = 0x82
 SYNC_WRITE = 0x83
 
 # X-series control table (e-Manual, XL430-W250, "Control Table")
+ADDR_DRIVE_MODE = 10  # 1 byte, EEPROM (written with the torque off only)
+DRIVE_MODE_TIME_BASED = 0x04
+"""Drive Mode's bit 2: the profile is time-based (Profile Velocity the time to reach a goal,
+ms; Profile Acceleration the time to accelerate, ms, 0: a rectangular profile, a constant
+speed); the servo's own direction (bit 0) is left as it is. From firmware 42 (e-Manual, X
+series, Drive Mode)."""
+TIME_BASED_PROFILE_FIRMWARE = 42
+ADDR_PROFILE_ACCELERATION = 108  # 4 bytes (time-based: ms)
+ADDR_PROFILE_VELOCITY = 112  # 4 bytes (time-based: ms; 0: no profile, each goal at once)
 ADDR_TORQUE_ENABLE = 64  # 1 byte
 ADDR_GOAL_POSITION = 116  # 4 bytes, signed
 ADDR_PRESENT_LOAD = 126  # 2 bytes, signed, 0.1 % of the servo's maximum torque, -1000 to 1000

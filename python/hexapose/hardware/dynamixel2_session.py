@@ -79,6 +79,12 @@ class DynamixelSession(ServoSession):
         self.present_ticks = np.full(self.mapping.addresses.shape, np.nan)
         self.model_numbers: dict[int, int] = {}
         """servo id -> the model number it answered the startup ping with"""
+        self.firmware: dict[int, int] = {}
+        """servo id -> the firmware version it answered the startup ping with"""
+        self.goal_profile_ms = 0
+        """ms: each goal reached at a constant speed over this long (the robot file's [servo]
+        goal_profile "linear", one control period: a time-based rectangular profile, set at the
+        startup, `set_goal_profile`); 0: the servos' profile left as it is"""
         self.present_replies = 0
         """heartbeat replies with a load so far (a new one: the arrays changed)"""
 
@@ -149,6 +155,8 @@ class DynamixelSession(ServoSession):
                 answered.add(s.servo_id)
                 if len(s.params) >= 2:
                     models[s.servo_id] = int.from_bytes(s.params[:2], "little")
+                if len(s.params) >= 3:
+                    self.firmware[s.servo_id] = s.params[2]
                 if s.error and s.servo_id in want:
                     self._raise_error(s)
             time.sleep(0.0005)
@@ -222,11 +230,68 @@ class DynamixelSession(ServoSession):
                         f"{math.degrees(q_now[leg, j]):.1f} deg, the plan starts at "
                         f"{math.degrees(q0[leg, j]):.1f} deg (tolerance "
                         f"{math.degrees(tolerance):.1f} deg); move it there first")
+        if self.goal_profile_ms > 0:
+            self.set_goal_profile(self.goal_profile_ms, timeout)
         for i in self.ids:
             s = self._request(dynamixel2.torque_enable(i, True), i, timeout)
             if s.error:
                 self._raise_error(s)
         self.restart_watch()
+
+    def _write(self, servo_id: int, address: int, data: bytes, timeout: float) -> None:
+        s = self._request(dynamixel2.write(servo_id, address, data), servo_id, timeout)
+        if s.error:
+            self._raise_error(s)
+
+    def _read_u8(self, servo_id: int, address: int, timeout: float) -> int:
+        s = self._request(dynamixel2.read(servo_id, address, 1), servo_id, timeout)
+        if s.error:
+            self._raise_error(s)
+        if not s.params:
+            raise SessionStop("servo_error", f"dynamixel id {servo_id}: no data in its reply to a read of "
+                                             f"address {address}")
+        return s.params[0]
+
+    def set_goal_profile(self, ms: int, timeout: float) -> None:
+        """Every servo to a time-based rectangular profile of `ms` (the robot file's [servo]
+        goal_profile "linear": each goal at a constant speed over one control period, as the
+        simulation moves its servos; docs/hardware.md, "The estimate in simulated time"): Drive Mode's
+        bit 2 (EEPROM: written only with the servo's torque off, its direction bit kept, and
+        read back), Profile Acceleration 0, Profile Velocity `ms`. Refused, before any torque
+        goes on, for a servo whose firmware predates the time-based profile, or whose Drive
+        Mode must be written while its torque is on: switching the torque off under a standing
+        robot would drop it."""
+        old = sorted(i for i in self.ids if self.firmware.get(i, 0) < dynamixel2.TIME_BASED_PROFILE_FIRMWARE)
+        if old:
+            raise SessionStop("servo_error",
+                              f"dynamixel id{'s' if len(old) > 1 else ''} {id_list(old)}: firmware "
+                              f"{self.firmware.get(old[0], 'unknown')} has no time-based profile (from "
+                              f"{dynamixel2.TIME_BASED_PROFILE_FIRMWARE}), which the robot file's [servo] "
+                              "goal_profile = \"linear\" needs: update the firmware (DYNAMIXEL Wizard) or "
+                              "use \"step\"")
+        for i in self.ids:
+            mode = self._read_u8(i, dynamixel2.ADDR_DRIVE_MODE, timeout)
+            if not mode & dynamixel2.DRIVE_MODE_TIME_BASED:
+                if self._read_u8(i, dynamixel2.ADDR_TORQUE_ENABLE, timeout):
+                    raise SessionStop("servo_error",
+                                      f"dynamixel id {i}: its Drive Mode (0x{mode:02X}) is not time-based, "
+                                      "which the robot file's [servo] goal_profile = \"linear\" needs, and "
+                                      "its torque is on: hexapose writes Drive Mode only with the torque "
+                                      "off, not under a robot that may be standing on it. Put the robot "
+                                      "down and switch its torque off (or power the servos off and on), "
+                                      "then start again")
+                self._write(i, dynamixel2.ADDR_DRIVE_MODE, bytes([mode | dynamixel2.DRIVE_MODE_TIME_BASED]),
+                            timeout)
+                back = self._read_u8(i, dynamixel2.ADDR_DRIVE_MODE, timeout)
+                if not back & dynamixel2.DRIVE_MODE_TIME_BASED:
+                    raise SessionStop("servo_error", f"dynamixel id {i}: its Drive Mode reads 0x{back:02X} "
+                                                     "after hexapose set it time-based: not set")
+                self.log.events.write({"event": "drive_mode", "t_s": self._now(), "id": i,
+                                       "was": mode, "now": back})
+            self._write(i, dynamixel2.ADDR_PROFILE_ACCELERATION, (0).to_bytes(4, "little"), timeout)
+            self._write(i, dynamixel2.ADDR_PROFILE_VELOCITY, int(ms).to_bytes(4, "little"), timeout)
+        self.log.events.write({"event": "goal_profile", "t_s": self._now(), "profile": "linear",
+                               "profile_velocity_ms": int(ms), "ids": list(self.ids)})
 
     def heartbeat_packet(self, ids: list[int]) -> bytes:
         """Sync Read (0x82) of Present Load, Velocity and Position (`HEARTBEAT_READ`; Present

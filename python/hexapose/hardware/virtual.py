@@ -83,6 +83,9 @@ class VirtualSettings:
     seed: int = 0
     settle_s: float = 0.3
     """s simulated at start, servos holding the stance, before the ports answer."""
+    drive_mode: int = 0
+    """Drive Mode every servo starts with (0: velocity-based profile, the factory's; 0x04:
+    time-based, as a robot set up once for `[servo] goal_profile = "linear"`)."""
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.imu_rate_hz) and self.imu_rate_hz > 0):
@@ -165,6 +168,16 @@ class VirtualRobot:
         self._where = {int(ids[leg, j]): (leg, j) for leg in range(ids.shape[0]) for j in range(3)}
         self._goal = np.zeros(ids.shape, dtype=np.int64)
         self._torque = np.ones(ids.shape, dtype=bool)
+        # the profile registers (Drive Mode, Profile Acceleration and Velocity), and where each
+        # servo's setpoint moves from and to, from when, over how long (s; 0: at once): a
+        # time-based rectangular profile moves it at a constant speed to each new goal
+        self._drive_mode = np.full(ids.shape, int(self.settings.drive_mode), dtype=np.int64)
+        self._profile_acceleration = np.zeros(ids.shape, dtype=np.int64)
+        self._profile_velocity = np.zeros(ids.shape, dtype=np.int64)
+        self._ramp_from = np.zeros(ids.shape)
+        self._ramp_to = np.zeros(ids.shape)
+        self._ramp_t0 = np.zeros(ids.shape)
+        self._ramp_s = np.zeros(ids.shape)
         self._errors: dict[int, tuple[int, int]] = {}  # id -> (error byte, hardware error)
         self._silent_ids: set[int] = set()
         m = self.sim.model
@@ -183,6 +196,8 @@ class VirtualRobot:
         self.model_numbers: dict[int, int] = {}
         """id -> the model number a servo reports to Ping (default the XL430's): tests set
         another to play a foreign servo."""
+        self.firmware_versions: dict[int, int] = {}
+        """id -> the firmware version a servo reports to Ping (default `FIRMWARE_VERSION`)."""
         self.counters = {"sync_writes": 0, "goal_updates": 0, "status_sent": 0,
                          "pings": 0, "reads": 0, "writes": 0, "bad_packets": 0,
                          "imu_frames": 0, "imu_frames_corrupted": 0, "imu_bytes_dropped": 0,
@@ -207,6 +222,7 @@ class VirtualRobot:
         self.sim.reset(q0, self.start_pose.position, self.start_pose.rotation)
         self.sim.settle(self.settings.settle_s)
         self._goal[:] = self.mapping.to_device(q0)
+        self._ramp_from = self._ramp_to = self.mapping.from_device(self._goal)  # no profile under way
         self._servo, self._imu = _Pty(), _Pty()
         self._thread = threading.Thread(target=self._loop, name="virtual-robot", daemon=True)
         self._thread.start()
@@ -325,7 +341,13 @@ class VirtualRobot:
             if due > 0:
                 n = min(due, chunk)
                 with self._lock:
-                    self.sim.step(n)
+                    if self._ramping():
+                        # a profile under way: its setpoint at every physics step
+                        for _ in range(n):
+                            self.sim.command(self._setpoints(self.sim.time + dt))
+                            self.sim.step(1)
+                    else:
+                        self.sim.step(n)
                 self.counters["sim_steps"] += n
                 self.counters["sim_catchup_max_steps"] = max(
                     self.counters["sim_catchup_max_steps"], due)
@@ -349,7 +371,26 @@ class VirtualRobot:
 
     def _apply_goals(self) -> None:
         q = self.mapping.from_device(self._goal)
-        self.sim.command(q)
+        t = self.sim.time
+        # a servo with a time-based rectangular profile (Drive Mode bit 2, Profile Velocity ms,
+        # Profile Acceleration 0) moves from where its setpoint is now to the goal at a constant
+        # speed over Profile Velocity; one without, at once
+        profiled = ((self._drive_mode & dynamixel2.DRIVE_MODE_TIME_BASED) != 0) & (self._profile_velocity > 0) \
+            & (self._profile_acceleration == 0)
+        self._ramp_from = np.where(profiled, self._setpoints(t), q)
+        self._ramp_to = q
+        self._ramp_t0 = np.full(q.shape, t)
+        self._ramp_s = np.where(profiled, self._profile_velocity * 1e-3, 0.0)
+        self.sim.command(self._setpoints(t))
+
+    def _setpoints(self, t: float) -> np.ndarray:
+        """(n_legs, 3) rad: the servos' setpoints at sim time `t` (their profiles)."""
+        with np.errstate(invalid="ignore", divide="ignore"):
+            f = np.where(self._ramp_s > 0.0, np.clip((t - self._ramp_t0) / self._ramp_s, 0.0, 1.0), 1.0)
+        return np.where(f >= 1.0, self._ramp_to, self._ramp_from + f * (self._ramp_to - self._ramp_from))
+
+    def _ramping(self) -> bool:
+        return bool(np.any((self._ramp_s > 0.0) & (self.sim.time < self._ramp_t0 + self._ramp_s)))
 
     def _set_torque(self, servo_id: int, on: bool) -> None:
         leg, j = self._where[servo_id]
@@ -405,7 +446,17 @@ class VirtualRobot:
             self.counters["writes"] += 1
             address = int.from_bytes(params[:2], "little")
             data = params[2:]
-            if address == dynamixel2.ADDR_TORQUE_ENABLE and len(data) == 1:
+            leg, j = self._where[sid]
+            if address == dynamixel2.ADDR_DRIVE_MODE and len(data) == 1:
+                if self._torque[leg, j]:
+                    self._reply(sid, error=0x07)  # access error: EEPROM with the torque on
+                    return
+                self._drive_mode[leg, j] = data[0]
+            elif address == dynamixel2.ADDR_PROFILE_ACCELERATION and len(data) == 4:
+                self._profile_acceleration[leg, j] = int.from_bytes(data, "little")
+            elif address == dynamixel2.ADDR_PROFILE_VELOCITY and len(data) == 4:
+                self._profile_velocity[leg, j] = int.from_bytes(data, "little")
+            elif address == dynamixel2.ADDR_TORQUE_ENABLE and len(data) == 1:
                 self._set_torque(sid, bool(data[0]))
             elif address == dynamixel2.ADDR_GOAL_POSITION and len(data) == 4:
                 leg, j = self._where[sid]
@@ -417,7 +468,7 @@ class VirtualRobot:
 
     def _ping_params(self, servo_id: int) -> bytes:
         model = self.model_numbers.get(servo_id, XL430_MODEL_NUMBER)
-        return model.to_bytes(2, "little") + bytes([FIRMWARE_VERSION])
+        return model.to_bytes(2, "little") + bytes([self.firmware_versions.get(servo_id, FIRMWARE_VERSION)])
 
     def _present_load(self, servo_id: int) -> int:
         """Present Load (0.1 %): the simulated servo's torque on its joint against the robot
@@ -438,6 +489,9 @@ class VirtualRobot:
         block covers them whole, zeros elsewhere, as a block read of a real servo returns."""
         leg, j = self._where[sid]
         registers = (
+            (dynamixel2.ADDR_DRIVE_MODE, 1, lambda: int(self._drive_mode[leg, j])),
+            (dynamixel2.ADDR_PROFILE_ACCELERATION, 4, lambda: int(self._profile_acceleration[leg, j])),
+            (dynamixel2.ADDR_PROFILE_VELOCITY, 4, lambda: int(self._profile_velocity[leg, j])),
             (dynamixel2.ADDR_TORQUE_ENABLE, 1, lambda: int(self._torque[leg, j])),
             (dynamixel2.ADDR_HARDWARE_ERROR_STATUS, 1, lambda: self._errors.get(sid, (0, 0))[1]),
             (dynamixel2.ADDR_PRESENT_LOAD, 2, lambda: self._present_load(sid)),

@@ -21,7 +21,10 @@ off when asked to. The same bodies serve `hexapose drive` and `hexapose run` (`l
   bias of the seed, noise, 200 Hz sample and hold, 5 ms latency, 16-bit resolution), the truth
   stays what the supervisor measures and `true_attitude` gives; without it (the default) the
   attitude is the truth itself, bit for bit. `friction` sets the feet's and the ground's
-  tangential friction coefficient (default the simulation's, 1).
+  tangential friction coefficient (default the simulation's, 1). `load_source` "servos" gives
+  the controller the feet's loads a real robot would estimate from its servos instead of the
+  contact forces (`foot_loads`); the robot file's `[servo] goal_profile = "linear"` moves each
+  servo's setpoint to its goal at a constant speed over the tick (`send`, `advance`).
 - `HardwareBody` (`runtime.hardware_body`): the real robot over its serial links.
 """
 
@@ -290,8 +293,10 @@ class SimBody:
         what a real robot's `HardwareBody.foot_loads` makes of its servos' Present Load: the
         simulated servos' torques as Present Load reports them (`hardware.foot_loads.present_load`:
         0.1 % of `[servo] max_torque`), every servo read at this instant with its joint's
-        angle, through the static model at the sensor's attitude (`hardware.foot_loads.foot_loads`).
-        The supervisor judges the truth either way (`measure`)."""
+        angle, through the static model at the sensor's attitude, the rotors' inertia taken off
+        with the joints' accelerations between two velocity readings (`hardware.foot_loads`;
+        docs/hardware.md, "The estimate in simulated time"). The supervisor judges the truth
+        either way (`measure`)."""
         if self.load_source == "contacts":
             return self.feet()[0]
         sim = self.sim

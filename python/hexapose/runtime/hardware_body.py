@@ -76,13 +76,13 @@ class HardwareBody:
     def __init__(self, robot: Robot, settings: RunSettings, rate: float, out: Any,
                  heading0: float = 0.0, live_queue: Any = None,
                  planned: "CheckedCommands | None" = None) -> None:
-        if robot.spec.servo.goal_profile != "step":
-            # the simulation would move to each goal over a period that the real servos,
-            # not set up for it, take at once: refused before any port is opened
+        if robot.spec.servo.goal_profile != "step" and settings.servo != "dynamixel2":
+            # the simulation would move to each goal over a period that these servos take at
+            # once: refused before any port is opened
             raise HexaposeError(f"the robot file's [servo] goal_profile = \"{robot.spec.servo.goal_profile}\" "
-                                "is the simulated servos' only: hexapose does not set a real robot's servos "
-                                "to it yet (a DYNAMIXEL X's time-based profile; docs/hardware.md, \"Goals that "
-                                "do not jump\"); use \"step\" (the default) on the robot")
+                                f"needs servos hexapose can set to it: a DYNAMIXEL X's time-based profile "
+                                f"(--servo dynamixel2), not {settings.servo} (docs/hardware.md, \"The estimate "
+                                "in simulated time\"); use \"step\" (the default) here")
         self.robot = robot
         self.settings = settings
         self.rate = rate
@@ -132,6 +132,9 @@ class HardwareBody:
         if isinstance(self.bus, DynamixelSession):
             self.bus.read_loads = self.read_loads
             self.bus.needs_loads = self.wants_loads
+            if self.robot.spec.servo.goal_profile == "linear":
+                # each goal over one control period (whole ms, the register's unit)
+                self.bus.goal_profile_ms = max(1, int(round(1e3 / self.rate)))
         if self.imu_link is not None:
             try:
                 self.imu_link.reset_input()
