@@ -137,16 +137,26 @@ def test_the_session_keeps_each_servos_latest_load_and_position_and_no_load_from
         block = (-30 - int(servo_id)).to_bytes(2, "little", signed=True) + bytes(4) + (2000 + int(servo_id)).to_bytes(4, "little")
         link.data += dynamixel2.status_packet(int(servo_id), 0, block)
     session.poll()
-    logs.close()
     assert session.present_replies == 18
     leg, j = (int(x) for x in np.argwhere(mapping.addresses == 5)[0])
     expected_load = -30.0 - mapping.addresses
     expected_load[leg, j] = np.nan
     np.testing.assert_array_equal(session.present_load, expected_load)
     np.testing.assert_array_equal(session.present_ticks, 2000.0 + mapping.addresses)
-    # servo.csv has every reply's position and raw 126, the XM's too
+    # each servo's Present Velocity (offset 2 of the block) and the one before, with their
+    # reply times: the joints' accelerations for the rotors' share of the loads
+    assert np.isnan(session.velocity_before).all() and (session.present_velocity == 0).all()
+    for servo_id in mapping.addresses.reshape(-1):
+        block = bytes(2) + (7 * int(servo_id)).to_bytes(4, "little", signed=True) + (2000).to_bytes(4, "little")
+        link.data += dynamixel2.status_packet(int(servo_id), 0, block)
+    session.poll()
+    assert (session.velocity_before == 0).all()
+    np.testing.assert_array_equal(session.present_velocity, 7.0 * mapping.addresses)
+    assert (session.velocity_time > session.velocity_time_before).all()
+    logs.close()
+    # servo.csv has every reply's position and raw 126, the XM's too (both heartbeats)
     rows = (tmp_path / "servo.csv").read_text().splitlines()
-    assert rows[0] == "t_s,id,error,present_position,present_load" and len(rows) == 19
+    assert rows[0] == "t_s,id,error,present_position,present_load" and len(rows) == 37
     assert rows[5].split(",")[1:] == ["5", "0", "2005", "-35"]
 
 

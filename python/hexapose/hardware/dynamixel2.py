@@ -336,6 +336,14 @@ class StatusPacket:
         return int.from_bytes(self.params[:4], "little", signed=True)
 
 
+def heartbeat_velocity(params: bytes) -> int:
+    """Present Velocity (0.229 rev/min) of a status packet's data read from `HEARTBEAT_READ`
+    (at its offset 2)."""
+    if len(params) < HEARTBEAT_READ[1]:
+        raise FrameError(f"a heartbeat status has {len(params)} data bytes, {HEARTBEAT_READ[1]} needed")
+    return int.from_bytes(params[2:6], "little", signed=True)
+
+
 def heartbeat_values(params: bytes) -> tuple[int, int]:
     """(Present Load in 0.1 %, Present Position in ticks) of a status packet's data read from
     `HEARTBEAT_READ` (Present Load at its offset 0, Present Position at 6)."""

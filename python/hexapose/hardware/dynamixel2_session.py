@@ -77,6 +77,15 @@ class DynamixelSession(ServoSession):
         none yet); with `present_ticks` (Present Position, ticks), what
         `hardware.foot_loads` turns into the feet's loads"""
         self.present_ticks = np.full(self.mapping.addresses.shape, np.nan)
+        shape = self.mapping.addresses.shape
+        self.present_velocity = np.full(shape, np.nan)
+        """(n_legs, 3) Present Velocity (0.229 rev/min) of each servo's latest heartbeat reply
+        and its perf_counter time (`velocity_time`); the reply's before (`velocity_before`,
+        `velocity_time_before`; NaN: none yet): the joints' accelerations for the rotors' share
+        of the loads (`HardwareBody.foot_loads`)"""
+        self.velocity_time = np.full(shape, np.nan)
+        self.velocity_before = np.full(shape, np.nan)
+        self.velocity_time_before = np.full(shape, np.nan)
         self.model_numbers: dict[int, int] = {}
         """servo id -> the model number it answered the startup ping with"""
         self.firmware: dict[int, int] = {}
@@ -110,6 +119,10 @@ class DynamixelSession(ServoSession):
                     if self.model_numbers.get(s.servo_id) in PRESENT_LOAD_MODELS:
                         self.present_load[joint] = load
                     self.present_ticks[joint] = position
+                    self.velocity_before[joint] = self.present_velocity[joint]
+                    self.velocity_time_before[joint] = self.velocity_time[joint]
+                    self.present_velocity[joint] = dynamixel2.heartbeat_velocity(s.params)
+                    self.velocity_time[joint] = now
                     self.present_replies += 1
             elif len(s.params) >= 4:  # the startup's Present Position
                 position = s.u32()
