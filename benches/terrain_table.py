@@ -118,6 +118,7 @@ def walk_of(job: dict[str, Any]) -> Any:
                     sensor=job["sensor"], friction=job["friction"], loads=job.get("loads", False),
                     load_source=job.get("load_source", "contacts"),
                     goal_profile=job.get("goal_profile"), contact_load=job.get("contact_load"),
+                    servos_per_tick=job.get("servos_per_tick", 0),
                     # a test's shorter walk (tests/test_terrain_criteria.py); the table's:
                     # `walk_s_of` (20 s; the ripple 30 s, the wave 55 s), 3 s
                     walk_s=job.get("walk_s", walk_s_of(job["gait"])), stand_s=job.get("stand_s", 3.0),
@@ -235,6 +236,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--load-source", choices=LOAD_SOURCES, default="contacts",
                     help="the loads fed to the controller: the simulated contact forces (default) or "
                          "the estimate a real robot makes from its servos' torques (servos)")
+    ap.add_argument("--servos-per-tick", type=options.non_negative_int, default=0, metavar="K",
+                    help="with --load-source servos, K servos read a tick in turn, as a heartbeat reads "
+                         "them (4: the 50 ms heartbeat at 100 Hz; default 0: every servo every tick)")
     ap.add_argument("--goal-profile", choices=GOAL_PROFILES, default=None,
                     help="the robot file's [servo] goal_profile for every walk (default the file's, step; "
                          "linear: each goal at a constant speed over one period, for --load-source servos)")
@@ -271,6 +275,8 @@ def main(argv: list[str] | None = None) -> int:
         ap.error("--jobs must be >= 1")
     if not args.loads and args.load_source != "contacts":
         ap.error("--load-source is where the loads come from: --flags feeds none")
+    if args.servos_per_tick and args.load_source != "servos":
+        ap.error("--servos-per-tick is how the servos are read: it needs --load-source servos")
     t_start = time.perf_counter()
     kept_note = None
     if args.from_json is not None:
@@ -291,6 +297,7 @@ def main(argv: list[str] | None = None) -> int:
             j["loads"] = args.loads
             j["load_source"] = args.load_source
             j["goal_profile"] = args.goal_profile
+            j["servos_per_tick"] = args.servos_per_tick
             j["contact_load"] = args.contact_load
             j["landing_lag"] = args.landing_lag
             j["min_sensed_swing"] = args.min_sensed_swing
@@ -324,6 +331,7 @@ def main(argv: list[str] | None = None) -> int:
             f"{' --shift %g' % args.shift if args.shift else ''}"
             f"{' --flags' if not args.loads else ''}"
             f"{' --load-source ' + args.load_source if args.load_source != 'contacts' else ''}"
+            f"{' --servos-per-tick %d' % args.servos_per_tick if args.servos_per_tick else ''}"
             f"{' --goal-profile ' + args.goal_profile if args.goal_profile is not None else ''}"
             f"{' --contact-load %g' % args.contact_load if args.contact_load is not None else ''}"
             f"{' --landing-lag %g' % args.landing_lag if args.landing_lag is not None else ''}"

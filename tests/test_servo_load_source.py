@@ -186,3 +186,37 @@ def test_a_linear_goal_profile_moves_the_setpoint_to_each_goal_at_a_constant_spe
     step.sim.command = lambda q, qd=None: sent.append(np.array(q))
     step.send(q1, 0)
     assert len(sent) == 1 and np.array_equal(sent[0], q1)
+
+
+def test_a_heartbeats_share_reads_each_servo_in_turn_and_its_foot_only_once_all_three_answered():
+    from hexapose.runtime.servo_readings import ServoReadings
+
+    robot = Robot.default()
+    q = robot.solve(robot.stance_pose)
+    every = ServoReadings(robot)
+    turn = ServoReadings(robot, 4)  # the 50 ms heartbeat's share at 100 Hz
+    R = np.eye(3)
+    for k in range(12):
+        t = 0.01 * k
+        qd = np.full((6, 3), 0.2 * k)  # every joint speeding up at 20 rad/s^2
+        tau = np.full((6, 3), 0.01 * k)
+        every.read(t, q, tau, qd)
+        turn.read(t, q, tau, qd)
+        turn.read(t, q, tau + 1.0, qd)  # a second call at the same instant reads nothing
+        if k == 0:
+            # servos 0-3 answered: leg 1 (0-2) known, leg 2 only its coxa
+            assert np.isfinite(turn.loads(R)[0]) and np.isnan(turn.loads(R)[1:]).all()
+            assert (turn.t[:4] == 0.0).all() and np.isnan(turn.t[4:]).all()
+    # each servo's time that of its last turn (tick k reads servos 4k to 4k + 3, mod 18: every
+    # 4 or 5 ticks); the acceleration between its own two readings
+    assert np.isfinite(turn.loads(R)).all()
+    last = [max(k for k in range(12) if (i - 4 * k) % 18 < 4) for i in range(18)]
+    np.testing.assert_allclose(turn.t, 0.01 * np.array(last), atol=1e-12)
+    np.testing.assert_allclose(turn.tau, 0.01 * np.array(last), atol=0.005)  # 0.1 % of 5 N m
+    np.testing.assert_allclose(turn.qdd, 20.0, rtol=0.02)  # Present Velocity's 0.024 rad/s steps
+    np.testing.assert_allclose(every.qdd, 20.0, rtol=0.1)
+    assert (every.t == 0.11).all()
+    with pytest.raises(ValueError, match="servos_per_tick must be a whole number from 0"):
+        ServoReadings(robot, 19)
+    with pytest.raises(HexaposeError, match="needs load_source"):
+        SimBody(robot, servos_per_tick=4)

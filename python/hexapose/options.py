@@ -272,17 +272,23 @@ def add_sim_body_options(p: argparse.ArgumentParser) -> None:
                    help="with --loads, the simulated feet's loads the controller is given: the "
                         "contact forces (the truth, default) or servos (what a real robot "
                         "estimates from its servos' Present Load: docs/hardware.md)")
+    p.add_argument("--servos-per-tick", type=non_negative_int, metavar="K", default=0,
+                   help="with --load-source servos, K servos read a tick in turn, as a real bus's "
+                        "heartbeat reads them (4: the 50 ms heartbeat at 100 Hz on 1 Mbaud; default "
+                        "0: every servo every tick)")
 
 
 def sim_body_options_used(args: argparse.Namespace) -> bool:
     return args.sensor != "perfect" or args.sensor_seed != 0 or args.sensor_drift != 0.0 \
-        or args.friction is not None or args.load_source != "contacts"
+        or args.friction is not None or args.load_source != "contacts" or args.servos_per_tick != 0
 
 
 def load_source_of(args: argparse.Namespace) -> str:
     """--load-source, which needs --loads (the flags are made from the contact forces)."""
     if args.load_source != "contacts" and not args.loads:
         raise CliError("--load-source is where the loads given to the controller come from: it needs --loads")
+    if args.servos_per_tick and args.load_source != "servos":
+        raise CliError("--servos-per-tick is how the simulated servos are read: it needs --load-source servos")
     return args.load_source
 
 

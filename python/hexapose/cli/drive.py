@@ -139,7 +139,7 @@ def _cmd_drive(args: argparse.Namespace) -> int:
         run_settings = real_robot_settings(args, args.watchdog_ms / 1e3)
         if args.sim_time or ground_options_used(args) or sim_body_options_used(args):
             raise CliError("--sim-time, --slope-deg, --ledge-height, --stones-height, --sensor, --sensor-seed, "
-                           "--sensor-drift, --friction and --load-source are for the simulated robot, not with --servo-port")
+                           "--sensor-drift, --friction, --load-source and --servos-per-tick are for the simulated robot, not with --servo-port")
         body = HardwareBody(robot, run_settings, args.rate, out)
     else:
         if args.imu_port is not None or args.servo is not None:
@@ -149,7 +149,8 @@ def _cmd_drive(args: argparse.Namespace) -> int:
         ground = ground_from_args(args)
 
         body = SimBody(robot, ground=ground, sensor=sensor_settings(args.sensor, args.sensor_seed, args.sensor_drift),
-                       friction=args.friction, load_source=load_source_of(args))
+                       friction=args.friction, load_source=load_source_of(args),
+                       servos_per_tick=args.servos_per_tick)
         if args.sim_time:
             # simulated time runs as fast as the machine goes: bounded before the first tick by
             # its physics steps and its recording's samples (hexapose.limits)

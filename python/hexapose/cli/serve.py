@@ -102,7 +102,7 @@ def _cmd_serve(args: argparse.Namespace) -> int:
             raise CliError("--slope-deg, --ledge-height and --stones-height are for the simulated robot")
         ground = ground_from_args(args)
     if sim_body_options_used(args) and (args.servo_port is not None or args.kinematics):
-        raise CliError("--sensor, --sensor-seed, --sensor-drift, --friction and --load-source are for the simulated robot")
+        raise CliError("--sensor, --sensor-seed, --sensor-drift, --friction, --load-source and --servos-per-tick are for the simulated robot")
     if args.loads and args.kinematics:
         raise CliError("--loads feeds the feet's loads to the controller: the kinematics mode has none")
     if args.log_ticks and args.kinematics:
@@ -129,7 +129,8 @@ def _cmd_serve(args: argparse.Namespace) -> int:
 
         # a start the ground cannot hold is refused here
         body = SimBody(robot, ground=ground, sensor=sensor_settings(args.sensor, args.sensor_seed, args.sensor_drift),
-                       friction=args.friction, load_source=load_source_of(args))
+                       friction=args.friction, load_source=load_source_of(args),
+                       servos_per_tick=args.servos_per_tick)
 
         def make_body() -> Any:
             return body

@@ -85,6 +85,9 @@ class RampWalk:
     load_source: str = "contacts"
     """with `loads`, where they come from (`runtime.bodies.LOAD_SOURCES`): the simulated contact
     forces, or the estimate a real robot makes from its servos' torques (`SimBody.foot_loads`)"""
+    servos_per_tick: int = 0
+    """with the servos' estimate, how many servos a tick are read, in turn (a heartbeat's share:
+    4 at 100 Hz on 1 Mbaud); 0: every servo every tick"""
     goal_profile: str | None = None
     """the robot file's `[servo] goal_profile` for this walk (None: the file's, "step"); with the
     servos' estimate, "linear" (docs/hardware.md, "The estimate in simulated time")"""
@@ -244,7 +247,7 @@ def run_ramp(robot: Robot, walk: RampWalk, out: pathlib.Path, report: bool = Tru
                             limits=limits or None)
     body = SimBody(robot, ground=ground, sensor=sensor_settings(walk.sensor, walk.sensor_seed),
                    friction=walk.friction, limb_collision=walk.limb_collision,
-                   load_source=walk.load_source)
+                   load_source=walk.load_source, servos_per_tick=walk.servos_per_tick)
     result = drive(controller, body, ramp_script(walk),
                    DriveSettings(duration=walk.duration, sim_time=True, contacts=walk.contacts,
                                  loads=walk.loads and walk.contacts, report=report), out)

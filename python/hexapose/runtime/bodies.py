@@ -38,9 +38,8 @@ import numpy as np
 
 from ..errors import HexaposeError
 from ..robot import Robot
-from ..hardware.dynamixel2 import LOAD_FULL_SCALE, VELOCITY_UNIT_RAD_S
-from ..hardware.foot_loads import foot_loads, joint_accelerations, present_load, present_velocity
 from ..hardware.log import EventLog
+from .servo_readings import ServoReadings
 from .supervisor import Measurement
 
 if TYPE_CHECKING:  # the simulation (mujoco) is imported only when a SimBody is made
@@ -105,7 +104,8 @@ class SimBody:
 
     def __init__(self, robot: Robot, settle_s: float = 0.3, ground: "GroundSettings | None" = None,
                  sensor: "ImuSettings | None" = None, friction: float | None = None,
-                 limb_collision: str = "terrain", load_source: str = "contacts") -> None:
+                 limb_collision: str = "terrain", load_source: str = "contacts",
+                 servos_per_tick: int = 0) -> None:
         import dataclasses
 
         from ..hardware.virtual import REALTIME_SIM
@@ -115,6 +115,14 @@ class SimBody:
             raise HexaposeError(f"load_source must be one of {', '.join(LOAD_SOURCES)}, got {load_source!r}")
         self.robot = robot
         self.load_source = load_source
+        # the simulated servos read as a bus reads them (`load_source` "servos"): every servo a
+        # tick, or `servos_per_tick` in turn (a heartbeat's share)
+        if servos_per_tick and load_source != "servos":
+            raise HexaposeError("servos_per_tick is how the simulated servos are read: it needs load_source \"servos\"")
+        try:
+            self._readings = ServoReadings(robot, servos_per_tick) if load_source == "servos" else None
+        except ValueError as exc:
+            raise HexaposeError(str(exc)) from None
         # flat unless a ramp, a step or stones rise (the drive's contact signal is on by default then)
         self.flat_ground = ground is None or ground.is_flat
         sim = REALTIME_SIM if ground is None else dataclasses.replace(REALTIME_SIM, ground=ground)
@@ -143,10 +151,6 @@ class SimBody:
         self._goal_from: np.ndarray | None = None
         self._goal: np.ndarray | None = None
         self._ramp = False
-        # the servos' last velocity reading (sim time, rad/s as Present Velocity reads it) and
-        # the joints' accelerations between the last two (`foot_loads`, "servos")
-        self._velocity: tuple[float, np.ndarray] | None = None
-        self._accelerations: tuple[float, np.ndarray] | None = None
         self.start_pose()  # a start the ground cannot hold is refused here, before anything runs
 
     def start_pose(self) -> tuple[np.ndarray, np.ndarray]:
@@ -188,7 +192,8 @@ class SimBody:
     def start(self, q0: np.ndarray, events: EventLog, t0: float) -> None:
         p_WB, R_WB = self.start_pose()
         self._feet = None  # a body started again (serve's restarts) reads its feet afresh
-        self._velocity = self._accelerations = None
+        if self._readings is not None:
+            self._readings.reset()
         self._friction_ticks = self._friction_at_cone = 0
         self._friction_peak = 0.0
         self._penetration = (0.0, "", 0.0)
@@ -292,30 +297,17 @@ class SimBody:
         `load_source` "contacts" the simulated contact forces (`feet`, the truth); with "servos"
         what a real robot's `HardwareBody.foot_loads` makes of its servos' Present Load: the
         simulated servos' torques as Present Load reports them (`hardware.foot_loads.present_load`:
-        0.1 % of `[servo] max_torque`), every servo read at this instant with its joint's
-        angle, through the static model at the sensor's attitude, the rotors' inertia taken off
+        0.1 % of `[servo] max_torque`) with its joint's angle and velocity, through the static
+        model at the sensor's attitude, the rotors' inertia taken off
         with the joints' accelerations between two velocity readings (`hardware.foot_loads`;
-        docs/hardware.md, "The estimate in simulated time"). The supervisor judges the truth
-        either way (`measure`)."""
-        if self.load_source == "contacts":
+        docs/hardware.md, "The estimate in simulated time"); every servo read every tick, or
+        `servos_per_tick` in turn as a heartbeat reads them (`servo_readings.ServoReadings`).
+        The supervisor judges the truth either way (`measure`)."""
+        if self._readings is None:
             return self.feet()[0]
         sim = self.sim
-        max_torque = float(self.robot.spec.servo.max_torque)
-        tau = present_load(sim.joint_torques(), max_torque) / LOAD_FULL_SCALE * max_torque
-        return np.ascontiguousarray(foot_loads(self.robot, self.attitude(), sim.joint_angles(), tau,
-                                               self._joint_accelerations()), dtype=np.float64)
-
-    def _joint_accelerations(self) -> np.ndarray:
-        """rad/s^2: each joint's acceleration between the servos' last two velocity readings
-        (Present Velocity's resolution), one a tick: as a real robot knows it (`foot_loads`
-        takes the rotors' share off with it); 0 before the second reading."""
-        t = self.sim.time
-        if self._accelerations is None or self._accelerations[0] != t:
-            v = present_velocity(self.sim.joint_velocities()) * VELOCITY_UNIT_RAD_S
-            a = np.zeros_like(v) if self._velocity is None else \
-                joint_accelerations(v, t, self._velocity[1], self._velocity[0])
-            self._velocity, self._accelerations = (t, v), (t, a)
-        return self._accelerations[1]
+        self._readings.read(sim.time, sim.joint_angles(), sim.joint_torques(), sim.joint_velocities())
+        return self._readings.loads(self.attitude())
 
     def measure(self) -> Measurement:
         """The truth after the last physics step: the body's attitude and x, y in the
@@ -358,7 +350,8 @@ class SimBody:
                 "sensor": "perfect" if self.sensor is None else dataclasses_asdict(self.sensor),
                 # (said only where the controller's loads were not the contact forces, so that
                 # every earlier run's summary stays as it was)
-                **({"load_source": self.load_source} if self.load_source != "contacts" else {})}
+                **({"load_source": self.load_source, "servos_per_tick": self._readings.per_tick}
+                   if self._readings is not None else {})}
 
 
 def dataclasses_asdict(x: Any) -> dict[str, Any]:
