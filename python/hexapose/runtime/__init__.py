@@ -11,6 +11,8 @@ supervisor and the one recorder. Every job that runs in real time (`hexapose dri
   planned trajectory played sample by sample (`run`);
 - `bodies`: what the loop drives, behind one small interface (`Body`): `SimBody`, MuJoCo in
   process stepped to the clock;
+- `servo_readings`: the simulated servos read as a bus reads them (`ServoReadings`, the
+  simulated body's `servos` load source);
 - `hardware_body`: `HardwareBody`, the servo bus and attitude sensor over the serial links
   (`hardware`: the protocol's session, the sensor's reader, the watchdogs);
 - `supervisor`: the rules that stop a body that does not do what it was commanded;
