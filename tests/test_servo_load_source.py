@@ -220,3 +220,23 @@ def test_a_heartbeats_share_reads_each_servo_in_turn_and_its_foot_only_once_all_
         ServoReadings(robot, 19)
     with pytest.raises(HexaposeError, match="needs load_source"):
         SimBody(robot, servos_per_tick=4)
+
+
+def test_the_rotors_share_comes_off_only_where_the_goals_glide():
+    # with goals that jump a reading catches a part of the tick's sawtooth that two velocity
+    # readings cannot give (docs/hardware.md): the rotors' term is for goals that glide only
+    from hexapose.hardware.foot_loads import rotors_removed
+    from hexapose.runtime.servo_readings import ServoReadings
+
+    step, linear = Robot.default(), _robot_with("linear")
+    assert not rotors_removed(step) and rotors_removed(linear)
+    q = step.solve(step.stance_pose)
+    tau = np.full((6, 3), 0.3)
+    for robot in (step, linear):
+        r = ServoReadings(robot)
+        r.read(0.0, q, tau, np.zeros((6, 3)))
+        r.read(0.01, q, tau, np.full((6, 3), 2.0))  # 200 rad/s^2 at every joint (a swing's)
+        static = robot.foot_forces(np.eye(3), q, r.tau.reshape(6, 3))[:, 2]
+        moving = robot.foot_forces(np.eye(3), q, r.tau.reshape(6, 3), r.qdd.reshape(6, 3))[:, 2]
+        assert np.abs(moving - static).max() > 0.4  # the term matters at this acceleration
+        np.testing.assert_array_equal(r.loads(np.eye(3)), moving if robot is linear else static)

@@ -34,7 +34,7 @@ from .calibration import JointMapping
 from .dynamixel2 import LOAD_FULL_SCALE, VELOCITY_UNIT_RAD_S
 from .dynamixel2_session import LOADS_NEED
 
-__all__ = ["present_load", "present_velocity", "joint_accelerations", "joint_torques", "joint_angles", "foot_loads", "stale_feet", "loads_problem"]
+__all__ = ["present_load", "present_velocity", "joint_accelerations", "rotors_removed", "joint_torques", "joint_angles", "foot_loads", "stale_feet", "loads_problem"]
 
 
 def present_load(tau: np.ndarray, max_torque: float) -> np.ndarray:
@@ -78,6 +78,16 @@ def joint_torques(load: np.ndarray, mapping: JointMapping, max_torque: float) ->
         raise ValueError(f"max_torque must be a torque > 0 N m, got {max_torque!r}")
     load = np.asarray(load, dtype=np.float64)
     return mapping.direction * load / LOAD_FULL_SCALE * max_torque
+
+
+def rotors_removed(robot: Robot) -> bool:
+    """Whether a load estimate takes the rotors' share off its servos' torques: where the robot
+    file's goals glide (`[servo] goal_profile = "linear"`). Where each goal jumps, a rotor's
+    acceleration at a reading is a part of the tick's sawtooth that two velocity readings a
+    heartbeat apart cannot give, and taking their mean off was worse (a flat tripod walk on the
+    50 ms heartbeat's reads: 0.27 against 0.39 m at 100 Hz, stopped `unloaded` against completed
+    at 200 Hz; docs/hardware.md, "The estimate in simulated time")."""
+    return robot.spec.servo.goal_profile == "linear"
 
 
 def foot_loads(robot: Robot, R_WB: np.ndarray, q: np.ndarray, tau: np.ndarray,
