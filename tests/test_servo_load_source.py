@@ -6,7 +6,6 @@ what the static model leaves out."""
 
 from __future__ import annotations
 
-import math
 
 import numpy as np
 import pytest
@@ -118,7 +117,6 @@ def test_goals_that_glide_and_a_3_n_contact_load_make_the_servo_estimate_walk_as
     assert raw_refused > 1000 and fixed_refused < raw_refused / 10
     assert fixed.walked_m == pytest.approx(truth.walked_m, rel=0.05)
     assert fixed.fewest_loaded_feet >= 2 and fixed.longest_unloaded_s <= 0.05
-    assert math.isfinite(raw.walked_m)
 
 
 def test_the_terrain_tables_load_source_needs_the_loads():

@@ -94,10 +94,11 @@ def foot_loads(robot: Robot, R_WB: np.ndarray, q: np.ndarray, tau: np.ndarray,
                qdd: np.ndarray | None = None) -> np.ndarray:
     """(n_legs,) N: each foot's load along the up (against gravity), read back from its
     servos' torques `tau` (n_legs, 3) N m at the present joints `q` (n_legs, 3) rad with the
-    body at attitude `R_WB` (3, 3; the sensor's, W's z up), the rotors' share taken off where
-    the joints' accelerations `qdd` (n_legs, 3) rad/s^2 are given (`joint_accelerations`); NaN
-    where a joint is unknown or the leg is at a singularity."""
-    return robot.foot_forces(R_WB, q, tau, qdd)[:, 2]
+    body at attitude `R_WB` (3, 3; the sensor's, W's z up), the rotors' share taken off with
+    the joints' accelerations `qdd` (n_legs, 3) rad/s^2 (`joint_accelerations`) where the
+    robot's goals glide (`rotors_removed`; `qdd` is not used otherwise); NaN where a joint is
+    unknown or the leg is at a singularity."""
+    return robot.foot_forces(R_WB, q, tau, qdd if rotors_removed(robot) else None)[:, 2]
 
 
 def stale_feet(addresses: np.ndarray, last_reply: dict[int, float], now: float,

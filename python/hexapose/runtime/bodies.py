@@ -146,10 +146,10 @@ class SimBody:
         self.steps = 0
         self.max_catchup = 0
         self._feet: tuple[float, np.ndarray, np.ndarray] | None = None  # (sim time, loads, contact x)
-        # [servo] goal_profile "linear": the goal the setpoint moves from and to, and whether
-        # the next `advance` moves it (None: "step", each goal at once)
-        self._goal_from: np.ndarray | None = None
-        self._goal: np.ndarray | None = None
+        # [servo] goal_profile "linear" (else "step": each goal at once): the goal the setpoint
+        # moves from and to, and whether the next `advance` moves it
+        self._linear = robot.spec.servo.goal_profile == "linear"
+        self._goal_from = self._goal = np.zeros((robot.n_legs, 3))
         self._ramp = False
         self.start_pose()  # a start the ground cannot hold is refused here, before anything runs
 
@@ -198,7 +198,7 @@ class SimBody:
         self._friction_peak = 0.0
         self._penetration = (0.0, "", 0.0)
         self.sim.reset(q0, p_WB, R_WB)
-        if self.robot.spec.servo.goal_profile == "linear":
+        if self._linear:
             self._goal_from, self._goal, self._ramp = q0.copy(), np.array(q0, dtype=np.float64), False
         self.sim.settle(self.settle_s)  # the feet take the weight before the clock starts
         if self.sensor is not None:
@@ -213,7 +213,7 @@ class SimBody:
                       "timestep_s": self.sim.timestep, "settled_s": self.settle_s})
 
     def send(self, q: np.ndarray, k: int) -> None:
-        if self._goal is None:  # [servo] goal_profile "step": the goal at once
+        if not self._linear:  # the goal at once
             self.sim.command(q)
             return
         # "linear": from the last goal to this one over the steps to the next tick (`advance`)
@@ -225,24 +225,21 @@ class SimBody:
         # floored one step short by round-off)
         due = int((now - self._wall0) / dt + 1e-9) - int(round((self.sim.time - self._sim0) / dt))
         if due > 0:
-            if self._ramp:
-                # [servo] goal_profile "linear": the setpoint moves to the goal at a constant
-                # speed over this tick's steps, as a DYNAMIXEL's time-based profile of one period
-                self._ramp = False
-                step = (self._goal - self._goal_from) / due
+            ramp, self._ramp = self._ramp, False
+            if not ramp and self._stream is None:
+                self.sim.step(due)
+            else:
+                # step by step: a goal that glides moves its setpoint to the goal at a constant
+                # speed over this tick's steps (as a DYNAMIXEL's time-based profile of one
+                # period), and the sensor sees every physics step (its latency and output
+                # instants are finer than a control tick)
+                rate = (self._goal - self._goal_from) / due if ramp else None
                 for m in range(1, due + 1):
-                    self.sim.command(self._goal_from + step * m if m < due else self._goal)
+                    if ramp:
+                        self.sim.command(self._goal_from + rate * m if m < due else self._goal)
                     self.sim.step(1)
                     if self._stream is not None:
                         self._stream.observe(self.sim.time, self.sim.body_rotation())
-            elif self._stream is None:
-                self.sim.step(due)
-            else:
-                # the sensor sees every physics step (its latency and output instants are
-                # finer than a control tick)
-                for _ in range(due):
-                    self.sim.step(1)
-                    self._stream.observe(self.sim.time, self.sim.body_rotation())
             self.steps += due
             self.max_catchup = max(self.max_catchup, due)
             self.sim.check_stable("while driving")

@@ -29,7 +29,7 @@ from ..hardware.dynamixel2_session import DynamixelSession, models_without_load
 from ..hardware.errors import CommandCheckError
 from ..hardware.dynamixel2 import VELOCITY_UNIT_RAD_S
 from ..hardware.foot_loads import (foot_loads, joint_accelerations, joint_angles, joint_torques, loads_problem,
-                                   rotors_removed, stale_feet)
+                                   stale_feet)
 from ..hardware.link import LinkError, LinkTimeoutError, SerialLink
 from ..hardware.log import CsvLog, EventLog
 from ..hardware.lx16a_session import Lx16aSession
@@ -237,7 +237,7 @@ class HardwareBody:
         """(n_legs,) N: each foot's load estimated from the servos' latest Present Load and
         Position and the sensor's attitude (level without a sensor), with goals that glide the
         rotors' share taken off with each joint's acceleration between its last two Present
-        Velocity readings (`foot_loads.rotors_removed`; docs/hardware.md, "The estimate in
+        Velocity readings (`foot_loads.foot_loads`; docs/hardware.md, "The estimate in
         simulated time"), `hardware.foot_loads`;
         NaN for a foot whose servos were not heard from yet or not within the watchdog (a load
         that old is no load: the supervisor counts it unloaded, the controller holds the foot's
@@ -248,14 +248,12 @@ class HardwareBody:
             return None
         q = joint_angles(bus.present_ticks, self.mapping)
         tau = joint_torques(bus.present_load, self.mapping, self.robot.spec.servo.max_torque)
-        # with goals that glide, each joint's acceleration between its servo's last two replies,
-        # for the rotors' share of its torque (NaN until a servo answered twice: its foot's load
-        # unknown until then)
-        qdd = None
-        if rotors_removed(self.robot):
-            unit = self.mapping.direction * VELOCITY_UNIT_RAD_S
-            qdd = joint_accelerations(bus.present_velocity * unit, bus.velocity_time,
-                                      bus.velocity_before * unit, bus.velocity_time_before)
+        # each joint's acceleration between its servo's last two replies, for the rotors' share
+        # of its torque where the goals glide (`foot_loads`; NaN until a servo answered twice:
+        # its foot's load unknown until then)
+        unit = self.mapping.direction * VELOCITY_UNIT_RAD_S
+        qdd = joint_accelerations(bus.present_velocity * unit, bus.velocity_time,
+                                  bus.velocity_before * unit, bus.velocity_time_before)
         R_WB = self.attitude()
         loads = np.array(foot_loads(self.robot, np.eye(3) if R_WB is None else R_WB, q, tau, qdd), dtype=np.float64)
         loads[stale_feet(self.mapping.addresses, bus.last_reply, time.perf_counter(),

@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..hardware.dynamixel2 import LOAD_FULL_SCALE, VELOCITY_UNIT_RAD_S
-from ..hardware.foot_loads import foot_loads, joint_accelerations, present_load, present_velocity, rotors_removed
+from ..hardware.foot_loads import foot_loads, joint_accelerations, present_load, present_velocity
 from ..robot import Robot
 
 __all__ = ["ServoReadings"]
@@ -64,10 +64,9 @@ class ServoReadings:
 
     def loads(self, R_WB: np.ndarray) -> np.ndarray:
         """(n_legs,) N: each foot's load from its servos' latest readings, the body at attitude
-        `R_WB` (`hardware.foot_loads.foot_loads`; the rotors' share taken off where the robot
-        file's goals glide, `rotors_removed`, as the hardware body does); NaN for a foot one of
-        whose servos was not read yet."""
+        `R_WB` (`hardware.foot_loads.foot_loads`, as the hardware body's: the rotors' share
+        taken off where the robot file's goals glide); NaN for a foot one of whose servos was
+        not read yet."""
         shape = (self.robot.n_legs, 3)
-        qdd = self.qdd.reshape(shape) if rotors_removed(self.robot) else None
         return np.ascontiguousarray(foot_loads(self.robot, R_WB, self.q.reshape(shape), self.tau.reshape(shape),
-                                               qdd), dtype=np.float64)
+                                               self.qdd.reshape(shape)), dtype=np.float64)
