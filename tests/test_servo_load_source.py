@@ -147,6 +147,17 @@ def test_drive_takes_the_servo_estimate_with_the_loads_and_its_run_says_so(tmp_p
     run = json.loads((out / "run.json").read_text())
     assert run["body_summary"]["load_source"] == "servos"
     assert run["loads_refused"]["count"] > 0  # the swings' pulls
+    # feet.csv has the loads the controller was given beside the contact forces: near them on
+    # a loaded foot (a median within 0.5 N: a tick older, read before the step the contacts are
+    # logged after), not in the air (a swing's rotors)
+    import csv
+
+    rows = list(csv.DictReader((out / "feet.csv").open()))
+    loaded = [abs(float(r["1.given_N"]) - float(r["1.load_N"])) for r in rows
+              if r["1.given_N"] and float(r["1.load_N"]) > 3.0]
+    air = [abs(float(r["1.given_N"])) for r in rows if r["1.given_N"] and float(r["1.load_N"]) == 0.0]
+    assert loaded and np.median(loaded) < 0.5
+    assert air and max(air) > 3.0
     # the flags are made from the contact forces: a load source without --loads is refused
     assert main(["drive", "--sim-time", "--commands", str(script), "--duration", "1",
                  "--load-source", "servos", "--out", str(tmp_path / "no")]) == 2

@@ -144,9 +144,15 @@ class ControllerSource:
                                                     "turn_rad_s", "margin_m", "clamped"])
         self.has_position = hasattr(body, "position")
         legs = robot.leg_names
+        # the loads the controller was given beside the contact forces, where they are not those
+        # (a simulated body's `servos` load source): the estimate, logged as read
+        self._given: np.ndarray | None = None
+        self.logs_given = self.loads and getattr(body, "load_source", "contacts") != "contacts"
         self.feet_log = csv_log(out / "feet.csv", ["k", "t_s", *(f"{n}.load_N" for n in legs),
                                                   *(f"{n}.contact_x_m" for n in legs),
-                                                  *(f"{n}.stance" for n in legs)]) if hasattr(body, "feet") and log_ticks else None
+                                                  *(f"{n}.stance" for n in legs),
+                                                  *((f"{n}.given_N" for n in legs) if self.logs_given else ())]) \
+            if hasattr(body, "feet") and log_ticks else None
         # a simulated body with a sensor that is not the truth: the truth beside the reading
         self.has_truth = getattr(body, "sensor", None) is not None and hasattr(body, "true_attitude")
         self.attitude_log = csv_log(out / "attitude.csv", ["k", "t_s", "heading_deg", "roll_deg", "pitch_deg",
@@ -198,6 +204,7 @@ class ControllerSource:
         level = attitude if controller.level or self.contacts else None
         if self.loads:
             loads = self._foot_loads()
+            self._given = loads
             self._weighing = self._weighing or (loads is not None and bool(np.isfinite(loads).all()))
             q = controller.step(command, level, None, loads if self._weighing else None)
         else:
@@ -275,8 +282,10 @@ class ControllerSource:
             load, contact_x = self.body.feet()  # type: ignore[attr-defined]
             # plain floats and ints (a NaN contact point, a foot with no contact, is written
             # as the empty cell), so the row is joined in one pass (`hardware.log`)
+            given = (np.asarray(self._given, dtype=np.float64).tolist() if self._given is not None
+                     else [math.nan] * len(load)) if self.logs_given else []
             self.feet_log.row([k, t, *load.tolist(), *np.asarray(contact_x, dtype=np.float64).tolist(),
-                               *np.asarray(self._state.in_stance, dtype=np.int64).tolist()])
+                               *np.asarray(self._state.in_stance, dtype=np.int64).tolist(), *given])
         if self.live is not None and tick is not None:
             self.live.tick(k, t, tick.q, self._state, self._attitude, self.body)
 
