@@ -164,3 +164,57 @@ def pytest_sessionfinish(session):
     seconds = dict(seconds) if isinstance(seconds, dict) else {}
     seconds.update({m: round(s, 3) for m, s in _MODULE_SECONDS_RUN.items()})  # a -k run updates its own
     config.cache.set(MODULE_SECONDS_KEY, seconds)
+
+
+
+# --- figures drawn where a test looks at them -------------------------------------------------
+# Drawing a run folder's figures into PNG pixels (matplotlib's Agg: tick and text layout, the
+# raster, the PNG encoding) was two thirds of a short walk's run in a test (3.5 of 5.3 s) and
+# about a fifth of the parallel phase. Every test still builds every figure it writes (our
+# plotting code runs, its data and its axes), and the file is written through
+# `outputs.save_figure` as ever; only the rasterising of it is left out, for a 1 x 1 PNG,
+# except in the tests marked `rendered` (pyproject.toml), which look at the pixels or the
+# bytes: tests/test_figures_fit.py renders every kind of figure (the experiment's, the
+# hardware run's, the seeds', the walks', the drives') and measures its text, and the
+# byte-for-byte comparisons of two run folders draw theirs. The program's own runs from the
+# command line in tests (subprocesses) draw everything. Decided per test before its fixtures
+# are made (`pytest_runtest_setup`), so that a module's fixture that writes a run folder draws
+# its figures when a rendered test is the one that makes it.
+def _tiny_png() -> bytes:
+    import io
+
+    from PIL import Image
+
+    buffer = io.BytesIO()
+    Image.new("RGBA", (1, 1)).save(buffer, format="PNG")
+    return buffer.getvalue()
+
+
+_RENDERED = [True]
+"""Whether the test being set up or run draws its figures (`rendered`)."""
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_runtest_setup(item):
+    _RENDERED[0] = item.get_closest_marker("rendered") is not None
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _figures_drawn_only_where_looked_at():
+    import matplotlib.figure
+
+    savefig = matplotlib.figure.Figure.savefig
+    tiny = _tiny_png()
+
+    def savefig_unless_rendered(fig, fname, *args, **kwargs):
+        if _RENDERED[0]:
+            return savefig(fig, fname, *args, **kwargs)
+        if hasattr(fname, "write"):
+            fname.write(tiny)
+        else:
+            pathlib.Path(fname).write_bytes(tiny)
+        return None
+
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(matplotlib.figure.Figure, "savefig", savefig_unless_rendered)
+        yield

@@ -170,6 +170,7 @@ def test_a_foot_radius_sweep_writes_its_grid(tmp_path):
     assert parse_robot_toml((result.out / "foot_radius=0.01" / "robot.toml").read_text()).foot.radius == 0.01
 
 
+@pytest.mark.rendered  # the figure's file size: drawn
 def test_snapshots_fall_back_to_a_line_drawing_from_the_kinematics(short_run, tmp_path):
     from hexapose.experiment.figures import snapshots_figure
 

@@ -44,6 +44,7 @@ def _files(folder: pathlib.Path) -> dict[str, bytes]:
     return out
 
 
+@pytest.mark.rendered  # the two folders' figures compared byte for byte
 def test_a_run_side_by_side_writes_the_files_of_one_after_another(tmp_path, monkeypatch):
     # one start for both (the logs' times are the run's start plus its own): the same bytes
     monkeypatch.setenv(START_ENV, "1766000000")

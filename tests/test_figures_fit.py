@@ -27,6 +27,9 @@ from hexapose.cli import main  # noqa: E402
 from hexapose.experiment import run  # noqa: E402
 from hexapose.experiment.simulation import default_scenario  # noqa: E402
 
+# every test here measures the text of figures drawn into pixels (tests/conftest.py)
+pytestmark = pytest.mark.rendered
+
 SLACK_PX = 0.5
 
 

@@ -152,6 +152,7 @@ def test_a_long_curve_is_drawn_by_its_envelope_and_keeps_every_peak():
     np.testing.assert_array_equal(short_y, y[:500])
 
 
+@pytest.mark.rendered  # the figure's file size: drawn
 def test_joints_figure_draws_the_commands_where_no_joint_was_measured(tmp_path):
     from hexapose.figures import joints_figure, run_figures
 
