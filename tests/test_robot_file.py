@@ -290,6 +290,20 @@ BAD_FILES = [
     ("calibration zero offset beyond a turn", replace_once("[[legs]]\nname = \"A\"", CALIBRATION.format(
         units="4096.0", speed="300.0", offset="1e9") + "[[legs]]\nname = \"A\""),
      "calibration.legs.A.zero_offset_deg[0]", "outside the plausible range -360 to 360 deg"),
+    ("a return delay the servo cannot hold (odd: its unit is 2 us)", replace_once("[[legs]]\nname = \"A\"", CALIBRATION.format(
+        units="4096.0", speed="300.0", offset="0.0").replace("centre = 2048", "centre = 2048\nreturn_delay_us = 3")
+        + "[[legs]]\nname = \"A\""),
+     "calibration.return_delay_us", "must be an even number of us from 0 to 508"),
+    ("a return delay beyond the register", replace_once("[[legs]]\nname = \"A\"", CALIBRATION.format(
+        units="4096.0", speed="300.0", offset="0.0").replace("centre = 2048", "centre = 2048\nreturn_delay_us = 510")
+        + "[[legs]]\nname = \"A\""),
+     "calibration.return_delay_us", "got 510"),
+    ("a return delay on servos that have none", replace_once("[[legs]]\nname = \"A\"", CALIBRATION.format(
+        units="4096.0", speed="300.0", offset="0.0").replace("centre = 2048", "centre = 1500\nreturn_delay_us = 0")
+        .replace('"dynamixel2"', '"ssc32"').replace("device_limits = [0, 4095]", "device_limits = [500, 2500]")
+        .replace("ids = [1, 2, 3]", "ids = [0, 1, 2]").replace("ids = [4, 5, 6]", "ids = [3, 4, 5]")
+        + "[[legs]]\nname = \"A\""),
+     "calibration.return_delay_us", "is a DYNAMIXEL servo's setting; ssc32 has none"),
     ("a thousand legs", lambda text: text + "".join("\n[[legs]]\nname = \"X\"\n" for _ in range(998)),
      "legs", "at most 8 legs are supported, got 1000"),
 ]

@@ -36,6 +36,7 @@ __all__ = [
     "LEVELLING_RANGES",
     "WATCHDOG_MS_RANGE",
     "LOOP_WATCHDOG_MS_RANGE",
+    "HEARTBEAT_MS_RANGE",
     "START_TOLERANCE_DEG_RANGE",
     "CYCLE_TIME_MAX_S",
     "STEP_HEIGHT_RANGE_M",
@@ -220,6 +221,13 @@ LOOP_WATCHDOG_MS_RANGE = (1.0, 10_000.0)
 the drive), simulated robot included: `serve` waits 5 s by default with the simulation (a
 loaded machine must not restart it at every hiccup), a real robot at most `WATCHDOG_MS_RANGE`'s
 second (its `RunSettings` refuses more). Beyond 10 s the loop is hung, not late."""
+
+HEARTBEAT_MS_RANGE = (1.0, 500.0)
+"""ms, `--heartbeat-ms` (`RunSettings.heartbeat_s`, DYNAMIXEL): every servo is asked for its
+status (its position, load and velocity) at least this often, and at most every watchdog / 2
+(`RunSettings` refuses more: a silent servo must be seen before the watchdog). One control
+period or less asks every servo every tick (the freshest loads for --loads); the link's budget
+says whether the bus carries it. The default min(50 ms, watchdog / 4)."""
 
 START_TOLERANCE_DEG_RANGE = (1e-3, 45.0)
 """deg, `--start-tolerance-deg`: how far a joint may be from the first commanded pose when a

@@ -316,6 +316,24 @@ def add_real_robot_group(p: argparse.ArgumentParser, verb: str) -> None:
                     help="refuse to start when a joint is further than this from the stance")
     hw.add_argument("--default-calibration", action="store_true",
                     help="the documented XL430 default mapping (virtual robot)")
+    hw.add_argument("--heartbeat-ms", metavar="MS", type=heartbeat_ms(), help=HEARTBEAT_HELP)
+
+
+HEARTBEAT_HELP = ("DYNAMIXEL: ask every servo for its status at least this often (default min(50, watchdog / 4)); one control period or less: every servo every tick, the freshest loads for --loads, where the link's budget carries it")
+
+
+def heartbeat_ms() -> Any:
+    """--heartbeat-ms's type (`limits.HEARTBEAT_MS_RANGE`)."""
+    return in_range(*ranges().HEARTBEAT_MS_RANGE, "ms", "HEARTBEAT_MS_RANGE")
+
+
+def real_robot_options_used(args: argparse.Namespace) -> bool:
+    """Whether options of `add_real_robot_group` that mean a real robot were given (the ones
+    with a default, such as --imu-baud, aside): refused without --servo-port."""
+    return args.imu_port is not None or args.servo is not None or args.heartbeat_ms is not None
+
+
+REAL_ROBOT_WITHOUT_PORT = "--servo, --imu-port, --heartbeat-ms and the other real-robot options go with --servo-port"
 
 
 def real_robot_settings(args: argparse.Namespace, watchdog_s: float) -> Any:
@@ -326,7 +344,8 @@ def real_robot_settings(args: argparse.Namespace, watchdog_s: float) -> Any:
                        baud=args.baud, imu_baud=args.imu_baud, correction=args.correction,
                        watchdog_s=watchdog_s, on_stop=args.on_stop,
                        start_tolerance_deg=args.start_tolerance_deg,
-                       default_calibration=args.default_calibration)
+                       default_calibration=args.default_calibration,
+                       heartbeat_s=None if args.heartbeat_ms is None else args.heartbeat_ms / 1e3)
 
 
 # --robot and --scenario ---------------------------------------------------------------------

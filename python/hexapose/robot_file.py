@@ -215,6 +215,10 @@ class CalibrationSpec:
     """rad/s, the fastest joint motion allowed, None when not given."""
     legs: tuple[LegCalibrationSpec, ...]
     """In leg order."""
+    return_delay_us: int | None = None
+    """dynamixel2: every servo's Return Delay Time (us, even, 0 to 508), which `run` and `drive`
+    set at the startup (with the torque off only) and the link's budget counts; None: the
+    servos' own, taken as the factory 500 us."""
 
 
 GOAL_PROFILES = ("step", "linear")
@@ -404,8 +408,17 @@ def _parse_calibration(v: FieldReader, t: dict[str, Any],
                        leg_names: tuple[str, ...]) -> CalibrationSpec:
     v.keys(t, "calibration",
            required={"protocol", "units_per_turn", "centre", "device_limits", "legs"},
-           optional={"max_speed_deg_s"})
+           optional={"max_speed_deg_s", "return_delay_us"})
     protocol = v.choice(t, "calibration.protocol", tuple(SERVO_PROTOCOLS))
+    return_delay_us = None
+    if "return_delay_us" in t:
+        # the DYNAMIXEL register's range, in its 2 us unit
+        return_delay_us = v.integer(t, "calibration.return_delay_us")
+        if protocol != "dynamixel2":
+            v.fail("calibration.return_delay_us", f"is a DYNAMIXEL servo's setting; {protocol} has none")
+        if not (0 <= return_delay_us <= 508 and return_delay_us % 2 == 0):
+            v.fail("calibration.return_delay_us",
+                   f"must be an even number of us from 0 to 508 (the servo counts 2 us units), got {return_delay_us}")
     (id_lo, id_hi), (dev_lo, dev_hi) = SERVO_PROTOCOLS[protocol]
     v.positive(t, "calibration.units_per_turn")
     units_per_turn = v.in_range(t, "calibration.units_per_turn", 1.0, 1e7, "units")
@@ -449,7 +462,8 @@ def _parse_calibration(v: FieldReader, t: dict[str, Any],
         legs.append(LegCalibrationSpec(ids=ids, direction=direction,  # type: ignore[arg-type]
                                        zero_offset=offset, centre=centres))  # type: ignore[arg-type]
     return CalibrationSpec(protocol=protocol, units_per_turn=units_per_turn,
-                           device_limits=(lo, hi), max_speed=max_speed, legs=tuple(legs))
+                           device_limits=(lo, hi), max_speed=max_speed, legs=tuple(legs),
+                           return_delay_us=return_delay_us)
 
 
 SUPERVISOR_KEYS = {

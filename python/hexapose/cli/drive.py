@@ -16,7 +16,7 @@ from typing import Any
 
 from ..options import (EXIT_OK, ROBOT_HELP, CliError, add_ground_options, add_real_robot_group, ground_options_used,
                        add_loads_option, add_sag_option, add_sim_body_options, ground_from_args, in_range, load_robot, load_source_of, ranges,
-                       real_robot_settings, sim_body_options_used, stop_exit)
+                       REAL_ROBOT_WITHOUT_PORT, real_robot_options_used, real_robot_settings, sim_body_options_used, stop_exit)
 from ..robot import CORRECTIONS
 from ..walk import GAITS
 from .output import PROG
@@ -142,8 +142,8 @@ def _cmd_drive(args: argparse.Namespace) -> int:
                            "--sensor-drift, --friction, --load-source and --servos-per-tick are for the simulated robot, not with --servo-port")
         body = HardwareBody(robot, run_settings, args.rate, out)
     else:
-        if args.imu_port is not None or args.servo is not None:
-            raise CliError("--servo, --imu-port and the other real-robot options go with --servo-port")
+        if real_robot_options_used(args):
+            raise CliError(REAL_ROBOT_WITHOUT_PORT)
         from ..runtime.bodies import SimBody, sensor_settings
 
         ground = ground_from_args(args)

@@ -13,8 +13,8 @@ import pathlib
 import sys
 from typing import Any
 
-from ..options import (EXIT_FAILURE, EXIT_OK, ROBOT_HELP, SCENARIO_HELP, SERVO_PROTOCOLS, CliError,
-                       in_range, load_robot, load_scenario, non_negative_float, non_negative_int,
+from ..options import (EXIT_FAILURE, EXIT_OK, HEARTBEAT_HELP, ROBOT_HELP, SCENARIO_HELP, SERVO_PROTOCOLS,
+                       CliError, heartbeat_ms, in_range, load_robot, load_scenario, non_negative_float, non_negative_int,
                        positive_float, positive_int, probability, ranges, stop_exit)
 from ..robot import CORRECTIONS
 from ..walk import GAITS
@@ -63,6 +63,7 @@ def register_run(commands: Any) -> None:
     run_cmd.add_argument("--watchdog-ms", type=robot_watchdog, metavar="MS", default=200.0,
                          help="stop when the servo link or the sensor is silent this long "
                               "(default %(default)g)")
+    run_cmd.add_argument("--heartbeat-ms", metavar="MS", type=heartbeat_ms(), help=HEARTBEAT_HELP)
     run_cmd.add_argument("--on-stop", choices=("hold", "torque-off"), default="hold",
                          help="on a fault or Ctrl-C: hold the last pose, or switch torque off "
                               "(dynamixel2, lx16a) (default %(default)s)")
@@ -140,7 +141,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
                            correction=args.correction, watchdog_s=args.watchdog_ms / 1e3,
                            on_stop=args.on_stop, start_tolerance_deg=args.start_tolerance_deg,
                            tare=args.tare, default_calibration=args.default_calibration,
-                           live=args.live)
+                           live=args.live,
+                           heartbeat_s=None if args.heartbeat_ms is None else args.heartbeat_ms / 1e3)
     rate, rate_note = (args.rate, None) if args.rate is not None else choose_rate(robot, scenario, settings)
     scenario = replace(scenario, motion=replace(scenario.motion, control_rate=rate))
     if rate_note is not None:

@@ -15,7 +15,7 @@ from typing import Any
 from ..options import (EXIT_OK, ROBOT_HELP, CliError, add_ground_options, add_real_robot_group,
                        add_loads_option, add_sim_body_options, ground_from_args, ground_options_used, in_range, load_robot, load_source_of,
                        non_negative_float, non_negative_int, positive_float, ranges,
-                       real_robot_settings, sim_body_options_used)
+                       REAL_ROBOT_WITHOUT_PORT, real_robot_options_used, real_robot_settings, sim_body_options_used)
 from ..robot import CORRECTIONS
 from ..walk import GAITS
 
@@ -120,8 +120,8 @@ def _cmd_serve(args: argparse.Namespace) -> int:
             (out / "hardware").mkdir(parents=True, exist_ok=True)  # the servo and sensor logs
             return HardwareBody(robot, run_settings, args.rate, out / "hardware")
         make_body.simulated = False
-    elif args.imu_port is not None or args.servo is not None:
-        raise CliError("--servo, --imu-port and the other real-robot options go with --servo-port")
+    elif real_robot_options_used(args):
+        raise CliError(REAL_ROBOT_WITHOUT_PORT)
     elif not args.kinematics:
         from ..runtime.bodies import SimBody
 

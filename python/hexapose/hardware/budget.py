@@ -12,14 +12,15 @@ DYNAMIXEL status requests (the run's heartbeat): after each tick's command, one 
 of Present Load, Velocity and Position (addresses 126-135, `dynamixel2.HEARTBEAT_READ`) to the
 next `k` servos in turn, k = ceil(n * period / heartbeat), so that every servo is asked at
 least every `heartbeat` s and answers in its own status packet (21 bytes, after its Return
-Delay Time: `STATUS_DELAY_S`, the XL430's factory 500 us). Reading the load with the position
+Delay Time: `Link.return_delay_s`, the robot file's or the XL430's factory 500 us,
+`STATUS_DELAY_S`). Reading the load with the position
 costs 6 bytes a reply: 60 us a tick at 1 Mbaud for the 2 replies of 18 servos at 200 Hz. Where
 the link cannot carry that (`Link.loads`; the factory 57600 baud), the heartbeat reads Present
 Position alone (15 bytes a reply, `POSITION_STATUS_BYTES`), and the run's budget, refusals and
 default rate are those of the position-only heartbeat (`settings.link_for` chooses).
 Per tick:
 
-    bytes = command + (14 + k) + 15 k;   time = 10 bits * bytes / baud + k * STATUS_DELAY_S
+    bytes = command + (14 + k) + 15 k;   time = 10 bits * bytes / baud + k * return delay
 
 10 bits per byte: 8N1. Byte stuffing (DYNAMIXEL) can add a byte now and then: the 20 %
 margin covers it.
@@ -43,7 +44,8 @@ LOAD_LIMIT = 0.8
 """The share of each tick the run may plan to keep the link busy."""
 STATUS_DELAY_S = 500e-6
 """A DYNAMIXEL servo's Return Delay Time before its status packet: the XL430's factory
-value (250 x 2 us). Servos set to 0 answer sooner; the budget keeps the factory value."""
+value (250 x 2 us), which the budget takes unless the robot file sets the servos' own
+([calibration] return_delay_us, which the startup writes: `Link.return_delay_s`)."""
 STATUS_BYTES = 21
 """A status packet carrying the heartbeat's 10 bytes (Present Load, Velocity, Position)."""
 POSITION_STATUS_BYTES = 15
@@ -95,11 +97,11 @@ def heartbeat_share(n_servos: int, rate_hz: float, heartbeat_s: float) -> int:
 
 
 def tick_budget(protocol: str, n_servos: int, command_bytes: int, rate_hz: float, baud: int,
-                heartbeat_s: float, loads: bool = True) -> TickBudget:
+                heartbeat_s: float, loads: bool = True, return_delay_s: float = STATUS_DELAY_S) -> TickBudget:
     k = heartbeat_share(n_servos, rate_hz, heartbeat_s) if protocol == "dynamixel2" else 0
     status = STATUS_BYTES if loads else POSITION_STATUS_BYTES
     nbytes = command_bytes + ((SYNC_READ_BYTES + k + status * k) if k else 0)
-    busy = 10.0 * nbytes / baud + k * STATUS_DELAY_S
+    busy = 10.0 * nbytes / baud + k * return_delay_s
     return TickBudget(rate_hz=rate_hz, baud=baud, command_bytes=command_bytes,
                       status_per_tick=k, busy_s=busy)
 
@@ -134,6 +136,9 @@ class Link:
     also a way out)."""
     loads: bool = True
     """The heartbeat reads Present Load with the position (DYNAMIXEL); False: the position alone."""
+    return_delay_s: float = STATUS_DELAY_S
+    """Each servo's Return Delay Time before its reply (DYNAMIXEL; the robot file's [calibration]
+    return_delay_us, else the factory 500 us)."""
 
     @property
     def heartbeat(self) -> float:
@@ -141,7 +146,7 @@ class Link:
 
     def budget(self) -> TickBudget:
         return tick_budget(self.protocol, self.n_servos, self.command_bytes, self.rate_hz,
-                           self.baud, self.heartbeat, self.loads)
+                           self.baud, self.heartbeat, self.loads, self.return_delay_s)
 
     @property
     def passes(self) -> bool:
@@ -163,7 +168,8 @@ class Link:
             what = f"{self.n_servos} servos' commands"
             if b.status_per_tick:
                 what += (f" and {b.status_per_tick} status "
-                         f"repl{'y' if b.status_per_tick == 1 else 'ies'}")
+                         f"repl{'y' if b.status_per_tick == 1 else 'ies'} (each after the servo's "
+                         f"{self.return_delay_s * 1e6:g} us return delay: [calibration] return_delay_us)")
             head = (f"the servo link cannot carry this run: at {b.rate_hz:g} Hz, {what} keep "
                     f"{self.protocol} at {b.baud} baud busy {b.busy_s * 1e3:.2f} ms of each "
                     f"{1e3 / b.rate_hz:.2f} ms tick ({100 * b.load:.0f} %, limit "
@@ -185,12 +191,19 @@ class Link:
             watchdogs = sorted({w / 1e3 for w in (*WATCHDOGS_MS, lo_ms)
                                 if w / 1e3 > self.watchdog_s})
 
+        # a heartbeat asked for (every servo that often) that does not fit: the servos'
+        # return delay set to 0 (the robot file's, which the startup writes), at this baud or
+        # the slowest faster one that carries it
+        quick = []
+        if self.heartbeat_s is not None and self.protocol == "dynamixel2" and self.return_delay_s > 0:
+            quick = [replace(self, return_delay_s=0.0, baud=b) for b in (self.baud, *bauds)]
         singles = [
             next((replace(self, rate_hz=r) for r in rates if r != self.rate_hz
                   and replace(self, rate_hz=r).passes), None),
             next((replace(self, baud=b) for b in bauds if replace(self, baud=b).passes), None),
             next((replace(self, watchdog_s=w) for w in watchdogs
                   if replace(self, watchdog_s=w).passes), None),
+            next((o for o in quick if o.passes), None),
         ]
         found = [o for o in singles if o is not None]
         if found:
@@ -218,6 +231,9 @@ def _words(link: Link, option: Link) -> str:
         parts.append(f"--baud {option.baud} (and set the {device} to it)")
     if option.watchdog_s != link.watchdog_s:
         parts.append(f"--watchdog-ms {option.watchdog_s * 1e3:g}")
+    if option.return_delay_s != link.return_delay_s:
+        parts.append(f"return_delay_us = {option.return_delay_s * 1e6:g} in the robot file's [calibration] "
+                     "(the startup sets the servos to it)")
     return " with ".join(parts)
 
 

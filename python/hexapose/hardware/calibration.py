@@ -125,7 +125,7 @@ class JointMapping:
 
     def __init__(self, joints: Sequence[Sequence[JointCalibration]],
                  leg_names: Sequence[str] | None = None, protocol: str | None = None,
-                 max_speed: float | None = None) -> None:
+                 max_speed: float | None = None, return_delay_s: float | None = None) -> None:
         rows = [tuple(leg) for leg in joints]
         if not rows or any(len(r) != 3 for r in rows):
             raise CommandCheckError("joint mapping: needs (n_legs, 3) joint calibrations",
@@ -141,6 +141,9 @@ class JointMapping:
             raise CommandCheckError("joint mapping: one leg name per leg", reason="range")
         self.protocol = protocol
         self.max_speed = max_speed
+        self.return_delay_s = return_delay_s
+        """s, every servo's Return Delay Time as the robot file sets it ([calibration]
+        return_delay_us; DYNAMIXEL); None: the servos' own, the budget taking the factory's"""
         addresses = [j.address for r in rows for j in r]
         if len(set(addresses)) != len(addresses):
             raise CommandCheckError("joint mapping: a bus id / channel is used twice",
@@ -185,7 +188,8 @@ class JointMapping:
              for j in range(3)]
             for leg in cal.legs
         ]
-        return cls(joints, spec.leg_names, cal.protocol, cal.max_speed)
+        return cls(joints, spec.leg_names, cal.protocol, cal.max_speed,
+                   None if cal.return_delay_us is None else cal.return_delay_us * 1e-6)
 
     def _shape(self, a: np.ndarray, what: str, batched: bool) -> None:
         want = ("N",) if batched else ()

@@ -83,6 +83,11 @@ SYNC_READ = 0x82
 SYNC_WRITE = 0x83
 
 # X-series control table (e-Manual, XL430-W250, "Control Table")
+ADDR_RETURN_DELAY_TIME = 9  # 1 byte, EEPROM (written with the torque off only)
+RETURN_DELAY_UNIT_S = 2e-6
+"""s of one unit of Return Delay Time: a servo waits that many 2 us before its status packet
+(0 to 254: 0 to 508 us; the factory's 250, 500 us)."""
+RETURN_DELAY_MAX = 254
 ADDR_DRIVE_MODE = 10  # 1 byte, EEPROM (written with the torque off only)
 DRIVE_MODE_TIME_BASED = 0x04
 """Drive Mode's bit 2: the profile is time-based (Profile Velocity the time to reach a goal,

@@ -243,6 +243,8 @@ class DynamixelSession(ServoSession):
                         f"{math.degrees(q_now[leg, j]):.1f} deg, the plan starts at "
                         f"{math.degrees(q0[leg, j]):.1f} deg (tolerance "
                         f"{math.degrees(tolerance):.1f} deg); move it there first")
+        if self.mapping.return_delay_s is not None:
+            self.set_return_delay(self.mapping.return_delay_s, timeout)
         if self.goal_profile_ms > 0:
             self.set_goal_profile(self.goal_profile_ms, timeout)
         for i in self.ids:
@@ -265,6 +267,41 @@ class DynamixelSession(ServoSession):
                                              f"address {address}")
         return s.params[0]
 
+    def _write_eeprom(self, servo_id: int, address: int, name: str, value: int, why: str,
+                      timeout: float) -> None:
+        """One byte of a servo's EEPROM area, which a servo takes only with its torque off:
+        refused, before any torque goes on, when its torque is on (switching it off under a
+        standing robot would drop it); read back."""
+        if self._read_u8(servo_id, dynamixel2.ADDR_TORQUE_ENABLE, timeout):
+            raise SessionStop("servo_error",
+                              f"dynamixel id {servo_id}: its {name} must be written ({why}), and its "
+                              f"torque is on: hexapose writes {name} only with the torque off, not under "
+                              "a robot that may be standing on it. Put the robot down and switch its "
+                              "torque off (or power the servos off and on), then start again")
+        self._write(servo_id, address, bytes([value]), timeout)
+        back = self._read_u8(servo_id, address, timeout)
+        if back != value:
+            raise SessionStop("servo_error", f"dynamixel id {servo_id}: its {name} reads {back} after "
+                                             f"hexapose wrote {value}: not set")
+
+    def set_return_delay(self, seconds: float, timeout: float) -> None:
+        """Every servo's Return Delay Time to `seconds` (the robot file's [calibration]
+        return_delay_us; EEPROM, 2 us units): written where it differs, only with the servo's
+        torque off (`_write_eeprom`), each change logged (the `return_delay` event: was, now)."""
+        units = int(round(seconds / dynamixel2.RETURN_DELAY_UNIT_S))
+        if not 0 <= units <= dynamixel2.RETURN_DELAY_MAX:
+            raise SessionStop("servo_error", f"a Return Delay Time of {seconds * 1e6:g} us is not a "
+                                             "DYNAMIXEL's (0 to 508 us)")
+        for i in self.ids:
+            was = self._read_u8(i, dynamixel2.ADDR_RETURN_DELAY_TIME, timeout)
+            if was == units:
+                continue
+            self._write_eeprom(i, dynamixel2.ADDR_RETURN_DELAY_TIME, "Return Delay Time", units,
+                               f"the robot file's [calibration] return_delay_us = {2 * units}, it has "
+                               f"{2 * was} us", timeout)
+            self.log.events.write({"event": "return_delay", "t_s": self._now(), "id": i,
+                                   "was_us": 2 * was, "now_us": 2 * units})
+
     def set_goal_profile(self, ms: int, timeout: float) -> None:
         """Every servo to a time-based rectangular profile of `ms` (the robot file's [servo]
         goal_profile "linear": each goal at a constant speed over one control period, as the
@@ -285,22 +322,11 @@ class DynamixelSession(ServoSession):
         for i in self.ids:
             mode = self._read_u8(i, dynamixel2.ADDR_DRIVE_MODE, timeout)
             if not mode & dynamixel2.DRIVE_MODE_TIME_BASED:
-                if self._read_u8(i, dynamixel2.ADDR_TORQUE_ENABLE, timeout):
-                    raise SessionStop("servo_error",
-                                      f"dynamixel id {i}: its Drive Mode (0x{mode:02X}) is not time-based, "
-                                      "which the robot file's [servo] goal_profile = \"linear\" needs, and "
-                                      "its torque is on: hexapose writes Drive Mode only with the torque "
-                                      "off, not under a robot that may be standing on it. Put the robot "
-                                      "down and switch its torque off (or power the servos off and on), "
-                                      "then start again")
-                self._write(i, dynamixel2.ADDR_DRIVE_MODE, bytes([mode | dynamixel2.DRIVE_MODE_TIME_BASED]),
-                            timeout)
-                back = self._read_u8(i, dynamixel2.ADDR_DRIVE_MODE, timeout)
-                if not back & dynamixel2.DRIVE_MODE_TIME_BASED:
-                    raise SessionStop("servo_error", f"dynamixel id {i}: its Drive Mode reads 0x{back:02X} "
-                                                     "after hexapose set it time-based: not set")
+                self._write_eeprom(i, dynamixel2.ADDR_DRIVE_MODE, "Drive Mode", mode | dynamixel2.DRIVE_MODE_TIME_BASED,
+                                   f"0x{mode:02X} is not time-based, which the robot file's [servo] "
+                                   "goal_profile = \"linear\" needs", timeout)
                 self.log.events.write({"event": "drive_mode", "t_s": self._now(), "id": i,
-                                       "was": mode, "now": back})
+                                       "was": mode, "now": mode | dynamixel2.DRIVE_MODE_TIME_BASED})
             self._write(i, dynamixel2.ADDR_PROFILE_ACCELERATION, (0).to_bytes(4, "little"), timeout)
             self._write(i, dynamixel2.ADDR_PROFILE_VELOCITY, int(ms).to_bytes(4, "little"), timeout)
         self.log.events.write({"event": "goal_profile", "t_s": self._now(), "profile": "linear",

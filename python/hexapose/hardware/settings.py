@@ -130,5 +130,7 @@ def link_for(settings: RunSettings, rate: float, mapping: JointMapping) -> budge
     link = budget.Link(protocol=settings.servo, n_servos=mapping.addresses.size,
                        command_bytes=command_bytes(mapping), rate_hz=rate,
                        baud=settings.baud_rate, watchdog_s=settings.watchdog_s,
-                       heartbeat_s=settings.heartbeat_s)
+                       heartbeat_s=settings.heartbeat_s,
+                       return_delay_s=(budget.STATUS_DELAY_S if mapping.return_delay_s is None
+                                       else mapping.return_delay_s))
     return link if link.passes else replace(link, loads=False)

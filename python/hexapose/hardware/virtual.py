@@ -6,8 +6,10 @@ hardware behind them would, so `hexapose run` can be tried (and tested) without 
 - servo port: a DYNAMIXEL Protocol 2.0 bus of one servo per joint, ids from the robot's
   calibration. Sync Write of Goal Position sets the simulated servos' targets (ticks ->
   joint angles through the calibration mapping -> `SimRobot.command`), with no reply, as on
-  a real bus. Ping, Read (Present Position, Torque Enable, Hardware Error Status, anything
-  else reads as zeros) and Write (Torque Enable, Goal Position) to one id answer with a
+  a real bus. Ping, Read (Present Position, Torque Enable, Hardware Error Status, Return Delay
+  Time, Drive Mode and the profile; anything else reads as zeros) and Write (Torque Enable,
+  Goal Position, the profile; Return Delay Time and Drive Mode, EEPROM, only with the torque
+  off, else an access error) to one id answer with a
   status packet; to the broadcast id, Ping (every servo, in id order) and Sync Read (every
   listed servo, in the listed order) answer. A read of a block of the control table returns
   every register it covers: Present Load (the simulated servo's torque against the robot
@@ -86,6 +88,9 @@ class VirtualSettings:
     drive_mode: int = 0
     """Drive Mode every servo starts with (0: velocity-based profile, the factory's; 0x04:
     time-based, as a robot set up once for `[servo] goal_profile = "linear"`)."""
+    return_delay: int = 250
+    """Return Delay Time every servo starts with, in its 2 us units (250: the factory's 500 us).
+    A register only: the virtual bus answers at once whatever it holds."""
 
     def __post_init__(self) -> None:
         if not (math.isfinite(self.imu_rate_hz) and self.imu_rate_hz > 0):
@@ -172,6 +177,7 @@ class VirtualRobot:
         # servo's setpoint moves from and to, from when, over how long (s; 0: at once): a
         # time-based rectangular profile moves it at a constant speed to each new goal
         self._drive_mode = np.full(ids.shape, int(self.settings.drive_mode), dtype=np.int64)
+        self._return_delay = np.full(ids.shape, int(self.settings.return_delay), dtype=np.int64)
         self._profile_acceleration = np.zeros(ids.shape, dtype=np.int64)
         self._profile_velocity = np.zeros(ids.shape, dtype=np.int64)
         self._ramp_from = np.zeros(ids.shape)
@@ -447,11 +453,13 @@ class VirtualRobot:
             address = int.from_bytes(params[:2], "little")
             data = params[2:]
             leg, j = self._where[sid]
-            if address == dynamixel2.ADDR_DRIVE_MODE and len(data) == 1:
+            eeprom = {dynamixel2.ADDR_DRIVE_MODE: self._drive_mode,
+                      dynamixel2.ADDR_RETURN_DELAY_TIME: self._return_delay}
+            if address in eeprom and len(data) == 1:
                 if self._torque[leg, j]:
                     self._reply(sid, error=0x07)  # access error: EEPROM with the torque on
                     return
-                self._drive_mode[leg, j] = data[0]
+                eeprom[address][leg, j] = data[0]
             elif address == dynamixel2.ADDR_PROFILE_ACCELERATION and len(data) == 4:
                 self._profile_acceleration[leg, j] = int.from_bytes(data, "little")
             elif address == dynamixel2.ADDR_PROFILE_VELOCITY and len(data) == 4:
@@ -485,10 +493,12 @@ class VirtualRobot:
 
     def _read(self, sid: int, address: int, length: int) -> bytes:
         """`length` bytes of the control table from `address`: the registers the virtual servo
-        has (Torque Enable, Hardware Error Status, Present Load, Velocity, Position) where the
+        has (Return Delay Time, Drive Mode, the profile, Torque Enable, Hardware Error Status,
+        Present Load, Velocity, Position) where the
         block covers them whole, zeros elsewhere, as a block read of a real servo returns."""
         leg, j = self._where[sid]
         registers = (
+            (dynamixel2.ADDR_RETURN_DELAY_TIME, 1, lambda: int(self._return_delay[leg, j])),
             (dynamixel2.ADDR_DRIVE_MODE, 1, lambda: int(self._drive_mode[leg, j])),
             (dynamixel2.ADDR_PROFILE_ACCELERATION, 4, lambda: int(self._profile_acceleration[leg, j])),
             (dynamixel2.ADDR_PROFILE_VELOCITY, 4, lambda: int(self._profile_velocity[leg, j])),

@@ -99,6 +99,8 @@ class HardwareBody:
         problem = link.problem()
         if problem is not None:
             raise HexaposeError(problem)
+        self.link = link
+        """the servo link's budget (`budget.Link`): what a tick puts on the bus"""
         self.k_status = link.budget().status_per_tick
         # the heartbeat reads the servos' loads where the link carries them (DYNAMIXEL)
         self.read_loads = settings.servo == "dynamixel2" and link.loads
@@ -316,8 +318,12 @@ class HardwareBody:
 
     def summary(self) -> dict[str, Any]:
         s = self.settings
+        tick = self.link.budget()
         return {"body": "hardware", "servo": {"protocol": s.servo, "port": s.servo_port, "baud": s.baud_rate,
-                                              "calibration_is_default": self.calibration_is_default},
+                                              "calibration_is_default": self.calibration_is_default,
+                                              "link_load": tick.load, "status_requests_per_tick": tick.status_per_tick,
+                                              "heartbeat_s": self.link.heartbeat,
+                                              "return_delay_us": self.link.return_delay_s * 1e6},
                 "sensor": {"port": s.imu_port, "baud": s.imu_baud} if s.imu_port else None,
                 "counters": {"servo": dict(self.bus.counters) if self.bus is not None else {},
                              "sensor": self.reader.counters() if self.reader is not None else {}}}
