@@ -319,7 +319,9 @@ def add_real_robot_group(p: argparse.ArgumentParser, verb: str) -> None:
     hw.add_argument("--heartbeat-ms", metavar="MS", type=heartbeat_ms(), help=HEARTBEAT_HELP)
 
 
-HEARTBEAT_HELP = ("DYNAMIXEL: ask every servo for its status at least this often (default min(50, watchdog / 4)); one control period or less: every servo every tick, the freshest loads for --loads, where the link's budget carries it")
+HEARTBEAT_HELP = ("DYNAMIXEL: ask every servo for its status at least this often (default min(50, watchdog / "
+                  "4)); one control period or less: every servo every tick, the freshest loads for --loads, "
+                  "where the link's budget carries it")
 
 
 def heartbeat_ms() -> Any:
