@@ -168,6 +168,19 @@ def test_a_refused_seeds_run_leaves_no_empty_default_folder(tmp_path, monkeypatc
     assert not any((tmp_path / "runs").iterdir())  # (runs/ itself may stay)
 
 
+@pytest.mark.parametrize("argv", [
+    ["drive", "--heartbeat-ms", "5"],                            # a real robot's option, no port
+    ["drive", "--servo-port", "/dev/null", "--slope-deg", "5"],  # the simulation's, with one
+    ["serve", "--servo", "dynamixel2"],
+])
+def test_a_refused_drive_or_serve_leaves_no_empty_default_folder(tmp_path, monkeypatch, argv):
+    from hexapose.cli import main
+
+    monkeypatch.chdir(tmp_path)
+    assert main(argv) == 2
+    assert not (tmp_path / "runs").exists() or not any((tmp_path / "runs").iterdir())
+
+
 @pytest.mark.realtime  # the server's loop on the wall clock
 def test_a_serve_started_when_its_folder_exists_gets_its_own_and_its_loop_too(tmp_path):
     """The second's folder (and the next few) taken as by another `hexapose serve` started

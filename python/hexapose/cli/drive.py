@@ -102,11 +102,9 @@ def register(commands: Any) -> None:
 def _cmd_drive(args: argparse.Namespace) -> int:
     import datetime
     import math
-    import os
 
     from ..controller import Controller
-    from ..drive import DriveSettings, KeySource, Teleop, drive, load_script
-    from ..drive.keyboard import TeleopSettings
+    from ..drive import DriveSettings, load_script
 
     robot, _ = load_robot(args.robot)
     script = load_script(args.commands) if args.commands is not None else None
@@ -123,6 +121,7 @@ def _cmd_drive(args: argparse.Namespace) -> int:
     settings = DriveSettings(duration=args.duration, watchdog_s=args.watchdog_ms / 1e3,
                              sim_time=args.sim_time, contacts=args.contacts, loads=args.loads,
                              supervise=args.supervise)
+    made = None
     if args.out is not None:
         out = args.out
     else:
@@ -130,7 +129,23 @@ def _cmd_drive(args: argparse.Namespace) -> int:
         from ..files import folder_name_part
         from ..outputs import new_run_folder
 
-        out = new_run_folder(pathlib.Path("runs") / f"drive-{folder_name_part(robot.name)}-{stamp}")
+        out = made = new_run_folder(pathlib.Path("runs") / f"drive-{folder_name_part(robot.name)}-{stamp}")
+    from ..outputs import removed_if_left_empty
+
+    # a drive refused before it wrote anything (its options, the link's budget, a port that
+    # does not open) leaves no empty folder of its own behind
+    with removed_if_left_empty(made):
+        return _drive_into(args, robot, script, controller, settings, out)
+
+
+def _drive_into(args: argparse.Namespace, robot: Any, script: Any, controller: Any, settings: Any,
+                out: pathlib.Path) -> int:
+    """`_cmd_drive` from its run folder on: the body, the source, the loop, the summary."""
+    import os
+
+    from ..drive import KeySource, Teleop, drive
+    from ..drive.keyboard import TeleopSettings
+
     if args.servo_port is not None:
         from ..runtime.hardware_body import HardwareBody
 

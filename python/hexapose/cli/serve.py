@@ -76,12 +76,8 @@ def register(commands: Any) -> None:
 
 def _cmd_serve(args: argparse.Namespace) -> int:
     import datetime
-    import os
-    import webbrowser
 
     from ..files import folder_name_part
-    from ..serve.guard import is_loopback
-    from ..serve.server import ControllerChoice, Server, ServeSettings
 
     robot, _ = load_robot(args.robot)
     watchdog_s = (args.watchdog_ms if args.watchdog_ms is not None
@@ -95,6 +91,22 @@ def _cmd_serve(args: argparse.Namespace) -> int:
             from ..outputs import new_run_folder
 
             out = new_run_folder(out)
+    from ..outputs import removed_if_left_empty
+
+    # a session refused before it wrote anything (its options, the robot's link, the port in
+    # use) leaves no empty folder of its own behind
+    with removed_if_left_empty(out if args.out is None and not args.kinematics else None):
+        return _serve_into(args, robot, out, watchdog_s)
+
+
+def _serve_into(args: argparse.Namespace, robot: Any, out: pathlib.Path, watchdog_s: float) -> int:
+    """`_cmd_serve` from its session folder on: the body, the server, serving until Ctrl-C."""
+    import os
+    import webbrowser
+
+    from ..serve.guard import is_loopback
+    from ..serve.server import ControllerChoice, Server, ServeSettings
+
     make_body: Any = None
     ground = None
     if ground_options_used(args):
