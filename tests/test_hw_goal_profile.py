@@ -5,7 +5,6 @@ firmware without it), and the virtual robot's servos move to each goal as such a
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
 import json
 import time
@@ -16,13 +15,11 @@ import pytest
 from hexapose import Robot
 from hexapose.errors import HexaposeError
 from hexapose.hardware import dynamixel2
-from hexapose.hardware.dynamixel2_session import DynamixelSession
-from hexapose.hardware.link import SerialLink
-from hexapose.hardware.log import EventLog
 from hexapose.hardware.session import SessionStop
 from hexapose.hardware.settings import RunSettings
 from hexapose.hardware.virtual import VirtualRobot, VirtualSettings
-from hexapose.runtime.hardware_body import HardwareBody, _Logs
+from hexapose.runtime.hardware_body import HardwareBody
+from virtual_bus import session_on, torque_off
 
 
 def _linear() -> Robot:
@@ -30,31 +27,11 @@ def _linear() -> Robot:
     return Robot(dataclasses.replace(base.spec, servo=dataclasses.replace(base.spec.servo, goal_profile="linear")))
 
 
-@contextlib.contextmanager
-def _session(virtual, tmp_path):
-    """A DYNAMIXEL session on the virtual robot's bus, its servos found (the startup's ping)."""
-    link = SerialLink(virtual.servo_port, 1_000_000, name="servo")
-    logs = _Logs(tmp_path, EventLog(tmp_path / "events.jsonl"))
-    try:
-        session = DynamixelSession(link, virtual.mapping, logs, time.perf_counter())
-        session._find_servos(1.0)
-        yield session
-    finally:
-        link.close()
-        logs.close()
-
-
-def _torque_off(virtual):
-    with virtual._lock:
-        for servo_id in virtual.mapping.addresses.reshape(-1):
-            virtual._set_torque(int(servo_id), False)
-
-
 def test_the_session_sets_a_time_based_profile_keeping_each_servos_direction_bit(tmp_path):
     # the servos' Drive Mode has its direction bit (0x01) set, and their torque is off
     with VirtualRobot(_linear().spec, VirtualSettings(drive_mode=0x01)) as virtual:
-        _torque_off(virtual)
-        with _session(virtual, tmp_path) as session:
+        torque_off(virtual)
+        with session_on(virtual, tmp_path) as session:
             session.set_goal_profile(10, 1.0)
         assert (virtual._drive_mode == 0x05).all()  # time-based, the direction kept
         assert (virtual._profile_velocity == 10).all() and (virtual._profile_acceleration == 0).all()
@@ -65,7 +42,7 @@ def test_the_session_sets_a_time_based_profile_keeping_each_servos_direction_bit
 
 def test_the_session_never_switches_a_torqued_servos_torque_off_to_write_its_drive_mode(tmp_path):
     with VirtualRobot(_linear().spec) as virtual:  # standing, torque on, Drive Mode 0
-        with _session(virtual, tmp_path) as session, \
+        with session_on(virtual, tmp_path) as session, \
                 pytest.raises(SessionStop, match="its torque is on: hexapose writes Drive Mode only with the torque off"):
             session.set_goal_profile(10, 1.0)
         assert virtual.torque_enabled().all()
@@ -75,7 +52,7 @@ def test_the_session_never_switches_a_torqued_servos_torque_off_to_write_its_dri
 def test_the_session_refuses_a_firmware_without_the_time_based_profile(tmp_path):
     with VirtualRobot(_linear().spec, VirtualSettings(drive_mode=0x04)) as virtual:
         virtual.firmware_versions[7] = 41
-        with _session(virtual, tmp_path) as session, \
+        with session_on(virtual, tmp_path) as session, \
                 pytest.raises(SessionStop, match="id 7: firmware 41 has no time-based profile"):
             session.set_goal_profile(10, 1.0)
         assert (virtual._profile_velocity == 0).all()  # nothing written

@@ -6,10 +6,8 @@ asks every servo at least that often. With the factory's 500 us return delay no 
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
 import json
-import time
 
 import numpy as np
 import pytest
@@ -19,13 +17,11 @@ from hexapose.errors import HexaposeError
 from hexapose.hardware import dynamixel2
 from hexapose.hardware.budget import STATUS_BYTES, SYNC_READ_BYTES
 from hexapose.hardware.calibration import default_calibration, mapping_for
-from hexapose.hardware.dynamixel2_session import DynamixelSession
-from hexapose.hardware.link import SerialLink
-from hexapose.hardware.log import EventLog
 from hexapose.hardware.session import SessionStop
 from hexapose.hardware.settings import RunSettings, command_bytes, link_for
 from hexapose.hardware.virtual import VirtualRobot, VirtualSettings
-from hexapose.runtime.hardware_body import HardwareBody, _Logs
+from hexapose.runtime.hardware_body import HardwareBody
+from virtual_bus import session_on, torque_off
 
 
 def _robot(return_delay_us: int | None) -> Robot:
@@ -85,26 +81,6 @@ def test_the_default_heartbeat_is_unchanged_by_the_return_delay_setting():
     assert link_for(settings, 200.0, mapping).budget().status_per_tick == 2
 
 
-@contextlib.contextmanager
-def _session(virtual, tmp_path):
-    """A DYNAMIXEL session on the virtual robot's bus, its servos found (the startup's ping)."""
-    link = SerialLink(virtual.servo_port, 1_000_000, name="servo")
-    logs = _Logs(tmp_path, EventLog(tmp_path / "events.jsonl"))
-    try:
-        session = DynamixelSession(link, virtual.mapping, logs, time.perf_counter())
-        session._find_servos(1.0)
-        yield session
-    finally:
-        link.close()
-        logs.close()
-
-
-def _torque_off(virtual):
-    with virtual._lock:
-        for servo_id in virtual.mapping.addresses.reshape(-1):
-            virtual._set_torque(int(servo_id), False)
-
-
 def _events(tmp_path) -> list[dict]:
     return [json.loads(x) for x in (tmp_path / "events.jsonl").read_text().splitlines()]
 
@@ -113,8 +89,8 @@ def test_the_session_writes_the_return_delay_with_the_torque_off_reads_it_back_a
     robot = _robot(0)
     with VirtualRobot(robot.spec, VirtualSettings(return_delay=250)) as virtual:
         virtual._return_delay[2, 1] = 0  # one servo already set: not written again
-        _torque_off(virtual)
-        with _session(virtual, tmp_path) as session:
+        torque_off(virtual)
+        with session_on(virtual, tmp_path) as session:
             writes = virtual.counters["writes"]
             session.set_return_delay(0.0, 1.0)
             assert virtual.counters["writes"] - writes == 17
@@ -126,7 +102,7 @@ def test_the_session_writes_the_return_delay_with_the_torque_off_reads_it_back_a
 
 def test_the_session_never_switches_a_torqued_servos_torque_off_to_write_its_return_delay(tmp_path):
     with VirtualRobot(_robot(0).spec) as virtual:  # standing, torque on, the factory's 500 us
-        with _session(virtual, tmp_path) as session, \
+        with session_on(virtual, tmp_path) as session, \
                 pytest.raises(SessionStop, match="its Return Delay Time must be written .* its torque is on: "
                                                  "hexapose writes Return Delay Time only with the torque off"):
             session.set_return_delay(0.0, 1.0)
@@ -135,7 +111,7 @@ def test_the_session_never_switches_a_torqued_servos_torque_off_to_write_its_ret
 
 
 def test_a_virtual_servo_refuses_an_eeprom_write_with_its_torque_on_as_a_real_one_does(tmp_path):
-    with VirtualRobot(_robot(0).spec) as virtual, _session(virtual, tmp_path) as session:
+    with VirtualRobot(_robot(0).spec) as virtual, session_on(virtual, tmp_path) as session:
         reply = session._request(dynamixel2.write(5, dynamixel2.ADDR_RETURN_DELAY_TIME, bytes([0])), 5, 1.0)
         assert reply.error == 0x07  # access error
         assert virtual._return_delay[1, 1] == 250
