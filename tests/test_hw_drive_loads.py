@@ -12,7 +12,7 @@ import numpy as np
 
 from hexapose import Controller
 from hexapose.cli import main
-from hexapose.drive.job import REAL_ROBOT_LOADS_WARNING, DriveSettings, drive
+from hexapose.drive.job import DriveSettings, drive, real_robot_loads_warning
 from hexapose.drive.script import CommandScript, ScriptEntry
 from hexapose.hardware.foot_loads import loads_problem, stale_feet
 from hexapose.hardware.settings import RunSettings
@@ -51,7 +51,12 @@ def test_drive_loads_on_the_virtual_robot_at_1_mbaud_gives_the_controller_the_si
     result = drive(controller, body, STAND, DriveSettings(duration=1.5, loads=True), tmp_path, echo=said.append)
     assert result.code == "completed", result.reason
     # the person is told, before the loop, that the estimate is not yet one to walk on
-    assert said.index(REAL_ROBOT_LOADS_WARNING) < said.index(next(m for m in said if m.startswith("stopped")))
+    warning = real_robot_loads_warning(body)
+    assert said.index(warning) < said.index(next(m for m in said if m.startswith("stopped")))
+    # with how often this run reads each servo (the default heartbeat: 4 of 18 a tick at 100 Hz)
+    # and the settings that would read every one every tick
+    assert "Here each servo is read every 50 ms (4 of 18 a tick); every tick takes the robot file's " \
+           "[calibration] return_delay_us = 0 and --heartbeat-ms 10" in warning, warning
     state = controller.state
     # every reading the controller refused was a stale one (a servo not heard from within the
     # watchdog, NaN: on a loaded machine a heartbeat can be late) or a pull below the

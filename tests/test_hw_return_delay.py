@@ -131,10 +131,12 @@ def test_a_drive_asks_every_servo_every_tick_and_reads_every_foots_load(tmp_path
         body = HardwareBody(robot, settings, rate, tmp_path)
         assert body.k_status == 18
         script = CommandScript([ScriptEntry(0.0, (0.0, 0.0, 0.0), None, None, None, None, None, None)])
+        said: list[str] = []
         result = drive(Controller(robot, correction="rolling", rate=rate), body, script,
-                       DriveSettings(duration=1.5, loads=True), tmp_path)
+                       DriveSettings(duration=1.5, loads=True), tmp_path, echo=said.append)
         assert result.code == "completed", result
         asked = virtual.counters["reads"]
+    assert any("Here each servo is read every 5 ms (18 of 18 a tick)." in line for line in said), said
     run = json.loads((tmp_path / "run.json").read_text())
     servo_summary = run["body_summary"]["servo"]
     assert servo_summary["status_requests_per_tick"] == 18 and servo_summary["return_delay_us"] == 0.0

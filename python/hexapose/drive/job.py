@@ -151,20 +151,29 @@ def drive(controller: "Controller", body: "Body",
         return _drive(controller, body, source, settings, out, status, echo, signals, progress, writing)
 
 
-REAL_ROBOT_LOADS_WARNING = (
-    "warning: --loads on a real robot feeds the controller each foot's load estimated from its "
-    "servos' Present Load by a static model; walking, that estimate is far from the truth (a "
-    "swinging leg's servos read their rotors accelerating at each goal step as a load of +-10 N; "
-    "on the virtual robot -40 to +28 N a foot against 0-13 N, and a third of its 6 s walks fell or "
-    "were stopped; with the robot file's [servo] goal_profile = \"linear\" and [controller] "
-    "contact_load_n = 3 the simulation walks flat ground and ramps to 10 deg as on its contact "
-    "forces, but not yet a real bus's heartbeat: docs/hardware.md): "
-    "hold the robot on a stand or close to the ground first (docs/hardware.md). With the loads the "
-    "controller also holds the IMU's heading while walking: a sensor whose heading drifts (no "
-    "magnetometer) turns the walk with it, at most max_heading_hold_rate (0.01 rad/s); set "
-    "max_heading_hold_rate_deg_s = 0 in the robot file's [controller] to turn the hold off (docs/controller.md, \"The heading held\")")
-"""Said at the start of a real robot's `drive --loads` (docs/hardware.md: why it is not yet
-good enough to walk on)."""
+def real_robot_loads_warning(body: Any = None) -> str:
+    """Said at the start of a real robot's `drive --loads` and `serve --loads` (docs/hardware.md:
+    why the estimate is not yet one to walk on), with how often this run reads each servo where
+    the body says (`HardwareBody.link`): every tick, or the setting that would make it so."""
+    read = ""
+    link = getattr(body, "link", None)
+    if link is not None:
+        k, n = link.budget().status_per_tick, link.n_servos
+        if k:
+            every_ms = 1e3 * math.ceil(n / k) / link.rate_hz
+            read = (f" Here each servo is read every {every_ms:g} ms ({k} of {n} a tick)"
+                    + ("." if k >= n else f"; every tick takes the robot file's [calibration] return_delay_us = 0 "
+                                          f"and --heartbeat-ms {1e3 / link.rate_hz:g}, at the baud the link's budget "
+                                          "asks for."))
+    return ("warning: --loads on a real robot feeds the controller each foot's load estimated from its servos' "
+            "Present Load by a static model, never yet walked on a robot: in the simulation it walks flat ground "
+            "and ramps to 10 deg as on the contact forces only with every servo read every tick at 200 Hz, the "
+            "robot file's [servo] goal_profile = \"linear\" and [controller] contact_load_n = 3, and on the "
+            "virtual robot not yet (docs/hardware.md, \"Every servo every tick\")." + read
+            + " Hold the robot on a stand or close to the ground first. With the loads the controller also holds "
+            "the IMU's heading while walking: a sensor whose heading drifts (no magnetometer) turns the walk with "
+            "it, at most max_heading_hold_rate (0.01 rad/s); set max_heading_hold_rate_deg_s = 0 in the robot "
+            "file's [controller] to turn the hold off (docs/controller.md, \"The heading held\")")
 
 
 def _drive(controller: "Controller", body: "Body", source: Any, settings: DriveSettings,
@@ -185,7 +194,7 @@ def _drive(controller: "Controller", body: "Body", source: Any, settings: DriveS
                                loads=settings.loads,
                                scripted=isinstance(source, CommandScript))
     if settings.loads and not hasattr(body, "feet"):
-        say(REAL_ROBOT_LOADS_WARNING)
+        say(real_robot_loads_warning(body))
     supervisor = make_supervisor(settings.supervise, settings.supervisor, robot, body, targets, say)
     logged = asdict(settings)
     if settings.report:

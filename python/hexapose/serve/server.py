@@ -35,7 +35,7 @@ from dataclasses import dataclass
 from typing import Any, Callable
 
 from ..controller import Controller
-from ..drive.job import REAL_ROBOT_LOADS_WARNING, DriveResult, DriveSettings, drive
+from ..drive.job import DriveResult, DriveSettings, drive, real_robot_loads_warning
 from ..errors import HexaposeError
 from ..export.urdf import robot_to_urdf, urdf_joint_names
 from ..outputs import new_run_folder
@@ -327,7 +327,7 @@ class Server:
         elif token is not None:
             lines.append("a token is needed (--token): the URL above has it")
         if self.settings.loads and self.make_body is not None and not getattr(self.make_body, "simulated", True):
-            lines.append(REAL_ROBOT_LOADS_WARNING)
+            lines.append(real_robot_loads_warning())
         return lines
 
     def _web_main(self) -> None:
