@@ -12,7 +12,6 @@ from collections import defaultdict
 from dataclasses import replace
 from types import SimpleNamespace
 
-import numpy as np
 import pytest
 
 from hexapose.errors import HexaposeError

@@ -31,13 +31,11 @@ fewer runs. Each run also counts the stance stretches below `UNLOADED_N` longer 
 
 from __future__ import annotations
 
-import argparse
 import csv
 import json
 import math
 import pathlib
 from dataclasses import asdict, dataclass
-from typing import Any
 
 import numpy as np
 
