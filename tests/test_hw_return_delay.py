@@ -160,3 +160,17 @@ def test_heartbeat_ms_is_refused_without_a_servo_port_and_beyond_half_the_watchd
     assert "--heartbeat-ms and the other real-robot options go with --servo-port" in err and err.count("\n") == 1
     with pytest.raises(HexaposeError, match=r"heartbeat must be in \(0, watchdog / 2 = 0.1\] s"):
         RunSettings(servo="dynamixel2", servo_port="/dev/null-not-opened", heartbeat_s=0.2)
+
+
+def test_run_takes_heartbeat_ms_into_its_links_budget_before_any_port_opens(capsys, tmp_path):
+    from hexapose.cli import main
+
+    # every servo every tick at 200 Hz on 1 Mbaud with the factory return delay: refused before
+    # the port (which does not exist) is opened, with the settings that carry it
+    argv = ["run", "--servo-port", str(tmp_path / "no-such-port"), "--servo", "dynamixel2", "--default-calibration",
+            "--rate", "200", "--heartbeat-ms", "5", "--out", str(tmp_path / "run")]
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert "18 status replies (each after the servo's 500 us return delay" in err, err
+    assert "--baud 2000000 (and set the servos to it) with return_delay_us = 0" in err, err
+    assert not (tmp_path / "run").exists()
