@@ -103,6 +103,11 @@ def test_with_loads_the_tripod_climbs_a_4cm_step_with_the_default_3cm_swing(step
     assert m.max_roll_after_2s_deg < LEVEL_TOL_DEG and m.max_pitch_after_2s_deg < LEVEL_TOL_DEG
     # the legs no deeper into the step than MuJoCo's contact depth
     assert m.limb_terrain_penetration_m < 5e-4
+    # every stance foot loaded within a hand-over (issue 17 item 2's 25 ms; session 20): the
+    # left front foot, lifting off as its right neighbour landed on the top, narrows the face's
+    # band with where it stood and plans its foothold on the top (`edges`); before, that foot
+    # swung into the face at 110 N and a rear foot carried nothing for 85 ms
+    assert m.longest_unloaded_s <= 0.025 + 1e-9
 
 
 @pytest.fixture(scope="module")

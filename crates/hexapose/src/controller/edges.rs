@@ -9,7 +9,10 @@
 //! its lift-off, saw the face where it met it: a band too (`EdgeBand::climbed`), footholds
 //! kept off it the same way, and a foothold beyond it from a lift-off short of it planned on
 //! the top (`Controller::on_top`: the lift-off's height plus the rise the climbing foot saw),
-//! not at the lower ground's height its gradient carries.
+//! not at the lower ground's height its gradient carries. An edge stepped off is such a face
+//! seen from below: a foothold from below it back on its top's side is planned on the top
+//! (the lift-off's height plus the drop seen, `EdgeBand::drop`). A new band is narrowed by
+//! every foot that stood at its step's start, those lifting off in it too.
 //!
 //! Why: walking down the 4 cm step, the ripple's front left foot landed right on its edge
 //! (contact x -0.350, the edge), slid off it at 16.75 s while its neighbours swung, the body
@@ -80,6 +83,10 @@ pub(super) struct EdgeBand {
     /// m: how much higher than its lift-off the foot that climbed the face landed (the step's
     /// height as the feet saw it, at least `EDGE_DROP`; 0 for an edge stepped off): `rises`
     pub rise: f64,
+    /// m: how much lower than its lift-off the foot that stepped off the edge landed (0 for a
+    /// face climbed): the top's height above the ground below, for a foothold back up on it
+    /// (`on_top`)
+    pub drop: f64,
 }
 
 impl EdgeBand {
@@ -105,7 +112,7 @@ impl EdgeBand {
         let n = [dx / d, dy / d];
         let top = from.x * n[0] + from.y * n[1];
         let below = (to.x * n[0] + to.y * n[1] - radius).max(top);
-        Some(EdgeBand { normal_W: n, top, below, rise: 0.0 })
+        Some(EdgeBand { normal_W: n, top, below, rise: 0.0, drop: fall })
     }
 
     /// The band a step's face lies in, seen by a foot that lifted off at `from` and landed at
@@ -133,14 +140,14 @@ impl EdgeBand {
                 // (a swing that met the face again over its top rose last from there: the face
                 // is short of it, beyond the lift-off)
                 let below = (met.x * n[0] + met.y * n[1]).max(top);
-                Some(EdgeBand { normal_W: n, top, below, rise })
+                Some(EdgeBand { normal_W: n, top, below, rise, drop: 0.0 })
             }
             // no face met on the way (its foothold was planned on the top): a climb as steep
             // as a step down's fall says where the face lies, beyond the lift-off's contact by
             // the foot's radius and short of the landing's
             None if rise >= MAX_FALLING_GRADE * d => {
                 let below = (to.x * n[0] + to.y * n[1]).max(top);
-                Some(EdgeBand { normal_W: n, top, below, rise })
+                Some(EdgeBand { normal_W: n, top, below, rise, drop: 0.0 })
             }
             _ => None,
         }
@@ -159,15 +166,24 @@ impl EdgeBand {
         if top > below {
             return *other;
         }
-        EdgeBand { normal_W: self.normal_W, top, below, rise: self.rise }
+        EdgeBand { normal_W: self.normal_W, top, below, rise: self.rise, drop: self.drop }
     }
 
     /// Foothold `p` (W) of a swing from `from`: where this band is a face's (`rises`), `from`
-    /// short of it and `p` beyond it, at least `from`'s height plus `rise`; else `p`.
+    /// short of it and `p` beyond it, at least `from`'s height plus `rise`; where it is an edge
+    /// stepped off (`drop`), `from` below it and `p` back on its top's side, at least `from`'s
+    /// height plus `drop` (the edge seen from below is a face: the ripple's left rear foot,
+    /// standing after its walk up the 4 cm step, stepped home off the top, and its next home
+    /// step back over the edge was planned at the lower ground's height, its 4 cm top more than
+    /// `FOUND_MOST` above that plan: it struck the face at 50 N and the walk stopped
+    /// `unloaded`); else `p`.
     pub(super) fn on_top(&self, from: &Vec3, p: Vec3) -> Vec3 {
         let [nx, ny] = self.normal_W;
-        if self.rises() && from.x * nx + from.y * ny < self.top && p.x * nx + p.y * ny > self.below {
+        let (s_from, s_p) = (from.x * nx + from.y * ny, p.x * nx + p.y * ny);
+        if self.rises() && s_from < self.top && s_p > self.below {
             Vec3::new(p.x, p.y, p.z.max(from.z + self.rise))
+        } else if self.drop > 0.0 && s_from > self.below && s_p < self.top {
+            Vec3::new(p.x, p.y, p.z.max(from.z + self.drop))
         } else {
             p
         }
@@ -197,12 +213,17 @@ impl EdgeBand {
 
 impl Controller {
     /// Foot `i` lifted off at `from` and landed at `to` (W), the legs now in `modes`, its swing
-    /// risen from a step's face at `face`: `note_edge` with the other stance feet's contacts.
+    /// risen from a step's face at `face`: `note_edge` with the other feet's contacts that stood
+    /// at this step's start (a foot lifting off in this step stood where it was until now: up
+    /// the 4 cm step the tripod's left front foot, 3.3 cm short of the face, lifted off as its
+    /// right front neighbour landed on the top, and left the band's near side at that
+    /// neighbour's lift-off, 1.7 cm behind it: its foothold was not put on the top, and it struck
+    /// the face).
     pub(super) fn note_landing_edge(&mut self, i: usize, from: &Vec3, to: &Vec3, modes: &[LegMode; MAX_LEGS], face: Option<Vec3>) {
         let mut stood = [Vec3::zeros(); MAX_LEGS];
         let mut k = 0;
         for (j, mode) in modes[..self.config.robot.n_legs()].iter().enumerate() {
-            if j != i && matches!(mode, LegMode::Stance { .. }) {
+            if j != i && (matches!(mode, LegMode::Stance { .. }) || matches!(self.legs[j], LegMode::Stance { .. })) {
                 stood[k] = self.state.contacts[j];
                 k += 1;
             }
@@ -254,7 +275,9 @@ impl Controller {
 
     /// The height of foothold `p` (W, its height planned from the lift-off `from`) on a
     /// step's top: where the band is a face's (`rises`), `from` short of it and `p` beyond it,
-    /// at least `from`'s height plus the step's rise as the climbing foot saw it; else `p`'s.
+    /// at least `from`'s height plus the step's rise as the climbing foot saw it; where it is an
+    /// edge stepped off, `from` below it and `p` back on its top's side, plus the drop seen
+    /// (`EdgeBand::on_top`); else `p`'s.
     /// Why: the wave's right middle foot, its foothold kept just beyond the 4 cm step's face
     /// but planned at the lower ground's height, swung into the step's edge (3 cm of swing
     /// over a foothold 4 cm below the top), was caught, and pushed the body 1.2 deg over.
@@ -365,7 +388,7 @@ mod tests {
         // widened band's middle (s 0.3638)
         let r = 0.01;
         let keep = r + EDGE_MARGIN;
-        let band = EdgeBand { normal_W: [-1.0, 0.0], top: 0.357, below: 0.3705, rise: 0.0 };
+        let band = EdgeBand { normal_W: [-1.0, 0.0], top: 0.357, below: 0.3705, rise: 0.0, drop: 0.02 };
         // (kept there at its lift-off: on the widened band's far side, to rounding)
         let planned = band.kept_off_beside(Vec3::new(-0.3659, -0.185, 0.0018), keep, None);
         assert!((planned.x + band.below + keep).abs() < 1e-12);
@@ -386,6 +409,28 @@ mod tests {
         // off the band: untouched, wherever the swing was planned
         let off = Vec3::new(-0.40, -0.185, 0.0018);
         assert_eq!(band.kept_off_beside(off, keep, Some(&short)), off);
+    }
+
+    #[test]
+    fn an_edge_stepped_off_is_a_face_seen_from_below_and_a_foothold_back_over_it_goes_on_its_top() {
+        // the ripple's left rear foot standing after its walk up the 4 cm step (W, the edge at
+        // x = 0.350, a 1 cm foot): a home step from the top at 0.3969 back down to 0.3146
+        let r = 0.01;
+        let off = EdgeBand::seen(&Vec3::new(0.3969, 0.1842, 0.0396), &Vec3::new(0.3146, 0.1849, -0.0024), r).unwrap();
+        assert!(!off.rises() && (off.drop - 0.042).abs() < 1e-12);
+        // its next home step, from below back over the edge, planned at the lower ground's
+        // height: on the top, the lift-off's height plus the drop seen, its x and y kept
+        let from = Vec3::new(0.3145, 0.1850, -0.0031);
+        let p = off.on_top(&from, Vec3::new(0.4119, 0.1841, -0.0031));
+        assert!((p.z - (from.z + off.drop)).abs() < 1e-12 && p.x == 0.4119 && p.y == 0.1841, "{p:?}");
+        // a foothold that stays below, or a lift-off on the top's side: as they were
+        let below = Vec3::new(0.28, 0.1841, -0.0031);
+        assert_eq!(off.on_top(&from, below), below);
+        let on = Vec3::new(0.42, 0.1842, 0.0396);
+        assert_eq!(off.on_top(&Vec3::new(0.40, 0.1842, 0.0396), on), on);
+        // a face climbed has no drop: its own rule, as before
+        let climbed = EdgeBand::climbed(&Vec3::new(0.29, -0.2, 0.0), None, &Vec3::new(0.35, -0.2, 0.04), r).unwrap();
+        assert!(climbed.rises() && climbed.drop == 0.0);
     }
 
     #[test]
