@@ -179,9 +179,9 @@ def test_every_servo_answers_its_share_of_requests_on_the_virtual_robot(robot, s
     streaming = False
     with open(tmp_path / "servo.csv", newline="") as f:
         rows = list(csv.DictReader(f))
-    # the startup's Ping, Present Position and Torque Enable replies come first, one of
-    # each per servo
-    for row in rows[3 * 18:]:
+    # the startup's Ping, Present Position, Profile Velocity (goals at once, `clear_goal_profile`)
+    # and Torque Enable replies come first, one of each per servo
+    for row in rows[4 * 18:]:
         counts[int(row["id"])] += 1
         streaming = True
     assert streaming and sorted(counts) == list(range(1, 19))

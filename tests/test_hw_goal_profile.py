@@ -58,6 +58,25 @@ def test_the_session_refuses_a_firmware_without_the_time_based_profile(tmp_path)
         assert (virtual._profile_velocity == 0).all()  # nothing written
 
 
+def test_goals_at_once_clear_a_profile_left_by_a_linear_run_with_the_torque_on(tmp_path):
+    # a linear run left its servos time-based with a 10 ms profile (RAM: until power-off); the
+    # robot file's default "step" then wants each goal at once: Profile Velocity 0 on each servo
+    # that had one, written under the standing robot's torque (RAM), each change said
+    with VirtualRobot(Robot.default().spec, VirtualSettings(drive_mode=0x04)) as virtual:
+        virtual._profile_velocity[:] = 10
+        virtual._profile_velocity[0, 0] = 0  # one already at once: left alone
+        with session_on(virtual, tmp_path) as session:
+            writes = virtual.counters["writes"]
+            session.clear_goal_profile(1.0)
+            assert virtual.counters["writes"] - writes == 17
+        assert (virtual._profile_velocity == 0).all() and virtual.torque_enabled().all()
+        assert (virtual._drive_mode == 0x04).all()  # EEPROM left as it is: no profile without a velocity
+    (event,) = [e for e in (json.loads(x) for x in (tmp_path / "events.jsonl").read_text().splitlines())
+                if e["event"] == "goal_profile"]
+    assert event["profile"] == "step" and event["ids"] == list(range(2, 19))
+    assert set(event["profile_velocity_was"].values()) == {10}
+
+
 def test_a_virtual_servo_with_the_profile_moves_its_setpoint_to_each_goal_at_a_constant_speed():
     virtual = VirtualRobot(_linear().spec, VirtualSettings(drive_mode=0x04))
     virtual.sim.reset(virtual.robot.solve(virtual.start_pose), virtual.start_pose.position,

@@ -247,6 +247,8 @@ class DynamixelSession(ServoSession):
             self.set_return_delay(self.mapping.return_delay_s, timeout)
         if self.goal_profile_ms > 0:
             self.set_goal_profile(self.goal_profile_ms, timeout)
+        else:
+            self.clear_goal_profile(timeout)
         for i in self.ids:
             s = self._request(dynamixel2.torque_enable(i, True), i, timeout)
             if s.error:
@@ -331,6 +333,29 @@ class DynamixelSession(ServoSession):
             self._write(i, dynamixel2.ADDR_PROFILE_VELOCITY, int(ms).to_bytes(4, "little"), timeout)
         self.log.events.write({"event": "goal_profile", "t_s": self._now(), "profile": "linear",
                                "profile_velocity_ms": int(ms), "ids": list(self.ids)})
+
+    def clear_goal_profile(self, timeout: float) -> None:
+        """Every servo's goals at once (the robot file's [servo] goal_profile "step", the
+        default): a servo whose Profile Velocity is not 0 (left, until its power goes off, by a
+        run with "linear", or by another program) gets 0, which is no profile whatever its Drive
+        Mode; RAM, written with the torque on as off. Each change is a `goal_profile` event
+        ("step", the ids and what they had), so that a servo set so can be told from one that
+        was already."""
+        was: dict[int, int] = {}
+        for i in self.ids:
+            s = self._request(dynamixel2.read(i, dynamixel2.ADDR_PROFILE_VELOCITY, 4), i, timeout)
+            if s.error:
+                self._raise_error(s)
+            if len(s.params) < 4:
+                raise SessionStop("servo_error", f"dynamixel id {i}: no data in its reply to a read of "
+                                                 f"address {dynamixel2.ADDR_PROFILE_VELOCITY}")
+            velocity = s.u32()
+            if velocity:
+                self._write(i, dynamixel2.ADDR_PROFILE_VELOCITY, (0).to_bytes(4, "little"), timeout)
+                was[i] = velocity
+        if was:
+            self.log.events.write({"event": "goal_profile", "t_s": self._now(), "profile": "step",
+                                   "ids": sorted(was), "profile_velocity_was": was})
 
     def heartbeat_packet(self, ids: list[int]) -> bytes:
         """Sync Read (0x82) of Present Load, Velocity and Position (`HEARTBEAT_READ`; Present
