@@ -5,6 +5,7 @@ firmware without it), and the virtual robot's servos move to each goal as such a
 
 from __future__ import annotations
 
+import csv
 import dataclasses
 import json
 import time
@@ -75,6 +76,11 @@ def test_goals_at_once_clear_a_profile_left_by_a_linear_run_with_the_torque_on(t
                 if e["event"] == "goal_profile"]
     assert event["profile"] == "step" and event["ids"] == list(range(2, 19))
     assert set(event["profile_velocity_was"].values()) == {10}
+    # the Profile Velocity replies (4 bytes, as a Present Position's) are no position in
+    # servo.csv: taken for one, the joints' tracking read 0 ticks, half a turn off
+    with open(tmp_path / "servo.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) >= 36 and all(r["present_position"] == "" for r in rows)
 
 
 def test_a_virtual_servo_with_the_profile_moves_its_setpoint_to_each_goal_at_a_constant_speed():

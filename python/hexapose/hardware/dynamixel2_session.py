@@ -96,6 +96,8 @@ class DynamixelSession(ServoSession):
         startup, `set_goal_profile`); 0: the servos' profile left as it is"""
         self.present_replies = 0
         """heartbeat replies with a load so far (a new one: the arrays changed)"""
+        self._asking_positions = False
+        """the startup is asking each servo's Present Position (its 4-byte replies are logged as such)"""
 
     def _now(self) -> float:
         return time.perf_counter() - self.t0
@@ -124,7 +126,7 @@ class DynamixelSession(ServoSession):
                     self.present_velocity[joint] = dynamixel2.heartbeat_velocity(s.params)
                     self.velocity_time[joint] = now
                     self.present_replies += 1
-            elif len(s.params) >= 4:  # the startup's Present Position
+            elif len(s.params) >= 4 and self._asking_positions:  # the startup's Present Position
                 position = s.u32()
             self.log.servo.row([now - self.t0, s.servo_id, s.error, position, load])
         return out
@@ -225,12 +227,18 @@ class DynamixelSession(ServoSession):
         if missing is not None:
             raise SessionStop("servo_error", f"the feet's loads (--loads) refused: {missing}")
         ticks = np.zeros(self.mapping.addresses.shape, dtype=np.int64)
-        for (leg, j), i in np.ndenumerate(self.mapping.addresses):
-            s = self._request(dynamixel2.read(int(i), dynamixel2.ADDR_PRESENT_POSITION, 4),
-                              int(i), timeout)
-            if s.error:
-                self._raise_error(s)
-            ticks[leg, j] = s.u32()
+        # (servo.csv takes a 4-byte reply for a position only while these are asked: the
+        # startup's other 4-byte reads, Profile Velocity, are no position)
+        self._asking_positions = True
+        try:
+            for (leg, j), i in np.ndenumerate(self.mapping.addresses):
+                s = self._request(dynamixel2.read(int(i), dynamixel2.ADDR_PRESENT_POSITION, 4),
+                                  int(i), timeout)
+                if s.error:
+                    self._raise_error(s)
+                ticks[leg, j] = s.u32()
+        finally:
+            self._asking_positions = False
         q_now = self.mapping.from_device(ticks)
         self.log.events.write({"event": "present_position", "t_s": self._now(),
                                "q_deg": np.degrees(q_now).round(3).tolist()})
