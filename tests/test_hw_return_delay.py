@@ -145,7 +145,9 @@ def test_a_drive_asks_every_servo_every_tick_and_reads_every_foots_load(tmp_path
     assert asked >= run["ticks"]
     servo = np.genfromtxt(tmp_path / "servo.csv", delimiter=",", names=True)
     loads = np.genfromtxt(tmp_path / "loads.csv", delimiter=",", names=True)
-    assert np.isfinite(servo["present_load"]).sum() >= 18 * (run["ticks"] - 5)
+    # every servo's load every tick: 18 a tick (the default heartbeat's would be 2), less the
+    # replies still on their way when the run stopped reading (a loaded machine: a few ticks')
+    assert np.isfinite(servo["present_load"]).sum() >= 0.9 * 18 * run["ticks"]
     standing = np.array([[row[f"load_{leg}_N"] for leg in range(1, 7)] for row in loads[len(loads) // 2:]])
     m = robot.spec.masses
     weight = 9.81 * (m.body + robot.n_legs * (m.coxa + m.femur + m.tibia + m.foot))
