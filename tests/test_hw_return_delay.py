@@ -145,13 +145,17 @@ def test_a_drive_asks_every_servo_every_tick_and_reads_every_foots_load(tmp_path
     assert asked >= run["ticks"]
     servo = np.genfromtxt(tmp_path / "servo.csv", delimiter=",", names=True)
     loads = np.genfromtxt(tmp_path / "loads.csv", delimiter=",", names=True)
-    # every servo's load every tick: 18 a tick (the default heartbeat's would be 2), less the
-    # replies still on their way when the run stopped reading (a loaded machine: a few ticks')
-    assert np.isfinite(servo["present_load"]).sum() >= 0.9 * 18 * run["ticks"]
+    # every servo's load every tick: 18 a tick, where the default heartbeat asks 2. Counted with
+    # room for a starved machine: replies the drive did not read in time are lost, as a USB
+    # adapter's buffer loses them (four CPU hogs on the two cores: 79 % came)
+    assert np.isfinite(servo["present_load"]).sum() > 0.5 * 18 * run["ticks"]
     standing = np.array([[row[f"load_{leg}_N"] for leg in range(1, 7)] for row in loads[len(loads) // 2:]])
     m = robot.spec.masses
     weight = 9.81 * (m.body + robot.n_legs * (m.coxa + m.femur + m.tibia + m.foot))
-    assert np.all(np.isfinite(standing)) and np.median(standing.sum(axis=1)) == pytest.approx(weight, rel=0.1)
+    # (a foot's load unknown only where one of its servos went unheard for the watchdog's 200 ms:
+    # on a loaded machine, a rare row)
+    assert np.isfinite(standing).mean() > 0.99
+    assert np.nanmedian(standing.sum(axis=1)) == pytest.approx(weight, rel=0.1)
 
 
 def test_heartbeat_ms_is_refused_without_a_servo_port_and_beyond_half_the_watchdog(capsys, tmp_path):
