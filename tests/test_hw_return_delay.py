@@ -15,7 +15,6 @@ import pytest
 from hexapose import Robot
 from hexapose.errors import HexaposeError
 from hexapose.hardware import dynamixel2
-from hexapose.hardware.budget import STATUS_BYTES, SYNC_READ_BYTES
 from hexapose.hardware.calibration import default_calibration, mapping_for
 from hexapose.hardware.session import SessionStop
 from hexapose.hardware.settings import RunSettings, command_bytes, link_for
@@ -44,9 +43,13 @@ def test_a_return_delay_of_zero_lets_2_mbaud_carry_every_servos_reply_every_tick
     link, mapping = _every_tick(200.0, 2_000_000, 0)
     b = link.budget()
     assert link.passes and link.loads and b.status_per_tick == 18
-    # the budget's formula by hand: the command, the Sync Read with its 18 ids, 18 replies of
-    # the heartbeat's block, 10 bits a byte, no delay before each reply
-    nbytes = command_bytes(mapping) + SYNC_READ_BYTES + 18 + 18 * STATUS_BYTES
+    # the budget by hand, from the protocol's packets (DYNAMIXEL 2.0: a header of 4 bytes, an
+    # id, a length of 2, an instruction, its parameters, a CRC of 2): the Sync Write of 18 goals
+    # (address 2, length 2, and id + 4 bytes each: 104), the Sync Read (address 2, length 2, the
+    # 18 ids: 14 + 18), 18 status packets (their error byte and the 10 bytes of Present Load,
+    # Velocity and Position: 21 each); 10 bits a byte, no delay before each reply
+    assert command_bytes(mapping) == 4 + 1 + 2 + 1 + (2 + 2 + 18 * 5) + 2 == 104
+    nbytes = 104 + (4 + 1 + 2 + 1 + 2 + 2 + 18 + 2) + 18 * (4 + 1 + 2 + 1 + 1 + 10 + 2)
     assert b.busy_s == pytest.approx(10 * nbytes / 2_000_000, rel=1e-12)
     assert 0.5 < b.load < 0.52
 
@@ -164,8 +167,12 @@ def test_heartbeat_ms_is_refused_without_a_servo_port_and_beyond_half_the_watchd
     assert main(["drive", "--heartbeat-ms", "5", "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err
     assert "--heartbeat-ms and the other real-robot options go with --servo-port" in err and err.count("\n") == 1
-    with pytest.raises(HexaposeError, match=r"heartbeat must be in \(0, watchdog / 2 = 0.1\] s"):
-        RunSettings(servo="dynamixel2", servo_port="/dev/null-not-opened", heartbeat_s=0.2)
+    with pytest.raises(HexaposeError, match=r"heartbeat \(--heartbeat-ms\) 300 ms must be more than 0 and at most "
+                                            r"half the watchdog \(--watchdog-ms 200\): 100 ms"):
+        RunSettings(servo="dynamixel2", servo_port="/dev/null-not-opened", heartbeat_s=0.3)
+    # a real robot's baud rate given to the simulated robot: refused, not ignored
+    assert main(["drive", "--baud", "1000000", "--out", str(tmp_path / "o")]) == 2
+    assert "--baud, --heartbeat-ms and the other real-robot options go with --servo-port" in capsys.readouterr().err
 
 
 def test_run_takes_heartbeat_ms_into_its_links_budget_before_any_port_opens(capsys, tmp_path):

@@ -332,10 +332,11 @@ def heartbeat_ms() -> Any:
 def real_robot_options_used(args: argparse.Namespace) -> bool:
     """Whether options of `add_real_robot_group` that mean a real robot were given (the ones
     with a default, such as --imu-baud, aside): refused without --servo-port."""
-    return args.imu_port is not None or args.servo is not None or args.heartbeat_ms is not None
+    return any(getattr(args, name) is not None for name in ("imu_port", "servo", "baud", "heartbeat_ms"))
 
 
-REAL_ROBOT_WITHOUT_PORT = "--servo, --imu-port, --heartbeat-ms and the other real-robot options go with --servo-port"
+REAL_ROBOT_WITHOUT_PORT = ("--servo, --imu-port, --baud, --heartbeat-ms and the other real-robot options go with "
+                           "--servo-port")
 
 
 def real_robot_settings(args: argparse.Namespace, watchdog_s: float) -> Any:

@@ -268,14 +268,18 @@ class DynamixelSession(ServoSession):
         if s.error:
             self._raise_error(s)
 
-    def _read_u8(self, servo_id: int, address: int, timeout: float) -> int:
-        s = self._request(dynamixel2.read(servo_id, address, 1), servo_id, timeout)
+    def _read_register(self, servo_id: int, address: int, size: int, timeout: float) -> int:
+        """The unsigned `size`-byte register at `address` of one servo (its error byte read)."""
+        s = self._request(dynamixel2.read(servo_id, address, size), servo_id, timeout)
         if s.error:
             self._raise_error(s)
-        if not s.params:
-            raise SessionStop("servo_error", f"dynamixel id {servo_id}: no data in its reply to a read of "
-                                             f"address {address}")
-        return s.params[0]
+        if len(s.params) < size:
+            raise SessionStop("servo_error", f"dynamixel id {servo_id}: {len(s.params)} data bytes in its reply "
+                                             f"to a read of {size} at address {address}")
+        return int.from_bytes(s.params[:size], "little")
+
+    def _read_u8(self, servo_id: int, address: int, timeout: float) -> int:
+        return self._read_register(servo_id, address, 1, timeout)
 
     def _write_eeprom(self, servo_id: int, address: int, name: str, value: int, why: str,
                       timeout: float) -> None:
@@ -351,13 +355,7 @@ class DynamixelSession(ServoSession):
         was already."""
         was: dict[int, int] = {}
         for i in self.ids:
-            s = self._request(dynamixel2.read(i, dynamixel2.ADDR_PROFILE_VELOCITY, 4), i, timeout)
-            if s.error:
-                self._raise_error(s)
-            if len(s.params) < 4:
-                raise SessionStop("servo_error", f"dynamixel id {i}: no data in its reply to a read of "
-                                                 f"address {dynamixel2.ADDR_PROFILE_VELOCITY}")
-            velocity = s.u32()
+            velocity = self._read_register(i, dynamixel2.ADDR_PROFILE_VELOCITY, 4, timeout)
             if velocity:
                 self._write(i, dynamixel2.ADDR_PROFILE_VELOCITY, (0).to_bytes(4, "little"), timeout)
                 was[i] = velocity

@@ -87,8 +87,9 @@ class RunSettings:
                                 f"({self.servo_port}): the servo bus and the sensor need one each")
         if self.heartbeat_s is not None and not (
                 math.isfinite(self.heartbeat_s) and 0 < self.heartbeat_s <= self.watchdog_s / 2):
-            raise HexaposeError(f"heartbeat must be in (0, watchdog / 2 = {self.watchdog_s / 2:g}] s, "
-                                f"got {self.heartbeat_s!r}")
+            raise HexaposeError(f"heartbeat (--heartbeat-ms) {self.heartbeat_s * 1e3:g} ms must be more than 0 and "
+                                f"at most half the watchdog (--watchdog-ms {self.watchdog_s * 1e3:g}): "
+                                f"{self.watchdog_s * 1e3 / 2:g} ms, so that a silent servo is seen in time")
 
     @property
     def baud_rate(self) -> int:
