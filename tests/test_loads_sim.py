@@ -169,3 +169,8 @@ def test_with_loads_the_ripple_and_the_wave_climb_a_4cm_step_as_the_tripod_does(
     # landing is about half its command: 0.4)
     assert m.walked_m > (0.4 if gait == "wave" else 0.5) * speed * walk.walk_s
     assert m.max_roll_after_2s_deg < LEVEL_TOL_DEG and m.max_pitch_after_2s_deg < LEVEL_TOL_DEG
+    # (session 21) the first front foot onto the step meets its face blind, and its risen swing
+    # slid on up the face pressed on it, its friction pulling the body's front down off both
+    # rear feet for 80-120 ms (`controller::faces`: now back from the face at once, its rise
+    # waiting): no stance foot unloaded past 80 ms (the table's 50 and 60 ms; 125 and 135 before)
+    assert m.longest_unloaded_s <= 0.08 + 1e-9, m.longest_unloaded_s

@@ -125,8 +125,11 @@ def test_under_the_served_loops_late_ticks_and_holds_every_walk_ends_soon_after_
     for _ in range(int(rng.uniform(0.5, 5.0) / PERIOD)):
         tick(stand)
     ends = []
+    walked_ticks = 0
     for _walk in range(walks):
-        for _ in range(int(rng.uniform(0.3, 2.5) / PERIOD)):
+        n_forward = int(rng.uniform(0.3, 2.5) / PERIOD)
+        walked_ticks += n_forward
+        for _ in range(n_forward):
             tick(forward)
         released = k
         while controller.state.walking and k - released < (end_s + 2.0) / PERIOD:
@@ -140,4 +143,10 @@ def test_under_the_served_loops_late_ticks_and_holds_every_walk_ends_soon_after_
     # each walk ends within a cycle or three (the tripod: 0.8-3.0 s over 64 seeds of the
     # ramp), never stalled for long
     assert max(ends) < end_s and worst_stall < STALLED_S, (ends, worst_stall)
-    assert float(body.position()[0]) > 0.25  # it walked onto its ground
+    # and it walked: at least half the way it was commanded (0.58-0.92 of it in these walks:
+    # each starts and stops through the command's filters, and the ground sensed slows the
+    # tripod). Its walks' lengths follow the seed's stream, which the ticks each walk takes to
+    # end move: a fixed distance, 0.25 m once, failed on the wave's 4 cm step after a change to
+    # the risen swing that left it 91 % of its 0.27 m, as before 92 % of 0.37 m
+    commanded = speed * walked_ticks * PERIOD
+    assert float(body.position()[0]) > 0.5 * commanded, (float(body.position()[0]), commanded)

@@ -1,16 +1,21 @@
 //! A step's face a swing has met, with the feet's loads: a swing that is loaded on its way
 //! before its peak, or higher than it lifted off by more than the landing's band, has met a
 //! face (`Controller::touchdowns`) and rises again from where it met it (`Controller::raise`).
-//! The risen swing goes back from the face as it rises and comes forward over it as it descends
-//! (`face_swing_point`): its path is the landing swing's (`swing::swing_point_landing`) less
-//! `FACE_BACK` times a bump along its line,
+//! The risen swing goes back from the face at once, rises only as it goes back, and comes
+//! forward over the face as it descends (`face_swing_point`): its path is the landing swing's
+//! (`swing::swing_point_landing`) less `FACE_BACK` times a bump along its line, with the
+//! landing swing's height at a share that waits for the set-back,
 //!
 //! ```text
-//! p(tau) = landing(tau) - FACE_BACK b(tau) n,   b(tau) = 16 tau^2 (1 - tau)^2,
+//! p_xy(tau) = landing_xy(tau) - FACE_BACK b(tau) n,   b(tau) = 27/4 tau (1 - tau)^2,
+//! p_z(tau)  = landing_z(waited(tau)),  waited(tau) = 9 tau^2 (2/3 - tau) below 1/3, tau above,
 //! ```
 //!
-//! n the unit horizontal from its start to its foothold: b is 0 with zero slope at both ends
-//! (the same start and landing, no jump in position or speed), 1 at the peak, and
+//! n the unit horizontal from its start to its foothold: b is 0 at both ends with zero slope at
+//! the landing (the same start and landing, no jump in position), 1 at tau = 1/3
+//! (`SET_BACK_PEAK`), and its slope at the start, 27/4, takes the foot back from the face from
+//! the first step; `waited` starts at rest and is tau from 1/3 on (the same height to the bit
+//! from there), so the foot does not climb the face while it is still pressed on it.
 //! `FACE_BACK` b outruns the swing's own way along, (to - from) . n s(tau), over its rise, so
 //! the foot goes no nearer the face than where it met it until it is well up. A line shorter
 //! than `FACE_BACK` (a face met just short of the foothold) sets the swing back by its own
@@ -33,28 +38,61 @@
 //! the foot pushed on the face at 22-42 N for 0.16 s, the body was pushed 2.8 cm back and
 //! 1.7 cm up off its other feet (pitch 3.9 deg, roll 2.1 deg) and the supervisor stopped it
 //! `unloaded` at 16.92 s.
+//!
+//! Why the set-back at once and the rise that waits: up the 4 cm step the ripple's left front
+//! foot, the first onto it, met the face 3.6 cm up (its foot 5 mm short of clearing the top)
+//! with its target 8 mm in (the servos' lag). The bump of 16 tau^2 (1 - tau)^2 (zero slope at
+//! the start) left the target there while the landing path rose: for 50 ms the foot slid up the
+//! face pressed on it at 25-38 N, the face's friction pulled the body's left front down at up to
+//! 23 N, and the body pivoted on the right front and left middle feet: both rear feet carried
+//! nothing for 80-120 ms. Set back at once with its rise waiting, the foot left the face 20 ms
+//! after the strike (was 55 ms) and the rear feet carried load again 40 ms after it, unloaded
+//! by the strike itself (188 N in one reading, the step's face unknown until then).
 
 use crate::rotation::Vec3;
 use crate::swing::swing_point_landing;
 
 /// m: the bump's height, how far a risen swing is set back from its usual path at its peak.
-/// Less the swing's own way along, the ripple's rear foot on the 4 cm step (3.7 cm to go) goes
-/// back about 4 mm (its target was 3.5 mm into the face when the load was seen); 1 cm would
-/// take it back about 2 mm, less than that (both from the path, not measured on a walk)
+/// Less the swing's own way along, the ripple's left front foot on the 4 cm step (2.9 cm to go)
+/// goes back up to 11 mm, a fifth of the way through its risen swing (its target was 8 mm into
+/// the face when the load was seen; from the path, not measured on a walk)
 pub(super) const FACE_BACK: f64 = 0.015;
 
+/// The share of a risen swing at which its set-back is largest (the bump's peak,
+/// `face_swing_point`): its rise waits until then.
+pub(super) const SET_BACK_PEAK: f64 = 1.0 / 3.0;
+
 /// The path of a swing that rose from a face it met (module doc): `swing_point_landing` from
-/// `from` to `to` less the bump 16 tau^2 (1 - tau)^2 times `back` m along the unit horizontal
+/// `from` to `to` less the bump 27/4 tau (1 - tau)^2 times `back` m along the unit horizontal
 /// from `from` to `to`, or times the line itself where it is shorter than `back` (the set-back
-/// moves no faster than `to` does, and is none for a line of no length).
+/// moves no faster than `to` does, and is none for a line of no length); its height the landing
+/// path's at the share `waited(tau)`, which starts at rest and is tau from `SET_BACK_PEAK` on
+/// (for a line shorter than `back`, that share moved towards tau as the set-back shrinks).
 pub(super) fn face_swing_point(from: &Vec3, to: &Vec3, height: f64, tau: f64, band: f64, back: f64) -> Vec3 {
-    let p = swing_point_landing(from, to, height, tau, band);
-    let along = (to - from).xy();
     let t = tau.clamp(0.0, 1.0);
-    let b = 16.0 * t * t * (1.0 - t) * (1.0 - t);
-    // (f64::max: a NaN line gives a NaN point, as the landing path's)
-    let d = along * (back * b / along.norm().max(back));
-    Vec3::new(p.x - d.x, p.y - d.y, p.z)
+    let p = swing_point_landing(from, to, height, t, band);
+    let along = (to - from).xy();
+    // (f64::max, f64::min: a NaN line gives a NaN point, as the landing path's)
+    let length = along.norm().max(back);
+    let z = if t < SET_BACK_PEAK {
+        // a line shorter than `back` waits as much less: none for a line of no length (a swing
+        // that met the ground over its foothold, coming down onto a step's top, rises at once)
+        let share = (along.norm() / back).min(1.0);
+        swing_point_landing(from, to, height, t + (waited(t) - t) * share, band).z
+    } else {
+        p.z
+    };
+    let b = 6.75 * t * (1.0 - t) * (1.0 - t);
+    let d = along * (back * b / length);
+    Vec3::new(p.x - d.x, p.y - d.y, z)
+}
+
+/// The share of the landing path's height a risen swing is at, `t` of it done: a cubic from 0
+/// at rest to `SET_BACK_PEAK` with speed 1 there, t^2 (2 w - t) / w^2 (w = `SET_BACK_PEAK`), then
+/// `t` itself; increasing, never ahead of `t`.
+fn waited(t: f64) -> f64 {
+    let w = SET_BACK_PEAK;
+    if t < w { t * t * (2.0 * w - t) / (w * w) } else { t }
 }
 
 #[cfg(test)]
@@ -63,39 +101,59 @@ mod tests {
     use crate::swing::swing_profile::PEAK;
 
     #[test]
-    fn a_swing_risen_from_a_face_goes_back_from_it_while_it_rises_and_lands_where_the_usual_one_does() {
-        // the ripple's left rear foot: met the face 2.4 cm up with its target 3.5 mm in, its
-        // foothold on the top 3.7 cm further on
-        let (h, band) = (0.03, 0.012);
-        let from = Vec3::new(0.3435, 0.19, 0.024);
-        let to = Vec3::new(0.380, 0.19, 0.04);
+    fn a_swing_risen_from_a_face_leaves_it_at_once_rises_only_as_it_goes_back_and_lands_where_the_usual_one_does() {
+        // the ripple's left front foot up the 4 cm step: met the face 3.6 cm up (its reference
+        // point 2.95 cm) with its target 8 mm in, its foothold 2.9 cm on (raised to the face's
+        // height, `Controller::raise`)
+        let (h, band) = (0.03, 0.015);
+        let from = Vec3::new(0.348, 0.186, 0.0295);
+        let to = Vec3::new(0.377, 0.186, 0.0296);
         let usual = |tau| swing_point_landing(&from, &to, h, tau, band);
         let face = |tau| face_swing_point(&from, &to, h, tau, band, FACE_BACK);
         let mut went_back = false;
         for k in 0..=1000 {
             let tau = k as f64 / 1000.0;
             let (p, q) = (face(tau), usual(tau));
-            // the same height all the way, never further along than the usual path
-            assert!((p.z - q.z).abs() < 1e-15 && p.x <= q.x + 1e-15 && p.y == q.y, "at tau {tau}");
-            // no nearer the face than where it met it until it has risen two thirds of `height`
-            if p.z - from.z < 2.0 / 3.0 * h && tau <= PEAK {
-                assert!(p.x <= from.x + 1e-12, "into the face at tau {tau}: x {} z {}", p.x, p.z);
+            // never higher nor further along than the usual path, on its line; from the
+            // set-back's peak on, its height to the bit
+            assert!(p.z <= q.z + 1e-15 && p.x <= q.x + 1e-15 && p.y == q.y, "at tau {tau}");
+            if tau >= SET_BACK_PEAK {
+                assert_eq!(p.z, q.z, "at tau {tau}");
             }
-            went_back |= p.x < from.x - 0.2 * FACE_BACK;
+            // behind where it met the face from the first step until it has risen two thirds
+            // of `height`
+            if tau > 0.0 && tau <= PEAK && p.z - from.z < 2.0 / 3.0 * h {
+                assert!(p.x < from.x, "into the face at tau {tau}: x {} z {}", p.x, p.z);
+            }
+            // not up the face while it is still on it: on its way back, less than 5 mm back (its
+            // target was 8 mm in), risen less than 2 mm, where the usual path rises 5 mm by the
+            // time it has gone 0.1 mm on
+            if tau <= SET_BACK_PEAK && from.x - p.x < 0.005 {
+                assert!(p.z - from.z < 0.002, "risen {} at {} mm back, tau {tau}", p.z - from.z, 1e3 * (from.x - p.x));
+            }
+            went_back |= p.x < from.x - 0.7 * FACE_BACK;
         }
         assert!(went_back);
-        // and the usual path from there goes on into it while it is that low
-        assert!(usual(0.2).x > from.x + 1e-3 && usual(0.2).z - from.z < 2.0 / 3.0 * h);
-        // the same start and landing, with no jump on the way
+        assert!(usual(0.08).x > from.x + 1e-4 && usual(0.08).z - from.z > 0.005);
+        // the same start and landing, with no jump on the way; its height starts at rest
         assert_eq!(face(0.0), usual(0.0));
         assert_eq!(face(1.0), usual(1.0));
         for k in 0..1000 {
             let tau = k as f64 / 1000.0;
             assert!((face(tau + 1e-6) - face(tau)).norm() < 1e-6, "a jump at tau {tau}");
         }
-        // a line of no length: the landing path; not a number: not a number
-        assert_eq!(face_swing_point(&from, &from, h, 0.3, band, FACE_BACK), swing_point_landing(&from, &from, h, 0.3, band));
-        let nan = Vec3::new(f64::NAN, 0.19, 0.04);
+        assert!(face(1e-4).z - from.z < 1e-7 && from.x - face(1e-4).x > 5e-6);
+        // the share the height waits at: at rest at the start, tau with speed 1 from 1/3 on,
+        // never ahead of tau
+        assert_eq!(waited(0.0), 0.0);
+        assert!((waited(SET_BACK_PEAK - 1e-9) - SET_BACK_PEAK).abs() < 1e-8 && waited(0.5) == 0.5);
+        assert!((waited(SET_BACK_PEAK) - waited(SET_BACK_PEAK - 1e-7)) / 1e-7 > 1.0 - 1e-6);
+        assert!((1..1000).all(|k| { let t = k as f64 / 1000.0; waited(t) <= t && waited(t) >= waited(t - 1e-3) }));
+        // a line of no length: the landing path's place, its height waiting; not a number:
+        // not a number
+        let still = face_swing_point(&from, &from, h, 0.5, band, FACE_BACK);
+        assert_eq!(still, swing_point_landing(&from, &from, h, 0.5, band));
+        let nan = Vec3::new(f64::NAN, 0.186, 0.04);
         let p = face_swing_point(&from, &nan, h, 0.3, band, FACE_BACK);
         assert!(p.x.is_nan() == swing_point_landing(&from, &nan, h, 0.3, band).x.is_nan());
     }

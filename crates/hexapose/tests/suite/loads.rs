@@ -444,7 +444,10 @@ fn with_loads_every_foot_climbs_a_4_cm_step_rising_where_it_meets_the_face() {
     // where it stood before the walk, less what W's z drifted with the pressing or more by
     // what a foot lifting off a spring pressed in saw the step's rise to be (the feet beyond
     // the face are planned on the top from it, `controller::edges`: 4.5 cm here, the feet's
-    // heights 4.53-4.55 cm up; the feet's heights are the controller's, all shifted alike),
+    // heights 4.53-4.55 cm up; the feet's heights are the controller's, all shifted alike;
+    // 5.05-5.07 cm since session 21's risen swing, back from the face at once and its rise
+    // waiting, all six alike, so W's heights shifted, not a foot too high: under 5.5 cm, where
+    // a foot on the top raised by the rise again would be 8 cm up),
     // and all six at one height
     let start = &states[500];
     let last = states.last().unwrap();
@@ -453,7 +456,7 @@ fn with_loads_every_foot_climbs_a_4_cm_step_rising_where_it_meets_the_face() {
         let p = last.contacts[i];
         assert!(last.stance[i] && p.x > EDGE + 0.01, "leg {i} at x {} m (stance {}): not over the edge", p.x, last.stance[i]);
         let climbed = p.z - start.contacts[i].z;
-        assert!(climbed > 0.025 && climbed < 0.05, "leg {i} climbed {climbed} m of the {TOP} m step");
+        assert!(climbed > 0.025 && climbed < 0.055, "leg {i} climbed {climbed} m of the {TOP} m step");
     }
     let spread = tops.iter().cloned().fold(f64::MIN, f64::max) - tops.iter().cloned().fold(f64::MAX, f64::min);
     assert!(spread < 0.005, "the feet on the top {tops:?}");
