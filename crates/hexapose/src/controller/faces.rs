@@ -42,7 +42,7 @@
 //! Why the set-back at once and the rise that waits: up the 4 cm step the ripple's left front
 //! foot, the first onto it, met the face 3.6 cm up (its foot 5 mm short of clearing the top)
 //! with its target 8 mm in (the servos' lag). The bump of 16 tau^2 (1 - tau)^2 (zero slope at
-//! the start) left the target there while the landing path rose: for 50 ms the foot slid up the
+//! the start) left the target there while the landing path rose: for 55 ms the foot slid up the
 //! face pressed on it at 25-38 N, the face's friction pulled the body's left front down at up to
 //! 23 N, and the body pivoted on the right front and left middle feet: both rear feet carried
 //! nothing for 80-120 ms. Set back at once with its rise waiting, the foot left the face 20 ms
