@@ -72,18 +72,18 @@ pub(super) fn face_swing_point(from: &Vec3, to: &Vec3, height: f64, tau: f64, ba
     let t = tau.clamp(0.0, 1.0);
     let p = swing_point_landing(from, to, height, t, band);
     let along = (to - from).xy();
-    // (f64::max, f64::min: a NaN line gives a NaN point, as the landing path's)
-    let length = along.norm().max(back);
+    let norm = along.norm();
     let z = if t < SET_BACK_PEAK {
         // a line shorter than `back` waits as much less: none for a line of no length (a swing
         // that met the ground over its foothold, coming down onto a step's top, rises at once)
-        let share = (along.norm() / back).min(1.0);
+        let share = (norm / back).min(1.0);
         swing_point_landing(from, to, height, t + (waited(t) - t) * share, band).z
     } else {
         p.z
     };
     let b = 6.75 * t * (1.0 - t) * (1.0 - t);
-    let d = along * (back * b / length);
+    // (f64::max: a NaN line gives a NaN point, as the landing path's)
+    let d = along * (back * b / norm.max(back));
     Vec3::new(p.x - d.x, p.y - d.y, z)
 }
 
@@ -149,8 +149,8 @@ mod tests {
         assert!((waited(SET_BACK_PEAK - 1e-9) - SET_BACK_PEAK).abs() < 1e-8 && waited(0.5) == 0.5);
         assert!((waited(SET_BACK_PEAK) - waited(SET_BACK_PEAK - 1e-7)) / 1e-7 > 1.0 - 1e-6);
         assert!((1..1000).all(|k| { let t = k as f64 / 1000.0; waited(t) <= t && waited(t) >= waited(t - 1e-3) }));
-        // a line of no length: the landing path's place, its height waiting; not a number:
-        // not a number
+        // a line of no length: no set-back and no wait, the landing path itself; not a
+        // number: not a number
         let still = face_swing_point(&from, &from, h, 0.5, band, FACE_BACK);
         assert_eq!(still, swing_point_landing(&from, &from, h, 0.5, band));
         let nan = Vec3::new(f64::NAN, 0.186, 0.04);
