@@ -150,9 +150,13 @@ def test_with_loads_the_wave_walks_onto_a_10_deg_ramp_making_nine_tenths_of_its_
 # (each walks the terrain table's time, `benches/terrain_table.py` WALK_S: with the default slow
 # landing the ripple's speed limit is about 3/4 of its 0.05 m/s and the wave's about half its
 # 0.035: in 20 and 30 s their rear feet were not up yet, the body 3.4 and 2.8 cm up)
-@pytest.mark.parametrize("gait, speed, walk_s", [("ripple", 0.05, 30.0), ("wave", 0.035, 55.0)])
-def test_with_loads_the_ripple_and_the_wave_climb_a_4cm_step_as_the_tripod_does(robot, tmp_path, gait, speed, walk_s):
-    # the terrain table's 4 cm step up for these gaits (perfect sensor); session 7's code got
+# (the wave with the hardware-like sensor since session 22: its right middle foot landed on the
+# step's corner, kept off the left front foot's slanted band, 355 ms and 0.58 deg; a foothold
+# now takes the band of the climb on its own side, `controller::edge_bands`: 65 ms, 0.12 deg)
+@pytest.mark.parametrize("gait, speed, walk_s, sensor", [("ripple", 0.05, 30.0, "perfect"),
+                                                         ("wave", 0.035, 55.0, "hardware-like")])
+def test_with_loads_the_ripple_and_the_wave_climb_a_4cm_step_as_the_tripod_does(robot, tmp_path, gait, speed, walk_s, sensor):
+    # the terrain table's 4 cm step up for these gaits; session 7's code got
     # the ripple 0.61 m on (then `unloaded`) and the wave through (0.29 m); session 10's
     # stopped the ripple `unloaded` at 0.62 m, 2.06 / 3.93 deg, its left rear foot pushed on up
     # the step's face at 22-42 N by its risen swing (`controller::faces`: it now goes back
@@ -161,7 +165,7 @@ def test_with_loads_the_ripple_and_the_wave_climb_a_4cm_step_as_the_tripod_does(
     # landed on it (0.58 deg): `controller::edges` now keeps a foothold off a face a foot met
     # and climbed and plans one beyond it on the top (0.36 / 0.12 deg)
     walk = RampWalk(correction="rolling", level=True, slope_deg=0.0, ledge_height=0.04, gait=gait,
-                    speed=speed, loads=True, walk_s=walk_s)
+                    speed=speed, loads=True, walk_s=walk_s, sensor=sensor)
     m = run_ramp(robot, walk, tmp_path / f"step-4cm-{gait}", report=False)
     assert m.completed and m.code == "completed", m.code
     assert m.climbed_m == pytest.approx(0.04, abs=4e-3)

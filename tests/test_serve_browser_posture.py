@@ -13,7 +13,7 @@ import time
 import numpy as np
 import pytest
 
-from test_serve_browser import Tab, _hold_key, browser, server, tab  # noqa: F401 - fixtures
+from test_serve_browser import Tab, browser, server, tab  # noqa: F401 - fixtures
 
 # chromium driving the page of a live server (its loop in real time): every test here
 pytestmark = pytest.mark.realtime
@@ -52,6 +52,21 @@ def test_the_pose_sliders_span_the_reachable_ranges_of_the_live_correction(tab):
     tab.wait("Math.abs(window.hexapose.frame.posture[3]) < 0.01", 10.0)
 
 
+def _hold_key_seen(tab, key: str, seconds: float) -> list[tuple]:
+    """`key` held for `seconds`; every quarter second what the page held (its axes) and the
+    robot's frame said (velocity, walking, clamps)"""
+    tab.page.keyboard.down(key)
+    seen, until = [], time.monotonic() + seconds
+    try:
+        while time.monotonic() < until:
+            time.sleep(0.25)
+            f = tab.frame()
+            seen.append((tab.js("window.hexapose.heldAxes()"), f["velocity"], f["walking"], f["clamps"]))
+    finally:
+        tab.page.keyboard.up(key)
+    return seen
+
+
 def test_a_29_deg_roll_is_held_at_the_reach_said_and_after_centre_the_robot_levels_and_walks(tab):
     tab.wait("window.hexapose.frame.walking === false")
     reach = tab.js("window.hexapose.hello.posture_ranges[window.hexapose.config.correction].roll[1]")
@@ -82,13 +97,15 @@ def test_a_29_deg_roll_is_held_at_the_reach_said_and_after_centre_the_robot_leve
              " < Math.PI / 180", 3.0)
     tab.wait(f"document.getElementById('{ROLL}-limit').textContent === ''", 5.0)
     start = tab.frame()
-    _hold_key(tab, "w", 3.0)
+    seen = _hold_key_seen(tab, "w", 3.0)
     tab.wait("window.hexapose.frame.velocity[0] === 0 && window.hexapose.frame.walking === false", 10.0)
     end = tab.frame()
     moved = np.subtract(end["shown"]["p"], start["shown"]["p"])
     heading = math.radians(start["body"]["heading_deg"])
     forward = moved[0] * math.cos(heading) + moved[1] * math.sin(heading)
-    assert forward > 0.15, moved  # 3 s at up to 0.149 m/s, as a W held on a fresh robot
+    # 3 s at up to 0.149 m/s, as a W held on a fresh robot (once, on a fresh clone, 0 m: what
+    # the page held and the robot did through the hold say where it stopped)
+    assert forward > 0.15, (moved, seen)
     assert abs(_roll_deg(end["shown"]["R"])) < 1.0
     assert "hold" not in end["clamps"]
     assert tab.errors == []

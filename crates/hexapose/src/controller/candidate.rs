@@ -112,9 +112,9 @@ impl Controller {
         // the body: planar motion with b of the filtered velocity, the posture s of its change
         let mut twist = targets.twist;
         if b < 1.0 {
-            for j in 0..3 {
+            for (j, t) in twist.iter_mut().enumerate() {
                 let rate_max = if j < 2 { l.max_linear_accel } else { l.max_angular_accel };
-                twist[j] = Follower { value: twist[j].value * b, ..twist[j] }.partial_rate(self.twist[j], rate_max, dt);
+                *t = Follower { value: t.value * b, ..*t }.partial_rate(self.twist[j], rate_max, dt);
             }
         }
         // b of the step's midpoint velocity: b = 0 holds the body where it is

@@ -12,7 +12,9 @@
 //! not at the lower ground's height its gradient carries. An edge stepped off is such a face
 //! seen from below: a foothold from below it back on its top's side is planned on the top
 //! (the lift-off's height plus the drop seen, `EdgeBand::drop`). A new band is narrowed by
-//! every foot that stood at its step's start, those lifting off in it too.
+//! every foot that stood at its step's start, those lifting off in it too. A band's normal is
+//! the body's way where the foot's line is near it (`square_to`), and a face climbed keeps the
+//! band its other side saw beside the latest (`edge_bands`).
 //!
 //! Why: walking down the 4 cm step, the ripple's front left foot landed right on its edge
 //! (contact x -0.350, the edge), slid off it at 16.75 s while its neighbours swung, the body
@@ -73,6 +75,13 @@ const ON_SIDE: f64 = 1e-9;
 /// same edge); below it, the second's band replaces it (another edge)
 const SAME_EDGE_COS: f64 = 0.94;
 
+/// the least cosine between a foot's line and the body's way for the way to be its band's
+/// normal (`square_to`; 26 deg)
+const WALKED_COS: f64 = 0.9;
+
+/// m/s: the least speed of the body for its way to be a band's normal (`walked_W`)
+const WALKING_MPS: f64 = 0.005;
+
 /// Where an edge lies: across the unit direction `normal_W` (W, xy: from the top towards the
 /// ground below), between `top` and `below` along it (m, from W's origin).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -89,6 +98,17 @@ pub(super) struct EdgeBand {
     pub drop: f64,
 }
 
+/// The normal of a band whose foot's line is the unit `line` (W, xy): the body's way `walked`
+/// (W, unit) where the line is within `WALKED_COS` of it, else the line. Both take the edge as
+/// square to the walk (a kerb); a foot's line of a few cm is slanted 2-5 deg by a few mm
+/// sideways at its landing, 1.3-3 cm across the robot's 37 cm (`edge_bands`).
+fn square_to(walked: Option<[f64; 2]>, line: [f64; 2]) -> [f64; 2] {
+    match walked {
+        Some(way) if line[0] * way[0] + line[1] * way[1] >= WALKED_COS => way,
+        _ => line,
+    }
+}
+
 impl EdgeBand {
     /// A step's face a foot climbed (`top` then the near side, the lower ground's, and `below`
     /// the far one, the top's), not an edge it stepped off.
@@ -100,8 +120,9 @@ impl EdgeBand {
     /// The band a foot's line from its lift-off `from` to its landing `to` (W) says an edge
     /// lies in, for a foot of radius `radius`: None if the line is no step down. The edge is
     /// beyond the lift-off's contact and short of the landing's by the foot's radius (the foot
-    /// came down the last of its swing nearly straight, past the top's height there).
-    pub(super) fn seen(from: &Vec3, to: &Vec3, radius: f64) -> Option<EdgeBand> {
+    /// came down the last of its swing nearly straight, past the top's height there). The
+    /// normal: `square_to` the body's way `walked`.
+    pub(super) fn seen(from: &Vec3, to: &Vec3, radius: f64, walked: Option<[f64; 2]>) -> Option<EdgeBand> {
         let (dx, dy) = (to.x - from.x, to.y - from.y);
         let d = sqrt(dx * dx + dy * dy);
         let fall = from.z - to.z;
@@ -109,7 +130,7 @@ impl EdgeBand {
         if !(d >= 1e-2 && fall >= EDGE_DROP && fall >= EDGE_GRADE * d) {
             return None;
         }
-        let n = [dx / d, dy / d];
+        let n = square_to(walked, [dx / d, dy / d]);
         let top = from.x * n[0] + from.y * n[1];
         let below = (to.x * n[0] + to.y * n[1] - radius).max(top);
         Some(EdgeBand { normal_W: n, top, below, rise: 0.0, drop: fall })
@@ -125,7 +146,8 @@ impl EdgeBand {
     /// Along the line, `top` is then the band's near side and `below` its far one (`rises`).
     /// With a face met the line's grade says nothing: the wave's 13 cm stride climbs the 4 cm
     /// step at a grade of 0.25, a 15 deg ramp's.
-    pub(super) fn climbed(from: &Vec3, met: Option<&Vec3>, to: &Vec3, radius: f64) -> Option<EdgeBand> {
+    /// The normal: `square_to` the body's way `walked`.
+    pub(super) fn climbed(from: &Vec3, met: Option<&Vec3>, to: &Vec3, radius: f64, walked: Option<[f64; 2]>) -> Option<EdgeBand> {
         let (dx, dy) = (to.x - from.x, to.y - from.y);
         let d = sqrt(dx * dx + dy * dy);
         let rise = to.z - from.z;
@@ -133,7 +155,7 @@ impl EdgeBand {
         if !(d >= 1e-2 && rise >= EDGE_DROP) {
             return None;
         }
-        let n = [dx / d, dy / d];
+        let n = square_to(walked, [dx / d, dy / d]);
         let top = from.x * n[0] + from.y * n[1] + radius;
         match met {
             Some(met) if met.x.is_finite() && met.y.is_finite() => {
@@ -231,6 +253,16 @@ impl Controller {
         self.note_edge(from, to, &stood[..k], face);
     }
 
+    /// The unit direction (W, xy) the body is walking in, None while it walks slower than
+    /// `WALKING_MPS` (turning on the spot, or standing).
+    fn walked_W(&self) -> Option<[f64; 2]> {
+        let (f, s) = (self.twist[0].value, self.twist[1].value);
+        let (c, h) = (self.heading.cos, self.heading.sin);
+        let (x, y) = (c * f - h * s, h * f + c * s);
+        let v = sqrt(x * x + y * y);
+        (v >= WALKING_MPS).then(|| [x / v, y / v])
+    }
+
     /// A foot that lifted off at `from` and landed at `to` (W): the edge it stepped off, if it
     /// did, narrows (or replaces) the edge band seen so far.
     /// The band is narrowed too by every foot standing (`stood`, W contacts) on the top
@@ -240,7 +272,7 @@ impl Controller {
     /// (`EdgeBand::climbed`) replaces the band with the face's.
     pub(super) fn note_edge(&mut self, from: &Vec3, to: &Vec3, stood: &[Vec3], face: Option<Vec3>) {
         let radius = self.config.robot.foot().radius();
-        if let Some(mut band) = EdgeBand::climbed(from, face.as_ref(), to, radius) {
+        if let Some(mut band) = EdgeBand::climbed(from, face.as_ref(), to, radius, self.walked_W()) {
             // the band of the latest foot up, not narrowed by older ones: W drifts from the
             // ground under a walk (2.5 cm in 12 s up the 4 cm step), and a band seen by the
             // front feet put the tripod's rear foot, 12 s later, on the step's edge, planned
@@ -255,9 +287,9 @@ impl Controller {
                     band.below = s;
                 }
             }
-            self.edge = Some(band);
-        } else if let Some(seen) = EdgeBand::seen(from, to, radius) {
-            let mut band = match self.edge {
+            self.edge.note(band, from);
+        } else if let Some(seen) = EdgeBand::seen(from, to, radius, self.walked_W()) {
+            let mut band = match self.edge.latest() {
                 Some(band) => band.narrowed(&seen),
                 None => seen,
             };
@@ -269,7 +301,7 @@ impl Controller {
                     band.below = s - radius;
                 }
             }
-            self.edge = Some(band);
+            self.edge.note(band, from);
         }
     }
 
@@ -282,7 +314,7 @@ impl Controller {
     /// but planned at the lower ground's height, swung into the step's edge (3 cm of swing
     /// over a foothold 4 cm below the top), was caught, and pushed the body 1.2 deg over.
     pub(super) fn on_top(&self, from: &Vec3, p: Vec3) -> Vec3 {
-        match self.edge {
+        match self.edge.near(from) {
             Some(band) => band.on_top(from, p),
             None => p,
         }
@@ -299,7 +331,7 @@ impl Controller {
         if p.z - foothold_height(from, grade, p, self.max_graded_rise()) > self.landing_band() {
             return ByFace::Climbs;
         }
-        match self.edge {
+        match self.edge.near(from) {
             Some(band) if band.rises() => {
                 let [nx, ny] = band.normal_W;
                 let (s_from, s_p) = (from.x * nx + from.y * ny, p.x * nx + p.y * ny);
@@ -319,7 +351,7 @@ impl Controller {
     /// top from a landing 3 cm away on it, landed on the edge's corner and carried nothing for
     /// 0.82 s.
     pub(super) fn beside_edge(&self, q: &Vec3, p: &Vec3) -> bool {
-        match self.edge {
+        match self.edge.near(p) {
             Some(band) => {
                 let [nx, ny] = band.normal_W;
                 let mid = 0.5 * (band.top + band.below);
@@ -342,7 +374,7 @@ impl Controller {
     /// when the foot landed: on the edge's corner (x -0.357 for the edge at -0.35), where it
     /// carried 0-14 N by turns and slid off, the body tipping 0.64 deg.
     pub(super) fn off_edge_beside(&self, p: Vec3, beside: Option<&Vec3>) -> Vec3 {
-        match self.edge {
+        match self.edge.near(&p) {
             Some(band) => band.kept_off_beside(p, self.config.robot.foot().radius() + EDGE_MARGIN, beside),
             None => p,
         }
@@ -358,10 +390,10 @@ mod tests {
         // walking in -x down a 4 cm step whose edge is at x = -0.350, a 1 cm foot: the rear foot
         // from its top at -0.319 to -0.370 below; the middle one from -0.338 to -0.395
         let r = 0.01;
-        let rear = EdgeBand::seen(&Vec3::new(-0.319, -0.2, 0.04), &Vec3::new(-0.370, -0.2, 0.0), r).unwrap();
+        let rear = EdgeBand::seen(&Vec3::new(-0.319, -0.2, 0.04), &Vec3::new(-0.370, -0.2, 0.0), r, None).unwrap();
         assert_eq!(rear.normal_W, [-1.0, 0.0]);
         assert!((rear.top - 0.319).abs() < 1e-12 && (rear.below - 0.360).abs() < 1e-12);
-        let middle = EdgeBand::seen(&Vec3::new(-0.338, 0.0, 0.04), &Vec3::new(-0.395, 0.0, 0.001), r).unwrap();
+        let middle = EdgeBand::seen(&Vec3::new(-0.338, 0.0, 0.04), &Vec3::new(-0.395, 0.0, 0.001), r, None).unwrap();
         let band = rear.narrowed(&middle);
         // the edge lies between the middle's lift-off and the rear's landing less its radius
         assert!((band.top - 0.338).abs() < 1e-12 && (band.below - 0.360).abs() < 1e-12);
@@ -416,7 +448,7 @@ mod tests {
         // the ripple's left rear foot standing after its walk up the 4 cm step (W, the edge at
         // x = 0.350, a 1 cm foot): a home step from the top at 0.3969 back down to 0.3146
         let r = 0.01;
-        let off = EdgeBand::seen(&Vec3::new(0.3969, 0.1842, 0.0396), &Vec3::new(0.3146, 0.1849, -0.0024), r).unwrap();
+        let off = EdgeBand::seen(&Vec3::new(0.3969, 0.1842, 0.0396), &Vec3::new(0.3146, 0.1849, -0.0024), r, None).unwrap();
         assert!(!off.rises() && (off.drop - 0.042).abs() < 1e-12);
         // its next home step, from below back over the edge, planned at the lower ground's
         // height: on the top, the lift-off's height plus the drop seen, its x and y kept
@@ -429,7 +461,7 @@ mod tests {
         let on = Vec3::new(0.42, 0.1842, 0.0396);
         assert_eq!(off.on_top(&Vec3::new(0.40, 0.1842, 0.0396), on), on);
         // a face climbed has no drop: its own rule, as before
-        let climbed = EdgeBand::climbed(&Vec3::new(0.29, -0.2, 0.0), None, &Vec3::new(0.35, -0.2, 0.04), r).unwrap();
+        let climbed = EdgeBand::climbed(&Vec3::new(0.29, -0.2, 0.0), None, &Vec3::new(0.35, -0.2, 0.04), r, None).unwrap();
         assert!(climbed.rises() && climbed.drop == 0.0);
     }
 
@@ -442,8 +474,8 @@ mod tests {
         let from = Vec3::new(0.2639, 0.1847, -0.0072);
         let met = Vec3::new(0.3535, 0.1911, 0.0202);
         let to = Vec3::new(0.3973, 0.1928, 0.0263);
-        assert_eq!(EdgeBand::seen(&from, &to, r), None);
-        let face = EdgeBand::climbed(&from, Some(&met), &to, r).unwrap();
+        assert_eq!(EdgeBand::seen(&from, &to, r, None), None);
+        let face = EdgeBand::climbed(&from, Some(&met), &to, r, None).unwrap();
         assert!(face.rises() && (face.rise - 0.0335).abs() < 1e-12);
         let [nx, ny] = face.normal_W;
         let s_met = met.x * nx + met.y * ny;
@@ -471,19 +503,19 @@ mod tests {
         let on_top = Vec3::new(0.40, -0.18, 0.006);
         assert_eq!(face.on_top(&on_top, Vec3::new(0.50, -0.18, 0.006)), Vec3::new(0.50, -0.18, 0.006));
         // an edge stepped off is no face: its footholds keep their heights
-        let down = EdgeBand::seen(&to, &Vec3::new(0.45, 0.19, -0.02), r).unwrap();
+        let down = EdgeBand::seen(&to, &Vec3::new(0.45, 0.19, -0.02), r, None).unwrap();
         assert!(!down.rises() && down.on_top(&lift, beyond) == beyond);
         // a climb smaller than EDGE_DROP (a 1 cm step), a met point or a landing that is not
         // a number: no face
-        assert_eq!(EdgeBand::climbed(&from, Some(&met), &Vec3::new(0.3973, 0.1928, 0.0028), r), None);
-        assert_eq!(EdgeBand::climbed(&from, Some(&Vec3::new(f64::NAN, 0.19, 0.02)), &to, r), None);
-        assert_eq!(EdgeBand::climbed(&from, Some(&met), &Vec3::new(0.3973, 0.1928, f64::NAN), r), None);
+        assert_eq!(EdgeBand::climbed(&from, Some(&met), &Vec3::new(0.3973, 0.1928, 0.0028), r, None), None);
+        assert_eq!(EdgeBand::climbed(&from, Some(&Vec3::new(f64::NAN, 0.19, 0.02)), &to, r, None), None);
+        assert_eq!(EdgeBand::climbed(&from, Some(&met), &Vec3::new(0.3973, 0.1928, f64::NAN), r, None), None);
         // no face met: the same climb over 13 cm, a ramp's grade, is none; over 5 cm (the
         // tripod's step up) the face lies beyond the lift-off by the radius, short of the landing
-        assert_eq!(EdgeBand::climbed(&from, None, &to, r), None);
+        assert_eq!(EdgeBand::climbed(&from, None, &to, r, None), None);
         let short = Vec3::new(0.325, -0.184, -0.032);
         let up = Vec3::new(0.3795, -0.1824, 0.013);
-        let line = EdgeBand::climbed(&short, None, &up, r).unwrap();
+        let line = EdgeBand::climbed(&short, None, &up, r, None).unwrap();
         let [lx, ly] = line.normal_W;
         assert!(line.rises() && (line.top - (short.x * lx + short.y * ly + r)).abs() < 1e-12);
         assert!((line.below - (up.x * lx + up.y * ly)).abs() < 1e-12);
@@ -498,27 +530,27 @@ mod tests {
         // down a 15 deg ramp over 5 cm: 1.3 cm, too small a fall (its grade 0.27 is above
         // EDGE_GRADE: over a longer stride it makes a band, which keeps footholds a few mm off it)
         let t15 = libm::tan(15f64.to_radians());
-        assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.35, 0.0, 0.04 - t15 * 0.05), r), None);
+        assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.35, 0.0, 0.04 - t15 * 0.05), r, None), None);
         // down a 10 deg ramp over 10 cm: 1.8 cm, but a ramp's grade (0.18)
         let t10 = libm::tan(10f64.to_radians());
-        assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.40, 0.0, 0.04 - t10 * 0.10), r), None);
+        assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.40, 0.0, 0.04 - t10 * 0.10), r, None), None);
         // the ripple down the 2 cm step: 1.6 cm over its 6.4 cm stride (0.25, below
         // MAX_FALLING_GRADE): an edge
-        assert!(EdgeBand::seen(&from, &Vec3::new(-0.364, 0.0, 0.024), r).is_some());
+        assert!(EdgeBand::seen(&from, &Vec3::new(-0.364, 0.0, 0.024), r, None).is_some());
         // a 1 cm step's fall over 3 cm: steep, but too small a fall (the 2 cm step's is an edge)
-        assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.33, 0.0, 0.03), r), None);
-        assert!(EdgeBand::seen(&from, &Vec3::new(-0.33, 0.0, 0.02), r).is_some());
+        assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.33, 0.0, 0.03), r, None), None);
+        assert!(EdgeBand::seen(&from, &Vec3::new(-0.33, 0.0, 0.02), r, None).is_some());
         // up a step
-        assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.35, 0.0, 0.08), r), None);
+        assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.35, 0.0, 0.08), r, None), None);
         // a landing that is not a number: none (a band of NaN would move every foothold to NaN)
-        assert_eq!(EdgeBand::seen(&from, &Vec3::new(f64::NAN, 0.0, 0.0), r), None);
-        assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.35, 0.0, f64::NAN), r), None);
+        assert_eq!(EdgeBand::seen(&from, &Vec3::new(f64::NAN, 0.0, 0.0), r, None), None);
+        assert_eq!(EdgeBand::seen(&from, &Vec3::new(-0.35, 0.0, f64::NAN), r, None), None);
         // a foot that crossed an edge along another line (sideways): a band of its own
-        let one = EdgeBand::seen(&from, &Vec3::new(-0.35, 0.0, 0.0), r).unwrap();
-        let side = EdgeBand::seen(&from, &Vec3::new(-0.30, 0.05, 0.0), r).unwrap();
+        let one = EdgeBand::seen(&from, &Vec3::new(-0.35, 0.0, 0.0), r, None).unwrap();
+        let side = EdgeBand::seen(&from, &Vec3::new(-0.30, 0.05, 0.0), r, None).unwrap();
         assert_eq!(one.narrowed(&side), side);
         // and one whose band misses the first (another edge further on): replaces it
-        let further = EdgeBand::seen(&Vec3::new(-0.45, 0.0, 0.0), &Vec3::new(-0.50, 0.0, -0.04), r).unwrap();
+        let further = EdgeBand::seen(&Vec3::new(-0.45, 0.0, 0.0), &Vec3::new(-0.50, 0.0, -0.04), r, None).unwrap();
         assert_eq!(one.narrowed(&further), further);
     }
 }

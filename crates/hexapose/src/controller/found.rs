@@ -92,7 +92,7 @@ impl Controller {
         self.unloaded_steps = if unloaded { self.unloaded_steps.saturating_add(1) } else { 0 };
         if self.lifted() {
             self.landings = Landings::NONE;
-            self.edge = None;
+            self.edge = super::edge_bands::EdgeBands::NONE;
             self.lifted_from = [None; MAX_LEGS];
         }
     }

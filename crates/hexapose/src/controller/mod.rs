@@ -33,6 +33,7 @@ mod backoff;
 mod candidate;
 mod caught;
 mod config;
+mod edge_bands;
 mod edges;
 mod faces;
 mod footholds;
@@ -142,8 +143,9 @@ pub struct Controller {
     /// each leg's lift-offs since the body stopped (`HOME_STEPS`)
     home_steps: [u8; MAX_LEGS],
     /// the band a step's edge the feet stepped off, or a step's face they climbed, lies in
-    /// (with the contact signal), which swings' footholds are kept off (`edges`)
-    edge: Option<edges::EdgeBand>,
+    /// (with the contact signal), which swings' footholds are kept off (`edges`; a face's
+    /// two sides' bands, `edge_bands`)
+    edge: edge_bands::EdgeBands,
     /// the feet's loads have been given (`step_loaded`; false: the contact flags alone)
     weighing: bool,
     /// N: the feet's total load at the last step with every foot in stance and loaded, and
@@ -302,7 +304,7 @@ impl Controller {
             ground_slope: [0.0; 2],
             lifted_from: [None; MAX_LEGS],
             home_steps: [0; MAX_LEGS],
-            edge: None,
+            edge: edge_bands::EdgeBands::NONE,
             weighing: false,
             carried_weight: 0.0,
             carried_share: 1.0,
