@@ -95,42 +95,59 @@ mod tests {
     use super::*;
     use crate::controller::edges::EDGE_MARGIN;
 
+    /// m: a 1 cm foot
+    const R: f64 = 0.01;
+
     /// the wave's climbs up the 4 cm step with the hardware-like sensor (W, the face at x =
-    /// 0.35 in the world, W within a few mm of it; a 1 cm foot): the right front foot's, then
-    /// the left front foot's
-    fn two_sides() -> (EdgeBand, Vec3, EdgeBand, Vec3) {
-        let r = 0.01;
-        let right_from = Vec3::new(0.3117, -0.1856, 0.0005);
-        let right = EdgeBand::climbed(&right_from, Some(&Vec3::new(0.3486, -0.1855, 0.0309)), &Vec3::new(0.3671, -0.1814, 0.0384), r, None).unwrap();
-        let left_from = Vec3::new(0.3358, 0.1858, -0.0014);
-        let left = EdgeBand::climbed(&left_from, Some(&Vec3::new(0.3727, 0.1898, 0.0375)), &Vec3::new(0.3945, 0.1893, 0.0370), r, None).unwrap();
-        (right, right_from, left, left_from)
+    /// 0.35 in the world, W within a few mm of it), each its lift-off, the point it met the
+    /// face at and its landing: the right front foot's, then the left front foot's
+    const CLIMBS: [[[f64; 3]; 3]; 2] = [
+        [[0.3117, -0.1856, 0.0005], [0.3486, -0.1855, 0.0309], [0.3671, -0.1814, 0.0384]],
+        [[0.3358, 0.1858, -0.0014], [0.3727, 0.1898, 0.0375], [0.3945, 0.1893, 0.0370]],
+    ];
+
+    /// climb `k`'s band, the body walking along `walked`, and its lift-off
+    fn climb(k: usize, walked: Option<[f64; 2]>) -> (EdgeBand, Vec3) {
+        let [from, met, to] = CLIMBS[k].map(|[x, y, z]| Vec3::new(x, y, z));
+        (EdgeBand::climbed(&from, Some(&met), &to, R, walked).unwrap(), from)
+    }
+
+    /// both climbs noted in turn, their normals their lines', and their two bands
+    fn both_noted() -> (EdgeBands, (EdgeBand, Vec3), (EdgeBand, Vec3)) {
+        let (right, left) = (climb(0, None), climb(1, None));
+        let mut bands = EdgeBands::NONE;
+        bands.note(right.0, &right.1);
+        bands.note(left.0, &left.1);
+        (bands, right, left)
+    }
+
+    /// the right middle foot's foothold 2 mm short of the face, where it landed on the corner
+    const CORNER: Vec3 = Vec3::new(0.348, -0.1831, 0.0);
+
+    /// `p` keeps the foot (radius `R`) clear of the face at x = 0.35 and of its top's edge
+    fn clear_of_the_face(p: &Vec3) -> bool {
+        p.x < 0.35 - R || p.x > 0.35 + R
     }
 
     #[test]
     fn a_foothold_takes_the_band_a_foot_on_its_own_side_saw_and_is_kept_off_the_real_face() {
-        let (right, right_from, left, left_from) = two_sides();
-        let mut bands = EdgeBands::NONE;
-        bands.note(right, &right_from);
-        bands.note(left, &left_from);
+        let (bands, (right, _), (left, left_from)) = both_noted();
         assert_eq!(bands.latest(), Some(left));
-        // the right middle foot's foothold 2 mm short of the face, where it landed on the corner:
-        // the left foot's band, slanted 3.4 deg, put the face 2 cm further there and left it
-        // where it was; the right foot's band (the one nearer it) keeps it off the real face
-        let keep = 0.01 + EDGE_MARGIN;
-        let corner = Vec3::new(0.348, -0.1831, 0.0);
-        assert_eq!(left.kept_off_beside(corner, keep, None), corner);
-        let near = bands.near(&corner).unwrap();
+        // the left foot's band, slanted 3.4 deg, put the face 2 cm further at the right middle
+        // foot and left its foothold on the corner; the right foot's band (the one nearer it)
+        // keeps it off the real face
+        let keep = R + EDGE_MARGIN;
+        assert_eq!(left.kept_off_beside(CORNER, keep, None), CORNER);
+        let near = bands.near(&CORNER).unwrap();
         assert_eq!(near, right);
-        let p = near.kept_off_beside(corner, keep, None);
-        // the foot (radius 1 cm) clear of the face at 0.35 and of its top's edge
-        assert!(p.x < 0.35 - 0.01 || p.x > 0.35 + 0.01, "{p:?}");
+        let p = near.kept_off_beside(CORNER, keep, None);
+        assert!(clear_of_the_face(&p), "{p:?}");
         // the left side takes the left foot's band; with one band only, every foot takes it
         assert_eq!(bands.near(&Vec3::new(0.34, 0.1871, 0.0)), Some(left));
         let mut one = EdgeBands::NONE;
         one.note(left, &left_from);
-        assert_eq!(one.near(&corner), Some(left));
-        assert_eq!(EdgeBands::NONE.near(&corner), None);
+        assert_eq!(one.near(&CORNER), Some(left));
+        assert_eq!(EdgeBands::NONE.near(&CORNER), None);
     }
 
     #[test]
@@ -138,57 +155,49 @@ mod tests {
         // the same climbs, the body walking along W's x: each band's normal is the way, and
         // each band, the left's too, has the face (x = 0.35, to the servos' few mm) within it
         // on the right side as on the left
-        let r = 0.01;
         let way = Some([1.0, 0.0]);
-        let (right, right_from, left, left_from) = two_sides();
-        let lines = [(right_from, Vec3::new(0.3486, -0.1855, 0.0309), Vec3::new(0.3671, -0.1814, 0.0384)),
-                     (left_from, Vec3::new(0.3727, 0.1898, 0.0375), Vec3::new(0.3945, 0.1893, 0.0370))];
-        for ((from, met, to), own) in lines.iter().zip([right, left]) {
-            let square = EdgeBand::climbed(from, Some(met), to, r, way).unwrap();
+        for k in 0..2 {
+            let ((square, _), (own, _)) = (climb(k, way), climb(k, None));
             assert_eq!(square.normal_W, [1.0, 0.0]);
             assert!(square.top <= 0.35 && 0.3486 <= square.below, "{square:?}");
             assert_eq!((square.rise, square.drop), (own.rise, own.drop));
             // its own line slanted: the left's put the face 2 cm beyond it on the right side
             assert!(own.normal_W[1].abs() > 0.05);
         }
-        let left_square = EdgeBand::climbed(&lines[1].0, Some(&lines[1].1), &lines[1].2, r, way).unwrap();
-        let corner = Vec3::new(0.348, -0.1831, 0.0);
-        let p = left_square.kept_off_beside(corner, r + EDGE_MARGIN, None);
-        assert!(p.x < 0.35 - r || p.x > 0.35 + r, "{p:?}");
+        let (left_square, _) = climb(1, way);
+        let p = left_square.kept_off_beside(CORNER, R + EDGE_MARGIN, None);
+        assert!(clear_of_the_face(&p), "{p:?}");
         // a way more than acos(WALKED_COS) off the line (a foot stepping across while the body
         // turns), or against it: the line's own normal
-        let turned = Some([0.0, 1.0]);
-        assert_eq!(EdgeBand::climbed(&lines[1].0, Some(&lines[1].1), &lines[1].2, r, turned), Some(left));
-        assert_eq!(EdgeBand::climbed(&lines[1].0, Some(&lines[1].1), &lines[1].2, r, Some([-1.0, 0.0])), Some(left));
+        for off in [[0.0, 1.0], [-1.0, 0.0]] {
+            assert_eq!(climb(1, Some(off)), climb(1, None));
+        }
     }
 
     #[test]
     fn a_climb_on_the_same_side_replaces_its_band_and_an_edge_stepped_off_keeps_none_beside() {
-        let (right, right_from, left, left_from) = two_sides();
-        let mut bands = EdgeBands::NONE;
-        bands.note(right, &right_from);
-        bands.note(left, &left_from);
+        let (mut bands, (right, right_from), (left, _)) = both_noted();
         // the right middle foot climbs next: its band is the latest, the left's stays beside it,
         // the right front's is gone
         let middle_from = Vec3::new(0.3367, -0.1827, -0.0014);
-        let middle = EdgeBand::climbed(&middle_from, None, &Vec3::new(0.4155, -0.1816, 0.0405), 0.01, None).unwrap();
+        let middle = EdgeBand::climbed(&middle_from, None, &Vec3::new(0.4155, -0.1816, 0.0405), R, None).unwrap();
         bands.note(middle, &middle_from);
         assert_eq!(bands.near(&Vec3::new(0.30, -0.18, 0.0)), Some(middle));
         assert_eq!(bands.near(&Vec3::new(0.30, 0.18, 0.0)), Some(left));
         // a foot right behind the latest, on its side: the older band of that side goes
         let rear_from = Vec3::new(0.3377, -0.1822, -0.0010);
-        let rear = EdgeBand::climbed(&rear_from, None, &Vec3::new(0.4193, -0.1819, 0.0410), 0.01, None).unwrap();
+        let rear = EdgeBand::climbed(&rear_from, None, &Vec3::new(0.4193, -0.1819, 0.0410), R, None).unwrap();
         let mut same = EdgeBands::NONE;
         same.note(middle, &middle_from);
         same.note(rear, &rear_from);
         assert_eq!(same.near(&Vec3::new(0.30, 0.18, 0.0)), Some(rear));
         // an edge stepped off: the latest, nothing beside it
-        let off = EdgeBand::seen(&Vec3::new(0.45, 0.18, 0.04), &Vec3::new(0.52, 0.18, 0.0), 0.01, None).unwrap();
+        let off = EdgeBand::seen(&Vec3::new(0.45, 0.18, 0.04), &Vec3::new(0.52, 0.18, 0.0), R, None).unwrap();
         bands.note(off, &Vec3::new(0.45, 0.18, 0.04));
         assert_eq!(bands.near(&Vec3::new(0.30, -0.18, 0.0)), Some(off));
         // a face of another direction (walking sideways onto it) is not kept beside either
         let side_from = Vec3::new(0.0, 0.30, 0.0);
-        let side = EdgeBand::climbed(&side_from, None, &Vec3::new(0.0, 0.35, 0.04), 0.01, None).unwrap();
+        let side = EdgeBand::climbed(&side_from, None, &Vec3::new(0.0, 0.35, 0.04), R, None).unwrap();
         let mut turned = EdgeBands::NONE;
         turned.note(right, &right_from);
         turned.note(side, &side_from);
