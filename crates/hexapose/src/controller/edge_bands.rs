@@ -1,6 +1,7 @@
 //! The edge bands the controller keeps (`edges`): the latest foot's, and, where that was a
 //! climb of a step's face, the band a foot on the robot's other side saw of the same face
-//! (its line at least `SIDES_APART` across from the latest's). A foothold takes the band whose
+//! (normals within `edges::SAME_EDGE_COS`, as two lines of one edge; its line at least
+//! `SIDES_APART` across from the latest's). A foothold takes the band whose
 //! line lies nearer it across the normal.
 //!
 //! Why: a band is placed along its normal by one foot's lift-off, landing and met point, and
@@ -16,16 +17,12 @@
 
 use crate::rotation::Vec3;
 
-use super::edges::EdgeBand;
+use super::edges::{EdgeBand, SAME_EDGE_COS};
 
 /// m: the least distance across the normal between two climbing feet's lines for the older
 /// band to be kept beside the newer (feet of the robot's two sides, not one foot after another
 /// along one side: the paper's hexapod's are 37 cm apart, one side's within 1-2 cm)
 const SIDES_APART: f64 = 0.1;
-
-/// the least cosine between two climbs' normals for them to be of one face (as
-/// `edges::SAME_EDGE_COS` for two feet's lines narrowing one band)
-const SAME_FACE_COS: f64 = 0.94;
 
 /// A band and the lift-off (W, xy) of the foot whose line made it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -43,7 +40,7 @@ impl Seen {
 }
 
 /// The latest band, and beside it an older one of the same face seen from the other side.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub(super) struct EdgeBands {
     latest: Option<Seen>,
     beside: Option<Seen>,
@@ -75,7 +72,7 @@ impl EdgeBands {
         let other_side = |old: &Seen| {
             let [a, b] = old.band.normal_W;
             let [c, d] = band.normal_W;
-            old.band.rises() && a * c + b * d >= SAME_FACE_COS && new.across(old.from_W) >= SIDES_APART
+            old.band.rises() && a * c + b * d >= SAME_EDGE_COS && new.across(old.from_W) >= SIDES_APART
         };
         self.beside = if band.rises() {
             match (self.latest, self.beside) {
@@ -148,6 +145,8 @@ mod tests {
         one.note(left, &left_from);
         assert_eq!(one.near(&CORNER), Some(left));
         assert_eq!(EdgeBands::NONE.near(&CORNER), None);
+        // a point that is not a number is nearer neither line: the latest band, as before
+        assert_eq!(bands.near(&Vec3::new(f64::NAN, -0.1831, 0.0)), Some(left));
     }
 
     #[test]

@@ -73,7 +73,7 @@ const ON_SIDE: f64 = 1e-9;
 
 /// the least cosine between two feet's lines for the second to narrow the first's band (the
 /// same edge); below it, the second's band replaces it (another edge)
-const SAME_EDGE_COS: f64 = 0.94;
+pub(super) const SAME_EDGE_COS: f64 = 0.94;
 
 /// the least cosine between a foot's line and the body's way for the way to be its band's
 /// normal (`square_to`; 26 deg)
@@ -271,8 +271,8 @@ impl Controller {
     /// A swing that met a step's face at `face` (the point it rose from) and landed on its top
     /// (`EdgeBand::climbed`) replaces the band with the face's.
     pub(super) fn note_edge(&mut self, from: &Vec3, to: &Vec3, stood: &[Vec3], face: Option<Vec3>) {
-        let radius = self.config.robot.foot().radius();
-        if let Some(mut band) = EdgeBand::climbed(from, face.as_ref(), to, radius, self.walked_W()) {
+        let (radius, walked) = (self.config.robot.foot().radius(), self.walked_W());
+        if let Some(mut band) = EdgeBand::climbed(from, face.as_ref(), to, radius, walked) {
             // the band of the latest foot up, not narrowed by older ones: W drifts from the
             // ground under a walk (2.5 cm in 12 s up the 4 cm step), and a band seen by the
             // front feet put the tripod's rear foot, 12 s later, on the step's edge, planned
@@ -288,7 +288,7 @@ impl Controller {
                 }
             }
             self.edge.note(band, from);
-        } else if let Some(seen) = EdgeBand::seen(from, to, radius, self.walked_W()) {
+        } else if let Some(seen) = EdgeBand::seen(from, to, radius, walked) {
             let mut band = match self.edge.latest() {
                 Some(band) => band.narrowed(&seen),
                 None => seen,

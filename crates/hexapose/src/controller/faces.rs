@@ -151,8 +151,10 @@ mod tests {
         assert!((1..1000).all(|k| { let t = k as f64 / 1000.0; waited(t) <= t && waited(t) >= waited(t - 1e-3) }));
         // a line of no length: no set-back and no wait, the landing path itself; not a
         // number: not a number
-        let still = face_swing_point(&from, &from, h, 0.5, band, FACE_BACK);
-        assert_eq!(still, swing_point_landing(&from, &from, h, 0.5, band));
+        for tau in [0.1, 0.2, 0.5] {
+            let still = face_swing_point(&from, &from, h, tau, band, FACE_BACK);
+            assert_eq!(still, swing_point_landing(&from, &from, h, tau, band), "at tau {tau}");
+        }
         let nan = Vec3::new(f64::NAN, 0.186, 0.04);
         let p = face_swing_point(&from, &nan, h, 0.3, band, FACE_BACK);
         assert!(p.x.is_nan() == swing_point_landing(&from, &nan, h, 0.3, band).x.is_nan());
