@@ -37,10 +37,14 @@ def robot():
     return Robot.default()
 
 
-@pytest.mark.parametrize("gait", ["tripod", "ripple"])
+# each gait with the edge 35 cm behind the body; and the ripple with it 5 mm nearer, where the
+# refused foot searched down 1.1 cm past the edge (its face 1 mm from the foot's side): its swing
+# back went along while it rose, into the face 4.7 cm below the top, and the leg levered the
+# body off every foot (the supervisor's `unloaded` stop, before `swing_point_back`)
+@pytest.mark.parametrize("gait, edge_m", [("tripod", -0.35), ("ripple", -0.35), ("ripple", -0.345)])
 def test_a_7cm_step_down_is_refused_by_the_controller_before_the_supervisor_level_and_every_foot_loaded(
-        robot, tmp_path, gait):
-    walk = RampWalk(**{**STEP_DOWN_7CM.__dict__, "gait": gait})
+        robot, tmp_path, gait, edge_m):
+    walk = RampWalk(**{**STEP_DOWN_7CM.__dict__, "gait": gait, "ledge_start": edge_m})
     out = tmp_path / gait
     m = run_ramp(robot, walk, out, report=False)
     # the controller's own stop (once every foot is back down and has stood 0.5 s), not the

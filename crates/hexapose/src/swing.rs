@@ -19,6 +19,9 @@ pub mod swing_profile {
     /// in the band, at its faster top, pressed harder; docs/controller.md, "The band slowest
     /// where the ground is expected")
     pub const LANDING_SLOWDOWN: f64 = 4.0;
+    /// `swing_point_back`: it rises over the first third, goes along at its peak over the
+    /// second and descends from here
+    pub const BACK_DESCENT: f64 = 2.0 / 3.0;
 }
 
 /// The share of the band's mean speed that `swing_point_vertical` keeps at the expected
@@ -230,6 +233,32 @@ pub fn swing_point_over(from: &Vec3, to: &Vec3, height: f64, tau: f64, band: f64
     up + (to - from) * along
 }
 
+/// The path of a swing back from a refused step (`Controller::swing_back`): straight up from
+/// `from` to its peak, `height` above it (and no lower than `to`), over the first third of the
+/// swing; along at that height to above `to` over the second; straight down onto `to` over the
+/// last; each part minimum jerk, at rest where it meets the next (position and velocity
+/// continuous). Why: the foot comes back from below the edge of a step it searched down past,
+/// a few mm beyond its face, to a place `RETREAT` back from that edge. Going along while it
+/// rose (the path of `swing_point_vertical`) drove it into the face 4 cm below the top, and
+/// the leg levered the body up off every foot; going along while it descended
+/// (`swing_point_over`) set it down on the edge's corner at 98 N (the ripple walking back off
+/// the 7 cm step, docs/controller.md "A step the legs cannot take").
+pub fn swing_point_back(from: &Vec3, to: &Vec3, height: f64, tau: f64) -> Vec3 {
+    const THIRD: f64 = 1.0 - swing_profile::BACK_DESCENT;
+    let tau = tau.clamp(0.0, 1.0);
+    let peak = (from.z + height).max(to.z);
+    let part = |start: f64| Profile::MinJerk.s(((tau - start) / THIRD).clamp(0.0, 1.0));
+    let z = if tau <= THIRD {
+        from.z + (peak - from.z) * part(0.0)
+    } else if tau < swing_profile::BACK_DESCENT {
+        peak
+    } else {
+        peak + (to.z - peak) * part(swing_profile::BACK_DESCENT)
+    };
+    let p = from + (to - from) * part(THIRD);
+    Vec3::new(p.x, p.y, z)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -390,5 +419,35 @@ mod tests {
         // and the ground: a step down (the foothold below) has nothing to clear, along from the start
         let low = Vec3::new(0.35, 0.2, -0.04);
         assert!(swing_point_climbing(&from, &low, h, 0.05, band, share).x > from.x);
+    }
+
+    #[test]
+    fn a_swing_back_goes_straight_up_then_along_at_its_peak_then_straight_down() {
+        // from 4.7 cm below a step's top and 1 mm short of its face (x = -0.345 - 0.01 foot
+        // radius) back to 2 cm onto the top: no move along below the peak, none above `to`'s
+        // column but straight down, continuous, and at `to` at the end
+        let (from, to, h) = (Vec3::new(-0.356, -0.18, -0.047), Vec3::new(-0.33, -0.18, 0.0), 0.077);
+        let peak = from.z + h;
+        let d = 1e-6;
+        for k in 0..=1000 {
+            let tau = k as f64 / 1000.0;
+            let p = swing_point_back(&from, &to, h, tau);
+            if p.z < peak - 1e-12 && tau < 0.5 {
+                assert_eq!((p.x, p.y), (from.x, from.y), "moved along below its peak at tau {tau}");
+            }
+            if p.z < peak - 1e-12 && tau > 0.5 {
+                assert!((p.x - to.x).abs() < 1e-15 && (p.y - to.y).abs() < 1e-15, "not above its foothold descending at tau {tau}");
+            }
+            assert!(p.z >= from.z - 1e-15 && p.z <= peak + 1e-15);
+            let q = swing_point_back(&from, &to, h, (tau + d).min(1.0));
+            assert!((q - p).norm() < 1e-6 * 3.0, "a jump at tau {tau}");
+        }
+        assert!((swing_point_back(&from, &to, h, 0.0) - from).norm() < 1e-15);
+        assert!((swing_point_back(&from, &to, h, 1.0) - to).norm() < 1e-15);
+        // at rest where the parts meet: the speed there is far below the parts' mean
+        for t in [1.0 / 3.0, 2.0 / 3.0] {
+            let v = (swing_point_back(&from, &to, h, t + d) - swing_point_back(&from, &to, h, t - d)).norm() / (2.0 * d);
+            assert!(v < 1e-3, "moving {v} per unit of tau at tau {t}");
+        }
     }
 }

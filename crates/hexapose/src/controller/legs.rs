@@ -110,8 +110,9 @@ impl Controller {
                         to - Vec3::z() * depth
                     } else if self.sensing {
                         // where the ground is a guess: the last of the descent slowly (over an
-                        // edge its leg caught on, back from a face it met: `sensed_swing_point`)
-                        self.sensed_swing_point(&from, &to, height, tau, raised, over, face, by_face)
+                        // edge its leg caught on, back from a face it met, back from a refused
+                        // step: `sensed_swing_point`)
+                        self.sensed_swing_point(&from, &to, height, tau, raised, back, over, face, by_face)
                     } else {
                         swing_point(&from, &to, height, tau)
                     };

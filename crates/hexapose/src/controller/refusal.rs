@@ -162,8 +162,9 @@ impl Controller {
         // where it lifted off, `RETREAT` back from the step (a foot lifts off at the edge of
         // ground it walks off: on the paper hexapod walking off a 7 cm step, right on it, and
         // the foot put back there slid off), as high; and from below it (a search that found
-        // nothing) as high above it as the swing was above the ground, so that the foot is
-        // over the edge before it moves back over it
+        // nothing) as high above it as the swing was above the ground, straight up, along at
+        // that height and straight down (`swing_point_back`), so that the foot is over the
+        // edge before it moves back over it
         let mut to = *lifted;
         to.x -= RETREAT * direction_W[0];
         to.y -= RETREAT * direction_W[1];

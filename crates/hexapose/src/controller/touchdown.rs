@@ -10,7 +10,7 @@ use crate::foot::GroundPlane;
 use crate::math::ceil;
 use crate::pose::Pose;
 use crate::rotation::Vec3;
-use crate::swing::{swing_point_climbing, swing_point_landing, swing_point_over, swing_point_vertical, swing_profile, vertical_landing_end_speed};
+use crate::swing::{swing_point_back, swing_point_climbing, swing_point_landing, swing_point_over, swing_point_vertical, swing_profile, vertical_landing_end_speed};
 
 use super::backoff::{cause, Infeasible};
 use super::caught::CAUGHT_ADVANCE;
@@ -296,7 +296,7 @@ impl Controller {
                 let swing_s = share * self.cycle_time;
                 let searched_s = if past { depth / l.search_speed } else { 0.0 };
                 let undo = self.weighing && l.landing_lag > 0.0;
-                let back = if undo { l.landing_lag } else { l.touchdown_lag };
+                let lag = if undo { l.landing_lag } else { l.touchdown_lag };
                 let to = if self.corrected && !self.rolls {
                     let plane = self.foot_plane(p_WF.z);
                     let qi = robot.solve_leg(i, X_WB, &p_WF, &plane, self.config.correction).map_err(cause)?;
@@ -304,12 +304,13 @@ impl Controller {
                 } else {
                     p_WF
                 };
-                let here = if back <= searched_s {
-                    to - Vec3::z() * (depth - back * l.search_speed)
+                let here = if lag <= searched_s {
+                    to - Vec3::z() * (depth - lag * l.search_speed)
                 } else {
-                    let tau = if past { 1.0 } else { tau0 } - (back - searched_s) / swing_s;
-                    let tau = tau.max(swing_profile::PEAK);
-                    self.sensed_swing_point(&from, &to, height, tau, raised, over, face, by_face)
+                    let tau = if past { 1.0 } else { tau0 } - (lag - searched_s) / swing_s;
+                    // (on the descent: a swing back goes along at its peak until its last third)
+                    let tau = tau.max(if back { swing_profile::BACK_DESCENT } else { swing_profile::PEAK });
+                    self.sensed_swing_point(&from, &to, height, tau, raised, back, over, face, by_face)
                 };
                 // the stance begins where the last step put the foot, which then rises there
                 // (the foothold whose contact is there: the stateless corrections' offset)
@@ -450,10 +451,12 @@ impl Controller {
     /// there too the tripod's 4 cm step up tilted 8 deg and was stopped `unloaded`).
     #[allow(clippy::too_many_arguments)]
     pub(super) fn sensed_swing_point(&self, from: &Vec3, to: &Vec3, height: f64, tau: f64, raised: u8,
-                                     over: bool, face: bool, by_face: ByFace) -> Vec3 {
+                                     back: bool, over: bool, face: bool, by_face: ByFace) -> Vec3 {
         let share = self.config.limits.landing_share;
         let band = self.landing_band();
-        if over {
+        if back {
+            swing_point_back(from, to, height, tau)
+        } else if over {
             swing_point_over(from, to, height, tau, band)
         } else if face {
             face_swing_point(from, to, height, tau, band, FACE_BACK)
