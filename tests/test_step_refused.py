@@ -58,13 +58,16 @@ def test_a_7cm_step_down_is_refused_by_the_controller_before_the_supervisor_leve
     events = [json.loads(line) for line in (out / "events.jsonl").read_text().splitlines()]
     assert any(e.get("event") == "stop" and e.get("code") == "step_refused" for e in events)
     assert not any(e.get("event") == "supervisor" for e in events)
-    # it stopped on the step: every foot on it and loaded at the end, the body level, as
-    # high as it started
+    # it stopped on the step: every foot on it, the whole foot (its contact a foot's radius in
+    # from the edge: a foot the walk left on the edge's corner, at the edge itself, steps off
+    # it once every foot is down) and loaded at the end, the body level, as high as it started
     feet = _csv(out / "feet.csv")
     legs = [n[:-len(".load_N")] for n in feet if n.endswith(".load_N")]
+    radius = robot.foot_radius
     for n in legs:
         assert feet[f"{n}.load_N"][-1] > UNLOADED_N, f"{n} carries {feet[f'{n}.load_N'][-1]:.2f} N at the end"
-        assert feet[f"{n}.contact_x_m"][-1] > walk.ledge_start, f"{n} off the step"
+        x = feet[f"{n}.contact_x_m"][-1]
+        assert x > walk.ledge_start + radius, f"{n} at x {x:.4f}, on the edge at {walk.ledge_start} or off the step"
     assert max(abs(a) for a in m.tilt_end_deg) < LEVEL_AT_END_DEG
     assert abs(m.climbed_m) < 0.003
     # the walk got to the edge (its rear feet 8 cm from it) and no further

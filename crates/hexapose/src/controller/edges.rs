@@ -29,6 +29,7 @@ use crate::math::sqrt;
 use crate::rotation::Vec3;
 
 use super::footholds::{foothold_height, MAX_FALLING_GRADE};
+use super::refusal::{StepRefusal, StepRefusalReason};
 use super::types::{ByFace, LegMode};
 use super::Controller;
 
@@ -251,6 +252,19 @@ impl Controller {
             }
         }
         self.note_edge(from, to, &stood[..k], face);
+    }
+
+    /// A step down refused (`TooDeep`): the edge its foot searched past, from where it lifted
+    /// off to where its search ended (W), noted as an edge stepped off is (`note_edge`): the
+    /// footholds after it, and a foot left on it (`step_off_refused_edge`), are kept off it.
+    /// Not narrowed by the feet standing (`note_edge`'s `stood`): the foot a refusal leaves on
+    /// the edge's corner stands on the top's height, a few mm past the edge, and would say the
+    /// edge is beyond it (the ripple off the 7 cm step: its controller's contact 6 mm past the
+    /// edge, 1.6 mm low; it stepped 6 mm in, and stood there with its foot over the edge).
+    pub(super) fn note_refused_edge(&mut self, r: &StepRefusal) {
+        if let (Some(from), StepRefusalReason::TooDeep { .. }) = (self.lifted_from[r.leg], r.reason) {
+            self.note_edge(&from, &r.at_W, &[], None);
+        }
     }
 
     /// The unit direction (W, xy) the body is walking in, None while it walks slower than

@@ -510,8 +510,9 @@ impl Controller {
         if c.ground_bound {
             clamps.insert(Clamps::GROUND);
         }
-        if c.refused.is_some() {
+        if let Some(r) = c.refused {
             self.step_refused = c.refused;
+            self.note_refused_edge(&r);
         }
         let n = self.config.robot.n_legs();
         self.heading = c.heading;

@@ -9,7 +9,9 @@
 //! a robot before a kerb too high does without it: the body walking on over a foot that has no
 //! ground.
 
+use crate::body::MAX_LEGS;
 use crate::rotation::Vec3;
+use crate::support::SupportPolygon;
 
 use super::types::{ByFace, Command, LegMode};
 use super::Controller;
@@ -68,6 +70,10 @@ impl StepRefusalReason {
 /// (against the refused direction)
 pub(super) const RETREAT: f64 = 0.02;
 
+/// m: a stance foot this much or more short of where `Controller::off_edge` would keep it
+/// from a refused step's edge steps there (`step_off_refused_edge`)
+pub(super) const OFF_EDGE_STEP: f64 = 0.002;
+
 impl Controller {
     /// With the feet's loads, before the hand-overs are released: the first landed foot that
     /// was pressed its whole `max_search_depth` without taking its hand-over load
@@ -124,6 +130,46 @@ impl Controller {
             }
         }
         p
+    }
+
+    /// With a step down refused (`TooDeep`), the command asking for nothing else and every
+    /// foot down and past its hand-over: the first stance foot (in `legs`) that stands on the
+    /// edge the refused foot searched past, or within a foot's radius and `EDGE_MARGIN` of it
+    /// (`off_edge`, kept on the side where the refused foot was put back), swings there
+    /// (`swing_point_back`: up, along, down; by its own time, the clock stopped) if the other
+    /// feet hold the COG `p_cog` with the lift-off margin; at phase `now`, `height` high. Why:
+    /// walking backwards off the 7 cm step, the ripple's leg 1 landed on the edge's corner
+    /// before any foot had found the edge (its contact at x -0.350, the edge); standing there
+    /// through the refusal it carried 1.3-1.9 N, and a walk a few mm different had it pressed
+    /// over the corner, 0 N with taps of 4-5 N (docs/controller.md, "A step the legs cannot
+    /// take").
+    pub(super) fn step_off_refused_edge(&self, legs: &mut [LegMode; MAX_LEGS], p_cog: &Vec3, now: f64, height: f64) {
+        let Some(r) = self.step_refused else { return };
+        let n = self.config.robot.n_legs();
+        if !matches!(r.reason, StepRefusalReason::TooDeep { .. }) || (0..n).any(|i| self.handover[i] || !matches!(legs[i], LegMode::Stance { .. })) {
+            return;
+        }
+        let l = &self.config.limits;
+        for i in 0..n {
+            let here = self.state.contacts[i];
+            let off = self.off_edge_beside(here, Some(&r.back_to_W));
+            if (off - here).xy().norm() < OFF_EDGE_STEP {
+                continue;
+            }
+            let mut points = [[0.0f64; 2]; MAX_LEGS];
+            let mut m = 0;
+            for j in (0..n).filter(|j| *j != i) {
+                points[m] = [self.state.contacts[j].x, self.state.contacts[j].y];
+                m += 1;
+            }
+            if SupportPolygon::new(&points[..m]).margin([p_cog.x, p_cog.y]) < l.min_margin + 0.5 * l.sway_buffer {
+                continue;
+            }
+            let to = Vec3::new(off.x, off.y, here.z);
+            let share = super::touchdown::RAISE_SHARE * self.gait.swing_share();
+            legs[i] = LegMode::Swing { from: here, p_WF: to, lift: now, share, height, aired: false, depth: 0.0, grade: self.ground_slope, raised: 0, back: true, advance: [0.0; 2], over: false, face: false, by_face: ByFace::Away };
+            return;
+        }
     }
 
     /// Whether lift-offs wait: a step is refused and the command (towards it taken out) asks

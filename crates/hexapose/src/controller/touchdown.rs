@@ -290,7 +290,10 @@ impl Controller {
                     continue;
                 }
             }
-            if loaded && (past || (aired && tau0 >= swing_profile::PEAK)) {
+            // (a swing back goes along at its peak until its descent: a load before it is its
+            // leg on an edge it rises from, not ground)
+            let descends = if back { swing_profile::BACK_DESCENT } else { swing_profile::PEAK };
+            if loaded && (past || (aired && tau0 >= descends)) {
                 // the stance begins where the contact began: the foot lags its targets by
                 // `touchdown_lag`, so where the target was that long before the last step's
                 let swing_s = share * self.cycle_time;
