@@ -150,8 +150,7 @@ impl Controller {
             return;
         }
         let l = &self.config.limits;
-        for i in 0..n {
-            let here = self.state.contacts[i];
+        for (i, &here) in self.state.contacts[..n].iter().enumerate() {
             let off = self.off_edge_beside(here, Some(&r.back_to_W));
             if (off - here).xy().norm() < OFF_EDGE_STEP {
                 continue;
