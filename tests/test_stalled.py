@@ -82,8 +82,11 @@ LATE_TICK_WALKS = {
     "ramp-15deg": (GroundSettings(slope=math.radians(15.0), ramp_start=-0.6), 2, 6, PAGE_TRIPOD_W, 4.0),
     # the wave: walk 5 stood 5 mm short of a place an edge band moved at each of its landings
     # and stepped on for good, one lift-off a cycle (controller/footholds.rs, `HOME_STEPS`);
-    # its walks end within two and a half of its 3 s cycles
-    "step-4cm-wave": (GroundSettings(step_height=0.04, step_start=0.35), 5, 5, WAVE_W, 8.5),
+    # its walks end within three of its 3 s cycles. The longest end after a release, over
+    # seeds 1-12 (five walks each): 4.3-7.3 s before the lift-off's wait for a lost load
+    # (`LOST_LOAD_WAIT_S`), 4.3-8.7 s with it (this seed's first walk 8.655 s: a risen swing
+    # at the face, the clock held 1.25 s for it; the bound was 8.5 s)
+    "step-4cm-wave": (GroundSettings(step_height=0.04, step_start=0.35), 5, 5, WAVE_W, 9.0),
 }
 
 

@@ -34,7 +34,7 @@ pub use body::{FootKinematics, Robot, RollingState, MAX_LEGS, MAX_ROLLING_STEP_M
 pub use controller::{
     check_attitude, check_load, AttitudeRejection, BodyPosture, Clamps, Command, Controller, ControllerConfig, Limits, LoadRejection, State, StepRefusal, StepRefusalReason, Twist,
     ATTITUDE_MARGIN,
-    CONTACT_LOAD, LANDING_BAND, LIFTED_S, SLOW_LANDING_BAND,
+    CONTACT_LOAD, LANDING_BAND, LIFTED_S, LOST_LOAD_WAIT_S, SLOW_LANDING_BAND,
     ATTITUDE_TOLERANCE, DEFAULT_MAX_CYCLE_TIME, DEFAULT_MAX_HEADING_HOLD_RATE, DEFAULT_MAX_JOINT_SPEED, MAX_LANDING_SHARE, MIN_COXA_CLEARANCE,
 };
 pub use error::{Error, Joint, Result, StepError};

@@ -17,6 +17,14 @@ use super::Controller;
 /// terrain table, and the default of `Limits::contact_load`, the controller's
 pub const CONTACT_LOAD: f64 = 1.0;
 
+/// s: a lift-off waits for a stance foot that has lost its load (it reads no more than
+/// `contact_load`, its hand-over long taken) for at most this long. Why: a landing's impulse
+/// lifts its side of the body for a tick or two, and the feet handing over to that foot would
+/// lift off a stance with one foot fewer; a foot that stays unloaded longer is not coming back
+/// at once (pressed past where its ground was, or out of its leg's reach), and the walk goes
+/// on as without the wait, so that no stop is held by it for longer than this
+pub const LOST_LOAD_WAIT_S: f64 = 0.05;
+
 /// Why a foot's load reading was not used (`State::load_rejected`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum LoadRejection {
@@ -83,6 +91,7 @@ impl Controller {
         self.update_shares();
         self.find_no_footing();
         self.release_handovers();
+        self.count_lost_loads();
         let mut flags = [false; MAX_LEGS];
         let contact = self.config.limits.contact_load;
         for i in 0..n {
@@ -171,6 +180,20 @@ impl Controller {
         }
     }
 
+    /// With loads: how many readings in a row each stance foot has carried no more than
+    /// `contact_load` (`lost_steps`); a refused reading neither counts nor breaks the run, a
+    /// swinging foot has none.
+    fn count_lost_loads(&mut self) {
+        let contact = self.config.limits.contact_load;
+        for i in 0..self.config.robot.n_legs() {
+            if !matches!(self.legs[i], LegMode::Stance { .. }) {
+                self.lost_steps[i] = 0;
+            } else if self.load_fresh[i] {
+                self.lost_steps[i] = if self.loads[i] <= contact { self.lost_steps[i].saturating_add(1) } else { 0 };
+            }
+        }
+    }
+
     /// With loads: stance foot `i` is to be pressed down this step: it has yet to take its
     /// hand-over load, or carries less than `press_share` of its share (it has lost load it
     /// had, or never took it from its neighbours).
@@ -198,11 +221,25 @@ impl Controller {
     }
 
     /// With loads: a lift-off waits while a foot that stays down has yet to take its
-    /// hand-over load (`due`: the legs due first, which hand over).
+    /// hand-over load (`due`: the legs due first, which hand over), or has lost the load it
+    /// took: it carries no more than `contact_load`, for less than `LOST_LOAD_WAIT_S`, short
+    /// of `max_search_depth` pressed (it is pressed meanwhile).
     #[inline]
     pub(super) fn handover_pending(&self, legs: &[LegMode; MAX_LEGS], due: &[f64; MAX_LEGS], first: f64) -> bool {
+        let l = &self.config.limits;
+        let lost_wait = LOST_LOAD_WAIT_S * (1.0 - 1e-9);
         self.weighing
-            && (0..self.config.robot.n_legs())
-                .any(|i| due[i] != first && self.handover[i] && matches!(legs[i], LegMode::Stance { .. }))
+            && (0..self.config.robot.n_legs()).any(|i| {
+                due[i] != first
+                    && match legs[i] {
+                        LegMode::Stance { pressed, .. } => {
+                            self.handover[i]
+                                || (self.loads[i] <= l.contact_load
+                                    && pressed < l.max_search_depth
+                                    && f64::from(self.lost_steps[i]) * self.dt < lost_wait)
+                        }
+                        LegMode::Swing { .. } => false,
+                    }
+            })
     }
 }

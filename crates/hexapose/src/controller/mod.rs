@@ -53,7 +53,7 @@ mod types;
 pub use config::{ControllerConfig, Limits, DEFAULT_MAX_CYCLE_TIME, DEFAULT_MAX_HEADING_HOLD_RATE, DEFAULT_MAX_JOINT_SPEED, MAX_LANDING_SHARE, MIN_COXA_CLEARANCE};
 pub use levelling::{check_attitude, AttitudeRejection, ATTITUDE_MARGIN, ATTITUDE_TOLERANCE};
 pub use found::LIFTED_S;
-pub use loads::{check_load, LoadRejection, CONTACT_LOAD};
+pub use loads::{check_load, LoadRejection, CONTACT_LOAD, LOST_LOAD_WAIT_S};
 pub use refusal::{StepRefusal, StepRefusalReason};
 pub use touchdown::{LANDING_BAND, SLOW_LANDING_BAND};
 use refusal::StepRefusalReason as Reason;
@@ -160,6 +160,9 @@ pub struct Controller {
     /// how many readings in a row each foot's load has been above its hand-over load
     /// (`Limits::handover_hold`)
     handover_held: [u32; MAX_LEGS],
+    /// readings in a row at which each stance foot carried no more than `contact_load`
+    /// (`loads::LOST_LOAD_WAIT_S`)
+    lost_steps: [u32; MAX_LEGS],
     /// which feet's load readings were accepted at this step: nothing is decided on a held
     /// load (no press or rise, landing, deeper search, hand-over or early lift-off of that
     /// foot; docs/controller.md, "Pressing on late readings")
@@ -312,6 +315,7 @@ impl Controller {
             shares: [0.0; MAX_LEGS],
             handover: [false; MAX_LEGS],
             handover_held: [0; MAX_LEGS],
+            lost_steps: [0; MAX_LEGS],
             load_fresh: [false; MAX_LEGS],
             load_pulse: [0; MAX_LEGS],
             load_settle: [0; MAX_LEGS],
