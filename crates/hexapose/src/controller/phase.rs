@@ -213,7 +213,7 @@ impl Controller {
         }
         if lifts_refused && refused.is_none() {
             // standing refused: a foot left on the refused edge steps off it
-            self.step_off_refused_edge(legs, p_cog, phase1, targets.step_height);
+            self.step_off_refused_edge(legs, X_WB, p_cog, phase1, targets.step_height);
         }
         Ok(PhaseStep { phase: phase1, gait, cycle_time, switched, ground_bound, pressed, due, deferred, waits_for, waits_for_ground, refused })
     }

@@ -10,6 +10,7 @@
 //! ground.
 
 use crate::body::MAX_LEGS;
+use crate::pose::Pose;
 use crate::rotation::Vec3;
 use crate::support::SupportPolygon;
 
@@ -137,13 +138,14 @@ impl Controller {
     /// edge the refused foot searched past, or within a foot's radius and `EDGE_MARGIN` of it
     /// (`off_edge`, kept on the side where the refused foot was put back), swings there
     /// (`swing_point_back`: up, along, down; by its own time, the clock stopped) if the other
-    /// feet hold the COG `p_cog` with the lift-off margin; at phase `now`, `height` high. Why:
+    /// feet hold the COG `p_cog` with the lift-off margin and its leg reaches there under the
+    /// body at `X_WB`; at phase `now`, `height` high. Why:
     /// walking backwards off the 7 cm step, the ripple's leg 1 landed on the edge's corner
     /// before any foot had found the edge (its contact at x -0.350, the edge); standing there
     /// through the refusal it carried 1.3-1.9 N, and a walk a few mm different had it pressed
     /// over the corner, 0 N with taps of 4-5 N (docs/controller.md, "A step the legs cannot
     /// take").
-    pub(super) fn step_off_refused_edge(&self, legs: &mut [LegMode; MAX_LEGS], p_cog: &Vec3, now: f64, height: f64) {
+    pub(super) fn step_off_refused_edge(&self, legs: &mut [LegMode; MAX_LEGS], X_WB: &Pose, p_cog: &Vec3, now: f64, height: f64) {
         let Some(r) = self.step_refused else { return };
         let n = self.config.robot.n_legs();
         if !matches!(r.reason, StepRefusalReason::TooDeep { .. }) || (0..n).any(|i| self.handover[i] || !matches!(legs[i], LegMode::Stance { .. })) {
@@ -165,6 +167,11 @@ impl Controller {
                 continue;
             }
             let to = Vec3::new(off.x, off.y, here.z);
+            // (a place its leg cannot stand at is no step: the step would be backed off, and
+            // the robot stand stalled)
+            if !self.stance_reachable(i, X_WB, &to) {
+                continue;
+            }
             let share = super::touchdown::RAISE_SHARE * self.gait.swing_share();
             legs[i] = LegMode::Swing { from: here, p_WF: to, lift: now, share, height, aired: false, depth: 0.0, grade: self.ground_slope, raised: 0, back: true, advance: [0.0; 2], over: false, face: false, by_face: ByFace::Away };
             return;
