@@ -318,3 +318,36 @@ fn with_the_contact_signal_and_levelling_off_the_body_follows_the_plane_of_the_c
         assert!(angle < 1e-3, "{correction:?}: body z {z_B:?} is {angle} rad from the contacts' plane normal {normal:?}");
     }
 }
+
+#[test]
+fn after_a_step_down_is_refused_no_foot_is_left_within_a_foots_radius_of_its_edge() {
+    // pits below the search's reach at seven places: the edge the refused foot searched past
+    // is noted (beyond where it lifted off), a foot in the air lands kept off it, and once the
+    // refused foot is back and every foot is down, a foot standing within a foot's radius and
+    // `EDGE_MARGIN` (5 mm) of it steps back from it (one at each place here): at the end no
+    // foot is nearer the edge than that. Before, the other front foot stood 2.7 cm past the
+    // refused one's lift-off (the pit at 0.30: 9 mm from its edge); without the step back, at
+    // 0.31, it stands where it landed, 2.7 cm past
+    let cfg = config(Correction::None);
+    let keep = cfg.robot.foot().radius() + 0.005;
+    for edge in [0.30, 0.31, 0.32, 0.33, 0.34, 0.35, 0.36] {
+        let pit = move |x: f64, _y: f64| if x > edge { -1.0 } else { 0.0 };
+        let mut controller = Controller::new(&cfg).unwrap();
+        let states = run_on(&mut controller, &walking(&cfg, 0.05), &pit, 8000);
+        let k = states.iter().position(|s| s.step_refused.is_some()).expect("no refusal");
+        let r = states[k].step_refused.unwrap();
+        // where the refused foot lifted off: 2 cm (`RETREAT`) beyond where it was put back
+        assert!(r.direction_W[0] > 0.999, "refused {:?}", r.direction_W);
+        let lifted = r.back_to_W + Vec3::new(0.02, 0.0, 0.0);
+        // the lift-offs after the refusal (the refused foot's swing back is no lift-off: it
+        // was in the air): each a foot stepping off the edge
+        let lifts = (k + 1..states.len()).filter(|&j| (0..6).any(|l| states[j - 1].stance[l] && !states[j].stance[l])).count();
+        assert!(lifts >= 1, "edge {edge}: no foot stepped off it");
+        let last = states.last().unwrap();
+        assert!(last.stance[..6].iter().all(|s| *s), "edge {edge}: a foot in the air at the end");
+        for l in 0..6 {
+            let x = last.contacts[l].x;
+            assert!(x <= lifted.x - keep + 1e-6, "edge {edge}: leg {l} at x {x:.4}, within {keep} m of the edge beyond {:.4}", lifted.x);
+        }
+    }
+}
