@@ -74,21 +74,31 @@ def test_a_7cm_step_down_is_refused_by_the_controller_before_the_supervisor_leve
     assert 0.05 < m.walked_m < 0.15
 
 
+# what a person at the keyboard asks once refused: to turn in place (the command still
+# backwards, towards the step, and 0.2 rad/s), or to walk along the step (0.03 m/s sideways)
+AFTER_REFUSAL = {"turns in place": (-0.05, 0.0, 0.2), "walks along the step": (0.0, 0.03, 0.0)}
+
+
 @pytest.mark.parametrize("gait", ["tripod", "ripple"])
-def test_refused_at_a_7cm_step_down_the_robot_turns_in_place_with_every_foot_kept_off_the_edge(robot, gait):
-    # a person at the keyboard, refused at the step (the controller with the simulated robot's
-    # loads and attitude, simulated time): the command still walks towards the step and turns
-    # at 0.2 rad/s. The part towards the step is refused and the turn is walked. Every stance
-    # foot stays a foot's radius and `EDGE_MARGIN` (5 mm) in from the edge: the edge the
-    # refused foot found is kept off, and a foot the walk left on its corner stepped off it
-    # first. Before, a foot stood on the corner (x -0.350, or 6.6 mm past the radius with
-    # the tripod). The body stays level, on three loaded feet or more
+@pytest.mark.parametrize("motion", list(AFTER_REFUSAL))
+def test_refused_at_a_7cm_step_down_the_robot_turns_or_walks_along_it_every_foot_kept_off_the_edge(
+        robot, gait, motion):
+    # the controller with the simulated robot's loads and attitude, simulated time. The part
+    # of the command towards the step is refused, the turn or the walk along it is walked, and
+    # the refusal holds. Every stance foot stays a foot's radius and `EDGE_MARGIN` (5 mm) in
+    # from the edge: the edge the refused foot found is kept off, and a foot the walk left on
+    # its corner stepped off it first. Before, a stance foot stood on the corner (x -0.350, or
+    # 6.6 mm past the radius with the tripod); and walking along the step, 0.1 mm/s of the
+    # ripple's 0.03 m/s away from it lifted the refusal: its rear foot was planned 5.6 cm past
+    # the edge, searched and was refused again (0.027 m along in 6 s). The body stays level,
+    # on three loaded feet or more
     from hexapose import Command, Controller
     from hexapose.pose import Pose
     from hexapose.runtime.bodies import SimBody
     from hexapose.sim.ground import GroundSettings
 
     rate, edge = 200.0, STEP_DOWN_7CM.ledge_start
+    forward, sideways, turn = AFTER_REFUSAL[motion]
     body = SimBody(robot, ground=GroundSettings(step_height=0.07, step_start=edge))
     controller = Controller(robot, correction="rolling", gait=gait, rate=rate, level=True)
 
@@ -100,9 +110,9 @@ def test_refused_at_a_7cm_step_down_the_robot_turns_in_place_with_every_foot_kep
     pose = Pose.from_euler([0.0, 0.0, 0.29], [0.0, 0.0, 0.0], "ypr")
     k = 0
 
-    def tick(forward, turn):
+    def tick(velocity):
         nonlocal k
-        command = Command(velocity=(forward, 0.0, turn), pose=pose, gait=gait, step_height=0.03)
+        command = Command(velocity=velocity, pose=pose, gait=gait, step_height=0.03)
         q = controller.step(command, body.attitude(), None, body.feet()[0])
         body.send(q, k)
         k += 1
@@ -110,23 +120,26 @@ def test_refused_at_a_7cm_step_down_the_robot_turns_in_place_with_every_foot_kep
         return controller.state, np.asarray(body.feet()[0])
 
     for _ in range(100):
-        tick(0.0, 0.0)
+        tick((0.0, 0.0, 0.0))
     while controller.state.step_refused is None and k < 12 * rate:
-        tick(-0.05, 0.0)
+        tick((-0.05, 0.0, 0.0))
     assert controller.state.step_refused == "too_deep"
     for _ in range(int(2 * rate)):
-        tick(-0.05, 0.0)
-    heading = controller.state.heading[2]
+        tick((-0.05, 0.0, 0.0))
+    heading, y = controller.state.heading[2], float(body.position()[1])
     nearest, fewest, tilt = np.inf, 6, 0.0
     for _ in range(int(6 * rate)):
-        state, loads = tick(-0.05, 0.2)
+        state, loads = tick((forward, sideways, turn))
         contacts = np.asarray(state.contacts)
         stance = np.asarray(state.in_stance)
         nearest = min(nearest, float(np.min(contacts[stance, 0])) - edge)
         fewest = min(fewest, int(np.sum(loads > UNLOADED_N)))
         tilt = max(tilt, float(np.degrees(np.arccos(np.clip(np.asarray(body.attitude())[2, 2], -1.0, 1.0)))))
-    assert controller.state.step_refused == "too_deep"
+        assert state.step_refused == "too_deep", f"the refusal lifted at {state.time:.3f} s"
+    # it did what was asked: turned (10.6 and 13.9 deg of the 69 in these 6 s), or walked
+    # along the step (0.175 and 0.169 m of the 0.18)
     turned = np.degrees(controller.state.heading[2] - heading)
-    assert turned > 5.0, f"turned {turned:.1f} deg in 6 s"
+    along = float(body.position()[1]) - y
+    assert (turned > 5.0) if turn else (along > 0.5 * sideways * 6.0), (turned, along)
     assert nearest > robot.foot_radius + 0.005 - 1e-3, f"a stance foot {nearest * 1e3:.1f} mm in from the edge"
     assert fewest >= 3 and tilt < 0.3, (fewest, tilt)

@@ -18,8 +18,11 @@ use super::types::{ByFace, Command, LegMode};
 use super::Controller;
 
 /// m/s: a commanded velocity left this small once its part towards a refused step is taken
-/// out is none (no foot lifts for it): the refused direction is the foot's swing, a few
-/// hundredths of a degree off the walk's, which would leave a creep of um/s along the step
+/// out is none (no foot lifts for it), and a command walks away from the step (lifting the
+/// refusal) only with a part against it larger than this: the refused direction is the
+/// foot's swing, a fraction of a degree off the walk's (0.2 deg off the ripple's walk back off
+/// the 7 cm step), which would leave a creep of um/s along the step, and which a walk along
+/// it crosses by a fraction of a mm/s
 pub(super) const REFUSED_SPEED: f64 = 1e-3;
 
 /// Why a step was refused.
@@ -104,10 +107,16 @@ impl Controller {
         let d = [h.cos * dx + h.sin * dy, -h.sin * dx + h.cos * dy];
         let v = command.twist;
         let towards = v.forward * d[0] + v.sideways * d[1];
-        if towards < 0.0 {
+        // away from the step by more than `REFUSED_SPEED`: a walk along the step is not, though
+        // the refused direction is a little off the walk's. Why: the ripple refused backwards off the 7 cm step and then walked
+        // sideways along it at 0.03 m/s, 0.1 mm/s of it away from the step, lifted the
+        // refusal, and its rear foot's next foothold, no longer kept short of it, was planned
+        // 5.6 cm past the edge: it searched, and was refused again
+        if towards < -REFUSED_SPEED {
             self.step_refused = None;
             return command;
         }
+        let towards = towards.max(0.0);
         let mut c = command;
         c.twist.forward -= towards * d[0];
         c.twist.sideways -= towards * d[1];

@@ -145,6 +145,15 @@ fn a_refused_kerb_lets_the_robot_walk_along_or_back_off_and_backing_off_lifts_th
             assert!(!s.stance[i] || into_kerb(&s.contacts[i], top) == 0.0, "leg {i} stands in the kerb at {:?} at {} s", s.contacts[i], s.time);
         }
     }
+    // along it and a little away from it (0.5 mm/s, under `REFUSED_SPEED`: a walk along the
+    // kerb whose line is a fraction of a degree off the refused direction's normal): still
+    // refused, so that the footholds stay short of it (the ripple walking along the 7 cm step
+    // down it had been refused at lifted the refusal so and was refused again,
+    // tests/test_step_refused.py)
+    let mut along_away = walking(&cfg, -0.0005);
+    along_away.twist.sideways = 0.03;
+    run(&mut controller, &along_away, top, 1000, &mut states);
+    assert!(states.last().unwrap().step_refused.is_some(), "walking along the kerb, 0.5 mm/s away from it, lifted the refusal");
     // backing off: the refusal lifted at once, the robot walks back
     run(&mut controller, &walking(&cfg, -0.05), top, 4000, &mut states);
     let back = *states.last().unwrap();
