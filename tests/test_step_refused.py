@@ -37,14 +37,22 @@ def robot():
     return Robot.default()
 
 
-# each gait with the edge 35 cm behind the body; and the ripple with it 5 mm nearer, where the
+# each gait with the edge 35 cm behind the body; the ripple with it 5 mm nearer, where the
 # refused foot searched down 1.1 cm past the edge (its face 1 mm from the foot's side): its swing
 # back went along while it rose, into the face 4.7 cm below the top, and the leg levered the
-# body off every foot (the supervisor's `unloaded` stop, before `swing_point_back`)
-@pytest.mark.parametrize("gait, edge_m", [("tripod", -0.35), ("ripple", -0.35), ("ripple", -0.345)])
+# body off every foot (the supervisor's `unloaded` stop, before `swing_point_back`); and the
+# wave (at its 3.5 cm/s) with it 5 mm further and the hardware-like sensor, where a rear foot
+# had slid 5 cm down the edge's corner before the refusal: stepped off it with its swing's peak
+# a step's height above where it stood, it went along through the top's edge at 112 N and
+# tipped the body over the edge (`unloaded`, before the step off's height from the top). Its
+# refusal comes as its walk's command stops (8.54 s of 8.5)
+@pytest.mark.parametrize("gait, edge_m, speed, sensor", [("tripod", -0.35, -0.05, "perfect"),
+                                                         ("ripple", -0.35, -0.05, "perfect"),
+                                                         ("ripple", -0.345, -0.05, "perfect"),
+                                                         ("wave", -0.355, -0.035, "hardware-like")])
 def test_a_7cm_step_down_is_refused_by_the_controller_before_the_supervisor_level_and_every_foot_loaded(
-        robot, tmp_path, gait, edge_m):
-    walk = RampWalk(**{**STEP_DOWN_7CM.__dict__, "gait": gait, "ledge_start": edge_m})
+        robot, tmp_path, gait, edge_m, speed, sensor):
+    walk = RampWalk(**{**STEP_DOWN_7CM.__dict__, "gait": gait, "ledge_start": edge_m, "speed": speed, "sensor": sensor})
     out = tmp_path / gait
     m = run_ramp(robot, walk, out, report=False)
     # the controller's own stop (once every foot is back down and has stood 0.5 s), not the
@@ -69,7 +77,11 @@ def test_a_7cm_step_down_is_refused_by_the_controller_before_the_supervisor_leve
         x = feet[f"{n}.contact_x_m"][-1]
         assert x > walk.ledge_start + radius, f"{n} at x {x:.4f}, on the edge at {walk.ledge_start} or off the step"
     assert max(abs(a) for a in m.tilt_end_deg) < LEVEL_AT_END_DEG
-    assert abs(m.climbed_m) < 0.003
+    # as high at the stop as at the walk's start (`climbed_m` is at the walk's end, before the
+    # wave's stop: the foot on the corner had lowered it 1.3 cm by then)
+    body = _csv(out / "attitude.csv")
+    start = int(np.searchsorted(body["t_s"], walk.start_s))
+    assert abs(body["z_m"][-1] - body["z_m"][start]) < 0.003, (body["z_m"][start], body["z_m"][-1])
     # the walk got to the edge (its rear feet 8 cm from it) and no further
     assert 0.05 < m.walked_m < 0.15
 

@@ -175,12 +175,20 @@ impl Controller {
             if SupportPolygon::new(&points[..m]).margin([p_cog.x, p_cog.y]) < l.min_margin + 0.5 * l.sway_buffer {
                 continue;
             }
-            let to = Vec3::new(off.x, off.y, here.z);
+            // at the top's height where the refused foot was put back, or its own if higher
+            // (a foot on the corner stands lower, slid a few mm down it: put down there, the
+            // swing's fast descent met the top and struck it, at up to 112 N, and tipped the
+            // wave 1.9 deg over the edge with the hardware-like sensor)
+            let to = Vec3::new(off.x, off.y, here.z.max(r.back_to_W.z));
             // (a place its leg cannot stand at is no step: the step would be backed off, and
             // the robot stand stalled)
             if !self.stance_reachable(i, X_WB, &to) {
                 continue;
             }
+            // as high above its place as a swing is, from a foot below it (slid down the
+            // corner and pressed there, 5 cm below the top: its swing's peak a step's height
+            // above where it stood went along through the top's edge)
+            let height = height + (to.z - here.z).max(0.0);
             let share = super::touchdown::RAISE_SHARE * self.gait.swing_share();
             legs[i] = LegMode::Swing { from: here, p_WF: to, lift: now, share, height, aired: false, depth: 0.0, grade: self.ground_slope, raised: 0, back: true, advance: [0.0; 2], over: false, face: false, by_face: ByFace::Away };
             return;
