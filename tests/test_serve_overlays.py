@@ -15,18 +15,13 @@ from hexapose.serve.messages import MAX_DUTY, PageBounds, duty_ranges
 from hexapose.serve.overlays import cog_on_plane
 from hexapose.serve.session import PageSource
 from hexapose.sim.ground import GroundSettings
-
-
-class _NoEvents:
-    def write(self, _event) -> None:
-        pass
+from sim_closed_loop import started_body
 
 
 def _frame_on(robot, ground: GroundSettings, settle_s: float = 0.4) -> tuple[dict, SimBody, Controller]:
     """The page's frame of the stance on `ground` (the simulated body settled, simulated time)."""
     controller = Controller(robot, rate=200.0, level=True)
-    body = SimBody(robot, ground=ground)
-    body.start(controller.state.joint_commands, _NoEvents(), 0.0)
+    body = started_body(robot, controller, ground=ground)
     body.advance(settle_s)
     source = PageSource(controller, lambda _f: None)
     state = controller.state

@@ -19,11 +19,11 @@ from hexapose import Command, Controller, Robot
 from hexapose.drive.job import DriveSettings, drive
 from hexapose.drive.script import CommandScript, ScriptEntry
 from hexapose.options import EXIT_SUPERVISOR, stop_exit
-from hexapose.pose import Pose
 from hexapose.runtime.bodies import SimBody
 from hexapose.runtime.sources import STALLED_S
 from hexapose.runtime.stops import CONTROLLER_STOPS
 from hexapose.sim.ground import GroundSettings
+from sim_closed_loop import STANCE_POSE, started_body
 
 RATE = 200.0
 PERIOD = 1.0 / RATE
@@ -98,18 +98,11 @@ def test_under_the_served_loops_late_ticks_and_holds_every_walk_ends_soon_after_
     # holds of 50-100 ms (the later deadlines move on by it); W held 0.3-2.5 s at random. Seeded
     settings, seed, walks, (gait, speed), end_s = LATE_TICK_WALKS[ground]
     rng = random.Random(seed)
-    body = SimBody(robot, ground=settings)
     controller = Controller(robot, correction="rolling", rate=RATE, level=True, limits=OLD_LANDING)
-
-    class _NoEvents:
-        def write(self, *_args, **_kw):
-            pass
-
-    body.start(controller.state.joint_commands, _NoEvents(), 0.0)
-    # the page's posture and its W: the stance height, the speed limit at the page's 1 s cycle
-    pose = Pose.from_euler([0.0, 0.0, 0.29], [0.0, 0.0, 0.0], "ypr")
-    stand = Command(velocity=(0.0, 0.0, 0.0), pose=pose, gait=gait, step_height=0.03, cycle_time=1.0)
-    forward = Command(velocity=(speed, 0.0, 0.0), pose=pose, gait=gait, step_height=0.03, cycle_time=1.0)
+    body = started_body(robot, controller, ground=settings)
+    # the page's posture and its W: the speed limit at the page's 1 s cycle
+    stand = Command(velocity=(0.0, 0.0, 0.0), pose=STANCE_POSE, gait=gait, step_height=0.03, cycle_time=1.0)
+    forward = Command(velocity=(speed, 0.0, 0.0), pose=STANCE_POSE, gait=gait, step_height=0.03, cycle_time=1.0)
     k, held_s, worst_stall = 0, 0.0, 0.0
 
     def tick(command):

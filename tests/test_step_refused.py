@@ -13,9 +13,11 @@ import json
 import numpy as np
 import pytest
 
-from hexapose import Robot
+from hexapose import Command, Controller, Robot
 from hexapose.drive.ramp import UNLOADED_N, RampWalk, run_ramp
 from hexapose.runtime.stops import CONTROLLER_STOPS, SUPERVISOR_STOPS
+from hexapose.sim.ground import GroundSettings
+from sim_closed_loop import STANCE_POSE, started_body
 
 # the robot starts on a 7 cm step, its edge 35 cm behind it, and walks backwards towards it;
 # 8 s of walking take it there
@@ -104,27 +106,15 @@ def test_refused_at_a_7cm_step_down_the_robot_turns_or_walks_along_it_every_foot
     # ripple's 0.03 m/s away from it lifted the refusal: its rear foot was planned 5.6 cm past
     # the edge, searched and was refused again (0.027 m along in 6 s). The body stays level,
     # on three loaded feet or more
-    from hexapose import Command, Controller
-    from hexapose.pose import Pose
-    from hexapose.runtime.bodies import SimBody
-    from hexapose.sim.ground import GroundSettings
-
     rate, edge = 200.0, STEP_DOWN_7CM.ledge_start
     forward, sideways, turn = AFTER_REFUSAL[motion]
-    body = SimBody(robot, ground=GroundSettings(step_height=0.07, step_start=edge))
     controller = Controller(robot, correction="rolling", gait=gait, rate=rate, level=True)
-
-    class _NoEvents:
-        def write(self, *_args, **_kw):
-            pass
-
-    body.start(controller.state.joint_commands, _NoEvents(), 0.0)
-    pose = Pose.from_euler([0.0, 0.0, 0.29], [0.0, 0.0, 0.0], "ypr")
+    body = started_body(robot, controller, ground=GroundSettings(step_height=0.07, step_start=edge))
     k = 0
 
     def tick(velocity):
         nonlocal k
-        command = Command(velocity=velocity, pose=pose, gait=gait, step_height=0.03)
+        command = Command(velocity=velocity, pose=STANCE_POSE, gait=gait, step_height=0.03)
         q = controller.step(command, body.attitude(), None, body.feet()[0])
         body.send(q, k)
         k += 1
