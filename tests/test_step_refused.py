@@ -139,7 +139,7 @@ def test_refused_at_a_7cm_step_down_the_robot_turns_or_walks_along_it_every_foot
         tilt = max(tilt, float(np.degrees(np.arccos(np.clip(np.asarray(body.attitude())[2, 2], -1.0, 1.0)))))
         assert state.step_refused == "too_deep", f"the refusal lifted at {state.time:.3f} s"
     # it did what was asked: turned (10.6 and 13.9 deg of the 69 in these 6 s), or walked
-    # along the step (0.175 and 0.169 m of the 0.18)
+    # along the step (0.175 and 0.167 m of the 0.18)
     turned = np.degrees(controller.state.heading[2] - heading)
     along = float(body.position()[1]) - y
     assert (turned > 5.0) if turn else (along > 0.5 * sideways * 6.0), (turned, along)

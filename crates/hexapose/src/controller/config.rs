@@ -189,6 +189,15 @@ pub struct ControllerConfig {
     pub(super) joint_rates: [[[f64; 3]; 3]; MAX_LEGS],
 }
 
+impl Limits {
+    /// m: the margin by which the feet that stay down must hold the COG for others to lift off:
+    /// `min_margin` and half the sway's buffer (the final check, on the contact points
+    /// themselves, a rolling contact a little off its foothold, then passes)
+    pub(super) fn lift_off_margin(&self) -> f64 {
+        self.min_margin + 0.5 * self.sway_buffer
+    }
+}
+
 impl ControllerConfig {
     /// A configuration with the limits derived from the robot's geometry (docs/controller.md).
     /// `footholds`: the nominal feet in H (n_legs, m, z = 0). The joints' speed limit is

@@ -171,17 +171,16 @@ impl Controller {
                     m += 1;
                 }
             }
-            // half the sway's buffer above the minimum: the final check below, on the contact
-            // points themselves (a rolling contact is a little off its foothold), then passes
+            // (`Limits::lift_off_margin`: the final check below, on the contact points, then passes)
             let staying = SupportPolygon::new(&points[..m]).margin([p_cog.x, p_cog.y]);
-            if staying < l.min_margin + 0.5 * l.sway_buffer && (0..n).all(|i| due[i] != first || early[i]) {
+            if staying < l.lift_off_margin() && (0..n).all(|i| due[i] != first || early[i]) {
                 // an early lift-off that the others cannot hold yet: on time, then
                 for i in 0..n {
                     if early[i] {
                         due[i] = f64::INFINITY;
                     }
                 }
-            } else if staying < l.min_margin + 0.5 * l.sway_buffer {
+            } else if staying < l.lift_off_margin() {
                 deferred = true;
                 waits_for = Some(Error::Unstable { time_s, margin_m: staying, required_m: l.min_margin });
             } else {

@@ -160,7 +160,6 @@ impl Controller {
         if !matches!(r.reason, StepRefusalReason::TooDeep { .. }) || (0..n).any(|i| self.handover[i] || !matches!(legs[i], LegMode::Stance { .. })) {
             return;
         }
-        let l = &self.config.limits;
         for (i, &here) in self.state.contacts[..n].iter().enumerate() {
             let off = self.off_edge_beside(here, Some(&r.back_to_W));
             if (off - here).xy().norm() < OFF_EDGE_STEP {
@@ -172,7 +171,7 @@ impl Controller {
                 points[m] = [self.state.contacts[j].x, self.state.contacts[j].y];
                 m += 1;
             }
-            if SupportPolygon::new(&points[..m]).margin([p_cog.x, p_cog.y]) < l.min_margin + 0.5 * l.sway_buffer {
+            if SupportPolygon::new(&points[..m]).margin([p_cog.x, p_cog.y]) < self.config.limits.lift_off_margin() {
                 continue;
             }
             // at the top's height where the refused foot was put back, or its own if higher
@@ -185,12 +184,10 @@ impl Controller {
             if !self.stance_reachable(i, X_WB, &to) {
                 continue;
             }
-            // as high above its place as a swing is, from a foot below it (slid down the
-            // corner and pressed there, 5 cm below the top: its swing's peak a step's height
-            // above where it stood went along through the top's edge)
-            let height = height + (to.z - here.z).max(0.0);
-            let share = super::touchdown::RAISE_SHARE * self.gait.swing_share();
-            legs[i] = LegMode::Swing { from: here, p_WF: to, lift: now, share, height, aired: false, depth: 0.0, grade: self.ground_slope, raised: 0, back: true, advance: [0.0; 2], over: false, face: false, by_face: ByFace::Away };
+            // (from a foot below its place, slid down the corner and pressed there 5 cm below
+            // the top: its swing's peak a step's height above where it stood went along
+            // through the top's edge; `back_swing` peaks a step's height above the place)
+            legs[i] = self.back_swing(&here, &to, now, height, self.ground_slope);
             return;
         }
     }
@@ -227,7 +224,6 @@ impl Controller {
             // a foothold straight above its lift-off: the body's heading
             [self.heading.cos, self.heading.sin]
         };
-        let share = super::touchdown::RAISE_SHARE * self.gait.swing_share();
         // where it lifted off, `RETREAT` back from the step (a foot lifts off at the edge of
         // ground it walks off: on the paper hexapod walking off a 7 cm step, right on it, and
         // the foot put back there slid off), as high; and from below it (a search that found
@@ -237,8 +233,17 @@ impl Controller {
         let mut to = *lifted;
         to.x -= RETREAT * direction_W[0];
         to.y -= RETREAT * direction_W[1];
-        let height = height + (lifted.z - point.z).max(0.0);
-        let mode = LegMode::Swing { from: *point, p_WF: to, lift: now, share, height, aired: false, depth: 0.0, grade, raised: 0, back: true, advance: [0.0; 2], over: false, face: false, by_face: ByFace::Away };
+        let mode = self.back_swing(point, &to, now, height, grade);
         (mode, StepRefusal { leg: i, reason, time_s, at_W: *point, direction_W, back_to_W: to })
+    }
+
+    /// A swing back from `from` to `to` (W) at phase `now`, on `swing_point_back`, over
+    /// `RAISE_SHARE` of a swing by its own time: its peak `height` above the higher of the two
+    /// (as much higher as `from` is below `to`), so that a foot below an edge is over it
+    /// before it goes back over it; it cannot rise, be refused or retarget (`back`).
+    fn back_swing(&self, from: &Vec3, to: &Vec3, now: f64, height: f64, grade: [f64; 2]) -> LegMode {
+        let share = super::touchdown::RAISE_SHARE * self.gait.swing_share();
+        let height = height + (to.z - from.z).max(0.0);
+        LegMode::Swing { from: *from, p_WF: *to, lift: now, share, height, aired: false, depth: 0.0, grade, raised: 0, back: true, advance: [0.0; 2], over: false, face: false, by_face: ByFace::Away }
     }
 }

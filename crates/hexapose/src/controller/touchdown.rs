@@ -311,8 +311,8 @@ impl Controller {
                     to - Vec3::z() * (depth - lag * l.search_speed)
                 } else {
                     let tau = if past { 1.0 } else { tau0 } - (lag - searched_s) / swing_s;
-                    // (on the descent: a swing back goes along at its peak until its last third)
-                    let tau = tau.max(if back { swing_profile::BACK_DESCENT } else { swing_profile::PEAK });
+                    // (on the descent)
+                    let tau = tau.max(descends);
                     self.sensed_swing_point(&from, &to, height, tau, raised, back, over, face, by_face)
                 };
                 // the stance begins where the last step put the foot, which then rises there

@@ -506,30 +506,23 @@ fn up_a_2_cm_step_no_foot_lands_on_its_tops_edge_once_a_foot_has_climbed_it() {
     assert!((0..6).all(|i| last.contacts[i].x > EDGE + radius), "not every foot on the top: {:?}", last.contacts);
 }
 
-/// A tripod walk of `steps` at 1 kHz on flat ground whose right rear foot reads 0 N where
-/// `lost(k)` says at step k (the loads of the springs else): every step's state.
-fn walk_losing_a_load(steps: usize, lost: &dyn Fn(usize) -> bool) -> Vec<State> {
-    let cfg = config(GaitKind::Tripod);
-    let go = walking(&cfg, 0.05);
-    let mut controller = Controller::new(&cfg).unwrap();
-    let mut states: Vec<State> = Vec::with_capacity(steps);
-    for k in 0..steps {
-        let mut f = spring_loads(controller.state(), &|_x, _y| 0.0);
-        if lost(k) {
-            f[0] = 0.0;
-        }
-        states.push(*controller.step_loaded(&go, None, Some(&f)));
-    }
-    states
-}
-
 #[test]
 fn a_lift_off_waits_for_a_foot_that_stays_down_and_has_lost_its_load() {
     // the right rear foot reads 0 N for 40 ms of every 250 (its hand-over long taken: the body
     // rocking off it as a landing's impulse lifted its side): no foot lifts off while a foot
     // that stays down carries nothing (it is pressed meanwhile, and the 40 ms are within
     // `LOST_LOAD_WAIT_S`); without the wait, 2 of 13 lift-offs went on over it
-    let states = walk_losing_a_load(12000, &|k| k >= 500 && k % 250 < 40);
+    let cfg = config(GaitKind::Tripod);
+    let go = walking(&cfg, 0.05);
+    let mut controller = Controller::new(&cfg).unwrap();
+    let mut states: Vec<State> = Vec::with_capacity(12000);
+    for k in 0..12000 {
+        let mut f = spring_loads(controller.state(), &|_x, _y| 0.0);
+        if k >= 500 && k % 250 < 40 {
+            f[0] = 0.0;
+        }
+        states.push(*controller.step_loaded(&go, None, Some(&f)));
+    }
     let mut lift_offs = 0;
     let mut lost_at_a_lift_off = 0;
     for k in 1..states.len() {
